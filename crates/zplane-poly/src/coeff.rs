@@ -1,0 +1,478 @@
+//! The coefficient trait family.
+//!
+//! One polynomial type serves every coefficient kind. These traits say what a
+//! coefficient can do, so that an algorithm asks for exactly what it needs:
+//!
+//! * [`Coeff`]: a commutative ring with `0`, `1`, an exactness flag and the
+//!   printing hooks that [`Poly`](crate::Poly) uses;
+//! * [`FieldCoeff`]: division, so Euclid's algorithm and monic forms exist;
+//! * [`ToComplex`]: numeric kinds that evaluate to a complex number;
+//! * [`MaybeSigned`]: kinds whose values may have a sign that can be decided
+//!   (always for `f64` and rationals; for symbolic values only when constant);
+//! * [`Approx`]: a magnitude, for tolerance-explicit zero tests.
+//!
+//! Exactness belongs to the type, tolerance to the call: float "is this zero?"
+//! questions take a [`Tol`], which exact types ignore.
+
+use std::cmp::Ordering;
+use std::fmt;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+use num_bigint::BigInt;
+use num_complex::Complex64;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// Exact rational numbers, the workspace's exact scalar.
+pub type Q = BigRational;
+
+/// A commutative ring element usable as a polynomial coefficient.
+///
+/// # Laws
+/// ```text
+/// a + 0 = a,  a * 1 = a,  a + (-a) = 0,  a * (b + c) = a*b + a*c,
+/// a + b = b + a,  a * b = b * a,  (a * b) * c = a * (b * c)
+/// ```
+/// For floats the laws hold up to rounding.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Coeff, Q};
+/// assert!(<Q as Coeff>::EXACT);
+/// assert!(!<f64 as Coeff>::EXACT);
+/// assert!(Q::from_i64(0).is_zero());
+/// ```
+pub trait Coeff:
+    Clone
+    + PartialEq
+    + fmt::Debug
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + 'static
+{
+    /// Whether zero tests and equality are exact (rationals, symbolic rational
+    /// functions) rather than subject to rounding (`f64`, `Complex64`).
+    const EXACT: bool;
+
+    /// The additive identity.
+    fn zero() -> Self;
+    /// The multiplicative identity.
+    fn one() -> Self;
+    /// Whether this is zero; for floats, `== 0.0` only (use [`Approx`] with a [`Tol`]
+    /// for anything looser).
+    fn is_zero(&self) -> bool;
+    /// Whether this is one (exactly, for every kind).
+    fn is_one(&self) -> bool {
+        *self == Self::one()
+    }
+    /// The image of an integer.
+    fn from_i64(n: i64) -> Self;
+    /// The image of an exact rational (rounded for float kinds).
+    fn from_q(q: &Q) -> Self;
+
+    /// Writes the value in plain text, honouring the formatter's precision
+    /// where it applies. A leading minus sign, if any, is part of the output.
+    fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
+    /// Writes the value as LaTeX.
+    fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
+    /// Whether the plain form begins with a minus sign, so that a polynomial
+    /// prints `- 3z` instead of `+ -3z` (the printer negates and writes `-`).
+    fn is_negative_display(&self) -> bool;
+    /// Whether the value must be parenthesised when it multiplies a power of
+    /// the variable (true for sums such as `K + 1`, false for numbers).
+    fn needs_parens(&self) -> bool {
+        false
+    }
+}
+
+/// A coefficient field: a [`Coeff`] with division by non-zero elements.
+///
+/// # Laws
+/// ```text
+/// a * a.inv() = 1 for a != 0,   a / b = a * b.inv()
+/// ```
+pub trait FieldCoeff: Coeff + Div<Output = Self> {
+    /// The multiplicative inverse; the result for zero is unspecified (floats give inf).
+    fn inv(&self) -> Self {
+        Self::one() / self.clone()
+    }
+}
+
+/// A coefficient that evaluates to a complex number.
+pub trait ToComplex: Coeff {
+    /// The value as a complex number (lossy for exact kinds).
+    fn to_complex(&self) -> Complex64;
+}
+
+/// A coefficient whose sign may be decidable.
+pub trait MaybeSigned: Coeff {
+    /// `Some(ordering against zero)` where the sign is known; `None` where it
+    /// cannot be decided (a symbolic non-constant value, or NaN).
+    fn sign(&self) -> Option<Ordering>;
+}
+
+/// A coefficient with a real magnitude, for tolerance-explicit decisions.
+pub trait Approx: Coeff {
+    /// The magnitude `|a|` as `f64`.
+    fn magnitude(&self) -> f64;
+    /// Whether `|a| <= tol.abs` or `|a| <= tol.rel * scale`. Exact kinds answer
+    /// [`Coeff::is_zero`] and ignore the tolerance.
+    fn is_zero_within(&self, tol: Tol, scale: f64) -> bool {
+        if Self::EXACT {
+            return self.is_zero();
+        }
+        let m = self.magnitude();
+        m <= tol.abs || m <= tol.rel * scale
+    }
+}
+
+/// An explicit tolerance: a value `a` counts as zero when `|a| <= abs` or
+/// `|a| <= rel * scale`, the scale being stated by each call that takes it
+/// (usually the largest coefficient magnitude involved).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Tol;
+/// let t = Tol::eps_times(64.0);
+/// assert_eq!(t.rel, 64.0 * f64::EPSILON);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tol {
+    /// Absolute threshold.
+    pub abs: f64,
+    /// Threshold relative to the call's stated scale.
+    pub rel: f64,
+}
+
+impl Tol {
+    /// `n` times machine epsilon, for both the absolute and the relative part.
+    #[must_use]
+    pub fn eps_times(n: f64) -> Self {
+        Tol { abs: n * f64::EPSILON, rel: n * f64::EPSILON }
+    }
+    /// A purely relative tolerance.
+    #[must_use]
+    pub fn rel(rel: f64) -> Self {
+        Tol { abs: 0.0, rel }
+    }
+    /// Exact zero only.
+    #[must_use]
+    pub fn exact() -> Self {
+        Tol { abs: 0.0, rel: 0.0 }
+    }
+}
+
+impl Default for Tol {
+    /// `1000 ε`, relative and absolute.
+    fn default() -> Self {
+        Tol::eps_times(1000.0)
+    }
+}
+
+// ---------------------------------------------------------------- f64
+
+impl Coeff for f64 {
+    const EXACT: bool = false;
+    fn zero() -> Self {
+        0.0
+    }
+    fn one() -> Self {
+        1.0
+    }
+    fn is_zero(&self) -> bool {
+        *self == 0.0
+    }
+    fn from_i64(n: i64) -> Self {
+        n as f64
+    }
+    fn from_q(q: &Q) -> Self {
+        q_to_f64(q)
+    }
+    fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt_f64(*self, f)
+    }
+    fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt_f64_latex(*self, f)
+    }
+    fn is_negative_display(&self) -> bool {
+        self.is_sign_negative() && *self != 0.0
+    }
+}
+impl FieldCoeff for f64 {}
+impl ToComplex for f64 {
+    fn to_complex(&self) -> Complex64 {
+        Complex64::new(*self, 0.0)
+    }
+}
+impl MaybeSigned for f64 {
+    fn sign(&self) -> Option<Ordering> {
+        self.partial_cmp(&0.0)
+    }
+}
+impl Approx for f64 {
+    fn magnitude(&self) -> f64 {
+        self.abs()
+    }
+}
+
+// ---------------------------------------------------------------- Complex64
+
+impl Coeff for Complex64 {
+    const EXACT: bool = false;
+    fn zero() -> Self {
+        Complex64::new(0.0, 0.0)
+    }
+    fn one() -> Self {
+        Complex64::new(1.0, 0.0)
+    }
+    fn is_zero(&self) -> bool {
+        self.re == 0.0 && self.im == 0.0
+    }
+    fn from_i64(n: i64) -> Self {
+        Complex64::new(n as f64, 0.0)
+    }
+    fn from_q(q: &Q) -> Self {
+        Complex64::new(q_to_f64(q), 0.0)
+    }
+    fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.im == 0.0 {
+            return fmt_f64(self.re, f);
+        }
+        if self.re == 0.0 {
+            fmt_f64(self.im, f)?;
+            return f.write_str("j");
+        }
+        f.write_str("(")?;
+        fmt_f64(self.re, f)?;
+        f.write_str(if self.im < 0.0 { " - " } else { " + " })?;
+        fmt_f64(self.im.abs(), f)?;
+        f.write_str("j)")
+    }
+    fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.im == 0.0 {
+            return fmt_f64_latex(self.re, f);
+        }
+        f.write_str("(")?;
+        fmt_f64_latex(self.re, f)?;
+        f.write_str(if self.im < 0.0 { " - " } else { " + " })?;
+        fmt_f64_latex(self.im.abs(), f)?;
+        f.write_str("j)")
+    }
+    fn is_negative_display(&self) -> bool {
+        (self.im == 0.0 && self.re < 0.0) || (self.re == 0.0 && self.im < 0.0)
+    }
+}
+impl FieldCoeff for Complex64 {}
+impl ToComplex for Complex64 {
+    fn to_complex(&self) -> Complex64 {
+        *self
+    }
+}
+impl Approx for Complex64 {
+    fn magnitude(&self) -> f64 {
+        self.norm()
+    }
+}
+
+// ---------------------------------------------------------------- Q
+
+impl Coeff for Q {
+    const EXACT: bool = true;
+    fn zero() -> Self {
+        Zero::zero()
+    }
+    fn one() -> Self {
+        One::one()
+    }
+    fn is_zero(&self) -> bool {
+        Zero::is_zero(self)
+    }
+    fn is_one(&self) -> bool {
+        One::is_one(self)
+    }
+    fn from_i64(n: i64) -> Self {
+        Q::from_integer(BigInt::from(n))
+    }
+    fn from_q(q: &Q) -> Self {
+        q.clone()
+    }
+    fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match f.precision() {
+            // A requested precision turns the exact value into a rounded decimal.
+            Some(p) => write!(f, "{:.*}", p, q_to_f64(self)),
+            None => f.write_str(&q_to_string(self)),
+        }
+    }
+    fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(p) = f.precision() {
+            return fmt_f64_latex_prec(q_to_f64(self), p, f);
+        }
+        if let Some(d) = q_to_decimal(self) {
+            return f.write_str(&d);
+        }
+        let (n, d) = (self.numer(), self.denom());
+        if n.is_negative() {
+            write!(f, "-\\frac{{{}}}{{{}}}", -n, d)
+        } else {
+            write!(f, "\\frac{{{n}}}{{{d}}}")
+        }
+    }
+    fn is_negative_display(&self) -> bool {
+        self.is_negative()
+    }
+}
+impl FieldCoeff for Q {
+    fn inv(&self) -> Self {
+        self.recip()
+    }
+}
+impl ToComplex for Q {
+    fn to_complex(&self) -> Complex64 {
+        Complex64::new(q_to_f64(self), 0.0)
+    }
+}
+impl MaybeSigned for Q {
+    fn sign(&self) -> Option<Ordering> {
+        Some(if self.is_negative() {
+            Ordering::Less
+        } else if Zero::is_zero(self) {
+            Ordering::Equal
+        } else {
+            Ordering::Greater
+        })
+    }
+}
+impl Approx for Q {
+    fn magnitude(&self) -> f64 {
+        q_to_f64(self).abs()
+    }
+}
+
+// ---------------------------------------------------------------- helpers
+
+/// Converts an exact rational to the nearest `f64` (correct for huge and tiny
+/// values, where a plain numerator/denominator division would overflow).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{coeff::q_to_f64, Q};
+/// use num_bigint::BigInt;
+/// assert_eq!(q_to_f64(&Q::new(BigInt::from(46), BigInt::from(125))), 0.368);
+/// ```
+#[must_use]
+pub fn q_to_f64(q: &Q) -> f64 {
+    if let (Some(n), Some(d)) = (q.numer().to_f64(), q.denom().to_f64()) {
+        if n.is_finite() && d.is_finite() && n.abs() < 9.0e15 && d < 9.0e15 {
+            return n / d;
+        }
+    }
+    q.to_f64().unwrap_or(f64::NAN)
+}
+
+/// Converts a finite `f64` to the exact rational it represents (every finite
+/// double is a dyadic rational). Returns `None` for NaN and infinities.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::coeff::f64_to_q;
+/// assert_eq!(f64_to_q(0.5).unwrap().to_string(), "1/2");
+/// ```
+#[must_use]
+pub fn f64_to_q(x: f64) -> Option<Q> {
+    Q::from_float(x)
+}
+
+/// The exact value as a finite decimal (`-12/5` → `-2.4`), when its
+/// denominator has no prime factors but 2 and 5; `None` otherwise.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{coeff::q_to_decimal, Q};
+/// use num_bigint::BigInt;
+/// let q = Q::new(BigInt::from(-12), BigInt::from(5));
+/// assert_eq!(q_to_decimal(&q).as_deref(), Some("-2.4"));
+/// assert_eq!(q_to_decimal(&Q::new(BigInt::from(1), BigInt::from(3))), None);
+/// ```
+#[must_use]
+pub fn q_to_decimal(q: &Q) -> Option<String> {
+    let mut d = q.denom().clone();
+    let two = BigInt::from(2);
+    let five = BigInt::from(5);
+    let ten = BigInt::from(10);
+    let (mut e2, mut e5) = (0u32, 0u32);
+    while (&d % &two).is_zero() {
+        d /= &two;
+        e2 += 1;
+    }
+    while (&d % &five).is_zero() {
+        d /= &five;
+        e5 += 1;
+    }
+    if !d.is_one() {
+        return None;
+    }
+    let digits = e2.max(e5);
+    // Decimals with very many digits read worse than the fraction.
+    if digits > 12 {
+        return None;
+    }
+    let scaled = q * Q::from_integer(ten.pow(digits));
+    let n = scaled.to_integer();
+    let neg = n.is_negative();
+    let s = n.abs().to_string();
+    let body = if digits == 0 {
+        s
+    } else {
+        let digits = digits as usize;
+        let padded = if s.len() <= digits { format!("{}{}", "0".repeat(digits + 1 - s.len()), s) } else { s };
+        let (int, frac) = padded.split_at(padded.len() - digits);
+        format!("{int}.{frac}")
+    };
+    Some(if neg { format!("-{body}") } else { body })
+}
+
+/// The plain form of an exact rational: a decimal when finite, else `p/q`.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{coeff::q_to_string, Q};
+/// use num_bigint::BigInt;
+/// assert_eq!(q_to_string(&Q::new(BigInt::from(46), BigInt::from(125))), "0.368");
+/// assert_eq!(q_to_string(&Q::new(BigInt::from(171), BigInt::from(395))), "171/395");
+/// ```
+#[must_use]
+pub fn q_to_string(q: &Q) -> String {
+    q_to_decimal(q).unwrap_or_else(|| format!("{}/{}", q.numer(), q.denom()))
+}
+
+/// Shortest round-trip form, or fixed precision when the formatter asks.
+fn fmt_f64(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    match f.precision() {
+        Some(p) => write!(f, "{x:.p$}"),
+        None => write!(f, "{x}"),
+    }
+}
+
+fn fmt_f64_latex(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    match f.precision() {
+        Some(p) => fmt_f64_latex_prec(x, p, f),
+        None => {
+            let s = format!("{x:e}");
+            let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+            let e: i32 = e.parse().unwrap_or(0);
+            if (-4..=15).contains(&e) {
+                write!(f, "{x}")
+            } else {
+                write!(f, "{m} \\times 10^{{{e}}}")
+            }
+        }
+    }
+}
+
+fn fmt_f64_latex_prec(x: f64, p: usize, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    write!(f, "{x:.p$}")
+}

@@ -1,0 +1,110 @@
+//! The error type of `zplane-poly`.
+
+use std::fmt;
+
+/// What went wrong in a polynomial operation or parse.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum PolyError {
+    /// A division by the zero polynomial.
+    DivisionByZero,
+    /// An exact division left a remainder.
+    NotDivisible,
+    /// An operation needs a polynomial of positive degree.
+    ConstantPolynomial,
+    /// A rational function is not proper where it must be.
+    NotProper {
+        /// Degree of the numerator.
+        num_degree: usize,
+        /// Degree of the denominator.
+        den_degree: usize,
+    },
+    /// A numeric algorithm did not converge.
+    NoConvergence {
+        /// What was being computed.
+        what: &'static str,
+    },
+    /// A coefficient is not finite (NaN or infinite).
+    NotFinite,
+    /// An input could not be parsed.
+    Parse(ParseError),
+}
+
+impl fmt::Display for PolyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PolyError::DivisionByZero => f.write_str("division by the zero polynomial"),
+            PolyError::NotDivisible => f.write_str("exact division left a non-zero remainder"),
+            PolyError::ConstantPolynomial => {
+                f.write_str("a polynomial of positive degree was expected, found a constant")
+            }
+            PolyError::NotProper { num_degree, den_degree } => write!(
+                f,
+                "rational function is not proper: numerator degree {num_degree} exceeds denominator degree {den_degree}"
+            ),
+            PolyError::NoConvergence { what } => write!(f, "{what} did not converge"),
+            PolyError::NotFinite => f.write_str("a coefficient is not finite"),
+            PolyError::Parse(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for PolyError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            PolyError::Parse(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<ParseError> for PolyError {
+    fn from(e: ParseError) -> Self {
+        PolyError::Parse(e)
+    }
+}
+
+/// A parse error: where (byte offsets into the input) and what was expected.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseError {
+    /// Byte offset where the problem starts.
+    pub start: usize,
+    /// Byte offset just past the problem (`start` for an empty span).
+    pub end: usize,
+    /// What was wrong, in the user's terms (`expected ')'`).
+    pub message: String,
+}
+
+impl ParseError {
+    /// A new error over `start..end`.
+    #[must_use]
+    pub fn new(start: usize, end: usize, message: impl Into<String>) -> Self {
+        ParseError { start, end, message: message.into() }
+    }
+
+    /// The input with a caret line under the offending span, for terminals.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::ParseError;
+    /// let e = ParseError::new(4, 5, "expected ')'");
+    /// assert_eq!(e.render("(z-1"), "(z-1\n    ^");
+    /// ```
+    #[must_use]
+    pub fn render(&self, input: &str) -> String {
+        let col = input.get(..self.start).map_or(self.start, |s| s.chars().count());
+        let width = input
+            .get(self.start..self.end)
+            .map_or(1, |s| s.chars().count())
+            .max(1);
+        format!("{input}\n{}{}", " ".repeat(col), "^".repeat(width))
+    }
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "at byte {}: {}", self.start, self.message)
+    }
+}
+
+impl std::error::Error for ParseError {}

@@ -1,0 +1,403 @@
+//! `Poly<C>`: representation, invariants, constructors and accessors.
+//!
+//! A polynomial is a dense vector of coefficients in ascending order: index `k`
+//! holds the coefficient of `x^k`. The invariant is that the last stored
+//! coefficient is not zero ([`Coeff::is_zero`]: exactly zero, also for floats),
+//! so the zero polynomial is the empty vector and `degree` is well defined.
+
+use crate::coeff::{Approx, Coeff, FieldCoeff, Tol};
+
+/// A univariate polynomial with coefficients of kind `C`.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Poly;
+/// let p = Poly::from_descending([1.0, -2.4, 1.0, -0.4]);
+/// assert_eq!(p.degree(), Some(3));
+/// assert_eq!(p.coeff(2), -2.4);
+/// assert_eq!(p.to_string(), "z^3 - 2.4z^2 + z - 0.4");
+/// ```
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub struct Poly<C> {
+    /// Ascending coefficients; no trailing (highest-power) zeros.
+    pub(crate) c: Vec<C>,
+    /// The variable's name, for printing only (`z` unless set).
+    pub(crate) var: Var,
+}
+
+/// The name a polynomial prints its variable with. Arithmetic ignores it and
+/// keeps the left operand's name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Var {
+    /// `z`, the default.
+    #[default]
+    Z,
+    /// `s`.
+    S,
+    /// `w`.
+    W,
+    /// `x`.
+    X,
+    /// `z^-1`, for polynomials in the backward shift.
+    ZInv,
+}
+
+impl Var {
+    /// The printed name.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Var::Z => "z",
+            Var::S => "s",
+            Var::W => "w",
+            Var::X => "x",
+            Var::ZInv => "z^-1",
+        }
+    }
+}
+
+impl<C: Coeff> Poly<C> {
+    /// The zero polynomial.
+    #[must_use]
+    pub fn zero() -> Self {
+        Poly { c: Vec::new(), var: Var::Z }
+    }
+
+    /// The constant polynomial `1`.
+    #[must_use]
+    pub fn one() -> Self {
+        Poly::constant(C::one())
+    }
+
+    /// The constant polynomial `a`.
+    #[must_use]
+    pub fn constant(a: C) -> Self {
+        Poly::from_ascending(vec![a])
+    }
+
+    /// The monomial `x`.
+    #[must_use]
+    pub fn x() -> Self {
+        Poly::from_ascending(vec![C::zero(), C::one()])
+    }
+
+    /// The monomial `a x^k`.
+    #[must_use]
+    pub fn monomial(a: C, k: usize) -> Self {
+        let mut c = vec![C::zero(); k];
+        c.push(a);
+        Poly::from_ascending(c)
+    }
+
+    /// The linear factor `x - r`.
+    #[must_use]
+    pub fn linear_root(r: C) -> Self {
+        Poly::from_ascending(vec![-r, C::one()])
+    }
+
+    /// Builds from coefficients `[a0, a1, a2, ...]` (lowest power first);
+    /// high zeros are dropped.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_ascending([2.0, 0.0, 1.0, 0.0]);
+    /// assert_eq!(p.to_string(), "z^2 + 2");
+    /// ```
+    #[must_use]
+    pub fn from_ascending(c: impl Into<Vec<C>>) -> Self {
+        let mut p = Poly { c: c.into(), var: Var::Z };
+        p.trim();
+        p
+    }
+
+    /// Builds from coefficients highest power first, the order the textbook
+    /// prints; leading zeros are dropped.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_descending([0.0, 1.0, -0.5]);
+    /// assert_eq!(p.to_string(), "z - 0.5");
+    /// ```
+    #[must_use]
+    pub fn from_descending(c: impl Into<Vec<C>>) -> Self {
+        let mut v: Vec<C> = c.into();
+        v.reverse();
+        Poly::from_ascending(v)
+    }
+
+    /// The monic polynomial with the given roots, `∏ (x - r_i)`.
+    #[must_use]
+    pub fn from_roots(roots: &[C]) -> Self {
+        roots.iter().fold(Poly::one(), |acc, r| acc * Poly::linear_root(r.clone()))
+    }
+
+    /// Sets the printed variable name.
+    #[must_use]
+    pub fn with_var(mut self, var: Var) -> Self {
+        self.var = var;
+        self
+    }
+
+    /// The printed variable name.
+    #[must_use]
+    pub fn var(&self) -> Var {
+        self.var
+    }
+
+    pub(crate) fn trim(&mut self) {
+        while self.c.last().is_some_and(Coeff::is_zero) {
+            self.c.pop();
+        }
+    }
+
+    /// The degree; `None` for the zero polynomial.
+    #[must_use]
+    pub fn degree(&self) -> Option<usize> {
+        self.c.len().checked_sub(1)
+    }
+
+    /// The degree, with `-1` standing for the zero polynomial's.
+    #[must_use]
+    pub fn degree_i(&self) -> isize {
+        self.c.len() as isize - 1
+    }
+
+    /// Whether this is the zero polynomial.
+    #[must_use]
+    pub fn is_zero(&self) -> bool {
+        self.c.is_empty()
+    }
+
+    /// Whether this is a constant (including zero).
+    #[must_use]
+    pub fn is_constant(&self) -> bool {
+        self.c.len() <= 1
+    }
+
+    /// The coefficient of `x^k` (zero beyond the degree).
+    #[must_use]
+    pub fn coeff(&self, k: usize) -> C {
+        self.c.get(k).cloned().unwrap_or_else(C::zero)
+    }
+
+    /// The coefficients, lowest power first.
+    #[must_use]
+    pub fn coeffs(&self) -> &[C] {
+        &self.c
+    }
+
+    /// The coefficients, highest power first (the textbook's order).
+    #[must_use]
+    pub fn to_descending(&self) -> Vec<C> {
+        self.c.iter().rev().cloned().collect()
+    }
+
+    /// Consumes into the ascending coefficient vector.
+    #[must_use]
+    pub fn into_ascending(self) -> Vec<C> {
+        self.c
+    }
+
+    /// The leading coefficient; zero for the zero polynomial.
+    #[must_use]
+    pub fn leading_coeff(&self) -> C {
+        self.c.last().cloned().unwrap_or_else(C::zero)
+    }
+
+    /// The lowest non-zero coefficient; zero for the zero polynomial.
+    #[must_use]
+    pub fn trailing_coeff(&self) -> C {
+        self.c.iter().find(|a| !a.is_zero()).cloned().unwrap_or_else(C::zero)
+    }
+
+    /// The multiplicity of the root at zero: the number of low zero coefficients
+    /// (`0` for the zero polynomial).
+    #[must_use]
+    pub fn valuation(&self) -> usize {
+        self.c.iter().take_while(|a| a.is_zero()).count().min(self.c.len())
+    }
+
+    /// Removes a factor `x^k`, `k` the [`valuation`](Self::valuation).
+    #[must_use]
+    pub fn strip_zero_roots(&self) -> (usize, Self) {
+        let k = self.valuation();
+        (k, Poly { c: self.c[k.min(self.c.len())..].to_vec(), var: self.var })
+    }
+
+    /// Maps every coefficient (the result is re-trimmed).
+    #[must_use]
+    pub fn map<D: Coeff>(&self, f: impl FnMut(&C) -> D) -> Poly<D> {
+        let mut p = Poly { c: self.c.iter().map(f).collect(), var: self.var };
+        p.trim();
+        p
+    }
+
+    /// Multiplies by the scalar `a`.
+    #[must_use]
+    pub fn scale(&self, a: &C) -> Self {
+        self.map(|x| x.clone() * a.clone())
+    }
+
+    /// The reversal `x^n P(1/x)`, `n` the degree: coefficients in reverse order.
+    /// Low zeros of `P` become dropped high zeros, so the degree may fall.
+    #[must_use]
+    pub fn reverse(&self) -> Self {
+        let mut c = self.c.clone();
+        c.reverse();
+        Poly::from_ascending(c).with_var(self.var)
+    }
+
+    /// The reversal with respect to a stated degree `n >= degree`:
+    /// `x^n P(1/x)`.
+    #[must_use]
+    pub fn reverse_to(&self, n: usize) -> Self {
+        let mut c = self.c.clone();
+        c.resize(n + 1, C::zero());
+        c.reverse();
+        Poly::from_ascending(c).with_var(self.var)
+    }
+
+    /// `x^k P(x)`.
+    #[must_use]
+    pub fn shift_up(&self, k: usize) -> Self {
+        if self.is_zero() {
+            return self.clone();
+        }
+        let mut c = vec![C::zero(); k];
+        c.extend(self.c.iter().cloned());
+        Poly { c, var: self.var }
+    }
+
+    /// The derivative `P'`.
+    #[must_use]
+    pub fn derivative(&self) -> Self {
+        let c: Vec<C> = self
+            .c
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(k, a)| a.clone() * C::from_i64(k as i64))
+            .collect();
+        Poly::from_ascending(c).with_var(self.var)
+    }
+
+    /// `P^n` by repeated squaring.
+    #[must_use]
+    pub fn pow(&self, mut n: u32) -> Self {
+        let mut base = self.clone();
+        let mut acc = Poly::one().with_var(self.var);
+        while n > 0 {
+            if n & 1 == 1 {
+                acc = &acc * &base;
+            }
+            n >>= 1;
+            if n > 0 {
+                base = &base * &base;
+            }
+        }
+        acc
+    }
+
+    /// The composition `P(Q(x))`, by Horner's rule over polynomials.
+    #[must_use]
+    pub fn compose(&self, q: &Self) -> Self {
+        let mut acc = Poly::zero();
+        for a in self.c.iter().rev() {
+            acc = &acc * q + Poly::constant(a.clone());
+        }
+        acc.with_var(q.var)
+    }
+
+    /// Evaluates at `x` by Horner's rule.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_descending([1.0, -2.4, 1.0, -0.4]);
+    /// assert!((p.eval(&2.0)).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn eval(&self, x: &C) -> C {
+        let mut acc = C::zero();
+        for a in self.c.iter().rev() {
+            acc = acc * x.clone() + a.clone();
+        }
+        acc
+    }
+
+    /// Evaluates at a point of another ring `D` that `C` maps into, by Horner's
+    /// rule (for example a real polynomial at a complex point).
+    #[must_use]
+    pub fn eval_in<D: Coeff>(&self, x: &D, embed: impl Fn(&C) -> D) -> D {
+        let mut acc = D::zero();
+        for a in self.c.iter().rev() {
+            acc = acc * x.clone() + embed(a);
+        }
+        acc
+    }
+
+    /// Drops high coefficients that are zero within `tol`, relative to the
+    /// largest coefficient magnitude. Exact kinds are unchanged.
+    #[must_use]
+    pub fn trim_within(&self, tol: Tol) -> Self
+    where
+        C: Approx,
+    {
+        let scale = self.max_magnitude();
+        let mut c = self.c.clone();
+        while c.last().is_some_and(|a| a.is_zero_within(tol, scale)) {
+            c.pop();
+        }
+        Poly { c, var: self.var }
+    }
+
+    /// The largest coefficient magnitude (`0` for the zero polynomial).
+    #[must_use]
+    pub fn max_magnitude(&self) -> f64
+    where
+        C: Approx,
+    {
+        self.c.iter().map(Approx::magnitude).fold(0.0, f64::max)
+    }
+}
+
+impl<C: FieldCoeff> Poly<C> {
+    /// The monic associate (leading coefficient 1); zero stays zero.
+    #[must_use]
+    pub fn monic(&self) -> Self {
+        if self.is_zero() {
+            return self.clone();
+        }
+        let inv = self.leading_coeff().inv();
+        let mut p = self.scale(&inv);
+        // Exactly one, whatever rounding did to the product.
+        if let Some(last) = p.c.last_mut() {
+            *last = C::one();
+        }
+        p
+    }
+
+    /// The antiderivative with zero constant term.
+    #[must_use]
+    pub fn integral(&self) -> Self {
+        let mut c = vec![C::zero()];
+        for (k, a) in self.c.iter().enumerate() {
+            c.push(a.clone() / C::from_i64(k as i64 + 1));
+        }
+        Poly::from_ascending(c).with_var(self.var)
+    }
+}
+
+impl<C: Coeff> Default for Poly<C> {
+    fn default() -> Self {
+        Poly::zero()
+    }
+}
+
+impl<C: Coeff> From<C> for Poly<C> {
+    fn from(a: C) -> Self {
+        Poly::constant(a)
+    }
+}

@@ -1,0 +1,1 @@
+//! Jury, Raible and Routh-Hurwitz stability tests.

@@ -1,0 +1,1 @@
+//! Rational transfer functions typed by domain: algebra, forms, bilinear maps.

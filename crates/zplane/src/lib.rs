@@ -1,0 +1,1 @@
+//! zplane facade.
