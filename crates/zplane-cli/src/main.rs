@@ -1,1 +1,138 @@
-fn main() {}
+//! The `zplane` command: transfer-function algebra for digital control from
+//! the shell.
+//!
+//! Every command prints plain text for people, or one JSON object with
+//! `--json` for tools (the shapes are a contract, documented in
+//! `docs/cli.md`). Exit status: 0 on success, 2 for bad input (the message on
+//! stderr begins `error:` and shows where the input is wrong), 1 for anything
+//! else. A bad input never produces a panic or a backtrace.
+
+mod error;
+mod exact;
+mod input;
+mod json;
+mod layout;
+mod num;
+mod roots_cmd;
+mod tf_cmd;
+
+use std::ffi::OsString;
+use std::io::Write;
+
+use clap::{Arg, ArgAction, Command};
+use serde_json::Value;
+
+use crate::error::CliError;
+
+/// Where a command writes, and how: plain text, `--json` or `--latex`.
+pub(crate) struct Output {
+    /// One JSON object instead of text.
+    pub(crate) json: bool,
+    /// LaTeX instead of (or beside) text.
+    pub(crate) latex: bool,
+    /// What has been written so far.
+    pub(crate) buf: String,
+}
+
+impl Output {
+    /// Appends text as is.
+    pub(crate) fn text(&mut self, s: &str) {
+        self.buf.push_str(s);
+    }
+    /// Appends a line.
+    pub(crate) fn line(&mut self, s: &str) {
+        self.buf.push_str(s);
+        self.buf.push('\n');
+    }
+    /// Writes the JSON object, pretty-printed.
+    pub(crate) fn json(&mut self, v: &Value) {
+        self.line(&json::pretty(v));
+    }
+}
+
+/// The command-line grammar.
+fn command() -> Command {
+    Command::new("zplane")
+        .version(env!("CARGO_PKG_VERSION"))
+        .about("Symbolic-numeric transfer-function algebra for digital control")
+        .subcommand_required(true)
+        .arg_required_else_help(true)
+        .arg(
+            Arg::new("json")
+                .long("json")
+                .global(true)
+                .action(ArgAction::SetTrue)
+                .help("print one JSON object instead of text"),
+        )
+        .arg(
+            Arg::new("latex")
+                .long("latex")
+                .global(true)
+                .action(ArgAction::SetTrue)
+                .help("print LaTeX"),
+        )
+        .subcommand(roots_cmd::command())
+        .subcommand(tf_cmd::command())
+}
+
+/// Parses the arguments and runs the command, writing into `out`.
+fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
+    let m = match command().try_get_matches_from(args) {
+        Ok(m) => m,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    out.text(&e.render().to_string());
+                    Ok(())
+                }
+                // Help shown because nothing was asked for is still a usage error.
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    Err(CliError::bad(format!("a command was expected\n\n{}", e.render())))
+                }
+                _ => Err(CliError::Usage(e)),
+            };
+        }
+    };
+    let Some((name, sub)) = m.subcommand() else {
+        return Err(CliError::bad("a command was expected; see zplane --help"));
+    };
+    out.json = sub.get_flag("json");
+    out.latex = sub.get_flag("latex");
+    match name {
+        "roots" => roots_cmd::run(sub, out),
+        "tf" => tf_cmd::run(sub, out),
+        other => Err(CliError::bad(format!("unknown command '{other}'"))),
+    }
+}
+
+/// The last line of defence: a panic prints one `error: internal:` line and
+/// exits 1, without a backtrace.
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let payload = info.payload();
+        let what = payload
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".to_string());
+        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        let _ = writeln!(std::io::stderr(), "error: internal: {what}{at}");
+        std::process::exit(1);
+    }));
+}
+
+fn main() {
+    install_panic_hook();
+    let mut out = Output { json: false, latex: false, buf: String::new() };
+    let result = run(std::env::args_os().collect(), &mut out);
+    // Write errors on stdout (a closed pipe) are not worth a message.
+    let _ = std::io::stdout().lock().write_all(out.buf.as_bytes());
+    match result {
+        Ok(()) => {}
+        Err(e) => {
+            let _ = std::io::stderr().lock().write_all(e.to_string().as_bytes());
+            std::process::exit(e.exit_code());
+        }
+    }
+}

@@ -30,7 +30,10 @@ mod eval;
 mod fmt;
 mod ops;
 pub mod parse;
+pub mod pfrac;
 mod poly;
+pub mod realroots;
+pub mod roots;
 mod subst;
 
 pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
@@ -38,6 +41,9 @@ pub use error::{ParseError, PolyError};
 pub use fmt::Latex;
 pub use poly::{Poly, Var};
 pub use subst::Mobius;
+pub use pfrac::{partial_fractions, partial_fractions_exact, PartialFractions, PartialFractionsExact};
+pub use realroots::{RealRootInterval, UnitCircleCount};
+pub use roots::{ExactFactor, ExactRoots, Root, RootMethod, RootOptions};
 
 pub use num_bigint::BigInt;
 pub use num_complex::Complex64;

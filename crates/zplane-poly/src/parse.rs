@@ -231,7 +231,7 @@ impl Parser<'_> {
         let (s, e) = self.here();
         let found = match self.toks.get(self.pos) {
             None => "end of input".to_string(),
-            Some((t, ..)) => format!("{}", describe(t)),
+            Some((t, ..)) => describe(t).to_string(),
         };
         ParseError::new(s, e, format!("{msg}, found {found}"))
     }
@@ -374,7 +374,7 @@ impl Parser<'_> {
             }
             Some(Tok::Ident(name)) => {
                 self.pos += 1;
-                if self.opts.params.iter().any(|p| *p == name) {
+                if self.opts.params.contains(&name) {
                     return Ok(Expr { kind: ExprKind::Param(name), start, end });
                 }
                 if let Some(v) = var_of(&name) {

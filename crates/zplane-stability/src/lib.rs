@@ -1,1 +1,43 @@
 //! Jury, Raible and Routh-Hurwitz stability tests.
+//!
+//! Every test builds the textbook's table over the coefficient kind it is
+//! given — exact rationals, `f64`, or symbolic rational functions — and reads
+//! a verdict from it: exact for exact input, honest about rounding for floats
+//! ([`Verdict::TooCloseToCall`]), and conditions plus a parameter region for
+//! symbolic input.
+//!
+//! ```
+//! use zplane_poly::{Poly, Q};
+//! use zplane_stability::{raible, Verdict};
+//! // Example 4.5.3 of the textbook: poles 2 and 0.2 ± 0.4j.
+//! let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+//! let unstable = Verdict::Unstable { outside: 1, on_boundary: 0 };
+//! assert_eq!(raible(&p).unwrap().verdict(), &unstable);
+//! ```
+//!
+//! # Conventions
+//! * Polynomials are [`zplane_poly::Poly`] values; tables print coefficients
+//!   from the highest power down where the textbook does (Raible, Routh) and
+//!   from `a_0` up where it does (Jury's first row).
+//! * `outside` counts roots outside the unit circle (right half plane for a
+//!   polynomial in s) with multiplicity, `on_boundary` those on it;
+//!   `marginal` means none outside and all boundary roots simple.
+//! * Exact input gives exact verdicts: no root is computed and no tolerance is
+//!   involved. Tables may be scaled row by row by positive factors, which
+//!   changes no sign the criteria read.
+
+mod coeff;
+mod eps;
+mod error;
+pub mod json;
+mod jury;
+mod raible;
+mod table;
+mod verdict;
+
+pub use coeff::{Decision, F64e, Kind, StabCoeff, WorkCoeff};
+pub use error::StabilityError;
+pub use jury::{jury, JuryTable};
+pub use raible::{raible, RaibleTable, TEXTBOOK_MAX_DEGREE};
+pub use table::{Cell, Row, Table};
+pub use verdict::{Count, Criterion, Verdict};

@@ -1,1 +1,71 @@
-//! Exact multivariate polynomials and rational functions in named symbols.
+//! Exact multivariate polynomials and rational functions over Q in named
+//! symbols.
+//!
+//! `zplane-sym` supplies the symbolic coefficients of zplane: a gain `K`, a
+//! sample period `T`, plant constants `K_T`, `J_m`, block names and atoms
+//! such as `exp(-a T)`. [`RatFn`] is a field implementing the coefficient
+//! traits of `zplane-poly`, so `Poly<RatFn>` is a polynomial in `z` whose
+//! coefficients are rational functions of the parameters, and every algorithm
+//! written generically over coefficients (Euclid, Möbius substitution, the
+//! stability tables) runs on it. [`region`] turns sign conditions on rational
+//! functions of one parameter into exact intervals.
+//!
+//! ```
+//! use zplane_sym::{parse_poly_sym, region::{solve_region, Condition, Rel}};
+//! // Example 4.5.5 of the textbook: z^2 + (K - 1.4)z + 0.4 with P(1) = K and
+//! // P(-1) = 2.8 - K; Jury's conditions P(1) > 0, P(-1) > 0.
+//! let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+//! let one = zplane_sym::RatFn::from(1);
+//! let conds = [
+//!     Condition::new(p.eval(&one), Rel::Gt),
+//!     Condition::new(p.eval(&-one), Rel::Gt),
+//! ];
+//! assert_eq!(solve_region(&conds).unwrap().to_string(), "0 < K < 14/5");
+//! ```
+//!
+//! # Conventions
+//! * Symbols are interned process-wide and ordered by name (byte order), so
+//!   normal forms and printing do not depend on creation order.
+//! * Terms are in graded lexicographic order, highest first.
+//! * A [`RatFn`] is always in lowest terms with integer coefficients of
+//!   content 1 and a positive leading denominator coefficient: equal values
+//!   have one representation.
+//! * Exact throughout; `f64` appears only in [`RatFn::eval_f64`], in decimal
+//!   approximations of algebraic numbers, and in the grid sampler for atoms.
+//!
+//! # Algorithms
+//! The multivariate gcd is the recursive primitive PRS (see [`gcd`]); the
+//! univariate gcd, which every one-parameter table uses, is the modular
+//! algorithm over Z (see the `dense` module): exact and free of the
+//! coefficient growth of Euclid over Q.
+
+mod algnum;
+mod condition;
+mod dense;
+mod error;
+mod fmt;
+pub mod gcd;
+mod mpoly;
+mod ops;
+mod parse;
+mod grid;
+mod ratfn;
+mod solve;
+mod symbol;
+
+/// Sign conditions and their solution sets: exact intervals in one symbol,
+/// simplified conditions and a grid sampler in several.
+pub mod region {
+    pub use crate::algnum::AlgNum;
+    pub use crate::condition::{simplify_conditions, Condition, Rel};
+    pub use crate::grid::{sample_grid, Grid, GridSpec};
+    pub use crate::solve::{
+        conditions_hold_at, solve_region, solve_region_in, Bound, Interval, Region,
+    };
+}
+
+pub use error::SymError;
+pub use mpoly::{MPoly, Monomial};
+pub use parse::{parse_poly_sym, parse_ratfn, parse_ratio_sym, parse_ratio_sym_with};
+pub use ratfn::RatFn;
+pub use symbol::{Atom, AtomFn, Symbol};

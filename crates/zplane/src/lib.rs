@@ -1,1 +1,58 @@
-//! zplane facade.
+//! zplane: symbolic-numeric transfer-function algebra for digital control.
+//!
+//! This crate is the front door. It re-exports the parts of the workspace
+//! under short names, offers a [`prelude`] with the everyday names, and
+//! carries the tutorials of `docs/` as doc-only modules under [`tutorial`],
+//! so that every code block in them is compiled and run as a test.
+//!
+//! ```
+//! use zplane::prelude::*;
+//!
+//! // Example 4.3.11 of the textbook: the poles of G(z) factor exactly.
+//! let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse()?;
+//! let (q, r) = d.div_rem(&"z - 2".parse()?)?;
+//! assert!(r.is_zero());
+//! assert_eq!(q.to_string(), "z^2 - 0.4z + 0.2");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! # Parts
+//! * [`poly`]: univariate polynomials over any coefficient field, exact
+//!   rationals ([`Q`](poly::Q)), the expression parser and printer.
+//!
+//! # Conventions
+//! * Coefficient lists name their order: `Poly::from_descending([1.0, -2.4, 1.0])`
+//!   is the textbook's order; printing runs from the highest power down.
+//! * Decimal literals are exact: `0.368` parses to `46/125`. Converting to
+//!   `f64` is an explicit step.
+//! * Decisions that floating point makes take an explicit tolerance
+//!   ([`Tol`](poly::Tol)); exact kinds ignore it.
+
+pub use zplane_poly as poly;
+
+/// The everyday names: polynomial and coefficient types and the traits their
+/// methods come from.
+///
+/// ```
+/// use zplane::prelude::*;
+/// let p = Poly::from_descending([1.0, -0.4, 0.2]);
+/// assert_eq!(p.to_string(), "z^2 - 0.4z + 0.2");
+/// ```
+pub mod prelude {
+    pub use zplane_poly::{
+        Approx, Coeff, Complex64, FieldCoeff, MaybeSigned, ParseError, Poly, PolyError, ToComplex,
+        Tol, Var, Q,
+    };
+}
+
+/// Tutorials: the chapters of `docs/`, each compiled here so that its
+/// examples run as tests.
+#[doc = include_str!("../../../docs/README.md")]
+pub mod tutorial {
+    #[doc = include_str!("../../../docs/poles-and-zeros.md")]
+    pub mod poles_and_zeros {}
+}
+
+/// The README's tour, compiled so that its example runs as a test.
+#[doc = include_str!("../../../README.md")]
+pub mod readme {}

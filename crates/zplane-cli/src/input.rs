@@ -1,0 +1,79 @@
+//! Reading the expressions and numbers given on the command line.
+
+use zplane::poly::parse::{parse_expr, ratio_to_poly, ParseOptions, Ratio};
+use zplane::poly::{ParseError, Poly, Var, Q};
+
+use crate::error::CliError;
+
+/// An exact ratio of polynomials parsed from `text`, with the domain
+/// variable it used (`None` for a constant).
+pub(crate) fn ratio(what: &str, text: &str) -> Result<(Ratio<Q>, Option<Var>), CliError> {
+    reject_flag(text)?;
+    let parsed = parse_expr(text, &ParseOptions::default())
+        .map_err(|e| CliError::parse(what, text, e))?;
+    let r = parsed
+        .expr
+        .eval_ratio(&|q| q.clone(), &|_| None)
+        .map_err(|e| CliError::parse(what, text, e))?;
+    Ok((r, parsed.var))
+}
+
+/// Expressions may begin with `-` (`-z^2 + 1`), so the argument parser lets
+/// them through; one that begins with `--` is a mistyped or unknown flag.
+fn reject_flag(text: &str) -> Result<(), CliError> {
+    if text.starts_with("--") {
+        let flag = text.split('=').next().unwrap_or(text);
+        return Err(CliError::bad(format!(
+            "unexpected argument '{flag}'; expected an expression (see --help for the flags)"
+        )));
+    }
+    Ok(())
+}
+
+/// An exact polynomial parsed from `text`. A polynomial in `z^-1`
+/// (`1 - 3/4z^-1 + 1/8z^-2`) comes back with [`Var::ZInv`].
+pub(crate) fn poly(what: &str, text: &str) -> Result<Poly<Q>, CliError> {
+    let (r, var) = ratio(what, text)?;
+    ratio_to_poly(r, var, text.len()).map_err(|e| CliError::parse(what, text, e))
+}
+
+/// A positive exact number such as a sample period (`0.1`, `1/10`, `2e-4`).
+pub(crate) fn positive(what: &str, text: &str) -> Result<Q, CliError> {
+    let (r, var) = ratio(what, text)?;
+    if var.is_some() || r.den.degree() != Some(0) || r.num.degree().unwrap_or(0) > 0 {
+        return Err(CliError::parse(
+            what,
+            text,
+            ParseError::new(0, text.len(), "expected a number, found an expression in a variable"),
+        ));
+    }
+    let v = r.num.coeff(0) / r.den.coeff(0);
+    if v <= Q::from_integer(0.into()) {
+        return Err(CliError::parse(
+            what,
+            text,
+            ParseError::new(0, text.len(), "expected a positive number"),
+        ));
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zinv_polynomial_is_recognised() {
+        let p = poly("<poly>", "1 - 3/4z^-1 + 1/8z^-2").unwrap();
+        assert_eq!(p.var(), Var::ZInv);
+        assert_eq!(p.to_string(), "1 - 0.75z^-1 + 0.125z^-2");
+    }
+
+    #[test]
+    fn sample_period_must_be_a_positive_number() {
+        assert_eq!(positive("--T", "0.1").unwrap().to_string(), "1/10");
+        assert!(matches!(positive("--T", "-0.1"), Err(CliError::Parse { .. })));
+        assert!(matches!(positive("--T", "z"), Err(CliError::Parse { .. })));
+        assert!(matches!(positive("--T", "0"), Err(CliError::Parse { .. })));
+    }
+}

@@ -1,0 +1,211 @@
+//! `zplane roots <poly>`: roots with multiplicities, exact where they are
+//! rational (or roots of a quadratic factor), with the factorization over
+//! the rationals.
+
+use clap::{Arg, ArgMatches, Command};
+use serde_json::{json, Value};
+use zplane::poly::{roots::ExactRoots, Complex64, Poly, Var, Q};
+
+use crate::error::CliError;
+use crate::{exact, input, json, layout, num, Output};
+
+/// The `roots` subcommand's arguments.
+pub(crate) fn command() -> Command {
+    Command::new("roots").about("Roots of a polynomial, with multiplicities and exact forms").arg(
+        Arg::new("poly")
+            .value_name("POLY")
+            .help("polynomial in s, z, w or z^-1, e.g. \"z^3 - 2.4z^2 + z - 0.4\"")
+            .required(true)
+            .allow_hyphen_values(true),
+    )
+}
+
+/// One root for output.
+pub(crate) struct RootRow {
+    /// The value (exactly real for a real root).
+    pub(crate) value: Complex64,
+    /// Exact multiplicity.
+    pub(crate) multiplicity: usize,
+    /// The exact value, where known.
+    pub(crate) exact: Option<String>,
+}
+
+/// The roots of an exact polynomial in `z` (or `s`, `w`), with exact forms:
+/// rational roots exactly, the roots of quadratic factors in closed form.
+/// Sorted by decreasing real part, then decreasing imaginary part.
+pub(crate) fn root_rows(e: &ExactRoots) -> Vec<RootRow> {
+    let mut rows: Vec<RootRow> = e
+        .rational
+        .iter()
+        .map(|(q, m)| RootRow {
+            value: Complex64::new(zplane::poly::coeff::q_to_f64(q), 0.0),
+            multiplicity: *m,
+            exact: Some(num::exact(q)),
+        })
+        .collect();
+    for f in &e.factors {
+        let closed = exact::quadratic_roots(&f.poly);
+        for &value in &f.roots {
+            // Match each numeric root with the nearer closed form.
+            let exact = closed.as_ref().map(|[(a, av), (b, bv)]| {
+                if (value - av).norm() <= (value - bv).norm() {
+                    a.clone()
+                } else {
+                    b.clone()
+                }
+            });
+            rows.push(RootRow { value, multiplicity: f.multiplicity, exact });
+        }
+    }
+    rows.sort_by(|a, b| {
+        b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im))
+    });
+    rows
+}
+
+/// The polynomial whose roots are meant: a polynomial in `z^-1` is read as
+/// the equation `P(z^-1) = 0`, solved for `z` through `z^n P(z^-1)`.
+fn in_z(p: &Poly<Q>) -> Poly<Q> {
+    if p.var() == Var::ZInv {
+        p.reverse().with_var(Var::Z)
+    } else {
+        p.clone()
+    }
+}
+
+/// Runs `roots`.
+pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let text = m.get_one::<String>("poly").map_or("", String::as_str);
+    let given = input::poly("<poly>", text)?;
+    if given.is_zero() {
+        return Err(CliError::bad(
+            "the polynomial is identically zero, so every number is a root; expected a non-zero polynomial",
+        ));
+    }
+    let p = in_z(&given);
+    // Fails only if the numeric solver does not converge (exit 1).
+    let numeric = p.roots()?;
+    let e = p.exact_roots();
+    let rows = root_rows(&e);
+    let count = |m: &mut dyn Iterator<Item = usize>| m.sum::<usize>();
+    if count(&mut rows.iter().map(|r| r.multiplicity))
+        != count(&mut numeric.iter().map(|r| r.multiplicity))
+    {
+        return Err(CliError::Failed { message: "the exact and numeric root counts differ".into() });
+    }
+    let factored = exact::factorization(&p, &e);
+    if out.json {
+        let roots: Vec<Value> = rows
+            .iter()
+            .map(|r| {
+                json!({
+                    "re": r.value.re,
+                    "im": r.value.im,
+                    "abs": r.value.norm(),
+                    "multiplicity": r.multiplicity,
+                    "exact": r.exact,
+                })
+            })
+            .collect();
+        let factors: Vec<Value> = e
+            .rational
+            .iter()
+            .map(|(q, m)| (Poly::linear_root(q.clone()).with_var(p.var()), *m))
+            .chain(e.factors.iter().map(|f| (f.poly.clone().with_var(p.var()), f.multiplicity)))
+            .map(|(f, m)| json!({ "factor": json::poly_q(&f), "multiplicity": m }))
+            .collect();
+        let mut v = json!({
+            "poly": json::poly_q(&p),
+            "roots": roots,
+            "leading": json::number(&p.leading_coeff()),
+            "factors": factors,
+            "factored": factored,
+        });
+        if given.var() == Var::ZInv {
+            v["given"] = Value::from(given.to_string());
+        }
+        out.json(&v);
+        return Ok(());
+    }
+    if out.latex {
+        let items: Vec<String> = rows.iter().map(|r| latex_root(r)).collect();
+        out.line(&format!("{} = 0", p.to_latex()));
+        out.line(&items.join(", "));
+        return Ok(());
+    }
+    if given.var() == Var::ZInv {
+        out.line(&format!("{given} = 0  <=>  {p} = 0"));
+    }
+    if rows.is_empty() {
+        out.line(&format!("{p} has no roots"));
+        return Ok(());
+    }
+    if factored == p.to_string() {
+        out.line(&p.to_string());
+    } else {
+        out.line(&format!("{p} = {factored}"));
+    }
+    out.line("");
+    let var = p.var().name();
+    let mut table = vec![vec![
+        "root".to_string(),
+        format!("|{var}|"),
+        "multiplicity".to_string(),
+        "exact".to_string(),
+    ]];
+    for r in &rows {
+        table.push(vec![
+            num::complex(r.value),
+            num::real(r.value.norm()),
+            r.multiplicity.to_string(),
+            r.exact.clone().unwrap_or_default(),
+        ]);
+    }
+    out.text(&layout::table(&table));
+    Ok(())
+}
+
+/// A root in LaTeX: the exact form where known (with `\sqrt{}`), else six
+/// significant digits.
+fn latex_root(r: &RootRow) -> String {
+    let body = match &r.exact {
+        Some(e) => latex_of_exact(e),
+        None => num::complex(r.value),
+    };
+    if r.multiplicity > 1 {
+        format!("{body}\\ (\\times {})", r.multiplicity)
+    } else {
+        body
+    }
+}
+
+/// `0.5 + sqrt(23)/10` → `0.5 + \frac{\sqrt{23}}{10}`; `1/3` → `\frac{1}{3}`.
+fn latex_of_exact(e: &str) -> String {
+    let mut out = String::new();
+    for (i, term) in e.split(' ').enumerate() {
+        if i > 0 {
+            out.push(' ');
+        }
+        out.push_str(&latex_term(term));
+    }
+    out
+}
+
+fn latex_term(t: &str) -> String {
+    let (t, j) = match t.strip_suffix('j') {
+        Some(s) => (s, "j"),
+        None => (t, ""),
+    };
+    let t = t.trim_start_matches('(').trim_end_matches(')');
+    let t = t.replace("sqrt(", "\\sqrt{").replace(')', "}");
+    match t.split_once('/') {
+        Some((n, d)) => {
+            let (sign, n) = match n.strip_prefix('-') {
+                Some(n) => ("-", n),
+                None => ("", n),
+            };
+            format!("{sign}\\frac{{{n}}}{{{d}}}{j}")
+        }
+        None => format!("{t}{j}"),
+    }
+}

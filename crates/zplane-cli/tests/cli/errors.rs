@@ -1,0 +1,98 @@
+//! Bad input exits 2 with a message on stderr that begins `error:`, names
+//! the position and says what was expected; nothing panics.
+
+use insta::assert_snapshot;
+
+use crate::zplane;
+
+/// Runs a bad input and checks the common rules; returns stderr.
+fn bad(args: &[&str]) -> String {
+    let r = zplane(args);
+    assert_eq!(r.code, 2, "{args:?}: {r:?}");
+    assert!(r.stdout.is_empty(), "{args:?}: {r:?}");
+    assert!(r.stderr.starts_with("error:"), "{args:?}: {r:?}");
+    assert!(!r.stderr.contains("panicked"), "{args:?}: {r:?}");
+    assert!(!r.stderr.contains("internal"), "{args:?}: {r:?}");
+    r.stderr
+}
+
+#[test]
+fn unbalanced_parenthesis_shows_a_caret() {
+    assert_snapshot!(bad(&["tf", "(z - 1"]), @r"
+    error: in <expr>, column 7: expected ')' to close the '(' at byte 0, found end of input
+      (z - 1
+            ^
+    ");
+}
+
+#[test]
+fn two_variables() {
+    assert_snapshot!(bad(&["tf", "1/(z - s)"]), @r"
+    error: in <expr>, column 8: a second variable s; the expression already uses z (at byte 3) and one domain variable is allowed
+      1/(z - s)
+             ^
+    ");
+}
+
+#[test]
+fn undeclared_parameter() {
+    let e = bad(&["tf", "K/(z - 1)"]);
+    assert!(e.contains("column 1: unknown name 'K'"), "{e}");
+    assert!(e.contains("--param"), "{e}");
+}
+
+#[test]
+fn division_by_zero_polynomial() {
+    assert_snapshot!(bad(&["tf", "1/(z - z)"]), @r"
+    error: in <expr>, column 3: division by an expression that is identically zero
+      1/(z - z)
+        ^^^^^^^
+    ");
+}
+
+#[test]
+fn empty_and_oversized_input() {
+    assert!(bad(&["tf", ""]).contains("empty input"));
+    assert!(bad(&["tf", "z^1000000"]).contains("exponent too large"));
+    assert!(bad(&["tf", "1e999999999 z"]).contains("literal exponent out of range"));
+}
+
+#[test]
+fn bad_sample_period() {
+    assert!(bad(&["tf", "1/(z - 0.5)", "--T", "-0.1"]).contains("expected a positive number"));
+    assert!(bad(&["tf", "1/(z - 0.5)", "--T", "abc"]).contains("in --T"));
+    assert!(bad(&["tf", "1/(s + 1)", "--T", "0.1"]).contains("s-domain"));
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    // No command at all: the help follows the error line.
+    assert!(bad(&[]).starts_with("error: a command was expected"));
+    assert!(bad(&["frobnicate"]).contains("unrecognized subcommand"));
+    assert!(bad(&["tf"]).contains("<EXPR>"));
+    assert!(bad(&["tf", "z", "--form", "bogus"]).contains("invalid value 'bogus'"));
+    assert!(bad(&["tf", "--bogus"]).contains("unexpected argument '--bogus'"));
+}
+
+#[test]
+fn help_and_version_succeed() {
+    let r = zplane(&["--help"]);
+    assert_eq!(r.code, 0);
+    assert!(r.stdout.contains("Usage: zplane"));
+    let r = zplane(&["tf", "--help"]);
+    assert_eq!(r.code, 0);
+    assert!(r.stdout.contains("--form"));
+    let r = zplane(&["--version"]);
+    assert_eq!((r.code, r.stdout.trim()), (0, concat!("zplane ", env!("CARGO_PKG_VERSION"))));
+}
+
+#[test]
+fn roots_bad_input() {
+    assert!(bad(&["roots", "z - z"]).contains("identically zero"));
+    assert_snapshot!(bad(&["roots", "1/(z - 1)"]), @r"
+    error: in <poly>, column 1: expected a polynomial, found a ratio with a non-constant denominator
+      1/(z - 1)
+      ^^^^^^^^^
+    ");
+    assert!(bad(&["roots", "z^2 + s"]).contains("second variable"));
+}

@@ -1,0 +1,132 @@
+//! The JSON shapes of the command-line contract (polynomial, complex number,
+//! transfer function), parsed back and checked field by field.
+
+use serde_json::{json, Value};
+
+use crate::zplane_json;
+
+/// A polynomial object: `var`, `coeffs` highest power first, `exact` strings.
+fn assert_poly(v: &Value, var: &str, exact: &[&str]) {
+    assert_eq!(v["var"], var, "{v}");
+    let e: Vec<&str> = v["exact"].as_array().unwrap().iter().map(|s| s.as_str().unwrap()).collect();
+    assert_eq!(e, exact, "{v}");
+    let c = v["coeffs"].as_array().unwrap();
+    assert_eq!(c.len(), exact.len());
+    assert!(c.iter().all(Value::is_f64), "{v}");
+}
+
+#[test]
+fn tf_is_reduced_with_a_monic_denominator() {
+    // (z^2 - 1)/(2z^2 - 2.8z + 0.8) = (z - 1)(z + 1) / (2 (z - 1)(z - 0.4)):
+    // the common factor z - 1 cancels exactly, then the denominator is made monic.
+    let v = zplane_json(&["tf", "(z^2 - 1)/(2z^2 - 2.8z + 0.8)", "--T", "0.1"]);
+    assert_eq!(v["domain"], "z");
+    assert_eq!(v["T"], json!(0.1));
+    assert_eq!(v["w_scale"], Value::Null);
+    assert_poly(&v["num"], "z", &["0.5", "0.5"]);
+    assert_poly(&v["den"], "z", &["1", "-0.4"]);
+    assert_eq!(v["gain"], json!(0.5));
+    assert_eq!(v["text"], "(0.5z + 0.5)/(z - 0.4)");
+    assert_eq!(v["latex"], r"\frac{0.5 z + 0.5}{z - 0.4}");
+}
+
+#[test]
+fn tf_in_w_has_a_scale() {
+    // Tustin with T = 0.0002 s (seed 001): w_scale = 2/T = 10000.
+    let v = zplane_json(&["tf", "(1 - w/10000)/(1 + w/635.51)", "--T", "0.0002"]);
+    assert_eq!(v["domain"], "w");
+    assert_eq!(v["w_scale"], json!(10000.0));
+    let v = zplane_json(&["tf", "1/(w + 1)"]);
+    assert_eq!((v["T"].clone(), v["w_scale"].clone()), (Value::Null, json!(1.0)));
+}
+
+#[test]
+fn tf_leading_zeros_never_appear() {
+    // 0z^2 + z: the zero term is not a coefficient.
+    let v = zplane_json(&["tf", "(0z^2 + z)/(z - 0.5)"]);
+    assert_poly(&v["num"], "z", &["1", "0"]);
+    let v = zplane_json(&["tf", "(z - z)/(z - 0.5)"]);
+    assert_poly(&v["num"], "z", &[]);
+    assert_poly(&v["den"], "z", &["1"]);
+}
+
+#[test]
+fn tf_zeros_and_poles_are_complex_lists() {
+    // Example 4.3.11 (golden 002.4.3.11.*): poles 2, 0.2 ± 0.4j; zeros
+    // 0.9795831523 and 0.02041684767 (the seed prints 0.1 ± 0.1j, wrong).
+    let v = zplane_json(&["tf", "(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)"]);
+    let pairs = |key: &str| -> Vec<(f64, f64)> {
+        v[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| (c["re"].as_f64().unwrap(), c["im"].as_f64().unwrap()))
+            .collect()
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * b.abs().max(1.0);
+    let poles = pairs("poles");
+    let want = [(2.0, 0.0), (0.2, 0.4), (0.2, -0.4)];
+    assert_eq!(poles.len(), 3);
+    for ((re, im), (wr, wi)) in poles.iter().zip(want) {
+        assert!(close(*re, wr) && close(*im, wi), "{poles:?}");
+    }
+    let zeros = pairs("zeros");
+    assert_eq!(zeros.len(), 2);
+    assert!(close(zeros[0].0, 0.9795831523) && zeros[0].1 == 0.0, "{zeros:?}");
+    assert!(close(zeros[1].0, 0.02041684767) && zeros[1].1 == 0.0, "{zeros:?}");
+    // A double pole is listed twice.
+    let v = zplane_json(&["tf", "1/(z - 0.5)^2"]);
+    assert_eq!(v["poles"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn roots_shape() {
+    // Example 4.5.2 (golden 002.4.5.2): 1 ± j/2, |z| = sqrt(5)/2 = 1.118033989.
+    let v = zplane_json(&["roots", "z^2 - 2z + 5/4"]);
+    assert_poly(&v["poly"], "z", &["1", "-2", "1.25"]);
+    let roots = v["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    for (r, sign) in roots.iter().zip([1.0, -1.0]) {
+        assert_eq!(r["re"], json!(1.0));
+        assert_eq!(r["im"], json!(0.5 * sign));
+        assert!((r["abs"].as_f64().unwrap() - 1.118033989).abs() < 1e-9);
+        assert_eq!(r["multiplicity"], json!(1));
+    }
+    assert_eq!(roots[0]["exact"], "1 + 0.5j");
+    assert_eq!(v["factored"], "z^2 - 2z + 1.25");
+    assert_eq!(v["leading"], json!(1.0));
+}
+
+#[test]
+fn roots_exact_multiplicities_and_factors() {
+    // 2(z - 1/3)^2 (z + 1): exact multiplicity 2, exact root 1/3.
+    let v = zplane_json(&["roots", "2(z - 1/3)^2 (z + 1)"]);
+    let roots = v["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    assert_eq!((roots[0]["exact"].clone(), roots[0]["multiplicity"].clone()), (json!("1/3"), json!(2)));
+    assert_eq!((roots[1]["exact"].clone(), roots[1]["multiplicity"].clone()), (json!("-1"), json!(1)));
+    assert_eq!(v["factored"], "2(z - 1/3)^2(z + 1)");
+    assert_eq!(v["leading"], json!(2.0));
+    let factors = v["factors"].as_array().unwrap();
+    assert_eq!(factors.len(), 2);
+    assert_poly(&factors[0]["factor"], "z", &["1", "1"]);
+    assert_poly(&factors[1]["factor"], "z", &["1", "-1/3"]);
+    assert_eq!(factors[1]["multiplicity"], json!(2));
+}
+
+#[test]
+fn roots_of_a_backward_shift_polynomial() {
+    // Example 4.5.1 (golden 002.4.5.1): 1 - 3/4 z^-1 + 1/8 z^-2 = 0 at z = 1/2, 1/4.
+    let v = zplane_json(&["roots", "1 - 3/4z^-1 + 1/8z^-2"]);
+    assert_eq!(v["given"], "1 - 0.75z^-1 + 0.125z^-2");
+    let exact: Vec<&str> =
+        v["roots"].as_array().unwrap().iter().map(|r| r["exact"].as_str().unwrap()).collect();
+    assert_eq!(exact, ["0.5", "0.25"]);
+}
+
+#[test]
+fn roots_of_a_constant() {
+    let v = zplane_json(&["roots", "5"]);
+    assert_eq!(v["roots"], json!([]));
+    assert_eq!(v["factored"], "5");
+}

@@ -1,0 +1,425 @@
+//! Partial fractions of a rational function `N(x)/D(x)`.
+//!
+//! `N/D = P + Σ_i Σ_{j=1}^{m_i} A_{i,j} / (x - p_i)^j`, with `P` the
+//! polynomial part (zero for a proper function), `p_i` the poles with
+//! multiplicities `m_i`. An improper function is not an error: its polynomial
+//! part is returned separately in `polynomial`.
+//!
+//! The coefficients at a pole `p` of multiplicity `m` are the first `m`
+//! Taylor coefficients of `N(x) / D_p(x)` at `p`, where
+//! `D(x) = (x - p)^m D_p(x)`: `A_{m-k} = [t^k] N(p + t) / D_p(p + t)`, computed
+//! by a power-series division (no derivative formulas, no cancellation
+//! between poles). Numerically `D_p(p + t)` is the product of
+//! `(t + p - q)^{m_q}` over the other poles `q`.
+//!
+//! Over [`Q`], [`partial_fractions_exact`] gives the terms of every rational
+//! pole exactly, and gathers the poles that are not rational into one exact
+//! proper remainder `S/R` (`R` the product of the factors without rational
+//! roots): the inverse Z-transform needs exact residues where poles are
+//! rational. [`partial_fractions`] over [`Q`] uses it and also returns it.
+
+use std::any::Any;
+use std::fmt;
+
+use num_complex::Complex64;
+
+use crate::coeff::{q_to_f64, q_to_string, Coeff, FieldCoeff, ToComplex, Q};
+use crate::error::PolyError;
+use crate::poly::Poly;
+use crate::roots::fmt_num;
+
+type C64 = Complex64;
+
+/// The terms `Σ_j coeffs[j-1] / (x - pole)^j` of one pole.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoleTerms {
+    /// The pole.
+    pub pole: Complex64,
+    /// Its multiplicity `m` (the length of `coeffs`).
+    pub multiplicity: usize,
+    /// `A_1, …, A_m`: the coefficient of `1/(x - pole)^j` is `coeffs[j - 1]`.
+    pub coeffs: Vec<Complex64>,
+}
+
+/// The partial fraction expansion of `N/D` (numeric).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartialFractions {
+    /// The polynomial part `P` (zero when `deg N < deg D`).
+    pub polynomial: Poly<Complex64>,
+    /// One entry per distinct pole, sorted as [`Poly::roots`] sorts.
+    pub terms: Vec<PoleTerms>,
+    /// For exact input ([`Q`]): the exact expansion, of which these terms are
+    /// the numeric image.
+    pub exact: Option<PartialFractionsExact>,
+}
+
+/// The terms `Σ_j coeffs[j-1] / (x - pole)^j` of one rational pole, exact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactPoleTerms {
+    /// The pole.
+    pub pole: Q,
+    /// `A_1, …, A_m` exactly.
+    pub coeffs: Vec<Q>,
+}
+
+/// The exact partial fraction expansion over [`Q`]:
+/// `N/D = polynomial + Σ rational pole terms + rest.0 / rest.1`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartialFractionsExact {
+    /// The polynomial part, exact.
+    pub polynomial: Poly<Q>,
+    /// The terms of each rational pole, ascending by pole.
+    pub terms: Vec<ExactPoleTerms>,
+    /// The part with the poles that are not rational, as a proper fraction
+    /// `S/R` with `R` monic (the product of the factors of `D` without rational
+    /// roots, with multiplicity); `None` when every pole is rational.
+    pub rest: Option<(Poly<Q>, Poly<Q>)>,
+}
+
+impl PartialFractions {
+    /// Evaluates the expansion at a complex point (for checks).
+    #[must_use]
+    pub fn eval(&self, x: Complex64) -> Complex64 {
+        let mut s = self.polynomial.eval_complex(x);
+        for t in &self.terms {
+            let d = x - t.pole;
+            let mut dp = C64::new(1.0, 0.0);
+            for a in &t.coeffs {
+                dp *= d;
+                s += a / dp;
+            }
+        }
+        s
+    }
+}
+
+fn check_finite<C: ToComplex>(p: &Poly<C>) -> Result<(), PolyError> {
+    if p.coeffs().iter().any(|a| {
+        let c = a.to_complex();
+        !c.re.is_finite() || !c.im.is_finite()
+    }) {
+        return Err(PolyError::NotFinite);
+    }
+    Ok(())
+}
+
+/// The partial fraction expansion of `num/den`.
+///
+/// Poles and their multiplicities come from [`Poly::roots`] (exact
+/// multiplicities for exact input). Over [`Q`] the rational poles' terms are
+/// computed exactly (see [`partial_fractions_exact`], returned in `exact`).
+///
+/// # Errors
+/// [`PolyError::DivisionByZero`] for a zero denominator,
+/// [`PolyError::NotFinite`] for a non-finite coefficient, and the errors of
+/// [`Poly::roots`].
+///
+/// # Examples
+/// Example 4.4.2 of the textbook (golden `002.4.4.2.y`, `K1 = 0.4, K2 = -4,
+/// K3 = 4`): `Y(z)/z = (b1 z + b0)/((z - 1)^2 (z - e^{-0.1}))`.
+/// ```
+/// use zplane_poly::{pfrac::partial_fractions, Poly};
+/// let e = (-0.1f64).exp();
+/// let (b1, b0) = (2.0 * (2.0 * e - 1.8), 2.0 * (2.0 - 2.2 * e));
+/// let num = Poly::from_descending([b1, b0]);
+/// let den = Poly::from_roots(&[1.0, 1.0, e]);
+/// let pf = partial_fractions(&num, &den).unwrap();
+/// let at_one = &pf.terms[0];
+/// assert_eq!(at_one.multiplicity, 2);
+/// assert!((at_one.coeffs[1].re - 0.4).abs() < 1e-6); // K1/(z-1)^2
+/// assert!((at_one.coeffs[0].re + 4.0).abs() < 1e-6); // K2/(z-1)
+/// assert!((pf.terms[1].coeffs[0].re - 4.0).abs() < 1e-6); // K3/(z-e^{-0.1})
+/// ```
+pub fn partial_fractions<C: ToComplex + FieldCoeff>(
+    num: &Poly<C>,
+    den: &Poly<C>,
+) -> Result<PartialFractions, PolyError> {
+    if den.is_zero() {
+        return Err(PolyError::DivisionByZero);
+    }
+    check_finite(num)?;
+    check_finite(den)?;
+    if let (Some(n), Some(d)) =
+        ((num as &dyn Any).downcast_ref::<Poly<Q>>(), (den as &dyn Any).downcast_ref::<Poly<Q>>())
+    {
+        let ex = partial_fractions_exact(n, d)?;
+        let mut terms: Vec<PoleTerms> = ex
+            .terms
+            .iter()
+            .map(|t| PoleTerms {
+                pole: C64::new(q_to_f64(&t.pole), 0.0),
+                multiplicity: t.coeffs.len(),
+                coeffs: t.coeffs.iter().map(|a| C64::new(q_to_f64(a), 0.0)).collect(),
+            })
+            .collect();
+        if let Some((s, r)) = &ex.rest {
+            let poles = r.try_exact_roots()?.to_roots();
+            terms.extend(numeric_terms(&s.to_complex_coeffs(), C64::new(1.0, 0.0), &poles));
+        }
+        sort_terms(&mut terms);
+        return Ok(PartialFractions { polynomial: ex.polynomial.to_complex_poly(), terms, exact: Some(ex) });
+    }
+    let (p, r) = num.div_rem(den)?;
+    let poles = den.roots()?;
+    let lead = den.leading_coeff().to_complex();
+    let mut terms = numeric_terms(&r.to_complex_coeffs(), lead, &poles);
+    sort_terms(&mut terms);
+    Ok(PartialFractions { polynomial: p.to_complex_poly(), terms, exact: None })
+}
+
+fn sort_terms(t: &mut [PoleTerms]) {
+    t.sort_by(|a, b| b.pole.re.total_cmp(&a.pole.re).then(b.pole.im.total_cmp(&a.pole.im)));
+}
+
+/// Taylor coefficients `[t^0 .. t^(m-1)]` of `Σ a_k x^k` at `x = p`, by
+/// repeated synthetic division.
+fn taylor_at(a: &[C64], p: C64, m: usize) -> Vec<C64> {
+    let mut c = a.to_vec();
+    let mut out = Vec::with_capacity(m);
+    for _ in 0..m {
+        if c.is_empty() {
+            out.push(C64::new(0.0, 0.0));
+            continue;
+        }
+        // c(x) = (x - p) q(x) + c(p).
+        let n = c.len() - 1;
+        let mut q = vec![C64::new(0.0, 0.0); n];
+        let mut acc = c[n];
+        for k in (0..n).rev() {
+            q[k] = acc;
+            acc = acc * p + c[k];
+        }
+        out.push(acc);
+        c = q;
+    }
+    out
+}
+
+/// Power-series quotient `a / b` to `m` terms (`b[0] ≠ 0`).
+fn series_div<T: FieldCoeff>(a: &[T], b: &[T], m: usize) -> Vec<T> {
+    let mut out: Vec<T> = Vec::with_capacity(m);
+    let inv = b[0].inv();
+    for k in 0..m {
+        let mut s = a.get(k).cloned().unwrap_or_else(T::zero);
+        for j in 1..=k {
+            if let Some(bj) = b.get(j) {
+                s = s - bj.clone() * out[k - j].clone();
+            }
+        }
+        out.push(s * inv.clone());
+    }
+    out
+}
+
+/// Terms of `N/D` with `D = lead · ∏ (x - p_i)^{m_i}` (proper `N`, ascending).
+fn numeric_terms(n: &[C64], lead: C64, poles: &[crate::roots::Root]) -> Vec<PoleTerms> {
+    let mut out = Vec::new();
+    for (i, pr) in poles.iter().enumerate() {
+        let (p, m) = (pr.value, pr.multiplicity);
+        // D_p(p + t) = lead ∏_{q ≠ p} (t + (p - q))^{m_q}, truncated to m terms.
+        let mut d = vec![C64::new(0.0, 0.0); m];
+        d[0] = lead;
+        for (j, qr) in poles.iter().enumerate() {
+            if j == i {
+                continue;
+            }
+            let c = p - qr.value;
+            for _ in 0..qr.multiplicity {
+                for k in (0..m).rev() {
+                    d[k] = d[k] * c + if k > 0 { d[k - 1] } else { C64::new(0.0, 0.0) };
+                }
+            }
+        }
+        let nt = taylor_at(n, p, m);
+        let c = series_div(&nt, &d, m);
+        // A_{m-k} = c_k, stored as coeffs[j - 1] = A_j.
+        let coeffs: Vec<C64> = (1..=m).map(|j| c[m - j]).collect();
+        out.push(PoleTerms { pole: p, multiplicity: m, coeffs });
+    }
+    out
+}
+
+/// `u` with `u · l ≡ 1 (mod r)` by the extended Euclidean algorithm, when
+/// `gcd(l, r) = 1`.
+fn inverse_mod(l: &Poly<Q>, r: &Poly<Q>) -> Option<Poly<Q>> {
+    // Invariant: s_i · l ≡ a_i (mod r).
+    let (mut a0, mut a1) = (r.clone(), l.div_rem(r).ok()?.1);
+    let (mut s0, mut s1) = (Poly::<Q>::zero(), Poly::<Q>::one());
+    while !a1.is_zero() {
+        let (q, rem) = a0.div_rem(&a1).ok()?;
+        let s2 = &s0 - &(&q * &s1);
+        a0 = std::mem::replace(&mut a1, rem);
+        s0 = std::mem::replace(&mut s1, s2);
+    }
+    if a0.degree() != Some(0) {
+        return None;
+    }
+    let inv = a0.leading_coeff().inv();
+    Some(s0.scale(&inv).div_rem(r).ok()?.1)
+}
+
+/// The exact partial fraction expansion over [`Q`]: exact terms at every
+/// rational pole and one exact proper remainder for the other poles.
+///
+/// # Errors
+/// [`PolyError::DivisionByZero`] for a zero denominator.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{pfrac::partial_fractions_exact, Poly, Q};
+/// // z/((z - 1)^2 (z - 1/2)) = 2/(z - 1/2) - 2/(z - 1) + 2/(z - 1)^2.
+/// let n: Poly<Q> = "z".parse().unwrap();
+/// let d: Poly<Q> = "(z - 1)^2 (z - 1/2)".parse().unwrap();
+/// let pf = partial_fractions_exact(&n, &d).unwrap();
+/// assert_eq!(pf.to_string(), "2/(z - 0.5) - 2/(z - 1) + 2/(z - 1)^2");
+/// ```
+pub fn partial_fractions_exact(num: &Poly<Q>, den: &Poly<Q>) -> Result<PartialFractionsExact, PolyError> {
+    let (p, n) = num.div_rem(den)?;
+    let var = den.var();
+    let ex = den.clone().with_var(crate::poly::Var::Z).exact_roots_no_numeric();
+    // R: the factors without rational roots; L = D / R.
+    let mut r = Poly::<Q>::one();
+    for f in &ex.factors {
+        r *= f.poly.pow(f.multiplicity as u32);
+    }
+    let l = den.div_exact(&r)?;
+    let mut terms = Vec::new();
+    for (root, m) in &ex.rational {
+        let lin = Poly::linear_root(root.clone());
+        let dp = den.div_exact(&lin.pow(*m as u32))?;
+        let shift = Poly::from_ascending(vec![root.clone(), Q::one()]);
+        let (ns, ds) = (n.compose(&shift), dp.compose(&shift));
+        let nt: Vec<Q> = (0..*m).map(|k| ns.coeff(k)).collect();
+        let dt: Vec<Q> = (0..*m).map(|k| ds.coeff(k)).collect();
+        let c = series_div(&nt, &dt, *m);
+        terms.push(ExactPoleTerms { pole: root.clone(), coeffs: (1..=*m).map(|j| c[m - j].clone()).collect() });
+    }
+    let rest = if r.degree().unwrap_or(0) > 0 {
+        let u = inverse_mod(&l, &r).ok_or(PolyError::NotDivisible)?;
+        let s = (&n * &u).div_rem(&r)?.1;
+        (!s.is_zero()).then(|| (s.with_var(var), r.with_var(var)))
+    } else {
+        None
+    };
+    Ok(PartialFractionsExact { polynomial: p.with_var(var), terms, rest })
+}
+
+impl PartialFractionsExact {
+    /// Evaluates the expansion at a rational point that is not a pole.
+    #[must_use]
+    pub fn eval(&self, x: &Q) -> Q {
+        let mut s = self.polynomial.eval(x);
+        for t in &self.terms {
+            let d = x - &t.pole;
+            let mut dp = Q::one();
+            for a in &t.coeffs {
+                dp = &dp * &d;
+                s += a / &dp;
+            }
+        }
+        if let Some((n, r)) = &self.rest {
+            s += n.eval(x) / r.eval(x);
+        }
+        s
+    }
+}
+
+impl fmt::Display for PartialFractionsExact {
+    /// `P + A/(z - p) + B/(z - p)^2 + … + S/R`, exact coefficients.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.polynomial.var().name();
+        let mut parts: Vec<(bool, String)> = Vec::new();
+        if !self.polynomial.is_zero() {
+            parts.push((false, self.polynomial.to_string()));
+        }
+        for t in &self.terms {
+            let base = if num_traits::Zero::is_zero(&t.pole) {
+                v.to_string()
+            } else if num_traits::Signed::is_negative(&t.pole) {
+                format!("({v} + {})", q_to_string(&-t.pole.clone()))
+            } else {
+                format!("({v} - {})", q_to_string(&t.pole))
+            };
+            for (j, a) in t.coeffs.iter().enumerate() {
+                if num_traits::Zero::is_zero(a) {
+                    continue;
+                }
+                let neg = num_traits::Signed::is_negative(a);
+                let mag = q_to_string(&num_traits::Signed::abs(a));
+                let pw = if j == 0 { base.clone() } else { format!("{base}^{}", j + 1) };
+                parts.push((neg, format!("{mag}/{pw}")));
+            }
+        }
+        if let Some((n, r)) = &self.rest {
+            parts.push((false, format!("({n})/({r})")));
+        }
+        if parts.is_empty() {
+            return f.write_str("0");
+        }
+        for (i, (neg, s)) in parts.iter().enumerate() {
+            match (i, neg) {
+                (0, true) => write!(f, "-{s}")?,
+                (0, false) => f.write_str(s)?,
+                (_, true) => write!(f, " - {s}")?,
+                (_, false) => write!(f, " + {s}")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for PartialFractions {
+    /// `A/(z - p) + B/(z - p)^2 + …` with complex coefficients in six
+    /// significant digits (or the formatter's precision), polynomial part first.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut first = true;
+        if !self.polynomial.is_zero() {
+            fmt::Display::fmt(&self.polynomial, f)?;
+            first = false;
+        }
+        let v = self.polynomial.var().name();
+        let cx = |z: C64, f: &mut fmt::Formatter<'_>| -> fmt::Result {
+            if z.im == 0.0 {
+                return fmt_num(z.re, f);
+            }
+            f.write_str("(")?;
+            fmt_num(z.re, f)?;
+            f.write_str(if z.im < 0.0 { " - " } else { " + " })?;
+            fmt_num(z.im.abs(), f)?;
+            f.write_str("j)")
+        };
+        for t in &self.terms {
+            for (j, a) in t.coeffs.iter().enumerate() {
+                if !first {
+                    f.write_str(" + ")?;
+                }
+                first = false;
+                cx(*a, f)?;
+                write!(f, "/({v} - ")?;
+                cx(t.pole, f)?;
+                f.write_str(")")?;
+                if j > 0 {
+                    write!(f, "^{}", j + 1)?;
+                }
+            }
+        }
+        if first {
+            f.write_str("0")?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_mod_works() {
+        let l: Poly<Q> = "(z - 1)^2".parse().unwrap();
+        let r: Poly<Q> = "z^2 + 1".parse().unwrap();
+        let u = inverse_mod(&l, &r).unwrap();
+        let one = (&u * &l).div_rem(&r).unwrap().1;
+        assert_eq!(one, Poly::one());
+    }
+}

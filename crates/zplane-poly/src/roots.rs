@@ -1,0 +1,991 @@
+//! Numeric roots with multiplicities.
+//!
+//! # Methods
+//! * **Exact coefficients** (`C::EXACT`, for example [`Q`]): multiplicities are
+//!   split exactly first (square-free decomposition), exact rational roots are
+//!   found exactly (for [`Q`]: by exact real-root isolation and the rational
+//!   root theorem, see [`Poly::exact_roots`]), and only the remaining
+//!   square-free factors are solved numerically, so every multiplicity is
+//!   exact.
+//! * **Float coefficients**: the Aberth–Ehrlich simultaneous iteration
+//!   ([`RootMethod::Aberth`], the default at every degree) started from the
+//!   Newton polygon of the coefficient moduli (Bini's initial guesses), with a
+//!   backward-error stopping test, then one Newton correction per root with a
+//!   compensated (twice-the-working-precision) evaluation. It costs `O(n²)`
+//!   per sweep against `O(n³)` for a dense eigen solve and was faster and at
+//!   least as accurate at every degree measured (10 to 1000, see
+//!   `benches/poly.rs`). The balanced companion matrix
+//!   ([`RootMethod::Companion`]: Parlett–Reinsch balancing, then faer's dense
+//!   eigenvalues, then the same Newton correction) is the fallback when
+//!   Aberth does not converge, and can be asked for explicitly.
+//! * Roots of a float polynomial that agree within [`RootOptions::cluster`]
+//!   and whose centroid is a root to rounding level are grouped into one
+//!   [`Root`] with a multiplicity; this is a floating-point judgement and is
+//!   documented as such. Real coefficients give exactly real roots and exact
+//!   conjugate pairs.
+//! * A polynomial in `z^-1` ([`Var::ZInv`]) is solved for `z`: its roots are
+//!   those of `z^n P(z^-1)`, the textbook's reading of
+//!   `1 - 3/4 z^-1 + 1/8 z^-2 = 0`.
+
+use std::any::Any;
+use std::fmt;
+
+use num_complex::Complex64;
+
+use crate::coeff::{FieldCoeff, ToComplex, Tol, Q};
+use crate::error::PolyError;
+use crate::poly::{Poly, Var};
+
+type C64 = Complex64;
+
+/// A root with its multiplicity.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// let p: Poly<Q> = "(z - 0.5)^3 (z + 2)".parse().unwrap();
+/// let r = p.roots().unwrap();
+/// assert_eq!(r.len(), 2);
+/// assert_eq!(r[0].multiplicity, 3);
+/// assert_eq!(r[0].to_string(), "0.5 (×3)");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Root {
+    /// The root.
+    pub value: Complex64,
+    /// How many times it is a root (at least 1).
+    pub multiplicity: usize,
+}
+
+/// Which numeric method solves a float polynomial.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum RootMethod {
+    /// Aberth–Ehrlich at every degree, falling back to the companion matrix
+    /// if it does not converge.
+    #[default]
+    Auto,
+    /// Aberth–Ehrlich simultaneous iteration only.
+    Aberth,
+    /// Eigenvalues of the balanced companion matrix (faer), polished.
+    Companion,
+}
+
+/// Options of [`Poly::roots_with`].
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, RootMethod, RootOptions};
+/// let p = Poly::from_descending([1.0, -2.4, 1.0, -0.4]);
+/// let opts = RootOptions { method: RootMethod::Companion, ..Default::default() };
+/// let r = p.roots_with(&opts).unwrap();
+/// assert!((r[0].value.re - 2.0).abs() < 1e-14);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct RootOptions {
+    /// The numeric method.
+    pub method: RootMethod,
+    /// Two computed roots `u`, `v` are candidates for one multiple root when
+    /// `|u - v| <= cluster.abs + cluster.rel * max(|u|, |v|)`; a candidate
+    /// cluster is accepted only if its centroid is itself a root to rounding
+    /// level (componentwise backward error at most `64 n ε`). Default:
+    /// `abs = 0`, `rel = 1e-4`. [`Tol::exact`] turns grouping off.
+    pub cluster: Tol,
+    /// Maximal number of Aberth sweeps.
+    pub max_iter: usize,
+    /// Whether to apply the final Newton correction with compensated evaluation.
+    pub polish: bool,
+}
+
+impl Default for RootOptions {
+    fn default() -> Self {
+        RootOptions { method: RootMethod::Auto, cluster: Tol { abs: 0.0, rel: 1e-4 }, max_iter: 200, polish: true }
+    }
+}
+
+impl<C: ToComplex + FieldCoeff> Poly<C> {
+    /// Numeric roots with multiplicities, sorted by decreasing real part, then
+    /// decreasing imaginary part.
+    ///
+    /// Exact kinds split multiplicities exactly first (square-free
+    /// decomposition); for [`Q`] exact rational roots are found exactly and
+    /// only the factors without rational roots are solved numerically (see
+    /// [`Poly::exact_roots`]). Floats use [`RootOptions::default`] (see
+    /// [`roots_with`](Poly::<f64>::roots_with)). A polynomial in `z^-1` is
+    /// solved for `z`. A non-zero constant has no roots.
+    ///
+    /// # Errors
+    /// [`PolyError::ConstantPolynomial`] for the zero polynomial (every point
+    /// is a root), [`PolyError::NotFinite`] for a NaN or infinite coefficient,
+    /// [`PolyError::NoConvergence`] if neither numeric method converges.
+    ///
+    /// # Examples
+    /// Example 4.3.11 of the textbook, the poles of `z^3 - 2.4z^2 + z - 0.4`:
+    /// ```
+    /// use zplane_poly::{roots::display_roots, Poly, Q};
+    /// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let r = d.roots().unwrap();
+    /// assert_eq!(display_roots(&r).to_string(), "2, 0.2 ± 0.4j");
+    /// ```
+    ///
+    /// # Accuracy
+    /// Float roots have a componentwise backward error of a few units of
+    /// rounding: `|p(r)| <= c ε Σ|a_k||r|^k` with `c` small (below 50 in
+    /// every test up to degree 100, so below `1e-14`). A simple root's
+    /// relative forward error is then at most `8 ε κ(r)`, with
+    /// `κ(r) = Σ|a_k||r|^k / (|r| |p'(r)|)` its condition number (checked
+    /// for degree 20 with conjugate roots on circles of radius 0.5 to 0.99,
+    /// where `κ` reaches `1e5` and the error `1.4e-10`). A root of
+    /// multiplicity `m` of a float polynomial is only determined to about
+    /// `ε^(1/m)`; exact input avoids that by splitting multiplicities exactly.
+    pub fn roots(&self) -> Result<Vec<Root>, PolyError> {
+        let p = self.in_z();
+        if p.is_zero() {
+            return Err(PolyError::ConstantPolynomial);
+        }
+        if let Some(q) = (&p as &dyn Any).downcast_ref::<Poly<Q>>() {
+            return Ok(q.try_exact_roots()?.to_roots());
+        }
+        let real = p.coeffs().iter().all(|a| a.to_complex().im == 0.0);
+        if !C::EXACT {
+            return solve_complex(&p.to_complex_coeffs(), real, &RootOptions::default());
+        }
+        let (k, p) = p.strip_zero_roots();
+        let mut out = Vec::new();
+        if k > 0 {
+            out.push(Root { value: C64::new(0.0, 0.0), multiplicity: k });
+        }
+        let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
+        for (f, m) in p.square_free() {
+            for r in solve_complex(&f.to_complex_coeffs(), real, &opts)? {
+                out.push(Root { value: r.value, multiplicity: m * r.multiplicity });
+            }
+        }
+        sort_roots(&mut out);
+        Ok(out)
+    }
+
+    /// The polynomial whose roots are the values of `z`: `self` itself, or for
+    /// a polynomial in `z^-1` the reversal `z^n P(z^-1)` (in `z`).
+    pub(crate) fn in_z(&self) -> Poly<C> {
+        if self.var() == Var::ZInv {
+            self.reverse().with_var(Var::Z)
+        } else {
+            self.clone()
+        }
+    }
+}
+
+impl Poly<f64> {
+    /// Numeric roots with stated options (method, clustering, polishing).
+    ///
+    /// # Errors
+    /// As [`Poly::roots`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, RootOptions, Tol};
+    /// // (z - 1)^2 (z + 1): the double root is grouped by the default options.
+    /// let p = Poly::from_descending([1.0, -1.0, -1.0, 1.0]);
+    /// let r = p.roots_with(&RootOptions::default()).unwrap();
+    /// assert_eq!(r.len(), 2);
+    /// assert_eq!(r[0].multiplicity, 2);
+    /// // Without grouping the double root comes out as two close roots.
+    /// let r = p.roots_with(&RootOptions { cluster: Tol::exact(), ..Default::default() }).unwrap();
+    /// assert_eq!(r.len(), 3);
+    /// ```
+    pub fn roots_with(&self, opts: &RootOptions) -> Result<Vec<Root>, PolyError> {
+        let p = self.in_z();
+        if p.is_zero() {
+            return Err(PolyError::ConstantPolynomial);
+        }
+        solve_complex(&p.to_complex_coeffs(), true, opts)
+    }
+}
+
+impl Poly<Complex64> {
+    /// Numeric roots with stated options (method, clustering, polishing).
+    ///
+    /// # Errors
+    /// As [`Poly::roots`].
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::{Poly, RootOptions};
+    /// let j = Complex64::new(0.0, 1.0);
+    /// let p = Poly::from_roots(&[j, -2.0 * j]);
+    /// let r = p.roots_with(&RootOptions::default()).unwrap();
+    /// assert!((r[0].value - j).norm() < 1e-15);
+    /// ```
+    pub fn roots_with(&self, opts: &RootOptions) -> Result<Vec<Root>, PolyError> {
+        let p = self.in_z();
+        if p.is_zero() {
+            return Err(PolyError::ConstantPolynomial);
+        }
+        let real = p.coeffs().iter().all(|a| a.im == 0.0);
+        solve_complex(p.coeffs(), real, opts)
+    }
+}
+
+/// Sorts by decreasing real part, then decreasing imaginary part.
+pub(crate) fn sort_roots(r: &mut [Root]) {
+    r.sort_by(|a, b| {
+        b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im))
+    });
+}
+
+/// Solves `Σ a_k x^k = 0` (ascending, `a` non-empty with a non-zero last
+/// entry), grouping clusters as `opts` says.
+pub(crate) fn solve_complex(a: &[C64], real: bool, opts: &RootOptions) -> Result<Vec<Root>, PolyError> {
+    if a.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
+        return Err(PolyError::NotFinite);
+    }
+    let k = a.iter().take_while(|c| c.re == 0.0 && c.im == 0.0).count();
+    if k == a.len() {
+        return Err(PolyError::ConstantPolynomial);
+    }
+    let a = &a[k..];
+    let mut out = Vec::new();
+    if k > 0 {
+        out.push(Root { value: C64::new(0.0, 0.0), multiplicity: k });
+    }
+    // Scale the coefficients so the largest modulus is 1 (no overflow in Horner).
+    let s = a.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let a: Vec<C64> = a.iter().map(|c| c / s).collect();
+    let n = a.len() - 1;
+    let mut z = match n {
+        0 => Vec::new(),
+        1 => vec![-a[0] / a[1]],
+        _ => {
+            let first = match opts.method {
+                RootMethod::Companion => None,
+                _ => aberth(&a, opts.max_iter),
+            };
+            match (first, opts.method) {
+                (Some(z), _) => z,
+                (None, RootMethod::Aberth) => return Err(PolyError::NoConvergence { what: "aberth iteration" }),
+                (None, _) => companion_roots(&a, real)?,
+            }
+        }
+    };
+    if opts.polish && n > 1 {
+        for zi in &mut z {
+            *zi = newton_polish(&a, *zi);
+        }
+    }
+    if real {
+        symmetrize(&a, &mut z);
+    }
+    out.extend(cluster(&a, &z, opts.cluster));
+    sort_roots(&mut out);
+    Ok(out)
+}
+
+// ---------------------------------------------------------------- evaluation
+
+/// `p(z)`, `p'(z)` and the running error bound of Horner's rule for `p(z)`
+/// (Higham, Accuracy and Stability, §5.1): `|fl(p(z)) - p(z)| <= err`.
+fn horner_d(a: &[C64], z: C64) -> (C64, C64, f64) {
+    let n = a.len() - 1;
+    let mut p = a[n];
+    let mut d = C64::new(0.0, 0.0);
+    let az = z.norm();
+    let mut e = p.norm() * 0.5;
+    for k in (0..n).rev() {
+        d = d * z + p;
+        p = p * z + a[k];
+        e = e * az + p.norm();
+    }
+    let u = f64::EPSILON * 0.5;
+    (p, d, u * (2.0 * e - p.norm()).max(0.0) * 4.0)
+}
+
+/// Horner on reversed coefficients at `w = 1/z`: returns the Newton ratio
+/// `p(z)/p'(z)` and whether `z` is a root to rounding level.
+fn newton_ratio(a: &[C64], rev: &[C64], z: C64) -> (C64, bool) {
+    let n = (a.len() - 1) as f64;
+    if z.norm() <= 1.0 {
+        let (p, d, e) = horner_d(a, z);
+        (p / d, p.norm() <= e)
+    } else {
+        let w = z.inv();
+        let (q, dq, e) = horner_d(rev, w);
+        // p(z) = z^n q(w), p'(z) = z^(n-1) (n q(w) - w q'(w)).
+        let ratio = C64::new(1.0, 0.0) / (w * (n - w * dq / q));
+        (if q.norm() == 0.0 { C64::new(0.0, 0.0) } else { ratio }, q.norm() <= e)
+    }
+}
+
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// `p(z)` by compensated Horner (Graillat, Langlois, Louvet): as accurate as
+/// Horner in twice the working precision, then rounded.
+pub(crate) fn eval_compensated(a: &[C64], z: C64) -> C64 {
+    let n = a.len() - 1;
+    let (mut sr, mut si) = (a[n].re, a[n].im);
+    let (mut cr, mut ci) = (0.0, 0.0);
+    for k in (0..n).rev() {
+        // (sr + i si)(zr + i zi) + a_k, with every rounding error kept.
+        let (p1, e1) = two_prod(sr, z.re);
+        let (p2, e2) = two_prod(si, z.im);
+        let (p3, e3) = two_prod(sr, z.im);
+        let (p4, e4) = two_prod(si, z.re);
+        let (t1, f1) = two_sum(p1, -p2);
+        let (t2, f2) = two_sum(p3, p4);
+        let (u1, g1) = two_sum(t1, a[k].re);
+        let (u2, g2) = two_sum(t2, a[k].im);
+        let er = e1 - e2 + f1 + g1;
+        let ei = e3 + e4 + f2 + g2;
+        let ncr = cr * z.re - ci * z.im + er;
+        let nci = cr * z.im + ci * z.re + ei;
+        cr = ncr;
+        ci = nci;
+        sr = u1;
+        si = u2;
+    }
+    C64::new(sr + cr, si + ci)
+}
+
+/// The componentwise backward error of `z` as a root of `Σ a_k x^k`:
+/// `|p(z)| / Σ |a_k| |z|^k`, with `p(z)` evaluated by compensated Horner.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::roots::backward_error;
+/// let a = [Complex64::new(-2.0, 0.0), Complex64::new(1.0, 0.0)]; // z - 2
+/// assert_eq!(backward_error(&a, Complex64::new(2.0, 0.0)), 0.0);
+/// ```
+#[must_use]
+pub fn backward_error(a: &[Complex64], z: Complex64) -> f64 {
+    if a.is_empty() {
+        return 0.0;
+    }
+    let p = eval_compensated(a, z);
+    let az = z.norm();
+    let mut s = 0.0;
+    for c in a.iter().rev() {
+        s = s * az + c.norm();
+    }
+    if s == 0.0 {
+        0.0
+    } else {
+        p.norm() / s
+    }
+}
+
+fn newton_polish(a: &[C64], z: C64) -> C64 {
+    let p0 = eval_compensated(a, z);
+    if p0.norm() == 0.0 {
+        return z;
+    }
+    let (_, d, _) = horner_d(a, z);
+    if d.norm() == 0.0 {
+        return z;
+    }
+    let z1 = z - p0 / d;
+    if !z1.re.is_finite() || !z1.im.is_finite() {
+        return z;
+    }
+    let p1 = eval_compensated(a, z1);
+    if p1.norm() < p0.norm() {
+        z1
+    } else {
+        z
+    }
+}
+
+// ---------------------------------------------------------------- Aberth–Ehrlich
+
+/// Initial guesses from the upper convex hull of `(k, log |a_k|)` (Bini,
+/// Numer. Algorithms 13, 1996): an edge from `k_i` to `k_{i+1}` puts
+/// `k_{i+1} - k_i` points on the circle of radius
+/// `(|a_{k_i}| / |a_{k_{i+1}}|)^(1/(k_{i+1} - k_i))`.
+fn initial_guesses(a: &[C64]) -> Vec<C64> {
+    let n = a.len() - 1;
+    let pts: Vec<(usize, f64)> = a
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.norm() > 0.0)
+        .map(|(k, c)| (k, c.norm().ln()))
+        .collect();
+    let mut hull: Vec<(usize, f64)> = Vec::new();
+    for &p in &pts {
+        while hull.len() >= 2 {
+            let (o, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            let cross = (b.0 as f64 - o.0 as f64) * (p.1 - o.1) - (b.1 - o.1) * (p.0 as f64 - o.0 as f64);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
+            }
+        }
+        hull.push(p);
+    }
+    let mut z = Vec::with_capacity(n);
+    let sigma = 0.7;
+    let tau = std::f64::consts::TAU;
+    for w in hull.windows(2) {
+        let (k0, l0) = w[0];
+        let (k1, l1) = w[1];
+        let m = k1 - k0;
+        let u = ((l0 - l1) / m as f64).exp();
+        for j in 0..m {
+            let th = tau * j as f64 / m as f64 + tau * k0 as f64 / n as f64 + sigma;
+            z.push(C64::from_polar(u, th));
+        }
+    }
+    z
+}
+
+/// The Aberth–Ehrlich iteration in Gauss–Seidel form; `None` if some root
+/// has not reached rounding-level backward error after `max_iter` sweeps.
+fn aberth(a: &[C64], max_iter: usize) -> Option<Vec<C64>> {
+    let n = a.len() - 1;
+    let rev: Vec<C64> = a.iter().rev().copied().collect();
+    let mut z = initial_guesses(a);
+    let mut done = vec![false; n];
+    for _ in 0..max_iter {
+        let mut all = true;
+        for i in 0..n {
+            if done[i] {
+                continue;
+            }
+            let zi = z[i];
+            let (ratio, ok) = newton_ratio(a, &rev, zi);
+            if ok {
+                done[i] = true;
+                continue;
+            }
+            all = false;
+            let mut s = C64::new(0.0, 0.0);
+            for (j, zj) in z.iter().enumerate() {
+                if j != i {
+                    let d = zi - zj;
+                    let q = d.norm_sqr();
+                    if q > 0.0 {
+                        s += d.conj() / q;
+                    }
+                }
+            }
+            let w = ratio / (C64::new(1.0, 0.0) - ratio * s);
+            if w.re.is_finite() && w.im.is_finite() {
+                z[i] = zi - w;
+            }
+        }
+        if all {
+            return Some(z);
+        }
+    }
+    if done.iter().all(|&d| d) {
+        Some(z)
+    } else {
+        None
+    }
+}
+
+// ---------------------------------------------------------------- companion matrix
+
+/// Parlett–Reinsch balancing (radix 2, no permutation) of a dense matrix
+/// stored row-major, in place: `D^-1 A D` with `D` diagonal powers of two,
+/// which leaves the eigenvalues exactly unchanged.
+fn balance<T: Copy + std::ops::MulAssign<f64>>(m: &mut [T], n: usize, abs: impl Fn(T) -> f64) {
+    let radix = 2.0;
+    let mut done = false;
+    let mut sweeps = 0;
+    while !done && sweeps < 100 {
+        done = true;
+        sweeps += 1;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    c += abs(m[j * n + i]);
+                    r += abs(m[i * n + j]);
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let s = c + r;
+            let mut f = 1.0;
+            let mut g = r / radix;
+            while c < g {
+                f *= radix;
+                c *= radix * radix;
+            }
+            g = r * radix;
+            while c > g {
+                f /= radix;
+                c /= radix * radix;
+            }
+            if (c + r) / f < 0.95 * s {
+                done = false;
+                let gi = 1.0 / f;
+                for j in 0..n {
+                    m[i * n + j] *= gi;
+                    m[j * n + i] *= f;
+                }
+            }
+        }
+    }
+}
+
+/// Eigenvalues of the balanced companion matrix of `Σ a_k x^k`.
+fn companion_roots(a: &[C64], real: bool) -> Result<Vec<C64>, PolyError> {
+    let n = a.len() - 1;
+    let lead = a[n];
+    let fail = |_| PolyError::NoConvergence { what: "companion eigenvalues" };
+    if real {
+        let mut m = vec![0.0f64; n * n];
+        for j in 0..n {
+            m[j] = -(a[n - 1 - j] / lead).re;
+        }
+        for i in 1..n {
+            m[i * n + i - 1] = 1.0;
+        }
+        balance(&mut m, n, f64::abs);
+        let mat = faer::Mat::<f64>::from_fn(n, n, |i, j| m[i * n + j]);
+        let ev = mat.eigenvalues().map_err(fail)?;
+        Ok(ev.into_iter().map(|c| C64::new(c.re, c.im)).collect())
+    } else {
+        let mut m = vec![C64::new(0.0, 0.0); n * n];
+        for j in 0..n {
+            m[j] = -(a[n - 1 - j] / lead);
+        }
+        for i in 1..n {
+            m[i * n + i - 1] = C64::new(1.0, 0.0);
+        }
+        balance(&mut m, n, |c: C64| c.norm());
+        let mat = faer::Mat::<faer::c64>::from_fn(n, n, |i, j| {
+            let c = m[i * n + j];
+            faer::c64::new(c.re, c.im)
+        });
+        let ev = mat.eigenvalues().map_err(fail)?;
+        Ok(ev.into_iter().map(|c| C64::new(c.re, c.im)).collect())
+    }
+}
+
+// ---------------------------------------------------------------- post-processing
+
+/// For real coefficients: makes roots that are real within their rounding
+/// uncertainty exactly real, and pairs the others into exact conjugates.
+fn symmetrize(a: &[C64], z: &mut [C64]) {
+    let n = a.len() - 1;
+    for zi in z.iter_mut() {
+        if zi.im == 0.0 {
+            continue;
+        }
+        let (p, d, e) = horner_d(a, *zi);
+        let _ = p;
+        // Radius of the rounding-level pseudozero neighbourhood of a simple root.
+        let radius = if d.norm() > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / d.norm() } else { f64::INFINITY };
+        let x = C64::new(zi.re, 0.0);
+        if zi.im.abs() <= radius.max(4.0 * f64::EPSILON * zi.norm())
+            && backward_error(a, x) <= (backward_error(a, *zi) * 4.0).max(64.0 * n as f64 * f64::EPSILON)
+        {
+            *zi = x;
+        }
+    }
+    // Greedy nearest pairing of the upper and lower half-plane roots.
+    let upper: Vec<usize> = (0..z.len()).filter(|&i| z[i].im > 0.0).collect();
+    let mut lower: Vec<usize> = (0..z.len()).filter(|&i| z[i].im < 0.0).collect();
+    if upper.len() != lower.len() {
+        return;
+    }
+    for &i in &upper {
+        let mut best = 0;
+        let mut bd = f64::INFINITY;
+        for (t, &j) in lower.iter().enumerate() {
+            let dist = (z[i] - z[j].conj()).norm();
+            if dist < bd {
+                bd = dist;
+                best = t;
+            }
+        }
+        let j = lower.swap_remove(best);
+        let m = (z[i] + z[j].conj()) * 0.5;
+        z[i] = m;
+        z[j] = m.conj();
+    }
+}
+
+/// Groups computed roots into multiple roots (see [`RootOptions::cluster`]).
+fn cluster(a: &[C64], z: &[C64], tol: Tol) -> Vec<Root> {
+    let n = z.len();
+    if tol.abs == 0.0 && tol.rel == 0.0 {
+        return z.iter().map(|&value| Root { value, multiplicity: 1 }).collect();
+    }
+    // Single-linkage components under the distance threshold.
+    let mut comp: Vec<usize> = (0..n).collect();
+    fn find(c: &mut [usize], i: usize) -> usize {
+        let mut r = i;
+        while c[r] != r {
+            r = c[r];
+        }
+        c[i] = r;
+        r
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            let d = (z[i] - z[j]).norm();
+            if d <= tol.abs + tol.rel * z[i].norm().max(z[j].norm()) {
+                let (ri, rj) = (find(&mut comp, i), find(&mut comp, j));
+                if ri != rj {
+                    comp[ri] = rj;
+                }
+            }
+        }
+    }
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut root_of: Vec<Option<usize>> = vec![None; n];
+    for i in 0..n {
+        let r = find(&mut comp, i);
+        match root_of[r] {
+            Some(g) => groups[g].push(i),
+            None => {
+                root_of[r] = Some(groups.len());
+                groups.push(vec![i]);
+            }
+        }
+    }
+    let deg = a.len() - 1;
+    let accept = 64.0 * deg as f64 * f64::EPSILON;
+    let mut out = Vec::new();
+    for g in groups {
+        if g.len() == 1 {
+            out.push(Root { value: z[g[0]], multiplicity: 1 });
+            continue;
+        }
+        let c = g.iter().map(|&i| z[i]).sum::<C64>() / g.len() as f64;
+        if backward_error(a, c) <= accept {
+            out.push(Root { value: c, multiplicity: g.len() });
+        } else {
+            out.extend(g.iter().map(|&i| Root { value: z[i], multiplicity: 1 }));
+        }
+    }
+    out
+}
+
+// ---------------------------------------------------------------- display
+
+/// Writes one real number with six significant digits (or the formatter's
+/// precision), without trailing zeros.
+pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    if let Some(p) = f.precision() {
+        return write!(f, "{x:.p$}");
+    }
+    if x == 0.0 {
+        return f.write_str("0");
+    }
+    let mag = x.abs().log10().floor() as i32;
+    if !(-5..=15).contains(&mag) {
+        return write!(f, "{x:.5e}");
+    }
+    let decimals = (5 - mag).max(0) as usize;
+    let s = format!("{x:.decimals$}");
+    let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+    f.write_str(if s == "-0" { "0" } else { &s })
+}
+
+fn fmt_complex(z: C64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    if z.im == 0.0 {
+        return fmt_num(z.re, f);
+    }
+    if z.re == 0.0 {
+        fmt_num(z.im, f)?;
+        return f.write_str("j");
+    }
+    fmt_num(z.re, f)?;
+    f.write_str(if z.im < 0.0 { " - " } else { " + " })?;
+    fmt_num(z.im.abs(), f)?;
+    f.write_str("j")
+}
+
+impl fmt::Display for Root {
+    /// `0.2 + 0.4j`, with ` (×m)` for a multiple root; six significant digits
+    /// unless the formatter asks for a precision.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt_complex(self.value, f)?;
+        if self.multiplicity > 1 {
+            write!(f, " (×{})", self.multiplicity)?;
+        }
+        Ok(())
+    }
+}
+
+/// A display adapter for a list of roots that writes conjugate pairs once as
+/// `a ± bj`; see [`display_roots`].
+#[derive(Debug, Clone, Copy)]
+pub struct RootsDisplay<'a>(&'a [Root]);
+
+/// Displays a list of roots, joining exact conjugate pairs: `2, 0.2 ± 0.4j`.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{roots::display_roots, Poly};
+/// let p = Poly::from_descending([1.0, -2.0, 1.25]);
+/// assert_eq!(display_roots(&p.roots().unwrap()).to_string(), "1 ± 0.5j");
+/// ```
+#[must_use]
+pub fn display_roots(roots: &[Root]) -> RootsDisplay<'_> {
+    RootsDisplay(roots)
+}
+
+impl fmt::Display for RootsDisplay<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let r = self.0;
+        let mut used = vec![false; r.len()];
+        let mut first = true;
+        for i in 0..r.len() {
+            if used[i] {
+                continue;
+            }
+            used[i] = true;
+            if !first {
+                f.write_str(", ")?;
+            }
+            first = false;
+            let z = r[i].value;
+            let partner = (z.im > 0.0)
+                .then(|| {
+                    (i + 1..r.len())
+                        .find(|&j| !used[j] && r[j].value == z.conj() && r[j].multiplicity == r[i].multiplicity)
+                })
+                .flatten();
+            match partner {
+                Some(j) => {
+                    used[j] = true;
+                    if z.re != 0.0 {
+                        fmt_num(z.re, f)?;
+                        f.write_str(" ± ")?;
+                    } else {
+                        f.write_str("±")?;
+                    }
+                    fmt_num(z.im, f)?;
+                    f.write_str("j")?;
+                    if r[i].multiplicity > 1 {
+                        write!(f, " (×{})", r[i].multiplicity)?;
+                    }
+                }
+                None => fmt::Display::fmt(&r[i], f)?,
+            }
+        }
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------- exact roots over Q
+
+/// A square-free factor over [`Q`] without rational roots, its multiplicity
+/// in the polynomial, and its numeric roots.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactFactor {
+    /// The monic square-free factor, exact.
+    pub poly: Poly<Q>,
+    /// Its multiplicity in the polynomial.
+    pub multiplicity: usize,
+    /// Its roots (all simple), numeric, sorted as [`Poly::roots`] sorts.
+    pub roots: Vec<Complex64>,
+}
+
+/// The roots of an exact polynomial: the rational ones exactly, the others as
+/// exact square-free factors with numeric roots.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let e = d.exact_roots();
+/// assert_eq!(e.rational, vec![(Q::from_integer(2.into()), 1)]);
+/// assert_eq!(e.factors[0].poly.to_string(), "z^2 - 0.4z + 0.2");
+/// assert_eq!(e.to_string(), "2; 0.2 ± 0.4j (roots of z^2 - 0.4z + 0.2)");
+/// ```
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ExactRoots {
+    /// Rational roots, ascending, with multiplicity.
+    pub rational: Vec<(Q, usize)>,
+    /// The remaining square-free factors (without rational roots).
+    pub factors: Vec<ExactFactor>,
+}
+
+impl ExactRoots {
+    /// All roots as numeric [`Root`]s with their exact multiplicities, sorted
+    /// as [`Poly::roots`] sorts.
+    #[must_use]
+    pub fn to_roots(&self) -> Vec<Root> {
+        let mut out: Vec<Root> = self
+            .rational
+            .iter()
+            .map(|(q, m)| Root { value: C64::new(crate::coeff::q_to_f64(q), 0.0), multiplicity: *m })
+            .collect();
+        for f in &self.factors {
+            out.extend(f.roots.iter().map(|&value| Root { value, multiplicity: f.multiplicity }));
+        }
+        sort_roots(&mut out);
+        out
+    }
+}
+
+impl fmt::Display for ExactRoots {
+    /// Rational roots exactly, then each remaining factor's roots with the factor:
+    /// `2; 0.2 ± 0.4j (roots of z^2 - 0.4z + 0.2)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut first = true;
+        for (q, m) in &self.rational {
+            if !first {
+                f.write_str(", ")?;
+            }
+            first = false;
+            f.write_str(&crate::coeff::q_to_string(q))?;
+            if *m > 1 {
+                write!(f, " (×{m})")?;
+            }
+        }
+        for fac in &self.factors {
+            if !first {
+                f.write_str("; ")?;
+            }
+            first = false;
+            let rs: Vec<Root> =
+                fac.roots.iter().map(|&value| Root { value, multiplicity: fac.multiplicity }).collect();
+            write!(f, "{} (roots of {}", display_roots(&rs), fac.poly)?;
+            if fac.multiplicity > 1 {
+                write!(f, ", each ×{}", fac.multiplicity)?;
+            }
+            f.write_str(")")?;
+        }
+        if first {
+            f.write_str("no roots")?;
+        }
+        Ok(())
+    }
+}
+
+/// Coefficients of an exact polynomial as `Complex64`, scaled by a power of
+/// two so that the largest is near 1 (no overflow for huge rationals; the
+/// roots are unchanged).
+fn q_coeffs_scaled(p: &Poly<Q>) -> Vec<C64> {
+    let e = p
+        .coeffs()
+        .iter()
+        .filter(|a| !num_traits::Zero::is_zero(*a))
+        .map(|a| a.numer().bits() as i64 - a.denom().bits() as i64)
+        .max()
+        .unwrap_or(0);
+    let scale = if e >= 0 {
+        Q::new(num_bigint::BigInt::from(1), num_bigint::BigInt::from(1) << (e as usize))
+    } else {
+        Q::from_integer(num_bigint::BigInt::from(1) << ((-e) as usize))
+    };
+    p.coeffs().iter().map(|a| C64::new(crate::coeff::q_to_f64(&(a * &scale)), 0.0)).collect()
+}
+
+/// The rational roots of a square-free polynomial: each real root is isolated
+/// exactly and refined until its interval, scaled by the leading coefficient
+/// `c_n` of the integer primitive form, is narrower than 1/2; a rational root
+/// `p/q` has `q | c_n` (rational root theorem), so `c_n` times it is the one
+/// integer candidate, tested exactly.
+fn rational_roots_square_free(f: &Poly<Q>) -> Vec<Q> {
+    use crate::realroots::{primitive_int, sign_at};
+    use num_bigint::BigInt;
+    let fi = primitive_int(f);
+    let lead = num_traits::Signed::abs(fi.last().expect("positive degree"));
+    let w = Q::new(BigInt::from(1), &lead * BigInt::from(2));
+    let mut out = Vec::new();
+    for mut iv in f.isolate_real_roots() {
+        iv.refine(&w);
+        if iv.is_exact() {
+            out.push(iv.lo().clone());
+            continue;
+        }
+        let l = Q::from_integer(lead.clone());
+        let (a, b) = ((iv.lo() * &l).ceil().to_integer(), (iv.hi() * &l).floor().to_integer());
+        let mut k = a;
+        while k <= b {
+            let x = Q::new(k.clone(), lead.clone());
+            if sign_at(&fi, &x) == std::cmp::Ordering::Equal {
+                out.push(x);
+            }
+            k += 1;
+        }
+    }
+    out.sort();
+    out
+}
+
+impl Poly<Q> {
+    /// The rational roots, exactly, ascending, with multiplicity.
+    ///
+    /// # Examples
+    /// Example 4.5.1 of the textbook: `1 - 3/4 z^-1 + 1/8 z^-2 = 0`.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "1 - 3/4 z^-1 + 1/8 z^-2".parse().unwrap();
+    /// let r: Vec<String> = p.rational_roots().iter().map(|(q, _)| q.to_string()).collect();
+    /// assert_eq!(r, ["1/4", "1/2"]);
+    /// ```
+    #[must_use]
+    pub fn rational_roots(&self) -> Vec<(Q, usize)> {
+        self.exact_roots_inner(false).map(|e| e.rational).unwrap_or_default()
+    }
+
+    /// Rational roots exactly, and the remaining square-free factors (exact,
+    /// without rational roots) with their numeric roots; multiplicities are
+    /// exact. If the numeric solver fails on a factor (it has not been seen
+    /// to), that factor's `roots` is empty; [`Poly::roots`] reports the error.
+    #[must_use]
+    pub fn exact_roots(&self) -> ExactRoots {
+        self.exact_roots_inner(true).unwrap_or_default()
+    }
+
+    /// Rational roots and the remaining factors, without their numeric roots.
+    pub(crate) fn exact_roots_no_numeric(&self) -> ExactRoots {
+        self.exact_roots_inner(false).unwrap_or_default()
+    }
+
+    pub(crate) fn try_exact_roots(&self) -> Result<ExactRoots, PolyError> {
+        self.exact_roots_inner(true)
+    }
+
+    fn exact_roots_inner(&self, numeric: bool) -> Result<ExactRoots, PolyError> {
+        let p = self.in_z();
+        let mut out = ExactRoots::default();
+        if p.degree().unwrap_or(0) == 0 {
+            return Ok(out);
+        }
+        let (k, p) = p.strip_zero_roots();
+        if k > 0 {
+            out.rational.push((Q::from_integer(0.into()), k));
+        }
+        let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
+        for (f, m) in p.square_free() {
+            let rs = rational_roots_square_free(&f);
+            let mut h = f.clone();
+            for r in &rs {
+                h = h.div_exact(&Poly::linear_root(r.clone())).unwrap_or_default();
+                out.rational.push((r.clone(), m));
+            }
+            if h.degree().unwrap_or(0) > 0 {
+                let roots = if numeric {
+                    solve_complex(&q_coeffs_scaled(&h), true, &opts)?.into_iter().map(|r| r.value).collect()
+                } else {
+                    Vec::new()
+                };
+                out.factors.push(ExactFactor { poly: h.monic(), multiplicity: m, roots });
+            }
+        }
+        out.rational.sort_by(|a, b| a.0.cmp(&b.0));
+        Ok(out)
+    }
+}

@@ -1,0 +1,408 @@
+//! The coefficient kinds the stability tables run over, and how each decides a sign.
+//!
+//! A table is computed over a *working* kind ([`WorkCoeff`]) chosen by the
+//! input kind ([`StabCoeff`]): exact rationals work as themselves; `f64`
+//! works as [`F64e`], a float that carries a running bound on its rounding
+//! error, so that a sign within rounding of zero is reported as such instead
+//! of guessed; symbolic coefficients (in `zplane-sym`) cannot decide the sign
+//! of a non-constant entry and report that too.
+//!
+//! Rows may be scaled by a *positive* factor without changing anything the
+//! criteria read (signs of first elements, comparisons of magnitudes, sign
+//! changes); [`WorkCoeff::normalise_row`] is that scaling: exact rows become
+//! primitive integer rows, float rows are scaled by a power of two (exact).
+
+use std::cmp::Ordering;
+use std::fmt;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+use zplane_poly::{coeff::q_to_f64, Coeff, FieldCoeff, Q};
+
+/// What can be said about the sign of a table entry or a criterion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Decision {
+    /// Certainly positive.
+    Positive,
+    /// Exactly zero.
+    Zero,
+    /// Certainly negative.
+    Negative,
+    /// A float within its rounding-error bound of zero: floating point cannot settle it.
+    WithinRounding,
+    /// Depends on the value of a parameter (symbolic entries).
+    DependsOnParameters,
+}
+
+impl Decision {
+    /// The decision for a known ordering against zero.
+    #[must_use]
+    pub fn from_ordering(o: Ordering) -> Self {
+        match o {
+            Ordering::Less => Decision::Negative,
+            Ordering::Equal => Decision::Zero,
+            Ordering::Greater => Decision::Positive,
+        }
+    }
+
+    /// The ordering against zero where it is known.
+    #[must_use]
+    pub fn ordering(self) -> Option<Ordering> {
+        match self {
+            Decision::Positive => Some(Ordering::Greater),
+            Decision::Zero => Some(Ordering::Equal),
+            Decision::Negative => Some(Ordering::Less),
+            _ => None,
+        }
+    }
+}
+
+/// The kind of arithmetic a coefficient type brings to a table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Exact rationals: every decision is exact.
+    Exact,
+    /// Floating point: decisions carry a rounding-error bound.
+    Float,
+    /// Symbolic rational functions of parameters: results are conditions.
+    Symbolic,
+}
+
+/// A coefficient kind the tables compute with.
+///
+/// # Laws
+/// ```text
+/// normalise_row multiplies the whole row by one positive factor;
+/// decide() is Positive/Negative/Zero only when that is certain.
+/// ```
+///
+/// # Examples
+/// ```
+/// use zplane_stability::{Decision, WorkCoeff};
+/// use zplane_poly::{Coeff, Q};
+/// assert_eq!(Q::from_i64(-3).decide(), Decision::Negative);
+/// ```
+pub trait WorkCoeff: FieldCoeff {
+    /// The sign of the value, as far as it can be known.
+    fn decide(&self) -> Decision;
+    /// Scales a row by a positive factor to keep its entries small (no-op by default).
+    fn normalise_row(_row: &mut [Self]) {}
+    /// The value as `f64`, where the entry is numeric.
+    fn value(&self) -> Option<f64>;
+    /// The plain-text form (exact values exactly: `-12/5`, `0.368`).
+    fn text(&self) -> String;
+    /// The LaTeX form.
+    fn latex(&self) -> String;
+}
+
+/// An input coefficient kind: how it maps to the kind the tables compute with.
+///
+/// Implemented for [`Q`] (exact), `f64` (floats with error bounds, [`F64e`])
+/// and, in the symbolic module, for `zplane_sym::RatFn`.
+pub trait StabCoeff: FieldCoeff {
+    /// The working kind.
+    type Work: WorkCoeff;
+    /// What kind of decisions this kind allows.
+    const KIND: Kind;
+    /// The working value.
+    fn to_work(&self) -> Self::Work;
+    /// Back from the working value (drops error bounds).
+    fn from_work(w: &Self::Work) -> Self;
+    /// The exact rational value of a numeric coefficient (every finite `f64`
+    /// is a binary rational); `None` for symbolic or non-finite values.
+    fn to_exact(&self) -> Option<Q>;
+}
+
+// ---------------------------------------------------------------- Q
+
+impl WorkCoeff for Q {
+    fn decide(&self) -> Decision {
+        if Zero::is_zero(self) {
+            Decision::Zero
+        } else if self.is_negative() {
+            Decision::Negative
+        } else {
+            Decision::Positive
+        }
+    }
+
+    // Multiplying by lcm(denominators) / gcd(numerators) > 0 makes the row a
+    // primitive integer row: sizes stay those of the determinants the
+    // criteria are about, instead of doubling at every row.
+    fn normalise_row(row: &mut [Self]) {
+        let mut l = BigInt::one();
+        let mut g = BigInt::zero();
+        for x in row.iter() {
+            if !Zero::is_zero(x) {
+                l = l.lcm(x.denom());
+                g = g.gcd(x.numer());
+            }
+        }
+        if g.is_zero() || (g.is_one() && l.is_one()) {
+            return;
+        }
+        let f = Q::new(l, g);
+        for x in row.iter_mut() {
+            *x = &*x * &f;
+        }
+    }
+
+    fn value(&self) -> Option<f64> {
+        Some(q_to_f64(self))
+    }
+
+    fn text(&self) -> String {
+        zplane_poly::coeff::q_to_string(self)
+    }
+
+    fn latex(&self) -> String {
+        if let Some(d) = zplane_poly::coeff::q_to_decimal(self) {
+            return d;
+        }
+        let (n, d) = (self.numer(), self.denom());
+        if n.is_negative() {
+            format!("-\\frac{{{}}}{{{d}}}", -n)
+        } else {
+            format!("\\frac{{{n}}}{{{d}}}")
+        }
+    }
+}
+
+impl StabCoeff for Q {
+    type Work = Q;
+    const KIND: Kind = Kind::Exact;
+    fn to_work(&self) -> Q {
+        self.clone()
+    }
+    fn from_work(w: &Q) -> Q {
+        w.clone()
+    }
+    fn to_exact(&self) -> Option<Q> {
+        Some(self.clone())
+    }
+}
+
+// ---------------------------------------------------------------- f64
+
+/// A float with a bound on its accumulated rounding error: the true value of
+/// the exact-arithmetic computation lies in `[v - e, v + e]`.
+///
+/// Inputs are taken as exact (`e = 0`); each operation adds the propagated
+/// error of its operands and one rounding of its result.
+///
+/// # Accuracy
+/// First-order running error analysis with unit `ε = 2^-52` per operation
+/// (twice the unit roundoff, for the rounding of the bound itself); a sign is
+/// reported only when `|v| > 2e`.
+///
+/// # Examples
+/// ```
+/// use zplane_stability::{F64e, Decision, WorkCoeff};
+/// let a = F64e::exact(0.1);
+/// let b = F64e::exact(0.2);
+/// let c = (a + b) - F64e::exact(0.30000000000000004);
+/// assert_eq!(c.decide(), Decision::WithinRounding);
+/// assert_eq!(F64e::exact(0.5).decide(), Decision::Positive);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct F64e {
+    /// The computed value.
+    pub v: f64,
+    /// The bound on its absolute error.
+    pub e: f64,
+}
+
+const U: f64 = f64::EPSILON;
+
+impl F64e {
+    /// An exactly known value.
+    #[must_use]
+    pub fn exact(v: f64) -> Self {
+        F64e { v, e: 0.0 }
+    }
+}
+
+impl fmt::Display for F64e {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(&self.v, f)
+    }
+}
+
+// (a ± b): errors add, plus one rounding of the result.
+impl Add for F64e {
+    type Output = F64e;
+    fn add(self, o: F64e) -> F64e {
+        let v = self.v + o.v;
+        F64e { v, e: self.e + o.e + U * v.abs() }
+    }
+}
+
+impl Sub for F64e {
+    type Output = F64e;
+    fn sub(self, o: F64e) -> F64e {
+        let v = self.v - o.v;
+        F64e { v, e: self.e + o.e + U * v.abs() }
+    }
+}
+
+// (a + da)(b + db) = ab + a db + b da + da db
+impl Mul for F64e {
+    type Output = F64e;
+    fn mul(self, o: F64e) -> F64e {
+        let v = self.v * o.v;
+        let e = self.v.abs() * o.e + o.v.abs() * self.e + self.e * o.e + U * v.abs();
+        F64e { v, e }
+    }
+}
+
+// |a/b - (a+da)/(b+db)| <= (|da| + |a/b| |db|) / (|b| - |db|)
+impl Div for F64e {
+    type Output = F64e;
+    fn div(self, o: F64e) -> F64e {
+        let v = self.v / o.v;
+        let den = o.v.abs() - o.e;
+        let e = if den > 0.0 {
+            (self.e + v.abs() * o.e) / den + U * v.abs()
+        } else {
+            f64::INFINITY
+        };
+        F64e { v, e }
+    }
+}
+
+impl Neg for F64e {
+    type Output = F64e;
+    fn neg(self) -> F64e {
+        F64e { v: -self.v, e: self.e }
+    }
+}
+
+impl Coeff for F64e {
+    const EXACT: bool = false;
+    fn zero() -> Self {
+        F64e::exact(0.0)
+    }
+    fn one() -> Self {
+        F64e::exact(1.0)
+    }
+    fn is_zero(&self) -> bool {
+        self.v == 0.0 && self.e == 0.0
+    }
+    fn from_i64(n: i64) -> Self {
+        F64e::exact(n as f64)
+    }
+    fn from_q(q: &Q) -> Self {
+        let v = q_to_f64(q);
+        // One rounding unless the conversion was exact.
+        let exact = Q::from_float(v).is_some_and(|x| &x == q);
+        F64e { v, e: if exact { 0.0 } else { U * v.abs() } }
+    }
+    fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.v.fmt_plain(f)
+    }
+    fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.v.fmt_latex(f)
+    }
+    fn is_negative_display(&self) -> bool {
+        self.v.is_negative_display()
+    }
+}
+
+impl FieldCoeff for F64e {}
+
+impl WorkCoeff for F64e {
+    fn decide(&self) -> Decision {
+        if !self.v.is_finite() || !self.e.is_finite() {
+            return Decision::WithinRounding;
+        }
+        if self.v == 0.0 && self.e == 0.0 {
+            return Decision::Zero;
+        }
+        if self.v.abs() <= 2.0 * self.e {
+            return Decision::WithinRounding;
+        }
+        if self.v > 0.0 {
+            Decision::Positive
+        } else {
+            Decision::Negative
+        }
+    }
+
+    // Scaling by a power of two is exact, so the error bounds scale with it.
+    fn normalise_row(row: &mut [Self]) {
+        let m = row.iter().map(|x| x.v.abs()).fold(0.0, f64::max);
+        if !(m.is_finite() && m > 0.0) {
+            return;
+        }
+        let k = m.log2().floor() as i32;
+        if k == 0 {
+            return;
+        }
+        let s = 2f64.powi(-k);
+        if !(s.is_finite() && s > 0.0) {
+            return;
+        }
+        for x in row.iter_mut() {
+            x.v *= s;
+            x.e *= s;
+        }
+    }
+
+    fn value(&self) -> Option<f64> {
+        Some(self.v)
+    }
+
+    fn text(&self) -> String {
+        format!("{}", self.v)
+    }
+
+    fn latex(&self) -> String {
+        format!("{}", zplane_poly::Poly::constant(self.v).latex())
+    }
+}
+
+impl StabCoeff for f64 {
+    type Work = F64e;
+    const KIND: Kind = Kind::Float;
+    fn to_work(&self) -> F64e {
+        F64e::exact(*self)
+    }
+    fn from_work(w: &F64e) -> f64 {
+        w.v
+    }
+    fn to_exact(&self) -> Option<Q> {
+        Q::from_float(*self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn q_rows_become_primitive_integers() {
+        let mut row = vec![Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), <Q as Zero>::zero()];
+        Q::normalise_row(&mut row);
+        assert_eq!(row.iter().map(|x| x.to_string()).collect::<Vec<_>>(), ["1", "-2", "0"]);
+    }
+
+    #[test]
+    fn float_error_bound_catches_cancellation() {
+        // (1 + 2^-60) - 1 in floats is 0 but the bound is not: within rounding.
+        let one = F64e::exact(1.0);
+        let tiny = F64e::exact(2f64.powi(-60));
+        let d = (one + tiny) - one;
+        assert_eq!(d.decide(), Decision::WithinRounding);
+        assert_eq!((one * one - F64e::exact(0.25)).decide(), Decision::Positive);
+    }
+
+    #[test]
+    fn float_row_scaling_is_a_power_of_two() {
+        let mut row = vec![F64e::exact(48.0), F64e::exact(-3.0)];
+        F64e::normalise_row(&mut row);
+        assert_eq!(row[0].v.to_bits(), 1.5f64.to_bits());
+        assert_eq!(row[1].v.to_bits(), (-0.09375f64).to_bits());
+    }
+}

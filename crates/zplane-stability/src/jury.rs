@@ -1,0 +1,354 @@
+//! Jury's array and criterion (textbook section 4.5, Example 4.5.5).
+//!
+//! For `P(z) = a_n z^n + … + a_1 z + a_0` with `a_n > 0` the array has rows
+//! `a_0 … a_n`, the same reversed, then `b_0 … b_{n-1}` with
+//! `b_k = |a_0 a_{n-k}; a_n a_k| = a_0 a_k - a_n a_{n-k}`, reversed, then
+//! `c_k = |b_0 b_{n-1-k}; b_{n-1} b_k|`, … down to the three numbers
+//! `q_0, q_1, q_2` of row `2n - 3`. `P` is stable iff `P(1) > 0`,
+//! `(-1)^n P(-1) > 0` and the `n - 1` constraints `|a_0| < |a_n|`,
+//! `|b_0| > |b_{n-1}|`, …, `|q_0| > |q_2|` hold. A negative `a_n` is handled
+//! by negating `P`, as Remark 4.5.1 does for Raible.
+//!
+//! **Counting.** Jury's rows are Raible's rows up to sign and scale (row `j`
+//! of Jury is `s_j` times row `j` of Raible with `s_1 = -a_n`,
+//! `s_{j+1} = s_j · (first entry of Jury row j)`), so continuing the array two
+//! more levels gives the signs of Raible's `a_0^{(i)}` and, when none is zero,
+//! the number of roots outside the unit circle (see [`crate::raible`]).
+//! Singular arrays are counted by Jury's limit `z → (1 ± ε) z`.
+//!
+//! **Size.** The 2×2 determinants square the size of the entries at every
+//! level; verdicts on exact input use rows made primitive after each level
+//! (a positive factor: the constraints compare magnitudes within a row and
+//! the signs of first entries are unchanged), and tables above degree
+//! [`TEXTBOOK_MAX_DEGREE`](crate::TEXTBOOK_MAX_DEGREE) show those scaled rows.
+
+use zplane_poly::{Poly, Q};
+
+use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
+use crate::eps::Eps;
+use crate::error::StabilityError;
+use crate::raible::TEXTBOOK_MAX_DEGREE;
+use crate::table::{Cell, Row, Table};
+use crate::verdict::{
+    abs_gt, check_input, exact_verdict, limit_count, show, to_exact, Count, Criterion, Verdict,
+};
+
+/// Jury's array of a polynomial, its conditions and verdict.
+///
+/// # Examples
+/// Example 4.5.5 of the textbook at `K = 2`: `z^2 + 0.6z + 0.4`.
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{jury, Verdict};
+/// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+/// let j = jury(&p).unwrap();
+/// let holds: Vec<_> = j.criteria().iter().map(|c| (c.text().to_string(), c.holds())).collect();
+/// assert_eq!(holds[0], ("P(1) > 0".to_string(), Some(true)));
+/// assert_eq!(holds[2], ("|a_0| < |a_2|".to_string(), Some(true)));
+/// assert_eq!(j.verdict(), &Verdict::Stable);
+/// ```
+#[derive(Debug, Clone)]
+pub struct JuryTable<C: StabCoeff> {
+    poly: Poly<C>,
+    negated: bool,
+    scaled: bool,
+    levels: Vec<Vec<C::Work>>,
+    criteria: Vec<Criterion<C::Work>>,
+    verdict: Verdict,
+}
+
+/// Builds Jury's array and decides stability.
+///
+/// # Errors
+/// [`StabilityError::ZeroPolynomial`], [`StabilityError::NotFinite`];
+/// [`StabilityError::LeadingSignUnknown`] for a symbolic leading coefficient
+/// of unknown sign; [`StabilityError::Unresolved`] if a singular array resists
+/// the limit method.
+///
+/// # References
+/// Textbook section 4.5, Jury's stability criterion, Example 4.5.5.
+pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
+    let n = check_input(p)?;
+    let mut asc: Vec<C::Work> = p.coeffs().iter().map(StabCoeff::to_work).collect();
+    let negated = match asc[n].decide() {
+        Decision::Negative => {
+            asc = asc.into_iter().map(|a| -a).collect();
+            true
+        }
+        Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
+        _ => false,
+    };
+    let scaled = C::KIND != Kind::Symbolic && n > TEXTBOOK_MAX_DEGREE;
+    let shown = n.saturating_sub(2) + 1; // levels 0 ..= n-2 (the q row), at least one
+    let levels = jury_levels(asc.clone(), shown, scaled);
+    let criteria = jury_criteria(&asc, &levels, n);
+    let verdict = match C::KIND {
+        Kind::Exact => exact_verdict(&to_exact(p)?, count_exact)?,
+        Kind::Float => float_verdict(asc)?,
+        Kind::Symbolic => Verdict::Conditional,
+    };
+    Ok(JuryTable { poly: p.clone(), negated, scaled, levels, criteria, verdict })
+}
+
+/// The letter of level `j`: `a, b, c, …`.
+fn letter(j: usize) -> String {
+    if j < 26 {
+        char::from(b'a' + j as u8).to_string()
+    } else {
+        format!("l{j}")
+    }
+}
+
+/// Levels `0 .. count` of the array (level 0 is `a_0 … a_n`).
+fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Vec<Vec<W>> {
+    let mut levels = vec![asc];
+    while levels.len() < count {
+        let l = levels.last().cloned().unwrap_or_default();
+        let m = l.len() - 1;
+        if m == 0 {
+            break;
+        }
+        // x_k = |x_0 x_{m-k}; x_m x_k| = x_0 x_k - x_m x_{m-k}, k = 0 … m-1
+        let mut next: Vec<W> = (0..m)
+            .map(|k| l[0].clone() * l[k].clone() - l[m].clone() * l[m - k].clone())
+            .collect();
+        if scaled {
+            W::normalise_row(&mut next);
+        }
+        levels.push(next);
+    }
+    levels
+}
+
+fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Criterion<W>> {
+    let mut out = Vec::new();
+    let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);
+    // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
+    let pm1 = asc
+        .iter()
+        .enumerate()
+        .fold(W::zero(), |s, (k, a)| if (n - k) % 2 == 0 { s + a.clone() } else { s - a.clone() });
+    out.push(Criterion::new(
+        "P(1) > 0".into(),
+        "P(1) > 0".into(),
+        format!("P(1) = {} > 0", show(&p1)),
+        p1,
+    ));
+    let (t, rel) = if n % 2 == 0 { ("P(-1) > 0", ">") } else { ("P(-1) < 0", "<") };
+    let shown_pm1 = if n % 2 == 0 { pm1.clone() } else { -pm1.clone() };
+    out.push(Criterion::new(
+        t.into(),
+        t.into(),
+        format!("P(-1) = {} {rel} 0", show(&shown_pm1)),
+        pm1,
+    ));
+    for (j, l) in levels.iter().enumerate().take(n.saturating_sub(1)) {
+        let m = l.len() - 1;
+        let x = letter(j);
+        let (text, latex, detail, expr) = if j == 0 {
+            (
+                format!("|a_0| < |a_{n}|"),
+                format!("|a_0| < |a_{{{n}}}|"),
+                format!("|{}| < |{}|", l[0].text(), l[m].text()),
+                abs_gt(&l[m], &l[0]),
+            )
+        } else {
+            (
+                format!("|{x}_0| > |{x}_{m}|"),
+                format!("|{x}_0| > |{x}_{{{m}}}|"),
+                format!("|{}| > |{}|", l[0].text(), l[m].text()),
+                abs_gt(&l[0], &l[m]),
+            )
+        };
+        out.push(Criterion::new(text, latex, detail, expr));
+    }
+    out
+}
+
+/// Signs of Raible's `a_0^{(n)}, …, a_0^{(0)}` read from Jury's first entries,
+/// or the level whose first entry is zero or undecidable.
+fn jury_signs<W: WorkCoeff>(asc: Vec<W>) -> Result<Vec<Decision>, (usize, Decision)> {
+    let n = asc.len() - 1;
+    let lead = asc[n].decide();
+    let mut row = asc;
+    W::normalise_row(&mut row);
+    let neg = |d: Decision| match d {
+        Decision::Positive => Decision::Negative,
+        Decision::Negative => Decision::Positive,
+        d => d,
+    };
+    let mul = |a: Decision, b: Decision| if a == b { Decision::Positive } else { Decision::Negative };
+    let mut signs = vec![lead];
+    let mut s = neg(lead); // sign of s_1 = -a_n
+    for j in 1..=n {
+        let m = row.len() - 1;
+        let mut next: Vec<W> = (0..m)
+            .map(|k| row[0].clone() * row[k].clone() - row[m].clone() * row[m - k].clone())
+            .collect();
+        W::normalise_row(&mut next);
+        let d = next[0].decide();
+        if !matches!(d, Decision::Positive | Decision::Negative) {
+            return Err((j, d));
+        }
+        signs.push(mul(d, s));
+        s = mul(s, d);
+        row = next;
+    }
+    Ok(signs)
+}
+
+fn outside_from_signs(signs: &[Decision]) -> usize {
+    signs.iter().skip(1).filter(|s| **s != signs[0]).count()
+}
+
+/// The exact root count by Jury's array.
+pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
+    match jury_signs(p.coeffs().to_vec()) {
+        Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
+        Err(_) => limit_count(p, "jury", count_eps),
+    }
+}
+
+fn count_eps(asc: Vec<Eps>) -> Result<Option<usize>, StabilityError> {
+    match jury_signs(asc) {
+        Ok(s) => Ok(Some(outside_from_signs(&s))),
+        Err((_, Decision::WithinRounding)) => Ok(None),
+        Err((j, _)) => Err(StabilityError::Unresolved {
+            test: "jury",
+            what: format!("the first entry of level {j} vanishes identically under z -> (1 ± ε)z"),
+        }),
+    }
+}
+
+fn float_verdict<W: WorkCoeff>(asc: Vec<W>) -> Result<Verdict, StabilityError> {
+    match jury_signs(asc.clone()) {
+        Ok(s) => {
+            Ok(Verdict::from_count(Count { outside: outside_from_signs(&s), on_boundary: 0 }, false))
+        }
+        Err((j, Decision::WithinRounding)) => Ok(Verdict::TooCloseToCall {
+            test: "jury",
+            criterion: if j == 1 {
+                "|a_0| < |a_n|".to_string()
+            } else {
+                format!("|{x}_0| > |{x}_last|", x = letter(j - 1))
+            },
+        }),
+        Err(_) => {
+            // An exactly zero first entry: the floats are exact binary
+            // rationals, so decide them exactly.
+            let c: Option<Vec<Q>> = asc.iter().map(|w| w.value().and_then(Q::from_float)).collect();
+            let p = Poly::from_ascending(c.ok_or(StabilityError::NotFinite { power: 0 })?);
+            exact_verdict(&p, count_exact)
+        }
+    }
+}
+
+impl<C: StabCoeff> JuryTable<C> {
+    /// The polynomial as given.
+    #[must_use]
+    pub fn poly(&self) -> &Poly<C> {
+        &self.poly
+    }
+
+    /// Whether `P` was negated first (`a_n < 0`).
+    #[must_use]
+    pub fn negated(&self) -> bool {
+        self.negated
+    }
+
+    /// Whether rows were scaled by positive factors (large degrees).
+    #[must_use]
+    pub fn scaled(&self) -> bool {
+        self.scaled
+    }
+
+    /// The levels `a`, `b`, `c`, … of the array, each from index 0 up
+    /// (the reversed rows are not repeated).
+    #[must_use]
+    pub fn levels(&self) -> Vec<Vec<C>> {
+        self.levels.iter().map(|r| r.iter().map(C::from_work).collect()).collect()
+    }
+
+    /// `P(1) > 0`, `(-1)^n P(-1) > 0`, then `|a_0| < |a_n|`, `|b_0| > |b_{n-1}|`, ….
+    #[must_use]
+    pub fn criteria(&self) -> &[Criterion<C::Work>] {
+        &self.criteria
+    }
+
+    /// The verdict.
+    #[must_use]
+    pub fn verdict(&self) -> &Verdict {
+        &self.verdict
+    }
+
+    /// The array in the textbook's layout: rows 1, 2, …, 2n - 3.
+    #[must_use]
+    pub fn table(&self) -> Table {
+        let mut rows = Vec::new();
+        let last = self.levels.len() - 1;
+        for (j, l) in self.levels.iter().enumerate() {
+            let x = letter(j);
+            rows.push(Row {
+                label: format!("row {}", 2 * j + 1),
+                label_latex: format!("\\text{{row }} {}", 2 * j + 1),
+                cells: l.iter().map(Cell::of).collect(),
+                note: format!("{x}_0 … {x}_{}", l.len() - 1),
+                note_latex: format!("{x}_0 \\dots {x}_{{{}}}", l.len() - 1),
+            });
+            if j < last {
+                rows.push(Row {
+                    label: format!("row {}", 2 * j + 2),
+                    label_latex: format!("\\text{{row }} {}", 2 * j + 2),
+                    cells: l.iter().rev().map(Cell::of).collect(),
+                    note: String::new(),
+                    note_latex: String::new(),
+                });
+            }
+        }
+        let mut notes = Vec::new();
+        if self.negated {
+            notes.push("a_n < 0: the array is that of -P(z)".to_string());
+        }
+        if self.scaled {
+            notes.push("rows scaled by positive factors (the constraints are unchanged)".into());
+        }
+        Table { rows, notes }
+    }
+
+    /// `{"table": …, "conditions": [{text, detail, holds}], "verdict": …}`.
+    #[must_use]
+    pub fn to_json(&self) -> serde_json::Value {
+        crate::json::test_json(
+            &self.table(),
+            &self.criteria,
+            &self.verdict,
+            serde_json::json!({ "negated": self.negated }),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Poly<Q> {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn determinants_follow_the_textbook() {
+        // b_k = a_0 a_k - a_n a_{n-k} for z^3 + 0.7z^2 + 0.5z - 0.3 (a_0 = -0.3, a_3 = 1):
+        // b_0 = 0.09 - 1 = -0.91, b_1 = -0.15 - 0.7 = -0.85, b_2 = -0.21 - 0.5 = -0.71.
+        let j = jury(&q("z^3 + 0.7z^2 + 0.5z - 0.3")).unwrap();
+        let b: Vec<String> = j.levels()[1].iter().map(WorkCoeff::text).collect();
+        assert_eq!(b, ["-0.91", "-0.85", "-0.71"]);
+        assert_eq!(j.verdict(), &Verdict::Stable);
+    }
+
+    #[test]
+    fn counts_match_known_roots() {
+        assert_eq!(count_exact(&q("(z-2)(z-3)(z+0.5)")).unwrap(), Count { outside: 2, on_boundary: 0 });
+        assert_eq!(count_exact(&q("(z-1)(z+0.5)")).unwrap(), Count { outside: 0, on_boundary: 1 });
+        assert_eq!(count_exact(&q("z^2 + z - 1")).unwrap(), Count { outside: 1, on_boundary: 0 });
+    }
+}

@@ -1,0 +1,336 @@
+//! Raible's array (textbook section 4.5, Remark 4.5.1, Example 4.5.7).
+//!
+//! For `P(z) = a_0 z^n + a_1 z^{n-1} + … + a_n` (Raible numbers the
+//! coefficients from the leading one) with `a_0 > 0`, the array is built row
+//! pair by row pair: a row `a^{(k)}`, the same row reversed with the
+//! multiplier `α_k = a_k^{(k)} / a_0^{(k)}`, and the next row
+//! `a_i^{(k-1)} = a_i^{(k)} - α_k a_{k-i}^{(k)}` (the textbook's sentence says
+//! "α times row 2 minus row 1", but its printed array, and Raible's rule, are
+//! `row 1 - α row 2`). The last row holds the single number `a_0^{(0)}`.
+//!
+//! **Criterion.** All roots are inside the unit circle iff `a_0^{(i)} > 0` for
+//! `i = 0, …, n-1`. A negative `a_0` is handled by negating `P` (Remark 4.5.1).
+//!
+//! **Counting theorem.** The array is the Schur–Cohn recursion
+//! `z A_{k-1}(z) = A_k(z) - α_k A_k^*(z)`: when no `a_0^{(i)}` vanishes, the
+//! number of negative `a_0^{(i)}`, `i = 0, …, n-1`, equals the number of roots
+//! outside the unit circle, and none lies on it (Rouché's theorem at each
+//! step; Åström and Wittenmark, *Computer-Controlled Systems*, section 3.2).
+//!
+//! **Singular arrays.** When some `a_0^{(i)}` is zero the count is taken by
+//! Jury's limit method: `z → (1 ± ε) z`, signs read as `ε → 0+`.
+//!
+//! **Size.** Verdicts on exact input use the division-free form
+//! `sgn(a_0^{(k)}) (a_0^{(k)} a_i^{(k)} - a_k^{(k)} a_{k-i}^{(k)})`, which is the
+//! textbook row times `|a_0^{(k)}|`, made primitive: same signs, entries the
+//! size of the underlying determinants.
+
+use zplane_poly::{Poly, Q};
+
+use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
+use crate::eps::Eps;
+use crate::error::StabilityError;
+use crate::table::{Cell, Row, Table};
+use crate::verdict::{
+    check_input, exact_verdict, limit_count, show, to_exact, Count, Criterion, Verdict,
+};
+
+/// Degrees up to which tables show the textbook's own (unscaled) entries.
+pub const TEXTBOOK_MAX_DEGREE: usize = 12;
+
+/// Raible's array of a polynomial, its criteria and verdict.
+///
+/// # Examples
+/// Example 4.5.7 of the textbook (golden record `002.4.5.7`):
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{raible, Verdict};
+/// let p: Poly<Q> = "-z^3 - 0.7z^2 - 0.5z + 0.3".parse().unwrap();
+/// let r = raible(&p).unwrap();
+/// assert!(r.negated());
+/// let alphas: Vec<String> = r.alphas().iter().map(|a| a.to_string()).collect();
+/// assert_eq!(alphas, ["-3/10", "71/91", "85/162"]);
+/// assert_eq!(r.verdict(), &Verdict::Stable);
+/// ```
+#[derive(Debug, Clone)]
+pub struct RaibleTable<C: StabCoeff> {
+    poly: Poly<C>,
+    negated: bool,
+    scaled: bool,
+    rows: Vec<Vec<C::Work>>,
+    alphas: Vec<C::Work>,
+    criteria: Vec<Criterion<C::Work>>,
+    verdict: Verdict,
+}
+
+/// Builds Raible's array and decides stability.
+///
+/// # Errors
+/// [`StabilityError::ZeroPolynomial`], [`StabilityError::NotFinite`];
+/// [`StabilityError::LeadingSignUnknown`] for a symbolic leading coefficient
+/// of unknown sign; [`StabilityError::Unresolved`] if a singular array resists
+/// the limit method.
+///
+/// # References
+/// Textbook section 4.5, Raible's criterion, Remark 4.5.1, Example 4.5.7.
+pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityError> {
+    let n = check_input(p)?;
+    let mut desc: Vec<C::Work> = p.to_descending().iter().map(StabCoeff::to_work).collect();
+    let negated = match desc[0].decide() {
+        Decision::Negative => {
+            desc = desc.into_iter().map(|a| -a).collect();
+            true
+        }
+        Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
+        _ => false,
+    };
+    let scaled = C::KIND == Kind::Exact && n > TEXTBOOK_MAX_DEGREE;
+    let (rows, alphas) = raible_rows(desc, scaled);
+    let mut criteria = Vec::new();
+    for (j, row) in rows.iter().enumerate().skip(1) {
+        let i = n - j;
+        criteria.push(Criterion::new(
+            format!("a_0^({i}) > 0"),
+            format!("a_0^{{({i})}} > 0"),
+            format!("{} > 0", show(&row[0])),
+            row[0].clone(),
+        ));
+    }
+    let verdict = match C::KIND {
+        Kind::Exact => exact_verdict(&to_exact(p)?, count_exact)?,
+        Kind::Float => float_verdict(p)?,
+        Kind::Symbolic => Verdict::Conditional,
+    };
+    Ok(RaibleTable { poly: p.clone(), negated, scaled, rows, alphas, criteria, verdict })
+}
+
+/// The textbook rows `a^{(n)}, a^{(n-1)}, …` and multipliers `α_n, α_{n-1}, …`;
+/// stops early at an exactly zero leading element.
+fn raible_rows<W: WorkCoeff>(desc: Vec<W>, scaled: bool) -> (Vec<Vec<W>>, Vec<W>) {
+    let mut rows = vec![desc];
+    let mut alphas = Vec::new();
+    loop {
+        let row = rows.last().cloned().unwrap_or_default();
+        let k = row.len() - 1;
+        if k == 0 || row[0].is_zero() {
+            break;
+        }
+        let alpha = row[k].clone() / row[0].clone();
+        let mut next: Vec<W> =
+            (0..k).map(|i| row[i].clone() - alpha.clone() * row[k - i].clone()).collect();
+        if scaled {
+            W::normalise_row(&mut next);
+        }
+        alphas.push(alpha);
+        rows.push(next);
+    }
+    (rows, alphas)
+}
+
+/// Signs of `a_0^{(n)}, …, a_0^{(0)}` by the division-free scaled recursion,
+/// or the level at which a leading element is zero or undecidable.
+fn raible_signs<W: WorkCoeff>(desc: Vec<W>) -> Result<Vec<Decision>, (usize, Decision)> {
+    let mut row = desc;
+    let mut signs = Vec::with_capacity(row.len());
+    W::normalise_row(&mut row);
+    loop {
+        let k = row.len() - 1;
+        let d = row[0].decide();
+        match d {
+            Decision::Positive | Decision::Negative => signs.push(d),
+            other => return Err((k, other)),
+        }
+        if k == 0 {
+            return Ok(signs);
+        }
+        let (r0, rk) = (row[0].clone(), row[k].clone());
+        let mut next: Vec<W> = (0..k)
+            .map(|i| {
+                let x = r0.clone() * row[i].clone() - rk.clone() * row[k - i].clone();
+                if d == Decision::Negative {
+                    -x
+                } else {
+                    x
+                }
+            })
+            .collect();
+        W::normalise_row(&mut next);
+        row = next;
+    }
+}
+
+/// Roots outside from the signs: those `a_0^{(i)}` whose sign differs from `a_0^{(n)}`'s.
+fn outside_from_signs(signs: &[Decision]) -> usize {
+    signs.iter().skip(1).filter(|s| **s != signs[0]).count()
+}
+
+/// The exact root count by Raible's array.
+///
+/// # Errors
+/// [`StabilityError::Unresolved`] if a singular array resists the limit method.
+pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
+    let desc = p.to_descending();
+    match raible_signs(desc) {
+        Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
+        Err(_) => limit_count(p, "raible", count_eps),
+    }
+}
+
+fn count_eps(asc: Vec<Eps>) -> Result<Option<usize>, StabilityError> {
+    let desc: Vec<Eps> = asc.into_iter().rev().collect();
+    match raible_signs(desc) {
+        Ok(s) => Ok(Some(outside_from_signs(&s))),
+        Err((_, Decision::WithinRounding)) => Ok(None),
+        Err((k, _)) => Err(StabilityError::Unresolved {
+            test: "raible",
+            what: format!("a_0^({k}) vanishes identically under z -> (1 ± ε)z"),
+        }),
+    }
+}
+
+fn float_verdict<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError> {
+    let mut desc: Vec<C::Work> = p.to_descending().iter().map(StabCoeff::to_work).collect();
+    if desc[0].decide() == Decision::Negative {
+        desc = desc.into_iter().map(|a| -a).collect();
+    }
+    match raible_signs(desc) {
+        Ok(s) => Ok(Verdict::from_count(
+            Count { outside: outside_from_signs(&s), on_boundary: 0 },
+            false,
+        )),
+        Err((k, Decision::WithinRounding)) => Ok(Verdict::TooCloseToCall {
+            test: "raible",
+            criterion: format!("a_0^({k}) > 0"),
+        }),
+        // An exactly zero leading element: the floats are exact binary
+        // rationals, so decide them exactly.
+        Err(_) => exact_verdict(&to_exact(p)?, count_exact),
+    }
+}
+
+impl<C: StabCoeff> RaibleTable<C> {
+    /// The polynomial as given.
+    #[must_use]
+    pub fn poly(&self) -> &Poly<C> {
+        &self.poly
+    }
+
+    /// Whether the polynomial was negated first (Remark 4.5.1: `a_0 < 0`).
+    #[must_use]
+    pub fn negated(&self) -> bool {
+        self.negated
+    }
+
+    /// Whether rows were scaled by positive factors (large exact degrees).
+    #[must_use]
+    pub fn scaled(&self) -> bool {
+        self.scaled
+    }
+
+    /// The rows `a^{(n)}, a^{(n-1)}, …, a^{(0)}` (without the reversed rows).
+    #[must_use]
+    pub fn rows(&self) -> Vec<Vec<C>> {
+        self.rows.iter().map(|r| r.iter().map(C::from_work).collect()).collect()
+    }
+
+    /// The first elements `a_0^{(n)}, …, a_0^{(0)}`.
+    #[must_use]
+    pub fn first_elements(&self) -> Vec<C> {
+        self.rows.iter().map(|r| C::from_work(&r[0])).collect()
+    }
+
+    /// The multipliers `α_n, α_{n-1}, …, α_1`.
+    #[must_use]
+    pub fn alphas(&self) -> Vec<C> {
+        self.alphas.iter().map(C::from_work).collect()
+    }
+
+    /// The criteria `a_0^{(i)} > 0`, `i = n-1, …, 0`.
+    #[must_use]
+    pub fn criteria(&self) -> &[Criterion<C::Work>] {
+        &self.criteria
+    }
+
+    /// The verdict.
+    #[must_use]
+    pub fn verdict(&self) -> &Verdict {
+        &self.verdict
+    }
+
+    /// The array in the textbook's layout: each row, then it reversed with its
+    /// multiplier, and the last single number.
+    #[must_use]
+    pub fn table(&self) -> Table {
+        let mut rows = Vec::new();
+        let n = self.rows.len();
+        for (j, r) in self.rows.iter().enumerate() {
+            let k = r.len() - 1;
+            rows.push(Row {
+                label: format!("row {}", 2 * j + 1),
+                label_latex: format!("\\text{{row }} {}", 2 * j + 1),
+                cells: r.iter().map(Cell::of).collect(),
+                note: String::new(),
+                note_latex: String::new(),
+            });
+            if let Some(alpha) = self.alphas.get(j) {
+                rows.push(Row {
+                    label: format!("row {}", 2 * j + 2),
+                    label_latex: format!("\\text{{row }} {}", 2 * j + 2),
+                    cells: r.iter().rev().map(Cell::of).collect(),
+                    note: format!("α_{k} = {}", alpha.text()),
+                    note_latex: format!("\\alpha_{{{k}}} = {}", alpha.latex()),
+                });
+            }
+        }
+        let mut notes = Vec::new();
+        if self.negated {
+            notes.push("a_0 < 0: the array is that of -P(z) (Remark 4.5.1)".to_string());
+        }
+        if self.scaled {
+            notes.push("rows scaled by positive factors (signs and multipliers unchanged)".into());
+        }
+        if n <= self.poly.degree().unwrap_or(0) {
+            notes.push(format!(
+                "a_0^({}) = 0: singular array; the count uses the limit z -> (1 ± ε)z",
+                self.poly.degree().unwrap_or(0) + 1 - n
+            ));
+        }
+        Table { rows, notes }
+    }
+
+    /// `{"table": …, "conditions": [{text, detail, holds}], "verdict": …}`.
+    #[must_use]
+    pub fn to_json(&self) -> serde_json::Value {
+        crate::json::test_json(
+            &self.table(),
+            &self.criteria,
+            &self.verdict,
+            serde_json::json!({ "negated": self.negated, "alphas": self.alphas.iter().map(WorkCoeff::text).collect::<Vec<_>>() }),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Poly<Q> {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn counting_theorem_on_known_roots() {
+        // (z - 2)(z - 3): both outside; (z - 2)(z - 1/4): one outside.
+        assert_eq!(count_exact(&q("(z-2)(z-3)")).unwrap(), Count { outside: 2, on_boundary: 0 });
+        assert_eq!(count_exact(&q("(z-2)(z-0.25)")).unwrap(), Count { outside: 1, on_boundary: 0 });
+    }
+
+    #[test]
+    fn singular_arrays_use_the_limit() {
+        // (z - 1)(z + 1): two on the circle; (z - 2)(z - 1/2): a reciprocal pair.
+        assert_eq!(count_exact(&q("z^2 - 1")).unwrap(), Count { outside: 0, on_boundary: 2 });
+        assert_eq!(count_exact(&q("(z-2)(z-0.5)")).unwrap(), Count { outside: 1, on_boundary: 0 });
+        // z^2 + z - 1: |a_n| = |a_0| without roots on the circle (roots 0.618, -1.618).
+        assert_eq!(count_exact(&q("z^2 + z - 1")).unwrap(), Count { outside: 1, on_boundary: 0 });
+    }
+}

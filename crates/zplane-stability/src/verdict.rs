@@ -1,0 +1,308 @@
+//! Verdicts, criteria, root counts, and the exact steps every test shares.
+//!
+//! A test first *counts*: `outside` roots (outside the unit circle, or in the
+//! open right half plane for polynomials in s) and `on_boundary` roots (on the
+//! circle / the imaginary axis), with multiplicity. The verdict follows the
+//! command-line contract: `stable` when every root is inside; `unstable` when
+//! some root is outside or a boundary root is repeated; `marginal` when none
+//! is outside and every boundary root is simple. Whether a boundary root is
+//! repeated is decided exactly: it is one iff `gcd(P, P')` has a root on the
+//! boundary, which the same test counts.
+
+use std::fmt;
+
+use zplane_poly::{Coeff, Poly, Q};
+
+use crate::coeff::{Decision, WorkCoeff};
+use crate::error::StabilityError;
+
+/// The outcome of a stability test.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{raible, Verdict};
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// assert_eq!(raible(&p).unwrap().verdict(), &Verdict::Unstable { outside: 1, on_boundary: 0 });
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Verdict {
+    /// Every root strictly inside the unit circle (left half plane).
+    Stable,
+    /// Some root outside, or a repeated root on the boundary.
+    Unstable {
+        /// Roots outside, with multiplicity.
+        outside: usize,
+        /// Roots on the boundary, with multiplicity.
+        on_boundary: usize,
+    },
+    /// No root outside; simple roots on the boundary.
+    Marginal {
+        /// Roots on the boundary.
+        on_boundary: usize,
+    },
+    /// Floating point cannot settle a criterion: it is within rounding of its boundary.
+    TooCloseToCall {
+        /// The test.
+        test: &'static str,
+        /// The criterion or table entry that could not be decided.
+        criterion: String,
+    },
+    /// The verdict depends on parameters: see the test's conditions and region.
+    Conditional,
+}
+
+impl Verdict {
+    /// The name used in JSON output: `stable`, `unstable`, `marginal`,
+    /// `too_close_to_call`, `conditional`.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Verdict::Stable => "stable",
+            Verdict::Unstable { .. } => "unstable",
+            Verdict::Marginal { .. } => "marginal",
+            Verdict::TooCloseToCall { .. } => "too_close_to_call",
+            Verdict::Conditional => "conditional",
+        }
+    }
+
+    /// Roots outside, where known.
+    #[must_use]
+    pub fn outside(&self) -> Option<usize> {
+        match self {
+            Verdict::Stable | Verdict::Marginal { .. } => Some(0),
+            Verdict::Unstable { outside, .. } => Some(*outside),
+            _ => None,
+        }
+    }
+
+    /// Roots on the boundary, where known.
+    #[must_use]
+    pub fn on_boundary(&self) -> Option<usize> {
+        match self {
+            Verdict::Stable => Some(0),
+            Verdict::Unstable { on_boundary, .. } | Verdict::Marginal { on_boundary } => {
+                Some(*on_boundary)
+            }
+            _ => None,
+        }
+    }
+
+    /// The verdict for exact counts, given whether a boundary root is repeated.
+    #[must_use]
+    pub fn from_count(c: Count, repeated_boundary_root: bool) -> Self {
+        if c.outside > 0 || (c.on_boundary > 0 && repeated_boundary_root) {
+            Verdict::Unstable { outside: c.outside, on_boundary: c.on_boundary }
+        } else if c.on_boundary > 0 {
+            Verdict::Marginal { on_boundary: c.on_boundary }
+        } else {
+            Verdict::Stable
+        }
+    }
+}
+
+impl fmt::Display for Verdict {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let roots = |n: usize| if n == 1 { "1 root".to_string() } else { format!("{n} roots") };
+        match self {
+            Verdict::Stable => f.write_str("stable"),
+            Verdict::Unstable { outside, on_boundary: 0 } => {
+                write!(f, "unstable: {} outside", roots(*outside))
+            }
+            Verdict::Unstable { outside, on_boundary } => write!(
+                f,
+                "unstable: {} outside, {} on the boundary (a repeated one among them)",
+                roots(*outside),
+                roots(*on_boundary)
+            ),
+            Verdict::Marginal { on_boundary } => {
+                write!(f, "marginal: {} on the boundary, none outside", roots(*on_boundary))
+            }
+            Verdict::TooCloseToCall { test, criterion } => {
+                write!(f, "too close to call in floating point ({test}: {criterion})")
+            }
+            Verdict::Conditional => f.write_str("conditional on the parameters"),
+        }
+    }
+}
+
+/// Root counts with multiplicity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Count {
+    /// Outside the unit circle (open right half plane).
+    pub outside: usize,
+    /// On the unit circle (imaginary axis).
+    pub on_boundary: usize,
+}
+
+/// One criterion of a test, with whether it holds.
+///
+/// The criterion is `expr > 0` for the working value `expr`; `text` is the
+/// textbook's form (`|a_0| < |a_n|`) and `detail` the same with numbers
+/// (`0.4 < 1`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Criterion<W> {
+    pub(crate) text: String,
+    pub(crate) latex: String,
+    pub(crate) detail: String,
+    pub(crate) expr: W,
+    pub(crate) decision: Decision,
+}
+
+impl<W: WorkCoeff> Criterion<W> {
+    pub(crate) fn new(text: String, latex: String, detail: String, expr: W) -> Self {
+        let decision = expr.decide();
+        Criterion { text, latex, detail, expr, decision }
+    }
+
+    /// The criterion as the textbook writes it (`P(1) > 0`, `|b_0| > |b_2|`).
+    #[must_use]
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// The criterion in LaTeX.
+    #[must_use]
+    pub fn latex(&self) -> &str {
+        &self.latex
+    }
+
+    /// The criterion with the table's values filled in.
+    #[must_use]
+    pub fn detail(&self) -> &str {
+        &self.detail
+    }
+
+    /// The quantity that must be positive for the criterion to hold.
+    #[must_use]
+    pub fn expr(&self) -> &W {
+        &self.expr
+    }
+
+    /// `Some(true)` or `Some(false)` when decided; `None` when it depends on a
+    /// parameter or is within floating-point rounding of its boundary.
+    #[must_use]
+    pub fn holds(&self) -> Option<bool> {
+        match self.decision {
+            Decision::Positive => Some(true),
+            Decision::Zero | Decision::Negative => Some(false),
+            _ => None,
+        }
+    }
+
+    /// How the criterion's quantity was decided.
+    #[must_use]
+    pub fn decision(&self) -> Decision {
+        self.decision
+    }
+
+    /// `{"text", "detail", "holds"}` for JSON output (`holds` null when undecided).
+    #[must_use]
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({ "text": self.text, "detail": self.detail, "holds": self.holds() })
+    }
+}
+
+/// Which test a count is computed by (for the repeated-root step).
+pub(crate) type CountFn = fn(&Poly<Q>) -> Result<Count, StabilityError>;
+
+/// The exact verdict: count, then decide whether a boundary root is repeated
+/// by counting the boundary roots of `gcd(P, P')` with the same test.
+pub(crate) fn exact_verdict(p: &Poly<Q>, count: CountFn) -> Result<Verdict, StabilityError> {
+    let c = count(p)?;
+    let repeated = if c.outside == 0 && c.on_boundary > 0 {
+        let d = p.gcd(&p.derivative());
+        d.degree().unwrap_or(0) > 0 && count(&d)?.on_boundary > 0
+    } else {
+        false
+    };
+    Ok(Verdict::from_count(c, repeated))
+}
+
+/// Checks the input: non-zero and finite.
+pub(crate) fn check_input<C: crate::StabCoeff>(p: &Poly<C>) -> Result<usize, StabilityError> {
+    let Some(n) = p.degree() else {
+        return Err(StabilityError::ZeroPolynomial);
+    };
+    if C::KIND == crate::Kind::Float {
+        for (k, a) in p.coeffs().iter().enumerate() {
+            if a.to_exact().is_none() {
+                return Err(StabilityError::NotFinite { power: k });
+            }
+        }
+    }
+    Ok(n)
+}
+
+/// The exact coefficients of a numeric polynomial.
+pub(crate) fn to_exact<C: crate::StabCoeff>(p: &Poly<C>) -> Result<Poly<Q>, StabilityError> {
+    let c: Option<Vec<Q>> = p.coeffs().iter().map(crate::StabCoeff::to_exact).collect();
+    match c {
+        Some(c) => Ok(Poly::from_ascending(c).with_var(p.var())),
+        None => Err(StabilityError::NeedsNumeric { what: "an exact verdict" }),
+    }
+}
+
+/// The coefficients of `P((1 + σε) z)` (ascending), as series with `prec` terms:
+/// `a_k (1 + σε)^k`.
+pub(crate) fn eps_scaled(p: &Poly<Q>, sigma: i64, prec: usize) -> Vec<crate::eps::Eps> {
+    let mut pow = vec![Q::from_i64(1)]; // (1 + σε)^k as a polynomial in ε
+    let mut out = Vec::new();
+    for a in p.coeffs() {
+        let c: Vec<Q> = pow.iter().map(|x| x * a).collect();
+        out.push(crate::eps::Eps::from_poly(&c, prec));
+        let mut next = vec![Q::from_i64(0); pow.len() + 1];
+        for (i, x) in pow.iter().enumerate() {
+            next[i] += x;
+            next[i + 1] += x * Q::from_i64(sigma);
+        }
+        pow = next;
+    }
+    out
+}
+
+/// Jury's limit method for a singular Schur–Cohn table: roots strictly outside
+/// stay outside under `z → (1 + ε) z` and the boundary roots move inside; under
+/// `z → (1 - ε) z` they move outside. `count_eps` counts the roots outside for
+/// a regular table over series (`Ok(None)` when its precision ran out).
+pub(crate) fn limit_count(
+    p: &Poly<Q>,
+    test: &'static str,
+    count_eps: fn(Vec<crate::eps::Eps>) -> Result<Option<usize>, StabilityError>,
+) -> Result<Count, StabilityError> {
+    let n = p.degree().unwrap_or(0);
+    let mut out = [0usize; 2];
+    for (slot, sigma) in [(0usize, 1i64), (1, -1)] {
+        let mut prec = 8 + 2 * n;
+        loop {
+            if let Some(c) = count_eps(eps_scaled(p, sigma, prec))? {
+                out[slot] = c;
+                break;
+            }
+            prec *= 2;
+            if prec > 64 * (n + 8) {
+                return Err(StabilityError::Unresolved {
+                    test,
+                    what: format!("the z -> (1 ± ε)z limit needed more than {} series terms", prec / 2),
+                });
+            }
+        }
+    }
+    Ok(Count { outside: out[0], on_boundary: out[1].saturating_sub(out[0]) })
+}
+
+/// The rendering of a value for criteria details.
+pub(crate) fn show<W: WorkCoeff>(w: &W) -> String {
+    let t = w.text();
+    if w.is_negative_display() || !t.contains(' ') {
+        t
+    } else {
+        format!("({t})")
+    }
+}
+
+/// `x^2 - y^2` (`|x| > |y|` as a ring expression).
+pub(crate) fn abs_gt<W: Coeff>(x: &W, y: &W) -> W {
+    x.clone() * x.clone() - y.clone() * y.clone()
+}

@@ -1,0 +1,522 @@
+//! Exact real algebraic numbers, and real-root isolation by Sturm sequences.
+//!
+//! An [`AlgNum`] is a rational, or the unique root of a square-free integer
+//! polynomial with no rational roots inside an open isolating interval with
+//! rational endpoints that are not roots. Isolation counts sign variations of
+//! the Sturm sequence (Basu, Pollack and Roy, *Algorithms in Real Algebraic
+//! Geometry*, §2.2) and bisects from Cauchy's root bound. A root `r` of an
+//! integer polynomial with leading coefficient `l` is rational only if `l·r`
+//! is an integer, so refining an interval below width `1/|l|` leaves at most
+//! one candidate `k/l` to test exactly: rational roots are always recognised.
+
+use std::cmp::Ordering;
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+use zplane_poly::coeff::q_to_f64;
+use zplane_poly::{Poly, Var, Q};
+
+/// An exact real algebraic number.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_sym::region::AlgNum;
+/// let p: Poly<Q> = "z^2 - 2".parse().unwrap();
+/// let roots = AlgNum::real_roots(&p);
+/// assert_eq!(roots.len(), 2);
+/// assert_eq!(roots[1].to_string(), "sqrt(2)");
+/// assert!((roots[1].to_f64() - 2f64.sqrt()).abs() < 1e-15);
+/// ```
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub enum AlgNum {
+    /// A rational number.
+    Rational(Q),
+    /// The root of `poly` in the open interval `(lo, hi)`.
+    Root {
+        /// Square-free, primitive integer polynomial with no rational root,
+        /// positive leading coefficient (its variable name is irrelevant).
+        poly: Poly<Q>,
+        /// Lower end of the isolating interval (not a root).
+        lo: Q,
+        /// Upper end of the isolating interval (not a root).
+        hi: Q,
+    },
+}
+
+fn q_sign(x: &Q) -> i32 {
+    if x.is_positive() {
+        1
+    } else if x.is_negative() {
+        -1
+    } else {
+        0
+    }
+}
+
+fn sign_at(p: &Poly<Q>, x: &Q) -> i32 {
+    q_sign(&p.eval(x))
+}
+
+fn half() -> Q {
+    Q::new(BigInt::one(), BigInt::from(2))
+}
+
+/// The primitive integer associate with a positive leading coefficient.
+pub(crate) fn primitive_q(p: &Poly<Q>) -> Poly<Q> {
+    if p.is_zero() {
+        return p.clone();
+    }
+    let mut l = BigInt::one();
+    for c in p.coeffs() {
+        l = l.lcm(c.denom());
+    }
+    let mut g = BigInt::zero();
+    for c in p.coeffs() {
+        g = g.gcd(&(c.numer() * (&l / c.denom())));
+    }
+    let mut s = Q::new(l, g);
+    if p.leading_coeff().is_negative() {
+        s = -s;
+    }
+    p.map(|c| c * &s)
+}
+
+/// The Sturm sequence `p, p', -rem(p, p'), …` of a square-free `p`.
+fn sturm(p: &Poly<Q>) -> Vec<Poly<Q>> {
+    let mut seq = vec![p.clone(), p.derivative()];
+    loop {
+        let n = seq.len();
+        if seq[n - 1].degree().unwrap_or(0) == 0 {
+            break;
+        }
+        let r = match seq[n - 2].div_rem(&seq[n - 1]) {
+            Ok((_, r)) => r,
+            Err(_) => break,
+        };
+        if r.is_zero() {
+            break;
+        }
+        // Positive rescaling does not change signs and keeps sizes small.
+        seq.push(-primitive_q(&r));
+    }
+    seq
+}
+
+fn variations(seq: &[Poly<Q>], x: &Q) -> usize {
+    let mut last = 0;
+    let mut v = 0;
+    for p in seq {
+        let s = sign_at(p, x);
+        if s != 0 {
+            if last != 0 && s != last {
+                v += 1;
+            }
+            last = s;
+        }
+    }
+    v
+}
+
+/// Cauchy's bound `1 + max |a_i / a_n|`, plus one so that `±B` is no root.
+fn root_bound(p: &Poly<Q>) -> Q {
+    let lc = p.leading_coeff().abs();
+    let m = p.coeffs().iter().map(|c| c.abs() / &lc).max().unwrap_or_else(Q::zero);
+    m + Q::from_integer(BigInt::from(2))
+}
+
+/// A split point of `(a, b)` that is not a root of `p`.
+fn split(p: &Poly<Q>, a: &Q, b: &Q) -> Q {
+    let mut k = 2i64;
+    loop {
+        // (a + b)/2, then a + (b - a)/3, a + (b - a)/4, … — finitely many are roots.
+        let m = a + (b - a) / Q::from_integer(BigInt::from(k));
+        if sign_at(p, &m) != 0 {
+            return m;
+        }
+        k += 1;
+    }
+}
+
+/// Isolating intervals `(lo, hi)` of the distinct real roots of a square-free
+/// `p`, ascending, disjoint, with endpoints that are not roots.
+pub(crate) fn isolate(p: &Poly<Q>) -> Vec<(Q, Q)> {
+    if p.degree().unwrap_or(0) == 0 {
+        return Vec::new();
+    }
+    let seq = sturm(p);
+    let b = root_bound(p);
+    let mut out = Vec::new();
+    let mut stack = vec![(-b.clone(), b)];
+    while let Some((lo, hi)) = stack.pop() {
+        let n = variations(&seq, &lo) - variations(&seq, &hi);
+        match n {
+            0 => {}
+            1 => out.push((lo, hi)),
+            _ => {
+                let m = split(p, &lo, &hi);
+                stack.push((lo, m.clone()));
+                stack.push((m, hi));
+            }
+        }
+    }
+    out.sort_by(|x, y| x.0.cmp(&y.0));
+    out
+}
+
+/// Bisects an isolating interval once (`p` changes sign on it). Returns the
+/// rational root if the midpoint hits it.
+fn bisect(p: &Poly<Q>, lo: &mut Q, hi: &mut Q) -> Option<Q> {
+    let m = (&*lo + &*hi) * half();
+    let sm = sign_at(p, &m);
+    if sm == 0 {
+        return Some(m);
+    }
+    if sm == sign_at(p, lo) {
+        *lo = m;
+    } else {
+        *hi = m;
+    }
+    None
+}
+
+impl AlgNum {
+    /// The distinct real roots of `p`, ascending; rational roots are
+    /// [`AlgNum::Rational`], the others carry the square-free part of `p`
+    /// with its rational roots divided out.
+    #[must_use]
+    pub fn real_roots(p: &Poly<Q>) -> Vec<AlgNum> {
+        if p.degree().unwrap_or(0) == 0 {
+            return Vec::new();
+        }
+        let sf = primitive_q(&p.square_free_part());
+        let intervals = isolate(&sf);
+        let lc = sf.leading_coeff().abs();
+        let mut rationals = Vec::new();
+        let mut irrational = Vec::new();
+        for (mut lo, mut hi) in intervals {
+            // Refine below width 1/|lc|; then only k/lc can be a rational root.
+            let mut hit = None;
+            while (&hi - &lo) * &lc >= Q::one() {
+                if let Some(r) = bisect(&sf, &mut lo, &mut hi) {
+                    hit = Some(r);
+                    break;
+                }
+            }
+            if hit.is_none() {
+                let k = (&hi * &lc).floor();
+                let cand = k / &lc;
+                if cand > lo && sign_at(&sf, &cand) == 0 {
+                    hit = Some(cand);
+                }
+            }
+            match hit {
+                Some(r) => rationals.push(r),
+                None => irrational.push((lo, hi)),
+            }
+        }
+        let mut rest = sf.clone();
+        for r in &rationals {
+            rest = rest.div_exact(&Poly::linear_root(r.clone())).unwrap_or(rest);
+        }
+        let rest = primitive_q(&rest);
+        let mut out: Vec<AlgNum> = rationals.into_iter().map(AlgNum::Rational).collect();
+        out.extend(irrational.into_iter().map(|(lo, hi)| AlgNum::Root { poly: rest.clone(), lo, hi }));
+        out.sort_by(AlgNum::cmp_exact);
+        out
+    }
+
+    /// The rational value, if rational.
+    #[must_use]
+    pub fn as_rational(&self) -> Option<&Q> {
+        match self {
+            AlgNum::Rational(q) => Some(q),
+            AlgNum::Root { .. } => None,
+        }
+    }
+
+    /// Replaces the defining polynomial by a factor `f` of it that still
+    /// vanishes at this root (keeps the interval).
+    pub(crate) fn with_factor(&self, f: &Poly<Q>) -> AlgNum {
+        match self {
+            AlgNum::Root { lo, hi, .. } => AlgNum::Root { poly: primitive_q(f), lo: lo.clone(), hi: hi.clone() },
+            r => r.clone(),
+        }
+    }
+
+    /// Whether the square-free polynomial `f` vanishes here.
+    pub(crate) fn is_root_of(&self, f: &Poly<Q>) -> bool {
+        match self {
+            AlgNum::Rational(q) => f.eval(q).is_zero(),
+            // The interval holds one root of the defining polynomial and no
+            // other root of any factor of the product it came from.
+            AlgNum::Root { lo, hi, .. } => sign_at(f, lo) * sign_at(f, hi) < 0,
+        }
+    }
+
+    /// A decimal approximation (within one unit in the last place).
+    #[must_use]
+    pub fn to_f64(&self) -> f64 {
+        match self {
+            AlgNum::Rational(q) => q_to_f64(q),
+            AlgNum::Root { poly, lo, hi } => {
+                let (mut lo, mut hi) = (lo.clone(), hi.clone());
+                for _ in 0..200 {
+                    let (a, b) = (q_to_f64(&lo), q_to_f64(&hi));
+                    let tol = f64::EPSILON * a.abs().max(b.abs());
+                    if b - a <= tol {
+                        break;
+                    }
+                    if let Some(r) = bisect(poly, &mut lo, &mut hi) {
+                        return q_to_f64(&r);
+                    }
+                }
+                q_to_f64(&((&lo + &hi) * half()))
+            }
+        }
+    }
+
+    /// Exact comparison.
+    #[must_use]
+    pub fn cmp_exact(&self, other: &AlgNum) -> Ordering {
+        match (self, other) {
+            (AlgNum::Rational(a), AlgNum::Rational(b)) => a.cmp(b),
+            (AlgNum::Rational(q), r @ AlgNum::Root { .. }) => r.cmp_q(q).reverse(),
+            (r @ AlgNum::Root { .. }, AlgNum::Rational(q)) => r.cmp_q(q),
+            (
+                AlgNum::Root { poly: p1, lo: l1, hi: h1 },
+                AlgNum::Root { poly: p2, lo: l2, hi: h2 },
+            ) => {
+                let g = p1.gcd(p2);
+                let (mut l1, mut h1, mut l2, mut h2) = (l1.clone(), h1.clone(), l2.clone(), h2.clone());
+                loop {
+                    if h1 <= l2 {
+                        return Ordering::Less;
+                    }
+                    if h2 <= l1 {
+                        return Ordering::Greater;
+                    }
+                    let (lo, hi) = (l1.clone().max(l2.clone()), h1.clone().min(h2.clone()));
+                    // A common root in the overlap is the root of both.
+                    if g.degree().unwrap_or(0) > 0 && sign_at(&g, &lo) * sign_at(&g, &hi) < 0 {
+                        return Ordering::Equal;
+                    }
+                    // No rational roots, so bisection never hits one.
+                    let _ = bisect(p1, &mut l1, &mut h1);
+                    let _ = bisect(p2, &mut l2, &mut h2);
+                }
+            }
+        }
+    }
+
+    /// Compares a root with a rational.
+    fn cmp_q(&self, q: &Q) -> Ordering {
+        match self {
+            AlgNum::Rational(r) => r.cmp(q),
+            AlgNum::Root { poly, lo, hi } => {
+                if q <= lo {
+                    return Ordering::Greater;
+                }
+                if q >= hi {
+                    return Ordering::Less;
+                }
+                let s = sign_at(poly, q);
+                if s == 0 {
+                    return Ordering::Equal;
+                }
+                // Same sign as at `lo`: the root lies in (q, hi).
+                if s == sign_at(poly, lo) {
+                    Ordering::Greater
+                } else {
+                    Ordering::Less
+                }
+            }
+        }
+    }
+
+    /// Compares with a rational, exactly.
+    #[must_use]
+    pub fn cmp_rational(&self, q: &Q) -> Ordering {
+        self.cmp_q(q)
+    }
+
+    /// `(a, b, c, d)` with the value `(a + b sqrt(d)) / c` for a root of a
+    /// quadratic (`c > 0`, `d > 1` free of small square factors).
+    fn quadratic_surd(&self) -> Option<(BigInt, BigInt, BigInt, BigInt)> {
+        let AlgNum::Root { poly, .. } = self else {
+            return None;
+        };
+        if poly.degree() != Some(2) {
+            return None;
+        }
+        let c2: Vec<BigInt> = poly.coeffs().iter().map(Q::to_integer).collect();
+        let (c, b, a) = (&c2[0], &c2[1], &c2[2]);
+        let disc: BigInt = b * b - BigInt::from(4) * a * c;
+        let (k, d) = split_square(&disc);
+        // The two roots are symmetric about -b/(2a).
+        let centre = Q::new(-b.clone(), BigInt::from(2) * a);
+        let plus = self.cmp_q(&centre) == Ordering::Greater;
+        let (mut x, mut y, mut z) = (-b.clone(), if plus { k } else { -k }, BigInt::from(2) * a);
+        if z.is_negative() {
+            x = -x;
+            y = -y;
+            z = -z;
+        }
+        let g = x.gcd(&y).gcd(&z);
+        Some((x / &g, y / &g, z / &g, d))
+    }
+}
+
+/// `n = k^2 d` with the square factors of `n` found by trial division up to
+/// 10^5 removed from `d` (the rest of `d` may keep a square of a large prime).
+fn split_square(n: &BigInt) -> (BigInt, BigInt) {
+    let mut d = n.clone();
+    let mut k = BigInt::one();
+    let mut p = 2u64;
+    while p < 100_000 {
+        let pp = BigInt::from(p * p);
+        if pp > d {
+            break;
+        }
+        while (&d % &pp).is_zero() {
+            d /= &pp;
+            k *= p;
+        }
+        p += if p == 2 { 1 } else { 2 };
+    }
+    // A perfect square left over (a large prime squared, say).
+    let r = d.sqrt();
+    if &r * &r == d {
+        return (k * r, BigInt::one());
+    }
+    (k, d)
+}
+
+fn int_str(n: &BigInt) -> String {
+    n.to_string()
+}
+
+impl fmt::Display for AlgNum {
+    /// Rationals as `p/q` (`171/395`, `-3`), quadratic surds as `sqrt(2)`,
+    /// `(1 + sqrt(5))/2`, other roots as `root of x^3 - 2 in (1, 2) ≈ 1.259921`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AlgNum::Rational(q) => {
+                if q.is_integer() {
+                    write!(f, "{}", q.numer())
+                } else {
+                    write!(f, "{}/{}", q.numer(), q.denom())
+                }
+            }
+            AlgNum::Root { poly, lo, hi } => {
+                if let Some((a, b, c, d)) = self.quadratic_surd() {
+                    let babs = b.abs();
+                    let surd = if babs.is_one() {
+                        format!("sqrt({})", int_str(&d))
+                    } else {
+                        format!("{} sqrt({})", int_str(&babs), int_str(&d))
+                    };
+                    let body = if a.is_zero() {
+                        if b.is_negative() {
+                            format!("-{surd}")
+                        } else {
+                            surd
+                        }
+                    } else {
+                        format!("{} {} {surd}", int_str(&a), if b.is_negative() { "-" } else { "+" })
+                    };
+                    return if c.is_one() {
+                        f.write_str(&body)
+                    } else if a.is_zero() {
+                        write!(f, "{body}/{c}")
+                    } else {
+                        write!(f, "({body})/{c}")
+                    };
+                }
+                let x = poly.clone().with_var(Var::X);
+                write!(
+                    f,
+                    "root of {x} in ({}, {}) ≈ {:.6}",
+                    AlgNum::Rational(lo.clone()),
+                    AlgNum::Rational(hi.clone()),
+                    self.to_f64()
+                )
+            }
+        }
+    }
+}
+
+impl fmt::Debug for AlgNum {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "AlgNum({self})")
+    }
+}
+
+impl PartialOrd for AlgNum {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp_exact(other))
+    }
+}
+
+impl Ord for AlgNum {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.cmp_exact(other)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(s: &str) -> Poly<Q> {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn rational_and_irrational_roots() {
+        // (2z - 1)(z^2 - 5): roots -sqrt(5), 1/2, sqrt(5).
+        let r = AlgNum::real_roots(&p("(2z - 1)(z^2 - 5)"));
+        let s: Vec<String> = r.iter().map(ToString::to_string).collect();
+        assert_eq!(s, ["-sqrt(5)", "1/2", "sqrt(5)"]);
+    }
+
+    #[test]
+    fn golden_ratio_and_cubic() {
+        // z^2 - z - 1: (1 ± sqrt(5))/2.
+        let r = AlgNum::real_roots(&p("z^2 - z - 1"));
+        assert_eq!(r[0].to_string(), "(1 - sqrt(5))/2");
+        assert_eq!(r[1].to_string(), "(1 + sqrt(5))/2");
+        // 8z^2 - 1: ±sqrt(2)/4 (sqrt(8)/8 reduced).
+        let r = AlgNum::real_roots(&p("8z^2 - 1"));
+        assert_eq!(r[1].to_string(), "sqrt(2)/4");
+        // z^3 - 2: one real root, 2^(1/3) = 1.259921...
+        let r = AlgNum::real_roots(&p("z^3 - 2"));
+        assert_eq!(r.len(), 1);
+        assert!((r[0].to_f64() - 2f64.cbrt()).abs() < 1e-15);
+        assert!(r[0].to_string().starts_with("root of x^3 - 2 in ("));
+    }
+
+    #[test]
+    fn repeated_and_rational_roots_found_exactly() {
+        // Roots at 1/3 (double) and -7/2; midpoints of the bisection may hit them.
+        let r = AlgNum::real_roots(&p("(3z - 1)^2 (2z + 7) (z^2 + 1)"));
+        let s: Vec<String> = r.iter().map(ToString::to_string).collect();
+        assert_eq!(s, ["-7/2", "1/3"]);
+        assert!(AlgNum::real_roots(&p("z^2 + 1")).is_empty());
+        // 0 is the midpoint of the first interval (-B, B).
+        assert_eq!(AlgNum::real_roots(&p("z^3 - z"))[1], AlgNum::Rational(Q::zero()));
+    }
+
+    #[test]
+    fn comparisons() {
+        let r2 = AlgNum::real_roots(&p("z^2 - 2"));
+        let r3 = AlgNum::real_roots(&p("z^2 - 3"));
+        assert!(r2[1] < r3[1]);
+        assert!(r3[0] < r2[0]);
+        assert_eq!(r2[1].cmp_exact(&AlgNum::real_roots(&p("z^4 - 4"))[1]), Ordering::Equal);
+        assert_eq!(r2[1].cmp_rational(&Q::new(BigInt::from(141), BigInt::from(100))), Ordering::Greater);
+        assert_eq!(r2[1].cmp_rational(&Q::new(BigInt::from(142), BigInt::from(100))), Ordering::Less);
+    }
+}

@@ -1,0 +1,529 @@
+//! Dense univariate integer polynomials: the fast path for polynomials in one
+//! symbol.
+//!
+//! A univariate polynomial over Q is written `p = P / L` with `P` an integer
+//! polynomial and `L` the lcm of the denominators. Products, exact quotients
+//! and gcds are computed on `P`:
+//!
+//! * products and exact quotients in `i128` when the coefficient sizes allow
+//!   it (checked: any overflow falls back to `BigInt`), else schoolbook over
+//!   `BigInt`;
+//! * gcd by the *modular* algorithm (Brown; Geddes, Czapor and Labahn,
+//!   *Algorithms for Computer Algebra*, 1992, §7.4): the gcd of the primitive
+//!   parts is computed modulo word-size primes, scaled by the gcd of the
+//!   leading coefficients, combined by Chinese remaindering, and accepted as
+//!   soon as its primitive part divides both inputs exactly (so the result
+//!   never depends on luck; unlucky primes only cost time). Euclid over Q is
+//!   avoided because its intermediate coefficients grow exponentially in size;
+//!   the modular images have fixed size. When the fixed prime table is
+//!   exhausted the primitive remainder sequence over Z finishes the job.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use zplane_poly::Q;
+
+use crate::error::SymError;
+use crate::mpoly::{content_parts, Monomial, MPoly};
+use crate::symbol::Symbol;
+
+/// The single symbol of `a` and `b` when both are polynomials in the same one
+/// symbol (a constant counts as a polynomial in any symbol); `None` otherwise
+/// or when both are constants.
+pub(crate) fn common_symbol(a: &MPoly, b: &MPoly) -> Option<Symbol> {
+    let mut s: Option<Symbol> = None;
+    for (m, _) in a.terms.iter().chain(&b.terms) {
+        match m.0.as_slice() {
+            [] => {}
+            [(t, _)] => match s {
+                None => s = Some(*t),
+                Some(u) if u == *t => {}
+                Some(_) => return None,
+            },
+            _ => return None,
+        }
+    }
+    s
+}
+
+/// `p = P / L`: dense ascending integer coefficients `P` and the lcm `L` of
+/// the denominators. `p` must be univariate in `s` (or constant).
+pub(crate) fn to_z(p: &MPoly, s: Symbol) -> (Vec<BigInt>, BigInt) {
+    let (_, l) = content_parts(p.terms.iter().map(|t| &t.1));
+    let d = p.degree_in(s).unwrap_or(0) as usize;
+    let mut c = vec![BigInt::zero(); if p.is_zero() { 0 } else { d + 1 }];
+    for (m, q) in &p.terms {
+        let e = m.exponent(s) as usize;
+        c[e] = if q.denom().is_one() {
+            q.numer() * &l
+        } else {
+            q.numer() * (&l / q.denom())
+        };
+    }
+    (c, l)
+}
+
+/// `Σ c_k / den · s^k`.
+pub(crate) fn from_z(s: Symbol, c: &[BigInt], den: &BigInt) -> MPoly {
+    let terms = c
+        .iter()
+        .enumerate()
+        .rev()
+        .filter(|(_, x)| !x.is_zero())
+        .map(|(k, x)| {
+            let q = if den.is_one() { Q::from_integer(x.clone()) } else { Q::new(x.clone(), den.clone()) };
+            (Monomial::power(s, k as u32), q)
+        })
+        .collect();
+    MPoly { terms }
+}
+
+fn trim(c: &mut Vec<BigInt>) {
+    while c.last().is_some_and(Zero::is_zero) {
+        c.pop();
+    }
+}
+
+fn max_bits(c: &[BigInt]) -> u64 {
+    c.iter().map(BigInt::bits).max().unwrap_or(0)
+}
+
+fn to_i128(c: &[BigInt]) -> Option<Vec<i128>> {
+    c.iter().map(ToPrimitive::to_i128).collect()
+}
+
+/// The product of two dense integer polynomials.
+pub(crate) fn mul_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let n = a.len() + b.len() - 1;
+    let len_bits = 64 - (a.len().min(b.len()) as u64).leading_zeros() as u64;
+    // Every partial sum is bounded by min(len) · max|a| · max|b|.
+    if max_bits(a) + max_bits(b) + len_bits < 126 {
+        if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
+            let mut c = vec![0i128; n];
+            for (i, &xi) in x.iter().enumerate() {
+                if xi == 0 {
+                    continue;
+                }
+                for (j, &yj) in y.iter().enumerate() {
+                    c[i + j] += xi * yj;
+                }
+            }
+            let mut out: Vec<BigInt> = c.into_iter().map(BigInt::from).collect();
+            trim(&mut out);
+            return out;
+        }
+    }
+    let mut c = vec![BigInt::zero(); n];
+    for (i, x) in a.iter().enumerate() {
+        if x.is_zero() {
+            continue;
+        }
+        for (j, y) in b.iter().enumerate() {
+            c[i + j] += x * y;
+        }
+    }
+    trim(&mut c);
+    c
+}
+
+/// The exact quotient `a / b` over Z, or `None` when `b` does not divide `a`
+/// in Z[x] (`b` non-zero).
+pub(crate) fn div_exact_z(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
+    if a.is_empty() {
+        return Some(Vec::new());
+    }
+    if a.len() < b.len() {
+        return None;
+    }
+    if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
+        match div_exact_i128(&x, &y) {
+            Ok(q) => return q.map(|q| q.into_iter().map(BigInt::from).collect()),
+            Err(()) => {} // overflow: redo in BigInt
+        }
+    }
+    let (db, lc) = (b.len() - 1, &b[b.len() - 1]);
+    let mut r = a.to_vec();
+    let qn = a.len() - db;
+    let mut q = vec![BigInt::zero(); qn];
+    for k in (0..qn).rev() {
+        let top = &r[k + db];
+        if top.is_zero() {
+            continue;
+        }
+        let (t, rem) = top.div_rem(lc);
+        if !rem.is_zero() {
+            return None;
+        }
+        for (j, bj) in b.iter().enumerate().take(db) {
+            r[k + j] -= &t * bj;
+        }
+        r[k + db] = BigInt::zero();
+        q[k] = t;
+    }
+    if r.iter().any(|x| !x.is_zero()) {
+        return None;
+    }
+    trim(&mut q);
+    Some(q)
+}
+
+/// Exact division in `i128`: `Err` on overflow, `Ok(None)` when not divisible.
+#[allow(clippy::result_unit_err)]
+fn div_exact_i128(a: &[i128], b: &[i128]) -> Result<Option<Vec<i128>>, ()> {
+    let (db, lc) = (b.len() - 1, b[b.len() - 1]);
+    let mut r = a.to_vec();
+    let qn = a.len() - db;
+    let mut q = vec![0i128; qn];
+    for k in (0..qn).rev() {
+        let top = r[k + db];
+        if top == 0 {
+            continue;
+        }
+        if top % lc != 0 {
+            return Ok(None);
+        }
+        let t = top / lc;
+        for (j, &bj) in b.iter().enumerate().take(db) {
+            let p = t.checked_mul(bj).ok_or(())?;
+            r[k + j] = r[k + j].checked_sub(p).ok_or(())?;
+        }
+        r[k + db] = 0;
+        q[k] = t;
+    }
+    if r.iter().any(|&x| x != 0) {
+        return Ok(None);
+    }
+    while q.last() == Some(&0) {
+        q.pop();
+    }
+    Ok(Some(q))
+}
+
+/// The content (gcd of the coefficients, positive) of a non-zero polynomial.
+pub(crate) fn content_z(a: &[BigInt]) -> BigInt {
+    let mut g = BigInt::zero();
+    for x in a {
+        g = g.gcd(x);
+        if g.is_one() {
+            break;
+        }
+    }
+    g
+}
+
+/// The primitive part with a positive leading coefficient.
+pub(crate) fn primitive_z(a: &[BigInt]) -> Vec<BigInt> {
+    if a.is_empty() {
+        return Vec::new();
+    }
+    let mut g = content_z(a);
+    if a[a.len() - 1].is_negative() {
+        g = -g;
+    }
+    if g.is_one() {
+        return a.to_vec();
+    }
+    a.iter().map(|x| x / &g).collect()
+}
+
+// ------------------------------------------------------------ modular gcd
+
+/// Word-size primes (the largest below 2^31), as constants so that reduction
+/// modulo each compiles to multiplications.
+const PRIMES: [u64; 24] = [
+    2147483647, 2147483629, 2147483587, 2147483579, 2147483563, 2147483549, 2147483543, 2147483497,
+    2147483489, 2147483477, 2147483423, 2147483399, 2147483353, 2147483323, 2147483269, 2147483249,
+    2147483237, 2147483179, 2147483171, 2147483137, 2147483123, 2147483077, 2147483069, 2147483059,
+];
+
+fn reduce(x: &BigInt, p: u64) -> u64 {
+    if let Some(v) = x.to_i64() {
+        return v.rem_euclid(p as i64) as u64;
+    }
+    let r = x.mod_floor(&BigInt::from(p));
+    r.to_u64().unwrap_or(0)
+}
+
+fn pow_mod<const P: u64>(mut b: u64, mut e: u64) -> u64 {
+    let mut acc = 1u64;
+    b %= P;
+    while e > 0 {
+        if e & 1 == 1 {
+            acc = acc * b % P;
+        }
+        b = b * b % P;
+        e >>= 1;
+    }
+    acc
+}
+
+/// The monic gcd of two polynomials modulo the constant prime `P`
+/// (ascending coefficients in `0..P`, no trailing zeros).
+fn gcd_mod<const P: u64>(a: &[u64], b: &[u64]) -> Vec<u64> {
+    let (mut a, mut b) = (a.to_vec(), b.to_vec());
+    if a.len() < b.len() {
+        std::mem::swap(&mut a, &mut b);
+    }
+    while !b.is_empty() {
+        // a <- a mod b, with b made monic first.
+        let db = b.len() - 1;
+        let inv = pow_mod::<P>(b[db], P - 2);
+        if inv != 1 {
+            for x in &mut b {
+                *x = *x * inv % P;
+            }
+        }
+        for k in (0..a.len().saturating_sub(db)).rev() {
+            let t = a[k + db];
+            if t == 0 {
+                continue;
+            }
+            let nt = P - t;
+            for j in 0..db {
+                a[k + j] = (a[k + j] + nt * b[j]) % P;
+            }
+            a[k + db] = 0;
+        }
+        while a.last() == Some(&0) {
+            a.pop();
+        }
+        std::mem::swap(&mut a, &mut b);
+    }
+    if let Some(&l) = a.last() {
+        let inv = pow_mod::<P>(l, P - 2);
+        for x in &mut a {
+            *x = *x * inv % P;
+        }
+    }
+    a
+}
+
+macro_rules! gcd_table {
+    ($($i:literal),*) => {
+        [$(gcd_mod::<{ PRIMES[$i] }> as fn(&[u64], &[u64]) -> Vec<u64>),*]
+    };
+}
+
+const GCD_MOD: [fn(&[u64], &[u64]) -> Vec<u64>; 24] =
+    gcd_table!(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23);
+
+fn inv_mod(a: u64, p: u64) -> u64 {
+    // Extended Euclid; `a` is non-zero modulo the prime `p`.
+    let (mut t, mut new_t) = (0i128, 1i128);
+    let (mut r, mut new_r) = (p as i128, (a % p) as i128);
+    while new_r != 0 {
+        let q = r / new_r;
+        (t, new_t) = (new_t, t - q * new_t);
+        (r, new_r) = (new_r, r - q * new_r);
+    }
+    t.rem_euclid(p as i128) as u64
+}
+
+/// The gcd of two non-zero integer polynomials: primitive, with a positive
+/// leading coefficient, times the gcd of the contents.
+#[cfg(test)]
+pub(crate) fn gcd_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    let (ca, cb) = (content_z(a), content_z(b));
+    let c = ca.gcd(&cb);
+    let pa: Vec<BigInt> = a.iter().map(|x| x / &ca).collect();
+    let pb: Vec<BigInt> = b.iter().map(|x| x / &cb).collect();
+    let g = gcd_primitive(&pa, &pb);
+    if c.is_one() {
+        g
+    } else {
+        g.into_iter().map(|x| x * &c).collect()
+    }
+}
+
+/// The gcd of two primitive non-zero integer polynomials (primitive, positive
+/// leading coefficient).
+fn gcd_primitive(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    if a.len() == 1 || b.len() == 1 {
+        return vec![BigInt::one()];
+    }
+    let gamma = a[a.len() - 1].gcd(&b[b.len() - 1]);
+    let max_deg = a.len().min(b.len()) - 1;
+    // The running CRT image: coefficients modulo `m`, and its degree.
+    let mut image: Option<(Vec<BigInt>, BigInt, usize)> = None;
+    for (i, &p) in PRIMES.iter().enumerate() {
+        let gp = reduce(&gamma, p);
+        if gp == 0 {
+            continue;
+        }
+        let ap: Vec<u64> = a.iter().map(|x| reduce(x, p)).collect();
+        let bp: Vec<u64> = b.iter().map(|x| reduce(x, p)).collect();
+        if ap.last() == Some(&0) || bp.last() == Some(&0) {
+            continue;
+        }
+        let g = GCD_MOD[i](&ap, &bp);
+        let d = g.len() - 1;
+        if d == 0 {
+            // Coprime modulo p, hence coprime over Z.
+            return vec![BigInt::one()];
+        }
+        if d > max_deg {
+            continue;
+        }
+        // Scale the monic image so its leading coefficient is gamma mod p.
+        let g: Vec<u64> = g.iter().map(|x| x * gp % p).collect();
+        let (coeffs, m) = match image.take() {
+            Some((h, m, dh)) if dh == d => (crt(&h, &m, &g, p), &m * p),
+            // A smaller degree means every earlier prime was unlucky.
+            Some((h, m, dh)) if dh < d => {
+                image = Some((h, m, dh));
+                continue;
+            }
+            _ => (g.iter().map(|&x| BigInt::from(x)).collect(), BigInt::from(p)),
+        };
+        let half = &m >> 1;
+        let sym: Vec<BigInt> =
+            coeffs.iter().map(|x| if x > &half { x - &m } else { x.clone() }).collect();
+        let cand = primitive_z(&sym);
+        if div_exact_z(a, &cand).is_some() && div_exact_z(b, &cand).is_some() {
+            return cand;
+        }
+        image = Some((coeffs, m, d));
+    }
+    gcd_prs(a, b)
+}
+
+/// `x ≡ h (mod m)`, `x ≡ g (mod p)`, coefficientwise, in `0..m p`.
+fn crt(h: &[BigInt], m: &BigInt, g: &[u64], p: u64) -> Vec<BigInt> {
+    let m_inv = inv_mod(reduce(m, p), p);
+    h.iter()
+        .zip(g)
+        .map(|(hk, &gk)| {
+            let hp = reduce(hk, p);
+            let t = ((gk + p - hp) % p) * m_inv % p;
+            hk + m * BigInt::from(t)
+        })
+        .collect()
+}
+
+/// The primitive remainder sequence over Z: the fallback for huge coefficients.
+fn gcd_prs(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    let (mut f, mut g) = (primitive_z(a), primitive_z(b));
+    if f.len() < g.len() {
+        std::mem::swap(&mut f, &mut g);
+    }
+    while g.len() > 1 {
+        let r = primitive_z(&prem_z(&f, &g));
+        if r.is_empty() {
+            return primitive_z(&g);
+        }
+        f = g;
+        g = r;
+    }
+    if g.is_empty() {
+        primitive_z(&f)
+    } else {
+        vec![BigInt::one()]
+    }
+}
+
+/// The pseudo-remainder `lc(g)^(deg f - deg g + 1) f mod g`.
+fn prem_z(f: &[BigInt], g: &[BigInt]) -> Vec<BigInt> {
+    let dg = g.len() - 1;
+    let lc = &g[dg];
+    let mut r = f.to_vec();
+    while r.len() > dg {
+        let top = r[r.len() - 1].clone();
+        let shift = r.len() - 1 - dg;
+        for x in &mut r {
+            *x *= lc;
+        }
+        for (j, gj) in g.iter().enumerate() {
+            r[shift + j] -= &top * gj;
+        }
+        trim(&mut r);
+    }
+    r
+}
+
+// ------------------------------------------------------------ MPoly bridges
+
+/// Below this many term products the sparse product is as fast.
+const DENSE_MUL_MIN: usize = 64;
+
+/// The product by the dense path, when both are univariate in one symbol.
+pub(crate) fn try_mul_univariate(a: &MPoly, b: &MPoly) -> Option<MPoly> {
+    if a.terms.len() * b.terms.len() < DENSE_MUL_MIN {
+        return None;
+    }
+    let s = common_symbol(a, b)?;
+    let (za, la) = to_z(a, s);
+    let (zb, lb) = to_z(b, s);
+    Some(from_z(s, &mul_z(&za, &zb), &(la * lb)))
+}
+
+/// The exact quotient by the dense path, when both are univariate in one
+/// symbol (`d` non-constant).
+pub(crate) fn try_div_exact_univariate(a: &MPoly, d: &MPoly) -> Option<Result<MPoly, SymError>> {
+    let s = common_symbol(a, d)?;
+    if a.is_zero() {
+        return Some(Ok(MPoly::zero()));
+    }
+    let (za, la) = to_z(a, s);
+    let (zd, ld) = to_z(d, s);
+    // d = zd / ld = cd · pd / ld with pd primitive; by Gauss's lemma pd | za
+    // over Q exactly when it does over Z.
+    let cd = content_z(&zd);
+    let pd: Vec<BigInt> = zd.iter().map(|x| x / &cd).collect();
+    let Some(q) = div_exact_z(&za, &pd) else {
+        return Some(Err(SymError::NotDivisible));
+    };
+    // a / d = (q · pd / la) / (cd · pd / ld) = q · ld / (la · cd)
+    let qp = from_z(s, &q, &BigInt::one());
+    Some(Ok(qp.scale(&Q::new(ld, la * cd))))
+}
+
+/// The gcd of two univariate polynomials in `s` (as integer-primitive MPoly).
+pub(crate) fn gcd_univariate(a: &MPoly, b: &MPoly, s: Symbol) -> MPoly {
+    let (za, _) = to_z(a, s);
+    let (zb, _) = to_z(b, s);
+    let g = gcd_primitive(&primitive_z(&za), &primitive_z(&zb));
+    from_z(s, &g, &BigInt::one())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn z(v: &[i64]) -> Vec<BigInt> {
+        v.iter().map(|&x| BigInt::from(x)).collect()
+    }
+
+    #[test]
+    fn modular_gcd_finds_common_factor() {
+        // (x - 1)(2x + 3) and (x - 1)(x + 5): gcd x - 1.
+        let a = mul_z(&z(&[-1, 1]), &z(&[3, 2]));
+        let b = mul_z(&z(&[-1, 1]), &z(&[5, 1]));
+        assert_eq!(gcd_z(&a, &b), z(&[-1, 1]));
+        // Contents multiply in: gcd(6(x-1), 4(x-1)(x+1)) = 2(x - 1).
+        let a6: Vec<BigInt> = z(&[-1, 1]).iter().map(|x| x * 6).collect();
+        let b4: Vec<BigInt> = mul_z(&z(&[-1, 1]), &z(&[1, 1])).iter().map(|x| x * 4).collect();
+        assert_eq!(gcd_z(&a6, &b4), z(&[-2, 2]));
+    }
+
+    #[test]
+    fn modular_gcd_with_huge_coefficients_matches_prs() {
+        // A common factor with 200-bit coefficients needs several primes.
+        let big = BigInt::from(3).pow(130u32);
+        let g = vec![big.clone() + 7, BigInt::from(-5), big.clone()];
+        let a = mul_z(&g, &z(&[1, 1, 1]));
+        let b = mul_z(&g, &z(&[-2, 0, 3]));
+        let want = primitive_z(&g);
+        assert_eq!(gcd_z(&a, &b), want);
+        assert_eq!(gcd_prs(&a, &b), want);
+    }
+
+    #[test]
+    fn exact_division_detects_remainders() {
+        let a = mul_z(&z(&[1, 2]), &z(&[3, 0, 1]));
+        assert_eq!(div_exact_z(&a, &z(&[1, 2])), Some(z(&[3, 0, 1])));
+        assert_eq!(div_exact_z(&a, &z(&[1, 3])), None);
+    }
+}

@@ -1,0 +1,167 @@
+//! Multivariate gcd over Q: recursive, primitive-part based.
+//!
+//! Method (Geddes, Czapor and Labahn, *Algorithms for Computer Algebra*,
+//! 1992, §7.3, the primitive PRS): view both polynomials in their first symbol
+//! `x` with coefficients in Q[other symbols]; split each into its content (the
+//! gcd of its coefficients, computed recursively) and primitive part; run the
+//! pseudo-remainder sequence on the primitive parts, taking the primitive part
+//! of every remainder; the gcd is gcd(contents) · pp(last non-zero remainder).
+//! Polynomials in a single symbol go to the modular gcd of
+//! [`dense`](crate::dense).
+//!
+//! Why this algorithm: the rational functions of this domain have few symbols
+//! (a gain, a sample period, a few plant constants) and low degrees, where the
+//! primitive PRS is simple, exact and fast enough, while the univariate case —
+//! every coefficient of a Jury or Routh table in one gain K — takes the
+//! modular path, which does not suffer coefficient growth. Sparse modular
+//! methods (Zippel) would pay off only for many symbols.
+//!
+//! Results are normalised: integer coefficients, content 1, positive leading
+//! coefficient (the gcd over a field is defined up to a unit).
+
+use crate::dense;
+use crate::mpoly::MPoly;
+
+/// The greatest common divisor, normalised (integer coefficients, content 1,
+/// positive leading coefficient); `gcd(0, 0) = 0`, and `gcd(a, 0)` is `a`
+/// normalised.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{gcd::gcd, MPoly};
+/// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+/// let a = &(&k + &t) * &(&k - &t);
+/// let b = &(&k + &t) * &k;
+/// assert_eq!(gcd(&a, &b).to_string(), "K + T");
+/// ```
+#[must_use]
+pub fn gcd(a: &MPoly, b: &MPoly) -> MPoly {
+    if a.is_zero() {
+        return b.integer_primitive().1;
+    }
+    if b.is_zero() {
+        return a.integer_primitive().1;
+    }
+    if a.is_constant() || b.is_constant() {
+        return MPoly::one();
+    }
+    if let Some(s) = dense::common_symbol(a, b) {
+        return dense::gcd_univariate(a, b, s);
+    }
+    let (sa, sb) = (a.symbols(), b.symbols());
+    // The main variable: the first symbol that occurs in both, if any.
+    // The main variable: the first symbol that occurs in both. With none in
+    // common, a common divisor is free of every symbol: a constant.
+    let Some(&x) = sa.iter().find(|s| sb.contains(s)) else {
+        return MPoly::one();
+    };
+    // A symbol of one that the other lacks: a common divisor is free of it,
+    // so it divides every coefficient in that symbol.
+    if let Some(&y) = sa.iter().find(|s| !sb.contains(s)) {
+        return gcd(&content_in(a, y), b);
+    }
+    if let Some(&y) = sb.iter().find(|s| !sa.contains(s)) {
+        return gcd(a, &content_in(b, y));
+    }
+    let (ca, cb) = (content_in(a, x), content_in(b, x));
+    let pa = a.div_exact(&ca).unwrap_or_default();
+    let pb = b.div_exact(&cb).unwrap_or_default();
+    let c = gcd(&ca, &cb);
+    let g = prs(&pa, &pb, x);
+    (&c * &g).integer_primitive().1
+}
+
+/// The content of `p` as a polynomial in `x`: the gcd of its coefficients.
+pub(crate) fn content_in(p: &MPoly, x: crate::Symbol) -> MPoly {
+    let cs = p.coeffs_in(x);
+    let mut g = MPoly::zero();
+    for c in cs.iter().filter(|c| !c.is_zero()) {
+        g = gcd(&g, c);
+        if g.is_constant() {
+            return MPoly::one();
+        }
+    }
+    g
+}
+
+fn primitive_in(p: &MPoly, x: crate::Symbol) -> MPoly {
+    let c = content_in(p, x);
+    p.div_exact(&c).unwrap_or_default()
+}
+
+/// The primitive PRS gcd of two polynomials primitive in `x`.
+fn prs(a: &MPoly, b: &MPoly, x: crate::Symbol) -> MPoly {
+    let (mut f, mut g) = (a.clone(), b.clone());
+    if f.degree_in(x) < g.degree_in(x) {
+        std::mem::swap(&mut f, &mut g);
+    }
+    loop {
+        if g.degree_in(x) == Some(0) {
+            return MPoly::one();
+        }
+        let r = prem(&f, &g, x);
+        if r.is_zero() {
+            return primitive_in(&g, x).integer_primitive().1;
+        }
+        f = g;
+        g = primitive_in(&r, x);
+    }
+}
+
+/// A pseudo-remainder of `f` by `g` in `x`: `l^k f - q g` with `l = lc_x(g)`,
+/// of degree in `x` below that of `g`.
+pub(crate) fn prem(f: &MPoly, g: &MPoly, x: crate::Symbol) -> MPoly {
+    let dg = g.degree_in(x).unwrap_or(0);
+    let l = g.lc_in(x);
+    let mut r = f.clone();
+    while let Some(dr) = r.degree_in(x) {
+        if r.is_zero() || dr < dg {
+            break;
+        }
+        let lr = r.lc_in(x);
+        let shift = MPoly::var(x).pow(dr - dg);
+        r = &(&l * &r) - &(&(&lr * &shift) * g);
+    }
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn s(n: &str) -> MPoly {
+        MPoly::symbol(n)
+    }
+    fn c(n: i64) -> MPoly {
+        MPoly::constant_i64(n)
+    }
+
+    #[test]
+    fn bivariate_common_factor() {
+        // gcd((K + T)(K - 2), (K + T)(T + 3)) = K + T
+        let (k, t) = (s("K"), s("T"));
+        let common = &k + &t;
+        let a = &common * &(&k - &c(2));
+        let b = &common * &(&t + &c(3));
+        assert_eq!(gcd(&a, &b), common);
+    }
+
+    #[test]
+    fn trivariate_with_contents() {
+        // gcd(a^2 T (K - 1), 2 a T^2 (K - 1)(K + 1)) = a T (K - 1)
+        let (k, t, a) = (s("K"), s("T"), s("a"));
+        let km1 = &k - &c(1);
+        let x = &(&(&a * &a) * &t) * &km1;
+        let y = &(&(&(&a * &t) * &t) * &km1) * &(&k + &c(1));
+        let y = y.scale(&crate::mpoly::q_int(2));
+        assert_eq!(gcd(&x, &y), &(&a * &t) * &km1);
+    }
+
+    #[test]
+    fn coprime_and_zero_cases() {
+        let (k, t) = (s("K"), s("T"));
+        assert!(gcd(&(&k + &t), &(&k - &t)).is_one());
+        assert_eq!(gcd(&MPoly::zero(), &(&k * &c(-3))), k);
+        assert!(gcd(&MPoly::zero(), &MPoly::zero()).is_zero());
+    }
+}

@@ -1,0 +1,664 @@
+//! `RatFn`: rational functions over Q in named symbols, in lowest terms.
+//!
+//! # Normal form
+//! A `RatFn` is `num / den` with
+//! * `gcd(num, den) = 1` (multivariate gcd, see [`gcd`](crate::gcd));
+//! * every coefficient of `num` and `den` an integer, the gcd of all of them
+//!   (both polynomials together) equal to 1;
+//! * the leading coefficient of `den` in the term order positive;
+//! * zero represented as `0 / 1`.
+//!
+//! Two equal rational functions therefore have one representation, compare
+//! equal with the derived `==`, hash alike and print identically. A polynomial
+//! such as `6.32K - 1` is stored as `(158K - 25) / 25` and printed with
+//! decimal coefficients.
+
+use std::cmp::Ordering;
+use std::collections::HashMap;
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_traits::{One, Signed, Zero};
+use zplane_poly::{FieldCoeff, MaybeSigned, Poly, Q};
+
+use crate::error::SymError;
+use crate::gcd::gcd;
+use crate::mpoly::{content_parts, MPoly};
+use crate::symbol::{AtomFn, Symbol};
+
+/// A rational function `num / den` over Q in named symbols, in lowest terms.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::RatFn;
+/// let k = RatFn::symbol("K");
+/// let one = RatFn::one_value();
+/// let f = (&k * &k - &one) / (&k - &one);
+/// assert_eq!(f, &k + &one);
+/// assert_eq!(f.to_string(), "K + 1");
+/// ```
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub struct RatFn {
+    pub(crate) num: MPoly,
+    pub(crate) den: MPoly,
+}
+
+impl Default for RatFn {
+    fn default() -> Self {
+        RatFn::zero_value()
+    }
+}
+
+impl RatFn {
+    /// Builds from parts already in normal form (crate use only).
+    pub(crate) fn from_normalised(num: MPoly, den: MPoly) -> RatFn {
+        if num.is_zero() {
+            return RatFn { num, den: MPoly::one() };
+        }
+        RatFn { num, den }
+    }
+
+    /// Normalises the scaling and sign of a coprime pair.
+    fn from_coprime(num: MPoly, den: MPoly) -> RatFn {
+        if num.is_zero() {
+            return RatFn { num, den: MPoly::one() };
+        }
+        let (g, l) = content_parts(num.terms.iter().chain(&den.terms).map(|t| &t.1));
+        let neg = den.leading_coeff().is_negative();
+        if g.is_one() && l.is_one() && !neg {
+            return RatFn { num, den };
+        }
+        let mut c = Q::new(l, g);
+        if neg {
+            c = -c;
+        }
+        RatFn { num: num.scale(&c), den: den.scale(&c) }
+    }
+
+    /// The zero function.
+    #[must_use]
+    pub fn zero_value() -> RatFn {
+        RatFn { num: MPoly::zero(), den: MPoly::one() }
+    }
+
+    /// The constant one.
+    #[must_use]
+    pub fn one_value() -> RatFn {
+        RatFn { num: MPoly::one(), den: MPoly::one() }
+    }
+
+    /// A rational constant.
+    #[must_use]
+    pub fn constant(c: Q) -> RatFn {
+        RatFn::from_poly(MPoly::constant(c))
+    }
+
+    /// The symbol `s` as a rational function.
+    #[must_use]
+    pub fn var(s: Symbol) -> RatFn {
+        RatFn { num: MPoly::var(s), den: MPoly::one() }
+    }
+
+    /// The symbol with this name as a rational function.
+    ///
+    /// # Panics
+    /// If `name` is not an identifier (see [`Symbol::new`]).
+    #[must_use]
+    pub fn symbol(name: &str) -> RatFn {
+        RatFn::var(Symbol::new(name))
+    }
+
+    /// A polynomial as a rational function.
+    #[must_use]
+    pub fn from_poly(p: MPoly) -> RatFn {
+        RatFn::from_coprime(p, MPoly::one())
+    }
+
+    /// `num / den`, cancelled to lowest terms.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] when `den` is zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, RatFn};
+    /// let k = MPoly::symbol("K");
+    /// let f = RatFn::try_new(&k * &k, k.scale(&zplane_poly::Q::from_integer((-2).into()))).unwrap();
+    /// assert_eq!(f.to_string(), "-0.5K");
+    /// ```
+    pub fn try_new(num: MPoly, den: MPoly) -> Result<RatFn, SymError> {
+        if den.is_zero() {
+            return Err(SymError::DivisionByZero);
+        }
+        let g = gcd(&num, &den);
+        if g.is_one() {
+            return Ok(RatFn::from_coprime(num, den));
+        }
+        let n = num.div_exact(&g)?;
+        let d = den.div_exact(&g)?;
+        Ok(RatFn::from_coprime(n, d))
+    }
+
+    /// The atom `exp(arg)` as a rational function (`exp(0) = 1`).
+    #[must_use]
+    pub fn exp(arg: RatFn) -> RatFn {
+        RatFn::apply(AtomFn::Exp, arg)
+    }
+
+    /// The atom `f(arg)`, with the exact values `exp(0) = cos(0) = 1`,
+    /// `sin(0) = 0`, `ln(1) = 0` applied.
+    #[must_use]
+    pub fn apply(func: AtomFn, arg: RatFn) -> RatFn {
+        match (func, arg.as_constant()) {
+            (AtomFn::Exp | AtomFn::Cos, Some(c)) if c.is_zero() => RatFn::one_value(),
+            (AtomFn::Sin, Some(c)) if c.is_zero() => RatFn::zero_value(),
+            (AtomFn::Ln, Some(c)) if c.is_one() => RatFn::zero_value(),
+            _ => RatFn::var(Symbol::atom(func, arg)),
+        }
+    }
+
+    /// The numerator (integer coefficients; see the normal form).
+    #[must_use]
+    pub fn num(&self) -> &MPoly {
+        &self.num
+    }
+
+    /// The denominator (integer coefficients, positive leading coefficient).
+    #[must_use]
+    pub fn den(&self) -> &MPoly {
+        &self.den
+    }
+
+    /// Whether this is zero.
+    #[must_use]
+    pub fn is_zero_value(&self) -> bool {
+        self.num.is_zero()
+    }
+
+    /// Whether this is a polynomial (constant denominator).
+    #[must_use]
+    pub fn is_polynomial(&self) -> bool {
+        self.den.is_constant()
+    }
+
+    /// The polynomial, when this is one.
+    #[must_use]
+    pub fn as_polynomial(&self) -> Option<MPoly> {
+        let d = self.den.as_constant()?;
+        Some(self.num.scale(&d.recip()))
+    }
+
+    /// The value, when this is a constant.
+    #[must_use]
+    pub fn as_constant(&self) -> Option<Q> {
+        let n = self.num.as_constant()?;
+        let d = self.den.as_constant()?;
+        Some(n / d)
+    }
+
+    /// The symbols that occur directly (atoms count as symbols), in
+    /// canonical order.
+    #[must_use]
+    pub fn symbols(&self) -> Vec<Symbol> {
+        let mut v = self.num.symbols();
+        v.extend(self.den.symbols());
+        v.sort();
+        v.dedup();
+        v
+    }
+
+    /// The plain symbols this depends on, looking inside atoms (`exp(-T a)`
+    /// depends on `T` and `a`), in canonical order.
+    #[must_use]
+    pub fn free_symbols(&self) -> Vec<Symbol> {
+        let mut out = Vec::new();
+        for s in self.symbols() {
+            match s.atom_def() {
+                Some(a) => out.extend(a.arg.free_symbols()),
+                None => out.push(s),
+            }
+        }
+        out.sort();
+        out.dedup();
+        out
+    }
+
+    /// Whether `s` occurs, directly or inside an atom.
+    #[must_use]
+    pub fn depends_on(&self, s: Symbol) -> bool {
+        self.symbols().iter().any(|&t| t == s || t.atom_def().is_some_and(|a| a.arg.depends_on(s)))
+    }
+
+    /// Numerator and denominator as dense polynomials in `s` (ascending), when
+    /// no other symbol occurs (constants included).
+    #[must_use]
+    pub fn to_univariate_in(&self, s: Symbol) -> Option<(Poly<Q>, Poly<Q>)> {
+        Some((self.num.to_univariate(s)?, self.den.to_univariate(s)?))
+    }
+
+    /// The symbol, numerator and denominator of a function of exactly one
+    /// symbol; `None` for constants and for several symbols.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratfn;
+    /// let f = parse_ratfn("2.736 - 6.32K", &["K"]).unwrap();
+    /// let (s, n, d) = f.as_univariate().unwrap();
+    /// assert_eq!(s.name(), "K");
+    /// assert_eq!(n.to_string(), "-158z + 68.4");
+    /// assert_eq!(d.to_string(), "25");
+    /// ```
+    #[must_use]
+    pub fn as_univariate(&self) -> Option<(Symbol, Poly<Q>, Poly<Q>)> {
+        let syms = self.symbols();
+        let [s] = syms.as_slice() else {
+            return None;
+        };
+        let (n, d) = self.to_univariate_in(*s)?;
+        Some((*s, n, d))
+    }
+
+    /// The sum or difference (Henrici's method keeps the gcds small).
+    pub(crate) fn add_ref(&self, b: &RatFn, sub: bool) -> RatFn {
+        if b.num.is_zero() {
+            return self.clone();
+        }
+        if self.num.is_zero() {
+            return if sub { -b } else { b.clone() };
+        }
+        let comb = |x: &MPoly, y: &MPoly| if sub { x - y } else { x + y };
+        if let (Some(d1), Some(d2)) = (self.den.as_constant(), b.den.as_constant()) {
+            // Polynomials: (n1/d1) ± (n2/d2) = (n1 d2 ± n2 d1)/(d1 d2).
+            let num = comb(&self.num.scale(&d2), &b.num.scale(&d1));
+            return RatFn::from_coprime(num, MPoly::constant(d1 * d2));
+        }
+        if self.den == b.den {
+            let num = comb(&self.num, &b.num);
+            return RatFn::try_new(num, self.den.clone()).unwrap_or_default();
+        }
+        let g = gcd(&self.den, &b.den);
+        if g.is_one() {
+            let num = comb(&(&self.num * &b.den), &(&b.num * &self.den));
+            return RatFn::from_coprime(num, &self.den * &b.den);
+        }
+        let d1 = self.den.div_exact(&g).unwrap_or_default();
+        let d2 = b.den.div_exact(&g).unwrap_or_default();
+        let num = comb(&(&self.num * &d2), &(&b.num * &d1));
+        let h = gcd(&num, &g);
+        let num = num.div_exact(&h).unwrap_or_default();
+        let g2 = g.div_exact(&h).unwrap_or_default();
+        RatFn::from_coprime(num, &(&d1 * &d2) * &g2)
+    }
+
+    /// The product, cancelling cross gcds first.
+    pub(crate) fn mul_ref(&self, b: &RatFn) -> RatFn {
+        if self.num.is_zero() || b.num.is_zero() {
+            return RatFn::zero_value();
+        }
+        let g1 = gcd(&self.num, &b.den);
+        let g2 = gcd(&b.num, &self.den);
+        let div = |p: &MPoly, g: &MPoly| {
+            if g.is_one() {
+                p.clone()
+            } else {
+                p.div_exact(g).unwrap_or_default()
+            }
+        };
+        let num = &div(&self.num, &g1) * &div(&b.num, &g2);
+        let den = &div(&self.den, &g2) * &div(&b.den, &g1);
+        RatFn::from_coprime(num, den)
+    }
+
+    /// The quotient `self / b`.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] when `b` is zero.
+    pub fn checked_div(&self, b: &RatFn) -> Result<RatFn, SymError> {
+        Ok(self.mul_ref(&b.checked_inv()?))
+    }
+
+    /// The reciprocal.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] for zero.
+    pub fn checked_inv(&self) -> Result<RatFn, SymError> {
+        if self.num.is_zero() {
+            return Err(SymError::DivisionByZero);
+        }
+        // Swapping keeps the pair coprime with integer coefficients; only the
+        // sign may need fixing.
+        Ok(RatFn::from_coprime(self.den.clone(), self.num.clone()))
+    }
+
+    /// An integer power; negative powers invert.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] for a negative power of zero.
+    pub fn checked_pow(&self, n: i32) -> Result<RatFn, SymError> {
+        let k = n.unsigned_abs();
+        // Powers of a coprime pair are coprime.
+        let p = RatFn::from_coprime(self.num.pow(k), self.den.pow(k));
+        if n < 0 {
+            p.checked_inv()
+        } else {
+            Ok(p)
+        }
+    }
+
+    /// A non-negative integer power.
+    #[must_use]
+    pub fn pow(&self, n: u32) -> RatFn {
+        RatFn::from_coprime(self.num.pow(n), self.den.pow(n))
+    }
+
+    /// The derivative with respect to `s`, through atoms by the chain rule:
+    /// `d/dT exp(-a T) = -a exp(-a T)`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// let (a, t) = (RatFn::symbol("a"), RatFn::symbol("T"));
+    /// let e = RatFn::exp(-(&a * &t));
+    /// assert_eq!(e.derivative(Symbol::new("T")), -(&a * &e));
+    /// ```
+    #[must_use]
+    pub fn derivative(&self, s: Symbol) -> RatFn {
+        let dn = total_derivative(&self.num, s);
+        if self.den.is_constant() {
+            return dn.mul_ref(&RatFn::from_coprime(MPoly::one(), self.den.clone()));
+        }
+        let dd = total_derivative(&self.den, s);
+        let n = RatFn::from_poly(self.num.clone());
+        let d = RatFn::from_poly(self.den.clone());
+        // (N/D)' = (N' D - N D') / D^2
+        let top = &(&dn * &d) - &(&n * &dd);
+        top.mul_ref(&RatFn::from_coprime(MPoly::one(), self.den.pow(2)))
+    }
+
+    /// Replaces every symbol `v` for which `by(v)` is `Some` (inside atoms
+    /// too), and simplifies.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] when the denominator becomes zero.
+    pub fn subst_with(&self, by: &dyn Fn(Symbol) -> Option<RatFn>) -> Result<RatFn, SymError> {
+        let mut value = |v: Symbol| -> Result<RatFn, SymError> {
+            if let Some(r) = by(v) {
+                return Ok(r);
+            }
+            match v.atom_def() {
+                Some(a) => Ok(RatFn::apply(a.func, a.arg.subst_with(by)?)),
+                None => Ok(RatFn::var(v)),
+            }
+        };
+        let from_q = |q: &Q| RatFn::constant(q.clone());
+        let n = self.num.eval_with(&mut value, &from_q)?;
+        let d = self.den.eval_with(&mut value, &from_q)?;
+        n.checked_div(&d)
+    }
+
+    /// Substitutes `by` for the symbol `s`.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] when the denominator becomes zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, Symbol};
+    /// let f = parse_ratfn("K/(K - 1)", &["K", "T"]).unwrap();
+    /// let g = f.subst(Symbol::new("K"), &parse_ratfn("2T", &["T"]).unwrap()).unwrap();
+    /// assert_eq!(g.to_string(), "2T / (2T - 1)");
+    /// assert!(f.subst(Symbol::new("K"), &1.into()).is_err());
+    /// ```
+    pub fn subst(&self, s: Symbol, by: &RatFn) -> Result<RatFn, SymError> {
+        if !self.depends_on(s) {
+            return Ok(self.clone());
+        }
+        self.subst_with(&|v| (v == s).then(|| by.clone()))
+    }
+
+    /// Substitutes the rational `q` for `s`.
+    ///
+    /// # Errors
+    /// [`SymError::DivisionByZero`] when the denominator vanishes there.
+    pub fn subst_q(&self, s: Symbol, q: &Q) -> Result<RatFn, SymError> {
+        self.subst(s, &RatFn::constant(q.clone()))
+    }
+
+    /// The exact value at rational values of the symbols. An atom takes the
+    /// value given for it, or an exact special value (`exp(0) = 1`).
+    ///
+    /// # Errors
+    /// [`SymError::MissingValue`] for a symbol without a value,
+    /// [`SymError::AtomArgumentUnknown`] for an atom whose argument needs one,
+    /// [`SymError::NotRational`] for an atom with a transcendental value and
+    /// [`SymError::PoleAtPoint`] where the denominator vanishes.
+    pub fn eval_q(&self, values: &HashMap<Symbol, Q>) -> Result<Q, SymError> {
+        let mut value = |v: Symbol| atom_or_value_q(v, values);
+        let n = self.num.eval_with(&mut value, &|q| q.clone())?;
+        let d = self.den.eval_with(&mut value, &|q| q.clone())?;
+        if d.is_zero() {
+            return Err(SymError::PoleAtPoint { expr: self.to_string() });
+        }
+        Ok(n / d)
+    }
+
+    /// The value in `f64` at given values of the symbols; atoms are computed
+    /// from their arguments unless a value is given for the atom itself.
+    ///
+    /// # Errors
+    /// [`SymError::MissingValue`], [`SymError::AtomArgumentUnknown`] as for
+    /// [`eval_q`](Self::eval_q). A vanishing denominator gives an infinite or
+    /// NaN value, not an error (floating point decides it).
+    ///
+    /// # Examples
+    /// ```
+    /// use std::collections::HashMap;
+    /// use zplane_sym::{RatFn, Symbol, SymError};
+    /// let (a, t) = (RatFn::symbol("a"), RatFn::symbol("T"));
+    /// let e = RatFn::exp(-(&a * &t));
+    /// let mut v = HashMap::from([(Symbol::new("a"), 1.0)]);
+    /// assert!(matches!(e.eval_f64(&v), Err(SymError::AtomArgumentUnknown { .. })));
+    /// v.insert(Symbol::new("T"), 0.5);
+    /// assert!((e.eval_f64(&v).unwrap() - (-0.5f64).exp()).abs() < 1e-15);
+    /// ```
+    pub fn eval_f64(&self, values: &HashMap<Symbol, f64>) -> Result<f64, SymError> {
+        let mut value = |v: Symbol| atom_or_value_f64(v, values);
+        let to_f = |q: &Q| zplane_poly::coeff::q_to_f64(q);
+        let n = self.num.eval_with(&mut value, &to_f)?;
+        let d = self.den.eval_with(&mut value, &to_f)?;
+        Ok(n / d)
+    }
+
+    /// Whether the plain form begins with a minus sign.
+    pub(crate) fn leading_negative(&self) -> bool {
+        self.num.leading_coeff().is_negative()
+    }
+}
+
+fn atom_or_value_q(v: Symbol, values: &HashMap<Symbol, Q>) -> Result<Q, SymError> {
+    if let Some(x) = values.get(&v) {
+        return Ok(x.clone());
+    }
+    let Some(a) = v.atom_def() else {
+        return Err(SymError::MissingValue { name: v.to_string() });
+    };
+    let arg = a.arg.eval_q(values).map_err(|e| match e {
+        SymError::MissingValue { name } => {
+            SymError::AtomArgumentUnknown { atom: v.to_string(), missing: name }
+        }
+        e => e,
+    })?;
+    match a.func {
+        AtomFn::Exp | AtomFn::Cos if arg.is_zero() => Ok(Q::one()),
+        AtomFn::Sin if arg.is_zero() => Ok(Q::zero()),
+        AtomFn::Ln if arg.is_one() => Ok(Q::zero()),
+        _ => Err(SymError::NotRational { atom: v.to_string() }),
+    }
+}
+
+fn atom_or_value_f64(v: Symbol, values: &HashMap<Symbol, f64>) -> Result<f64, SymError> {
+    if let Some(x) = values.get(&v) {
+        return Ok(*x);
+    }
+    let Some(a) = v.atom_def() else {
+        return Err(SymError::MissingValue { name: v.to_string() });
+    };
+    let arg = a.arg.eval_f64(values).map_err(|e| match e {
+        SymError::MissingValue { name } => {
+            SymError::AtomArgumentUnknown { atom: v.to_string(), missing: name }
+        }
+        e => e,
+    })?;
+    Ok(a.func.apply_f64(arg))
+}
+
+/// `dv/ds` for a symbol `v`: 1 for `s`, the chain rule for atoms, else 0.
+fn symbol_derivative(v: Symbol, s: Symbol) -> RatFn {
+    if v == s {
+        return RatFn::one_value();
+    }
+    let Some(a) = v.atom_def() else {
+        return RatFn::zero_value();
+    };
+    let du = a.arg.derivative(s);
+    if du.is_zero_value() {
+        return du;
+    }
+    let outer = match a.func {
+        AtomFn::Exp => RatFn::var(v),
+        AtomFn::Sin => RatFn::apply(AtomFn::Cos, a.arg.clone()),
+        AtomFn::Cos => -RatFn::apply(AtomFn::Sin, a.arg.clone()),
+        AtomFn::Ln => match a.arg.checked_inv() {
+            Ok(r) => r,
+            Err(_) => return RatFn::zero_value(),
+        },
+    };
+    outer.mul_ref(&du)
+}
+
+/// `dp/ds = Σ_v ∂p/∂v · dv/ds` over the symbols `v` of `p`.
+fn total_derivative(p: &MPoly, s: Symbol) -> RatFn {
+    let mut acc = RatFn::zero_value();
+    for v in p.symbols() {
+        let dv = symbol_derivative(v, s);
+        if dv.is_zero_value() {
+            continue;
+        }
+        acc = acc.add_ref(&RatFn::from_poly(p.partial(v)).mul_ref(&dv), false);
+    }
+    acc
+}
+
+impl From<i64> for RatFn {
+    fn from(n: i64) -> Self {
+        RatFn::constant(Q::from_integer(BigInt::from(n)))
+    }
+}
+
+impl From<Q> for RatFn {
+    fn from(q: Q) -> Self {
+        RatFn::constant(q)
+    }
+}
+
+impl From<Symbol> for RatFn {
+    fn from(s: Symbol) -> Self {
+        RatFn::var(s)
+    }
+}
+
+impl From<MPoly> for RatFn {
+    fn from(p: MPoly) -> Self {
+        RatFn::from_poly(p)
+    }
+}
+
+impl zplane_poly::Coeff for RatFn {
+    const EXACT: bool = true;
+    fn zero() -> Self {
+        RatFn::zero_value()
+    }
+    fn one() -> Self {
+        RatFn::one_value()
+    }
+    fn is_zero(&self) -> bool {
+        self.num.is_zero()
+    }
+    fn is_one(&self) -> bool {
+        self.num.is_one() && self.den.is_one()
+    }
+    fn from_i64(n: i64) -> Self {
+        RatFn::from(n)
+    }
+    fn from_q(q: &Q) -> Self {
+        RatFn::constant(q.clone())
+    }
+    fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        crate::fmt::fmt_ratfn(self, f, false)
+    }
+    fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        crate::fmt::fmt_ratfn(self, f, true)
+    }
+    fn is_negative_display(&self) -> bool {
+        self.leading_negative()
+    }
+    /// Every non-constant value is parenthesised when it multiplies a power of
+    /// the variable: sums must be, and a bare product such as `K` must be too,
+    /// since `Kz` would read as one name.
+    fn needs_parens(&self) -> bool {
+        !self.is_constant_value()
+    }
+}
+
+impl RatFn {
+    /// Whether this is a constant.
+    #[must_use]
+    pub fn is_constant_value(&self) -> bool {
+        self.num.is_constant() && self.den.is_constant()
+    }
+}
+
+/// Division by zero has no value; `inv` of zero panics like `/` (see
+/// [`RatFn::checked_inv`]).
+impl FieldCoeff for RatFn {
+    fn inv(&self) -> Self {
+        match self.checked_inv() {
+            Ok(r) => r,
+            Err(_) => panic!("inverse of the zero rational function; use RatFn::checked_inv"),
+        }
+    }
+}
+
+impl MaybeSigned for RatFn {
+    /// The sign of a constant; `None` for anything that depends on a symbol.
+    fn sign(&self) -> Option<Ordering> {
+        let c = self.as_constant()?;
+        Some(c.cmp(&Q::zero()))
+    }
+}
+
+impl fmt::Display for RatFn {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        crate::fmt::fmt_ratfn(self, f, false)
+    }
+}
+
+impl fmt::Debug for RatFn {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "RatFn({self})")
+    }
+}
+
+impl RatFn {
+    /// The LaTeX form (`\frac{K_{T} T^{2}}{2 J_{m}}`).
+    #[must_use]
+    pub fn to_latex(&self) -> String {
+        struct L<'a>(&'a RatFn);
+        impl fmt::Display for L<'_> {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                crate::fmt::fmt_ratfn(self.0, f, true)
+            }
+        }
+        L(self).to_string()
+    }
+}

@@ -1,0 +1,491 @@
+//! Continuous-to-discrete conversion (c2d) and back (d2c).
+//!
+//! A continuous G(s) becomes a pulse transfer function G(z) with sample
+//! period T by one of the textbook's methods ([`C2dMethod`]):
+//!
+//! | method    | G(z)                                              |
+//! |-----------|---------------------------------------------------|
+//! | `zoh`     | `(1 - z^-1) Z{G(s)/s}` (zero-order hold)          |
+//! | `impulse` | `Z{G(s)}`, the Z-transform of the tables, no factor T |
+//! | `foh`     | `((z-1)^2/(T z)) Z{G(s)/s^2}` (triangle hold)     |
+//! | `tustin`  | `G(s)` at `s = (2/T)(z-1)/(z+1)`, optionally prewarped |
+//! | `matched` | poles and finite zeros mapped by `e^{pT}`, DC gain matched |
+//!
+//! The Z-transforms are exact closed forms by residues: for a pole `p` of
+//! multiplicity `m`, `Z{1/(s-p)^m} = T^(m-1)/(m-1)! Σ_k k^(m-1) e^{pkT} z^-k`,
+//! a rational function of `z` and `q = e^{pT}` (Eulerian numbers give its
+//! numerator). The same rule runs over `Complex64` (numeric poles), over
+//! exact rationals (poles at s = 0 give the exact `q = 1`), and over symbols.
+//! The matrix exponential of the augmented state-space model ([`expm`],
+//! Padé [13/13]) is the independent twin.
+//!
+//! # Conventions
+//! * `impulse` is the textbook's `Z{G(s)} = Σ g(kT) z^-k` with **no factor T**
+//!   (scipy's `cont2discrete(..., method='impulse')` returns `T` times this).
+//! * Dead time `θ` is in seconds; `θ = dT` adds `z^-d`, a fraction of T uses
+//!   the modified Z-transform.
+//! * Discrete poles are mapped exactly, `z = e^{pT}`, from the continuous poles.
+
+mod d2c;
+mod error;
+mod expm;
+mod methods;
+mod residue;
+mod roots;
+mod ss;
+
+pub use error::C2dError;
+pub use expm::expm;
+pub use ss::{c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices, StateSpace};
+
+use std::fmt;
+use std::str::FromStr;
+
+use num_complex::Complex64;
+use zplane_poly::{Mobius, Poly};
+
+use crate::{SamplePeriod, Tf, S, Z};
+use error::{check_delay, check_period};
+use methods::{factor_s, residue_convert, split_delay, FactoredS};
+
+/// A continuous-to-discrete conversion method.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::c2d::C2dMethod;
+/// assert_eq!("foh".parse::<C2dMethod>().unwrap(), C2dMethod::Foh);
+/// assert_eq!(C2dMethod::Zoh.to_string(), "zoh");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
+pub enum C2dMethod {
+    /// Zero-order hold: `(1 - z^-1) Z{G(s)/s}`.
+    #[default]
+    Zoh,
+    /// The plain Z-transform `Z{G(s)}` of the textbook's tables (no factor T).
+    Impulse,
+    /// First-order (triangle) hold: `((z-1)^2/(T z)) Z{G(s)/s^2}`.
+    Foh,
+    /// The bilinear (Tustin) map `s = (2/T)(z-1)/(z+1)`, optionally prewarped.
+    Tustin,
+    /// Pole-zero matching by `e^{pT}` with the DC gain matched.
+    Matched,
+}
+
+impl C2dMethod {
+    /// The name used by the command line and in messages.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            C2dMethod::Zoh => "zoh",
+            C2dMethod::Impulse => "impulse",
+            C2dMethod::Foh => "foh",
+            C2dMethod::Tustin => "tustin",
+            C2dMethod::Matched => "matched",
+        }
+    }
+}
+
+impl fmt::Display for C2dMethod {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The error of parsing a method name.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownMethod(pub String);
+
+impl fmt::Display for UnknownMethod {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "unknown method '{}': expected zoh, impulse, foh, tustin or matched", self.0)
+    }
+}
+
+impl std::error::Error for UnknownMethod {}
+
+impl FromStr for C2dMethod {
+    type Err = UnknownMethod;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Ok(match s {
+            "zoh" => C2dMethod::Zoh,
+            "impulse" => C2dMethod::Impulse,
+            "foh" => C2dMethod::Foh,
+            "tustin" | "bilinear" => C2dMethod::Tustin,
+            "matched" => C2dMethod::Matched,
+            _ => return Err(UnknownMethod(s.to_string())),
+        })
+    }
+}
+
+/// Options of [`c2d`](self): method, Tustin prewarping and dead time.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::c2d::{C2dMethod, C2dOptions};
+/// let o = C2dOptions { method: C2dMethod::Tustin, prewarp: Some(10.0), ..Default::default() };
+/// assert_eq!(o.delay, 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct C2dOptions {
+    /// The method; `zoh` by default.
+    pub method: C2dMethod,
+    /// Tustin only: the frequency (rad/s) at which the discrete frequency
+    /// response matches the continuous one exactly, `0 < ω < π/T`.
+    pub prewarp: Option<f64>,
+    /// Dead time θ ≥ 0 in seconds: `G(s) e^{-θ s}` (zoh and impulse).
+    pub delay: f64,
+}
+
+/// A transfer function in factored (zero-pole-gain) form,
+/// `gain · ∏ (x - zeros_i) / ∏ (x - poles_j)`, for real systems (complex
+/// zeros and poles in conjugate pairs).
+///
+/// High-order conversions keep this form: the discrete poles are the exact
+/// images `e^{pT}` of the continuous ones, with no polynomial in between.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_tf::c2d::Zpk;
+/// let g = Zpk::new(vec![], vec![Complex64::new(-1.0, 0.0)], 2.0);
+/// assert!((g.eval(Complex64::new(0.0, 0.0)).re - 2.0).abs() < 1e-15);
+/// assert_eq!(g.den().to_string(), "z + 1");
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Zpk {
+    /// The finite zeros, each repeated by its multiplicity.
+    pub zeros: Vec<Complex64>,
+    /// The poles, each repeated by its multiplicity.
+    pub poles: Vec<Complex64>,
+    /// The gain: the leading coefficient of the numerator over that of the denominator.
+    pub gain: f64,
+}
+
+impl Zpk {
+    /// The factored form with these zeros, poles and gain.
+    #[must_use]
+    pub fn new(zeros: Vec<Complex64>, poles: Vec<Complex64>, gain: f64) -> Self {
+        Zpk { zeros, poles, gain }
+    }
+
+    pub(crate) fn from_multiplicities(
+        zeros: &[(Complex64, usize)],
+        poles: &[(Complex64, usize)],
+        gain: f64,
+    ) -> Self {
+        let expand = |v: &[(Complex64, usize)]| -> Vec<Complex64> {
+            v.iter().flat_map(|&(r, m)| std::iter::repeat_n(r, m)).collect()
+        };
+        Zpk { zeros: expand(zeros), poles: expand(poles), gain }
+    }
+
+    /// Groups exactly equal roots: `[(root, multiplicity)]`.
+    fn grouped(v: &[Complex64]) -> Vec<(Complex64, usize)> {
+        let mut out: Vec<(Complex64, usize)> = Vec::new();
+        for &r in v {
+            match out.iter_mut().find(|(x, _)| *x == r) {
+                Some(e) => e.1 += 1,
+                None => out.push((r, 1)),
+            }
+        }
+        out
+    }
+
+    /// The value at a complex point, from the factors.
+    #[must_use]
+    pub fn eval(&self, x: Complex64) -> Complex64 {
+        methods::eval_factored(self.gain, &Self::grouped(&self.zeros), &Self::grouped(&self.poles), x)
+    }
+
+    /// The expanded numerator `gain · ∏ (x - zeros_i)` (real parts).
+    #[must_use]
+    pub fn num(&self) -> Poly<f64> {
+        methods::poly_from_roots(&Self::grouped(&self.zeros)).scale(&self.gain)
+    }
+
+    /// The expanded monic denominator `∏ (x - poles_j)` (real parts).
+    #[must_use]
+    pub fn den(&self) -> Poly<f64> {
+        methods::poly_from_roots(&Self::grouped(&self.poles))
+    }
+
+    fn factored_s(&self) -> FactoredS {
+        FactoredS { k: self.gain, zeros: Self::grouped(&self.zeros), poles: Self::grouped(&self.poles) }
+    }
+}
+
+/// Converts a continuous G(s) to a pulse transfer function G(z) with sample
+/// period `t` seconds (numeric coefficients).
+///
+/// The discrete poles are the exact images `e^{pT}` of the continuous poles
+/// (computed as roots of the denominator, with exact multiplicities); zoh,
+/// impulse and foh numerators come from the residues, and the zoh/foh gain
+/// matches the continuous low-frequency gain. See [`C2dMethod`] for the methods.
+///
+/// # Errors
+/// [`C2dError::BadSamplePeriod`] for `t ≤ 0` or not finite,
+/// [`C2dError::NegativeDelay`], [`C2dError::Improper`] for an improper G(s),
+/// [`C2dError::NotStrictlyProper`] for `impulse` with a direct feedthrough,
+/// [`C2dError::BadPrewarp`], [`C2dError::DelayNotSupported`] for a fractional
+/// delay with foh, tustin or matched.
+///
+/// # Examples
+/// Example 4.4.1 of the textbook: the ZOH equivalent of `2/(2s + 1)` at
+/// `T = 0.2` is `0.190325/(z - 0.904837)` (the seed drops the gain 2).
+/// ```
+/// use zplane_tf::c2d::{c2d, C2dOptions};
+/// use zplane_tf::{Tf, S};
+/// let g: Tf<S> = Tf::parse("2/(2s + 1)", S).unwrap();
+/// let gz = c2d(&g, 0.2, &C2dOptions::default()).unwrap();
+/// assert!((gz.num().coeff(0) - 0.1903251639).abs() < 1e-9);
+/// assert!((gz.den().coeff(0) + 0.904837418).abs() < 1e-9);
+/// ```
+pub fn c2d(g: &Tf<S, f64>, t: f64, opts: &C2dOptions) -> Result<Tf<Z, f64>, C2dError> {
+    let (num, den) = c2d_parts(g.num(), g.den(), t, opts)?;
+    Ok(Tf::try_new(num, den, Z::with_period(SamplePeriod::try_new(t)?))?)
+}
+
+/// The numerator and monic denominator (in z) of [`c2d`] from the numerator
+/// and denominator of G(s).
+///
+/// # Errors
+/// As [`c2d`]; also [`C2dError::ZeroDenominator`].
+///
+/// # Examples
+/// Example 4.3.5 of the textbook: ZOH and `K/s` give `KT/(z - 1)`.
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::c2d::{c2d_parts, C2dOptions};
+/// let (n, d) = c2d_parts(&Poly::constant(1.0), &Poly::x(), 0.1, &C2dOptions::default()).unwrap();
+/// assert!((n.coeff(0) - 0.1).abs() < 1e-15 && d.coeff(0) == -1.0);
+/// ```
+pub fn c2d_parts(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+    opts: &C2dOptions,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    check_period(t)?;
+    check_delay(opts.delay)?;
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    if num.coeffs().iter().chain(den.coeffs()).any(|a| !a.is_finite()) {
+        return Err(C2dError::NotFinite { what: "coefficient" });
+    }
+    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
+    check_proper(opts.method, nd, dd, num.is_zero())?;
+    let delay = split_delay(opts.delay, t);
+    if delay.mu.is_some() && !matches!(opts.method, C2dMethod::Zoh | C2dMethod::Impulse) {
+        return Err(C2dError::DelayNotSupported { method: opts.method });
+    }
+    let lc = den.leading_coeff();
+    let (mut zn, mut zd) = match opts.method {
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
+            if num.is_zero() {
+                return Ok((Poly::zero(), Poly::one()));
+            }
+            let poles = roots::roots_with_mult(den)?;
+            let factor = num.to_complex_poly().scale(&Complex64::new(1.0 / lc, 0.0));
+            let d = residue_convert(&[factor], &poles, t, opts.method, methods::DelaySplit { whole: 0, mu: delay.mu });
+            let zden = methods::poly_from_roots(&d.poles).shift_up(d.z_poles);
+            let mut znum = d.num.map(|c| c.re);
+            if opts.method != C2dMethod::Impulse && !znum.is_zero() {
+                // Match the low-frequency gain exactly (rounding aside).
+                let g = factor_s(num, den)?;
+                let (gs, nu) = methods::low_freq_gain_s(g.k, &g.zeros, &g.poles);
+                let gz = low_freq_gain_poly(&znum, &zden, nu, t);
+                if gz.is_finite() && gz != 0.0 && gs.re.is_finite() {
+                    znum = znum.scale(&(gs.re / gz));
+                }
+            }
+            (znum, zden)
+        }
+        C2dMethod::Tustin => {
+            let c = tustin_scale(t, opts.prewarp)?;
+            tustin(num, den, c)
+        }
+        C2dMethod::Matched => {
+            let g = factor_s(num, den)?;
+            let z = methods::matched(&g, dd - nd, t);
+            (z.num(), z.den())
+        }
+    };
+    // A whole number of samples of dead time: z^-N.
+    if delay.whole > 0 {
+        zd = zd.shift_up(delay.whole);
+    }
+    let lz = zd.leading_coeff();
+    zn = zn.scale(&(1.0 / lz));
+    zd = zd.monic();
+    Ok((zn, zd))
+}
+
+/// `lim_{z→1} ((z-1)/T)^ν N(z)/D(z)` for polynomials, dividing out `(z - 1)`
+/// factors by synthetic division (`ν` may be negative).
+fn low_freq_gain_poly(num: &Poly<f64>, den: &Poly<f64>, nu: i64, t: f64) -> f64 {
+    // Strip (z - 1)^k exactly where the division is exact to rounding.
+    let strip = |p: &Poly<f64>, k: i64| -> Poly<f64> {
+        let mut p = p.clone();
+        for _ in 0..k.max(0) {
+            let zm1 = Poly::from_descending([1.0, -1.0]);
+            if let Ok((q, _)) = p.div_rem(&zm1) {
+                p = q;
+            }
+        }
+        p
+    };
+    let (n, d) = if nu >= 0 { (num.clone(), strip(den, nu)) } else { (strip(num, -nu), den.clone()) };
+    n.eval(&1.0) / d.eval(&1.0) * t.powi(-nu as i32)
+}
+
+fn check_proper(method: C2dMethod, nd: usize, dd: usize, num_zero: bool) -> Result<(), C2dError> {
+    if num_zero {
+        return Ok(());
+    }
+    if nd > dd {
+        return Err(C2dError::Improper { method, num_degree: nd, den_degree: dd });
+    }
+    if nd == dd && method == C2dMethod::Impulse {
+        return Err(C2dError::NotStrictlyProper { method, degree: nd });
+    }
+    Ok(())
+}
+
+/// Tustin's `c` in `s = c (z-1)/(z+1)`: `2/T`, or `ω/tan(ωT/2)` prewarped at ω.
+fn tustin_scale(t: f64, prewarp: Option<f64>) -> Result<f64, C2dError> {
+    match prewarp {
+        None => Ok(2.0 / t),
+        Some(w) => {
+            let nyquist = std::f64::consts::PI / t;
+            if !(w.is_finite() && w > 0.0 && w < nyquist) {
+                return Err(C2dError::BadPrewarp { freq: w, nyquist });
+            }
+            Ok(w / (w * t / 2.0).tan())
+        }
+    }
+}
+
+/// `N(s)/D(s)` at `s = c (z-1)/(z+1)`: both multiplied by `(z+1)^n`, `n = deg D`.
+fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Poly<C>, Poly<C>) {
+    let m = Mobius::new(c.clone(), -c, C::one(), C::one());
+    let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
+    (num.mobius_deg(&m, n), den.mobius_deg(&m, n))
+}
+
+/// Converts a factored G(s) to factored G(z), keeping the poles exact:
+/// `z = e^{pT}` for every continuous pole, zeros from the discrete numerator,
+/// and the zoh/foh gain fixed by the continuous low-frequency gain. This is
+/// the path for high orders.
+///
+/// # Errors
+/// As [`c2d_parts`].
+///
+/// # Accuracy
+/// Pole errors are those of `exp` (a few ulps, relative). The low-frequency
+/// (DC) gain of the zoh/foh result equals the continuous one to rounding in
+/// the factor products (`≈ n ε` relative for `n` factors). The zeros are
+/// the roots of the discrete numerator, as conditioned as that polynomial.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_tf::c2d::{c2d_zpk, C2dOptions, Zpk};
+/// let g = Zpk::new(vec![], vec![Complex64::new(-0.5, 0.0)], 1.0); // 1/(s + 0.5)
+/// let gz = c2d_zpk(&g, 0.2, &C2dOptions::default()).unwrap();
+/// assert!((gz.poles[0].re - (-0.1f64).exp()).abs() < 1e-16);
+/// assert!((gz.eval(Complex64::new(1.0, 0.0)).re - 2.0).abs() < 1e-14);
+/// ```
+pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
+    check_period(t)?;
+    check_delay(opts.delay)?;
+    if !g.gain.is_finite() || g.zeros.iter().chain(&g.poles).any(|r| !r.re.is_finite() || !r.im.is_finite()) {
+        return Err(C2dError::NotFinite { what: "zero, pole or gain" });
+    }
+    let (nd, dd) = (g.zeros.len(), g.poles.len());
+    check_proper(opts.method, nd, dd, g.gain == 0.0)?;
+    let delay = split_delay(opts.delay, t);
+    if delay.mu.is_some() && !matches!(opts.method, C2dMethod::Zoh | C2dMethod::Impulse) {
+        return Err(C2dError::DelayNotSupported { method: opts.method });
+    }
+    let f = g.factored_s();
+    let mut out = match opts.method {
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
+            let mut factors: Vec<Poly<Complex64>> = vec![Poly::constant(Complex64::new(g.gain, 0.0))];
+            for &(z, m) in &f.zeros {
+                for _ in 0..m {
+                    factors.push(Poly::linear_root(z));
+                }
+            }
+            let d = residue_convert(&factors, &f.poles, t, opts.method, methods::DelaySplit { whole: 0, mu: delay.mu });
+            methods::finish_zpk(d, &f, t, opts.method)?
+        }
+        C2dMethod::Matched => methods::matched(&f, dd - nd, t),
+        C2dMethod::Tustin => {
+            // s = c (z-1)/(z+1): each root r maps to (c + r)/(c - r); zeros at
+            // infinity go to z = -1.
+            let c = tustin_scale(t, opts.prewarp)?;
+            let cc = Complex64::new(c, 0.0);
+            let map = |r: &Complex64| (cc + r) / (cc - r);
+            let mut zeros: Vec<Complex64> = g.zeros.iter().map(map).collect();
+            zeros.extend(std::iter::repeat_n(Complex64::new(-1.0, 0.0), dd - nd));
+            let poles: Vec<Complex64> = g.poles.iter().map(map).collect();
+            // gain: G(z) at z = 1 equals G(s) at s = 0 only without poles at 0;
+            // use the leading coefficients instead: k ∏(c - z_i)/∏(c - p_j) · c^{..}.
+            let num_k = g.zeros.iter().fold(Complex64::new(g.gain, 0.0), |a, r| a * (cc - r));
+            let gain = g.poles.iter().fold(num_k, |a, r| a / (cc - r));
+            Zpk::new(zeros, poles, gain.re)
+        }
+    };
+    if delay.whole > 0 {
+        out.poles.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), delay.whole));
+    }
+    Ok(out)
+}
+
+/// Converts a pulse transfer function back to continuous time: the inverse of
+/// [`c2d`] for `zoh` and `tustin` (with the same prewarping), the sample
+/// period taken from `g`.
+///
+/// # Errors
+/// [`C2dError::NoContinuousEquivalent`] for a discrete pole at 0 or on the
+/// negative real axis (zoh) or at -1 (tustin); [`C2dError::Improper`] for a
+/// non-causal G(z); [`C2dError::Unsupported`] for the other methods.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::c2d::{c2d, d2c, C2dOptions};
+/// use zplane_tf::{Tf, S};
+/// let g: Tf<S> = Tf::parse("2/(s + 1)", S).unwrap();
+/// let back = d2c(&c2d(&g, 0.1, &C2dOptions::default()).unwrap(), &C2dOptions::default()).unwrap();
+/// assert!((back.num().coeff(0) - 2.0).abs() < 1e-12 && (back.den().coeff(0) - 1.0).abs() < 1e-12);
+/// ```
+pub fn d2c(g: &Tf<Z, f64>, opts: &C2dOptions) -> Result<Tf<S, f64>, C2dError> {
+    let t = g.sample_period().value();
+    let (num, den) = d2c::d2c_parts(g.num(), g.den(), t, opts)?;
+    Ok(Tf::try_new(num, den, S)?)
+}
+
+/// The numerator and monic denominator (in s) of [`d2c`] from polynomials in z.
+///
+/// # Errors
+/// As [`d2c`].
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::c2d::{d2c_parts, C2dMethod, C2dOptions};
+/// // Tustin of 1/s is (T/2)(z + 1)/(z - 1); back to 1/s.
+/// let o = C2dOptions { method: C2dMethod::Tustin, ..Default::default() };
+/// let (n, d) = d2c_parts(&Poly::from_descending([0.05, 0.05]), &Poly::from_descending([1.0, -1.0]), 0.1, &o).unwrap();
+/// assert!((n.coeff(0) - 1.0).abs() < 1e-12 && d.coeff(0).abs() < 1e-12);
+/// ```
+pub fn d2c_parts(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+    opts: &C2dOptions,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    d2c::d2c_parts(num, den, t, opts)
+}

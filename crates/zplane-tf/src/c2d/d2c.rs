@@ -1,0 +1,99 @@
+//! Discrete-to-continuous conversion: the inverses of zoh and tustin.
+//!
+//! * tustin: the inverse bilinear map `z = (c + s)/(c - s)`, `c = 2/T` (or the
+//!   prewarped `ω/tan(ωT/2)`), by Möbius substitution; exact over exact fields.
+//! * zoh: each discrete pole `q` has the continuous preimage `p = ln(q)/T`
+//!   (principal logarithm; conjugate pairs map to conjugate pairs). With the
+//!   continuous denominator `D(s) = ∏ (s - p)^m` fixed, the zoh map is linear
+//!   in the continuous numerator, so the numerator's `n + 1` coefficients
+//!   solve the square system `Σ_k c_k ZOH{s^k/D}(z) = N_d(z)` (one zoh
+//!   conversion by residues per basis monomial). This handles repeated poles
+//!   and integrators (`q = 1`, `p = 0`) alike.
+//!
+//! A discrete pole at 0 (a pure delay) or on the negative real axis has no
+//! real continuous preimage: an error.
+
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use num_complex::Complex64;
+use zplane_poly::{Mobius, Poly};
+
+use super::error::check_period;
+use super::methods::{poly_from_roots, residue_convert, DelaySplit};
+use super::roots::roots_with_mult;
+use super::{tustin_scale, C2dError, C2dMethod, C2dOptions};
+
+/// `N(z)/D(z)` at `z = (c + s)/(c - s)`, both times `(c - s)^n`.
+fn inverse_tustin(num: &Poly<f64>, den: &Poly<f64>, c: f64) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    let m = Mobius::new(1.0, c, -1.0, c);
+    let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
+    let (sn, sd) = (num.mobius_deg(&m, n), den.mobius_deg(&m, n));
+    // A pole at z = -1 maps to s = ∞: the s-denominator loses degree.
+    let lost = n - sd.degree().unwrap_or(0);
+    if lost > 0 {
+        return Err(C2dError::NoContinuousEquivalent { pole: Complex64::new(-1.0, 0.0) });
+    }
+    Ok((sn, sd))
+}
+
+/// The numerator and denominator of the continuous equivalent of `num/den`
+/// (polynomials in z) with sample period `t`.
+pub(crate) fn d2c_parts(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+    opts: &C2dOptions,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    check_period(t)?;
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    if num.coeffs().iter().chain(den.coeffs()).any(|a| !a.is_finite()) {
+        return Err(C2dError::NotFinite { what: "coefficient" });
+    }
+    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
+    if nd > dd && !num.is_zero() {
+        return Err(C2dError::Improper { method: opts.method, num_degree: nd, den_degree: dd });
+    }
+    let (sn, sd) = match opts.method {
+        C2dMethod::Tustin => inverse_tustin(num, den, tustin_scale(t, opts.prewarp)?)?,
+        C2dMethod::Zoh => inverse_zoh(num, den, t)?,
+        m => return Err(C2dError::Unsupported { method: m, reason: "d2c is defined for zoh and tustin" }),
+    };
+    let lc = sd.leading_coeff();
+    Ok((sn.scale(&(1.0 / lc)), sd.monic()))
+}
+
+fn inverse_zoh(num: &Poly<f64>, den: &Poly<f64>, t: f64) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    let zpoles = roots_with_mult(den)?;
+    let mut spoles = Vec::with_capacity(zpoles.len());
+    for &(q, m) in &zpoles {
+        if q.norm() == 0.0 || (q.im == 0.0 && q.re < 0.0) {
+            return Err(C2dError::NoContinuousEquivalent { pole: q });
+        }
+        // q = 1 exactly stays an exact integrator.
+        let p = if q == Complex64::new(1.0, 0.0) { Complex64::new(0.0, 0.0) } else { q.ln() / t };
+        spoles.push((p, m));
+    }
+    let n = den.degree().unwrap_or(0);
+    let sden = poly_from_roots(&spoles);
+    if num.is_zero() {
+        return Ok((Poly::zero(), sden));
+    }
+    let target = num.scale(&(1.0 / den.leading_coeff()));
+    // Column k: the zoh numerator of s^k / D(s), over the mapped denominator.
+    let mut cols: Vec<Vec<f64>> = Vec::with_capacity(n + 1);
+    for k in 0..=n {
+        let basis: Poly<Complex64> = Poly::monomial(Complex64::new(1.0, 0.0), k);
+        let d = residue_convert(&[basis], &spoles, t, C2dMethod::Zoh, DelaySplit { whole: 0, mu: None });
+        cols.push((0..=n).map(|j| d.num.coeff(j).re).collect());
+    }
+    let m = Mat::from_fn(n + 1, n + 1, |j, k| cols[k][j]);
+    let b = Mat::from_fn(n + 1, 1, |j, _| target.coeff(j));
+    let x = m.partial_piv_lu().solve(&b);
+    let c: Vec<f64> = (0..=n).map(|k| x[(k, 0)]).collect();
+    if c.iter().any(|v| !v.is_finite()) {
+        return Err(C2dError::Unsupported { method: C2dMethod::Zoh, reason: "the zoh inverse system is singular" });
+    }
+    Ok((Poly::from_ascending(c), sden))
+}

@@ -1,0 +1,174 @@
+//! The error type of continuous-to-discrete conversion.
+
+use std::fmt;
+
+use num_complex::Complex64;
+use zplane_poly::PolyError;
+
+use super::C2dMethod;
+use crate::TfError;
+
+/// What was wrong with a conversion's input, in the user's terms.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum C2dError {
+    /// The sample period is zero, negative, NaN or infinite.
+    BadSamplePeriod {
+        /// The period given, in seconds.
+        t: f64,
+    },
+    /// The dead time is negative (or not finite).
+    NegativeDelay {
+        /// The delay given, in seconds.
+        delay: f64,
+    },
+    /// G(s) has more zeros than poles, so the method has no causal result.
+    Improper {
+        /// The method asked for.
+        method: C2dMethod,
+        /// Degree of the numerator.
+        num_degree: usize,
+        /// Degree of the denominator.
+        den_degree: usize,
+    },
+    /// G(s) has a direct feedthrough (equal degrees): its impulse response has
+    /// an impulse at t = 0, which the impulse-invariant Z-transform cannot sample.
+    NotStrictlyProper {
+        /// The method asked for.
+        method: C2dMethod,
+        /// Degree of numerator and denominator.
+        degree: usize,
+    },
+    /// The denominator is the zero polynomial.
+    ZeroDenominator,
+    /// A coefficient, parameter or matrix entry is NaN or infinite.
+    NotFinite {
+        /// What was not finite.
+        what: &'static str,
+    },
+    /// A matrix that must be square is not.
+    NotSquare {
+        /// Number of rows.
+        rows: usize,
+        /// Number of columns.
+        cols: usize,
+    },
+    /// The prewarping frequency is not in `(0, π/T)`.
+    BadPrewarp {
+        /// The frequency given, in rad/s.
+        freq: f64,
+        /// The Nyquist frequency `π/T`, in rad/s.
+        nyquist: f64,
+    },
+    /// The method does not support dead time (only `zoh` and `impulse` do).
+    DelayNotSupported {
+        /// The method asked for.
+        method: C2dMethod,
+    },
+    /// `d2c`: a discrete pole (or, for tustin, a pole at z = -1) has no
+    /// continuous preimage: `ln z` is undefined at 0 and not real-symmetric on
+    /// the negative real axis.
+    NoContinuousEquivalent {
+        /// The offending discrete pole.
+        pole: Complex64,
+    },
+    /// The method is not available for this conversion direction or input.
+    Unsupported {
+        /// The method asked for.
+        method: C2dMethod,
+        /// What is missing.
+        reason: &'static str,
+    },
+    /// A polynomial operation failed.
+    Poly(PolyError),
+    /// A transfer-function operation failed (building the result).
+    Tf(TfError),
+}
+
+impl fmt::Display for C2dError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            C2dError::BadSamplePeriod { t } => {
+                write!(f, "sample period must be a positive finite number of seconds, found {t}")
+            }
+            C2dError::NegativeDelay { delay } => {
+                write!(f, "dead time must be a non-negative finite number of seconds, found {delay}")
+            }
+            C2dError::Improper { method, num_degree, den_degree } => write!(
+                f,
+                "G(s) is improper (numerator degree {num_degree} exceeds denominator degree {den_degree}): \
+                 {method} would need future inputs; a hold can only discretise a proper G(s)"
+            ),
+            C2dError::NotStrictlyProper { method, degree } => write!(
+                f,
+                "{method} needs a strictly proper G(s), found numerator and denominator of degree {degree}: \
+                 the impulse response has an impulse at t = 0 that cannot be sampled"
+            ),
+            C2dError::ZeroDenominator => f.write_str("the denominator is the zero polynomial"),
+            C2dError::NotFinite { what } => write!(f, "a {what} is not finite"),
+            C2dError::NotSquare { rows, cols } => {
+                write!(f, "a square matrix was expected, found {rows} x {cols}")
+            }
+            C2dError::BadPrewarp { freq, nyquist } => write!(
+                f,
+                "prewarping frequency must lie in (0, pi/T) = (0, {nyquist}) rad/s, found {freq} rad/s"
+            ),
+            C2dError::DelayNotSupported { method } => {
+                write!(f, "dead time is supported with zoh and impulse, not with {method}")
+            }
+            C2dError::NoContinuousEquivalent { pole } => write!(
+                f,
+                "discrete pole {} {} {}j has no continuous equivalent (its logarithm is undefined or not real)",
+                pole.re,
+                if pole.im < 0.0 { "-" } else { "+" },
+                pole.im.abs()
+            ),
+            C2dError::Unsupported { method, reason } => write!(f, "{method}: {reason}"),
+            C2dError::Poly(e) => e.fmt(f),
+            C2dError::Tf(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for C2dError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            C2dError::Poly(e) => Some(e),
+            C2dError::Tf(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<PolyError> for C2dError {
+    fn from(e: PolyError) -> Self {
+        C2dError::Poly(e)
+    }
+}
+
+impl From<TfError> for C2dError {
+    fn from(e: TfError) -> Self {
+        match e {
+            TfError::InvalidSamplePeriod { value } => C2dError::BadSamplePeriod { t: value },
+            e => C2dError::Tf(e),
+        }
+    }
+}
+
+/// Checks a sample period.
+pub(crate) fn check_period(t: f64) -> Result<(), C2dError> {
+    if t.is_finite() && t > 0.0 {
+        Ok(())
+    } else {
+        Err(C2dError::BadSamplePeriod { t })
+    }
+}
+
+/// Checks a dead time.
+pub(crate) fn check_delay(delay: f64) -> Result<(), C2dError> {
+    if delay.is_finite() && delay >= 0.0 {
+        Ok(())
+    } else {
+        Err(C2dError::NegativeDelay { delay })
+    }
+}

@@ -1,0 +1,267 @@
+//! The numeric conversions: zoh, impulse, foh by residues with exactly mapped
+//! poles, tustin by the bilinear substitution, matched by pole-zero mapping.
+//!
+//! Every method works on a factored view of G(s): its poles with exact
+//! multiplicities (see `roots`), mapped exactly to `z = e^{pT}`, and the
+//! numerator as a product of factors. The residue path (`residue`) gives the
+//! discrete numerator; the discrete gain is then fixed by the low-frequency
+//! gain, which the factored forms give to rounding:
+//!
+//! ```text
+//! lim_{s→0} s^ν G(s) = lim_{z→1} ((z-1)/T)^ν G(z)        (ν = integrators − differentiators)
+//! ```
+//!
+//! This holds for zoh and foh (both reproduce polynomial inputs of low degree
+//! exactly, so the leading low-frequency term is kept) and is the matching
+//! rule of `matched`.
+
+use num_complex::Complex64;
+use zplane_poly::Poly;
+
+use super::residue::{assemble, laurent, pole_numerator, ZPole};
+use super::roots::roots_with_mult;
+use super::{C2dError, C2dMethod, Zpk};
+
+/// A delay split as `θ = N T + Δ T`, `0 ≤ Δ < 1`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct DelaySplit {
+    /// Whole samples `N`.
+    pub(crate) whole: usize,
+    /// `μ = 1 - Δ` when `Δ > 0` (the modified transform's parameter).
+    pub(crate) mu: Option<f64>,
+}
+
+/// Splits `θ/T`; a ratio within `1e-9` of an integer counts as a whole number
+/// of samples (so `0.3/0.1` is 3 samples, not 2 and 0.9999…).
+pub(crate) fn split_delay(delay: f64, t: f64) -> DelaySplit {
+    let r = delay / t;
+    let n = r.round();
+    if (r - n).abs() <= 1e-9 * r.max(1.0) {
+        return DelaySplit { whole: n as usize, mu: None };
+    }
+    let whole = r.floor();
+    DelaySplit { whole: whole as usize, mu: Some(1.0 - (r - whole)) }
+}
+
+/// The result of a residue conversion before the gain fix: discrete numerator
+/// (complex coefficients of a real polynomial) and discrete poles.
+pub(crate) struct Discrete {
+    pub(crate) num: Poly<Complex64>,
+    pub(crate) poles: Vec<(Complex64, usize)>,
+    /// Extra poles at z = 0 (from the holds' `1/z` and the delay's `z^-N`).
+    pub(crate) z_poles: usize,
+}
+
+/// Zoh, impulse or foh of `G = k ∏ factors / ∏ (s - p_i)^{m_i}` by residues.
+pub(crate) fn residue_convert(
+    num_factors: &[Poly<Complex64>],
+    poles: &[(Complex64, usize)],
+    t: f64,
+    method: C2dMethod,
+    delay: DelaySplit,
+) -> Discrete {
+    let hold = match method {
+        C2dMethod::Zoh => 1,
+        C2dMethod::Foh => 2,
+        _ => 0,
+    };
+    // F(s) = G(s) / s^hold: merge the hold's poles at 0 with G's integrators.
+    let mut fpoles: Vec<(Complex64, usize)> = poles.to_vec();
+    let mut zero_pole = fpoles.iter().position(|(p, _)| p.norm() == 0.0);
+    if hold > 0 {
+        match zero_pole {
+            Some(i) => fpoles[i].1 += hold,
+            None => {
+                fpoles.push((Complex64::new(0.0, 0.0), hold));
+                zero_pole = Some(fpoles.len() - 1);
+            }
+        }
+    }
+    let tc = Complex64::new(t, 0.0);
+    let mu_c = delay.mu.map(|m| Complex64::new(m, 0.0));
+    let zpoles: Vec<ZPole<Complex64>> = fpoles
+        .iter()
+        .map(|&(p, mult)| {
+            let mu = delay.mu.unwrap_or(0.0);
+            ZPole { mult, q: (p * t).exp(), q_mu: (p * (mu * t)).exp() }
+        })
+        .collect();
+    let mut numerators = Vec::with_capacity(zpoles.len());
+    for i in 0..zpoles.len() {
+        let r = laurent(num_factors, &fpoles, i);
+        numerators.push(pole_numerator(&zpoles[i], &r, &tc, mu_c.as_ref()));
+    }
+    // Plain transforms carry a factor z that the hold's 1/z removes; the
+    // modified transform has already absorbed its z^-1, so the hold's 1/z
+    // stays as a pole at 0.
+    let drop_z = if hold > 0 && delay.mu.is_none() { 1 } else { 0 };
+    let (mut num, den) = assemble(&zpoles, &numerators, hold, zero_pole, drop_z);
+    let den_z = den.valuation();
+    if method == C2dMethod::Foh {
+        num = num.scale(&Complex64::new(1.0 / t, 0.0));
+    }
+    let mut z_poles = delay.whole + den_z;
+    if hold > 0 && delay.mu.is_some() {
+        z_poles += 1;
+    }
+    let mut dpoles: Vec<(Complex64, usize)> = Vec::new();
+    for (j, zp) in zpoles.iter().enumerate() {
+        let e = if Some(j) == zero_pole { zp.mult - hold } else { zp.mult };
+        if e > 0 {
+            dpoles.push((zp.q, e));
+        }
+    }
+    // The exact result is proper; higher coefficients are rounding residue of
+    // exact cancellations (zero in exact fields).
+    // Where G(z) vanishes at z = ∞ exactly (its first sample is zero), the
+    // numerator degree is below the denominator's: zoh of a strictly proper
+    // G (the step response starts at 0), impulse of relative degree ≥ 2
+    // (g(0+) = 0), and every modified transform (the first sample precedes
+    // the delayed response).
+    let rel_degree = poles.iter().map(|(_, m)| m).sum::<usize>() as isize
+        - num_factors.iter().map(|f| f.degree_i().max(0)).sum::<isize>();
+    let den_degree = dpoles.iter().map(|(_, m)| m).sum::<usize>() + z_poles;
+    let vanishes_at_infinity = delay.mu.is_some()
+        || match method {
+            C2dMethod::Zoh => rel_degree >= 1,
+            C2dMethod::Impulse => rel_degree >= 2,
+            _ => false,
+        };
+    let max_degree = if vanishes_at_infinity { den_degree.saturating_sub(1) } else { den_degree };
+    if num.degree().is_some_and(|d| d > max_degree) {
+        num = Poly::from_ascending(num.coeffs()[..=max_degree].to_vec());
+    }
+    Discrete { num, poles: dpoles, z_poles }
+}
+
+/// `∏ (z - r)^m` over complex roots, with real parts taken (real input).
+pub(crate) fn poly_from_roots(roots: &[(Complex64, usize)]) -> Poly<f64> {
+    let mut acc: Poly<Complex64> = Poly::one();
+    for &(r, m) in roots {
+        for _ in 0..m {
+            acc = &acc * &Poly::linear_root(r);
+        }
+    }
+    acc.map(|c| c.re)
+}
+
+/// The product `∏ (x0 - r)^m`.
+fn prod_at(x0: Complex64, roots: &[(Complex64, usize)]) -> Complex64 {
+    roots.iter().fold(Complex64::new(1.0, 0.0), |acc, &(r, m)| acc * (x0 - r).powi(m as i32))
+}
+
+/// The low-frequency gain of a factored continuous G: `lim s^ν G(s)`, and `ν`.
+pub(crate) fn low_freq_gain_s(k: f64, zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)]) -> (Complex64, i64) {
+    let mut nu = 0i64;
+    let mut g = Complex64::new(k, 0.0);
+    for &(z, m) in zeros {
+        if z.norm() == 0.0 {
+            nu -= m as i64;
+        } else {
+            g *= (-z).powi(m as i32);
+        }
+    }
+    for &(p, m) in poles {
+        if p.norm() == 0.0 {
+            nu += m as i64;
+        } else {
+            g /= (-p).powi(m as i32);
+        }
+    }
+    (g, nu)
+}
+
+/// `lim_{z→1} ((z-1)/T)^ν · ∏(z - zeros)/∏(z - poles)` of a discrete factored
+/// form with unit gain, where `ν` is the count of poles minus zeros at z = 1.
+fn low_freq_gain_z(zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)], t: f64) -> Complex64 {
+    let one = Complex64::new(1.0, 0.0);
+    let is_one = |r: &Complex64| (r - one).norm() == 0.0;
+    let mut g = one;
+    let mut nu = 0i64;
+    for &(z, m) in zeros {
+        if is_one(&z) {
+            nu -= m as i64;
+        } else {
+            g *= (one - z).powi(m as i32);
+        }
+    }
+    for &(p, m) in poles {
+        if is_one(&p) {
+            nu += m as i64;
+        } else {
+            g /= (one - p).powi(m as i32);
+        }
+    }
+    g * t.powi(-nu as i32)
+}
+
+/// A factored continuous G(s) (numerator zeros with multiplicities, poles,
+/// gain `k` so that `G = k ∏(s - z)/∏(s - p)`), from polynomials.
+pub(crate) struct FactoredS {
+    pub(crate) k: f64,
+    pub(crate) zeros: Vec<(Complex64, usize)>,
+    pub(crate) poles: Vec<(Complex64, usize)>,
+}
+
+pub(crate) fn factor_s(num: &Poly<f64>, den: &Poly<f64>) -> Result<FactoredS, C2dError> {
+    Ok(FactoredS {
+        k: num.leading_coeff() / den.leading_coeff(),
+        zeros: roots_with_mult(num)?,
+        poles: roots_with_mult(den)?,
+    })
+}
+
+/// The discrete factored result: zeros from the numerator's roots, poles as
+/// mapped, and the gain fixed by the low-frequency rule (zoh, foh) or by the
+/// numerator's leading coefficient (impulse).
+pub(crate) fn finish_zpk(d: Discrete, g: &FactoredS, t: f64, method: C2dMethod) -> Result<Zpk, C2dError> {
+    let num_re = d.num.map(|c| c.re);
+    let zeros = if num_re.is_zero() { Vec::new() } else { roots_with_mult(&num_re)? };
+    let mut poles = d.poles.clone();
+    if d.z_poles > 0 {
+        poles.push((Complex64::new(0.0, 0.0), d.z_poles));
+    }
+    let gain = match method {
+        C2dMethod::Zoh | C2dMethod::Foh if !num_re.is_zero() => {
+            let (gs, _) = low_freq_gain_s(g.k, &g.zeros, &g.poles);
+            let gz = low_freq_gain_z(&zeros, &poles, t);
+            (gs / gz).re
+        }
+        _ => num_re.leading_coeff(),
+    };
+    Ok(Zpk::from_multiplicities(&zeros, &poles, gain))
+}
+
+/// Matched pole-zero mapping (see [`C2dMethod::Matched`]).
+pub(crate) fn matched(g: &FactoredS, rel_degree: usize, t: f64) -> Zpk {
+    let map = |v: &[(Complex64, usize)]| -> Vec<(Complex64, usize)> {
+        v.iter().map(|&(r, m)| ((r * t).exp(), m)).collect()
+    };
+    let mut zeros = map(&g.zeros);
+    if rel_degree > 1 {
+        zeros.push((Complex64::new(-1.0, 0.0), rel_degree - 1));
+    }
+    let poles = map(&g.poles);
+    let (gs, _) = low_freq_gain_s(g.k, &g.zeros, &g.poles);
+    let gz = low_freq_gain_z(&zeros, &poles, t);
+    Zpk::from_multiplicities(&zeros, &poles, (gs / gz).re)
+}
+
+/// Evaluates a factored form at a point (for tests and gain checks).
+pub(crate) fn eval_factored(k: f64, zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)], x: Complex64) -> Complex64 {
+    prod_at(x, zeros) / prod_at(x, poles) * k
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn delay_split() {
+        let d = split_delay(0.3, 0.1);
+        assert_eq!((d.whole, d.mu), (3, None));
+        let d = split_delay(0.25, 0.1);
+        assert_eq!(d.whole, 2);
+        assert!((d.mu.unwrap() - 0.5).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,313 @@
+//! The Z-transform of a rational F(s) by residues, over any coefficient field.
+//!
+//! Write `F(s) = N(s) / ∏ (s - p_i)^{m_i}` (strictly proper) as partial
+//! fractions `Σ_i Σ_{k=1}^{m_i} r_{ik} / (s - p_i)^k`. The Laurent
+//! coefficients come from the Taylor series of `H_i(s) = N(s) / ∏_{j≠i} (s -
+//! p_j)^{m_j}` at `p_i`: `r_{ik} = h_{m_i - k}` (series division, exact in an
+//! exact field). The inverse Laplace transform of `1/(s-p)^k` is
+//! `t^{k-1} e^{pt}/(k-1)!`; sampled at `t = lT` it is `T^{k-1} l^{k-1} q^l /
+//! (k-1)!` with `q = e^{pT}`, whose Z-transform is (with `x = q/z`)
+//!
+//! ```text
+//! Σ_l l^n x^l = x A_n(x) / (1 - x)^{n+1}        (A_n the Eulerian polynomial)
+//! Z{1/(s-p)^{n+1}} = T^n/n! · S_n(z, q) / (z - q)^{n+1},
+//! S_0 = z,   S_n = Σ_{j=0}^{n-1} E(n, j) q^{j+1} z^{n-j}   (n ≥ 1),
+//! ```
+//!
+//! the same as `(1/n!) ∂^n/∂p^n [z/(z - e^{pT})]`. The modified Z-transform
+//! `Z_m{F} = z^-1 Σ_l f((l + μ)T) z^-l` expands `(l + μ)^n` binomially:
+//!
+//! ```text
+//! Z_m{1/(s-p)^{n+1}} = T^n/n! · q^μ Σ_j C(n, j) μ^{n-j} (S_j / z) (z - q)^{n-j} / (z - q)^{n+1}.
+//! ```
+//!
+//! `q` and `q^μ = e^{pμT}` are supplied by the caller, so the rule runs over
+//! `Complex64` (numeric exponentials), exact rationals (`p = 0` gives `q = 1`)
+//! and symbolic fields with exponential atoms alike.
+//!
+//! # References
+//! Textbook chapter 4, table of Z-transforms; E. I. Jury, *Theory and
+//! Application of the z-Transform Method* (1964), modified Z-transform.
+
+use zplane_poly::{FieldCoeff, Poly};
+
+/// One pole of F(s) with what the transform needs of it.
+#[derive(Debug, Clone)]
+pub(crate) struct ZPole<C> {
+    /// Its multiplicity.
+    pub(crate) mult: usize,
+    /// `q = e^{pT}`.
+    pub(crate) q: C,
+    /// `q^μ = e^{pμT}` for the modified transform (unused otherwise).
+    pub(crate) q_mu: C,
+}
+
+/// `N(p + u) mod u^m` for `N` given as a product of factors.
+fn taylor_product<C: FieldCoeff>(factors: &[Poly<C>], p: &C, m: usize) -> Vec<C> {
+    let shift = Poly::from_ascending(vec![p.clone(), C::one()]);
+    let mut acc = vec![C::one()];
+    for f in factors {
+        let g = f.compose(&shift);
+        acc = series_mul(&acc, g.coeffs(), m);
+    }
+    acc.resize(m, C::zero());
+    acc
+}
+
+/// `(a b) mod u^m`.
+fn series_mul<C: FieldCoeff>(a: &[C], b: &[C], m: usize) -> Vec<C> {
+    let mut c = vec![C::zero(); m.min(a.len() + b.len().max(1) - 1).max(1)];
+    for (i, x) in a.iter().enumerate().take(m) {
+        for (j, y) in b.iter().enumerate() {
+            if i + j >= c.len() {
+                break;
+            }
+            c[i + j] = c[i + j].clone() + x.clone() * y.clone();
+        }
+    }
+    c
+}
+
+/// `(a / b) mod u^m`, `b_0 ≠ 0`.
+fn series_div<C: FieldCoeff>(a: &[C], b: &[C], m: usize) -> Vec<C> {
+    let b0inv = b[0].inv();
+    let mut q: Vec<C> = Vec::with_capacity(m);
+    for k in 0..m {
+        let mut s = a.get(k).cloned().unwrap_or_else(C::zero);
+        for j in 1..=k {
+            if let Some(bj) = b.get(j) {
+                s = s - bj.clone() * q[k - j].clone();
+            }
+        }
+        q.push(s * b0inv.clone());
+    }
+    q
+}
+
+/// The Laurent coefficients `[r_1, …, r_m]` of `N(s)/∏(s - p_j)^{m_j}` at
+/// pole `i` (`r_k` multiplies `1/(s - p_i)^k`); `N` is the product of
+/// `num_factors`. The poles must be distinct.
+pub(crate) fn laurent<C: FieldCoeff>(num_factors: &[Poly<C>], poles: &[(C, usize)], i: usize) -> Vec<C> {
+    let (p, m) = (&poles[i].0, poles[i].1);
+    let a = taylor_product(num_factors, p, m);
+    // ∏_{j≠i} (p - p_j + u)^{m_j} mod u^m
+    let mut b = vec![C::one()];
+    for (j, (pj, mj)) in poles.iter().enumerate() {
+        if j == i {
+            continue;
+        }
+        let lin = [p.clone() - pj.clone(), C::one()];
+        for _ in 0..*mj {
+            b = series_mul(&b, &lin, m);
+        }
+    }
+    let h = series_div(&a, &b, m);
+    // r_k = h_{m-k}
+    (1..=m).map(|k| h[m - k].clone()).collect()
+}
+
+/// Eulerian numbers `E(n, j)`, `j = 0 … n-1` (row `n` of the triangle).
+fn eulerian_row(n: usize) -> Vec<u128> {
+    let mut row: Vec<u128> = vec![1];
+    for k in 2..=n {
+        let mut next = vec![0u128; k];
+        for j in 0..k {
+            let a = if j < row.len() { (j as u128 + 1) * row[j] } else { 0 };
+            let b = if j >= 1 && j - 1 < row.len() { (k as u128 - j as u128) * row[j - 1] } else { 0 };
+            next[j] = a + b;
+        }
+        row = next;
+    }
+    row
+}
+
+fn c_from_u128<C: FieldCoeff>(x: u128) -> C {
+    // Eulerian numbers of the orders met here fit i64; split to stay exact otherwise.
+    let hi = (x >> 62) as i64;
+    let lo = (x & ((1u128 << 62) - 1)) as i64;
+    C::from_i64(hi) * C::from_i64(1 << 31) * C::from_i64(1 << 31) + C::from_i64(lo)
+}
+
+/// `S_n(z, q)`: `z` for `n = 0`, else `Σ_j E(n, j) q^{j+1} z^{n-j}`.
+fn s_poly<C: FieldCoeff>(n: usize, q: &C) -> Poly<C> {
+    if n == 0 {
+        return Poly::x();
+    }
+    let e = eulerian_row(n);
+    let mut c = vec![C::zero(); n + 1];
+    let mut qp = q.clone();
+    for (j, ej) in e.iter().enumerate() {
+        c[n - j] = c_from_u128::<C>(*ej) * qp.clone();
+        qp = qp * q.clone();
+    }
+    Poly::from_ascending(c)
+}
+
+fn factorial<C: FieldCoeff>(n: usize) -> C {
+    (1..=n).fold(C::one(), |acc, k| acc * C::from_i64(k as i64))
+}
+
+fn binomial<C: FieldCoeff>(n: usize, k: usize) -> C {
+    factorial::<C>(n) / (factorial::<C>(k) * factorial::<C>(n - k))
+}
+
+/// The numerator `M_i(z)` of the pole's contribution `M_i(z)/(z - q)^m` to
+/// `Z{F}` (plain, `mu = None`) or to `Z_m{F}` (modified, `mu = Some(μ)`), given
+/// the Laurent coefficients `r = [r_1, …, r_m]`.
+pub(crate) fn pole_numerator<C: FieldCoeff>(pole: &ZPole<C>, r: &[C], t: &C, mu: Option<&C>) -> Poly<C> {
+    let m = pole.mult;
+    let zq = Poly::from_ascending(vec![-pole.q.clone(), C::one()]);
+    let mut zq_pows = vec![Poly::one()];
+    for _ in 0..m {
+        let next = zq_pows.last().map(|x| x * &zq).unwrap_or_default();
+        zq_pows.push(next);
+    }
+    let mut acc = Poly::zero();
+    let mut tn = C::one();
+    for (k, rk) in r.iter().enumerate() {
+        // k = n: the term r_{n+1} / (s - p)^{n+1}
+        let n = k;
+        if !rk.is_zero() {
+            let coef = rk.clone() * tn.clone() / factorial::<C>(n);
+            let body = match mu {
+                None => &s_poly::<C>(n, &pole.q) * &zq_pows[m - n - 1],
+                Some(mu) => {
+                    let mut b = Poly::zero();
+                    let mut mu_pow = vec![C::one()];
+                    for _ in 0..n {
+                        let next = mu_pow.last().cloned().unwrap_or_else(C::one) * mu.clone();
+                        mu_pow.push(next);
+                    }
+                    for j in 0..=n {
+                        let sj = s_poly::<C>(j, &pole.q);
+                        // S_j is divisible by z: drop the lowest (zero) coefficient.
+                        let sj_over_z = Poly::from_ascending(sj.coeffs()[1..].to_vec());
+                        let c = binomial::<C>(n, j) * mu_pow[n - j].clone();
+                        b += (&sj_over_z * &zq_pows[n - j]).scale(&c);
+                    }
+                    (&b * &zq_pows[m - n - 1]).scale(&pole.q_mu)
+                }
+            };
+            acc += body.scale(&coef);
+        }
+        tn = tn * t.clone();
+    }
+    acc
+}
+
+/// `Σ_i M_i(z) ∏_{j≠i} (z - q_j)^{e_j}` with exponents `e_j` (the caller may
+/// lower the multiplicity of `q = 1` to cancel a hold's `(z - 1)` factors, as
+/// long as `M_i` for `j = i` keeps its full power; see [`assemble`]).
+fn product_except<C: FieldCoeff>(poles: &[ZPole<C>], exps: &[usize], skip: Option<usize>) -> Poly<C> {
+    let mut acc = Poly::one();
+    for (j, pl) in poles.iter().enumerate() {
+        if Some(j) == skip {
+            continue;
+        }
+        let lin = Poly::from_ascending(vec![-pl.q.clone(), C::one()]);
+        acc = &acc * &lin.pow(exps[j] as u32);
+    }
+    acc
+}
+
+/// The discrete rational function `Σ_i M_i(z)/(z - q_i)^{m_i}`, times
+/// `(z - 1)^hold / z^drop_z`, as a numerator and denominator.
+///
+/// `hold` factors `(z - 1)` cancel against the pole `q = 1` (index
+/// `zero_pole`, which must have multiplicity ≥ `hold`); `drop_z` powers of `z`
+/// divide the numerator exactly (every plain `M_i` has the factor `z`).
+pub(crate) fn assemble<C: FieldCoeff>(
+    poles: &[ZPole<C>],
+    numerators: &[Poly<C>],
+    hold: usize,
+    zero_pole: Option<usize>,
+    drop_z: usize,
+) -> (Poly<C>, Poly<C>) {
+    let mut exps: Vec<usize> = poles.iter().map(|p| p.mult).collect();
+    if let Some(i0) = zero_pole {
+        exps[i0] -= hold;
+    }
+    let mut num = Poly::zero();
+    for (i, mi) in numerators.iter().enumerate() {
+        if mi.is_zero() {
+            continue;
+        }
+        // M_i / (z - q_i)^{m_i}: over the common denominator ∏ (z - q_j)^{e_j}
+        // it is M_i ∏_{j≠i} (z - q_j)^{e_j} / (z - q_i)^{m_i - e_i}; for the
+        // pole at q = 1 the hold supplies the missing (z - 1)^{hold}.
+        let others = product_except(poles, &exps, Some(i));
+        let term = if Some(i) == zero_pole || hold == 0 {
+            mi * &others
+        } else {
+            let zm1 = Poly::from_ascending(vec![-C::one(), C::one()]).pow(hold as u32);
+            &(mi * &others) * &zm1
+        };
+        num += term;
+    }
+    let den = product_except(poles, &exps, None);
+    let num = if drop_z > 0 && !num.is_zero() {
+        let v = num.valuation().min(drop_z);
+        let c = num.coeffs()[v..].to_vec();
+        let mut p = Poly::from_ascending(c);
+        if v < drop_z {
+            // Not divisible (rounding left a tiny constant): keep z in the denominator.
+            return (p, den.shift_up(drop_z - v));
+        }
+        p = p.with_var(zplane_poly::Var::Z);
+        p
+    } else {
+        num
+    };
+    (num, den)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use zplane_poly::Q;
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn eulerian_rows() {
+        assert_eq!(eulerian_row(1), vec![1]);
+        assert_eq!(eulerian_row(3), vec![1, 4, 1]);
+        assert_eq!(eulerian_row(4), vec![1, 11, 11, 1]);
+    }
+
+    #[test]
+    fn laurent_of_repeated_pole() {
+        // 1/(s^2 (s + 1)) = 1/s^2 - 1/s + 1/(s + 1)
+        let poles = vec![(q(0, 1), 2), (q(-1, 1), 1)];
+        let r0 = laurent(&[Poly::one()], &poles, 0);
+        assert_eq!(r0, vec![q(-1, 1), q(1, 1)]);
+        let r1 = laurent(&[Poly::one()], &poles, 1);
+        assert_eq!(r1, vec![q(1, 1)]);
+    }
+
+    #[test]
+    fn double_integrator_transform_is_exact() {
+        // Z{1/s^3} = T^2 z (z + 1) / (2 (z - 1)^3) (table entry t^2/2).
+        let t = q(1, 10);
+        let pole = ZPole { mult: 3, q: q(1, 1), q_mu: q(1, 1) };
+        let r = laurent(&[Poly::one()], &[(q(0, 1), 3)], 0);
+        let m = pole_numerator(&pole, &r, &t, None);
+        // T^2/2 (z^2 + z) = 1/200 z^2 + 1/200 z
+        assert_eq!(m, Poly::from_descending([q(1, 200), q(1, 200), q(0, 1)]));
+    }
+
+    #[test]
+    fn modified_transform_at_mu_one_is_the_plain_transform_minus_f0() {
+        // 1/(s-p)^2 with p = 0: f(t) = t, f(0) = 0, so Z_1 = z^-1 Σ f((l+1)T) z^-l
+        // = Z{f} (f(0) = 0). Here with q = 1: Z{t} = T z/(z-1)^2, Z_1 = T z/(z-1)^2.
+        let t = q(1, 5);
+        let pole = ZPole { mult: 2, q: q(1, 1), q_mu: q(1, 1) };
+        let r = vec![q(0, 1), q(1, 1)];
+        let plain = pole_numerator(&pole, &r, &t, None);
+        let modified = pole_numerator(&pole, &r, &t, Some(&q(1, 1)));
+        assert_eq!(plain, modified);
+        assert_eq!(plain, Poly::from_descending([q(1, 5), q(0, 1)]));
+    }
+}

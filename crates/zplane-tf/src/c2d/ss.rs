@@ -1,0 +1,288 @@
+//! State-space realizations and their discretization by the matrix exponential.
+//!
+//! The independent twin of the residue method: G(s) is realized in
+//! controllable canonical form `(A, B, C, D)`, the augmented matrix
+//! `[[A, B], [0, 0]] T` is exponentiated (Padé [13/13], see [`expm`]) to give
+//! `Φ = e^{AT}` and `Γ = ∫_0^T e^{Aτ} dτ B` in one step (Van Loan 1978), and
+//! the discrete transfer function is read back from determinants:
+//!
+//! ```text
+//! den(z) = det(zI - Φ),   num(z) = det(zI - Φ + Γ C) - det(zI - Φ) + D det(zI - Φ)
+//! ```
+//!
+//! (the SISO matrix determinant lemma), each polynomial interpolated from its
+//! values at `n + 1` points on a circle by an inverse discrete Fourier
+//! transform, which is well conditioned (unitary) for moderate orders. This is
+//! the route of scipy and python-control; it is accurate for low orders and
+//! loses the poles of high-order companion realizations, which is why [`c2d`](super::c2d)
+//! maps poles exactly instead.
+//!
+//! # References
+//! C. F. Van Loan, "Computing integrals involving the matrix exponential",
+//! IEEE Trans. Automat. Control 23 (1978); foh: Franklin, Powell, Workman,
+//! *Digital Control of Dynamic Systems*, 3rd ed., §6.3.
+
+use faer::Mat;
+use num_complex::Complex64;
+use zplane_poly::Poly;
+
+use super::error::check_period;
+use super::expm::expm;
+use super::{C2dError, C2dMethod};
+
+/// A single-input single-output state-space model `x' = A x + B u`, `y = C x + D u`
+/// (or its discrete twin `x[k+1] = Φ x[k] + Γ u[k]`).
+#[derive(Debug, Clone)]
+pub struct StateSpace {
+    /// State matrix `n × n`.
+    pub a: Mat<f64>,
+    /// Input column `n × 1`.
+    pub b: Mat<f64>,
+    /// Output row `1 × n`.
+    pub c: Mat<f64>,
+    /// Direct feedthrough.
+    pub d: f64,
+}
+
+impl StateSpace {
+    /// The controllable canonical realization of a proper `num/den`.
+    ///
+    /// # Errors
+    /// [`C2dError::ZeroDenominator`] and [`C2dError::Improper`] (reported for `zoh`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_tf::c2d::StateSpace;
+    /// // 1/(s^2 + 3s + 2)
+    /// let ss = StateSpace::from_tf(&Poly::constant(1.0), &Poly::from_descending([1.0, 3.0, 2.0])).unwrap();
+    /// assert_eq!(ss.a[(1, 0)], -2.0);
+    /// assert_eq!(ss.a[(1, 1)], -3.0);
+    /// ```
+    pub fn from_tf(num: &Poly<f64>, den: &Poly<f64>) -> Result<Self, C2dError> {
+        let Some(n) = den.degree() else {
+            return Err(C2dError::ZeroDenominator);
+        };
+        let nd = num.degree().unwrap_or(0);
+        if nd > n && !num.is_zero() {
+            return Err(C2dError::Improper { method: C2dMethod::Zoh, num_degree: nd, den_degree: n });
+        }
+        let lc = den.leading_coeff();
+        let a_k: Vec<f64> = den.coeffs().iter().map(|x| x / lc).collect();
+        let b_k: Vec<f64> = (0..=n).map(|k| num.coeff(k) / lc).collect();
+        // Direct term d = b_n; strictly proper remainder b_k - d a_k.
+        let d = b_k[n];
+        let a = Mat::from_fn(n, n, |i, j| {
+            if i + 1 == j {
+                1.0
+            } else if i + 1 == n {
+                -a_k[j]
+            } else {
+                0.0
+            }
+        });
+        let b = Mat::from_fn(n, 1, |i, _| if i + 1 == n { 1.0 } else { 0.0 });
+        let c = Mat::from_fn(1, n, |_, j| b_k[j] - d * a_k[j]);
+        Ok(StateSpace { a, b, c, d })
+    }
+
+    fn n(&self) -> usize {
+        self.a.nrows()
+    }
+}
+
+/// The zero-order-hold matrices `(Φ, Γ)` of `x' = A x + B u`: the blocks of
+/// `exp([[A, B], [0, 0]] T)`.
+///
+/// # Errors
+/// [`C2dError::BadSamplePeriod`], [`C2dError::NotSquare`] and
+/// [`C2dError::NotFinite`].
+///
+/// # Examples
+/// The motor of seed 000 (golden `000.B1.zoh_Phi`): `Φ_11 = 0.880492433`.
+/// ```
+/// use faer::Mat;
+/// use zplane_tf::c2d::zoh_matrices;
+/// let (rp, lp, k, jm) = (2.6, 0.0043, 0.14, 0.015e-3);
+/// let a = Mat::from_fn(2, 2, |i, j| [[-rp / lp, -k / lp], [k / jm, 0.0]][i][j]);
+/// let b = Mat::from_fn(2, 1, |i, _| [1.0 / lp, 0.0][i]);
+/// let (phi, _gamma) = zoh_matrices(&a, &b, 0.0002).unwrap();
+/// assert!((phi[(0, 0)] - 0.880492433).abs() < 1e-9);
+/// ```
+pub fn zoh_matrices(a: &Mat<f64>, b: &Mat<f64>, t: f64) -> Result<(Mat<f64>, Mat<f64>), C2dError> {
+    check_period(t)?;
+    let n = a.nrows();
+    if a.ncols() != n {
+        return Err(C2dError::NotSquare { rows: n, cols: a.ncols() });
+    }
+    let m = b.ncols();
+    let big = Mat::from_fn(n + m, n + m, |i, j| {
+        if i < n && j < n {
+            a[(i, j)] * t
+        } else if i < n {
+            b[(i, j - n)] * t
+        } else {
+            0.0
+        }
+    });
+    let e = expm(&big)?;
+    let phi = Mat::from_fn(n, n, |i, j| e[(i, j)]);
+    let gamma = Mat::from_fn(n, m, |i, j| e[(i, n + j)]);
+    Ok((phi, gamma))
+}
+
+/// Discretizes a state-space model: zoh (Van Loan), foh (triangle hold, the
+/// augmented exponential of Franklin–Powell–Workman), or impulse (the
+/// textbook's `Z{G}`, no factor T). Other methods are not state-space methods here.
+///
+/// # Errors
+/// As [`zoh_matrices`]; [`C2dError::Unsupported`] for tustin and matched.
+pub fn c2d_ss(ss: &StateSpace, t: f64, method: C2dMethod) -> Result<StateSpace, C2dError> {
+    check_period(t)?;
+    let n = ss.n();
+    match method {
+        C2dMethod::Zoh => {
+            let (phi, gamma) = zoh_matrices(&ss.a, &ss.b, t)?;
+            Ok(StateSpace { a: phi, b: gamma, c: ss.c.clone(), d: ss.d })
+        }
+        C2dMethod::Impulse => {
+            let phi = expm(&Mat::from_fn(n, n, |i, j| ss.a[(i, j)] * t))?;
+            let b = &phi * &ss.b;
+            let cb = (0..n).map(|i| ss.c[(0, i)] * ss.b[(i, 0)]).sum::<f64>();
+            Ok(StateSpace { a: phi, b, c: ss.c.clone(), d: cb })
+        }
+        C2dMethod::Foh => {
+            // exp([[A T, B T, 0], [0, 0, I], [0, 0, 0]]) = [[Φ, Γ1, Γ2], …]
+            let big = Mat::from_fn(n + 2, n + 2, |i, j| {
+                if i < n && j < n {
+                    ss.a[(i, j)] * t
+                } else if i < n && j == n {
+                    ss.b[(i, 0)] * t
+                } else if i == n && j == n + 1 {
+                    1.0
+                } else {
+                    0.0
+                }
+            });
+            let e = expm(&big)?;
+            let phi = Mat::from_fn(n, n, |i, j| e[(i, j)]);
+            let g1 = Mat::from_fn(n, 1, |i, _| e[(i, n)]);
+            let g2 = Mat::from_fn(n, 1, |i, _| e[(i, n + 1)]);
+            let pg2 = &phi * &g2;
+            let b = Mat::from_fn(n, 1, |i, _| g1[(i, 0)] - g2[(i, 0)] + pg2[(i, 0)]);
+            let d = ss.d + (0..n).map(|i| ss.c[(0, i)] * g2[(i, 0)]).sum::<f64>();
+            Ok(StateSpace { a: phi, b, c: ss.c.clone(), d })
+        }
+        _ => Err(C2dError::Unsupported { method, reason: "not a state-space method here" }),
+    }
+}
+
+/// `det(M)` of a small complex matrix (row-major) by Gaussian elimination
+/// with partial pivoting.
+fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
+    let mut d = Complex64::new(1.0, 0.0);
+    for k in 0..n {
+        let p = (k..n).max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm())).unwrap_or(k);
+        if m[p * n + k].norm() == 0.0 {
+            return Complex64::new(0.0, 0.0);
+        }
+        if p != k {
+            for j in 0..n {
+                m.swap(k * n + j, p * n + j);
+            }
+            d = -d;
+        }
+        let piv = m[k * n + k];
+        d *= piv;
+        for i in (k + 1)..n {
+            let f = m[i * n + k] / piv;
+            if f.norm() != 0.0 {
+                for j in k..n {
+                    let v = m[k * n + j];
+                    m[i * n + j] -= f * v;
+                }
+            }
+        }
+    }
+    d
+}
+
+/// The polynomial of degree ≤ n with values `f(z_k)` at `z_k = ρ e^{2πik/(n+1)}`.
+fn interpolate_circle(n: usize, rho: f64, f: impl Fn(Complex64) -> Complex64) -> Poly<f64> {
+    let np = n + 1;
+    let pts: Vec<Complex64> = (0..np)
+        .map(|k| Complex64::from_polar(rho, 2.0 * std::f64::consts::PI * k as f64 / np as f64))
+        .collect();
+    let vals: Vec<Complex64> = pts.iter().map(|&z| f(z)).collect();
+    let coeffs: Vec<f64> = (0..np)
+        .map(|j| {
+            let s: Complex64 = (0..np)
+                .map(|k| vals[k] * Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * (j * k) as f64 / np as f64))
+                .sum();
+            (s / (np as f64 * rho.powi(j as i32))).re
+        })
+        .collect();
+    Poly::from_ascending(coeffs)
+}
+
+/// The transfer function `num/den` (monic den) of a SISO state-space model,
+/// by determinants interpolated on a circle (see the module docs).
+#[must_use]
+pub fn ss_to_tf(ss: &StateSpace) -> (Poly<f64>, Poly<f64>) {
+    let n = ss.n();
+    if n == 0 {
+        return (Poly::constant(ss.d), Poly::one());
+    }
+    let norm: f64 = (0..n).map(|i| (0..n).map(|j| ss.a[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
+    let rho = norm.clamp(1e-3, 1e3);
+    let zi_minus = |z: Complex64, with_bc: bool| -> Vec<Complex64> {
+        let mut m = vec![Complex64::new(0.0, 0.0); n * n];
+        for i in 0..n {
+            for j in 0..n {
+                let mut v = -ss.a[(i, j)];
+                if with_bc {
+                    v += ss.b[(i, 0)] * ss.c[(0, j)];
+                }
+                m[i * n + j] = Complex64::new(v, 0.0) + if i == j { z } else { Complex64::new(0.0, 0.0) };
+            }
+        }
+        m
+    };
+    let den = interpolate_circle(n, rho, |z| det(zi_minus(z, false), n));
+    let num = interpolate_circle(n, rho, |z| {
+        let d0 = det(zi_minus(z, false), n);
+        det(zi_minus(z, true), n) - d0 + d0 * ss.d
+    });
+    // The denominator is monic by construction; make it exactly so.
+    let mut dc = den.into_ascending();
+    dc.truncate(n + 1);
+    dc[n] = 1.0;
+    (num, Poly::from_ascending(dc))
+}
+
+/// c2d through the state space: realize, discretize by [`expm`], read back.
+/// The twin of [`c2d_parts`](super::c2d_parts) used to check it; accurate for
+/// low orders only (the companion realization is ill-conditioned at high order).
+///
+/// # Errors
+/// As [`StateSpace::from_tf`] and [`c2d_ss`].
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::c2d::{c2d_via_expm, C2dMethod};
+/// // Example 4.7.1: 2/(s + 1), T = 0.1 → 0.190325/(z - 0.904837)
+/// let (n, d) = c2d_via_expm(&Poly::constant(2.0), &Poly::from_descending([1.0, 1.0]), 0.1, C2dMethod::Zoh).unwrap();
+/// assert!((n.coeff(0) - 0.1903251639).abs() < 1e-9);
+/// assert!((d.coeff(0) + 0.904837418).abs() < 1e-9);
+/// ```
+pub fn c2d_via_expm(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+    method: C2dMethod,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    let ss = StateSpace::from_tf(num, den)?;
+    let dss = c2d_ss(&ss, t, method)?;
+    Ok(ss_to_tf(&dss))
+}

@@ -1,0 +1,226 @@
+//! The z^-1 form of a z-domain function, the way the seeds print it:
+//! `1.867 z^-1/(1 - z^-1)`, `1.867e-04 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)`,
+//! `22.8725 (1 - 0.8805z^-1)`.
+//!
+//! Numerator and denominator are multiplied by `z^-N`, `N` the larger degree,
+//! so the (monic) denominator starts with `1`. By default the delay `z^-d` and
+//! the first non-zero coefficient of the numerator are factored out. The
+//! formatter's precision is a number of *significant* digits (`{:.4}` gives
+//! `1.867`), because these coefficients span decades.
+
+use std::fmt;
+
+use zplane_poly::{FieldCoeff, Poly, Var};
+
+use crate::domain::Z;
+use crate::numfmt::{self, Digits, NumStyle, SciStyle};
+use crate::tf::Tf;
+
+/// Options of the z^-1 form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ZinvOptions {
+    /// Factor out the delay `z^-d` and the numerator's first coefficient
+    /// (`1.867e-04 z^-1 (1 + z^-1)`); otherwise print the two polynomials whole.
+    pub factor: bool,
+    /// Digits of every number; `None` takes the formatter's precision as
+    /// significant digits, or prints numbers in full.
+    pub digits: Option<Digits>,
+    /// Spelling of scientific notation in plain text.
+    pub sci: SciStyle,
+}
+
+impl Default for ZinvOptions {
+    fn default() -> Self {
+        ZinvOptions { factor: true, digits: None, sci: SciStyle::E }
+    }
+}
+
+/// The z^-1 form as a display adapter, from [`Tf::zinv`].
+pub struct ZinvForm<'a, C> {
+    tf: &'a Tf<Z, C>,
+    opts: ZinvOptions,
+    latex: bool,
+}
+
+struct Parts<C> {
+    gain: Option<C>,
+    num_delay: usize,
+    num_rest: Poly<C>,
+    den_delay: usize,
+    den_rest: Poly<C>,
+}
+
+fn split<C: FieldCoeff>(tf: &Tf<Z, C>, factor: bool) -> Parts<C> {
+    let n = tf.num.degree().unwrap_or(0).max(tf.den.degree().unwrap_or(0));
+    let num = tf.num.reverse_to(n).with_var(Var::ZInv);
+    let den = tf.den.reverse_to(n).with_var(Var::ZInv);
+    if !factor || num.is_zero() {
+        return Parts { gain: None, num_delay: 0, num_rest: num, den_delay: 0, den_rest: den };
+    }
+    let (num_delay, rest) = num.strip_zero_roots();
+    let (den_delay, den_rest) = den.strip_zero_roots();
+    let g = rest.coeff(0);
+    let (gain, num_rest) = if g.is_one() {
+        (None, rest)
+    } else if rest.degree() == Some(0) {
+        (Some(g), Poly::one().with_var(Var::ZInv))
+    } else {
+        let inv = g.inv();
+        (Some(g), rest.scale(&inv))
+    };
+    Parts { gain, num_delay, num_rest, den_delay, den_rest }
+}
+
+fn delay(k: usize, latex: bool) -> String {
+    match (k, latex) {
+        (0, _) => String::new(),
+        (1, false) => "z^-1".into(),
+        (1, true) => "z^{-1}".into(),
+        (k, false) => format!("z^-{k}"),
+        (k, true) => format!("z^{{-{k}}}"),
+    }
+}
+
+/// `z^-d (rest)`, with the pieces that are 1 left out ("1" if all are).
+fn product<C: FieldCoeff>(
+    d: usize,
+    rest: &Poly<C>,
+    st: &NumStyle,
+    has_gain: bool,
+) -> (String, bool) {
+    let mut pieces = Vec::new();
+    if d > 0 {
+        pieces.push(delay(d, st.latex));
+    }
+    let rest_is_one = rest.degree() == Some(0) && rest.leading_coeff().is_one();
+    if !rest_is_one {
+        let text = numfmt::poly(rest, st);
+        if numfmt::compound(rest) && (d > 0 || has_gain) {
+            pieces.push(format!("({text})"));
+        } else {
+            pieces.push(text);
+        }
+    }
+    if pieces.is_empty() {
+        return ("1".into(), false);
+    }
+    let several = pieces.len() > 1 || numfmt::compound(rest) && !rest_is_one;
+    (pieces.join(" "), several)
+}
+
+impl<C: FieldCoeff> fmt::Display for ZinvForm<'_, C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let digits = self.opts.digits.or(f.precision().map(Digits::Significant));
+        let st = NumStyle::new(digits, self.opts.sci, self.latex);
+        let p = split(self.tf, self.opts.factor);
+        let has_gain = p.gain.as_ref().is_some_and(|g| !g.is_one());
+        let (num, num_compound) = product(p.num_delay, &p.num_rest, &st, has_gain);
+        let (den, den_compound) = product(p.den_delay, &p.den_rest, &st, false);
+        let den_is_one = den == "1";
+        let gain = p.gain.as_ref().map(|g| {
+            let neg = !g.needs_parens() && g.is_negative_display();
+            let mag = if neg { -g.clone() } else { g.clone() };
+            let text = if mag.is_one() {
+                String::new()
+            } else if mag.needs_parens() {
+                format!("({})", numfmt::coeff(&mag, &st))
+            } else {
+                numfmt::coeff(&mag, &st)
+            };
+            format!("{}{text}", if neg { "-" } else { "" })
+        });
+        let joined = |g: &str, body: &str| -> String {
+            match (g, body) {
+                ("", b) => b.to_string(),
+                ("-", "1") => "-1".to_string(),
+                ("-", b) => format!("-{b}"),
+                (g, "1") => g.to_string(),
+                (g, b) => format!("{g} {b}"),
+            }
+        };
+        if self.latex {
+            let g = gain.unwrap_or_default();
+            if den_is_one {
+                return f.write_str(&joined(&g, &num));
+            }
+            let frac = format!("\\frac{{{num}}}{{{den}}}");
+            return f.write_str(&joined(&g, &frac));
+        }
+        let numerator = joined(gain.as_deref().unwrap_or(""), &num);
+        if den_is_one {
+            return f.write_str(&numerator);
+        }
+        let num_paren = gain.is_none() && num_compound && p.num_delay == 0;
+        let numerator = if num_paren { format!("({numerator})") } else { numerator };
+        let den = if den_compound { format!("({den})") } else { den };
+        write!(f, "{numerator}/{den}")
+    }
+}
+
+impl<'a, C: FieldCoeff> ZinvForm<'a, C> {
+    /// The LaTeX form of the same view (`1.867 \frac{z^{-1}}{1 - z^{-1}}`).
+    #[must_use]
+    pub fn latex(&self) -> ZinvForm<'a, C> {
+        ZinvForm { tf: self.tf, opts: self.opts, latex: true }
+    }
+}
+
+impl<C: FieldCoeff> Tf<Z, C> {
+    /// The z^-1 form with default options (delay and gain factored out).
+    ///
+    /// # Examples
+    /// Seed A-1 (golden `000.A1.theta_Ia_tf`): `Θ/I_a = 1.867×10^-4 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)`.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("7/37500 (z + 1)/(z - 1)^2", Z::new(0.0002)).unwrap();
+    /// assert_eq!(g.zinv().to_string(), "7/37500 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)");
+    /// assert_eq!(format!("{:.4}", g.zinv()), "1.867e-04 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)");
+    /// assert_eq!(
+    ///     format!("{:.4}", g.zinv().latex()),
+    ///     "1.867 \\times 10^{-4} \\frac{z^{-1} (1 + z^{-1})}{1 - 2 z^{-1} + z^{-2}}"
+    /// );
+    /// ```
+    #[must_use]
+    pub fn zinv(&self) -> ZinvForm<'_, C> {
+        self.zinv_with(ZinvOptions::default())
+    }
+
+    /// The z^-1 form with the given options.
+    #[must_use]
+    pub fn zinv_with(&self, opts: ZinvOptions) -> ZinvForm<'_, C> {
+        ZinvForm { tf: self, opts, latex: false }
+    }
+
+    /// The numerator and denominator as polynomials in `z^-1` (variable
+    /// [`Var::ZInv`]), both multiplied by `z^-N`, `N` the larger degree.
+    #[must_use]
+    pub fn zinv_polys(&self) -> (Poly<C>, Poly<C>) {
+        let p = split(self, false);
+        (p.num_rest, p.den_rest)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use zplane_poly::Q;
+
+    fn g(s: &str) -> Tf<Z, Q> {
+        Tf::parse(s, Z::new(0.0002)).unwrap()
+    }
+
+    #[test]
+    fn shapes() {
+        // Seed 001 (4.4): CFF(z) = (z - A1)/(B1 z); here with A1 = 0.5, B1 = 0.25.
+        assert_eq!(g("(z - 0.5)/(0.25z)").zinv().to_string(), "4 (1 - 0.5z^-1)");
+        assert_eq!(g("(z - 0.5)/0.25").zinv().to_string(), "4 (1 - 0.5z^-1)/z^-1");
+        assert_eq!(g("1/(z-1)").zinv().to_string(), "z^-1/(1 - z^-1)");
+        assert_eq!(g("-2/(z-1)").zinv().to_string(), "-2 z^-1/(1 - z^-1)");
+        assert_eq!(g("z/(z-1)").zinv().to_string(), "1/(1 - z^-1)");
+        assert_eq!(g("3").zinv().to_string(), "3");
+        assert_eq!(g("(z - 0.5)/(z (z - 0.25))").zinv().to_string(), "z^-1 (1 - 0.5z^-1)/(1 - 0.25z^-1)");
+        let whole = ZinvOptions { factor: false, ..Default::default() };
+        assert_eq!(g("(2z+1)/(z^2 - 1)").zinv_with(whole).to_string(), "(2z^-1 + z^-2)/(1 - z^-2)");
+    }
+}
