@@ -11,3 +11,6 @@ mod parse_errors;
 
 // Arbitrary strings never make the parser panic.
 mod parse_fuzz;
+
+// What the README and CI promise about each other.
+mod repo;

@@ -9,8 +9,8 @@ use crate::error::CliError;
 /// variable it used (`None` for a constant).
 pub(crate) fn ratio(what: &str, text: &str) -> Result<(Ratio<Q>, Option<Var>), CliError> {
     reject_flag(text)?;
-    let parsed = parse_expr(text, &ParseOptions::default())
-        .map_err(|e| CliError::parse(what, text, e))?;
+    let parsed =
+        parse_expr(text, &ParseOptions::default()).map_err(|e| CliError::parse(what, text, e))?;
     let r = parsed
         .expr
         .eval_ratio(&|q| q.clone(), &|_| None)

@@ -14,6 +14,7 @@ mod json;
 mod layout;
 mod num;
 mod roots_cmd;
+mod stability_cmd;
 mod tf_cmd;
 
 use std::ffi::OsString;
@@ -72,6 +73,7 @@ fn command() -> Command {
                 .help("print LaTeX"),
         )
         .subcommand(roots_cmd::command())
+        .subcommand(stability_cmd::command())
         .subcommand(tf_cmd::command())
 }
 
@@ -101,6 +103,7 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
     out.latex = sub.get_flag("latex");
     match name {
         "roots" => roots_cmd::run(sub, out),
+        "stability" => stability_cmd::run(sub, out),
         "tf" => tf_cmd::run(sub, out),
         other => Err(CliError::bad(format!("unknown command '{other}'"))),
     }
@@ -116,7 +119,8 @@ fn install_panic_hook() {
             .map(|s| (*s).to_string())
             .or_else(|| payload.downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown panic".to_string());
-        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        let at =
+            info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
         let _ = writeln!(std::io::stderr(), "error: internal: {what}{at}");
         std::process::exit(1);
     }));

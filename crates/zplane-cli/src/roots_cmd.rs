@@ -57,9 +57,7 @@ pub(crate) fn root_rows(e: &ExactRoots) -> Vec<RootRow> {
             rows.push(RootRow { value, multiplicity: f.multiplicity, exact });
         }
     }
-    rows.sort_by(|a, b| {
-        b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im))
-    });
+    rows.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
     rows
 }
 
@@ -91,7 +89,9 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     if count(&mut rows.iter().map(|r| r.multiplicity))
         != count(&mut numeric.iter().map(|r| r.multiplicity))
     {
-        return Err(CliError::Failed { message: "the exact and numeric root counts differ".into() });
+        return Err(CliError::Failed {
+            message: "the exact and numeric root counts differ".into(),
+        });
     }
     let factored = exact::factorization(&p, &e);
     if out.json {
@@ -128,7 +128,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         return Ok(());
     }
     if out.latex {
-        let items: Vec<String> = rows.iter().map(|r| latex_root(r)).collect();
+        let items: Vec<String> = rows.iter().map(latex_root).collect();
         out.line(&format!("{} = 0", p.to_latex()));
         out.line(&items.join(", "));
         return Ok(());

@@ -35,6 +35,8 @@ mod poly;
 pub mod realroots;
 pub mod roots;
 mod subst;
+#[cfg(feature = "testing")]
+pub mod testing;
 
 pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
 pub use error::{ParseError, PolyError};

@@ -274,10 +274,11 @@ pub(crate) fn solve_complex(a: &[C64], real: bool, opts: &RootOptions) -> Result
             *zi = newton_polish(&a, *zi);
         }
     }
+    let mut found = cluster(&a, &z, opts.cluster);
     if real {
-        symmetrize(&a, &mut z);
+        symmetrize(&a, &mut found);
     }
-    out.extend(cluster(&a, &z, opts.cluster));
+    out.extend(found);
     sort_roots(&mut out);
     Ok(out)
 }
@@ -579,44 +580,45 @@ fn companion_roots(a: &[C64], real: bool) -> Result<Vec<C64>, PolyError> {
 // ---------------------------------------------------------------- post-processing
 
 /// For real coefficients: makes roots that are real within their rounding
-/// uncertainty exactly real, and pairs the others into exact conjugates.
-fn symmetrize(a: &[C64], z: &mut [C64]) {
+/// uncertainty exactly real, and pairs the others into exact conjugates
+/// (pairs are formed between roots of equal multiplicity).
+fn symmetrize(a: &[C64], r: &mut [Root]) {
     let n = a.len() - 1;
-    for zi in z.iter_mut() {
+    let floor = 64.0 * n as f64 * f64::EPSILON;
+    for root in r.iter_mut() {
+        let zi = root.value;
         if zi.im == 0.0 {
             continue;
         }
-        let (p, d, e) = horner_d(a, *zi);
-        let _ = p;
-        // Radius of the rounding-level pseudozero neighbourhood of a simple root.
-        let radius = if d.norm() > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / d.norm() } else { f64::INFINITY };
         let x = C64::new(zi.re, 0.0);
-        if zi.im.abs() <= radius.max(4.0 * f64::EPSILON * zi.norm())
-            && backward_error(a, x) <= (backward_error(a, *zi) * 4.0).max(64.0 * n as f64 * f64::EPSILON)
-        {
-            *zi = x;
+        let near = if root.multiplicity == 1 {
+            let (_, d, e) = horner_d(a, zi);
+            // Radius of the rounding-level pseudozero neighbourhood of a simple root.
+            let radius = if d.norm() > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / d.norm() } else { f64::INFINITY };
+            zi.im.abs() <= radius.max(4.0 * f64::EPSILON * zi.norm())
+        } else {
+            // A cluster centroid of a real multiple root has a rounding-level imaginary part.
+            zi.im.abs() <= floor * zi.norm().max(f64::MIN_POSITIVE)
+        };
+        if near && backward_error(a, x) <= (backward_error(a, zi) * 4.0).max(floor) {
+            root.value = x;
         }
     }
     // Greedy nearest pairing of the upper and lower half-plane roots.
-    let upper: Vec<usize> = (0..z.len()).filter(|&i| z[i].im > 0.0).collect();
-    let mut lower: Vec<usize> = (0..z.len()).filter(|&i| z[i].im < 0.0).collect();
-    if upper.len() != lower.len() {
-        return;
-    }
+    let upper: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im > 0.0).collect();
+    let mut lower: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im < 0.0).collect();
     for &i in &upper {
-        let mut best = 0;
-        let mut bd = f64::INFINITY;
-        for (t, &j) in lower.iter().enumerate() {
-            let dist = (z[i] - z[j].conj()).norm();
-            if dist < bd {
-                bd = dist;
-                best = t;
-            }
-        }
-        let j = lower.swap_remove(best);
-        let m = (z[i] + z[j].conj()) * 0.5;
-        z[i] = m;
-        z[j] = m.conj();
+        let best = lower
+            .iter()
+            .enumerate()
+            .filter(|(_, &j)| r[j].multiplicity == r[i].multiplicity)
+            .map(|(t, &j)| (t, (r[i].value - r[j].value.conj()).norm()))
+            .min_by(|x, y| x.1.total_cmp(&y.1));
+        let Some((t, _)) = best else { continue };
+        let j = lower.swap_remove(t);
+        let m = (r[i].value + r[j].value.conj()) * 0.5;
+        r[i].value = m;
+        r[j].value = m.conj();
     }
 }
 
@@ -667,7 +669,7 @@ fn cluster(a: &[C64], z: &[C64], tol: Tol) -> Vec<Root> {
             out.push(Root { value: z[g[0]], multiplicity: 1 });
             continue;
         }
-        let c = g.iter().map(|&i| z[i]).sum::<C64>() / g.len() as f64;
+        let c = refine_multiple(a, g.iter().map(|&i| z[i]).sum::<C64>() / g.len() as f64, g.len());
         if backward_error(a, c) <= accept {
             out.push(Root { value: c, multiplicity: g.len() });
         } else {
@@ -675,6 +677,30 @@ fn cluster(a: &[C64], z: &[C64], tol: Tol) -> Vec<Root> {
         }
     }
     out
+}
+
+/// Refines the centroid `c` of a cluster of `m` roots as a simple root of
+/// `p^(m-1)` (Newton, compensated evaluation): the pseudozero cluster of an
+/// `m`-fold root can sit anywhere in a disk of radius about `ε^(1/m)`, but its
+/// `(m-1)`-th derivative has a simple, well-conditioned root there.
+fn refine_multiple(a: &[C64], c: C64, m: usize) -> C64 {
+    let n = a.len() - 1;
+    if m < 2 || m > n {
+        return c;
+    }
+    // b = p^(m-1): b_k = a_{k+m-1} (k+1)(k+2)…(k+m-1).
+    let b: Vec<C64> = (0..=n - (m - 1))
+        .map(|k| a[k + m - 1] * (1..m).map(|i| (k + i) as f64).product::<f64>())
+        .collect();
+    let mut c = c;
+    for _ in 0..8 {
+        let next = newton_polish(&b, c);
+        if next == c {
+            break;
+        }
+        c = next;
+    }
+    c
 }
 
 // ---------------------------------------------------------------- display

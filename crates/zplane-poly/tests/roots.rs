@@ -223,7 +223,8 @@ fn float_double_root_grouped() {
     let r = p.roots().unwrap();
     assert_eq!(r.len(), 2);
     assert_eq!(r[0].multiplicity, 2);
-    assert!((r[0].value.re - 0.5).abs() < 1e-7);
+    // The centroid is refined as a root of p' (see `RootOptions::cluster`).
+    assert!((r[0].value.re - 0.5).abs() < 1e-14);
     // Two distinct close roots are not merged: ±1e-6.
     let p = Poly::from_descending([1.0, 0.0, -1e-12]);
     assert_eq!(p.roots().unwrap().len(), 2);

@@ -30,7 +30,7 @@ use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    abs_gt, check_input, exact_verdict, limit_count, show, to_exact, Count, Criterion, Verdict,
+    abs_gt, check_input, exact_verdict, in_z, limit_count, show, to_exact, Count, Criterion, Verdict,
 };
 
 /// Jury's array of a polynomial, its conditions and verdict.
@@ -68,6 +68,7 @@ pub struct JuryTable<C: StabCoeff> {
 /// # References
 /// Textbook section 4.5, Jury's stability criterion, Example 4.5.5.
 pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
+    let p = &in_z(p);
     let n = check_input(p)?;
     let mut asc: Vec<C::Work> = p.coeffs().iter().map(StabCoeff::to_work).collect();
     let negated = match asc[n].decide() {

@@ -32,6 +32,8 @@ mod error;
 pub mod json;
 mod jury;
 mod raible;
+mod routh;
+mod symbolic;
 mod table;
 mod verdict;
 
@@ -39,5 +41,7 @@ pub use coeff::{Decision, F64e, Kind, StabCoeff, WorkCoeff};
 pub use error::StabilityError;
 pub use jury::{jury, JuryTable};
 pub use raible::{raible, RaibleTable, TEXTBOOK_MAX_DEGREE};
+pub use routh::{routh, routh_z, RouthTable};
+pub use symbolic::region_json;
 pub use table::{Cell, Row, Table};
 pub use verdict::{Count, Criterion, Verdict};

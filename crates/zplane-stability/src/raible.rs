@@ -32,7 +32,7 @@ use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    check_input, exact_verdict, limit_count, show, to_exact, Count, Criterion, Verdict,
+    check_input, exact_verdict, in_z, limit_count, show, to_exact, Count, Criterion, Verdict,
 };
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
@@ -74,6 +74,7 @@ pub struct RaibleTable<C: StabCoeff> {
 /// # References
 /// Textbook section 4.5, Raible's criterion, Remark 4.5.1, Example 4.5.7.
 pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityError> {
+    let p = &in_z(p);
     let n = check_input(p)?;
     let mut desc: Vec<C::Work> = p.to_descending().iter().map(StabCoeff::to_work).collect();
     let negated = match desc[0].decide() {

@@ -24,6 +24,7 @@ impl Cell {
         Cell { text: w.text(), latex: w.latex(), value: w.value() }
     }
 
+    #[cfg(test)]
     pub(crate) fn symbol(text: &str, latex: &str) -> Self {
         Cell { text: text.to_string(), latex: latex.to_string(), value: None }
     }

@@ -286,16 +286,31 @@ pub fn c2d_parts(
             if num.is_zero() {
                 return Ok((Poly::zero(), Poly::one()));
             }
-            let poles = roots::roots_with_mult(den)?;
+            let g = factor_s(num, den)?;
+            let poles = g.poles.clone();
             let factor = num.to_complex_poly().scale(&Complex64::new(1.0 / lc, 0.0));
             let d = residue_convert(&[factor], &poles, t, opts.method, methods::DelaySplit { whole: 0, mu: delay.mu });
             let zden = methods::poly_from_roots(&d.poles).shift_up(d.z_poles);
             let mut znum = d.num.map(|c| c.re);
-            if opts.method != C2dMethod::Impulse && !znum.is_zero() {
-                // Match the low-frequency gain exactly (rounding aside).
-                let g = factor_s(num, den)?;
-                let (gs, nu) = methods::low_freq_gain_s(g.k, &g.zeros, &g.poles);
-                let gz = low_freq_gain_poly(&znum, &zden, nu, t);
+            if delay.mu.is_none() {
+                // The numerator from the matrix exponential of a cascade
+                // realization, which avoids the cancellation among partial
+                // fractions when T is small against the time constants; the
+                // poles stay e^{pT}.
+                let dss = c2d_ss(&StateSpace::cascade(g.k, &g.zeros, &g.poles), t, opts.method)?;
+                let cap = methods::num_degree_cap(opts.method, dd as isize - nd as isize, dd, false);
+                if let Some(p) = ss::numerator_on_circle(&dss, &d.poles, dd) {
+                    let c = p.coeffs();
+                    znum = Poly::from_ascending(c[..c.len().min(cap + 1)].to_vec());
+                }
+            }
+            let (gs, nu) = methods::low_freq_gain_s(g.k, &g.zeros, &g.poles);
+            // Match the low-frequency gain exactly (rounding aside) where it is
+            // finite and non-zero at z = 1 after the integrators' exact (z - 1)
+            // factors; a differentiator's zero at z = 1 is only approximate in
+            // the computed numerator, so ν < 0 is left as computed.
+            if opts.method != C2dMethod::Impulse && !znum.is_zero() && nu >= 0 {
+                let gz = low_freq_gain_poly(&znum, &d.poles, nu, t);
                 if gz.is_finite() && gz != 0.0 && gs.re.is_finite() {
                     znum = znum.scale(&(gs.re / gz));
                 }
@@ -322,22 +337,13 @@ pub fn c2d_parts(
     Ok((zn, zd))
 }
 
-/// `lim_{z→1} ((z-1)/T)^ν N(z)/D(z)` for polynomials, dividing out `(z - 1)`
-/// factors by synthetic division (`ν` may be negative).
-fn low_freq_gain_poly(num: &Poly<f64>, den: &Poly<f64>, nu: i64, t: f64) -> f64 {
-    // Strip (z - 1)^k exactly where the division is exact to rounding.
-    let strip = |p: &Poly<f64>, k: i64| -> Poly<f64> {
-        let mut p = p.clone();
-        for _ in 0..k.max(0) {
-            let zm1 = Poly::from_descending([1.0, -1.0]);
-            if let Ok((q, _)) = p.div_rem(&zm1) {
-                p = q;
-            }
-        }
-        p
-    };
-    let (n, d) = if nu >= 0 { (num.clone(), strip(den, nu)) } else { (strip(num, -nu), den.clone()) };
-    n.eval(&1.0) / d.eval(&1.0) * t.powi(-nu as i32)
+/// `lim_{z→1} ((z-1)/T)^ν N(z)/D(z)` for a numerator polynomial and a
+/// factored denominator with `ν ≥ 0` exact roots at `z = 1`; the other
+/// factors `(1 - q)` are multiplied directly, so no cancellation occurs.
+fn low_freq_gain_poly(num: &Poly<f64>, den_roots: &[(Complex64, usize)], nu: i64, t: f64) -> f64 {
+    let one = Complex64::new(1.0, 0.0);
+    let d = den_roots.iter().filter(|(q, _)| *q != one).fold(one, |acc, &(q, m)| acc * (one - q).powi(m as i32));
+    num.eval(&1.0) / d.re * t.powi(-nu as i32)
 }
 
 fn check_proper(method: C2dMethod, nd: usize, dd: usize, num_zero: bool) -> Result<(), C2dError> {

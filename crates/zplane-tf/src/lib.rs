@@ -49,13 +49,17 @@
 //! * Exact inputs give exact outputs; only root-based queries and forms
 //!   (poles, zeros, zero-pole-gain, Bode form) are numeric.
 
+pub mod analysis;
 pub mod c2d;
 mod bilinear;
 mod bode;
+mod design;
+mod diffeq;
 mod domain;
 mod error;
 mod factors;
 mod forms;
+mod minreal;
 mod numfmt;
 mod ops;
 mod parse;
@@ -67,9 +71,12 @@ mod zpk;
 pub use bilinear::{unwarp, warp};
 pub use bode::{BodeDomain, BodeForm, BodeOptions, BodeStyle};
 pub use c2d::{c2d, d2c, C2dError, C2dMethod, C2dOptions};
+pub use design::{direct_design, feedforward_inverse, first_order_loop};
+pub use diffeq::{DiffEq, DiffEqLatex};
 pub use domain::{Domain, SamplePeriod, WScale, S, W, Z};
 pub use error::TfError;
 pub use forms::TfLatex;
+pub use minreal::{Cancellation, Minreal};
 pub use numfmt::{Digits, SciStyle};
 pub use ops::{feedback, parallel, series, unity_feedback, Sign};
 pub use tf::Tf;

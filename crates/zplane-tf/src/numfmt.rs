@@ -172,15 +172,6 @@ pub(crate) fn coeff<C: Coeff>(c: &C, st: &NumStyle) -> String {
     format!("{}", Plain(c, st.latex))
 }
 
-/// The value of a coefficient as `f64`, for the shipped numeric kinds.
-pub(crate) fn as_f64<C: Coeff>(c: &C) -> Option<f64> {
-    let any = c as &dyn Any;
-    if let Some(x) = any.downcast_ref::<f64>() {
-        return Some(*x);
-    }
-    any.downcast_ref::<Q>().map(q_to_f64)
-}
-
 fn power(var: Var, k: usize, latex: bool) -> String {
     match (var, k, latex) {
         (_, 0, _) => String::new(),

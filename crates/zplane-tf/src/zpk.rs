@@ -176,7 +176,8 @@ impl<D: Domain, C: FieldCoeff + ToComplex> Tf<D, C> {
     /// let c = Tf::<Z, Q>::parse("2.700981 (z - 0.880492)/(z - 1)", Z::new(0.0002)).unwrap();
     /// assert_eq!(format!("{:.4}", c.zpk().unwrap()), "2.7010 (z - 0.8805)/(z - 1)");
     /// let g = Tf::<Z, Q>::parse("1/(z (z^2 - 0.4z + 0.2))", Z::new(1.0)).unwrap();
-    /// assert_eq!(g.zpk().unwrap().to_string(), "1/(z (z^2 - 0.4z + 0.2))");
+    /// // The quadratic comes from the numeric roots 0.2 ± 0.4j, hence the rounding.
+    /// assert_eq!(format!("{:.1}", g.zpk().unwrap()), "1/(z (z^2 - 0.4z + 0.2))");
     /// ```
     pub fn zpk(&self) -> Result<ZpkForm<'_, D, C>, TfError> {
         self.zpk_with(ZpkOptions::default())

@@ -18,7 +18,12 @@
 //!
 //! # Parts
 //! * [`poly`]: univariate polynomials over any coefficient field, exact
-//!   rationals ([`Q`](poly::Q)), the expression parser and printer.
+//!   rationals ([`Q`](poly::Q)), roots, the expression parser and printer.
+//! * [`sym`]: exact rational functions of named parameters ([`RatFn`](sym::RatFn)),
+//!   so that `z^2 + (K - 1.4)z + 0.4` is a polynomial with coefficients in Q(K).
+//! * [`tf`]: transfer functions typed by domain ([`Tf`](tf::Tf) over
+//!   [`S`](tf::S), [`Z`](tf::Z), [`W`](tf::W)), their forms and bilinear maps.
+//! * [`stability`]: the Jury, Raible and Routh tests, exact, numeric and symbolic.
 //!
 //! # Conventions
 //! * Coefficient lists name their order: `Poly::from_descending([1.0, -2.4, 1.0])`
@@ -29,9 +34,12 @@
 //!   ([`Tol`](poly::Tol)); exact kinds ignore it.
 
 pub use zplane_poly as poly;
+pub use zplane_stability as stability;
+pub use zplane_sym as sym;
+pub use zplane_tf as tf;
 
-/// The everyday names: polynomial and coefficient types and the traits their
-/// methods come from.
+/// The everyday names: polynomial, coefficient and transfer-function types,
+/// the stability tests, and the traits their methods come from.
 ///
 /// ```
 /// use zplane::prelude::*;
@@ -40,9 +48,12 @@ pub use zplane_poly as poly;
 /// ```
 pub mod prelude {
     pub use zplane_poly::{
-        Approx, Coeff, Complex64, FieldCoeff, MaybeSigned, ParseError, Poly, PolyError, ToComplex,
-        Tol, Var, Q,
+        Approx, Coeff, Complex64, FieldCoeff, MaybeSigned, ParseError, Poly, PolyError, Root,
+        ToComplex, Tol, Var, Q,
     };
+    pub use zplane_stability::{jury, raible, routh, routh_z, StabilityError, Verdict};
+    pub use zplane_sym::{parse_poly_sym, parse_ratio_sym, RatFn, SymError, Symbol};
+    pub use zplane_tf::{feedback, parallel, series, Sign, Tf, TfError, S, W, Z};
 }
 
 /// Tutorials: the chapters of `docs/`, each compiled here so that its

@@ -8,7 +8,13 @@
 
 use crate::zplane;
 
-const CLI_MD: &str = include_str!("../../../../docs/cli.md");
+/// The pages whose `console` examples run here, by name.
+const PAGES: [(&str, &str); 2] = [
+    ("docs/cli.md", include_str!("../../../../docs/cli.md")),
+    ("docs/poles-and-zeros.md", include_str!("../../../../docs/poles-and-zeros.md")),
+];
+
+const README: &str = include_str!("../../../../README.md");
 
 #[derive(Debug)]
 struct Example {
@@ -67,10 +73,10 @@ fn split_words(s: &str) -> Vec<String> {
     words
 }
 
-fn examples() -> Vec<Example> {
+fn examples(page: &str) -> Vec<Example> {
     let mut out: Vec<Example> = Vec::new();
     let mut in_console = false;
-    for (i, line) in CLI_MD.lines().enumerate() {
+    for (i, line) in page.lines().enumerate() {
         let trimmed = line.trim_end();
         if !in_console {
             if trimmed.starts_with("```console") {
@@ -90,7 +96,7 @@ fn examples() -> Vec<Example> {
             continue;
         }
         let Some(ex) = out.last_mut() else {
-            panic!("docs/cli.md line {}: output before any command", i + 1);
+            panic!("line {}: output before any command", i + 1);
         };
         if let Some(n) = trimmed.strip_prefix("(exit status ").and_then(|s| s.strip_suffix(')')) {
             ex.code = n.parse().unwrap_or_else(|_| panic!("line {}: bad exit status", i + 1));
@@ -102,12 +108,10 @@ fn examples() -> Vec<Example> {
     out
 }
 
-#[test]
-fn every_example_in_the_cli_reference_runs_as_printed() {
-    let examples = examples();
-    assert!(examples.len() >= 5, "docs/cli.md has {} examples", examples.len());
+/// Runs every example of a page; returns the failures.
+fn run_page(name: &str, page: &str) -> Vec<String> {
     let mut failures = Vec::new();
-    for ex in &examples {
+    for ex in &examples(page) {
         let args: Vec<&str> = ex.args.iter().map(String::as_str).collect();
         let r = zplane(&args);
         let got: String = format!("{}{}", r.stdout, r.stderr)
@@ -116,19 +120,43 @@ fn every_example_in_the_cli_reference_runs_as_printed() {
             .collect();
         if got != ex.expected || r.code != ex.code {
             failures.push(format!(
-                "docs/cli.md line {}: zplane {:?}\n--- expected (exit {})\n{}--- got (exit {})\n{}",
+                "{name} line {}: zplane {:?}\n--- expected (exit {})\n{}--- got (exit {})\n{}",
                 ex.line, ex.args, ex.code, ex.expected, r.code, got
             ));
         }
         if ex.code != 0 {
-            assert!(r.stderr.starts_with("error:"), "line {}: {}", ex.line, r.stderr);
+            assert!(r.stderr.starts_with("error:"), "{name} line {}: {}", ex.line, r.stderr);
         }
     }
+    failures
+}
+
+#[test]
+fn every_example_in_the_docs_runs_as_printed() {
+    assert!(examples(PAGES[0].1).len() >= 10, "docs/cli.md has too few examples");
+    let failures: Vec<String> =
+        PAGES.iter().flat_map(|(name, page)| run_page(name, page)).collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The README shows the output of its first command in the `text` block
+/// that follows it; that block is what the command prints.
+#[test]
+fn the_readme_shows_what_its_first_command_prints() {
+    let cmd = r#"cargo run -p zplane-cli -- roots "z^3 - 2.4z^2 + z - 0.4""#;
+    assert!(README.contains(cmd));
+    let start = README.find("```text\n").expect("an output block") + "```text\n".len();
+    let len = README[start..].find("```").expect("a closed block");
+    let r = zplane(&["roots", "z^3 - 2.4z^2 + z - 0.4"]);
+    assert_eq!(r.code, 0);
+    assert_eq!(r.stdout, &README[start..start + len]);
 }
 
 #[test]
 fn words_split_like_a_shell() {
-    assert_eq!(split_words(r#"zplane tf "(z - 1)/z" --T 0.1"#), ["zplane", "tf", "(z - 1)/z", "--T", "0.1"]);
+    assert_eq!(
+        split_words(r#"zplane tf "(z - 1)/z" --T 0.1"#),
+        ["zplane", "tf", "(z - 1)/z", "--T", "0.1"]
+    );
     assert_eq!(split_words("a 'b c' \"\""), ["a", "b c", ""]);
 }

@@ -103,8 +103,14 @@ fn roots_exact_multiplicities_and_factors() {
     let v = zplane_json(&["roots", "2(z - 1/3)^2 (z + 1)"]);
     let roots = v["roots"].as_array().unwrap();
     assert_eq!(roots.len(), 2);
-    assert_eq!((roots[0]["exact"].clone(), roots[0]["multiplicity"].clone()), (json!("1/3"), json!(2)));
-    assert_eq!((roots[1]["exact"].clone(), roots[1]["multiplicity"].clone()), (json!("-1"), json!(1)));
+    assert_eq!(
+        (roots[0]["exact"].clone(), roots[0]["multiplicity"].clone()),
+        (json!("1/3"), json!(2))
+    );
+    assert_eq!(
+        (roots[1]["exact"].clone(), roots[1]["multiplicity"].clone()),
+        (json!("-1"), json!(1))
+    );
     assert_eq!(v["factored"], "2(z - 1/3)^2(z + 1)");
     assert_eq!(v["leading"], json!(2.0));
     let factors = v["factors"].as_array().unwrap();

@@ -121,17 +121,26 @@ pub(crate) fn residue_convert(
     let rel_degree = poles.iter().map(|(_, m)| m).sum::<usize>() as isize
         - num_factors.iter().map(|f| f.degree_i().max(0)).sum::<isize>();
     let den_degree = dpoles.iter().map(|(_, m)| m).sum::<usize>() + z_poles;
-    let vanishes_at_infinity = delay.mu.is_some()
+    let max_degree = num_degree_cap(method, rel_degree, den_degree, delay.mu.is_some());
+    if num.degree().is_some_and(|d| d > max_degree) {
+        num = Poly::from_ascending(num.coeffs()[..=max_degree].to_vec());
+    }
+    Discrete { num, poles: dpoles, z_poles }
+}
+
+/// The highest numerator degree of an exact zoh/foh/impulse result.
+pub(crate) fn num_degree_cap(method: C2dMethod, rel_degree: isize, den_degree: usize, fractional: bool) -> usize {
+    let vanishes_at_infinity = fractional
         || match method {
             C2dMethod::Zoh => rel_degree >= 1,
             C2dMethod::Impulse => rel_degree >= 2,
             _ => false,
         };
-    let max_degree = if vanishes_at_infinity { den_degree.saturating_sub(1) } else { den_degree };
-    if num.degree().is_some_and(|d| d > max_degree) {
-        num = Poly::from_ascending(num.coeffs()[..=max_degree].to_vec());
+    if vanishes_at_infinity {
+        den_degree.saturating_sub(1)
+    } else {
+        den_degree
     }
-    Discrete { num, poles: dpoles, z_poles }
 }
 
 /// `∏ (z - r)^m` over complex roots, with real parts taken (real input).

@@ -7,7 +7,7 @@
 //! that are kept only when they reduce the residual.
 //!
 //! Multiplicities are exact where the input decides them: when two computed
-//! roots lie close together, the square-free decomposition (Yun) is run in
+//! roots lie close together (relative distance below `2e-2`), the square-free decomposition (Yun) is run in
 //! exact arithmetic on the exact binary values of the coefficients, and each
 //! square-free factor is solved on its own. Roots that are merely close are
 //! then kept as simple roots.
@@ -58,11 +58,14 @@ pub(crate) fn roots_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, 
     Ok(out)
 }
 
-/// Whether two roots are within `1e-6` of each other, relative to their size.
+/// Whether two roots are within `2e-2` of each other, relative to their
+/// size: a root of multiplicity `m` computed in floating point splits by
+/// about `ε^(1/m)` (`1e-2` for `m = 8`), so closer roots may be one repeated
+/// root, which the exact test then decides.
 fn has_cluster(r: &[Complex64]) -> bool {
     for (i, a) in r.iter().enumerate() {
         for b in &r[i + 1..] {
-            if (a - b).norm() <= 1e-6 * a.norm().max(b.norm()).max(1e-300) {
+            if (a - b).norm() <= 2e-2 * a.norm().max(b.norm()).max(1e-300) {
                 return true;
             }
         }

@@ -89,6 +89,81 @@ impl StateSpace {
     fn n(&self) -> usize {
         self.a.nrows()
     }
+
+    /// The series connection `next ∘ self` (self's output drives next's input).
+    fn series(&self, next: &StateSpace) -> StateSpace {
+        let (n1, n2) = (self.n(), next.n());
+        let a = Mat::from_fn(n1 + n2, n1 + n2, |i, j| match (i < n1, j < n1) {
+            (true, true) => self.a[(i, j)],
+            (true, false) => 0.0,
+            (false, true) => next.b[(i - n1, 0)] * self.c[(0, j)],
+            (false, false) => next.a[(i - n1, j - n1)],
+        });
+        let b = Mat::from_fn(n1 + n2, 1, |i, _| if i < n1 { self.b[(i, 0)] } else { next.b[(i - n1, 0)] * self.d });
+        let c = Mat::from_fn(1, n1 + n2, |_, j| if j < n1 { next.d * self.c[(0, j)] } else { next.c[(0, j - n1)] });
+        StateSpace { a, b, c, d: next.d * self.d }
+    }
+
+    /// A cascade realization from factors, `k ∏(s - z)/∏(s - p)`: first- and
+    /// second-order sections (complex pairs as real quadratics), each in
+    /// controllable form, in series. Its state matrix is block lower
+    /// triangular with the poles on the diagonal blocks, which keeps the
+    /// matrix exponential well conditioned where a companion matrix of the
+    /// expanded denominator is not. Roots come with multiplicities; complex
+    /// roots must come in conjugate pairs (only the one with positive
+    /// imaginary part is used).
+    pub(crate) fn cascade(k: f64, zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)]) -> StateSpace {
+        // Section denominators (ascending, monic) and their numerator factors.
+        let expand = |v: &[(Complex64, usize)]| -> (Vec<f64>, Vec<Complex64>) {
+            let (mut re, mut cx) = (Vec::new(), Vec::new());
+            for &(r, m) in v {
+                for _ in 0..m {
+                    if r.im == 0.0 {
+                        re.push(r.re);
+                    } else if r.im > 0.0 {
+                        cx.push(r);
+                    }
+                }
+            }
+            (re, cx)
+        };
+        let (rp, cp) = expand(poles);
+        let (rz, cz) = expand(zeros);
+        let quad = |r: Complex64| vec![r.norm_sqr(), -2.0 * r.re, 1.0];
+        let lin = |r: f64| vec![-r, 1.0];
+        // (denominator, numerator) per section.
+        let mut secs: Vec<(Poly<f64>, Poly<f64>)> =
+            cp.iter().map(|&p| (Poly::from_ascending(quad(p)), Poly::one())).collect();
+        let mut singles: Vec<Poly<f64>> = rp.iter().map(|&p| Poly::from_ascending(lin(p))).collect();
+        for &z in &cz {
+            let nz = Poly::from_ascending(quad(z));
+            if let Some(sec) = secs.iter_mut().find(|(_, n)| n.degree() == Some(0)) {
+                sec.1 = nz;
+            } else if singles.len() >= 2 {
+                let (a, b) = (singles.remove(0), singles.remove(0));
+                secs.push((&a * &b, nz));
+            }
+        }
+        let mut secs_all: Vec<(Poly<f64>, Poly<f64>)> = secs;
+        secs_all.extend(singles.into_iter().map(|d| (d, Poly::one())));
+        for &z in &rz {
+            if let Some(sec) = secs_all.iter_mut().find(|(d, n)| n.degree() < d.degree()) {
+                sec.1 = &sec.1 * &Poly::from_ascending(lin(z));
+            }
+        }
+        let mut acc = StateSpace { a: Mat::zeros(0, 0), b: Mat::zeros(0, 1), c: Mat::zeros(1, 0), d: 1.0 };
+        for (d, n) in &secs_all {
+            // Sections are proper by construction; from_tf cannot fail here.
+            if let Ok(sec) = StateSpace::from_tf(n, d) {
+                acc = acc.series(&sec);
+            }
+        }
+        acc.d *= k;
+        for j in 0..acc.n() {
+            acc.c[(0, j)] *= k;
+        }
+        acc
+    }
 }
 
 /// The zero-order-hold matrices `(Φ, Γ)` of `x' = A x + B u`: the blocks of
@@ -207,8 +282,79 @@ fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
     d
 }
 
+/// Solves `M x = b` for a small complex matrix (row-major) by Gaussian
+/// elimination with partial pivoting; `None` when singular.
+fn solve(mut m: Vec<Complex64>, mut b: Vec<Complex64>, n: usize) -> Option<Vec<Complex64>> {
+    for k in 0..n {
+        let p = (k..n).max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm())).unwrap_or(k);
+        if m[p * n + k].norm() == 0.0 {
+            return None;
+        }
+        if p != k {
+            for j in 0..n {
+                m.swap(k * n + j, p * n + j);
+            }
+            b.swap(k, p);
+        }
+        let piv = m[k * n + k];
+        for i in (k + 1)..n {
+            let f = m[i * n + k] / piv;
+            if f.norm() != 0.0 {
+                for j in k..n {
+                    let v = m[k * n + j];
+                    m[i * n + j] -= f * v;
+                }
+                let bk = b[k];
+                b[i] -= f * bk;
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let mut acc = b[k];
+        for j in (k + 1)..n {
+            acc -= m[k * n + j] * b[j];
+        }
+        b[k] = acc / m[k * n + k];
+    }
+    Some(b)
+}
+
+/// The transfer function value `C (zI - A)^-1 B + D` at a complex point.
+pub(crate) fn eval_ss(ss: &StateSpace, z: Complex64) -> Option<Complex64> {
+    let n = ss.n();
+    let mut m = vec![Complex64::new(0.0, 0.0); n * n];
+    for i in 0..n {
+        for j in 0..n {
+            m[i * n + j] = Complex64::new(-ss.a[(i, j)], 0.0) + if i == j { z } else { Complex64::new(0.0, 0.0) };
+        }
+    }
+    let b: Vec<Complex64> = (0..n).map(|i| Complex64::new(ss.b[(i, 0)], 0.0)).collect();
+    let x = solve(m, b, n)?;
+    Some((0..n).map(|j| x[j] * ss.c[(0, j)]).sum::<Complex64>() + ss.d)
+}
+
+/// The numerator `N(z) = G(z) D(z)` of a discrete state-space model whose
+/// denominator `D(z) = ∏ (z - q)^m` is known from its roots, interpolated from
+/// values on the circle `|z| = ρ` (ρ above every root, so no point is a pole).
+pub(crate) fn numerator_on_circle(ss: &StateSpace, roots: &[(Complex64, usize)], degree: usize) -> Option<Poly<f64>> {
+    let rmax = roots.iter().map(|(r, _)| r.norm()).fold(1.0, f64::max);
+    let rho = 1.25 * rmax;
+    let mut ok = true;
+    let p = interpolate_circle(degree, rho, |z| {
+        let d = roots.iter().fold(Complex64::new(1.0, 0.0), |acc, &(r, m)| acc * (z - r).powi(m as i32));
+        match eval_ss(ss, z) {
+            Some(g) => g * d,
+            None => {
+                ok = false;
+                Complex64::new(0.0, 0.0)
+            }
+        }
+    });
+    ok.then_some(p)
+}
+
 /// The polynomial of degree ≤ n with values `f(z_k)` at `z_k = ρ e^{2πik/(n+1)}`.
-fn interpolate_circle(n: usize, rho: f64, f: impl Fn(Complex64) -> Complex64) -> Poly<f64> {
+fn interpolate_circle(n: usize, rho: f64, mut f: impl FnMut(Complex64) -> Complex64) -> Poly<f64> {
     let np = n + 1;
     let pts: Vec<Complex64> = (0..np)
         .map(|k| Complex64::from_polar(rho, 2.0 * std::f64::consts::PI * k as f64 / np as f64))

@@ -1,0 +1,598 @@
+//! The Routh-Hurwitz table, in s directly and in z through `z = (1 + w)/(1 - w)`
+//! (textbook section 4.5, Examples 4.5.3 and 4.5.4).
+//!
+//! For `P(s) = p_n s^n + … + p_0` the first two rows hold `p_n, p_{n-2}, …` and
+//! `p_{n-1}, p_{n-3}, …`; each further row is
+//! `x_i = (r_0 q_{i+1} - q_0 r_{i+1}) / r_0` from the two rows `q`, `r` above
+//! it. The number of sign changes in the first column is the number of roots
+//! in the open right half plane. For a polynomial in z the bilinear map
+//! `z = (1 + w)/(1 - w)` (times `(1 - w)^n`) takes the inside of the unit
+//! circle to the left half plane; a root at `z = -1` goes to `w = ∞` and
+//! lowers the degree, and is counted on the boundary.
+//!
+//! Special cases, handled exactly:
+//! * **A row of zeros** at power `p - 1`: the row above gives the auxiliary
+//!   polynomial `A(s)` (even or odd, its roots symmetric about the origin and
+//!   a factor of `P`); the zero row is replaced by `A'(s)`. The rows from `A`
+//!   on are the table of `A + A'`; their sign changes count the roots of `A` in
+//!   the right half plane, `r_A`, and `A` has `deg A - 2 r_A` roots on the
+//!   imaginary axis.
+//! * **A zero first element in a non-zero row**: the table is rebuilt for the
+//!   reversed polynomial `s^n P(1/s)` (roots `1/s_i`, the same half planes),
+//!   and, should that also meet a zero, for `(s + a) P(s)`, `a = 1, 2, …`
+//!   (one more root, in the left half plane). The table says which it shows.
+//! * **Roots at `s = 0`** (`P(0) = 0`) are factored out first and counted on
+//!   the axis.
+//!
+//! **Size.** Verdicts on exact input use the division-free rows
+//! `sgn(r_0)(r_0 q_{i+1} - q_0 r_{i+1})` made primitive (the textbook row times
+//! a positive factor).
+
+use zplane_poly::{Coeff, Mobius, Poly, Q, Var};
+
+use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
+use crate::error::StabilityError;
+use crate::raible::TEXTBOOK_MAX_DEGREE;
+use crate::table::{Cell, Row, Table};
+use crate::verdict::{check_input, exact_verdict, show, to_exact, Count, Criterion, Verdict};
+
+/// How many `(s + a) P(s)` rebuilds are tried after the reversed polynomial.
+const MAX_SHIFTS: i64 = 6;
+
+/// One row of a Routh table: its power and entries.
+#[derive(Debug, Clone)]
+struct RRow<W> {
+    power: usize,
+    cells: Vec<W>,
+    note: String,
+}
+
+/// The table of one polynomial, possibly continued by the table of `A + A'`.
+#[derive(Debug, Clone)]
+struct Segment<W> {
+    /// What polynomial the rows are of, when it is not the one asked for.
+    note: Option<String>,
+    rows: Vec<RRow<W>>,
+    /// A row of zeros: the auxiliary polynomial's degree, its text, and the
+    /// table of `A + A'` whose first row is this segment's last.
+    aux: Option<(usize, String, Box<Segment<W>>)>,
+}
+
+enum Build<W> {
+    Done(Segment<W>),
+    /// A zero first element in a non-zero row of the given power.
+    FirstZero(usize),
+}
+
+/// `Σ c_i s^(p - 2i)` as descending coefficients of degree `p`.
+fn spread<W: WorkCoeff>(cells: &[W], p: usize) -> Vec<W> {
+    let mut d = vec![W::zero(); p + 1];
+    for (i, c) in cells.iter().enumerate() {
+        if 2 * i <= p {
+            d[2 * i] = c.clone();
+        }
+    }
+    d
+}
+
+fn var_name(v: Var) -> &'static str {
+    match v {
+        Var::W => "w",
+        _ => "s",
+    }
+}
+
+/// Builds the table of `desc` (descending coefficients, leading non-zero,
+/// constant non-zero). `scaled` uses the division-free, normalised rows.
+fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, StabilityError> {
+    let n = desc.len() - 1;
+    let take = |start: usize| -> Vec<W> { desc.iter().skip(start).step_by(2).cloned().collect() };
+    let mut rows = vec![RRow { power: n, cells: take(0), note: String::new() }];
+    if n == 0 {
+        return Ok(Build::Done(Segment { note: None, rows, aux: None }));
+    }
+    let mut second = take(1);
+    if scaled {
+        W::normalise_row(&mut rows[0].cells);
+        W::normalise_row(&mut second);
+    }
+    let mut pending = Some(second);
+    loop {
+        let next = pending.take().unwrap_or_default();
+        let p = rows.last().map_or(0, |r| r.power) - 1;
+        if next.iter().all(Coeff::is_zero) {
+            // A row of zeros at power p: A(s) from the row above (power p + 1).
+            let above = rows.last().cloned().unwrap_or_else(|| RRow { power: 0, cells: vec![], note: String::new() });
+            let a = spread(&above.cells, above.power);
+            let a_poly = Poly::from_descending(a.clone());
+            let da = a_poly.derivative();
+            let tilde = (&a_poly + &da).to_descending();
+            let sub = build_remedied(&tilde, scaled, var, 0)?;
+            let text = a_poly.with_var(var).to_string();
+            return Ok(Build::Done(Segment { note: None, rows, aux: Some((above.power, text, Box::new(sub))) }));
+        }
+        rows.push(RRow { power: p, cells: next, note: String::new() });
+        if p == 0 {
+            return Ok(Build::Done(Segment { note: None, rows, aux: None }));
+        }
+        let k = rows.len() - 1;
+        let (q, r) = (&rows[k - 1].cells, &rows[k].cells);
+        if r[0].is_zero() {
+            return Ok(Build::FirstZero(p));
+        }
+        let len = (p - 1) / 2 + 1;
+        let at = |v: &Vec<W>, i: usize| v.get(i).cloned().unwrap_or_else(W::zero);
+        let mut x: Vec<W> = (0..len)
+            .map(|i| {
+                let d = r[0].clone() * at(q, i + 1) - q[0].clone() * at(r, i + 1);
+                if scaled {
+                    if r[0].decide() == Decision::Negative {
+                        -d
+                    } else {
+                        d
+                    }
+                } else {
+                    d / r[0].clone()
+                }
+            })
+            .collect();
+        if scaled {
+            W::normalise_row(&mut x);
+        }
+        pending = Some(x);
+    }
+}
+
+/// Builds the table, rebuilding for the reversed polynomial and then for
+/// `(s + a) P(s)` when a first element vanishes in a non-zero row.
+fn build_remedied<W: WorkCoeff>(
+    desc: &[W],
+    scaled: bool,
+    var: Var,
+    _depth: usize,
+) -> Result<Segment<W>, StabilityError> {
+    let v = var_name(var);
+    let first_zero = match build(desc, scaled, var)? {
+        Build::Done(s) => return Ok(s),
+        Build::FirstZero(p) => p,
+    };
+    let rev: Vec<W> = desc.iter().rev().cloned().collect();
+    if let Build::Done(mut s) = build(&rev, scaled, var)? {
+        s.note = Some(format!(
+            "a zero first element in row {v}^{first_zero}: table of the reversed polynomial {v}^n P(1/{v}) (same roots in each half plane)"
+        ));
+        return Ok(s);
+    }
+    let base = Poly::from_descending(desc.to_vec());
+    for a in 1..=MAX_SHIFTS {
+        let shifted = (&base * &Poly::from_ascending(vec![W::from_i64(a), W::one()])).to_descending();
+        if let Build::Done(mut s) = build(&shifted, scaled, var)? {
+            s.note = Some(format!(
+                "a zero first element in row {v}^{first_zero}: table of ({v} + {a})P({v}) (one more root, in the left half plane)"
+            ));
+            return Ok(s);
+        }
+    }
+    Err(StabilityError::Unresolved {
+        test: "routh",
+        what: format!("zero first elements persisted after reversing and {MAX_SHIFTS} shifts"),
+    })
+}
+
+/// Sign changes down the first column, or the row whose first entry is undecidable.
+fn changes<W: WorkCoeff>(rows: &[RRow<W>]) -> Result<usize, (usize, Decision)> {
+    let mut prev: Option<Decision> = None;
+    let mut n = 0;
+    for r in rows {
+        let d = r.cells[0].decide();
+        match d {
+            Decision::Positive | Decision::Negative => {
+                if prev.is_some_and(|p| p != d) {
+                    n += 1;
+                }
+                prev = Some(d);
+            }
+            other => return Err((r.power, other)),
+        }
+    }
+    Ok(n)
+}
+
+/// Right-half-plane and imaginary-axis counts of a segment.
+fn count_segment<W: WorkCoeff>(s: &Segment<W>) -> Result<Count, (usize, Decision)> {
+    let above = changes(&s.rows)?;
+    match &s.aux {
+        None => Ok(Count { outside: above, on_boundary: 0 }),
+        Some((m, _, sub)) => {
+            let r_a = count_segment(sub)?.outside;
+            Ok(Count { outside: above + r_a, on_boundary: m.saturating_sub(2 * r_a) })
+        }
+    }
+}
+
+/// What the table is of: the polynomial tabled after factoring out roots at
+/// 0, and the number of such roots.
+fn prepare<W: WorkCoeff>(p: &Poly<W>) -> (usize, Vec<W>) {
+    let (v, stripped) = p.strip_zero_roots();
+    (v, stripped.to_descending())
+}
+
+/// Exact counts for a polynomial in s.
+fn count_s_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
+    let (v, desc) = prepare(p);
+    let seg = build_remedied(&desc, true, Var::S, 0)?;
+    let c = count_segment(&seg).map_err(|(pw, _)| StabilityError::Unresolved {
+        test: "routh",
+        what: format!("first element of row s^{pw} is zero after the special-case steps"),
+    })?;
+    Ok(Count { outside: c.outside, on_boundary: c.on_boundary + v })
+}
+
+/// The unit bilinear map `z = (1 + w)/(1 - w)`.
+fn to_w<C: Coeff>(p: &Poly<C>) -> Poly<C> {
+    let m = Mobius::new(C::one(), C::one(), -C::one(), C::one());
+    p.mobius(&m).with_var(Var::W)
+}
+
+/// Exact counts for a polynomial in z, through w: roots at `z = -1` lower the
+/// degree of the w-polynomial and are on the unit circle.
+fn count_z_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
+    let n = p.degree().unwrap_or(0);
+    let w = to_w(p);
+    let dropped = n - w.degree().unwrap_or(0);
+    let c = count_s_exact(&w)?;
+    Ok(Count { outside: c.outside, on_boundary: c.on_boundary + dropped })
+}
+
+/// The Routh-Hurwitz table of a polynomial, in s or (through w) in z.
+///
+/// # Examples
+/// Example 4.5.3 of the textbook (golden record `002.4.5.3`):
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{routh_z, Verdict};
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let r = routh_z(&p).unwrap();
+/// assert_eq!(r.poly().to_string(), "4.8w^3 + 3.2w^2 + 0.8w - 0.8");
+/// assert_eq!(r.table().rows_text(), [vec!["4.8", "0.8"], vec!["3.2", "-0.8"], vec!["2", "0"], vec!["-0.8"]]);
+/// assert_eq!(r.sign_changes(), Some(1));
+/// assert_eq!(r.verdict(), &Verdict::Unstable { outside: 1, on_boundary: 0 });
+/// ```
+#[derive(Debug, Clone)]
+pub struct RouthTable<C: StabCoeff> {
+    z_poly: Option<Poly<C>>,
+    poly: Poly<C>,
+    zero_roots: usize,
+    minus_one_roots: usize,
+    segment: Segment<C::Work>,
+    scaled: bool,
+    criteria: Vec<Criterion<C::Work>>,
+    verdict: Verdict,
+}
+
+/// The Routh-Hurwitz table of a polynomial in s: sign changes count the roots
+/// in the open right half plane.
+///
+/// # Errors
+/// [`StabilityError::ZeroPolynomial`], [`StabilityError::NotFinite`],
+/// [`StabilityError::Unresolved`] if zero first elements persist.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{routh, Verdict};
+/// // (s^2 + 1)(s + 1): a row of zeros, two roots on the imaginary axis.
+/// let p: Poly<Q> = "(s^2 + 1)(s + 1)".parse().unwrap();
+/// assert_eq!(routh(&p).unwrap().verdict(), &Verdict::Marginal { on_boundary: 2 });
+/// ```
+pub fn routh<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError> {
+    check_input(p)?;
+    let p = p.clone().with_var(if p.var() == Var::W { Var::W } else { Var::S });
+    routh_impl(None, p, 0)
+}
+
+/// The Routh-Hurwitz table of a polynomial in z through `z = (1 + w)/(1 - w)`:
+/// sign changes count the roots outside the unit circle.
+///
+/// # Errors
+/// As [`routh`].
+///
+/// # References
+/// Textbook section 4.5, Examples 4.5.3 and 4.5.4.
+pub fn routh_z<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError> {
+    let p = &crate::verdict::in_z(p);
+    let n = check_input(p)?;
+    let w = to_w(p);
+    let dropped = n - w.degree().unwrap_or(0);
+    if w.is_zero() {
+        return Err(StabilityError::ZeroPolynomial);
+    }
+    routh_impl(Some(p.clone()), w, dropped)
+}
+
+fn routh_impl<C: StabCoeff>(
+    z_poly: Option<Poly<C>>,
+    poly: Poly<C>,
+    minus_one_roots: usize,
+) -> Result<RouthTable<C>, StabilityError> {
+    let var = poly.var();
+    let work: Poly<C::Work> = poly.map(StabCoeff::to_work);
+    let (zero_roots, desc) = prepare(&work);
+    let scaled = C::KIND == Kind::Exact && desc.len() > TEXTBOOK_MAX_DEGREE + 1;
+    let segment = build_remedied(&desc, scaled, var, 0)?;
+    let criteria = first_column_criteria(&segment, var);
+    let exact_count: crate::verdict::CountFn =
+        if z_poly.is_some() { count_z_exact } else { count_s_exact };
+    let verdict = match C::KIND {
+        Kind::Exact => {
+            let src = z_poly.as_ref().unwrap_or(&poly);
+            exact_verdict(&to_exact(src)?, exact_count)?
+        }
+        Kind::Float => {
+            let counted = build_remedied(&desc, true, var, 0)
+                .ok()
+                .filter(|s| s.note.is_none() && s.aux.is_none())
+                .map(|s| count_segment(&s));
+            match counted {
+                Some(Ok(c)) if zero_roots == 0 && minus_one_roots == 0 => {
+                    Verdict::from_count(c, false)
+                }
+                Some(Err((pw, Decision::WithinRounding))) => Verdict::TooCloseToCall {
+                    test: "routh",
+                    criterion: format!("sign of the first element of row {}^{pw}", var_name(var)),
+                },
+                // Exact zeros (special cases): the floats are exact binary
+                // rationals, so decide them exactly.
+                _ => {
+                    let src = z_poly.as_ref().unwrap_or(&poly);
+                    exact_verdict(&to_exact(src)?, exact_count)?
+                }
+            }
+        }
+        Kind::Symbolic => Verdict::Conditional,
+    };
+    Ok(RouthTable {
+        z_poly,
+        poly,
+        zero_roots,
+        minus_one_roots,
+        segment,
+        scaled,
+        criteria,
+        verdict,
+    })
+}
+
+/// The first-column entries in order, through the auxiliary tables.
+fn first_column<W: WorkCoeff>(s: &Segment<W>) -> Vec<(usize, W)> {
+    let mut out: Vec<(usize, W)> = s.rows.iter().map(|r| (r.power, r.cells[0].clone())).collect();
+    if let Some((_, _, sub)) = &s.aux {
+        let skip = usize::from(sub.note.is_none());
+        out.extend(first_column(sub).into_iter().skip(skip));
+    }
+    out
+}
+
+/// "No sign change": every first-column entry has the sign of a reference
+/// entry (the first one whose sign is known, else the first).
+fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterion<W>> {
+    let col = first_column(s);
+    let v = var_name(var);
+    let reference = col.iter().position(|(_, e)| {
+        matches!(e.decide(), Decision::Positive | Decision::Negative)
+    });
+    let mut out = Vec::new();
+    for (i, (pw, e)) in col.iter().enumerate() {
+        if Some(i) == reference {
+            continue;
+        }
+        let crit = match reference {
+            Some(r) => {
+                let negative = col[r].1.decide() == Decision::Negative;
+                let (expr, rel) = if negative { (-e.clone(), "<") } else { (e.clone(), ">") };
+                Criterion::new(
+                    format!("first element of row {v}^{pw} {rel} 0"),
+                    format!("\\text{{row }} {v}^{{{pw}}}: {} {rel} 0", e.latex()),
+                    format!("{} {rel} 0", show(e)),
+                    expr,
+                )
+            }
+            None => {
+                let e0 = &col[0].1;
+                Criterion::new(
+                    format!("first elements of rows {v}^{} and {v}^{pw} have one sign", col[0].0),
+                    format!("{} \\cdot {} > 0", e0.latex(), e.latex()),
+                    format!("{} · {} > 0", show(e0), show(e)),
+                    e0.clone() * e.clone(),
+                )
+            }
+        };
+        out.push(crit);
+    }
+    out
+}
+
+impl<C: StabCoeff> RouthTable<C> {
+    /// The polynomial tabled: the w-polynomial for [`routh_z`], the input for [`routh`].
+    #[must_use]
+    pub fn poly(&self) -> &Poly<C> {
+        &self.poly
+    }
+
+    /// The polynomial in z, for [`routh_z`].
+    #[must_use]
+    pub fn z_poly(&self) -> Option<&Poly<C>> {
+        self.z_poly.as_ref()
+    }
+
+    /// Roots at `z = -1` (the degree lost by the w-polynomial).
+    #[must_use]
+    pub fn minus_one_roots(&self) -> usize {
+        self.minus_one_roots
+    }
+
+    /// Roots at the origin of the tabled polynomial (`s = 0`, or `z = 1`).
+    #[must_use]
+    pub fn zero_roots(&self) -> usize {
+        self.zero_roots
+    }
+
+    /// Whether rows were scaled by positive factors (large exact degrees).
+    #[must_use]
+    pub fn scaled(&self) -> bool {
+        self.scaled
+    }
+
+    /// The first column, top to bottom (through auxiliary rows).
+    #[must_use]
+    pub fn first_column(&self) -> Vec<C> {
+        first_column(&self.segment).iter().map(|(_, e)| C::from_work(e)).collect()
+    }
+
+    /// Sign changes down the first column, when every sign is decided.
+    #[must_use]
+    pub fn sign_changes(&self) -> Option<usize> {
+        let col = first_column(&self.segment);
+        let mut prev: Option<Decision> = None;
+        let mut n = 0;
+        for (_, e) in col {
+            let d = e.decide();
+            if !matches!(d, Decision::Positive | Decision::Negative) {
+                return None;
+            }
+            if prev.is_some_and(|p| p != d) {
+                n += 1;
+            }
+            prev = Some(d);
+        }
+        Some(n)
+    }
+
+    /// The auxiliary polynomials of the rows of zeros, in order.
+    #[must_use]
+    pub fn aux_polys(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut s = &self.segment;
+        while let Some((_, text, sub)) = &s.aux {
+            out.push(text.clone());
+            s = sub;
+        }
+        out
+    }
+
+    /// Criteria "no sign change in the first column", entry by entry.
+    #[must_use]
+    pub fn criteria(&self) -> &[Criterion<C::Work>] {
+        &self.criteria
+    }
+
+    /// The verdict.
+    #[must_use]
+    pub fn verdict(&self) -> &Verdict {
+        &self.verdict
+    }
+
+    /// The table in the textbook's layout: one row per power, labelled `w^3`, …
+    #[must_use]
+    pub fn table(&self) -> Table {
+        let v = var_name(self.poly.var());
+        let mut rows = Vec::new();
+        let mut notes = Vec::new();
+        if let Some(z) = &self.z_poly {
+            notes.push(format!("z = (1 + w)/(1 - w): {} becomes {}", z, self.poly));
+        }
+        if self.minus_one_roots > 0 {
+            notes.push(format!(
+                "{} root(s) at z = -1 (the w-polynomial loses that degree)",
+                self.minus_one_roots
+            ));
+        }
+        if self.zero_roots > 0 {
+            notes.push(format!("{} root(s) at {v} = 0 factored out", self.zero_roots));
+        }
+        if self.scaled {
+            notes.push("rows scaled by positive factors (signs unchanged)".into());
+        }
+        push_segment(&self.segment, v, &mut rows, &mut notes, false);
+        Table { rows, notes }
+    }
+
+    /// `{"w_poly", "table", "conditions", "sign_changes", "verdict", …}`.
+    #[must_use]
+    pub fn to_json(&self) -> serde_json::Value {
+        let mut extra = serde_json::json!({
+            "poly": self.poly.to_string(),
+            "sign_changes": self.sign_changes(),
+            "aux": self.aux_polys(),
+        });
+        if self.z_poly.is_some() {
+            extra["w_poly"] = serde_json::json!(self.poly.to_string());
+        }
+        crate::json::test_json(&self.table(), &self.criteria, &self.verdict, extra)
+    }
+}
+
+fn push_segment<W: WorkCoeff>(
+    s: &Segment<W>,
+    v: &str,
+    rows: &mut Vec<Row>,
+    notes: &mut Vec<String>,
+    skip_first: bool,
+) {
+    if let Some(n) = &s.note {
+        notes.push(n.clone());
+    }
+    let start = usize::from(skip_first && s.note.is_none());
+    for (i, r) in s.rows.iter().enumerate().skip(start) {
+        let mut cells: Vec<Cell> = r.cells.iter().map(Cell::of).collect();
+        // The s^1 row shows its computed trailing zero, as the textbook prints it.
+        if r.power == 1 && cells.len() == 1 {
+            cells.push(Cell::of(&W::zero()));
+        }
+        let mut note = r.note.clone();
+        if i + 1 == s.rows.len() {
+            if let Some((_, text, _)) = &s.aux {
+                note = format!("row of zeros next: A({v}) = {text}, replaced by A'({v})");
+            }
+        }
+        rows.push(Row {
+            label: format!("{v}^{}", r.power),
+            label_latex: format!("{v}^{{{}}}", r.power),
+            cells,
+            note_latex: note.clone(),
+            note,
+        });
+    }
+    if let Some((_, _, sub)) = &s.aux {
+        push_segment(sub, v, rows, notes, true);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Poly<Q> {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn counts_in_s() {
+        let c = |s: &str| count_s_exact(&q(s).with_var(Var::S)).unwrap();
+        assert_eq!(c("(z-1)(z+2)(z+3)"), Count { outside: 1, on_boundary: 0 });
+        assert_eq!(c("(z^2+1)(z+1)"), Count { outside: 0, on_boundary: 2 });
+        assert_eq!(c("(z^2+1)^2 (z+1)"), Count { outside: 0, on_boundary: 4 });
+        assert_eq!(c("z^4 + 1"), Count { outside: 2, on_boundary: 0 });
+        assert_eq!(c("z (z + 1)"), Count { outside: 0, on_boundary: 1 });
+        // s^5 + 2s^4 + 2s^3 + 4s^2 + 11s + 10: a zero first element (two roots on the right).
+        assert_eq!(c("z^5 + 2z^4 + 2z^3 + 4z^2 + 11z + 10"), Count { outside: 2, on_boundary: 0 });
+    }
+
+    #[test]
+    fn counts_in_z() {
+        let c = |s: &str| count_z_exact(&q(s)).unwrap();
+        assert_eq!(c("z^3 - 2.4z^2 + z - 0.4"), Count { outside: 1, on_boundary: 0 });
+        assert_eq!(c("(z+1)(z-0.5)"), Count { outside: 0, on_boundary: 1 });
+        assert_eq!(c("(z-1)(z+1)(z-3)"), Count { outside: 1, on_boundary: 2 });
+    }
+}

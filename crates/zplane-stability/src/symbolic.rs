@@ -1,0 +1,120 @@
+//! Tables over symbolic coefficients: conditions, and the exact region of one
+//! parameter.
+//!
+//! Over `RatFn` (rational functions of parameters such as `K`) the tables have
+//! symbolic entries and each criterion becomes a sign condition `expr > 0`.
+//! For one parameter, `zplane-sym`'s sign-region solver turns the conditions
+//! into exact intervals: the range of `K` for stability (Examples 4.5.4 and
+//! 4.5.5 of the textbook).
+
+use zplane_poly::Q;
+use zplane_sym::region::{solve_region, Bound, Condition, Region, Rel};
+use zplane_sym::RatFn;
+
+use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
+use crate::error::StabilityError;
+use crate::jury::JuryTable;
+use crate::raible::RaibleTable;
+use crate::routh::RouthTable;
+use crate::verdict::Criterion;
+
+impl WorkCoeff for RatFn {
+    fn decide(&self) -> Decision {
+        match self.as_constant() {
+            Some(c) => c.decide(),
+            None => Decision::DependsOnParameters,
+        }
+    }
+
+    fn value(&self) -> Option<f64> {
+        self.as_constant().map(|c| zplane_poly::coeff::q_to_f64(&c))
+    }
+
+    fn text(&self) -> String {
+        match self.as_constant() {
+            Some(c) => c.text(),
+            None => self.to_string(),
+        }
+    }
+
+    fn latex(&self) -> String {
+        match self.as_constant() {
+            Some(c) => WorkCoeff::latex(&c),
+            None => self.to_latex(),
+        }
+    }
+}
+
+impl StabCoeff for RatFn {
+    type Work = RatFn;
+    const KIND: Kind = Kind::Symbolic;
+    fn to_work(&self) -> RatFn {
+        self.clone()
+    }
+    fn from_work(w: &RatFn) -> RatFn {
+        w.clone()
+    }
+    fn to_exact(&self) -> Option<Q> {
+        self.as_constant()
+    }
+}
+
+fn conditions_of(criteria: &[Criterion<RatFn>]) -> Vec<Condition> {
+    criteria.iter().map(|c| Condition::new(c.expr().clone(), Rel::Gt)).collect()
+}
+
+fn region_of(criteria: &[Criterion<RatFn>]) -> Result<Region, StabilityError> {
+    solve_region(&conditions_of(criteria))
+        .map_err(|e| StabilityError::Region { message: e.to_string() })
+}
+
+macro_rules! parametric {
+    ($t:ident) => {
+        impl $t<RatFn> {
+            /// The stability conditions, each `expr > 0`.
+            #[must_use]
+            pub fn conditions(&self) -> Vec<Condition> {
+                conditions_of(self.criteria())
+            }
+
+            /// The exact set of the (single) parameter where every condition holds.
+            ///
+            /// # Errors
+            /// [`StabilityError::Region`] when the conditions involve several
+            /// parameters or an atom.
+            pub fn region(&self) -> Result<Region, StabilityError> {
+                region_of(self.criteria())
+            }
+        }
+    };
+}
+
+parametric!(JuryTable);
+parametric!(RaibleTable);
+parametric!(RouthTable);
+
+/// The region as CLI JSON: `{param, text, intervals: [{lo, hi, lo_value, hi_value, lo_open, hi_open}]}`.
+#[must_use]
+pub fn region_json(r: &Region) -> serde_json::Value {
+    let end = |b: &Bound| b.value().map(|a| (a.to_string(), a.to_f64()));
+    let intervals: Vec<serde_json::Value> = r
+        .intervals
+        .iter()
+        .map(|i| {
+            let (lo, hi) = (end(&i.lo), end(&i.hi));
+            serde_json::json!({
+                "lo": lo.as_ref().map(|x| x.0.clone()),
+                "hi": hi.as_ref().map(|x| x.0.clone()),
+                "lo_value": lo.map(|x| x.1),
+                "hi_value": hi.map(|x| x.1),
+                "lo_open": i.lo.is_open(),
+                "hi_open": i.hi.is_open(),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "param": r.symbol.map(|s| s.name().to_string()),
+        "text": r.to_string(),
+        "intervals": intervals,
+    })
+}

@@ -1,0 +1,559 @@
+//! The inverse Z-transform in closed form, by partial fractions of `Y(z)/z`,
+//! and the power series (long division) that checks it.
+//!
+//! Method (textbook §4.4, the partial-fraction and residue methods): expand
+//! `Y(z)/z = Σ_p Σ_{j=1}^{m_p} A_{p,j} / (z - p)^j` and use the pairs
+//! `z/(z - p)^j ↔ C(k, j-1) p^{k-j+1}` for `p ≠ 0` (so a simple pole gives
+//! `A p^k`, a double pole `A k p^{k-1}`, and higher multiplicities the
+//! binomial forms), and `z/z^j = z^{-(j-1)} ↔ δ(k - (j-1))` for the pole at
+//! zero (finite-duration terms). Every term is valid for all `k ≥ 0` (the
+//! binomial `C(k, j-1)` vanishes for `k < j-1`). A conjugate pair
+//! `r e^{±jθ}` with coefficient polynomials `c(k)`, `c̄(k)` is written
+//! `Σ_i 2|c_i| k^i r^k cos(kθ + arg c_i)` (amplitude form).
+//!
+//! Exactness: over [`Q`] the expansion of every rational pole is exact
+//! ([`partial_fractions_exact`]) and so are its terms; the poles that are
+//! not rational are expanded numerically. Over `f64` everything is numeric.
+
+use std::any::Any;
+use std::fmt;
+
+use num_complex::Complex64;
+use num_traits::{One, Zero};
+use zplane_poly::coeff::q_to_f64;
+use zplane_poly::pfrac::{partial_fractions, partial_fractions_exact, PoleTerms};
+use zplane_poly::{FieldCoeff, Poly, ToComplex, Q};
+
+use super::num::{fmt_sig, join_signed, Num};
+use crate::domain::Z;
+use crate::error::TfError;
+use crate::tf::Tf;
+
+/// One term of a closed-form sequence `y(k)`, valid for `k ≥ 0`.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum InvzTerm {
+    /// `coeff · δ(k - delay)`: a finite-duration term from a pole at `z = 0`.
+    Impulse {
+        /// The sample at which the impulse sits.
+        delay: usize,
+        /// Its height.
+        coeff: Num,
+    },
+    /// `(Σ_i coeffs[i] k^i) · pole^k` for a real pole (a polynomial in `k` of
+    /// degree below the multiplicity).
+    Geometric {
+        /// The pole.
+        pole: Num,
+        /// Coefficients of the polynomial in `k`, ascending.
+        coeffs: Vec<Num>,
+    },
+    /// `Σ_i amplitudes[i] k^i radius^k cos(angle k + phases[i])` for a
+    /// conjugate pair of poles `radius e^{±j angle}`.
+    Oscillation {
+        /// Modulus `r` of the poles.
+        radius: f64,
+        /// Argument `θ` of the pole in the upper half plane, in radians per sample.
+        angle: f64,
+        /// Amplitudes, one per power of `k`, ascending.
+        amplitudes: Vec<f64>,
+        /// Phases in radians, one per power of `k`.
+        phases: Vec<f64>,
+    },
+}
+
+impl InvzTerm {
+    /// The term's value at sample `k`.
+    #[must_use]
+    pub fn eval(&self, k: usize) -> f64 {
+        let kf = k as f64;
+        match self {
+            InvzTerm::Impulse { delay, coeff } => {
+                if *delay == k {
+                    coeff.to_f64()
+                } else {
+                    0.0
+                }
+            }
+            InvzTerm::Geometric { pole, coeffs } => {
+                let c = coeffs.iter().rev().fold(0.0, |acc, a| acc * kf + a.to_f64());
+                c * pole.to_f64().powf(kf)
+            }
+            InvzTerm::Oscillation { radius, angle, amplitudes, phases } => {
+                let rk = radius.powf(kf);
+                let mut s = 0.0;
+                for (i, (a, ph)) in amplitudes.iter().zip(phases).enumerate() {
+                    s += a * kf.powi(i as i32) * (angle * kf + ph).cos();
+                }
+                s * rk
+            }
+        }
+    }
+
+    /// The term's exact value at sample `k`, when the term is exact.
+    #[must_use]
+    pub fn eval_exact(&self, k: usize) -> Option<Q> {
+        match self {
+            InvzTerm::Impulse { delay, coeff } => {
+                let c = coeff.as_exact()?;
+                Some(if *delay == k { c.clone() } else { Q::zero() })
+            }
+            InvzTerm::Geometric { pole, coeffs } => {
+                let p = pole.as_exact()?;
+                let kq = Q::from_integer(k.into());
+                let mut c = Q::zero();
+                for a in coeffs.iter().rev() {
+                    c = c * &kq + a.as_exact()?;
+                }
+                Some(c * pow_q(p, k))
+            }
+            InvzTerm::Oscillation { .. } => None,
+        }
+    }
+
+    /// Whether the term is exact.
+    #[must_use]
+    pub fn is_exact(&self) -> bool {
+        match self {
+            InvzTerm::Impulse { coeff, .. } => coeff.is_exact(),
+            InvzTerm::Geometric { pole, coeffs } => {
+                pole.is_exact() && coeffs.iter().all(Num::is_exact)
+            }
+            InvzTerm::Oscillation { .. } => false,
+        }
+    }
+
+    fn sort_key(&self) -> (u8, f64) {
+        match self {
+            InvzTerm::Geometric { pole, .. } => (0, -pole.to_f64()),
+            InvzTerm::Oscillation { radius, .. } => (1, -radius),
+            InvzTerm::Impulse { delay, .. } => (2, *delay as f64),
+        }
+    }
+}
+
+fn pow_q(p: &Q, k: usize) -> Q {
+    let mut out = Q::one();
+    let mut base = p.clone();
+    let mut e = k;
+    while e > 0 {
+        if e & 1 == 1 {
+            out = &out * &base;
+        }
+        base = &base * &base;
+        e >>= 1;
+    }
+    out
+}
+
+/// A sequence `y(k)`, `k ≥ 0`, in closed form: a sum of [`InvzTerm`]s.
+///
+/// `Display` prints `y(k) = …` in the textbook's plain form (floats with six
+/// significant digits, or `{:.N}` significant digits); [`latex`](Self::latex)
+/// gives LaTeX.
+///
+/// # Examples
+/// Example 4.3.5 of the textbook (golden `002.4.3.5`): with `T = 0.1` the
+/// closed loop `T/(z - (1 - T))` answers a unit step with `1 - 0.9^k`.
+/// ```
+/// use zplane_tf::{analysis::invz::{inverse_z, step_transform}, Tf, Z};
+/// use zplane_poly::Q;
+/// let g = Tf::<Z, Q>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+/// let y = inverse_z(&step_transform(&g)?)?;
+/// assert_eq!(y.to_string(), "y(k) = 1 - 0.9^k");
+/// assert_eq!(y.eval_exact(2).unwrap().to_string(), "19/100");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct InverseZ {
+    terms: Vec<InvzTerm>,
+}
+
+impl InverseZ {
+    /// The terms, real poles first (descending), then conjugate pairs, then impulses.
+    #[must_use]
+    pub fn terms(&self) -> &[InvzTerm] {
+        &self.terms
+    }
+
+    /// Whether every term is exact.
+    #[must_use]
+    pub fn is_exact(&self) -> bool {
+        self.terms.iter().all(InvzTerm::is_exact)
+    }
+
+    /// `y(k)` as `f64`.
+    #[must_use]
+    pub fn eval(&self, k: usize) -> f64 {
+        self.terms.iter().map(|t| t.eval(k)).sum()
+    }
+
+    /// `y(k)` exactly, when every term is exact.
+    #[must_use]
+    pub fn eval_exact(&self, k: usize) -> Option<Q> {
+        self.terms.iter().try_fold(Q::zero(), |acc, t| Some(acc + t.eval_exact(k)?))
+    }
+
+    /// `y(0), …, y(n-1)` as `f64`.
+    #[must_use]
+    pub fn samples(&self, n: usize) -> Vec<f64> {
+        (0..n).map(|k| self.eval(k)).collect()
+    }
+
+    /// The right-hand side alone (`1 - 0.9^k`), with `digits` significant
+    /// digits for floats.
+    #[must_use]
+    pub fn expr(&self, digits: usize) -> String {
+        self.text(digits, false)
+    }
+
+    /// LaTeX: `y(k) = 1 - 0.9^{k}`.
+    #[must_use]
+    pub fn latex(&self) -> InvzLatex<'_> {
+        InvzLatex(self)
+    }
+
+    fn text(&self, digits: usize, latex: bool) -> String {
+        let mut parts = Vec::new();
+        for t in &self.terms {
+            parts.extend(term_parts(t, digits, latex));
+        }
+        join_signed(&parts)
+    }
+}
+
+impl fmt::Display for InverseZ {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "y(k) = {}", self.text(f.precision().unwrap_or(6), false))
+    }
+}
+
+/// LaTeX display adapter of an [`InverseZ`] (see [`InverseZ::latex`]).
+#[derive(Debug, Clone, Copy)]
+pub struct InvzLatex<'a>(&'a InverseZ);
+
+impl fmt::Display for InvzLatex<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "y(k) = {}", self.0.text(f.precision().unwrap_or(6), true))
+    }
+}
+
+fn k_power(i: usize, latex: bool) -> String {
+    match (i, latex) {
+        (0, _) => String::new(),
+        (1, _) => "k".into(),
+        (_, true) => format!("k^{{{i}}}"),
+        (_, false) => format!("k^{i}"),
+    }
+}
+
+fn pow_k(base: &str, paren: bool, latex: bool) -> String {
+    let b = if paren { format!("({base})") } else { base.to_string() };
+    if latex {
+        format!("{b}^{{k}}")
+    } else {
+        format!("{b}^k")
+    }
+}
+
+/// Signed parts of one term for [`join_signed`].
+fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
+    match t {
+        InvzTerm::Impulse { delay, coeff } => {
+            let d = if latex { "\\delta" } else { "δ" };
+            let arg = if *delay == 0 { "k".to_string() } else { format!("k - {delay}") };
+            let c = coeff.abs();
+            let c = if c.prints_as_one(digits) { String::new() } else { c.text(digits, latex) };
+            vec![(coeff.is_negative(), format!("{c}{d}({arg})"))]
+        }
+        InvzTerm::Geometric { pole, coeffs } => {
+            let monomials: Vec<(bool, String)> = coeffs
+                .iter()
+                .enumerate()
+                .rev()
+                .filter(|(_, a)| !a.is_zero())
+                .map(|(i, a)| {
+                    let m = a.abs();
+                    let kp = k_power(i, latex);
+                    let c = if i > 0 && m.prints_as_one(digits) { String::new() } else { m.text(digits, latex) };
+                    (a.is_negative(), format!("{c}{kp}"))
+                })
+                .collect();
+            if monomials.is_empty() {
+                return Vec::new();
+            }
+            if pole.prints_as_one(digits) {
+                return monomials;
+            }
+            let neg_pole = pole.is_negative();
+            let ptxt = pole.text(digits, latex);
+            if monomials.len() == 1 {
+                let (neg, m) = &monomials[0];
+                if m == "1" {
+                    return vec![(*neg, pow_k(&ptxt, neg_pole, latex))];
+                }
+                return vec![(*neg, format!("{m}{}", pow_k(&ptxt, true, latex)))];
+            }
+            vec![(false, format!("({}){}", join_signed(&monomials), pow_k(&ptxt, true, latex)))]
+        }
+        InvzTerm::Oscillation { radius, angle, amplitudes, phases } => {
+            let mut out = Vec::new();
+            for (i, (a, ph)) in amplitudes.iter().zip(phases).enumerate().rev() {
+                if *a == 0.0 {
+                    continue;
+                }
+                let at = fmt_sig(*a, digits);
+                let at = if at == "1" { String::new() } else { at };
+                let rt = fmt_sig(*radius, digits);
+                let rk = if rt == "1" { String::new() } else { pow_k(&rt, true, latex) };
+                let th = fmt_sig(*angle, digits);
+                let phase = if fmt_sig(*ph, digits) == "0" {
+                    String::new()
+                } else if *ph < 0.0 {
+                    format!(" - {}", fmt_sig(-ph, digits))
+                } else {
+                    format!(" + {}", fmt_sig(*ph, digits))
+                };
+                let cos = if latex { "\\cos" } else { "cos" };
+                let sep = if at.is_empty() && rk.is_empty() && i == 0 { "" } else { " " };
+                out.push((false, format!("{at}{}{rk}{sep}{cos}({th}k{phase})", k_power(i, latex))));
+            }
+            out
+        }
+    }
+}
+
+/// The binomial `C(k, n)` as a polynomial in `k`, ascending coefficients.
+fn binomial_poly(n: usize) -> Vec<Q> {
+    let mut p = Poly::<Q>::one();
+    let mut fact = Q::one();
+    for i in 0..n {
+        p = &p * &Poly::from_ascending(vec![-Q::from_integer(i.into()), Q::one()]);
+        fact = fact * Q::from_integer((i + 1).into());
+    }
+    let inv = fact.inv();
+    (0..=n).map(|k| p.coeff(k) * &inv).collect()
+}
+
+/// Terms of `Σ_j A_j z/(z - p)^j` for one exact pole.
+fn exact_pole_terms(pole: &Q, coeffs: &[Q], out: &mut Vec<InvzTerm>) {
+    if pole.is_zero() {
+        for (j, a) in coeffs.iter().enumerate() {
+            if !a.is_zero() {
+                out.push(InvzTerm::Impulse { delay: j, coeff: Num::Exact(a.clone()) });
+            }
+        }
+        return;
+    }
+    let m = coeffs.len();
+    let inv = pole.inv();
+    let mut c = vec![Q::zero(); m];
+    let mut pw = Q::one(); // p^{1-j}
+    for (j1, a) in coeffs.iter().enumerate() {
+        let b = binomial_poly(j1);
+        for (i, bi) in b.iter().enumerate() {
+            c[i] += a * &pw * bi;
+        }
+        pw = &pw * &inv;
+    }
+    while c.len() > 1 && c.last().is_some_and(Zero::is_zero) {
+        c.pop();
+    }
+    if c.iter().all(Zero::is_zero) {
+        return;
+    }
+    out.push(InvzTerm::Geometric { pole: Num::Exact(pole.clone()), coeffs: c.into_iter().map(Num::Exact).collect() });
+}
+
+/// Terms of numeric pole expansions (real input: conjugate pairs are folded).
+fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) {
+    for t in terms {
+        let p = t.pole;
+        let tol = 64.0 * f64::EPSILON * p.norm().max(1.0);
+        if p.norm() == 0.0 {
+            for (j, a) in t.coeffs.iter().enumerate() {
+                if a.re != 0.0 {
+                    out.push(InvzTerm::Impulse { delay: j, coeff: Num::Float(a.re) });
+                }
+            }
+            continue;
+        }
+        if p.im < -tol {
+            continue; // the conjugate of an upper-half-plane pole, folded into it
+        }
+        let m = t.coeffs.len();
+        let inv = Complex64::new(1.0, 0.0) / p;
+        let mut c = vec![Complex64::new(0.0, 0.0); m];
+        let mut pw = Complex64::new(1.0, 0.0);
+        for (j1, a) in t.coeffs.iter().enumerate() {
+            for (i, bi) in binomial_poly(j1).iter().enumerate() {
+                c[i] += a * pw * q_to_f64(bi);
+            }
+            pw *= inv;
+        }
+        if p.im.abs() <= tol {
+            out.push(InvzTerm::Geometric {
+                pole: Num::Float(p.re),
+                coeffs: c.iter().map(|x| Num::Float(x.re)).collect(),
+            });
+        } else {
+            out.push(InvzTerm::Oscillation {
+                radius: p.norm(),
+                angle: p.arg(),
+                amplitudes: c.iter().map(|x| 2.0 * x.norm()).collect(),
+                phases: c.iter().map(|x| x.arg()).collect(),
+            });
+        }
+    }
+}
+
+/// The inverse Z-transform of `Y(z)` in closed form.
+///
+/// # Errors
+/// [`TfError::NonCausal`] when `deg num > deg den` (the sequence would start
+/// before `k = 0`), [`TfError::Invalid`] for complex coefficients, and the
+/// errors of the root finder ([`TfError::Poly`]).
+///
+/// # Examples
+/// Example 4.4.2 of the textbook (golden `002.4.4.2.y`): the ramp-like step
+/// response of `G(z) = (b1 z + b0)/((z - 1)(z - e^{-0.1}))`.
+/// ```
+/// use zplane_tf::{analysis::invz::{inverse_z, step_transform}, Tf, Z};
+/// use zplane_poly::Poly;
+/// let e = (-0.1f64).exp();
+/// let (b1, b0) = (2.0 * (2.0 * e - 1.8), 2.0 * (2.0 - 2.2 * e));
+/// let g = Tf::new(Poly::from_descending([b1, b0]), Poly::from_roots(&[1.0, e]), Z::new(0.2));
+/// let y = inverse_z(&step_transform(&g)?)?;
+/// assert_eq!(y.expr(6), "0.4k - 4 + 4(0.904837)^k");
+/// assert!((y.eval(3) - 0.1632728827).abs() < 1e-9);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn inverse_z<C: FieldCoeff + ToComplex + 'static>(y: &Tf<Z, C>) -> Result<InverseZ, TfError> {
+    let (num, den) = (y.num(), y.den());
+    if y.relative_degree() < 0 {
+        return Err(TfError::NonCausal {
+            num_degree: num.degree().unwrap_or(0),
+            den_degree: den.degree().unwrap_or(0),
+        });
+    }
+    if num.coeffs().iter().chain(den.coeffs()).any(|a| a.to_complex().im != 0.0) {
+        return Err(TfError::Invalid {
+            message: "the inverse Z-transform needs real coefficients".into(),
+        });
+    }
+    let mut terms = Vec::new();
+    if num.is_zero() {
+        return Ok(InverseZ { terms });
+    }
+    // Y(z)/z = num / (z den).
+    let zden = den.shift_up(1);
+    if let (Some(n), Some(d)) =
+        ((num as &dyn Any).downcast_ref::<Poly<Q>>(), (&zden as &dyn Any).downcast_ref::<Poly<Q>>())
+    {
+        let ex = partial_fractions_exact(n, d)?;
+        for t in &ex.terms {
+            exact_pole_terms(&t.pole, &t.coeffs, &mut terms);
+        }
+        if let Some((s, r)) = &ex.rest {
+            let pf = partial_fractions(&s.to_f64(), &r.to_f64())?;
+            numeric_pole_terms(&pf.terms, &mut terms);
+        }
+    } else {
+        let pf = partial_fractions(num, &zden)?;
+        numeric_pole_terms(&pf.terms, &mut terms);
+    }
+    terms.sort_by(|a, b| {
+        let (ka, kb) = (a.sort_key(), b.sort_key());
+        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+    });
+    Ok(InverseZ { terms })
+}
+
+/// The first `n` terms `y(0), …, y(n-1)` of `Y(z)` expanded in powers of
+/// `z^-1` by long division (exact for exact coefficients).
+///
+/// # Errors
+/// [`TfError::NonCausal`] when `deg num > deg den`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::invz::power_series, Tf, Z};
+/// use zplane_poly::Q;
+/// let y = Tf::<Z, Q>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?;
+/// let s: Vec<String> = power_series(&y, 4)?.iter().map(|q| q.to_string()).collect();
+/// assert_eq!(s, ["0", "1/10", "19/100", "271/1000"]);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn power_series<C: FieldCoeff>(y: &Tf<Z, C>, n: usize) -> Result<Vec<C>, TfError> {
+    let (num, den) = (y.num(), y.den());
+    let dd = den.degree().unwrap_or(0);
+    let nd = num.degree().unwrap_or(0);
+    if !num.is_zero() && nd > dd {
+        return Err(TfError::NonCausal { num_degree: nd, den_degree: dd });
+    }
+    // a[i], d[i]: coefficients of z^{dd - i}.
+    let a: Vec<C> = (0..=dd).map(|i| num.coeff(dd - i)).collect();
+    let d: Vec<C> = (0..=dd).map(|i| den.coeff(dd - i)).collect();
+    let inv = d[0].inv();
+    let mut out: Vec<C> = Vec::with_capacity(n);
+    for k in 0..n {
+        let mut s = a.get(k).cloned().unwrap_or_else(C::zero);
+        for i in 1..=k.min(dd) {
+            s = s - d[i].clone() * out[k - i].clone();
+        }
+        out.push(s * inv.clone());
+    }
+    Ok(out)
+}
+
+/// `G(z) · z/(z - 1)`: the Z-transform of the response of `G` to a unit step.
+///
+/// # Errors
+/// Never for a valid `G`; the `Result` carries the algebra's errors.
+pub fn step_transform<C: FieldCoeff>(g: &Tf<Z, C>) -> Result<Tf<Z, C>, TfError> {
+    let r = Tf::try_new(Poly::x(), Poly::from_ascending(vec![-C::one(), C::one()]), g.domain().clone())?;
+    g.try_mul(&r)
+}
+
+/// `G(z) · T z/(z - 1)^2`: the Z-transform of the response of `G` to a unit
+/// ramp `r(t) = t` sampled with period `T`.
+///
+/// # Errors
+/// As [`step_transform`].
+pub fn ramp_transform<C: FieldCoeff>(g: &Tf<Z, C>, t: C) -> Result<Tf<Z, C>, TfError> {
+    let zm1 = Poly::from_ascending(vec![-C::one(), C::one()]);
+    let r = Tf::try_new(Poly::monomial(t, 1), &zm1 * &zm1, g.domain().clone())?;
+    g.try_mul(&r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Tf<Z, Q> {
+        Tf::parse(s, Z::new(1.0)).unwrap()
+    }
+
+    #[test]
+    fn repeated_and_zero_poles() {
+        // z/(z - 1/2)^2 ↔ k (1/2)^{k-1} = 2k (1/2)^k (table pair).
+        let y = inverse_z(&q("z/(z - 0.5)^2")).unwrap();
+        assert_eq!(y.expr(6), "2k(0.5)^k");
+        // 1/z^2 = δ(k - 2); (z + 1)/z = δ(k) + δ(k - 1).
+        assert_eq!(inverse_z(&q("1/z^2")).unwrap().expr(6), "δ(k - 2)");
+        assert_eq!(inverse_z(&q("(z + 1)/z")).unwrap().expr(6), "δ(k) + δ(k - 1)");
+        // Triple pole: z/(z - 1)^3 ↔ C(k, 2) = k(k-1)/2.
+        let y = inverse_z(&q("z/(z - 1)^3")).unwrap();
+        assert_eq!(y.expr(6), "0.5k^2 - 0.5k");
+    }
+
+    #[test]
+    fn complex_pair_amplitude_form() {
+        // z/(z^2 + 1) ↔ sin(kπ/2) = cos(kπ/2 - π/2).
+        let y = inverse_z(&q("z/(z^2 + 1)")).unwrap();
+        assert_eq!(y.expr(4), "cos(1.571k - 1.571)");
+        for (k, want) in [0.0, 1.0, 0.0, -1.0, 0.0].iter().enumerate() {
+            assert!((y.eval(k) - want).abs() < 1e-12);
+        }
+    }
+}

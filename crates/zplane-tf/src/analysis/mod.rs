@@ -1,0 +1,21 @@
+//! Responses and analysis of discrete systems: the inverse Z-transform in
+//! closed form, time responses and step figures of merit, steady-state error,
+//! frequency response and margins, and the root locus.
+//!
+//! ```
+//! use zplane_tf::{analysis::invz::{inverse_z, step_transform}, Tf, Z};
+//! use zplane_poly::Q;
+//! let g = Tf::<Z, Q>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+//! assert_eq!(inverse_z(&step_transform(&g)?)?.to_string(), "y(k) = 1 - 0.9^k");
+//! # Ok::<(), zplane_tf::TfError>(())
+//! ```
+
+pub mod invz;
+mod num;
+pub mod response;
+pub mod steady;
+
+pub use invz::{inverse_z, power_series, InverseZ, InvzTerm};
+pub use num::Num;
+pub use response::{impulse, lsim, ramp, step, step_info, Filter, StepInfo, StepInfoOptions};
+pub use steady::{final_value, steady_state_error, FinalValue, Limit, SteadyState};

@@ -1,0 +1,298 @@
+//! Time responses of `Tf<Z>`: arbitrary input sequences with initial
+//! conditions, step, impulse and ramp, and the step figures of merit.
+//!
+//! Method: the difference equation `Σ a_i y(k-i) = Σ b_i u(k-i)` (`a_0 = 1`,
+//! coefficients of `z^{n-i}`) run in direct form II transposed over `f64`
+//! slices: `n` multiply-adds per sample for each of `a` and `b`, no
+//! allocation per sample. Initial conditions are the past samples
+//! `y(-1), y(-2), …` and `u(-1), u(-2), …`, turned into the filter state
+//! `s_i(0) = Σ_{j=i}^{n} (b_j u(i-1-j) - a_j y(i-1-j))`.
+
+use zplane_poly::{Approx, FieldCoeff, ToComplex};
+
+use super::steady::{final_value, FinalValue};
+use crate::domain::Z;
+use crate::error::TfError;
+use crate::tf::Tf;
+
+/// The difference-equation coefficients of a causal `Tf<Z>` as `f64`:
+/// `(b, a)`, both of length `n + 1`, `a[0] = 1`, index `i` the coefficient of
+/// `z^{n-i}` (that is, of `z^{-i}` after dividing by `z^n`).
+///
+/// # Errors
+/// [`TfError::NonCausal`] when `deg num > deg den`.
+pub fn difference_coeffs<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>) -> Result<(Vec<f64>, Vec<f64>), TfError> {
+    let (num, den) = (g.num().to_f64(), g.den().to_f64());
+    let n = den.degree().unwrap_or(0);
+    let m = num.degree().unwrap_or(0);
+    if !num.is_zero() && m > n {
+        return Err(TfError::NonCausal { num_degree: m, den_degree: n });
+    }
+    let lead = den.leading_coeff();
+    let b = (0..=n).map(|i| num.coeff(n - i) / lead).collect();
+    let a = (0..=n).map(|i| den.coeff(n - i) / lead).collect();
+    Ok((b, a))
+}
+
+/// A discrete filter in direct form II transposed, ready to run over slices.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::response::Filter, Tf, Z};
+/// let g = Tf::<Z, f64>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+/// let mut f = Filter::new(&g)?;
+/// let mut y = vec![0.0; 3];
+/// f.run(&[1.0; 3], &mut y);
+/// assert!((y[2] - 0.19).abs() < 1e-15); // 1 - 0.9^2, Example 4.3.5
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Filter {
+    b: Vec<f64>,
+    a: Vec<f64>,
+    state: Vec<f64>,
+}
+
+impl Filter {
+    /// A filter at rest (zero initial conditions).
+    ///
+    /// # Errors
+    /// [`TfError::NonCausal`] for an improper function.
+    pub fn new<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>) -> Result<Self, TfError> {
+        let (b, a) = difference_coeffs(g)?;
+        let n = a.len() - 1;
+        Ok(Filter { b, a, state: vec![0.0; n] })
+    }
+
+    /// A filter whose past is `y(-1), y(-2), …` (`y_past[0] = y(-1)`) and
+    /// `u(-1), u(-2), …`; missing samples are zero.
+    ///
+    /// # Errors
+    /// [`TfError::NonCausal`] for an improper function.
+    pub fn with_initial<C: FieldCoeff + ToComplex>(
+        g: &Tf<Z, C>,
+        y_past: &[f64],
+        u_past: &[f64],
+    ) -> Result<Self, TfError> {
+        let mut f = Self::new(g)?;
+        let n = f.a.len() - 1;
+        let past = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(0.0);
+        for i in 1..=n {
+            let mut s = 0.0;
+            for j in i..=n {
+                // Sample index i-1-j < 0, that is the (j-i+1)-th past sample.
+                let back = j - i;
+                s += f.b[j] * past(u_past, back) - f.a[j] * past(y_past, back);
+            }
+            f.state[i - 1] = s;
+        }
+        Ok(f)
+    }
+
+    /// The order `n` (length of the state).
+    #[must_use]
+    pub fn order(&self) -> usize {
+        self.state.len()
+    }
+
+    /// Runs over `u`, writing `y` (the shorter length wins), keeping the state.
+    pub fn run(&mut self, u: &[f64], y: &mut [f64]) {
+        let n = self.state.len();
+        let (b, a, s) = (&self.b, &self.a, &mut self.state);
+        let b0 = b[0];
+        if n == 0 {
+            for (yk, uk) in y.iter_mut().zip(u) {
+                *yk = b0 * uk;
+            }
+            return;
+        }
+        for (yk, &uk) in y.iter_mut().zip(u) {
+            let out = b0 * uk + s[0];
+            for i in 1..n {
+                s[i - 1] = b[i] * uk - a[i] * out + s[i];
+            }
+            s[n - 1] = b[n] * uk - a[n] * out;
+            *yk = out;
+        }
+    }
+}
+
+/// The response to the input sequence `u` (zero initial conditions).
+///
+/// # Errors
+/// [`TfError::NonCausal`] for an improper function.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::response::lsim, Tf, Z};
+/// let g = Tf::<Z, f64>::parse("z^-1", Z::new(1.0))?;
+/// assert_eq!(lsim(&g, &[1.0, 2.0, 3.0])?, [0.0, 1.0, 2.0]);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn lsim<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, u: &[f64]) -> Result<Vec<f64>, TfError> {
+    let mut f = Filter::new(g)?;
+    let mut y = vec![0.0; u.len()];
+    f.run(u, &mut y);
+    Ok(y)
+}
+
+/// `y(0), …, y(n-1)` of the unit-step response.
+///
+/// # Errors
+/// [`TfError::NonCausal`] for an improper function.
+///
+/// # Examples
+/// Example 4.4.1 (golden `002.4.4.1.y`; the seed drops the gain 2).
+/// ```
+/// use zplane_tf::{analysis::response::step, Tf, Z};
+/// use zplane_poly::Poly;
+/// let e = (-0.1f64).exp();
+/// let g = Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.2));
+/// let y = step(&g, 6)?;
+/// assert!((y[5] - 0.7869386806).abs() < 1e-9);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn step<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64>, TfError> {
+    lsim(g, &vec![1.0; n])
+}
+
+/// `y(0), …, y(n-1)` of the response to the unit impulse `δ(k)`.
+///
+/// # Errors
+/// [`TfError::NonCausal`] for an improper function.
+pub fn impulse<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64>, TfError> {
+    let mut u = vec![0.0; n];
+    if let Some(u0) = u.first_mut() {
+        *u0 = 1.0;
+    }
+    lsim(g, &u)
+}
+
+/// `y(0), …, y(n-1)` of the response to the sampled unit ramp `u(k) = kT`.
+///
+/// # Errors
+/// [`TfError::NonCausal`] for an improper function.
+pub fn ramp<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64>, TfError> {
+    let t = g.sample_period().value();
+    let u: Vec<f64> = (0..n).map(|k| k as f64 * t).collect();
+    lsim(g, &u)
+}
+
+/// Options of [`step_info`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepInfoOptions {
+    /// The settling band, as a fraction of the steady-state value (0.02 = 2 %).
+    pub settling_band: f64,
+    /// The rise-time limits as fractions of the steady-state value.
+    pub rise_limits: (f64, f64),
+    /// How many samples to simulate.
+    pub samples: usize,
+}
+
+impl Default for StepInfoOptions {
+    fn default() -> Self {
+        StepInfoOptions { settling_band: 0.02, rise_limits: (0.1, 0.9), samples: 1000 }
+    }
+}
+
+/// Step-response figures of merit, read at the sampling instants. Times are
+/// in samples; multiply by `T` (or use the `*_time` methods) for seconds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepInfo {
+    /// The steady-state value (the final value theorem).
+    pub steady_state: f64,
+    /// The largest `|y(k)|` and its sample.
+    pub peak: f64,
+    /// Sample of the peak.
+    pub peak_sample: usize,
+    /// Overshoot in percent of the steady state (0 when there is none).
+    pub overshoot: f64,
+    /// Samples from the first reaching of the lower rise limit to the first
+    /// reaching of the upper one; `None` if the upper limit is never reached.
+    pub rise_samples: Option<usize>,
+    /// The first sample after which `y` stays inside the settling band;
+    /// `None` if it is still outside at the end of the simulation.
+    pub settling_sample: Option<usize>,
+    /// The sample period, seconds.
+    pub period: f64,
+}
+
+impl StepInfo {
+    /// Peak time in seconds.
+    #[must_use]
+    pub fn peak_time(&self) -> f64 {
+        self.peak_sample as f64 * self.period
+    }
+    /// Rise time in seconds.
+    #[must_use]
+    pub fn rise_time(&self) -> Option<f64> {
+        self.rise_samples.map(|k| k as f64 * self.period)
+    }
+    /// Settling time in seconds.
+    #[must_use]
+    pub fn settling_time(&self) -> Option<f64> {
+        self.settling_sample.map(|k| k as f64 * self.period)
+    }
+}
+
+/// The step figures of merit of `g` (overshoot, peak, rise and settling time,
+/// steady state), with the definitions of python-control's `step_info` read at
+/// the sampling instants (no interpolation between samples).
+///
+/// # Errors
+/// [`TfError::Invalid`] when the step response
+/// has no finite limit (see [`final_value`]), or the limit is zero;
+/// [`TfError::NonCausal`] for an improper function.
+///
+/// # Examples
+/// Example 4.3.5 (golden `002.4.3.5`): `1 - 0.9^k` settles within 2 % once
+/// `0.9^k < 0.02`, that is from `k = 38`; it reaches 10 % at `k = 1` and 90 %
+/// at `k = 22`.
+/// ```
+/// use zplane_tf::{analysis::response::{step_info, StepInfoOptions}, Tf, Z};
+/// let g = Tf::<Z, f64>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+/// let s = step_info(&g, StepInfoOptions::default())?;
+/// assert_eq!(s.settling_sample, Some(38));
+/// assert_eq!(s.rise_samples, Some(21));
+/// assert_eq!(s.overshoot, 0.0);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn step_info<C: FieldCoeff + ToComplex + Approx + 'static>(
+    g: &Tf<Z, C>,
+    opts: StepInfoOptions,
+) -> Result<StepInfo, TfError> {
+    let yinf = match final_value(&super::invz::step_transform(g)?)? {
+        FinalValue::Value(v) => v.to_f64(),
+        other => {
+            return Err(TfError::Invalid { message: format!("the step response has no steady state: {other}") })
+        }
+    };
+    if yinf == 0.0 {
+        return Err(TfError::Invalid { message: "the step response settles at zero: figures of merit undefined".into() });
+    }
+    let y = step(g, opts.samples.max(1))?;
+    Ok(step_info_of(&y, yinf, g.sample_period().value(), opts))
+}
+
+/// The figures of merit of a given step response `y` with steady state `yinf`.
+#[must_use]
+pub fn step_info_of(y: &[f64], yinf: f64, period: f64, opts: StepInfoOptions) -> StepInfo {
+    let sgn = yinf.signum();
+    let first = |lim: f64| y.iter().position(|v| sgn * (v - lim * yinf) >= 0.0);
+    let rise_samples = match (first(opts.rise_limits.0), first(opts.rise_limits.1)) {
+        (Some(lo), Some(hi)) => Some(hi.saturating_sub(lo)),
+        _ => None,
+    };
+    let band = opts.settling_band * yinf.abs();
+    let settling_sample = match y.iter().rposition(|v| (v - yinf).abs() >= band) {
+        None => Some(0),
+        Some(last) if last + 1 < y.len() => Some(last + 1),
+        Some(_) => None,
+    };
+    let (peak_sample, peak) = y
+        .iter()
+        .enumerate()
+        .fold((0, 0.0f64), |(bi, bv), (i, v)| if v.abs() > bv.abs() { (i, *v) } else { (bi, bv) });
+    let overshoot = ((peak.abs() / yinf.abs() - 1.0) * 100.0).max(0.0);
+    StepInfo { steady_state: yinf, peak, peak_sample, overshoot, rise_samples, settling_sample, period }
+}

@@ -1,0 +1,708 @@
+//! Difference equations: the recurrence a causal `Tf<Z>` stands for, printed
+//! the way the motor project writes it
+//! (`θ(k) = 2θ(k-1) - θ(k-2) + 1.867×10^-4 [i_a(k-1) + i_a(k-2)]`), run on an
+//! input sequence, and parsed back.
+//!
+//! `Y/U = (b0 + b1 z^-1 + …)/(1 + a1 z^-1 + …)` is
+//! `y(k) = -a1 y(k-1) - … + b0 u(k) + b1 u(k-1) + …`. The formatter's
+//! precision is a number of significant digits, and scientific notation is
+//! spelled `×10^-4` (LaTeX `\times 10^{-4}`), as the seed does.
+//!
+//! # References
+//! Motor project, problem A-1, steps 9–10 and the results.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use zplane_poly::{FieldCoeff, ParseError, Poly, Q};
+
+use crate::domain::Z;
+use crate::error::TfError;
+use crate::numfmt::{self, Digits, NumStyle, SciStyle};
+use crate::tf::Tf;
+
+/// A linear constant-coefficient difference equation
+/// `y(k) + a1 y(k-1) + … + an y(k-n) = b0 u(k) + … + bn u(k-n)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiffEq<C> {
+    /// `[1, a1, …, an]`.
+    a: Vec<C>,
+    /// `[b0, b1, …, bn]`.
+    b: Vec<C>,
+    output: String,
+    input: String,
+    factor_input: bool,
+    digits: Option<Digits>,
+}
+
+impl<C: FieldCoeff> DiffEq<C> {
+    /// The output coefficients `[1, a1, …, an]` of `y(k) + a1 y(k-1) + …`.
+    #[must_use]
+    pub fn output_coeffs(&self) -> &[C] {
+        &self.a
+    }
+
+    /// The input coefficients `[b0, b1, …, bn]` of `b0 u(k) + b1 u(k-1) + …`.
+    #[must_use]
+    pub fn input_coeffs(&self) -> &[C] {
+        &self.b
+    }
+
+    /// The signal names `(output, input)`.
+    #[must_use]
+    pub fn names(&self) -> (&str, &str) {
+        (&self.output, &self.input)
+    }
+
+    /// Renames the signals (`"θ"`, `"i_a"`; LaTeX names such as `"\\theta"` print verbatim).
+    #[must_use]
+    pub fn with_names(mut self, output: &str, input: &str) -> Self {
+        self.output = output.to_string();
+        self.input = input.to_string();
+        self
+    }
+
+    /// Whether several input terms share their first coefficient as a factor
+    /// (`1.867×10^-4 [i_a(k-1) + i_a(k-2)]`; the default).
+    #[must_use]
+    pub fn with_factored_input(mut self, factor: bool) -> Self {
+        self.factor_input = factor;
+        self
+    }
+
+    /// Fixes the digits (instead of the formatter's precision).
+    #[must_use]
+    pub fn with_digits(mut self, digits: Digits) -> Self {
+        self.digits = Some(digits);
+        self
+    }
+
+    /// Runs the recurrence on `u` from rest (zero initial conditions), giving
+    /// `y(0), …, y(len-1)`.
+    ///
+    /// # Examples
+    /// The speed model of seed A-1 with `K_T T/J_m` = 1: a discrete integrator.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, f64>::parse("z^-1/(1 - z^-1)", Z::new(0.0002)).unwrap();
+    /// let y = g.difference_equation().unwrap().run(&[1.0, 1.0, 1.0, 0.0]);
+    /// assert_eq!(y, vec![0.0, 1.0, 2.0, 3.0]);
+    /// ```
+    #[must_use]
+    pub fn run(&self, u: &[C]) -> Vec<C> {
+        let mut y: Vec<C> = Vec::with_capacity(u.len());
+        for k in 0..u.len() {
+            let mut acc = C::zero();
+            for (j, bj) in self.b.iter().enumerate() {
+                if j <= k && !bj.is_zero() {
+                    acc = acc + bj.clone() * u[k - j].clone();
+                }
+            }
+            for (j, aj) in self.a.iter().enumerate().skip(1) {
+                if j <= k && !aj.is_zero() {
+                    acc = acc - aj.clone() * y[k - j].clone();
+                }
+            }
+            y.push(acc);
+        }
+        y
+    }
+
+    /// The pulse transfer function `Y(z)/U(z)`.
+    ///
+    /// # Errors
+    /// Only a sample-period problem of `domain` (none: it is already valid).
+    pub fn to_tf(&self, domain: Z) -> Result<Tf<Z, C>, TfError> {
+        let n = self.a.len().max(self.b.len()) - 1;
+        // Multiply through by z^n: coefficient j of z^-j becomes that of z^(n-j).
+        let up = |c: &[C]| {
+            let mut v = vec![C::zero(); n + 1];
+            for (j, x) in c.iter().enumerate() {
+                v[n - j] = x.clone();
+            }
+            Poly::from_ascending(v)
+        };
+        Tf::try_new(up(&self.b), up(&self.a), domain)
+    }
+
+    /// The LaTeX form of the equation.
+    #[must_use]
+    pub fn latex(&self) -> DiffEqLatex<'_, C> {
+        DiffEqLatex(self)
+    }
+
+    fn write(&self, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {
+        let digits = self.digits.or(f.precision().map(Digits::Significant));
+        let st = NumStyle::new(digits, SciStyle::Times, latex);
+        let sig = |name: &str, j: usize| {
+            if j == 0 {
+                format!("{name}(k)")
+            } else {
+                format!("{name}(k-{j})")
+            }
+        };
+        let mut rhs: Vec<(bool, String)> = Vec::new();
+        let push = |c: &C, body: String, rhs: &mut Vec<(bool, String)>| {
+            let neg = !c.needs_parens() && c.is_negative_display();
+            let mag = if neg { -c.clone() } else { c.clone() };
+            let text = if mag.is_one() {
+                body
+            } else {
+                let k = numfmt::coeff(&mag, &st);
+                let k = if mag.needs_parens() { format!("({k})") } else { k };
+                let body_space = latex || body.starts_with('[') || body.starts_with("\\left[");
+                if body_space {
+                    format!("{k} {body}")
+                } else {
+                    numfmt::term(&k, &body, latex)
+                }
+            };
+            rhs.push((neg, text));
+        };
+        for (j, aj) in self.a.iter().enumerate().skip(1) {
+            if !aj.is_zero() {
+                push(&-aj.clone(), sig(&self.output, j), &mut rhs);
+            }
+        }
+        let inputs: Vec<(usize, &C)> =
+            self.b.iter().enumerate().filter(|(_, c)| !c.is_zero()).collect();
+        if self.factor_input && inputs.len() > 1 {
+            let g = inputs[0].1.clone();
+            let inv = g.inv();
+            let mut inner = String::new();
+            for (i, (j, c)) in inputs.iter().enumerate() {
+                let r = (*c).clone() * inv.clone();
+                let neg = !r.needs_parens() && r.is_negative_display();
+                let mag = if neg { -r.clone() } else { r };
+                let body = sig(&self.input, *j);
+                let text = if mag.is_one() { body } else { numfmt::term(&numfmt::coeff(&mag, &st), &body, latex) };
+                if i == 0 {
+                    inner.push_str(&text);
+                } else {
+                    inner.push_str(if neg { " - " } else { " + " });
+                    inner.push_str(&text);
+                }
+            }
+            let group =
+                if latex { format!("\\left[{inner}\\right]") } else { format!("[{inner}]") };
+            push(&g, group, &mut rhs);
+        } else {
+            for (j, c) in inputs {
+                push(c, sig(&self.input, j), &mut rhs);
+            }
+        }
+        write!(f, "{} = ", sig(&self.output, 0))?;
+        if rhs.is_empty() {
+            return f.write_str("0");
+        }
+        for (i, (neg, text)) in rhs.iter().enumerate() {
+            match (i, neg) {
+                (0, true) => write!(f, "-{text}")?,
+                (0, false) => f.write_str(text)?,
+                (_, true) => write!(f, " - {text}")?,
+                (_, false) => write!(f, " + {text}")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<C: FieldCoeff> fmt::Display for DiffEq<C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write(f, false)
+    }
+}
+
+/// The LaTeX form of a difference equation, from [`DiffEq::latex`].
+pub struct DiffEqLatex<'a, C>(&'a DiffEq<C>);
+
+impl<C: FieldCoeff> fmt::Display for DiffEqLatex<'_, C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.write(f, true)
+    }
+}
+
+impl<C: FieldCoeff> Tf<Z, C> {
+    /// The difference equation of this pulse transfer function, with the
+    /// signal names `y` and `u` (rename with [`DiffEq::with_names`]).
+    ///
+    /// # Errors
+    /// [`TfError::NonCausal`] when there are more zeros than poles.
+    ///
+    /// # Examples
+    /// Seed A-1 (golden `000.A1.theta_Ia_tf`, `K_T T^2/(2 J_m) = 7/37500`):
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("7/37500 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)", Z::new(0.0002)).unwrap();
+    /// let d = g.difference_equation().unwrap().with_names("θ", "i_a");
+    /// assert_eq!(format!("{d:.4}"), "θ(k) = 2θ(k-1) - θ(k-2) + 1.867×10^-4 [i_a(k-1) + i_a(k-2)]");
+    /// assert_eq!(d.to_string(), "θ(k) = 2θ(k-1) - θ(k-2) + 7/37500 [i_a(k-1) + i_a(k-2)]");
+    /// ```
+    pub fn difference_equation(&self) -> Result<DiffEq<C>, TfError> {
+        let n = self.delay().map(|_| self.den.degree().unwrap_or(0))?;
+        let a = self.den.reverse_to(n).coeffs().to_vec();
+        let mut b = self.num.reverse_to(n).coeffs().to_vec();
+        if b.is_empty() {
+            b.push(C::zero());
+        }
+        let mut a = a;
+        a.resize(n + 1, C::zero());
+        b.resize(n + 1, C::zero());
+        Ok(DiffEq {
+            a,
+            b,
+            output: "y".into(),
+            input: "u".into(),
+            factor_input: true,
+            digits: None,
+        })
+    }
+
+    /// Runs the difference equation on `u` from rest (see [`DiffEq::run`]).
+    ///
+    /// # Errors
+    /// [`TfError::NonCausal`] when there are more zeros than poles.
+    pub fn simulate(&self, u: &[C]) -> Result<Vec<C>, TfError> {
+        Ok(self.difference_equation()?.run(u))
+    }
+}
+
+impl Tf<Z, Q> {
+    /// Parses a difference equation into `Y(z)/U(z)`: the output is the first
+    /// signal on the left-hand side, the input the other signal.
+    ///
+    /// # Errors
+    /// As [`DiffEq::parse`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// let g = Tf::from_difference_equation("ω_m(k) = ω_m(k-1) + 1.867 i_a(k-1)", Z::new(0.0002)).unwrap();
+    /// assert_eq!(g.to_string(), "1.867/(z - 1)");
+    /// ```
+    pub fn from_difference_equation(input: &str, domain: Z) -> Result<Self, TfError> {
+        DiffEq::parse(input)?.to_tf(domain)
+    }
+}
+
+// ------------------------------------------------------------------ parser
+
+#[derive(Debug, Clone, PartialEq)]
+enum Tok {
+    Num(Q),
+    Signal(String, i64),
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    Caret,
+    Open,
+    Close,
+    Eq,
+}
+
+fn is_name_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_' || c == '\\' || c == '\''
+}
+
+fn lex(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    let bytes = input.as_bytes();
+    while i < input.len() {
+        let c = input[i..].chars().next().unwrap_or(' ');
+        let start = i;
+        if c.is_whitespace() {
+            i += c.len_utf8();
+            continue;
+        }
+        if c.is_ascii_digit() || (c == '.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
+            let mut j = i;
+            while j < input.len() && (bytes[j].is_ascii_digit() || bytes[j] == b'.') {
+                j += 1;
+            }
+            // An exponent only when 'e' is followed by digits, optionally signed.
+            if j < input.len() && (bytes[j] == b'e' || bytes[j] == b'E') {
+                let mut k = j + 1;
+                if k < input.len() && (bytes[k] == b'+' || bytes[k] == b'-') {
+                    k += 1;
+                }
+                if k < input.len() && bytes[k].is_ascii_digit() {
+                    while k < input.len() && bytes[k].is_ascii_digit() {
+                        k += 1;
+                    }
+                    j = k;
+                }
+            }
+            let p: Poly<Q> = input[i..j]
+                .parse()
+                .map_err(|_| ParseError::new(i, j, "expected a number"))?;
+            out.push((Tok::Num(p.coeff(0)), start, j));
+            i = j;
+            continue;
+        }
+        if is_name_char(c) {
+            let mut j = i;
+            for ch in input[i..].chars() {
+                if is_name_char(ch) {
+                    j += ch.len_utf8();
+                } else {
+                    break;
+                }
+            }
+            let name = input[i..j].to_string();
+            let (shift, end) = signal_index(input, j).ok_or_else(|| {
+                ParseError::new(
+                    i,
+                    j,
+                    format!("expected a signal such as {name}(k) or {name}(k-1) after the name '{name}'"),
+                )
+            })?;
+            out.push((Tok::Signal(name, shift), start, end));
+            i = end;
+            continue;
+        }
+        let tok = match c {
+            '+' => Tok::Plus,
+            '-' | '\u{2212}' => Tok::Minus,
+            '*' | '\u{00b7}' | '\u{00d7}' => Tok::Star,
+            '/' => Tok::Slash,
+            '^' => Tok::Caret,
+            '(' | '[' | '{' => Tok::Open,
+            ')' | ']' | '}' => Tok::Close,
+            '=' => Tok::Eq,
+            _ => {
+                return Err(ParseError::new(
+                    start,
+                    start + c.len_utf8(),
+                    format!("unexpected character '{c}'; expected a number, a signal, an operator or '='"),
+                ))
+            }
+        };
+        i += c.len_utf8();
+        out.push((tok, start, i));
+    }
+    Ok(out)
+}
+
+/// Reads `(k)`, `(k-3)` or `(k+1)` at byte `i`: the shift and the end offset.
+fn signal_index(input: &str, i: usize) -> Option<(i64, usize)> {
+    let rest = &input[i..];
+    let close = rest.find(')')?;
+    let inner: String = rest[..close].chars().filter(|c| !c.is_whitespace()).collect();
+    let inner = inner.strip_prefix('(')?;
+    let inner = inner.strip_prefix('k')?;
+    let shift = if inner.is_empty() {
+        0
+    } else if let Some(n) = inner.strip_prefix('-') {
+        -n.parse::<i64>().ok()?
+    } else {
+        inner.strip_prefix('+')?.parse::<i64>().ok()?
+    };
+    Some((shift, i + close + 1))
+}
+
+/// A linear combination of shifted signals plus a constant.
+#[derive(Debug, Clone, Default)]
+struct Lin {
+    terms: BTreeMap<(String, i64), Q>,
+    constant: Q,
+}
+
+impl Lin {
+    fn constant(q: Q) -> Self {
+        Lin { terms: BTreeMap::new(), constant: q }
+    }
+    fn is_constant(&self) -> bool {
+        self.terms.values().all(|c| *c == Q::from_integer(0.into()))
+    }
+    fn scale(mut self, k: &Q) -> Self {
+        for v in self.terms.values_mut() {
+            *v = &*v * k;
+        }
+        self.constant = &self.constant * k;
+        self
+    }
+    fn add(mut self, o: Lin, sign: i64) -> Self {
+        let s = Q::from_integer(sign.into());
+        for (key, v) in o.terms {
+            let e = self.terms.entry(key).or_insert_with(|| Q::from_integer(0.into()));
+            *e = &*e + &v * &s;
+        }
+        self.constant = &self.constant + &o.constant * &s;
+        self
+    }
+}
+
+struct P<'a> {
+    toks: &'a [(Tok, usize, usize)],
+    pos: usize,
+    len: usize,
+}
+
+impl P<'_> {
+    fn peek(&self) -> Option<&Tok> {
+        self.toks.get(self.pos).map(|t| &t.0)
+    }
+    fn span(&self) -> (usize, usize) {
+        self.toks.get(self.pos).map_or((self.len, self.len), |t| (t.1, t.2))
+    }
+    fn err(&self, msg: &str) -> ParseError {
+        let (s, e) = self.span();
+        ParseError::new(s, e, msg)
+    }
+    fn expr(&mut self) -> Result<Lin, ParseError> {
+        let mut acc = self.term()?;
+        while let Some(t) = self.peek() {
+            let sign = match t {
+                Tok::Plus => 1,
+                Tok::Minus => -1,
+                _ => break,
+            };
+            self.pos += 1;
+            let rhs = self.term()?;
+            acc = acc.add(rhs, sign);
+        }
+        Ok(acc)
+    }
+    fn term(&mut self) -> Result<Lin, ParseError> {
+        let mut acc = self.factor()?;
+        loop {
+            let (div, explicit) = match self.peek() {
+                Some(Tok::Star) => (false, true),
+                Some(Tok::Slash) => (true, true),
+                Some(Tok::Num(_) | Tok::Signal(..) | Tok::Open) => (false, false),
+                _ => break,
+            };
+            if explicit {
+                self.pos += 1;
+            }
+            let at = self.span();
+            let rhs = self.factor()?;
+            acc = if div {
+                if !rhs.is_constant() || rhs.constant == Q::from_integer(0.into()) {
+                    return Err(ParseError::new(at.0, at.1, "expected a non-zero number to divide by"));
+                }
+                acc.scale(&rhs.constant.recip())
+            } else if acc.is_constant() {
+                rhs.scale(&acc.constant)
+            } else if rhs.is_constant() {
+                acc.scale(&rhs.constant)
+            } else {
+                return Err(ParseError::new(
+                    at.0,
+                    at.1,
+                    "a product of two signals; a difference equation is linear",
+                ));
+            };
+        }
+        Ok(acc)
+    }
+    fn factor(&mut self) -> Result<Lin, ParseError> {
+        match self.peek() {
+            Some(Tok::Minus) => {
+                self.pos += 1;
+                Ok(self.factor()?.scale(&Q::from_integer((-1).into())))
+            }
+            Some(Tok::Plus) => {
+                self.pos += 1;
+                self.factor()
+            }
+            _ => self.power(),
+        }
+    }
+    fn power(&mut self) -> Result<Lin, ParseError> {
+        let start = self.span().0;
+        let base = self.atom()?;
+        if self.peek() != Some(&Tok::Caret) {
+            return Ok(base);
+        }
+        self.pos += 1;
+        let neg = match self.peek() {
+            Some(Tok::Minus) => {
+                self.pos += 1;
+                true
+            }
+            _ => false,
+        };
+        let (s, e) = self.span();
+        let Some(Tok::Num(n)) = self.peek().cloned() else {
+            return Err(self.err("expected an integer exponent"));
+        };
+        self.pos += 1;
+        if !base.is_constant() || !n.is_integer() || n > Q::from_integer(400.into()) {
+            return Err(ParseError::new(start, e.max(s), "expected a number raised to an integer power of at most 400"));
+        }
+        let k: i32 = n.to_integer().to_string().parse().unwrap_or(0);
+        let mut v = Q::from_integer(1.into());
+        for _ in 0..k {
+            v = &v * &base.constant;
+        }
+        if neg {
+            if v == Q::from_integer(0.into()) {
+                return Err(ParseError::new(start, e, "a negative power of zero"));
+            }
+            v = v.recip();
+        }
+        Ok(Lin::constant(v))
+    }
+    fn atom(&mut self) -> Result<Lin, ParseError> {
+        match self.peek().cloned() {
+            Some(Tok::Num(q)) => {
+                self.pos += 1;
+                Ok(Lin::constant(q))
+            }
+            Some(Tok::Signal(name, shift)) => {
+                self.pos += 1;
+                let mut l = Lin::default();
+                l.terms.insert((name, shift), Q::from_integer(1.into()));
+                Ok(l)
+            }
+            Some(Tok::Open) => {
+                self.pos += 1;
+                let inner = self.expr()?;
+                if self.peek() != Some(&Tok::Close) {
+                    return Err(self.err("expected a closing bracket"));
+                }
+                self.pos += 1;
+                Ok(inner)
+            }
+            _ => Err(self.err("expected a number, a signal such as y(k-1), or a bracket")),
+        }
+    }
+}
+
+impl DiffEq<Q> {
+    /// Parses a difference equation with exact coefficients: signals are a
+    /// name and a shifted index (`θ(k)`, `i_a(k-2)`, `u(k+1)`), coefficients
+    /// exact decimals with `×10^-4`, `e-4`, `*`, `/` and brackets `[ ]`. The
+    /// output is the first signal on the left-hand side; there must be exactly
+    /// one other signal, the input.
+    ///
+    /// # Errors
+    /// [`TfError::Parse`] with the span: a syntax error, a product of two
+    /// signals, a constant term, a third signal, or no input.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::DiffEq;
+    /// let d = DiffEq::parse("y(k) = 0.5 y(k-1) + 2 u(k-1)").unwrap();
+    /// assert_eq!(d.to_string(), "y(k) = 0.5y(k-1) + 2u(k-1)");
+    /// let e = DiffEq::parse("y(k) = y(k-1) u(k)").unwrap_err();
+    /// assert!(e.to_string().contains("product of two signals"));
+    /// ```
+    pub fn parse(input: &str) -> Result<Self, TfError> {
+        let toks = lex(input)?;
+        let Some(eq) = toks.iter().position(|t| t.0 == Tok::Eq) else {
+            return Err(ParseError::new(0, input.len(), "expected an equation with '='").into());
+        };
+        let len = input.len();
+        let side = |range: &[(Tok, usize, usize)], end: usize| -> Result<Lin, ParseError> {
+            if range.is_empty() {
+                return Err(ParseError::new(end, end, "expected an expression on this side of '='"));
+            }
+            let mut p = P { toks: range, pos: 0, len: end };
+            let l = p.expr()?;
+            if p.pos < range.len() {
+                return Err(p.err("expected an operator, '=' or the end of input"));
+            }
+            Ok(l)
+        };
+        let lhs = side(&toks[..eq], toks[eq].1)?;
+        let rhs = side(&toks[eq + 1..], len)?;
+        let output = toks[..eq]
+            .iter()
+            .find_map(|t| match &t.0 {
+                Tok::Signal(n, _) => Some(n.clone()),
+                _ => None,
+            })
+            .ok_or_else(|| ParseError::new(0, toks[eq].1, "expected the output signal on the left-hand side"))?;
+        let all = lhs.add(rhs, -1);
+        if all.constant != Q::from_integer(0.into()) {
+            return Err(ParseError::new(0, len, "a constant term; a difference equation relates two signals only").into());
+        }
+        let zero = Q::from_integer(0.into());
+        let mut names: Vec<&String> = all.terms.iter().filter(|(_, v)| **v != zero).map(|((n, _), _)| n).collect();
+        names.dedup();
+        let inputs: Vec<&String> = names.iter().copied().filter(|n| **n != output).collect();
+        let mut uniq: Vec<&String> = Vec::new();
+        for n in inputs {
+            if !uniq.contains(&n) {
+                uniq.push(n);
+            }
+        }
+        if uniq.len() != 1 {
+            let msg = if uniq.is_empty() {
+                "expected an input signal besides the output".to_string()
+            } else {
+                format!("expected one input signal, found {}", uniq.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", "))
+            };
+            return Err(ParseError::new(0, len, msg).into());
+        }
+        let input_name = uniq[0].clone();
+        let shifts: Vec<i64> = all.terms.iter().filter(|(_, v)| **v != zero).map(|((_, s), _)| *s).collect();
+        let max = shifts.iter().copied().max().unwrap_or(0);
+        let min = shifts.iter().copied().min().unwrap_or(0);
+        let n = (max - min) as usize;
+        // Σ α_j y(k+s) = Σ β_j u(k+t): coefficient of z^-(max - s).
+        let mut a = vec![zero.clone(); n + 1];
+        let mut b = vec![zero.clone(); n + 1];
+        for ((name, s), v) in &all.terms {
+            let j = (max - s) as usize;
+            if *name == output {
+                a[j] = &a[j] + v;
+            } else {
+                b[j] = &b[j] - v;
+            }
+        }
+        let a0 = a[0].clone();
+        if a0 == zero {
+            return Err(ParseError::new(
+                0,
+                len,
+                format!("the output {output} is not the latest signal: the equation would need future outputs, or the input runs ahead of it"),
+            )
+            .into());
+        }
+        let inv = a0.recip();
+        let a: Vec<Q> = a.iter().map(|x| x * &inv).collect();
+        let b: Vec<Q> = b.iter().map(|x| x * &inv).collect();
+        Ok(DiffEq { a, b, output, input: input_name, factor_input: true, digits: None })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parse_print_round_trip() {
+        let s = "θ(k) = 2θ(k-1) - θ(k-2) + 1.867×10^-4 [i_a(k-1) + i_a(k-2)]";
+        let d = DiffEq::parse(s).unwrap();
+        assert_eq!(d.names(), ("θ", "i_a"));
+        assert_eq!(d.to_string(), "θ(k) = 2θ(k-1) - θ(k-2) + 0.0001867 [i_a(k-1) + i_a(k-2)]");
+        assert_eq!(format!("{d:.4}"), s);
+        assert_eq!(DiffEq::parse(&d.to_string()).unwrap(), d);
+        // The exam's (4.8): B1 E_a(k) = I(k) - A1 I(k-1), with B1 = 0.5, A1 = 0.25.
+        let g = Tf::from_difference_equation("0.5 e(k) = r(k) - 0.25 r(k-1)", Z::new(0.0002)).unwrap();
+        assert_eq!(g.to_string(), "(2z - 0.5)/z");
+    }
+
+    #[test]
+    fn bad_equations() {
+        for (s, want) in [
+            ("y(k) = 2", "constant term"),
+            ("y(k) = y(k-1)", "expected an input signal"),
+            ("y(k) = u(k) + v(k)", "one input signal"),
+            ("y(k) = u(k+1)", "not the latest"),
+            ("y(k) + = u(k)", "expected a number"),
+            ("y = u(k)", "expected a signal such as y(k)"),
+            ("y(k) u(k)", "'='"),
+        ] {
+            let e = DiffEq::parse(s).unwrap_err().to_string();
+            assert!(e.contains(want), "{s}: {e}");
+        }
+    }
+}

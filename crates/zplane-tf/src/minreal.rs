@@ -1,0 +1,120 @@
+//! Approximate pole-zero cancellation for float transfer functions, with a
+//! stated tolerance and a report of what was cancelled.
+//!
+//! Exact kinds never need this: their constructors cancel the gcd exactly.
+//! For floats, a zero `z` and a pole `p` cancel when
+//! `|z - p| <= tol.abs + tol.rel · max(1, |p|)`; matching is greedy, nearest
+//! pair first, and a complex pair cancels only together with its conjugate
+//! so that the coefficients stay real. The common factor `∏(x - (z+p)/2)` is
+//! then divided out of numerator and denominator (the small remainders are
+//! dropped).
+
+use num_complex::Complex64;
+use zplane_poly::{Poly, Root, RootOptions, Tol};
+
+use crate::domain::Domain;
+use crate::error::TfError;
+use crate::tf::Tf;
+
+/// One cancelled zero-pole pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cancellation {
+    /// The zero that was removed.
+    pub zero: Complex64,
+    /// The pole that was removed.
+    pub pole: Complex64,
+}
+
+/// The result of [`Tf::minreal`]: the reduced function and what it lost.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Minreal<D: Domain> {
+    /// The reduced function.
+    pub tf: Tf<D, f64>,
+    /// The cancelled pairs, in the order they were matched.
+    pub cancelled: Vec<Cancellation>,
+}
+
+fn raw_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, TfError> {
+    if p.degree().unwrap_or(0) == 0 {
+        return Ok(Vec::new());
+    }
+    let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
+    let r: Vec<Root> = p.roots_with(&opts)?;
+    Ok(r.iter().flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity)).collect())
+}
+
+impl<D: Domain> Tf<D, f64> {
+    /// Cancels zero-pole pairs closer than `tol` and reports them.
+    ///
+    /// # Errors
+    /// [`TfError::Poly`] when the root finder fails.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::{Poly, Tol};
+    /// // (z - 0.5000001)/((z - 0.5)(z - 0.9)): the near pair goes.
+    /// let g = Tf::new(
+    ///     Poly::from_descending([1.0, -0.5000001]),
+    ///     Poly::from_descending([1.0, -1.4, 0.45]),
+    ///     Z::new(0.1),
+    /// );
+    /// let m = g.minreal(Tol { abs: 1e-6, rel: 0.0 }).unwrap();
+    /// assert_eq!(m.cancelled.len(), 1);
+    /// assert_eq!(m.tf.den().degree(), Some(1));
+    /// assert!((m.tf.den().coeff(0) + 0.9).abs() < 1e-6);
+    /// ```
+    ///
+    /// # Accuracy
+    /// Cancelling `z` against `p` changes the response at a point `x` by the
+    /// factor `(x - z)/(x - p)`, a relative change of `|p - z|/|x - p|`: at
+    /// most the tolerance divided by the distance from `x` to the pole. On the
+    /// unit circle this is small unless the cancelled pole lies near it.
+    pub fn minreal(&self, tol: Tol) -> Result<Minreal<D>, TfError> {
+        let zeros = raw_roots(&self.num)?;
+        let poles = raw_roots(&self.den)?;
+        let close = |z: Complex64, p: Complex64| (z - p).norm() <= tol.abs + tol.rel * p.norm().max(1.0);
+        // All candidate pairs, nearest first.
+        let mut cand: Vec<(f64, usize, usize)> = Vec::new();
+        for (i, z) in zeros.iter().enumerate() {
+            for (j, p) in poles.iter().enumerate() {
+                if close(*z, *p) {
+                    cand.push(((z - p).norm(), i, j));
+                }
+            }
+        }
+        cand.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (mut zu, mut pu) = (vec![false; zeros.len()], vec![false; poles.len()]);
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        for (_, i, j) in cand {
+            if !zu[i] && !pu[j] {
+                zu[i] = true;
+                pu[j] = true;
+                pairs.push((i, j));
+            }
+        }
+        // A complex pole stays cancelled only if its conjugate is cancelled too.
+        let conj_ok = |pairs: &[(usize, usize)], j: usize| {
+            let p = poles[j];
+            p.im == 0.0
+                || pairs.iter().any(|&(_, k)| k != j && (poles[k] - p.conj()).norm() <= 1e-9 * p.norm().max(1.0))
+        };
+        let kept: Vec<(usize, usize)> =
+            pairs.iter().copied().filter(|&(_, j)| conj_ok(&pairs, j)).collect();
+        if kept.is_empty() {
+            return Ok(Minreal { tf: self.clone(), cancelled: Vec::new() });
+        }
+        let mut factor = Poly::<Complex64>::one();
+        let mut cancelled = Vec::new();
+        for &(i, j) in &kept {
+            let m = (zeros[i] + poles[j]) / 2.0;
+            factor = factor * Poly::linear_root(m);
+            cancelled.push(Cancellation { zero: zeros[i], pole: poles[j] });
+        }
+        let factor: Poly<f64> = Poly::from_ascending(factor.coeffs().iter().map(|c| c.re).collect::<Vec<_>>());
+        let (num, _) = self.num.div_rem(&factor)?;
+        let (den, _) = self.den.div_rem(&factor)?;
+        let tf = Tf::try_new(num, den, self.domain.clone())?;
+        Ok(Minreal { tf, cancelled })
+    }
+}
