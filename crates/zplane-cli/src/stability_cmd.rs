@@ -6,7 +6,7 @@ use clap::{Arg, ArgMatches, Command};
 use serde_json::{json, Map, Value};
 use zplane::poly::{Poly, Var, Q};
 use zplane::stability::{
-    jury, json::verdict_json, raible, region_json, routh, routh_z, Criterion, StabCoeff,
+    json::verdict_json, jury, raible, region_json, routh, routh_z, Criterion, StabCoeff,
     StabilityError, Table, Verdict, WorkCoeff,
 };
 use zplane::sym::region::Region;

@@ -329,9 +329,25 @@ fn two_prod(a: f64, b: f64) -> (f64, f64) {
     (p, a.mul_add(b, -p))
 }
 
-/// `p(z)` by compensated Horner (Graillat, Langlois, Louvet): as accurate as
-/// Horner in twice the working precision, then rounded.
-pub(crate) fn eval_compensated(a: &[C64], z: C64) -> C64 {
+/// `Σ a_k z^k` (ascending `a`) by compensated Horner (Graillat, Langlois,
+/// Louvet): as accurate as Horner in twice the working precision, then
+/// rounded. Zero for empty `a`.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::roots::eval_compensated;
+/// // (z - 1)^3 near its root, where plain Horner loses every digit.
+/// let c = |x: f64| Complex64::new(x, 0.0);
+/// let a = [c(-1.0), c(3.0), c(-3.0), c(1.0)];
+/// let v = eval_compensated(&a, c(1.0 + 1e-5));
+/// assert!((v.re - 1e-15).abs() < 1e-20);
+/// ```
+#[must_use]
+pub fn eval_compensated(a: &[C64], z: C64) -> C64 {
+    if a.is_empty() {
+        return C64::new(0.0, 0.0);
+    }
     let n = a.len() - 1;
     let (mut sr, mut si) = (a[n].re, a[n].im);
     let (mut cr, mut ci) = (0.0, 0.0);

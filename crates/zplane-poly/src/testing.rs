@@ -213,7 +213,7 @@ pub fn check_mobius<C: FieldCoeff>(
 }
 
 /// Parse round trip for exact polynomials: `Display` then `parse` gives the
-/// same value.
+/// same value (a constant prints without its variable and parses back in `z`).
 ///
 /// # Errors
 /// The printed text and the parse error, or the two different values.

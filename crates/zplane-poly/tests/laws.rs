@@ -79,7 +79,8 @@ proptest! {
     fn parse_round_trip_poly(c in prop::collection::vec(arb_q_wide(), 0..8), zinv in any::<bool>()) {
         let p = Poly::from_ascending(c);
         prop_assert_eq!(check_parse_round_trip(&p), Ok(()));
-        if zinv && !p.is_zero() {
+        // A constant prints without its variable, so only non-constants keep z^-1.
+        if zinv && p.degree().unwrap_or(0) > 0 {
             let p = p.with_var(zplane_poly::Var::ZInv);
             prop_assert_eq!(check_parse_round_trip(&p), Ok(()));
         }

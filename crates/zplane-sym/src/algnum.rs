@@ -99,8 +99,11 @@ fn sturm(p: &Poly<Q>) -> Vec<Poly<Q>> {
         if r.is_zero() {
             break;
         }
-        // Positive rescaling does not change signs and keeps sizes small.
-        seq.push(-primitive_q(&r));
+        // Positive rescaling does not change signs and keeps sizes small
+        // (`primitive_q` also makes the leading coefficient positive, so put
+        // the sign back).
+        let pr = primitive_q(&r);
+        seq.push(if r.leading_coeff().is_negative() { pr } else { -pr });
     }
     seq
 }

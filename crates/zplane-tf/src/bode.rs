@@ -216,6 +216,8 @@ impl<D: BodeDomain, C: FieldCoeff + ToComplex> fmt::Display for BodeForm<'_, D, 
         } else {
             numfmt::coeff(&mag, &st)
         };
+        // A gain that prints as 1 at the requested digits is left out.
+        let gain = if gain == "1" && !nf.is_empty() { String::new() } else { gain };
         let dot = if self.latex { " \\cdot " } else { " · " };
         let num = factors::join(&nf);
         let den = factors::join(&df);

@@ -33,9 +33,11 @@ mod methods;
 mod residue;
 mod roots;
 mod ss;
+mod sym;
 
 pub use error::C2dError;
 pub use expm::expm;
+pub use sym::{c2d_exact, c2d_sym};
 pub use ss::{c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices, StateSpace};
 
 use std::fmt;
@@ -167,6 +169,29 @@ impl Zpk {
     #[must_use]
     pub fn new(zeros: Vec<Complex64>, poles: Vec<Complex64>, gain: f64) -> Self {
         Zpk { zeros, poles, gain }
+    }
+
+    /// The factored form of `num/den`: the roots of both polynomials
+    /// (multiplicities decided exactly where the coefficients repeat a root
+    /// exactly) and the ratio of leading coefficients.
+    ///
+    /// # Errors
+    /// [`C2dError::ZeroDenominator`], [`C2dError::NotFinite`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_tf::c2d::Zpk;
+    /// let g = Zpk::from_polys(&Poly::constant(2.0), &Poly::from_descending([1.0, 2.0, 1.0])).unwrap();
+    /// assert_eq!(g.poles.len(), 2);
+    /// assert!((g.poles[0].re + 1.0).abs() < 1e-15 && g.poles[0] == g.poles[1]);
+    /// ```
+    pub fn from_polys(num: &Poly<f64>, den: &Poly<f64>) -> Result<Self, C2dError> {
+        if den.is_zero() {
+            return Err(C2dError::ZeroDenominator);
+        }
+        let f = factor_s(num, den)?;
+        Ok(Zpk::from_multiplicities(&f.zeros, &f.poles, f.k))
     }
 
     pub(crate) fn from_multiplicities(

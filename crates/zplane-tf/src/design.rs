@@ -48,15 +48,15 @@ pub fn direct_design<C: FieldCoeff>(
         return Err(TfError::ZeroPlant);
     }
     let domain = plant.domain.unify(&desired.domain)?;
-    let one = Tf::one(domain.clone());
-    let rest = one.try_sub(desired)?;
-    if rest.is_zero() {
+    // With G_dr = a/b and N = n/d: 1 - G_dr = (b - a)/b, and
+    // C = (a/b) / ((n/d)(b - a)/b) = a d / (n (b - a)); b cancels by construction,
+    // so float coefficients do not leave a near-common factor behind.
+    let b_minus_a = &desired.den - &desired.num;
+    if b_minus_a.is_zero() {
         return Err(TfError::UnityClosedLoop);
     }
-    // C = G_dr / (N (1 - G_dr)), as one fraction:
-    // (a/b) / ((n/d)(r/s)) = a d s / (b n r)
-    let num = &(&desired.num * &plant.den) * &rest.den;
-    let den = &(&desired.den * &plant.num) * &rest.num;
+    let num = &desired.num * &plant.den;
+    let den = &plant.num * &b_minus_a;
     let c = Tf::try_new(num, den, domain)?;
     if !c.is_causal() {
         return Err(TfError::NonCausalController {

@@ -74,5 +74,8 @@ pub(crate) fn join(factors: &[String]) -> String {
 
 /// Whether a joined factor list needs parentheses as a denominator.
 pub(crate) fn is_product(factors: &[String]) -> bool {
-    factors.len() > 1 || factors.first().is_some_and(|f| f.contains(")^"))
+    let powered = |f: &String| {
+        f.rsplit_once(")^").is_some_and(|(_, e)| e.chars().all(|c| c.is_ascii_digit() || c == '{' || c == '}'))
+    };
+    factors.len() > 1 || factors.first().is_some_and(powered)
 }

@@ -75,6 +75,12 @@ fn sci(x: f64, mantissa_decimals: Option<usize>, st: &NumStyle) -> String {
     };
     let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
     let e: i32 = e.parse().unwrap_or(0);
+    // A mantissa that rounded to an integer drops its zeros (`1e-04`, not `1.0000e-04`).
+    let m = if m.contains('.') && m.trim_end_matches('0').ends_with('.') {
+        m.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        m
+    };
     if e == 0 {
         return m.to_string();
     }
@@ -194,7 +200,7 @@ pub(crate) fn term(c: &str, pw: &str, latex: bool) -> String {
     if c.is_empty() {
         return pw.to_string();
     }
-    let spaced = latex || c.contains('e') || c.contains('×') || c.ends_with(')');
+    let spaced = latex || c.contains('e') || c.contains('×') || c.contains('/') || c.ends_with(')');
     if spaced {
         format!("{c} {pw}")
     } else {

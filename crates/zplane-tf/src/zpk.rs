@@ -112,6 +112,8 @@ impl<D: Domain, C: FieldCoeff + ToComplex> fmt::Display for ZpkForm<'_, D, C> {
             numfmt::coeff(&mag, &st)
         };
         let sign = if neg { "-" } else { "" };
+        // A gain that prints as 1 at the requested digits is left out.
+        let gain = if gain == "1" && !nf.is_empty() { String::new() } else { gain };
         let num = factors::join(&nf);
         let numerator = match (gain.is_empty(), num.is_empty()) {
             (true, _) => format!("{sign}{num}"),

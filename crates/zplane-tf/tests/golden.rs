@@ -252,12 +252,15 @@ fn exam_p5_pi_disturbance_in_w() {
 fn exam_p5_unsimplified_then_minreal() {
     let one = Tf::one(Z::new(T));
     let by_hand = &nsd() / &(&one + &(&c_db() * &nsd()));
-    let m = by_hand.minreal(zplane_poly::Tol { abs: 1e-9, rel: 1e-9 }).unwrap();
-    assert!(!m.cancelled.is_empty());
+    // The common factor is (z - A1) against a double pole at A1, which floats
+    // resolve only to about sqrt(ε) ≈ 1e-8: hence the tolerance.
+    let m = by_hand.minreal(zplane_poly::Tol { abs: 1e-6, rel: 1e-6 }).unwrap();
+    assert_eq!(m.cancelled.len(), 1);
+    assert!((m.cancelled[0].pole.re - A1).abs() < 1e-6);
     let reduced = feedback(&nsd(), &c_db(), Sign::Negative).unwrap();
     assert_eq!(m.tf.den().degree(), reduced.den().degree());
     for (a, b) in m.tf.den().coeffs().iter().zip(reduced.den().coeffs()) {
-        assert!((a - b).abs() < 1e-9);
+        assert!((a - b).abs() < 1e-6);
     }
     let shown = format!("{:.5}", by_hand.to_w_tustin().bode_form().unwrap());
     assert!(shown.matches("(w/635.51 + 1)").count() >= 1, "{shown}");

@@ -96,3 +96,12 @@ fn roots_bad_input() {
     ");
     assert!(bad(&["roots", "z^2 + s"]).contains("second variable"));
 }
+
+#[test]
+fn stability_bad_input() {
+    assert!(bad(&["stability", "z - z"]).contains("identically zero"));
+    assert!(bad(&["stability", "s^2 + 1", "--test", "jury"]).contains("--test routh"));
+    assert!(bad(&["stability", "z^2 + K"]).contains("unknown name 'K'"));
+    assert!(bad(&["stability", "z^2 + K", "--param", "K,z"]).contains("not a parameter name"));
+    assert!(bad(&["stability", "z^2 + K + a", "--param", "K"]).contains("unknown name 'a'"));
+}

@@ -136,3 +136,49 @@ fn roots_of_a_constant() {
     assert_eq!(v["roots"], json!([]));
     assert_eq!(v["factored"], "5");
 }
+
+#[test]
+fn stability_shape_and_textbook_verdicts() {
+    // Example 4.5.3 (golden 002.4.5.3.*): w-plane polynomial 4.8w^3 + 3.2w^2 + 0.8w - 0.8,
+    // Routh first column [4.8, 3.2, 2, -0.8], one sign change: one root outside.
+    let v = zplane_json(&["stability", "z^3 - 2.4z^2 + z - 0.4"]);
+    assert_eq!(v["verdict"], "unstable");
+    assert_eq!((v["outside"].clone(), v["on_boundary"].clone()), (json!(1), json!(0)));
+    let tests = v["tests"].as_object().unwrap();
+    assert_eq!(tests.keys().collect::<Vec<_>>(), ["jury", "raible", "routh"]);
+    for (name, t) in tests {
+        assert_eq!(t["verdict"], "unstable", "{name}");
+        assert!(t["table"].as_array().is_some_and(|rows| !rows.is_empty()), "{name}");
+        for c in t["conditions"].as_array().unwrap() {
+            assert!(c["text"].is_string() && c["holds"].is_boolean(), "{name}: {c}");
+        }
+    }
+    let first: Vec<&str> = tests["routh"]["table"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| row[0].as_str().unwrap())
+        .collect();
+    assert_eq!(first, ["4.8", "3.2", "2", "-0.8"]);
+    // Example 4.5.1 (golden 002.4.5.1): roots 1/4 and 1/2, stable.
+    let v = zplane_json(&["stability", "1 - 3/4z^-1 + 1/8z^-2"]);
+    assert_eq!(v["verdict"], "stable");
+    // Example 4.5.2 (golden 002.4.5.2): 1 ± j/2, |z| = 1.118 > 1, two roots outside.
+    let v = zplane_json(&["stability", "z^2 - 2z + 5/4", "--test", "raible"]);
+    assert_eq!((v["verdict"].clone(), v["outside"].clone()), (json!("unstable"), json!(2)));
+    assert_eq!(v["tests"].as_object().unwrap().len(), 1);
+}
+
+#[test]
+fn stability_boundary_cases() {
+    // (z - 1)(z + 0.5): a simple root on the unit circle is marginal.
+    let v = zplane_json(&["stability", "(z - 1)(z + 0.5)"]);
+    assert_eq!((v["verdict"].clone(), v["on_boundary"].clone()), (json!("marginal"), json!(1)));
+    // (z - 1)^2: a repeated root on the circle is unstable (CLI.md).
+    let v = zplane_json(&["stability", "(z - 1)^2"]);
+    assert_eq!((v["verdict"].clone(), v["on_boundary"].clone()), (json!("unstable"), json!(2)));
+    // s^3 + 2s^2 + 3s + 10: Routh's first column 1, 2, -2, 10 has two sign changes.
+    let v = zplane_json(&["stability", "s^3 + 2s^2 + 3s + 10"]);
+    assert_eq!((v["verdict"].clone(), v["outside"].clone()), (json!("unstable"), json!(2)));
+    assert_eq!(v["tests"].as_object().unwrap().keys().collect::<Vec<_>>(), ["routh"]);
+}

@@ -254,7 +254,7 @@ impl StepInfo {
 /// let s = step_info(&g, StepInfoOptions::default())?;
 /// assert_eq!(s.settling_sample, Some(38));
 /// assert_eq!(s.rise_samples, Some(21));
-/// assert_eq!(s.overshoot, 0.0);
+/// assert!(s.overshoot < 1e-9); // 1 - 0.9^k never exceeds 1 (rounding aside)
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
 pub fn step_info<C: FieldCoeff + ToComplex + Approx + 'static>(

@@ -16,7 +16,7 @@
 //! rule of `matched`.
 
 use num_complex::Complex64;
-use zplane_poly::Poly;
+use zplane_poly::{FieldCoeff, Poly};
 
 use super::residue::{assemble, laurent, pole_numerator, ZPole};
 use super::roots::roots_with_mult;
@@ -44,84 +44,101 @@ pub(crate) fn split_delay(delay: f64, t: f64) -> DelaySplit {
 }
 
 /// The result of a residue conversion before the gain fix: discrete numerator
-/// (complex coefficients of a real polynomial) and discrete poles.
-pub(crate) struct Discrete {
-    pub(crate) num: Poly<Complex64>,
-    pub(crate) poles: Vec<(Complex64, usize)>,
+/// and discrete poles (for numeric kinds: complex coefficients of a real polynomial).
+pub(crate) struct Discrete<C> {
+    pub(crate) num: Poly<C>,
+    pub(crate) poles: Vec<(C, usize)>,
     /// Extra poles at z = 0 (from the holds' `1/z` and the delay's `z^-N`).
     pub(crate) z_poles: usize,
 }
 
-/// Zoh, impulse or foh of `G = k ∏ factors / ∏ (s - p_i)^{m_i}` by residues.
+/// Zoh, impulse or foh of `G = ∏ factors / ∏ (s - p_i)^{m_i}` by residues,
+/// with `μ` for the modified transform (fractional delay).
 pub(crate) fn residue_convert(
     num_factors: &[Poly<Complex64>],
     poles: &[(Complex64, usize)],
     t: f64,
     method: C2dMethod,
     delay: DelaySplit,
-) -> Discrete {
+) -> Discrete<Complex64> {
+    let mu = delay.mu.unwrap_or(0.0);
+    let exp = |p: &Complex64| ((p * t).exp(), (p * (mu * t)).exp());
+    let mu_c = delay.mu.map(|m| Complex64::new(m, 0.0));
+    let mut d = residue_convert_in(num_factors, poles, &Complex64::new(t, 0.0), method, mu_c.as_ref(), &exp);
+    d.z_poles += delay.whole;
+    d
+}
+
+/// The generic body of [`residue_convert`]: `exp(p)` returns `(e^{pT}, e^{pμT})`.
+pub(crate) fn residue_convert_in<C: FieldCoeff>(
+    num_factors: &[Poly<C>],
+    poles: &[(C, usize)],
+    t: &C,
+    method: C2dMethod,
+    mu: Option<&C>,
+    exp: &dyn Fn(&C) -> (C, C),
+) -> Discrete<C> {
     let hold = match method {
         C2dMethod::Zoh => 1,
         C2dMethod::Foh => 2,
         _ => 0,
     };
     // F(s) = G(s) / s^hold: merge the hold's poles at 0 with G's integrators.
-    let mut fpoles: Vec<(Complex64, usize)> = poles.to_vec();
-    let mut zero_pole = fpoles.iter().position(|(p, _)| p.norm() == 0.0);
+    let mut fpoles: Vec<(C, usize)> = poles.to_vec();
+    let mut zero_pole = fpoles.iter().position(|(p, _)| p.is_zero());
     if hold > 0 {
         match zero_pole {
             Some(i) => fpoles[i].1 += hold,
             None => {
-                fpoles.push((Complex64::new(0.0, 0.0), hold));
+                fpoles.push((C::zero(), hold));
                 zero_pole = Some(fpoles.len() - 1);
             }
         }
     }
-    let tc = Complex64::new(t, 0.0);
-    let mu_c = delay.mu.map(|m| Complex64::new(m, 0.0));
-    let zpoles: Vec<ZPole<Complex64>> = fpoles
+    let zpoles: Vec<ZPole<C>> = fpoles
         .iter()
-        .map(|&(p, mult)| {
-            let mu = delay.mu.unwrap_or(0.0);
-            ZPole { mult, q: (p * t).exp(), q_mu: (p * (mu * t)).exp() }
+        .enumerate()
+        .map(|(i, (p, mult))| {
+            // The pole at 0 maps to exactly 1 in every field.
+            let (q, q_mu) = if Some(i) == zero_pole || p.is_zero() { (C::one(), C::one()) } else { exp(p) };
+            ZPole { mult: *mult, q, q_mu }
         })
         .collect();
     let mut numerators = Vec::with_capacity(zpoles.len());
     for i in 0..zpoles.len() {
         let r = laurent(num_factors, &fpoles, i);
-        numerators.push(pole_numerator(&zpoles[i], &r, &tc, mu_c.as_ref()));
+        numerators.push(pole_numerator(&zpoles[i], &r, t, mu));
     }
     // Plain transforms carry a factor z that the hold's 1/z removes; the
     // modified transform has already absorbed its z^-1, so the hold's 1/z
     // stays as a pole at 0.
-    let drop_z = if hold > 0 && delay.mu.is_none() { 1 } else { 0 };
+    let drop_z = if hold > 0 && mu.is_none() { 1 } else { 0 };
     let (mut num, den) = assemble(&zpoles, &numerators, hold, zero_pole, drop_z);
     let den_z = den.valuation();
     if method == C2dMethod::Foh {
-        num = num.scale(&Complex64::new(1.0 / t, 0.0));
+        num = num.scale(&t.inv());
     }
-    let mut z_poles = delay.whole + den_z;
-    if hold > 0 && delay.mu.is_some() {
+    let mut z_poles = den_z;
+    if hold > 0 && mu.is_some() {
         z_poles += 1;
     }
-    let mut dpoles: Vec<(Complex64, usize)> = Vec::new();
+    let mut dpoles: Vec<(C, usize)> = Vec::new();
     for (j, zp) in zpoles.iter().enumerate() {
         let e = if Some(j) == zero_pole { zp.mult - hold } else { zp.mult };
         if e > 0 {
-            dpoles.push((zp.q, e));
+            dpoles.push((zp.q.clone(), e));
         }
     }
-    // The exact result is proper; higher coefficients are rounding residue of
-    // exact cancellations (zero in exact fields).
     // Where G(z) vanishes at z = ∞ exactly (its first sample is zero), the
     // numerator degree is below the denominator's: zoh of a strictly proper
     // G (the step response starts at 0), impulse of relative degree ≥ 2
     // (g(0+) = 0), and every modified transform (the first sample precedes
-    // the delayed response).
+    // the delayed response). Higher coefficients are rounding residue of
+    // exact cancellations (exactly zero in exact fields).
     let rel_degree = poles.iter().map(|(_, m)| m).sum::<usize>() as isize
         - num_factors.iter().map(|f| f.degree_i().max(0)).sum::<isize>();
     let den_degree = dpoles.iter().map(|(_, m)| m).sum::<usize>() + z_poles;
-    let max_degree = num_degree_cap(method, rel_degree, den_degree, delay.mu.is_some());
+    let max_degree = num_degree_cap(method, rel_degree, den_degree, mu.is_some());
     if num.degree().is_some_and(|d| d > max_degree) {
         num = Poly::from_ascending(num.coeffs()[..=max_degree].to_vec());
     }
@@ -223,7 +240,7 @@ pub(crate) fn factor_s(num: &Poly<f64>, den: &Poly<f64>) -> Result<FactoredS, C2
 /// The discrete factored result: zeros from the numerator's roots, poles as
 /// mapped, and the gain fixed by the low-frequency rule (zoh, foh) or by the
 /// numerator's leading coefficient (impulse).
-pub(crate) fn finish_zpk(d: Discrete, g: &FactoredS, t: f64, method: C2dMethod) -> Result<Zpk, C2dError> {
+pub(crate) fn finish_zpk(d: Discrete<Complex64>, g: &FactoredS, t: f64, method: C2dMethod) -> Result<Zpk, C2dError> {
     let num_re = d.num.map(|c| c.re);
     let zeros = if num_re.is_zero() { Vec::new() } else { roots_with_mult(&num_re)? };
     let mut poles = d.poles.clone();

@@ -1,0 +1,179 @@
+//! All tests on one characteristic polynomial, and the overall verdict.
+//!
+//! For a polynomial in z the three tests run (or those asked for): Jury,
+//! Raible, and Routh through `z = (1 + w)/(1 - w)`. For a polynomial in s only
+//! Routh applies, directly. The tests agree on exact input (a disagreement is
+//! a bug, and [`Analysis::agree`] reports it); on float input one may commit
+//! while another is too close to call, and the overall verdict is then the
+//! committed one.
+
+use serde_json::{json, Value};
+use zplane_poly::{Poly, Var};
+
+use crate::coeff::StabCoeff;
+use crate::error::StabilityError;
+use crate::jury::{jury, JuryTable};
+use crate::json::verdict_json;
+use crate::raible::{raible, RaibleTable};
+use crate::routh::{routh, routh_z, RouthTable};
+use crate::verdict::Verdict;
+
+/// Which tests to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Tests {
+    /// Jury, Raible and Routh (the default).
+    #[default]
+    All,
+    /// Jury only.
+    Jury,
+    /// Raible only.
+    Raible,
+    /// Routh only.
+    Routh,
+}
+
+/// Options of [`analyze`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct StabilityOptions {
+    /// The tests to run.
+    pub tests: Tests,
+}
+
+/// The results of the tests run on one polynomial.
+#[derive(Debug, Clone)]
+pub struct Analysis<C: StabCoeff> {
+    jury: Option<JuryTable<C>>,
+    raible: Option<RaibleTable<C>>,
+    routh: Option<RouthTable<C>>,
+    verdict: Verdict,
+    agree: bool,
+}
+
+/// Runs the stability tests on a characteristic polynomial (in z, in `z^-1`,
+/// or in s for Routh alone).
+///
+/// # Errors
+/// The first error of a test that ran (see [`jury`], [`raible`], [`routh`]).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{analyze, StabilityOptions, Verdict};
+/// // Example 4.5.4 of the textbook at K = 1: z^2 + 4.952z + 0.368.
+/// let p: Poly<Q> = "z^2 + 4.952z + 0.368".parse().unwrap();
+/// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+/// assert!(a.agree());
+/// assert_eq!(a.verdict(), &Verdict::Unstable { outside: 1, on_boundary: 0 });
+/// assert_eq!(a.to_json()["tests"]["routh"]["w_poly"], "4.632w^2 + 1.264w + 6.32");
+/// ```
+pub fn analyze<C: StabCoeff>(
+    p: &Poly<C>,
+    opts: &StabilityOptions,
+) -> Result<Analysis<C>, StabilityError> {
+    let in_s = p.var() == Var::S;
+    let want = |t: Tests| opts.tests == Tests::All || opts.tests == t;
+    let jury = if !in_s && want(Tests::Jury) { Some(jury(p)?) } else { None };
+    let raible = if !in_s && want(Tests::Raible) { Some(raible(p)?) } else { None };
+    let routh = if want(Tests::Routh) || in_s {
+        Some(if in_s { routh(p)? } else { routh_z(p)? })
+    } else {
+        None
+    };
+    let verdicts: Vec<&Verdict> = [
+        jury.as_ref().map(JuryTable::verdict),
+        raible.as_ref().map(RaibleTable::verdict),
+        routh.as_ref().map(RouthTable::verdict),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    let committed: Vec<&Verdict> =
+        verdicts.iter().copied().filter(|v| !matches!(v, Verdict::TooCloseToCall { .. })).collect();
+    let agree = committed.windows(2).all(|w| w[0] == w[1]);
+    let verdict = committed.first().or(verdicts.first()).map_or(Verdict::Conditional, |v| (*v).clone());
+    Ok(Analysis { jury, raible, routh, verdict, agree })
+}
+
+impl<C: StabCoeff> Analysis<C> {
+    /// The overall verdict.
+    #[must_use]
+    pub fn verdict(&self) -> &Verdict {
+        &self.verdict
+    }
+
+    /// Whether every test that committed to a verdict gave the same one.
+    #[must_use]
+    pub fn agree(&self) -> bool {
+        self.agree
+    }
+
+    /// Jury's table, if it ran.
+    #[must_use]
+    pub fn jury(&self) -> Option<&JuryTable<C>> {
+        self.jury.as_ref()
+    }
+
+    /// Raible's table, if it ran.
+    #[must_use]
+    pub fn raible(&self) -> Option<&RaibleTable<C>> {
+        self.raible.as_ref()
+    }
+
+    /// The Routh table, if it ran.
+    #[must_use]
+    pub fn routh(&self) -> Option<&RouthTable<C>> {
+        self.routh.as_ref()
+    }
+
+    /// The CLI's `stability` object: `{verdict, outside, on_boundary, agree,
+    /// tests: {jury, raible, routh}}` (a parameter region is added by
+    /// `to_json_with_region` over symbolic coefficients).
+    #[must_use]
+    pub fn to_json(&self) -> Value {
+        let mut o = verdict_json(&self.verdict);
+        let mut tests = serde_json::Map::new();
+        if let Some(t) = &self.jury {
+            tests.insert("jury".into(), t.to_json());
+        }
+        if let Some(t) = &self.raible {
+            tests.insert("raible".into(), t.to_json());
+        }
+        if let Some(t) = &self.routh {
+            tests.insert("routh".into(), t.to_json());
+        }
+        o["agree"] = json!(self.agree);
+        o["tests"] = Value::Object(tests);
+        o
+    }
+
+    /// Every table as aligned text, each under its test's name, then the verdict.
+    #[must_use]
+    pub fn to_text(&self) -> String {
+        let mut out = String::new();
+        if let Some(t) = &self.jury {
+            out.push_str(&format!("Jury\n{}", t.table().to_text()));
+            for c in t.criteria() {
+                out.push_str(&format!("  {}: {}  [{}]\n", c.text(), c.detail(), holds(c.holds())));
+            }
+            out.push_str(&format!("  verdict: {}\n\n", t.verdict()));
+        }
+        if let Some(t) = &self.raible {
+            out.push_str(&format!("Raible\n{}", t.table().to_text()));
+            out.push_str(&format!("  verdict: {}\n\n", t.verdict()));
+        }
+        if let Some(t) = &self.routh {
+            out.push_str(&format!("Routh-Hurwitz\n{}", t.table().to_text()));
+            out.push_str(&format!("  verdict: {}\n\n", t.verdict()));
+        }
+        out.push_str(&format!("verdict: {}\n", self.verdict));
+        out
+    }
+}
+
+fn holds(h: Option<bool>) -> &'static str {
+    match h {
+        Some(true) => "holds",
+        Some(false) => "fails",
+        None => "depends",
+    }
+}

@@ -1,0 +1,527 @@
+//! The root locus of `1 + K L(z) = 0`, `L = N/D`, for `0 ≤ K < ∞`.
+//!
+//! Rules (textbook §4.6): `max(deg D, deg N)` branches start at the poles of
+//! `L` and end at its zeros or at infinity along asymptotes of angles
+//! `(2q + 1) 180° / (n - m)` through the centroid
+//! `σ = (Σ poles - Σ zeros)/(n - m)`. Break-away and break-in points are the
+//! roots of `dK/dz = 0` with `K = -D(z)/N(z)`, i.e. of
+//! `B(z) = N'(z) D(z) - N(z) D'(z)`, kept where `K ≥ 0` is real (`K = 0` at a
+//! repeated open-loop pole, which branches leave). On the real axis
+//! `K'(x) = B/N^2`, so the sign of `B'` tells a local maximum of `K`
+//! (break-away) from a local minimum (break-in). `B` is an exact polynomial
+//! for exact input, and its rational roots and their gains are exact.
+//!
+//! Unit-circle crossings: the circle is mapped to the imaginary axis by
+//! `z = (1 + w)/(1 - w)`, giving `D_w(w) + K N_w(w)`; on `w = jv` the real and
+//! imaginary parts `D_r + K N_r = 0`, `D_i + K N_i = 0` eliminate `K` into the
+//! real polynomial `E(v) = D_r N_i - D_i N_r` (their resultant in `K`). Each
+//! real root `v` gives the point `z = (1 + jv)/(1 - jv)` and the gain
+//! `K = -D_r/N_r` (or `-D_i/N_i`), kept when positive; `z = -1` (`w = ∞`) is
+//! checked directly. Exact input gives exact polynomials, exact rational
+//! roots and exact gains there. This is derived here rather than taken from
+//! the stability crate, which sits above this one.
+
+use std::any::Any;
+
+use num_complex::Complex64;
+use num_traits::Zero;
+use zplane_poly::{Approx, FieldCoeff, Mobius, Poly, ToComplex, Q};
+
+use super::num::Num;
+use super::steady::{disk_count, to_num};
+use crate::domain::Z;
+use crate::error::TfError;
+use crate::tf::Tf;
+
+/// Whether a point where `dK/dz = 0` is a break-away or a break-in point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum BreakKind {
+    /// Branches leave the real axis (a local maximum of `K` along it).
+    BreakAway,
+    /// Branches arrive on the real axis (a local minimum of `K`).
+    BreakIn,
+    /// A complex point, or a degenerate one (`B'` vanishes too).
+    Other,
+}
+
+/// A point of the locus with its gain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocusPoint {
+    /// The point of the z-plane.
+    pub point: Complex64,
+    /// The point exactly, when it is rational (real).
+    pub exact: Option<Q>,
+    /// The gain `K` there (exact for exact input at a rational point).
+    pub gain: Num,
+}
+
+/// A break-away or break-in point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BreakPoint {
+    /// Where and at which gain.
+    pub at: LocusPoint,
+    /// Break-away or break-in.
+    pub kind: BreakKind,
+}
+
+/// Departure angles at a pole or arrival angles at a zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocusAngles {
+    /// The pole or zero.
+    pub point: Complex64,
+    /// Its multiplicity (as many angles).
+    pub multiplicity: usize,
+    /// Angles in degrees, in (-180°, 180°].
+    pub angles_deg: Vec<f64>,
+}
+
+/// The rule-based description of a root locus.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RootLocus<C: FieldCoeff> {
+    /// Number of branches, `max(deg D, deg N)`.
+    pub branches: usize,
+    /// The centroid of the asymptotes; `None` when no branch goes to infinity.
+    pub centroid: Option<Num>,
+    /// The asymptote angles in degrees.
+    pub asymptote_angles: Vec<f64>,
+    /// `B(z) = N' D - N D'`, whose roots are the candidates for break points.
+    pub breakaway_poly: Poly<C>,
+    /// Break-away and break-in points for `K ≥ 0`.
+    pub breakpoints: Vec<BreakPoint>,
+    /// Departure angles at the open-loop poles.
+    pub departures: Vec<LocusAngles>,
+    /// Arrival angles at the open-loop zeros.
+    pub arrivals: Vec<LocusAngles>,
+    /// The points where the locus meets the unit circle for `K > 0`, both of
+    /// each conjugate pair, by increasing gain.
+    pub crossings: Vec<LocusPoint>,
+    /// The intervals of `K > 0` for which `D + K N` is stable, `(lo, hi)` with
+    /// `hi = None` for infinity (decided exactly for exact input).
+    pub stable_gains: Vec<(Num, Option<Num>)>,
+}
+
+/// Distinct roots of `p`: numeric values, exact when rational.
+fn distinct_roots<C: FieldCoeff + ToComplex + 'static>(
+    p: &Poly<C>,
+) -> Result<Vec<(Complex64, Option<Q>, usize)>, TfError> {
+    if p.degree().unwrap_or(0) == 0 {
+        return Ok(Vec::new());
+    }
+    if let Some(q) = (p as &dyn Any).downcast_ref::<Poly<Q>>() {
+        let ex = q.exact_roots();
+        let mut out: Vec<_> = ex
+            .rational
+            .iter()
+            .map(|(r, m)| (Complex64::new(zplane_poly::coeff::q_to_f64(r), 0.0), Some(r.clone()), *m))
+            .collect();
+        for f in &ex.factors {
+            out.extend(f.roots.iter().map(|z| (*z, None, f.multiplicity)));
+        }
+        return Ok(out);
+    }
+    Ok(p.roots()?.into_iter().map(|r| (r.value, None, r.multiplicity)).collect())
+}
+
+fn from_q<C: 'static + Clone>(q: &Q) -> Option<C> {
+    (q as &dyn Any).downcast_ref::<C>().cloned()
+}
+
+fn wrap_deg(a: f64) -> f64 {
+    let mut a = a % 360.0;
+    if a <= -180.0 {
+        a += 360.0;
+    }
+    if a > 180.0 {
+        a -= 360.0;
+    }
+    a
+}
+
+/// Real and imaginary parts of `P(jv)` as real polynomials in `v`.
+fn split_jv<C: FieldCoeff>(p: &Poly<C>) -> (Poly<C>, Poly<C>) {
+    let n = p.coeffs().len();
+    let mut re = vec![C::zero(); n];
+    let mut im = vec![C::zero(); n];
+    for (k, a) in p.coeffs().iter().enumerate() {
+        // j^k = 1, j, -1, -j.
+        match k % 4 {
+            0 => re[k] = a.clone(),
+            1 => im[k] = a.clone(),
+            2 => re[k] = -a.clone(),
+            _ => im[k] = -a.clone(),
+        }
+    }
+    (Poly::from_ascending(re), Poly::from_ascending(im))
+}
+
+/// Whether `D + K N` has every root strictly inside the unit circle.
+fn stable_at<C: FieldCoeff + ToComplex + 'static>(d: &Poly<C>, n: &Poly<C>, k: &Num) -> Result<bool, TfError> {
+    let disk = match k.as_exact().and_then(from_q::<C>) {
+        Some(kc) => disk_count(&(d + &n.scale(&kc)))?,
+        None => {
+            let p = &d.to_f64() + &n.to_f64().scale(&k.to_f64());
+            disk_count(&p)?
+        }
+    };
+    Ok(disk.on + disk.outside == 0)
+}
+
+fn num_half_sum(a: &Num, b: Option<&Num>) -> Num {
+    match (a, b) {
+        (Num::Exact(x), Some(Num::Exact(y))) => Num::Exact((x + y) / Q::from_integer(2.into())),
+        (Num::Exact(x), None) => Num::Exact(x * Q::from_integer(2.into()) + Q::from_integer(1.into())),
+        (x, Some(y)) => Num::Float(0.5 * (x.to_f64() + y.to_f64())),
+        (x, None) => Num::Float(2.0 * x.to_f64() + 1.0),
+    }
+}
+
+/// The root locus of `1 + K L(z) = 0` by the construction rules.
+///
+/// # Errors
+/// [`TfError::ZeroPlant`] when `L = 0`, and the root finder's errors.
+///
+/// # Examples
+/// Example 4.6.1 of the textbook (golden `002.4.6.1`): the double integrator
+/// `L = (z + 1)/(z - 1)^2` under proportional control. The seed's
+/// `2z^2 + 4z - 6 = 0` has the roots `1` and `-3` (it writes `z_1 = -1`); no
+/// gain stabilises the loop.
+/// ```
+/// use zplane_tf::{analysis::rlocus::root_locus, Tf, Z};
+/// use zplane_poly::Q;
+/// let l = Tf::<Z, Q>::parse("(z + 1)/(z - 1)^2", Z::new(1.0))?;
+/// let rl = root_locus(&l)?;
+/// assert_eq!(rl.centroid.unwrap().to_string(), "3");
+/// assert_eq!(rl.asymptote_angles, [180.0]);
+/// let pts: Vec<String> = rl.breakpoints.iter()
+///     .map(|b| format!("{} at K = {}", b.at.exact.as_ref().unwrap(), b.at.gain)).collect();
+/// assert_eq!(pts, ["-3 at K = 8", "1 at K = 0"]);
+/// assert!(rl.stable_gains.is_empty());
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>) -> Result<RootLocus<C>, TfError> {
+    if l.is_zero() {
+        return Err(TfError::ZeroPlant);
+    }
+    let (n, d) = (l.num().clone(), l.den().clone());
+    let (nd, dd) = (n.degree().unwrap_or(0), d.degree().unwrap_or(0));
+    let branches = nd.max(dd);
+    // Asymptotes.
+    let (centroid, asymptote_angles) = if dd > nd {
+        let q = dd - nd;
+        let sp = -(d.coeff(dd - 1) / d.leading_coeff());
+        let sz = if nd > 0 { -(n.coeff(nd - 1) / n.leading_coeff()) } else { C::zero() };
+        let mut qc = C::zero();
+        for _ in 0..q {
+            qc = qc + C::one();
+        }
+        let c = (sp - sz) / qc;
+        (Some(to_num(&c)), (0..q).map(|i| wrap_deg((2 * i + 1) as f64 * 180.0 / q as f64)).collect())
+    } else {
+        (None, Vec::new())
+    };
+    // Break points.
+    let b = &(&n.derivative() * &d) - &(&n * &d.derivative());
+    let bp = b.derivative();
+    let mut breakpoints = Vec::new();
+    for (z, ex, _) in distinct_roots(&b)? {
+        let (gain, kind) = match ex.as_ref().and_then(from_q::<C>) {
+            Some(zc) => {
+                let nz = n.eval(&zc);
+                if nz.is_zero() {
+                    continue;
+                }
+                let k = -(d.eval(&zc) / nz);
+                let kn = to_num(&k);
+                if kn.is_negative() {
+                    continue;
+                }
+                let s = bp.eval(&zc);
+                let kind = if s.is_zero() {
+                    BreakKind::Other
+                } else if to_num(&s).is_negative() {
+                    BreakKind::BreakAway
+                } else {
+                    BreakKind::BreakIn
+                };
+                (kn, kind)
+            }
+            None => {
+                let nz = n.eval_complex(z);
+                if nz.norm() == 0.0 {
+                    continue;
+                }
+                let k = -d.eval_complex(z) / nz;
+                let tol = 1e-8 * k.norm().max(1.0);
+                if k.im.abs() > tol || k.re < -tol {
+                    continue;
+                }
+                let kind = if z.im.abs() > 1e-12 * z.norm().max(1.0) {
+                    BreakKind::Other
+                } else {
+                    let s = bp.eval_complex(z).re;
+                    if s < 0.0 {
+                        BreakKind::BreakAway
+                    } else if s > 0.0 {
+                        BreakKind::BreakIn
+                    } else {
+                        BreakKind::Other
+                    }
+                };
+                (Num::Float(k.re.max(0.0)), kind)
+            }
+        };
+        breakpoints.push(BreakPoint { at: LocusPoint { point: z, exact: ex, gain }, kind });
+    }
+    breakpoints.sort_by(|a, b| a.at.point.re.total_cmp(&b.at.point.re).then(a.at.point.im.total_cmp(&b.at.point.im)));
+    // Departure and arrival angles.
+    let poles = distinct_roots(&d)?;
+    let zeros = distinct_roots(&n)?;
+    let arg = |a: Complex64, b: Complex64| (a - b).arg().to_degrees();
+    let mut departures = Vec::new();
+    for (i, (p, _, m)) in poles.iter().enumerate() {
+        let mut s: f64 = zeros.iter().map(|(z, _, mz)| *mz as f64 * arg(*p, *z)).sum();
+        s -= poles.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, (q, _, mq))| *mq as f64 * arg(*p, *q)).sum::<f64>();
+        let angles = (0..*m).map(|l| wrap_deg((s - 180.0 - 360.0 * l as f64) / *m as f64)).collect();
+        departures.push(LocusAngles { point: *p, multiplicity: *m, angles_deg: angles });
+    }
+    let mut arrivals = Vec::new();
+    for (i, (z0, _, m)) in zeros.iter().enumerate() {
+        let mut s: f64 = poles.iter().map(|(p, _, mp)| *mp as f64 * arg(*z0, *p)).sum();
+        s -= zeros.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, (q, _, mq))| *mq as f64 * arg(*z0, *q)).sum::<f64>();
+        let angles = (0..*m).map(|l| wrap_deg((s + 180.0 + 360.0 * l as f64) / *m as f64)).collect();
+        arrivals.push(LocusAngles { point: *z0, multiplicity: *m, angles_deg: angles });
+    }
+    let crossings = unit_circle_crossings(&n, &d, branches)?;
+    // Stable intervals between the crossing gains.
+    let mut gains: Vec<Num> = Vec::new();
+    for c in &crossings {
+        if !gains.iter().any(|g| (g.to_f64() - c.gain.to_f64()).abs() <= 1e-12 * g.to_f64().abs().max(1.0)) {
+            gains.push(c.gain.clone());
+        }
+    }
+    gains.sort_by(|a, b| a.to_f64().total_cmp(&b.to_f64()));
+    let mut stable_gains = Vec::new();
+    let mut lo = Num::Exact(Q::zero());
+    for i in 0..=gains.len() {
+        let hi = gains.get(i).cloned();
+        let mid = if lo.is_zero() {
+            match &hi {
+                Some(h) => num_half_sum(h, Some(&Num::Exact(Q::zero()))),
+                None => Num::Exact(Q::from_integer(1.into())),
+            }
+        } else {
+            num_half_sum(&lo, hi.as_ref())
+        };
+        if stable_at(&d, &n, &mid)? {
+            stable_gains.push((lo.clone(), hi.clone()));
+        }
+        if let Some(h) = hi {
+            lo = h;
+        }
+    }
+    Ok(RootLocus {
+        branches,
+        centroid,
+        asymptote_angles,
+        breakaway_poly: b,
+        breakpoints,
+        departures,
+        arrivals,
+        crossings,
+        stable_gains,
+    })
+}
+
+fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
+    n: &Poly<C>,
+    d: &Poly<C>,
+    deg: usize,
+) -> Result<Vec<LocusPoint>, TfError> {
+    let one = C::one();
+    let m = Mobius::new(one.clone(), one.clone(), -one.clone(), one.clone());
+    let (dw, nw) = (d.mobius_deg(&m, deg), n.mobius_deg(&m, deg));
+    let (dr, di) = split_jv(&dw);
+    let (nr, ni) = split_jv(&nw);
+    let e = &(&dr * &ni) - &(&di * &nr);
+    let mut out = Vec::new();
+    let to_point = |v: f64| Complex64::new(1.0, v) / Complex64::new(1.0, -v);
+    if !e.is_zero() {
+        for (v, ex, _) in distinct_roots(&e)? {
+            if v.im.abs() > 1e-9 * v.norm().max(1.0) {
+                continue;
+            }
+            match ex.as_ref().and_then(from_q::<C>) {
+                Some(vc) => {
+                    let (a, b) = (nr.eval(&vc), ni.eval(&vc));
+                    let k = if !a.is_zero() {
+                        -(dr.eval(&vc) / a)
+                    } else if !b.is_zero() {
+                        -(di.eval(&vc) / b)
+                    } else {
+                        continue;
+                    };
+                    let kn = to_num(&k);
+                    if kn.is_zero() || kn.is_negative() {
+                        continue;
+                    }
+                    let exact_point = ex.as_ref().filter(|q| q.is_zero()).map(|_| Q::from_integer(1.into()));
+                    out.push(LocusPoint { point: to_point(v.re), exact: exact_point, gain: kn });
+                }
+                None => {
+                    let w = Complex64::new(0.0, v.re);
+                    let nv = nw.eval_complex(w);
+                    if nv.norm() == 0.0 {
+                        continue;
+                    }
+                    let k = -dw.eval_complex(w) / nv;
+                    if k.re <= 0.0 || k.im.abs() > 1e-8 * k.norm() {
+                        continue;
+                    }
+                    out.push(LocusPoint { point: to_point(v.re), exact: None, gain: Num::Float(k.re) });
+                }
+            }
+        }
+    }
+    // z = -1 is w = ∞.
+    let m1 = -C::one();
+    let nm = n.eval(&m1);
+    if !nm.is_zero() {
+        let k = to_num(&(-(d.eval(&m1) / nm)));
+        if !k.is_zero() && !k.is_negative() {
+            out.push(LocusPoint { point: Complex64::new(-1.0, 0.0), exact: Some(-Q::from_integer(1.into())), gain: k });
+        }
+    }
+    out.sort_by(|a, b| a.gain.to_f64().total_cmp(&b.gain.to_f64()).then(b.point.im.total_cmp(&a.point.im)));
+    Ok(out)
+}
+
+/// Options of [`trace`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TraceOptions {
+    /// Largest gain traced; `None`: ten times the largest crossing or break
+    /// gain, at least 100.
+    pub k_max: Option<f64>,
+    /// Largest move of any branch between two steps, relative to the size of
+    /// the picture (the largest pole or zero modulus, at least 1).
+    pub max_step: f64,
+    /// Upper bound on the number of gains.
+    pub max_points: usize,
+}
+
+impl Default for TraceOptions {
+    fn default() -> Self {
+        TraceOptions { k_max: None, max_step: 0.02, max_points: 4000 }
+    }
+}
+
+/// Traced branches: `branches[b][i]` is a root of `D + gains[i] N`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trace {
+    /// The gains, increasing from 0.
+    pub gains: Vec<f64>,
+    /// One sequence of points per branch.
+    pub branches: Vec<Vec<Complex64>>,
+}
+
+fn all_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, TfError> {
+    if p.degree().unwrap_or(0) == 0 {
+        return Ok(Vec::new());
+    }
+    Ok(p.roots()?.iter().flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity)).collect())
+}
+
+/// Traces the branches of the locus by continuation in `K`: the step in
+/// `log K` grows while every branch moves less than `max_step` and is halved
+/// when one moves more; roots are matched to the nearest previous point.
+///
+/// # Errors
+/// As [`root_locus`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::rlocus::{trace, TraceOptions}, Tf, Z};
+/// let l = Tf::<Z, f64>::parse("z/((z - 1)(z - 0.368))", Z::new(0.5))?;
+/// let t = trace(&l, TraceOptions::default())?;
+/// assert_eq!(t.branches.len(), 2);
+/// assert_eq!(t.branches[0][0].re, 1.0); // starting at the open-loop poles
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn trace<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>, opts: TraceOptions) -> Result<Trace, TfError> {
+    let lf = l.to_f64();
+    let rl = root_locus(&lf)?;
+    let (n, d) = (lf.num().clone(), lf.den().clone());
+    let k_max = opts.k_max.unwrap_or_else(|| {
+        let g = rl
+            .crossings
+            .iter()
+            .map(|c| c.gain.to_f64())
+            .chain(rl.breakpoints.iter().map(|b| b.at.gain.to_f64()))
+            .fold(0.0, f64::max);
+        (10.0 * g).max(100.0)
+    });
+    let scale = all_roots(&d)?.iter().chain(all_roots(&n)?.iter()).map(|z| z.norm()).fold(1.0, f64::max);
+    let h = opts.max_step * scale;
+    let char_at = |k: f64| -> Poly<f64> {
+        if d.degree() >= n.degree() {
+            &d + &n.scale(&k)
+        } else {
+            &d.scale(&(1.0 / k.max(f64::MIN_POSITIVE))) + &n
+        }
+    };
+    let mut cur = all_roots(&char_at(0.0))?;
+    let nb = cur.len();
+    let mut branches: Vec<Vec<Complex64>> = cur.iter().map(|z| vec![*z]).collect();
+    let mut gains = vec![0.0];
+    let mut k = k_max * 1e-8;
+    let mut ratio: f64 = 2.0;
+    while gains.len() < opts.max_points {
+        let next = all_roots(&char_at(k))?;
+        if next.len() != nb {
+            break;
+        }
+        // Greedy nearest matching.
+        let mut used = vec![false; nb];
+        let mut matched = vec![Complex64::new(0.0, 0.0); nb];
+        let mut worst: f64 = 0.0;
+        for (b, z) in cur.iter().enumerate() {
+            let (j, dist) = next
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| !used[*j])
+                .map(|(j, w)| (j, (w - z).norm()))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .unwrap_or((0, 0.0));
+            used[j] = true;
+            matched[b] = next[j];
+            worst = worst.max(dist);
+        }
+        if worst > h && ratio > 1.0 + 1e-6 {
+            k /= ratio;
+            ratio = ratio.sqrt();
+            k *= ratio;
+            continue;
+        }
+        for (b, z) in matched.iter().enumerate() {
+            branches[b].push(*z);
+        }
+        gains.push(k);
+        cur = matched;
+        if k >= k_max {
+            break;
+        }
+        if worst < 0.25 * h {
+            ratio = (ratio * ratio).min(4.0);
+        }
+        k = (k * ratio).min(k_max);
+    }
+    Ok(Trace { gains, branches })
+}
+
+impl<C: FieldCoeff> RootLocus<C> {
+    /// The smallest positive gain at which the locus meets the unit circle.
+    #[must_use]
+    pub fn critical_gain(&self) -> Option<&Num> {
+        self.crossings.first().map(|c| &c.gain)
+    }
+}

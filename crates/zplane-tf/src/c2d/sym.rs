@@ -1,0 +1,180 @@
+//! Exact and symbolic conversion: the residue rule over rational functions in
+//! named symbols, with the discrete poles as exponential atoms `e^{pT}`.
+//!
+//! The denominator of G(s) must split into linear factors over the
+//! coefficient field: poles at `s = 0` (its low zero coefficients) and the
+//! square-free factors of the rest (Yun's algorithm, exact), each of degree
+//! one. That covers the textbook's forms `K/(s(s + a))`, `a^2/(s(s + a)^2)`
+//! and `1/(L_p s + R_p)`; an irreducible quadratic (complex poles) has no
+//! symbolic root here and is reported. A pole at 0 maps to exactly 1, so a
+//! plant whose poles are all at the origin (`K_T/(J_m s^2)`) converts with no
+//! atom at all.
+
+use zplane_poly::{FieldCoeff, Poly, Q};
+use zplane_sym::RatFn;
+
+use super::methods::residue_convert_in;
+use super::{check_proper, tustin, C2dError, C2dMethod, C2dOptions};
+use crate::{SamplePeriod, Tf, S, Z};
+
+/// The poles of `den` with multiplicities, when it splits into linear factors.
+fn linear_poles(den: &Poly<RatFn>) -> Result<Vec<(RatFn, usize)>, C2dError> {
+    let (v, rest) = den.strip_zero_roots();
+    let mut out = Vec::new();
+    if v > 0 {
+        out.push((RatFn::zero_value(), v));
+    }
+    if rest.degree().unwrap_or(0) == 0 {
+        return Ok(out);
+    }
+    for (f, m) in rest.square_free() {
+        if f.degree() != Some(1) {
+            return Err(C2dError::Unsupported {
+                method: C2dMethod::Zoh,
+                reason: "a symbolic denominator must split into linear factors (s - p); \
+                         an irreducible factor of higher degree has no symbolic pole here",
+            });
+        }
+        // f = s - p (monic)
+        out.push((-f.coeff(0) / f.coeff(1), m));
+    }
+    Ok(out)
+}
+
+/// Converts `num(s)/den(s)` with symbolic (or exact) coefficients to a pulse
+/// transfer function `num(z)/den(z)` (monic, gcd-cancelled), the sample period
+/// `t` being itself symbolic or a constant.
+///
+/// Methods: `zoh`, `impulse` and `foh` by residues, with `e^{pT}` atoms for
+/// the poles; `tustin` by the exact bilinear substitution (no prewarping).
+///
+/// # Errors
+/// [`C2dError::Improper`], [`C2dError::NotStrictlyProper`],
+/// [`C2dError::ZeroDenominator`]; [`C2dError::Unsupported`] for a denominator
+/// that does not split into linear factors, for `matched`, for prewarping and
+/// for dead time.
+///
+/// # Examples
+/// Seed 000, A-2: the RL circuit `1/(L_p s + R_p)` with a ZOH is
+/// `(1/R_p)(1 - e^{-R_p T/L_p})/(z - e^{-R_p T/L_p})`.
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_sym::RatFn;
+/// use zplane_tf::c2d::{c2d_sym, C2dOptions};
+/// let (lp, rp, t) = (RatFn::symbol("L_p"), RatFn::symbol("R_p"), RatFn::symbol("T"));
+/// let den = Poly::from_descending([lp.clone(), rp.clone()]);
+/// let (num, den) = c2d_sym(&Poly::one(), &den, &t, &C2dOptions::default()).unwrap();
+/// let e = RatFn::exp(-(&rp * &t) / &lp);
+/// assert_eq!(num, Poly::constant((RatFn::one_value() - &e) / &rp));
+/// assert_eq!(den, Poly::from_descending([RatFn::one_value(), -e]));
+/// ```
+pub fn c2d_sym(
+    num: &Poly<RatFn>,
+    den: &Poly<RatFn>,
+    t: &RatFn,
+    opts: &C2dOptions,
+) -> Result<(Poly<RatFn>, Poly<RatFn>), C2dError> {
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    let method = opts.method;
+    if opts.delay != 0.0 {
+        return Err(C2dError::Unsupported { method, reason: "dead time needs numeric conversion (c2d)" });
+    }
+    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
+    check_proper(method, nd, dd, num.is_zero())?;
+    if num.is_zero() {
+        return Ok((Poly::zero(), Poly::one()));
+    }
+    let (n, d) = match method {
+        C2dMethod::Tustin => {
+            if opts.prewarp.is_some() {
+                return Err(C2dError::Unsupported { method, reason: "prewarping needs numeric conversion (c2d)" });
+            }
+            tustin(num, den, RatFn::from(2) / t.clone())
+        }
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
+            let poles = linear_poles(den).map_err(|e| match e {
+                C2dError::Unsupported { reason, .. } => C2dError::Unsupported { method, reason },
+                e => e,
+            })?;
+            let factor = num.scale(&den.leading_coeff().inv());
+            let exp = |p: &RatFn| (RatFn::exp(p.clone() * t.clone()), RatFn::one_value());
+            let dz = residue_convert_in(&[factor], &poles, t, method, None, &exp);
+            let mut zden = Poly::one();
+            for (q, m) in &dz.poles {
+                zden = &zden * &Poly::linear_root(q.clone()).pow(*m as u32);
+            }
+            (dz.num, zden.shift_up(dz.z_poles))
+        }
+        _ => return Err(C2dError::Unsupported { method, reason: "not available symbolically" }),
+    };
+    Ok(normalise(n, d))
+}
+
+/// Cancels the gcd and makes the denominator monic.
+fn normalise<C: FieldCoeff>(n: Poly<C>, d: Poly<C>) -> (Poly<C>, Poly<C>) {
+    let (n, d) = if n.degree().unwrap_or(0) > 0 && d.degree().unwrap_or(0) > 0 {
+        let g = n.gcd(&d);
+        if g.degree().unwrap_or(0) > 0 {
+            (n.div_exact(&g).unwrap_or(n), d.div_exact(&g).unwrap_or(d))
+        } else {
+            (n, d)
+        }
+    } else {
+        (n, d)
+    };
+    let lc = d.leading_coeff();
+    (n.scale(&lc.inv()), d.monic())
+}
+
+/// The exact conversion of an exact G(s) with an exact sample period: the
+/// result's coefficients are rational functions of the atoms `e^{pT}` (which
+/// are constants such as `exp(-1/10)`), and exact rationals when every pole is
+/// at `s = 0`.
+///
+/// # Errors
+/// As [`c2d_sym`]; [`C2dError::BadSamplePeriod`] for `t ≤ 0`.
+///
+/// # Examples
+/// Example 4.4.1: `2/(2s + 1)`, `T = 1/5`: `2(1 - e^{-1/10})/(z - e^{-1/10})`.
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_tf::c2d::{c2d_exact, C2dOptions};
+/// use zplane_tf::{Tf, S};
+/// let g: Tf<S, Q> = Tf::parse("2/(2s + 1)", S).unwrap();
+/// let gz = c2d_exact(&g, &Q::new(1.into(), 5.into()), &C2dOptions::default()).unwrap();
+/// assert_eq!(gz.to_string(), "(-2exp(-0.1) + 2)/(z - exp(-0.1))");
+/// ```
+pub fn c2d_exact(g: &Tf<S, Q>, t: &Q, opts: &C2dOptions) -> Result<Tf<Z, RatFn>, C2dError> {
+    let period = SamplePeriod::try_exact(t.clone())?;
+    let num = g.num().map(|c| RatFn::from(c.clone()));
+    let den = g.den().map(|c| RatFn::from(c.clone()));
+    let (n, d) = c2d_sym(&num, &den, &RatFn::from(t.clone()), opts)?;
+    Ok(Tf::try_new(n, d, Z::with_period(period))?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use zplane_poly::Coeff;
+
+    #[test]
+    fn integrator_chain_is_rational() {
+        // Z{1/s^2} with ZOH: T^2 (z + 1)/(2 (z - 1)^2), T = 1/10: no atom.
+        let t = RatFn::from(Q::new(1.into(), 10.into()));
+        let den = Poly::from_descending([RatFn::one_value(), RatFn::zero_value(), RatFn::zero_value()]);
+        let (n, d) = c2d_sym(&Poly::one(), &den, &t, &C2dOptions::default()).unwrap();
+        let h = RatFn::from(Q::new(1.into(), 200.into()));
+        assert_eq!(n, Poly::from_descending([h.clone(), h]));
+        assert_eq!(d, Poly::from_descending([RatFn::from(1), RatFn::from(-2), RatFn::from(1)]));
+        assert!(<RatFn as Coeff>::EXACT);
+    }
+
+    #[test]
+    fn complex_poles_are_reported() {
+        let den = Poly::from_descending([RatFn::from(1), RatFn::from(0), RatFn::from(1)]);
+        let e = c2d_sym(&Poly::one(), &den, &RatFn::symbol("T"), &C2dOptions::default()).unwrap_err();
+        assert!(matches!(e, C2dError::Unsupported { .. }), "{e:?}");
+    }
+}

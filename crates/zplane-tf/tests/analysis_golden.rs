@@ -1,0 +1,186 @@
+//! The textbook's response and root-locus examples (§4.3.5, 4.4, 4.6, 4.7) and
+//! the exam's bandwidth, against the golden values (golden file ids cited).
+
+use num_complex::Complex64;
+use zplane_poly::{Poly, Q};
+use zplane_tf::analysis::invz::{inverse_z, power_series, step_transform, InvzTerm};
+use zplane_tf::analysis::rlocus::{root_locus, trace, BreakKind, TraceOptions};
+use zplane_tf::analysis::{bandwidth, final_value, freq_response, margins, step, FinalValue, MarginOptions};
+use zplane_tf::{warp, Tf, Z};
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs().max(1e-300)
+}
+
+#[test]
+fn example_4_3_5_closed_loop_step() {
+    // Golden 002.4.3.5: y(k) = 1 - 0.9^k, exact values 0, 1/10, 19/100, 271/1000, 3439/10000, 40951/100000.
+    let g = Tf::<Z, Q>::parse("0.1/(z - 0.9)", Z::new(0.1)).unwrap();
+    let y = inverse_z(&step_transform(&g).unwrap()).unwrap();
+    assert_eq!(y.to_string(), "y(k) = 1 - 0.9^k");
+    assert_eq!(y.latex().to_string(), "y(k) = 1 - 0.9^{k}");
+    assert!(y.is_exact());
+    let want = ["0", "1/10", "19/100", "271/1000", "3439/10000", "40951/100000"];
+    for (k, w) in want.iter().enumerate() {
+        assert_eq!(y.eval_exact(k).unwrap(), w.parse::<Q>().unwrap());
+    }
+    // The same at T = 0.2: 1 - (1 - T)^k = 1 - 0.8^k (the seed's general form).
+    let g = Tf::<Z, Q>::parse("0.2/(z - 0.8)", Z::new(0.2)).unwrap();
+    assert_eq!(inverse_z(&step_transform(&g).unwrap()).unwrap().to_string(), "y(k) = 1 - 0.8^k");
+}
+
+fn ex_4_4_1() -> Tf<Z, f64> {
+    let e = (-0.1f64).exp();
+    Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.2))
+}
+
+#[test]
+fn example_4_4_1_first_order_step() {
+    // Golden 002.4.4.1.y: y = 2(1 - e^{-0.1k}), K1 = 2, K2 = -2 (the seed drops the gain 2).
+    let y = inverse_z(&step_transform(&ex_4_4_1()).unwrap()).unwrap();
+    assert_eq!(y.expr(6), "2 - 2(0.904837)^k");
+    let want = [0.0, 0.1903251639, 0.3625384938, 0.5183635586, 0.6593599079, 0.7869386806];
+    let sim = step(&ex_4_4_1(), 6).unwrap();
+    for (k, w) in want.iter().enumerate() {
+        assert!((y.eval(k) - w).abs() < 1e-9, "k = {k}");
+        assert!((sim[k] - w).abs() < 1e-9, "k = {k}");
+    }
+    match &y.terms()[..] {
+        [InvzTerm::Geometric { coeffs: a, .. }, InvzTerm::Geometric { coeffs: b, .. }] => {
+            assert!(close(a[0].to_f64(), 2.0, 1e-9) && close(b[0].to_f64(), -2.0, 1e-9));
+        }
+        t => panic!("unexpected terms {t:?}"),
+    }
+    let fv = final_value(&step_transform(&ex_4_4_1()).unwrap()).unwrap();
+    assert!(matches!(fv, FinalValue::Value(v) if close(v.to_f64(), 2.0, 1e-12)));
+}
+
+#[test]
+fn example_4_4_2_type_one_step() {
+    // Golden 002.4.4.2.G, .residues, .y: b1 = 2(2e^{-0.1} - 1.8), b0 = 2(2 - 2.2e^{-0.1});
+    // residues 0.4k - 4 at z = 1 and 4(0.904837)^k (the seed's are wrong).
+    let e = (-0.1f64).exp();
+    let (b1, b0) = (2.0 * (2.0 * e - 1.8), 2.0 * (2.0 - 2.2 * e));
+    assert!(close(b1, 0.01934967214, 1e-6) && close(b0, 0.01871536064, 1e-6));
+    let g = Tf::new(Poly::from_descending([b1, b0]), Poly::from_roots(&[1.0, e]), Z::new(0.2));
+    let y = inverse_z(&step_transform(&g).unwrap()).unwrap();
+    assert_eq!(y.expr(6), "0.4k - 4 + 4(0.904837)^k");
+    match &y.terms()[..] {
+        [InvzTerm::Geometric { pole: p1, coeffs: c }, InvzTerm::Geometric { pole: p2, coeffs: d }] => {
+            assert!(close(p1.to_f64(), 1.0, 1e-9) && close(p2.to_f64(), 0.904837418, 1e-6));
+            assert!(close(c[1].to_f64(), 0.4, 1e-6) && close(c[0].to_f64(), -4.0, 1e-6));
+            assert!(close(d[0].to_f64(), 4.0, 1e-6));
+        }
+        t => panic!("unexpected terms {t:?}"),
+    }
+    let want = [0.0, 0.01934967214, 0.07492301231, 0.1632728827, 0.2812801841, 0.4261226389];
+    let series = power_series(&step_transform(&g).unwrap(), 6).unwrap();
+    for (k, w) in want.iter().enumerate() {
+        assert!((y.eval(k) - w).abs() < 1e-9 && (series[k] - w).abs() < 1e-9, "k = {k}");
+    }
+    // No final value: the response is ramp-like.
+    assert_eq!(final_value(&step_transform(&g).unwrap()).unwrap(), FinalValue::Unbounded);
+}
+
+#[test]
+fn example_4_6_1_double_integrator() {
+    // Golden 002.4.6.1: centroid 3; dK/dz ∝ (z - 1)(z + 3): breakaway at 1 (K = 0), break-in
+    // at -3 (K = 8); the seed writes z1 = -1. No K > 0 stabilises.
+    let l = Tf::<Z, Q>::parse("(z + 1)/(z - 1)^2", Z::new(1.0)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    assert_eq!(rl.branches, 2);
+    assert_eq!(rl.centroid.as_ref().unwrap().to_string(), "3");
+    let b: Poly<Q> = "-(z - 1)(z + 3)".parse().unwrap();
+    assert_eq!(rl.breakaway_poly, b);
+    let bp: Vec<(String, String, BreakKind)> = rl
+        .breakpoints
+        .iter()
+        .map(|p| (p.at.exact.as_ref().unwrap().to_string(), p.at.gain.to_string(), p.kind))
+        .collect();
+    assert_eq!(
+        bp,
+        [("-3".into(), "8".into(), BreakKind::BreakIn), ("1".into(), "0".into(), BreakKind::BreakAway)]
+    );
+    // Departure from the double pole at ±90° (the locus is the circle |z + 1| = 2).
+    let dep = &rl.departures[0];
+    assert_eq!(dep.multiplicity, 2);
+    assert!(dep.angles_deg.iter().all(|a| (a.abs() - 90.0).abs() < 1e-9));
+    assert!(rl.stable_gains.is_empty());
+    // The traced branches stay on the circle |z + 1| = 2 while complex.
+    let t = trace(&l, TraceOptions::default()).unwrap();
+    for (i, k) in t.gains.iter().enumerate() {
+        if *k > 0.0 && *k < 8.0 {
+            let z = t.branches[0][i];
+            assert!(((z + 1.0).norm() - 2.0).abs() < 1e-6, "K = {k}: {z}");
+        }
+    }
+}
+
+#[test]
+fn example_4_6_2_critical_gain() {
+    // Golden 002.4.6.2.breakpoints and .crossing with e^{-1} exact in f64:
+    // z = ±e^{-1/2} = ±0.6065306597, K = 2.580940761 / 0.1548181217; K_crit = 2(1 + e^{-1})
+    // = 2.735758882 at z = -1, k_crit = K_crit/0.3160602794 = 8.655813655.
+    let e = (-1.0f64).exp();
+    let l = Tf::new(Poly::from_descending([1.0, 0.0]), Poly::from_roots(&[1.0, e]), Z::new(0.5));
+    let rl = root_locus(&l).unwrap();
+    assert_eq!(rl.breakpoints.len(), 2);
+    let (bi, ba) = (&rl.breakpoints[0], &rl.breakpoints[1]);
+    assert!(close(bi.at.point.re, -0.6065306597, 1e-9) && bi.kind == BreakKind::BreakIn);
+    assert!(close(ba.at.point.re, 0.6065306597, 1e-9) && ba.kind == BreakKind::BreakAway);
+    assert!(close(bi.at.gain.to_f64(), 2.580940761, 1e-9));
+    assert!(close(ba.at.gain.to_f64(), 0.1548181217, 1e-8));
+    let kc = rl.critical_gain().unwrap().to_f64();
+    assert!(close(kc, 2.735758882, 1e-9));
+    assert!(close(rl.crossings[0].point.re, -1.0, 1e-12));
+    assert!(close(kc / ((1.0 - e) / 2.0), 8.655813655, 1e-9));
+    assert_eq!(rl.stable_gains.len(), 1);
+    assert!(close(rl.stable_gains[0].1.as_ref().unwrap().to_f64(), 2.735758882, 1e-9));
+    // With the seed's rounded 0.368 the critical gain is exactly 2 × 1.368 = 2.736 (the
+    // seed prints 2.738), and the break points are ±sqrt(0.368) = ±0.6066300355.
+    let l = Tf::<Z, Q>::parse("z/((z - 1)(z - 0.368))", Z::new(0.5)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    assert_eq!(rl.critical_gain().unwrap().as_exact().unwrap(), &"2.736".parse::<Q>().unwrap());
+    assert!(close(rl.breakpoints[1].at.point.re, 0.6066300355, 1e-9));
+    let b: Poly<Q> = "0.368 - z^2".parse().unwrap();
+    assert_eq!(rl.breakaway_poly, b);
+    // The stable range is (0, 2.736), exact.
+    assert_eq!(rl.stable_gains.len(), 1);
+    assert_eq!(rl.stable_gains[0].1.as_ref().unwrap().to_string(), "2.736");
+}
+
+#[test]
+fn example_4_7_1_w_plane_response() {
+    // Golden 002.4.7.1.Gz and .Gw: G(z) = 2(1 - e^{-0.1})/(z - e^{-0.1}), T = 0.1; in the
+    // w-plane the pole is at -wc, wc = 0.9991674992, DC gain 2. The w-plane response at the
+    // warped frequency v = (2/T) tan(ωT/2) equals G(e^{jωT}).
+    let e = (-0.1f64).exp();
+    let g = Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.1));
+    let gw = g.to_w_tustin();
+    let p = gw.poles().unwrap();
+    assert!(close(-p[0].value.re, 0.9991674992, 1e-9));
+    assert!(close(gw.dc_gain().unwrap(), 2.0, 1e-12));
+    let omega: Vec<f64> = (1..=30).map(|i| i as f64).collect();
+    let hz = freq_response(&g, &omega).unwrap();
+    let v: Vec<f64> = omega.iter().map(|&w| warp(w, 0.1)).collect();
+    let hw = freq_response(&gw, &v).unwrap();
+    for (a, b) in hz.iter().zip(&hw) {
+        assert!((a - b).norm() < 1e-12 * a.norm());
+    }
+    // A first-order lag with DC gain 2 crosses |G| = 1 once: phase margin exists, no gain margin
+    // before the Nyquist frequency (G(-1) > 0).
+    let m = margins(&g, MarginOptions::default()).unwrap();
+    assert!(m.gain_margin_db.is_none());
+    let wc = m.gain_crossover.unwrap();
+    assert!((g.eval_complex(Complex64::from_polar(1.0, wc * 0.1)).norm() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn exam_p1_bandwidth() {
+    // Golden 001.P1.bandwidth: G_dr(z) = (1 - a)/(z - a), a = e^{-BW T}, BW = 628.3185307 rad/s,
+    // T = 0.2 ms: the -3 dB frequency is 629.1470017 rad/s (the seed: "628 rad/s, about 100 Hz").
+    let a = (-628.3185307f64 * 0.0002).exp();
+    let g = Tf::new(Poly::constant(1.0 - a), Poly::from_descending([1.0, -a]), Z::new(0.0002));
+    let bw = bandwidth(&g, MarginOptions::default()).unwrap().unwrap();
+    assert!(close(bw, 629.1470017, 1e-6));
+}
