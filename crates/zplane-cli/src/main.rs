@@ -16,6 +16,7 @@ mod num;
 mod roots_cmd;
 mod stability_cmd;
 mod tf_cmd;
+mod w_cmd;
 
 use std::ffi::OsString;
 use std::io::Write;
@@ -75,6 +76,8 @@ fn command() -> Command {
         .subcommand(roots_cmd::command())
         .subcommand(stability_cmd::command())
         .subcommand(tf_cmd::command())
+        .subcommand(w_cmd::command_w())
+        .subcommand(w_cmd::command_unw())
 }
 
 /// Parses the arguments and runs the command, writing into `out`.
@@ -105,6 +108,8 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
         "roots" => roots_cmd::run(sub, out),
         "stability" => stability_cmd::run(sub, out),
         "tf" => tf_cmd::run(sub, out),
+        "w" => w_cmd::run_w(sub, out),
+        "unw" => w_cmd::run_unw(sub, out),
         other => Err(CliError::bad(format!("unknown command '{other}'"))),
     }
 }

@@ -72,7 +72,7 @@ fn stab_err(e: StabilityError) -> CliError {
 fn run_tests<C: StabCoeff>(
     p: &Poly<C>,
     which: &str,
-    region: &dyn Fn(Regions<'_, C>) -> Option<Result<Region, StabilityError>>,
+    region: &RegionFn<C>,
 ) -> Result<Vec<TestReport>, CliError> {
     let in_s = p.var() == Var::S;
     let names: Vec<&'static str> = match (which, in_s) {
@@ -137,6 +137,9 @@ fn run_tests<C: StabCoeff>(
     }
     Ok(out)
 }
+
+/// Computes a finished table's parameter region, where it has one.
+type RegionFn<C> = dyn Fn(Regions<'_, C>) -> Option<Result<Region, StabilityError>>;
 
 /// A finished table, handed to the region callback.
 enum Regions<'a, C: StabCoeff> {

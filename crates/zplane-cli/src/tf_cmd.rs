@@ -6,6 +6,8 @@ use zplane::poly::parse::Ratio;
 use zplane::poly::roots::{display_roots, Root};
 use zplane::poly::{coeff::q_to_f64, Coeff, Poly, Var, Q};
 
+use zplane::tf::{SamplePeriod, Tf, TfError, S, W, Z};
+
 use crate::error::CliError;
 use crate::roots_cmd::{root_rows, RootRow};
 use crate::{input, json, layout, num, Output};
@@ -32,9 +34,12 @@ pub(crate) fn command() -> Command {
             Arg::new("form")
                 .long("form")
                 .value_name("FORM")
-                .value_parser(["poly", "zinv"])
+                .value_parser(["poly", "zinv", "zpk", "bode"])
                 .default_value("poly")
-                .help("poly: ratio of polynomials; zinv: polynomials in z^-1"),
+                .help(
+                    "poly: ratio of polynomials; zinv: polynomials in z^-1; \
+                     zpk: zero-pole-gain; bode: normalised Bode form (s or w)",
+                ),
         )
 }
 
@@ -146,6 +151,95 @@ impl ExactTf {
     }
 }
 
+/// A sample period for the typed transfer function when none was given: the
+/// forms printed here do not depend on it, and the output says `T` is unknown.
+const PLACEHOLDER_T: f64 = 1.0;
+
+impl ExactTf {
+    /// The sample period as the typed library value (a placeholder when unknown).
+    fn period(&self) -> Result<SamplePeriod, CliError> {
+        match &self.t {
+            Some(t) => SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string())),
+            None => Ok(SamplePeriod::new(PLACEHOLDER_T)),
+        }
+    }
+
+    /// The w-plane of this function: Tustin's with a sample period, else the unit map.
+    fn w_domain(&self) -> Result<W, CliError> {
+        Ok(match &self.t {
+            Some(_) => W::tustin(&self.period()?),
+            None => W::unit(),
+        })
+    }
+
+    /// The zero-pole-gain form, four decimals (as the exam prints it).
+    pub(crate) fn zpk_text(&self, latex: bool) -> Result<String, CliError> {
+        let (n, d) = (self.num.clone().with_var(Var::Z), self.den.clone().with_var(Var::Z));
+        let text = match self.domain {
+            Var::S => {
+                let g = Tf::<S, Q>::try_new(n.with_var(Var::S), d.with_var(Var::S), S)
+                    .map_err(tf_err)?;
+                let f = g.zpk().map_err(tf_err)?;
+                if latex {
+                    format!("{:.4}", f.latex())
+                } else {
+                    format!("{f:.4}")
+                }
+            }
+            Var::W => {
+                let w = self.w_domain()?;
+                let g = Tf::<W, Q>::try_new(n.with_var(Var::W), d.with_var(Var::W), w)
+                    .map_err(tf_err)?;
+                let f = g.zpk().map_err(tf_err)?;
+                if latex {
+                    format!("{:.4}", f.latex())
+                } else {
+                    format!("{f:.4}")
+                }
+            }
+            _ => {
+                let z = Z::with_period(self.period()?);
+                let g = Tf::<Z, Q>::try_new(n, d, z).map_err(tf_err)?;
+                let f = g.zpk().map_err(tf_err)?;
+                if latex {
+                    format!("{:.4}", f.latex())
+                } else {
+                    format!("{f:.4}")
+                }
+            }
+        };
+        Ok(text)
+    }
+
+    /// The normalised Bode form (s or w only), five significant digits.
+    pub(crate) fn bode_text(&self, latex: bool) -> Result<String, CliError> {
+        let (n, d) = (self.num.clone(), self.den.clone());
+        match self.domain {
+            Var::S => {
+                let g = Tf::<S, Q>::try_new(n, d, S).map_err(tf_err)?;
+                let f = g.bode_form().map_err(tf_err)?;
+                Ok(if latex { format!("{:.5}", f.latex()) } else { format!("{f:.5}") })
+            }
+            Var::W => {
+                let g = Tf::<W, Q>::try_new(n, d, self.w_domain()?).map_err(tf_err)?;
+                let f = g.bode_form().map_err(tf_err)?;
+                Ok(if latex { format!("{:.5}", f.latex()) } else { format!("{f:.5}") })
+            }
+            _ => Err(CliError::bad(
+                "the Bode form is for functions of s or w; map a z-domain function with `zplane w` first",
+            )),
+        }
+    }
+}
+
+/// A transfer-function error: bad input where the user's value is at fault.
+pub(crate) fn tf_err(e: TfError) -> CliError {
+    match e {
+        TfError::Parse(p) => CliError::bad(p.to_string()),
+        other => CliError::Failed { message: other.to_string() },
+    }
+}
+
 /// The roots of a numerator or denominator (none for a constant or zero).
 fn roots_of(p: &Poly<Q>) -> Vec<RootRow> {
     if p.degree().unwrap_or(0) == 0 {
@@ -171,16 +265,37 @@ pub(crate) fn is_unit(p: &Poly<Q>) -> bool {
 
 /// Whether a polynomial has more than one term (and so needs parentheses
 /// as a factor).
-fn is_compound(p: &Poly<Q>) -> bool {
-    p.coeffs().iter().filter(|c| !Coeff::is_zero(*c)).count() > 1
+fn is_compound<C: Coeff>(p: &Poly<C>) -> bool {
+    p.coeffs().iter().filter(|c| !c.is_zero()).count() > 1
+}
+
+/// Whether every coefficient prints as a decimal (no `p/q` fraction).
+fn all_decimal(p: &Poly<Q>) -> bool {
+    p.coeffs().iter().all(|c| !num::exact(c).contains('/'))
+}
+
+/// The polynomial with each coefficient rounded to six significant digits.
+fn rounded(p: &Poly<Q>) -> Poly<f64> {
+    p.map(|c| {
+        let x = q_to_f64(c);
+        format!("{x:.5e}").parse().unwrap_or(x)
+    })
 }
 
 /// `num/den` in one line: `0.368/(z - 0.368)`, `(z + 1)/(z^2 - 1.4z + 0.4)`.
-pub(crate) fn ratio_text(num: &Poly<Q>, den: &Poly<Q>) -> String {
-    if is_unit(den) {
+pub(crate) fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
+    if den.degree() == Some(0) && den.leading_coeff().is_one() {
         return num.to_string();
     }
-    let wrap = |p: &Poly<Q>| if is_compound(p) { format!("({p})") } else { p.to_string() };
+    // A sum, or a fraction such as 1/3, is parenthesised so the text reads back the same.
+    let wrap = |p: &Poly<C>| {
+        let s = p.to_string();
+        if is_compound(p) || s.contains('/') {
+            format!("({s})")
+        } else {
+            s
+        }
+    };
     format!("{}/{}", wrap(num), wrap(den))
 }
 
@@ -197,6 +312,11 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     let tf = ExactTf::reduce(r, domain, t);
     let form = m.get_one::<String>("form").map_or("poly", String::as_str);
+    show(&tf, form, out)
+}
+
+/// Prints a transfer function in the asked form (`poly`, `zinv`, `zpk`, `bode`).
+pub(crate) fn show(tf: &ExactTf, form: &str, out: &mut Output) -> Result<(), CliError> {
     if form == "zinv" && tf.domain != Var::Z {
         return Err(CliError::bad(format!(
             "--form zinv needs a z-domain function, found one in {}",
@@ -205,24 +325,50 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     if out.json {
         let mut v = tf.to_json();
-        if form == "zinv" {
-            let (n, d) = tf.zinv();
-            v["zinv"] = json!({ "num": json::poly_q(&n), "den": json::poly_q(&d),
-                                "text": ratio_text(&n, &d) });
+        match form {
+            "zinv" => {
+                let (n, d) = tf.zinv();
+                v["zinv"] = json!({ "num": json::poly_q(&n), "den": json::poly_q(&d),
+                                    "text": ratio_text(&n, &d) });
+            }
+            "zpk" => v["zpk"] = json!({ "text": tf.zpk_text(false)?, "latex": tf.zpk_text(true)? }),
+            "bode" => {
+                v["bode"] = json!({ "text": tf.bode_text(false)?, "latex": tf.bode_text(true)? });
+            }
+            _ => {}
         }
         out.json(&v);
         return Ok(());
     }
     if out.latex {
-        out.line(&tf.latex());
+        match form {
+            "zpk" => out.line(&tf.zpk_text(true)?),
+            "bode" => out.line(&tf.bode_text(true)?),
+            "zinv" => {
+                let (n, d) = tf.zinv();
+                let t = ExactTf { domain: Var::Z, t: None, num: n, den: d };
+                out.line(&t.latex());
+            }
+            _ => out.line(&tf.latex()),
+        }
         return Ok(());
     }
-    let (n, d) = match form {
-        "zinv" => tf.zinv(),
-        _ => (tf.num.clone(), tf.den.clone()),
-    };
-    let den = (!is_unit(&d)).then(|| d.to_string());
-    out.text(&layout::fraction(&tf.lhs(), &n.to_string(), den.as_deref()));
+    match form {
+        "zpk" => out.line(&format!("{} = {}", tf.lhs(), tf.zpk_text(false)?)),
+        "bode" => out.line(&format!("{} = {}", tf.lhs(), tf.bode_text(false)?)),
+        _ => {
+            let (n, d) = match form {
+                "zinv" => tf.zinv(),
+                _ => (tf.num.clone(), tf.den.clone()),
+            };
+            let den = (!is_unit(&d)).then(|| d.to_string());
+            out.text(&layout::fraction(&tf.lhs(), &n.to_string(), den.as_deref()));
+            // Fractions such as 1903/19048 read better as decimals too.
+            if !all_decimal(&n) || !all_decimal(&d) {
+                out.line(&format!("     ≈ {}", ratio_text(&rounded(&n), &rounded(&d))));
+            }
+        }
+    }
     out.line("");
     let mut rows = vec![
         vec!["zeros".to_string(), roots_line(&tf.zeros())],

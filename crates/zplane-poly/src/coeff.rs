@@ -428,7 +428,11 @@ pub fn q_to_decimal(q: &Q) -> Option<String> {
         s
     } else {
         let digits = digits as usize;
-        let padded = if s.len() <= digits { format!("{}{}", "0".repeat(digits + 1 - s.len()), s) } else { s };
+        let padded = if s.len() <= digits {
+            format!("{}{}", "0".repeat(digits + 1 - s.len()), s)
+        } else {
+            s
+        };
         let (int, frac) = padded.split_at(padded.len() - digits);
         format!("{int}.{frac}")
     };

@@ -176,7 +176,8 @@ impl<C: FieldCoeff + Approx> Poly<C> {
         while !b.is_zero() {
             let r = a.div_rem(&b).map(|(_, r)| r).unwrap_or_default();
             let rs = r.max_magnitude();
-            let negligible = r.c.iter().all(|x| x.is_zero_within(tol, scale.max(a.max_magnitude())));
+            let negligible =
+                r.c.iter().all(|x| x.is_zero_within(tol, scale.max(a.max_magnitude())));
             a = b;
             b = if negligible || rs == 0.0 { Poly::zero() } else { r.monic() };
         }

@@ -93,10 +93,7 @@ impl ParseError {
     #[must_use]
     pub fn render(&self, input: &str) -> String {
         let col = input.get(..self.start).map_or(self.start, |s| s.chars().count());
-        let width = input
-            .get(self.start..self.end)
-            .map_or(1, |s| s.chars().count())
-            .max(1);
+        let width = input.get(self.start..self.end).map_or(1, |s| s.chars().count()).max(1);
         format!("{input}\n{}{}", " ".repeat(col), "^".repeat(width))
     }
 }

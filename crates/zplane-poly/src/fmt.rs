@@ -37,11 +37,8 @@ fn write_poly<C: Coeff>(
     if p.c.is_empty() {
         return f.write_str("0");
     }
-    let order: Vec<usize> = if p.var == Var::ZInv {
-        (0..p.c.len()).collect()
-    } else {
-        (0..p.c.len()).rev().collect()
-    };
+    let order: Vec<usize> =
+        if p.var == Var::ZInv { (0..p.c.len()).collect() } else { (0..p.c.len()).rev().collect() };
     let mut first = true;
     for k in order {
         let a = &p.c[k];
@@ -128,4 +125,3 @@ impl<C: Coeff> Poly<C> {
         self.latex().to_string()
     }
 }
-

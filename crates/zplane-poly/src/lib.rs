@@ -38,14 +38,16 @@ mod subst;
 #[cfg(feature = "testing")]
 pub mod testing;
 
-pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
+pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, ToComplex, Tol, Q};
 pub use error::{ParseError, PolyError};
 pub use fmt::Latex;
+pub use pfrac::{
+    partial_fractions, partial_fractions_exact, PartialFractions, PartialFractionsExact,
+};
 pub use poly::{Poly, Var};
-pub use subst::Mobius;
-pub use pfrac::{partial_fractions, partial_fractions_exact, PartialFractions, PartialFractionsExact};
 pub use realroots::{RealRootInterval, UnitCircleCount};
 pub use roots::{ExactFactor, ExactRoots, Root, RootMethod, RootOptions};
+pub use subst::Mobius;
 
 pub use num_bigint::BigInt;
 pub use num_complex::Complex64;

@@ -419,7 +419,9 @@ impl Parser<'_> {
                 self.pos += 1;
                 let inner = self.expr()?;
                 if self.peek() != Some(&Tok::RParen) {
-                    return Err(self.err_here(&format!("expected ')' to close the '(' at byte {start}")));
+                    return Err(
+                        self.err_here(&format!("expected ')' to close the '(' at byte {start}"))
+                    );
                 }
                 let end = self.here().1;
                 self.pos += 1;
@@ -512,7 +514,11 @@ impl Expr {
             ExprKind::Var => r(Poly::x(), one()),
             ExprKind::Param(name) => {
                 let v = param(name).ok_or_else(|| {
-                    ParseError::new(self.start, self.end, format!("no value for parameter '{name}'"))
+                    ParseError::new(
+                        self.start,
+                        self.end,
+                        format!("no value for parameter '{name}'"),
+                    )
                 })?;
                 r(Poly::constant(v), one())
             }
@@ -613,7 +619,11 @@ pub fn ratio_to_poly<C: FieldCoeff>(
         }
         return Ok(Poly::from_ascending(c).with_var(Var::ZInv));
     }
-    Err(ParseError::new(0, len, "expected a polynomial, found a ratio with a non-constant denominator"))
+    Err(ParseError::new(
+        0,
+        len,
+        "expected a polynomial, found a ratio with a non-constant denominator",
+    ))
 }
 
 impl std::str::FromStr for Poly<Q> {
@@ -634,4 +644,3 @@ impl std::str::FromStr for Poly<f64> {
         Ok(p.map(crate::coeff::q_to_f64))
     }
 }
-

@@ -157,7 +157,11 @@ pub fn partial_fractions<C: ToComplex + FieldCoeff>(
             terms.extend(numeric_terms(&s.to_complex_coeffs(), C64::new(1.0, 0.0), &poles));
         }
         sort_terms(&mut terms);
-        return Ok(PartialFractions { polynomial: ex.polynomial.to_complex_poly(), terms, exact: Some(ex) });
+        return Ok(PartialFractions {
+            polynomial: ex.polynomial.to_complex_poly(),
+            terms,
+            exact: Some(ex),
+        });
     }
     let (p, r) = num.div_rem(den)?;
     let poles = den.roots()?;
@@ -273,7 +277,10 @@ fn inverse_mod(l: &Poly<Q>, r: &Poly<Q>) -> Option<Poly<Q>> {
 /// let pf = partial_fractions_exact(&n, &d).unwrap();
 /// assert_eq!(pf.to_string(), "2/(z - 0.5) - 2/(z - 1) + 2/(z - 1)^2");
 /// ```
-pub fn partial_fractions_exact(num: &Poly<Q>, den: &Poly<Q>) -> Result<PartialFractionsExact, PolyError> {
+pub fn partial_fractions_exact(
+    num: &Poly<Q>,
+    den: &Poly<Q>,
+) -> Result<PartialFractionsExact, PolyError> {
     let (p, n) = num.div_rem(den)?;
     let var = den.var();
     let ex = den.clone().with_var(crate::poly::Var::Z).exact_roots_no_numeric();
@@ -292,7 +299,10 @@ pub fn partial_fractions_exact(num: &Poly<Q>, den: &Poly<Q>) -> Result<PartialFr
         let nt: Vec<Q> = (0..*m).map(|k| ns.coeff(k)).collect();
         let dt: Vec<Q> = (0..*m).map(|k| ds.coeff(k)).collect();
         let c = series_div(&nt, &dt, *m);
-        terms.push(ExactPoleTerms { pole: root.clone(), coeffs: (1..=*m).map(|j| c[m - j].clone()).collect() });
+        terms.push(ExactPoleTerms {
+            pole: root.clone(),
+            coeffs: (1..=*m).map(|j| c[m - j].clone()).collect(),
+        });
     }
     let rest = if r.degree().unwrap_or(0) > 0 {
         let u = inverse_mod(&l, &r).ok_or(PolyError::NotDivisible)?;

@@ -80,7 +80,9 @@ impl RealRootInterval {
     /// The square-free factor (integer, primitive) whose root this is, as a polynomial.
     #[must_use]
     pub fn factor(&self) -> Poly<Q> {
-        Poly::from_ascending(self.factor.iter().map(|c| Q::from_integer(c.clone())).collect::<Vec<_>>())
+        Poly::from_ascending(
+            self.factor.iter().map(|c| Q::from_integer(c.clone())).collect::<Vec<_>>(),
+        )
     }
 
     /// Bisects until `hi - lo <= width` (or the root is hit exactly).
@@ -139,7 +141,12 @@ impl fmt::Display for RealRootInterval {
         if self.is_exact() {
             write!(f, "{}", crate::coeff::q_to_string(&self.lo))?;
         } else {
-            write!(f, "({}, {})", crate::coeff::q_to_string(&self.lo), crate::coeff::q_to_string(&self.hi))?;
+            write!(
+                f,
+                "({}, {})",
+                crate::coeff::q_to_string(&self.lo),
+                crate::coeff::q_to_string(&self.hi)
+            )?;
         }
         if self.multiplicity > 1 {
             write!(f, " (×{})", self.multiplicity)?;
@@ -161,7 +168,11 @@ pub struct UnitCircleCount {
 
 impl fmt::Display for UnitCircleCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} inside, {} on, {} outside the unit circle", self.inside, self.on, self.outside)
+        write!(
+            f,
+            "{} inside, {} on, {} outside the unit circle",
+            self.inside, self.on, self.outside
+        )
     }
 }
 
@@ -173,7 +184,8 @@ pub(crate) fn primitive_int(p: &Poly<Q>) -> Vec<BigInt> {
     for a in p.coeffs() {
         l = l.lcm(a.denom());
     }
-    let mut v: Vec<BigInt> = p.coeffs().iter().map(|a| (a * Q::from_integer(l.clone())).to_integer()).collect();
+    let mut v: Vec<BigInt> =
+        p.coeffs().iter().map(|a| (a * Q::from_integer(l.clone())).to_integer()).collect();
     let mut g = BigInt::zero();
     for a in &v {
         g = g.gcd(a);

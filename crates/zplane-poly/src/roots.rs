@@ -87,8 +87,10 @@ pub struct RootOptions {
     pub method: RootMethod,
     /// Two computed roots `u`, `v` are candidates for one multiple root when
     /// `|u - v| <= cluster.abs + cluster.rel * max(|u|, |v|)`; a candidate
-    /// cluster is accepted only if its centroid is itself a root to rounding
-    /// level (componentwise backward error at most `64 n ε`). Default:
+    /// cluster of `m` roots is accepted only if its centroid, refined by
+    /// Newton's method as a simple root of `p^(m-1)`, is itself a root of `p`
+    /// to rounding level (componentwise backward error at most `64 n ε`); the
+    /// refined centroid is the reported root. Default:
     /// `abs = 0`, `rel = 1e-4`. [`Tol::exact`] turns grouping off.
     pub cluster: Tol,
     /// Maximal number of Aberth sweeps.
@@ -99,7 +101,12 @@ pub struct RootOptions {
 
 impl Default for RootOptions {
     fn default() -> Self {
-        RootOptions { method: RootMethod::Auto, cluster: Tol { abs: 0.0, rel: 1e-4 }, max_iter: 200, polish: true }
+        RootOptions {
+            method: RootMethod::Auto,
+            cluster: Tol { abs: 0.0, rel: 1e-4 },
+            max_iter: 200,
+            polish: true,
+        }
     }
 }
 
@@ -230,14 +237,16 @@ impl Poly<Complex64> {
 
 /// Sorts by decreasing real part, then decreasing imaginary part.
 pub(crate) fn sort_roots(r: &mut [Root]) {
-    r.sort_by(|a, b| {
-        b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im))
-    });
+    r.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
 }
 
 /// Solves `Σ a_k x^k = 0` (ascending, `a` non-empty with a non-zero last
 /// entry), grouping clusters as `opts` says.
-pub(crate) fn solve_complex(a: &[C64], real: bool, opts: &RootOptions) -> Result<Vec<Root>, PolyError> {
+pub(crate) fn solve_complex(
+    a: &[C64],
+    real: bool,
+    opts: &RootOptions,
+) -> Result<Vec<Root>, PolyError> {
     if a.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
         return Err(PolyError::NotFinite);
     }
@@ -264,7 +273,9 @@ pub(crate) fn solve_complex(a: &[C64], real: bool, opts: &RootOptions) -> Result
             };
             match (first, opts.method) {
                 (Some(z), _) => z,
-                (None, RootMethod::Aberth) => return Err(PolyError::NoConvergence { what: "aberth iteration" }),
+                (None, RootMethod::Aberth) => {
+                    return Err(PolyError::NoConvergence { what: "aberth iteration" })
+                }
                 (None, _) => companion_roots(&a, real)?,
             }
         }
@@ -440,7 +451,8 @@ fn initial_guesses(a: &[C64]) -> Vec<C64> {
     for &p in &pts {
         while hull.len() >= 2 {
             let (o, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
-            let cross = (b.0 as f64 - o.0 as f64) * (p.1 - o.1) - (b.1 - o.1) * (p.0 as f64 - o.0 as f64);
+            let cross =
+                (b.0 as f64 - o.0 as f64) * (p.1 - o.1) - (b.1 - o.1) * (p.0 as f64 - o.0 as f64);
             if cross >= 0.0 {
                 hull.pop();
             } else {
@@ -610,7 +622,11 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
         let near = if root.multiplicity == 1 {
             let (_, d, e) = horner_d(a, zi);
             // Radius of the rounding-level pseudozero neighbourhood of a simple root.
-            let radius = if d.norm() > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / d.norm() } else { f64::INFINITY };
+            let radius = if d.norm() > 0.0 {
+                4.0 * (e + f64::EPSILON * n as f64) / d.norm()
+            } else {
+                f64::INFINITY
+            };
             zi.im.abs() <= radius.max(4.0 * f64::EPSILON * zi.norm())
         } else {
             // A cluster centroid of a real multiple root has a rounding-level imaginary part.
@@ -736,7 +752,8 @@ pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
     }
     let decimals = (5 - mag).max(0) as usize;
     let s = format!("{x:.decimals$}");
-    let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+    let s =
+        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
     f.write_str(if s == "-0" { "0" } else { &s })
 }
 
@@ -801,8 +818,9 @@ impl fmt::Display for RootsDisplay<'_> {
             let z = r[i].value;
             let partner = (z.im > 0.0)
                 .then(|| {
-                    (i + 1..r.len())
-                        .find(|&j| !used[j] && r[j].value == z.conj() && r[j].multiplicity == r[i].multiplicity)
+                    (i + 1..r.len()).find(|&j| {
+                        !used[j] && r[j].value == z.conj() && r[j].multiplicity == r[i].multiplicity
+                    })
                 })
                 .flatten();
             match partner {
@@ -869,7 +887,10 @@ impl ExactRoots {
         let mut out: Vec<Root> = self
             .rational
             .iter()
-            .map(|(q, m)| Root { value: C64::new(crate::coeff::q_to_f64(q), 0.0), multiplicity: *m })
+            .map(|(q, m)| Root {
+                value: C64::new(crate::coeff::q_to_f64(q), 0.0),
+                multiplicity: *m,
+            })
             .collect();
         for f in &self.factors {
             out.extend(f.roots.iter().map(|&value| Root { value, multiplicity: f.multiplicity }));
@@ -899,8 +920,11 @@ impl fmt::Display for ExactRoots {
                 f.write_str("; ")?;
             }
             first = false;
-            let rs: Vec<Root> =
-                fac.roots.iter().map(|&value| Root { value, multiplicity: fac.multiplicity }).collect();
+            let rs: Vec<Root> = fac
+                .roots
+                .iter()
+                .map(|&value| Root { value, multiplicity: fac.multiplicity })
+                .collect();
             write!(f, "{} (roots of {}", display_roots(&rs), fac.poly)?;
             if fac.multiplicity > 1 {
                 write!(f, ", each ×{}", fac.multiplicity)?;
@@ -1020,7 +1044,10 @@ impl Poly<Q> {
             }
             if h.degree().unwrap_or(0) > 0 {
                 let roots = if numeric {
-                    solve_complex(&q_coeffs_scaled(&h), true, &opts)?.into_iter().map(|r| r.value).collect()
+                    solve_complex(&q_coeffs_scaled(&h), true, &opts)?
+                        .into_iter()
+                        .map(|r| r.value)
+                        .collect()
                 } else {
                     Vec::new()
                 };

@@ -39,12 +39,7 @@ impl<C: Coeff> Mobius<C> {
     /// The inverse map up to a scalar, `(d x - b)/(-c x + a)`.
     #[must_use]
     pub fn inverse(&self) -> Self {
-        Mobius {
-            a: self.d.clone(),
-            b: -self.b.clone(),
-            c: -self.c.clone(),
-            d: self.a.clone(),
-        }
+        Mobius { a: self.d.clone(), b: -self.b.clone(), c: -self.c.clone(), d: self.a.clone() }
     }
 
     /// The composition `self ∘ other`: `x ↦ self(other(x))`.

@@ -36,13 +36,11 @@ fn law<T: std::fmt::Debug>(ok: bool, name: &str, l: &T, r: &T) -> Result<(), Str
 }
 
 /// `|a - b| <= tol · max(1, |a|, |b|)` for `f64`.
-#[must_use]
 pub fn close_f64(tol: f64) -> impl Fn(&f64, &f64) -> bool {
     move |a, b| (a - b).abs() <= tol * 1f64.max(a.abs()).max(b.abs())
 }
 
 /// Coefficientwise [`close_f64`], relative to the larger coefficient size of the two.
-#[must_use]
 pub fn close_poly_f64(tol: f64) -> impl Fn(&Poly<f64>, &Poly<f64>) -> bool {
     move |a, b| {
         let n = a.coeffs().len().max(b.coeffs().len());
@@ -126,7 +124,11 @@ pub fn check_poly_ring_laws<C: Coeff>(
 ///
 /// # Errors
 /// A description of the first law that fails.
-pub fn check_div_rem<C: FieldCoeff>(a: &Poly<C>, b: &Poly<C>, eq: Eq<'_, Poly<C>>) -> Result<(), String> {
+pub fn check_div_rem<C: FieldCoeff>(
+    a: &Poly<C>,
+    b: &Poly<C>,
+    eq: Eq<'_, Poly<C>>,
+) -> Result<(), String> {
     if b.is_zero() {
         return law(a.div_rem(b).is_err(), "division by zero is an error", &a, &b);
     }
@@ -175,7 +177,7 @@ pub fn check_square_free<C: FieldCoeff>(p: &Poly<C>) -> Result<(), String> {
         law(f.leading_coeff().is_one(), "factor is monic", f, &Poly::one())?;
         let g = f.gcd(&f.derivative());
         law(g == Poly::one(), "factor is square-free", f, &g)?;
-        prod = prod * f.pow(*i as u32);
+        prod *= f.pow(*i as u32);
     }
     for (x, (f, _)) in sf.iter().enumerate() {
         for (g, _) in &sf[x + 1..] {
@@ -243,8 +245,11 @@ pub fn arb_q_wide() -> impl Strategy<Value = Q> {
 
 /// Exact polynomials of degree below `max_len` (sometimes zero, often sparse).
 pub fn arb_poly_q(max_len: usize) -> impl Strategy<Value = Poly<Q>> {
-    prop::collection::vec(prop_oneof![3 => arb_q(), 1 => Just(Q::from_integer(0.into()))], 0..max_len)
-        .prop_map(Poly::from_ascending)
+    prop::collection::vec(
+        prop_oneof![3 => arb_q(), 1 => Just(Q::from_integer(0.into()))],
+        0..max_len,
+    )
+    .prop_map(Poly::from_ascending)
 }
 
 /// Float polynomials with coefficients in `[-10, 10]` and degree below `max_len`.

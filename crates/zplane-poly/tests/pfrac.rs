@@ -27,7 +27,8 @@ fn example_4_4_1_residues() {
 fn example_4_4_2_residues_double_pole() {
     let e = (-0.1f64).exp();
     let (b1, b0) = (2.0 * (2.0 * e - 1.8), 2.0 * (2.0 - 2.2 * e));
-    let pf = partial_fractions(&Poly::from_descending([b1, b0]), &Poly::from_roots(&[1.0, 1.0, e])).unwrap();
+    let pf = partial_fractions(&Poly::from_descending([b1, b0]), &Poly::from_roots(&[1.0, 1.0, e]))
+        .unwrap();
     assert_eq!(pf.terms[0].multiplicity, 2);
     let k = [pf.terms[0].coeffs[1].re, pf.terms[0].coeffs[0].re, pf.terms[1].coeffs[0].re];
     for (got, want) in k.iter().zip([0.4, -4.0, 4.0]) {
@@ -82,7 +83,10 @@ fn improper_gives_polynomial_part_and_irrational_rest() {
 fn bad_input() {
     assert_eq!(partial_fractions(&q("1"), &Poly::zero()), Err(PolyError::DivisionByZero));
     let nan = Poly::from_descending([1.0, f64::NAN]);
-    assert_eq!(partial_fractions(&nan, &Poly::from_descending([1.0, 2.0])), Err(PolyError::NotFinite));
+    assert_eq!(
+        partial_fractions(&nan, &Poly::from_descending([1.0, 2.0])),
+        Err(PolyError::NotFinite)
+    );
     assert_eq!(partial_fractions(&Poly::from_descending([1.0]), &nan), Err(PolyError::NotFinite));
 }
 
@@ -103,10 +107,10 @@ proptest! {
             let p = Q::new(a.into(), b.into());
             if seen.contains(&p) { continue; }
             seen.push(p.clone());
-            d = d * Poly::linear_root(p).pow(m);
+            d *= Poly::linear_root(p).pow(m);
         }
         // One irrational quadratic factor too.
-        d = d * q("z^2 - z - 1");
+        d *= q("z^2 - z - 1");
         let n = Poly::from_ascending(num.iter().map(|&c| Q::from_integer(c.into())).collect::<Vec<_>>());
         let ex = partial_fractions_exact(&n, &d).unwrap();
         for x in ["1/7", "-13/5", "100"] {

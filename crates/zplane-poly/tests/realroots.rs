@@ -10,31 +10,34 @@ fn q(s: &str) -> Poly<Q> {
     s.parse().unwrap()
 }
 
+/// Roots inside, on and outside the unit circle.
+type Counts = (usize, usize, usize);
+
 /// A factor with known roots: (text, real roots with their f64 values,
-/// (inside, on, outside) counts of the factor's roots).
-const FACTORS: &[(&str, &[f64], (usize, usize, usize))] = &[
+/// counts of the factor's roots).
+const FACTORS: &[(&str, &[f64], Counts)] = &[
     ("z - 1", &[1.0], (0, 1, 0)),
     ("z + 1", &[-1.0], (0, 1, 0)),
     ("z - 1/2", &[0.5], (1, 0, 0)),
     ("z + 1/2", &[-0.5], (1, 0, 0)),
     ("z - 3/2", &[1.5], (0, 0, 1)),
     ("z + 2", &[-2.0], (0, 0, 1)),
-    ("z^2 + 1", &[], (0, 2, 0)),               // ±i
-    ("z^2 - z + 1/2", &[], (2, 0, 0)),         // (1 ± i)/2
-    ("z^2 - 6/5 z + 1", &[], (0, 2, 0)),       // (3 ± 4i)/5, on the circle
-    ("z^2 - 2z + 5/4", &[], (0, 0, 2)),        // 1 ± j/2 (Example 4.5.2)
-    ("z^2 + 1/4", &[], (2, 0, 0)),             // ±i/2
+    ("z^2 + 1", &[], (0, 2, 0)),         // ±i
+    ("z^2 - z + 1/2", &[], (2, 0, 0)),   // (1 ± i)/2
+    ("z^2 - 6/5 z + 1", &[], (0, 2, 0)), // (3 ± 4i)/5, on the circle
+    ("z^2 - 2z + 5/4", &[], (0, 0, 2)),  // 1 ± j/2 (Example 4.5.2)
+    ("z^2 + 1/4", &[], (2, 0, 0)),       // ±i/2
     ("z^2 - 2", &[-std::f64::consts::SQRT_2, std::f64::consts::SQRT_2], (0, 0, 2)),
     ("z^2 - 1/3", &[-0.5773502691896258, 0.5773502691896258], (2, 0, 0)),
 ];
 
-fn build(choice: &[(usize, u32)], scale: i64) -> (Poly<Q>, Vec<(f64, usize)>, (usize, usize, usize)) {
+fn build(choice: &[(usize, u32)], scale: i64) -> (Poly<Q>, Vec<(f64, usize)>, Counts) {
     let mut p = Poly::constant(Q::from_integer(scale.into()));
     let mut real: Vec<(f64, usize)> = Vec::new();
     let mut counts = (0, 0, 0);
     for &(i, m) in choice {
         let (s, r, c) = FACTORS[i];
-        p = p * q(s).pow(m);
+        p *= q(s).pow(m);
         for &x in r {
             match real.iter_mut().find(|(y, _)| (y - x).abs() < 1e-12) {
                 Some(e) => e.1 += m as usize,

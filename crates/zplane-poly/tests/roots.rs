@@ -98,7 +98,13 @@ fn exact_triple_root_once_with_multiplicity_three() {
 #[test]
 fn zero_roots_and_constants() {
     let r = q("z^3 (z - 1)").roots().unwrap();
-    assert_eq!(r, vec![Root { value: Complex64::new(1.0, 0.0), multiplicity: 1 }, Root { value: Complex64::new(0.0, 0.0), multiplicity: 3 }]);
+    assert_eq!(
+        r,
+        vec![
+            Root { value: Complex64::new(1.0, 0.0), multiplicity: 1 },
+            Root { value: Complex64::new(0.0, 0.0), multiplicity: 3 }
+        ]
+    );
     assert!(q("5").roots().unwrap().is_empty());
     assert!(Poly::<f64>::constant(2.0).roots().unwrap().is_empty());
 }
@@ -129,7 +135,8 @@ impl Rng {
 /// Matches each computed root to the nearest unused reference root; returns
 /// the largest relative distance.
 fn max_match_error(got: &[Root], want: &[Complex64]) -> f64 {
-    let mut vals: Vec<Complex64> = got.iter().flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity)).collect();
+    let mut vals: Vec<Complex64> =
+        got.iter().flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity)).collect();
     assert_eq!(vals.len(), want.len());
     let mut worst: f64 = 0.0;
     for w in want {
@@ -178,7 +185,11 @@ fn degree_20_roots_on_circles() {
             let (a, b) = (Q::from_float(z.re).unwrap(), Q::from_float(z.im).unwrap());
             // (x - z)(x - conj z) = x^2 - 2a x + a^2 + b^2, exactly.
             let two = Q::from_integer(2.into());
-            exact *= Poly::from_ascending(vec![&a * &a + &b * &b, -(two * &a), Q::from_integer(1.into())]);
+            exact *= Poly::from_ascending(vec![
+                &a * &a + &b * &b,
+                -(two * &a),
+                Q::from_integer(1.into()),
+            ]);
             want.push(z);
             want.push(z.conj());
         }
@@ -188,7 +199,8 @@ fn degree_20_roots_on_circles() {
             let got = p.roots_with(&opts).unwrap();
             assert!(max_match_error(&got, &want) < 1e-9, "trial {trial} {method:?}");
             for w in &want {
-                let d = got.iter().map(|r| (r.value - w).norm()).fold(f64::INFINITY, f64::min) / w.norm();
+                let d = got.iter().map(|r| (r.value - w).norm()).fold(f64::INFINITY, f64::min)
+                    / w.norm();
                 let bound = 8.0 * f64::EPSILON * condition(p.coeffs(), *w);
                 assert!(d <= bound, "trial {trial} {method:?}: error {d:e} above 8εκ = {bound:e}");
             }
@@ -206,7 +218,8 @@ fn backward_error_up_to_degree_100() {
             let c: Vec<f64> = (0..=n).map(|_| rng.next() * 2.0 - 1.0).collect();
             let p = Poly::from_ascending(c.clone());
             let a: Vec<Complex64> = c.iter().map(|&x| Complex64::new(x, 0.0)).collect();
-            let got = p.roots_with(&RootOptions { cluster: Tol::exact(), ..Default::default() }).unwrap();
+            let got =
+                p.roots_with(&RootOptions { cluster: Tol::exact(), ..Default::default() }).unwrap();
             assert_eq!(got.len(), n);
             for r in &got {
                 let be = backward_error(&a, r.value);

@@ -30,7 +30,7 @@ use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    abs_gt, check_input, exact_verdict, in_z, limit_count, show, to_exact, Count, Criterion, Verdict,
+    abs_gt, check_input, exact_verdict, in_z, singular_count, show, to_exact, Count, Criterion, Verdict,
 };
 
 /// Jury's array of a polynomial, its conditions and verdict.
@@ -206,7 +206,7 @@ fn outside_from_signs(signs: &[Decision]) -> usize {
 pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
     match jury_signs(p.coeffs().to_vec()) {
         Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
-        Err(_) => limit_count(p, "jury", count_eps),
+        Err(_) => singular_count(p, "jury", count_exact, count_eps),
     }
 }
 

@@ -26,6 +26,8 @@
 //!   involved. Tables may be scaled row by row by positive factors, which
 //!   changes no sign the criteria read.
 
+mod analysis;
+mod circle;
 mod coeff;
 mod eps;
 mod error;
@@ -37,6 +39,7 @@ mod symbolic;
 mod table;
 mod verdict;
 
+pub use analysis::{analyze, Analysis, StabilityOptions, Tests};
 pub use coeff::{Decision, F64e, Kind, StabCoeff, WorkCoeff};
 pub use error::StabilityError;
 pub use jury::{jury, JuryTable};

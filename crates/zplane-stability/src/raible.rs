@@ -32,7 +32,7 @@ use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    check_input, exact_verdict, in_z, limit_count, show, to_exact, Count, Criterion, Verdict,
+    check_input, exact_verdict, in_z, singular_count, show, to_exact, Count, Criterion, Verdict,
 };
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
@@ -173,7 +173,7 @@ pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
     let desc = p.to_descending();
     match raible_signs(desc) {
         Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
-        Err(_) => limit_count(p, "raible", count_eps),
+        Err(_) => singular_count(p, "raible", count_exact, count_eps),
     }
 }
 

@@ -272,6 +272,29 @@ pub(crate) fn eps_scaled(p: &Poly<Q>, sigma: i64, prec: usize) -> Vec<crate::eps
     out
 }
 
+/// The count for a singular Schur–Cohn array: split off `g = gcd(P, P^*)`
+/// (every root on the circle and every pair `r, 1/r`), count its circle roots
+/// exactly ([`crate::circle`]), give it one outside root per pair, and count
+/// `P / g` with the same test; a singular array without such a factor goes to
+/// Jury's limit `z → (1 ± ε) z`.
+pub(crate) fn singular_count(
+    p: &Poly<Q>,
+    test: &'static str,
+    count: CountFn,
+    count_eps: fn(Vec<crate::eps::Eps>) -> Result<Option<usize>, StabilityError>,
+) -> Result<Count, StabilityError> {
+    let (_, pp) = p.strip_zero_roots();
+    let g = pp.gcd(&pp.reverse());
+    let dg = g.degree().unwrap_or(0);
+    if dg == 0 {
+        return limit_count(p, test, count_eps);
+    }
+    let h = pp.div_exact(&g).map_err(|e| StabilityError::Unresolved { test, what: e.to_string() })?;
+    let on = crate::circle::circle_roots(&g);
+    let rest = count(&h)?;
+    Ok(Count { outside: (dg - on) / 2 + rest.outside, on_boundary: on + rest.on_boundary })
+}
+
 /// Jury's limit method for a singular Schur–Cohn table: roots strictly outside
 /// stay outside under `z → (1 + ε) z` and the boundary roots move inside; under
 /// `z → (1 - ε) z` they move outside. `count_eps` counts the roots outside for

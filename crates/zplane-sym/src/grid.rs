@@ -72,10 +72,11 @@ fn points(r: &(Q, Q), n: usize) -> Vec<Q> {
 /// use zplane_sym::{parse_ratfn, Symbol, region::{sample_grid, Condition, GridSpec, Rel}};
 /// // K > 0 and 2 - K T > 0 on 0 <= K, T <= 2.
 /// let f = |s: &str| parse_ratfn(s, &["K", "T"]).unwrap();
+/// let q = |n: i64| zplane_poly::Q::from_integer(n.into());
 /// let conds = [Condition::new(f("K"), Rel::Gt), Condition::new(f("2 - K T"), Rel::Gt)];
 /// let spec = GridSpec {
-///     x: Symbol::new("K"), x_range: (0.into(), 2.into()), nx: 3,
-///     y: Symbol::new("T"), y_range: (0.into(), 2.into()), ny: 3,
+///     x: Symbol::new("K"), x_range: (q(0), q(2)), nx: 3,
+///     y: Symbol::new("T"), y_range: (q(0), q(2)), ny: 3,
 ///     fixed: HashMap::new(),
 /// };
 /// let g = sample_grid(&conds, &spec).unwrap();

@@ -406,7 +406,7 @@ impl RatFn {
     /// use zplane_sym::{parse_ratfn, Symbol};
     /// let f = parse_ratfn("K/(K - 1)", &["K", "T"]).unwrap();
     /// let g = f.subst(Symbol::new("K"), &parse_ratfn("2T", &["T"]).unwrap()).unwrap();
-    /// assert_eq!(g.to_string(), "2T / (2T - 1)");
+    /// assert_eq!(g.to_string(), "T / (T - 0.5)");
     /// assert!(f.subst(Symbol::new("K"), &1.into()).is_err());
     /// ```
     pub fn subst(&self, s: Symbol, by: &RatFn) -> Result<RatFn, SymError> {

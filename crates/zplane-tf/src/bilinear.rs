@@ -124,7 +124,8 @@ mod tests {
 
     #[test]
     fn round_trip_with_any_scale() {
-        let g = Tf::<Z, Q>::parse("(z + 1)(z - 0.25)/((z - 1)(z^2 - z + 0.5))", Z::new(0.1)).unwrap();
+        let g =
+            Tf::<Z, Q>::parse("(z + 1)(z - 0.25)/((z - 1)(z^2 - z + 0.5))", Z::new(0.1)).unwrap();
         for c in ["1", "20", "-3/7"] {
             let c: Poly<Q> = c.parse().unwrap();
             let scale = WScale::try_exact(c.coeff(0)).unwrap();

@@ -276,8 +276,18 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
     /// (the golden file's `gain_in_seed_notation`).
     #[must_use]
     pub fn corner_gain(&self) -> C {
-        let (_, z) = factor_list(&self.zeros, "w", &BodeOptions::default(), &NumStyle::new(None, SciStyle::E, false));
-        let (_, p) = factor_list(&self.poles, "w", &BodeOptions::default(), &NumStyle::new(None, SciStyle::E, false));
+        let (_, z) = factor_list(
+            &self.zeros,
+            "w",
+            &BodeOptions::default(),
+            &NumStyle::new(None, SciStyle::E, false),
+        );
+        let (_, p) = factor_list(
+            &self.poles,
+            "w",
+            &BodeOptions::default(),
+            &NumStyle::new(None, SciStyle::E, false),
+        );
         if (z + p) % 2 == 1 {
             -self.low_gain.clone()
         } else {

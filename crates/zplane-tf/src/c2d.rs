@@ -37,8 +37,8 @@ mod sym;
 
 pub use error::C2dError;
 pub use expm::expm;
-pub use sym::{c2d_exact, c2d_sym};
 pub use ss::{c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices, StateSpace};
+pub use sym::{c2d_exact, c2d_sym, c2d_sym_poles};
 
 use std::fmt;
 use std::str::FromStr;
@@ -220,7 +220,12 @@ impl Zpk {
     /// The value at a complex point, from the factors.
     #[must_use]
     pub fn eval(&self, x: Complex64) -> Complex64 {
-        methods::eval_factored(self.gain, &Self::grouped(&self.zeros), &Self::grouped(&self.poles), x)
+        methods::eval_factored(
+            self.gain,
+            &Self::grouped(&self.zeros),
+            &Self::grouped(&self.poles),
+            x,
+        )
     }
 
     /// The expanded numerator `gain · ∏ (x - zeros_i)` (real parts).
@@ -236,7 +241,11 @@ impl Zpk {
     }
 
     fn factored_s(&self) -> FactoredS {
-        FactoredS { k: self.gain, zeros: Self::grouped(&self.zeros), poles: Self::grouped(&self.poles) }
+        FactoredS {
+            k: self.gain,
+            zeros: Self::grouped(&self.zeros),
+            poles: Self::grouped(&self.poles),
+        }
     }
 }
 
@@ -314,7 +323,13 @@ pub fn c2d_parts(
             let g = factor_s(num, den)?;
             let poles = g.poles.clone();
             let factor = num.to_complex_poly().scale(&Complex64::new(1.0 / lc, 0.0));
-            let d = residue_convert(&[factor], &poles, t, opts.method, methods::DelaySplit { whole: 0, mu: delay.mu });
+            let d = residue_convert(
+                &[factor],
+                &poles,
+                t,
+                opts.method,
+                methods::DelaySplit { whole: 0, mu: delay.mu },
+            );
             let zden = methods::poly_from_roots(&d.poles).shift_up(d.z_poles);
             let mut znum = d.num.map(|c| c.re);
             if delay.mu.is_none() {
@@ -323,7 +338,8 @@ pub fn c2d_parts(
                 // fractions when T is small against the time constants; the
                 // poles stay e^{pT}.
                 let dss = c2d_ss(&StateSpace::cascade(g.k, &g.zeros, &g.poles), t, opts.method)?;
-                let cap = methods::num_degree_cap(opts.method, dd as isize - nd as isize, dd, false);
+                let cap =
+                    methods::num_degree_cap(opts.method, dd as isize - nd as isize, dd, false);
                 if let Some(p) = ss::numerator_on_circle(&dss, &d.poles, dd) {
                     let c = p.coeffs();
                     znum = Poly::from_ascending(c[..c.len().min(cap + 1)].to_vec());
@@ -367,7 +383,10 @@ pub fn c2d_parts(
 /// factors `(1 - q)` are multiplied directly, so no cancellation occurs.
 fn low_freq_gain_poly(num: &Poly<f64>, den_roots: &[(Complex64, usize)], nu: i64, t: f64) -> f64 {
     let one = Complex64::new(1.0, 0.0);
-    let d = den_roots.iter().filter(|(q, _)| *q != one).fold(one, |acc, &(q, m)| acc * (one - q).powi(m as i32));
+    let d = den_roots
+        .iter()
+        .filter(|(q, _)| *q != one)
+        .fold(one, |acc, &(q, m)| acc * (one - q).powi(m as i32));
     num.eval(&1.0) / d.re * t.powi(-nu as i32)
 }
 
@@ -431,7 +450,9 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
     check_period(t)?;
     check_delay(opts.delay)?;
-    if !g.gain.is_finite() || g.zeros.iter().chain(&g.poles).any(|r| !r.re.is_finite() || !r.im.is_finite()) {
+    if !g.gain.is_finite()
+        || g.zeros.iter().chain(&g.poles).any(|r| !r.re.is_finite() || !r.im.is_finite())
+    {
         return Err(C2dError::NotFinite { what: "zero, pole or gain" });
     }
     let (nd, dd) = (g.zeros.len(), g.poles.len());
@@ -443,13 +464,20 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
     let f = g.factored_s();
     let mut out = match opts.method {
         C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
-            let mut factors: Vec<Poly<Complex64>> = vec![Poly::constant(Complex64::new(g.gain, 0.0))];
+            let mut factors: Vec<Poly<Complex64>> =
+                vec![Poly::constant(Complex64::new(g.gain, 0.0))];
             for &(z, m) in &f.zeros {
                 for _ in 0..m {
                     factors.push(Poly::linear_root(z));
                 }
             }
-            let d = residue_convert(&factors, &f.poles, t, opts.method, methods::DelaySplit { whole: 0, mu: delay.mu });
+            let d = residue_convert(
+                &factors,
+                &f.poles,
+                t,
+                opts.method,
+                methods::DelaySplit { whole: 0, mu: delay.mu },
+            );
             methods::finish_zpk(d, &f, t, opts.method)?
         }
         C2dMethod::Matched => methods::matched(&f, dd - nd, t),

@@ -131,7 +131,12 @@ mod tests {
         let e = direct_design(&plant, &Tf::parse("z^-1", t).unwrap()).unwrap_err();
         assert_eq!(
             e,
-            TfError::NonCausalController { num_degree: 2, den_degree: 1, plant_delay: 2, desired_delay: 1 }
+            TfError::NonCausalController {
+                num_degree: 2,
+                den_degree: 1,
+                plant_delay: 2,
+                desired_delay: 1
+            }
         );
         assert!(e.to_string().contains("at least as much as the plant (2 samples), found 1"));
     }

@@ -176,7 +176,11 @@ impl<C: FieldCoeff> DiffEq<C> {
                 let neg = !r.needs_parens() && r.is_negative_display();
                 let mag = if neg { -r.clone() } else { r };
                 let body = sig(&self.input, *j);
-                let text = if mag.is_one() { body } else { numfmt::term(&numfmt::coeff(&mag, &st), &body, latex) };
+                let text = if mag.is_one() {
+                    body
+                } else {
+                    numfmt::term(&numfmt::coeff(&mag, &st), &body, latex)
+                };
                 if i == 0 {
                     inner.push_str(&text);
                 } else {
@@ -250,14 +254,7 @@ impl<C: FieldCoeff> Tf<Z, C> {
         let mut a = a;
         a.resize(n + 1, C::zero());
         b.resize(n + 1, C::zero());
-        Ok(DiffEq {
-            a,
-            b,
-            output: "y".into(),
-            input: "u".into(),
-            factor_input: true,
-            digits: None,
-        })
+        Ok(DiffEq { a, b, output: "y".into(), input: "u".into(), factor_input: true, digits: None })
     }
 
     /// Runs the difference equation on `u` from rest (see [`DiffEq::run`]).
@@ -336,9 +333,8 @@ fn lex(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
                     j = k;
                 }
             }
-            let p: Poly<Q> = input[i..j]
-                .parse()
-                .map_err(|_| ParseError::new(i, j, "expected a number"))?;
+            let p: Poly<Q> =
+                input[i..j].parse().map_err(|_| ParseError::new(i, j, "expected a number"))?;
             out.push((Tok::Num(p.coeff(0)), start, j));
             i = j;
             continue;
@@ -373,13 +369,13 @@ fn lex(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
             '(' | '[' | '{' => Tok::Open,
             ')' | ']' | '}' => Tok::Close,
             '=' => Tok::Eq,
-            _ => {
-                return Err(ParseError::new(
-                    start,
-                    start + c.len_utf8(),
-                    format!("unexpected character '{c}'; expected a number, a signal, an operator or '='"),
-                ))
-            }
+            _ => return Err(ParseError::new(
+                start,
+                start + c.len_utf8(),
+                format!(
+                    "unexpected character '{c}'; expected a number, a signal, an operator or '='"
+                ),
+            )),
         };
         i += c.len_utf8();
         out.push((tok, start, i));
@@ -483,7 +479,11 @@ impl P<'_> {
             let rhs = self.factor()?;
             acc = if div {
                 if !rhs.is_constant() || rhs.constant == Q::from_integer(0.into()) {
-                    return Err(ParseError::new(at.0, at.1, "expected a non-zero number to divide by"));
+                    return Err(ParseError::new(
+                        at.0,
+                        at.1,
+                        "expected a non-zero number to divide by",
+                    ));
                 }
                 acc.scale(&rhs.constant.recip())
             } else if acc.is_constant() {
@@ -533,7 +533,11 @@ impl P<'_> {
         };
         self.pos += 1;
         if !base.is_constant() || !n.is_integer() || n > Q::from_integer(400.into()) {
-            return Err(ParseError::new(start, e.max(s), "expected a number raised to an integer power of at most 400"));
+            return Err(ParseError::new(
+                start,
+                e.max(s),
+                "expected a number raised to an integer power of at most 400",
+            ));
         }
         let k: i32 = n.to_integer().to_string().parse().unwrap_or(0);
         let mut v = Q::from_integer(1.into());
@@ -601,7 +605,11 @@ impl DiffEq<Q> {
         let len = input.len();
         let side = |range: &[(Tok, usize, usize)], end: usize| -> Result<Lin, ParseError> {
             if range.is_empty() {
-                return Err(ParseError::new(end, end, "expected an expression on this side of '='"));
+                return Err(ParseError::new(
+                    end,
+                    end,
+                    "expected an expression on this side of '='",
+                ));
             }
             let mut p = P { toks: range, pos: 0, len: end };
             let l = p.expr()?;
@@ -618,13 +626,21 @@ impl DiffEq<Q> {
                 Tok::Signal(n, _) => Some(n.clone()),
                 _ => None,
             })
-            .ok_or_else(|| ParseError::new(0, toks[eq].1, "expected the output signal on the left-hand side"))?;
+            .ok_or_else(|| {
+                ParseError::new(0, toks[eq].1, "expected the output signal on the left-hand side")
+            })?;
         let all = lhs.add(rhs, -1);
         if all.constant != Q::from_integer(0.into()) {
-            return Err(ParseError::new(0, len, "a constant term; a difference equation relates two signals only").into());
+            return Err(ParseError::new(
+                0,
+                len,
+                "a constant term; a difference equation relates two signals only",
+            )
+            .into());
         }
         let zero = Q::from_integer(0.into());
-        let mut names: Vec<&String> = all.terms.iter().filter(|(_, v)| **v != zero).map(|((n, _), _)| n).collect();
+        let mut names: Vec<&String> =
+            all.terms.iter().filter(|(_, v)| **v != zero).map(|((n, _), _)| n).collect();
         names.dedup();
         let inputs: Vec<&String> = names.iter().copied().filter(|n| **n != output).collect();
         let mut uniq: Vec<&String> = Vec::new();
@@ -637,12 +653,16 @@ impl DiffEq<Q> {
             let msg = if uniq.is_empty() {
                 "expected an input signal besides the output".to_string()
             } else {
-                format!("expected one input signal, found {}", uniq.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", "))
+                format!(
+                    "expected one input signal, found {}",
+                    uniq.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                )
             };
             return Err(ParseError::new(0, len, msg).into());
         }
         let input_name = uniq[0].clone();
-        let shifts: Vec<i64> = all.terms.iter().filter(|(_, v)| **v != zero).map(|((_, s), _)| *s).collect();
+        let shifts: Vec<i64> =
+            all.terms.iter().filter(|(_, v)| **v != zero).map(|((_, s), _)| *s).collect();
         let max = shifts.iter().copied().max().unwrap_or(0);
         let min = shifts.iter().copied().min().unwrap_or(0);
         let n = (max - min) as usize;
@@ -686,7 +706,8 @@ mod tests {
         assert_eq!(format!("{d:.4}"), s);
         assert_eq!(DiffEq::parse(&d.to_string()).unwrap(), d);
         // The exam's (4.8): B1 E_a(k) = I(k) - A1 I(k-1), with B1 = 0.5, A1 = 0.25.
-        let g = Tf::from_difference_equation("0.5 e(k) = r(k) - 0.25 r(k-1)", Z::new(0.0002)).unwrap();
+        let g =
+            Tf::from_difference_equation("0.5 e(k) = r(k) - 0.25 r(k-1)", Z::new(0.0002)).unwrap();
         assert_eq!(g.to_string(), "(2z - 0.5)/z");
     }
 

@@ -64,7 +64,7 @@ pub(crate) fn join(factors: &[String]) -> String {
     let mut out = String::new();
     for f in factors {
         let opens = f.starts_with('(') || f.starts_with("\\left(");
-        if !out.is_empty() && !(out.ends_with(')') && opens) {
+        if !(out.is_empty() || out.ends_with(')') && opens) {
             out.push(' ');
         }
         out.push_str(f);
@@ -72,10 +72,8 @@ pub(crate) fn join(factors: &[String]) -> String {
     out
 }
 
-/// Whether a joined factor list needs parentheses as a denominator.
+/// Whether a joined factor list needs parentheses as a denominator (a single
+/// factor, even raised to a power, binds tighter than `/`).
 pub(crate) fn is_product(factors: &[String]) -> bool {
-    let powered = |f: &String| {
-        f.rsplit_once(")^").is_some_and(|(_, e)| e.chars().all(|c| c.is_ascii_digit() || c == '{' || c == '}'))
-    };
-    factors.len() > 1 || factors.first().is_some_and(powered)
+    factors.len() > 1
 }

@@ -18,7 +18,8 @@ use crate::tf::Tf;
 /// Whether a polynomial prints as more than one term.
 pub(crate) fn is_compound<C: FieldCoeff>(p: &Poly<C>) -> bool {
     let terms = p.coeffs().iter().filter(|a| !a.is_zero()).count();
-    terms > 1 || (terms == 1 && p.leading_coeff().needs_parens())
+    // A single term prints its own parentheses around a compound coefficient.
+    terms > 1
 }
 
 impl<D: Domain, C: FieldCoeff> fmt::Display for Tf<D, C> {
@@ -112,6 +113,12 @@ mod tests {
         let g = Tf::new(Poly::from_descending([1.0, 0.0]), Poly::from_descending([1.0, 2.0]), S);
         assert_eq!(g.to_string(), "s/(s + 2)");
         assert_eq!(g.to_latex(), "\\frac{s}{s + 2}");
-        assert_eq!(format!("{:.2}", Tf::new(Poly::constant(1.0 / 3.0), Poly::from_descending([1.0, 0.5]), S)), "0.33/(s + 0.50)");
+        assert_eq!(
+            format!(
+                "{:.2}",
+                Tf::new(Poly::constant(1.0 / 3.0), Poly::from_descending([1.0, 0.5]), S)
+            ),
+            "0.33/(s + 0.50)"
+        );
     }
 }

@@ -73,7 +73,8 @@ impl<D: Domain> Tf<D, f64> {
     pub fn minreal(&self, tol: Tol) -> Result<Minreal<D>, TfError> {
         let zeros = raw_roots(&self.num)?;
         let poles = raw_roots(&self.den)?;
-        let close = |z: Complex64, p: Complex64| (z - p).norm() <= tol.abs + tol.rel * p.norm().max(1.0);
+        let close =
+            |z: Complex64, p: Complex64| (z - p).norm() <= tol.abs + tol.rel * p.norm().max(1.0);
         // All candidate pairs, nearest first.
         let mut cand: Vec<(f64, usize, usize)> = Vec::new();
         for (i, z) in zeros.iter().enumerate() {
@@ -97,7 +98,9 @@ impl<D: Domain> Tf<D, f64> {
         let conj_ok = |pairs: &[(usize, usize)], j: usize| {
             let p = poles[j];
             p.im == 0.0
-                || pairs.iter().any(|&(_, k)| k != j && (poles[k] - p.conj()).norm() <= 1e-9 * p.norm().max(1.0))
+                || pairs.iter().any(|&(_, k)| {
+                    k != j && (poles[k] - p.conj()).norm() <= 1e-9 * p.norm().max(1.0)
+                })
         };
         let kept: Vec<(usize, usize)> =
             pairs.iter().copied().filter(|&(_, j)| conj_ok(&pairs, j)).collect();
@@ -108,10 +111,11 @@ impl<D: Domain> Tf<D, f64> {
         let mut cancelled = Vec::new();
         for &(i, j) in &kept {
             let m = (zeros[i] + poles[j]) / 2.0;
-            factor = factor * Poly::linear_root(m);
+            factor *= Poly::linear_root(m);
             cancelled.push(Cancellation { zero: zeros[i], pole: poles[j] });
         }
-        let factor: Poly<f64> = Poly::from_ascending(factor.coeffs().iter().map(|c| c.re).collect::<Vec<_>>());
+        let factor: Poly<f64> =
+            Poly::from_ascending(factor.coeffs().iter().map(|c| c.re).collect::<Vec<_>>());
         let (num, _) = self.num.div_rem(&factor)?;
         let (den, _) = self.den.div_rem(&factor)?;
         let tf = Tf::try_new(num, den, self.domain.clone())?;

@@ -249,7 +249,8 @@ pub(crate) fn poly<C: Coeff>(p: &Poly<C>, st: &NumStyle) -> String {
 /// Whether a polynomial prints as more than one term.
 pub(crate) fn compound<C: Coeff>(p: &Poly<C>) -> bool {
     let terms = p.coeffs().iter().filter(|a| !a.is_zero()).count();
-    terms > 1 || (terms == 1 && p.leading_coeff().needs_parens())
+    // A single term prints its own parentheses around a compound coefficient.
+    terms > 1
 }
 
 #[cfg(test)]

@@ -171,10 +171,7 @@ pub fn series<D: Domain, C: FieldCoeff>(g: &Tf<D, C>, h: &Tf<D, C>) -> Result<Tf
 ///
 /// # Errors
 /// [`TfError::SamplePeriodMismatch`] / [`TfError::WScaleMismatch`].
-pub fn parallel<D: Domain, C: FieldCoeff>(
-    g: &Tf<D, C>,
-    h: &Tf<D, C>,
-) -> Result<Tf<D, C>, TfError> {
+pub fn parallel<D: Domain, C: FieldCoeff>(g: &Tf<D, C>, h: &Tf<D, C>) -> Result<Tf<D, C>, TfError> {
     g.try_add(h)
 }
 
@@ -273,10 +270,20 @@ macro_rules! forward_tf_binop {
     };
 }
 
-forward_tf_binop!(Add, add, try_add, "Parallel connection: `(a/b) + (c/d) = (ad + cb)/(bd)`, then cancel.");
+forward_tf_binop!(
+    Add,
+    add,
+    try_add,
+    "Parallel connection: `(a/b) + (c/d) = (ad + cb)/(bd)`, then cancel."
+);
 forward_tf_binop!(Sub, sub, try_sub, "Difference: `(a/b) - (c/d) = (ad - cb)/(bd)`, then cancel.");
 forward_tf_binop!(Mul, mul, try_mul, "Series connection: `(a/b)(c/d) = (ac)/(bd)`, then cancel.");
-forward_tf_binop!(Div, div, try_div, "Quotient: `(a/b)/(c/d) = (ad)/(bc)`, then cancel; also panics when the divisor is zero.");
+forward_tf_binop!(
+    Div,
+    div,
+    try_div,
+    "Quotient: `(a/b)/(c/d) = (ad)/(bc)`, then cancel; also panics when the divisor is zero."
+);
 
 // -(a/b) = (-a)/b
 impl<D: Domain, C: FieldCoeff> Neg for Tf<D, C> {
@@ -371,7 +378,13 @@ mod tests {
     fn mismatched_periods_are_errors_in_checked_forms() {
         let g = tq("1/(z-0.5)");
         let h = g.with_domain(Z::new(0.2));
-        for r in [g.try_add(&h), g.try_sub(&h), g.try_mul(&h), g.try_div(&h), feedback(&g, &h, Sign::Negative)] {
+        for r in [
+            g.try_add(&h),
+            g.try_sub(&h),
+            g.try_mul(&h),
+            g.try_div(&h),
+            feedback(&g, &h, Sign::Negative),
+        ] {
             assert_eq!(r.unwrap_err(), TfError::SamplePeriodMismatch { left: 0.1, right: 0.2 });
         }
     }

@@ -71,7 +71,9 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
         let parsed = parse_expr(input, &opts)?;
         let r = parsed.expr.eval_ratio(&C::from_q, value)?;
         if r.den.is_zero() {
-            return Err(ParseError::new(0, input.len(), "the denominator is identically zero").into());
+            return Err(
+                ParseError::new(0, input.len(), "the denominator is identically zero").into()
+            );
         }
         Tf::try_new(r.num, r.den, domain)
     }

@@ -219,7 +219,10 @@ mod tests {
         assert_eq!(g("-2/(z-1)").zinv().to_string(), "-2 z^-1/(1 - z^-1)");
         assert_eq!(g("z/(z-1)").zinv().to_string(), "1/(1 - z^-1)");
         assert_eq!(g("3").zinv().to_string(), "3");
-        assert_eq!(g("(z - 0.5)/(z (z - 0.25))").zinv().to_string(), "z^-1 (1 - 0.5z^-1)/(1 - 0.25z^-1)");
+        assert_eq!(
+            g("(z - 0.5)/(z (z - 0.25))").zinv().to_string(),
+            "z^-1 (1 - 0.5z^-1)/(1 - 0.25z^-1)"
+        );
         let whole = ZinvOptions { factor: false, ..Default::default() };
         assert_eq!(g("(2z+1)/(z^2 - 1)").zinv_with(whole).to_string(), "(2z^-1 + z^-2)/(1 - z^-2)");
     }

@@ -57,7 +57,7 @@ fn linear(var: &str, r: f64, st: &NumStyle) -> String {
 }
 
 fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Vec<String> {
-    let x = if st.latex { var.name().to_string() } else { var.name().to_string() };
+    let x = var.name().to_string();
     let (at_zero, groups) = factors::group(roots);
     let mut out = Vec::new();
     for g in groups {
@@ -66,7 +66,11 @@ fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Ve
             Group::Pair(r, m) => match opts.complex {
                 ComplexFactors::Quadratic => {
                     let q = Poly::from_descending([1.0, -2.0 * r.re, r.norm_sqr()]).with_var(var);
-                    out.push(factors::with_power(format!("({})", numfmt::poly(&q, st)), m, st.latex));
+                    out.push(factors::with_power(
+                        format!("({})", numfmt::poly(&q, st)),
+                        m,
+                        st.latex,
+                    ));
                 }
                 ComplexFactors::Pairs => {
                     for v in [r, r.conj()] {

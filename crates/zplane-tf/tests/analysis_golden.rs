@@ -5,7 +5,9 @@ use num_complex::Complex64;
 use zplane_poly::{Poly, Q};
 use zplane_tf::analysis::invz::{inverse_z, power_series, step_transform, InvzTerm};
 use zplane_tf::analysis::rlocus::{root_locus, trace, BreakKind, TraceOptions};
-use zplane_tf::analysis::{bandwidth, final_value, freq_response, margins, step, FinalValue, MarginOptions};
+use zplane_tf::analysis::{
+    bandwidth, final_value, freq_response, margins, step, FinalValue, MarginOptions,
+};
 use zplane_tf::{warp, Tf, Z};
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -66,7 +68,8 @@ fn example_4_4_2_type_one_step() {
     let y = inverse_z(&step_transform(&g).unwrap()).unwrap();
     assert_eq!(y.expr(6), "0.4k - 4 + 4(0.904837)^k");
     match &y.terms()[..] {
-        [InvzTerm::Geometric { pole: p1, coeffs: c }, InvzTerm::Geometric { pole: p2, coeffs: d }] => {
+        [InvzTerm::Geometric { pole: p1, coeffs: c }, InvzTerm::Geometric { pole: p2, coeffs: d }] =>
+        {
             assert!(close(p1.to_f64(), 1.0, 1e-9) && close(p2.to_f64(), 0.904837418, 1e-6));
             assert!(close(c[1].to_f64(), 0.4, 1e-6) && close(c[0].to_f64(), -4.0, 1e-6));
             assert!(close(d[0].to_f64(), 4.0, 1e-6));
@@ -99,7 +102,10 @@ fn example_4_6_1_double_integrator() {
         .collect();
     assert_eq!(
         bp,
-        [("-3".into(), "8".into(), BreakKind::BreakIn), ("1".into(), "0".into(), BreakKind::BreakAway)]
+        [
+            ("-3".into(), "8".into(), BreakKind::BreakIn),
+            ("1".into(), "0".into(), BreakKind::BreakAway)
+        ]
     );
     // Departure from the double pole at ±90° (the locus is the circle |z + 1| = 2).
     let dep = &rl.departures[0];
@@ -140,7 +146,7 @@ fn example_4_6_2_critical_gain() {
     // seed prints 2.738), and the break points are ±sqrt(0.368) = ±0.6066300355.
     let l = Tf::<Z, Q>::parse("z/((z - 1)(z - 0.368))", Z::new(0.5)).unwrap();
     let rl = root_locus(&l).unwrap();
-    assert_eq!(rl.critical_gain().unwrap().as_exact().unwrap(), &"2.736".parse::<Q>().unwrap());
+    assert_eq!(rl.critical_gain().unwrap().as_exact().unwrap(), &Q::new(342.into(), 125.into()));
     assert!(close(rl.breakpoints[1].at.point.re, 0.6066300355, 1e-9));
     let b: Poly<Q> = "0.368 - z^2".parse().unwrap();
     assert_eq!(rl.breakaway_poly, b);
@@ -167,10 +173,12 @@ fn example_4_7_1_w_plane_response() {
     for (a, b) in hz.iter().zip(&hw) {
         assert!((a - b).norm() < 1e-12 * a.norm());
     }
-    // A first-order lag with DC gain 2 crosses |G| = 1 once: phase margin exists, no gain margin
-    // before the Nyquist frequency (G(-1) > 0).
+    // A discrete first-order lag reaches -180° only at the Nyquist frequency, where
+    // G(-1) = -2(1 - e^{-0.1})/(1 + e^{-0.1}): gain margin 20 log10((1 + e)/(2(1 - e))) (by hand).
     let m = margins(&g, MarginOptions::default()).unwrap();
-    assert!(m.gain_margin_db.is_none());
+    let gm = 20.0 * ((1.0 + e) / (2.0 * (1.0 - e))).log10();
+    assert!(close(m.gain_margin_db.unwrap(), gm, 1e-9));
+    assert!(close(m.phase_crossover.unwrap(), std::f64::consts::PI / 0.1, 1e-12));
     let wc = m.gain_crossover.unwrap();
     assert!((g.eval_complex(Complex64::from_polar(1.0, wc * 0.1)).norm() - 1.0).abs() < 1e-12);
 }

@@ -60,7 +60,12 @@ fn every_method_agrees_with_the_40_digit_reference_and_with_scipy() {
             let opts = C2dOptions { method, prewarp, ..Default::default() };
             let (n, d) = c2d_parts(&num, &den, t, &opts).unwrap();
             let e = error(&n, &d, want);
-            assert!(e <= TOL, "{name} {key}: error {e:e}\n got {:?} / {:?}\n want {want}", n.to_descending(), d.to_descending());
+            assert!(
+                e <= TOL,
+                "{name} {key}: error {e:e}\n got {:?} / {:?}\n want {want}",
+                n.to_descending(),
+                d.to_descending()
+            );
             if e > worst.0 {
                 worst = (e, format!("{name} {key}"));
             }
@@ -68,7 +73,10 @@ fn every_method_agrees_with_the_40_digit_reference_and_with_scipy() {
                 let sp_err = sp["rel_err_vs_mp"].as_f64().unwrap_or(f64::INFINITY);
                 if sp_err.is_finite() {
                     let e2 = error(&n, &d, sp);
-                    assert!(e2 <= 1.01 * sp_err + TOL, "{name} {key}: differs from scipy by {e2:e} (scipy's own error {sp_err:e})");
+                    assert!(
+                        e2 <= 1.01 * sp_err + TOL,
+                        "{name} {key}: differs from scipy by {e2:e} (scipy's own error {sp_err:e})"
+                    );
                 }
             }
             checked += 1;

@@ -55,14 +55,23 @@ fn ex_4_3_1_symbolic_and_numeric() {
     let e = RatFn::exp(-(RatFn::symbol("a") * RatFn::symbol("T")));
     assert_eq!((n1.clone(), d1.clone()), (Poly::x(), zlin(&e)), "G1(z) = z/(z - e^(-aT))");
     let want_n2 = Poly::monomial(r(1) - e.clone(), 1);
-    assert_eq!((n2.clone(), d2.clone()), (want_n2, &zlin(&r(1)) * &zlin(&e)), "G2(z) = z(1 - e^(-aT))/((z-1)(z-e^(-aT)))");
+    assert_eq!(
+        (n2.clone(), d2.clone()),
+        (want_n2, &zlin(&r(1)) * &zlin(&e)),
+        "G2(z) = z(1 - e^(-aT))/((z-1)(z-e^(-aT)))"
+    );
     let (n, d) = (&n1 * &n2, &d1 * &d2);
     assert_eq!(n, Poly::monomial(r(1) - e.clone(), 2));
     assert_eq!(d, &zlin(&r(1)) * &zlin(&e).pow(2));
     // a = 2, T = 0.1: golden coefficients.
     let at = [("a", 2.0), ("T", 0.1)];
     assert_close(&eval(&n, &at), &Poly::from_descending([0.1812692469, 0.0, 0.0]), 1e-9, "num");
-    assert_close(&eval(&d, &at), &Poly::from_descending([1.0, -2.637461506, 2.307781552, -0.670320046]), 1e-9, "den");
+    assert_close(
+        &eval(&d, &at),
+        &Poly::from_descending([1.0, -2.637461506, 2.307781552, -0.670320046]),
+        1e-9,
+        "den",
+    );
 }
 
 #[test]
@@ -88,7 +97,12 @@ fn ex_4_3_2_symbolic_pins_the_correct_formula() {
     let sum_n = &sum_n - &(&Poly::x() * &z1).scale(&at_e);
     assert_eq!(monic(n.clone(), d.clone()), monic(sum_n, &z1 * &ze.pow(2)));
     let at = [("a", 2.0), ("T", 0.1)];
-    assert_close(&eval(&n, &at), &Poly::from_descending([0.01752309631, 0.01533544357, 0.0]), 1e-9, "num");
+    assert_close(
+        &eval(&n, &at),
+        &Poly::from_descending([0.01752309631, 0.01533544357, 0.0]),
+        1e-9,
+        "num",
+    );
 }
 
 #[test]
@@ -129,7 +143,12 @@ fn ex_4_4_2_symbolic_in_k_tau() {
     assert_eq!(n, Poly::from_descending([b1, b0]));
     assert_eq!(d, &zlin(&r(1)) * &zlin(&e));
     let at = [("K", 2.0), ("tau", 2.0), ("T", 0.2)];
-    assert_close(&eval(&n, &at), &Poly::from_descending([0.01934967214, 0.01871536064]), 1e-9, "num");
+    assert_close(
+        &eval(&n, &at),
+        &Poly::from_descending([0.01934967214, 0.01871536064]),
+        1e-9,
+        "num",
+    );
 }
 
 #[test]
@@ -173,14 +192,20 @@ fn a2_motor_nsd_symbolic_and_numeric() {
 fn symbolic_results_evaluated_equal_the_numeric_conversion() {
     // Every method the symbolic path has, on plants with integrators and
     // repeated poles, evaluated at a = 3, T = 0.05 against c2d_parts.
-    let plants = ["a/(s(s + a))", "a^2/(s(s + a)^2)", "(s + 1)/((s + a)(s + 2a))", "1/(s^2 (s + a))", "(s + a)/(s + 2)"];
+    let plants = [
+        "a/(s(s + a))",
+        "a^2/(s(s + a)^2)",
+        "(s + 1)/(s (s + a)^3)",
+        "1/(s^2 (s + a))",
+        "(s + a)/(s + 2)",
+    ];
     for text in plants {
         for m in [C2dMethod::Zoh, C2dMethod::Foh, C2dMethod::Impulse, C2dMethod::Tustin] {
             let rr = parse_ratio_sym(text, &["a"]).unwrap();
             if m == C2dMethod::Impulse && rr.num.degree() == rr.den.degree() {
                 continue;
             }
-            let (n, d) = c2d_sym(&rr.num, &rr.den, &RatFn::symbol("T"), &opts(m)).unwrap();
+            let (n, d) = c2d_sym(&rr.num, &rr.den, &RatFn::symbol("T"), &opts(m)).expect(text);
             let at = [("a", 3.0), ("T", 0.05)];
             let (ns, ds) = (eval(&n, &at), eval(&d, &at));
             let (nn, dn) = (eval(&rr.num, &[("a", 3.0)]), eval(&rr.den, &[("a", 3.0)]));
@@ -189,4 +214,23 @@ fn symbolic_results_evaluated_equal_the_numeric_conversion() {
             assert_close(&ds, &dz, 1e-12, &format!("{text} {m} den"));
         }
     }
+}
+
+#[test]
+fn distinct_symbolic_poles_given_explicitly() {
+    // (s + 1)/((s + a)(s + 2a)): the square-free decomposition cannot split
+    // (s + a)(s + 2a), so the poles are given; checked against c2d_parts at a = 3.
+    let a = RatFn::symbol("a");
+    let poles = [(-a.clone(), 1), (r(-2) * a.clone(), 1)];
+    let num = Poly::from_descending([r(1), r(1)]);
+    let at = [("a", 3.0), ("T", 0.05)];
+    for m in [C2dMethod::Zoh, C2dMethod::Foh, C2dMethod::Impulse] {
+        let (n, d) = zplane_tf::c2d::c2d_sym_poles(&num, &r(1), &poles, &RatFn::symbol("T"), &opts(m)).unwrap();
+        let (nz, dz) =
+            c2d_parts(&Poly::from_descending([1.0, 1.0]), &Poly::from_descending([1.0, 9.0, 18.0]), 0.05, &opts(m)).unwrap();
+        assert_close(&eval(&n, &at), &nz, 1e-9, "num");
+        assert_close(&eval(&d, &at), &dz, 1e-12, "den");
+    }
+    let parsed = parse_ratio_sym("(s + 1)/((s + a)(s + 2a))", &["a"]).unwrap();
+    assert!(c2d_sym(&parsed.num, &parsed.den, &RatFn::symbol("T"), &C2dOptions::default()).is_err());
 }

@@ -156,10 +156,22 @@ const T: f64 = 0.0002;
 fn a1_motor_mechanical_models() {
     // Golden 000.A1.theta_Ia_tf: Θ/I_a = ZOH of K_T/(J_m s^2)
     // = 1.866666667e-4 (z + 1)/(z - 1)^2; golden 000.A1.KT_T_over_Jm: Ω/I_a = 1.866666667/(z - 1).
-    let (n, d) = c2d_parts(&Poly::constant(KT), &Poly::from_descending([JM, 0.0, 0.0]), T, &C2dOptions::default()).unwrap();
+    let (n, d) = c2d_parts(
+        &Poly::constant(KT),
+        &Poly::from_descending([JM, 0.0, 0.0]),
+        T,
+        &C2dOptions::default(),
+    )
+    .unwrap();
     assert_coeffs(&n, &[0.0001866666667, 0.0001866666667], 1e-9, "theta num");
     assert_coeffs(&d, &[1.0, -2.0, 1.0], 1e-12, "theta den");
-    let (n, d) = c2d_parts(&Poly::constant(KT), &Poly::from_descending([JM, 0.0]), T, &C2dOptions::default()).unwrap();
+    let (n, d) = c2d_parts(
+        &Poly::constant(KT),
+        &Poly::from_descending([JM, 0.0]),
+        T,
+        &C2dOptions::default(),
+    )
+    .unwrap();
     assert!(rel_close(n.coeff(0), 1.866666667, 1e-9));
     assert_coeffs(&d, &[1.0, -1.0], 1e-14, "omega den");
 }
@@ -168,7 +180,13 @@ fn a1_motor_mechanical_models() {
 fn a2_motor_electrical_model() {
     // Golden 000.A2.NSD: ZOH of 1/(L_p s + R_p) = 0.04380931613/(z - 0.8860957781);
     // the seed prints 0.0438/(z - 0.8861).
-    let (n, d) = c2d_parts(&Poly::constant(1.0), &Poly::from_descending([LP, RP]), T, &C2dOptions::default()).unwrap();
+    let (n, d) = c2d_parts(
+        &Poly::constant(1.0),
+        &Poly::from_descending([LP, RP]),
+        T,
+        &C2dOptions::default(),
+    )
+    .unwrap();
     assert!(rel_close(n.coeff(0), 0.04380931613, 1e-9));
     assert!(rel_close(-d.coeff(0), 0.8860957781, 1e-10));
 }
@@ -182,7 +200,11 @@ fn b1_motor_state_space_zoh() {
     let want_phi = [[0.880492433, -0.00612088974], [1.754655059, 0.9941660996]];
     for i in 0..2 {
         for j in 0..2 {
-            assert!(rel_close(phi[(i, j)], want_phi[i][j], 1e-9), "Phi[{i}][{j}] = {}", phi[(i, j)]);
+            assert!(
+                rel_close(phi[(i, j)], want_phi[i][j], 1e-9),
+                "Phi[{i}][{j}] = {}",
+                phi[(i, j)]
+            );
         }
     }
     assert!(rel_close(gamma[(0, 0)], 0.043720641, 1e-9));
@@ -192,7 +214,13 @@ fn b1_motor_state_space_zoh() {
 #[test]
 fn residue_and_matrix_exponential_agree_on_the_textbook_plants() {
     // The two independent routes, on each plant above, for zoh, foh and impulse.
-    let plants = ["2/(2s + 1)", "2/(s(2s + 1))", "1/(s(s + 2))", "4/(s(s + 2)^2)", "(s + 3)/(s^2 + 0.4s + 4)"];
+    let plants = [
+        "2/(2s + 1)",
+        "2/(s(2s + 1))",
+        "1/(s(s + 2))",
+        "4/(s(s + 2)^2)",
+        "(s + 3)/(s^2 + 0.4s + 4)",
+    ];
     for text in plants {
         let g = s_tf(text);
         for m in [C2dMethod::Zoh, C2dMethod::Foh, C2dMethod::Impulse] {
@@ -200,7 +228,10 @@ fn residue_and_matrix_exponential_agree_on_the_textbook_plants() {
             let (n2, d2) = c2d_via_expm(g.num(), g.den(), 0.1, m).unwrap();
             let scale = n1.max_magnitude().max(1.0);
             for k in 0..=d1.degree().unwrap() {
-                assert!((n1.coeff(k) - n2.coeff(k)).abs() < 1e-12 * scale, "{text} {m}: {n1:?} vs {n2:?}");
+                assert!(
+                    (n1.coeff(k) - n2.coeff(k)).abs() < 1e-12 * scale,
+                    "{text} {m}: {n1:?} vs {n2:?}"
+                );
                 assert!((d1.coeff(k) - d2.coeff(k)).abs() < 1e-12, "{text} {m}: {d1:?} vs {d2:?}");
             }
         }
@@ -225,8 +256,12 @@ fn bad_input_errors() {
     let g = s_tf("(s + 2)/(s + 1)");
     let e = c2d(&g, 0.1, &opts(C2dMethod::Impulse)).unwrap_err();
     assert!(matches!(e, C2dError::NotStrictlyProper { degree: 1, .. }));
-    let e = c2d(&g, 0.1, &C2dOptions { method: C2dMethod::Tustin, prewarp: Some(100.0), ..Default::default() })
-        .unwrap_err();
+    let e = c2d(
+        &g,
+        0.1,
+        &C2dOptions { method: C2dMethod::Tustin, prewarp: Some(100.0), ..Default::default() },
+    )
+    .unwrap_err();
     assert!(matches!(e, C2dError::BadPrewarp { .. }), "{e:?}");
     let _ = Complex64::new(0.0, 0.0);
 }

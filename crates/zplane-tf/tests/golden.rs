@@ -66,7 +66,11 @@ fn example_4_3_3_exact_and_the_seed_slip() {
         Poly::from_roots(&[one.clone(), p.clone()]),
         t.clone(),
     );
-    let h = Tf::new(Poly::from_descending([one.clone(), zero.clone()]), Poly::linear_root(one.clone()), t.clone());
+    let h = Tf::new(
+        Poly::from_descending([one.clone(), zero.clone()]),
+        Poly::linear_root(one.clone()),
+        t.clone(),
+    );
     let y = feedback(&g, &h, Sign::Negative).unwrap();
     let z = Poly::<Q>::x();
     let zm1 = Poly::linear_root(one.clone());
@@ -113,7 +117,8 @@ fn example_4_7_1_exact() {
     let p = q((-0.1f64).exp());
     let two = Q::from_integer(2.into());
     let one = Q::from_integer(1.into());
-    let g = Tf::new(Poly::constant(two.clone() * (one - p.clone())), Poly::linear_root(p), Z::new(0.1));
+    let g =
+        Tf::new(Poly::constant(two.clone() * (one - p.clone())), Poly::linear_root(p), Z::new(0.1));
     assert_close(zplane_poly::coeff::q_to_f64(&g.gain()), 0.1903251639, 1e-9);
     let gw = g.to_w_tustin();
     let tc = BodeOptions { style: BodeStyle::TimeConstant, ..Default::default() };
@@ -264,7 +269,10 @@ fn exam_p5_unsimplified_then_minreal() {
     }
     let shown = format!("{:.5}", by_hand.to_w_tustin().bode_form().unwrap());
     assert!(shown.matches("(w/635.51 + 1)").count() >= 1, "{shown}");
-    assert!(shown.len() > "-7.3168e-05 · w (w/10000 - 1)/((w/10000 + 1)(w/635.51 + 1))".len(), "{shown}");
+    assert!(
+        shown.len() > "-7.3168e-05 · w (w/10000 - 1)/((w/10000 + 1)(w/635.51 + 1))".len(),
+        "{shown}"
+    );
 }
 
 /// Exam (6.1)'s complex-pair notation on the golden poles of `001.P6.db_track_w`.
@@ -305,7 +313,11 @@ fn motor_a1_forms() {
     let k_omega = &kt * &t / &jm;
     assert_eq!(k_theta.to_string(), "7/37500"); // golden 000.A1.KT_T2_over_2Jm
     assert_eq!(k_omega.to_string(), "28/15"); // golden 000.A1.KT_T_over_Jm
-    let omega = Tf::new(Poly::constant(k_omega), Poly::from_descending([Q::from_integer(1.into()), -Q::from_integer(1.into())]), zt.clone());
+    let omega = Tf::new(
+        Poly::constant(k_omega),
+        Poly::from_descending([Q::from_integer(1.into()), -Q::from_integer(1.into())]),
+        zt.clone(),
+    );
     // Step 11: Θ/W = (T/2)(1 + z^-1)/(1 - z^-1); Θ/I_a = Θ/W · W/I_a.
     let theta_w = Tf::<Z, Q>::parse("0.0001 (1 + z^-1)/(1 - z^-1)", zt.clone()).unwrap();
     let theta = &theta_w * &omega;
@@ -313,7 +325,10 @@ fn motor_a1_forms() {
     assert_eq!(theta.to_string(), "(7/37500z + 7/37500)/(z^2 - 2z + 1)");
     assert_eq!(format!("{:.4}", theta.zinv()), "1.867e-04 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)");
     let times = zplane_tf::ZinvOptions { sci: zplane_tf::SciStyle::Times, ..Default::default() };
-    assert_eq!(format!("{:.4}", theta.zinv_with(times)), "1.867×10^-4 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)");
+    assert_eq!(
+        format!("{:.4}", theta.zinv_with(times)),
+        "1.867×10^-4 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)"
+    );
     assert_eq!(format!("{:.4}", omega.zinv()), "1.867 z^-1/(1 - z^-1)");
     let de = theta.difference_equation().unwrap().with_names("θ", "i_a");
     assert_eq!(format!("{de:.4}"), "θ(k) = 2θ(k-1) - θ(k-2) + 1.867×10^-4 [i_a(k-1) + i_a(k-2)]");

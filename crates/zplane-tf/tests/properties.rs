@@ -7,7 +7,7 @@
 use num_complex::Complex64;
 use proptest::prelude::*;
 use zplane_poly::{Poly, Tol, Q};
-use zplane_tf::{feedback, DiffEq, Sign, Tf, WScale, SamplePeriod, W, Z};
+use zplane_tf::{feedback, DiffEq, SamplePeriod, Sign, Tf, WScale, W, Z};
 
 fn rational() -> impl Strategy<Value = Q> {
     (-20i64..=20, 1i64..=6).prop_map(|(n, d)| Q::new(n.into(), d.into()))
@@ -22,8 +22,7 @@ fn nonzero_poly_q(max_degree: usize) -> impl Strategy<Value = Poly<Q>> {
 }
 
 fn tf_q(max_degree: usize) -> impl Strategy<Value = Tf<Z, Q>> {
-    (poly_q(max_degree), nonzero_poly_q(max_degree))
-        .prop_map(|(n, d)| Tf::new(n, d, Z::new(0.1)))
+    (poly_q(max_degree), nonzero_poly_q(max_degree)).prop_map(|(n, d)| Tf::new(n, d, Z::new(0.1)))
 }
 
 proptest! {

@@ -38,8 +38,14 @@ where
 fn w_forms(g: &Tf<Z>, p: usize) -> String {
     let gw = g.to_w_tustin();
     let mut s = String::new();
-    for (name, style) in [("corner", BodeStyle::Corner), ("unit", BodeStyle::UnitFirst), ("tau", BodeStyle::TimeConstant)] {
-        for (cname, complex) in [("quad", ComplexFactors::Quadratic), ("pairs", ComplexFactors::Pairs)] {
+    for (name, style) in [
+        ("corner", BodeStyle::Corner),
+        ("unit", BodeStyle::UnitFirst),
+        ("tau", BodeStyle::TimeConstant),
+    ] {
+        for (cname, complex) in
+            [("quad", ComplexFactors::Quadratic), ("pairs", ComplexFactors::Pairs)]
+        {
             let bf = gw.bode_form_with(BodeOptions { style, complex, digits: None }).unwrap();
             s += &format!("{name}/{cname}:  {bf:.p$}\n{name}/{cname} latex:  {:.p$}\n", bf.latex());
         }
@@ -78,7 +84,10 @@ fn exam_controllers() {
     insta::assert_snapshot!("exam_controllers", s);
     let pairs = ZpkOptions { complex: ComplexFactors::Pairs, ..Default::default() };
     let track = feedback(&(&c_db * &nsd()), &Tf::one(Z::new(T)), Sign::Negative).unwrap();
-    insta::assert_snapshot!("exam_db_tracking_zpk_pairs", format!("{:.4}", track.zpk_with(pairs).unwrap()));
+    insta::assert_snapshot!(
+        "exam_db_tracking_zpk_pairs",
+        format!("{:.4}", track.zpk_with(pairs).unwrap())
+    );
 }
 
 #[test]
@@ -115,5 +124,8 @@ fn motor_a1() {
         omega.zinv(),
         omega.difference_equation().unwrap().with_names("ω_m", "i_a"),
     );
-    insta::assert_snapshot!("motor_a1", format!("{exact}{}\n{}", z_forms(&theta, 4), z_forms(&omega, 4)));
+    insta::assert_snapshot!(
+        "motor_a1",
+        format!("{exact}{}\n{}", z_forms(&theta, 4), z_forms(&omega, 4))
+    );
 }

@@ -105,3 +105,11 @@ fn stability_bad_input() {
     assert!(bad(&["stability", "z^2 + K", "--param", "K,z"]).contains("not a parameter name"));
     assert!(bad(&["stability", "z^2 + K + a", "--param", "K"]).contains("unknown name 'a'"));
 }
+
+#[test]
+fn w_plane_bad_input() {
+    assert!(bad(&["w", "1/(w + 1)"]).contains("expected a function of z"));
+    assert!(bad(&["unw", "1/(z + 1)"]).contains("expected a function of w"));
+    assert!(bad(&["tf", "1/(z + 1)", "--form", "bode"]).contains("zplane w"));
+    assert!(bad(&["tf", "1/(s + 1)", "--form", "zinv"]).contains("z-domain"));
+}

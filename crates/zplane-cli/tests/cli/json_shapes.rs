@@ -182,3 +182,31 @@ fn stability_boundary_cases() {
     assert_eq!((v["verdict"].clone(), v["outside"].clone()), (json!("unstable"), json!(2)));
     assert_eq!(v["tests"].as_object().unwrap().keys().collect::<Vec<_>>(), ["routh"]);
 }
+
+#[test]
+fn w_and_unw_round_trip_exactly() {
+    // Example 4.7.1 with the seed's rounded G(z) = 0.1903/(z - 0.9048), T = 0.1 s:
+    // Tustin's w_scale is 2/T = 20, and the zero of G(w) sits at w = 2/T exactly
+    // (golden 002.4.7.1: exactly G(w) = 2(1 - 0.05w)/(1 + 1.000833w) with e^{-0.1}).
+    let w = zplane_json(&["w", "0.1903/(z - 0.9048)", "--T", "0.1"]);
+    assert_eq!((w["domain"].clone(), w["w_scale"].clone()), (json!("w"), json!(20.0)));
+    assert_eq!(w["zeros"], json!([{"re": 20.0, "im": 0.0}]));
+    // Back to z with the same T gives the input again, exactly.
+    let text = w["text"].as_str().unwrap();
+    let z = zplane_json(&["unw", text, "--T", "0.1"]);
+    assert_eq!(z["domain"], "z");
+    assert_poly(&z["num"], "z", &["0.1903"]);
+    assert_poly(&z["den"], "z", &["1", "-0.9048"]);
+    // The unit map without --T: z = (1 + w)/(1 - w), w_scale 1.
+    let w = zplane_json(&["w", "1/(z - 0.5)"]);
+    assert_eq!((w["T"].clone(), w["w_scale"].clone()), (Value::Null, json!(1.0)));
+    assert_eq!(w["text"], "(-2/3w + 2/3)/(w + 1/3)");
+}
+
+#[test]
+fn forms_in_json() {
+    let v = zplane_json(&["tf", "2(1 - 0.05w)/(1 + 1.000833w)", "--T", "0.1", "--form", "bode"]);
+    assert_eq!(v["bode"]["text"], "-2 · (w/20 - 1)/(w/0.99917 + 1)");
+    let v = zplane_json(&["tf", "2.700981 (z - 0.880492)/(z - 1)", "--form", "zpk"]);
+    assert_eq!(v["zpk"]["text"], "2.7010 (z - 0.8805)/(z - 1)");
+}

@@ -66,7 +66,9 @@ impl FreqEval {
                     if c.im == 0.0 {
                         Ok(c.re)
                     } else {
-                        Err(TfError::Invalid { message: "frequency response needs real coefficients".into() })
+                        Err(TfError::Invalid {
+                            message: "frequency response needs real coefficients".into(),
+                        })
                     }
                 })
                 .collect()
@@ -184,7 +186,10 @@ pub struct Bode {
 /// assert!(b.phase_deg[1] < -170.0);
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
-pub fn bode<D: Domain, C: FieldCoeff + ToComplex>(g: &Tf<D, C>, omega: &[f64]) -> Result<Bode, TfError> {
+pub fn bode<D: Domain, C: FieldCoeff + ToComplex>(
+    g: &Tf<D, C>,
+    omega: &[f64],
+) -> Result<Bode, TfError> {
     let h = freq_response(g, omega)?;
     let mag_db = h.iter().map(|v| 20.0 * v.norm().log10()).collect();
     let mut phase_deg = Vec::with_capacity(h.len());
@@ -241,7 +246,8 @@ fn search_range<D: Domain, C: FieldCoeff + ToComplex>(
         let hi = opts.hi.unwrap_or(PI / t);
         return Ok((opts.lo.unwrap_or(hi * 1e-5), hi));
     }
-    let mut mods: Vec<f64> = g.poles()?.iter().chain(g.zeros()?.iter()).map(|r| r.value.norm()).collect();
+    let mut mods: Vec<f64> =
+        g.poles()?.iter().chain(g.zeros()?.iter()).map(|r| r.value.norm()).collect();
     mods.retain(|m| *m > 0.0);
     let mn = mods.iter().copied().fold(f64::INFINITY, f64::min);
     let mx = mods.iter().copied().fold(0.0, f64::max);
@@ -272,7 +278,8 @@ fn crossings(grid: &[f64], h: impl Fn(f64) -> f64) -> Vec<f64> {
     for i in 0..grid.len() {
         if vals[i] == 0.0 {
             out.push(grid[i]);
-        } else if i + 1 < grid.len() && vals[i + 1] != 0.0 && (vals[i] > 0.0) != (vals[i + 1] > 0.0) {
+        } else if i + 1 < grid.len() && vals[i + 1] != 0.0 && (vals[i] > 0.0) != (vals[i + 1] > 0.0)
+        {
             out.push(bisect(grid[i], grid[i + 1], &h));
         }
     }
@@ -296,12 +303,16 @@ fn crossings(grid: &[f64], h: impl Fn(f64) -> f64) -> Vec<f64> {
 /// assert!((m.phase_crossover.unwrap() - std::f64::consts::PI / 0.5).abs() < 1e-9);
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
-pub fn margins<D: Domain, C: FieldCoeff + ToComplex>(g: &Tf<D, C>, opts: MarginOptions) -> Result<Margins, TfError> {
+pub fn margins<D: Domain, C: FieldCoeff + ToComplex>(
+    g: &Tf<D, C>,
+    opts: MarginOptions,
+) -> Result<Margins, TfError> {
     let f = FreqEval::new(g)?;
     let (lo, hi) = search_range(g, &f, &opts)?;
     let grid = log_grid(lo, hi, opts.points.max(2));
     let im = |w: f64| f.at(w).im;
-    let mut phase_x: Vec<f64> = crossings(&grid, im).into_iter().filter(|&w| f.at(w).re < 0.0).collect();
+    let mut phase_x: Vec<f64> =
+        crossings(&grid, im).into_iter().filter(|&w| f.at(w).re < 0.0).collect();
     // At the Nyquist frequency G(-1) is real: a negative value is a crossing
     // that the sign test above may see only as an endpoint.
     if f.period().is_some() && opts.hi.is_none() {

@@ -275,7 +275,11 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
                 .map(|(i, a)| {
                     let m = a.abs();
                     let kp = k_power(i, latex);
-                    let c = if i > 0 && m.prints_as_one(digits) { String::new() } else { m.text(digits, latex) };
+                    let c = if i > 0 && m.prints_as_one(digits) {
+                        String::new()
+                    } else {
+                        m.text(digits, latex)
+                    };
                     (a.is_negative(), format!("{c}{kp}"))
                 })
                 .collect();
@@ -362,7 +366,10 @@ fn exact_pole_terms(pole: &Q, coeffs: &[Q], out: &mut Vec<InvzTerm>) {
     if c.iter().all(Zero::is_zero) {
         return;
     }
-    out.push(InvzTerm::Geometric { pole: Num::Exact(pole.clone()), coeffs: c.into_iter().map(Num::Exact).collect() });
+    out.push(InvzTerm::Geometric {
+        pole: Num::Exact(pole.clone()),
+        coeffs: c.into_iter().map(Num::Exact).collect(),
+    });
 }
 
 /// Terms of numeric pole expansions (real input: conjugate pairs are folded).
@@ -511,7 +518,11 @@ pub fn power_series<C: FieldCoeff>(y: &Tf<Z, C>, n: usize) -> Result<Vec<C>, TfE
 /// # Errors
 /// Never for a valid `G`; the `Result` carries the algebra's errors.
 pub fn step_transform<C: FieldCoeff>(g: &Tf<Z, C>) -> Result<Tf<Z, C>, TfError> {
-    let r = Tf::try_new(Poly::x(), Poly::from_ascending(vec![-C::one(), C::one()]), g.domain().clone())?;
+    let r = Tf::try_new(
+        Poly::x(),
+        Poly::from_ascending(vec![-C::one(), C::one()]),
+        g.domain().clone(),
+    )?;
     g.try_mul(&r)
 }
 

@@ -17,9 +17,13 @@ pub mod response;
 pub mod rlocus;
 pub mod steady;
 
-pub use freq::{bandwidth, bode, freq_response, log_grid, margins, Bode, FreqEval, MarginOptions, Margins};
+pub use freq::{
+    bandwidth, bode, freq_response, log_grid, margins, Bode, FreqEval, MarginOptions, Margins,
+};
 pub use invz::{inverse_z, power_series, InverseZ, InvzTerm};
 pub use num::Num;
-pub use rlocus::{root_locus, trace, BreakKind, BreakPoint, LocusPoint, RootLocus, Trace, TraceOptions};
 pub use response::{impulse, lsim, ramp, step, step_info, Filter, StepInfo, StepInfoOptions};
+pub use rlocus::{
+    root_locus, trace, BreakKind, BreakPoint, LocusPoint, RootLocus, Trace, TraceOptions,
+};
 pub use steady::{final_value, steady_state_error, FinalValue, Limit, SteadyState};

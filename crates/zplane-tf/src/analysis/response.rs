@@ -21,7 +21,9 @@ use crate::tf::Tf;
 ///
 /// # Errors
 /// [`TfError::NonCausal`] when `deg num > deg den`.
-pub fn difference_coeffs<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>) -> Result<(Vec<f64>, Vec<f64>), TfError> {
+pub fn difference_coeffs<C: FieldCoeff + ToComplex>(
+    g: &Tf<Z, C>,
+) -> Result<(Vec<f64>, Vec<f64>), TfError> {
     let (num, den) = (g.num().to_f64(), g.den().to_f64());
     let n = den.degree().unwrap_or(0);
     let m = num.degree().unwrap_or(0);
@@ -264,11 +266,15 @@ pub fn step_info<C: FieldCoeff + ToComplex + Approx + 'static>(
     let yinf = match final_value(&super::invz::step_transform(g)?)? {
         FinalValue::Value(v) => v.to_f64(),
         other => {
-            return Err(TfError::Invalid { message: format!("the step response has no steady state: {other}") })
+            return Err(TfError::Invalid {
+                message: format!("the step response has no steady state: {other}"),
+            })
         }
     };
     if yinf == 0.0 {
-        return Err(TfError::Invalid { message: "the step response settles at zero: figures of merit undefined".into() });
+        return Err(TfError::Invalid {
+            message: "the step response settles at zero: figures of merit undefined".into(),
+        });
     }
     let y = step(g, opts.samples.max(1))?;
     Ok(step_info_of(&y, yinf, g.sample_period().value(), opts))
@@ -289,10 +295,19 @@ pub fn step_info_of(y: &[f64], yinf: f64, period: f64, opts: StepInfoOptions) ->
         Some(last) if last + 1 < y.len() => Some(last + 1),
         Some(_) => None,
     };
-    let (peak_sample, peak) = y
-        .iter()
-        .enumerate()
-        .fold((0, 0.0f64), |(bi, bv), (i, v)| if v.abs() > bv.abs() { (i, *v) } else { (bi, bv) });
+    let (peak_sample, peak) =
+        y.iter().enumerate().fold(
+            (0, 0.0f64),
+            |(bi, bv), (i, v)| if v.abs() > bv.abs() { (i, *v) } else { (bi, bv) },
+        );
     let overshoot = ((peak.abs() / yinf.abs() - 1.0) * 100.0).max(0.0);
-    StepInfo { steady_state: yinf, peak, peak_sample, overshoot, rise_samples, settling_sample, period }
+    StepInfo {
+        steady_state: yinf,
+        peak,
+        peak_sample,
+        overshoot,
+        rise_samples,
+        settling_sample,
+        period,
+    }
 }

@@ -113,7 +113,9 @@ fn distinct_roots<C: FieldCoeff + ToComplex + 'static>(
         let mut out: Vec<_> = ex
             .rational
             .iter()
-            .map(|(r, m)| (Complex64::new(zplane_poly::coeff::q_to_f64(r), 0.0), Some(r.clone()), *m))
+            .map(|(r, m)| {
+                (Complex64::new(zplane_poly::coeff::q_to_f64(r), 0.0), Some(r.clone()), *m)
+            })
             .collect();
         for f in &ex.factors {
             out.extend(f.roots.iter().map(|z| (*z, None, f.multiplicity)));
@@ -156,7 +158,11 @@ fn split_jv<C: FieldCoeff>(p: &Poly<C>) -> (Poly<C>, Poly<C>) {
 }
 
 /// Whether `D + K N` has every root strictly inside the unit circle.
-fn stable_at<C: FieldCoeff + ToComplex + 'static>(d: &Poly<C>, n: &Poly<C>, k: &Num) -> Result<bool, TfError> {
+fn stable_at<C: FieldCoeff + ToComplex + 'static>(
+    d: &Poly<C>,
+    n: &Poly<C>,
+    k: &Num,
+) -> Result<bool, TfError> {
     let disk = match k.as_exact().and_then(from_q::<C>) {
         Some(kc) => disk_count(&(d + &n.scale(&kc)))?,
         None => {
@@ -170,7 +176,9 @@ fn stable_at<C: FieldCoeff + ToComplex + 'static>(d: &Poly<C>, n: &Poly<C>, k: &
 fn num_half_sum(a: &Num, b: Option<&Num>) -> Num {
     match (a, b) {
         (Num::Exact(x), Some(Num::Exact(y))) => Num::Exact((x + y) / Q::from_integer(2.into())),
-        (Num::Exact(x), None) => Num::Exact(x * Q::from_integer(2.into()) + Q::from_integer(1.into())),
+        (Num::Exact(x), None) => {
+            Num::Exact(x * Q::from_integer(2.into()) + Q::from_integer(1.into()))
+        }
         (x, Some(y)) => Num::Float(0.5 * (x.to_f64() + y.to_f64())),
         (x, None) => Num::Float(2.0 * x.to_f64() + 1.0),
     }
@@ -199,7 +207,9 @@ fn num_half_sum(a: &Num, b: Option<&Num>) -> Num {
 /// assert!(rl.stable_gains.is_empty());
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
-pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>) -> Result<RootLocus<C>, TfError> {
+pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(
+    l: &Tf<Z, C>,
+) -> Result<RootLocus<C>, TfError> {
     if l.is_zero() {
         return Err(TfError::ZeroPlant);
     }
@@ -216,7 +226,10 @@ pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>) ->
             qc = qc + C::one();
         }
         let c = (sp - sz) / qc;
-        (Some(to_num(&c)), (0..q).map(|i| wrap_deg((2 * i + 1) as f64 * 180.0 / q as f64)).collect())
+        (
+            Some(to_num(&c)),
+            (0..q).map(|i| wrap_deg((2 * i + 1) as f64 * 180.0 / q as f64)).collect(),
+        )
     } else {
         (None, Vec::new())
     };
@@ -273,7 +286,9 @@ pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>) ->
         };
         breakpoints.push(BreakPoint { at: LocusPoint { point: z, exact: ex, gain }, kind });
     }
-    breakpoints.sort_by(|a, b| a.at.point.re.total_cmp(&b.at.point.re).then(a.at.point.im.total_cmp(&b.at.point.im)));
+    breakpoints.sort_by(|a, b| {
+        a.at.point.re.total_cmp(&b.at.point.re).then(a.at.point.im.total_cmp(&b.at.point.im))
+    });
     // Departure and arrival angles.
     let poles = distinct_roots(&d)?;
     let zeros = distinct_roots(&n)?;
@@ -281,22 +296,37 @@ pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>) ->
     let mut departures = Vec::new();
     for (i, (p, _, m)) in poles.iter().enumerate() {
         let mut s: f64 = zeros.iter().map(|(z, _, mz)| *mz as f64 * arg(*p, *z)).sum();
-        s -= poles.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, (q, _, mq))| *mq as f64 * arg(*p, *q)).sum::<f64>();
-        let angles = (0..*m).map(|l| wrap_deg((s - 180.0 - 360.0 * l as f64) / *m as f64)).collect();
+        s -= poles
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, (q, _, mq))| *mq as f64 * arg(*p, *q))
+            .sum::<f64>();
+        let angles =
+            (0..*m).map(|l| wrap_deg((s - 180.0 - 360.0 * l as f64) / *m as f64)).collect();
         departures.push(LocusAngles { point: *p, multiplicity: *m, angles_deg: angles });
     }
     let mut arrivals = Vec::new();
     for (i, (z0, _, m)) in zeros.iter().enumerate() {
         let mut s: f64 = poles.iter().map(|(p, _, mp)| *mp as f64 * arg(*z0, *p)).sum();
-        s -= zeros.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, (q, _, mq))| *mq as f64 * arg(*z0, *q)).sum::<f64>();
-        let angles = (0..*m).map(|l| wrap_deg((s + 180.0 + 360.0 * l as f64) / *m as f64)).collect();
+        s -= zeros
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, (q, _, mq))| *mq as f64 * arg(*z0, *q))
+            .sum::<f64>();
+        let angles =
+            (0..*m).map(|l| wrap_deg((s + 180.0 + 360.0 * l as f64) / *m as f64)).collect();
         arrivals.push(LocusAngles { point: *z0, multiplicity: *m, angles_deg: angles });
     }
     let crossings = unit_circle_crossings(&n, &d, branches)?;
     // Stable intervals between the crossing gains.
     let mut gains: Vec<Num> = Vec::new();
     for c in &crossings {
-        if !gains.iter().any(|g| (g.to_f64() - c.gain.to_f64()).abs() <= 1e-12 * g.to_f64().abs().max(1.0)) {
+        if !gains
+            .iter()
+            .any(|g| (g.to_f64() - c.gain.to_f64()).abs() <= 1e-12 * g.to_f64().abs().max(1.0))
+        {
             gains.push(c.gain.clone());
         }
     }
@@ -365,7 +395,8 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                     if kn.is_zero() || kn.is_negative() {
                         continue;
                     }
-                    let exact_point = ex.as_ref().filter(|q| q.is_zero()).map(|_| Q::from_integer(1.into()));
+                    let exact_point =
+                        ex.as_ref().filter(|q| q.is_zero()).map(|_| Q::from_integer(1.into()));
                     out.push(LocusPoint { point: to_point(v.re), exact: exact_point, gain: kn });
                 }
                 None => {
@@ -378,7 +409,11 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                     if k.re <= 0.0 || k.im.abs() > 1e-8 * k.norm() {
                         continue;
                     }
-                    out.push(LocusPoint { point: to_point(v.re), exact: None, gain: Num::Float(k.re) });
+                    out.push(LocusPoint {
+                        point: to_point(v.re),
+                        exact: None,
+                        gain: Num::Float(k.re),
+                    });
                 }
             }
         }
@@ -389,10 +424,16 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
     if !nm.is_zero() {
         let k = to_num(&(-(d.eval(&m1) / nm)));
         if !k.is_zero() && !k.is_negative() {
-            out.push(LocusPoint { point: Complex64::new(-1.0, 0.0), exact: Some(-Q::from_integer(1.into())), gain: k });
+            out.push(LocusPoint {
+                point: Complex64::new(-1.0, 0.0),
+                exact: Some(-Q::from_integer(1.into())),
+                gain: k,
+            });
         }
     }
-    out.sort_by(|a, b| a.gain.to_f64().total_cmp(&b.gain.to_f64()).then(b.point.im.total_cmp(&a.point.im)));
+    out.sort_by(|a, b| {
+        a.gain.to_f64().total_cmp(&b.gain.to_f64()).then(b.point.im.total_cmp(&a.point.im))
+    });
     Ok(out)
 }
 
@@ -447,7 +488,10 @@ fn all_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, TfError> {
 /// assert_eq!(t.branches[0][0].re, 1.0); // starting at the open-loop poles
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
-pub fn trace<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>, opts: TraceOptions) -> Result<Trace, TfError> {
+pub fn trace<C: FieldCoeff + ToComplex + Approx + 'static>(
+    l: &Tf<Z, C>,
+    opts: TraceOptions,
+) -> Result<Trace, TfError> {
     let lf = l.to_f64();
     let rl = root_locus(&lf)?;
     let (n, d) = (lf.num().clone(), lf.den().clone());
@@ -460,7 +504,8 @@ pub fn trace<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>, opts: T
             .fold(0.0, f64::max);
         (10.0 * g).max(100.0)
     });
-    let scale = all_roots(&d)?.iter().chain(all_roots(&n)?.iter()).map(|z| z.norm()).fold(1.0, f64::max);
+    let scale =
+        all_roots(&d)?.iter().chain(all_roots(&n)?.iter()).map(|z| z.norm()).fold(1.0, f64::max);
     let h = opts.max_step * scale;
     let char_at = |k: f64| -> Poly<f64> {
         if d.degree() >= n.degree() {

@@ -70,7 +70,9 @@ pub(crate) struct Disk {
 
 /// Counts roots inside, on and outside the unit circle: exactly over [`Q`],
 /// from the computed roots otherwise (on the circle within `1e-9`).
-pub(crate) fn disk_count<C: FieldCoeff + ToComplex + 'static>(p: &Poly<C>) -> Result<Disk, TfError> {
+pub(crate) fn disk_count<C: FieldCoeff + ToComplex + 'static>(
+    p: &Poly<C>,
+) -> Result<Disk, TfError> {
     if p.degree().unwrap_or(0) == 0 {
         return Ok(Disk::default());
     }
@@ -127,7 +129,9 @@ pub(crate) fn split_at_one<C: FieldCoeff + Approx>(p: &Poly<C>, tol: Tol) -> (us
 /// assert_eq!(final_value(&step_transform(&h)?)?, FinalValue::Unbounded);
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
-pub fn final_value<C: FieldCoeff + ToComplex + Approx + 'static>(y: &Tf<Z, C>) -> Result<FinalValue, TfError> {
+pub fn final_value<C: FieldCoeff + ToComplex + Approx + 'static>(
+    y: &Tf<Z, C>,
+) -> Result<FinalValue, TfError> {
     if y.is_zero() {
         return Ok(FinalValue::Value(to_num(&C::zero())));
     }

@@ -24,7 +24,11 @@ use super::roots::roots_with_mult;
 use super::{tustin_scale, C2dError, C2dMethod, C2dOptions};
 
 /// `N(z)/D(z)` at `z = (c + s)/(c - s)`, both times `(c - s)^n`.
-fn inverse_tustin(num: &Poly<f64>, den: &Poly<f64>, c: f64) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+fn inverse_tustin(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    c: f64,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     let m = Mobius::new(1.0, c, -1.0, c);
     let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
     let (sn, sd) = (num.mobius_deg(&m, n), den.mobius_deg(&m, n));
@@ -58,13 +62,22 @@ pub(crate) fn d2c_parts(
     let (sn, sd) = match opts.method {
         C2dMethod::Tustin => inverse_tustin(num, den, tustin_scale(t, opts.prewarp)?)?,
         C2dMethod::Zoh => inverse_zoh(num, den, t)?,
-        m => return Err(C2dError::Unsupported { method: m, reason: "d2c is defined for zoh and tustin" }),
+        m => {
+            return Err(C2dError::Unsupported {
+                method: m,
+                reason: "d2c is defined for zoh and tustin",
+            })
+        }
     };
     let lc = sd.leading_coeff();
     Ok((sn.scale(&(1.0 / lc)), sd.monic()))
 }
 
-fn inverse_zoh(num: &Poly<f64>, den: &Poly<f64>, t: f64) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+fn inverse_zoh(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     let zpoles = roots_with_mult(den)?;
     let mut spoles = Vec::with_capacity(zpoles.len());
     for &(q, m) in &zpoles {
@@ -85,7 +98,13 @@ fn inverse_zoh(num: &Poly<f64>, den: &Poly<f64>, t: f64) -> Result<(Poly<f64>, P
     let mut cols: Vec<Vec<f64>> = Vec::with_capacity(n + 1);
     for k in 0..=n {
         let basis: Poly<Complex64> = Poly::monomial(Complex64::new(1.0, 0.0), k);
-        let d = residue_convert(&[basis], &spoles, t, C2dMethod::Zoh, DelaySplit { whole: 0, mu: None });
+        let d = residue_convert(
+            &[basis],
+            &spoles,
+            t,
+            C2dMethod::Zoh,
+            DelaySplit { whole: 0, mu: None },
+        );
         cols.push((0..=n).map(|j| d.num.coeff(j).re).collect());
     }
     let m = Mat::from_fn(n + 1, n + 1, |j, k| cols[k][j]);
@@ -93,7 +112,10 @@ fn inverse_zoh(num: &Poly<f64>, den: &Poly<f64>, t: f64) -> Result<(Poly<f64>, P
     let x = m.partial_piv_lu().solve(&b);
     let c: Vec<f64> = (0..=n).map(|k| x[(k, 0)]).collect();
     if c.iter().any(|v| !v.is_finite()) {
-        return Err(C2dError::Unsupported { method: C2dMethod::Zoh, reason: "the zoh inverse system is singular" });
+        return Err(C2dError::Unsupported {
+            method: C2dMethod::Zoh,
+            reason: "the zoh inverse system is singular",
+        });
     }
     Ok((Poly::from_ascending(c), sden))
 }

@@ -20,7 +20,8 @@ use super::C2dError;
 /// Padé coefficients `b_0 … b_m` of degree 3, 5, 7, 9 (Higham 2005, eq. 2.4).
 const B3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];
 const B5: [f64; 6] = [30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0];
-const B7: [f64; 8] = [17_297_280.0, 8_648_640.0, 1_995_840.0, 277_200.0, 25200.0, 1512.0, 56.0, 1.0];
+const B7: [f64; 8] =
+    [17_297_280.0, 8_648_640.0, 1_995_840.0, 277_200.0, 25200.0, 1512.0, 56.0, 1.0];
 const B9: [f64; 10] = [
     17_643_225_600.0,
     8_821_612_800.0,
@@ -52,8 +53,13 @@ const B13_INT: [u64; 14] = [
     1,
 ];
 /// Backward-error thresholds θ_m for m = 3, 5, 7, 9, 13 (Higham 2005, Table 2.3).
-const THETA: [f64; 5] =
-    [1.495_585_217_958_292e-2, 2.539_398_330_063_23e-1, 9.504_178_996_162_932e-1, 2.097_847_961_257_068, 5.371_920_351_148_152];
+const THETA: [f64; 5] = [
+    1.495_585_217_958_292e-2,
+    2.539_398_330_063_23e-1,
+    9.504_178_996_162_932e-1,
+    2.097_847_961_257_068,
+    5.371_920_351_148_152,
+];
 
 /// The operator 1-norm `max_j Σ_i |a_ij|`.
 fn norm1(a: &Mat<f64>) -> f64 {
@@ -143,10 +149,18 @@ fn pade_low(a: &Mat<f64>, a2: &Mat<f64>, b: &[f64]) -> Mat<f64> {
         let next = pows.last().map(|p| p * a2).unwrap_or_else(|| Mat::identity(n, n));
         pows.push(next);
     }
-    let odd: Vec<(f64, &Mat<f64>)> =
-        pows.iter().enumerate().filter(|(k, _)| 2 * k + 1 < b.len()).map(|(k, p)| (b[2 * k + 1], p)).collect();
-    let even: Vec<(f64, &Mat<f64>)> =
-        pows.iter().enumerate().filter(|(k, _)| 2 * k < b.len()).map(|(k, p)| (b[2 * k], p)).collect();
+    let odd: Vec<(f64, &Mat<f64>)> = pows
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| 2 * k + 1 < b.len())
+        .map(|(k, p)| (b[2 * k + 1], p))
+        .collect();
+    let even: Vec<(f64, &Mat<f64>)> = pows
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| 2 * k < b.len())
+        .map(|(k, p)| (b[2 * k], p))
+        .collect();
     let u_sum = lin(n, &odd, 0.0);
     let u = a * &u_sum;
     let v = lin(n, &even, 0.0);
@@ -183,7 +197,11 @@ mod tests {
             let e = expm(&a).unwrap();
             for i in 0..2 {
                 let want = (d * (i as f64 + 1.0)).exp();
-                assert!((e[(i, i)] - want).abs() <= 1e-13 * want, "d = {d}: {} vs {want}", e[(i, i)]);
+                assert!(
+                    (e[(i, i)] - want).abs() <= 1e-13 * want,
+                    "d = {d}: {} vs {want}",
+                    e[(i, i)]
+                );
             }
         }
     }
@@ -211,7 +229,15 @@ mod tests {
     fn jordan_block_gives_t_e_t() {
         // e^[[p, 1], [0, p]] = e^p [[1, 1], [0, 1]].
         for p in [-0.3, -8.0, 2.0] {
-            let a = Mat::from_fn(2, 2, |i, j| if i == j { p } else if j == i + 1 { 1.0 } else { 0.0 });
+            let a = Mat::from_fn(2, 2, |i, j| {
+                if i == j {
+                    p
+                } else if j == i + 1 {
+                    1.0
+                } else {
+                    0.0
+                }
+            });
             let e = expm(&a).unwrap();
             assert!((e[(0, 1)] - p.exp()).abs() < 1e-13 * p.exp().max(1.0));
             assert!(e[(1, 0)].abs() < 1e-15);

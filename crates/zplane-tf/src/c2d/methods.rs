@@ -64,7 +64,14 @@ pub(crate) fn residue_convert(
     let mu = delay.mu.unwrap_or(0.0);
     let exp = |p: &Complex64| ((p * t).exp(), (p * (mu * t)).exp());
     let mu_c = delay.mu.map(|m| Complex64::new(m, 0.0));
-    let mut d = residue_convert_in(num_factors, poles, &Complex64::new(t, 0.0), method, mu_c.as_ref(), &exp);
+    let mut d = residue_convert_in(
+        num_factors,
+        poles,
+        &Complex64::new(t, 0.0),
+        method,
+        mu_c.as_ref(),
+        &exp,
+    );
     d.z_poles += delay.whole;
     d
 }
@@ -100,7 +107,8 @@ pub(crate) fn residue_convert_in<C: FieldCoeff>(
         .enumerate()
         .map(|(i, (p, mult))| {
             // The pole at 0 maps to exactly 1 in every field.
-            let (q, q_mu) = if Some(i) == zero_pole || p.is_zero() { (C::one(), C::one()) } else { exp(p) };
+            let (q, q_mu) =
+                if Some(i) == zero_pole || p.is_zero() { (C::one(), C::one()) } else { exp(p) };
             ZPole { mult: *mult, q, q_mu }
         })
         .collect();
@@ -146,7 +154,12 @@ pub(crate) fn residue_convert_in<C: FieldCoeff>(
 }
 
 /// The highest numerator degree of an exact zoh/foh/impulse result.
-pub(crate) fn num_degree_cap(method: C2dMethod, rel_degree: isize, den_degree: usize, fractional: bool) -> usize {
+pub(crate) fn num_degree_cap(
+    method: C2dMethod,
+    rel_degree: isize,
+    den_degree: usize,
+    fractional: bool,
+) -> usize {
     let vanishes_at_infinity = fractional
         || match method {
             C2dMethod::Zoh => rel_degree >= 1,
@@ -177,7 +190,11 @@ fn prod_at(x0: Complex64, roots: &[(Complex64, usize)]) -> Complex64 {
 }
 
 /// The low-frequency gain of a factored continuous G: `lim s^ν G(s)`, and `ν`.
-pub(crate) fn low_freq_gain_s(k: f64, zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)]) -> (Complex64, i64) {
+pub(crate) fn low_freq_gain_s(
+    k: f64,
+    zeros: &[(Complex64, usize)],
+    poles: &[(Complex64, usize)],
+) -> (Complex64, i64) {
     let mut nu = 0i64;
     let mut g = Complex64::new(k, 0.0);
     for &(z, m) in zeros {
@@ -199,7 +216,11 @@ pub(crate) fn low_freq_gain_s(k: f64, zeros: &[(Complex64, usize)], poles: &[(Co
 
 /// `lim_{z→1} ((z-1)/T)^ν · ∏(z - zeros)/∏(z - poles)` of a discrete factored
 /// form with unit gain, where `ν` is the count of poles minus zeros at z = 1.
-fn low_freq_gain_z(zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)], t: f64) -> Complex64 {
+fn low_freq_gain_z(
+    zeros: &[(Complex64, usize)],
+    poles: &[(Complex64, usize)],
+    t: f64,
+) -> Complex64 {
     let one = Complex64::new(1.0, 0.0);
     let is_one = |r: &Complex64| (r - one).norm() == 0.0;
     let mut g = one;
@@ -240,7 +261,12 @@ pub(crate) fn factor_s(num: &Poly<f64>, den: &Poly<f64>) -> Result<FactoredS, C2
 /// The discrete factored result: zeros from the numerator's roots, poles as
 /// mapped, and the gain fixed by the low-frequency rule (zoh, foh) or by the
 /// numerator's leading coefficient (impulse).
-pub(crate) fn finish_zpk(d: Discrete<Complex64>, g: &FactoredS, t: f64, method: C2dMethod) -> Result<Zpk, C2dError> {
+pub(crate) fn finish_zpk(
+    d: Discrete<Complex64>,
+    g: &FactoredS,
+    t: f64,
+    method: C2dMethod,
+) -> Result<Zpk, C2dError> {
     let num_re = d.num.map(|c| c.re);
     let zeros = if num_re.is_zero() { Vec::new() } else { roots_with_mult(&num_re)? };
     let mut poles = d.poles.clone();
@@ -274,7 +300,12 @@ pub(crate) fn matched(g: &FactoredS, rel_degree: usize, t: f64) -> Zpk {
 }
 
 /// Evaluates a factored form at a point (for tests and gain checks).
-pub(crate) fn eval_factored(k: f64, zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)], x: Complex64) -> Complex64 {
+pub(crate) fn eval_factored(
+    k: f64,
+    zeros: &[(Complex64, usize)],
+    poles: &[(Complex64, usize)],
+    x: Complex64,
+) -> Complex64 {
     prod_at(x, zeros) / prod_at(x, poles) * k
 }
 

@@ -87,7 +87,11 @@ fn series_div<C: FieldCoeff>(a: &[C], b: &[C], m: usize) -> Vec<C> {
 /// The Laurent coefficients `[r_1, …, r_m]` of `N(s)/∏(s - p_j)^{m_j}` at
 /// pole `i` (`r_k` multiplies `1/(s - p_i)^k`); `N` is the product of
 /// `num_factors`. The poles must be distinct.
-pub(crate) fn laurent<C: FieldCoeff>(num_factors: &[Poly<C>], poles: &[(C, usize)], i: usize) -> Vec<C> {
+pub(crate) fn laurent<C: FieldCoeff>(
+    num_factors: &[Poly<C>],
+    poles: &[(C, usize)],
+    i: usize,
+) -> Vec<C> {
     let (p, m) = (&poles[i].0, poles[i].1);
     let a = taylor_product(num_factors, p, m);
     // ∏_{j≠i} (p - p_j + u)^{m_j} mod u^m
@@ -113,7 +117,8 @@ fn eulerian_row(n: usize) -> Vec<u128> {
         let mut next = vec![0u128; k];
         for j in 0..k {
             let a = if j < row.len() { (j as u128 + 1) * row[j] } else { 0 };
-            let b = if j >= 1 && j - 1 < row.len() { (k as u128 - j as u128) * row[j - 1] } else { 0 };
+            let b =
+                if j >= 1 && j - 1 < row.len() { (k as u128 - j as u128) * row[j - 1] } else { 0 };
             next[j] = a + b;
         }
         row = next;
@@ -154,7 +159,12 @@ fn binomial<C: FieldCoeff>(n: usize, k: usize) -> C {
 /// The numerator `M_i(z)` of the pole's contribution `M_i(z)/(z - q)^m` to
 /// `Z{F}` (plain, `mu = None`) or to `Z_m{F}` (modified, `mu = Some(μ)`), given
 /// the Laurent coefficients `r = [r_1, …, r_m]`.
-pub(crate) fn pole_numerator<C: FieldCoeff>(pole: &ZPole<C>, r: &[C], t: &C, mu: Option<&C>) -> Poly<C> {
+pub(crate) fn pole_numerator<C: FieldCoeff>(
+    pole: &ZPole<C>,
+    r: &[C],
+    t: &C,
+    mu: Option<&C>,
+) -> Poly<C> {
     let m = pole.mult;
     let zq = Poly::from_ascending(vec![-pole.q.clone(), C::one()]);
     let mut zq_pows = vec![Poly::one()];
@@ -198,7 +208,11 @@ pub(crate) fn pole_numerator<C: FieldCoeff>(pole: &ZPole<C>, r: &[C], t: &C, mu:
 /// `Σ_i M_i(z) ∏_{j≠i} (z - q_j)^{e_j}` with exponents `e_j` (the caller may
 /// lower the multiplicity of `q = 1` to cancel a hold's `(z - 1)` factors, as
 /// long as `M_i` for `j = i` keeps its full power; see [`assemble`]).
-fn product_except<C: FieldCoeff>(poles: &[ZPole<C>], exps: &[usize], skip: Option<usize>) -> Poly<C> {
+fn product_except<C: FieldCoeff>(
+    poles: &[ZPole<C>],
+    exps: &[usize],
+    skip: Option<usize>,
+) -> Poly<C> {
     let mut acc = Poly::one();
     for (j, pl) in poles.iter().enumerate() {
         if Some(j) == skip {

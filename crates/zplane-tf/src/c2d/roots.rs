@@ -98,9 +98,11 @@ pub(crate) fn simple_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, C2dError> {
             0.0
         }
     });
-    let eig = comp.eigenvalues().map_err(|_| C2dError::Poly(zplane_poly::PolyError::NoConvergence {
-        what: "companion eigenvalue iteration",
-    }))?;
+    let eig = comp.eigenvalues().map_err(|_| {
+        C2dError::Poly(zplane_poly::PolyError::NoConvergence {
+            what: "companion eigenvalue iteration",
+        })
+    })?;
     let pc = p.to_complex_poly();
     let dpc = pc.derivative();
     let mut roots: Vec<Complex64> = eig.into_iter().map(|u| u * sigma).collect();

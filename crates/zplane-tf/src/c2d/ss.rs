@@ -65,7 +65,11 @@ impl StateSpace {
         };
         let nd = num.degree().unwrap_or(0);
         if nd > n && !num.is_zero() {
-            return Err(C2dError::Improper { method: C2dMethod::Zoh, num_degree: nd, den_degree: n });
+            return Err(C2dError::Improper {
+                method: C2dMethod::Zoh,
+                num_degree: nd,
+                den_degree: n,
+            });
         }
         let lc = den.leading_coeff();
         let a_k: Vec<f64> = den.coeffs().iter().map(|x| x / lc).collect();
@@ -99,8 +103,20 @@ impl StateSpace {
             (false, true) => next.b[(i - n1, 0)] * self.c[(0, j)],
             (false, false) => next.a[(i - n1, j - n1)],
         });
-        let b = Mat::from_fn(n1 + n2, 1, |i, _| if i < n1 { self.b[(i, 0)] } else { next.b[(i - n1, 0)] * self.d });
-        let c = Mat::from_fn(1, n1 + n2, |_, j| if j < n1 { next.d * self.c[(0, j)] } else { next.c[(0, j - n1)] });
+        let b = Mat::from_fn(n1 + n2, 1, |i, _| {
+            if i < n1 {
+                self.b[(i, 0)]
+            } else {
+                next.b[(i - n1, 0)] * self.d
+            }
+        });
+        let c = Mat::from_fn(1, n1 + n2, |_, j| {
+            if j < n1 {
+                next.d * self.c[(0, j)]
+            } else {
+                next.c[(0, j - n1)]
+            }
+        });
         StateSpace { a, b, c, d: next.d * self.d }
     }
 
@@ -112,7 +128,11 @@ impl StateSpace {
     /// expanded denominator is not. Roots come with multiplicities; complex
     /// roots must come in conjugate pairs (only the one with positive
     /// imaginary part is used).
-    pub(crate) fn cascade(k: f64, zeros: &[(Complex64, usize)], poles: &[(Complex64, usize)]) -> StateSpace {
+    pub(crate) fn cascade(
+        k: f64,
+        zeros: &[(Complex64, usize)],
+        poles: &[(Complex64, usize)],
+    ) -> StateSpace {
         // Section denominators (ascending, monic) and their numerator factors.
         let expand = |v: &[(Complex64, usize)]| -> (Vec<f64>, Vec<Complex64>) {
             let (mut re, mut cx) = (Vec::new(), Vec::new());
@@ -134,7 +154,8 @@ impl StateSpace {
         // (denominator, numerator) per section.
         let mut secs: Vec<(Poly<f64>, Poly<f64>)> =
             cp.iter().map(|&p| (Poly::from_ascending(quad(p)), Poly::one())).collect();
-        let mut singles: Vec<Poly<f64>> = rp.iter().map(|&p| Poly::from_ascending(lin(p))).collect();
+        let mut singles: Vec<Poly<f64>> =
+            rp.iter().map(|&p| Poly::from_ascending(lin(p))).collect();
         for &z in &cz {
             let nz = Poly::from_ascending(quad(z));
             if let Some(sec) = secs.iter_mut().find(|(_, n)| n.degree() == Some(0)) {
@@ -151,7 +172,8 @@ impl StateSpace {
                 sec.1 = &sec.1 * &Poly::from_ascending(lin(z));
             }
         }
-        let mut acc = StateSpace { a: Mat::zeros(0, 0), b: Mat::zeros(0, 1), c: Mat::zeros(1, 0), d: 1.0 };
+        let mut acc =
+            StateSpace { a: Mat::zeros(0, 0), b: Mat::zeros(0, 1), c: Mat::zeros(1, 0), d: 1.0 };
         for (d, n) in &secs_all {
             // Sections are proper by construction; from_tf cannot fail here.
             if let Ok(sec) = StateSpace::from_tf(n, d) {
@@ -257,7 +279,9 @@ pub fn c2d_ss(ss: &StateSpace, t: f64, method: C2dMethod) -> Result<StateSpace, 
 fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
     let mut d = Complex64::new(1.0, 0.0);
     for k in 0..n {
-        let p = (k..n).max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm())).unwrap_or(k);
+        let p = (k..n)
+            .max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm()))
+            .unwrap_or(k);
         if m[p * n + k].norm() == 0.0 {
             return Complex64::new(0.0, 0.0);
         }
@@ -286,7 +310,9 @@ fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
 /// elimination with partial pivoting; `None` when singular.
 fn solve(mut m: Vec<Complex64>, mut b: Vec<Complex64>, n: usize) -> Option<Vec<Complex64>> {
     for k in 0..n {
-        let p = (k..n).max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm())).unwrap_or(k);
+        let p = (k..n)
+            .max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm()))
+            .unwrap_or(k);
         if m[p * n + k].norm() == 0.0 {
             return None;
         }
@@ -325,7 +351,8 @@ pub(crate) fn eval_ss(ss: &StateSpace, z: Complex64) -> Option<Complex64> {
     let mut m = vec![Complex64::new(0.0, 0.0); n * n];
     for i in 0..n {
         for j in 0..n {
-            m[i * n + j] = Complex64::new(-ss.a[(i, j)], 0.0) + if i == j { z } else { Complex64::new(0.0, 0.0) };
+            m[i * n + j] = Complex64::new(-ss.a[(i, j)], 0.0)
+                + if i == j { z } else { Complex64::new(0.0, 0.0) };
         }
     }
     let b: Vec<Complex64> = (0..n).map(|i| Complex64::new(ss.b[(i, 0)], 0.0)).collect();
@@ -336,12 +363,18 @@ pub(crate) fn eval_ss(ss: &StateSpace, z: Complex64) -> Option<Complex64> {
 /// The numerator `N(z) = G(z) D(z)` of a discrete state-space model whose
 /// denominator `D(z) = ∏ (z - q)^m` is known from its roots, interpolated from
 /// values on the circle `|z| = ρ` (ρ above every root, so no point is a pole).
-pub(crate) fn numerator_on_circle(ss: &StateSpace, roots: &[(Complex64, usize)], degree: usize) -> Option<Poly<f64>> {
+pub(crate) fn numerator_on_circle(
+    ss: &StateSpace,
+    roots: &[(Complex64, usize)],
+    degree: usize,
+) -> Option<Poly<f64>> {
     let rmax = roots.iter().map(|(r, _)| r.norm()).fold(1.0, f64::max);
     let rho = 1.25 * rmax;
     let mut ok = true;
     let p = interpolate_circle(degree, rho, |z| {
-        let d = roots.iter().fold(Complex64::new(1.0, 0.0), |acc, &(r, m)| acc * (z - r).powi(m as i32));
+        let d = roots
+            .iter()
+            .fold(Complex64::new(1.0, 0.0), |acc, &(r, m)| acc * (z - r).powi(m as i32));
         match eval_ss(ss, z) {
             Some(g) => g * d,
             None => {
@@ -363,7 +396,13 @@ fn interpolate_circle(n: usize, rho: f64, mut f: impl FnMut(Complex64) -> Comple
     let coeffs: Vec<f64> = (0..np)
         .map(|j| {
             let s: Complex64 = (0..np)
-                .map(|k| vals[k] * Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * (j * k) as f64 / np as f64))
+                .map(|k| {
+                    vals[k]
+                        * Complex64::from_polar(
+                            1.0,
+                            -2.0 * std::f64::consts::PI * (j * k) as f64 / np as f64,
+                        )
+                })
                 .sum();
             (s / (np as f64 * rho.powi(j as i32))).re
         })
@@ -379,7 +418,8 @@ pub fn ss_to_tf(ss: &StateSpace) -> (Poly<f64>, Poly<f64>) {
     if n == 0 {
         return (Poly::constant(ss.d), Poly::one());
     }
-    let norm: f64 = (0..n).map(|i| (0..n).map(|j| ss.a[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
+    let norm: f64 =
+        (0..n).map(|i| (0..n).map(|j| ss.a[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
     let rho = norm.clamp(1e-3, 1e3);
     let zi_minus = |z: Complex64, with_bc: bool| -> Vec<Complex64> {
         let mut m = vec![Complex64::new(0.0, 0.0); n * n];
@@ -389,7 +429,8 @@ pub fn ss_to_tf(ss: &StateSpace) -> (Poly<f64>, Poly<f64>) {
                 if with_bc {
                     v += ss.b[(i, 0)] * ss.c[(0, j)];
                 }
-                m[i * n + j] = Complex64::new(v, 0.0) + if i == j { z } else { Complex64::new(0.0, 0.0) };
+                m[i * n + j] =
+                    Complex64::new(v, 0.0) + if i == j { z } else { Complex64::new(0.0, 0.0) };
             }
         }
         m

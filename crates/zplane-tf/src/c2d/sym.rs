@@ -79,7 +79,10 @@ pub fn c2d_sym(
     }
     let method = opts.method;
     if opts.delay != 0.0 {
-        return Err(C2dError::Unsupported { method, reason: "dead time needs numeric conversion (c2d)" });
+        return Err(C2dError::Unsupported {
+            method,
+            reason: "dead time needs numeric conversion (c2d)",
+        });
     }
     let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
     check_proper(method, nd, dd, num.is_zero())?;
@@ -89,7 +92,10 @@ pub fn c2d_sym(
     let (n, d) = match method {
         C2dMethod::Tustin => {
             if opts.prewarp.is_some() {
-                return Err(C2dError::Unsupported { method, reason: "prewarping needs numeric conversion (c2d)" });
+                return Err(C2dError::Unsupported {
+                    method,
+                    reason: "prewarping needs numeric conversion (c2d)",
+                });
             }
             tustin(num, den, RatFn::from(2) / t.clone())
         }
@@ -98,18 +104,72 @@ pub fn c2d_sym(
                 C2dError::Unsupported { reason, .. } => C2dError::Unsupported { method, reason },
                 e => e,
             })?;
-            let factor = num.scale(&den.leading_coeff().inv());
-            let exp = |p: &RatFn| (RatFn::exp(p.clone() * t.clone()), RatFn::one_value());
-            let dz = residue_convert_in(&[factor], &poles, t, method, None, &exp);
-            let mut zden = Poly::one();
-            for (q, m) in &dz.poles {
-                zden = &zden * &Poly::linear_root(q.clone()).pow(*m as u32);
-            }
-            (dz.num, zden.shift_up(dz.z_poles))
+            return residue_sym(num, &den.leading_coeff(), &poles, t, method);
         }
         _ => return Err(C2dError::Unsupported { method, reason: "not available symbolically" }),
     };
     Ok(normalise(n, d))
+}
+
+fn residue_sym(
+    num: &Poly<RatFn>,
+    lead: &RatFn,
+    poles: &[(RatFn, usize)],
+    t: &RatFn,
+    method: C2dMethod,
+) -> Result<(Poly<RatFn>, Poly<RatFn>), C2dError> {
+    let factor = num.scale(&lead.inv());
+    let exp = |p: &RatFn| (RatFn::exp(p.clone() * t.clone()), RatFn::one_value());
+    let dz = residue_convert_in(&[factor], poles, t, method, None, &exp);
+    let mut zden = Poly::one();
+    for (q, m) in &dz.poles {
+        zden = &zden * &Poly::linear_root(q.clone()).pow(*m as u32);
+    }
+    Ok(normalise(dz.num, zden.shift_up(dz.z_poles)))
+}
+
+/// [`c2d_sym`] for `G(s) = num(s) / (lead · ∏ (s - p)^m)` with the poles
+/// given, for denominators whose linear factors the square-free
+/// decomposition cannot separate (distinct symbolic poles such as
+/// `(s + a)(s + 2a)`): zoh, foh and impulse.
+///
+/// # Errors
+/// [`C2dError::Improper`], [`C2dError::NotStrictlyProper`], and
+/// [`C2dError::Unsupported`] for the other methods.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_sym::RatFn;
+/// use zplane_tf::c2d::{c2d_sym_poles, C2dMethod, C2dOptions};
+/// // Z{1/((s + a)(s + 2a))}
+/// let a = RatFn::symbol("a");
+/// let poles = [(-a.clone(), 1), (RatFn::from(-2) * a.clone(), 1)];
+/// let o = C2dOptions { method: C2dMethod::Impulse, ..Default::default() };
+/// let (n, d) = c2d_sym_poles(&Poly::one(), &RatFn::one_value(), &poles, &RatFn::symbol("T"), &o).unwrap();
+/// assert_eq!(d.degree(), Some(2));
+/// assert_eq!(n.coeff(0), RatFn::zero_value());
+/// ```
+pub fn c2d_sym_poles(
+    num: &Poly<RatFn>,
+    lead: &RatFn,
+    poles: &[(RatFn, usize)],
+    t: &RatFn,
+    opts: &C2dOptions,
+) -> Result<(Poly<RatFn>, Poly<RatFn>), C2dError> {
+    let method = opts.method;
+    if opts.delay != 0.0 {
+        return Err(C2dError::Unsupported { method, reason: "dead time needs numeric conversion (c2d)" });
+    }
+    let dd: usize = poles.iter().map(|(_, m)| m).sum();
+    check_proper(method, num.degree().unwrap_or(0), dd, num.is_zero())?;
+    if num.is_zero() {
+        return Ok((Poly::zero(), Poly::one()));
+    }
+    match method {
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => residue_sym(num, lead, poles, t, method),
+        _ => Err(C2dError::Unsupported { method, reason: "give the expanded denominator to c2d_sym" }),
+    }
 }
 
 /// Cancels the gcd and makes the denominator monic.
@@ -163,7 +223,8 @@ mod tests {
     fn integrator_chain_is_rational() {
         // Z{1/s^2} with ZOH: T^2 (z + 1)/(2 (z - 1)^2), T = 1/10: no atom.
         let t = RatFn::from(Q::new(1.into(), 10.into()));
-        let den = Poly::from_descending([RatFn::one_value(), RatFn::zero_value(), RatFn::zero_value()]);
+        let den =
+            Poly::from_descending([RatFn::one_value(), RatFn::zero_value(), RatFn::zero_value()]);
         let (n, d) = c2d_sym(&Poly::one(), &den, &t, &C2dOptions::default()).unwrap();
         let h = RatFn::from(Q::new(1.into(), 200.into()));
         assert_eq!(n, Poly::from_descending([h.clone(), h]));
@@ -174,7 +235,8 @@ mod tests {
     #[test]
     fn complex_poles_are_reported() {
         let den = Poly::from_descending([RatFn::from(1), RatFn::from(0), RatFn::from(1)]);
-        let e = c2d_sym(&Poly::one(), &den, &RatFn::symbol("T"), &C2dOptions::default()).unwrap_err();
+        let e =
+            c2d_sym(&Poly::one(), &den, &RatFn::symbol("T"), &C2dOptions::default()).unwrap_err();
         assert!(matches!(e, C2dError::Unsupported { .. }), "{e:?}");
     }
 }

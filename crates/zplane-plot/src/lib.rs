@@ -1,0 +1,26 @@
+//! SVG figures of discrete systems: Bode diagrams, root loci with the unit
+//! circle, pole-zero maps, and discrete time responses as stems or overlaid
+//! lines with a legend.
+//!
+//! Every function returns the SVG document as a `String` (drawn with the
+//! `plotters` SVG backend; text is SVG `<text>`, so no font is needed).
+//!
+//! ```
+//! use zplane_plot::{stem_svg, PlotOptions, Series};
+//! let y: Vec<f64> = (0..10).map(|k| 1.0 - 0.9f64.powi(k)).collect();
+//! let svg = stem_svg(&[Series::new("y(k) = 1 - 0.9^k", y)], Some(0.1), &PlotOptions::default())?;
+//! assert!(svg.starts_with("<svg") && svg.contains("t (s)"));
+//! # Ok::<(), zplane_plot::PlotError>(())
+//! ```
+//!
+//! # Conventions
+//! * Frequencies in rad/s on a logarithmic axis, magnitude in dB, phase in
+//!   degrees; the Nyquist frequency `π/T` is marked on z-domain Bode plots.
+//! * Poles are drawn as crosses, zeros as open circles.
+//! * The default size, 900 × 600 px, reads well at A4 width.
+
+mod error;
+mod figures;
+
+pub use error::PlotError;
+pub use figures::{bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotOptions, Series};
