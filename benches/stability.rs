@@ -1,7 +1,56 @@
-//! Criterion benches for the stability area (filled in by the area's work).
-use criterion::{criterion_group, criterion_main, Criterion};
+//! Criterion benches for the stability tests: exact verdicts and tables at
+//! degrees 10, 20, 40 and 100, float verdicts at degree 10, and a
+//! one-parameter region at degree 6. The peers (`benches/peers/stability_*.py`)
+//! build the same polynomials by the same rule.
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use zplane::poly::{Poly, Q};
+use zplane::stability::{jury, raible, routh_z};
+use zplane::sym::parse_poly_sym;
 
-fn placeholder(_c: &mut Criterion) {}
+/// `∏ (z - r_k)`, `r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)`, `k = 0 … n-1`:
+/// rational roots inside the unit circle (stable), the peers' rule too.
+fn poly(n: usize) -> Poly<Q> {
+    let roots: Vec<Q> = (0..n as i64)
+        .map(|k| {
+            let s = if k % 2 == 0 { 1 } else { -1 };
+            Q::new((s * (k % 7 + 1)).into(), (k % 5 + 9).into())
+        })
+        .collect();
+    Poly::from_roots(&roots)
+}
 
-criterion_group!(benches, placeholder);
+fn exact(c: &mut Criterion) {
+    let mut g = c.benchmark_group("stability_exact");
+    for n in [10usize, 20, 40, 100] {
+        let p = poly(n);
+        g.bench_with_input(BenchmarkId::new("raible", n), &p, |b, p| b.iter(|| raible(p).unwrap()));
+        g.bench_with_input(BenchmarkId::new("jury", n), &p, |b, p| b.iter(|| jury(p).unwrap()));
+        g.bench_with_input(BenchmarkId::new("routh_z", n), &p, |b, p| {
+            b.iter(|| routh_z(p).unwrap())
+        });
+    }
+    g.finish();
+}
+
+fn float(c: &mut Criterion) {
+    let p = poly(10).map(zplane::poly::coeff::q_to_f64);
+    let mut g = c.benchmark_group("stability_f64");
+    g.bench_function("raible_10", |b| b.iter(|| raible(&p).unwrap()));
+    g.bench_function("jury_10", |b| b.iter(|| jury(&p).unwrap()));
+    g.bench_function("routh_z_10", |b| b.iter(|| routh_z(&p).unwrap()));
+    g.finish();
+}
+
+/// The degree-6 one-parameter region the SymPy peer also solves.
+pub const REGION_6: &str =
+    "(z - 0.5)(z + 0.4)(z - 0.3)(z + 0.2)(z - 0.1)(z - 1) + K z (z + 0.5)(z - 0.25)";
+
+fn region(c: &mut Criterion) {
+    let p = parse_poly_sym(REGION_6, &["K"]).unwrap();
+    let mut g = c.benchmark_group("stability_region");
+    g.bench_function("jury_region_6", |b| b.iter(|| jury(&p).unwrap().region().unwrap()));
+    g.finish();
+}
+
+criterion_group!(benches, exact, float, region);
 criterion_main!(benches);

@@ -12,8 +12,8 @@ use zplane_poly::{Poly, Var};
 
 use crate::coeff::StabCoeff;
 use crate::error::StabilityError;
-use crate::jury::{jury, JuryTable};
 use crate::json::verdict_json;
+use crate::jury::{jury, JuryTable};
 use crate::raible::{raible, RaibleTable};
 use crate::routh::{routh, routh_z, RouthTable};
 use crate::verdict::Verdict;
@@ -90,7 +90,8 @@ pub fn analyze<C: StabCoeff>(
     let committed: Vec<&Verdict> =
         verdicts.iter().copied().filter(|v| !matches!(v, Verdict::TooCloseToCall { .. })).collect();
     let agree = committed.windows(2).all(|w| w[0] == w[1]);
-    let verdict = committed.first().or(verdicts.first()).map_or(Verdict::Conditional, |v| (*v).clone());
+    let verdict =
+        committed.first().or(verdicts.first()).map_or(Verdict::Conditional, |v| (*v).clone());
     Ok(Analysis { jury, raible, routh, verdict, agree })
 }
 

@@ -31,11 +31,8 @@ fn strip_root(p: &Poly<Q>, c: &Q) -> (Poly<Q>, usize) {
 
 /// Sign variations of a Sturm chain at `x` (zeros skipped).
 fn variations(chain: &[Poly<Q>], x: &Q) -> usize {
-    let signs: Vec<Ordering> = chain
-        .iter()
-        .filter_map(|s| s.eval(x).sign())
-        .filter(|o| *o != Ordering::Equal)
-        .collect();
+    let signs: Vec<Ordering> =
+        chain.iter().filter_map(|s| s.eval(x).sign()).filter(|o| *o != Ordering::Equal).collect();
     signs.windows(2).filter(|w| w[0] != w[1]).count()
 }
 

@@ -263,11 +263,8 @@ impl Div for F64e {
     fn div(self, o: F64e) -> F64e {
         let v = self.v / o.v;
         let den = o.v.abs() - o.e;
-        let e = if den > 0.0 {
-            (self.e + v.abs() * o.e) / den + U * v.abs()
-        } else {
-            f64::INFINITY
-        };
+        let e =
+            if den > 0.0 { (self.e + v.abs() * o.e) / den + U * v.abs() } else { f64::INFINITY };
         F64e { v, e }
     }
 }
@@ -383,7 +380,8 @@ mod tests {
 
     #[test]
     fn q_rows_become_primitive_integers() {
-        let mut row = vec![Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), <Q as Zero>::zero()];
+        let mut row =
+            vec![Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), <Q as Zero>::zero()];
         Q::normalise_row(&mut row);
         assert_eq!(row.iter().map(|x| x.to_string()).collect::<Vec<_>>(), ["1", "-2", "0"]);
     }

@@ -44,12 +44,6 @@ impl Eps {
         Eps::Series { v: v as i64, c: t }
     }
 
-    /// `ε` itself, to `prec` terms.
-    #[allow(dead_code)] // kept for the Routh ε-method over series.
-    pub(crate) fn epsilon(prec: usize) -> Self {
-        Eps::from_poly(&[Q::zero(), Q::from_i64(1)], prec)
-    }
-
     /// The absolute order up to which the value is known (`None`: exactly).
     fn abs_prec(&self) -> Option<i64> {
         match self {

@@ -10,7 +10,8 @@ use crate::verdict::{Criterion, Verdict};
 /// The verdict as JSON: `{"verdict", "outside", "on_boundary"}` (counts null when unknown).
 #[must_use]
 pub fn verdict_json(v: &Verdict) -> Value {
-    let mut o = json!({ "verdict": v.name(), "outside": v.outside(), "on_boundary": v.on_boundary() });
+    let mut o =
+        json!({ "verdict": v.name(), "outside": v.outside(), "on_boundary": v.on_boundary() });
     if let Verdict::TooCloseToCall { test, criterion } = v {
         o["undecided"] = json!({ "test": test, "criterion": criterion });
     }

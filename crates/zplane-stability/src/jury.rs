@@ -30,7 +30,8 @@ use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    abs_gt, check_input, exact_verdict, in_z, singular_count, show, to_exact, Count, Criterion, Verdict,
+    abs_gt, check_input, exact_verdict, in_z, show, singular_count, to_exact, Count, Criterion,
+    Verdict,
 };
 
 /// Jury's array of a polynomial, its conditions and verdict.
@@ -110,9 +111,8 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Vec<Vec
             break;
         }
         // x_k = |x_0 x_{m-k}; x_m x_k| = x_0 x_k - x_m x_{m-k}, k = 0 … m-1
-        let mut next: Vec<W> = (0..m)
-            .map(|k| l[0].clone() * l[k].clone() - l[m].clone() * l[m - k].clone())
-            .collect();
+        let mut next: Vec<W> =
+            (0..m).map(|k| l[0].clone() * l[k].clone() - l[m].clone() * l[m - k].clone()).collect();
         if scaled {
             W::normalise_row(&mut next);
         }
@@ -125,10 +125,13 @@ fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Cr
     let mut out = Vec::new();
     let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
-    let pm1 = asc
-        .iter()
-        .enumerate()
-        .fold(W::zero(), |s, (k, a)| if (n - k) % 2 == 0 { s + a.clone() } else { s - a.clone() });
+    let pm1 = asc.iter().enumerate().fold(W::zero(), |s, (k, a)| {
+        if (n - k) % 2 == 0 {
+            s + a.clone()
+        } else {
+            s - a.clone()
+        }
+    });
     out.push(Criterion::new(
         "P(1) > 0".into(),
         "P(1) > 0".into(),
@@ -178,7 +181,8 @@ fn jury_signs<W: WorkCoeff>(asc: Vec<W>) -> Result<Vec<Decision>, (usize, Decisi
         Decision::Negative => Decision::Positive,
         d => d,
     };
-    let mul = |a: Decision, b: Decision| if a == b { Decision::Positive } else { Decision::Negative };
+    let mul =
+        |a: Decision, b: Decision| if a == b { Decision::Positive } else { Decision::Negative };
     let mut signs = vec![lead];
     let mut s = neg(lead); // sign of s_1 = -a_n
     for j in 1..=n {
@@ -223,9 +227,10 @@ fn count_eps(asc: Vec<Eps>) -> Result<Option<usize>, StabilityError> {
 
 fn float_verdict<W: WorkCoeff>(asc: Vec<W>) -> Result<Verdict, StabilityError> {
     match jury_signs(asc.clone()) {
-        Ok(s) => {
-            Ok(Verdict::from_count(Count { outside: outside_from_signs(&s), on_boundary: 0 }, false))
-        }
+        Ok(s) => Ok(Verdict::from_count(
+            Count { outside: outside_from_signs(&s), on_boundary: 0 },
+            false,
+        )),
         Err((j, Decision::WithinRounding)) => Ok(Verdict::TooCloseToCall {
             test: "jury",
             criterion: if j == 1 {
@@ -348,7 +353,10 @@ mod tests {
 
     #[test]
     fn counts_match_known_roots() {
-        assert_eq!(count_exact(&q("(z-2)(z-3)(z+0.5)")).unwrap(), Count { outside: 2, on_boundary: 0 });
+        assert_eq!(
+            count_exact(&q("(z-2)(z-3)(z+0.5)")).unwrap(),
+            Count { outside: 2, on_boundary: 0 }
+        );
         assert_eq!(count_exact(&q("(z-1)(z+0.5)")).unwrap(), Count { outside: 0, on_boundary: 1 });
         assert_eq!(count_exact(&q("z^2 + z - 1")).unwrap(), Count { outside: 1, on_boundary: 0 });
     }

@@ -32,7 +32,7 @@ use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    check_input, exact_verdict, in_z, singular_count, show, to_exact, Count, Criterion, Verdict,
+    check_input, exact_verdict, in_z, show, singular_count, to_exact, Count, Criterion, Verdict,
 };
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
@@ -199,10 +199,9 @@ fn float_verdict<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError> {
             Count { outside: outside_from_signs(&s), on_boundary: 0 },
             false,
         )),
-        Err((k, Decision::WithinRounding)) => Ok(Verdict::TooCloseToCall {
-            test: "raible",
-            criterion: format!("a_0^({k}) > 0"),
-        }),
+        Err((k, Decision::WithinRounding)) => {
+            Ok(Verdict::TooCloseToCall { test: "raible", criterion: format!("a_0^({k}) > 0") })
+        }
         // An exactly zero leading element: the floats are exact binary
         // rationals, so decide them exactly.
         Err(_) => exact_verdict(&to_exact(p)?, count_exact),

@@ -28,7 +28,7 @@
 //! `sgn(r_0)(r_0 q_{i+1} - q_0 r_{i+1})` made primitive (the textbook row times
 //! a positive factor).
 
-use zplane_poly::{Coeff, Mobius, Poly, Q, Var};
+use zplane_poly::{Coeff, Mobius, Poly, Var, Q};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::error::StabilityError;
@@ -102,14 +102,22 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
         let p = rows.last().map_or(0, |r| r.power) - 1;
         if next.iter().all(Coeff::is_zero) {
             // A row of zeros at power p: A(s) from the row above (power p + 1).
-            let above = rows.last().cloned().unwrap_or_else(|| RRow { power: 0, cells: vec![], note: String::new() });
+            let above = rows.last().cloned().unwrap_or_else(|| RRow {
+                power: 0,
+                cells: vec![],
+                note: String::new(),
+            });
             let a = spread(&above.cells, above.power);
             let a_poly = Poly::from_descending(a.clone());
             let da = a_poly.derivative();
             let tilde = (&a_poly + &da).to_descending();
             let sub = build_remedied(&tilde, scaled, var, 0)?;
             let text = a_poly.with_var(var).to_string();
-            return Ok(Build::Done(Segment { note: None, rows, aux: Some((above.power, text, Box::new(sub))) }));
+            return Ok(Build::Done(Segment {
+                note: None,
+                rows,
+                aux: Some((above.power, text, Box::new(sub))),
+            }));
         }
         rows.push(RRow { power: p, cells: next, note: String::new() });
         if p == 0 {
@@ -165,7 +173,8 @@ fn build_remedied<W: WorkCoeff>(
     }
     let base = Poly::from_descending(desc.to_vec());
     for a in 1..=MAX_SHIFTS {
-        let shifted = (&base * &Poly::from_ascending(vec![W::from_i64(a), W::one()])).to_descending();
+        let shifted =
+            (&base * &Poly::from_ascending(vec![W::from_i64(a), W::one()])).to_descending();
         if let Build::Done(mut s) = build(&shifted, scaled, var)? {
             s.note = Some(format!(
                 "a zero first element in row {v}^{first_zero}: table of ({v} + {a})P({v}) (one more root, in the left half plane)"
@@ -351,16 +360,7 @@ fn routh_impl<C: StabCoeff>(
         }
         Kind::Symbolic => Verdict::Conditional,
     };
-    Ok(RouthTable {
-        z_poly,
-        poly,
-        zero_roots,
-        minus_one_roots,
-        segment,
-        scaled,
-        criteria,
-        verdict,
-    })
+    Ok(RouthTable { z_poly, poly, zero_roots, minus_one_roots, segment, scaled, criteria, verdict })
 }
 
 /// The first-column entries in order, through the auxiliary tables.
@@ -378,9 +378,8 @@ fn first_column<W: WorkCoeff>(s: &Segment<W>) -> Vec<(usize, W)> {
 fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterion<W>> {
     let col = first_column(s);
     let v = var_name(var);
-    let reference = col.iter().position(|(_, e)| {
-        matches!(e.decide(), Decision::Positive | Decision::Negative)
-    });
+    let reference =
+        col.iter().position(|(_, e)| matches!(e.decide(), Decision::Positive | Decision::Negative));
     let mut out = Vec::new();
     for (i, (pw, e)) in col.iter().enumerate() {
         if Some(i) == reference {

@@ -289,7 +289,8 @@ pub(crate) fn singular_count(
     if dg == 0 {
         return limit_count(p, test, count_eps);
     }
-    let h = pp.div_exact(&g).map_err(|e| StabilityError::Unresolved { test, what: e.to_string() })?;
+    let h =
+        pp.div_exact(&g).map_err(|e| StabilityError::Unresolved { test, what: e.to_string() })?;
     let on = crate::circle::circle_roots(&g);
     let rest = count(&h)?;
     Ok(Count { outside: (dg - on) / 2 + rest.outside, on_boundary: on + rest.on_boundary })
@@ -317,7 +318,10 @@ pub(crate) fn limit_count(
             if prec > 64 * (n + 8) {
                 return Err(StabilityError::Unresolved {
                     test,
-                    what: format!("the z -> (1 ± ε)z limit needed more than {} series terms", prec / 2),
+                    what: format!(
+                        "the z -> (1 ± ε)z limit needed more than {} series terms",
+                        prec / 2
+                    ),
                 });
             }
         }

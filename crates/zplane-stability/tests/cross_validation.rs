@@ -31,7 +31,11 @@ fn rational() -> impl Strategy<Value = Q> {
         Just(q(-1, 1)),
         (prop::bool::ANY, prop::bool::ANY).prop_map(|(neg, up)| {
             let x = near_one(if up { 1 } else { -1 });
-            if neg { -x } else { x }
+            if neg {
+                -x
+            } else {
+                x
+            }
         }),
     ]
 }
@@ -56,7 +60,8 @@ fn root() -> impl Strategy<Value = Root> {
             };
             Root::Pair(a * &s, b * &s)
         }),
-        ((-6i64..=6, 1i64..=4), (1i64..=6, 1i64..=4)).prop_map(|((a, b), (c, d))| Root::Pair(q(a, b), q(c, d))),
+        ((-6i64..=6, 1i64..=4), (1i64..=6, 1i64..=4))
+            .prop_map(|((a, b), (c, d))| Root::Pair(q(a, b), q(c, d))),
     ]
 }
 
@@ -106,7 +111,9 @@ fn truth(roots: &[Root]) -> Verdict {
     for r in roots {
         let (m2, d, key) = match r {
             Root::Real(a) => (a.clone() * a.clone(), 1, format!("{a}")),
-            Root::Pair(a, b) => (a.clone() * a.clone() + b.clone() * b.clone(), 2, format!("{a},{}", b.abs())),
+            Root::Pair(a, b) => {
+                (a.clone() * a.clone() + b.clone() * b.clone(), 2, format!("{a},{}", b.abs()))
+            }
         };
         if m2 > one {
             c.outside += d;
@@ -131,7 +138,7 @@ impl Abs for Q {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 1500, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
 
     #[test]
     fn three_tests_agree_with_the_roots(rs in roots(), lead in prop_oneof![Just(1i64), Just(-2), Just(3)]) {

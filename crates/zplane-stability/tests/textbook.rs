@@ -49,7 +49,10 @@ fn example_4_5_3_routh_through_w() {
     let r = routh_z(&p).unwrap();
     assert_eq!(r.poly().to_string(), "4.8w^3 + 3.2w^2 + 0.8w - 0.8");
     let t = r.table();
-    assert_eq!(t.rows_text(), [vec!["4.8", "0.8"], vec!["3.2", "-0.8"], vec!["2", "0"], vec!["-0.8"]]);
+    assert_eq!(
+        t.rows_text(),
+        [vec!["4.8", "0.8"], vec!["3.2", "-0.8"], vec!["2", "0"], vec!["-0.8"]]
+    );
     assert_eq!(texts(&r.first_column()), ["4.8", "3.2", "2", "-0.8"]);
     assert_eq!(r.sign_changes(), Some(1));
     assert_eq!(all_three(&p), [unstable(1), unstable(1), unstable(1)]);
@@ -67,10 +70,16 @@ fn example_4_5_4_w_polynomial_and_checks() {
     assert_eq!(crit, ["-6.32K + 2.736 > 0", "6.32K > 0"]);
     // Golden 002.4.5.4.roots: K = 0.2 gives z^2 - 0.104z + 0.368 (|z| = 0.6066,
     // stable); K = 1 gives z^2 + 4.952z + 0.368 (root -4.8765: one outside).
-    assert_eq!(all_three(&q("z^2 - 0.104z + 0.368")), [Verdict::Stable, Verdict::Stable, Verdict::Stable]);
+    assert_eq!(
+        all_three(&q("z^2 - 0.104z + 0.368")),
+        [Verdict::Stable, Verdict::Stable, Verdict::Stable]
+    );
     assert_eq!(all_three(&q("z^2 + 4.952z + 0.368")), [unstable(1), unstable(1), unstable(1)]);
     // K = 0.1 (below the seed's wrong lower bound 0.158) is stable: golden check of the lower bound.
-    assert_eq!(all_three(&q("z^2 - 0.736z + 0.368")), [Verdict::Stable, Verdict::Stable, Verdict::Stable]);
+    assert_eq!(
+        all_three(&q("z^2 - 0.736z + 0.368")),
+        [Verdict::Stable, Verdict::Stable, Verdict::Stable]
+    );
 }
 
 #[test]
@@ -89,7 +98,10 @@ fn example_4_5_5_jury_conditions() {
         ]
     );
     // Golden 002.4.5.5.roots: K = 2 gives z^2 + 0.6z + 0.4, |z| = 0.6325: stable.
-    assert_eq!(all_three(&q("z^2 + 0.6z + 0.4")), [Verdict::Stable, Verdict::Stable, Verdict::Stable]);
+    assert_eq!(
+        all_three(&q("z^2 + 0.6z + 0.4")),
+        [Verdict::Stable, Verdict::Stable, Verdict::Stable]
+    );
 }
 
 #[test]
@@ -103,7 +115,12 @@ fn example_4_5_7_raible_array() {
     let rows: Vec<Vec<String>> = r.rows().iter().map(|row| texts(row)).collect();
     assert_eq!(
         rows,
-        [vec!["1", "0.7", "0.5", "-0.3"], vec!["0.91", "0.85", "0.71"], vec!["162/455", "17/91"], vec!["209/810"]]
+        [
+            vec!["1", "0.7", "0.5", "-0.3"],
+            vec!["0.91", "0.85", "0.71"],
+            vec!["162/455", "17/91"],
+            vec!["209/810"]
+        ]
     );
     assert_eq!(texts(&r.alphas()), ["-0.3", "71/91", "85/162"]);
     assert!(r.criteria().iter().all(|c| c.holds() == Some(true)));
@@ -115,7 +132,11 @@ fn example_4_5_7_raible_array() {
 fn problem_5_of_section_4_9() {
     // Golden 002.4.9.P5a-d: first elements of Raible's array and verdicts.
     let cases: [(&str, &[f64], Verdict); 4] = [
-        ("z^3 + 0.8z^2 + 0.17z + 0.01", &[1.0, 0.9999, 0.9736533753, 0.5140331526], Verdict::Stable),
+        (
+            "z^3 + 0.8z^2 + 0.17z + 0.01",
+            &[1.0, 0.9999, 0.9736533753, 0.5140331526],
+            Verdict::Stable,
+        ),
         (
             "z^4 + 1.4z^3 + 0.65z^2 + 0.112z + 0.006",
             &[1.0, 0.999964, 0.9892306536, 0.7353710876, 0.1476252669],
@@ -146,7 +167,11 @@ fn problem_5_of_section_4_9() {
         // The float path agrees for (a)-(c), far from the boundary; for (d) the
         // rounded coefficients put a_0^(1) within rounding of zero, and it says so.
         let f = p.map(zplane_poly::coeff::q_to_f64);
-        let fv = if i < 3 { v.clone() } else { Verdict::TooCloseToCall { test: "raible", criterion: "a_0^(1) > 0".into() } };
+        let fv = if i < 3 {
+            v.clone()
+        } else {
+            Verdict::TooCloseToCall { test: "raible", criterion: "a_0^(1) > 0".into() }
+        };
         assert_eq!(raible(&f).unwrap().verdict(), &fv, "{s}");
     }
     // P5d by Jury: n = 5 is odd but P(-1) = 1.296 > 0 (golden note), so that condition fails.

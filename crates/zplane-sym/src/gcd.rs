@@ -19,7 +19,12 @@
 //! Results are normalised: integer coefficients, content 1, positive leading
 //! coefficient (the gcd over a field is defined up to a unit).
 
+use num_bigint::BigInt;
+use num_traits::Zero;
+use zplane_poly::{Poly, Q};
+
 use crate::dense;
+use crate::error::SymError;
 use crate::mpoly::MPoly;
 
 /// The greatest common divisor, normalised (integer coefficients, content 1,
@@ -67,8 +72,45 @@ pub fn gcd(a: &MPoly, b: &MPoly) -> MPoly {
     let pa = a.div_exact(&ca).unwrap_or_default();
     let pb = b.div_exact(&cb).unwrap_or_default();
     let c = gcd(&ca, &cb);
+    if coprime_in_image(&pa, &pb, x) {
+        return c;
+    }
     let g = prs(&pa, &pb, x);
     (&c * &g).integer_primitive().1
+}
+
+/// A fast sufficient test that `gcd(a, b)` has degree 0 in `x`: substitute
+/// integers for the other symbols at which neither leading coefficient in `x`
+/// vanishes; the degree of the gcd of the images bounds the degree of the
+/// true gcd from above (the image of a common factor is a common factor of the
+/// images). Most gcds met in rational-function arithmetic are trivial, and
+/// this settles them without a remainder sequence.
+fn coprime_in_image(a: &MPoly, b: &MPoly, x: crate::Symbol) -> bool {
+    const POINTS: [i64; 6] = [7, -11, 19, 29, -37, 43];
+    let (la, lb) = (a.lc_in(x), b.lc_in(x));
+    for shift in 0..3 {
+        let val = |s: crate::Symbol| -> Result<Q, SymError> {
+            // A small integer chosen from the name, so the test is deterministic.
+            let k = s.name().bytes().fold(shift, |h, c| (h * 31 + usize::from(c)) % POINTS.len());
+            Ok(Q::from_integer(BigInt::from(POINTS[k] + shift as i64)))
+        };
+        let (Ok(va), Ok(vb)) = (la.eval_with(&mut |s| val(s), &|q| q.clone()), lb.eval_with(&mut |s| val(s), &|q| q.clone())) else {
+            return false;
+        };
+        if va.is_zero() || vb.is_zero() {
+            continue;
+        }
+        let img = |p: &MPoly| -> Option<MPoly> {
+            let cs: Result<Vec<Q>, SymError> =
+                p.coeffs_in(x).iter().map(|c| c.eval_with(&mut |s| val(s), &|q| q.clone())).collect();
+            Some(MPoly::from_univariate(x, &Poly::from_ascending(cs.ok()?)))
+        };
+        let (Some(ia), Some(ib)) = (img(a), img(b)) else {
+            return false;
+        };
+        return dense::gcd_univariate(&ia, &ib, x).is_constant();
+    }
+    false
 }
 
 /// The content of `p` as a polynomial in `x`: the gcd of its coefficients.

@@ -413,7 +413,18 @@ impl RatFn {
         if !self.depends_on(s) {
             return Ok(self.clone());
         }
-        self.subst_with(&|v| (v == s).then(|| by.clone()))
+        let (mut num, mut den) = (self.num.clone(), self.den.clone());
+        // Atoms whose argument involves `s` become new atoms (or values) first.
+        for v in self.symbols() {
+            if let Some(a) = v.atom_def() {
+                if a.arg.depends_on(s) {
+                    let new = RatFn::apply(a.func, a.arg.subst(s, by)?);
+                    (num, den) = subst_pair(&num, &den, v, &new)?;
+                }
+            }
+        }
+        let (num, den) = subst_pair(&num, &den, s, by)?;
+        RatFn::try_new(num, den)
     }
 
     /// Substitutes the rational `q` for `s`.
@@ -473,6 +484,37 @@ impl RatFn {
     pub(crate) fn leading_negative(&self) -> bool {
         self.num.leading_coeff().is_negative()
     }
+}
+
+/// `num(by)/den(by)` as a pair of polynomials, by homogenising: with
+/// `by = p/q`, `f(p/q) = (Σ f_k p^k q^(n-k)) / q^n`, so only one gcd is needed
+/// at the end instead of one per operation.
+fn subst_pair(num: &MPoly, den: &MPoly, s: Symbol, by: &RatFn) -> Result<(MPoly, MPoly), SymError> {
+    let (p, q) = (&by.num, &by.den);
+    let homog = |f: &MPoly| -> (MPoly, u32) {
+        let cs = f.coeffs_in(s);
+        let n = cs.len().saturating_sub(1);
+        let mut pp = vec![MPoly::one()];
+        let mut qq = vec![MPoly::one()];
+        for k in 1..=n {
+            pp.push(&pp[k - 1] * p);
+            qq.push(&qq[k - 1] * q);
+        }
+        let mut acc = MPoly::zero();
+        for (k, c) in cs.iter().enumerate() {
+            if !c.is_zero() {
+                acc += &(c * &pp[k]) * &qq[n - k];
+            }
+        }
+        (acc, n as u32)
+    };
+    let (nh, n) = homog(num);
+    let (dh, m) = homog(den);
+    if dh.is_zero() {
+        return Err(SymError::DivisionByZero);
+    }
+    // num(by)/den(by) = (nh / q^n) / (dh / q^m)
+    Ok(if m >= n { (&nh * &q.pow(m - n), dh) } else { (nh, &dh * &q.pow(n - m)) })
 }
 
 fn atom_or_value_q(v: Symbol, values: &HashMap<Symbol, Q>) -> Result<Q, SymError> {

@@ -210,3 +210,34 @@ fn forms_in_json() {
     let v = zplane_json(&["tf", "2.700981 (z - 0.880492)/(z - 1)", "--form", "zpk"]);
     assert_eq!(v["zpk"]["text"], "2.7010 (z - 0.8805)/(z - 1)");
 }
+
+#[test]
+fn stability_region_with_a_parameter() {
+    // Example 4.5.4 (golden 002.4.5.4.K_range): 0 < K < 2.736/6.32 = 171/395 = 0.4329113924,
+    // both ends exclusive. The seed prints 0.158 < K < 0.4349, which is wrong.
+    for test in ["jury", "raible", "routh", "all"] {
+        let v = zplane_json(&[
+            "stability",
+            "z^2 + (6.32K - 1.368)z + 0.368",
+            "--param",
+            "K",
+            "--test",
+            test,
+        ]);
+        assert_eq!(v["verdict"], "conditional", "{test}");
+        let r = &v["region"];
+        assert_eq!(r["param"], "K");
+        assert_eq!(r["text"], "0 < K < 171/395");
+        let i = &r["intervals"].as_array().unwrap()[..];
+        assert_eq!(i.len(), 1);
+        assert_eq!((i[0]["lo"].clone(), i[0]["hi"].clone()), (json!("0"), json!("171/395")));
+        assert!((i[0]["hi_value"].as_f64().unwrap() - 0.4329113924).abs() < 1e-9);
+        assert_eq!((i[0]["lo_open"].clone(), i[0]["hi_open"].clone()), (json!(true), json!(true)));
+    }
+    // Example 4.5.5 (golden 002.4.5.5.jury): 0 < K < 2.8.
+    let v = zplane_json(&["stability", "z^2 + (K - 1.4)z + 0.4", "--param", "K"]);
+    assert_eq!(v["region"]["text"], "0 < K < 14/5");
+    for c in v["tests"]["jury"]["conditions"].as_array().unwrap() {
+        assert!(c["holds"].is_null() || c["holds"] == json!(true), "{c}");
+    }
+}

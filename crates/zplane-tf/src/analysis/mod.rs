@@ -22,7 +22,7 @@ pub use freq::{
 };
 pub use invz::{inverse_z, power_series, InverseZ, InvzTerm};
 pub use num::Num;
-pub use response::{impulse, lsim, ramp, step, step_info, Filter, StepInfo, StepInfoOptions};
+pub use response::{impulse, lsim, ramp, step, step_info, step_info_of, Filter, StepInfo, StepInfoOptions};
 pub use rlocus::{
     root_locus, trace, BreakKind, BreakPoint, LocusPoint, RootLocus, Trace, TraceOptions,
 };

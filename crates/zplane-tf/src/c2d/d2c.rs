@@ -10,6 +10,7 @@
 //!   conversion by residues per basis monomial). This handles repeated poles
 //!   and integrators (`q = 1`, `p = 0`) alike.
 //!
+//! Discrete poles within `1e-9` of `z = 1` are taken as integrators.
 //! A discrete pole at 0 (a pure delay) or on the negative real axis has no
 //! real continuous preimage: an error.
 
@@ -84,8 +85,11 @@ fn inverse_zoh(
         if q.norm() == 0.0 || (q.im == 0.0 && q.re < 0.0) {
             return Err(C2dError::NoContinuousEquivalent { pole: q });
         }
-        // q = 1 exactly stays an exact integrator.
-        let p = if q == Complex64::new(1.0, 0.0) { Complex64::new(0.0, 0.0) } else { q.ln() / t };
+        // A pole within 1e-9 of z = 1 is an integrator (computed roots of an
+        // exact (z - 1) factor are off by rounding, and ln would turn that
+        // into a spurious tiny continuous pole).
+        let one = Complex64::new(1.0, 0.0);
+        let p = if (q - one).norm() <= 1e-9 { Complex64::new(0.0, 0.0) } else { q.ln() / t };
         spoles.push((p, m));
     }
     let n = den.degree().unwrap_or(0);

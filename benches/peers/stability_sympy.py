@@ -1,0 +1,101 @@
+"""Peer for benches/stability.rs: the same exact tables in plain SymPy
+rationals, and the same one-parameter region with reduce_inequalities.
+
+Polynomials: prod (z - r_k), r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9),
+k = 0..n-1 (the rule of benches/stability.rs). Prints the time per call and
+the results to compare with the Rust side (verdicts, exact first elements).
+"""
+import time
+
+import sympy as sp
+
+z, K = sp.symbols("z K")
+
+
+def poly(n):
+    p = sp.Poly(1, z)
+    for k in range(n):
+        s = 1 if k % 2 == 0 else -1
+        r = sp.Rational(s * (k % 7 + 1), k % 5 + 9)
+        p = p * sp.Poly(z - r, z)
+    return [sp.Rational(c) for c in p.all_coeffs()]  # highest power first
+
+
+def raible(desc):
+    """Raible's array as the textbook builds it: first elements and alphas."""
+    row = list(desc)
+    if row[0] < 0:
+        row = [-a for a in row]
+    firsts, alphas = [row[0]], []
+    while len(row) > 1:
+        k = len(row) - 1
+        if row[0] == 0:
+            break
+        a = row[k] / row[0]
+        alphas.append(a)
+        row = [row[i] - a * row[k - i] for i in range(k)]
+        firsts.append(row[0])
+    return firsts, alphas
+
+
+def jury(asc):
+    """Jury's levels with each row made primitive (a positive factor), as the
+    Rust side computes them above degree 12."""
+    rows = [list(asc)]
+    while len(rows[-1]) > 1:
+        l = rows[-1]
+        m = len(l) - 1
+        nxt = [l[0] * l[k] - l[m] * l[m - k] for k in range(m)]
+        den = sp.ilcm(1, 1, *[x.q for x in nxt if x != 0])
+        num = sp.igcd(0, 0, *[x.p for x in nxt if x != 0])
+        f = sp.Rational(den, num) if num else 1
+        rows.append([x * abs(f) for x in nxt])
+    return rows
+
+
+def bench(f, *args, reps=3):
+    best = float("inf")
+    for _ in range(reps):
+        t = time.perf_counter()
+        out = f(*args)
+        best = min(best, time.perf_counter() - t)
+    return best, out
+
+
+def main():
+    for n in [10, 20, 40, 100]:
+        desc = poly(n)
+        t_r, (firsts, _) = bench(raible, desc)
+        t_j, _ = bench(jury, list(reversed(desc)))
+        outside = sum(1 for x in firsts[1:] if (x < 0) != (firsts[0] < 0))
+        print(f"raible n={n}: {t_r * 1e3:.2f} ms   jury n={n}: {t_j * 1e3:.2f} ms   outside={outside}")
+        if n == 10:
+            print("  raible first elements n=10:", [str(x) for x in firsts])
+    # The degree-6 region of benches/stability.rs by Jury's conditions.
+    expr = sp.expand((z - sp.Rational(1, 2)) * (z + sp.Rational(2, 5)) * (z - sp.Rational(3, 10))
+                     * (z + sp.Rational(1, 5)) * (z - sp.Rational(1, 10)) * (z - 1)
+                     + K * z * (z + sp.Rational(1, 2)) * (z - sp.Rational(1, 4)))
+    asc = [sp.expand(c) for c in reversed(sp.Poly(expr, z).all_coeffs())]
+    n = len(asc) - 1
+
+    def conditions():
+        rows = [asc]
+        while len(rows) < n - 1:
+            l = rows[-1]
+            m = len(l) - 1
+            rows.append([sp.expand(l[0] * l[k] - l[m] * l[m - k]) for k in range(m)])
+        conds = [sp.expand(sum(asc)) > 0, sp.expand(sum(c * (-1) ** (n - k) for k, c in enumerate(asc))) > 0]
+        for j, l in enumerate(rows):
+            m = len(l) - 1
+            e = l[m] ** 2 - l[0] ** 2 if j == 0 else l[0] ** 2 - l[m] ** 2
+            conds.append(sp.expand(e) > 0)
+        return conds
+
+    t_c, conds = bench(conditions, reps=1)
+    t_s, region = bench(lambda: sp.reduce_inequalities(conds, K), reps=1)
+    print(f"region n=6: conditions {t_c * 1e3:.1f} ms, reduce_inequalities {t_s * 1e3:.1f} ms")
+    print("  region:", region)
+
+
+if __name__ == "__main__":
+    main()

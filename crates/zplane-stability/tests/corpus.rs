@@ -1,0 +1,69 @@
+//! The shared corpus (`tests/data/stability_corpus.txt`): every entry through
+//! Jury, Raible and Routh-on-w, exactly, and in `f64` where the float path
+//! must agree or report that it is too close to call.
+
+use zplane_poly::{Poly, Q};
+use zplane_stability::{analyze, jury, raible, routh_z, StabilityOptions, Verdict};
+
+struct Entry {
+    name: String,
+    poly: String,
+    verdict: Verdict,
+}
+
+fn parse_verdict(s: &str) -> Verdict {
+    let w: Vec<&str> = s.split_whitespace().collect();
+    let n = |i: usize| w.get(i).map_or(0, |x| x.parse().unwrap());
+    match w[0] {
+        "stable" => Verdict::Stable,
+        "unstable" => Verdict::Unstable { outside: n(1), on_boundary: n(2) },
+        "marginal" => Verdict::Marginal { on_boundary: n(1) },
+        other => panic!("unknown verdict {other}"),
+    }
+}
+
+fn corpus() -> Vec<Entry> {
+    include_str!("data/stability_corpus.txt")
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .map(|l| {
+            let f: Vec<&str> = l.split('|').map(str::trim).collect();
+            assert_eq!(f.len(), 4, "corpus line {l}");
+            assert!(!f[1].is_empty(), "every entry names its source");
+            Entry { name: f[0].into(), poly: f[2].into(), verdict: parse_verdict(f[3]) }
+        })
+        .collect()
+}
+
+#[test]
+fn corpus_exact() {
+    let entries = corpus();
+    assert!(entries.len() >= 30);
+    for e in entries {
+        let p: Poly<Q> = e.poly.parse().unwrap_or_else(|err| panic!("{}: {err}", e.name));
+        assert_eq!(jury(&p).unwrap().verdict(), &e.verdict, "jury, {}", e.name);
+        assert_eq!(raible(&p).unwrap().verdict(), &e.verdict, "raible, {}", e.name);
+        assert_eq!(routh_z(&p).unwrap().verdict(), &e.verdict, "routh, {}", e.name);
+        let a = analyze(&p, &StabilityOptions::default()).unwrap();
+        assert!(a.agree(), "{}", e.name);
+    }
+}
+
+#[test]
+fn corpus_float() {
+    for e in corpus() {
+        let p: Poly<f64> = e.poly.parse().unwrap();
+        // The rounded polynomial's own exact verdict (the floats lifted exactly).
+        let lifted = p.map(|x| Q::from_float(*x).unwrap());
+        let exact = raible(&lifted).unwrap().verdict().clone();
+        for v in [
+            jury(&p).unwrap().verdict(),
+            raible(&p).unwrap().verdict(),
+            routh_z(&p).unwrap().verdict(),
+        ] {
+            if !matches!(v, Verdict::TooCloseToCall { .. }) {
+                assert_eq!(v, &exact, "float, {}", e.name);
+            }
+        }
+    }
+}

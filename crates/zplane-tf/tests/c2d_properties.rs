@@ -1,0 +1,187 @@
+//! Properties of the conversions: the ZOH equivalent is step invariant (also
+//! with dead time), d2c inverts c2d, prewarped Tustin matches the frequency
+//! response at the prewarping frequency, matched keeps the DC gain, and a
+//! degree-30 conversion keeps exact poles and DC gain.
+
+use num_complex::Complex64;
+use zplane_poly::Poly;
+use zplane_tf::c2d::{c2d_parts, c2d_zpk, d2c_parts, C2dMethod, C2dOptions, StateSpace, Zpk};
+
+fn opts(method: C2dMethod) -> C2dOptions {
+    C2dOptions { method, ..Default::default() }
+}
+
+/// The continuous unit-step response at the given times by classical RK4 on
+/// the companion realization with step `h` (independent of the matrix
+/// exponential); the input is 1 for t ≥ 0.
+fn step_rk4(num: &Poly<f64>, den: &Poly<f64>, times: &[f64], h: f64) -> Vec<f64> {
+    let ss = StateSpace::from_tf(num, den).unwrap();
+    let n = ss.a.nrows();
+    let f = |x: &[f64]| -> Vec<f64> {
+        (0..n).map(|i| (0..n).map(|j| ss.a[(i, j)] * x[j]).sum::<f64>() + ss.b[(i, 0)]).collect()
+    };
+    let mut x = vec![0.0; n];
+    let mut t = 0.0;
+    let mut out = Vec::new();
+    for &target in times {
+        if target < 0.0 {
+            out.push(0.0);
+            continue;
+        }
+        while t < target - 1e-12 {
+            let dt = h.min(target - t);
+            let k1 = f(&x);
+            let x2: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k1[i]).collect();
+            let k2 = f(&x2);
+            let x3: Vec<f64> = (0..n).map(|i| x[i] + 0.5 * dt * k2[i]).collect();
+            let k3 = f(&x3);
+            let x4: Vec<f64> = (0..n).map(|i| x[i] + dt * k3[i]).collect();
+            let k4 = f(&x4);
+            for i in 0..n {
+                x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            t += dt;
+        }
+        out.push((0..n).map(|j| ss.c[(0, j)] * x[j]).sum::<f64>() + ss.d);
+    }
+    out
+}
+
+/// The discrete unit-step response y(0..n) of num/den (monic den).
+fn step_discrete(num: &Poly<f64>, den: &Poly<f64>, n: usize) -> Vec<f64> {
+    let nd = den.degree().unwrap();
+    let a = den.coeffs();
+    let mut y = vec![0.0; n];
+    for k in 0..n {
+        let mut acc = 0.0;
+        for j in 0..=nd {
+            let idx = k as isize - nd as isize + j as isize;
+            if idx >= 0 {
+                acc += num.coeff(j);
+                if j < nd {
+                    acc -= a[j] * y[idx as usize];
+                }
+            }
+        }
+        y[k] = acc;
+    }
+    y
+}
+
+const PLANTS: [(&[f64], &[f64]); 6] = [
+    (&[1.0], &[1.0, 1.0]),
+    (&[1.0, 3.0], &[1.0, 0.4, 4.0]),
+    (&[2.0], &[2.0, 1.0, 0.0]),
+    (&[1.0], &[1.0, 3.0, 3.0, 1.0]),
+    (&[1.0, 2.0], &[1.0, 1.0]),
+    (&[-1.0, 1.0], &[1.0, 2.0, 1.0]),
+];
+
+#[test]
+fn zoh_is_step_invariant_with_and_without_dead_time() {
+    // y_d(k) = y(kT - θ): the continuous step response at the sampling instants.
+    let t = 0.1;
+    for (nd, dd) in PLANTS {
+        let (num, den) = (Poly::from_descending(nd.to_vec()), Poly::from_descending(dd.to_vec()));
+        for delay in [0.0, 0.2, 0.05, 0.27] {
+            let o = C2dOptions { delay, ..Default::default() };
+            let (zn, zd) = c2d_parts(&num, &den, t, &o).unwrap();
+            let yd = step_discrete(&zn, &zd, 40);
+            let times: Vec<f64> = (0..40).map(|k| k as f64 * t - delay).collect();
+            let yc = step_rk4(&num, &den, &times, 1e-4);
+            for k in 0..40 {
+                // RK4 with h = 1e-4 is accurate to ~1e-12 here.
+                assert!((yd[k] - yc[k]).abs() < 1e-9, "{nd:?}/{dd:?} θ = {delay}: y({k}) = {} vs {}", yd[k], yc[k]);
+            }
+        }
+    }
+}
+
+#[test]
+fn d2c_inverts_c2d_for_zoh_and_tustin() {
+    for (nd, dd) in PLANTS {
+        let (num, den) = (Poly::from_descending(nd.to_vec()), Poly::from_descending(dd.to_vec()));
+        let lc = den.leading_coeff();
+        let (num, den) = (num.scale(&(1.0 / lc)), den.monic());
+        for m in [C2dMethod::Zoh, C2dMethod::Tustin] {
+            let (zn, zd) = c2d_parts(&num, &den, 0.1, &opts(m)).unwrap();
+            let (sn, sd) = d2c_parts(&zn, &zd, 0.1, &opts(m)).unwrap();
+            for k in 0..=den.degree().unwrap() {
+                assert!((sd.coeff(k) - den.coeff(k)).abs() < 1e-9, "{m} {dd:?}: {sd:?}");
+                assert!((sn.coeff(k) - num.coeff(k)).abs() < 1e-9, "{m} {nd:?}/{dd:?}: {sn:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn d2c_rejects_poles_without_a_continuous_preimage() {
+    use zplane_tf::c2d::C2dError;
+    let e = d2c_parts(&Poly::constant(1.0), &Poly::from_descending([1.0, 0.5]), 0.1, &opts(C2dMethod::Zoh))
+        .unwrap_err();
+    assert!(matches!(e, C2dError::NoContinuousEquivalent { .. }), "{e:?}");
+    let e = d2c_parts(&Poly::constant(1.0), &Poly::from_descending([1.0, 1.0]), 0.1, &opts(C2dMethod::Tustin))
+        .unwrap_err();
+    assert!(matches!(e, C2dError::NoContinuousEquivalent { .. }), "{e:?}");
+}
+
+#[test]
+fn prewarped_tustin_matches_at_the_prewarping_frequency() {
+    let (num, den) = (Poly::from_descending([1.0, 3.0]), Poly::from_descending([1.0, 0.4, 4.0]));
+    let (t, w) = (0.1, 2.0);
+    let o = C2dOptions { method: C2dMethod::Tustin, prewarp: Some(w), ..Default::default() };
+    let (zn, zd) = c2d_parts(&num, &den, t, &o).unwrap();
+    let z = Complex64::from_polar(1.0, w * t);
+    let gd = zn.eval_complex(z) / zd.eval_complex(z);
+    let s = Complex64::new(0.0, w);
+    let gc = num.eval_complex(s) / den.eval_complex(s);
+    assert!((gd - gc).norm() < 1e-12 * gc.norm(), "{gd} vs {gc}");
+}
+
+#[test]
+fn matched_maps_poles_and_keeps_dc_gain() {
+    // (s + 3)/(s^2 + 0.4 s + 4): G(0) = 0.75; poles e^{pT}; one zero e^{-3T}
+    // and r - 1 = 0 zeros at -1.
+    let (num, den) = (Poly::from_descending([1.0, 3.0]), Poly::from_descending([1.0, 0.4, 4.0]));
+    let (zn, zd) = c2d_parts(&num, &den, 0.1, &opts(C2dMethod::Matched)).unwrap();
+    assert!((zn.eval(&1.0) / zd.eval(&1.0) - 0.75).abs() < 1e-12);
+    assert!((-zn.coeff(0) / zn.coeff(1) - (-0.3f64).exp()).abs() < 1e-15);
+    // 1/(s(s+1)^2): integrator; low-frequency gain lim s G = 1 ↔ lim ((z-1)/T) G(z) = 1,
+    // and r - 1 = 2 zeros at z = -1.
+    let (zn, zd) = c2d_parts(&Poly::constant(1.0), &Poly::from_descending([1.0, 2.0, 1.0, 0.0]), 0.1, &opts(C2dMethod::Matched))
+        .unwrap();
+    assert_eq!(zn.degree(), Some(2));
+    assert!(zn.eval(&-1.0).abs() < 1e-15);
+    let (q, _) = zd.div_rem(&Poly::from_descending([1.0, -1.0])).unwrap();
+    assert!((zn.eval(&1.0) / q.eval(&1.0) / 0.1 - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn degree_30_keeps_exact_poles_and_dc_gain() {
+    // 15 pairs ω_k (-ζ ± j sqrt(1 - ζ^2)), ω_k = k, ζ = 0.3, gain making G(0) = 1;
+    // T = 0.01. Acceptance: pole errors below 1e-12, DC-gain error below 1e-10.
+    let zeta: f64 = 0.3;
+    let mut poles = Vec::new();
+    for k in 1..=15 {
+        let w = k as f64;
+        let p = Complex64::new(-zeta * w, w * (1.0 - zeta * zeta).sqrt());
+        poles.push(p);
+        poles.push(p.conj());
+    }
+    let gain = poles.iter().fold(Complex64::new(1.0, 0.0), |a, p| a * (-p)).re;
+    let g = Zpk::new(vec![], poles.clone(), gain);
+    let t = 0.01;
+    for m in [C2dMethod::Zoh, C2dMethod::Foh] {
+        let gz = c2d_zpk(&g, t, &opts(m)).unwrap();
+        let mut worst: f64 = 0.0;
+        for p in &poles {
+            let want = (p * t).exp();
+            let err = gz.poles.iter().map(|q| (q - want).norm()).fold(f64::INFINITY, f64::min);
+            worst = worst.max(err);
+        }
+        assert!(worst < 1e-12, "{m}: pole error {worst:e}");
+        let dc = gz.eval(Complex64::new(1.0, 0.0));
+        assert!((dc.re - 1.0).abs() < 1e-10 && dc.im.abs() < 1e-10, "{m}: DC gain {dc}");
+        assert_eq!(gz.poles.len(), 30);
+    }
+}
