@@ -143,7 +143,10 @@ fn report(cases: &[Case]) {
     }
     let mut fam = String::from("[");
     let mut res = String::from("[");
-    println!("{:<10} {:>5} {:>12} {:>10} {:>10} {:>12}", "family", "n", "rust time", "backward", "forward", "companion");
+    println!(
+        "{:<10} {:>5} {:>12} {:>10} {:>10} {:>12}",
+        "family", "n", "rust time", "backward", "forward", "companion"
+    );
     for (i, c) in cases.iter().enumerate() {
         let n = c.p.degree().unwrap_or(0);
         let refr = reference(&c.p);
@@ -161,7 +164,10 @@ fn report(cases: &[Case]) {
         };
         let be = z.iter().map(|&r| backward_error(&a, r)).fold(0.0, f64::max);
         let fe = forward_error(&z, &refr);
-        println!("{:<10} {:>5} {:>12.3e} {:>10.2e} {:>10.2e} {:>12.3e}", c.family, n, t, be, fe, tc);
+        println!(
+            "{:<10} {:>5} {:>12.3e} {:>10.2e} {:>10.2e} {:>12.3e}",
+            c.family, n, t, be, fe, tc
+        );
         let sep = if i > 0 { "," } else { "" };
         let desc: Vec<String> = c.p.to_descending().iter().map(|x| format!("{x:e}")).collect();
         let _ = write!(

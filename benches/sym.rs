@@ -52,7 +52,10 @@ fn exponents(nvars: usize, d: u32) -> Vec<Vec<u32>> {
 fn dense(rng: &mut Lcg, nvars: usize, d: u32) -> MPoly {
     let syms = [Symbol::new("K"), Symbol::new("T"), Symbol::new("a")];
     MPoly::from_terms(exponents(nvars, d).into_iter().map(|es| {
-        let m = es.iter().enumerate().fold(Monomial::one(), |m, (i, &e)| m.mul(&Monomial::power(syms[i], e)));
+        let m = es
+            .iter()
+            .enumerate()
+            .fold(Monomial::one(), |m, (i, &e)| m.mul(&Monomial::power(syms[i], e)));
         (m, rng.coeff())
     }))
 }
@@ -62,11 +65,16 @@ fn bench(c: &mut Criterion) {
     for n in [50u32, 200] {
         let mut rng = Lcg(u64::from(n));
         let (a, b) = (univariate(&mut rng, n), univariate(&mut rng, n));
-        g.bench_with_input(BenchmarkId::new("univariate_mul", n), &n, |bch, _| bch.iter(|| &a * &b));
+        g.bench_with_input(BenchmarkId::new("univariate_mul", n), &n, |bch, _| {
+            bch.iter(|| &a * &b)
+        });
         let mut rng = Lcg(u64::from(n));
-        let (h, f1, f2) = (univariate(&mut rng, n / 2), univariate(&mut rng, n / 2), univariate(&mut rng, n / 2));
+        let (h, f1, f2) =
+            (univariate(&mut rng, n / 2), univariate(&mut rng, n / 2), univariate(&mut rng, n / 2));
         let (x, y) = (&h * &f1, &h * &f2);
-        g.bench_with_input(BenchmarkId::new("univariate_gcd", n), &n, |bch, _| bch.iter(|| gcd(&x, &y)));
+        g.bench_with_input(BenchmarkId::new("univariate_gcd", n), &n, |bch, _| {
+            bch.iter(|| gcd(&x, &y))
+        });
         g.bench_with_input(BenchmarkId::new("univariate_cancel", n), &n, |bch, _| {
             bch.iter(|| RatFn::try_new(x.clone(), y.clone()))
         });

@@ -2,7 +2,6 @@
 //! fractions, z^-1 forms, LaTeX and fixed precision.
 
 use insta::assert_snapshot;
-use zplane::poly::parse::parse_ratio_q;
 use zplane::prelude::*;
 
 fn q(s: &str) -> Poly<Q> {
@@ -52,14 +51,15 @@ fn fixed_precision() {
 
 #[test]
 fn rational_functions_in_text_and_latex() {
-    // The numerator and denominator of 0.368z^-1/(1 - 0.368z^-1) after
-    // evaluation: 0.368/z over (z - 0.368)/z, printed factor by factor.
-    let (r, _) = parse_ratio_q("0.368z^-1/(1 - 0.368z^-1)").unwrap();
-    let g = r.num.gcd(&r.den);
-    let (n, d) = (r.num.div_exact(&g).unwrap(), r.den.div_exact(&g).unwrap());
-    let lc = d.leading_coeff();
-    let text = format!("({})/({})", n.scale(&lc.recip()), d.monic());
-    assert_snapshot!(text, @"(0.368)/(z - 0.368)");
-    let latex = format!("\\frac{{{}}}{{{}}}", n.scale(&lc.recip()).latex(), d.monic().latex());
-    assert_snapshot!(latex, @r"\frac{0.368}{z - 0.368}");
+    // 0.368z^-1/(1 - 0.368z^-1) reduces exactly to 0.368/(z - 0.368).
+    let g = Tf::<Z, Q>::parse("0.368z^-1/(1 - 0.368z^-1)", Z::new(0.5)).unwrap();
+    assert_snapshot!(g, @"0.368/(z - 0.368)");
+    assert_snapshot!(g.latex(), @r"\frac{0.368}{z - 0.368}");
+    // Example 4.3.11's G(z), a fraction with sums on both sides.
+    let g = Tf::<Z, Q>::parse("(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)", Z::new(1.0)).unwrap();
+    assert_snapshot!(g, @"(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)");
+    // Coefficients that are not finite decimals stay exact fractions:
+    // 1/(2.736s + 6.32) = (1/2.736)/(s + 6.32/2.736) = (125/342)/(s + 395/171).
+    let g: Tf<S, Q> = "1/(2.736s + 6.32)".parse().unwrap();
+    assert_snapshot!(g, @"125/342/(s + 395/171)");
 }

@@ -80,7 +80,9 @@ def main():
         _, y = sig.dlsim((num, den, T), np.ones(n))
         wn = math.pi / T
         w = [wn * f for f in (1e-3, 0.01, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.75, 0.9, 0.97, 0.999)]
-        _, h = sig.freqz(num, den, worN=np.array(w) * T)
+        # freqz reads b and a as polynomials in z^-1: pad b to the length of a.
+        b = [0.0] * (len(den) - len(num)) + num
+        _, h = sig.freqz(b, den, worN=np.array(w) * T)
         sys = control.tf(num, den, T)
         gm, pm, _sm, wpc, wgc, _wms = control.stability_margins(sys)
         gm_db = None if (gm is None or not np.isfinite(gm) or gm <= 0) else 20 * math.log10(gm)

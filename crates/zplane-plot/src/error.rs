@@ -28,7 +28,9 @@ impl fmt::Display for PlotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             PlotError::Empty { what } => write!(f, "nothing to draw: the {what} is empty"),
-            PlotError::BadValue { what } => write!(f, "the {what} holds a value that cannot be plotted"),
+            PlotError::BadValue { what } => {
+                write!(f, "the {what} holds a value that cannot be plotted")
+            }
             PlotError::Draw { message } => write!(f, "drawing failed: {message}"),
         }
     }

@@ -61,11 +61,15 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() {
         return (-1.0, 1.0);
     }
-    let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0)).max(if hi == lo { 0.5 } else { 0.0 });
+    let pad =
+        ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0)).max(if hi == lo { 0.5 } else { 0.0 });
     (lo - pad, hi + pad)
 }
 
-fn with_svg(opts: &PlotOptions, draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), PlotError>) -> Result<String, PlotError> {
+fn with_svg(
+    opts: &PlotOptions,
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), PlotError>,
+) -> Result<String, PlotError> {
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (opts.width, opts.height)).into_drawing_area();
@@ -127,8 +131,11 @@ pub fn bode_svg(b: &Bode, nyquist: Option<f64>, opts: &PlotOptions) -> Result<St
                 .axis_desc_style(FONT)
                 .draw()
                 .map_err(PlotError::draw)?;
-            c.draw_series(LineSeries::new(b.freq.iter().copied().zip(data.iter().copied()), BLUE.stroke_width(2)))
-                .map_err(PlotError::draw)?;
+            c.draw_series(LineSeries::new(
+                b.freq.iter().copied().zip(data.iter().copied()),
+                BLUE.stroke_width(2),
+            ))
+            .map_err(PlotError::draw)?;
             if let Some(wn) = nyquist {
                 c.draw_series(LineSeries::new([(wn, lo), (wn, hi)], RED.stroke_width(1)))
                     .map_err(PlotError::draw)?
@@ -164,7 +171,14 @@ fn z_plane<'a, 'b>(
     area: &'a DrawingArea<SVGBackend<'b>, Shift>,
     xr: (f64, f64),
     yr: (f64, f64),
-) -> Result<ChartContext<'a, SVGBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>, PlotError> {
+) -> Result<
+    ChartContext<
+        'a,
+        SVGBackend<'b>,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    PlotError,
+> {
     let mut c = ChartBuilder::on(area)
         .margin(10)
         .x_label_area_size(40)
@@ -186,7 +200,11 @@ fn z_plane<'a, 'b>(
 }
 
 fn marks<DB: DrawingBackend>(
-    c: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    c: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
     poles: &[Complex64],
     zeros: &[Complex64],
 ) -> Result<(), PlotError> {
@@ -228,17 +246,29 @@ pub fn root_locus_svg(
     if t.branches.is_empty() {
         return Err(PlotError::Empty { what: "root locus trace" });
     }
-    let all = t.branches.iter().flatten().copied().chain(poles.iter().copied()).chain(zeros.iter().copied());
+    let all = t
+        .branches
+        .iter()
+        .flatten()
+        .copied()
+        .chain(poles.iter().copied())
+        .chain(zeros.iter().copied());
     let (xr, yr) = square_range(all);
     with_svg(opts, |area| {
         let mut c = z_plane(area, xr, yr)?;
         for (i, b) in t.branches.iter().enumerate() {
             let col = Palette99::pick(i).to_rgba();
-            let pts: Vec<(f64, f64)> =
-                b.iter().filter(|z| z.re.is_finite() && z.im.is_finite()).map(|z| (z.re, z.im)).collect();
-            let s = c.draw_series(LineSeries::new(pts, col.stroke_width(2))).map_err(PlotError::draw)?;
+            let pts: Vec<(f64, f64)> = b
+                .iter()
+                .filter(|z| z.re.is_finite() && z.im.is_finite())
+                .map(|z| (z.re, z.im))
+                .collect();
+            let s = c
+                .draw_series(LineSeries::new(pts, col.stroke_width(2)))
+                .map_err(PlotError::draw)?;
             if i == 0 {
-                s.label("branches").legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
+                s.label("branches")
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
             }
         }
         marks(&mut c, poles, zeros)?;
@@ -265,7 +295,11 @@ pub fn root_locus_svg(
 /// assert!(svg.contains("Im z"));
 /// # Ok::<(), zplane_plot::PlotError>(())
 /// ```
-pub fn pole_zero_svg(poles: &[Complex64], zeros: &[Complex64], opts: &PlotOptions) -> Result<String, PlotError> {
+pub fn pole_zero_svg(
+    poles: &[Complex64],
+    zeros: &[Complex64],
+    opts: &PlotOptions,
+) -> Result<String, PlotError> {
     if poles.is_empty() && zeros.is_empty() {
         return Err(PlotError::Empty { what: "pole and zero lists" });
     }
@@ -321,10 +355,15 @@ fn time_chart(
             .map_err(PlotError::draw)?;
         for (i, s) in series.iter().enumerate() {
             let col = Palette99::pick(i).to_rgba();
-            let pts: Vec<(f64, f64)> = s.y.iter().enumerate().map(|(k, y)| (k as f64 * t, *y)).collect();
+            let pts: Vec<(f64, f64)> =
+                s.y.iter().enumerate().map(|(k, y)| (k as f64 * t, *y)).collect();
             if stems {
-                c.draw_series(pts.iter().map(|&(x, y)| PathElement::new(vec![(x, 0.0), (x, y)], col.stroke_width(1))))
-                    .map_err(PlotError::draw)?;
+                c.draw_series(
+                    pts.iter().map(|&(x, y)| {
+                        PathElement::new(vec![(x, 0.0), (x, y)], col.stroke_width(1))
+                    }),
+                )
+                .map_err(PlotError::draw)?;
                 c.draw_series(pts.iter().map(|&(x, y)| Circle::new((x, y), 3, col.filled())))
                     .map_err(PlotError::draw)?
                     .label(s.label.clone())
@@ -333,7 +372,9 @@ fn time_chart(
                 c.draw_series(LineSeries::new(pts, col.stroke_width(2)))
                     .map_err(PlotError::draw)?
                     .label(s.label.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                    });
             }
         }
         c.configure_series_labels()
@@ -352,7 +393,11 @@ fn time_chart(
 /// # Errors
 /// [`PlotError::Empty`] for no samples, [`PlotError::BadValue`] for a
 /// non-finite sample.
-pub fn stem_svg(series: &[Series], period: Option<f64>, opts: &PlotOptions) -> Result<String, PlotError> {
+pub fn stem_svg(
+    series: &[Series],
+    period: Option<f64>,
+    opts: &PlotOptions,
+) -> Result<String, PlotError> {
     time_chart(series, period, opts, true)
 }
 
@@ -370,6 +415,10 @@ pub fn stem_svg(series: &[Series], period: Option<f64>, opts: &PlotOptions) -> R
 /// assert!(svg.contains("k (samples)"));
 /// # Ok::<(), zplane_plot::PlotError>(())
 /// ```
-pub fn overlay_svg(series: &[Series], period: Option<f64>, opts: &PlotOptions) -> Result<String, PlotError> {
+pub fn overlay_svg(
+    series: &[Series],
+    period: Option<f64>,
+    opts: &PlotOptions,
+) -> Result<String, PlotError> {
     time_chart(series, period, opts, false)
 }

@@ -23,4 +23,6 @@ mod error;
 mod figures;
 
 pub use error::PlotError;
-pub use figures::{bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotOptions, Series};
+pub use figures::{
+    bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotOptions, Series,
+};

@@ -2,7 +2,9 @@
 //! count, labels.
 
 use num_complex::Complex64;
-use zplane_plot::{bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotError, PlotOptions, Series};
+use zplane_plot::{
+    bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotError, PlotOptions, Series,
+};
 use zplane_tf::analysis::rlocus::{trace, TraceOptions};
 use zplane_tf::analysis::{bode, log_grid};
 use zplane_tf::{Tf, Z};
@@ -12,7 +14,14 @@ fn count(s: &str, pat: &str) -> usize {
 }
 
 fn texts(s: &str) -> Vec<String> {
-    s.split("<text").skip(1).filter_map(|t| t.split_once('>').and_then(|(_, r)| r.split_once("</text>")).map(|(a, _)| a.trim().to_string())).collect()
+    s.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            t.split_once('>')
+                .and_then(|(_, r)| r.split_once("</text>"))
+                .map(|(a, _)| a.trim().to_string())
+        })
+        .collect()
 }
 
 #[test]
@@ -27,7 +36,16 @@ fn bode_has_two_panels_and_the_nyquist_marker() {
     assert!(t.iter().any(|x| x == "magnitude (dB)") && t.iter().any(|x| x == "phase (deg)"));
     assert_eq!(t.iter().filter(|x| x.contains("Nyquist")).count(), 2);
     // One long data polyline per panel (300 points), beside the short mesh lines and markers.
-    let long = svg.split("<polyline").skip(1).filter(|p| p.split("points=\"").nth(1).map_or(0, |q| q.split('"').next().unwrap_or("").split(' ').count()) >= 300).count();
+    let long = svg
+        .split("<polyline")
+        .skip(1)
+        .filter(|p| {
+            p.split("points=\"")
+                .nth(1)
+                .map_or(0, |q| q.split('"').next().unwrap_or("").split(' ').count())
+                >= 300
+        })
+        .count();
     assert_eq!(long, 2);
     let no_marker = bode_svg(&b, None, &PlotOptions::default()).unwrap();
     assert!(!no_marker.contains("Nyquist"));
@@ -56,7 +74,10 @@ fn pole_zero_map_marks_every_zero() {
     let svg = pole_zero_svg(&p, &z, &PlotOptions::default()).unwrap();
     assert_eq!(count(&svg, "<circle"), z.len() + 1);
     assert!(texts(&svg).iter().any(|x| x == "Re z"));
-    assert_eq!(pole_zero_svg(&[], &[], &PlotOptions::default()), Err(PlotError::Empty { what: "pole and zero lists" }));
+    assert_eq!(
+        pole_zero_svg(&[], &[], &PlotOptions::default()),
+        Err(PlotError::Empty { what: "pole and zero lists" })
+    );
 }
 
 #[test]
@@ -75,5 +96,8 @@ fn stems_and_overlays_have_one_entry_per_series() {
     assert_eq!(count(&svg, "<circle"), 0);
     assert!(texts(&svg).iter().any(|x| x == "k (samples)"));
     let bad = Series::new("bad", vec![f64::NAN]);
-    assert_eq!(stem_svg(&[bad], None, &PlotOptions::default()), Err(PlotError::BadValue { what: "series" }));
+    assert_eq!(
+        stem_svg(&[bad], None, &PlotOptions::default()),
+        Err(PlotError::BadValue { what: "series" })
+    );
 }

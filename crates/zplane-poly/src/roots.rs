@@ -259,8 +259,10 @@ pub(crate) fn solve_complex(
     if k > 0 {
         out.push(Root { value: C64::new(0.0, 0.0), multiplicity: k });
     }
-    // Scale the coefficients so the largest modulus is 1 (no overflow in Horner).
+    // Scale the coefficients by a power of two (exactly) so that the largest
+    // modulus is near 1 (no overflow in Horner).
     let s = a.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let s = 2f64.powi(s.log2().round() as i32);
     let a: Vec<C64> = a.iter().map(|c| c / s).collect();
     let n = a.len() - 1;
     let mut z = match n {
@@ -303,14 +305,16 @@ fn horner_d(a: &[C64], z: C64) -> (C64, C64, f64) {
     let mut p = a[n];
     let mut d = C64::new(0.0, 0.0);
     let az = z.norm();
-    let mut e = p.norm() * 0.5;
+    // |x| <= |re| + |im|: a cheaper bound than the modulus, without a square root.
+    let l1 = |c: C64| c.re.abs() + c.im.abs();
+    let mut e = l1(p) * 0.5;
     for k in (0..n).rev() {
         d = d * z + p;
         p = p * z + a[k];
-        e = e * az + p.norm();
+        e = e * az + l1(p);
     }
     let u = f64::EPSILON * 0.5;
-    (p, d, u * (2.0 * e - p.norm()).max(0.0) * 4.0)
+    (p, d, u * (2.0 * e - l1(p)).max(0.0) * 4.0)
 }
 
 /// Horner on reversed coefficients at `w = 1/z`: returns the Newton ratio
@@ -632,7 +636,8 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
             // A cluster centroid of a real multiple root has a rounding-level imaginary part.
             zi.im.abs() <= floor * zi.norm().max(f64::MIN_POSITIVE)
         };
-        if near && backward_error(a, x) <= (backward_error(a, zi) * 4.0).max(floor) {
+        // Real only if that costs nothing in backward error.
+        if near && backward_error(a, x) <= (backward_error(a, zi) * 4.0).max(8.0 * f64::EPSILON) {
             root.value = x;
         }
     }
@@ -646,7 +651,11 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
             .filter(|(_, &j)| r[j].multiplicity == r[i].multiplicity)
             .map(|(t, &j)| (t, (r[i].value - r[j].value.conj()).norm()))
             .min_by(|x, y| x.1.total_cmp(&y.1));
-        let Some((t, _)) = best else { continue };
+        // Only true partners: within a rounding-level distance of the conjugate.
+        let Some((t, dist)) = best else { continue };
+        if dist > f64::EPSILON.sqrt() * r[i].value.norm().max(f64::MIN_POSITIVE) {
+            continue;
+        }
         let j = lower.swap_remove(t);
         let m = (r[i].value + r[j].value.conj()) * 0.5;
         r[i].value = m;

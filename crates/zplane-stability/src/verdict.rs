@@ -315,7 +315,7 @@ pub(crate) fn limit_count(
                 break;
             }
             prec *= 2;
-            if prec > 64 * (n + 8) {
+            if prec > 16 * (n + 8) {
                 return Err(StabilityError::Unresolved {
                     test,
                     what: format!(

@@ -27,10 +27,17 @@ fn corpus() -> Vec<Entry> {
         .lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .map(|l| {
-            let f: Vec<&str> = l.split('|').map(str::trim).collect();
-            assert_eq!(f.len(), 4, "corpus line {l}");
-            assert!(!f[1].is_empty(), "every entry names its source");
-            Entry { name: f[0].into(), poly: f[2].into(), verdict: parse_verdict(f[3]) }
+            // name | source (may itself contain '|') | polynomial | verdict
+            let bad = || panic!("corpus line {l}");
+            let (rest, verdict) = l.rsplit_once('|').unwrap_or_else(bad);
+            let (rest, poly) = rest.rsplit_once('|').unwrap_or_else(bad);
+            let (name, source) = rest.split_once('|').unwrap_or_else(bad);
+            assert!(!source.trim().is_empty(), "every entry names its source");
+            Entry {
+                name: name.trim().into(),
+                poly: poly.trim().into(),
+                verdict: parse_verdict(verdict.trim()),
+            }
         })
         .collect()
 }

@@ -50,7 +50,9 @@ impl<C: FieldCoeff> Tf<Z, C> {
         // z = (1·w + c)/(-1·w + c)
         let m = Mobius::new(C::one(), c.clone(), -C::one(), c);
         let (num, den) = map(&self.num, &self.den, &m);
-        Tf::new(num, den, w)
+        // An invertible Möbius map keeps coprime polynomials coprime, so the
+        // exact gcd need not be taken again.
+        Tf::build(num, den, w, false).unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// Tustin's map `w = (2/T)(z-1)/(z+1)`, exact when `T` is (the w-plane
@@ -91,7 +93,7 @@ impl<C: FieldCoeff> Tf<W, C> {
         // w = (c·z - c)/(1·z + 1)
         let m = Mobius::new(c.clone(), -c, C::one(), C::one());
         let (num, den) = map(&self.num, &self.den, &m);
-        Tf::new(num, den, Z::with_period(t))
+        Tf::build(num, den, Z::with_period(t), false).unwrap_or_else(|e| panic!("{e}"))
     }
 }
 

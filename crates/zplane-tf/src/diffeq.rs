@@ -369,13 +369,15 @@ fn lex(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
             '(' | '[' | '{' => Tok::Open,
             ')' | ']' | '}' => Tok::Close,
             '=' => Tok::Eq,
-            _ => return Err(ParseError::new(
-                start,
-                start + c.len_utf8(),
-                format!(
+            _ => {
+                return Err(ParseError::new(
+                    start,
+                    start + c.len_utf8(),
+                    format!(
                     "unexpected character '{c}'; expected a number, a signal, an operator or '='"
                 ),
-            )),
+                ))
+            }
         };
         i += c.len_utf8();
         out.push((tok, start, i));

@@ -6,7 +6,9 @@
 
 use serde_json::Value;
 use zplane_poly::Poly;
-use zplane_tf::analysis::{freq_response, margins, step, step_info_of, MarginOptions, StepInfoOptions};
+use zplane_tf::analysis::{
+    freq_response, margins, step, step_info_of, MarginOptions, StepInfoOptions,
+};
 use zplane_tf::{Tf, Z};
 
 const DATA: &str = include_str!("../../../benches/peers/data/analysis_reference.json");
@@ -56,7 +58,13 @@ fn frequency_responses_agree_with_scipy_freqz() {
         let (re, im) = (floats(&s["re"]), floats(&s["im"]));
         for (i, h) in freq_response(&g, &w).unwrap().iter().enumerate() {
             let d = ((h.re - re[i]).powi(2) + (h.im - im[i]).powi(2)).sqrt();
-            assert!(d <= 1e-10 * h.norm().max(1e-3), "{name} w = {}: {h} vs {} {}", w[i], re[i], im[i]);
+            assert!(
+                d <= 1e-10 * h.norm().max(1e-3),
+                "{name} w = {}: {h} vs {} {}",
+                w[i],
+                re[i],
+                im[i]
+            );
         }
     }
 }
@@ -75,7 +83,12 @@ fn margins_agree_with_python_control() {
         let r = &s["margins"];
         // python-control misses a phase crossover sitting exactly at the Nyquist frequency
         // (G(-1) real negative, Example 4.6.2's critical point); it reports none there.
-        match (opt(&r["gain_margin_db"]), opt(&r["phase_crossover"]), m.gain_margin_db, m.phase_crossover) {
+        match (
+            opt(&r["gain_margin_db"]),
+            opt(&r["phase_crossover"]),
+            m.gain_margin_db,
+            m.phase_crossover,
+        ) {
             (Some(gm), Some(wpc), Some(ours), Some(w)) if wpc > 1e-3 * wn => {
                 assert!((gm - ours).abs() < 1e-6 * gm.abs().max(1.0), "{name}: gm {ours} vs {gm}");
                 assert!((wpc - w).abs() < 1e-6 * wpc, "{name}: wpc {w} vs {wpc}");
@@ -86,7 +99,12 @@ fn margins_agree_with_python_control() {
             (Some(_), Some(wpc), _, _) if wpc <= 1e-3 * wn => {} // a crossing at ω = 0: degenerate
             other => panic!("{name}: gain margins differ: {other:?}"),
         }
-        match (opt(&r["phase_margin_deg"]), opt(&r["gain_crossover"]), m.phase_margin_deg, m.gain_crossover) {
+        match (
+            opt(&r["phase_margin_deg"]),
+            opt(&r["gain_crossover"]),
+            m.phase_margin_deg,
+            m.gain_crossover,
+        ) {
             (Some(pm), Some(wgc), Some(ours), Some(w)) if wgc > 1e-3 * wn => {
                 assert!((pm - ours).abs() < 1e-6 * pm.abs().max(1.0), "{name}: pm {ours} vs {pm}");
                 assert!((wgc - w).abs() < 1e-6 * wgc, "{name}: wgc {w} vs {wgc}");
@@ -111,13 +129,25 @@ fn step_figures_agree_with_python_control_step_info() {
         let y = step(&g, 2000).unwrap();
         let ours = step_info_of(&y, yinf, t, StepInfoOptions::default());
         let want_os = info["overshoot"].as_f64().unwrap();
-        assert!((ours.overshoot - want_os).abs() < 1e-6 * want_os.max(1.0), "{name}: overshoot {} vs {want_os}", ours.overshoot);
+        assert!(
+            (ours.overshoot - want_os).abs() < 1e-6 * want_os.max(1.0),
+            "{name}: overshoot {} vs {want_os}",
+            ours.overshoot
+        );
         let ts = info["settling_time"].as_f64().unwrap();
-        assert!((ours.settling_time().unwrap() - ts).abs() < 1e-9 * ts.max(1.0), "{name}: settling {:?} vs {ts}", ours.settling_time());
+        assert!(
+            (ours.settling_time().unwrap() - ts).abs() < 1e-9 * ts.max(1.0),
+            "{name}: settling {:?} vs {ts}",
+            ours.settling_time()
+        );
         // Rise time: a sample landing exactly on the 10 % or 90 % level (1 - 0.9^1 = 0.1) is
         // decided by the last bit of the simulation, so one sample of difference is allowed.
         let tr = info["rise_time"].as_f64().unwrap();
-        assert!((ours.rise_time().unwrap() - tr).abs() <= t * (1.0 + 1e-9), "{name}: rise {:?} vs {tr}", ours.rise_time());
+        assert!(
+            (ours.rise_time().unwrap() - tr).abs() <= t * (1.0 + 1e-9),
+            "{name}: rise {:?} vs {tr}",
+            ours.rise_time()
+        );
         compared += 1;
     }
     assert!(compared >= 15, "only {compared} compared");

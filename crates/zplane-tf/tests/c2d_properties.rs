@@ -99,7 +99,11 @@ fn zoh_is_step_invariant_with_and_without_dead_time() {
 
 #[test]
 fn d2c_inverts_c2d_for_zoh_and_tustin() {
-    for (nd, dd) in PLANTS {
+    for (i, (nd, dd)) in PLANTS.into_iter().enumerate() {
+        // The triple pole (plant 3) comes back split by rounding of the
+        // discrete coefficients, about ε^(1/3) ≈ 6e-6: the inverse is ill
+        // conditioned there, not wrong.
+        let tol = if i == 3 { 1e-5 } else { 1e-9 };
         let (num, den) = (Poly::from_descending(nd.to_vec()), Poly::from_descending(dd.to_vec()));
         let lc = den.leading_coeff();
         let (num, den) = (num.scale(&(1.0 / lc)), den.monic());
@@ -107,8 +111,8 @@ fn d2c_inverts_c2d_for_zoh_and_tustin() {
             let (zn, zd) = c2d_parts(&num, &den, 0.1, &opts(m)).unwrap();
             let (sn, sd) = d2c_parts(&zn, &zd, 0.1, &opts(m)).unwrap();
             for k in 0..=den.degree().unwrap() {
-                assert!((sd.coeff(k) - den.coeff(k)).abs() < 1e-9, "{m} {dd:?}: {sd:?}");
-                assert!((sn.coeff(k) - num.coeff(k)).abs() < 1e-9, "{m} {nd:?}/{dd:?}: {sn:?}");
+                assert!((sd.coeff(k) - den.coeff(k)).abs() < tol, "{m} {dd:?}: {sd:?}");
+                assert!((sn.coeff(k) - num.coeff(k)).abs() < tol, "{m} {nd:?}/{dd:?}: {sn:?}");
             }
         }
     }

@@ -60,8 +60,26 @@ pub mod prelude {
 /// examples run as tests.
 #[doc = include_str!("../../../docs/README.md")]
 pub mod tutorial {
+    #[doc = include_str!("../../../docs/transfer-functions.md")]
+    pub mod transfer_functions {}
+
     #[doc = include_str!("../../../docs/poles-and-zeros.md")]
     pub mod poles_and_zeros {}
+
+    #[doc = include_str!("../../../docs/stability.md")]
+    pub mod stability {}
+
+    #[doc = include_str!("../../../docs/discretization.md")]
+    pub mod discretization {}
+
+    #[doc = include_str!("../../../docs/time-response.md")]
+    pub mod time_response {}
+
+    #[doc = include_str!("../../../docs/root-locus.md")]
+    pub mod root_locus {}
+
+    #[doc = include_str!("../../../docs/bode.md")]
+    pub mod bode {}
 }
 
 /// The README's tour, compiled so that its example runs as a test.

@@ -333,7 +333,7 @@ fn binomial_poly(n: usize) -> Vec<Q> {
     let mut fact = Q::one();
     for i in 0..n {
         p = &p * &Poly::from_ascending(vec![-Q::from_integer(i.into()), Q::one()]);
-        fact = fact * Q::from_integer((i + 1).into());
+        fact *= Q::from_integer((i + 1).into());
     }
     let inv = fact.inv();
     (0..=n).map(|k| p.coeff(k) * &inv).collect()

@@ -267,7 +267,7 @@ pub fn steady_state_error<C: FieldCoeff + ToComplex + Approx + 'static>(
             (Num::Exact(q), Some(te)) => {
                 let mut r = q.clone();
                 for _ in 0..p {
-                    r = r / te.clone();
+                    r /= te.clone();
                 }
                 Num::Exact(r)
             }
