@@ -9,6 +9,9 @@
 //! timing, the bench prints the largest pole error against `e^{pT}` and the
 //! DC-gain error of each conversion.
 
+// criterion_group! generates an undocumented public function.
+#![allow(missing_docs)]
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use num_complex::Complex64;
 use zplane::tf::c2d::{c2d_parts, c2d_zpk, C2dOptions, Zpk};
@@ -46,7 +49,9 @@ fn bench_zoh(c: &mut Criterion) {
         let gz = c2d_zpk(&g, t, &opts).expect("conversion");
         let (pe, de) = accuracy(&g, &gz, t);
         eprintln!("zpk order {n}: max pole error {pe:.1e}, DC-gain error {de:.1e}");
-        group.bench_with_input(BenchmarkId::new("zpk", n), &g, |b, g| b.iter(|| c2d_zpk(g, t, &opts)));
+        group.bench_with_input(BenchmarkId::new("zpk", n), &g, |b, g| {
+            b.iter(|| c2d_zpk(g, t, &opts))
+        });
         if n <= 10 {
             let (num, den) = (g.num(), g.den());
             group.bench_with_input(BenchmarkId::new("poly", n), &(num, den), |b, (num, den)| {

@@ -20,10 +20,13 @@
 //! relative distance from a reference root to the nearest computed root).
 //! `benches/peers/roots_compare.sh` runs both sides and prints the ratios.
 
+// criterion_group! generates an undocumented public function.
+#![allow(missing_docs)]
+
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use criterion::{criterion_group, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion};
 use num_complex::Complex64;
 use zplane::poly::roots::backward_error;
 use zplane::poly::{Poly, RootMethod, RootOptions, Tol};
@@ -52,6 +55,8 @@ impl Rng {
 struct Case {
     family: &'static str,
     p: Poly<f64>,
+    /// The roots the polynomial was built from, where known.
+    nominal: Option<Vec<Complex64>>,
 }
 
 fn families() -> Vec<Case> {
@@ -62,21 +67,24 @@ fn families() -> Vec<Case> {
         if c[n] == 0.0 {
             c[n] = 1.0;
         }
-        out.push(Case { family: "normal", p: Poly::from_ascending(c) });
+        out.push(Case { family: "normal", p: Poly::from_ascending(c), nominal: None });
 
         let mut rng = Rng(2000 + n as u64);
         let mut p = Poly::<f64>::one();
+        let mut nominal = Vec::new();
         for _ in 0..n / 2 {
             let r = 0.5 + 0.49 * rng.uniform();
             let th = 0.05 + (std::f64::consts::PI - 0.1) * rng.uniform();
             let z = Complex64::from_polar(r, th);
-            p = p * Poly::from_ascending(vec![z.norm_sqr(), -2.0 * z.re, 1.0]);
+            p *= Poly::from_ascending(vec![z.norm_sqr(), -2.0 * z.re, 1.0]);
+            nominal.extend([z, z.conj()]);
         }
-        out.push(Case { family: "circles", p });
+        out.push(Case { family: "circles", p, nominal: Some(nominal) });
     }
     for n in [10usize, 20] {
         let roots: Vec<f64> = (1..=n).map(|k| k as f64 / n as f64).collect();
-        out.push(Case { family: "wilkinson", p: Poly::from_roots(&roots) });
+        let nominal = Some(roots.iter().map(|&x| Complex64::new(x, 0.0)).collect());
+        out.push(Case { family: "wilkinson", p: Poly::from_roots(&roots), nominal });
     }
     out
 }
@@ -149,7 +157,7 @@ fn report(cases: &[Case]) {
     );
     for (i, c) in cases.iter().enumerate() {
         let n = c.p.degree().unwrap_or(0);
-        let refr = reference(&c.p);
+        let refr = c.nominal.clone().unwrap_or_else(|| reference(&c.p));
         let a = coeffs_c(&c.p);
         let z = solve(&c.p, RootMethod::Auto);
         let t = best_time(&mut || {
@@ -209,9 +217,10 @@ fn bench_roots(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_roots);
-
+/// Runs the criterion benches after the report (a hand-written `main`, so that
+/// the report is printed first).
 fn main() {
-    benches();
-    Criterion::default().configure_from_args().final_summary();
+    let mut c = Criterion::default().configure_from_args();
+    bench_roots(&mut c);
+    c.final_summary();
 }

@@ -2,6 +2,9 @@
 //! degrees 10, 20, 40 and 100, float verdicts at degree 10, and a
 //! one-parameter region at degree 6. The peers (`benches/peers/stability_*.py`)
 //! build the same polynomials by the same rule.
+// criterion_group! generates an undocumented public function.
+#![allow(missing_docs)]
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use zplane::poly::{Poly, Q};
 use zplane::stability::{jury, raible, routh_z};

@@ -12,6 +12,9 @@
 //!   of total degree ≤ 4, 3, 2 in the first k of `K, T, a` (exponent tuples in
 //!   nested-loop order), and the quotient `(p g)/(q g)` is reduced.
 
+// criterion_group! generates an undocumented public function.
+#![allow(missing_docs)]
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use num_bigint::BigInt;
 use zplane::sym::{gcd::gcd, MPoly, Monomial, RatFn, Symbol};

@@ -8,6 +8,9 @@
 //! result (total decimal digits of the coefficients), which is what governs
 //! exact cost.
 
+// criterion_group! generates an undocumented public function.
+#![allow(missing_docs)]
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use zplane::poly::{coeff::q_to_f64, Poly, Q};
 use zplane::tf::{feedback, series, Sign, Tf, Z};

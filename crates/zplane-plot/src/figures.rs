@@ -61,8 +61,9 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() {
         return (-1.0, 1.0);
     }
-    let pad =
-        ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0)).max(if hi == lo { 0.5 } else { 0.0 });
+    // A flat series (hi - lo = 0) still gets a visible band around it.
+    let flat = hi - lo <= 0.0;
+    let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0)).max(if flat { 0.5 } else { 0.0 });
     (lo - pad, hi + pad)
 }
 

@@ -11,22 +11,28 @@ use zplane_tf::{Tf, Z};
 
 fn figures() -> Vec<(&'static str, String)> {
     let e = (-0.1f64).exp();
-    let g441 = Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.2));
+    let g441 =
+        Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.2));
     let y = step(&g441, 40).unwrap();
-    let opts = PlotOptions { title: Some("Example 4.4.1: step response".into()), ..Default::default() };
-    let step_fig = stem_svg(&[Series::new("y(kT) = 2(1 - e^{-0.1k})", y)], Some(0.2), &opts).unwrap();
+    let opts =
+        PlotOptions { title: Some("Example 4.4.1: step response".into()), ..Default::default() };
+    let step_fig =
+        stem_svg(&[Series::new("y(kT) = 2(1 - e^{-0.1k})", y)], Some(0.2), &opts).unwrap();
 
     let l = Tf::<Z, f64>::parse("z/((z - 1)(z - 0.368))", Z::new(0.5)).unwrap();
     let t = trace(&l, TraceOptions::default()).unwrap();
     let p: Vec<Complex64> = l.poles().unwrap().iter().map(|r| r.value).collect();
     let z: Vec<Complex64> = l.zeros().unwrap().iter().map(|r| r.value).collect();
-    let opts = PlotOptions { title: Some("Example 4.6.2: root locus".into()), ..Default::default() };
+    let opts =
+        PlotOptions { title: Some("Example 4.6.2: root locus".into()), ..Default::default() };
     let rl_fig = root_locus_svg(&t, &p, &z, &opts).unwrap();
 
-    let g471 = Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.1));
+    let g471 =
+        Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.1));
     let wn = std::f64::consts::PI / 0.1;
     let b = bode(&g471, &log_grid(0.01, wn, 400)).unwrap();
-    let opts = PlotOptions { title: Some("Example 4.7.1: Bode diagram".into()), ..Default::default() };
+    let opts =
+        PlotOptions { title: Some("Example 4.7.1: Bode diagram".into()), ..Default::default() };
     let bode_fig = bode_svg(&b, Some(wn), &opts).unwrap();
     vec![("step-4-4-1.svg", step_fig), ("rlocus-4-6-2.svg", rl_fig), ("bode-4-7-1.svg", bode_fig)]
 }

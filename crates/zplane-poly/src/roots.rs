@@ -637,7 +637,10 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
             zi.im.abs() <= floor * zi.norm().max(f64::MIN_POSITIVE)
         };
         // Real only if that costs nothing in backward error.
-        if near && backward_error(a, x) <= (backward_error(a, zi) * 4.0).max(8.0 * f64::EPSILON) {
+        // (a multiple root: if it is still a root to the clustering level).
+        let be = backward_error(a, x);
+        let cheap = be <= (backward_error(a, zi) * 4.0).max(8.0 * f64::EPSILON);
+        if near && (cheap || (root.multiplicity > 1 && be <= floor)) {
             root.value = x;
         }
     }

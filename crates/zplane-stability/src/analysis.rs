@@ -64,7 +64,7 @@ pub struct Analysis<C: StabCoeff> {
 /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
 /// assert!(a.agree());
 /// assert_eq!(a.verdict(), &Verdict::Unstable { outside: 1, on_boundary: 0 });
-/// assert_eq!(a.to_json()["tests"]["routh"]["w_poly"], "4.632w^2 + 1.264w + 6.32");
+/// assert_eq!(a.to_json()["tests"]["routh"]["w_poly"], "-3.584w^2 + 1.264w + 6.32");
 /// ```
 pub fn analyze<C: StabCoeff>(
     p: &Poly<C>,

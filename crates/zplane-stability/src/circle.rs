@@ -62,7 +62,7 @@ fn in_x(g: &Poly<Q>) -> Poly<Q> {
     let mut vk = x.clone();
     let mut acc = Poly::constant(g.coeff(m));
     for k in 1..=m {
-        acc = acc + vk.scale(&g.coeff(m + k));
+        acc += vk.scale(&g.coeff(m + k));
         let next = &(&x * &vk) - &vk_prev;
         vk_prev = vk;
         vk = next;

@@ -48,8 +48,3 @@ pub use routh::{routh, routh_z, RouthTable};
 pub use symbolic::region_json;
 pub use table::{Cell, Row, Table};
 pub use verdict::{Count, Criterion, Verdict};
-
-/// The tutorial `docs/stability.md`, compiled as doctests.
-#[cfg(doctest)]
-#[doc = include_str!("../../../docs/stability.md")]
-pub struct TutorialDoctests;

@@ -99,7 +99,7 @@ fn build(roots: &[Root], lead: &Q) -> Poly<Q> {
                 a.clone() * a.clone() + b.clone() * b.clone(),
             ]),
         };
-        p = p * f;
+        p *= f;
     }
     p
 }

@@ -2,7 +2,7 @@
 //! Problem 5 of section 4.9), checked against the golden records `002.4.5.*`,
 //! `002.4.6.2.*` and `002.4.9.P5*`.
 
-use zplane_poly::{Poly, Q};
+use zplane_poly::{Coeff, Poly, Q};
 use zplane_stability::{jury, raible, routh_z, Verdict, WorkCoeff};
 use zplane_sym::parse_poly_sym;
 
@@ -178,4 +178,36 @@ fn problem_5_of_section_4_9() {
     let j = jury(&q("z^5 + 11.4z^4 + 14.65z^3 + 6.6120z^2 + 1.126z + 0.06")).unwrap();
     assert_eq!(j.criteria()[1].detail(), "P(-1) = 1.296 < 0");
     assert_eq!(j.criteria()[1].holds(), Some(false));
+}
+
+#[test]
+fn parameter_regions() {
+    use zplane_sym::RatFn;
+    // Golden 002.4.5.4.K_range: 0 < K < 171/395 (the seed's 0.158 < K < 0.4349 is wrong), by all three.
+    let p = parse_poly_sym("z^2 + z(6.32K - 1.368) + 0.368", &["K"]).unwrap();
+    assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 171/395");
+    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 171/395");
+    assert_eq!(raible(&p).unwrap().region().unwrap().to_string(), "0 < K < 171/395");
+    // Golden 002.4.5.5.jury: 0 < K < 2.8.
+    let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
+    assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
+    // Golden 002.4.6.2.crossing: with the rounded 0.368, 0 < K < 2.736 = 342/125 exactly.
+    let p = parse_poly_sym("(z - 1)(z - 0.368) + K z", &["K"]).unwrap();
+    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 342/125");
+    // With e^{-1}: the exact binary rational of the f64 value exp(-1) (a rational
+    // approximation, stated): the critical gain is 2(1 + e^{-1}) = 2.735758882 (golden;
+    // the seed prints 2.738).
+    let e1 = Q::from_float((-1f64).exp()).unwrap();
+    let k = RatFn::symbol("K");
+    let one = RatFn::from(1);
+    let c = RatFn::constant(e1.clone());
+    let p = Poly::from_descending(vec![one.clone(), k - one - c.clone(), c]);
+    let region = jury(&p).unwrap().region().unwrap();
+    let hi = region.intervals[0].hi.value().unwrap().to_f64();
+    assert!((hi - 2.735758882).abs() <= 1e-9 * 2.735758882, "{hi}");
+    assert_eq!(
+        region.intervals[0].hi.value().unwrap().as_rational(),
+        Some(&(Q::from_i64(2) * (Q::from_i64(1) + e1)))
+    );
 }

@@ -226,7 +226,11 @@ impl AlgNum {
         }
         let rest = primitive_q(&rest);
         let mut out: Vec<AlgNum> = rationals.into_iter().map(AlgNum::Rational).collect();
-        out.extend(irrational.into_iter().map(|(lo, hi)| AlgNum::Root { poly: rest.clone(), lo, hi }));
+        out.extend(irrational.into_iter().map(|(lo, hi)| AlgNum::Root {
+            poly: rest.clone(),
+            lo,
+            hi,
+        }));
         out.sort_by(AlgNum::cmp_exact);
         out
     }
@@ -244,7 +248,9 @@ impl AlgNum {
     /// vanishes at this root (keeps the interval).
     pub(crate) fn with_factor(&self, f: &Poly<Q>) -> AlgNum {
         match self {
-            AlgNum::Root { lo, hi, .. } => AlgNum::Root { poly: primitive_q(f), lo: lo.clone(), hi: hi.clone() },
+            AlgNum::Root { lo, hi, .. } => {
+                AlgNum::Root { poly: primitive_q(f), lo: lo.clone(), hi: hi.clone() }
+            }
             r => r.clone(),
         }
     }
@@ -293,7 +299,8 @@ impl AlgNum {
                 AlgNum::Root { poly: p2, lo: l2, hi: h2 },
             ) => {
                 let g = p1.gcd(p2);
-                let (mut l1, mut h1, mut l2, mut h2) = (l1.clone(), h1.clone(), l2.clone(), h2.clone());
+                let (mut l1, mut h1, mut l2, mut h2) =
+                    (l1.clone(), h1.clone(), l2.clone(), h2.clone());
                 loop {
                     if h1 <= l2 {
                         return Ordering::Less;
@@ -428,7 +435,11 @@ impl fmt::Display for AlgNum {
                             surd
                         }
                     } else {
-                        format!("{} {} {surd}", int_str(&a), if b.is_negative() { "-" } else { "+" })
+                        format!(
+                            "{} {} {surd}",
+                            int_str(&a),
+                            if b.is_negative() { "-" } else { "+" }
+                        )
                     };
                     return if c.is_one() {
                         f.write_str(&body)
@@ -459,7 +470,7 @@ impl fmt::Debug for AlgNum {
 
 impl PartialOrd for AlgNum {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp_exact(other))
+        Some(self.cmp(other))
     }
 }
 
@@ -519,7 +530,13 @@ mod tests {
         assert!(r2[1] < r3[1]);
         assert!(r3[0] < r2[0]);
         assert_eq!(r2[1].cmp_exact(&AlgNum::real_roots(&p("z^4 - 4"))[1]), Ordering::Equal);
-        assert_eq!(r2[1].cmp_rational(&Q::new(BigInt::from(141), BigInt::from(100))), Ordering::Greater);
-        assert_eq!(r2[1].cmp_rational(&Q::new(BigInt::from(142), BigInt::from(100))), Ordering::Less);
+        assert_eq!(
+            r2[1].cmp_rational(&Q::new(BigInt::from(141), BigInt::from(100))),
+            Ordering::Greater
+        );
+        assert_eq!(
+            r2[1].cmp_rational(&Q::new(BigInt::from(142), BigInt::from(100))),
+            Ordering::Less
+        );
     }
 }

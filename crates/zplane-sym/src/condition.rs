@@ -154,7 +154,9 @@ pub(crate) fn is_positive_definite(p: &MPoly) -> bool {
             crate::algnum::AlgNum::real_roots(&u).is_empty() && u.coeff(0).is_positive()
         }
         _ => {
-            p.terms().iter().all(|(m, c)| c.is_positive() && m.factors().iter().all(|f| f.1 % 2 == 0))
+            p.terms()
+                .iter()
+                .all(|(m, c)| c.is_positive() && m.factors().iter().all(|f| f.1 % 2 == 0))
                 && p.terms().last().is_some_and(|t| t.0.is_one())
         }
     }

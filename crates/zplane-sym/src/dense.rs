@@ -24,7 +24,7 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 use zplane_poly::Q;
 
 use crate::error::SymError;
-use crate::mpoly::{content_parts, Monomial, MPoly};
+use crate::mpoly::{content_parts, MPoly, Monomial};
 use crate::symbol::Symbol;
 
 /// The single symbol of `a` and `b` when both are polynomials in the same one
@@ -54,11 +54,7 @@ pub(crate) fn to_z(p: &MPoly, s: Symbol) -> (Vec<BigInt>, BigInt) {
     let mut c = vec![BigInt::zero(); if p.is_zero() { 0 } else { d + 1 }];
     for (m, q) in &p.terms {
         let e = m.exponent(s) as usize;
-        c[e] = if q.denom().is_one() {
-            q.numer() * &l
-        } else {
-            q.numer() * (&l / q.denom())
-        };
+        c[e] = if q.denom().is_one() { q.numer() * &l } else { q.numer() * (&l / q.denom()) };
     }
     (c, l)
 }
@@ -71,7 +67,11 @@ pub(crate) fn from_z(s: Symbol, c: &[BigInt], den: &BigInt) -> MPoly {
         .rev()
         .filter(|(_, x)| !x.is_zero())
         .map(|(k, x)| {
-            let q = if den.is_one() { Q::from_integer(x.clone()) } else { Q::new(x.clone(), den.clone()) };
+            let q = if den.is_one() {
+                Q::from_integer(x.clone())
+            } else {
+                Q::new(x.clone(), den.clone())
+            };
             (Monomial::power(s, k as u32), q)
         })
         .collect();
@@ -139,9 +139,9 @@ pub(crate) fn div_exact_z(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
         return None;
     }
     if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
-        match div_exact_i128(&x, &y) {
-            Ok(q) => return q.map(|q| q.into_iter().map(BigInt::from).collect()),
-            Err(()) => {} // overflow: redo in BigInt
+        // An overflow (`Err`) falls through to BigInt.
+        if let Ok(q) = div_exact_i128(&x, &y) {
+            return q.map(|q| q.into_iter().map(BigInt::from).collect());
         }
     }
     let (db, lc) = (b.len() - 1, &b[b.len() - 1]);
@@ -303,12 +303,15 @@ fn gcd_mod<const P: u64>(a: &[u64], b: &[u64]) -> Vec<u64> {
 
 macro_rules! gcd_table {
     ($($i:literal),*) => {
-        [$(gcd_mod::<{ PRIMES[$i] }> as fn(&[u64], &[u64]) -> Vec<u64>),*]
+        [$(gcd_mod::<{ PRIMES[$i] }> as GcdMod),*]
     };
 }
 
-const GCD_MOD: [fn(&[u64], &[u64]) -> Vec<u64>; 24] =
-    gcd_table!(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23);
+type GcdMod = fn(&[u64], &[u64]) -> Vec<u64>;
+
+const GCD_MOD: [GcdMod; 24] = gcd_table!(
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23
+);
 
 fn inv_mod(a: u64, p: u64) -> u64 {
     // Extended Euclid; `a` is non-zero modulo the prime `p`.

@@ -13,7 +13,8 @@
 //! decimals (`6.32K - 1`) and as `(158K - 25)/25`-style integer form
 //! otherwise (`(K + 1)/3`); a fraction with a denominator of several terms
 //! prints with a monic denominator when that gives finite decimals throughout
-//! (`0.368 / (K - 0.5)`), else in the integer normal form.
+//! and fewer digits (`0.368 / (K - 0.5)` rather than `92 / (250K - 125)`),
+//! else in the integer normal form (`-K / (2K + 1)`).
 //!
 //! LaTeX uses `\frac{..}{..}`, `^{..}` and the symbol forms of
 //! [`Symbol::latex`](crate::Symbol::latex) (`K_{T}`).
@@ -24,7 +25,7 @@ use num_traits::{One, Signed};
 use zplane_poly::coeff::{q_to_decimal, q_to_f64, q_to_string};
 use zplane_poly::Q;
 
-use crate::mpoly::{Monomial, MPoly};
+use crate::mpoly::{MPoly, Monomial};
 use crate::ratfn::RatFn;
 
 fn num_plain(q: &Q, prec: Option<usize>) -> String {
@@ -136,7 +137,11 @@ fn display_parts(r: &RatFn) -> (MPoly, MPoly) {
         if !l.is_one() {
             let inv = l.recip();
             let (n2, d2) = (num.scale(&inv), den.scale(&inv));
-            if all_decimal(&n2) && all_decimal(&d2) {
+            let digits = |n: &MPoly, d: &MPoly| {
+                let s = poly_string(n, false, None) + &poly_string(d, false, None);
+                s.chars().filter(char::is_ascii_digit).count()
+            };
+            if all_decimal(&n2) && all_decimal(&d2) && digits(&n2, &d2) < digits(num, den) {
                 return (n2, d2);
             }
         }
@@ -182,7 +187,11 @@ pub(crate) fn ratfn_string(r: &RatFn, latex: bool, prec: Option<usize>) -> Strin
                 poly_string(&d, true, prec)
             );
         }
-        return format!("\\frac{{{}}}{{{}}}", poly_string(&n, true, prec), poly_string(&d, true, prec));
+        return format!(
+            "\\frac{{{}}}{{{}}}",
+            poly_string(&n, true, prec),
+            poly_string(&d, true, prec)
+        );
     }
     let ns = poly_string(&n, false, prec);
     let ds = poly_string(&d, false, prec);

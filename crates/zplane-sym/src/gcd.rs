@@ -20,12 +20,12 @@
 //! coefficient (the gcd over a field is defined up to a unit).
 
 use num_bigint::BigInt;
-use num_traits::Zero;
+use num_traits::{One, Zero};
 use zplane_poly::{Poly, Q};
 
 use crate::dense;
 use crate::error::SymError;
-use crate::mpoly::MPoly;
+use crate::mpoly::{MPoly, Monomial};
 
 /// The greatest common divisor, normalised (integer coefficients, content 1,
 /// positive leading coefficient); `gcd(0, 0) = 0`, and `gcd(a, 0)` is `a`
@@ -53,11 +53,23 @@ pub fn gcd(a: &MPoly, b: &MPoly) -> MPoly {
     if let Some(s) = dense::common_symbol(a, b) {
         return dense::gcd_univariate(a, b, s);
     }
+    // Monomial factors (K, T^2, ...) are common and cheap to split off.
+    let (ma, mb) = (monomial_content(a), monomial_content(b));
+    if !ma.is_one() || !mb.is_one() {
+        let m = monomial_gcd(&ma, &mb);
+        let a1 = a.div_exact(&MPoly::term(Q::one(), ma)).unwrap_or_default();
+        let b1 = b.div_exact(&MPoly::term(Q::one(), mb)).unwrap_or_default();
+        return gcd(&a1, &b1).mul_term(&m, &Q::one());
+    }
     let (sa, sb) = (a.symbols(), b.symbols());
-    // The main variable: the first symbol that occurs in both, if any.
-    // The main variable: the first symbol that occurs in both. With none in
-    // common, a common divisor is free of every symbol: a constant.
-    let Some(&x) = sa.iter().find(|s| sb.contains(s)) else {
+    // The main variable: of the symbols in both, the one of least degree
+    // (the shortest remainder sequence). With none in common, a common
+    // divisor is free of every symbol: a constant.
+    let Some(&x) = sa
+        .iter()
+        .filter(|s| sb.contains(s))
+        .min_by_key(|&&s| a.degree_in(s).unwrap_or(0).min(b.degree_in(s).unwrap_or(0)))
+    else {
         return MPoly::one();
     };
     // A symbol of one that the other lacks: a common divisor is free of it,
@@ -94,15 +106,21 @@ fn coprime_in_image(a: &MPoly, b: &MPoly, x: crate::Symbol) -> bool {
             let k = s.name().bytes().fold(shift, |h, c| (h * 31 + usize::from(c)) % POINTS.len());
             Ok(Q::from_integer(BigInt::from(POINTS[k] + shift as i64)))
         };
-        let (Ok(va), Ok(vb)) = (la.eval_with(&mut |s| val(s), &|q| q.clone()), lb.eval_with(&mut |s| val(s), &|q| q.clone())) else {
+        let (Ok(va), Ok(vb)) = (
+            la.eval_with(&mut |s| val(s), &|q| q.clone()),
+            lb.eval_with(&mut |s| val(s), &|q| q.clone()),
+        ) else {
             return false;
         };
         if va.is_zero() || vb.is_zero() {
             continue;
         }
         let img = |p: &MPoly| -> Option<MPoly> {
-            let cs: Result<Vec<Q>, SymError> =
-                p.coeffs_in(x).iter().map(|c| c.eval_with(&mut |s| val(s), &|q| q.clone())).collect();
+            let cs: Result<Vec<Q>, SymError> = p
+                .coeffs_in(x)
+                .iter()
+                .map(|c| c.eval_with(&mut |s| val(s), &|q| q.clone()))
+                .collect();
             Some(MPoly::from_univariate(x, &Poly::from_ascending(cs.ok()?)))
         };
         let (Some(ia), Some(ib)) = (img(a), img(b)) else {
@@ -111,6 +129,34 @@ fn coprime_in_image(a: &MPoly, b: &MPoly, x: crate::Symbol) -> bool {
         return dense::gcd_univariate(&ia, &ib, x).is_constant();
     }
     false
+}
+
+/// The largest monomial dividing every term of `p`.
+fn monomial_content(p: &MPoly) -> Monomial {
+    let mut it = p.terms().iter();
+    let Some((first, _)) = it.next() else {
+        return Monomial::one();
+    };
+    let mut m = first.clone();
+    for (n, _) in it {
+        m = monomial_gcd(&m, n);
+        if m.is_one() {
+            break;
+        }
+    }
+    m
+}
+
+/// The gcd of two monomials: each symbol to its smaller exponent.
+fn monomial_gcd(a: &Monomial, b: &Monomial) -> Monomial {
+    let mut out = Monomial::one();
+    for &(s, e) in a.factors() {
+        let f = b.exponent(s).min(e);
+        if f > 0 {
+            out = out.mul(&Monomial::power(s, f));
+        }
+    }
+    out
 }
 
 /// The content of `p` as a polynomial in `x`: the gcd of its coefficients.

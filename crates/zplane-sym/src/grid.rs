@@ -96,14 +96,17 @@ pub fn sample_grid(conds: &[Condition], spec: &GridSpec) -> Result<Grid, SymErro
     }
     let mut inside = vec![vec![true; xs.len()]; ys.len()];
     if has_atoms {
-        let base: HashMap<Symbol, f64> = spec.fixed.iter().map(|(k, v)| (*k, q_to_f64(v))).collect();
+        let base: HashMap<Symbol, f64> =
+            spec.fixed.iter().map(|(k, v)| (*k, q_to_f64(v))).collect();
         for (j, y) in ys.iter().enumerate() {
             for (i, x) in xs.iter().enumerate() {
                 let mut vals = base.clone();
                 vals.insert(spec.x, q_to_f64(x));
                 vals.insert(spec.y, q_to_f64(y));
                 inside[j][i] = conds.iter().all(|c| match c.expr.eval_f64(&vals) {
-                    Ok(v) if v.is_finite() => c.rel.holds(v.partial_cmp(&0.0).unwrap_or(Ordering::Equal)),
+                    Ok(v) if v.is_finite() => {
+                        c.rel.holds(v.partial_cmp(&0.0).unwrap_or(Ordering::Equal))
+                    }
                     _ => false,
                 });
             }

@@ -270,8 +270,9 @@ impl MPoly {
         &self.terms
     }
 
-    /// The number of terms.
+    /// The number of terms (zero for the zero polynomial, see [`is_zero`](Self::is_zero)).
     #[must_use]
+    #[allow(clippy::len_without_is_empty)] // `is_zero` is the emptiness test
     pub fn len(&self) -> usize {
         self.terms.len()
     }
@@ -607,7 +608,10 @@ mod tests {
             (Monomial::power(Symbol::new("K"), 1), q_int(1)),
             (Monomial::power(Symbol::new("T"), 2), q_int(1)),
             (Monomial::power(Symbol::new("K"), 2), q_int(1)),
-            (Monomial::power(Symbol::new("K"), 1).mul(&Monomial::power(Symbol::new("T"), 1)), q_int(1)),
+            (
+                Monomial::power(Symbol::new("K"), 1).mul(&Monomial::power(Symbol::new("T"), 1)),
+                q_int(1),
+            ),
         ]);
         let degs: Vec<(u32, u32)> = p
             .terms()
@@ -639,7 +643,8 @@ mod tests {
     #[test]
     fn integer_primitive_normal_form() {
         // -(1/2) K + 3/4 = -(1/4) (2K - 3)
-        let p = &k().scale(&Q::new(BigInt::from(-1), BigInt::from(2))) + &MPoly::constant(Q::new(BigInt::from(3), BigInt::from(4)));
+        let p = &k().scale(&Q::new(BigInt::from(-1), BigInt::from(2)))
+            + &MPoly::constant(Q::new(BigInt::from(3), BigInt::from(4)));
         let (c, pp) = p.integer_primitive();
         assert_eq!(c, Q::new(BigInt::from(-1), BigInt::from(4)));
         assert_eq!(pp, &k().scale(&q_int(2)) - &MPoly::constant_i64(3));

@@ -12,7 +12,7 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 use num_traits::Zero;
 use zplane_poly::Q;
 
-use crate::mpoly::{Monomial, MPoly};
+use crate::mpoly::{MPoly, Monomial};
 use crate::ratfn::RatFn;
 
 // (a ± b): merge the two sorted term lists, dropping cancelled terms.

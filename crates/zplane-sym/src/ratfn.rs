@@ -245,8 +245,8 @@ impl RatFn {
     /// let f = parse_ratfn("2.736 - 6.32K", &["K"]).unwrap();
     /// let (s, n, d) = f.as_univariate().unwrap();
     /// assert_eq!(s.name(), "K");
-    /// assert_eq!(n.to_string(), "-158z + 68.4");
-    /// assert_eq!(d.to_string(), "25");
+    /// assert_eq!(n.to_string(), "-790z + 342"); // (342 - 790K)/125
+    /// assert_eq!(d.to_string(), "125");
     /// ```
     #[must_use]
     pub fn as_univariate(&self) -> Option<(Symbol, Poly<Q>, Poly<Q>)> {

@@ -178,7 +178,9 @@ pub fn solve_region(conds: &[Condition]) -> Result<Region, SymError> {
     match syms.as_slice() {
         [] => solve_region_in(conds, None),
         [s] => solve_region_in(conds, Some(*s)),
-        _ => Err(SymError::NotUnivariate { symbols: syms.iter().map(ToString::to_string).collect() }),
+        _ => {
+            Err(SymError::NotUnivariate { symbols: syms.iter().map(ToString::to_string).collect() })
+        }
     }
 }
 
@@ -325,7 +327,11 @@ fn assemble(roots: &[AlgNum], cell_ok: &[bool], point_ok: &[bool]) -> Vec<Interv
     let mut out = Vec::new();
     let mut start: Option<Bound> = None;
     for e in 0..=2 * n {
-        let (ok, is_cell, k) = if e % 2 == 0 { (cell_ok[e / 2], true, e / 2) } else { (point_ok[e / 2], false, e / 2) };
+        let (ok, is_cell, k) = if e % 2 == 0 {
+            (cell_ok[e / 2], true, e / 2)
+        } else {
+            (point_ok[e / 2], false, e / 2)
+        };
         if ok && start.is_none() {
             start = Some(if is_cell {
                 if k == 0 {
@@ -362,7 +368,10 @@ fn assemble(roots: &[AlgNum], cell_ok: &[bool], point_ok: &[bool]) -> Vec<Interv
 ///
 /// # Errors
 /// As [`RatFn::eval_q`](crate::RatFn::eval_q), except that a pole is `false`.
-pub fn conditions_hold_at(conds: &[Condition], values: &HashMap<Symbol, Q>) -> Result<bool, SymError> {
+pub fn conditions_hold_at(
+    conds: &[Condition],
+    values: &HashMap<Symbol, Q>,
+) -> Result<bool, SymError> {
     for c in conds {
         match c.expr.eval_q(values) {
             Ok(v) => {

@@ -162,3 +162,43 @@ fn poly_over_ratfn_ring_laws() {
     assert!(rem.is_zero());
     assert_eq!(qq, p);
 }
+
+/// A rational function of K alone (for the polynomial-level suites, which
+/// run Euclid over Q(K)).
+fn ratfn_k() -> impl Strategy<Value = RatFn> {
+    let poly_k = |n: usize| {
+        prop::collection::vec((-5i64..=5, 1i64..=3), 0..=n).prop_map(|cs| {
+            MPoly::from_terms(cs.into_iter().enumerate().map(|(e, (a, b))| {
+                (
+                    Monomial::power(Symbol::new("K"), e as u32),
+                    Q::new(BigInt::from(a), BigInt::from(b)),
+                )
+            }))
+        })
+    };
+    (poly_k(2), poly_k(1).prop_filter("non-zero", |p| !p.is_zero()))
+        .prop_map(|(n, d)| RatFn::try_new(n, d).unwrap())
+}
+
+fn poly_ratfn() -> impl Strategy<Value = zplane_poly::Poly<RatFn>> {
+    prop::collection::vec(ratfn_k(), 0..=3).prop_map(zplane_poly::Poly::from_ascending)
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// zplane-poly's generic law suites, run on RatFn and Poly<RatFn>.
+    #[test]
+    fn generic_law_suites(a in ratfn(), b in ratfn(), c in ratfn(),
+                          p in poly_ratfn(), q in poly_ratfn(), r in poly_ratfn()) {
+        use zplane_poly::testing::*;
+        let eq = |x: &RatFn, y: &RatFn| x == y;
+        let peq = |x: &zplane_poly::Poly<RatFn>, y: &zplane_poly::Poly<RatFn>| x == y;
+        prop_assert_eq!(check_ring_laws(&a, &b, &c, &eq), Ok(()));
+        prop_assert_eq!(check_field_laws(&a, &b, &eq), Ok(()));
+        prop_assert_eq!(check_poly_ring_laws(&p, &q, &r, &peq), Ok(()));
+        prop_assert_eq!(check_div_rem(&p, &q, &peq), Ok(()));
+        prop_assert_eq!(check_gcd(&p, &q), Ok(()));
+        prop_assert_eq!(check_square_free(&(&p * &p)), Ok(()));
+    }
+}

@@ -82,9 +82,3 @@ pub use ops::{feedback, parallel, series, unity_feedback, Sign};
 pub use tf::Tf;
 pub use zinv::{ZinvForm, ZinvOptions};
 pub use zpk::{ComplexFactors, ZpkForm, ZpkOptions};
-
-/// The tutorial `docs/transfer-functions.md`, compiled here so that its
-/// examples run as doctests of this crate (the facade crate publishes it).
-#[cfg(doctest)]
-#[doc = include_str!("../../../docs/transfer-functions.md")]
-pub struct TutorialDoctests;

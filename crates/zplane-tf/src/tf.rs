@@ -102,7 +102,12 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
         Self::build(num, den, domain, false)
     }
 
-    pub(crate) fn build(num: Poly<C>, den: Poly<C>, domain: D, reduce: bool) -> Result<Self, TfError> {
+    pub(crate) fn build(
+        num: Poly<C>,
+        den: Poly<C>,
+        domain: D,
+        reduce: bool,
+    ) -> Result<Self, TfError> {
         if den.is_zero() {
             return Err(TfError::ZeroDenominator { context: "constructor" });
         }

@@ -47,7 +47,7 @@ fn example_4_4_1_first_order_step() {
         assert!((y.eval(k) - w).abs() < 1e-9, "k = {k}");
         assert!((sim[k] - w).abs() < 1e-9, "k = {k}");
     }
-    match &y.terms()[..] {
+    match y.terms() {
         [InvzTerm::Geometric { coeffs: a, .. }, InvzTerm::Geometric { coeffs: b, .. }] => {
             assert!(close(a[0].to_f64(), 2.0, 1e-9) && close(b[0].to_f64(), -2.0, 1e-9));
         }
@@ -67,7 +67,7 @@ fn example_4_4_2_type_one_step() {
     let g = Tf::new(Poly::from_descending([b1, b0]), Poly::from_roots(&[1.0, e]), Z::new(0.2));
     let y = inverse_z(&step_transform(&g).unwrap()).unwrap();
     assert_eq!(y.expr(6), "0.4k - 4 + 4(0.904837)^k");
-    match &y.terms()[..] {
+    match y.terms() {
         [InvzTerm::Geometric { pole: p1, coeffs: c }, InvzTerm::Geometric { pole: p2, coeffs: d }] =>
         {
             assert!(close(p1.to_f64(), 1.0, 1e-9) && close(p2.to_f64(), 0.904837418, 1e-6));

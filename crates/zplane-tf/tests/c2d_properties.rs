@@ -54,6 +54,7 @@ fn step_discrete(num: &Poly<f64>, den: &Poly<f64>, n: usize) -> Vec<f64> {
     let mut y = vec![0.0; n];
     for k in 0..n {
         let mut acc = 0.0;
+        #[allow(clippy::needless_range_loop)] // j indexes both num and den coefficients
         for j in 0..=nd {
             let idx = k as isize - nd as isize + j as isize;
             if idx >= 0 {
@@ -91,7 +92,12 @@ fn zoh_is_step_invariant_with_and_without_dead_time() {
             let yc = step_rk4(&num, &den, &times, 1e-4);
             for k in 0..40 {
                 // RK4 with h = 1e-4 is accurate to ~1e-12 here.
-                assert!((yd[k] - yc[k]).abs() < 1e-9, "{nd:?}/{dd:?} θ = {delay}: y({k}) = {} vs {}", yd[k], yc[k]);
+                assert!(
+                    (yd[k] - yc[k]).abs() < 1e-9,
+                    "{nd:?}/{dd:?} θ = {delay}: y({k}) = {} vs {}",
+                    yd[k],
+                    yc[k]
+                );
             }
         }
     }
@@ -121,11 +127,21 @@ fn d2c_inverts_c2d_for_zoh_and_tustin() {
 #[test]
 fn d2c_rejects_poles_without_a_continuous_preimage() {
     use zplane_tf::c2d::C2dError;
-    let e = d2c_parts(&Poly::constant(1.0), &Poly::from_descending([1.0, 0.5]), 0.1, &opts(C2dMethod::Zoh))
-        .unwrap_err();
+    let e = d2c_parts(
+        &Poly::constant(1.0),
+        &Poly::from_descending([1.0, 0.5]),
+        0.1,
+        &opts(C2dMethod::Zoh),
+    )
+    .unwrap_err();
     assert!(matches!(e, C2dError::NoContinuousEquivalent { .. }), "{e:?}");
-    let e = d2c_parts(&Poly::constant(1.0), &Poly::from_descending([1.0, 1.0]), 0.1, &opts(C2dMethod::Tustin))
-        .unwrap_err();
+    let e = d2c_parts(
+        &Poly::constant(1.0),
+        &Poly::from_descending([1.0, 1.0]),
+        0.1,
+        &opts(C2dMethod::Tustin),
+    )
+    .unwrap_err();
     assert!(matches!(e, C2dError::NoContinuousEquivalent { .. }), "{e:?}");
 }
 
@@ -152,8 +168,13 @@ fn matched_maps_poles_and_keeps_dc_gain() {
     assert!((-zn.coeff(0) / zn.coeff(1) - (-0.3f64).exp()).abs() < 1e-15);
     // 1/(s(s+1)^2): integrator; low-frequency gain lim s G = 1 ↔ lim ((z-1)/T) G(z) = 1,
     // and r - 1 = 2 zeros at z = -1.
-    let (zn, zd) = c2d_parts(&Poly::constant(1.0), &Poly::from_descending([1.0, 2.0, 1.0, 0.0]), 0.1, &opts(C2dMethod::Matched))
-        .unwrap();
+    let (zn, zd) = c2d_parts(
+        &Poly::constant(1.0),
+        &Poly::from_descending([1.0, 2.0, 1.0, 0.0]),
+        0.1,
+        &opts(C2dMethod::Matched),
+    )
+    .unwrap();
     assert_eq!(zn.degree(), Some(2));
     assert!(zn.eval(&-1.0).abs() < 1e-15);
     let (q, _) = zd.div_rem(&Poly::from_descending([1.0, -1.0])).unwrap();

@@ -225,9 +225,16 @@ fn distinct_symbolic_poles_given_explicitly() {
     let num = Poly::from_descending([r(1), r(1)]);
     let at = [("a", 3.0), ("T", 0.05)];
     for m in [C2dMethod::Zoh, C2dMethod::Foh, C2dMethod::Impulse] {
-        let (n, d) = zplane_tf::c2d::c2d_sym_poles(&num, &r(1), &poles, &RatFn::symbol("T"), &opts(m)).unwrap();
-        let (nz, dz) =
-            c2d_parts(&Poly::from_descending([1.0, 1.0]), &Poly::from_descending([1.0, 9.0, 18.0]), 0.05, &opts(m)).unwrap();
+        let (n, d) =
+            zplane_tf::c2d::c2d_sym_poles(&num, &r(1), &poles, &RatFn::symbol("T"), &opts(m))
+                .unwrap();
+        let (nz, dz) = c2d_parts(
+            &Poly::from_descending([1.0, 1.0]),
+            &Poly::from_descending([1.0, 9.0, 18.0]),
+            0.05,
+            &opts(m),
+        )
+        .unwrap();
         assert_close(&eval(&n, &at), &nz, 1e-9, "num");
         assert_close(&eval(&d, &at), &dz, 1e-12, "den");
     }

@@ -29,18 +29,3 @@ pub use rlocus::{
     root_locus, trace, BreakKind, BreakPoint, LocusPoint, RootLocus, Trace, TraceOptions,
 };
 pub use steady::{final_value, steady_state_error, FinalValue, Limit, SteadyState};
-
-/// The tutorial on time responses (docs/time-response.md), tested here until the facade takes it.
-#[cfg(doctest)]
-#[doc = include_str!("../../../../docs/time-response.md")]
-pub mod tutorial_time_response {}
-
-/// The tutorial on the root locus (docs/root-locus.md).
-#[cfg(doctest)]
-#[doc = include_str!("../../../../docs/root-locus.md")]
-pub mod tutorial_root_locus {}
-
-/// The tutorial on Bode plots (docs/bode.md).
-#[cfg(doctest)]
-#[doc = include_str!("../../../../docs/bode.md")]
-pub mod tutorial_bode {}

@@ -485,7 +485,10 @@ fn all_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, TfError> {
 /// let l = Tf::<Z, f64>::parse("z/((z - 1)(z - 0.368))", Z::new(0.5))?;
 /// let t = trace(&l, TraceOptions::default())?;
 /// assert_eq!(t.branches.len(), 2);
-/// assert_eq!(t.branches[0][0].re, 1.0); // starting at the open-loop poles
+/// // The branches start at the open-loop poles 1 and 0.368.
+/// let mut start: Vec<f64> = t.branches.iter().map(|b| b[0].re).collect();
+/// start.sort_by(f64::total_cmp);
+/// assert!((start[0] - 0.368).abs() < 1e-12 && (start[1] - 1.0).abs() < 1e-12);
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
 pub fn trace<C: FieldCoeff + ToComplex + Approx + 'static>(

@@ -82,7 +82,9 @@ pub(crate) fn d2c_parts(
 fn merge_clusters(roots: Vec<(Complex64, usize)>) -> Vec<(Complex64, usize)> {
     let mut out: Vec<(Complex64, usize, Complex64)> = Vec::new(); // (mean, mult, sum)
     for (r, m) in roots {
-        let near = out.iter_mut().find(|(c, _, _)| (c - r).norm() <= 1e-4 * c.norm().max(r.norm()).max(1e-300));
+        let near = out
+            .iter_mut()
+            .find(|(c, _, _)| (c - r).norm() <= 1e-4 * c.norm().max(r.norm()).max(1e-300));
         match near {
             Some(e) => {
                 e.1 += m;

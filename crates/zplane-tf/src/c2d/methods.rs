@@ -113,9 +113,9 @@ pub(crate) fn residue_convert_in<C: FieldCoeff>(
         })
         .collect();
     let mut numerators = Vec::with_capacity(zpoles.len());
-    for i in 0..zpoles.len() {
+    for (i, zp) in zpoles.iter().enumerate() {
         let r = laurent(num_factors, &fpoles, i);
-        numerators.push(pole_numerator(&zpoles[i], &r, t, mu));
+        numerators.push(pole_numerator(zp, &r, t, mu));
     }
     // Plain transforms carry a factor z that the hold's 1/z removes; the
     // modified transform has already absorbed its z^-1, so the hold's 1/z

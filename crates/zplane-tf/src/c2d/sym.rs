@@ -159,7 +159,10 @@ pub fn c2d_sym_poles(
 ) -> Result<(Poly<RatFn>, Poly<RatFn>), C2dError> {
     let method = opts.method;
     if opts.delay != 0.0 {
-        return Err(C2dError::Unsupported { method, reason: "dead time needs numeric conversion (c2d)" });
+        return Err(C2dError::Unsupported {
+            method,
+            reason: "dead time needs numeric conversion (c2d)",
+        });
     }
     let dd: usize = poles.iter().map(|(_, m)| m).sum();
     check_proper(method, num.degree().unwrap_or(0), dd, num.is_zero())?;
@@ -167,8 +170,13 @@ pub fn c2d_sym_poles(
         return Ok((Poly::zero(), Poly::one()));
     }
     match method {
-        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => residue_sym(num, lead, poles, t, method),
-        _ => Err(C2dError::Unsupported { method, reason: "give the expanded denominator to c2d_sym" }),
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
+            residue_sym(num, lead, poles, t, method)
+        }
+        _ => Err(C2dError::Unsupported {
+            method,
+            reason: "give the expanded denominator to c2d_sym",
+        }),
     }
 }
 
@@ -204,7 +212,9 @@ fn normalise<C: FieldCoeff>(n: Poly<C>, d: Poly<C>) -> (Poly<C>, Poly<C>) {
 /// use zplane_tf::{Tf, S};
 /// let g: Tf<S, Q> = Tf::parse("2/(2s + 1)", S).unwrap();
 /// let gz = c2d_exact(&g, &Q::new(1.into(), 5.into()), &C2dOptions::default()).unwrap();
-/// assert_eq!(gz.to_string(), "(-2exp(-0.1) + 2)/(z - exp(-0.1))");
+/// let e = zplane_sym::RatFn::exp(zplane_sym::RatFn::from(Q::new((-1).into(), 10.into())));
+/// assert_eq!(gz.den(), &zplane_poly::Poly::linear_root(e.clone()));
+/// assert_eq!(gz.num().coeff(0), zplane_sym::RatFn::from(2) * (zplane_sym::RatFn::one_value() - e));
 /// ```
 pub fn c2d_exact(g: &Tf<S, Q>, t: &Q, opts: &C2dOptions) -> Result<Tf<Z, RatFn>, C2dError> {
     let period = SamplePeriod::try_exact(t.clone())?;
@@ -217,7 +227,6 @@ pub fn c2d_exact(g: &Tf<S, Q>, t: &Q, opts: &C2dOptions) -> Result<Tf<Z, RatFn>,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use zplane_poly::Coeff;
 
     #[test]
     fn integrator_chain_is_rational() {
@@ -229,7 +238,6 @@ mod tests {
         let h = RatFn::from(Q::new(1.into(), 200.into()));
         assert_eq!(n, Poly::from_descending([h.clone(), h]));
         assert_eq!(d, Poly::from_descending([RatFn::from(1), RatFn::from(-2), RatFn::from(1)]));
-        assert!(<RatFn as Coeff>::EXACT);
     }
 
     #[test]
