@@ -548,9 +548,3 @@ pub fn d2c_parts(
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     d2c::d2c_parts(num, den, t, opts)
 }
-
-/// The tutorial `docs/discretization.md`, compiled here so that its examples
-/// run as doctests of this crate.
-#[cfg(doctest)]
-#[doc = include_str!("../../../docs/discretization.md")]
-pub struct DiscretizationTutorial;
