@@ -7,7 +7,7 @@
 //! pseudo-remainder sequence on the primitive parts, taking the primitive part
 //! of every remainder; the gcd is gcd(contents) · pp(last non-zero remainder).
 //! Polynomials in a single symbol go to the modular gcd of
-//! [`dense`](crate::dense).
+//! `dense`.
 //!
 //! Why this algorithm: the rational functions of this domain have few symbols
 //! (a gain, a sample period, a few plant constants) and low degrees, where the
