@@ -14,19 +14,6 @@ use std::fmt;
 use crate::coeff::Coeff;
 use crate::poly::{Poly, Var};
 
-fn power(var: Var, k: usize, latex: bool) -> String {
-    match (var, k, latex) {
-        (_, 0, _) => String::new(),
-        (Var::ZInv, 1, false) => "z^-1".to_string(),
-        (Var::ZInv, 1, true) => "z^{-1}".to_string(),
-        (Var::ZInv, k, false) => format!("z^-{k}"),
-        (Var::ZInv, k, true) => format!("z^{{-{k}}}"),
-        (v, 1, _) => v.name().to_string(),
-        (v, k, false) => format!("{}^{k}", v.name()),
-        (v, k, true) => format!("{}^{{{k}}}", v.name()),
-    }
-}
-
 /// Writes `p` term by term; `coeff` writes one coefficient (plain or LaTeX).
 fn write_poly<C: Coeff>(
     p: &Poly<C>,
@@ -56,7 +43,7 @@ fn write_poly<C: Coeff>(
             f.write_str(if neg { " - " } else { " + " })?;
         }
         first = false;
-        let pw = power(p.var, k, latex);
+        let pw = p.var.power(k, latex);
         if k == 0 {
             if paren {
                 f.write_str("(")?;

@@ -54,6 +54,29 @@ impl Var {
             Var::ZInv => "z^-1",
         }
     }
+
+    /// The printed `k`-th power of the variable, as polynomials print it:
+    /// empty for `k = 0`, `z`, `z^2`, `z^-2` (LaTeX: `z^{2}`, `z^{-2}`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Var;
+    /// assert_eq!(Var::Z.power(2, false), "z^2");
+    /// assert_eq!(Var::ZInv.power(2, true), "z^{-2}");
+    /// ```
+    #[must_use]
+    pub fn power(self, k: usize, latex: bool) -> String {
+        match (self, k, latex) {
+            (_, 0, _) => String::new(),
+            (Var::ZInv, 1, false) => "z^-1".to_string(),
+            (Var::ZInv, 1, true) => "z^{-1}".to_string(),
+            (Var::ZInv, k, false) => format!("z^-{k}"),
+            (Var::ZInv, k, true) => format!("z^{{-{k}}}"),
+            (v, 1, _) => v.name().to_string(),
+            (v, k, false) => format!("{}^{k}", v.name()),
+            (v, k, true) => format!("{}^{{{k}}}", v.name()),
+        }
+    }
 }
 
 impl<C: Coeff> Poly<C> {

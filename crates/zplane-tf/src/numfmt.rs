@@ -178,19 +178,6 @@ pub(crate) fn coeff<C: Coeff>(c: &C, st: &NumStyle) -> String {
     format!("{}", Plain(c, st.latex))
 }
 
-fn power(var: Var, k: usize, latex: bool) -> String {
-    match (var, k, latex) {
-        (_, 0, _) => String::new(),
-        (Var::ZInv, 1, false) => "z^-1".to_string(),
-        (Var::ZInv, 1, true) => "z^{-1}".to_string(),
-        (Var::ZInv, k, false) => format!("z^-{k}"),
-        (Var::ZInv, k, true) => format!("z^{{-{k}}}"),
-        (v, 1, _) => v.name().to_string(),
-        (v, k, false) => format!("{}^{k}", v.name()),
-        (v, k, true) => format!("{}^{{{k}}}", v.name()),
-    }
-}
-
 /// A coefficient followed by a power of the variable: `2.4z^2`, `1.867e-04 z^-1`,
 /// `2.4 z^{2}` (LaTeX).
 pub(crate) fn term(c: &str, pw: &str, latex: bool) -> String {
@@ -233,7 +220,7 @@ pub(crate) fn poly<C: Coeff>(p: &Poly<C>, st: &NumStyle) -> String {
         } else {
             out.push_str(if neg { " - " } else { " + " });
         }
-        let pw = power(p.var(), k, st.latex);
+        let pw = p.var().power(k, st.latex);
         let text = if k > 0 && mag.is_one() {
             String::new()
         } else if paren {
