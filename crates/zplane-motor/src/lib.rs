@@ -12,6 +12,8 @@
 
 mod error;
 mod params;
+mod quantity;
 
 pub use error::MotorError;
 pub use params::{DcMotor, ParamName};
+pub use quantity::{Quantity, SeedValue, Value};

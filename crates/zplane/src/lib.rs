@@ -24,6 +24,9 @@
 //! * [`tf`]: transfer functions typed by domain ([`Tf`](tf::Tf) over
 //!   [`S`](tf::S), [`Z`](tf::Z), [`W`](tf::W)), their forms and bilinear maps.
 //! * [`stability`]: the Jury, Raible and Routh tests, exact, numeric and symbolic.
+//! * [`diagram`]: sampled block diagrams, reduced by the starred-transform
+//!   algebra and checked by a hybrid simulation.
+//! * [`motor`]: the DC-motor case study of the seeds, end to end.
 //!
 //! # Conventions
 //! * Coefficient lists name their order: `Poly::from_descending([1.0, -2.4, 1.0])`
@@ -33,6 +36,8 @@
 //! * Decisions that floating point makes take an explicit tolerance
 //!   ([`Tol`](poly::Tol)); exact kinds ignore it.
 
+pub use zplane_diagram as diagram;
+pub use zplane_motor as motor;
 pub use zplane_poly as poly;
 pub use zplane_stability as stability;
 pub use zplane_sym as sym;
@@ -80,6 +85,12 @@ pub mod tutorial {
 
     #[doc = include_str!("../../../docs/bode.md")]
     pub mod bode {}
+
+    #[doc = include_str!("../../../docs/block-diagrams.md")]
+    pub mod block_diagrams {}
+
+    #[doc = include_str!("../../../docs/motor.md")]
+    pub mod motor {}
 }
 
 /// The README's tour, compiled so that its example runs as a test.
