@@ -1,9 +1,57 @@
 //! Reading the expressions and numbers given on the command line.
 
 use zplane::poly::parse::{parse_expr, ratio_to_poly, ParseOptions, Ratio};
+use clap::ArgMatches;
 use zplane::poly::{ParseError, Poly, Var, Q};
+use zplane::sym::{parse_ratio_sym_with, RatFn, SymError};
 
 use crate::error::CliError;
+
+/// The `--param` flag: parameters the coefficients may use.
+pub(crate) fn param_arg() -> clap::Arg {
+    clap::Arg::new("param")
+        .long("param")
+        .value_name("NAMES")
+        .help("parameters the coefficients may use, comma-separated (K or Rp,Lp)")
+}
+
+/// The declared parameter names of `--param` (none without the flag).
+pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
+    let Some(list) = m.get_one::<String>("param") else {
+        return Ok(Vec::new());
+    };
+    let names: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
+    for n in &names {
+        let ok = n.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_')
+            && n.chars().all(|c| c.is_alphanumeric() || c == '_');
+        if !ok || matches!(n.as_str(), "s" | "z" | "w") {
+            return Err(CliError::bad(format!(
+                "--param {list}: '{n}' is not a parameter name; expected identifiers such as K or Kp, other than s, z and w"
+            )));
+        }
+    }
+    Ok(names)
+}
+
+/// A parse error of the symbolic parser, positioned in `text`.
+pub(crate) fn sym_err(what: &str, text: &str, e: SymError) -> CliError {
+    match e {
+        SymError::Parse(p) => CliError::parse(what, text, p),
+        other => CliError::bad(other.to_string()),
+    }
+}
+
+/// A ratio of polynomials whose coefficients are rational functions of the
+/// declared parameters, with the domain variable it used.
+pub(crate) fn sym_ratio(
+    what: &str,
+    text: &str,
+    names: &[String],
+) -> Result<(Ratio<RatFn>, Option<Var>), CliError> {
+    reject_flag(text)?;
+    let opts = ParseOptions { var: None, params: names.to_vec() };
+    parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))
+}
 
 /// An exact ratio of polynomials parsed from `text`, with the domain
 /// variable it used (`None` for a constant).
@@ -37,8 +85,8 @@ pub(crate) fn poly(what: &str, text: &str) -> Result<Poly<Q>, CliError> {
     ratio_to_poly(r, var, text.len()).map_err(|e| CliError::parse(what, text, e))
 }
 
-/// A positive exact number such as a sample period (`0.1`, `1/10`, `2e-4`).
-pub(crate) fn positive(what: &str, text: &str) -> Result<Q, CliError> {
+/// An exact number (`0.1`, `1/10`, `2e-4`, `-3`).
+pub(crate) fn number(what: &str, text: &str) -> Result<Q, CliError> {
     let (r, var) = ratio(what, text)?;
     if var.is_some() || r.den.degree() != Some(0) || r.num.degree().unwrap_or(0) > 0 {
         return Err(CliError::parse(
@@ -47,12 +95,30 @@ pub(crate) fn positive(what: &str, text: &str) -> Result<Q, CliError> {
             ParseError::new(0, text.len(), "expected a number, found an expression in a variable"),
         ));
     }
-    let v = r.num.coeff(0) / r.den.coeff(0);
+    Ok(r.num.coeff(0) / r.den.coeff(0))
+}
+
+/// A positive exact number such as a sample period (`0.1`, `1/10`, `2e-4`).
+pub(crate) fn positive(what: &str, text: &str) -> Result<Q, CliError> {
+    let v = number(what, text)?;
     if v <= Q::from_integer(0.into()) {
         return Err(CliError::parse(
             what,
             text,
             ParseError::new(0, text.len(), "expected a positive number"),
+        ));
+    }
+    Ok(v)
+}
+
+/// A non-negative exact number such as a dead time.
+pub(crate) fn non_negative(what: &str, text: &str) -> Result<Q, CliError> {
+    let v = number(what, text)?;
+    if v < Q::from_integer(0.into()) {
+        return Err(CliError::parse(
+            what,
+            text,
+            ParseError::new(0, text.len(), "expected a non-negative number"),
         ));
     }
     Ok(v)

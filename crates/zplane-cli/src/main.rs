@@ -7,14 +7,18 @@
 //! stderr begins `error:` and shows where the input is wrong), 1 for anything
 //! else. A bad input never produces a panic or a backtrace.
 
+mod analysis_cmd;
+mod c2d_cmd;
 mod error;
 mod exact;
 mod input;
 mod json;
 mod layout;
 mod num;
+mod num_tf;
 mod roots_cmd;
 mod stability_cmd;
+mod sym_tf;
 mod tf_cmd;
 mod w_cmd;
 
@@ -78,6 +82,12 @@ fn command() -> Command {
         .subcommand(tf_cmd::command())
         .subcommand(w_cmd::command_w())
         .subcommand(w_cmd::command_unw())
+        .subcommand(c2d_cmd::command_c2d())
+        .subcommand(c2d_cmd::command_d2c())
+        .subcommand(analysis_cmd::command_step())
+        .subcommand(analysis_cmd::command_invz())
+        .subcommand(analysis_cmd::command_rlocus())
+        .subcommand(analysis_cmd::command_bode())
 }
 
 /// Parses the arguments and runs the command, writing into `out`.
@@ -110,6 +120,12 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
         "tf" => tf_cmd::run(sub, out),
         "w" => w_cmd::run_w(sub, out),
         "unw" => w_cmd::run_unw(sub, out),
+        "c2d" => c2d_cmd::run_c2d(sub, out),
+        "d2c" => c2d_cmd::run_d2c(sub, out),
+        "step" => analysis_cmd::run_step(sub, out),
+        "invz" => analysis_cmd::run_invz(sub, out),
+        "rlocus" => analysis_cmd::run_rlocus(sub, out),
+        "bode" => analysis_cmd::run_bode(sub, out),
         other => Err(CliError::bad(format!("unknown command '{other}'"))),
     }
 }

@@ -10,7 +10,7 @@ use zplane::stability::{
     StabilityError, Table, Verdict, WorkCoeff,
 };
 use zplane::sym::region::Region;
-use zplane::sym::{parse_poly_sym, RatFn, SymError};
+use zplane::sym::{parse_poly_sym, RatFn};
 
 use crate::error::CliError;
 use crate::{input, Output};
@@ -34,12 +34,7 @@ pub(crate) fn command() -> Command {
                 .default_value("all")
                 .help("which test to run; all runs the three (only Routh applies in s)"),
         )
-        .arg(
-            Arg::new("param")
-                .long("param")
-                .value_name("NAMES")
-                .help("parameters the coefficients may use, comma-separated (K or Rp,Lp)"),
-        )
+        .arg(input::param_arg())
 }
 
 /// One test's outcome, ready to print.
@@ -156,36 +151,11 @@ fn sym_region(t: Regions<'_, RatFn>) -> Option<Result<Region, StabilityError>> {
     })
 }
 
-/// The declared parameter names of `--param`.
-fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
-    let Some(list) = m.get_one::<String>("param") else {
-        return Ok(Vec::new());
-    };
-    let names: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
-    for n in &names {
-        let ok = n.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_')
-            && n.chars().all(|c| c.is_alphanumeric() || c == '_');
-        if !ok || matches!(n.as_str(), "s" | "z" | "w") {
-            return Err(CliError::bad(format!(
-                "--param {list}: '{n}' is not a parameter name; expected identifiers such as K or Kp, other than s, z and w"
-            )));
-        }
-    }
-    Ok(names)
-}
-
-fn sym_err(what: &str, text: &str, e: SymError) -> CliError {
-    match e {
-        SymError::Parse(p) => CliError::parse(what, text, p),
-        other => CliError::bad(other.to_string()),
-    }
-}
-
 /// Runs `stability`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
     let which = m.get_one::<String>("test").map_or("all", String::as_str);
-    let names = params(m)?;
+    let names = input::params(m)?;
     let (shown, reports) = if names.is_empty() {
         let p = in_z(input::poly("<poly>", text)?);
         if p.is_zero() {
@@ -196,7 +166,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         (p.to_string(), run_tests::<Q>(&p, which, &|_| None)?)
     } else {
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let p = parse_poly_sym(text, &refs).map_err(|e| sym_err("<poly>", text, e))?;
+        let p = parse_poly_sym(text, &refs).map_err(|e| input::sym_err("<poly>", text, e))?;
         let p = if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p };
         if p.is_zero() {
             return Err(CliError::bad(

@@ -9,6 +9,7 @@ use zplane::poly::{coeff::q_to_f64, Coeff, Poly, Var, Q};
 use zplane::tf::{SamplePeriod, Tf, TfError, S, W, Z};
 
 use crate::error::CliError;
+use crate::sym_tf::{show_sym, SymTf};
 use crate::roots_cmd::{root_rows, RootRow};
 use crate::{input, json, layout, num, Output};
 
@@ -30,6 +31,7 @@ pub(crate) fn command() -> Command {
                 .allow_hyphen_values(true)
                 .help("sample period in seconds (exact decimal or fraction)"),
         )
+        .arg(input::param_arg())
         .arg(
             Arg::new("form")
                 .long("form")
@@ -249,7 +251,7 @@ fn roots_of(p: &Poly<Q>) -> Vec<RootRow> {
 }
 
 /// The roots as one line: `2, 0.2 ± 0.4j`, or `none`.
-fn roots_line(rows: &[RootRow]) -> String {
+pub(crate) fn roots_line(rows: &[RootRow]) -> String {
     if rows.is_empty() {
         return "none".to_string();
     }
@@ -303,15 +305,26 @@ pub(crate) fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     let t = m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()?;
+    let form = m.get_one::<String>("form").map_or("poly", String::as_str);
+    let names = input::params(m)?;
+    let check = |domain: Var| {
+        if t.is_some() && domain == Var::S {
+            return Err(CliError::bad(
+                "--T was given for an s-domain function; a sample period belongs to z or w",
+            ));
+        }
+        Ok(())
+    };
+    if !names.is_empty() {
+        let (r, var) = input::sym_ratio("<expr>", text, &names)?;
+        let domain = var.unwrap_or(Var::Z);
+        check(domain)?;
+        return show_sym(&SymTf::reduce(r, domain, t, &names), form, out);
+    }
     let (r, var) = input::ratio("<expr>", text)?;
     let domain = var.unwrap_or(Var::Z);
-    if t.is_some() && domain == Var::S {
-        return Err(CliError::bad(
-            "--T was given for an s-domain function; a sample period belongs to z or w",
-        ));
-    }
+    check(domain)?;
     let tf = ExactTf::reduce(r, domain, t);
-    let form = m.get_one::<String>("form").map_or("poly", String::as_str);
     show(&tf, form, out)
 }
 

@@ -2,11 +2,12 @@
 //! `w = c (z - 1)/(z + 1)` with `c = 2/T` (Tustin) given `--T`, else `c = 1`.
 
 use clap::{Arg, ArgMatches, Command};
-use zplane::poly::{Var, Q};
-use zplane::tf::{SamplePeriod, Tf, W, Z};
+use zplane::poly::{Coeff, FieldCoeff, Mobius, Poly, Var, Q};
+use zplane::tf::{SamplePeriod, WScale};
 
 use crate::error::CliError;
-use crate::tf_cmd::{show, tf_err, ExactTf};
+use crate::sym_tf::{reduce_parts, show_sym, SymTf};
+use crate::tf_cmd::{show, ExactTf};
 use crate::{input, Output};
 
 fn with_args(c: Command, what: &str) -> Command {
@@ -24,6 +25,7 @@ fn with_args(c: Command, what: &str) -> Command {
             .allow_hyphen_values(true)
             .help("sample period in seconds: Tustin's w = (2/T)(z - 1)/(z + 1); without it w = (z - 1)/(z + 1)"),
     )
+    .arg(input::param_arg())
 }
 
 /// The `w` subcommand's arguments.
@@ -42,43 +44,82 @@ pub(crate) fn command_unw() -> Command {
     )
 }
 
+/// The expression as given: exact, or symbolic with `--param`.
+enum Read {
+    Exact(ExactTf),
+    Sym(SymTf),
+}
+
 /// Parses the expression in the expected variable and the optional `--T`.
-fn read(m: &ArgMatches, var: Var) -> Result<(ExactTf, Option<Q>), CliError> {
+fn read(m: &ArgMatches, var: Var) -> Result<(Read, Option<Q>), CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     let t = m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()?;
-    let (r, found) = input::ratio("<expr>", text)?;
-    if let Some(v) = found.filter(|v| *v != var) {
-        return Err(CliError::bad(format!(
+    let names = input::params(m)?;
+    let check = |found: Option<Var>| match found.filter(|v| *v != var) {
+        Some(v) => Err(CliError::bad(format!(
             "expected a function of {}, found one of {}",
             var.name(),
             v.name()
-        )));
+        ))),
+        None => Ok(()),
+    };
+    if names.is_empty() {
+        let (r, found) = input::ratio("<expr>", text)?;
+        check(found)?;
+        return Ok((Read::Exact(ExactTf::reduce(r, var, t.clone())), t));
     }
-    Ok((ExactTf::reduce(r, var, t.clone()), t))
+    let (r, found) = input::sym_ratio("<expr>", text, &names)?;
+    check(found)?;
+    Ok((Read::Sym(SymTf::reduce(r, var, t.clone(), &names)), t))
 }
 
-fn period(t: &Q) -> Result<SamplePeriod, CliError> {
-    SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))
+/// The scale `c` of `w = c (z - 1)/(z + 1)`: Tustin's `2/T`, or `1` without
+/// a sample period (the unit map, which does not involve one).
+fn scale(t: Option<&Q>) -> Result<Q, CliError> {
+    match t {
+        Some(t) => {
+            let tp = SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
+            Ok(WScale::tustin(&tp).exact().cloned().unwrap_or_else(|| Q::from_i64(2) / t))
+        }
+        None => Ok(Q::one()),
+    }
+}
+
+/// `G(w) = G(z)` at `z = (c + w)/(c - w)`: numerator and denominator, both
+/// of the common degree `n = max(deg num, deg den)`, exact over any field.
+fn z_to_w<C: FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: &Q) -> (Poly<C>, Poly<C>) {
+    let c = C::from_q(c);
+    let m = Mobius::new(C::one(), c.clone(), -C::one(), c);
+    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+    reduce_parts(num.mobius_deg(&m, n), den.mobius_deg(&m, n))
+}
+
+/// `G(z) = G(w)` at `w = c (z - 1)/(z + 1)`.
+fn w_to_z<C: FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: &Q) -> (Poly<C>, Poly<C>) {
+    let c = C::from_q(c);
+    let m = Mobius::new(c.clone(), -c, C::one(), C::one());
+    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+    reduce_parts(num.mobius_deg(&m, n), den.mobius_deg(&m, n))
 }
 
 /// Runs `w`.
 pub(crate) fn run_w(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let (g, t) = read(m, Var::Z)?;
-    // The sample period of the z-domain value only matters for Tustin's map.
-    let tp = match &t {
-        Some(t) => period(t)?,
-        None => SamplePeriod::new(1.0),
-    };
-    let gz = Tf::<Z, Q>::try_new(g.num, g.den, Z::with_period(tp.clone())).map_err(tf_err)?;
-    let gw = match &t {
-        Some(_) => gz.to_w_tustin(),
-        None => gz.to_w(W::unit()),
-    };
-    let (num, den, _) = gw.into_parts();
-    let w = ExactTf { domain: Var::W, t, num: num.with_var(Var::W), den: den.with_var(Var::W) };
-    show(&w, "poly", out)?;
-    if !out.json && !out.latex {
-        out.line(&format!("Bode form  {}", w.bode_text(false)?));
+    let c = scale(t.as_ref())?;
+    match g {
+        Read::Exact(g) => {
+            let (num, den) = z_to_w(&g.num, &g.den, &c);
+            let w = ExactTf { domain: Var::W, t, num: num.with_var(Var::W), den: den.with_var(Var::W) };
+            show(&w, "poly", out)?;
+            if !out.json && !out.latex {
+                out.line(&format!("Bode form  {}", w.bode_text(false)?));
+            }
+        }
+        Read::Sym(g) => {
+            let (num, den) = z_to_w(&g.num, &g.den, &c);
+            let w = SymTf { domain: Var::W, t, num: num.with_var(Var::W), den: den.with_var(Var::W), params: g.params, t_sym: None };
+            show_sym(&w, "poly", out)?;
+        }
     }
     Ok(())
 }
@@ -86,16 +127,17 @@ pub(crate) fn run_w(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
 /// Runs `unw`.
 pub(crate) fn run_unw(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let (g, t) = read(m, Var::W)?;
-    let (wd, tp) = match &t {
-        Some(t) => {
-            let tp = period(t)?;
-            (W::tustin(&tp), tp)
+    let c = scale(t.as_ref())?;
+    match g {
+        Read::Exact(g) => {
+            let (num, den) = w_to_z(&g.num, &g.den, &c);
+            let z = ExactTf { domain: Var::Z, t, num: num.with_var(Var::Z), den: den.with_var(Var::Z) };
+            show(&z, "poly", out)
         }
-        None => (W::unit(), SamplePeriod::new(1.0)),
-    };
-    let gw = Tf::<W, Q>::try_new(g.num, g.den, wd).map_err(tf_err)?;
-    let gz = gw.to_z_with(tp);
-    let (num, den, _) = gz.into_parts();
-    let z = ExactTf { domain: Var::Z, t, num: num.with_var(Var::Z), den: den.with_var(Var::Z) };
-    show(&z, "poly", out)
+        Read::Sym(g) => {
+            let (num, den) = w_to_z(&g.num, &g.den, &c);
+            let z = SymTf { domain: Var::Z, t, num: num.with_var(Var::Z), den: den.with_var(Var::Z), params: g.params, t_sym: None };
+            show_sym(&z, "poly", out)
+        }
+    }
 }

@@ -11,8 +11,11 @@
 //! ```
 
 mod error;
+pub mod exam;
 mod params;
+pub mod project;
 mod quantity;
+pub mod report;
 
 pub use error::MotorError;
 pub use params::{DcMotor, ParamName};

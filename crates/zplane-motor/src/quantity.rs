@@ -73,14 +73,7 @@ impl Quantity {
     /// A quantity with no unit and no seed value.
     #[must_use]
     pub fn new(id: &'static str, name: &str, latex: &str, value: Value) -> Self {
-        Self {
-            id,
-            name: name.to_string(),
-            latex: latex.to_string(),
-            value,
-            unit: None,
-            seed: None,
-        }
+        Self { id, name: name.to_string(), latex: latex.to_string(), value, unit: None, seed: None }
     }
 
     /// The same quantity with a unit.

@@ -19,9 +19,11 @@
 //! * Poles are drawn as crosses, zeros as open circles.
 //! * The default size, 900 × 600 px, reads well at A4 width.
 
+mod bode_overlay;
 mod error;
 mod figures;
 
+pub use bode_overlay::bode_overlay_svg;
 pub use error::PlotError;
 pub use figures::{
     bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotOptions, Series,

@@ -1,0 +1,674 @@
+//! `zplane step`, `invz`, `rlocus` and `bode`: responses, inverse
+//! Z-transforms, root loci and frequency responses, on top of
+//! `zplane_tf::analysis`, with SVG figures from `zplane-plot`.
+//!
+//! The sample period matters only where time or frequency is printed in
+//! seconds or rad/s: `step` gives times (`t`, `rise_time`, `settling_time`)
+//! only with `--T` (they are `null` without it, and the sample counts are
+//! given instead); `bode` of a z- or w-domain function needs `--T`; `invz`
+//! and `rlocus` do not depend on it.
+
+use std::f64::consts::PI;
+
+use clap::{value_parser, Arg, ArgAction, ArgMatches, Command};
+use serde_json::{json, Value};
+use zplane::poly::coeff::q_to_f64;
+use zplane::poly::{Complex64, Var, Q};
+use zplane::tf::analysis::invz::{inverse_z, power_series, step_transform};
+use zplane::tf::analysis::{
+    bandwidth, bode, final_value, log_grid, margins, root_locus, step_info_of, trace, BreakKind,
+    FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
+};
+use zplane::tf::{SamplePeriod, Tf, TfError, W, S, Z};
+
+use crate::error::CliError;
+use crate::sym_tf::reduce_parts;
+use crate::tf_cmd::ratio_text;
+use crate::{input, json, layout, num, Output};
+
+fn expr_arg(help: &'static str) -> Arg {
+    Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
+}
+
+fn period_arg(help: &'static str) -> Arg {
+    Arg::new("T").long("T").value_name("T").allow_hyphen_values(true).help(help)
+}
+
+fn n_arg() -> Arg {
+    Arg::new("n")
+        .long("n")
+        .value_name("N")
+        .value_parser(value_parser!(u32).range(1..=1_000_000))
+        .default_value("20")
+        .help("number of samples, k = 0 … N-1")
+}
+
+fn svg_arg(what: &'static str) -> Arg {
+    Arg::new("svg").long("svg").value_name("FILE").help(what)
+}
+
+/// The `step` subcommand's arguments.
+pub(crate) fn command_step() -> Command {
+    Command::new("step")
+        .about("Step response of a pulse transfer function: samples, closed form, figures of merit")
+        .arg(expr_arg("rational function of z, e.g. \"0.1/(z - 0.9)\""))
+        .arg(period_arg("sample period in seconds: gives times t, rise and settling time in s"))
+        .arg(n_arg())
+        .arg(svg_arg("write the response as an SVG stem plot"))
+}
+
+/// The `invz` subcommand's arguments.
+pub(crate) fn command_invz() -> Command {
+    Command::new("invz")
+        .about("Inverse Z-transform in closed form, with the first samples by long division")
+        .arg(expr_arg("Y(z), e.g. \"0.1z/((z - 1)(z - 0.9))\""))
+        .arg(n_arg())
+}
+
+/// The `rlocus` subcommand's arguments.
+pub(crate) fn command_rlocus() -> Command {
+    Command::new("rlocus")
+        .about("Root locus of 1 + K L(z) = 0: asymptotes, break points, unit-circle crossings")
+        .arg(expr_arg("open loop L(z), e.g. \"z/((z - 1)(z - 0.368))\""))
+        .arg(svg_arg("write the traced locus with the unit circle as SVG"))
+}
+
+/// The `bode` subcommand's arguments.
+pub(crate) fn command_bode() -> Command {
+    Command::new("bode")
+        .about("Frequency response: magnitude, phase, margins and bandwidth")
+        .arg(expr_arg("G(z) (needs --T), G(s), or G(w) (needs --T: Tustin's w)"))
+        .arg(period_arg("sample period in seconds (frequencies in rad/s up to π/T)"))
+        .arg(
+            Arg::new("w-plane")
+                .long("w-plane")
+                .action(ArgAction::SetTrue)
+                .help("map G(z) to Tustin's w-plane and use the warped frequency v = (2/T) tan(ωT/2)"),
+        )
+        .arg(
+            Arg::new("points")
+                .long("points")
+                .value_name("N")
+                .value_parser(value_parser!(u32).range(2..=100_000))
+                .default_value("60")
+                .help("number of frequencies in the printed grid (log-spaced)"),
+        )
+        .arg(svg_arg("write the Bode diagram as SVG"))
+}
+
+fn tf_err(e: TfError) -> CliError {
+    match e {
+        TfError::NonCausal { .. } | TfError::ZeroPlant | TfError::ZeroDenominator { .. } => {
+            CliError::bad(e.to_string())
+        }
+        other => CliError::Failed { message: other.to_string() },
+    }
+}
+
+/// The z-domain of a function given without a sample period. The value is
+/// never printed: every result that reads it (times, frequencies) is only
+/// produced with `--T`.
+fn z_domain(t: Option<&Q>) -> Result<Z, CliError> {
+    Ok(match t {
+        Some(t) => Z::with_period(
+            SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?,
+        ),
+        None => Z::new(1.0),
+    })
+}
+
+/// Reads an exact function of `z` (or a constant).
+fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<Tf<Z, Q>, CliError> {
+    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let (r, var) = input::ratio("<expr>", text)?;
+    if let Some(v) = var.filter(|v| *v != Var::Z) {
+        return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
+    }
+    let (n, d) = reduce_parts(r.num.with_var(Var::Z), r.den.with_var(Var::Z));
+    Tf::try_new(n, d, z_domain(t)?).map_err(crate::tf_cmd::tf_err)
+}
+
+fn period(m: &ArgMatches) -> Result<Option<Q>, CliError> {
+    m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()
+}
+
+fn samples(m: &ArgMatches) -> usize {
+    m.get_one::<u32>("n").copied().unwrap_or(20) as usize
+}
+
+/// A number for JSON: exact rationals as numbers too.
+fn num_value(n: &Num) -> Value {
+    json!(n.to_f64())
+}
+
+/// A complex point; a real one has `im` exactly 0.
+fn point(z: Complex64) -> Value {
+    json::complex(Complex64::new(z.re, if z.im == 0.0 { 0.0 } else { z.im }))
+}
+
+/// Writes an SVG file and says where.
+fn write_svg(path: &str, svg: &str, out: &mut Output) -> Result<(), CliError> {
+    std::fs::write(path, svg)
+        .map_err(|e| CliError::Failed { message: format!("cannot write {path}: {e}") })?;
+    if !out.json {
+        out.line(&format!("figure written to {path}"));
+    }
+    Ok(())
+}
+
+/// The text of one closed-form term.
+fn term_text(t: &InvzTerm) -> String {
+    match t {
+        InvzTerm::Impulse { delay, coeff } => {
+            let d = if *delay == 0 { "δ(k)".to_string() } else { format!("δ(k - {delay})") };
+            if coeff.to_f64() == 1.0 {
+                d
+            } else {
+                format!("{coeff} {d}")
+            }
+        }
+        InvzTerm::Geometric { pole, coeffs } => {
+            let poly: Vec<String> = coeffs
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.to_f64() != 0.0)
+                .map(|(i, c)| match i {
+                    0 => c.to_string(),
+                    1 => format!("{c} k"),
+                    _ => format!("{c} k^{i}"),
+                })
+                .collect();
+            format!("({}) · ({pole})^k", poly.join(" + "))
+        }
+        InvzTerm::Oscillation { radius, angle, amplitudes, phases } => {
+            let parts: Vec<String> = amplitudes
+                .iter()
+                .zip(phases)
+                .enumerate()
+                .map(|(i, (a, p))| {
+                    let kk = match i {
+                        0 => String::new(),
+                        1 => " k".to_string(),
+                        _ => format!(" k^{i}"),
+                    };
+                    format!("{}{kk} cos({} k + {})", num::real(*a), num::real(*angle), num::real(*p))
+                })
+                .collect();
+            format!("({}) · {}^k", parts.join(" + "), num::real(*radius))
+        }
+        other => format!("{other:?}"),
+    }
+}
+
+/// One closed-form term as JSON.
+fn term_json(t: &InvzTerm) -> Value {
+    let mut v = match t {
+        InvzTerm::Impulse { delay, coeff } => {
+            json!({"kind": "impulse", "delay": delay, "coeff": num_value(coeff)})
+        }
+        InvzTerm::Geometric { pole, coeffs } => json!({
+            "kind": "geometric",
+            "pole": num_value(pole),
+            "coeffs": coeffs.iter().map(num_value).collect::<Vec<_>>(),
+            "exact": t.is_exact(),
+        }),
+        InvzTerm::Oscillation { radius, angle, amplitudes, phases } => json!({
+            "kind": "oscillation",
+            "radius": radius,
+            "angle": angle,
+            "amplitudes": amplitudes,
+            "phases": phases,
+        }),
+        other => json!({"kind": "other", "debug": format!("{other:?}")}),
+    };
+    v["text"] = json!(term_text(t));
+    v
+}
+
+/// The first samples by long division: exact strings and values.
+fn first_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<String>, Vec<f64>), CliError> {
+    let s = power_series(y, n).map_err(tf_err)?;
+    Ok((s.iter().map(num::exact).collect(), s.iter().map(q_to_f64).collect()))
+}
+
+/// Runs `invz`.
+pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let y = read_z(m, None)?;
+    let n = samples(m);
+    let inv = inverse_z(&y).map_err(tf_err)?;
+    let approx = approx_closed_form(&y, &inv)?;
+    let (exact, values) = first_samples(&y, n)?;
+    if out.json {
+        out.json(&json!({
+            "closed_form": inv.to_string(),
+            "closed_form_approx": approx.clone().unwrap_or_else(|| inv.to_string()),
+            "latex": inv.latex().to_string(),
+            "exact": inv.is_exact(),
+            "terms": inv.terms().iter().map(term_json).collect::<Vec<_>>(),
+            "first": values,
+            "first_exact": exact,
+        }));
+        return Ok(());
+    }
+    if out.latex {
+        out.line(&inv.latex().to_string());
+        return Ok(());
+    }
+    out.line(&format!("Y(z) = {}", ratio_text(y.num(), y.den())));
+    out.line(&inv.to_string());
+    if let Some(a) = &approx {
+        out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
+    }
+    out.line("");
+    out.text(&sample_table(&exact, &values, None));
+    Ok(())
+}
+
+/// The sample table: k, (t), y(k) and its exact value (the exact column is
+/// left out when the exact values are long fractions nobody reads).
+fn sample_table(exact: &[String], values: &[f64], t: Option<&Q>) -> String {
+    let show_exact = exact.iter().all(|e| e.len() <= 14);
+    let mut rows = vec![vec!["k".to_string()]];
+    if t.is_some() {
+        rows[0].push("t (s)".to_string());
+    }
+    rows[0].push("y(k)".to_string());
+    if show_exact {
+        rows[0].push("exact".to_string());
+    }
+    for (k, (e, v)) in exact.iter().zip(values).enumerate() {
+        let mut r = vec![k.to_string()];
+        if let Some(t) = t {
+            r.push(num::exact(&(t * Q::from_integer(k.into()))));
+        }
+        r.push(num::real(*v));
+        if show_exact {
+            r.push(e.clone());
+        }
+        rows.push(r);
+    }
+    layout::table(&rows)
+}
+
+/// The closed form with floats (six significant digits), when the exact one
+/// has long fractions: `y(k) = 0.4k - 4 + 4(0.904837)^k`.
+fn approx_closed_form(y: &Tf<Z, Q>, inv: &InverseZ) -> Result<Option<String>, CliError> {
+    let text = inv.to_string();
+    let long = text
+        .split(|c: char| !(c.is_ascii_digit() || c == '/'))
+        .any(|w| w.contains('/') && w.len() > 9);
+    if !long {
+        return Ok(None);
+    }
+    Ok(Some(inverse_z(&y.to_f64()).map_err(tf_err)?.to_string()))
+}
+
+/// Runs `step`.
+pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let t = period(m)?;
+    let g = read_z(m, t.as_ref())?;
+    let n = samples(m);
+    let y = step_transform(&g).map_err(tf_err)?;
+    let inv = inverse_z(&y).map_err(tf_err)?;
+    let approx = approx_closed_form(&y, &inv)?;
+    let (exact, values) = first_samples(&y, n)?;
+    let fv = final_value(&y).map_err(tf_err)?;
+    let steady = match &fv {
+        FinalValue::Value(v) => Some(v.clone()),
+        _ => None,
+    };
+    // Figures of merit from a long enough response, read at the samples.
+    let info = match &steady {
+        Some(v) if v.to_f64() != 0.0 => {
+            let opts = StepInfoOptions::default();
+            let long = zplane::tf::analysis::step(&g, opts.samples.max(n)).map_err(tf_err)?;
+            Some(step_info_of(&long, v.to_f64(), 1.0, opts))
+        }
+        _ => None,
+    };
+    let tf64 = t.as_ref().map(q_to_f64);
+    let secs = |k: Option<usize>| -> Value {
+        match (k, tf64) {
+            (Some(k), Some(t)) => json!(k as f64 * t),
+            _ => Value::Null,
+        }
+    };
+    if let Some(path) = m.get_one::<String>("svg") {
+        let s = zplane_plot::stem_svg(
+            &[zplane_plot::Series::new(inv.to_string(), values.clone())],
+            tf64,
+            &zplane_plot::PlotOptions::default(),
+        )
+        .map_err(|e| CliError::Failed { message: e.to_string() })?;
+        write_svg(path, &s, out)?;
+    }
+    if out.json {
+        let mut v = json!({
+            "k": (0..n).collect::<Vec<_>>(),
+            "y": values,
+            "y_exact": exact,
+            "closed_form": inv.to_string(),
+            "closed_form_approx": approx.clone().unwrap_or_else(|| inv.to_string()),
+            "closed_form_latex": inv.latex().to_string(),
+            "steady_state": steady.as_ref().map_or(Value::Null, num_value),
+            "steady_state_exact": steady.as_ref().and_then(|v| v.as_exact().map(num::exact)),
+            "overshoot": info.as_ref().map_or(Value::Null, |i| json!(i.overshoot)),
+            "peak": info.as_ref().map_or(Value::Null, |i| json!(i.peak)),
+            "peak_sample": info.as_ref().map_or(Value::Null, |i| json!(i.peak_sample)),
+            "rise_samples": info.as_ref().and_then(|i| i.rise_samples),
+            "settling_samples": info.as_ref().and_then(|i| i.settling_sample),
+            "rise_time": secs(info.as_ref().and_then(|i| i.rise_samples)),
+            "settling_time": secs(info.as_ref().and_then(|i| i.settling_sample)),
+            "T": t.as_ref().map_or(Value::Null, json::number),
+        });
+        if let Some(t) = tf64 {
+            v["t"] = json!((0..n).map(|k| k as f64 * t).collect::<Vec<_>>());
+        }
+        out.json(&v);
+        return Ok(());
+    }
+    if out.latex {
+        out.line(&inv.latex().to_string());
+        return Ok(());
+    }
+    out.line(&format!("G(z) = {}", ratio_text(g.num(), g.den())));
+    out.line(&format!("Y(z) = G(z) z/(z - 1) = {}", ratio_text(y.num(), y.den())));
+    out.line(&inv.to_string());
+    if let Some(a) = &approx {
+        out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
+    }
+    out.line("");
+    out.text(&sample_table(&exact, &values, t.as_ref()));
+    out.line("");
+    let mut rows = vec![vec![
+        "steady state".to_string(),
+        match &fv {
+            FinalValue::Value(v) => v.to_string(),
+            other => other.to_string(),
+        },
+    ]];
+    if let Some(i) = &info {
+        let when = |k: Option<usize>, what: &str| match (k, tf64) {
+            (Some(k), Some(t)) => format!("{} s ({k} samples)", num::real(k as f64 * t)),
+            (Some(k), None) => format!("{k} samples (give --T for seconds)"),
+            (None, _) => format!("not {what} within {} samples", StepInfoOptions::default().samples),
+        };
+        rows.push(vec!["overshoot".to_string(), format!("{} %", num::real(i.overshoot))]);
+        rows.push(vec!["rise time".to_string(), when(i.rise_samples, "reached")]);
+        rows.push(vec!["settling (2 %)".to_string(), when(i.settling_sample, "settled")]);
+    }
+    out.text(&layout::table(&rows));
+    Ok(())
+}
+
+fn break_kind(k: BreakKind) -> &'static str {
+    match k {
+        BreakKind::BreakAway => "break-away",
+        BreakKind::BreakIn => "break-in",
+        _ => "other",
+    }
+}
+
+/// A point with its exact value where rational.
+fn point_text(z: Complex64, exact: Option<&Q>) -> String {
+    match exact {
+        Some(q) => num::exact(q),
+        None => num::complex(z),
+    }
+}
+
+/// Runs `rlocus`.
+pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    // The locus does not depend on the sample period.
+    let l = read_z(m, None)?;
+    let rl = root_locus(&l).map_err(tf_err)?;
+    if let Some(path) = m.get_one::<String>("svg") {
+        let tr = trace(&l, TraceOptions::default()).map_err(tf_err)?;
+        let lf = l.to_f64();
+        let roots = |r: Result<Vec<zplane::poly::Root>, TfError>| -> Result<Vec<Complex64>, CliError> {
+            Ok(r.map_err(tf_err)?
+                .iter()
+                .flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity))
+                .collect())
+        };
+        let (p, z) = (roots(lf.poles())?, roots(lf.zeros())?);
+        let s = zplane_plot::root_locus_svg(&tr, &p, &z, &zplane_plot::PlotOptions::default())
+            .map_err(|e| CliError::Failed { message: e.to_string() })?;
+        write_svg(path, &s, out)?;
+    }
+    let gain_text = |g: &Num| g.to_string();
+    if out.json {
+        let pt = |p: &zplane::tf::analysis::LocusPoint| {
+            json!({
+                "point": point(p.point),
+                "point_exact": p.exact.as_ref().map(num::exact),
+                "gain": num_value(&p.gain),
+                "gain_exact": p.gain.as_exact().map(num::exact),
+            })
+        };
+        out.json(&json!({
+            "branches": rl.branches,
+            "asymptotes": {
+                "centroid": rl.centroid.as_ref().map_or(Value::Null, num_value),
+                "angles": rl.asymptote_angles,
+            },
+            "breakaway_poly": json::poly_q(&rl.breakaway_poly),
+            "breakaway": rl.breakpoints.iter().map(|b| {
+                let mut v = pt(&b.at);
+                v["kind"] = json!(break_kind(b.kind));
+                v
+            }).collect::<Vec<_>>(),
+            "crossings": rl.crossings.iter().map(pt).collect::<Vec<_>>(),
+            "departures": rl.departures.iter().map(|d| json!({
+                "point": point(d.point),
+                "angles": d.angles_deg.iter().map(|a| if *a == 0.0 { 0.0 } else { *a }).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+            "stable_gains": rl.stable_gains.iter().map(|(lo, hi)| json!({
+                "lo": num_value(lo),
+                "hi": hi.as_ref().map_or(Value::Null, num_value),
+            })).collect::<Vec<_>>(),
+        }));
+        return Ok(());
+    }
+    out.line(&format!("1 + K L(z) = 0,  L(z) = {}", ratio_text(l.num(), l.den())));
+    out.line("");
+    let mut rows = vec![vec!["branches".to_string(), rl.branches.to_string()]];
+    match &rl.centroid {
+        Some(c) => {
+            let angles: Vec<String> =
+                rl.asymptote_angles.iter().map(|a| format!("{}°", num::real(*a))).collect();
+            rows.push(vec!["asymptotes".to_string(), format!("centroid {c}, angles {}", angles.join(", "))]);
+        }
+        None => rows.push(vec!["asymptotes".to_string(), "none (as many zeros as poles)".to_string()]),
+    }
+    rows.push(vec!["dK/dz = 0".to_string(), format!("{} = 0", rl.breakaway_poly)]);
+    out.text(&layout::table(&rows));
+    out.line("");
+    if rl.breakpoints.is_empty() {
+        out.line("break points: none on the locus");
+    } else {
+        let mut t = vec![vec!["break point".to_string(), "K".to_string(), "kind".to_string()]];
+        for b in &rl.breakpoints {
+            t.push(vec![
+                point_text(b.at.point, b.at.exact.as_ref()),
+                gain_text(&b.at.gain),
+                break_kind(b.kind).to_string(),
+            ]);
+        }
+        out.text(&layout::table(&t));
+    }
+    out.line("");
+    if rl.crossings.is_empty() {
+        out.line("unit circle: the locus does not cross it for K > 0");
+    } else {
+        let mut t = vec![vec!["unit-circle crossing".to_string(), "K".to_string()]];
+        for c in &rl.crossings {
+            t.push(vec![point_text(c.point, c.exact.as_ref()), gain_text(&c.gain)]);
+        }
+        out.text(&layout::table(&t));
+    }
+    out.line("");
+    if rl.stable_gains.is_empty() {
+        out.line("stable for: no K > 0");
+    } else {
+        let parts: Vec<String> = rl
+            .stable_gains
+            .iter()
+            .map(|(lo, hi)| match hi {
+                Some(hi) => format!("{lo} < K < {hi}"),
+                None => format!("K > {lo}"),
+            })
+            .collect();
+        out.line(&format!("stable for: {}", parts.join(", ")));
+    }
+    Ok(())
+}
+
+/// The frequency data of `bode`: grid, response, margins, bandwidth.
+struct BodeData {
+    /// The name of the frequency axis (`ω` or the w-plane's `v`).
+    axis: &'static str,
+    b: zplane::tf::analysis::Bode,
+    m: zplane::tf::analysis::Margins,
+    bw: Option<f64>,
+    nyquist: Option<f64>,
+    what: String,
+}
+
+fn bode_of<D: zplane::tf::Domain>(
+    g: &Tf<D, Q>,
+    grid: &[f64],
+    nyquist: Option<f64>,
+    what: String,
+) -> Result<BodeData, CliError> {
+    let b = bode(g, grid).map_err(tf_err)?;
+    let m = margins(g, MarginOptions::default()).map_err(tf_err)?;
+    let bw = bandwidth(g, MarginOptions::default()).map_err(tf_err)?;
+    let axis = if what.contains("w-plane") { "v" } else { "ω" };
+    Ok(BodeData { axis, b, m, bw, nyquist, what })
+}
+
+/// A log grid around the corner frequencies of a continuous (s or w) function.
+fn corner_grid<D: zplane::tf::Domain>(g: &Tf<D, Q>, n: usize) -> Result<Vec<f64>, CliError> {
+    let mut mods: Vec<f64> = g
+        .poles()
+        .map_err(tf_err)?
+        .iter()
+        .chain(g.zeros().map_err(tf_err)?.iter())
+        .map(|r| r.value.norm())
+        .filter(|m| *m > 0.0)
+        .collect();
+    if mods.is_empty() {
+        mods.push(1.0);
+    }
+    let lo = mods.iter().copied().fold(f64::INFINITY, f64::min) / 100.0;
+    let hi = mods.iter().copied().fold(0.0, f64::max) * 100.0;
+    Ok(log_grid(lo, hi, n))
+}
+
+/// Runs `bode`.
+pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let t = period(m)?;
+    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let n = m.get_one::<u32>("points").copied().unwrap_or(60) as usize;
+    let w_plane = m.get_flag("w-plane");
+    let (r, var) = input::ratio("<expr>", text)?;
+    let var = var.unwrap_or(Var::Z);
+    let (num, den) = reduce_parts(r.num.with_var(var), r.den.with_var(var));
+    let need_t = |what: &str| {
+        CliError::bad(format!(
+            "{what} needs --T: frequencies are in rad/s, and the sample period sets them"
+        ))
+    };
+    let d = match var {
+        Var::S => {
+            if t.is_some() || w_plane {
+                return Err(CliError::bad(
+                    "--T and --w-plane are for functions of z or w; a function of s has its own frequency axis",
+                ));
+            }
+            let g = Tf::<S, Q>::try_new(num, den, S).map_err(crate::tf_cmd::tf_err)?;
+            let grid = corner_grid(&g, n)?;
+            bode_of(&g, &grid, None, "G(jω)".into())?
+        }
+        Var::W => {
+            let t = t.as_ref().ok_or_else(|| need_t("a function of w"))?;
+            let sp = SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
+            let g = Tf::<W, Q>::try_new(num, den, W::tustin(&sp)).map_err(crate::tf_cmd::tf_err)?;
+            let grid = corner_grid(&g, n)?;
+            bode_of(&g, &grid, None, "G(jv), v the w-plane frequency (rad/s)".into())?
+        }
+        _ => {
+            let t = t.as_ref().ok_or_else(|| need_t("a function of z"))?;
+            let g = Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?)
+                .map_err(crate::tf_cmd::tf_err)?;
+            let ny = PI / q_to_f64(t);
+            if w_plane {
+                let gw = g.to_w_tustin();
+                let grid = corner_grid(&gw, n)?;
+                bode_of(&gw, &grid, None, "G(jv) in the w-plane, v = (2/T) tan(ωT/2) (rad/s)".into())?
+            } else {
+                let grid = log_grid(ny * 1e-3, ny, n);
+                bode_of(&g, &grid, Some(ny), "G(e^{jωT}) up to the Nyquist frequency π/T".into())?
+            }
+        }
+    };
+    if let Some(path) = m.get_one::<String>("svg") {
+        let s = zplane_plot::bode_svg(&d.b, d.nyquist, &zplane_plot::PlotOptions::default())
+            .map_err(|e| CliError::Failed { message: e.to_string() })?;
+        write_svg(path, &s, out)?;
+    }
+    let opt = |x: Option<f64>| x.map_or(Value::Null, |v| json!(v));
+    if out.json {
+        out.json(&json!({
+            "freq": d.b.freq,
+            "mag_db": d.b.mag_db,
+            "phase_deg": d.b.phase_deg,
+            "gain_margin_db": opt(d.m.gain_margin_db),
+            "phase_crossover": opt(d.m.phase_crossover),
+            "phase_margin_deg": opt(d.m.phase_margin_deg),
+            "gain_crossover": opt(d.m.gain_crossover),
+            "bandwidth": opt(d.bw),
+            "nyquist": opt(d.nyquist),
+        }));
+        return Ok(());
+    }
+    let show = |x: Option<f64>, unit: &str| match x {
+        Some(v) => format!("{} {unit}", num::real(v)),
+        None => "none (no crossing)".to_string(),
+    };
+    out.line(&d.what);
+    out.line("");
+    let mut rows =
+        vec![vec![format!("{} (rad/s)", d.axis), "|G| (dB)".to_string(), "phase (°)".to_string()]];
+    let len = d.b.freq.len();
+    let step = (len / 10).max(1);
+    let two = |x: f64| {
+        let s = format!("{x:.2}");
+        if s == "-0.00" {
+            "0.00".to_string()
+        } else {
+            s
+        }
+    };
+    for i in (0..len).filter(|i| i % step == 0 || *i + 1 == len) {
+        rows.push(vec![num::real(d.b.freq[i]), two(d.b.mag_db[i]), two(d.b.phase_deg[i])]);
+    }
+    out.text(&layout::table(&rows));
+    out.line("");
+    let mut rows = vec![
+        vec!["gain margin".to_string(), show(d.m.gain_margin_db, "dB")],
+        vec!["  at phase crossover".to_string(), show(d.m.phase_crossover, "rad/s")],
+        vec!["phase margin".to_string(), show(d.m.phase_margin_deg, "°").replace(" °", "°")],
+        vec!["  at gain crossover".to_string(), show(d.m.gain_crossover, "rad/s")],
+        vec!["bandwidth (-3 dB)".to_string(), match d.bw {
+            Some(v) => format!("{} rad/s", num::real(v)),
+            None => "none in the range".to_string(),
+        }],
+    ];
+    if let Some(ny) = d.nyquist {
+        rows.push(vec!["Nyquist frequency".to_string(), format!("{} rad/s", num::real(ny))]);
+    }
+    out.text(&layout::table(&rows));
+    Ok(())
+}

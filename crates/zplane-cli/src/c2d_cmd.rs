@@ -1,0 +1,304 @@
+//! `zplane c2d <G(s)> --T T` and `zplane d2c <G(z)> --T T`: continuous to
+//! discrete and back, exact where the library is exact.
+//!
+//! `c2d` of exact input with `zoh`, `impulse`, `foh` or `tustin` is exact: the
+//! coefficients are expressions in the constants `exp(pT)` of the poles
+//! (rationals when every pole is at `s = 0`); a denominator that does not
+//! split into linear factors over Q, `matched`, prewarping and dead time
+//! take the numeric path (poles mapped exactly as `e^{pT}` in `f64`). With
+//! `--param` the conversion is symbolic. `d2c` with `tustin` is the exact
+//! inverse bilinear map; with `zoh` it is numeric (logarithms of the poles).
+
+use clap::{Arg, ArgMatches, Command};
+use zplane::poly::coeff::q_to_f64;
+use zplane::poly::{Mobius, Var, Q};
+use zplane::sym::{parse_ratfn, RatFn};
+use zplane::tf::c2d::{c2d, c2d_exact, c2d_sym, d2c, C2dError, C2dMethod, C2dOptions};
+use zplane::tf::{Tf, S, Z};
+
+use crate::error::CliError;
+use crate::num_tf::NumTf;
+use crate::sym_tf::{reduce_parts, show_sym, SymTf};
+use crate::tf_cmd::{ratio_text, show, ExactTf};
+use crate::{input, Output};
+
+fn period_arg() -> Arg {
+    Arg::new("T")
+        .long("T")
+        .value_name("T")
+        .required(true)
+        .allow_hyphen_values(true)
+        .help("sample period in seconds (exact decimal or fraction; with --param it may be a declared name)")
+}
+
+fn expr_arg(help: &'static str) -> Arg {
+    Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
+}
+
+/// The `c2d` subcommand's arguments.
+pub(crate) fn command_c2d() -> Command {
+    Command::new("c2d")
+        .about("Continuous to discrete: the pulse transfer function G(z) of G(s)")
+        .arg(expr_arg("rational function of s, e.g. \"2/(2s + 1)\""))
+        .arg(period_arg())
+        .arg(
+            Arg::new("method")
+                .long("method")
+                .value_name("METHOD")
+                .value_parser(["zoh", "impulse", "foh", "tustin", "matched"])
+                .default_value("zoh")
+                .help(
+                    "zoh: (1 - z^-1) Z{G(s)/s}; impulse: Z{G(s)} (no factor T); \
+                     foh: ((z - 1)^2/(T z)) Z{G(s)/s^2}; tustin: s = (2/T)(z - 1)/(z + 1); \
+                     matched: poles and zeros mapped by e^{pT}, DC gain kept",
+                ),
+        )
+        .arg(
+            Arg::new("delay")
+                .long("delay")
+                .value_name("THETA")
+                .allow_hyphen_values(true)
+                .help("dead time in seconds: G(s) e^{-θ s} (zoh and impulse for a fraction of T)"),
+        )
+        .arg(
+            Arg::new("prewarp")
+                .long("prewarp")
+                .value_name("OMEGA")
+                .help("tustin only: the frequency (rad/s) where the responses match exactly"),
+        )
+        .arg(input::param_arg())
+}
+
+/// The `d2c` subcommand's arguments.
+pub(crate) fn command_d2c() -> Command {
+    Command::new("d2c")
+        .about("Discrete to continuous: the G(s) whose zoh or tustin equivalent is G(z)")
+        .arg(expr_arg("rational function of z, e.g. \"0.1903/(z - 0.9048)\""))
+        .arg(period_arg())
+        .arg(
+            Arg::new("method")
+                .long("method")
+                .value_name("METHOD")
+                .value_parser(["zoh", "tustin"])
+                .default_value("zoh")
+                .help("zoh: inverse of the zero-order hold equivalent; tustin: z = (1 + sT/2)/(1 - sT/2)"),
+        )
+}
+
+/// A conversion error: bad input where the user's function or numbers are
+/// at fault (exit 2), a failure otherwise.
+pub(crate) fn c2d_err(e: C2dError) -> CliError {
+    match e {
+        C2dError::Poly(_) | C2dError::Tf(_) | C2dError::NotSquare { .. } => {
+            CliError::Failed { message: e.to_string() }
+        }
+        other => CliError::bad(other.to_string()),
+    }
+}
+
+/// The method as the library names it.
+fn method(m: &ArgMatches) -> C2dMethod {
+    m.get_one::<String>("method").and_then(|s| s.parse().ok()).unwrap_or_default()
+}
+
+/// What each method computes, for the header line.
+fn method_line(method: C2dMethod) -> &'static str {
+    match method {
+        C2dMethod::Impulse => "impulse: G(z) = Z{G(s)}",
+        C2dMethod::Foh => "foh: G(z) = ((z - 1)^2/(T z)) Z{G(s)/s^2}",
+        C2dMethod::Tustin => "tustin: G(z) = G(s) at s = (2/T)(z - 1)/(z + 1)",
+        C2dMethod::Matched => "matched: poles and zeros z = e^{pT}, DC gain kept",
+        _ => "zoh: G(z) = (1 - z^-1) Z{G(s)/s}",
+    }
+}
+
+/// Checks that an expression is in the expected variable (or constant).
+fn check_var(found: Option<Var>, want: Var) -> Result<(), CliError> {
+    match found.filter(|v| *v != want) {
+        Some(v) => Err(CliError::bad(format!(
+            "expected a function of {}, found one of {}",
+            want.name(),
+            v.name()
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The optional dead time and prewarping frequency.
+fn options(m: &ArgMatches, method: C2dMethod) -> Result<C2dOptions, CliError> {
+    let delay = m
+        .get_one::<String>("delay")
+        .map(|s| input::non_negative("--delay", s))
+        .transpose()?
+        .map_or(0.0, |q| q_to_f64(&q));
+    let prewarp =
+        m.get_one::<String>("prewarp").map(|s| input::positive("--prewarp", s)).transpose()?;
+    if prewarp.is_some() && method != C2dMethod::Tustin {
+        return Err(CliError::bad(format!(
+            "--prewarp applies to --method tustin, not to {method}"
+        )));
+    }
+    Ok(C2dOptions { method, prewarp: prewarp.map(|q| q_to_f64(&q)), delay })
+}
+
+/// Runs `c2d`.
+pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let t_text = m.get_one::<String>("T").map_or("", String::as_str);
+    let method = method(m);
+    let opts = options(m, method)?;
+    let names = input::params(m)?;
+    if !names.is_empty() {
+        return run_c2d_sym(text, t_text, &names, &opts, out);
+    }
+    let t = input::positive("--T", t_text)?;
+    let (r, var) = input::ratio("<expr>", text)?;
+    check_var(var, Var::S)?;
+    let (num, den) = reduce_parts(r.num.with_var(Var::S), r.den.with_var(Var::S));
+    let g = Tf::<S, Q>::try_new(num.clone(), den.clone(), S).map_err(crate::tf_cmd::tf_err)?;
+    let exact_ok = opts.delay == 0.0 && opts.prewarp.is_none() && method != C2dMethod::Matched;
+    let exact = if exact_ok {
+        match c2d_exact(&g, &t, &opts) {
+            Ok(gz) => Some(gz),
+            // Complex poles (no symbolic root here): the numeric path.
+            Err(C2dError::Unsupported { .. }) => None,
+            Err(e) => return Err(c2d_err(e)),
+        }
+    } else {
+        None
+    };
+    let result = match exact {
+        Some(gz) => {
+            let (n, d, _) = gz.into_parts();
+            NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?
+        }
+        None => {
+            let gz = c2d(&g.to_f64(), q_to_f64(&t), &opts).map_err(c2d_err)?;
+            let (n, d, _) = gz.into_parts();
+            NumTf::new(Var::Z, Some(t.clone()), n, d)
+        }
+    };
+    if !out.json && !out.latex {
+        out.line(&format!("G(s) = {}", ratio_text(&num, &den)));
+        let mut head = method_line(method).to_string();
+        if opts.delay > 0.0 {
+            head.push_str(&format!(", dead time {} s", crate::num::real(opts.delay)));
+        }
+        if let Some(w) = opts.prewarp {
+            head.push_str(&format!(", prewarped at {} rad/s", crate::num::real(w)));
+        }
+        out.line(&head);
+        out.line("");
+    }
+    result.show("G(z)", out)
+}
+
+/// `c2d --param`: the symbolic conversion (`c2d_sym`), the period a number
+/// or a declared parameter.
+fn run_c2d_sym(
+    text: &str,
+    t_text: &str,
+    names: &[String],
+    opts: &C2dOptions,
+    out: &mut Output,
+) -> Result<(), CliError> {
+    let (t, t_sym) = match input::positive("--T", t_text) {
+        Ok(q) => (Some(q.clone()), RatFn::from(q)),
+        Err(e) => {
+            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+            match parse_ratfn(t_text, &refs) {
+                Ok(f) if f.as_constant().is_none() => (None, f),
+                _ => return Err(e),
+            }
+        }
+    };
+    let (r, var) = input::sym_ratio("<expr>", text, names)?;
+    check_var(var, Var::S)?;
+    let (num, den) = reduce_parts(r.num.with_var(Var::S), r.den.with_var(Var::S));
+    let (n, d) = c2d_sym(&num, &den, &t_sym, opts).map_err(c2d_err)?;
+    let symbolic_t = t.is_none().then(|| t_sym.clone());
+    let gz = SymTf {
+        domain: Var::Z,
+        t,
+        num: n.with_var(Var::Z),
+        den: d.with_var(Var::Z),
+        params: names.to_vec(),
+        t_sym: symbolic_t,
+    };
+    if !out.json && !out.latex {
+        out.line(&format!("G(s) = {}", crate::sym_tf::sym_ratio_text(&num, &den)));
+        out.line(method_line(opts.method));
+        out.line("");
+    }
+    show_sym(&gz, "poly", out)
+}
+
+/// Runs `d2c`.
+pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let t = input::positive("--T", m.get_one::<String>("T").map_or("", String::as_str))?;
+    let method = method(m);
+    let (r, var) = input::ratio("<expr>", text)?;
+    check_var(var, Var::Z)?;
+    let (num, den) = reduce_parts(r.num.with_var(Var::Z), r.den.with_var(Var::Z));
+    if num.degree().unwrap_or(0) > den.degree().unwrap_or(0) {
+        return Err(CliError::bad(format!(
+            "G(z) is not causal (numerator degree {} exceeds denominator degree {}); \
+             expected a proper pulse transfer function",
+            num.degree().unwrap_or(0),
+            den.degree().unwrap_or(0)
+        )));
+    }
+    if !out.json && !out.latex {
+        out.line(&format!("G(z) = {}", ratio_text(&num, &den)));
+        out.line(match method {
+            C2dMethod::Tustin => "tustin: G(s) = G(z) at z = (1 + sT/2)/(1 - sT/2)",
+            _ => "zoh: the G(s) whose zero-order-hold equivalent is G(z)",
+        });
+        out.line("");
+    }
+    if method == C2dMethod::Tustin {
+        // Exact: z = (c + s)/(c - s), c = 2/T; a pole at z = -1 has no image.
+        let c = Q::from_integer(2.into()) / &t;
+        let mo = Mobius::new(Q::from_integer(1.into()), c.clone(), Q::from_integer((-1).into()), c);
+        let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+        let (sn, sd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));
+        if sd.degree().unwrap_or(0) < n {
+            return Err(CliError::bad(
+                "G(z) has a pole at z = -1, which the inverse Tustin map sends to s = ∞; \
+                 no continuous equivalent exists",
+            ));
+        }
+        let (sn, sd) = reduce_parts(sn, sd);
+        let g = ExactTf { domain: Var::S, t: None, num: sn.with_var(Var::S), den: sd.with_var(Var::S) };
+        return show(&g, "poly", out);
+    }
+    let period = zplane::tf::SamplePeriod::try_exact(t.clone())
+        .map_err(|e| CliError::bad(e.to_string()))?;
+    let gz = Tf::<Z, f64>::try_new(
+        num.map(q_to_f64).with_var(Var::Z),
+        den.map(q_to_f64).with_var(Var::Z),
+        Z::with_period(period),
+    )
+    .map_err(crate::tf_cmd::tf_err)?;
+    let gs = d2c(&gz, &C2dOptions { method, ..Default::default() }).map_err(c2d_err)?;
+    let (n, d, _) = gs.into_parts();
+    let mut g = NumTf::new(Var::S, None, n, d);
+    // The coefficients are computed; print them rounded, not as f64 dumps.
+    g.exact = None;
+    g.show("G(s)", out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_of_the_conversion_are_bad_input() {
+        let e = c2d_err(C2dError::BadSamplePeriod { t: -1.0 });
+        assert_eq!(e.exit_code(), 2);
+        let e = c2d_err(C2dError::Improper { method: C2dMethod::Zoh, num_degree: 2, den_degree: 1 });
+        assert_eq!(e.exit_code(), 2);
+        assert!(e.to_string().starts_with("error: G(s) is improper"));
+    }
+}

@@ -1,0 +1,347 @@
+//! Transfer functions whose coefficients are rational functions of declared
+//! parameters (`--param K,a`): reduced exactly, printed, and written as the
+//! contract's JSON with symbolic coefficients as strings.
+
+use serde_json::{json, Value};
+use zplane::poly::parse::Ratio;
+use zplane::poly::{Coeff, FieldCoeff, Poly, Var, Q};
+use zplane::sym::RatFn;
+
+use crate::error::CliError;
+use crate::tf_cmd::ExactTf;
+use crate::{json, layout, num, Output};
+
+/// Cancels the gcd of `num/den` exactly and makes `den` monic; a zero
+/// numerator comes back over `1`.
+pub(crate) fn reduce_parts<C: FieldCoeff>(num: Poly<C>, den: Poly<C>) -> (Poly<C>, Poly<C>) {
+    if num.is_zero() {
+        return (num, Poly::one());
+    }
+    let g = num.gcd(&den);
+    let (num, den) = if g.degree().unwrap_or(0) > 0 {
+        (num.div_exact(&g).unwrap_or(num), den.div_exact(&g).unwrap_or(den))
+    } else {
+        (num, den)
+    };
+    let lc = den.leading_coeff();
+    (num.scale(&lc.inv()), den.monic())
+}
+
+/// The polynomial with constant (parameter-free) coefficients, if it has them.
+pub(crate) fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
+    let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
+    Some(Poly::from_ascending(c?).with_var(p.var()))
+}
+
+/// A polynomial with symbolic coefficients: `coeffs` is `null` and `exact`
+/// holds each coefficient as text, highest power first.
+pub(crate) fn poly_sym_json(p: &Poly<RatFn>) -> Value {
+    if let Some(q) = constant_poly(p) {
+        return json::poly_q(&q);
+    }
+    json!({
+        "var": json::var_name(p.var()),
+        "coeffs": Value::Null,
+        "exact": p.to_descending().iter().map(ToString::to_string).collect::<Vec<_>>(),
+    })
+}
+
+/// A transfer function over Q(parameters), reduced: `num` and `den`
+/// coprime, `den` monic.
+#[derive(Debug, Clone)]
+pub(crate) struct SymTf {
+    /// The domain variable (`s`, `z` or `w`).
+    pub(crate) domain: Var,
+    /// The sample period, where given.
+    pub(crate) t: Option<Q>,
+    /// Numerator.
+    pub(crate) num: Poly<RatFn>,
+    /// Monic denominator.
+    pub(crate) den: Poly<RatFn>,
+    /// The declared parameters.
+    pub(crate) params: Vec<String>,
+    /// A symbolic sample period (`--T T` with `T` declared), where given.
+    pub(crate) t_sym: Option<RatFn>,
+}
+
+impl SymTf {
+    /// Reduces a parsed ratio.
+    pub(crate) fn reduce(r: Ratio<RatFn>, domain: Var, t: Option<Q>, params: &[String]) -> Self {
+        let (num, den) = reduce_parts(r.num, r.den);
+        SymTf {
+            domain,
+            t,
+            num: num.with_var(domain),
+            den: den.with_var(domain),
+            params: params.to_vec(),
+            t_sym: None,
+        }
+    }
+
+    /// The same function with exact rational coefficients, when no
+    /// coefficient depends on a parameter.
+    pub(crate) fn to_exact(&self) -> Option<ExactTf> {
+        Some(ExactTf {
+            domain: self.domain,
+            t: self.t.clone(),
+            num: constant_poly(&self.num)?,
+            den: constant_poly(&self.den)?,
+        })
+    }
+
+    /// `w_scale` of the contract, as for [`ExactTf::w_scale`].
+    fn w_scale(&self) -> Option<Q> {
+        ExactTf { domain: self.domain, t: self.t.clone(), num: Poly::one(), den: Poly::one() }
+            .w_scale()
+    }
+
+    /// Plain one-line text.
+    pub(crate) fn text(&self) -> String {
+        sym_ratio_text(&self.num, &self.den)
+    }
+
+    /// LaTeX: `\frac{num}{den}`.
+    pub(crate) fn latex(&self) -> String {
+        latex_ratio(&self.num, &self.den)
+    }
+
+    /// The gain: the numerator's leading coefficient (the denominator is monic).
+    fn gain(&self) -> RatFn {
+        self.num.leading_coeff()
+    }
+
+    /// The zeros when the monic numerator has constant coefficients (a
+    /// parameter only in the gain, as in `K z/(z - 1)`), else `None`.
+    fn zeros(&self) -> Option<ExactTf> {
+        let lc = self.num.leading_coeff();
+        let monic = if lc.is_zero() { Poly::one() } else { self.num.scale(&lc.inv()) };
+        Some(ExactTf {
+            domain: self.domain,
+            t: None,
+            num: constant_poly(&monic)?,
+            den: Poly::one(),
+        })
+    }
+
+    /// The poles when the denominator has constant coefficients.
+    fn poles(&self) -> Option<ExactTf> {
+        Some(ExactTf {
+            domain: self.domain,
+            t: None,
+            num: constant_poly(&self.den)?,
+            den: Poly::one(),
+        })
+    }
+
+    /// The transfer-function object of the contract: symbolic coefficients as
+    /// strings (`coeffs` null), `zeros`/`poles` as complex lists where they
+    /// do not depend on a parameter and `null` where they do, `gain` a number
+    /// when constant (else `null`, with the text in `gain_exact`).
+    pub(crate) fn to_json(&self) -> Value {
+        let roots = |e: Option<ExactTf>| match e {
+            Some(e) => e.to_json()["zeros"].clone(),
+            None => Value::Null,
+        };
+        let g = self.gain();
+        json!({
+            "domain": self.domain.name(),
+            "T": self.t.as_ref().map_or(Value::Null, json::number),
+            "w_scale": self.w_scale().as_ref().map_or(Value::Null, json::number),
+            "num": poly_sym_json(&self.num),
+            "den": poly_sym_json(&self.den),
+            "zeros": roots(self.zeros()),
+            "poles": roots(self.poles()),
+            "gain": g.as_constant().as_ref().map_or(Value::Null, json::number),
+            "gain_exact": g.to_string(),
+            "params": self.params,
+            "T_exact": self.t_sym.as_ref().map_or(Value::Null, |t| json!(t.to_string())),
+            "text": self.text(),
+            "latex": self.latex(),
+        })
+    }
+}
+
+/// `\frac{num}{den}` for any coefficient kind, or the numerator alone over 1.
+pub(crate) fn latex_ratio<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
+    if den.degree() == Some(0) && den.leading_coeff().is_one() {
+        num.to_latex()
+    } else {
+        format!("\\frac{{{}}}{{{}}}", num.to_latex(), den.to_latex())
+    }
+}
+
+/// The rows under a symbolic function: zeros and poles where they are
+/// constant, the gain, the parameters and the sample period.
+fn rows(tf: &SymTf) -> Vec<Vec<String>> {
+    let roots = |e: Option<ExactTf>, which: &str| match e {
+        Some(e) => crate::tf_cmd::roots_line(&e.zeros()),
+        None => format!("depend on {which}"),
+    };
+    let names = tf.params.join(", ");
+    let mut rows = vec![
+        vec!["zeros".to_string(), roots(tf.zeros(), &names)],
+        vec!["poles".to_string(), roots(tf.poles(), &names)],
+        vec!["gain".to_string(), tf.gain().to_string()],
+        vec!["params".to_string(), names.clone()],
+    ];
+    if let Some(t) = &tf.t {
+        rows.push(vec!["T".to_string(), format!("{} s", num::exact(t))]);
+    } else if let Some(t) = &tf.t_sym {
+        rows.push(vec!["T".to_string(), format!("{t} s")]);
+    }
+    rows
+}
+
+/// Prints a symbolic transfer function in the asked form (`poly` or `zinv`;
+/// `zpk` and `bode` need numeric roots). A function that turns out not to
+/// depend on the parameters prints as an exact one.
+pub(crate) fn show_sym(tf: &SymTf, form: &str, out: &mut Output) -> Result<(), CliError> {
+    if let Some(e) = tf.to_exact() {
+        return crate::tf_cmd::show(&e, form, out);
+    }
+    if matches!(form, "zpk" | "bode") {
+        return Err(CliError::bad(format!(
+            "--form {form} needs numeric roots, but the coefficients depend on {}; \
+             use --form poly or zinv, or give numbers for the parameters",
+            tf.params.join(", ")
+        )));
+    }
+    if form == "zinv" && tf.domain != Var::Z {
+        return Err(CliError::bad(format!(
+            "--form zinv needs a z-domain function, found one in {}",
+            tf.domain.name()
+        )));
+    }
+    let (n, d) = if form == "zinv" { zinv(&tf.num, &tf.den) } else { (tf.num.clone(), tf.den.clone()) };
+    if out.json {
+        let mut v = tf.to_json();
+        if form == "zinv" {
+            v["zinv"] = json!({ "num": poly_sym_json(&n), "den": poly_sym_json(&d),
+                                "text": sym_ratio_text(&n, &d) });
+        }
+        out.json(&v);
+        return Ok(());
+    }
+    if out.latex {
+        out.line(&latex_ratio(&n, &d));
+        return Ok(());
+    }
+    let lhs = format!("G({})", tf.domain.name());
+    let den = (!(d.degree() == Some(0) && d.leading_coeff().is_one())).then(|| sym_poly_text(&d));
+    out.text(&layout::fraction(&lhs, &sym_poly_text(&n), den.as_deref()));
+    out.line("");
+    out.text(&layout::table(&rows(tf)));
+    Ok(())
+}
+
+/// Numerator and denominator in powers of `z^-1`.
+pub(crate) fn zinv<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> (Poly<C>, Poly<C>) {
+    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+    (num.reverse_to(n).with_var(Var::ZInv), den.reverse_to(n).with_var(Var::ZInv))
+}
+
+/// Whether `s` has no `+` or `-` between terms outside parentheses (a
+/// product or quotient, possibly with a leading sign).
+fn is_product(s: &str) -> bool {
+    let mut depth = 0i32;
+    let b = s.as_bytes();
+    for (i, &c) in b.iter().enumerate() {
+        match c {
+            b'(' => depth += 1,
+            b')' => depth -= 1,
+            b'+' | b'-' if depth == 0 && i > 0 && b[i - 1] == b' ' => return false,
+            _ => {}
+        }
+    }
+    true
+}
+
+/// A polynomial with symbolic coefficients in the textbook's plain form:
+/// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
+/// term is subtracted, a sum is parenthesised where it multiplies a power.
+pub(crate) fn sym_poly_text(p: &Poly<RatFn>) -> String {
+    if let Some(q) = constant_poly(p) {
+        return q.to_string();
+    }
+    let var = p.var().name();
+    let mut out = String::new();
+    let n = p.coeffs().len();
+    for k in (0..n).rev() {
+        let c = p.coeff(k);
+        if c.is_zero() {
+            continue;
+        }
+        let first = out.is_empty();
+        let s = c.to_string();
+        let ns = (-c.clone()).to_string();
+        // The first term keeps a sum as it prints; elsewhere a leading minus
+        // becomes the joining sign.
+        let neg = s.starts_with('-') && !ns.starts_with('-') && !(first && !is_product(&s));
+        let body = if neg { ns } else { s };
+        let pw = match k {
+            0 => String::new(),
+            1 => var.to_string(),
+            _ => format!("{var}^{k}"),
+        };
+        let term = if k == 0 {
+            if neg && !is_product(&body) {
+                format!("({body})")
+            } else {
+                body
+            }
+        } else if body == "1" {
+            pw
+        } else if RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some() {
+            format!("{body}{pw}")
+        } else if is_product(&body) && !body.contains('/') {
+            format!("{body} {pw}")
+        } else {
+            format!("({body}){pw}")
+        };
+        match (first, neg) {
+            (true, true) => out.push_str(&format!("-{term}")),
+            (true, false) => out.push_str(&term),
+            (false, true) => out.push_str(&format!(" - {term}")),
+            (false, false) => out.push_str(&format!(" + {term}")),
+        }
+    }
+    if out.is_empty() {
+        "0".to_string()
+    } else {
+        out
+    }
+}
+
+/// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
+pub(crate) fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
+    let one = den.degree() == Some(0) && den.leading_coeff().is_one();
+    let n = sym_poly_text(num);
+    if one {
+        return n;
+    }
+    let wrap = |p: &Poly<RatFn>, s: String| {
+        let terms = p.coeffs().iter().filter(|c| !c.is_zero()).count();
+        if terms > 1 || !is_product(&s) || s.contains('/') {
+            format!("({s})")
+        } else {
+            s
+        }
+    };
+    format!("{}/{}", wrap(num, n), wrap(den, sym_poly_text(den)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use zplane::sym::parse_poly_sym;
+
+    #[test]
+    fn symbolic_polynomials_print_like_the_textbook() {
+        let p = parse_poly_sym("K z^2 - (a + 1)z - a", &["K", "a"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "K z^2 - (a + 1)z - a");
+        let p = parse_poly_sym("z - 2K/3", &["K"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "z - 2K/3");
+        let p = parse_poly_sym("(1 - a)z + a - 1", &["a"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "(-a + 1)z + a - 1");
+    }
+}

@@ -1,0 +1,550 @@
+//! The line-based text format of diagrams: parser and printer.
+//!
+//! The grammar is documented in the crate root (see "The text format").
+//! Parsing runs in two passes: the first reads every statement and its
+//! positions and registers the names (so a sum may name a signal defined
+//! further down: feedback), the second resolves names, parses the concrete
+//! transfer functions and builds the diagram, which is then checked like a
+//! builder's.
+
+use std::collections::HashMap;
+use std::fmt;
+use std::str::FromStr;
+
+use zplane_poly::{Poly, Q};
+use zplane_tf::{SamplePeriod, Tf, TfError, S, Z};
+
+use crate::check::check;
+use crate::error::DiagramError;
+use crate::model::{Diagram, Edge, Node, NodeId, NodeKind, OutputKind, SumSign};
+
+/// A token with its 1-based column (in characters) and byte offset.
+#[derive(Debug, Clone)]
+struct Tok<'a> {
+    text: &'a str,
+    col: usize,
+    byte: usize,
+}
+
+/// Splits at whitespace (and at `=` when `split_eq`).
+fn tokens(line: &str, split_eq: bool) -> Vec<Tok<'_>> {
+    let mut out = Vec::new();
+    let mut start: Option<usize> = None;
+    for (i, c) in line.char_indices() {
+        if c.is_whitespace() || (split_eq && c == '=') {
+            if let Some(s) = start.take() {
+                out.push(Tok { text: &line[s..i], col: 0, byte: s });
+            }
+        } else if start.is_none() {
+            start = Some(i);
+        }
+    }
+    if let Some(s) = start {
+        out.push(Tok { text: &line[s..], col: 0, byte: s });
+    }
+    for t in &mut out {
+        t.col = line[..t.byte].chars().count() + 1;
+    }
+    out
+}
+
+fn err(line: usize, column: usize, expected: &str, found: &str) -> DiagramError {
+    DiagramError::Parse { line, column, expected: expected.to_string(), found: found.to_string() }
+}
+
+fn found_tok(t: Option<&Tok<'_>>) -> String {
+    match t {
+        Some(t) => format!("'{}'", t.text),
+        None => "the end of the line".to_string(),
+    }
+}
+
+/// A node name: a letter or `_`, then letters, digits and `_`, then any
+/// number of `*` or `'` (`E*`, `C'`).
+fn is_name(s: &str) -> bool {
+    let core = s.trim_end_matches(['*', '\'']);
+    let mut chars = core.chars();
+    match chars.next() {
+        Some(c) if c.is_alphabetic() || c == '_' => {}
+        _ => return false,
+    }
+    chars.all(|c| c.is_alphanumeric() || c == '_')
+}
+
+const KEYWORDS: &str = "a statement (period, param, input, block, sampler, hold, digital, delay, sum, output)";
+
+/// One parsed statement before names are resolved.
+#[derive(Debug)]
+struct Stmt<'a> {
+    line: usize,
+    kind: &'a str,
+    name: Tok<'a>,
+    /// (sign, name token) references.
+    refs: Vec<(SumSign, Tok<'a>)>,
+    /// Concrete expression: text, column and byte offset of its start.
+    expr: Option<(String, usize)>,
+    delay: u32,
+    period: Option<f64>,
+    output: OutputKind,
+}
+
+fn parse_number(t: &Tok<'_>, line: usize, what: &str) -> Result<Q, DiagramError> {
+    let expected = format!("{what} (a decimal number)");
+    let tf = Tf::<S, Q>::parse(t.text, S).map_err(|_| err(line, t.col, &expected, &format!("'{}'", t.text)))?;
+    if tf.num().degree().unwrap_or(0) > 0 || tf.den().degree().unwrap_or(0) > 0 {
+        return Err(err(line, t.col, &expected, &format!("'{}'", t.text)));
+    }
+    Ok(tf.num().coeff(0))
+}
+
+impl Diagram {
+    /// Parses the text format (see the crate documentation).
+    ///
+    /// # Errors
+    /// [`DiagramError::Parse`] with the line, column, what was expected and
+    /// what was found; otherwise any error of
+    /// [`DiagramBuilder::build`](crate::DiagramBuilder::build), naming the
+    /// node at fault.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_diagram::{Diagram, DiagramError};
+    /// let d = Diagram::parse("input R\nsampler R* R\nblock G R* = 1/(s + 1)\noutput Y G")?;
+    /// assert_eq!(d.nodes().len(), 4);
+    /// let e = Diagram::parse("input R\nblok G R").unwrap_err();
+    /// assert!(matches!(e, DiagramError::Parse { line: 2, column: 1, .. }));
+    /// # Ok::<(), DiagramError>(())
+    /// ```
+    pub fn parse(text: &str) -> Result<Diagram, DiagramError> {
+        parse(text)
+    }
+
+    /// The diagram in the text format; [`Diagram::parse`] reads it back to
+    /// an equal diagram. Concrete transfer functions are written with their
+    /// coefficients in full (shortest round-trip decimals), parameters
+    /// substituted.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_diagram::Diagram;
+    /// let text = "period 0.1\ninput R\nsum E +R -G\nsampler E* E\nblock G E* = 2/(s + 2)\noutput Y G\n";
+    /// let d = Diagram::parse(text)?;
+    /// assert_eq!(d.to_text(), text);
+    /// assert_eq!(Diagram::parse(&d.to_text())?, d);
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
+    #[must_use]
+    pub fn to_text(&self) -> String {
+        let mut s = String::new();
+        if let Some(t) = self.period {
+            s.push_str(&format!("period {t}\n"));
+        }
+        for node in &self.nodes {
+            s.push_str(&statement(self, node));
+            s.push('\n');
+        }
+        s
+    }
+}
+
+fn statement(d: &Diagram, node: &Node) -> String {
+    let name = &node.name;
+    let input = || node.inputs.first().map(|e| d.nodes[e.from.0].name.clone()).unwrap_or_default();
+    match &node.kind {
+        NodeKind::Input => format!("input {name}"),
+        NodeKind::Block { tf } => match tf {
+            Some(g) => format!("block {name} {} = {}", input(), tf_text(g.num(), g.den(), 's')),
+            None => format!("block {name} {}", input()),
+        },
+        NodeKind::Sampler { period } => match period {
+            Some(t) => format!("sampler {name} {} period {t}", input()),
+            None => format!("sampler {name} {}", input()),
+        },
+        NodeKind::Hold => format!("hold {name} {}", input()),
+        NodeKind::Digital { tf } => match tf {
+            Some(g) => format!("digital {name} {} = {}", input(), tf_text(g.num(), g.den(), 'z')),
+            None => format!("digital {name} {}", input()),
+        },
+        NodeKind::Delay { n } => {
+            if *n == 1 {
+                format!("delay {name} {}", input())
+            } else {
+                format!("delay {name} {} {n}", input())
+            }
+        }
+        NodeKind::Sum => {
+            let terms: Vec<String> = node
+                .inputs
+                .iter()
+                .map(|e| format!("{}{}", e.sign.symbol(), d.nodes[e.from.0].name))
+                .collect();
+            format!("sum {name} {}", terms.join(" "))
+        }
+        NodeKind::Output { kind } => match kind {
+            OutputKind::Sampled => format!("output {name} {}", input()),
+            OutputKind::Continuous => format!("output {name} {} continuous", input()),
+        },
+    }
+}
+
+/// A polynomial in descending powers with full-precision coefficients:
+/// `2*s^2 - 0.5*s + 1`.
+fn poly_text(p: &Poly<f64>, var: char) -> String {
+    let mut s = String::new();
+    let coeffs = p.coeffs();
+    for k in (0..coeffs.len()).rev() {
+        let c = coeffs[k];
+        if c == 0.0 {
+            continue;
+        }
+        let neg = c < 0.0;
+        let a = c.abs();
+        if s.is_empty() {
+            if neg {
+                s.push('-');
+            }
+        } else {
+            s.push_str(if neg { " - " } else { " + " });
+        }
+        let pow = match k {
+            0 => String::new(),
+            1 => var.to_string(),
+            _ => format!("{var}^{k}"),
+        };
+        // An exact 1 is omitted before a power of the variable.
+        #[allow(clippy::float_cmp)] // reason: only an exact unit coefficient is omitted
+        let unit = a == 1.0;
+        match (unit, pow.is_empty()) {
+            (true, false) => s.push_str(&pow),
+            (_, true) => s.push_str(&format!("{a}")),
+            (false, false) => s.push_str(&format!("{a}*{pow}")),
+        }
+    }
+    if s.is_empty() {
+        s.push('0');
+    }
+    s
+}
+
+fn tf_text(num: &Poly<f64>, den: &Poly<f64>, var: char) -> String {
+    let n = poly_text(num, var);
+    let d = poly_text(den, var);
+    let compound = |p: &Poly<f64>| p.coeffs().iter().filter(|c| **c != 0.0).count() > 1;
+    let n = if compound(num) { format!("({n})") } else { n };
+    #[allow(clippy::float_cmp)] // reason: an exact denominator 1 is omitted
+    let den_one = den.degree() == Some(0) && den.coeff(0) == 1.0;
+    if den_one {
+        return n;
+    }
+    let d = if compound(den) || den.degree().unwrap_or(0) > 0 && !d.starts_with(var) {
+        format!("({d})")
+    } else {
+        d
+    };
+    format!("{n}/{d}")
+}
+
+impl fmt::Display for Diagram {
+    /// The text format ([`Diagram::to_text`]).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.to_text())
+    }
+}
+
+impl FromStr for Diagram {
+    type Err = DiagramError;
+    /// Parses the text format ([`Diagram::parse`]).
+    fn from_str(s: &str) -> Result<Self, DiagramError> {
+        parse(s)
+    }
+}
+
+fn parse(text: &str) -> Result<Diagram, DiagramError> {
+    let mut period: Option<(f64, usize, usize)> = None;
+    let mut params: Vec<(String, Q)> = Vec::new();
+    let mut stmts: Vec<Stmt<'_>> = Vec::new();
+    let mut names: HashMap<&str, (usize, usize)> = HashMap::new();
+    for (li, raw) in text.lines().enumerate() {
+        let line = li + 1;
+        let body = raw.split('#').next().unwrap_or("");
+        // A concrete expression follows the first '=' (in a sum, '=' is
+        // only punctuation: `sum E = +R -H`).
+        let is_sum = body.split_whitespace().next() == Some("sum");
+        let (head, expr) = match body.find('=') {
+            Some(i) if !is_sum => (&body[..i], Some(i)),
+            _ => (body, None),
+        };
+        let toks = tokens(head, is_sum);
+        let Some(kw) = toks.first() else {
+            if let Some(i) = expr {
+                return Err(err(line, body[..i].chars().count() + 1, KEYWORDS, "'='"));
+            }
+            continue;
+        };
+        let expr_text = expr.map(|i| {
+            let e = &body[i + 1..];
+            let lead = e.len() - e.trim_start().len();
+            (e.trim().to_string(), body[..i + 1 + lead].chars().count() + 1)
+        });
+        match kw.text {
+            "period" => {
+                let t = toks.get(1).ok_or_else(|| {
+                    err(line, head.chars().count() + 1, "the sample period in seconds", "the end of the line")
+                })?;
+                let q = parse_number(t, line, "the sample period in seconds")?;
+                let v = zplane_poly::coeff::q_to_f64(&q);
+                if v <= 0.0 || !v.is_finite() {
+                    return Err(err(line, t.col, "a positive sample period", &format!("'{}'", t.text)));
+                }
+                if let Some(extra) = toks.get(2) {
+                    return Err(err(line, extra.col, "the end of the line", &format!("'{}'", extra.text)));
+                }
+                if let Some((_, l, _)) = period {
+                    return Err(err(line, kw.col, &format!("one period statement (already given on line {l})"), "'period'"));
+                }
+                if expr.is_some() {
+                    return Err(err(line, head.chars().count() + 1, "the end of the line", "'='"));
+                }
+                period = Some((v, line, t.col));
+            }
+            "param" => {
+                let name = toks.get(1).ok_or_else(|| {
+                    err(line, head.chars().count() + 1, "a parameter name", "the end of the line")
+                })?;
+                if zplane_sym::Symbol::try_new(name.text).is_err() || name.text == "s" || name.text == "z" {
+                    return Err(err(line, name.col, "a parameter name (letters, digits, _; not s or z)", &format!("'{}'", name.text)));
+                }
+                if let Some(extra) = toks.get(2) {
+                    return Err(err(line, extra.col, "'='", &format!("'{}'", extra.text)));
+                }
+                let Some((etext, ecol)) = expr_text.clone() else {
+                    return Err(err(line, head.chars().count() + 1, "'=' and the parameter's value", "the end of the line"));
+                };
+                let vt = Tok { text: &etext, col: ecol, byte: 0 };
+                if etext.is_empty() || etext.contains(char::is_whitespace) {
+                    return Err(err(line, ecol, "the parameter's value (a decimal number)", &found_tok(if etext.is_empty() { None } else { Some(&vt) })));
+                }
+                let q = parse_number(&vt, line, "the parameter's value")?;
+                params.retain(|(n, _)| n != name.text);
+                params.push((name.text.to_string(), q));
+            }
+            "input" | "block" | "sampler" | "hold" | "digital" | "delay" | "sum" | "output" => {
+                let name = toks.get(1).ok_or_else(|| {
+                    err(line, head.chars().count() + 1, &format!("the name of the {}", kw.text), "the end of the line")
+                })?;
+                if !is_name(name.text) {
+                    return Err(err(line, name.col, "a name (a letter, then letters, digits or _, then optional * or ')", &format!("'{}'", name.text)));
+                }
+                if let Some(&(l, _)) = names.get(name.text) {
+                    return Err(err(line, name.col, &format!("a new name ({} is already defined on line {l})", name.text), &format!("'{}'", name.text)));
+                }
+                let mut st = Stmt {
+                    line,
+                    kind: kw.text,
+                    name: name.clone(),
+                    refs: Vec::new(),
+                    expr: None,
+                    delay: 1,
+                    period: None,
+                    output: OutputKind::Sampled,
+                };
+                let rest = &toks[2..];
+                let allows_expr = matches!(kw.text, "block" | "digital");
+                if expr.is_some() && !allows_expr {
+                    let i = expr.unwrap_or(0);
+                    return Err(err(line, body[..i].chars().count() + 1, "the end of the line", "'='"));
+                }
+                match kw.text {
+                    "input" => {
+                        if let Some(extra) = rest.first() {
+                            return Err(err(line, extra.col, "the end of the line (an input has no input)", &format!("'{}'", extra.text)));
+                        }
+                    }
+                    "sum" => {
+                        if rest.is_empty() {
+                            return Err(err(line, head.chars().count() + 1, "the terms of the sum (+R -H ...)", "the end of the line"));
+                        }
+                        let mut pending: Option<SumSign> = None;
+                        for t in rest {
+                            let (sign, nm, col) = match (t.text, pending) {
+                                ("+", None) => {
+                                    pending = Some(SumSign::Plus);
+                                    continue;
+                                }
+                                ("-", None) => {
+                                    pending = Some(SumSign::Minus);
+                                    continue;
+                                }
+                                (s, Some(p)) => (p, s, t.col),
+                                (s, None) => {
+                                    if let Some(n) = s.strip_prefix('+') {
+                                        (SumSign::Plus, n, t.col + 1)
+                                    } else if let Some(n) = s.strip_prefix('-') {
+                                        (SumSign::Minus, n, t.col + 1)
+                                    } else {
+                                        (SumSign::Plus, s, t.col)
+                                    }
+                                }
+                            };
+                            pending = None;
+                            if !is_name(nm) {
+                                return Err(err(line, col, "a signed term (+NAME or -NAME)", &format!("'{}'", t.text)));
+                            }
+                            let byte = t.byte + (t.text.len() - nm.len());
+                            st.refs.push((sign, Tok { text: nm, col, byte }));
+                        }
+                        if pending.is_some() {
+                            return Err(err(line, head.chars().count() + 1, "a name after the sign", "the end of the line"));
+                        }
+                    }
+                    _ => {
+                        let Some(inp) = rest.first() else {
+                            return Err(err(line, head.chars().count() + 1, &format!("the name of the signal feeding {}", name.text), "the end of the line"));
+                        };
+                        if !is_name(inp.text) {
+                            return Err(err(line, inp.col, "a signal name", &format!("'{}'", inp.text)));
+                        }
+                        st.refs.push((SumSign::Plus, inp.clone()));
+                        let opts = &rest[1..];
+                        match (kw.text, opts) {
+                            (_, []) => {}
+                            ("delay", [n]) => {
+                                st.delay = n.text.parse::<u32>().ok().filter(|&k| k >= 1).ok_or_else(|| {
+                                    err(line, n.col, "the number of samples of delay (a positive integer)", &format!("'{}'", n.text))
+                                })?;
+                            }
+                            ("sampler", [p, v]) if p.text == "period" => {
+                                let q = parse_number(v, line, "the sampler's period in seconds")?;
+                                st.period = Some(zplane_poly::coeff::q_to_f64(&q));
+                            }
+                            ("sampler", [p]) if p.text == "period" => {
+                                return Err(err(line, head.chars().count() + 1, "the sampler's period in seconds", "the end of the line"));
+                            }
+                            ("output", [k]) if k.text == "continuous" || k.text == "sampled" => {
+                                st.output = if k.text == "continuous" { OutputKind::Continuous } else { OutputKind::Sampled };
+                            }
+                            (kind, [first, ..]) => {
+                                let expected = match kind {
+                                    "block" | "digital" => "'=' and a transfer function, or the end of the line",
+                                    "delay" => "the number of samples of delay, or the end of the line",
+                                    "sampler" => "'period' and a period, or the end of the line",
+                                    "output" => "'sampled', 'continuous' or the end of the line",
+                                    _ => "the end of the line",
+                                };
+                                let bad = if kind == "delay" || kind == "sampler" || kind == "output" {
+                                    opts.get(if kind == "sampler" { 2 } else { 1 }).unwrap_or(first)
+                                } else {
+                                    first
+                                };
+                                return Err(err(line, bad.col, expected, &format!("'{}'", bad.text)));
+                            }
+                        }
+                        if allows_expr {
+                            if let Some((e, c)) = expr_text.clone() {
+                                if e.is_empty() {
+                                    return Err(err(line, c, "a transfer function after '='", "the end of the line"));
+                                }
+                                st.expr = Some((e, c));
+                            }
+                        }
+                    }
+                }
+                names.insert(name.text, (line, stmts.len()));
+                stmts.push(st);
+            }
+            other => return Err(err(line, kw.col, KEYWORDS, &format!("'{other}'"))),
+        }
+    }
+    build(stmts, &names, period.map(|p| p.0), &params)
+}
+
+fn tf_error(line: usize, col: usize, expr: &str, e: TfError, var: char) -> DiagramError {
+    match e {
+        TfError::Parse(p) => {
+            let at = expr.get(..p.start).map_or(0, |s| s.chars().count());
+            let found = match expr.get(p.start..p.end.max(p.start)) {
+                Some(s) if !s.is_empty() => format!("'{s}'"),
+                _ if p.start >= expr.len() => "the end of the expression".to_string(),
+                _ => format!("'{}'", &expr[p.start..].chars().next().map(String::from).unwrap_or_default()),
+            };
+            err(line, col + at, &format!("a transfer function in {var}: {}", p.message), &found)
+        }
+        other => err(line, col, &format!("a valid transfer function in {var}"), &format!("'{expr}' ({other})")),
+    }
+}
+
+fn build(
+    stmts: Vec<Stmt<'_>>,
+    names: &HashMap<&str, (usize, usize)>,
+    period: Option<f64>,
+    params: &[(String, Q)],
+) -> Result<Diagram, DiagramError> {
+    let pnames: Vec<&str> = params.iter().map(|(n, _)| n.as_str()).collect();
+    let value = |n: &str| params.iter().find(|(p, _)| p == n).map(|(_, q)| q.clone());
+    let mut nodes = Vec::with_capacity(stmts.len());
+    for (i, st) in stmts.iter().enumerate() {
+        let mut inputs = Vec::new();
+        for (sign, t) in &st.refs {
+            let &(_, j) = names.get(t.text).ok_or_else(|| {
+                err(st.line, t.col, "the name of a node defined in the diagram", &format!("'{}'", t.text))
+            })?;
+            inputs.push(Edge { from: NodeId(j), sign: *sign });
+        }
+        let kind = match st.kind {
+            "input" => NodeKind::Input,
+            "block" => {
+                let tf = match &st.expr {
+                    None => None,
+                    Some((e, c)) => {
+                        let exact = Tf::<S, Q>::parse_with_params(e, S, &pnames, &value)
+                            .map_err(|x| tf_error(st.line, *c, e, x, 's'))?;
+                        Some(exact.to_f64())
+                    }
+                };
+                NodeKind::Block { tf }
+            }
+            "sampler" => NodeKind::Sampler { period: st.period },
+            "hold" => NodeKind::Hold,
+            "digital" => {
+                let tf = match &st.expr {
+                    None => None,
+                    Some((e, c)) => {
+                        let t = period.ok_or_else(|| {
+                            err(st.line, *c, "a 'period' statement for the digital block's z", &format!("'{e}'"))
+                        })?;
+                        let dom = Z::with_period(SamplePeriod::try_new(t)?);
+                        let exact = Tf::<Z, Q>::parse_with_params(e, dom, &pnames, &value)
+                            .map_err(|x| tf_error(st.line, *c, e, x, 'z'))?;
+                        Some(exact.to_f64())
+                    }
+                };
+                NodeKind::Digital { tf }
+            }
+            "delay" => NodeKind::Delay { n: st.delay },
+            "sum" => NodeKind::Sum,
+            _ => NodeKind::Output { kind: st.output },
+        };
+        nodes.push(Node { id: NodeId(i), name: st.name.text.to_string(), kind, inputs });
+    }
+    check(nodes, period, Vec::new())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polynomials_print_with_full_coefficients() {
+        let p = Poly::from_descending([2.0, -0.5, 1.0]);
+        assert_eq!(poly_text(&p, 's'), "2*s^2 - 0.5*s + 1");
+        assert_eq!(tf_text(&Poly::constant(1.0), &Poly::from_descending([1.0, 2.0]), 's'), "1/(s + 2)");
+        assert_eq!(tf_text(&Poly::constant(3.0), &Poly::from_descending([1.0, 0.0]), 's'), "3/s");
+        assert_eq!(tf_text(&Poly::constant(3.0), &Poly::from_descending([2.0, 0.0]), 's'), "3/(2*s)");
+    }
+
+    #[test]
+    fn tokens_carry_character_columns() {
+        let t = tokens("  ab  cd", false);
+        assert_eq!((t[0].text, t[0].col, t[1].text, t[1].col), ("ab", 3, "cd", 7));
+    }
+}

@@ -1,0 +1,109 @@
+//! The final exam: digital current control of the motor's armature
+//! (seed `001`), problems 1–6, each a function of a [`DcMotor`] and the
+//! [`ExamParams`].
+//!
+//! The plant is the exam's `NSD(z) = B1 z^-1/(1 - A1 z^-1)` ([`nsd`]): the
+//! electrical block of the course project's Fig. 4, `A1 = Φ11`, `B1 = Γ1` of
+//! the exact zero-order hold of the two-state motor. Controllers:
+//! PI by direct design ([`pi_control`]), deadbeat ([`deadbeat_control`]),
+//! current feedforward ([`feedforward`]); [`one_step_delay`] is the proof
+//! that `G_dr(z) = 1` is impossible. [`current_loops`] closes the loops of
+//! problems 4–6 for any plant and any design model, so problem 6
+//! ([`parameter_sensitivity`], `R̂_p = 4 R_p`) is the same code as problems 4
+//! and 5 ([`command_tracking`], [`disturbance_rejection`]). [`Exam`] runs
+//! everything and lists every number as a [`Quantity`](crate::Quantity).
+//!
+//! ```
+//! use zplane_motor::{exam, DcMotor};
+//! let e = exam::Exam::new(&DcMotor::default(), &exam::ExamParams::default())?;
+//! let q = e.quantities();
+//! let cff = q.iter().find(|q| q.name == "exam.P4.CFF.gain").unwrap();
+//! assert!(!cff.seed.as_ref().unwrap().agrees); // the seed prints 22.8833
+//! # Ok::<(), zplane_motor::MotorError>(())
+//! ```
+//!
+//! # Conventions
+//! * Numbers are computed in exact rationals from the `f64` values of `A1`,
+//!   `B1` and `K` (which are transcendental), so a plant and a model with
+//!   equal numbers cancel exactly (`C_db NSD/(1 + C_db NSD) = z^-1`), then
+//!   converted to `f64`.
+//! * w-plane forms use `z = (1 + wT/2)/(1 - wT/2)`, exact in `T`; their Bode
+//!   form is the golden file's `Kb w^m ∏(1 - w/z_i)/∏(1 - w/p_i)`, printed in
+//!   the exam's notation `(w/r - 1)`, `(w/|r| + 1)`.
+//! * Test signals are discretised sines `A sin(2π f kT)`, `k ≥ 0`.
+//!
+//! # References
+//! Seed `001_5d90fc08680cf338.txt` (the exam) and the golden records `001.*`.
+
+mod loops;
+mod params;
+mod plant;
+mod problems;
+mod quantities;
+mod sim;
+mod symbolic;
+
+pub use params::ExamParams;
+pub use plant::{nsd, Nsd};
+pub use problems::{
+    command_tracking, current_loops, deadbeat_control, disturbance_rejection, feedforward,
+    one_step_delay, parameter_sensitivity, pi_control, CommandTracking, CurrentLoops,
+    DeadbeatControl, DisturbanceRejection, Feedforward, FreqPoint, Loop, OneStepDelay,
+    ParameterSensitivity, PiControl, WPlane,
+};
+pub use sim::{loop_response, sine, Response};
+
+use crate::{DcMotor, MotorError};
+
+/// Every problem of the exam for one motor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exam {
+    /// The motor.
+    pub motor: DcMotor,
+    /// The exam parameters.
+    pub params: ExamParams,
+    /// The plant `NSD(z)` (exam (1.1)).
+    pub nsd: Nsd,
+    /// Problem 1.
+    pub pi: PiControl,
+    /// Problem 2.
+    pub deadbeat: DeadbeatControl,
+    /// Problem 3.
+    pub one_step_delay: OneStepDelay,
+    /// Problem 4: the feedforward controller.
+    pub feedforward: Feedforward,
+    /// Problems 4 and 5: the loops with model = plant.
+    pub nominal: CurrentLoops,
+    /// Problem 6.
+    pub sensitivity: ParameterSensitivity,
+}
+
+impl Exam {
+    /// Runs problems 1–6.
+    ///
+    /// # Errors
+    /// The errors of the problem functions.
+    ///
+    /// # Examples
+    /// See the [module documentation](self).
+    pub fn new(m: &DcMotor, p: &ExamParams) -> Result<Self, MotorError> {
+        Ok(Self {
+            motor: m.clone(),
+            params: p.clone(),
+            nsd: nsd(m)?,
+            pi: pi_control(m, p)?,
+            deadbeat: deadbeat_control(m)?,
+            one_step_delay: one_step_delay(m, p)?,
+            feedforward: feedforward(m)?,
+            nominal: current_loops(m, m, p)?,
+            sensitivity: parameter_sensitivity(m, p)?,
+        })
+    }
+
+    /// Whether this is the seed's own motor and exam, so that the seed's
+    /// printed values apply.
+    #[must_use]
+    pub fn is_seed_case(&self) -> bool {
+        self.motor == DcMotor::default() && self.params == ExamParams::default()
+    }
+}

@@ -1,0 +1,100 @@
+//! The exam's plant `NSD(z) = B1 z^-1/(1 - A1 z^-1)` (exam (1.1)): the
+//! electrical block of the course project's Fig. 4, with `A1 = Φ11` and
+//! `B1 = Γ1` of the exact zero-order-hold discretisation of the two-state
+//! motor `x = [i_a, ω_m]` (back EMF included), the back-EMF path `-K_e W(z)`
+//! being closed outside the block.
+//!
+//! # References
+//! Course project, part B-2, Fig. 4; exam equation (1.1). Golden records
+//! `000.B2.A1_B1` and `001.NSD`.
+
+use faer::Mat;
+use zplane_poly::coeff::{f64_to_q, q_to_f64};
+use zplane_poly::{Poly, Q};
+use zplane_tf::c2d::zoh_matrices;
+use zplane_tf::{SamplePeriod, Tf, Z};
+
+use crate::{DcMotor, MotorError};
+
+/// The exam's plant `NSD(z) = B1 z^-1/(1 - A1 z^-1)` for one motor.
+///
+/// # Examples
+/// Golden `001.NSD`: `A1 = 0.880492433`, `B1 = 0.043720641`.
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let n = exam::nsd(&DcMotor::default())?;
+/// assert!((n.a1 / 0.880492433 - 1.0).abs() < 1e-6);
+/// assert!((n.b1 / 0.043720641 - 1.0).abs() < 1e-6);
+/// assert_eq!(format!("{:.4}", n.tf.zpk()?), "0.0437/(z - 0.8805)");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Nsd {
+    /// `A1 = Φ11`, the pole of the electrical block.
+    pub a1: f64,
+    /// `B1 = Γ1`, its gain.
+    pub b1: f64,
+    /// `B1/(z - A1)` with the motor's sample period.
+    pub tf: Tf<Z, f64>,
+}
+
+/// The z-domain of the motor's sample period, exact.
+pub(crate) fn z_domain(m: &DcMotor) -> Result<Z, MotorError> {
+    Ok(Z::with_period(SamplePeriod::try_exact(m.t.clone())?))
+}
+
+/// A finite `f64` as the exact rational it is.
+pub(crate) fn exact(x: f64, what: &'static str) -> Result<Q, MotorError> {
+    f64_to_q(x).ok_or(MotorError::NotFinite { what, value: x })
+}
+
+/// The 2-state matrices `A = [[-Rp/Lp, -Ke/Lp], [KT/Jm, 0]]`, `b = [1/Lp, 0]`.
+fn state_space(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
+    let f = q_to_f64;
+    let a = [[f(&(-&m.rp / &m.lp)), f(&(-&m.ke / &m.lp))], [f(&(&m.kt / &m.jm)), 0.0]];
+    let lp_inv = f(&(Q::from_integer(1.into()) / &m.lp));
+    (Mat::from_fn(2, 2, |i, j| a[i][j]), Mat::from_fn(2, 1, |i, _| [lp_inv, 0.0][i]))
+}
+
+/// The exam's plant `NSD(z)` for a motor: `A1 = Φ11`, `B1 = Γ1` of the exact
+/// zero-order hold of the two-state model (matrix exponential).
+///
+/// # Errors
+/// [`MotorError::C2d`] when the matrix exponential fails (a sample period or
+/// parameters so large that it overflows).
+///
+/// # Examples
+/// See [`Nsd`].
+pub fn nsd(m: &DcMotor) -> Result<Nsd, MotorError> {
+    let (a, b) = state_space(m);
+    let (phi, gamma) = zoh_matrices(&a, &b, q_to_f64(&m.t))?;
+    let (a1, b1) = (phi[(0, 0)], gamma[(0, 0)]);
+    for (what, v) in [("A1", a1), ("B1", b1)] {
+        if !v.is_finite() {
+            return Err(MotorError::NotFinite { what, value: v });
+        }
+    }
+    let tf = Tf::try_new(Poly::constant(b1), Poly::from_descending([1.0, -a1]), z_domain(m)?)?;
+    Ok(Nsd { a1, b1, tf })
+}
+
+impl Nsd {
+    /// The same plant over exact rationals (the `f64` values taken exactly),
+    /// so that a plant and a model with equal numbers cancel exactly.
+    pub(crate) fn exact_tf(&self) -> Result<Tf<Z, Q>, MotorError> {
+        let (a1, b1) = (exact(self.a1, "A1")?, exact(self.b1, "B1")?);
+        Ok(Tf::try_new(
+            Poly::constant(b1),
+            Poly::from_ascending(vec![-a1, Q::from_integer(1.into())]),
+            self.tf.domain().clone(),
+        )?)
+    }
+}
+
+/// The damping ratio `ζ = (R_p/(2 L_p))/ω_n`, `ω_n = √(K_T K_e/(L_p J_m))`,
+/// of the motor's electrical-mechanical pair (course project, B-1).
+#[must_use]
+pub(crate) fn zeta(m: &DcMotor) -> f64 {
+    let wn = q_to_f64(&(&m.kt * &m.ke / (&m.lp * &m.jm))).sqrt();
+    q_to_f64(&(&m.rp / (&m.lp * Q::from_integer(2.into())))) / wn
+}

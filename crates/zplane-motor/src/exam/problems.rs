@@ -1,0 +1,545 @@
+//! The exam's problems 1–6 as functions of the motor and the exam parameters.
+
+use num_complex::Complex64;
+use zplane_poly::{coeff::q_to_f64, Q};
+use zplane_tf::ComplexFactors;
+use zplane_tf::{
+    analysis::freq::{bandwidth, MarginOptions},
+    direct_design, BodeOptions, Tf, TfError, W, Z,
+};
+
+use super::loops::{loop_set, LoopSet};
+use super::plant::{exact, nsd, zeta, Nsd};
+use super::sim::{loop_response, response, sine, Response};
+use super::symbolic::{symbolic_loops, tf_latex};
+use super::ExamParams;
+use crate::{DcMotor, MotorError, ParamName};
+
+/// A w-plane function `G(w) = G(z)` at `z = (1 + wT/2)/(1 - wT/2)` and its
+/// Bode form `Kb · w^m ∏(1 - w/z_i)/∏(1 - w/p_i)` (golden conventions).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WPlane {
+    /// The function, `w = (2/T)(z-1)/(z+1)`.
+    pub tf: Tf<W, f64>,
+    /// `Kb`, the low-frequency gain after `w^m` (exact before rounding).
+    pub low_frequency_gain: f64,
+    /// The constant of the exam's notation, `(w/r - 1)` for a right-half-plane
+    /// root: `Kb (-1)^(RHP zeros - RHP poles)`.
+    pub corner_gain: f64,
+    /// The power `m` of `w^m`.
+    pub w_power: isize,
+    /// The zeros other than `w = 0`.
+    pub zeros: Vec<Complex64>,
+    /// The poles other than `w = 0`.
+    pub poles: Vec<Complex64>,
+    /// The Bode form in the exam's notation, 5 significant digits.
+    pub text: String,
+    /// The same in LaTeX.
+    pub latex: String,
+}
+
+impl WPlane {
+    fn new(z: &Tf<Z, Q>) -> Result<Self, MotorError> {
+        let w = z.to_w_tustin();
+        let opts = BodeOptions { complex: ComplexFactors::Pairs, ..Default::default() };
+        let bf = w.bode_form_with(opts)?;
+        let roots = |r: &[zplane_poly::Root]| {
+            r.iter().flat_map(|x| std::iter::repeat_n(x.value, x.multiplicity)).collect::<Vec<_>>()
+        };
+        Ok(Self {
+            tf: w.to_f64(),
+            low_frequency_gain: q_to_f64(bf.low_frequency_gain()),
+            corner_gain: q_to_f64(&bf.corner_gain()),
+            w_power: bf.w_power(),
+            zeros: roots(bf.zeros()),
+            poles: roots(bf.poles()),
+            text: format!("{:.5}", bf),
+            latex: format!("{:.5}", bf.latex()),
+        })
+    }
+}
+
+/// A transfer function's value at one frequency, `G(e^{j 2π f T})`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FreqPoint {
+    /// The frequency in Hz.
+    pub hz: f64,
+    /// `G(e^{j 2π f T})`.
+    pub value: Complex64,
+}
+
+impl FreqPoint {
+    fn new(g: &Tf<Z, f64>, hz: f64) -> Self {
+        let t = g.sample_period().value();
+        let z = Complex64::from_polar(1.0, 2.0 * std::f64::consts::PI * hz * t);
+        Self { hz, value: g.eval_complex(z) }
+    }
+
+    /// `|G|`.
+    #[must_use]
+    pub fn magnitude(&self) -> f64 {
+        self.value.norm()
+    }
+
+    /// `arg G` in radians.
+    #[must_use]
+    pub fn phase(&self) -> f64 {
+        self.value.arg()
+    }
+
+    /// `|1 - G|`: the amplitude of `i_err` per ampere of command, for a
+    /// tracking function.
+    #[must_use]
+    pub fn error_magnitude(&self) -> f64 {
+        (Complex64::new(1.0, 0.0) - self.value).norm()
+    }
+}
+
+/// One closed loop of problems 4–6: its z-domain function, analytic form,
+/// w-plane form, value at the test frequency and simulated response.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loop {
+    /// The function in z.
+    pub z: Tf<Z, f64>,
+    /// Its analytic form in LaTeX, in `A_1, B_1, K` (and `Â_1, B̂_1`).
+    pub latex: String,
+    /// The w-plane form.
+    pub w: WPlane,
+    /// The value at the test signal's frequency.
+    pub at_test_frequency: FreqPoint,
+    /// The simulated response to the test signal.
+    pub response: Response,
+}
+
+/// Tracking of the sine command (problems 3, 4 and 6.1–6.2): `I_a/I_a*`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CommandTracking {
+    /// PI plus current feedforward, `(CFF + C_LP) NSD/(1 + C_LP NSD)`.
+    pub pi_cff: Loop,
+    /// Deadbeat without feedforward, `C_db NSD/(1 + C_db NSD)`.
+    pub deadbeat: Loop,
+}
+
+/// Rejection of the sine voltage disturbance (problems 5 and 6.3–6.4):
+/// `I_a/e_dis = NSD/(1 + C NSD)` (exam (5.1)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DisturbanceRejection {
+    /// With `C_LP` (the feedforward does not act on the disturbance).
+    pub pi: Loop,
+    /// With `C_db`.
+    pub deadbeat: Loop,
+}
+
+/// The controllers designed from a model and every loop they close around a
+/// plant: problems 4 and 5 with model = plant, problem 6 with the model of
+/// `R̂_p = 4 R_p`. The same code serves both.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurrentLoops {
+    /// The true plant.
+    pub plant: Nsd,
+    /// The model the controllers are designed from.
+    pub model: Nsd,
+    /// `K = 1 - e^{-BW T}`.
+    pub k: f64,
+    /// `C_LP = (K/B̂1)(z - Â1)/(z - 1)`.
+    pub pi: Tf<Z, f64>,
+    /// `C_db = (1/B̂1)(z - Â1)/(z - 1)`.
+    pub deadbeat: Tf<Z, f64>,
+    /// `CFF = (z - Â1)/(B̂1 z)`.
+    pub cff: Tf<Z, f64>,
+    /// Command tracking.
+    pub tracking: CommandTracking,
+    /// Disturbance rejection.
+    pub disturbance: DisturbanceRejection,
+}
+
+/// `K = 1 - e^{-BW T}`, computed without cancellation.
+fn k_of(m: &DcMotor, p: &ExamParams) -> Result<f64, MotorError> {
+    let k = -(-p.bandwidth() * q_to_f64(&m.t)).exp_m1();
+    if k.is_finite() && k > 0.0 {
+        Ok(k)
+    } else {
+        Err(MotorError::NotFinite { what: "K", value: k })
+    }
+}
+
+fn samples(m: &DcMotor, p: &ExamParams) -> usize {
+    (p.duration / q_to_f64(&m.t)).round().max(0.0) as usize + 1
+}
+
+fn numeric(plant: &Nsd, model: &Nsd, k: f64) -> Result<LoopSet<Q>, MotorError> {
+    Ok(loop_set(&plant.exact_tf()?, &model.exact_tf()?, exact(k, "K")?)?)
+}
+
+/// The controllers designed from `model` and the loops they close around
+/// `plant` (the two motors must share their sample period).
+///
+/// # Errors
+/// [`MotorError::BadValue`] when the sample periods differ; the errors of
+/// [`nsd`].
+///
+/// # Examples
+/// Problem 4 with the seed's motor (golden `001.P4.track_100Hz`): deadbeat
+/// tracking is exactly `z^-1`.
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let m = DcMotor::default();
+/// let l = exam::current_loops(&m, &m, &exam::ExamParams::default())?;
+/// assert_eq!(l.tracking.deadbeat.z.to_string(), "1/z");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn current_loops(
+    plant: &DcMotor,
+    model: &DcMotor,
+    p: &ExamParams,
+) -> Result<CurrentLoops, MotorError> {
+    if plant.t != model.t {
+        return Err(MotorError::BadValue {
+            name: "T".to_string(),
+            value: zplane_poly::coeff::q_to_string(&model.t),
+            reason: "the model's sample period must be the plant's",
+        });
+    }
+    let (pn, mn) = (nsd(plant)?, nsd(model)?);
+    let k = k_of(plant, p)?;
+    let num = numeric(&pn, &mn, k)?;
+    let sym = symbolic_loops(pn.tf.domain(), plant == model)?;
+    let t = q_to_f64(&plant.t);
+    let n = samples(plant, p);
+    let command = sine(p.command_amplitude, p.command_hz, t, n);
+    let dist = sine(p.disturbance_amplitude, p.disturbance_hz, t, n);
+    let zeros = vec![0.0; n];
+    let (c_pi, c_db, cff) = (num.c_pi.to_f64(), num.c_db.to_f64(), num.cff.to_f64());
+    let make = |zq: &Tf<Z, Q>, zs, hz, resp: Response| -> Result<Loop, MotorError> {
+        let z = zq.to_f64();
+        Ok(Loop {
+            at_test_frequency: FreqPoint::new(&z, hz),
+            z,
+            latex: tf_latex(zs),
+            w: WPlane::new(zq)?,
+            response: resp,
+        })
+    };
+    let y = loop_response(&pn.tf, &c_pi, Some(&cff), &command, &zeros)?;
+    let pi_cff = make(
+        &num.track_picff,
+        &sym.track_picff,
+        p.command_hz,
+        response(t, command.clone(), y, true),
+    )?;
+    let y = loop_response(&pn.tf, &c_db, None, &command, &zeros)?;
+    let deadbeat = make(&num.track_db, &sym.track_db, p.command_hz, response(t, command, y, true))?;
+    let y = loop_response(&pn.tf, &c_pi, None, &zeros, &dist)?;
+    let d_pi =
+        make(&num.dist_pi, &sym.dist_pi, p.disturbance_hz, response(t, dist.clone(), y, false))?;
+    let y = loop_response(&pn.tf, &c_db, None, &zeros, &dist)?;
+    let d_db = make(&num.dist_db, &sym.dist_db, p.disturbance_hz, response(t, dist, y, false))?;
+    Ok(CurrentLoops {
+        plant: pn,
+        model: mn,
+        k,
+        pi: c_pi,
+        deadbeat: c_db,
+        cff,
+        tracking: CommandTracking { pi_cff, deadbeat },
+        disturbance: DisturbanceRejection { pi: d_pi, deadbeat: d_db },
+    })
+}
+
+/// Problem 1: the PI controller by direct design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PiControl {
+    /// `K = 1 - e^{-BW T}`.
+    pub k: f64,
+    /// The closed-loop pole `e^{-BW T} = 1 - K`.
+    pub pole: f64,
+    /// The desired loop `G_dr = K/(z - (1 - K))` (exam (1.2)).
+    pub desired: Tf<Z, f64>,
+    /// `C_LP = (K/B1)(z - A1)/(z - 1)` (exam (1.6)).
+    pub controller: Tf<Z, f64>,
+    /// Its analytic form in LaTeX.
+    pub latex: String,
+    /// `C_LP NSD/(1 + C_LP NSD)`, equal to `G_dr`.
+    pub closed_loop: Tf<Z, f64>,
+    /// The -3 dB bandwidth of the closed loop in rad/s.
+    pub bandwidth: Option<f64>,
+}
+
+/// Problem 1: PI by direct design, `G_dr = K/(z - (1 - K))`, `K = 1 - e^{-BW T}`.
+///
+/// # Errors
+/// The errors of [`nsd`].
+///
+/// # Examples
+/// Golden `001.P1.CLP`: `C_LP = 2.7010 (z - 0.8805)/(z - 1)`.
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let pi = exam::pi_control(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert_eq!(format!("{:.4}", pi.controller.zpk()?), "2.7010 (z - 0.8805)/(z - 1)");
+/// assert!((pi.bandwidth.unwrap() / 629.1470017 - 1.0).abs() < 1e-6);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn pi_control(m: &DcMotor, p: &ExamParams) -> Result<PiControl, MotorError> {
+    let n = nsd(m)?;
+    let k = k_of(m, p)?;
+    let num = numeric(&n, &n, k)?;
+    let sym = symbolic_loops(n.tf.domain(), true)?;
+    let closed_loop = num.track_pi.to_f64();
+    let bw = bandwidth(&closed_loop, MarginOptions::default())?;
+    Ok(PiControl {
+        k,
+        pole: 1.0 - k,
+        desired: num.g_dr_pi.to_f64(),
+        controller: num.c_pi.to_f64(),
+        latex: tf_latex(&sym.c_pi),
+        closed_loop,
+        bandwidth: bw,
+    })
+}
+
+/// Problem 2: the deadbeat controller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeadbeatControl {
+    /// The desired loop `G_dr = z^-1` (exam (2.1)).
+    pub desired: Tf<Z, f64>,
+    /// `C_db = (1/B1)(z - A1)/(z - 1)` (exam (2.4)).
+    pub controller: Tf<Z, f64>,
+    /// Its analytic form in LaTeX.
+    pub latex: String,
+    /// `C_db NSD/(1 + C_db NSD)`, equal to `z^-1`.
+    pub closed_loop: Tf<Z, f64>,
+}
+
+/// Problem 2: deadbeat control, `G_dr = z^-1`.
+///
+/// # Errors
+/// The errors of [`nsd`].
+///
+/// # Examples
+/// Golden `001.P2.Cdb`: `C_db = 22.8725 (z - 0.8805)/(z - 1)`.
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let db = exam::deadbeat_control(&DcMotor::default())?;
+/// assert_eq!(format!("{:.4}", db.controller.zpk()?), "22.8725 (z - 0.8805)/(z - 1)");
+/// assert_eq!(db.closed_loop.to_string(), "1/z");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn deadbeat_control(m: &DcMotor) -> Result<DeadbeatControl, MotorError> {
+    let n = nsd(m)?;
+    // K plays no part in the deadbeat design; any value builds the loop set.
+    let num = numeric(&n, &n, 0.5)?;
+    let sym = symbolic_loops(n.tf.domain(), true)?;
+    Ok(DeadbeatControl {
+        desired: num.g_dr_db.to_f64(),
+        controller: num.c_db.to_f64(),
+        latex: tf_latex(&sym.c_db),
+        closed_loop: num.track_db.to_f64(),
+    })
+}
+
+/// Problem 3: why the one-step delay cannot be designed away.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OneStepDelay {
+    /// What the direct design of `G_dr(z) = 1` returns:
+    /// [`TfError::UnityClosedLoop`] (`1 + C N = C N`, i.e. `1 = 0`).
+    pub error: TfError,
+    /// What the direct design returns for a delay-free target that is not 1,
+    /// `G_dr = 0.5 z/(z - 0.5)`: [`TfError::NonCausalController`], the
+    /// controller would need the next sample.
+    pub faster_than_plant: TfError,
+    /// The argument in LaTeX (exam (3.1) and the lines after it).
+    pub latex: &'static str,
+    /// The deadbeat loop's tracking of the sine command (exam 3.1).
+    pub deadbeat_response: Response,
+}
+
+/// Problem 3: the deadbeat response to the sine command, and the proof that
+/// no feedback controller removes its one-step delay.
+///
+/// # Errors
+/// The errors of [`nsd`]; the impossibility itself is the result, not an error.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let d = exam::one_step_delay(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert!(d.error.to_string().contains("1 = 0"));
+/// assert!(d.faster_than_plant.to_string().contains("not be causal"));
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn one_step_delay(m: &DcMotor, p: &ExamParams) -> Result<OneStepDelay, MotorError> {
+    let n = nsd(m)?;
+    let dom = n.tf.domain().clone();
+    let error = match direct_design(&n.tf, &Tf::one(dom.clone())) {
+        Err(e) => e,
+        Ok(c) => {
+            return Err(MotorError::Tf(TfError::Invalid {
+                message: format!("G_dr = 1 gave the controller {c}, expected no controller"),
+            }))
+        }
+    };
+    let half = Tf::try_new(
+        zplane_poly::Poly::from_descending([0.5, 0.0]),
+        zplane_poly::Poly::from_descending([1.0, -0.5]),
+        dom,
+    )?;
+    let faster_than_plant = match direct_design(&n.tf, &half) {
+        Err(e) => e,
+        Ok(c) => {
+            return Err(MotorError::Tf(TfError::Invalid {
+                message: format!("a delay-free G_dr gave the causal controller {c}"),
+            }))
+        }
+    };
+    let t = q_to_f64(&m.t);
+    let r = sine(p.command_amplitude, p.command_hz, t, samples(m, p));
+    let c = deadbeat_control(m)?.controller;
+    let y = loop_response(&n.tf, &c, None, &r, &vec![0.0; r.len()])?;
+    Ok(OneStepDelay {
+        error,
+        faster_than_plant,
+        latex: r"G_{dr}(z) = 1 = \frac{C(z)\,NSD(z)}{1 + C(z)\,NSD(z)} \implies 1 + C(z)\,NSD(z) = C(z)\,NSD(z) \implies 1 = 0",
+        deadbeat_response: response(t, r, y, true),
+    })
+}
+
+/// Problem 4: the current feedforward controller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Feedforward {
+    /// `CFF = z^-d NSD^-1 = (z - A1)/(B1 z)` (exam (4.4)).
+    pub controller: Tf<Z, f64>,
+    /// The delay `d` that makes the inverse causal (1).
+    pub delay: usize,
+    /// Its analytic form in LaTeX.
+    pub latex: String,
+}
+
+/// Problem 4: `CFF = z^-1 NSD^-1`, the exact inverse `(z - A1)/B1` being non-causal.
+///
+/// # Errors
+/// The errors of [`nsd`].
+///
+/// # Examples
+/// Golden `001.P4.CFF`: the gain is `1/B1 = 22.8725`; the seed prints 22.8833.
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let f = exam::feedforward(&DcMotor::default())?;
+/// assert_eq!(format!("{:.4}", f.controller.zpk()?), "22.8725 (z - 0.8805)/z");
+/// assert_eq!(f.delay, 1);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn feedforward(m: &DcMotor) -> Result<Feedforward, MotorError> {
+    let n = nsd(m)?;
+    let num = numeric(&n, &n, 0.5)?;
+    let sym = symbolic_loops(n.tf.domain(), true)?;
+    Ok(Feedforward {
+        controller: num.cff.to_f64(),
+        delay: num.cff_delay,
+        latex: tf_latex(&sym.cff),
+    })
+}
+
+/// Problem 4: tracking of the sine command with PI+CFF and with deadbeat.
+///
+/// # Errors
+/// As [`current_loops`].
+pub fn command_tracking(m: &DcMotor, p: &ExamParams) -> Result<CommandTracking, MotorError> {
+    Ok(current_loops(m, m, p)?.tracking)
+}
+
+/// Problem 5: rejection of the sine voltage disturbance.
+///
+/// # Errors
+/// As [`current_loops`].
+pub fn disturbance_rejection(
+    m: &DcMotor,
+    p: &ExamParams,
+) -> Result<DisturbanceRejection, MotorError> {
+    Ok(current_loops(m, m, p)?.disturbance)
+}
+
+/// Problem 6: the loops of problems 4 and 5 with controllers designed for
+/// `R̂_p = factor · R_p` while the plant keeps `R_p`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParameterSensitivity {
+    /// The motor the controllers were designed for.
+    pub model_motor: DcMotor,
+    /// Its damping ratio `ζ̂` (over 1 for the seed's motor: overdamped).
+    pub zeta_hat: f64,
+    /// The controllers and loops: `loops.model` holds `Â1, B̂1`.
+    pub loops: CurrentLoops,
+}
+
+/// Problem 6: parameter sensitivity, [`current_loops`] with the model of
+/// `R̂_p = factor · R_p`.
+///
+/// # Errors
+/// As [`current_loops`]; [`MotorError::BadValue`] for a factor that is not positive.
+///
+/// # Examples
+/// Golden `001.P6.model_hat`: `Â1 = 0.6120582896`.
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let s = exam::parameter_sensitivity(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert!((s.loops.model.a1 / 0.6120582896 - 1.0).abs() < 1e-6);
+/// assert!(s.zeta_hat > 1.0);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn parameter_sensitivity(
+    m: &DcMotor,
+    p: &ExamParams,
+) -> Result<ParameterSensitivity, MotorError> {
+    if p.rp_hat_factor <= Q::from_integer(0.into()) {
+        return Err(MotorError::BadValue {
+            name: "rp_hat_factor".to_string(),
+            value: zplane_poly::coeff::q_to_string(&p.rp_hat_factor),
+            reason: "the resistance factor must be positive",
+        });
+    }
+    let model_motor = m.clone().with(ParamName::Rp, &m.rp * &p.rp_hat_factor);
+    let loops = current_loops(m, &model_motor, p)?;
+    Ok(ParameterSensitivity { zeta_hat: zeta(&model_motor), model_motor, loops })
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::HashMap;
+
+    use zplane_sym::{RatFn, Symbol};
+
+    use super::*;
+
+    /// The symbolic loops, evaluated at the numbers, are the numeric loops.
+    #[test]
+    fn symbolic_and_numeric_loops_agree() {
+        let (m, p) = (DcMotor::default(), ExamParams::default());
+        let hat = m.clone().with(ParamName::Rp, &m.rp * Q::from_integer(4.into()));
+        let (pn, mn) = (nsd(&m).unwrap(), nsd(&hat).unwrap());
+        let k = k_of(&m, &p).unwrap();
+        let num = numeric(&pn, &mn, k).unwrap();
+        let sym = symbolic_loops(pn.tf.domain(), false).unwrap();
+        let values: HashMap<Symbol, f64> =
+            [("A_1", pn.a1), ("B_1", pn.b1), ("Ah_1", mn.a1), ("Bh_1", mn.b1), ("K", k)]
+                .into_iter()
+                .map(|(s, v)| (Symbol::new(s), v))
+                .collect();
+        let eval = |g: &Tf<Z, RatFn>| g.try_map(|c| c.eval_f64(&values).unwrap()).unwrap();
+        for (name, s, n) in [
+            ("C_LP", &sym.c_pi, &num.c_pi),
+            ("C_db", &sym.c_db, &num.c_db),
+            ("CFF", &sym.cff, &num.cff),
+            ("track PI+CFF", &sym.track_picff, &num.track_picff),
+            ("track deadbeat", &sym.track_db, &num.track_db),
+            ("dist PI", &sym.dist_pi, &num.dist_pi),
+            ("dist deadbeat", &sym.dist_db, &num.dist_db),
+        ] {
+            let (s, n) = (eval(s), n.to_f64());
+            for (a, b) in [(s.num(), n.num()), (s.den(), n.den())] {
+                assert_eq!(a.degree(), b.degree(), "{name}");
+                for (x, y) in a.coeffs().iter().zip(b.coeffs()) {
+                    assert!((x - y).abs() <= 1e-12 * y.abs().max(1.0), "{name}: {s} vs {n}");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,721 @@
+//! Problem B-1: the voltage-driven motor with back EMF, discretised exactly.
+//!
+//! Laplace-transforming equations (1) and (3) of the project with the input
+//! held over one period (`E_a(s) = e_a(0)/s`, "method #1") gives, with
+//! `ω_n = \sqrt{K_e K_T/(J_m L_p)}` and `ζ = R_p/(2 ω_n L_p)`,
+//!
+//! ```text
+//! i_a(k) = (e_a(k-1)/L_p - K_e ω_m(k-1)/L_p) C_1T/ω_n^2 + i_a(k-1) C_2T/ω_n^2          (4)
+//! ω_m(k) = (K_T e_a(k-1)/(ω_n^2 L_p J_m) - ω_m(k-1)) C_3T + K_T i_a(k-1) C_1T/(J_m ω_n^2) + ω_m(k-1)   (5)
+//! ```
+//!
+//! where `C_1T, C_2T, C_3T` are the inverse Laplace transforms of
+//! `ω_n^2/(s^2 + 2ζω_n s + ω_n^2)`, `s ω_n^2/(…)` and `ω_n^2/(s(…))` at
+//! `t = T`. Writing `σ = ζ ω_n`, `E = e^{-σT}`, and for the damped frequency
+//! `ω_d = ω_n \sqrt{|1 - ζ^2|}` the pair `(S, C) = (\sin(ω_d T)/ω_d,
+//! \cos(ω_d T))` (underdamped), `(T, 1)` (critical) or `(\sinh(ω_d T)/ω_d,
+//! \cosh(ω_d T))` (overdamped):
+//!
+//! ```text
+//! C_1T = ω_n^2 E S,   C_2T = ω_n^2 E (C - σ S),   C_3T = 1 - E (C + σ S)
+//! ```
+//!
+//! which for `ζ < 1` are the seed's `\frac{ω_n}{\sqrt{1-ζ^2}} e^{-ζω_n T}
+//! \sin(\sqrt{1-ζ^2} ω_n T)` and so on (with the handout's erratum: the
+//! leading factor of `C_3t` is 1, not `ω_n`). The six coefficients of (4)
+//! and (5) are the entries of `Φ = e^{AT}` and `Γ = ∫_0^T e^{Aτ} dτ B` for the
+//! state `x = [i_a, ω_m]`, so the matrix exponential
+//! ([`zoh_matrices`](zplane_tf::c2d::zoh_matrices)) is the independent check.
+//!
+//! # References
+//! Seed 000, Problem B-1, steps 1–9 and the handout erratum; golden records
+//! `000.B1.*`.
+
+use std::collections::HashMap;
+use std::fmt;
+
+use faer::Mat;
+use num_traits::One;
+use zplane_poly::coeff::q_to_f64;
+use zplane_poly::Q;
+use zplane_sym::{AtomFn, RatFn, Symbol};
+use zplane_tf::c2d::zoh_matrices;
+
+use super::num::round_sig;
+use super::symbols::{eval, f64_values, MotorSymbols};
+use crate::{DcMotor, MotorError, Quantity, Value};
+
+/// How the electrical and mechanical poles of the motor combine: the sign of
+/// `1 - ζ^2`, decided exactly from the rational parameters
+/// (`ζ^2 = R_p^2 J_m/(4 K_e K_T L_p)`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Damping {
+    /// `ζ < 1`: complex poles, the seeds' motor.
+    Under,
+    /// `ζ = 1`: a double real pole.
+    Critical,
+    /// `ζ > 1`: two real poles (the exam's `R̂_p = 4 R_p` model).
+    Over,
+}
+
+/// One term `coeff · signal(k-1)` of a difference equation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Term {
+    /// The signal in plain text (`"e_a"`, `"ω_m"`, `"i_a"`).
+    pub signal: &'static str,
+    /// The signal in LaTeX (`"e_a"`, `"\\omega_m"`, `"i_a"`).
+    pub signal_latex: &'static str,
+    /// The numeric coefficient.
+    pub coeff: f64,
+    /// The coefficient as a closed form in the symbols of
+    /// [`MotorSymbols`](super::MotorSymbols).
+    pub symbolic: RatFn,
+}
+
+/// A difference equation `y(k) = Σ c_j x_j(k-1)` driven by several signals,
+/// such as the seed's equations (4) and (5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledEquation {
+    /// The output in plain text (`"i_a"`).
+    pub output: &'static str,
+    /// The output in LaTeX.
+    pub output_latex: &'static str,
+    /// The terms, in the seed's order.
+    pub terms: Vec<Term>,
+}
+
+impl SampledEquation {
+    /// The coefficient of a signal (plain name), if the equation has it.
+    #[must_use]
+    pub fn coeff(&self, signal: &str) -> Option<f64> {
+        self.terms.iter().find(|t| t.signal == signal).map(|t| t.coeff)
+    }
+
+    /// The equation with numeric coefficients in LaTeX, each rounded to
+    /// `digits` significant digits.
+    #[must_use]
+    pub fn latex(&self, digits: usize) -> String {
+        self.render(digits, true)
+    }
+
+    /// The equation with symbolic coefficients in LaTeX.
+    #[must_use]
+    pub fn latex_symbolic(&self) -> String {
+        let mut s = format!("{}(k) = ", self.output_latex);
+        for (i, t) in self.terms.iter().enumerate() {
+            if i > 0 {
+                s.push_str(" + ");
+            }
+            s.push_str(&format!(
+                "\\left({}\\right) {}(k-1)",
+                t.symbolic.to_latex(),
+                t.signal_latex
+            ));
+        }
+        s
+    }
+
+    fn render(&self, digits: usize, latex: bool) -> String {
+        let out = if latex { self.output_latex } else { self.output };
+        let mut s = format!("{out}(k) = ");
+        for (i, t) in self.terms.iter().enumerate() {
+            let mag = round_sig(t.coeff.abs(), digits);
+            let sign = if t.coeff < 0.0 { "-" } else { "+" };
+            match (i, sign) {
+                (0, "-") => s.push('-'),
+                (0, _) => {}
+                _ => s.push_str(&format!(" {sign} ")),
+            }
+            let name = if latex { t.signal_latex } else { t.signal };
+            s.push_str(&format!("{mag} {name}(k-1)"));
+        }
+        s
+    }
+}
+
+impl fmt::Display for SampledEquation {
+    /// Plain text; the formatter's precision is the number of significant
+    /// digits (10 by default).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.render(f.precision().unwrap_or(10), false))
+    }
+}
+
+/// The exact ZOH discretisation of the 2-state motor by the matrix
+/// exponential: `x(k+1) = Φ x(k) + Γ e_a(k)`, `x = [i_a, ω_m]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactZoh {
+    /// The continuous state matrix `A`.
+    pub a: [[f64; 2]; 2],
+    /// The continuous input column `B`.
+    pub b: [f64; 2],
+    /// `Φ = e^{AT}`.
+    pub phi: [[f64; 2]; 2],
+    /// `Γ = ∫_0^T e^{Aτ} dτ B`.
+    pub gamma: [f64; 2],
+}
+
+/// The continuous state-space model `(A, B)` of the motor as matrices.
+pub(crate) fn state_matrices(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
+    let f = |q: &Q| q_to_f64(q);
+    let a = [[-f(&(&m.rp / &m.lp)), -f(&(&m.ke / &m.lp))], [f(&(&m.kt / &m.jm)), 0.0]];
+    let b = [f(&(Q::one() / &m.lp)), 0.0];
+    (Mat::from_fn(2, 2, |i, j| a[i][j]), Mat::from_fn(2, 1, |i, _| b[i]))
+}
+
+/// The exact ZOH discretisation of the motor by the matrix exponential of
+/// its state-space model (Van Loan's augmented exponential): the independent
+/// twin of the closed forms of [`b1`].
+///
+/// # Errors
+/// [`MotorError::C2d`] if the exponential is not finite.
+///
+/// # Examples
+/// Golden `000.B1.zoh_Phi` and `000.B1.zoh_Gamma`:
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let z = project::exact_zoh(&DcMotor::default())?;
+/// assert!((z.phi[0][0] - 0.880492433).abs() < 1e-9);
+/// assert!((z.gamma[1] - 0.04167071684).abs() < 1e-11);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn exact_zoh(m: &DcMotor) -> Result<ExactZoh, MotorError> {
+    let (a, b) = state_matrices(m);
+    let (phi, gamma) = zoh_matrices(&a, &b, m.get_f64(crate::ParamName::T))?;
+    Ok(ExactZoh {
+        a: [[a[(0, 0)], a[(0, 1)]], [a[(1, 0)], a[(1, 1)]]],
+        b: [b[(0, 0)], b[(1, 0)]],
+        phi: [[phi[(0, 0)], phi[(0, 1)]], [phi[(1, 0)], phi[(1, 1)]]],
+        gamma: [gamma[(0, 0)], gamma[(1, 0)]],
+    })
+}
+
+/// Problem B-1: `ω_n, ζ, φ, C_1T, C_2T, C_3T`, the scalings and coefficients
+/// of difference equations (4) and (5), analytic and numeric, with the
+/// matrix-exponential check.
+#[derive(Debug, Clone)]
+pub struct ProblemB1 {
+    /// `ω_n = \sqrt{K_e K_T/(J_m L_p)}` (rad/s).
+    pub omega_n: f64,
+    /// `ω_n^2`, exact.
+    pub omega_n_sq: Q,
+    /// `ζ = R_p/(2 ω_n L_p)`.
+    pub zeta: f64,
+    /// `ζ^2 = R_p^2 J_m/(4 K_e K_T L_p)`, exact.
+    pub zeta_sq: Q,
+    /// `φ = \cos^{-1} ζ` (rad); `None` when `ζ > 1`.
+    pub phi: Option<f64>,
+    /// `ω_d = ω_n \sqrt{|1 - ζ^2|}` (rad/s; 0 when critically damped).
+    pub omega_d: f64,
+    /// Which of the three closed forms applies.
+    pub damping: Damping,
+    /// `C_1T`.
+    pub c1t: f64,
+    /// `C_2T`.
+    pub c2t: f64,
+    /// `C_3T`.
+    pub c3t: f64,
+    /// `C_1T` in the symbols `ω_n, ζ, ω_d, T` (atoms `e^{-T ω_n ζ}`,
+    /// `\sin(T ω_d)`, `\cos(T ω_d)`, or exponentials when overdamped).
+    pub c1t_sym: RatFn,
+    /// `C_2T`, symbolic.
+    pub c2t_sym: RatFn,
+    /// `C_3T`, symbolic.
+    pub c3t_sym: RatFn,
+    /// The scalings of (4): `[1/(L_p ω_n^2), K_e/(L_p ω_n^2), 1/ω_n^2]`, exact.
+    pub eq4_scalings: [Q; 3],
+    /// The scalings of (5): `[K_T/(ω_n^2 L_p J_m), K_T/(J_m ω_n^2)]`, exact
+    /// (`= [1/K_e, L_p/K_e]`).
+    pub eq5_scalings: [Q; 2],
+    /// Difference equation (4): `i_a(k)` from `e_a, ω_m, i_a` at `k-1`.
+    pub eq4: SampledEquation,
+    /// Difference equation (5): `ω_m(k)` from `e_a, ω_m, i_a` at `k-1`.
+    pub eq5: SampledEquation,
+    /// `Φ` from the closed forms: `[[C_2T/ω_n^2, -K_e C_1T/(L_p ω_n^2)],
+    /// [K_T C_1T/(J_m ω_n^2), 1 - C_3T]]`.
+    pub phi_matrix: [[f64; 2]; 2],
+    /// `Γ` from the closed forms: `[C_1T/(L_p ω_n^2), C_3T/K_e]`.
+    pub gamma: [f64; 2],
+    /// `Φ`, symbolic.
+    pub phi_sym: [[RatFn; 2]; 2],
+    /// `Γ`, symbolic.
+    pub gamma_sym: [RatFn; 2],
+    /// The same discretisation by the matrix exponential.
+    pub expm: ExactZoh,
+    /// The largest difference between the closed forms and the matrix
+    /// exponential, relative to the largest entry of its column of `[Φ | Γ]`.
+    pub expm_deviation: f64,
+    pub(crate) values: HashMap<Symbol, f64>,
+    pub(crate) is_seed_motor: bool,
+}
+
+/// The closed-form pieces `E = e^{-σT}`, `S`, `C` (see the module docs),
+/// numeric and symbolic.
+struct Pieces {
+    e: f64,
+    s: f64,
+    c: f64,
+    e_sym: RatFn,
+    s_sym: RatFn,
+    c_sym: RatFn,
+}
+
+fn pieces(damping: Damping, sigma: f64, wd: f64, t: f64, sy: &MotorSymbols) -> Pieces {
+    let e = (-sigma * t).exp();
+    let e_sym = RatFn::exp(-(&(&sy.t * &sy.omega_n) * &sy.zeta));
+    let wdt = &sy.t * &sy.omega_d;
+    match damping {
+        Damping::Under => Pieces {
+            e,
+            s: (wd * t).sin() / wd,
+            c: (wd * t).cos(),
+            e_sym,
+            s_sym: &RatFn::apply(AtomFn::Sin, wdt.clone()) / &sy.omega_d,
+            c_sym: RatFn::apply(AtomFn::Cos, wdt),
+        },
+        Damping::Critical => {
+            Pieces { e, s: t, c: 1.0, e_sym, s_sym: sy.t.clone(), c_sym: RatFn::one_value() }
+        }
+        Damping::Over => {
+            let (ep, em) = (RatFn::exp(wdt.clone()), RatFn::exp(-wdt));
+            let two = RatFn::from(2);
+            Pieces {
+                e,
+                s: (wd * t).sinh() / wd,
+                c: (wd * t).cosh(),
+                e_sym,
+                s_sym: &(&ep - &em) / &(&two * &sy.omega_d),
+                c_sym: &(&ep + &em) / &two,
+            }
+        }
+    }
+}
+
+/// Problem B-1 for the motor.
+///
+/// # Errors
+/// [`MotorError::NotFinite`] for parameters whose exponentials overflow,
+/// [`MotorError::C2d`] from the matrix-exponential check.
+///
+/// # Examples
+/// Golden `000.B1.wn`, `000.B1.zeta`, `000.B1.C2T`:
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b1(&DcMotor::default())?;
+/// assert!((b.omega_n - 551.2494617).abs() < 1e-6);
+/// assert!((b.zeta - 0.5484369644).abs() < 1e-9);
+/// assert!((b.c2t / 267560.4913 - 1.0).abs() < 1e-9);
+/// assert_eq!(b.eq4.to_string(), "i_a(k) = 0.043720641 e_a(k-1) - 0.00612088974 ω_m(k-1) + 0.880492433 i_a(k-1)");
+/// assert!(b.expm_deviation < 1e-12);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn b1(m: &DcMotor) -> Result<ProblemB1, MotorError> {
+    let sy = MotorSymbols::new();
+    let omega_n_sq = &(&m.ke * &m.kt) / &(&m.jm * &m.lp);
+    let zeta_sq =
+        &(&(&m.rp * &m.rp) * &m.jm) / &(&(&(Q::from_integer(4.into()) * &m.ke) * &m.kt) * &m.lp);
+    let damping = match zeta_sq.cmp(&Q::one()) {
+        std::cmp::Ordering::Less => Damping::Under,
+        std::cmp::Ordering::Equal => Damping::Critical,
+        std::cmp::Ordering::Greater => Damping::Over,
+    };
+    let omega_n = q_to_f64(&omega_n_sq).sqrt();
+    let zeta = q_to_f64(&zeta_sq).sqrt();
+    let one_minus = q_to_f64(&(Q::one() - &zeta_sq));
+    let omega_d = omega_n * one_minus.abs().sqrt();
+    let phi = match damping {
+        Damping::Under => Some(one_minus.sqrt().atan2(zeta)),
+        Damping::Critical => Some(0.0),
+        Damping::Over => None,
+    };
+    let t = m.get_f64(crate::ParamName::T);
+    let sigma = q_to_f64(&(&m.rp / (Q::from_integer(2.into()) * &m.lp)));
+    let p = pieces(damping, sigma, omega_d, t, &sy);
+    let wn2 = omega_n * omega_n;
+    let c1t = wn2 * p.e * p.s;
+    let c2t = wn2 * p.e * (p.c - sigma * p.s);
+    let c3t = 1.0 - p.e * (p.c + sigma * p.s);
+    for (what, v) in [("C_1T", c1t), ("C_2T", c2t), ("C_3T", c3t)] {
+        if !v.is_finite() {
+            return Err(MotorError::NotFinite { what, value: v });
+        }
+    }
+    // The same closed forms over the symbols, σ written ζ ω_n as the seed does.
+    let wn2_sym = &sy.omega_n * &sy.omega_n;
+    let sigma_sym = &sy.zeta * &sy.omega_n;
+    let c1t_sym = &(&wn2_sym * &p.e_sym) * &p.s_sym;
+    let c2t_sym = &(&wn2_sym * &p.e_sym) * &(&p.c_sym - &(&sigma_sym * &p.s_sym));
+    let c3t_sym = &RatFn::one_value() - &(&p.e_sym * &(&p.c_sym + &(&sigma_sym * &p.s_sym)));
+
+    let inv_wn2 = Q::one() / &omega_n_sq;
+    let eq4_scalings = [&inv_wn2 / &m.lp, &(&m.ke * &inv_wn2) / &m.lp, inv_wn2.clone()];
+    let eq5_scalings = [&(&m.kt * &inv_wn2) / &(&m.lp * &m.jm), &(&m.kt * &inv_wn2) / &m.jm];
+    let s4: [f64; 3] =
+        [q_to_f64(&eq4_scalings[0]), q_to_f64(&eq4_scalings[1]), q_to_f64(&eq4_scalings[2])];
+    let s5: [f64; 2] = [q_to_f64(&eq5_scalings[0]), q_to_f64(&eq5_scalings[1])];
+
+    // Φ and Γ from the closed forms (eqs. (4) and (5) read as a state update).
+    let phi_matrix = [[c2t / wn2, -s4[1] * c1t], [s5[1] * c1t, 1.0 - c3t]];
+    let gamma = [s4[0] * c1t, s5[0] * c3t];
+    // Symbolically, ω_n^2 L_p J_m = K_e K_T cancels ω_n from the scalings.
+    let phi_sym = [
+        [&c2t_sym / &wn2_sym, -(&(&sy.ke * &c1t_sym) / &(&sy.lp * &wn2_sym))],
+        [&(&sy.kt * &c1t_sym) / &(&sy.jm * &wn2_sym), &RatFn::one_value() - &c3t_sym],
+    ];
+    let gamma_sym = [&c1t_sym / &(&sy.lp * &wn2_sym), &c3t_sym / &sy.ke];
+
+    let term = |signal, signal_latex, coeff, symbolic: &RatFn| Term {
+        signal,
+        signal_latex,
+        coeff,
+        symbolic: symbolic.clone(),
+    };
+    let eq4 = SampledEquation {
+        output: "i_a",
+        output_latex: "i_a",
+        terms: vec![
+            term("e_a", "e_a", gamma[0], &gamma_sym[0]),
+            term("ω_m", "\\omega_m", phi_matrix[0][1], &phi_sym[0][1]),
+            term("i_a", "i_a", phi_matrix[0][0], &phi_sym[0][0]),
+        ],
+    };
+    let eq5 = SampledEquation {
+        output: "ω_m",
+        output_latex: "\\omega_m",
+        terms: vec![
+            term("e_a", "e_a", gamma[1], &gamma_sym[1]),
+            term("ω_m", "\\omega_m", phi_matrix[1][1], &phi_sym[1][1]),
+            term("i_a", "i_a", phi_matrix[1][0], &phi_sym[1][0]),
+        ],
+    };
+
+    let expm = exact_zoh(m)?;
+    let mut dev: f64 = 0.0;
+    for j in 0..3 {
+        let col = |z: &[[f64; 2]; 2], g: &[f64; 2], i: usize| if j < 2 { z[i][j] } else { g[i] };
+        let scale = col(&expm.phi, &expm.gamma, 0).abs().max(col(&expm.phi, &expm.gamma, 1).abs());
+        for i in 0..2 {
+            let d = (col(&phi_matrix, &gamma, i) - col(&expm.phi, &expm.gamma, i)).abs() / scale;
+            dev = dev.max(d);
+        }
+    }
+    let values = f64_values(m, omega_n, zeta, omega_d);
+    Ok(ProblemB1 {
+        omega_n,
+        omega_n_sq,
+        zeta,
+        zeta_sq,
+        phi,
+        omega_d,
+        damping,
+        c1t,
+        c2t,
+        c3t,
+        c1t_sym,
+        c2t_sym,
+        c3t_sym,
+        eq4_scalings,
+        eq5_scalings,
+        eq4,
+        eq5,
+        phi_matrix,
+        gamma,
+        phi_sym,
+        gamma_sym,
+        expm,
+        expm_deviation: dev,
+        values,
+        is_seed_motor: *m == DcMotor::default(),
+    })
+}
+
+/// Whether a printed seed number agrees with a value to the digits printed
+/// (half a unit of the last printed digit, with a little slack for the
+/// seed's own rounding of rounded intermediates).
+pub(crate) fn printed_agrees(printed: &str, x: f64) -> bool {
+    let Ok(p) = printed.parse::<f64>() else { return false };
+    let (mant, exp) = match printed.split_once(['e', 'E']) {
+        Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
+        None => (printed, 0),
+    };
+    let decimals = mant.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+    let unit = 10f64.powi(exp - decimals);
+    (x - p).abs() <= 0.5 * unit * 1.01
+}
+
+/// Attaches the seed's printed number, its agreement decided from the digits.
+pub(crate) fn with_seed(
+    q: Quantity,
+    seed_motor: bool,
+    printed: &str,
+    note: Option<&str>,
+) -> Quantity {
+    if !seed_motor {
+        return q;
+    }
+    let agrees = match &q.value {
+        Value::Real(x) => printed_agrees(printed, *x),
+        _ => false,
+    };
+    q.seed(printed, agrees, note)
+}
+
+/// Attaches a seed's text that is not a single number, with its verdict.
+pub(crate) fn with_seed_text(
+    q: Quantity,
+    seed_motor: bool,
+    printed: &str,
+    agrees: bool,
+    note: Option<&str>,
+) -> Quantity {
+    if seed_motor {
+        q.seed(printed, agrees, note)
+    } else {
+        q
+    }
+}
+
+impl ProblemB1 {
+    /// The symbolic value of any closed form of this problem at the motor's
+    /// parameters (used to check the symbolic forms against the numbers).
+    ///
+    /// # Errors
+    /// [`MotorError::Sym`] if `r` has a symbol other than the motor's.
+    pub fn eval_symbolic(&self, r: &RatFn) -> Result<f64, MotorError> {
+        eval(r, &self.values, "a B-1 closed form")
+    }
+
+    /// The seed's LaTeX closed form of `C_1T`, `C_2T`, `C_3T` (`i` = 1, 2, 3)
+    /// for the underdamped motor, or the symbolic form otherwise.
+    #[must_use]
+    pub fn c_latex(&self, i: usize) -> String {
+        let sym = match i {
+            1 => &self.c1t_sym,
+            2 => &self.c2t_sym,
+            _ => &self.c3t_sym,
+        };
+        if self.damping != Damping::Under {
+            return sym.to_latex();
+        }
+        let r = r"\sqrt{1 - \zeta^2}";
+        let e = r"e^{-\zeta \omega_n T}";
+        match i {
+            1 => format!(r"\frac{{\omega_n}}{{{r}}} {e} \sin\left({r} \omega_n T\right)"),
+            2 => format!(r"-\frac{{\omega_n^2}}{{{r}}} {e} \sin\left({r} \omega_n T - \phi\right)"),
+            _ => format!(r"1 - \frac{{1}}{{{r}}} {e} \sin\left({r} \omega_n T + \phi\right)"),
+        }
+    }
+
+    /// Every number of B-1 by name, with its golden id and the seed's value.
+    #[must_use]
+    pub fn quantities(&self) -> Vec<Quantity> {
+        let sm = self.is_seed_motor;
+        let r = Value::Real;
+        let mut v = vec![
+            with_seed(
+                Quantity::new(
+                    "000.B1.wn",
+                    "B1.wn",
+                    r"\sqrt{\frac{K_e K_T}{J_m L_p}}",
+                    r(self.omega_n),
+                )
+                .unit("rad/s"),
+                sm,
+                "551.2495",
+                None,
+            ),
+            with_seed(
+                Quantity::new(
+                    "000.B1.zeta",
+                    "B1.zeta",
+                    r"\frac{R_p}{2 \omega_n L_p}",
+                    r(self.zeta),
+                ),
+                sm,
+                "0.5484",
+                None,
+            ),
+        ];
+        if let Some(phi) = self.phi {
+            v.push(with_seed(
+                Quantity::new("000.B1.phi", "B1.phi", r"\cos^{-1}\zeta", r(phi)).unit("rad"),
+                sm,
+                "0.9903",
+                None,
+            ));
+        }
+        v.push(with_seed(
+            Quantity::new("000.B1.C1T", "B1.C1T", &self.c_latex(1), r(self.c1t)),
+            sm,
+            "57.1283",
+            None,
+        ));
+        v.push(with_seed(
+            Quantity::new("000.B1.C2T", "B1.C2T", &self.c_latex(2), r(self.c2t)),
+            sm,
+            "2.6756e5",
+            None,
+        ));
+        v.push(with_seed(
+            Quantity::new("000.B1.C3T", "B1.C3T", &self.c_latex(3), r(self.c3t)),
+            sm,
+            "0.0058",
+            Some(
+                "the value is right, but the seed's Step-9 line writes the leading factor as \
+                 \\omega_n^2/\\sqrt{1-\\zeta^2}; it is 1/\\sqrt{1-\\zeta^2}, as the seed's own \
+                 handout erratum says",
+            ),
+        ));
+        v.push(with_seed_text(
+            Quantity::new(
+                "000.B1.handout_erratum",
+                "B1.C3t_leading_factor",
+                r"1 - \frac{1}{\sqrt{1 - \zeta^2}} e^{-\zeta \omega_n t} \sin\left(\omega_n \sqrt{1 - \zeta^2} t + \phi\right)",
+                r(1.0),
+            ),
+            sm,
+            "circled factor should be 1, not \\omega_n",
+            true,
+            Some("with the factor 1, C_3T = 1 - \\Phi_{22} of the matrix exponential"),
+        ));
+        let s4 = [
+            (r"\frac{1}{L_p \omega_n^2}", "7.653e-4"),
+            (r"\frac{K_e}{L_p \omega_n^2}", "1.0714e-4"),
+            (r"\frac{1}{\omega_n^2}", "3.29e-6"),
+        ];
+        for (i, (tex, printed)) in s4.iter().enumerate() {
+            v.push(with_seed(
+                Quantity::new(
+                    "000.B1.eq4_scalings",
+                    &format!("B1.eq4_scaling{}", i + 1),
+                    tex,
+                    r(q_to_f64(&self.eq4_scalings[i])),
+                ),
+                sm,
+                printed,
+                None,
+            ));
+        }
+        let eq4 = [
+            ("e_a", r"\frac{C_{1T}}{L_p \omega_n^2}", "0.0437"),
+            ("ω_m", r"-\frac{K_e C_{1T}}{L_p \omega_n^2}", "-0.0061"),
+            ("i_a", r"\frac{C_{2T}}{\omega_n^2}", "0.8805"),
+        ];
+        for (sig, tex, printed) in eq4 {
+            let c = self.eq4.coeff(sig).unwrap_or(f64::NAN);
+            let name = format!("B1.eq4.{}", ascii(sig));
+            v.push(with_seed(Quantity::new("000.B1.eq4", &name, tex, r(c)), sm, printed, None));
+        }
+        let s5 = [
+            (r"\frac{K_T}{\omega_n^2 L_p J_m} = \frac{1}{K_e}", "7.1429"),
+            (r"\frac{K_T}{J_m \omega_n^2} = \frac{L_p}{K_e}", "0.0307"),
+        ];
+        for (i, (tex, printed)) in s5.iter().enumerate() {
+            v.push(with_seed(
+                Quantity::new(
+                    "000.B1.eq5_scalings",
+                    &format!("B1.eq5_scaling{}", i + 1),
+                    tex,
+                    r(q_to_f64(&self.eq5_scalings[i])),
+                ),
+                sm,
+                printed,
+                None,
+            ));
+        }
+        let eq5 = [
+            ("e_a", r"\frac{K_T C_{3T}}{\omega_n^2 L_p J_m}", "0.0417"),
+            ("ω_m", r"1 - C_{3T}", "1 - 5.8e-3"),
+            ("i_a", r"\frac{K_T C_{1T}}{J_m \omega_n^2}", "1.7547"),
+        ];
+        for (sig, tex, printed) in eq5 {
+            let c = self.eq5.coeff(sig).unwrap_or(f64::NAN);
+            let name = format!("B1.eq5.{}", ascii(sig));
+            let q = Quantity::new("000.B1.eq5", &name, tex, r(c));
+            v.push(match printed.strip_prefix("1 - ") {
+                // The seed prints this one as -5.8e-3 ω_m(k-1) + ω_m(k-1).
+                Some(rest) => with_seed_text(
+                    q,
+                    sm,
+                    printed,
+                    printed_agrees(rest, 1.0 - c),
+                    Some("printed as -5.8e-3 \\omega_m(k-1) + \\omega_m(k-1)"),
+                ),
+                None => with_seed(q, sm, printed, None),
+            });
+        }
+        v.push(with_seed_text(
+            Quantity::new(
+                "000.B1.target_eq5_statement",
+                "B1.eq5_statement",
+                r"\omega_m(k) = \left(\frac{K_T}{L_p J_m \omega_n^2} e_a(k-1) - \omega_m(k-1)\right) C_{3T} + \frac{K_T}{J_m \omega_n^2} i_a(k-1) C_{1T} + \omega_m(k-1)",
+                Value::Coeffs { var: "k", values: vec![self.gamma[1], self.phi_matrix[1][1], self.phi_matrix[1][0]] },
+            ),
+            sm,
+            r"\omega_m(k) = \left[\frac{K_T}{L_p J_p} e_a(k-1) - \omega_m(k-1)\right] C_{3T} + \frac{K_T}{J_p} i_a(k-1) - \omega_m(k-1)",
+            false,
+            Some(
+                "the printed problem statement drops the 1/\\omega_n^2 factors and C_{1T}, and has \
+                 -\\omega_m(k-1) where +\\omega_m(k-1) belongs (J_p is J_m); the seed's own \
+                 derivation (Step 8) gets the right form, whose coefficients are given here",
+            ),
+        ));
+        let phi_tex = [
+            [r"\frac{C_{2T}}{\omega_n^2}", r"-\frac{K_e C_{1T}}{L_p \omega_n^2}"],
+            [r"\frac{K_T C_{1T}}{J_m \omega_n^2}", r"1 - C_{3T}"],
+        ];
+        for (i, (texs, row)) in phi_tex.iter().zip(&self.expm.phi).enumerate() {
+            for (j, (tex, x)) in texs.iter().zip(row).enumerate() {
+                v.push(Quantity::new(
+                    "000.B1.zoh_Phi",
+                    &format!("B1.Phi{}{}", i + 1, j + 1),
+                    tex,
+                    r(*x),
+                ));
+            }
+        }
+        let gamma_tex = [r"\frac{C_{1T}}{L_p \omega_n^2}", r"\frac{C_{3T}}{K_e}"];
+        for (i, tex) in gamma_tex.iter().enumerate() {
+            v.push(Quantity::new(
+                "000.B1.zoh_Gamma",
+                &format!("B1.Gamma{}", i + 1),
+                tex,
+                r(self.expm.gamma[i]),
+            ));
+        }
+        v
+    }
+}
+
+/// The ASCII spelling of a signal name for quantity names.
+pub(crate) fn ascii(signal: &str) -> &'static str {
+    match signal {
+        "e_a" => "ea",
+        "ω_m" => "wm",
+        "i_a" => "ia",
+        _ => "x",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printed_digits_decide_agreement() {
+        assert!(printed_agrees("0.8861", 0.8860957781));
+        assert!(printed_agrees("2.6756e5", 267560.4913));
+        assert!(printed_agrees("-0.0061", -0.00612088974));
+        assert!(!printed_agrees("22.8833", 22.87249));
+        assert!(!printed_agrees("not a number", 1.0));
+    }
+
+    #[test]
+    fn symbolic_closed_forms_evaluate_to_the_numbers() {
+        let b = b1(&DcMotor::default()).unwrap();
+        for (s, x) in [(&b.c1t_sym, b.c1t), (&b.c2t_sym, b.c2t), (&b.c3t_sym, b.c3t)] {
+            let v = b.eval_symbolic(s).unwrap();
+            assert!((v - x).abs() <= 1e-12 * x.abs(), "{v} vs {x}");
+        }
+    }
+}

@@ -1,0 +1,352 @@
+//! Problem C-1: Fig. 4 (the discrete model) against Fig. 5 (the
+//! computer-controlled drive: continuous motor, sampler and zero-order hold)
+//! in time.
+//!
+//! Fig. 4 runs its two block recurrences,
+//! `i_a(k) = A_1 i_a(k-1) + B_1 [e_a(k-1) - K_e ω_m(k-1)]` and
+//! `ω_m(k) = ω_m(k-1) + b_0 i_a(k) + b_1 i_a(k-1)`. Fig. 5 integrates the
+//! continuous motor exactly between samples, `x(t + h) = e^{Ah} x(t) +
+//! ∫_0^h e^{Aτ} dτ B e_a(kT)` on a fine grid `h = T/N`, with `e_a` held; the
+//! two agree at the sampling instants to rounding, for any input.
+//!
+//! Inputs of the seed: `e_a(kT) = 1` from `kT = 2T`, `cos(2π·500 Hz·kT)` and
+//! `cos(2π·1.25 kHz·kT)`. The golden step response (`e_a(k) = 1` from `k = 0`)
+//! and the steady-state gains at 100, 500 and 1250 Hz complete the problem.
+//!
+//! # References
+//! Seed 000, Problem C-1, Figs. 4 and 5; golden records `000.C1.*`.
+
+use std::f64::consts::PI;
+
+use num_complex::Complex64;
+use zplane_tf::c2d::zoh_matrices;
+
+use super::b1::state_matrices;
+use super::b2::{b2, ProblemB2};
+use crate::{DcMotor, MotorError, ParamName, Quantity, Value};
+
+/// The number of samples of each C-1 run (20 ms at the seeds' `T`).
+pub const C1_SAMPLES: usize = 100;
+/// The fine-grid points per sample period of the Fig. 5 traces.
+pub const C1_SUBSTEPS: usize = 20;
+/// The frequencies (Hz) of the golden steady-state gains.
+pub const C1_FREQUENCIES: [f64; 3] = [100.0, 500.0, 1250.0];
+
+/// An input of C-1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum C1Input {
+    /// `e_a(kT) = 1` for `k ≥ 2`, 0 before (case (a)).
+    StepFrom2T,
+    /// `e_a(kT) = cos(2π f kT)` (cases (b) and (c): 500 Hz and 1.25 kHz).
+    Cosine {
+        /// The frequency in Hz.
+        hz: f64,
+    },
+}
+
+impl C1Input {
+    /// The three inputs of the seed, in its order.
+    pub const SEED: [C1Input; 3] =
+        [C1Input::StepFrom2T, C1Input::Cosine { hz: 500.0 }, C1Input::Cosine { hz: 1250.0 }];
+
+    /// `e_a(kT)`.
+    #[must_use]
+    pub fn at(self, k: usize, t: f64) -> f64 {
+        match self {
+            C1Input::StepFrom2T => f64::from(u8::from(k >= 2)),
+            C1Input::Cosine { hz } => (2.0 * PI * hz * k as f64 * t).cos(),
+        }
+    }
+
+    /// A short name (`"step_2T"`, `"cos_500Hz"`).
+    #[must_use]
+    pub fn name(self) -> String {
+        match self {
+            C1Input::StepFrom2T => "step_2T".into(),
+            C1Input::Cosine { hz } => format!("cos_{hz}Hz"),
+        }
+    }
+
+    /// The input in LaTeX (`e_a(kT) = \cos\left(2 \pi \cdot 500 kT\right)`).
+    #[must_use]
+    pub fn latex(self) -> String {
+        match self {
+            C1Input::StepFrom2T => r"e_a(kT) = 1, k \ge 2".into(),
+            C1Input::Cosine { hz } => format!(r"e_a(kT) = \cos\left(2 \pi {hz} kT\right)"),
+        }
+    }
+}
+
+/// The Fig. 5 simulation: the continuous motor behind a sampler and a hold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fig5Trace {
+    /// Times (s) of the fine grid, `0, T/N, …, (n-1) T` (the last sample).
+    pub t: Vec<f64>,
+    /// `i_a(t)` on the fine grid.
+    pub ia: Vec<f64>,
+    /// `ω_m(t)` on the fine grid.
+    pub w: Vec<f64>,
+    /// The grid points per sample period `N`: sample `k` is at index `k N`.
+    pub substeps: usize,
+}
+
+impl Fig5Trace {
+    /// `i_a(kT)`, read off the fine grid.
+    #[must_use]
+    pub fn ia_samples(&self) -> Vec<f64> {
+        self.ia.iter().step_by(self.substeps).copied().collect()
+    }
+
+    /// `ω_m(kT)`, read off the fine grid.
+    #[must_use]
+    pub fn w_samples(&self) -> Vec<f64> {
+        self.w.iter().step_by(self.substeps).copied().collect()
+    }
+}
+
+/// Runs Fig. 4 on `e_a(k)` from rest: `(i_a(k), ω_m(k))`, `k = 0 … len-1`.
+#[must_use]
+pub fn simulate_fig4(fig4: &ProblemB2, ke: f64, u: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let (mut ia, mut w) = (vec![0.0; u.len()], vec![0.0; u.len()]);
+    for k in 1..u.len() {
+        ia[k] = fig4.a1 * ia[k - 1] + fig4.b1 * (u[k - 1] - ke * w[k - 1]);
+        w[k] = w[k - 1] + fig4.w_b0 * ia[k] + fig4.w_b1 * ia[k - 1];
+    }
+    (ia, w)
+}
+
+/// Runs Fig. 5 on `e_a(kT)` from rest, `substeps` grid points per period.
+///
+/// # Errors
+/// [`MotorError::C2d`] if the matrix exponential fails; [`MotorError::BadValue`]
+/// for `substeps = 0`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let tr = project::simulate_fig5(&DcMotor::default(), &[1.0; 6], 4)?;
+/// assert_eq!(tr.t.len(), 21);
+/// assert!((tr.ia_samples()[1] - 0.043720641).abs() < 1e-9); // golden 000.C1.step_response
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn simulate_fig5(m: &DcMotor, u: &[f64], substeps: usize) -> Result<Fig5Trace, MotorError> {
+    if substeps == 0 {
+        return Err(MotorError::BadValue {
+            name: "substeps".into(),
+            value: "0".into(),
+            reason: "the fine grid needs at least one point per sample period",
+        });
+    }
+    let (a, b) = state_matrices(m);
+    let h = m.get_f64(ParamName::T) / substeps as f64;
+    let (phi, gamma) = zoh_matrices(&a, &b, h)?;
+    let n = u.len();
+    let mut tr = Fig5Trace { t: Vec::new(), ia: Vec::new(), w: Vec::new(), substeps };
+    let mut x = [0.0f64; 2];
+    for (k, &uk) in u.iter().enumerate() {
+        for s in 0..substeps {
+            tr.t.push((k * substeps + s) as f64 * h);
+            tr.ia.push(x[0]);
+            tr.w.push(x[1]);
+            if k + 1 == n {
+                break;
+            }
+            x = [
+                phi[(0, 0)] * x[0] + phi[(0, 1)] * x[1] + gamma[(0, 0)] * uk,
+                phi[(1, 0)] * x[0] + phi[(1, 1)] * x[1] + gamma[(1, 0)] * uk,
+            ];
+        }
+    }
+    Ok(tr)
+}
+
+/// One C-1 run: an input through Fig. 4 and Fig. 5.
+#[derive(Debug, Clone)]
+pub struct C1Run {
+    /// The input.
+    pub input: C1Input,
+    /// `e_a(kT)`.
+    pub u: Vec<f64>,
+    /// `i_a(kT)` of Fig. 4.
+    pub fig4_ia: Vec<f64>,
+    /// `ω_m(kT)` of Fig. 4.
+    pub fig4_w: Vec<f64>,
+    /// The fine-grid trace of Fig. 5 (for plots).
+    pub fig5: Fig5Trace,
+    /// The largest difference between Fig. 4 and Fig. 5 at the sampling
+    /// instants, relative to the largest value of each signal.
+    pub max_difference: f64,
+}
+
+/// The steady-state gain and phase of the motor's pulse transfer functions
+/// for `e_a = cos(2π f kT)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FreqPoint {
+    /// The frequency (Hz).
+    pub hz: f64,
+    /// `|I_a/E_a(e^{jωT})|` (A/V).
+    pub ia_mag: f64,
+    /// Its phase (rad, in `(-π, π]`).
+    pub ia_phase: f64,
+    /// `|Ω_m/E_a(e^{jωT})|` (rad/s/V).
+    pub w_mag: f64,
+    /// Its phase (rad, in `(-π, π]`).
+    pub w_phase: f64,
+}
+
+/// Problem C-1: the three runs of the seed, the golden step response and the
+/// steady-state gains.
+#[derive(Debug, Clone)]
+pub struct ProblemC1 {
+    /// The sample period (s).
+    pub t: f64,
+    /// One run per input of [`C1Input::SEED`].
+    pub runs: Vec<C1Run>,
+    /// `i_a(kT)` for `e_a(k) = 1` from `k = 0`, `k = 0 … C1_SAMPLES-1`.
+    pub step_ia: Vec<f64>,
+    /// `ω_m(kT)` for the same step.
+    pub step_w: Vec<f64>,
+    /// The steady-state responses at [`C1_FREQUENCIES`].
+    pub freq: Vec<FreqPoint>,
+}
+
+/// Problem C-1 for the motor.
+///
+/// # Errors
+/// As [`b2`] and [`simulate_fig5`].
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let c = project::c1(&DcMotor::default())?;
+/// assert!(c.runs.iter().all(|r| r.max_difference < 1e-12));
+/// assert!((c.step_w[5] - 0.8744516852).abs() < 1e-9); // golden 000.C1.step_response
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn c1(m: &DcMotor) -> Result<ProblemC1, MotorError> {
+    c1_with(m, &b2(m)?)
+}
+
+pub(crate) fn c1_with(m: &DcMotor, fig4: &ProblemB2) -> Result<ProblemC1, MotorError> {
+    let t = m.get_f64(ParamName::T);
+    let ke = m.get_f64(ParamName::Ke);
+    let mut runs = Vec::new();
+    for input in C1Input::SEED {
+        let u: Vec<f64> = (0..C1_SAMPLES).map(|k| input.at(k, t)).collect();
+        let (fig4_ia, fig4_w) = simulate_fig4(fig4, ke, &u);
+        let fig5 = simulate_fig5(m, &u, C1_SUBSTEPS)?;
+        let diff = |a: &[f64], b: &[f64]| {
+            let peak = b.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+            a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / peak
+        };
+        let max_difference =
+            diff(&fig4_ia, &fig5.ia_samples()).max(diff(&fig4_w, &fig5.w_samples()));
+        runs.push(C1Run { input, u, fig4_ia, fig4_w, fig5, max_difference });
+    }
+    let (step_ia, step_w) = simulate_fig4(fig4, ke, &[1.0; C1_SAMPLES]);
+    let freq = C1_FREQUENCIES
+        .iter()
+        .map(|&hz| {
+            let zj = Complex64::from_polar(1.0, 2.0 * PI * hz * t);
+            let gi = fig4.ia_over_ea.eval_complex(zj);
+            let gw = fig4.w_over_ea.eval_complex(zj);
+            FreqPoint {
+                hz,
+                ia_mag: gi.norm(),
+                ia_phase: gi.arg(),
+                w_mag: gw.norm(),
+                w_phase: gw.arg(),
+            }
+        })
+        .collect();
+    Ok(ProblemC1 { t, runs, step_ia, step_w, freq })
+}
+
+impl ProblemC1 {
+    /// Every number of C-1 by name: the golden step response (first six
+    /// samples), the steady-state gains, and each run's series.
+    #[must_use]
+    pub fn quantities(&self) -> Vec<Quantity> {
+        let id = "000.C1.step_response";
+        let mut v = vec![
+            Quantity::new(
+                id,
+                "C1.step.ia",
+                "i_a(kT), e_a(kT) = 1",
+                Value::Series(self.step_ia[..6].to_vec()),
+            )
+            .unit("A"),
+            Quantity::new(
+                id,
+                "C1.step.wm",
+                r"\omega_m(kT), e_a(kT) = 1",
+                Value::Series(self.step_w[..6].to_vec()),
+            )
+            .unit("rad/s"),
+        ];
+        for p in &self.freq {
+            let f = p.hz;
+            let g = |name: &str, tex: &str, x: f64, unit: &'static str| {
+                Quantity::new(
+                    "000.C1.freq_response",
+                    &format!("C1.freq.{f}Hz.{name}"),
+                    tex,
+                    Value::Real(x),
+                )
+                .unit(unit)
+            };
+            v.push(g(
+                "Ia_mag",
+                r"\left|\frac{I_a}{E_a}\left(e^{j \omega T}\right)\right|",
+                p.ia_mag,
+                "A/V",
+            ));
+            v.push(g(
+                "Ia_phase",
+                r"\phi\left(\frac{I_a}{E_a}\left(e^{j \omega T}\right)\right)",
+                p.ia_phase,
+                "rad",
+            ));
+            v.push(g(
+                "W_mag",
+                r"\left|\frac{\Omega_m}{E_a}\left(e^{j \omega T}\right)\right|",
+                p.w_mag,
+                "rad/s/V",
+            ));
+            v.push(g(
+                "W_phase",
+                r"\phi\left(\frac{\Omega_m}{E_a}\left(e^{j \omega T}\right)\right)",
+                p.w_phase,
+                "rad",
+            ));
+        }
+        for r in &self.runs {
+            let n = r.input.name();
+            let tex = r.input.latex();
+            for (sig, fig, s, unit) in [
+                ("ia", "fig4", &r.fig4_ia, "A"),
+                ("wm", "fig4", &r.fig4_w, "rad/s"),
+                ("ia", "fig5", &r.fig5.ia_samples(), "A"),
+                ("wm", "fig5", &r.fig5.w_samples(), "rad/s"),
+            ] {
+                v.push(
+                    Quantity::new(
+                        "000.C1.runs",
+                        &format!("C1.{n}.{fig}.{sig}"),
+                        &tex,
+                        Value::Series(s.clone()),
+                    )
+                    .unit(unit),
+                );
+            }
+            v.push(Quantity::new(
+                "000.C1.runs",
+                &format!("C1.{n}.max_difference"),
+                "",
+                Value::Real(r.max_difference),
+            ));
+        }
+        v
+    }
+}

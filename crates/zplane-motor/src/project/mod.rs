@@ -1,0 +1,83 @@
+//! The course project (seed 000): discrete-time models of the DC motor.
+//!
+//! Each problem of the project is one function of a [`DcMotor`] that returns
+//! a struct with the analytic result (symbolic transfer functions and
+//! coefficients over [`RatFn`](zplane_sym::RatFn) in the symbols `R_p, L_p,
+//! K_T, K_e, J_m, T`, and LaTeX closed forms) and the numeric one (`f64`, or
+//! exact rationals where no exponential enters), with `quantities()` listing
+//! every number by name beside the golden record it answers and the value the
+//! seed prints:
+//!
+//! | problem | function | what |
+//! |---|---|---|
+//! | A-1 | [`a1`] | `Θ/I_a`, `Ω_m/I_a` by the step-invariant method #1 |
+//! | A-2 | [`a2`] | the RL subsystem `NSD(z)` with a hold (method #2) |
+//! | B-1 | [`b1`] | `ω_n, ζ, φ, C_1T, C_2T, C_3T`, difference equations (4), (5), and the matrix-exponential check |
+//! | B-2 | [`b2`] | the blocks of Fig. 4 and the exact pulse transfer functions |
+//! | B-3 | [`b3`] | why the cascade of Fig. 2 and Fig. 3 is not Fig. 4 |
+//! | C-1 | [`c1`] | Fig. 4 against Fig. 5 (continuous motor, sampler, hold) in time |
+//!
+//! ```
+//! use zplane_motor::{project, DcMotor};
+//!
+//! let b2 = project::b2(&DcMotor::default())?;
+//! assert!((b2.a1 - 0.880492433).abs() < 1e-9); // golden 000.B2.A1_B1
+//! assert!((b2.b1 - 0.043720641).abs() < 1e-9);
+//! # Ok::<(), zplane_motor::MotorError>(())
+//! ```
+//!
+//! # Conventions
+//! * The state is `x = [i_a, ω_m]`: `di_a/dt = -(R_p/L_p) i_a - (K_e/L_p) ω_m
+//!   + e_a/L_p`, `dω_m/dt = (K_T/J_m) i_a`.
+//! * Sampled signals are indexed by `k` (time `kT`); every simulation starts
+//!   from rest.
+//! * LaTeX strings use only `\frac`, `\sqrt`, `^`, `_`, Greek letters,
+//!   `e^{…}`, `\sin`, `\cos` and `\left( \right)`.
+
+mod a1;
+mod a2;
+mod b1;
+mod b2;
+mod b3;
+mod c1;
+mod num;
+mod symbols;
+
+pub use a1::{a1, ProblemA1};
+pub use a2::{a2, ProblemA2};
+pub use b1::{b1, exact_zoh, Damping, ExactZoh, ProblemB1, SampledEquation, Term};
+pub use b2::{b2, ProblemB2};
+pub use b3::{b3, ProblemB3, B3_STEPS};
+pub use c1::{
+    c1, simulate_fig4, simulate_fig5, C1Input, C1Run, Fig5Trace, FreqPoint, ProblemC1,
+    C1_FREQUENCIES, C1_SAMPLES, C1_SUBSTEPS,
+};
+pub use num::round_sig;
+pub use symbols::{motor_symbol, MotorSymbols};
+
+use crate::{DcMotor, MotorError, Quantity};
+
+/// Every quantity of the project, problem by problem (A-1, A-2, B-1, B-2,
+/// B-3, C-1): the list the text table, the JSON output and the report show.
+///
+/// # Errors
+/// As the problem functions ([`a1`] … [`c1`]).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let qs = project::quantities(&DcMotor::default())?;
+/// let wn = qs.iter().find(|q| q.id == "000.B1.wn").unwrap();
+/// assert_eq!(wn.name, "B1.wn");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn quantities(m: &DcMotor) -> Result<Vec<Quantity>, MotorError> {
+    let mut out = Vec::new();
+    out.extend(a1(m)?.quantities());
+    out.extend(a2(m)?.quantities());
+    out.extend(b1(m)?.quantities());
+    out.extend(b2(m)?.quantities());
+    out.extend(b3(m)?.quantities());
+    out.extend(c1(m)?.quantities());
+    Ok(out)
+}

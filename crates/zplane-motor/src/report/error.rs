@@ -1,0 +1,43 @@
+//! What can go wrong while writing the report.
+
+use std::fmt;
+
+use zplane_plot::PlotError;
+
+/// A failure while building or writing the report.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum ReportError {
+    /// A figure could not be drawn.
+    Plot {
+        /// The figure's id.
+        figure: String,
+        /// Why.
+        error: PlotError,
+    },
+    /// The page could not be written.
+    Io {
+        /// The path.
+        path: String,
+        /// The system's message.
+        message: String,
+    },
+}
+
+impl fmt::Display for ReportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Plot { figure, error } => write!(f, "figure `{figure}`: {error}"),
+            Self::Io { path, message } => write!(f, "cannot write `{path}`: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for ReportError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Plot { error, .. } => Some(error),
+            Self::Io { .. } => None,
+        }
+    }
+}

@@ -1,0 +1,110 @@
+//! The case-study report: one self-contained HTML page that reads like the
+//! seeds (each problem, its analytic result typeset in MathML, the numeric
+//! result, the seed's printed value beside it, and every figure as inline
+//! SVG), plus the plain-text and JSON views of the same coefficients.
+//!
+//! | call | gives | used by |
+//! |---|---|---|
+//! | [`quantities`] | every derived coefficient of the project and the exam | all below |
+//! | [`text_table`] | an aligned text table of quantities | `zplane motor` |
+//! | [`json`] | every coefficient by name, with the motor | `zplane motor --json` |
+//! | [`render_html`] | the report page as a string | tests, embedding |
+//! | [`write_report`] | the page written to `DIR/index.html` | `zplane motor --out DIR` |
+//!
+//! ```
+//! use zplane_motor::{report, DcMotor};
+//!
+//! let m = DcMotor::default();
+//! let table = report::text_table(&report::quantities(&m)?);
+//! assert!(table.starts_with("name"));
+//! # Ok::<(), zplane_motor::MotorError>(())
+//! ```
+//!
+//! The page needs no network and no script: formulas are MathML Core
+//! (rendered natively by current browsers) produced by [`latex_to_mathml`]
+//! from the LaTeX of each [`Quantity`](crate::Quantity), figures are inline
+//! SVG drawn by `zplane-plot`.
+
+mod content;
+mod doc;
+mod error;
+mod format;
+mod html;
+mod json;
+mod mathml;
+mod table;
+
+pub use content::{document, quantities, REPORT_FILE};
+pub use doc::{Block, Document, Figure, Section};
+pub use error::ReportError;
+pub use format::{fmt_sig, format_value, DIGITS};
+pub use html::{render_document, MathFailure, Rendered};
+pub use json::{motor_json, quantities_json, quantity_json, value_json};
+pub use mathml::{escape_html, latex_to_mathml, MathError, MathStyle};
+pub use table::text_table;
+
+use std::path::{Path, PathBuf};
+
+use crate::{DcMotor, MotorError};
+
+/// The report page for a motor, as HTML.
+///
+/// # Errors
+/// The errors of the derivations, and [`ReportError::Plot`] when a figure
+/// cannot be drawn (a response that is not finite).
+///
+/// # Examples
+/// ```no_run
+/// let html = zplane_motor::report::render_html(&zplane_motor::DcMotor::default())?;
+/// assert!(html.starts_with("<!DOCTYPE html>"));
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn render_html(motor: &DcMotor) -> Result<String, MotorError> {
+    let doc = document(motor)?;
+    Ok(render_document(&doc, *motor == DcMotor::default()).html)
+}
+
+/// Write the report page to `dir/index.html` (creating `dir` if needed) and
+/// return the file's path.
+///
+/// # Errors
+/// As [`render_html`], and [`ReportError::Io`] when the directory or the
+/// file cannot be written.
+///
+/// # Examples
+/// ```no_run
+/// let path = zplane_motor::report::write_report(
+///     &zplane_motor::DcMotor::default(),
+///     std::path::Path::new("report"),
+/// )?;
+/// assert!(path.ends_with("index.html"));
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn write_report(motor: &DcMotor, dir: &Path) -> Result<PathBuf, MotorError> {
+    let html = render_html(motor)?;
+    let io = |p: &Path, e: std::io::Error| ReportError::Io {
+        path: p.display().to_string(),
+        message: e.to_string(),
+    };
+    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    let path = dir.join(REPORT_FILE);
+    std::fs::write(&path, html).map_err(|e| io(&path, e))?;
+    Ok(path)
+}
+
+/// Every coefficient by name as JSON: the document of `zplane motor --json`
+/// (see [`quantities_json`] for its shape).
+///
+/// # Errors
+/// The errors of the derivations.
+///
+/// # Examples
+/// ```
+/// let j = zplane_motor::report::json(&zplane_motor::DcMotor::default())?;
+/// assert_eq!(j["motor"]["T"]["exact"], "1/5000");
+/// assert!(j["quantities"].as_object().is_some_and(|q| !q.is_empty()));
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+pub fn json(motor: &DcMotor) -> Result<serde_json::Value, MotorError> {
+    Ok(quantities_json(motor, &quantities(motor)?))
+}

@@ -1,0 +1,83 @@
+//! The coefficients as an aligned plain-text table, for `zplane motor`
+//! without `--out`.
+
+use super::format::format_value;
+use crate::Quantity;
+
+/// Every quantity as one row of an aligned text table: name, value, unit,
+/// the seed's printed value and the agreement (with the reason when they
+/// differ). Columns are padded to their widest cell (counted in characters),
+/// the last column is not padded, and no line ends in spaces.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{report::text_table, Quantity, Value};
+/// let qs = [
+///     Quantity::new("000.B1.wn", "B1.wn", r"\omega_n", Value::Real(551.2494617))
+///         .unit("rad/s")
+///         .seed("551.2495", true, None),
+///     Quantity::new("001.P4.CFF", "P4.CFF.gain", "1/B_1", Value::Real(22.87249174))
+///         .seed("22.8833", false, Some("B1 rounded to 0.0437")),
+///     Quantity::new("000.B2.W_over_Ia", "B2.b0", "b_0", Value::Real(0.9531131267)),
+/// ];
+/// assert_eq!(
+///     text_table(&qs),
+///     "\
+/// name         value         unit   seed      agreement
+/// B1.wn        551.2494617   rad/s  551.2495  agrees
+/// P4.CFF.gain  22.87249174          22.8833   differs: B1 rounded to 0.0437
+/// B2.b0        0.9531131267         -         not printed
+/// "
+/// );
+/// ```
+#[must_use]
+pub fn text_table(quantities: &[Quantity]) -> String {
+    let mut rows: Vec<[String; 5]> =
+        vec![["name", "value", "unit", "seed", "agreement"].map(str::to_string)];
+    for q in quantities {
+        let (seed, verdict) = match &q.seed {
+            Some(s) => {
+                let v = match (s.agrees, &s.note) {
+                    (true, None) => "agrees".to_string(),
+                    (true, Some(n)) => format!("agrees ({n})"),
+                    (false, None) => "differs".to_string(),
+                    (false, Some(n)) => format!("differs: {n}"),
+                };
+                (s.printed.clone(), v)
+            }
+            None => ("-".to_string(), "not printed".to_string()),
+        };
+        rows.push([
+            q.name.clone(),
+            format_value(&q.value),
+            q.unit.unwrap_or("").to_string(),
+            one_line(&seed),
+            one_line(&verdict),
+        ]);
+    }
+    let mut width = [0usize; 5];
+    for r in &rows {
+        for (w, c) in width.iter_mut().zip(r) {
+            *w = (*w).max(c.chars().count());
+        }
+    }
+    let mut out = String::new();
+    for r in &rows {
+        let mut line = String::new();
+        for (i, c) in r.iter().enumerate() {
+            line.push_str(c);
+            if i + 1 < r.len() {
+                let pad = width[i] - c.chars().count() + 2;
+                line.extend(std::iter::repeat_n(' ', pad));
+            }
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// Notes may hold line breaks; a table row may not.
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}

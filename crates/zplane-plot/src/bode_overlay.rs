@@ -1,0 +1,166 @@
+//! Several Bode diagrams overlaid: one magnitude panel and one phase panel,
+//! a coloured line and a legend entry per transfer function, for comparing
+//! designs (two controllers, nominal against mismatched parameters).
+
+use plotters::prelude::*;
+use zplane_tf::analysis::Bode;
+
+use crate::error::PlotError;
+use crate::PlotOptions;
+
+const FONT: (&str, u32) = ("sans-serif", 16);
+const TITLE: (&str, u32) = ("sans-serif", 20);
+
+/// The range of the finite values, padded by 5 % (a flat curve gets ±0.5).
+fn padded(v: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for x in v {
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    if !lo.is_finite() {
+        return (-1.0, 1.0);
+    }
+    let pad = if hi - lo <= 0.0 { 0.5 } else { (hi - lo) * 0.05 };
+    (lo - pad, hi + pad)
+}
+
+/// Bode diagrams of several transfer functions in one figure: magnitude (dB)
+/// above phase (degrees) on a shared logarithmic frequency axis (rad/s),
+/// each curve labelled in the legend, with a vertical marker at `nyquist`
+/// (`π/T` for z-domain data) when given. The curves may use different
+/// frequency grids.
+///
+/// # Errors
+/// [`PlotError::Empty`] when there is no curve or a curve has an empty
+/// grid, [`PlotError::BadValue`] for a non-positive frequency or a
+/// non-finite value.
+///
+/// # Examples
+/// ```
+/// use zplane_plot::{bode_overlay_svg, PlotOptions};
+/// use zplane_tf::{analysis::{bode, log_grid}, Tf, Z};
+/// let grid = log_grid(1.0, 31.4, 100);
+/// let a = bode(&Tf::<Z, f64>::parse("0.1903/(z - 0.9048)", Z::new(0.1)).unwrap(), &grid).unwrap();
+/// let b = bode(&Tf::<Z, f64>::parse("0.3297/(z - 0.6703)", Z::new(0.1)).unwrap(), &grid).unwrap();
+/// let svg = bode_overlay_svg(&[("slow", &a), ("fast", &b)], Some(31.4159), &PlotOptions::default())?;
+/// assert!(svg.contains("slow") && svg.contains("fast") && svg.contains("phase (deg)"));
+/// # Ok::<(), zplane_plot::PlotError>(())
+/// ```
+pub fn bode_overlay_svg(
+    curves: &[(&str, &Bode)],
+    nyquist: Option<f64>,
+    opts: &PlotOptions,
+) -> Result<String, PlotError> {
+    if curves.is_empty() || curves.iter().any(|(_, b)| b.freq.is_empty()) {
+        return Err(PlotError::Empty { what: "frequency grid" });
+    }
+    for (_, b) in curves {
+        if b.freq.iter().any(|w| *w <= 0.0 || !w.is_finite()) {
+            return Err(PlotError::BadValue { what: "frequency grid" });
+        }
+        if b.mag_db.iter().chain(&b.phase_deg).any(|v| !v.is_finite()) {
+            return Err(PlotError::BadValue { what: "frequency response" });
+        }
+    }
+    let f0 = curves.iter().flat_map(|(_, b)| b.freq.iter().copied()).fold(f64::INFINITY, f64::min);
+    let f1 = curves
+        .iter()
+        .flat_map(|(_, b)| b.freq.iter().copied())
+        .fold(nyquist.unwrap_or(0.0), f64::max);
+    let f1 = if f1 > f0 { f1 } else { f0 * 10.0 };
+    let mut s = String::new();
+    {
+        let root = SVGBackend::with_string(&mut s, (opts.width, opts.height)).into_drawing_area();
+        root.fill(&WHITE).map_err(PlotError::draw)?;
+        let area = match &opts.title {
+            Some(t) => root.titled(t, TITLE).map_err(PlotError::draw)?,
+            None => root.clone(),
+        };
+        let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+        for (panel, phase) in [(&top, false), (&bottom, true)] {
+            let data = |b: &Bode| if phase { b.phase_deg.clone() } else { b.mag_db.clone() };
+            let (lo, hi) = padded(curves.iter().flat_map(|(_, b)| data(b)));
+            let mut c = ChartBuilder::on(panel)
+                .margin(10)
+                .x_label_area_size(40)
+                .y_label_area_size(60)
+                .build_cartesian_2d((f0..f1).log_scale(), lo..hi)
+                .map_err(PlotError::draw)?;
+            c.configure_mesh()
+                .x_desc("frequency (rad/s)")
+                .y_desc(if phase { "phase (deg)" } else { "magnitude (dB)" })
+                .label_style(FONT)
+                .axis_desc_style(FONT)
+                .draw()
+                .map_err(PlotError::draw)?;
+            for (i, (label, b)) in curves.iter().enumerate() {
+                let col = Palette99::pick(i).to_rgba();
+                c.draw_series(LineSeries::new(
+                    b.freq.iter().copied().zip(data(b)),
+                    col.stroke_width(2),
+                ))
+                .map_err(PlotError::draw)?
+                .label(*label)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                });
+            }
+            if let Some(wn) = nyquist {
+                c.draw_series(LineSeries::new([(wn, lo), (wn, hi)], BLACK.stroke_width(1)))
+                    .map_err(PlotError::draw)?
+                    .label("Nyquist frequency π/T")
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+            }
+            c.configure_series_labels()
+                .label_font(FONT)
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(PlotError::draw)?;
+        }
+        root.present().map_err(PlotError::draw)?;
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flat(db: f64) -> Bode {
+        Bode { freq: vec![1.0, 10.0, 100.0], mag_db: vec![db; 3], phase_deg: vec![0.0; 3] }
+    }
+
+    #[test]
+    fn two_curves_two_legend_entries() {
+        let (a, b) = (flat(0.0), flat(-20.0));
+        let svg = bode_overlay_svg(&[("first", &a), ("second", &b)], None, &PlotOptions::default());
+        let svg = svg.unwrap_or_default();
+        // Each label appears once per panel (plotters writes text on a line
+        // of its own).
+        assert_eq!(svg.lines().filter(|l| l.trim() == "first").count(), 2);
+        assert_eq!(svg.lines().filter(|l| l.trim() == "second").count(), 2);
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let opts = PlotOptions::default();
+        assert_eq!(
+            bode_overlay_svg(&[], None, &opts),
+            Err(PlotError::Empty { what: "frequency grid" })
+        );
+        let mut b = flat(0.0);
+        b.freq[0] = 0.0;
+        assert_eq!(
+            bode_overlay_svg(&[("x", &b)], None, &opts),
+            Err(PlotError::BadValue { what: "frequency grid" })
+        );
+        let mut b = flat(0.0);
+        b.mag_db[1] = f64::NAN;
+        assert_eq!(
+            bode_overlay_svg(&[("x", &b)], None, &opts),
+            Err(PlotError::BadValue { what: "frequency response" })
+        );
+    }
+}
