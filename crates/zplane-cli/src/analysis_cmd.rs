@@ -156,12 +156,23 @@ fn write_svg(path: &str, svg: &str, out: &mut Output) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Whether an analysis number is exactly one (exact) or prints as 1.
+trait PrintsOne {
+    fn prints_one(&self) -> bool;
+}
+
+impl PrintsOne for Num {
+    fn prints_one(&self) -> bool {
+        self.to_string() == "1"
+    }
+}
+
 /// The text of one closed-form term.
 fn term_text(t: &InvzTerm) -> String {
     match t {
         InvzTerm::Impulse { delay, coeff } => {
             let d = if *delay == 0 { "δ(k)".to_string() } else { format!("δ(k - {delay})") };
-            if coeff.to_f64() == 1.0 {
+            if coeff.prints_one() {
                 d
             } else {
                 format!("{coeff} {d}")
@@ -171,7 +182,7 @@ fn term_text(t: &InvzTerm) -> String {
             let poly: Vec<String> = coeffs
                 .iter()
                 .enumerate()
-                .filter(|(_, c)| c.to_f64() != 0.0)
+                .filter(|(_, c)| c.to_string() != "0")
                 .map(|(i, c)| match i {
                     0 => c.to_string(),
                     1 => format!("{c} k"),

@@ -11,7 +11,7 @@
 
 use clap::{Arg, ArgMatches, Command};
 use zplane::poly::coeff::q_to_f64;
-use zplane::poly::{Mobius, Var, Q};
+use zplane::poly::{Mobius, Poly, Var, Q};
 use zplane::sym::{parse_ratfn, RatFn};
 use zplane::tf::c2d::{c2d, c2d_exact, c2d_sym, d2c, C2dError, C2dMethod, C2dOptions};
 use zplane::tf::{Tf, S, Z};
@@ -249,14 +249,6 @@ pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
             den.degree().unwrap_or(0)
         )));
     }
-    if !out.json && !out.latex {
-        out.line(&format!("G(z) = {}", ratio_text(&num, &den)));
-        out.line(match method {
-            C2dMethod::Tustin => "tustin: G(s) = G(z) at z = (1 + sT/2)/(1 - sT/2)",
-            _ => "zoh: the G(s) whose zero-order-hold equivalent is G(z)",
-        });
-        out.line("");
-    }
     if method == C2dMethod::Tustin {
         // Exact: z = (c + s)/(c - s), c = 2/T; a pole at z = -1 has no image.
         let c = Q::from_integer(2.into()) / &t;
@@ -271,6 +263,7 @@ pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
         }
         let (sn, sd) = reduce_parts(sn, sd);
         let g = ExactTf { domain: Var::S, t: None, num: sn.with_var(Var::S), den: sd.with_var(Var::S) };
+        header(&num, &den, method, out);
         return show(&g, "poly", out);
     }
     let period = zplane::tf::SamplePeriod::try_exact(t.clone())
@@ -286,7 +279,20 @@ pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
     let mut g = NumTf::new(Var::S, None, n, d);
     // The coefficients are computed; print them rounded, not as f64 dumps.
     g.exact = None;
+    header(&num, &den, method, out);
     g.show("G(s)", out)
+}
+
+/// The lines above a `d2c` result: the input and what the method does.
+fn header(num: &Poly<Q>, den: &Poly<Q>, method: C2dMethod, out: &mut Output) {
+    if !out.json && !out.latex {
+        out.line(&format!("G(z) = {}", ratio_text(num, den)));
+        out.line(match method {
+            C2dMethod::Tustin => "tustin: G(s) = G(z) at z = (1 + sT/2)/(1 - sT/2)",
+            _ => "zoh: the G(s) whose zero-order-hold equivalent is G(z)",
+        });
+        out.line("");
+    }
 }
 
 #[cfg(test)]

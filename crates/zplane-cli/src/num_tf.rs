@@ -8,7 +8,7 @@ use zplane::poly::{Complex64, Poly, Var, Q};
 use zplane::sym::RatFn;
 
 use crate::error::CliError;
-use crate::sym_tf::{latex_ratio, sym_poly_text, sym_ratio_text};
+use crate::sym_tf::{latex_ratio, sym_latex_ratio, sym_poly_text, sym_ratio_text};
 use crate::tf_cmd::ratio_text;
 use crate::{json, layout, num, Output};
 
@@ -70,7 +70,7 @@ impl NumTf {
     /// `num/den` made monic, in `domain`.
     pub(crate) fn new(domain: Var, t: Option<Q>, num: Poly<f64>, den: Poly<f64>) -> Self {
         let lc = den.leading_coeff();
-        let (num, den) = if lc == 1.0 { (num, den) } else { (num.scale(&(1.0 / lc)), den.monic()) };
+        let (num, den) = (num.scale(&(1.0 / lc)), den.monic());
         NumTf { domain, t, num: num.with_var(domain), den: den.with_var(domain), exact: None }
     }
 
@@ -129,7 +129,7 @@ impl NumTf {
     /// LaTeX, exact where known.
     pub(crate) fn latex(&self) -> String {
         match &self.exact {
-            Some((n, d)) => latex_ratio(n, d),
+            Some((n, d)) => sym_latex_ratio(n, d),
             None => latex_ratio(&rounded_f64(&self.num), &rounded_f64(&self.den)),
         }
     }
@@ -173,10 +173,11 @@ impl NumTf {
         let unit = d == "1";
         out.text(&layout::fraction(lhs, &n, (!unit).then_some(d.as_str())));
         let approx = self.approx_text();
-        if self.exact.is_some() && (!self.exact_rational() || self.text().contains('/')) {
-            if approx != self.text() {
-                out.line(&format!("{}≈ {approx}", " ".repeat(lhs.chars().count() + 1)));
-            }
+        if self.exact.is_some()
+            && (!self.exact_rational() || self.text().contains('/'))
+            && approx != self.text()
+        {
+            out.line(&format!("{}≈ {approx}", " ".repeat(lhs.chars().count() + 1)));
         }
         out.line("");
         let line = |r: Vec<Root>| {

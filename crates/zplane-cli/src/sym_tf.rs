@@ -102,7 +102,7 @@ impl SymTf {
 
     /// LaTeX: `\frac{num}{den}`.
     pub(crate) fn latex(&self) -> String {
-        latex_ratio(&self.num, &self.den)
+        sym_latex_ratio(&self.num, &self.den)
     }
 
     /// The gain: the numerator's leading coefficient (the denominator is monic).
@@ -158,6 +158,15 @@ impl SymTf {
             "text": self.text(),
             "latex": self.latex(),
         })
+    }
+}
+
+/// `\frac{num}{den}` with symbolic coefficients, or the numerator alone over 1.
+pub(crate) fn sym_latex_ratio(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
+    if den.degree() == Some(0) && den.leading_coeff().is_one() {
+        sym_poly_latex(num)
+    } else {
+        format!("\\frac{{{}}}{{{}}}", sym_poly_latex(num), sym_poly_latex(den))
     }
 }
 
@@ -223,7 +232,7 @@ pub(crate) fn show_sym(tf: &SymTf, form: &str, out: &mut Output) -> Result<(), C
         return Ok(());
     }
     if out.latex {
-        out.line(&latex_ratio(&n, &d));
+        out.line(&sym_latex_ratio(&n, &d));
         return Ok(());
     }
     let lhs = format!("G({})", tf.domain.name());
@@ -260,10 +269,21 @@ fn is_product(s: &str) -> bool {
 /// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
 /// term is subtracted, a sum is parenthesised where it multiplies a power.
 pub(crate) fn sym_poly_text(p: &Poly<RatFn>) -> String {
+    sym_poly(p, false)
+}
+
+/// [`sym_poly_text`] in LaTeX: `z^{2} - \left(e^{-0.1} + 1\right) z + e^{-0.1}`.
+pub(crate) fn sym_poly_latex(p: &Poly<RatFn>) -> String {
+    sym_poly(p, true)
+}
+
+fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
     if let Some(q) = constant_poly(p) {
-        return q.to_string();
+        return if latex { q.to_latex() } else { q.to_string() };
     }
     let var = p.var().name();
+    let show = |c: &RatFn| if latex { c.to_latex() } else { c.to_string() };
+    let paren = |s: &str| if latex { format!("\\left({s}\\right)") } else { format!("({s})") };
     let mut out = String::new();
     let n = p.coeffs().len();
     for k in (0..n).rev() {
@@ -272,31 +292,33 @@ pub(crate) fn sym_poly_text(p: &Poly<RatFn>) -> String {
             continue;
         }
         let first = out.is_empty();
-        let s = c.to_string();
-        let ns = (-c.clone()).to_string();
+        // Sums are told apart on the plain text, whichever form is printed.
+        let (s, ns) = (c.to_string(), (-c.clone()).to_string());
         // The first term keeps a sum as it prints; elsewhere a leading minus
         // becomes the joining sign.
-        let neg = s.starts_with('-') && !ns.starts_with('-') && !(first && !is_product(&s));
-        let body = if neg { ns } else { s };
-        let pw = match k {
-            0 => String::new(),
-            1 => var.to_string(),
-            _ => format!("{var}^{k}"),
+        let neg = s.starts_with('-') && !ns.starts_with('-') && (!first || is_product(&s));
+        let (plain, body) = if neg { (ns, show(&-c.clone())) } else { (s, show(&c)) };
+        let pw = match (k, latex) {
+            (0, _) => String::new(),
+            (1, _) => var.to_string(),
+            (_, false) => format!("{var}^{k}"),
+            (_, true) => format!("{var}^{{{k}}}"),
         };
+        let constant = RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some();
         let term = if k == 0 {
-            if neg && !is_product(&body) {
-                format!("({body})")
+            if neg && !is_product(&plain) {
+                paren(&body)
             } else {
                 body
             }
-        } else if body == "1" {
+        } else if plain == "1" {
             pw
-        } else if RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some() {
+        } else if constant && !latex {
             format!("{body}{pw}")
-        } else if is_product(&body) && !body.contains('/') {
+        } else if is_product(&plain) && !plain.contains('/') || latex && is_product(&plain) {
             format!("{body} {pw}")
         } else {
-            format!("({body}){pw}")
+            format!("{}{}{pw}", paren(&body), if latex { " " } else { "" })
         };
         match (first, neg) {
             (true, true) => out.push_str(&format!("-{term}")),

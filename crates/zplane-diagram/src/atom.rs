@@ -240,7 +240,13 @@ impl Tables {
             Some(SSym::Block(id) | SSym::Hold(id)) => d.node(*id).name().to_string(),
             None => s.name().to_string(),
         };
-        Factor { class: 1, key: natural_key(&name), latex: latex_name(&name), text: name, is_z: false }
+        Factor {
+            class: 1,
+            key: natural_key(&name),
+            latex: latex_name(&name),
+            text: name,
+            is_z: false,
+        }
     }
 
     fn describe(
@@ -304,14 +310,13 @@ impl Tables {
             let dt = if dterms.len() > 1 { format!("({dt})") } else { dt };
             (format!("[{top}/{dt}]"), format!("\\left[\\frac{{{ltop}}}{{{dl}}}\\right]"))
         };
-        let mut inner = sdef;
-        if hold.is_some() {
-            inner.push_str("/s");
-        }
-        if !den.is_one() {
-            let ds = sum_text(&dterms, &infos, Level::S, false);
-            inner = format!("{inner}/({ds})");
-        }
+        let ds = sum_text(&dterms, &infos, Level::S, false);
+        let inner = match (hold.is_some(), den.is_one()) {
+            (false, true) => sdef,
+            (true, true) => format!("{sdef}/s"),
+            (false, false) => format!("{sdef}/({ds})"),
+            (true, false) => format!("{sdef}/(s({ds}))"),
+        };
         let definition = if hold.is_some() {
             format!("(1 - z^-1) Z{{{inner}}}")
         } else {
@@ -336,14 +341,30 @@ impl Tables {
             }
             Some(ZSym::Digital(id)) => {
                 let name = d.node(*id).name().to_string();
-                Factor { class: 1, key: natural_key(&name), latex: latex_name(&name), text: name, is_z: false }
+                Factor {
+                    class: 1,
+                    key: natural_key(&name),
+                    latex: latex_name(&name),
+                    text: name,
+                    is_z: false,
+                }
             }
-            Some(ZSym::Z) => {
-                Factor { class: 0, key: Vec::new(), text: "z".into(), latex: "z".into(), is_z: true }
-            }
+            Some(ZSym::Z) => Factor {
+                class: 0,
+                key: Vec::new(),
+                text: "z".into(),
+                latex: "z".into(),
+                is_z: true,
+            },
             None => {
                 let name = s.name().to_string();
-                Factor { class: 1, key: natural_key(&name), latex: name.clone(), text: name, is_z: false }
+                Factor {
+                    class: 1,
+                    key: natural_key(&name),
+                    latex: name.clone(),
+                    text: name,
+                    is_z: false,
+                }
             }
         }
     }

@@ -71,7 +71,8 @@ fn is_name(s: &str) -> bool {
     chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
-const KEYWORDS: &str = "a statement (period, param, input, block, sampler, hold, digital, delay, sum, output)";
+const KEYWORDS: &str =
+    "a statement (period, param, input, block, sampler, hold, digital, delay, sum, output)";
 
 /// One parsed statement before names are resolved.
 #[derive(Debug)]
@@ -90,7 +91,8 @@ struct Stmt<'a> {
 
 fn parse_number(t: &Tok<'_>, line: usize, what: &str) -> Result<Q, DiagramError> {
     let expected = format!("{what} (a decimal number)");
-    let tf = Tf::<S, Q>::parse(t.text, S).map_err(|_| err(line, t.col, &expected, &format!("'{}'", t.text)))?;
+    let tf = Tf::<S, Q>::parse(t.text, S)
+        .map_err(|_| err(line, t.col, &expected, &format!("'{}'", t.text)))?;
     if tf.num().degree().unwrap_or(0) > 0 || tf.den().degree().unwrap_or(0) > 0 {
         return Err(err(line, t.col, &expected, &format!("'{}'", t.text)));
     }
@@ -289,18 +291,38 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
         match kw.text {
             "period" => {
                 let t = toks.get(1).ok_or_else(|| {
-                    err(line, head.chars().count() + 1, "the sample period in seconds", "the end of the line")
+                    err(
+                        line,
+                        head.chars().count() + 1,
+                        "the sample period in seconds",
+                        "the end of the line",
+                    )
                 })?;
                 let q = parse_number(t, line, "the sample period in seconds")?;
                 let v = zplane_poly::coeff::q_to_f64(&q);
                 if v <= 0.0 || !v.is_finite() {
-                    return Err(err(line, t.col, "a positive sample period", &format!("'{}'", t.text)));
+                    return Err(err(
+                        line,
+                        t.col,
+                        "a positive sample period",
+                        &format!("'{}'", t.text),
+                    ));
                 }
                 if let Some(extra) = toks.get(2) {
-                    return Err(err(line, extra.col, "the end of the line", &format!("'{}'", extra.text)));
+                    return Err(err(
+                        line,
+                        extra.col,
+                        "the end of the line",
+                        &format!("'{}'", extra.text),
+                    ));
                 }
                 if let Some((_, l, _)) = period {
-                    return Err(err(line, kw.col, &format!("one period statement (already given on line {l})"), "'period'"));
+                    return Err(err(
+                        line,
+                        kw.col,
+                        &format!("one period statement (already given on line {l})"),
+                        "'period'",
+                    ));
                 }
                 if expr.is_some() {
                     return Err(err(line, head.chars().count() + 1, "the end of the line", "'='"));
@@ -311,18 +333,36 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
                 let name = toks.get(1).ok_or_else(|| {
                     err(line, head.chars().count() + 1, "a parameter name", "the end of the line")
                 })?;
-                if zplane_sym::Symbol::try_new(name.text).is_err() || name.text == "s" || name.text == "z" {
-                    return Err(err(line, name.col, "a parameter name (letters, digits, _; not s or z)", &format!("'{}'", name.text)));
+                if zplane_sym::Symbol::try_new(name.text).is_err()
+                    || name.text == "s"
+                    || name.text == "z"
+                {
+                    return Err(err(
+                        line,
+                        name.col,
+                        "a parameter name (letters, digits, _; not s or z)",
+                        &format!("'{}'", name.text),
+                    ));
                 }
                 if let Some(extra) = toks.get(2) {
                     return Err(err(line, extra.col, "'='", &format!("'{}'", extra.text)));
                 }
                 let Some((etext, ecol)) = expr_text.clone() else {
-                    return Err(err(line, head.chars().count() + 1, "'=' and the parameter's value", "the end of the line"));
+                    return Err(err(
+                        line,
+                        head.chars().count() + 1,
+                        "'=' and the parameter's value",
+                        "the end of the line",
+                    ));
                 };
                 let vt = Tok { text: &etext, col: ecol, byte: 0 };
                 if etext.is_empty() || etext.contains(char::is_whitespace) {
-                    return Err(err(line, ecol, "the parameter's value (a decimal number)", &found_tok(if etext.is_empty() { None } else { Some(&vt) })));
+                    return Err(err(
+                        line,
+                        ecol,
+                        "the parameter's value (a decimal number)",
+                        &found_tok(if etext.is_empty() { None } else { Some(&vt) }),
+                    ));
                 }
                 let q = parse_number(&vt, line, "the parameter's value")?;
                 params.retain(|(n, _)| n != name.text);
@@ -330,13 +370,28 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
             }
             "input" | "block" | "sampler" | "hold" | "digital" | "delay" | "sum" | "output" => {
                 let name = toks.get(1).ok_or_else(|| {
-                    err(line, head.chars().count() + 1, &format!("the name of the {}", kw.text), "the end of the line")
+                    err(
+                        line,
+                        head.chars().count() + 1,
+                        &format!("the name of the {}", kw.text),
+                        "the end of the line",
+                    )
                 })?;
                 if !is_name(name.text) {
-                    return Err(err(line, name.col, "a name (a letter, then letters, digits or _, then optional * or ')", &format!("'{}'", name.text)));
+                    return Err(err(
+                        line,
+                        name.col,
+                        "a name (a letter, then letters, digits or _, then optional * or ')",
+                        &format!("'{}'", name.text),
+                    ));
                 }
                 if let Some(&(l, _)) = names.get(name.text) {
-                    return Err(err(line, name.col, &format!("a new name ({} is already defined on line {l})", name.text), &format!("'{}'", name.text)));
+                    return Err(err(
+                        line,
+                        name.col,
+                        &format!("a new name ({} is already defined on line {l})", name.text),
+                        &format!("'{}'", name.text),
+                    ));
                 }
                 let mut st = Stmt {
                     line,
@@ -352,17 +407,32 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
                 let allows_expr = matches!(kw.text, "block" | "digital");
                 if expr.is_some() && !allows_expr {
                     let i = expr.unwrap_or(0);
-                    return Err(err(line, body[..i].chars().count() + 1, "the end of the line", "'='"));
+                    return Err(err(
+                        line,
+                        body[..i].chars().count() + 1,
+                        "the end of the line",
+                        "'='",
+                    ));
                 }
                 match kw.text {
                     "input" => {
                         if let Some(extra) = rest.first() {
-                            return Err(err(line, extra.col, "the end of the line (an input has no input)", &format!("'{}'", extra.text)));
+                            return Err(err(
+                                line,
+                                extra.col,
+                                "the end of the line (an input has no input)",
+                                &format!("'{}'", extra.text),
+                            ));
                         }
                     }
                     "sum" => {
                         if rest.is_empty() {
-                            return Err(err(line, head.chars().count() + 1, "the terms of the sum (+R -H ...)", "the end of the line"));
+                            return Err(err(
+                                line,
+                                head.chars().count() + 1,
+                                "the terms of the sum (+R -H ...)",
+                                "the end of the line",
+                            ));
                         }
                         let mut pending: Option<SumSign> = None;
                         for t in rest {
@@ -388,61 +458,116 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
                             };
                             pending = None;
                             if !is_name(nm) {
-                                return Err(err(line, col, "a signed term (+NAME or -NAME)", &format!("'{}'", t.text)));
+                                return Err(err(
+                                    line,
+                                    col,
+                                    "a signed term (+NAME or -NAME)",
+                                    &format!("'{}'", t.text),
+                                ));
                             }
                             let byte = t.byte + (t.text.len() - nm.len());
                             st.refs.push((sign, Tok { text: nm, col, byte }));
                         }
                         if pending.is_some() {
-                            return Err(err(line, head.chars().count() + 1, "a name after the sign", "the end of the line"));
+                            return Err(err(
+                                line,
+                                head.chars().count() + 1,
+                                "a name after the sign",
+                                "the end of the line",
+                            ));
                         }
                     }
                     _ => {
                         let Some(inp) = rest.first() else {
-                            return Err(err(line, head.chars().count() + 1, &format!("the name of the signal feeding {}", name.text), "the end of the line"));
+                            return Err(err(
+                                line,
+                                head.chars().count() + 1,
+                                &format!("the name of the signal feeding {}", name.text),
+                                "the end of the line",
+                            ));
                         };
                         if !is_name(inp.text) {
-                            return Err(err(line, inp.col, "a signal name", &format!("'{}'", inp.text)));
+                            return Err(err(
+                                line,
+                                inp.col,
+                                "a signal name",
+                                &format!("'{}'", inp.text),
+                            ));
                         }
                         st.refs.push((SumSign::Plus, inp.clone()));
                         let opts = &rest[1..];
                         match (kw.text, opts) {
                             (_, []) => {}
                             ("delay", [n]) => {
-                                st.delay = n.text.parse::<u32>().ok().filter(|&k| k >= 1).ok_or_else(|| {
-                                    err(line, n.col, "the number of samples of delay (a positive integer)", &format!("'{}'", n.text))
-                                })?;
+                                st.delay = n
+                                    .text
+                                    .parse::<u32>()
+                                    .ok()
+                                    .filter(|&k| k >= 1)
+                                    .ok_or_else(|| {
+                                        err(
+                                            line,
+                                            n.col,
+                                            "the number of samples of delay (a positive integer)",
+                                            &format!("'{}'", n.text),
+                                        )
+                                    })?;
                             }
                             ("sampler", [p, v]) if p.text == "period" => {
                                 let q = parse_number(v, line, "the sampler's period in seconds")?;
                                 st.period = Some(zplane_poly::coeff::q_to_f64(&q));
                             }
                             ("sampler", [p]) if p.text == "period" => {
-                                return Err(err(line, head.chars().count() + 1, "the sampler's period in seconds", "the end of the line"));
+                                return Err(err(
+                                    line,
+                                    head.chars().count() + 1,
+                                    "the sampler's period in seconds",
+                                    "the end of the line",
+                                ));
                             }
                             ("output", [k]) if k.text == "continuous" || k.text == "sampled" => {
-                                st.output = if k.text == "continuous" { OutputKind::Continuous } else { OutputKind::Sampled };
+                                st.output = if k.text == "continuous" {
+                                    OutputKind::Continuous
+                                } else {
+                                    OutputKind::Sampled
+                                };
                             }
                             (kind, [first, ..]) => {
                                 let expected = match kind {
-                                    "block" | "digital" => "'=' and a transfer function, or the end of the line",
-                                    "delay" => "the number of samples of delay, or the end of the line",
+                                    "block" | "digital" => {
+                                        "'=' and a transfer function, or the end of the line"
+                                    }
+                                    "delay" => {
+                                        "the number of samples of delay, or the end of the line"
+                                    }
                                     "sampler" => "'period' and a period, or the end of the line",
                                     "output" => "'sampled', 'continuous' or the end of the line",
                                     _ => "the end of the line",
                                 };
-                                let bad = if kind == "delay" || kind == "sampler" || kind == "output" {
-                                    opts.get(if kind == "sampler" { 2 } else { 1 }).unwrap_or(first)
-                                } else {
-                                    first
-                                };
-                                return Err(err(line, bad.col, expected, &format!("'{}'", bad.text)));
+                                let bad =
+                                    if kind == "delay" || kind == "sampler" || kind == "output" {
+                                        opts.get(if kind == "sampler" { 2 } else { 1 })
+                                            .unwrap_or(first)
+                                    } else {
+                                        first
+                                    };
+                                return Err(err(
+                                    line,
+                                    bad.col,
+                                    expected,
+                                    &format!("'{}'", bad.text),
+                                ));
                             }
                         }
                         if allows_expr {
                             if let Some((e, c)) = expr_text.clone() {
                                 if e.is_empty() {
-                                    return Err(err(line, c, "a transfer function after '='", "the end of the line"));
+                                    return Err(err(
+                                        line,
+                                        c,
+                                        "a transfer function after '='",
+                                        "the end of the line",
+                                    ));
                                 }
                                 st.expr = Some((e, c));
                             }
@@ -465,11 +590,19 @@ fn tf_error(line: usize, col: usize, expr: &str, e: TfError, var: char) -> Diagr
             let found = match expr.get(p.start..p.end.max(p.start)) {
                 Some(s) if !s.is_empty() => format!("'{s}'"),
                 _ if p.start >= expr.len() => "the end of the expression".to_string(),
-                _ => format!("'{}'", &expr[p.start..].chars().next().map(String::from).unwrap_or_default()),
+                _ => format!(
+                    "'{}'",
+                    &expr[p.start..].chars().next().map(String::from).unwrap_or_default()
+                ),
             };
             err(line, col + at, &format!("a transfer function in {var}: {}", p.message), &found)
         }
-        other => err(line, col, &format!("a valid transfer function in {var}"), &format!("'{expr}' ({other})")),
+        other => err(
+            line,
+            col,
+            &format!("a valid transfer function in {var}"),
+            &format!("'{expr}' ({other})"),
+        ),
     }
 }
 
@@ -486,7 +619,12 @@ fn build(
         let mut inputs = Vec::new();
         for (sign, t) in &st.refs {
             let &(_, j) = names.get(t.text).ok_or_else(|| {
-                err(st.line, t.col, "the name of a node defined in the diagram", &format!("'{}'", t.text))
+                err(
+                    st.line,
+                    t.col,
+                    "the name of a node defined in the diagram",
+                    &format!("'{}'", t.text),
+                )
             })?;
             inputs.push(Edge { from: NodeId(j), sign: *sign });
         }
@@ -510,7 +648,12 @@ fn build(
                     None => None,
                     Some((e, c)) => {
                         let t = period.ok_or_else(|| {
-                            err(st.line, *c, "a 'period' statement for the digital block's z", &format!("'{e}'"))
+                            err(
+                                st.line,
+                                *c,
+                                "a 'period' statement for the digital block's z",
+                                &format!("'{e}'"),
+                            )
                         })?;
                         let dom = Z::with_period(SamplePeriod::try_new(t)?);
                         let exact = Tf::<Z, Q>::parse_with_params(e, dom, &pnames, &value)
@@ -537,9 +680,15 @@ mod tests {
     fn polynomials_print_with_full_coefficients() {
         let p = Poly::from_descending([2.0, -0.5, 1.0]);
         assert_eq!(poly_text(&p, 's'), "2*s^2 - 0.5*s + 1");
-        assert_eq!(tf_text(&Poly::constant(1.0), &Poly::from_descending([1.0, 2.0]), 's'), "1/(s + 2)");
+        assert_eq!(
+            tf_text(&Poly::constant(1.0), &Poly::from_descending([1.0, 2.0]), 's'),
+            "1/(s + 2)"
+        );
         assert_eq!(tf_text(&Poly::constant(3.0), &Poly::from_descending([1.0, 0.0]), 's'), "3/s");
-        assert_eq!(tf_text(&Poly::constant(3.0), &Poly::from_descending([2.0, 0.0]), 's'), "3/(2*s)");
+        assert_eq!(
+            tf_text(&Poly::constant(3.0), &Poly::from_descending([2.0, 0.0]), 's'),
+            "3/(2*s)"
+        );
     }
 
     #[test]

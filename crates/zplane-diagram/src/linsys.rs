@@ -70,16 +70,16 @@ pub(crate) fn solve(eqs: &mut [LinEq], order: &[usize]) -> Result<(), usize> {
             }
         }
         let pivot = eqs[k].clone();
-        for j in 0..eqs.len() {
+        for (j, eq) in eqs.iter_mut().enumerate() {
             if j == k {
                 continue;
             }
-            let Some(c) = eqs[j].vars.remove(&k) else { continue };
+            let Some(c) = eq.vars.remove(&k) else { continue };
             for (w, a) in &pivot.vars {
-                eqs[j].add_var(*w, &c * a);
+                eq.add_var(*w, &c * a);
             }
             for (col, b) in &pivot.rhs {
-                eqs[j].add_rhs(*col, &c * b);
+                eq.add_rhs(*col, &c * b);
             }
         }
     }

@@ -43,6 +43,8 @@ use zplane_sym::RatFn;
 pub const CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-7 };
 
 type Frac = (Poly<f64>, Poly<f64>);
+/// The powers `n^i` and `d^i` of one value, `i = 0..=k`.
+type Powers = (Vec<Poly<f64>>, Vec<Poly<f64>>);
 
 /// `num/den` with each symbol replaced by its value, denominators cleared.
 fn clear(num: &MPoly, den: &MPoly, vals: &HashMap<Symbol, Frac>) -> Frac {
@@ -56,7 +58,7 @@ fn clear(num: &MPoly, den: &MPoly, vals: &HashMap<Symbol, Frac>) -> Frac {
         }
     }
     // Powers n_s^i and d_s^i for i = 0..=k_s.
-    let mut pows: HashMap<Symbol, (Vec<Poly<f64>>, Vec<Poly<f64>>)> = HashMap::new();
+    let mut pows: HashMap<Symbol, Powers> = HashMap::new();
     for (&s, &ks) in &k {
         let (n, d) = &vals[&s];
         let mut np = vec![Poly::one()];
@@ -111,9 +113,10 @@ fn atom_value(
     let (mut pn, mut pd) = clear(&atom.num, &atom.den, &vals);
     if let Some(r) = atom.input {
         let name = d.node(r).name();
-        let rs = inputs.iter().find(|(n, _)| *n == name).ok_or_else(|| {
-            DiagramError::NoSuchPort { what: format!("the input {name}(s) is needed and was not given") }
-        })?;
+        let rs =
+            inputs.iter().find(|(n, _)| *n == name).ok_or_else(|| DiagramError::NoSuchPort {
+                what: format!("the input {name}(s) is needed and was not given"),
+            })?;
         pn = &pn * rs.1.num();
         pd = &pd * rs.1.den();
     }
@@ -161,5 +164,7 @@ pub(crate) fn evaluate(
 fn flush_roundoff(p: &Poly<f64>) -> Poly<f64> {
     let scale = p.coeffs().iter().fold(0.0_f64, |m, c| m.max(c.abs()));
     let cut = 64.0 * f64::EPSILON * scale;
-    Poly::from_ascending(p.coeffs().iter().map(|&c| if c.abs() <= cut { 0.0 } else { c }).collect::<Vec<_>>())
+    Poly::from_ascending(
+        p.coeffs().iter().map(|&c| if c.abs() <= cut { 0.0 } else { c }).collect::<Vec<_>>(),
+    )
 }

@@ -324,10 +324,10 @@ impl Reduction {
     pub fn pulse_transfer(&self, input: &str) -> Result<PulseTransfer, DiagramError> {
         let ctx = &self.y.ctx;
         let d = &ctx.diagram;
-        let r = d
-            .find(input)
-            .filter(|&id| matches!(d.node(id).kind(), NodeKind::Input))
-            .ok_or_else(|| DiagramError::NoSuchPort { what: format!("no input is named {input}") })?;
+        let r =
+            d.find(input).filter(|&id| matches!(d.node(id).kind(), NodeKind::Input)).ok_or_else(
+                || DiagramError::NoSuchPort { what: format!("no input is named {input}") },
+            )?;
         let value = &self.y.value;
         // Y is linear in the atoms that hold an input: split its numerator.
         let mut plain: Option<Symbol> = None;
@@ -495,7 +495,9 @@ impl Diagram {
         let y = self
             .find(name)
             .filter(|&id| matches!(self.node(id).kind(), NodeKind::Output { .. }))
-            .ok_or_else(|| DiagramError::NoSuchPort { what: format!("no output is named {name}") })?;
+            .ok_or_else(|| DiagramError::NoSuchPort {
+                what: format!("no output is named {name}"),
+            })?;
         reduce(self, y)
     }
 }
@@ -547,12 +549,7 @@ fn flow_order(d: &Diagram, members: &[bool]) -> Vec<usize> {
 
 /// `[P]*` (with the input `r` inside when given): one atom per numerator
 /// monomial of `P`, the hold pulled out of the monomial into the atom.
-fn star(
-    tables: &mut Tables,
-    d: &Diagram,
-    p: &RatFn,
-    input: Option<NodeId>,
-) -> RatFn {
+fn star(tables: &mut Tables, d: &Diagram, p: &RatFn, input: Option<NodeId>) -> RatFn {
     let scale = den_normaliser(p.den());
     let den = p.den().scale(&scale);
     let mut out = RatFn::zero_value();
@@ -576,7 +573,8 @@ fn reduce(d: &Diagram, output: NodeId) -> Result<Reduction, DiagramError> {
     let n = d.nodes().len();
     let mut tables = Tables::new();
     let kinds: Vec<SignalKind> = (0..n).map(|i| d.signal_kind(NodeId(i))).collect();
-    let singular = |k: usize| DiagramError::AlgebraicLoop { nodes: vec![d.nodes()[k].name().to_string()] };
+    let singular =
+        |k: usize| DiagramError::AlgebraicLoop { nodes: vec![d.nodes()[k].name().to_string()] };
 
     // Step 2: the sampled part, columns = samplers.
     let mut zeqs = vec![LinEq::default(); n];
@@ -675,7 +673,11 @@ fn reduce(d: &Diagram, output: NodeId) -> Result<Reduction, DiagramError> {
     }
     let eorder: Vec<usize> = samplers.iter().map(|s| s.0).collect();
     solve(&mut eeqs, &eorder).map_err(|k| DiagramError::Singular {
-        output: format!("{} (the loop through sampler {})", d.node(output).name(), d.nodes()[k].name()),
+        output: format!(
+            "{} (the loop through sampler {})",
+            d.node(output).name(),
+            d.nodes()[k].name()
+        ),
     })?;
     let e_value = |j: usize| eeqs[j].rhs.get(&0).cloned().unwrap_or_else(RatFn::zero_value);
 

@@ -50,7 +50,9 @@ fn every_example_has_a_file_that_parses_and_round_trips() {
         let d = load(&name);
         assert_eq!(Diagram::parse(&d.to_text()).unwrap(), d, "{name}");
     }
-    for name in ["4.3.1-numeric", "4.3.2-numeric", "4.3.3-numeric", "4.3.4-numeric", "4.3.5-numeric"] {
+    for name in
+        ["4.3.1-numeric", "4.3.2-numeric", "4.3.3-numeric", "4.3.4-numeric", "4.3.5-numeric"]
+    {
         let d = load(name);
         assert_eq!(Diagram::parse(&d.to_text()).unwrap(), d, "{name}");
     }

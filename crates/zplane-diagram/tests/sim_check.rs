@@ -48,7 +48,11 @@ fn check(text: &str, steps: usize, what: &str) -> Vec<f64> {
 /// The unit-step response of a pulse transfer function given by its
 /// descending coefficients.
 fn step_of(num: &[f64], den: &[f64], t: f64, n: usize) -> Vec<f64> {
-    let g = Tf::new(Poly::from_descending(num.to_vec()), Poly::from_descending(den.to_vec()), Z::new(t));
+    let g = Tf::new(
+        Poly::from_descending(num.to_vec()),
+        Poly::from_descending(den.to_vec()),
+        Z::new(t),
+    );
     lsim(&g, &vec![1.0; n + 1]).unwrap()
 }
 
@@ -61,7 +65,12 @@ fn example_4_3_1_sampler_between_the_blocks() {
         "4.3.1",
     );
     // Golden 002.4.3.1 (a = 2, T = 0.1), coefficients to 10 digits.
-    let golden = step_of(&[0.1812692469, 0.0, 0.0], &[1.0, -2.637461506, 2.307781552, -0.670320046], 0.1, 40);
+    let golden = step_of(
+        &[0.1812692469, 0.0, 0.0],
+        &[1.0, -2.637461506, 2.307781552, -0.670320046],
+        0.1,
+        40,
+    );
     assert_close(&y, &golden, 1e-6, "4.3.1 golden");
 }
 
@@ -74,8 +83,12 @@ fn example_4_3_2_no_sampler_between_the_blocks() {
         "4.3.2",
     );
     // Golden 002.4.3.2 (a = 2, T = 0.1).
-    let golden =
-        step_of(&[0.01752309631, 0.01533544357, 0.0], &[1.0, -2.637461506, 2.307781552, -0.670320046], 0.1, 40);
+    let golden = step_of(
+        &[0.01752309631, 0.01533544357, 0.0],
+        &[1.0, -2.637461506, 2.307781552, -0.670320046],
+        0.1,
+        40,
+    );
     assert_close(&y, &golden, 1e-6, "4.3.2 golden");
 }
 
@@ -88,8 +101,12 @@ fn example_4_3_3_samplers_in_forward_and_feedback_paths() {
         "4.3.3",
     );
     // Golden 002.4.3.3 (a = 2, T = 0.1); the seed's numerator has a spurious factor.
-    let golden =
-        step_of(&[0.1812692469, -0.1812692469, 0.0], &[1.0, -2.637461506, 2.637461506, -0.8187307531], 0.1, 40);
+    let golden = step_of(
+        &[0.1812692469, -0.1812692469, 0.0],
+        &[1.0, -2.637461506, 2.637461506, -0.8187307531],
+        0.1,
+        40,
+    );
     assert_close(&y, &golden, 1e-6, "4.3.3 golden");
 }
 
@@ -223,4 +240,37 @@ fn lightly_damped_plant_with_hold() {
         60,
         "complex poles",
     );
+}
+
+#[test]
+fn held_feedback_against_40_digit_reference() {
+    // An unsampled input, a continuous forward path with an unstable pole
+    // and a sampler and hold in the feedback path. Reference: 40-digit
+    // mpmath, tests/data/held_feedback_mpmath.py (its output pasted below).
+    let text = "period 0.1\ninput R\nsum E +R -F\nblock G1 E = 1/(s + 0.6)\n\
+                block G2 G1 = 0.5/((s - 0.3)(s + 0.25))\nsampler Fs G2\nhold Fh Fs\nsum F +Fh\n\
+                output Y G2";
+    let reference = [
+        0.0,
+        8.2204316130701864e-5,
+        0.00064885956692064351,
+        0.0021610967461331024,
+        0.0050560666437057006,
+        0.0097482617388886732,
+        0.016630550096201044,
+        0.026074947808295646,
+        0.038433154377107938,
+        0.054036873528487108,
+        0.073197940289347508,
+        0.096208273696210944,
+        0.12333967322805274,
+        0.15484347594483935,
+        0.19095009034807127,
+        0.23186842214465,
+    ];
+    let (reduced, simulated) = both(text, 15);
+    assert_close(&simulated, &reference, 1e-13, "simulation vs reference");
+    // The reduction's numeric evaluation is further off here (about 7e-8
+    // relative at k = 14), which is why the comparison is looser.
+    assert_close(&reduced, &reference, 1e-6, "reduction vs reference");
 }

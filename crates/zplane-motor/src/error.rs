@@ -38,6 +38,8 @@ pub enum MotorError {
     Sym(zplane_sym::SymError),
     /// The report could not be drawn or written.
     Report(crate::report::ReportError),
+    /// A block-diagram reduction failed while deriving a result.
+    Diagram(zplane_diagram::DiagramError),
 }
 
 impl fmt::Display for MotorError {
@@ -57,6 +59,7 @@ impl fmt::Display for MotorError {
             Self::Tf(e) => e.fmt(f),
             Self::C2d(e) => e.fmt(f),
             Self::Sym(e) => e.fmt(f),
+            Self::Diagram(e) => e.fmt(f),
             Self::Report(e) => e.fmt(f),
         }
     }
@@ -68,6 +71,7 @@ impl std::error::Error for MotorError {
             Self::Tf(e) => Some(e),
             Self::C2d(e) => Some(e),
             Self::Sym(e) => Some(e),
+            Self::Diagram(e) => Some(e),
             Self::Report(e) => Some(e),
             _ => None,
         }
@@ -95,5 +99,11 @@ impl From<zplane_sym::SymError> for MotorError {
 impl From<crate::report::ReportError> for MotorError {
     fn from(e: crate::report::ReportError) -> Self {
         Self::Report(e)
+    }
+}
+
+impl From<zplane_diagram::DiagramError> for MotorError {
+    fn from(e: zplane_diagram::DiagramError) -> Self {
+        Self::Diagram(e)
     }
 }

@@ -203,6 +203,12 @@ fn b3_matches_golden() {
         (zplane_sym::Symbol::new("J_m"), 1.5e-5),
         (zplane_sym::Symbol::new("T"), 2e-4),
     ]);
+    // The block-diagram reduction of both structures agrees with the direct
+    // computations: the cascade's two holds give a product of atoms, the drive
+    // of Fig. 5 one atom of the whole continuous loop.
+    assert!(b.diagram_deviation < 1e-9, "{}", b.diagram_deviation);
+    assert_eq!(b.cascade_reduction, "W(z)/Ea(z) = H1Ge(z)H2Gm(z)/(1 + H1Ge(z)H2Gm(z)Kb(z))");
+    assert!(b.exact_reduction.starts_with("W(z)/Ea(z) = ["), "{}", b.exact_reduction);
     let d = b.cascade_w_over_ea_sym.den();
     close(d.coeff(0).eval_f64(&vals).unwrap(), 0.8975446127, 1e-9);
 }

@@ -142,5 +142,13 @@ fn symbolic_results() {
     let _ = writeln!(s, "  numeric: cascade Ω_m/E_a = {:.10}", b3.cascade_w_over_ea);
     let _ = writeln!(s, "  numeric: cascade I_a/E_a = {:.10}", b3.cascade_ia_over_ea);
     let _ = writeln!(s, "  {}", b3.explanation);
+    let _ = writeln!(s, "  cascade diagram:\n{}", b3.cascade_diagram);
+    let _ = writeln!(s, "  reduced: {}", b3.cascade_reduction);
+    let _ = writeln!(s, "  latex: {}", b3.cascade_reduction_latex);
+    let _ = writeln!(s, "  numeric: {:.10}", b3.cascade_from_diagram);
+    let _ = writeln!(s, "  Fig. 5 diagram:\n{}", b3.exact_diagram);
+    let _ = writeln!(s, "  reduced: {}", b3.exact_reduction);
+    let _ = writeln!(s, "  latex: {}", b3.exact_reduction_latex);
+    let _ = writeln!(s, "  numeric: {:.10}", b3.exact_from_diagram);
     insta::assert_snapshot!("project_symbolic", s);
 }

@@ -113,3 +113,50 @@ fn w_plane_bad_input() {
     assert!(bad(&["tf", "1/(z + 1)", "--form", "bode"]).contains("zplane w"));
     assert!(bad(&["tf", "1/(s + 1)", "--form", "zinv"]).contains("z-domain"));
 }
+
+#[test]
+fn param_bad_input() {
+    assert!(bad(&["tf", "K/(z - a)", "--param", "K"]).contains("unknown name 'a'"));
+    assert!(bad(&["tf", "K/(z - 1)", "--param", "K", "--form", "zpk"]).contains("numeric roots"));
+    assert!(bad(&["w", "K/(w - 1)", "--param", "K"]).contains("expected a function of z"));
+    assert!(bad(&["c2d", "K/(s + 1)", "--T", "0.1", "--param", "K", "--delay", "0.05"])
+        .contains("dead time"));
+}
+
+#[test]
+fn c2d_bad_input() {
+    assert_snapshot!(bad(&["c2d", "s^2/(s + 1)", "--T", "0.1"]), @"error: G(s) is improper (numerator degree 2 exceeds denominator degree 1): zoh would need future inputs; a hold can only discretise a proper G(s)");
+    assert!(bad(&["c2d", "1/(s + 1)"]).contains("--T <T>"));
+    assert!(bad(&["c2d", "1/(s + 1)", "--T", "-1"]).contains("expected a positive number"));
+    assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "-1"]).contains("non-negative"));
+    assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--method", "euler"]).contains("'euler'"));
+    assert!(bad(&["c2d", "(s + 1)/(s + 2)", "--T", "0.1", "--method", "impulse"])
+        .contains("strictly proper"));
+    assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "0.05", "--method", "foh"])
+        .contains("dead time"));
+    assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--method", "tustin", "--prewarp", "100"])
+        .contains("prewarping frequency"));
+    assert!(bad(&["c2d", "1/(z - 1)", "--T", "0.1"]).contains("expected a function of s"));
+    assert!(bad(&["c2d", "1/(s - s)", "--T", "0.1"]).contains("identically zero"));
+}
+
+#[test]
+fn d2c_bad_input() {
+    assert!(bad(&["d2c", "1/z", "--T", "0.1"]).contains("no continuous equivalent"));
+    assert!(bad(&["d2c", "1/(z + 1)", "--T", "0.1", "--method", "tustin"]).contains("z = -1"));
+    assert!(bad(&["d2c", "z^2/(z - 1)", "--T", "0.1"]).contains("not causal"));
+    assert!(bad(&["d2c", "1/(s + 1)", "--T", "0.1"]).contains("expected a function of z"));
+}
+
+#[test]
+fn analysis_bad_input() {
+    assert!(bad(&["step", "z^2/(z - 0.5)"]).contains("causal"));
+    assert!(bad(&["step", "1/(s + 1)"]).contains("expected a function of z"));
+    assert!(bad(&["step", "1/(z - 0.5)", "--n", "0"]).contains("--n"));
+    assert!(bad(&["invz", "z^3/(z - 0.5)"]).contains("causal"));
+    assert!(bad(&["rlocus", "0/(z - 1)"]).contains("zero"));
+    assert!(bad(&["bode", "1/(z - 0.5)"]).contains("needs --T"));
+    assert!(bad(&["bode", "1/(w + 1)"]).contains("needs --T"));
+    assert!(bad(&["bode", "1/(s + 1)", "--T", "0.1"]).contains("function of s"));
+    assert!(bad(&["bode", "1/(z - 0.5)", "--T", "0.1", "--points", "1"]).contains("--points"));
+}

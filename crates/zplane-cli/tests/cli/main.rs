@@ -1,5 +1,8 @@
 //! Tests of the `zplane` binary, run as a process.
 
+// c2d, d2c, step, invz, rlocus, bode and --param against the golden values.
+mod conversions;
+
 // The examples of docs/cli.md, run and compared with their printed output.
 mod docs;
 

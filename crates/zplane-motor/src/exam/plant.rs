@@ -8,10 +8,8 @@
 //! Course project, part B-2, Fig. 4; exam equation (1.1). Golden records
 //! `000.B2.A1_B1` and `001.NSD`.
 
-use faer::Mat;
 use zplane_poly::coeff::{f64_to_q, q_to_f64};
 use zplane_poly::{Poly, Q};
-use zplane_tf::c2d::zoh_matrices;
 use zplane_tf::{SamplePeriod, Tf, Z};
 
 use crate::{DcMotor, MotorError};
@@ -48,14 +46,6 @@ pub(crate) fn exact(x: f64, what: &'static str) -> Result<Q, MotorError> {
     f64_to_q(x).ok_or(MotorError::NotFinite { what, value: x })
 }
 
-/// The 2-state matrices `A = [[-Rp/Lp, -Ke/Lp], [KT/Jm, 0]]`, `b = [1/Lp, 0]`.
-fn state_space(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
-    let f = q_to_f64;
-    let a = [[f(&(-&m.rp / &m.lp)), f(&(-&m.ke / &m.lp))], [f(&(&m.kt / &m.jm)), 0.0]];
-    let lp_inv = f(&(Q::from_integer(1.into()) / &m.lp));
-    (Mat::from_fn(2, 2, |i, j| a[i][j]), Mat::from_fn(2, 1, |i, _| [lp_inv, 0.0][i]))
-}
-
 /// The exam's plant `NSD(z)` for a motor: `A1 = Φ11`, `B1 = Γ1` of the exact
 /// zero-order hold of the two-state model (matrix exponential).
 ///
@@ -66,9 +56,9 @@ fn state_space(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
 /// # Examples
 /// See [`Nsd`].
 pub fn nsd(m: &DcMotor) -> Result<Nsd, MotorError> {
-    let (a, b) = state_space(m);
-    let (phi, gamma) = zoh_matrices(&a, &b, q_to_f64(&m.t))?;
-    let (a1, b1) = (phi[(0, 0)], gamma[(0, 0)]);
+    // The course project's exact ZOH of the two-state model (Problem B-1).
+    let zoh = crate::project::exact_zoh(m)?;
+    let (a1, b1) = (zoh.phi[0][0], zoh.gamma[0]);
     for (what, v) in [("A1", a1), ("B1", b1)] {
         if !v.is_finite() {
             return Err(MotorError::NotFinite { what, value: v });

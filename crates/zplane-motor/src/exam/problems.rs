@@ -53,7 +53,7 @@ impl WPlane {
             w_power: bf.w_power(),
             zeros: roots(bf.zeros()),
             poles: roots(bf.poles()),
-            text: format!("{:.5}", bf),
+            text: format!("{bf:.5}"),
             latex: format!("{:.5}", bf.latex()),
         })
     }

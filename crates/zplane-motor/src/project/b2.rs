@@ -89,7 +89,7 @@ fn tf_num(num: Vec<f64>, den: Vec<f64>, z: &Z) -> Result<Tf<Z, f64>, MotorError>
 
 /// The largest coefficient difference of two functions with the same degrees,
 /// relative to the largest coefficient of `b`.
-fn deviation(a: &Tf<Z, f64>, b: &Tf<Z, f64>) -> f64 {
+pub(crate) fn deviation(a: &Tf<Z, f64>, b: &Tf<Z, f64>) -> f64 {
     let (an, ad, bn, bd) = (
         a.num().to_descending(),
         a.den().to_descending(),

@@ -19,8 +19,9 @@
 //! Seed 000, Problem B-3; golden record `000.B3.cascade_vs_exact`.
 
 use num_complex::Complex64;
-use zplane_poly::coeff::q_to_f64;
-use zplane_poly::Poly;
+use zplane_diagram::Diagram;
+use zplane_poly::coeff::{q_to_decimal, q_to_f64};
+use zplane_poly::{Poly, Q};
 use zplane_sym::RatFn;
 use zplane_tf::analysis::lsim;
 use zplane_tf::{feedback, Sign, Tf, Z};
@@ -28,7 +29,7 @@ use zplane_tf::{feedback, Sign, Tf, Z};
 use super::a1::a1;
 use super::a2::a2;
 use super::b1::with_seed_text;
-use super::b2::{b2, ProblemB2};
+use super::b2::{b2, deviation, ProblemB2};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
 use crate::{DcMotor, MotorError, Quantity, Value};
@@ -60,6 +61,30 @@ pub struct ProblemB3 {
     pub max_step_difference: f64,
     /// Why they differ, in words, for the report.
     pub explanation: &'static str,
+    /// The cascade as a sampled block diagram (the text format of
+    /// `zplane-diagram`): `e_a - K_e ω_m` sampled and held into the RL
+    /// circuit, `i_a` sampled and held into the inertia.
+    pub cascade_diagram: String,
+    /// The drive of Fig. 5 as a sampled block diagram: only `e_a` sampled
+    /// and held, the back-EMF loop continuous.
+    pub exact_diagram: String,
+    /// The reduction of the cascade diagram, `W(z)/Ea(z) = H1Ge(z)H2Gm(z)/(1 + …)`.
+    pub cascade_reduction: String,
+    /// The same in LaTeX.
+    pub cascade_reduction_latex: String,
+    /// The reduction of the Fig. 5 diagram: one starred atom of the whole
+    /// continuous loop, `[HGeGm/(1 + GeGmKb)](z)`.
+    pub exact_reduction: String,
+    /// The same in LaTeX.
+    pub exact_reduction_latex: String,
+    /// `Ω_m/E_a` of the cascade diagram, evaluated numerically.
+    pub cascade_from_diagram: Tf<Z, f64>,
+    /// `Ω_m/E_a` of the Fig. 5 diagram, evaluated numerically.
+    pub exact_from_diagram: Tf<Z, f64>,
+    /// The largest coefficient difference between the diagrams' results and
+    /// the direct computations (cascade and B-2), relative to the largest
+    /// coefficient.
+    pub diagram_deviation: f64,
     is_seed_motor: bool,
 }
 
@@ -87,6 +112,53 @@ i_a constant, but the drive holds only e_a: within a period e_b = K_e omega_m an
 continuously and drive each other, so the blocks cannot be discretised separately and then \
 joined ([G H]* is not G* H*). The cascade's poles and coefficients differ from the \
 exact ZOH model of the whole motor (Fig. 4); only the DC gain 1/K_e is the same.";
+
+/// A parameter value in the diagram language: the exact decimal, or the
+/// exact fraction in parentheses.
+fn number(q: &Q) -> String {
+    q_to_decimal(q).unwrap_or_else(|| format!("({}/{})", q.numer(), q.denom()))
+}
+
+/// The two diagrams of B-3 in the text format of `zplane-diagram`, with the
+/// motor's parameters. The sample period must be a decimal there; a period
+/// without a finite decimal expansion is written to 17 significant digits.
+fn diagram_texts(m: &DcMotor) -> (String, String) {
+    let period = q_to_decimal(&m.t).unwrap_or_else(|| format!("{:.16e}", q_to_f64(&m.t)));
+    let params = format!(
+        "period {period}\nparam Rp = {}\nparam Lp = {}\nparam KT = {}\nparam Ke = {}\nparam Jm = {}\n",
+        number(&m.rp),
+        number(&m.lp),
+        number(&m.kt),
+        number(&m.ke),
+        number(&m.jm)
+    );
+    let cascade = format!(
+        "# B-3: Fig. 3 and Fig. 2, each with its own sampler and hold, in the back-EMF loop\n\
+         {params}input Ea\n\
+         sampler Ea* Ea\n\
+         sum U +Ea* -Kb\n\
+         hold H1 U\n\
+         block Ge H1 = 1/(Lp s + Rp)\n\
+         sampler I* Ge\n\
+         hold H2 I*\n\
+         block Gm H2 = KT/(Jm s)\n\
+         sampler W* Gm\n\
+         digital Kb W* = Ke\n\
+         output W W*\n"
+    );
+    let exact = format!(
+        "# Fig. 5: the computer-controlled drive, only e_a sampled and held\n\
+         {params}input Ea\n\
+         sampler Ea* Ea\n\
+         hold H Ea*\n\
+         sum V +H -Kb\n\
+         block Ge V = 1/(Lp s + Rp)\n\
+         block Gm Ge = KT/(Jm s)\n\
+         block Kb Gm = Ke\n\
+         output W Gm\n"
+    );
+    (cascade, exact)
+}
 
 /// Problem B-3 for the motor.
 ///
@@ -130,7 +202,24 @@ pub(crate) fn b3_with(m: &DcMotor, exact: &ProblemB2) -> Result<ProblemB3, Motor
     let peak = step_exact.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let max_step_difference =
         step_cascade.iter().zip(&step_exact).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / peak;
+    let (cascade_diagram, exact_diagram) = diagram_texts(m);
+    let cascade_red = cascade_diagram.parse::<Diagram>()?.reduce()?;
+    let exact_red = exact_diagram.parse::<Diagram>()?.reduce()?;
+    let (cascade_pt, exact_pt) = (cascade_red.pulse_tf()?, exact_red.pulse_tf()?);
+    let cascade_from_diagram = cascade_pt.to_tf(&[])?;
+    let exact_from_diagram = exact_pt.to_tf(&[])?;
+    let diagram_deviation = deviation(&cascade_from_diagram, &cascade_w_over_ea)
+        .max(deviation(&exact_from_diagram, &exact_w_over_ea));
     Ok(ProblemB3 {
+        cascade_reduction: cascade_pt.to_string(),
+        cascade_reduction_latex: cascade_pt.latex(),
+        exact_reduction: exact_pt.to_string(),
+        exact_reduction_latex: exact_pt.latex(),
+        cascade_diagram,
+        exact_diagram,
+        cascade_from_diagram,
+        exact_from_diagram,
+        diagram_deviation,
         cascade_poles: poles2(&cascade_w_over_ea),
         exact_poles: exact.poles,
         cascade_w_over_ea,
@@ -173,6 +262,14 @@ impl ProblemB3 {
                     Value::Complex { re: p.re, im: p.im },
                 ));
             }
+        }
+        for (name, tex, g) in [
+            ("B3.diagram_cascade", &self.cascade_reduction_latex, &self.cascade_from_diagram),
+            ("B3.diagram_exact", &self.exact_reduction_latex, &self.exact_from_diagram),
+        ] {
+            let (num, den) = tf_values(g);
+            v.push(Quantity::new(id, &format!("{name}.num"), tex, num));
+            v.push(Quantity::new(id, &format!("{name}.den"), tex, den));
         }
         v.push(Quantity::new(
             id,

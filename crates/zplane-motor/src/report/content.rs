@@ -325,9 +325,9 @@ fn a1(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
     s.math(format!("{}", a.omega_eq.latex()));
     s.heading("Pulse transfer functions");
     s.math(format!("\\frac{{\\Theta(z)}}{{I_a(z)}} = {}", a.theta_over_ia_sym.zinv().latex()));
-    s.math(format!("\\frac{{\\Theta(z)}}{{I_a(z)}} = {}", a.theta_over_ia.zinv().latex()));
+    s.math(format!("\\frac{{\\Theta(z)}}{{I_a(z)}} = {:.6}", a.theta_over_ia.zinv().latex()));
     s.math(format!("\\frac{{\\Omega_m(z)}}{{I_a(z)}} = {}", a.omega_over_ia_sym.zinv().latex()));
-    s.math(format!("\\frac{{\\Omega_m(z)}}{{I_a(z)}} = {}", a.omega_over_ia.zinv().latex()));
+    s.math(format!("\\frac{{\\Omega_m(z)}}{{I_a(z)}} = {:.6}", a.omega_over_ia.zinv().latex()));
     s.math(format!(
         "\\frac{{\\Theta(z)}}{{\\Omega_m(z)}} = {}",
         a.theta_over_omega_sym.zinv().latex()
@@ -343,10 +343,10 @@ fn a2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
          treated as a second input: the block of Fig. 3.",
     );
     s.math(format!("NSD(z) = \\frac{{I_a(z)}}{{E_a(z) - E_b(z)}} = {}", a.nsd_sym.latex()));
-    s.math(format!("NSD(z) = {}", a.nsd.zinv().latex()));
+    s.math(format!("NSD(z) = {:.6}", a.nsd.zinv().latex()));
     s.heading("Difference equation");
     s.math(format!("{}", a.eq_sym.latex()));
-    s.math(format!("{}", a.eq.latex()));
+    s.math(format!("{:.6}", a.eq.latex()));
     Ok(())
 }
 
@@ -386,8 +386,8 @@ fn b2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
          mechanical block $\\frac{\\Omega_m}{I_a}$; closing the back-EMF loop reproduces the \
          exact pulse transfer functions of the motor.",
     );
-    s.math(format!("\\frac{{I_a(z)}}{{E_a(z)}} = {}", b.ia_over_ea.zinv().latex()));
-    s.math(format!("\\frac{{\\Omega_m(z)}}{{E_a(z)}} = {}", b.w_over_ea.zinv().latex()));
+    s.math(format!("\\frac{{I_a(z)}}{{E_a(z)}} = {:.6}", b.ia_over_ea.zinv().latex()));
+    s.math(format!("\\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}", b.w_over_ea.zinv().latex()));
     Ok(())
 }
 
@@ -395,11 +395,11 @@ fn b3(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
     let b = project::b3(m)?;
     s.text(b.explanation);
     s.math(format!(
-        "\\text{{cascade:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {}",
+        "\\text{{cascade:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}",
         b.cascade_w_over_ea.zinv().latex()
     ));
     s.math(format!(
-        "\\text{{exact:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {}",
+        "\\text{{exact:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}",
         b.exact_w_over_ea.zinv().latex()
     ));
     s.figure(time_figure(
@@ -467,7 +467,7 @@ fn nsd(s: &mut Section, e: &Exam) {
          RL-only model of A-2 (its numbers, 0.8861 and 0.0438, are ruled out by the exam's \
          0.8805 and 22.8725).",
     );
-    s.math(format!("NSD(z) = {}", e.nsd.tf.zinv().latex()));
+    s.math(format!("NSD(z) = {:.6}", e.nsd.tf.zinv().latex()));
 }
 
 fn p1(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
@@ -478,8 +478,8 @@ fn p1(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
          $C_{LP} = NSD^{-1} \\frac{G_{dr}}{1 - G_{dr}}$ is a PI controller.",
     );
     s.math(format!("C_{{LP}}(z) = {}", e.pi.latex));
-    s.math(format!("C_{{LP}}(z) = {}", e.pi.controller.zpk()?.latex()));
-    s.math(format!("G_{{dr}}(z) = {}", e.pi.closed_loop.zpk()?.latex()));
+    s.math(format!("C_{{LP}}(z) = {:.4}", e.pi.controller.zpk()?.latex()));
+    s.math(format!("G_{{dr}}(z) = {:.4}", e.pi.closed_loop.zpk()?.latex()));
     let bw = e.pi.bandwidth.map_or_else(|| "none".to_string(), |b| fmt_sig(b, 6));
     s.figure(bode_figure(
         "P1-bode",
@@ -502,7 +502,7 @@ fn p2(s: &mut Section, e: &Exam) {
     );
     s.math(format!("C_{{db}}(z) = {}", e.deadbeat.latex));
     if let Ok(z) = e.deadbeat.controller.zpk() {
-        s.math(format!("C_{{db}}(z) = {}", z.latex()));
+        s.math(format!("C_{{db}}(z) = {:.4}", z.latex()));
     }
     s.math(format!("\\frac{{C_{{db}} NSD}}{{1 + C_{{db}} NSD}} = {}", e.deadbeat.closed_loop.latex()));
 }
@@ -532,7 +532,7 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     );
     s.math(format!("CFF(z) = {}", f.latex));
     if let Ok(z) = f.controller.zpk() {
-        s.math(format!("CFF(z) = {}", z.latex()));
+        s.math(format!("CFF(z) = {:.4}", z.latex()));
     }
     let tr = &e.nominal.tracking;
     s.math(format!("\\text{{PI + CFF:}}\\quad \\frac{{I_a}}{{I_a^*}} = {}", tr.pi_cff.latex));

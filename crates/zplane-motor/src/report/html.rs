@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use super::doc::{Block, Document, Figure, Section};
 use super::format::value_html;
 use super::mathml::{escape_html, latex_to_mathml, MathError, MathStyle};
-use crate::Quantity;
+use crate::{Quantity, Value};
 
 /// A formula that could not be converted; the page shows its LaTeX source
 /// instead.
@@ -38,7 +38,7 @@ pub struct Rendered {
 const CSS: &str = r#"
 :root { color-scheme: light; }
 body { font-family: "DejaVu Sans", "Noto Sans", "Segoe UI", Helvetica, Arial, sans-serif;
-  max-width: 1100px; margin: 0 auto; padding: 1.5rem 2rem 4rem; line-height: 1.55;
+  max-width: 1280px; margin: 0 auto; padding: 1.5rem 2rem 4rem; line-height: 1.55;
   color: #1b1b1f; background: #fff; }
 h1 { font-size: 1.9rem; margin-bottom: .2rem; }
 h2 { font-size: 1.45rem; margin-top: 2.6rem; padding-bottom: .25rem; border-bottom: 2px solid #c9cbe0; }
@@ -46,7 +46,7 @@ h3 { font-size: 1.1rem; margin-top: 1.6rem; color: #2b2d6e; }
 p { margin: .55rem 0; }
 math { font-family: "Latin Modern Math", "STIX Two Math", "Cambria Math", math; font-size: 1.12em; }
 math[display="block"] { margin: .7rem 0 .7rem 1.5rem; font-size: 1.2em; }
-.eq { overflow-x: auto; }
+.eq { overflow-x: auto; overflow-y: hidden; scrollbar-width: thin; }
 .notice { background: #fff7dc; border-left: 5px solid #d9a400; padding: .6rem 1rem; margin: 1rem 0; }
 nav.toc { background: #f5f6fb; border: 1px solid #dfe1ee; padding: .5rem 1.2rem; margin: 1rem 0; }
 nav.toc ol { margin: .3rem 0; padding-left: 1.4rem; columns: 2; }
@@ -55,11 +55,12 @@ table.q { width: 100%; }
 th { text-align: left; background: #eef0f8; border-bottom: 2px solid #c9cbe0; padding: .4rem .6rem; }
 td { border-bottom: 1px solid #e3e4ee; padding: .35rem .6rem; vertical-align: middle; }
 td.name code { font-size: .85rem; color: #3b3d7a; white-space: nowrap; }
-td.analytic { max-width: 30rem; }
-td.analytic .scroll { overflow-x: auto; }
+td.analytic { min-width: 9rem; max-width: 24rem; overflow-x: auto; overflow-y: hidden; }
+td.analytic math { math-style: normal; font-size: 1em; }
 td.num { font-variant-numeric: tabular-nums; white-space: nowrap; }
-td.seed { font-variant-numeric: tabular-nums; }
-td.verdict { min-width: 9rem; }
+td.list { font-variant-numeric: tabular-nums; max-width: 15rem; font-size: .85rem; }
+td.seed { font-variant-numeric: tabular-nums; min-width: 6rem; max-width: 13rem; overflow-wrap: break-word; }
+td.verdict { min-width: 12rem; max-width: 20rem; }
 .hint { color: #6b6d80; font-size: .8rem; }
 .ok { color: #17692b; font-weight: 600; }
 .bad { color: #a3141a; font-weight: 600; }
@@ -135,6 +136,77 @@ impl Writer {
         }
     }
 
+    /// Text that may hold LaTeX without `$` delimiters (the seed's printed
+    /// forms, notes): with `$` it is [`Self::rich`]; otherwise runs of
+    /// formula-like words (with `\\`, `^`, `_`, `{` or `=`, and the
+    /// operators, numbers and single letters between them) are set as math
+    /// when they convert, and the rest as text.
+    fn loose(&mut self, s: &str) {
+        if s.contains('$') || !s.contains('\\') {
+            self.rich(s);
+            return;
+        }
+        // Split at spaces outside braces.
+        let mut words: Vec<String> = Vec::new();
+        let mut cur = String::new();
+        let mut depth = 0i32;
+        for c in s.chars() {
+            match c {
+                '{' => depth += 1,
+                '}' => depth -= 1,
+                _ => {}
+            }
+            if c.is_whitespace() && depth <= 0 {
+                if !cur.is_empty() {
+                    words.push(std::mem::take(&mut cur));
+                }
+            } else {
+                cur.push(c);
+            }
+        }
+        if !cur.is_empty() {
+            words.push(cur);
+        }
+        let formula = |w: &str| w.contains(['\\', '^', '_', '{', '=']);
+        let filler = |w: &str| {
+            w.chars().count() == 1
+                || w.chars().all(|c| c.is_ascii_digit() || "+-*/().,[]|<>".contains(c))
+        };
+        let mut i = 0;
+        let mut first = true;
+        while i < words.len() {
+            if !first {
+                self.out.push(' ');
+            }
+            first = false;
+            if formula(&words[i]) {
+                let mut j = i + 1;
+                while j < words.len() && (formula(&words[j]) || filler(&words[j])) {
+                    j += 1;
+                }
+                // Trailing filler (a lone "1," before a word) stays text.
+                while j > i + 1 && !formula(&words[j - 1]) {
+                    j -= 1;
+                }
+                let tex = words[i..j].join(" ");
+                let trail = tex.ends_with([',', ';', '.']);
+                let body = if trail { &tex[..tex.len() - 1] } else { &tex[..] };
+                if latex_to_mathml(body, MathStyle::Inline).is_ok() {
+                    self.math(body, MathStyle::Inline);
+                    if trail {
+                        self.out.push_str(&tex[tex.len() - 1..]);
+                    }
+                } else {
+                    self.out.push_str(&escape_html(&tex));
+                }
+                i = j;
+            } else {
+                self.out.push_str(&escape_html(&words[i]));
+                i += 1;
+            }
+        }
+    }
+
     fn block(&mut self, b: &Block, seed_motor: bool) {
         match b {
             Block::Heading(h) => {
@@ -188,25 +260,40 @@ impl Writer {
             "<table class=\"q\"><thead><tr><th>Quantity</th><th>Analytic</th><th>Value</th>\
              <th>{seed_head}</th><th>Agreement</th></tr></thead><tbody>\n"
         );
-        for q in qs {
+        for (i, q) in qs.iter().enumerate() {
             let _ = write!(
                 self.out,
                 "<tr id=\"q-{}\"><td class=\"name\"><code>{}</code></td>",
                 escape_html(&q.name),
                 escape_html(&q.name)
             );
-            self.out.push_str("<td class=\"analytic\"><div class=\"scroll\">");
-            if !q.latex.trim().is_empty() {
-                self.math(&q.latex, MathStyle::Inline);
+            // Consecutive rows with the same analytic form (a numerator and
+            // its denominator) share one cell.
+            let same_as_previous = i > 0 && qs[i - 1].latex == q.latex;
+            if !same_as_previous {
+                let run = qs[i..].iter().take_while(|r| r.latex == q.latex).count();
+                if run > 1 {
+                    let _ = write!(self.out, "<td class=\"analytic\" rowspan=\"{run}\">");
+                } else {
+                    self.out.push_str("<td class=\"analytic\">");
+                }
+                if !q.latex.trim().is_empty() {
+                    self.math(&q.latex, MathStyle::Inline);
+                }
+                self.out.push_str("</td>");
             }
-            self.out.push_str("</div></td><td class=\"num\">");
+            let class = match q.value {
+                Value::Real(_) | Value::Complex { .. } => "num",
+                _ => "list",
+            };
+            let _ = write!(self.out, "<td class=\"{class}\">");
             self.out.push_str(&value_html(&q.value));
             if let Some(u) = q.unit {
                 let _ = write!(self.out, " <span class=\"unit\">{}</span>", escape_html(u));
             }
             self.out.push_str("</td><td class=\"seed\">");
             match &q.seed {
-                Some(s) => self.out.push_str(&escape_html(&s.printed)),
+                Some(s) => self.loose(&s.printed),
                 None => self.out.push_str("<span class=\"na\">—</span>"),
             }
             self.out.push_str("</td><td class=\"verdict\">");
@@ -215,7 +302,7 @@ impl Writer {
                     self.out.push_str("<span class=\"na\">not compared: another motor</span>");
                     if let Some(n) = &s.note {
                         self.out.push_str("<span class=\"note\">");
-                        self.rich(n);
+                        self.loose(n);
                         self.out.push_str("</span>");
                     }
                 }
@@ -227,7 +314,7 @@ impl Writer {
                     }
                     if let Some(n) = &s.note {
                         self.out.push_str("<span class=\"note\">");
-                        self.rich(n);
+                        self.loose(n);
                         self.out.push_str("</span>");
                     }
                 }

@@ -121,7 +121,13 @@ impl std::error::Error for MathError {}
 /// [`MathError`] for anything outside the supported subset or unbalanced
 /// input, with the byte offset.
 pub fn latex_to_mathml(latex: &str, style: MathStyle) -> Result<String, MathError> {
-    let mut p = Parser { src: latex.char_indices().collect(), len: latex.len(), i: 0, depth: 0 };
+    let mut p = Parser {
+        src: latex.char_indices().collect(),
+        len: latex.len(),
+        i: 0,
+        depth: 0,
+        apply: false,
+    };
     let body = p.row(Stop::End, Variant::Normal)?;
     let display = match style {
         MathStyle::Block => " display=\"block\"",
@@ -197,6 +203,8 @@ struct Parser {
     len: usize,
     i: usize,
     depth: usize,
+    /// The base just read was a function name.
+    apply: bool,
 }
 
 fn greek(name: &str) -> Option<(char, bool)> {
@@ -481,13 +489,21 @@ impl Parser {
             // A script with no base, as in `{}^{2}` written `^{2}`.
             return self.scripts(String::from("<mrow></mrow>"), v);
         }
+        self.apply = false;
         let base = self.base(v)?;
+        // A function name (`\sin`) is followed by an invisible function
+        // application, after its scripts (`\cos^{-1} x`).
+        let apply = std::mem::take(&mut self.apply);
         if base.is_empty() {
             // `\displaystyle` and its kin set nothing; a script after them
             // is read as a script without a base.
             return Ok(base);
         }
-        self.scripts(base, v)
+        let mut out = self.scripts(base, v)?;
+        if apply {
+            out.push_str("<mo>&#x2061;</mo>");
+        }
+        Ok(out)
     }
 
     fn scripts(&mut self, base: String, v: Variant) -> Result<String, MathError> {
@@ -707,7 +723,8 @@ impl Parser {
             });
         }
         if function(name) {
-            return Ok(format!("<mi>{name}</mi><mo>&#x2061;</mo>"));
+            self.apply = true;
+            return Ok(format!("<mi>{name}</mi>"));
         }
         if let Some((el, content)) = symbol(name) {
             return Ok(format!("<{el}>{content}</{el}>"));
@@ -763,7 +780,8 @@ impl Parser {
             "mathit" => self.styled(Variant::Normal, "\\mathit"),
             "operatorname" => {
                 let t = self.raw_group("\\operatorname")?;
-                Ok(format!("<mi>{}</mi><mo>&#x2061;</mo>", escape_html(t.trim())))
+                self.apply = true;
+                Ok(format!("<mi>{}</mi>", escape_html(t.trim())))
             }
             "displaystyle" | "textstyle" | "limits" | "nolimits" => Ok(String::new()),
             "begin" => self.environment(at),
@@ -972,6 +990,11 @@ mod tests {
         assert_eq!(m(r"\Theta"), "<mi mathvariant=\"normal\">Θ</mi>");
         assert_eq!(m(r"\cdot\times\approx"), "<mo>⋅</mo><mo>×</mo><mo>≈</mo>");
         assert_eq!(m(r"\sin x"), "<mi>sin</mi><mo>&#x2061;</mo><mi>x</mi>");
+        assert_eq!(
+            m(r"\cos^{-1}\zeta"),
+            "<msup><mi>cos</mi><mrow><mrow><mo>−</mo><mn>1</mn></mrow></mrow></msup>\
+             <mo>&#x2061;</mo><mi>ζ</mi>"
+        );
         assert_eq!(m(r"\,"), "<mspace width=\"0.1667em\"></mspace>");
         assert_eq!(
             m(r"\mathrm{rad/s}"),

@@ -1,0 +1,253 @@
+//! The JSON of the conversion and analysis commands (`--param`, `c2d`,
+//! `d2c`, `step`, `invz`, `rlocus`, `bode`) against the golden values of the
+//! textbook (records `002.4.*` of the golden file).
+
+use serde_json::{json, Value};
+
+use crate::{zplane, zplane_json};
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs().max(1e-300)
+}
+
+fn nums(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(f).collect()
+}
+
+#[test]
+fn param_coefficients_are_strings_and_coeffs_null() {
+    // CLI.md: symbolic coefficients as strings in `exact` and `coeffs` null.
+    let v = zplane_json(&["tf", "K z/((z - 1)(z - 0.4))", "--param", "K"]);
+    assert_eq!(v["num"]["coeffs"], Value::Null);
+    assert_eq!(v["num"]["exact"], json!(["K", "0"]));
+    // The denominator does not depend on K: numbers, and the poles 1, 0.4.
+    assert_eq!(v["den"]["exact"], json!(["1", "-1.4", "0.4"]));
+    assert_eq!(nums(&v["den"]["coeffs"]), [1.0, -1.4, 0.4]);
+    let poles: Vec<f64> = v["poles"].as_array().unwrap().iter().map(|p| f(&p["re"])).collect();
+    assert_eq!(poles, [1.0, 0.4]);
+    assert_eq!((v["gain"].clone(), v["gain_exact"].clone()), (Value::Null, json!("K")));
+    assert_eq!(v["params"], json!(["K"]));
+    // Poles that depend on a parameter are null.
+    let v = zplane_json(&["tf", "1/(z - a)", "--param", "a"]);
+    assert_eq!(v["poles"], Value::Null);
+    // The gcd is taken over the parameters: (z - a)/(z^2 - a^2) = 1/(z + a).
+    let v = zplane_json(&["tf", "(z - a)/(z^2 - a^2)", "--param", "a"]);
+    assert_eq!(v["text"], "1/(z + a)");
+}
+
+#[test]
+fn param_w_plane_round_trip() {
+    // Example 4.7.1 with a gain K: w then unw gives back the function.
+    let w = zplane_json(&["w", "K(1 - 0.9048)/(z - 0.9048)", "--param", "K", "--T", "0.1"]);
+    assert_eq!(w["domain"], "w");
+    assert_eq!(w["w_scale"], json!(20.0));
+    let text = w["text"].as_str().unwrap().to_string();
+    let z = zplane_json(&["unw", &text, "--param", "K", "--T", "0.1"]);
+    assert_eq!(z["text"], "(119K/1250)/(z - 0.9048)");
+}
+
+#[test]
+fn c2d_example_4_4_1_is_exact() {
+    // Golden 002.4.4.1.G: 2(1 - e^{-1/10})/(z - e^{-1/10}) = 0.1903251639/(z - 0.904837418).
+    let v = zplane_json(&["c2d", "2/(2s + 1)", "--T", "0.2"]);
+    assert_eq!(v["domain"], "z");
+    assert_eq!(v["T"], json!(0.2));
+    assert_eq!(v["den"]["exact"], json!(["1", "-exp(-0.1)"]));
+    assert_eq!(v["num"]["exact"], json!(["-2 exp(-0.1) + 2"]));
+    assert!(close(f(&v["num"]["coeffs"][0]), 0.1903251639, 1e-9));
+    assert!(close(-f(&v["den"]["coeffs"][1]), 0.904837418, 1e-9));
+    assert!(close(f(&v["poles"][0]["re"]), 0.904837418, 1e-9));
+}
+
+#[test]
+fn c2d_example_4_4_2_numerator_and_zero() {
+    // Golden 002.4.4.2.G: b1 = 0.01934967214, b0 = 0.01871536064, zero -0.9672184884.
+    let v = zplane_json(&["c2d", "2/(s(2s + 1))", "--T", "0.2"]);
+    let c = nums(&v["num"]["coeffs"]);
+    assert!(close(c[0], 0.01934967214, 1e-8) && close(c[1], 0.01871536064, 1e-8), "{c:?}");
+    assert!(close(f(&v["zeros"][0]["re"]), -0.9672184884, 1e-8));
+}
+
+#[test]
+fn c2d_impulse_example_4_6_2_and_numeric_paths() {
+    // Golden 002.4.6.2.T: T = 0.5, Z{1/(s(s+2))} has gain (1 - e^{-1})/2 = 0.3160602794
+    // and the pole e^{-1} = 0.3678794412.
+    let v = zplane_json(&["c2d", "1/(s(s + 2))", "--T", "0.5", "--method", "impulse"]);
+    assert!(close(f(&v["gain"]), 0.3160602794, 1e-9));
+    let poles: Vec<f64> = v["poles"].as_array().unwrap().iter().map(|p| f(&p["re"])).collect();
+    assert!(close(poles[0], 1.0, 1e-12) && close(poles[1], 0.3678794412, 1e-9), "{poles:?}");
+    // matched and a delay are numeric: no `exact` strings, same pole e^{-0.1}.
+    for extra in [["--method", "matched"], ["--delay", "0.3"]] {
+        let mut args = vec!["c2d", "2/(2s + 1)", "--T", "0.2"];
+        args.extend(extra);
+        let v = zplane_json(&args);
+        assert!(v["den"].get("exact").is_none(), "{v}");
+        assert!(close(f(&v["poles"][0]["re"]), 0.904837418, 1e-9), "{v}");
+    }
+}
+
+#[test]
+fn c2d_symbolic_example_4_3_5_and_motor_a2() {
+    // Example 4.3.5 (golden 002.4.3.5): K/s behind a ZOH is KT/(z - 1).
+    let v = zplane_json(&["c2d", "K/s", "--T", "T", "--param", "K,T"]);
+    assert_eq!(v["text"], "K T/(z - 1)");
+    assert_eq!(v["T"], Value::Null);
+    assert_eq!(v["T_exact"], "T");
+    // Seed 000, A-2: (1/Rp)(1 - e^{-Rp T/Lp})/(z - e^{-Rp T/Lp}).
+    let v = zplane_json(&["c2d", "1/(Lp s + Rp)", "--T", "T", "--param", "Lp,Rp,T"]);
+    assert_eq!(v["den"]["exact"], json!(["1", "-exp(-Rp T / Lp)"]));
+    assert_eq!(v["num"]["exact"], json!(["(-exp(-Rp T / Lp) + 1) / Rp"]));
+}
+
+#[test]
+fn d2c_inverts_c2d() {
+    // The ZOH equivalent of 2/(2s + 1) at T = 0.2 (golden 002.4.4.1.G) maps back.
+    let v = zplane_json(&["d2c", "0.1903251639/(z - 0.904837418)", "--T", "0.2"]);
+    assert_eq!(v["domain"], "s");
+    assert!(close(f(&v["num"]["coeffs"][0]), 1.0, 1e-8));
+    assert!(close(f(&v["den"]["coeffs"][1]), 0.5, 1e-8));
+    // Tustin is exact: 0.1/(z - 0.9) at T = 0.1 is (1 - s/20)/(s + 20/19) · 20/19.
+    let v = zplane_json(&["d2c", "0.1/(z - 0.9)", "--T", "0.1", "--method", "tustin"]);
+    assert_eq!(v["num"]["exact"], json!(["-1/19", "20/19"]));
+    assert_eq!(v["den"]["exact"], json!(["1", "20/19"]));
+}
+
+#[test]
+fn step_example_4_3_5_and_4_4_1() {
+    // Golden 002.4.3.5: y(0..5) = 0, 1/10, 19/100, 271/1000, 3439/10000, 40951/100000.
+    let v = zplane_json(&["step", "0.1/(z - 0.9)", "--T", "0.1", "--n", "6"]);
+    assert_eq!(v["k"], json!([0, 1, 2, 3, 4, 5]));
+    assert_eq!(v["y_exact"], json!(["0", "0.1", "0.19", "0.271", "0.3439", "0.40951"]));
+    assert_eq!(v["closed_form"], "y(k) = 1 - 0.9^k");
+    assert_eq!(v["steady_state"], json!(1.0));
+    assert!(close(f(&v["t"][5]), 0.5, 1e-15));
+    // 2 % settling at k = 38 (0.9^k < 0.02 from k = 38), i.e. 3.8 s.
+    assert_eq!(v["settling_samples"], json!(38));
+    assert!(close(f(&v["settling_time"]), 3.8, 1e-12));
+    // Golden 002.4.4.1.y: y(kT) = 2 - 2e^{-k/10}, y(1..5) as listed.
+    let v = zplane_json(&["step", "0.1903251639/(z - 0.904837418)", "--n", "6"]);
+    let want = [0.0, 0.1903251639, 0.3625384938, 0.5183635586, 0.6593599079, 0.7869386806];
+    for (y, w) in nums(&v["y"]).iter().zip(want) {
+        assert!((y - w).abs() <= 1e-9, "{y} vs {w}");
+    }
+    assert!(close(f(&v["steady_state"]), 2.0, 1e-9));
+    // Without --T there are no times.
+    assert!(v.get("t").is_none());
+    assert_eq!((v["T"].clone(), v["rise_time"].clone()), (Value::Null, Value::Null));
+}
+
+#[test]
+fn step_without_a_limit_has_null_steady_state() {
+    // Example 4.4.2 (golden 002.4.4.2.y): y(k) = 0.4k - 4 + 4(0.904837)^k grows.
+    let v = zplane_json(&[
+        "step",
+        "(0.01934967214z + 0.01871536064)/((z - 1)(z - 0.904837418))",
+        "--T",
+        "0.2",
+    ]);
+    assert_eq!(v["steady_state"], Value::Null);
+    assert_eq!(v["overshoot"], Value::Null);
+    assert_eq!(v["closed_form_approx"], "y(k) = 0.4k - 4 + 4(0.904837)^k");
+    let want = [0.0, 0.01934967214, 0.07492301231, 0.1632728827, 0.2812801841, 0.4261226389];
+    for (y, w) in nums(&v["y"]).iter().zip(want) {
+        assert!((y - w).abs() <= 1e-9, "{y} vs {w}");
+    }
+}
+
+#[test]
+fn invz_terms_and_first_samples() {
+    let v = zplane_json(&["invz", "0.1z/((z - 1)(z - 0.9))", "--n", "4"]);
+    assert_eq!(v["closed_form"], "y(k) = 1 - 0.9^k");
+    assert_eq!(v["first_exact"], json!(["0", "0.1", "0.19", "0.271"]));
+    let kinds: Vec<&str> =
+        v["terms"].as_array().unwrap().iter().map(|t| t["kind"].as_str().unwrap()).collect();
+    assert_eq!(kinds, ["geometric", "geometric"]);
+    // z/(z^2 + 1) = sin(kπ/2): one oscillation of radius 1, angle π/2.
+    let v = zplane_json(&["invz", "z/(z^2 + 1)", "--n", "4"]);
+    assert_eq!(v["terms"][0]["kind"], "oscillation");
+    assert!(close(f(&v["terms"][0]["angle"]), std::f64::consts::FRAC_PI_2, 1e-12));
+    assert_eq!(nums(&v["first"]), [0.0, 1.0, 0.0, -1.0]);
+}
+
+#[test]
+fn rlocus_example_4_6_1() {
+    // Golden 002.4.6.1: centroid 3; break points -3 (K = 8) and 1 (K = 0); no stabilising K.
+    let v = zplane_json(&["rlocus", "(z + 1)/(z - 1)^2"]);
+    assert_eq!(v["asymptotes"], json!({"centroid": 3.0, "angles": [180.0]}));
+    let b: Vec<(String, String)> = v["breakaway"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| {
+            (b["point_exact"].as_str().unwrap().into(), b["gain_exact"].as_str().unwrap().into())
+        })
+        .collect();
+    assert_eq!(b, [("-3".to_string(), "8".to_string()), ("1".into(), "0".into())]);
+    assert_eq!(v["crossings"], json!([]));
+    assert_eq!(v["stable_gains"], json!([]));
+}
+
+#[test]
+fn rlocus_example_4_6_2() {
+    // Golden 002.4.6.2.breakpoints: with 0.368, z = ±0.6066300355;
+    // 002.4.6.2.crossing: K = 2(1 + 0.368) = 2.736 at z = -1.
+    let v = zplane_json(&["rlocus", "z/((z - 1)(z - 0.368))"]);
+    let pts: Vec<f64> =
+        v["breakaway"].as_array().unwrap().iter().map(|b| f(&b["point"]["re"])).collect();
+    assert!(close(pts[0], -0.6066300355, 1e-9) && close(pts[1], 0.6066300355, 1e-9), "{pts:?}");
+    assert_eq!(v["crossings"][0]["gain_exact"], "2.736");
+    assert_eq!(v["crossings"][0]["point"], json!({"re": -1.0, "im": 0.0}));
+    assert_eq!(v["stable_gains"], json!([{"lo": 0.0, "hi": 2.736}]));
+}
+
+#[test]
+fn bode_margins_and_bandwidth() {
+    // Example 4.6.2 at K = 1: the gain margin is the critical gain, 20 log10 2.736 dB,
+    // at the Nyquist frequency 2π rad/s (golden 002.4.6.2.crossing, T = 0.5).
+    let v = zplane_json(&["bode", "z/((z - 1)(z - 0.368))", "--T", "0.5", "--points", "5"]);
+    assert!(close(f(&v["gain_margin_db"]), 20.0 * 2.736f64.log10(), 1e-9));
+    assert!(close(f(&v["phase_crossover"]), 2.0 * std::f64::consts::PI, 1e-9));
+    assert_eq!(v["freq"].as_array().unwrap().len(), 5);
+    assert_eq!(v["mag_db"].as_array().unwrap().len(), 5);
+    assert_eq!(v["phase_deg"].as_array().unwrap().len(), 5);
+    // The exam's closed loop: bandwidth 629.1470017 rad/s (golden 001.P1.bandwidth).
+    let v = zplane_json(&[
+        "bode",
+        "0.11808862170182366/(z - 0.8819113782981763)",
+        "--T",
+        "0.0002",
+    ]);
+    assert!(close(f(&v["bandwidth"]), 629.1470017, 1e-6));
+    assert_eq!(v["phase_margin_deg"], Value::Null);
+    assert_eq!(v["gain_crossover"], Value::Null);
+    // Example 4.7.1 in the w-plane: DC gain 2 (golden 002.4.7.1.Gw), 6.0206 dB.
+    let v = zplane_json(&["bode", "0.1903/(z - 0.9048)", "--T", "0.1", "--w-plane"]);
+    assert!((f(&v["mag_db"][0]) - 20.0 * (0.1903f64 / 0.0952).log10()).abs() < 1e-3);
+}
+
+#[test]
+fn svg_figures_are_written() {
+    let dir = std::env::temp_dir().join(format!("zplane-cli-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases: [(&[&str], &str); 3] = [
+        (&["bode", "z/((z - 1)(z - 0.368))", "--T", "0.5"], "phase (deg)"),
+        (&["rlocus", "z/((z - 1)(z - 0.368))"], "unit circle"),
+        (&["step", "0.1/(z - 0.9)", "--T", "0.1"], "t (s)"),
+    ];
+    for (args, label) in cases {
+        let file = dir.join(format!("{}.svg", args[0]));
+        let path = file.to_str().unwrap().to_string();
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(["--svg", &path]);
+        let r = zplane(&all);
+        assert_eq!(r.code, 0, "{r:?}");
+        assert!(r.stdout.contains("figure written to"), "{r:?}");
+        let svg = std::fs::read_to_string(&file).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains(label), "{args:?}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

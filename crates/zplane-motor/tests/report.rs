@@ -1,0 +1,195 @@
+//! The case-study report: the page, the text table and the JSON, first on
+//! small hand-made documents, then on the seeds' motor and a changed one.
+
+use zplane_motor::report::{
+    self, render_document, text_table, Block, Document, Figure, MathStyle, Section,
+};
+use zplane_motor::{DcMotor, MotorError, Quantity, Value};
+
+fn small_doc() -> Document {
+    let mut s = Section::new("A-2", "Problem A-2: $NSD(z)$");
+    s.text("The pole is $e^{-R_p T/L_p}$; a dollar sign is \\$5.")
+        .math(r"NSD(z) = \frac{b z^{-1}}{1 - a z^{-1}}")
+        .quantities(vec![
+            Quantity::new("000.A2.exp", "A2.exp", r"e^{-\frac{R_p}{L_p} T}", Value::Real(0.88609))
+                .seed("0.8861", true, None),
+            Quantity::new("001.P4.CFF", "P4.CFF.gain", r"\frac{1}{B_1}", Value::Real(22.87249))
+                .seed("22.8833", false, Some(r"1/0.0437, with B_1 rounded: \frac{1}{0.0437}")),
+            Quantity::new("x.num", "x.num", r"\frac{1}{z}", Value::Coeffs { var: "z", values: vec![1.0] }),
+            Quantity::new("x.den", "x.den", r"\frac{1}{z}", Value::Coeffs { var: "z", values: vec![1.0, 0.0] }),
+        ]);
+    s.figure(Figure {
+        id: "f1".into(),
+        caption: "A figure with $x^2$.".into(),
+        svg: "<?xml version=\"1.0\"?><svg viewBox=\"0 0 10 10\"></svg>".into(),
+    });
+    Document { title: "Small".into(), intro: vec![Block::Text("Intro.".into())], sections: vec![s] }
+}
+
+#[test]
+fn a_small_document_renders_every_part() {
+    let r = render_document(&small_doc(), true);
+    assert!(r.math_failures.is_empty(), "{:?}", r.math_failures);
+    // Title of the section twice (heading and contents), two inline formulas
+    // in the text, the displayed equation, three analytic cells (the two
+    // rows with the same form share one), the two formulas the note holds,
+    // and one in the caption.
+    assert_eq!(r.math, 2 + 2 + 1 + 3 + 1 + 1);
+    assert_eq!(r.figures, 1);
+    assert!(r.html.contains(&format!("data-figures=\"1\" data-math=\"{}\"", r.math)));
+    assert_eq!(r.html.matches("<math").count(), r.math);
+    assert!(r.html.contains("a dollar sign is $5."));
+    assert!(r.html.contains("✓ agrees") && r.html.contains("✗ seed differs"));
+    assert!(r.html.contains("rowspan=\"2\""));
+    // The XML declaration of the SVG is dropped inside HTML.
+    assert!(!r.html.contains("<?xml"));
+    assert!(r.html.contains("<figure id=\"fig-f1\" data-fig=\"f1\"><svg viewBox"));
+    // Self-contained: no external reference, no script.
+    assert!(!r.html.contains("http://") || r.html.matches("http://").count() == r.math);
+    assert!(!r.html.contains("<script"));
+}
+
+#[test]
+fn unknown_latex_is_shown_as_source_and_listed() {
+    let mut s = Section::new("x", "X");
+    s.math(r"\unknowncommand{x}");
+    let doc = Document { title: "t".into(), intro: vec![], sections: vec![s] };
+    let r = render_document(&doc, true);
+    assert_eq!(r.math, 0);
+    assert_eq!(r.math_failures.len(), 1);
+    assert_eq!(
+        r.math_failures[0].error.to_string(),
+        "unknown LaTeX command `\\unknowncommand` at byte 0"
+    );
+    assert!(r.html.contains("<code class=\"tex\""));
+}
+
+#[test]
+fn another_motor_claims_no_agreement() {
+    let r = render_document(&small_doc(), false);
+    assert!(r.html.contains("Seed prints (seeds' motor)"));
+    assert!(r.html.contains("not compared: another motor"));
+    assert!(!r.html.contains("✓ agrees"));
+}
+
+#[test]
+fn the_text_table_is_aligned() {
+    let doc = small_doc();
+    let qs: Vec<Quantity> = doc.quantities().cloned().collect();
+    let t = text_table(&qs);
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines.len(), qs.len() + 1);
+    // Each column starts at the same character offset on every line.
+    let col = |l: &str, word: &str| l.find(word).map(|i| l[..i].chars().count());
+    let value_col = col(lines[0], "value");
+    assert_eq!(col(lines[1], "0.88609"), value_col);
+    assert_eq!(col(lines[2], "22.87249"), value_col);
+    assert!(lines.iter().all(|l| !l.ends_with(' ')));
+    assert!(lines[2].ends_with(r"differs: 1/0.0437, with B_1 rounded: \frac{1}{0.0437}"));
+}
+
+fn seed_quantities() -> Vec<Quantity> {
+    report::quantities(&DcMotor::default()).expect("the seeds' motor derives")
+}
+
+#[test]
+fn the_seed_report_holds_every_quantity_formula_and_figure() {
+    let m = DcMotor::default();
+    let doc = report::document(&m).expect("the report builds");
+    let r = render_document(&doc, true);
+    assert!(r.math_failures.is_empty(), "formulas outside the subset: {:#?}", r.math_failures);
+    // Every quantity that is not a long series is in a table, by name.
+    for q in seed_quantities() {
+        let long = matches!(&q.value, Value::Series(y) if y.len() > 10);
+        let row = format!("<tr id=\"q-{}\">", q.name);
+        assert_eq!(r.html.contains(&row), !long, "{}", q.name);
+    }
+    // The figures the seeds show, by id.
+    for id in [
+        "B3-step", "C1-a-ia", "C1-a-wm", "C1-b-ia", "C1-b-wm", "C1-c-ia", "C1-c-wm", "P1-bode",
+        "P3-track", "P3-error", "P4-track", "P4-error", "P4-bode", "P5-bode", "P5-response",
+        "P6-track-bode", "P6-dist-bode",
+    ] {
+        assert!(r.html.contains(&format!("data-fig=\"{id}\"><svg")), "figure {id}");
+    }
+    assert_eq!(r.figures, doc.figure_count());
+    assert_eq!(r.html.matches("<svg").count(), r.figures);
+    // The seed's wrong CFF gain (golden 001.P4.CFF: 22.8833 printed, 22.87249 right)
+    // shows as a disagreement.
+    let cff = r.html.find("<tr id=\"q-exam.P4.CFF.gain\">").expect("CFF row");
+    let row_end = cff + r.html[cff..].find("</tr>").unwrap_or(0);
+    assert!(r.html[cff..row_end].contains("✗ seed differs"));
+    assert!(r.html[cff..row_end].contains("22.8833"));
+    assert!(!r.html.contains("not compared"));
+}
+
+#[test]
+fn a_changed_motor_rederives_and_says_the_seed_columns_are_the_seeds() {
+    let mut m = DcMotor::default();
+    m.set("Rp", "5.2").expect("a valid value");
+    let html = report::render_html(&m).expect("the report builds");
+    assert!(html.contains("This motor is not the seeds' motor"));
+    assert!(html.contains("Seed prints (seeds' motor)"));
+    assert!(!html.contains("✓ agrees"));
+    // The motor table shows the new value, exact.
+    assert!(html.contains("<td>26/5</td>"));
+
+    let j = report::json(&m).expect("json");
+    assert_eq!(j["seed_motor"], false);
+    assert_eq!(j["motor"]["Rp"]["exact"], "26/5");
+    // e^{-R_p T/L_p} with R_p = 5.2, T = 0.2 ms, L_p = 4.3 mH, computed here
+    // from its definition: the report re-derives, it does not reuse the seed.
+    let want = (-5.2f64 * 0.0002 / 0.0043).exp();
+    let got = j["quantities"]["A2.exp"]["value"].as_f64().unwrap_or(f64::NAN);
+    assert!((got / want - 1.0).abs() < 1e-12, "{got} vs {want}");
+}
+
+#[test]
+fn json_names_every_quantity_once() {
+    let qs = seed_quantities();
+    let j = report::json(&DcMotor::default()).expect("json");
+    let map = j["quantities"].as_object().expect("an object");
+    assert_eq!(map.len(), qs.len(), "quantity names are unique");
+    assert_eq!(j["seed_motor"], true);
+    // Golden 000.B1.wn: ω_n = 551.2494617 rad/s (rel 1e-6); the seed prints 551.2495.
+    let wn = &map["B1.wn"];
+    assert_eq!(wn["id"], "000.B1.wn");
+    assert_eq!(wn["unit"], "rad/s");
+    let v = wn["value"].as_f64().unwrap_or(f64::NAN);
+    assert!((v / 551.2494617 - 1.0).abs() < 1e-6);
+    assert_eq!(wn["seed"]["printed"], "551.2495");
+    assert_eq!(wn["seed"]["agrees"], true);
+    assert_eq!(wn["text"], "551.2494617");
+}
+
+#[test]
+fn the_text_table_lists_the_seed_motor() {
+    let qs = seed_quantities();
+    let t = text_table(&qs);
+    assert_eq!(t.lines().count(), qs.len() + 1);
+    // Golden 000.A2.exp = 0.8860957781, printed 0.8861.
+    let line = t.lines().find(|l| l.starts_with("A2.exp ")).expect("A2.exp row");
+    assert!(line.contains("0.8860957781") && line.contains("0.8861") && line.contains("agrees"));
+}
+
+#[test]
+fn write_report_writes_one_page() -> Result<(), MotorError> {
+    let dir = std::env::temp_dir().join(format!("zplane-report-test-{}", std::process::id()));
+    let path = report::write_report(&DcMotor::default(), &dir)?;
+    assert_eq!(path, dir.join(report::REPORT_FILE));
+    let html = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(html.starts_with("<!DOCTYPE html>") && html.ends_with("</html>\n"));
+    // A directory that cannot be made (its parent is a file) is an error value.
+    let bad = path.join("sub");
+    let e = report::write_report(&DcMotor::default(), &bad);
+    assert!(matches!(e, Err(MotorError::Report(report::ReportError::Io { .. }))), "{e:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok(())
+}
+
+#[test]
+fn inline_and_block_math_differ_only_in_display() {
+    let b = report::latex_to_mathml("x", MathStyle::Block).unwrap_or_default();
+    let i = report::latex_to_mathml("x", MathStyle::Inline).unwrap_or_default();
+    assert_eq!(b.replace(" display=\"block\"", ""), i);
+}
