@@ -19,7 +19,7 @@ use zplane::tf::analysis::{
     bandwidth, bode, final_value, log_grid, margins, root_locus, step_info_of, trace, BreakKind,
     FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
 };
-use zplane::tf::{SamplePeriod, Tf, TfError, W, S, Z};
+use zplane::tf::{SamplePeriod, Tf, TfError, S, W, Z};
 
 use crate::error::CliError;
 use crate::sym_tf::reduce_parts;
@@ -80,10 +80,9 @@ pub(crate) fn command_bode() -> Command {
         .arg(expr_arg("G(z) (needs --T), G(s), or G(w) (needs --T: Tustin's w)"))
         .arg(period_arg("sample period in seconds (frequencies in rad/s up to π/T)"))
         .arg(
-            Arg::new("w-plane")
-                .long("w-plane")
-                .action(ArgAction::SetTrue)
-                .help("map G(z) to Tustin's w-plane and use the warped frequency v = (2/T) tan(ωT/2)"),
+            Arg::new("w-plane").long("w-plane").action(ArgAction::SetTrue).help(
+                "map G(z) to Tustin's w-plane and use the warped frequency v = (2/T) tan(ωT/2)",
+            ),
         )
         .arg(
             Arg::new("points")
@@ -202,7 +201,12 @@ fn term_text(t: &InvzTerm) -> String {
                         1 => " k".to_string(),
                         _ => format!(" k^{i}"),
                     };
-                    format!("{}{kk} cos({} k + {})", num::real(*a), num::real(*angle), num::real(*p))
+                    format!(
+                        "{}{kk} cos({} k + {})",
+                        num::real(*a),
+                        num::real(*angle),
+                        num::real(*p)
+                    )
                 })
                 .collect();
             format!("({}) · {}^k", parts.join(" + "), num::real(*radius))
@@ -402,7 +406,9 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         let when = |k: Option<usize>, what: &str| match (k, tf64) {
             (Some(k), Some(t)) => format!("{} s ({k} samples)", num::real(k as f64 * t)),
             (Some(k), None) => format!("{k} samples (give --T for seconds)"),
-            (None, _) => format!("not {what} within {} samples", StepInfoOptions::default().samples),
+            (None, _) => {
+                format!("not {what} within {} samples", StepInfoOptions::default().samples)
+            }
         };
         rows.push(vec!["overshoot".to_string(), format!("{} %", num::real(i.overshoot))]);
         rows.push(vec!["rise time".to_string(), when(i.rise_samples, "reached")]);
@@ -436,12 +442,13 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
     if let Some(path) = m.get_one::<String>("svg") {
         let tr = trace(&l, TraceOptions::default()).map_err(tf_err)?;
         let lf = l.to_f64();
-        let roots = |r: Result<Vec<zplane::poly::Root>, TfError>| -> Result<Vec<Complex64>, CliError> {
-            Ok(r.map_err(tf_err)?
-                .iter()
-                .flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity))
-                .collect())
-        };
+        let roots =
+            |r: Result<Vec<zplane::poly::Root>, TfError>| -> Result<Vec<Complex64>, CliError> {
+                Ok(r.map_err(tf_err)?
+                    .iter()
+                    .flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity))
+                    .collect())
+            };
         let (p, z) = (roots(lf.poles())?, roots(lf.zeros())?);
         let s = zplane_plot::root_locus_svg(&tr, &p, &z, &zplane_plot::PlotOptions::default())
             .map_err(|e| CliError::Failed { message: e.to_string() })?;
@@ -488,9 +495,14 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
         Some(c) => {
             let angles: Vec<String> =
                 rl.asymptote_angles.iter().map(|a| format!("{}°", num::real(*a))).collect();
-            rows.push(vec!["asymptotes".to_string(), format!("centroid {c}, angles {}", angles.join(", "))]);
+            rows.push(vec![
+                "asymptotes".to_string(),
+                format!("centroid {c}, angles {}", angles.join(", ")),
+            ]);
         }
-        None => rows.push(vec!["asymptotes".to_string(), "none (as many zeros as poles)".to_string()]),
+        None => {
+            rows.push(vec!["asymptotes".to_string(), "none (as many zeros as poles)".to_string()])
+        }
     }
     rows.push(vec!["dK/dz = 0".to_string(), format!("{} = 0", rl.breakaway_poly)]);
     out.text(&layout::table(&rows));
@@ -604,20 +616,26 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         }
         Var::W => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of w"))?;
-            let sp = SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
+            let sp =
+                SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
             let g = Tf::<W, Q>::try_new(num, den, W::tustin(&sp)).map_err(crate::tf_cmd::tf_err)?;
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jv), v the w-plane frequency (rad/s)".into())?
         }
         _ => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of z"))?;
-            let g = Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?)
-                .map_err(crate::tf_cmd::tf_err)?;
+            let g =
+                Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?).map_err(crate::tf_cmd::tf_err)?;
             let ny = PI / q_to_f64(t);
             if w_plane {
                 let gw = g.to_w_tustin();
                 let grid = corner_grid(&gw, n)?;
-                bode_of(&gw, &grid, None, "G(jv) in the w-plane, v = (2/T) tan(ωT/2) (rad/s)".into())?
+                bode_of(
+                    &gw,
+                    &grid,
+                    None,
+                    "G(jv) in the w-plane, v = (2/T) tan(ωT/2) (rad/s)".into(),
+                )?
             } else {
                 let grid = log_grid(ny * 1e-3, ny, n);
                 bode_of(&g, &grid, Some(ny), "G(e^{jωT}) up to the Nyquist frequency π/T".into())?
@@ -672,10 +690,13 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         vec!["  at phase crossover".to_string(), show(d.m.phase_crossover, "rad/s")],
         vec!["phase margin".to_string(), show(d.m.phase_margin_deg, "°").replace(" °", "°")],
         vec!["  at gain crossover".to_string(), show(d.m.gain_crossover, "rad/s")],
-        vec!["bandwidth (-3 dB)".to_string(), match d.bw {
-            Some(v) => format!("{} rad/s", num::real(v)),
-            None => "none in the range".to_string(),
-        }],
+        vec![
+            "bandwidth (-3 dB)".to_string(),
+            match d.bw {
+                Some(v) => format!("{} rad/s", num::real(v)),
+                None => "none in the range".to_string(),
+            },
+        ],
     ];
     if let Some(ny) = d.nyquist {
         rows.push(vec!["Nyquist frequency".to_string(), format!("{} rad/s", num::real(ny))]);

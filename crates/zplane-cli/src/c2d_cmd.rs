@@ -155,10 +155,22 @@ pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
     let (r, var) = input::ratio("<expr>", text)?;
     check_var(var, Var::S)?;
     let (num, den) = reduce_parts(r.num.with_var(Var::S), r.den.with_var(Var::S));
+    c2d_exact_or_numeric(num, den, t, &opts, out)
+}
+
+/// `c2d` of exact input: exact where the library is, numeric otherwise.
+fn c2d_exact_or_numeric(
+    num: Poly<Q>,
+    den: Poly<Q>,
+    t: Q,
+    opts: &C2dOptions,
+    out: &mut Output,
+) -> Result<(), CliError> {
+    let method = opts.method;
     let g = Tf::<S, Q>::try_new(num.clone(), den.clone(), S).map_err(crate::tf_cmd::tf_err)?;
     let exact_ok = opts.delay == 0.0 && opts.prewarp.is_none() && method != C2dMethod::Matched;
     let exact = if exact_ok {
-        match c2d_exact(&g, &t, &opts) {
+        match c2d_exact(&g, &t, opts) {
             Ok(gz) => Some(gz),
             // Complex poles (no symbolic root here): the numeric path.
             Err(C2dError::Unsupported { .. }) => None,
@@ -173,7 +185,7 @@ pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
             NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?
         }
         None => {
-            let gz = c2d(&g.to_f64(), q_to_f64(&t), &opts).map_err(c2d_err)?;
+            let gz = c2d(&g.to_f64(), q_to_f64(&t), opts).map_err(c2d_err)?;
             let (n, d, _) = gz.into_parts();
             NumTf::new(Var::Z, Some(t.clone()), n, d)
         }
@@ -215,6 +227,12 @@ fn run_c2d_sym(
     let (r, var) = input::sym_ratio("<expr>", text, names)?;
     check_var(var, Var::S)?;
     let (num, den) = reduce_parts(r.num.with_var(Var::S), r.den.with_var(Var::S));
+    // Declared parameters that do not occur: the exact (or numeric) conversion.
+    if let (Some(n), Some(d), Some(tq)) =
+        (crate::sym_tf::constant_poly(&num), crate::sym_tf::constant_poly(&den), t.clone())
+    {
+        return c2d_exact_or_numeric(n, d, tq, opts, out);
+    }
     let (n, d) = c2d_sym(&num, &den, &t_sym, opts).map_err(c2d_err)?;
     let symbolic_t = t.is_none().then(|| t_sym.clone());
     let gz = SymTf {
@@ -262,12 +280,13 @@ pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
             ));
         }
         let (sn, sd) = reduce_parts(sn, sd);
-        let g = ExactTf { domain: Var::S, t: None, num: sn.with_var(Var::S), den: sd.with_var(Var::S) };
+        let g =
+            ExactTf { domain: Var::S, t: None, num: sn.with_var(Var::S), den: sd.with_var(Var::S) };
         header(&num, &den, method, out);
         return show(&g, "poly", out);
     }
-    let period = zplane::tf::SamplePeriod::try_exact(t.clone())
-        .map_err(|e| CliError::bad(e.to_string()))?;
+    let period =
+        zplane::tf::SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
     let gz = Tf::<Z, f64>::try_new(
         num.map(q_to_f64).with_var(Var::Z),
         den.map(q_to_f64).with_var(Var::Z),
@@ -303,7 +322,8 @@ mod tests {
     fn errors_of_the_conversion_are_bad_input() {
         let e = c2d_err(C2dError::BadSamplePeriod { t: -1.0 });
         assert_eq!(e.exit_code(), 2);
-        let e = c2d_err(C2dError::Improper { method: C2dMethod::Zoh, num_degree: 2, den_degree: 1 });
+        let e =
+            c2d_err(C2dError::Improper { method: C2dMethod::Zoh, num_degree: 2, den_degree: 1 });
         assert_eq!(e.exit_code(), 2);
         assert!(e.to_string().starts_with("error: G(s) is improper"));
     }

@@ -1,7 +1,7 @@
 //! Reading the expressions and numbers given on the command line.
 
-use zplane::poly::parse::{parse_expr, ratio_to_poly, ParseOptions, Ratio};
 use clap::ArgMatches;
+use zplane::poly::parse::{parse_expr, ratio_to_poly, ParseOptions, Ratio};
 use zplane::poly::{ParseError, Poly, Var, Q};
 use zplane::sym::{parse_ratio_sym_with, RatFn, SymError};
 

@@ -9,6 +9,7 @@
 
 mod analysis_cmd;
 mod c2d_cmd;
+mod diagram_cmd;
 mod error;
 mod exact;
 mod input;
@@ -88,6 +89,7 @@ fn command() -> Command {
         .subcommand(analysis_cmd::command_invz())
         .subcommand(analysis_cmd::command_rlocus())
         .subcommand(analysis_cmd::command_bode())
+        .subcommand(diagram_cmd::command())
 }
 
 /// Parses the arguments and runs the command, writing into `out`.
@@ -126,6 +128,7 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
         "invz" => analysis_cmd::run_invz(sub, out),
         "rlocus" => analysis_cmd::run_rlocus(sub, out),
         "bode" => analysis_cmd::run_bode(sub, out),
+        "diagram" => diagram_cmd::run(sub, out),
         other => Err(CliError::bad(format!("unknown command '{other}'"))),
     }
 }

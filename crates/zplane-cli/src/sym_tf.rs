@@ -221,7 +221,8 @@ pub(crate) fn show_sym(tf: &SymTf, form: &str, out: &mut Output) -> Result<(), C
             tf.domain.name()
         )));
     }
-    let (n, d) = if form == "zinv" { zinv(&tf.num, &tf.den) } else { (tf.num.clone(), tf.den.clone()) };
+    let (n, d) =
+        if form == "zinv" { zinv(&tf.num, &tf.den) } else { (tf.num.clone(), tf.den.clone()) };
     if out.json {
         let mut v = tf.to_json();
         if form == "zinv" {

@@ -9,8 +9,8 @@ use zplane::poly::{coeff::q_to_f64, Coeff, Poly, Var, Q};
 use zplane::tf::{SamplePeriod, Tf, TfError, S, W, Z};
 
 use crate::error::CliError;
-use crate::sym_tf::{show_sym, SymTf};
 use crate::roots_cmd::{root_rows, RootRow};
+use crate::sym_tf::{show_sym, SymTf};
 use crate::{input, json, layout, num, Output};
 
 /// The `tf` subcommand's arguments.
@@ -153,16 +153,18 @@ impl ExactTf {
     }
 }
 
-/// A sample period for the typed transfer function when none was given: the
-/// forms printed here do not depend on it, and the output says `T` is unknown.
-const PLACEHOLDER_T: f64 = 1.0;
+/// The period given to the typed z-domain value when `--T` is absent. Only
+/// the zero-pole-gain form reads the typed value, and it prints no period;
+/// the JSON `T` is `null` and the text prints no `T` row, so nothing shown
+/// depends on this number.
+const UNSHOWN_T: f64 = 1.0;
 
 impl ExactTf {
-    /// The sample period as the typed library value (a placeholder when unknown).
+    /// The sample period as the typed library value ([`UNSHOWN_T`] when unknown).
     fn period(&self) -> Result<SamplePeriod, CliError> {
         match &self.t {
             Some(t) => SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string())),
-            None => Ok(SamplePeriod::new(PLACEHOLDER_T)),
+            None => Ok(SamplePeriod::new(UNSHOWN_T)),
         }
     }
 

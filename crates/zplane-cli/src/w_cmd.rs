@@ -78,7 +78,8 @@ fn read(m: &ArgMatches, var: Var) -> Result<(Read, Option<Q>), CliError> {
 fn scale(t: Option<&Q>) -> Result<Q, CliError> {
     match t {
         Some(t) => {
-            let tp = SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
+            let tp =
+                SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
             Ok(WScale::tustin(&tp).exact().cloned().unwrap_or_else(|| Q::from_i64(2) / t))
         }
         None => Ok(Q::one()),
@@ -109,7 +110,8 @@ pub(crate) fn run_w(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     match g {
         Read::Exact(g) => {
             let (num, den) = z_to_w(&g.num, &g.den, &c);
-            let w = ExactTf { domain: Var::W, t, num: num.with_var(Var::W), den: den.with_var(Var::W) };
+            let w =
+                ExactTf { domain: Var::W, t, num: num.with_var(Var::W), den: den.with_var(Var::W) };
             show(&w, "poly", out)?;
             if !out.json && !out.latex {
                 out.line(&format!("Bode form  {}", w.bode_text(false)?));
@@ -117,7 +119,14 @@ pub(crate) fn run_w(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         }
         Read::Sym(g) => {
             let (num, den) = z_to_w(&g.num, &g.den, &c);
-            let w = SymTf { domain: Var::W, t, num: num.with_var(Var::W), den: den.with_var(Var::W), params: g.params, t_sym: None };
+            let w = SymTf {
+                domain: Var::W,
+                t,
+                num: num.with_var(Var::W),
+                den: den.with_var(Var::W),
+                params: g.params,
+                t_sym: None,
+            };
             show_sym(&w, "poly", out)?;
         }
     }
@@ -131,12 +140,20 @@ pub(crate) fn run_unw(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
     match g {
         Read::Exact(g) => {
             let (num, den) = w_to_z(&g.num, &g.den, &c);
-            let z = ExactTf { domain: Var::Z, t, num: num.with_var(Var::Z), den: den.with_var(Var::Z) };
+            let z =
+                ExactTf { domain: Var::Z, t, num: num.with_var(Var::Z), den: den.with_var(Var::Z) };
             show(&z, "poly", out)
         }
         Read::Sym(g) => {
             let (num, den) = w_to_z(&g.num, &g.den, &c);
-            let z = SymTf { domain: Var::Z, t, num: num.with_var(Var::Z), den: den.with_var(Var::Z), params: g.params, t_sym: None };
+            let z = SymTf {
+                domain: Var::Z,
+                t,
+                num: num.with_var(Var::Z),
+                den: den.with_var(Var::Z),
+                params: g.params,
+                t_sym: None,
+            };
             show_sym(&z, "poly", out)
         }
     }

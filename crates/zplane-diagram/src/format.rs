@@ -499,19 +499,17 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
                         match (kw.text, opts) {
                             (_, []) => {}
                             ("delay", [n]) => {
-                                st.delay = n
-                                    .text
-                                    .parse::<u32>()
-                                    .ok()
-                                    .filter(|&k| k >= 1)
-                                    .ok_or_else(|| {
-                                        err(
+                                st.delay =
+                                    n.text.parse::<u32>().ok().filter(|&k| k >= 1).ok_or_else(
+                                        || {
+                                            err(
                                             line,
                                             n.col,
                                             "the number of samples of delay (a positive integer)",
                                             &format!("'{}'", n.text),
                                         )
-                                    })?;
+                                        },
+                                    )?;
                             }
                             ("sampler", [p, v]) if p.text == "period" => {
                                 let q = parse_number(v, line, "the sampler's period in seconds")?;

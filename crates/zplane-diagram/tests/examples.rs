@@ -270,7 +270,7 @@ fn example_4_3_8_output_for_a_step_without_a_pulse_transfer_function() {
     let yz = r.output_z(&[("R", step)]).unwrap();
     let q = (-0.1_f64).exp();
     // Y(z) (2z^2 - (2 + q) z + q) = (1 - q) z  =>  2 y(k) = (2 + q) y(k-1) - q y(k-2) + (1 - q) δ(k-1).
-    let mut want = vec![0.0_f64; 8];
+    let mut want = [0.0_f64; 8];
     for k in 1..8 {
         let y1 = want[k - 1];
         let y2 = if k >= 2 { want[k - 2] } else { 0.0 };

@@ -188,6 +188,18 @@ fn bad_inputs_are_error_values() {
     let p = ExamParams { rp_hat_factor: Q::from_integer(0.into()), ..ExamParams::default() };
     let e = exam::parameter_sensitivity(&DcMotor::default(), &p).unwrap_err();
     assert!(e.to_string().contains("resistance factor must be positive"), "{e}");
+    let m = DcMotor::default();
+    for (p, field) in [
+        (
+            ExamParams { bandwidth_hz: Q::from_integer((-100).into()), ..ExamParams::default() },
+            "bandwidth_hz",
+        ),
+        (ExamParams { duration: 1e9, ..ExamParams::default() }, "duration"),
+        (ExamParams { command_hz: f64::NAN, ..ExamParams::default() }, "command_hz"),
+    ] {
+        let e = Exam::new(&m, &p).unwrap_err();
+        assert!(e.to_string().contains(field), "{e}");
+    }
     let mut other = DcMotor::default();
     other.set("T", "0.0001").unwrap();
     let e = exam::current_loops(&DcMotor::default(), &other, &ExamParams::default()).unwrap_err();

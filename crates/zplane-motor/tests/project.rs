@@ -138,6 +138,17 @@ fn symbolic_forms_evaluate_to_the_numbers() {
     let c = zplane_sym::RatFn::apply(zplane_sym::AtomFn::Cos, &s.t * &s.omega_d);
     let tr = &b.phi_sym[0][0] + &b.phi_sym[1][1];
     assert_eq!(tr, &(&zplane_sym::RatFn::from(2) * &e) * &c);
+    // The closed forms of B-2 (which use cos^2 + sin^2 = 1) give the numbers
+    // of the matrix exponential.
+    let ev = |r: &zplane_sym::RatFn| b.eval_symbolic(r).unwrap();
+    let (mn, wn) = (b2.mechanical_sym.num(), b2.w_over_ea_sym.num());
+    close(ev(&mn.coeff(1)), b2.w_b0, 1e-12);
+    close(ev(&mn.coeff(0)), b2.w_b1, 1e-12);
+    close(ev(&wn.coeff(1)), b2.w_over_ea_expm.num().coeff(1), 1e-12);
+    close(ev(&wn.coeff(0)), b2.w_over_ea_expm.num().coeff(0), 1e-12);
+    let wd = b2.w_over_ea_sym.den();
+    close(ev(&wd.coeff(1)), b2.w_over_ea_expm.den().coeff(1), 1e-12);
+    close(ev(&wd.coeff(0)), b2.w_over_ea_expm.den().coeff(0), 1e-12);
     let num = b2.ia_over_ea_sym.num();
     assert_eq!(num.coeff(0), -num.coeff(1));
     assert_eq!(num.coeff(1), b.gamma_sym[0]);
@@ -285,6 +296,9 @@ fn seed_values_agree_where_the_golden_file_says() {
 fn changed_resistance_re_derives_consistently() {
     // --set Rp=5.2
     let m = DcMotor::default().with(ParamName::Rp, q(26, 5));
+    let mut set = DcMotor::default();
+    set.set("Rp", "5.2").unwrap();
+    assert_eq!(set, m);
     let b = project::b2(&m).unwrap();
     let p = &b.b1_problem;
     // ω_n does not depend on R_p; ζ doubles (ζ = R_p/(2 ω_n L_p)).

@@ -15,8 +15,18 @@ fn small_doc() -> Document {
                 .seed("0.8861", true, None),
             Quantity::new("001.P4.CFF", "P4.CFF.gain", r"\frac{1}{B_1}", Value::Real(22.87249))
                 .seed("22.8833", false, Some(r"1/0.0437, with B_1 rounded: \frac{1}{0.0437}")),
-            Quantity::new("x.num", "x.num", r"\frac{1}{z}", Value::Coeffs { var: "z", values: vec![1.0] }),
-            Quantity::new("x.den", "x.den", r"\frac{1}{z}", Value::Coeffs { var: "z", values: vec![1.0, 0.0] }),
+            Quantity::new(
+                "x.num",
+                "x.num",
+                r"\frac{1}{z}",
+                Value::Coeffs { var: "z", values: vec![1.0] },
+            ),
+            Quantity::new(
+                "x.den",
+                "x.den",
+                r"\frac{1}{z}",
+                Value::Coeffs { var: "z", values: vec![1.0, 0.0] },
+            ),
         ]);
     s.figure(Figure {
         id: "f1".into(),
@@ -45,7 +55,7 @@ fn a_small_document_renders_every_part() {
     assert!(!r.html.contains("<?xml"));
     assert!(r.html.contains("<figure id=\"fig-f1\" data-fig=\"f1\"><svg viewBox"));
     // Self-contained: no external reference, no script.
-    assert!(!r.html.contains("http://") || r.html.matches("http://").count() == r.math);
+    assert!(!r.html.contains("src=") && !r.html.contains("href=\"http"));
     assert!(!r.html.contains("<script"));
 }
 
@@ -106,9 +116,23 @@ fn the_seed_report_holds_every_quantity_formula_and_figure() {
     }
     // The figures the seeds show, by id.
     for id in [
-        "B3-step", "C1-a-ia", "C1-a-wm", "C1-b-ia", "C1-b-wm", "C1-c-ia", "C1-c-wm", "P1-bode",
-        "P3-track", "P3-error", "P4-track", "P4-error", "P4-bode", "P5-bode", "P5-response",
-        "P6-track-bode", "P6-dist-bode",
+        "B3-step",
+        "C1-a-ia",
+        "C1-a-wm",
+        "C1-b-ia",
+        "C1-b-wm",
+        "C1-c-ia",
+        "C1-c-wm",
+        "P1-bode",
+        "P3-track",
+        "P3-error",
+        "P4-track",
+        "P4-error",
+        "P4-bode",
+        "P5-bode",
+        "P5-response",
+        "P6-track-bode",
+        "P6-dist-bode",
     ] {
         assert!(r.html.contains(&format!("data-fig=\"{id}\"><svg")), "figure {id}");
     }

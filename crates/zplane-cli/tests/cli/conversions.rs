@@ -47,7 +47,8 @@ fn param_w_plane_round_trip() {
     assert_eq!(w["w_scale"], json!(20.0));
     let text = w["text"].as_str().unwrap().to_string();
     let z = zplane_json(&["unw", &text, "--param", "K", "--T", "0.1"]);
-    assert_eq!(z["text"], "(119K/1250)/(z - 0.9048)");
+    // K(1 - 0.9048) = 0.0952K, exactly.
+    assert_eq!(z["text"], "0.0952K/(z - 0.9048)");
 }
 
 #[test]
@@ -215,12 +216,7 @@ fn bode_margins_and_bandwidth() {
     assert_eq!(v["mag_db"].as_array().unwrap().len(), 5);
     assert_eq!(v["phase_deg"].as_array().unwrap().len(), 5);
     // The exam's closed loop: bandwidth 629.1470017 rad/s (golden 001.P1.bandwidth).
-    let v = zplane_json(&[
-        "bode",
-        "0.11808862170182366/(z - 0.8819113782981763)",
-        "--T",
-        "0.0002",
-    ]);
+    let v = zplane_json(&["bode", "0.11808862170182366/(z - 0.8819113782981763)", "--T", "0.0002"]);
     assert!(close(f(&v["bandwidth"]), 629.1470017, 1e-6));
     assert_eq!(v["phase_margin_deg"], Value::Null);
     assert_eq!(v["gain_crossover"], Value::Null);

@@ -6,7 +6,7 @@
 //! output, stdout then stderr. A last line `(exit status N)` states a
 //! non-zero exit status; without it the command must succeed.
 
-use crate::zplane;
+use crate::{workspace_root, zplane, zplane_in};
 
 /// The pages whose `console` examples run here, by name.
 const PAGES: [(&str, &str); 2] = [
@@ -113,7 +113,7 @@ fn run_page(name: &str, page: &str) -> Vec<String> {
     let mut failures = Vec::new();
     for ex in &examples(page) {
         let args: Vec<&str> = ex.args.iter().map(String::as_str).collect();
-        let r = zplane(&args);
+        let r = zplane_in(&workspace_root(), &args);
         let got: String = format!("{}{}", r.stdout, r.stderr)
             .lines()
             .map(|l| format!("{}\n", l.trim_end()))

@@ -27,7 +27,19 @@ pub(crate) struct Run {
 
 /// Runs `zplane` with the given arguments.
 pub(crate) fn zplane(args: &[&str]) -> Run {
+    zplane_in(std::path::Path::new(env!("CARGO_MANIFEST_DIR")), args)
+}
+
+/// The workspace root, where the documented commands run (so that
+/// `examples/diagrams/4.3.6.zpd` names the file it shows).
+pub(crate) fn workspace_root() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Runs `zplane` in the directory `dir`.
+pub(crate) fn zplane_in(dir: &std::path::Path, args: &[&str]) -> Run {
     let out = Command::new(env!("CARGO_BIN_EXE_zplane"))
+        .current_dir(dir)
         .args(args)
         .env("RUST_BACKTRACE", "1")
         .output()

@@ -42,4 +42,5 @@ for k in range(16):
     y = (C * x)[0]
     ys.append(y)
     x = Phi * x + Gam * (1 - y)
-print(", ".join(mp.nstr(v, 17) for v in ys))
+# The shortest decimals that round to the nearest doubles.
+print(", ".join(repr(float(v)) for v in ys))

@@ -43,7 +43,7 @@ mod quantities;
 mod sim;
 mod symbolic;
 
-pub use params::ExamParams;
+pub use params::{ExamParams, MAX_SAMPLES};
 pub use plant::{nsd, Nsd};
 pub use problems::{
     command_tracking, current_loops, deadbeat_control, disturbance_rejection, feedforward,

@@ -1,7 +1,9 @@
 //! The exam's design and test parameters.
 
-use zplane_poly::coeff::q_to_f64;
+use zplane_poly::coeff::{q_to_f64, q_to_string};
 use zplane_poly::Q;
+
+use crate::MotorError;
 
 /// The numbers the exam fixes besides the motor: the bandwidth of the PI
 /// loop, the test signals of problems 3–5, the resistance error of
@@ -49,7 +51,74 @@ impl Default for ExamParams {
     }
 }
 
+/// The longest simulation, in samples, that the problem functions accept.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 impl ExamParams {
+    /// Checks that every number is usable: a positive bandwidth and
+    /// resistance factor, finite non-negative test frequencies, finite
+    /// amplitudes, and a duration of at most [`MAX_SAMPLES`] samples of `t`.
+    ///
+    /// # Errors
+    /// [`MotorError::BadValue`] naming the first field that is not.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::exam::ExamParams;
+    /// use zplane_poly::Q;
+    /// let t = Q::new(1.into(), 5000.into());
+    /// assert!(ExamParams::default().validate(&t).is_ok());
+    /// let bad = ExamParams { bandwidth_hz: Q::from_integer((-1).into()), ..Default::default() };
+    /// assert!(bad.validate(&t).unwrap_err().to_string().contains("bandwidth_hz"));
+    /// ```
+    pub fn validate(&self, t: &Q) -> Result<(), MotorError> {
+        let zero = Q::from_integer(0.into());
+        let bad = |name: &str, value: String, reason: &'static str| {
+            Err(MotorError::BadValue { name: name.to_string(), value, reason })
+        };
+        if self.bandwidth_hz <= zero {
+            return bad(
+                "bandwidth_hz",
+                q_to_string(&self.bandwidth_hz),
+                "the bandwidth must be positive",
+            );
+        }
+        if self.rp_hat_factor <= zero {
+            return bad(
+                "rp_hat_factor",
+                q_to_string(&self.rp_hat_factor),
+                "the resistance factor must be positive",
+            );
+        }
+        for (name, v) in [("command_hz", self.command_hz), ("disturbance_hz", self.disturbance_hz)]
+        {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(
+                    name,
+                    v.to_string(),
+                    "a test frequency must be a finite number of Hz, 0 or more",
+                );
+            }
+        }
+        for (name, v) in [
+            ("command_amplitude", self.command_amplitude),
+            ("disturbance_amplitude", self.disturbance_amplitude),
+        ] {
+            if !v.is_finite() {
+                return bad(name, v.to_string(), "an amplitude must be finite");
+            }
+        }
+        let n = self.duration / q_to_f64(t);
+        if !(self.duration.is_finite() && self.duration >= 0.0 && n <= MAX_SAMPLES as f64) {
+            return bad(
+                "duration",
+                self.duration.to_string(),
+                "the duration must be finite, 0 or more, and at most 1e6 sample periods",
+            );
+        }
+        Ok(())
+    }
+
     /// The bandwidth `BW = 2π f` in rad/s.
     #[must_use]
     pub fn bandwidth(&self) -> f64 {

@@ -17,6 +17,19 @@ use crate::{DcMotor, MotorError, ParamName};
 
 /// A w-plane function `G(w) = G(z)` at `z = (1 + wT/2)/(1 - wT/2)` and its
 /// Bode form `Kb · w^m ∏(1 - w/z_i)/∏(1 - w/p_i)` (golden conventions).
+///
+/// # Examples
+/// Golden `001.P6.db_dist_w`: `Kb = 1.8973e-05`; in the exam's notation the
+/// constant is negative (the seed prints it positive).
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let s = exam::parameter_sensitivity(&DcMotor::default(), &exam::ExamParams::default())?;
+/// let w = &s.loops.disturbance.deadbeat.w;
+/// assert!((w.low_frequency_gain / 1.897297933e-05 - 1.0).abs() < 1e-6);
+/// assert_eq!(w.corner_gain, -w.low_frequency_gain);
+/// assert_eq!((w.w_power, w.zeros.len(), w.poles.len()), (1, 1, 2));
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct WPlane {
     /// The function, `w = (2/T)(z-1)/(z+1)`.
@@ -60,6 +73,19 @@ impl WPlane {
 }
 
 /// A transfer function's value at one frequency, `G(e^{j 2π f T})`.
+///
+/// # Examples
+/// The deadbeat loop `z^-1` at 100 Hz: unit gain, one sample of phase lag
+/// (golden `001.P4.track_100Hz`).
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let t = exam::command_tracking(&DcMotor::default(), &exam::ExamParams::default())?;
+/// let f = t.deadbeat.at_test_frequency;
+/// assert!((f.magnitude() - 1.0).abs() < 1e-12);
+/// assert!((f.phase() + 2.0 * std::f64::consts::PI * 100.0 * 0.0002).abs() < 1e-12);
+/// assert!((f.error_magnitude() - 0.1255810391).abs() < 1e-9);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FreqPoint {
     /// The frequency in Hz.
@@ -155,6 +181,7 @@ pub struct CurrentLoops {
 
 /// `K = 1 - e^{-BW T}`, computed without cancellation.
 fn k_of(m: &DcMotor, p: &ExamParams) -> Result<f64, MotorError> {
+    p.validate(&m.t)?;
     let k = -(-p.bandwidth() * q_to_f64(&m.t)).exp_m1();
     if k.is_finite() && k > 0.0 {
         Ok(k)
@@ -175,8 +202,8 @@ fn numeric(plant: &Nsd, model: &Nsd, k: f64) -> Result<LoopSet<Q>, MotorError> {
 /// `plant` (the two motors must share their sample period).
 ///
 /// # Errors
-/// [`MotorError::BadValue`] when the sample periods differ; the errors of
-/// [`nsd`].
+/// [`MotorError::BadValue`] when the sample periods differ or a parameter
+/// fails [`ExamParams::validate`]; the errors of [`nsd`].
 ///
 /// # Examples
 /// Problem 4 with the seed's motor (golden `001.P4.track_100Hz`): deadbeat
@@ -268,7 +295,7 @@ pub struct PiControl {
 /// Problem 1: PI by direct design, `G_dr = K/(z - (1 - K))`, `K = 1 - e^{-BW T}`.
 ///
 /// # Errors
-/// The errors of [`nsd`].
+/// The errors of [`ExamParams::validate`] and [`nsd`].
 ///
 /// # Examples
 /// Golden `001.P1.CLP`: `C_LP = 2.7010 (z - 0.8805)/(z - 1)`.
@@ -357,7 +384,8 @@ pub struct OneStepDelay {
 /// no feedback controller removes its one-step delay.
 ///
 /// # Errors
-/// The errors of [`nsd`]; the impossibility itself is the result, not an error.
+/// The errors of [`ExamParams::validate`] and [`nsd`]; the impossibility
+/// itself is the result, not an error.
 ///
 /// # Examples
 /// ```
@@ -368,6 +396,7 @@ pub struct OneStepDelay {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn one_step_delay(m: &DcMotor, p: &ExamParams) -> Result<OneStepDelay, MotorError> {
+    p.validate(&m.t)?;
     let n = nsd(m)?;
     let dom = n.tf.domain().clone();
     let error = match direct_design(&n.tf, &Tf::one(dom.clone())) {
@@ -443,6 +472,19 @@ pub fn feedforward(m: &DcMotor) -> Result<Feedforward, MotorError> {
 ///
 /// # Errors
 /// As [`current_loops`].
+///
+/// # Examples
+/// Golden `001.P4.track_100Hz`: at 100 Hz PI+CFF has the larger amplitude
+/// (1.0648) but the smaller error (0.0945 against 0.1256 A per A).
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let t = exam::command_tracking(&DcMotor::default(), &exam::ExamParams::default())?;
+/// let (pc, db) = (t.pi_cff.at_test_frequency, t.deadbeat.at_test_frequency);
+/// assert!((pc.magnitude() - 1.064765032).abs() < 1e-8);
+/// assert!(pc.error_magnitude() < db.error_magnitude());
+/// assert_eq!(t.pi_cff.response.input.len(), 151); // 0.03 s at T = 0.2 ms
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 pub fn command_tracking(m: &DcMotor, p: &ExamParams) -> Result<CommandTracking, MotorError> {
     Ok(current_loops(m, m, p)?.tracking)
 }
@@ -451,6 +493,18 @@ pub fn command_tracking(m: &DcMotor, p: &ExamParams) -> Result<CommandTracking, 
 ///
 /// # Errors
 /// As [`current_loops`].
+///
+/// # Examples
+/// Golden `001.P5.db_dist_w`: the deadbeat loop in the w-plane is
+/// `-7.3168e-05 · w (w/10000 - 1)/((w/10000 + 1)(w/635.51 + 1))` (the seed
+/// prints `(w/10000 - 1)` in the denominator).
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let d = exam::disturbance_rejection(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert_eq!(d.deadbeat.w.text, "-7.3168e-05 · w (w/10000 - 1)/((w/10000 + 1)(w/635.51 + 1))");
+/// assert!(d.deadbeat.at_test_frequency.magnitude() < d.pi.at_test_frequency.magnitude());
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 pub fn disturbance_rejection(
     m: &DcMotor,
     p: &ExamParams,
@@ -474,7 +528,7 @@ pub struct ParameterSensitivity {
 /// `R̂_p = factor · R_p`.
 ///
 /// # Errors
-/// As [`current_loops`]; [`MotorError::BadValue`] for a factor that is not positive.
+/// As [`current_loops`].
 ///
 /// # Examples
 /// Golden `001.P6.model_hat`: `Â1 = 0.6120582896`.
@@ -489,13 +543,7 @@ pub fn parameter_sensitivity(
     m: &DcMotor,
     p: &ExamParams,
 ) -> Result<ParameterSensitivity, MotorError> {
-    if p.rp_hat_factor <= Q::from_integer(0.into()) {
-        return Err(MotorError::BadValue {
-            name: "rp_hat_factor".to_string(),
-            value: zplane_poly::coeff::q_to_string(&p.rp_hat_factor),
-            reason: "the resistance factor must be positive",
-        });
-    }
+    p.validate(&m.t)?;
     let model_motor = m.clone().with(ParamName::Rp, &m.rp * &p.rp_hat_factor);
     let loops = current_loops(m, &model_motor, p)?;
     Ok(ParameterSensitivity { zeta_hat: zeta(&model_motor), model_motor, loops })

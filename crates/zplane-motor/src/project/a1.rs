@@ -31,6 +31,15 @@ use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem A-1: `Θ/I_a`, `Ω_m/I_a` and `Θ/Ω_m`, symbolic and exact, with
 /// their difference equations.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let a = project::a1(&DcMotor::default())?;
+/// assert_eq!(a.omega_over_ia.to_string(), "28/15/(z - 1)");
+/// assert_eq!(a.omega_eq_sym.to_string(), "ω_m(k) = ω_m(k-1) + (K_T T / J_m) i_a(k-1)");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ProblemA1 {
     /// `T/J_m`, exact.

@@ -30,6 +30,15 @@ use super::symbols::MotorSymbols;
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem A-2: the RL circuit's pulse transfer function `NSD(z)` with a hold.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let a = project::a2(&DcMotor::default())?;
+/// assert_eq!(a.rp_over_lp.to_string(), "26000/43");
+/// assert_eq!(a.nsd_exact.den().coeff(0).to_string(), "-exp(-26/215)");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ProblemA2 {
     /// `R_p/L_p` (1/s; the seed calls it `τ`), exact.

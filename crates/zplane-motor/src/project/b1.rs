@@ -48,6 +48,15 @@ use crate::{DcMotor, MotorError, Quantity, Value};
 /// How the electrical and mechanical poles of the motor combine: the sign of
 /// `1 - ζ^2`, decided exactly from the rational parameters
 /// (`ζ^2 = R_p^2 J_m/(4 K_e K_T L_p)`).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor, ParamName};
+/// // The exam's estimate with four times the resistance is overdamped.
+/// let m = DcMotor::default().with(ParamName::Rp, "52/5".parse().unwrap());
+/// assert_eq!(project::b1(&m)?.damping, project::Damping::Over);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Damping {
     /// `ζ < 1`: complex poles, the seeds' motor.
@@ -59,6 +68,16 @@ pub enum Damping {
 }
 
 /// One term `coeff · signal(k-1)` of a difference equation.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b1(&DcMotor::default())?;
+/// let t = &b.eq4.terms[1];
+/// assert_eq!((t.signal, t.signal_latex), ("ω_m", "\\omega_m"));
+/// assert!(t.coeff < 0.0);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Term {
     /// The signal in plain text (`"e_a"`, `"ω_m"`, `"i_a"`).
@@ -74,6 +93,15 @@ pub struct Term {
 
 /// A difference equation `y(k) = Σ c_j x_j(k-1)` driven by several signals,
 /// such as the seed's equations (4) and (5).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b1(&DcMotor::default())?;
+/// assert_eq!(format!("{:.4}", b.eq5), "ω_m(k) = 0.04167 e_a(k-1) + 0.9942 ω_m(k-1) + 1.755 i_a(k-1)");
+/// assert_eq!(b.eq5.latex(3), "\\omega_m(k) = 0.0417 e_a(k-1) + 0.994 \\omega_m(k-1) + 1.75 i_a(k-1)");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SampledEquation {
     /// The output in plain text (`"i_a"`).
@@ -143,6 +171,14 @@ impl fmt::Display for SampledEquation {
 
 /// The exact ZOH discretisation of the 2-state motor by the matrix
 /// exponential: `x(k+1) = Φ x(k) + Γ e_a(k)`, `x = [i_a, ω_m]`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let z = project::exact_zoh(&DcMotor::default())?;
+/// assert_eq!(z.a[1][1], 0.0); // the inertia integrates the torque
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExactZoh {
     /// The continuous state matrix `A`.
@@ -193,6 +229,15 @@ pub fn exact_zoh(m: &DcMotor) -> Result<ExactZoh, MotorError> {
 /// Problem B-1: `ω_n, ζ, φ, C_1T, C_2T, C_3T`, the scalings and coefficients
 /// of difference equations (4) and (5), analytic and numeric, with the
 /// matrix-exponential check.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b1(&DcMotor::default())?;
+/// assert_eq!(b.damping, project::Damping::Under);
+/// assert!((b.eval_symbolic(&b.c1t_sym)? - b.c1t).abs() < 1e-9);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ProblemB1 {
     /// `ω_n = \sqrt{K_e K_T/(J_m L_p)}` (rad/s).
@@ -246,18 +291,21 @@ pub struct ProblemB1 {
     /// exponential, relative to the largest entry of its column of `[Φ | Γ]`.
     pub expm_deviation: f64,
     pub(crate) values: HashMap<Symbol, f64>,
+    /// The pieces `E, S, C` of the closed forms (module docs), numeric and symbolic.
+    pub(crate) pieces: Pieces,
     pub(crate) is_seed_motor: bool,
 }
 
 /// The closed-form pieces `E = e^{-σT}`, `S`, `C` (see the module docs),
 /// numeric and symbolic.
-struct Pieces {
-    e: f64,
-    s: f64,
-    c: f64,
-    e_sym: RatFn,
-    s_sym: RatFn,
-    c_sym: RatFn,
+#[derive(Debug, Clone)]
+pub(crate) struct Pieces {
+    pub(crate) e: f64,
+    pub(crate) s: f64,
+    pub(crate) c: f64,
+    pub(crate) e_sym: RatFn,
+    pub(crate) s_sym: RatFn,
+    pub(crate) c_sym: RatFn,
 }
 
 fn pieces(damping: Damping, sigma: f64, wd: f64, t: f64, sy: &MotorSymbols) -> Pieces {
@@ -425,6 +473,7 @@ pub fn b1(m: &DcMotor) -> Result<ProblemB1, MotorError> {
         expm,
         expm_deviation: dev,
         values,
+        pieces: p,
         is_seed_motor: *m == DcMotor::default(),
     })
 }

@@ -26,6 +26,15 @@ use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem B-2: the coefficients of Fig. 4, its blocks, and the pulse
 /// transfer functions of the whole motor.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b2(&DcMotor::default())?;
+/// // The DC gain of the speed is 1/K_e.
+/// assert!((b.w_over_ea.dc_gain().unwrap() - 1.0 / 0.14).abs() < 1e-9);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ProblemB2 {
     /// `A_1 = C_2T/ω_n^2 = Φ_11`: the pole of the electrical block.
@@ -64,7 +73,8 @@ pub struct ProblemB2 {
     /// `I_a/E_a`, symbolic: `Γ_1 (z - 1)/(z^2 - 2 E C z + E^2)` (the
     /// determinant `E^2 = e^{-2ζω_n T}` of `Φ` by Liouville's formula).
     pub ia_over_ea_sym: Tf<Z, RatFn>,
-    /// `Ω_m/E_a`, symbolic.
+    /// `Ω_m/E_a`, symbolic: `(C_3T z + β)/(K_e (z^2 - 2 E C z + E^2))` with
+    /// `β = E^2 - E C + ζ ω_n E S`.
     pub w_over_ea_sym: Tf<Z, RatFn>,
     /// `I_a/E_a` from the matrix exponential, `[1, 0] (zI - Φ)^{-1} Γ`.
     pub ia_over_ea_expm: Tf<Z, f64>,
@@ -137,8 +147,18 @@ pub fn b2(m: &DcMotor) -> Result<ProblemB2, MotorError> {
     let (phs, gs) = (&p.phi_sym, &p.gamma_sym);
     let a1_sym = phs[0][0].clone();
     let b1_sym = gs[0].clone();
-    let w_b0_sym = &gs[1] / &gs[0];
-    let w_b1_sym = &phs[1][0] - &(&(&gs[1] * &phs[0][0]) / &gs[0]);
+    // The ZOH numerator of ω_n^2/(s^2 + 2ζω_n s + ω_n^2) is C_3T z + β with
+    // β = E^2 - E C + ζω_n E S; Ω_m/E_a = (C_3T z + β)/(K_e (z^2 - 2EC z + E^2)) and
+    // Ω_m/I_a = (Ω_m/E_a)/(I_a/E_a) = (C_3T + β z^-1)/(K_e Γ_1 (1 - z^-1)).
+    // The same numbers as Φ_21 - Γ_2 Φ_11/Γ_1, in closed form (cos^2 + sin^2 = 1
+    // is used, which the rational-function algebra cannot do by itself).
+    let pc = &p.pieces;
+    let sigma_sym = &sy.zeta * &sy.omega_n;
+    let beta_sym =
+        &(&pc.e_sym.pow(2) - &(&pc.e_sym * &pc.c_sym)) + &(&(&sigma_sym * &pc.e_sym) * &pc.s_sym);
+    let ke_g1 = &sy.ke * &gs[0];
+    let w_b0_sym = &p.c3t_sym / &ke_g1;
+    let w_b1_sym = &beta_sym / &ke_g1;
     let one = RatFn::one_value();
 
     let electrical = tf_num(vec![b1v], vec![1.0, -a1], &z)?;
@@ -169,7 +189,7 @@ pub fn b2(m: &DcMotor) -> Result<ProblemB2, MotorError> {
     let det_sym = e_atom.pow(2);
     let den_sym = vec![one.clone(), -tr_sym, det_sym];
     let ia_num = vec![gs[0].clone(), &(&phs[0][1] * &gs[1]) - &(&phs[1][1] * &gs[0])];
-    let w_num = vec![gs[1].clone(), &(&phs[1][0] * &gs[0]) - &(&phs[0][0] * &gs[1])];
+    let w_num = vec![&p.c3t_sym / &sy.ke, &beta_sym / &sy.ke];
     let ia_over_ea_sym = tf_sym(ia_num, den_sym.clone(), &z)?;
     let w_over_ea_sym = tf_sym(w_num, den_sym, &z)?;
 
@@ -190,6 +210,8 @@ pub fn b2(m: &DcMotor) -> Result<ProblemB2, MotorError> {
     // Symbolic forms must evaluate to the numbers; a disagreement is a bug.
     let check = eval_tf(&ia_over_ea_sym, &p.values, "I_a/E_a")?;
     debug_assert!(deviation(&check, &ia_over_ea_expm) < 1e-9);
+    let check = eval_tf(&w_over_ea_sym, &p.values, "Ω_m/E_a")?;
+    debug_assert!(deviation(&check, &w_over_ea_expm) < 1e-9);
 
     Ok(ProblemB2 {
         a1,
@@ -273,13 +295,21 @@ impl ProblemB2 {
             v.push(Quantity::new(id, &format!("{name}.num"), &latex, num));
             v.push(Quantity::new(id, &format!("{name}.den"), &latex, den));
         }
+        let under = self.b1_problem.damping == super::Damping::Under;
         for (i, (p, sign)) in self.poles.iter().zip(["-", "+"]).enumerate() {
+            let tex = if under {
+                format!(
+                    r"e^{{\left(-\zeta \omega_n {sign} j \omega_n \sqrt{{1 - \zeta^2}}\right) T}}"
+                )
+            } else {
+                format!(
+                    r"e^{{\left(-\zeta \omega_n {sign} \omega_n \sqrt{{\zeta^2 - 1}}\right) T}}"
+                )
+            };
             v.push(Quantity::new(
                 "000.B2.Ea_to_W_tf",
                 &format!("B2.pole{}", i + 1),
-                &format!(
-                    r"e^{{\left(-\zeta \omega_n {sign} j \omega_n \sqrt{{1 - \zeta^2}}\right) T}}"
-                ),
+                &tex,
                 Value::Complex { re: p.re, im: p.im },
             ));
         }

@@ -38,6 +38,14 @@ use crate::{DcMotor, MotorError, Quantity, Value};
 pub const B3_STEPS: usize = 60;
 
 /// Problem B-3: the cascade model against the exact one, with numbers.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b3(&DcMotor::default())?;
+/// assert_eq!(b.exact_reduction, "W(z)/Ea(z) = [HGeGm/(1 + GeGmKb)](z)");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ProblemB3 {
     /// `Ω_m/E_a` of the cascade of Fig. 3 and Fig. 2 in the back-EMF loop.

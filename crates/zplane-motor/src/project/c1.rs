@@ -33,6 +33,14 @@ pub const C1_SUBSTEPS: usize = 20;
 pub const C1_FREQUENCIES: [f64; 3] = [100.0, 500.0, 1250.0];
 
 /// An input of C-1.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::project::C1Input;
+/// assert_eq!(C1Input::StepFrom2T.at(1, 2e-4), 0.0);
+/// assert_eq!(C1Input::StepFrom2T.at(2, 2e-4), 1.0);
+/// assert_eq!(C1Input::Cosine { hz: 500.0 }.name(), "cos_500Hz");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub enum C1Input {
@@ -79,6 +87,14 @@ impl C1Input {
 }
 
 /// The Fig. 5 simulation: the continuous motor behind a sampler and a hold.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let tr = project::simulate_fig5(&DcMotor::default(), &[1.0, 1.0, 1.0], 10)?;
+/// assert_eq!(tr.ia_samples().len(), 3);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fig5Trace {
     /// Times (s) of the fine grid, `0, T/N, …, (n-1) T` (the last sample).
@@ -106,6 +122,15 @@ impl Fig5Trace {
 }
 
 /// Runs Fig. 4 on `e_a(k)` from rest: `(i_a(k), ω_m(k))`, `k = 0 … len-1`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let b = project::b2(&DcMotor::default())?;
+/// let (ia, _w) = project::simulate_fig4(&b, 0.14, &[1.0; 3]);
+/// assert!((ia[2] - 0.0819612727).abs() < 1e-9); // golden 000.C1.step_response
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[must_use]
 pub fn simulate_fig4(fig4: &ProblemB2, ke: f64, u: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let (mut ia, mut w) = (vec![0.0; u.len()], vec![0.0; u.len()]);
@@ -162,6 +187,15 @@ pub fn simulate_fig5(m: &DcMotor, u: &[f64], substeps: usize) -> Result<Fig5Trac
 }
 
 /// One C-1 run: an input through Fig. 4 and Fig. 5.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let c = project::c1(&DcMotor::default())?;
+/// let r = &c.runs[0];
+/// assert_eq!(r.fig4_w.len(), r.fig5.w_samples().len());
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct C1Run {
     /// The input.
@@ -181,6 +215,14 @@ pub struct C1Run {
 
 /// The steady-state gain and phase of the motor's pulse transfer functions
 /// for `e_a = cos(2π f kT)`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let c = project::c1(&DcMotor::default())?;
+/// assert_eq!(c.freq.iter().map(|p| p.hz).collect::<Vec<_>>(), project::C1_FREQUENCIES);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FreqPoint {
     /// The frequency (Hz).
@@ -197,6 +239,15 @@ pub struct FreqPoint {
 
 /// Problem C-1: the three runs of the seed, the golden step response and the
 /// steady-state gains.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let c = project::c1(&DcMotor::default())?;
+/// assert_eq!(c.runs.len(), 3);
+/// assert!((c.freq[0].ia_mag - 0.3739228186).abs() < 1e-9); // golden 000.C1.freq_response
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ProblemC1 {
     /// The sample period (s).

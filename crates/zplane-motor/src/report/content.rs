@@ -431,7 +431,7 @@ fn c1(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
         let what = match r.input {
             C1Input::StepFrom2T => "$e_a(kT) = 1$ from $kT = 2T$".to_string(),
             C1Input::Cosine { hz } => {
-                format!("$e_a(kT) = \\cos(2\\pi \\cdot {} \\,\\mathrm{{Hz}} \\cdot kT)$", hz)
+                format!("$e_a(kT) = \\cos(2\\pi \\cdot {hz} \\,\\mathrm{{Hz}} \\cdot kT)$")
             }
         };
         let tag = ["a", "b", "c"].get(i).copied().unwrap_or("x");
@@ -504,7 +504,10 @@ fn p2(s: &mut Section, e: &Exam) {
     if let Ok(z) = e.deadbeat.controller.zpk() {
         s.math(format!("C_{{db}}(z) = {:.4}", z.latex()));
     }
-    s.math(format!("\\frac{{C_{{db}} NSD}}{{1 + C_{{db}} NSD}} = {}", e.deadbeat.closed_loop.latex()));
+    s.math(format!(
+        "\\frac{{C_{{db}} NSD}}{{1 + C_{{db}} NSD}} = {}",
+        e.deadbeat.closed_loop.latex()
+    ));
 }
 
 fn p3(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
@@ -726,7 +729,10 @@ fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
         "Tracking $I_a(w)/I_a^*(w)$ with $\\hat{R}_p = 4 R_p$, w-plane: (6.1) deadbeat and \
          (6.2) PI + CFF."
             .to_string(),
-        &[("deadbeat (6.1)", &l.tracking.deadbeat.w.tf), ("PI + CFF (6.2)", &l.tracking.pi_cff.w.tf)],
+        &[
+            ("deadbeat (6.1)", &l.tracking.deadbeat.w.tf),
+            ("PI + CFF (6.2)", &l.tracking.pi_cff.w.tf),
+        ],
         &grid,
         None,
     )?);
@@ -779,6 +785,6 @@ mod tests {
             .collect();
         let a = steady_amplitude(&y, t, 50.0);
         assert!(a > 1.9 && a <= 2.0, "{a}");
-        assert_eq!(steady_amplitude(&[], t, 50.0), 0.0);
+        assert!(steady_amplitude(&[], t, 50.0).abs() < f64::MIN_POSITIVE);
     }
 }

@@ -255,10 +255,10 @@ impl Writer {
 
     fn quantities(&mut self, qs: &[Quantity], seed_motor: bool) {
         let seed_head = if seed_motor { "Seed prints" } else { "Seed prints (seeds' motor)" };
-        let _ = write!(
+        let _ = writeln!(
             self.out,
             "<table class=\"q\"><thead><tr><th>Quantity</th><th>Analytic</th><th>Value</th>\
-             <th>{seed_head}</th><th>Agreement</th></tr></thead><tbody>\n"
+             <th>{seed_head}</th><th>Agreement</th></tr></thead><tbody>"
         );
         for (i, q) in qs.iter().enumerate() {
             let _ = write!(

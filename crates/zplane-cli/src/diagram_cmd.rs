@@ -1,0 +1,160 @@
+//! `zplane diagram FILE`: reduce a sampled block diagram (the text format of
+//! `zplane-diagram`) by the starred-transform algebra, and evaluate it
+//! numerically when every block is concrete.
+
+use clap::{Arg, ArgMatches, Command};
+use serde_json::{json, Value};
+use zplane_diagram::{Diagram, DiagramError, PulseTransfer, Reduction};
+use zplane::poly::Var;
+
+use crate::error::CliError;
+use crate::num_tf::NumTf;
+use crate::{input, layout, Output};
+
+/// The `diagram` subcommand's arguments.
+pub(crate) fn command() -> Command {
+    Command::new("diagram")
+        .about("Reduce a sampled block diagram: Y(z), the pulse transfer function, numeric values")
+        .arg(
+            Arg::new("file")
+                .value_name("FILE")
+                .required(true)
+                .help("diagram in the text format (examples/diagrams/*.zpd)"),
+        )
+        .arg(
+            Arg::new("output")
+                .long("output")
+                .value_name("NAME")
+                .help("the output to solve for, when the diagram has several"),
+        )
+}
+
+/// A diagram error: the diagram's fault (exit 2) unless a computation on a
+/// well-posed diagram failed.
+fn diagram_err(file: &str, text: &str, e: DiagramError) -> CliError {
+    match e {
+        DiagramError::Parse { line, column, .. } => {
+            let src = text.lines().nth(line.saturating_sub(1)).unwrap_or("");
+            let caret = format!("{}^", " ".repeat(column.saturating_sub(1)));
+            CliError::bad(format!("in {file}, {e}\n  {src}\n  {caret}"))
+        }
+        DiagramError::Tf(_) | DiagramError::C2d(_) => {
+            CliError::Failed { message: format!("in {file}: {e}") }
+        }
+        other => CliError::bad(format!("in {file}: {other}")),
+    }
+}
+
+/// The sample period of the diagram as an exact value (the file writes it
+/// as a decimal, which its shortest `f64` form gives back).
+fn period(d: &Diagram) -> Option<zplane::poly::Q> {
+    d.period().and_then(|t| input::positive("period", &format!("{t}")).ok())
+}
+
+/// Runs `diagram`.
+pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let file = m.get_one::<String>("file").map_or("", String::as_str);
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| CliError::bad(format!("cannot read {file}: {e}; expected a diagram file")))?;
+    let d: Diagram = text.parse().map_err(|e| diagram_err(file, &text, e))?;
+    let red: Reduction = match m.get_one::<String>("output") {
+        Some(name) => d.reduce_output(name),
+        None => d.reduce(),
+    }
+    .map_err(|e| diagram_err(file, &text, e))?;
+    let input_names: Vec<String> =
+        d.inputs().iter().map(|&i| d.node(i).name().to_string()).collect();
+    // The pulse transfer function of the only input, or why there is none.
+    let (pulse, why) = match input_names.as_slice() {
+        [r] => match red.pulse_transfer(r).map_err(|e| diagram_err(file, &text, e))? {
+            PulseTransfer::Exists(e) => (Some(e), None),
+            PulseTransfer::None { input, atom } => (
+                None,
+                Some(format!(
+                    "no pulse transfer function {}(z)/{input}(z): the input meets a continuous \
+                     block before a sampler, so only {atom}(z) exists",
+                    red.output()
+                )),
+            ),
+            _ => (None, Some("no pulse transfer function".to_string())),
+        },
+        [] => (None, Some("the diagram has no input".to_string())),
+        _ => (None, Some("several inputs: no single pulse transfer function".to_string())),
+    };
+    let t = period(&d);
+    // Numeric with concrete blocks and a period; otherwise why not.
+    let numeric: Result<NumTf, String> = match &pulse {
+        Some(p) => match p.to_tf(&[]) {
+            Ok(g) => {
+                let (n, den, _) = g.into_parts();
+                Ok(NumTf::new(Var::Z, t.clone(), n, den))
+            }
+            Err(
+                e @ (DiagramError::SymbolicBlock { .. }
+                | DiagramError::NoPeriod
+                | DiagramError::C2d(_)),
+            ) => Err(e.to_string()),
+            Err(e) => return Err(diagram_err(file, &text, e)),
+        },
+        None => Err(why.clone().unwrap_or_default()),
+    };
+    let atoms: Vec<Value> = red
+        .atoms()
+        .iter()
+        .map(|a| json!({"name": a.name(), "definition": a.definition(), "latex": a.latex()}))
+        .collect();
+    if out.json {
+        let pulse_json = pulse.as_ref().map_or(Value::Null, |p| {
+            json!({
+                "domain": "z",
+                "T": t.as_ref().map_or(Value::Null, crate::json::number),
+                "w_scale": Value::Null,
+                "lhs": p.lhs(),
+                "rhs": p.rhs(),
+                "text": p.to_string(),
+                "latex": p.latex(),
+            })
+        });
+        let numeric_json = match &numeric {
+            Ok(n) => n.to_json()?,
+            Err(_) => Value::Null,
+        };
+        out.json(&json!({
+            "output": red.to_string(),
+            "latex": red.latex(),
+            "atoms": atoms,
+            "pulse_tf": pulse_json,
+            "no_pulse_tf": why,
+            "numeric": numeric_json,
+            "numeric_note": numeric.as_ref().err(),
+        }));
+        return Ok(());
+    }
+    if out.latex {
+        out.line(&red.latex());
+        if let Some(p) = &pulse {
+            out.line(&p.latex());
+        }
+        return Ok(());
+    }
+    out.line(&red.to_string());
+    match (&pulse, &why) {
+        (Some(p), _) => out.line(&p.to_string()),
+        (None, Some(w)) => out.line(w),
+        (None, None) => {}
+    }
+    out.line("");
+    let rows: Vec<Vec<String>> = red
+        .atoms()
+        .iter()
+        .map(|a| vec![format!("{}(z)", a.name()), "=".to_string(), a.definition().to_string()])
+        .collect();
+    if !rows.is_empty() {
+        out.text(&layout::table(&rows));
+    }
+    if let (Ok(n), Some(p)) = (&numeric, &pulse) {
+        out.line("");
+        n.show(p.lhs(), out)?;
+    }
+    Ok(())
+}
