@@ -11,7 +11,8 @@
 //! `cancel`) and `benches/peers/diagram_control.py` with python-control's
 //! `feedback`. Before timing, the bench prints the degrees of each result
 //! (total degree in the atoms for the symbolic one, degree in z for the
-//! numeric one) to compare with the peers' cancelled results.
+//! numeric one) to compare with the peers' cancelled results, and the first
+//! step-response samples for n = 2 (python-control prints the same line).
 
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
@@ -52,6 +53,13 @@ fn bench_reduce(c: &mut Criterion) {
             tf.num().degree().unwrap_or(0),
             tf.den().degree().unwrap_or(0),
         );
+        if n == 2 {
+            // To compare with the check line of benches/peers/diagram_control.py.
+            let opts = SimOptions { steps: 4, substeps: 1, trace: false };
+            let run = simulate(&num, &[InputSignal::step()], &opts).expect("simulation");
+            let y: Vec<String> = run.samples().iter().map(|v| format!("{v:.12}")).collect();
+            eprintln!("n = 2 step y(0..4): {}", y.join(" "));
+        }
         group.bench_with_input(BenchmarkId::new("symbolic", n), &sym, |b, d| {
             b.iter(|| d.reduce().and_then(|r| r.pulse_tf()))
         });

@@ -350,7 +350,10 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     };
     if let Some(path) = m.get_one::<String>("svg") {
         let s = zplane_plot::stem_svg(
-            &[zplane_plot::Series::new(inv.to_string(), values.clone())],
+            &[zplane_plot::Series::new(
+                approx.clone().unwrap_or_else(|| inv.to_string()),
+                values.clone(),
+            )],
             tf64,
             &zplane_plot::PlotOptions::default(),
         )

@@ -67,6 +67,19 @@ pub(crate) fn command_c2d() -> Command {
                 .help("tustin only: the frequency (rad/s) where the responses match exactly"),
         )
         .arg(input::param_arg())
+        .arg(
+            Arg::new("form")
+                .long("form")
+                .value_name("FORM")
+                .value_parser(["poly", "zinv"])
+                .default_value("poly")
+                .help("poly: polynomials in z; zinv: polynomials in z^-1"),
+        )
+}
+
+/// The form asked for with `--form`.
+fn form(m: &ArgMatches) -> &str {
+    m.get_one::<String>("form").map_or("poly", String::as_str)
 }
 
 /// The `d2c` subcommand's arguments.
@@ -86,14 +99,19 @@ pub(crate) fn command_d2c() -> Command {
 }
 
 /// A conversion error: bad input where the user's function or numbers are
-/// at fault (exit 2), a failure otherwise.
+/// at fault (exit 2, naming the argument), a failure otherwise.
 pub(crate) fn c2d_err(e: C2dError) -> CliError {
-    match e {
+    let at = match &e {
         C2dError::Poly(_) | C2dError::Tf(_) | C2dError::NotSquare { .. } => {
-            CliError::Failed { message: e.to_string() }
+            return CliError::Failed { message: e.to_string() }
         }
-        other => CliError::bad(other.to_string()),
-    }
+        C2dError::BadSamplePeriod { .. } => "--T",
+        C2dError::NegativeDelay { .. } => "--delay",
+        C2dError::DelayNotSupported { .. } => "--delay",
+        C2dError::BadPrewarp { .. } => "--prewarp",
+        _ => "<expr>",
+    };
+    CliError::bad(format!("in {at}: {e}"))
 }
 
 /// The method as the library names it.
@@ -149,13 +167,13 @@ pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
     let opts = options(m, method)?;
     let names = input::params(m)?;
     if !names.is_empty() {
-        return run_c2d_sym(text, t_text, &names, &opts, out);
+        return run_c2d_sym(text, t_text, &names, &opts, form(m), out);
     }
     let t = input::positive("--T", t_text)?;
     let (r, var) = input::ratio("<expr>", text)?;
     check_var(var, Var::S)?;
     let (num, den) = reduce_parts(r.num.with_var(Var::S), r.den.with_var(Var::S));
-    c2d_exact_or_numeric(num, den, t, &opts, out)
+    c2d_exact_or_numeric(num, den, t, &opts, form(m), out)
 }
 
 /// `c2d` of exact input: exact where the library is, numeric otherwise.
@@ -164,6 +182,7 @@ fn c2d_exact_or_numeric(
     den: Poly<Q>,
     t: Q,
     opts: &C2dOptions,
+    form: &str,
     out: &mut Output,
 ) -> Result<(), CliError> {
     let method = opts.method;
@@ -202,7 +221,7 @@ fn c2d_exact_or_numeric(
         out.line(&head);
         out.line("");
     }
-    result.show("G(z)", out)
+    result.show_form("G(z)", form, out)
 }
 
 /// `c2d --param`: the symbolic conversion (`c2d_sym`), the period a number
@@ -212,6 +231,7 @@ fn run_c2d_sym(
     t_text: &str,
     names: &[String],
     opts: &C2dOptions,
+    form: &str,
     out: &mut Output,
 ) -> Result<(), CliError> {
     let (t, t_sym) = match input::positive("--T", t_text) {
@@ -231,7 +251,7 @@ fn run_c2d_sym(
     if let (Some(n), Some(d), Some(tq)) =
         (crate::sym_tf::constant_poly(&num), crate::sym_tf::constant_poly(&den), t.clone())
     {
-        return c2d_exact_or_numeric(n, d, tq, opts, out);
+        return c2d_exact_or_numeric(n, d, tq, opts, form, out);
     }
     let (n, d) = c2d_sym(&num, &den, &t_sym, opts).map_err(c2d_err)?;
     let symbolic_t = t.is_none().then(|| t_sym.clone());
@@ -248,7 +268,7 @@ fn run_c2d_sym(
         out.line(method_line(opts.method));
         out.line("");
     }
-    show_sym(&gz, "poly", out)
+    show_sym(&gz, form, out)
 }
 
 /// Runs `d2c`.
@@ -325,6 +345,6 @@ mod tests {
         let e =
             c2d_err(C2dError::Improper { method: C2dMethod::Zoh, num_degree: 2, den_degree: 1 });
         assert_eq!(e.exit_code(), 2);
-        assert!(e.to_string().starts_with("error: G(s) is improper"));
+        assert!(e.to_string().starts_with("error: in <expr>: G(s) is improper"));
     }
 }

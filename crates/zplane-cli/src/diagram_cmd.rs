@@ -4,8 +4,8 @@
 
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{json, Value};
-use zplane_diagram::{Diagram, DiagramError, PulseTransfer, Reduction};
 use zplane::poly::Var;
+use zplane_diagram::{Diagram, DiagramError, PulseTransfer, Reduction};
 
 use crate::error::CliError;
 use crate::num_tf::NumTf;
@@ -98,8 +98,11 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         },
         None => Err(why.clone().unwrap_or_default()),
     };
-    let atoms: Vec<Value> = red
-        .atoms()
+    // Atoms sorted by name, so the output does not depend on the order the
+    // reduction met them in.
+    let mut sorted = red.atoms();
+    sorted.sort_by(|a, b| a.name().cmp(b.name()));
+    let atoms: Vec<Value> = sorted
         .iter()
         .map(|a| json!({"name": a.name(), "definition": a.definition(), "latex": a.latex()}))
         .collect();
@@ -144,8 +147,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         (None, None) => {}
     }
     out.line("");
-    let rows: Vec<Vec<String>> = red
-        .atoms()
+    let rows: Vec<Vec<String>> = sorted
         .iter()
         .map(|a| vec![format!("{}(z)", a.name()), "=".to_string(), a.definition().to_string()])
         .collect();

@@ -15,6 +15,7 @@ mod exact;
 mod input;
 mod json;
 mod layout;
+mod motor_cmd;
 mod num;
 mod num_tf;
 mod roots_cmd;
@@ -90,6 +91,7 @@ fn command() -> Command {
         .subcommand(analysis_cmd::command_rlocus())
         .subcommand(analysis_cmd::command_bode())
         .subcommand(diagram_cmd::command())
+        .subcommand(motor_cmd::command())
 }
 
 /// Parses the arguments and runs the command, writing into `out`.
@@ -129,6 +131,7 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
         "rlocus" => analysis_cmd::run_rlocus(sub, out),
         "bode" => analysis_cmd::run_bode(sub, out),
         "diagram" => diagram_cmd::run(sub, out),
+        "motor" => motor_cmd::run(sub, out),
         other => Err(CliError::bad(format!("unknown command '{other}'"))),
     }
 }

@@ -8,7 +8,7 @@ use zplane::poly::{Complex64, Poly, Var, Q};
 use zplane::sym::RatFn;
 
 use crate::error::CliError;
-use crate::sym_tf::{latex_ratio, sym_latex_ratio, sym_poly_text, sym_ratio_text};
+use crate::sym_tf::{latex_ratio, sym_latex_ratio, sym_poly_text, sym_ratio_text, zinv};
 use crate::tf_cmd::ratio_text;
 use crate::{json, layout, num, Output};
 
@@ -157,15 +157,56 @@ impl NumTf {
     /// Prints the stacked fraction (exact where known, with the rounded form
     /// below when they differ), then zeros, poles, gain and sample period.
     pub(crate) fn show(&self, lhs: &str, out: &mut Output) -> Result<(), CliError> {
+        self.show_form(lhs, "poly", out)
+    }
+
+    /// The same function with numerator and denominator in powers of `z^-1`
+    /// (for printing only: its roots are not the function's).
+    fn zinv_view(&self) -> NumTf {
+        let (num, den) = zinv(&self.num, &self.den);
+        NumTf {
+            domain: self.domain,
+            t: self.t.clone(),
+            num,
+            den,
+            exact: self.exact.as_ref().map(|(n, d)| zinv(n, d)),
+        }
+    }
+
+    /// Prints in the asked form: `poly` (powers of z) or `zinv` (powers of
+    /// `z^-1`, the way the seeds write difference equations).
+    pub(crate) fn show_form(
+        &self,
+        lhs: &str,
+        form: &str,
+        out: &mut Output,
+    ) -> Result<(), CliError> {
+        let view = if form == "zinv" { self.zinv_view() } else { self.clone() };
         if out.json {
-            let v = self.to_json()?;
+            let mut v = self.to_json()?;
+            if form == "zinv" {
+                let (en, ed) = match &view.exact {
+                    Some((n, d)) => (Some(n), Some(d)),
+                    None => (None, None),
+                };
+                v["zinv"] = json!({
+                    "num": poly_f64_json(&view.num, en),
+                    "den": poly_f64_json(&view.den, ed),
+                    "text": view.text(),
+                });
+            }
             out.json(&v);
             return Ok(());
         }
         if out.latex {
-            out.line(&self.latex());
+            out.line(&view.latex());
             return Ok(());
         }
+        view.show_text(lhs, self, out)
+    }
+
+    /// The stacked fraction of `self` and the rows of `of` (the same function).
+    fn show_text(&self, lhs: &str, of: &NumTf, out: &mut Output) -> Result<(), CliError> {
         let (n, d) = match &self.exact {
             Some((n, d)) => (sym_poly_text(n), sym_poly_text(d)),
             None => (rounded_f64(&self.num).to_string(), rounded_f64(&self.den).to_string()),
@@ -188,9 +229,9 @@ impl NumTf {
             }
         };
         let mut rows = vec![
-            vec!["zeros".to_string(), line(roots(&self.num)?)],
-            vec!["poles".to_string(), line(roots(&self.den)?)],
-            vec!["gain".to_string(), num::real(self.num.leading_coeff())],
+            vec!["zeros".to_string(), line(roots(&of.num)?)],
+            vec!["poles".to_string(), line(roots(&of.den)?)],
+            vec!["gain".to_string(), num::real(of.num.leading_coeff())],
         ];
         if let Some(t) = &self.t {
             rows.push(vec!["T".to_string(), format!("{} s", num::exact(t))]);

@@ -282,12 +282,16 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
     if let Some(q) = constant_poly(p) {
         return if latex { q.to_latex() } else { q.to_string() };
     }
-    let var = p.var().name();
+    // A polynomial in z^-1 prints upwards from the constant, as the seeds
+    // write it (1 - 2z^-1 + z^-2); others from the highest power down.
+    let zinv = p.var() == Var::ZInv;
+    let var = if zinv { "z" } else { p.var().name() };
     let show = |c: &RatFn| if latex { c.to_latex() } else { c.to_string() };
     let paren = |s: &str| if latex { format!("\\left({s}\\right)") } else { format!("({s})") };
     let mut out = String::new();
     let n = p.coeffs().len();
-    for k in (0..n).rev() {
+    let order: Vec<usize> = if zinv { (0..n).collect() } else { (0..n).rev().collect() };
+    for k in order {
         let c = p.coeff(k);
         if c.is_zero() {
             continue;
@@ -299,11 +303,12 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
         // becomes the joining sign.
         let neg = s.starts_with('-') && !ns.starts_with('-') && (!first || is_product(&s));
         let (plain, body) = if neg { (ns, show(&-c.clone())) } else { (s, show(&c)) };
+        let e = if zinv { format!("-{k}") } else { k.to_string() };
         let pw = match (k, latex) {
             (0, _) => String::new(),
-            (1, _) => var.to_string(),
-            (_, false) => format!("{var}^{k}"),
-            (_, true) => format!("{var}^{{{k}}}"),
+            (1, _) if !zinv => var.to_string(),
+            (_, false) => format!("{var}^{e}"),
+            (_, true) => format!("{var}^{{{e}}}"),
         };
         let constant = RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some();
         let term = if k == 0 {
@@ -366,5 +371,10 @@ mod tests {
         assert_eq!(sym_poly_text(&p), "z - 2K/3");
         let p = parse_poly_sym("(1 - a)z + a - 1", &["a"]).unwrap();
         assert_eq!(sym_poly_text(&p), "(-a + 1)z + a - 1");
+        // In z^-1, upwards from the constant: Θ/I_a of seed 000, A-1.
+        let p = parse_poly_sym("1 - 2a z^-1 + z^-2", &["a"]).unwrap();
+        assert_eq!(p.var(), Var::ZInv);
+        assert_eq!(sym_poly_text(&p), "1 - 2a z^-1 + z^-2");
+        assert_eq!(sym_poly_latex(&p), "1 - 2 a z^{-1} + z^{-2}");
     }
 }

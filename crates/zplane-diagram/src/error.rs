@@ -121,7 +121,7 @@ pub enum DiagramError {
     },
     /// A numeric evaluation needs the sample period, and none was given.
     NoPeriod,
-    /// A numeric evaluation needs a block's concrete transfer function.
+    /// A numeric or symbolic evaluation needs a block's transfer function.
     SymbolicBlock {
         /// The block's name.
         name: String,
@@ -215,7 +215,7 @@ impl fmt::Display for DiagramError {
             }
             DiagramError::SymbolicBlock { name } => write!(
                 f,
-                "block {name} has no concrete transfer function; a numeric evaluation needs one"
+                "no transfer function is given for block {name}; evaluating the result needs one"
             ),
             DiagramError::NoPulseTransferFunction { input, atom } => write!(
                 f,

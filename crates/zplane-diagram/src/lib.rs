@@ -29,8 +29,7 @@
 //! ```
 //! use zplane_diagram::Diagram;
 //! let d: Diagram = "
-//!     # Example 4.3.4 (Fig. 4.14)
-//!     period 0.1
+//!     period 0.1          # Example 4.3.4 (Fig. 4.14)
 //!     input U
 //!     sampler U* U
 //!     sum E +U* -B
@@ -112,12 +111,13 @@
 //! * Continuous blocks named only (no concrete `Tf`) are taken as strictly
 //!   proper, as the textbook's are.
 //! * Symbolic results are exact rational functions of the atoms; numeric
-//!   results are `f64`, with the Z-transforms of [`zplane_tf::c2d`]
+//!   results are `f64`, with the Z-transforms of [`zplane_tf::c2d()`]
 //!   (impulse method `Z{P(s)}`, no factor T; ZOH method for a hold).
 
 mod atom;
 mod check;
 mod error;
+mod exact;
 mod format;
 mod linsys;
 mod model;
@@ -128,6 +128,7 @@ mod sim;
 
 pub use atom::Atom;
 pub use error::DiagramError;
+pub use exact::SymbolicValues;
 pub use model::{
     Diagram, DiagramBuilder, Edge, Node, NodeId, NodeKind, OutputKind, SignalKind, SumSign,
 };

@@ -567,6 +567,24 @@ impl Diagram {
         self.names.get(name).copied()
     }
 
+    /// The id of the node with the given name, or an error naming it.
+    ///
+    /// # Errors
+    /// [`DiagramError::UnknownName`] when no node has that name.
+    ///
+    /// # Examples
+    /// ```
+    /// # let mut b = zplane_diagram::Diagram::builder();
+    /// # let r = b.input("R");
+    /// # b.output("Y", r);
+    /// # let d = b.build().unwrap();
+    /// assert_eq!(d.id_of("R"), Ok(r));
+    /// assert_eq!(d.id_of("Q").unwrap_err().to_string(), "no node is named Q");
+    /// ```
+    pub fn id_of(&self, name: &str) -> Result<NodeId, DiagramError> {
+        self.find(name).ok_or_else(|| DiagramError::UnknownName { name: name.to_string() })
+    }
+
     /// The sample period `T` of the diagram's samplers, if one was set
     /// (a diagram reduced only symbolically needs none).
     ///

@@ -32,7 +32,7 @@ use crate::atom::{den_normaliser, Atom, SSym, Tables, ZSym};
 use crate::error::DiagramError;
 use crate::linsys::{solve, LinEq};
 use crate::model::{Diagram, NodeId, NodeKind, SignalKind};
-use crate::names::{latex_name, Level, Ratio, Table};
+use crate::names::{latex_name, natural_key, Level, Ratio, Table};
 
 /// What one reduction knows: the diagram, its atoms and symbol tables.
 #[derive(Debug)]
@@ -139,13 +139,15 @@ impl Expression {
         &self.value
     }
 
-    /// The atoms that occur in the expression, in order of first creation.
+    /// The atoms that occur in the expression, in print order: those
+    /// without an input first, by natural name order, then those holding an
+    /// input.
     ///
     /// # Examples
     /// ```
     /// # let d: zplane_diagram::Diagram = "input R\nsampler R* R\nblock G R*\noutput Y G".parse()?;
     /// let e = d.reduce()?.expression();
-    /// assert_eq!(e.atoms().iter().map(|a| a.name()).collect::<Vec<_>>(), ["G", "R"]);
+    /// assert_eq!(e.atoms().iter().map(|a| a.name()).collect::<Vec<_>>(), ["G", "R"]); // R(z) last
     /// # Ok::<(), zplane_diagram::DiagramError>(())
     /// ```
     #[must_use]
@@ -158,8 +160,13 @@ impl Expression {
                 _ => None,
             })
             .collect();
-        ks.sort_unstable();
-        ks.iter().map(|&k| &self.ctx.tables.atoms[k]).collect()
+        let atoms = &self.ctx.tables.atoms;
+        ks.sort_by(|&a, &b| {
+            let (x, y) = (&atoms[a], &atoms[b]);
+            (x.input.is_some(), natural_key(&x.name))
+                .cmp(&(y.input.is_some(), natural_key(&y.name)))
+        });
+        ks.iter().map(|&k| &atoms[k]).collect()
     }
 
     /// The numeric value with concrete blocks: each atom replaced by the
@@ -182,6 +189,10 @@ impl Expression {
     ) -> Result<zplane_tf::Tf<zplane_tf::Z, f64>, DiagramError> {
         crate::numeric::evaluate(&self.ctx, &self.value, inputs)
     }
+
+    pub(crate) fn context(&self) -> &Context {
+        &self.ctx
+    }
 }
 
 impl fmt::Display for Expression {
@@ -198,7 +209,7 @@ impl fmt::Display for Expression {
 /// let d: Diagram = "input R\nblock G R\nsampler Y* G\noutput Y Y*".parse()?;
 /// match d.reduce()?.pulse_transfer("R")? {
 ///     PulseTransfer::None { atom, .. } => assert_eq!(atom, "RG"),
-///     PulseTransfer::Exists(_) => unreachable!(),
+///     _ => unreachable!("R meets G before a sampler"),
 /// }
 /// # Ok::<(), zplane_diagram::DiagramError>(())
 /// ```

@@ -73,7 +73,7 @@ impl Default for SimOptions {
 /// `T = 0.1`; the unit-step response is `y(k) = 1 - 0.9^k` (golden
 /// `002.4.3.5`: `0, 0.1, 0.19, 0.271, 0.3439, 0.40951`).
 /// ```
-/// use zplane_diagram::{Diagram, InputSignal, SimOptions, Simulator, SumSign::{Minus, Plus}};
+/// use zplane_diagram::{Diagram, InputSignal, Simulator, SumSign::{Minus, Plus}};
 /// let mut b = Diagram::builder().period(0.1);
 /// let r = b.input("R");
 /// let e = b.sum("E", [(r, Plus)]);
@@ -84,7 +84,7 @@ impl Default for SimOptions {
 /// b.output("Y", y);
 /// let d = b.build()?;
 /// let sim = Simulator::new(&d, 16)?;
-/// let run = sim.run(&[InputSignal::step()], &SimOptions { steps: 5, ..SimOptions::default() })?;
+/// let run = sim.run(&[InputSignal::step()], 5)?;
 /// let golden = [0.0, 0.1, 0.19, 0.271, 0.3439, 0.40951];
 /// for (y, g) in run.samples().iter().zip(golden) {
 ///     assert!((y - g).abs() < 1e-12);
@@ -94,7 +94,6 @@ impl Default for SimOptions {
 #[derive(Debug, Clone)]
 pub struct Simulator {
     plan: Plan,
-    substeps: usize,
     outputs: Vec<LoweredOutput>,
     period: f64,
 }
@@ -128,7 +127,7 @@ impl Simulator {
     pub fn new(diagram: &Diagram, substeps: usize) -> Result<Self, SimError> {
         let (net, outputs) = lower::lower(diagram)?;
         let plan = Plan::new(&net, substeps)?;
-        Ok(Simulator { plan, substeps, outputs, period: net.period })
+        Ok(Simulator { plan, outputs, period: net.period })
     }
 
     /// The sample period `T`, seconds.
@@ -176,18 +175,17 @@ impl Simulator {
         self.plan.inputs_drive_states()
     }
 
-    /// Runs from rest with the given inputs, one per external input of the
-    /// diagram in [`Diagram::inputs`] order.
+    /// Runs from rest for the instants `k = 0..=steps` with the given
+    /// inputs, one per external input of the diagram in [`Diagram::inputs`]
+    /// order; no trace.
     ///
     /// # Errors
     /// [`SimError::MissingInput`] when fewer inputs are given than the
-    /// diagram has; [`SimError::NotFinite`] when an input is NaN or
-    /// infinite; [`SimError::BadOption`] when `opts.substeps` differs from
-    /// the one the simulator was assembled with.
+    /// diagram has; [`SimError::NotFinite`] when an input is NaN or infinite.
     ///
     /// # Examples
     /// ```
-    /// # use zplane_diagram::{simulate, Diagram, InputSignal, SimOptions};
+    /// # use zplane_diagram::{Diagram, InputSignal, Simulator};
     /// # let mut b = Diagram::builder().period(0.1);
     /// # let r = b.input("R");
     /// # let rs = b.sampler("R*", r);
@@ -195,22 +193,51 @@ impl Simulator {
     /// # let y = b.block_tf("G", "1/s".parse()?, h);
     /// # b.output_continuous("Y", y);
     /// # let d = b.build()?;
-    /// # use zplane_diagram::Simulator;
     /// let sim = Simulator::new(&d, 2)?;
-    /// let opts = SimOptions { steps: 3, substeps: 2, trace: false };
-    /// let run = sim.run(&[InputSignal::ramp(1.0)], &opts)?;
+    /// let run = sim.run(&[InputSignal::ramp(1.0)], 3)?;
     /// // A held ramp integrated: y(kT) = Σ_{j<k} jT · T.
     /// assert!((run.samples()[3] - 0.03).abs() < 1e-15);
+    /// assert!(run.trace_times().is_empty());
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn run(&self, inputs: &[InputSignal], opts: &SimOptions) -> Result<Simulation, SimError> {
-        if opts.substeps != self.substeps {
-            return Err(SimError::BadOption {
-                option: "substeps",
-                expected: "the value the simulator was assembled with",
-            });
-        }
-        let out = self.plan.run(inputs, opts.steps, opts.trace)?;
+    pub fn run(&self, inputs: &[InputSignal], steps: usize) -> Result<Simulation, SimError> {
+        self.run_inner(inputs, steps, false)
+    }
+
+    /// As [`run`](Self::run), also recording the fine-grid trace of the
+    /// continuous outputs.
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    ///
+    /// # Examples
+    /// ```
+    /// # use zplane_diagram::{Diagram, InputSignal, Simulator};
+    /// # let mut b = Diagram::builder().period(0.1);
+    /// # let r = b.input("R");
+    /// # let rs = b.sampler("R*", r);
+    /// # let h = b.hold("ZOH", rs);
+    /// # let y = b.block_tf("G", "1/s".parse()?, h);
+    /// # b.output_continuous("Y", y);
+    /// # let d = b.build()?;
+    /// let sim = Simulator::new(&d, 2)?;
+    /// let run = sim.run_traced(&[InputSignal::step()], 3)?;
+    /// assert_eq!(run.trace_times().len(), 3 * 2 + 1);
+    /// // Halfway through the second period: y = t = 0.15.
+    /// assert!((run.output("Y").unwrap().trace().unwrap()[3] - 0.15).abs() < 1e-15);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn run_traced(&self, inputs: &[InputSignal], steps: usize) -> Result<Simulation, SimError> {
+        self.run_inner(inputs, steps, true)
+    }
+
+    fn run_inner(
+        &self,
+        inputs: &[InputSignal],
+        steps: usize,
+        trace: bool,
+    ) -> Result<Simulation, SimError> {
+        let out = self.plan.run(inputs, steps, trace)?;
         let outputs = self
             .outputs
             .iter()
@@ -260,7 +287,8 @@ pub fn simulate(
     inputs: &[InputSignal],
     opts: &SimOptions,
 ) -> Result<Simulation, SimError> {
-    Simulator::new(diagram, opts.substeps)?.run(inputs, opts)
+    let sim = Simulator::new(diagram, opts.substeps)?;
+    sim.run_inner(inputs, opts.steps, opts.trace)
 }
 
 /// The result of a simulation: each output's samples `y(kT)`, `k =

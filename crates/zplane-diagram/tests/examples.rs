@@ -113,7 +113,7 @@ fn example_4_3_4_same_structure() {
 #[test]
 fn example_4_3_5_hold_in_unity_feedback() {
     let r = reduce("4.3.5");
-    assert_eq!(r.atoms()[1].definition(), "(1 - z^-1) Z{G(s)/s}");
+    assert_eq!(r.atoms()[0].definition(), "(1 - z^-1) Z{G(s)/s}");
     assert_snapshot!(printed(&r), @r"
     Y(z) = GhG(z)U(z)/(1 + GhG(z))
     Y(z) = \frac{GhG(z)U(z)}{1 + GhG(z)}

@@ -212,6 +212,6 @@ fn numeric_evaluation_needs_concrete_blocks_and_a_period() {
     let d: Diagram = "period 0.1\ninput R\nsampler R* R\nblock G R*\noutput Y G".parse().unwrap();
     assert_eq!(
         d.reduce().unwrap().to_tf().unwrap_err().to_string(),
-        "block G has no concrete transfer function; a numeric evaluation needs one"
+        "no transfer function is given for block G; evaluating the result needs one"
     );
 }

@@ -274,3 +274,93 @@ fn held_feedback_against_40_digit_reference() {
     // relative at k = 14), which is why the comparison is looser.
     assert_close(&reduced, &reference, 1e-6, "reduction vs reference");
 }
+
+#[test]
+fn every_numeric_example_file_agrees_with_its_simulation() {
+    // The concrete textbook diagrams of examples/diagrams/ (`*-numeric.zpd`).
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/diagrams");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).expect("examples/diagrams") {
+        let path = entry.expect("a directory entry").path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_string();
+        if !name.ends_with("-numeric.zpd") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("a readable example");
+        check(&text, 40, &name);
+        seen += 1;
+    }
+    // Examples 4.3.1-4.3.5 have numeric variants.
+    assert!(seen >= 5, "found {seen} numeric examples");
+}
+
+/// Reduction with the given `R(s)` per input and simulation with the given
+/// signals, samples `0..=steps`.
+fn both_with(
+    text: &str,
+    transforms: &[(&str, &str)],
+    signals: &[InputSignal],
+    opts: &SimOptions,
+) -> (Vec<f64>, Vec<f64>) {
+    let d = Diagram::parse(text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+    let inputs: Vec<(&str, Tf<S, f64>)> =
+        transforms.iter().map(|(n, r)| (*n, r.parse().unwrap())).collect();
+    let y = d.reduce().unwrap().output_z(&inputs).unwrap();
+    let reduced = power_series(&y, opts.steps + 1).unwrap();
+    (reduced, simulate(&d, signals, opts).unwrap().samples().to_vec())
+}
+
+#[test]
+fn reference_and_disturbance_inputs() {
+    // A step reference through a sampled loop and a step load disturbance
+    // added at the plant input after the hold (unsampled, so no pulse
+    // transfer function from it exists).
+    let text = "period 0.1\ninput R\ninput Dist\nsum E +R -G\nsampler E* E\ndigital D E* = 2(z - 0.7)/(z - 1)\n\
+                hold Zh D\nsum U +Zh +Dist\nblock G U = 1/(s + 1)\noutput Y G continuous";
+    let opts = SimOptions { steps: 40, ..SimOptions::default() };
+    let (reduced, simulated) = both_with(
+        text,
+        &[("R", "1/s"), ("Dist", "-0.5/s")],
+        &[InputSignal::step(), InputSignal::Step { amplitude: -0.5 }],
+        &opts,
+    );
+    assert_close(&reduced, &simulated, 1e-9, "two inputs");
+}
+
+#[test]
+fn sampled_cosine_input_is_exact() {
+    // r(t) = cos(2t) through the input sampler, as the motor study's test
+    // signals: R(s) = s/(s^2 + 4).
+    let text = "period 0.1\ninput R\nsampler R* R\nsum E +R* -Ys\nhold Zh E\n\
+                block G Zh = 3/(s + 2)\nsampler Ys G\noutput Y Ys";
+    let opts = SimOptions { steps: 60, substeps: 1, trace: false };
+    let (reduced, simulated) = both_with(
+        text,
+        &[("R", "s/(s^2 + 4)")],
+        &[InputSignal::function(|t| (2.0 * t).cos())],
+        &opts,
+    );
+    assert_close(&reduced, &simulated, 1e-9, "sampled cosine");
+}
+
+#[test]
+fn unsampled_cosine_input_converges_with_the_fine_grid() {
+    // r(t) = cos(2t) drives G directly (Example 4.3.8's structure): the
+    // simulation interpolates it linearly on the fine grid, an O(h^2) error
+    // that falls by about 4 each time the grid is halved.
+    let text = "period 0.1\ninput R\nsum E +R -H\nblock G E = 1/(s + 1)\nsampler Y* G\n\
+                block H Y* = 0.5\noutput Y Y*";
+    let err = |substeps: usize| {
+        let opts = SimOptions { steps: 40, substeps, trace: false };
+        let (reduced, simulated) = both_with(
+            text,
+            &[("R", "s/(s^2 + 4)")],
+            &[InputSignal::function(|t| (2.0 * t).cos())],
+            &opts,
+        );
+        reduced.iter().zip(&simulated).map(|(a, b)| (a - b).abs()).fold(0.0f64, f64::max)
+    };
+    let (e4, e8, e16) = (err(4), err(8), err(16));
+    assert!(e16 < 1e-5, "{e16}");
+    assert!(e4 / e8 > 3.5 && e8 / e16 > 3.5, "{e4} {e8} {e16}");
+}

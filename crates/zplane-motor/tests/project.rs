@@ -361,3 +361,56 @@ fn every_quantity_has_a_finite_value() {
         }
     }
 }
+
+#[test]
+fn c_coefficients_are_the_inverse_laplace_transforms_at_t_equals_t() {
+    // The seed defines C_1t, C_2t, C_3t as inverse Laplace transforms of
+    // ω_n^2/(s^2 + 2ζω_n s + ω_n^2), s ω_n^2/(…) and ω_n^2/(s(…)). Their
+    // values at t = T are the samples g(T) of the impulse-invariant
+    // Z-transforms Z{G(s)} = Σ g(kT) z^-k, computed here by residues
+    // (zplane_tf::c2d, an independent route from the closed forms).
+    use zplane_poly::Poly;
+    use zplane_tf::c2d::{c2d, C2dMethod, C2dOptions};
+    use zplane_tf::{Tf, S};
+    let b = project::b1(&DcMotor::default()).unwrap();
+    let (wn, z) = (b.omega_n, b.zeta);
+    let den = Poly::from_descending([1.0, 2.0 * z * wn, wn * wn]);
+    let opts = C2dOptions { method: C2dMethod::Impulse, ..Default::default() };
+    let at_t = |num: Poly<f64>, den: Poly<f64>| {
+        let g = c2d(&Tf::<S, f64>::try_s(num, den).unwrap(), 2e-4, &opts).unwrap();
+        g.simulate(&[1.0, 0.0, 0.0]).unwrap()[1]
+    };
+    close(at_t(Poly::constant(wn * wn), den.clone()), b.c1t, 1e-9);
+    close(at_t(Poly::from_descending([wn * wn, 0.0]), den.clone()), b.c2t, 1e-9);
+    let den3 = &den * &Poly::from_descending([1.0, 0.0]);
+    close(at_t(Poly::constant(wn * wn), den3), b.c3t, 1e-9);
+}
+
+#[test]
+fn odd_and_extreme_parameters_give_values_or_errors_never_panics() {
+    // A sample period with no finite decimal expansion (the diagrams of B-3
+    // then carry it to 17 digits).
+    let m = DcMotor::default().with(ParamName::T, q(1, 3000));
+    let b = project::b3(&m).unwrap();
+    assert!(b.diagram_deviation < 1e-9, "{}", b.diagram_deviation);
+    assert!(project::b2(&m).unwrap().loop_deviation < 1e-12);
+    // A sample period so long that the exponentials underflow to zero, and an
+    // inertia so small that the speed equation overflows: each is a value or a
+    // MotorError, never a panic.
+    for m in [
+        DcMotor::default().with(ParamName::T, q(1000, 1)),
+        DcMotor::default().with(ParamName::Jm, q(1, 10i64.pow(18))),
+    ] {
+        let _ = project::quantities(&m);
+    }
+}
+
+#[test]
+fn a_parameter_that_is_not_positive_is_an_error() {
+    for p in ParamName::ALL {
+        let m = DcMotor::default().with(p, q(0, 1));
+        let e = project::quantities(&m).unwrap_err();
+        assert!(matches!(e, zplane_motor::MotorError::BadValue { .. }), "{p:?}: {e:?}");
+        assert!(e.to_string().contains("must be positive"), "{e}");
+    }
+}

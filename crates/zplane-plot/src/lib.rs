@@ -22,9 +22,11 @@
 mod bode_overlay;
 mod error;
 mod figures;
+mod sampled;
 
 pub use bode_overlay::bode_overlay_svg;
 pub use error::PlotError;
 pub use figures::{
     bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotOptions, Series,
 };
+pub use sampled::{sampled_svg, Trace};

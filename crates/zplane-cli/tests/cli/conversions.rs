@@ -247,3 +247,89 @@ fn svg_figures_are_written() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn diagram_example_4_3_4_numeric() {
+    // Golden 002.4.3.4: Y/U = z(z - 1)/(2z^2 - (1 + e^{-T})z + e^{-T}), T = 0.1:
+    // num [0.5, -0.5, 0], den [1, -0.952418709, 0.452418709].
+    let v = crate::zplane_in(
+        &crate::workspace_root(),
+        &["--json", "diagram", "examples/diagrams/4.3.4-numeric.zpd"],
+    );
+    assert_eq!(v.code, 0, "{v:?}");
+    let v: Value = serde_json::from_str(&v.stdout).unwrap();
+    assert_eq!(v["pulse_tf"]["rhs"], "G(z)/(1 + G(z)H(z))");
+    let n = &v["numeric"];
+    assert_eq!(n["domain"], "z");
+    assert_eq!(n["T"], json!(0.1));
+    let num = nums(&n["num"]["coeffs"]);
+    let den = nums(&n["den"]["coeffs"]);
+    for (a, b) in
+        num.iter().zip([0.5, -0.5, 0.0]).chain(den.iter().zip([1.0, -0.952418709, 0.452418709]))
+    {
+        assert!((a - b).abs() <= 1e-6 * b.abs().max(1e-9), "{num:?} {den:?}");
+    }
+}
+
+#[test]
+fn diagram_without_pulse_tf_example_4_3_8() {
+    // Golden 002.4.3.8: Y(z) = RG(z)/(1 + GH(z)); no pulse transfer function.
+    let r = crate::zplane_in(
+        &crate::workspace_root(),
+        &["--json", "diagram", "examples/diagrams/4.3.8.zpd"],
+    );
+    assert_eq!(r.code, 0, "{r:?}");
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["output"], "Y(z) = RG(z)/(1 + GH(z))");
+    assert_eq!((v["pulse_tf"].clone(), v["numeric"].clone()), (Value::Null, Value::Null));
+    assert!(v["no_pulse_tf"].as_str().unwrap().contains("RG(z)"));
+}
+
+#[test]
+fn motor_coefficients_by_name_and_set() {
+    // Golden 000.A2.exp = e^{-26/215} = 0.8860957781, 000.A2.gain = 0.04380931613,
+    // 000.B1.wn = 551.2494617 (the seeds' motor).
+    let v = zplane_json(&["motor"]);
+    let q = &v["quantities"];
+    assert!(close(f(&q["A2.exp"]["value"]), 0.8860957781, 1e-9));
+    assert!(close(f(&q["A2.gain"]["value"]), 0.04380931613, 1e-9));
+    assert!(close(f(&q["B1.wn"]["value"]), 551.2494617, 1e-9));
+    assert_eq!(v["seed_motor"], json!(true));
+    // --set Rp=5.2 re-derives: e^{-Rp T/Lp} with Rp = 5.2, T = 0.2 ms, Lp = 4.3 mH
+    // (computed here from the formula of 000.A2.exp), while ω_n does not involve Rp.
+    let v = zplane_json(&["motor", "--set", "Rp=5.2"]);
+    let q = &v["quantities"];
+    assert_eq!(v["motor"]["Rp"]["exact"], "26/5");
+    assert!(close(f(&q["A2.exp"]["value"]), (-5.2f64 * 0.0002 / 0.0043).exp(), 1e-12));
+    assert!(close(f(&q["B1.wn"]["value"]), 551.2494617, 1e-9));
+    assert_eq!(v["seed_motor"], json!(false));
+}
+
+#[test]
+fn motor_report_is_written() {
+    let dir = std::env::temp_dir().join(format!("zplane-cli-motor-{}", std::process::id()));
+    let path = dir.to_str().unwrap().to_string();
+    let r = zplane(&["motor", "--out", &path]);
+    assert_eq!(r.code, 0, "{r:?}");
+    let file = dir.join("index.html");
+    assert_eq!(r.stdout, format!("report written to {}\n", file.display()));
+    let html = std::fs::read_to_string(&file).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>") && html.contains("<svg"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn c2d_motor_a1_in_powers_of_z_inverse() {
+    // Golden 000.A1.KT_T2_over_2Jm: K_T T^2/(2 J_m) = 1.866666667e-4 = 7/37500 exactly
+    // (K_T = 0.14, J_m = 1.5e-5, T = 0.2 ms); Θ/I_a = c z^-1 (1 + z^-1)/(1 - z^-1)^2.
+    let v = zplane_json(&["c2d", "0.14/(0.000015 s^2)", "--T", "0.0002", "--form", "zinv"]);
+    assert_eq!(v["zinv"]["num"]["exact"], json!(["7/37500", "7/37500", "0"]));
+    assert_eq!(v["zinv"]["den"]["exact"], json!(["1", "-2", "1"]));
+    assert_eq!(v["zinv"]["num"]["var"], "z^-1");
+    let v =
+        zplane_json(&["c2d", "KT/(Jm s^2)", "--T", "T", "--param", "KT,Jm,T", "--form", "zinv"]);
+    assert_eq!(
+        v["zinv"]["text"],
+        "((KT T^2 / (2 Jm))z^-1 + (KT T^2 / (2 Jm))z^-2)/(1 - 2z^-1 + z^-2)"
+    );
+}

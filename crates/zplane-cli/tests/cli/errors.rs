@@ -125,7 +125,7 @@ fn param_bad_input() {
 
 #[test]
 fn c2d_bad_input() {
-    assert_snapshot!(bad(&["c2d", "s^2/(s + 1)", "--T", "0.1"]), @"error: G(s) is improper (numerator degree 2 exceeds denominator degree 1): zoh would need future inputs; a hold can only discretise a proper G(s)");
+    assert_snapshot!(bad(&["c2d", "s^2/(s + 1)", "--T", "0.1"]), @"error: in <expr>: G(s) is improper (numerator degree 2 exceeds denominator degree 1): zoh would need future inputs; a hold can only discretise a proper G(s)");
     assert!(bad(&["c2d", "1/(s + 1)"]).contains("--T <T>"));
     assert!(bad(&["c2d", "1/(s + 1)", "--T", "-1"]).contains("expected a positive number"));
     assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "-1"]).contains("non-negative"));
@@ -159,4 +159,30 @@ fn analysis_bad_input() {
     assert!(bad(&["bode", "1/(w + 1)"]).contains("needs --T"));
     assert!(bad(&["bode", "1/(s + 1)", "--T", "0.1"]).contains("function of s"));
     assert!(bad(&["bode", "1/(z - 0.5)", "--T", "0.1", "--points", "1"]).contains("--points"));
+}
+
+#[test]
+fn diagram_bad_input() {
+    let dir = std::env::temp_dir().join(format!("zplane-cli-diagrams-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let typo = file("typo.zpd", "input R\nblok G R\n");
+    let e = bad(&["diagram", &typo]);
+    assert!(e.contains("line 2, column 1") && e.contains("'blok'") && e.contains("  ^"), "{e}");
+    let mixed = file("mixed.zpd", "input R\nsum E +R -E2\nsampler E2 E\noutput Y E2\n");
+    assert!(bad(&["diagram", &mixed]).contains("sum E adds the sampled signal E2"));
+    assert!(bad(&["diagram", "no/such/file.zpd"]).contains("cannot read no/such/file.zpd"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn motor_bad_input() {
+    assert!(bad(&["motor", "--set", "Xp=5"]).contains("unknown motor parameter `Xp`"));
+    assert!(bad(&["motor", "--set", "Rp=-1"]).contains("must be positive"));
+    assert!(bad(&["motor", "--set", "Rp=abc"]).contains("bad value `abc`"));
+    assert!(bad(&["motor", "--set", "Rp"]).contains("expected NAME=VALUE"));
 }

@@ -131,9 +131,8 @@ fn continuous_input_is_exact_for_steps_and_ramps() {
     let d = b.build().unwrap();
     let sim = Simulator::new(&d, 3).unwrap();
     assert!(sim.input_drives_states());
-    let o = SimOptions { steps: 12, substeps: 3, trace: true };
-    let step = sim.run(&[InputSignal::step()], &o).unwrap();
-    let ramp = sim.run(&[InputSignal::ramp(1.0)], &o).unwrap();
+    let step = sim.run_traced(&[InputSignal::step()], 12).unwrap();
+    let ramp = sim.run_traced(&[InputSignal::ramp(1.0)], 12).unwrap();
     for (t, v) in step.trace_times().iter().zip(step.output("Y").unwrap().trace().unwrap()) {
         assert!((v - (1.0 - (-t).exp())).abs() < 1e-14, "step at {t}");
     }

@@ -74,6 +74,7 @@ pub struct ProblemA1 {
 /// Problem A-1 for the motor.
 ///
 /// # Errors
+/// [`MotorError::BadValue`] for a parameter that is not positive;
 /// [`MotorError::C2d`], [`MotorError::Tf`] or [`MotorError::Sym`] from the
 /// lower layers (not expected for positive parameters).
 ///
@@ -88,6 +89,7 @@ pub struct ProblemA1 {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn a1(m: &DcMotor) -> Result<ProblemA1, MotorError> {
+    super::symbols::check_params(m)?;
     let sy = MotorSymbols::new();
     let z = z_domain(&m.t)?;
     let opts = C2dOptions::default();

@@ -63,6 +63,7 @@ pub struct ProblemA2 {
 /// Problem A-2 for the motor.
 ///
 /// # Errors
+/// [`MotorError::BadValue`] for a parameter that is not positive;
 /// [`MotorError::C2d`], [`MotorError::Tf`], [`MotorError::Sym`] from the
 /// lower layers (not expected for positive parameters).
 ///
@@ -77,6 +78,7 @@ pub struct ProblemA2 {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn a2(m: &DcMotor) -> Result<ProblemA2, MotorError> {
+    super::symbols::check_params(m)?;
     let sy = MotorSymbols::new();
     let z = z_domain(&m.t)?;
     let opts = C2dOptions::default();

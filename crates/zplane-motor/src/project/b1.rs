@@ -204,6 +204,7 @@ pub(crate) fn state_matrices(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
 /// twin of the closed forms of [`b1`].
 ///
 /// # Errors
+/// [`MotorError::BadValue`] for a parameter that is not positive;
 /// [`MotorError::C2d`] if the exponential is not finite.
 ///
 /// # Examples
@@ -216,6 +217,7 @@ pub(crate) fn state_matrices(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn exact_zoh(m: &DcMotor) -> Result<ExactZoh, MotorError> {
+    super::symbols::check_params(m)?;
     let (a, b) = state_matrices(m);
     let (phi, gamma) = zoh_matrices(&a, &b, m.get_f64(crate::ParamName::T))?;
     Ok(ExactZoh {
@@ -342,6 +344,7 @@ fn pieces(damping: Damping, sigma: f64, wd: f64, t: f64, sy: &MotorSymbols) -> P
 /// Problem B-1 for the motor.
 ///
 /// # Errors
+/// [`MotorError::BadValue`] for a parameter that is not positive;
 /// [`MotorError::NotFinite`] for parameters whose exponentials overflow,
 /// [`MotorError::C2d`] from the matrix-exponential check.
 ///
@@ -358,6 +361,7 @@ fn pieces(damping: Damping, sigma: f64, wd: f64, t: f64, sy: &MotorSymbols) -> P
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn b1(m: &DcMotor) -> Result<ProblemB1, MotorError> {
+    super::symbols::check_params(m)?;
     let sy = MotorSymbols::new();
     let omega_n_sq = &(&m.ke * &m.kt) / &(&m.jm * &m.lp);
     let zeta_sq =

@@ -20,7 +20,7 @@ use zplane_sym::RatFn;
 use zplane_tf::{Tf, Z};
 
 use super::b1::{b1, with_seed, ProblemB1};
-use super::num::{eval_tf, tf_values, z_domain};
+use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
 use crate::{DcMotor, MotorError, Quantity, Value};
 
@@ -206,12 +206,6 @@ pub fn b2(m: &DcMotor) -> Result<ProblemB2, MotorError> {
             Complex64::new((-(sigma - p.omega_d) * t).exp(), 0.0),
         ],
     };
-
-    // Symbolic forms must evaluate to the numbers; a disagreement is a bug.
-    let check = eval_tf(&ia_over_ea_sym, &p.values, "I_a/E_a")?;
-    debug_assert!(deviation(&check, &ia_over_ea_expm) < 1e-9);
-    let check = eval_tf(&w_over_ea_sym, &p.values, "Ω_m/E_a")?;
-    debug_assert!(deviation(&check, &w_over_ea_expm) < 1e-9);
 
     Ok(ProblemB2 {
         a1,

@@ -144,6 +144,7 @@ pub fn simulate_fig4(fig4: &ProblemB2, ke: f64, u: &[f64]) -> (Vec<f64>, Vec<f64
 /// Runs Fig. 5 on `e_a(kT)` from rest, `substeps` grid points per period.
 ///
 /// # Errors
+/// [`MotorError::BadValue`] for a parameter that is not positive;
 /// [`MotorError::C2d`] if the matrix exponential fails; [`MotorError::BadValue`]
 /// for `substeps = 0`.
 ///
@@ -156,6 +157,7 @@ pub fn simulate_fig4(fig4: &ProblemB2, ke: f64, u: &[f64]) -> (Vec<f64>, Vec<f64
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn simulate_fig5(m: &DcMotor, u: &[f64], substeps: usize) -> Result<Fig5Trace, MotorError> {
+    super::symbols::check_params(m)?;
     if substeps == 0 {
         return Err(MotorError::BadValue {
             name: "substeps".into(),

@@ -57,6 +57,60 @@ pub use symbols::{motor_symbol, MotorSymbols};
 
 use crate::{DcMotor, MotorError, Quantity};
 
+/// Every problem of the project, each derived once (B-3 and C-1 reuse B-2,
+/// which holds B-1).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{project, DcMotor};
+/// let p = project::Project::new(&DcMotor::default())?;
+/// assert!((p.b2.b1_problem.omega_n - 551.2494617).abs() < 1e-6);
+/// assert_eq!(p.quantities().len(), project::quantities(&DcMotor::default())?.len());
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Project {
+    /// Problem A-1.
+    pub a1: ProblemA1,
+    /// Problem A-2.
+    pub a2: ProblemA2,
+    /// Problem B-2, with B-1 in its field `b1_problem`.
+    pub b2: ProblemB2,
+    /// Problem B-3.
+    pub b3: ProblemB3,
+    /// Problem C-1.
+    pub c1: ProblemC1,
+}
+
+impl Project {
+    /// Derives every problem for the motor.
+    ///
+    /// # Errors
+    /// As the problem functions ([`a1`] … [`c1`]).
+    pub fn new(m: &DcMotor) -> Result<Self, MotorError> {
+        let b2 = b2(m)?;
+        Ok(Project {
+            a1: a1(m)?,
+            a2: a2(m)?,
+            b3: b3::b3_with(m, &b2)?,
+            c1: c1::c1_with(m, &b2)?,
+            b2,
+        })
+    }
+
+    /// Every quantity, problem by problem (A-1, A-2, B-1, B-2, B-3, C-1).
+    #[must_use]
+    pub fn quantities(&self) -> Vec<Quantity> {
+        let mut out = self.a1.quantities();
+        out.extend(self.a2.quantities());
+        out.extend(self.b2.b1_problem.quantities());
+        out.extend(self.b2.quantities());
+        out.extend(self.b3.quantities());
+        out.extend(self.c1.quantities());
+        out
+    }
+}
+
 /// Every quantity of the project, problem by problem (A-1, A-2, B-1, B-2,
 /// B-3, C-1): the list the text table, the JSON output and the report show.
 ///
@@ -72,12 +126,5 @@ use crate::{DcMotor, MotorError, Quantity};
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn quantities(m: &DcMotor) -> Result<Vec<Quantity>, MotorError> {
-    let mut out = Vec::new();
-    out.extend(a1(m)?.quantities());
-    out.extend(a2(m)?.quantities());
-    out.extend(b1(m)?.quantities());
-    out.extend(b2(m)?.quantities());
-    out.extend(b3(m)?.quantities());
-    out.extend(c1(m)?.quantities());
-    Ok(out)
+    Ok(Project::new(m)?.quantities())
 }

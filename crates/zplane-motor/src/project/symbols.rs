@@ -94,6 +94,22 @@ impl MotorSymbols {
     }
 }
 
+/// Checks that every parameter is positive (a motor built with
+/// [`DcMotor::with`] is not checked as [`DcMotor::set`] checks it).
+pub(crate) fn check_params(m: &DcMotor) -> Result<(), MotorError> {
+    use num_traits::Signed;
+    for p in ParamName::ALL {
+        if !m.param(p).is_positive() {
+            return Err(MotorError::BadValue {
+                name: p.as_str().to_string(),
+                value: m.param(p).to_string(),
+                reason: "every motor parameter must be positive",
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The values of the six parameter symbols (exactly) for the motor.
 pub(crate) fn exact_values(m: &DcMotor) -> HashMap<Symbol, zplane_poly::Q> {
     ParamName::ALL.iter().map(|&p| (motor_symbol(p), m.param(p).clone())).collect()

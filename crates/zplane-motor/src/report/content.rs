@@ -10,7 +10,7 @@
 use std::f64::consts::PI;
 
 use zplane_plot::{
-    bode_overlay_svg, bode_svg, overlay_svg, stem_svg, PlotError, PlotOptions, Series,
+    bode_overlay_svg, bode_svg, overlay_svg, sampled_svg, PlotError, PlotOptions, Series, Trace,
 };
 use zplane_poly::FieldCoeff;
 use zplane_tf::analysis::{bode, log_grid};
@@ -90,20 +90,14 @@ fn time_opts() -> PlotOptions {
     PlotOptions { width: 900, height: 400, title: None }
 }
 
-/// A time figure: lines, or stems for sampled sequences.
+/// A time figure: sampled signals drawn as lines through their samples.
 fn time_figure(
     id: &str,
     caption: String,
     series: Vec<Series>,
     period: f64,
-    stems: bool,
 ) -> Result<Figure, MotorError> {
-    let svg = if stems {
-        stem_svg(&series, Some(period), &time_opts())
-    } else {
-        overlay_svg(&series, Some(period), &time_opts())
-    }
-    .map_err(plot_error(id))?;
+    let svg = overlay_svg(&series, Some(period), &time_opts()).map_err(plot_error(id))?;
     Ok(Figure { id: id.to_string(), caption, svg })
 }
 
@@ -148,16 +142,24 @@ fn tracking_figures(
             Series::new("i_a(k), current", r.output.clone()),
         ],
         t,
-        false,
     )?);
     s.figure(time_figure(
         &format!("{id}-error"),
         format!("{what}: tracking error $i_{{err}}(k) = i_a^*(k) - i_a(k)$ (A)."),
         vec![Series::new("i_err(k)", r.error.clone())],
         t,
-        false,
     )?);
     Ok(())
+}
+
+/// A small number as inline LaTeX with two significant digits
+/// (`$2.0 \times 10^{-14}$`).
+fn sci_tex(x: f64) -> String {
+    let s = fmt_sig(x, 2);
+    match s.split_once('e') {
+        Some((m, e)) => format!("${m} \\times 10^{{{e}}}$"),
+        None => s,
+    }
 }
 
 fn peak(y: &[f64]) -> f64 {
@@ -407,14 +409,13 @@ fn b3(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
         format!(
             "Speed $\\omega_m(kT)$ (rad/s) for a unit step of $e_a$: the cascade of Fig. 3 and \
              Fig. 2 against the exact model of Fig. 4. Largest difference: {} of the peak.",
-            fmt_sig(b.max_step_difference, 3)
+            sci_tex(b.max_step_difference)
         ),
         vec![
             Series::new("cascade of Fig. 3 and Fig. 2", b.step_cascade.clone()),
             Series::new("exact (Fig. 4)", b.step_exact.clone()),
         ],
         t,
-        false,
     )?);
     Ok(())
 }
@@ -425,7 +426,8 @@ fn c1(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
     s.text(
         "Fig. 4 (the discrete model) and Fig. 5 (the continuous motor driven through a \
          sampler and a zero-order hold, integrated on a fine grid) are run on the seed's three \
-         inputs. Their samples coincide: the stems of the two models lie on each other.",
+         inputs. The lines are Fig. 5's continuous signals, the stems Fig. 4's samples: \
+         they meet at every sampling instant.",
     );
     for (i, r) in c.runs.iter().enumerate() {
         let what = match r.input {
@@ -435,25 +437,32 @@ fn c1(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
             }
         };
         let tag = ["a", "b", "c"].get(i).copied().unwrap_or("x");
-        let diff = fmt_sig(r.max_difference, 2);
-        for (sig, unit, f4, f5) in [
-            ("i_a", "A", &r.fig4_ia, r.fig5.ia_samples()),
-            ("\\omega_m", "rad/s", &r.fig4_w, r.fig5.w_samples()),
-        ] {
+        let diff = sci_tex(r.max_difference);
+        for (sig, unit, f4, f5) in
+            [("i_a", "A", &r.fig4_ia, &r.fig5.ia), ("\\omega_m", "rad/s", &r.fig4_w, &r.fig5.w)]
+        {
             let plain = if sig == "i_a" { "i_a" } else { "ω_m" };
-            s.figure(time_figure(
-                &format!("C1-{tag}-{}", if sig == "i_a" { "ia" } else { "wm" }),
-                format!(
-                    "({tag}) {what}: ${sig}(kT)$ ({unit}) of Fig. 4 and of Fig. 5 at the \
-                     sampling instants; largest difference {diff} of the peak."
-                ),
-                vec![
-                    Series::new(format!("{plain}(kT), Fig. 4 (discrete)"), f4.clone()),
-                    Series::new(format!("{plain}(kT), Fig. 5 (continuous, sampled)"), f5),
-                ],
+            let id = format!("C1-{tag}-{}", if sig == "i_a" { "ia" } else { "wm" });
+            let svg = sampled_svg(
+                &[Trace::new(
+                    format!("{plain}(t), Fig. 5 (continuous motor, hold)"),
+                    r.fig5.t.clone(),
+                    f5.clone(),
+                )],
+                &[Series::new(format!("{plain}(kT), Fig. 4 (discrete model)"), f4.clone())],
                 t,
-                true,
-            )?);
+                &time_opts(),
+            )
+            .map_err(plot_error(&id))?;
+            s.figure(Figure {
+                id,
+                caption: format!(
+                    "({tag}) {what}: ${sig}$ ({unit}) of Fig. 5 between the samples and of \
+                     Fig. 4 at the sampling instants; largest difference at $t = kT$: {diff} \
+                     of the peak."
+                ),
+                svg,
+            });
         }
     }
     Ok(())
@@ -580,7 +589,6 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
             Series::new("deadbeat", tr.deadbeat.response.error.clone()),
         ],
         t,
-        false,
     )?);
     s.figure(bode_figure(
         "P4-bode",
@@ -659,14 +667,12 @@ fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
             Series::new("PI", d.pi.response.output.clone()),
         ],
         t,
-        false,
     )?);
     s.figure(time_figure(
         "P5-disturbance",
         "The disturbance $e_{dis}(k)$ (V).".to_string(),
         vec![Series::new("e_dis(k)", d.deadbeat.response.input.clone())],
         t,
-        false,
     )?);
     Ok(())
 }
@@ -755,7 +761,6 @@ fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
             Series::new("PI + CFF", l.tracking.pi_cff.response.error.clone()),
         ],
         t,
-        false,
     )?);
     Ok(())
 }

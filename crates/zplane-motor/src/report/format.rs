@@ -131,7 +131,8 @@ mod tests {
     fn significant_digits() {
         assert_eq!(fmt_sig(0.04372064100, 10), "0.043720641");
         assert_eq!(fmt_sig(0.001, 10), "0.001");
-        assert_eq!(fmt_sig(0.00099999, 3), "1e-3");
+        assert_eq!(fmt_sig(0.00099999, 3), "0.001");
+        assert_eq!(fmt_sig(0.00099, 3), "9.9e-4");
         assert_eq!(fmt_sig(9_999_999.0, 3), "1e7");
         assert_eq!(fmt_sig(1_234_567.0, 10), "1234567");
         assert_eq!(fmt_sig(3.290816327e-6, 4), "3.291e-6");

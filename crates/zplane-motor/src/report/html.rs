@@ -269,9 +269,13 @@ impl Writer {
             );
             // Consecutive rows with the same analytic form (a numerator and
             // its denominator) share one cell.
-            let same_as_previous = i > 0 && qs[i - 1].latex == q.latex;
+            let same_as_previous = i > 0 && !q.latex.is_empty() && qs[i - 1].latex == q.latex;
             if !same_as_previous {
-                let run = qs[i..].iter().take_while(|r| r.latex == q.latex).count();
+                let run = if q.latex.is_empty() {
+                    1
+                } else {
+                    qs[i..].iter().take_while(|r| r.latex == q.latex).count()
+                };
                 if run > 1 {
                     let _ = write!(self.out, "<td class=\"analytic\" rowspan=\"{run}\">");
                 } else {
