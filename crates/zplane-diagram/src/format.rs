@@ -71,6 +71,9 @@ fn is_name(s: &str) -> bool {
     chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
+/// The longest delay the text format accepts, in samples.
+const MAX_DELAY: u32 = 1000;
+
 const KEYWORDS: &str =
     "a statement (period, param, input, block, sampler, hold, digital, delay, sum, output)";
 
@@ -500,12 +503,12 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
                             (_, []) => {}
                             ("delay", [n]) => {
                                 st.delay =
-                                    n.text.parse::<u32>().ok().filter(|&k| k >= 1).ok_or_else(
+                                    n.text.parse::<u32>().ok().filter(|k| (1..=MAX_DELAY).contains(k)).ok_or_else(
                                         || {
                                             err(
                                             line,
                                             n.col,
-                                            "the number of samples of delay (a positive integer)",
+                                            "the number of samples of delay (an integer from 1 to 1000)",
                                             &format!("'{}'", n.text),
                                         )
                                         },

@@ -6,7 +6,7 @@
 //! output, stdout then stderr. A last line `(exit status N)` states a
 //! non-zero exit status; without it the command must succeed.
 
-use crate::{workspace_root, zplane, zplane_in};
+use crate::{workspace_root, zplane_in};
 
 /// The pages whose `console` examples run here, by name.
 const PAGES: [(&str, &str); 2] = [
@@ -139,17 +139,27 @@ fn every_example_in_the_docs_runs_as_printed() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// The README shows the output of its first command in the `text` block
-/// that follows it; that block is what the command prints.
+/// The README shows the output of its first `zplane` command (the line
+/// `cargo run -p zplane-cli -- <args>`) in the `text` block that follows
+/// it; that block is what the command prints, or, when its last line is
+/// `...`, the beginning of it.
 #[test]
 fn the_readme_shows_what_its_first_command_prints() {
-    let cmd = r#"cargo run -p zplane-cli -- roots "z^3 - 2.4z^2 + z - 0.4""#;
-    assert!(README.contains(cmd));
-    let start = README.find("```text\n").expect("an output block") + "```text\n".len();
-    let len = README[start..].find("```").expect("a closed block");
-    let r = zplane(&["roots", "z^3 - 2.4z^2 + z - 0.4"]);
-    assert_eq!(r.code, 0);
-    assert_eq!(r.stdout, &README[start..start + len]);
+    let prefix = "cargo run -p zplane-cli -- ";
+    let at = README.find(prefix).expect("the README runs the zplane command");
+    let line = README[at + prefix.len()..].lines().next().unwrap_or("");
+    let words = split_words(line);
+    let args: Vec<&str> = words.iter().map(String::as_str).collect();
+    let rest = &README[at..];
+    let start = rest.find("```text\n").expect("an output block") + "```text\n".len();
+    let len = rest[start..].find("```").expect("a closed block");
+    let shown = &rest[start..start + len];
+    let r = zplane_in(&workspace_root(), &args);
+    assert_eq!(r.code, 0, "{args:?}: {r:?}");
+    match shown.strip_suffix("...\n") {
+        Some(head) => assert!(r.stdout.starts_with(head), "{args:?}:\n{}", r.stdout),
+        None => assert_eq!(r.stdout, shown, "{args:?}"),
+    }
 }
 
 #[test]

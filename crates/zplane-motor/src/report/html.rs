@@ -54,13 +54,16 @@ table { border-collapse: collapse; margin: .9rem 0 1.3rem; font-size: .9rem; }
 table.q { width: 100%; }
 th { text-align: left; background: #eef0f8; border-bottom: 2px solid #c9cbe0; padding: .4rem .6rem; }
 td { border-bottom: 1px solid #e3e4ee; padding: .35rem .6rem; vertical-align: middle; }
-td.name code { font-size: .85rem; color: #3b3d7a; white-space: nowrap; }
-td.analytic { min-width: 9rem; max-width: 24rem; overflow-x: auto; overflow-y: hidden; }
+td.name { max-width: 12rem; }
+td.name code { font-size: .82rem; color: #3b3d7a; overflow-wrap: anywhere; }
+td.analytic { min-width: 9rem; }
+td .scroll.seed { max-width: 11rem; overflow-x: auto; overflow-y: hidden; }
+td.analytic .scroll { max-width: 20rem; overflow-x: auto; overflow-y: hidden; padding: .15rem 0; }
 td.analytic math { math-style: normal; font-size: 1em; }
 td.num { font-variant-numeric: tabular-nums; white-space: nowrap; }
 td.list { font-variant-numeric: tabular-nums; max-width: 15rem; font-size: .85rem; }
-td.seed { font-variant-numeric: tabular-nums; min-width: 6rem; max-width: 13rem; overflow-wrap: break-word; }
-td.verdict { min-width: 12rem; max-width: 20rem; }
+td.seed { font-variant-numeric: tabular-nums; min-width: 6rem; max-width: 11rem; overflow-wrap: break-word; }
+td.verdict { min-width: 11rem; max-width: 18rem; }
 .hint { color: #6b6d80; font-size: .8rem; }
 .ok { color: #17692b; font-weight: 600; }
 .bad { color: #a3141a; font-weight: 600; }
@@ -282,7 +285,11 @@ impl Writer {
                     self.out.push_str("<td class=\"analytic\">");
                 }
                 if !q.latex.trim().is_empty() {
+                    // A block of bounded width, so that a long formula
+                    // scrolls inside its cell instead of widening the table.
+                    self.out.push_str("<div class=\"scroll\">");
                     self.math(&q.latex, MathStyle::Inline);
+                    self.out.push_str("</div>");
                 }
                 self.out.push_str("</td>");
             }
@@ -297,7 +304,11 @@ impl Writer {
             }
             self.out.push_str("</td><td class=\"seed\">");
             match &q.seed {
-                Some(s) => self.loose(&s.printed),
+                Some(s) => {
+                    self.out.push_str("<div class=\"scroll seed\">");
+                    self.loose(&s.printed);
+                    self.out.push_str("</div>");
+                }
                 None => self.out.push_str("<span class=\"na\">—</span>"),
             }
             self.out.push_str("</td><td class=\"verdict\">");

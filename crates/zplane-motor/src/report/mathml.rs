@@ -361,11 +361,11 @@ fn space(name: &str) -> Option<&'static str> {
 
 fn accent(name: &str) -> Option<&'static str> {
     Some(match name {
-        "hat" | "widehat" => "^",
+        "hat" | "widehat" => "ˆ",
         "bar" | "overline" => "¯",
         "dot" => "˙",
         "ddot" => "¨",
-        "tilde" | "widetilde" => "~",
+        "tilde" | "widetilde" => "˜",
         "vec" => "→",
         _ => return None,
     })
@@ -734,7 +734,9 @@ impl Parser {
         }
         if let Some(mark) = accent(name) {
             let base = self.arg(&format!("\\{name}"), v)?;
-            return Ok(format!("<mover accent=\"true\">{base}<mo>{mark}</mo></mover>"));
+            return Ok(format!(
+                "<mover accent=\"true\">{base}<mo stretchy=\"false\">{mark}</mo></mover>"
+            ));
         }
         match name {
             "!" | "negthinspace" => Ok("<mspace width=\"-0.1667em\"></mspace>".to_string()),
@@ -1004,7 +1006,7 @@ mod tests {
         assert_eq!(m(r"\text{a < b}"), "<mtext>a &lt; b</mtext>");
         assert_eq!(
             m(r"\hat{R}_p"),
-            "<msub><mover accent=\"true\"><mrow><mi>R</mi></mrow><mo>^</mo></mover>\
+            "<msub><mover accent=\"true\"><mrow><mi>R</mi></mrow><mo stretchy=\"false\">ˆ</mo></mover>\
              <mrow><mi>p</mi></mrow></msub>"
         );
         assert_eq!(m(r"\foo"), "error: unknown LaTeX command `\\foo` at byte 0");

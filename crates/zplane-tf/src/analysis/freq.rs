@@ -92,11 +92,36 @@ impl FreqEval {
         horner(&self.num, x) / horner(&self.den, x)
     }
 
-    /// `G` over a grid of frequencies, written into `out` (the shorter length wins).
+    /// `G` over a grid of frequencies, written into `out` (the shorter length
+    /// wins). Blocks of points share one pass of Horner's rule, and grids of
+    /// 16384 points or more are split over two threads.
     pub fn eval_into(&self, omega: &[f64], out: &mut [Complex64]) {
-        for (o, &w) in out.iter_mut().zip(omega) {
-            *o = self.at(w);
-        }
+        super::freq_fast::eval(self, omega, out);
+    }
+
+    /// `G` on the uniform grid `ω_k = ω_0 + k Δω`, `k = 0..out.len()`, written
+    /// into `out`. On the unit circle the points come from the rotation
+    /// `z_{k+1} = z_k e^{jΔωT}`, restarted from a direct `e^{jω_kT}` every 64
+    /// points (relative error of order `1e-14` against [`at`](Self::at)).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::freq::FreqEval, Tf, Z};
+    /// use num_complex::Complex64;
+    /// let g = Tf::<Z, f64>::parse("0.1903/(z - 0.9048)", Z::new(0.1))?;
+    /// let f = FreqEval::new(&g)?;
+    /// let mut h = vec![Complex64::new(0.0, 0.0); 1000];
+    /// f.eval_uniform(0.0, 0.03, &mut h);
+    /// assert!((h[999] - f.at(999.0 * 0.03)).norm() < 1e-13 * h[999].norm());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn eval_uniform(&self, w0: f64, dw: f64, out: &mut [Complex64]) {
+        super::freq_fast::eval_uniform(self, w0, dw, out);
+    }
+
+    /// The numerator and denominator coefficients, ascending.
+    pub(crate) fn coeffs(&self) -> (&[f64], &[f64]) {
+        (&self.num, &self.den)
     }
 
     /// The sample period of a z-domain function.
@@ -130,6 +155,36 @@ pub fn freq_response<D: Domain, C: FieldCoeff + ToComplex>(
     let f = FreqEval::new(g)?;
     let mut out = vec![Complex64::new(0.0, 0.0); omega.len()];
     f.eval_into(omega, &mut out);
+    Ok(out)
+}
+
+/// The frequency response on `n` equally spaced frequencies from `ω_0` in
+/// steps of `Δω` (rad/s): `G(e^{j(ω_0 + kΔω)T})` for `Tf<Z>`, `G(j(ω_0 + kΔω))`
+/// otherwise. Faster than [`freq_response`] on the same grid (see
+/// [`FreqEval::eval_uniform`]); `scipy.signal.freqz(b, a, n)` is
+/// `ω_0 = 0`, `Δω = π/(nT)`.
+///
+/// # Errors
+/// As [`FreqEval::new`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::freq::freq_response_uniform, Tf, Z};
+/// let g = Tf::<Z, f64>::parse("(z + 1)/(2z)", Z::new(1.0))?;
+/// let n = 4;
+/// let h = freq_response_uniform(&g, 0.0, std::f64::consts::PI / n as f64, n)?;
+/// assert!((h[0].re - 1.0).abs() < 1e-15); // G(1) = 1
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn freq_response_uniform<D: Domain, C: FieldCoeff + ToComplex>(
+    g: &Tf<D, C>,
+    w0: f64,
+    dw: f64,
+    n: usize,
+) -> Result<Vec<Complex64>, TfError> {
+    let f = FreqEval::new(g)?;
+    let mut out = vec![Complex64::new(0.0, 0.0); n];
+    f.eval_uniform(w0, dw, &mut out);
     Ok(out)
 }
 

@@ -11,6 +11,7 @@
 //! ```
 
 pub mod freq;
+mod freq_fast;
 pub mod invz;
 mod num;
 pub mod response;
@@ -18,7 +19,7 @@ pub mod rlocus;
 pub mod steady;
 
 pub use freq::{
-    bandwidth, bode, freq_response, log_grid, margins, Bode, FreqEval, MarginOptions, Margins,
+    bandwidth, bode, freq_response, freq_response_uniform, log_grid, margins, Bode, FreqEval, MarginOptions, Margins,
 };
 pub use invz::{inverse_z, power_series, InverseZ, InvzTerm};
 pub use num::Num;

@@ -119,6 +119,74 @@ impl Filter {
     }
 }
 
+impl Filter {
+    /// Runs with the constant input `u(k) = u` for `y.len()` samples,
+    /// keeping the state (the step response without an input buffer).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::response::Filter, Tf, Z};
+    /// let g = Tf::<Z, f64>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+    /// let mut f = Filter::new(&g)?;
+    /// let mut y = vec![0.0; 3];
+    /// f.run_constant(1.0, &mut y);
+    /// assert!((y[2] - 0.19).abs() < 1e-15);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn run_constant(&mut self, u: f64, y: &mut [f64]) {
+        let n = self.state.len();
+        if n == 0 {
+            y.fill(self.b[0] * u);
+            return;
+        }
+        // b_i u is the same every sample; orders up to 8 keep the state in
+        // registers (fixed-size arrays), higher orders loop over the slice.
+        let bu: Vec<f64> = self.b.iter().map(|bi| bi * u).collect();
+        match n {
+            1 => run_const_fixed::<1>(&bu, &self.a, &mut self.state, y),
+            2 => run_const_fixed::<2>(&bu, &self.a, &mut self.state, y),
+            3 => run_const_fixed::<3>(&bu, &self.a, &mut self.state, y),
+            4 => run_const_fixed::<4>(&bu, &self.a, &mut self.state, y),
+            5 => run_const_fixed::<5>(&bu, &self.a, &mut self.state, y),
+            6 => run_const_fixed::<6>(&bu, &self.a, &mut self.state, y),
+            7 => run_const_fixed::<7>(&bu, &self.a, &mut self.state, y),
+            8 => run_const_fixed::<8>(&bu, &self.a, &mut self.state, y),
+            _ => {
+                let (a, s) = (&self.a, &mut self.state);
+                for yk in y.iter_mut() {
+                    let out = bu[0] + s[0];
+                    for i in 1..n {
+                        s[i - 1] = bu[i] - a[i] * out + s[i];
+                    }
+                    s[n - 1] = bu[n] - a[n] * out;
+                    *yk = out;
+                }
+            }
+        }
+    }
+}
+
+/// [`Filter::run_constant`] for order `N`: `bu = b u` and `a` of length
+/// `N + 1`, `state` of length `N`.
+fn run_const_fixed<const N: usize>(bu: &[f64], a: &[f64], state: &mut [f64], y: &mut [f64]) {
+    let mut s = [0.0; N];
+    s.copy_from_slice(state);
+    let mut bb = [0.0; N];
+    let mut aa = [0.0; N];
+    bb.copy_from_slice(&bu[1..=N]);
+    aa.copy_from_slice(&a[1..=N]);
+    let b0 = bu[0];
+    for yk in y.iter_mut() {
+        let out = b0 + s[0];
+        for i in 0..N - 1 {
+            s[i] = bb[i] - aa[i] * out + s[i + 1];
+        }
+        s[N - 1] = bb[N - 1] - aa[N - 1] * out;
+        *yk = out;
+    }
+    state.copy_from_slice(&s);
+}
+
 /// The response to the input sequence `u` (zero initial conditions).
 ///
 /// # Errors
@@ -155,7 +223,10 @@ pub fn lsim<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, u: &[f64]) -> Result<Vec<f6
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
 pub fn step<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64>, TfError> {
-    lsim(g, &vec![1.0; n])
+    let mut f = Filter::new(g)?;
+    let mut y = vec![0.0; n];
+    f.run_constant(1.0, &mut y);
+    Ok(y)
 }
 
 /// `y(0), …, y(n-1)` of the response to the unit impulse `δ(k)`.
