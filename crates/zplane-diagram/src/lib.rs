@@ -70,7 +70,7 @@
 //! | `hold Gh IN` | a zero-order hold reading the sampled `IN` |
 //! | `digital D IN` | a digital block `D(z)` reading the sampled `IN`, known by name only |
 //! | `digital D IN = EXPR` | the same with a concrete `D(z)` in `z` or `z^-1` (needs `period`) |
-//! | `delay D1 IN` / `delay D2 IN 2` | a delay of 1 (or n) samples, `z^-n` |
+//! | `delay D1 IN` / `delay D2 IN 2` | a delay of 1 (or n, up to 1000) samples, `z^-n`, reading the sampled `IN` |
 //! | `sum E +R -H` | a summing junction: each term is `+NAME` or `-NAME` (a bare `NAME` is `+`; `sum E = +R -H` also reads) |
 //! | `output Y IN` | an output `Y(z)`, the starred transform of `IN` (a sampled output) |
 //! | `output Y IN continuous` | a continuous output `y(t)`, reduced through a fictitious sampler |

@@ -333,3 +333,29 @@ fn c2d_motor_a1_in_powers_of_z_inverse() {
         "((KT T^2 / (2 Jm))z^-1 + (KT T^2 / (2 Jm))z^-2)/(1 - 2z^-1 + z^-2)"
     );
 }
+
+#[test]
+fn without_a_period_nothing_assumes_one() {
+    // The unit map w = (z - 1)/(z + 1) involves no period: T is null, w_scale 1,
+    // and the result is the same as the one CLI.md describes for c = 1.
+    let v = zplane_json(&["w", "1/(z - 0.5)"]);
+    assert_eq!((v["T"].clone(), v["w_scale"].clone()), (Value::Null, json!(1.0)));
+    assert_eq!(v["text"], "(-2/3w + 2/3)/(w + 1/3)");
+    let v = zplane_json(&["unw", "K/(w + 1)", "--param", "K"]);
+    assert_eq!(v["T"], Value::Null);
+    assert_eq!(v["text"], "(0.5K z + 0.5K)/z");
+    // step without --T: samples, no times.
+    let v = zplane_json(&["step", "0.1/(z - 0.9)"]);
+    assert_eq!(v["rise_samples"], json!(21));
+    assert_eq!((v["rise_time"].clone(), v["settling_time"].clone()), (Value::Null, Value::Null));
+    assert!(v.get("t").is_none());
+}
+
+#[test]
+fn param_zinv_form() {
+    // 0.368K z^-1/(1 - 0.368z^-1) in powers of z^-1, as the seeds print it.
+    let v = zplane_json(&["tf", "0.368K z^-1/(1 - 0.368z^-1)", "--param", "K", "--form", "zinv"]);
+    assert_eq!(v["text"], "0.368K/(z - 0.368)");
+    assert_eq!(v["zinv"]["text"], "0.368K z^-1/(1 - 0.368z^-1)");
+    assert_eq!(v["zinv"]["num"]["exact"], json!(["0.368K", "0"]));
+}
