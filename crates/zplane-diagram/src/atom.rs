@@ -265,10 +265,23 @@ impl Tables {
             .map(|(m, _)| m.factors().iter().map(|&(s, e)| (self.s_factor(d, s).text, e)).collect())
             .unwrap_or_default();
         blocks.sort_by(|a, b| crate::names::natural_cmp(&a.0, &b.0));
+        // Names are concatenated as the textbook does (`G1G2H`), unless the
+        // concatenation is itself the name of a node (blocks `G`, `H` and
+        // `GH`): then a `·` separates the factors.
+        let mut factors: Vec<String> = Vec::new();
+        factors.extend(input.map(name_of));
+        factors.extend(hold.map(name_of));
+        factors.extend(blocks.iter().map(|(b, _)| b.clone()));
+        let sep = if factors.len() > 1 && d.find(&factors.concat()).is_some() { "·" } else { "" };
+        let lsep = if sep.is_empty() { "" } else { " \\cdot " };
         let mut text = String::new();
         let mut latex = String::new();
         let mut sdef = String::new();
         let mut push = |name: &str, e: u32, with_s: bool| {
+            if !text.is_empty() {
+                text.push_str(sep);
+                latex.push_str(lsep);
+            }
             text.push_str(name);
             latex.push_str(&latex_name(name));
             if with_s {

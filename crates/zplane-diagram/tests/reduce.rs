@@ -215,3 +215,22 @@ fn numeric_evaluation_needs_concrete_blocks_and_a_period() {
         "no transfer function is given for block G; evaluating the result needs one"
     );
 }
+
+#[test]
+fn a_product_atom_named_like_a_block_gets_a_separator() {
+    // Blocks G, H and GH: the starred product of G and H prints G·H, so it
+    // cannot be read as the block GH.
+    let d: Diagram = "input R
+sum E +R -H
+sampler E* E
+block G E*
+block H G
+sampler Y* G
+block GH Y*
+output Y GH continuous"
+        .parse()
+        .unwrap();
+    let red = d.reduce().unwrap();
+    assert_snapshot!(red.to_string(), @"");
+    assert_snapshot!(red.latex(), @"");
+}

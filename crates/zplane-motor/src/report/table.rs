@@ -2,7 +2,7 @@
 //! without `--out`.
 
 use super::format::format_value;
-use crate::Quantity;
+use crate::{Quantity, Value};
 
 /// Every quantity as one row of an aligned text table: name, value, unit,
 /// the seed's printed value and the agreement (with the reason when they
@@ -19,14 +19,16 @@ use crate::Quantity;
 ///     Quantity::new("001.P4.CFF", "P4.CFF.gain", "1/B_1", Value::Real(22.87249174))
 ///         .seed("22.8833", false, Some("B1 rounded to 0.0437")),
 ///     Quantity::new("000.B2.W_over_Ia", "B2.b0", "b_0", Value::Real(0.9531131267)),
+///     Quantity::new("001.P3", "P3.ia", "i_a(k)", Value::Series(vec![0.0, 0.5, 0.75, 0.875])),
 /// ];
 /// assert_eq!(
 ///     text_table(&qs),
 ///     "\
-/// name         value         unit   seed      agreement
-/// B1.wn        551.2494617   rad/s  551.2495  agrees
-/// P4.CFF.gain  22.87249174          22.8833   differs: B1 rounded to 0.0437
-/// B2.b0        0.9531131267         -         not printed
+/// name         value                          unit   seed      agreement
+/// B1.wn        551.2494617                    rad/s  551.2495  agrees
+/// P4.CFF.gain  22.87249174                           22.8833   differs: B1 rounded to 0.0437
+/// B2.b0        0.9531131267                          -         not printed
+/// P3.ia        [0, 0.5, 0.75, …] (4 samples)         -         not printed
 /// "
 /// );
 /// ```
@@ -49,7 +51,7 @@ pub fn text_table(quantities: &[Quantity]) -> String {
         };
         rows.push([
             q.name.clone(),
-            format_value(&q.value),
+            cell_value(&q.value),
             q.unit.unwrap_or("").to_string(),
             one_line(&seed),
             one_line(&verdict),
@@ -75,6 +77,23 @@ pub fn text_table(quantities: &[Quantity]) -> String {
         out.push('\n');
     }
     out
+}
+
+/// How many samples of a long series a row shows.
+const SERIES_SHOWN: usize = 3;
+
+/// A value for a table cell: as [`format_value`], with long series cut to
+/// their first samples so that the column stays narrow.
+fn cell_value(v: &Value) -> String {
+    match v {
+        Value::Series(y) if y.len() > SERIES_SHOWN => {
+            let head = Value::Series(y[..SERIES_SHOWN].to_vec());
+            let s = format_value(&head);
+            let list = s.split(" (").next().unwrap_or(&s).trim_end_matches(']');
+            format!("{list}, …] ({} samples)", y.len())
+        }
+        _ => format_value(v),
+    }
 }
 
 /// Notes may hold line breaks; a table row may not.

@@ -25,12 +25,10 @@ pub(crate) const PARALLEL_MIN: usize = 1 << 14;
 /// `num(x)/den(x)` at `LANES` points `x = (xr, xi)`, written to `out`.
 ///
 /// On the unit circle (`unit`) a real polynomial is summed by Clenshaw's
-/// recurrence `b_k = a_k + 2 cos θ b_{k+1} - b_{k+2}`, `p(e^{jθ}) = b_0 - b_1 e^{-jθ}`:
-/// one real multiply-add per coefficient instead of a complex one. Its
-/// rounding error grows like `n²` units in the last place of `Σ |a_k|`
-/// (Horner's like `n`), which for the degrees of control work stays far
-/// below `1e-12` relative; elsewhere (the imaginary axis) Horner's rule in
-/// complex arithmetic is used.
+/// recurrence `b_k = a_k + 2 cos θ b_{k+1} - b_{k+2}` in Reinsch's modified
+/// form (plain Clenshaw loses digits near `θ = 0` and `π`): three real
+/// operations per coefficient instead of a complex multiply-add's eight.
+/// Elsewhere (the imaginary axis) Horner's rule in complex arithmetic is used.
 #[inline]
 fn ratio_lanes(
     num: &[f64],
@@ -40,29 +38,37 @@ fn ratio_lanes(
     xi: &[f64; LANES],
     out: &mut [Complex64],
 ) {
-    let clenshaw = |c: &[f64]| {
-        let mut b1 = [0.0f64; LANES];
-        let mut b2 = [0.0f64; LANES];
-        let mut two_c = [0.0f64; LANES];
+    // Reinsch's form of Clenshaw's recurrence, stable near θ = 0 and π:
+    // with σ = sign(cos θ) and λ = 2 cos θ - 2σ (computed without
+    // cancellation as -2σ sin²θ/(1 + σ cos θ)),
+    // d_k = a_k + λ b_{k+1} + σ d_{k+1}, b_k = d_k + σ b_{k+1}, and
+    // p(e^{jθ}) = d_0 - (λ/2) b_1 + j sin θ b_1.
+    let mut sigma = [0.0f64; LANES];
+    let mut lambda = [0.0f64; LANES];
+    if unit {
         for l in 0..LANES {
-            two_c[l] = 2.0 * xr[l];
+            sigma[l] = if xr[l] >= 0.0 { 1.0 } else { -1.0 };
+            lambda[l] = -2.0 * sigma[l] * xi[l] * xi[l] / (1.0 + sigma[l] * xr[l]);
         }
-        let Some((last, rest)) = c.split_first() else {
+    }
+    let clenshaw = |c: &[f64]| {
+        let mut b = [0.0f64; LANES];
+        let mut d = [0.0f64; LANES];
+        let Some((first, rest)) = c.split_first() else {
             return ([0.0; LANES], [0.0; LANES]); // the zero polynomial
         };
         for &a in rest.iter().rev() {
             for l in 0..LANES {
-                let b0 = a + two_c[l] * b1[l] - b2[l];
-                b2[l] = b1[l];
-                b1[l] = b0;
+                d[l] = a + lambda[l] * b[l] + sigma[l] * d[l];
+                b[l] = d[l] + sigma[l] * b[l];
             }
         }
-        // Last step, k = 0: p = a_0 + cos θ b_1 - b_2 + j sin θ b_1.
         let mut re = [0.0f64; LANES];
         let mut im = [0.0f64; LANES];
         for l in 0..LANES {
-            re[l] = last + xr[l] * b1[l] - b2[l];
-            im[l] = xi[l] * b1[l];
+            let d0 = first + lambda[l] * b[l] + sigma[l] * d[l];
+            re[l] = d0 - 0.5 * lambda[l] * b[l];
+            im[l] = xi[l] * b[l];
         }
         (re, im)
     };
