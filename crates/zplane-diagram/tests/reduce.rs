@@ -231,6 +231,6 @@ output Y GH continuous"
         .parse()
         .unwrap();
     let red = d.reduce().unwrap();
-    assert_snapshot!(red.to_string(), @"");
-    assert_snapshot!(red.latex(), @"");
+    assert_snapshot!(red.to_string(), @"Y(z) = G(z)GH(z)R(z)/(1 + G·H(z))");
+    assert_snapshot!(red.latex(), @r"Y(z) = \frac{G(z)GH(z)R(z)}{1 + G \cdot H(z)}");
 }

@@ -357,7 +357,10 @@ impl Writer {
             None => svg,
         };
         self.out.push_str(svg);
-        let _ = write!(self.out, "<figcaption><b>Figure {}.</b> ", self.figures);
+        // "Plot", not "Figure": the seeds' Fig. 2 to Fig. 5 are block
+        // diagrams that the captions name, and a "Figure 4" of the report
+        // beside the seeds' "Fig. 4" would confuse the reader.
+        let _ = write!(self.out, "<figcaption><b>Plot {}.</b> ", self.figures);
         self.rich(&f.caption);
         self.out.push_str("</figcaption></figure>\n");
     }

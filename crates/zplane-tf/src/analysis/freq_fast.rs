@@ -3,13 +3,12 @@
 //! keeps in SIMD registers), a rotation recurrence for `e^{jωT}` on a uniform
 //! grid, and the split of long grids over two threads.
 //!
-//! The recurrence: on `ω_k = ω_0 + k Δω` the points are `z_{k+1} = z_k ρ`,
-//! `ρ = e^{jΔωT}`, one complex multiply instead of a sine and a cosine. Each
-//! multiply adds about one rounding error to `z`, so every [`ANCHOR`] points
-//! the recurrence restarts from a directly computed `e^{jω_kT}`; the drift is
-//! then at most about `ANCHOR` units in the last place of `z` (relative
-//! `≈ 1e-14`), well inside the `1e-12` relative error the tests hold the
-//! kernel to against direct evaluation.
+//! The rotation: on `ω_k = ω_0 + k Δω`, blocks of [`ANCHOR`] points start
+//! from a directly computed `e^{jω_bT}` and take the others as
+//! `e^{jω_bT} · e^{jjΔωT}` from a table of the [`ANCHOR`] rotations (computed
+//! directly once): one complex multiply per point instead of a sine and a
+//! cosine, and, unlike the running recurrence `z_{k+1} = z_k e^{jΔωT}`, no
+//! drift (each point is within a few units in the last place of `e^{jω_kT}`).
 
 use num_complex::Complex64;
 
@@ -17,7 +16,8 @@ use super::freq::FreqEval;
 
 /// Points evaluated together by the Horner kernel.
 pub(crate) const LANES: usize = 8;
-/// Points between two direct evaluations of `e^{jωT}` on a uniform grid.
+/// Points between two direct evaluations of `e^{jωT}` on a uniform grid (the
+/// rotation table's length).
 pub(crate) const ANCHOR: usize = 64;
 /// Grids at least this long are split over two threads.
 pub(crate) const PARALLEL_MIN: usize = 1 << 14;
@@ -124,23 +124,28 @@ fn eval_uniform_serial(f: &FreqEval, w0: f64, dw: f64, k0: usize, out: &mut [Com
     let (num, den) = f.coeffs();
     let (mut xr, mut xi) = ([0.0; LANES], [0.0; LANES]);
     let mut tmp = [Complex64::new(0.0, 0.0); LANES];
-    let rho = f.period().map(|t| Complex64::from_polar(1.0, dw * t));
+    // rot[j] = e^{j j Δω T}, each computed directly.
+    let rot: Option<Vec<Complex64>> = f
+        .period()
+        .map(|t| (0..ANCHOR).map(|j| Complex64::from_polar(1.0, j as f64 * dw * t)).collect());
     for (b, block) in out.chunks_mut(ANCHOR).enumerate() {
         let kb = k0 + b * ANCHOR;
-        // The block's first point directly, the rest by rotation (z-plane)
-        // or exactly (the imaginary axis is linear in ω).
-        let mut z = f.point(w0 + kb as f64 * dw);
+        // The block's first point directly, the others as that point times
+        // a table rotation (z-plane), or exactly (the imaginary axis is
+        // linear in ω).
+        let z0 = f.point(w0 + kb as f64 * dw);
         for (c, o) in block.chunks_mut(LANES).enumerate() {
             for l in 0..LANES {
-                match rho {
+                let j = c * LANES + l;
+                match &rot {
                     Some(r) => {
+                        let z = z0 * r[j];
                         xr[l] = z.re;
                         xi[l] = z.im;
-                        z *= r;
                     }
                     None => {
                         xr[l] = 0.0;
-                        xi[l] = w0 + (kb + c * LANES + l) as f64 * dw;
+                        xi[l] = w0 + (kb + j) as f64 * dw;
                     }
                 }
             }

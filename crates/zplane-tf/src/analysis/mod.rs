@@ -13,15 +13,18 @@
 pub mod freq;
 mod freq_fast;
 pub mod invz;
+pub mod invz_sym;
 mod num;
 pub mod response;
 pub mod rlocus;
 pub mod steady;
 
 pub use freq::{
-    bandwidth, bode, freq_response, freq_response_uniform, log_grid, margins, Bode, FreqEval, MarginOptions, Margins,
+    bandwidth, bode, freq_response, freq_response_uniform, log_grid, margins, Bode, FreqEval,
+    MarginOptions, Margins,
 };
 pub use invz::{inverse_z, power_series, InverseZ, InvzTerm};
+pub use invz_sym::{inverse_z_sym, SymInverseZ, SymInvzTerm};
 pub use num::Num;
 pub use response::{
     impulse, lsim, ramp, step, step_info, step_info_of, Filter, StepInfo, StepInfoOptions,

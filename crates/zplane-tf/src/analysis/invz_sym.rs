@@ -1,0 +1,354 @@
+//! The inverse Z-transform in closed form over symbolic coefficients
+//! ([`RatFn`]): Example 4.3.5's `y(k) = 1 - (1 - T)^k` with the sample
+//! period, a gain, or both left as symbols.
+//!
+//! Method: the poles of `Y(z)/z` must be rational functions of the
+//! parameters. The square-free factors of `z · den(z)` (Yun's algorithm over
+//! the field of rational functions) are peeled of the roots `0`, `1` and
+//! `-1` while they divide them exactly; what is left must be linear, and its
+//! root is the pole (`z - (1 - KT)` gives `1 - KT`). A factor of higher
+//! degree without such roots is reported as an error (its roots are not
+//! rational in the parameters, or not found by this method). For each pole
+//! `p` of multiplicity `m` the partial-fraction coefficients `A_{p,j}` are
+//! the Taylor coefficients at `p` of `(z - p)^m Y(z)/z`, and the pairs of
+//! [`inverse_z`](super::invz::inverse_z) apply: `z/(z - p)^j ↔ C(k, j-1)
+//! p^{k-j+1}`, and `δ(k - (j-1))` for `p = 0`. Everything is exact.
+
+use std::collections::HashMap;
+use std::fmt;
+
+use zplane_poly::{Coeff, Poly, Q};
+use zplane_sym::{RatFn, Symbol};
+
+use super::num::join_signed;
+use crate::domain::Z;
+use crate::error::TfError;
+use crate::tf::Tf;
+
+/// One term of a symbolic closed-form sequence, valid for `k ≥ 0`.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SymInvzTerm {
+    /// `coeff · δ(k - delay)` (a pole at `z = 0`).
+    Impulse {
+        /// The sample of the impulse.
+        delay: usize,
+        /// Its height.
+        coeff: RatFn,
+    },
+    /// `(Σ_i coeffs[i] k^i) · pole^k`.
+    Geometric {
+        /// The pole, a rational function of the parameters.
+        pole: RatFn,
+        /// Coefficients of the polynomial in `k`, ascending.
+        coeffs: Vec<RatFn>,
+    },
+}
+
+/// A sequence `y(k)`, `k ≥ 0`, in closed form with symbolic coefficients.
+///
+/// # Examples
+/// Example 4.3.5 (golden `002.4.3.5`): the closed loop `T/(z - (1 - T))`
+/// (`K = 1`) answers a unit step with `1 - (1 - T)^k`.
+/// ```
+/// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::inverse_z_sym, Tf, Z};
+/// use zplane_sym::parse_ratio_sym;
+/// let r = parse_ratio_sym("T/(z - (1 - T))", &["T"]).unwrap();
+/// let g = Tf::try_new(r.num, r.den, Z::new(0.1))?;
+/// let y = inverse_z_sym(&step_transform(&g)?)?;
+/// assert_eq!(y.to_string(), "y(k) = 1 - (1 - T)^k");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct SymInverseZ {
+    terms: Vec<SymInvzTerm>,
+}
+
+impl SymInverseZ {
+    /// The terms: constant poles first (descending), then symbolic poles,
+    /// then impulses.
+    #[must_use]
+    pub fn terms(&self) -> &[SymInvzTerm] {
+        &self.terms
+    }
+
+    /// `y(k)` exactly, for rational values of the parameters.
+    ///
+    /// # Errors
+    /// [`TfError::Invalid`] when a parameter has no value or a coefficient
+    /// has a pole at the given values.
+    pub fn eval_q(&self, k: usize, values: &HashMap<Symbol, Q>) -> Result<Q, TfError> {
+        let ev = |r: &RatFn| {
+            r.eval_q(values).map_err(|e| TfError::Invalid {
+                message: format!("cannot evaluate {r} at the given parameter values: {e}"),
+            })
+        };
+        let kq = Q::from_integer(k.into());
+        let mut sum = Q::from_integer(0.into());
+        for t in &self.terms {
+            match t {
+                SymInvzTerm::Impulse { delay, coeff } => {
+                    if *delay == k {
+                        sum += ev(coeff)?;
+                    }
+                }
+                SymInvzTerm::Geometric { pole, coeffs } => {
+                    let mut c = Q::from_integer(0.into());
+                    for a in coeffs.iter().rev() {
+                        c = c * &kq + ev(a)?;
+                    }
+                    let p = ev(pole)?;
+                    let mut pk = Q::from_integer(1.into());
+                    for _ in 0..k {
+                        pk *= &p;
+                    }
+                    sum += c * pk;
+                }
+            }
+        }
+        Ok(sum)
+    }
+
+    /// The right-hand side alone: `1 - (1 - T)^k`.
+    #[must_use]
+    pub fn expr(&self) -> String {
+        self.text(false)
+    }
+
+    /// LaTeX: `y(k) = 1 - (1 - T)^{k}`.
+    #[must_use]
+    pub fn latex(&self) -> String {
+        format!("y(k) = {}", self.text(true))
+    }
+
+    fn text(&self, latex: bool) -> String {
+        let mut parts = Vec::new();
+        for t in &self.terms {
+            parts.extend(term_parts(t, latex));
+        }
+        if parts.is_empty() {
+            return "0".into();
+        }
+        join_signed(&parts)
+    }
+}
+
+impl fmt::Display for SymInverseZ {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "y(k) = {}", self.text(false))
+    }
+}
+
+fn show(r: &RatFn, latex: bool) -> String {
+    if latex {
+        r.to_latex()
+    } else {
+        r.to_string()
+    }
+}
+
+/// Whether a printed expression has a top-level sum (needs parentheses).
+fn is_sum(s: &str) -> bool {
+    s.trim_start_matches('-').contains(" + ") || s.trim_start_matches('-').contains(" - ")
+}
+
+/// `(negative, magnitude text)` of a coefficient.
+fn signed(r: &RatFn, latex: bool) -> (bool, String) {
+    let s = show(r, latex);
+    if s.starts_with('-') {
+        let n = show(&-r.clone(), latex);
+        if !is_sum(&n) {
+            return (true, n);
+        }
+    }
+    (false, if is_sum(&s) { format!("({s})") } else { s })
+}
+
+fn term_parts(t: &SymInvzTerm, latex: bool) -> Vec<(bool, String)> {
+    match t {
+        SymInvzTerm::Impulse { delay, coeff } => {
+            let d = if latex { "\\delta" } else { "δ" };
+            let arg = if *delay == 0 { "k".to_string() } else { format!("k - {delay}") };
+            let (neg, c) = signed(coeff, latex);
+            let c = if c == "1" { String::new() } else { c };
+            vec![(neg, format!("{c}{d}({arg})"))]
+        }
+        SymInvzTerm::Geometric { pole, coeffs } => {
+            let monomials: Vec<(bool, String)> = coeffs
+                .iter()
+                .enumerate()
+                .rev()
+                .filter(|(_, a)| !a.is_zero())
+                .map(|(i, a)| {
+                    let (neg, c) = signed(a, latex);
+                    let kp = match (i, latex) {
+                        (0, _) => String::new(),
+                        (1, _) => "k".into(),
+                        (_, true) => format!("k^{{{i}}}"),
+                        (_, false) => format!("k^{i}"),
+                    };
+                    let c = if i > 0 && c == "1" { String::new() } else { c };
+                    (neg, format!("{c}{kp}"))
+                })
+                .collect();
+            if monomials.is_empty() {
+                return Vec::new();
+            }
+            if pole.is_one() {
+                return monomials;
+            }
+            let p = show(pole, latex);
+            let atomic = !is_sum(&p) && !p.starts_with('-') && !p.contains('/');
+            let base = if atomic { p } else { format!("({p})") };
+            let pk = if latex { format!("{base}^{{k}}") } else { format!("{base}^k") };
+            if monomials.len() == 1 {
+                let (neg, m) = &monomials[0];
+                if m == "1" {
+                    return vec![(*neg, pk)];
+                }
+                return vec![(*neg, format!("{m} {pk}"))];
+            }
+            vec![(false, format!("({}) {pk}", join_signed(&monomials)))]
+        }
+    }
+}
+
+/// `C(k, n)` as a polynomial in `k`, ascending.
+fn binomial_poly(n: usize) -> Vec<Q> {
+    let mut p = Poly::<Q>::one();
+    let mut fact = Q::from_integer(1.into());
+    for i in 0..n {
+        p = &p * &Poly::from_ascending(vec![-Q::from_integer(i.into()), Q::from_integer(1.into())]);
+        fact *= Q::from_integer((i + 1).into());
+    }
+    (0..=n).map(|k| p.coeff(k) / &fact).collect()
+}
+
+fn linear(p: &RatFn) -> Poly<RatFn> {
+    Poly::from_ascending(vec![-p.clone(), RatFn::one()])
+}
+
+/// The roots of `zden` with multiplicities, each a rational function.
+fn symbolic_poles(zden: &Poly<RatFn>) -> Result<Vec<(RatFn, usize)>, TfError> {
+    let mut poles = Vec::new();
+    for (factor, m) in zden.square_free() {
+        let mut f = factor.monic();
+        loop {
+            match f.degree().unwrap_or(0) {
+                0 => break,
+                1 => {
+                    poles.push((-f.coeff(0) / f.coeff(1), m));
+                    break;
+                }
+                d => {
+                    let cand = [RatFn::zero(), RatFn::one(), -RatFn::one()]
+                        .into_iter()
+                        .find(|c| f.eval(c).is_zero());
+                    let Some(c) = cand else {
+                        return Err(TfError::Invalid {
+                            message: format!(
+                                "the poles of the factor {f} (degree {d}) are not found as \
+                                 rational functions of the parameters"
+                            ),
+                        });
+                    };
+                    f = f.div_exact(&linear(&c)).map_err(TfError::from)?;
+                    poles.push((c, m));
+                }
+            }
+        }
+    }
+    Ok(poles)
+}
+
+/// The first `m` Taylor coefficients at `x = 0` of `a(x)/b(x)`, `b(0) ≠ 0`.
+fn series_div(a: &Poly<RatFn>, b: &Poly<RatFn>, m: usize) -> Vec<RatFn> {
+    let b0inv = RatFn::one() / b.coeff(0);
+    let mut s: Vec<RatFn> = Vec::with_capacity(m);
+    for l in 0..m {
+        let mut v = a.coeff(l);
+        for i in 1..=l {
+            v = v - b.coeff(i) * s[l - i].clone();
+        }
+        s.push(v * b0inv.clone());
+    }
+    s
+}
+
+/// The inverse Z-transform of a `Y(z)` with symbolic coefficients, in closed
+/// form, when its poles are rational functions of the parameters.
+///
+/// # Errors
+/// [`TfError::NonCausal`] when `deg num > deg den`; [`TfError::Invalid`] when
+/// a pole is not found as a rational function of the parameters (a factor of
+/// degree 2 or more without the roots 0, 1, -1).
+///
+/// # Examples
+/// Example 4.3.5 with both `K` and `T` symbolic (golden `002.4.3.5`: the
+/// seed's `1 - (1 - KT)^k`).
+/// ```
+/// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::inverse_z_sym, Tf, Z};
+/// use zplane_sym::parse_ratio_sym;
+/// let r = parse_ratio_sym("K T/(z - (1 - K T))", &["K", "T"]).unwrap();
+/// let g = Tf::try_new(r.num, r.den, Z::new(0.1))?;
+/// let y = inverse_z_sym(&step_transform(&g)?)?;
+/// assert_eq!(y.expr(), "1 - (1 - KT)^k");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+pub fn inverse_z_sym(y: &Tf<Z, RatFn>) -> Result<SymInverseZ, TfError> {
+    let (num, den) = (y.num(), y.den());
+    if y.relative_degree() < 0 {
+        return Err(TfError::NonCausal {
+            num_degree: num.degree().unwrap_or(0),
+            den_degree: den.degree().unwrap_or(0),
+        });
+    }
+    let mut terms = Vec::new();
+    if num.is_zero() {
+        return Ok(SymInverseZ { terms });
+    }
+    let zden = den.shift_up(1);
+    for (p, m) in symbolic_poles(&zden)? {
+        let cof = zden.div_exact(&linear(&p).pow(m as u32)).map_err(TfError::from)?;
+        let shift = Poly::from_ascending(vec![p.clone(), RatFn::one()]);
+        let s = series_div(&num.compose(&shift), &cof.compose(&shift), m);
+        // A_j = s[m - j], j = 1..=m.
+        let a: Vec<RatFn> = (1..=m).map(|j| s[m - j].clone()).collect();
+        if p.is_zero() {
+            for (j, aj) in a.iter().enumerate() {
+                if !aj.is_zero() {
+                    terms.push(SymInvzTerm::Impulse { delay: j, coeff: aj.clone() });
+                }
+            }
+            continue;
+        }
+        let inv = RatFn::one() / p.clone();
+        let mut c = vec![RatFn::zero(); m];
+        let mut pw = RatFn::one(); // p^{1-j}
+        for (j1, aj) in a.iter().enumerate() {
+            for (i, bi) in binomial_poly(j1).iter().enumerate() {
+                c[i] = c[i].clone() + aj.clone() * pw.clone() * RatFn::constant(bi.clone());
+            }
+            pw = pw * inv.clone();
+        }
+        while c.len() > 1 && c.last().is_some_and(Coeff::is_zero) {
+            c.pop();
+        }
+        if !c.iter().all(Coeff::is_zero) {
+            terms.push(SymInvzTerm::Geometric { pole: p, coeffs: c });
+        }
+    }
+    // Constant poles first, largest first; then symbolic ones; then impulses.
+    let key = |t: &SymInvzTerm| match t {
+        SymInvzTerm::Geometric { pole, .. } => match pole.as_constant() {
+            Some(c) => (0u8, -zplane_poly::coeff::q_to_f64(&c)),
+            None => (1, 0.0),
+        },
+        SymInvzTerm::Impulse { delay, .. } => (2, *delay as f64),
+    };
+    terms.sort_by(|a, b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+    });
+    Ok(SymInverseZ { terms })
+}
