@@ -288,8 +288,8 @@ fn parse(text: &str) -> Result<Diagram, DiagramError> {
         };
         let expr_text = expr.map(|i| {
             let e = &body[i + 1..];
-            let lead = e.len() - e.trim_start().len();
-            (e.trim().to_string(), body[..i + 1 + lead].chars().count() + 1)
+            let indent = e.len() - e.trim_start().len();
+            (e.trim().to_string(), body[..i + 1 + indent].chars().count() + 1)
         });
         match kw.text {
             "period" => {

@@ -284,12 +284,12 @@ impl Ratio {
         }
         sort_terms(&mut n, &infos);
         sort_terms(&mut d, &infos);
-        let lead = d
+        let norm = d
             .iter()
             .find(|t| t.factors.is_empty())
             .map(|t| t.coeff.clone())
             .or_else(|| d.first().map(|t| t.coeff.abs()));
-        if let Some(c) = lead {
+        if let Some(c) = norm {
             if !c.is_zero() && !c.is_one() {
                 let inv = Q::one() / c;
                 scale(&mut n, &inv);

@@ -87,7 +87,7 @@ fn the_text_table_is_aligned() {
     let doc = small_doc();
     let qs: Vec<Quantity> = doc.quantities().cloned().collect();
     let t = text_table(&qs);
-    let lines: Vec<&str> = t.lines().collect();
+    let lines: Vec<&str> = t.lines().take_while(|l| !l.is_empty()).collect();
     assert_eq!(lines.len(), qs.len() + 1);
     // Each column starts at the same character offset on every line.
     let col = |l: &str, word: &str| l.find(word).map(|i| l[..i].chars().count());
@@ -95,7 +95,9 @@ fn the_text_table_is_aligned() {
     assert_eq!(col(lines[1], "0.88609"), value_col);
     assert_eq!(col(lines[2], "22.87249"), value_col);
     assert!(lines.iter().all(|l| !l.ends_with(' ')));
-    assert!(lines[2].ends_with(r"differs: 1/0.0437, with B_1 rounded: \frac{1}{0.0437}"));
+    assert!(lines[2].ends_with("differs [1]"));
+    // The note is listed in full under the table.
+    assert!(t.ends_with("[1] P4.CFF.gain: 1/0.0437, with B_1 rounded: \\frac{1}{0.0437}\n"));
 }
 
 fn seed_quantities() -> Vec<Quantity> {
@@ -190,7 +192,10 @@ fn json_names_every_quantity_once() {
 fn the_text_table_lists_the_seed_motor() {
     let qs = seed_quantities();
     let t = text_table(&qs);
-    assert_eq!(t.lines().count(), qs.len() + 1);
+    let rows = t.lines().take_while(|l| !l.is_empty()).count();
+    assert_eq!(rows, qs.len() + 1);
+    // No row is wider than a wide terminal page.
+    assert!(t.lines().take(rows).all(|l| l.chars().count() <= 160), "{t}");
     // Golden 000.A2.exp = 0.8860957781, printed 0.8861.
     let line = t.lines().find(|l| l.starts_with("A2.exp ")).expect("A2.exp row");
     assert!(line.contains("0.8860957781") && line.contains("0.8861") && line.contains("agrees"));

@@ -6,7 +6,7 @@ use zplane_poly::{Poly, Q};
 use zplane_tf::analysis::invz::{inverse_z, power_series, step_transform, InvzTerm};
 use zplane_tf::analysis::rlocus::{root_locus, trace, BreakKind, TraceOptions};
 use zplane_tf::analysis::{
-    bandwidth, final_value, freq_response, margins, step, FinalValue, MarginOptions,
+    bandwidth, bode, final_value, freq_response, margins, step, FinalValue, MarginOptions,
 };
 use zplane_tf::{warp, Tf, Z};
 
@@ -181,6 +181,24 @@ fn example_4_7_1_w_plane_response() {
     assert!(close(m.phase_crossover.unwrap(), std::f64::consts::PI / 0.1, 1e-12));
     let wc = m.gain_crossover.unwrap();
     assert!((g.eval_complex(Complex64::from_polar(1.0, wc * 0.1)).norm() - 1.0).abs() < 1e-12);
+    // Bode data of the w-plane function against golden 002.4.7.1.Gw's closed form
+    // G(w) = 2(1 - w/20)/(1 + w/wc), wc = 20 tanh(1/20): zero at w = 20, and at jv the
+    // magnitude 20 log10(2 |1 - jv/20| / |1 + jv/wc|) and phase -atan(v/20) - atan(v/wc).
+    let z = gw.zeros().unwrap();
+    assert!(close(z[0].value.re, 20.0, 1e-9));
+    let wcg = 20.0 * (0.05f64).tanh();
+    let vs = [0.1, 0.9991674992, 5.0, 20.0, 100.0];
+    let b = bode(&gw, &vs).unwrap();
+    for (i, &v) in vs.iter().enumerate() {
+        let mag = 20.0
+            * (2.0 * (1.0 + (v / 20.0).powi(2)).sqrt() / (1.0 + (v / wcg).powi(2)).sqrt()).log10();
+        let ph = -((v / 20.0).atan() + (v / wcg).atan()).to_degrees();
+        assert!((b.mag_db[i] - mag).abs() < 1e-9, "v = {v}: {} dB vs {mag}", b.mag_db[i]);
+        assert!((b.phase_deg[i] - ph).abs() < 1e-9, "v = {v}: {}° vs {ph}", b.phase_deg[i]);
+    }
+    // At the corner v = wc the magnitude is 3.01 dB below the DC gain's 6.02 dB (plus the
+    // zero's 0.011 dB).
+    assert!((b.mag_db[1] - (20.0 * 2f64.log10() - 10.0 * 2f64.log10())).abs() < 0.02);
 }
 
 #[test]

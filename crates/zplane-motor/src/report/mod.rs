@@ -41,7 +41,7 @@ pub use format::{fmt_sig, format_value, DIGITS};
 pub use html::{render_document, MathFailure, Rendered};
 pub use json::{motor_json, quantities_json, quantity_json, value_json};
 pub use mathml::{escape_html, latex_to_mathml, MathError, MathStyle};
-pub use table::text_table;
+pub use table::{text_table, SEED_WIDTH};
 
 use std::path::{Path, PathBuf};
 

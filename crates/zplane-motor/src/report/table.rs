@@ -5,9 +5,14 @@ use super::format::format_value;
 use crate::{Quantity, Value};
 
 /// Every quantity as one row of an aligned text table: name, value, unit,
-/// the seed's printed value and the agreement (with the reason when they
-/// differ). Columns are padded to their widest cell (counted in characters),
-/// the last column is not padded, and no line ends in spaces.
+/// the seed's printed value and the agreement. Columns are padded to their
+/// widest cell (counted in characters), the last column is not padded, and
+/// no line ends in spaces.
+///
+/// So that the table stays readable in a terminal, a seed text longer than
+/// [`SEED_WIDTH`] characters is cut with `…`, and the notes (why a value
+/// differs, or what the comparison needed) are numbered in the agreement
+/// column and listed in full below the table.
 ///
 /// # Examples
 /// ```
@@ -26,9 +31,11 @@ use crate::{Quantity, Value};
 ///     "\
 /// name         value                          unit   seed      agreement
 /// B1.wn        551.2494617                    rad/s  551.2495  agrees
-/// P4.CFF.gain  22.87249174                           22.8833   differs: B1 rounded to 0.0437
+/// P4.CFF.gain  22.87249174                           22.8833   differs [1]
 /// B2.b0        0.9531131267                          -         not printed
 /// P3.ia        [0, 0.5, 0.75, …] (4 samples)         -         not printed
+///
+/// [1] P4.CFF.gain: B1 rounded to 0.0437
 /// "
 /// );
 /// ```
@@ -36,16 +43,19 @@ use crate::{Quantity, Value};
 pub fn text_table(quantities: &[Quantity]) -> String {
     let mut rows: Vec<[String; 5]> =
         vec![["name", "value", "unit", "seed", "agreement"].map(str::to_string)];
+    let mut notes: Vec<String> = Vec::new();
     for q in quantities {
         let (seed, verdict) = match &q.seed {
             Some(s) => {
-                let v = match (s.agrees, &s.note) {
-                    (true, None) => "agrees".to_string(),
-                    (true, Some(n)) => format!("agrees ({n})"),
-                    (false, None) => "differs".to_string(),
-                    (false, Some(n)) => format!("differs: {n}"),
+                let word = if s.agrees { "agrees" } else { "differs" };
+                let v = match &s.note {
+                    None => word.to_string(),
+                    Some(n) => {
+                        notes.push(format!("{}: {}", q.name, one_line(n)));
+                        format!("{word} [{}]", notes.len())
+                    }
                 };
-                (s.printed.clone(), v)
+                (cut(&one_line(&s.printed), SEED_WIDTH), v)
             }
             None => ("-".to_string(), "not printed".to_string()),
         };
@@ -53,8 +63,8 @@ pub fn text_table(quantities: &[Quantity]) -> String {
             q.name.clone(),
             cell_value(&q.value),
             q.unit.unwrap_or("").to_string(),
-            one_line(&seed),
-            one_line(&verdict),
+            seed,
+            verdict,
         ]);
     }
     let mut width = [0usize; 5];
@@ -76,7 +86,26 @@ pub fn text_table(quantities: &[Quantity]) -> String {
         out.push_str(line.trim_end());
         out.push('\n');
     }
+    if !notes.is_empty() {
+        out.push('\n');
+        for (i, n) in notes.iter().enumerate() {
+            out.push_str(&format!("[{}] {n}\n", i + 1));
+        }
+    }
     out
+}
+
+/// The widest seed text a table row shows; longer ones are cut with `…`
+/// (the HTML report and `--json` carry them whole).
+pub const SEED_WIDTH: usize = 28;
+
+/// The first `max` characters of `s`, with `…` in place of the rest.
+fn cut(s: &str, max: usize) -> String {
+    if s.chars().count() <= max {
+        return s.to_string();
+    }
+    let head: String = s.chars().take(max - 1).collect();
+    format!("{}…", head.trim_end())
 }
 
 /// How many samples of a long series a row shows.

@@ -3,8 +3,13 @@
 //! phase margins with their crossover frequencies, the -3 dB bandwidth and
 //! Nyquist data.
 //!
-//! Evaluation converts the coefficients to `f64` once and runs Horner's rule
-//! in real arithmetic over the whole grid (no allocation per point). The
+//! Evaluation converts the coefficients to `f64` once and runs over the grid
+//! in blocks of points without allocation: on the unit circle Clenshaw's
+//! recurrence (Reinsch's stable form, three real operations per coefficient),
+//! on the imaginary axis complex Horner; grids of 16384 points or more are
+//! split over two threads. On a uniform grid ([`freq_response_uniform`])
+//! the points `e^{jωT}` come from a rotation table instead of a sine and a
+//! cosine each. [`FreqEval::at`] (one point) is plain complex Horner. The
 //! w-plane of the Tustin map `w = (2/T)(z - 1)/(z + 1)` sends `z = e^{jωT}`
 //! to `w = jv` with the warped frequency `v = (2/T) tan(ωT/2)`, so
 //! `G_w(jv) = G(e^{jωT})` point by point ([`warp`](crate::warp)).

@@ -139,12 +139,34 @@ impl fmt::Display for SymInverseZ {
     }
 }
 
-fn show(r: &RatFn, latex: bool) -> String {
+fn show_plain(r: &RatFn, latex: bool) -> String {
     if latex {
         r.to_latex()
     } else {
         r.to_string()
     }
+}
+
+/// A polynomial with a constant term prints it first, as the textbook
+/// does: `1 - T`, not `-T + 1`.
+fn show(r: &RatFn, latex: bool) -> String {
+    if r.is_polynomial() && r.as_constant().is_none() {
+        let zeros: HashMap<Symbol, Q> =
+            r.symbols().into_iter().map(|x| (x, Q::from_integer(0.into()))).collect();
+        if let Ok(c0) = r.eval_q(&zeros) {
+            if c0 != Q::from_integer(0.into()) {
+                let rest = r.clone() - RatFn::constant(c0.clone());
+                let c = show_plain(&RatFn::constant(c0), latex);
+                let t = show_plain(&rest, latex);
+                return match t.strip_prefix('-') {
+                    Some(neg) if !is_sum(neg) => format!("{c} - {neg}"),
+                    _ if t.starts_with('-') => format!("{c} - ({})", show_plain(&-rest, latex)),
+                    _ => format!("{c} + {t}"),
+                };
+            }
+        }
+    }
+    show_plain(r, latex)
 }
 
 /// Whether a printed expression has a top-level sum (needs parentheses).
@@ -292,7 +314,7 @@ fn series_div(a: &Poly<RatFn>, b: &Poly<RatFn>, m: usize) -> Vec<RatFn> {
 /// let r = parse_ratio_sym("K T/(z - (1 - K T))", &["K", "T"]).unwrap();
 /// let g = Tf::try_new(r.num, r.den, Z::new(0.1))?;
 /// let y = inverse_z_sym(&step_transform(&g)?)?;
-/// assert_eq!(y.expr(), "1 - (1 - KT)^k");
+/// assert_eq!(y.expr(), "1 - (1 - K T)^k");
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
 pub fn inverse_z_sym(y: &Tf<Z, RatFn>) -> Result<SymInverseZ, TfError> {

@@ -175,14 +175,21 @@ fn run_const_fixed<const N: usize>(bu: &[f64], a: &[f64], state: &mut [f64], y: 
     let mut aa = [0.0; N];
     bb.copy_from_slice(&bu[1..=N]);
     aa.copy_from_slice(&a[1..=N]);
+    // y(k) = b0 + s_0(k) and s_0(k+1) = (b1 + s_1(k)) - a1 y(k), so
+    // y(k+1) = (b0 + b1 + s_1(k)) - a1 y(k): one multiply and one subtract
+    // on the sample-to-sample dependency chain; the sums in parentheses
+    // do not depend on y(k).
     let b0 = bu[0];
+    let b01 = b0 + bb[0];
+    let mut out = b0 + s[0];
     for yk in y.iter_mut() {
-        let out = b0 + s[0];
+        *yk = out;
+        let next = b01 + s.get(1).copied().unwrap_or(0.0);
         for i in 0..N - 1 {
-            s[i] = bb[i] - aa[i] * out + s[i + 1];
+            s[i] = (bb[i] + s[i + 1]) - aa[i] * out;
         }
         s[N - 1] = bb[N - 1] - aa[N - 1] * out;
-        *yk = out;
+        out = next - aa[0] * out;
     }
     state.copy_from_slice(&s);
 }

@@ -1,0 +1,39 @@
+//! The constant-input kernel behind `step` (state in registers for orders up
+//! to 8, the output recurrence reassociated to shorten the dependency chain)
+//! agrees with the general direct-form-II-transposed filter run on an input
+//! of ones, for orders 0 to 10, and keeps the same state afterwards.
+
+use proptest::prelude::*;
+use zplane_poly::Poly;
+use zplane_tf::analysis::{lsim, step, Filter};
+use zplane_tf::{Tf, Z};
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn step_equals_lsim_of_ones(
+        poles in prop::collection::vec(-0.95f64..0.95, 0..=10),
+        zeros in prop::collection::vec(-2.0f64..2.0, 0..=10),
+        gain in 0.1f64..5.0,
+    ) {
+        let mut z = zeros;
+        z.truncate(poles.len());
+        let g = Tf::new(Poly::from_roots(&z) * Poly::constant(gain), Poly::from_roots(&poles), Z::new(0.1));
+        let n = 300;
+        let a = step(&g, n).unwrap();
+        let b = lsim(&g, &vec![1.0; n]).unwrap();
+        for k in 0..n {
+            prop_assert!((a[k] - b[k]).abs() <= 1e-11 * (1.0 + b[k].abs()), "k = {}: {} vs {}", k, a[k], b[k]);
+        }
+        // Continuing after a first run gives the same samples as one long run.
+        let mut f = Filter::new(&g).unwrap();
+        let mut y1 = vec![0.0; 100];
+        let mut y2 = vec![0.0; 200];
+        f.run_constant(1.0, &mut y1);
+        f.run_constant(1.0, &mut y2);
+        for k in 0..200 {
+            prop_assert!((y2[k] - b[100 + k]).abs() <= 1e-11 * (1.0 + b[100 + k].abs()));
+        }
+    }
+}
