@@ -115,6 +115,7 @@
 //!   (impulse method `Z{P(s)}`, no factor T; ZOH method for a hold).
 
 mod atom;
+mod cancel;
 mod check;
 mod error;
 mod exact;
@@ -132,6 +133,6 @@ pub use exact::SymbolicValues;
 pub use model::{
     Diagram, DiagramBuilder, Edge, Node, NodeId, NodeKind, OutputKind, SignalKind, SumSign,
 };
-pub use numeric::CANCEL_TOL;
+pub use numeric::{Evaluation, NumericCancellation, CANCEL_TOL};
 pub use reduce::{Expression, PulseTransfer, Reduction};
 pub use sim::{simulate, InputSignal, SimError, SimOptions, SimOutput, Simulation, Simulator};

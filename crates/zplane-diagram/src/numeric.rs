@@ -12,18 +12,25 @@
 //! either the numerator or the denominator, both are multiplied by
 //! `Π d_a^{k_a}`, so that `G/(1 + G H)` becomes `g_n h_d/(g_d h_d + g_n h_n)`
 //! with no spurious common factor (the textbook's own way of simplifying a
-//! compound fraction). Factors that do cancel exactly (shared poles of `G(z)`
-//! and `GH(z)`, say) are then removed by [`Tf::minreal`] with the tolerance
-//! [`CANCEL_TOL`].
+//! compound fraction). Factors that do cancel (shared poles of `G(z)` and
+//! `GH(z)`, say) are then removed: [`Tf::minreal`] with the tolerance
+//! [`CANCEL_TOL`] proposes zero-pole pairs, and a pair is cancelled only if
+//! the function is unchanged by it, to `1e-11` relative at probe points on
+//! and off the unit circle. A true common factor passes (an inexact double
+//! root too); a zero and a pole that are merely close stay. Floating point
+//! decides this, so [`Evaluation::cancelled`] lists every pair cancelled,
+//! with the s-domain pairs cancelled inside an atom's product.
 //!
 //! Coefficients below `64 ε` times the largest of their polynomial are
 //! round-off where the exact value is 0, and are set to 0.
 //!
 //! # Accuracy
 //! Each atom is as accurate as `c2d` (discrete poles are exact images
-//! `e^{pT}` of the continuous ones). Cancellation matches a zero and a pole
-//! closer than `1e-7 · max(1, |p|)`: double roots computed from polynomial
-//! coefficients are only accurate to about `sqrt(eps) ≈ 1.5e-8`.
+//! `e^{pT}` of the continuous ones). Cancellation considers a zero and a
+//! pole closer than `1e-7 · max(1, |p|)` (double roots computed from
+//! polynomial coefficients are only accurate to about `sqrt(eps) ≈ 1.5e-8`)
+//! and keeps only those that leave the function unchanged, so a near-miss
+//! pair no longer costs accuracy.
 
 use std::collections::HashMap;
 
@@ -33,14 +40,68 @@ use zplane_sym::{MPoly, Symbol};
 use zplane_tf::c2d::{c2d_parts, C2dMethod, C2dOptions};
 use zplane_tf::{SamplePeriod, Tf, S, Z};
 
+use num_complex::Complex64;
+
 use crate::atom::{Atom, SSym, ZSym};
+use crate::cancel::cancel_verified;
 use crate::error::DiagramError;
 use crate::reduce::Context;
 use zplane_sym::RatFn;
 
-/// The tolerance of the final zero-pole cancellation: a zero and a pole
-/// cancel when `|z - p| <= 1e-7 · max(1, |p|)`.
+/// The tolerance within which a zero and a pole are candidates for the
+/// final cancellation, `|z - p| <= 1e-7 · max(1, |p|)`; a candidate is
+/// cancelled only if the function is unchanged by it (see
+/// [`Evaluation::cancelled`]).
 pub const CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-7 };
+
+/// The tolerance within which a zero and a pole of one atom's continuous
+/// product are candidates for cancellation before its Z-transform.
+const ATOM_CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-9 };
+
+/// One zero-pole pair that the numeric evaluation cancelled in floating
+/// point.
+///
+/// # Examples
+/// ```
+/// use zplane_diagram::NumericCancellation;
+/// use num_complex::Complex64;
+/// let c = NumericCancellation { atom: None, zero: Complex64::new(0.5, 0.0), pole: Complex64::new(0.5, 0.0) };
+/// assert!(c.atom.is_none()); // cancelled in the final z-level function
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct NumericCancellation {
+    /// `Some(name)` for a pair cancelled in the s-domain product of the atom
+    /// `name` (`GH`) before its Z-transform; `None` for a pair of the final
+    /// function of `z`.
+    pub atom: Option<String>,
+    /// The zero, as computed.
+    pub zero: Complex64,
+    /// The pole, as computed.
+    pub pole: Complex64,
+}
+
+/// A numeric value of a reduced diagram, with the zero-pole pairs that
+/// floating point cancelled on the way.
+///
+/// # Examples
+/// ```
+/// // Example 4.3.6 with G = 1/(s + 1), H = 1: the shared pole of G(z) and
+/// // GH(z) cancels, and the evaluation says so.
+/// let d: zplane_diagram::Diagram = "period 0.1\ninput R\nsum E +R -H\nsampler E* E\nblock G E* = 1/(s + 1)\nblock H G = 1\noutput Y G continuous".parse()?;
+/// let v = d.reduce()?.evaluate(&[])?;
+/// assert_eq!(v.tf.den().degree(), Some(1));
+/// assert_eq!(v.cancelled.len(), 1);
+/// assert!(v.cancelled[0].atom.is_none());
+/// # Ok::<(), zplane_diagram::DiagramError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// The value, a function of `z`.
+    pub tf: Tf<Z, f64>,
+    /// Every zero-pole pair cancelled numerically, inside atoms first, then
+    /// in the final function.
+    pub cancelled: Vec<NumericCancellation>,
+}
 
 type Frac = (Poly<f64>, Poly<f64>);
 /// The powers `n^i` and `d^i` of one value, `i = 0..=k`.
@@ -94,6 +155,7 @@ fn atom_value(
     atom: &Atom,
     t: f64,
     inputs: &[(&str, Tf<S, f64>)],
+    cancelled: &mut Vec<NumericCancellation>,
 ) -> Result<Frac, DiagramError> {
     let d = &ctx.diagram;
     let mut vals = HashMap::new();
@@ -123,7 +185,12 @@ fn atom_value(
     // Cancel exact s-domain common factors (a block zero on another's pole)
     // before transforming, so the atom's poles are the product's true poles.
     let p = Tf::try_new(pn, pd, S)?;
-    let p = p.minreal(Tol { abs: 0.0, rel: 1e-9 })?.tf;
+    let (p, pairs) = cancel_verified(&p, ATOM_CANCEL_TOL)?;
+    cancelled.extend(pairs.into_iter().map(|c| NumericCancellation {
+        atom: Some(atom.name().to_string()),
+        zero: c.zero,
+        pole: c.pole,
+    }));
     let method = if atom.hold.is_some() { C2dMethod::Zoh } else { C2dMethod::Impulse };
     let opts = C2dOptions { method, ..Default::default() };
     Ok(c2d_parts(p.num(), p.den(), t, &opts)?)
@@ -134,13 +201,14 @@ pub(crate) fn evaluate(
     ctx: &Context,
     value: &RatFn,
     inputs: &[(&str, Tf<S, f64>)],
-) -> Result<Tf<Z, f64>, DiagramError> {
+) -> Result<Evaluation, DiagramError> {
     let t = period(ctx)?;
+    let mut cancelled = Vec::new();
     let dom = Z::with_period(SamplePeriod::try_new(t)?);
     let mut vals: HashMap<Symbol, Frac> = HashMap::new();
     for s in value.symbols() {
         let v = match ctx.tables.zsyms.get(&s) {
-            Some(ZSym::Atom(k)) => atom_value(ctx, &ctx.tables.atoms[*k], t, inputs)?,
+            Some(ZSym::Atom(k)) => atom_value(ctx, &ctx.tables.atoms[*k], t, inputs, &mut cancelled)?,
             Some(ZSym::Digital(id)) => {
                 let node = ctx.diagram.node(*id);
                 let g = node
@@ -154,8 +222,14 @@ pub(crate) fn evaluate(
     }
     let (n, d) = clear(value.num(), value.den(), &vals);
     let tf = Tf::try_new(n, d, dom.clone())?;
-    let tf = tf.minreal(CANCEL_TOL)?.tf;
-    Ok(Tf::try_new(flush_roundoff(tf.num()), flush_roundoff(tf.den()), dom)?)
+    let (tf, pairs) = cancel_verified(&tf, CANCEL_TOL)?;
+    cancelled.extend(pairs.into_iter().map(|c| NumericCancellation {
+        atom: None,
+        zero: c.zero,
+        pole: c.pole,
+    }));
+    let tf = Tf::try_new(flush_roundoff(tf.num()), flush_roundoff(tf.den()), dom)?;
+    Ok(Evaluation { tf, cancelled })
 }
 
 /// Sets to zero the coefficients below `64 ε` times the largest one: the

@@ -187,6 +187,28 @@ impl Expression {
         &self,
         inputs: &[(&str, zplane_tf::Tf<zplane_tf::S, f64>)],
     ) -> Result<zplane_tf::Tf<zplane_tf::Z, f64>, DiagramError> {
+        Ok(self.evaluate(inputs)?.tf)
+    }
+
+    /// The numeric value as [`Expression::to_tf`], together with the
+    /// zero-pole pairs that were cancelled in floating point
+    /// ([`Evaluation::cancelled`](crate::Evaluation::cancelled)).
+    ///
+    /// # Errors
+    /// As [`Reduction::output_z`].
+    ///
+    /// # Examples
+    /// ```
+    /// # let d: zplane_diagram::Diagram = "period 0.1\ninput R\nsampler R* R\nblock G R* = 1/s\noutput Y G".parse()?;
+    /// let v = d.reduce()?.pulse_tf()?.evaluate(&[])?;
+    /// assert_eq!(v.tf.to_string(), "z/(z - 1)");
+    /// assert!(v.cancelled.is_empty());
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
+    pub fn evaluate(
+        &self,
+        inputs: &[(&str, zplane_tf::Tf<zplane_tf::S, f64>)],
+    ) -> Result<crate::Evaluation, DiagramError> {
         crate::numeric::evaluate(&self.ctx, &self.value, inputs)
     }
 
@@ -462,6 +484,33 @@ impl Reduction {
         inputs: &[(&str, zplane_tf::Tf<zplane_tf::S, f64>)],
     ) -> Result<zplane_tf::Tf<zplane_tf::Z, f64>, DiagramError> {
         self.y.to_tf(inputs)
+    }
+
+    /// The numeric `Y(z)` as [`Reduction::output_z`], together with the
+    /// zero-pole pairs that were cancelled in floating point on the way
+    /// ([`Evaluation::cancelled`](crate::Evaluation::cancelled)).
+    ///
+    /// # Errors
+    /// As [`Reduction::output_z`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// let text = "period 0.1\ninput R\nsum E +R -H\nblock G E = 1/(s + 1)\nsampler Y* G\nblock H Y* = 1\noutput Y Y*";
+    /// let red: zplane_diagram::Reduction = text.parse::<zplane_diagram::Diagram>()?.reduce()?;
+    /// let step: Tf<S> = "1/s".parse()?;
+    /// let v = red.evaluate(&[("R", step)])?;
+    /// assert_eq!(v.tf, red.output_z(&[("R", "1/s".parse()?)])?);
+    /// for c in &v.cancelled {
+    ///     assert!((c.zero - c.pole).norm() < 1e-6);
+    /// }
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn evaluate(
+        &self,
+        inputs: &[(&str, zplane_tf::Tf<zplane_tf::S, f64>)],
+    ) -> Result<crate::Evaluation, DiagramError> {
+        self.y.evaluate(inputs)
     }
 }
 

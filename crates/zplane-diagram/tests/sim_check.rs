@@ -270,9 +270,10 @@ fn held_feedback_against_40_digit_reference() {
     ];
     let (reduced, simulated) = both(text, 15);
     assert_close(&simulated, &reference, 1e-13, "simulation vs reference");
-    // The reduction's numeric evaluation is further off here (about 7e-8
-    // relative at k = 14), which is why the comparison is looser.
-    assert_close(&reduced, &reference, 1e-6, "reduction vs reference");
+    // The reduction once lost about 7e-8 relative here (0.190950102767 at
+    // k = 14) by cancelling a zero and a pole that were merely close; it
+    // now cancels only pairs that leave the function unchanged.
+    assert_close(&reduced, &reference, 1e-11, "reduction vs reference");
 }
 
 #[test]

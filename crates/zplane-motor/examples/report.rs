@@ -5,7 +5,7 @@
 
 use std::process::ExitCode;
 
-use zplane_motor::{report, DcMotor};
+use zplane_motor::{DcMotor, report};
 
 fn main() -> ExitCode {
     let mut args = std::env::args().skip(1);

@@ -1,8 +1,8 @@
 //! The motor's parameters.
 
 use num_traits::Signed;
-use zplane_poly::parse::{parse_expr, ParseOptions};
 use zplane_poly::Q;
+use zplane_poly::parse::{ParseOptions, parse_expr};
 
 use crate::MotorError;
 

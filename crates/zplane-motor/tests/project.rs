@@ -72,7 +72,7 @@ fn b1_matches_golden() {
     close(b.c1t, 57.12830424, 1e-9); // 000.B1.C1T
     close(b.c2t, 267560.4913, 1e-9); // 000.B1.C2T
     close(b.c3t, 0.005833900358, 1e-9); // 000.B1.C3T
-                                        // 000.B1.eq4_scalings = [3/3920, 3/28000, 3.290816327e-6].
+    // 000.B1.eq4_scalings = [3/3920, 3/28000, 3.290816327e-6].
     assert_eq!(b.eq4_scalings[0], q(3, 3920));
     assert_eq!(b.eq4_scalings[1], q(3, 28000));
     close(zplane_poly::coeff::q_to_f64(&b.eq4_scalings[2]), 3.290816327e-6, 1e-9);
@@ -167,7 +167,7 @@ fn b2_matches_golden() {
         0.0,
     );
     close_all(&[b.w_b0, b.w_b1], &[0.9531131267, 0.9154461629], 1e-9, 0.0); // 000.B2.W_over_Ia
-                                                                            // The seed's form of the mechanical block equals b_0 + b_1 z^-1.
+    // The seed's form of the mechanical block equals b_0 + b_1 z^-1.
     close(b.lp_wn_over_ke * b.b_we1 / b.b_ie, b.w_b0, 1e-12);
     close(b.lp_wn_over_ke * b.b_we2 / b.b_ie, b.w_b1, 1e-12);
     // 000.B2.Ea_to_Ia_tf and 000.B2.Ea_to_W_tf (tolerance rel 1e-9).
@@ -370,8 +370,8 @@ fn c_coefficients_are_the_inverse_laplace_transforms_at_t_equals_t() {
     // Z-transforms Z{G(s)} = Σ g(kT) z^-k, computed here by residues
     // (zplane_tf::c2d, an independent route from the closed forms).
     use zplane_poly::Poly;
-    use zplane_tf::c2d::{c2d, C2dMethod, C2dOptions};
-    use zplane_tf::{Tf, S};
+    use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d};
+    use zplane_tf::{S, Tf};
     let b = project::b1(&DcMotor::default()).unwrap();
     let (wn, z) = (b.omega_n, b.zeta);
     let den = Poly::from_descending([1.0, 2.0 * z * wn, wn * wn]);

@@ -2,7 +2,7 @@
 //! small hand-made documents, then on the seeds' motor and a changed one.
 
 use zplane_motor::report::{
-    self, render_document, text_table, Block, Document, Figure, MathStyle, Section,
+    self, Block, Document, Figure, MathStyle, Section, render_document, text_table,
 };
 use zplane_motor::{DcMotor, MotorError, Quantity, Value};
 

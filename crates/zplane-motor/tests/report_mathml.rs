@@ -2,7 +2,7 @@
 //! well-formed markup.
 
 use proptest::prelude::*;
-use zplane_motor::report::{latex_to_mathml, MathStyle};
+use zplane_motor::report::{MathStyle, latex_to_mathml};
 
 /// Tags opened and closed in order: a simple stack check of the element
 /// structure (the converter writes no self-closing tags and no `<` in text).

@@ -13,7 +13,7 @@
 //! `I/e_dis = N/(1 + C N)` (exam (5.1)).
 
 use zplane_poly::FieldCoeff;
-use zplane_tf::{direct_design, feedforward_inverse, first_order_loop, Sign, Tf, TfError, Z};
+use zplane_tf::{Sign, Tf, TfError, Z, direct_design, feedforward_inverse, first_order_loop};
 
 /// Every controller and loop of the exam for one plant and one model.
 pub(crate) struct LoopSet<C> {

@@ -44,14 +44,14 @@ mod sim;
 mod symbolic;
 
 pub use params::{ExamParams, MAX_SAMPLES};
-pub use plant::{nsd, Nsd};
+pub use plant::{Nsd, nsd};
 pub use problems::{
-    command_tracking, current_loops, deadbeat_control, disturbance_rejection, feedforward,
-    one_step_delay, parameter_sensitivity, pi_control, CommandTracking, CurrentLoops,
-    DeadbeatControl, DisturbanceRejection, Feedforward, FreqPoint, Loop, OneStepDelay,
-    ParameterSensitivity, PiControl, WPlane,
+    CommandTracking, CurrentLoops, DeadbeatControl, DisturbanceRejection, Feedforward, FreqPoint,
+    Loop, OneStepDelay, ParameterSensitivity, PiControl, WPlane, command_tracking, current_loops,
+    deadbeat_control, disturbance_rejection, feedforward, one_step_delay, parameter_sensitivity,
+    pi_control,
 };
-pub use sim::{loop_response, sine, Response};
+pub use sim::{Response, loop_response, sine};
 
 use crate::{DcMotor, MotorError};
 

@@ -1,7 +1,7 @@
 //! The exam's design and test parameters.
 
-use zplane_poly::coeff::{q_to_f64, q_to_string};
 use zplane_poly::Q;
+use zplane_poly::coeff::{q_to_f64, q_to_string};
 
 use crate::MotorError;
 

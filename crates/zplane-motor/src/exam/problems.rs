@@ -1,18 +1,19 @@
 //! The exam's problems 1–6 as functions of the motor and the exam parameters.
 
 use num_complex::Complex64;
-use zplane_poly::{coeff::q_to_f64, Q};
+use zplane_poly::{Q, coeff::q_to_f64};
 use zplane_tf::ComplexFactors;
 use zplane_tf::{
-    analysis::freq::{bandwidth, MarginOptions},
-    direct_design, BodeOptions, Tf, TfError, W, Z,
+    BodeOptions, Tf, TfError, W, Z,
+    analysis::freq::{MarginOptions, bandwidth},
+    direct_design,
 };
 
-use super::loops::{loop_set, LoopSet};
-use super::plant::{exact, nsd, zeta, Nsd};
-use super::sim::{loop_response, response, sine, Response};
-use super::symbolic::{symbolic_loops, tf_latex};
 use super::ExamParams;
+use super::loops::{LoopSet, loop_set};
+use super::plant::{Nsd, exact, nsd, zeta};
+use super::sim::{Response, loop_response, response, sine};
+use super::symbolic::{symbolic_loops, tf_latex};
 use crate::{DcMotor, MotorError, ParamName};
 
 /// A w-plane function `G(w) = G(z)` at `z = (1 + wT/2)/(1 - wT/2)` and its
@@ -404,7 +405,7 @@ pub fn one_step_delay(m: &DcMotor, p: &ExamParams) -> Result<OneStepDelay, Motor
         Ok(c) => {
             return Err(MotorError::Tf(TfError::Invalid {
                 message: format!("G_dr = 1 gave the controller {c}, expected no controller"),
-            }))
+            }));
         }
     };
     let half = Tf::try_new(
@@ -417,7 +418,7 @@ pub fn one_step_delay(m: &DcMotor, p: &ExamParams) -> Result<OneStepDelay, Motor
         Ok(c) => {
             return Err(MotorError::Tf(TfError::Invalid {
                 message: format!("a delay-free G_dr gave the causal controller {c}"),
-            }))
+            }));
         }
     };
     let t = q_to_f64(&m.t);

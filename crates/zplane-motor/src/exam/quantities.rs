@@ -8,13 +8,13 @@
 //! own motor and exam ([`Exam::is_seed_case`]).
 
 use num_complex::Complex64;
-use zplane_poly::coeff::q_to_string;
 use zplane_poly::Q;
+use zplane_poly::coeff::q_to_string;
 use zplane_tf::{Tf, W, Z};
 
+use super::Exam;
 use super::problems::{Loop, WPlane};
 use super::sim::Response;
-use super::Exam;
 use crate::{Quantity, Value};
 
 /// The half-unit of the last printed digit of a real number, and its value.
@@ -156,11 +156,7 @@ fn listed_roots(r: &[Complex64]) -> Vec<Value> {
     v.into_iter()
         .map(
             |x| {
-                if x.im == 0.0 {
-                    Value::Real(x.re)
-                } else {
-                    Value::Complex { re: x.re, im: x.im }
-                }
+                if x.im == 0.0 { Value::Real(x.re) } else { Value::Complex { re: x.re, im: x.im } }
             },
         )
         .collect()
@@ -232,11 +228,7 @@ fn loop_quantities(
 fn pi_times(x: &Q) -> String {
     let n = x.numer().to_string();
     let n = if n == "1" { String::new() } else { n };
-    if x.is_integer() {
-        format!("{n}\\pi")
-    } else {
-        format!("{n}\\pi/{}", x.denom())
-    }
+    if x.is_integer() { format!("{n}\\pi") } else { format!("{n}\\pi/{}", x.denom()) }
 }
 
 const TUSTIN: &str = r"\left.G(z)\right|_{z = \frac{1 + wT/2}{1 - wT/2}}";
@@ -414,23 +406,43 @@ impl Exam {
         let db_tex = r"\frac{I_a(w)}{e_{dis}(w)} = -\frac{B_1 T}{1 - A_1} \cdot \frac{w \left(\frac{w}{2/T} - 1\right)}{\left(\frac{w}{2/T} + 1\right)\left(\frac{w}{\omega_A} + 1\right)}";
         let pi_tex = r"\frac{I_a(w)}{e_{dis}(w)} = -\frac{B_1 T}{(1 - A_1)(1 - e^{-BW\,T})} \cdot \frac{w \left(\frac{w}{2/T} - 1\right)}{\left(\frac{w}{\omega_A} + 1\right)\left(\frac{w}{\omega_p} + 1\right)}";
         let p10000 = "the closed-loop pole at z = 0 maps to w = -2/T: the factor is (w/10000 + 1), the seed's (w/10000 - 1) cancels its numerator";
-        loop_quantities(l, "001.P5.db_dist_w", "exam.P5.db", &d.deadbeat, db_tex, &WSeed {
-            kb: Some("7.3168e-05"),
-            kb_note: None,
-            corner: Some("7.3168e-05"),
-            corner_note: Some("the seed prints 7.3168e-05 w(w/10000 - 1)/((w/10000 - 1)(w/635.51 + 1)); with the pole at w = -10000 the constant of this notation is -7.3168e-05"),
-            zeros: &[Some(("10000", None))],
-            poles: &[Some(("10000", Some(p10000))), Some(("-635.51", None))],
-        });
+        loop_quantities(
+            l,
+            "001.P5.db_dist_w",
+            "exam.P5.db",
+            &d.deadbeat,
+            db_tex,
+            &WSeed {
+                kb: Some("7.3168e-05"),
+                kb_note: None,
+                corner: Some("7.3168e-05"),
+                corner_note: Some(
+                    "the seed prints 7.3168e-05 w(w/10000 - 1)/((w/10000 - 1)(w/635.51 + 1)); with the pole at w = -10000 the constant of this notation is -7.3168e-05",
+                ),
+                zeros: &[Some(("10000", None))],
+                poles: &[Some(("10000", Some(p10000))), Some(("-635.51", None))],
+            },
+        );
         let p635 = "both closed-loop poles are stable (z = A1 maps to w = -635.51); the seed's (w/635.51 - 1) is a sign error";
-        loop_quantities(l, "001.P5.pi_dist_w", "exam.P5.pi", &d.pi, pi_tex, &WSeed {
-            kb: Some("6.1961e-04"),
-            kb_note: Some("6.19602e-04 rounds to 6.1960e-04: the seed's last digit is off by one"),
-            corner: Some("6.1961e-04"),
-            corner_note: Some("the seed prints 6.1961e-04 w(w/10000 - 1)/((w/635.51 - 1)(w/627.49 + 1)); with both poles stable the constant is -6.1960e-04"),
-            zeros: &[Some(("10000", None))],
-            poles: &[Some(("635.51", Some(p635))), Some(("-627.49", None))],
-        });
+        loop_quantities(
+            l,
+            "001.P5.pi_dist_w",
+            "exam.P5.pi",
+            &d.pi,
+            pi_tex,
+            &WSeed {
+                kb: Some("6.1961e-04"),
+                kb_note: Some(
+                    "6.19602e-04 rounds to 6.1960e-04: the seed's last digit is off by one",
+                ),
+                corner: Some("6.1961e-04"),
+                corner_note: Some(
+                    "the seed prints 6.1961e-04 w(w/10000 - 1)/((w/635.51 - 1)(w/627.49 + 1)); with both poles stable the constant is -6.1960e-04",
+                ),
+                zeros: &[Some(("10000", None))],
+                poles: &[Some(("635.51", Some(p635))), Some(("-627.49", None))],
+            },
+        );
         let id = "001.P5.dist_100Hz";
         let (mdb, mpi) =
             (d.deadbeat.at_test_frequency.magnitude(), d.pi.at_test_frequency.magnitude());

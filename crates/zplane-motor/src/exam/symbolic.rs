@@ -7,7 +7,7 @@ use zplane_poly::{Coeff, Poly};
 use zplane_sym::RatFn;
 use zplane_tf::{Tf, TfError, Z};
 
-use super::loops::{loop_set, LoopSet};
+use super::loops::{LoopSet, loop_set};
 
 /// `B/(z - A)` over symbols.
 fn first_order(a: &str, b: &str, dom: &Z) -> Tf<Z, RatFn> {
@@ -86,11 +86,7 @@ fn poly_latex(p: &Poly<RatFn>) -> String {
             out.push_str(&body);
         }
     }
-    if out.is_empty() {
-        "0".to_string()
-    } else {
-        out
-    }
+    if out.is_empty() { "0".to_string() } else { out }
 }
 
 /// A symbolic z-domain function in LaTeX: `gain · \frac{monic num}{monic den}`

@@ -21,12 +21,12 @@
 use zplane_poly::coeff::q_to_f64;
 use zplane_poly::{Poly, Q};
 use zplane_sym::RatFn;
-use zplane_tf::c2d::{c2d_sym, C2dOptions};
+use zplane_tf::c2d::{C2dOptions, c2d_sym};
 use zplane_tf::{DiffEq, Tf, Z};
 
 use super::b1::{with_seed, with_seed_text};
 use super::num::{eval_tf_exact, tf_values, z_domain};
-use super::symbols::{exact_values, MotorSymbols};
+use super::symbols::{MotorSymbols, exact_values};
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem A-1: `Θ/I_a`, `Ω_m/I_a` and `Θ/Ω_m`, symbolic and exact, with

@@ -21,8 +21,8 @@ use std::collections::HashMap;
 
 use zplane_poly::{Poly, Q};
 use zplane_sym::RatFn;
-use zplane_tf::c2d::{c2d_exact, c2d_sym, C2dOptions};
-use zplane_tf::{DiffEq, Tf, S, Z};
+use zplane_tf::c2d::{C2dOptions, c2d_exact, c2d_sym};
+use zplane_tf::{DiffEq, S, Tf, Z};
 
 use super::b1::{with_seed, with_seed_text};
 use super::num::{eval_tf, tf_values, z_domain};

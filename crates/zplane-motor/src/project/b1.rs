@@ -36,13 +36,13 @@ use std::fmt;
 
 use faer::Mat;
 use num_traits::One;
-use zplane_poly::coeff::q_to_f64;
 use zplane_poly::Q;
+use zplane_poly::coeff::q_to_f64;
 use zplane_sym::{AtomFn, RatFn, Symbol};
 use zplane_tf::c2d::zoh_matrices;
 
 use super::num::round_sig;
-use super::symbols::{eval, f64_values, MotorSymbols};
+use super::symbols::{MotorSymbols, eval, f64_values};
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// How the electrical and mechanical poles of the motor combine: the sign of
@@ -521,11 +521,7 @@ pub(crate) fn with_seed_text(
     agrees: bool,
     note: Option<&str>,
 ) -> Quantity {
-    if seed_motor {
-        q.seed(printed, agrees, note)
-    } else {
-        q
-    }
+    if seed_motor { q.seed(printed, agrees, note) } else { q }
 }
 
 impl ProblemB1 {

@@ -19,7 +19,7 @@ use zplane_poly::Poly;
 use zplane_sym::RatFn;
 use zplane_tf::{Tf, Z};
 
-use super::b1::{b1, with_seed, ProblemB1};
+use super::b1::{ProblemB1, b1, with_seed};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
 use crate::{DcMotor, MotorError, Quantity, Value};

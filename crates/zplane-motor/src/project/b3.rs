@@ -24,12 +24,12 @@ use zplane_poly::coeff::{q_to_decimal, q_to_f64};
 use zplane_poly::{Poly, Q};
 use zplane_sym::RatFn;
 use zplane_tf::analysis::lsim;
-use zplane_tf::{feedback, Sign, Tf, Z};
+use zplane_tf::{Sign, Tf, Z, feedback};
 
 use super::a1::a1;
 use super::a2::a2;
 use super::b1::with_seed_text;
-use super::b2::{b2, deviation, ProblemB2};
+use super::b2::{ProblemB2, b2, deviation};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
 use crate::{DcMotor, MotorError, Quantity, Value};
@@ -102,11 +102,7 @@ fn quadratic_roots(c1: f64, c0: f64) -> [Complex64; 2] {
     let disc = Complex64::new(c1 * c1 / 4.0 - c0, 0.0).sqrt();
     let h = Complex64::new(-c1 / 2.0, 0.0);
     let (p, q) = (h - disc, h + disc);
-    if (p.im, p.re) <= (q.im, q.re) {
-        [p, q]
-    } else {
-        [q, p]
-    }
+    if (p.im, p.re) <= (q.im, q.re) { [p, q] } else { [q, p] }
 }
 
 /// The poles of a second-order monic denominator.

@@ -22,7 +22,7 @@ use num_complex::Complex64;
 use zplane_tf::c2d::zoh_matrices;
 
 use super::b1::state_matrices;
-use super::b2::{b2, ProblemB2};
+use super::b2::{ProblemB2, b2};
 use crate::{DcMotor, MotorError, ParamName, Quantity, Value};
 
 /// The number of samples of each C-1 run (20 ms at the seeds' `T`).

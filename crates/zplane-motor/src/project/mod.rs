@@ -43,17 +43,17 @@ mod c1;
 mod num;
 mod symbols;
 
-pub use a1::{a1, ProblemA1};
-pub use a2::{a2, ProblemA2};
-pub use b1::{b1, exact_zoh, Damping, ExactZoh, ProblemB1, SampledEquation, Term};
-pub use b2::{b2, ProblemB2};
-pub use b3::{b3, ProblemB3, B3_STEPS};
+pub use a1::{ProblemA1, a1};
+pub use a2::{ProblemA2, a2};
+pub use b1::{Damping, ExactZoh, ProblemB1, SampledEquation, Term, b1, exact_zoh};
+pub use b2::{ProblemB2, b2};
+pub use b3::{B3_STEPS, ProblemB3, b3};
 pub use c1::{
-    c1, simulate_fig4, simulate_fig5, C1Input, C1Run, Fig5Trace, FreqPoint, ProblemC1,
-    C1_FREQUENCIES, C1_SAMPLES, C1_SUBSTEPS,
+    C1_FREQUENCIES, C1_SAMPLES, C1_SUBSTEPS, C1Input, C1Run, Fig5Trace, FreqPoint, ProblemC1, c1,
+    simulate_fig4, simulate_fig5,
 };
 pub use num::round_sig;
-pub use symbols::{motor_symbol, MotorSymbols};
+pub use symbols::{MotorSymbols, motor_symbol};
 
 use crate::{DcMotor, MotorError, Quantity};
 

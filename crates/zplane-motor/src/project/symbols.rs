@@ -137,9 +137,5 @@ pub(crate) fn eval(
     what: &'static str,
 ) -> Result<f64, MotorError> {
     let x = r.eval_f64(values)?;
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(MotorError::NotFinite { what, value: x })
-    }
+    if x.is_finite() { Ok(x) } else { Err(MotorError::NotFinite { what, value: x }) }
 }

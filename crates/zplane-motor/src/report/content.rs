@@ -10,7 +10,7 @@
 use std::f64::consts::PI;
 
 use zplane_plot::{
-    bode_overlay_svg, bode_svg, overlay_svg, sampled_svg, PlotError, PlotOptions, Series, Trace,
+    PlotError, PlotOptions, Series, Trace, bode_overlay_svg, bode_svg, overlay_svg, sampled_svg,
 };
 use zplane_poly::FieldCoeff;
 use zplane_tf::analysis::{bode, log_grid};

@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 
 use super::doc::{Block, Document, Figure, Section};
 use super::format::value_html;
-use super::mathml::{escape_html, latex_to_mathml, MathError, MathStyle};
+use super::mathml::{MathError, MathStyle, escape_html, latex_to_mathml};
 use crate::{Quantity, Value};
 
 /// A formula that could not be converted; the page shows its LaTeX source

@@ -1,8 +1,8 @@
 //! The coefficients as JSON, for `zplane motor --json`.
 
-use serde_json::{json, Map, Value as Json};
+use serde_json::{Map, Value as Json, json};
 
-use super::format::{format_value, DIGITS};
+use super::format::{DIGITS, format_value};
 use crate::{DcMotor, ParamName, Quantity, Value};
 
 fn number(x: f64) -> Json {

@@ -431,11 +431,7 @@ impl Parser {
 
     fn enter(&mut self) -> Result<(), MathError> {
         self.depth += 1;
-        if self.depth > MAX_DEPTH {
-            Err(MathError::TooDeep { at: self.pos() })
-        } else {
-            Ok(())
-        }
+        if self.depth > MAX_DEPTH { Err(MathError::TooDeep { at: self.pos() }) } else { Ok(()) }
     }
 
     /// A row of atoms up to (not including) its terminator.
@@ -462,10 +458,10 @@ impl Parser {
                 '&' if stop == Stop::Cell => break,
                 '\\' if stop == Stop::Right && self.at_command("right") => break,
                 '\\' if stop == Stop::Cell && (self.at_command("\\") || self.at_command("end")) => {
-                    break
+                    break;
                 }
                 '}' | '&' => {
-                    return Err(MathError::Unexpected { found: c.to_string(), at: self.pos() })
+                    return Err(MathError::Unexpected { found: c.to_string(), at: self.pos() });
                 }
                 _ => {}
             }
@@ -793,11 +789,7 @@ impl Parser {
 
     fn styled(&mut self, v: Variant, command: &str) -> Result<String, MathError> {
         self.skip_ws();
-        if self.peek() == Some('{') {
-            self.group(v)
-        } else {
-            self.arg(command, v)
-        }
+        if self.peek() == Some('{') { self.group(v) } else { self.arg(command, v) }
     }
 
     /// The delimiter after `\left` or `\right`, as a stretchy `<mo>`.
@@ -1023,7 +1015,9 @@ mod tests {
              </mtable><mo fence=\"true\" stretchy=\"true\">]</mo></mrow>"
         );
         assert!(m(r"\begin{foo} a \end{foo}").starts_with("error: unknown LaTeX environment"));
-        assert!(m(r"\begin{matrix} a \end{pmatrix}").starts_with("error: expected `\\end{matrix}`"));
+        assert!(
+            m(r"\begin{matrix} a \end{pmatrix}").starts_with("error: expected `\\end{matrix}`")
+        );
         assert!(m(r"a & b").starts_with("error: unexpected `&`"));
     }
 

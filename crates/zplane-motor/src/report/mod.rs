@@ -34,14 +34,14 @@ mod json;
 mod mathml;
 mod table;
 
-pub use content::{document, quantities, REPORT_FILE};
+pub use content::{REPORT_FILE, document, quantities};
 pub use doc::{Block, Document, Figure, Section};
 pub use error::ReportError;
-pub use format::{fmt_sig, format_value, DIGITS};
-pub use html::{render_document, MathFailure, Rendered};
+pub use format::{DIGITS, fmt_sig, format_value};
+pub use html::{MathFailure, Rendered, render_document};
 pub use json::{motor_json, quantities_json, quantity_json, value_json};
-pub use mathml::{escape_html, latex_to_mathml, MathError, MathStyle};
-pub use table::{text_table, SEED_WIDTH};
+pub use mathml::{MathError, MathStyle, escape_html, latex_to_mathml};
+pub use table::{SEED_WIDTH, text_table};
 
 use std::path::{Path, PathBuf};
 
