@@ -101,6 +101,14 @@ pub(crate) fn cancel_verified<D: Domain>(
         let mut trial = kept.clone();
         trial.extend_from_slice(&g);
         let (tn, td) = divide_out(&n0, &d0, &trial)?;
+        if std::env::var("ZPD_DEBUG").is_ok() {
+            let errs: Vec<f64> = PROBES.iter().map(|&(r, th)| {
+                let x = Complex64::from_polar(r, th);
+                let (a, b) = (ratio(&n0, &d0, x), ratio(&tn, &td, x));
+                (a - b).norm() / a.norm().max(b.norm())
+            }).collect();
+            eprintln!("group {g:?}: {errs:?}");
+        }
         if td.is_zero() || !agrees(&n0, &d0, &tn, &td) {
             continue;
         }

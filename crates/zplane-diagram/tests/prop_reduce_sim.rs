@@ -1,6 +1,7 @@
 //! Property: a randomly generated well-posed diagram reduces, and the step
 //! response from its reduced `Y(z)` equals the hybrid simulation at the
-//! sampling instants (1e-7 relative to the largest sample).
+//! sampling instants (1e-9 relative to the largest sample, as in
+//! `sim_check.rs`).
 //!
 //! The diagrams are one loop (or an open chain) built from the pieces the
 //! textbook combines: an optionally sampled input, a summing junction, an
@@ -12,13 +13,6 @@
 //! without repetition from a fixed set (distinct poles keep the numeric
 //! Z-transforms well conditioned; repeated poles are the textbook tests'
 //! business).
-//!
-//! Why 1e-7 and not the 1e-9 of `sim_check.rs`: over a few thousand cases
-//! the numeric evaluation of the atoms loses up to about 7e-8 relative on
-//! some diagrams with an unstable pole (the unsampled-input loop of
-//! `sim_check.rs::held_feedback_against_40_digit_reference`, where the
-//! simulation agrees with a 40-digit reference to 1e-14 and the reduction
-//! to 7e-8); the simulation is not the limit.
 
 use proptest::prelude::*;
 use zplane_diagram::{simulate, Diagram, InputSignal, SimOptions};
@@ -249,7 +243,7 @@ proptest! {
         let scale = sim.samples().iter().fold(1.0f64, |m, v| m.max(v.abs()));
         for (k, (a, b)) in reduced.iter().zip(sim.samples()).enumerate() {
             prop_assert!(
-                (a - b).abs() <= 1e-7 * scale,
+                (a - b).abs() <= 1e-9 * scale,
                 "k = {}: reduction {} vs simulation {}\n{}\n{}", k, a, b, text, red
             );
         }

@@ -365,3 +365,25 @@ fn unsampled_cosine_input_converges_with_the_fine_grid() {
     assert!(e16 < 1e-5, "{e16}");
     assert!(e4 / e8 > 3.5 && e8 / e16 > 3.5, "{e4} {e8} {e16}");
 }
+
+#[test]
+fn held_feedback_cancels_only_true_common_factors() {
+    // The reproducer of the near-miss cancellation: at k = 14 the 40-digit
+    // mpmath reference (tests/data/held_feedback_mpmath.py) gives
+    // 0.19095009034807128; cancelling a merely close zero-pole pair gave
+    // 0.190950102767.
+    let text = "period 0.1\ninput R\nsum E +R -F\nblock G1 E = 1/(s + 0.6)\n\
+                block G2 G1 = 0.5/((s - 0.3)(s + 0.25))\nsampler Fs G2\nhold Fh Fs\nsum F +Fh\n\
+                output Y G2";
+    let d: Diagram = text.parse().unwrap();
+    let step: Tf<S, f64> = "1/s".parse().unwrap();
+    let v = d.reduce().unwrap().evaluate(&[("R", step)]).unwrap();
+    let y = power_series(&v.tf, 15).unwrap();
+    assert!((y[14] - 0.19095009034807128).abs() <= 1e-11 * 0.2, "k = 14: {}", y[14]);
+    // What was cancelled is reported, and each pair is a true common factor
+    // (simple roots agree to rounding), not a near miss.
+    assert!(!v.cancelled.is_empty());
+    for c in &v.cancelled {
+        assert!((c.zero - c.pole).norm() <= 1e-9 * c.pole.norm().max(1.0), "{c:?}");
+    }
+}

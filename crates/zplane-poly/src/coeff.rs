@@ -399,16 +399,23 @@ pub fn f64_to_q(x: f64) -> Option<Q> {
 /// ```
 #[must_use]
 pub fn q_to_decimal(q: &Q) -> Option<String> {
+    // Decimals with more than MAX_DIGITS digits read worse than the fraction,
+    // so at most MAX_DIGITS factors 2 and 5 are divided out before giving up
+    // (a huge denominator is not divided thousands of times).
+    const MAX_DIGITS: u32 = 12;
     let mut d = q.denom().clone();
-    let two = BigInt::from(2);
+    let e2 = d.trailing_zeros().unwrap_or(0) as u32;
+    if e2 > MAX_DIGITS {
+        return None;
+    }
+    d >>= e2 as usize;
     let five = BigInt::from(5);
     let ten = BigInt::from(10);
-    let (mut e2, mut e5) = (0u32, 0u32);
-    while (&d % &two).is_zero() {
-        d /= &two;
-        e2 += 1;
-    }
+    let mut e5 = 0u32;
     while (&d % &five).is_zero() {
+        if e5 == MAX_DIGITS {
+            return None;
+        }
         d /= &five;
         e5 += 1;
     }
@@ -416,10 +423,6 @@ pub fn q_to_decimal(q: &Q) -> Option<String> {
         return None;
     }
     let digits = e2.max(e5);
-    // Decimals with very many digits read worse than the fraction.
-    if digits > 12 {
-        return None;
-    }
     let scaled = q * Q::from_integer(ten.pow(digits));
     let n = scaled.to_integer();
     let neg = n.is_negative();

@@ -8,7 +8,9 @@
 //! tolerance of zero, relative to the dividend's largest coefficient, ends the
 //! sequence.
 
-use crate::coeff::{Approx, FieldCoeff, Tol};
+use std::any::Any;
+
+use crate::coeff::{Approx, FieldCoeff, Tol, Q};
 use crate::error::PolyError;
 use crate::poly::Poly;
 
@@ -84,6 +86,17 @@ impl<C: FieldCoeff> Poly<C> {
     /// ```
     #[must_use]
     pub fn gcd(&self, other: &Self) -> Self {
+        // Over Q: integer polynomials and a modular coprimality test, with
+        // no fraction reduced per coefficient operation (see `intgcd`).
+        if let (Some(a), Some(b)) = (
+            (self as &dyn Any).downcast_ref::<Poly<Q>>(),
+            (other as &dyn Any).downcast_ref::<Poly<Q>>(),
+        ) {
+            let g = crate::intgcd::gcd_q(a, b);
+            if let Some(g) = (&g as &dyn Any).downcast_ref::<Self>() {
+                return g.clone();
+            }
+        }
         let (mut a, mut b) = (self.clone(), other.clone());
         while !b.is_zero() {
             let r = a.div_rem(&b).map(|(_, r)| r).unwrap_or_default();

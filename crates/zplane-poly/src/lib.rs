@@ -28,6 +28,7 @@ mod div;
 mod error;
 mod eval;
 mod fmt;
+mod intgcd;
 mod ops;
 pub mod parse;
 pub mod pfrac;

@@ -304,7 +304,8 @@ fn horner_d(a: &[C64], z: C64) -> (C64, C64, f64) {
     let n = a.len() - 1;
     let mut p = a[n];
     let mut d = C64::new(0.0, 0.0);
-    let az = z.norm();
+    // |z| without hypot (callers keep |z| <= 1 and coefficients near 1).
+    let az = z.norm_sqr().sqrt();
     // |x| <= |re| + |im|: a cheaper bound than the modulus, without a square root.
     let l1 = |c: C64| c.re.abs() + c.im.abs();
     let mut e = l1(p) * 0.5;
@@ -321,15 +322,16 @@ fn horner_d(a: &[C64], z: C64) -> (C64, C64, f64) {
 /// `p(z)/p'(z)` and whether `z` is a root to rounding level.
 fn newton_ratio(a: &[C64], rev: &[C64], z: C64) -> (C64, bool) {
     let n = (a.len() - 1) as f64;
-    if z.norm() <= 1.0 {
+    if z.norm_sqr() <= 1.0 {
         let (p, d, e) = horner_d(a, z);
-        (p / d, p.norm() <= e)
+        (p / d, p.norm_sqr() <= e * e)
     } else {
         let w = z.inv();
         let (q, dq, e) = horner_d(rev, w);
         // p(z) = z^n q(w), p'(z) = z^(n-1) (n q(w) - w q'(w)).
         let ratio = C64::new(1.0, 0.0) / (w * (n - w * dq / q));
-        (if q.norm() == 0.0 { C64::new(0.0, 0.0) } else { ratio }, q.norm() <= e)
+        let q2 = q.norm_sqr();
+        (if q2 == 0.0 { C64::new(0.0, 0.0) } else { ratio }, q2 <= e * e)
     }
 }
 
@@ -339,9 +341,32 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, (a - (s - bb)) + (b - bb))
 }
 
+/// Veltkamp's split `a = hi + lo` with 26-bit halves (exact barring overflow).
+fn split(a: f64) -> (f64, f64) {
+    let c = 134_217_729.0 * a; // 2^27 + 1
+    let hi = c - (c - a);
+    (hi, a - hi)
+}
+
+/// `a b = p + e` exactly (Dekker's product: plain arithmetic, since `mul_add`
+/// is a library call on targets built without hardware FMA; the split is
+/// exact below `2^995`, and `mul_add` takes over above).
 fn two_prod(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
-    (p, a.mul_add(b, -p))
+    if a.abs() > TWO_PROD_BIG || b.abs() > TWO_PROD_BIG {
+        return (p, a.mul_add(b, -p));
+    }
+    two_prod_split(a, b, split(b))
+}
+
+/// Above this the split could overflow.
+const TWO_PROD_BIG: f64 = 1e295;
+
+/// [`two_prod`] with `b` already split (`|a|, |b|` below [`TWO_PROD_BIG`]).
+fn two_prod_split(a: f64, b: f64, (bh, bl): (f64, f64)) -> (f64, f64) {
+    let p = a * b;
+    let (ah, al) = split(a);
+    (p, al * bl - (((p - ah * bh) - al * bh) - ah * bl))
 }
 
 /// `Σ a_k z^k` (ascending `a`) by compensated Horner (Graillat, Langlois,
@@ -366,12 +391,22 @@ pub fn eval_compensated(a: &[C64], z: C64) -> C64 {
     let n = a.len() - 1;
     let (mut sr, mut si) = (a[n].re, a[n].im);
     let (mut cr, mut ci) = (0.0, 0.0);
+    // z is split once; each product then splits only the running value.
+    let big = z.re.abs() > TWO_PROD_BIG || z.im.abs() > TWO_PROD_BIG;
+    let (zr, zi) = (split(z.re), split(z.im));
+    let prod = |x: f64, y: f64, ys: (f64, f64)| {
+        if big || x.abs() > TWO_PROD_BIG {
+            two_prod(x, y)
+        } else {
+            two_prod_split(x, y, ys)
+        }
+    };
     for k in (0..n).rev() {
         // (sr + i si)(zr + i zi) + a_k, with every rounding error kept.
-        let (p1, e1) = two_prod(sr, z.re);
-        let (p2, e2) = two_prod(si, z.im);
-        let (p3, e3) = two_prod(sr, z.im);
-        let (p4, e4) = two_prod(si, z.re);
+        let (p1, e1) = prod(sr, z.re, zr);
+        let (p2, e2) = prod(si, z.im, zi);
+        let (p3, e3) = prod(sr, z.im, zi);
+        let (p4, e4) = prod(si, z.re, zr);
         let (t1, f1) = two_sum(p1, -p2);
         let (t2, f2) = two_sum(p3, p4);
         let (u1, g1) = two_sum(t1, a[k].re);
@@ -407,7 +442,8 @@ pub fn backward_error(a: &[Complex64], z: Complex64) -> f64 {
     let az = z.norm();
     let mut s = 0.0;
     for c in a.iter().rev() {
-        s = s * az + c.norm();
+        // Real coefficients (the common case) without a hypot each.
+        s = s * az + if c.im == 0.0 { c.re.abs() } else { c.norm() };
     }
     if s == 0.0 {
         0.0
@@ -416,21 +452,40 @@ pub fn backward_error(a: &[Complex64], z: Complex64) -> f64 {
     }
 }
 
+/// `p'(z)` by Horner (no error bound).
+fn derivative_at(a: &[C64], z: C64) -> C64 {
+    let n = a.len() - 1;
+    let mut p = a[n];
+    let mut d = C64::new(0.0, 0.0);
+    for k in (1..n).rev() {
+        d = d * z + p;
+        p = p * z + a[k];
+    }
+    d * z + p
+}
+
 fn newton_polish(a: &[C64], z: C64) -> C64 {
     let p0 = eval_compensated(a, z);
-    if p0.norm() == 0.0 {
+    if p0.norm_sqr() == 0.0 {
         return z;
     }
-    let (_, d, _) = horner_d(a, z);
-    if d.norm() == 0.0 {
+    let d = derivative_at(a, z);
+    if d.norm_sqr() == 0.0 {
         return z;
     }
-    let z1 = z - p0 / d;
+    let step = p0 / d;
+    let z1 = z - step;
     if !z1.re.is_finite() || !z1.im.is_finite() {
         return z;
     }
+    // A correction below 1e-8 |z| is the quadratic tail of Newton's method at
+    // a simple root (a cluster or multiple root has a small p' and a large
+    // step): taken without re-evaluating the residual.
+    if step.norm_sqr() <= 1e-16 * z.norm_sqr() {
+        return z1;
+    }
     let p1 = eval_compensated(a, z1);
-    if p1.norm() < p0.norm() {
+    if p1.norm_sqr() < p0.norm_sqr() {
         z1
     } else {
         z
@@ -507,7 +562,7 @@ fn aberth(a: &[C64], max_iter: usize) -> Option<Vec<C64>> {
                     let d = zi - zj;
                     let q = d.norm_sqr();
                     if q > 0.0 {
-                        s += d.conj() / q;
+                        s += d.conj() * (1.0 / q);
                     }
                 }
             }
@@ -636,11 +691,14 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
             // A cluster centroid of a real multiple root has a rounding-level imaginary part.
             zi.im.abs() <= floor * zi.norm().max(f64::MIN_POSITIVE)
         };
+        if !near {
+            continue;
+        }
         // Real only if that costs nothing in backward error.
         // (a multiple root: if it is still a root to the clustering level).
         let be = backward_error(a, x);
         let cheap = be <= (backward_error(a, zi) * 4.0).max(8.0 * f64::EPSILON);
-        if near && (cheap || (root.multiplicity > 1 && be <= floor)) {
+        if cheap || (root.multiplicity > 1 && be <= floor) {
             root.value = x;
         }
     }
@@ -682,10 +740,12 @@ fn cluster(a: &[C64], z: &[C64], tol: Tol) -> Vec<Root> {
         c[i] = r;
         r
     }
+    let moduli: Vec<f64> = z.iter().map(|x| x.norm()).collect();
     for i in 0..n {
         for j in i + 1..n {
-            let d = (z[i] - z[j]).norm();
-            if d <= tol.abs + tol.rel * z[i].norm().max(z[j].norm()) {
+            let d2 = (z[i] - z[j]).norm_sqr();
+            let r = tol.abs + tol.rel * moduli[i].max(moduli[j]);
+            if d2 <= r * r {
                 let (ri, rj) = (find(&mut comp, i), find(&mut comp, j));
                 if ri != rj {
                     comp[ri] = rj;

@@ -90,12 +90,52 @@ fn bad_input() {
     assert_eq!(partial_fractions(&Poly::from_descending([1.0]), &nan), Err(PolyError::NotFinite));
 }
 
+/// `Σ |A_j / (x - p)^j|`: what evaluating the expansion in floating point
+/// can lose is a few units of rounding of this sum (the terms are each
+/// accurate to rounding; their sum may cancel).
+fn term_magnitude(pf: &zplane_poly::PartialFractions, x: Complex64) -> f64 {
+    let mut mag = pf.polynomial.eval_complex(x).norm();
+    for t in &pf.terms {
+        let mut dp = Complex64::new(1.0, 0.0);
+        for a in &t.coeffs {
+            dp *= x - t.pole;
+            mag += (a / dp).norm();
+        }
+    }
+    mag
+}
+
+/// The case that once missed 1e-9 (relative): triple poles at -1/2 and
+/// -2/3 and the quadratic z^2 - z - 1 (a root at -0.618, close to both),
+/// numerator -1, at x = 0.37 + 0.91i. The exact coefficients are right
+/// (369792, -22464, 864 at -1/2: integers, computed exactly); the terms at
+/// x are ~4e7 times larger than their sum, so any floating-point evaluation
+/// of this expansion loses about ε·4e7 ≈ 1e-8 relatively. Hence tolerances
+/// scale with [`term_magnitude`], not with |N/D|.
+#[test]
+fn two_triple_poles_cancel_by_their_condition() {
+    let n = q("-1");
+    let d = q("(z + 1/2)^3 (z + 2/3)^3 (z^2 - z - 1)");
+    let pf = partial_fractions(&n, &d).unwrap();
+    let t = &pf.terms.iter().find(|t| (t.pole.re + 0.5).abs() < 1e-15).unwrap().coeffs;
+    assert_eq!(
+        t,
+        &[Complex64::new(369792.0, 0.0), Complex64::new(-22464.0, 0.0), Complex64::new(864.0, 0.0)]
+    );
+    let x = Complex64::new(0.37, 0.91);
+    let want = -1.0 / ((x + 0.5).powu(3) * (x + 2.0 / 3.0).powu(3) * (x * x - x - 1.0));
+    let mag = term_magnitude(&pf, x);
+    assert!(mag > 1e7 * want.norm());
+    assert!((pf.eval(x) - want).norm() <= 16.0 * f64::EPSILON * mag);
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     /// Random rational poles with multiplicities 1..3 and a random numerator:
-    /// the exact expansion reconstructs N/D exactly, and the numeric one to
-    /// 1e-9 (relative) at complex points away from the poles.
+    /// the exact expansion reconstructs N/D exactly, and its numeric image to
+    /// 1e-12 relative or a few roundings of the terms' magnitude, at complex
+    /// points away from the poles, for every multiplicity.
     #[test]
     fn reconstruction(
         poles in prop::collection::vec(((-6i64..=6), (1i64..=4), 1u32..=3), 1..4),
@@ -118,23 +158,34 @@ proptest! {
             prop_assert_eq!(ex.eval(&x), n.eval(&x) / d.eval(&x));
         }
         let pf = partial_fractions(&n, &d).unwrap();
+        // The reference value from the factored denominator (each factor
+        // x - p accurate to rounding; Horner on the expanded, rounded D loses
+        // ε Σ|d_k||x|^k / |D(x)| relatively).
         let nf = n.to_f64();
         let df = d.to_f64();
         let pf_f = partial_fractions(&nf, &df).unwrap();
         let max_m = poles.iter().map(|p| p.2).max().unwrap_or(1);
-        // Open issue: with two triple poles (e.g. -1/2 and -2/3, numerator -1)
-        // the numeric image of the exact expansion misses 1e-9 at 0.37+0.91i;
-        // until that is understood the numeric checks cover multiplicity <= 2.
         for x in [Complex64::new(0.37, 0.91), Complex64::new(-1.3, -0.4), Complex64::new(2.2, 1.5)] {
-            if max_m > 2 {
-                break;
+            let mut dx = x * x - x - 1.0;
+            for p in &seen {
+                let m = poles.iter().find(|t| &Q::new(t.0.into(), t.1.into()) == p).map_or(1, |t| t.2);
+                dx *= (x - zplane_poly::coeff::q_to_f64(p)).powu(m);
             }
-            let want = nf.eval_complex(x) / df.eval_complex(x);
-            prop_assert!((pf.eval(x) - want).norm() <= 1e-9 * want.norm().max(1e-300), "exact path at {}", x);
-            // The float path has to judge multiplicities from clusters; check it
-            // where the poles are at most double (a float triple pole may be
-            // split into three close simple poles: a known limitation).
-            prop_assert!((pf_f.eval(x) - want).norm() <= 1e-6 * want.norm().max(1e-300), "float path at {}", x);
+            let want = nf.eval_complex(x) / dx;
+            // Tolerance: 1e-12 relative, or a few units of rounding of the
+            // terms' magnitude where they cancel (see
+            // `two_triple_poles_cancel_by_their_condition`).
+            let tol = 1e-12 * want.norm() + 64.0 * f64::EPSILON * term_magnitude(&pf, x);
+            prop_assert!((pf.eval(x) - want).norm() <= tol, "exact path at {}", x);
+            // The float path judges multiplicities from clusters of computed
+            // roots of the rounded D; a triple pole may come out as three
+            // close simple poles (about ε^(1/3) apart), whose large terms
+            // cancel: checked where the poles are at most double.
+            if max_m > 2 {
+                continue;
+            }
+            let tol_f = 1e-6 * want.norm() + 64.0 * f64::EPSILON * term_magnitude(&pf_f, x);
+            prop_assert!((pf_f.eval(x) - want).norm() <= tol_f, "float path at {}", x);
         }
     }
 }

@@ -95,7 +95,32 @@ pub trait WorkCoeff: FieldCoeff {
     fn text(&self) -> String;
     /// The LaTeX form.
     fn latex(&self) -> String;
+    /// Whether the value is too long to show in a textbook table (more than
+    /// [`LARGE_ENTRY_BITS`] bits of numerator and denominator for exact
+    /// rationals; never for the other kinds). Tables whose unscaled entries
+    /// grow that long are shown with scaled rows instead.
+    fn is_large(&self) -> bool {
+        false
+    }
 }
+
+/// The size (bits of numerator plus denominator) past which an exact table
+/// entry is shown from scaled rows: the textbook's unscaled 2×2 determinants
+/// double in length at every row, and entries of hundreds of digits neither
+/// read well nor compute fast.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{jury, WorkCoeff, LARGE_ENTRY_BITS};
+/// // Roots 1 - 10^-12 and -1/3 ± j/7: the determinants outgrow the limit.
+/// let p: Poly<Q> = "(z - 0.999999999999)(z^2 + 2/3 z + 58/441)".parse().unwrap();
+/// let j = jury(&p).unwrap();
+/// assert!(LARGE_ENTRY_BITS >= 256);
+/// assert!(!Q::from_integer(7.into()).is_large());
+/// assert!(j.levels().iter().skip(1).flatten().all(|x| !x.is_large()));
+/// ```
+pub const LARGE_ENTRY_BITS: u64 = 512;
 
 /// An input coefficient kind: how it maps to the kind the tables compute with.
 ///
@@ -118,6 +143,10 @@ pub trait StabCoeff: FieldCoeff {
 // ---------------------------------------------------------------- Q
 
 impl WorkCoeff for Q {
+    fn is_large(&self) -> bool {
+        self.numer().bits() + self.denom().bits() > LARGE_ENTRY_BITS
+    }
+
     fn decide(&self) -> Decision {
         if Zero::is_zero(self) {
             Decision::Zero
@@ -136,8 +165,12 @@ impl WorkCoeff for Q {
         let mut g = BigInt::zero();
         for x in row.iter() {
             if !Zero::is_zero(x) {
-                l = l.lcm(x.denom());
-                g = g.gcd(x.numer());
+                if !x.denom().is_one() {
+                    l = l.lcm(x.denom());
+                }
+                if !g.is_one() {
+                    g = crate::int::gcd_reduced(&g, x.numer());
+                }
             }
         }
         if g.is_zero() || (g.is_one() && l.is_one()) {
@@ -193,9 +226,11 @@ impl StabCoeff for Q {
 /// error of its operands and one rounding of its result.
 ///
 /// # Accuracy
-/// First-order running error analysis with unit `ε = 2^-52` per operation
-/// (twice the unit roundoff, for the rounding of the bound itself); a sign is
-/// reported only when `|v| > 2e`.
+/// Running error analysis with unit `ε = 2^-52` per operation (twice the
+/// unit roundoff, for the rounding of the bound itself), the second-order
+/// term `|da db|` of products, and the smallest subnormal per product or
+/// quotient for underflow; a sign is reported only when `|v| > 2e`.
+/// Overflow gives an infinite value or bound, which decides nothing.
 ///
 /// # Examples
 /// ```
@@ -215,6 +250,19 @@ pub struct F64e {
 }
 
 const U: f64 = f64::EPSILON;
+/// The absolute rounding error a product or quotient can have on underflow
+/// (the smallest subnormal; sums and differences underflow exactly).
+const ETA: f64 = f64::MIN_POSITIVE * f64::EPSILON;
+
+/// The underflow term of a product or quotient `v`: none unless `v` is below
+/// the normal range, and none when a zero operand made it exactly zero.
+fn underflow(v: f64, zero_operand: bool) -> f64 {
+    if v.abs() < f64::MIN_POSITIVE && !zero_operand {
+        ETA
+    } else {
+        0.0
+    }
+}
 
 impl F64e {
     /// An exactly known value.
@@ -252,7 +300,11 @@ impl Mul for F64e {
     type Output = F64e;
     fn mul(self, o: F64e) -> F64e {
         let v = self.v * o.v;
-        let e = self.v.abs() * o.e + o.v.abs() * self.e + self.e * o.e + U * v.abs();
+        let e = self.v.abs() * o.e
+            + o.v.abs() * self.e
+            + self.e * o.e
+            + U * v.abs()
+            + underflow(v, self.v == 0.0 || o.v == 0.0);
         F64e { v, e }
     }
 }
@@ -263,8 +315,11 @@ impl Div for F64e {
     fn div(self, o: F64e) -> F64e {
         let v = self.v / o.v;
         let den = o.v.abs() - o.e;
-        let e =
-            if den > 0.0 { (self.e + v.abs() * o.e) / den + U * v.abs() } else { f64::INFINITY };
+        let e = if den > 0.0 {
+            (self.e + v.abs() * o.e) / den + U * v.abs() + underflow(v, self.v == 0.0)
+        } else {
+            f64::INFINITY
+        };
         F64e { v, e }
     }
 }

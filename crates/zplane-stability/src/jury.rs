@@ -80,9 +80,27 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
         Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
         _ => false,
     };
-    let scaled = C::KIND != Kind::Symbolic && n > TEXTBOOK_MAX_DEGREE;
+    let mut scaled = C::KIND != Kind::Symbolic && n > TEXTBOOK_MAX_DEGREE;
     let shown = n.saturating_sub(2) + 1; // levels 0 ..= n-2 (the q row), at least one
-    let levels = jury_levels(asc.clone(), shown, scaled);
+    let unscaled = if scaled { None } else { jury_levels(asc.clone(), shown, false) };
+    let levels = match unscaled {
+        Some(l) => l,
+        // Large degree, or unscaled entries grew too long: the scaled rows,
+        // for exact input through integers; level 0 stays the input as given.
+        None => {
+            scaled = true;
+            let via_int = crate::int::scaled_rows_via_int(&asc, |a| {
+                jury_levels(a, shown, true).unwrap_or_default()
+            });
+            match via_int {
+                Some(mut l) if !l.is_empty() => {
+                    l[0] = asc.clone();
+                    l
+                }
+                _ => jury_levels(asc.clone(), shown, true).unwrap_or_default(),
+            }
+        }
+    };
     let criteria = jury_criteria(&asc, &levels, n);
     let verdict = match C::KIND {
         Kind::Exact => exact_verdict(&to_exact(p)?, count_exact)?,
@@ -101,8 +119,9 @@ fn letter(j: usize) -> String {
     }
 }
 
-/// Levels `0 .. count` of the array (level 0 is `a_0 … a_n`).
-fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Vec<Vec<W>> {
+/// Levels `0 .. count` of the array (level 0 is `a_0 … a_n`); `None` when an
+/// unscaled entry grows too long to show ([`WorkCoeff::is_large`]).
+fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Option<Vec<Vec<W>>> {
     let mut levels = vec![asc];
     while levels.len() < count {
         let l = levels.last().cloned().unwrap_or_default();
@@ -115,10 +134,12 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Vec<Vec
             (0..m).map(|k| l[0].clone() * l[k].clone() - l[m].clone() * l[m - k].clone()).collect();
         if scaled {
             W::normalise_row(&mut next);
+        } else if next.iter().any(WorkCoeff::is_large) {
+            return None;
         }
         levels.push(next);
     }
-    levels
+    Some(levels)
 }
 
 fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Criterion<W>> {
@@ -208,7 +229,7 @@ fn outside_from_signs(signs: &[Decision]) -> usize {
 
 /// The exact root count by Jury's array.
 pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
-    match jury_signs(p.coeffs().to_vec()) {
+    match jury_signs(crate::int::Int::primitive(p).into_ascending()) {
         Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
         Err(_) => singular_count(p, "jury", count_exact, count_eps),
     }

@@ -31,6 +31,7 @@ mod circle;
 mod coeff;
 mod eps;
 mod error;
+mod int;
 pub mod json;
 mod jury;
 mod raible;
@@ -40,7 +41,7 @@ mod table;
 mod verdict;
 
 pub use analysis::{analyze, Analysis, StabilityOptions, Tests};
-pub use coeff::{Decision, F64e, Kind, StabCoeff, WorkCoeff};
+pub use coeff::{Decision, F64e, Kind, StabCoeff, WorkCoeff, LARGE_ENTRY_BITS};
 pub use error::StabilityError;
 pub use jury::{jury, JuryTable};
 pub use raible::{raible, RaibleTable, TEXTBOOK_MAX_DEGREE};

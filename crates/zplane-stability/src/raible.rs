@@ -85,8 +85,32 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
         Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
         _ => false,
     };
-    let scaled = C::KIND == Kind::Exact && n > TEXTBOOK_MAX_DEGREE;
-    let (rows, alphas) = raible_rows(desc, scaled);
+    let mut scaled = C::KIND == Kind::Exact && n > TEXTBOOK_MAX_DEGREE;
+    let unscaled = if scaled { None } else { raible_rows(desc.clone(), false) };
+    let (rows, alphas) = match unscaled {
+        Some(r) => r,
+        // Large degree, or unscaled entries grew too long: the scaled rows.
+        None => {
+            scaled = true;
+            // Exact rows through integers (the division-free recursion made
+            // primitive is the textbook row times a positive factor); the
+            // first row stays the input, and the multipliers are
+            // scale-invariant.
+            let via_int = crate::int::scaled_rows_via_int(&desc, int_rows);
+            match via_int {
+                Some(mut rows) if !rows.is_empty() => {
+                    rows[0] = desc.clone();
+                    let alphas = rows
+                        .iter()
+                        .filter(|r| r.len() > 1 && !zplane_poly::Coeff::is_zero(&r[0]))
+                        .map(|r| r[r.len() - 1].clone() / r[0].clone())
+                        .collect();
+                    (rows, alphas)
+                }
+                _ => raible_rows(desc, true).unwrap_or_default(),
+            }
+        }
+    };
     let mut criteria = Vec::new();
     for (j, row) in rows.iter().enumerate().skip(1) {
         let i = n - j;
@@ -106,8 +130,9 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
 }
 
 /// The textbook rows `a^{(n)}, a^{(n-1)}, …` and multipliers `α_n, α_{n-1}, …`;
-/// stops early at an exactly zero leading element.
-fn raible_rows<W: WorkCoeff>(desc: Vec<W>, scaled: bool) -> (Vec<Vec<W>>, Vec<W>) {
+/// stops early at an exactly zero leading element. `None` when an unscaled
+/// entry grows too long to show ([`WorkCoeff::is_large`]).
+fn raible_rows<W: WorkCoeff>(desc: Vec<W>, scaled: bool) -> Option<(Vec<Vec<W>>, Vec<W>)> {
     let mut rows = vec![desc];
     let mut alphas = Vec::new();
     loop {
@@ -121,11 +146,39 @@ fn raible_rows<W: WorkCoeff>(desc: Vec<W>, scaled: bool) -> (Vec<Vec<W>>, Vec<W>
             (0..k).map(|i| row[i].clone() - alpha.clone() * row[k - i].clone()).collect();
         if scaled {
             W::normalise_row(&mut next);
+        } else if next.iter().any(WorkCoeff::is_large) {
+            return None;
         }
         alphas.push(alpha);
         rows.push(next);
     }
-    (rows, alphas)
+    Some((rows, alphas))
+}
+
+/// The scaled rows by the division-free recursion `sgn(a_0)(a_0 a_i - a_k a_{k-i})`
+/// made primitive; stops after an exactly zero leading element.
+fn int_rows(desc: Vec<crate::int::Int>) -> Vec<Vec<crate::int::Int>> {
+    let mut rows = vec![desc];
+    loop {
+        let row = rows.last().cloned().unwrap_or_default();
+        let k = row.len() - 1;
+        let d = row[0].decide();
+        if k == 0 || d == Decision::Zero {
+            return rows;
+        }
+        let mut next: Vec<crate::int::Int> = (0..k)
+            .map(|i| {
+                let x = row[0].clone() * row[i].clone() - row[k].clone() * row[k - i].clone();
+                if d == Decision::Negative {
+                    -x
+                } else {
+                    x
+                }
+            })
+            .collect();
+        WorkCoeff::normalise_row(&mut next);
+        rows.push(next);
+    }
 }
 
 /// Signs of `a_0^{(n)}, …, a_0^{(0)}` by the division-free scaled recursion,
@@ -170,7 +223,7 @@ fn outside_from_signs(signs: &[Decision]) -> usize {
 /// # Errors
 /// [`StabilityError::Unresolved`] if a singular array resists the limit method.
 pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
-    let desc = p.to_descending();
+    let desc = crate::int::Int::primitive(p).to_descending();
     match raible_signs(desc) {
         Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
         Err(_) => singular_count(p, "raible", count_exact, count_eps),

@@ -228,7 +228,7 @@ fn prepare<W: WorkCoeff>(p: &Poly<W>) -> (usize, Vec<W>) {
 
 /// Exact counts for a polynomial in s.
 fn count_s_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
-    let (v, desc) = prepare(p);
+    let (v, desc) = prepare(&crate::int::Int::primitive(p));
     let seg = build_remedied(&desc, true, Var::S, 0)?;
     let c = count_segment(&seg).map_err(|(pw, _)| StabilityError::Unresolved {
         test: "routh",
@@ -243,11 +243,27 @@ fn to_w<C: Coeff>(p: &Poly<C>) -> Poly<C> {
     p.mobius(&m).with_var(Var::W)
 }
 
+/// For exact input (`W = Q`): the w-polynomial through the primitive integer
+/// multiple `c · p` (integer arithmetic), divided by `c` at the end.
+fn to_w_exact<W: WorkCoeff>(p: &Poly<W>) -> Option<Poly<W>> {
+    use std::any::Any;
+    let any: &dyn Any = p;
+    let q = any.downcast_ref::<Poly<Q>>()?;
+    let pi = crate::int::Int::primitive(q);
+    let k = q.coeffs().iter().position(|x| !x.is_zero())?;
+    // 1/c = q_k / (c q_k)
+    let inv_c = q.coeffs()[k].clone() / pi.coeffs()[k].to_q();
+    let w = to_w(&pi).map(|x| x.to_q() * inv_c.clone()).with_var(Var::W);
+    let boxed: Box<dyn Any> = Box::new(w);
+    boxed.downcast::<Poly<W>>().ok().map(|b| *b)
+}
+
 /// Exact counts for a polynomial in z, through w: roots at `z = -1` lower the
 /// degree of the w-polynomial and are on the unit circle.
 fn count_z_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
     let n = p.degree().unwrap_or(0);
-    let w = to_w(p);
+    // Only signs matter here: the w-polynomial of the primitive integer multiple.
+    let w = to_w(&crate::int::Int::primitive(p)).map(crate::int::Int::to_q);
     let dropped = n - w.degree().unwrap_or(0);
     let c = count_s_exact(&w)?;
     Ok(Count { outside: c.outside, on_boundary: c.on_boundary + dropped })
@@ -297,7 +313,7 @@ pub struct RouthTable<C: StabCoeff> {
 pub fn routh<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError> {
     check_input(p)?;
     let p = p.clone().with_var(if p.var() == Var::W { Var::W } else { Var::S });
-    routh_impl(None, p, 0)
+    routh_impl(None, p, 0, None)
 }
 
 /// The Routh-Hurwitz table of a polynomial in z through `z = (1 + w)/(1 - w)`:
@@ -311,24 +327,77 @@ pub fn routh<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError>
 pub fn routh_z<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError> {
     let p = &crate::verdict::in_z(p);
     let n = check_input(p)?;
-    let w = to_w(p);
+    // For floats the map runs over the working kind, so that every w
+    // coefficient carries the bound on the rounding of the map itself.
+    let (w, w_work) = if C::KIND == Kind::Float {
+        let w_work = to_w(&p.map(StabCoeff::to_work));
+        (w_work.map(C::from_work).with_var(Var::W), Some(w_work))
+    } else {
+        let p_work = p.map(StabCoeff::to_work);
+        match to_w_exact(&p_work) {
+            Some(w_work) => (w_work.map(C::from_work).with_var(Var::W), None),
+            None => (to_w(p), None),
+        }
+    };
     let dropped = n - w.degree().unwrap_or(0);
     if w.is_zero() {
         return Err(StabilityError::ZeroPolynomial);
     }
-    routh_impl(Some(p.clone()), w, dropped)
+    routh_impl(Some(p.clone()), w, dropped, w_work)
 }
 
+/// `work` is the tabled polynomial over the working kind when it was computed
+/// there (the w-polynomial, with the rounding bounds of the map for floats).
 fn routh_impl<C: StabCoeff>(
     z_poly: Option<Poly<C>>,
     poly: Poly<C>,
     minus_one_roots: usize,
+    work: Option<Poly<C::Work>>,
 ) -> Result<RouthTable<C>, StabilityError> {
     let var = poly.var();
-    let work: Poly<C::Work> = poly.map(StabCoeff::to_work);
+    let deg = poly.degree().unwrap_or(0);
+    let (work, undecided_end) = match work {
+        // Keep the coefficients the tabled polynomial has; a dropped one is
+        // zero in value, and for floats it may be zero only within rounding.
+        Some(w) => {
+            let c = w.coeffs();
+            let dropped_unsure =
+                c.iter().skip(deg + 1).any(|x| x.decide() == Decision::WithinRounding);
+            let kept: Vec<C::Work> = c.iter().take(deg + 1).cloned().collect();
+            (Poly::from_ascending(kept).with_var(var), dropped_unsure)
+        }
+        None => (poly.map(StabCoeff::to_work), false),
+    };
+    // For floats, the end coefficients decide roots at the origin and (for
+    // the w-polynomial) at z = -1; within rounding of zero they cannot be settled.
+    let end_unsure = if C::KIND == Kind::Float {
+        let c = work.coeffs();
+        let unsure = |x: &C::Work| x.decide() == Decision::WithinRounding;
+        let v = var_name(var);
+        if undecided_end || c.last().is_some_and(unsure) {
+            Some(format!("leading coefficient of the {v}-polynomial (its degree)"))
+        } else if c.iter().find(|x| !x.is_zero()).is_some_and(unsure) {
+            Some(format!("constant coefficient of the {v}-polynomial (a root at {v} = 0)"))
+        } else {
+            None
+        }
+    } else {
+        None
+    };
     let (zero_roots, desc) = prepare(&work);
-    let scaled = C::KIND == Kind::Exact && desc.len() > TEXTBOOK_MAX_DEGREE + 1;
-    let segment = build_remedied(&desc, scaled, var, 0)?;
+    let mut scaled = C::KIND == Kind::Exact && desc.len() > TEXTBOOK_MAX_DEGREE + 1;
+    let mut segment = match build_scaled_exact(&desc, var).filter(|_| scaled) {
+        Some(s) => s,
+        None => build_remedied(&desc, scaled, var, 0)?,
+    };
+    if !scaled && has_large(&segment) {
+        // Unscaled entries grew too long: show the scaled rows.
+        scaled = true;
+        segment = match build_scaled_exact(&desc, var) {
+            Some(s) => s,
+            None => build_remedied(&desc, true, var, 0)?,
+        };
+    }
     let criteria = first_column_criteria(&segment, var);
     let exact_count: crate::verdict::CountFn =
         if z_poly.is_some() { count_z_exact } else { count_s_exact };
@@ -336,6 +405,9 @@ fn routh_impl<C: StabCoeff>(
         Kind::Exact => {
             let src = z_poly.as_ref().unwrap_or(&poly);
             exact_verdict(&to_exact(src)?, exact_count)?
+        }
+        Kind::Float if end_unsure.is_some() => {
+            Verdict::TooCloseToCall { test: "routh", criterion: end_unsure.unwrap_or_default() }
         }
         Kind::Float => {
             let counted = build_remedied(&desc, true, var, 0)
@@ -361,6 +433,44 @@ fn routh_impl<C: StabCoeff>(
         Kind::Symbolic => Verdict::Conditional,
     };
     Ok(RouthTable { z_poly, poly, zero_roots, minus_one_roots, segment, scaled, criteria, verdict })
+}
+
+/// For exact input (`W = Q`): the scaled table built over integers from the
+/// primitive integer multiple of `desc` (scaled rows are primitive, so they
+/// do not depend on that positive factor).
+fn build_scaled_exact<W: WorkCoeff>(desc: &[W], var: Var) -> Option<Segment<W>> {
+    use std::any::Any;
+    let v: Vec<W> = desc.to_vec();
+    let any: &dyn Any = &v;
+    let mut c: Vec<Q> = any.downcast_ref::<Vec<Q>>()?.clone();
+    Q::normalise_row(&mut c);
+    let ints: Vec<crate::int::Int> =
+        c.into_iter().map(|x| crate::int::Int(x.to_integer())).collect();
+    let seg = map_segment(build_remedied(&ints, true, var, 0).ok()?);
+    let boxed: Box<dyn Any> = Box::new(seg);
+    boxed.downcast::<Segment<W>>().ok().map(|b| *b)
+}
+
+fn map_segment(s: Segment<crate::int::Int>) -> Segment<Q> {
+    Segment {
+        note: s.note,
+        rows: s
+            .rows
+            .into_iter()
+            .map(|r| RRow {
+                power: r.power,
+                cells: r.cells.iter().map(crate::int::Int::to_q).collect(),
+                note: r.note,
+            })
+            .collect(),
+        aux: s.aux.map(|(m, t, sub)| (m, t, Box::new(map_segment(*sub)))),
+    }
+}
+
+/// Whether some entry of the table is too long to show ([`WorkCoeff::is_large`]).
+fn has_large<W: WorkCoeff>(s: &Segment<W>) -> bool {
+    s.rows.iter().any(|r| r.cells.iter().any(WorkCoeff::is_large))
+        || s.aux.as_ref().is_some_and(|(_, _, sub)| has_large(sub))
 }
 
 /// The first-column entries in order, through the auxiliary tables.

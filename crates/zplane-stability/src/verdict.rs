@@ -210,6 +210,11 @@ pub(crate) type CountFn = fn(&Poly<Q>) -> Result<Count, StabilityError>;
 /// The exact verdict: count, then decide whether a boundary root is repeated
 /// by counting the boundary roots of `gcd(P, P')` with the same test.
 pub(crate) fn exact_verdict(p: &Poly<Q>, count: CountFn) -> Result<Verdict, StabilityError> {
+    // A primitive integer polynomial (a positive factor: the same roots and
+    // the same signs in every table) keeps the arithmetic in integers.
+    let mut c = p.coeffs().to_vec();
+    crate::coeff::WorkCoeff::normalise_row(&mut c);
+    let p = &Poly::from_ascending(c).with_var(p.var());
     let c = count(p)?;
     let repeated = if c.outside == 0 && c.on_boundary > 0 {
         let d = p.gcd(&p.derivative());
@@ -308,7 +313,10 @@ pub(crate) fn limit_count(
     let n = p.degree().unwrap_or(0);
     let mut out = [0usize; 2];
     for (slot, sigma) in [(0usize, 1i64), (1, -1)] {
-        let mut prec = 8 + 2 * n;
+        // Most limits are decided by the first terms of each series: start
+        // short and double (a cancellation to the known precision is detected,
+        // never guessed).
+        let mut prec = 4;
         loop {
             if let Some(c) = count_eps(eps_scaled(p, sigma, prec))? {
                 out[slot] = c;

@@ -74,3 +74,23 @@ fn corpus_float() {
         }
     }
 }
+
+/// The `f64_rounding` entry is the expansion of its factored form (roots
+/// -1 twice, 1, 1 - 2·10^-12 and -1/2 ± 4j: two outside, three on the circle),
+/// and in `f64` no test commits to a verdict: the rounded coefficients move
+/// the double root at -1 (the rounded polynomial has roots -1 and
+/// -1 + 2·10^-17, by mpmath at 60 digits), which rounding cannot resolve.
+#[test]
+fn f64_rounding_entry() {
+    let e = corpus().into_iter().find(|e| e.name == "f64_rounding").unwrap();
+    let expanded: Poly<Q> = e.poly.parse().unwrap();
+    let factored: Poly<Q> =
+        "(z + 1)^2 (z - 1)(z - 0.999999999998)(z^2 + z + 16.25)".parse().unwrap();
+    assert_eq!(expanded, factored);
+    let p: Poly<f64> = e.poly.parse().unwrap();
+    for v in
+        [jury(&p).unwrap().verdict(), raible(&p).unwrap().verdict(), routh_z(&p).unwrap().verdict()]
+    {
+        assert!(matches!(v, Verdict::TooCloseToCall { .. }), "{v:?}");
+    }
+}

@@ -3,9 +3,14 @@
 //! known exactly): real rational roots and conjugate pairs with rational
 //! real and imaginary parts, inside, on and outside the unit circle,
 //! including moduli `1 ± 10^-12` and repeated roots.
+//!
+//! The same polynomials rounded to `f64` go through the float tables, which
+//! must either give the exact verdict of the rounded coefficients (every
+//! finite `f64` is a binary rational) or say that rounding cannot settle it.
 
 use num_bigint::BigInt;
 use proptest::prelude::*;
+use zplane_poly::coeff::q_to_f64;
 use zplane_poly::{Coeff, Poly, Q};
 
 use zplane_stability::{jury, raible, routh_z, Count, Verdict};
@@ -139,7 +144,7 @@ impl Abs for Q {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
     #[test]
     fn three_tests_agree_with_the_roots(rs in roots(), lead in prop_oneof![Just(1i64), Just(-2), Just(3)]) {
@@ -151,5 +156,24 @@ proptest! {
         prop_assert_eq!(j.verdict(), &want, "jury on {}", p);
         prop_assert_eq!(r.verdict(), &want, "raible on {}", p);
         prop_assert_eq!(h.verdict(), &want, "routh on {}", p);
+
+        // In f64: agree with the rounded polynomial's exact verdict, or say
+        // it is too close to call.
+        let pf = p.map(q_to_f64);
+        let committed: Vec<Verdict> = [
+            jury(&pf).unwrap().verdict().clone(),
+            raible(&pf).unwrap().verdict().clone(),
+            routh_z(&pf).unwrap().verdict().clone(),
+        ]
+        .into_iter()
+        .filter(|v| !matches!(v, Verdict::TooCloseToCall { .. }))
+        .collect();
+        if !committed.is_empty() {
+            let lifted = pf.map(|x| Q::from_float(*x).unwrap());
+            let exact = raible(&lifted).unwrap().verdict().clone();
+            for v in &committed {
+                prop_assert_eq!(v, &exact, "f64 on {}", pf);
+            }
+        }
     }
 }

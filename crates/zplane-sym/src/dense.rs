@@ -24,6 +24,7 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 use zplane_poly::Q;
 
 use crate::error::SymError;
+use crate::gcd::Cofactors;
 use crate::mpoly::{content_parts, MPoly, Monomial};
 use crate::symbol::Symbol;
 
@@ -54,7 +55,15 @@ pub(crate) fn to_z(p: &MPoly, s: Symbol) -> (Vec<BigInt>, BigInt) {
     let mut c = vec![BigInt::zero(); if p.is_zero() { 0 } else { d + 1 }];
     for (m, q) in &p.terms {
         let e = m.exponent(s) as usize;
-        c[e] = if q.denom().is_one() { q.numer() * &l } else { q.numer() * (&l / q.denom()) };
+        c[e] = if q.denom().is_one() {
+            if l.is_one() {
+                q.numer().clone()
+            } else {
+                q.numer() * &l
+            }
+        } else {
+            crate::int::mul_div_exact(q.numer(), &l, q.denom())
+        };
     }
     (c, l)
 }
@@ -70,7 +79,7 @@ pub(crate) fn from_z(s: Symbol, c: &[BigInt], den: &BigInt) -> MPoly {
             let q = if den.is_one() {
                 Q::from_integer(x.clone())
             } else {
-                Q::new(x.clone(), den.clone())
+                crate::int::q_new(x.clone(), den.clone())
             };
             (Monomial::power(s, k as u32), q)
         })
@@ -86,6 +95,10 @@ fn trim(c: &mut Vec<BigInt>) {
 
 fn max_bits(c: &[BigInt]) -> u64 {
     c.iter().map(BigInt::bits).max().unwrap_or(0)
+}
+
+fn to_i64(c: &[BigInt]) -> Option<Vec<i64>> {
+    c.iter().map(ToPrimitive::to_i64).collect()
 }
 
 fn to_i128(c: &[BigInt]) -> Option<Vec<i128>> {
@@ -138,8 +151,13 @@ pub(crate) fn div_exact_z(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
     if a.len() < b.len() {
         return None;
     }
+    if let (Some(x), Some(y)) = (to_i64(a), to_i64(b)) {
+        // A possible overflow (`Err`) falls through to the wider words.
+        if let Ok(q) = div_exact_i64(&x, &y) {
+            return q.map(|q| q.into_iter().map(BigInt::from).collect());
+        }
+    }
     if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
-        // An overflow (`Err`) falls through to BigInt.
         if let Ok(q) = div_exact_i128(&x, &y) {
             return q.map(|q| q.into_iter().map(BigInt::from).collect());
         }
@@ -170,48 +188,61 @@ pub(crate) fn div_exact_z(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
     Some(q)
 }
 
-/// Exact division in `i128`: `Err` on overflow, `Ok(None)` when not divisible.
-#[allow(clippy::result_unit_err)]
-fn div_exact_i128(a: &[i128], b: &[i128]) -> Result<Option<Vec<i128>>, ()> {
-    let (db, lc) = (b.len() - 1, b[b.len() - 1]);
-    let mut r = a.to_vec();
-    let qn = a.len() - db;
-    let mut q = vec![0i128; qn];
-    for k in (0..qn).rev() {
-        let top = r[k + db];
-        if top == 0 {
-            continue;
+macro_rules! div_exact_word {
+    ($name:ident, $t:ty, $limit:expr) => {
+        /// Exact division in machine words: `Err` when the running bound on
+        /// the remainder's coefficients (the largest of `a` plus, for each
+        /// quotient coefficient found, its size times the largest of `b`)
+        /// could pass the word size, `Ok(None)` when not divisible. Within
+        /// the bound no product or difference overflows, so the inner loop
+        /// needs no checks.
+        #[allow(clippy::result_unit_err)]
+        fn $name(a: &[$t], b: &[$t]) -> Result<Option<Vec<$t>>, ()> {
+            let (db, lc) = (b.len() - 1, b[b.len() - 1]);
+            let maxb = b.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
+            let mut bound = a.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
+            if bound >= $limit || maxb >= $limit {
+                return Err(());
+            }
+            let mut r = a.to_vec();
+            let qn = a.len() - db;
+            let mut q = vec![0 as $t; qn];
+            for k in (0..qn).rev() {
+                let top = r[k + db];
+                if top == 0 {
+                    continue;
+                }
+                if top % lc != 0 {
+                    return Ok(None);
+                }
+                let t = top / lc;
+                bound = bound.saturating_add((t.unsigned_abs() as u128).saturating_mul(maxb));
+                if bound >= $limit {
+                    return Err(());
+                }
+                for j in 0..db {
+                    r[k + j] = r[k + j].wrapping_sub(t.wrapping_mul(b[j]));
+                }
+                r[k + db] = 0;
+                q[k] = t;
+            }
+            if r.iter().any(|&x| x != 0) {
+                return Ok(None);
+            }
+            while q.last() == Some(&0) {
+                q.pop();
+            }
+            Ok(Some(q))
         }
-        if top % lc != 0 {
-            return Ok(None);
-        }
-        let t = top / lc;
-        for (j, &bj) in b.iter().enumerate().take(db) {
-            let p = t.checked_mul(bj).ok_or(())?;
-            r[k + j] = r[k + j].checked_sub(p).ok_or(())?;
-        }
-        r[k + db] = 0;
-        q[k] = t;
-    }
-    if r.iter().any(|&x| x != 0) {
-        return Ok(None);
-    }
-    while q.last() == Some(&0) {
-        q.pop();
-    }
-    Ok(Some(q))
+    };
 }
+
+div_exact_word!(div_exact_i64, i64, 1u128 << 62);
+div_exact_word!(div_exact_i128, i128, 1u128 << 126);
 
 /// The content (gcd of the coefficients, positive) of a non-zero polynomial.
 pub(crate) fn content_z(a: &[BigInt]) -> BigInt {
-    let mut g = BigInt::zero();
-    for x in a {
-        g = g.gcd(x);
-        if g.is_one() {
-            break;
-        }
-    }
-    g
+    crate::int::content(a)
 }
 
 /// The primitive part with a positive leading coefficient.
@@ -225,6 +256,12 @@ pub(crate) fn primitive_z(a: &[BigInt]) -> Vec<BigInt> {
     }
     if g.is_one() {
         return a.to_vec();
+    }
+    if let Some(w) = g.to_i64() {
+        if let Some(q) = a.iter().map(|x| x.to_i64()?.checked_div(w)).collect::<Option<Vec<i64>>>()
+        {
+            return q.into_iter().map(BigInt::from).collect();
+        }
     }
     a.iter().map(|x| x / &g).collect()
 }
@@ -270,20 +307,22 @@ fn gcd_mod<const P: u64>(a: &[u64], b: &[u64]) -> Vec<u64> {
     while !b.is_empty() {
         // a <- a mod b, with b made monic first.
         let db = b.len() - 1;
-        let inv = pow_mod::<P>(b[db], P - 2);
+        let inv = inv_mod(b[db], P);
         if inv != 1 {
             for x in &mut b {
                 *x = *x * inv % P;
             }
         }
+        let low = &b[..db];
         for k in (0..a.len().saturating_sub(db)).rev() {
             let t = a[k + db];
             if t == 0 {
                 continue;
             }
             let nt = P - t;
-            for j in 0..db {
-                a[k + j] = (a[k + j] + nt * b[j]) % P;
+            // Slices without index checks in the inner loop.
+            for (x, &y) in a[k..k + db].iter_mut().zip(low) {
+                *x = (*x + nt * y) % P;
             }
             a[k + db] = 0;
         }
@@ -344,8 +383,15 @@ pub(crate) fn gcd_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
 /// The gcd of two primitive non-zero integer polynomials (primitive, positive
 /// leading coefficient).
 fn gcd_primitive(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    gcd_primitive_cofactors(a, b).0
+}
+
+/// The gcd `g` of two primitive non-zero integer polynomials (primitive,
+/// positive leading coefficient) and the cofactors `a / g`, `b / g`, which
+/// the exact divisions that certify `g` compute anyway.
+fn gcd_primitive_cofactors(a: &[BigInt], b: &[BigInt]) -> (Vec<BigInt>, Vec<BigInt>, Vec<BigInt>) {
     if a.len() == 1 || b.len() == 1 {
-        return vec![BigInt::one()];
+        return (vec![BigInt::one()], a.to_vec(), b.to_vec());
     }
     let gamma = a[a.len() - 1].gcd(&b[b.len() - 1]);
     let max_deg = a.len().min(b.len()) - 1;
@@ -365,7 +411,7 @@ fn gcd_primitive(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
         let d = g.len() - 1;
         if d == 0 {
             // Coprime modulo p, hence coprime over Z.
-            return vec![BigInt::one()];
+            return (vec![BigInt::one()], a.to_vec(), b.to_vec());
         }
         if d > max_deg {
             continue;
@@ -385,12 +431,17 @@ fn gcd_primitive(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
         let sym: Vec<BigInt> =
             coeffs.iter().map(|x| if x > &half { x - &m } else { x.clone() }).collect();
         let cand = primitive_z(&sym);
-        if div_exact_z(a, &cand).is_some() && div_exact_z(b, &cand).is_some() {
-            return cand;
+        if let Some(qa) = div_exact_z(a, &cand) {
+            if let Some(qb) = div_exact_z(b, &cand) {
+                return (cand, qa, qb);
+            }
         }
         image = Some((coeffs, m, d));
     }
-    gcd_prs(a, b)
+    let g = gcd_prs(a, b);
+    let qa = div_exact_z(a, &g).unwrap_or_default();
+    let qb = div_exact_z(b, &g).unwrap_or_default();
+    (g, qa, qb)
 }
 
 /// `x ≡ h (mod m)`, `x ≡ g (mod p)`, coefficientwise, in `0..m p`.
@@ -480,7 +531,32 @@ pub(crate) fn try_div_exact_univariate(a: &MPoly, d: &MPoly) -> Option<Result<MP
     };
     // a / d = (q · pd / la) / (cd · pd / ld) = q · ld / (la · cd)
     let qp = from_z(s, &q, &BigInt::one());
-    Some(Ok(qp.scale(&Q::new(ld, la * cd))))
+    Some(Ok(qp.scale(&crate::int::q_new(ld, la * cd))))
+}
+
+/// The gcd of two univariate polynomials in `s` with the cofactors, as
+/// integer polynomials and rational contents (see [`Cofactors`]).
+pub(crate) fn cofactors_univariate(a: &MPoly, b: &MPoly, s: Symbol) -> Cofactors {
+    let (za, la) = to_z(a, s);
+    let (zb, lb) = to_z(b, s);
+    let (ka, kb) = (content_z(&za), content_z(&zb));
+    let div = |z: Vec<BigInt>, k: &BigInt| {
+        if k.is_one() {
+            z
+        } else {
+            z.into_iter().map(|x| x / k).collect()
+        }
+    };
+    let (pa, pb) = (div(za, &ka), div(zb, &kb));
+    let (g, qa, qb) = gcd_primitive_cofactors(&pa, &pb);
+    let one = BigInt::one();
+    Cofactors {
+        g: from_z(s, &g, &one),
+        ca: crate::int::q_new(ka, la),
+        qa: from_z(s, &qa, &one),
+        cb: crate::int::q_new(kb, lb),
+        qb: from_z(s, &qb, &one),
+    }
 }
 
 /// The gcd of two univariate polynomials in `s` (as integer-primitive MPoly).
@@ -521,6 +597,24 @@ mod tests {
         let want = primitive_z(&g);
         assert_eq!(gcd_z(&a, &b), want);
         assert_eq!(gcd_prs(&a, &b), want);
+    }
+
+    #[test]
+    fn exact_division_in_every_word_size() {
+        // (2^40 x + 3)(2^30 x - 5): the product's coefficients pass 2^62
+        // during the division, so the i64 path hands over to i128; with
+        // 2^70 factors, to BigInt.
+        for e in [10u32, 40, 70] {
+            let p = num_traits::Pow::pow(BigInt::from(2), e);
+            let f = vec![BigInt::from(3), p.clone()];
+            let g = vec![BigInt::from(-5), p.clone() >> 10];
+            let a = mul_z(&f, &g);
+            assert_eq!(div_exact_z(&a, &f), Some(g.clone()), "2^{e}");
+            assert_eq!(div_exact_z(&a, &g), Some(f.clone()), "2^{e}");
+            let mut off = a.clone();
+            off[0] += 1;
+            assert_eq!(div_exact_z(&off, &f), None, "2^{e}");
+        }
     }
 
     #[test]

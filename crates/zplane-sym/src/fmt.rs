@@ -149,6 +149,27 @@ fn display_parts(r: &RatFn) -> (MPoly, MPoly) {
     (num.clone(), den.clone())
 }
 
+/// Whether the plain form of `r` is one product of a number and symbols that
+/// may be written directly before a power of the variable (see
+/// `needs_parens` of the coefficient traits): a single term with a constant
+/// denominator, printed with decimal coefficients, not ending in a name of
+/// several characters to the first power (`K_Tz` would read as one name).
+pub(crate) fn is_plain_product(r: &RatFn) -> bool {
+    let Some(d) = r.den().as_constant() else {
+        return false;
+    };
+    let [(m, c)] = r.num().terms() else {
+        return false;
+    };
+    if q_to_decimal(&(c / d)).is_none() {
+        return false;
+    }
+    match m.factors().last() {
+        Some((s, 1)) => s.is_atom() || s.name().chars().count() == 1,
+        _ => true,
+    }
+}
+
 /// Whether the plain form of `p` needs parentheses as a divisor.
 fn divisor_needs_parens(p: &MPoly) -> bool {
     match p.terms() {

@@ -1,20 +1,29 @@
-//! Multivariate gcd over Q: recursive, primitive-part based.
+//! Multivariate gcd over Q: Brown's dense modular algorithm, with the
+//! recursive primitive remainder sequence as the reference and fallback.
 //!
-//! Method (Geddes, Czapor and Labahn, *Algorithms for Computer Algebra*,
-//! 1992, §7.3, the primitive PRS): view both polynomials in their first symbol
-//! `x` with coefficients in Q[other symbols]; split each into its content (the
-//! gcd of its coefficients, computed recursively) and primitive part; run the
-//! pseudo-remainder sequence on the primitive parts, taking the primitive part
-//! of every remainder; the gcd is gcd(contents) · pp(last non-zero remainder).
-//! Polynomials in a single symbol go to the modular gcd of
-//! `dense`.
+//! [`gcd`] takes, in order:
+//! * the trivial cases (zero, constants) and monomial factors (`K`, `T^2`);
+//! * polynomials in one common symbol: the modular univariate gcd of the
+//!   `dense` module;
+//! * everything else: Brown's dense modular algorithm (the `brown` module;
+//!   W. S. Brown, J. ACM 18, 1971; Geddes, Czapor and Labahn, *Algorithms for
+//!   Computer Algebra*, 1992, §7.4): images modulo word-size primes, computed
+//!   by evaluation and interpolation in every variable but one, combined by
+//!   Chinese remaindering and certified by exact division — which also yields
+//!   the cofactors that cancellation needs. Its work is in word arithmetic on
+//!   images of fixed size, where the remainder sequence works on polynomials
+//!   whose coefficients grow with every step.
 //!
-//! Why this algorithm: the rational functions of this domain have few symbols
-//! (a gain, a sample period, a few plant constants) and low degrees, where the
-//! primitive PRS is simple, exact and fast enough, while the univariate case —
-//! every coefficient of a Jury or Routh table in one gain K — takes the
-//! modular path, which does not suffer coefficient growth. Sparse modular
-//! methods (Zippel) would pay off only for many symbols.
+//! [`gcd_prs`] is the primitive PRS (Geddes, Czapor and Labahn, §7.3): view
+//! both polynomials in a main symbol `x` with coefficients in Q[other
+//! symbols]; split each into its content (the gcd of its coefficients,
+//! computed recursively) and primitive part; run the pseudo-remainder sequence
+//! on the primitive parts, taking the primitive part of every remainder; the
+//! gcd is gcd(contents) · pp(last non-zero remainder). [`gcd`] falls back to
+//! it when the exponents are too large for the packed representation of the
+//! modular algorithm (with `n` symbols, an exponent of `2^(64/n)` or more:
+//! 256 with 8 symbols; more than 64 symbols) or, in theory, when its primes
+//! run out.
 //!
 //! Results are normalised: integer coefficients, content 1, positive leading
 //! coefficient (the gcd over a field is defined up to a unit).
@@ -41,6 +50,84 @@ use crate::mpoly::{MPoly, Monomial};
 /// ```
 #[must_use]
 pub fn gcd(a: &MPoly, b: &MPoly) -> MPoly {
+    gcd_impl(a, b, Method::Modular)
+}
+
+/// The greatest common divisor by the recursive primitive PRS alone,
+/// normalised as [`gcd`] (which gives the same result faster, and uses this as
+/// its fallback); kept as the reference algorithm.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{gcd::{gcd, gcd_prs}, MPoly};
+/// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+/// let a = &(&k * &t - &MPoly::one()) * &(&k + &t);
+/// let b = &(&k * &t - &MPoly::one()) * &(&k - &t);
+/// assert_eq!(gcd_prs(&a, &b).to_string(), "K T - 1");
+/// assert_eq!(gcd_prs(&a, &b), gcd(&a, &b));
+/// ```
+#[must_use]
+pub fn gcd_prs(a: &MPoly, b: &MPoly) -> MPoly {
+    gcd_impl(a, b, Method::Prs)
+}
+
+/// A gcd with its cofactors in integer form: `a = ca · qa · g` and
+/// `b = cb · qb · g`, with `g` normalised as [`gcd`] and `qa`, `qb` integer
+/// polynomials of content 1 (either sign).
+pub(crate) struct Cofactors {
+    pub(crate) g: MPoly,
+    pub(crate) ca: Q,
+    pub(crate) qa: MPoly,
+    pub(crate) cb: Q,
+    pub(crate) qb: MPoly,
+}
+
+/// The gcd of two non-zero polynomials with the cofactors (see
+/// [`Cofactors`]); the modular algorithms compute them on the way.
+pub(crate) fn cofactors(a: &MPoly, b: &MPoly) -> Cofactors {
+    if !a.is_constant() && !b.is_constant() {
+        if let Some(s) = dense::common_symbol(a, b) {
+            return dense::cofactors_univariate(a, b, s);
+        }
+        if let Some(c) = crate::brown::gcd_cofactors(a, b) {
+            return c;
+        }
+    }
+    let g = gcd(a, b);
+    let (qa, qb) = if g.is_one() {
+        (a.clone(), b.clone())
+    } else {
+        (a.div_exact(&g).unwrap_or_default(), b.div_exact(&g).unwrap_or_default())
+    };
+    let (ca, qa) = qa.integer_primitive();
+    let (cb, qb) = qb.integer_primitive();
+    Cofactors { g, ca, qa, cb, qb }
+}
+
+/// The gcd `g` of `a` and `b` (normalised as [`gcd`]) with the cofactors
+/// `a / g` and `b / g`.
+pub(crate) fn gcd_cofactors(a: &MPoly, b: &MPoly) -> (MPoly, MPoly, MPoly) {
+    if a.is_zero() || b.is_zero() || a.is_constant() || b.is_constant() {
+        let g = gcd(a, b);
+        if g.is_one() {
+            return (g, a.clone(), b.clone());
+        }
+        let qa = a.div_exact(&g).unwrap_or_default();
+        let qb = b.div_exact(&g).unwrap_or_default();
+        return (g, qa, qb);
+    }
+    let c = cofactors(a, b);
+    let scaled = |q: MPoly, k: &Q| if k.is_one() { q } else { q.scale(k) };
+    (c.g, scaled(c.qa, &c.ca), scaled(c.qb, &c.cb))
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Method {
+    Modular,
+    Prs,
+}
+
+fn gcd_impl(a: &MPoly, b: &MPoly, method: Method) -> MPoly {
     if a.is_zero() {
         return b.integer_primitive().1;
     }
@@ -53,13 +140,18 @@ pub fn gcd(a: &MPoly, b: &MPoly) -> MPoly {
     if let Some(s) = dense::common_symbol(a, b) {
         return dense::gcd_univariate(a, b, s);
     }
+    if method == Method::Modular {
+        if let Some(c) = crate::brown::gcd_cofactors(a, b) {
+            return c.g;
+        }
+    }
     // Monomial factors (K, T^2, ...) are common and cheap to split off.
     let (ma, mb) = (monomial_content(a), monomial_content(b));
     if !ma.is_one() || !mb.is_one() {
         let m = monomial_gcd(&ma, &mb);
         let a1 = a.div_exact(&MPoly::term(Q::one(), ma)).unwrap_or_default();
         let b1 = b.div_exact(&MPoly::term(Q::one(), mb)).unwrap_or_default();
-        return gcd(&a1, &b1).mul_term(&m, &Q::one());
+        return gcd_impl(&a1, &b1, method).mul_term(&m, &Q::one());
     }
     let (sa, sb) = (a.symbols(), b.symbols());
     // The main variable: of the symbols in both, the one of least degree
@@ -75,19 +167,19 @@ pub fn gcd(a: &MPoly, b: &MPoly) -> MPoly {
     // A symbol of one that the other lacks: a common divisor is free of it,
     // so it divides every coefficient in that symbol.
     if let Some(&y) = sa.iter().find(|s| !sb.contains(s)) {
-        return gcd(&content_in(a, y), b);
+        return gcd_impl(&content_with(a, y, method), b, method);
     }
     if let Some(&y) = sb.iter().find(|s| !sa.contains(s)) {
-        return gcd(a, &content_in(b, y));
+        return gcd_impl(a, &content_with(b, y, method), method);
     }
-    let (ca, cb) = (content_in(a, x), content_in(b, x));
+    let (ca, cb) = (content_with(a, x, method), content_with(b, x, method));
     let pa = a.div_exact(&ca).unwrap_or_default();
     let pb = b.div_exact(&cb).unwrap_or_default();
-    let c = gcd(&ca, &cb);
+    let c = gcd_impl(&ca, &cb, method);
     if coprime_in_image(&pa, &pb, x) {
         return c;
     }
-    let g = prs(&pa, &pb, x);
+    let g = prs(&pa, &pb, x, method);
     (&c * &g).integer_primitive().1
 }
 
@@ -161,10 +253,14 @@ fn monomial_gcd(a: &Monomial, b: &Monomial) -> Monomial {
 
 /// The content of `p` as a polynomial in `x`: the gcd of its coefficients.
 pub(crate) fn content_in(p: &MPoly, x: crate::Symbol) -> MPoly {
+    content_with(p, x, Method::Modular)
+}
+
+fn content_with(p: &MPoly, x: crate::Symbol, method: Method) -> MPoly {
     let cs = p.coeffs_in(x);
     let mut g = MPoly::zero();
     for c in cs.iter().filter(|c| !c.is_zero()) {
-        g = gcd(&g, c);
+        g = gcd_impl(&g, c, method);
         if g.is_constant() {
             return MPoly::one();
         }
@@ -172,13 +268,13 @@ pub(crate) fn content_in(p: &MPoly, x: crate::Symbol) -> MPoly {
     g
 }
 
-fn primitive_in(p: &MPoly, x: crate::Symbol) -> MPoly {
-    let c = content_in(p, x);
+fn primitive_in(p: &MPoly, x: crate::Symbol, method: Method) -> MPoly {
+    let c = content_with(p, x, method);
     p.div_exact(&c).unwrap_or_default()
 }
 
 /// The primitive PRS gcd of two polynomials primitive in `x`.
-fn prs(a: &MPoly, b: &MPoly, x: crate::Symbol) -> MPoly {
+fn prs(a: &MPoly, b: &MPoly, x: crate::Symbol, method: Method) -> MPoly {
     let (mut f, mut g) = (a.clone(), b.clone());
     if f.degree_in(x) < g.degree_in(x) {
         std::mem::swap(&mut f, &mut g);
@@ -189,10 +285,10 @@ fn prs(a: &MPoly, b: &MPoly, x: crate::Symbol) -> MPoly {
         }
         let r = prem(&f, &g, x);
         if r.is_zero() {
-            return primitive_in(&g, x).integer_primitive().1;
+            return primitive_in(&g, x, method).integer_primitive().1;
         }
         f = g;
-        g = primitive_in(&r, x);
+        g = primitive_in(&r, x, method);
     }
 }
 

@@ -34,18 +34,23 @@
 //!   approximations of algebraic numbers, and in the grid sampler for atoms.
 //!
 //! # Algorithms
-//! The multivariate gcd is the recursive primitive PRS (see [`gcd`]); the
-//! univariate gcd, which every one-parameter table uses, is the modular
-//! algorithm over Z (see the `dense` module): exact and free of the
-//! coefficient growth of Euclid over Q.
+//! The multivariate gcd is Brown's dense modular algorithm (images modulo
+//! word-size primes by evaluation and interpolation, Chinese remaindering,
+//! certified by exact division), with the recursive primitive PRS as the
+//! fallback and reference (see [`gcd`]); the univariate gcd, which every
+//! one-parameter table uses, is the modular algorithm over Z (see the `dense`
+//! module): exact and free of the coefficient growth of Euclid over Q.
 
 mod algnum;
+mod brown;
 mod condition;
 mod dense;
 mod error;
 mod fmt;
+mod fp;
 pub mod gcd;
 mod grid;
+mod int;
 mod mpoly;
 mod ops;
 mod parse;

@@ -14,7 +14,6 @@ use std::cmp::Ordering;
 use std::collections::HashMap;
 
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::{Poly, Q};
 
@@ -247,7 +246,7 @@ impl MPoly {
         let mut out: Vec<(Monomial, Q)> = Vec::with_capacity(v.len());
         for (m, c) in v {
             match out.last_mut() {
-                Some(last) if last.0 == m => last.1 += c,
+                Some(last) if last.0 == m => last.1 = crate::int::q_add(&last.1, &c),
                 _ => {
                     if let Some(last) = out.last() {
                         if last.1.is_zero() {
@@ -385,7 +384,9 @@ impl MPoly {
         if c.is_zero() {
             return MPoly::zero();
         }
-        MPoly { terms: self.terms.iter().map(|(m, a)| (m.clone(), a * c)).collect() }
+        MPoly {
+            terms: self.terms.iter().map(|(m, a)| (m.clone(), crate::int::q_mul(a, c))).collect(),
+        }
     }
 
     /// Multiplies by a monomial term `c · m`.
@@ -395,7 +396,9 @@ impl MPoly {
             return MPoly::zero();
         }
         // Multiplying by a monomial preserves the (monomial) term order.
-        MPoly { terms: self.terms.iter().map(|(n, a)| (n.mul(m), a * c)).collect() }
+        MPoly {
+            terms: self.terms.iter().map(|(n, a)| (n.mul(m), crate::int::q_mul(a, c))).collect(),
+        }
     }
 
     /// `self^n` by repeated squaring.
@@ -529,12 +532,19 @@ impl MPoly {
             return (Q::zero(), MPoly::zero());
         }
         let (num_gcd, den_lcm) = content_parts(self.terms.iter().map(|t| &t.1));
-        let mut c = Q::new(num_gcd, den_lcm);
-        if self.terms[0].1.is_negative() {
-            c = -c;
-        }
-        let inv = c.recip();
-        (c, self.scale(&inv))
+        let neg = self.terms[0].1.is_negative();
+        // Each coefficient n/d becomes n (L/d) / G, an exact integer.
+        let terms = self
+            .terms
+            .iter()
+            .map(|(m, q)| {
+                let f = if q.denom().is_one() { den_lcm.clone() } else { &den_lcm / q.denom() };
+                let x = crate::int::mul_div_exact(q.numer(), &f, &num_gcd);
+                (m.clone(), Q::from_integer(if neg { -x } else { x }))
+            })
+            .collect();
+        let c = crate::int::q_new(num_gcd, den_lcm);
+        (if neg { -c } else { c }, MPoly { terms })
     }
 
     /// Whether every coefficient is an integer.
@@ -576,17 +586,7 @@ impl MPoly {
 
 /// The gcd of the numerators and the lcm of the denominators of `qs`.
 pub(crate) fn content_parts<'a>(qs: impl Iterator<Item = &'a Q>) -> (BigInt, BigInt) {
-    let mut g = BigInt::zero();
-    let mut l = BigInt::one();
-    for q in qs {
-        if !g.is_one() {
-            g = g.gcd(q.numer());
-        }
-        if !q.denom().is_one() {
-            l = l.lcm(q.denom());
-        }
-    }
-    (g, l)
+    crate::int::content_parts(qs)
 }
 
 #[cfg(test)]

@@ -31,7 +31,8 @@ fn add_sub(a: &MPoly, b: &MPoly, sub: bool) -> MPoly {
                 j += 1;
             }
             Ordering::Equal => {
-                let c = if sub { &x.1 - &y.1 } else { &x.1 + &y.1 };
+                let c =
+                    if sub { crate::int::q_sub(&x.1, &y.1) } else { crate::int::q_add(&x.1, &y.1) };
                 if !c.is_zero() {
                     out.push((x.0.clone(), c));
                 }
@@ -62,7 +63,7 @@ fn mul(a: &MPoly, b: &MPoly) -> MPoly {
     let mut v = Vec::with_capacity(a.terms.len() * b.terms.len());
     for (m, c) in &a.terms {
         for (n, d) in &b.terms {
-            v.push((m.mul(n), c * d));
+            v.push((m.mul(n), crate::int::q_mul(c, d)));
         }
     }
     MPoly::from_terms(v)

@@ -22,7 +22,7 @@ use num_traits::{One, Signed, Zero};
 use zplane_poly::{FieldCoeff, MaybeSigned, Poly, Q};
 
 use crate::error::SymError;
-use crate::gcd::gcd;
+use crate::gcd::{cofactors, gcd_cofactors};
 use crate::mpoly::{content_parts, MPoly};
 use crate::symbol::{AtomFn, Symbol};
 
@@ -68,11 +68,31 @@ impl RatFn {
         if g.is_one() && l.is_one() && !neg {
             return RatFn { num, den };
         }
-        let mut c = Q::new(l, g);
+        let mut c = crate::int::q_new(l, g);
         if neg {
             c = -c;
         }
         RatFn { num: num.scale(&c), den: den.scale(&c) }
+    }
+
+    /// `(ca qa) / (cb qb)` in normal form, from the cofactors of a gcd: with
+    /// `ca / cb = r / s` in lowest terms (`s > 0`), `r qa / (s qb)` has
+    /// coprime integer coefficients already (`qa`, `qb` have content 1), so
+    /// only the sign remains to fix.
+    fn from_cofactors(c: crate::gcd::Cofactors) -> RatFn {
+        let ratio = crate::int::q_div(&c.ca, &c.cb);
+        let (r, s) = (ratio.numer(), ratio.denom());
+        let neg = c.qb.leading_coeff().is_negative();
+        let r = if neg { -r } else { r.clone() };
+        let s = if neg { -s } else { s.clone() };
+        let mul = |p: MPoly, k: &BigInt| {
+            if k.is_one() {
+                p
+            } else {
+                p.scale(&Q::from_integer(k.clone()))
+            }
+        };
+        RatFn { num: mul(c.qa, &r), den: mul(c.qb, &s) }
     }
 
     /// The zero function.
@@ -130,13 +150,10 @@ impl RatFn {
         if den.is_zero() {
             return Err(SymError::DivisionByZero);
         }
-        let g = gcd(&num, &den);
-        if g.is_one() {
+        if num.is_zero() || num.is_constant() || den.is_constant() {
             return Ok(RatFn::from_coprime(num, den));
         }
-        let n = num.div_exact(&g)?;
-        let d = den.div_exact(&g)?;
-        Ok(RatFn::from_coprime(n, d))
+        Ok(RatFn::from_cofactors(cofactors(&num, &den)))
     }
 
     /// The atom `exp(arg)` as a rational function (`exp(0) = 1`).
@@ -276,17 +293,16 @@ impl RatFn {
             let num = comb(&self.num, &b.num);
             return RatFn::try_new(num, self.den.clone()).unwrap_or_default();
         }
-        let g = gcd(&self.den, &b.den);
+        let (g, d1, d2) = gcd_cofactors(&self.den, &b.den);
         if g.is_one() {
             let num = comb(&(&self.num * &b.den), &(&b.num * &self.den));
             return RatFn::from_coprime(num, &self.den * &b.den);
         }
-        let d1 = self.den.div_exact(&g).unwrap_or_default();
-        let d2 = b.den.div_exact(&g).unwrap_or_default();
         let num = comb(&(&self.num * &d2), &(&b.num * &d1));
-        let h = gcd(&num, &g);
-        let num = num.div_exact(&h).unwrap_or_default();
-        let g2 = g.div_exact(&h).unwrap_or_default();
+        if num.is_zero() {
+            return RatFn::zero_value();
+        }
+        let (_, num, g2) = gcd_cofactors(&num, &g);
         RatFn::from_coprime(num, &(&d1 * &d2) * &g2)
     }
 
@@ -295,18 +311,9 @@ impl RatFn {
         if self.num.is_zero() || b.num.is_zero() {
             return RatFn::zero_value();
         }
-        let g1 = gcd(&self.num, &b.den);
-        let g2 = gcd(&b.num, &self.den);
-        let div = |p: &MPoly, g: &MPoly| {
-            if g.is_one() {
-                p.clone()
-            } else {
-                p.div_exact(g).unwrap_or_default()
-            }
-        };
-        let num = &div(&self.num, &g1) * &div(&b.num, &g2);
-        let den = &div(&self.den, &g2) * &div(&b.den, &g1);
-        RatFn::from_coprime(num, den)
+        let (_, n1, d2) = gcd_cofactors(&self.num, &b.den);
+        let (_, n2, d1) = gcd_cofactors(&b.num, &self.den);
+        RatFn::from_coprime(&n1 * &n2, &d1 * &d2)
     }
 
     /// The quotient `self / b`.
@@ -644,11 +651,13 @@ impl zplane_poly::Coeff for RatFn {
     fn is_negative_display(&self) -> bool {
         self.leading_negative()
     }
-    /// Every non-constant value is parenthesised when it multiplies a power of
-    /// the variable: sums must be, and a bare product such as `K` must be too,
-    /// since `Kz` would read as one name.
+    /// Sums and fractions are parenthesised when they multiply a power of the
+    /// variable (`(K - 1.4)z`, `(K / (K + 1))z`); a single product is not
+    /// (`Kz`, `2.5K T^2z`, `z - exp(-0.1)`: a negative one is subtracted),
+    /// except one ending in a longer name to the first power, which is kept
+    /// apart from the variable as `(K_T)z`.
     fn needs_parens(&self) -> bool {
-        !self.is_constant_value()
+        !self.is_constant_value() && !crate::fmt::is_plain_product(self)
     }
 }
 

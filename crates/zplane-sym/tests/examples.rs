@@ -80,7 +80,7 @@ fn example_4_5_4_w_transform_over_ratfn() {
     assert_eq!(w.coeff(2), k("2.736 - 6.32K"));
     assert_eq!(w.coeff(1), k("1.264"));
     assert_eq!(w.coeff(0), k("6.32K"));
-    assert_eq!(w.to_string(), "(-6.32K + 2.736)w^2 + 1.264w + (6.32K)");
+    assert_eq!(w.to_string(), "(-6.32K + 2.736)w^2 + 1.264w + 6.32K");
     // Routh on a quadratic: all coefficients positive.
     let conds: Vec<Condition> = (0..3).map(|i| Condition::new(w.coeff(i), Rel::Gt)).collect();
     assert_eq!(solve_region(&conds).unwrap().to_string(), "0 < K < 171/395");
@@ -243,6 +243,25 @@ fn poly_in_z_over_q_of_k() {
 }
 
 use zplane_poly::MaybeSigned;
+
+#[test]
+fn single_products_multiply_the_variable_without_parentheses() {
+    // A parameter coefficient prints as the textbook writes it, a negative
+    // single product is subtracted, and sums and fractions keep parentheses.
+    let names = ["K", "T", "a", "K_T"];
+    let p = |text: &str| parse_poly_sym(text, &names).unwrap();
+    assert_snapshot!(p("K z + 1").to_string(), @"Kz + 1");
+    assert_snapshot!(p("z^2 - 2.5K T^2 z - K").to_string(), @"z^2 - 2.5K T^2z - K");
+    assert_snapshot!(p("K_T z").to_string(), @"(K_T)z");
+    assert_snapshot!(p("z/(K + 1) + K/3").to_string(), @"(1 / (K + 1))z + (K/3)");
+    assert_snapshot!(p("K z + 1").to_latex(), @"K z + 1");
+    let e = RatFn::exp(RatFn::from(q(-1, 10)));
+    let zp = Poly::from_descending([RatFn::one_value(), -e.clone()]);
+    assert_snapshot!(zp.to_string(), @"z - exp(-0.1)");
+    assert_snapshot!(zp.to_latex(), @"z - e^{-0.1}");
+    let zp = Poly::from_descending([e.clone(), e.clone() * e]);
+    assert_snapshot!(zp.to_string(), @"exp(-0.1)z + exp(-0.1)^2");
+}
 
 // ------------------------------------------------------------ errors
 

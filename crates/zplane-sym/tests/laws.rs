@@ -4,7 +4,10 @@
 use num_bigint::BigInt;
 use proptest::prelude::*;
 use zplane_poly::Q;
-use zplane_sym::{gcd::gcd, parse_ratfn, MPoly, Monomial, RatFn, Symbol};
+use zplane_sym::{
+    gcd::{gcd, gcd_prs},
+    parse_ratfn, MPoly, Monomial, RatFn, Symbol,
+};
 
 const NAMES: [&str; 3] = ["K", "T", "a"];
 
@@ -93,6 +96,20 @@ proptest! {
         // The cofactors are coprime.
         let (a1, b1) = (a.div_exact(&g).unwrap(), b.div_exact(&g).unwrap());
         prop_assert!(gcd(&a1, &b1).is_one());
+    }
+
+    /// The modular gcd and the primitive remainder sequence agree (both are
+    /// normalised, so up to units means equal), on inputs with a common
+    /// factor of up to three terms and on the coprime cofactors.
+    #[test]
+    fn modular_gcd_equals_prs(a in nonzero_mpoly(4), b in nonzero_mpoly(4), c in nonzero_mpoly(3)) {
+        let (x, y) = (&a * &c, &b * &c);
+        let g = gcd(&x, &y);
+        prop_assert_eq!(&g, &gcd_prs(&x, &y));
+        prop_assert_eq!(gcd(&a, &b), gcd_prs(&a, &b));
+        // And the result is a common divisor with coprime cofactors.
+        let (x1, y1) = (x.div_exact(&g).unwrap(), y.div_exact(&g).unwrap());
+        prop_assert!(gcd_prs(&x1, &y1).is_one());
     }
 
     #[test]

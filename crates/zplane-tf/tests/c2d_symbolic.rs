@@ -195,10 +195,7 @@ fn symbolic_results_evaluated_equal_the_numeric_conversion() {
     let plants = [
         "a/(s(s + a))",
         "a^2/(s(s + a)^2)",
-        // A triple symbolic pole, `(s + 1)/(s (s + a)^3)`, belongs here too,
-        // but its conversion takes minutes: cancellation of rational functions
-        // in `a`, `T` and `exp(-a T)` is slow in zplane-sym (its multivariate
-        // gcd), so that case waits for a faster gcd.
+        "(s + 1)/(s (s + a)^3)",
         "1/(s^2 (s + a))",
         "(s + a)/(s + 2)",
     ];
@@ -216,6 +213,27 @@ fn symbolic_results_evaluated_equal_the_numeric_conversion() {
             assert_close(&ns, &nz, 1e-9, &format!("{text} {m} num"));
             assert_close(&ds, &dz, 1e-12, &format!("{text} {m} den"));
         }
+    }
+}
+
+#[test]
+fn triple_symbolic_pole_equals_the_numeric_conversion() {
+    // 1/(s + a)^3 with the pole symbolic in a: every method, evaluated at
+    // a = 2, T = 0.1, against the numeric conversion c2d_parts of 1/(s + 2)^3
+    // (an independent path: the matrix exponential of the state-space model).
+    let rr = parse_ratio_sym("1/(s + a)^3", &["a"]).unwrap();
+    let at = [("a", 2.0), ("T", 0.1)];
+    let (nn, dn) = (eval(&rr.num, &[("a", 2.0)]), eval(&rr.den, &[("a", 2.0)]));
+    for m in [C2dMethod::Zoh, C2dMethod::Foh, C2dMethod::Impulse, C2dMethod::Tustin] {
+        let (n, d) = c2d_sym(&rr.num, &rr.den, &RatFn::symbol("T"), &opts(m)).unwrap();
+        // The denominator is (z - e^{-aT})^3 for the invariant methods.
+        if m != C2dMethod::Tustin {
+            let e = RatFn::exp(-(RatFn::symbol("a") * RatFn::symbol("T")));
+            assert_eq!(d.monic(), zlin(&e).pow(3), "{m} den");
+        }
+        let (nz, dz) = c2d_parts(&nn, &dn, 0.1, &opts(m)).unwrap();
+        assert_close(&eval(&n, &at), &nz, 1e-9, &format!("{m} num"));
+        assert_close(&eval(&d, &at), &dz, 1e-12, &format!("{m} den"));
     }
 }
 

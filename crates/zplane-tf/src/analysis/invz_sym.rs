@@ -290,7 +290,7 @@ fn series_div(a: &Poly<RatFn>, b: &Poly<RatFn>, m: usize) -> Vec<RatFn> {
     for l in 0..m {
         let mut v = a.coeff(l);
         for i in 1..=l {
-            v = v - b.coeff(i) * s[l - i].clone();
+            v -= b.coeff(i) * s[l - i].clone();
         }
         s.push(v * b0inv.clone());
     }
@@ -351,7 +351,7 @@ pub fn inverse_z_sym(y: &Tf<Z, RatFn>) -> Result<SymInverseZ, TfError> {
             for (i, bi) in binomial_poly(j1).iter().enumerate() {
                 c[i] = c[i].clone() + aj.clone() * pw.clone() * RatFn::constant(bi.clone());
             }
-            pw = pw * inv.clone();
+            pw *= inv.clone();
         }
         while c.len() > 1 && c.last().is_some_and(Coeff::is_zero) {
             c.pop();

@@ -205,23 +205,21 @@ pub(crate) fn pole_numerator<C: FieldCoeff>(
     acc
 }
 
-/// `Σ_i M_i(z) ∏_{j≠i} (z - q_j)^{e_j}` with exponents `e_j` (the caller may
-/// lower the multiplicity of `q = 1` to cancel a hold's `(z - 1)` factors, as
-/// long as `M_i` for `j = i` keeps its full power; see [`assemble`]).
-fn product_except<C: FieldCoeff>(
-    poles: &[ZPole<C>],
-    exps: &[usize],
-    skip: Option<usize>,
-) -> Poly<C> {
-    let mut acc = Poly::one();
-    for (j, pl) in poles.iter().enumerate() {
-        if Some(j) == skip {
-            continue;
+/// `p (z - q)^m`, by `m` multiplications with a linear factor (`O(m deg p)`).
+fn mul_linear_pow<C: FieldCoeff>(p: &Poly<C>, q: &C, m: usize) -> Poly<C> {
+    let mut c: Vec<C> = p.coeffs().to_vec();
+    for _ in 0..m {
+        // (z - q) Σ c_k z^k: new_k = c_{k-1} - q c_k
+        let mut next = Vec::with_capacity(c.len() + 1);
+        let mut prev = C::zero();
+        for x in &c {
+            next.push(prev - q.clone() * x.clone());
+            prev = x.clone();
         }
-        let lin = Poly::from_ascending(vec![-pl.q.clone(), C::one()]);
-        acc = &acc * &lin.pow(exps[j] as u32);
+        next.push(prev);
+        c = next;
     }
-    acc
+    Poly::from_ascending(c).with_var(p.var())
 }
 
 /// The discrete rational function `Σ_i M_i(z)/(z - q_i)^{m_i}`, times
@@ -237,28 +235,36 @@ pub(crate) fn assemble<C: FieldCoeff>(
     zero_pole: Option<usize>,
     drop_z: usize,
 ) -> (Poly<C>, Poly<C>) {
-    let mut exps: Vec<usize> = poles.iter().map(|p| p.mult).collect();
-    if let Some(i0) = zero_pole {
-        exps[i0] -= hold;
-    }
-    let mut num = Poly::zero();
-    for (i, mi) in numerators.iter().enumerate() {
-        if mi.is_zero() {
+    // The sum over the poles other than q = 1 as one fraction N/D,
+    // D = ∏ (z - q_i)^{m_i}, accumulated pole by pole:
+    // N <- N (z - q_i)^{m_i} + M_i D, D <- D (z - q_i)^{m_i}. Each step costs
+    // O(m_i deg D) (linear factors, and deg M_i <= m_i), so the whole sum is
+    // O(n^2) instead of one product of all other factors per pole (O(n^3)).
+    let mut n_acc: Poly<C> = Poly::zero();
+    let mut d_acc: Poly<C> = Poly::one();
+    for (i, (pl, mi)) in poles.iter().zip(numerators).enumerate() {
+        if Some(i) == zero_pole {
             continue;
         }
-        // M_i / (z - q_i)^{m_i}: over the common denominator ∏ (z - q_j)^{e_j}
-        // it is M_i ∏_{j≠i} (z - q_j)^{e_j} / (z - q_i)^{m_i - e_i}; for the
-        // pole at q = 1 the hold supplies the missing (z - 1)^{hold}.
-        let others = product_except(poles, &exps, Some(i));
-        let term = if Some(i) == zero_pole || hold == 0 {
-            mi * &others
-        } else {
-            let zm1 = Poly::from_ascending(vec![-C::one(), C::one()]).pow(hold as u32);
-            &(mi * &others) * &zm1
-        };
-        num += term;
+        let next_n = mul_linear_pow(&n_acc, &pl.q, pl.mult);
+        n_acc = if mi.is_zero() { next_n } else { &next_n + &(mi * &d_acc) };
+        d_acc = mul_linear_pow(&d_acc, &pl.q, pl.mult);
     }
-    let den = product_except(poles, &exps, None);
+    // With the pole at q = 1 (multiplicity m_0, lowered to e_0 = m_0 - hold by
+    // the hold's (z - 1)^hold):
+    // (z - 1)^hold (N/D + M_0/(z - 1)^{m_0}) = (N (z - 1)^{m_0} + M_0 D) / (D (z - 1)^{e_0}).
+    let one = C::one();
+    let (num, den) = match zero_pole {
+        Some(i0) => {
+            let m0 = poles[i0].mult;
+            let mut num = mul_linear_pow(&n_acc, &one, m0);
+            if !numerators[i0].is_zero() {
+                num += &numerators[i0] * &d_acc;
+            }
+            (num, mul_linear_pow(&d_acc, &one, m0 - hold))
+        }
+        None => (n_acc, d_acc),
+    };
     let num = if drop_z > 0 && !num.is_zero() {
         let v = num.valuation().min(drop_z);
         let c = num.coeffs()[v..].to_vec();
