@@ -387,3 +387,10 @@ fn held_feedback_cancels_only_true_common_factors() {
         assert!((c.zero - c.pole).norm() <= 1e-9 * c.pole.norm().max(1.0), "{c:?}");
     }
 }
+
+#[test]
+fn tmp_prop_case() {
+    let text = std::fs::read_to_string("/tmp/case.zpd").unwrap();
+    let (r, s) = both(&text, 15);
+    for (a, b) in r.iter().zip(&s) { eprintln!("{a:e} {b:e} {:e}", a - b); }
+}
