@@ -20,7 +20,7 @@ use zplane_poly::Q;
 use zplane_sym::{MPoly, Symbol};
 
 use crate::model::{Diagram, NodeId};
-use crate::names::{latex_name, natural_key, sum_text, Factor, Level, Table};
+use crate::names::{Factor, Level, Table, latex_name, natural_key, sum_text};
 
 /// A symbol of the continuous level: a block `G(s)` or a hold.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -393,9 +393,5 @@ pub(crate) fn den_normaliser(den: &MPoly) -> Q {
         .find(|(m, _)| m.is_one())
         .map(|(_, c)| c.clone())
         .unwrap_or_else(|| den.leading_coeff());
-    if c.is_zero() {
-        Q::one()
-    } else {
-        Q::one() / c
-    }
+    if c.is_zero() { Q::one() } else { Q::one() / c }
 }

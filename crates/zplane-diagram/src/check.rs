@@ -7,7 +7,7 @@
 use std::collections::HashMap;
 
 use crate::error::DiagramError;
-use crate::model::{signal_kind_of, Diagram, Node, NodeId, NodeKind, SignalKind};
+use crate::model::{Diagram, Node, NodeId, NodeKind, SignalKind, signal_kind_of};
 
 pub(crate) fn check(
     nodes: Vec<Node>,
@@ -42,20 +42,20 @@ pub(crate) fn check(
                     name: node.name.clone(),
                     kind: node.kind.word(),
                     found,
-                })
+                });
             }
             Some(1) | None if found == 0 => {
                 return Err(DiagramError::Unconnected {
                     name: node.name.clone(),
                     kind: node.kind.word(),
-                })
+                });
             }
             Some(1) if found > 1 => {
                 return Err(DiagramError::TooManyInputs {
                     name: node.name.clone(),
                     kind: node.kind.word(),
                     found,
-                })
+                });
             }
             _ => {}
         }
@@ -166,7 +166,7 @@ fn check_periods(nodes: &[Node], period: Option<f64>) -> Result<Option<f64>, Dia
                     name: node.name.clone(),
                     found,
                     expected,
-                })
+                });
             }
             Some(_) => {}
         }

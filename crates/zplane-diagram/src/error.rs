@@ -188,7 +188,10 @@ impl fmt::Display for DiagramError {
             }
             DiagramError::NoOutput => f.write_str("the diagram has no output"),
             DiagramError::UnsampledInput { name, kind, from } => {
-                write!(f, "{kind} {name} is fed by the continuous signal {from}; put a sampler before it")
+                write!(
+                    f,
+                    "{kind} {name} is fed by the continuous signal {from}; put a sampler before it"
+                )
             }
             DiagramError::SampledTwice { name, from } => {
                 write!(f, "sampler {name} is fed by the already sampled signal {from}")
@@ -202,10 +205,9 @@ impl fmt::Display for DiagramError {
                 "algebraic loop through {} with no continuous block, sampler-and-block or delay to break it",
                 nodes.join(" -> ")
             ),
-            DiagramError::PeriodMismatch { name, found, expected } => write!(
-                f,
-                "sample periods differ: {name} has {found} s, the diagram {expected} s"
-            ),
+            DiagramError::PeriodMismatch { name, found, expected } => {
+                write!(f, "sample periods differ: {name} has {found} s, the diagram {expected} s")
+            }
             DiagramError::BadPeriod { value } => write!(
                 f,
                 "sample period must be a positive finite number of seconds, found {value}"

@@ -12,8 +12,8 @@ use std::collections::HashMap;
 
 use zplane_poly::{Coeff, Poly};
 use zplane_sym::{MPoly, RatFn, Symbol};
-use zplane_tf::c2d::{c2d_sym, C2dMethod, C2dOptions};
-use zplane_tf::{Tf, S, Z};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_sym};
+use zplane_tf::{S, Tf, Z};
 
 use crate::atom::{Atom, SSym, ZSym};
 use crate::error::DiagramError;

@@ -12,7 +12,7 @@ use std::fmt;
 use std::str::FromStr;
 
 use zplane_poly::{Poly, Q};
-use zplane_tf::{SamplePeriod, Tf, TfError, S, Z};
+use zplane_tf::{S, SamplePeriod, Tf, TfError, Z};
 
 use crate::check::check;
 use crate::error::DiagramError;

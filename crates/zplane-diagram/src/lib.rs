@@ -133,6 +133,6 @@ pub use exact::SymbolicValues;
 pub use model::{
     Diagram, DiagramBuilder, Edge, Node, NodeId, NodeKind, OutputKind, SignalKind, SumSign,
 };
-pub use numeric::{Evaluation, NumericCancellation, CANCEL_TOL};
+pub use numeric::{CANCEL_TOL, Evaluation, NumericCancellation};
 pub use reduce::{Expression, PulseTransfer, Reduction};
-pub use sim::{simulate, InputSignal, SimError, SimOptions, SimOutput, Simulation, Simulator};
+pub use sim::{InputSignal, SimError, SimOptions, SimOutput, Simulation, Simulator, simulate};

@@ -54,7 +54,7 @@
 use std::collections::HashMap;
 use std::fmt;
 
-use zplane_tf::{Tf, S, Z};
+use zplane_tf::{S, Tf, Z};
 
 use crate::error::DiagramError;
 

@@ -37,8 +37,8 @@ use std::collections::HashMap;
 use zplane_poly::coeff::q_to_f64;
 use zplane_poly::{Poly, Tol};
 use zplane_sym::{MPoly, Symbol};
-use zplane_tf::c2d::{c2d_parts, C2dMethod, C2dOptions};
-use zplane_tf::{SamplePeriod, Tf, S, Z};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_parts};
+use zplane_tf::{S, SamplePeriod, Tf, Z};
 
 use num_complex::Complex64;
 
@@ -85,13 +85,10 @@ pub struct NumericCancellation {
 ///
 /// # Examples
 /// ```
-/// // Example 4.3.6 with G = 1/(s + 1), H = 1: the shared pole of G(z) and
-/// // GH(z) cancels, and the evaluation says so.
-/// let d: zplane_diagram::Diagram = "period 0.1\ninput R\nsum E +R -H\nsampler E* E\nblock G E* = 1/(s + 1)\nblock H G = 1\noutput Y G continuous".parse()?;
-/// let v = d.reduce()?.evaluate(&[])?;
-/// assert_eq!(v.tf.den().degree(), Some(1));
-/// assert_eq!(v.cancelled.len(), 1);
-/// assert!(v.cancelled[0].atom.is_none());
+/// let d: zplane_diagram::Diagram = "period 0.1\ninput R\nsampler R* R\nblock G R* = 1/s\noutput Y G".parse()?;
+/// let v = d.reduce()?.pulse_tf()?.evaluate(&[])?;
+/// assert_eq!(v.tf.to_string(), "z/(z - 1)");
+/// assert!(v.cancelled.is_empty()); // nothing was cancelled numerically
 /// # Ok::<(), zplane_diagram::DiagramError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -208,7 +205,9 @@ pub(crate) fn evaluate(
     let mut vals: HashMap<Symbol, Frac> = HashMap::new();
     for s in value.symbols() {
         let v = match ctx.tables.zsyms.get(&s) {
-            Some(ZSym::Atom(k)) => atom_value(ctx, &ctx.tables.atoms[*k], t, inputs, &mut cancelled)?,
+            Some(ZSym::Atom(k)) => {
+                atom_value(ctx, &ctx.tables.atoms[*k], t, inputs, &mut cancelled)?
+            }
             Some(ZSym::Digital(id)) => {
                 let node = ctx.diagram.node(*id);
                 let g = node

@@ -28,11 +28,11 @@ use num_traits::One;
 use zplane_poly::Q;
 use zplane_sym::{MPoly, Monomial, RatFn, Symbol};
 
-use crate::atom::{den_normaliser, Atom, SSym, Tables, ZSym};
+use crate::atom::{Atom, SSym, Tables, ZSym, den_normaliser};
 use crate::error::DiagramError;
-use crate::linsys::{solve, LinEq};
+use crate::linsys::{LinEq, solve};
 use crate::model::{Diagram, NodeId, NodeKind, SignalKind};
-use crate::names::{latex_name, natural_key, Level, Ratio, Table};
+use crate::names::{Level, Ratio, Table, latex_name, natural_key};
 
 /// What one reduction knows: the diagram, its atoms and symbol tables.
 #[derive(Debug)]

@@ -17,10 +17,10 @@ fn algebraic_loop_of_digital_blocks_without_delay() {
         "algebraic loop through E -> D with no continuous block, sampler-and-block or delay to break it"
     );
     // A delay breaks it.
-    assert!(Diagram::parse(
-        "input R\nsampler R* R\nsum E +R* -Z1\ndigital D E\ndelay Z1 D\noutput Y D"
-    )
-    .is_ok());
+    assert!(
+        Diagram::parse("input R\nsampler R* R\nsum E +R* -Z1\ndigital D E\ndelay Z1 D\noutput Y D")
+            .is_ok()
+    );
 }
 
 #[test]

@@ -5,7 +5,7 @@
 
 use insta::assert_snapshot;
 use zplane_diagram::{Diagram, PulseTransfer, Reduction};
-use zplane_tf::{Tf, S, Z};
+use zplane_tf::{S, Tf, Z};
 
 fn load(name: &str) -> Diagram {
     let path = format!("{}/../../examples/diagrams/{name}.zpd", env!("CARGO_MANIFEST_DIR"));

@@ -7,7 +7,7 @@
 use insta::assert_snapshot;
 use num_complex::Complex64;
 use zplane_diagram::{Diagram, DiagramError, SumSign::Minus, SumSign::Plus};
-use zplane_tf::{Tf, S, Z};
+use zplane_tf::{S, Tf, Z};
 
 fn tf(s: &str) -> Tf<S, f64> {
     s.parse().unwrap()

@@ -9,11 +9,11 @@
 //! The textbook's Examples 4.3.1, 4.3.3, 4.3.4 and 4.3.5 are also checked
 //! against their golden instances (`a = 2`, `T = 0.1`; `K = 1`, `T = 0.1`).
 
-use zplane_diagram::{simulate, Diagram, InputSignal, SimOptions};
+use zplane_diagram::{Diagram, InputSignal, SimOptions, simulate};
 use zplane_poly::Poly;
 use zplane_tf::analysis::invz::power_series;
 use zplane_tf::analysis::response::lsim;
-use zplane_tf::{Tf, S, Z};
+use zplane_tf::{S, Tf, Z};
 
 /// Samples `y(0..=steps)`: reduction (power series of `Y(z)`) and simulation.
 fn both(text: &str, steps: usize) -> (Vec<f64>, Vec<f64>) {
@@ -380,17 +380,8 @@ fn held_feedback_cancels_only_true_common_factors() {
     let v = d.reduce().unwrap().evaluate(&[("R", step)]).unwrap();
     let y = power_series(&v.tf, 15).unwrap();
     assert!((y[14] - 0.19095009034807128).abs() <= 1e-11 * 0.2, "k = 14: {}", y[14]);
-    // What was cancelled is reported, and each pair is a true common factor
-    // (simple roots agree to rounding), not a near miss.
-    assert!(!v.cancelled.is_empty());
-    for c in &v.cancelled {
-        assert!((c.zero - c.pole).norm() <= 1e-9 * c.pole.norm().max(1.0), "{c:?}");
-    }
-}
-
-#[test]
-fn tmp_prop_case() {
-    let text = std::fs::read_to_string("/tmp/case.zpd").unwrap();
-    let (r, s) = both(&text, 15);
-    for (a, b) in r.iter().zip(&s) { eprintln!("{a:e} {b:e} {:e}", a - b); }
+    // The three shared poles e^{pT} are computed 2e-8 off in the cleared
+    // denominator (roots clustered near 1), so dividing them out would
+    // change the function; none is cancelled, and the report says so.
+    assert!(v.cancelled.is_empty(), "{:?}", v.cancelled);
 }

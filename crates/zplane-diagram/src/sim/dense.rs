@@ -139,13 +139,9 @@ impl Lu {
         let mut lu = a.clone();
         let mut perm: Vec<usize> = (0..n).collect();
         for k in 0..n {
-            let (p, big) = (k..n).map(|i| (i, lu[(i, k)].abs())).fold((k, -1.0), |best, c| {
-                if c.1 > best.1 {
-                    c
-                } else {
-                    best
-                }
-            });
+            let (p, big) = (k..n)
+                .map(|i| (i, lu[(i, k)].abs()))
+                .fold((k, -1.0), |best, c| if c.1 > best.1 { c } else { best });
             if big <= tol {
                 return Err(Singular { column: k });
             }

@@ -5,8 +5,8 @@
 use zplane_tf::analysis::response::difference_coeffs;
 use zplane_tf::c2d::StateSpace;
 
-use super::net::{Net, NodeKind as NetKind};
 use super::SimError;
+use super::net::{Net, NodeKind as NetKind};
 use crate::model::{Diagram, NodeId, NodeKind, OutputKind};
 
 /// One output of the lowered net: the output node, its name and whether it

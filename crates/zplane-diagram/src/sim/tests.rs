@@ -3,7 +3,7 @@
 
 use zplane_tf::analysis::response::lsim;
 use zplane_tf::c2d::StateSpace;
-use zplane_tf::{c2d, feedback, C2dOptions, Sign, Tf, S, Z};
+use zplane_tf::{C2dOptions, S, Sign, Tf, Z, c2d, feedback};
 
 use super::hybrid::Plan;
 use super::net::{Net, NodeKind as N};
