@@ -21,10 +21,10 @@
 
 use std::f64::consts::PI;
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use num_complex::Complex64;
 use zplane::poly::Poly;
-use zplane::tf::analysis::freq::{freq_response, freq_response_uniform, FreqEval};
+use zplane::tf::analysis::freq::{FreqEval, freq_response, freq_response_uniform};
 use zplane::tf::analysis::response::step;
 use zplane::tf::{Tf, Z};
 

@@ -12,9 +12,9 @@
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use num_complex::Complex64;
-use zplane::tf::c2d::{c2d_parts, c2d_zpk, C2dOptions, Zpk};
+use zplane::tf::c2d::{C2dOptions, Zpk, c2d_parts, c2d_zpk};
 
 fn system(n: usize) -> Zpk {
     let zeta: f64 = 0.3;

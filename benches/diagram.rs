@@ -17,8 +17,8 @@
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use zplane::diagram::{simulate, Diagram, InputSignal, SimOptions};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use zplane::diagram::{Diagram, InputSignal, SimOptions, simulate};
 
 /// The nested loops in the text format; symbolic blocks when `concrete` is false.
 fn nested(n: usize, concrete: bool) -> String {

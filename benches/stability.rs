@@ -5,7 +5,7 @@
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use zplane::poly::{Poly, Q};
 use zplane::stability::{jury, raible, routh_z};
 use zplane::sym::parse_poly_sym;

@@ -15,9 +15,9 @@
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use num_bigint::BigInt;
-use zplane::sym::{gcd::gcd, MPoly, Monomial, RatFn, Symbol};
+use zplane::sym::{MPoly, Monomial, RatFn, Symbol, gcd::gcd};
 
 struct Lcg(u64);
 

@@ -11,9 +11,9 @@
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use zplane::poly::{coeff::q_to_f64, Poly, Q};
-use zplane::tf::{feedback, series, Sign, Tf, Z};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use zplane::poly::{Poly, Q, coeff::q_to_f64};
+use zplane::tf::{Sign, Tf, Z, feedback, series};
 
 fn family(n: usize) -> Tf<Z, Q> {
     let zeros: Vec<Q> = (1..=n).map(|k| Q::new((k as i64).into(), (2 * n as i64).into())).collect();

@@ -1,7 +1,7 @@
 //! Bad input gets an error that says where and what was expected, never a
 //! panic. Spans are byte offsets into the input.
 
-use zplane::poly::parse::{parse_expr, parse_ratio_q, ParseOptions};
+use zplane::poly::parse::{ParseOptions, parse_expr, parse_ratio_q};
 use zplane::prelude::*;
 
 fn err(input: &str) -> ParseError {

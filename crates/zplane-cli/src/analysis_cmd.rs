@@ -10,21 +10,21 @@
 
 use std::f64::consts::PI;
 
-use clap::{value_parser, Arg, ArgAction, ArgMatches, Command};
-use serde_json::{json, Value};
+use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
+use serde_json::{Value, json};
 use zplane::poly::coeff::q_to_f64;
-use zplane::poly::{Complex64, Var, Q};
+use zplane::poly::{Complex64, Q, Var};
 use zplane::tf::analysis::invz::{inverse_z, power_series, step_transform};
 use zplane::tf::analysis::{
-    bandwidth, bode, final_value, log_grid, margins, root_locus, step_info_of, trace, BreakKind,
-    FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
+    BreakKind, FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
+    bandwidth, bode, final_value, log_grid, margins, root_locus, step_info_of, trace,
 };
-use zplane::tf::{SamplePeriod, Tf, TfError, S, W, Z};
+use zplane::tf::{S, SamplePeriod, Tf, TfError, W, Z};
 
 use crate::error::CliError;
 use crate::sym_tf::reduce_parts;
 use crate::tf_cmd::ratio_text;
-use crate::{input, json, layout, num, Output};
+use crate::{Output, input, json, layout, num};
 
 fn expr_arg(help: &'static str) -> Arg {
     Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
@@ -171,11 +171,7 @@ fn term_text(t: &InvzTerm) -> String {
     match t {
         InvzTerm::Impulse { delay, coeff } => {
             let d = if *delay == 0 { "δ(k)".to_string() } else { format!("δ(k - {delay})") };
-            if coeff.prints_one() {
-                d
-            } else {
-                format!("{coeff} {d}")
-            }
+            if coeff.prints_one() { d } else { format!("{coeff} {d}") }
         }
         InvzTerm::Geometric { pole, coeffs } => {
             let poly: Vec<String> = coeffs
@@ -677,11 +673,7 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let step = (len / 10).max(1);
     let two = |x: f64| {
         let s = format!("{x:.2}");
-        if s == "-0.00" {
-            "0.00".to_string()
-        } else {
-            s
-        }
+        if s == "-0.00" { "0.00".to_string() } else { s }
     };
     for i in (0..len).filter(|i| i % step == 0 || *i + 1 == len) {
         rows.push(vec![num::real(d.b.freq[i]), two(d.b.mag_db[i]), two(d.b.phase_deg[i])]);

@@ -11,16 +11,16 @@
 
 use clap::{Arg, ArgMatches, Command};
 use zplane::poly::coeff::q_to_f64;
-use zplane::poly::{Mobius, Poly, Var, Q};
-use zplane::sym::{parse_ratfn, RatFn};
-use zplane::tf::c2d::{c2d, c2d_exact, c2d_sym, d2c, C2dError, C2dMethod, C2dOptions};
-use zplane::tf::{Tf, S, Z};
+use zplane::poly::{Mobius, Poly, Q, Var};
+use zplane::sym::{RatFn, parse_ratfn};
+use zplane::tf::c2d::{C2dError, C2dMethod, C2dOptions, c2d, c2d_exact, c2d_sym, d2c};
+use zplane::tf::{S, Tf, Z};
 
 use crate::error::CliError;
 use crate::num_tf::NumTf;
-use crate::sym_tf::{reduce_parts, show_sym, SymTf};
-use crate::tf_cmd::{ratio_text, show, ExactTf};
-use crate::{input, Output};
+use crate::sym_tf::{SymTf, reduce_parts, show_sym};
+use crate::tf_cmd::{ExactTf, ratio_text, show};
+use crate::{Output, input};
 
 fn period_arg() -> Arg {
     Arg::new("T")
@@ -103,7 +103,7 @@ pub(crate) fn command_d2c() -> Command {
 pub(crate) fn c2d_err(e: C2dError) -> CliError {
     let at = match &e {
         C2dError::Poly(_) | C2dError::Tf(_) | C2dError::NotSquare { .. } => {
-            return CliError::Failed { message: e.to_string() }
+            return CliError::Failed { message: e.to_string() };
         }
         C2dError::BadSamplePeriod { .. } => "--T",
         C2dError::NegativeDelay { .. } => "--delay",

@@ -3,13 +3,13 @@
 //! numerically when every block is concrete.
 
 use clap::{Arg, ArgMatches, Command};
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use zplane::poly::Var;
 use zplane_diagram::{Diagram, DiagramError, PulseTransfer, Reduction};
 
 use crate::error::CliError;
 use crate::num_tf::NumTf;
-use crate::{input, layout, Output};
+use crate::{Output, input, layout};
 
 /// The `diagram` subcommand's arguments.
 pub(crate) fn command() -> Command {

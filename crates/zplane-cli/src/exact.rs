@@ -3,7 +3,7 @@
 
 use num_bigint::BigInt;
 use num_traits::{One, Signed, ToPrimitive, Zero};
-use zplane::poly::{roots::ExactRoots, Complex64, Poly, Q};
+use zplane::poly::{Complex64, Poly, Q, roots::ExactRoots};
 
 use crate::num;
 
@@ -99,11 +99,7 @@ fn surd_text(a: &Q, r: &BigInt) -> String {
     }
     let (n, d) = (a.numer(), a.denom());
     let head = if n.is_one() { format!("sqrt({r})") } else { format!("{n} sqrt({r})") };
-    if d.is_one() {
-        head
-    } else {
-        format!("{head}/{d}")
-    }
+    if d.is_one() { head } else { format!("{head}/{d}") }
 }
 
 /// The two roots of a monic quadratic `z^2 + b z + c` in closed form, each

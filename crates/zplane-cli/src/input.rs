@@ -1,9 +1,9 @@
 //! Reading the expressions and numbers given on the command line.
 
 use clap::ArgMatches;
-use zplane::poly::parse::{parse_expr, ratio_to_poly, ParseOptions, Ratio};
-use zplane::poly::{ParseError, Poly, Var, Q};
-use zplane::sym::{parse_ratio_sym_with, RatFn, SymError};
+use zplane::poly::parse::{ParseOptions, Ratio, parse_expr, ratio_to_poly};
+use zplane::poly::{ParseError, Poly, Q, Var};
+use zplane::sym::{RatFn, SymError, parse_ratio_sym_with};
 
 use crate::error::CliError;
 

@@ -3,8 +3,8 @@
 //! polynomial: `{"var", "coeffs", "exact"}` with coefficients from the
 //! highest power down; complex number: `{"re", "im"}`.
 
-use serde_json::{json, Value};
-use zplane::poly::{coeff::q_to_f64, Complex64, Poly, Var, Q};
+use serde_json::{Value, json};
+use zplane::poly::{Complex64, Poly, Q, Var, coeff::q_to_f64};
 
 use crate::num;
 

@@ -2,10 +2,10 @@
 //! coefficient as a text table, as JSON by name, or the HTML report.
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
-use zplane::motor::{report, DcMotor, MotorError};
+use zplane::motor::{DcMotor, MotorError, report};
 
-use crate::error::CliError;
 use crate::Output;
+use crate::error::CliError;
 
 /// The `motor` subcommand's arguments.
 pub(crate) fn command() -> Command {

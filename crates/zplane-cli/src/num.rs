@@ -1,7 +1,7 @@
 //! Numbers for people: rounded to six significant digits, exact values as
 //! the library prints them.
 
-use zplane::poly::{coeff::q_to_string, Complex64, Q};
+use zplane::poly::{Complex64, Q, coeff::q_to_string};
 
 /// Significant digits of the plain (human) output.
 const DIGITS: i32 = 6;
@@ -26,11 +26,7 @@ pub(crate) fn real(x: f64) -> String {
             None => s,
         }
     };
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s
-    }
+    if s == "-0" { "0".to_string() } else { s }
 }
 
 fn trim(s: &str) -> String {

@@ -2,15 +2,15 @@
 //! optionally with their exact forms: coefficients that are exact
 //! expressions in constants such as `exp(-1/10)`.
 
-use serde_json::{json, Value};
-use zplane::poly::roots::{display_roots, Root};
-use zplane::poly::{Complex64, Poly, Var, Q};
+use serde_json::{Value, json};
+use zplane::poly::roots::{Root, display_roots};
+use zplane::poly::{Complex64, Poly, Q, Var};
 use zplane::sym::RatFn;
 
 use crate::error::CliError;
 use crate::sym_tf::{latex_ratio, sym_latex_ratio, sym_poly_text, sym_ratio_text, zinv};
 use crate::tf_cmd::ratio_text;
-use crate::{json, layout, num, Output};
+use crate::{Output, json, layout, num};
 
 /// A transfer function with `f64` coefficients (monic denominator), and the
 /// exact coefficients where the computation was exact.
@@ -222,11 +222,7 @@ impl NumTf {
         }
         out.line("");
         let line = |r: Vec<Root>| {
-            if r.is_empty() {
-                "none".to_string()
-            } else {
-                display_roots(&r).to_string()
-            }
+            if r.is_empty() { "none".to_string() } else { display_roots(&r).to_string() }
         };
         let mut rows = vec![
             vec!["zeros".to_string(), line(roots(&of.num)?)],

@@ -3,11 +3,11 @@
 //! the rationals.
 
 use clap::{Arg, ArgMatches, Command};
-use serde_json::{json, Value};
-use zplane::poly::{roots::ExactRoots, Complex64, Poly, Var, Q};
+use serde_json::{Value, json};
+use zplane::poly::{Complex64, Poly, Q, Var, roots::ExactRoots};
 
 use crate::error::CliError;
-use crate::{exact, input, json, layout, num, Output};
+use crate::{Output, exact, input, json, layout, num};
 
 /// The `roots` subcommand's arguments.
 pub(crate) fn command() -> Command {
@@ -48,11 +48,7 @@ pub(crate) fn root_rows(e: &ExactRoots) -> Vec<RootRow> {
         for &value in &f.roots {
             // Match each numeric root with the nearer closed form.
             let exact = closed.as_ref().map(|[(a, av), (b, bv)]| {
-                if (value - av).norm() <= (value - bv).norm() {
-                    a.clone()
-                } else {
-                    b.clone()
-                }
+                if (value - av).norm() <= (value - bv).norm() { a.clone() } else { b.clone() }
             });
             rows.push(RootRow { value, multiplicity: f.multiplicity, exact });
         }
@@ -64,11 +60,7 @@ pub(crate) fn root_rows(e: &ExactRoots) -> Vec<RootRow> {
 /// The polynomial whose roots are meant: a polynomial in `z^-1` is read as
 /// the equation `P(z^-1) = 0`, solved for `z` through `z^n P(z^-1)`.
 fn in_z(p: &Poly<Q>) -> Poly<Q> {
-    if p.var() == Var::ZInv {
-        p.reverse().with_var(Var::Z)
-    } else {
-        p.clone()
-    }
+    if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p.clone() }
 }
 
 /// Runs `roots`.
@@ -172,11 +164,7 @@ fn latex_root(r: &RootRow) -> String {
         Some(e) => latex_of_exact(e),
         None => num::complex(r.value),
     };
-    if r.multiplicity > 1 {
-        format!("{body}\\ (\\times {})", r.multiplicity)
-    } else {
-        body
-    }
+    if r.multiplicity > 1 { format!("{body}\\ (\\times {})", r.multiplicity) } else { body }
 }
 
 /// `0.5 + sqrt(23)/10` → `0.5 + \frac{\sqrt{23}}{10}`; `1/3` → `\frac{1}{3}`.

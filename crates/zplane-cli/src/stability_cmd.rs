@@ -3,17 +3,17 @@
 //! region with `--param`.
 
 use clap::{Arg, ArgMatches, Command};
-use serde_json::{json, Map, Value};
-use zplane::poly::{Poly, Var, Q};
+use serde_json::{Map, Value, json};
+use zplane::poly::{Poly, Q, Var};
 use zplane::stability::{
-    json::verdict_json, jury, raible, region_json, routh, routh_z, Criterion, StabCoeff,
-    StabilityError, Table, Verdict, WorkCoeff,
+    Criterion, StabCoeff, StabilityError, Table, Verdict, WorkCoeff, json::verdict_json, jury,
+    raible, region_json, routh, routh_z,
 };
 use zplane::sym::region::Region;
-use zplane::sym::{parse_poly_sym, RatFn};
+use zplane::sym::{RatFn, parse_poly_sym};
 
 use crate::error::CliError;
-use crate::{input, Output};
+use crate::{Output, input};
 
 /// The `stability` subcommand's arguments.
 pub(crate) fn command() -> Command {
@@ -78,7 +78,7 @@ fn run_tests<C: StabCoeff>(
         (t, true) => {
             return Err(CliError::bad(format!(
                 "the {t} test is for polynomials in z; a polynomial in s takes --test routh"
-            )))
+            )));
         }
         _ => vec![],
     };
@@ -239,11 +239,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
 }
 
 fn in_z(p: Poly<Q>) -> Poly<Q> {
-    if p.var() == Var::ZInv {
-        p.reverse().with_var(Var::Z)
-    } else {
-        p
-    }
+    if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p }
 }
 
 fn indent(s: &str) -> String {

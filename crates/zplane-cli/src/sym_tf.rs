@@ -2,14 +2,14 @@
 //! parameters (`--param K,a`): reduced exactly, printed, and written as the
 //! contract's JSON with symbolic coefficients as strings.
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use zplane::poly::parse::Ratio;
-use zplane::poly::{Coeff, FieldCoeff, Poly, Var, Q};
+use zplane::poly::{Coeff, FieldCoeff, Poly, Q, Var};
 use zplane::sym::RatFn;
 
 use crate::error::CliError;
 use crate::tf_cmd::ExactTf;
-use crate::{json, layout, num, Output};
+use crate::{Output, json, layout, num};
 
 /// Cancels the gcd of `num/den` exactly and makes `den` monic; a zero
 /// numerator comes back over `1`.
@@ -312,11 +312,7 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
         };
         let constant = RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some();
         let term = if k == 0 {
-            if neg && !is_product(&plain) {
-                paren(&body)
-            } else {
-                body
-            }
+            if neg && !is_product(&plain) { paren(&body) } else { body }
         } else if plain == "1" {
             pw
         } else if constant && !latex {
@@ -333,11 +329,7 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
             (false, false) => out.push_str(&format!(" + {term}")),
         }
     }
-    if out.is_empty() {
-        "0".to_string()
-    } else {
-        out
-    }
+    if out.is_empty() { "0".to_string() } else { out }
 }
 
 /// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
@@ -349,11 +341,7 @@ pub(crate) fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
     }
     let wrap = |p: &Poly<RatFn>, s: String| {
         let terms = p.coeffs().iter().filter(|c| !c.is_zero()).count();
-        if terms > 1 || !is_product(&s) || s.contains('/') {
-            format!("({s})")
-        } else {
-            s
-        }
+        if terms > 1 || !is_product(&s) || s.contains('/') { format!("({s})") } else { s }
     };
     format!("{}/{}", wrap(num, n), wrap(den, sym_poly_text(den)))
 }

@@ -1,17 +1,17 @@
 //! `zplane tf <expr>`: parse, cancel common factors exactly, show a form.
 
 use clap::{Arg, ArgMatches, Command};
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use zplane::poly::parse::Ratio;
-use zplane::poly::roots::{display_roots, Root};
-use zplane::poly::{coeff::q_to_f64, Coeff, Poly, Var, Q};
+use zplane::poly::roots::{Root, display_roots};
+use zplane::poly::{Coeff, Poly, Q, Var, coeff::q_to_f64};
 
-use zplane::tf::{SamplePeriod, Tf, TfError, S, W, Z};
+use zplane::tf::{S, SamplePeriod, Tf, TfError, W, Z};
 
 use crate::error::CliError;
-use crate::roots_cmd::{root_rows, RootRow};
-use crate::sym_tf::{show_sym, SymTf};
-use crate::{input, json, layout, num, Output};
+use crate::roots_cmd::{RootRow, root_rows};
+use crate::sym_tf::{SymTf, show_sym};
+use crate::{Output, input, json, layout, num};
 
 /// The `tf` subcommand's arguments.
 pub(crate) fn command() -> Command {
@@ -184,32 +184,20 @@ impl ExactTf {
                 let g = Tf::<S, Q>::try_new(n.with_var(Var::S), d.with_var(Var::S), S)
                     .map_err(tf_err)?;
                 let f = g.zpk().map_err(tf_err)?;
-                if latex {
-                    format!("{:.4}", f.latex())
-                } else {
-                    format!("{f:.4}")
-                }
+                if latex { format!("{:.4}", f.latex()) } else { format!("{f:.4}") }
             }
             Var::W => {
                 let w = self.w_domain()?;
                 let g = Tf::<W, Q>::try_new(n.with_var(Var::W), d.with_var(Var::W), w)
                     .map_err(tf_err)?;
                 let f = g.zpk().map_err(tf_err)?;
-                if latex {
-                    format!("{:.4}", f.latex())
-                } else {
-                    format!("{f:.4}")
-                }
+                if latex { format!("{:.4}", f.latex()) } else { format!("{f:.4}") }
             }
             _ => {
                 let z = Z::with_period(self.period()?);
                 let g = Tf::<Z, Q>::try_new(n, d, z).map_err(tf_err)?;
                 let f = g.zpk().map_err(tf_err)?;
-                if latex {
-                    format!("{:.4}", f.latex())
-                } else {
-                    format!("{f:.4}")
-                }
+                if latex { format!("{:.4}", f.latex()) } else { format!("{f:.4}") }
             }
         };
         Ok(text)
@@ -294,11 +282,7 @@ pub(crate) fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
     // A sum, or a fraction such as 1/3, is parenthesised so the text reads back the same.
     let wrap = |p: &Poly<C>| {
         let s = p.to_string();
-        if is_compound(p) || s.contains('/') {
-            format!("({s})")
-        } else {
-            s
-        }
+        if is_compound(p) || s.contains('/') { format!("({s})") } else { s }
     };
     format!("{}/{}", wrap(num), wrap(den))
 }

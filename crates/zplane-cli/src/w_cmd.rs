@@ -2,13 +2,13 @@
 //! `w = c (z - 1)/(z + 1)` with `c = 2/T` (Tustin) given `--T`, else `c = 1`.
 
 use clap::{Arg, ArgMatches, Command};
-use zplane::poly::{Coeff, FieldCoeff, Mobius, Poly, Var, Q};
+use zplane::poly::{Coeff, FieldCoeff, Mobius, Poly, Q, Var};
 use zplane::tf::{SamplePeriod, WScale};
 
 use crate::error::CliError;
-use crate::sym_tf::{reduce_parts, show_sym, SymTf};
-use crate::tf_cmd::{show, ExactTf};
-use crate::{input, Output};
+use crate::sym_tf::{SymTf, reduce_parts, show_sym};
+use crate::tf_cmd::{ExactTf, show};
+use crate::{Output, input};
 
 fn with_args(c: Command, what: &str) -> Command {
     c.arg(

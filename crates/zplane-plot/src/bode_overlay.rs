@@ -5,8 +5,8 @@
 use plotters::prelude::*;
 use zplane_tf::analysis::Bode;
 
-use crate::error::PlotError;
 use crate::PlotOptions;
+use crate::error::PlotError;
 
 const FONT: (&str, u32) = ("sans-serif", 16);
 const TITLE: (&str, u32) = ("sans-serif", 20);

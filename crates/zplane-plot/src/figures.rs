@@ -45,11 +45,7 @@ const FONT: (&str, u32) = ("sans-serif", 16);
 const TITLE: (&str, u32) = ("sans-serif", 20);
 
 fn finite(v: &[f64], what: &'static str) -> Result<(), PlotError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(PlotError::BadValue { what })
-    }
+    if v.iter().all(|x| x.is_finite()) { Ok(()) } else { Err(PlotError::BadValue { what }) }
 }
 
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {

@@ -27,6 +27,6 @@ mod sampled;
 pub use bode_overlay::bode_overlay_svg;
 pub use error::PlotError;
 pub use figures::{
-    bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotOptions, Series,
+    PlotOptions, Series, bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg,
 };
-pub use sampled::{sampled_svg, Trace};
+pub use sampled::{Trace, sampled_svg};

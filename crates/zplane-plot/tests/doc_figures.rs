@@ -3,9 +3,9 @@
 //! otherwise checked against the committed files (same structure).
 
 use num_complex::Complex64;
-use zplane_plot::{bode_svg, root_locus_svg, stem_svg, PlotOptions, Series};
+use zplane_plot::{PlotOptions, Series, bode_svg, root_locus_svg, stem_svg};
 use zplane_poly::Poly;
-use zplane_tf::analysis::rlocus::{trace, TraceOptions};
+use zplane_tf::analysis::rlocus::{TraceOptions, trace};
 use zplane_tf::analysis::{bode, log_grid, step};
 use zplane_tf::{Tf, Z};
 

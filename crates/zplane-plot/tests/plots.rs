@@ -3,9 +3,9 @@
 
 use num_complex::Complex64;
 use zplane_plot::{
-    bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg, PlotError, PlotOptions, Series,
+    PlotError, PlotOptions, Series, bode_svg, overlay_svg, pole_zero_svg, root_locus_svg, stem_svg,
 };
-use zplane_tf::analysis::rlocus::{trace, TraceOptions};
+use zplane_tf::analysis::rlocus::{TraceOptions, trace};
 use zplane_tf::analysis::{bode, log_grid};
 use zplane_tf::{Tf, Z};
 

@@ -10,7 +10,7 @@
 
 use std::any::Any;
 
-use crate::coeff::{Approx, FieldCoeff, Tol, Q};
+use crate::coeff::{Approx, FieldCoeff, Q, Tol};
 use crate::error::PolyError;
 use crate::poly::Poly;
 
@@ -64,11 +64,7 @@ impl<C: FieldCoeff> Poly<C> {
     /// yourself).
     pub fn div_exact(&self, d: &Self) -> Result<Self, PolyError> {
         let (q, r) = self.div_rem(d)?;
-        if r.is_zero() {
-            Ok(q)
-        } else {
-            Err(PolyError::NotDivisible)
-        }
+        if r.is_zero() { Ok(q) } else { Err(PolyError::NotDivisible) }
     }
 
     /// The monic greatest common divisor by Euclid's algorithm (exact fields).

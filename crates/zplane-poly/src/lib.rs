@@ -39,11 +39,11 @@ mod subst;
 #[cfg(feature = "testing")]
 pub mod testing;
 
-pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, ToComplex, Tol, Q};
+pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
 pub use error::{ParseError, PolyError};
 pub use fmt::Latex;
 pub use pfrac::{
-    partial_fractions, partial_fractions_exact, PartialFractions, PartialFractionsExact,
+    PartialFractions, PartialFractionsExact, partial_fractions, partial_fractions_exact,
 };
 pub use poly::{Poly, Var};
 pub use realroots::{RealRootInterval, UnitCircleCount};

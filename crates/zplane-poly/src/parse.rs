@@ -137,8 +137,10 @@ fn tokenize(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
                 return Err(ParseError::new(
                     start,
                     start + ch.len_utf8(),
-                    format!("unexpected character '{ch}'; expected a number, a name, an operator or a parenthesis"),
-                ))
+                    format!(
+                        "unexpected character '{ch}'; expected a number, a name, an operator or a parenthesis"
+                    ),
+                ));
             }
         };
         i += ch.len_utf8();
@@ -346,11 +348,7 @@ impl Parser<'_> {
                 }
                 let v: i64 = v.to_string().parse().unwrap_or(0);
                 self.pos += 1;
-                if neg {
-                    -v
-                } else {
-                    v
-                }
+                if neg { -v } else { v }
             }
             _ => return Err(self.err_here("expected an integer exponent")),
         };
@@ -412,7 +410,9 @@ impl Parser<'_> {
                 Err(ParseError::new(
                     start,
                     end,
-                    format!("unknown name '{name}'; expected the variable s, z or w or a declared parameter ({hint})"),
+                    format!(
+                        "unknown name '{name}'; expected the variable s, z or w or a declared parameter ({hint})"
+                    ),
                 ))
             }
             Some(Tok::LParen) => {

@@ -23,7 +23,7 @@ use std::fmt;
 
 use num_complex::Complex64;
 
-use crate::coeff::{q_to_f64, q_to_string, Coeff, FieldCoeff, ToComplex, Q};
+use crate::coeff::{Coeff, FieldCoeff, Q, ToComplex, q_to_f64, q_to_string};
 use crate::error::PolyError;
 use crate::poly::Poly;
 use crate::roots::fmt_num;

@@ -25,7 +25,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use crate::coeff::{q_to_f64, Q};
+use crate::coeff::{Q, q_to_f64};
 use crate::poly::Poly;
 use crate::subst::Mobius;
 
@@ -272,11 +272,7 @@ fn var_at(chain: &[Vec<BigInt>], x: &Q) -> usize {
 fn var_inf(chain: &[Vec<BigInt>], neg: bool) -> usize {
     variations(chain.iter().map(|c| {
         let lead = c.last().map_or(Ordering::Equal, SignOrd::sign_ord);
-        if neg && c.len() % 2 == 0 {
-            lead.reverse()
-        } else {
-            lead
-        }
+        if neg && c.len() % 2 == 0 { lead.reverse() } else { lead }
     }))
 }
 

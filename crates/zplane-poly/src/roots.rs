@@ -32,7 +32,7 @@ use std::fmt;
 
 use num_complex::Complex64;
 
-use crate::coeff::{FieldCoeff, ToComplex, Tol, Q};
+use crate::coeff::{FieldCoeff, Q, ToComplex, Tol};
 use crate::error::PolyError;
 use crate::poly::{Poly, Var};
 
@@ -175,11 +175,7 @@ impl<C: ToComplex + FieldCoeff> Poly<C> {
     /// The polynomial whose roots are the values of `z`: `self` itself, or for
     /// a polynomial in `z^-1` the reversal `z^n P(z^-1)` (in `z`).
     pub(crate) fn in_z(&self) -> Poly<C> {
-        if self.var() == Var::ZInv {
-            self.reverse().with_var(Var::Z)
-        } else {
-            self.clone()
-        }
+        if self.var() == Var::ZInv { self.reverse().with_var(Var::Z) } else { self.clone() }
     }
 }
 
@@ -276,7 +272,7 @@ pub(crate) fn solve_complex(
             match (first, opts.method) {
                 (Some(z), _) => z,
                 (None, RootMethod::Aberth) => {
-                    return Err(PolyError::NoConvergence { what: "aberth iteration" })
+                    return Err(PolyError::NoConvergence { what: "aberth iteration" });
                 }
                 (None, _) => companion_roots(&a, real)?,
             }
@@ -395,11 +391,7 @@ pub fn eval_compensated(a: &[C64], z: C64) -> C64 {
     let big = z.re.abs() > TWO_PROD_BIG || z.im.abs() > TWO_PROD_BIG;
     let (zr, zi) = (split(z.re), split(z.im));
     let prod = |x: f64, y: f64, ys: (f64, f64)| {
-        if big || x.abs() > TWO_PROD_BIG {
-            two_prod(x, y)
-        } else {
-            two_prod_split(x, y, ys)
-        }
+        if big || x.abs() > TWO_PROD_BIG { two_prod(x, y) } else { two_prod_split(x, y, ys) }
     };
     for k in (0..n).rev() {
         // (sr + i si)(zr + i zi) + a_k, with every rounding error kept.
@@ -445,11 +437,7 @@ pub fn backward_error(a: &[Complex64], z: Complex64) -> f64 {
         // Real coefficients (the common case) without a hypot each.
         s = s * az + if c.im == 0.0 { c.re.abs() } else { c.norm() };
     }
-    if s == 0.0 {
-        0.0
-    } else {
-        p.norm() / s
-    }
+    if s == 0.0 { 0.0 } else { p.norm() / s }
 }
 
 /// `p'(z)` by Horner (no error bound).
@@ -485,11 +473,7 @@ fn newton_polish(a: &[C64], z: C64) -> C64 {
         return z1;
     }
     let p1 = eval_compensated(a, z1);
-    if p1.norm_sqr() < p0.norm_sqr() {
-        z1
-    } else {
-        z
-    }
+    if p1.norm_sqr() < p0.norm_sqr() { z1 } else { z }
 }
 
 // ---------------------------------------------------------------- Aberth–Ehrlich
@@ -575,11 +559,7 @@ fn aberth(a: &[C64], max_iter: usize) -> Option<Vec<C64>> {
             return Some(z);
         }
     }
-    if done.iter().all(|&d| d) {
-        Some(z)
-    } else {
-        None
-    }
+    if done.iter().all(|&d| d) { Some(z) } else { None }
 }
 
 // ---------------------------------------------------------------- companion matrix
@@ -709,7 +689,7 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
         let best = lower
             .iter()
             .enumerate()
-            .filter(|(_, &j)| r[j].multiplicity == r[i].multiplicity)
+            .filter(|&(_, &j)| r[j].multiplicity == r[i].multiplicity)
             .map(|(t, &j)| (t, (r[i].value - r[j].value.conj()).norm()))
             .min_by(|x, y| x.1.total_cmp(&y.1));
         // Only true partners: within a rounding-level distance of the conjugate.

@@ -28,11 +28,7 @@ use crate::subst::Mobius;
 pub type Eq<'a, T> = &'a dyn Fn(&T, &T) -> bool;
 
 fn law<T: std::fmt::Debug>(ok: bool, name: &str, l: &T, r: &T) -> Result<(), String> {
-    if ok {
-        Ok(())
-    } else {
-        Err(format!("{name}: left {l:?}, right {r:?}"))
-    }
+    if ok { Ok(()) } else { Err(format!("{name}: left {l:?}, right {r:?}")) }
 }
 
 /// `|a - b| <= tol · max(1, |a|, |b|)` for `f64`.

@@ -7,7 +7,7 @@ use proptest::prelude::*;
 use zplane_poly::parse::parse_ratio_q;
 use zplane_poly::roots::backward_error;
 use zplane_poly::testing::*;
-use zplane_poly::{Poly, RootOptions, Tol, Q};
+use zplane_poly::{Poly, Q, RootOptions, Tol};
 
 fn exact_q(a: &Q, b: &Q) -> bool {
     a == b

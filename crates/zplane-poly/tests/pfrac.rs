@@ -2,7 +2,7 @@
 
 use num_complex::Complex64;
 use proptest::prelude::*;
-use zplane_poly::{partial_fractions, partial_fractions_exact, Poly, PolyError, Q};
+use zplane_poly::{Poly, PolyError, Q, partial_fractions, partial_fractions_exact};
 
 fn q(s: &str) -> Poly<Q> {
     s.parse().unwrap()

@@ -2,7 +2,7 @@
 
 use num_complex::Complex64;
 use zplane_poly::roots::{backward_error, display_roots};
-use zplane_poly::{Poly, PolyError, Root, RootMethod, RootOptions, Tol, Q};
+use zplane_poly::{Poly, PolyError, Q, Root, RootMethod, RootOptions, Tol};
 
 fn q(s: &str) -> Poly<Q> {
     s.parse().unwrap()

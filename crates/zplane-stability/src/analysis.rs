@@ -7,15 +7,15 @@
 //! while another is too close to call, and the overall verdict is then the
 //! committed one.
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 use zplane_poly::{Poly, Var};
 
 use crate::coeff::StabCoeff;
 use crate::error::StabilityError;
 use crate::json::verdict_json;
-use crate::jury::{jury, JuryTable};
-use crate::raible::{raible, RaibleTable};
-use crate::routh::{routh, routh_z, RouthTable};
+use crate::jury::{JuryTable, jury};
+use crate::raible::{RaibleTable, raible};
+use crate::routh::{RouthTable, routh, routh_z};
 use crate::verdict::Verdict;
 
 /// Which tests to run.

@@ -19,7 +19,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
-use zplane_poly::{coeff::q_to_f64, Coeff, FieldCoeff, Q};
+use zplane_poly::{Coeff, FieldCoeff, Q, coeff::q_to_f64};
 
 /// What can be said about the sign of a table entry or a criterion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -257,11 +257,7 @@ const ETA: f64 = f64::MIN_POSITIVE * f64::EPSILON;
 /// The underflow term of a product or quotient `v`: none unless `v` is below
 /// the normal range, and none when a zero operand made it exactly zero.
 fn underflow(v: f64, zero_operand: bool) -> f64 {
-    if v.abs() < f64::MIN_POSITIVE && !zero_operand {
-        ETA
-    } else {
-        0.0
-    }
+    if v.abs() < f64::MIN_POSITIVE && !zero_operand { ETA } else { 0.0 }
 }
 
 impl F64e {
@@ -375,11 +371,7 @@ impl WorkCoeff for F64e {
         if self.v.abs() <= 2.0 * self.e {
             return Decision::WithinRounding;
         }
-        if self.v > 0.0 {
-            Decision::Positive
-        } else {
-            Decision::Negative
-        }
+        if self.v > 0.0 { Decision::Positive } else { Decision::Negative }
     }
 
     // Scaling by a power of two is exact, so the error bounds scale with it.

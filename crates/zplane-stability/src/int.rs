@@ -117,11 +117,7 @@ pub(crate) fn gcd_reduced(a: &BigInt, b: &BigInt) -> BigInt {
     if small.is_zero() {
         return big.abs();
     }
-    if big.bits() > small.bits() + 64 {
-        small.gcd(&(big % small))
-    } else {
-        small.gcd(big)
-    }
+    if big.bits() > small.bits() + 64 { small.gcd(&(big % small)) } else { small.gcd(big) }
 }
 
 impl WorkCoeff for Int {

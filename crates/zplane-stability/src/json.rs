@@ -1,7 +1,7 @@
 //! The JSON shape shared by the tests (CLI.md, `stability`):
 //! `{"table": [[...]], "rows": [...], "conditions": [{text, holds}], "verdict", ...}`.
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 use crate::coeff::WorkCoeff;
 use crate::table::Table;

@@ -30,8 +30,8 @@ use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    abs_gt, check_input, exact_verdict, in_z, show, singular_count, to_exact, Count, Criterion,
-    Verdict,
+    Count, Criterion, Verdict, abs_gt, check_input, exact_verdict, in_z, show, singular_count,
+    to_exact,
 };
 
 /// Jury's array of a polynomial, its conditions and verdict.
@@ -112,11 +112,7 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
 
 /// The letter of level `j`: `a, b, c, …`.
 fn letter(j: usize) -> String {
-    if j < 26 {
-        char::from(b'a' + j as u8).to_string()
-    } else {
-        format!("l{j}")
-    }
+    if j < 26 { char::from(b'a' + j as u8).to_string() } else { format!("l{j}") }
 }
 
 /// Levels `0 .. count` of the array (level 0 is `a_0 … a_n`); `None` when an
@@ -146,13 +142,10 @@ fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Cr
     let mut out = Vec::new();
     let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
-    let pm1 = asc.iter().enumerate().fold(W::zero(), |s, (k, a)| {
-        if (n - k) % 2 == 0 {
-            s + a.clone()
-        } else {
-            s - a.clone()
-        }
-    });
+    let pm1 = asc
+        .iter()
+        .enumerate()
+        .fold(W::zero(), |s, (k, a)| if (n - k) % 2 == 0 { s + a.clone() } else { s - a.clone() });
     out.push(Criterion::new(
         "P(1) > 0".into(),
         "P(1) > 0".into(),

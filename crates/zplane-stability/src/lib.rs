@@ -40,12 +40,12 @@ mod symbolic;
 mod table;
 mod verdict;
 
-pub use analysis::{analyze, Analysis, StabilityOptions, Tests};
-pub use coeff::{Decision, F64e, Kind, StabCoeff, WorkCoeff, LARGE_ENTRY_BITS};
+pub use analysis::{Analysis, StabilityOptions, Tests, analyze};
+pub use coeff::{Decision, F64e, Kind, LARGE_ENTRY_BITS, StabCoeff, WorkCoeff};
 pub use error::StabilityError;
-pub use jury::{jury, JuryTable};
-pub use raible::{raible, RaibleTable, TEXTBOOK_MAX_DEGREE};
-pub use routh::{routh, routh_z, RouthTable};
+pub use jury::{JuryTable, jury};
+pub use raible::{RaibleTable, TEXTBOOK_MAX_DEGREE, raible};
+pub use routh::{RouthTable, routh, routh_z};
 pub use symbolic::region_json;
 pub use table::{Cell, Row, Table};
 pub use verdict::{Count, Criterion, Verdict};

@@ -32,7 +32,7 @@ use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    check_input, exact_verdict, in_z, show, singular_count, to_exact, Count, Criterion, Verdict,
+    Count, Criterion, Verdict, check_input, exact_verdict, in_z, show, singular_count, to_exact,
 };
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
@@ -169,11 +169,7 @@ fn int_rows(desc: Vec<crate::int::Int>) -> Vec<Vec<crate::int::Int>> {
         let mut next: Vec<crate::int::Int> = (0..k)
             .map(|i| {
                 let x = row[0].clone() * row[i].clone() - row[k].clone() * row[k - i].clone();
-                if d == Decision::Negative {
-                    -x
-                } else {
-                    x
-                }
+                if d == Decision::Negative { -x } else { x }
             })
             .collect();
         WorkCoeff::normalise_row(&mut next);
@@ -201,11 +197,7 @@ fn raible_signs<W: WorkCoeff>(desc: Vec<W>) -> Result<Vec<Decision>, (usize, Dec
         let mut next: Vec<W> = (0..k)
             .map(|i| {
                 let x = r0.clone() * row[i].clone() - rk.clone() * row[k - i].clone();
-                if d == Decision::Negative {
-                    -x
-                } else {
-                    x
-                }
+                if d == Decision::Negative { -x } else { x }
             })
             .collect();
         W::normalise_row(&mut next);

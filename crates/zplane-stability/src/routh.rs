@@ -28,13 +28,13 @@
 //! `sgn(r_0)(r_0 q_{i+1} - q_0 r_{i+1})` made primitive (the textbook row times
 //! a positive factor).
 
-use zplane_poly::{Coeff, Mobius, Poly, Var, Q};
+use zplane_poly::{Coeff, Mobius, Poly, Q, Var};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
-use crate::verdict::{check_input, exact_verdict, show, to_exact, Count, Criterion, Verdict};
+use crate::verdict::{Count, Criterion, Verdict, check_input, exact_verdict, show, to_exact};
 
 /// How many `(s + a) P(s)` rebuilds are tried after the reversed polynomial.
 const MAX_SHIFTS: i64 = 6;
@@ -134,11 +134,7 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
             .map(|i| {
                 let d = r[0].clone() * at(q, i + 1) - q[0].clone() * at(r, i + 1);
                 if scaled {
-                    if r[0].decide() == Decision::Negative {
-                        -d
-                    } else {
-                        d
-                    }
+                    if r[0].decide() == Decision::Negative { -d } else { d }
                 } else {
                     d / r[0].clone()
                 }

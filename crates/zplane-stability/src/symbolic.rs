@@ -8,8 +8,8 @@
 //! 4.5.5 of the textbook).
 
 use zplane_poly::Q;
-use zplane_sym::region::{solve_region, Bound, Condition, Region, Rel};
 use zplane_sym::RatFn;
+use zplane_sym::region::{Bound, Condition, Region, Rel, solve_region};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::error::StabilityError;

@@ -4,7 +4,7 @@
 //! Every test (Jury, Raible, Routh) renders into this one shape, so the
 //! command line and the tutorials print them the same way.
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 use crate::coeff::WorkCoeff;
 

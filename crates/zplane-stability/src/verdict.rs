@@ -340,11 +340,7 @@ pub(crate) fn limit_count(
 /// The rendering of a value for criteria details.
 pub(crate) fn show<W: WorkCoeff>(w: &W) -> String {
     let t = w.text();
-    if w.is_negative_display() || !t.contains(' ') {
-        t
-    } else {
-        format!("({t})")
-    }
+    if w.is_negative_display() || !t.contains(' ') { t } else { format!("({t})") }
 }
 
 /// `x^2 - y^2` (`|x| > |y|` as a ring expression).

@@ -3,7 +3,7 @@
 //! must agree or report that it is too close to call.
 
 use zplane_poly::{Poly, Q};
-use zplane_stability::{analyze, jury, raible, routh_z, StabilityOptions, Verdict};
+use zplane_stability::{StabilityOptions, Verdict, analyze, jury, raible, routh_z};
 
 struct Entry {
     name: String,

@@ -13,7 +13,7 @@ use proptest::prelude::*;
 use zplane_poly::coeff::q_to_f64;
 use zplane_poly::{Coeff, Poly, Q};
 
-use zplane_stability::{jury, raible, routh_z, Count, Verdict};
+use zplane_stability::{Count, Verdict, jury, raible, routh_z};
 
 #[derive(Debug, Clone)]
 enum Root {
@@ -37,11 +37,7 @@ fn rational() -> impl Strategy<Value = Q> {
         Just(q(-1, 1)),
         (prop::bool::ANY, prop::bool::ANY).prop_map(|(neg, up)| {
             let x = near_one(if up { 1 } else { -1 });
-            if neg {
-                -x
-            } else {
-                x
-            }
+            if neg { -x } else { x }
         }),
     ]
 }

@@ -3,7 +3,7 @@
 
 use insta::assert_snapshot;
 use zplane_poly::{Poly, Q};
-use zplane_stability::{jury, raible, routh_z, Verdict};
+use zplane_stability::{Verdict, jury, raible, routh_z};
 use zplane_sym::parse_poly_sym;
 
 fn q(s: &str) -> Poly<Q> {

@@ -3,7 +3,7 @@
 //! `002.4.6.2.*` and `002.4.9.P5*`.
 
 use zplane_poly::{Coeff, Poly, Q};
-use zplane_stability::{jury, raible, routh_z, Verdict, WorkCoeff};
+use zplane_stability::{Verdict, WorkCoeff, jury, raible, routh_z};
 use zplane_sym::parse_poly_sym;
 
 fn q(s: &str) -> Poly<Q> {

@@ -16,7 +16,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::coeff::q_to_f64;
-use zplane_poly::{Poly, Var, Q};
+use zplane_poly::{Poly, Q, Var};
 
 /// An exact real algebraic number.
 ///
@@ -337,11 +337,7 @@ impl AlgNum {
                     return Ordering::Equal;
                 }
                 // Same sign as at `lo`: the root lies in (q, hi).
-                if s == sign_at(poly, lo) {
-                    Ordering::Greater
-                } else {
-                    Ordering::Less
-                }
+                if s == sign_at(poly, lo) { Ordering::Greater } else { Ordering::Less }
             }
         }
     }
@@ -429,11 +425,7 @@ impl fmt::Display for AlgNum {
                         format!("{} sqrt({})", int_str(&babs), int_str(&d))
                     };
                     let body = if a.is_zero() {
-                        if b.is_negative() {
-                            format!("-{surd}")
-                        } else {
-                            surd
-                        }
+                        if b.is_negative() { format!("-{surd}") } else { surd }
                     } else {
                         format!(
                             "{} {} {surd}",

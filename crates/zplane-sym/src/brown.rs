@@ -208,7 +208,7 @@ fn pgcd(a: &Sp, b: &Sp, k: usize, lay: Layout, fp: Fp) -> Option<Sp> {
             g.iter()
                 .enumerate()
                 .rev()
-                .filter(|(_, &c)| c != 0)
+                .filter(|&(_, &c)| c != 0)
                 .map(|(e, &c)| ((e as u64) << sh, c))
                 .collect(),
         );
@@ -288,7 +288,7 @@ fn content_only(c: &[u64], lay: Layout, v: usize, fp: Fp) -> Sp {
         .iter()
         .enumerate()
         .rev()
-        .filter(|(_, &x)| x != 0)
+        .filter(|&(_, &x)| x != 0)
         .map(|(e, &x)| ((e as u64) << lay.shift(v), x))
         .collect();
     make_monic(&mut out, fp);

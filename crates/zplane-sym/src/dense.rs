@@ -25,7 +25,7 @@ use zplane_poly::Q;
 
 use crate::error::SymError;
 use crate::gcd::Cofactors;
-use crate::mpoly::{content_parts, MPoly, Monomial};
+use crate::mpoly::{MPoly, Monomial, content_parts};
 use crate::symbol::Symbol;
 
 /// The single symbol of `a` and `b` when both are polynomials in the same one
@@ -56,11 +56,7 @@ pub(crate) fn to_z(p: &MPoly, s: Symbol) -> (Vec<BigInt>, BigInt) {
     for (m, q) in &p.terms {
         let e = m.exponent(s) as usize;
         c[e] = if q.denom().is_one() {
-            if l.is_one() {
-                q.numer().clone()
-            } else {
-                q.numer() * &l
-            }
+            if l.is_one() { q.numer().clone() } else { q.numer() * &l }
         } else {
             crate::int::mul_div_exact(q.numer(), &l, q.denom())
         };
@@ -373,11 +369,7 @@ pub(crate) fn gcd_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     let pa: Vec<BigInt> = a.iter().map(|x| x / &ca).collect();
     let pb: Vec<BigInt> = b.iter().map(|x| x / &cb).collect();
     let g = gcd_primitive(&pa, &pb);
-    if c.is_one() {
-        g
-    } else {
-        g.into_iter().map(|x| x * &c).collect()
-    }
+    if c.is_one() { g } else { g.into_iter().map(|x| x * &c).collect() }
 }
 
 /// The gcd of two primitive non-zero integer polynomials (primitive, positive
@@ -471,11 +463,7 @@ fn gcd_prs(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
         f = g;
         g = r;
     }
-    if g.is_empty() {
-        primitive_z(&f)
-    } else {
-        vec![BigInt::one()]
-    }
+    if g.is_empty() { primitive_z(&f) } else { vec![BigInt::one()] }
 }
 
 /// The pseudo-remainder `lc(g)^(deg f - deg g + 1) f mod g`.
@@ -541,11 +529,7 @@ pub(crate) fn cofactors_univariate(a: &MPoly, b: &MPoly, s: Symbol) -> Cofactors
     let (zb, lb) = to_z(b, s);
     let (ka, kb) = (content_z(&za), content_z(&zb));
     let div = |z: Vec<BigInt>, k: &BigInt| {
-        if k.is_one() {
-            z
-        } else {
-            z.into_iter().map(|x| x / k).collect()
-        }
+        if k.is_one() { z } else { z.into_iter().map(|x| x / k).collect() }
     };
     let (pa, pb) = (div(za, &ka), div(zb, &kb));
     let (g, qa, qb) = gcd_primitive_cofactors(&pa, &pb);

@@ -77,21 +77,18 @@ impl fmt::Display for SymError {
                 write!(f, "unknown symbol '{name}'; expected {expected}")
             }
             SymError::MissingValue { name } => write!(f, "no value given for symbol '{name}'"),
-            SymError::AtomArgumentUnknown { atom, missing } => write!(
-                f,
-                "cannot evaluate {atom}: its argument needs a value for '{missing}'"
-            ),
+            SymError::AtomArgumentUnknown { atom, missing } => {
+                write!(f, "cannot evaluate {atom}: its argument needs a value for '{missing}'")
+            }
             SymError::NotRational { atom } => {
                 write!(f, "{atom} has no exact rational value; evaluate to f64 instead")
             }
             SymError::PoleAtPoint { expr } => {
                 write!(f, "the denominator of {expr} vanishes at the given point")
             }
-            SymError::NotUnivariate { symbols } => write!(
-                f,
-                "expected a function of at most one symbol, found {}",
-                symbols.join(", ")
-            ),
+            SymError::NotUnivariate { symbols } => {
+                write!(f, "expected a function of at most one symbol, found {}", symbols.join(", "))
+            }
             SymError::DomainVariable { at } => write!(
                 f,
                 "at byte {at}: the domain variable is not allowed here; expected an expression in the parameters only"

@@ -22,8 +22,8 @@
 use std::fmt::{self, Write as _};
 
 use num_traits::{One, Signed};
-use zplane_poly::coeff::{q_to_decimal, q_to_f64, q_to_string};
 use zplane_poly::Q;
+use zplane_poly::coeff::{q_to_decimal, q_to_f64, q_to_string};
 
 use crate::mpoly::{MPoly, Monomial};
 use crate::ratfn::RatFn;

@@ -32,11 +32,7 @@ impl Fp {
     pub(crate) fn reduce(self, x: u64) -> u64 {
         let q = ((u128::from(x) * u128::from(self.m)) >> 64) as u64;
         let r = x - q * self.p;
-        if r >= self.p {
-            r - self.p
-        } else {
-            r
-        }
+        if r >= self.p { r - self.p } else { r }
     }
 
     #[inline]
@@ -47,29 +43,17 @@ impl Fp {
     #[inline]
     pub(crate) fn add(self, a: u64, b: u64) -> u64 {
         let s = a + b;
-        if s >= self.p {
-            s - self.p
-        } else {
-            s
-        }
+        if s >= self.p { s - self.p } else { s }
     }
 
     #[inline]
     pub(crate) fn sub(self, a: u64, b: u64) -> u64 {
-        if a >= b {
-            a - b
-        } else {
-            a + self.p - b
-        }
+        if a >= b { a - b } else { a + self.p - b }
     }
 
     #[inline]
     pub(crate) fn neg(self, a: u64) -> u64 {
-        if a == 0 {
-            0
-        } else {
-            self.p - a
-        }
+        if a == 0 { 0 } else { self.p - a }
     }
 
     /// The inverse of a non-zero residue (extended Euclid).

@@ -13,8 +13,8 @@ use std::collections::HashMap;
 
 use num_bigint::BigInt;
 use num_traits::Zero;
-use zplane_poly::coeff::q_to_f64;
 use zplane_poly::Q;
+use zplane_poly::coeff::q_to_f64;
 
 use crate::condition::Condition;
 use crate::error::SymError;

@@ -116,11 +116,7 @@ pub(crate) fn mul_div_exact(x: &BigInt, f: &BigInt, g: &BigInt) -> BigInt {
         return BigInt::from(p / i128::from(c));
     }
     let p = if f.is_one() { x.clone() } else { x * f };
-    if g.is_one() {
-        p
-    } else {
-        p / g
-    }
+    if g.is_one() { p } else { p / g }
 }
 
 fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
@@ -154,11 +150,7 @@ fn q_raw(n: i128, d: i128) -> Q {
 fn q_reduce(n: i128, d: i128) -> Q {
     let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
     let g = gcd_u128(n.unsigned_abs(), d as u128) as i128;
-    if g > 1 {
-        q_raw(n / g, d / g)
-    } else {
-        q_raw(n, d)
-    }
+    if g > 1 { q_raw(n / g, d / g) } else { q_raw(n, d) }
 }
 
 /// The parts of a rational when both fit in an `i64`.

@@ -62,10 +62,10 @@ mod symbol;
 /// simplified conditions and a grid sampler in several.
 pub mod region {
     pub use crate::algnum::AlgNum;
-    pub use crate::condition::{simplify_conditions, Condition, Rel};
-    pub use crate::grid::{sample_grid, Grid, GridSpec};
+    pub use crate::condition::{Condition, Rel, simplify_conditions};
+    pub use crate::grid::{Grid, GridSpec, sample_grid};
     pub use crate::solve::{
-        conditions_hold_at, solve_region, solve_region_in, Bound, Interval, Region,
+        Bound, Interval, Region, conditions_hold_at, solve_region, solve_region_in,
     };
 }
 

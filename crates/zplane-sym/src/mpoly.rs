@@ -34,11 +34,7 @@ impl Monomial {
     /// The monomial `s^e` (`1` when `e = 0`).
     #[must_use]
     pub fn power(s: Symbol, e: u32) -> Self {
-        if e == 0 {
-            Monomial::one()
-        } else {
-            Monomial(vec![(s, e)])
-        }
+        if e == 0 { Monomial::one() } else { Monomial(vec![(s, e)]) }
     }
 
     /// The symbols and their exponents, in symbol order.
@@ -231,11 +227,7 @@ impl MPoly {
     /// The single term `c · m`.
     #[must_use]
     pub fn term(c: Q, m: Monomial) -> Self {
-        if c.is_zero() {
-            MPoly::zero()
-        } else {
-            MPoly { terms: vec![(m, c)] }
-        }
+        if c.is_zero() { MPoly::zero() } else { MPoly { terms: vec![(m, c)] } }
     }
 
     /// Builds from arbitrary terms (any order, repeats and zeros allowed).
@@ -320,7 +312,7 @@ impl MPoly {
     #[must_use]
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut v: Vec<Symbol> =
-            self.terms.iter().flat_map(|t| t.0 .0.iter().map(|p| p.0)).collect();
+            self.terms.iter().flat_map(|t| t.0.0.iter().map(|p| p.0)).collect();
         v.sort();
         v.dedup();
         v
@@ -329,7 +321,7 @@ impl MPoly {
     /// Whether `s` occurs.
     #[must_use]
     pub fn contains(&self, s: Symbol) -> bool {
-        self.terms.iter().any(|t| t.0 .0.iter().any(|p| p.0 == s))
+        self.terms.iter().any(|t| t.0.0.iter().any(|p| p.0 == s))
     }
 
     /// The degree in `s` (`None` for zero).

@@ -5,7 +5,7 @@
 //! `z^2 + (K - 1.4)z + 0.4` is a polynomial in `z` whose coefficients are in
 //! Q(K). Undeclared names are errors with the position of the name.
 
-use zplane_poly::parse::{parse_expr, ratio_to_poly, Expr, ExprKind, ParseOptions, Ratio};
+use zplane_poly::parse::{Expr, ExprKind, ParseOptions, Ratio, parse_expr, ratio_to_poly};
 use zplane_poly::{Coeff, Poly, Var};
 
 use crate::error::SymError;

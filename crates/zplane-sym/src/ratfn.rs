@@ -23,7 +23,7 @@ use zplane_poly::{FieldCoeff, MaybeSigned, Poly, Q};
 
 use crate::error::SymError;
 use crate::gcd::{cofactors, gcd_cofactors};
-use crate::mpoly::{content_parts, MPoly};
+use crate::mpoly::{MPoly, content_parts};
 use crate::symbol::{AtomFn, Symbol};
 
 /// A rational function `num / den` over Q in named symbols, in lowest terms.
@@ -86,11 +86,7 @@ impl RatFn {
         let r = if neg { -r } else { r.clone() };
         let s = if neg { -s } else { s.clone() };
         let mul = |p: MPoly, k: &BigInt| {
-            if k.is_one() {
-                p
-            } else {
-                p.scale(&Q::from_integer(k.clone()))
-            }
+            if k.is_one() { p } else { p.scale(&Q::from_integer(k.clone())) }
         };
         RatFn { num: mul(c.qa, &r), den: mul(c.qb, &s) }
     }
@@ -345,11 +341,7 @@ impl RatFn {
         let k = n.unsigned_abs();
         // Powers of a coprime pair are coprime.
         let p = RatFn::from_coprime(self.num.pow(k), self.den.pow(k));
-        if n < 0 {
-            p.checked_inv()
-        } else {
-            Ok(p)
-        }
+        if n < 0 { p.checked_inv() } else { Ok(p) }
     }
 
     /// A non-negative integer power.

@@ -334,11 +334,7 @@ fn assemble(roots: &[AlgNum], cell_ok: &[bool], point_ok: &[bool]) -> Vec<Interv
         };
         if ok && start.is_none() {
             start = Some(if is_cell {
-                if k == 0 {
-                    Bound::NegInf
-                } else {
-                    Bound::Open(roots[k - 1].clone())
-                }
+                if k == 0 { Bound::NegInf } else { Bound::Open(roots[k - 1].clone()) }
             } else {
                 Bound::Closed(roots[k].clone())
             });

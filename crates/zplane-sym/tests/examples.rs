@@ -4,9 +4,9 @@ use std::collections::HashMap;
 
 use insta::assert_snapshot;
 use num_bigint::BigInt;
-use zplane_poly::{Coeff, Mobius, Poly, Var, Q};
-use zplane_sym::region::{simplify_conditions, solve_region, AlgNum, Bound, Condition, Rel};
-use zplane_sym::{parse_poly_sym, parse_ratfn, AtomFn, RatFn, SymError, Symbol};
+use zplane_poly::{Coeff, Mobius, Poly, Q, Var};
+use zplane_sym::region::{AlgNum, Bound, Condition, Rel, simplify_conditions, solve_region};
+use zplane_sym::{AtomFn, RatFn, SymError, Symbol, parse_poly_sym, parse_ratfn};
 
 fn k(s: &str) -> RatFn {
     parse_ratfn(s, &["K"]).unwrap()

@@ -5,8 +5,9 @@ use num_bigint::BigInt;
 use proptest::prelude::*;
 use zplane_poly::Q;
 use zplane_sym::{
+    MPoly, Monomial, RatFn, Symbol,
     gcd::{gcd, gcd_prs},
-    parse_ratfn, MPoly, Monomial, RatFn, Symbol,
+    parse_ratfn,
 };
 
 const NAMES: [&str; 3] = ["K", "T", "a"];

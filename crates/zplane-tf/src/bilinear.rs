@@ -11,9 +11,9 @@
 //! Textbook chapter 4, sections 4.5 (before Routh, `c = 1`) and 4.7
 //! (Tustin, `c = 2/T`, Example 4.7.1); exam problem 5, equations (5.2)–(5.4).
 
-use zplane_poly::{coeff::f64_to_q, FieldCoeff, Mobius, Poly, Q};
+use zplane_poly::{FieldCoeff, Mobius, Poly, Q, coeff::f64_to_q};
 
-use crate::domain::{SamplePeriod, WScale, W, Z};
+use crate::domain::{SamplePeriod, W, WScale, Z};
 use crate::error::TfError;
 use crate::tf::Tf;
 

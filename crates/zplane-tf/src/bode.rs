@@ -81,11 +81,7 @@ fn frac(x: &str, d: &str, latex: bool) -> String {
 }
 
 fn paren(s: String, latex: bool) -> String {
-    if latex {
-        format!("\\left({s}\\right)")
-    } else {
-        format!("({s})")
-    }
+    if latex { format!("\\left({s}\\right)") } else { format!("({s})") }
 }
 
 fn real_factor(x: &str, r: f64, opts: &BodeOptions, st: &NumStyle) -> String {
@@ -288,11 +284,7 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
             &BodeOptions::default(),
             &NumStyle::new(None, SciStyle::E, false),
         );
-        if (z + p) % 2 == 1 {
-            -self.low_gain.clone()
-        } else {
-            self.low_gain.clone()
-        }
+        if (z + p) % 2 == 1 { -self.low_gain.clone() } else { self.low_gain.clone() }
     }
 
     /// The power `m` of `w^m` (negative for poles at the origin).
@@ -344,11 +336,7 @@ impl<D: BodeDomain, C: FieldCoeff + ToComplex> Tf<D, C> {
         let (kd, d) = self.den.strip_zero_roots();
         let low_gain = if n.is_zero() { C::zero() } else { n.coeff(0) / d.coeff(0) };
         let roots = |p: &zplane_poly::Poly<C>| -> Result<Vec<Root>, TfError> {
-            if p.degree().unwrap_or(0) == 0 {
-                Ok(Vec::new())
-            } else {
-                Ok(p.roots()?)
-            }
+            if p.degree().unwrap_or(0) == 0 { Ok(Vec::new()) } else { Ok(p.roots()?) }
         };
         Ok(BodeForm {
             tf: self,
@@ -371,7 +359,10 @@ mod tests {
     fn styles_and_pairs() {
         let g: Tf<S, Q> = "10 s (s - 2)/((s + 1)(s^2 + 2s + 5))".parse().unwrap();
         // K = 10 · (-2)/5 = -4; one RHP zero flips the corner constant to +4.
-        assert_eq!(g.bode_form().unwrap().to_string(), "4 · s (s/2 - 1)/(((s/2.23606797749979)^2 + 0.8944271909999159(s/2.23606797749979) + 1)(s + 1))");
+        assert_eq!(
+            g.bode_form().unwrap().to_string(),
+            "4 · s (s/2 - 1)/(((s/2.23606797749979)^2 + 0.8944271909999159(s/2.23606797749979) + 1)(s + 1))"
+        );
         let pairs = BodeOptions { complex: ComplexFactors::Pairs, ..Default::default() };
         assert_eq!(
             format!("{:.3}", g.bode_form_with(pairs).unwrap()),

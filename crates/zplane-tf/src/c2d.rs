@@ -37,7 +37,7 @@ mod sym;
 
 pub use error::C2dError;
 pub use expm::expm;
-pub use ss::{c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices, StateSpace};
+pub use ss::{StateSpace, c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices};
 pub use sym::{c2d_exact, c2d_sym, c2d_sym_poles};
 
 use std::fmt;
@@ -46,9 +46,9 @@ use std::str::FromStr;
 use num_complex::Complex64;
 use zplane_poly::{Mobius, Poly};
 
-use crate::{SamplePeriod, Tf, S, Z};
+use crate::{S, SamplePeriod, Tf, Z};
 use error::{check_delay, check_period};
-use methods::{factor_s, residue_convert, split_delay, FactoredS};
+use methods::{FactoredS, factor_s, residue_convert, split_delay};
 
 /// A continuous-to-discrete conversion method.
 ///

@@ -136,11 +136,7 @@ impl<C: FieldCoeff> DiffEq<C> {
         let digits = self.digits.or(f.precision().map(Digits::Significant));
         let st = NumStyle::new(digits, SciStyle::Times, latex);
         let sig = |name: &str, j: usize| {
-            if j == 0 {
-                format!("{name}(k)")
-            } else {
-                format!("{name}(k-{j})")
-            }
+            if j == 0 { format!("{name}(k)") } else { format!("{name}(k-{j})") }
         };
         let mut rhs: Vec<(bool, String)> = Vec::new();
         let push = |c: &C, body: String, rhs: &mut Vec<(bool, String)>| {
@@ -152,11 +148,7 @@ impl<C: FieldCoeff> DiffEq<C> {
                 let k = numfmt::coeff(&mag, &st);
                 let k = if mag.needs_parens() { format!("({k})") } else { k };
                 let body_space = latex || body.starts_with('[') || body.starts_with("\\left[");
-                if body_space {
-                    format!("{k} {body}")
-                } else {
-                    numfmt::term(&k, &body, latex)
-                }
+                if body_space { format!("{k} {body}") } else { numfmt::term(&k, &body, latex) }
             };
             rhs.push((neg, text));
         };
@@ -353,7 +345,9 @@ fn lex(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
                 ParseError::new(
                     i,
                     j,
-                    format!("expected a signal such as {name}(k) or {name}(k-1) after the name '{name}'"),
+                    format!(
+                        "expected a signal such as {name}(k) or {name}(k-1) after the name '{name}'"
+                    ),
                 )
             })?;
             out.push((Tok::Signal(name, shift), start, end));
@@ -374,9 +368,9 @@ fn lex(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
                     start,
                     start + c.len_utf8(),
                     format!(
-                    "unexpected character '{c}'; expected a number, a signal, an operator or '='"
-                ),
-                ))
+                        "unexpected character '{c}'; expected a number, a signal, an operator or '='"
+                    ),
+                ));
             }
         };
         i += c.len_utf8();

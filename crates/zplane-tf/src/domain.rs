@@ -13,7 +13,7 @@
 
 use std::fmt;
 
-use zplane_poly::{coeff::q_to_f64, Poly, Var, Q};
+use zplane_poly::{Poly, Q, Var, coeff::q_to_f64};
 
 use crate::error::TfError;
 
@@ -383,7 +383,7 @@ impl Domain for W {
             if self.scale.exact().is_some() { self.scale.clone() } else { other.scale.clone() };
         let t = match (&self.t, &other.t) {
             (Some(a), Some(b)) if a != b => {
-                return Err(TfError::SamplePeriodMismatch { left: a.value(), right: b.value() })
+                return Err(TfError::SamplePeriodMismatch { left: a.value(), right: b.value() });
             }
             (Some(a), _) => Some(a.clone()),
             (None, b) => b.clone(),

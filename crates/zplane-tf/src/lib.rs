@@ -70,15 +70,15 @@ mod zpk;
 
 pub use bilinear::{unwarp, warp};
 pub use bode::{BodeDomain, BodeForm, BodeOptions, BodeStyle};
-pub use c2d::{c2d, d2c, C2dError, C2dMethod, C2dOptions};
+pub use c2d::{C2dError, C2dMethod, C2dOptions, c2d, d2c};
 pub use design::{direct_design, feedforward_inverse, first_order_loop};
 pub use diffeq::{DiffEq, DiffEqLatex};
-pub use domain::{Domain, SamplePeriod, WScale, S, W, Z};
+pub use domain::{Domain, S, SamplePeriod, W, WScale, Z};
 pub use error::TfError;
 pub use forms::TfLatex;
 pub use minreal::{Cancellation, Minreal};
 pub use numfmt::{Digits, SciStyle};
-pub use ops::{feedback, parallel, series, unity_feedback, Sign};
+pub use ops::{Sign, feedback, parallel, series, unity_feedback};
 pub use tf::Tf;
 pub use zinv::{ZinvForm, ZinvOptions};
 pub use zpk::{ComplexFactors, ZpkForm, ZpkOptions};

@@ -11,7 +11,7 @@ use std::any::Any;
 use std::fmt;
 
 use num_complex::Complex64;
-use zplane_poly::{coeff::q_to_f64, Coeff, Poly, Var, Q};
+use zplane_poly::{Coeff, Poly, Q, Var, coeff::q_to_f64};
 
 /// How many digits a form prints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -155,11 +155,7 @@ struct Plain<'a, C>(&'a C, bool);
 
 impl<C: Coeff> fmt::Display for Plain<'_, C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.1 {
-            self.0.fmt_latex(f)
-        } else {
-            self.0.fmt_plain(f)
-        }
+        if self.1 { self.0.fmt_latex(f) } else { self.0.fmt_plain(f) }
     }
 }
 
@@ -188,11 +184,7 @@ pub(crate) fn term(c: &str, pw: &str, latex: bool) -> String {
         return pw.to_string();
     }
     let spaced = latex || c.contains('e') || c.contains('×') || c.contains('/') || c.ends_with(')');
-    if spaced {
-        format!("{c} {pw}")
-    } else {
-        format!("{c}{pw}")
-    }
+    if spaced { format!("{c} {pw}") } else { format!("{c}{pw}") }
 }
 
 /// A polynomial in the given style, in the order its variable prints

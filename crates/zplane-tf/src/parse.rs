@@ -7,7 +7,7 @@
 
 use std::str::FromStr;
 
-use zplane_poly::parse::{parse_expr, ParseOptions};
+use zplane_poly::parse::{ParseOptions, parse_expr};
 use zplane_poly::{FieldCoeff, ParseError, Q};
 
 use crate::domain::{Domain, S};

@@ -17,7 +17,7 @@ use std::fmt;
 use num_complex::Complex64;
 use zplane_poly::{FieldCoeff, Poly, ToComplex};
 
-use crate::domain::{Domain, SamplePeriod, WScale, S, Z};
+use crate::domain::{Domain, S, SamplePeriod, WScale, Z};
 use crate::error::TfError;
 
 /// A rational transfer function `num(x)/den(x)` in the domain `D` (`S`, `Z` or `W`).

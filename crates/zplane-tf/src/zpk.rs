@@ -49,11 +49,7 @@ pub struct ZpkForm<'a, D, C> {
 
 fn linear(var: &str, r: f64, st: &NumStyle) -> String {
     let mag = numfmt::real(r.abs(), st);
-    if r < 0.0 {
-        format!("({var} + {mag})")
-    } else {
-        format!("({var} - {mag})")
-    }
+    if r < 0.0 { format!("({var} + {mag})") } else { format!("({var} - {mag})") }
 }
 
 fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Vec<String> {

@@ -14,7 +14,7 @@ use num_complex::Complex64;
 use proptest::prelude::*;
 use zplane_poly::Poly;
 use zplane_tf::analysis::{freq_response, freq_response_uniform};
-use zplane_tf::{Tf, S, Z};
+use zplane_tf::{S, Tf, Z};
 
 /// A real polynomial with the given conjugate pairs `r e^{±jθ}` and real roots.
 fn poly(pairs: &[(f64, f64)], real: &[f64]) -> Poly<f64> {

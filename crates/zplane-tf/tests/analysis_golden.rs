@@ -3,12 +3,12 @@
 
 use num_complex::Complex64;
 use zplane_poly::{Poly, Q};
-use zplane_tf::analysis::invz::{inverse_z, power_series, step_transform, InvzTerm};
-use zplane_tf::analysis::rlocus::{root_locus, trace, BreakKind, TraceOptions};
+use zplane_tf::analysis::invz::{InvzTerm, inverse_z, power_series, step_transform};
+use zplane_tf::analysis::rlocus::{BreakKind, TraceOptions, root_locus, trace};
 use zplane_tf::analysis::{
-    bandwidth, bode, final_value, freq_response, margins, step, FinalValue, MarginOptions,
+    FinalValue, MarginOptions, bandwidth, bode, final_value, freq_response, margins, step,
 };
-use zplane_tf::{warp, Tf, Z};
+use zplane_tf::{Tf, Z, warp};
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(1e-300)
@@ -68,8 +68,10 @@ fn example_4_4_2_type_one_step() {
     let y = inverse_z(&step_transform(&g).unwrap()).unwrap();
     assert_eq!(y.expr(6), "0.4k - 4 + 4(0.904837)^k");
     match y.terms() {
-        [InvzTerm::Geometric { pole: p1, coeffs: c }, InvzTerm::Geometric { pole: p2, coeffs: d }] =>
-        {
+        [
+            InvzTerm::Geometric { pole: p1, coeffs: c },
+            InvzTerm::Geometric { pole: p2, coeffs: d },
+        ] => {
             assert!(close(p1.to_f64(), 1.0, 1e-9) && close(p2.to_f64(), 0.904837418, 1e-6));
             assert!(close(c[1].to_f64(), 0.4, 1e-6) && close(c[0].to_f64(), -4.0, 1e-6));
             assert!(close(d[0].to_f64(), 4.0, 1e-6));

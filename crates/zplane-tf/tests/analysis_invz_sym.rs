@@ -7,7 +7,7 @@
 use std::collections::HashMap;
 
 use zplane_poly::Q;
-use zplane_sym::{parse_ratio_sym, RatFn, Symbol};
+use zplane_sym::{RatFn, Symbol, parse_ratio_sym};
 use zplane_tf::analysis::invz::{power_series, step_transform};
 use zplane_tf::analysis::invz_sym::inverse_z_sym;
 use zplane_tf::{Tf, Z};

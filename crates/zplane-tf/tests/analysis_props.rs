@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use zplane_poly::{Poly, Q};
 use zplane_tf::analysis::invz::step_transform;
 use zplane_tf::analysis::invz::{inverse_z, power_series};
-use zplane_tf::analysis::{final_value, freq_response, step, FinalValue};
+use zplane_tf::analysis::{FinalValue, final_value, freq_response, step};
 use zplane_tf::{Tf, Z};
 
 /// A rational pole p/q with |p/q| < 1 and small denominators, with multiplicity 1..=3.

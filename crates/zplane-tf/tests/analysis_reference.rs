@@ -7,7 +7,7 @@
 use serde_json::Value;
 use zplane_poly::Poly;
 use zplane_tf::analysis::{
-    freq_response, margins, step, step_info_of, MarginOptions, StepInfoOptions,
+    MarginOptions, StepInfoOptions, freq_response, margins, step, step_info_of,
 };
 use zplane_tf::{Tf, Z};
 

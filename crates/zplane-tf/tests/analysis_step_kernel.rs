@@ -5,7 +5,7 @@
 
 use proptest::prelude::*;
 use zplane_poly::Poly;
-use zplane_tf::analysis::{lsim, step, Filter};
+use zplane_tf::analysis::{Filter, lsim, step};
 use zplane_tf::{Tf, Z};
 
 proptest! {

@@ -5,7 +5,7 @@
 
 use num_complex::Complex64;
 use zplane_poly::Poly;
-use zplane_tf::c2d::{c2d_parts, c2d_zpk, d2c_parts, C2dMethod, C2dOptions, StateSpace, Zpk};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, StateSpace, Zpk, c2d_parts, c2d_zpk, d2c_parts};
 
 fn opts(method: C2dMethod) -> C2dOptions {
     C2dOptions { method, ..Default::default() }

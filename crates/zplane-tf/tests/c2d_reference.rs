@@ -17,7 +17,7 @@
 
 use serde_json::Value;
 use zplane_poly::Poly;
-use zplane_tf::c2d::{c2d_parts, C2dMethod, C2dOptions};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_parts};
 
 const DATA: &str = include_str!("../../../benches/peers/data/c2d_reference.json");
 const TOL: f64 = 1e-9;

@@ -5,9 +5,9 @@
 use std::collections::HashMap;
 
 use zplane_poly::{Poly, Q};
-use zplane_sym::{parse_ratio_sym, RatFn, Symbol};
-use zplane_tf::c2d::{c2d_exact, c2d_parts, c2d_sym, C2dMethod, C2dOptions};
-use zplane_tf::{Tf, S};
+use zplane_sym::{RatFn, Symbol, parse_ratio_sym};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_exact, c2d_parts, c2d_sym};
+use zplane_tf::{S, Tf};
 
 fn opts(method: C2dMethod) -> C2dOptions {
     C2dOptions { method, ..Default::default() }
@@ -260,5 +260,7 @@ fn distinct_symbolic_poles_given_explicitly() {
         assert_close(&eval(&d, &at), &dz, 1e-12, "den");
     }
     let parsed = parse_ratio_sym("(s + 1)/((s + a)(s + 2a))", &["a"]).unwrap();
-    assert!(c2d_sym(&parsed.num, &parsed.den, &RatFn::symbol("T"), &C2dOptions::default()).is_err());
+    assert!(
+        c2d_sym(&parsed.num, &parsed.den, &RatFn::symbol("T"), &C2dOptions::default()).is_err()
+    );
 }

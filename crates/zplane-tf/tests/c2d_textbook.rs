@@ -5,8 +5,8 @@
 use faer::Mat;
 use num_complex::Complex64;
 use zplane_poly::Poly;
-use zplane_tf::c2d::{c2d, c2d_parts, c2d_via_expm, zoh_matrices, C2dMethod, C2dOptions};
-use zplane_tf::{Tf, S};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d, c2d_parts, c2d_via_expm, zoh_matrices};
+use zplane_tf::{S, Tf};
 
 fn opts(method: C2dMethod) -> C2dOptions {
     C2dOptions { method, ..Default::default() }

@@ -2,7 +2,7 @@
 
 use zplane_poly::{Poly, Q};
 use zplane_tf::{
-    direct_design, feedback, series, DiffEq, SamplePeriod, Sign, Tf, TfError, WScale, W, Z,
+    DiffEq, SamplePeriod, Sign, Tf, TfError, W, WScale, Z, direct_design, feedback, series,
 };
 
 #[test]

@@ -4,10 +4,10 @@
 //! from the seeds' own inputs; where a seed prints another value, the comment
 //! says so.
 
-use zplane_poly::{coeff::f64_to_q, Poly, Q};
+use zplane_poly::{Poly, Q, coeff::f64_to_q};
 use zplane_tf::{
-    direct_design, feedback, feedforward_inverse, first_order_loop, BodeOptions, BodeStyle,
-    SamplePeriod, Sign, Tf, TfError, W, Z,
+    BodeOptions, BodeStyle, SamplePeriod, Sign, Tf, TfError, W, Z, direct_design, feedback,
+    feedforward_inverse, first_order_loop,
 };
 
 fn close(a: f64, b: f64, rel: f64) -> bool {

@@ -6,8 +6,8 @@
 
 use num_complex::Complex64;
 use proptest::prelude::*;
-use zplane_poly::{Poly, Tol, Q};
-use zplane_tf::{feedback, DiffEq, SamplePeriod, Sign, Tf, WScale, W, Z};
+use zplane_poly::{Poly, Q, Tol};
+use zplane_tf::{DiffEq, SamplePeriod, Sign, Tf, W, WScale, Z, feedback};
 
 fn rational() -> impl Strategy<Value = Q> {
     (-20i64..=20, 1i64..=6).prop_map(|(n, d)| Q::new(n.into(), d.into()))

@@ -4,8 +4,8 @@
 
 use zplane_poly::{Poly, Q};
 use zplane_tf::{
-    direct_design, feedback, feedforward_inverse, first_order_loop, BodeOptions, BodeStyle,
-    ComplexFactors, Sign, Tf, ZpkOptions, Z,
+    BodeOptions, BodeStyle, ComplexFactors, Sign, Tf, Z, ZpkOptions, direct_design, feedback,
+    feedforward_inverse, first_order_loop,
 };
 
 const T: f64 = 0.0002;

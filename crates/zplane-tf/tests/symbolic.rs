@@ -40,12 +40,12 @@ fn motor_a1_analytic_forms() {
     insta::assert_snapshot!(
         "motor_a1_analytic",
         format!(
-        "theta zinv: {}\ntheta diff: {}\nomega zinv: {}\nomega diff: {}\ntheta zinv latex: {}\n",
-        theta.zinv(),
-        d,
-        omega.zinv(),
-        omega.difference_equation().unwrap().with_names("ω_m", "i_a"),
-        theta.zinv().latex(),
-    )
+            "theta zinv: {}\ntheta diff: {}\nomega zinv: {}\nomega diff: {}\ntheta zinv latex: {}\n",
+            theta.zinv(),
+            d,
+            omega.zinv(),
+            omega.difference_equation().unwrap().with_names("ω_m", "i_a"),
+            theta.zinv().latex(),
+        )
     );
 }

@@ -53,12 +53,12 @@ pub use zplane_tf as tf;
 /// ```
 pub mod prelude {
     pub use zplane_poly::{
-        Approx, Coeff, Complex64, FieldCoeff, MaybeSigned, ParseError, Poly, PolyError, Root,
-        ToComplex, Tol, Var, Q,
+        Approx, Coeff, Complex64, FieldCoeff, MaybeSigned, ParseError, Poly, PolyError, Q, Root,
+        ToComplex, Tol, Var,
     };
-    pub use zplane_stability::{jury, raible, routh, routh_z, StabilityError, Verdict};
-    pub use zplane_sym::{parse_poly_sym, parse_ratio_sym, RatFn, SymError, Symbol};
-    pub use zplane_tf::{feedback, parallel, series, Sign, Tf, TfError, S, W, Z};
+    pub use zplane_stability::{StabilityError, Verdict, jury, raible, routh, routh_z};
+    pub use zplane_sym::{RatFn, SymError, Symbol, parse_poly_sym, parse_ratio_sym};
+    pub use zplane_tf::{S, Sign, Tf, TfError, W, Z, feedback, parallel, series};
 }
 
 /// Tutorials: the chapters of `docs/`, each compiled here so that its

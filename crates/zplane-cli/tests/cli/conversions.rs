@@ -2,7 +2,7 @@
 //! `d2c`, `step`, `invz`, `rlocus`, `bode`) against the golden values of the
 //! textbook (records `002.4.*` of the golden file).
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 use crate::{zplane, zplane_json};
 

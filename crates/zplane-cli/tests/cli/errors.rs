@@ -119,8 +119,10 @@ fn param_bad_input() {
     assert!(bad(&["tf", "K/(z - a)", "--param", "K"]).contains("unknown name 'a'"));
     assert!(bad(&["tf", "K/(z - 1)", "--param", "K", "--form", "zpk"]).contains("numeric roots"));
     assert!(bad(&["w", "K/(w - 1)", "--param", "K"]).contains("expected a function of z"));
-    assert!(bad(&["c2d", "K/(s + 1)", "--T", "0.1", "--param", "K", "--delay", "0.05"])
-        .contains("dead time"));
+    assert!(
+        bad(&["c2d", "K/(s + 1)", "--T", "0.1", "--param", "K", "--delay", "0.05"])
+            .contains("dead time")
+    );
 }
 
 #[test]
@@ -130,12 +132,18 @@ fn c2d_bad_input() {
     assert!(bad(&["c2d", "1/(s + 1)", "--T", "-1"]).contains("expected a positive number"));
     assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "-1"]).contains("non-negative"));
     assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--method", "euler"]).contains("'euler'"));
-    assert!(bad(&["c2d", "(s + 1)/(s + 2)", "--T", "0.1", "--method", "impulse"])
-        .contains("strictly proper"));
-    assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "0.05", "--method", "foh"])
-        .contains("dead time"));
-    assert!(bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--method", "tustin", "--prewarp", "100"])
-        .contains("prewarping frequency"));
+    assert!(
+        bad(&["c2d", "(s + 1)/(s + 2)", "--T", "0.1", "--method", "impulse"])
+            .contains("strictly proper")
+    );
+    assert!(
+        bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "0.05", "--method", "foh"])
+            .contains("dead time")
+    );
+    assert!(
+        bad(&["c2d", "1/(s + 1)", "--T", "0.1", "--method", "tustin", "--prewarp", "100"])
+            .contains("prewarping frequency")
+    );
     assert!(bad(&["c2d", "1/(z - 1)", "--T", "0.1"]).contains("expected a function of s"));
     assert!(bad(&["c2d", "1/(s - s)", "--T", "0.1"]).contains("identically zero"));
 }

@@ -1,7 +1,7 @@
 //! The JSON shapes of the command-line contract (polynomial, complex number,
 //! transfer function), parsed back and checked field by field.
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 use crate::zplane_json;
 

@@ -21,10 +21,10 @@ use std::fmt;
 use num_complex::Complex64;
 use num_traits::{One, Zero};
 use zplane_poly::coeff::q_to_f64;
-use zplane_poly::pfrac::{partial_fractions, partial_fractions_exact, PoleTerms};
-use zplane_poly::{FieldCoeff, Poly, ToComplex, Q};
+use zplane_poly::pfrac::{PoleTerms, partial_fractions, partial_fractions_exact};
+use zplane_poly::{FieldCoeff, Poly, Q, ToComplex};
 
-use super::num::{fmt_sig, join_signed, Num};
+use super::num::{Num, fmt_sig, join_signed};
 use crate::domain::Z;
 use crate::error::TfError;
 use crate::tf::Tf;
@@ -249,11 +249,7 @@ fn k_power(i: usize, latex: bool) -> String {
 
 fn pow_k(base: &str, paren: bool, latex: bool) -> String {
     let b = if paren { format!("({base})") } else { base.to_string() };
-    if latex {
-        format!("{b}^{{k}}")
-    } else {
-        format!("{b}^k")
-    }
+    if latex { format!("{b}^{{k}}") } else { format!("{b}^k") }
 }
 
 /// Signed parts of one term for [`join_signed`].

@@ -140,11 +140,7 @@ impl fmt::Display for SymInverseZ {
 }
 
 fn show_plain(r: &RatFn, latex: bool) -> String {
-    if latex {
-        r.to_latex()
-    } else {
-        r.to_string()
-    }
+    if latex { r.to_latex() } else { r.to_string() }
 }
 
 /// A polynomial with a constant term prints it first, as the textbook

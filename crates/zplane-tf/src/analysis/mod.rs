@@ -20,16 +20,16 @@ pub mod rlocus;
 pub mod steady;
 
 pub use freq::{
-    bandwidth, bode, freq_response, freq_response_uniform, log_grid, margins, Bode, FreqEval,
-    MarginOptions, Margins,
+    Bode, FreqEval, MarginOptions, Margins, bandwidth, bode, freq_response, freq_response_uniform,
+    log_grid, margins,
 };
-pub use invz::{inverse_z, power_series, InverseZ, InvzTerm};
-pub use invz_sym::{inverse_z_sym, SymInverseZ, SymInvzTerm};
+pub use invz::{InverseZ, InvzTerm, inverse_z, power_series};
+pub use invz_sym::{SymInverseZ, SymInvzTerm, inverse_z_sym};
 pub use num::Num;
 pub use response::{
-    impulse, lsim, ramp, step, step_info, step_info_of, Filter, StepInfo, StepInfoOptions,
+    Filter, StepInfo, StepInfoOptions, impulse, lsim, ramp, step, step_info, step_info_of,
 };
 pub use rlocus::{
-    root_locus, trace, BreakKind, BreakPoint, LocusPoint, RootLocus, Trace, TraceOptions,
+    BreakKind, BreakPoint, LocusPoint, RootLocus, Trace, TraceOptions, root_locus, trace,
 };
-pub use steady::{final_value, steady_state_error, FinalValue, Limit, SteadyState};
+pub use steady::{FinalValue, Limit, SteadyState, final_value, steady_state_error};

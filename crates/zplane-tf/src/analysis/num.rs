@@ -4,8 +4,8 @@
 use std::fmt;
 
 use num_traits::{One, Signed, Zero};
-use zplane_poly::coeff::{q_to_decimal, q_to_f64};
 use zplane_poly::Q;
+use zplane_poly::coeff::{q_to_decimal, q_to_f64};
 
 /// A coefficient of an analysis result: exact when the input was exact and
 /// the quantity is rational, a float otherwise.
@@ -95,11 +95,7 @@ impl Num {
             },
             Num::Float(x) => {
                 let s = fmt_sig(*x, digits);
-                if latex {
-                    latex_sci(&s)
-                } else {
-                    s
-                }
+                if latex { latex_sci(&s) } else { s }
             }
         }
     }
@@ -128,11 +124,7 @@ pub(crate) fn fmt_sig(x: f64, digits: usize) -> String {
     let s = format!("{x:.decimals$}");
     let s =
         if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
-    if s == "-0" {
-        "0".into()
-    } else {
-        s
-    }
+    if s == "-0" { "0".into() } else { s }
 }
 
 fn latex_sci(s: &str) -> String {

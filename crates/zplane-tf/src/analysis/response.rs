@@ -10,7 +10,7 @@
 
 use zplane_poly::{Approx, FieldCoeff, ToComplex};
 
-use super::steady::{final_value, FinalValue};
+use super::steady::{FinalValue, final_value};
 use crate::domain::Z;
 use crate::error::TfError;
 use crate::tf::Tf;
@@ -346,7 +346,7 @@ pub fn step_info<C: FieldCoeff + ToComplex + Approx + 'static>(
         other => {
             return Err(TfError::Invalid {
                 message: format!("the step response has no steady state: {other}"),
-            })
+            });
         }
     };
     if yinf == 0.0 {
@@ -373,11 +373,10 @@ pub fn step_info_of(y: &[f64], yinf: f64, period: f64, opts: StepInfoOptions) ->
         Some(last) if last + 1 < y.len() => Some(last + 1),
         Some(_) => None,
     };
-    let (peak_sample, peak) =
-        y.iter().enumerate().fold(
-            (0, 0.0f64),
-            |(bi, bv), (i, v)| if v.abs() > bv.abs() { (i, *v) } else { (bi, bv) },
-        );
+    let (peak_sample, peak) = y
+        .iter()
+        .enumerate()
+        .fold((0, 0.0f64), |(bi, bv), (i, v)| if v.abs() > bv.abs() { (i, *v) } else { (bi, bv) });
     let overshoot = ((peak.abs() / yinf.abs() - 1.0) * 100.0).max(0.0);
     StepInfo {
         steady_state: yinf,

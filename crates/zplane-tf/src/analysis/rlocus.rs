@@ -25,7 +25,7 @@ use std::any::Any;
 
 use num_complex::Complex64;
 use num_traits::Zero;
-use zplane_poly::{Approx, FieldCoeff, Mobius, Poly, ToComplex, Q};
+use zplane_poly::{Approx, FieldCoeff, Mobius, Poly, Q, ToComplex};
 
 use super::num::Num;
 use super::steady::{disk_count, to_num};

@@ -18,7 +18,7 @@ use std::any::Any;
 use std::fmt;
 
 use num_traits::Zero;
-use zplane_poly::{Approx, FieldCoeff, Poly, ToComplex, Tol, Q};
+use zplane_poly::{Approx, FieldCoeff, Poly, Q, ToComplex, Tol};
 
 use super::num::Num;
 use crate::domain::Z;
@@ -194,11 +194,7 @@ impl Limit {
             }
             Limit::Finite(Num::Float(x)) => {
                 let d = if plus_one { x + 1.0 } else { *x };
-                if d == 0.0 {
-                    Limit::Infinite
-                } else {
-                    Limit::Finite(Num::Float(1.0 / d))
-                }
+                if d == 0.0 { Limit::Infinite } else { Limit::Finite(Num::Float(1.0 / d)) }
             }
         }
     }

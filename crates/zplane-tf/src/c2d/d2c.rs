@@ -15,15 +15,15 @@
 //! A discrete pole at 0 (a pure delay) or on the negative real axis has no
 //! real continuous preimage: an error.
 
-use faer::linalg::solvers::Solve;
 use faer::Mat;
+use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 use zplane_poly::{Mobius, Poly};
 
 use super::error::check_period;
-use super::methods::{poly_from_roots, residue_convert, DelaySplit};
+use super::methods::{DelaySplit, poly_from_roots, residue_convert};
 use super::roots::roots_with_mult;
-use super::{tustin_scale, C2dError, C2dMethod, C2dOptions};
+use super::{C2dError, C2dMethod, C2dOptions, tustin_scale};
 
 /// `N(z)/D(z)` at `z = (c + s)/(c - s)`, both times `(c - s)^n`.
 fn inverse_tustin(
@@ -68,7 +68,7 @@ pub(crate) fn d2c_parts(
             return Err(C2dError::Unsupported {
                 method: m,
                 reason: "d2c is defined for zoh and tustin",
-            })
+            });
         }
     };
     let lc = sd.leading_coeff();

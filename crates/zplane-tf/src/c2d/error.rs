@@ -92,7 +92,10 @@ impl fmt::Display for C2dError {
                 write!(f, "sample period must be a positive finite number of seconds, found {t}")
             }
             C2dError::NegativeDelay { delay } => {
-                write!(f, "dead time must be a non-negative finite number of seconds, found {delay}")
+                write!(
+                    f,
+                    "dead time must be a non-negative finite number of seconds, found {delay}"
+                )
             }
             C2dError::Improper { method, num_degree, den_degree } => write!(
                 f,
@@ -157,18 +160,10 @@ impl From<TfError> for C2dError {
 
 /// Checks a sample period.
 pub(crate) fn check_period(t: f64) -> Result<(), C2dError> {
-    if t.is_finite() && t > 0.0 {
-        Ok(())
-    } else {
-        Err(C2dError::BadSamplePeriod { t })
-    }
+    if t.is_finite() && t > 0.0 { Ok(()) } else { Err(C2dError::BadSamplePeriod { t }) }
 }
 
 /// Checks a dead time.
 pub(crate) fn check_delay(delay: f64) -> Result<(), C2dError> {
-    if delay.is_finite() && delay >= 0.0 {
-        Ok(())
-    } else {
-        Err(C2dError::NegativeDelay { delay })
-    }
+    if delay.is_finite() && delay >= 0.0 { Ok(()) } else { Err(C2dError::NegativeDelay { delay }) }
 }

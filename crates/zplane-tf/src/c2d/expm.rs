@@ -12,8 +12,8 @@
 //! In exact arithmetic the backward error is at most the unit roundoff; stiff
 //! matrices (large norm) cost one squaring per doubling of the norm.
 
-use faer::linalg::solvers::Solve;
 use faer::Mat;
+use faer::linalg::solvers::Solve;
 
 use super::C2dError;
 

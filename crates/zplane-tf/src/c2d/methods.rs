@@ -18,7 +18,7 @@
 use num_complex::Complex64;
 use zplane_poly::{FieldCoeff, Poly};
 
-use super::residue::{assemble, laurent, pole_numerator, ZPole};
+use super::residue::{ZPole, assemble, laurent, pole_numerator};
 use super::roots::roots_with_mult;
 use super::{C2dError, C2dMethod, Zpk};
 
@@ -166,11 +166,7 @@ pub(crate) fn num_degree_cap(
             C2dMethod::Impulse => rel_degree >= 2,
             _ => false,
         };
-    if vanishes_at_infinity {
-        den_degree.saturating_sub(1)
-    } else {
-        den_degree
-    }
+    if vanishes_at_infinity { den_degree.saturating_sub(1) } else { den_degree }
 }
 
 /// `∏ (z - r)^m` over complex roots, with real parts taken (real input).

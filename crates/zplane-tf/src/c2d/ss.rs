@@ -104,18 +104,10 @@ impl StateSpace {
             (false, false) => next.a[(i - n1, j - n1)],
         });
         let b = Mat::from_fn(n1 + n2, 1, |i, _| {
-            if i < n1 {
-                self.b[(i, 0)]
-            } else {
-                next.b[(i - n1, 0)] * self.d
-            }
+            if i < n1 { self.b[(i, 0)] } else { next.b[(i - n1, 0)] * self.d }
         });
         let c = Mat::from_fn(1, n1 + n2, |_, j| {
-            if j < n1 {
-                next.d * self.c[(0, j)]
-            } else {
-                next.c[(0, j - n1)]
-            }
+            if j < n1 { next.d * self.c[(0, j)] } else { next.c[(0, j - n1)] }
         });
         StateSpace { a, b, c, d: next.d * self.d }
     }

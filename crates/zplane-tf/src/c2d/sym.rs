@@ -14,8 +14,8 @@ use zplane_poly::{FieldCoeff, Poly, Q};
 use zplane_sym::RatFn;
 
 use super::methods::residue_convert_in;
-use super::{check_proper, tustin, C2dError, C2dMethod, C2dOptions};
-use crate::{SamplePeriod, Tf, S, Z};
+use super::{C2dError, C2dMethod, C2dOptions, check_proper, tustin};
+use crate::{S, SamplePeriod, Tf, Z};
 
 /// The poles of `den` with multiplicities, when it splits into linear factors.
 fn linear_poles(den: &Poly<RatFn>) -> Result<Vec<(RatFn, usize)>, C2dError> {
