@@ -7,9 +7,9 @@ use zplane_tf::analysis::Bode;
 
 use crate::PlotOptions;
 use crate::error::PlotError;
+use crate::figures::with_svg;
 
 const FONT: (&str, u32) = ("sans-serif", 16);
-const TITLE: (&str, u32) = ("sans-serif", 20);
 
 /// The range of the finite values, padded by 5 % (a flat curve gets ±0.5).
 fn padded(v: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -69,14 +69,8 @@ pub fn bode_overlay_svg(
         .flat_map(|(_, b)| b.freq.iter().copied())
         .fold(nyquist.unwrap_or(0.0), f64::max);
     let f1 = if f1 > f0 { f1 } else { f0 * 10.0 };
-    let mut s = String::new();
-    {
-        let root = SVGBackend::with_string(&mut s, (opts.width, opts.height)).into_drawing_area();
-        root.fill(&WHITE).map_err(PlotError::draw)?;
-        let area = match &opts.title {
-            Some(t) => root.titled(t, TITLE).map_err(PlotError::draw)?,
-            None => root.clone(),
-        };
+    with_svg(opts, |area| {
+        let area = area.clone();
         let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
         for (panel, phase) in [(&top, false), (&bottom, true)] {
             let data = |b: &Bode| if phase { b.phase_deg.clone() } else { b.mag_db.clone() };
@@ -119,9 +113,8 @@ pub fn bode_overlay_svg(
                 .draw()
                 .map_err(PlotError::draw)?;
         }
-        root.present().map_err(PlotError::draw)?;
-    }
-    Ok(s)
+        Ok(())
+    })
 }
 
 #[cfg(test)]

@@ -63,7 +63,9 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn with_svg(
+/// Draws one figure into an SVG string: white background, the title of
+/// `opts` if any, then `draw` on the area below it.
+pub(crate) fn with_svg(
     opts: &PlotOptions,
     draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), PlotError>,
 ) -> Result<String, PlotError> {

@@ -6,10 +6,10 @@
 use plotters::prelude::*;
 
 use crate::error::PlotError;
+use crate::figures::with_svg;
 use crate::{PlotOptions, Series};
 
 const FONT: (&str, u32) = ("sans-serif", 16);
-const TITLE: (&str, u32) = ("sans-serif", 20);
 
 /// A signal on its own time grid, for [`sampled_svg`].
 #[derive(Debug, Clone, PartialEq)]
@@ -87,14 +87,8 @@ pub fn sampled_svg(
     }
     let pad = if hi - lo <= 0.0 { 0.5 } else { (hi - lo) * 0.05 };
     let (lo, hi) = (lo - pad, hi + pad);
-    let mut s = String::new();
-    {
-        let root = SVGBackend::with_string(&mut s, (opts.width, opts.height)).into_drawing_area();
-        root.fill(&WHITE).map_err(PlotError::draw)?;
-        let area = match &opts.title {
-            Some(t) => root.titled(t, TITLE).map_err(PlotError::draw)?,
-            None => root.clone(),
-        };
+    with_svg(opts, |area| {
+        let area = area.clone();
         let mut c = ChartBuilder::on(&area)
             .margin(10)
             .x_label_area_size(40)
@@ -137,9 +131,8 @@ pub fn sampled_svg(
             .border_style(BLACK)
             .draw()
             .map_err(PlotError::draw)?;
-        root.present().map_err(PlotError::draw)?;
-    }
-    Ok(s)
+        Ok(())
+    })
 }
 
 #[cfg(test)]
