@@ -105,11 +105,12 @@ fn zoh_is_step_invariant_with_and_without_dead_time() {
 
 #[test]
 fn d2c_inverts_c2d_for_zoh_and_tustin() {
-    for (i, (nd, dd)) in PLANTS.into_iter().enumerate() {
-        // The triple pole (plant 3) comes back split by rounding of the
-        // discrete coefficients, about ε^(1/3) ≈ 6e-6: the inverse is ill
-        // conditioned there, not wrong.
-        let tol = if i == 3 { 1e-5 } else { 1e-9 };
+    for (nd, dd) in PLANTS {
+        // The triple pole (plant 3) has rounded discrete coefficients whose
+        // computed roots split by about ε^(1/3); d2c groups them as one
+        // verified triple root (refined centroid), so it comes back to
+        // rounding level like the others.
+        let tol = 1e-9;
         let (num, den) = (Poly::from_descending(nd.to_vec()), Poly::from_descending(dd.to_vec()));
         let lc = den.leading_coeff();
         let (num, den) = (num.scale(&(1.0 / lc)), den.monic());

@@ -22,7 +22,7 @@ use zplane_poly::{Mobius, Poly};
 
 use super::error::check_period;
 use super::methods::{DelaySplit, poly_from_roots, residue_convert};
-use super::roots::roots_with_mult;
+use super::roots::clustered_roots;
 use super::{C2dError, C2dMethod, C2dOptions, tustin_scale};
 
 /// `N(z)/D(z)` at `z = (c + s)/(c - s)`, both times `(c - s)^n`.
@@ -102,7 +102,7 @@ fn inverse_zoh(
     den: &Poly<f64>,
     t: f64,
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
-    let zpoles = merge_clusters(roots_with_mult(den)?);
+    let zpoles = merge_clusters(clustered_roots(den)?);
     let mut spoles = Vec::with_capacity(zpoles.len());
     for &(q, m) in &zpoles {
         if q.norm() == 0.0 || (q.im == 0.0 && q.re < 0.0) {

@@ -19,7 +19,7 @@ use num_complex::Complex64;
 use zplane_poly::{FieldCoeff, Poly};
 
 use super::residue::{ZPole, assemble, laurent, pole_numerator};
-use super::roots::roots_with_mult;
+use super::roots::{roots_with_mult, zeros_with_mult};
 use super::{C2dError, C2dMethod, Zpk};
 
 /// A delay split as `θ = N T + Δ T`, `0 ≤ Δ < 1`.
@@ -264,7 +264,7 @@ pub(crate) fn finish_zpk(
     method: C2dMethod,
 ) -> Result<Zpk, C2dError> {
     let num_re = d.num.map(|c| c.re);
-    let zeros = if num_re.is_zero() { Vec::new() } else { roots_with_mult(&num_re)? };
+    let zeros = if num_re.is_zero() { Vec::new() } else { zeros_with_mult(&num_re)? };
     let mut poles = d.poles.clone();
     if d.z_poles > 0 {
         poles.push((Complex64::new(0.0, 0.0), d.z_poles));

@@ -15,7 +15,7 @@
 use faer::Mat;
 use num_complex::Complex64;
 use zplane_poly::coeff::{f64_to_q, q_to_f64};
-use zplane_poly::{Poly, Q};
+use zplane_poly::{Poly, Q, RootOptions, Tol};
 
 use super::C2dError;
 
@@ -159,6 +159,70 @@ fn pair_conjugates(roots: &mut [Complex64]) {
             roots[j] = avg.conj();
         }
     }
+}
+
+/// The zeros of a discrete numerator with multiplicities: as
+/// [`roots_with_mult`], but the roots of each factor come from the
+/// Aberth–Ehrlich solver of `zplane-poly` (O(n²) per sweep, polished, no
+/// grouping) instead of a dense companion eigenvalue problem — a degree-30
+/// ZOH numerator costs a fraction of the time. The continuous poles keep the
+/// companion path, whose residual-checked Newton steps split a rounded
+/// double pole least (the residue method divides by that split).
+pub(crate) fn zeros_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, C2dError> {
+    if p.coeffs().iter().any(|a| !a.is_finite()) {
+        return Err(C2dError::NotFinite { what: "polynomial coefficient" });
+    }
+    let (v, rest) = p.strip_zero_roots();
+    let mut out = Vec::new();
+    if v > 0 {
+        out.push((Complex64::new(0.0, 0.0), v));
+    }
+    if rest.degree().unwrap_or(0) == 0 {
+        return Ok(out);
+    }
+    let simple = aberth_simple_roots(&rest)?;
+    if !has_cluster(&simple) {
+        out.extend(simple.into_iter().map(|r| (r, 1)));
+        return Ok(out);
+    }
+    // Close zeros: the exact decision of `roots_with_mult`.
+    out.extend(roots_with_mult(&rest)?);
+    Ok(out)
+}
+
+/// All roots of a polynomial with non-zero constant term as simple roots, by
+/// Aberth–Ehrlich with cluster grouping off.
+fn aberth_simple_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, C2dError> {
+    let n = p.degree().unwrap_or(0);
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let c = p.coeffs();
+    if n == 1 {
+        return Ok(vec![Complex64::new(-c[0] / c[1], 0.0)]);
+    }
+    let opts = RootOptions { cluster: Tol::exact(), ..RootOptions::default() };
+    let mut roots: Vec<Complex64> = Vec::with_capacity(n);
+    for r in p.roots_with(&opts)? {
+        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
+    }
+    pair_conjugates(&mut roots);
+    Ok(roots)
+}
+
+/// The roots of `p` with multiplicities as numerically verified clusters
+/// (the poly crate's default grouping: a cluster counts as one multiple root
+/// only if its refined centroid is a root of `p^(m-1)` to rounding level).
+/// For rounded coefficients of a repeated root, where the exact test of
+/// [`roots_with_mult`] sees distinct roots: the discrete poles of `d2c`.
+pub(crate) fn clustered_roots(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, C2dError> {
+    if p.coeffs().iter().any(|a| !a.is_finite()) {
+        return Err(C2dError::NotFinite { what: "polynomial coefficient" });
+    }
+    if p.degree().unwrap_or(0) == 0 {
+        return Ok(Vec::new());
+    }
+    Ok(p.roots()?.into_iter().map(|r| (r.value, r.multiplicity)).collect())
 }
 
 #[cfg(test)]
