@@ -22,6 +22,15 @@ use super::C2dError;
 /// The roots of `p` with multiplicities: zero roots first (exact count), then
 /// the others.
 pub(crate) fn roots_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, C2dError> {
+    with_mult(p, simple_roots)
+}
+
+/// [`roots_with_mult`] with `solve` finding the simple roots of the part
+/// without zero roots; clusters are decided exactly as there.
+fn with_mult(
+    p: &Poly<f64>,
+    solve: fn(&Poly<f64>) -> Result<Vec<Complex64>, C2dError>,
+) -> Result<Vec<(Complex64, usize)>, C2dError> {
     if p.coeffs().iter().any(|a| !a.is_finite()) {
         return Err(C2dError::NotFinite { what: "polynomial coefficient" });
     }
@@ -33,7 +42,7 @@ pub(crate) fn roots_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, 
     if rest.degree().unwrap_or(0) == 0 {
         return Ok(out);
     }
-    let simple = simple_roots(&rest)?;
+    let simple = solve(&rest)?;
     if !has_cluster(&simple) {
         out.extend(simple.into_iter().map(|r| (r, 1)));
         return Ok(out);
@@ -51,7 +60,7 @@ pub(crate) fn roots_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, 
     }
     for (f, m) in sf {
         let fp = f.map(q_to_f64);
-        for r in simple_roots(&fp)? {
+        for r in solve(&fp)? {
             out.push((r, m));
         }
     }
@@ -169,25 +178,7 @@ fn pair_conjugates(roots: &mut [Complex64]) {
 /// companion path, whose residual-checked Newton steps split a rounded
 /// double pole least (the residue method divides by that split).
 pub(crate) fn zeros_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, C2dError> {
-    if p.coeffs().iter().any(|a| !a.is_finite()) {
-        return Err(C2dError::NotFinite { what: "polynomial coefficient" });
-    }
-    let (v, rest) = p.strip_zero_roots();
-    let mut out = Vec::new();
-    if v > 0 {
-        out.push((Complex64::new(0.0, 0.0), v));
-    }
-    if rest.degree().unwrap_or(0) == 0 {
-        return Ok(out);
-    }
-    let simple = aberth_simple_roots(&rest)?;
-    if !has_cluster(&simple) {
-        out.extend(simple.into_iter().map(|r| (r, 1)));
-        return Ok(out);
-    }
-    // Close zeros: the exact decision of `roots_with_mult`.
-    out.extend(roots_with_mult(&rest)?);
-    Ok(out)
+    with_mult(p, aberth_simple_roots)
 }
 
 /// All roots of a polynomial with non-zero constant term as simple roots, by
