@@ -107,17 +107,22 @@ impl<D: Domain> Tf<D, f64> {
         if kept.is_empty() {
             return Ok(Minreal { tf: self.clone(), cancelled: Vec::new() });
         }
-        let mut factor = Poly::<Complex64>::one();
+        // Each side is divided by its own computed roots, so that both
+        // remainders are at rounding level and the function changes by the
+        // factor (x - p)/(x - z) of each pair only: relative change at most
+        // |z - p| / |x - z| per pair.
+        let (mut fz, mut fp) = (Poly::<Complex64>::one(), Poly::<Complex64>::one());
         let mut cancelled = Vec::new();
         for &(i, j) in &kept {
-            let m = (zeros[i] + poles[j]) / 2.0;
-            factor *= Poly::linear_root(m);
+            fz *= Poly::linear_root(zeros[i]);
+            fp *= Poly::linear_root(poles[j]);
             cancelled.push(Cancellation { zero: zeros[i], pole: poles[j] });
         }
-        let factor: Poly<f64> =
-            Poly::from_ascending(factor.coeffs().iter().map(|c| c.re).collect::<Vec<_>>());
-        let (num, _) = self.num.div_rem(&factor)?;
-        let (den, _) = self.den.div_rem(&factor)?;
+        let real = |f: Poly<Complex64>| -> Poly<f64> {
+            Poly::from_ascending(f.coeffs().iter().map(|c| c.re).collect::<Vec<_>>())
+        };
+        let (num, _) = self.num.div_rem(&real(fz))?;
+        let (den, _) = self.den.div_rem(&real(fp))?;
         let tf = Tf::try_new(num, den, self.domain.clone())?;
         Ok(Minreal { tf, cancelled })
     }
