@@ -5,9 +5,12 @@
 //! For floats, a zero `z` and a pole `p` cancel when
 //! `|z - p| <= tol.abs + tol.rel · max(1, |p|)`; matching is greedy, nearest
 //! pair first, and a complex pair cancels only together with its conjugate
-//! so that the coefficients stay real. The common factor `∏(x - (z+p)/2)` is
-//! then divided out of numerator and denominator (the small remainders are
-//! dropped).
+//! so that the coefficients stay real. The numerator is then divided by
+//! `∏(x - z)` and the denominator by `∏(x - p)`, each by its own computed
+//! roots, so that the dropped remainders are at rounding level. (Dividing
+//! both by the pair's midpoint instead drops remainders of the size of
+//! `|z - p|` times the other factors' values at the midpoint, which near
+//! other roots exceeds the bound below.)
 
 use num_complex::Complex64;
 use zplane_poly::{Poly, Root, RootOptions, Tol};
@@ -67,7 +70,7 @@ impl<D: Domain> Tf<D, f64> {
     ///
     /// # Accuracy
     /// Cancelling `z` against `p` changes the response at a point `x` by the
-    /// factor `(x - z)/(x - p)`, a relative change of `|p - z|/|x - p|`: at
+    /// factor `(x - p)/(x - z)`, a relative change of about `|p - z|/|x - z|`: at
     /// most the tolerance divided by the distance from `x` to the pole. On the
     /// unit circle this is small unless the cancelled pole lies near it.
     pub fn minreal(&self, tol: Tol) -> Result<Minreal<D>, TfError> {

@@ -174,7 +174,13 @@ fn exam_p1_pi_by_direct_design() {
     let loop_tf = feedback(&(&c * &nsd()), &Tf::one(Z::new(T)), Sign::Negative).unwrap();
     let m = loop_tf.minreal(zplane_poly::Tol { abs: 1e-9, rel: 1e-9 }).unwrap();
     assert_eq!(m.tf.den().degree(), Some(1));
-    assert_close(m.tf.dc_gain().unwrap(), 1.0, 1e-12);
+    // The closed loop's DC gain is 1 (integrator in the loop); minreal
+    // changes the function at z = 1 by at most |z_i - p_i| / |1 - z_i| per
+    // cancelled pair (its documented bound), plus rounding.
+    let one = num_complex::Complex64::new(1.0, 0.0);
+    let bound: f64 =
+        m.cancelled.iter().map(|c| (c.zero - c.pole).norm() / (one - c.zero).norm()).sum();
+    assert_close(m.tf.dc_gain().unwrap(), 1.0, bound + 1e-13);
 }
 
 #[test]
