@@ -117,6 +117,7 @@
 mod atom;
 mod cancel;
 mod check;
+mod cleared;
 mod error;
 mod exact;
 mod format;
@@ -124,6 +125,7 @@ mod linsys;
 mod model;
 mod names;
 mod numeric;
+mod poles;
 mod reduce;
 mod sim;
 

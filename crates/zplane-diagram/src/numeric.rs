@@ -1,62 +1,91 @@
 //! Numeric evaluation of a reduced diagram with concrete blocks.
 //!
-//! Each atom `[I · h · m/Δ]*` becomes a pulse transfer function: the
-//! continuous product `I(s) m(s)/Δ(s)` is formed from the concrete blocks,
-//! then Z-transformed by [`c2d`](zplane_tf::c2d::c2d_parts) — the plain
-//! `Z{P(s)}` (impulse method, no factor T) without a hold, and the ZOH
-//! method `(1 - z^-1) Z{P(s)/s}` with one. Digital blocks give their own
-//! `D(z)`, and `z` is `z`.
+//! Every value is kept as a numerator polynomial over a **multiset of pole
+//! identities** (see [`crate::poles`]: a pole is the bit pattern of its
+//! computed value, so the same pole is the same key wherever it occurs).
 //!
-//! The rational function in these values is then evaluated by clearing
-//! denominators: with `a = n_a/d_a` and `k_a` the highest power of `a` in
-//! either the numerator or the denominator, both are multiplied by
-//! `Π d_a^{k_a}`, so that `G/(1 + G H)` becomes `g_n h_d/(g_d h_d + g_n h_n)`
-//! with no spurious common factor (the textbook's own way of simplifying a
-//! compound fraction). Factors that do cancel (shared poles of `G(z)` and
-//! `GH(z)`, say) are then removed: [`Tf::minreal`] with the tolerance
-//! [`CANCEL_TOL`] proposes zero-pole pairs, and a pair is cancelled only if
-//! the function is unchanged by it, to `1e-11` relative at probe points on
-//! and off the unit circle. A true common factor passes (an inexact double
-//! root too); a zero and a pole that are merely close stay. Floating point
-//! decides this, so [`Evaluation::cancelled`] lists every pair cancelled,
-//! with the s-domain pairs cancelled inside an atom's product.
+//! *Atoms.* The continuous product `I(s) m(s)/Δ(s)` of an atom
+//! `[I · h · m/Δ]*` is built from the blocks' own zeros and poles, each
+//! block's (and input's) roots computed once: `m/Δ` is cleared by the lcm
+//! of the pole multisets of its monomials, the same bookkeeping as below,
+//! so the only polynomial whose roots are computed is a continuous loop's
+//! characteristic polynomial (`1` without a loop). A zero of one block on a
+//! pole of another is cancelled (see [`CANCEL_TOL`]). The factors are
+//! Z-transformed by [`c2d_zpk_parts`]: the plain `Z{P(s)}` (impulse
+//! method, no factor T) without a hold, the ZOH method
+//! `(1 - z^-1) Z{P(s)/s}` with one; its poles are the exact images
+//! `e^{pT}`, so one block pole gives bitwise one z-pole in every atom, and
+//! its numerator comes from the matrix exponential.
+//!
+//! *Digital blocks* keep their numerator and join their denominator's roots
+//! (computed once) to the multiset, so that a digital pole at `z = 1` or
+//! `z = 0` is one identity with the same pole of a step input or a dead
+//! time; a low-order controller's roots reproduce its denominator to
+//! rounding. `z` is the polynomial `z`.
+//!
+//! *Clearing.* The rational function `N/D` in these values is multiplied by
+//! the least common multiple `L` of its monomials' pole multisets: each
+//! monomial `c ∏ a^{e_a}` becomes `c ∏ n_a^{e_a} · (L / ∏ d_a^{e_a})`, the
+//! quotient a multiset difference, never a polynomial division
+//! ([`crate::cleared`]). `G/(1 + G H)` with `G = g/(z - p)`, `H = h/(z - p)`
+//! becomes `g (z - p)/((z - p)^2 + g h)`, and a pole that `RG(z)` and
+//! `G(z)` share is counted once.
+//!
+//! *Common factors* of the cleared numerator and denominator can then only
+//! be factors `z - q` of `L` (a real quadratic for a pair): both are
+//! evaluated at `q` term by term with a running rounding-error bound (a
+//! term holding the factor is exactly zero), and where both vanish within
+//! their bounds the factor is divided out (structurally where a term holds
+//! it, by synthetic division of the others' sum). Floating point decides
+//! this, so [`Evaluation::cancelled`] lists each such factor (zero and pole
+//! both `q`), after the s-domain pairs cancelled inside atoms.
 //!
 //! Coefficients below `64 ε` times the largest of their polynomial are
 //! round-off where the exact value is 0, and are set to 0.
 //!
 //! # Accuracy
-//! Each atom is as accurate as `c2d` (discrete poles are exact images
-//! `e^{pT}` of the continuous ones). Cancellation considers a zero and a
-//! pole closer than `1e-7 · max(1, |p|)` (double roots computed from
-//! polynomial coefficients are only accurate to about `sqrt(eps) ≈ 1.5e-8`)
-//! and keeps only those that leave the function unchanged, so a near-miss
-//! pair no longer costs accuracy.
+//! Exact by construction (counting, no tolerance): which poles the atoms
+//! share, the lcm, and the factors removed from the terms that hold them.
+//! Floating point decides two things: an s-domain zero-pole cancellation
+//! inside an atom (a candidate within [`CANCEL_TOL`], kept only if the
+//! function changes by less than `1e-11` relative at probe points), and a
+//! final common factor (the computed values no larger than their bounds,
+//! `3 u μ` for Horner (Higham, Algorithm 5.1) plus `γ(k) |P|(|q|)` for the
+//! `k` roundings that formed each term, `γ(k) = k u/(1 - k u)`; no fixed
+//! tolerance). Each atom is as accurate as `c2d` (poles `e^{pT}` to a few
+//! ulps, numerator by the matrix exponential), and the cleared polynomials
+//! have the degree of `L` plus the numerators', not of every atom's
+//! denominator multiplied in. Against the hybrid simulation, step
+//! responses agree to about 1e-11 of the largest sample over 15 samples
+//! (`tests/prop_reduce_sim.rs`).
 
 use std::collections::HashMap;
-
-use zplane_poly::coeff::q_to_f64;
-use zplane_poly::{Poly, Tol};
-use zplane_sym::{MPoly, Symbol};
-use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_parts};
-use zplane_tf::{S, SamplePeriod, Tf, Z};
+use std::collections::hash_map::Entry;
 
 use num_complex::Complex64;
+use zplane_poly::coeff::q_to_f64;
+use zplane_poly::{Poly, Tol};
+use zplane_sym::{MPoly, Monomial, RatFn, Symbol};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, Zpk, c2d_zpk_parts};
+use zplane_tf::{S, SamplePeriod, Tf, TfError, Z};
 
 use crate::atom::{Atom, SSym, ZSym};
-use crate::cancel::cancel_verified;
+use crate::cancel::{AGREE_REL, PROBES, cancel_common};
+use crate::cleared::{Cleared, Term, abs_poly};
 use crate::error::DiagramError;
+use crate::model::NodeId;
+use crate::poles::{self, Poles, conjugate_closed, poles_of};
 use crate::reduce::Context;
-use zplane_sym::RatFn;
 
-/// The tolerance within which a zero and a pole are candidates for the
-/// final cancellation, `|z - p| <= 1e-7 · max(1, |p|)`; a candidate is
-/// cancelled only if the function is unchanged by it (see
-/// [`Evaluation::cancelled`]).
+/// The tolerance within which a zero and a pole of an atom's continuous
+/// product are candidates for cancellation before its Z-transform,
+/// `|z - p| <= 1e-7 · max(1, |p|)` (roots of a loop's polynomials are only
+/// accurate to about `sqrt(eps) ≈ 1.5e-8` where they are double); a
+/// candidate is cancelled only if the function is unchanged by it to
+/// `1e-11` relative at probe points (see [`Evaluation::cancelled`]). The
+/// common factors of the final function are decided by rounding-error
+/// bounds instead (see the module docs).
 pub const CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-7 };
-
-/// The tolerance within which a zero and a pole of one atom's continuous
-/// product are candidates for cancellation before its Z-transform.
-const ATOM_CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-9 };
 
 /// One zero-pole pair that the numeric evaluation cancelled in floating
 /// point.
@@ -71,10 +100,11 @@ const ATOM_CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-9 };
 #[derive(Debug, Clone, PartialEq)]
 pub struct NumericCancellation {
     /// `Some(name)` for a pair cancelled in the s-domain product of the atom
-    /// `name` (`GH`) before its Z-transform; `None` for a pair of the final
+    /// `name` (`GH`) before its Z-transform; `None` for a factor of the final
     /// function of `z`.
     pub atom: Option<String>,
-    /// The zero, as computed.
+    /// The zero, as computed; for a factor of the final function, the pole
+    /// `q` that numerator and denominator share to rounding.
     pub zero: Complex64,
     /// The pole, as computed.
     pub pole: Complex64,
@@ -100,51 +130,235 @@ pub struct Evaluation {
     pub cancelled: Vec<NumericCancellation>,
 }
 
-type Frac = (Poly<f64>, Poly<f64>);
-/// The powers `n^i` and `d^i` of one value, `i = 0..=k`.
-type Powers = (Vec<Poly<f64>>, Vec<Poly<f64>>);
-
-/// `num/den` with each symbol replaced by its value, denominators cleared.
-fn clear(num: &MPoly, den: &MPoly, vals: &HashMap<Symbol, Frac>) -> Frac {
-    let mut k: HashMap<Symbol, u32> = HashMap::new();
-    for p in [num, den] {
-        for (m, _) in p.terms() {
-            for &(s, e) in m.factors() {
-                let v = k.entry(s).or_insert(0);
-                *v = (*v).max(e);
-            }
-        }
-    }
-    // Powers n_s^i and d_s^i for i = 0..=k_s.
-    let mut pows: HashMap<Symbol, Powers> = HashMap::new();
-    for (&s, &ks) in &k {
-        let (n, d) = &vals[&s];
-        let mut np = vec![Poly::one()];
-        let mut dp = vec![Poly::one()];
-        for i in 0..ks as usize {
-            np.push(&np[i] * n);
-            dp.push(&dp[i] * d);
-        }
-        pows.insert(s, (np, dp));
-    }
-    let eval = |p: &MPoly| -> Poly<f64> {
-        let mut acc = Poly::zero();
-        for (m, c) in p.terms() {
-            let mut t = Poly::constant(q_to_f64(c));
-            for (&s, &ks) in &k {
-                let e = m.exponent(s);
-                let (np, dp) = &pows[&s];
-                t = &(&t * &np[e as usize]) * &dp[(ks - e) as usize];
-            }
-            acc = &acc + &t;
-        }
-        acc
-    };
-    (eval(num), eval(den))
+/// A value `num / ∏ f_q^m` over pole identities `q`: a block `G(s)`, or an
+/// atom's pulse transfer function, digital block or `z` at the z level.
+#[derive(Debug, Clone)]
+struct Value {
+    num: Poly<f64>,
+    poles: Poles,
 }
 
-fn period(ctx: &Context) -> Result<f64, DiagramError> {
-    ctx.diagram.period().ok_or(DiagramError::NoPeriod)
+/// A block or input factored once: its zeros, poles and gain, and the same
+/// as a [`Value`] (its own numerator over its poles' identities).
+#[derive(Debug, Clone)]
+struct Factors {
+    zpk: Zpk,
+    value: Value,
+}
+
+/// The factored blocks and inputs of one evaluation, each computed once.
+#[derive(Default)]
+struct Roots {
+    blocks: HashMap<NodeId, Factors>,
+    inputs: HashMap<String, Factors>,
+}
+
+/// `num/den` factored, complex roots in exactly conjugate pairs.
+fn factored(num: &Poly<f64>, den: &Poly<f64>) -> Result<Zpk, DiagramError> {
+    if num.is_zero() {
+        return Ok(Zpk::new(Vec::new(), Vec::new(), 0.0));
+    }
+    let z = Zpk::from_polys(num, den)?;
+    Ok(Zpk::new(conjugate_closed(&z.zeros), conjugate_closed(&z.poles), z.gain))
+}
+
+/// A transfer function (monic denominator) factored once.
+fn factors_of(num: &Poly<f64>, den: &Poly<f64>) -> Result<Factors, DiagramError> {
+    let zpk = factored(num, den)?;
+    let value = Value { num: num.clone(), poles: poles_of(&zpk.poles) };
+    Ok(Factors { zpk, value })
+}
+
+impl Roots {
+    fn block(&mut self, ctx: &Context, id: NodeId) -> Result<&Factors, DiagramError> {
+        if let Entry::Vacant(slot) = self.blocks.entry(id) {
+            let node = ctx.diagram.node(id);
+            let g = node
+                .continuous_tf()
+                .ok_or_else(|| DiagramError::SymbolicBlock { name: node.name().to_string() })?;
+            slot.insert(factors_of(g.num(), g.den())?);
+        }
+        Ok(&self.blocks[&id])
+    }
+
+    fn input(
+        &mut self,
+        name: &str,
+        inputs: &[(&str, Tf<S, f64>)],
+    ) -> Result<&Factors, DiagramError> {
+        if let Entry::Vacant(slot) = self.inputs.entry(name.to_string()) {
+            let rs = inputs.iter().find(|(n, _)| *n == name).ok_or_else(|| {
+                DiagramError::NoSuchPort {
+                    what: format!("the input {name}(s) is needed and was not given"),
+                }
+            })?;
+            slot.insert(factors_of(rs.1.num(), rs.1.den())?);
+        }
+        Ok(&self.inputs[name])
+    }
+}
+
+/// The roots of the factors `∏ f_q^m`: each identity, and its conjugate
+/// for a pair.
+fn roots_of(p: &Poles) -> Vec<Complex64> {
+    let mut out = Vec::new();
+    for (&k, &m) in p {
+        for _ in 0..m {
+            out.push(k.value());
+            if k.is_pair() {
+                out.push(k.value().conj());
+            }
+        }
+    }
+    out
+}
+
+/// Cancels the zero-pole pairs of a factored product that coincide: a zero
+/// within [`CANCEL_TOL`] of a pole, and close enough that the function
+/// changes by less than [`AGREE_REL`] at every probe point. A complex pair
+/// goes with its conjugate.
+fn cancel_roots(
+    zeros: &mut Vec<Complex64>,
+    poles: &mut Vec<Complex64>,
+) -> Vec<(Complex64, Complex64)> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < zeros.len() {
+        let z = zeros[i];
+        let best = poles
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| z.im >= 0.0 && (p.im == 0.0) == (z.im == 0.0) && p.im >= 0.0)
+            .map(|(j, p)| (j, (z - p).norm()))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let Some((j, dist)) = best else {
+            i += 1;
+            continue;
+        };
+        let p = poles[j];
+        let candidate = dist <= CANCEL_TOL.abs + CANCEL_TOL.rel * p.norm().max(1.0);
+        // (x - z)/(x - p) = 1 + (p - z)/(x - p): the change at each probe
+        // (half the allowance each for a pair and its conjugate).
+        let unchanged = PROBES.iter().all(|&(r, th)| {
+            let x = Complex64::from_polar(r, th);
+            dist <= 0.5 * AGREE_REL * (x - p).norm().min((x - p.conj()).norm())
+        });
+        if !(candidate && unchanged) {
+            i += 1;
+            continue;
+        }
+        zeros.remove(i);
+        poles.remove(j);
+        out.push((z, p));
+        if z.im > 0.0 {
+            if let Some(k) = zeros.iter().position(|&w| w == z.conj()) {
+                zeros.remove(k);
+            }
+            if let Some(k) = poles.iter().position(|&w| w == p.conj()) {
+                poles.remove(k);
+            }
+            out.push((z.conj(), p.conj()));
+        }
+        // Removals shift the list: look at position i again.
+    }
+    out
+}
+
+/// The continuous product `I(s) m(s)/Δ(s)` of an atom, factored.
+///
+/// The blocks enter with their own zeros and poles (each block factored
+/// once), and `m/Δ` is cleared by the lcm `L` of the pole multisets of its
+/// monomials, as at the z level: the numerator is `m`'s zeros and the
+/// poles `L/poles(m)`; the denominator is the cleared `Δ`, whose terms'
+/// common pole factors are exact and whose remaining sum (`1` without a
+/// loop; the loop's characteristic polynomial with one) is the only
+/// polynomial whose roots are computed. Identical identities on both sides
+/// cancel exactly; a zero of one block on a pole of another is cancelled by
+/// [`cancel_roots`] and reported.
+fn atom_product(
+    ctx: &Context,
+    atom: &Atom,
+    inputs: &[(&str, Tf<S, f64>)],
+    roots: &mut Roots,
+    cancelled: &mut Vec<NumericCancellation>,
+) -> Result<Zpk, DiagramError> {
+    let mut vals: HashMap<Symbol, Factors> = HashMap::new();
+    for p in [&atom.num, &atom.den] {
+        for s in p.symbols() {
+            if let Some(SSym::Block(id) | SSym::Hold(id)) = ctx.tables.ssyms.get(&s) {
+                let f = roots.block(ctx, *id)?.clone();
+                vals.insert(s, f);
+            }
+        }
+    }
+    let values: HashMap<Symbol, Value> = vals.iter().map(|(&s, f)| (s, f.value.clone())).collect();
+    let (num, mut den, _) = clear(&atom.num, &atom.den, &values);
+    // The numerator: a monomial c ∏ b^e stays factored.
+    let (mut zeros, mut gain, mut num_rest) = match atom.num.terms() {
+        [(m, c)] => {
+            let mut zeros = Vec::new();
+            let mut gain = q_to_f64(c);
+            for &(s, e) in m.factors() {
+                if let Some(f) = vals.get(&s) {
+                    for _ in 0..e {
+                        zeros.extend_from_slice(&f.zpk.zeros);
+                        gain *= f.zpk.gain;
+                    }
+                }
+            }
+            (zeros, gain, num.terms[0].rest.clone())
+        }
+        _ => {
+            let z = factored(&num.expand(), &Poly::one())?;
+            (z.zeros, z.gain, Poles::new())
+        }
+    };
+    // The denominator: the pole factors every term holds, then the rest.
+    let mut common = den.terms.first().map(|t| t.rest.clone()).unwrap_or_default();
+    for t in den.terms.iter().skip(1) {
+        common.retain(|k, m| match t.rest.get(k) {
+            Some(&n) => {
+                *m = (*m).min(n);
+                true
+            }
+            None => false,
+        });
+    }
+    for t in &mut den.terms {
+        t.rest = poles::quotient(&t.rest, &common);
+    }
+    let delta = den.expand();
+    if delta.is_zero() {
+        return Err(TfError::ZeroDenominator { context: "a continuous loop's determinant" }.into());
+    }
+    let mut poles_list = Vec::new();
+    if delta.degree().unwrap_or(0) > 0 {
+        let z = factored(&Poly::one(), &delta)?;
+        poles_list = z.poles;
+        gain *= z.gain;
+    } else {
+        gain /= delta.coeff(0);
+    }
+    // The same identity in the numerator's and the denominator's factors.
+    let shared: Poles =
+        num_rest.iter().filter_map(|(k, &m)| common.get(k).map(|&n| (*k, m.min(n)))).collect();
+    num_rest = poles::quotient(&num_rest, &shared);
+    let common = poles::quotient(&common, &shared);
+    zeros.extend(roots_of(&num_rest));
+    poles_list.extend(roots_of(&common));
+    if let Some(r) = atom.input {
+        let f = roots.input(ctx.diagram.node(r).name(), inputs)?;
+        zeros.extend_from_slice(&f.zpk.zeros);
+        poles_list.extend_from_slice(&f.zpk.poles);
+        gain *= f.zpk.gain;
+    }
+    let pairs = cancel_roots(&mut zeros, &mut poles_list);
+    cancelled.extend(pairs.into_iter().map(|(zero, pole)| NumericCancellation {
+        atom: Some(atom.name().to_string()),
+        zero,
+        pole,
+    }));
+    Ok(Zpk::new(zeros, poles_list, gain))
 }
 
 fn atom_value(
@@ -152,45 +366,85 @@ fn atom_value(
     atom: &Atom,
     t: f64,
     inputs: &[(&str, Tf<S, f64>)],
+    roots: &mut Roots,
     cancelled: &mut Vec<NumericCancellation>,
-) -> Result<Frac, DiagramError> {
-    let d = &ctx.diagram;
-    let mut vals = HashMap::new();
-    for p in [&atom.num, &atom.den] {
-        for s in p.symbols() {
-            let id = match ctx.tables.ssyms.get(&s) {
-                Some(SSym::Block(id) | SSym::Hold(id)) => *id,
-                None => continue,
-            };
-            let node = d.node(id);
-            let g = node
-                .continuous_tf()
-                .ok_or_else(|| DiagramError::SymbolicBlock { name: node.name().to_string() })?;
-            vals.insert(s, (g.num().clone(), g.den().clone()));
-        }
+) -> Result<Value, DiagramError> {
+    let g = atom_product(ctx, atom, inputs, roots, cancelled)?;
+    if g.gain == 0.0 {
+        return Ok(Value { num: Poly::zero(), poles: Poles::new() });
     }
-    let (mut pn, mut pd) = clear(&atom.num, &atom.den, &vals);
-    if let Some(r) = atom.input {
-        let name = d.node(r).name();
-        let rs =
-            inputs.iter().find(|(n, _)| *n == name).ok_or_else(|| DiagramError::NoSuchPort {
-                what: format!("the input {name}(s) is needed and was not given"),
-            })?;
-        pn = &pn * rs.1.num();
-        pd = &pd * rs.1.den();
-    }
-    // Cancel exact s-domain common factors (a block zero on another's pole)
-    // before transforming, so the atom's poles are the product's true poles.
-    let p = Tf::try_new(pn, pd, S)?;
-    let (p, pairs) = cancel_verified(&p, ATOM_CANCEL_TOL)?;
-    cancelled.extend(pairs.into_iter().map(|c| NumericCancellation {
-        atom: Some(atom.name().to_string()),
-        zero: c.zero,
-        pole: c.pole,
-    }));
     let method = if atom.hold.is_some() { C2dMethod::Zoh } else { C2dMethod::Impulse };
     let opts = C2dOptions { method, ..Default::default() };
-    Ok(c2d_parts(p.num(), p.den(), t, &opts)?)
+    let (num, zpoles) = c2d_zpk_parts(&g, t, &opts)?;
+    Ok(Value { num, poles: poles_of(&zpoles) })
+}
+
+/// The powers `n^i`, their envelopes `|n|^i` and rounding counts.
+type Powers = Vec<(Poly<f64>, Poly<f64>, usize)>;
+
+/// `num/den` with each symbol replaced by its value, both multiplied by the
+/// least common multiple `L` of the monomials' pole multisets; returns the
+/// two cleared sums and `L`.
+fn clear(num: &MPoly, den: &MPoly, vals: &HashMap<Symbol, Value>) -> (Cleared, Cleared, Poles) {
+    let mono_poles = |m: &Monomial| -> Poles {
+        let mut p = Poles::new();
+        for &(s, e) in m.factors() {
+            if let Some(v) = vals.get(&s) {
+                poles::add(&mut p, &v.poles, e);
+            }
+        }
+        p
+    };
+    let mut lcm = Poles::new();
+    let mut top: HashMap<Symbol, u32> = HashMap::new();
+    for p in [num, den] {
+        for (m, _) in p.terms() {
+            poles::lcm_into(&mut lcm, &mono_poles(m));
+            for &(s, e) in m.factors() {
+                let v = top.entry(s).or_insert(0);
+                *v = (*v).max(e);
+            }
+        }
+    }
+    let mut pows: HashMap<Symbol, Powers> = HashMap::new();
+    for (&s, &ks) in &top {
+        let Some(v) = vals.get(&s) else { continue };
+        let n = &v.num;
+        let na = abs_poly(n);
+        let mut v: Powers = vec![(Poly::one(), Poly::one(), 0)];
+        for i in 0..ks as usize {
+            let next = {
+                let (p, a, k) = &v[i];
+                (p * n, a * &na, k + n.coeffs().len())
+            };
+            v.push(next);
+        }
+        pows.insert(s, v);
+    }
+    let sum = |p: &MPoly| -> Cleared {
+        let terms = p
+            .terms()
+            .iter()
+            .map(|(m, c)| {
+                let c = q_to_f64(c);
+                let (mut poly, mut abs, mut k) = (Poly::constant(c), Poly::constant(c.abs()), 1);
+                for &(s, e) in m.factors() {
+                    let Some(pw) = pows.get(&s) else { continue };
+                    let (np, na, nk) = &pw[e as usize];
+                    poly = &poly * np;
+                    abs = &abs * na;
+                    k += nk + np.coeffs().len();
+                }
+                Term { poly, abs, k, rest: poles::quotient(&lcm, &mono_poles(m)) }
+            })
+            .collect();
+        Cleared { terms }
+    };
+    (sum(num), sum(den), lcm)
+}
+
+fn period(ctx: &Context) -> Result<f64, DiagramError> {
+    ctx.diagram.period().ok_or(DiagramError::NoPeriod)
 }
 
 /// The value of a z-level rational function with concrete blocks.
@@ -202,31 +456,40 @@ pub(crate) fn evaluate(
     let t = period(ctx)?;
     let mut cancelled = Vec::new();
     let dom = Z::with_period(SamplePeriod::try_new(t)?);
-    let mut vals: HashMap<Symbol, Frac> = HashMap::new();
+    let mut roots = Roots::default();
+    let mut vals: HashMap<Symbol, Value> = HashMap::new();
     for s in value.symbols() {
         let v = match ctx.tables.zsyms.get(&s) {
             Some(ZSym::Atom(k)) => {
-                atom_value(ctx, &ctx.tables.atoms[*k], t, inputs, &mut cancelled)?
+                atom_value(ctx, &ctx.tables.atoms[*k], t, inputs, &mut roots, &mut cancelled)?
             }
             Some(ZSym::Digital(id)) => {
                 let node = ctx.diagram.node(*id);
                 let g = node
                     .digital_tf()
                     .ok_or_else(|| DiagramError::SymbolicBlock { name: node.name().to_string() })?;
-                (g.num().clone(), g.den().clone())
+                // The denominator is monic, so its roots carry it whole.
+                let f = factored(&Poly::one(), g.den())?;
+                Value { num: g.num().clone(), poles: poles_of(&f.poles) }
             }
-            Some(ZSym::Z) | None => (Poly::x(), Poly::one()),
+            Some(ZSym::Z) | None => Value { num: Poly::x(), poles: Poles::new() },
         };
         vals.insert(s, v);
     }
-    let (n, d) = clear(value.num(), value.den(), &vals);
-    let tf = Tf::try_new(n, d, dom.clone())?;
-    let (tf, pairs) = cancel_verified(&tf, CANCEL_TOL)?;
-    cancelled.extend(pairs.into_iter().map(|c| NumericCancellation {
-        atom: None,
-        zero: c.zero,
-        pole: c.pole,
-    }));
+    if value.num().is_zero() {
+        return Ok(Evaluation { tf: Tf::zero(dom), cancelled });
+    }
+    let (mut n, mut d, lcm) = clear(value.num(), value.den(), &vals);
+    if !n.expand().is_zero() {
+        for key in cancel_common(&mut n, &mut d, &lcm) {
+            let q = key.value();
+            cancelled.push(NumericCancellation { atom: None, zero: q, pole: q });
+            if key.is_pair() {
+                cancelled.push(NumericCancellation { atom: None, zero: q.conj(), pole: q.conj() });
+            }
+        }
+    }
+    let tf = Tf::try_new(n.expand(), d.expand(), dom.clone())?;
     let tf = Tf::try_new(flush_roundoff(tf.num()), flush_roundoff(tf.den()), dom)?;
     Ok(Evaluation { tf, cancelled })
 }
@@ -240,4 +503,32 @@ fn flush_roundoff(p: &Poly<f64>) -> Poly<f64> {
     Poly::from_ascending(
         p.coeffs().iter().map(|&c| if c.abs() <= cut { 0.0 } else { c }).collect::<Vec<_>>(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex64 {
+        Complex64::new(re, im)
+    }
+
+    #[test]
+    fn s_domain_pairs_cancel_only_when_they_coincide() {
+        // A zero of one block on a pole of another (-1, and the pair
+        // -1 ± 2i up to a last-bit difference) goes; a zero 1e-6 from the
+        // pole -3 stays, since it would change the function by about 1e-6.
+        let mut zeros = vec![c(-1.0, 0.0), c(-1.0, 2.0), c(-1.0, -2.0), c(-3.000001, 0.0)];
+        let mut poles = vec![
+            c(-3.0, 0.0),
+            c(-1.0, 0.0),
+            c(-1.0 + 1e-16, 2.0),
+            c(-1.0 + 1e-16, -2.0),
+            c(-5.0, 0.0),
+        ];
+        let gone = cancel_roots(&mut zeros, &mut poles);
+        assert_eq!(gone.len(), 3, "{gone:?}");
+        assert_eq!(zeros, [c(-3.000001, 0.0)]);
+        assert_eq!(poles, [c(-3.0, 0.0), c(-5.0, 0.0)]);
+    }
 }

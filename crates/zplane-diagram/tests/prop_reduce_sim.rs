@@ -1,6 +1,7 @@
 //! Property: a randomly generated well-posed diagram reduces, and the step
 //! response from its reduced `Y(z)` equals the hybrid simulation at the
-//! sampling instants (1e-7 relative to the largest sample).
+//! sampling instants to 1e-9 relative to the largest sample (the standard
+//! of `sim_check.rs`).
 //!
 //! The diagrams are one loop (or an open chain) built from the pieces the
 //! textbook combines: an optionally sampled input, a summing junction, an
@@ -13,10 +14,15 @@
 //! Z-transforms well conditioned; repeated poles are the textbook tests'
 //! business).
 //!
-//! Why 1e-7 and not the 1e-9 of `sim_check.rs`: over 1500 cases some
-//! diagrams still differ by about 1.5e-9 absolute at k = 15 with no
-//! cancellation involved (a continuous forward path, an unstable block in
-//! a held feedback path); the cause is not yet found.
+//! Why 1e-9 holds, with margin: the simulation is exact to about 1e-15
+//! (where checked against 50-digit references), and the numeric evaluation keeps
+//! each atom's poles as the identities `e^{pT}` of the blocks' own poles and
+//! clears denominators by their least common multiple, so `Y(z)` has the
+//! degree of its true poles and well-conditioned coefficients. Over 20000
+//! cases every sample agreed to 1e-10 of the largest; the worst seen is
+//! 1.4e-11. Multiplying every atom's denominator in (the earlier method)
+//! gave degree-16 polynomials with all roots near `z = 1`, whose rounding
+//! alone moved the 15th sample by 2e-8 (`issue_7_...` below).
 
 use proptest::prelude::*;
 use zplane_diagram::{Diagram, InputSignal, SimOptions, simulate};
@@ -226,7 +232,7 @@ fn round(x: f64) -> f64 {
 const STEPS: usize = 15;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
 
     #[test]
     fn reduction_agrees_with_simulation(spec in spec()) {
@@ -243,9 +249,81 @@ proptest! {
         let scale = sim.samples().iter().fold(1.0f64, |m, v| m.max(v.abs()));
         for (k, (a, b)) in reduced.iter().zip(sim.samples()).enumerate() {
             prop_assert!(
-                (a - b).abs() <= 1e-7 * scale,
+                (a - b).abs() <= 1e-9 * scale,
                 "k = {}: reduction {} vs simulation {}\n{}\n{}", k, a, b, text, red
             );
         }
+    }
+}
+
+/// Issue 7: the shrunk case of `prop_reduce_sim.proptest-regressions`, a
+/// continuous forward path `G1 G2` with an unstable block `H` in a sampled
+/// and held feedback path, where multiplying every atom's denominator in
+/// gave `Y(z)` a degree-16 denominator. Between samples the loop is open
+/// with the held value constant, so the samples obey a discrete state
+/// equation with the four states of `G1`, `G2` and `H`: with the step's pole
+/// `z = 1`, `Y(z)` has 5 poles. The three poles `e^{pT}` of `G1 G2` that
+/// `RG1G2(z)` and `FhG1G2(z)` bring into the cleared form are common
+/// factors, which floating point decides and the result reports.
+#[test]
+fn issue_7_held_unstable_feedback_around_a_continuous_path() {
+    let text = "period 0.1\ninput R\nsum E +R -F\nblock G1 E = 1/(s + 0.6)\n\
+                block G2 G1 = 0.5(s + 0.8)/((s + 1.7)(s + 3.1))\nblock H G2 = 2/(s - 0.3)\n\
+                sampler Fs H\nhold Fh Fs\nsum F +Fh\noutput Y G2\n";
+    let d = Diagram::parse(text).unwrap();
+    let step: Tf<S, f64> = "1/s".parse().unwrap();
+    let v = d.reduce().unwrap().evaluate(&[("R", step)]).unwrap();
+    assert_eq!(v.tf.den().degree(), Some(5), "{}", v.tf);
+    let mut gone: Vec<f64> = v.cancelled.iter().map(|c| c.pole.re).collect();
+    gone.sort_by(f64::total_cmp);
+    let want = [-3.1f64, -1.7, -0.6].map(|p| (p * 0.1).exp());
+    assert_eq!(gone.len(), 3, "{:?}", v.cancelled);
+    for (g, w) in gone.iter().zip(want) {
+        assert!((g - w).abs() <= 1e-15, "{g} vs {w}");
+    }
+    let reduced = power_series(&v.tf, STEPS + 1).unwrap();
+    let sim =
+        simulate(&d, &[InputSignal::step()], &SimOptions { steps: STEPS, ..SimOptions::default() })
+            .unwrap();
+    let scale = sim.samples().iter().fold(1.0f64, |m, x| m.max(x.abs()));
+    for (k, (a, b)) in reduced.iter().zip(sim.samples()).enumerate() {
+        assert!((a - b).abs() <= 1e-9 * scale, "k = {k}: reduction {a} vs simulation {b}");
+    }
+}
+
+/// Issue 7: two blocks with the same zero inside a continuous loop. The
+/// product formed as polynomials split the double zero `s = 0.5` by about
+/// `sqrt(ε)` and moved `y(5T)` by 1e-11 (6e-10 of the largest sample); with
+/// the blocks' own roots the reduction matches the 50-digit reference of
+/// `tests/data/continuous_loop_mpmath.py` to 1e-12 of the largest sample.
+#[test]
+fn issue_7_double_zero_in_a_continuous_loop() {
+    let text = "period 0.1\ninput R\nsum E +R -F\nblock G1 E = 0.5(s - 0.5)/((s + 3.1)(s + 2.3))\n\
+                block G2 G1 = 0.5(s - 0.5)/((s + 0.6)(s - 0.7))\nblock H G2 = 0.5/(s - 0.3)\n\
+                sum F +H\noutput Y G2\n";
+    let want = [
+        0.0,
+        0.0010140719536186876,
+        0.0032959989285179093,
+        0.006035181928766131,
+        0.008743948182277363,
+        0.01114899542972657,
+        0.013116460011050558,
+        0.014600663156791071,
+        0.015609449864140822,
+        0.01618108719402738,
+        0.016369158982755386,
+        0.01623294475365314,
+        0.015831519813941312,
+        0.015220346176679864,
+        0.014449501405059182,
+        0.013562958935207065,
+    ];
+    let d = Diagram::parse(text).unwrap();
+    let step: Tf<S, f64> = "1/s".parse().unwrap();
+    let y = d.reduce().unwrap().output_z(&[("R", step)]).unwrap();
+    let reduced = power_series(&y, want.len()).unwrap();
+    for (k, (a, b)) in reduced.iter().zip(want).enumerate() {
+        assert!((a - b).abs() <= 1e-12 * 0.016369158982755386, "k = {k}: {a} vs {b}");
     }
 }

@@ -380,8 +380,8 @@ fn held_feedback_cancels_only_true_common_factors() {
     let v = d.reduce().unwrap().evaluate(&[("R", step)]).unwrap();
     let y = power_series(&v.tf, 15).unwrap();
     assert!((y[14] - 0.19095009034807128).abs() <= 1e-11 * 0.2, "k = 14: {}", y[14]);
-    // The three shared poles e^{pT} are computed 2e-8 off in the cleared
-    // denominator (roots clustered near 1), so dividing them out would
-    // change the function; none is cancelled, and the report says so.
+    // The atoms' shared poles e^{pT} enter the cleared denominator once
+    // (clearing by the lcm of the atoms' pole multisets), so no common
+    // factor is left over and nothing is cancelled in floating point.
     assert!(v.cancelled.is_empty(), "{:?}", v.cancelled);
 }

@@ -29,6 +29,7 @@
 mod d2c;
 mod error;
 mod expm;
+mod factored;
 mod methods;
 mod residue;
 mod roots;
@@ -37,6 +38,7 @@ mod sym;
 
 pub use error::C2dError;
 pub use expm::expm;
+pub use factored::c2d_zpk_parts;
 pub use ss::{StateSpace, c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices};
 pub use sym::{c2d_exact, c2d_sym, c2d_sym_poles};
 
