@@ -1,5 +1,5 @@
 //! The figures of the tutorials (docs/figures/*.svg): regenerated with
-//! `ZPLANE_WRITE_FIGURES=1 cargo test -p zplane-plot --test doc_figures`,
+//! `ZPLANE_WRITE_FIGURES=1 cargo test -p zplane-plot --test tests doc_figures`,
 //! otherwise checked against the committed files (same structure).
 
 use num_complex::Complex64;

@@ -1,0 +1,5 @@
+//! The integration tests of `zplane-plot`, one module per file, built
+//! as one test binary (one link instead of one per file).
+
+mod doc_figures;
+mod plots;

@@ -1,0 +1,18 @@
+//! The integration tests of `zplane-tf`, one module per file, built
+//! as one test binary (one link instead of one per file).
+
+mod analysis_freq_fast;
+mod analysis_golden;
+mod analysis_invz_sym;
+mod analysis_props;
+mod analysis_reference;
+mod analysis_step_kernel;
+mod c2d_properties;
+mod c2d_reference;
+mod c2d_symbolic;
+mod c2d_textbook;
+mod errors;
+mod golden;
+mod properties;
+mod snapshots;
+mod symbolic;
