@@ -16,8 +16,6 @@ use std::cmp::Ordering;
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::{Coeff, FieldCoeff, Q, coeff::q_to_f64};
 
@@ -161,24 +159,14 @@ impl WorkCoeff for Q {
     // primitive integer row: sizes stay those of the determinants the
     // criteria are about, instead of doubling at every row.
     fn normalise_row(row: &mut [Self]) {
-        let mut l = BigInt::one();
-        let mut g = BigInt::zero();
-        for x in row.iter() {
-            if !Zero::is_zero(x) {
-                if !x.denom().is_one() {
-                    l = l.lcm(x.denom());
-                }
-                if !g.is_one() {
-                    g = crate::int::gcd_reduced(&g, x.numer());
-                }
-            }
-        }
-        if g.is_zero() || (g.is_one() && l.is_one()) {
+        if row.iter().all(|x| x.denom().is_one())
+            && crate::gcd::content(row.iter().map(Q::numer)).is_one()
+        {
             return;
         }
-        let f = Q::new(l, g);
-        for x in row.iter_mut() {
-            *x = &*x * &f;
+        let (ints, _) = crate::gcd::primitive_row(row);
+        for (x, i) in row.iter_mut().zip(ints) {
+            *x = Q::from_integer(i);
         }
     }
 
@@ -186,11 +174,18 @@ impl WorkCoeff for Q {
         Some(q_to_f64(self))
     }
 
+    // Integers print directly (the decimal form of an integer is its digits).
     fn text(&self) -> String {
+        if self.denom().is_one() {
+            return self.numer().to_string();
+        }
         zplane_poly::coeff::q_to_string(self)
     }
 
     fn latex(&self) -> String {
+        if self.denom().is_one() {
+            return self.numer().to_string();
+        }
         if let Some(d) = zplane_poly::coeff::q_to_decimal(self) {
             return d;
         }

@@ -15,7 +15,6 @@ use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::{Coeff, FieldCoeff, Poly, Q};
 
@@ -109,17 +108,6 @@ impl Coeff for Int {
 
 impl FieldCoeff for Int {}
 
-/// `gcd(a, b)`, reducing the longer number modulo the shorter first: the
-/// binary gcd of a small and a huge number otherwise walks every bit of the
-/// huge one.
-pub(crate) fn gcd_reduced(a: &BigInt, b: &BigInt) -> BigInt {
-    let (small, big) = if a.bits() <= b.bits() { (a, b) } else { (b, a) };
-    if small.is_zero() {
-        return big.abs();
-    }
-    if big.bits() > small.bits() + 64 { small.gcd(&(big % small)) } else { small.gcd(big) }
-}
-
 impl WorkCoeff for Int {
     fn decide(&self) -> Decision {
         if self.0.is_zero() {
@@ -133,20 +121,10 @@ impl WorkCoeff for Int {
 
     // Divides by the content: the primitive row, a positive factor.
     fn normalise_row(row: &mut [Self]) {
-        let mut g = BigInt::zero();
-        for x in row.iter() {
-            if !x.0.is_zero() {
-                g = gcd_reduced(&g, &x.0);
-                if g.is_one() {
-                    return;
-                }
-            }
-        }
-        if g.is_zero() {
-            return;
-        }
-        for x in row.iter_mut() {
-            x.0 = &x.0 / &g;
+        let mut v: Vec<BigInt> = row.iter_mut().map(|x| std::mem::take(&mut x.0)).collect();
+        crate::gcd::divide_out_content(&mut v);
+        for (x, y) in row.iter_mut().zip(v) {
+            x.0 = y;
         }
     }
 
@@ -161,26 +139,6 @@ impl WorkCoeff for Int {
     fn latex(&self) -> String {
         self.0.to_string()
     }
-}
-
-/// For exact input (`W = Q`): the scaled rows of a table from the rows of its
-/// primitive integer multiple, computed by `rows` over [`Int`], as `W`
-/// again; `None` for other kinds. Rows made primitive do not depend on the
-/// positive factor the input was scaled by.
-pub(crate) fn scaled_rows_via_int<W: WorkCoeff>(
-    input: &[W],
-    rows: impl FnOnce(Vec<Int>) -> Vec<Vec<Int>>,
-) -> Option<Vec<Vec<W>>> {
-    use std::any::Any;
-    let v: Vec<W> = input.to_vec();
-    let any: &dyn Any = &v;
-    let mut c: Vec<Q> = any.downcast_ref::<Vec<Q>>()?.clone();
-    Q::normalise_row(&mut c);
-    let ints: Vec<Int> = c.into_iter().map(|x| Int(x.to_integer())).collect();
-    let out: Vec<Vec<Q>> =
-        rows(ints).into_iter().map(|r| r.iter().map(Int::to_q).collect()).collect();
-    let boxed: Box<dyn Any> = Box::new(out);
-    boxed.downcast::<Vec<Vec<W>>>().ok().map(|b| *b)
 }
 
 #[cfg(test)]

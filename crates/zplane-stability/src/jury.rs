@@ -80,34 +80,50 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
         Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
         _ => false,
     };
-    let mut scaled = C::KIND != Kind::Symbolic && n > TEXTBOOK_MAX_DEGREE;
     let shown = n.saturating_sub(2) + 1; // levels 0 ..= n-2 (the q row), at least one
-    let unscaled = if scaled { None } else { jury_levels(asc.clone(), shown, false) };
-    let levels = match unscaled {
-        Some(l) => l,
-        // Large degree, or unscaled entries grew too long: the scaled rows,
-        // for exact input through integers; level 0 stays the input as given.
+    // Exact input: the array computed once in integers, with its count.
+    let fast = crate::exact::as_q(&asc)
+        .map(|a| crate::exact::jury_exact(a, shown, n <= TEXTBOOK_MAX_DEGREE))
+        .and_then(|j| Some((crate::exact::rows_from_q::<C::Work>(j.levels)?, j.scaled, j.outside)));
+    let (levels, scaled, fast_outside) = match fast {
+        Some(f) => f,
         None => {
-            scaled = true;
-            let via_int = crate::int::scaled_rows_via_int(&asc, |a| {
-                jury_levels(a, shown, true).unwrap_or_default()
-            });
-            match via_int {
-                Some(mut l) if !l.is_empty() => {
-                    l[0] = asc.clone();
-                    l
-                }
-                _ => jury_levels(asc.clone(), shown, true).unwrap_or_default(),
-            }
+            let (levels, scaled) = generic_levels::<C>(&asc, n, shown);
+            (levels, scaled, None)
         }
     };
     let criteria = jury_criteria(&asc, &levels, n);
-    let verdict = match C::KIND {
-        Kind::Exact => exact_verdict(&to_exact(p)?, count_exact)?,
-        Kind::Float => float_verdict(asc)?,
-        Kind::Symbolic => Verdict::Conditional,
+    let verdict = match (C::KIND, fast_outside) {
+        // A regular array: the count from its first entries, none on the circle.
+        (Kind::Exact, Some(outside)) => {
+            Verdict::from_count(Count { outside, on_boundary: 0 }, false)
+        }
+        (Kind::Exact, None) => exact_verdict(&to_exact(p)?, count_exact)?,
+        (Kind::Float, _) => float_verdict(asc)?,
+        (Kind::Symbolic, _) => Verdict::Conditional,
     };
     Ok(JuryTable { poly: p.clone(), negated, scaled, levels, criteria, verdict })
+}
+
+/// The levels and whether they are scaled, for the kinds without the
+/// integer path (floats: scaled by powers of two above the textbook degrees;
+/// symbolic entries: never scaled).
+fn generic_levels<C: StabCoeff>(
+    asc: &[C::Work],
+    n: usize,
+    shown: usize,
+) -> (Vec<Vec<C::Work>>, bool) {
+    let mut scaled = C::KIND != Kind::Symbolic && n > TEXTBOOK_MAX_DEGREE;
+    let unscaled = if scaled { None } else { jury_levels(asc.to_vec(), shown, false) };
+    let levels = match unscaled {
+        Some(l) => l,
+        // Large degree (or, as a safeguard, entries too long): the scaled rows.
+        None => {
+            scaled = true;
+            jury_levels(asc.to_vec(), shown, true).unwrap_or_default()
+        }
+    };
+    (levels, scaled)
 }
 
 /// The letter of level `j`: `a, b, c, …`.
@@ -140,12 +156,20 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Option<
 
 fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Criterion<W>> {
     let mut out = Vec::new();
-    let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
-    let pm1 = asc
-        .iter()
-        .enumerate()
-        .fold(W::zero(), |s, (k, a)| if (n - k) % 2 == 0 { s + a.clone() } else { s - a.clone() });
+    let odd = |k: usize| (n - k) % 2 == 1;
+    let exact = crate::exact::q_vec(asc).and_then(|q| {
+        let p1 = crate::exact::from_q::<W>(crate::exact::signed_sum(&q, |_| false))?;
+        Some((p1, crate::exact::from_q::<W>(crate::exact::signed_sum(&q, odd))?))
+    });
+    let (p1, pm1) = exact.unwrap_or_else(|| {
+        let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);
+        let pm1 = asc
+            .iter()
+            .enumerate()
+            .fold(W::zero(), |s, (k, a)| if odd(k) { s - a.clone() } else { s + a.clone() });
+        (p1, pm1)
+    });
     out.push(Criterion::new(
         "P(1) > 0".into(),
         "P(1) > 0".into(),

@@ -31,6 +31,8 @@ mod circle;
 mod coeff;
 mod eps;
 mod error;
+mod exact;
+mod gcd;
 mod int;
 pub mod json;
 mod jury;

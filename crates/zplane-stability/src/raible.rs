@@ -85,30 +85,19 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
         Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
         _ => false,
     };
-    let mut scaled = C::KIND == Kind::Exact && n > TEXTBOOK_MAX_DEGREE;
-    let unscaled = if scaled { None } else { raible_rows(desc.clone(), false) };
-    let (rows, alphas) = match unscaled {
-        Some(r) => r,
-        // Large degree, or unscaled entries grew too long: the scaled rows.
+    // Exact input: the table computed once in integers, with its count.
+    let fast = crate::exact::as_q(&desc)
+        .map(|d| crate::exact::raible_exact(d, n <= TEXTBOOK_MAX_DEGREE))
+        .and_then(|r| {
+            let rows = crate::exact::rows_from_q::<C::Work>(r.rows)?;
+            let alphas = crate::exact::rows_from_q::<C::Work>(vec![r.alphas])?.pop()?;
+            Some((rows, alphas, r.scaled, r.outside))
+        });
+    let (rows, alphas, scaled, fast_outside) = match fast {
+        Some(f) => f,
         None => {
-            scaled = true;
-            // Exact rows through integers (the division-free recursion made
-            // primitive is the textbook row times a positive factor); the
-            // first row stays the input, and the multipliers are
-            // scale-invariant.
-            let via_int = crate::int::scaled_rows_via_int(&desc, int_rows);
-            match via_int {
-                Some(mut rows) if !rows.is_empty() => {
-                    rows[0] = desc.clone();
-                    let alphas = rows
-                        .iter()
-                        .filter(|r| r.len() > 1 && !zplane_poly::Coeff::is_zero(&r[0]))
-                        .map(|r| r[r.len() - 1].clone() / r[0].clone())
-                        .collect();
-                    (rows, alphas)
-                }
-                _ => raible_rows(desc, true).unwrap_or_default(),
-            }
+            let (rows, alphas, scaled) = generic_rows(desc);
+            (rows, alphas, scaled, None)
         }
     };
     let mut criteria = Vec::new();
@@ -121,12 +110,30 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
             row[0].clone(),
         ));
     }
-    let verdict = match C::KIND {
-        Kind::Exact => exact_verdict(&to_exact(p)?, count_exact)?,
-        Kind::Float => float_verdict(p)?,
-        Kind::Symbolic => Verdict::Conditional,
+    let verdict = match (C::KIND, fast_outside) {
+        // A regular table: the counting theorem, no root on the circle.
+        (Kind::Exact, Some(outside)) => {
+            Verdict::from_count(Count { outside, on_boundary: 0 }, false)
+        }
+        (Kind::Exact, None) => exact_verdict(&to_exact(p)?, count_exact)?,
+        (Kind::Float, _) => float_verdict(p)?,
+        (Kind::Symbolic, _) => Verdict::Conditional,
     };
     Ok(RaibleTable { poly: p.clone(), negated, scaled, rows, alphas, criteria, verdict })
+}
+
+/// The rows, multipliers and whether they are scaled, for the kinds without
+/// the integer path (floats and symbolic entries, which are never too long
+/// to show: the scaled branch is a safeguard).
+#[allow(clippy::type_complexity)] // (rows, multipliers, scaled)
+fn generic_rows<W: WorkCoeff>(desc: Vec<W>) -> (Vec<Vec<W>>, Vec<W>, bool) {
+    match raible_rows(desc.clone(), false) {
+        Some((rows, alphas)) => (rows, alphas, false),
+        None => {
+            let (rows, alphas) = raible_rows(desc, true).unwrap_or_default();
+            (rows, alphas, true)
+        }
+    }
 }
 
 /// The textbook rows `a^{(n)}, a^{(n-1)}, …` and multipliers `α_n, α_{n-1}, …`;
@@ -153,28 +160,6 @@ fn raible_rows<W: WorkCoeff>(desc: Vec<W>, scaled: bool) -> Option<(Vec<Vec<W>>,
         rows.push(next);
     }
     Some((rows, alphas))
-}
-
-/// The scaled rows by the division-free recursion `sgn(a_0)(a_0 a_i - a_k a_{k-i})`
-/// made primitive; stops after an exactly zero leading element.
-fn int_rows(desc: Vec<crate::int::Int>) -> Vec<Vec<crate::int::Int>> {
-    let mut rows = vec![desc];
-    loop {
-        let row = rows.last().cloned().unwrap_or_default();
-        let k = row.len() - 1;
-        let d = row[0].decide();
-        if k == 0 || d == Decision::Zero {
-            return rows;
-        }
-        let mut next: Vec<crate::int::Int> = (0..k)
-            .map(|i| {
-                let x = row[0].clone() * row[i].clone() - row[k].clone() * row[k - i].clone();
-                if d == Decision::Negative { -x } else { x }
-            })
-            .collect();
-        WorkCoeff::normalise_row(&mut next);
-        rows.push(next);
-    }
 }
 
 /// Signs of `a_0^{(n)}, …, a_0^{(0)}` by the division-free scaled recursion,

@@ -345,5 +345,13 @@ pub(crate) fn show<W: WorkCoeff>(w: &W) -> String {
 
 /// `x^2 - y^2` (`|x| > |y|` as a ring expression).
 pub(crate) fn abs_gt<W: Coeff>(x: &W, y: &W) -> W {
+    // Exact rationals: one reduction instead of one per operation.
+    let (qx, qy) =
+        ((x as &dyn std::any::Any).downcast_ref(), (y as &dyn std::any::Any).downcast_ref());
+    if let (Some(a), Some(b)) = (qx, qy) {
+        if let Some(d) = crate::exact::from_q(crate::exact::sq_diff(a, b)) {
+            return d;
+        }
+    }
     x.clone() * x.clone() - y.clone() * y.clone()
 }

@@ -67,9 +67,9 @@ fn root() -> impl Strategy<Value = Root> {
     ]
 }
 
-/// Roots with repeats (a root may be taken twice), total degree 1..=8.
+/// Roots with repeats (a root may be taken twice), total degree 1..=12.
 fn roots() -> impl Strategy<Value = Vec<Root>> {
-    prop::collection::vec((root(), 1usize..=2), 1..=7).prop_map(|v| {
+    prop::collection::vec((root(), 1usize..=2), 1..=10).prop_map(|v| {
         let mut out = Vec::new();
         let mut deg = 0;
         for (r, m) in v {
@@ -78,7 +78,7 @@ fn roots() -> impl Strategy<Value = Vec<Root>> {
                 Root::Pair(..) => 2,
             };
             for _ in 0..m {
-                if deg + d <= 8 {
+                if deg + d <= 12 {
                     out.push(r.clone());
                     deg += d;
                 }
