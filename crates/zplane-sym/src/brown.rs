@@ -62,8 +62,18 @@ impl Layout {
     }
 
     #[inline]
-    fn shift(self, i: usize) -> u32 {
+    pub(crate) fn shift(self, i: usize) -> u32 {
         (self.n - 1 - i) as u32 * self.bits
+    }
+
+    /// The number of variables.
+    pub(crate) fn n(self) -> usize {
+        self.n
+    }
+
+    /// The bits of each exponent field.
+    pub(crate) fn bits(self) -> u32 {
+        self.bits
     }
 
     #[inline]
@@ -72,18 +82,18 @@ impl Layout {
     }
 
     #[inline]
-    fn field(self, m: u64, i: usize) -> u32 {
+    pub(crate) fn field(self, m: u64, i: usize) -> u32 {
         ((m >> self.shift(i)) & self.mask()) as u32
     }
 
     /// Whether the monomial `d` divides `m` (every exponent of `d` at most
     /// that of `m`).
-    fn divides(self, d: u64, m: u64) -> bool {
+    pub(crate) fn divides(self, d: u64, m: u64) -> bool {
         (0..self.n).all(|i| self.field(d, i) <= self.field(m, i))
     }
 
     /// The exponents of each variable, fieldwise maximum over the terms.
-    fn degrees<T>(self, a: &[(u64, T)]) -> Vec<u32> {
+    pub(crate) fn degrees<T>(self, a: &[(u64, T)]) -> Vec<u32> {
         let mut d = vec![0; self.n];
         for (m, _) in a {
             for (i, di) in d.iter_mut().enumerate() {
@@ -96,7 +106,7 @@ impl Layout {
 
 /// A sparse polynomial modulo p: terms `(packed monomial, residue)`, residues
 /// non-zero, monomials strictly decreasing.
-type Sp = Vec<(u64, u64)>;
+pub(crate) type Sp = Vec<(u64, u64)>;
 
 /// A polynomial in the variables before `v` with coefficients in `Z_p[x_v]`:
 /// `(packed monomial with x_v's field zero, dense coefficient in x_v)`,
@@ -189,7 +199,7 @@ fn point(i: u64, fp: Fp) -> u64 {
 /// The monic gcd modulo p of two non-zero polynomials in the variables
 /// `0..k`; `None` when the field has too few points (never for word primes
 /// and sane degrees).
-fn pgcd(a: &Sp, b: &Sp, k: usize, lay: Layout, fp: Fp) -> Option<Sp> {
+pub(crate) fn pgcd(a: &Sp, b: &Sp, k: usize, lay: Layout, fp: Fp) -> Option<Sp> {
     let is_const = |x: &Sp| x.len() == 1 && x[0].0 == 0;
     if is_const(a) || is_const(b) {
         return Some(vec![(0, 1)]);
@@ -226,7 +236,11 @@ fn pgcd(a: &Sp, b: &Sp, k: usize, lay: Layout, fp: Fp) -> Option<Sp> {
     let c = fp.gcd(&ca, &cb);
     let (lca, lcb) = (sa[0].1.clone(), sb[0].1.clone());
     let g = fp.gcd(&lca, &lcb);
-    let bound = g.len() - 1 + deg_v(&sa).min(deg_v(&sb));
+    // The interpolant has degree at most deg g + deg_v gcd in x_v; the
+    // degree of the gcd in x_v is bounded by that of an image at a point of
+    // the other variables (see `degree_bound`), often far below the inputs'.
+    let dmin = deg_v(&sa).min(deg_v(&sb));
+    let bound = g.len() - 1 + degree_bound(&sa, &sb, lay, v, fp).map_or(dmin, |d| d.min(dmin));
     // The interpolant, its leading monomial, the Newton basis product and the
     // number of points in it.
     let mut q: Split = Vec::new();
@@ -280,6 +294,37 @@ fn pgcd(a: &Sp, b: &Sp, k: usize, lay: Layout, fp: Fp) -> Option<Sp> {
     let mut out = unsplit(&q, lay, v);
     make_monic(&mut out, fp);
     Some(out)
+}
+
+/// An upper bound on `deg_{x_v} gcd(a, b)`: the degree of the gcd of the
+/// univariate images at a point of the variables before `v` at which neither
+/// degree in `x_v` drops. (The image of the gcd divides the gcd of the
+/// images, and keeps its degree there, since its leading coefficient in
+/// `x_v` divides that of `a`.) `None` when the tried points all drop a degree.
+fn degree_bound(a: &Split, b: &Split, lay: Layout, v: usize, fp: Fp) -> Option<usize> {
+    let image = |s: &Split, beta: &[u64]| -> Vec<u64> {
+        let mut out: Vec<u64> = Vec::new();
+        for (key, poly) in s {
+            let mut w = 1u64;
+            for (i, &x) in beta.iter().enumerate() {
+                for _ in 0..lay.field(*key, i) {
+                    w = fp.mul(w, x);
+                }
+            }
+            fp.add_scaled(&mut out, w, poly);
+        }
+        out
+    };
+    let top = |s: &Split| s.iter().map(|(_, p)| p.len()).max().unwrap_or(0);
+    for attempt in 0..3u64 {
+        let beta: Vec<u64> =
+            (0..v as u64).map(|i| fp.reduce(7_919 * (i + 1) + 104_729 * attempt + 31)).collect();
+        let (ia, ib) = (image(a, &beta), image(b, &beta));
+        if ia.len() == top(a) && ib.len() == top(b) {
+            return Some(fp.gcd(&ia, &ib).len() - 1);
+        }
+    }
+    None
 }
 
 /// `c(x_v)` as a monic sparse polynomial.
@@ -495,10 +540,16 @@ fn crt(img: &Zp, m: &BigInt, h: &Sp, fp: Fp) -> Zp {
 // ------------------------------------------------------------ MPoly bridge
 
 /// `gcd(a, b)` with the cofactors (see [`Cofactors`]) of two non-constant
-/// polynomials by Brown's algorithm. `None` when the exponents do not fit
-/// the packed layout or the primes run out (the caller falls back to the
-/// remainder sequence).
+/// polynomials by Brown's algorithm: in machine words when the values fit
+/// (the `brown_word` module), else in `BigInt`. `None` when the exponents do
+/// not fit the packed layout or the primes run out (the caller falls back to
+/// the remainder sequence).
 pub(crate) fn gcd_cofactors(a: &MPoly, b: &MPoly) -> Option<Cofactors> {
+    crate::brown_word::cofactors(a, b).or_else(|| gcd_cofactors_big(a, b))
+}
+
+/// [`gcd_cofactors`] in `BigInt` arithmetic throughout.
+pub(crate) fn gcd_cofactors_big(a: &MPoly, b: &MPoly) -> Option<Cofactors> {
     let mut vars: Vec<Symbol> = a.symbols();
     vars.extend(b.symbols());
     vars.sort();

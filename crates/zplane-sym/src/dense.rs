@@ -193,7 +193,7 @@ macro_rules! div_exact_word {
         /// the bound no product or difference overflows, so the inner loop
         /// needs no checks.
         #[allow(clippy::result_unit_err)]
-        fn $name(a: &[$t], b: &[$t]) -> Result<Option<Vec<$t>>, ()> {
+        pub(crate) fn $name(a: &[$t], b: &[$t]) -> Result<Option<Vec<$t>>, ()> {
             let (db, lc) = (b.len() - 1, b[b.len() - 1]);
             let maxb = b.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
             let mut bound = a.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
@@ -523,8 +523,17 @@ pub(crate) fn try_div_exact_univariate(a: &MPoly, d: &MPoly) -> Option<Result<MP
 }
 
 /// The gcd of two univariate polynomials in `s` with the cofactors, as
-/// integer polynomials and rational contents (see [`Cofactors`]).
+/// integer polynomials and rational contents (see [`Cofactors`]): in machine
+/// words when the values fit (the `word` module), else in `BigInt`.
 pub(crate) fn cofactors_univariate(a: &MPoly, b: &MPoly, s: Symbol) -> Cofactors {
+    match crate::word::cofactors(a, b, s) {
+        Some(c) => c,
+        None => cofactors_univariate_big(a, b, s),
+    }
+}
+
+/// [`cofactors_univariate`] in `BigInt` arithmetic throughout.
+pub(crate) fn cofactors_univariate_big(a: &MPoly, b: &MPoly, s: Symbol) -> Cofactors {
     let (za, la) = to_z(a, s);
     let (zb, lb) = to_z(b, s);
     let (ka, kb) = (content_z(&za), content_z(&zb));
@@ -545,6 +554,9 @@ pub(crate) fn cofactors_univariate(a: &MPoly, b: &MPoly, s: Symbol) -> Cofactors
 
 /// The gcd of two univariate polynomials in `s` (as integer-primitive MPoly).
 pub(crate) fn gcd_univariate(a: &MPoly, b: &MPoly, s: Symbol) -> MPoly {
+    if let Some(c) = crate::word::cofactors(a, b, s) {
+        return c.g;
+    }
     let (za, _) = to_z(a, s);
     let (zb, _) = to_z(b, s);
     let g = gcd_primitive(&primitive_z(&za), &primitive_z(&zb));

@@ -14,6 +14,11 @@
 //!   images of fixed size, where the remainder sequence works on polynomials
 //!   whose coefficients grow with every step.
 //!
+//! Both modular algorithms run first in machine words (`i64` inputs,
+//! `i128` results, `u128` Chinese remaindering, bounds checked) and switch to
+//! `BigInt` only when a value does not fit; the result is the same either
+//! way (see the crate's *Algorithms* section).
+//!
 //! [`gcd_prs`] is the primitive PRS (Geddes, Czapor and Labahn, §7.3): view
 //! both polynomials in a main symbol `x` with coefficients in Q[other
 //! symbols]; split each into its content (the gcd of its coefficients,

@@ -40,9 +40,27 @@
 //! fallback and reference (see [`gcd`]); the univariate gcd, which every
 //! one-parameter table uses, is the modular algorithm over Z (see the `dense`
 //! module): exact and free of the coefficient growth of Euclid over Q.
+//!
+//! Both have a *word-size fast path*, which [`RatFn::try_new`] (cancellation
+//! to lowest terms) takes first: after clearing denominators, the integer
+//! polynomials of everyday rational functions fit in 64-bit words, and so do
+//! their gcd and cofactors. The fast path keeps the same algorithms but runs
+//! them in machine integers — residues, Chinese remaindering in `u128`, the
+//! certifying exact divisions in `i64`/`i128` (for several symbols on a
+//! dense array indexed by the exponent vector), a filter that rejects a
+//! wrong candidate by its value at `(1, …, 1)` before dividing — and builds
+//! the big integers of the normal form once, at the end, with the content
+//! and sign already applied. Brown's interpolation in each variable stops at
+//! a degree bound taken from one univariate image rather than from the
+//! inputs' degrees. Every word operation is bounds-checked: on overflow the
+//! `BigInt` path runs instead and gives the same result. This is why
+//! cancellation costs microseconds on small inputs, where the `BigInt`
+//! arithmetic of `num-bigint` and the conversions between representations
+//! dominated.
 
 mod algnum;
 mod brown;
+mod brown_word;
 mod condition;
 mod dense;
 mod error;
@@ -57,6 +75,7 @@ mod parse;
 mod ratfn;
 mod solve;
 mod symbol;
+mod word;
 
 /// Sign conditions and their solution sets: exact intervals in one symbol,
 /// simplified conditions and a grid sampler in several.

@@ -149,6 +149,16 @@ impl RatFn {
         if num.is_zero() || num.is_constant() || den.is_constant() {
             return Ok(RatFn::from_coprime(num, den));
         }
+        // The word-size fast paths (see the `word` and `brown_word`
+        // modules) build the normal form directly; the general path below
+        // gives the same result.
+        let fast = match crate::dense::common_symbol(&num, &den) {
+            Some(s) => crate::word::cancel(&num, &den, s),
+            None => crate::brown_word::cancel(&num, &den),
+        };
+        if let Some((n, d)) = fast {
+            return Ok(RatFn { num: n, den: d });
+        }
         Ok(RatFn::from_cofactors(cofactors(&num, &den)))
     }
 
@@ -703,5 +713,64 @@ impl RatFn {
             }
         }
         L(self).to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mpoly::Monomial;
+    use proptest::prelude::*;
+
+    /// A polynomial in `K` alone (`uni`) or in `K, T, a`: up to `terms`
+    /// terms, exponents up to 3, rational coefficients, some of them large
+    /// enough (2^40) to push products past the word paths.
+    fn mpoly(terms: usize, uni: bool) -> impl Strategy<Value = MPoly> {
+        let term = ((-40i64..=40), (1i64..=6), (0u32..=3), (0u32..=3), (0u32..=2), any::<bool>());
+        prop::collection::vec(term, 1..=terms).prop_map(move |ts| {
+            MPoly::from_terms(ts.into_iter().map(|(n, d, e1, e2, e3, big)| {
+                let mut m = Monomial::power(Symbol::new("K"), e1);
+                if !uni {
+                    m = m
+                        .mul(&Monomial::power(Symbol::new("T"), e2))
+                        .mul(&Monomial::power(Symbol::new("a"), e3));
+                }
+                let n = if big && n % 7 == 0 { BigInt::from(n) << 40 } else { BigInt::from(n) };
+                (m, Q::new(n, BigInt::from(d)))
+            }))
+        })
+    }
+
+    /// Cancellation by the reference algorithm: the primitive remainder
+    /// sequence, exact division and the scaling of `from_coprime`.
+    fn reference(num: &MPoly, den: &MPoly) -> RatFn {
+        let g = crate::gcd::gcd_prs(num, den);
+        RatFn::from_coprime(num.div_exact(&g).unwrap(), den.div_exact(&g).unwrap())
+    }
+
+    fn check(n: &MPoly, d: &MPoly, c: &MPoly) -> Result<(), TestCaseError> {
+        let (num, den) = (n * c, d * c);
+        prop_assume!(!den.is_zero());
+        prop_assert_eq!(RatFn::try_new(num.clone(), den.clone()).unwrap(), reference(&num, &den));
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+        // The word-size fast paths give the normal form of the reference.
+        #[test]
+        fn fast_cancellation_matches_reference_univariate(
+            n in mpoly(5, true), d in mpoly(5, true), c in mpoly(4, true),
+        ) {
+            check(&n, &d, &c)?;
+        }
+
+        #[test]
+        fn fast_cancellation_matches_reference_multivariate(
+            n in mpoly(4, false), d in mpoly(4, false), c in mpoly(3, false),
+        ) {
+            check(&n, &d, &c)?;
+        }
     }
 }

@@ -1,0 +1,7 @@
+//! The integration tests of `zplane-stability`, one module per file, built
+//! as one test binary (one link instead of one per file).
+
+mod corpus;
+mod cross_validation;
+mod snapshots_tables;
+mod textbook;

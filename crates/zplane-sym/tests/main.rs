@@ -1,0 +1,5 @@
+//! The integration tests of `zplane-sym`, one module per file, built
+//! as one test binary (one link instead of one per file).
+
+mod examples;
+mod laws;
