@@ -450,15 +450,7 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 /// assert!((gz.eval(Complex64::new(1.0, 0.0)).re - 2.0).abs() < 1e-14);
 /// ```
 pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
-    check_period(t)?;
-    check_delay(opts.delay)?;
-    if !g.gain.is_finite()
-        || g.zeros.iter().chain(&g.poles).any(|r| !r.re.is_finite() || !r.im.is_finite())
-    {
-        return Err(C2dError::NotFinite { what: "zero, pole or gain" });
-    }
-    let (nd, dd) = (g.zeros.len(), g.poles.len());
-    check_proper(opts.method, nd, dd, g.gain == 0.0)?;
+    let (nd, dd) = methods::check_zpk(g, t, opts)?;
     let delay = split_delay(opts.delay, t);
     if delay.mu.is_some() && !matches!(opts.method, C2dMethod::Zoh | C2dMethod::Impulse) {
         return Err(C2dError::DelayNotSupported { method: opts.method });
@@ -466,20 +458,7 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
     let f = g.factored_s();
     let mut out = match opts.method {
         C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
-            let mut factors: Vec<Poly<Complex64>> =
-                vec![Poly::constant(Complex64::new(g.gain, 0.0))];
-            for &(z, m) in &f.zeros {
-                for _ in 0..m {
-                    factors.push(Poly::linear_root(z));
-                }
-            }
-            let d = residue_convert(
-                &factors,
-                &f.poles,
-                t,
-                opts.method,
-                methods::DelaySplit { whole: 0, mu: delay.mu },
-            );
+            let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
             methods::finish_zpk(d, &f, t, opts.method)?
         }
         C2dMethod::Matched => methods::matched(&f, dd - nd, t),

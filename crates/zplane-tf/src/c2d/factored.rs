@@ -14,10 +14,9 @@
 use num_complex::Complex64;
 use zplane_poly::Poly;
 
-use super::error::{check_delay, check_period};
-use super::methods::{self, DelaySplit, residue_convert, split_delay};
+use super::methods::{self, split_delay};
 use super::ss::{self, StateSpace, c2d_ss};
-use super::{C2dError, C2dMethod, C2dOptions, Zpk, check_proper, low_freq_gain_poly};
+use super::{C2dError, C2dMethod, C2dOptions, Zpk, low_freq_gain_poly};
 
 /// Converts a factored G(s) to the numerator of G(z) and the poles of its
 /// monic denominator `∏ (z - q)`, each pole the exact image `q = e^{pT}`
@@ -56,40 +55,20 @@ pub fn c2d_zpk_parts(
     t: f64,
     opts: &C2dOptions,
 ) -> Result<(Poly<f64>, Vec<Complex64>), C2dError> {
-    check_period(t)?;
-    check_delay(opts.delay)?;
     if !matches!(opts.method, C2dMethod::Zoh | C2dMethod::Impulse | C2dMethod::Foh) {
         return Err(C2dError::Unsupported {
             method: opts.method,
             reason: "only zoh, impulse and foh keep the poles as e^{pT} images",
         });
     }
-    if !g.gain.is_finite()
-        || g.zeros.iter().chain(&g.poles).any(|r| !r.re.is_finite() || !r.im.is_finite())
-    {
-        return Err(C2dError::NotFinite { what: "zero, pole or gain" });
-    }
-    let (nd, dd) = (g.zeros.len(), g.poles.len());
-    check_proper(opts.method, nd, dd, g.gain == 0.0)?;
+    let (nd, dd) = methods::check_zpk(g, t, opts)?;
     let delay = split_delay(opts.delay, t);
     let f = g.factored_s();
     let mut poles: Vec<Complex64> = Vec::new();
     let znum = if g.gain == 0.0 {
         Poly::zero()
     } else {
-        let mut factors: Vec<Poly<Complex64>> = vec![Poly::constant(Complex64::new(g.gain, 0.0))];
-        for &(z, m) in &f.zeros {
-            for _ in 0..m {
-                factors.push(Poly::linear_root(z));
-            }
-        }
-        let d = residue_convert(
-            &factors,
-            &f.poles,
-            t,
-            opts.method,
-            DelaySplit { whole: 0, mu: delay.mu },
-        );
+        let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
         let mut znum = d.num.map(|c| c.re);
         if delay.mu.is_none() && d.z_poles == 0 {
             // As in c2d_parts: the numerator from the matrix exponential of a

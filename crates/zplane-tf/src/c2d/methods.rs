@@ -305,6 +305,44 @@ pub(crate) fn eval_factored(
     prod_at(x, zeros) / prod_at(x, poles) * k
 }
 
+/// Checks a factored G(s) for a conversion: period, delay, finite zeros,
+/// poles and gain, and properness for the method; the numerator and
+/// denominator degrees.
+pub(crate) fn check_zpk(
+    g: &super::Zpk,
+    t: f64,
+    opts: &super::C2dOptions,
+) -> Result<(usize, usize), C2dError> {
+    super::error::check_period(t)?;
+    super::error::check_delay(opts.delay)?;
+    if !g.gain.is_finite()
+        || g.zeros.iter().chain(&g.poles).any(|r| !r.re.is_finite() || !r.im.is_finite())
+    {
+        return Err(C2dError::NotFinite { what: "zero, pole or gain" });
+    }
+    let (nd, dd) = (g.zeros.len(), g.poles.len());
+    super::check_proper(opts.method, nd, dd, g.gain == 0.0)?;
+    Ok((nd, dd))
+}
+
+/// The residue conversion of a factored G(s): gain and zeros as linear
+/// factors, poles as given.
+pub(crate) fn residue_convert_zpk(
+    gain: f64,
+    f: &FactoredS,
+    t: f64,
+    method: C2dMethod,
+    mu: Option<f64>,
+) -> Discrete<Complex64> {
+    let mut factors: Vec<Poly<Complex64>> = vec![Poly::constant(Complex64::new(gain, 0.0))];
+    for &(z, m) in &f.zeros {
+        for _ in 0..m {
+            factors.push(Poly::linear_root(z));
+        }
+    }
+    residue_convert(&factors, &f.poles, t, method, DelaySplit { whole: 0, mu })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
