@@ -41,15 +41,10 @@ pub(crate) fn cancel_common(num: &mut Cleared, den: &mut Cleared, lcm: &Poles) -
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cleared::{Term, abs_poly};
+    use crate::cleared::tests::term;
     use crate::poles::poles_of;
     use num_complex::Complex64;
     use zplane_poly::Poly;
-
-    fn term(p: Poly<f64>, rest: Poles) -> Term {
-        let abs = abs_poly(&p);
-        Term { poly: p, abs, k: 1, rest }
-    }
 
     #[test]
     fn only_a_factor_both_sides_share_is_divided_out() {

@@ -222,11 +222,12 @@ fn divide_out(s: &Poly<f64>, a: &Poly<f64>, key: PoleKey) -> (Poly<f64>, Poly<f6
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::poles::poles_of;
 
-    fn term(p: Poly<f64>, rest: Poles) -> Term {
+    /// A term of multiplicity one with its absolute-value polynomial.
+    pub(crate) fn term(p: Poly<f64>, rest: Poles) -> Term {
         let abs = abs_poly(&p);
         Term { poly: p, abs, k: 1, rest }
     }

@@ -610,12 +610,7 @@ fn from_zp(p: &Zp, vars: &[Symbol], lay: Layout) -> MPoly {
 mod tests {
     use super::*;
 
-    fn s(n: &str) -> MPoly {
-        MPoly::symbol(n)
-    }
-    fn c(n: i64) -> MPoly {
-        MPoly::constant_i64(n)
-    }
+    use crate::testutil::{c, s};
 
     #[test]
     fn common_factor_and_cofactors() {

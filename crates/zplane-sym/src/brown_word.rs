@@ -470,12 +470,7 @@ pub(crate) fn cancel(a: &MPoly, b: &MPoly) -> Option<(MPoly, MPoly)> {
 mod tests {
     use super::*;
 
-    fn s(n: &str) -> MPoly {
-        MPoly::symbol(n)
-    }
-    fn c(n: i64) -> MPoly {
-        MPoly::constant_i64(n)
-    }
+    use crate::testutil::{c, s};
 
     #[test]
     fn word_path_matches_big_path() {

@@ -348,7 +348,8 @@ const GCD_MOD: [GcdMod; 24] = gcd_table!(
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23
 );
 
-fn inv_mod(a: u64, p: u64) -> u64 {
+/// The inverse of a non-zero residue modulo the prime `p`.
+pub(crate) fn inv_mod(a: u64, p: u64) -> u64 {
     // Extended Euclid; `a` is non-zero modulo the prime `p`.
     let (mut t, mut new_t) = (0i128, 1i128);
     let (mut r, mut new_r) = (p as i128, (a % p) as i128);

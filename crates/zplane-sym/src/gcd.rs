@@ -318,12 +318,7 @@ pub(crate) fn prem(f: &MPoly, g: &MPoly, x: crate::Symbol) -> MPoly {
 mod tests {
     use super::*;
 
-    fn s(n: &str) -> MPoly {
-        MPoly::symbol(n)
-    }
-    fn c(n: i64) -> MPoly {
-        MPoly::constant_i64(n)
-    }
+    use crate::testutil::{c, s};
 
     #[test]
     fn bivariate_common_factor() {

@@ -75,6 +75,8 @@ mod parse;
 mod ratfn;
 mod solve;
 mod symbol;
+#[cfg(test)]
+mod testutil;
 mod word;
 
 /// Sign conditions and their solution sets: exact intervals in one symbol,

@@ -14,6 +14,7 @@ use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
 use zplane_poly::Q;
 
+use crate::dense::inv_mod;
 use crate::gcd::Cofactors;
 use crate::int::gcd_u64;
 use crate::mpoly::{MPoly, Monomial};
@@ -77,18 +78,6 @@ fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
 /// Word-size primes below 2^31 (those of `fp`), as constants so that the
 /// reductions in the inner loop compile to multiplications.
 const PRIMES: [u64; 24] = crate::fp::PRIMES;
-
-/// The inverse of a non-zero residue modulo the prime `p < 2^31`.
-fn inv_mod(a: u64, p: u64) -> u64 {
-    let (mut t, mut new_t) = (0i64, 1i64);
-    let (mut r, mut new_r) = (p as i64, (a % p) as i64);
-    while new_r != 0 {
-        let q = r / new_r;
-        (t, new_t) = (new_t, t - q * new_t);
-        (r, new_r) = (new_r, r - q * new_r);
-    }
-    t.rem_euclid(p as i64) as u64
-}
 
 /// The monic gcd of two non-zero polynomials modulo the constant prime `P`
 /// (ascending residues, no trailing zeros). Euclid's algorithm; the divisor
