@@ -95,12 +95,32 @@ pub trait WorkCoeff: FieldCoeff {
     fn latex(&self) -> String;
     /// Whether the value is too long to show in a textbook table (more than
     /// [`LARGE_ENTRY_BITS`] bits of numerator and denominator for exact
-    /// rationals; never for the other kinds). Tables whose unscaled entries
-    /// grow that long are shown with scaled rows instead.
+    /// rationals, total degree above [`LARGE_ENTRY_DEGREE`] for symbolic
+    /// entries; never for floats). Tables whose unscaled entries grow that
+    /// long are shown with scaled rows instead.
     fn is_large(&self) -> bool {
         false
     }
+    /// Whether scaled Jury rows divide by an earlier first entry (the
+    /// fraction-free recursion, see [`crate::jury`]): for symbolic entries,
+    /// whose degrees in the parameters would otherwise double at every level
+    /// (no positive scale factor of a rational function is known to exist).
+    const DIVIDES_ROWS: bool = false;
 }
+
+/// The total degree (numerator plus denominator) past which a symbolic table
+/// entry counts as large ([`WorkCoeff::is_large`]): the unscaled Jury array of
+/// a polynomial linear in `K` has entries of degree `2^j` at level `j`, the
+/// fraction-free one of degree `2j`.
+///
+/// # Examples
+/// ```
+/// use zplane_stability::{LARGE_ENTRY_DEGREE, WorkCoeff};
+/// use zplane_sym::parse_ratfn;
+/// let k = parse_ratfn("K^5 + 1", &["K"]).unwrap();
+/// assert!(LARGE_ENTRY_DEGREE < 5 && k.is_large());
+/// ```
+pub const LARGE_ENTRY_DEGREE: u32 = 4;
 
 /// The size (bits of numerator plus denominator) past which an exact table
 /// entry is shown from scaled rows: the textbook's unscaled 2×2 determinants

@@ -85,14 +85,18 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
     let fast = crate::exact::as_q(&asc)
         .map(|a| crate::exact::jury_exact(a, shown, n <= TEXTBOOK_MAX_DEGREE))
         .and_then(|j| Some((crate::exact::rows_from_q::<C::Work>(j.levels)?, j.scaled, j.outside)));
-    let (levels, scaled, fast_outside) = match fast {
-        Some(f) => f,
-        None => {
+    // One parameter: the array in integer polynomials, with its conditions.
+    let sym = if fast.is_none() { symbolic_levels::<C::Work>(&asc, shown, false) } else { None };
+    let squares = sym.as_ref().map(|s| s.2.clone());
+    let (levels, scaled, fast_outside) = match (fast, sym) {
+        (Some(f), _) => f,
+        (None, Some((levels, scaled, _))) => (levels, scaled, None),
+        (None, None) => {
             let (levels, scaled) = generic_levels::<C>(&asc, n, shown);
             (levels, scaled, None)
         }
     };
-    let criteria = jury_criteria(&asc, &levels, n);
+    let criteria = jury_criteria(&asc, &levels, n, squares.as_deref());
     let verdict = match (C::KIND, fast_outside) {
         // A regular array: the count from its first entries, none on the circle.
         (Kind::Exact, Some(outside)) => {
@@ -126,6 +130,20 @@ fn generic_levels<C: StabCoeff>(
     (levels, scaled)
 }
 
+/// The levels, whether they are scaled, and each level's `x_0^2 - x_m^2`,
+/// when the entries are polynomials in one parameter
+/// ([`crate::symjury`]).
+type SymLevels<W> = (Vec<Vec<W>>, bool, Vec<W>);
+
+fn symbolic_levels<W: WorkCoeff>(asc: &Vec<W>, count: usize, force: bool) -> Option<SymLevels<W>> {
+    let sym = crate::symjury::jury_univariate(crate::symjury::as_ratfn(asc)?, count, force)?;
+    Some((
+        crate::symjury::rows_from_ratfn(sym.levels)?,
+        sym.scaled,
+        crate::symjury::row_from_ratfn(sym.squares)?,
+    ))
+}
+
 /// The letter of level `j`: `a, b, c, …`.
 fn letter(j: usize) -> String {
     if j < 26 { char::from(b'a' + j as u8).to_string() } else { format!("l{j}") }
@@ -146,6 +164,13 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Option<
             (0..m).map(|k| l[0].clone() * l[k].clone() - l[m].clone() * l[m - k].clone()).collect();
         if scaled {
             W::normalise_row(&mut next);
+            // Fraction-free: level j >= 3 divided by the first entry of level
+            // j - 2 (exactly, for polynomial entries).
+            let j = levels.len();
+            if W::DIVIDES_ROWS && j >= 3 && !levels[j - 2][0].is_zero() {
+                let d = levels[j - 2][0].clone();
+                next = next.into_iter().map(|x| x / d.clone()).collect();
+            }
         } else if next.iter().any(WorkCoeff::is_large) {
             return None;
         }
@@ -154,7 +179,14 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Option<
     Some(levels)
 }
 
-fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Criterion<W>> {
+/// The criteria; `squares[j]`, when given, is the value of level `j`'s
+/// magnitude comparison (`x_0^2 - x_m^2`, for level 0 `a_n^2 - a_0^2`).
+fn jury_criteria<W: WorkCoeff>(
+    asc: &[W],
+    levels: &[Vec<W>],
+    n: usize,
+    squares: Option<&[W]>,
+) -> Vec<Criterion<W>> {
     let mut out = Vec::new();
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
     let odd = |k: usize| (n - k) % 2 == 1;
@@ -192,14 +224,14 @@ fn jury_criteria<W: WorkCoeff>(asc: &[W], levels: &[Vec<W>], n: usize) -> Vec<Cr
                 format!("|a_0| < |a_{n}|"),
                 format!("|a_0| < |a_{{{n}}}|"),
                 format!("|{}| < |{}|", l[0].text(), l[m].text()),
-                abs_gt(&l[m], &l[0]),
+                squares.map_or_else(|| abs_gt(&l[m], &l[0]), |s| s[0].clone()),
             )
         } else {
             (
                 format!("|{x}_0| > |{x}_{m}|"),
                 format!("|{x}_0| > |{x}_{{{m}}}|"),
                 format!("|{}| > |{}|", l[0].text(), l[m].text()),
-                abs_gt(&l[0], &l[m]),
+                squares.map_or_else(|| abs_gt(&l[0], &l[m]), |s| s[j].clone()),
             )
         };
         out.push(Criterion::new(text, latex, detail, expr));
@@ -288,6 +320,26 @@ fn float_verdict<W: WorkCoeff>(asc: Vec<W>) -> Result<Verdict, StabilityError> {
 }
 
 impl<C: StabCoeff> JuryTable<C> {
+    /// The criteria from scaled rows (the table's own when it is scaled):
+    /// for symbolic entries the fraction-free rows, whose conditions have
+    /// degree growing linearly instead of doubling with the level. Each
+    /// differs from the textbook's by a factor that is non-zero wherever the
+    /// earlier criteria hold, so together they define the same set.
+    pub(crate) fn scaled_criteria(&self) -> Vec<Criterion<C::Work>> {
+        if self.scaled {
+            return self.criteria.clone();
+        }
+        let n = self.levels[0].len() - 1;
+        if let Some((levels, _, squares)) =
+            symbolic_levels(&self.levels[0], self.levels.len(), true)
+        {
+            return jury_criteria(&self.levels[0], &levels, n, Some(&squares));
+        }
+        let levels =
+            jury_levels(self.levels[0].clone(), self.levels.len(), true).unwrap_or_default();
+        jury_criteria(&self.levels[0], &levels, n, None)
+    }
+
     /// The polynomial as given.
     #[must_use]
     pub fn poly(&self) -> &Poly<C> {

@@ -39,11 +39,12 @@ mod jury;
 mod raible;
 mod routh;
 mod symbolic;
+mod symjury;
 mod table;
 mod verdict;
 
 pub use analysis::{Analysis, StabilityOptions, Tests, analyze};
-pub use coeff::{Decision, F64e, Kind, LARGE_ENTRY_BITS, StabCoeff, WorkCoeff};
+pub use coeff::{Decision, F64e, Kind, LARGE_ENTRY_BITS, LARGE_ENTRY_DEGREE, StabCoeff, WorkCoeff};
 pub use error::StabilityError;
 pub use jury::{JuryTable, jury};
 pub use raible::{RaibleTable, TEXTBOOK_MAX_DEGREE, raible};

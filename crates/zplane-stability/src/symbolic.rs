@@ -43,6 +43,13 @@ impl WorkCoeff for RatFn {
             None => self.to_latex(),
         }
     }
+
+    fn is_large(&self) -> bool {
+        let deg = |p: &zplane_sym::MPoly| p.total_degree().unwrap_or(0);
+        deg(self.num()) + deg(self.den()) > crate::coeff::LARGE_ENTRY_DEGREE
+    }
+
+    const DIVIDES_ROWS: bool = true;
 }
 
 impl StabCoeff for RatFn {
@@ -89,7 +96,38 @@ macro_rules! parametric {
     };
 }
 
-parametric!(JuryTable);
+impl JuryTable<RatFn> {
+    /// The stability conditions, each `expr > 0`: `P(1)`, `(-1)^n P(-1)`,
+    /// and `x_0^2 - x_m^2` for each level of the *fraction-free* array
+    /// (level `j >= 3` divided exactly by the first entry of level `j - 2`;
+    /// the textbook's levels, shown by [`JuryTable::table`] for small
+    /// degrees, differ by factors that are non-zero wherever the earlier
+    /// conditions hold, so both sets define the same region, and these have
+    /// degree `O(j)` in the parameters at level `j` instead of `O(2^j)`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_stability::jury;
+    /// use zplane_sym::parse_poly_sym;
+    /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+    /// let c = jury(&p).unwrap().conditions();
+    /// assert_eq!(c[0].expr.to_string(), "K");
+    /// ```
+    #[must_use]
+    pub fn conditions(&self) -> Vec<Condition> {
+        conditions_of(&self.scaled_criteria())
+    }
+
+    /// The exact set of the (single) parameter where every condition holds.
+    ///
+    /// # Errors
+    /// [`StabilityError::Region`] when the conditions involve several
+    /// parameters or an atom.
+    pub fn region(&self) -> Result<Region, StabilityError> {
+        region_of(&self.scaled_criteria())
+    }
+}
+
 parametric!(RaibleTable);
 parametric!(RouthTable);
 

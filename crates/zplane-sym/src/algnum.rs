@@ -1,13 +1,14 @@
-//! Exact real algebraic numbers, and real-root isolation by Sturm sequences.
+//! Exact real algebraic numbers.
 //!
 //! An [`AlgNum`] is a rational, or the unique root of a square-free integer
 //! polynomial with no rational roots inside an open isolating interval with
-//! rational endpoints that are not roots. Isolation counts sign variations of
-//! the Sturm sequence (Basu, Pollack and Roy, *Algorithms in Real Algebraic
-//! Geometry*, §2.2) and bisects from Cauchy's root bound. A root `r` of an
-//! integer polynomial with leading coefficient `l` is rational only if `l·r`
-//! is an integer, so refining an interval below width `1/|l|` leaves at most
-//! one candidate `k/l` to test exactly: rational roots are always recognised.
+//! rational endpoints that are not roots. Isolation is by Descartes' rule of
+//! signs with bisection, in integers (see the `isolate` module). A root `r` of
+//! an integer polynomial with leading coefficient `l` is rational only if
+//! `l·r` is an integer, so refining an interval below width `1/|l|` leaves at
+//! most one candidate `k/l` to test exactly: rational roots are always
+//! recognised (a polynomial with no root modulo some small prime has no
+//! rational root, which skips the refinement for most irreducible factors).
 
 use std::cmp::Ordering;
 use std::fmt;
@@ -56,7 +57,13 @@ fn q_sign(x: &Q) -> i32 {
     }
 }
 
+/// The sign of `p(x)`; `p` has integer coefficients (every polynomial an
+/// [`AlgNum`] holds does), evaluated without rational arithmetic.
 fn sign_at(p: &Poly<Q>, x: &Q) -> i32 {
+    if p.coeffs().iter().all(|c| c.denom().is_one()) {
+        let c: Vec<BigInt> = p.coeffs().iter().map(|c| c.numer().clone()).collect();
+        return crate::isolate::sign_at(&c, x);
+    }
     q_sign(&p.eval(x))
 }
 
@@ -84,91 +91,6 @@ pub(crate) fn primitive_q(p: &Poly<Q>) -> Poly<Q> {
     p.map(|c| c * &s)
 }
 
-/// The Sturm sequence `p, p', -rem(p, p'), …` of a square-free `p`.
-fn sturm(p: &Poly<Q>) -> Vec<Poly<Q>> {
-    let mut seq = vec![p.clone(), p.derivative()];
-    loop {
-        let n = seq.len();
-        if seq[n - 1].degree().unwrap_or(0) == 0 {
-            break;
-        }
-        let r = match seq[n - 2].div_rem(&seq[n - 1]) {
-            Ok((_, r)) => r,
-            Err(_) => break,
-        };
-        if r.is_zero() {
-            break;
-        }
-        // Positive rescaling does not change signs and keeps sizes small
-        // (`primitive_q` also makes the leading coefficient positive, so put
-        // the sign back).
-        let pr = primitive_q(&r);
-        seq.push(if r.leading_coeff().is_negative() { pr } else { -pr });
-    }
-    seq
-}
-
-fn variations(seq: &[Poly<Q>], x: &Q) -> usize {
-    let mut last = 0;
-    let mut v = 0;
-    for p in seq {
-        let s = sign_at(p, x);
-        if s != 0 {
-            if last != 0 && s != last {
-                v += 1;
-            }
-            last = s;
-        }
-    }
-    v
-}
-
-/// Cauchy's bound `1 + max |a_i / a_n|`, plus one so that `±B` is no root.
-fn root_bound(p: &Poly<Q>) -> Q {
-    let lc = p.leading_coeff().abs();
-    let m = p.coeffs().iter().map(|c| c.abs() / &lc).max().unwrap_or_else(Q::zero);
-    m + Q::from_integer(BigInt::from(2))
-}
-
-/// A split point of `(a, b)` that is not a root of `p`.
-fn split(p: &Poly<Q>, a: &Q, b: &Q) -> Q {
-    let mut k = 2i64;
-    loop {
-        // (a + b)/2, then a + (b - a)/3, a + (b - a)/4, … — finitely many are roots.
-        let m = a + (b - a) / Q::from_integer(BigInt::from(k));
-        if sign_at(p, &m) != 0 {
-            return m;
-        }
-        k += 1;
-    }
-}
-
-/// Isolating intervals `(lo, hi)` of the distinct real roots of a square-free
-/// `p`, ascending, disjoint, with endpoints that are not roots.
-pub(crate) fn isolate(p: &Poly<Q>) -> Vec<(Q, Q)> {
-    if p.degree().unwrap_or(0) == 0 {
-        return Vec::new();
-    }
-    let seq = sturm(p);
-    let b = root_bound(p);
-    let mut out = Vec::new();
-    let mut stack = vec![(-b.clone(), b)];
-    while let Some((lo, hi)) = stack.pop() {
-        let n = variations(&seq, &lo) - variations(&seq, &hi);
-        match n {
-            0 => {}
-            1 => out.push((lo, hi)),
-            _ => {
-                let m = split(p, &lo, &hi);
-                stack.push((lo, m.clone()));
-                stack.push((m, hi));
-            }
-        }
-    }
-    out.sort_by(|x, y| x.0.cmp(&y.0));
-    out
-}
-
 /// Bisects an isolating interval once (`p` changes sign on it). Returns the
 /// rational root if the midpoint hits it.
 fn bisect(p: &Poly<Q>, lo: &mut Q, hi: &mut Q) -> Option<Q> {
@@ -191,48 +113,36 @@ impl AlgNum {
     /// with its rational roots divided out.
     #[must_use]
     pub fn real_roots(p: &Poly<Q>) -> Vec<AlgNum> {
+        use crate::isolate::{IsoRoot, isolate, may_have_rational_root, rational_root_in};
         if p.degree().unwrap_or(0) == 0 {
             return Vec::new();
         }
         let sf = primitive_q(&p.square_free_part());
-        let intervals = isolate(&sf);
-        let lc = sf.leading_coeff().abs();
-        let mut rationals = Vec::new();
-        let mut irrational = Vec::new();
-        for (mut lo, mut hi) in intervals {
-            // Refine below width 1/|lc|; then only k/lc can be a rational root.
-            let mut hit = None;
-            while (&hi - &lo) * &lc >= Q::one() {
-                if let Some(r) = bisect(&sf, &mut lo, &mut hi) {
-                    hit = Some(r);
-                    break;
+        let z: Vec<BigInt> = sf.coeffs().iter().map(|c| c.numer().clone()).collect();
+        let mut roots = isolate(&z);
+        if may_have_rational_root(&z) {
+            for r in &mut roots {
+                if let IsoRoot::Between(lo, hi) = r {
+                    if let Some(x) = rational_root_in(&z, lo, hi) {
+                        *r = IsoRoot::Exact(x);
+                    }
                 }
-            }
-            if hit.is_none() {
-                let k = (&hi * &lc).floor();
-                let cand = k / &lc;
-                if cand > lo && sign_at(&sf, &cand) == 0 {
-                    hit = Some(cand);
-                }
-            }
-            match hit {
-                Some(r) => rationals.push(r),
-                None => irrational.push((lo, hi)),
             }
         }
         let mut rest = sf.clone();
-        for r in &rationals {
-            rest = rest.div_exact(&Poly::linear_root(r.clone())).unwrap_or(rest);
+        for r in &roots {
+            if let IsoRoot::Exact(x) = r {
+                rest = rest.div_exact(&Poly::linear_root(x.clone())).unwrap_or(rest);
+            }
         }
         let rest = primitive_q(&rest);
-        let mut out: Vec<AlgNum> = rationals.into_iter().map(AlgNum::Rational).collect();
-        out.extend(irrational.into_iter().map(|(lo, hi)| AlgNum::Root {
-            poly: rest.clone(),
-            lo,
-            hi,
-        }));
-        out.sort_by(AlgNum::cmp_exact);
-        out
+        roots
+            .into_iter()
+            .map(|r| match r {
+                IsoRoot::Exact(x) => AlgNum::Rational(x),
+                IsoRoot::Between(lo, hi) => AlgNum::Root { poly: rest.clone(), lo, hi },
+            })
+            .collect()
     }
 
     /// The rational value, if rational.
@@ -241,27 +151,6 @@ impl AlgNum {
         match self {
             AlgNum::Rational(q) => Some(q),
             AlgNum::Root { .. } => None,
-        }
-    }
-
-    /// Replaces the defining polynomial by a factor `f` of it that still
-    /// vanishes at this root (keeps the interval).
-    pub(crate) fn with_factor(&self, f: &Poly<Q>) -> AlgNum {
-        match self {
-            AlgNum::Root { lo, hi, .. } => {
-                AlgNum::Root { poly: primitive_q(f), lo: lo.clone(), hi: hi.clone() }
-            }
-            r => r.clone(),
-        }
-    }
-
-    /// Whether the square-free polynomial `f` vanishes here.
-    pub(crate) fn is_root_of(&self, f: &Poly<Q>) -> bool {
-        match self {
-            AlgNum::Rational(q) => f.eval(q).is_zero(),
-            // The interval holds one root of the defining polynomial and no
-            // other root of any factor of the product it came from.
-            AlgNum::Root { lo, hi, .. } => sign_at(f, lo) * sign_at(f, hi) < 0,
         }
     }
 

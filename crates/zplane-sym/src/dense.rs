@@ -363,7 +363,6 @@ pub(crate) fn inv_mod(a: u64, p: u64) -> u64 {
 
 /// The gcd of two non-zero integer polynomials: primitive, with a positive
 /// leading coefficient, times the gcd of the contents.
-#[cfg(test)]
 pub(crate) fn gcd_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     let (ca, cb) = (content_z(a), content_z(b));
     let c = ca.gcd(&cb);

@@ -69,6 +69,7 @@ mod fp;
 pub mod gcd;
 mod grid;
 mod int;
+mod isolate;
 mod mpoly;
 mod ops;
 mod parse;

@@ -1,26 +1,33 @@
 //! The exact solution set of sign conditions in one symbol.
 //!
-//! Method (a one-dimensional cylindrical decomposition): the real roots of
-//! every numerator and denominator are isolated exactly
-//! ([`AlgNum::real_roots`]) on the square-free part of their product; they cut
-//! the line into open cells. A rational sample point decides every condition
-//! on each cell, and at each root a condition is decided by which of its
-//! polynomials vanish there (a vanishing denominator makes it false; a
-//! vanishing numerator makes the value zero; otherwise its sign is that of
-//! the neighbouring cells). Maximal runs of satisfied cells and points are the
-//! intervals of the answer. No floating point is involved.
+//! Method (a one-dimensional cylindrical decomposition): the numerators and
+//! denominators are cleared to integer polynomials and refined into pairwise
+//! coprime square-free factors; the real roots of each factor are isolated
+//! exactly (Descartes' rule of signs with bisection) and sorted; they cut the
+//! line into open cells. Each factor changes sign exactly at its own roots,
+//! so the sign of every condition on every cell is counted, not evaluated;
+//! at each root a condition is decided by which of its factors vanish there
+//! (a vanishing denominator makes it false; a vanishing numerator makes the
+//! value zero; otherwise its sign is that of the neighbouring cells). Maximal
+//! runs of satisfied cells and points are the intervals of the answer. No
+//! floating point is involved.
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::fmt;
 
 use num_bigint::BigInt;
-use num_traits::{One, Zero};
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
 use zplane_poly::{Poly, Q};
 
 use crate::algnum::AlgNum;
 use crate::condition::Condition;
 use crate::error::SymError;
+use crate::isolate::{
+    IsoRoot, coprime_basis, isolate, may_have_rational_root, multiplicity, multiplicity_layers,
+    rational_root_in, separate,
+};
 use crate::symbol::Symbol;
 
 /// One end of an interval.
@@ -184,27 +191,61 @@ pub fn solve_region(conds: &[Condition]) -> Result<Region, SymError> {
     }
 }
 
+/// A condition `num/den rel 0` on integer polynomials in the symbol, with
+/// its real roots as multiplicities of the coprime basis elements.
 struct Prepared {
     rel: crate::condition::Rel,
-    num: Poly<Q>,
-    den: Poly<Q>,
-    num_sf: Poly<Q>,
-    den_sf: Poly<Q>,
+    /// The sign of `num/den` for large values of the symbol.
+    sign_at_inf: i32,
+    /// `(basis index, multiplicity in num, multiplicity in den)`.
+    factors: Vec<(usize, usize, usize)>,
 }
 
 fn sign_of(x: &Q) -> Ordering {
     x.cmp(&Q::zero())
 }
 
+/// Integer coefficients with the same sign everywhere (times the positive
+/// lcm of the denominators).
+fn to_integer(p: &Poly<Q>) -> Vec<BigInt> {
+    let mut l = BigInt::one();
+    for c in p.coeffs() {
+        l = l.lcm(c.denom());
+    }
+    p.coeffs().iter().map(|c| c.numer() * (&l / c.denom())).collect()
+}
+
+fn lead_sign(p: &[BigInt]) -> i32 {
+    p.last().map_or(0, |c| if c.is_negative() { -1 } else { 1 })
+}
+
+/// A real root of a basis element during the solve.
+struct BasisRoot {
+    basis: usize,
+    root: IsoRoot,
+}
+
 /// Solves conditions in the given symbol (conditions that do not involve it
 /// are constants, decided at once).
+///
+/// # Method
+/// The numerators and denominators are cleared to integer polynomials, their
+/// square-free parts refined into a coprime basis, and each basis element's
+/// real roots isolated on its own (Descartes' rule with bisection, integer
+/// arithmetic only). Roots of different elements are never equal, so sorting
+/// them only refines intervals until they separate. A square-free factor
+/// changes sign exactly at its roots, so the sign of every condition on every
+/// cell follows from its leading sign and the number of its roots (with
+/// multiplicity) to the right: nothing is evaluated at sample points. At a
+/// root, a condition is false when its denominator vanishes there, zero when
+/// its numerator does, and otherwise has the sign of the neighbouring cells.
 ///
 /// # Errors
 /// [`SymError::NotUnivariate`] when a condition involves another symbol or an
 /// atom.
 pub fn solve_region_in(conds: &[Condition], symbol: Option<Symbol>) -> Result<Region, SymError> {
     let var = symbol.unwrap_or_else(|| Symbol::new("x"));
-    let mut prepared = Vec::new();
+    let mut polys: Vec<(crate::condition::Rel, Vec<BigInt>, Vec<BigInt>)> = Vec::new();
     for c in conds {
         let syms = c.expr.symbols();
         if syms.iter().any(|s| Some(*s) != symbol) {
@@ -224,99 +265,124 @@ pub fn solve_region_in(conds: &[Condition], symbol: Option<Symbol>) -> Result<Re
             }
             continue;
         }
-        let num_sf = if num.is_constant() { Poly::one() } else { num.square_free_part() };
-        let den_sf = if den.is_constant() { Poly::one() } else { den.square_free_part() };
-        prepared.push(Prepared { rel: c.rel, num, den, num_sf, den_sf });
+        polys.push((c.rel, to_integer(&num), to_integer(&den)));
     }
     let everything = Interval { lo: Bound::NegInf, hi: Bound::PosInf };
-    if prepared.is_empty() {
+    if polys.is_empty() {
         return Ok(Region { symbol, intervals: vec![everything] });
     }
-    // The product of all square-free parts, made square-free again.
-    let mut prod = Poly::<Q>::one();
-    for p in &prepared {
-        prod = &prod * &p.num_sf;
-        prod = &prod * &p.den_sf;
-    }
-    let roots = AlgNum::real_roots(&prod);
-    // Give each irrational root the smallest defining polynomial: the gcd of
-    // the factors that vanish there.
-    let roots: Vec<AlgNum> = roots
-        .into_iter()
-        .map(|r| {
-            if r.as_rational().is_some() {
-                return r;
-            }
-            let AlgNum::Root { poly, .. } = &r else { return r };
-            let mut g = poly.clone();
-            for p in &prepared {
-                for f in [&p.num_sf, &p.den_sf] {
-                    if f.degree().unwrap_or(0) > 0 && r.is_root_of(f) {
-                        g = g.gcd(f);
-                    }
-                }
-            }
-            r.with_factor(&g)
-        })
-        .collect();
-    // Sample points: one rational inside each open cell.
-    let samples = cell_samples(&roots);
-    let cell_truth: Vec<Vec<bool>> = samples
+    let basis = coprime_basis(
+        polys.iter().flat_map(|(_, n, d)| [n, d]).flat_map(|p| multiplicity_layers(p)),
+    );
+    let prepared: Vec<Prepared> = polys
         .iter()
-        .map(|x| {
-            prepared
+        .map(|(rel, num, den)| Prepared {
+            rel: *rel,
+            sign_at_inf: lead_sign(num) * lead_sign(den),
+            factors: basis
                 .iter()
-                .map(|p| {
-                    let d = p.den.eval(x);
-                    let n = p.num.eval(x);
-                    // Sample points are never roots, so d is not zero.
-                    p.rel.holds(sign_of(&(n / d)))
+                .enumerate()
+                .filter_map(|(i, b)| {
+                    let (mn, md) = (multiplicity(num, b), multiplicity(den, b));
+                    (mn + md > 0).then_some((i, mn, md))
                 })
-                .collect()
+                .collect(),
         })
         .collect();
-    let cell_ok: Vec<bool> = cell_truth.iter().map(|v| v.iter().all(|&b| b)).collect();
+    let (roots, numbers) = sorted_roots(&basis);
+    // Parity of the roots of each basis element right of the current cell,
+    // walking from the right (cell k is left of root k).
+    let n = roots.len();
+    let mut right_odd = vec![false; basis.len()];
+    let mut cell_sign = vec![vec![0i32; prepared.len()]; n + 1];
+    for k in (0..=n).rev() {
+        if k < n {
+            right_odd[roots[k].basis] ^= true;
+        }
+        for (i, p) in prepared.iter().enumerate() {
+            let flips = p.factors.iter().filter(|(b, mn, md)| right_odd[*b] && (mn + md) % 2 == 1);
+            cell_sign[k][i] = if flips.count() % 2 == 1 { -p.sign_at_inf } else { p.sign_at_inf };
+        }
+    }
+    let holds = |p: &Prepared, s: i32| p.rel.holds(s.cmp(&0));
+    let cell_ok: Vec<bool> = cell_sign
+        .iter()
+        .map(|signs| prepared.iter().zip(signs).all(|(p, &s)| holds(p, s)))
+        .collect();
     let point_ok: Vec<bool> = roots
         .iter()
         .enumerate()
-        .map(|(j, r)| {
-            prepared.iter().enumerate().all(|(i, p)| {
-                if p.den_sf.degree().unwrap_or(0) > 0 && r.is_root_of(&p.den_sf) {
-                    return false;
+        .map(|(k, r)| {
+            prepared.iter().zip(&cell_sign[k]).all(|(p, &s)| {
+                match p.factors.iter().find(|(b, _, _)| *b == r.basis) {
+                    Some((_, _, md)) if *md > 0 => false,
+                    Some(_) => p.rel.allows_zero(),
+                    None => holds(p, s),
                 }
-                if p.num_sf.degree().unwrap_or(0) > 0 && r.is_root_of(&p.num_sf) {
-                    return p.rel.allows_zero();
-                }
-                cell_truth[j][i]
             })
         })
         .collect();
-    Ok(Region { symbol, intervals: assemble(&roots, &cell_ok, &point_ok) })
+    Ok(Region { symbol, intervals: assemble(&numbers, &cell_ok, &point_ok) })
 }
 
-/// A rational in each of the `n + 1` open cells cut by `n` sorted roots.
-fn cell_samples(roots: &[AlgNum]) -> Vec<Q> {
-    let one = Q::one();
-    if roots.is_empty() {
-        return vec![Q::zero()];
+/// The real roots of all basis elements, ascending, with their algebraic
+/// numbers (rational roots recognised exactly).
+fn sorted_roots(basis: &[Vec<BigInt>]) -> (Vec<BasisRoot>, Vec<AlgNum>) {
+    let mut all: Vec<BasisRoot> = Vec::new();
+    // Per element: the defining polynomial of its irrational roots (the
+    // element with its rational roots divided out).
+    let mut defining: Vec<Poly<Q>> = Vec::new();
+    for (i, b) in basis.iter().enumerate() {
+        let mut roots = if b.len() == 2 {
+            vec![IsoRoot::Exact(Q::new(-b[0].clone(), b[1].clone()))]
+        } else {
+            isolate(b)
+        };
+        let mut rest = b.clone();
+        if b.len() > 2 && may_have_rational_root(b) {
+            for r in &mut roots {
+                if let IsoRoot::Between(lo, hi) = r {
+                    if let Some(x) = rational_root_in(b, lo, hi) {
+                        *r = IsoRoot::Exact(x);
+                    }
+                }
+            }
+        }
+        for r in &roots {
+            if let IsoRoot::Exact(x) = r {
+                let lin = [-x.numer().clone(), x.denom().clone()];
+                rest = crate::dense::div_exact_z(&rest, &lin).unwrap_or(rest);
+            }
+        }
+        defining
+            .push(Poly::from_ascending(rest.into_iter().map(Q::from_integer).collect::<Vec<_>>()));
+        all.extend(roots.into_iter().map(|root| BasisRoot { basis: i, root }));
     }
-    let lower = |r: &AlgNum| match r {
-        AlgNum::Rational(q) => q.clone(),
-        AlgNum::Root { lo, .. } => lo.clone(),
-    };
-    let upper = |r: &AlgNum| match r {
-        AlgNum::Rational(q) => q.clone(),
-        AlgNum::Root { hi, .. } => hi.clone(),
-    };
-    let mut out = vec![lower(&roots[0]) - &one];
-    for w in roots.windows(2) {
-        // Between two roots: the midpoint of the gap between their isolating
-        // intervals (which are disjoint and hold no other root).
-        let (a, b) = (upper(&w[0]), lower(&w[1]));
-        out.push((a + b) / Q::from_integer(BigInt::from(2)));
+    // Insertion sort: every final neighbour pair is compared directly, so
+    // neighbouring intervals end up disjoint.
+    let mut sorted: Vec<BasisRoot> = Vec::with_capacity(all.len());
+    for mut r in all {
+        let mut pos = sorted.len();
+        while pos > 0 {
+            let prev = &mut sorted[pos - 1];
+            let ord = separate(&basis[prev.basis], &mut prev.root, &basis[r.basis], &mut r.root);
+            if ord == Ordering::Less {
+                break;
+            }
+            pos -= 1;
+        }
+        sorted.insert(pos, r);
     }
-    out.push(upper(&roots[roots.len() - 1]) + one);
-    out
+    let numbers = sorted
+        .iter()
+        .map(|r| match &r.root {
+            IsoRoot::Exact(x) => AlgNum::Rational(x.clone()),
+            IsoRoot::Between(lo, hi) => {
+                AlgNum::Root { poly: defining[r.basis].clone(), lo: lo.clone(), hi: hi.clone() }
+            }
+        })
+        .collect();
+    (sorted, numbers)
 }
 
 /// Maximal runs of satisfied cells (`cell_ok[k]`, the cell left of root `k`)

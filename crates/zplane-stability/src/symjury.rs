@@ -1,0 +1,242 @@
+//! Jury's array over one parameter, computed in integer polynomials.
+//!
+//! When every coefficient of `P(z)` is a polynomial in one parameter `K`
+//! (the common case: a loop gain), the rows are computed on dense integer
+//! polynomials in `K` from `L · P` (`L > 0` the lcm of the coefficients'
+//! denominators) and converted to rational functions once, at the end: the
+//! rational-function arithmetic would cancel a gcd after every product. The
+//! values are those of the generic path exactly — the textbook's level `j`
+//! is the integer level divided by `L^(2^j)` (the 2×2 determinants are
+//! homogeneous of degree two); the fraction-free level `j >= 1` (level
+//! `j >= 3` divided by the first entry of level `j - 2`) by `L^(2j)`.
+
+use std::any::Any;
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Zero};
+use zplane_poly::Q;
+use zplane_sym::{MPoly, Monomial, RatFn, Symbol};
+
+use crate::coeff::LARGE_ENTRY_DEGREE;
+
+/// Dense ascending integer polynomial in the parameter.
+type Zp = Vec<BigInt>;
+
+fn trim(mut a: Zp) -> Zp {
+    while a.last().is_some_and(Zero::is_zero) {
+        a.pop();
+    }
+    a
+}
+
+fn mul(a: &Zp, b: &Zp) -> Zp {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        if x.is_zero() {
+            continue;
+        }
+        for (j, y) in b.iter().enumerate() {
+            c[i + j] += x * y;
+        }
+    }
+    trim(c)
+}
+
+fn sub(a: &Zp, b: &Zp) -> Zp {
+    let mut c = vec![BigInt::zero(); a.len().max(b.len())];
+    for (i, x) in a.iter().enumerate() {
+        c[i] += x;
+    }
+    for (i, y) in b.iter().enumerate() {
+        c[i] -= y;
+    }
+    trim(c)
+}
+
+fn add(a: &Zp, b: &Zp) -> Zp {
+    let mut c = vec![BigInt::zero(); a.len().max(b.len())];
+    for (i, x) in a.iter().enumerate() {
+        c[i] += x;
+    }
+    for (i, y) in b.iter().enumerate() {
+        c[i] += y;
+    }
+    trim(c)
+}
+
+/// `a / b` when `b` (non-zero) divides `a` in Z[K].
+fn div_exact(a: &Zp, b: &Zp) -> Option<Zp> {
+    if a.is_empty() {
+        return Some(Vec::new());
+    }
+    let (n, m) = (a.len(), b.len());
+    if n < m {
+        return None;
+    }
+    let lead = &b[m - 1];
+    let mut r = a.clone();
+    let mut q = vec![BigInt::zero(); n - m + 1];
+    for i in (0..=n - m).rev() {
+        let (qi, rem) = r[i + m - 1].div_rem(lead);
+        if !rem.is_zero() {
+            return None;
+        }
+        for (j, bj) in b.iter().enumerate() {
+            r[i + j] -= &qi * bj;
+        }
+        q[i] = qi;
+    }
+    r.iter().all(Zero::is_zero).then_some(q)
+}
+
+/// The 2×2 determinants `x_0 x_k - x_m x_{m-k}`, `k = 0 … m-1`.
+fn step(l: &[Zp]) -> Vec<Zp> {
+    let m = l.len() - 1;
+    (0..m).map(|k| sub(&mul(&l[0], &l[k]), &mul(&l[m], &l[m - k]))).collect()
+}
+
+fn degree(a: &Zp) -> usize {
+    a.len().saturating_sub(1)
+}
+
+/// The array and its level conditions, as rational functions.
+pub(crate) struct SymJury {
+    /// Levels `0 .. count`.
+    pub(crate) levels: Vec<Vec<RatFn>>,
+    /// Whether the levels are the fraction-free ones.
+    pub(crate) scaled: bool,
+    /// `x_0^2 - x_m^2` of each level (for level 0 the criterion reads
+    /// `a_n^2 - a_0^2`, also given here).
+    pub(crate) squares: Vec<RatFn>,
+}
+
+/// The working values as rational functions, when the working kind is [`RatFn`].
+// A `&Vec` because the downcast needs a sized type.
+#[allow(clippy::ptr_arg)]
+pub(crate) fn as_ratfn<W: 'static>(v: &Vec<W>) -> Option<&[RatFn]> {
+    let any: &dyn Any = v;
+    any.downcast_ref::<Vec<RatFn>>().map(Vec::as_slice)
+}
+
+/// Rows of rational functions as the working kind, when it is [`RatFn`].
+pub(crate) fn rows_from_ratfn<W: 'static>(rows: Vec<Vec<RatFn>>) -> Option<Vec<Vec<W>>> {
+    let b: Box<dyn Any> = Box::new(rows);
+    b.downcast::<Vec<Vec<W>>>().ok().map(|b| *b)
+}
+
+/// A row of rational functions as the working kind, when it is [`RatFn`].
+pub(crate) fn row_from_ratfn<W: 'static>(row: Vec<RatFn>) -> Option<Vec<W>> {
+    let b: Box<dyn Any> = Box::new(row);
+    b.downcast::<Vec<W>>().ok().map(|b| *b)
+}
+
+/// Jury's levels `0 .. count` of `asc` (ascending, leading coefficient
+/// positive), when every coefficient is a polynomial in one common symbol
+/// (or a constant, with at least one non-constant); `None` otherwise. The
+/// textbook's levels while their entries stay within
+/// [`LARGE_ENTRY_DEGREE`] (and `force_scaled` is false), else the
+/// fraction-free ones.
+pub(crate) fn jury_univariate(asc: &[RatFn], count: usize, force_scaled: bool) -> Option<SymJury> {
+    let mut symbol: Option<Symbol> = None;
+    let mut polys = Vec::with_capacity(asc.len());
+    for a in asc {
+        if let Some(c) = a.as_constant() {
+            polys.push(vec![c]);
+            continue;
+        }
+        let (s, num, den) = a.as_univariate()?;
+        if symbol.is_some_and(|t| t != s) || !den.is_constant() {
+            return None;
+        }
+        symbol = Some(s);
+        let d = den.coeff(0);
+        polys.push(num.coeffs().iter().map(|c| c / &d).collect::<Vec<Q>>());
+    }
+    let s = symbol?;
+    let mut l = BigInt::one();
+    for c in polys.iter().flatten() {
+        l = l.lcm(c.denom());
+    }
+    let level0: Vec<Zp> = polys
+        .iter()
+        .map(|p| trim(p.iter().map(|c| c.numer() * (&l / c.denom())).collect()))
+        .collect();
+    // The textbook's levels, unless an entry grows past the limit.
+    let mut levels = vec![level0.clone()];
+    let mut scaled = force_scaled;
+    while !scaled && levels.len() < count && levels[levels.len() - 1].len() > 1 {
+        let next = step(&levels[levels.len() - 1]);
+        if next.iter().any(|e| degree(e) > LARGE_ENTRY_DEGREE as usize) {
+            scaled = true;
+            break;
+        }
+        levels.push(next);
+    }
+    if scaled {
+        levels.truncate(1);
+        while levels.len() < count && levels[levels.len() - 1].len() > 1 {
+            let j = levels.len();
+            let mut next = step(&levels[j - 1]);
+            if j >= 3 && !levels[j - 2][0].is_empty() {
+                let d = levels[j - 2][0].clone();
+                next = next.iter().map(|e| div_exact(e, &d)).collect::<Option<Vec<Zp>>>()?;
+            }
+            levels.push(next);
+        }
+    }
+    // Level j carries the factor L^e(j).
+    let exponent = |j: usize| -> u32 {
+        if j == 0 {
+            1
+        } else if scaled {
+            2 * j as u32
+        } else {
+            1u32 << j
+        }
+    };
+    let to_ratfn = |e: &Zp, scale: &BigInt| -> RatFn {
+        let terms = e
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c.is_zero())
+            .map(|(i, c)| (Monomial::power(s, i as u32), Q::new(c.clone(), scale.clone())));
+        RatFn::from_poly(MPoly::from_terms(terms))
+    };
+    let mut out_levels = Vec::with_capacity(levels.len());
+    let mut squares = Vec::with_capacity(levels.len());
+    for (j, lv) in levels.iter().enumerate() {
+        let scale = l.pow(exponent(j));
+        out_levels.push(lv.iter().map(|e| to_ratfn(e, &scale)).collect());
+        let m = lv.len() - 1;
+        // x_0^2 - x_m^2 = (x_0 - x_m)(x_0 + x_m), over scale^2.
+        let sq = mul(&sub(&lv[0], &lv[m]), &add(&lv[0], &lv[m]));
+        let sq = if j == 0 { sub(&Vec::new(), &sq) } else { sq };
+        squares.push(to_ratfn(&sq, &(&scale * &scale)));
+    }
+    Some(SymJury { levels: out_levels, scaled, squares })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn z(v: &[i64]) -> Zp {
+        v.iter().map(|&x| BigInt::from(x)).collect()
+    }
+
+    #[test]
+    fn exact_division_and_products() {
+        let a = z(&[-1, 1]);
+        let b = z(&[2, 1]);
+        let p = mul(&a, &b);
+        assert_eq!(p, z(&[-2, 1, 1]));
+        assert_eq!(div_exact(&p, &a), Some(b.clone()));
+        assert_eq!(div_exact(&p, &z(&[1, 1])), None);
+        assert_eq!(sub(&p, &p), Vec::<BigInt>::new());
+        assert_eq!(add(&a, &b), z(&[1, 2]));
+    }
+}

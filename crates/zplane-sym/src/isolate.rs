@@ -1,0 +1,587 @@
+//! Real roots of square-free integer polynomials: isolation by Descartes'
+//! rule of signs with bisection, exact sign evaluation, refinement, and a
+//! coprime basis of several polynomials.
+//!
+//! **Isolation** is the Vincent–Collins–Akritas method (Collins and Akritas,
+//! *Polynomial real root isolation using Descartes' rule of signs*, 1976;
+//! Rouillier and Zimmermann, 2004): the positive roots are first scaled into
+//! `(0, 1)` by a power-of-two root bound; on an interval mapped to `(0, 1)`
+//! the number of sign variations of `(1 + y)^n q(1/(1 + y))` bounds the
+//! number of roots and equals it modulo 2, so 0 means none and 1 means
+//! exactly one; otherwise the interval is halved (`2^n q(y/2)` and its Taylor
+//! shift by 1). For a square-free polynomial this terminates. Everything is
+//! additions and shifts of integers: no rational arithmetic, no remainder
+//! sequence whose coefficients grow, which is what made Sturm sequences over
+//! Q slow on the large conditions of parametric stability tables. A midpoint
+//! that is a root is found exactly (the shifted polynomial vanishes at 0) and
+//! reported as a rational root.
+//!
+//! **Coprime basis.** Sign conditions often share factors (the denominators
+//! of a Routh table are its earlier first-column numerators; a Jury
+//! condition `x_0^2 - x_m^2` is the product `(x_0 - x_m)(x_0 + x_m)`).
+//! Instead of isolating the roots of the product of everything, the
+//! square-free parts are refined into pairwise coprime factors by gcds
+//! ([`coprime_basis`]): each factor is isolated on its own (smaller degree,
+//! smaller coefficients), and roots of different factors are never equal, so
+//! sorting them only needs their intervals refined until they separate.
+
+use std::cmp::Ordering;
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use zplane_poly::Q;
+
+use crate::dense::{div_exact_z, gcd_z, primitive_z};
+
+/// A real root found by [`isolate`].
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum IsoRoot {
+    /// A root found exactly (always rational).
+    Exact(Q),
+    /// The only root in the open interval `(lo, hi)`; neither end is a root.
+    Between(Q, Q),
+}
+
+fn bits(x: &BigInt) -> i64 {
+    x.bits() as i64
+}
+
+/// `sign(p(x))` for ascending integer coefficients `p` and a rational `x`,
+/// from `d^n p(n/d)` evaluated in integers (`d > 0`).
+pub(crate) fn sign_at(p: &[BigInt], x: &Q) -> i32 {
+    let Some(last) = p.last() else { return 0 };
+    let (n, d) = (x.numer(), x.denom());
+    let mut acc = last.clone();
+    if d.is_one() {
+        for c in p.iter().rev().skip(1) {
+            acc *= n;
+            acc += c;
+        }
+    } else {
+        let mut dpow = BigInt::one();
+        for c in p.iter().rev().skip(1) {
+            dpow *= d;
+            acc *= n;
+            acc += c * &dpow;
+        }
+    }
+    sign(&acc)
+}
+
+fn sign(x: &BigInt) -> i32 {
+    if x.is_positive() {
+        1
+    } else if x.is_negative() {
+        -1
+    } else {
+        0
+    }
+}
+
+/// `p(y + 1)` in place (ascending coefficients), by `n(n+1)/2` additions.
+fn taylor_shift_one(a: &mut [BigInt]) {
+    let n = a.len();
+    for i in 0..n.saturating_sub(1) {
+        for j in (i..n - 1).rev() {
+            let (l, r) = a.split_at_mut(j + 1);
+            l[j] += &r[0];
+        }
+    }
+}
+
+/// Sign variations of a coefficient sequence (zeros skipped).
+fn variations(a: &[BigInt]) -> usize {
+    let mut last = 0;
+    let mut v = 0;
+    for c in a {
+        let s = sign(c);
+        if s != 0 {
+            if last != 0 && s != last {
+                v += 1;
+            }
+            last = s;
+        }
+    }
+    v
+}
+
+/// Descartes' bound for the roots in `(0, 1)` of `q`: the variations of
+/// `(1 + y)^n q(1/(1 + y))`, capped at 2 (all the search needs).
+fn descartes_01(q: &[BigInt]) -> usize {
+    let mut t: Vec<BigInt> = q.iter().rev().cloned().collect();
+    taylor_shift_one(&mut t);
+    variations(&t).min(2)
+}
+
+/// `k` with every root of `p` (ascending, non-constant) inside `(-2^k, 2^k)`:
+/// Fujiwara's bound `2 max |a_{n-i}/a_n|^{1/i}` on bit lengths, plus one.
+fn bound_exponent(p: &[BigInt]) -> u64 {
+    let n = p.len() - 1;
+    let lead = bits(&p[n]);
+    let mut e = 0i64;
+    for i in 1..=n {
+        let c = &p[n - i];
+        if c.is_zero() {
+            continue;
+        }
+        // log2 |c / a_n| < bits(c) - bits(a_n) + 1
+        let r = bits(c) - lead + 1;
+        let i = i as i64;
+        e = e.max((r + i - 1).div_euclid(i));
+    }
+    (e + 2) as u64
+}
+
+/// The positive roots of `p` (square-free, `p(0) != 0`).
+fn positive_roots(p: &[BigInt], out: &mut Vec<IsoRoot>) {
+    let k = bound_exponent(p);
+    // q(y) = p(2^k y): the roots of interest in (0, 1).
+    let q: Vec<BigInt> = p.iter().enumerate().map(|(i, c)| c << (k * i as u64)).collect();
+    // Work items: (polynomial, a, m) for x = 2^k (a + y) / 2^m, y in (0, 1).
+    let mut stack = vec![(q, BigInt::zero(), 0u64)];
+    let point = |a: &BigInt, m: u64| -> Q {
+        // 2^k a / 2^m
+        if k >= m {
+            Q::from_integer(a << (k - m))
+        } else {
+            Q::new(a.clone(), BigInt::one() << (m - k))
+        }
+    };
+    while let Some((q, a, m)) = stack.pop() {
+        let deg = q.len() - 1;
+        match descartes_01(&q) {
+            0 => {}
+            1 => out.push(IsoRoot::Between(point(&a, m), point(&(&a + 1), m))),
+            _ => {
+                // left(y) = 2^deg q(y/2), right(y) = left(y + 1).
+                let left: Vec<BigInt> =
+                    q.iter().enumerate().map(|(i, c)| c << ((deg - i) as u64)).collect();
+                let mut right = left.clone();
+                taylor_shift_one(&mut right);
+                let a2: BigInt = &a << 1;
+                let mut left = left;
+                if right[0].is_zero() {
+                    // The midpoint is a root: record it and divide it out of
+                    // both halves (y = 0 of the right one, y = 1 of the left
+                    // one), so no interval ends at a root.
+                    out.push(IsoRoot::Exact(point(&(&a2 + 1), m + 1)));
+                    right.remove(0);
+                    left = divide_by_y_minus_one(&left);
+                }
+                if left.len() > 1 {
+                    stack.push((left, a2.clone(), m + 1));
+                }
+                if right.len() > 1 {
+                    stack.push((right, a2 + 1, m + 1));
+                }
+            }
+        }
+    }
+}
+
+/// `q(y) / (y - 1)` for `q(1) = 0` (ascending coefficients).
+fn divide_by_y_minus_one(q: &[BigInt]) -> Vec<BigInt> {
+    let n = q.len() - 1;
+    let mut s = vec![BigInt::zero(); n];
+    let mut carry = BigInt::zero();
+    for i in (1..=n).rev() {
+        carry += &q[i];
+        s[i - 1] = carry.clone();
+    }
+    s
+}
+
+/// The distinct real roots of a square-free integer polynomial (ascending
+/// coefficients, not constant), ascending.
+pub(crate) fn isolate(p: &[BigInt]) -> Vec<IsoRoot> {
+    let mut p = p.to_vec();
+    let mut out = Vec::new();
+    if p.len() <= 1 {
+        return out;
+    }
+    let zero_root = p[0].is_zero();
+    if zero_root {
+        out.push(IsoRoot::Exact(Q::zero()));
+        p.remove(0);
+    }
+    if p.len() > 1 {
+        let neg: Vec<BigInt> =
+            p.iter().enumerate().map(|(i, c)| if i % 2 == 1 { -c } else { c.clone() }).collect();
+        for (poly, negate) in [(&p, false), (&neg, true)] {
+            let mut found = Vec::new();
+            positive_roots(poly, &mut found);
+            for r in found {
+                // 0 is a root of the input: no interval may end there.
+                let r = if zero_root { off_zero(poly, r) } else { r };
+                out.push(match (r, negate) {
+                    (r, false) => r,
+                    (IsoRoot::Exact(x), true) => IsoRoot::Exact(-x),
+                    (IsoRoot::Between(lo, hi), true) => IsoRoot::Between(-hi, -lo),
+                });
+            }
+        }
+    }
+    out.sort_by(|a, b| lower(a).cmp(lower(b)));
+    out
+}
+
+/// Moves the lower end of a positive isolating interval `(0, hi)` of `p`
+/// (`p(0) != 0`) off 0, by halving `hi` until the sign changes.
+fn off_zero(p: &[BigInt], r: IsoRoot) -> IsoRoot {
+    let IsoRoot::Between(lo, hi) = r else { return r };
+    if !lo.is_zero() {
+        return IsoRoot::Between(lo, hi);
+    }
+    let s_hi = sign_at(p, &hi);
+    let mut top = hi;
+    loop {
+        let m = &top / Q::from_integer(BigInt::from(2));
+        match sign_at(p, &m) {
+            0 => return IsoRoot::Exact(m),
+            s if s == s_hi => top = m,
+            _ => return IsoRoot::Between(m, top),
+        }
+    }
+}
+
+fn lower(r: &IsoRoot) -> &Q {
+    match r {
+        IsoRoot::Exact(x) | IsoRoot::Between(x, _) => x,
+    }
+}
+
+/// Halves the isolating interval `(lo, hi)` of a root of `p`; returns the
+/// midpoint when it is the root.
+pub(crate) fn bisect(p: &[BigInt], lo: &mut Q, hi: &mut Q) -> Option<Q> {
+    let m = (&*lo + &*hi) / Q::from_integer(BigInt::from(2));
+    let sm = sign_at(p, &m);
+    if sm == 0 {
+        return Some(m);
+    }
+    if sm == sign_at(p, lo) {
+        *lo = m;
+    } else {
+        *hi = m;
+    }
+    None
+}
+
+/// Whether `p` may have a rational root: `false` is certain (some small
+/// prime not dividing the leading coefficient sees no root of `p` modulo it).
+/// A polynomial without rational roots has, by Chebotarev's density theorem,
+/// a positive density of primes modulo which it has no root, so a product of
+/// a few irreducible factors is usually settled within the first primes.
+pub(crate) fn may_have_rational_root(p: &[BigInt]) -> bool {
+    let Some(lead) = p.last() else { return false };
+    for l in (3u64..300).filter(|&l| (2..l).take_while(|k| k * k <= l).all(|k| l % k != 0)) {
+        let m = BigInt::from(l);
+        if (lead % &m).is_zero() {
+            continue;
+        }
+        let red: Vec<u64> = p
+            .iter()
+            .map(|c| {
+                let r = c % &m;
+                let r = if r.is_negative() { r + &m } else { r };
+                r.to_u64().unwrap_or(0)
+            })
+            .collect();
+        // A rational root r/s (s | lead, so s is invertible mod l) reduces
+        // to a root mod l.
+        let has_root =
+            (0..l).any(|x| red.iter().rev().fold(0u64, |acc, &c| (acc * x + c) % l) == 0);
+        if !has_root {
+            return false;
+        }
+    }
+    true
+}
+
+/// The rational root of `p` in the isolating interval `(lo, hi)`, if the
+/// root there is rational (the interval is refined in place). A root `r` of
+/// an integer polynomial with leading coefficient `l` is rational only if
+/// `l r` is an integer, so below width `1/|l|` one candidate remains. The
+/// bisection runs on integer numerators over a common denominator (no
+/// rational normalisation per step).
+pub(crate) fn rational_root_in(p: &[BigInt], lo: &mut Q, hi: &mut Q) -> Option<Q> {
+    let lc = p.last()?.abs();
+    // (lo, hi) = (a/d, b/d)
+    let d = lo.denom() * hi.denom();
+    let mut a = lo.numer() * hi.denom();
+    let mut b = hi.numer() * lo.denom();
+    let mut d = d;
+    let s_lo = sign_at_nd(p, &a, &d);
+    let mut found = None;
+    while (&b - &a) * &lc >= d {
+        let m = &a + &b;
+        d <<= 1;
+        a <<= 1;
+        b <<= 1;
+        match sign_at_nd(p, &m, &d) {
+            0 => {
+                found = Some(Q::new(m, d.clone()));
+                break;
+            }
+            s if s == s_lo => a = m,
+            _ => b = m,
+        }
+    }
+    *lo = Q::new(a.clone(), d.clone());
+    *hi = Q::new(b.clone(), d.clone());
+    if found.is_some() {
+        return found;
+    }
+    // The only candidate k/l in (a/d, b/d): k = floor(b l / d).
+    let k = (&b * &lc).div_floor(&d);
+    let cand = Q::new(k, lc);
+    (cand > *lo && cand < *hi && sign_at(p, &cand) == 0).then_some(cand)
+}
+
+/// `sign(p(n/d))` for `d > 0`, from `d^deg p(n/d)` in integers.
+fn sign_at_nd(p: &[BigInt], n: &BigInt, d: &BigInt) -> i32 {
+    let Some(last) = p.last() else { return 0 };
+    let mut acc = last.clone();
+    let mut dpow = BigInt::one();
+    for c in p.iter().rev().skip(1) {
+        dpow *= d;
+        acc *= n;
+        acc += c * &dpow;
+    }
+    sign(&acc)
+}
+
+/// Divides out the square factors: the square-free part of a non-zero
+/// integer polynomial, primitive with a positive leading coefficient.
+pub(crate) fn square_free_z(p: &[BigInt]) -> Vec<BigInt> {
+    if p.len() <= 2 {
+        return primitive_z(p);
+    }
+    let d: Vec<BigInt> = p.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect();
+    let g = gcd_z(p, &d);
+    if g.len() <= 1 {
+        return primitive_z(p);
+    }
+    primitive_z(&div_exact_z(p, &g).unwrap_or_else(|| p.to_vec()))
+}
+
+/// The square-free parts of `p`, `p / sf(p)`, …: the `k`-th holds the roots
+/// of multiplicity greater than `k` (all primitive, positive leading
+/// coefficient; empty for a constant `p`). A coprime basis refined from these
+/// has elements whose roots all have the same multiplicity in `p`.
+pub(crate) fn multiplicity_layers(p: &[BigInt]) -> Vec<Vec<BigInt>> {
+    let mut out = Vec::new();
+    let mut q = p.to_vec();
+    while q.len() > 1 {
+        let s = square_free_z(&q);
+        // A primitive divisor of an integer polynomial leaves an integer
+        // quotient (Gauss's lemma).
+        let Some(next) = div_exact_z(&q, &s) else { break };
+        out.push(s);
+        q = next;
+    }
+    out
+}
+
+/// Refines square-free, primitive integer polynomials into a list of pairwise
+/// coprime ones with the same roots (each input is a product of some of them).
+pub(crate) fn coprime_basis(polys: impl IntoIterator<Item = Vec<BigInt>>) -> Vec<Vec<BigInt>> {
+    let mut basis: Vec<Vec<BigInt>> = Vec::new();
+    for f in polys {
+        let mut f = f;
+        let mut i = 0;
+        while f.len() > 1 && i < basis.len() {
+            let g = gcd_z(&f, &basis[i]);
+            if g.len() > 1 {
+                // b = g (b/g), f = g (f/g); all three pairwise coprime.
+                let rest = div_exact_z(&basis[i], &g).map(|r| primitive_z(&r));
+                f = div_exact_z(&f, &g).map_or(f, |r| primitive_z(&r));
+                basis[i] = primitive_z(&g);
+                if let Some(r) = rest.filter(|r| r.len() > 1) {
+                    basis.push(r);
+                }
+            }
+            i += 1;
+        }
+        if f.len() > 1 {
+            basis.push(f);
+        }
+    }
+    basis
+}
+
+/// How many times the basis element `b` divides `p` (non-zero).
+pub(crate) fn multiplicity(p: &[BigInt], b: &[BigInt]) -> usize {
+    let mut p = p.to_vec();
+    let mut m = 0;
+    while p.len() >= b.len() {
+        match div_exact_z(&p, b) {
+            Some(q) => {
+                p = q;
+                m += 1;
+            }
+            None => break,
+        }
+    }
+    m
+}
+
+/// Orders two roots of *coprime* polynomials (never equal), refining their
+/// isolating intervals until they separate.
+pub(crate) fn separate(
+    p1: &[BigInt],
+    r1: &mut IsoRoot,
+    p2: &[BigInt],
+    r2: &mut IsoRoot,
+) -> Ordering {
+    loop {
+        match (&mut *r1, &mut *r2) {
+            (IsoRoot::Exact(a), IsoRoot::Exact(b)) => return (*a).cmp(&*b),
+            (IsoRoot::Exact(q), IsoRoot::Between(lo, hi)) => return place(p2, q, lo, hi).reverse(),
+            (IsoRoot::Between(lo, hi), IsoRoot::Exact(q)) => return place(p1, q, lo, hi),
+            (IsoRoot::Between(l1, h1), IsoRoot::Between(l2, h2)) => {
+                if *h1 <= *l2 {
+                    return Ordering::Less;
+                }
+                if *h2 <= *l1 {
+                    return Ordering::Greater;
+                }
+                // Halve the wider one; a midpoint that is a root makes it exact.
+                let w1 = &*h1 - &*l1;
+                let w2 = &*h2 - &*l2;
+                if w1 >= w2 {
+                    if let Some(x) = bisect(p1, l1, h1) {
+                        *r1 = IsoRoot::Exact(x);
+                    }
+                } else if let Some(x) = bisect(p2, l2, h2) {
+                    *r2 = IsoRoot::Exact(x);
+                }
+            }
+        }
+    }
+}
+
+/// Compares the root of `p` in `(lo, hi)` with a rational `q` that is not a
+/// root of `p`, shrinking the interval to the side of `q` the root is on.
+fn place(p: &[BigInt], q: &Q, lo: &mut Q, hi: &mut Q) -> Ordering {
+    if *q <= *lo {
+        return Ordering::Greater;
+    }
+    if *q >= *hi {
+        return Ordering::Less;
+    }
+    if sign_at(p, q) == sign_at(p, lo) {
+        *lo = q.clone();
+        Ordering::Greater
+    } else {
+        *hi = q.clone();
+        Ordering::Less
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn z(v: &[i64]) -> Vec<BigInt> {
+        v.iter().map(|&x| BigInt::from(x)).collect()
+    }
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::new(BigInt::from(n), BigInt::from(d))
+    }
+
+    /// Every interval holds a sign change and the intervals are disjoint.
+    fn check(p: &[BigInt], roots: &[IsoRoot], count: usize) {
+        assert_eq!(roots.len(), count);
+        for r in roots {
+            match r {
+                IsoRoot::Exact(x) => assert_eq!(sign_at(p, x), 0),
+                IsoRoot::Between(lo, hi) => {
+                    assert!(lo < hi);
+                    assert_eq!(sign_at(p, lo) * sign_at(p, hi), -1);
+                }
+            }
+        }
+        for w in roots.windows(2) {
+            let hi0 = match &w[0] {
+                IsoRoot::Exact(x) | IsoRoot::Between(_, x) => x,
+            };
+            assert!(hi0 <= lower(&w[1]));
+        }
+    }
+
+    #[test]
+    fn isolates_simple_roots() {
+        // (x^2 - 2)(2x - 1)(x + 3) x: -3, -sqrt2, 0, 1/2, sqrt2.
+        let p = crate::dense::mul_z(
+            &crate::dense::mul_z(&z(&[-2, 0, 1]), &z(&[-1, 2])),
+            &z(&[0, 3, 1]),
+        );
+        let r = isolate(&p);
+        check(&p, &r, 5);
+        assert!(r.contains(&IsoRoot::Exact(Q::zero())));
+        // x^2 + 1: none; x^3 - 2: one.
+        assert!(isolate(&z(&[1, 0, 1])).is_empty());
+        check(&z(&[-2, 0, 0, 1]), &isolate(&z(&[-2, 0, 0, 1])), 1);
+    }
+
+    #[test]
+    fn close_roots_and_large_coefficients() {
+        // (1000x - 1)(1001x - 1)(x - 10^6): roots 1/1000, 1/1001, 10^6.
+        let p = crate::dense::mul_z(
+            &crate::dense::mul_z(&z(&[-1, 1000]), &z(&[-1, 1001])),
+            &z(&[-1_000_000, 1]),
+        );
+        let mut r = isolate(&p);
+        check(&p, &r, 3);
+        for root in &mut r {
+            if let IsoRoot::Between(lo, hi) = root {
+                let exact = rational_root_in(&p, lo, hi);
+                assert!(exact.is_some(), "{lo} {hi}");
+            }
+        }
+    }
+
+    #[test]
+    fn rational_root_screen() {
+        // x^2 - 2 has no root mod 3 or mod 5: no rational root, certainly.
+        assert!(!may_have_rational_root(&z(&[-2, 0, 1])));
+        // (3x - 1)(x^2 + 1) has the root 1/3.
+        let p = crate::dense::mul_z(&z(&[-1, 3]), &z(&[1, 0, 1]));
+        assert!(may_have_rational_root(&p));
+        let (mut lo, mut hi) = (q(0, 1), q(1, 1));
+        assert_eq!(rational_root_in(&p, &mut lo, &mut hi), Some(q(1, 3)));
+    }
+
+    #[test]
+    fn basis_is_coprime_and_complete() {
+        // (x-1)(x-2), (x-2)(x-3), (x-1)(x-3)(x-4) -> x-1, x-2, x-3, x-4.
+        let a = crate::dense::mul_z(&z(&[-1, 1]), &z(&[-2, 1]));
+        let b = crate::dense::mul_z(&z(&[-2, 1]), &z(&[-3, 1]));
+        let c = crate::dense::mul_z(&crate::dense::mul_z(&z(&[-1, 1]), &z(&[-3, 1])), &z(&[-4, 1]));
+        let mut basis = coprime_basis([a.clone(), b, c]);
+        basis.sort();
+        assert_eq!(basis.len(), 4);
+        assert!(basis.iter().all(|f| f.len() == 2));
+        assert_eq!(multiplicity(&crate::dense::mul_z(&a, &a), &z(&[-1, 1])), 2);
+        let a2 = crate::dense::mul_z(&a, &a);
+        assert_eq!(square_free_z(&a2), a);
+        // (x-1)^2 (x-2): layers (x-1)(x-2) and x-1.
+        let p = crate::dense::mul_z(&crate::dense::mul_z(&z(&[-1, 1]), &z(&[-1, 1])), &z(&[-2, 1]));
+        assert_eq!(multiplicity_layers(&p), vec![a, z(&[-1, 1])]);
+    }
+
+    #[test]
+    fn separation_of_coprime_roots() {
+        // sqrt(2) vs 1.414 and vs the root of x^2 - 3.
+        let p2 = z(&[-2, 0, 1]);
+        let p3 = z(&[-3, 0, 1]);
+        let mut r2 = IsoRoot::Between(q(1, 1), q(2, 1));
+        let mut r3 = IsoRoot::Between(q(1, 1), q(2, 1));
+        assert_eq!(separate(&p2, &mut r2, &p3, &mut r3), Ordering::Less);
+        let lin = z(&[-707, 500]);
+        let mut e = IsoRoot::Exact(q(707, 500));
+        assert_eq!(separate(&p2, &mut r2, &lin, &mut e), Ordering::Greater);
+    }
+}
