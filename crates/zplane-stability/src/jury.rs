@@ -21,6 +21,21 @@
 //! (a positive factor: the constraints compare magnitudes within a row and
 //! the signs of first entries are unchanged), and tables above degree
 //! [`TEXTBOOK_MAX_DEGREE`](crate::TEXTBOOK_MAX_DEGREE) show those scaled rows.
+//!
+//! **Symbolic entries** have no known positive factor to divide by, and the
+//! textbook's level `j` has degree `2^j` in the parameters. The
+//! *fraction-free* recursion divides level `j >= 3` by the first entry of
+//! level `j - 2`; the division is exact (a polynomial identity in the
+//! coefficients, checked in generic coefficients up to degree 6 by
+//! `tests/data/jury_fraction_free.py`) and keeps degrees at `O(j)`. The
+//! magnitude comparisons `|x_0| > |x_m|` are unchanged by the division
+//! wherever the divisor is non-zero, and where it is zero an earlier
+//! comparison already fails, so the conditions describe the same set.
+//! Symbolic tables whose textbook entries would exceed
+//! [`LARGE_ENTRY_DEGREE`](crate::LARGE_ENTRY_DEGREE) show the fraction-free
+//! rows; the conditions and regions always use them
+//! ([`JuryTable::conditions`]). With one parameter the rows are computed in
+//! integer polynomials (`symjury`).
 
 use zplane_poly::{Poly, Q};
 
@@ -449,5 +464,31 @@ mod tests {
         );
         assert_eq!(count_exact(&q("(z-1)(z+0.5)")).unwrap(), Count { outside: 0, on_boundary: 1 });
         assert_eq!(count_exact(&q("z^2 + z - 1")).unwrap(), Count { outside: 1, on_boundary: 0 });
+    }
+
+    #[test]
+    fn integer_polynomial_levels_equal_the_generic_ones() {
+        use zplane_sym::{RatFn, parse_poly_sym};
+        // Both level kinds (textbook, fraction-free) and the magnitude
+        // comparisons, against the generic rational-function recursion.
+        for src in [
+            "(z - 0.5)(z + 0.4)(z - 0.3)(z + 0.2)(z - 0.1)(z - 1) + K z (z + 0.5)(z - 0.25)",
+            "z^5 + (K - 1/3)z^4 + 0.2z^3 - K^2 z^2 + (2 - K)z + 0.1K",
+            "3z^4 + K z^3 - 0.5z + K/7",
+        ] {
+            let p = parse_poly_sym(src, &["K"]).unwrap();
+            let asc: Vec<RatFn> = p.coeffs().to_vec();
+            let n = asc.len() - 1;
+            for force in [false, true] {
+                let (levels, scaled, squares) = symbolic_levels(&asc, n - 1, force).unwrap();
+                let generic = jury_levels(asc.clone(), n - 1, scaled).unwrap();
+                assert_eq!(levels, generic, "{src} scaled {scaled}");
+                let direct = jury_criteria(&asc, &generic, n, None);
+                let fast = jury_criteria(&asc, &levels, n, Some(&squares));
+                let e =
+                    |c: &[Criterion<RatFn>]| c.iter().map(|c| c.expr().clone()).collect::<Vec<_>>();
+                assert_eq!(e(&fast), e(&direct), "{src}");
+            }
+        }
     }
 }

@@ -3,5 +3,6 @@
 
 mod corpus;
 mod cross_validation;
+mod regions;
 mod snapshots_tables;
 mod textbook;

@@ -195,13 +195,13 @@ fn divide_by_y_minus_one(q: &[BigInt]) -> Vec<BigInt> {
 /// The distinct real roots of a square-free integer polynomial (ascending
 /// coefficients, not constant), ascending.
 pub(crate) fn isolate(p: &[BigInt]) -> Vec<IsoRoot> {
+    let input = p;
     let mut p = p.to_vec();
     let mut out = Vec::new();
     if p.len() <= 1 {
         return out;
     }
-    let zero_root = p[0].is_zero();
-    if zero_root {
+    if p[0].is_zero() {
         out.push(IsoRoot::Exact(Q::zero()));
         p.remove(0);
     }
@@ -211,38 +211,76 @@ pub(crate) fn isolate(p: &[BigInt]) -> Vec<IsoRoot> {
         for (poly, negate) in [(&p, false), (&neg, true)] {
             let mut found = Vec::new();
             positive_roots(poly, &mut found);
-            for r in found {
-                // 0 is a root of the input: no interval may end there.
-                let r = if zero_root { off_zero(poly, r) } else { r };
-                out.push(match (r, negate) {
-                    (r, false) => r,
-                    (IsoRoot::Exact(x), true) => IsoRoot::Exact(-x),
-                    (IsoRoot::Between(lo, hi), true) => IsoRoot::Between(-hi, -lo),
-                });
-            }
+            out.extend(found.into_iter().map(|r| match (r, negate) {
+                (r, false) => r,
+                (IsoRoot::Exact(x), true) => IsoRoot::Exact(-x),
+                (IsoRoot::Between(lo, hi), true) => IsoRoot::Between(-hi, -lo),
+            }));
         }
+    }
+    // A root found exactly (0, or a bisection midpoint) was divided out of
+    // the polynomial the search went on with, so an interval may end there:
+    // move such ends off it.
+    let exact: Vec<Q> = out
+        .iter()
+        .filter_map(|r| if let IsoRoot::Exact(x) = r { Some(x.clone()) } else { None })
+        .collect();
+    if !exact.is_empty() {
+        out = out.into_iter().map(|r| off_exact_roots(input, r, &exact)).collect();
     }
     out.sort_by(|a, b| lower(a).cmp(lower(b)));
     out
 }
 
-/// Moves the lower end of a positive isolating interval `(0, hi)` of `p`
-/// (`p(0) != 0`) off 0, by halving `hi` until the sign changes.
-fn off_zero(p: &[BigInt], r: IsoRoot) -> IsoRoot {
-    let IsoRoot::Between(lo, hi) = r else { return r };
-    if !lo.is_zero() {
+/// Shrinks an isolating interval of `p` whose ends are among the rational
+/// roots `exact` of `p` until neither end is a root, keeping its one root.
+fn off_exact_roots(p: &[BigInt], r: IsoRoot, exact: &[Q]) -> IsoRoot {
+    let IsoRoot::Between(mut lo, mut hi) = r else { return r };
+    let (at_lo, at_hi) = (exact.contains(&lo), exact.contains(&hi));
+    if !at_lo && !at_hi {
         return IsoRoot::Between(lo, hi);
     }
-    let s_hi = sign_at(p, &hi);
-    let mut top = hi;
-    loop {
-        let m = &top / Q::from_integer(BigInt::from(2));
-        match sign_at(p, &m) {
-            0 => return IsoRoot::Exact(m),
-            s if s == s_hi => top = m,
-            _ => return IsoRoot::Between(m, top),
+    // q = p without the roots at the ends: q changes sign across the root
+    // inside and vanishes at neither end.
+    let mut q = p.to_vec();
+    for x in [&lo, &hi].into_iter().filter(|x| exact.contains(x)) {
+        let lin = [-x.numer().clone(), x.denom().clone()];
+        q = div_exact_z(&q, &lin).unwrap_or(q);
+    }
+    let two = Q::from_integer(BigInt::from(2));
+    if at_lo {
+        let s_hi = sign_at(&q, &hi);
+        let mut top = hi.clone();
+        loop {
+            let m = (&lo + &top) / &two;
+            match sign_at(&q, &m) {
+                0 => return IsoRoot::Exact(m),
+                s if s == s_hi => top = m,
+                _ => {
+                    lo = m;
+                    hi = top;
+                    break;
+                }
+            }
         }
     }
+    if at_hi {
+        let s_lo = sign_at(&q, &lo);
+        let mut bottom = lo.clone();
+        loop {
+            let m = (&bottom + &hi) / &two;
+            match sign_at(&q, &m) {
+                0 => return IsoRoot::Exact(m),
+                s if s == s_lo => bottom = m,
+                _ => {
+                    lo = bottom;
+                    hi = m;
+                    break;
+                }
+            }
+        }
+    }
+    IsoRoot::Between(lo, hi)
 }
 
 fn lower(r: &IsoRoot) -> &Q {
@@ -524,6 +562,22 @@ mod tests {
         // x^2 + 1: none; x^3 - 2: one.
         assert!(isolate(&z(&[1, 0, 1])).is_empty());
         check(&z(&[-2, 0, 0, 1]), &isolate(&z(&[-2, 0, 0, 1])), 1);
+    }
+
+    #[test]
+    fn no_interval_ends_at_a_root_found_on_the_way() {
+        // 2(K + 2)(4K^2 + 2K - 7): the bisection of the negative side hits
+        // -2 exactly; the interval of (-1 - sqrt 29)/4 must not end there.
+        let p = crate::dense::mul_z(&z(&[4, 2]), &z(&[-7, 2, 4]));
+        let r = isolate(&p);
+        check(&p, &r, 3);
+        assert!(r.contains(&IsoRoot::Exact(-q(2, 1))));
+        // Dyadic roots everywhere: (x - 1)(x - 2)(x - 3)(x + 4)(2x - 3) x.
+        let mut p = z(&[0, 1]);
+        for f in [[-1, 1], [-2, 1], [-3, 1], [4, 1], [-3, 2]] {
+            p = crate::dense::mul_z(&p, &z(&f));
+        }
+        check(&p, &isolate(&p), 6);
     }
 
     #[test]

@@ -1,0 +1,87 @@
+//! One-parameter stability regions beyond the textbook's second-order
+//! examples: the degree-6 polynomial of the region bench, whose upper end is
+//! an irrational root of a quartic.
+
+use std::cmp::Ordering;
+
+use zplane_poly::{Poly, Q};
+use zplane_stability::{Verdict, jury, raible, routh_z};
+use zplane_sym::parse_poly_sym;
+use zplane_sym::region::{AlgNum, Bound, Region};
+
+/// The polynomial of `benches/stability.rs` (`REGION_6`).
+const REGION_6: &str =
+    "(z - 0.5)(z + 0.4)(z - 0.3)(z + 0.2)(z - 0.1)(z - 1) + K z (z + 0.5)(z - 0.25)";
+
+fn at(p: &Poly<zplane_sym::RatFn>, k: &str) -> Poly<Q> {
+    let k: Q = k.parse().unwrap();
+    let sym = zplane_sym::Symbol::new("K");
+    Poly::from_ascending(
+        p.coeffs()
+            .iter()
+            .map(|c| c.subst_q(sym, &k).unwrap().as_constant().unwrap())
+            .collect::<Vec<_>>(),
+    )
+}
+
+fn single_interval(r: &Region) -> (AlgNum, AlgNum) {
+    assert_eq!(r.intervals.len(), 1, "{r}");
+    let iv = &r.intervals[0];
+    assert!(matches!(iv.lo, Bound::Open(_)) && matches!(iv.hi, Bound::Open(_)), "{r}");
+    (iv.lo.value().unwrap().clone(), iv.hi.value().unwrap().clone())
+}
+
+#[test]
+fn degree_six_region_has_the_exact_irrational_end() {
+    let p = parse_poly_sym(REGION_6, &["K"]).unwrap();
+    // SymPy's reduce_inequalities on the same Jury conditions
+    // (benches/peers/stability_sympy.py) gives
+    // 0 < K < CRootOf(95367431640625x^4 + 2656433105468750x^3
+    //   - 56281495345312500x^2 - 91218935054445000x + 27515080235811168, 2),
+    // the third real root (ascending) of that quartic.
+    let quartic: Poly<Q> = "95367431640625z^4 + 2656433105468750z^3 - 56281495345312500z^2 \
+                            - 91218935054445000z + 27515080235811168"
+        .parse()
+        .unwrap();
+    let roots = AlgNum::real_roots(&quartic);
+    assert_eq!(roots.len(), 4);
+    let sympy_end = &roots[2];
+    for (name, region) in [
+        ("jury", jury(&p).unwrap().region().unwrap()),
+        ("raible", raible(&p).unwrap().region().unwrap()),
+        ("routh", routh_z(&p).unwrap().region().unwrap()),
+    ] {
+        let (lo, hi) = single_interval(&region);
+        assert_eq!(lo, AlgNum::Rational(Q::from_integer(0.into())), "{name}: {region}");
+        assert_eq!(hi.cmp_exact(sympy_end), Ordering::Equal, "{name}: {region}");
+        assert!((hi.to_f64() - 0.260339).abs() < 1e-6, "{name}: {region}");
+    }
+    // Independent check by exact verdicts at rational gains on either side
+    // of each end (the end is 0.2603392…).
+    for (k, stable) in
+        [("-1/1000", false), ("1/1000", true), ("2603/10000", true), ("2604/10000", false)]
+    {
+        let v = jury(&at(&p, k)).unwrap().verdict().clone();
+        assert_eq!(v == Verdict::Stable, stable, "K = {k}: {v:?}");
+    }
+}
+
+#[test]
+fn symbolic_tables_switch_to_fraction_free_rows() {
+    let p = parse_poly_sym(REGION_6, &["K"]).unwrap();
+    let j = jury(&p).unwrap();
+    // The textbook's levels have degrees 1, 1, 2, 4, 8 in K (each level
+    // squares the previous one's); the fraction-free level 4 is divided by
+    // level 2's first entry, of degree 2 (level 3's divisor, level 1's first
+    // entry a_0^2 - a_6^2, is constant here).
+    assert!(j.scaled());
+    let degrees: Vec<u32> = j
+        .levels()
+        .iter()
+        .map(|l| l.iter().map(|e| e.num().total_degree().unwrap_or(0)).max().unwrap())
+        .collect();
+    assert_eq!(degrees, [1, 1, 2, 4, 6]);
+    // Small degrees keep the textbook's entries (Example 4.5.5).
+    let q = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+    assert!(!jury(&q).unwrap().scaled());
+}
