@@ -78,12 +78,19 @@ def main():
     asc = [sp.expand(c) for c in reversed(sp.Poly(expr, z).all_coeffs())]
     n = len(asc) - 1
 
-    def conditions():
+    def conditions(fraction_free=False):
         rows = [asc]
         while len(rows) < n - 1:
             l = rows[-1]
             m = len(l) - 1
-            rows.append([sp.expand(l[0] * l[k] - l[m] * l[m - k]) for k in range(m)])
+            nxt = [sp.expand(l[0] * l[k] - l[m] * l[m - k]) for k in range(m)]
+            j = len(rows)
+            if fraction_free and j >= 3:
+                # level j divided exactly by the first entry of level j - 2
+                # (what zplane does for symbolic entries).
+                d = rows[j - 2][0]
+                nxt = [sp.quo(e, d, K) for e in nxt]
+            rows.append(nxt)
         conds = [sp.expand(sum(asc)) > 0, sp.expand(sum(c * (-1) ** (n - k) for k, c in enumerate(asc))) > 0]
         for j, l in enumerate(rows):
             m = len(l) - 1
@@ -91,10 +98,13 @@ def main():
             conds.append(sp.expand(e) > 0)
         return conds
 
-    t_c, conds = bench(conditions, reps=1)
-    t_s, region = bench(lambda: sp.reduce_inequalities(conds, K), reps=1)
-    print(f"region n=6: conditions {t_c * 1e3:.1f} ms, reduce_inequalities {t_s * 1e3:.1f} ms")
-    print("  region:", region)
+    for ff in [False, True]:
+        t_c, conds = bench(lambda: conditions(ff), reps=1)
+        t_s, region = bench(lambda: sp.reduce_inequalities(conds, K), reps=1)
+        kind = "fraction-free" if ff else "textbook"
+        print(f"region n=6 ({kind} conditions): conditions {t_c * 1e3:.1f} ms, "
+              f"reduce_inequalities {t_s * 1e3:.1f} ms")
+        print("  region:", region)
 
 
 if __name__ == "__main__":

@@ -2,7 +2,9 @@
 //! moduli, on polynomials built from chosen exact roots (so the truth is
 //! known exactly): real rational roots and conjugate pairs with rational
 //! real and imaginary parts, inside, on and outside the unit circle,
-//! including moduli `1 ± 10^-12` and repeated roots.
+//! including moduli `1 ± 10^-12` and repeated roots: 2048 cases of degree
+//! 1 to 12 per run (about a minute in the test profile; most of it in the
+//! singular arrays of roots on the circle).
 //!
 //! The same polynomials rounded to `f64` go through the float tables, which
 //! must either give the exact verdict of the rounded coefficients (every
@@ -140,7 +142,7 @@ impl Abs for Q {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 2048, ..ProptestConfig::default() })]
 
     #[test]
     fn three_tests_agree_with_the_roots(rs in roots(), lead in prop_oneof![Just(1i64), Just(-2), Just(3)]) {
