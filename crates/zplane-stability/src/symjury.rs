@@ -15,70 +15,32 @@ use std::any::Any;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Zero};
-use zplane_poly::Q;
+use zplane_poly::{Poly, Q};
 use zplane_sym::{MPoly, Monomial, RatFn, Symbol};
 
 use crate::coeff::LARGE_ENTRY_DEGREE;
+use crate::int::Int;
 
-/// Dense ascending integer polynomial in the parameter.
-type Zp = Vec<BigInt>;
+/// An integer polynomial in the parameter.
+type Zp = Poly<Int>;
 
-fn trim(mut a: Zp) -> Zp {
-    while a.last().is_some_and(Zero::is_zero) {
-        a.pop();
-    }
-    a
+fn zp(c: Vec<BigInt>) -> Zp {
+    Poly::from_ascending(c.into_iter().map(Int).collect::<Vec<_>>())
 }
 
-fn mul(a: &Zp, b: &Zp) -> Zp {
-    if a.is_empty() || b.is_empty() {
-        return Vec::new();
-    }
-    let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];
-    for (i, x) in a.iter().enumerate() {
-        if x.is_zero() {
-            continue;
-        }
-        for (j, y) in b.iter().enumerate() {
-            c[i + j] += x * y;
-        }
-    }
-    trim(c)
-}
-
-fn sub(a: &Zp, b: &Zp) -> Zp {
-    let mut c = vec![BigInt::zero(); a.len().max(b.len())];
-    for (i, x) in a.iter().enumerate() {
-        c[i] += x;
-    }
-    for (i, y) in b.iter().enumerate() {
-        c[i] -= y;
-    }
-    trim(c)
-}
-
-fn add(a: &Zp, b: &Zp) -> Zp {
-    let mut c = vec![BigInt::zero(); a.len().max(b.len())];
-    for (i, x) in a.iter().enumerate() {
-        c[i] += x;
-    }
-    for (i, y) in b.iter().enumerate() {
-        c[i] += y;
-    }
-    trim(c)
-}
-
-/// `a / b` when `b` (non-zero) divides `a` in Z[K].
+/// `a / b` when `b` (non-zero) divides `a` in Z[K] (`Int`'s division is
+/// exact division, so the quotient's coefficients are checked here).
 fn div_exact(a: &Zp, b: &Zp) -> Option<Zp> {
-    if a.is_empty() {
-        return Some(Vec::new());
-    }
+    let (a, b) = (a.coeffs(), b.coeffs());
     let (n, m) = (a.len(), b.len());
-    if n < m {
+    if n == 0 {
+        return Some(Poly::zero());
+    }
+    if n < m || m == 0 {
         return None;
     }
-    let lead = &b[m - 1];
-    let mut r = a.clone();
+    let lead = &b[m - 1].0;
+    let mut r: Vec<BigInt> = a.iter().map(|x| x.0.clone()).collect();
     let mut q = vec![BigInt::zero(); n - m + 1];
     for i in (0..=n - m).rev() {
         let (qi, rem) = r[i + m - 1].div_rem(lead);
@@ -86,21 +48,21 @@ fn div_exact(a: &Zp, b: &Zp) -> Option<Zp> {
             return None;
         }
         for (j, bj) in b.iter().enumerate() {
-            r[i + j] -= &qi * bj;
+            r[i + j] -= &qi * &bj.0;
         }
         q[i] = qi;
     }
-    r.iter().all(Zero::is_zero).then_some(q)
+    r.iter().all(Zero::is_zero).then(|| zp(q))
 }
 
 /// The 2×2 determinants `x_0 x_k - x_m x_{m-k}`, `k = 0 … m-1`.
 fn step(l: &[Zp]) -> Vec<Zp> {
     let m = l.len() - 1;
-    (0..m).map(|k| sub(&mul(&l[0], &l[k]), &mul(&l[m], &l[m - k]))).collect()
+    (0..m).map(|k| &(&l[0] * &l[k]) - &(&l[m] * &l[m - k])).collect()
 }
 
 fn degree(a: &Zp) -> usize {
-    a.len().saturating_sub(1)
+    a.degree().unwrap_or(0)
 }
 
 /// The array and its level conditions, as rational functions.
@@ -163,7 +125,7 @@ pub(crate) fn jury_univariate(asc: &[RatFn], count: usize, force_scaled: bool) -
     }
     let level0: Vec<Zp> = polys
         .iter()
-        .map(|p| trim(p.iter().map(|c| c.numer() * (&l / c.denom())).collect()))
+        .map(|p| zp(p.iter().map(|c| c.numer() * (&l / c.denom())).collect()))
         .collect();
     // The textbook's levels, unless an entry grows past the limit.
     let mut levels = vec![level0.clone()];
@@ -181,7 +143,7 @@ pub(crate) fn jury_univariate(asc: &[RatFn], count: usize, force_scaled: bool) -
         while levels.len() < count && levels[levels.len() - 1].len() > 1 {
             let j = levels.len();
             let mut next = step(&levels[j - 1]);
-            if j >= 3 && !levels[j - 2][0].is_empty() {
+            if j >= 3 && !levels[j - 2][0].is_zero() {
                 let d = levels[j - 2][0].clone();
                 next = next.iter().map(|e| div_exact(e, &d)).collect::<Option<Vec<Zp>>>()?;
             }
@@ -198,14 +160,14 @@ pub(crate) fn jury_univariate(asc: &[RatFn], count: usize, force_scaled: bool) -
             1u32 << j
         }
     };
-    let to_ratfn = |e: &Zp, scale: &BigInt| -> RatFn {
-        let terms = e
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| !c.is_zero())
-            .map(|(i, c)| (Monomial::power(s, i as u32), Q::new(c.clone(), scale.clone())));
-        RatFn::from_poly(MPoly::from_terms(terms))
-    };
+    let to_ratfn =
+        |e: &Zp, scale: &BigInt| -> RatFn {
+            let terms =
+                e.coeffs().iter().enumerate().filter(|(_, c)| !c.0.is_zero()).map(|(i, c)| {
+                    (Monomial::power(s, i as u32), Q::new(c.0.clone(), scale.clone()))
+                });
+            RatFn::from_poly(MPoly::from_terms(terms))
+        };
     let mut out_levels = Vec::with_capacity(levels.len());
     let mut squares = Vec::with_capacity(levels.len());
     for (j, lv) in levels.iter().enumerate() {
@@ -213,8 +175,8 @@ pub(crate) fn jury_univariate(asc: &[RatFn], count: usize, force_scaled: bool) -
         out_levels.push(lv.iter().map(|e| to_ratfn(e, &scale)).collect());
         let m = lv.len() - 1;
         // x_0^2 - x_m^2 = (x_0 - x_m)(x_0 + x_m), over scale^2.
-        let sq = mul(&sub(&lv[0], &lv[m]), &add(&lv[0], &lv[m]));
-        let sq = if j == 0 { sub(&Vec::new(), &sq) } else { sq };
+        let sq = &(&lv[0] - &lv[m]) * &(&lv[0] + &lv[m]);
+        let sq = if j == 0 { -sq } else { sq };
         squares.push(to_ratfn(&sq, &(&scale * &scale)));
     }
     Some(SymJury { levels: out_levels, scaled, squares })
@@ -225,18 +187,17 @@ mod tests {
     use super::*;
 
     fn z(v: &[i64]) -> Zp {
-        v.iter().map(|&x| BigInt::from(x)).collect()
+        zp(v.iter().map(|&x| BigInt::from(x)).collect())
     }
 
     #[test]
-    fn exact_division_and_products() {
-        let a = z(&[-1, 1]);
-        let b = z(&[2, 1]);
-        let p = mul(&a, &b);
-        assert_eq!(p, z(&[-2, 1, 1]));
-        assert_eq!(div_exact(&p, &a), Some(b.clone()));
+    fn exact_division_in_z() {
+        let (a, b) = (z(&[-1, 1]), z(&[2, 1]));
+        let p = &a * &b;
+        assert_eq!(div_exact(&p, &a), Some(b));
         assert_eq!(div_exact(&p, &z(&[1, 1])), None);
-        assert_eq!(sub(&p, &p), Vec::<BigInt>::new());
-        assert_eq!(add(&a, &b), z(&[1, 2]));
+        // Divisible over Q but not over Z: (2K + 2) / (2K + 1) is no polynomial,
+        // (K + 1) / (2K + 2) is 1/2.
+        assert_eq!(div_exact(&z(&[1, 1]), &z(&[2, 2])), None);
     }
 }
