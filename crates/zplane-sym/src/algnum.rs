@@ -94,17 +94,7 @@ pub(crate) fn primitive_q(p: &Poly<Q>) -> Poly<Q> {
 /// Bisects an isolating interval once (`p` changes sign on it). Returns the
 /// rational root if the midpoint hits it.
 fn bisect(p: &Poly<Q>, lo: &mut Q, hi: &mut Q) -> Option<Q> {
-    let m = (&*lo + &*hi) * half();
-    let sm = sign_at(p, &m);
-    if sm == 0 {
-        return Some(m);
-    }
-    if sm == sign_at(p, lo) {
-        *lo = m;
-    } else {
-        *hi = m;
-    }
-    None
+    crate::isolate::halve(|x| sign_at(p, x), lo, hi)
 }
 
 impl AlgNum {

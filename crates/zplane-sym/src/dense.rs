@@ -264,13 +264,8 @@ pub(crate) fn primitive_z(a: &[BigInt]) -> Vec<BigInt> {
 
 // ------------------------------------------------------------ modular gcd
 
-/// Word-size primes (the largest below 2^31), as constants so that reduction
-/// modulo each compiles to multiplications.
-const PRIMES: [u64; 24] = [
-    2147483647, 2147483629, 2147483587, 2147483579, 2147483563, 2147483549, 2147483543, 2147483497,
-    2147483489, 2147483477, 2147483423, 2147483399, 2147483353, 2147483323, 2147483269, 2147483249,
-    2147483237, 2147483179, 2147483171, 2147483137, 2147483123, 2147483077, 2147483069, 2147483059,
-];
+use crate::fp::PRIMES;
+use crate::word::GCD_MOD;
 
 fn reduce(x: &BigInt, p: u64) -> u64 {
     if let Some(v) = x.to_i64() {
@@ -279,74 +274,6 @@ fn reduce(x: &BigInt, p: u64) -> u64 {
     let r = x.mod_floor(&BigInt::from(p));
     r.to_u64().unwrap_or(0)
 }
-
-fn pow_mod<const P: u64>(mut b: u64, mut e: u64) -> u64 {
-    let mut acc = 1u64;
-    b %= P;
-    while e > 0 {
-        if e & 1 == 1 {
-            acc = acc * b % P;
-        }
-        b = b * b % P;
-        e >>= 1;
-    }
-    acc
-}
-
-/// The monic gcd of two polynomials modulo the constant prime `P`
-/// (ascending coefficients in `0..P`, no trailing zeros).
-fn gcd_mod<const P: u64>(a: &[u64], b: &[u64]) -> Vec<u64> {
-    let (mut a, mut b) = (a.to_vec(), b.to_vec());
-    if a.len() < b.len() {
-        std::mem::swap(&mut a, &mut b);
-    }
-    while !b.is_empty() {
-        // a <- a mod b, with b made monic first.
-        let db = b.len() - 1;
-        let inv = inv_mod(b[db], P);
-        if inv != 1 {
-            for x in &mut b {
-                *x = *x * inv % P;
-            }
-        }
-        let low = &b[..db];
-        for k in (0..a.len().saturating_sub(db)).rev() {
-            let t = a[k + db];
-            if t == 0 {
-                continue;
-            }
-            let nt = P - t;
-            // Slices without index checks in the inner loop.
-            for (x, &y) in a[k..k + db].iter_mut().zip(low) {
-                *x = (*x + nt * y) % P;
-            }
-            a[k + db] = 0;
-        }
-        while a.last() == Some(&0) {
-            a.pop();
-        }
-        std::mem::swap(&mut a, &mut b);
-    }
-    if let Some(&l) = a.last() {
-        let inv = pow_mod::<P>(l, P - 2);
-        for x in &mut a {
-            *x = *x * inv % P;
-        }
-    }
-    a
-}
-
-macro_rules! gcd_table {
-    ($($i:literal),*) => {
-        [$(gcd_mod::<{ PRIMES[$i] }> as GcdMod),*]
-    };
-}
-
-type GcdMod = fn(&[u64], &[u64]) -> Vec<u64>;
-
-const GCD_MOD: [GcdMod; 24] = gcd_table!(
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23
-);
 
 /// The inverse of a non-zero residue modulo the prime `p`.
 pub(crate) fn inv_mod(a: u64, p: u64) -> u64 {

@@ -247,37 +247,12 @@ fn off_exact_roots(p: &[BigInt], r: IsoRoot, exact: &[Q]) -> IsoRoot {
         let lin = [-x.numer().clone(), x.denom().clone()];
         q = div_exact_z(&q, &lin).unwrap_or(q);
     }
-    let two = Q::from_integer(BigInt::from(2));
-    if at_lo {
-        let s_hi = sign_at(&q, &hi);
-        let mut top = hi.clone();
-        loop {
-            let m = (&lo + &top) / &two;
-            match sign_at(&q, &m) {
-                0 => return IsoRoot::Exact(m),
-                s if s == s_hi => top = m,
-                _ => {
-                    lo = m;
-                    hi = top;
-                    break;
-                }
-            }
-        }
-    }
-    if at_hi {
-        let s_lo = sign_at(&q, &lo);
-        let mut bottom = lo.clone();
-        loop {
-            let m = (&bottom + &hi) / &two;
-            match sign_at(&q, &m) {
-                0 => return IsoRoot::Exact(m),
-                s if s == s_lo => bottom = m,
-                _ => {
-                    lo = bottom;
-                    hi = m;
-                    break;
-                }
-            }
+    // Halve until each end that was a root of `p` has moved: a midpoint is a
+    // root of `p` only if it is one of `q`.
+    let (first_lo, first_hi) = (lo.clone(), hi.clone());
+    while (at_lo && lo == first_lo) || (at_hi && hi == first_hi) {
+        if let Some(x) = bisect(&q, &mut lo, &mut hi) {
+            return IsoRoot::Exact(x);
         }
     }
     IsoRoot::Between(lo, hi)
@@ -292,12 +267,19 @@ fn lower(r: &IsoRoot) -> &Q {
 /// Halves the isolating interval `(lo, hi)` of a root of `p`; returns the
 /// midpoint when it is the root.
 pub(crate) fn bisect(p: &[BigInt], lo: &mut Q, hi: &mut Q) -> Option<Q> {
+    halve(|x| sign_at(p, x), lo, hi)
+}
+
+/// Halves an interval on which a function with the signs `sign` changes sign
+/// once, keeping the half with the change; returns the midpoint when the sign
+/// there is zero.
+pub(crate) fn halve(sign: impl Fn(&Q) -> i32, lo: &mut Q, hi: &mut Q) -> Option<Q> {
     let m = (&*lo + &*hi) / Q::from_integer(BigInt::from(2));
-    let sm = sign_at(p, &m);
+    let sm = sign(&m);
     if sm == 0 {
         return Some(m);
     }
-    if sm == sign_at(p, lo) {
+    if sm == sign(lo) {
         *lo = m;
     } else {
         *hi = m;

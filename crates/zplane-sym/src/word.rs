@@ -120,9 +120,11 @@ fn gcd_mod<const P: u64>(a: &[u64], b: &[u64]) -> Vec<u64> {
         }
         std::mem::swap(&mut a, &mut b);
     }
-    let inv = inv_mod(a[a.len() - 1], P);
-    for x in &mut a {
-        *x = *x * inv % P;
+    if let Some(&l) = a.last() {
+        let inv = inv_mod(l, P);
+        for x in &mut a {
+            *x = *x * inv % P;
+        }
     }
     a
 }
@@ -135,7 +137,9 @@ macro_rules! gcd_table {
     };
 }
 
-const GCD_MOD: [GcdMod; 24] = gcd_table!(
+/// `gcd_mod` for each of [`PRIMES`], by index (the prime-generic function
+/// instantiated per constant prime).
+pub(crate) const GCD_MOD: [GcdMod; 24] = gcd_table!(
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23
 );
 
