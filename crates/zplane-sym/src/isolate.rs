@@ -50,23 +50,7 @@ fn bits(x: &BigInt) -> i64 {
 /// `sign(p(x))` for ascending integer coefficients `p` and a rational `x`,
 /// from `d^n p(n/d)` evaluated in integers (`d > 0`).
 pub(crate) fn sign_at(p: &[BigInt], x: &Q) -> i32 {
-    let Some(last) = p.last() else { return 0 };
-    let (n, d) = (x.numer(), x.denom());
-    let mut acc = last.clone();
-    if d.is_one() {
-        for c in p.iter().rev().skip(1) {
-            acc *= n;
-            acc += c;
-        }
-    } else {
-        let mut dpow = BigInt::one();
-        for c in p.iter().rev().skip(1) {
-            dpow *= d;
-            acc *= n;
-            acc += c * &dpow;
-        }
-    }
-    sign(&acc)
+    sign_at_nd(p, x.numer(), x.denom())
 }
 
 fn sign(x: &BigInt) -> i32 {
@@ -364,9 +348,13 @@ fn sign_at_nd(p: &[BigInt], n: &BigInt, d: &BigInt) -> i32 {
     let mut acc = last.clone();
     let mut dpow = BigInt::one();
     for c in p.iter().rev().skip(1) {
-        dpow *= d;
         acc *= n;
-        acc += c * &dpow;
+        if d.is_one() {
+            acc += c;
+        } else {
+            dpow *= d;
+            acc += c * &dpow;
+        }
     }
     sign(&acc)
 }
