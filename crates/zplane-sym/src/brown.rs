@@ -610,16 +610,13 @@ fn from_zp(p: &Zp, vars: &[Symbol], lay: Layout) -> MPoly {
 mod tests {
     use super::*;
 
-    use crate::testutil::{c, s};
+    use crate::testutil::{c, common_factor_triple, s};
 
     #[test]
     fn common_factor_and_cofactors() {
         // a = (K T + 2a - 1)(K - T^2), b = (K T + 2a - 1)(a T + 3):
         // g = K T + 2a - 1, cofactors K - T^2 and a T + 3.
-        let (k, t, a) = (s("K"), s("T"), s("a"));
-        let g = &(&(&k * &t) + &a.scale(&crate::mpoly::q_int(2))) - &c(1);
-        let f1 = &k - &(&t * &t);
-        let f2 = &(&a * &t) + &c(3);
+        let (g, f1, f2) = common_factor_triple();
         let (x, y) = (&g * &f1, (&g * &f2).scale(&crate::mpoly::q_int(-6)));
         let c = gcd_cofactors(&x, &y).unwrap();
         assert_eq!(c.g, g);

@@ -470,16 +470,13 @@ pub(crate) fn cancel(a: &MPoly, b: &MPoly) -> Option<(MPoly, MPoly)> {
 mod tests {
     use super::*;
 
-    use crate::testutil::{c, s};
+    use crate::testutil::{c, common_factor_triple, s};
 
     #[test]
     fn word_path_matches_big_path() {
         // (K T + 2a - 1)(K - T^2) / (-6 (K T + 2a - 1)(a T + 3)), and the
         // swapped and coprime pairs: both paths give the same cofactors.
-        let (k, t, a) = (s("K"), s("T"), s("a"));
-        let g = &(&(&k * &t) + &a.scale(&crate::mpoly::q_int(2))) - &c(1);
-        let f1 = &k - &(&t * &t);
-        let f2 = &(&a * &t) + &c(3);
+        let (g, f1, f2) = common_factor_triple();
         let (x, y) = (&g * &f1, (&g * &f2).scale(&Q::new((-6).into(), 7.into())));
         for (p, q) in [(&x, &y), (&y, &x), (&f1, &f2)] {
             let w = cofactors(p, q).unwrap();
