@@ -420,7 +420,13 @@ impl<C: StabCoeff> JuryTable<C> {
         if self.negated {
             notes.push("a_n < 0: the array is that of -P(z)".to_string());
         }
-        if self.scaled {
+        if self.scaled && C::KIND == Kind::Symbolic {
+            notes.push(
+                "fraction-free rows: level j >= 3 divided by the first entry of level j - 2 \
+                 (each constraint is unchanged wherever the earlier ones hold)"
+                    .into(),
+            );
+        } else if self.scaled {
             notes.push("rows scaled by positive factors (the constraints are unchanged)".into());
         }
         Table { rows, notes }
