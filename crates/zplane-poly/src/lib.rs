@@ -24,6 +24,7 @@
 //!   multiplicities) take a [`Tol`] that says relative to what.
 
 pub mod coeff;
+mod descartes;
 mod div;
 mod error;
 mod eval;

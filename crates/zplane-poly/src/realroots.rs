@@ -6,8 +6,8 @@
 //! * [`Poly::isolate_real_roots`]: disjoint rational intervals, one per
 //!   distinct real root, with multiplicities. Multiplicities come from the
 //!   square-free decomposition; each square-free factor is isolated by
-//!   bisection with its Sturm sequence (sign variations counted at rational
-//!   points, evaluated in integers).
+//!   Descartes' rule of signs with bisection, on its primitive integer
+//!   multiple (additions and shifts of integers only).
 //! * [`Poly::count_roots_in_unit_disk`]: how many roots (with multiplicity)
 //!   lie inside, on and outside the unit circle, by the Möbius map
 //!   `z = (1 + w)/(1 - w)` to the left half plane, the Cauchy index of
@@ -26,6 +26,7 @@ use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 use crate::coeff::{Q, q_to_f64};
+use crate::descartes::IsoRoot;
 use crate::poly::Poly;
 use crate::subst::Mobius;
 
@@ -264,10 +265,6 @@ fn variations(signs: impl Iterator<Item = Ordering>) -> usize {
     v
 }
 
-fn var_at(chain: &[Vec<BigInt>], x: &Q) -> usize {
-    variations(chain.iter().map(|c| sign_at(c, x)))
-}
-
 /// Sign variations at `+∞` (`neg = false`) or `-∞`.
 fn var_inf(chain: &[Vec<BigInt>], neg: bool) -> usize {
     variations(chain.iter().map(|c| {
@@ -276,57 +273,23 @@ fn var_inf(chain: &[Vec<BigInt>], neg: bool) -> usize {
     }))
 }
 
-/// A power of two strictly above the modulus of every root (Cauchy's bound).
-fn root_bound(c: &[BigInt]) -> Q {
-    let lead = c.last().cloned().unwrap_or_else(BigInt::one).abs();
-    let mut m = Q::zero();
-    for a in &c[..c.len() - 1] {
-        let r = Q::new(a.abs(), lead.clone());
-        if r > m {
-            m = r;
-        }
-    }
-    let b = m + Q::one();
-    let mut p = Q::one();
-    while p <= b {
-        p *= Q::from_integer(2.into());
-    }
-    p
-}
-
-/// Isolating intervals of the real roots of a square-free polynomial.
+/// Isolating intervals of the real roots of a square-free polynomial
+/// (Descartes' rule of signs with bisection, [`crate::descartes`]).
 fn isolate_square_free(f: &Poly<Q>, multiplicity: usize) -> Vec<RealRootInterval> {
     let fi = primitive_int(f);
     if fi.len() <= 1 {
         return Vec::new();
     }
-    let chain = sturm_chain(f, &f.derivative());
-    let b = root_bound(&fi);
-    let mut out = Vec::new();
-    let mut stack = vec![(-b.clone(), b.clone(), var_at(&chain, &-b.clone()), var_at(&chain, &b))];
-    let two = Q::from_integer(2.into());
-    while let Some((lo, hi, vlo, vhi)) = stack.pop() {
-        let count = vlo.saturating_sub(vhi);
-        if count == 0 {
-            continue;
-        }
-        if count == 1 {
-            out.push(RealRootInterval { lo, hi, multiplicity, factor: fi.clone() });
-            continue;
-        }
-        // Split near the middle, at a point that is not a root.
-        let w = &hi - &lo;
-        let mut mid = (&lo + &hi) / &two;
-        let mut k = 1i64;
-        while sign_at(&fi, &mid) == Ordering::Equal {
-            mid = &lo + &w * Q::new(BigInt::from(32 + k), BigInt::from(64));
-            k += 1;
-        }
-        let vm = var_at(&chain, &mid);
-        stack.push((mid.clone(), hi, vm, vhi));
-        stack.push((lo, mid, vlo, vm));
-    }
-    out
+    crate::descartes::isolate(&fi)
+        .into_iter()
+        .map(|r| {
+            let (lo, hi) = match r {
+                IsoRoot::Exact(x) => (x.clone(), x),
+                IsoRoot::Between(lo, hi) => (lo, hi),
+            };
+            RealRootInterval { lo, hi, multiplicity, factor: fi.clone() }
+        })
+        .collect()
 }
 
 impl Poly<Q> {
@@ -379,7 +342,8 @@ impl Poly<Q> {
         all
     }
 
-    /// The number of distinct real roots (exact, by Sturm sequences).
+    /// The number of distinct real roots (exact, by Descartes' rule of signs
+    /// with bisection).
     ///
     /// # Examples
     /// ```
@@ -393,9 +357,7 @@ impl Poly<Q> {
         if p.degree().unwrap_or(0) == 0 {
             return 0;
         }
-        let f = p.square_free_part();
-        let chain = sturm_chain(&f, &f.derivative());
-        var_inf(&chain, true).saturating_sub(var_inf(&chain, false))
+        crate::descartes::isolate(&primitive_int(&p.square_free_part())).len()
     }
 
     /// Exact numbers of roots, with multiplicity, inside, on and outside the
