@@ -218,7 +218,7 @@ fn low_freq_gain_z(
     t: f64,
 ) -> Complex64 {
     let one = Complex64::new(1.0, 0.0);
-    let is_one = |r: &Complex64| (r - one).norm() == 0.0;
+    let is_one = |r: &Complex64| *r == one;
     let mut g = one;
     let mut nu = 0i64;
     for &(z, m) in zeros {

@@ -93,6 +93,22 @@ pub(crate) fn laurent<C: FieldCoeff>(
     i: usize,
 ) -> Vec<C> {
     let (p, m) = (&poles[i].0, poles[i].1);
+    if m == 1 {
+        // A simple pole: r_1 = N(p) / ∏_{j≠i} (p - p_j)^{m_j}, the series
+        // below truncated to their constant terms (the same products,
+        // without a vector per factor).
+        let a = num_factors.iter().fold(C::one(), |acc, f| acc * f.eval(p));
+        let mut b = C::one();
+        for (j, (pj, mj)) in poles.iter().enumerate() {
+            if j != i {
+                let d = p.clone() - pj.clone();
+                for _ in 0..*mj {
+                    b = b * d.clone();
+                }
+            }
+        }
+        return vec![a * b.inv()];
+    }
     let a = taylor_product(num_factors, p, m);
     // ∏_{j≠i} (p - p_j + u)^{m_j} mod u^m
     let mut b = vec![C::one()];
@@ -166,6 +182,10 @@ pub(crate) fn pole_numerator<C: FieldCoeff>(
     mu: Option<&C>,
 ) -> Poly<C> {
     let m = pole.mult;
+    if m == 1 && mu.is_none() {
+        // Z{r_1/(s - p)} = r_1 z/(z - q): the general sum below with n = 0.
+        return Poly::from_ascending(vec![C::zero(), r[0].clone()]);
+    }
     let zq = Poly::from_ascending(vec![-pole.q.clone(), C::one()]);
     let mut zq_pows = vec![Poly::one()];
     for _ in 0..m {
@@ -205,21 +225,36 @@ pub(crate) fn pole_numerator<C: FieldCoeff>(
     acc
 }
 
-/// `p (z - q)^m`, by `m` multiplications with a linear factor (`O(m deg p)`).
-fn mul_linear_pow<C: FieldCoeff>(p: &Poly<C>, q: &C, m: usize) -> Poly<C> {
-    let mut c: Vec<C> = p.coeffs().to_vec();
+/// `c ← c (z - q)^m` on ascending coefficients, in place (`O(m len c)`);
+/// high zero coefficients are kept (the caller trims).
+fn mul_linear_pow<C: FieldCoeff>(c: &mut Vec<C>, q: &C, m: usize) {
     for _ in 0..m {
         // (z - q) Σ c_k z^k: new_k = c_{k-1} - q c_k
-        let mut next = Vec::with_capacity(c.len() + 1);
-        let mut prev = C::zero();
-        for x in &c {
-            next.push(prev - q.clone() * x.clone());
-            prev = x.clone();
+        let Some(top) = c.last().cloned() else { return };
+        c.push(top);
+        for k in (1..c.len() - 1).rev() {
+            c[k] = c[k - 1].clone() - q.clone() * c[k].clone();
         }
-        next.push(prev);
-        c = next;
+        c[0] = C::zero() - q.clone() * c[0].clone();
     }
-    Poly::from_ascending(c).with_var(p.var())
+}
+
+/// `acc += a b` on ascending coefficients (`acc` grown as needed).
+fn add_product<C: FieldCoeff>(acc: &mut Vec<C>, a: &[C], b: &[C]) {
+    if a.is_empty() || b.is_empty() {
+        return;
+    }
+    if acc.len() < a.len() + b.len() - 1 {
+        acc.resize(a.len() + b.len() - 1, C::zero());
+    }
+    for (i, x) in a.iter().enumerate() {
+        if x.is_zero() {
+            continue;
+        }
+        for (j, y) in b.iter().enumerate() {
+            acc[i + j] = acc[i + j].clone() + x.clone() * y.clone();
+        }
+    }
 }
 
 /// The discrete rational function `Σ_i M_i(z)/(z - q_i)^{m_i}`, times
@@ -240,31 +275,30 @@ pub(crate) fn assemble<C: FieldCoeff>(
     // N <- N (z - q_i)^{m_i} + M_i D, D <- D (z - q_i)^{m_i}. Each step costs
     // O(m_i deg D) (linear factors, and deg M_i <= m_i), so the whole sum is
     // O(n^2) instead of one product of all other factors per pole (O(n^3)).
-    let mut n_acc: Poly<C> = Poly::zero();
-    let mut d_acc: Poly<C> = Poly::one();
+    // Both accumulate in place on coefficient vectors (one allocation each).
+    let total: usize = poles.iter().map(|p| p.mult).sum();
+    let mut n_acc: Vec<C> = Vec::with_capacity(total + 2);
+    let mut d_acc: Vec<C> = Vec::with_capacity(total + 2);
+    d_acc.push(C::one());
     for (i, (pl, mi)) in poles.iter().zip(numerators).enumerate() {
         if Some(i) == zero_pole {
             continue;
         }
-        let next_n = mul_linear_pow(&n_acc, &pl.q, pl.mult);
-        n_acc = if mi.is_zero() { next_n } else { &next_n + &(mi * &d_acc) };
-        d_acc = mul_linear_pow(&d_acc, &pl.q, pl.mult);
+        mul_linear_pow(&mut n_acc, &pl.q, pl.mult);
+        add_product(&mut n_acc, mi.coeffs(), &d_acc);
+        mul_linear_pow(&mut d_acc, &pl.q, pl.mult);
     }
     // With the pole at q = 1 (multiplicity m_0, lowered to e_0 = m_0 - hold by
     // the hold's (z - 1)^hold):
     // (z - 1)^hold (N/D + M_0/(z - 1)^{m_0}) = (N (z - 1)^{m_0} + M_0 D) / (D (z - 1)^{e_0}).
     let one = C::one();
-    let (num, den) = match zero_pole {
-        Some(i0) => {
-            let m0 = poles[i0].mult;
-            let mut num = mul_linear_pow(&n_acc, &one, m0);
-            if !numerators[i0].is_zero() {
-                num += &numerators[i0] * &d_acc;
-            }
-            (num, mul_linear_pow(&d_acc, &one, m0 - hold))
-        }
-        None => (n_acc, d_acc),
-    };
+    if let Some(i0) = zero_pole {
+        let m0 = poles[i0].mult;
+        mul_linear_pow(&mut n_acc, &one, m0);
+        add_product(&mut n_acc, numerators[i0].coeffs(), &d_acc);
+        mul_linear_pow(&mut d_acc, &one, m0 - hold);
+    }
+    let (num, den) = (Poly::from_ascending(n_acc), Poly::from_ascending(d_acc));
     let num = if drop_z > 0 && !num.is_zero() {
         let v = num.valuation().min(drop_z);
         let c = num.coeffs()[v..].to_vec();

@@ -72,9 +72,12 @@ fn with_mult(
 /// about `ε^(1/m)` (`1e-2` for `m = 8`), so closer roots may be one repeated
 /// root, which the exact test then decides.
 fn has_cluster(r: &[Complex64]) -> bool {
+    // Squared moduli: one square root per root instead of three per pair.
+    let size: Vec<f64> = r.iter().map(|a| a.norm_sqr().sqrt().max(1e-300)).collect();
     for (i, a) in r.iter().enumerate() {
-        for b in &r[i + 1..] {
-            if (a - b).norm() <= 2e-2 * a.norm().max(b.norm()).max(1e-300) {
+        for (j, b) in r.iter().enumerate().skip(i + 1) {
+            let d = 2e-2 * size[i].max(size[j]);
+            if (a - b).norm_sqr() <= d * d {
                 return true;
             }
         }
@@ -151,17 +154,17 @@ fn pair_conjugates(roots: &mut [Complex64]) {
             used[i] = true;
             continue;
         }
-        let mut best: Option<usize> = None;
+        let mut best: Option<(usize, f64)> = None;
         for j in (i + 1)..n {
             if !used[j] && roots[j].im * r.im < 0.0 {
-                let d = (roots[j] - r.conj()).norm();
-                if best.is_none_or(|b| d < (roots[b] - r.conj()).norm()) {
-                    best = Some(j);
+                let d = (roots[j] - r.conj()).norm_sqr();
+                if best.is_none_or(|(_, bd)| d < bd) {
+                    best = Some((j, d));
                 }
             }
         }
         used[i] = true;
-        if let Some(j) = best {
+        if let Some((j, _)) = best {
             used[j] = true;
             let avg = (r + roots[j].conj()) * 0.5;
             roots[i] = avg;
