@@ -9,9 +9,16 @@
 //!   exact.
 //! * **Float coefficients**: the Aberth–Ehrlich simultaneous iteration
 //!   ([`RootMethod::Aberth`], the default at every degree) started from the
-//!   Newton polygon of the coefficient moduli (Bini's initial guesses), with a
-//!   backward-error stopping test, then one Newton correction per root with a
-//!   compensated (twice-the-working-precision) evaluation. It costs `O(n²)`
+//!   Newton polygon of the coefficient moduli (Bini's initial guesses), in
+//!   Gauss–Seidel order with Horner run for two roots at a time (independent
+//!   recurrences that hide each other's latency), with a backward-error
+//!   stopping test — or, once a root's correction is below `1e-7 |z|` and at
+//!   least squares the previous one (cubic convergence of a simple root), an
+//!   early stop that leaves the last digits to the polish — then one Newton
+//!   correction per root with a compensated (twice-the-working-precision)
+//!   evaluation. For real coefficients a root next to the real axis is
+//!   polished in real arithmetic and kept real when that is a root to
+//!   rounding level, and a conjugate pair is polished once. It costs `O(n²)`
 //!   per sweep against `O(n³)` for a dense eigen solve and was faster and at
 //!   least as accurate at every degree measured (10 to 1000, see
 //!   `benches/poly.rs`). The balanced companion matrix
@@ -257,7 +264,7 @@ pub(crate) fn solve_complex(
     }
     // Scale the coefficients by a power of two (exactly) so that the largest
     // modulus is near 1 (no overflow in Horner).
-    let s = a.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let s = a.iter().map(|&c| modulus(c)).fold(0.0, f64::max);
     let s = 2f64.powi(s.log2().round() as i32);
     let a: Vec<C64> = a.iter().map(|c| c / s).collect();
     let n = a.len() - 1;
@@ -279,8 +286,12 @@ pub(crate) fn solve_complex(
         }
     };
     if opts.polish && n > 1 {
-        for zi in &mut z {
-            *zi = newton_polish(&a, *zi);
+        if real {
+            polish_real(&a, &mut z);
+        } else {
+            for zi in &mut z {
+                *zi = newton_polish(&a, *zi);
+            }
         }
     }
     let mut found = cluster(&a, &z, opts.cluster);
@@ -314,21 +325,66 @@ fn horner_d(a: &[C64], z: C64) -> (C64, C64, f64) {
     (p, d, u * (2.0 * e - l1(p)).max(0.0) * 4.0)
 }
 
+/// `|c|`, without a `hypot` for a real `c`.
+fn modulus(c: C64) -> f64 {
+    if c.im == 0.0 { c.re.abs() } else { c.norm() }
+}
+
+/// [`horner_d`] at two points, `a` at `x` and `b` at `y` (equal lengths),
+/// with the same operations: the two recurrences are independent, and
+/// interleaved they hide each other's latency (Horner is one long chain of
+/// dependent multiplications and additions).
+fn horner_d2(a: &[C64], x: C64, b: &[C64], y: C64) -> [(C64, C64, f64); 2] {
+    let n = a.len() - 1;
+    let l1 = |c: C64| c.re.abs() + c.im.abs();
+    let (ax, ay) = (x.norm_sqr().sqrt(), y.norm_sqr().sqrt());
+    let (mut p, mut q) = (a[n], b[n]);
+    let (mut dp, mut dq) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    let (mut ep, mut eq) = (l1(p) * 0.5, l1(q) * 0.5);
+    for k in (0..n).rev() {
+        dp = dp * x + p;
+        dq = dq * y + q;
+        p = p * x + a[k];
+        q = q * y + b[k];
+        ep = ep * ax + l1(p);
+        eq = eq * ay + l1(q);
+    }
+    let u = f64::EPSILON * 0.5;
+    [(p, dp, u * (2.0 * ep - l1(p)).max(0.0) * 4.0), (q, dq, u * (2.0 * eq - l1(q)).max(0.0) * 4.0)]
+}
+
+/// Where [`newton_ratio`] runs Horner for `z`: on `a` at `z` inside the unit
+/// disk, on the reversed coefficients at `w = 1/z` outside (no overflow).
+fn ratio_point<'c>(a: &'c [C64], rev: &'c [C64], z: C64) -> (&'c [C64], C64, bool) {
+    if z.norm_sqr() <= 1.0 { (a, z, false) } else { (rev, z.inv(), true) }
+}
+
+/// The Newton ratio and the rounding-level test from Horner's `(value,
+/// derivative, error bound)` at the point [`ratio_point`] chose.
+fn ratio_from(n: usize, w: C64, inverted: bool, (p, d, e): (C64, C64, f64)) -> (C64, bool) {
+    if !inverted {
+        return (p / d, p.norm_sqr() <= e * e);
+    }
+    // p(z) = z^n q(w), p'(z) = z^(n-1) (n q(w) - w q'(w)).
+    let ratio = C64::new(1.0, 0.0) / (w * (n as f64 - w * d / p));
+    let q2 = p.norm_sqr();
+    (if q2 == 0.0 { C64::new(0.0, 0.0) } else { ratio }, q2 <= e * e)
+}
+
 /// Horner on reversed coefficients at `w = 1/z`: returns the Newton ratio
 /// `p(z)/p'(z)` and whether `z` is a root to rounding level.
 fn newton_ratio(a: &[C64], rev: &[C64], z: C64) -> (C64, bool) {
-    let n = (a.len() - 1) as f64;
-    if z.norm_sqr() <= 1.0 {
-        let (p, d, e) = horner_d(a, z);
-        (p / d, p.norm_sqr() <= e * e)
-    } else {
-        let w = z.inv();
-        let (q, dq, e) = horner_d(rev, w);
-        // p(z) = z^n q(w), p'(z) = z^(n-1) (n q(w) - w q'(w)).
-        let ratio = C64::new(1.0, 0.0) / (w * (n - w * dq / q));
-        let q2 = q.norm_sqr();
-        (if q2 == 0.0 { C64::new(0.0, 0.0) } else { ratio }, q2 <= e * e)
-    }
+    let (c, w, inverted) = ratio_point(a, rev, z);
+    ratio_from(a.len() - 1, w, inverted, horner_d(c, w))
+}
+
+/// [`newton_ratio`] at two points, evaluated together ([`horner_d2`]).
+fn newton_ratio2(a: &[C64], rev: &[C64], x: C64, y: C64) -> [(C64, bool); 2] {
+    let n = a.len() - 1;
+    let (c1, w1, inv1) = ratio_point(a, rev, x);
+    let (c2, w2, inv2) = ratio_point(a, rev, y);
+    let [h1, h2] = horner_d2(c1, w1, c2, w2);
+    [ratio_from(n, w1, inv1, h1), ratio_from(n, w2, inv2, h2)]
 }
 
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
@@ -452,6 +508,123 @@ fn derivative_at(a: &[C64], z: C64) -> C64 {
     d * z + p
 }
 
+/// The Newton correction of [`newton_polish`] for the roots of a real
+/// polynomial, with the same acceptance rules and fewer compensated
+/// evaluations:
+/// * a root within its rounding-level neighbourhood of the real axis (the
+///   test of `symmetrize`) is polished as a real number, in real compensated
+///   arithmetic, and kept real if it is then a root to `8 ε` componentwise
+///   backward error (the level at which `symmetrize` makes a root real);
+///   otherwise it is polished as a complex root;
+/// * a root in the upper half plane whose nearest lower root is its
+///   conjugate to `√ε |z|` (the pairing distance of `symmetrize`) is polished
+///   once and its partner set to the exact conjugate.
+fn polish_real(a: &[C64], z: &mut [C64]) {
+    let n = z.len();
+    let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
+    let mut claimed = vec![false; n];
+    for i in 0..n {
+        let zi = z[i];
+        if zi.im == 0.0 || near_real_axis(a, zi) {
+            if let Some(x) = real_polish(&ar, zi.re) {
+                z[i] = C64::new(x, 0.0);
+                claimed[i] = true;
+            }
+        }
+    }
+    for i in 0..n {
+        if claimed[i] {
+            continue;
+        }
+        claimed[i] = true;
+        let zi = z[i];
+        let partner = if zi.im > 0.0 {
+            (0..n)
+                .filter(|&j| !claimed[j] && z[j].im < 0.0)
+                .map(|j| (j, (zi - z[j].conj()).norm_sqr()))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .filter(|&(_, d2)| d2 <= f64::EPSILON * zi.norm_sqr())
+        } else {
+            None
+        };
+        z[i] = newton_polish(a, zi);
+        if let Some((j, _)) = partner {
+            if z[i].im > 0.0 {
+                claimed[j] = true;
+                z[j] = z[i].conj();
+            }
+        }
+    }
+}
+
+/// Whether `z` lies within the rounding-level pseudozero neighbourhood of
+/// the real axis of a simple root (the test `symmetrize` applies).
+fn near_real_axis(a: &[C64], z: C64) -> bool {
+    let n = a.len() - 1;
+    let (_, d, e) = horner_d(a, z);
+    let radius =
+        if d.norm() > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / d.norm() } else { f64::INFINITY };
+    z.im.abs() <= radius.max(4.0 * f64::EPSILON * z.norm())
+}
+
+/// One Newton correction of the real point `x` for the real polynomial `ar`
+/// (ascending), with compensated evaluation, taken under the rules of
+/// [`newton_polish`]; the result if it is a root to `8 ε` componentwise
+/// backward error, else `None`.
+fn real_polish(ar: &[f64], x: f64) -> Option<f64> {
+    let accept = 8.0 * f64::EPSILON;
+    let be = |x: f64, p: f64| {
+        let ax = x.abs();
+        let s = ar.iter().rev().fold(0.0, |s, c| s * ax + c.abs());
+        if s == 0.0 { 0.0 } else { p.abs() / s }
+    };
+    let p0 = eval_compensated_real(ar, x);
+    if p0 == 0.0 {
+        return Some(x);
+    }
+    let n = ar.len() - 1;
+    let mut d = ar[n] * n as f64;
+    for k in (1..n).rev() {
+        d = d * x + ar[k] * k as f64;
+    }
+    if d == 0.0 {
+        return (be(x, p0) <= accept).then_some(x);
+    }
+    let x1 = x - p0 / d;
+    if !x1.is_finite() {
+        return (be(x, p0) <= accept).then_some(x);
+    }
+    let p1 = eval_compensated_real(ar, x1);
+    let (x, p) =
+        if p1.abs() < p0.abs() || (x1 - x).abs() <= 1e-8 * x.abs() { (x1, p1) } else { (x, p0) };
+    (be(x, p) <= accept).then_some(x)
+}
+
+/// `Σ a_k x^k` for real `a` and `x` by compensated Horner (Graillat, Langlois,
+/// Louvet), as accurate as Horner in twice the working precision.
+fn eval_compensated_real(a: &[f64], x: f64) -> f64 {
+    let n = a.len() - 1;
+    let mut s = a[n];
+    let mut c = 0.0;
+    if x.abs() > TWO_PROD_BIG {
+        for k in (0..n).rev() {
+            let (p, e) = two_prod(s, x);
+            let (t, f) = two_sum(p, a[k]);
+            c = c * x + (e + f);
+            s = t;
+        }
+        return s + c;
+    }
+    let xs = split(x);
+    for k in (0..n).rev() {
+        let (p, e) = if s.abs() > TWO_PROD_BIG { two_prod(s, x) } else { two_prod_split(s, x, xs) };
+        let (t, f) = two_sum(p, a[k]);
+        c = c * x + (e + f);
+        s = t;
+    }
+    s + c
+}
+
 fn newton_polish(a: &[C64], z: C64) -> C64 {
     let p0 = eval_compensated(a, z);
     if p0.norm_sqr() == 0.0 {
@@ -527,33 +700,70 @@ fn aberth(a: &[C64], max_iter: usize) -> Option<Vec<C64>> {
     let rev: Vec<C64> = a.iter().rev().copied().collect();
     let mut z = initial_guesses(a);
     let mut done = vec![false; n];
-    for _ in 0..max_iter {
-        let mut all = true;
-        for i in 0..n {
-            if done[i] {
-                continue;
-            }
-            let zi = z[i];
-            let (ratio, ok) = newton_ratio(a, &rev, zi);
-            if ok {
-                done[i] = true;
-                continue;
-            }
-            all = false;
-            let mut s = C64::new(0.0, 0.0);
-            for (j, zj) in z.iter().enumerate() {
-                if j != i {
-                    let d = zi - zj;
-                    let q = d.norm_sqr();
-                    if q > 0.0 {
-                        s += d.conj() * (1.0 / q);
-                    }
+    // The squared relative size of each root's last correction.
+    let mut prev_step = vec![f64::INFINITY; n];
+    // The Aberth correction of root i from its Newton ratio; whether the
+    // correction says the root has converged.
+    let update = |z: &mut [C64], prev_step: &mut [f64], i: usize, ratio: C64| -> bool {
+        let zi = z[i];
+        let mut s = C64::new(0.0, 0.0);
+        for (j, zj) in z.iter().enumerate() {
+            if j != i {
+                let d = zi - zj;
+                let q = d.norm_sqr();
+                if q > 0.0 {
+                    s += d.conj() * (1.0 / q);
                 }
             }
-            let w = ratio / (C64::new(1.0, 0.0) - ratio * s);
-            if w.re.is_finite() && w.im.is_finite() {
-                z[i] = zi - w;
+        }
+        let w = ratio / (C64::new(1.0, 0.0) - ratio * s);
+        if w.re.is_finite() && w.im.is_finite() {
+            z[i] = zi - w;
+            let rel = w.norm_sqr() / zi.norm_sqr();
+            let prev = std::mem::replace(&mut prev_step[i], rel);
+            // Below 1e-7 |z| and at least squaring the previous relative
+            // correction (a simple root in its cubic convergence region; a
+            // multiple root converges linearly and goes on to the residual
+            // test): the next correction is below rounding.
+            return rel <= 1e-14 && rel <= prev * prev;
+        }
+        false
+    };
+    for _ in 0..max_iter {
+        let mut all = true;
+        let mut i = 0;
+        while i < n {
+            if done[i] {
+                i += 1;
+                continue;
             }
+            // Horner runs for two active roots at once; the corrections are
+            // still applied one after the other (Gauss–Seidel: the second
+            // root's sum sees the first root's new value), exactly as if
+            // evaluated one at a time, since p(z_j) does not depend on z_i.
+            let next = (i + 1..n).find(|&j| !done[j]);
+            let (evals, last) = match next {
+                Some(j) => {
+                    let [ri, rj] = newton_ratio2(a, &rev, z[i], z[j]);
+                    ([(i, ri), (j, rj)], j)
+                }
+                None => {
+                    let ri = newton_ratio(a, &rev, z[i]);
+                    ([(i, ri), (usize::MAX, ri)], i)
+                }
+            };
+            for (k, (ratio, ok)) in evals {
+                if k == usize::MAX {
+                    continue;
+                }
+                if ok {
+                    done[k] = true;
+                } else {
+                    all = false;
+                    done[k] = update(&mut z, &mut prev_step, k, ratio);
+                }
+            }
+            i = last + 1;
         }
         if all {
             return Some(z);
