@@ -438,7 +438,14 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 /// Pole errors are those of `exp` (a few ulps, relative). The low-frequency
 /// (DC) gain of the zoh/foh result equals the continuous one to rounding in
 /// the factor products (`≈ n ε` relative for `n` factors). The zeros are
-/// the roots of the discrete numerator, as conditioned as that polynomial.
+/// the roots of the discrete numerator, which here is the partial-fraction
+/// sum: it cancels to a relative accuracy of about `ε / ∏ |p_i T|` over the
+/// non-zero poles, so when the sample period is short against many time
+/// constants the zeros are not to be trusted (order 30 with `T = 0.01`
+/// and poles of modulus 1 … 15: rounding noise). [`c2d_zpk_parts`] takes
+/// the numerator from the matrix exponential instead and stays accurate
+/// there; this function is the fast route for poles, the DC gain and
+/// moderate orders.
 ///
 /// # Examples
 /// ```
