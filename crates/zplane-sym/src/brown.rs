@@ -548,20 +548,27 @@ pub(crate) fn gcd_cofactors(a: &MPoly, b: &MPoly) -> Option<Cofactors> {
     crate::brown_word::cofactors(a, b).or_else(|| gcd_cofactors_big(a, b))
 }
 
-/// [`gcd_cofactors`] in `BigInt` arithmetic throughout.
-pub(crate) fn gcd_cofactors_big(a: &MPoly, b: &MPoly) -> Option<Cofactors> {
+/// The variables of `a` and `b` in Brown's order — the one of largest degree
+/// first (the univariate gcds are cheap), those of least degree last (they
+/// are evaluated: fewest points) — and the packed layout of their exponents;
+/// `None` when the exponents do not fit one.
+pub(crate) fn gcd_variables(a: &MPoly, b: &MPoly) -> Option<(Vec<Symbol>, Layout)> {
     let mut vars: Vec<Symbol> = a.symbols();
     vars.extend(b.symbols());
     vars.sort();
     vars.dedup();
-    // The variable of largest degree is the main one (the univariate gcds
-    // are cheap); those of least degree are evaluated (fewest points).
     let deg = |p: &MPoly, s: Symbol| p.degree_in(s).unwrap_or(0);
     vars.sort_by_key(|&s| {
         (std::cmp::Reverse(deg(a, s).min(deg(b, s))), std::cmp::Reverse(deg(a, s).max(deg(b, s))))
     });
     let max_deg = vars.iter().map(|&s| deg(a, s).max(deg(b, s))).max().unwrap_or(0);
     let lay = Layout::new(vars.len(), max_deg)?;
+    Some((vars, lay))
+}
+
+/// [`gcd_cofactors`] in `BigInt` arithmetic throughout.
+pub(crate) fn gcd_cofactors_big(a: &MPoly, b: &MPoly) -> Option<Cofactors> {
+    let (vars, lay) = gcd_variables(a, b)?;
     let (ca, za) = to_zp(a, &vars, lay);
     let (cb, zb) = to_zp(b, &vars, lay);
     let (g, qa, qb) = gcd_z(&za, &zb, lay)?;

@@ -50,19 +50,7 @@ impl Frame {
     /// those of least degree last (they are evaluated: fewest points); `None`
     /// when the exponents do not fit a packed layout.
     pub(crate) fn new(a: &MPoly, b: &MPoly) -> Option<Frame> {
-        let mut vars: Vec<Symbol> = a.symbols();
-        vars.extend(b.symbols());
-        vars.sort();
-        vars.dedup();
-        let deg = |p: &MPoly, s: Symbol| p.degree_in(s).unwrap_or(0);
-        vars.sort_by_key(|&s| {
-            (
-                std::cmp::Reverse(deg(a, s).min(deg(b, s))),
-                std::cmp::Reverse(deg(a, s).max(deg(b, s))),
-            )
-        });
-        let max_deg = vars.iter().map(|&s| deg(a, s).max(deg(b, s))).max().unwrap_or(0);
-        let lay = Layout::new(vars.len(), max_deg)?;
+        let (vars, lay) = crate::brown::gcd_variables(a, b)?;
         let mut by_name: Vec<usize> = (0..vars.len()).collect();
         by_name.sort_by_key(|&i| vars[i]);
         Some(Frame { vars, lay, by_name })
