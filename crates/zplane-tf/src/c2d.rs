@@ -438,14 +438,17 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 /// Pole errors are those of `exp` (a few ulps, relative). The low-frequency
 /// (DC) gain of the zoh/foh result equals the continuous one to rounding in
 /// the factor products (`≈ n ε` relative for `n` factors). The zeros are
-/// the roots of the discrete numerator, which here is the partial-fraction
-/// sum: it cancels to a relative accuracy of about `ε / ∏ |p_i T|` over the
-/// non-zero poles, so when the sample period is short against many time
-/// constants the zeros are not to be trusted (order 30 with `T = 0.01`
-/// and poles of modulus 1 … 15: rounding noise). [`c2d_zpk_parts`] takes
-/// the numerator from the matrix exponential instead and stays accurate
-/// there; this function is the fast route for poles, the DC gain and
-/// moderate orders.
+/// the roots of the discrete numerator. The partial-fraction sum that gives
+/// it cancels to a relative accuracy of about `ε / ∏ |p_i T|` over the
+/// non-zero poles (`|p_i T| < 1`), so where that product is below `1e-7`
+/// (a sample period short against several time constants) the numerator is
+/// taken from the matrix exponential instead, as in [`c2d_zpk_parts`]
+/// (slower: about 0.15 ms at order 10). That keeps the sampling zeros
+/// accurate at moderate orders (order 10 with `T = 0.01`: relative errors
+/// below `1e-4` against a 250-digit reference); at high orders the
+/// extreme sampling zeros (moduli far from 1) are still inaccurate (order
+/// 16: the largest off by 0.4 %, the smallest by 4 %; order 30: the outer
+/// half of the 29), since the numerator there is read from values on a circle.
 ///
 /// # Examples
 /// ```
@@ -465,7 +468,13 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
     let f = g.factored_s();
     let mut out = match opts.method {
         C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
-            let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
+            let mut d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
+            if delay.mu.is_none() && d.z_poles == 0 && methods::residue_sum_cancels(&f, t) {
+                // The numerator from the matrix exponential (the poles stay
+                // the exact images e^{pT}; a whole dead time is added below).
+                let (num, _) = c2d_zpk_parts(g, t, &C2dOptions { delay: 0.0, ..*opts })?;
+                d.num = num.map(|c| Complex64::new(*c, 0.0));
+            }
             methods::finish_zpk(d, &f, t, opts.method)?
         }
         C2dMethod::Matched => methods::matched(&f, dd - nd, t),

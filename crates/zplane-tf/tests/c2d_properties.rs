@@ -211,3 +211,65 @@ fn degree_30_keeps_exact_poles_and_dc_gain() {
         assert_eq!(gz.poles.len(), 30);
     }
 }
+
+/// The bench system of order `n` (`benches/c2d.rs`): pole pairs
+/// `k(-0.3 ± j sqrt(0.91))`, `k = 1 … n/2`, no zeros, `G(0) = 1`.
+fn bench_system(n: usize) -> Zpk {
+    let mut poles = Vec::new();
+    for k in 1..=n / 2 {
+        let w = k as f64;
+        let p = Complex64::new(-0.3 * w, w * 0.91f64.sqrt());
+        poles.push(p);
+        poles.push(p.conj());
+    }
+    let gain = poles.iter().fold(Complex64::new(1.0, 0.0), |a, p| a * (-p)).re;
+    Zpk::new(vec![], poles, gain)
+}
+
+#[test]
+fn sampling_zeros_at_a_short_sample_period() {
+    // The zoh zeros of the order-6 and order-10 bench systems at T = 0.01,
+    // from the 250-digit residue sum of benches/peers/c2d_zeros_mpmath.py
+    // (run with 6 and 10). The double-precision partial-fraction sum cancels
+    // to ~eps/prod|p T| (4e-11 at order 6, 1e-16 at order 10) and gave zeros
+    // wrong by 2 % (order 6) or complex noise (order 10).
+    let cases: [(usize, &[f64], f64); 2] = [
+        (
+            6,
+            &[
+                -50.952837425547806,
+                -4.518431020728047,
+                -0.9948702501738161,
+                -0.21905102915002958,
+                -0.019425161749275378,
+            ],
+            1e-9,
+        ),
+        (
+            10,
+            &[
+                -955.8992351150583,
+                -37.23040285708038,
+                -7.468245187999501,
+                -2.4947755423045264,
+                -0.9918511873273576,
+                -0.394331689256646,
+                -0.13172701013605093,
+                -0.026423832517715393,
+                -0.0010291563981501095,
+            ],
+            1e-4,
+        ),
+    ];
+    for (n, want, tol) in cases {
+        let gz = c2d_zpk(&bench_system(n), 0.01, &opts(C2dMethod::Zoh)).unwrap();
+        assert_eq!(gz.zeros.len(), want.len(), "order {n}");
+        for w in want {
+            let best =
+                gz.zeros.iter().map(|z| (z - w).norm() / w.abs()).fold(f64::INFINITY, f64::min);
+            assert!(best < tol, "order {n}: zero {w} off by {best:e} relative: {:?}", gz.zeros);
+        }
+        // The DC gain stays matched.
+        assert!((gz.eval(Complex64::new(1.0, 0.0)).re - 1.0).abs() < 1e-12, "order {n}");
+    }
+}

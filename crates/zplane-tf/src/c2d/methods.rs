@@ -327,6 +327,20 @@ pub(crate) fn check_zpk(
 
 /// The residue conversion of a factored G(s): gain and zeros as linear
 /// factors, poles as given.
+/// Whether the partial-fraction numerator of a factored G(s) loses more
+/// than about `1e-9` relative to cancellation: `∏ min(|p T|, 1)` over the
+/// non-zero poles (with multiplicity) below `1e-7`.
+pub(crate) fn residue_sum_cancels(f: &FactoredS, t: f64) -> bool {
+    let mut log = 0.0;
+    for &(p, m) in &f.poles {
+        let x = p.norm() * t;
+        if x > 0.0 && x < 1.0 {
+            log += m as f64 * x.log10();
+        }
+    }
+    log < -7.0
+}
+
 pub(crate) fn residue_convert_zpk(
     gain: f64,
     f: &FactoredS,
