@@ -298,6 +298,77 @@ fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
     d
 }
 
+/// The diagonal blocks (start, size 1 or 2) when the state matrix is block
+/// lower triangular with blocks of at most two (a cascade realization and
+/// its matrix exponential, whose zeros above the blocks are exact zeros);
+/// `None` otherwise.
+fn diagonal_blocks(ss: &StateSpace) -> Option<Vec<(usize, usize)>> {
+    let n = ss.n();
+    for i in 0..n {
+        for j in i + 2..n {
+            if ss.a[(i, j)] != 0.0 {
+                return None;
+            }
+        }
+    }
+    let mut blocks = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if i + 1 < n && ss.a[(i, i + 1)] != 0.0 {
+            if i + 2 < n && ss.a[(i + 1, i + 2)] != 0.0 {
+                return None;
+            }
+            blocks.push((i, 2));
+            i += 2;
+        } else {
+            blocks.push((i, 1));
+            i += 1;
+        }
+    }
+    Some(blocks)
+}
+
+/// Solves `M x = b` for a block lower triangular `M` (row-major, diagonal
+/// blocks of one or two) by block forward substitution: `O(n²)`, the
+/// backward-stable solve of a triangular system, and it keeps the structure
+/// of a cascade (no row exchanges across blocks).
+fn solve_block_lower(
+    m: &[Complex64],
+    mut b: Vec<Complex64>,
+    n: usize,
+    blocks: &[(usize, usize)],
+) -> Option<Vec<Complex64>> {
+    let zero = Complex64::new(0.0, 0.0);
+    for &(s, size) in blocks {
+        for i in s..s + size {
+            let mut acc = b[i];
+            for j in 0..s {
+                acc -= m[i * n + j] * b[j];
+            }
+            b[i] = acc;
+        }
+        if size == 1 {
+            let d = m[s * n + s];
+            if d == zero {
+                return None;
+            }
+            b[s] /= d;
+        } else {
+            // [p q; r t] x = [u; v] by Cramer's rule.
+            let (p, q, r, t) =
+                (m[s * n + s], m[s * n + s + 1], m[(s + 1) * n + s], m[(s + 1) * n + s + 1]);
+            let det = p * t - q * r;
+            if det == zero {
+                return None;
+            }
+            let (u, v) = (b[s], b[s + 1]);
+            b[s] = (u * t - q * v) / det;
+            b[s + 1] = (p * v - r * u) / det;
+        }
+    }
+    Some(b)
+}
+
 /// Solves `M x = b` for a small complex matrix (row-major) by Gaussian
 /// elimination with partial pivoting; `None` when singular.
 fn solve(mut m: Vec<Complex64>, mut b: Vec<Complex64>, n: usize) -> Option<Vec<Complex64>> {
@@ -348,7 +419,10 @@ pub(crate) fn eval_ss(ss: &StateSpace, z: Complex64) -> Option<Complex64> {
         }
     }
     let b: Vec<Complex64> = (0..n).map(|i| Complex64::new(ss.b[(i, 0)], 0.0)).collect();
-    let x = solve(m, b, n)?;
+    let x = match diagonal_blocks(ss) {
+        Some(blocks) => solve_block_lower(&m, b, n, &blocks)?,
+        None => solve(m, b, n)?,
+    };
     Some((0..n).map(|j| x[j] * ss.c[(0, j)]).sum::<Complex64>() + ss.d)
 }
 
