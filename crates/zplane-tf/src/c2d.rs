@@ -470,10 +470,12 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
         C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
             let mut d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
             if delay.mu.is_none() && d.z_poles == 0 && methods::residue_sum_cancels(&f, t) {
-                // The numerator from the matrix exponential (the poles stay
-                // the exact images e^{pT}; a whole dead time is added below).
-                let (num, _) = c2d_zpk_parts(g, t, &C2dOptions { delay: 0.0, ..*opts })?;
-                d.num = num.map(|c| Complex64::new(*c, 0.0));
+                // The numerator from the matrix exponential, as in
+                // c2d_zpk_parts (the poles stay the exact images e^{pT}).
+                if let Some(num) = factored::expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))?
+                {
+                    d.num = num.map(|c| Complex64::new(*c, 0.0));
+                }
             }
             methods::finish_zpk(d, &f, t, opts.method)?
         }

@@ -71,13 +71,8 @@ pub fn c2d_zpk_parts(
         let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
         let mut znum = d.num.map(|c| c.re);
         if delay.mu.is_none() && d.z_poles == 0 {
-            // As in c2d_parts: the numerator from the matrix exponential of a
-            // cascade realization, with the exactly mapped poles.
-            let dss = c2d_ss(&StateSpace::cascade(f.k, &f.zeros, &f.poles), t, opts.method)?;
-            let cap = methods::num_degree_cap(opts.method, dd as isize - nd as isize, dd, false);
-            if let Some(p) = ss::numerator_on_circle(&dss, &d.poles, dd) {
-                let c = p.coeffs();
-                znum = Poly::from_ascending(c[..c.len().min(cap + 1)].to_vec());
+            if let Some(p) = expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))? {
+                znum = p;
             }
         }
         let (gs, nu) = methods::low_freq_gain_s(f.k, &f.zeros, &f.poles);
@@ -98,6 +93,26 @@ pub fn c2d_zpk_parts(
     }
     poles.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), delay.whole));
     Ok((znum, poles))
+}
+
+/// The numerator of G(z) from the matrix exponential of a cascade
+/// realization of the factors, read on a circle around the exactly mapped
+/// poles `poles` and cut to the method's degree (`degrees`: those of the
+/// continuous numerator and denominator); `None` when a circle point is a
+/// pole of the realization.
+pub(crate) fn expm_numerator(
+    f: &methods::FactoredS,
+    t: f64,
+    method: C2dMethod,
+    poles: &[(Complex64, usize)],
+    (nd, dd): (usize, usize),
+) -> Result<Option<Poly<f64>>, C2dError> {
+    let dss = c2d_ss(&StateSpace::cascade(f.k, &f.zeros, &f.poles), t, method)?;
+    let cap = methods::num_degree_cap(method, dd as isize - nd as isize, dd, false);
+    Ok(ss::numerator_on_circle(&dss, poles, dd).map(|p| {
+        let c = p.coeffs();
+        Poly::from_ascending(c[..c.len().min(cap + 1)].to_vec())
+    }))
 }
 
 #[cfg(test)]
