@@ -443,7 +443,7 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 /// non-zero poles (`|p_i T| < 1`), so where that product is below `1e-7`
 /// (a sample period short against several time constants) the numerator is
 /// taken from the matrix exponential instead, as in [`c2d_zpk_parts`]
-/// (slower: about 0.15 ms at order 10). That keeps the sampling zeros
+/// (a few times slower at moderate orders). That keeps the sampling zeros
 /// accurate at moderate orders (order 10 with `T = 0.01`: relative errors
 /// below `1e-4` against a 250-digit reference); at high orders the
 /// extreme sampling zeros (moduli far from 1) are still inaccurate (order
