@@ -254,13 +254,7 @@ fn off_exact_roots(p: &[BigInt], r: IsoRoot, exact: &[Q]) -> IsoRoot {
 mod tests {
     use super::*;
 
-    fn z(v: &[i64]) -> Vec<BigInt> {
-        v.iter().map(|&x| BigInt::from(x)).collect()
-    }
-
-    fn q(n: i64, d: i64) -> Q {
-        Q::new(BigInt::from(n), BigInt::from(d))
-    }
+    use crate::testing::{ints as z, ratio as q};
 
     fn mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
         let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];

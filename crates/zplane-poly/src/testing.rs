@@ -24,6 +24,28 @@ use crate::coeff::{Coeff, FieldCoeff, Q};
 use crate::poly::Poly;
 use crate::subst::Mobius;
 
+/// Big integers from machine integers (integer-polynomial coefficients in tests).
+///
+/// ```
+/// use zplane_poly::testing::ints;
+/// assert_eq!(ints(&[-2, 0, 1])[0], (-2).into());
+/// ```
+#[must_use]
+pub fn ints(v: &[i64]) -> Vec<num_bigint::BigInt> {
+    v.iter().map(|&x| num_bigint::BigInt::from(x)).collect()
+}
+
+/// The rational `n/d` (`d != 0`).
+///
+/// ```
+/// use zplane_poly::testing::ratio;
+/// assert_eq!(ratio(2, 4).to_string(), "1/2");
+/// ```
+#[must_use]
+pub fn ratio(n: i64, d: i64) -> Q {
+    Q::new(n.into(), d.into())
+}
+
 /// An equality judgement used by the law checks.
 pub type Eq<'a, T> = &'a dyn Fn(&T, &T) -> bool;
 

@@ -309,13 +309,7 @@ fn place(p: &[BigInt], q: &Q, lo: &mut Q, hi: &mut Q) -> Ordering {
 mod tests {
     use super::*;
 
-    fn z(v: &[i64]) -> Vec<BigInt> {
-        v.iter().map(|&x| BigInt::from(x)).collect()
-    }
-
-    fn q(n: i64, d: i64) -> Q {
-        Q::new(BigInt::from(n), BigInt::from(d))
-    }
+    use zplane_poly::testing::{ints as z, ratio as q};
 
     #[test]
     fn close_roots_and_large_coefficients() {
