@@ -26,6 +26,7 @@
 //!   the modified Z-transform.
 //! * Discrete poles are mapped exactly, `z = e^{pT}`, from the continuous poles.
 
+mod chain;
 mod d2c;
 mod error;
 mod expm;
@@ -467,17 +468,30 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
     }
     let f = g.factored_s();
     let mut out = match opts.method {
-        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
-            let mut d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
-            if delay.mu.is_none() && d.z_poles == 0 && methods::residue_sum_cancels(&f, t) {
-                // The numerator from the matrix exponential, as in
-                // c2d_zpk_parts (the poles stay the exact images e^{pT}).
-                if let Some(num) = factored::expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))?
-                {
-                    d.num = num.map(|c| Complex64::new(*c, 0.0));
+        C2dMethod::Zoh if delay.mu.is_none() && g.gain != 0.0 => {
+            // Every numerator coefficient to relative accuracy (chain.rs);
+            // the residue route where the chain's exponentials overflow.
+            let poles = methods::mapped_poles(&f, t);
+            match chain::zoh_numerator(&f, t, &poles) {
+                Some(num) => {
+                    // A zero of G at s = 0 is a zero of G(z) at exactly 1
+                    // (zoh is (1 - z^-1) Z{G/s}); the low-frequency gain
+                    // rule needs it exact.
+                    let at_zero: usize =
+                        f.zeros.iter().filter(|(z, _)| z.norm() == 0.0).map(|(_, m)| m).sum();
+                    let rest = chain::deflate_at_one(&num, at_zero);
+                    let mut zeros = roots::zeros_with_mult(&rest)?;
+                    if at_zero > 0 {
+                        zeros.push((Complex64::new(1.0, 0.0), at_zero));
+                    }
+                    let lead = Some(num.leading_coeff());
+                    methods::finish_with_zeros(&zeros, &poles, lead, &f, t, opts.method)
                 }
+                None => residue_zpk(g, &f, t, opts, delay, (nd, dd))?,
             }
-            methods::finish_zpk(d, &f, t, opts.method)?
+        }
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
+            residue_zpk(g, &f, t, opts, delay, (nd, dd))?
         }
         C2dMethod::Matched => methods::matched(&f, dd - nd, t),
         C2dMethod::Tustin => {
@@ -500,6 +514,27 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
         out.poles.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), delay.whole));
     }
     Ok(out)
+}
+
+/// `c2d_zpk` by residues, with the matrix-exponential numerator where the
+/// partial-fraction sum cancels.
+fn residue_zpk(
+    g: &Zpk,
+    f: &FactoredS,
+    t: f64,
+    opts: &C2dOptions,
+    delay: methods::DelaySplit,
+    (nd, dd): (usize, usize),
+) -> Result<Zpk, C2dError> {
+    let mut d = methods::residue_convert_zpk(g.gain, f, t, opts.method, delay.mu);
+    if delay.mu.is_none() && d.z_poles == 0 && methods::residue_sum_cancels(f, t) {
+        // The numerator from the matrix exponential, as in
+        // c2d_zpk_parts (the poles stay the exact images e^{pT}).
+        if let Some(num) = factored::expm_numerator(f, t, opts.method, &d.poles, (nd, dd))? {
+            d.num = num.map(|c| Complex64::new(*c, 0.0));
+        }
+    }
+    methods::finish_zpk(d, f, t, opts.method)
 }
 
 /// Converts a pulse transfer function back to continuous time: the inverse of

@@ -228,12 +228,14 @@ fn bench_system(n: usize) -> Zpk {
 
 #[test]
 fn sampling_zeros_at_a_short_sample_period() {
-    // The zoh zeros of the order-6 and order-10 bench systems at T = 0.01,
+    // The zoh zeros of the order-6, 10 and 30 bench systems at T = 0.01,
     // from the 250-digit residue sum of benches/peers/c2d_zeros_mpmath.py
-    // (run with 6 and 10). The double-precision partial-fraction sum cancels
-    // to ~eps/prod|p T| (4e-11 at order 6, 1e-16 at order 10) and gave zeros
-    // wrong by 2 % (order 6) or complex noise (order 10).
-    let cases: [(usize, &[f64], f64); 2] = [
+    // (run with 6, 10 and 30). The double-precision partial-fraction sum
+    // cancels to ~eps/prod|p T| (4e-11 at order 6, 1e-16 at order 10) and
+    // gave zeros wrong by 2 % (order 6) or complex noise (order 10); a
+    // numerator read on a circle keeps only the middle zeros at order 30
+    // (its coefficients span 1e-69 to 1e-37, the zeros -1e9 to -1e-9).
+    let cases: [(usize, &[f64], f64); 3] = [
         (
             6,
             &[
@@ -243,7 +245,7 @@ fn sampling_zeros_at_a_short_sample_period() {
                 -0.21905102915002958,
                 -0.019425161749275378,
             ],
-            1e-9,
+            1e-12,
         ),
         (
             10,
@@ -258,7 +260,42 @@ fn sampling_zeros_at_a_short_sample_period() {
                 -0.026423832517715393,
                 -0.0010291563981501095,
             ],
-            1e-4,
+            1e-12,
+        ),
+        (
+            30,
+            &[
+                -1048554927.2064229,
+                -181666.3393567487,
+                -4715.496981205484,
+                -590.1970487873042,
+                -150.80436276590012,
+                -56.50268471490319,
+                -26.591819230371417,
+                -14.477986731374203,
+                -8.69135724217637,
+                -5.581964516825661,
+                -3.758860203819905,
+                -2.616413474642336,
+                -1.862528930708854,
+                -1.3444798896049865,
+                -0.9770334582417395,
+                -0.7100107763559602,
+                -0.5125276578645447,
+                -0.3648510461032264,
+                -0.25396143493791457,
+                -0.17101685764730998,
+                -0.1098348734270771,
+                -0.06593577824698187,
+                -0.03589898452616745,
+                -0.016895125603624633,
+                -0.006330183974387796,
+                -0.001617456084009743,
+                -0.00020244222857921726,
+                -5.254763054979845e-06,
+                -9.10407070986814e-10,
+            ],
+            1.0,
         ),
     ];
     for (n, want, tol) in cases {
@@ -267,6 +304,7 @@ fn sampling_zeros_at_a_short_sample_period() {
         for w in want {
             let best =
                 gz.zeros.iter().map(|z| (z - w).norm() / w.abs()).fold(f64::INFINITY, f64::min);
+            eprintln!("ERR {n} {w} {best:e}");
             assert!(best < tol, "order {n}: zero {w} off by {best:e} relative: {:?}", gz.zeros);
         }
         // The DC gain stays matched.

@@ -17,7 +17,7 @@
 
 use serde_json::Value;
 use zplane_poly::Poly;
-use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_parts};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, Zpk, c2d_parts, c2d_zpk, c2d_zpk_parts};
 
 const DATA: &str = include_str!("../../../benches/peers/data/c2d_reference.json");
 const TOL: f64 = 1e-9;
@@ -85,4 +85,32 @@ fn every_method_agrees_with_the_40_digit_reference_and_with_scipy() {
     // 33 systems × 5 or 6 methods.
     assert!(checked >= 150, "{checked}");
     eprintln!("worst error against the 40-digit reference: {:e} ({})", worst.0, worst.1);
+}
+
+#[test]
+fn factored_zoh_agrees_with_the_40_digit_reference() {
+    // c2d_zpk and c2d_zpk_parts take the zoh numerator from the chain
+    // realization (every coefficient to relative accuracy), a route apart
+    // from c2d_parts': the same table, the same tolerance, compared as
+    // polynomials (c2d_zpk's zeros multiplied back out).
+    let data: Value = serde_json::from_str(DATA).unwrap();
+    let opts = C2dOptions::default();
+    let mut checked = 0;
+    for sys in data["systems"].as_array().unwrap() {
+        let name = sys["name"].as_str().unwrap();
+        let t = sys["T"].as_f64().unwrap();
+        let num = Poly::from_descending(list(&sys["num"]));
+        let den = Poly::from_descending(list(&sys["den"]));
+        let Some(want) = sys["mp"].get("zoh") else { continue };
+        let g = Zpk::from_polys(&num, &den).unwrap();
+        let (n, poles) = c2d_zpk_parts(&g, t, &opts).unwrap();
+        let d = Zpk::new(vec![], poles, 1.0).den();
+        let e = error(&n, &d, want);
+        assert!(e <= TOL, "{name} c2d_zpk_parts: error {e:e}\n got {:?}", n.to_descending());
+        let gz = c2d_zpk(&g, t, &opts).unwrap();
+        let e = error(&gz.num(), &gz.den(), want);
+        assert!(e <= TOL, "{name} c2d_zpk: error {e:e}\n got {:?}", gz.num().to_descending());
+        checked += 1;
+    }
+    assert!(checked >= 30, "{checked}");
 }

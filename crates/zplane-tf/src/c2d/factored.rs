@@ -14,6 +14,7 @@
 use num_complex::Complex64;
 use zplane_poly::Poly;
 
+use super::chain;
 use super::methods::{self, split_delay};
 use super::ss::{self, StateSpace, c2d_ss};
 use super::{C2dError, C2dMethod, C2dOptions, Zpk, low_freq_gain_poly};
@@ -71,7 +72,12 @@ pub fn c2d_zpk_parts(
         let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
         let mut znum = d.num.map(|c| c.re);
         if delay.mu.is_none() && d.z_poles == 0 {
-            if let Some(p) = expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))? {
+            let chain = (opts.method == C2dMethod::Zoh)
+                .then(|| chain::zoh_numerator(&f, t, &d.poles))
+                .flatten();
+            if let Some(c) = chain {
+                znum = c;
+            } else if let Some(p) = expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))? {
                 znum = p;
             }
         }

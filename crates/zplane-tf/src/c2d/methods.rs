@@ -265,19 +265,36 @@ pub(crate) fn finish_zpk(
 ) -> Result<Zpk, C2dError> {
     let num_re = d.num.map(|c| c.re);
     let zeros = if num_re.is_zero() { Vec::new() } else { zeros_with_mult(&num_re)? };
-    let mut poles = d.poles.clone();
+    let mut poles = d.poles;
     if d.z_poles > 0 {
         poles.push((Complex64::new(0.0, 0.0), d.z_poles));
     }
-    let gain = match method {
-        C2dMethod::Zoh | C2dMethod::Foh if !num_re.is_zero() => {
-            let (gs, _) = low_freq_gain_s(g.k, &g.zeros, &g.poles);
-            let gz = low_freq_gain_z(&zeros, &poles, t);
+    let lead = (!num_re.is_zero()).then(|| num_re.leading_coeff());
+    Ok(finish_with_zeros(&zeros, &poles, lead, g, t, method))
+}
+
+/// [`finish_zpk`] with the zeros known: `lead` is the numerator's leading
+/// coefficient (`None` for the zero numerator), the impulse gain.
+pub(crate) fn finish_with_zeros(
+    zeros: &[(Complex64, usize)],
+    poles: &[(Complex64, usize)],
+    lead: Option<f64>,
+    g: &FactoredS,
+    t: f64,
+    method: C2dMethod,
+) -> Zpk {
+    // The low-frequency rule holds where the hold reproduces the input's
+    // leading low-frequency term: ν ≥ 0 (for a differentiator,
+    // zoh of s/(s+1)^2 gives T² e^{-T}/(1 - e^{-T})² ≠ 1 there).
+    let (gs, nu) = low_freq_gain_s(g.k, &g.zeros, &g.poles);
+    let gain = match (method, lead) {
+        (C2dMethod::Zoh | C2dMethod::Foh, Some(_)) if nu >= 0 => {
+            let gz = low_freq_gain_z(zeros, poles, t);
             (gs / gz).re
         }
-        _ => num_re.leading_coeff(),
+        (_, lead) => lead.unwrap_or(0.0),
     };
-    Ok(Zpk::from_multiplicities(&zeros, &poles, gain))
+    Zpk::from_multiplicities(zeros, poles, gain)
 }
 
 /// Matched pole-zero mapping (see [`C2dMethod::Matched`]).
@@ -325,8 +342,6 @@ pub(crate) fn check_zpk(
     Ok((nd, dd))
 }
 
-/// The residue conversion of a factored G(s): gain and zeros as linear
-/// factors, poles as given.
 /// Whether the partial-fraction numerator of a factored G(s) loses more
 /// than about `1e-9` relative to cancellation: `∏ min(|p T|, 1)` over the
 /// non-zero poles (with multiplicity) below `1e-7`.
@@ -341,6 +356,18 @@ pub(crate) fn residue_sum_cancels(f: &FactoredS, t: f64) -> bool {
     log < -7.0
 }
 
+/// The poles of a factored G(s) mapped as every hold method maps them:
+/// `e^{pT}`, and exactly 1 for `p = 0`.
+pub(crate) fn mapped_poles(f: &FactoredS, t: f64) -> Vec<(Complex64, usize)> {
+    let one = Complex64::new(1.0, 0.0);
+    f.poles
+        .iter()
+        .map(|&(p, m)| (if p == Complex64::new(0.0, 0.0) { one } else { (p * t).exp() }, m))
+        .collect()
+}
+
+/// The residue conversion of a factored G(s): gain and zeros as linear
+/// factors, poles as given.
 pub(crate) fn residue_convert_zpk(
     gain: f64,
     f: &FactoredS,

@@ -1,0 +1,449 @@
+//! The zoh numerator of a factored G(s) with every coefficient to relative
+//! accuracy, from a chain realization and accurate divided differences of
+//! the exponential.
+//!
+//! # Why
+//! The partial-fraction sum of the residues cancels to about
+//! `ε / ∏|p_i T|` when the sample period is short against the time
+//! constants, and a numerator read from the matrix exponential on a circle
+//! is accurate only to `ε` times its largest coefficient. The sampling zeros
+//! of a system of high relative degree span many orders of magnitude (at
+//! order 30 and `T = 0.01` they run from `-1e9` to `-1e-9`), and their
+//! coefficients span tens of orders (`1e-69` to `1e-37`): both routes lose
+//! the small coefficients and with them the extreme zeros.
+//!
+//! # How
+//! In time units of `T` (`a_i = p_i T`) the chain `ξ_1' = a_1 ξ_1 + u`,
+//! `ξ_i' = a_i ξ_i + ξ_{i-1}` realizes `1/∏(s' - a_i)`, and the state
+//! `ξ_{n-k}` is `∏_{j > n-k}(s' - a_j)` times `ξ_n`, so the output
+//! `y = Σ c_k ξ_{n-k} + D u` realizes any numerator through its Newton
+//! coefficients `c_k` at the nodes `a_n, a_{n-1}, …` (Opitz: the exponential
+//! of the bidiagonal matrix holds the divided differences
+//! `exp[a_j, …, a_i]`). With the hold's pole at 0 as node `a_0`, one
+//! bidiagonal exponential gives both `Φ` and `Γ`.
+//!
+//! The divided differences are summed from the series of complete symmetric
+//! functions at nodes scaled to modulus at most 1, then squared back: every
+//! term is of the size of the result, so each entry has relative accuracy.
+//! For real nodes every entry is positive and so are all the sums below.
+//!
+//! With the monic denominator `d(z) = ∏(z - e^{a_i})` the numerator is
+//! `a_m = Σ_{i > m} d_i h_{i-m}` from the Markov parameters
+//! `h_k = C Φ^{k-1} Γ` (the expansion at `z = ∞`), and equally
+//! `a_m = Σ_{i ≤ m} d_i g_{m-i}` from the expansion at `z = 0`,
+//! `g_k = -C Φ^{-k-1} Γ`, which is the chain sampled with period `-T`. The
+//! first sum cancels for the low coefficients, the second for the high ones;
+//! each coefficient is taken from the side whose terms are smaller against
+//! their sum, walking in from both ends (one matrix-vector product per
+//! coefficient).
+
+use num_complex::Complex64;
+use zplane_poly::Poly;
+
+use super::methods::FactoredS;
+
+/// Nodes are scaled by powers of two to modulus at most this before the
+/// series is summed.
+const SERIES_RADIUS: f64 = 1.0;
+
+/// Lower-triangular complex matrix of order `n`, columns packed (column `j`
+/// holds rows `j..n`), real and imaginary parts apart so that the column
+/// updates vectorize.
+struct Lower {
+    n: usize,
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl Lower {
+    fn zeros(n: usize) -> Self {
+        let len = n * (n + 1) / 2;
+        Lower { n, re: vec![0.0; len], im: vec![0.0; len] }
+    }
+
+    fn start(&self, j: usize) -> usize {
+        j * self.n - j * (j.saturating_sub(1)) / 2
+    }
+
+    fn at(&self, i: usize, j: usize) -> Complex64 {
+        let k = self.start(j) + i - j;
+        Complex64::new(self.re[k], self.im[k])
+    }
+
+    fn set(&mut self, i: usize, j: usize, x: Complex64) {
+        let k = self.start(j) + i - j;
+        self.re[k] = x.re;
+        self.im[k] = x.im;
+    }
+
+    /// `out[j..] += E[j.., j] x`.
+    fn axpy_column(&self, j: usize, x: Complex64, out_re: &mut [f64], out_im: &mut [f64]) {
+        let (a, b) = (self.start(j), self.start(j) + self.n - j);
+        let (cr, ci) = (&self.re[a..b], &self.im[a..b]);
+        let (or, oi) = (&mut out_re[j..], &mut out_im[j..]);
+        for (((o_r, o_i), &r), &im) in or.iter_mut().zip(oi.iter_mut()).zip(cr).zip(ci) {
+            *o_r += r * x.re - im * x.im;
+            *o_i += r * x.im + im * x.re;
+        }
+    }
+
+    fn square(&self) -> Lower {
+        let mut out = Lower::zeros(self.n);
+        // Column j of E^2 is E times column j of E.
+        let (mut cr, mut ci) = (vec![0.0; self.n], vec![0.0; self.n]);
+        for j in 0..self.n {
+            cr.fill(0.0);
+            ci.fill(0.0);
+            for k in j..self.n {
+                self.axpy_column(k, self.at(k, j), &mut cr, &mut ci);
+            }
+            let a = out.start(j);
+            out.re[a..a + self.n - j].copy_from_slice(&cr[j..]);
+            out.im[a..a + self.n - j].copy_from_slice(&ci[j..]);
+        }
+        out
+    }
+}
+
+/// The exponentials of the lower bidiagonal matrices with unit subdiagonal
+/// and diagonal `x`, and with diagonal `-x`: entry `(i, j)` is the divided
+/// difference `exp[x_j, …, x_i]` (respectively at `-x`). Both come from one
+/// table of complete symmetric functions, `h_r(-x) = (-1)^r h_r(x)`.
+/// `None` when an entry overflows or underflows to zero.
+fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
+    let n = x.len();
+    let rho = x.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    if !rho.is_finite() {
+        return None;
+    }
+    // exp(B) = exp(B / 2^s)^(2^s); B / 2^s has nodes x / 2^s and subdiagonal
+    // 2^-s, so its exponential is 2^{-s(i-j)} exp[x_j/2^s, …, x_i/2^s].
+    let (mut s, mut scale) = (0u32, 1.0f64);
+    while rho * scale > SERIES_RADIUS {
+        s += 1;
+        scale *= 0.5;
+    }
+    let (yr, yi): (Vec<f64>, Vec<f64>) = x.iter().map(|c| (c.re * scale, c.im * scale)).unzip();
+    let r = rho * scale;
+    // The term h_r / (k + r)! is at most ρ^r / r! times the leading 1 / k!
+    // (ρ the largest scaled modulus): stop where that is below ε / 4.
+    let mut terms = 1usize;
+    let mut bound = 1.0;
+    while bound > f64::EPSILON / 4.0 && terms < 40 {
+        bound *= r / terms as f64;
+        terms += 1;
+    }
+    // 1 / m! for m up to n + terms.
+    let mut inv_fact = vec![1.0f64; n + terms + 1];
+    for m in 1..inv_fact.len() {
+        inv_fact[m] = inv_fact[m - 1] / m as f64;
+    }
+    // hr[r * n + j], hi[r * n + j]: h_r(y_j, …, y_i) for the current row i
+    // (h_r(y_j, …, y_i) = h_r(y_j, …, y_{i-1}) + y_i h_{r-1}(y_j, …, y_i)).
+    let mut hr = vec![0.0f64; terms * n];
+    let mut hi = vec![0.0f64; terms * n];
+    let (mut fwd, mut bwd) = (Lower::zeros(n), Lower::zeros(n));
+    let mut sub = vec![1.0f64; n];
+    for k in 1..n {
+        sub[k] = sub[k - 1] * scale;
+    }
+    let (mut acc_r, mut acc_i) = (vec![0.0f64; n], vec![0.0f64; n]);
+    let (mut alt_r, mut alt_i) = (vec![0.0f64; n], vec![0.0f64; n]);
+    for i in 0..n {
+        let (ur, ui) = (yr[i], yi[i]);
+        hr[i] = 1.0;
+        hi[i] = 0.0;
+        for q in 1..terms {
+            let (re_lo, re_hi) = hr.split_at_mut(q * n);
+            let (im_lo, im_hi) = hi.split_at_mut(q * n);
+            let (pr, cr) = (&re_lo[(q - 1) * n..], &mut re_hi[..n]);
+            let (pi, ci) = (&im_lo[(q - 1) * n..], &mut im_hi[..n]);
+            for (((c_r, c_i), &p_r), &p_i) in
+                cr[..i].iter_mut().zip(ci[..i].iter_mut()).zip(&pr[..i]).zip(&pi[..i])
+            {
+                *c_r += ur * p_r - ui * p_i;
+                *c_i += ur * p_i + ui * p_r;
+            }
+            // The new column j = i: h_q(y_i) = y_i^q.
+            cr[i] = ur * pr[i] - ui * pi[i];
+            ci[i] = ur * pi[i] + ui * pr[i];
+        }
+        // E(i, j) = 2^{-s(i-j)} Σ_q h_q / (i - j + q)!, and with (-1)^q for -x.
+        acc_r[..=i].fill(0.0);
+        acc_i[..=i].fill(0.0);
+        alt_r[..=i].fill(0.0);
+        alt_i[..=i].fill(0.0);
+        for q in 0..terms {
+            let sign = if q % 2 == 0 { 1.0 } else { -1.0 };
+            let (row_r, row_i) = (&hr[q * n..q * n + i + 1], &hi[q * n..q * n + i + 1]);
+            // inv_fact[i - j + q] for j = 0..=i, read backwards.
+            let w = inv_fact[q..=q + i].iter().rev();
+            let lanes = acc_r[..=i]
+                .iter_mut()
+                .zip(acc_i[..=i].iter_mut())
+                .zip(alt_r[..=i].iter_mut().zip(alt_i[..=i].iter_mut()));
+            for ((((a_r, a_i), (b_r, b_i)), (&r, &im)), &w) in
+                lanes.zip(row_r.iter().zip(row_i)).zip(w)
+            {
+                let (x, y) = (r * w, im * w);
+                *a_r += x;
+                *a_i += y;
+                *b_r += sign * x;
+                *b_i += sign * y;
+            }
+        }
+        for j in 0..=i {
+            let w = sub[i - j];
+            fwd.set(i, j, Complex64::new(acc_r[j] * w, acc_i[j] * w));
+            // exp(-B) with subdiagonal -1 is diag((-1)^i) exp[-x] diag((-1)^i):
+            // store the divided differences at -x themselves.
+            bwd.set(i, j, Complex64::new(alt_r[j] * w, alt_i[j] * w));
+        }
+    }
+    for _ in 0..s {
+        fwd = fwd.square();
+        bwd = bwd.square();
+    }
+    if s > 0 {
+        // Each squaring doubles the relative error; the diagonal is known.
+        for (i, xi) in x.iter().enumerate() {
+            fwd.set(i, i, xi.exp());
+            bwd.set(i, i, (-xi).exp());
+        }
+    }
+    let ok = |e: &Lower| {
+        e.re.iter()
+            .zip(&e.im)
+            .all(|(r, i)| r.is_finite() && i.is_finite() && (*r != 0.0 || *i != 0.0))
+    };
+    (ok(&fwd) && ok(&bwd)).then_some((fwd, bwd))
+}
+
+/// `E[1.., 1..] v` for the state block of an augmented exponential (the
+/// input's column 0 left out).
+fn state_mul(e: &Lower, vr: &[f64], vi: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let n = vr.len();
+    let (mut or, mut oi) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+    for j in 0..n {
+        e.axpy_column(j + 1, Complex64::new(vr[j], vi[j]), &mut or, &mut oi);
+    }
+    or.remove(0);
+    oi.remove(0);
+    (or, oi)
+}
+
+/// Newton coefficients of `N(s') = k ∏ (s' - z)` at the nodes
+/// `a_n, a_{n-1}, …, a_1`: `N = Σ_k c_k ∏_{j > n-k} (s' - a_j) + D ∏ (s' - a_j)`.
+/// Returns the output row `C[i] = c_{n-i}` (states `1..=n` at `0..n`) and `D`.
+fn newton_output(k: f64, zeros: &[Complex64], a: &[Complex64]) -> (Vec<Complex64>, Complex64) {
+    let n = a.len();
+    let mut r: Vec<Complex64> = vec![Complex64::new(k, 0.0)];
+    for z in zeros {
+        // r *= (s' - z), ascending coefficients.
+        r.push(Complex64::new(0.0, 0.0));
+        for i in (0..r.len()).rev() {
+            let lower = if i > 0 { r[i - 1] } else { Complex64::new(0.0, 0.0) };
+            r[i] = lower - z * r[i];
+        }
+    }
+    let mut c = vec![Complex64::new(0.0, 0.0); n];
+    for step in 0..n {
+        if r.is_empty() {
+            break;
+        }
+        // Synthetic division by (s' - node): r = q (s' - node) + rem.
+        let node = a[n - 1 - step];
+        let mut acc = Complex64::new(0.0, 0.0);
+        let mut q = vec![Complex64::new(0.0, 0.0); r.len().saturating_sub(1)];
+        for i in (0..r.len()).rev() {
+            acc = acc * node + r[i];
+            if i > 0 {
+                q[i - 1] = acc;
+            }
+        }
+        c[n - 1 - step] = acc;
+        r = q;
+    }
+    let d = r.first().copied().unwrap_or(Complex64::new(0.0, 0.0));
+    (c, d)
+}
+
+/// The zoh numerator of `G = k ∏(s - z)/∏(s - p)` over the monic
+/// `∏ (z - q)^m`, `q` the images of the poles in the order of `f.poles`, each
+/// coefficient to relative accuracy (see the module docs); `None` where the
+/// divided differences overflow or underflow (extreme `|p T|` or orders), so
+/// that the caller takes another route.
+pub(crate) fn zoh_numerator(
+    f: &FactoredS,
+    t: f64,
+    poles: &[(Complex64, usize)],
+) -> Option<Poly<f64>> {
+    let a: Vec<Complex64> =
+        f.poles.iter().flat_map(|&(p, m)| std::iter::repeat_n(p * t, m)).collect();
+    let n = a.len();
+    if n == 0 {
+        return None;
+    }
+    let zeros: Vec<Complex64> =
+        f.zeros.iter().flat_map(|&(z, m)| std::iter::repeat_n(z * t, m)).collect();
+    // G(s) = k T^{n-m} ∏(s' - z')/∏(s' - a) in s' = sT.
+    let k = f.k * t.powi(n as i32 - zeros.len() as i32);
+    if !k.is_finite() || k == 0.0 {
+        return None;
+    }
+    let (c, dfeed) = newton_output(k, &zeros, &a);
+    let mut nodes = Vec::with_capacity(n + 1);
+    nodes.push(Complex64::new(0.0, 0.0));
+    nodes.extend(a.iter().copied());
+    let (fwd, bwd) = exp_bidiagonal_pair(&nodes)?;
+    // The period -T chain is the +T one under the similarity diag((-1)^i).
+    let c_bwd: Vec<Complex64> =
+        c.iter().enumerate().map(|(i, x)| if i % 2 == 0 { -x } else { *x }).collect();
+    let dot = |row: &[Complex64], v: &(Vec<f64>, Vec<f64>)| -> Complex64 {
+        row.iter().zip(v.0.iter().zip(&v.1)).map(|(a, (&r, &i))| a * Complex64::new(r, i)).sum()
+    };
+    // Monic denominator, ascending, from the same images as the poles.
+    let mut den: Vec<Complex64> = vec![Complex64::new(1.0, 0.0)];
+    for &(q, m) in poles {
+        for _ in 0..m {
+            den.insert(0, Complex64::new(0.0, 0.0));
+            for i in 0..den.len() - 1 {
+                let next = den[i + 1];
+                den[i] -= q * next;
+            }
+        }
+    }
+    if den.len() != n + 1 {
+        return None;
+    }
+    // Markov parameters on demand: h[k-1] = C Φ^{k-1} Γ, g[k] = C' Ψ^k Γ'.
+    let column =
+        |e: &Lower| -> (Vec<f64>, Vec<f64>) { (e.re[1..=n].to_vec(), e.im[1..=n].to_vec()) };
+    let (mut vf, mut vb) = (column(&fwd), column(&bwd));
+    let mut h: Vec<Complex64> = Vec::with_capacity(n);
+    let mut g: Vec<Complex64> = Vec::with_capacity(n);
+    let mut coef = vec![0.0f64; n + 1];
+    let (mut lo, mut hi) = (0usize, n as isize - 1);
+    while lo as isize <= hi {
+        let m_hi = hi as usize;
+        // Top side for a_hi needs h_1 … h_{n - hi}.
+        while h.len() < n - m_hi {
+            h.push(dot(&c, &vf));
+            vf = state_mul(&fwd, &vf.0, &vf.1);
+        }
+        while g.len() < lo + 1 {
+            g.push(dot(&c_bwd, &vb));
+            vb = state_mul(&bwd, &vb.0, &vb.1);
+        }
+        let (top, top_abs) =
+            sum_terms((m_hi + 1..=n).map(|i| den[i] * h[i - m_hi - 1]), dfeed * den[m_hi]);
+        let (bot, bot_abs) = sum_terms((0..=lo).map(|i| den[i] * g[lo - i]), dfeed * den[lo]);
+        let cond_top = top_abs / top.norm();
+        let cond_bot = bot_abs / bot.norm();
+        if cond_top <= cond_bot || !cond_bot.is_finite() {
+            coef[m_hi] = top.re;
+            hi -= 1;
+        } else {
+            coef[lo] = bot.re;
+            lo += 1;
+        }
+    }
+    coef[n] = dfeed.re;
+    if coef.iter().any(|c| !c.is_finite()) {
+        return None;
+    }
+    Some(Poly::from_ascending(coef))
+}
+
+/// `a(z) / (z - 1)^m` for a numerator with an exact factor `(z - 1)^m`
+/// (a zero of G(s) at 0), remainders dropped. Each quotient coefficient is
+/// the partial sum of the coefficients above it (division from the top) or,
+/// equally, minus the partial sum of those below (from the bottom); the
+/// side whose terms are smaller is taken, as in [`zoh_numerator`].
+pub(crate) fn deflate_at_one(a: &Poly<f64>, m: usize) -> Poly<f64> {
+    let mut c = a.coeffs().to_vec();
+    for _ in 0..m {
+        let n = c.len();
+        if n < 2 {
+            return Poly::zero();
+        }
+        // q_{k-1} = Σ_{j ≥ k} a_j = -Σ_{j < k} a_j.
+        let (mut top, mut top_abs) = (vec![0.0; n - 1], vec![0.0; n - 1]);
+        let (mut s, mut s_abs) = (0.0, 0.0);
+        for k in (1..n).rev() {
+            s += c[k];
+            s_abs += c[k].abs();
+            top[k - 1] = s;
+            top_abs[k - 1] = s_abs;
+        }
+        let (mut s, mut s_abs) = (0.0, 0.0);
+        let mut q = vec![0.0; n - 1];
+        for k in 1..n {
+            s -= c[k - 1];
+            s_abs += c[k - 1].abs();
+            q[k - 1] = if s_abs < top_abs[k - 1] { s } else { top[k - 1] };
+        }
+        c = q;
+    }
+    Poly::from_ascending(c)
+}
+
+/// `(Σ terms + extra, Σ |terms| + |extra|)`.
+fn sum_terms(terms: impl Iterator<Item = Complex64>, extra: Complex64) -> (Complex64, f64) {
+    let (mut s, mut a) = (extra, extra.norm());
+    for x in terms {
+        s += x;
+        a += x.norm();
+    }
+    (s, a)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(x: f64) -> Complex64 {
+        Complex64::new(x, 0.0)
+    }
+
+    #[test]
+    fn divided_differences_of_exp() {
+        // exp[x0, x1] = (e^{x1} - e^{x0})/(x1 - x0); exp[x, x] = e^x;
+        // exp[0, 0, 0] = 1/2; nodes of modulus up to 8 need squaring.
+        for (x0, x1, confluent) in [(0.3, -0.7, false), (-5.0, 3.0, false), (2.0, 2.0, true)] {
+            let (e, m) = exp_bidiagonal_pair(&[c(x0), c(x1)]).unwrap();
+            let back =
+                if confluent { f64::exp(-x0) } else { ((-x1).exp() - (-x0).exp()) / (x0 - x1) };
+            // Squaring (modulus above 1) costs a factor 2 per step.
+            let tol = if x0.abs().max(x1.abs()) > 1.0 { 1e-14 } else { 1e-15 };
+            assert!((m.at(1, 0).re - back).abs() <= tol * back.abs(), "{x0} {x1}");
+            let want = if confluent { f64::exp(x0) } else { (x1.exp() - x0.exp()) / (x1 - x0) };
+            assert!((e.at(1, 0).re - want).abs() <= tol * want.abs(), "{x0} {x1}");
+            assert!((e.at(1, 1).re - x1.exp()).abs() <= 1e-15 * x1.exp());
+        }
+        let (e, _) = exp_bidiagonal_pair(&[c(0.0), c(0.0), c(0.0)]).unwrap();
+        assert!((e.at(2, 0).re - 0.5).abs() <= 1e-16);
+        // Complex: exp[i, -i] = sin(1).
+        let (e, _) =
+            exp_bidiagonal_pair(&[Complex64::new(0.0, 1.0), Complex64::new(0.0, -1.0)]).unwrap();
+        assert!((e.at(1, 0) - c(1f64.sin())).norm() <= 1e-15);
+    }
+
+    #[test]
+    fn newton_form_reproduces_the_numerator() {
+        let a = [c(-1.0), Complex64::new(-0.5, 2.0), Complex64::new(-0.5, -2.0)];
+        let zeros = [c(0.25), c(-3.0)];
+        let (cc, d) = newton_output(2.0, &zeros, &a);
+        assert_eq!(d, c(0.0));
+        // N(s) = Σ_k c_k ∏_{j > n-k}(s - a_j) at a test point.
+        let s = Complex64::new(0.7, 0.3);
+        let n = a.len();
+        let mut sum = Complex64::new(0.0, 0.0);
+        for (i, ci) in cc.iter().enumerate() {
+            let prod: Complex64 = a[i + 1..].iter().map(|aj| s - aj).product();
+            sum += ci * prod;
+        }
+        let want = zeros.iter().fold(c(2.0), |acc, z| acc * (s - z));
+        assert!((sum - want).norm() <= 1e-14 * want.norm(), "{sum} {want} {n}");
+    }
+}
