@@ -438,18 +438,23 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 /// # Accuracy
 /// Pole errors are those of `exp` (a few ulps, relative). The low-frequency
 /// (DC) gain of the zoh/foh result equals the continuous one to rounding in
-/// the factor products (`≈ n ε` relative for `n` factors). The zeros are
-/// the roots of the discrete numerator. The partial-fraction sum that gives
-/// it cancels to a relative accuracy of about `ε / ∏ |p_i T|` over the
-/// non-zero poles (`|p_i T| < 1`), so where that product is below `1e-7`
-/// (a sample period short against several time constants) the numerator is
-/// taken from the matrix exponential instead, as in [`c2d_zpk_parts`]
-/// (a few times slower at moderate orders). That keeps the sampling zeros
-/// accurate at moderate orders (order 10 with `T = 0.01`: relative errors
-/// below `1e-4` against a 250-digit reference); at high orders the
-/// extreme sampling zeros (moduli far from 1) are still inaccurate (order
-/// 16: the largest off by 0.4 %, the smallest by 4 %; order 30: the outer
-/// half of the 29), since the numerator there is read from values on a circle.
+/// the factor products (`≈ n ε` relative for `n` factors); for a
+/// differentiating G (more zeros than poles at `s = 0`) no such rule holds
+/// and the gain is the numerator's leading coefficient. The zeros are the
+/// roots of the discrete numerator, which for zoh (without a fractional
+/// delay) comes from a chain realization with divided differences of the
+/// exponential summed to relative accuracy, its Markov parameters at
+/// `z = ∞` and at `z = 0`, and each coefficient from the side that does not
+/// cancel: every coefficient has relative accuracy, so the sampling zeros
+/// of a short sample period, whose moduli span many orders of magnitude,
+/// keep theirs (the order-30 bench system at `T = 0.01`: 29 zeros from
+/// `-1e9` to `-1e-9`, the outer ones to `1e-15`, the middle ones, 1.4 times
+/// apart, to `1.4e-7`, against a 250-digit reference). A zero of G(s) at 0
+/// gives a zero at exactly `z = 1`. Where the chain's exponentials overflow
+/// (`|p T|` in the hundreds), and for foh and impulse, the numerator is the
+/// partial-fraction sum, which cancels to about `ε / ∏ |p_i T|`; below
+/// `1e-7` it is taken from the matrix exponential instead, as in
+/// [`c2d_zpk_parts`], accurate to `ε` times its largest coefficient.
 ///
 /// # Examples
 /// ```

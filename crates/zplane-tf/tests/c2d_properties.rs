@@ -234,7 +234,8 @@ fn sampling_zeros_at_a_short_sample_period() {
     // cancels to ~eps/prod|p T| (4e-11 at order 6, 1e-16 at order 10) and
     // gave zeros wrong by 2 % (order 6) or complex noise (order 10); a
     // numerator read on a circle keeps only the middle zeros at order 30
-    // (its coefficients span 1e-69 to 1e-37, the zeros -1e9 to -1e-9).
+    // (its coefficients span 1e-69 to 1e-37, the zeros -1e9 to -1e-9). The
+    // chain route (c2d/chain.rs) has every coefficient to relative accuracy.
     let cases: [(usize, &[f64], f64); 3] = [
         (
             6,
@@ -295,7 +296,10 @@ fn sampling_zeros_at_a_short_sample_period() {
                 -5.254763054979845e-06,
                 -9.10407070986814e-10,
             ],
-            1.0,
+            // The middle zeros (-3.8 … -0.25, neighbours 1.4x apart) are
+            // the ill-conditioned ones: 1.3e-7 measured there, 1e-15 at
+            // both ends.
+            3e-7,
         ),
     ];
     for (n, want, tol) in cases {
@@ -304,7 +308,6 @@ fn sampling_zeros_at_a_short_sample_period() {
         for w in want {
             let best =
                 gz.zeros.iter().map(|z| (z - w).norm() / w.abs()).fold(f64::INFINITY, f64::min);
-            eprintln!("ERR {n} {w} {best:e}");
             assert!(best < tol, "order {n}: zero {w} off by {best:e} relative: {:?}", gz.zeros);
         }
         // The DC gain stays matched.

@@ -9,7 +9,9 @@
 //! of `c2d_zpk` does not (it cancels to about `ε / Π|p_i T|`). This is the
 //! route of `c2d_parts` started from the factors: the numerator is
 //! `G(z) ∏ (z - e^{pT})` interpolated on a circle, `G(z)` from the matrix
-//! exponential of a cascade realization of the factors.
+//! exponential of a cascade realization of the factors; for zoh, the chain
+//! realization of `chain.rs`, which keeps every coefficient's relative
+//! accuracy.
 
 use num_complex::Complex64;
 use zplane_poly::Poly;
@@ -31,10 +33,12 @@ use super::{C2dError, C2dMethod, C2dOptions, Zpk, low_freq_gain_poly};
 /// and `matched`.
 ///
 /// # Accuracy
-/// The numerator is that of [`c2d_parts`](super::c2d_parts): matrix
-/// exponential of a block-triangular cascade realization, read back on a
-/// circle, and (zoh, foh) the low-frequency gain matched to rounding. Pole
-/// errors are those of `exp`.
+/// The zoh numerator has every coefficient to relative accuracy (the chain
+/// realization of [`c2d_zpk`](super::c2d_zpk)); the impulse and foh ones are
+/// those of [`c2d_parts`](super::c2d_parts): matrix exponential of a
+/// block-triangular cascade realization, read back on a circle. Zoh and foh
+/// have the low-frequency gain matched to rounding. Pole errors are those
+/// of `exp`.
 ///
 /// # Examples
 /// `1/(s(s + a))` with zero-order hold, `a = 2`, `T = 0.1`: the tables give
