@@ -219,17 +219,14 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
     (ok(&fwd) && ok(&bwd)).then_some((fwd, bwd))
 }
 
-/// `E[1.., 1..] v` for the state block of an augmented exponential (the
-/// input's column 0 left out).
-fn state_mul(e: &Lower, vr: &[f64], vi: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let n = vr.len();
-    let (mut or, mut oi) = (vec![0.0; n + 1], vec![0.0; n + 1]);
-    for j in 0..n {
-        e.axpy_column(j + 1, Complex64::new(vr[j], vi[j]), &mut or, &mut oi);
+/// `out = E[1.., 1..] v` for the state block of an augmented exponential:
+/// vectors of length `n + 1` whose entry 0 (the input) stays 0.
+fn state_mul(e: &Lower, v: &(Vec<f64>, Vec<f64>), out: &mut (Vec<f64>, Vec<f64>)) {
+    out.0.fill(0.0);
+    out.1.fill(0.0);
+    for j in 1..v.0.len() {
+        e.axpy_column(j, Complex64::new(v.0[j], v.1[j]), &mut out.0, &mut out.1);
     }
-    or.remove(0);
-    oi.remove(0);
-    (or, oi)
 }
 
 /// Newton coefficients of `N(s') = k ∏ (s' - z)` at the nodes
@@ -252,17 +249,15 @@ fn newton_output(k: f64, zeros: &[Complex64], a: &[Complex64]) -> (Vec<Complex64
             break;
         }
         // Synthetic division by (s' - node): r = q (s' - node) + rem.
+        // In place: r[i] becomes the quotient's coefficient i - 1, r[0] the
+        // remainder.
         let node = a[n - 1 - step];
         let mut acc = Complex64::new(0.0, 0.0);
-        let mut q = vec![Complex64::new(0.0, 0.0); r.len().saturating_sub(1)];
-        for i in (0..r.len()).rev() {
-            acc = acc * node + r[i];
-            if i > 0 {
-                q[i - 1] = acc;
-            }
+        for x in r.iter_mut().rev() {
+            acc = acc * node + *x;
+            *x = acc;
         }
-        c[n - 1 - step] = acc;
-        r = q;
+        c[n - 1 - step] = r.remove(0);
     }
     let d = r.first().copied().unwrap_or(Complex64::new(0.0, 0.0));
     (c, d)
@@ -300,7 +295,8 @@ pub(crate) fn zoh_numerator(
     let c_bwd: Vec<Complex64> =
         c.iter().enumerate().map(|(i, x)| if i % 2 == 0 { -x } else { *x }).collect();
     let dot = |row: &[Complex64], v: &(Vec<f64>, Vec<f64>)| -> Complex64 {
-        row.iter().zip(v.0.iter().zip(&v.1)).map(|(a, (&r, &i))| a * Complex64::new(r, i)).sum()
+        let states = v.0[1..].iter().zip(&v.1[1..]);
+        row.iter().zip(states).map(|(a, (&r, &i))| a * Complex64::new(r, i)).sum()
     };
     // Monic denominator, ascending, from the same images as the poles.
     let mut den: Vec<Complex64> = vec![Complex64::new(1.0, 0.0)];
@@ -317,9 +313,15 @@ pub(crate) fn zoh_numerator(
         return None;
     }
     // Markov parameters on demand: h[k-1] = C Φ^{k-1} Γ, g[k] = C' Ψ^k Γ'.
-    let column =
-        |e: &Lower| -> (Vec<f64>, Vec<f64>) { (e.re[1..=n].to_vec(), e.im[1..=n].to_vec()) };
+    // State vectors with the input's slot 0 kept at 0.
+    let column = |e: &Lower| -> (Vec<f64>, Vec<f64>) {
+        let (mut r, mut i) = (e.re[..=n].to_vec(), e.im[..=n].to_vec());
+        r[0] = 0.0;
+        i[0] = 0.0;
+        (r, i)
+    };
     let (mut vf, mut vb) = (column(&fwd), column(&bwd));
+    let mut scratch = (vec![0.0; n + 1], vec![0.0; n + 1]);
     let mut h: Vec<Complex64> = Vec::with_capacity(n);
     let mut g: Vec<Complex64> = Vec::with_capacity(n);
     let mut coef = vec![0.0f64; n + 1];
@@ -329,11 +331,13 @@ pub(crate) fn zoh_numerator(
         // Top side for a_hi needs h_1 … h_{n - hi}.
         while h.len() < n - m_hi {
             h.push(dot(&c, &vf));
-            vf = state_mul(&fwd, &vf.0, &vf.1);
+            state_mul(&fwd, &vf, &mut scratch);
+            std::mem::swap(&mut vf, &mut scratch);
         }
         while g.len() < lo + 1 {
             g.push(dot(&c_bwd, &vb));
-            vb = state_mul(&bwd, &vb.0, &vb.1);
+            state_mul(&bwd, &vb, &mut scratch);
+            std::mem::swap(&mut vb, &mut scratch);
         }
         let (top, top_abs) =
             sum_terms((m_hi + 1..=n).map(|i| den[i] * h[i - m_hi - 1]), dfeed * den[m_hi]);
