@@ -138,6 +138,7 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
     for m in 1..inv_fact.len() {
         inv_fact[m] = inv_fact[m - 1] / m as f64;
     }
+    let rev_fact: Vec<f64> = inv_fact.iter().rev().copied().collect();
     // hr[r * n + j], hi[r * n + j]: h_r(y_j, …, y_i) for the current row i
     // (h_r(y_j, …, y_i) = h_r(y_j, …, y_{i-1}) + y_i h_{r-1}(y_j, …, y_i)).
     let mut hr = vec![0.0f64; terms * n];
@@ -158,12 +159,7 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
             let (im_lo, im_hi) = hi.split_at_mut(q * n);
             let (pr, cr) = (&re_lo[(q - 1) * n..], &mut re_hi[..n]);
             let (pi, ci) = (&im_lo[(q - 1) * n..], &mut im_hi[..n]);
-            for (((c_r, c_i), &p_r), &p_i) in
-                cr[..i].iter_mut().zip(ci[..i].iter_mut()).zip(&pr[..i]).zip(&pi[..i])
-            {
-                *c_r += ur * p_r - ui * p_i;
-                *c_i += ur * p_i + ui * p_r;
-            }
+            fma_row(&mut cr[..i], &mut ci[..i], &pr[..i], &pi[..i], ur, ui);
             // The new column j = i: h_q(y_i) = y_i^q.
             cr[i] = ur * pr[i] - ui * pi[i];
             ci[i] = ur * pi[i] + ui * pr[i];
@@ -174,30 +170,29 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
         alt_r[..=i].fill(0.0);
         alt_i[..=i].fill(0.0);
         for q in 0..terms {
-            let sign = if q % 2 == 0 { 1.0 } else { -1.0 };
+            // Even and odd q apart: the sums at x and at -x are their sum
+            // and difference.
+            let (acc_r, acc_i) =
+                if q % 2 == 0 { (&mut acc_r, &mut acc_i) } else { (&mut alt_r, &mut alt_i) };
             let (row_r, row_i) = (&hr[q * n..q * n + i + 1], &hi[q * n..q * n + i + 1]);
-            // inv_fact[i - j + q] for j = 0..=i, read backwards.
-            let w = inv_fact[q..=q + i].iter().rev();
-            let lanes = acc_r[..=i]
-                .iter_mut()
-                .zip(acc_i[..=i].iter_mut())
-                .zip(alt_r[..=i].iter_mut().zip(alt_i[..=i].iter_mut()));
-            for ((((a_r, a_i), (b_r, b_i)), (&r, &im)), &w) in
-                lanes.zip(row_r.iter().zip(row_i)).zip(w)
-            {
-                let (x, y) = (r * w, im * w);
-                *a_r += x;
-                *a_i += y;
-                *b_r += sign * x;
-                *b_i += sign * y;
-            }
+            // inv_fact[i - j + q] for j = 0..=i, forwards in the reversed table.
+            let start = rev_fact.len() - 1 - i - q;
+            add_scaled(
+                &mut acc_r[..=i],
+                &mut acc_i[..=i],
+                row_r,
+                row_i,
+                &rev_fact[start..=start + i],
+            );
         }
         for j in 0..=i {
             let w = sub[i - j];
-            fwd.set(i, j, Complex64::new(acc_r[j] * w, acc_i[j] * w));
+            let (even, odd) =
+                (Complex64::new(acc_r[j], acc_i[j]), Complex64::new(alt_r[j], alt_i[j]));
+            fwd.set(i, j, (even + odd) * w);
             // exp(-B) with subdiagonal -1 is diag((-1)^i) exp[-x] diag((-1)^i):
             // store the divided differences at -x themselves.
-            bwd.set(i, j, Complex64::new(alt_r[j] * w, alt_i[j] * w));
+            bwd.set(i, j, (even - odd) * w);
         }
     }
     for _ in 0..s {
@@ -217,6 +212,29 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
             .all(|(r, i)| r.is_finite() && i.is_finite() && (*r != 0.0 || *i != 0.0))
     };
     (ok(&fwd) && ok(&bwd)).then_some((fwd, bwd))
+}
+
+/// `c += u p` over complex rows kept as real and imaginary parts (a function
+/// of its own so that the slices are known not to overlap and the loop
+/// vectorizes).
+#[inline(never)]
+fn fma_row(cr: &mut [f64], ci: &mut [f64], pr: &[f64], pi: &[f64], ur: f64, ui: f64) {
+    for (((c_r, c_i), &p_r), &p_i) in cr.iter_mut().zip(ci.iter_mut()).zip(pr).zip(pi) {
+        *c_r += ur * p_r - ui * p_i;
+        *c_i += ur * p_i + ui * p_r;
+    }
+}
+
+/// `acc += row w` elementwise over complex rows kept as parts (see
+/// [`fma_row`]).
+#[inline(never)]
+fn add_scaled(acc_r: &mut [f64], acc_i: &mut [f64], row_r: &[f64], row_i: &[f64], w: &[f64]) {
+    for ((((a_r, a_i), &r), &im), &w) in
+        acc_r.iter_mut().zip(acc_i.iter_mut()).zip(row_r).zip(row_i).zip(w)
+    {
+        *a_r += r * w;
+        *a_i += im * w;
+    }
 }
 
 /// `out = E[1.., 1..] v` for the state block of an augmented exponential:
