@@ -3,8 +3,9 @@
 //! known exactly): real rational roots and conjugate pairs with rational
 //! real and imaginary parts, inside, on and outside the unit circle,
 //! including moduli `1 ± 10^-12` and repeated roots: 2048 cases of degree
-//! 1 to 12 per run (about a minute in the test profile; most of it in the
-//! singular arrays of roots on the circle).
+//! 1 to 12 per run, in two tests that run in parallel (about a minute of
+//! CPU in the test profile; most of it in the singular arrays of roots on
+//! the circle and the rational Routh table).
 //!
 //! The same polynomials rounded to `f64` go through the float tables, which
 //! must either give the exact verdict of the rounded coefficients (every
@@ -141,37 +142,51 @@ impl Abs for Q {
     }
 }
 
+/// One case: the three exact tests against the truth, and the float tables
+/// against the rounded polynomial's exact verdict.
+fn check(rs: &[Root], lead: i64) -> Result<(), TestCaseError> {
+    let p = build(rs, &Q::from_i64(lead));
+    let want = truth(rs);
+    let j = jury(&p).unwrap();
+    let r = raible(&p).unwrap();
+    let h = routh_z(&p).unwrap();
+    prop_assert_eq!(j.verdict(), &want, "jury on {}", p);
+    prop_assert_eq!(r.verdict(), &want, "raible on {}", p);
+    prop_assert_eq!(h.verdict(), &want, "routh on {}", p);
+
+    // In f64: agree with the rounded polynomial's exact verdict, or say
+    // it is too close to call.
+    let pf = p.map(q_to_f64);
+    let committed: Vec<Verdict> = [
+        jury(&pf).unwrap().verdict().clone(),
+        raible(&pf).unwrap().verdict().clone(),
+        routh_z(&pf).unwrap().verdict().clone(),
+    ]
+    .into_iter()
+    .filter(|v| !matches!(v, Verdict::TooCloseToCall { .. }))
+    .collect();
+    if !committed.is_empty() {
+        let lifted = pf.map(|x| Q::from_float(*x).unwrap());
+        let exact = raible(&lifted).unwrap().verdict().clone();
+        for v in &committed {
+            prop_assert_eq!(v, &exact, "f64 on {}", pf);
+        }
+    }
+    Ok(())
+}
+
+// 2048 cases per run, as two tests of 1024 that the test harness runs side by
+// side (each draws its own random cases).
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2048, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 1024, ..ProptestConfig::default() })]
 
     #[test]
     fn three_tests_agree_with_the_roots(rs in roots(), lead in prop_oneof![Just(1i64), Just(-2), Just(3)]) {
-        let p = build(&rs, &Q::from_i64(lead));
-        let want = truth(&rs);
-        let j = jury(&p).unwrap();
-        let r = raible(&p).unwrap();
-        let h = routh_z(&p).unwrap();
-        prop_assert_eq!(j.verdict(), &want, "jury on {}", p);
-        prop_assert_eq!(r.verdict(), &want, "raible on {}", p);
-        prop_assert_eq!(h.verdict(), &want, "routh on {}", p);
+        check(&rs, lead)?;
+    }
 
-        // In f64: agree with the rounded polynomial's exact verdict, or say
-        // it is too close to call.
-        let pf = p.map(q_to_f64);
-        let committed: Vec<Verdict> = [
-            jury(&pf).unwrap().verdict().clone(),
-            raible(&pf).unwrap().verdict().clone(),
-            routh_z(&pf).unwrap().verdict().clone(),
-        ]
-        .into_iter()
-        .filter(|v| !matches!(v, Verdict::TooCloseToCall { .. }))
-        .collect();
-        if !committed.is_empty() {
-            let lifted = pf.map(|x| Q::from_float(*x).unwrap());
-            let exact = raible(&lifted).unwrap().verdict().clone();
-            for v in &committed {
-                prop_assert_eq!(v, &exact, "f64 on {}", pf);
-            }
-        }
+    #[test]
+    fn three_tests_agree_with_the_roots_again(rs in roots(), lead in prop_oneof![Just(1i64), Just(-2), Just(3)]) {
+        check(&rs, lead)?;
     }
 }
