@@ -324,18 +324,33 @@ pub fn c2d_parts(
                 return Ok((Poly::zero(), Poly::one()));
             }
             let g = factor_s(num, den)?;
-            let poles = g.poles.clone();
-            let factor = num.to_complex_poly().scale(&Complex64::new(1.0 / lc, 0.0));
-            let d = residue_convert(
-                &[factor],
-                &poles,
-                t,
-                opts.method,
-                methods::DelaySplit { whole: 0, mu: delay.mu },
-            );
+            // Zoh: every numerator coefficient to relative accuracy from the
+            // chain realization (c2d/chain.rs), as in c2d_zpk.
+            let chain = (opts.method == C2dMethod::Zoh && delay.mu.is_none())
+                .then(|| {
+                    let poles = methods::mapped_poles(&g, t);
+                    chain::zoh_numerator(&g, t, &poles).map(|n| (n, poles))
+                })
+                .flatten();
+            let (d, from_chain) = match chain {
+                Some((num, poles)) => {
+                    (methods::Discrete { num: num.to_complex_poly(), poles, z_poles: 0 }, true)
+                }
+                None => {
+                    let factor = num.to_complex_poly().scale(&Complex64::new(1.0 / lc, 0.0));
+                    let d = residue_convert(
+                        &[factor],
+                        &g.poles,
+                        t,
+                        opts.method,
+                        methods::DelaySplit { whole: 0, mu: delay.mu },
+                    );
+                    (d, false)
+                }
+            };
             let zden = methods::poly_from_roots(&d.poles).shift_up(d.z_poles);
             let mut znum = d.num.map(|c| c.re);
-            if delay.mu.is_none() {
+            if delay.mu.is_none() && !from_chain {
                 // The numerator from the matrix exponential of a cascade
                 // realization, which avoids the cancellation among partial
                 // fractions when T is small against the time constants; the

@@ -23,8 +23,18 @@ proptest! {
         let n = 300;
         let a = step(&g, n).unwrap();
         let b = lsim(&g, &vec![1.0; n]).unwrap();
+        // Both recurrences are exact in exact arithmetic; their rounding
+        // differs. Each step rounds at most about ε (Σ|b_i| + Σ|a_i| max|y|)
+        // and 1/A(z) amplifies a sequence of such errors by at most its ℓ1
+        // gain, ∏ 1/(1 - |p_i|) for real poles: a bound of that size, with
+        // room for the order (clustered poles near 1 reach 1e-11 here).
+        let ymax = b.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+        let l1 = |p: &Poly<f64>| p.coeffs().iter().map(|c| c.abs()).sum::<f64>();
+        let amp: f64 = poles.iter().map(|p| 1.0 / (1.0 - p.abs())).product();
+        let order = poles.len() as f64 + 1.0;
+        let tol = 4.0 * order * f64::EPSILON * (l1(g.num()) + l1(g.den()) * ymax) * amp;
         for k in 0..n {
-            prop_assert!((a[k] - b[k]).abs() <= 1e-11 * (1.0 + b[k].abs()), "k = {}: {} vs {}", k, a[k], b[k]);
+            prop_assert!((a[k] - b[k]).abs() <= tol.max(1e-14 * (1.0 + b[k].abs())), "k = {}: {} vs {} (bound {:e})", k, a[k], b[k], tol);
         }
         // Continuing after a first run gives the same samples as one long run.
         let mut f = Filter::new(&g).unwrap();
@@ -33,7 +43,7 @@ proptest! {
         f.run_constant(1.0, &mut y1);
         f.run_constant(1.0, &mut y2);
         for k in 0..200 {
-            prop_assert!((y2[k] - b[100 + k]).abs() <= 1e-11 * (1.0 + b[100 + k].abs()));
+            prop_assert!((y2[k] - b[100 + k]).abs() <= tol.max(1e-14 * (1.0 + b[100 + k].abs())));
         }
     }
 }
