@@ -11,7 +11,8 @@ zeros, ascending by real part.
 
 Order 30 (the default): 29 negative real sampling zeros, from -1.0486e9 to
 -9.104e-10 (e.g. -181666.339..., -1.86252893..., -5.2548e-6). Takes about a
-minute. Run: python3 c2d_zeros_mpmath.py [order]  (needs mpmath)
+minute. Run: python3 c2d_zeros_mpmath.py [order] [--coeffs]  (needs mpmath;
+--coeffs prints the numerator's coefficients, descending, instead of zeros)
 """
 import sys
 
@@ -37,7 +38,7 @@ def polymul(a, b):
     return out
 
 
-def main(n):
+def main(n, coeffs=False):
     t = mp.mpf("0.01")
     ps = system(n)
     gain = mp.fprod([-p for p in ps])
@@ -65,10 +66,16 @@ def main(n):
     while abs(quo[0]) < mp.mpf(10) ** -150:  # rounding residue of the top terms
         quo = quo[1:]
     print("# leading coefficient", mp.nstr(abs(quo[0]), 5), "degree", len(quo) - 1)
+    if coeffs:
+        # The numerator over the monic prod(z - q_k), descending.
+        for c in quo:
+            print(mp.nstr(mp.re(c), 17))
+        return
     roots = mp.polyroots(quo, maxsteps=3000, extraprec=800)
     for r in sorted(roots, key=mp.re):
         print(mp.nstr(mp.re(r), 17), mp.nstr(mp.im(r), 3))
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 30)
+    args = [a for a in sys.argv[1:] if a != "--coeffs"]
+    main(int(args[0]) if args else 30, "--coeffs" in sys.argv)

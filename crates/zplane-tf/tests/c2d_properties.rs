@@ -314,3 +314,35 @@ fn sampling_zeros_at_a_short_sample_period() {
         assert!((gz.eval(Complex64::new(1.0, 0.0)).re - 1.0).abs() < 1e-12, "order {n}");
     }
 }
+
+#[test]
+fn zoh_numerator_coefficients_have_relative_accuracy() {
+    // The order-10 bench system at T = 0.01 by c2d (polynomials in and out)
+    // and by c2d_zpk_parts: every numerator coefficient against the 250-digit
+    // values of `benches/peers/c2d_zeros_mpmath.py 10 --coeffs` (descending;
+    // they span 3.7e-23 to 5.0e-17, so a numerator accurate only to rounding
+    // of its largest coefficient would get the outer ones wrong in the
+    // sixth digit).
+    let want = [
+        3.9357735370418387e-23,
+        3.9540277396330696e-20,
+        1.8518788182697468e-18,
+        1.7475099650450583e-17,
+        4.9892754443633336e-17,
+        4.9486195116303671e-17,
+        1.7051376946926805e-17,
+        1.7776477107804667e-18,
+        3.7339313794490443e-20,
+        3.6563706502450718e-23,
+    ];
+    let g = bench_system(10);
+    let (num, _) = c2d_parts(&g.num(), &g.den(), 0.01, &opts(C2dMethod::Zoh)).unwrap();
+    let (num2, _) = zplane_tf::c2d::c2d_zpk_parts(&g, 0.01, &opts(C2dMethod::Zoh)).unwrap();
+    for (name, p) in [("c2d_parts", num), ("c2d_zpk_parts", num2)] {
+        let got = p.to_descending();
+        assert_eq!(got.len(), want.len(), "{name}");
+        for (k, (a, w)) in got.iter().zip(&want).enumerate() {
+            assert!((a - w).abs() <= 1e-13 * w, "{name} z^{}: {a:e} vs {w:e}", 9 - k);
+        }
+    }
+}
