@@ -40,7 +40,7 @@
 use num_complex::Complex64;
 use zplane_poly::Poly;
 
-use super::methods::FactoredS;
+use super::methods::{self, FactoredS};
 
 /// Nodes are scaled by powers of two to modulus at most this before the
 /// series is summed.
@@ -252,15 +252,7 @@ fn state_mul(e: &Lower, v: &(Vec<f64>, Vec<f64>), out: &mut (Vec<f64>, Vec<f64>)
 /// Returns the output row `C[i] = c_{n-i}` (states `1..=n` at `0..n`) and `D`.
 fn newton_output(k: f64, zeros: &[Complex64], a: &[Complex64]) -> (Vec<Complex64>, Complex64) {
     let n = a.len();
-    let mut r: Vec<Complex64> = vec![Complex64::new(k, 0.0)];
-    for z in zeros {
-        // r *= (s' - z), ascending coefficients.
-        r.push(Complex64::new(0.0, 0.0));
-        for i in (0..r.len()).rev() {
-            let lower = if i > 0 { r[i - 1] } else { Complex64::new(0.0, 0.0) };
-            r[i] = lower - z * r[i];
-        }
-    }
+    let mut r = Poly::from_roots(zeros).scale(&Complex64::new(k, 0.0)).coeffs().to_vec();
     let mut c = vec![Complex64::new(0.0, 0.0); n];
     for step in 0..n {
         if r.is_empty() {
@@ -317,16 +309,8 @@ pub(crate) fn zoh_numerator(
         row.iter().zip(states).map(|(a, (&r, &i))| a * Complex64::new(r, i)).sum()
     };
     // Monic denominator, ascending, from the same images as the poles.
-    let mut den: Vec<Complex64> = vec![Complex64::new(1.0, 0.0)];
-    for &(q, m) in poles {
-        for _ in 0..m {
-            den.insert(0, Complex64::new(0.0, 0.0));
-            for i in 0..den.len() - 1 {
-                let next = den[i + 1];
-                den[i] -= q * next;
-            }
-        }
-    }
+    let den = methods::poly_from_roots(poles);
+    let den = den.coeffs();
     if den.len() != n + 1 {
         return None;
     }

@@ -171,13 +171,18 @@ pub(crate) fn num_degree_cap(
 
 /// `∏ (z - r)^m` over complex roots, with real parts taken (real input).
 pub(crate) fn poly_from_roots(roots: &[(Complex64, usize)]) -> Poly<f64> {
-    let mut acc: Poly<Complex64> = Poly::one();
+    // Ascending coefficients, multiplied by (x - r) in place.
+    let mut acc = vec![Complex64::new(1.0, 0.0)];
     for &(r, m) in roots {
         for _ in 0..m {
-            acc = &acc * &Poly::linear_root(r);
+            acc.push(Complex64::new(0.0, 0.0));
+            for i in (1..acc.len()).rev() {
+                acc[i] = acc[i - 1] - r * acc[i];
+            }
+            acc[0] = -r * acc[0];
         }
     }
-    acc.map(|c| c.re)
+    Poly::from_ascending(acc.into_iter().map(|c| c.re).collect::<Vec<f64>>())
 }
 
 /// The product `∏ (x0 - r)^m`.
