@@ -329,7 +329,8 @@ pub fn c2d_parts(
             let chain = (opts.method == C2dMethod::Zoh && delay.mu.is_none())
                 .then(|| {
                     let poles = methods::mapped_poles(&g, t);
-                    chain::zoh_numerator(&g, t, &poles).map(|n| (n, poles))
+                    chain::zoh_numerator(&g, Some(&num.scale(&(1.0 / lc))), t, &poles)
+                        .map(|n| (n, poles))
                 })
                 .flatten();
             let (d, from_chain) = match chain {
@@ -368,7 +369,9 @@ pub fn c2d_parts(
             // finite and non-zero at z = 1 after the integrators' exact (z - 1)
             // factors; a differentiator's zero at z = 1 is only approximate in
             // the computed numerator, so ν < 0 is left as computed.
-            if opts.method != C2dMethod::Impulse && !znum.is_zero() && nu >= 0 {
+            // (The chain's numerator needs no such fix, and its sum at z = 1
+            // may cancel: zeros near 1.)
+            if opts.method != C2dMethod::Impulse && !znum.is_zero() && nu >= 0 && !from_chain {
                 let gz = low_freq_gain_poly(&znum, &d.poles, nu, t);
                 if gz.is_finite() && gz != 0.0 && gs.re.is_finite() {
                     znum = znum.scale(&(gs.re / gz));
@@ -492,7 +495,7 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
             // Every numerator coefficient to relative accuracy (chain.rs);
             // the residue route where the chain's exponentials overflow.
             let poles = methods::mapped_poles(&f, t);
-            match chain::zoh_numerator(&f, t, &poles) {
+            match chain::zoh_numerator(&f, None, t, &poles) {
                 Some(num) => {
                     // A zero of G at s = 0 is a zero of G(z) at exactly 1
                     // (zoh is (1 - z^-1) Z{G/s}); the low-frequency gain

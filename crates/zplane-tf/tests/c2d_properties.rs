@@ -346,3 +346,178 @@ fn zoh_numerator_coefficients_have_relative_accuracy() {
         }
     }
 }
+
+mod chain_vs_state_space {
+    //! The zoh of random factored systems (orders 1–6: real and complex
+    //! poles, repeated poles, integrators, unstable and undamped poles,
+    //! zeros, biproper) by the factored route (chain realization) against an
+    //! independent one: a cascade of first- and second-order sections in
+    //! controllable form, discretized by the matrix exponential
+    //! (`c2d_ss`), evaluated on the unit circle by a dense complex solve.
+    //! (The companion realization of the expanded polynomials,
+    //! `c2d_via_expm`, is off by 1e-4 on some of these.)
+    use super::*;
+    use faer::Mat;
+    use proptest::prelude::*;
+    use zplane_tf::c2d::{c2d_ss, c2d_zpk_parts};
+
+    /// Roots in groups: a real root, a conjugate pair, an integrator, a
+    /// double real root.
+    fn groups(max: usize) -> impl Strategy<Value = Vec<Vec<Complex64>>> {
+        let one = prop_oneof![
+            (-4.0f64..1.0).prop_map(|x| vec![Complex64::new(x, 0.0)]),
+            ((-2.0f64..0.5), (0.2f64..3.0))
+                .prop_map(|(a, b)| vec![Complex64::new(a, b), Complex64::new(a, -b)]),
+            Just(vec![Complex64::new(0.0, 0.0)]),
+            (-3.0f64..-0.2).prop_map(|x| vec![Complex64::new(x, 0.0); 2]),
+        ];
+        prop::collection::vec(one, 1..=max).prop_map(move |v| {
+            let mut out = Vec::new();
+            let mut n = 0;
+            for g in v {
+                if n + g.len() <= max {
+                    n += g.len();
+                    out.push(g);
+                }
+            }
+            out
+        })
+    }
+
+    /// The section polynomial of a group member: `s - r`, or the real
+    /// quadratic of a pair.
+    fn factor(g: &[Complex64]) -> Vec<Poly<f64>> {
+        if g.len() == 2 && g[0].im != 0.0 {
+            vec![Poly::from_descending([1.0, -2.0 * g[0].re, g[0].norm_sqr()])]
+        } else {
+            g.iter().map(|r| Poly::from_descending([1.0, -r.re])).collect()
+        }
+    }
+
+    fn series(a: &StateSpace, b: &StateSpace) -> StateSpace {
+        let (n1, n2) = (a.a.nrows(), b.a.nrows());
+        StateSpace {
+            a: Mat::from_fn(n1 + n2, n1 + n2, |i, j| match (i < n1, j < n1) {
+                (true, true) => a.a[(i, j)],
+                (true, false) => 0.0,
+                (false, true) => b.b[(i - n1, 0)] * a.c[(0, j)],
+                (false, false) => b.a[(i - n1, j - n1)],
+            }),
+            b: Mat::from_fn(
+                n1 + n2,
+                1,
+                |i, _| if i < n1 { a.b[(i, 0)] } else { b.b[(i - n1, 0)] * a.d },
+            ),
+            c: Mat::from_fn(
+                1,
+                n1 + n2,
+                |_, j| if j < n1 { b.d * a.c[(0, j)] } else { b.c[(0, j - n1)] },
+            ),
+            d: a.d * b.d,
+        }
+    }
+
+    /// `C (zI - A)^{-1} B + D` by Gaussian elimination with partial pivoting.
+    fn eval(ss: &StateSpace, z: Complex64) -> Complex64 {
+        let n = ss.a.nrows();
+        let mut m: Vec<Vec<Complex64>> = (0..n)
+            .map(|i| {
+                let mut row: Vec<Complex64> =
+                    (0..n).map(|j| Complex64::new(-ss.a[(i, j)], 0.0)).collect();
+                row[i] += z;
+                row.push(Complex64::new(ss.b[(i, 0)], 0.0));
+                row
+            })
+            .collect();
+        for k in 0..n {
+            let p = (k..n).max_by(|&x, &y| m[x][k].norm().total_cmp(&m[y][k].norm())).unwrap();
+            m.swap(k, p);
+            let (top, rest) = m.split_at_mut(k + 1);
+            let pivot = &top[k];
+            for row in rest {
+                let f = row[k] / pivot[k];
+                for (x, &v) in row[k..].iter_mut().zip(&pivot[k..]) {
+                    *x -= f * v;
+                }
+            }
+        }
+        let mut x = vec![Complex64::new(0.0, 0.0); n];
+        for k in (0..n).rev() {
+            let s: Complex64 = (k + 1..n).map(|j| m[k][j] * x[j]).sum();
+            x[k] = (m[k][n] - s) / m[k][k];
+        }
+        (0..n).map(|j| x[j] * ss.c[(0, j)]).sum::<Complex64>() + ss.d
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+
+        #[test]
+        fn agrees_on_the_unit_circle(
+            poles in groups(6),
+            zeros in groups(6),
+            gain in 0.2f64..4.0,
+            t in 0.05f64..0.8,
+        ) {
+            // Sections: the pole factors, each taking zero factors while its
+            // numerator stays proper.
+            let mut secs: Vec<(Poly<f64>, Poly<f64>)> =
+                poles.iter().flat_map(|g| factor(g)).map(|d| (d, Poly::one())).collect();
+            let npoles: usize = poles.iter().map(Vec::len).sum();
+            let mut placed = Vec::new();
+            for g in &zeros {
+                for f in factor(g) {
+                    if let Some(sec) = secs.iter_mut().find(|(d, n)| {
+                        n.degree().unwrap_or(0) + f.degree().unwrap_or(0) <= d.degree().unwrap_or(0)
+                    }) {
+                        sec.1 = &sec.1 * &f;
+                        placed.extend(g.iter().copied().take(f.degree().unwrap_or(0)));
+                    }
+                }
+            }
+            // Leave out zeros on a pole (not minimal).
+            let flat: Vec<Complex64> = poles.iter().flatten().copied().collect();
+            prop_assume!(placed.iter().all(|z| flat.iter().all(|p| (z - p).norm() > 1e-3)));
+            let g = Zpk::new(placed, flat, gain);
+            let mut ss = StateSpace { a: Mat::zeros(0, 0), b: Mat::zeros(0, 1), c: Mat::zeros(1, 0), d: gain };
+            for (d, n) in &secs {
+                ss = series(&ss, &StateSpace::from_tf(n, d).unwrap());
+            }
+            let dss = c2d_ss(&ss, t, C2dMethod::Zoh).unwrap();
+            let (num, zp) = c2d_zpk_parts(&g, t, &opts(C2dMethod::Zoh)).unwrap();
+            prop_assert_eq!(zp.len(), npoles);
+            let den = Zpk::new(vec![], zp, 1.0).den();
+            for k in 0..8 {
+                let z = Complex64::from_polar(1.0, 0.3 + 0.77 * k as f64);
+                let a = num.eval_complex(z) / den.eval_complex(z);
+                let b = eval(&dss, z);
+                prop_assert!((a - b).norm() <= 1e-9 * (1.0 + b.norm()), "z = {}: {} vs {}", z, a, b);
+            }
+        }
+    }
+}
+
+#[test]
+fn clustered_zeros_near_one_keep_the_numerator() {
+    // Found by the property test above: 0.2 (s + 0.2)^6/(s^2 + 0.04)^3 at
+    // T = 0.05. The numerator's value at z = 1 is a sum that cancels, and
+    // matching the low-frequency gain through it scaled an accurate
+    // numerator by 0.994. Reference: benches/peers/c2d_clustered_zeros_mpmath.py.
+    let want = Complex64::new(0.19136962357610343, -0.03928692975535839);
+    let c = |re: f64, im: f64| Complex64::new(re, im);
+    let poles =
+        vec![c(0.0, 0.2), c(0.0, -0.2), c(0.0, 0.2), c(0.0, -0.2), c(0.0, 0.2), c(0.0, -0.2)];
+    let g = Zpk::new(vec![c(-0.2, 0.0); 6], poles, 0.2);
+    let z = Complex64::from_polar(1.0, 0.3);
+    let o = opts(C2dMethod::Zoh);
+    let (num, zp) = zplane_tf::c2d::c2d_zpk_parts(&g, 0.05, &o).unwrap();
+    let got = num.eval_complex(z) / Zpk::new(vec![], zp, 1.0).den().eval_complex(z);
+    assert!((got - want).norm() <= 1e-10 * want.norm(), "c2d_zpk_parts: {got}");
+    // From expanded polynomials the triple pole pair is rounded apart by
+    // about ε^(1/3) (the f64 coefficients of (s^2 + 0.04)^3 are not an exact
+    // cube), which moves G(z) by about 1e-8 here; the numerator itself is
+    // taken from the coefficients, where the six-fold zero stays exact.
+    let (n2, d2) = c2d_parts(&g.num(), &g.den(), 0.05, &o).unwrap();
+    let got = n2.eval_complex(z) / d2.eval_complex(z);
+    assert!((got - want).norm() <= 1e-7 * want.norm(), "c2d_parts: {got}");
+}

@@ -247,12 +247,11 @@ fn state_mul(e: &Lower, v: &(Vec<f64>, Vec<f64>), out: &mut (Vec<f64>, Vec<f64>)
     }
 }
 
-/// Newton coefficients of `N(s') = k ∏ (s' - z)` at the nodes
+/// Newton coefficients of `N(s')` (ascending coefficients `r`) at the nodes
 /// `a_n, a_{n-1}, …, a_1`: `N = Σ_k c_k ∏_{j > n-k} (s' - a_j) + D ∏ (s' - a_j)`.
 /// Returns the output row `C[i] = c_{n-i}` (states `1..=n` at `0..n`) and `D`.
-fn newton_output(k: f64, zeros: &[Complex64], a: &[Complex64]) -> (Vec<Complex64>, Complex64) {
+fn newton_output(mut r: Vec<Complex64>, a: &[Complex64]) -> (Vec<Complex64>, Complex64) {
     let n = a.len();
-    let mut r = Poly::from_roots(zeros).scale(&Complex64::new(k, 0.0)).coeffs().to_vec();
     let mut c = vec![Complex64::new(0.0, 0.0); n];
     for step in 0..n {
         if r.is_empty() {
@@ -273,13 +272,15 @@ fn newton_output(k: f64, zeros: &[Complex64], a: &[Complex64]) -> (Vec<Complex64
     (c, d)
 }
 
-/// The zoh numerator of `G = k ∏(s - z)/∏(s - p)` over the monic
+/// The zoh numerator of `G = k ∏(s - z)/∏(s - p)` (or of `num_s / ∏(s - p)`
+/// where the numerator is given as coefficients) over the monic
 /// `∏ (z - q)^m`, `q` the images of the poles in the order of `f.poles`, each
 /// coefficient to relative accuracy (see the module docs); `None` where the
 /// divided differences overflow or underflow (extreme `|p T|` or orders), so
 /// that the caller takes another route.
 pub(crate) fn zoh_numerator(
     f: &FactoredS,
+    num_s: Option<&Poly<f64>>,
     t: f64,
     poles: &[(Complex64, usize)],
 ) -> Option<Poly<f64>> {
@@ -289,14 +290,28 @@ pub(crate) fn zoh_numerator(
     if n == 0 {
         return None;
     }
-    let zeros: Vec<Complex64> =
-        f.zeros.iter().flat_map(|&(z, m)| std::iter::repeat_n(z * t, m)).collect();
-    // G(s) = k T^{n-m} ∏(s' - z')/∏(s' - a) in s' = sT.
-    let k = f.k * t.powi(n as i32 - zeros.len() as i32);
-    if !k.is_finite() || k == 0.0 {
+    // The numerator in s' = sT over ∏(s' - a): k T^{n-m} ∏(s' - z') from the
+    // factors, or Σ b_i T^{n-i} s'^i from the coefficients of the monic
+    // denominator's numerator (a repeated zero stays exact in them, while its
+    // computed roots split by ε^{1/m}).
+    let r: Vec<Complex64> = match num_s {
+        Some(b) => b
+            .coeffs()
+            .iter()
+            .enumerate()
+            .map(|(i, &bi)| Complex64::new(bi * t.powi(n as i32 - i as i32), 0.0))
+            .collect(),
+        None => {
+            let zeros: Vec<Complex64> =
+                f.zeros.iter().flat_map(|&(z, m)| std::iter::repeat_n(z * t, m)).collect();
+            let k = f.k * t.powi(n as i32 - zeros.len() as i32);
+            Poly::from_roots(&zeros).scale(&Complex64::new(k, 0.0)).coeffs().to_vec()
+        }
+    };
+    if r.iter().any(|x| !x.re.is_finite()) || r.iter().all(|x| x.re == 0.0) {
         return None;
     }
-    let (c, dfeed) = newton_output(k, &zeros, &a);
+    let (c, dfeed) = newton_output(r, &a);
     let mut nodes = Vec::with_capacity(n + 1);
     nodes.push(Complex64::new(0.0, 0.0));
     nodes.extend(a.iter().copied());
@@ -439,7 +454,8 @@ mod tests {
     fn newton_form_reproduces_the_numerator() {
         let a = [c(-1.0), Complex64::new(-0.5, 2.0), Complex64::new(-0.5, -2.0)];
         let zeros = [c(0.25), c(-3.0)];
-        let (cc, d) = newton_output(2.0, &zeros, &a);
+        let r = Poly::from_roots(&zeros).scale(&c(2.0)).coeffs().to_vec();
+        let (cc, d) = newton_output(r, &a);
         assert_eq!(d, c(0.0));
         // N(s) = Σ_k c_k ∏_{j > n-k}(s - a_j) at a test point.
         let s = Complex64::new(0.7, 0.3);

@@ -73,25 +73,37 @@ pub fn c2d_zpk_parts(
     let znum = if g.gain == 0.0 {
         Poly::zero()
     } else {
-        let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
-        let mut znum = d.num.map(|c| c.re);
-        if delay.mu.is_none() && d.z_poles == 0 {
-            let chain = (opts.method == C2dMethod::Zoh)
-                .then(|| chain::zoh_numerator(&f, t, &d.poles))
-                .flatten();
-            if let Some(c) = chain {
-                znum = c;
-            } else if let Some(p) = expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))? {
-                znum = p;
+        // Zoh: the chain realization's numerator, every coefficient to
+        // relative accuracy; otherwise residues, or the matrix exponential
+        // where their sum cancels, with the low-frequency gain matched.
+        let chain = (opts.method == C2dMethod::Zoh && delay.mu.is_none())
+            .then(|| {
+                let poles = methods::mapped_poles(&f, t);
+                chain::zoh_numerator(&f, None, t, &poles).map(|num| (num, poles))
+            })
+            .flatten();
+        let (znum, d) = match chain {
+            Some((num, poles)) => (num, methods::Discrete { num: Poly::zero(), poles, z_poles: 0 }),
+            None => {
+                let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
+                let mut znum = d.num.map(|c| c.re);
+                if delay.mu.is_none() && d.z_poles == 0 {
+                    if let Some(p) = expm_numerator(&f, t, opts.method, &d.poles, (nd, dd))? {
+                        znum = p;
+                    }
+                }
+                // The chain's numerator needs no such fix, and its sum at
+                // z = 1 may cancel (zeros near 1).
+                let (gs, nu) = methods::low_freq_gain_s(f.k, &f.zeros, &f.poles);
+                if opts.method != C2dMethod::Impulse && !znum.is_zero() && nu >= 0 {
+                    let gz = low_freq_gain_poly(&znum, &d.poles, nu, t);
+                    if gz.is_finite() && gz != 0.0 && gs.re.is_finite() {
+                        znum = znum.scale(&(gs.re / gz));
+                    }
+                }
+                (znum, d)
             }
-        }
-        let (gs, nu) = methods::low_freq_gain_s(f.k, &f.zeros, &f.poles);
-        if opts.method != C2dMethod::Impulse && !znum.is_zero() && nu >= 0 {
-            let gz = low_freq_gain_poly(&znum, &d.poles, nu, t);
-            if gz.is_finite() && gz != 0.0 && gs.re.is_finite() {
-                znum = znum.scale(&(gs.re / gz));
-            }
-        }
+        };
         for &(q, m) in &d.poles {
             poles.extend(std::iter::repeat_n(q, m));
         }
