@@ -458,7 +458,11 @@ fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Po
 /// (DC) gain of the zoh/foh result equals the continuous one to rounding in
 /// the factor products (`≈ n ε` relative for `n` factors); for a
 /// differentiating G (more zeros than poles at `s = 0`) no such rule holds
-/// and the gain is the numerator's leading coefficient. The zeros are the
+/// and the gain is the numerator's leading coefficient. The matched gain
+/// carries the error of `∏ (1 - z_i)` over the computed zeros: where zeros
+/// cluster near `z = 1` (a repeated continuous zero at a short sample
+/// period) that error is the cluster's splitting; [`c2d_zpk_parts`] keeps
+/// the numerator's coefficients instead. The zeros are the
 /// roots of the discrete numerator, which for zoh (without a fractional
 /// delay) comes from a chain realization with divided differences of the
 /// exponential summed to relative accuracy, its Markov parameters at
