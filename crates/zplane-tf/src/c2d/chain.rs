@@ -36,6 +36,15 @@
 //! each coefficient is taken from the side whose terms are smaller against
 //! their sum, walking in from both ends (one matrix-vector product per
 //! coefficient).
+//!
+//! # Where
+//! Zoh without a fractional delay, in `c2d_zpk`, `c2d_zpk_parts` and
+//! `c2d_parts`; the numerator is not rescaled to the low-frequency gain
+//! afterwards (its value at `z = 1` is a sum that cancels when zeros lie near
+//! 1, while the coefficients themselves are accurate). Foh, impulse and the
+//! modified transform keep the residue and matrix-exponential routes; so do
+//! systems whose divided differences overflow or underflow (`|p T|` in the
+//! hundreds, orders near 170), for which this returns `None`.
 
 use num_complex::Complex64;
 use zplane_poly::Poly;
