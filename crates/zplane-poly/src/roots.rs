@@ -43,6 +43,8 @@ use crate::coeff::{FieldCoeff, Q, ToComplex, Tol};
 use crate::error::PolyError;
 use crate::poly::{Poly, Var};
 
+mod real_aberth;
+
 type C64 = Complex64;
 
 /// A root with its multiplicity.
@@ -274,6 +276,11 @@ pub(crate) fn solve_complex(
         _ => {
             let first = match opts.method {
                 RootMethod::Companion => None,
+                _ if real => {
+                    let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
+                    real_aberth::aberth_real(&ar, opts.max_iter.min(REAL_SWEEPS))
+                        .or_else(|| aberth(&a, opts.max_iter))
+                }
                 _ => aberth(&a, opts.max_iter),
             };
             match (first, opts.method) {
@@ -302,6 +309,9 @@ pub(crate) fn solve_complex(
     sort_roots(&mut out);
     Ok(out)
 }
+
+/// Sweeps of the conjugate-pair iteration before falling back to the general one.
+const REAL_SWEEPS: usize = 60;
 
 // ---------------------------------------------------------------- evaluation
 
@@ -651,20 +661,14 @@ fn newton_polish(a: &[C64], z: C64) -> C64 {
 
 // ---------------------------------------------------------------- Aberth–Ehrlich
 
-/// Initial guesses from the upper convex hull of `(k, log |a_k|)` (Bini,
-/// Numer. Algorithms 13, 1996): an edge from `k_i` to `k_{i+1}` puts
-/// `k_{i+1} - k_i` points on the circle of radius
-/// `(|a_{k_i}| / |a_{k_{i+1}}|)^(1/(k_{i+1} - k_i))`.
-fn initial_guesses(a: &[C64]) -> Vec<C64> {
-    let n = a.len() - 1;
-    let pts: Vec<(usize, f64)> = a
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| c.norm() > 0.0)
-        .map(|(k, c)| (k, c.norm().ln()))
-        .collect();
+/// The circles of the Newton polygon (Bini, Numer. Algorithms 13, 1996):
+/// each edge of the upper convex hull of `(k, log |a_k|)` from `k_0` to
+/// `k_1 = k_0 + m` gives `(k_0, m, u)`, `m` roots expected near the circle of
+/// radius `u = (|a_{k_0}| / |a_{k_1}|)^(1/m)`. `moduli` are the `|a_k|`,
+/// ascending.
+fn hull_circles(moduli: impl Iterator<Item = f64>) -> Vec<(usize, usize, f64)> {
     let mut hull: Vec<(usize, f64)> = Vec::new();
-    for &p in &pts {
+    for p in moduli.enumerate().filter(|&(_, c)| c > 0.0).map(|(k, c)| (k, c.ln())) {
         while hull.len() >= 2 {
             let (o, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
             let cross =
@@ -677,14 +681,23 @@ fn initial_guesses(a: &[C64]) -> Vec<C64> {
         }
         hull.push(p);
     }
+    hull.windows(2)
+        .map(|w| {
+            let ((k0, l0), (k1, l1)) = (w[0], w[1]);
+            let m = k1 - k0;
+            (k0, m, ((l0 - l1) / m as f64).exp())
+        })
+        .collect()
+}
+
+/// Initial guesses on the circles of the Newton polygon ([`hull_circles`]),
+/// `m` points evenly spaced on a circle, rotated by `2π k_0 / n + 0.7`.
+fn initial_guesses(a: &[C64]) -> Vec<C64> {
+    let n = a.len() - 1;
     let mut z = Vec::with_capacity(n);
     let sigma = 0.7;
     let tau = std::f64::consts::TAU;
-    for w in hull.windows(2) {
-        let (k0, l0) = w[0];
-        let (k1, l1) = w[1];
-        let m = k1 - k0;
-        let u = ((l0 - l1) / m as f64).exp();
+    for (k0, m, u) in hull_circles(a.iter().map(|c| c.norm())) {
         for j in 0..m {
             let th = tau * j as f64 / m as f64 + tau * k0 as f64 / n as f64 + sigma;
             z.push(C64::from_polar(u, th));
