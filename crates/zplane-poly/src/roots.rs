@@ -16,9 +16,16 @@
 //!   least squares the previous one (cubic convergence of a simple root), an
 //!   early stop that leaves the last digits to the polish — then one Newton
 //!   correction per root with a compensated (twice-the-working-precision)
-//!   evaluation. For real coefficients a root next to the real axis is
-//!   polished in real arithmetic and kept real when that is a root to
-//!   rounding level, and a conjugate pair is polished once. It costs `O(n²)`
+//!   evaluation. For real coefficients the iteration runs on one member of
+//!   each conjugate pair (the conjugate's Aberth term added analytically, one
+//!   Horner pass and one correction for both), from conjugate-symmetric start
+//!   points; a pair whose correction reaches the real axis is released to
+//!   the general iteration, which finds the real roots (see the private
+//!   module `real_aberth`; the general iteration from Bini's start points is
+//!   the fallback if this one does not converge in 60 sweeps). A root next to
+//!   the real axis is then polished in real arithmetic and kept real when that
+//!   is a root to rounding level, and a conjugate pair is polished once. It
+//!   costs `O(n²)`
 //!   per sweep against `O(n³)` for a dense eigen solve and was faster and at
 //!   least as accurate at every degree measured (10 to 1000, see
 //!   `benches/poly.rs`). The balanced companion matrix
@@ -337,7 +344,14 @@ fn horner_d(a: &[C64], z: C64) -> (C64, C64, f64) {
 
 /// `|c|`, without a `hypot` for a real `c`.
 fn modulus(c: C64) -> f64 {
-    if c.im == 0.0 { c.re.abs() } else { c.norm() }
+    if c.im == 0.0 { c.re.abs() } else { abs_fast(c) }
+}
+
+/// `|c|` as `sqrt(re² + im²)` where the squares can neither overflow nor
+/// underflow (the library `hypot` is several times slower), else `hypot`.
+fn abs_fast(c: C64) -> f64 {
+    let m = c.re.abs().max(c.im.abs());
+    if m > 1e-150 && m < 1e150 { c.norm_sqr().sqrt() } else { c.norm() }
 }
 
 /// [`horner_d`] at two points, `a` at `x` and `b` at `y` (equal lengths),
@@ -497,13 +511,13 @@ pub fn backward_error(a: &[Complex64], z: Complex64) -> f64 {
         return 0.0;
     }
     let p = eval_compensated(a, z);
-    let az = z.norm();
+    let az = abs_fast(z);
     let mut s = 0.0;
     for c in a.iter().rev() {
         // Real coefficients (the common case) without a hypot each.
-        s = s * az + if c.im == 0.0 { c.re.abs() } else { c.norm() };
+        s = s * az + modulus(*c);
     }
-    if s == 0.0 { 0.0 } else { p.norm() / s }
+    if s == 0.0 { 0.0 } else { abs_fast(p) / s }
 }
 
 /// `p'(z)` by Horner (no error bound).
@@ -533,9 +547,22 @@ fn polish_real(a: &[C64], z: &mut [C64]) {
     let n = z.len();
     let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
     let mut claimed = vec![false; n];
+    // The last point tested and the answer: the test at `conj z` is the same
+    // (Horner at a conjugate point gives conjugate values, the same moduli),
+    // and conjugate pairs come next to each other.
+    let mut last: Option<(C64, bool)> = None;
     for i in 0..n {
         let zi = z[i];
-        if zi.im == 0.0 || near_real_axis(a, zi) {
+        let near = zi.im == 0.0
+            || match last {
+                Some((w, near)) if w == zi.conj() => near,
+                _ => {
+                    let near = near_real_axis(a, zi);
+                    last = Some((zi, near));
+                    near
+                }
+            };
+        if near {
             if let Some(x) = real_polish(&ar, zi.re) {
                 z[i] = C64::new(x, 0.0);
                 claimed[i] = true;
@@ -572,9 +599,9 @@ fn polish_real(a: &[C64], z: &mut [C64]) {
 fn near_real_axis(a: &[C64], z: C64) -> bool {
     let n = a.len() - 1;
     let (_, d, e) = horner_d(a, z);
-    let radius =
-        if d.norm() > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / d.norm() } else { f64::INFINITY };
-    z.im.abs() <= radius.max(4.0 * f64::EPSILON * z.norm())
+    let ad = abs_fast(d);
+    let radius = if ad > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / ad } else { f64::INFINITY };
+    z.im.abs() <= radius.max(4.0 * f64::EPSILON * abs_fast(z))
 }
 
 /// One Newton correction of the real point `x` for the real polynomial `ar`
@@ -697,7 +724,7 @@ fn initial_guesses(a: &[C64]) -> Vec<C64> {
     let mut z = Vec::with_capacity(n);
     let sigma = 0.7;
     let tau = std::f64::consts::TAU;
-    for (k0, m, u) in hull_circles(a.iter().map(|c| c.norm())) {
+    for (k0, m, u) in hull_circles(a.iter().map(|&c| modulus(c))) {
         for j in 0..m {
             let th = tau * j as f64 / m as f64 + tau * k0 as f64 / n as f64 + sigma;
             z.push(C64::from_polar(u, th));
@@ -875,25 +902,30 @@ fn companion_roots(a: &[C64], real: bool) -> Result<Vec<C64>, PolyError> {
 fn symmetrize(a: &[C64], r: &mut [Root]) {
     let n = a.len() - 1;
     let floor = 64.0 * n as f64 * f64::EPSILON;
+    // As in `polish_real`: the test at the conjugate of the last point tested
+    // has the same answer.
+    let mut last: Option<(C64, usize, bool)> = None;
     for root in r.iter_mut() {
         let zi = root.value;
         if zi.im == 0.0 {
             continue;
         }
         let x = C64::new(zi.re, 0.0);
-        let near = if root.multiplicity == 1 {
+        let same = last.filter(|&(w, m, _)| w == zi.conj() && m == root.multiplicity);
+        let near = if let Some((_, _, near)) = same {
+            near
+        } else if root.multiplicity == 1 {
             let (_, d, e) = horner_d(a, zi);
             // Radius of the rounding-level pseudozero neighbourhood of a simple root.
-            let radius = if d.norm() > 0.0 {
-                4.0 * (e + f64::EPSILON * n as f64) / d.norm()
-            } else {
-                f64::INFINITY
-            };
-            zi.im.abs() <= radius.max(4.0 * f64::EPSILON * zi.norm())
+            let ad = abs_fast(d);
+            let radius =
+                if ad > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / ad } else { f64::INFINITY };
+            zi.im.abs() <= radius.max(4.0 * f64::EPSILON * abs_fast(zi))
         } else {
             // A cluster centroid of a real multiple root has a rounding-level imaginary part.
-            zi.im.abs() <= floor * zi.norm().max(f64::MIN_POSITIVE)
+            zi.im.abs() <= floor * abs_fast(zi).max(f64::MIN_POSITIVE)
         };
+        last = Some((zi, root.multiplicity, near));
         if !near {
             continue;
         }
@@ -913,11 +945,11 @@ fn symmetrize(a: &[C64], r: &mut [Root]) {
             .iter()
             .enumerate()
             .filter(|&(_, &j)| r[j].multiplicity == r[i].multiplicity)
-            .map(|(t, &j)| (t, (r[i].value - r[j].value.conj()).norm()))
+            .map(|(t, &j)| (t, abs_fast(r[i].value - r[j].value.conj())))
             .min_by(|x, y| x.1.total_cmp(&y.1));
         // Only true partners: within a rounding-level distance of the conjugate.
         let Some((t, dist)) = best else { continue };
-        if dist > f64::EPSILON.sqrt() * r[i].value.norm().max(f64::MIN_POSITIVE) {
+        if dist > f64::EPSILON.sqrt() * abs_fast(r[i].value).max(f64::MIN_POSITIVE) {
             continue;
         }
         let j = lower.swap_remove(t);
@@ -943,7 +975,8 @@ fn cluster(a: &[C64], z: &[C64], tol: Tol) -> Vec<Root> {
         c[i] = r;
         r
     }
-    let moduli: Vec<f64> = z.iter().map(|x| x.norm()).collect();
+    let moduli: Vec<f64> = z.iter().map(|&x| abs_fast(x)).collect();
+    let mut joined = false;
     for i in 0..n {
         for j in i + 1..n {
             let d2 = (z[i] - z[j]).norm_sqr();
@@ -952,9 +985,13 @@ fn cluster(a: &[C64], z: &[C64], tol: Tol) -> Vec<Root> {
                 let (ri, rj) = (find(&mut comp, i), find(&mut comp, j));
                 if ri != rj {
                     comp[ri] = rj;
+                    joined = true;
                 }
             }
         }
+    }
+    if !joined {
+        return z.iter().map(|&value| Root { value, multiplicity: 1 }).collect();
     }
     let mut groups: Vec<Vec<usize>> = Vec::new();
     let mut root_of: Vec<Option<usize>> = vec![None; n];

@@ -251,3 +251,63 @@ fn complex_coefficients() {
     let got = p.roots().unwrap();
     assert!(max_match_error(&got, &want) < 1e-14);
 }
+
+/// The exact product of `(x - r)` over the real roots and of
+/// `x^2 - 2 Re z x + |z|^2` over the pairs, rounded once to f64 (as in
+/// `degree_20_roots_on_circles`), with the list of all nominal roots.
+fn real_poly(reals: &[f64], pairs: &[Complex64]) -> (Poly<f64>, Vec<Complex64>) {
+    let mut exact = Poly::<Q>::one();
+    let mut want = Vec::new();
+    for &r in reals {
+        exact *= Poly::from_ascending(vec![-Q::from_float(r).unwrap(), Q::from_integer(1.into())]);
+        want.push(Complex64::new(r, 0.0));
+    }
+    for z in pairs {
+        let (a, b) = (Q::from_float(z.re).unwrap(), Q::from_float(z.im).unwrap());
+        let two = Q::from_integer(2.into());
+        exact *=
+            Poly::from_ascending(vec![&a * &a + &b * &b, -(two * &a), Q::from_integer(1.into())]);
+        want.extend([*z, z.conj()]);
+    }
+    (exact.map(zplane_poly::coeff::q_to_f64), want)
+}
+
+/// Real coefficients: every mix of real roots and conjugate pairs (all real,
+/// odd degree, real roots spread over nine orders of magnitude as in the
+/// zeros of sampled systems, pairs close to the real axis) gives real roots
+/// with a zero imaginary part, pairs as exact conjugates, and each root within
+/// `8 ε κ` of its nominal value (`κ` its condition number, the bound of
+/// `Poly::roots` # Accuracy; the nominal roots are those of a polynomial one
+/// rounding away from the one solved). The first three cases make the
+/// conjugate-pair iteration release pairs to the general one.
+#[test]
+fn real_roots_and_pairs_of_real_polynomials() {
+    let c = Complex64::new;
+    let wilkinson: Vec<f64> = (1..=10).map(|k| k as f64 / 10.0).collect();
+    let spread: Vec<f64> = (0..12).map(|k| -(10f64.powf(-0.75 * k as f64))).collect();
+    let cases: Vec<(Vec<f64>, Vec<Complex64>)> = vec![
+        (wilkinson, vec![]),
+        (vec![-0.9, 0.3, 1e-3], vec![c(0.5, 0.5), c(-0.2, 0.9)]),
+        (spread, vec![c(0.8, 0.1)]),
+        (vec![0.7], vec![c(0.6, 1e-3), c(-0.4, 0.3), c(0.1, 0.95)]),
+        (vec![], (1..=8).map(|k| Complex64::from_polar(0.95, 0.35 * k as f64)).collect()),
+    ];
+    for (t, (reals, pairs)) in cases.iter().enumerate() {
+        let (p, want) = real_poly(reals, pairs);
+        let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
+        let got = p.roots_with(&opts).unwrap();
+        assert_eq!(got.len(), want.len(), "case {t}");
+        let nreal = got.iter().filter(|r| r.value.im == 0.0).count();
+        assert_eq!(nreal, reals.len(), "case {t}: real roots");
+        for r in got.iter().filter(|r| r.value.im > 0.0) {
+            let n = got.iter().filter(|s| s.value == r.value.conj()).count();
+            assert_eq!(n, 1, "case {t}: {} without its exact conjugate", r.value);
+        }
+        for w in &want {
+            let d =
+                got.iter().map(|r| (r.value - w).norm()).fold(f64::INFINITY, f64::min) / w.norm();
+            let bound = 8.0 * f64::EPSILON * condition(p.coeffs(), *w);
+            assert!(d <= bound, "case {t}: root {w}: error {d:e} above 8εκ = {bound:e}");
+        }
+    }
+}

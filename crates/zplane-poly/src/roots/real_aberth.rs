@@ -169,18 +169,26 @@ pub(super) fn aberth_real(a: &[f64], max_iter: usize) -> Option<Vec<C64>> {
 fn update(s: &mut Vec<Approx>, k: usize, ratio: C64) {
     let zk = s[k].z;
     let mut sum = C64::new(0.0, 0.0);
-    let mut term = |d: C64| {
-        let q = d.norm_sqr();
-        if q > 0.0 {
-            sum += d.conj() * (1.0 / q);
-        }
-    };
     for (j, x) in s.iter().enumerate() {
-        if j != k {
-            term(zk - x.z);
-        }
+        let d = zk - x.z;
         if x.mirror {
-            term(zk - x.z.conj());
+            // 1/(z - y) + 1/(z - conj y) = 2 (z - Re y) / ((z - y)(z - conj y)):
+            // one reciprocal for the pair. For j = k only the conjugate's term
+            // 1/(2i Im z) counts.
+            let t = if j == k {
+                C64::new(0.0, -0.5 / zk.im)
+            } else {
+                let e = C64::new(d.re, zk.im + x.z.im);
+                let den = d * e;
+                let q = den.norm_sqr();
+                if q > 0.0 { (d + e) * den.conj() * (1.0 / q) } else { C64::new(0.0, 0.0) }
+            };
+            sum += t;
+        } else if j != k {
+            let q = d.norm_sqr();
+            if q > 0.0 {
+                sum += d.conj() * (1.0 / q);
+            }
         }
     }
     let w = ratio / (C64::new(1.0, 0.0) - ratio * sum);
