@@ -28,8 +28,11 @@ proptest! {
     #[test]
     fn ring_and_field_laws_f64(a in -1e3f64..1e3, b in -1e3f64..1e3, c in -1e3f64..1e3) {
         // Rounding: each law compares two results of at most three roundings
-        // of values of size up to 1e6 (relative to max(1, |x|)).
-        let eq = close_f64(1e-12);
+        // of values of size up to 1e6, so the difference is below
+        // 3 ε 1e6 < 1e-9 in absolute terms; relative to max(1, |x|) that is
+        // 1e-9 when the result cancels (a b + a c with b ≈ -c: a = -753.27,
+        // b = 804.65, c = -804.64 differ by 5e-11 on a result of 4.5).
+        let eq = close_f64(1e-9);
         prop_assert_eq!(check_ring_laws(&a, &b, &c, &eq), Ok(()));
         prop_assert_eq!(check_field_laws(&a, &b, &close_f64(1e-15)), Ok(()));
     }
