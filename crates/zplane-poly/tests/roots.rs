@@ -311,3 +311,31 @@ fn real_roots_and_pairs_of_real_polynomials() {
         }
     }
 }
+
+/// Degree 1000, standard normal coefficients (the bench's `normal` family,
+/// seed 2000, Box–Muller): two approximations of the conjugate-pair iteration
+/// once met at one root (and another root was missed); every root is now
+/// distinct and at rounding-level backward error.
+#[test]
+fn degree_1000_roots_are_distinct() {
+    let mut rng = Rng(2000);
+    let c: Vec<f64> = (0..=1000)
+        .map(|_| {
+            let u1 = 1.0 - rng.next();
+            let u2 = rng.next();
+            (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        })
+        .collect();
+    let a: Vec<Complex64> = c.iter().map(|&x| Complex64::new(x, 0.0)).collect();
+    let p = Poly::from_ascending(c);
+    let got = p.roots_with(&RootOptions { cluster: Tol::exact(), ..Default::default() }).unwrap();
+    assert_eq!(got.len(), 1000);
+    let mut z: Vec<Complex64> = got.iter().map(|r| r.value).collect();
+    z.sort_by(|x, y| x.re.total_cmp(&y.re));
+    for (i, x) in z.iter().enumerate() {
+        assert!(backward_error(&a, *x) < 1e-14, "backward error at {x}");
+        for y in z[i + 1..].iter().take_while(|y| y.re - x.re < 1e-6) {
+            assert!((x - y).norm() > 1e-6, "{x} twice");
+        }
+    }
+}

@@ -160,7 +160,35 @@ pub(super) fn aberth_real(a: &[f64], max_iter: usize) -> Option<Vec<C64>> {
             z.push(x.z.conj());
         }
     }
+    // Two approximations that met (an approximation frozen by the
+    // rounding-level residual test inside another's pseudozero neighbourhood,
+    // seen at degree 1000 in the bench) would report one root twice and miss
+    // another: the general iteration decides instead. Distinct simple roots
+    // are far apart at this scale, and the approximations of a multiple root
+    // of a float polynomial are about `ε^(1/m) |z|` apart.
+    if has_coincident(&z) {
+        return None;
+    }
     Some(z)
+}
+
+/// Whether two of `z` are within `1e-10` (relative) of each other.
+fn has_coincident(z: &[C64]) -> bool {
+    let mut order: Vec<usize> = (0..z.len()).collect();
+    order.sort_by(|&i, &j| z[i].re.total_cmp(&z[j].re));
+    for (t, &i) in order.iter().enumerate() {
+        let r2 = 1e-20 * z[i].norm_sqr();
+        for &j in &order[t + 1..] {
+            let dx = z[j].re - z[i].re;
+            if dx * dx > r2 {
+                break;
+            }
+            if (z[j] - z[i]).norm_sqr() <= r2 {
+                return true;
+            }
+        }
+    }
+    false
 }
 
 /// The Aberth correction of approximation `k` from its Newton ratio; releases
