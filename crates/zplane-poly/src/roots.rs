@@ -22,11 +22,13 @@
 //!   points; a pair whose correction reaches the real axis is released to
 //!   the general iteration, which finds the real roots (see the private
 //!   module `real_aberth`; the general iteration from Bini's start points is
-//!   the fallback if this one does not converge in 60 sweeps). A root next to
-//!   the real axis is then polished in real arithmetic and kept real when that
-//!   is a root to rounding level, and a conjugate pair is polished once. It
-//!   costs `O(n²)`
-//!   per sweep against `O(n³)` for a dense eigen solve and was faster and at
+//!   the fallback if this one does not converge in 60 sweeps or two
+//!   approximations meet; above degree 500 the general iteration runs
+//!   directly, the pair iteration having met that case at degree 1000). A
+//!   root next to the real axis is then polished in real arithmetic and kept
+//!   real when that is a root to rounding level, and a conjugate pair is
+//!   polished once. It costs `O(n²)` per sweep against `O(n³)` for a dense
+//!   eigen solve and was faster and at
 //!   least as accurate at every degree measured (10 to 1000, see
 //!   `benches/poly.rs`). The balanced companion matrix
 //!   ([`RootMethod::Companion`]: Parlett–Reinsch balancing, then faer's dense
@@ -283,7 +285,7 @@ pub(crate) fn solve_complex(
         _ => {
             let first = match opts.method {
                 RootMethod::Companion => None,
-                _ if real => {
+                _ if real && n <= REAL_MAX_DEGREE => {
                     let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
                     real_aberth::aberth_real(&ar, opts.max_iter.min(REAL_SWEEPS))
                         .or_else(|| aberth(&a, opts.max_iter))
@@ -319,6 +321,12 @@ pub(crate) fn solve_complex(
 
 /// Sweeps of the conjugate-pair iteration before falling back to the general one.
 const REAL_SWEEPS: usize = 60;
+
+/// The largest degree solved by the conjugate-pair iteration first: at degree
+/// 1000 (both bench families) its approximations met and it handed over to
+/// the general iteration, which then costs twice; up to 200 it was two times
+/// faster than the general one and never handed over.
+const REAL_MAX_DEGREE: usize = 500;
 
 // ---------------------------------------------------------------- evaluation
 

@@ -314,8 +314,8 @@ fn real_roots_and_pairs_of_real_polynomials() {
 
 /// Degree 1000, standard normal coefficients (the bench's `normal` family,
 /// seed 2000, Box–Muller): two approximations of the conjugate-pair iteration
-/// once met at one root (and another root was missed); every root is now
-/// distinct and at rounding-level backward error.
+/// met at one root there (and another root was missed); every root must be
+/// distinct and at rounding-level backward error, whichever iteration runs.
 #[test]
 fn degree_1000_roots_are_distinct() {
     let mut rng = Rng(2000);
