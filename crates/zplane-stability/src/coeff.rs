@@ -101,6 +101,22 @@ pub trait WorkCoeff: FieldCoeff {
     fn is_large(&self) -> bool {
         false
     }
+    /// `(r0 q1 - q0 r1) / r0`, an entry of the next unscaled Routh row from
+    /// the first entries `q0`, `r0` and the entries `q1`, `r1` of the two rows
+    /// above. Exact rationals override it to reduce once (by Lehmer's gcd)
+    /// instead of after each of the four operations.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// use zplane_stability::WorkCoeff;
+    /// // Rows `1 3` and `2 4`: the next entry is (2·3 - 1·4)/2 = 1.
+    /// let q = Q::from_i64;
+    /// assert_eq!(Q::routh_entry(&q(2), &q(1), &q(3), &q(4)), q(1));
+    /// ```
+    #[must_use]
+    fn routh_entry(r0: &Self, q0: &Self, q1: &Self, r1: &Self) -> Self {
+        (r0.clone() * q1.clone() - q0.clone() * r1.clone()) / r0.clone()
+    }
     /// Whether scaled Jury rows divide by an earlier first entry (the
     /// fraction-free recursion, see [`crate::jury`]): for symbolic entries,
     /// whose degrees in the parameters would otherwise double at every level
@@ -161,6 +177,18 @@ pub trait StabCoeff: FieldCoeff {
 // ---------------------------------------------------------------- Q
 
 impl WorkCoeff for Q {
+    // q1 - q0 r1 / r0 with q0 = a/b, r1 = c/d, r0 = e/f, q1 = g/h:
+    // (g b d e - h a c f) / (h b d e), reduced once.
+    fn routh_entry(r0: &Self, q0: &Self, q1: &Self, r1: &Self) -> Self {
+        let (a, b) = (q0.numer(), q0.denom());
+        let (c, d) = (r1.numer(), r1.denom());
+        let (e, f) = (r0.numer(), r0.denom());
+        let (g, h) = (q1.numer(), q1.denom());
+        let bde = b * d * e;
+        let num = g * &bde - h * a * c * f;
+        crate::gcd::reduced(num, h * bde)
+    }
+
     fn is_large(&self) -> bool {
         self.numer().bits() + self.denom().bits() > LARGE_ENTRY_BITS
     }

@@ -132,11 +132,11 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
         let at = |v: &Vec<W>, i: usize| v.get(i).cloned().unwrap_or_else(W::zero);
         let mut x: Vec<W> = (0..len)
             .map(|i| {
-                let d = r[0].clone() * at(q, i + 1) - q[0].clone() * at(r, i + 1);
                 if scaled {
+                    let d = r[0].clone() * at(q, i + 1) - q[0].clone() * at(r, i + 1);
                     if r[0].decide() == Decision::Negative { -d } else { d }
                 } else {
-                    d / r[0].clone()
+                    W::routh_entry(&r[0], &q[0], &at(q, i + 1), &at(r, i + 1))
                 }
             })
             .collect();
