@@ -326,13 +326,8 @@ pub fn c2d_parts(
             let g = factor_s(num, den)?;
             // Zoh: every numerator coefficient to relative accuracy from the
             // chain realization (c2d/chain.rs), as in c2d_zpk.
-            let chain = (opts.method == C2dMethod::Zoh && delay.mu.is_none())
-                .then(|| {
-                    let poles = methods::mapped_poles(&g, t);
-                    chain::zoh_numerator(&g, Some(&num.scale(&(1.0 / lc))), t, &poles)
-                        .map(|n| (n, poles))
-                })
-                .flatten();
+            let chain =
+                chain::zoh_route(&g, Some(&num.scale(&(1.0 / lc))), t, opts.method, delay.mu);
             let (d, from_chain) = match chain {
                 Some((num, poles)) => {
                     (methods::Discrete { num: num.to_complex_poly(), poles, z_poles: 0 }, true)
@@ -495,12 +490,11 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
     }
     let f = g.factored_s();
     let mut out = match opts.method {
-        C2dMethod::Zoh if delay.mu.is_none() && g.gain != 0.0 => {
-            // Every numerator coefficient to relative accuracy (chain.rs);
-            // the residue route where the chain's exponentials overflow.
-            let poles = methods::mapped_poles(&f, t);
-            match chain::zoh_numerator(&f, None, t, &poles) {
-                Some(num) => {
+        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
+            // Zoh: every numerator coefficient to relative accuracy
+            // (chain.rs); residues otherwise, and where the chain declines.
+            match chain::zoh_route(&f, None, t, opts.method, delay.mu) {
+                Some((num, poles)) => {
                     // A zero of G at s = 0 is a zero of G(z) at exactly 1
                     // (zoh is (1 - z^-1) Z{G/s}); the low-frequency gain
                     // rule needs it exact.
@@ -516,9 +510,6 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
                 }
                 None => residue_zpk(g, &f, t, opts, delay, (nd, dd))?,
             }
-        }
-        C2dMethod::Zoh | C2dMethod::Foh | C2dMethod::Impulse => {
-            residue_zpk(g, &f, t, opts, delay, (nd, dd))?
         }
         C2dMethod::Matched => methods::matched(&f, dd - nd, t),
         C2dMethod::Tustin => {

@@ -49,6 +49,7 @@
 use num_complex::Complex64;
 use zplane_poly::Poly;
 
+use super::C2dMethod;
 use super::methods::{self, FactoredS};
 
 /// Nodes are scaled by powers of two to modulus at most this before the
@@ -279,6 +280,27 @@ fn newton_output(mut r: Vec<Complex64>, a: &[Complex64]) -> (Vec<Complex64>, Com
     }
     let d = r.first().copied().unwrap_or(Complex64::new(0.0, 0.0));
     (c, d)
+}
+
+/// Discrete poles with multiplicities.
+pub(crate) type MappedPoles = Vec<(Complex64, usize)>;
+
+/// The chain route where it applies — zoh without a fractional delay — as
+/// the numerator with the poles it is over (mapped by
+/// [`methods::mapped_poles`]); `None` where it does not apply or
+/// [`zoh_numerator`] declines, so that the caller takes its other route.
+pub(crate) fn zoh_route(
+    f: &FactoredS,
+    num_s: Option<&Poly<f64>>,
+    t: f64,
+    method: C2dMethod,
+    mu: Option<f64>,
+) -> Option<(Poly<f64>, MappedPoles)> {
+    if method != C2dMethod::Zoh || mu.is_some() || f.k == 0.0 {
+        return None;
+    }
+    let poles = methods::mapped_poles(f, t);
+    zoh_numerator(f, num_s, t, &poles).map(|num| (num, poles))
 }
 
 /// The zoh numerator of `G = k ∏(s - z)/∏(s - p)` (or of `num_s / ∏(s - p)`

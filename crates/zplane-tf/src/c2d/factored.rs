@@ -76,14 +76,9 @@ pub fn c2d_zpk_parts(
         // Zoh: the chain realization's numerator, every coefficient to
         // relative accuracy; otherwise residues, or the matrix exponential
         // where their sum cancels, with the low-frequency gain matched.
-        let chain = (opts.method == C2dMethod::Zoh && delay.mu.is_none())
-            .then(|| {
-                let poles = methods::mapped_poles(&f, t);
-                chain::zoh_numerator(&f, None, t, &poles).map(|num| (num, poles))
-            })
-            .flatten();
-        let (znum, d) = match chain {
-            Some((num, poles)) => (num, methods::Discrete { num: Poly::zero(), poles, z_poles: 0 }),
+        let chain = chain::zoh_route(&f, None, t, opts.method, delay.mu);
+        let (znum, dpoles, z_poles) = match chain {
+            Some((num, poles)) => (num, poles, 0),
             None => {
                 let d = methods::residue_convert_zpk(g.gain, &f, t, opts.method, delay.mu);
                 let mut znum = d.num.map(|c| c.re);
@@ -92,8 +87,8 @@ pub fn c2d_zpk_parts(
                         znum = p;
                     }
                 }
-                // The chain's numerator needs no such fix, and its sum at
-                // z = 1 may cancel (zeros near 1).
+                // Matched to the low-frequency gain (the chain's numerator
+                // needs no such fix, and its sum at z = 1 may cancel).
                 let (gs, nu) = methods::low_freq_gain_s(f.k, &f.zeros, &f.poles);
                 if opts.method != C2dMethod::Impulse && !znum.is_zero() && nu >= 0 {
                     let gz = low_freq_gain_poly(&znum, &d.poles, nu, t);
@@ -101,13 +96,13 @@ pub fn c2d_zpk_parts(
                         znum = znum.scale(&(gs.re / gz));
                     }
                 }
-                (znum, d)
+                (znum, d.poles, d.z_poles)
             }
         };
-        for &(q, m) in &d.poles {
+        for &(q, m) in &dpoles {
             poles.extend(std::iter::repeat_n(q, m));
         }
-        poles.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), d.z_poles));
+        poles.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), z_poles));
         znum
     };
     if g.gain == 0.0 {
