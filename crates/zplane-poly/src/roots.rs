@@ -19,8 +19,10 @@
 //!   evaluation. For real coefficients the iteration runs on one member of
 //!   each conjugate pair (the conjugate's Aberth term added analytically, one
 //!   Horner pass and one correction for both), from conjugate-symmetric start
-//!   points; a pair whose correction reaches the real axis is released to
-//!   the general iteration, which finds the real roots (see the private
+//!   points (the roots of each Newton polygon edge's dominant binomial, the
+//!   real ones iterated in real arithmetic); a pair whose correction reaches
+//!   the real axis is released to the general iteration, which finds the
+//!   real roots (see the private
 //!   module `real_aberth`; the general iteration from Bini's start points is
 //!   the fallback if this one does not converge in 60 sweeps or two
 //!   approximations meet; above degree 500 the general iteration runs
@@ -638,6 +640,12 @@ fn real_polish(ar: &[f64], x: f64) -> Option<f64> {
     let x1 = x - p0 / d;
     if !x1.is_finite() {
         return (be(x, p0) <= accept).then_some(x);
+    }
+    // The quadratic tail of Newton's method at a simple root (as in
+    // `newton_polish`): from a point already at the acceptance level, a step
+    // below 1e-8 |x| lands closer to the root; taken without re-evaluating.
+    if (x1 - x).abs() <= 1e-8 * x.abs() && be(x, p0) <= accept {
+        return Some(x1);
     }
     let p1 = eval_compensated_real(ar, x1);
     let (x, p) =

@@ -16,8 +16,16 @@
 //! crosses the real axis, or is larger than its distance to the axis, is
 //! *released*: it and its conjugate go on as two independent approximations
 //! (the general iteration, complex arithmetic), which find real roots and
-//! close pairs as the general method does. A real start point (the odd point
-//! of an odd-sized Newton polygon circle) is independent from the start.
+//! close pairs as the general method does.
+//!
+//! Real start points (where the dominant binomial of a Newton polygon edge
+//! has a real root, see `initial`) stay on the axis: in a symmetric set the
+//! Aberth sum at a real point is real, so they are iterated in real
+//! arithmetic, a quarter of the complex work. That is the common case for
+//! the zeros of sampled systems, all real and far apart, each alone on its
+//! circle and found in a few sweeps. A real approximation that has not
+//! converged in 30 sweeps (a real start where the roots are a pair) leaves
+//! the axis and goes on as an independent one.
 //!
 //! Every converged configuration of this iteration is one of the general
 //! iteration (a restriction of it to a symmetric set), so the result is a
@@ -37,9 +45,13 @@ struct Approx {
     z: C64,
     /// Stands for `z` and `conj z` (then `z.im > 0`).
     mirror: bool,
+    /// On the real axis and iterated in real arithmetic (then `z.im == 0`).
+    real: bool,
     done: bool,
     /// The squared relative size of the last correction.
     prev: f64,
+    /// Sweeps taken on the real axis.
+    sweeps: u32,
 }
 
 /// Horner at two points for real coefficients (`a` at `x`, `b` at `y`, equal
@@ -76,37 +88,89 @@ fn ratios2(a: &[f64], rev: &[f64], x: C64, y: C64) -> [(C64, bool); 2] {
     [ratio_from(n, w1, inv1, h1), ratio_from(n, w2, inv2, h2)]
 }
 
+/// Horner at two real points (`a` at `x`, `b` at `y`, equal lengths): value,
+/// derivative and running error bound, as [`horner_real2`] in real arithmetic.
+#[inline]
+fn horner_rr2(a: &[f64], x: f64, b: &[f64], y: f64) -> [(f64, f64, f64); 2] {
+    let n = a.len() - 1;
+    let (ax, ay) = (x.abs(), y.abs());
+    let (mut p, mut q) = (a[n], b[n]);
+    let (mut dp, mut dq) = (0.0, 0.0);
+    let (mut ep, mut eq) = (a[n].abs() * 0.5, b[n].abs() * 0.5);
+    for k in (0..n).rev() {
+        dp = dp * x + p;
+        dq = dq * y + q;
+        p = p * x + a[k];
+        q = q * y + b[k];
+        ep = ep * ax + p.abs();
+        eq = eq * ay + q.abs();
+    }
+    let u = f64::EPSILON * 0.5;
+    [
+        (p, dp, u * (2.0 * ep - p.abs()).max(0.0) * 2.0),
+        (q, dq, u * (2.0 * eq - q.abs()).max(0.0) * 2.0),
+    ]
+}
+
+/// The Newton ratio and the rounding-level test at a real point from
+/// Horner's `(value, derivative, error bound)` at `w` (`w = 1/x` when
+/// `inverted`), as `super::ratio_from`.
+#[inline]
+fn real_ratio(n: usize, w: f64, inverted: bool, (p, d, e): (f64, f64, f64)) -> (f64, bool) {
+    if !inverted {
+        return (p / d, p.abs() <= e);
+    }
+    // p(x) = x^n q(w), p'(x) = x^(n-1) (n q(w) - w q'(w)).
+    let ratio = if p == 0.0 { 0.0 } else { 1.0 / (w * (n as f64 - w * d / p)) };
+    (ratio, p.abs() <= e)
+}
+
+/// [`ratios2`] at two real points.
+#[inline]
+fn real_ratios2(a: &[f64], rev: &[f64], x: f64, y: f64) -> [(f64, bool); 2] {
+    let n = a.len() - 1;
+    let pick = |t: f64| if t.abs() <= 1.0 { (a, t, false) } else { (rev, 1.0 / t, true) };
+    let (c1, w1, inv1) = pick(x);
+    let (c2, w2, inv2) = pick(y);
+    let [h1, h2] = horner_rr2(c1, w1, c2, w2);
+    [real_ratio(n, w1, inv1, h1), real_ratio(n, w2, inv2, h2)]
+}
+
 /// Conjugate-symmetric start points on the circles of the Newton polygon
-/// (`super::hull_circles`): `m` points on a circle are `m/2` mirrored
-/// approximations at angles `(2j + 1)π/m`; the odd points of odd-sized
-/// circles are taken two at a time as one mirrored approximation at the
-/// geometric mean of the two radii (angles spread over `(0.1π, 0.9π)` by the
-/// golden ratio), and a last odd point (odd degree) is one real start point.
+/// (`super::hull_circles`). An edge from `k_0` to `k_0 + m` says that near
+/// its circle the two terms `a_{k_0} + a_{k_0+m} x^m` dominate, so its `m`
+/// points are the roots of that binomial: `u e^{i(2πj + arg c)/m}` with
+/// `c = -a_{k_0}/a_{k_0+m}` real. Those on the real axis (`x = u` when
+/// `c > 0`, `x = -u` when `c < 0` and `m` odd, and the other one of `±u`
+/// when `m` is even and `c > 0`) are real start points; the others come in
+/// conjugate pairs, one mirrored approximation each. (Sampled systems' zeros
+/// are mostly real and far apart: each is then alone on its circle and
+/// starts on the axis within a small factor of itself.)
 fn initial(a: &[f64]) -> Vec<Approx> {
     let mut out = Vec::with_capacity(a.len());
     let pi = std::f64::consts::PI;
-    let free = |z: C64, mirror: bool| Approx { z, mirror, done: false, prev: f64::INFINITY };
-    let mut odd: Option<f64> = None;
-    let mut odd_pairs = 0;
-    for (_, m, u) in super::hull_circles(a.iter().map(|c| c.abs())) {
-        for j in 0..m / 2 {
-            let th = (2 * j + 1) as f64 * pi / m as f64;
-            out.push(free(C64::from_polar(u, th), true));
-        }
-        if m % 2 == 1 {
-            match odd.take() {
-                None => odd = Some(u),
-                Some(v) => {
-                    let t = (odd_pairs as f64 * 0.618_033_988_749_895).fract();
-                    let th = pi * (0.1 + 0.8 * t);
-                    out.push(free(C64::from_polar((u * v).sqrt(), th), true));
-                    odd_pairs += 1;
-                }
+    let free = |z: C64, mirror: bool| Approx {
+        z,
+        mirror,
+        real: !mirror,
+        done: false,
+        prev: f64::INFINITY,
+        sweeps: 0,
+    };
+    for (k0, m, u) in super::hull_circles(a.iter().map(|c| c.abs())) {
+        // arg c: 0 when a_{k0} and a_{k0+m} differ in sign, else π.
+        let phase = if (a[k0] < 0.0) != (a[k0 + m] < 0.0) { 0.0 } else { pi };
+        for j in 0..m {
+            let th = (2.0 * pi * j as f64 + phase) / m as f64;
+            // Upper half plane (0 < th < π) as mirrored pairs; the axis points.
+            if th.abs() < 1e-12 {
+                out.push(free(C64::new(u, 0.0), false));
+            } else if (th - pi).abs() < 1e-12 {
+                out.push(free(C64::new(-u, 0.0), false));
+            } else if th < pi {
+                out.push(free(C64::from_polar(u, th), true));
             }
         }
-    }
-    if let Some(u) = odd {
-        out.push(free(C64::new(u, 0.0), false));
     }
     out
 }
@@ -123,28 +187,47 @@ pub(super) fn aberth_real(a: &[f64], max_iter: usize) -> Option<Vec<C64>> {
     if s.iter().map(|x| if x.mirror { 2 } else { 1 }).sum::<usize>() != n {
         return None;
     }
+    let mut active: Vec<usize> = Vec::with_capacity(s.len() + n);
     for _ in 0..max_iter {
+        // A real approximation that has not converged in `AXIS_SWEEPS` sweeps
+        // may be heading for a complex pair (the binomial's real point was a
+        // poor guess): it leaves the axis and goes on as a general one.
+        for x in s.iter_mut().filter(|x| x.real && !x.done && x.sweeps >= AXIS_SWEEPS) {
+            x.real = false;
+            x.z.im = x.z.re.abs().max(f64::MIN_POSITIVE) * 1e-3;
+            x.prev = f64::INFINITY;
+        }
         let mut all = true;
-        let mut i = 0;
-        while i < s.len() {
-            if s[i].done {
-                i += 1;
-                continue;
-            }
-            let next = (i + 1..s.len()).find(|&j| !s[j].done);
-            let j = next.unwrap_or(i);
-            let [ri, rj] = ratios2(a, &rev, s[i].z, s[j].z);
-            let evals = [(i, ri), (j, rj)];
-            let count = if next.is_some() { 2 } else { 1 };
-            for &(k, (ratio, ok)) in &evals[..count] {
-                if ok {
-                    s[k].done = true;
+        // Real approximations first, two at a time in real arithmetic; then
+        // the others, two at a time in complex arithmetic. Corrections are
+        // applied one after the other (Gauss–Seidel).
+        for real in [true, false] {
+            active.clear();
+            active.extend((0..s.len()).filter(|&i| !s[i].done && s[i].real == real));
+            for pair in active.chunks(2) {
+                let (i, j) = (pair[0], pair[pair.len() - 1]);
+                if real {
+                    let [ri, rj] = real_ratios2(a, &rev, s[i].z.re, s[j].z.re);
+                    for &(k, (ratio, ok)) in &[(i, ri), (j, rj)][..pair.len()] {
+                        if ok {
+                            s[k].done = true;
+                        } else {
+                            all = false;
+                            update_real(&mut s, k, ratio);
+                        }
+                    }
                 } else {
-                    all = false;
-                    update(&mut s, k, ratio);
+                    let [ri, rj] = ratios2(a, &rev, s[i].z, s[j].z);
+                    for &(k, (ratio, ok)) in &[(i, ri), (j, rj)][..pair.len()] {
+                        if ok {
+                            s[k].done = true;
+                        } else {
+                            all = false;
+                            update(&mut s, k, ratio);
+                        }
+                    }
                 }
             }
-            i = j + 1;
         }
         if all {
             break;
@@ -191,6 +274,41 @@ fn has_coincident(z: &[C64]) -> bool {
     false
 }
 
+/// Sweeps a real approximation takes on the axis before it may leave it.
+const AXIS_SWEEPS: u32 = 30;
+
+/// The Aberth correction of the real approximation `k` from its Newton
+/// ratio. In a conjugate-symmetric set the Aberth sum at a real point is
+/// real; the imaginary parts of unpaired general approximations (near
+/// conjugates of each other once converging) are dropped, which keeps the
+/// point on the axis and changes nothing at convergence, where the residual
+/// test decides.
+#[inline]
+fn update_real(s: &mut [Approx], k: usize, ratio: f64) {
+    let x = s[k].z.re;
+    let mut sum = 0.0;
+    for (j, y) in s.iter().enumerate() {
+        if j == k {
+            continue;
+        }
+        let d = x - y.z.re;
+        // Re 1/(x - y) = d/(d² + im²); a mirrored pair counts twice.
+        let q = d * d + y.z.im * y.z.im;
+        if q > 0.0 {
+            sum += if y.mirror { 2.0 * d / q } else { d / q };
+        }
+    }
+    let w = ratio / (1.0 - ratio * sum);
+    if !w.is_finite() {
+        return;
+    }
+    let rel = (w * w) / (x * x);
+    let prev = std::mem::replace(&mut s[k].prev, rel);
+    s[k].z.re = x - w;
+    s[k].sweeps += 1;
+    s[k].done = rel <= 1e-14 && rel <= prev * prev;
+}
+
 /// The Aberth correction of approximation `k` from its Newton ratio; releases
 /// a mirrored approximation whose correction reaches the real axis.
 #[inline]
@@ -233,8 +351,22 @@ fn update(s: &mut Vec<Approx>, k: usize, ratio: C64) {
         // symmetric pair, which it separates only slowly.
         let h = new.im.abs().max(w.norm() * 0.5);
         let (z1, z2) = (new + h, new.conj() - h);
-        s[k] = Approx { z: z1, mirror: false, done: false, prev: f64::INFINITY };
-        s.push(Approx { z: z2, mirror: false, done: false, prev: f64::INFINITY });
+        s[k] = Approx {
+            z: z1,
+            mirror: false,
+            real: false,
+            done: false,
+            prev: f64::INFINITY,
+            sweeps: 0,
+        };
+        s.push(Approx {
+            z: z2,
+            mirror: false,
+            real: false,
+            done: false,
+            prev: f64::INFINITY,
+            sweeps: 0,
+        });
         return;
     }
     s[k].z = new;
@@ -242,4 +374,50 @@ fn update(s: &mut Vec<Approx>, k: usize, ratio: C64) {
     // (cubic convergence of a simple root): the next correction is below
     // rounding (as in `super::aberth`).
     s[k].done = rel <= 1e-14 && rel <= prev * prev;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `(x - 1.1)(x^2 - 1.9x + 0.9106)`: roots 1.1 and 0.95 ± 0.09j. Every
+    /// edge of its Newton polygon has length one, so all three start points
+    /// are real: two must leave the axis for the pair.
+    #[test]
+    fn real_starts_leave_the_axis_for_a_pair() {
+        let a = [-1.1 * 0.9106, 0.9106 + 1.1 * 1.9, -(1.9 + 1.1), 1.0];
+        let s = initial(&a);
+        assert_eq!(s.len(), 3);
+        assert!(s.iter().all(|x| x.real));
+        let z = aberth_real(&a, 60).expect("converges");
+        let mut reals: Vec<f64> = z.iter().filter(|c| c.im == 0.0).map(|c| c.re).collect();
+        assert_eq!(reals.len(), 1, "{z:?}");
+        reals.sort_by(f64::total_cmp);
+        assert!((reals[0] - 1.1).abs() < 1e-12);
+        let pair: Vec<&C64> = z.iter().filter(|c| c.im != 0.0).collect();
+        assert_eq!(pair.len(), 2);
+        for c in pair {
+            assert!((c.re - 0.95).abs() < 1e-10 && (c.im.abs() - 0.09).abs() < 1e-10, "{c}");
+        }
+    }
+
+    /// Sampling zeros (all real, negative, far apart) start one to a circle
+    /// on the axis.
+    #[test]
+    fn spread_real_roots_start_on_the_axis() {
+        let roots = [-1e-6, -1e-3, -0.3, -1.0, -4.0, -1e3];
+        let mut a = vec![1.0];
+        for r in roots {
+            let mut b = vec![0.0; a.len() + 1];
+            for (k, c) in a.iter().enumerate() {
+                b[k] -= r * c;
+                b[k + 1] += c;
+            }
+            a = b;
+        }
+        let s = initial(&a);
+        assert!(s.iter().all(|x| x.real && x.z.re < 0.0));
+        let z = aberth_real(&a, 60).expect("converges");
+        assert!(z.iter().all(|c| c.im == 0.0));
+    }
 }

@@ -97,6 +97,29 @@ impl Lower {
         }
     }
 
+    /// `out[j+1..] += E[j+1.., j] x + E[j+1.., j+1] y` (rows below `j + 1`;
+    /// the caller adds row `j`'s single term): two columns per pass over
+    /// `out`, half the loads and stores of two [`Lower::axpy_column`]s.
+    fn axpy_column2(
+        &self,
+        j: usize,
+        x: Complex64,
+        y: Complex64,
+        out_re: &mut [f64],
+        out_im: &mut [f64],
+    ) {
+        let len = self.n - j - 1;
+        let a = self.start(j) + 1;
+        let b = self.start(j + 1);
+        axpy2(
+            (&self.re[a..a + len], &self.im[a..a + len]),
+            (&self.re[b..b + len], &self.im[b..b + len]),
+            x,
+            y,
+            (&mut out_re[j + 1..], &mut out_im[j + 1..]),
+        );
+    }
+
     fn square(&self) -> Lower {
         let mut out = Lower::zeros(self.n);
         // Column j of E^2 is E times column j of E.
@@ -247,13 +270,41 @@ fn add_scaled(acc_r: &mut [f64], acc_i: &mut [f64], row_r: &[f64], row_i: &[f64]
     }
 }
 
+/// `o += c x + d y` over complex columns kept as parts (see [`fma_row`]).
+#[inline(never)]
+fn axpy2(
+    c: (&[f64], &[f64]),
+    d: (&[f64], &[f64]),
+    x: Complex64,
+    y: Complex64,
+    o: (&mut [f64], &mut [f64]),
+) {
+    let cols = c.0.iter().zip(c.1).zip(d.0.iter().zip(d.1));
+    for ((o_r, o_i), ((&cr, &ci), (&dr, &di))) in o.0.iter_mut().zip(o.1.iter_mut()).zip(cols) {
+        *o_r += (cr * x.re - ci * x.im) + (dr * y.re - di * y.im);
+        *o_i += (cr * x.im + ci * x.re) + (dr * y.im + di * y.re);
+    }
+}
+
 /// `out = E[1.., 1..] v` for the state block of an augmented exponential:
 /// vectors of length `n + 1` whose entry 0 (the input) stays 0.
 fn state_mul(e: &Lower, v: &(Vec<f64>, Vec<f64>), out: &mut (Vec<f64>, Vec<f64>)) {
     out.0.fill(0.0);
     out.1.fill(0.0);
-    for j in 1..v.0.len() {
-        e.axpy_column(j, Complex64::new(v.0[j], v.1[j]), &mut out.0, &mut out.1);
+    let n = v.0.len();
+    let x = |j: usize| Complex64::new(v.0[j], v.1[j]);
+    let mut j = 1;
+    while j + 1 < n {
+        // Row j gets column j's diagonal term; rows below get both columns.
+        let (xj, xk) = (x(j), x(j + 1));
+        let djj = e.at(j, j) * xj;
+        out.0[j] += djj.re;
+        out.1[j] += djj.im;
+        e.axpy_column2(j, xj, xk, &mut out.0, &mut out.1);
+        j += 2;
+    }
+    if j < n {
+        e.axpy_column(j, x(j), &mut out.0, &mut out.1);
     }
 }
 
@@ -390,8 +441,8 @@ pub(crate) fn zoh_numerator(
         let (top, top_abs) =
             sum_terms((m_hi + 1..=n).map(|i| den[i] * h[i - m_hi - 1]), dfeed * den[m_hi]);
         let (bot, bot_abs) = sum_terms((0..=lo).map(|i| den[i] * g[lo - i]), dfeed * den[lo]);
-        let cond_top = top_abs / top.norm();
-        let cond_bot = bot_abs / bot.norm();
+        let cond_top = top_abs / l1(top);
+        let cond_bot = bot_abs / l1(bot);
         if cond_top <= cond_bot || !cond_bot.is_finite() {
             coef[m_hi] = top.re;
             hi -= 1;
@@ -440,12 +491,18 @@ pub(crate) fn deflate_at_one(a: &Poly<f64>, m: usize) -> Poly<f64> {
     Poly::from_ascending(c)
 }
 
-/// `(Σ terms + extra, Σ |terms| + |extra|)`.
+/// `|re| + |im|`: within a factor `√2` of the modulus, which is all the
+/// side test needs, without a `hypot` per term.
+fn l1(x: Complex64) -> f64 {
+    x.re.abs() + x.im.abs()
+}
+
+/// `(Σ terms + extra, Σ l1(terms) + l1(extra))`.
 fn sum_terms(terms: impl Iterator<Item = Complex64>, extra: Complex64) -> (Complex64, f64) {
-    let (mut s, mut a) = (extra, extra.norm());
+    let (mut s, mut a) = (extra, l1(extra));
     for x in terms {
         s += x;
-        a += x.norm();
+        a += l1(x);
     }
     (s, a)
 }
