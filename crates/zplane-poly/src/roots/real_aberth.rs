@@ -88,28 +88,29 @@ fn ratios2(a: &[f64], rev: &[f64], x: C64, y: C64) -> [(C64, bool); 2] {
     [ratio_from(n, w1, inv1, h1), ratio_from(n, w2, inv2, h2)]
 }
 
-/// Horner at two real points (`a` at `x`, `b` at `y`, equal lengths): value,
-/// derivative and running error bound, as [`horner_real2`] in real arithmetic.
+/// Horner at `N` real points (`cs[l]` at `xs[l]`, equal lengths): value,
+/// derivative and running error bound (Higham, *Accuracy and Stability*,
+/// §5.1) of each. The `N` recurrences are independent chains of dependent
+/// multiply-adds; run side by side they hide each other's latency.
 #[inline]
-fn horner_rr2(a: &[f64], x: f64, b: &[f64], y: f64) -> [(f64, f64, f64); 2] {
-    let n = a.len() - 1;
-    let (ax, ay) = (x.abs(), y.abs());
-    let (mut p, mut q) = (a[n], b[n]);
-    let (mut dp, mut dq) = (0.0, 0.0);
-    let (mut ep, mut eq) = (a[n].abs() * 0.5, b[n].abs() * 0.5);
+fn horner_real_n<const N: usize>(cs: [&[f64]; N], xs: [f64; N]) -> [(f64, f64, f64); N] {
+    let n = cs[0].len() - 1;
+    let mut p = [0.0; N];
+    let mut d = [0.0; N];
+    let mut e = [0.0; N];
+    for l in 0..N {
+        p[l] = cs[l][n];
+        e[l] = p[l].abs() * 0.5;
+    }
     for k in (0..n).rev() {
-        dp = dp * x + p;
-        dq = dq * y + q;
-        p = p * x + a[k];
-        q = q * y + b[k];
-        ep = ep * ax + p.abs();
-        eq = eq * ay + q.abs();
+        for l in 0..N {
+            d[l] = d[l] * xs[l] + p[l];
+            p[l] = p[l] * xs[l] + cs[l][k];
+            e[l] = e[l] * xs[l].abs() + p[l].abs();
+        }
     }
     let u = f64::EPSILON * 0.5;
-    [
-        (p, dp, u * (2.0 * ep - p.abs()).max(0.0) * 2.0),
-        (q, dq, u * (2.0 * eq - q.abs()).max(0.0) * 2.0),
-    ]
+    std::array::from_fn(|l| (p[l], d[l], u * (2.0 * e[l] - p[l].abs()).max(0.0) * 2.0))
 }
 
 /// The Newton ratio and the rounding-level test at a real point from
@@ -125,15 +126,59 @@ fn real_ratio(n: usize, w: f64, inverted: bool, (p, d, e): (f64, f64, f64)) -> (
     (ratio, p.abs() <= e)
 }
 
-/// [`ratios2`] at two real points.
+/// [`ratios2`] at `N` real points.
 #[inline]
-fn real_ratios2(a: &[f64], rev: &[f64], x: f64, y: f64) -> [(f64, bool); 2] {
+fn real_ratios<const N: usize>(a: &[f64], rev: &[f64], xs: [f64; N]) -> [(f64, bool); N] {
     let n = a.len() - 1;
-    let pick = |t: f64| if t.abs() <= 1.0 { (a, t, false) } else { (rev, 1.0 / t, true) };
-    let (c1, w1, inv1) = pick(x);
-    let (c2, w2, inv2) = pick(y);
-    let [h1, h2] = horner_rr2(c1, w1, c2, w2);
-    [real_ratio(n, w1, inv1, h1), real_ratio(n, w2, inv2, h2)]
+    let inv: [bool; N] = std::array::from_fn(|l| xs[l].abs() > 1.0);
+    let cs: [&[f64]; N] = std::array::from_fn(|l| if inv[l] { rev } else { a });
+    let ws: [f64; N] = std::array::from_fn(|l| if inv[l] { 1.0 / xs[l] } else { xs[l] });
+    let h = horner_real_n(cs, ws);
+    std::array::from_fn(|l| real_ratio(n, ws[l], inv[l], h[l]))
+}
+
+/// The approximations' parts and Aberth weights (2 for a mirrored one, which
+/// stands for two) side by side, for the real Aberth sums ([`real_sum`]).
+struct Points {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    wt: Vec<f64>,
+}
+
+impl Points {
+    fn of(s: &[Approx]) -> Self {
+        Points {
+            re: s.iter().map(|x| x.z.re).collect(),
+            im: s.iter().map(|x| x.z.im).collect(),
+            wt: s.iter().map(|x| if x.mirror { 2.0 } else { 1.0 }).collect(),
+        }
+    }
+}
+
+/// `Σ_j wt_j Re 1/(x - y_j)` over the points other than `x` itself: the
+/// Aberth sum at a real point (a mirrored pair's two terms have equal real
+/// parts and opposite imaginary ones). Four lanes, no branch, so that the
+/// divisions run two at a time.
+#[inline(never)]
+fn real_sum(x: f64, p: &Points) -> f64 {
+    let term = |r: f64, i: f64, w: f64| {
+        let d = x - r;
+        let q = d * d + i * i;
+        if q > 0.0 { w * d / q } else { 0.0 }
+    };
+    let mut acc = [0.0f64; 4];
+    let (cr, ci, cw) = (p.re.chunks_exact(4), p.im.chunks_exact(4), p.wt.chunks_exact(4));
+    let (tr, ti, tw) = (cr.remainder(), ci.remainder(), cw.remainder());
+    for ((r, i), w) in cr.zip(ci).zip(cw) {
+        for l in 0..4 {
+            acc[l] += term(r[l], i[l], w[l]);
+        }
+    }
+    let mut s = (acc[0] + acc[2]) + (acc[1] + acc[3]);
+    for ((&r, &i), &w) in tr.iter().zip(ti).zip(tw) {
+        s += term(r, i, w);
+    }
+    s
 }
 
 /// Conjugate-symmetric start points on the circles of the Newton polygon
@@ -198,34 +243,36 @@ pub(super) fn aberth_real(a: &[f64], max_iter: usize) -> Option<Vec<C64>> {
             x.prev = f64::INFINITY;
         }
         let mut all = true;
-        // Real approximations first, two at a time in real arithmetic; then
+        // Real approximations first, four at a time in real arithmetic; then
         // the others, two at a time in complex arithmetic. Corrections are
         // applied one after the other (Gauss–Seidel).
-        for real in [true, false] {
-            active.clear();
-            active.extend((0..s.len()).filter(|&i| !s[i].done && s[i].real == real));
-            for pair in active.chunks(2) {
-                let (i, j) = (pair[0], pair[pair.len() - 1]);
-                if real {
-                    let [ri, rj] = real_ratios2(a, &rev, s[i].z.re, s[j].z.re);
-                    for &(k, (ratio, ok)) in &[(i, ri), (j, rj)][..pair.len()] {
-                        if ok {
-                            s[k].done = true;
-                        } else {
-                            all = false;
-                            update_real(&mut s, k, ratio);
-                        }
-                    }
+        active.clear();
+        active.extend((0..s.len()).filter(|&i| !s[i].done && s[i].real));
+        let mut pts = Points::of(&s);
+        for group in active.chunks(4) {
+            let idx: [usize; 4] = std::array::from_fn(|l| group[l.min(group.len() - 1)]);
+            let r = real_ratios(a, &rev, idx.map(|k| s[k].z.re));
+            for (&k, &(ratio, ok)) in idx.iter().zip(&r).take(group.len()) {
+                if ok {
+                    s[k].done = true;
                 } else {
-                    let [ri, rj] = ratios2(a, &rev, s[i].z, s[j].z);
-                    for &(k, (ratio, ok)) in &[(i, ri), (j, rj)][..pair.len()] {
-                        if ok {
-                            s[k].done = true;
-                        } else {
-                            all = false;
-                            update(&mut s, k, ratio);
-                        }
-                    }
+                    all = false;
+                    update_real(&mut s[k], &pts, ratio);
+                    pts.re[k] = s[k].z.re;
+                }
+            }
+        }
+        active.clear();
+        active.extend((0..s.len()).filter(|&i| !s[i].done && !s[i].real));
+        for pair in active.chunks(2) {
+            let (i, j) = (pair[0], pair[pair.len() - 1]);
+            let [ri, rj] = ratios2(a, &rev, s[i].z, s[j].z);
+            for &(k, (ratio, ok)) in &[(i, ri), (j, rj)][..pair.len()] {
+                if ok {
+                    s[k].done = true;
+                } else {
+                    all = false;
+                    update(&mut s, k, ratio);
                 }
             }
         }
@@ -277,36 +324,24 @@ fn has_coincident(z: &[C64]) -> bool {
 /// Sweeps a real approximation takes on the axis before it may leave it.
 const AXIS_SWEEPS: u32 = 30;
 
-/// The Aberth correction of the real approximation `k` from its Newton
-/// ratio. In a conjugate-symmetric set the Aberth sum at a real point is
-/// real; the imaginary parts of unpaired general approximations (near
-/// conjugates of each other once converging) are dropped, which keeps the
-/// point on the axis and changes nothing at convergence, where the residual
-/// test decides.
+/// The Aberth correction of the real approximation `x` from its Newton
+/// ratio, `pts` holding every approximation (`x` among them). In a
+/// conjugate-symmetric set the Aberth sum at a real point is real; the
+/// imaginary parts of unpaired general approximations (near conjugates of
+/// each other once converging) are dropped, which keeps the point on the
+/// axis and changes nothing at convergence, where the residual test decides.
 #[inline]
-fn update_real(s: &mut [Approx], k: usize, ratio: f64) {
-    let x = s[k].z.re;
-    let mut sum = 0.0;
-    for (j, y) in s.iter().enumerate() {
-        if j == k {
-            continue;
-        }
-        let d = x - y.z.re;
-        // Re 1/(x - y) = d/(d² + im²); a mirrored pair counts twice.
-        let q = d * d + y.z.im * y.z.im;
-        if q > 0.0 {
-            sum += if y.mirror { 2.0 * d / q } else { d / q };
-        }
-    }
-    let w = ratio / (1.0 - ratio * sum);
+fn update_real(x: &mut Approx, pts: &Points, ratio: f64) {
+    let r = x.z.re;
+    let w = ratio / (1.0 - ratio * real_sum(r, pts));
     if !w.is_finite() {
         return;
     }
-    let rel = (w * w) / (x * x);
-    let prev = std::mem::replace(&mut s[k].prev, rel);
-    s[k].z.re = x - w;
-    s[k].sweeps += 1;
-    s[k].done = rel <= 1e-14 && rel <= prev * prev;
+    let rel = (w * w) / (r * r);
+    let prev = std::mem::replace(&mut x.prev, rel);
+    x.z.re = r - w;
+    x.sweeps += 1;
+    x.done = rel <= 1e-14 && rel <= prev * prev;
 }
 
 /// The Aberth correction of approximation `k` from its Newton ratio; releases
