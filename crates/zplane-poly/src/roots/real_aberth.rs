@@ -185,14 +185,27 @@ fn real_sum(x: f64, p: &Points) -> f64 {
 /// (`super::hull_circles`). An edge from `k_0` to `k_0 + m` says that near
 /// its circle the two terms `a_{k_0} + a_{k_0+m} x^m` dominate, so its `m`
 /// points are the roots of that binomial: `u e^{i(2πj + arg c)/m}` with
-/// `c = -a_{k_0}/a_{k_0+m}` real. Those on the real axis (`x = u` when
-/// `c > 0`, `x = -u` when `c < 0` and `m` odd, and the other one of `±u`
-/// when `m` is even and `c > 0`) are real start points; the others come in
-/// conjugate pairs, one mirrored approximation each. (Sampled systems' zeros
-/// are mostly real and far apart: each is then alone on its circle and
-/// starts on the axis within a small factor of itself.)
+/// `c = -a_{k_0}/a_{k_0+m}` real; those off the axis come in conjugate
+/// pairs, one mirrored approximation each.
+///
+/// A point on the axis is *confirmed* where `p` changes sign across its
+/// circle's annulus on that side of 0 (between the geometric means of its
+/// radius and the neighbouring circles' radii) by more than the rounding
+/// errors of Horner's rule: an odd number of real roots lies there. If at
+/// least three quarters of the axis points are confirmed, all are real
+/// starts: sampled systems'
+/// zeros, all real and far apart, each alone on its circle, start within a
+/// small factor of themselves (at order 30, 25 of 29 confirmed; the other
+/// four are real roots that the polygon misplaces by an annulus, which the
+/// real iteration sorts out). Otherwise the binomials' real roots say little
+/// (ten roots of modulus 0.5 to 0.99 gave ten circles of one point each,
+/// radii 0.23 to 1.67, none confirmed): the unconfirmed points are taken two
+/// at a time as one mirrored approximation at the geometric mean of the two
+/// radii (angles spread over `(0.1π, 0.9π)` by the golden ratio), and a last
+/// one (odd degree) stays a real start.
 fn initial(a: &[f64]) -> Vec<Approx> {
-    let mut out = Vec::with_capacity(a.len());
+    let n = a.len() - 1;
+    let mut out = Vec::with_capacity(n);
     let pi = std::f64::consts::PI;
     let free = |z: C64, mirror: bool| Approx {
         z,
@@ -202,19 +215,70 @@ fn initial(a: &[f64]) -> Vec<Approx> {
         prev: f64::INFINITY,
         sweeps: 0,
     };
-    for (k0, m, u) in super::hull_circles(a.iter().map(|c| c.abs())) {
+    let circles = super::hull_circles(a.iter().map(|c| c.abs()));
+    // The sign of p at x by Horner, `None` within its running error bound
+    // (between close real roots p cancels to rounding level).
+    let sign_at = |x: f64| {
+        let (mut p, mut e) = (a[n], a[n].abs() * 0.5);
+        for &c in a[..n].iter().rev() {
+            p = p * x + c;
+            e = e * x.abs() + p.abs();
+        }
+        let bound = f64::EPSILON * (2.0 * e - p.abs()).max(0.0) * 2.0;
+        (p.abs() > bound).then_some(p < 0.0)
+    };
+    // Sign of p near 0 and towards ±∞ on the side `neg`.
+    let sign_inner = Some(a[0] < 0.0);
+    let sign_outer = |neg: bool| Some((a[n] < 0.0) != (neg && n % 2 == 1));
+    let mut unconfirmed: Vec<f64> = Vec::new();
+    // The points on the axis, with whether a sign change confirms them.
+    let mut axis: Vec<(f64, bool)> = Vec::new();
+    for (i, &(k0, m, u)) in circles.iter().enumerate() {
         // arg c: 0 when a_{k0} and a_{k0+m} differ in sign, else π.
         let phase = if (a[k0] < 0.0) != (a[k0 + m] < 0.0) { 0.0 } else { pi };
+        let lo = (i > 0).then(|| (circles[i - 1].2 * u).sqrt());
+        let hi = circles.get(i + 1).map(|c| (c.2 * u).sqrt());
+        let mut on_axis: [Option<f64>; 2] = [None, None];
         for j in 0..m {
             let th = (2.0 * pi * j as f64 + phase) / m as f64;
-            // Upper half plane (0 < th < π) as mirrored pairs; the axis points.
             if th.abs() < 1e-12 {
-                out.push(free(C64::new(u, 0.0), false));
+                on_axis[0] = Some(u);
             } else if (th - pi).abs() < 1e-12 {
-                out.push(free(C64::new(-u, 0.0), false));
+                on_axis[1] = Some(-u);
             } else if th < pi {
                 out.push(free(C64::from_polar(u, th), true));
             }
+        }
+        for x in on_axis.into_iter().flatten() {
+            let neg = x < 0.0;
+            let s_lo = lo.map_or(sign_inner, |r| sign_at(if neg { -r } else { r }));
+            let s_hi = hi.map_or(sign_outer(neg), |r| sign_at(if neg { -r } else { r }));
+            // A sign change that rounding cannot have made.
+            let confirmed = s_lo.is_some() && s_hi.is_some() && s_lo != s_hi;
+            axis.push((x, confirmed));
+        }
+    }
+    // Mostly confirmed (real roots whose circles are only roughly where the
+    // polygon puts them: two in one annulus, none in the next): all stay on
+    // the axis, where the real iteration sorts them out. Otherwise the
+    // unconfirmed ones go off it.
+    let confirmed = axis.iter().filter(|x| x.1).count();
+    let keep_all = 4 * confirmed >= 3 * axis.len();
+    for &(x, ok) in &axis {
+        if ok || keep_all {
+            out.push(free(C64::new(x, 0.0), false));
+        } else {
+            unconfirmed.push(x.abs());
+        }
+    }
+    for (t, pair) in unconfirmed.chunks(2).enumerate() {
+        if let [u, v] = *pair {
+            let th = pi * (0.1 + 0.8 * (t as f64 * 0.618_033_988_749_895).fract());
+            out.push(free(C64::from_polar((u * v).sqrt(), th), true));
+        } else {
+            // The odd one out: the real root that an odd degree has.
+            let neg = (a[0] < 0.0) == (a[n] < 0.0);
+            out.push(free(C64::new(if neg { -pair[0] } else { pair[0] }, 0.0), false));
         }
     }
     out
@@ -226,9 +290,13 @@ fn initial(a: &[f64]) -> Vec<Approx> {
 /// exact conjugates, or `None` if some approximation has not reached
 /// rounding-level backward error after `max_iter` sweeps.
 pub(super) fn aberth_real(a: &[f64], max_iter: usize) -> Option<Vec<C64>> {
+    iterate(a, initial(a), max_iter)
+}
+
+/// The iteration of [`aberth_real`] from the start points `s`.
+fn iterate(a: &[f64], mut s: Vec<Approx>, max_iter: usize) -> Option<Vec<C64>> {
     let n = a.len() - 1;
     let rev: Vec<f64> = a.iter().rev().copied().collect();
-    let mut s = initial(a);
     if s.iter().map(|x| if x.mirror { 2 } else { 1 }).sum::<usize>() != n {
         return None;
     }
@@ -416,18 +484,33 @@ mod tests {
     use super::*;
 
     /// `(x - 1.1)(x^2 - 1.9x + 0.9106)`: roots 1.1 and 0.95 ± 0.09j. Every
-    /// edge of its Newton polygon has length one, so all three start points
-    /// are real: two must leave the axis for the pair.
+    /// edge of its Newton polygon has length one, so all three binomial
+    /// points are on the axis; the sign test keeps one of them real (the
+    /// annulus with the root 1.1) and pairs the others.
     #[test]
-    fn real_starts_leave_the_axis_for_a_pair() {
+    fn unconfirmed_axis_points_are_paired() {
         let a = [-1.1 * 0.9106, 0.9106 + 1.1 * 1.9, -(1.9 + 1.1), 1.0];
         let s = initial(&a);
-        assert_eq!(s.len(), 3);
-        assert!(s.iter().all(|x| x.real));
-        let z = aberth_real(&a, 60).expect("converges");
-        let mut reals: Vec<f64> = z.iter().filter(|c| c.im == 0.0).map(|c| c.re).collect();
+        assert_eq!(s.iter().filter(|x| x.real).count(), 1);
+        assert_eq!(s.iter().filter(|x| x.mirror).count(), 1);
+        check_pair_case(&a, aberth_real(&a, 60).expect("converges"));
+        // Forced to start all on the axis, two leave it for the pair.
+        let real = |x: f64| Approx {
+            z: C64::new(x, 0.0),
+            mirror: false,
+            real: true,
+            done: false,
+            prev: f64::INFINITY,
+            sweeps: 0,
+        };
+        let s = vec![real(0.33), real(1.0), real(3.0)];
+        check_pair_case(&a, iterate(&a, s, 60).expect("converges"));
+    }
+
+    fn check_pair_case(a: &[f64], z: Vec<C64>) {
+        assert_eq!(z.len(), a.len() - 1);
+        let reals: Vec<f64> = z.iter().filter(|c| c.im == 0.0).map(|c| c.re).collect();
         assert_eq!(reals.len(), 1, "{z:?}");
-        reals.sort_by(f64::total_cmp);
         assert!((reals[0] - 1.1).abs() < 1e-12);
         let pair: Vec<&C64> = z.iter().filter(|c| c.im != 0.0).collect();
         assert_eq!(pair.len(), 2);
