@@ -4,7 +4,9 @@ rationals, and the same one-parameter region with reduce_inequalities.
 Polynomials: prod (z - r_k), r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9),
 k = 0..n-1 (the rule of benches/stability.rs). Prints the time per call and
 the results to compare with the Rust side (verdicts, exact first elements).
+Usage: stability_sympy.py [degree ...]  (default 10 20 40 100).
 """
+import sys
 import time
 
 import sympy as sp
@@ -63,7 +65,9 @@ def bench(f, *args, reps=3):
 
 
 def main():
-    for n in [10, 20, 40, 100]:
+    # Degrees from the command line (default 10 20 40 100; degree 100 takes minutes).
+    degrees = [int(a) for a in sys.argv[1:]] or [10, 20, 40, 100]
+    for n in degrees:
         desc = poly(n)
         t_r, (firsts, _) = bench(raible, desc)
         t_j, _ = bench(jury, list(reversed(desc)))

@@ -2,9 +2,9 @@
 //!
 //! `num-bigint`'s gcd is Stein's binary algorithm: one pass over the whole
 //! number per bit removed. Lehmer's algorithm (Knuth, *TAOCP* vol. 2, 4.5.2,
-//! Algorithm L, here with 126-bit leading parts) runs Euclid's quotients on
-//! the leading bits in machine words and applies about 60 of those bits to
-//! the full numbers in one pass of a 2×2 cofactor matrix. The matrix is a
+//! Algorithm L, here with 62-bit leading parts) runs Euclid's quotients on
+//! the leading bits in machine words and applies about 30 of those bits to
+//! the full numbers in one in-place pass of a 2×2 cofactor matrix. The matrix is a
 //! product of `[[0, 1], [1, -q]]`, so it is unimodular and the gcd is kept
 //! whatever the quotients are; Knuth's test `(x + A)/(y + C) = (x + B)/(y + D)`
 //! only makes them Euclid's own, so that every pass shrinks the numbers.
@@ -17,18 +17,19 @@ use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::Q;
 
-/// Little-endian 64-bit limbs, without trailing zeros.
-fn limbs(x: &BigUint) -> Vec<u64> {
-    x.to_u64_digits()
-}
-
 fn from_limbs(v: &[u64]) -> BigUint {
-    let mut d = Vec::with_capacity(2 * v.len());
-    for &w in v {
-        d.push(w as u32);
-        d.push((w >> 32) as u32);
+    match v {
+        [] => BigUint::zero(),
+        [w] => BigUint::from(*w),
+        _ => {
+            let mut d = Vec::with_capacity(2 * v.len());
+            for &w in v {
+                d.push(w as u32);
+                d.push((w >> 32) as u32);
+            }
+            BigUint::new(d)
+        }
     }
-    BigUint::new(d)
 }
 
 fn trim(v: &mut Vec<u64>) {
@@ -44,75 +45,52 @@ fn bit_len(v: &[u64]) -> u64 {
     }
 }
 
-/// The 128 bits of `v` starting at bit `shift` (zeros past the end).
-fn bits_at(v: &[u64], shift: u64) -> u128 {
+/// The 64 bits of `v` starting at bit `shift` (zeros past the end).
+fn bits_at(v: &[u64], shift: u64) -> u64 {
     let (i, s) = ((shift / 64) as usize, (shift % 64) as u32);
-    let w = |k: usize| -> u128 { u128::from(v.get(k).copied().unwrap_or(0)) };
-    let lo = w(i) | (w(i + 1) << 64);
-    if s == 0 { lo } else { (lo >> s) | (w(i + 2) << (128 - s)) }
+    let w = |k: usize| v.get(k).copied().unwrap_or(0);
+    if s == 0 { w(i) } else { (w(i) >> s) | (w(i + 1) << (64 - s)) }
 }
 
 fn cmp_limbs(a: &[u64], b: &[u64]) -> std::cmp::Ordering {
     a.len().cmp(&b.len()).then_with(|| a.iter().rev().cmp(b.iter().rev()))
 }
 
-/// `|x a + y b|` for cofactors `|x|, |y| < 2^62`.
-fn lin_comb(a: &[u64], b: &[u64], x: i128, y: i128) -> Vec<u64> {
-    let n = a.len().max(b.len());
-    let mut out = Vec::with_capacity(n + 1);
-    let mut carry: i128 = 0;
-    for i in 0..n {
-        let ai = i128::from(a.get(i).copied().unwrap_or(0));
-        let bi = i128::from(b.get(i).copied().unwrap_or(0));
-        // |x ai| + |y bi| < 2^127 - 2^64 when the cofactors have opposite
-        // signs or one is small; with |carry| < 2^63 the sum fits.
-        let t = x * ai + y * bi + carry;
-        out.push(t as u64);
-        carry = t >> 64;
-    }
-    if carry >= 0 {
-        out.push(carry as u64);
-        trim(&mut out);
-        out
+/// Bits of the leading parts Lehmer's quotients run on: with `x, y < 2^62`
+/// the sums `x + A` of Knuth's test and every cofactor fit an `i64`.
+const WINDOW: u64 = 62;
+
+/// `n / d` for `0 <= n`, `0 < d`: most of Euclid's quotients are 1, 2 or 3
+/// (Gauss–Kuzmin: 68 %), taken by comparison before a hardware division.
+fn quot(n: i64, d: i64) -> i64 {
+    if n < d {
+        0
+    } else if n - d < d {
+        1
+    } else if n - d < 2 * d {
+        2
     } else {
-        // A negative result (a cofactor guess past Euclid's quotient): its
-        // magnitude is the two's complement of the limbs.
-        let mut borrow = true;
-        for w in out.iter_mut() {
-            let (v, b) = (!*w).overflowing_add(u64::from(borrow));
-            *w = v;
-            borrow = b;
-        }
-        trim(&mut out);
-        out
+        n / d
     }
 }
 
 /// The cofactors `(A, B, C, D)` of Knuth's Algorithm L on the leading parts
-/// `x >= y` (both below `2^126`), with every cofactor below `2^62`.
-fn lehmer_matrix(mut x: i128, mut y: i128) -> (i128, i128, i128, i128) {
-    const LIM: i128 = 1 << 62;
-    // Most quotients are small: subtract rather than divide (128-bit
-    // division is a library call).
-    fn quot(n: i128, d: i128) -> i128 {
-        if n >> 3 < d {
-            let (mut q, mut r) = (0, n);
-            while r >= d {
-                r -= d;
-                q += 1;
-            }
-            q
-        } else {
-            n / d
-        }
-    }
-    let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+/// `x >= y` (both below `2^62`): each quotient is accepted only when both
+/// `(x + A)/(y + C)` and `(x + B)/(y + D)` give it, so it is a quotient of
+/// Euclid on the full numbers, and the rows `(A, B)`, `(C, D)` alternate in
+/// sign with magnitudes below `2^62`.
+fn lehmer_matrix(mut x: i64, mut y: i64) -> (i64, i64, i64, i64) {
+    const LIM: i64 = 1 << WINDOW;
+    let (mut a, mut b, mut c, mut d) = (1i64, 0i64, 0i64, 1i64);
     loop {
-        if y + c <= 0 || y + d <= 0 {
+        let (yc, yd) = (y + c, y + d);
+        if yc <= 0 || yd <= 0 {
             break;
         }
-        let q = quot(x + a, y + c);
-        if q != quot(x + b, y + d) {
+        let q = quot(x + a, yc);
+        // q = floor((x + B)/(y + D)) iff 0 <= (x + B) - q (y + D) < y + D.
+        let r = i128::from(x + b) - i128::from(q) * i128::from(yd);
+        if r < 0 || r >= i128::from(yd) {
             break;
         }
         let (Some(qc), Some(qd), Some(qy)) = (q.checked_mul(c), q.checked_mul(d), q.checked_mul(y))
@@ -129,66 +107,105 @@ fn lehmer_matrix(mut x: i128, mut y: i128) -> (i128, i128, i128, i128) {
     (a, b, c, d)
 }
 
-/// Stein's binary gcd of two words (`b != 0`), in 64-bit arithmetic once both fit.
-fn binary_gcd(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 {
-        return b;
+/// `(a, b) <- (A a + B b, C a + D b)` in place (`b` padded to `a`'s length),
+/// for cofactor rows of opposite signs and magnitudes below `2^62`: each
+/// limb's sum stays below `2^127` in magnitude.
+fn apply(a: &mut Vec<u64>, b: &mut Vec<u64>, m: (i64, i64, i64, i64)) {
+    let (ca, cb, cc, cd) = (i128::from(m.0), i128::from(m.1), i128::from(m.2), i128::from(m.3));
+    b.resize(a.len(), 0);
+    let (mut ka, mut kb) = (0i128, 0i128);
+    for (x, y) in a.iter_mut().zip(b.iter_mut()) {
+        let (ai, bi) = (i128::from(*x), i128::from(*y));
+        let ta = ca * ai + cb * bi + ka;
+        let tb = cc * ai + cd * bi + kb;
+        *x = ta as u64;
+        *y = tb as u64;
+        ka = ta >> 64;
+        kb = tb >> 64;
+    }
+    for (v, k) in [(&mut *a, ka), (&mut *b, kb)] {
+        if k < 0 {
+            // Not reached when every quotient is Euclid's; kept so that the
+            // magnitude is right even then (the gcd is kept: the matrix is
+            // unimodular).
+            negate(v);
+        } else if k > 0 {
+            v.push(k as u64);
+        }
+        trim(v);
+    }
+}
+
+/// The magnitude of a negative two's-complement limb vector.
+fn negate(v: &mut [u64]) {
+    let mut borrow = true;
+    for w in v.iter_mut() {
+        let (x, o) = (!*w).overflowing_add(u64::from(borrow));
+        *w = x;
+        borrow = o;
+    }
+}
+
+/// `v mod w`, `w != 0`.
+fn rem_word(v: &[u64], w: u64) -> u64 {
+    let mut r = 0u64;
+    for &x in v.iter().rev() {
+        r = ((u128::from(r) << 64 | u128::from(x)) % u128::from(w)) as u64;
+    }
+    r
+}
+
+/// Stein's binary gcd of two words.
+fn gcd_word(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 || b == 0 {
+        return a | b;
     }
     let shift = (a | b).trailing_zeros();
     a >>= a.trailing_zeros();
     b >>= b.trailing_zeros();
-    while a != b && (a >> 64 != 0 || b >> 64 != 0) {
+    while a != b {
         if a > b {
             std::mem::swap(&mut a, &mut b);
         }
         b -= a;
         b >>= b.trailing_zeros();
     }
-    if a == b {
-        return a << shift;
-    }
-    let (mut x, mut y) = (a as u64, b as u64);
-    while x != y {
-        if x > y {
-            std::mem::swap(&mut x, &mut y);
-        }
-        y -= x;
-        y >>= y.trailing_zeros();
-    }
-    u128::from(x) << shift
+    a << shift
 }
 
 /// `gcd(a, b)` of magnitudes.
 fn gcd_biguint(a: &BigUint, b: &BigUint) -> BigUint {
-    let (mut a, mut b) = (limbs(a), limbs(b));
+    if a.is_zero() {
+        return b.clone();
+    }
+    if b.is_zero() {
+        return a.clone();
+    }
+    let (mut a, mut b) = (a.to_u64_digits(), b.to_u64_digits());
     if cmp_limbs(&a, &b).is_lt() {
         std::mem::swap(&mut a, &mut b);
     }
     loop {
-        if b.is_empty() {
-            return from_limbs(&a);
-        }
-        if a.len() <= 2 {
-            let w =
-                |v: &[u64]| u128::from(v[0]) | (u128::from(v.get(1).copied().unwrap_or(0)) << 64);
-            let g = binary_gcd(w(&a), w(&b));
-            return from_limbs(&[g as u64, (g >> 64) as u64]);
+        // a >= b, both without leading zero limbs.
+        match b.len() {
+            0 => return from_limbs(&a),
+            1 => return BigUint::from(gcd_word(b[0], rem_word(&a, b[0]))),
+            _ => {}
         }
         let la = bit_len(&a);
-        let shift = la.saturating_sub(126);
-        let (x, y) = (bits_at(&a, shift) as i128, bits_at(&b, shift) as i128);
-        let (ca, cb, cc, cd) =
-            if la - bit_len(&b) < 62 { lehmer_matrix(x, y) } else { (1, 0, 0, 1) };
-        if cb == 0 {
+        let shift = la - WINDOW; // la > 64: b has two limbs
+        let m = if la - bit_len(&b) < WINDOW / 2 {
+            lehmer_matrix(bits_at(&a, shift) as i64, bits_at(&b, shift) as i64)
+        } else {
+            (1, 0, 0, 1)
+        };
+        if m.1 == 0 {
             // No quotient fits the leading parts (b much shorter than a):
             // one full division step.
             let r = from_limbs(&a) % from_limbs(&b);
-            a = std::mem::replace(&mut b, limbs(&r));
+            a = std::mem::replace(&mut b, r.to_u64_digits());
         } else {
-            let na = lin_comb(&a, &b, ca, cb);
-            let nb = lin_comb(&a, &b, cc, cd);
-            a = na;
-            b = nb;
+            apply(&mut a, &mut b, m);
             if cmp_limbs(&a, &b).is_lt() {
                 std::mem::swap(&mut a, &mut b);
             }
@@ -320,13 +337,52 @@ mod tests {
         assert_eq!(reduced(i(6), i(-4)).to_string(), "-3/2");
     }
 
+    /// Fibonacci neighbours `F_{k+1}, F_k` (all quotients 1) for every size
+    /// from one to 40 limbs, times a common factor; the reference is
+    /// num-integer's binary gcd.
+    #[test]
+    fn fibonacci_neighbours_at_every_size() {
+        let (mut a, mut b) = (BigInt::one(), BigInt::one());
+        let f = BigInt::from(10u32).pow(30) + 7;
+        for k in 0..(40 * 64 * 100 / 69) {
+            (a, b) = (&a + &b, a);
+            if k % 23 == 0 {
+                prop_assert_gcd(&a, &b);
+                prop_assert_gcd(&(&a * &f), &(&b * &f));
+                prop_assert_gcd(&(&a * &f), &(&a * &b));
+            }
+        }
+    }
+
+    fn prop_assert_gcd(x: &BigInt, y: &BigInt) {
+        assert_eq!(gcd(x, y), x.gcd(y), "gcd({x}, {y})");
+        assert_eq!(gcd(y, x), x.gcd(y), "gcd({y}, {x})");
+    }
+
+    #[test]
+    fn equal_one_limb_and_powers_of_two() {
+        let two = BigInt::from(2u32);
+        let p = BigInt::from(1_000_000_007u64);
+        for e in [0u32, 1, 63, 64, 65, 127, 128, 129, 200, 1000, 2500] {
+            let x = two.pow(e);
+            prop_assert_gcd(&x, &x);
+            prop_assert_gcd(&x, &(&x * 3));
+            prop_assert_gcd(&(&x * 3), &(two.pow(e / 2 + 1) * 9));
+            prop_assert_gcd(&(&x - 1), &(&x + 1));
+            prop_assert_gcd(&(&x * &p), &p);
+            prop_assert_gcd(&(&x * &p + 1), &BigInt::from(u64::MAX));
+            prop_assert_gcd(&(&x * &p), &(two.pow(e / 3) * &p * &p));
+        }
+        prop_assert_gcd(&BigInt::from(u64::MAX), &BigInt::from(u64::MAX - 1));
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
         // The reference is num-integer's (binary) gcd.
         #[test]
         fn agrees_with_binary_gcd(
-            a in prop::collection::vec(any::<u64>(), 0..12),
-            b in prop::collection::vec(any::<u64>(), 0..12),
+            a in prop::collection::vec(any::<u64>(), 0..41),
+            b in prop::collection::vec(any::<u64>(), 0..41),
             c in prop::collection::vec(any::<u64>(), 0..6),
             na in any::<bool>(),
             nb in any::<bool>(),
@@ -334,6 +390,11 @@ mod tests {
             let c = big(&c, false) + 1;
             let (x, y) = (big(&a, na) * &c, big(&b, nb) * &c);
             prop_assert_eq!(gcd(&x, &y), x.gcd(&y));
+            // Operands of close sizes: the Lehmer passes rather than the
+            // division steps.
+            let t = a.len().min(b.len());
+            let (u, v) = (big(&a[..t], na) * &c, big(&b[..t], nb) * &c);
+            prop_assert_eq!(gcd(&u, &v), u.gcd(&v));
             // Dividing out the content leaves a primitive row, the same multiple.
             let z = &x + &y;
             let mut row = vec![x.clone(), BigInt::zero(), y.clone(), z.clone()];
