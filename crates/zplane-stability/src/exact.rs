@@ -27,7 +27,7 @@ use num_bigint::{BigInt, Sign};
 use num_traits::{One, Signed, Zero};
 use zplane_poly::Q;
 
-use crate::coeff::WorkCoeff;
+use crate::coeff::{LARGE_ENTRY_BITS, WorkCoeff};
 use crate::gcd::{divide_out_content, primitive_row, reduced};
 
 /// The working values as rationals, when the working kind is [`Q`].
@@ -80,11 +80,6 @@ pub(crate) fn signed_sum(xs: &[Q], negate: impl Fn(usize) -> bool) -> Q {
     }
     // Σ ±x = (Σ ±c x) / c
     reduced(s * c.denom(), c.numer().clone())
-}
-
-/// Divides a row by its content (a positive factor).
-fn make_primitive(row: &mut [BigInt]) {
-    divide_out_content(row);
 }
 
 fn q_int(x: &BigInt) -> Q {
@@ -141,14 +136,7 @@ pub(crate) fn raible_exact(desc: &[Q], textbook: bool) -> RaibleExact {
         .map(|r| reduced(r[r.len() - 1].clone(), r[0].clone()))
         .collect();
     if textbook {
-        // a^{(n-j)} = s_j / λ_j
-        let shown: Vec<Vec<Q>> = rows
-            .iter()
-            .zip(&lambdas)
-            .skip(1)
-            .map(|(r, l)| r.iter().map(|x| reduced(x * l.denom(), l.numer().clone())).collect())
-            .collect();
-        if !shown.iter().flatten().any(WorkCoeff::is_large) {
+        if let Some(shown) = textbook_rows(&rows[1..], &lambdas[1..]) {
             let mut out = vec![desc.to_vec()];
             out.extend(shown);
             return RaibleExact { rows: out, alphas, scaled: false, outside };
@@ -157,6 +145,42 @@ pub(crate) fn raible_exact(desc: &[Q], textbook: bool) -> RaibleExact {
     let mut out = vec![desc.to_vec()];
     out.extend(rows.iter().skip(1).map(|r| r.iter().map(q_int).collect()));
     RaibleExact { rows: out, alphas, scaled: true, outside }
+}
+
+/// The textbook's rows `s_j / λ_j` of integer rows `s_j` with positive
+/// scales `λ_j`, or `None` when an entry is too long to show. The last rows
+/// hold the longest entries, so they are reduced first: a table that is
+/// shown scaled costs one or two reductions, not one per entry.
+fn textbook_rows(rows: &[Vec<BigInt>], scales: &[Q]) -> Option<Vec<Vec<Q>>> {
+    let mut out: Vec<Vec<Q>> = Vec::with_capacity(rows.len());
+    for (r, l) in rows.iter().zip(scales).rev() {
+        if surely_large(r, l) {
+            return None;
+        }
+        let mut shown = Vec::with_capacity(r.len());
+        for x in r {
+            let q = reduced(x * l.denom(), l.numer().clone());
+            if q.is_large() {
+                return None;
+            }
+            shown.push(q);
+        }
+        out.push(shown);
+    }
+    out.reverse();
+    Some(out)
+}
+
+/// Whether some entry `x / λ` of the row is certainly too long to show
+/// ([`WorkCoeff::is_large`]), without reducing it. With `λ = u/v` in lowest
+/// terms and `h = gcd(x, u)`, the entry in lowest terms is
+/// `((x/h) v) / (u/h)`: its numerator has at least the bits of `v`, its
+/// denominator at least `bits(u) - bits(x)`; so an entry is large when
+/// `bits(u) + bits(v) > LARGE_ENTRY_BITS + bits(x)` for some `x != 0`.
+fn surely_large(r: &[BigInt], l: &Q) -> bool {
+    let scale = l.numer().bits() + l.denom().bits();
+    let shortest = r.iter().filter(|x| !x.is_zero()).map(BigInt::bits).min();
+    shortest.is_some_and(|b| scale > LARGE_ENTRY_BITS + b)
 }
 
 /// Jury's array computed exactly; see the module docs.
@@ -168,6 +192,8 @@ pub(crate) struct JuryExact {
     pub(crate) scaled: bool,
     /// Roots outside, when no first entry of levels `1 ..= n` vanishes.
     pub(crate) outside: Option<usize>,
+    /// `P(1)` and `(-1)^n P(-1)`, from the primitive row.
+    pub(crate) ends: (Q, Q),
 }
 
 /// `x_k = x_0 x_k - x_m x_{m-k}`, `k = 0 … m-1`.
@@ -178,20 +204,50 @@ fn jury_step(l: &[BigInt]) -> Vec<BigInt> {
 
 /// Jury's array of `asc` (ascending, `a_n > 0`) with `shown` levels; the
 /// textbook's own levels when `textbook` and they stay short.
-pub(crate) fn jury_exact(asc: &[Q], shown: usize, textbook: bool) -> JuryExact {
+///
+/// The primitive chain `L_j = T(L_{j-1}) / g_j` runs to level `n` for the
+/// signs (to level `shown - 1` past a zero first entry, for the table); the
+/// textbook's level `j` is `ν_j L_j` with `ν_0 = 1/c`, `ν_j = ν_{j-1}^2 g_j`
+/// (the determinants are homogeneous of degree two), so it costs one
+/// reduction per entry instead of the unreduced `T^j`, whose entries double
+/// in length at every level, and a table too long to show is recognised from
+/// `ν_j` alone ([`surely_large`]).
+pub(crate) fn jury_exact(asc: &[Q], shown: usize, mut textbook: bool) -> JuryExact {
     let n = asc.len() - 1;
     let (s0, c) = primitive_row(asc);
-    // The primitive chain to level n, for the signs.
-    let mut chain: Vec<Vec<BigInt>> = vec![s0.clone()];
+    // Σ ± a_k = (Σ ± c a_k) / c, one reduction each.
+    let ends = {
+        let (mut p1, mut pm1) = (BigInt::zero(), BigInt::zero());
+        for (k, x) in s0.iter().enumerate() {
+            p1 += x;
+            if (n - k) % 2 == 1 {
+                pm1 -= x;
+            } else {
+                pm1 += x;
+            }
+        }
+        (reduced(p1 * c.denom(), c.numer().clone()), reduced(pm1 * c.denom(), c.numer().clone()))
+    };
+    let mut chain: Vec<Vec<BigInt>> = vec![s0];
+    // The divisors λ_j = 1/ν_j of the textbook's levels.
+    let mut scales: Vec<Q> = vec![c];
     let mut singular = false;
-    for _ in 1..=n {
-        let mut next = jury_step(&chain[chain.len() - 1]);
-        make_primitive(&mut next);
-        if next[0].is_zero() {
-            singular = true;
-            chain.push(next);
+    for j in 1..=n {
+        if singular && j >= shown {
             break;
         }
+        let mut next = jury_step(&chain[chain.len() - 1]);
+        let g = divide_out_content(&mut next);
+        if textbook && j < shown {
+            // λ_j = 1/ν_j = λ_{j-1}^2 / g_j doubles in length at every
+            // level: stop as soon as it makes an entry too long to show.
+            let l = &scales[scales.len() - 1];
+            let g = if g.is_zero() { BigInt::one() } else { g };
+            let l = reduced(l.numer() * l.numer(), l.denom() * l.denom() * g);
+            textbook = !surely_large(&next, &l);
+            scales.push(l);
+        }
+        singular |= next[0].is_zero();
         chain.push(next);
     }
     // Raible's a_0^{(i)} signs: s_1 = -a_n, s_{j+1} = s_j · sgn(first of level j).
@@ -208,43 +264,17 @@ pub(crate) fn jury_exact(asc: &[Q], shown: usize, textbook: bool) -> JuryExact {
         }
         out
     });
+    let shown_chain = &chain[1..shown.min(chain.len())];
     if textbook {
-        // Level j = T^j(s_0) / c^{2^j}.
-        let mut levels = vec![asc.to_vec()];
-        let mut raw = s0;
-        let mut d = c;
-        let mut ok = true;
-        while levels.len() < shown && raw.len() > 1 {
-            raw = jury_step(&raw);
-            d = reduced(d.numer() * d.numer(), d.denom() * d.denom());
-            let lv: Vec<Q> =
-                raw.iter().map(|x| reduced(x * d.denom(), d.numer().clone())).collect();
-            if lv.iter().any(WorkCoeff::is_large) {
-                ok = false;
-                break;
-            }
-            levels.push(lv);
-        }
-        if ok {
-            return JuryExact { levels, scaled: false, outside };
+        if let Some(tb) = textbook_rows(shown_chain, &scales[1..]) {
+            let mut levels = vec![asc.to_vec()];
+            levels.extend(tb);
+            return JuryExact { levels, scaled: false, outside, ends };
         }
     }
     let mut levels = vec![asc.to_vec()];
-    levels.extend(
-        chain.iter().skip(1).take(shown.saturating_sub(1)).map(|r| r.iter().map(q_int).collect()),
-    );
-    // A singular chain stops early; the shown levels continue from there.
-    while levels.len() < shown {
-        let last: Vec<BigInt> =
-            levels[levels.len() - 1].iter().map(|x| x.numer().clone()).collect();
-        if last.len() <= 1 {
-            break;
-        }
-        let mut next = jury_step(&last);
-        make_primitive(&mut next);
-        levels.push(next.iter().map(q_int).collect());
-    }
-    JuryExact { levels, scaled: true, outside }
+    levels.extend(shown_chain.iter().map(|r| r.iter().map(q_int).collect()));
+    JuryExact { levels, scaled: true, outside, ends }
 }
 
 #[cfg(test)]
@@ -266,6 +296,75 @@ mod tests {
         assert_eq!(row1, ["0.91", "0.85", "0.71"]);
         assert_eq!(r.alphas[0].to_string(), "-3/10");
         assert_eq!(r.outside, Some(0));
+    }
+
+    /// The textbook's arrays by their plain definitions over Q (rows reduced
+    /// after every operation): Jury `x_k = x_0 x_k - x_m x_{m-k}`, Raible
+    /// `a_i - α a_{k-i}`.
+    fn plain_jury(asc: &[Q], shown: usize) -> Vec<Vec<Q>> {
+        let mut levels = vec![asc.to_vec()];
+        while levels.len() < shown {
+            let l = &levels[levels.len() - 1];
+            let m = l.len() - 1;
+            let next = (0..m).map(|k| &l[0] * &l[k] - &l[m] * &l[m - k]).collect();
+            levels.push(next);
+        }
+        levels
+    }
+
+    fn plain_raible(desc: &[Q]) -> Vec<Vec<Q>> {
+        let mut rows = vec![desc.to_vec()];
+        loop {
+            let r = &rows[rows.len() - 1];
+            let k = r.len() - 1;
+            if k == 0 || r[0].is_zero() {
+                return rows;
+            }
+            let a = &r[k] / &r[0];
+            let next = (0..k).map(|i| &r[i] - &a * &r[k - i]).collect();
+            rows.push(next);
+        }
+    }
+
+    #[test]
+    fn textbook_entries_are_the_plain_recurrences() {
+        // Regular, singular (roots on the circle, a reciprocal pair, a zero
+        // first entry) and tables at the edge of LARGE_ENTRY_BITS.
+        let mut seen = std::collections::BTreeSet::new();
+        for src in [
+            "z^3 + 0.7z^2 + 0.5z - 0.3",
+            "z^4 - 1",
+            "(z - 2)(z - 0.5)(z + 0.3)",
+            "z^2 + z - 1",
+            "(z^2 + 1)(z - 0.25)(z + 1/3)",
+            "z^6 + 0.1z^5 - 0.2z^4 + 0.3z^3 + 0.05z - 0.01",
+            "(z - 0.999999999999)(z^2 + 2/3 z + 58/441)",
+            "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)",
+            "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)(z + 1/11)",
+            "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)(z + 1/11)(z-2/12)(z+3/13)",
+        ] {
+            let p: Poly<Q> = src.parse().unwrap();
+            let n = p.degree().unwrap();
+            seen.extend([(0, jury_exact(p.coeffs(), n.max(2) - 1, true).scaled)]);
+            seen.extend([(1, raible_exact(&p.to_descending(), true).scaled)]);
+            let shown = n.saturating_sub(2) + 1;
+            let want = plain_jury(p.coeffs(), shown);
+            let large = want.iter().skip(1).flatten().any(WorkCoeff::is_large);
+            let j = jury_exact(p.coeffs(), shown, true);
+            assert_eq!(j.scaled, large, "{src}");
+            if !large {
+                assert_eq!(j.levels, want, "{src}");
+            }
+            let want = plain_raible(&p.to_descending());
+            let large = want.iter().skip(1).flatten().any(WorkCoeff::is_large);
+            let r = raible_exact(&p.to_descending(), true);
+            assert_eq!(r.scaled, large, "{src}");
+            if !large {
+                assert_eq!(r.rows, want, "{src}");
+            }
+        }
+        // Both tests met both a textbook table and a scaled one.
+        assert_eq!(seen.len(), 4);
     }
 
     #[test]

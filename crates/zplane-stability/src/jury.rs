@@ -97,9 +97,14 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
     };
     let shown = n.saturating_sub(2) + 1; // levels 0 ..= n-2 (the q row), at least one
     // Exact input: the array computed once in integers, with its count.
+    let mut ends = None;
     let fast = crate::exact::as_q(&asc)
         .map(|a| crate::exact::jury_exact(a, shown, n <= TEXTBOOK_MAX_DEGREE))
-        .and_then(|j| Some((crate::exact::rows_from_q::<C::Work>(j.levels)?, j.scaled, j.outside)));
+        .and_then(|j| {
+            ends = crate::exact::from_q::<C::Work>(j.ends.0)
+                .zip(crate::exact::from_q::<C::Work>(j.ends.1));
+            Some((crate::exact::rows_from_q::<C::Work>(j.levels)?, j.scaled, j.outside))
+        });
     // One parameter: the array in integer polynomials, with its conditions.
     let sym = if fast.is_none() { symbolic_levels::<C::Work>(&asc, shown, false) } else { None };
     let squares = sym.as_ref().map(|s| s.2.clone());
@@ -111,7 +116,7 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
             (levels, scaled, None)
         }
     };
-    let criteria = jury_criteria(&asc, &levels, n, squares.as_deref());
+    let criteria = jury_criteria(&asc, &levels, n, squares.as_deref(), ends);
     let verdict = match (C::KIND, fast_outside) {
         // A regular array: the count from its first entries, none on the circle.
         (Kind::Exact, Some(outside)) => {
@@ -195,17 +200,20 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Option<
 }
 
 /// The criteria; `squares[j]`, when given, is the value of level `j`'s
-/// magnitude comparison (`x_0^2 - x_m^2`, for level 0 `a_n^2 - a_0^2`).
+/// magnitude comparison (`x_0^2 - x_m^2`, for level 0 `a_n^2 - a_0^2`), and
+/// `ends`, when given, is `(P(1), (-1)^n P(-1))`.
 fn jury_criteria<W: WorkCoeff>(
     asc: &[W],
     levels: &[Vec<W>],
     n: usize,
     squares: Option<&[W]>,
+    ends: Option<(W, W)>,
 ) -> Vec<Criterion<W>> {
     let mut out = Vec::new();
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
     let odd = |k: usize| (n - k) % 2 == 1;
-    let exact = crate::exact::q_vec(asc).and_then(|q| {
+    let exact = ends.or_else(|| {
+        let q = crate::exact::q_vec(asc)?;
         let p1 = crate::exact::from_q::<W>(crate::exact::signed_sum(&q, |_| false))?;
         Some((p1, crate::exact::from_q::<W>(crate::exact::signed_sum(&q, odd))?))
     });
@@ -348,11 +356,11 @@ impl<C: StabCoeff> JuryTable<C> {
         if let Some((levels, _, squares)) =
             symbolic_levels(&self.levels[0], self.levels.len(), true)
         {
-            return jury_criteria(&self.levels[0], &levels, n, Some(&squares));
+            return jury_criteria(&self.levels[0], &levels, n, Some(&squares), None);
         }
         let levels =
             jury_levels(self.levels[0].clone(), self.levels.len(), true).unwrap_or_default();
-        jury_criteria(&self.levels[0], &levels, n, None)
+        jury_criteria(&self.levels[0], &levels, n, None, None)
     }
 
     /// The polynomial as given.
@@ -489,8 +497,8 @@ mod tests {
                 let (levels, scaled, squares) = symbolic_levels(&asc, n - 1, force).unwrap();
                 let generic = jury_levels(asc.clone(), n - 1, scaled).unwrap();
                 assert_eq!(levels, generic, "{src} scaled {scaled}");
-                let direct = jury_criteria(&asc, &generic, n, None);
-                let fast = jury_criteria(&asc, &levels, n, Some(&squares));
+                let direct = jury_criteria(&asc, &generic, n, None, None);
+                let fast = jury_criteria(&asc, &levels, n, Some(&squares), None);
                 let e =
                     |c: &[Criterion<RatFn>]| c.iter().map(|c| c.expr().clone()).collect::<Vec<_>>();
                 assert_eq!(e(&fast), e(&direct), "{src}");
