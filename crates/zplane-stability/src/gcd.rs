@@ -60,8 +60,8 @@ fn cmp_limbs(a: &[u64], b: &[u64]) -> std::cmp::Ordering {
 /// the sums `x + A` of Knuth's test and every cofactor fit an `i64`.
 const WINDOW: u64 = 62;
 
-/// `n / d` for `0 <= n`, `0 < d`: most of Euclid's quotients are 1, 2 or 3
-/// (Gauss–Kuzmin: 68 %), taken by comparison before a hardware division.
+/// `n / d` for `0 <= n`, `0 < d`: most of Euclid's quotients are 1 or 2
+/// (Gauss–Kuzmin: 58 %), taken by comparison before a hardware division.
 fn quot(n: i64, d: i64) -> i64 {
     if n < d {
         0
@@ -107,17 +107,26 @@ fn lehmer_matrix(mut x: i64, mut y: i64) -> (i64, i64, i64, i64) {
     (a, b, c, d)
 }
 
-/// `(a, b) <- (A a + B b, C a + D b)` in place (`b` padded to `a`'s length),
-/// for cofactor rows of opposite signs and magnitudes below `2^62`: each
-/// limb's sum stays below `2^127` in magnitude.
+/// `(a, b) <- (A a + B b, C a + D b)` in place (`b` padded to `a`'s length).
+///
+/// The rows of a Euclid cofactor matrix alternate in sign: `(A, B)` is
+/// `(+, -)` and `(C, D)` is `(-, +)`, or the reverse (zeros allowed), so each
+/// new limb is a difference of two one-word products `|u| x - |v| y` (below
+/// `2^126` in magnitude) plus the running carry.
 fn apply(a: &mut Vec<u64>, b: &mut Vec<u64>, m: (i64, i64, i64, i64)) {
-    let (ca, cb, cc, cd) = (i128::from(m.0), i128::from(m.1), i128::from(m.2), i128::from(m.3));
+    let (ua, ub, uc, ud) =
+        (m.0.unsigned_abs(), m.1.unsigned_abs(), m.2.unsigned_abs(), m.3.unsigned_abs());
+    // `na = p a - q b`, `nb = r b - s a` when (A, B) = (+, -); mirrored otherwise.
+    let plus = m.0 >= 0 && m.1 <= 0;
     b.resize(a.len(), 0);
+    let prod = |u: u64, x: u64| (u128::from(u) * u128::from(x)) as i128;
     let (mut ka, mut kb) = (0i128, 0i128);
     for (x, y) in a.iter_mut().zip(b.iter_mut()) {
-        let (ai, bi) = (i128::from(*x), i128::from(*y));
-        let ta = ca * ai + cb * bi + ka;
-        let tb = cc * ai + cd * bi + kb;
+        let (ta, tb) = if plus {
+            (prod(ua, *x) - prod(ub, *y) + ka, prod(ud, *y) - prod(uc, *x) + kb)
+        } else {
+            (prod(ub, *y) - prod(ua, *x) + ka, prod(uc, *x) - prod(ud, *y) + kb)
+        };
         *x = ta as u64;
         *y = tb as u64;
         ka = ta >> 64;
