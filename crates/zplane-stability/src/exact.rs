@@ -55,6 +55,11 @@ pub(crate) fn rows_from_q<W: 'static>(rows: Vec<Vec<Q>>) -> Option<Vec<Vec<W>>> 
     b.downcast::<Vec<Vec<W>>>().ok().map(|b| *b)
 }
 
+/// `x / y` (`y != 0`), with one reduction by Lehmer's gcd.
+pub(crate) fn ratio(x: &Q, y: &Q) -> Q {
+    reduced(x.numer() * y.denom(), x.denom() * y.numer())
+}
+
 /// `x^2 - y^2`, with one reduction.
 pub(crate) fn sq_diff(x: &Q, y: &Q) -> Q {
     if x.denom().is_one() && y.denom().is_one() {
@@ -91,8 +96,6 @@ fn q_int(x: &BigInt) -> Q {
 pub(crate) struct RaibleExact {
     /// The rows: the textbook's, or (when `scaled`) the input then the primitive rows.
     pub(crate) rows: Vec<Vec<Q>>,
-    /// `α_n, α_{n-1}, …`.
-    pub(crate) alphas: Vec<Q>,
     /// Whether the rows are scaled.
     pub(crate) scaled: bool,
     /// Roots outside, when no first element vanishes (the counting theorem).
@@ -130,21 +133,16 @@ pub(crate) fn raible_exact(desc: &[Q], textbook: bool) -> RaibleExact {
     let n = desc.len() - 1;
     let regular = rows.len() == n + 1 && !rows[n][0].is_zero();
     let outside = regular.then(|| rows.iter().skip(1).filter(|r| r[0].is_negative()).count());
-    let alphas: Vec<Q> = rows
-        .iter()
-        .filter(|r| r.len() > 1 && !r[0].is_zero())
-        .map(|r| reduced(r[r.len() - 1].clone(), r[0].clone()))
-        .collect();
     if textbook {
         if let Some(shown) = textbook_rows(&rows[1..], &lambdas[1..]) {
             let mut out = vec![desc.to_vec()];
             out.extend(shown);
-            return RaibleExact { rows: out, alphas, scaled: false, outside };
+            return RaibleExact { rows: out, scaled: false, outside };
         }
     }
     let mut out = vec![desc.to_vec()];
     out.extend(rows.iter().skip(1).map(|r| r.iter().map(q_int).collect()));
-    RaibleExact { rows: out, alphas, scaled: true, outside }
+    RaibleExact { rows: out, scaled: true, outside }
 }
 
 /// The textbook's rows `s_j / λ_j` of integer rows `s_j` with positive
@@ -294,7 +292,6 @@ mod tests {
         assert!(!r.scaled);
         let row1: Vec<String> = r.rows[1].iter().map(WorkCoeff::text).collect();
         assert_eq!(row1, ["0.91", "0.85", "0.71"]);
-        assert_eq!(r.alphas[0].to_string(), "-3/10");
         assert_eq!(r.outside, Some(0));
     }
 

@@ -25,6 +25,8 @@
 //! textbook row times `|a_0^{(k)}|`, made primitive: same signs, entries the
 //! size of the underlying determinants.
 
+use std::sync::OnceLock;
+
 use zplane_poly::{Poly, Q};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
@@ -58,7 +60,9 @@ pub struct RaibleTable<C: StabCoeff> {
     negated: bool,
     scaled: bool,
     rows: Vec<Vec<C::Work>>,
-    alphas: Vec<C::Work>,
+    // Exact tables compute the multipliers on request (each is one reduction
+    // of two long entries, and the verdict and criteria do not read them).
+    alphas: OnceLock<Vec<C::Work>>,
     criteria: Vec<Criterion<C::Work>>,
     verdict: Verdict,
 }
@@ -90,14 +94,13 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
         .map(|d| crate::exact::raible_exact(d, n <= TEXTBOOK_MAX_DEGREE))
         .and_then(|r| {
             let rows = crate::exact::rows_from_q::<C::Work>(r.rows)?;
-            let alphas = crate::exact::rows_from_q::<C::Work>(vec![r.alphas])?.pop()?;
-            Some((rows, alphas, r.scaled, r.outside))
+            Some((rows, OnceLock::new(), r.scaled, r.outside))
         });
     let (rows, alphas, scaled, fast_outside) = match fast {
         Some(f) => f,
         None => {
             let (rows, alphas, scaled) = generic_rows(desc);
-            (rows, alphas, scaled, None)
+            (rows, OnceLock::from(alphas), scaled, None)
         }
     };
     let mut criteria = Vec::new();
@@ -269,10 +272,26 @@ impl<C: StabCoeff> RaibleTable<C> {
         self.rows.iter().map(|r| C::from_work(&r[0])).collect()
     }
 
-    /// The multipliers `α_n, α_{n-1}, …, α_1`.
+    /// The multipliers `α_n, α_{n-1}, …, α_1` (for exact tables computed on
+    /// the first request: the ratio of the last to the first entry of each
+    /// row, the same for the textbook's rows and the scaled ones).
     #[must_use]
     pub fn alphas(&self) -> Vec<C> {
-        self.alphas.iter().map(C::from_work).collect()
+        self.work_alphas().iter().map(C::from_work).collect()
+    }
+
+    fn work_alphas(&self) -> &[C::Work] {
+        self.alphas.get_or_init(|| {
+            let rows =
+                self.rows.iter().filter(|r| r.len() > 1 && !zplane_poly::Coeff::is_zero(&r[0]));
+            rows.map(|r| {
+                let (first, last) = (&r[0], &r[r.len() - 1]);
+                crate::exact::q_vec(&[first.clone(), last.clone()])
+                    .and_then(|q| crate::exact::from_q(crate::exact::ratio(&q[1], &q[0])))
+                    .unwrap_or_else(|| last.clone() / first.clone())
+            })
+            .collect()
+        })
     }
 
     /// The criteria `a_0^{(i)} > 0`, `i = n-1, …, 0`.
@@ -302,7 +321,7 @@ impl<C: StabCoeff> RaibleTable<C> {
                 note: String::new(),
                 note_latex: String::new(),
             });
-            if let Some(alpha) = self.alphas.get(j) {
+            if let Some(alpha) = self.work_alphas().get(j) {
                 rows.push(Row {
                     label: format!("row {}", 2 * j + 2),
                     label_latex: format!("\\text{{row }} {}", 2 * j + 2),
@@ -335,7 +354,7 @@ impl<C: StabCoeff> RaibleTable<C> {
             &self.table(),
             &self.criteria,
             &self.verdict,
-            serde_json::json!({ "negated": self.negated, "alphas": self.alphas.iter().map(WorkCoeff::text).collect::<Vec<_>>() }),
+            serde_json::json!({ "negated": self.negated, "alphas": self.work_alphas().iter().map(WorkCoeff::text).collect::<Vec<_>>() }),
         )
     }
 }
