@@ -1,5 +1,6 @@
 //! Criterion benches for the stability tests: exact verdicts and tables at
-//! degrees 10, 20, 40 and 100, float verdicts at degree 10, and a
+//! degrees 10, 20, 40 and 100 (and at 10, 20, 40 the tables rendered as
+//! text), float verdicts at degree 10, and a
 //! one-parameter region at degree 6. The peers (`benches/peers/stability_*.py`)
 //! build the same polynomials by the same rule.
 // criterion_group! generates an undocumented public function.
@@ -30,6 +31,20 @@ fn exact(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("jury", n), &p, |b, p| b.iter(|| jury(p).unwrap()));
         g.bench_with_input(BenchmarkId::new("routh_z", n), &p, |b, p| {
             b.iter(|| routh_z(p).unwrap())
+        });
+    }
+    g.finish();
+    // The same tables rendered as text: every entry and multiplier the
+    // textbook's layout shows (exact Raible tables compute their multipliers
+    // on request, so the group above times construction and verdict only).
+    let mut g = c.benchmark_group("stability_exact_text");
+    for n in [10usize, 20, 40] {
+        let p = poly(n);
+        g.bench_with_input(BenchmarkId::new("raible", n), &p, |b, p| {
+            b.iter(|| raible(p).unwrap().table().to_text())
+        });
+        g.bench_with_input(BenchmarkId::new("jury", n), &p, |b, p| {
+            b.iter(|| jury(p).unwrap().table().to_text())
         });
     }
     g.finish();

@@ -69,12 +69,17 @@ def main():
     degrees = [int(a) for a in sys.argv[1:]] or [10, 20, 40, 100]
     for n in degrees:
         desc = poly(n)
-        t_r, (firsts, _) = bench(raible, desc)
-        t_j, _ = bench(jury, list(reversed(desc)))
+        t_r, (firsts, alphas) = bench(raible, desc)
+        t_j, rows = bench(jury, list(reversed(desc)))
         outside = sum(1 for x in firsts[1:] if (x < 0) != (firsts[0] < 0))
         print(f"raible n={n}: {t_r * 1e3:.2f} ms   jury n={n}: {t_j * 1e3:.2f} ms   outside={outside}")
         if n == 10:
             print("  raible first elements n=10:", [str(x) for x in firsts])
+        # What the Rust side prints for the same tables (examples or tests):
+        # the multipliers and, for Jury, the first entries of the primitive levels.
+        print(f"  raible alphas n={n}: first {alphas[0]}, last {alphas[-1]}")
+        print(f"  jury first entries n={n}: level 1 {rows[1][0]}, level {n - 2} bits "
+              f"{int(abs(rows[n - 2][0])).bit_length()}, level {n} {rows[n][0]}")
     # The degree-6 region of benches/stability.rs by Jury's conditions.
     expr = sp.expand((z - sp.Rational(1, 2)) * (z + sp.Rational(2, 5)) * (z - sp.Rational(3, 10))
                      * (z + sp.Rational(1, 5)) * (z - sp.Rational(1, 10)) * (z - 1)

@@ -16,7 +16,10 @@
 //! is formed, and reduced once by Lehmer's gcd ([`crate::gcd`]), only for an
 //! entry that is displayed: the textbook's own entries (for degrees up to
 //! [`crate::TEXTBOOK_MAX_DEGREE`] while they stay short) are `s_j / λ_j` and
-//! `L_j`'s unscaled twins `T^j(s_0) / c^{2^j}`. The signs the criteria read
+//! `L_j`'s unscaled twins `T^j(s_0) / c^{2^j} = L_j / λ_j` (with
+//! `λ_{j+1} = λ_j^2 / g_{j+1}`), reduced from the last row up so that a table
+//! too long to show is given up after one or two reductions; Raible's
+//! multipliers are reduced when first asked for. The signs the criteria read
 //! come from the integer rows, so the verdict of a regular table is read
 //! from the table itself; a singular one (a zero first element) goes to the
 //! shared exact path ([`crate::verdict::exact_verdict`]).

@@ -25,6 +25,23 @@
 //! * Exact input gives exact verdicts: no root is computed and no tolerance is
 //!   involved. Tables may be scaled row by row by positive factors, which
 //!   changes no sign the criteria read.
+//!
+//! # Exact tables: what is computed
+//! * Jury's and Raible's arrays run the Schur–Cohn recursion on primitive
+//!   integer rows (integer products, one content per row by Lehmer's gcd),
+//!   so entries grow linearly with the row, never doubling. The textbook's
+//!   rational entries are formed only for a table that shows them (degree
+//!   up to [`TEXTBOOK_MAX_DEGREE`], entries within [`LARGE_ENTRY_BITS`]);
+//!   Raible's multipliers are computed on the first request
+//!   ([`RaibleTable::alphas`], the table, JSON). The values are the same
+//!   either way.
+//! * The verdict is read from the signs of those integer rows, exactly. A
+//!   certified floating-point recursion could read the signs faster at
+//!   large degrees, but the criteria (exact values per level) and the table
+//!   need every primitive row anyway, so the rows are kept and the verdict
+//!   costs nothing beyond them; at degree 100 with rational coefficients
+//!   the rows (products and divisions of integers of up to some 20 000 bits)
+//!   take about half a second.
 
 mod analysis;
 mod circle;
