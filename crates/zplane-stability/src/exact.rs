@@ -41,6 +41,11 @@ pub(crate) fn as_q<W: 'static>(v: &Vec<W>) -> Option<&[Q]> {
     any.downcast_ref::<Vec<Q>>().map(Vec::as_slice)
 }
 
+/// A working value as a rational, when the working kind is [`Q`].
+pub(crate) fn as_q_ref<W: 'static>(w: &W) -> Option<&Q> {
+    (w as &dyn Any).downcast_ref::<Q>()
+}
+
 /// A copy of the working values as rationals, when the working kind is [`Q`].
 pub(crate) fn q_vec<W: 'static>(v: &[W]) -> Option<Vec<Q>> {
     v.iter().map(|x| (x as &dyn Any).downcast_ref::<Q>().cloned()).collect()

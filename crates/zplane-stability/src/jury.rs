@@ -407,18 +407,20 @@ impl<C: StabCoeff> JuryTable<C> {
         let last = self.levels.len() - 1;
         for (j, l) in self.levels.iter().enumerate() {
             let x = letter(j);
+            let cells: Vec<Cell> = l.iter().map(Cell::of).collect();
+            let reversed = (j < last).then(|| cells.iter().rev().cloned().collect());
             rows.push(Row {
                 label: format!("row {}", 2 * j + 1),
                 label_latex: format!("\\text{{row }} {}", 2 * j + 1),
-                cells: l.iter().map(Cell::of).collect(),
+                cells,
                 note: format!("{x}_0 … {x}_{}", l.len() - 1),
                 note_latex: format!("{x}_0 \\dots {x}_{{{}}}", l.len() - 1),
             });
-            if j < last {
+            if let Some(cells) = reversed {
                 rows.push(Row {
                     label: format!("row {}", 2 * j + 2),
                     label_latex: format!("\\text{{row }} {}", 2 * j + 2),
-                    cells: l.iter().rev().map(Cell::of).collect(),
+                    cells,
                     note: String::new(),
                     note_latex: String::new(),
                 });

@@ -314,10 +314,12 @@ impl<C: StabCoeff> RaibleTable<C> {
         let n = self.rows.len();
         for (j, r) in self.rows.iter().enumerate() {
             let k = r.len() - 1;
+            let cells: Vec<Cell> = r.iter().map(Cell::of).collect();
+            let reversed: Vec<Cell> = cells.iter().rev().cloned().collect();
             rows.push(Row {
                 label: format!("row {}", 2 * j + 1),
                 label_latex: format!("\\text{{row }} {}", 2 * j + 1),
-                cells: r.iter().map(Cell::of).collect(),
+                cells,
                 note: String::new(),
                 note_latex: String::new(),
             });
@@ -325,7 +327,7 @@ impl<C: StabCoeff> RaibleTable<C> {
                 rows.push(Row {
                     label: format!("row {}", 2 * j + 2),
                     label_latex: format!("\\text{{row }} {}", 2 * j + 2),
-                    cells: r.iter().rev().map(Cell::of).collect(),
+                    cells: reversed,
                     note: format!("α_{k} = {}", alpha.text()),
                     note_latex: format!("\\alpha_{{{k}}} = {}", alpha.latex()),
                 });

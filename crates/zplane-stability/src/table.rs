@@ -6,6 +6,8 @@
 
 use serde_json::{Value, json};
 
+use num_traits::One;
+
 use crate::coeff::WorkCoeff;
 
 /// One entry of a table.
@@ -21,7 +23,13 @@ pub struct Cell {
 
 impl Cell {
     pub(crate) fn of<W: WorkCoeff>(w: &W) -> Self {
-        Cell { text: w.text(), latex: w.latex(), value: w.value() }
+        let text = w.text();
+        // An integer's LaTeX is its digits: format it once.
+        let latex = match crate::exact::as_q_ref(w) {
+            Some(q) if q.denom().is_one() => text.clone(),
+            _ => w.latex(),
+        };
+        Cell { text, latex, value: w.value() }
     }
 
     #[cfg(test)]
@@ -91,12 +99,19 @@ impl Table {
             }
         }
         let mut out = String::new();
+        // Padding pushed as one slice of spaces (a `{:>width$}` format writes
+        // its fill one character at a time, and wide tables have long runs).
+        let spaces = " ".repeat(w.iter().copied().chain([lw]).max().unwrap_or(0));
+        let pad = |line: &mut String, n: usize| line.push_str(&spaces[..n]);
         for r in &self.rows {
-            let mut line = format!("{:<lw$}", r.label);
+            let mut line = String::with_capacity(lw + w.iter().map(|x| x + 2).sum::<usize>());
+            line.push_str(&r.label);
+            pad(&mut line, lw.saturating_sub(r.label.chars().count()));
             for (j, width) in w.iter().enumerate() {
                 let t = r.cells.get(j).map_or("", |c| c.text.as_str());
                 line.push_str("  ");
-                line.push_str(&format!("{t:>width$}"));
+                pad(&mut line, width.saturating_sub(t.chars().count()));
+                line.push_str(t);
             }
             if !r.note.is_empty() {
                 line.push_str("    ");
