@@ -31,7 +31,7 @@ use num_traits::{One, Signed, Zero};
 use zplane_poly::Q;
 
 use crate::coeff::{LARGE_ENTRY_BITS, WorkCoeff};
-use crate::gcd::{divide_out_content, primitive_row, reduced};
+use crate::gcd::{divide_out_content, gcd, primitive_row, reduced};
 
 /// The working values as rationals, when the working kind is [`Q`].
 // A `&Vec` because the downcast needs a sized type.
@@ -247,9 +247,18 @@ pub(crate) fn jury_exact(asc: &[Q], shown: usize, mut textbook: bool) -> JuryExa
         if textbook && j < shown {
             // λ_j = 1/ν_j = λ_{j-1}^2 / g_j doubles in length at every
             // level: stop as soon as it makes an entry too long to show.
+            // With λ_{j-1} = u/v in lowest terms, λ_j = (u^2/h) / (v^2 g/h),
+            // h = gcd(u^2, g), is in lowest terms: a gcd at the size of g, not
+            // of u^2.
             let l = &scales[scales.len() - 1];
             let g = if g.is_zero() { BigInt::one() } else { g };
-            let l = reduced(l.numer() * l.numer(), l.denom() * l.denom() * g);
+            let u2 = l.numer() * l.numer();
+            let h = gcd(&u2, &g);
+            let l = if h.is_one() {
+                Q::new_raw(u2, l.denom() * l.denom() * g)
+            } else {
+                Q::new_raw(u2 / &h, l.denom() * l.denom() * (g / &h))
+            };
             textbook = !surely_large(&next, &l);
             scales.push(l);
         }
