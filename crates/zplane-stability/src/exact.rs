@@ -356,20 +356,32 @@ mod tests {
             "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)",
             "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)(z + 1/11)",
             "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)(z + 1/11)(z-2/12)(z+3/13)",
+            // Above TEXTBOOK_MAX_DEGREE: scaled rows, one root outside.
+            "(z - 1/9)(z + 2/10)(z - 3/11)(z + 4/12)(z - 5/13)(z + 6/9)(z - 7/10)(z + 1/11)(z-2/12)(z+3/13)(z - 1.5)(z + 0.25)(z - 0.5)(z + 0.75)",
         ] {
             let p: Poly<Q> = src.parse().unwrap();
             let n = p.degree().unwrap();
             seen.extend([(0, jury_exact(p.coeffs(), n.max(2) - 1, true).scaled)]);
             seen.extend([(1, raible_exact(&p.to_descending(), true).scaled)]);
+            // (The plain Jury levels double in length: not above degree 10.)
             let shown = n.saturating_sub(2) + 1;
-            let want = plain_jury(p.coeffs(), shown);
-            let large = want.iter().skip(1).flatten().any(WorkCoeff::is_large);
-            let j = jury_exact(p.coeffs(), shown, true);
-            assert_eq!(j.scaled, large, "{src}");
-            if !large {
-                assert_eq!(j.levels, want, "{src}");
+            if n <= 10 {
+                let want = plain_jury(p.coeffs(), shown);
+                let large = want.iter().skip(1).flatten().any(WorkCoeff::is_large);
+                let j = jury_exact(p.coeffs(), shown, true);
+                assert_eq!(j.scaled, large, "{src}");
+                if !large {
+                    assert_eq!(j.levels, want, "{src}");
+                }
             }
             let want = plain_raible(&p.to_descending());
+            // The multipliers (computed on request) are the plain ones.
+            let alphas: Vec<Q> = want
+                .iter()
+                .filter(|r| r.len() > 1 && !r[0].is_zero())
+                .map(|r| &r[r.len() - 1] / &r[0])
+                .collect();
+            assert_eq!(crate::raible(&p).unwrap().alphas(), alphas, "{src}");
             let large = want.iter().skip(1).flatten().any(WorkCoeff::is_large);
             let r = raible_exact(&p.to_descending(), true);
             assert_eq!(r.scaled, large, "{src}");
