@@ -4,7 +4,9 @@ rationals, and the same one-parameter region with reduce_inequalities.
 Polynomials: prod (z - r_k), r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9),
 k = 0..n-1 (the rule of benches/stability.rs). Prints the time per call and
 the results to compare with the Rust side (verdicts, exact first elements).
+Usage: stability_sympy.py [degree ...]  (default 10 20 40 100).
 """
+import sys
 import time
 
 import sympy as sp
@@ -63,14 +65,21 @@ def bench(f, *args, reps=3):
 
 
 def main():
-    for n in [10, 20, 40, 100]:
+    # Degrees from the command line (default 10 20 40 100; degree 100 takes minutes).
+    degrees = [int(a) for a in sys.argv[1:]] or [10, 20, 40, 100]
+    for n in degrees:
         desc = poly(n)
-        t_r, (firsts, _) = bench(raible, desc)
-        t_j, _ = bench(jury, list(reversed(desc)))
+        t_r, (firsts, alphas) = bench(raible, desc)
+        t_j, rows = bench(jury, list(reversed(desc)))
         outside = sum(1 for x in firsts[1:] if (x < 0) != (firsts[0] < 0))
         print(f"raible n={n}: {t_r * 1e3:.2f} ms   jury n={n}: {t_j * 1e3:.2f} ms   outside={outside}")
         if n == 10:
             print("  raible first elements n=10:", [str(x) for x in firsts])
+        # What the Rust side prints for the same tables (examples or tests):
+        # the multipliers and, for Jury, the first entries of the primitive levels.
+        print(f"  raible alphas n={n}: first {alphas[0]}, last {alphas[-1]}")
+        print(f"  jury first entries n={n}: level 1 {rows[1][0]}, level {n - 2} bits "
+              f"{int(abs(rows[n - 2][0])).bit_length()}, level {n} {rows[n][0]}")
     # The degree-6 region of benches/stability.rs by Jury's conditions.
     expr = sp.expand((z - sp.Rational(1, 2)) * (z + sp.Rational(2, 5)) * (z - sp.Rational(3, 10))
                      * (z + sp.Rational(1, 5)) * (z - sp.Rational(1, 10)) * (z - 1)
