@@ -146,12 +146,14 @@ struct Points {
 }
 
 impl Points {
-    fn of(s: &[Approx]) -> Self {
-        Points {
-            re: s.iter().map(|x| x.z.re).collect(),
-            im: s.iter().map(|x| x.z.im).collect(),
-            wt: s.iter().map(|x| if x.mirror { 2.0 } else { 1.0 }).collect(),
-        }
+    /// Refills the buffers from `s` (kept from sweep to sweep: no allocation).
+    fn fill(&mut self, s: &[Approx]) {
+        self.re.clear();
+        self.im.clear();
+        self.wt.clear();
+        self.re.extend(s.iter().map(|x| x.z.re));
+        self.im.extend(s.iter().map(|x| x.z.im));
+        self.wt.extend(s.iter().map(|x| if x.mirror { 2.0 } else { 1.0 }));
     }
 }
 
@@ -301,6 +303,7 @@ fn iterate(a: &[f64], mut s: Vec<Approx>, max_iter: usize) -> Option<Vec<C64>> {
         return None;
     }
     let mut active: Vec<usize> = Vec::with_capacity(s.len() + n);
+    let mut pts = Points { re: Vec::new(), im: Vec::new(), wt: Vec::new() };
     for _ in 0..max_iter {
         // A real approximation that has not converged in `AXIS_SWEEPS` sweeps
         // may be heading for a complex pair (the binomial's real point was a
@@ -316,7 +319,9 @@ fn iterate(a: &[f64], mut s: Vec<Approx>, max_iter: usize) -> Option<Vec<C64>> {
         // applied one after the other (Gauss–Seidel).
         active.clear();
         active.extend((0..s.len()).filter(|&i| !s[i].done && s[i].real));
-        let mut pts = Points::of(&s);
+        if !active.is_empty() {
+            pts.fill(&s);
+        }
         for group in active.chunks(4) {
             let idx: [usize; 4] = std::array::from_fn(|l| group[l.min(group.len() - 1)]);
             let r = real_ratios(a, &rev, idx.map(|k| s[k].z.re));
