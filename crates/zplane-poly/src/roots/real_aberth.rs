@@ -218,16 +218,11 @@ fn initial(a: &[f64]) -> Vec<Approx> {
         sweeps: 0,
     };
     let circles = super::hull_circles(a.iter().map(|c| c.abs()));
-    // The sign of p at x by Horner, `None` within its running error bound
-    // (between close real roots p cancels to rounding level).
+    // The sign of p at x by Horner, `None` within twice its running error
+    // bound (between close real roots p cancels to rounding level).
     let sign_at = |x: f64| {
-        let (mut p, mut e) = (a[n], a[n].abs() * 0.5);
-        for &c in a[..n].iter().rev() {
-            p = p * x + c;
-            e = e * x.abs() + p.abs();
-        }
-        let bound = f64::EPSILON * (2.0 * e - p.abs()).max(0.0) * 2.0;
-        (p.abs() > bound).then_some(p < 0.0)
+        let [(p, _, bound)] = horner_real_n([a], [x]);
+        (p.abs() > 2.0 * bound).then_some(p < 0.0)
     };
     // Sign of p near 0 and towards ±∞ on the side `neg`.
     let sign_inner = Some(a[0] < 0.0);
