@@ -1,28 +1,32 @@
 //! The gcd of polynomials over `Q` through integer polynomials.
 //!
 //! Euclid's algorithm over `Q` reduces a fraction at every coefficient
-//! operation, and the fractions grow; here both polynomials are first made
-//! primitive integer polynomials (a non-zero scaling, which leaves the gcd
-//! unchanged up to a constant), then:
+//! operation, and the fractions grow; the primitive pseudo-remainder
+//! sequence over `Z` keeps integers but their size still grows with the
+//! degree. Here both polynomials are made primitive integer polynomials (a
+//! non-zero scaling, which leaves the gcd unchanged up to a constant) and
+//! the gcd is computed by the small-primes modular algorithm (Brown;
+//! von zur Gathen and Gerhard, *Modern Computer Algebra*, algorithm 6.38):
 //!
-//! 1. **Coprimality by one prime.** For a prime `p` dividing neither leading
-//!    coefficient, `deg gcd(a mod p, b mod p) >= deg gcd(a, b)`; a constant gcd
-//!    modulo `p` proves the gcd over `Q` is 1 (the common case, decided with
-//!    machine integers only).
-//! 2. Otherwise the **primitive pseudo-remainder sequence**: integer
-//!    pseudo-remainders, each divided by its content, whose last non-zero
-//!    member is the gcd up to a constant.
+//! 1. modulo word-size primes `p` dividing neither leading coefficient,
+//!    `g_p = gcd(a mod p, b mod p)`, scaled to the leading coefficient
+//!    `γ = gcd(lc a, lc b)`; a prime with a larger `deg g_p` than another is
+//!    unlucky and skipped, a smaller degree restarts the construction; a
+//!    constant `g_p` proves the gcd is 1 at once (the common case, decided
+//!    with machine integers only);
+//! 2. the images are combined by Chinese remaindering until the symmetric
+//!    residue stops changing; its primitive part is then accepted only if it
+//!    divides both inputs exactly (so the answer never depends on a bound).
 
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::One;
 
 use crate::coeff::Q;
+use crate::factor::zpoly;
+use crate::modp::{Fp, PRIMES};
 use crate::poly::Poly;
 use crate::realroots::primitive_int;
-
-/// Primes below `2^31` (products of two residues fit in `u64`).
-const PRIMES: [u64; 3] = [2_147_483_647, 2_147_483_629, 2_147_483_587];
 
 /// The monic gcd of two polynomials over `Q` (zero if both are zero).
 pub(crate) fn gcd_q(a: &Poly<Q>, b: &Poly<Q>) -> Poly<Q> {
@@ -36,85 +40,84 @@ pub(crate) fn gcd_q(a: &Poly<Q>, b: &Poly<Q>) -> Poly<Q> {
     if a.degree() == Some(0) || b.degree() == Some(0) {
         return Poly::one().with_var(var);
     }
-    let (ai, bi) = (primitive_int(a), primitive_int(b));
-    for &p in &PRIMES {
-        if let Some(d) = degree_of_gcd_mod(&ai, &bi, p) {
-            if d == 0 {
-                return Poly::one().with_var(var);
-            }
-            break;
-        }
-    }
-    let g = primitive_prs(ai, bi);
+    let g = gcd_z(&primitive_int(a), &primitive_int(b));
     Poly::from_ascending(g.into_iter().map(Q::from_integer).collect::<Vec<_>>())
         .monic()
         .with_var(var)
 }
 
-fn residue(x: &BigInt, p: u64) -> u64 {
-    let r = x.mod_floor(&BigInt::from(p));
-    r.to_u64().unwrap_or(0)
+/// Word-size primes for the modular images: the fixed list first, then
+/// primes below it found by trial division.
+fn image_primes() -> impl Iterator<Item = u64> {
+    let last = PRIMES[PRIMES.len() - 1];
+    PRIMES.iter().copied().chain(
+        (3..last).rev().filter(|&n| {
+            n % 2 == 1 && (3..).step_by(2).take_while(|d| d * d <= n).all(|d| n % d != 0)
+        }),
+    )
 }
 
-fn pow_mod(mut b: u64, mut e: u64, p: u64) -> u64 {
-    let mut r = 1u64;
-    b %= p;
-    while e > 0 {
-        if e & 1 == 1 {
-            r = r * b % p;
+/// The primitive gcd (positive leading coefficient) of two non-zero
+/// primitive integer polynomials, ascending.
+pub(crate) fn gcd_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    let (la, lb) = (&a[a.len() - 1], &b[b.len() - 1]);
+    let gamma = la.gcd(lb);
+    let mut acc: Option<(Vec<BigInt>, BigInt, usize)> = None;
+    let mut last_candidate: Option<Vec<BigInt>> = None;
+    // Enough primes for the images to exceed twice Mignotte's bound on
+    // `γ/lc(g) · g` (`|γ| 2^d min(||a||_2, ||b||_2)`), with room for as many
+    // unlucky primes again; past that the pseudo-remainder sequence answers.
+    let norm = |v: &[BigInt]| v.iter().map(|c| c.bits()).max().unwrap_or(0) + v.len() as u64;
+    let bound_bits = gamma.bits() + (a.len().min(b.len()) as u64) + norm(a).min(norm(b)) + 2;
+    let max_primes = 2 * (bound_bits / 30 + 2) as usize;
+    for p in image_primes().take(max_primes) {
+        let fp = Fp::new(p);
+        if fp.of_int(la) == 0 || fp.of_int(lb) == 0 {
+            continue;
         }
-        b = b * b % p;
-        e >>= 1;
-    }
-    r
-}
-
-/// The degree of `gcd(a mod p, b mod p)`; `None` if `p` divides a leading
-/// coefficient (the prime tells nothing then).
-fn degree_of_gcd_mod(a: &[BigInt], b: &[BigInt], p: u64) -> Option<usize> {
-    let reduce = |c: &[BigInt]| -> Vec<u64> { c.iter().map(|x| residue(x, p)).collect() };
-    let (mut x, mut y) = (reduce(a), reduce(b));
-    if x.last() == Some(&0) || y.last() == Some(&0) {
-        return None;
-    }
-    let trim = |v: &mut Vec<u64>| {
-        while v.last() == Some(&0) {
-            v.pop();
+        let am: Vec<u64> = a.iter().map(|c| fp.of_int(c)).collect();
+        let bm: Vec<u64> = b.iter().map(|c| fp.of_int(c)).collect();
+        let mut g = fp.gcd(&am, &bm);
+        let d = g.len() - 1;
+        if d == 0 {
+            return vec![BigInt::one()];
         }
-    };
-    if x.len() < y.len() {
-        std::mem::swap(&mut x, &mut y);
-    }
-    // Euclid modulo p: x <- x mod y until y = 0.
-    while !y.is_empty() {
-        let inv = pow_mod(y[y.len() - 1], p - 2, p);
-        let dy = y.len() - 1;
-        while x.len() > dy {
-            let k = x.len() - 1 - dy;
-            let t = x[x.len() - 1] * inv % p;
-            for (j, yj) in y.iter().enumerate() {
-                let s = x[k + j] + p - t * yj % p;
-                x[k + j] = s % p;
+        fp.scale(&mut g, fp.of_int(&gamma));
+        let pb = BigInt::from(p);
+        match &mut acc {
+            Some((_, _, dd)) if d > *dd => continue,
+            Some((h, m, dd)) if d == *dd => {
+                // CRT: x ≡ h (mod m), x ≡ g (mod p).
+                let minv = BigInt::from(fp.inv(fp.of_int(m)));
+                for (i, hi) in h.iter_mut().enumerate() {
+                    let gi = BigInt::from(g.get(i).copied().unwrap_or(0));
+                    let t = ((gi - &*hi) * &minv).mod_floor(&pb);
+                    *hi += &*m * t;
+                }
+                *m *= &pb;
             }
-            trim(&mut x);
-            if x.is_empty() {
-                break;
+            _ => {
+                let h: Vec<BigInt> = g.iter().map(|&c| BigInt::from(c)).collect();
+                acc = Some((h, pb, d));
+                last_candidate = None;
+                continue;
             }
         }
-        std::mem::swap(&mut x, &mut y);
-    }
-    Some(x.len().saturating_sub(1))
-}
-
-fn content(v: &[BigInt]) -> BigInt {
-    let mut g = BigInt::zero();
-    for a in v {
-        g = g.gcd(a);
-        if g.is_one() {
-            break;
+        let (h, m, _) = acc.as_ref().expect("set above");
+        let half: BigInt = m >> 1;
+        let sym: Vec<BigInt> = h.iter().map(|c| zpoly::symmetric(c, m, &half)).collect();
+        let cand = zpoly::primitive(&sym);
+        if last_candidate.as_ref() == Some(&cand)
+            && zpoly::div_exact(a, &cand).is_some()
+            && zpoly::div_exact(b, &cand).is_some()
+        {
+            return cand;
         }
+        last_candidate = Some(cand);
     }
-    g
+    // Too many unlucky primes (not seen): the pseudo-remainder sequence
+    // always answers.
+    primitive_prs(a.to_vec(), b.to_vec())
 }
 
 /// The gcd (up to a constant) of two non-zero integer polynomials by the
@@ -124,7 +127,6 @@ fn primitive_prs(mut a: Vec<BigInt>, mut b: Vec<BigInt>) -> Vec<BigInt> {
         std::mem::swap(&mut a, &mut b);
     }
     loop {
-        // Pseudo-remainder of a by b: lc(b) a - lead(a) x^k b, repeated.
         let db = b.len() - 1;
         let lb = b[db].clone();
         while a.len() > db && !a.is_empty() {
@@ -136,25 +138,12 @@ fn primitive_prs(mut a: Vec<BigInt>, mut b: Vec<BigInt>) -> Vec<BigInt> {
             for (j, bj) in b.iter().enumerate() {
                 a[k + j] -= &la * bj;
             }
-            while a.last().is_some_and(Zero::is_zero) {
-                a.pop();
-            }
+            zpoly::trim(&mut a);
         }
         if a.is_empty() {
-            let g = content(&b);
-            return b.into_iter().map(|x| x / &g).collect();
+            return zpoly::primitive(&b);
         }
-        let g = content(&a);
-        if !g.is_one() {
-            for x in a.iter_mut() {
-                *x = &*x / &g;
-            }
-        }
-        if a[a.len() - 1].is_negative() {
-            for x in a.iter_mut() {
-                *x = -&*x;
-            }
-        }
+        a = zpoly::primitive(&a);
         std::mem::swap(&mut a, &mut b);
     }
 }
@@ -173,6 +162,17 @@ mod tests {
         assert_eq!(gcd_q(&q("(z - 1/2)^2 (z + 3)"), &q("(z - 1/2)(z - 7)")), q("z - 0.5"));
         assert_eq!(gcd_q(&q("(2z - 1)(z^2 + 1)"), &q("(z^2 + 1)(z + 5)^2")), q("z^2 + 1"));
         assert_eq!(gcd_q(&q("0"), &q("3z - 6")), q("z - 2"));
+    }
+
+    #[test]
+    fn modular_gcd_with_large_coefficients() {
+        // gcd((2^70 z + 3)(z - 5)^2, (2^70 z + 3)(z - 5)(z + 1)) = (2^70 z + 3)(z - 5):
+        // the images need several primes before the candidate divides both.
+        let a = q("(1180591620717411303424 z + 3) (z - 5)^2");
+        let b = q("(1180591620717411303424 z + 3) (z - 5) (z + 1)");
+        assert_eq!(gcd_q(&a, &b), q("(z + 3/1180591620717411303424)(z - 5)"));
+        let g = gcd_z(&primitive_int(&a), &primitive_int(&b));
+        assert_eq!(g, primitive_prs(primitive_int(&a), primitive_int(&b)));
     }
 
     #[test]

@@ -28,8 +28,11 @@ mod descartes;
 mod div;
 mod error;
 mod eval;
+pub mod factor;
 mod fmt;
 mod intgcd;
+#[doc(hidden)]
+pub mod modp;
 mod ops;
 pub mod parse;
 pub mod pfrac;
@@ -42,6 +45,7 @@ pub mod testing;
 
 pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
 pub use error::{ParseError, PolyError};
+pub use factor::Factorization;
 pub use fmt::Latex;
 pub use pfrac::{
     PartialFractions, PartialFractionsExact, partial_fractions, partial_fractions_exact,

@@ -1,0 +1,169 @@
+//! Factorization over Q: against SymPy's `factor_list` on 200 generated
+//! products (`benches/peers/factor_sympy_cases.py` writes the data file),
+//! the Swinnerton-Dyer polynomials, cyclotomic products (whose factors are
+//! known in closed form: `x^n - 1 = ∏_{d | n} Φ_d`), and properties.
+
+use num_bigint::BigInt;
+use proptest::prelude::*;
+use serde_json::Value;
+use zplane_poly::{Poly, Q};
+
+fn int_poly(v: &Value) -> Poly<Q> {
+    let c: Vec<Q> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| Q::from_integer(x.to_string().parse::<BigInt>().unwrap()))
+        .collect();
+    Poly::from_ascending(c)
+}
+
+fn data() -> Value {
+    serde_json::from_str(include_str!("data/factor_sympy.json")).unwrap()
+}
+
+#[test]
+fn agrees_with_sympy_on_200_products() {
+    let d = data();
+    let cases = d["products"].as_array().unwrap();
+    assert_eq!(cases.len(), 200);
+    for (i, case) in cases.iter().enumerate() {
+        let mut p = Poly::constant(Q::from_integer(1.into()));
+        for g in case["generators"].as_array().unwrap() {
+            p = &p * &int_poly(g);
+        }
+        let f = p.factor();
+        let want_content: Q = case["content"].as_str().unwrap().parse().unwrap();
+        let want: Vec<(Poly<Q>, usize)> = case["factors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| (int_poly(&t[0]), t[1].as_u64().unwrap() as usize))
+            .collect();
+        assert_eq!(f.content, want_content, "case {i}: content of {p}");
+        assert_eq!(f.factors, want, "case {i}: factors of {p}");
+        assert_eq!(f.expand(), p, "case {i}");
+    }
+}
+
+#[test]
+fn swinnerton_dyer_polynomials_are_irreducible() {
+    // S_n has degree 2^n and splits into factors of degree <= 2 modulo every
+    // prime: the hard case for recombination.
+    let d = data();
+    for s in d["swinnerton_dyer"].as_array().unwrap() {
+        let p = int_poly(&s["poly"]);
+        let f = p.factor();
+        assert_eq!(f.factors.len(), 1, "{}", s["name"]);
+        assert_eq!(f.factors[0], (p.clone(), 1), "{}", s["name"]);
+        assert!(p.is_irreducible());
+    }
+    // A product of two of them splits into exactly those two.
+    let s3 = int_poly(&d["swinnerton_dyer"][2]["poly"]);
+    let s4 = int_poly(&d["swinnerton_dyer"][3]["poly"]);
+    let f = (&s3 * &s4).factor();
+    assert_eq!(f.factors, vec![(s3, 1), (s4, 1)]);
+}
+
+/// Euler's totient.
+fn phi(n: u64) -> u64 {
+    (1..=n).filter(|k| num_integer::Integer::gcd(k, &n) == 1).count() as u64
+}
+
+#[test]
+fn x_to_the_n_minus_one_is_the_product_of_its_cyclotomic_factors() {
+    // x^n - 1 = ∏_{d | n} Φ_d(x): one irreducible factor of degree φ(d) per
+    // divisor d (Φ_105 is the first with a coefficient -2).
+    for n in [6u64, 12, 30, 60, 105] {
+        let p: Poly<Q> = format!("z^{n} - 1").parse().unwrap();
+        let f = p.factor();
+        let mut got: Vec<u64> = f
+            .factors
+            .iter()
+            .map(|(g, m)| {
+                assert_eq!(*m, 1);
+                g.degree().unwrap() as u64
+            })
+            .collect();
+        let mut want: Vec<u64> = (1..=n).filter(|d| n % d == 0).map(phi).collect();
+        got.sort_unstable();
+        want.sort_unstable();
+        assert_eq!(got, want, "x^{n} - 1");
+        assert_eq!(f.expand(), p);
+    }
+}
+
+#[test]
+fn the_issue_reproducers_factor() {
+    // Worked by hand: (x^2 - 5)(x^2 + 3) = x^4 - 2x^2 - 15.
+    let p: Poly<Q> = "z^4 - 2z^2 - 15".parse().unwrap();
+    assert_eq!(p.factor().to_string(), "(z^2 - 5) (z^2 + 3)");
+    // Rational content and repeated factors: (2z - 1)^3 (z^2 + 1) / 8 * 3.
+    let p: Poly<Q> = "3/8 (2z - 1)^3 (z^2 + 1) z^2".parse().unwrap();
+    let f = p.factor();
+    assert_eq!(f.to_string(), "0.375 z^2 (2z - 1)^3 (z^2 + 1)");
+    assert_eq!(f.expand(), p);
+    // x^4 + 4 = (x^2 - 2x + 2)(x^2 + 2x + 2) (Sophie Germain's identity).
+    let p: Poly<Q> = "z^4 + 4".parse().unwrap();
+    assert_eq!(p.factor().to_string(), "(z^2 - 2z + 2) (z^2 + 2z + 2)");
+    // Constants and zero.
+    let c: Poly<Q> = "-7/2".parse().unwrap();
+    assert_eq!(c.factor().to_string(), "-3.5");
+    assert!(c.factor().factors.is_empty());
+    assert!(!c.is_irreducible());
+}
+
+#[test]
+fn a_hundred_rational_roots() {
+    // ∏_{k=1}^{100} (z - k/(k+1)) has exactly these 100 linear factors,
+    // (k+1) z - k.
+    let mut p = Poly::constant(Q::from_integer(1.into()));
+    for k in 1..=100i64 {
+        p = &p
+            * &Poly::from_ascending(vec![
+                Q::from_integer((-k).into()),
+                Q::from_integer((k + 1).into()),
+            ]);
+    }
+    let f = p.factor();
+    assert_eq!(f.factors.len(), 100);
+    assert!(f.factors.iter().all(|(g, m)| g.degree() == Some(1) && *m == 1));
+    assert_eq!(f.expand(), p);
+}
+
+fn small_factor() -> impl Strategy<Value = Vec<i64>> {
+    (1usize..5).prop_flat_map(|d| {
+        prop::collection::vec(-6i64..=6, d + 1)
+            .prop_filter("non-zero ends", |c| c[0] != 0 && *c.last().unwrap() != 0)
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// The factors multiply back to the input, each is irreducible (its own
+    /// factorization is itself) and primitive with a positive leading
+    /// coefficient, and no factor is repeated.
+    #[test]
+    fn factors_multiply_back(gens in prop::collection::vec(small_factor(), 1..8), rep in 0usize..3) {
+        let mut p = Poly::constant(Q::from_integer(1.into()));
+        for g in &gens {
+            p = &p * &Poly::from_ascending(g.iter().map(|&c| Q::from_integer(c.into())).collect::<Vec<_>>());
+        }
+        for _ in 0..rep {
+            p = &p * &Poly::from_ascending(gens[0].iter().map(|&c| Q::from_integer(c.into())).collect::<Vec<_>>());
+        }
+        let f = p.factor();
+        prop_assert_eq!(f.expand(), p.clone());
+        let gen_count: usize = gens.len() + rep;
+        prop_assert!(f.count() >= gen_count);
+        for (i, (g, _)) in f.factors.iter().enumerate() {
+            prop_assert!(g.leading_coeff() > Q::from_integer(0.into()));
+            prop_assert!(g.coeffs().iter().all(|c| c.is_integer()));
+            let again = g.factor();
+            prop_assert_eq!(again.factors.len(), 1);
+            for h in &f.factors[i + 1..] {
+                prop_assert!(h.0 != *g);
+            }
+        }
+    }
+}
