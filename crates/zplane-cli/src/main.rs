@@ -12,6 +12,7 @@ mod c2d_cmd;
 mod diagram_cmd;
 mod error;
 mod exact;
+mod factor_cmd;
 mod input;
 mod json;
 mod layout;
@@ -80,6 +81,7 @@ fn command() -> Command {
                 .help("print LaTeX"),
         )
         .subcommand(roots_cmd::command())
+        .subcommand(factor_cmd::command())
         .subcommand(stability_cmd::command())
         .subcommand(tf_cmd::command())
         .subcommand(w_cmd::command_w())
@@ -120,6 +122,7 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
     out.latex = sub.get_flag("latex");
     match name {
         "roots" => roots_cmd::run(sub, out),
+        "factor" => factor_cmd::run(sub, out),
         "stability" => stability_cmd::run(sub, out),
         "tf" => tf_cmd::run(sub, out),
         "w" => w_cmd::run_w(sub, out),

@@ -73,16 +73,14 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         ));
     }
     let p = in_z(&given);
-    // Fails only if the numeric solver does not converge (exit 1).
-    let numeric = p.roots()?;
-    let e = p.exact_roots();
+    // One solve: the exact factorization, then the numeric roots of its
+    // irreducible factors; fails only if the numeric solver does not
+    // converge on a factor (exit 1).
+    let e = p.try_exact_roots()?;
     let rows = root_rows(&e);
-    let count = |m: &mut dyn Iterator<Item = usize>| m.sum::<usize>();
-    if count(&mut rows.iter().map(|r| r.multiplicity))
-        != count(&mut numeric.iter().map(|r| r.multiplicity))
-    {
+    if rows.iter().map(|r| r.multiplicity).sum::<usize>() != p.degree().unwrap_or(0) {
         return Err(CliError::Failed {
-            message: "the exact and numeric root counts differ".into(),
+            message: "internal: the roots found do not number the degree".into(),
         });
     }
     let factored = exact::factorization(&p, &e);

@@ -354,23 +354,76 @@ impl Approx for Q {
 
 // ---------------------------------------------------------------- helpers
 
-/// Converts an exact rational to the nearest `f64` (correct for huge and tiny
-/// values, where a plain numerator/denominator division would overflow).
+/// Converts an exact rational to the nearest `f64`, correctly rounded (ties
+/// to even), also for huge and tiny values where a plain numerator /
+/// denominator division would overflow: the quotient is formed in integers
+/// with 55 significant bits and a sticky bit for the remainder, then rounded
+/// once (to fewer bits where the result is subnormal). Out of range gives
+/// `±inf` or `±0`.
 ///
 /// # Examples
 /// ```
 /// use zplane_poly::{coeff::q_to_f64, Q};
 /// use num_bigint::BigInt;
 /// assert_eq!(q_to_f64(&Q::new(BigInt::from(46), BigInt::from(125))), 0.368);
+/// let big = Q::new(BigInt::from(10).pow(400), BigInt::from(3).pow(500));
+/// assert_eq!(q_to_f64(&big), 1e400 / 3f64.powi(250) / 3f64.powi(250));
 /// ```
 #[must_use]
 pub fn q_to_f64(q: &Q) -> f64 {
-    if let (Some(n), Some(d)) = (q.numer().to_f64(), q.denom().to_f64()) {
-        if n.is_finite() && d.is_finite() && n.abs() < 9.0e15 && d < 9.0e15 {
-            return n / d;
+    const EXACT: u64 = 1 << 53;
+    if let (Some(n), Some(d)) = (q.numer().to_i64(), q.denom().to_u64()) {
+        if n.unsigned_abs() <= EXACT && d <= EXACT {
+            // Both exact in f64: IEEE division rounds correctly.
+            return n as f64 / d as f64;
         }
     }
-    q.to_f64().unwrap_or(f64::NAN)
+    if Zero::is_zero(q) {
+        return 0.0;
+    }
+    let neg = q.is_negative();
+    let (n, d) = (q.numer().magnitude(), q.denom().magnitude());
+    // n / d = m 2^-k with m of 55..56 bits.
+    let k = 55 + d.bits() as i64 - n.bits() as i64;
+    let (num, den) =
+        if k >= 0 { (n << k as usize, d.clone()) } else { (n.clone(), d << (-k) as usize) };
+    let (m, rem) = num_integer::Integer::div_rem(&num, &den);
+    let mut m = m.to_u64().unwrap_or(u64::MAX);
+    if !rem.is_zero() {
+        m |= 1;
+    }
+    let v = round_scaled(m, -k);
+    if neg { -v } else { v }
+}
+
+/// `m 2^e` rounded once to the nearest `f64` (ties to even); `m < 2^63`.
+fn round_scaled(m: u64, e: i64) -> f64 {
+    let bits = 64 - i64::from(m.leading_zeros());
+    // Exponent of the leading bit of the result.
+    let top = e + bits - 1;
+    if top > 1023 {
+        return f64::INFINITY;
+    }
+    // Significant bits available: 53, fewer for subnormals.
+    let prec = if top >= -1022 { 53 } else { 53 - (-1022 - top) };
+    if prec <= 0 {
+        // Below half the smallest subnormal, or rounding to it.
+        return if prec == 0 && m > (1u64 << (bits - 1)) { f64::from_bits(1) } else { 0.0 };
+    }
+    let drop = (bits - prec).max(0) as u32;
+    let mut r = m >> drop;
+    if drop > 0 {
+        let rest = m & ((1u64 << drop) - 1);
+        let half = 1u64 << (drop - 1);
+        if rest > half || rest == half && r & 1 == 1 {
+            r += 1;
+        }
+    }
+    // r 2^(e + drop), exact: r has at most 54 bits and the scaling is split
+    // in two powers of two that are each representable.
+    let s = e + i64::from(drop);
+    let h = s / 2;
+    (r as f64) * 2f64.powi(h as i32) * 2f64.powi((s - h) as i32)
 }
 
 /// Converts a finite `f64` to the exact rational it represents (every finite

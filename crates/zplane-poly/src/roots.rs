@@ -1175,11 +1175,11 @@ impl fmt::Display for RootsDisplay<'_> {
 
 // ---------------------------------------------------------------- exact roots over Q
 
-/// A square-free factor over [`Q`] without rational roots, its multiplicity
-/// in the polynomial, and its numeric roots.
+/// An irreducible factor over [`Q`] of degree at least 2 (so without rational
+/// roots), its multiplicity in the polynomial, and its numeric roots.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExactFactor {
-    /// The monic square-free factor, exact.
+    /// The monic irreducible factor, exact.
     pub poly: Poly<Q>,
     /// Its multiplicity in the polynomial.
     pub multiplicity: usize,
@@ -1203,7 +1203,7 @@ pub struct ExactFactor {
 pub struct ExactRoots {
     /// Rational roots, ascending, with multiplicity.
     pub rational: Vec<(Q, usize)>,
-    /// The remaining square-free factors (without rational roots).
+    /// The irreducible factors of degree 2 and more, from [`Poly::factor`].
     pub factors: Vec<ExactFactor>,
 }
 
@@ -1285,37 +1285,88 @@ fn q_coeffs_scaled(p: &Poly<Q>) -> Vec<C64> {
     p.coeffs().iter().map(|a| C64::new(crate::coeff::q_to_f64(&(a * &scale)), 0.0)).collect()
 }
 
-/// The rational roots of a square-free polynomial: each real root is isolated
-/// exactly and refined until its interval, scaled by the leading coefficient
-/// `c_n` of the integer primitive form, is narrower than 1/2; a rational root
-/// `p/q` has `q | c_n` (rational root theorem), so `c_n` times it is the one
-/// integer candidate, tested exactly.
-fn rational_roots_square_free(f: &Poly<Q>) -> Vec<Q> {
-    use crate::realroots::{primitive_int, sign_at};
-    use num_bigint::BigInt;
-    let fi = primitive_int(f);
-    let lead = num_traits::Signed::abs(fi.last().expect("positive degree"));
-    let w = Q::new(BigInt::from(1), &lead * BigInt::from(2));
-    let mut out = Vec::new();
-    for mut iv in f.isolate_real_roots() {
-        iv.refine(&w);
-        if iv.is_exact() {
-            out.push(iv.lo().clone());
-            continue;
-        }
-        let l = Q::from_integer(lead.clone());
-        let (a, b) = ((iv.lo() * &l).ceil().to_integer(), (iv.hi() * &l).floor().to_integer());
-        let mut k = a;
-        while k <= b {
-            let x = Q::new(k.clone(), lead.clone());
-            if sign_at(&fi, &x) == std::cmp::Ordering::Equal {
-                out.push(x);
+/// The roots of an irreducible polynomial over `Q` of degree at least 2
+/// (simple, none rational), sorted as [`Poly::roots`] sorts:
+/// * a quadratic from its exact discriminant (a real part `-b/2` exactly,
+///   no cancellation between the two real roots);
+/// * an even polynomial `h(x^2)` through the roots `y` of `h`: `±sqrt(y)`, so
+///   the roots of `x^4 + 3` are exactly symmetric and a negative real `y`
+///   gives a purely imaginary pair (real part exactly 0);
+/// * otherwise numerically from the factor itself (scaled by a power of two),
+///   each root simple and well separated from the others of the factor.
+fn irreducible_roots(f: &Poly<Q>, opts: &RootOptions) -> Result<Vec<C64>, PolyError> {
+    use crate::coeff::q_to_f64;
+    let n = f.degree().unwrap_or(0);
+    let mut out = if n == 2 {
+        let (c, b, a) = (f.coeff(0), f.coeff(1), f.coeff(2));
+        let half_b = b / (&a * Q::from_integer(2.into()));
+        let disc = &half_b * &half_b - &c / &a;
+        let re = -q_to_f64(&half_b);
+        if disc < Q::from_integer(0.into()) {
+            let im = q_sqrt_f64(&-disc);
+            vec![C64::new(re, im), C64::new(re, -im)]
+        } else {
+            // The root of larger modulus first, the other as (c/a) / it.
+            let r = q_sqrt_f64(&disc);
+            if num_traits::Zero::is_zero(&half_b) {
+                // ±sqrt(-c/a): both correctly rounded, exactly opposite.
+                return Ok(vec![C64::new(r, 0.0), C64::new(-r, 0.0)]);
             }
-            k += 1;
+            let big = if re >= 0.0 { re + r } else { re - r };
+            let other = q_to_f64(&(c / a)) / big;
+            vec![C64::new(big, 0.0), C64::new(other, 0.0)]
         }
+    } else if n % 2 == 0 && f.coeffs().iter().skip(1).step_by(2).all(num_traits::Zero::is_zero) {
+        let h = Poly::from_ascending(f.coeffs().iter().step_by(2).cloned().collect::<Vec<_>>());
+        let mut v = Vec::with_capacity(n);
+        for y in irreducible_roots(&h, opts)? {
+            let r = if y.im == 0.0 {
+                if y.re < 0.0 { C64::new(0.0, (-y.re).sqrt()) } else { C64::new(y.re.sqrt(), 0.0) }
+            } else {
+                y.sqrt()
+            };
+            v.push(r);
+            v.push(-r);
+        }
+        v
+    } else {
+        solve_complex(&q_coeffs_scaled(f), true, opts)?.into_iter().map(|r| r.value).collect()
+    };
+    let mut roots: Vec<Root> = out.drain(..).map(|value| Root { value, multiplicity: 1 }).collect();
+    sort_roots(&mut roots);
+    Ok(roots.into_iter().map(|r| r.value).collect())
+}
+
+/// `sqrt(q)` for `q >= 0`, correctly rounded, also where `q` itself is out
+/// of the range of `f64`: the integer square root of `q 4^s` with 66
+/// significant bits and a sticky bit for an inexact remainder, then one
+/// rounding.
+fn q_sqrt_f64(q: &Q) -> f64 {
+    use crate::coeff::q_to_f64;
+    use num_bigint::BigInt;
+    use num_traits::Zero;
+    if q.is_zero() {
+        return 0.0;
     }
-    out.sort();
-    out
+    // Choose s with q 4^s near 2^132, so that its root has about 66 bits.
+    let e = q.numer().bits() as i64 - q.denom().bits() as i64;
+    let s = (132 - e).div_euclid(2) + 1;
+    let (num, den) = if s >= 0 {
+        (q.numer() << (2 * s as usize), q.denom().clone())
+    } else {
+        (q.numer().clone(), q.denom() << (2 * (-s) as usize))
+    };
+    let (x, rem) = num_integer::Integer::div_rem(&num, &den);
+    let mut r = x.sqrt();
+    let exact = rem.is_zero() && &r * &r == x;
+    // r has no less than 66 bits; its last bit marks an inexact root.
+    r <<= 1;
+    if !exact {
+        r += 1;
+    }
+    let two_s1 = BigInt::from(1) << (s + 1).unsigned_abs() as usize;
+    let v = if s + 1 >= 0 { Q::new(r, two_s1) } else { Q::from_integer(r * two_s1) };
+    q_to_f64(&v)
 }
 
 impl Poly<Q> {
@@ -1334,9 +1385,10 @@ impl Poly<Q> {
         self.exact_roots_inner(false).map(|e| e.rational).unwrap_or_default()
     }
 
-    /// Rational roots exactly, and the remaining square-free factors (exact,
-    /// without rational roots) with their numeric roots; multiplicities are
-    /// exact. If the numeric solver fails on a factor (it has not been seen
+    /// Rational roots exactly, and the irreducible factors of degree 2 and
+    /// more (exact, from [`Poly::factor`]) with their roots: quadratics from
+    /// the exact discriminant, even factors `h(z^2)` through `h`, others
+    /// numerically from the factor itself; multiplicities are exact. If the numeric solver fails on a factor (it has not been seen
     /// to), that factor's `roots` is empty; [`Poly::roots`] reports the error.
     #[must_use]
     pub fn exact_roots(&self) -> ExactRoots {
@@ -1348,7 +1400,23 @@ impl Poly<Q> {
         self.exact_roots_inner(false).unwrap_or_default()
     }
 
-    pub(crate) fn try_exact_roots(&self) -> Result<ExactRoots, PolyError> {
+    /// [`Poly::exact_roots`], with the numeric solver's failure as an error
+    /// instead of an empty root list for that factor.
+    ///
+    /// # Errors
+    /// [`PolyError::NoConvergence`] if the numeric solver fails on a factor
+    /// of degree 3 or more (not seen).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^4 - 2z^2 - 15".parse().unwrap();
+    /// let e = p.try_exact_roots().unwrap();
+    /// assert_eq!(e.factors.len(), 2);
+    /// // The roots of z^2 + 3 are exactly imaginary.
+    /// assert!(e.factors[1].roots.iter().all(|r| r.re == 0.0));
+    /// ```
+    pub fn try_exact_roots(&self) -> Result<ExactRoots, PolyError> {
         self.exact_roots_inner(true)
     }
 
@@ -1358,29 +1426,14 @@ impl Poly<Q> {
         if p.degree().unwrap_or(0) == 0 {
             return Ok(out);
         }
-        let (k, p) = p.strip_zero_roots();
-        if k > 0 {
-            out.rational.push((Q::from_integer(0.into()), k));
-        }
         let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
-        for (f, m) in p.square_free() {
-            let rs = rational_roots_square_free(&f);
-            let mut h = f.clone();
-            for r in &rs {
-                h = h.div_exact(&Poly::linear_root(r.clone())).unwrap_or_default();
-                out.rational.push((r.clone(), m));
+        for (f, m) in p.factor().factors {
+            if f.degree() == Some(1) {
+                out.rational.push((-f.coeff(0) / f.coeff(1), m));
+                continue;
             }
-            if h.degree().unwrap_or(0) > 0 {
-                let roots = if numeric {
-                    solve_complex(&q_coeffs_scaled(&h), true, &opts)?
-                        .into_iter()
-                        .map(|r| r.value)
-                        .collect()
-                } else {
-                    Vec::new()
-                };
-                out.factors.push(ExactFactor { poly: h.monic(), multiplicity: m, roots });
-            }
+            let roots = if numeric { irreducible_roots(&f, &opts)? } else { Vec::new() };
+            out.factors.push(ExactFactor { poly: f.monic(), multiplicity: m, roots });
         }
         out.rational.sort_by(|a, b| a.0.cmp(&b.0));
         Ok(out)

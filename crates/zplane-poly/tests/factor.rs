@@ -97,15 +97,15 @@ fn x_to_the_n_minus_one_is_the_product_of_its_cyclotomic_factors() {
 fn the_issue_reproducers_factor() {
     // Worked by hand: (x^2 - 5)(x^2 + 3) = x^4 - 2x^2 - 15.
     let p: Poly<Q> = "z^4 - 2z^2 - 15".parse().unwrap();
-    assert_eq!(p.factor().to_string(), "(z^2 - 5) (z^2 + 3)");
+    assert_eq!(p.factor().to_string(), "(z^2 - 5)(z^2 + 3)");
     // Rational content and repeated factors: (2z - 1)^3 (z^2 + 1) / 8 * 3.
     let p: Poly<Q> = "3/8 (2z - 1)^3 (z^2 + 1) z^2".parse().unwrap();
     let f = p.factor();
-    assert_eq!(f.to_string(), "0.375 z^2 (2z - 1)^3 (z^2 + 1)");
+    assert_eq!(f.to_string(), "0.375z^2(2z - 1)^3(z^2 + 1)");
     assert_eq!(f.expand(), p);
     // x^4 + 4 = (x^2 - 2x + 2)(x^2 + 2x + 2) (Sophie Germain's identity).
     let p: Poly<Q> = "z^4 + 4".parse().unwrap();
-    assert_eq!(p.factor().to_string(), "(z^2 - 2z + 2) (z^2 + 2z + 2)");
+    assert_eq!(p.factor().to_string(), "(z^2 - 2z + 2)(z^2 + 2z + 2)");
     // Constants and zero.
     let c: Poly<Q> = "-7/2".parse().unwrap();
     assert_eq!(c.factor().to_string(), "-3.5");
@@ -166,4 +166,58 @@ proptest! {
             }
         }
     }
+}
+
+#[test]
+fn exact_roots_come_from_the_irreducible_factors() {
+    // z^4 - 2z^2 - 15 = (z^2 - 5)(z^2 + 3): roots ±sqrt(5) and ±j sqrt(3)
+    // (closed forms worked by hand); the imaginary pair has real part
+    // exactly 0, not a rounding residue.
+    let p: Poly<Q> = "z^4 - 2z^2 - 15".parse().unwrap();
+    let e = p.exact_roots();
+    assert!(e.rational.is_empty());
+    assert_eq!(e.factors.len(), 2);
+    assert_eq!(e.factors[0].poly.to_string(), "z^2 - 5");
+    assert_eq!(e.factors[1].poly.to_string(), "z^2 + 3");
+    let s5 = 5f64.sqrt();
+    let r0 = &e.factors[0].roots;
+    assert!((r0[0].re - s5).abs() <= f64::EPSILON * s5 && r0[0].im == 0.0);
+    assert!((r0[1].re + s5).abs() <= f64::EPSILON * s5 && r0[1].im == 0.0);
+    let s3 = 3f64.sqrt();
+    for r in &e.factors[1].roots {
+        assert_eq!(r.re, 0.0);
+        assert!((r.im.abs() - s3).abs() <= f64::EPSILON * s3);
+    }
+    // An even quartic, irreducible: z^4 + 3 has the roots 3^(1/4) e^{±jπ/4},
+    // e^{±3jπ/4}, symmetric to the last bit.
+    let e = "z^4 + 3".parse::<Poly<Q>>().unwrap().exact_roots();
+    let r = &e.factors[0].roots;
+    let a = 3f64.powf(0.25) / 2f64.sqrt();
+    for z in r {
+        assert!(
+            (z.re.abs() - a).abs() < 4.0 * f64::EPSILON
+                && (z.im.abs() - a).abs() < 4.0 * f64::EPSILON
+        );
+    }
+}
+
+#[test]
+fn rational_roots_at_degree_100_come_exactly_from_linear_factors() {
+    // ∏_{k=1}^{100} (z - k/7): every root rational, each simple.
+    let mut p = Poly::constant(Q::from_integer(1.into()));
+    for k in 1..=100i64 {
+        p = &p * &Poly::linear_root(Q::new(k.into(), 7.into()));
+    }
+    let e = p.exact_roots();
+    assert!(e.factors.is_empty());
+    let want: Vec<(Q, usize)> = (1..=100i64).map(|k| (Q::new(k.into(), 7.into()), 1)).collect();
+    assert_eq!(e.rational, want);
+    // And with multiplicities: (z - 1/2)^3 (z + 2)^2 (z^2 + 1).
+    let p: Poly<Q> = "(z - 1/2)^3 (z + 2)^2 (z^2 + 1)".parse().unwrap();
+    let e = p.exact_roots();
+    assert_eq!(
+        e.rational,
+        vec![(Q::from_integer((-2).into()), 2), (Q::new(1.into(), 2.into()), 3)]
+    );
+    assert_eq!(e.factors[0].multiplicity, 1);
 }

@@ -31,20 +31,55 @@ use zplane_poly::{Poly, Q, Var};
 /// assert_eq!(roots[1].to_string(), "sqrt(2)");
 /// assert!((roots[1].to_f64() - 2f64.sqrt()).abs() < 1e-15);
 /// ```
-#[derive(Clone, PartialEq, Eq, Hash)]
+#[derive(Clone)]
 pub enum AlgNum {
     /// A rational number.
     Rational(Q),
     /// The root of `poly` in the open interval `(lo, hi)`.
     Root {
-        /// Square-free, primitive integer polynomial with no rational root,
-        /// positive leading coefficient (its variable name is irrelevant).
+        /// The minimal polynomial: irreducible over `Q` of degree at least 2,
+        /// primitive with integer coefficients and a positive leading
+        /// coefficient (its variable name is irrelevant). Built by
+        /// [`AlgNum::root_in`], which makes it so.
         poly: Poly<Q>,
         /// Lower end of the isolating interval (not a root).
         lo: Q,
         /// Upper end of the isolating interval (not a root).
         hi: Q,
     },
+}
+
+impl PartialEq for AlgNum {
+    /// Equality of values (exact), whatever intervals isolate them.
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (AlgNum::Rational(a), AlgNum::Rational(b)) => a == b,
+            (AlgNum::Root { poly: p1, .. }, AlgNum::Root { poly: p2, .. }) => {
+                // Equal numbers have the same minimal polynomial.
+                p1 == p2 && self.cmp_exact(other) == Ordering::Equal
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Eq for AlgNum {}
+
+impl std::hash::Hash for AlgNum {
+    /// Hashes the value's invariants (the rational, or the minimal
+    /// polynomial), never the isolating interval, so equal numbers hash alike.
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        match self {
+            AlgNum::Rational(q) => {
+                0u8.hash(state);
+                q.hash(state);
+            }
+            AlgNum::Root { poly, .. } => {
+                1u8.hash(state);
+                poly.coeffs().hash(state);
+            }
+        }
+    }
 }
 
 fn q_sign(x: &Q) -> i32 {
@@ -99,40 +134,60 @@ fn bisect(p: &Poly<Q>, lo: &mut Q, hi: &mut Q) -> Option<Q> {
 
 impl AlgNum {
     /// The distinct real roots of `p`, ascending; rational roots are
-    /// [`AlgNum::Rational`], the others carry the square-free part of `p`
-    /// with its rational roots divided out.
+    /// [`AlgNum::Rational`], the others carry their minimal polynomial (an
+    /// irreducible factor of `p`, from [`Poly::factor`]).
     #[must_use]
     pub fn real_roots(p: &Poly<Q>) -> Vec<AlgNum> {
-        use crate::isolate::{IsoRoot, isolate, may_have_rational_root, rational_root_in};
+        use crate::isolate::{IsoRoot, isolate};
         if p.degree().unwrap_or(0) == 0 {
             return Vec::new();
         }
-        let sf = primitive_q(&p.square_free_part());
-        let z: Vec<BigInt> = sf.coeffs().iter().map(|c| c.numer().clone()).collect();
-        let mut roots = isolate(&z);
-        if may_have_rational_root(&z) {
-            for r in &mut roots {
-                if let IsoRoot::Between(lo, hi) = r {
-                    if let Some(x) = rational_root_in(&z, lo, hi) {
-                        *r = IsoRoot::Exact(x);
-                    }
-                }
+        let mut out = Vec::new();
+        for (f, _) in p.factor().factors {
+            if f.degree() == Some(1) {
+                out.push(AlgNum::Rational(-f.coeff(0) / f.coeff(1)));
+                continue;
+            }
+            let z: Vec<BigInt> = f.coeffs().iter().map(|c| c.numer().clone()).collect();
+            for r in isolate(&z) {
+                out.push(match r {
+                    IsoRoot::Exact(x) => AlgNum::Rational(x),
+                    IsoRoot::Between(lo, hi) => AlgNum::Root { poly: f.clone(), lo, hi },
+                });
             }
         }
-        let mut rest = sf.clone();
-        for r in &roots {
-            if let IsoRoot::Exact(x) = r {
-                rest = rest.div_exact(&Poly::linear_root(x.clone())).unwrap_or(rest);
-            }
+        out.sort_by(AlgNum::cmp_exact);
+        out
+    }
+
+    /// The real root of a square-free `p` isolated by the open interval
+    /// `(lo, hi)` (ends not roots, exactly one root of `p` inside), in
+    /// canonical form: rational, or with its minimal polynomial, the one
+    /// irreducible factor of `p` that changes sign on the interval.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_sym::region::AlgNum;
+    /// // x^4 - 2x^2 - 15 = (x^2 - 5)(x^2 + 3): the root in (0, 8) is sqrt(5).
+    /// let p: Poly<Q> = "z^4 - 2z^2 - 15".parse().unwrap();
+    /// let r = AlgNum::root_in(&p, Q::from_integer(0.into()), Q::from_integer(8.into()));
+    /// assert_eq!(r.to_string(), "sqrt(5)");
+    /// assert_eq!(r, AlgNum::real_roots(&"z^2 - 5".parse().unwrap())[1]);
+    /// ```
+    #[must_use]
+    pub fn root_in(p: &Poly<Q>, lo: Q, hi: Q) -> AlgNum {
+        let factors = p.factor().factors;
+        let f = factors
+            .iter()
+            .map(|(f, _)| f)
+            .find(|f| sign_at(f, &lo) * sign_at(f, &hi) < 0)
+            .cloned()
+            .unwrap_or_else(|| primitive_q(p));
+        if f.degree() == Some(1) {
+            return AlgNum::Rational(-f.coeff(0) / f.coeff(1));
         }
-        let rest = primitive_q(&rest);
-        roots
-            .into_iter()
-            .map(|r| match r {
-                IsoRoot::Exact(x) => AlgNum::Rational(x),
-                IsoRoot::Between(lo, hi) => AlgNum::Root { poly: rest.clone(), lo, hi },
-            })
-            .collect()
+        AlgNum::Root { poly: f, lo, hi }
     }
 
     /// The rational value, if rational.

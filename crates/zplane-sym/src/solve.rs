@@ -377,9 +377,7 @@ fn sorted_roots(basis: &[Vec<BigInt>]) -> (Vec<BasisRoot>, Vec<AlgNum>) {
         .iter()
         .map(|r| match &r.root {
             IsoRoot::Exact(x) => AlgNum::Rational(x.clone()),
-            IsoRoot::Between(lo, hi) => {
-                AlgNum::Root { poly: defining[r.basis].clone(), lo: lo.clone(), hi: hi.clone() }
-            }
+            IsoRoot::Between(lo, hi) => AlgNum::root_in(&defining[r.basis], lo.clone(), hi.clone()),
         })
         .collect();
     (sorted, numbers)

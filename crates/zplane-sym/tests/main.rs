@@ -1,6 +1,7 @@
 //! The integration tests of `zplane-sym`, one module per file, built
 //! as one test binary (one link instead of one per file).
 
+mod algnum;
 mod examples;
 mod laws;
 mod regions;

@@ -47,7 +47,7 @@ use crate::poly::Poly;
 /// let p: Poly<Q> = "2z^4 - 4z^2 - 30".parse().unwrap();
 /// let f = p.factor();
 /// assert_eq!(f.content, Q::from_integer(2.into()));
-/// assert_eq!(f.to_string(), "2 (z^2 - 5) (z^2 + 3)");
+/// assert_eq!(f.to_string(), "2(z^2 - 5)(z^2 + 3)");
 /// assert_eq!(f.expand(), p);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -91,35 +91,56 @@ impl Factorization {
     }
 }
 
-impl fmt::Display for Factorization {
-    /// `2 (z^2 - 5) (z^2 + 3)^2`: the content first unless it is 1 (`-` for
-    /// -1), the factor `z` as `z^k`, a lone factor without parentheses.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Factorization {
+    /// Writes the product with `lit(x)` for each constant and factor text:
+    /// the content first unless it is 1 (`-` for -1), then the factors side
+    /// by side, the factor `z` as `z^k`, a lone factor without parentheses.
+    fn render(&self, poly: impl Fn(&Poly<Q>) -> String, power: impl Fn(usize) -> String) -> String {
         if self.factors.is_empty() {
-            return f.write_str(&crate::coeff::q_to_string(&self.content));
+            return crate::coeff::q_to_string(&self.content);
         }
-        let mut sep = "";
+        let mut s = String::new();
         if self.content == -Q::one() {
-            f.write_str("-")?;
+            s.push('-');
         } else if !self.content.is_one() {
-            f.write_str(&crate::coeff::q_to_string(&self.content))?;
-            sep = " ";
+            s.push_str(&crate::coeff::q_to_string(&self.content));
         }
-        let lone = self.factors.len() == 1 && self.factors[0].1 == 1 && sep.is_empty();
+        let lone = self.factors.len() == 1 && self.factors[0].1 == 1 && s.is_empty();
         for (p, m) in &self.factors {
-            f.write_str(sep)?;
-            sep = " ";
             let is_x = p.degree() == Some(1) && p.coeff(0).is_zero() && p.coeff(1).is_one();
             if is_x || lone {
-                write!(f, "{p}")?;
+                s.push_str(&poly(p));
             } else {
-                write!(f, "({p})")?;
+                s.push('(');
+                s.push_str(&poly(p));
+                s.push(')');
             }
             if *m > 1 {
-                write!(f, "^{m}")?;
+                s.push_str(&power(*m));
             }
         }
-        Ok(())
+        s
+    }
+
+    /// The product in LaTeX: `2(z^{2} - 5)(z^{2} + 3)^{2}`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "(z^2 - 5)(z^2 + 3)^2".parse().unwrap();
+    /// assert_eq!(p.factor().latex(), "(z^{2} - 5)(z^{2} + 3)^{2}");
+    /// ```
+    #[must_use]
+    pub fn latex(&self) -> String {
+        self.render(|p| p.latex().to_string(), |m| format!("^{{{m}}}"))
+    }
+}
+
+impl fmt::Display for Factorization {
+    /// `2(z^2 - 5)(z^2 + 3)^2`: the content first unless it is 1 (`-` for
+    /// -1), the factor `z` as `z^k`, a lone factor without parentheses.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.render(ToString::to_string, |m| format!("^{m}")))
     }
 }
 

@@ -1,0 +1,73 @@
+//! `zplane factor <poly>`: the factorization over the rationals into
+//! irreducible factors with multiplicities (the library's `Poly::factor`).
+
+use clap::{Arg, ArgMatches, Command};
+use serde_json::{Value, json};
+use zplane::poly::{Poly, Q, Var};
+
+use crate::error::CliError;
+use crate::{Output, input, json};
+
+/// The `factor` subcommand's arguments.
+pub(crate) fn command() -> Command {
+    Command::new("factor")
+        .about("Factorization over the rationals into irreducible factors, with multiplicities")
+        .arg(
+            Arg::new("poly")
+                .value_name("POLY")
+                .help("polynomial in s, z, w or z^-1 with exact coefficients, e.g. \"z^4 - 2z^2 - 15\"")
+                .required(true)
+                .allow_hyphen_values(true),
+        )
+}
+
+/// Runs `factor`.
+pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
+    let text = m.get_one::<String>("poly").map_or("", String::as_str);
+    let p: Poly<Q> = input::poly("<poly>", text)?;
+    if p.is_zero() {
+        return Err(CliError::bad(
+            "the polynomial is identically zero; expected a non-zero polynomial",
+        ));
+    }
+    let f = p.factor();
+    if out.json {
+        let factors: Vec<Value> = f
+            .factors
+            .iter()
+            .map(|(g, m)| {
+                json!({
+                    "factor": json::poly_q(g),
+                    "multiplicity": m,
+                    "degree": g.degree().unwrap_or(0),
+                })
+            })
+            .collect();
+        out.json(&json!({
+            "poly": json::poly_q(&p),
+            "content": json::number(&f.content),
+            "factors": factors,
+            "factored": f.to_string(),
+            "irreducible": f.factors.len() == 1 && f.factors[0].1 == 1,
+        }));
+        return Ok(());
+    }
+    if out.latex {
+        out.line(&format!("{} = {}", p.to_latex(), f.latex()));
+        return Ok(());
+    }
+    let factored = f.to_string();
+    let irreducible = f.factors.len() == 1
+        && f.factors[0].1 == 1
+        && f.content.is_integer()
+        && f.content == Q::from_integer(1.into());
+    if irreducible {
+        out.line(&format!("{p} is irreducible over the rationals"));
+    } else {
+        out.line(&format!("{p} = {factored}"));
+    }
+    if p.var() == Var::ZInv {
+        out.line("(factored as a polynomial in z^-1)");
+    }
+    Ok(())
+}
