@@ -1301,7 +1301,8 @@ fn irreducible_roots(f: &Poly<Q>, opts: &RootOptions) -> Result<Vec<C64>, PolyEr
         let (c, b, a) = (f.coeff(0), f.coeff(1), f.coeff(2));
         let half_b = b / (&a * Q::from_integer(2.into()));
         let disc = &half_b * &half_b - &c / &a;
-        let re = -q_to_f64(&half_b);
+        // `+ 0.0` turns the -0 of b = 0 into +0.
+        let re = -q_to_f64(&half_b) + 0.0;
         if disc < Q::from_integer(0.into()) {
             let im = q_sqrt_f64(&-disc);
             vec![C64::new(re, im), C64::new(re, -im)]

@@ -15,9 +15,9 @@ proptest! {
         let n = if neg { -n } else { n };
         let p = BigInt::from(10).pow(k);
         let small = Q::new(n.clone(), p.clone());
-        prop_assert_eq!(q_to_f64(&small), format!("{n}e-{k}").parse::<f64>().unwrap());
+        prop_assert_eq!(q_to_f64(&small).to_bits(), format!("{n}e-{k}").parse::<f64>().unwrap().to_bits());
         let large = Q::from_integer(&n * &p);
-        prop_assert_eq!(q_to_f64(&large), format!("{n}e{k}").parse::<f64>().unwrap());
+        prop_assert_eq!(q_to_f64(&large).to_bits(), format!("{n}e{k}").parse::<f64>().unwrap().to_bits());
     }
 }
 
@@ -40,10 +40,10 @@ fn subnormal_and_out_of_range() {
         } else {
             Q::from_integer(n * BigInt::from(10).pow(e as u32))
         };
-        assert_eq!(q_to_f64(&q), s.parse::<f64>().unwrap(), "{s}");
+        assert_eq!(q_to_f64(&q).to_bits(), s.parse::<f64>().unwrap().to_bits(), "{s}");
     }
     let huge = Q::from_integer(BigInt::from(10).pow(400));
-    assert_eq!(q_to_f64(&huge), f64::INFINITY);
-    assert_eq!(q_to_f64(&-huge.clone()), f64::NEG_INFINITY);
-    assert_eq!(q_to_f64(&(Q::from_integer(1.into()) / huge)), 0.0);
+    assert!(q_to_f64(&huge).is_infinite() && q_to_f64(&huge) > 0.0);
+    assert!(q_to_f64(&-huge.clone()).is_infinite() && q_to_f64(&-huge.clone()) < 0.0);
+    assert_eq!(q_to_f64(&(Q::from_integer(1.into()) / huge)).to_bits(), 0);
 }

@@ -185,7 +185,7 @@ fn exact_roots_come_from_the_irreducible_factors() {
     assert!((r0[1].re + s5).abs() <= f64::EPSILON * s5 && r0[1].im == 0.0);
     let s3 = 3f64.sqrt();
     for r in &e.factors[1].roots {
-        assert_eq!(r.re, 0.0);
+        assert_eq!(r.re.to_bits(), 0, "real part exactly +0");
         assert!((r.im.abs() - s3).abs() <= f64::EPSILON * s3);
     }
     // An even quartic, irreducible: z^4 + 3 has the roots 3^(1/4) e^{±jπ/4},
