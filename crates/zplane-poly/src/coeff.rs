@@ -366,8 +366,9 @@ impl Approx for Q {
 /// use zplane_poly::{coeff::q_to_f64, Q};
 /// use num_bigint::BigInt;
 /// assert_eq!(q_to_f64(&Q::new(BigInt::from(46), BigInt::from(125))), 0.368);
-/// let big = Q::new(BigInt::from(10).pow(400), BigInt::from(3).pow(500));
-/// assert_eq!(q_to_f64(&big), 1e400 / 3f64.powi(250) / 3f64.powi(250));
+/// // 10^400 / 10^399 = 10, though neither part is an f64.
+/// let big = Q::new(BigInt::from(10).pow(400) + 1, BigInt::from(10).pow(399));
+/// assert_eq!(q_to_f64(&big), 10.0);
 /// ```
 #[must_use]
 pub fn q_to_f64(q: &Q) -> f64 {

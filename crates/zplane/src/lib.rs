@@ -53,8 +53,8 @@ pub use zplane_tf as tf;
 /// ```
 pub mod prelude {
     pub use zplane_poly::{
-        Approx, Coeff, Complex64, FieldCoeff, MaybeSigned, ParseError, Poly, PolyError, Q, Root,
-        ToComplex, Tol, Var,
+        Approx, Coeff, Complex64, Factorization, FieldCoeff, MaybeSigned, ParseError, Poly,
+        PolyError, Q, Root, ToComplex, Tol, Var,
     };
     pub use zplane_stability::{StabilityError, Verdict, jury, raible, routh, routh_z};
     pub use zplane_sym::{RatFn, SymError, Symbol, parse_poly_sym, parse_ratio_sym};
@@ -70,6 +70,9 @@ pub mod tutorial {
 
     #[doc = include_str!("../../../docs/poles-and-zeros.md")]
     pub mod poles_and_zeros {}
+
+    #[doc = include_str!("../../../docs/exact-algebra.md")]
+    pub mod exact_algebra {}
 
     #[doc = include_str!("../../../docs/stability.md")]
     pub mod stability {}

@@ -39,7 +39,8 @@ use crate::poly::Poly;
 
 /// A polynomial over `Q` as `content · ∏ f_i^(m_i)`: the irreducible factors
 /// `f_i` are primitive integer polynomials with positive leading
-/// coefficients, distinct, sorted by degree and then by coefficients.
+/// coefficients, distinct; the factor `z` (a root at zero) first, the others
+/// sorted by degree and then by coefficients from the top down.
 ///
 /// # Examples
 /// ```
@@ -178,7 +179,10 @@ impl Poly<Q> {
                 factors.push((g, m));
             }
         }
-        factors
+        // The factor z first (it was pushed first), then by degree and
+        // coefficients: `z^2(z - 1)^3(z^2 + 1)`.
+        let skip = usize::from(k > 0);
+        factors[skip..]
             .sort_by(|(a, _), (b, _)| a.degree().cmp(&b.degree()).then_with(|| cmp_coeffs(a, b)));
         // content = lc(p) / ∏ lc(f_i)^m_i
         let mut lc = Q::one();
