@@ -19,6 +19,13 @@
 //! largest componentwise backward error `|p(r)| / Σ|a_k||r|^k`; the largest
 //! relative distance from a reference root to the nearest computed root).
 //! `benches/peers/roots_compare.sh` runs both sides and prints the ratios.
+//!
+//! `parse` reads exact polynomials of about 2, 4, 8 and 16 KB: terms
+//! `a/b z^k`, `k` falling from the degree to 0, `a` and `b` uniform in
+//! `1..=999` (splitmix64 seeded with `3000 + size`), so the time can be seen to
+//! grow linearly in the input. The 8 KB text is written to `parse_8kb.txt` in
+//! the same directory, and `benches/peers/parse_sympy.py` times SymPy's parse
+//! of exactly that text.
 
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
@@ -217,10 +224,56 @@ fn bench_roots(c: &mut Criterion) {
     g.finish();
 }
 
+/// An exact polynomial of about `bytes` bytes of text: `a/b z^k + …`.
+fn parse_text(bytes: usize) -> String {
+    let mut rng = Rng(3000 + bytes as u64);
+    let mut terms = Vec::new();
+    let mut len = 0;
+    while len < bytes {
+        let a = 1 + rng.next_u64() % 999;
+        let b = 1 + rng.next_u64() % 999;
+        let t = format!("{a}/{b}");
+        // " + " and "z^k" with k of three or four digits.
+        len += t.len() + 8;
+        terms.push(t);
+    }
+    let n = terms.len();
+    let mut s = String::new();
+    for (i, t) in terms.iter().enumerate() {
+        if i > 0 {
+            s.push_str(" + ");
+        }
+        let _ = write!(s, "{t}z^{}", n - 1 - i);
+    }
+    s
+}
+
+fn bench_parse(c: &mut Criterion) {
+    let dir = std::env::var("ROOTS_BENCH_DIR")
+        .unwrap_or_else(|_| env!("CARGO_TARGET_TMPDIR").to_string());
+    let mut g = c.benchmark_group("parse");
+    for kb in [2, 4, 8, 16] {
+        let text = parse_text(kb * 1024);
+        if kb == 8 && std::fs::write(format!("{dir}/parse_8kb.txt"), &text).is_ok() {
+            println!("wrote {dir}/parse_8kb.txt ({} bytes)", text.len());
+        }
+        g.bench_with_input(BenchmarkId::new("exact_poly_kb", kb), &text, |b, t| {
+            b.iter(|| t.parse::<Poly<num_rational::BigRational>>().expect("the text parses"));
+        });
+    }
+    g.finish();
+}
+
 /// Runs the criterion benches after the report (a hand-written `main`, so that
 /// the report is printed first).
 fn main() {
     let mut c = Criterion::default().configure_from_args();
-    bench_roots(&mut c);
+    if std::env::args().any(|a| a == "parse") {
+        // `cargo bench --bench poly -- parse`: the parse benches alone.
+        bench_parse(&mut c);
+    } else {
+        bench_roots(&mut c);
+        bench_parse(&mut c);
+    }
     c.final_summary();
 }

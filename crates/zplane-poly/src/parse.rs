@@ -17,6 +17,14 @@
 //! so `3/4z` is `(3/4)·z`; `^` binds tightest, so `2.4z^2` is `2.4·(z^2)` and
 //! `-z^2` is `-(z^2)`. One domain variable (`s`, `z` or `w`) may appear;
 //! `z^-1` is `1/z`. Other identifiers are parameters and must be declared.
+//!
+//! Every input is bounded: at most [`MAX_DEPTH`] levels of parentheses and
+//! signs, exponents up to [`MAX_EXPONENT`], literals of up to
+//! [`MAX_LITERAL_DIGITS`] digits, and a degree after expansion of at most
+//! [`MAX_DEGREE`] (checked on a bound before anything is expanded). Each limit
+//! gives a [`ParseError`] that names it. Sums and products of any length are
+//! read and evaluated without recursion, and a sum of terms `c z^k` is
+//! collected into one coefficient vector, so reading is linear in the input.
 
 use crate::coeff::{FieldCoeff, Q};
 use crate::error::ParseError;
@@ -28,6 +36,29 @@ use num_traits::Zero;
 /// decimal exponent; larger ones are rejected as bad input rather than left to
 /// exhaust memory.
 pub const MAX_EXPONENT: i64 = 10_000;
+
+/// Deepest nesting accepted: parentheses (and brackets) and prefix signs
+/// together, as in `((z))` (2) or `--z` (2). Deeper input is rejected with
+/// the position of the first level past the limit, so that no input can
+/// exhaust the stack (sums and products of any length are not nesting:
+/// they are read and evaluated iteratively). CPython's parser has the same
+/// limit of 200 nested parentheses.
+pub const MAX_DEPTH: usize = 200;
+
+/// Largest degree an expression may reach after expansion, in its numerator
+/// or its denominator (`z^10000` is accepted, `(z^100)^101` is not). It is
+/// checked on an upper bound computed while parsing, before any polynomial is
+/// built, so nested powers such as `(z^10000)^10000` cannot exhaust memory:
+/// a product adds the degrees of its factors, a power multiplies them, a sum
+/// of ratios adds their denominators' degrees (equal denominators are kept
+/// once by evaluation, so the bound can exceed the true degree there).
+pub const MAX_DEGREE: u64 = 10_000;
+
+/// Most digits accepted in one numeric literal (mantissa digits, before and
+/// after the point together). Ten thousand digits of input are ~33,000 bits
+/// of exact rational; every later step (gcd, roots, printing) is paid on
+/// them, so longer literals are rejected as bad input.
+pub const MAX_LITERAL_DIGITS: usize = 1_000;
 
 /// A node of the expression tree, with its byte span in the input.
 #[derive(Debug, Clone, PartialEq)]
@@ -194,6 +225,24 @@ fn lex_number(s: &str, base: usize) -> Result<(Q, usize), ParseError> {
             i = j;
         }
     }
+    if digits.len() > MAX_LITERAL_DIGITS {
+        return Err(ParseError::new(
+            base,
+            base + i,
+            format!(
+                "a literal of {} digits; the limit is {MAX_LITERAL_DIGITS} digits per number",
+                digits.len()
+            ),
+        ));
+    }
+    // `1.2.3` is a mistyped number, not the product 1.2 × .3.
+    if b.get(i) == Some(&b'.') {
+        return Err(ParseError::new(
+            base + i,
+            base + i + 1,
+            "a second decimal point; expected one '.' per number",
+        ));
+    }
     let mant: BigInt = digits.parse().unwrap_or_else(|_| BigInt::zero());
     let e = exp - frac_len;
     let ten = BigInt::from(10);
@@ -211,6 +260,63 @@ struct Parser<'a> {
     len: usize,
     opts: &'a ParseOptions,
     var: Option<(Var, usize)>,
+    /// Current nesting of parentheses and prefix signs.
+    depth: usize,
+}
+
+/// Upper bounds on the degrees of the numerator and the denominator an
+/// expression evaluates to (saturating; checked against [`MAX_DEGREE`]), and
+/// whether each is known to be a monomial `c x^k` (evaluation adds ratios
+/// over monomial denominators on the larger monomial, so that
+/// `1 + a z^-1 + … + b z^-n` keeps the denominator `z^n`).
+#[derive(Debug, Clone, Copy)]
+struct Deg {
+    num: u64,
+    den: u64,
+    num_mono: bool,
+    den_mono: bool,
+}
+
+impl Deg {
+    const CONST: Deg = Deg { num: 0, den: 0, num_mono: true, den_mono: true };
+    const VAR: Deg = Deg { num: 1, den: 0, num_mono: true, den_mono: true };
+
+    fn add(self, o: Deg) -> Deg {
+        // a/b ± c/d = (a d ± c b)/(b d), or over the larger of two monomials.
+        let den = if self.den_mono && o.den_mono {
+            self.den.max(o.den)
+        } else {
+            self.den.saturating_add(o.den)
+        };
+        let num = (self.num.saturating_add(den - self.den.min(den)))
+            .max(o.num.saturating_add(den - o.den.min(den)));
+        Deg { num, den, num_mono: false, den_mono: self.den_mono && o.den_mono }
+    }
+    fn mul(self, o: Deg) -> Deg {
+        Deg {
+            num: self.num.saturating_add(o.num),
+            den: self.den.saturating_add(o.den),
+            num_mono: self.num_mono && o.num_mono,
+            den_mono: self.den_mono && o.den_mono,
+        }
+    }
+    fn div(self, o: Deg) -> Deg {
+        Deg {
+            num: self.num.saturating_add(o.den),
+            den: self.den.saturating_add(o.num),
+            num_mono: self.num_mono && o.den_mono,
+            den_mono: self.den_mono && o.num_mono,
+        }
+    }
+    fn pow(self, n: i64) -> Deg {
+        let k = n.unsigned_abs();
+        let (a, b, am, bm) = if n >= 0 {
+            (self.num, self.den, self.num_mono, self.den_mono)
+        } else {
+            (self.den, self.num, self.den_mono, self.num_mono)
+        };
+        Deg { num: a.saturating_mul(k), den: b.saturating_mul(k), num_mono: am, den_mono: bm }
+    }
 }
 
 fn var_of(name: &str) -> Option<Var> {
@@ -238,8 +344,43 @@ impl Parser<'_> {
         ParseError::new(s, e, format!("{msg}, found {found}"))
     }
 
-    fn expr(&mut self) -> Result<Expr, ParseError> {
-        let mut lhs = self.term()?;
+    /// Enters one level of nesting at the current token, or refuses past
+    /// [`MAX_DEPTH`].
+    fn enter(&mut self) -> Result<(), ParseError> {
+        if self.depth >= MAX_DEPTH {
+            let (s, e) = self.here();
+            return Err(ParseError::new(
+                s,
+                e,
+                format!(
+                    "nested too deeply: more than {MAX_DEPTH} levels of parentheses and signs (the nesting limit); expected a flatter expression"
+                ),
+            ));
+        }
+        self.depth += 1;
+        Ok(())
+    }
+
+    /// A node with its degree bound, refused when the bound passes
+    /// [`MAX_DEGREE`].
+    fn node(kind: ExprKind, start: usize, end: usize, d: Deg) -> Result<(Expr, Deg), ParseError> {
+        let worst = d.num.max(d.den);
+        if worst > MAX_DEGREE {
+            let shown =
+                if worst == u64::MAX { "more than 2^64".to_string() } else { worst.to_string() };
+            return Err(ParseError::new(
+                start,
+                end,
+                format!(
+                    "the degree after expansion could reach {shown}, above the degree limit of {MAX_DEGREE}; expected a polynomial or ratio of degree at most {MAX_DEGREE}"
+                ),
+            ));
+        }
+        Ok((Expr { kind, start, end }, d))
+    }
+
+    fn expr(&mut self) -> Result<(Expr, Deg), ParseError> {
+        let (mut lhs, mut ld) = self.term()?;
         while let Some(t) = self.peek() {
             let add = match t {
                 Tok::Plus => true,
@@ -247,20 +388,20 @@ impl Parser<'_> {
                 _ => break,
             };
             self.pos += 1;
-            let rhs = self.term()?;
+            let (rhs, rd) = self.term()?;
             let (start, end) = (lhs.start, rhs.end);
             let kind = if add {
                 ExprKind::Add(Box::new(lhs), Box::new(rhs))
             } else {
                 ExprKind::Sub(Box::new(lhs), Box::new(rhs))
             };
-            lhs = Expr { kind, start, end };
+            (lhs, ld) = Self::node(kind, start, end, ld.add(rd))?;
         }
-        Ok(lhs)
+        Ok((lhs, ld))
     }
 
-    fn term(&mut self) -> Result<Expr, ParseError> {
-        let mut lhs = self.factor()?;
+    fn term(&mut self) -> Result<(Expr, Deg), ParseError> {
+        let (mut lhs, mut ld) = self.factor()?;
         loop {
             let div = match self.peek() {
                 Some(Tok::Star) => {
@@ -274,39 +415,44 @@ impl Parser<'_> {
                 Some(Tok::Num(_) | Tok::Ident(_) | Tok::LParen) => false,
                 _ => break,
             };
-            let rhs = self.factor()?;
+            let (rhs, rd) = self.factor()?;
             let (start, end) = (lhs.start, rhs.end);
-            let kind = if div {
-                ExprKind::Div(Box::new(lhs), Box::new(rhs))
+            let (kind, d) = if div {
+                (ExprKind::Div(Box::new(lhs), Box::new(rhs)), ld.div(rd))
             } else {
-                ExprKind::Mul(Box::new(lhs), Box::new(rhs))
+                (ExprKind::Mul(Box::new(lhs), Box::new(rhs)), ld.mul(rd))
             };
-            lhs = Expr { kind, start, end };
+            (lhs, ld) = Self::node(kind, start, end, d)?;
         }
-        Ok(lhs)
+        Ok((lhs, ld))
     }
 
-    fn factor(&mut self) -> Result<Expr, ParseError> {
+    fn factor(&mut self) -> Result<(Expr, Deg), ParseError> {
         match self.peek() {
             Some(Tok::Minus) => {
                 let start = self.here().0;
+                self.enter()?;
                 self.pos += 1;
-                let inner = self.factor()?;
+                let (inner, d) = self.factor()?;
+                self.depth -= 1;
                 let end = inner.end;
-                Ok(Expr { kind: ExprKind::Neg(Box::new(inner)), start, end })
+                Ok((Expr { kind: ExprKind::Neg(Box::new(inner)), start, end }, d))
             }
             Some(Tok::Plus) => {
+                self.enter()?;
                 self.pos += 1;
-                self.factor()
+                let r = self.factor()?;
+                self.depth -= 1;
+                Ok(r)
             }
             _ => self.power(),
         }
     }
 
-    fn power(&mut self) -> Result<Expr, ParseError> {
-        let base = self.atom()?;
+    fn power(&mut self) -> Result<(Expr, Deg), ParseError> {
+        let (base, bd) = self.atom()?;
         if self.peek() != Some(&Tok::Caret) {
-            return Ok(base);
+            return Ok((base, bd));
         }
         self.pos += 1;
         let (n, end) = self.exponent()?;
@@ -314,7 +460,7 @@ impl Parser<'_> {
             return Err(self.err_here("a second '^' is ambiguous; use parentheses"));
         }
         let start = base.start;
-        Ok(Expr { kind: ExprKind::Pow(Box::new(base), n), start, end })
+        Self::node(ExprKind::Pow(Box::new(base), n), start, end, bd.pow(n))
     }
 
     fn exponent(&mut self) -> Result<(i64, usize), ParseError> {
@@ -363,17 +509,17 @@ impl Parser<'_> {
         Ok((n, end))
     }
 
-    fn atom(&mut self) -> Result<Expr, ParseError> {
+    fn atom(&mut self) -> Result<(Expr, Deg), ParseError> {
         let (start, end) = self.here();
         match self.peek().cloned() {
             Some(Tok::Num(q)) => {
                 self.pos += 1;
-                Ok(Expr { kind: ExprKind::Num(q), start, end })
+                Ok((Expr { kind: ExprKind::Num(q), start, end }, Deg::CONST))
             }
             Some(Tok::Ident(name)) => {
                 self.pos += 1;
                 if self.opts.params.contains(&name) {
-                    return Ok(Expr { kind: ExprKind::Param(name), start, end });
+                    return Ok((Expr { kind: ExprKind::Param(name), start, end }, Deg::CONST));
                 }
                 if let Some(v) = var_of(&name) {
                     if let Some(want) = self.opts.var {
@@ -400,7 +546,7 @@ impl Parser<'_> {
                         None => self.var = Some((v, start)),
                         _ => {}
                     }
-                    return Ok(Expr { kind: ExprKind::Var, start, end });
+                    return Ok((Expr { kind: ExprKind::Var, start, end }, Deg::VAR));
                 }
                 let hint = if self.opts.params.is_empty() {
                     "declare it with --param".to_string()
@@ -416,16 +562,19 @@ impl Parser<'_> {
                 ))
             }
             Some(Tok::LParen) => {
+                self.enter()?;
                 self.pos += 1;
-                let inner = self.expr()?;
+                let (mut inner, d) = self.expr()?;
+                self.depth -= 1;
                 if self.peek() != Some(&Tok::RParen) {
                     return Err(
                         self.err_here(&format!("expected ')' to close the '(' at byte {start}"))
                     );
                 }
-                let end = self.here().1;
+                // The node keeps its kind and takes the span of the parentheses.
+                (inner.start, inner.end) = (start, self.here().1);
                 self.pos += 1;
-                Ok(Expr { kind: inner.kind, start, end })
+                Ok((inner, d))
             }
             _ => Err(self.err_here("expected a number, a name or '('")),
         }
@@ -466,8 +615,8 @@ pub fn parse_expr(input: &str, opts: &ParseOptions) -> Result<Parsed, ParseError
     if toks.is_empty() {
         return Err(ParseError::new(0, input.len(), "empty input; expected an expression"));
     }
-    let mut p = Parser { toks, pos: 0, len: input.len(), opts, var: None };
-    let expr = p.expr()?;
+    let mut p = Parser { toks, pos: 0, len: input.len(), opts, var: None, depth: 0 };
+    let (expr, _) = p.expr()?;
     if p.pos < p.toks.len() {
         let msg = if p.peek() == Some(&Tok::RParen) {
             "unbalanced ')'; expected an operator or the end of input"
@@ -495,13 +644,210 @@ impl<C: crate::coeff::Coeff> std::fmt::Debug for Ratio<C> {
     }
 }
 
+impl Drop for Expr {
+    /// Drops the tree with an explicit stack: a sum of 10,000 terms is a
+    /// chain 10,000 nodes deep, too deep for the recursive drop.
+    #[allow(clippy::vec_box)]
+    fn drop(&mut self) {
+        let mut stack: Vec<Box<Expr>> = Vec::new();
+        take_children(&mut self.kind, &mut stack);
+        while let Some(mut e) = stack.pop() {
+            take_children(&mut e.kind, &mut stack);
+        }
+    }
+}
+
+/// Moves the children of `kind` onto `stack`, leaving a leaf behind.
+// The boxes are the tree's own allocations, moved and freed one by one.
+#[allow(clippy::vec_box)]
+fn take_children(kind: &mut ExprKind, stack: &mut Vec<Box<Expr>>) {
+    if matches!(kind, ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_)) {
+        return;
+    }
+    match std::mem::replace(kind, ExprKind::Var) {
+        ExprKind::Add(a, b) | ExprKind::Sub(a, b) | ExprKind::Mul(a, b) | ExprKind::Div(a, b) => {
+            stack.push(a);
+            stack.push(b);
+        }
+        ExprKind::Neg(a) | ExprKind::Pow(a, _) => stack.push(a),
+        ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_) => {}
+    }
+}
+
+/// `acc ± k x^shift t` for polynomials (`k` = 1 when `None`), adding into
+/// `acc`'s coefficients in place (a long sum then costs the size of its
+/// terms, not terms × degree).
+fn add_into<C: FieldCoeff>(
+    acc: Poly<C>,
+    t: &Poly<C>,
+    shift: usize,
+    k: Option<&C>,
+    add: bool,
+) -> Poly<C> {
+    let var = acc.var();
+    let mut c = acc.into_ascending();
+    let need = if t.is_zero() { 0 } else { t.coeffs().len() + shift };
+    if c.len() < need {
+        c.resize(need, C::zero());
+    }
+    for (slot, y) in c.iter_mut().skip(shift).zip(t.coeffs()) {
+        if y.is_zero() {
+            continue;
+        }
+        let y = match k {
+            Some(k) => y.clone() * k.clone(),
+            None => y.clone(),
+        };
+        let x = std::mem::replace(slot, C::zero());
+        *slot = if add { x + y } else { x - y };
+    }
+    Poly::from_ascending(c).with_var(var)
+}
+
+/// Whether `p` is a monomial `c x^k`, `c ≠ 0`.
+fn is_monomial<C: FieldCoeff>(p: &Poly<C>) -> bool {
+    p.degree().is_some_and(|d| p.valuation() == d)
+}
+
+/// `x ± y` for ratios: one denominator when they agree; over the larger
+/// monomial when both denominators are monomials `c x^k` (constants
+/// included, so that a sum of terms with rational coefficients, or a
+/// polynomial in `z^-1`, does not collect the product of every term's
+/// denominator); cross-multiplied otherwise.
+fn add_ratio<C: FieldCoeff>(x: Ratio<C>, y: Ratio<C>, add: bool) -> Ratio<C> {
+    if x.den == y.den {
+        return Ratio { num: add_into(x.num, &y.num, 0, None, add), den: x.den };
+    }
+    if is_monomial(&x.den) && is_monomial(&y.den) {
+        let (m1, m2) = (x.den.valuation(), y.den.valuation());
+        let m = m1.max(m2);
+        let inv = |d: &Poly<C>| {
+            let c = d.leading_coeff();
+            (!c.is_one()).then(|| c.inv())
+        };
+        let (k1, k2) = (inv(&x.den), inv(&y.den));
+        let var = x.den.var();
+        let xn = if k1.is_none() && m1 == m {
+            x.num
+        } else {
+            add_into(Poly::zero(), &x.num, m - m1, k1.as_ref(), true)
+        };
+        let num = add_into(xn, &y.num, m - m2, k2.as_ref(), add);
+        return Ratio { num, den: Poly::monomial(C::one(), m).with_var(var) };
+    }
+    let (p, q) = (&x.num * &y.den, &y.num * &x.den);
+    Ratio { num: if add { p + q } else { p - q }, den: &x.den * &y.den }
+}
+
 impl Expr {
+    /// The value as `c x^e` when the expression is a product or quotient of
+    /// numbers, parameters and powers of the variable (`3/4 z^2`, `K z^-1`),
+    /// without building dense polynomials; `None` when it is not.
+    fn monomial<C: FieldCoeff>(
+        &self,
+        lit: &dyn Fn(&Q) -> C,
+        param: &dyn Fn(&str) -> Option<C>,
+    ) -> Result<Option<(C, i64)>, ParseError> {
+        let mut rights = Vec::new();
+        let mut node = self;
+        while let ExprKind::Mul(a, b) | ExprKind::Div(a, b) = &node.kind {
+            rights.push((matches!(node.kind, ExprKind::Div(..)), &**b));
+            node = a;
+        }
+        let Some((mut c, mut e)) = node.monomial_factor(lit, param)? else {
+            return Ok(None);
+        };
+        for (div, b) in rights.into_iter().rev() {
+            let Some((d, f)) = b.monomial_factor(lit, param)? else {
+                return Ok(None);
+            };
+            if div {
+                if d.is_zero() {
+                    return Err(ParseError::new(
+                        b.start,
+                        b.end,
+                        "division by an expression that is identically zero",
+                    ));
+                }
+                c = c * d.inv();
+                e -= f;
+            } else {
+                c = c * d;
+                e += f;
+            }
+        }
+        Ok(Some((c, e)))
+    }
+
+    /// One factor of [`monomial`](Self::monomial).
+    fn monomial_factor<C: FieldCoeff>(
+        &self,
+        lit: &dyn Fn(&Q) -> C,
+        param: &dyn Fn(&str) -> Option<C>,
+    ) -> Result<Option<(C, i64)>, ParseError> {
+        Ok(match &self.kind {
+            ExprKind::Num(q) => Some((lit(q), 0)),
+            ExprKind::Var => Some((C::one(), 1)),
+            ExprKind::Param(name) => Some((
+                param(name).ok_or_else(|| {
+                    ParseError::new(
+                        self.start,
+                        self.end,
+                        format!("no value for parameter '{name}'"),
+                    )
+                })?,
+                0,
+            )),
+            ExprKind::Neg(a) => a.monomial_factor(lit, param)?.map(|(c, e)| (-c, e)),
+            ExprKind::Pow(a, n) => match a.monomial_factor(lit, param)? {
+                None => None,
+                Some((c, e)) => {
+                    if *n < 0 && c.is_zero() {
+                        return Err(ParseError::new(
+                            self.start,
+                            self.end,
+                            "a negative power of an expression that is identically zero",
+                        ));
+                    }
+                    let mut p = C::one();
+                    let (mut base, mut k) = (c, n.unsigned_abs());
+                    while k > 0 {
+                        if k & 1 == 1 {
+                            p = p * base.clone();
+                        }
+                        k >>= 1;
+                        if k > 0 {
+                            base = base.clone() * base;
+                        }
+                    }
+                    Some((if *n < 0 { p.inv() } else { p }, e * n))
+                }
+            },
+            ExprKind::Mul(..) | ExprKind::Div(..) => self.monomial(lit, param)?,
+            ExprKind::Add(..) | ExprKind::Sub(..) => None,
+        })
+    }
+
     /// Evaluates to a ratio of polynomials over the field `C`; `lit` maps a
     /// literal into `C` and `param` a parameter name.
+    ///
+    /// Chains of sums and of products are evaluated iteratively, so only
+    /// nesting (bounded by [`MAX_DEPTH`] for parsed input) costs stack.
     ///
     /// # Errors
     /// A [`ParseError`] spanning the divisor when it is the zero polynomial, or
     /// spanning a parameter that `param` rejects.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::parse::{parse_expr, ParseOptions};
+    /// use zplane_poly::Q;
+    /// let p = parse_expr("1/2 z + 1/3", &ParseOptions::default()).unwrap();
+    /// let r = p.expr.eval_ratio(&|q: &Q| q.clone(), &|_| None).unwrap();
+    /// // 1/2 z + 1/3 = (3z + 2)/6: the constant denominators are divided out.
+    /// assert_eq!(r.num.to_string(), "0.5z + 1/3");
+    /// assert_eq!(r.den.to_string(), "1");
+    /// ```
     pub fn eval_ratio<C: FieldCoeff>(
         &self,
         lit: &dyn Fn(&Q) -> C,
@@ -522,32 +868,94 @@ impl Expr {
                 })?;
                 r(Poly::constant(v), one())
             }
-            ExprKind::Add(a, b) | ExprKind::Sub(a, b) => {
-                let (x, y) = (a.eval_ratio(lit, param)?, b.eval_ratio(lit, param)?);
-                let add = matches!(self.kind, ExprKind::Add(..));
-                // a/b ± c/d: keep a common denominator when the two agree.
-                if x.den == y.den {
-                    let num = if add { &x.num + &y.num } else { &x.num - &y.num };
-                    r(num, x.den)
+            ExprKind::Add(..) | ExprKind::Sub(..) => {
+                // The left spine a ± b ± c ± …, walked without recursion.
+                let mut terms = Vec::new();
+                let mut node = self;
+                while let ExprKind::Add(a, b) | ExprKind::Sub(a, b) = &node.kind {
+                    terms.push((matches!(node.kind, ExprKind::Add(..)), &**b));
+                    node = a;
+                }
+                terms.push((true, node));
+                // Monomial terms (c z^k, k of either sign) go into one dense
+                // accumulator; other terms are added as ratios.
+                let mut mono: Option<(i64, std::collections::VecDeque<C>)> = None;
+                let mut rest: Option<Ratio<C>> = None;
+                for (add, t) in terms.into_iter().rev() {
+                    if let Some((c, e)) = t.monomial(lit, param)? {
+                        let c = if add { c } else { -c };
+                        let (lo, v) = mono.get_or_insert_with(|| (e, Default::default()));
+                        while e < *lo {
+                            v.push_front(C::zero());
+                            *lo -= 1;
+                        }
+                        let i = (e - *lo) as usize;
+                        if v.len() <= i {
+                            v.resize(i + 1, C::zero());
+                        }
+                        let x = std::mem::replace(&mut v[i], C::zero());
+                        v[i] = x + c;
+                    } else {
+                        let y = t.eval_ratio(lit, param)?;
+                        rest = Some(match rest {
+                            Some(x) => add_ratio(x, y, add),
+                            None if add => y,
+                            None => r(-y.num, y.den),
+                        });
+                    }
+                }
+                let mono = mono.map(|(lo, v)| {
+                    let v: Vec<C> = v.into();
+                    if lo >= 0 {
+                        r(Poly::from_ascending(v).shift_up(lo as usize), one())
+                    } else {
+                        r(
+                            Poly::from_ascending(v),
+                            Poly::monomial(C::one(), lo.unsigned_abs() as usize),
+                        )
+                    }
+                });
+                match (mono, rest) {
+                    (Some(m), Some(x)) => add_ratio(m, x, true),
+                    (Some(m), None) => m,
+                    (None, Some(x)) => x,
+                    (None, None) => r(Poly::zero(), one()),
+                }
+            }
+            ExprKind::Mul(..) | ExprKind::Div(..) | ExprKind::Pow(..)
+                if let Some((c, e)) = self.monomial(lit, param)? =>
+            {
+                let k = e.unsigned_abs() as usize;
+                if e >= 0 {
+                    r(Poly::monomial(c, k), one())
                 } else {
-                    let (p, q) = (&x.num * &y.den, &y.num * &x.den);
-                    r(if add { p + q } else { p - q }, &x.den * &y.den)
+                    r(Poly::constant(c), Poly::monomial(C::one(), k))
                 }
             }
-            ExprKind::Mul(a, b) => {
-                let (x, y) = (a.eval_ratio(lit, param)?, b.eval_ratio(lit, param)?);
-                r(&x.num * &y.num, &x.den * &y.den)
-            }
-            ExprKind::Div(a, b) => {
-                let (x, y) = (a.eval_ratio(lit, param)?, b.eval_ratio(lit, param)?);
-                if y.num.is_zero() {
-                    return Err(ParseError::new(
-                        b.start,
-                        b.end,
-                        "division by an expression that is identically zero",
-                    ));
+            ExprKind::Mul(..) | ExprKind::Div(..) => {
+                let mut rights = Vec::new();
+                let mut node = self;
+                while let ExprKind::Mul(a, b) | ExprKind::Div(a, b) = &node.kind {
+                    rights.push((matches!(node.kind, ExprKind::Div(..)), &**b));
+                    node = a;
                 }
-                r(&x.num * &y.den, &x.den * &y.num)
+                let mut acc = node.eval_ratio(lit, param)?;
+                for (div, b) in rights.into_iter().rev() {
+                    let y = b.eval_ratio(lit, param)?;
+                    acc = if div {
+                        if y.num.is_zero() {
+                            return Err(ParseError::new(
+                                b.start,
+                                b.end,
+                                "division by an expression that is identically zero",
+                            ));
+                        }
+                        r(&acc.num * &y.den, &acc.den * &y.num)
+                    } else {
+                        r(&acc.num * &y.num, &acc.den * &y.den)
+                    };
+                }
+                acc
             }
             ExprKind::Neg(a) => {
                 let x = a.eval_ratio(lit, param)?;
@@ -642,5 +1050,105 @@ impl std::str::FromStr for Poly<f64> {
     fn from_str(s: &str) -> Result<Self, ParseError> {
         let p: Poly<Q> = s.parse()?;
         Ok(p.map(crate::coeff::q_to_f64))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Q {
+        s.parse().unwrap()
+    }
+
+    fn err(input: &str) -> ParseError {
+        parse_ratio_q(input).unwrap_err()
+    }
+
+    #[test]
+    fn long_sums_and_products_do_not_recurse() {
+        // Σ_{k=1}^{10000} z = 10000 z, and z·z·…·z (3000 factors) = z^3000.
+        let sum = vec!["z"; 10_000].join(" + ");
+        let (r, _) = parse_ratio_q(&sum).unwrap();
+        assert_eq!(r.num.coeffs(), &[q("0"), q("10000")]);
+        assert_eq!(r.den.coeffs(), &[q("1")]);
+        let prod = vec!["z"; 3000].join(" ");
+        let (r, _) = parse_ratio_q(&prod).unwrap();
+        assert_eq!(r.num.degree(), Some(3000));
+        assert_eq!(r.num.leading_coeff(), q("1"));
+        // 10,000 terms of 1 - 1 alternate to 0.
+        let alt = vec!["1 - 1"; 5_000].join(" + ");
+        assert!(parse_ratio_q(&alt).unwrap().0.num.is_zero());
+    }
+
+    #[test]
+    fn nesting_past_the_depth_limit_is_an_error_at_its_position() {
+        let ok = format!("{}z{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
+        assert_eq!(parse_ratio_q(&ok).unwrap().0.num.degree(), Some(1));
+        let deep = format!("{}z{}", "(".repeat(6000), ")".repeat(6000));
+        let e = err(&deep);
+        // The first '(' past the limit is at byte MAX_DEPTH.
+        assert_eq!((e.start, e.end), (MAX_DEPTH, MAX_DEPTH + 1));
+        assert!(e.message.contains("nesting limit"), "{}", e.message);
+        let signs = format!("{}z", "-".repeat(MAX_DEPTH + 1));
+        assert!(err(&signs).message.contains("nesting limit"));
+        // An even number of signs cancels: 200 minus signs give z.
+        let signs = format!("{}z", "-".repeat(MAX_DEPTH));
+        assert_eq!(parse_ratio_q(&signs).unwrap().0.num.coeffs(), &[q("0"), q("1")]);
+    }
+
+    #[test]
+    fn degree_after_expansion_is_bounded_before_evaluation() {
+        let e = err("(z^10000)^10000");
+        assert!(e.message.contains("degree limit of 10000"), "{}", e.message);
+        assert!(e.message.contains("100000000"), "{}", e.message);
+        assert!(err("(z^100)^101").message.contains("10100"));
+        assert!(err("1/(z^5001 (z + 1)^5000)").message.contains("degree limit"));
+        // Exactly at the limit is accepted: (z^100)^100 = z^10000.
+        assert_eq!(parse_ratio_q("(z^100)^100").unwrap().0.num.degree(), Some(10_000));
+        // A polynomial in z^-1 of 3000 terms stays over the one denominator
+        // z^2999 (not the product of all of them): Σ_{k<3000} z^-k.
+        let zinv: Vec<String> = (0..3000).map(|k| format!("z^-{k}")).collect();
+        let (r, _) = parse_ratio_q(&zinv.join(" + ")).unwrap();
+        assert_eq!(r.den.degree(), Some(2999));
+        assert!(r.num.coeffs().iter().all(|c| *c == q("1")));
+    }
+
+    #[test]
+    fn a_second_decimal_point_is_an_error() {
+        let e = err("1.2.3");
+        assert_eq!((e.start, e.end), (3, 4));
+        assert!(e.message.contains("second decimal point"));
+        assert!(err("2..5").message.contains("second decimal point"));
+        assert!(err("1e3.5").message.contains("second decimal point"));
+        // `1.5 .5` (a space) is still an implicit product: 0.75.
+        assert_eq!(parse_ratio_q("1.5 .5").unwrap().0.num.coeffs(), &[q("3/4")]);
+    }
+
+    #[test]
+    fn literal_length_is_bounded() {
+        let ok = format!("0.{}", "3".repeat(MAX_LITERAL_DIGITS - 1));
+        assert!(parse_ratio_q(&ok).is_ok());
+        let long = format!("1.{}", "3".repeat(10_000));
+        let e = err(&format!("z - {long}"));
+        assert_eq!(e.start, 4);
+        assert!(e.message.contains("limit is 1000 digits"), "{}", e.message);
+    }
+
+    #[test]
+    fn rational_terms_are_summed_over_one_denominator() {
+        // 1/2 z + 1/3 - 5/6 z^2 = -5/6 z^2 + 1/2 z + 1/3 (each coefficient as written).
+        let (r, _) = parse_ratio_q("1/2 z + 1/3 - 5/6 z^2").unwrap();
+        assert_eq!(r.num.coeffs(), &[q("1/3"), q("1/2"), q("-5/6")]);
+        assert_eq!(r.den.coeffs(), &[q("1")]);
+        // Mixed: 1/(z - 1) + 2/3 = (2/3 z + 1/3)/(z - 1), cross-multiplied.
+        let (r, _) = parse_ratio_q("1/(z - 1) + 2/3").unwrap();
+        let p = r.num.scale(&r.den.leading_coeff().inv());
+        assert_eq!(p.coeffs(), &[q("1/3"), q("2/3")]);
+        // Division by a zero monomial keeps its error and span.
+        let e = err("z + 3/0 z");
+        assert_eq!((e.start, e.end), (6, 7));
+        let e = err("z + (0 z)^-2");
+        assert!(e.message.contains("negative power"));
     }
 }
