@@ -34,11 +34,22 @@ fn period_arg(help: &'static str) -> Arg {
     Arg::new("T").long("T").value_name("T").allow_hyphen_values(true).help(help)
 }
 
+/// Most samples `--n` asks for (the table of 100,000 samples is ~3 MB of text).
+pub(crate) const MAX_SAMPLES: u32 = 100_000;
+
+/// Most exact samples (`step --exact`, `invz`): exact samples of a stable
+/// pole grow by a digit or so per sample, so their cost grows with the square
+/// of N; 1000 take well under a second.
+pub(crate) const MAX_EXACT_SAMPLES: usize = 1000;
+
+/// Up to this many samples, `step` gives them exactly without being asked.
+pub(crate) const AUTO_EXACT_SAMPLES: usize = 100;
+
 fn n_arg() -> Arg {
     Arg::new("n")
         .long("n")
         .value_name("N")
-        .value_parser(value_parser!(u32).range(1..=1_000_000))
+        .value_parser(value_parser!(u32).range(1..=i64::from(MAX_SAMPLES)))
         .default_value("20")
         .help("number of samples, k = 0 … N-1")
 }
@@ -54,6 +65,12 @@ pub(crate) fn command_step() -> Command {
         .arg(expr_arg("rational function of z, e.g. \"0.1/(z - 0.9)\""))
         .arg(period_arg("sample period in seconds: gives times t, rise and settling time in s"))
         .arg(n_arg())
+        .arg(
+            Arg::new("exact")
+                .long("exact")
+                .action(ArgAction::SetTrue)
+                .help("exact samples (up to 1000) even when N > 100"),
+        )
         .arg(svg_arg("write the response as an SVG stem plot"))
 }
 
@@ -242,10 +259,61 @@ fn first_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<String>, Vec<f64>), CliE
     Ok((s.iter().map(num::exact).collect(), s.iter().map(q_to_f64).collect()))
 }
 
+/// `y(0), …, y(n-1)` of the power series of `Y(z)` in `f64`, with a bound
+/// on the error of every sample.
+///
+/// The recurrence `d0 y(k) = a(k) - Σ d(i) y(k-i)` is run in `f64` on the
+/// coefficients rounded from the exact ones. By the standard running error
+/// analysis (Higham, *Accuracy and Stability of Numerical Algorithms*,
+/// 2nd ed., §3.1 and §8.1), each computed sample satisfies the recurrence up
+/// to a residual `|r(k)| ≤ γ (|a(k)| + Σ |d(i) y(k-i)| + |d0 y(k)|)`, with
+/// `γ = (deg + 3) u`, `u = 2^-53`, covering the rounding of the coefficients,
+/// the products and sums, and the division. The error is then the residuals
+/// filtered by `1/D`: `|e(k)| ≤ Σ_j |h(j)| max |r|`, `h` the impulse response
+/// of `1/D`, computed alongside. The bound returned holds for every sample
+/// to first order in `u` (its own rounding is of relative size `n u`).
+fn float_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<f64>, f64), CliError> {
+    let (num, den) = (y.num(), y.den());
+    let dd = den.degree().unwrap_or(0);
+    let nd = num.degree().unwrap_or(0);
+    if !num.is_zero() && nd > dd {
+        return Err(tf_err(TfError::NonCausal { num_degree: nd, den_degree: dd }));
+    }
+    let a: Vec<f64> = (0..=dd).map(|i| q_to_f64(&num.coeff(dd - i))).collect();
+    let d: Vec<f64> = (0..=dd).map(|i| q_to_f64(&den.coeff(dd - i))).collect();
+    let gamma = (dd as f64 + 3.0) * f64::EPSILON / 2.0;
+    let (mut out, mut h): (Vec<f64>, Vec<f64>) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let (mut h_sum, mut r_max) = (0.0f64, 0.0f64);
+    for k in 0..n {
+        let (mut s, mut mag) =
+            (a.get(k).copied().unwrap_or(0.0), a.get(k).map_or(0.0, |x| x.abs()));
+        let mut hs = if k == 0 { 1.0 } else { 0.0 };
+        for i in 1..=k.min(dd) {
+            let t = d[i] * out[k - i];
+            s -= t;
+            mag += t.abs();
+            hs -= d[i] * h[k - i];
+        }
+        let yk = s / d[0];
+        mag += (d[0] * yk).abs();
+        r_max = r_max.max(gamma * mag);
+        let hk = hs / d[0];
+        h_sum += hk.abs();
+        out.push(yk);
+        h.push(hk);
+    }
+    Ok((out, h_sum * r_max))
+}
+
 /// Runs `invz`.
 pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let y = read_z(m, None)?;
     let n = samples(m);
+    if n > MAX_EXACT_SAMPLES {
+        return Err(CliError::bad(format!(
+            "--n {n}: invz gives its samples exactly, and the exact-samples limit is {MAX_EXACT_SAMPLES}; expected N at most {MAX_EXACT_SAMPLES} (step gives more in floating point)"
+        )));
+    }
     let inv = inverse_z(&y).map_err(tf_err)?;
     let approx = approx_closed_form(&y, &inv)?;
     let (exact, values) = first_samples(&y, n)?;
@@ -278,7 +346,7 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
 /// The sample table: k, (t), y(k) and its exact value (the exact column is
 /// left out when the exact values are long fractions nobody reads).
 fn sample_table(exact: &[String], values: &[f64], t: Option<&Q>) -> String {
-    let show_exact = exact.iter().all(|e| e.len() <= 14);
+    let show_exact = !exact.is_empty() && exact.iter().all(|e| e.len() <= 14);
     let mut rows = vec![vec!["k".to_string()]];
     if t.is_some() {
         rows[0].push("t (s)".to_string());
@@ -287,14 +355,14 @@ fn sample_table(exact: &[String], values: &[f64], t: Option<&Q>) -> String {
     if show_exact {
         rows[0].push("exact".to_string());
     }
-    for (k, (e, v)) in exact.iter().zip(values).enumerate() {
+    for (k, v) in values.iter().enumerate() {
         let mut r = vec![k.to_string()];
         if let Some(t) = t {
             r.push(num::exact(&(t * Q::from_integer(k.into()))));
         }
         r.push(num::real(*v));
         if show_exact {
-            r.push(e.clone());
+            r.push(exact[k].clone());
         }
         rows.push(r);
     }
@@ -322,7 +390,20 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let y = step_transform(&g).map_err(tf_err)?;
     let inv = inverse_z(&y).map_err(tf_err)?;
     let approx = approx_closed_form(&y, &inv)?;
-    let (exact, values) = first_samples(&y, n)?;
+    let exact_asked = m.get_flag("exact");
+    if exact_asked && n > MAX_EXACT_SAMPLES {
+        return Err(CliError::bad(format!(
+            "--n {n} with --exact: the exact-samples limit is {MAX_EXACT_SAMPLES}; expected N at most {MAX_EXACT_SAMPLES}, or no --exact for samples in floating point with an error bound"
+        )));
+    }
+    // Exact samples when asked for or few; otherwise f64 with a bound.
+    let (exact, values, bound) = if exact_asked || n <= AUTO_EXACT_SAMPLES {
+        let (e, v) = first_samples(&y, n)?;
+        (Some(e), v, None)
+    } else {
+        let (v, b) = float_samples(&y, n)?;
+        (None, v, Some(b))
+    };
     let fv = final_value(&y).map_err(tf_err)?;
     let steady = match &fv {
         FinalValue::Value(v) => Some(v.clone()),
@@ -361,6 +442,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             "k": (0..n).collect::<Vec<_>>(),
             "y": values,
             "y_exact": exact,
+            "y_error_bound": bound.filter(|b| b.is_finite()),
             "closed_form": inv.to_string(),
             "closed_form_approx": approx.clone().unwrap_or_else(|| inv.to_string()),
             "closed_form_latex": inv.latex().to_string(),
@@ -392,7 +474,18 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
     }
     out.line("");
-    out.text(&sample_table(&exact, &values, t.as_ref()));
+    match (&exact, bound) {
+        (Some(e), _) => out.text(&sample_table(e, &values, t.as_ref())),
+        (None, b) => {
+            out.text(&sample_table(&[], &values, t.as_ref()));
+            let b = b.filter(|b| b.is_finite()).map_or("unbounded (overflow)".to_string(), |b| {
+                format!("within ±{}", num::real(b))
+            });
+            out.line(&format!(
+                "samples in floating point, each {b} (a first-order error bound); --exact for exact samples"
+            ));
+        }
+    }
     out.line("");
     let mut rows = vec![vec![
         "steady state".to_string(),

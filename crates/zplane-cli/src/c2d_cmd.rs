@@ -159,12 +159,35 @@ fn options(m: &ArgMatches, method: C2dMethod) -> Result<C2dOptions, CliError> {
     Ok(C2dOptions { method, prewarp: prewarp.map(|q| q_to_f64(&q)), delay })
 }
 
+/// Longest dead time accepted, in sample periods (`--delay` over `--T`);
+/// the same bound as a diagram's `delay` line. Each sample of delay is a
+/// power of `z` in the result, so the bound keeps its degree (and memory) in
+/// proportion to the input.
+pub(crate) const MAX_DELAY_SAMPLES: u32 = 1000;
+
+/// Refuses a dead time of more than [`MAX_DELAY_SAMPLES`] sample periods.
+fn check_delay(m: &ArgMatches, t_text: &str) -> Result<(), CliError> {
+    let (Some(d), Ok(t)) = (m.get_one::<String>("delay"), input::positive("--T", t_text)) else {
+        return Ok(());
+    };
+    let theta = input::non_negative("--delay", d)?;
+    let samples = theta / t;
+    if samples > Q::from_integer(MAX_DELAY_SAMPLES.into()) {
+        return Err(CliError::bad(format!(
+            "--delay {d} is {} sample periods of T = {t_text}, above the delay limit of {MAX_DELAY_SAMPLES} sample periods; expected a shorter dead time or a longer T",
+            samples.ceil().to_integer()
+        )));
+    }
+    Ok(())
+}
+
 /// Runs `c2d`.
 pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     let t_text = m.get_one::<String>("T").map_or("", String::as_str);
     let method = method(m);
     let opts = options(m, method)?;
+    check_delay(m, t_text)?;
     let names = input::params(m)?;
     if !names.is_empty() {
         return run_c2d_sym(text, t_text, &names, &opts, form(m), out);

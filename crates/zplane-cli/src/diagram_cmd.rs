@@ -54,8 +54,7 @@ fn period(d: &Diagram) -> Option<zplane::poly::Q> {
 /// Runs `diagram`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let file = m.get_one::<String>("file").map_or("", String::as_str);
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| CliError::bad(format!("cannot read {file}: {e}; expected a diagram file")))?;
+    let text = input::read_file(file, "a diagram file")?;
     let d: Diagram = text.parse().map_err(|e| diagram_err(file, &text, e))?;
     let red: Reduction = match m.get_one::<String>("output") {
         Some(name) => d.reduce_output(name),

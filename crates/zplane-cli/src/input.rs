@@ -7,6 +7,44 @@ use zplane::sym::{RatFn, SymError, parse_ratio_sym_with};
 
 use crate::error::CliError;
 
+/// Most bytes read from one argument or file (1 MiB); larger input is bad
+/// input, refused before it is parsed (a file is read no further than this).
+pub(crate) const MAX_INPUT_BYTES: usize = 1 << 20;
+
+/// Refuses an argument longer than [`MAX_INPUT_BYTES`].
+pub(crate) fn check_size(what: &str, text: &str) -> Result<(), CliError> {
+    if text.len() > MAX_INPUT_BYTES {
+        return Err(CliError::bad(format!(
+            "{what} is {} bytes, above the input limit of {MAX_INPUT_BYTES} bytes (1 MiB); expected a shorter input",
+            text.len()
+        )));
+    }
+    Ok(())
+}
+
+/// Reads a file of at most [`MAX_INPUT_BYTES`] bytes as UTF-8 text, reading
+/// no further than one byte past the limit (so `/dev/zero` is refused, not
+/// read until memory runs out).
+pub(crate) fn read_file(path: &str, expected: &str) -> Result<String, CliError> {
+    use std::io::Read;
+    let cannot =
+        |e: std::io::Error| CliError::bad(format!("cannot read {path}: {e}; expected {expected}"));
+    let f = std::fs::File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    f.take(MAX_INPUT_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() > MAX_INPUT_BYTES {
+        return Err(CliError::bad(format!(
+            "{path} is longer than the input limit of {MAX_INPUT_BYTES} bytes (1 MiB); expected {expected}"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        CliError::bad(format!(
+            "{path} is not UTF-8 text (invalid byte at offset {}); expected {expected}",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
 /// The `--param` flag: parameters the coefficients may use.
 pub(crate) fn param_arg() -> clap::Arg {
     clap::Arg::new("param")
@@ -21,7 +59,12 @@ pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
         return Ok(Vec::new());
     };
     let names: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
-    for n in &names {
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(CliError::bad(format!(
+                "--param {list}: '{n}' is declared twice; expected each parameter once"
+            )));
+        }
         let ok = n.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_')
             && n.chars().all(|c| c.is_alphanumeric() || c == '_');
         if !ok || matches!(n.as_str(), "s" | "z" | "w") {
@@ -31,6 +74,24 @@ pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
         }
     }
     Ok(names)
+}
+
+/// Highest degree `roots` solves: every root of a degree-1000 polynomial
+/// comes out in about a second; `(z + 1)^1500` and `z^10000 - 1` took
+/// minutes, so higher degrees are bad input with the limit named.
+pub(crate) const MAX_ROOTS_DEGREE: usize = 1000;
+
+/// Refuses a `roots` polynomial above [`MAX_ROOTS_DEGREE`] (a parse error is
+/// reported as `roots` would report it).
+pub(crate) fn roots_degree_limit(m: &ArgMatches) -> Result<(), CliError> {
+    let text = m.get_one::<String>("poly").map_or("", String::as_str);
+    let p = poly("<poly>", text)?;
+    match p.degree() {
+        Some(d) if d > MAX_ROOTS_DEGREE => Err(CliError::bad(format!(
+            "in <poly>: the polynomial has degree {d}, above the roots degree limit of {MAX_ROOTS_DEGREE}; expected degree at most {MAX_ROOTS_DEGREE}"
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// A parse error of the symbolic parser, positioned in `text`.
@@ -49,6 +110,7 @@ pub(crate) fn sym_ratio(
     names: &[String],
 ) -> Result<(Ratio<RatFn>, Option<Var>), CliError> {
     reject_flag(text)?;
+    check_size(what, text)?;
     let opts = ParseOptions { var: None, params: names.to_vec() };
     parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))
 }
@@ -57,6 +119,7 @@ pub(crate) fn sym_ratio(
 /// variable it used (`None` for a constant).
 pub(crate) fn ratio(what: &str, text: &str) -> Result<(Ratio<Q>, Option<Var>), CliError> {
     reject_flag(text)?;
+    check_size(what, text)?;
     let parsed =
         parse_expr(text, &ParseOptions::default()).map_err(|e| CliError::parse(what, text, e))?;
     let r = parsed

@@ -119,7 +119,10 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
     out.json = sub.get_flag("json");
     out.latex = sub.get_flag("latex");
     match name {
-        "roots" => roots_cmd::run(sub, out),
+        "roots" => {
+            input::roots_degree_limit(sub)?;
+            roots_cmd::run(sub, out)
+        }
         "stability" => stability_cmd::run(sub, out),
         "tf" => tf_cmd::run(sub, out),
         "w" => w_cmd::run_w(sub, out),
@@ -153,17 +156,43 @@ fn install_panic_hook() {
     }));
 }
 
-fn main() {
-    install_panic_hook();
+/// Stack of the thread that runs the command. Every recursion on user input
+/// is bounded (the parser's nesting limit); the large stack is a margin on
+/// top of those limits, not a replacement for them.
+const STACK_BYTES: usize = 256 << 20;
+
+/// Runs the command and exits with its status.
+fn run_and_exit(args: Vec<OsString>) {
+    // A test of the panic hook (debug builds only): nothing on user input panics.
+    if cfg!(debug_assertions) && std::env::var_os("ZPLANE_TEST_INTERNAL_PANIC").is_some() {
+        panic!("deliberate panic to test the hook");
+    }
     let mut out = Output { json: false, latex: false, buf: String::new() };
-    let result = run(std::env::args_os().collect(), &mut out);
+    let result = run(args, &mut out);
     // Write errors on stdout (a closed pipe) are not worth a message.
     let _ = std::io::stdout().lock().write_all(out.buf.as_bytes());
     match result {
-        Ok(()) => {}
+        Ok(()) => std::process::exit(0),
         Err(e) => {
             let _ = std::io::stderr().lock().write_all(e.to_string().as_bytes());
             std::process::exit(e.exit_code());
         }
     }
+}
+
+fn main() {
+    install_panic_hook();
+    let args: Vec<OsString> = std::env::args_os().collect();
+    let worker =
+        std::thread::Builder::new().stack_size(STACK_BYTES).spawn(move || run_and_exit(args));
+    let failed = match worker {
+        Ok(handle) => handle.join().is_err(),
+        Err(e) => {
+            let _ = writeln!(std::io::stderr(), "error: internal: cannot start the command: {e}");
+            true
+        }
+    };
+    // The worker exits the process itself; a join error means it panicked,
+    // and the hook has already reported it.
+    std::process::exit(i32::from(failed));
 }

@@ -2,7 +2,7 @@
 //! coefficient as a text table, as JSON by name, or the HTML report.
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
-use zplane::motor::{DcMotor, MotorError, report};
+use zplane::motor::{DcMotor, MotorError, Quantity, Value, report};
 
 use crate::Output;
 use crate::error::CliError;
@@ -17,6 +17,12 @@ pub(crate) fn command() -> Command {
                 .value_name("DIR")
                 .help("write the self-contained HTML report into DIR and print its path"),
         )
+        .arg(
+            Arg::new("force")
+                .long("force")
+                .action(ArgAction::SetTrue)
+                .help("with --out: replace a report already in DIR"),
+        )
         .arg(Arg::new("set").long("set").value_name("NAME=VALUE").action(ArgAction::Append).help(
             "change a motor parameter (Rp, Lp, Kt, Ke, Jm, T), e.g. --set Rp=5.2; repeatable",
         ))
@@ -30,6 +36,67 @@ fn motor_err(e: MotorError) -> CliError {
         }
         other => CliError::Failed { message: other.to_string() },
     }
+}
+
+/// The `--set` arguments as given, for messages (`T=1000`).
+fn sets(m: &ArgMatches) -> Vec<String> {
+    m.get_many::<String>("set").into_iter().flatten().cloned().collect()
+}
+
+/// A motor error in terms of what the user set: the report's own settings
+/// (such as the responses' duration) are not the user's, so an error there
+/// caused by a `--set T=…` speaks of `T`.
+fn motor_err_for(e: MotorError, m: &ArgMatches) -> CliError {
+    if let MotorError::BadValue { name, value, .. } = &e
+        && name == "duration"
+    {
+        let t = sets(m)
+            .into_iter()
+            .find(|s| s.split_once('=').is_some_and(|(n, _)| n.trim().eq_ignore_ascii_case("t")));
+        if let Some(t) = t {
+            let min = value
+                .parse::<f64>()
+                .map_or(String::new(), |d| format!(" (at least {} s)", crate::num::real(d / 1e6)));
+            return CliError::bad(format!(
+                "--set {t}: the sample period is too short: the report's responses are {value} s long and would need more than 1e6 samples; expected a larger T{min}"
+            ));
+        }
+    }
+    motor_err(e)
+}
+
+/// Refuses derived quantities that are not finite: parameters far from the
+/// seeds' make some derivations overflow (`--set T=1000` makes `e^{-T/τ}`
+/// underflow and divide by zero), and NaN or infinity in a table is not an
+/// answer.
+fn check_finite(qs: &[Quantity], m: &ArgMatches) -> Result<(), CliError> {
+    let finite = |v: &Value| match v {
+        Value::Real(x) => x.is_finite(),
+        Value::Complex { re, im } => re.is_finite() && im.is_finite(),
+        Value::Coeffs { values, .. } | Value::Series(values) => {
+            values.iter().all(|x| x.is_finite())
+        }
+        _ => true,
+    };
+    let bad: Vec<&str> = qs.iter().filter(|q| !finite(&q.value)).map(|q| q.name.as_str()).collect();
+    if bad.is_empty() {
+        return Ok(());
+    }
+    let shown: Vec<&str> = bad.iter().take(3).copied().collect();
+    let more = if bad.len() > 3 { format!(" and {} more", bad.len() - 3) } else { String::new() };
+    let set = sets(m);
+    let msg = format!(
+        "{} derived quantities are not finite ({}{more}): the derivation overflows",
+        bad.len(),
+        shown.join(", ")
+    );
+    if set.is_empty() {
+        return Err(CliError::Failed { message: msg });
+    }
+    Err(CliError::bad(format!(
+        "with --set {}: {msg}; expected parameters closer to the seeds' motor",
+        set.join(" --set ")
+    )))
 }
 
 /// The motor of the seeds with the `--set` changes applied, in order.
@@ -49,11 +116,21 @@ fn motor(m: &ArgMatches) -> Result<DcMotor, CliError> {
 /// Runs `motor`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let motor = motor(m)?;
+    let qs = report::quantities(&motor).map_err(|e| motor_err_for(e, m))?;
+    check_finite(&qs, m)?;
     if let Some(dir) = m.get_one::<String>("out") {
-        let path = report::write_report(&motor, std::path::Path::new(dir)).map_err(motor_err)?;
+        let target = std::path::Path::new(dir).join(report::REPORT_FILE);
+        if target.exists() && !m.get_flag("force") {
+            return Err(CliError::bad(format!(
+                "--out {dir}: {} already exists; expected a new directory, or --force to replace it",
+                target.display()
+            )));
+        }
+        let path = report::write_report(&motor, std::path::Path::new(dir))
+            .map_err(|e| motor_err_for(e, m))?;
         let path = path.display().to_string();
         if out.json {
-            let mut v = report::json(&motor).map_err(motor_err)?;
+            let mut v = report::json(&motor).map_err(|e| motor_err_for(e, m))?;
             v["report"] = serde_json::json!(path);
             out.json(&v);
         } else {
@@ -62,11 +139,10 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         return Ok(());
     }
     if out.json {
-        let v = report::json(&motor).map_err(motor_err)?;
+        let v = report::json(&motor).map_err(|e| motor_err_for(e, m))?;
         out.json(&v);
         return Ok(());
     }
-    let qs = report::quantities(&motor).map_err(motor_err)?;
     out.text(&report::text_table(&qs));
     Ok(())
 }

@@ -1,0 +1,233 @@
+//! Hostile input: every reproducer of the bounded-work checklist, run through
+//! the built binary with a timeout and a cap on the output it may print.
+//!
+//! Each case states its exit status and a piece of the message; an input
+//! refused by a limit must name the limit. Expected values are closed forms
+//! worked in the comments.
+
+use std::io::Read;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Longest any case may run.
+const TIMEOUT: Duration = Duration::from_secs(10);
+
+/// Most bytes any case may print on stdout or stderr.
+const OUTPUT_CAP: u64 = 1 << 20;
+
+#[derive(Debug)]
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+    took: Duration,
+}
+
+/// Runs the binary with `args` (and `env`), killing it after [`TIMEOUT`]
+/// and reading at most [`OUTPUT_CAP`] bytes of each stream.
+fn run_env(args: &[&str], env: &[(&str, &str)]) -> Run {
+    let start = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_zplane"))
+        .args(args)
+        .envs(env.iter().copied())
+        .env("RUST_BACKTRACE", "1")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the zplane binary runs");
+    let capped = |r: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut buf = Vec::new();
+            if let Some(r) = r {
+                let mut r = r.take(OUTPUT_CAP + 1);
+                let _ = r.read_to_end(&mut buf);
+                // Drain the rest so that the child is never blocked on a pipe.
+                let _ = std::io::copy(&mut r.into_inner(), &mut std::io::sink());
+            }
+            buf
+        })
+    };
+    let out = capped(child.stdout.take().map(|s| Box::new(s) as Box<dyn Read + Send>));
+    let err = capped(child.stderr.take().map(|s| Box::new(s) as Box<dyn Read + Send>));
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("wait") {
+            break s;
+        }
+        if start.elapsed() > TIMEOUT {
+            let _ = child.kill();
+            panic!("{args:?}: still running after {TIMEOUT:?}");
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    let (out, err) = (out.join().expect("stdout"), err.join().expect("stderr"));
+    assert!(out.len() as u64 <= OUTPUT_CAP, "{args:?}: more than {OUTPUT_CAP} bytes on stdout");
+    assert!(err.len() as u64 <= OUTPUT_CAP, "{args:?}: more than {OUTPUT_CAP} bytes on stderr");
+    Run {
+        code: status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out).into_owned(),
+        stderr: String::from_utf8_lossy(&err).into_owned(),
+        took: start.elapsed(),
+    }
+}
+
+fn run(args: &[&str]) -> Run {
+    run_env(args, &[])
+}
+
+/// A bad input: exit 2, one `error:` message containing `what`, no panic.
+fn refused(args: &[&str], what: &str) -> Run {
+    let r = run(args);
+    let shown: Vec<&str> = args.iter().map(|a| if a.len() > 60 { &a[..60] } else { a }).collect();
+    assert_eq!(r.code, 2, "{shown:?}: {}", r.stderr);
+    assert!(r.stdout.is_empty(), "{shown:?}: {}", r.stdout);
+    assert!(r.stderr.starts_with("error:"), "{shown:?}: {}", r.stderr);
+    assert!(r.stderr.contains(what), "{shown:?}: expected {what:?} in {}", r.stderr);
+    assert!(!r.stderr.contains("panicked") && !r.stderr.contains("internal"), "{}", r.stderr);
+    r
+}
+
+/// A good input: exit 0.
+fn accepted(args: &[&str]) -> Run {
+    let r = run(args);
+    let shown: Vec<&str> = args.iter().map(|a| if a.len() > 60 { &a[..60] } else { a }).collect();
+    assert_eq!(r.code, 0, "{shown:?}: {}", r.stderr);
+    r
+}
+
+fn nested(depth: usize, inner: &str) -> String {
+    format!("{}{inner}{}", "(".repeat(depth), ")".repeat(depth))
+}
+
+#[test]
+fn long_sums_are_read() {
+    // Σ_{k=1}^{10000} z = 10000 z.
+    let sum = vec!["z"; 10_000].join(" + ");
+    let r = accepted(&["tf", &sum]);
+    assert!(r.stdout.contains("G(z) = 10000z"), "{}", r.stdout);
+    // 10000 z - 1 has the one root 1/10000.
+    let r = accepted(&["--json", "roots", &format!("{sum} - 1")]);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).expect("JSON");
+    assert_eq!(v["roots"][0]["exact"], "0.0001", "{}", r.stdout);
+}
+
+#[test]
+fn deep_nesting_is_refused_with_the_limit() {
+    let deep = nested(6000, "z");
+    refused(&["tf", &deep], "nesting limit");
+    refused(&["roots", &deep], "nesting limit");
+    refused(&["tf", &format!("z {}z", "-".repeat(6000))], "nesting limit");
+    // At the limit (200 levels) the expression is read: ((…(z)…)) = z.
+    let r = accepted(&["tf", &nested(200, "z")]);
+    assert!(r.stdout.contains("G(z) = z"), "{}", r.stdout);
+    // The same in a diagram block.
+    let dir = tempdir("nesting");
+    let file = dir.join("deep.zpd");
+    let text =
+        format!("input R\nsampler R* R\nblock G R* = {}\noutput Y G\n", nested(6000, "1/(s + 1)"));
+    std::fs::write(&file, text).expect("write the diagram");
+    refused(&["diagram", file.to_str().expect("path")], "nesting limit");
+}
+
+#[test]
+fn degree_after_expansion_is_refused_before_expanding() {
+    let r = refused(&["roots", "(z^10000)^10000"], "degree limit of 10000");
+    assert!(r.took < Duration::from_secs(2), "{:?}", r.took);
+    refused(&["tf", "((z + 1)^100)^101"], "degree limit");
+}
+
+#[test]
+fn malformed_and_oversized_literals() {
+    refused(&["tf", "1.2.3"], "second decimal point");
+    let long = format!("1.{}", "3".repeat(10_000));
+    refused(&["tf", &long], "limit is 1000 digits");
+    refused(&["roots", &format!("z - {long}")], "limit is 1000 digits");
+}
+
+#[test]
+fn files_are_read_up_to_the_input_limit() {
+    let r = refused(&["diagram", "/dev/zero"], "input limit of 1048576 bytes");
+    assert!(r.took < Duration::from_secs(5), "{:?}", r.took);
+}
+
+#[test]
+fn dead_time_is_bounded_in_samples() {
+    // 1e9 s at T = 0.1 s is 10^10 sample periods.
+    refused(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "1e9"], "delay limit of 1000");
+    // 100 s at T = 0.1 s is exactly 1000 periods: accepted.
+    accepted(&["c2d", "1/(s + 1)", "--T", "0.1", "--delay", "100"]);
+}
+
+#[test]
+fn step_samples_are_fast_and_bounded() {
+    // Ten thousand samples of y(k) = 1 - 0.9^k in milliseconds, not minutes.
+    let r = accepted(&["step", "0.1/(z - 0.9)", "--n", "10000"]);
+    assert!(r.took < Duration::from_secs(3), "{:?}", r.took);
+    assert!(r.stdout.contains("samples in floating point"), "{}", &r.stdout[..200]);
+    // Past 100 samples they are computed in f64, each within the stated bound
+    // of the closed form 1 - 0.9^k.
+    let r = accepted(&["--json", "step", "0.1/(z - 0.9)", "--n", "200"]);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).expect("JSON");
+    let bound = v["y_error_bound"].as_f64().expect("a bound");
+    assert!(bound > 0.0 && bound < 1e-6, "{bound}");
+    for (k, y) in v["y"].as_array().expect("samples").iter().enumerate() {
+        let want = 1.0 - 0.9f64.powi(k as i32);
+        let got = y.as_f64().expect("a number");
+        assert!((got - want).abs() <= bound + 1e-15, "y({k}) = {got}, want {want}");
+    }
+    assert!(v["y_exact"].is_null());
+    refused(&["step", "0.1/(z - 0.9)", "--n", "1000000"], "100000");
+    refused(&["step", "0.1/(z - 0.9)", "--n", "5000", "--exact"], "exact-samples limit is 1000");
+    refused(&["invz", "z/(z - 0.9)", "--n", "5000"], "exact-samples limit is 1000");
+}
+
+#[test]
+fn roots_degree_is_bounded() {
+    let r = refused(&["roots", "(z + 1)^1500"], "roots degree limit of 1000");
+    assert!(r.took < Duration::from_secs(2), "{:?}", r.took);
+    refused(&["roots", "z^10000 - 1"], "roots degree limit of 1000");
+    let p: Vec<String> = (0..=5000).map(|k| format!("{}z^{k}", k % 7 + 1)).collect();
+    refused(&["roots", &p.join(" + ")], "degree 5000");
+}
+
+#[test]
+fn duplicate_parameters_are_refused() {
+    refused(&["tf", "K/(z - 1)", "--param", "K,K"], "'K' is declared twice");
+}
+
+#[test]
+fn motor_parameters_that_break_the_derivation() {
+    let r = refused(&["motor", "--set", "T=1000"], "not finite");
+    assert!(r.stderr.contains("--set T=1000"), "{}", r.stderr);
+    let r = refused(&["motor", "--set", "T=1e-300"], "--set T=1e-300");
+    assert!(r.stderr.contains("sample period is too short"), "{}", r.stderr);
+    assert!(!r.stderr.contains("`duration`"), "{}", r.stderr);
+}
+
+#[test]
+fn motor_report_is_not_overwritten_silently() {
+    let dir = tempdir("motor-out");
+    let d = dir.to_str().expect("path");
+    accepted(&["motor", "--out", d]);
+    refused(&["motor", "--out", d], "already exists");
+    accepted(&["motor", "--out", d, "--force"]);
+}
+
+#[test]
+fn a_panic_is_reported_without_a_backtrace() {
+    // The binary panics on purpose under this variable (debug builds only).
+    let r = run_env(&["tf", "z"], &[("ZPLANE_TEST_INTERNAL_PANIC", "1")]);
+    if cfg!(debug_assertions) {
+        assert_eq!(r.code, 1, "{r:?}");
+        assert!(r.stderr.starts_with("error: internal: deliberate panic"), "{}", r.stderr);
+        assert!(!r.stderr.contains("backtrace") && !r.stderr.contains("panicked"), "{}", r.stderr);
+        assert_eq!(r.stderr.lines().count(), 1, "{}", r.stderr);
+    }
+}
+
+/// A fresh directory under cargo's temporary directory for tests.
+fn tempdir(name: &str) -> std::path::PathBuf {
+    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("hostile-{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("create the directory");
+    d
+}
