@@ -133,6 +133,7 @@ fn degree_after_expansion_is_refused_before_expanding() {
     let r = refused(&["roots", "(z^10000)^10000"], "degree limit of 10000");
     assert!(r.took < Duration::from_secs(2), "{:?}", r.took);
     refused(&["tf", "((z + 1)^100)^101"], "degree limit");
+    refused(&["tf", "(z + 1)^10000"], "work limit");
 }
 
 #[test]
@@ -182,7 +183,8 @@ fn step_samples_are_fast_and_bounded() {
 
 #[test]
 fn roots_degree_is_bounded() {
-    let r = refused(&["roots", "(z + 1)^1500"], "roots degree limit of 1000");
+    // (z + 1)^1500 is refused by the parser's work estimate before it is expanded.
+    let r = refused(&["roots", "(z + 1)^1500"], "work limit");
     assert!(r.took < Duration::from_secs(2), "{:?}", r.took);
     refused(&["roots", "z^10000 - 1"], "roots degree limit of 1000");
     let p: Vec<String> = (0..=5000).map(|k| format!("{}z^{k}", k % 7 + 1)).collect();

@@ -54,6 +54,17 @@ pub const MAX_DEPTH: usize = 200;
 /// once by evaluation, so the bound can exceed the true degree there).
 pub const MAX_DEGREE: u64 = 10_000;
 
+/// Largest estimated cost of expanding an expression exactly, in
+/// coefficient operations weighted by their size in 64-bit words. Products
+/// and powers of polynomials with several terms cost the product of their
+/// term counts, and exact coefficients grow with every power: `(z + 1)^500`
+/// (about 4·10^6) is accepted, `(z + 1)^1500` (about 10^8, minutes of exact
+/// arithmetic) is not. Powers and products of monomials (`z^10000`,
+/// `3/4 z^2`) cost almost nothing. The estimate is computed while parsing,
+/// before anything is expanded; it is an estimate (of the order of the work),
+/// not a bound.
+pub const MAX_EXPANSION_WORK: u64 = 20_000_000;
+
 /// Most digits accepted in one numeric literal (mantissa digits, before and
 /// after the point together). Ten thousand digits of input are ~33,000 bits
 /// of exact rational; every later step (gcd, roots, printing) is paid on
@@ -262,6 +273,8 @@ struct Parser<'a> {
     var: Option<(Var, usize)>,
     /// Current nesting of parentheses and prefix signs.
     depth: usize,
+    /// Estimated cost of the expansion so far (see [`MAX_EXPANSION_WORK`]).
+    work: u64,
 }
 
 /// Upper bounds on the degrees of the numerator and the denominator an
@@ -275,11 +288,39 @@ struct Deg {
     den: u64,
     num_mono: bool,
     den_mono: bool,
+    /// Estimated number of terms of the larger of numerator and denominator.
+    terms: u64,
+    /// Estimated size of the coefficients in bits.
+    bits: u64,
+}
+
+/// `log2(n)` rounded up, at least 0.
+fn log2_up(n: u64) -> u64 {
+    u64::from(64 - n.saturating_sub(1).leading_zeros())
+}
+
+/// Size in 64-bit words of a coefficient of `bits` bits, at least 1.
+fn words(bits: u64) -> u64 {
+    bits.div_ceil(64).max(1)
 }
 
 impl Deg {
-    const CONST: Deg = Deg { num: 0, den: 0, num_mono: true, den_mono: true };
-    const VAR: Deg = Deg { num: 1, den: 0, num_mono: true, den_mono: true };
+    const VAR: Deg = Deg { num: 1, den: 0, num_mono: true, den_mono: true, terms: 1, bits: 1 };
+
+    /// A constant of `bits` bits.
+    fn constant(bits: u64) -> Deg {
+        Deg { num: 0, den: 0, num_mono: true, den_mono: true, terms: 1, bits: bits.max(1) }
+    }
+
+    /// The most terms a result of these degrees can have.
+    fn cap(&self, terms: u64) -> u64 {
+        terms.min(self.num.max(self.den).saturating_add(1)).max(1)
+    }
+
+    /// The estimated cost of a product of `self` and `o`.
+    fn mul_work(self, o: Deg) -> u64 {
+        self.terms.saturating_mul(o.terms).saturating_mul(words(self.bits.saturating_add(o.bits)))
+    }
 
     fn add(self, o: Deg) -> Deg {
         // a/b ± c/d = (a d ± c b)/(b d), or over the larger of two monomials.
@@ -290,23 +331,35 @@ impl Deg {
         };
         let num = (self.num.saturating_add(den - self.den.min(den)))
             .max(o.num.saturating_add(den - o.den.min(den)));
-        Deg { num, den, num_mono: false, den_mono: self.den_mono && o.den_mono }
+        let mut d = Deg {
+            num,
+            den,
+            num_mono: false,
+            den_mono: self.den_mono && o.den_mono,
+            terms: 0,
+            bits: self.bits.max(o.bits).saturating_add(1),
+        };
+        d.terms = d.cap(self.terms.saturating_add(o.terms));
+        d
     }
     fn mul(self, o: Deg) -> Deg {
-        Deg {
+        let mut d = Deg {
             num: self.num.saturating_add(o.num),
             den: self.den.saturating_add(o.den),
             num_mono: self.num_mono && o.num_mono,
             den_mono: self.den_mono && o.den_mono,
-        }
+            terms: 0,
+            bits: self.bits.saturating_add(o.bits).saturating_add(log2_up(self.terms.min(o.terms))),
+        };
+        d.terms = d.cap(self.terms.saturating_mul(o.terms));
+        d
     }
     fn div(self, o: Deg) -> Deg {
-        Deg {
-            num: self.num.saturating_add(o.den),
-            den: self.den.saturating_add(o.num),
-            num_mono: self.num_mono && o.den_mono,
-            den_mono: self.den_mono && o.num_mono,
-        }
+        let mut d = self.mul(o);
+        (d.num, d.den) = (self.num.saturating_add(o.den), self.den.saturating_add(o.num));
+        (d.num_mono, d.den_mono) = (self.num_mono && o.den_mono, self.den_mono && o.num_mono);
+        d.terms = d.cap(self.terms.saturating_mul(o.terms));
+        d
     }
     fn pow(self, n: i64) -> Deg {
         let k = n.unsigned_abs();
@@ -315,7 +368,30 @@ impl Deg {
         } else {
             (self.den, self.num, self.den_mono, self.num_mono)
         };
-        Deg { num: a.saturating_mul(k), den: b.saturating_mul(k), num_mono: am, den_mono: bm }
+        let mut d = Deg {
+            num: a.saturating_mul(k),
+            den: b.saturating_mul(k),
+            num_mono: am,
+            den_mono: bm,
+            terms: 1,
+            // The multinomial coefficients add about k log2(terms) bits.
+            // (±1)^k stays 1 bit.
+            bits: (if self.bits <= 1 { 1 } else { self.bits.saturating_mul(k) })
+                .saturating_add(k.saturating_mul(log2_up(self.terms))),
+        };
+        d.terms = if self.terms <= 1 { 1 } else { d.cap(u64::MAX) };
+        d
+    }
+
+    /// The estimated cost of raising `self` to the power `n` by squaring: the
+    /// last squaring dominates, on operands of half the result's size.
+    fn pow_work(self, n: i64) -> u64 {
+        if self.terms <= 1 {
+            return log2_up(n.unsigned_abs())
+                .saturating_mul(words(self.bits.saturating_mul(n.unsigned_abs())));
+        }
+        let r = self.pow(n);
+        r.terms.saturating_mul(r.terms).saturating_mul(words(r.bits)) / 2
     }
 }
 
@@ -363,7 +439,14 @@ impl Parser<'_> {
 
     /// A node with its degree bound, refused when the bound passes
     /// [`MAX_DEGREE`].
-    fn node(kind: ExprKind, start: usize, end: usize, d: Deg) -> Result<(Expr, Deg), ParseError> {
+    fn node(
+        &mut self,
+        kind: ExprKind,
+        start: usize,
+        end: usize,
+        d: Deg,
+        work: u64,
+    ) -> Result<(Expr, Deg), ParseError> {
         let worst = d.num.max(d.den);
         if worst > MAX_DEGREE {
             let shown =
@@ -373,6 +456,21 @@ impl Parser<'_> {
                 end,
                 format!(
                     "the degree after expansion could reach {shown}, above the degree limit of {MAX_DEGREE}; expected a polynomial or ratio of degree at most {MAX_DEGREE}"
+                ),
+            ));
+        }
+        self.work = self.work.saturating_add(work);
+        if self.work > MAX_EXPANSION_WORK {
+            return Err(ParseError::new(
+                start,
+                end,
+                format!(
+                    "expanding this exactly would take about {} coefficient operations, above the work limit of {MAX_EXPANSION_WORK}; expected a smaller power or product",
+                    if self.work == u64::MAX {
+                        "more than 2^64".to_string()
+                    } else {
+                        format!("{:.1e}", self.work as f64)
+                    }
                 ),
             ));
         }
@@ -395,7 +493,14 @@ impl Parser<'_> {
             } else {
                 ExprKind::Sub(Box::new(lhs), Box::new(rhs))
             };
-            (lhs, ld) = Self::node(kind, start, end, ld.add(rd))?;
+            // Over monomial denominators a term is added in place; other
+            // denominators are cross-multiplied.
+            let work = if ld.den_mono && rd.den_mono {
+                rd.terms.saturating_mul(words(rd.bits))
+            } else {
+                ld.mul_work(rd)
+            };
+            (lhs, ld) = self.node(kind, start, end, ld.add(rd), work)?;
         }
         Ok((lhs, ld))
     }
@@ -417,12 +522,13 @@ impl Parser<'_> {
             };
             let (rhs, rd) = self.factor()?;
             let (start, end) = (lhs.start, rhs.end);
+            let work = ld.mul_work(rd);
             let (kind, d) = if div {
                 (ExprKind::Div(Box::new(lhs), Box::new(rhs)), ld.div(rd))
             } else {
                 (ExprKind::Mul(Box::new(lhs), Box::new(rhs)), ld.mul(rd))
             };
-            (lhs, ld) = Self::node(kind, start, end, d)?;
+            (lhs, ld) = self.node(kind, start, end, d, work)?;
         }
         Ok((lhs, ld))
     }
@@ -460,7 +566,8 @@ impl Parser<'_> {
             return Err(self.err_here("a second '^' is ambiguous; use parentheses"));
         }
         let start = base.start;
-        Self::node(ExprKind::Pow(Box::new(base), n), start, end, bd.pow(n))
+        let work = bd.pow_work(n);
+        self.node(ExprKind::Pow(Box::new(base), n), start, end, bd.pow(n), work)
     }
 
     fn exponent(&mut self) -> Result<(i64, usize), ParseError> {
@@ -514,12 +621,17 @@ impl Parser<'_> {
         match self.peek().cloned() {
             Some(Tok::Num(q)) => {
                 self.pos += 1;
-                Ok((Expr { kind: ExprKind::Num(q), start, end }, Deg::CONST))
+                // 1 bit for ±1, so that its powers stay small.
+                let bits = (q.numer().bits() + q.denom().bits()).saturating_sub(1);
+                Ok((Expr { kind: ExprKind::Num(q), start, end }, Deg::constant(bits)))
             }
             Some(Tok::Ident(name)) => {
                 self.pos += 1;
                 if self.opts.params.contains(&name) {
-                    return Ok((Expr { kind: ExprKind::Param(name), start, end }, Deg::CONST));
+                    return Ok((
+                        Expr { kind: ExprKind::Param(name), start, end },
+                        Deg::constant(1),
+                    ));
                 }
                 if let Some(v) = var_of(&name) {
                     if let Some(want) = self.opts.var {
@@ -615,7 +727,7 @@ pub fn parse_expr(input: &str, opts: &ParseOptions) -> Result<Parsed, ParseError
     if toks.is_empty() {
         return Err(ParseError::new(0, input.len(), "empty input; expected an expression"));
     }
-    let mut p = Parser { toks, pos: 0, len: input.len(), opts, var: None, depth: 0 };
+    let mut p = Parser { toks, pos: 0, len: input.len(), opts, var: None, depth: 0, work: 0 };
     let (expr, _) = p.expr()?;
     if p.pos < p.toks.len() {
         let msg = if p.peek() == Some(&Tok::RParen) {
@@ -1103,7 +1215,8 @@ mod tests {
         assert!(e.message.contains("degree limit of 10000"), "{}", e.message);
         assert!(e.message.contains("100000000"), "{}", e.message);
         assert!(err("(z^100)^101").message.contains("10100"));
-        assert!(err("1/(z^5001 (z + 1)^5000)").message.contains("degree limit"));
+        assert!(err("1/(z^5001 z^5000)").message.contains("degree limit"));
+        assert!(err("1/(z^5001 (z + 1)^5000)").message.contains("work limit"));
         // Exactly at the limit is accepted: (z^100)^100 = z^10000.
         assert_eq!(parse_ratio_q("(z^100)^100").unwrap().0.num.degree(), Some(10_000));
         // A polynomial in z^-1 of 3000 terms stays over the one denominator
@@ -1150,5 +1263,27 @@ mod tests {
         assert_eq!((e.start, e.end), (6, 7));
         let e = err("z + (0 z)^-2");
         assert!(e.message.contains("negative power"));
+    }
+}
+
+#[cfg(test)]
+mod work_tests {
+    use super::*;
+
+    #[test]
+    fn costly_expansions_are_refused_cheap_ones_are_not() {
+        // (z + 1)^1500: 1501 terms of up to ~1500 bits, squared: ~10^8 > the limit.
+        let e = parse_ratio_q("(z + 1)^1500").unwrap_err();
+        assert!(e.message.contains("work limit"), "{}", e.message);
+        let e = parse_ratio_q("((10^10000)^10000)").unwrap_err();
+        assert!(e.message.contains("work limit"), "{}", e.message);
+        // (z + 1)^300 is accepted: its middle coefficient is C(300, 150).
+        let (r, _) = parse_ratio_q("(z + 1)^300").unwrap();
+        let c150: num_bigint::BigInt = (151..=300u32).product::<num_bigint::BigInt>()
+            / (1..=150u32).product::<num_bigint::BigInt>();
+        assert_eq!(r.num.coeff(150), Q::from_integer(c150));
+        // Monomials and long sums cost little.
+        assert!(parse_ratio_q("z^10000 - 3/4 z^9999").is_ok());
+        assert!(parse_ratio_q(&vec!["7/3 z"; 10_000].join(" + ")).is_ok());
     }
 }
