@@ -432,6 +432,9 @@ struct P<'a> {
     toks: &'a [(Tok, usize, usize)],
     pos: usize,
     len: usize,
+    /// Nesting of brackets and prefix signs, at most
+    /// [`MAX_DEPTH`](zplane_poly::parse::MAX_DEPTH) as in every expression.
+    depth: usize,
 }
 
 impl P<'_> {
@@ -444,6 +447,17 @@ impl P<'_> {
     fn err(&self, msg: &str) -> ParseError {
         let (s, e) = self.span();
         ParseError::new(s, e, msg)
+    }
+    /// Enters one level of nesting, or refuses past the nesting limit.
+    fn enter(&mut self) -> Result<(), ParseError> {
+        use zplane_poly::parse::MAX_DEPTH;
+        if self.depth >= MAX_DEPTH {
+            return Err(self.err(&format!(
+                "nested too deeply: more than {MAX_DEPTH} levels of brackets and signs (the nesting limit); expected a flatter expression"
+            )));
+        }
+        self.depth += 1;
+        Ok(())
     }
     fn expr(&mut self) -> Result<Lin, ParseError> {
         let mut acc = self.term()?;
@@ -499,12 +513,18 @@ impl P<'_> {
     fn factor(&mut self) -> Result<Lin, ParseError> {
         match self.peek() {
             Some(Tok::Minus) => {
+                self.enter()?;
                 self.pos += 1;
-                Ok(self.factor()?.scale(&Q::from_integer((-1).into())))
+                let f = self.factor()?.scale(&Q::from_integer((-1).into()));
+                self.depth -= 1;
+                Ok(f)
             }
             Some(Tok::Plus) => {
+                self.enter()?;
                 self.pos += 1;
-                self.factor()
+                let f = self.factor();
+                self.depth -= 1;
+                f
             }
             _ => self.power(),
         }
@@ -561,8 +581,10 @@ impl P<'_> {
                 Ok(l)
             }
             Some(Tok::Open) => {
+                self.enter()?;
                 self.pos += 1;
                 let inner = self.expr()?;
+                self.depth -= 1;
                 if self.peek() != Some(&Tok::Close) {
                     return Err(self.err("expected a closing bracket"));
                 }
@@ -607,7 +629,7 @@ impl DiffEq<Q> {
                     "expected an expression on this side of '='",
                 ));
             }
-            let mut p = P { toks: range, pos: 0, len: end };
+            let mut p = P { toks: range, pos: 0, len: end, depth: 0 };
             let l = p.expr()?;
             if p.pos < range.len() {
                 return Err(p.err("expected an operator, '=' or the end of input"));
@@ -721,5 +743,17 @@ mod tests {
             let e = DiffEq::parse(s).unwrap_err().to_string();
             assert!(e.contains(want), "{s}: {e}");
         }
+    }
+
+    #[test]
+    fn nesting_is_bounded() {
+        // 200 brackets are read: y(k) = [[…0.5…]] u(k-1).
+        let ok = format!("y(k) = {}0.5{} u(k-1)", "[".repeat(200), "]".repeat(200));
+        assert_eq!(DiffEq::parse(&ok).unwrap().to_string(), "y(k) = 0.5u(k-1)");
+        let deep = format!("y(k) = {}u(k-1){}", "(".repeat(6000), ")".repeat(6000));
+        let e = DiffEq::parse(&deep).unwrap_err().to_string();
+        assert!(e.contains("nesting limit"), "{e}");
+        let signs = format!("y(k) = {}u(k-1)", "-".repeat(6000));
+        assert!(DiffEq::parse(&signs).unwrap_err().to_string().contains("nesting limit"));
     }
 }
