@@ -76,22 +76,25 @@ pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
     Ok(names)
 }
 
-/// Highest degree `roots` solves: every root of a degree-1000 polynomial
-/// comes out in about a second; `(z + 1)^1500` and `z^10000 - 1` took
-/// minutes, so higher degrees are bad input with the limit named.
-pub(crate) const MAX_ROOTS_DEGREE: usize = 1000;
+/// Highest degree of a numerator or denominator the commands accept:
+/// every command finds roots of what it reads (`roots`, the zeros and poles
+/// of `tf`, `c2d`, `step`, …), and those of a degree-1000 polynomial take
+/// about a second, while `z^10000 - 1` took 20 s and 1.6 GB. Higher degrees
+/// are bad input with the limit named.
+pub(crate) const MAX_COMMAND_DEGREE: usize = 1000;
 
-/// Refuses a `roots` polynomial above [`MAX_ROOTS_DEGREE`] (a parse error is
-/// reported as `roots` would report it).
-pub(crate) fn roots_degree_limit(m: &ArgMatches) -> Result<(), CliError> {
-    let text = m.get_one::<String>("poly").map_or("", String::as_str);
-    let p = poly("<poly>", text)?;
-    match p.degree() {
-        Some(d) if d > MAX_ROOTS_DEGREE => Err(CliError::bad(format!(
-            "in <poly>: the polynomial has degree {d}, above the roots degree limit of {MAX_ROOTS_DEGREE}; expected degree at most {MAX_ROOTS_DEGREE}"
-        ))),
-        _ => Ok(()),
+/// Refuses a ratio whose numerator or denominator passes
+/// [`MAX_COMMAND_DEGREE`].
+fn check_degree<C: zplane::poly::Coeff>(what: &str, r: &Ratio<C>) -> Result<(), CliError> {
+    for (part, p) in [("numerator", &r.num), ("denominator", &r.den)] {
+        if let Some(d) = p.degree().filter(|d| *d > MAX_COMMAND_DEGREE) {
+            let part = if r.den.degree() == Some(0) { "polynomial" } else { part };
+            return Err(CliError::bad(format!(
+                "in {what}: the {part} has degree {d}, above the command degree limit of {MAX_COMMAND_DEGREE}; expected degree at most {MAX_COMMAND_DEGREE}"
+            )));
+        }
     }
+    Ok(())
 }
 
 /// A parse error of the symbolic parser, positioned in `text`.
@@ -112,7 +115,9 @@ pub(crate) fn sym_ratio(
     reject_flag(text)?;
     check_size(what, text)?;
     let opts = ParseOptions { var: None, params: names.to_vec() };
-    parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))
+    let (r, var) = parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))?;
+    check_degree(what, &r)?;
+    Ok((r, var))
 }
 
 /// An exact ratio of polynomials parsed from `text`, with the domain
@@ -126,6 +131,7 @@ pub(crate) fn ratio(what: &str, text: &str) -> Result<(Ratio<Q>, Option<Var>), C
         .expr
         .eval_ratio(&|q| q.clone(), &|_| None)
         .map_err(|e| CliError::parse(what, text, e))?;
+    check_degree(what, &r)?;
     Ok((r, parsed.var))
 }
 
@@ -196,6 +202,24 @@ mod tests {
         let p = poly("<poly>", "1 - 3/4z^-1 + 1/8z^-2").unwrap();
         assert_eq!(p.var(), Var::ZInv);
         assert_eq!(p.to_string(), "1 - 0.75z^-1 + 0.125z^-2");
+    }
+
+    #[test]
+    fn arguments_are_bounded_in_size() {
+        // One byte past 1 MiB is refused before parsing; exactly 1 MiB is read.
+        let long = "1".repeat(MAX_INPUT_BYTES + 1);
+        let e = ratio("<expr>", &long).unwrap_err().to_string();
+        assert!(e.contains("1048577 bytes, above the input limit of 1048576"), "{e}");
+        let z = format!("z{}", " ".repeat(MAX_INPUT_BYTES - 1));
+        assert!(ratio("<expr>", &z).is_ok());
+    }
+
+    #[test]
+    fn duplicate_parameters_are_refused() {
+        let m =
+            clap::Command::new("t").arg(param_arg()).get_matches_from(["t", "--param", "K, a,K"]);
+        let e = params(&m).unwrap_err().to_string();
+        assert!(e.contains("'K' is declared twice"), "{e}");
     }
 
     #[test]

@@ -119,10 +119,7 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
     out.json = sub.get_flag("json");
     out.latex = sub.get_flag("latex");
     match name {
-        "roots" => {
-            input::roots_degree_limit(sub)?;
-            roots_cmd::run(sub, out)
-        }
+        "roots" => roots_cmd::run(sub, out),
         "stability" => stability_cmd::run(sub, out),
         "tf" => tf_cmd::run(sub, out),
         "w" => w_cmd::run_w(sub, out),

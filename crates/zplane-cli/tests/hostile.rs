@@ -186,9 +186,12 @@ fn roots_degree_is_bounded() {
     // (z + 1)^1500 is refused by the parser's work estimate before it is expanded.
     let r = refused(&["roots", "(z + 1)^1500"], "work limit");
     assert!(r.took < Duration::from_secs(2), "{:?}", r.took);
-    refused(&["roots", "z^10000 - 1"], "roots degree limit of 1000");
+    refused(&["roots", "z^10000 - 1"], "command degree limit of 1000");
     let p: Vec<String> = (0..=5000).map(|k| format!("{}z^{k}", k % 7 + 1)).collect();
     refused(&["roots", &p.join(" + ")], "degree 5000");
+    // The zeros and poles of tf, c2d, step… are roots too.
+    refused(&["tf", "1/(z^10000 - 1)"], "denominator has degree 10000");
+    refused(&["step", "1/(z^1001 - 0.5)"], "command degree limit");
 }
 
 #[test]
