@@ -295,6 +295,11 @@ fn float_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<f64>, f64), CliError> {
             hs -= d[i] * h[k - i];
         }
         let yk = s / d[0];
+        if !yk.is_finite() {
+            return Err(CliError::bad(format!(
+                "y({k}) overflows the floating-point range (the response grows without bound); expected --n at most {k}"
+            )));
+        }
         mag += (d[0] * yk).abs();
         r_max = r_max.max(gamma * mag);
         let hk = hs / d[0];
@@ -478,9 +483,11 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         (Some(e), _) => out.text(&sample_table(e, &values, t.as_ref())),
         (None, b) => {
             out.text(&sample_table(&[], &values, t.as_ref()));
-            let b = b.filter(|b| b.is_finite()).map_or("unbounded (overflow)".to_string(), |b| {
-                format!("within ±{}", num::real(b))
-            });
+            let b = b
+                .filter(|b| b.is_finite())
+                .map_or("with an error bound too large for floating point".to_string(), |b| {
+                    format!("within ±{}", num::real(b))
+                });
             out.line(&format!(
                 "samples in floating point, each {b} (a first-order error bound); --exact for exact samples"
             ));

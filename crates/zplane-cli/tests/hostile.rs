@@ -177,6 +177,8 @@ fn step_samples_are_fast_and_bounded() {
     }
     assert!(v["y_exact"].is_null());
     refused(&["step", "0.1/(z - 0.9)", "--n", "1000000"], "100000");
+    // 2^k passes the largest f64 (about 2^1024) at k = 1024: an error, not NaN.
+    refused(&["step", "1/(z - 2)", "--n", "2000"], "y(1024) overflows");
     refused(&["step", "0.1/(z - 0.9)", "--n", "5000", "--exact"], "exact-samples limit is 1000");
     refused(&["invz", "z/(z - 0.9)", "--n", "5000"], "exact-samples limit is 1000");
 }
