@@ -43,6 +43,14 @@ pub const MAX_EXPONENT: i64 = 10_000;
 /// exhaust the stack (sums and products of any length are not nesting:
 /// they are read and evaluated iteratively). CPython's parser has the same
 /// limit of 200 nested parentheses.
+///
+/// ```
+/// use zplane_poly::parse::{parse_ratio_q, MAX_DEPTH};
+/// let ok = format!("{}z{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
+/// assert!(parse_ratio_q(&ok).is_ok());
+/// let deep = format!("{}z{}", "(".repeat(MAX_DEPTH + 1), ")".repeat(MAX_DEPTH + 1));
+/// assert!(parse_ratio_q(&deep).unwrap_err().message.contains("nesting limit"));
+/// ```
 pub const MAX_DEPTH: usize = 200;
 
 /// Largest degree an expression may reach after expansion, in its numerator
@@ -52,6 +60,13 @@ pub const MAX_DEPTH: usize = 200;
 /// a product adds the degrees of its factors, a power multiplies them, a sum
 /// of ratios adds their denominators' degrees (equal denominators are kept
 /// once by evaluation, so the bound can exceed the true degree there).
+///
+/// ```
+/// use zplane_poly::parse::parse_ratio_q;
+/// assert!(parse_ratio_q("(z^100)^100").is_ok());
+/// let e = parse_ratio_q("(z^10000)^10000").unwrap_err();
+/// assert!(e.message.contains("degree limit of 10000"));
+/// ```
 pub const MAX_DEGREE: u64 = 10_000;
 
 /// Largest estimated cost of expanding an expression exactly, in
@@ -63,12 +78,24 @@ pub const MAX_DEGREE: u64 = 10_000;
 /// `3/4 z^2`) cost almost nothing. The estimate is computed while parsing,
 /// before anything is expanded; it is an estimate (of the order of the work),
 /// not a bound.
+///
+/// ```
+/// use zplane_poly::parse::parse_ratio_q;
+/// assert!(parse_ratio_q("(z + 1)^300").is_ok());
+/// assert!(parse_ratio_q("(z + 1)^1500").unwrap_err().message.contains("work limit"));
+/// ```
 pub const MAX_EXPANSION_WORK: u64 = 20_000_000;
 
 /// Most digits accepted in one numeric literal (mantissa digits, before and
 /// after the point together). Ten thousand digits of input are ~33,000 bits
 /// of exact rational; every later step (gcd, roots, printing) is paid on
 /// them, so longer literals are rejected as bad input.
+///
+/// ```
+/// use zplane_poly::parse::{parse_ratio_q, MAX_LITERAL_DIGITS};
+/// let long = format!("0.{}", "3".repeat(MAX_LITERAL_DIGITS));
+/// assert!(parse_ratio_q(&long).unwrap_err().message.contains("limit is 1000 digits"));
+/// ```
 pub const MAX_LITERAL_DIGITS: usize = 1_000;
 
 /// A node of the expression tree, with its byte span in the input.
