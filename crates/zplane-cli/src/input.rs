@@ -7,6 +7,44 @@ use zplane::sym::{RatFn, SymError, parse_ratio_sym_with};
 
 use crate::error::CliError;
 
+/// Most bytes read from one argument or file (1 MiB); larger input is bad
+/// input, refused before it is parsed (a file is read no further than this).
+pub(crate) const MAX_INPUT_BYTES: usize = 1 << 20;
+
+/// Refuses an argument longer than [`MAX_INPUT_BYTES`].
+pub(crate) fn check_size(what: &str, text: &str) -> Result<(), CliError> {
+    if text.len() > MAX_INPUT_BYTES {
+        return Err(CliError::bad(format!(
+            "{what} is {} bytes, above the input limit of {MAX_INPUT_BYTES} bytes (1 MiB); expected a shorter input",
+            text.len()
+        )));
+    }
+    Ok(())
+}
+
+/// Reads a file of at most [`MAX_INPUT_BYTES`] bytes as UTF-8 text, reading
+/// no further than one byte past the limit (so `/dev/zero` is refused, not
+/// read until memory runs out).
+pub(crate) fn read_file(path: &str, expected: &str) -> Result<String, CliError> {
+    use std::io::Read;
+    let cannot =
+        |e: std::io::Error| CliError::bad(format!("cannot read {path}: {e}; expected {expected}"));
+    let f = std::fs::File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    f.take(MAX_INPUT_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() > MAX_INPUT_BYTES {
+        return Err(CliError::bad(format!(
+            "{path} is longer than the input limit of {MAX_INPUT_BYTES} bytes (1 MiB); expected {expected}"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        CliError::bad(format!(
+            "{path} is not UTF-8 text (invalid byte at offset {}); expected {expected}",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
 /// The `--param` flag: parameters the coefficients may use.
 pub(crate) fn param_arg() -> clap::Arg {
     clap::Arg::new("param")
@@ -21,7 +59,12 @@ pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
         return Ok(Vec::new());
     };
     let names: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
-    for n in &names {
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(CliError::bad(format!(
+                "--param {list}: '{n}' is declared twice; expected each parameter once"
+            )));
+        }
         let ok = n.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_')
             && n.chars().all(|c| c.is_alphanumeric() || c == '_');
         if !ok || matches!(n.as_str(), "s" | "z" | "w") {
@@ -31,6 +74,27 @@ pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
         }
     }
     Ok(names)
+}
+
+/// Highest degree of a numerator or denominator the commands accept:
+/// every command finds roots of what it reads (`roots`, the zeros and poles
+/// of `tf`, `c2d`, `step`, …), and those of a degree-1000 polynomial take
+/// about a second, while `z^10000 - 1` took 20 s and 1.6 GB. Higher degrees
+/// are bad input with the limit named.
+pub(crate) const MAX_COMMAND_DEGREE: usize = 1000;
+
+/// Refuses a ratio whose numerator or denominator passes
+/// [`MAX_COMMAND_DEGREE`].
+fn check_degree<C: zplane::poly::Coeff>(what: &str, r: &Ratio<C>) -> Result<(), CliError> {
+    for (part, p) in [("numerator", &r.num), ("denominator", &r.den)] {
+        if let Some(d) = p.degree().filter(|d| *d > MAX_COMMAND_DEGREE) {
+            let part = if r.den.degree() == Some(0) { "polynomial" } else { part };
+            return Err(CliError::bad(format!(
+                "in {what}: the {part} has degree {d}, above the command degree limit of {MAX_COMMAND_DEGREE}; expected degree at most {MAX_COMMAND_DEGREE}"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// A parse error of the symbolic parser, positioned in `text`.
@@ -49,20 +113,25 @@ pub(crate) fn sym_ratio(
     names: &[String],
 ) -> Result<(Ratio<RatFn>, Option<Var>), CliError> {
     reject_flag(text)?;
+    check_size(what, text)?;
     let opts = ParseOptions { var: None, params: names.to_vec() };
-    parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))
+    let (r, var) = parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))?;
+    check_degree(what, &r)?;
+    Ok((r, var))
 }
 
 /// An exact ratio of polynomials parsed from `text`, with the domain
 /// variable it used (`None` for a constant).
 pub(crate) fn ratio(what: &str, text: &str) -> Result<(Ratio<Q>, Option<Var>), CliError> {
     reject_flag(text)?;
+    check_size(what, text)?;
     let parsed =
         parse_expr(text, &ParseOptions::default()).map_err(|e| CliError::parse(what, text, e))?;
     let r = parsed
         .expr
         .eval_ratio(&|q| q.clone(), &|_| None)
         .map_err(|e| CliError::parse(what, text, e))?;
+    check_degree(what, &r)?;
     Ok((r, parsed.var))
 }
 
@@ -133,6 +202,24 @@ mod tests {
         let p = poly("<poly>", "1 - 3/4z^-1 + 1/8z^-2").unwrap();
         assert_eq!(p.var(), Var::ZInv);
         assert_eq!(p.to_string(), "1 - 0.75z^-1 + 0.125z^-2");
+    }
+
+    #[test]
+    fn arguments_are_bounded_in_size() {
+        // One byte past 1 MiB is refused before parsing; exactly 1 MiB is read.
+        let long = "1".repeat(MAX_INPUT_BYTES + 1);
+        let e = ratio("<expr>", &long).unwrap_err().to_string();
+        assert!(e.contains("1048577 bytes, above the input limit of 1048576"), "{e}");
+        let z = format!("z{}", " ".repeat(MAX_INPUT_BYTES - 1));
+        assert!(ratio("<expr>", &z).is_ok());
+    }
+
+    #[test]
+    fn duplicate_parameters_are_refused() {
+        let m =
+            clap::Command::new("t").arg(param_arg()).get_matches_from(["t", "--param", "K, a,K"]);
+        let e = params(&m).unwrap_err().to_string();
+        assert!(e.contains("'K' is declared twice"), "{e}");
     }
 
     #[test]
