@@ -74,7 +74,7 @@ fn phi(n: u64) -> u64 {
 fn x_to_the_n_minus_one_is_the_product_of_its_cyclotomic_factors() {
     // x^n - 1 = ∏_{d | n} Φ_d(x): one irreducible factor of degree φ(d) per
     // divisor d (Φ_105 is the first with a coefficient -2).
-    for n in [6u64, 12, 30, 60, 105] {
+    for n in [6u64, 12, 30, 60, 105, 1000] {
         let p: Poly<Q> = format!("z^{n} - 1").parse().unwrap();
         let f = p.factor();
         let mut got: Vec<u64> = f
@@ -90,6 +90,28 @@ fn x_to_the_n_minus_one_is_the_product_of_its_cyclotomic_factors() {
         want.sort_unstable();
         assert_eq!(got, want, "x^{n} - 1");
         assert_eq!(f.expand(), p);
+    }
+}
+
+#[test]
+fn z_to_the_n_plus_one_is_the_product_of_the_cyclotomic_factors_of_2n_not_n() {
+    // z^n + 1 = (z^2n - 1)/(z^n - 1) = ∏_{d | 2n, d ∤ n} Φ_d.
+    for n in [1u64, 4, 15, 360] {
+        let p: Poly<Q> = format!("z^{n} + 1").parse().unwrap();
+        let f = p.factor();
+        let mut got: Vec<u64> = f.factors.iter().map(|(g, _)| g.degree().unwrap() as u64).collect();
+        let mut want: Vec<u64> =
+            (1..=2 * n).filter(|d| (2 * n) % d == 0 && n % d != 0).map(phi).collect();
+        got.sort_unstable();
+        want.sort_unstable();
+        assert_eq!(got, want, "z^{n} + 1");
+        assert_eq!(f.expand(), p);
+        // The same through the general algorithm: each factor irreducible.
+        if n <= 15 {
+            for (g, _) in &f.factors {
+                assert_eq!(g.factor().factors.len(), 1);
+            }
+        }
     }
 }
 

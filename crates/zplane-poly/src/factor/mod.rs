@@ -282,6 +282,9 @@ pub(crate) fn factor_square_free(f: &[BigInt]) -> Vec<Vec<BigInt>> {
     if n == 2 {
         return factor_quadratic(&f);
     }
+    if let Some(fs) = factor_binomial(&f) {
+        return fs;
+    }
     let lc = f[n].clone();
     // Choose a prime: square-free image, not dividing the leading coefficient.
     let mut best: Option<(Fp, DistinctDegree, usize)> = None;
@@ -349,6 +352,38 @@ pub(crate) fn factor_square_free(f: &[BigInt]) -> Vec<Vec<BigInt>> {
     }
     let lifted = hensel::lift(fp, &f, &us, l);
     recombine::recombine(&f, lifted, &pl)
+}
+
+/// `z^n - 1 = ∏_{d | n} Φ_d` and `z^n + 1 = ∏_{d | 2n, d ∤ n} Φ_d`: the
+/// cyclotomic polynomials are irreducible, so these factor without any
+/// modular work. They are the worst case of modular recombination (modulo a
+/// prime `p ≡ 1 (mod n)`, `z^n - 1` splits into `n` linear factors), and
+/// common in sampled-data work (`z^N - 1`). `None` for other polynomials.
+fn factor_binomial(f: &[BigInt]) -> Option<Vec<Vec<BigInt>>> {
+    let n = f.len() - 1;
+    if !f[n].is_one() || !f[0].abs().is_one() || f[1..n].iter().any(|c| !c.is_zero()) {
+        return None;
+    }
+    let plus = f[0].is_one();
+    let m = if plus { 2 * n } else { n };
+    let divisors: Vec<usize> = (1..=m).filter(|d| m % d == 0).collect();
+    // Φ_d = (z^d - 1) / ∏_{e | d, e < d} Φ_e, in increasing d.
+    let mut phi: Vec<(usize, Vec<BigInt>)> = Vec::new();
+    for &d in &divisors {
+        let mut q = vec![BigInt::zero(); d + 1];
+        q[0] = -BigInt::one();
+        q[d] = BigInt::one();
+        for (e, pe) in &phi {
+            if d % e == 0 {
+                q = zpoly::div_exact(&q, pe)?;
+            }
+        }
+        phi.push((d, q));
+    }
+    let mut out: Vec<Vec<BigInt>> =
+        phi.into_iter().filter(|(d, _)| !plus || n % d != 0).map(|(_, q)| q).collect();
+    out.sort_by(|x, y| x.len().cmp(&y.len()).then_with(|| x.iter().rev().cmp(y.iter().rev())));
+    Some(out)
 }
 
 /// Which degrees `0..=n` are sums of a subset of the modular factors.
