@@ -86,10 +86,10 @@ fn run_tests<C: StabCoeff>(
     for name in names {
         let r = match name {
             "jury" => {
-                let t = jury(p).map_err(stab_err)?;
+                let (t, on) = with_monic(p, jury)?;
                 TestReport {
                     name,
-                    title: "Jury".into(),
+                    title: format!("Jury{on}"),
                     table: t.table(),
                     conditions: conditions(t.criteria()),
                     verdict: t.verdict().clone(),
@@ -98,10 +98,10 @@ fn run_tests<C: StabCoeff>(
                 }
             }
             "raible" => {
-                let t = raible(p).map_err(stab_err)?;
+                let (t, on) = with_monic(p, raible)?;
                 TestReport {
                     name,
-                    title: "Raible".into(),
+                    title: format!("Raible{on}"),
                     table: t.table(),
                     conditions: conditions(t.criteria()),
                     verdict: t.verdict().clone(),
@@ -133,6 +133,84 @@ fn run_tests<C: StabCoeff>(
     Ok(out)
 }
 
+/// Runs a test that needs the sign of the leading coefficient `a_n`; when
+/// that sign depends on the parameters, runs it on `P / a_n` instead (the
+/// same roots wherever `a_n != 0`; its conditions have `a_n` in their
+/// denominators, so the region excludes the zeros of `a_n`, where the degree
+/// drops and [`degree_drop_points`] decides). The text names the polynomial
+/// tabled.
+fn with_monic<C: StabCoeff, T>(
+    p: &Poly<C>,
+    test: fn(&Poly<C>) -> Result<T, StabilityError>,
+) -> Result<(T, String), CliError> {
+    match test(p) {
+        Err(StabilityError::LeadingSignUnknown) => {
+            let lead = p.coeffs().last().cloned().unwrap_or_else(C::one);
+            let monic = p.map(|c| c.clone() / lead.clone()).with_var(p.var());
+            let t = test(&monic).map_err(stab_err)?;
+            let lead = lead.to_work().text();
+            Ok((t, format!(", on P / ({lead}) (the leading coefficient depends on the parameter)")))
+        }
+        r => Ok((r.map_err(stab_err)?, String::new())),
+    }
+}
+
+/// The points where the leading coefficient of `p` (a polynomial in one
+/// parameter) vanishes, and what the tests say there: the degree drops, so
+/// the tables over the rational functions (which exclude those points) do not
+/// apply. At each real zero `x` of `a_n`, a rational number, `P` with the
+/// parameter set to `x` is tested exactly; where it is stable, `x` is added
+/// to the region. Returns the region and one note per point.
+///
+/// # Errors
+/// An irrational zero of `a_n` (deciding there needs algebraic arithmetic
+/// in the tables), stated as such.
+fn degree_drop_points(p: &Poly<RatFn>, region: Region) -> Result<(Region, Vec<String>), CliError> {
+    let Some(lead) = p.coeffs().last() else { return Ok((region, Vec::new())) };
+    let Some((sym, num, _)) = lead.as_univariate() else { return Ok((region, Vec::new())) };
+    if num.degree().unwrap_or(0) == 0 {
+        return Ok((region, Vec::new()));
+    }
+    let mut region = region;
+    let mut notes = Vec::new();
+    for root in zplane::sym::region::AlgNum::real_roots(&num) {
+        let Some(x) = root.as_rational().cloned() else {
+            return Err(CliError::bad(format!(
+                "the leading coefficient {lead} vanishes at {sym} = {root}, an irrational point, where the degree drops; \
+                 expected a leading coefficient whose real zeros are rational (or a value of {sym} given numerically)"
+            )));
+        };
+        let coeffs: Result<Vec<Q>, _> = p
+            .coeffs()
+            .iter()
+            .map(|c| c.subst_q(sym, &x).map(|v| v.as_constant()))
+            .collect::<Result<Vec<Option<Q>>, _>>()
+            .map(|v| v.into_iter().collect::<Option<Vec<Q>>>().unwrap_or_default());
+        let coeffs = coeffs.map_err(|e| CliError::bad(e.to_string()))?;
+        let px = Poly::from_ascending(coeffs).with_var(p.var());
+        let xs = zplane::poly::coeff::q_to_string(&x);
+        if px.is_zero() {
+            notes.push(format!("at {sym} = {xs} the polynomial is identically zero (excluded)"));
+            continue;
+        }
+        let t = if p.var() == Var::S {
+            routh(&px).map(|t| t.verdict().clone())
+        } else {
+            jury(&px).map(|t| t.verdict().clone())
+        };
+        let v = t.map_err(stab_err)?;
+        let stable = v == Verdict::Stable;
+        notes.push(format!(
+            "at {sym} = {xs} the degree drops: P = {px}, {v}{}",
+            if stable { " (included)" } else { " (excluded)" }
+        ));
+        if stable {
+            region = region.with_point(&x);
+        }
+    }
+    Ok((region, notes))
+}
+
 /// Computes a finished table's parameter region, where it has one.
 type RegionFn<C> = dyn Fn(Regions<'_, C>) -> Option<Result<Region, StabilityError>>;
 
@@ -156,7 +234,8 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
     let which = m.get_one::<String>("test").map_or("all", String::as_str);
     let names = input::params(m)?;
-    let (shown, reports) = if names.is_empty() {
+    let mut sym_poly: Option<Poly<RatFn>> = None;
+    let (shown, mut reports) = if names.is_empty() {
         let p = in_z(input::poly("<poly>", text)?);
         if p.is_zero() {
             return Err(CliError::bad(
@@ -173,7 +252,9 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",
             ));
         }
-        (p.to_string(), run_tests::<RatFn>(&p, which, &sym_region)?)
+        let reports = run_tests::<RatFn>(&p, which, &sym_region)?;
+        sym_poly = Some(p.clone());
+        (p.to_string(), reports)
     };
     // The tests agree, or it is a bug (CLI.md): report it as a failure.
     let verdict = reports[0].verdict.clone();
@@ -185,14 +266,51 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             ),
         });
     }
-    let region = reports.iter().find_map(|r| r.region.clone());
+    // A region no condition involves a symbol of: name the declared parameter.
+    if let [one] = names.as_slice() {
+        for r in reports.iter_mut().filter_map(|r| r.region.as_mut()) {
+            if r.symbol.is_none() {
+                r.symbol = Some(zplane::sym::Symbol::new(one));
+            }
+        }
+    }
+    let mut region = reports.iter().find_map(|r| r.region.clone());
     if let Some(r0) = &region {
-        if let Some(r) = reports.iter().find(|r| r.region.as_ref().is_some_and(|x| x != r0)) {
+        if let Some(r) = reports.iter().find(|r| r.region.as_ref().is_some_and(|x| !x.same_set(r0)))
+        {
+            let first = reports.iter().find(|r| r.region.is_some()).map_or("", |r| r.name);
+            let other = r.region.as_ref().map(ToString::to_string).unwrap_or_default();
             return Err(CliError::Failed {
-                message: format!("internal: the tests' regions disagree ({}: {r0})", r.name),
+                message: format!(
+                    "internal: the tests' regions disagree ({first}: {r0}; {}: {other})",
+                    r.name
+                ),
             });
         }
     }
+    // Declared parameters that do not occur: the verdict holds for every value.
+    let mut notes = Vec::new();
+    let mut unused: Vec<String> = Vec::new();
+    if let Some(p) = &sym_poly {
+        let occurs = |n: &str| {
+            let s = zplane::sym::Symbol::new(n);
+            p.coeffs().iter().any(|c| c.depends_on(s))
+        };
+        unused = names.iter().filter(|n| !occurs(n)).cloned().collect();
+        if !unused.is_empty() {
+            notes.push(format!(
+                "{} {} not occur in the polynomial: the verdict is the same for every value",
+                unused.join(", "),
+                if unused.len() == 1 { "does" } else { "do" }
+            ));
+        }
+        if let Some(r) = region.take() {
+            let (r, drop_notes) = degree_drop_points(p, r)?;
+            notes.extend(drop_notes);
+            region = Some(r);
+        }
+    }
+
     if out.json {
         let mut v = verdict_json(&verdict);
         let mut tests = Map::new();
@@ -203,6 +321,14 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         v["poly"] = json!(shown);
         if let Some(r) = &region {
             v["region"] = region_json(r);
+        }
+        // Present only when there is something to say (the shape of the
+        // common case is unchanged).
+        if !unused.is_empty() {
+            v["unused_params"] = json!(unused);
+        }
+        if !notes.is_empty() {
+            v["notes"] = json!(notes);
         }
         out.json(&v);
         return Ok(());
@@ -230,8 +356,15 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         }
     }
     out.line("");
+    for n in &notes {
+        out.line(&format!("note: {n}"));
+    }
     let agree = if reports.len() > 1 { " (the tests agree)" } else { "" };
     match &region {
+        Some(r) if r.symbol.is_none() => {
+            let every = if r.is_empty() { "no value" } else { "every value" };
+            out.line(&format!("verdict: stable for {every} of {}{agree}", names.join(", ")));
+        }
         Some(r) => out.line(&format!("verdict: stable for {r}{agree}")),
         None => out.line(&format!("verdict: {verdict}{agree}")),
     }

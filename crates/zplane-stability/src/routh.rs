@@ -56,12 +56,42 @@ struct Segment<W> {
     /// A row of zeros: the auxiliary polynomial's degree, its text, and the
     /// table of `A + A'` whose first row is this segment's last.
     aux: Option<(usize, String, Box<Segment<W>>)>,
+    /// A zero first element that the reversed and the shifted polynomials
+    /// did not avoid: the rows are the table up to it, and the counts come
+    /// from the tables of `P(s ± ε)` in the limit `ε → 0+`.
+    limit: Option<Box<Limit>>,
+}
+
+impl<W> Segment<W> {
+    fn new(rows: Vec<RRow<W>>) -> Self {
+        Segment { note: None, rows, aux: None, limit: None }
+    }
+}
+
+/// The limit tables of a polynomial whose Routh table keeps a zero first
+/// element.
+///
+/// `P(s + ε)` has the roots `r - ε`: for small `ε > 0` its roots in the open
+/// right half plane are those of `P` (the imaginary-axis roots move left);
+/// `P(s - ε)` has the roots `r + ε`: its right-half-plane roots are those of
+/// `P` with `Re r >= 0`. Both tables are regular over series in `ε`: their
+/// Hurwitz determinants are polynomials in `ε` that are non-zero for large
+/// `|ε|` (all roots then lie on one side), so none vanishes identically, and
+/// each sign is read from the lowest term of its series.
+#[derive(Debug, Clone)]
+struct Limit {
+    /// The tables of `P(s + ε)` and `P(s - ε)`.
+    plus: Vec<RRow<crate::eps::Eps>>,
+    minus: Vec<RRow<crate::eps::Eps>>,
+    /// Roots in the open right half plane and on the imaginary axis.
+    count: Count,
 }
 
 enum Build<W> {
     Done(Segment<W>),
-    /// A zero first element in a non-zero row of the given power.
-    FirstZero(usize),
+    /// A zero first element in a non-zero row of the given power, and the
+    /// rows down to it.
+    FirstZero(usize, Vec<RRow<W>>),
 }
 
 /// `Σ c_i s^(p - 2i)` as descending coefficients of degree `p`.
@@ -89,7 +119,7 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
     let take = |start: usize| -> Vec<W> { desc.iter().skip(start).step_by(2).cloned().collect() };
     let mut rows = vec![RRow { power: n, cells: take(0), note: String::new() }];
     if n == 0 {
-        return Ok(Build::Done(Segment { note: None, rows, aux: None }));
+        return Ok(Build::Done(Segment::new(rows)));
     }
     let mut second = take(1);
     if scaled {
@@ -114,19 +144,18 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
             let sub = build_remedied(&tilde, scaled, var, 0)?;
             let text = a_poly.with_var(var).to_string();
             return Ok(Build::Done(Segment {
-                note: None,
-                rows,
                 aux: Some((above.power, text, Box::new(sub))),
+                ..Segment::new(rows)
             }));
         }
         rows.push(RRow { power: p, cells: next, note: String::new() });
         if p == 0 {
-            return Ok(Build::Done(Segment { note: None, rows, aux: None }));
+            return Ok(Build::Done(Segment::new(rows)));
         }
         let k = rows.len() - 1;
         let (q, r) = (&rows[k - 1].cells, &rows[k].cells);
         if r[0].is_zero() {
-            return Ok(Build::FirstZero(p));
+            return Ok(Build::FirstZero(p, rows));
         }
         let len = (p - 1) / 2 + 1;
         let at = |v: &Vec<W>, i: usize| v.get(i).cloned().unwrap_or_else(W::zero);
@@ -148,7 +177,9 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
 }
 
 /// Builds the table, rebuilding for the reversed polynomial and then for
-/// `(s + a) P(s)` when a first element vanishes in a non-zero row.
+/// `(s + a) P(s)` when a first element vanishes in a non-zero row, and
+/// completing it by the limit tables of `P(s ± ε)` ([`Limit`]) when those
+/// meet zero first elements too.
 fn build_remedied<W: WorkCoeff>(
     desc: &[W],
     scaled: bool,
@@ -156,9 +187,9 @@ fn build_remedied<W: WorkCoeff>(
     _depth: usize,
 ) -> Result<Segment<W>, StabilityError> {
     let v = var_name(var);
-    let first_zero = match build(desc, scaled, var)? {
+    let (first_zero, stalled) = match build(desc, scaled, var)? {
         Build::Done(s) => return Ok(s),
-        Build::FirstZero(p) => p,
+        Build::FirstZero(p, rows) => (p, rows),
     };
     let rev: Vec<W> = desc.iter().rev().cloned().collect();
     if let Build::Done(mut s) = build(&rev, scaled, var)? {
@@ -178,9 +209,109 @@ fn build_remedied<W: WorkCoeff>(
             return Ok(s);
         }
     }
-    Err(StabilityError::Unresolved {
-        test: "routh",
-        what: format!("zero first elements persisted after reversing and {MAX_SHIFTS} shifts"),
+    let Some(exact) = exact_desc(desc) else {
+        return Err(StabilityError::Unresolved {
+            test: "routh",
+            what: format!(
+                "zero first elements persisted after reversing and {MAX_SHIFTS} shifts \
+                 (symbolic coefficients have no limit table here)"
+            ),
+        });
+    };
+    let limit = limit_tables(&exact, var)?;
+    let shown = Poly::from_descending(exact).with_var(var);
+    Ok(Segment {
+        note: Some(format!(
+            "P({v}) = {shown}: a zero first element in row {v}^{first_zero} (also for the reversed \
+             polynomial and for ({v} + a)P({v}), a = 1 … {MAX_SHIFTS}): the roots are counted from \
+             the tables of P({v} + ε) and P({v} - ε) as ε → 0+ (each sign is that of the lowest \
+             power of ε)"
+        )),
+        limit: Some(Box::new(limit)),
+        ..Segment::new(stalled)
+    })
+}
+
+/// The exact values of numeric working coefficients.
+fn exact_desc<W: WorkCoeff>(desc: &[W]) -> Option<Vec<Q>> {
+    use std::any::Any;
+    desc.iter()
+        .map(|x| {
+            let any: &dyn Any = x;
+            if let Some(q) = any.downcast_ref::<Q>() {
+                Some(q.clone())
+            } else if let Some(i) = any.downcast_ref::<crate::int::Int>() {
+                Some(i.to_q())
+            } else if let Some(f) = any.downcast_ref::<crate::coeff::F64e>() {
+                Q::from_float(f.v)
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// The coefficients (descending in s) of `P(s + σε)` as series with `prec`
+/// terms: the coefficient of `s^k` is `Σ_{j >= k} p_j C(j, k) (σε)^(j - k)`.
+fn shifted_eps(desc: &[Q], sigma: i64, prec: usize) -> Vec<crate::eps::Eps> {
+    use num_bigint::BigInt;
+    let n = desc.len() - 1;
+    let asc: Vec<&Q> = desc.iter().rev().collect();
+    let mut out = Vec::with_capacity(n + 1);
+    for k in (0..=n).rev() {
+        // e_m = p_{k+m} C(k+m, k) σ^m, m = 0 … min(prec, n - k).
+        let top = (n - k).min(prec);
+        let mut c = Vec::with_capacity(top + 1);
+        let mut binom = BigInt::from(1);
+        for m in 0..=top {
+            if m > 0 {
+                binom = binom * BigInt::from(k + m) / BigInt::from(m);
+            }
+            let sign = if sigma < 0 && m % 2 == 1 { -1 } else { 1 };
+            c.push(asc[k + m] * Q::from_integer(&binom * BigInt::from(sign)));
+        }
+        out.push(crate::eps::Eps::from_poly(&c, prec));
+    }
+    out
+}
+
+/// The tables of `P(s + ε)` and `P(s - ε)` over series in `ε`, with the
+/// precision doubled until every first-column sign is known.
+fn limit_tables(desc: &[Q], var: Var) -> Result<Limit, StabilityError> {
+    let n = desc.len() - 1;
+    // The Hurwitz determinants have degree at most n^2 in ε: that many
+    // terms always decide (the cap only bounds the work).
+    let cap = 2 * (n + 1) * (n + 1) + 8;
+    let mut tables: Vec<(Vec<RRow<crate::eps::Eps>>, usize)> = Vec::new();
+    for sigma in [1i64, -1] {
+        let mut prec = 4;
+        loop {
+            let built = build(&shifted_eps(desc, sigma, prec), true, var)?;
+            if let Build::Done(s) = built {
+                if s.aux.is_none() {
+                    if let Ok(c) = changes(&s.rows) {
+                        tables.push((s.rows, c));
+                        break;
+                    }
+                }
+            }
+            if prec > cap {
+                return Err(StabilityError::Unresolved {
+                    test: "routh",
+                    what: format!(
+                        "the limit tables of P(s ± ε) needed more than {prec} series terms"
+                    ),
+                });
+            }
+            prec *= 2;
+        }
+    }
+    let (minus, v_minus) = tables.pop().unwrap_or_default();
+    let (plus, v_plus) = tables.pop().unwrap_or_default();
+    Ok(Limit {
+        plus,
+        minus,
+        count: Count { outside: v_plus, on_boundary: v_minus.saturating_sub(v_plus) },
     })
 }
 
@@ -205,6 +336,9 @@ fn changes<W: WorkCoeff>(rows: &[RRow<W>]) -> Result<usize, (usize, Decision)> {
 
 /// Right-half-plane and imaginary-axis counts of a segment.
 fn count_segment<W: WorkCoeff>(s: &Segment<W>) -> Result<Count, (usize, Decision)> {
+    if let Some(l) = &s.limit {
+        return Ok(l.count);
+    }
     let above = changes(&s.rows)?;
     match &s.aux {
         None => Ok(Count { outside: above, on_boundary: 0 }),
@@ -394,7 +528,14 @@ fn routh_impl<C: StabCoeff>(
             None => build_remedied(&desc, true, var, 0)?,
         };
     }
-    let criteria = first_column_criteria(&segment, var);
+    let mut criteria = first_column_criteria(&segment, var);
+    criteria.extend(boundary_criteria(
+        &segment,
+        var,
+        z_poly.is_some(),
+        zero_roots,
+        minus_one_roots,
+    ));
     let exact_count: crate::verdict::CountFn =
         if z_poly.is_some() { count_z_exact } else { count_s_exact };
     let verdict = match C::KIND {
@@ -408,7 +549,7 @@ fn routh_impl<C: StabCoeff>(
         Kind::Float => {
             let counted = build_remedied(&desc, true, var, 0)
                 .ok()
-                .filter(|s| s.note.is_none() && s.aux.is_none())
+                .filter(|s| s.note.is_none() && s.aux.is_none() && s.limit.is_none())
                 .map(|s| count_segment(&s));
             match counted {
                 Some(Ok(c)) if zero_roots == 0 && minus_one_roots == 0 => {
@@ -460,6 +601,7 @@ fn map_segment(s: Segment<crate::int::Int>) -> Segment<Q> {
             })
             .collect(),
         aux: s.aux.map(|(m, t, sub)| (m, t, Box::new(map_segment(*sub)))),
+        limit: s.limit,
     }
 }
 
@@ -479,6 +621,48 @@ fn first_column<W: WorkCoeff>(s: &Segment<W>) -> Vec<(usize, W)> {
     out
 }
 
+/// The conditions the first column does not show: a root at the origin of
+/// the tabled polynomial (`s = 0`, or `z = 1` through w), a root at `z = -1`
+/// (the w-polynomial's lost degree) and a row of zeros (an auxiliary
+/// polynomial, whose roots are symmetric about the origin: on the imaginary
+/// axis or in both half planes) each rule out stability. Each is a criterion
+/// `0 > 0`, which fails: for a parameter, it holds for no value (a root or a
+/// row of zeros found over the rational functions is there for every value
+/// of the parameter, since the coefficient or row vanishes identically).
+fn boundary_criteria<W: WorkCoeff>(
+    s: &Segment<W>,
+    var: Var,
+    in_z: bool,
+    zero_roots: usize,
+    minus_one_roots: usize,
+) -> Vec<Criterion<W>> {
+    let v = var_name(var);
+    let mut out = Vec::new();
+    let mut push = |text: String, detail: String| {
+        let latex = text.replace('≠', "\\neq");
+        out.push(Criterion::new(text, latex, detail, W::zero()));
+    };
+    if zero_roots > 0 {
+        let at = if in_z { format!("{v} = 0 (z = 1)") } else { format!("{v} = 0") };
+        push(format!("no root at {at}"), format!("{zero_roots} root(s) at {at}"));
+    }
+    if minus_one_roots > 0 {
+        push(
+            "no root at z = -1 (the w-polynomial keeps the degree)".into(),
+            format!("{minus_one_roots} root(s) at z = -1"),
+        );
+    }
+    let mut seg = s;
+    while let Some((m, text, sub)) = &seg.aux {
+        push(
+            format!("no row of zeros (A({v}) = {text}: {m} roots symmetric about the origin)"),
+            format!("a row of zeros in row {v}^{}", m.saturating_sub(1)),
+        );
+        seg = sub;
+    }
+    out
+}
+
 /// "No sign change": every first-column entry has the sign of a reference
 /// entry (the first one whose sign is known, else the first).
 fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterion<W>> {
@@ -488,7 +672,8 @@ fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterio
         col.iter().position(|(_, e)| matches!(e.decide(), Decision::Positive | Decision::Negative));
     let mut out = Vec::new();
     for (i, (pw, e)) in col.iter().enumerate() {
-        if Some(i) == reference {
+        // With no entry of known sign, each entry is compared with the first.
+        if Some(i) == reference || (reference.is_none() && i == 0) {
             continue;
         }
         let crit = match reference {
@@ -667,6 +852,26 @@ fn push_segment<W: WorkCoeff>(
             note_latex: note.clone(),
             note,
         });
+    }
+    if let Some(l) = &s.limit {
+        for (table, sign) in [(&l.plus, "+"), (&l.minus, "-")] {
+            for (i, r) in table.iter().enumerate() {
+                let note =
+                    if i == 0 { format!("P({v} {sign} ε), ε → 0+") } else { String::new() };
+                rows.push(Row {
+                    label: format!("{v}^{}", r.power),
+                    label_latex: format!("{v}^{{{}}}", r.power),
+                    cells: r.cells.iter().map(Cell::of).collect(),
+                    note_latex: note.replace('ε', "\\varepsilon"),
+                    note,
+                });
+            }
+        }
+        notes.push(format!(
+            "sign changes: {} for P({v} + ε) (roots with Re {v} > 0), {} for P({v} - ε) (roots with Re {v} >= 0)",
+            l.count.outside,
+            l.count.outside + l.count.on_boundary
+        ));
     }
     if let Some((_, _, sub)) = &s.aux {
         push_segment(sub, v, rows, notes, true);

@@ -4,5 +4,6 @@
 mod corpus;
 mod cross_validation;
 mod regions;
+mod routh_special;
 mod snapshots_tables;
 mod textbook;

@@ -140,6 +140,88 @@ impl Region {
         self.intervals.is_empty()
     }
 
+    /// The region with the rational point `x` added: an interval with an
+    /// open end at `x` is closed there, two intervals that meet at `x` are
+    /// joined, and otherwise `{x}` is inserted in order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
+    /// // K (1 - K) > 0 and K != 1/2: 0 < K < 1/2 or 1/2 < K < 1.
+    /// let k = |s: &str| parse_ratfn(s, &["K"]).unwrap();
+    /// let conds = [Condition::new(k("K (1 - K)"), Rel::Gt), Condition::new(k("2K - 1"), Rel::Ne)];
+    /// let r = solve_region(&conds).unwrap();
+    /// assert_eq!(r.clone().with_point(&"1/2".parse().unwrap()).to_string(), "0 < K < 1");
+    /// assert_eq!(r.clone().with_point(&"0".parse().unwrap()).to_string(), "0 <= K < 1/2 or 1/2 < K < 1");
+    /// assert_eq!(r.with_point(&"2".parse().unwrap()).to_string(), "0 < K < 1/2 or 1/2 < K < 1 or K = 2");
+    /// ```
+    #[must_use]
+    pub fn with_point(mut self, x: &Q) -> Region {
+        if self.contains(x) {
+            return self;
+        }
+        let at = |b: &Bound| b.value().is_some_and(|a| a.cmp_rational(x) == Ordering::Equal);
+        let point = AlgNum::Rational(x.clone());
+        // The intervals ending (open) at x and starting (open) at x.
+        let left = self.intervals.iter().position(|i| at(&i.hi));
+        let right = self.intervals.iter().position(|i| at(&i.lo));
+        match (left, right) {
+            (Some(l), Some(r)) => {
+                let hi = self.intervals[r].hi.clone();
+                self.intervals[l].hi = hi;
+                self.intervals.remove(r);
+            }
+            (Some(l), None) => self.intervals[l].hi = Bound::Closed(point),
+            (None, Some(r)) => self.intervals[r].lo = Bound::Closed(point),
+            (None, None) => {
+                // Before the first interval that lies above x.
+                let above = |i: &Interval| match &i.lo {
+                    Bound::NegInf => false,
+                    Bound::PosInf => true,
+                    Bound::Closed(a) | Bound::Open(a) => a.cmp_rational(x) == Ordering::Greater,
+                };
+                let k = self.intervals.iter().position(above).unwrap_or(self.intervals.len());
+                let p = Interval { lo: Bound::Closed(point.clone()), hi: Bound::Closed(point) };
+                self.intervals.insert(k, p);
+            }
+        }
+        self
+    }
+
+    /// Whether two regions are the same set of the same symbol: their ends
+    /// compared by value ([`AlgNum::cmp_exact`]), not by representation (one
+    /// end may be written `sqrt(3)/2` in one and as a root of a quartic with
+    /// the factor `4x^2 - 3` in the other).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
+    /// let k = |s: &str| parse_ratfn(s, &["K"]).unwrap();
+    /// let a = solve_region(&[Condition::new(k("3 - 4K^2"), Rel::Gt)]).unwrap();
+    /// // (3 - 4K^2)(11 - 4K^2) > 0 and 11 - 4K^2 > 0: also |K| < sqrt(3)/2.
+    /// let b = solve_region(&[Condition::new(k("(3 - 4K^2)(11 - 4K^2)"), Rel::Gt),
+    ///                        Condition::new(k("11 - 4K^2"), Rel::Gt)]).unwrap();
+    /// assert!(a.same_set(&b));
+    /// assert!(!a.same_set(&solve_region(&[Condition::new(k("3 - 4K^2"), Rel::Ge)]).unwrap()));
+    /// ```
+    #[must_use]
+    pub fn same_set(&self, other: &Region) -> bool {
+        let same = |a: &Bound, b: &Bound| match (a, b) {
+            (Bound::NegInf, Bound::NegInf) | (Bound::PosInf, Bound::PosInf) => true,
+            (Bound::Closed(x), Bound::Closed(y)) | (Bound::Open(x), Bound::Open(y)) => {
+                x.cmp_exact(y) == Ordering::Equal
+            }
+            _ => false,
+        };
+        self.symbol == other.symbol
+            && self.intervals.len() == other.intervals.len()
+            && self
+                .intervals
+                .iter()
+                .zip(&other.intervals)
+                .all(|(i, j)| same(&i.lo, &j.lo) && same(&i.hi, &j.hi))
+    }
+
     /// Whether the region is the whole real line.
     #[must_use]
     pub fn is_everything(&self) -> bool {

@@ -12,6 +12,9 @@ mod errors;
 // The JSON shapes of the command-line contract.
 mod json_shapes;
 
+// stability at the edges: singular tables, degree drops, unused parameters.
+mod stability_edges;
+
 // Snapshots of the plain output people read.
 mod plain;
 

@@ -1,0 +1,86 @@
+//! `stability` at the edges: Routh through w with a root on the circle for
+//! every value of the parameter, Routh's singular tables in s, a leading
+//! coefficient that depends on the parameter, and a parameter that does not
+//! occur. Each expectation is worked in its comment, independently of the
+//! tables.
+
+use serde_json::Value;
+
+use crate::zplane;
+
+fn json(args: &[&str]) -> Value {
+    let r = zplane(args);
+    assert_eq!(r.code, 0, "{args:?}: {}", r.stderr);
+    serde_json::from_str(&r.stdout).unwrap()
+}
+
+#[test]
+fn routh_through_w_finds_no_stable_k_with_roots_on_the_circle() {
+    // z^2 + Kz + 1: the roots' product is 1, so they are never both inside
+    // the circle (on it for |K| < 2). (z - 1)(z - K): the root z = 1 is on
+    // the circle for every K. No K is stable, by Routh alone and by all three.
+    for poly in ["z^2 + K z + 1", "(z - 1)(z - K)"] {
+        for test in ["routh", "all"] {
+            let v = json(&["stability", "--json", poly, "--param", "K", "--test", test]);
+            assert_eq!(v["region"]["text"], "no real K", "{poly} --test {test}: {v}");
+            assert_eq!(v["region"]["intervals"].as_array().map(Vec::len), Some(0));
+        }
+    }
+}
+
+#[test]
+fn singular_routh_tables_in_s_complete() {
+    // (polynomial, RHP roots, axis roots) by SymPy: Poly.nroots(n=50), and
+    // gcd(P(s), P(-s)) for the exact axis roots (s^2 + 1 divides s^6 + 1;
+    // s divides the others with P(0) = 0).
+    let cases = [
+        ("s^5 + 1", 2, 0),
+        ("s^6 + 1", 2, 2),
+        ("s^5 + s + 1", 2, 0),
+        ("s^10 + s^2 + s", 4, 1),
+        ("s^9 + s + 1", 4, 0),
+        ("s^6 + s^2 + s", 2, 1),
+        ("s^10 + s^9 + s", 4, 1),
+    ];
+    for (poly, rhp, axis) in cases {
+        let v = json(&["stability", "--json", poly]);
+        assert_eq!(v["verdict"], "unstable", "{poly}");
+        assert_eq!(v["outside"], rhp, "{poly}");
+        assert_eq!(v["on_boundary"], axis, "{poly}");
+        let text = zplane(&["stability", poly]);
+        assert_eq!(text.code, 0, "{poly}");
+        assert!(text.stdout.contains("s^0"), "{poly}: {}", text.stdout);
+    }
+}
+
+#[test]
+fn a_leading_coefficient_in_k_splits_the_range() {
+    // K z^2 + z + 1/2. For K != 0, divided by K: |1/(2K)| < 1, P(1)/K =
+    // (K + 3/2)/K > 0 and P(-1)/K = (K - 1/2)/K > 0 give K < -3/2 or K > 1/2.
+    // At K = 0 the degree drops: z + 1/2 has its root -1/2 inside. Jury,
+    // Raible and Routh agree (the default runs all three).
+    let v = json(&["stability", "--json", "K z^2 + z + 0.5", "--param", "K"]);
+    assert_eq!(v["region"]["text"], "K < -3/2 or K = 0 or K > 1/2", "{v}");
+    assert!(v["notes"][0].as_str().unwrap().contains("at K = 0 the degree drops"), "{v}");
+    // K s^2 + s + 1: for K != 0 stable iff K > 0 (a quadratic is Hurwitz iff
+    // its coefficients have one sign); at K = 0, s + 1 is stable.
+    let v = json(&["stability", "--json", "K s^2 + s + 1", "--param", "K"]);
+    assert_eq!(v["region"]["text"], "K >= 0", "{v}");
+    // (K - 2) z^2 + z + 1/4 at K = 2: z + 1/4, stable; for K != 2 the same
+    // conditions with a = K - 2: a < -5/4 or a > 3/4.
+    let v = json(&["stability", "--json", "(K - 2) z^2 + z + 0.25", "--param", "K"]);
+    assert_eq!(v["region"]["text"], "K < 3/4 or K = 2 or K > 11/4", "{v}");
+}
+
+#[test]
+fn a_parameter_that_does_not_occur_is_named() {
+    // z^2 + 0.5: roots ±j/sqrt(2), inside, whatever K is.
+    let r = zplane(&["stability", "z^2 + 0.5", "--param", "K"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("verdict: stable for all real K"), "{}", r.stdout);
+    assert!(r.stdout.contains("K does not occur in the polynomial"), "{}", r.stdout);
+    assert!(!r.stdout.contains("real x"), "{}", r.stdout);
+    let v = json(&["stability", "--json", "z^2 + 0.5", "--param", "K"]);
+    assert_eq!(v["region"]["param"], "K");
+    assert_eq!(v["unused_params"], serde_json::json!(["K"]));
+}
