@@ -35,7 +35,22 @@ pub(crate) fn command() -> Command {
                 .help("which test to run; all runs the three (only Routh applies in s)"),
         )
         .arg(input::param_arg())
+        .arg(
+            Arg::new("verdict")
+                .long("verdict")
+                .action(clap::ArgAction::SetTrue)
+                .help("the verdict and root counts only: no table is built or printed"),
+        )
+        .arg(
+            Arg::new("full")
+                .long("full")
+                .action(clap::ArgAction::SetTrue)
+                .help("print every digit of table entries (text elides numbers past 60 digits)"),
+        )
 }
+
+/// Numbers longer than this are elided in text tables unless `--full`.
+const SHOWN_DIGITS: usize = 60;
 
 /// One test's outcome, ready to print.
 struct TestReport {
@@ -234,6 +249,8 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
     let which = m.get_one::<String>("test").map_or("all", String::as_str);
     let names = input::params(m)?;
+    let verdict_only = m.get_flag("verdict");
+    let full = m.get_flag("full");
     let mut sym_poly: Option<Poly<RatFn>> = None;
     let (shown, mut reports) = if names.is_empty() {
         let p = in_z(input::poly("<poly>", text)?);
@@ -241,6 +258,32 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             return Err(CliError::bad(
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",
             ));
+        }
+        if p.var() == Var::S && matches!(which, "jury" | "raible") {
+            return Err(CliError::bad(format!(
+                "the {which} test is for polynomials in z; a polynomial in s takes --test routh"
+            )));
+        }
+        if verdict_only {
+            let v = zplane::stability::verdict_only(&p).map_err(stab_err)?;
+            if out.json {
+                let mut j = verdict_json(&v);
+                j["poly"] = json!(p.to_string());
+                out.json(&j);
+            } else {
+                out.line(&format!("P = {p}"));
+                out.line(&format!("verdict: {v}"));
+            }
+            return Ok(());
+        }
+        let work = zplane::stability::table_work_bits(&p);
+        if work > zplane::stability::MAX_TABLE_WORK_BITS {
+            return Err(CliError::bad(format!(
+                "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
+                 table work limit of 2^28 bits; expected a smaller polynomial, or --verdict for the \
+                 verdict and root counts without the tables",
+                p.degree().unwrap_or(0)
+            )));
         }
         (p.to_string(), run_tests::<Q>(&p, which, &|_| None)?)
     } else {
@@ -317,7 +360,9 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         for r in &reports {
             tests.insert(r.name.to_string(), r.json.clone());
         }
-        v["tests"] = Value::Object(tests);
+        if !verdict_only {
+            v["tests"] = Value::Object(tests);
+        }
         v["poly"] = json!(shown);
         if let Some(r) = &region {
             v["region"] = region_json(r);
@@ -335,9 +380,13 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     out.line(&format!("P = {shown}"));
     for r in &reports {
+        if verdict_only {
+            break;
+        }
         out.line("");
         out.line(&r.title);
-        out.text(&indent(&r.table.to_text()));
+        let table = if full { r.table.clone() } else { r.table.clone().elided(SHOWN_DIGITS) };
+        out.text(&indent(&table.to_text()));
         for (text, detail, holds) in &r.conditions {
             let mark = match holds {
                 Some(true) => "holds",
@@ -346,8 +395,10 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             };
             let detail = if detail.is_empty() || detail == text {
                 String::new()
-            } else {
+            } else if full {
                 format!(": {detail}")
+            } else {
+                format!(": {}", zplane::stability::elide_long_numbers(detail, SHOWN_DIGITS))
             };
             out.line(&format!("  {mark:<7} {text}{detail}"));
         }

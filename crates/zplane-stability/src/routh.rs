@@ -357,7 +357,7 @@ fn prepare<W: WorkCoeff>(p: &Poly<W>) -> (usize, Vec<W>) {
 }
 
 /// Exact counts for a polynomial in s.
-fn count_s_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
+pub(crate) fn count_s_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
     let (v, desc) = prepare(&crate::int::Int::primitive(p));
     let seg = build_remedied(&desc, true, Var::S, 0)?;
     let c = count_segment(&seg).map_err(|(pw, _)| StabilityError::Unresolved {

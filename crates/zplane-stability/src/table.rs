@@ -127,6 +127,36 @@ impl Table {
         out
     }
 
+    /// The table with every number of more than `max_digits` digits in its
+    /// entries and notes replaced by `≈ 1.2346e-340 (812 digits)`
+    /// ([`elide_long_numbers`]): for text and LaTeX, whose readers cannot use
+    /// an 800-digit entry; JSON keeps the exact entries.
+    ///
+    /// ```
+    /// use zplane_stability::{Cell, Row, Table};
+    /// let big = format!("1{}", "0".repeat(70));
+    /// let cell = Cell { text: big.clone(), latex: big, value: Some(1e70) };
+    /// let row = Row { label: "row 1".into(), label_latex: "row 1".into(), cells: vec![cell],
+    ///                 note: String::new(), note_latex: String::new() };
+    /// let t = Table { rows: vec![row], notes: vec![] }.elided(60);
+    /// assert_eq!(t.rows[0].cells[0].text, "≈ 1.0000e70 (71 digits)");
+    /// ```
+    #[must_use]
+    pub fn elided(mut self, max_digits: usize) -> Table {
+        for r in &mut self.rows {
+            for c in &mut r.cells {
+                c.text = elide_long_numbers(&c.text, max_digits);
+                c.latex = elide_long_numbers(&c.latex, max_digits).replace('≈', "\\approx ");
+            }
+            r.note = elide_long_numbers(&r.note, max_digits);
+            r.note_latex = elide_long_numbers(&r.note_latex, max_digits).replace('≈', "\\approx ");
+        }
+        for n in &mut self.notes {
+            *n = elide_long_numbers(n, max_digits);
+        }
+        self
+    }
+
     /// A LaTeX `array`, labels in the first column and notes in the last.
     #[must_use]
     pub fn to_latex(&self) -> String {
@@ -170,6 +200,116 @@ impl Table {
             .collect();
         json!({ "rows": rows, "notes": self.notes })
     }
+}
+
+/// Replaces each number of more than `max_digits` digits in `s` — an
+/// integer, a decimal `123.45` or a fraction `n/d` of such — by its value to
+/// five significant digits and its length, `≈ -1.2346e-340 (812 digits)`.
+/// The value is read from the leading digits and the lengths, so it is
+/// exact to the digits shown (within one unit of the last); numbers of up to
+/// `max_digits` digits are left as they are.
+///
+/// ```
+/// use zplane_stability::elide_long_numbers;
+/// let n = format!("-{}/{}", "12345678".repeat(10), "9".repeat(30));
+/// // -1.2345678…e79 / (1e30 - 1) ≈ -1.2346e49.
+/// assert_eq!(elide_long_numbers(&n, 60), "≈ -1.2346e49 (110 digits)");
+/// assert_eq!(elide_long_numbers("x = 3/4", 60), "x = 3/4");
+/// ```
+#[must_use]
+pub fn elide_long_numbers(s: &str, max_digits: usize) -> String {
+    let b = s.as_bytes();
+    if b.iter().filter(|c| c.is_ascii_digit()).count() <= max_digits {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len().min(4096));
+    let mut i = 0;
+    let mut last = 0;
+    while i < b.len() {
+        if !b[i].is_ascii_digit() {
+            i += 1;
+            continue;
+        }
+        // A token: digits, optionally one '.' and one '/' joining digit runs.
+        let start = i;
+        let mut end = i;
+        let mut parts: Vec<(usize, usize)> = Vec::new(); // digit runs
+        let mut seps: Vec<u8> = Vec::new();
+        loop {
+            let run = end;
+            while end < b.len() && b[end].is_ascii_digit() {
+                end += 1;
+            }
+            parts.push((run, end));
+            if end + 1 < b.len()
+                && (b[end] == b'.' || b[end] == b'/')
+                && b[end + 1].is_ascii_digit()
+            {
+                seps.push(b[end]);
+                end += 1;
+            } else {
+                break;
+            }
+        }
+        i = end;
+        let digits: usize = parts.iter().map(|(a, e)| e - a).sum();
+        if digits <= max_digits {
+            continue;
+        }
+        let negative = start > 0 && b[start - 1] == b'-';
+        let cut = if negative { start - 1 } else { start };
+        // Numerator and denominator as (leading digits, decimal exponent).
+        let mut num: Option<(f64, i64)> = None;
+        let mut den: Option<(f64, i64)> = None;
+        let mut k = 0;
+        let mut in_den = false;
+        while k < parts.len() {
+            let (a, e) = parts[k];
+            let mut int = &s[a..e];
+            let mut frac = "";
+            if seps.get(k) == Some(&b'.') {
+                let (fa, fe) = parts[k + 1];
+                frac = &s[fa..fe];
+                k += 1;
+            }
+            int = int.trim_start_matches('0');
+            let all = format!("{int}{frac}");
+            let sig = all.trim_start_matches('0');
+            let head: f64 =
+                sig.get(..17.min(sig.len())).and_then(|h| h.parse().ok()).unwrap_or(0.0);
+            // value = head * 10^(len(sig) - len(head) - len(frac)) with the leading zeros.
+            let exp = sig.len() as i64 - 17.min(sig.len()) as i64 - frac.len() as i64;
+            let v = (head, exp);
+            if in_den {
+                den = Some(v)
+            } else {
+                num = Some(v)
+            }
+            if seps.get(k) == Some(&b'/') {
+                in_den = true;
+            }
+            k += 1;
+        }
+        let (nh, ne) = num.unwrap_or((0.0, 0));
+        let (dh, de) = den.unwrap_or((1.0, 0));
+        let text = if nh == 0.0 {
+            "0".to_string()
+        } else {
+            let m = nh / dh;
+            let mut e10 = ne - de + m.abs().log10().floor() as i64;
+            let mut mant = m / 10f64.powi(m.abs().log10().floor() as i32);
+            if mant.abs() >= 9.99995 {
+                mant /= 10.0;
+                e10 += 1;
+            }
+            format!("{mant:.4}e{e10}")
+        };
+        out.push_str(&s[last..cut]);
+        out.push_str(&format!("≈ {}{text} ({digits} digits)", if negative { "-" } else { "" }));
+        last = end;
+    }
+    out.push_str(&s[last..]);
+    out
 }
 
 #[cfg(test)]

@@ -84,3 +84,36 @@ fn a_parameter_that_does_not_occur_is_named() {
     assert_eq!(v["region"]["param"], "K");
     assert_eq!(v["unused_params"], serde_json::json!(["K"]));
 }
+
+#[test]
+fn verdict_only_and_the_table_work_limit() {
+    // z^1000 - 1/2: every root has modulus 0.5^(1/1000) < 1.
+    let v = json(&["stability", "--json", "z^1000 - 0.5", "--verdict"]);
+    assert_eq!(v["verdict"], "stable");
+    assert_eq!(v["outside"], 0);
+    assert!(v.get("tests").is_none(), "{v}");
+    // The tables: (1001^2 / 2) entries of 1001 · 2 / 2 bits, above 2^28.
+    let r = zplane(&["stability", "z^1000 - 0.5"]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("table work limit of 2^28 bits"), "{}", r.stderr);
+    assert!(r.stdout.len() < 1000);
+    // z^1000 - 2: roots of modulus 2^(1/1000) > 1, all 1000 outside.
+    let v = json(&["stability", "--json", "z^1000 - 2", "--verdict"]);
+    assert_eq!(v["outside"], 1000);
+}
+
+#[test]
+fn long_numbers_are_elided_in_text_only() {
+    // 3^130 has 63 digits (130 log10 3 = 62.03), so 1/3^130 has 1 + 63.
+    let r = zplane(&["stability", "z^2 - 1/3^130", "--test", "jury"]);
+    assert_eq!(r.code, 0);
+    // -1/3^130 = -9.4240e-63 (3^-130 = 10^-62.0264).
+    assert!(r.stdout.contains("≈ -9.4240e-63 (64 digits)"), "{}", r.stdout);
+    let full = zplane(&["stability", "z^2 - 1/3^130", "--test", "jury", "--full"]);
+    assert!(!full.stdout.contains('≈'), "{}", full.stdout);
+    assert!(
+        full.stdout.contains("106111661199647248543687855752712667991103904330482569981872649")
+    );
+    let v = json(&["stability", "--json", "z^2 - 1/3^130", "--test", "jury"]);
+    assert!(!v.to_string().contains('≈'));
+}
