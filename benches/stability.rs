@@ -1,14 +1,17 @@
 //! Criterion benches for the stability tests: exact verdicts and tables at
 //! degrees 10, 20, 40 and 100 (and at 10, 20, 40 the tables rendered as
 //! text), float verdicts at degree 10, and a
-//! one-parameter region at degree 6. The peers (`benches/peers/stability_*.py`)
+//! one-parameter region at degree 6, and the verdict alone
+//! (`verdict_only`: the certified float recursion, the exact one when a
+//! sign is uncertain) at degrees 100 and 1000, stable and with one root
+//! just outside the circle by 10^-30. The peers (`benches/peers/stability_*.py`)
 //! build the same polynomials by the same rule.
 // criterion_group! generates an undocumented public function.
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use zplane::poly::{Poly, Q};
-use zplane::stability::{jury, raible, routh_z};
+use zplane::stability::{jury, raible, routh_z, verdict_only};
 use zplane::sym::parse_poly_sym;
 
 /// `∏ (z - r_k)`, `r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)`, `k = 0 … n-1`:
@@ -70,5 +73,29 @@ fn region(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, exact, float, region);
+/// `poly(n - 1)` times `z - (1 + 10^-30)`: one root just outside the circle.
+fn near(n: usize) -> Poly<Q> {
+    let r = Q::from_integer(1.into())
+        + Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+    &poly(n - 1) * &Poly::from_roots(&[r])
+}
+
+fn verdict(c: &mut Criterion) {
+    let mut g = c.benchmark_group("stability_verdict");
+    g.sample_size(10);
+    for n in [100usize, 1000] {
+        let p = poly(n);
+        g.bench_with_input(BenchmarkId::new("inside", n), &p, |b, p| {
+            b.iter(|| verdict_only(p).unwrap())
+        });
+    }
+    // Undecided in floats: the exact integer recursion decides.
+    let p = near(100);
+    g.bench_with_input(BenchmarkId::new("one_outside_by_1e-30", 100), &p, |b, p| {
+        b.iter(|| verdict_only(p).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, exact, float, region, verdict);
 criterion_main!(benches);

@@ -295,6 +295,12 @@ fn jury_signs<W: WorkCoeff>(asc: Vec<W>) -> Result<Vec<Decision>, (usize, Decisi
     Ok(signs)
 }
 
+/// The roots outside from Jury's recursion over `W`, when every first
+/// entry's sign is certain (`None` otherwise).
+pub(crate) fn count_signs<W: WorkCoeff>(asc: Vec<W>) -> Option<usize> {
+    jury_signs(asc).ok().map(|s| outside_from_signs(&s))
+}
+
 fn outside_from_signs(signs: &[Decision]) -> usize {
     signs.iter().skip(1).filter(|s| **s != signs[0]).count()
 }

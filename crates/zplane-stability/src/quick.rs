@@ -1,5 +1,18 @@
 //! The verdict alone, without the tables, and the work limit of the tables.
 //!
+//! **Certified fast path (polynomials in z).** The exact coefficients are
+//! rounded to `f64`, each with a rigorous bound on its rounding error (the
+//! difference to the exact value, computed exactly and rounded up), and
+//! Jury's recursion runs on [`F64e`] — floats that carry a running bound on
+//! their error — which reports a sign only when the value is further from
+//! zero than twice its bound. When every first entry's sign is certain the
+//! table is regular (no root on the circle: a root there makes a leading
+//! determinant vanish), and the count of roots outside is that of the exact
+//! recursion, so it is exact. When some sign is not certain (a root within
+//! about the rounding of the circle, a singular table) the exact integer
+//! recursion decides. At degree 1000 the float recursion is some 10^6
+//! operations; the exact one multiplies integers of thousands of digits.
+//!
 //! A verdict needs only the signs the criteria read: for exact input the
 //! count of Jury's integer rows (in z) or of the Routh rows (in s), and the
 //! repeated-boundary-root step ([`crate::verdict::exact_verdict`]), none of
@@ -10,7 +23,7 @@
 
 use zplane_poly::{Poly, Q, Var};
 
-use crate::coeff::{Kind, StabCoeff};
+use crate::coeff::{F64e, Kind, StabCoeff};
 use crate::error::StabilityError;
 use crate::verdict::{Verdict, exact_verdict, in_z, to_exact};
 
@@ -42,6 +55,8 @@ pub fn verdict_only<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError
             let q = to_exact(&p)?;
             if in_s {
                 exact_verdict(&q, crate::routh::count_s_exact)
+            } else if let Some(v) = certified_jury(&q).or_else(|| certified_jury_mp(&q)) {
+                Ok(v)
             } else {
                 exact_verdict(&q, crate::jury::count_exact)
             }
@@ -79,4 +94,204 @@ pub fn table_work_bits(p: &Poly<Q>) -> u128 {
     let b = prim.coeffs().iter().map(|c| c.0.bits()).max().unwrap_or(1) as u128;
     let entries = (n + 1) * (n + 1) / 2;
     entries * ((n + 1) * b / 2).max(64)
+}
+
+/// Jury's count in floats with certified error bounds, for exact input;
+/// `None` when some sign is not certain (or a coefficient overflows `f64`).
+fn certified_jury(p: &Poly<Q>) -> Option<Verdict> {
+    use zplane_poly::coeff::q_to_f64;
+    let mut asc = Vec::with_capacity(p.coeffs().len());
+    for c in p.coeffs() {
+        let v = q_to_f64(c);
+        if !v.is_finite() {
+            return None;
+        }
+        // The exact rounding error |c - v|, rounded up (its own conversion
+        // is within a few units of the last place; 1e-10 relative covers it).
+        let d = num_traits::Signed::abs(&(c - Q::from_float(v)?));
+        let e = q_to_f64(&d);
+        if !e.is_finite() {
+            return None;
+        }
+        let e =
+            if num_traits::Zero::is_zero(&d) { 0.0 } else { e * (1.0 + 1e-10) + f64::MIN_POSITIVE };
+        asc.push(F64e { v, e });
+    }
+    // Jury's recursion reads signs relative to a positive leading coefficient.
+    if asc.last().is_some_and(|a| a.v < 0.0) {
+        for a in &mut asc {
+            a.v = -a.v;
+        }
+    }
+    crate::jury::count_signs(asc).map(|outside| {
+        Verdict::from_count(crate::verdict::Count { outside, on_boundary: 0 }, false)
+    })
+}
+
+/// Jury's recursion on fixed-point integers of `prec` bits with a rigorous
+/// error bound per entry (in units of the row's last place), for `prec` =
+/// `2n + 64` and four times that in turn; `None` when some sign is still
+/// uncertain.
+///
+/// Each row is `m_k 2^t` with `|m_k| < 2^prec` and the exact (positively
+/// scaled) value within `e_k 2^t`. The next row's exact products
+/// `m_0 m_k - m_m m_{m-k}` carry the bound
+/// `|m_0| e_k + e_0 |m_k| + e_0 e_k + |m_m| e_{m-k} + e_m |m_{m-k}| + e_m e_{m-k}`;
+/// shifting right by `s` bits (a positive factor, which changes no sign)
+/// adds at most one unit, rounded up to two. A sign is read only when
+/// `|m_0| > e_0`. The count is then the exact recursion's.
+fn certified_jury_mp(p: &Poly<Q>) -> Option<Verdict> {
+    use num_bigint::BigInt;
+    use num_traits::{Signed, Zero};
+    let prim = crate::int::Int::primitive(p);
+    let mut asc: Vec<BigInt> = prim.coeffs().iter().map(|c| c.0.clone()).collect();
+    if asc.last().is_some_and(Signed::is_negative) {
+        for a in &mut asc {
+            *a = -a.clone();
+        }
+    }
+    let n = asc.len() - 1;
+    // Rounds a row of (value, bound) down to `prec` bits.
+    let shrink = |row: Vec<(BigInt, BigInt)>, prec: u64| -> Vec<(BigInt, BigInt)> {
+        let top = row.iter().map(|(m, _)| m.bits()).max().unwrap_or(0);
+        if top <= prec {
+            return row;
+        }
+        let s = top - prec;
+        row.into_iter()
+            .map(|(m, e)| {
+                let m2 = &m >> s; // floor: within one unit
+                let e2 = (&e >> s) + 2;
+                (m2, e2)
+            })
+            .collect()
+    };
+    // The bounds' relative size can double per level (the wrapping of the
+    // four products), so the precision starts at about two bits per level.
+    let base = 2 * n as u64 + 64;
+    'prec: for prec in [base, 4 * base] {
+        let mut row: Vec<(BigInt, BigInt)> =
+            shrink(asc.iter().map(|a| (a.clone(), BigInt::zero())).collect(), prec);
+        let decide = |(m, e): &(BigInt, BigInt)| -> Option<bool> {
+            if m.abs() > *e { Some(m.is_positive()) } else { None }
+        };
+        // Signs as in the exact recursion: the leading coefficient is positive.
+        let mut signs = vec![true];
+        let mut s = false; // sign of s_1 = -a_n
+        for _ in 1..=n {
+            let m = row.len() - 1;
+            let (a0, e0) = row[0].clone();
+            let (am, em) = row[m].clone();
+            let next: Vec<(BigInt, BigInt)> = (0..m)
+                .map(|k| {
+                    let (ak, ek) = &row[k];
+                    let (ar, er) = &row[m - k];
+                    let v = &a0 * ak - &am * ar;
+                    let e = a0.abs() * ek
+                        + &e0 * ak.abs()
+                        + &e0 * ek
+                        + am.abs() * er
+                        + &em * ar.abs()
+                        + &em * er;
+                    (v, e)
+                })
+                .collect();
+            let next = shrink(next, prec);
+            let Some(d) = decide(&next[0]) else { continue 'prec };
+            signs.push(d == s);
+            s = d == s;
+            row = next;
+        }
+        let outside = signs.iter().skip(1).filter(|x| **x != signs[0]).count();
+        return Some(Verdict::from_count(crate::verdict::Count { outside, on_boundary: 0 }, false));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        /// The fast verdict against the truth of chosen real roots: `a/b`
+        /// inside, on or outside the circle by `|a| <=> |b|`, and roots
+        /// `±(1 ± 10^-30)`, with a leading factor of either sign.
+        #[test]
+        fn verdict_only_matches_the_chosen_roots(
+            roots in prop::collection::vec(prop_oneof![
+                (-9i64..=9, 1i64..=9).prop_map(|(a, b)| (a, b, 0i64)),
+                (prop::bool::ANY, prop::bool::ANY).prop_map(|(neg, up)| {
+                    (if neg { -1 } else { 1 }, 1, if up { 1 } else { -1 })
+                }),
+            ], 1..=12),
+            lead in prop_oneof![Just(1i64), Just(-3)],
+        ) {
+            let tiny = Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+            let mut p = Poly::constant(Q::from_integer(lead.into()));
+            let (mut outside, mut on) = (0usize, Vec::new());
+            for &(a, b, bump) in &roots {
+                let r = Q::new(a.into(), b.into()) * (Q::from_integer(1.into()) + &tiny * Q::from_integer(bump.into()));
+                let m = num_traits::Signed::abs(&r);
+                let one = Q::from_integer(1.into());
+                if m > one { outside += 1 } else if m == one { on.push(r.clone()) }
+                p = &p * &Poly::from_ascending(vec![-r, one]);
+            }
+            let n = on.len();
+            on.sort();
+            on.dedup();
+            let want = Verdict::from_count(crate::verdict::Count { outside, on_boundary: n }, on.len() < n);
+            prop_assert_eq!(verdict_only(&p).unwrap(), want, "{}", p);
+        }
+    }
+
+    fn q(s: &str) -> Poly<Q> {
+        s.parse().unwrap()
+    }
+
+    /// The bench's rule: `r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)`, moduli
+    /// at most 7/9.
+    fn bench_poly(n: usize) -> Poly<Q> {
+        let roots: Vec<Q> = (0..n as i64)
+            .map(|k| {
+                let s = if k % 2 == 0 { 1 } else { -1 };
+                Q::new((s * (k % 7 + 1)).into(), (k % 5 + 9).into())
+            })
+            .collect();
+        Poly::from_roots(&roots)
+    }
+
+    #[test]
+    fn large_degrees_are_certified_and_a_root_outside_by_1e_30_is_found() {
+        // Every root has modulus <= 7/9: stable, decided in floats.
+        // (Degree 1000 is in the bench: its recursion takes seconds here.)
+        assert_eq!(certified_jury_mp(&bench_poly(100)), Some(Verdict::Stable));
+        // One root at 1 + 10^-30: the floats abstain, the exact count finds it.
+        let r = Q::from_integer(1.into()) + Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+        let p = &bench_poly(99) * &Poly::from_roots(&[r]);
+        assert_eq!(certified_jury(&p), None);
+        let mp = certified_jury_mp(&p);
+        assert!(mp.is_none() || mp == Some(Verdict::Unstable { outside: 1, on_boundary: 0 }));
+        assert_eq!(verdict_only(&p).unwrap(), Verdict::Unstable { outside: 1, on_boundary: 0 });
+    }
+
+    #[test]
+    fn certified_path_decides_clear_cases_and_abstains_near_the_circle() {
+        // Example 4.3.11: one root (2) outside.
+        let v = certified_jury(&q("z^3 - 2.4z^2 + z - 0.4"));
+        assert_eq!(v, Some(Verdict::Unstable { outside: 1, on_boundary: 0 }));
+        // (z - 1/2)(z + 1/3): both inside.
+        assert_eq!(certified_jury(&q("(z - 0.5)(z + 1/3)")), Some(Verdict::Stable));
+        // A root at 1 + 10^-30: within rounding of the circle, so undecided
+        // here; the exact recursion finds it outside.
+        let p = q("(z - 0.5)(z - 1.000000000000000000000000000001)");
+        assert_eq!(certified_jury(&p), None);
+        assert_eq!(verdict_only(&p).unwrap(), Verdict::Unstable { outside: 1, on_boundary: 0 });
+        // A root on the circle: singular, undecided; exact: marginal.
+        let p = q("(z - 0.5)(z + 1)");
+        assert_eq!(certified_jury(&p), None);
+        assert_eq!(verdict_only(&p).unwrap(), Verdict::Marginal { on_boundary: 1 });
+    }
 }
