@@ -75,8 +75,7 @@ fn region(c: &mut Criterion) {
 
 /// `poly(n - 1)` times `z - (1 + 10^-30)`: one root just outside the circle.
 fn near(n: usize) -> Poly<Q> {
-    let r = Q::from_integer(1.into())
-        + Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+    let r = Q::from_integer(1.into()) + Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
     &poly(n - 1) * &Poly::from_roots(&[r])
 }
 
