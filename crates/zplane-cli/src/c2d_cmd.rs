@@ -11,10 +11,14 @@
 
 use clap::{Arg, ArgMatches, Command};
 use zplane::poly::coeff::q_to_f64;
+use zplane::poly::roots::Root;
 use zplane::poly::{Mobius, Poly, Q, Var};
 use zplane::sym::{RatFn, parse_ratfn};
-use zplane::tf::c2d::{C2dError, C2dMethod, C2dOptions, c2d, c2d_exact, c2d_sym, d2c};
-use zplane::tf::{S, Tf, Z};
+use zplane::tf::c2d::{
+    C2dError, C2dMethod, C2dOptions, Zpk, c2d_exact, c2d_exact_poles, c2d_sym, c2d_zpk,
+    c2d_zpk_parts, d2c_exact_parts,
+};
+use zplane::tf::{S, Tf};
 
 use crate::error::CliError;
 use crate::num_tf::NumTf;
@@ -201,13 +205,12 @@ fn c2d_exact_or_numeric(
     let result = match exact {
         Some(gz) => {
             let (n, d, _) = gz.into_parts();
-            NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?
+            // The poles from the exact factorization of G(s)'s denominator,
+            // not the numeric roots of the expanded G(z) denominator.
+            let poles = c2d_exact_poles(&den, &t, opts).map_err(c2d_err)?;
+            NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?.with_poles(poles)
         }
-        None => {
-            let gz = c2d(&g.to_f64(), q_to_f64(&t), opts).map_err(c2d_err)?;
-            let (n, d, _) = gz.into_parts();
-            NumTf::new(Var::Z, Some(t.clone()), n, d)
-        }
+        None => c2d_factored(&num, &den, &t, opts)?,
     };
     if !out.json && !out.latex {
         out.line(&format!("G(s) = {}", ratio_text(&num, &den)));
@@ -222,6 +225,39 @@ fn c2d_exact_or_numeric(
         out.line("");
     }
     result.show_form("G(z)", form, out)
+}
+
+/// The numeric `c2d` of exact input: G(s) factored exactly ([`Zpk::from_exact`]),
+/// then converted in factored form, so that the discrete poles are the images
+/// `e^{pT}` of the exact poles with their exact multiplicities.
+fn c2d_factored(num: &Poly<Q>, den: &Poly<Q>, t: &Q, opts: &C2dOptions) -> Result<NumTf, CliError> {
+    let g = Zpk::from_exact(num, den).map_err(c2d_err)?;
+    let tf = q_to_f64(t);
+    let (n, poles) = match opts.method {
+        C2dMethod::Zoh | C2dMethod::Impulse | C2dMethod::Foh => {
+            c2d_zpk_parts(&g, tf, opts).map_err(c2d_err)?
+        }
+        _ => {
+            let z = c2d_zpk(&g, tf, opts).map_err(c2d_err)?;
+            (z.num(), z.poles)
+        }
+    };
+    let grouped = group_equal(&poles);
+    let d = Zpk::new(Vec::new(), poles, 1.0).den();
+    Ok(NumTf::new(Var::Z, Some(t.clone()), n, d).with_poles(grouped))
+}
+
+/// Bitwise equal values as one root with a multiplicity.
+fn group_equal(v: &[zplane::poly::Complex64]) -> Vec<Root> {
+    let mut out: Vec<Root> = Vec::new();
+    for &value in v {
+        match out.iter_mut().find(|r| r.value == value) {
+            Some(r) => r.multiplicity += 1,
+            None => out.push(Root { value, multiplicity: 1 }),
+        }
+    }
+    out.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
+    out
 }
 
 /// `c2d --param`: the symbolic conversion (`c2d_sym`), the period a number
@@ -305,16 +341,10 @@ pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
         header(&num, &den, method, out);
         return show(&g, "poly", out);
     }
-    let period =
-        zplane::tf::SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
-    let gz = Tf::<Z, f64>::try_new(
-        num.map(q_to_f64).with_var(Var::Z),
-        den.map(q_to_f64).with_var(Var::Z),
-        Z::with_period(period),
-    )
-    .map_err(crate::tf_cmd::tf_err)?;
-    let gs = d2c(&gz, &C2dOptions { method, ..Default::default() }).map_err(c2d_err)?;
-    let (n, d, _) = gs.into_parts();
+    zplane::tf::SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
+    // The discrete poles from the exact factorization of the denominator.
+    let (n, d) = d2c_exact_parts(&num, &den, &t, &C2dOptions { method, ..Default::default() })
+        .map_err(c2d_err)?;
     let mut g = NumTf::new(Var::S, None, n, d);
     // The coefficients are computed; print them rounded, not as f64 dumps.
     g.exact = None;

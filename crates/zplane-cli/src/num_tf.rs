@@ -26,6 +26,11 @@ pub(crate) struct NumTf {
     pub(crate) den: Poly<f64>,
     /// The exact numerator and denominator (same degrees), where known.
     pub(crate) exact: Option<(Poly<RatFn>, Poly<RatFn>)>,
+    /// The poles with their multiplicities where they are known better than
+    /// as the numeric roots of `den` (from an exact factorization: the
+    /// images `e^{pT}` of exact continuous poles); their count is the
+    /// degree of `den`.
+    pub(crate) poles: Option<Vec<Root>>,
 }
 
 /// A root list of a numeric polynomial, each root repeated by its
@@ -71,7 +76,14 @@ impl NumTf {
     pub(crate) fn new(domain: Var, t: Option<Q>, num: Poly<f64>, den: Poly<f64>) -> Self {
         let lc = den.leading_coeff();
         let (num, den) = (num.scale(&(1.0 / lc)), den.monic());
-        NumTf { domain, t, num: num.with_var(domain), den: den.with_var(domain), exact: None }
+        NumTf {
+            domain,
+            t,
+            num: num.with_var(domain),
+            den: den.with_var(domain),
+            exact: None,
+            poles: None,
+        }
     }
 
     /// The function with exact coefficients; the numeric ones are their values.
@@ -94,7 +106,26 @@ impl NumTf {
             num: n,
             den: d,
             exact: Some((num.with_var(domain), den.with_var(domain))),
+            poles: None,
         })
+    }
+
+    /// The same function with its poles known (with multiplicities); ignored
+    /// unless their count is the degree of the denominator.
+    pub(crate) fn with_poles(mut self, poles: Vec<Root>) -> Self {
+        let n: usize = poles.iter().map(|r| r.multiplicity).sum();
+        if n == self.den.degree().unwrap_or(0) {
+            self.poles = Some(poles);
+        }
+        self
+    }
+
+    /// The poles: the known ones, else the numeric roots of the denominator.
+    fn pole_list(&self) -> Result<Vec<Root>, CliError> {
+        match &self.poles {
+            Some(p) => Ok(p.clone()),
+            None => roots(&self.den),
+        }
     }
 
     /// Whether every exact coefficient is a rational number.
@@ -147,7 +178,7 @@ impl NumTf {
             "num": poly_f64_json(&self.num, en),
             "den": poly_f64_json(&self.den, ed),
             "zeros": root_list(&roots(&self.num)?),
-            "poles": root_list(&roots(&self.den)?),
+            "poles": root_list(&self.pole_list()?),
             "gain": self.num.leading_coeff(),
             "text": self.text(),
             "latex": self.latex(),
@@ -170,6 +201,7 @@ impl NumTf {
             num,
             den,
             exact: self.exact.as_ref().map(|(n, d)| zinv(n, d)),
+            poles: None,
         }
     }
 
@@ -226,7 +258,7 @@ impl NumTf {
         };
         let mut rows = vec![
             vec!["zeros".to_string(), line(roots(&of.num)?)],
-            vec!["poles".to_string(), line(roots(&of.den)?)],
+            vec!["poles".to_string(), line(of.pole_list()?)],
             vec!["gain".to_string(), num::real(of.num.leading_coeff())],
         ];
         if let Some(t) = &self.t {

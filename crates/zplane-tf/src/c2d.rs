@@ -29,6 +29,7 @@
 mod chain;
 mod d2c;
 mod error;
+mod exact;
 mod expm;
 mod factored;
 mod methods;
@@ -38,6 +39,7 @@ mod ss;
 mod sym;
 
 pub use error::C2dError;
+pub use exact::c2d_exact_poles;
 pub use expm::expm;
 pub use factored::c2d_zpk_parts;
 pub use ss::{StateSpace, c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices};
@@ -599,4 +601,40 @@ pub fn d2c_parts(
     opts: &C2dOptions,
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     d2c::d2c_parts(num, den, t, opts)
+}
+
+/// [`d2c_parts`] of an exact G(z) = `num/den`: for zoh the discrete poles
+/// and their multiplicities come from the exact factorization of `den`
+/// ([`Poly::exact_roots`](zplane_poly::Poly::exact_roots)), not from the
+/// numeric roots of the expanded polynomial, so a product of many rational
+/// factors keeps every pole to rounding and `z = 1` is exactly an
+/// integrator; tustin is [`d2c_parts`] of the values.
+///
+/// # Errors
+/// As [`d2c`].
+///
+/// # Accuracy
+/// Each continuous pole is `ln(q)/T` of a correctly rounded rational pole
+/// `q` (relative error about `ε / |ln q|`), or of a numeric root of an exact
+/// factor; the numerator solves the square system of [`d2c`].
+///
+/// # Examples
+/// `(1 - e^{-1/10})/(z - e^{-1/10})` rounded to `0.0951626/(z - 0.904837)`:
+/// back to about `1/(s + 1)`.
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_tf::c2d::{C2dOptions, d2c_exact_parts};
+/// let num: Poly<Q> = "0.0951626".parse().unwrap();
+/// let den: Poly<Q> = "z - 0.904837".parse().unwrap();
+/// let t = Q::new(1.into(), 10.into());
+/// let (n, d) = d2c_exact_parts(&num, &den, &t, &C2dOptions::default()).unwrap();
+/// assert!((d.coeff(0) - 1.0).abs() < 1e-5 && (n.coeff(0) - 1.0).abs() < 1e-5);
+/// ```
+pub fn d2c_exact_parts(
+    num: &Poly<zplane_poly::Q>,
+    den: &Poly<zplane_poly::Q>,
+    t: &zplane_poly::Q,
+    opts: &C2dOptions,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    d2c::d2c_exact_parts(num, den, t, opts)
 }

@@ -21,9 +21,12 @@ use num_complex::Complex64;
 use zplane_poly::{Mobius, Poly};
 
 use super::error::check_period;
+use super::exact::exact_discrete_poles;
 use super::methods::{DelaySplit, poly_from_roots, residue_convert};
 use super::roots::clustered_roots;
 use super::{C2dError, C2dMethod, C2dOptions, tustin_scale};
+use zplane_poly::Q;
+use zplane_poly::coeff::q_to_f64;
 
 /// `N(z)/D(z)` at `z = (c + s)/(c - s)`, both times `(c - s)^n`.
 fn inverse_tustin(
@@ -102,9 +105,46 @@ fn inverse_zoh(
     den: &Poly<f64>,
     t: f64,
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
-    let zpoles = merge_clusters(clustered_roots(den)?);
+    inverse_zoh_with(num, den, t, &merge_clusters(clustered_roots(den)?))
+}
+
+/// The continuous equivalent of an exact `num/den` (polynomials in z): as
+/// [`d2c_parts`], with the discrete poles and their multiplicities from the
+/// exact factorization of `den` (rational poles exact, `z = 1` exactly an
+/// integrator) instead of the numeric roots of the expanded polynomial.
+pub(crate) fn d2c_exact_parts(
+    num: &Poly<Q>,
+    den: &Poly<Q>,
+    t: &Q,
+    opts: &C2dOptions,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    let (nf, df, tf) = (num.map(q_to_f64), den.map(q_to_f64), q_to_f64(t));
+    if opts.method != C2dMethod::Zoh {
+        return d2c_parts(&nf, &df, tf, opts);
+    }
+    check_period(tf)?;
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
+    if nd > dd && !num.is_zero() {
+        return Err(C2dError::Improper { method: opts.method, num_degree: nd, den_degree: dd });
+    }
+    let zpoles = exact_discrete_poles(den)?;
+    let (sn, sd) = inverse_zoh_with(&nf, &df, tf, &zpoles)?;
+    let lc = sd.leading_coeff();
+    Ok((sn.scale(&(1.0 / lc)), sd.monic()))
+}
+
+/// [`inverse_zoh`] with the discrete poles given (with multiplicities).
+fn inverse_zoh_with(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+    zpoles: &[(Complex64, usize)],
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     let mut spoles = Vec::with_capacity(zpoles.len());
-    for &(q, m) in &zpoles {
+    for &(q, m) in zpoles {
         if q.norm() == 0.0 || (q.im == 0.0 && q.re < 0.0) {
             return Err(C2dError::NoContinuousEquivalent { pole: q });
         }

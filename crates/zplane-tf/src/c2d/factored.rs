@@ -68,6 +68,9 @@ pub fn c2d_zpk_parts(
     }
     let (nd, dd) = methods::check_zpk(g, t, opts)?;
     let delay = split_delay(opts.delay, t);
+    if delay.mu.is_some() && opts.method == C2dMethod::Foh {
+        return Err(C2dError::DelayNotSupported { method: opts.method });
+    }
     let f = g.factored_s();
     let mut poles: Vec<Complex64> = Vec::new();
     let znum = if g.gain == 0.0 {

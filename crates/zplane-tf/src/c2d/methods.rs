@@ -137,6 +137,11 @@ pub(crate) fn residue_convert_in<C: FieldCoeff>(
             dpoles.push((zp.q.clone(), e));
         }
     }
+    // A pole whose image e^{pT} underflowed to 0 (e^{-1000}) is one of the
+    // poles above, and also a root of `den` at z = 0: counted once, as the
+    // pole it is, not again as a delay.
+    let underflowed: usize = dpoles.iter().filter(|(q, _)| q.is_zero()).map(|(_, m)| m).sum();
+    z_poles = z_poles.saturating_sub(underflowed);
     // Where G(z) vanishes at z = ∞ exactly (its first sample is zero), the
     // numerator degree is below the denominator's: zoh of a strictly proper
     // G (the step response starts at 0), impulse of relative degree ≥ 2

@@ -126,27 +126,26 @@ pub(crate) fn laurent<C: FieldCoeff>(
     (1..=m).map(|k| h[m - k].clone()).collect()
 }
 
-/// Eulerian numbers `E(n, j)`, `j = 0 … n-1` (row `n` of the triangle).
-fn eulerian_row(n: usize) -> Vec<u128> {
-    let mut row: Vec<u128> = vec![1];
+/// Eulerian numbers `E(n, j)`, `j = 0 … n-1` (row `n` of the triangle), by
+/// the recurrence `E(k, j) = (j + 1) E(k-1, j) + (k - j) E(k-1, j-1)` in the
+/// coefficient field: exact over exact fields at every order (fixed-width
+/// integers overflow above `n = 34`), and with sums of positive terms only,
+/// so to a relative `k ε` in floating point.
+fn eulerian_row<C: FieldCoeff>(n: usize) -> Vec<C> {
+    let mut row: Vec<C> = vec![C::one()];
     for k in 2..=n {
-        let mut next = vec![0u128; k];
-        for j in 0..k {
-            let a = if j < row.len() { (j as u128 + 1) * row[j] } else { 0 };
-            let b =
-                if j >= 1 && j - 1 < row.len() { (k as u128 - j as u128) * row[j - 1] } else { 0 };
-            next[j] = a + b;
+        let mut next = vec![C::zero(); k];
+        for (j, e) in next.iter_mut().enumerate() {
+            if j < row.len() {
+                *e = e.clone() + C::from_i64(j as i64 + 1) * row[j].clone();
+            }
+            if j >= 1 && j - 1 < row.len() {
+                *e = e.clone() + C::from_i64((k - j) as i64) * row[j - 1].clone();
+            }
         }
         row = next;
     }
     row
-}
-
-fn c_from_u128<C: FieldCoeff>(x: u128) -> C {
-    // Eulerian numbers of the orders met here fit i64; split to stay exact otherwise.
-    let hi = (x >> 62) as i64;
-    let lo = (x & ((1u128 << 62) - 1)) as i64;
-    C::from_i64(hi) * C::from_i64(1 << 31) * C::from_i64(1 << 31) + C::from_i64(lo)
 }
 
 /// `S_n(z, q)`: `z` for `n = 0`, else `Σ_j E(n, j) q^{j+1} z^{n-j}`.
@@ -154,11 +153,11 @@ fn s_poly<C: FieldCoeff>(n: usize, q: &C) -> Poly<C> {
     if n == 0 {
         return Poly::x();
     }
-    let e = eulerian_row(n);
+    let e = eulerian_row::<C>(n);
     let mut c = vec![C::zero(); n + 1];
     let mut qp = q.clone();
     for (j, ej) in e.iter().enumerate() {
-        c[n - j] = c_from_u128::<C>(*ej) * qp.clone();
+        c[n - j] = ej.clone() * qp.clone();
         qp = qp * q.clone();
     }
     Poly::from_ascending(c)
@@ -326,9 +325,9 @@ mod tests {
 
     #[test]
     fn eulerian_rows() {
-        assert_eq!(eulerian_row(1), vec![1]);
-        assert_eq!(eulerian_row(3), vec![1, 4, 1]);
-        assert_eq!(eulerian_row(4), vec![1, 11, 11, 1]);
+        assert_eq!(eulerian_row::<f64>(1), vec![1.0]);
+        assert_eq!(eulerian_row::<f64>(3), vec![1.0, 4.0, 1.0]);
+        assert_eq!(eulerian_row::<f64>(4), vec![1.0, 11.0, 11.0, 1.0]);
     }
 
     #[test]
