@@ -28,6 +28,8 @@ pub enum PolyError {
     NotFinite,
     /// An input could not be parsed.
     Parse(ParseError),
+    /// A root's modulus is beyond the range of `f64` (above `1.8e308`).
+    RootOutOfRange,
 }
 
 impl fmt::Display for PolyError {
@@ -45,6 +47,9 @@ impl fmt::Display for PolyError {
             PolyError::NoConvergence { what } => write!(f, "{what} did not converge"),
             PolyError::NotFinite => f.write_str("a coefficient is not finite"),
             PolyError::Parse(e) => e.fmt(f),
+            PolyError::RootOutOfRange => {
+                f.write_str("a root's modulus is beyond the floating-point range (1.8e308)")
+            }
         }
     }
 }

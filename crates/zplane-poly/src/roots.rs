@@ -257,7 +257,7 @@ pub(crate) fn sort_roots(r: &mut [Root]) {
 }
 
 /// Solves `Σ a_k x^k = 0` (ascending, `a` non-empty with a non-zero last
-/// entry), grouping clusters as `opts` says.
+/// entry), grouping clusters as `opts` says; see [`solve_scaled`].
 pub(crate) fn solve_complex(
     a: &[C64],
     real: bool,
@@ -266,20 +266,176 @@ pub(crate) fn solve_complex(
     if a.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()) {
         return Err(PolyError::NotFinite);
     }
-    let k = a.iter().take_while(|c| c.re == 0.0 && c.im == 0.0).count();
+    let a: Vec<(C64, i64)> = a.iter().map(|&c| (c, 0)).collect();
+    solve_scaled(&a, real, opts)
+}
+
+/// A binary exponent `e` with `2^e <= |c| < 2^(e+1)` roughly (`|c|` finite,
+/// non-zero): `⌊log2 |c|⌋` read from the larger part's exponent bits.
+fn exponent_of(c: C64) -> i64 {
+    let m = c.re.abs().max(c.im.abs());
+    if m == 0.0 {
+        return 0;
+    }
+    let bits = ((m.to_bits() >> 52) & 0x7ff) as i64;
+    if bits == 0 {
+        // Subnormal: scale up first.
+        return exponent_of(c * 2f64.powi(64)) - 64;
+    }
+    bits - 1023
+}
+
+/// `c · 2^e`, exactly unless the result overflows (infinite) or leaves the
+/// normal range (then rounded, or 0).
+fn ldexp(c: C64, e: i64) -> C64 {
+    let mut c = c;
+    let mut e = e.clamp(-4000, 4000);
+    while e != 0 {
+        let step = e.clamp(-1000, 1000);
+        c *= 2f64.powi(step as i32);
+        e -= step;
+    }
+    c
+}
+
+/// Splits of the Newton polygon: a gap of at least this many bits between
+/// the radii of two adjacent edges (`2^64 ≈ 1.8e19`) lets each side be
+/// solved alone, the other side's coefficients perturbing its roots by a
+/// relative `2^-64` at most, below rounding.
+const SPLIT_GAP_BITS: f64 = 64.0;
+
+/// The largest spread (in bits) of the scaled coefficients on the hull that
+/// one solve takes: the iteration's squared moduli stay far from overflow
+/// and underflow (`2^±800`) when the smallest hull coefficient is at least
+/// `2^-400` against the largest, 1.
+const RANGE_BITS: f64 = 400.0;
+
+/// Solves `Σ c_k 2^(e_k) x^k = 0` (ascending, coefficients given as
+/// mantissa and binary exponent, so that `1e±400` is representable),
+/// grouping clusters as `opts` says. Always `n` roots counted with
+/// multiplicity for degree `n`.
+///
+/// The variable and the coefficients are scaled by powers of two (exactly):
+/// `x = 2^s y` with `s` from the Newton polygon of `log2 |a_k|` (the
+/// geometric mean of the root-moduli bounds, so that the end coefficients
+/// of the scaled polynomial are equal), and the coefficients by `2^-c` so
+/// that the largest is near 1. Where the scaled hull spans more than
+/// [`RANGE_BITS`] (roots of moduli `1e-300` and `1e150` together), the
+/// polygon is split at its largest gap between adjacent edge radii if that
+/// gap is at least [`SPLIT_GAP_BITS`], and each part (a sub-polynomial of
+/// consecutive coefficients) is solved on its own scale.
+///
+/// # Errors
+/// [`PolyError::RootOutOfRange`] if a root's modulus is beyond `f64`;
+/// those of the iteration.
+pub(crate) fn solve_scaled(
+    a: &[(C64, i64)],
+    real: bool,
+    opts: &RootOptions,
+) -> Result<Vec<Root>, PolyError> {
+    if a.iter().any(|(c, _)| !c.re.is_finite() || !c.im.is_finite()) {
+        return Err(PolyError::NotFinite);
+    }
+    let k = a.iter().take_while(|(c, _)| c.re == 0.0 && c.im == 0.0).count();
     if k == a.len() {
         return Err(PolyError::ConstantPolynomial);
     }
-    let a = &a[k..];
     let mut out = Vec::new();
     if k > 0 {
         out.push(Root { value: C64::new(0.0, 0.0), multiplicity: k });
     }
-    // Scale the coefficients by a power of two (exactly) so that the largest
-    // modulus is near 1 (no overflow in Horner).
-    let s = a.iter().map(|&c| modulus(c)).fold(0.0, f64::max);
-    let s = 2f64.powi(s.log2().round() as i32);
-    let a: Vec<C64> = a.iter().map(|c| c / s).collect();
+    let a = &a[k..];
+    if a.len() == 1 {
+        return Ok(out);
+    }
+    // log2 |a_k| of the non-zero coefficients, and the upper hull.
+    let logs: Vec<(usize, f64)> = a
+        .iter()
+        .enumerate()
+        .filter(|(_, (c, _))| c.re != 0.0 || c.im != 0.0)
+        .map(|(i, &(c, e))| {
+            let x = exponent_of(c);
+            (i, (modulus(ldexp(c, -x))).log2() + (x + e) as f64)
+        })
+        .collect();
+    let hull = upper_hull(&logs);
+    let mut windows = Vec::new();
+    split_windows(&hull, &mut windows);
+    for (v0, v1) in windows {
+        let (k0, l0) = hull[v0];
+        let (k1, l1) = hull[v1];
+        // x = 2^s y equalizes the end coefficients of the window.
+        let s = ((l0 - l1) / (k1 - k0) as f64).round() as i64;
+        let c = hull[v0..=v1]
+            .iter()
+            .map(|&(k, l)| l + (s * k as i64) as f64)
+            .fold(f64::NEG_INFINITY, f64::max)
+            .round() as i64;
+        let b: Vec<C64> = (k0..=k1).map(|k| ldexp(a[k].0, a[k].1 + s * k as i64 - c)).collect();
+        for r in solve_unit(&b, real, opts)? {
+            let v = ldexp(r.value, s);
+            if !v.re.is_finite() || !v.im.is_finite() {
+                return Err(PolyError::RootOutOfRange);
+            }
+            out.push(Root { value: v, multiplicity: r.multiplicity });
+        }
+    }
+    sort_roots(&mut out);
+    Ok(out)
+}
+
+/// The upper convex hull of `(k, log |a_k|)` (`points` ascending in `k`).
+fn upper_hull(points: &[(usize, f64)]) -> Vec<(usize, f64)> {
+    let mut hull: Vec<(usize, f64)> = Vec::new();
+    for &p in points {
+        while hull.len() >= 2 {
+            let (o, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            let cross =
+                (b.0 as f64 - o.0 as f64) * (p.1 - o.1) - (b.1 - o.1) * (p.0 as f64 - o.0 as f64);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
+            }
+        }
+        hull.push(p);
+    }
+    hull
+}
+
+/// The windows of hull vertices `(first, last)` solved separately (see
+/// [`solve_scaled`]): the whole hull, split recursively at its largest gap
+/// while a window's scaled spread exceeds [`RANGE_BITS`] and that gap is at
+/// least [`SPLIT_GAP_BITS`].
+fn split_windows(hull: &[(usize, f64)], out: &mut Vec<(usize, usize)>) {
+    fn go(hull: &[(usize, f64)], v0: usize, v1: usize, out: &mut Vec<(usize, usize)>) {
+        let slope = |i: usize| (hull[i + 1].1 - hull[i].1) / (hull[i + 1].0 - hull[i].0) as f64;
+        let (k0, l0) = hull[v0];
+        let (k1, l1) = hull[v1];
+        let s = (l0 - l1) / (k1 - k0) as f64;
+        let spread = hull[v0..=v1]
+            .iter()
+            .map(|&(k, l)| l + s * k as f64 - (l0 + s * k0 as f64))
+            .fold(0.0, f64::max);
+        // The gap at an inner vertex: the slope drop across it.
+        let best =
+            (v0 + 1..v1).map(|v| (v, slope(v - 1) - slope(v))).max_by(|x, y| x.1.total_cmp(&y.1));
+        match best {
+            Some((v, gap)) if spread > RANGE_BITS && gap >= SPLIT_GAP_BITS => {
+                go(hull, v0, v, out);
+                go(hull, v, v1, out);
+            }
+            _ => out.push((v0, v1)),
+        }
+    }
+    if hull.len() >= 2 {
+        go(hull, 0, hull.len() - 1, out);
+    }
+}
+
+/// Solves `Σ a_k y^k = 0` for coefficients already scaled (the largest near
+/// 1, the roots near the unit circle), `a_0 ≠ 0`, degree at least 1.
+fn solve_unit(a: &[C64], real: bool, opts: &RootOptions) -> Result<Vec<Root>, PolyError> {
     let n = a.len() - 1;
     let mut z = match n {
         0 => Vec::new(),
@@ -290,35 +446,33 @@ pub(crate) fn solve_complex(
                 _ if real && n <= REAL_MAX_DEGREE => {
                     let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
                     real_aberth::aberth_real(&ar, opts.max_iter.min(REAL_SWEEPS))
-                        .or_else(|| aberth(&a, opts.max_iter))
+                        .or_else(|| aberth(a, opts.max_iter))
                 }
-                _ => aberth(&a, opts.max_iter),
+                _ => aberth(a, opts.max_iter),
             };
             match (first, opts.method) {
                 (Some(z), _) => z,
                 (None, RootMethod::Aberth) => {
                     return Err(PolyError::NoConvergence { what: "aberth iteration" });
                 }
-                (None, _) => companion_roots(&a, real)?,
+                (None, _) => companion_roots(a, real)?,
             }
         }
     };
     if opts.polish && n > 1 {
         if real {
-            polish_real(&a, &mut z);
+            polish_real(a, &mut z);
         } else {
             for zi in &mut z {
-                *zi = newton_polish(&a, *zi);
+                *zi = newton_polish(a, *zi);
             }
         }
     }
-    let mut found = cluster(&a, &z, opts.cluster);
+    let mut found = cluster(a, &z, opts.cluster);
     if real {
-        symmetrize(&a, &mut found);
+        symmetrize(a, &mut found);
     }
-    out.extend(found);
-    sort_roots(&mut out);
-    Ok(out)
+    Ok(found)
 }
 
 /// Sweeps of the conjugate-pair iteration before falling back to the general one.
@@ -1266,23 +1420,28 @@ impl fmt::Display for ExactRoots {
     }
 }
 
-/// Coefficients of an exact polynomial as `Complex64`, scaled by a power of
-/// two so that the largest is near 1 (no overflow for huge rationals; the
-/// roots are unchanged).
-fn q_coeffs_scaled(p: &Poly<Q>) -> Vec<C64> {
-    let e = p
-        .coeffs()
+/// Coefficients of an exact polynomial as mantissa and binary exponent,
+/// `a_k = c_k 2^(e_k)` with `c_k` the correctly rounded `a_k 2^(-e_k)` and
+/// `1/4 < |c_k| < 4`: no overflow or underflow for any rational (`1e±400`),
+/// and the roots are those of the rounded coefficients, each to a relative
+/// `ε/2`.
+fn q_coeffs_scaled(p: &Poly<Q>) -> Vec<(C64, i64)> {
+    p.coeffs()
         .iter()
-        .filter(|a| !num_traits::Zero::is_zero(*a))
-        .map(|a| a.numer().bits() as i64 - a.denom().bits() as i64)
-        .max()
-        .unwrap_or(0);
-    let scale = if e >= 0 {
-        Q::new(num_bigint::BigInt::from(1), num_bigint::BigInt::from(1) << (e as usize))
-    } else {
-        Q::from_integer(num_bigint::BigInt::from(1) << ((-e) as usize))
-    };
-    p.coeffs().iter().map(|a| C64::new(crate::coeff::q_to_f64(&(a * &scale)), 0.0)).collect()
+        .map(|a| {
+            if num_traits::Zero::is_zero(a) {
+                return (C64::new(0.0, 0.0), 0);
+            }
+            let e = a.numer().bits() as i64 - a.denom().bits() as i64;
+            let one = num_bigint::BigInt::from(1);
+            let scaled = if e >= 0 {
+                a / Q::from_integer(one << (e as usize))
+            } else {
+                a * Q::from_integer(one << ((-e) as usize))
+            };
+            (C64::new(crate::coeff::q_to_f64(&scaled), 0.0), e)
+        })
+        .collect()
 }
 
 /// The rational roots of a square-free polynomial: each real root is isolated
@@ -1372,7 +1531,7 @@ impl Poly<Q> {
             }
             if h.degree().unwrap_or(0) > 0 {
                 let roots = if numeric {
-                    solve_complex(&q_coeffs_scaled(&h), true, &opts)?
+                    solve_scaled(&q_coeffs_scaled(&h), true, &opts)?
                         .into_iter()
                         .map(|r| r.value)
                         .collect()

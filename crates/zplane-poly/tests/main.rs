@@ -5,3 +5,4 @@ mod laws;
 mod pfrac;
 mod realroots;
 mod roots;
+mod roots_scale;
