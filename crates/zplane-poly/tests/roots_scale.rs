@@ -158,7 +158,7 @@ proptest! {
             prop_assert!(d <= tol * w.norm(), "{} : {} > {}", w, d / w.norm(), tol);
         }
         // The float path where the coefficients are representable.
-        if (e.abs() as usize) * n <= 300 {
+        if e.unsigned_abs() as usize * n <= 300 {
             let pf = p.map(zplane_poly::coeff::q_to_f64);
             let got = pf.roots().unwrap();
             let all: Vec<Complex64> = got.iter().flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity)).collect();

@@ -3,6 +3,10 @@
 //! Reference values: `benches/peers/c2d_edges_mpmath.py` (50 digits), or
 //! the closed form worked in the test's comment.
 
+// Exact comparisons are intended (exactly real, exactly 1); the references
+// carry the digits mpmath printed.
+#![allow(clippy::float_cmp, clippy::excessive_precision)]
+
 use num_complex::Complex64;
 use zplane_poly::{Poly, Q};
 use zplane_tf::c2d::{C2dOptions, Zpk, c2d, c2d_exact_poles, c2d_zpk_parts, d2c_exact_parts};

@@ -209,7 +209,7 @@ mod tests {
         // (s + 1) at T = 1: c = 2, image (2 - 1)/(2 + 1) = 1/3 exactly.
         let o = C2dOptions { method: C2dMethod::Tustin, ..Default::default() };
         let p = c2d_exact_poles(&q("s + 1"), &Q::from_integer(1.into()), &o).unwrap();
-        assert_eq!(p[0].value.re, 1.0 / 3.0);
+        assert_eq!(p[0].value.re.to_bits(), (1.0f64 / 3.0).to_bits());
         // A pole at s = 2/T has no finite image.
         assert!(c2d_exact_poles(&q("s - 2"), &Q::from_integer(1.into()), &o).is_err());
     }
