@@ -105,13 +105,19 @@ pub enum RootMethod {
 pub struct RootOptions {
     /// The numeric method.
     pub method: RootMethod,
-    /// Two computed roots `u`, `v` are candidates for one multiple root when
-    /// `|u - v| <= cluster.abs + cluster.rel * max(|u|, |v|)`; a candidate
-    /// cluster of `m` roots is accepted only if its centroid, refined by
-    /// Newton's method as a simple root of `p^(m-1)`, is itself a root of `p`
-    /// to rounding level (componentwise backward error at most `64 n ε`); the
-    /// refined centroid is the reported root. Default:
-    /// `abs = 0`, `rel = 1e-4`. [`Tol::exact`] turns grouping off.
+    /// The crate's one clustering rule. Two computed roots `u`, `v` are
+    /// candidates for one multiple root when
+    /// `|u - v| <= cluster.abs + cluster.rel * max(|u|, |v|)` (single
+    /// linkage); a candidate cluster of `m` roots is accepted only if its
+    /// centroid, refined by Newton's method as a simple root of `p^(m-1)`,
+    /// is itself a root of `p` to rounding level (componentwise backward
+    /// error at most `64 n ε`); the refined centroid is the reported root.
+    /// Default ([`CLUSTER_TOL`]): `abs = 0`, `rel = 2e-2` — a root of
+    /// multiplicity `m` of rounded coefficients splits by about
+    /// `ε^(1/m) |r|` (`2.5e-3` for `m = 6`, `1e-2` for `m = 8`), so the
+    /// candidates take in multiplicities up to about 8, and the
+    /// backward-error test, not the distance, decides. [`Tol::exact`] turns
+    /// grouping off.
     pub cluster: Tol,
     /// Maximal number of Aberth sweeps.
     pub max_iter: usize,
@@ -119,14 +125,40 @@ pub struct RootOptions {
     pub polish: bool,
 }
 
+/// The default candidate distance of the clustering rule (see
+/// [`RootOptions::cluster`]).
+pub const CLUSTER_TOL: Tol = Tol { abs: 0.0, rel: 2e-2 };
+
+/// Whether two of the computed roots `z` are candidates for one multiple
+/// root under the clustering rule's distance `tol` (see
+/// [`RootOptions::cluster`]): the test a caller runs before deciding
+/// multiplicities another way (for example exactly).
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::roots::{CLUSTER_TOL, has_cluster_candidates};
+/// let c = |x: f64| Complex64::new(x, 0.0);
+/// assert!(has_cluster_candidates(&[c(1.0), c(1.003), c(-2.0)], CLUSTER_TOL));
+/// assert!(!has_cluster_candidates(&[c(1.0), c(1.5)], CLUSTER_TOL));
+/// ```
+#[must_use]
+pub fn has_cluster_candidates(z: &[Complex64], tol: Tol) -> bool {
+    let size: Vec<f64> = z.iter().map(|&x| abs_fast(x)).collect();
+    for i in 0..z.len() {
+        for j in i + 1..z.len() {
+            let r = tol.abs + tol.rel * size[i].max(size[j]);
+            if (z[i] - z[j]).norm_sqr() <= r * r {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 impl Default for RootOptions {
     fn default() -> Self {
-        RootOptions {
-            method: RootMethod::Auto,
-            cluster: Tol { abs: 0.0, rel: 1e-4 },
-            max_iter: 200,
-            polish: true,
-        }
+        RootOptions { method: RootMethod::Auto, cluster: CLUSTER_TOL, max_iter: 200, polish: true }
     }
 }
 

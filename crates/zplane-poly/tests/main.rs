@@ -5,4 +5,5 @@ mod laws;
 mod pfrac;
 mod realroots;
 mod roots;
+mod roots_clusters;
 mod roots_scale;

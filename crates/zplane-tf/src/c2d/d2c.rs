@@ -11,7 +11,11 @@
 //!   and integrators (`q = 1`, `p = 0`) alike.
 //!
 //! Discrete poles within `1e-9` of `z = 1` are taken as integrators, and
-//! computed poles closer than `1e-4` (relative) as one repeated pole.
+//! repeated poles are the clusters of the one clustering rule of
+//! `zplane-poly` (candidates within `2e-2` relative, accepted only where the
+//! refined centroid is a root to rounding level); exact input
+//! ([`d2c_exact_parts`]) takes its multiplicities from the exact
+//! factorization instead.
 //! A discrete pole at 0 (a pure delay) or on the negative real axis has no
 //! real continuous preimage: an error.
 
@@ -78,34 +82,12 @@ pub(crate) fn d2c_parts(
     Ok((sn.scale(&(1.0 / lc)), sd.monic()))
 }
 
-/// Merges roots closer than `1e-4` (relative) into one root of the summed
-/// multiplicity at their mean: a repeated discrete pole whose coefficients
-/// were rounded splits by about `ε^(1/m)`, and the mean of the split cluster
-/// is accurate to rounding, where each member is not.
-fn merge_clusters(roots: Vec<(Complex64, usize)>) -> Vec<(Complex64, usize)> {
-    let mut out: Vec<(Complex64, usize, Complex64)> = Vec::new(); // (mean, mult, sum)
-    for (r, m) in roots {
-        let near = out
-            .iter_mut()
-            .find(|(c, _, _)| (c - r).norm() <= 1e-4 * c.norm().max(r.norm()).max(1e-300));
-        match near {
-            Some(e) => {
-                e.1 += m;
-                e.2 += r * m as f64;
-                e.0 = e.2 / e.1 as f64;
-            }
-            None => out.push((r, m, r * m as f64)),
-        }
-    }
-    out.into_iter().map(|(c, m, _)| (c, m)).collect()
-}
-
 fn inverse_zoh(
     num: &Poly<f64>,
     den: &Poly<f64>,
     t: f64,
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
-    inverse_zoh_with(num, den, t, &merge_clusters(clustered_roots(den)?))
+    inverse_zoh_with(num, den, t, &clustered_roots(den)?)
 }
 
 /// The continuous equivalent of an exact `num/den` (polynomials in z): as

@@ -7,7 +7,7 @@
 //! that are kept only when they reduce the residual.
 //!
 //! Multiplicities are exact where the input decides them: when two computed
-//! roots lie close together (relative distance below `2e-2`), the square-free decomposition (Yun) is run in
+//! roots are cluster candidates (the clustering rule of `zplane-poly`), the square-free decomposition (Yun) is run in
 //! exact arithmetic on the exact binary values of the coefficients, and each
 //! square-free factor is solved on its own. Roots that are merely close are
 //! then kept as simple roots.
@@ -15,6 +15,7 @@
 use faer::Mat;
 use num_complex::Complex64;
 use zplane_poly::coeff::{f64_to_q, q_to_f64};
+use zplane_poly::roots::{CLUSTER_TOL, has_cluster_candidates};
 use zplane_poly::{Poly, Q, RootOptions, Tol};
 
 use super::C2dError;
@@ -67,22 +68,13 @@ fn with_mult(
     Ok(out)
 }
 
-/// Whether two roots are within `2e-2` of each other, relative to their
-/// size: a root of multiplicity `m` computed in floating point splits by
-/// about `ε^(1/m)` (`1e-2` for `m = 8`), so closer roots may be one repeated
-/// root, which the exact test then decides.
+/// Whether two roots are candidates for one repeated root under the
+/// clustering rule of `zplane-poly` (relative distance below
+/// [`CLUSTER_TOL`]`.rel`): a root of multiplicity `m` computed in floating
+/// point splits by about `ε^(1/m)`, so closer roots may be one repeated root,
+/// which the exact test then decides.
 fn has_cluster(r: &[Complex64]) -> bool {
-    // Squared moduli: one square root per root instead of three per pair.
-    let size: Vec<f64> = r.iter().map(|a| a.norm_sqr().sqrt().max(1e-300)).collect();
-    for (i, a) in r.iter().enumerate() {
-        for (j, b) in r.iter().enumerate().skip(i + 1) {
-            let d = 2e-2 * size[i].max(size[j]);
-            if (a - b).norm_sqr() <= d * d {
-                return true;
-            }
-        }
-    }
-    false
+    has_cluster_candidates(r, CLUSTER_TOL)
 }
 
 /// All roots of a polynomial with non-zero constant term, as simple roots.
