@@ -134,3 +134,70 @@ fn d2c_of_fifty_rational_factors() {
         assert!((sd.coeff(k) - w).abs() <= 1e-11 * w, "s^{k}: {} vs {w}", sd.coeff(k));
     }
 }
+
+mod property {
+    //! c2d of random exact systems `K / ∏ (s - p_i)^{m_i}` with repeated,
+    //! clustered (1/8 apart), widely spread (1/8 to 1000) and underflowing
+    //! (`e^{-1000}`) poles, against the closed forms: the poles `e^{p_i T}`
+    //! with multiplicities `m_i`, and the zoh DC gain `K / ∏ (-p_i)^{m_i}`
+    //! (exact rational). The exact route and the expanded `f64` route both.
+
+    use super::*;
+    use proptest::prelude::*;
+    use zplane_poly::coeff::q_to_f64;
+
+    fn system() -> impl Strategy<Value = (Vec<(i64, usize)>, bool)> {
+        // Poles -k/8 (k = 1..16: clustered and slow), or -1000 (underflows at T = 1).
+        let pole = prop_oneof![4 => 1i64..16, 1 => Just(8000i64)];
+        (prop::collection::vec((pole, 1usize..4), 1..5), any::<bool>())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn poles_and_dc_gain_match_the_closed_forms((spec, long) in system()) {
+            // Distinct poles, each with its multiplicity.
+            let mut poles: Vec<(i64, usize)> = Vec::new();
+            for (k, m) in spec {
+                if let Some(e) = poles.iter_mut().find(|e| e.0 == k) { e.1 += m } else { poles.push((k, m)) }
+            }
+            let n: usize = poles.iter().map(|e| e.1).sum();
+            let t = if long { Q::from_integer(1.into()) } else { tenth() };
+            let tf = q_to_f64(&t);
+            let mut den: Poly<Q> = Poly::one();
+            let mut dc = Q::from_integer(3.into()); // K = 3
+            for &(k, m) in &poles {
+                let p = Q::new((-k).into(), 8.into());
+                for _ in 0..m {
+                    den = &den * &Poly::from_descending([Q::from_integer(1.into()), -p.clone()]);
+                    dc /= -p.clone();
+                }
+            }
+            let num = Poly::constant(Q::from_integer(3.into()));
+            let want: Vec<(f64, usize)> =
+                poles.iter().map(|&(k, m)| ((-(k as f64) / 8.0 * tf).exp(), m)).collect();
+            let close = |got: f64, w: f64| (got - w).abs() <= 4.0 * f64::EPSILON * w;
+            // The exact route: one pole per exact factor, with its multiplicity.
+            let got = c2d_exact_poles(&den, &t, &C2dOptions::default()).unwrap();
+            prop_assert_eq!(got.iter().map(|r| r.multiplicity).sum::<usize>(), n);
+            for &(w, m) in &want {
+                prop_assert!(got.iter().any(|r| r.multiplicity == m && close(r.value.re, w)),
+                    "{w} ×{m} not in {got:?}");
+            }
+            // The factored numeric route: same poles, DC gain from the factors.
+            let g = Zpk::from_exact(&num, &den).unwrap();
+            let (zn, zp) = c2d_zpk_parts(&g, tf, &C2dOptions::default()).unwrap();
+            prop_assert_eq!(zp.len(), n);
+            let d1 = zp.iter().fold(1.0, |a, q| a * (1.0 - q.re));
+            let gain = zn.eval(&1.0) / d1;
+            let dcf = q_to_f64(&dc);
+            prop_assert!((gain - dcf).abs() <= 1e-9 * dcf.abs(), "{gain} vs {dcf}");
+            // The expanded f64 route: no pole lost or added (an underflowed
+            // pole is a pole, not a delay), each one found.
+            let gs = Tf::<S>::try_new(num.map(q_to_f64), den.map(q_to_f64), S).unwrap();
+            let gz = c2d(&gs, tf, &C2dOptions::default()).unwrap();
+            prop_assert_eq!(gz.den().degree(), Some(n));
+        }
+    }
+}
