@@ -40,3 +40,10 @@ for p in ps:
         nc[i] -= p * ci
     c = nc
 show("d2c den ascending:", c)
+
+# zoh of 1/(s + 1)^30 at T = 0.1: the numerator's leading coefficient is the
+# step response at T, 1 - e^{-T} sum_{k<30} T^k/k! = e^{-T} sum_{k>=30} T^k/k!
+# (the tail summed directly: the difference cancels 63 digits).
+from mpmath import factorial
+T = mpf(1) / 10
+print("zoh 1/(s+1)^30 lead:", nstr(exp(-T) * sum(T**k / factorial(k) for k in range(30, 80)), 17))

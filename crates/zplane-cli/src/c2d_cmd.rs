@@ -205,10 +205,34 @@ fn c2d_exact_or_numeric(
     let result = match exact {
         Some(gz) => {
             let (n, d, _) = gz.into_parts();
-            // The poles from the exact factorization of G(s)'s denominator,
-            // not the numeric roots of the expanded G(z) denominator.
             let poles = c2d_exact_poles(&den, &t, opts).map_err(c2d_err)?;
-            NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?.with_poles(poles)
+            let from_exact = NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?.with_poles(poles);
+            // The f64 values of the exact forms can cancel (1/(s + 1)^30 gave
+            // a gain of -4.6e-13 for 3.4e-63): where they disagree with the
+            // factored numeric route (poles e^{pT}, numerator to relative
+            // accuracy) beyond rounding, that route's values are printed,
+            // with the exact forms' zero coefficients kept zero.
+            match c2d_factored(&num, &den, &t, opts) {
+                Ok(v) if !agree(&v.num, &from_exact.num) || !agree(&v.den, &from_exact.den) => {
+                    let mut v = v;
+                    let exact_num = from_exact.exact.as_ref().map(|(n, _)| n.clone());
+                    if let Some(en) = &exact_num {
+                        let c: Vec<f64> = (0..=v.num.degree().unwrap_or(0))
+                            .map(|k| {
+                                if en.coeff(k) == RatFn::zero_value() {
+                                    0.0
+                                } else {
+                                    v.num.coeff(k)
+                                }
+                            })
+                            .collect();
+                        v.num = Poly::from_ascending(c).with_var(Var::Z);
+                    }
+                    v.exact = from_exact.exact;
+                    v
+                }
+                _ => from_exact,
+            }
         }
         None => c2d_factored(&num, &den, &t, opts)?,
     };
@@ -245,6 +269,20 @@ fn c2d_factored(num: &Poly<Q>, den: &Poly<Q>, t: &Q, opts: &C2dOptions) -> Resul
     let grouped = group_equal(&poles);
     let d = Zpk::new(Vec::new(), poles, 1.0).den();
     Ok(NumTf::new(Var::Z, Some(t.clone()), n, d).with_poles(grouped))
+}
+
+/// Whether two polynomials have the same degree and each coefficient within
+/// `1e-9` relative, or `1e-15` of the largest coefficient (the same values
+/// up to rounding and mild cancellation).
+fn agree(a: &Poly<f64>, b: &Poly<f64>) -> bool {
+    if a.degree() != b.degree() {
+        return false;
+    }
+    let m = a.coeffs().iter().chain(b.coeffs()).fold(0.0f64, |m, c| m.max(c.abs()));
+    a.coeffs()
+        .iter()
+        .zip(b.coeffs())
+        .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()) + 1e-15 * m)
 }
 
 /// Bitwise equal values as one root with a multiplicity.

@@ -282,7 +282,10 @@ impl Zpk {
 /// ```
 pub fn c2d(g: &Tf<S, f64>, t: f64, opts: &C2dOptions) -> Result<Tf<Z, f64>, C2dError> {
     let (num, den) = c2d_parts(g.num(), g.den(), t, opts)?;
-    Ok(Tf::try_new(num, den, Z::with_period(SamplePeriod::try_new(t)?))?)
+    // Not reduced again: a product of poles that underflows (e^{-100} nine
+    // times) leaves zero low coefficients in both polynomials, and
+    // stripping them as a common power of z would drop a pole.
+    Ok(Tf::new_unreduced(num, den, Z::with_period(SamplePeriod::try_new(t)?))?)
 }
 
 /// The numerator and monic denominator (in z) of [`c2d`] from the numerator

@@ -201,3 +201,24 @@ mod property {
         }
     }
 }
+
+#[test]
+fn high_order_exact_conversion_is_fast_and_its_values_accurate() {
+    use zplane_tf::c2d::c2d_exact;
+    // 1/s^50 exactly: (z - 1)^50, the numerator over it in lowest terms (the
+    // gcd over the rational functions took minutes here).
+    let g: Tf<S, Q> = Tf::parse("1/s^50", S).unwrap();
+    let start = std::time::Instant::now();
+    let gz = c2d_exact(&g, &tenth(), &C2dOptions::default()).unwrap();
+    assert!(start.elapsed().as_secs() < 20);
+    assert_eq!(gz.den().degree(), Some(50));
+    // zoh of 1/(s + 1)^30 at T = 0.1, factored route: the leading numerator
+    // coefficient is the step response at T, e^{-T} Σ_{k≥30} T^k/k! =
+    // 3.4222643183804314e-63 (mpmath; the f64 values of the exact forms
+    // cancel to -4.6e-13).
+    let g = Zpk::from_exact(&Poly::one(), &q("(s + 1)^30")).unwrap();
+    let (n, poles) = c2d_zpk_parts(&g, 0.1, &C2dOptions::default()).unwrap();
+    assert_eq!(poles.len(), 30);
+    let lead = n.coeff(29);
+    assert!((lead - 3.422_264_318_380_431_4e-63).abs() <= 1e-12 * 3.43e-63, "{lead}");
+}

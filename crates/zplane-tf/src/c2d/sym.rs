@@ -125,7 +125,35 @@ fn residue_sym(
     for (q, m) in &dz.poles {
         zden = &zden * &Poly::linear_root(q.clone()).pow(*m as u32);
     }
-    Ok(normalise(dz.num, zden.shift_up(dz.z_poles)))
+    // The denominator is ∏ (z - q)^m z^k by construction: its only possible
+    // common factors with the numerator are those (z - q) and z, tested
+    // exactly, with no gcd over the rational functions (which cost minutes
+    // at order 50).
+    let mut roots: Vec<RatFn> = dz.poles.iter().map(|(q, _)| q.clone()).collect();
+    roots.push(RatFn::zero_value());
+    Ok(normalise_at(dz.num, zden.shift_up(dz.z_poles), &roots))
+}
+
+/// [`normalise`] for a denominator whose roots are among `roots`: each
+/// `(z - q)` is divided out of both while both vanish at `q` (exact zero
+/// tests), then the denominator is made monic.
+fn normalise_at<C: FieldCoeff>(n: Poly<C>, d: Poly<C>, roots: &[C]) -> (Poly<C>, Poly<C>) {
+    let (mut n, mut d) = (n, d);
+    for q in roots {
+        while n.degree().unwrap_or(0) > 0
+            && d.degree().unwrap_or(0) > 0
+            && n.eval(q).is_zero()
+            && d.eval(q).is_zero()
+        {
+            let lin = Poly::linear_root(q.clone());
+            match (n.div_exact(&lin), d.div_exact(&lin)) {
+                (Ok(a), Ok(b)) => (n, d) = (a, b),
+                _ => break,
+            }
+        }
+    }
+    let lc = d.leading_coeff();
+    (n.scale(&lc.inv()), d.monic())
 }
 
 /// [`c2d_sym`] for `G(s) = num(s) / (lead · ∏ (s - p)^m)` with the poles
@@ -221,7 +249,8 @@ pub fn c2d_exact(g: &Tf<S, Q>, t: &Q, opts: &C2dOptions) -> Result<Tf<Z, RatFn>,
     let num = g.num().map(|c| RatFn::from(c.clone()));
     let den = g.den().map(|c| RatFn::from(c.clone()));
     let (n, d) = c2d_sym(&num, &den, &RatFn::from(t.clone()), opts)?;
-    Ok(Tf::try_new(n, d, Z::with_period(period))?)
+    // c2d_sym's result is already in lowest terms (monic, common factors cancelled).
+    Ok(Tf::new_unreduced(n, d, Z::with_period(period))?)
 }
 
 #[cfg(test)]
