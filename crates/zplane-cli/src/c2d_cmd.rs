@@ -11,10 +11,14 @@
 
 use clap::{Arg, ArgMatches, Command};
 use zplane::poly::coeff::q_to_f64;
+use zplane::poly::roots::Root;
 use zplane::poly::{Mobius, Poly, Q, Var};
 use zplane::sym::{RatFn, parse_ratfn};
-use zplane::tf::c2d::{C2dError, C2dMethod, C2dOptions, c2d, c2d_exact, c2d_sym, d2c};
-use zplane::tf::{S, Tf, Z};
+use zplane::tf::c2d::{
+    C2dError, C2dMethod, C2dOptions, Zpk, c2d_exact, c2d_exact_poles, c2d_sym, c2d_zpk,
+    c2d_zpk_parts, d2c_exact_parts,
+};
+use zplane::tf::{S, Tf};
 
 use crate::error::CliError;
 use crate::num_tf::NumTf;
@@ -224,13 +228,36 @@ fn c2d_exact_or_numeric(
     let result = match exact {
         Some(gz) => {
             let (n, d, _) = gz.into_parts();
-            NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?
+            let poles = c2d_exact_poles(&den, &t, opts).map_err(c2d_err)?;
+            let from_exact = NumTf::from_exact(Var::Z, Some(t.clone()), n, d)?.with_poles(poles);
+            // The f64 values of the exact forms can cancel (1/(s + 1)^30 gave
+            // a gain of -4.6e-13 for 3.4e-63): where they disagree with the
+            // factored numeric route (poles e^{pT}, numerator to relative
+            // accuracy) beyond rounding, that route's values are printed,
+            // with the exact forms' zero coefficients kept zero.
+            match c2d_factored(&num, &den, &t, opts) {
+                Ok(v) if !agree(&v.num, &from_exact.num) || !agree(&v.den, &from_exact.den) => {
+                    let mut v = v;
+                    let exact_num = from_exact.exact.as_ref().map(|(n, _)| n.clone());
+                    if let Some(en) = &exact_num {
+                        let c: Vec<f64> = (0..=v.num.degree().unwrap_or(0))
+                            .map(|k| {
+                                if en.coeff(k) == RatFn::zero_value() {
+                                    0.0
+                                } else {
+                                    v.num.coeff(k)
+                                }
+                            })
+                            .collect();
+                        v.num = Poly::from_ascending(c).with_var(Var::Z);
+                    }
+                    v.exact = from_exact.exact;
+                    v
+                }
+                _ => from_exact,
+            }
         }
-        None => {
-            let gz = c2d(&g.to_f64(), q_to_f64(&t), opts).map_err(c2d_err)?;
-            let (n, d, _) = gz.into_parts();
-            NumTf::new(Var::Z, Some(t.clone()), n, d)
-        }
+        None => c2d_factored(&num, &den, &t, opts)?,
     };
     if !out.json && !out.latex {
         out.line(&format!("G(s) = {}", ratio_text(&num, &den)));
@@ -245,6 +272,53 @@ fn c2d_exact_or_numeric(
         out.line("");
     }
     result.show_form("G(z)", form, out)
+}
+
+/// The numeric `c2d` of exact input: G(s) factored exactly ([`Zpk::from_exact`]),
+/// then converted in factored form, so that the discrete poles are the images
+/// `e^{pT}` of the exact poles with their exact multiplicities.
+fn c2d_factored(num: &Poly<Q>, den: &Poly<Q>, t: &Q, opts: &C2dOptions) -> Result<NumTf, CliError> {
+    let g = Zpk::from_exact(num, den).map_err(c2d_err)?;
+    let tf = q_to_f64(t);
+    let (n, poles) = match opts.method {
+        C2dMethod::Zoh | C2dMethod::Impulse | C2dMethod::Foh => {
+            c2d_zpk_parts(&g, tf, opts).map_err(c2d_err)?
+        }
+        _ => {
+            let z = c2d_zpk(&g, tf, opts).map_err(c2d_err)?;
+            (z.num(), z.poles)
+        }
+    };
+    let grouped = group_equal(&poles);
+    let d = Zpk::new(Vec::new(), poles, 1.0).den();
+    Ok(NumTf::new(Var::Z, Some(t.clone()), n, d).with_poles(grouped))
+}
+
+/// Whether two polynomials have the same degree and each coefficient within
+/// `1e-9` relative, or `1e-15` of the largest coefficient (the same values
+/// up to rounding and mild cancellation).
+fn agree(a: &Poly<f64>, b: &Poly<f64>) -> bool {
+    if a.degree() != b.degree() {
+        return false;
+    }
+    let m = a.coeffs().iter().chain(b.coeffs()).fold(0.0f64, |m, c| m.max(c.abs()));
+    a.coeffs()
+        .iter()
+        .zip(b.coeffs())
+        .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()) + 1e-15 * m)
+}
+
+/// Bitwise equal values as one root with a multiplicity.
+fn group_equal(v: &[zplane::poly::Complex64]) -> Vec<Root> {
+    let mut out: Vec<Root> = Vec::new();
+    for &value in v {
+        match out.iter_mut().find(|r| r.value == value) {
+            Some(r) => r.multiplicity += 1,
+            None => out.push(Root { value, multiplicity: 1 }),
+        }
+    }
+    out.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
+    out
 }
 
 /// `c2d --param`: the symbolic conversion (`c2d_sym`), the period a number
@@ -328,16 +402,10 @@ pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
         header(&num, &den, method, out);
         return show(&g, "poly", out);
     }
-    let period =
-        zplane::tf::SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
-    let gz = Tf::<Z, f64>::try_new(
-        num.map(q_to_f64).with_var(Var::Z),
-        den.map(q_to_f64).with_var(Var::Z),
-        Z::with_period(period),
-    )
-    .map_err(crate::tf_cmd::tf_err)?;
-    let gs = d2c(&gz, &C2dOptions { method, ..Default::default() }).map_err(c2d_err)?;
-    let (n, d, _) = gs.into_parts();
+    zplane::tf::SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
+    // The discrete poles from the exact factorization of the denominator.
+    let (n, d) = d2c_exact_parts(&num, &den, &t, &C2dOptions { method, ..Default::default() })
+        .map_err(c2d_err)?;
     let mut g = NumTf::new(Var::S, None, n, d);
     // The coefficients are computed; print them rounded, not as f64 dumps.
     g.exact = None;

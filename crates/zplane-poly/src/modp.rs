@@ -190,24 +190,10 @@ impl Fp {
         if a.len() < b.len() {
             return None;
         }
-        let db = b.len() - 1;
-        let inv = self.inv(b[db]);
-        let mut r = a.to_vec();
-        let mut q = vec![0u64; a.len() - db];
-        for k in (0..q.len()).rev() {
-            let t = self.mul(r[k + db], inv);
-            q[k] = t;
-            if t != 0 {
-                let nt = self.p - t;
-                for j in 0..db {
-                    r[k + j] = self.reduce(r[k + j] + nt * b[j]);
-                }
-            }
-        }
-        if r[..db].iter().any(|&x| x != 0) {
-            return None;
-        }
-        Some(q)
+        let (mut q, r) = self.divrem(a, b);
+        // `divrem` trims; an exact quotient keeps its full length.
+        q.resize(a.len() + 1 - b.len(), 0);
+        r.is_empty().then_some(q)
     }
 
     /// The monic gcd (`gcd(0, 0) = 0`).

@@ -11,7 +11,11 @@
 //!   and integrators (`q = 1`, `p = 0`) alike.
 //!
 //! Discrete poles within `1e-9` of `z = 1` are taken as integrators, and
-//! computed poles closer than `1e-4` (relative) as one repeated pole.
+//! repeated poles are the clusters of the one clustering rule of
+//! `zplane-poly` (candidates within `2e-2` relative, accepted only where the
+//! refined centroid is a root to rounding level); exact input
+//! ([`d2c_exact_parts`]) takes its multiplicities from the exact
+//! factorization instead.
 //! A discrete pole at 0 (a pure delay) or on the negative real axis has no
 //! real continuous preimage: an error.
 
@@ -21,9 +25,12 @@ use num_complex::Complex64;
 use zplane_poly::{Mobius, Poly};
 
 use super::error::check_period;
+use super::exact::exact_discrete_poles;
 use super::methods::{DelaySplit, poly_from_roots, residue_convert};
 use super::roots::clustered_roots;
 use super::{C2dError, C2dMethod, C2dOptions, tustin_scale};
+use zplane_poly::Q;
+use zplane_poly::coeff::q_to_f64;
 
 /// `N(z)/D(z)` at `z = (c + s)/(c - s)`, both times `(c - s)^n`.
 fn inverse_tustin(
@@ -75,36 +82,51 @@ pub(crate) fn d2c_parts(
     Ok((sn.scale(&(1.0 / lc)), sd.monic()))
 }
 
-/// Merges roots closer than `1e-4` (relative) into one root of the summed
-/// multiplicity at their mean: a repeated discrete pole whose coefficients
-/// were rounded splits by about `ε^(1/m)`, and the mean of the split cluster
-/// is accurate to rounding, where each member is not.
-fn merge_clusters(roots: Vec<(Complex64, usize)>) -> Vec<(Complex64, usize)> {
-    let mut out: Vec<(Complex64, usize, Complex64)> = Vec::new(); // (mean, mult, sum)
-    for (r, m) in roots {
-        let near = out
-            .iter_mut()
-            .find(|(c, _, _)| (c - r).norm() <= 1e-4 * c.norm().max(r.norm()).max(1e-300));
-        match near {
-            Some(e) => {
-                e.1 += m;
-                e.2 += r * m as f64;
-                e.0 = e.2 / e.1 as f64;
-            }
-            None => out.push((r, m, r * m as f64)),
-        }
-    }
-    out.into_iter().map(|(c, m, _)| (c, m)).collect()
-}
-
 fn inverse_zoh(
     num: &Poly<f64>,
     den: &Poly<f64>,
     t: f64,
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
-    let zpoles = merge_clusters(clustered_roots(den)?);
+    inverse_zoh_with(num, den, t, &clustered_roots(den)?)
+}
+
+/// The continuous equivalent of an exact `num/den` (polynomials in z): as
+/// [`d2c_parts`], with the discrete poles and their multiplicities from the
+/// exact factorization of `den` (rational poles exact, `z = 1` exactly an
+/// integrator) instead of the numeric roots of the expanded polynomial.
+pub(crate) fn d2c_exact_parts(
+    num: &Poly<Q>,
+    den: &Poly<Q>,
+    t: &Q,
+    opts: &C2dOptions,
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
+    let (nf, df, tf) = (num.map(q_to_f64), den.map(q_to_f64), q_to_f64(t));
+    if opts.method != C2dMethod::Zoh {
+        return d2c_parts(&nf, &df, tf, opts);
+    }
+    check_period(tf)?;
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
+    if nd > dd && !num.is_zero() {
+        return Err(C2dError::Improper { method: opts.method, num_degree: nd, den_degree: dd });
+    }
+    let zpoles = exact_discrete_poles(den)?;
+    let (sn, sd) = inverse_zoh_with(&nf, &df, tf, &zpoles)?;
+    let lc = sd.leading_coeff();
+    Ok((sn.scale(&(1.0 / lc)), sd.monic()))
+}
+
+/// [`inverse_zoh`] with the discrete poles given (with multiplicities).
+fn inverse_zoh_with(
+    num: &Poly<f64>,
+    den: &Poly<f64>,
+    t: f64,
+    zpoles: &[(Complex64, usize)],
+) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     let mut spoles = Vec::with_capacity(zpoles.len());
-    for &(q, m) in &zpoles {
+    for &(q, m) in zpoles {
         if q.norm() == 0.0 || (q.im == 0.0 && q.re < 0.0) {
             return Err(C2dError::NoContinuousEquivalent { pole: q });
         }
