@@ -1511,7 +1511,27 @@ fn irreducible_roots(f: &Poly<Q>, opts: &RootOptions) -> Result<Vec<C64>, PolyEr
     } else if n % 2 == 0 && f.coeffs().iter().skip(1).step_by(2).all(num_traits::Zero::is_zero) {
         let h = Poly::from_ascending(f.coeffs().iter().step_by(2).cloned().collect::<Vec<_>>());
         let mut v = Vec::with_capacity(n);
-        for y in irreducible_roots(&h, opts)? {
+        let mut ys = irreducible_roots(&h, opts)?;
+        if n == 4 && ys.iter().all(|y| y.im == 0.0) {
+            // Two real y = z^2 whose product c/a is exact: the smaller is
+            // taken as (c/a)/y_big under the root, sqrt|c/a| / sqrt|y_big|,
+            // which stays in range where y itself would underflow
+            // (z^4 + 1e300 z^2 + 1e-300: y = -1e-600, z = ±1e-300 j).
+            let (c, a) = (h.coeff(0), h.coeff(2));
+            let prod = &c / &a;
+            let big = if ys[0].re.abs() >= ys[1].re.abs() { ys[0].re } else { ys[1].re };
+            let m = q_sqrt_f64(&num_traits::Signed::abs(&prod)) / big.abs().sqrt();
+            let negative = (prod < Q::from_integer(0.into())) != (big < 0.0);
+            let half = |y: f64, mag: f64| {
+                if y < 0.0 { C64::new(0.0, mag) } else { C64::new(mag, 0.0) }
+            };
+            for r in [half(big, big.abs().sqrt()), half(if negative { -1.0 } else { 1.0 }, m)] {
+                v.push(r);
+                v.push(-r);
+            }
+            ys.clear();
+        }
+        for y in ys {
             let r = if y.im == 0.0 {
                 if y.re < 0.0 { C64::new(0.0, (-y.re).sqrt()) } else { C64::new(y.re.sqrt(), 0.0) }
             } else {
