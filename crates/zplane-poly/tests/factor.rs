@@ -116,6 +116,22 @@ fn z_to_the_n_plus_one_is_the_product_of_the_cyclotomic_factors_of_2n_not_n() {
 }
 
 #[test]
+fn binomials_by_capelli() {
+    // Irreducible by Capelli's theorem (c = 1/2, 3, -2 are no p-th powers,
+    // and not -4 t^4); the reducible ones split as worked by hand.
+    for p in ["2z^1000 - 1", "z^12 - 3", "z^9 + 2", "z^6 + 27/8 - 27/8 + 5"] {
+        let f: Poly<Q> = p.parse().unwrap();
+        assert!(f.is_irreducible(), "{p}");
+    }
+    let f: Poly<Q> = "z^4 + 4".parse().unwrap(); // c = -4 = -4·1^4
+    assert_eq!(f.factor().factors.len(), 2);
+    let f: Poly<Q> = "z^6 - 8".parse().unwrap(); // c = 8 = 2^3: (z^2 - 2)(z^4 + 2z^2 + 4)
+    assert_eq!(f.factor().to_string(), "(z^2 - 2)(z^4 + 2z^2 + 4)");
+    let f: Poly<Q> = "z^4 - 9/4".parse().unwrap(); // (z^2 - 3/2)(z^2 + 3/2)
+    assert_eq!(f.factor().to_string(), "0.25(2z^2 - 3)(2z^2 + 3)");
+}
+
+#[test]
 fn the_issue_reproducers_factor() {
     // Worked by hand: (x^2 - 5)(x^2 + 3) = x^4 - 2x^2 - 15.
     let p: Poly<Q> = "z^4 - 2z^2 - 15".parse().unwrap();

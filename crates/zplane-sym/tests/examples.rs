@@ -104,11 +104,10 @@ fn irrational_boundaries() {
     // The defining polynomial of an irrational end is the gcd of the factors
     // vanishing there: here K^2 - 3, a factor of K^3 - 3K.
     assert_eq!(region_text(&[("K^3 - 3K", Rel::Gt), ("K^2 - 3", Rel::Ge)]), "K > sqrt(3)");
-    // Without a factorisation over Q, an expanded product keeps its
-    // square-free part as the defining polynomial.
+    // An end carries its minimal polynomial, whatever product it came from:
+    // (K^2 - 3)(K^2 + 1) >= 0 with K > 0 is K >= sqrt(3) (by hand: K^2 + 1 > 0).
     let t = region_text(&[("(K^2 - 3)(K^2 + 1)", Rel::Ge), ("K", Rel::Gt)]);
-    assert!(t.starts_with("K >= root of x^4 - 2x^2 - 3 in ("), "{t}");
-    assert!(t.ends_with("≈ 1.732051"), "{t}");
+    assert_eq!(t, "K >= sqrt(3)");
 }
 
 #[test]

@@ -31,6 +31,7 @@ pub(crate) mod zpoly;
 use std::fmt;
 
 use num_bigint::BigInt;
+use num_integer::Roots;
 use num_traits::{One, Signed, Zero};
 
 use crate::coeff::Q;
@@ -285,6 +286,9 @@ pub(crate) fn factor_square_free(f: &[BigInt]) -> Vec<Vec<BigInt>> {
     if let Some(fs) = factor_binomial(&f) {
         return fs;
     }
+    if binomial_is_irreducible(&f) {
+        return vec![f];
+    }
     let lc = f[n].clone();
     // Choose a prime: square-free image, not dividing the leading coefficient.
     let mut best: Option<(Fp, DistinctDegree, usize)> = None;
@@ -384,6 +388,52 @@ fn factor_binomial(f: &[BigInt]) -> Option<Vec<Vec<BigInt>>> {
         phi.into_iter().filter(|(d, _)| !plus || n % d != 0).map(|(_, q)| q).collect();
     out.sort_by(|x, y| x.len().cmp(&y.len()).then_with(|| x.iter().rev().cmp(y.iter().rev())));
     Some(out)
+}
+
+/// Capelli's theorem for a binomial `a z^n + b`: with `c = -b/a`, it is
+/// irreducible over `Q` exactly when `c` is not a `p`-th power in `Q` for any
+/// prime `p | n`, and not in `-4 Q^4` when `4 | n` (Lang, *Algebra*, VI §9).
+/// `true` proves irreducibility without modular work (`z^1000 - 1/2`);
+/// `false` for a reducible binomial and for every other polynomial.
+fn binomial_is_irreducible(f: &[BigInt]) -> bool {
+    let n = f.len() - 1;
+    if n < 2 || f[0].is_zero() || f[1..n].iter().any(|c| !c.is_zero()) {
+        return false;
+    }
+    // c = -f0/fn = num/den in lowest terms, den > 0.
+    let c = Q::new(-f[0].clone(), f[n].clone());
+    let (num, den) = (c.numer().clone(), c.denom().clone());
+    let is_power = |x: &BigInt, p: u32| -> bool {
+        let r = x.nth_root(p);
+        &r.pow(p) == x
+    };
+    let mut m = n;
+    let mut p = 2usize;
+    while m > 1 {
+        if m % p == 0 {
+            while m % p == 0 {
+                m /= p;
+            }
+            let pu = p as u32;
+            let pth = if p == 2 {
+                !num.is_negative() && is_power(&num, 2) && is_power(&den, 2)
+            } else {
+                is_power(&num.abs(), pu) && is_power(&den, pu)
+            };
+            if pth {
+                return false;
+            }
+        }
+        p += 1;
+    }
+    if n % 4 == 0 && num.is_negative() {
+        // c = -4 t^4  <=>  -c/4 = t^4.
+        let q = -c / Q::from_integer(4.into());
+        if is_power(q.numer(), 4) && is_power(q.denom(), 4) {
+            return false;
+        }
+    }
+    true
 }
 
 /// Which degrees `0..=n` are sums of a subset of the modular factors.
