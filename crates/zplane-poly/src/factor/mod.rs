@@ -31,7 +31,6 @@ pub(crate) mod zpoly;
 use std::fmt;
 
 use num_bigint::BigInt;
-use num_integer::Roots;
 use num_traits::{One, Signed, Zero};
 
 use crate::coeff::Q;
