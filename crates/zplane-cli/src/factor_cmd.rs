@@ -57,10 +57,8 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         return Ok(());
     }
     let factored = f.to_string();
-    let irreducible = f.factors.len() == 1
-        && f.factors[0].1 == 1
-        && f.content.is_integer()
-        && f.content == Q::from_integer(1.into());
+    // Over Q a constant is a unit: one factor to the first power is irreducible.
+    let irreducible = f.factors.len() == 1 && f.factors[0].1 == 1;
     if irreducible {
         out.line(&format!("{p} is irreducible over the rationals"));
     } else {

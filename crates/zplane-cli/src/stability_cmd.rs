@@ -295,6 +295,21 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",
             ));
         }
+        // Coefficients free of the parameters: the exact tables' work limit
+        // applies as it does without --param (z^1000 - 0.5 --param K).
+        let constant: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
+        if let Some(c) = constant {
+            let pq = Poly::from_ascending(c).with_var(p.var());
+            let work = zplane::stability::table_work_bits(&pq);
+            if work > zplane::stability::MAX_TABLE_WORK_BITS {
+                return Err(CliError::bad(format!(
+                    "the exact tables of this polynomial (degree {}) would hold about {work} bits, above \
+                     the table work limit of 2^28 bits; the parameters do not occur in it: expected a \
+                     smaller polynomial, or --verdict without --param",
+                    pq.degree().unwrap_or(0)
+                )));
+            }
+        }
         let reports = run_tests::<RatFn>(&p, which, &sym_region)?;
         sym_poly = Some(p.clone());
         (p.to_string(), reports)

@@ -238,3 +238,16 @@ fn tempdir(name: &str) -> std::path::PathBuf {
     std::fs::create_dir_all(&d).expect("create the directory");
     d
 }
+
+#[test]
+fn exact_algebra_at_degree_1000_is_bounded() {
+    // A binomial is decided by Capelli's criterion (1/2 is no p-th power),
+    // z^1000 - 1 by its cyclotomic factors (one per divisor of 1000: 16).
+    let r = accepted(&["factor", "z^1000 - 0.5"]);
+    assert!(r.stdout.contains("is irreducible over the rationals"), "{}", r.stdout);
+    let r = accepted(&["factor", "--json", "z^1000 - 1"]);
+    assert_eq!(r.stdout.matches("\"multiplicity\"").count(), 16, "{}", r.stdout);
+    // With a parameter that does not occur, the exact tables' work limit
+    // applies as without it.
+    refused(&["stability", "z^1000 - 0.5", "--param", "K"], "table work limit");
+}
