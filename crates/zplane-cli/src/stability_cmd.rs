@@ -334,8 +334,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     let mut region = reports.iter().find_map(|r| r.region.clone());
     if let Some(r0) = &region {
-        if let Some(r) = reports.iter().find(|r| r.region.as_ref().is_some_and(|x| !x.same_set(r0)))
-        {
+        if let Some(r) = reports.iter().find(|r| r.region.as_ref().is_some_and(|x| x != r0)) {
             let first = reports.iter().find(|r| r.region.is_some()).map_or("", |r| r.name);
             let other = r.region.as_ref().map(ToString::to_string).unwrap_or_default();
             return Err(CliError::Failed {

@@ -188,40 +188,6 @@ impl Region {
         self
     }
 
-    /// Whether two regions are the same set of the same symbol: their ends
-    /// compared by value ([`AlgNum::cmp_exact`]), not by representation (one
-    /// end may be written `sqrt(3)/2` in one and as a root of a quartic with
-    /// the factor `4x^2 - 3` in the other).
-    ///
-    /// # Examples
-    /// ```
-    /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
-    /// let k = |s: &str| parse_ratfn(s, &["K"]).unwrap();
-    /// let a = solve_region(&[Condition::new(k("3 - 4K^2"), Rel::Gt)]).unwrap();
-    /// // (3 - 4K^2)(11 - 4K^2) > 0 and 11 - 4K^2 > 0: also |K| < sqrt(3)/2.
-    /// let b = solve_region(&[Condition::new(k("(3 - 4K^2)(11 - 4K^2)"), Rel::Gt),
-    ///                        Condition::new(k("11 - 4K^2"), Rel::Gt)]).unwrap();
-    /// assert!(a.same_set(&b));
-    /// assert!(!a.same_set(&solve_region(&[Condition::new(k("3 - 4K^2"), Rel::Ge)]).unwrap()));
-    /// ```
-    #[must_use]
-    pub fn same_set(&self, other: &Region) -> bool {
-        let same = |a: &Bound, b: &Bound| match (a, b) {
-            (Bound::NegInf, Bound::NegInf) | (Bound::PosInf, Bound::PosInf) => true,
-            (Bound::Closed(x), Bound::Closed(y)) | (Bound::Open(x), Bound::Open(y)) => {
-                x.cmp_exact(y) == Ordering::Equal
-            }
-            _ => false,
-        };
-        self.symbol == other.symbol
-            && self.intervals.len() == other.intervals.len()
-            && self
-                .intervals
-                .iter()
-                .zip(&other.intervals)
-                .all(|(i, j)| same(&i.lo, &j.lo) && same(&i.hi, &j.hi))
-    }
-
     /// Whether the region is the whole real line.
     #[must_use]
     pub fn is_everything(&self) -> bool {

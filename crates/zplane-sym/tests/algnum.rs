@@ -76,3 +76,21 @@ fn closed_forms_use_the_minimal_polynomial() {
     let r = AlgNum::real_roots(&"z^3 - 2".parse().unwrap());
     assert!(r[0].to_string().starts_with("root of x^3 - 2 in ("), "{}", r[0]);
 }
+
+#[test]
+fn regions_are_equal_when_their_ends_are_equal_numbers() {
+    // |K| < sqrt(3)/2 twice: once from 3 - 4K^2 > 0, once from a product
+    // whose quartic end has the factor 4x^2 - 3 (worked by hand: 11 - 4K^2 > 0
+    // there, so the product's sign is that of 3 - 4K^2).
+    use zplane_sym::parse_ratfn;
+    use zplane_sym::region::{Condition, Rel, solve_region};
+    let k = |s: &str| parse_ratfn(s, &["K"]).unwrap();
+    let a = solve_region(&[Condition::new(k("3 - 4K^2"), Rel::Gt)]).unwrap();
+    let b = solve_region(&[
+        Condition::new(k("(3 - 4K^2)(11 - 4K^2)"), Rel::Gt),
+        Condition::new(k("11 - 4K^2"), Rel::Gt),
+    ])
+    .unwrap();
+    assert_eq!(a, b);
+    assert_ne!(a, solve_region(&[Condition::new(k("3 - 4K^2"), Rel::Ge)]).unwrap());
+}
