@@ -558,9 +558,11 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
         let pt = |p: &zplane::tf::analysis::LocusPoint| {
             json!({
                 "point": point(p.point),
-                "point_exact": p.exact.as_ref().map(num::exact),
+                "point_exact": p.exact.as_ref().map(num::exact)
+                    .or_else(|| p.algebraic.as_ref().map(ToString::to_string)),
                 "gain": num_value(&p.gain),
-                "gain_exact": p.gain.as_exact().map(num::exact),
+                "gain_exact": p.gain.as_exact().map(num::exact)
+                    .or_else(|| p.gain_algebraic.as_ref().map(ToString::to_string)),
             })
         };
         out.json(&json!({

@@ -212,3 +212,32 @@ fn exam_p1_bandwidth() {
     let bw = bandwidth(&g, MarginOptions::default()).unwrap().unwrap();
     assert!(close(bw, 629.1470017, 1e-6));
 }
+
+#[test]
+fn root_locus_break_points_and_their_gains_are_exact_surds() {
+    // 1 + K z/(z^2 - 1.6z + 0.6): dK/dz = 0 at z^2 = 0.6, z = ±sqrt(15)/5, and
+    // K = 1.6 - z - 0.6/z there = (8 ∓ 2 sqrt(15))/5 (worked by hand); the
+    // unit-circle crossing at z = -1 has K = (1 + 1.6 + 0.6)/1 = 16/5.
+    let l = Tf::<Z, Q>::parse("z/(z^2 - 1.6z + 0.6)", Z::new(1.0)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    let pts: Vec<(String, String)> = rl
+        .breakpoints
+        .iter()
+        .map(|b| {
+            (
+                b.at.algebraic.as_ref().unwrap().to_string(),
+                b.at.gain_algebraic.as_ref().unwrap().to_string(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        pts,
+        [
+            ("-sqrt(15)/5".to_string(), "(8 + 2 sqrt(15))/5".to_string()),
+            ("sqrt(15)/5".to_string(), "(8 - 2 sqrt(15))/5".to_string())
+        ]
+    );
+    let k = rl.breakpoints[1].at.gain_algebraic.as_ref().unwrap().to_f64();
+    assert!((k - (8.0 - 2.0 * 15f64.sqrt()) / 5.0).abs() < 1e-15);
+    assert_eq!(rl.crossings[0].gain.as_exact().unwrap(), &Q::new(16.into(), 5.into()));
+}

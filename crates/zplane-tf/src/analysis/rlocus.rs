@@ -23,6 +23,8 @@
 
 use std::any::Any;
 
+use zplane_sym::region::AlgNum;
+
 use num_complex::Complex64;
 use num_traits::Zero;
 use zplane_poly::{Approx, FieldCoeff, Mobius, Poly, Q, ToComplex};
@@ -54,6 +56,13 @@ pub struct LocusPoint {
     pub exact: Option<Q>,
     /// The gain `K` there (exact for exact input at a rational point).
     pub gain: Num,
+    /// For exact input, a real irrational point as an algebraic number (its
+    /// minimal polynomial and an isolating interval; a closed form such as
+    /// `sqrt(15)/5` when it is a quadratic surd).
+    pub algebraic: Option<AlgNum>,
+    /// For exact input at a point whose minimal polynomial is quadratic, the
+    /// gain exactly, as an element of `Q(sqrt(d))` (`(8 - sqrt(15))/5`).
+    pub gain_algebraic: Option<AlgNum>,
 }
 
 /// A break-away or break-in point.
@@ -123,6 +132,81 @@ fn distinct_roots<C: FieldCoeff + ToComplex + 'static>(
         return Ok(out);
     }
     Ok(p.roots()?.into_iter().map(|r| (r.value, None, r.multiplicity)).collect())
+}
+
+/// For exact input, a real irrational root `z` of the break polynomial `b` as
+/// an algebraic number, and for a quadratic one the gain `K = -D(z)/N(z)`
+/// exactly: computed in `Q[x]/(m)` for the minimal polynomial `m`, then
+/// named as the root of its own minimal polynomial nearest the float value.
+fn algebraic_point<C: FieldCoeff + ToComplex + 'static>(
+    b: &Poly<C>,
+    n: &Poly<C>,
+    d: &Poly<C>,
+    z: Complex64,
+    rational: bool,
+) -> (Option<AlgNum>, Option<AlgNum>) {
+    let (Some(b), Some(n), Some(d)) = (
+        (b as &dyn Any).downcast_ref::<Poly<Q>>(),
+        (n as &dyn Any).downcast_ref::<Poly<Q>>(),
+        (d as &dyn Any).downcast_ref::<Poly<Q>>(),
+    ) else {
+        return (None, None);
+    };
+    if rational || z.im != 0.0 {
+        return (None, None);
+    }
+    let nearest = |v: &[AlgNum], x: f64| {
+        v.iter().min_by(|a, b| (a.to_f64() - x).abs().total_cmp(&(b.to_f64() - x).abs())).cloned()
+    };
+    let Some(alpha) = nearest(&AlgNum::real_roots(b), z.re) else {
+        return (None, None);
+    };
+    let AlgNum::Root { poly: m, .. } = &alpha else {
+        return (Some(alpha), None);
+    };
+    if m.degree() != Some(2) {
+        return (Some(alpha), None);
+    }
+    // u + v x in Q[x]/(c2 x^2 + c1 x + c0): x^2 = -(c1 x + c0)/c2.
+    let (c0, c1, c2) = (m.coeff(0), m.coeff(1), m.coeff(2));
+    let (s1, s0) = (&c1 / &c2, &c0 / &c2); // x + x' = -s1, x x' = s0
+    let eval = |p: &Poly<Q>| -> (Q, Q) {
+        let (mut u, mut v) = (Q::zero(), Q::zero());
+        for a in p.coeffs().iter().rev() {
+            // (u + v x) x + a
+            let nu = -(&v * &s0) + a;
+            let nv = &u - &v * &s1;
+            (u, v) = (nu, nv);
+        }
+        (u, v)
+    };
+    let (du, dv) = eval(d);
+    let (nu, nv) = eval(n);
+    // (du + dv x)/(nu + nv x) by the conjugate nu + nv x' = nu - nv s1 - nv x.
+    let norm = &nu * &nu - &nu * &nv * &s1 + &nv * &nv * &s0;
+    if norm.is_zero() {
+        return (Some(alpha), None);
+    }
+    let (cu, cv) = (&nu - &nv * &s1, -nv.clone());
+    // (du + dv x)(cu + cv x) = du cu + (du cv + dv cu) x + dv cv x^2
+    let pu = &du * &cu - &dv * &cv * &s0;
+    let pv = &du * &cv + &dv * &cu - &dv * &cv * &s1;
+    let (ku, kv) = (-(pu / &norm), -(pv / &norm));
+    let gain = if kv.is_zero() {
+        AlgNum::Rational(ku)
+    } else {
+        // K and its conjugate are the roots of t^2 - (K + K') t + K K'.
+        let sum = Q::from_integer(2.into()) * &ku - &kv * &s1;
+        let prod = &ku * &ku - &ku * &kv * &s1 + &kv * &kv * &s0;
+        let t: Poly<Q> = Poly::from_ascending(vec![prod, -sum, Q::from_integer(1.into())]);
+        let kf =
+            zplane_poly::coeff::q_to_f64(&ku) + zplane_poly::coeff::q_to_f64(&kv) * alpha.to_f64();
+        match nearest(&AlgNum::real_roots(&t), kf) {
+            Some(g) => g,
+            None => return (Some(alpha), None),
+        }
+    };
+    (Some(alpha), Some(gain))
 }
 
 fn from_q<C: 'static + Clone>(q: &Q) -> Option<C> {
@@ -284,7 +368,11 @@ pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(
                 (Num::Float(k.re.max(0.0)), kind)
             }
         };
-        breakpoints.push(BreakPoint { at: LocusPoint { point: z, exact: ex, gain }, kind });
+        let (algebraic, gain_algebraic) = algebraic_point(&b, &n, &d, z, ex.is_some());
+        breakpoints.push(BreakPoint {
+            at: LocusPoint { point: z, exact: ex, gain, algebraic, gain_algebraic },
+            kind,
+        });
     }
     breakpoints.sort_by(|a, b| {
         a.at.point.re.total_cmp(&b.at.point.re).then(a.at.point.im.total_cmp(&b.at.point.im))
@@ -397,7 +485,13 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                     }
                     let exact_point =
                         ex.as_ref().filter(|q| q.is_zero()).map(|_| Q::from_integer(1.into()));
-                    out.push(LocusPoint { point: to_point(v.re), exact: exact_point, gain: kn });
+                    out.push(LocusPoint {
+                        point: to_point(v.re),
+                        exact: exact_point,
+                        gain: kn,
+                        algebraic: None,
+                        gain_algebraic: None,
+                    });
                 }
                 None => {
                     let w = Complex64::new(0.0, v.re);
@@ -413,6 +507,8 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                         point: to_point(v.re),
                         exact: None,
                         gain: Num::Float(k.re),
+                        algebraic: None,
+                        gain_algebraic: None,
                     });
                 }
             }
@@ -428,6 +524,8 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                 point: Complex64::new(-1.0, 0.0),
                 exact: Some(-Q::from_integer(1.into())),
                 gain: k,
+                algebraic: None,
+                gain_algebraic: None,
             });
         }
     }
