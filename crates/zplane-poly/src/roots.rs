@@ -1547,9 +1547,76 @@ fn irreducible_roots(f: &Poly<Q>, opts: &RootOptions) -> Result<Vec<C64>, PolyEr
     if out.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
         return Err(PolyError::RootOutOfRange);
     }
+    if n > 2 && n <= ROUND_MAX_DEGREE {
+        let fi = crate::realroots::primitive_int(f);
+        for z in &mut out {
+            if z.im == 0.0 && z.re != 0.0 {
+                z.re = round_real_root(&fi, z.re);
+            }
+        }
+    }
     let mut roots: Vec<Root> = out.drain(..).map(|value| Root { value, multiplicity: 1 }).collect();
     sort_roots(&mut roots);
     Ok(roots.into_iter().map(|r| r.value).collect())
+}
+
+/// Up to this degree the real roots of an irreducible factor are rounded
+/// correctly by exact sign evaluations (their cost grows with the degree).
+const ROUND_MAX_DEGREE: usize = 100;
+
+/// The `f64` nearest to the real root of the square-free integer polynomial
+/// `f` that lies within 1024 ulps of `x` (an approximation from the numeric
+/// solver): the root is bracketed between two doubles by exact signs of `f`,
+/// narrowed to adjacent doubles, and the sign at their exact midpoint picks
+/// the nearer. `x` unchanged if no sign change is found that close (a root
+/// the solver had less accurately: not seen for simple roots).
+fn round_real_root(f: &[num_bigint::BigInt], x: f64) -> f64 {
+    use crate::coeff::f64_to_q;
+    use crate::realroots::sign_at;
+    use std::cmp::Ordering;
+    // Doubles in order as integers (+0 and -0 both 0).
+    let key =
+        |v: f64| -> i64 { if v >= 0.0 { v.to_bits() as i64 } else { -((-v).to_bits() as i64) } };
+    let val = |k: i64| -> f64 {
+        if k >= 0 { f64::from_bits(k as u64) } else { -f64::from_bits((-k) as u64) }
+    };
+    let sign = |k: i64| -> Option<Ordering> { f64_to_q(val(k)).map(|q| sign_at(f, &q)) };
+    let k0 = key(x);
+    let (mut lo, mut hi) = (k0, k0);
+    let mut found = false;
+    for step in (0..=10).map(|e| 1i64 << e) {
+        lo = k0 - step;
+        hi = k0 + step;
+        let (Some(sl), Some(sh)) = (sign(lo), sign(hi)) else { return x };
+        if sl == Ordering::Equal {
+            return val(lo);
+        }
+        if sh == Ordering::Equal {
+            return val(hi);
+        }
+        if sl != sh {
+            found = true;
+            break;
+        }
+    }
+    if !found {
+        return x;
+    }
+    let slo = sign(lo).unwrap_or(Ordering::Equal);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        match sign(mid) {
+            Some(Ordering::Equal) => return val(mid),
+            Some(s) if s == slo => lo = mid,
+            Some(_) => hi = mid,
+            None => return x,
+        }
+    }
+    let (a, b) = (val(lo), val(hi));
+    let (Some(qa), Some(qb)) = (f64_to_q(a), f64_to_q(b)) else { return x };
+    let mid = (qa + qb) / Q::from_integer(2.into());
+    // The root is below the midpoint when the sign there differs from lo's.
+    if sign_at(f, &mid) == slo { b } else { a }
 }
 
 /// `sqrt(q)` for `q >= 0`, correctly rounded, also where `q` itself is out

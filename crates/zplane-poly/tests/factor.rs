@@ -259,3 +259,26 @@ fn rational_roots_at_degree_100_come_exactly_from_linear_factors() {
     );
     assert_eq!(e.factors[0].multiplicity, 1);
 }
+
+#[test]
+fn real_roots_of_irreducible_factors_are_correctly_rounded() {
+    // Correctly rounded values from 50-digit mpmath (polyroots, cbrt):
+    // x^3 - 2, x^3 - 3x + 1 (three real roots), x^6 - x - 1 (two real roots).
+    let cases: [(&str, &[f64]); 3] = [
+        ("z^3 - 2", &[1.259_921_049_894_873_2]),
+        (
+            "z^3 - 3z + 1",
+            &[1.532_088_886_237_956, 0.347_296_355_333_860_7, -1.879_385_241_571_816_9],
+        ),
+        ("z^6 - z - 1", &[1.134_724_138_401_519_4, -0.778_089_598_678_601_1]),
+    ];
+    for (p, want) in cases {
+        let e = p.parse::<Poly<Q>>().unwrap().exact_roots();
+        let mut got: Vec<f64> =
+            e.factors[0].roots.iter().filter(|r| r.im == 0.0).map(|r| r.re).collect();
+        got.sort_by(|a, b| b.total_cmp(a));
+        let got: Vec<u64> = got.iter().map(|x| x.to_bits()).collect();
+        let want: Vec<u64> = want.iter().map(|x| x.to_bits()).collect();
+        assert_eq!(got, want, "{p}");
+    }
+}
