@@ -896,21 +896,10 @@ fn newton_polish(a: &[C64], z: C64) -> C64 {
 /// radius `u = (|a_{k_0}| / |a_{k_1}|)^(1/m)`. `moduli` are the `|a_k|`,
 /// ascending.
 fn hull_circles(moduli: impl Iterator<Item = f64>) -> Vec<(usize, usize, f64)> {
-    let mut hull: Vec<(usize, f64)> = Vec::new();
-    for p in moduli.enumerate().filter(|&(_, c)| c > 0.0).map(|(k, c)| (k, c.ln())) {
-        while hull.len() >= 2 {
-            let (o, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
-            let cross =
-                (b.0 as f64 - o.0 as f64) * (p.1 - o.1) - (b.1 - o.1) * (p.0 as f64 - o.0 as f64);
-            if cross >= 0.0 {
-                hull.pop();
-            } else {
-                break;
-            }
-        }
-        hull.push(p);
-    }
-    hull.windows(2)
+    let points: Vec<(usize, f64)> =
+        moduli.enumerate().filter(|&(_, c)| c > 0.0).map(|(k, c)| (k, c.ln())).collect();
+    upper_hull(&points)
+        .windows(2)
         .map(|w| {
             let ((k0, l0), (k1, l1)) = (w[0], w[1]);
             let m = k1 - k0;
