@@ -177,10 +177,15 @@ impl AlgNum {
     /// ```
     #[must_use]
     pub fn root_in(p: &Poly<Q>, lo: Q, hi: Q) -> AlgNum {
-        let factors = p.factor().factors;
+        let factors: Vec<Poly<Q>> = p.factor().factors.into_iter().map(|(f, _)| f).collect();
+        AlgNum::root_among(&factors, p, lo, hi)
+    }
+
+    /// [`AlgNum::root_in`] with the irreducible factors of `p` given (so a
+    /// polynomial with several isolated roots is factored once).
+    pub(crate) fn root_among(factors: &[Poly<Q>], p: &Poly<Q>, lo: Q, hi: Q) -> AlgNum {
         let f = factors
             .iter()
-            .map(|(f, _)| f)
             .find(|f| sign_at(f, &lo) * sign_at(f, &hi) < 0)
             .cloned()
             .unwrap_or_else(|| primitive_q(p));

@@ -421,11 +421,16 @@ fn sorted_roots(basis: &[Vec<BigInt>]) -> (Vec<BasisRoot>, Vec<AlgNum>) {
         }
         sorted.insert(pos, r);
     }
+    // Each defining polynomial is factored once, for all its roots.
+    let factored: Vec<Vec<Poly<Q>>> =
+        defining.iter().map(|p| p.factor().factors.into_iter().map(|(f, _)| f).collect()).collect();
     let numbers = sorted
         .iter()
         .map(|r| match &r.root {
             IsoRoot::Exact(x) => AlgNum::Rational(x.clone()),
-            IsoRoot::Between(lo, hi) => AlgNum::root_in(&defining[r.basis], lo.clone(), hi.clone()),
+            IsoRoot::Between(lo, hi) => {
+                AlgNum::root_among(&factored[r.basis], &defining[r.basis], lo.clone(), hi.clone())
+            }
         })
         .collect();
     (sorted, numbers)
