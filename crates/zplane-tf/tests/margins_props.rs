@@ -169,19 +169,19 @@ proptest! {
         grid.sort_by(f64::total_cmp);
         let ends = [value_at(&num, &den, &q(1, 1)), value_at(&num, &den, &q(-1, 1))];
         check(&g, &grid, &ends)?;
-        // The f64 image is checked in `z_margins_of_the_f64_image_miss_a_crossing`
-        // below: a known defect of the float route, not yet fixed.
+        check(&g.to_f64(), &grid, &ends)?;
     }
 }
 
-/// Known defect of the float route of z-domain margins, found by the
-/// property test above: for `-1.25/(z^2 - 2.4z + 2.65)`, `T = 0.1`, the
-/// exact input finds the gain crossover at ω ≈ 8.5948 rad/s (`|G|` runs
-/// from 0.98 to 1.017 across it, a dense numpy scan), its f64 image misses
-/// it. Ignored until fixed; run with `--ignored`.
+/// Found by the property test above: for `-1.25/(z^2 - 2.4z + 2.65)`,
+/// `T = 0.1`, the f64 image has `G(1) = -1` exactly (the doubles of 2.4 and
+/// 2.65 differ by exactly 0.25), and the filter of rounding-level crossings
+/// beside an end at `|G| = 1` dropped the genuine gain crossover too. The
+/// crossover and phase margin are mpmath's (`findroot` of `|G(e^{jωT})| = 1`
+/// at 30 digits from 8.5948, the start a dense numpy scan gave):
+/// ω = 8.594816757543780, PM = 41.54235833939105°.
 #[test]
-#[ignore = "known defect: the f64 route misses a gain crossover (see the doc comment)"]
-fn z_margins_of_the_f64_image_miss_a_crossing() {
+fn z_margins_of_the_f64_image_keep_a_crossing_beside_a_unit_end() {
     let num = Poly::from_ascending(vec![q(-5, 4)]);
     let den = Poly::from_ascending(vec![q(53, 20), q(-12, 5), q(1, 1)]);
     let g = Tf::new(num.clone(), den.clone(), Z::new(0.1));
@@ -190,4 +190,10 @@ fn z_margins_of_the_f64_image_miss_a_crossing() {
     let ends = [value_at(&num, &den, &q(1, 1)), value_at(&num, &den, &q(-1, 1))];
     check(&g, &grid, &ends).expect("the exact route");
     check(&g.to_f64(), &grid, &ends).expect("the f64 route");
+    for m in [margins(&g, MarginOptions::default()), margins(&g.to_f64(), MarginOptions::default())]
+    {
+        let m = m.unwrap();
+        assert!((m.gain_crossover.unwrap() - 8.594_816_757_543_78).abs() < 1e-12, "{m:?}");
+        assert!((m.phase_margin_deg.unwrap() - 41.542_358_339_391_05).abs() < 1e-9, "{m:?}");
+    }
 }

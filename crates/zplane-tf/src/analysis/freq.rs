@@ -427,24 +427,41 @@ pub fn margins<D: Domain, C: FieldCoeff + ToComplex>(
         .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
     let unit = ax.level_poly(&Q::one());
     let unit_gain = unit.is_zero();
-    // |G| at the ends, where a float function whose |G| is 1 up to rounding
-    // crosses 1 within that rounding (0.1/(z - 0.9) in doubles has
-    // |G(1)| = 1 + 2e-16 and |G| = 1 at ω = 2.5e-8): such a crossing is the
-    // end's, and ends are not gain crossovers.
-    let ends: Vec<f64> = [ax.at_zero(), ax.period().and_then(|_| ax.at_infinity())]
-        .into_iter()
-        .flatten()
-        .map(|q| q_to_f64(&q).abs())
-        .collect();
-    let rounding_end = |w: f64| {
-        let m = f.at(w).norm();
-        !C::EXACT && ends.iter().any(|e| (m - e).abs() <= 64.0 * f64::EPSILON * e)
+    // A float function whose |G| is 1 at an end up to rounding crosses 1
+    // within that rounding (0.1/(z - 0.9) in doubles has |G(1)| = 1 + 2e-16
+    // and |G| = 1 at ω = 2.5e-8): such a crossing is the end's, and ends are
+    // not gain crossovers. It is told from a genuine one exactly: between
+    // the end and the crossing |G| stays in the rounding band
+    // 1 ± 64ε, i.e. neither band edge is crossed there (-1.25/(z^2 - 2.4z +
+    // 2.65) has G(1) = -1 exactly in doubles and a genuine crossover at
+    // ω = 8.5948, with |G| down to 0.98 between them).
+    let near_one = |q: Option<Q>| {
+        !C::EXACT
+            && !unit_gain
+            && q.is_some_and(|q| (q_to_f64(&q).abs() - 1.0).abs() <= 64.0 * f64::EPSILON)
+    };
+    // Whether |G| is 1 up to rounding at x = 0 and at x = ∞ (z only).
+    let end_at_one = [near_one(ax.at_zero()), ax.period().is_some() && near_one(ax.at_infinity())];
+    // The axis points where |G| leaves the band (both edges' crossings).
+    let band_edges: Vec<f64> = if end_at_one.contains(&true) {
+        let d = Q::from_float(64.0 * f64::EPSILON).unwrap_or_else(Q::zero);
+        let (lo, hi) = (Q::one() - &d, Q::one() + &d);
+        [&lo * &lo, &hi * &hi]
+            .iter()
+            .flat_map(|l| Axis::nonneg_roots(&ax.level_poly(l)))
+            .map(|(x, _)| x)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let rounding_end = |x: f64| {
+        (end_at_one[0] && !band_edges.iter().any(|&e| e > 0.0 && e <= x))
+            || (end_at_one[1] && !band_edges.iter().any(|&e| e >= x))
     };
     let pm = Axis::nonneg_roots(&unit)
         .into_iter()
-        .filter(|(x, _)| *x > 0.0)
+        .filter(|(x, _)| *x > 0.0 && !rounding_end(*x))
         .map(|(x, _)| ax.omega(x))
-        .filter(|w| !rounding_end(*w))
         .filter(|w| opts.contains(*w))
         .map(|w| (w, phase_margin(f.at(w))))
         .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
