@@ -27,6 +27,13 @@
 //! * Dead time `θ` is in seconds; `θ = dT` adds `z^-d`, a fraction of T uses
 //!   the modified Z-transform.
 //! * Discrete poles are mapped exactly, `z = e^{pT}`, from the continuous poles.
+//!
+//! # One conversion, and the expert routes
+//! [`AnyTf::c2d`](crate::AnyTf::c2d) is the conversion to call: it plans the
+//! route from its input (exact, symbolic, or the accurate numeric routes)
+//! and says which it took ([`AnyTf::c2d_with_route`](crate::AnyTf::c2d_with_route)).
+//! The functions of this module are the routes themselves, for a caller who
+//! has chosen one; [`expert`] lists them.
 
 mod chain;
 mod d2c;
@@ -46,6 +53,32 @@ pub use expm::expm;
 pub use factored::c2d_zpk_parts;
 pub use ss::{StateSpace, c2d_ss, c2d_via_expm, ss_to_tf, zoh_matrices};
 pub use sym::{c2d_exact, c2d_sym, c2d_sym_poles};
+
+/// The conversion routes one by one, for callers who choose the route
+/// themselves; [`AnyTf::c2d`](crate::AnyTf::c2d) chooses it for everyone else.
+///
+/// | route | input | period | result |
+/// |-------|-------|--------|--------|
+/// | [`c2d`](super::c2d) / [`c2d_parts`](super::c2d_parts) | `f64` G(s) | `f64` | `f64` G(z), poles `e^{pT}` of the numeric poles |
+/// | [`c2d_zpk`](super::c2d_zpk) / [`c2d_zpk_parts`](super::c2d_zpk_parts) | factored G(s) | `f64` | factored G(z): chain, residue or matrix-exponential numerators |
+/// | [`c2d_exact`](super::c2d_exact) | `Q` G(s) with linear factors | `&Q` | exact in the constants `e^{pT}` |
+/// | [`c2d_sym`](super::c2d_sym) / [`c2d_sym_poles`](super::c2d_sym_poles) | symbolic G(s) | symbolic | symbolic |
+/// | [`c2d_ss`](super::c2d_ss) / [`c2d_via_expm`](super::c2d_via_expm) | state space / `f64` G(s) | `f64` | by the matrix exponential (the independent twin) |
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::c2d::{C2dOptions, expert};
+/// // ZOH of 1/s at T = 0.1: T/(z - 1) (Example 4.3.5).
+/// let (n, d) = expert::c2d_parts(&Poly::constant(1.0), &Poly::x(), 0.1, &C2dOptions::default()).unwrap();
+/// assert!((n.coeff(0) - 0.1).abs() < 1e-15 && d.coeff(0) == -1.0);
+/// ```
+pub mod expert {
+    pub use super::{
+        c2d, c2d_exact, c2d_parts, c2d_ss, c2d_sym, c2d_sym_poles, c2d_via_expm, c2d_zpk,
+        c2d_zpk_parts,
+    };
+}
 
 use std::fmt;
 use std::str::FromStr;

@@ -73,6 +73,27 @@ pub enum TfError {
         /// What was wrong and what was expected.
         message: String,
     },
+    /// A function of one plane where another was expected (`c2d` of a
+    /// function of `z`).
+    WrongDomain {
+        /// The plane expected (`"s"`, `"z"`, `"s or w"`).
+        expected: &'static str,
+        /// The plane found.
+        found: &'static str,
+    },
+    /// A numerator or denominator above the degree limit the caller set.
+    DegreeLimit {
+        /// `"numerator"`, `"denominator"` or `"polynomial"`.
+        part: &'static str,
+        /// The degree found.
+        degree: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// A sample period was given for a function of `s`.
+    PeriodOnS,
+    /// A conversion between the planes (`c2d`, `d2c`) refused its input.
+    Conversion(Box<crate::c2d::C2dError>),
 }
 
 impl fmt::Display for TfError {
@@ -119,6 +140,17 @@ impl fmt::Display for TfError {
             TfError::Poly(e) => e.fmt(f),
             TfError::Parse(e) => e.fmt(f),
             TfError::Invalid { message } => f.write_str(message),
+            TfError::WrongDomain { expected, found } => {
+                write!(f, "expected a function of {expected}, found one of {found}")
+            }
+            TfError::DegreeLimit { part, degree, limit } => write!(
+                f,
+                "the {part} has degree {degree}, above the degree limit of {limit}; expected degree at most {limit}"
+            ),
+            TfError::PeriodOnS => f.write_str(
+                "a sample period was given for an s-domain function; a sample period belongs to z or w",
+            ),
+            TfError::Conversion(e) => e.fmt(f),
         }
     }
 }
@@ -128,6 +160,7 @@ impl std::error::Error for TfError {
         match self {
             TfError::Poly(e) => Some(e),
             TfError::Parse(e) => Some(e),
+            TfError::Conversion(e) => Some(e.as_ref()),
             _ => None,
         }
     }
@@ -136,6 +169,16 @@ impl std::error::Error for TfError {
 impl From<PolyError> for TfError {
     fn from(e: PolyError) -> Self {
         TfError::Poly(e)
+    }
+}
+
+impl From<crate::c2d::C2dError> for TfError {
+    /// A conversion's error; one that wraps a transfer-function error is that error.
+    fn from(e: crate::c2d::C2dError) -> Self {
+        match e {
+            crate::c2d::C2dError::Tf(e) => e,
+            e => TfError::Conversion(Box::new(e)),
+        }
     }
 }
 

@@ -50,6 +50,7 @@
 //!   (poles, zeros, zero-pole-gain, Bode form) are numeric.
 
 pub mod analysis;
+pub mod any;
 mod bilinear;
 mod bode;
 pub mod c2d;
@@ -71,6 +72,7 @@ mod zinv;
 mod zpk;
 pub mod ztrans;
 
+pub use any::{AnyTf, Period};
 pub use bilinear::{unwarp, warp};
 pub use bode::{BodeDomain, BodeForm, BodeOptions, BodeStyle};
 pub use c2d::{C2dError, C2dMethod, C2dOptions, c2d, d2c};

@@ -1,0 +1,215 @@
+//! The textbook's printing of polynomials and ratios whose coefficients are
+//! exact rationals, `f64` or symbolic expressions (rational functions of
+//! parameters and constants such as `exp(-1/10)`), in text and LaTeX.
+//!
+//! These are the printers the `zplane` command used to keep for itself; they
+//! live here, in one place, so that every caller of [`AnyTf`](super::AnyTf)
+//! prints alike. Conventions: a negative single term is subtracted
+//! (`z - 0.5`, not `z + -0.5`), a sum is parenthesised where it multiplies a
+//! power, a polynomial in `z^-1` runs upwards from the constant, and numeric
+//! coefficients are rounded to six significant digits for reading.
+
+use zplane_poly::{Coeff, Poly, Q, Var};
+use zplane_sym::RatFn;
+
+/// The polynomial with constant (parameter-free, rational) coefficients, if
+/// it has them.
+pub(crate) fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
+    let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
+    Some(Poly::from_ascending(c?).with_var(p.var()))
+}
+
+/// The polynomial rounded to six significant digits, for reading.
+pub(crate) fn rounded_f64(p: &Poly<f64>) -> Poly<f64> {
+    p.map(|&x| format!("{x:.5e}").parse().unwrap_or(x))
+}
+
+/// An exact polynomial's values rounded to six significant digits.
+pub(crate) fn rounded_q(p: &Poly<Q>) -> Poly<f64> {
+    p.map(|c| {
+        let x = zplane_poly::coeff::q_to_f64(c);
+        format!("{x:.5e}").parse().unwrap_or(x)
+    })
+}
+
+/// Whether every coefficient prints as a decimal (no `p/q` fraction).
+pub(crate) fn all_decimal(p: &Poly<Q>) -> bool {
+    p.coeffs().iter().all(|c| !zplane_poly::coeff::q_to_string(c).contains('/'))
+}
+
+/// Whether a polynomial is the constant 1.
+pub(crate) fn is_unit<C: Coeff>(p: &Poly<C>) -> bool {
+    p.degree() == Some(0) && p.leading_coeff().is_one()
+}
+
+/// Whether a polynomial has more than one term (and so needs parentheses
+/// as a factor).
+fn is_compound<C: Coeff>(p: &Poly<C>) -> bool {
+    p.coeffs().iter().filter(|c| !c.is_zero()).count() > 1
+}
+
+/// `num/den` in one line: `0.368/(z - 0.368)`, `(z + 1)/(z^2 - 1.4z + 0.4)`;
+/// the numerator alone over 1.
+pub(crate) fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
+    if is_unit(den) {
+        return num.to_string();
+    }
+    // A sum, or a fraction such as 1/3, is parenthesised so the text reads back the same.
+    let wrap = |p: &Poly<C>| {
+        let s = p.to_string();
+        if is_compound(p) || s.contains('/') { format!("({s})") } else { s }
+    };
+    format!("{}/{}", wrap(num), wrap(den))
+}
+
+/// `\frac{num}{den}` for any coefficient kind, or the numerator alone over 1.
+pub(crate) fn latex_ratio<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
+    if is_unit(den) {
+        num.to_latex()
+    } else {
+        format!("\\frac{{{}}}{{{}}}", num.to_latex(), den.to_latex())
+    }
+}
+
+/// Numerator and denominator in powers of `z^-1`: both divided by `z^n`,
+/// `n` the larger of the two degrees.
+pub(crate) fn zinv<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> (Poly<C>, Poly<C>) {
+    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+    (num.reverse_to(n).with_var(Var::ZInv), den.reverse_to(n).with_var(Var::ZInv))
+}
+
+/// Whether `s` has no `+` or `-` between terms outside parentheses (a
+/// product or quotient, possibly with a leading sign).
+fn is_product(s: &str) -> bool {
+    let mut depth = 0i32;
+    let b = s.as_bytes();
+    for (i, &c) in b.iter().enumerate() {
+        match c {
+            b'(' => depth += 1,
+            b')' => depth -= 1,
+            b'+' | b'-' if depth == 0 && i > 0 && b[i - 1] == b' ' => return false,
+            _ => {}
+        }
+    }
+    true
+}
+
+/// A polynomial with symbolic coefficients in the textbook's plain form:
+/// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
+/// term is subtracted, a sum is parenthesised where it multiplies a power.
+pub(crate) fn sym_poly_text(p: &Poly<RatFn>) -> String {
+    sym_poly(p, false)
+}
+
+/// [`sym_poly_text`] in LaTeX: `z^{2} - \left(e^{-0.1} + 1\right) z + e^{-0.1}`.
+pub(crate) fn sym_poly_latex(p: &Poly<RatFn>) -> String {
+    sym_poly(p, true)
+}
+
+fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
+    if let Some(q) = constant_poly(p) {
+        return if latex { q.to_latex() } else { q.to_string() };
+    }
+    // A polynomial in z^-1 prints upwards from the constant, as the seeds
+    // write it (1 - 2z^-1 + z^-2); others from the highest power down.
+    let zinv = p.var() == Var::ZInv;
+    let var = if zinv { "z" } else { p.var().name() };
+    let show = |c: &RatFn| if latex { c.to_latex() } else { c.to_string() };
+    let paren = |s: &str| if latex { format!("\\left({s}\\right)") } else { format!("({s})") };
+    let mut out = String::new();
+    let n = p.coeffs().len();
+    let order: Vec<usize> = if zinv { (0..n).collect() } else { (0..n).rev().collect() };
+    for k in order {
+        let c = p.coeff(k);
+        if c.is_zero() {
+            continue;
+        }
+        let first = out.is_empty();
+        // Sums are told apart on the plain text, whichever form is printed.
+        let (s, ns) = (c.to_string(), (-c.clone()).to_string());
+        // The first term keeps a sum as it prints; elsewhere a leading minus
+        // becomes the joining sign.
+        let neg = s.starts_with('-') && !ns.starts_with('-') && (!first || is_product(&s));
+        let (plain, body) = if neg { (ns, show(&-c.clone())) } else { (s, show(&c)) };
+        let e = if zinv { format!("-{k}") } else { k.to_string() };
+        let pw = match (k, latex) {
+            (0, _) => String::new(),
+            (1, _) if !zinv => var.to_string(),
+            (_, false) => format!("{var}^{e}"),
+            (_, true) => format!("{var}^{{{e}}}"),
+        };
+        let constant = RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some();
+        let term = if k == 0 {
+            if neg && !is_product(&plain) { paren(&body) } else { body }
+        } else if plain == "1" {
+            pw
+        } else if constant && !latex {
+            format!("{body}{pw}")
+        } else if is_product(&plain) && !plain.contains('/') || latex && is_product(&plain) {
+            format!("{body} {pw}")
+        } else {
+            format!("{}{}{pw}", paren(&body), if latex { " " } else { "" })
+        };
+        match (first, neg) {
+            (true, true) => out.push_str(&format!("-{term}")),
+            (true, false) => out.push_str(&term),
+            (false, true) => out.push_str(&format!(" - {term}")),
+            (false, false) => out.push_str(&format!(" + {term}")),
+        }
+    }
+    if out.is_empty() { "0".to_string() } else { out }
+}
+
+/// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
+pub(crate) fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
+    let n = sym_poly_text(num);
+    if is_unit(den) {
+        return n;
+    }
+    let wrap = |p: &Poly<RatFn>, s: String| {
+        let terms = p.coeffs().iter().filter(|c| !c.is_zero()).count();
+        if terms > 1 || !is_product(&s) || s.contains('/') { format!("({s})") } else { s }
+    };
+    format!("{}/{}", wrap(num, n), wrap(den, sym_poly_text(den)))
+}
+
+/// `\frac{num}{den}` with symbolic coefficients, or the numerator alone over 1.
+pub(crate) fn sym_latex_ratio(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
+    if is_unit(den) {
+        sym_poly_latex(num)
+    } else {
+        format!("\\frac{{{}}}{{{}}}", sym_poly_latex(num), sym_poly_latex(den))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use zplane_sym::parse_poly_sym;
+
+    #[test]
+    fn symbolic_polynomials_print_like_the_textbook() {
+        // Each expected string is the textbook's way of writing the input
+        // polynomial (worked by hand: the coefficients are the input's).
+        let p = parse_poly_sym("K z^2 - (a + 1)z - a", &["K", "a"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "K z^2 - (a + 1)z - a");
+        let p = parse_poly_sym("z - 2K/3", &["K"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "z - 2K/3");
+        let p = parse_poly_sym("(1 - a)z + a - 1", &["a"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "(-a + 1)z + a - 1");
+        // In z^-1, upwards from the constant: Θ/I_a of seed 000, A-1.
+        let p = parse_poly_sym("1 - 2a z^-1 + z^-2", &["a"]).unwrap();
+        assert_eq!(p.var(), Var::ZInv);
+        assert_eq!(sym_poly_text(&p), "1 - 2a z^-1 + z^-2");
+        assert_eq!(sym_poly_latex(&p), "1 - 2 a z^{-1} + z^{-2}");
+    }
+
+    #[test]
+    fn ratios_are_parenthesised_where_needed() {
+        let n: Poly<Q> = "z + 1".parse().unwrap();
+        let d: Poly<Q> = "z^2 - 1.4z + 0.4".parse().unwrap();
+        assert_eq!(ratio_text(&n, &d), "(z + 1)/(z^2 - 1.4z + 0.4)");
+        assert_eq!(ratio_text(&Poly::<Q>::one(), &Poly::one()), "1");
+        assert_eq!(latex_ratio(&n, &Poly::one()), "z + 1");
+    }
+}

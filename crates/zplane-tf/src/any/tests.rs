@@ -1,0 +1,207 @@
+//! Tests of the run-time value and its planned conversion. Reference values
+//! are closed forms worked in the comments, or computed by
+//! `benches/peers/anytf_c2d_mpmath.py` (mpmath, 150 digits).
+
+use zplane_poly::Q;
+
+use super::*;
+use crate::c2d::{C2dMethod, C2dOptions};
+
+fn q(n: i64, d: i64) -> Q {
+    Q::new(n.into(), d.into())
+}
+
+fn exact(text: &str) -> AnyTf {
+    AnyTf::parse(text, &Parse::default()).unwrap()
+}
+
+fn tenth() -> Period {
+    Period::parse("0.1", &[]).unwrap()
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs()
+}
+
+#[test]
+fn parse_with_declared_parameters() {
+    let spec = Parse { params: &["K", "a"], ..Parse::default() };
+    // K z/(z(z - a)) cancels z: K/(z - a), by hand.
+    let g = AnyTf::parse("K z/(z^2 - a z)", &spec).unwrap();
+    assert_eq!(g.kind(), CoeffKind::Symbolic);
+    assert_eq!(g.to_string(), "K/(z - a)");
+    assert_eq!(g.params(), ["K".to_string(), "a".to_string()]);
+    // An undeclared name is a parse error at its position (column of `b`).
+    match AnyTf::parse("K/(z - b)", &spec) {
+        Err(TfError::Parse(p)) => assert_eq!(p.start, 7),
+        other => panic!("{other:?}"),
+    }
+    // Parameters declared but not used: exact, without parameters.
+    let g = AnyTf::parse("2/(2z - 1)", &spec).unwrap();
+    assert_eq!((g.kind(), g.params().len()), (CoeffKind::Exact, 0));
+    assert_eq!(g.to_string(), "1/(z - 0.5)");
+}
+
+#[test]
+fn parse_checks_plane_degree_and_period() {
+    let spec = Parse { domain: Some(Plane::S), ..Parse::default() };
+    let e = AnyTf::parse("1/(z - 1)", &spec).unwrap_err();
+    assert_eq!(e, TfError::WrongDomain { expected: "s", found: "z" });
+    // A constant takes the expected plane.
+    assert_eq!(AnyTf::parse("2", &spec).unwrap().plane(), Plane::S);
+    let spec = Parse { max_degree: Some(3), ..Parse::default() };
+    let e = AnyTf::parse("1/z^4", &spec).unwrap_err();
+    assert_eq!(e, TfError::DegreeLimit { part: "denominator", degree: 4, limit: 3 });
+    let spec = Parse { period: Some(tenth()), ..Parse::default() };
+    assert_eq!(AnyTf::parse("1/s", &spec).unwrap_err(), TfError::PeriodOnS);
+}
+
+#[test]
+fn period_stays_exact() {
+    // 0.1 is the rational 1/10, not the double nearest to it.
+    let t = tenth();
+    assert_eq!(t.as_exact(), Some(&q(1, 10)));
+    let g = exact("1/(s + 1)").c2d(&t, &C2dOptions::default()).unwrap();
+    assert_eq!(g.period().and_then(Period::as_exact), Some(&q(1, 10)));
+    // 2e-4 = 1/5000; a symbol stays a symbol.
+    assert_eq!(Period::parse("2e-4", &[]).unwrap().as_exact(), Some(&q(1, 5000)));
+    assert!(Period::parse("T", &["T"]).unwrap().as_symbol().is_some());
+    assert!(matches!(Period::parse("0", &[]), Err(TfError::Parse(_))));
+    assert!(matches!(Period::parse("T", &[]), Err(TfError::Parse(_))));
+}
+
+#[test]
+fn c2d_exact_route_keeps_exact_forms_and_poles() {
+    // ZOH of 1/(s + 1), T = 1/10: (1 - e^{-T})/(z - e^{-T}); values from
+    // benches/peers/anytf_c2d_mpmath.py.
+    let (g, route) = exact("1/(s + 1)").c2d_with_route(&tenth(), &C2dOptions::default()).unwrap();
+    assert_eq!(route, Route::Exact);
+    assert_eq!(g.kind(), CoeffKind::Numeric);
+    assert_eq!(g.to_string(), "(-exp(-0.1) + 1)/(z - exp(-0.1))");
+    let (n, d) = g.numeric_parts().unwrap();
+    assert!(close(n.coeff(0), 0.09516258196404043, 1e-15));
+    assert!(close(d.coeff(0), -0.9048374180359595, 1e-15));
+    let p = g.known_poles().unwrap();
+    assert_eq!(p.len(), 1);
+    assert!(close(p[0].value.re, 0.9048374180359595, 1e-15));
+    // Poles all at s = 0: exact rationals. ZOH of 1/s^2: T^2 (z + 1)/(2 (z - 1)^2),
+    // the table entry, 1/200 (z + 1)/(z^2 - 2z + 1) at T = 1/10.
+    let g = exact("1/s^2").c2d(&tenth(), &C2dOptions::default()).unwrap();
+    let (n, _) = g.exact_forms().unwrap();
+    assert_eq!(n.coeff(1).as_constant(), Some(q(1, 200)));
+    assert_eq!(g.to_string(), "(0.005z + 0.005)/(z^2 - 2z + 1)");
+}
+
+#[test]
+fn c2d_route_is_planned_from_the_input() {
+    let t = tenth();
+    let zoh = C2dOptions::default();
+    // Complex poles: no exact linear factors, the factored numeric route.
+    // Denominator z^2 - 2 e^{-T/2} cos(sqrt(3) T/2) z + e^{-T} (mpmath script).
+    let (g, route) = exact("1/(s^2 + s + 1)").c2d_with_route(&t, &zoh).unwrap();
+    assert_eq!(route, Route::Factored);
+    let (_, d) = g.numeric_parts().unwrap();
+    assert!(close(d.coeff(1), -1.8953290860910273, 1e-14));
+    assert!(close(d.coeff(0), 0.9048374180359595, 1e-14));
+    // matched, dead time and prewarping have no exact closed form.
+    let g = exact("1/(s + 1)");
+    let matched = C2dOptions { method: C2dMethod::Matched, ..zoh };
+    assert_eq!(g.c2d_with_route(&t, &matched).unwrap().1, Route::Factored);
+    let delayed = C2dOptions { delay: 0.05, ..zoh };
+    assert_eq!(g.c2d_with_route(&t, &delayed).unwrap().1, Route::Factored);
+    let warped = C2dOptions { method: C2dMethod::Tustin, prewarp: Some(1.0), delay: 0.0 };
+    assert_eq!(g.c2d_with_route(&t, &warped).unwrap().1, Route::Factored);
+    // Numeric input: the numeric route, same value (1 - e^{-T} from the script).
+    let f = AnyTf::from_f64(Plane::S, None, Poly::constant(1.0), Poly::from_descending([1.0, 1.0]))
+        .unwrap();
+    let (gz, route) = f.c2d_with_route(&t, &zoh).unwrap();
+    assert_eq!(route, Route::Numeric);
+    assert!(close(gz.numeric_parts().unwrap().0.coeff(0), 0.09516258196404043, 1e-14));
+    // A function of z is not converted.
+    let e = exact("1/(z - 1)").c2d(&t, &zoh).unwrap_err();
+    assert_eq!(e, TfError::WrongDomain { expected: "s", found: "z" });
+}
+
+#[test]
+fn c2d_of_cancelling_exact_forms_takes_the_factored_values() {
+    // 1/(s + 1)^30, T = 1/10: the expanded exact forms cancel in f64; the
+    // leading numerator coefficient is the step response at T,
+    // 3.4222643183804314e-63 (mpmath script, 150 digits).
+    let (g, route) =
+        exact("1/(s + 1)^30").c2d_with_route(&tenth(), &C2dOptions::default()).unwrap();
+    assert_eq!(route, Route::ExactFormsFactoredValues);
+    assert!(g.exact_forms().is_some());
+    let (n, _) = g.numeric_parts().unwrap();
+    assert!(close(n.leading_coeff(), 3.4222643183804314e-63, 1e-9), "{}", n.leading_coeff());
+    let p = g.known_poles().unwrap();
+    assert_eq!((p.len(), p[0].multiplicity), (1, 30));
+}
+
+#[test]
+fn c2d_symbolic_route() {
+    // Example 4.3.5: ZOH of K/s is K T/(z - 1) (the table), T symbolic.
+    let params = ["K", "T"];
+    let g = AnyTf::parse("K/s", &Parse { params: &params, ..Parse::default() }).unwrap();
+    let t = Period::parse("T", &params).unwrap();
+    let (gz, route) = g.c2d_with_route(&t, &C2dOptions::default()).unwrap();
+    assert_eq!(route, Route::Symbolic);
+    assert_eq!(gz.to_string(), "K T/(z - 1)");
+    assert_eq!(gz.period(), Some(&t));
+    // Exact G(s) and a symbolic period: symbolic too (T/(z - 1) for 1/s).
+    let gz = exact("1/s").c2d(&t, &C2dOptions::default()).unwrap();
+    assert_eq!((gz.kind(), gz.to_string().as_str()), (CoeffKind::Symbolic, "T/(z - 1)"));
+    // Complex poles have no symbolic route: an error, not a guess.
+    let g = AnyTf::parse("K/(s^2 + 1)", &Parse { params: &params, ..Parse::default() }).unwrap();
+    assert!(matches!(g.c2d(&t, &C2dOptions::default()), Err(TfError::Conversion(_))));
+}
+
+#[test]
+fn d2c_inverts_exactly_where_it_can() {
+    // Tustin: z = (20 + s)/(20 - s) at T = 1/10 in 0.1/(z - 0.9) gives
+    // 0.1 (20 - s)/(1.9 s + 2) = (-s/19 + 20/19)/(s + 20/19), by hand.
+    let spec = Parse { period: Some(tenth()), ..Parse::default() };
+    let g = AnyTf::parse("0.1/(z - 0.9)", &spec).unwrap();
+    let o = C2dOptions { method: C2dMethod::Tustin, ..Default::default() };
+    let s = g.d2c(&o).unwrap();
+    let (n, d) = s.exact_parts().unwrap();
+    assert_eq!((n.coeff(1), n.coeff(0), d.coeff(0)), (q(-1, 19), q(20, 19), q(20, 19)));
+    // A pole at z = -1 has no Tustin preimage.
+    let g = AnyTf::parse("1/(z + 1)", &spec).unwrap();
+    assert!(matches!(g.d2c(&o), Err(TfError::Conversion(_))));
+    // Round trip of the backward difference: exact.
+    let b = C2dOptions { method: C2dMethod::Backward, ..Default::default() };
+    let gz = exact("1/(s + 1)").c2d(&tenth(), &b).unwrap();
+    let back = AnyTf::from_symbolic(
+        Plane::Z,
+        Some(tenth()),
+        &[],
+        gz.exact_forms().unwrap().0.clone(),
+        gz.exact_forms().unwrap().1.clone(),
+    )
+    .unwrap()
+    .d2c(&b)
+    .unwrap();
+    assert_eq!(back.to_string(), "1/(s + 1)");
+    // zoh: numeric, the logarithm of the pole: 0.0951626/(z - 0.904837) at
+    // T = 1/10 is about 1/(s + 1) (pole ln(0.904837)/0.1 = -1.0000005).
+    let g = AnyTf::parse("0.0951626/(z - 0.904837)", &spec).unwrap();
+    let s = g.d2c(&C2dOptions::default()).unwrap();
+    let (_, d) = s.numeric_parts().unwrap();
+    assert!((d.coeff(0) - 1.0).abs() < 1e-5);
+    // A non-causal G(z) is refused.
+    let g = AnyTf::parse("z^2/(z - 1)", &spec).unwrap();
+    assert_eq!(g.d2c(&o).unwrap_err(), TfError::NonCausal { num_degree: 2, den_degree: 1 });
+}
+
+#[test]
+fn forms_print_like_the_textbook() {
+    let g = exact("0.5z/(z^2 - 1.5z + 0.5)");
+    // Divided by z^2: 0.5 z^-1/(1 - 1.5 z^-1 + 0.5 z^-2).
+    assert_eq!(g.zinv().unwrap().to_string(), "0.5z^-1/(1 - 1.5z^-1 + 0.5z^-2)");
+    assert_eq!(g.den_text().as_deref(), Some("z^2 - 1.5z + 0.5"));
+    assert_eq!(exact("z + 1").den_text(), None);
+    assert!(exact("1/s").zinv().is_err());
+    // Fractions get a rounded line (1/3 = 0.333333 to six digits); decimals do not.
+    assert_eq!(exact("1/(3z - 1)").approx_text().as_deref(), Some("0.333333/(z - 0.333333)"));
+    assert_eq!(exact("1/(z - 0.5)").approx_text(), None);
+}
