@@ -47,6 +47,7 @@ pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
 pub use error::{ParseError, PolyError};
 pub use factor::Factorization;
 pub use fmt::Latex;
+pub use parse::q;
 pub use pfrac::{
     PartialFractions, PartialFractionsExact, partial_fractions, partial_fractions_exact,
 };

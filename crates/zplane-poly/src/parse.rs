@@ -1305,6 +1305,48 @@ pub fn parse_ratio_q(input: &str) -> Result<(Ratio<Q>, Option<Var>), ParseError>
     Ok((ratio, parsed.var))
 }
 
+/// An exact rational number from text: a decimal (`0.1` is exactly `1/10`),
+/// scientific notation (`4.3e-3`), a fraction (`26/5`) or any expression of
+/// numbers (`(1 - 0.368)/2`, `-2^-3`), evaluated exactly by the expression
+/// parser of [`parse_expr`].
+///
+/// [`Q`] is num-rational's type, so this is a function rather than a method;
+/// it is what `"0.1".parse::<f64>()` is for floats, without the rounding.
+///
+/// # Errors
+/// A [`ParseError`] with the byte span and what was expected: the parser's
+/// errors (empty input, a malformed literal, unbalanced parentheses), an
+/// unknown name, a division by zero, or a variable (`"2z"` is a polynomial,
+/// not a number).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{q, Q};
+/// use num_bigint::BigInt;
+/// assert_eq!(q("0.1")?, Q::new(BigInt::from(1), BigInt::from(10)));
+/// assert_eq!(q("-4.3e-3")?.to_string(), "-43/10000");
+/// assert_eq!(q("(1 - 0.368)/2")?.to_string(), "79/250");
+/// assert_eq!(q("26/5")?, q("5.2")?);
+/// let e = q("0.1z").unwrap_err();
+/// assert_eq!((e.start, e.end), (0, 4));
+/// assert!(q("1/0").is_err() && q("").is_err() && q("0.1.2").is_err());
+/// # Ok::<(), zplane_poly::ParseError>(())
+/// ```
+pub fn q(text: &str) -> Result<Q, ParseError> {
+    let (r, var) = parse_ratio_q(text)?;
+    if let Some(v) = var.filter(|_| r.num.degree() != Some(0) || r.den.degree() != Some(0)) {
+        return Err(ParseError::new(
+            0,
+            text.len(),
+            format!("an expression in the variable {}; expected a number", v.name()),
+        ));
+    }
+    if r.den.is_zero() || r.den.coeff(0).is_zero() {
+        return Err(ParseError::new(0, text.len(), "division by zero; expected a number"));
+    }
+    Ok(r.num.coeff(0) / r.den.coeff(0))
+}
+
 /// Turns a ratio that is a polynomial in the variable, or in its inverse, into
 /// a polynomial: `num / c` when the denominator is a constant `c`, or a
 /// polynomial in `z^-1` (variable [`Var::ZInv`]) when the denominator is

@@ -13,7 +13,7 @@
 //! let (q, r) = d.div_rem(&"z - 2".parse()?)?;
 //! assert!(r.is_zero());
 //! assert_eq!(q.to_string(), "z^2 - 0.4z + 0.2");
-//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! # Ok::<(), zplane::Error>(())
 //! ```
 //!
 //! # Parts
@@ -27,6 +27,10 @@
 //! * [`diagram`]: sampled block diagrams, reduced by the starred-transform
 //!   algebra and checked by a hybrid simulation.
 //! * [`motor`]: the DC-motor case study of the seeds, end to end.
+//! * [`plot`]: SVG figures (Bode, root locus, pole-zero map, responses).
+//!
+//! Every error of these crates converts into the one [`Error`], so a
+//! program returns `Result<(), zplane::Error>` and uses `?` throughout.
 //!
 //! # Conventions
 //! * Coefficient lists name their order: `Poly::from_descending([1.0, -2.4, 1.0])`
@@ -36,29 +40,105 @@
 //! * Decisions that floating point makes take an explicit tolerance
 //!   ([`Tol`](poly::Tol)); exact kinds ignore it.
 
+mod error;
+
+pub use error::{Error, Result};
+
+#[doc(inline)]
 pub use zplane_diagram as diagram;
+#[doc(inline)]
 pub use zplane_motor as motor;
+#[doc(inline)]
+pub use zplane_plot as plot;
+#[doc(inline)]
 pub use zplane_poly as poly;
+#[doc(inline)]
 pub use zplane_stability as stability;
+#[doc(inline)]
 pub use zplane_sym as sym;
+#[doc(inline)]
 pub use zplane_tf as tf;
 
-/// The everyday names: polynomial, coefficient and transfer-function types,
-/// the stability tests, and the traits their methods come from.
+/// The everyday names, by task: what a python-control user looks for first.
+///
+/// | task | names |
+/// |------|-------|
+/// | build from text | [`Poly`]`: FromStr`, [`Tf::parse`], [`q`], [`parse_poly_sym`], [`parse_ratio_sym`], [`Diagram::parse`] |
+/// | convert | [`c2d`], [`d2c`] ([`C2dOptions`], [`C2dMethod`]), `Tf::to_w`, `Tf::to_w_tustin` |
+/// | connect | [`series`], [`parallel`], [`feedback`], [`unity_feedback`] ([`Sign`]) |
+/// | respond | [`step`], [`impulse`], [`lsim`], [`step_info`], [`inverse_z`], [`step_transform`] |
+/// | frequency | [`bode`], [`margins`], [`bandwidth`] |
+/// | root locus | [`root_locus`] |
+/// | stability | [`jury`], [`raible`], [`routh`], [`routh_z`], [`analyze`] → [`Verdict`] |
+/// | diagrams | [`Diagram`] |
+/// | the motor study | [`DcMotor`] |
+///
+/// The coefficient traits (`Coeff`, `FieldCoeff`, `Approx`, `MaybeSigned`,
+/// `ToComplex`) are plumbing: generic code names them from [`traits`]
+/// (`use zplane::prelude::traits::*`), everyday calls do not need them in
+/// scope. The crate-level error types are in their crates; the facade's one
+/// [`Error`](crate::Error) takes each of them through `?`.
 ///
 /// ```
 /// use zplane::prelude::*;
 /// let p = Poly::from_descending([1.0, -0.4, 0.2]);
 /// assert_eq!(p.to_string(), "z^2 - 0.4z + 0.2");
+///
+/// // Example 4.3.5 of the textbook: K/s behind a zero-order hold, K = 1,
+/// // T = 0.1, closed by unity feedback: KT/(z - (1 - KT)) = 0.1/(z - 0.9).
+/// let g = c2d(&"1/s".parse()?, 0.1, &C2dOptions::default())?;
+/// let y = unity_feedback(&g, Sign::Negative)?;
+/// let k = step(&y, 3)?; // y(k) = 1 - 0.9^k: 0, 0.1, 0.19
+/// assert!((k[1] - 0.1).abs() < 1e-15 && (k[2] - 0.19).abs() < 1e-15);
+/// # Ok::<(), zplane::Error>(())
 /// ```
 pub mod prelude {
-    pub use zplane_poly::{
-        Approx, Coeff, Complex64, Factorization, FieldCoeff, MaybeSigned, ParseError, Poly,
-        PolyError, Q, Root, ToComplex, Tol, Var,
+    // Numbers, polynomials and text.
+    pub use zplane_poly::{Complex64, Poly, Q, Root, Tol, Var, q};
+    pub use zplane_sym::{RatFn, Symbol, parse_poly_sym, parse_ratio_sym};
+
+    // Transfer functions and their connections.
+    pub use zplane_tf::{
+        S, SamplePeriod, Sign, Tf, W, Z, feedback, parallel, series, unity_feedback,
     };
-    pub use zplane_stability::{StabilityError, Verdict, jury, raible, routh, routh_z};
-    pub use zplane_sym::{RatFn, SymError, Symbol, parse_poly_sym, parse_ratio_sym};
-    pub use zplane_tf::{S, Sign, Tf, TfError, W, Z, feedback, parallel, series};
+    // The runtime transfer-function value (domain × coefficients, parsed with
+    // declared parameters) joins here when zplane-tf has it:
+    // pub use zplane_tf::AnyTf;
+
+    // Continuous-to-discrete conversion.
+    pub use zplane_tf::{C2dMethod, C2dOptions, c2d, d2c};
+
+    // Responses, frequency response, root locus.
+    pub use zplane_tf::analysis::invz::step_transform;
+    pub use zplane_tf::analysis::{
+        Bode, InverseZ, MarginOptions, Margins, RootLocus, StepInfo, StepInfoOptions, bandwidth,
+        bode, impulse, inverse_z, lsim, margins, root_locus, step, step_info,
+    };
+
+    // Stability.
+    pub use zplane_stability::{
+        JuryTable, RaibleTable, RouthTable, StabilityOptions, Verdict, analyze, jury, raible,
+        routh, routh_z,
+    };
+
+    // Sampled block diagrams and the motor study.
+    pub use zplane_diagram::Diagram;
+    pub use zplane_motor::DcMotor;
+
+    /// The coefficient traits, for generic code over coefficient kinds.
+    ///
+    /// ```
+    /// use zplane::prelude::traits::*;
+    /// use zplane::prelude::*;
+    /// fn leading<C: FieldCoeff>(p: &Poly<C>) -> C {
+    ///     p.leading_coeff()
+    /// }
+    /// assert_eq!(leading(&"2z + 1".parse::<Poly<Q>>()?), q("2")?);
+    /// # Ok::<(), zplane::Error>(())
+    /// ```
+    pub mod traits {
+        pub use zplane_poly::{Approx, Coeff, FieldCoeff, MaybeSigned, ToComplex};
+    }
 }
 
 /// Tutorials: the chapters of `docs/`, each compiled here so that its
