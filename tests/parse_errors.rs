@@ -2,6 +2,7 @@
 //! panic. Spans are byte offsets into the input.
 
 use zplane::poly::parse::{ParseOptions, parse_expr, parse_ratio_q};
+use zplane::poly::ParseError;
 use zplane::prelude::*;
 
 fn err(input: &str) -> ParseError {

@@ -3,6 +3,7 @@
 //! (`seed-golden.md`, by record id). Where the seed prints another value,
 //! the comment says so.
 
+use zplane::prelude::traits::Coeff;
 use zplane::prelude::*;
 use zplane_tests::close;
 
