@@ -23,6 +23,8 @@ use num_complex::Complex64;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
+use crate::expr::Expr;
+
 /// Exact rational numbers, the workspace's exact scalar.
 pub type Q = BigRational;
 
@@ -86,6 +88,35 @@ pub trait Coeff:
     /// the variable (true for sums such as `K + 1`, false for numbers).
     fn needs_parens(&self) -> bool {
         false
+    }
+    /// The value as a node of the presentation tree ([`Expr`]), which every
+    /// printer renders from. The default keeps the plain and LaTeX forms as
+    /// they print ([`Expr::Verbatim`], a minus sign taken out when
+    /// [`is_negative_display`](Self::is_negative_display) says so); numbers
+    /// and symbolic kinds build real trees.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// use zplane_poly::expr::NumFormat;
+    /// let q = Q::new(171.into(), 395.into());
+    /// assert_eq!(q.to_expr().latex(&NumFormat::default()), "\\frac{171}{395}");
+    /// assert_eq!((-0.25f64).to_expr().text(&NumFormat::default()), "-0.25");
+    /// ```
+    fn to_expr(&self) -> Expr {
+        struct P<'a, C: ?Sized>(&'a C, bool);
+        impl<C: Coeff> fmt::Display for P<'_, C> {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                if self.1 { self.0.fmt_latex(f) } else { self.0.fmt_plain(f) }
+            }
+        }
+        let neg = !self.needs_parens() && self.is_negative_display();
+        let mag = if neg { -self.clone() } else { self.clone() };
+        let v = Expr::Verbatim {
+            text: P(&mag, false).to_string(),
+            latex: P(&mag, true).to_string(),
+            atomic: !mag.needs_parens(),
+        };
+        if neg { Expr::Neg(Box::new(v)) } else { v }
     }
     /// The value of a function of the expression language ([`FUNCTIONS`]:
     /// `exp`, `sin`, `cos`, `ln`, `sqrt`) at `x`, when this kind represents
@@ -238,6 +269,9 @@ impl Coeff for f64 {
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         fmt_f64_latex(*self, f)
     }
+    fn to_expr(&self) -> Expr {
+        Expr::real(*self)
+    }
     fn apply_function(name: &str, x: &Self) -> Option<Self> {
         Some(match name {
             "exp" => x.exp(),
@@ -315,6 +349,18 @@ impl Coeff for Complex64 {
     fn is_negative_display(&self) -> bool {
         (self.im == 0.0 && self.re < 0.0) || (self.re == 0.0 && self.im < 0.0)
     }
+    /// `re + im j` as a sum (`0.2 + 0.4j`), a lone real or imaginary part
+    /// alone (`0.5j`).
+    fn to_expr(&self) -> Expr {
+        let im = || Expr::product(vec![Expr::real(self.im), Expr::symbol("j")]);
+        if self.im == 0.0 {
+            Expr::real(self.re)
+        } else if self.re == 0.0 {
+            im()
+        } else {
+            Expr::Sum(vec![Expr::real(self.re), im()])
+        }
+    }
 }
 impl FieldCoeff for Complex64 {}
 impl ToComplex for Complex64 {
@@ -387,6 +433,9 @@ impl Coeff for Q {
     }
     fn is_negative_display(&self) -> bool {
         self.is_negative()
+    }
+    fn to_expr(&self) -> Expr {
+        Expr::exact(self.clone())
     }
 }
 impl FieldCoeff for Q {

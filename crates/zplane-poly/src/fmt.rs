@@ -1,79 +1,77 @@
-//! `Display`, `Debug` and LaTeX for polynomials.
+//! `Display`, `Debug` and LaTeX for polynomials, rendered from the
+//! presentation tree ([`expr`](crate::expr)).
 //!
 //! Plain text follows the textbook: descending powers, implicit products
 //! (`2.4z^2`), zero terms and unit coefficients omitted, `- 3z` rather than
 //! `+ -3z`. Exact rationals print as decimals when they are finite decimals
 //! (`0.368`) and as fractions otherwise (`171/395`). A polynomial in `z^-1`
 //! prints in ascending powers of `z^-1` (`1 - 2z^-1 + z^-2`), the way the seeds
-//! write backward-shift forms. The formatter's precision (`{:.4}`) is passed to
-//! every coefficient. Coefficients that are sums (symbolic ones) are
-//! parenthesised when they multiply a power: `(K - 1.4)z`.
+//! write backward-shift forms. The formatter's precision (`{:.4}`) is a number
+//! of decimal places for every coefficient ([`NumFormat::decimals`]).
+//! Coefficients that are sums (symbolic ones) are parenthesised when they
+//! multiply a power (`(K - 1.4)z`), and subtracted whole when they start with
+//! a minus (`exp(-1) z - (2 exp(-1) - 1)`).
 
 use std::fmt;
 
 use crate::coeff::Coeff;
+use crate::expr::{Digits, Expr, NumFormat};
 use crate::poly::{Poly, Var};
 
-/// Writes `p` term by term; `coeff` writes one coefficient (plain or LaTeX).
-fn write_poly<C: Coeff>(
-    p: &Poly<C>,
-    f: &mut fmt::Formatter<'_>,
-    latex: bool,
-    coeff: &dyn Fn(&C, &mut fmt::Formatter<'_>) -> fmt::Result,
-) -> fmt::Result {
-    if p.c.is_empty() {
-        return f.write_str("0");
+/// The number format of a formatter: its precision as decimal places.
+fn format_of(f: &fmt::Formatter<'_>) -> NumFormat {
+    NumFormat::with_digits(f.precision().map(Digits::Decimals))
+}
+
+impl Var {
+    /// The power `x^k` of the variable as a tree (`z^-k` for [`Var::ZInv`]).
+    ///
+    /// ```
+    /// use zplane_poly::Var;
+    /// use zplane_poly::expr::NumFormat;
+    /// assert_eq!(Var::ZInv.power_expr(2).text(&NumFormat::default()), "z^-2");
+    /// assert_eq!(Var::S.power_expr(1).latex(&NumFormat::default()), "s");
+    /// ```
+    #[must_use]
+    pub fn power_expr(self, k: usize) -> Expr {
+        let k = i64::try_from(k).unwrap_or(i64::MAX);
+        match self {
+            Var::ZInv => Expr::pow(Expr::symbol("z"), -k),
+            v => Expr::pow(Expr::symbol(v.name()), k),
+        }
     }
-    let order: Vec<usize> =
-        if p.var == Var::ZInv { (0..p.c.len()).collect() } else { (0..p.c.len()).rev().collect() };
-    let mut first = true;
-    for k in order {
-        let a = &p.c[k];
-        if a.is_zero() {
-            continue;
-        }
-        let paren = a.needs_parens();
-        let neg = !paren && a.is_negative_display();
-        let mag = if neg { -a.clone() } else { a.clone() };
-        if first {
-            if neg {
-                f.write_str("-")?;
-            }
-        } else {
-            f.write_str(if neg { " - " } else { " + " })?;
-        }
-        first = false;
-        let pw = p.var.power(k, latex);
-        if k == 0 {
-            if paren {
-                f.write_str("(")?;
-                coeff(&mag, f)?;
-                f.write_str(")")?;
-            } else {
-                coeff(&mag, f)?;
-            }
-            continue;
-        }
-        if !mag.is_one() {
-            if paren {
-                f.write_str("(")?;
-                coeff(&mag, f)?;
-                f.write_str(")")?;
-            } else {
-                coeff(&mag, f)?;
-            }
-            if latex {
-                f.write_str(" ")?;
-            }
-        }
-        f.write_str(&pw)?;
+}
+
+impl<C: Coeff> Poly<C> {
+    /// The polynomial as a presentation tree: a sum of terms `c x^k` in the
+    /// order it prints (ascending for `z^-1`, descending otherwise), each
+    /// coefficient from [`Coeff::to_expr`].
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_poly::expr::NumFormat;
+    /// let p: Poly<Q> = "z^2 - 1/3z + 0.5".parse().unwrap();
+    /// let e = p.to_expr();
+    /// assert_eq!(e.text(&NumFormat::default()), "z^2 - 1/3 z + 0.5");
+    /// assert_eq!(e.latex(&NumFormat::default()), "z^{2} - \\frac{1}{3} z + 0.5");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        let n = self.c.len();
+        let order: Vec<usize> =
+            if self.var == Var::ZInv { (0..n).collect() } else { (0..n).rev().collect() };
+        let terms = order
+            .into_iter()
+            .filter(|&k| !self.c[k].is_zero())
+            .map(|k| Expr::product(vec![self.c[k].to_expr(), self.var.power_expr(k)]))
+            .collect();
+        Expr::sum(terms)
     }
-    Ok(())
 }
 
 impl<C: Coeff> fmt::Display for Poly<C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_poly(self, f, false, &|a, f| a.fmt_plain(f))
+        f.write_str(&self.to_expr().text(&format_of(f)))
     }
 }
 
@@ -88,7 +86,7 @@ pub struct Latex<'a, C>(&'a Poly<C>);
 
 impl<C: Coeff> fmt::Display for Latex<'_, C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_poly(self.0, f, true, &|a, f| a.fmt_latex(f))
+        f.write_str(&self.0.to_expr().latex(&format_of(f)))
     }
 }
 
@@ -110,5 +108,17 @@ impl<C: Coeff> Poly<C> {
     #[must_use]
     pub fn to_latex(&self) -> String {
         self.latex().to_string()
+    }
+
+    /// The MathML form (the content of a `<math>` element).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z - 0.5".parse().unwrap();
+    /// assert_eq!(p.to_mathml(), "<mrow><mi>z</mi><mo>\u{2212}</mo><mn>0.5</mn></mrow>");
+    /// ```
+    #[must_use]
+    pub fn to_mathml(&self) -> String {
+        self.to_expr().mathml(&NumFormat::default())
     }
 }

@@ -28,6 +28,7 @@ mod descartes;
 mod div;
 mod error;
 mod eval;
+pub mod expr;
 pub mod factor;
 mod fmt;
 mod intgcd;

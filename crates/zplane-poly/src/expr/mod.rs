@@ -1,0 +1,297 @@
+//! One presentation layer: an expression tree that results render from, to
+//! plain text, LaTeX and MathML, with the textbook's conventions.
+//!
+//! A value builds an [`Expr`] (polynomials through [`Poly::to_expr`](crate::Poly::to_expr),
+//! coefficients through [`Coeff::to_expr`](crate::Coeff::to_expr)); the
+//! renderers [`Expr::text`], [`Expr::latex`] and [`Expr::mathml`] write it.
+//! The conventions, the same in every notation:
+//!
+//! * parentheses come from precedence alone, and none is redundant: a sum
+//!   is parenthesised as a factor (`(z + 0.5)(z - 1)`), a product or a
+//!   fraction as a divisor (`K_T T^2/(2 J_m)`), nothing else in text; in
+//!   LaTeX and MathML a fraction is never parenthesised (`0.3679
+//!   \frac{z + 0.7183}{z - 1}`);
+//! * a sum of a negative term prints `a - b`, never `a + (-b)`; a nested sum
+//!   (a coefficient that is itself a sum, kept together on purpose) that
+//!   follows another term and starts with a minus is negated as a whole:
+//!   `exp(-1) z - (2 exp(-1) - 1)`;
+//! * products are implicit: a number directly before a one-letter name
+//!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
+//!   a space elsewhere (`0.3679 z` after a longer number, `K_T T`,
+//!   `exp(-1) z`, `0.3679 (z + 0.7183)`);
+//! * powers are `z^2`, `z^-1` (`z^{2}`, `z^{-1}` in LaTeX);
+//! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
+//!   Greek names (`omega_n`) as Greek letters in LaTeX and MathML;
+//! * numbers through the one formatter of [`number`](self::number): exact
+//!   decimals as decimals, other rationals as fractions, floats by a
+//!   [`NumFormat`].
+//!
+//! Plain text is the expression language of [`parse`](crate::parse): what
+//! [`Expr::text`] prints parses back to the same value (a property test
+//! checks it for polynomials and ratios over `Q`, and, in `zplane-sym`, for
+//! symbolic coefficients), except for the `×10^` spelling of
+//! [`SciStyle::Times`], which is for reading only.
+//!
+//! ```
+//! use zplane_poly::expr::{Expr, NumFormat};
+//! use zplane_poly::Q;
+//! // 0.3679 (z + 0.7183)/(z - 1), built by hand.
+//! let z = || Expr::symbol("z");
+//! let n = |s: &str| Expr::exact(s.parse::<zplane_poly::Poly<Q>>().unwrap().coeff(0));
+//! let g = Expr::product(vec![
+//!     n("0.3679"),
+//!     Expr::frac(Expr::sum(vec![z(), n("0.7183")]), Expr::sum(vec![z(), n("-1")])),
+//! ]);
+//! let f = NumFormat::default();
+//! assert_eq!(g.text(&f), "0.3679 (z + 0.7183)/(z - 1)");
+//! assert_eq!(g.latex(&f), "0.3679 \\frac{z + 0.7183}{z - 1}");
+//! assert!(g.mathml(&f).starts_with("<mrow><mn>0.3679</mn>"));
+//! ```
+
+pub mod number;
+mod render;
+mod symbol;
+
+use std::fmt;
+
+pub use number::{Digits, NumFormat, Number, RealText, SciStyle, format_real};
+pub use symbol::{symbol_latex, symbol_mathml};
+
+use crate::coeff::Q;
+
+/// A node of the presentation tree.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Expr {
+    /// A number (its sign included).
+    Number(Number),
+    /// A name: the variable (`z`), a parameter (`K_T`), a constant (`j`).
+    Symbol(String),
+    /// A function applied to an argument: `exp(-a T)`, `sqrt(2)`.
+    Call(String, Box<Expr>),
+    /// The negation `-x`.
+    Neg(Box<Expr>),
+    /// A sum of terms; a term that prints with a leading minus is subtracted.
+    Sum(Vec<Expr>),
+    /// An implicit product of factors.
+    Product(Vec<Expr>),
+    /// A fraction `num/den`.
+    Frac(Box<Expr>, Box<Expr>),
+    /// An integer power `base^k`.
+    Pow(Box<Expr>, i64),
+    /// Text of a kind that has no tree of its own, kept as it prints.
+    /// `atomic` says whether it may multiply without parentheses.
+    Verbatim {
+        /// The plain-text form.
+        text: String,
+        /// The LaTeX form.
+        latex: String,
+        /// Whether it binds like a single name (no parentheses needed as a factor).
+        atomic: bool,
+    },
+}
+
+impl Expr {
+    /// An exact rational.
+    #[must_use]
+    pub fn exact(q: Q) -> Expr {
+        Expr::Number(Number::Exact(q))
+    }
+
+    /// A float.
+    #[must_use]
+    pub fn real(x: f64) -> Expr {
+        Expr::Number(Number::Real(x))
+    }
+
+    /// An integer.
+    #[must_use]
+    pub fn int(n: i64) -> Expr {
+        Expr::exact(Q::from_integer(n.into()))
+    }
+
+    /// A name (`z`, `K_T`, `omega_n`).
+    #[must_use]
+    pub fn symbol(name: &str) -> Expr {
+        Expr::Symbol(name.to_string())
+    }
+
+    /// `name(arg)`.
+    #[must_use]
+    pub fn call(name: &str, arg: Expr) -> Expr {
+        Expr::Call(name.to_string(), Box::new(arg))
+    }
+
+    /// The sum of `terms`: no term is `0`, one term stands alone, none is `0`.
+    #[must_use]
+    pub fn sum(terms: Vec<Expr>) -> Expr {
+        let mut t: Vec<Expr> = terms.into_iter().filter(|e| !e.is_zero()).collect();
+        match t.len() {
+            0 => Expr::int(0),
+            1 => t.pop().unwrap_or_else(|| Expr::int(0)),
+            _ => Expr::Sum(t),
+        }
+    }
+
+    /// The product of `factors`: factors `1` are dropped (a leading `-1`
+    /// becomes a negation), nested products are flattened, a zero factor
+    /// gives `0`.
+    #[must_use]
+    pub fn product(factors: Vec<Expr>) -> Expr {
+        let mut out = Vec::new();
+        let mut negative = false;
+        for f in factors {
+            match f {
+                Expr::Product(inner) => out.extend(inner),
+                Expr::Number(ref n) if n.is_one() => {}
+                Expr::Number(ref n) if n.neg().is_one() => negative = !negative,
+                e if e.is_zero() => return Expr::int(0),
+                e => out.push(e),
+            }
+        }
+        let p = match out.len() {
+            0 => Expr::int(1),
+            1 => out.pop().unwrap_or_else(|| Expr::int(1)),
+            _ => Expr::Product(out),
+        };
+        if negative { p.negate() } else { p }
+    }
+
+    /// `num/den`; a denominator `1` gives the numerator.
+    #[must_use]
+    pub fn frac(num: Expr, den: Expr) -> Expr {
+        if matches!(&den, Expr::Number(n) if n.is_one()) {
+            return num;
+        }
+        Expr::Frac(Box::new(num), Box::new(den))
+    }
+
+    /// `base^k`; `k = 1` gives the base, `k = 0` gives `1`.
+    #[must_use]
+    pub fn pow(base: Expr, k: i64) -> Expr {
+        match k {
+            0 => Expr::int(1),
+            1 => base,
+            _ => Expr::Pow(Box::new(base), k),
+        }
+    }
+
+    /// Whether this is the number zero.
+    #[must_use]
+    pub fn is_zero(&self) -> bool {
+        match self {
+            Expr::Number(Number::Exact(q)) => num_traits::Zero::is_zero(q),
+            Expr::Number(Number::Real(x)) => *x == 0.0,
+            _ => false,
+        }
+    }
+
+    /// Whether this is the number one.
+    #[must_use]
+    pub fn is_one(&self) -> bool {
+        matches!(self, Expr::Number(n) if n.is_one())
+    }
+
+    /// The negation, simplified: a number changes sign, `-(-x)` is `x`, a
+    /// product negates its first factor, a fraction its numerator.
+    #[must_use]
+    pub fn negate(self) -> Expr {
+        match self.split_neg() {
+            Some(m) => m,
+            None => match self {
+                Expr::Number(n) => Expr::Number(n.neg()),
+                Expr::Product(mut f) if matches!(f.first(), Some(Expr::Number(_))) => {
+                    f[0] = f[0].clone().negate();
+                    Expr::Product(f)
+                }
+                Expr::Frac(n, d) => Expr::Frac(Box::new(n.negate()), d),
+                e => Expr::Neg(Box::new(e)),
+            },
+        }
+    }
+
+    /// The magnitude when the node prints with a leading minus: a negative
+    /// number, a negation, a product or fraction that starts with one.
+    #[must_use]
+    pub fn split_neg(&self) -> Option<Expr> {
+        match self {
+            Expr::Number(n) if n.is_negative() => Some(Expr::Number(n.neg())),
+            Expr::Neg(x) => Some((**x).clone()),
+            Expr::Product(f) => {
+                let first = f.first()?.split_neg()?;
+                let mut g = f.clone();
+                if first.is_one() {
+                    g.remove(0);
+                    return Some(if g.len() == 1 { g.remove(0) } else { Expr::Product(g) });
+                }
+                g[0] = first;
+                Some(Expr::Product(g))
+            }
+            Expr::Frac(n, d) => Some(Expr::Frac(Box::new(n.split_neg()?), d.clone())),
+            _ => None,
+        }
+    }
+
+    /// Plain text in the expression language (see the module docs).
+    #[must_use]
+    pub fn text(&self, f: &NumFormat) -> String {
+        render::render(self, f, render::Notation::Text { spaced: false })
+    }
+
+    /// Plain text with fractions written `a / b`, spaced: the form of
+    /// rational functions of parameters (`K_T T^2 / (2 J_m)`).
+    #[must_use]
+    pub fn text_spaced(&self, f: &NumFormat) -> String {
+        render::render(self, f, render::Notation::Text { spaced: true })
+    }
+
+    /// LaTeX (`\frac{..}{..}`, `z^{-1}`, `K_{T}`, `\left(..\right)`).
+    #[must_use]
+    pub fn latex(&self, f: &NumFormat) -> String {
+        render::render(self, f, render::Notation::Latex)
+    }
+
+    /// Presentation MathML, the content of a `<math>` element (one `<mrow>`
+    /// or a single token element).
+    #[must_use]
+    pub fn mathml(&self, f: &NumFormat) -> String {
+        render::render(self, f, render::Notation::MathMl)
+    }
+
+    /// A whole `<math>` element, `display="block"` when `block`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::pow(Expr::symbol("z"), -1);
+    /// assert_eq!(
+    ///     e.to_mathml_element(false, &NumFormat::default()),
+    ///     "<math><msup><mi>z</mi><mrow><mo>\u{2212}</mo><mn>1</mn></mrow></msup></math>"
+    /// );
+    /// ```
+    #[must_use]
+    pub fn to_mathml_element(&self, block: bool, f: &NumFormat) -> String {
+        let attr = if block { " display=\"block\"" } else { "" };
+        format!("<math{attr}>{}</math>", self.mathml(f))
+    }
+}
+
+impl fmt::Display for Expr {
+    /// Plain text; a precision (`{:.4}`) is a number of decimal places.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let nf = NumFormat::with_digits(f.precision().map(Digits::Decimals));
+        f.write_str(&self.text(&nf))
+    }
+}
+
+/// Precedence levels of the renderers, loosest first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) enum Prec {
+    Sum,
+    Product,
+    Unary,
+    Power,
+    Atom,
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,383 @@
+//! The one number formatter: every number zplane prints, in text, LaTeX,
+//! MathML or HTML, is spelled here.
+//!
+//! A real number is first reduced to its digits ([`RealText`]: a sign, a
+//! mantissa and an optional power of ten) by [`format_real`] under a
+//! [`NumFormat`] (shortest round-trip digits, a number of significant digits,
+//! or a number of decimal places; the range of decimal exponents printed in
+//! fixed point; how the exponent is spelled in plain text), and then written
+//! in the target notation. Exact rationals print as finite decimals when they
+//! are (`0.368`) and as fractions otherwise (`171/395`, `\frac{171}{395}`);
+//! when digits are asked for they are rounded like floats.
+//!
+//! Accuracy: the digits are those of Rust's correctly rounded `f64`
+//! formatting (`{:e}`, `{:.N}`), so a printed value is the f64 rounded
+//! half-to-even at the last printed digit; `None` digits give the shortest
+//! string that reads back to the same f64. An exact rational printed without
+//! digits is exact.
+
+use std::fmt::Write as _;
+
+use num_traits::Signed;
+
+use crate::coeff::{Q, q_to_decimal, q_to_f64};
+
+/// How many digits a number prints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Digits {
+    /// A number of decimal places (`2.7010`, `0.8805`); a value that rounds to
+    /// an integer prints as that integer (`z - 1`); never scientific.
+    Decimals(usize),
+    /// A number of significant digits (`635.51`, `7.3168e-05`); trailing zeros
+    /// of a fixed-point value are dropped (`0.05`, `2`).
+    Significant(usize),
+}
+
+/// The plain-text spelling of a power of ten.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SciStyle {
+    /// `7.3168e-05`: a signed exponent of at least two digits (the exam's
+    /// Bode forms, C's `%e`).
+    #[default]
+    E,
+    /// `1.867e-4`: the exponent as it is (Rust's `{:e}`, the command line).
+    Short,
+    /// `1.867×10^-4`, the motor project's difference equations.
+    Times,
+}
+
+/// A complete number style: digits, where scientific notation starts, and
+/// how its exponent is spelled in text.
+///
+/// ```
+/// use zplane_poly::expr::{Digits, NumFormat, SciStyle, format_real};
+/// let f = NumFormat::significant(5);
+/// assert_eq!(format_real(7.316798779e-05, &f).text(SciStyle::E), "7.3168e-05");
+/// assert_eq!(format_real(635.5120864, &f).text(SciStyle::E), "635.51");
+/// let d = NumFormat::decimals(4);
+/// assert_eq!(format_real(2.700981024, &d).text(SciStyle::E), "2.7010");
+/// assert_eq!(format_real(0.9999999, &d).text(SciStyle::E), "1");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct NumFormat {
+    /// The digits; `None` prints the shortest round-trip form of an f64 and
+    /// exact rationals exactly.
+    pub digits: Option<Digits>,
+    /// The plain-text spelling of scientific notation.
+    pub sci: SciStyle,
+    /// Decimal exponents (of the value as rounded) printed in fixed point,
+    /// `lo..hi`: `(-3, 6)` prints `1e-3 ≤ |x| < 1e6` in fixed point.
+    pub fixed: (i32, i32),
+    /// Whether a scientific mantissa drops trailing zeros (`1.867e-4` rather
+    /// than `1.8670e-4`); a mantissa that rounds to an integer always does.
+    pub trim_mantissa: bool,
+}
+
+impl Default for NumFormat {
+    /// Shortest round-trip digits, scientific below `1e-4` and from `1e16`
+    /// (`7.3e-5`, `1e20`), exact rationals exact.
+    fn default() -> Self {
+        NumFormat { digits: None, sci: SciStyle::Short, fixed: (-4, 16), trim_mantissa: true }
+    }
+}
+
+impl NumFormat {
+    /// `n` significant digits, fixed point for `1e-3 ≤ |x| < 1e6`, exponents
+    /// spelled `e-05` with the mantissa's digits kept (the exam's forms).
+    #[must_use]
+    pub fn significant(n: usize) -> Self {
+        NumFormat {
+            digits: Some(Digits::Significant(n)),
+            sci: SciStyle::E,
+            fixed: (-3, 6),
+            trim_mantissa: false,
+        }
+    }
+
+    /// `d` decimal places (`{:.4}`), never scientific.
+    #[must_use]
+    pub fn decimals(d: usize) -> Self {
+        NumFormat { digits: Some(Digits::Decimals(d)), ..NumFormat::default() }
+    }
+
+    /// The default format with the given digits (`None` keeps the default).
+    #[must_use]
+    pub fn with_digits(digits: Option<Digits>) -> Self {
+        match digits {
+            Some(Digits::Significant(n)) => NumFormat::significant(n),
+            Some(Digits::Decimals(d)) => NumFormat::decimals(d),
+            None => NumFormat::default(),
+        }
+    }
+
+    /// The same format with another spelling of the exponent.
+    #[must_use]
+    pub fn sci(self, sci: SciStyle) -> Self {
+        NumFormat { sci, ..self }
+    }
+}
+
+/// A real number reduced to its printed digits: `-1.867 × 10^-4` is
+/// `negative`, mantissa `"1.867"`, exponent `Some(-4)`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RealText {
+    /// Whether a minus sign precedes the number (never for a printed zero).
+    pub negative: bool,
+    /// The digits of the magnitude (`"0.368"`, `"1.867"`, `"inf"`, `"NaN"`).
+    pub mantissa: String,
+    /// The power of ten, when scientific.
+    pub exponent: Option<i32>,
+}
+
+impl RealText {
+    /// Plain text with the given spelling of the exponent: `-1.867e-4`,
+    /// `-1.867e-04`, `-1.867×10^-4`.
+    #[must_use]
+    pub fn text(&self, sci: SciStyle) -> String {
+        let mut s = String::new();
+        if self.negative {
+            s.push('-');
+        }
+        s.push_str(&self.magnitude_text(sci));
+        s
+    }
+
+    /// The magnitude in plain text (the number without its sign).
+    #[must_use]
+    pub fn magnitude_text(&self, sci: SciStyle) -> String {
+        let mut s = self.mantissa.clone();
+        if let Some(e) = self.exponent {
+            match sci {
+                SciStyle::E => {
+                    let sign = if e < 0 { '-' } else { '+' };
+                    let _ = write!(s, "e{sign}{:02}", e.unsigned_abs());
+                }
+                SciStyle::Short => {
+                    let _ = write!(s, "e{e}");
+                }
+                SciStyle::Times => {
+                    let _ = write!(s, "×10^{e}");
+                }
+            }
+        }
+        s
+    }
+
+    /// The magnitude in LaTeX: `1.867 \times 10^{-4}`.
+    #[must_use]
+    pub fn magnitude_latex(&self) -> String {
+        match self.exponent {
+            Some(e) => format!("{} \\times 10^{{{e}}}", self.mantissa),
+            None => self.mantissa.clone(),
+        }
+    }
+
+    /// The magnitude in MathML: `<mn>1.867</mn><mo>×</mo><msup>…</msup>`.
+    #[must_use]
+    pub fn magnitude_mathml(&self) -> String {
+        match self.exponent {
+            Some(e) => {
+                let exp = if e < 0 {
+                    format!("<mrow><mo>\u{2212}</mo><mn>{}</mn></mrow>", e.unsigned_abs())
+                } else {
+                    format!("<mn>{e}</mn>")
+                };
+                format!("<mn>{}</mn><mo>×</mo><msup><mn>10</mn>{exp}</msup>", self.mantissa)
+            }
+            None => format!("<mn>{}</mn>", self.mantissa),
+        }
+    }
+
+    /// HTML for running text or a table cell, with a true minus sign:
+    /// `−1.867×10<sup>−4</sup>`.
+    #[must_use]
+    pub fn html(&self) -> String {
+        let mut s = String::new();
+        if self.negative {
+            s.push('\u{2212}');
+        }
+        s.push_str(&self.mantissa);
+        if let Some(e) = self.exponent {
+            let _ = write!(s, "×10<sup>{}</sup>", e.to_string().replace('-', "\u{2212}"));
+        }
+        s
+    }
+}
+
+/// Drops the zeros after the point (and the point) of a decimal string.
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { s }
+}
+
+/// `x` reduced to its printed digits under `f` (see the module docs).
+///
+/// ```
+/// use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+/// // Golden 000.A1.KT_T2_over_2Jm: 7/37500 = 1.8666...e-4, printed 1.867×10^-4.
+/// let f = NumFormat { trim_mantissa: true, ..NumFormat::significant(4) };
+/// let t = format_real(7.0 / 37500.0, &f);
+/// assert_eq!(t.text(SciStyle::Times), "1.867×10^-4");
+/// assert_eq!(t.magnitude_latex(), "1.867 \\times 10^{-4}");
+/// assert_eq!(format_real(-0.0, &f).text(SciStyle::E), "0");
+/// assert_eq!(format_real(0.1 + 0.2, &NumFormat::default()).text(SciStyle::E), "0.30000000000000004");
+/// ```
+#[must_use]
+pub fn format_real(x: f64, f: &NumFormat) -> RealText {
+    if !x.is_finite() {
+        let negative = x.is_infinite() && x < 0.0;
+        let mantissa = if x.is_nan() { "NaN".to_string() } else { "inf".to_string() };
+        return RealText { negative, mantissa, exponent: None };
+    }
+    let a = x.abs();
+    let (mantissa, exponent) = match f.digits {
+        Some(Digits::Decimals(d)) => {
+            let s = format!("{a:.d$}");
+            let t = trim_zeros(&s);
+            // Keep the requested places unless the value rounds to an integer.
+            (if t.contains('.') { s.clone() } else { t.to_string() }, None)
+        }
+        Some(Digits::Significant(n)) => {
+            let n = n.clamp(1, 17);
+            let s = format!("{:.*e}", n - 1, a);
+            let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+            let e: i32 = e.parse().unwrap_or(0);
+            if a == 0.0 || (f.fixed.0..f.fixed.1).contains(&e) {
+                let d = (n as i32 - 1 - e).max(0) as usize;
+                (trim_zeros(&format!("{a:.d$}")).to_string(), None)
+            } else {
+                let m = if f.trim_mantissa || trim_zeros(m).find('.').is_none() {
+                    trim_zeros(m).to_string()
+                } else {
+                    m.to_string()
+                };
+                (m, Some(e))
+            }
+        }
+        None => {
+            let s = format!("{a:e}");
+            let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+            let e: i32 = e.parse().unwrap_or(0);
+            if a == 0.0 || (f.fixed.0..f.fixed.1).contains(&e) {
+                (format!("{a}"), None)
+            } else {
+                (m.to_string(), Some(e))
+            }
+        }
+    };
+    let zero = exponent.is_none() && mantissa.chars().all(|c| c == '0' || c == '.');
+    RealText { negative: x < 0.0 && !zero, mantissa, exponent }
+}
+
+/// A number of the expression tree: an exact rational or a float.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Number {
+    /// An exact rational, printed as a decimal when it is a finite one.
+    Exact(Q),
+    /// A float, printed under the renderer's [`NumFormat`].
+    Real(f64),
+}
+
+/// A number as the renderers see it: a decimal (possibly scientific) or an
+/// exact fraction `n/d` that is not a finite decimal.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) enum Spelled {
+    /// Digits, possibly with a power of ten.
+    Decimal(RealText),
+    /// An exact fraction: sign, numerator and denominator digits.
+    Fraction { negative: bool, num: String, den: String },
+}
+
+impl Number {
+    /// Whether the number is negative (prints with a leading minus).
+    #[must_use]
+    pub fn is_negative(&self) -> bool {
+        match self {
+            Number::Exact(q) => q.is_negative(),
+            Number::Real(x) => *x < 0.0,
+        }
+    }
+
+    /// The number with the opposite sign.
+    #[must_use]
+    pub fn neg(&self) -> Number {
+        match self {
+            Number::Exact(q) => Number::Exact(-q),
+            Number::Real(x) => Number::Real(-x),
+        }
+    }
+
+    /// Whether the number is exactly one (a unit coefficient is not printed).
+    #[must_use]
+    #[allow(clippy::float_cmp)]
+    pub fn is_one(&self) -> bool {
+        match self {
+            Number::Exact(q) => num_traits::One::is_one(q),
+            Number::Real(x) => *x == 1.0,
+        }
+    }
+
+    pub(crate) fn spell(&self, f: &NumFormat) -> Spelled {
+        match self {
+            Number::Real(x) => Spelled::Decimal(format_real(*x, f)),
+            Number::Exact(q) => {
+                if f.digits.is_some() {
+                    return Spelled::Decimal(format_real(q_to_f64(q), f));
+                }
+                if let Some(d) = q_to_decimal(q) {
+                    let negative = d.starts_with('-');
+                    let mantissa = d.trim_start_matches('-').to_string();
+                    return Spelled::Decimal(RealText { negative, mantissa, exponent: None });
+                }
+                Spelled::Fraction {
+                    negative: q.is_negative(),
+                    num: q.numer().abs().to_string(),
+                    den: q.denom().to_string(),
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sig5(x: f64) -> String {
+        format_real(x, &NumFormat::significant(5)).text(SciStyle::E)
+    }
+
+    #[test]
+    fn seed_spellings() {
+        // Golden 001.P5.db_dist_w: Kb = 7.316798779e-05, wA = 635.5120864.
+        assert_eq!(sig5(7.316798779e-05), "7.3168e-05");
+        assert_eq!(sig5(635.5120864), "635.51");
+        assert_eq!(sig5(10000.0), "10000");
+        assert_eq!(sig5(0.05), "0.05");
+        assert_eq!(sig5(-6.196023523e-4), "-6.1960e-04");
+        // Golden 001.P1.CLP: 2.700981024 (z - 0.880492433)/(z - 1).
+        let d4 = |x: f64| format_real(x, &NumFormat::decimals(4)).text(SciStyle::E);
+        assert_eq!(d4(2.700981024), "2.7010");
+        assert_eq!(d4(0.880492433), "0.8805");
+        assert_eq!(d4(1.0 + 1e-15), "1");
+        assert_eq!(d4(-1e-9), "0");
+        // A mantissa that rounds to an integer drops its zeros: 1e-04.
+        assert_eq!(sig5(1.0e-4), "1e-04");
+        assert_eq!(format_real(f64::NEG_INFINITY, &NumFormat::default()).text(SciStyle::E), "-inf");
+    }
+
+    #[test]
+    fn exact_numbers() {
+        let f = NumFormat::default();
+        let q = |n: i64, d: i64| Number::Exact(Q::new(n.into(), d.into()));
+        // 46/125 = 0.368 exactly; 171/395 is not a finite decimal.
+        let Spelled::Decimal(t) = q(46, 125).spell(&f) else { panic!() };
+        assert_eq!(t.text(SciStyle::E), "0.368");
+        assert_eq!(
+            q(-171, 395).spell(&f),
+            Spelled::Fraction { negative: true, num: "171".into(), den: "395".into() }
+        );
+        // With digits, exact values round: 1/3 to four places is 0.3333.
+        let Spelled::Decimal(t) = q(1, 3).spell(&NumFormat::decimals(4)) else { panic!() };
+        assert_eq!(t.text(SciStyle::E), "0.3333");
+    }
+}

@@ -1,0 +1,300 @@
+//! The three notations of the tree, written by one walker so that their
+//! parentheses, signs and products agree (see the module docs of
+//! [`expr`](super)).
+
+use super::number::{SciStyle, Spelled};
+use super::symbol::{symbol_latex, symbol_mathml};
+use super::{Expr, NumFormat, Prec};
+
+/// The target notation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Notation {
+    /// Plain text; `spaced` writes fractions `a / b`.
+    Text { spaced: bool },
+    /// LaTeX.
+    Latex,
+    /// Presentation MathML.
+    MathMl,
+}
+
+/// Escapes `&`, `<`, `>` and `"` for XML text and attributes.
+pub(crate) fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+pub(crate) fn render(e: &Expr, f: &NumFormat, n: Notation) -> String {
+    R { f, n }.node(e).0
+}
+
+/// The MathML minus sign.
+const MINUS: &str = "<mo>\u{2212}</mo>";
+
+struct R<'a> {
+    f: &'a NumFormat,
+    n: Notation,
+}
+
+/// What a factor of a product looks like at its edges, for the text
+/// notation's implicit products.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Edge {
+    /// A decimal number without exponent (`2.4`).
+    PlainNumber,
+    /// A parenthesised group written by the renderer.
+    Paren,
+    /// Anything else.
+    Other,
+}
+
+/// Whether `e` is a one-letter name (or a power of one) that a number or a
+/// parenthesis may be written directly before (`2.4z^2`, `(a + 1)z`);
+/// `e` and `E` are not, because `2e` would read as an exponent.
+fn one_letter(e: &Expr) -> bool {
+    match e {
+        Expr::Symbol(s) => s.chars().count() == 1 && s != "e" && s != "E",
+        Expr::Pow(b, _) => one_letter(b),
+        _ => false,
+    }
+}
+
+impl R<'_> {
+    fn mathml(&self) -> bool {
+        self.n == Notation::MathMl
+    }
+
+    fn paren(&self, s: &str) -> String {
+        match self.n {
+            Notation::Text { .. } => format!("({s})"),
+            Notation::Latex if s.contains("\\frac") => format!("\\left({s}\\right)"),
+            Notation::Latex => format!("({s})"),
+            Notation::MathMl => format!("<mrow><mo>(</mo>{s}<mo>)</mo></mrow>"),
+        }
+    }
+
+    fn minus(&self, s: &str) -> String {
+        if self.mathml() { format!("<mrow>{MINUS}{s}</mrow>") } else { format!("-{s}") }
+    }
+
+    /// `e` rendered, parenthesised when it binds looser than `min`.
+    fn at_least(&self, e: &Expr, min: Prec) -> (String, bool) {
+        let (s, p) = self.node(e);
+        if p < min { (self.paren(&s), true) } else { (s, false) }
+    }
+
+    fn node(&self, e: &Expr) -> (String, Prec) {
+        match e {
+            Expr::Number(n) => self.number(n),
+            Expr::Symbol(s) => match self.n {
+                Notation::Text { .. } => (s.clone(), Prec::Atom),
+                Notation::Latex => (symbol_latex(s), Prec::Atom),
+                Notation::MathMl => (symbol_mathml(s), Prec::Atom),
+            },
+            Expr::Call(name, arg) => self.call(name, arg),
+            Expr::Neg(x) => {
+                let (s, _) = self.at_least(x, Prec::Product);
+                (self.minus(&s), Prec::Unary)
+            }
+            Expr::Sum(terms) => self.sum(terms),
+            Expr::Product(factors) => self.product(e, factors),
+            Expr::Frac(num, den) => self.frac(e, num, den),
+            Expr::Pow(base, k) => {
+                let (b, _) = self.at_least(base, Prec::Atom);
+                let s = match self.n {
+                    Notation::Text { .. } => format!("{b}^{k}"),
+                    Notation::Latex => format!("{b}^{{{k}}}"),
+                    Notation::MathMl => {
+                        let k = if *k < 0 {
+                            format!("<mrow>{MINUS}<mn>{}</mn></mrow>", k.unsigned_abs())
+                        } else {
+                            format!("<mn>{k}</mn>")
+                        };
+                        format!("<msup>{b}{k}</msup>")
+                    }
+                };
+                (s, Prec::Power)
+            }
+            Expr::Verbatim { text, latex, atomic } => {
+                let p = if *atomic { Prec::Atom } else { Prec::Sum };
+                let s = match self.n {
+                    Notation::Text { .. } => text.clone(),
+                    Notation::Latex => latex.clone(),
+                    Notation::MathMl => format!("<mtext>{}</mtext>", escape(text)),
+                };
+                (s, p)
+            }
+        }
+    }
+
+    fn number(&self, n: &super::Number) -> (String, Prec) {
+        let (negative, s, p) = match n.spell(self.f) {
+            Spelled::Decimal(t) => {
+                let sci = t.exponent.is_some();
+                let (s, p) = match self.n {
+                    Notation::Text { .. } => {
+                        let times = sci && self.f.sci == SciStyle::Times;
+                        (
+                            t.magnitude_text(self.f.sci),
+                            if times { Prec::Product } else { Prec::Atom },
+                        )
+                    }
+                    Notation::Latex => {
+                        (t.magnitude_latex(), if sci { Prec::Product } else { Prec::Atom })
+                    }
+                    Notation::MathMl => {
+                        let m = t.magnitude_mathml();
+                        if sci {
+                            (format!("<mrow>{m}</mrow>"), Prec::Product)
+                        } else {
+                            (m, Prec::Atom)
+                        }
+                    }
+                };
+                (t.negative, s, p)
+            }
+            Spelled::Fraction { negative, num, den } => {
+                let (s, p) = match self.n {
+                    Notation::Text { .. } => (format!("{num}/{den}"), Prec::Product),
+                    Notation::Latex => (format!("\\frac{{{num}}}{{{den}}}"), Prec::Atom),
+                    Notation::MathMl => {
+                        (format!("<mfrac><mn>{num}</mn><mn>{den}</mn></mfrac>"), Prec::Atom)
+                    }
+                };
+                (negative, s, p)
+            }
+        };
+        if negative { (self.minus(&s), Prec::Unary) } else { (s, p) }
+    }
+
+    fn call(&self, name: &str, arg: &Expr) -> (String, Prec) {
+        let a = self.node(arg).0;
+        match self.n {
+            Notation::Text { .. } => (format!("{name}({a})"), Prec::Atom),
+            Notation::Latex => match name {
+                "exp" => (format!("e^{{{a}}}"), Prec::Power),
+                "sqrt" => (format!("\\sqrt{{{a}}}"), Prec::Atom),
+                "sin" | "cos" | "tan" | "ln" | "log" => {
+                    (format!("\\{name}\\left({a}\\right)"), Prec::Atom)
+                }
+                _ => (format!("\\operatorname{{{name}}}\\left({a}\\right)"), Prec::Atom),
+            },
+            Notation::MathMl => match name {
+                "exp" => (format!("<msup><mi>e</mi>{a}</msup>"), Prec::Power),
+                "sqrt" => (format!("<msqrt>{a}</msqrt>"), Prec::Atom),
+                _ => (
+                    format!(
+                        "<mrow><mi>{}</mi><mo>\u{2061}</mo><mrow><mo>(</mo>{a}<mo>)</mo></mrow></mrow>",
+                        escape(name)
+                    ),
+                    Prec::Atom,
+                ),
+            },
+        }
+    }
+
+    fn sum(&self, terms: &[Expr]) -> (String, Prec) {
+        if let [t] = terms {
+            return self.node(t);
+        }
+        let (plus, minus) = if self.mathml() { ("<mo>+</mo>", MINUS) } else { (" + ", " - ") };
+        let mut out = String::new();
+        for (i, t) in terms.iter().enumerate() {
+            if i == 0 {
+                out.push_str(&self.at_least(t, Prec::Product).0);
+                continue;
+            }
+            if let Some(m) = t.split_neg() {
+                out.push_str(minus);
+                out.push_str(&self.at_least(&m, Prec::Product).0);
+            } else if let Expr::Sum(inner) = t
+                && inner.first().is_some_and(|a| a.split_neg().is_some())
+            {
+                // A nested sum that starts with a minus is subtracted whole.
+                let flipped = Expr::Sum(inner.iter().map(|a| a.clone().negate()).collect());
+                out.push_str(minus);
+                out.push_str(&self.paren(&self.node(&flipped).0));
+            } else {
+                out.push_str(plus);
+                out.push_str(&self.at_least(t, Prec::Product).0);
+            }
+        }
+        if self.mathml() { (format!("<mrow>{out}</mrow>"), Prec::Sum) } else { (out, Prec::Sum) }
+    }
+
+    fn product(&self, whole: &Expr, factors: &[Expr]) -> (String, Prec) {
+        if let Some(m) = whole.split_neg() {
+            let (s, _) = self.at_least(&m, Prec::Product);
+            return (self.minus(&s), Prec::Unary);
+        }
+        let mut out = String::new();
+        let mut prev = Edge::Other;
+        for (i, x) in factors.iter().enumerate() {
+            let (s, p) = self.node(x);
+            let parens = p == Prec::Sum || (p == Prec::Unary && i > 0);
+            let s = if parens { self.paren(&s) } else { s };
+            if i > 0 {
+                let sep = match self.n {
+                    Notation::Text { .. } => {
+                        let glue = (matches!(prev, Edge::PlainNumber | Edge::Paren)
+                            && one_letter(x))
+                            || (prev == Edge::Paren && parens);
+                        if glue { "" } else { " " }
+                    }
+                    Notation::Latex => {
+                        if prev == Edge::Paren && parens {
+                            ""
+                        } else {
+                            " "
+                        }
+                    }
+                    Notation::MathMl => "<mo>\u{2062}</mo>",
+                };
+                out.push_str(sep);
+            }
+            out.push_str(&s);
+            prev = if parens {
+                Edge::Paren
+            } else if matches!(x, Expr::Number(n) if matches!(n.spell(self.f), Spelled::Decimal(ref t) if t.exponent.is_none()))
+            {
+                Edge::PlainNumber
+            } else {
+                Edge::Other
+            };
+        }
+        if self.mathml() {
+            (format!("<mrow>{out}</mrow>"), Prec::Product)
+        } else {
+            (out, Prec::Product)
+        }
+    }
+
+    fn frac(&self, whole: &Expr, num: &Expr, den: &Expr) -> (String, Prec) {
+        if let Some(m) = whole.split_neg() {
+            let (s, _) = self.at_least(&m, Prec::Product);
+            return (self.minus(&s), Prec::Unary);
+        }
+        match self.n {
+            Notation::Text { spaced } => {
+                let (n, _) = self.at_least(num, Prec::Product);
+                let (d, _) = self.at_least(den, Prec::Power);
+                let slash = if spaced { " / " } else { "/" };
+                (format!("{n}{slash}{d}"), Prec::Product)
+            }
+            Notation::Latex => {
+                (format!("\\frac{{{}}}{{{}}}", self.node(num).0, self.node(den).0), Prec::Atom)
+            }
+            Notation::MathMl => {
+                (format!("<mfrac>{}{}</mfrac>", self.node(num).0, self.node(den).0), Prec::Atom)
+            }
+        }
+    }
+}

@@ -1,0 +1,143 @@
+//! The conventions of the presentation tree, one case each; the expected
+//! strings are the textbook's (and the command's) spellings, written out by
+//! hand.
+
+use super::*;
+
+fn q(s: &str) -> Expr {
+    let p: crate::Poly<Q> = s.parse().unwrap();
+    Expr::exact(p.coeff(0))
+}
+fn z() -> Expr {
+    Expr::symbol("z")
+}
+fn d() -> NumFormat {
+    NumFormat::default()
+}
+
+#[test]
+fn signs_are_subtracted() {
+    // z^2 - 0.736z + 0.368 (Example 4.5.4 at K = 0.1).
+    let p = Expr::sum(vec![Expr::pow(z(), 2), Expr::product(vec![q("-0.736"), z()]), q("0.368")]);
+    assert_eq!(p.text(&d()), "z^2 - 0.736z + 0.368");
+    assert_eq!(p.latex(&d()), "z^{2} - 0.736 z + 0.368");
+    assert_eq!(
+        p.mathml(&d()),
+        "<mrow><msup><mi>z</mi><mn>2</mn></msup><mo>\u{2212}</mo><mrow><mn>0.736</mn>\
+         <mo>\u{2062}</mo><mi>z</mi></mrow><mo>+</mo><mn>0.368</mn></mrow>"
+    );
+    // A leading negative term keeps its sign in front.
+    let p = Expr::sum(vec![Expr::product(vec![q("-1"), z()]), q("2")]);
+    assert_eq!(p.text(&d()), "-z + 2");
+}
+
+#[test]
+fn a_nested_sum_that_starts_negative_is_subtracted_whole() {
+    // The issue's case: exp(-1) z + (-2 exp(-1) + 1) prints exp(-1) z - (2 exp(-1) - 1).
+    let e1 = || Expr::call("exp", q("-1"));
+    let coeff = Expr::Sum(vec![Expr::product(vec![q("-2"), e1()]), q("1")]);
+    let p = Expr::sum(vec![Expr::product(vec![e1(), z()]), coeff]);
+    assert_eq!(p.text(&d()), "exp(-1) z - (2 exp(-1) - 1)");
+    assert_eq!(p.latex(&d()), "e^{-1} z - (2 e^{-1} - 1)");
+}
+
+#[test]
+fn implicit_products() {
+    let t = Expr::symbol("T");
+    // A number glues to a one-letter name, not to a longer one or a group.
+    assert_eq!(Expr::product(vec![q("2.4"), Expr::pow(z(), 2)]).text(&d()), "2.4z^2");
+    assert_eq!(Expr::product(vec![q("2"), Expr::symbol("J_m")]).text(&d()), "2 J_m");
+    assert_eq!(Expr::product(vec![Expr::symbol("K_T"), t.clone()]).text(&d()), "K_T T");
+    let zm1 = Expr::sum(vec![z(), q("-1")]);
+    assert_eq!(Expr::product(vec![q("0.5"), zm1.clone()]).text(&d()), "0.5 (z - 1)");
+    // A group glues to a one-letter name and to another group.
+    let ap1 = Expr::sum(vec![Expr::symbol("a"), q("1")]);
+    assert_eq!(Expr::product(vec![ap1.clone(), z()]).text(&d()), "(a + 1)z");
+    assert_eq!(Expr::product(vec![ap1, zm1.clone()]).text(&d()), "(a + 1)(z - 1)");
+    // `2e` would read as an exponent.
+    assert_eq!(Expr::product(vec![q("2"), Expr::symbol("e")]).text(&d()), "2 e");
+    // A fraction number is spaced from what it multiplies (left-associative `/`).
+    assert_eq!(Expr::product(vec![q("171/395"), z()]).text(&d()), "171/395 z");
+    assert_eq!(Expr::product(vec![q("171/395"), z()]).latex(&d()), "\\frac{171}{395} z");
+}
+
+#[test]
+fn fractions_are_not_wrapped() {
+    let zp = Expr::sum(vec![z(), q("0.7183")]);
+    let zm = Expr::sum(vec![z(), q("-1")]);
+    let g = Expr::product(vec![q("0.3679"), Expr::frac(zp, zm)]);
+    assert_eq!(g.text(&d()), "0.3679 (z + 0.7183)/(z - 1)");
+    assert_eq!(g.latex(&d()), "0.3679 \\frac{z + 0.7183}{z - 1}");
+    // K_T T / J_m as a coefficient: no parentheses around the fraction.
+    let kt = Expr::frac(
+        Expr::product(vec![Expr::symbol("K_T"), Expr::symbol("T")]),
+        Expr::symbol("J_m"),
+    );
+    assert_eq!(Expr::product(vec![kt.clone(), z()]).latex(&d()), "\\frac{K_{T} T}{J_{m}} z");
+    assert_eq!(Expr::product(vec![kt.clone(), z()]).text(&d()), "K_T T/J_m z");
+    // A product or a fraction as divisor is parenthesised in text.
+    let den = Expr::product(vec![q("2"), Expr::symbol("J_m")]);
+    let e =
+        Expr::frac(Expr::product(vec![Expr::symbol("K_T"), Expr::pow(Expr::symbol("T"), 2)]), den);
+    assert_eq!(e.text_spaced(&d()), "K_T T^2 / (2 J_m)");
+    assert_eq!(e.text(&d()), "K_T T^2/(2 J_m)");
+    assert_eq!(Expr::frac(q("1"), kt).text(&d()), "1/(K_T T/J_m)");
+    // A negative fraction carries its sign in front.
+    let neg = Expr::frac(q("-3"), Expr::sum(vec![z(), q("1")]));
+    assert_eq!(neg.latex(&d()), "-\\frac{3}{z + 1}");
+    assert_eq!(neg.text(&d()), "-3/(z + 1)");
+    assert_eq!(
+        neg.mathml(&d()),
+        "<mrow><mo>\u{2212}</mo><mfrac><mn>3</mn><mrow><mi>z</mi><mo>+</mo><mn>1</mn></mrow></mfrac></mrow>"
+    );
+}
+
+#[test]
+fn powers_and_names() {
+    assert_eq!(Expr::pow(z(), -1).text(&d()), "z^-1");
+    assert_eq!(Expr::pow(z(), -1).latex(&d()), "z^{-1}");
+    let e = Expr::pow(Expr::call("exp", Expr::symbol("a")), 2);
+    assert_eq!(e.text(&d()), "exp(a)^2");
+    assert_eq!(e.latex(&d()), "(e^{a})^{2}");
+    let s = Expr::pow(Expr::sum(vec![z(), q("1")]), 2);
+    assert_eq!(s.text(&d()), "(z + 1)^2");
+    assert_eq!(Expr::symbol("K_T").latex(&d()), "K_{T}");
+    assert_eq!(Expr::symbol("K_T").mathml(&d()), "<msub><mi>K</mi><mi>T</mi></msub>");
+    assert_eq!(Expr::pow(Expr::symbol("omega_n"), 2).latex(&d()), "\\omega_{n}^{2}");
+    // Negative bases and negative factors after the first are parenthesised.
+    assert_eq!(Expr::pow(q("-2"), 2).text(&d()), "(-2)^2");
+    assert_eq!(Expr::product(vec![z(), q("-2")]).text(&d()), "z (-2)");
+}
+
+#[test]
+fn numbers_follow_the_format() {
+    // Sig. 5, e-05 spelling: golden 001.P5 Kb = 7.316798779e-05.
+    let x = Expr::product(vec![Expr::real(7.316798779e-05), Expr::symbol("w")]);
+    let f = NumFormat::significant(5);
+    assert_eq!(x.text(&f), "7.3168e-05 w");
+    assert_eq!(x.latex(&f), "7.3168 \\times 10^{-5} w");
+    assert_eq!(x.text(&f.sci(SciStyle::Times)), "7.3168×10^-5 w");
+    // Exact values with decimal places round; floats print in full without.
+    assert_eq!(q("1/3").text(&NumFormat::decimals(4)), "0.3333");
+    assert_eq!(Expr::real(0.1 + 0.2).text(&d()), "0.30000000000000004");
+    assert_eq!(Expr::real(7.3e-5).text(&d()), "7.3e-5");
+    assert_eq!(Expr::real(-1e20).latex(&d()), "-1 \\times 10^{20}");
+    assert_eq!(format!("{:.2}", Expr::real(1.0 / 3.0)), "0.33");
+}
+
+#[test]
+fn builders_simplify() {
+    assert_eq!(Expr::product(vec![q("1"), z()]), z());
+    assert_eq!(Expr::product(vec![q("-1"), z()]).text(&d()), "-z");
+    assert_eq!(Expr::product(vec![q("0"), z()]), Expr::int(0));
+    assert_eq!(Expr::sum(vec![]), Expr::int(0));
+    assert_eq!(Expr::frac(z(), q("1")), z());
+    assert_eq!(Expr::pow(z(), 0), Expr::int(1));
+    assert_eq!(z().negate().negate(), z());
+}
+
+#[test]
+fn mathml_escapes_verbatim_text() {
+    let v = Expr::Verbatim { text: "a<b".into(), latex: "a<b".into(), atomic: true };
+    assert_eq!(v.mathml(&d()), "<mtext>a&lt;b</mtext>");
+}
