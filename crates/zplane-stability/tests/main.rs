@@ -3,6 +3,7 @@
 
 mod corpus;
 mod cross_validation;
+mod problems_4_9;
 mod regions;
 mod routh_special;
 mod snapshots_tables;

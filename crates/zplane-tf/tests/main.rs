@@ -21,6 +21,7 @@ mod margins_props;
 mod ode_props;
 mod period;
 mod problem_4_9_3;
+mod problems_4_9;
 mod properties;
 mod snapshots;
 mod symbolic;

@@ -4,7 +4,8 @@
 //! The denominator of G(s) must split into linear factors over the
 //! coefficient field: poles at `s = 0` (its low zero coefficients) and the
 //! square-free factors of the rest (Yun's algorithm, exact), each of degree
-//! one. That covers the textbook's forms `K/(s(s + a))`, `a^2/(s(s + a)^2)`
+//! one, or (for constant coefficients) with all its roots rational, found
+//! by factoring over Q. That covers the textbook's forms `K/(s(s + a))`, `a^2/(s(s + a)^2)`
 //! and `1/(L_p s + R_p)`; an irreducible quadratic (complex poles) has no
 //! symbolic root here and is reported. A pole at 0 maps to exactly 1, so a
 //! plant whose poles are all at the origin (`K_T/(J_m s^2)`) converts with no
@@ -29,6 +30,12 @@ fn linear_poles(den: &Poly<RatFn>) -> Result<Vec<(RatFn, usize)>, C2dError> {
     }
     for (f, m) in rest.square_free() {
         if f.degree() != Some(1) {
+            // A factor with constant coefficients splits over Q when its
+            // roots are rational: (s + 1)(s + 10) arrives multiplied out.
+            if let Some(roots) = rational_split(&f) {
+                out.extend(roots.into_iter().map(|r| (RatFn::from(r), m)));
+                continue;
+            }
             return Err(C2dError::Unsupported {
                 method: C2dMethod::Zoh,
                 reason: "a symbolic denominator must split into linear factors (s - p); \
@@ -39,6 +46,15 @@ fn linear_poles(den: &Poly<RatFn>) -> Result<Vec<(RatFn, usize)>, C2dError> {
         out.push((-f.coeff(0) / f.coeff(1), m));
     }
     Ok(out)
+}
+
+/// The roots of a square-free `f` with constant coefficients, when they are
+/// all rational (exact factorisation over Q); `None` otherwise.
+fn rational_split(f: &Poly<RatFn>) -> Option<Vec<Q>> {
+    let q: Vec<Q> = f.coeffs().iter().map(RatFn::as_constant).collect::<Option<_>>()?;
+    let roots = Poly::from_ascending(q).rational_roots();
+    let found: usize = roots.iter().map(|(_, m)| m).sum();
+    (Some(found) == f.degree()).then(|| roots.into_iter().map(|(r, _)| r).collect())
 }
 
 /// Converts `num(s)/den(s)` with symbolic (or exact) coefficients to a pulse
@@ -280,6 +296,29 @@ mod tests {
         let h = RatFn::from(Q::new(1.into(), 200.into()));
         assert_eq!(n, Poly::from_descending([h.clone(), h]));
         assert_eq!(d, Poly::from_descending([RatFn::from(1), RatFn::from(-2), RatFn::from(1)]));
+    }
+
+    #[test]
+    fn constant_factor_with_rational_roots_splits() {
+        // 10/((s + 1)(s + 10)) multiplied out, T = 1/10 (problem 4.9.4). By
+        // hand: G(s)/s = 1/s - (10/9)/(s + 1) + (1/9)/(s + 10), so
+        // G(z) = 1 - (10/9)(z - 1)/(z - e^{-T}) + (1/9)(z - 1)/(z - e^{-10T}),
+        // whose denominator is (z - e^{-1/10})(z - e^{-1}).
+        let g: Tf<S, Q> = Tf::parse("10/(s^2 + 11s + 10)", S).unwrap();
+        let gz = c2d_exact(&g, &Q::new(1.into(), 10.into()), &C2dOptions::default()).unwrap();
+        let e = |n: i64, d: i64| RatFn::exp(RatFn::from(Q::new(n.into(), d.into())));
+        let want = &Poly::linear_root(e(-1, 10)) * &Poly::linear_root(e(-1, 1));
+        assert_eq!(gz.den(), &want);
+        let z = RatFn::from(Q::new(1.into(), 2.into()));
+        let by_hand = RatFn::one_value()
+            - RatFn::from(Q::new(10.into(), 9.into())) * (z.clone() - RatFn::one_value())
+                / (z.clone() - e(-1, 10))
+            + RatFn::from(Q::new(1.into(), 9.into())) * (z.clone() - RatFn::one_value())
+                / (z.clone() - e(-1, 1));
+        assert_eq!(gz.num().eval(&z) / gz.den().eval(&z), by_hand);
+        // An irreducible constant quadratic is still reported.
+        let den = Poly::from_descending([RatFn::from(1), RatFn::from(1), RatFn::from(1)]);
+        assert!(c2d_sym(&Poly::one(), &den, &RatFn::symbol("T"), &C2dOptions::default()).is_err());
     }
 
     #[test]
