@@ -4,6 +4,7 @@ use clap::ArgMatches;
 use zplane::poly::parse::{ParseOptions, Ratio, parse_expr, ratio_to_poly};
 use zplane::poly::{ParseError, Poly, Q, Var};
 use zplane::sym::{RatFn, SymError, parse_ratio_sym_with};
+use zplane::tf::any::{AnyTf, Parse, Plane};
 use zplane::tf::{DiffEq, Ode, S, Tf, TfError, Z};
 
 use crate::error::CliError;
@@ -136,6 +137,34 @@ pub(crate) fn sym_ratio(
     let (r, var) = parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))?;
     check_degree(what, &r)?;
     Ok((r, var))
+}
+
+/// A transfer function read from `text` by the library ([`AnyTf::parse`]):
+/// exact, or symbolic in the declared `names`; in the plane `domain` when
+/// given (a constant is taken to be in it), else in the variable used (`z`
+/// for a constant). Errors name the argument (`what`) and, for a parse
+/// error, show where the input is wrong.
+pub(crate) fn any_tf(
+    what: &str,
+    text: &str,
+    names: &[String],
+    domain: Option<Plane>,
+) -> Result<AnyTf, CliError> {
+    reject_flag(text)?;
+    check_size(what, text)?;
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    let spec = Parse { params: &refs, domain, max_degree: Some(MAX_COMMAND_DEGREE), period: None };
+    AnyTf::parse(text, &spec).map_err(|e| match e {
+        TfError::Parse(p) => CliError::parse(what, text, p),
+        TfError::DegreeLimit { part, degree, limit } => CliError::bad(format!(
+            "in {what}: the {part} has degree {degree}, above the command degree limit of {limit}; expected degree at most {limit}"
+        )),
+        e @ TfError::WrongDomain { .. } => CliError::bad(e.to_string()),
+        // An equation's other errors name the argument; the symbolic
+        // parser's speak for themselves.
+        other if text.contains('=') => CliError::bad(format!("in {what}: {other}")),
+        other => CliError::bad(other.to_string()),
+    })
 }
 
 /// An exact ratio of polynomials parsed from `text`, with the domain

@@ -22,6 +22,7 @@ mod num_tf;
 mod period_cmd;
 mod pzmap_cmd;
 mod roots_cmd;
+mod show;
 mod stability_cmd;
 mod sym_tf;
 mod tf_cmd;

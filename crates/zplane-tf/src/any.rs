@@ -532,8 +532,7 @@ impl AnyTf {
             (Some(n), Some(d)) => Repr::Exact { num: n.with_var(v), den: d.with_var(v) },
             _ => Repr::Symbolic { num: num.with_var(v), den: den.with_var(v) },
         };
-        let params = if matches!(repr, Repr::Exact { .. }) { Vec::new() } else { params.to_vec() };
-        AnyTf { plane, period: None, params, repr }.with_period_opt(period)
+        AnyTf { plane, period: None, params: params.to_vec(), repr }.with_period_opt(period)
     }
 
     /// `num/den` with `f64` coefficients, the denominator made monic (not
@@ -623,7 +622,7 @@ impl AnyTf {
         self.period.as_ref()
     }
 
-    /// The declared parameters (none unless the coefficients are symbolic).
+    /// The declared parameters (kept when no coefficient depends on them).
     #[must_use]
     pub fn params(&self) -> &[String] {
         &self.params
@@ -949,6 +948,122 @@ impl AnyTf {
                 Ok(if latex { format!("{:.5}", f.latex()) } else { format!("{f:.5}") })
             }
             Plane::Z => Err(TfError::WrongDomain { expected: "s or w", found: "z" }),
+        }
+    }
+
+    /// The same numeric function with its poles known (with multiplicities,
+    /// from a computation that knows them better than the roots of the
+    /// denominator would); ignored unless the value is numeric and their
+    /// count is the degree of the denominator.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Complex64, Poly, roots::Root};
+    /// use zplane_tf::any::{AnyTf, Plane};
+    /// let g = AnyTf::from_f64(Plane::Z, None, Poly::one(), Poly::from_descending([1.0, -1.0, 0.25]))?;
+    /// let g = g.with_known_poles(vec![Root { value: Complex64::new(0.5, 0.0), multiplicity: 2 }]);
+    /// assert_eq!(g.known_poles().unwrap()[0].multiplicity, 2);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn with_known_poles(mut self, poles: Vec<Root>) -> Self {
+        if let Repr::Numeric(v) = &mut self.repr {
+            if poles.iter().map(|r| r.multiplicity).sum::<usize>() == v.den.degree().unwrap_or(0) {
+                v.poles = Some(poles);
+            }
+        }
+        self
+    }
+
+    /// The scale `c` of `w = c (z - 1)/(z + 1)` for this value's period:
+    /// Tustin's `2/T`, or `1` without a period (the unit map, which needs none).
+    fn w_map_scale(&self) -> RatFn {
+        match &self.period {
+            Some(t) => RatFn::from(2) / &t.to_ratfn(),
+            None => RatFn::one_value(),
+        }
+    }
+
+    /// `G(w) = G(z)` at `z = (c + w)/(c - w)`, with `c = 2/T` (Tustin's map)
+    /// when the period is known and `c = 1` otherwise; exact over exact and
+    /// symbolic coefficients.
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] for a function of `s` or `w`.
+    ///
+    /// # Examples
+    /// Example 4.5.5-style: `1/(z - 0.5)` with `c = 1` is `(1 - w)/(0.5 + 1.5 w)`,
+    /// i.e. `(-2/3 w + 2/3)/(w + 1/3)`, by hand.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("1/(z - 0.5)", &Parse::default())?;
+    /// let w = g.to_w()?;
+    /// assert_eq!(w.to_string(), "(-2/3w + 2/3)/(w + 1/3)");
+    /// assert_eq!(w.from_w()?, g);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn to_w(&self) -> Result<AnyTf, TfError> {
+        if self.plane != Plane::Z {
+            return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
+        }
+        let c = self.w_map_scale();
+        let one = RatFn::one_value();
+        self.mobius(Plane::W, [one.clone(), c.clone(), -one, c])
+    }
+
+    /// `G(z) = G(w)` at `w = c (z - 1)/(z + 1)`, the inverse of [`AnyTf::to_w`].
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] for a function of `s` or `z`.
+    pub fn from_w(&self) -> Result<AnyTf, TfError> {
+        if self.plane != Plane::W {
+            return Err(TfError::WrongDomain { expected: "w", found: self.plane.name() });
+        }
+        let c = self.w_map_scale();
+        let one = RatFn::one_value();
+        self.mobius(Plane::Z, [c.clone(), -c, one.clone(), one])
+    }
+
+    /// The substitution `x = (a y + b)/(c y + d)` into numerator and
+    /// denominator (both taken to the larger degree), reduced.
+    fn mobius(&self, plane: Plane, m: [RatFn; 4]) -> Result<AnyTf, TfError> {
+        let [a, b, c, d] = m;
+        let period = self.period.clone();
+        let map = |num: &Poly<RatFn>, den: &Poly<RatFn>| {
+            let mo = zplane_poly::Mobius::new(a.clone(), b.clone(), c.clone(), d.clone());
+            let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+            (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n))
+        };
+        let lift = |p: &Poly<Q>| p.map(|c| RatFn::from(c.clone()));
+        match &self.repr {
+            Repr::Exact { num, den } => {
+                let q: Option<Vec<Q>> = [&a, &b, &c, &d].iter().map(|x| x.as_constant()).collect();
+                if let Some([qa, qb, qc, qd]) = q.as_deref() {
+                    // A constant map: over Q, without rational-function arithmetic.
+                    let mo = zplane_poly::Mobius::new(qa.clone(), qb.clone(), qc.clone(), qd.clone());
+                    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+                    let (nn, dd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));
+                    return AnyTf::from_exact(plane, period, nn, dd)
+                        .map(|g| AnyTf { params: self.params.clone(), ..g });
+                }
+                let (n, d) = map(&lift(num), &lift(den));
+                AnyTf::from_symbolic(plane, period, &self.params, n, d)
+            }
+            Repr::Symbolic { num, den } => {
+                let (n, d) = map(num, den);
+                AnyTf::from_symbolic(plane, period, &self.params, n, d)
+            }
+            Repr::Numeric(v) => {
+                let value = |r: &RatFn| {
+                    r.eval_f64(&Default::default())
+                        .map_err(|e| TfError::Invalid { message: e.to_string() })
+                };
+                let [a, b, c, d] = [value(&a)?, value(&b)?, value(&c)?, value(&d)?];
+                let mo = zplane_poly::Mobius::new(a, b, c, d);
+                let n = v.num.degree().unwrap_or(0).max(v.den.degree().unwrap_or(0));
+                let (nn, dd) = (v.num.mobius_deg(&mo, n), v.den.mobius_deg(&mo, n));
+                AnyTf::from_f64(plane, period, nn, dd)
+            }
         }
     }
 

@@ -4,7 +4,7 @@
 use num_complex::Complex64;
 use zplane_poly::coeff::q_to_f64;
 use zplane_poly::roots::Root;
-use zplane_poly::{Mobius, Poly, Q};
+use zplane_poly::{FieldCoeff, Mobius, Poly, Q};
 use zplane_sym::RatFn;
 
 use super::{AnyTf, Period, Plane, Repr, reduce_parts};
@@ -173,7 +173,13 @@ impl AnyTf {
             Repr::Exact { num, den } => {
                 let tq = t.as_exact().cloned();
                 match (method, tq) {
-                    (C2dMethod::Tustin, _) | (C2dMethod::Forward | C2dMethod::Backward, _) => {
+                    (C2dMethod::Tustin | C2dMethod::Forward | C2dMethod::Backward, Some(tq)) => {
+                        // Over Q, without rational-function arithmetic.
+                        let (sn, sd) = substitute_back(num, den, &tq, method)?;
+                        AnyTf::from_exact(Plane::S, None, sn, sd)
+                            .map(|g| AnyTf { params: self.params.clone(), ..g })
+                    }
+                    (C2dMethod::Tustin | C2dMethod::Forward | C2dMethod::Backward, None) => {
                         let (n, d) = (
                             num.map(|c| RatFn::from(c.clone())),
                             den.map(|c| RatFn::from(c.clone())),
@@ -226,18 +232,18 @@ impl AnyTf {
 
 /// The exact inverse substitutions: Tustin's `z = (c + s)/(c - s)`, `c = 2/T`
 /// (a pole at `z = -1` has no image), and the difference methods.
-fn substitute_back(
-    num: &Poly<RatFn>,
-    den: &Poly<RatFn>,
-    t: &RatFn,
+fn substitute_back<C: FieldCoeff>(
+    num: &Poly<C>,
+    den: &Poly<C>,
+    t: &C,
     method: C2dMethod,
-) -> Result<(Poly<RatFn>, Poly<RatFn>), TfError> {
+) -> Result<(Poly<C>, Poly<C>), TfError> {
     if method != C2dMethod::Tustin {
         let (n, d) = d2c_difference(num, den, t.clone(), method).map_err(conv)?;
         return Ok(reduce_parts(n, d));
     }
-    let one = RatFn::one_value();
-    let c = RatFn::from(2) / t;
+    let one = C::one();
+    let c = (one.clone() + one.clone()) / t.clone();
     let mo = Mobius::new(one.clone(), c.clone(), -one, c);
     let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
     let (sn, sd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));

@@ -36,9 +36,9 @@ fn parse_with_declared_parameters() {
         Err(TfError::Parse(p)) => assert_eq!(p.start, 7),
         other => panic!("{other:?}"),
     }
-    // Parameters declared but not used: exact, without parameters.
+    // Parameters declared but not used: exact, the declaration kept.
     let g = AnyTf::parse("2/(2z - 1)", &spec).unwrap();
-    assert_eq!((g.kind(), g.params().len()), (CoeffKind::Exact, 0));
+    assert_eq!((g.kind(), g.params().len()), (CoeffKind::Exact, 2));
     assert_eq!(g.to_string(), "1/(z - 0.5)");
 }
 

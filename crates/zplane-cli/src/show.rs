@@ -1,0 +1,334 @@
+//! Output of a transfer-function value ([`AnyTf`]): the contract's JSON
+//! object, LaTeX, or the stacked fraction with its table of zeros, poles,
+//! gain and sample period. The value prints itself (text, LaTeX, exact and
+//! rounded forms come from the library); this module lays it out.
+
+use serde_json::{Value, json};
+use zplane::poly::roots::{Root, display_roots};
+use zplane::poly::{Coeff, Complex64, FieldCoeff, Poly, Q, coeff::q_to_f64};
+use zplane::sym::RatFn;
+use zplane::tf::any::{AnyTf, CoeffKind, Plane};
+use zplane::tf::{Period, TfError};
+
+use crate::error::CliError;
+use crate::roots_cmd::{RootRow, root_rows};
+use crate::{Output, json, layout, num};
+
+/// A library error of a value's operation: bad input where the user's value
+/// is at fault, a failure otherwise.
+pub(crate) fn tf_err(e: TfError) -> CliError {
+    match e {
+        TfError::Parse(p) => CliError::bad(p.to_string()),
+        other => CliError::Failed { message: other.to_string() },
+    }
+}
+
+/// The left-hand side the textbook writes: `G(z)`, `G(s)`, `G(w)`.
+pub(crate) fn lhs(g: &AnyTf) -> String {
+    format!("G({})", g.plane().name())
+}
+
+/// The degree above which the zeros and poles of exact functions are not
+/// found by factoring over Q: the factorization's modular and Hensel work
+/// grows steeply (0.5 s at degree 300, 8 s at degree 600 for random
+/// rational coefficients), and the zeros and poles are only shown.
+pub(crate) const FACTOR_ROOTS_DEGREE: usize = 300;
+
+/// The roots of an exact numerator or denominator (none for a constant or
+/// zero): from the exact factorization ([`Poly::exact_roots`]: rational
+/// roots exactly, multiplicities exact) up to [`FACTOR_ROOTS_DEGREE`]; above
+/// it from the exact square-free decomposition (multiplicities exact), each
+/// part solved numerically (its roots simple), without exact values; the
+/// exact route after all if a part leaves the `f64` range or its solve fails.
+pub(crate) fn roots_of(p: &Poly<Q>) -> Vec<RootRow> {
+    let n = p.degree().unwrap_or(0);
+    if n == 0 {
+        return Vec::new();
+    }
+    if n <= FACTOR_ROOTS_DEGREE {
+        return root_rows(&p.exact_roots());
+    }
+    let mut rows = Vec::new();
+    for (f, m) in p.square_free() {
+        let opts =
+            zplane::poly::RootOptions { cluster: zplane::poly::Tol::exact(), ..Default::default() };
+        for r in f.map(q_to_f64).roots_with(&opts).unwrap_or_default() {
+            for _ in 0..r.multiplicity {
+                rows.push(RootRow { value: r.value, multiplicity: m, exact: None });
+            }
+        }
+    }
+    if rows.len() != n || rows.iter().any(|r| !(r.value.re.is_finite() && r.value.im.is_finite())) {
+        // A part out of the f64 range or a failed solve: the exact route.
+        return root_rows(&p.exact_roots());
+    }
+    rows.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
+    rows
+}
+
+/// The roots as one line: `2, 0.2 ± 0.4j`, or `none`.
+pub(crate) fn roots_line(rows: &[RootRow]) -> String {
+    if rows.is_empty() {
+        return "none".to_string();
+    }
+    let roots: Vec<Root> =
+        rows.iter().map(|r| Root { value: r.value, multiplicity: r.multiplicity }).collect();
+    display_roots(&roots).to_string()
+}
+
+/// Numeric roots as one line, or `none`.
+fn numeric_line(r: &[Root]) -> String {
+    if r.is_empty() { "none".to_string() } else { display_roots(r).to_string() }
+}
+
+/// Exact root rows as the contract's list of complex numbers, each repeated
+/// by its multiplicity.
+fn rows_json(rows: &[RootRow]) -> Vec<Value> {
+    rows.iter()
+        .flat_map(|r| std::iter::repeat_n(json::complex(r.value), r.multiplicity))
+        .collect()
+}
+
+/// Numeric roots as the contract's list (a real root with imaginary part 0, never -0).
+fn roots_json(r: &[Root]) -> Vec<Value> {
+    r.iter()
+        .flat_map(|r| {
+            let z = Complex64::new(r.value.re, if r.value.im == 0.0 { 0.0 } else { r.value.im });
+            std::iter::repeat_n(json::complex(z), r.multiplicity)
+        })
+        .collect()
+}
+
+/// A numeric polynomial as JSON; `exact` when the exact coefficients are known.
+fn poly_f64_json(p: &Poly<f64>, exact: Option<&Poly<RatFn>>) -> Value {
+    let mut v = json!({ "var": json::var_name(p.var()), "coeffs": p.to_descending() });
+    if let Some(e) = exact {
+        v["exact"] = json!(e.to_descending().iter().map(ToString::to_string).collect::<Vec<_>>());
+    }
+    v
+}
+
+/// The polynomial with constant (parameter-free) coefficients, if it has them.
+fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
+    let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
+    Some(Poly::from_ascending(c?).with_var(p.var()))
+}
+
+/// A polynomial with symbolic coefficients: `coeffs` is `null` and `exact`
+/// holds each coefficient as text, highest power first.
+fn poly_sym_json(p: &Poly<RatFn>) -> Value {
+    if let Some(q) = constant_poly(p) {
+        return json::poly_q(&q);
+    }
+    json!({
+        "var": json::var_name(p.var()),
+        "coeffs": Value::Null,
+        "exact": p.to_descending().iter().map(ToString::to_string).collect::<Vec<_>>(),
+    })
+}
+
+/// The numerator and denominator of any kind as the contract's polynomials.
+fn parts_json(g: &AnyTf) -> Result<(Value, Value), CliError> {
+    if let Some((n, d)) = g.exact_parts() {
+        return Ok((json::poly_q(n), json::poly_q(d)));
+    }
+    if let Some((n, d)) = g.symbolic_parts() {
+        return Ok((poly_sym_json(n), poly_sym_json(d)));
+    }
+    let (n, d) = g.to_f64_parts().map_err(tf_err)?;
+    let (en, ed) = g.exact_forms().map_or((None, None), |(n, d)| (Some(n), Some(d)));
+    Ok((poly_f64_json(&n, en), poly_f64_json(&d, ed)))
+}
+
+/// The exact period as the contract's number, or null.
+fn period_json(t: Option<&Period>) -> Value {
+    t.and_then(Period::as_exact).map_or(Value::Null, json::number)
+}
+
+/// The zeros (or poles) of a symbolic function when its monic numerator
+/// (denominator) has constant coefficients, else `None`.
+fn sym_roots(p: &Poly<RatFn>) -> Option<Vec<RootRow>> {
+    let lc = p.leading_coeff();
+    let monic = if lc.is_zero() { Poly::one() } else { p.scale(&lc.inv()) };
+    Some(roots_of(&constant_poly(&monic)?))
+}
+
+/// The transfer-function object of the contract.
+pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {
+    let (num, den) = parts_json(g)?;
+    let w_scale = g.w_scale().as_ref().map_or(Value::Null, json::number);
+    let mut v = json!({
+        "domain": g.plane().name(),
+        "T": period_json(g.period()),
+        "w_scale": w_scale,
+        "num": num,
+        "den": den,
+        "text": g.to_string(),
+        "latex": g.latex(),
+    });
+    match g.kind() {
+        CoeffKind::Exact => {
+            let (n, d) = g.exact_parts().expect("exact");
+            v["zeros"] = json!(rows_json(&roots_of(n)));
+            v["poles"] = json!(rows_json(&roots_of(d)));
+            v["gain"] = json!(q_to_f64(&n.leading_coeff()));
+        }
+        CoeffKind::Symbolic => {
+            let (n, d) = g.symbolic_parts().expect("symbolic");
+            let list = |r: Option<Vec<RootRow>>| r.map_or(Value::Null, |r| json!(rows_json(&r)));
+            let gain = n.leading_coeff();
+            v["zeros"] = list(sym_roots(n));
+            v["poles"] = list(sym_roots(d));
+            v["gain"] = gain.as_constant().as_ref().map_or(Value::Null, json::number);
+            v["gain_exact"] = json!(gain.to_string());
+            v["params"] = json!(g.params());
+            v["T_exact"] =
+                g.period().and_then(Period::as_symbol).map_or(Value::Null, |t| json!(t.to_string()));
+        }
+        CoeffKind::Numeric => {
+            let (n, _) = g.to_f64_parts().map_err(tf_err)?;
+            v["zeros"] = json!(roots_json(&g.numeric_zeros().map_err(tf_err)?));
+            v["poles"] = json!(roots_json(&g.numeric_poles().map_err(tf_err)?));
+            v["gain"] = json!(n.leading_coeff());
+        }
+    }
+    Ok(v)
+}
+
+/// The forms of the value's printing other than the ratio of polynomials.
+fn zpk_text(g: &AnyTf, latex: bool) -> Result<String, CliError> {
+    g.zpk_text(latex).map_err(tf_err)
+}
+
+fn bode_text(g: &AnyTf, latex: bool) -> Result<String, CliError> {
+    g.bode_text(latex).map_err(|e| match e {
+        TfError::WrongDomain { .. } => CliError::bad(
+            "the Bode form is for functions of s or w; map a z-domain function with `zplane w` first",
+        ),
+        other => tf_err(other),
+    })
+}
+
+/// Prints a transfer function in the asked form: `poly` (polynomials in the
+/// variable), `zinv` (powers of `z^-1`, the way the seeds write difference
+/// equations), `zpk` (zero-pole-gain) or `bode` (normalised Bode form).
+pub(crate) fn show(g: &AnyTf, form: &str, out: &mut Output) -> Result<(), CliError> {
+    if g.kind() == CoeffKind::Symbolic && matches!(form, "zpk" | "bode") {
+        return Err(CliError::bad(format!(
+            "--form {form} needs numeric roots, but the coefficients depend on {}; \
+             use --form poly or zinv, or give numbers for the parameters",
+            g.params().join(", ")
+        )));
+    }
+    if form == "zinv" && g.plane() != Plane::Z {
+        return Err(CliError::bad(format!(
+            "--form zinv needs a z-domain function, found one in {}",
+            g.plane().name()
+        )));
+    }
+    let view = if form == "zinv" { g.zinv().map_err(tf_err)? } else { g.clone() };
+    if out.json {
+        let mut v = to_json(g)?;
+        match form {
+            "zinv" => {
+                let (n, d) = parts_json(&view)?;
+                v["zinv"] = json!({ "num": n, "den": d, "text": view.to_string() });
+            }
+            "zpk" => v["zpk"] = json!({ "text": zpk_text(g, false)?, "latex": zpk_text(g, true)? }),
+            "bode" => {
+                v["bode"] = json!({ "text": bode_text(g, false)?, "latex": bode_text(g, true)? });
+            }
+            _ => {}
+        }
+        out.json(&v);
+        return Ok(());
+    }
+    if out.latex {
+        match form {
+            "zpk" => out.line(&zpk_text(g, true)?),
+            "bode" => out.line(&bode_text(g, true)?),
+            _ => out.line(&view.latex()),
+        }
+        return Ok(());
+    }
+    show_text(g, &view, form, &lhs(g), out)
+}
+
+/// Prints a value under a given left-hand side (`G(z)`, `Y(z)`) as a stacked
+/// fraction in powers of the variable, with its table.
+pub(crate) fn show_as(g: &AnyTf, lhs: &str, out: &mut Output) -> Result<(), CliError> {
+    show_text(g, g, "poly", lhs, out)
+}
+
+/// The stacked fraction of `view` (or the one-line zpk/Bode form), then the
+/// rows of `g` (the same function).
+fn show_text(
+    g: &AnyTf,
+    view: &AnyTf,
+    form: &str,
+    lhs: &str,
+    out: &mut Output,
+) -> Result<(), CliError> {
+    match form {
+        "zpk" => out.line(&format!("{lhs} = {}", zpk_text(g, false)?)),
+        "bode" => out.line(&format!("{lhs} = {}", bode_text(g, false)?)),
+        _ => {
+            let den = view.den_text();
+            out.text(&layout::fraction(lhs, &view.num_text(), den.as_deref()));
+            if let Some(approx) = view.approx_text() {
+                out.line(&format!("{}≈ {approx}", " ".repeat(lhs.chars().count() + 1)));
+            }
+        }
+    }
+    out.line("");
+    out.text(&layout::table(&rows(g)?));
+    Ok(())
+}
+
+/// The rows under a function: zeros, poles, gain (and the parameters), and
+/// the sample period.
+fn rows(g: &AnyTf) -> Result<Vec<Vec<String>>, CliError> {
+    let row = |k: &str, v: String| vec![k.to_string(), v];
+    let mut rows = match g.kind() {
+        CoeffKind::Exact => {
+            let (n, d) = g.exact_parts().expect("exact");
+            vec![
+                row("zeros", roots_line(&roots_of(n))),
+                row("poles", roots_line(&roots_of(d))),
+                row("gain", num::exact(&n.leading_coeff())),
+            ]
+        }
+        CoeffKind::Symbolic => {
+            let (n, d) = g.symbolic_parts().expect("symbolic");
+            let names = g.params().join(", ");
+            let line = |r: Option<Vec<RootRow>>| match r {
+                Some(r) => roots_line(&r),
+                None => format!("depend on {names}"),
+            };
+            vec![
+                row("zeros", line(sym_roots(n))),
+                row("poles", line(sym_roots(d))),
+                row("gain", n.leading_coeff().to_string()),
+                row("params", names.clone()),
+            ]
+        }
+        CoeffKind::Numeric => {
+            let (n, _) = g.to_f64_parts().map_err(tf_err)?;
+            vec![
+                row("zeros", numeric_line(&g.numeric_zeros().map_err(tf_err)?)),
+                row("poles", numeric_line(&g.numeric_poles().map_err(tf_err)?)),
+                row("gain", num::real(n.leading_coeff())),
+            ]
+        }
+    };
+    // An exact value prints only an exact period (as before: a symbolic one
+    // belongs to a symbolic value).
+    let t = match g.kind() {
+        CoeffKind::Symbolic => g.period(),
+        _ => g.period().filter(|t| t.as_exact().is_some()),
+    };
+    if let Some(t) = t {
+        rows.push(row("T", format!("{t} s")));
+    }
+    Ok(rows)
+}
