@@ -59,40 +59,41 @@ pub use zplane_sym as sym;
 #[doc(inline)]
 pub use zplane_tf as tf;
 
-/// The everyday names, by task: what a python-control user looks for first.
-///
-/// | task | names |
-/// |------|-------|
-/// | build from text | [`Poly`]`: FromStr`, [`Tf::parse`], [`q`], [`parse_poly_sym`], [`parse_ratio_sym`], [`Diagram::parse`] |
-/// | convert | [`c2d`], [`d2c`] ([`C2dOptions`], [`C2dMethod`]), `Tf::to_w`, `Tf::to_w_tustin` |
-/// | connect | [`series`], [`parallel`], [`feedback`], [`unity_feedback`] ([`Sign`]) |
-/// | respond | [`step`], [`impulse`], [`lsim`], [`step_info`], [`inverse_z`], [`step_transform`] |
-/// | frequency | [`bode`], [`margins`], [`bandwidth`] |
-/// | root locus | [`root_locus`] |
-/// | stability | [`jury`], [`raible`], [`routh`], [`routh_z`], [`analyze`] → [`Verdict`] |
-/// | diagrams | [`Diagram`] |
-/// | the motor study | [`DcMotor`] |
-///
-/// The coefficient traits (`Coeff`, `FieldCoeff`, `Approx`, `MaybeSigned`,
-/// `ToComplex`) are plumbing: generic code names them from [`traits`]
-/// (`use zplane::prelude::traits::*`), everyday calls do not need them in
-/// scope. The crate-level error types are in their crates; the facade's one
-/// [`Error`](crate::Error) takes each of them through `?`.
-///
-/// ```
-/// use zplane::prelude::*;
-/// let p = Poly::from_descending([1.0, -0.4, 0.2]);
-/// assert_eq!(p.to_string(), "z^2 - 0.4z + 0.2");
-///
-/// // Example 4.3.5 of the textbook: K/s behind a zero-order hold, K = 1,
-/// // T = 0.1, closed by unity feedback: KT/(z - (1 - KT)) = 0.1/(z - 0.9).
-/// let g = c2d(&"1/s".parse()?, 0.1, &C2dOptions::default())?;
-/// let y = unity_feedback(&g, Sign::Negative)?;
-/// let k = step(&y, 3)?; // y(k) = 1 - 0.9^k: 0, 0.1, 0.19
-/// assert!((k[1] - 0.1).abs() < 1e-15 && (k[2] - 0.19).abs() < 1e-15);
-/// # Ok::<(), zplane::Error>(())
-/// ```
 pub mod prelude {
+    //! The everyday names, by task: what a python-control user looks for first.
+    //!
+    //! | task | names |
+    //! |------|-------|
+    //! | build from text | [`Poly`]`: FromStr`, [`Tf::parse`], [`q`], [`parse_poly_sym`], [`parse_ratio_sym`], [`Diagram::parse`] |
+    //! | convert | [`c2d`](fn@c2d), [`d2c`] ([`C2dOptions`], [`C2dMethod`]), `Tf::to_w`, `Tf::to_w_tustin` |
+    //! | connect | [`series`], [`parallel`], [`feedback`], [`unity_feedback`] ([`Sign`]) |
+    //! | respond | [`step`], [`impulse`], [`lsim`], [`step_info`], [`inverse_z`], [`step_transform`] |
+    //! | frequency | [`bode`], [`margins`], [`bandwidth`] |
+    //! | root locus | [`root_locus`] |
+    //! | stability | [`jury`], [`raible`], [`routh`], [`routh_z`], [`analyze`] → [`Verdict`] |
+    //! | diagrams | [`Diagram`] |
+    //! | the motor study | [`DcMotor`] |
+    //!
+    //! The coefficient traits (`Coeff`, `FieldCoeff`, `Approx`, `MaybeSigned`,
+    //! `ToComplex`) are plumbing: generic code names them from [`traits`]
+    //! (`use zplane::prelude::traits::*`), everyday calls do not need them in
+    //! scope. The crate-level error types are in their crates; the facade's one
+    //! [`Error`](crate::Error) takes each of them through `?`.
+    //!
+    //! ```
+    //! use zplane::prelude::*;
+    //! let p = Poly::from_descending([1.0, -0.4, 0.2]);
+    //! assert_eq!(p.to_string(), "z^2 - 0.4z + 0.2");
+    //!
+    //! // Example 4.3.5 of the textbook: K/s behind a zero-order hold, K = 1,
+    //! // T = 0.1, closed by unity feedback: KT/(z - (1 - KT)) = 0.1/(z - 0.9).
+    //! let g = c2d(&"1/s".parse()?, 0.1, &C2dOptions::default())?;
+    //! let y = unity_feedback(&g, Sign::Negative)?;
+    //! let k = step(&y, 3)?; // y(k) = 1 - 0.9^k: 0, 0.1, 0.19
+    //! assert!((k[1] - 0.1).abs() < 1e-15 && (k[2] - 0.19).abs() < 1e-15);
+    //! # Ok::<(), zplane::Error>(())
+    //! ```
+
     // Numbers, polynomials and text.
     pub use zplane_poly::{Complex64, Poly, Q, Root, Tol, Var, q};
     pub use zplane_sym::{RatFn, Symbol, parse_poly_sym, parse_ratio_sym};
