@@ -152,29 +152,15 @@ impl<C: StabCoeff> Analysis<C> {
     pub fn to_text(&self) -> String {
         let mut out = String::new();
         if let Some(t) = &self.jury {
-            out.push_str(&format!("Jury\n{}", t.table().to_text()));
-            for c in t.criteria() {
-                out.push_str(&format!("  {}: {}  [{}]\n", c.text(), c.detail(), holds(c.holds())));
-            }
-            out.push_str(&format!("  verdict: {}\n\n", t.verdict()));
+            out.push_str(&format!("Jury\n{t}\n"));
         }
         if let Some(t) = &self.raible {
-            out.push_str(&format!("Raible\n{}", t.table().to_text()));
-            out.push_str(&format!("  verdict: {}\n\n", t.verdict()));
+            out.push_str(&format!("Raible\n{t}\n"));
         }
         if let Some(t) = &self.routh {
-            out.push_str(&format!("Routh-Hurwitz\n{}", t.table().to_text()));
-            out.push_str(&format!("  verdict: {}\n\n", t.verdict()));
+            out.push_str(&format!("Routh-Hurwitz\n{t}\n"));
         }
         out.push_str(&format!("verdict: {}\n", self.verdict));
         out
-    }
-}
-
-fn holds(h: Option<bool>) -> &'static str {
-    match h {
-        Some(true) => "holds",
-        Some(false) => "fails",
-        None => "depends",
     }
 }

@@ -46,6 +46,7 @@
 mod analysis;
 mod circle;
 mod coeff;
+mod display;
 mod eps;
 mod error;
 mod exact;
