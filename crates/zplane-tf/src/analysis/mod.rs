@@ -11,6 +11,7 @@
 //! ```
 
 mod axis;
+mod display;
 pub mod freq;
 mod freq_fast;
 pub mod invz;
