@@ -13,7 +13,52 @@
 //!
 //! Exactness belongs to the type, tolerance to the call: float "is this zero?"
 //! questions take a [`Tol`], which exact types ignore.
+//!
+//! # Capability hooks: how an algorithm picks its exact path
+//!
+//! Several algorithms have a faster or exact route for rational input (the
+//! integer gcd of [`Poly::gcd`], exact roots behind [`Poly::roots`], exact
+//! partial fractions, the integer Jury, Raible and Routh tables, exact root
+//! counts and gains in `zplane-tf`). The route is chosen by methods of
+//! [`Coeff`] with defaults, not by asking at run time which concrete type a
+//! generic parameter is:
+//!
+//! * [`Coeff::as_rational`] and [`Coeff::from_rational`]: a value as an exact
+//!   rational and back, for the kinds that run the rational algorithms;
+//! * [`Coeff::as_rationals`] and [`Coeff::as_rational_poly`] (reached as
+//!   [`Poly::as_rational`]): the same for a row of values and a polynomial,
+//!   borrowed without a copy where the kind is [`Q`] itself;
+//! * [`Coeff::as_f64`]: a value that is a plain double, for printers.
+//!
+//! Why this shape: the choice is then part of the coefficient's contract, so
+//! it shows in the trait and its documentation, not in a type test hidden in
+//! the body of a generic function; every kind states what it supports in one
+//! place, its `impl Coeff`; and any exact field opts in by implementing
+//! `as_rational` and `from_rational` alone (the row and polynomial forms
+//! follow from them), after which every exact route serves it. Defaults
+//! answer `None`, so a kind that says nothing takes the general route, as a
+//! float kind must: the exact algorithms are for values that are exactly
+//! rationals, not for measurements that happen to be doubles (for those,
+//! [`ToComplex::exact_real`] is the explicit, opt-in conversion). Trait
+//! specialisation would express the same without hooks but is not stable
+//! Rust; an associated "exact twin" type would force every kind to name one.
+//! Today only [`Q`] opts in; crates above add their own hooks for their own
+//! kinds in the same way (the symbolic tables of `zplane-stability` on its
+//! working-coefficient trait).
+//!
+//! ```
+//! use zplane_poly::{Coeff, Poly, Q};
+//! let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+//! assert!(p.as_rational().is_some());
+//! assert!(p.to_f64().as_rational().is_none());
+//! assert_eq!(<f64 as Coeff>::from_rational(Q::from_i64(1)), None);
+//! ```
+//!
+//! [`Poly::gcd`]: crate::Poly::gcd
+//! [`Poly::roots`]: crate::Poly::roots
+//! [`Poly::as_rational`]: crate::Poly::as_rational
 
+use std::borrow::Cow;
 use std::cmp::Ordering;
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -22,6 +67,8 @@ use num_bigint::BigInt;
 use num_complex::Complex64;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
+
+use crate::Poly;
 
 /// Exact rational numbers, the workspace's exact scalar.
 pub type Q = BigRational;
@@ -101,6 +148,78 @@ pub trait Coeff:
     /// ```
     fn apply_function(name: &str, x: &Self) -> Option<Self> {
         let _ = (name, x);
+        None
+    }
+
+    /// This value as an exact rational, for the kinds that run the
+    /// exact-rational algorithms (see the [module docs](self)): [`Q`]
+    /// answers `Some(self)`; the default, and every float or symbolic kind
+    /// today, `None`. A kind that answers `Some` for some value must also
+    /// implement [`from_rational`](Self::from_rational).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// let q = Q::from_i64(3);
+    /// assert_eq!(q.as_rational(), Some(&q));
+    /// assert_eq!(3.0f64.as_rational(), None);
+    /// ```
+    fn as_rational(&self) -> Option<&Q> {
+        None
+    }
+
+    /// The value of this kind equal to `q`, for the kinds whose
+    /// [`as_rational`](Self::as_rational) answers (`Q`: `q` itself); `None`
+    /// for the others, so that an exact result is never rounded silently
+    /// into a float kind (use [`from_q`](Self::from_q) for that).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// assert_eq!(Q::from_rational(Q::from_i64(2)), Some(Q::from_i64(2)));
+    /// assert_eq!(f64::from_rational(Q::from_i64(2)), None);
+    /// ```
+    fn from_rational(q: Q) -> Option<Self> {
+        let _ = q;
+        None
+    }
+
+    /// A row of values as exact rationals, when every one is
+    /// ([`as_rational`](Self::as_rational)); an empty row when the kind is
+    /// one that runs the rational algorithms. [`Q`] borrows the row; the
+    /// default copies the values.
+    ///
+    /// ```
+    /// use std::borrow::Cow;
+    /// use zplane_poly::{Coeff, Q};
+    /// let row = [Q::from_i64(1), Q::from_i64(-2)];
+    /// assert!(matches!(Q::as_rationals(&row), Some(Cow::Borrowed(_))));
+    /// assert!(f64::as_rationals(&[1.0, -2.0]).is_none());
+    /// ```
+    fn as_rationals(v: &[Self]) -> Option<Cow<'_, [Q]>> {
+        if v.is_empty() {
+            return Self::from_rational(<Q as Zero>::zero()).map(|_| Cow::Borrowed(&[][..]));
+        }
+        v.iter().map(|x| x.as_rational().cloned()).collect::<Option<Vec<Q>>>().map(Cow::Owned)
+    }
+
+    /// A polynomial over this kind as one over [`Q`], when its coefficients
+    /// are rationals ([`as_rationals`](Self::as_rationals)), with its
+    /// variable kept. [`Q`] borrows the polynomial. Reached as
+    /// [`Poly::as_rational`](crate::Poly::as_rational).
+    fn as_rational_poly(p: &Poly<Self>) -> Option<Cow<'_, Poly<Q>>> {
+        let c = Self::as_rationals(&p.c)?;
+        Some(Cow::Owned(Poly { c: c.into_owned(), var: p.var }))
+    }
+
+    /// This value as a plain double, for the kinds that are one (`f64`):
+    /// printers format such values as numbers (digits, exponent form), other
+    /// kinds through [`fmt_plain`](Self::fmt_plain). `None` by default.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// assert_eq!(0.5f64.as_f64(), Some(0.5));
+    /// assert_eq!(Q::from_i64(1).as_f64(), None);
+    /// ```
+    fn as_f64(&self) -> Option<f64> {
         None
     }
 }
@@ -251,6 +370,9 @@ impl Coeff for f64 {
     fn is_negative_display(&self) -> bool {
         self.is_sign_negative() && *self != 0.0
     }
+    fn as_f64(&self) -> Option<f64> {
+        Some(*self)
+    }
 }
 impl FieldCoeff for f64 {}
 impl ToComplex for f64 {
@@ -387,6 +509,18 @@ impl Coeff for Q {
     }
     fn is_negative_display(&self) -> bool {
         self.is_negative()
+    }
+    fn as_rational(&self) -> Option<&Q> {
+        Some(self)
+    }
+    fn from_rational(q: Q) -> Option<Self> {
+        Some(q)
+    }
+    fn as_rationals(v: &[Self]) -> Option<Cow<'_, [Q]>> {
+        Some(Cow::Borrowed(v))
+    }
+    fn as_rational_poly(p: &Poly<Self>) -> Option<Cow<'_, Poly<Q>>> {
+        Some(Cow::Borrowed(p))
     }
 }
 impl FieldCoeff for Q {

@@ -8,9 +8,7 @@
 //! tolerance of zero, relative to the dividend's largest coefficient, ends the
 //! sequence.
 
-use std::any::Any;
-
-use crate::coeff::{Approx, FieldCoeff, Q, Tol};
+use crate::coeff::{Approx, FieldCoeff, Tol};
 use crate::error::PolyError;
 use crate::poly::Poly;
 
@@ -84,13 +82,9 @@ impl<C: FieldCoeff> Poly<C> {
     pub fn gcd(&self, other: &Self) -> Self {
         // Over Q: integer polynomials and a modular coprimality test, with
         // no fraction reduced per coefficient operation (see `intgcd`).
-        if let (Some(a), Some(b)) = (
-            (self as &dyn Any).downcast_ref::<Poly<Q>>(),
-            (other as &dyn Any).downcast_ref::<Poly<Q>>(),
-        ) {
-            let g = crate::intgcd::gcd_q(a, b);
-            if let Some(g) = (&g as &dyn Any).downcast_ref::<Self>() {
-                return g.clone();
+        if let (Some(a), Some(b)) = (self.as_rational(), other.as_rational()) {
+            if let Some(g) = Poly::from_rational(crate::intgcd::gcd_q(&a, &b)) {
+                return g;
             }
         }
         let (mut a, mut b) = (self.clone(), other.clone());

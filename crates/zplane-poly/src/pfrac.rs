@@ -18,7 +18,6 @@
 //! roots): the inverse Z-transform needs exact residues where poles are
 //! rational. [`partial_fractions`] over [`Q`] uses it and also returns it.
 
-use std::any::Any;
 use std::fmt;
 
 use num_complex::Complex64;
@@ -139,10 +138,8 @@ pub fn partial_fractions<C: ToComplex + FieldCoeff>(
     }
     check_finite(num)?;
     check_finite(den)?;
-    if let (Some(n), Some(d)) =
-        ((num as &dyn Any).downcast_ref::<Poly<Q>>(), (den as &dyn Any).downcast_ref::<Poly<Q>>())
-    {
-        let ex = partial_fractions_exact(n, d)?;
+    if let (Some(n), Some(d)) = (num.as_rational(), den.as_rational()) {
+        let ex = partial_fractions_exact(&n, &d)?;
         let mut terms: Vec<PoleTerms> = ex
             .terms
             .iter()

@@ -5,7 +5,7 @@
 //! coefficient is not zero ([`Coeff::is_zero`]: exactly zero, also for floats),
 //! so the zero polynomial is the empty vector and `degree` is well defined.
 
-use crate::coeff::{Approx, Coeff, FieldCoeff, Tol};
+use crate::coeff::{Approx, Coeff, FieldCoeff, Q, Tol};
 
 /// A univariate polynomial with coefficients of kind `C`.
 ///
@@ -255,6 +255,43 @@ impl<C: Coeff> Poly<C> {
         let mut p = Poly { c: self.c.iter().map(f).collect(), var: self.var };
         p.trim();
         p
+    }
+
+    /// This polynomial over [`Q`], when its coefficient kind runs the
+    /// exact-rational algorithms ([`Coeff::as_rational_poly`]): borrowed for
+    /// `Poly<Q>`, `None` for float and symbolic kinds.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z - 0.5".parse().unwrap();
+    /// assert_eq!(p.as_rational().unwrap().to_string(), "z - 0.5");
+    /// assert!(Poly::from_descending([1.0, -0.5]).as_rational().is_none());
+    /// ```
+    #[must_use]
+    pub fn as_rational(&self) -> Option<std::borrow::Cow<'_, Poly<Q>>> {
+        C::as_rational_poly(self)
+    }
+
+    /// A polynomial over [`Q`] as one of this kind, through
+    /// [`Coeff::from_rational`]: `Some` exactly for the kinds that run the
+    /// exact-rational algorithms (for `Poly<Q>`, `p` itself), `None` for the
+    /// others, so that an exact result never turns into floats silently.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 2".parse().unwrap();
+    /// assert_eq!(Poly::<Q>::from_rational(p.clone()), Some(p.clone()));
+    /// assert_eq!(Poly::<f64>::from_rational(p), None);
+    /// ```
+    #[must_use]
+    pub fn from_rational(p: Poly<Q>) -> Option<Self> {
+        let var = p.var;
+        if p.c.is_empty() {
+            // The zero polynomial has no coefficient to ask: ask with zero.
+            C::from_rational(<Q as num_traits::Zero>::zero())?;
+        }
+        let c = p.c.into_iter().map(C::from_rational).collect::<Option<Vec<C>>>()?;
+        Some(Poly { c, var })
     }
 
     /// Multiplies by the scalar `a`.

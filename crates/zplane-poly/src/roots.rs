@@ -45,7 +45,6 @@
 //!   those of `z^n P(z^-1)`, the textbook's reading of
 //!   `1 - 3/4 z^-1 + 1/8 z^-2 = 0`.
 
-use std::any::Any;
 use std::fmt;
 
 use num_complex::Complex64;
@@ -202,7 +201,7 @@ impl<C: ToComplex + FieldCoeff> Poly<C> {
         if p.is_zero() {
             return Err(PolyError::ConstantPolynomial);
         }
-        if let Some(q) = (&p as &dyn Any).downcast_ref::<Poly<Q>>() {
+        if let Some(q) = p.as_rational() {
             return Ok(q.try_exact_roots()?.to_roots());
         }
         let real = p.coeffs().iter().all(|a| a.to_complex().im == 0.0);

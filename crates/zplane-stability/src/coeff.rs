@@ -18,6 +18,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_traits::{One, Signed, Zero};
 use zplane_poly::{Coeff, FieldCoeff, Q, coeff::q_to_f64};
+use zplane_sym::RatFn;
 
 /// What can be said about the sign of a table entry or a criterion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -122,6 +123,50 @@ pub trait WorkCoeff: FieldCoeff {
     /// whose degrees in the parameters would otherwise double at every level
     /// (no positive scale factor of a rational function is known to exist).
     const DIVIDES_ROWS: bool = false;
+
+    /// The exact rational a numeric entry denotes: rationals and integers
+    /// exactly, a float its computed value (every finite double is a binary
+    /// rational; the error bound is dropped); `None` for symbolic and series
+    /// entries and non-finite floats (the default). The Routh table reads a
+    /// numeric table with a zero first element through it, to count the
+    /// roots from the limit tables.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// assert_eq!(F64e::exact(0.5).exact_value(), Some(Q::new(1.into(), 2.into())));
+    /// assert_eq!(Q::from_i64(3).exact_value(), Some(Q::from_i64(3)));
+    /// ```
+    fn exact_value(&self) -> Option<Q> {
+        None
+    }
+
+    /// The values as rational functions of parameters, for the symbolic
+    /// working kind (`RatFn`: the row itself, borrowed), so that the Jury
+    /// array of a polynomial in one parameter runs in integer polynomials
+    /// ([`crate::jury`]); `None` by default. A kind that answers must also
+    /// implement [`from_ratfn`](Self::from_ratfn).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// use zplane_stability::WorkCoeff;
+    /// use zplane_sym::parse_ratfn;
+    /// let k = [parse_ratfn("K + 1", &["K"]).unwrap()];
+    /// assert!(zplane_sym::RatFn::as_ratfns(&k).is_some());
+    /// assert!(Q::as_ratfns(&[Q::from_i64(1)]).is_none());
+    /// ```
+    fn as_ratfns(v: &[Self]) -> Option<&[RatFn]> {
+        let _ = v;
+        None
+    }
+
+    /// A rational function as a value of this kind, for the kinds whose
+    /// [`as_ratfns`](Self::as_ratfns) answers (`RatFn`: `r` itself); `None`
+    /// by default.
+    fn from_ratfn(r: RatFn) -> Option<Self> {
+        let _ = r;
+        None
+    }
 }
 
 /// The total degree (numerator plus denominator) past which a symbolic table
@@ -220,6 +265,10 @@ impl WorkCoeff for Q {
 
     fn value(&self) -> Option<f64> {
         Some(q_to_f64(self))
+    }
+
+    fn exact_value(&self) -> Option<Q> {
+        Some(self.clone())
     }
 
     // Integers print directly (the decimal form of an integer is its digits).
@@ -439,6 +488,10 @@ impl WorkCoeff for F64e {
 
     fn value(&self) -> Option<f64> {
         Some(self.v)
+    }
+
+    fn exact_value(&self) -> Option<Q> {
+        Q::from_float(self.v)
     }
 
     fn text(&self) -> String {

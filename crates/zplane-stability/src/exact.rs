@@ -24,8 +24,6 @@
 //! from the table itself; a singular one (a zero first element) goes to the
 //! shared exact path ([`crate::verdict::exact_verdict`]).
 
-use std::any::Any;
-
 use num_bigint::{BigInt, Sign};
 use num_traits::{One, Signed, Zero};
 use zplane_poly::Q;
@@ -33,34 +31,10 @@ use zplane_poly::Q;
 use crate::coeff::{LARGE_ENTRY_BITS, WorkCoeff};
 use crate::gcd::{divide_out_content, gcd, primitive_row, reduced};
 
-/// The working values as rationals, when the working kind is [`Q`].
-// A `&Vec` because the downcast needs a sized type.
-#[allow(clippy::ptr_arg)]
-pub(crate) fn as_q<W: 'static>(v: &Vec<W>) -> Option<&[Q]> {
-    let any: &dyn Any = v;
-    any.downcast_ref::<Vec<Q>>().map(Vec::as_slice)
-}
-
-/// A working value as a rational, when the working kind is [`Q`].
-pub(crate) fn as_q_ref<W: 'static>(w: &W) -> Option<&Q> {
-    (w as &dyn Any).downcast_ref::<Q>()
-}
-
-/// A copy of the working values as rationals, when the working kind is [`Q`].
-pub(crate) fn q_vec<W: 'static>(v: &[W]) -> Option<Vec<Q>> {
-    v.iter().map(|x| (x as &dyn Any).downcast_ref::<Q>().cloned()).collect()
-}
-
-/// Rationals as the working kind, when it is [`Q`].
-pub(crate) fn from_q<W: 'static>(q: Q) -> Option<W> {
-    let b: Box<dyn Any> = Box::new(q);
-    b.downcast::<W>().ok().map(|b| *b)
-}
-
-/// Rows of rationals as the working kind, when it is [`Q`].
-pub(crate) fn rows_from_q<W: 'static>(rows: Vec<Vec<Q>>) -> Option<Vec<Vec<W>>> {
-    let b: Box<dyn Any> = Box::new(rows);
-    b.downcast::<Vec<Vec<W>>>().ok().map(|b| *b)
+/// Rows of rationals as the working kind, when it runs the exact-rational
+/// algorithms ([`zplane_poly::Coeff::from_rational`]: for [`Q`] the rows themselves).
+pub(crate) fn rows_from_q<W: zplane_poly::Coeff>(rows: Vec<Vec<Q>>) -> Option<Vec<Vec<W>>> {
+    rows.into_iter().map(|r| r.into_iter().map(W::from_rational).collect()).collect()
 }
 
 /// `x / y` (`y != 0`), with one reduction by Lehmer's gcd.

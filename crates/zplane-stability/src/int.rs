@@ -109,6 +109,10 @@ impl Coeff for Int {
 impl FieldCoeff for Int {}
 
 impl WorkCoeff for Int {
+    fn exact_value(&self) -> Option<Q> {
+        Some(self.to_q())
+    }
+
     fn decide(&self) -> Decision {
         if self.0.is_zero() {
             Decision::Zero

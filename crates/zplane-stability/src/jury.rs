@@ -37,7 +37,7 @@
 //! ([`JuryTable::conditions`]). With one parameter the rows are computed in
 //! integer polynomials (`symjury`).
 
-use zplane_poly::{Poly, Q};
+use zplane_poly::{Coeff, Poly, Q};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
@@ -98,11 +98,10 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
     let shown = n.saturating_sub(2) + 1; // levels 0 ..= n-2 (the q row), at least one
     // Exact input: the array computed once in integers, with its count.
     let mut ends = None;
-    let fast = crate::exact::as_q(&asc)
-        .map(|a| crate::exact::jury_exact(a, shown, n <= TEXTBOOK_MAX_DEGREE))
+    let fast = C::Work::as_rationals(&asc)
+        .map(|a| crate::exact::jury_exact(&a, shown, n <= TEXTBOOK_MAX_DEGREE))
         .and_then(|j| {
-            ends = crate::exact::from_q::<C::Work>(j.ends.0)
-                .zip(crate::exact::from_q::<C::Work>(j.ends.1));
+            ends = C::Work::from_rational(j.ends.0).zip(C::Work::from_rational(j.ends.1));
             Some((crate::exact::rows_from_q::<C::Work>(j.levels)?, j.scaled, j.outside))
         });
     // One parameter: the array in integer polynomials, with its conditions.
@@ -155,13 +154,10 @@ fn generic_levels<C: StabCoeff>(
 /// ([`crate::symjury`]).
 type SymLevels<W> = (Vec<Vec<W>>, bool, Vec<W>);
 
-fn symbolic_levels<W: WorkCoeff>(asc: &Vec<W>, count: usize, force: bool) -> Option<SymLevels<W>> {
-    let sym = crate::symjury::jury_univariate(crate::symjury::as_ratfn(asc)?, count, force)?;
-    Some((
-        crate::symjury::rows_from_ratfn(sym.levels)?,
-        sym.scaled,
-        crate::symjury::row_from_ratfn(sym.squares)?,
-    ))
+fn symbolic_levels<W: WorkCoeff>(asc: &[W], count: usize, force: bool) -> Option<SymLevels<W>> {
+    let sym = crate::symjury::jury_univariate(W::as_ratfns(asc)?, count, force)?;
+    let row = |r: Vec<zplane_sym::RatFn>| r.into_iter().map(W::from_ratfn).collect();
+    Some((sym.levels.into_iter().map(row).collect::<Option<_>>()?, sym.scaled, row(sym.squares)?))
 }
 
 /// The letter of level `j`: `a, b, c, …`.
@@ -213,9 +209,9 @@ fn jury_criteria<W: WorkCoeff>(
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
     let odd = |k: usize| (n - k) % 2 == 1;
     let exact = ends.or_else(|| {
-        let q = crate::exact::q_vec(asc)?;
-        let p1 = crate::exact::from_q::<W>(crate::exact::signed_sum(&q, |_| false))?;
-        Some((p1, crate::exact::from_q::<W>(crate::exact::signed_sum(&q, odd))?))
+        let q = W::as_rationals(asc)?;
+        let p1 = W::from_rational(crate::exact::signed_sum(&q, |_| false))?;
+        Some((p1, W::from_rational(crate::exact::signed_sum(&q, odd))?))
     });
     let (p1, pm1) = exact.unwrap_or_else(|| {
         let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);

@@ -27,7 +27,7 @@
 
 use std::sync::OnceLock;
 
-use zplane_poly::{Poly, Q};
+use zplane_poly::{Coeff, Poly, Q};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
@@ -90,8 +90,8 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
         _ => false,
     };
     // Exact input: the table computed once in integers, with its count.
-    let fast = crate::exact::as_q(&desc)
-        .map(|d| crate::exact::raible_exact(d, n <= TEXTBOOK_MAX_DEGREE))
+    let fast = C::Work::as_rationals(&desc)
+        .map(|d| crate::exact::raible_exact(&d, n <= TEXTBOOK_MAX_DEGREE))
         .and_then(|r| {
             let rows = crate::exact::rows_from_q::<C::Work>(r.rows)?;
             Some((rows, OnceLock::new(), r.scaled, r.outside))
@@ -286,8 +286,10 @@ impl<C: StabCoeff> RaibleTable<C> {
                 self.rows.iter().filter(|r| r.len() > 1 && !zplane_poly::Coeff::is_zero(&r[0]));
             rows.map(|r| {
                 let (first, last) = (&r[0], &r[r.len() - 1]);
-                crate::exact::q_vec(&[first.clone(), last.clone()])
-                    .and_then(|q| crate::exact::from_q(crate::exact::ratio(&q[1], &q[0])))
+                first
+                    .as_rational()
+                    .zip(last.as_rational())
+                    .and_then(|(f, l)| C::Work::from_rational(crate::exact::ratio(l, f)))
                     .unwrap_or_else(|| last.clone() / first.clone())
             })
             .collect()

@@ -234,21 +234,7 @@ fn build_remedied<W: WorkCoeff>(
 
 /// The exact values of numeric working coefficients.
 fn exact_desc<W: WorkCoeff>(desc: &[W]) -> Option<Vec<Q>> {
-    use std::any::Any;
-    desc.iter()
-        .map(|x| {
-            let any: &dyn Any = x;
-            if let Some(q) = any.downcast_ref::<Q>() {
-                Some(q.clone())
-            } else if let Some(i) = any.downcast_ref::<crate::int::Int>() {
-                Some(i.to_q())
-            } else if let Some(f) = any.downcast_ref::<crate::coeff::F64e>() {
-                Q::from_float(f.v)
-            } else {
-                None
-            }
-        })
-        .collect()
+    desc.iter().map(WorkCoeff::exact_value).collect()
 }
 
 /// The coefficients (descending in s) of `P(s + σε)` as series with `prec`
@@ -373,19 +359,17 @@ fn to_w<C: Coeff>(p: &Poly<C>) -> Poly<C> {
     p.mobius(&m).with_var(Var::W)
 }
 
-/// For exact input (`W = Q`): the w-polynomial through the primitive integer
-/// multiple `c · p` (integer arithmetic), divided by `c` at the end.
+/// For exact input (a working kind with [`Coeff::as_rational`], `Q`): the
+/// w-polynomial through the primitive integer multiple `c · p` (integer
+/// arithmetic), divided by `c` at the end.
 fn to_w_exact<W: WorkCoeff>(p: &Poly<W>) -> Option<Poly<W>> {
-    use std::any::Any;
-    let any: &dyn Any = p;
-    let q = any.downcast_ref::<Poly<Q>>()?;
-    let pi = crate::int::Int::primitive(q);
+    let q = p.as_rational()?;
+    let pi = crate::int::Int::primitive(&q);
     let k = q.coeffs().iter().position(|x| !x.is_zero())?;
     // 1/c = q_k / (c q_k)
     let inv_c = q.coeffs()[k].clone() / pi.coeffs()[k].to_q();
     let w = to_w(&pi).map(|x| x.to_q() * inv_c.clone()).with_var(Var::W);
-    let boxed: Box<dyn Any> = Box::new(w);
-    boxed.downcast::<Poly<W>>().ok().map(|b| *b)
+    Poly::from_rational(w)
 }
 
 /// Exact counts for a polynomial in z, through w: roots at `z = -1` lower the
@@ -572,37 +556,35 @@ fn routh_impl<C: StabCoeff>(
     Ok(RouthTable { z_poly, poly, zero_roots, minus_one_roots, segment, scaled, criteria, verdict })
 }
 
-/// For exact input (`W = Q`): the scaled table built over integers from the
-/// primitive integer multiple of `desc` (scaled rows are primitive, so they
-/// do not depend on that positive factor).
+/// For exact input (a working kind with [`Coeff::as_rational`], `Q`): the
+/// scaled table built over integers from the primitive integer multiple of
+/// `desc` (scaled rows are primitive, so they do not depend on that positive
+/// factor).
 fn build_scaled_exact<W: WorkCoeff>(desc: &[W], var: Var) -> Option<Segment<W>> {
-    use std::any::Any;
-    let v: Vec<W> = desc.to_vec();
-    let any: &dyn Any = &v;
-    let mut c: Vec<Q> = any.downcast_ref::<Vec<Q>>()?.clone();
+    let mut c: Vec<Q> = W::as_rationals(desc)?.into_owned();
     Q::normalise_row(&mut c);
     let ints: Vec<crate::int::Int> =
         c.into_iter().map(|x| crate::int::Int(x.to_integer())).collect();
-    let seg = map_segment(build_remedied(&ints, true, var, 0).ok()?);
-    let boxed: Box<dyn Any> = Box::new(seg);
-    boxed.downcast::<Segment<W>>().ok().map(|b| *b)
+    map_segment(build_remedied(&ints, true, var, 0).ok()?)
 }
 
-fn map_segment(s: Segment<crate::int::Int>) -> Segment<Q> {
-    Segment {
-        note: s.note,
-        rows: s
-            .rows
-            .into_iter()
-            .map(|r| RRow {
-                power: r.power,
-                cells: r.cells.iter().map(crate::int::Int::to_q).collect(),
-                note: r.note,
-            })
-            .collect(),
-        aux: s.aux.map(|(m, t, sub)| (m, t, Box::new(map_segment(*sub)))),
-        limit: s.limit,
-    }
+/// The integer table as one of the working kind ([`Coeff::from_rational`]),
+/// when that kind runs the exact-rational algorithms.
+fn map_segment<W: WorkCoeff>(s: Segment<crate::int::Int>) -> Option<Segment<W>> {
+    let rows = s
+        .rows
+        .into_iter()
+        .map(|r| {
+            let cells =
+                r.cells.iter().map(|x| W::from_rational(x.to_q())).collect::<Option<_>>()?;
+            Some(RRow { power: r.power, cells, note: r.note })
+        })
+        .collect::<Option<_>>()?;
+    let aux = match s.aux {
+        Some((m, t, sub)) => Some((m, t, Box::new(map_segment(*sub)?))),
+        None => None,
+    };
+    Some(Segment { note: s.note, rows, aux, limit: s.limit })
 }
 
 /// Whether some entry of the table is too long to show ([`WorkCoeff::is_large`]).

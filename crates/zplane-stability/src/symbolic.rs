@@ -62,6 +62,14 @@ impl WorkCoeff for RatFn {
     }
 
     const DIVIDES_ROWS: bool = true;
+
+    fn as_ratfns(v: &[Self]) -> Option<&[RatFn]> {
+        Some(v)
+    }
+
+    fn from_ratfn(r: RatFn) -> Option<Self> {
+        Some(r)
+    }
 }
 
 impl StabCoeff for RatFn {

@@ -10,8 +10,6 @@
 //! homogeneous of degree two); the fraction-free level `j >= 1` (level
 //! `j >= 3` divided by the first entry of level `j - 2`) by `L^(2j)`.
 
-use std::any::Any;
-
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Zero};
@@ -74,26 +72,6 @@ pub(crate) struct SymJury {
     /// `x_0^2 - x_m^2` of each level (for level 0 the criterion reads
     /// `a_n^2 - a_0^2`, also given here).
     pub(crate) squares: Vec<RatFn>,
-}
-
-/// The working values as rational functions, when the working kind is [`RatFn`].
-// A `&Vec` because the downcast needs a sized type.
-#[allow(clippy::ptr_arg)]
-pub(crate) fn as_ratfn<W: 'static>(v: &Vec<W>) -> Option<&[RatFn]> {
-    let any: &dyn Any = v;
-    any.downcast_ref::<Vec<RatFn>>().map(Vec::as_slice)
-}
-
-/// Rows of rational functions as the working kind, when it is [`RatFn`].
-pub(crate) fn rows_from_ratfn<W: 'static>(rows: Vec<Vec<RatFn>>) -> Option<Vec<Vec<W>>> {
-    let b: Box<dyn Any> = Box::new(rows);
-    b.downcast::<Vec<Vec<W>>>().ok().map(|b| *b)
-}
-
-/// A row of rational functions as the working kind, when it is [`RatFn`].
-pub(crate) fn row_from_ratfn<W: 'static>(row: Vec<RatFn>) -> Option<Vec<W>> {
-    let b: Box<dyn Any> = Box::new(row);
-    b.downcast::<Vec<W>>().ok().map(|b| *b)
 }
 
 /// Jury's levels `0 .. count` of `asc` (ascending, leading coefficient

@@ -25,7 +25,7 @@ impl Cell {
     pub(crate) fn of<W: WorkCoeff>(w: &W) -> Self {
         let text = w.text();
         // An integer's LaTeX is its digits: format it once.
-        let latex = match crate::exact::as_q_ref(w) {
+        let latex = match w.as_rational() {
             Some(q) if q.denom().is_one() => text.clone(),
             _ => w.latex(),
         };

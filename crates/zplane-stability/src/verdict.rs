@@ -346,10 +346,8 @@ pub(crate) fn show<W: WorkCoeff>(w: &W) -> String {
 /// `x^2 - y^2` (`|x| > |y|` as a ring expression).
 pub(crate) fn abs_gt<W: Coeff>(x: &W, y: &W) -> W {
     // Exact rationals: one reduction instead of one per operation.
-    let (qx, qy) =
-        ((x as &dyn std::any::Any).downcast_ref(), (y as &dyn std::any::Any).downcast_ref());
-    if let (Some(a), Some(b)) = (qx, qy) {
-        if let Some(d) = crate::exact::from_q(crate::exact::sq_diff(a, b)) {
+    if let (Some(a), Some(b)) = (x.as_rational(), y.as_rational()) {
+        if let Some(d) = W::from_rational(crate::exact::sq_diff(a, b)) {
             return d;
         }
     }

@@ -7,11 +7,10 @@
 //! recognised through `Any` so that a symbolic kind still prints through its
 //! own [`Coeff::fmt_plain`].
 
-use std::any::Any;
 use std::fmt;
 
 use num_complex::Complex64;
-use zplane_poly::{Coeff, Poly, Q, Var, coeff::q_to_f64};
+use zplane_poly::{Coeff, Poly, Var, coeff::q_to_f64};
 
 /// How many digits a form prints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -162,11 +161,10 @@ impl<C: Coeff> fmt::Display for Plain<'_, C> {
 /// A coefficient in the given style: numbers honour the digits, other kinds
 /// print through their own plain or LaTeX form.
 pub(crate) fn coeff<C: Coeff>(c: &C, st: &NumStyle) -> String {
-    let any = c as &dyn Any;
-    if let Some(x) = any.downcast_ref::<f64>() {
-        return real(*x, st);
+    if let Some(x) = c.as_f64() {
+        return real(x, st);
     }
-    if let Some(q) = any.downcast_ref::<Q>() {
+    if let Some(q) = c.as_rational() {
         if st.digits.is_some() {
             return real(q_to_f64(q), st);
         }

@@ -15,7 +15,6 @@
 //! ([`partial_fractions_exact`]) and so are its terms; the poles that are
 //! not rational are expanded numerically. Over `f64` everything is numeric.
 
-use std::any::Any;
 use std::fmt;
 
 use num_complex::Complex64;
@@ -461,10 +460,8 @@ pub fn inverse_z<C: FieldCoeff + ToComplex + 'static>(y: &Tf<Z, C>) -> Result<In
     }
     // Y(z)/z = num / (z den).
     let zden = den.shift_up(1);
-    if let (Some(n), Some(d)) =
-        ((num as &dyn Any).downcast_ref::<Poly<Q>>(), (&zden as &dyn Any).downcast_ref::<Poly<Q>>())
-    {
-        let ex = partial_fractions_exact(n, d)?;
+    if let (Some(n), Some(d)) = (num.as_rational(), zden.as_rational()) {
+        let ex = partial_fractions_exact(&n, &d)?;
         for t in &ex.terms {
             exact_pole_terms(&t.pole, &t.coeffs, &mut terms);
         }

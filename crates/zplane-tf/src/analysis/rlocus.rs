@@ -21,8 +21,6 @@
 //! roots and exact gains there. This is derived here rather than taken from
 //! the stability crate, which sits above this one.
 
-use std::any::Any;
-
 use zplane_sym::region::AlgNum;
 
 use num_complex::Complex64;
@@ -117,7 +115,7 @@ fn distinct_roots<C: FieldCoeff + ToComplex + 'static>(
     if p.degree().unwrap_or(0) == 0 {
         return Ok(Vec::new());
     }
-    if let Some(q) = (p as &dyn Any).downcast_ref::<Poly<Q>>() {
+    if let Some(q) = p.as_rational() {
         let ex = q.exact_roots();
         let mut out: Vec<_> = ex
             .rational
@@ -147,20 +145,16 @@ fn algebraic_point<C: FieldCoeff + ToComplex + 'static>(
     z: Complex64,
     rational: bool,
 ) -> (Option<AlgNum>, Option<AlgNum>) {
-    let (Some(b), Some(n), Some(d)) = (
-        (b as &dyn Any).downcast_ref::<Poly<Q>>(),
-        (n as &dyn Any).downcast_ref::<Poly<Q>>(),
-        (d as &dyn Any).downcast_ref::<Poly<Q>>(),
-    ) else {
+    let (Some(b), Some(n), Some(d)) = (b.as_rational(), n.as_rational(), d.as_rational()) else {
         return (None, None);
     };
     if rational || z.im != 0.0 {
         return (None, None);
     }
-    let Some(alpha) = real_root_at(b, z.re) else {
+    let Some(alpha) = real_root_at(&b, z.re) else {
         return (None, None);
     };
-    let gain = alpha.map_rational(&-d, n);
+    let gain = alpha.map_rational(&-d.as_ref(), &n);
     (Some(alpha), gain)
 }
 
@@ -175,8 +169,10 @@ fn real_root_at(p: &Poly<Q>, x: f64) -> Option<AlgNum> {
     hits.next().is_none().then_some(first)
 }
 
-fn from_q<C: 'static + Clone>(q: &Q) -> Option<C> {
-    (q as &dyn Any).downcast_ref::<C>().cloned()
+/// `q` as a coefficient, for the kinds that run the exact-rational
+/// algorithms ([`zplane_poly::Coeff::from_rational`]).
+fn from_q<C: FieldCoeff>(q: &Q) -> Option<C> {
+    C::from_rational(q.clone())
 }
 
 fn wrap_deg(a: f64) -> f64 {
@@ -590,10 +586,10 @@ fn exact_crossing_gain<C: FieldCoeff + 'static>(
     parts: &[&Poly<C>; 4],
     v: f64,
 ) -> Option<AlgNum> {
-    let e = (e as &dyn Any).downcast_ref::<Poly<Q>>()?;
-    let q = |p: &Poly<C>| (p as &dyn Any).downcast_ref::<Poly<Q>>().cloned();
+    let e = e.as_rational()?;
+    let q = |p: &Poly<C>| p.as_rational().map(std::borrow::Cow::into_owned);
     let (dr, di, nr, ni) = (q(parts[0])?, q(parts[1])?, q(parts[2])?, q(parts[3])?);
-    let alpha = real_root_at(e, v)?;
+    let alpha = real_root_at(&e, v)?;
     alpha.map_rational(&-&dr, &nr).or_else(|| alpha.map_rational(&-&di, &ni))
 }
 

@@ -14,7 +14,6 @@
 //! at `z → 1`; the steady-state errors to `1(t)`, `t` and `t^2/2` are
 //! `1/(1 + K_p)`, `1/K_v` and `1/K_a`, valid when the closed loop is stable.
 
-use std::any::Any;
 use std::fmt;
 
 use num_traits::Zero;
@@ -54,7 +53,7 @@ impl fmt::Display for FinalValue {
 
 /// A value as [`Num`]: exact for [`Q`], the real part otherwise.
 pub(crate) fn to_num<C: ToComplex + 'static>(c: &C) -> Num {
-    match (c as &dyn Any).downcast_ref::<Q>() {
+    match c.as_rational() {
         Some(q) => Num::Exact(q.clone()),
         None => Num::Float(c.to_complex().re),
     }
@@ -76,7 +75,7 @@ pub(crate) fn disk_count<C: FieldCoeff + ToComplex + 'static>(
     if p.degree().unwrap_or(0) == 0 {
         return Ok(Disk::default());
     }
-    if let Some(q) = (p as &dyn Any).downcast_ref::<Poly<Q>>() {
+    if let Some(q) = p.as_rational() {
         let c = q.count_roots_in_unit_disk();
         return Ok(Disk { inside: c.inside, on: c.on, outside: c.outside });
     }
