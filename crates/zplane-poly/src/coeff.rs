@@ -4,7 +4,7 @@
 //! coefficient can do, so that an algorithm asks for exactly what it needs:
 //!
 //! * [`Coeff`]: a commutative ring with `0`, `1`, an exactness flag and the
-//!   printing hooks that [`Poly`](crate::Poly) uses;
+//!   printing hooks that [`Poly`] uses;
 //! * [`FieldCoeff`]: division, so Euclid's algorithm and monic forms exist;
 //! * [`ToComplex`]: numeric kinds that evaluate to a complex number;
 //! * [`MaybeSigned`]: kinds whose values may have a sign that can be decided

@@ -35,7 +35,7 @@
 
 use num_complex::Complex64;
 
-use super::ratio_from;
+use super::horner::ratio_from;
 
 type C64 = Complex64;
 
@@ -217,7 +217,7 @@ fn initial(a: &[f64]) -> Vec<Approx> {
         prev: f64::INFINITY,
         sweeps: 0,
     };
-    let circles = super::hull_circles(a.iter().map(|c| c.abs()));
+    let circles = super::start::hull_circles(a.iter().map(|c| c.abs()));
     // The sign of p at x by Horner, `None` within twice its running error
     // bound (between close real roots p cancels to rounding level).
     let sign_at = |x: f64| {
