@@ -28,6 +28,7 @@ mod descartes;
 mod div;
 mod error;
 mod eval;
+pub mod expr;
 pub mod factor;
 mod fmt;
 mod intgcd;
@@ -47,6 +48,7 @@ pub use coeff::{Approx, Coeff, FieldCoeff, MaybeSigned, Q, ToComplex, Tol};
 pub use error::{ParseError, PolyError};
 pub use factor::Factorization;
 pub use fmt::Latex;
+pub use parse::q;
 pub use pfrac::{
     PartialFractions, PartialFractionsExact, partial_fractions, partial_fractions_exact,
 };
