@@ -610,6 +610,13 @@ fn point_text(z: Complex64, exact: Option<&Q>) -> String {
     }
 }
 
+/// The closed form of a complex point of the locus whose minimal polynomial
+/// is quadratic (`0.75 + (sqrt(7)/4)j`); `None` otherwise.
+fn closed_point(p: &zplane::tf::analysis::LocusPoint) -> Option<String> {
+    let a = p.point_algebraic.as_ref().filter(|a| !a.is_real())?;
+    (a.minimal_poly()?.degree()? == 2).then(|| a.to_string())
+}
+
 /// Runs `rlocus`.
 pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // The locus does not depend on the sample period.
@@ -643,10 +650,14 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
             json!({
                 "point": point(p.point),
                 "point_exact": p.exact.as_ref().map(num::exact)
-                    .or_else(|| p.algebraic.as_ref().map(ToString::to_string)),
+                    .or_else(|| p.algebraic.as_ref().map(ToString::to_string))
+                    .or_else(|| closed_point(p)),
                 "gain": num_value(&p.gain),
                 "gain_exact": p.gain.as_exact().map(num::exact)
                     .or_else(|| p.gain_algebraic.as_ref().map(ToString::to_string)),
+                "algebraic": p.point_algebraic.as_ref()
+                    .filter(|a| a.as_real().and_then(|r| r.as_rational()).is_none())
+                    .map_or(Value::Null, |a| json::algebraic(a, a.to_c64())),
             })
         };
         out.json(&json!({
@@ -711,7 +722,8 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
     } else {
         let mut t = vec![vec!["unit-circle crossing".to_string(), "K".to_string()]];
         for c in &rl.crossings {
-            t.push(vec![point_text(c.point, c.exact.as_ref()), gain_text(&c.gain)]);
+            let at = closed_point(c).unwrap_or_else(|| point_text(c.point, c.exact.as_ref()));
+            t.push(vec![at, gain_text(&c.gain)]);
         }
         out.text(&layout::table(&t));
     }

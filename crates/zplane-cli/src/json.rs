@@ -24,6 +24,23 @@ pub(crate) fn poly_q(p: &Poly<Q>) -> Value {
 }
 
 /// A complex number.
+/// An exact complex algebraic number: its minimal polynomial (in `x`), the
+/// isolating box with exact ends (`im` is `[0, 0]` for a real number), its
+/// parts correctly rounded (`value`, [`ComplexAlgNum::to_c64`] of `a`, passed
+/// in where already computed), and its printed form.
+///
+/// [`ComplexAlgNum::to_c64`]: zplane::sym::region::ComplexAlgNum::to_c64
+pub(crate) fn algebraic(a: &zplane::sym::region::ComplexAlgNum, value: Complex64) -> Value {
+    let ((re_lo, re_hi), (im_lo, im_hi)) = a.bounds();
+    json!({
+        "poly": a.minimal_poly().map_or(Value::Null, |p| poly_q(&p.with_var(Var::X))),
+        "re": [num::exact(&re_lo), num::exact(&re_hi)],
+        "im": [num::exact(&im_lo), num::exact(&im_hi)],
+        "value": complex(value),
+        "text": a.to_string(),
+    })
+}
+
 pub(crate) fn complex(z: Complex64) -> Value {
     json!({ "re": z.re, "im": z.im })
 }

@@ -201,15 +201,7 @@ fn algebraic_json(
     else {
         return Value::Null;
     };
-    let ((re_lo, re_hi), (im_lo, im_hi)) = a.bounds();
-    let v = *v;
-    json!({
-        "poly": a.minimal_poly().map_or(Value::Null, |p| json::poly_q(&p.with_var(Var::X))),
-        "re": [num::exact(&re_lo), num::exact(&re_hi)],
-        "im": [num::exact(&im_lo), num::exact(&im_hi)],
-        "value": json::complex(v),
-        "text": a.to_string(),
-    })
+    json::algebraic(a, *v)
 }
 
 /// A root in LaTeX: the exact form where known (with `\sqrt{}`), else six

@@ -5,7 +5,7 @@ use num_complex::Complex64;
 use zplane_poly::{Poly, Q};
 use zplane_sym::region::AlgNum;
 use zplane_tf::analysis::invz::{InvzTerm, inverse_z, power_series, step_transform};
-use zplane_tf::analysis::rlocus::{BreakKind, TraceOptions, root_locus, trace};
+use zplane_tf::analysis::rlocus::{BreakKind, LocusPoint, TraceOptions, root_locus, trace};
 use zplane_tf::analysis::{
     FinalValue, MarginOptions, bandwidth, bandwidth_half_power, bode, final_value, freq_response,
     margins, step,
@@ -297,4 +297,59 @@ fn root_locus_gains_are_exact_at_any_degree() {
         .filter_map(|b| b.at.gain_algebraic.as_ref().map(ToString::to_string))
         .collect();
     assert!(rational.iter().filter(|g| g.as_str() == "9/625").count() == 2, "{rational:?}");
+}
+
+#[test]
+fn root_locus_crossing_points_are_exact_algebraic_numbers() {
+    // Values from benches/peers/rlocus_crossings_sympy.py (SymPy: the roots of
+    // D + K N of modulus 1 at each crossing gain, their minimal polynomials,
+    // 30 digits). Each correctly rounded part must equal the f64 nearest to
+    // SymPy's 30-digit value.
+    let parts = |c: &LocusPoint| {
+        let a = c.point_algebraic.as_ref().expect("an exact crossing point");
+        (a.minimal_poly().unwrap(), a.to_c64(), a.to_string())
+    };
+    let f = |s: &str| s.parse::<f64>().unwrap();
+    // L = 1/((z - 1)(z - 1/2)): K = 1/2, z = 3/4 ± j sqrt(7)/4, a root of x^2 - 3x/2 + 1.
+    let l = Tf::<Z, Q>::parse("1/((z - 1)(z - 1/2))", Z::new(1.0)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    let got: Vec<_> = rl.crossings.iter().map(parts).collect();
+    assert_eq!(got.len(), 2);
+    assert_eq!(got[0].2, "0.75 + (sqrt(7)/4)j");
+    assert_eq!(got[1].2, "0.75 - (sqrt(7)/4)j");
+    let want: Poly<Q> = "2z^2 - 3z + 2".parse().unwrap();
+    assert_eq!(got[0].0.coeffs(), want.coeffs());
+    assert_eq!(got[0].1.im.to_bits(), f("0.661437827766147647625403938410").to_bits());
+    // L = 1/(z(z - 1/2)(z - 4/5)(z + 3/10)): four points, all roots of
+    // x^4 - x^3/2 - 6x^2/25 - x/2 + 1 (primitive: 50x^4 - 25x^3 - 12x^2 - 25x + 50).
+    let l = Tf::<Z, Q>::parse("1/(z(z - 1/2)(z - 4/5)(z + 3/10))", Z::new(1.0)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    let got: Vec<_> = rl.crossings.iter().map(parts).collect();
+    let want: Poly<Q> = "50z^4 - 25z^3 - 12z^2 - 25z + 50".parse().unwrap();
+    assert!(got.iter().all(|g| g.0.coeffs() == want.coeffs()), "{got:?}");
+    let values: Vec<(u64, u64)> =
+        got.iter().map(|g| (g.1.re.to_bits(), g.1.im.to_bits())).collect();
+    let (a, b) = (f("0.883699545274675909371049606212"), f("0.468054605448265002601882408452"));
+    let (c, d) = (f("-0.633699545274675909371049606212"), f("0.773579269576601940977229447455"));
+    let bits = |x: f64, y: f64| (x.to_bits(), y.to_bits());
+    assert_eq!(values, [bits(a, b), bits(a, -b), bits(c, d), bits(c, -d)]);
+    assert!(got[0].2.starts_with("root of 50x^4 - 25x^3 - 12x^2 - 25x + 50 in"), "{}", got[0].2);
+    // L = (z + 1/2)/((z - 1)(z - 2/5)(z + 1/5)): the pair at K = (-84 + 30 sqrt(10))/25,
+    // roots of x^4 + 4x^3/5 - 36x^2/25 + 4x/5 + 1.
+    let l = Tf::<Z, Q>::parse("(z + 1/2)/((z - 1)(z - 2/5)(z + 1/5))", Z::new(1.0)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    let got: Vec<_> = rl.crossings.iter().map(parts).collect();
+    let want: Poly<Q> = "25z^4 + 20z^3 - 36z^2 + 20z + 25".parse().unwrap();
+    assert_eq!(got.len(), 2);
+    assert!(got.iter().all(|g| g.0.coeffs() == want.coeffs()), "{got:?}");
+    let (a, b) = (f("0.748683298050513799599668063330"), f("0.662927838622127498779757534178"));
+    let bits = [got[0].1.re.to_bits(), got[0].1.im.to_bits(), got[1].1.im.to_bits()];
+    assert_eq!(bits, [a.to_bits(), b.to_bits(), (-b).to_bits()]);
+    // The point z = -1 of Example 4.6.2 (exact 0.368) is the rational -1.
+    let l = Tf::<Z, Q>::parse("z/((z - 1)(z - 0.368))", Z::new(1.0)).unwrap();
+    let rl = root_locus(&l).unwrap();
+    assert_eq!(rl.crossings[0].point_algebraic.as_ref().unwrap().to_string(), "-1");
+    // Inexact input names no point.
+    let rl = root_locus(&l.to_f64()).unwrap();
+    assert!(rl.crossings[0].point_algebraic.is_none());
 }

@@ -206,6 +206,32 @@ fn rlocus_example_4_6_2() {
 }
 
 #[test]
+fn rlocus_crossings_are_algebraic_numbers() {
+    // benches/peers/rlocus_crossings_sympy.py: L = 1/((z - 1)(z - 1/2)) crosses the
+    // unit circle at K = 1/2, z = 3/4 ± j sqrt(7)/4 (roots of x^2 - 3x/2 + 1).
+    let v = zplane_json(&["rlocus", "1/((z - 1)(z - 1/2))"]);
+    let c = &v["crossings"][0];
+    assert_eq!(c["point_exact"], "0.75 + (sqrt(7)/4)j");
+    assert_eq!(c["algebraic"]["poly"]["exact"], json!(["2", "-3", "2"]));
+    assert_eq!(c["algebraic"]["text"], "0.75 + (sqrt(7)/4)j");
+    let im = "0.661437827766147647625403938410".parse::<f64>().unwrap();
+    assert_eq!(c["algebraic"]["value"], json!({"re": 0.75, "im": im}));
+    // The box's exact ends hold the value (sqrt(7)/4 between them: compare squares).
+    let q = |s: &Value| s.as_str().unwrap().parse::<::zplane::poly::Q>().unwrap();
+    let (lo, hi) = (q(&c["algebraic"]["im"][0]), q(&c["algebraic"]["im"][1]));
+    let seven_16 = ::zplane::poly::Q::new(7.into(), 16.into());
+    assert!(&lo * &lo < seven_16 && seven_16 < &hi * &hi);
+    assert_eq!(v["crossings"][1]["point_exact"], "0.75 - (sqrt(7)/4)j");
+    // The rational break point 0.75 has no algebraic object.
+    assert_eq!(v["breakaway"][0]["algebraic"], Value::Null);
+    // A quartic point: its minimal polynomial, no closed form.
+    let v = zplane_json(&["rlocus", "1/(z(z - 1/2)(z - 4/5)(z + 3/10))"]);
+    let c = &v["crossings"][0];
+    assert_eq!(c["algebraic"]["poly"]["exact"], json!(["50", "-25", "-12", "-25", "50"]));
+    assert_eq!(c["point_exact"], Value::Null);
+}
+
+#[test]
 fn bode_margins_and_bandwidth() {
     // Example 4.6.2 at K = 1: the gain margin is the critical gain, 20 log10 2.736 dB,
     // at the Nyquist frequency 2π rad/s (golden 002.4.6.2.crossing, T = 0.5).

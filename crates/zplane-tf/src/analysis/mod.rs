@@ -18,6 +18,7 @@ pub mod invz_sym;
 mod num;
 pub mod response;
 pub mod rlocus;
+mod rlocus_alg;
 pub mod steady;
 
 pub use freq::{

@@ -23,7 +23,7 @@
 
 use std::any::Any;
 
-use zplane_sym::region::AlgNum;
+use zplane_sym::region::{AlgNum, ComplexAlgNum};
 
 use num_complex::Complex64;
 use num_traits::Zero;
@@ -63,6 +63,14 @@ pub struct LocusPoint {
     /// For exact input at a point whose minimal polynomial is quadratic, the
     /// gain exactly, as an element of `Q(sqrt(d))` (`(8 - sqrt(15))/5`).
     pub gain_algebraic: Option<AlgNum>,
+    /// For exact input, the point as an exact complex algebraic number (its
+    /// minimal polynomial and a certified isolating box; rational points and
+    /// real irrational ones as [`ComplexAlgNum::Real`]). Every unit-circle
+    /// crossing of exact input is named so (up to degree 64); a point whose
+    /// minimal polynomial is quadratic prints in closed form
+    /// (`0.75 + (sqrt(7)/4)j`). `None` for inexact input, or where the point
+    /// cannot be named (see the `rlocus_alg` module).
+    pub point_algebraic: Option<ComplexAlgNum>,
 }
 
 /// A break-away or break-in point.
@@ -139,29 +147,35 @@ fn distinct_roots<C: FieldCoeff + ToComplex + 'static>(
 /// element of `Q(z)`, named by its own minimal polynomial:
 /// [`AlgNum::map_rational`]). The algebraic root is the real root of `b`
 /// whose correctly rounded value is `z.re`; when two real roots of `b` round
-/// alike (closer than an ulp) neither is named.
+/// alike (closer than an ulp) neither is named. The third value is the point
+/// as a complex algebraic number: the rational or real root, or for a
+/// complex `z` the one root of `b` within a few ulps of it.
 fn algebraic_point<C: FieldCoeff + ToComplex + 'static>(
     b: &Poly<C>,
     n: &Poly<C>,
     d: &Poly<C>,
     z: Complex64,
-    rational: bool,
-) -> (Option<AlgNum>, Option<AlgNum>) {
+    rational: Option<&Q>,
+) -> (Option<AlgNum>, Option<AlgNum>, Option<ComplexAlgNum>) {
     let (Some(b), Some(n), Some(d)) = (
         (b as &dyn Any).downcast_ref::<Poly<Q>>(),
         (n as &dyn Any).downcast_ref::<Poly<Q>>(),
         (d as &dyn Any).downcast_ref::<Poly<Q>>(),
     ) else {
-        return (None, None);
+        return (None, None, None);
     };
-    if rational || z.im != 0.0 {
-        return (None, None);
+    if let Some(q) = rational {
+        return (None, None, Some(ComplexAlgNum::Real(AlgNum::Rational(q.clone()))));
+    }
+    if z.im != 0.0 {
+        return (None, None, super::rlocus_alg::unique_root_at(b, z, 16.0 * f64::EPSILON));
     }
     let Some(alpha) = real_root_at(b, z.re) else {
-        return (None, None);
+        return (None, None, None);
     };
     let gain = alpha.map_rational(&-d, n);
-    (Some(alpha), gain)
+    let point = ComplexAlgNum::Real(alpha.clone());
+    (Some(alpha), gain, Some(point))
 }
 
 /// The real root of the exact `p` whose `f64` value is `x` (within a few
@@ -424,9 +438,17 @@ pub fn root_locus<C: FieldCoeff + ToComplex + Approx + 'static>(
                 (Num::Float(k.re.max(0.0)), kind)
             }
         };
-        let (algebraic, gain_algebraic) = algebraic_point(&b, &n, &d, z, ex.is_some());
+        let (algebraic, gain_algebraic, point_algebraic) =
+            algebraic_point(&b, &n, &d, z, ex.as_ref());
         breakpoints.push(BreakPoint {
-            at: LocusPoint { point: z, exact: ex, gain, algebraic, gain_algebraic },
+            at: LocusPoint {
+                point: z,
+                exact: ex,
+                gain,
+                algebraic,
+                gain_algebraic,
+                point_algebraic,
+            },
             kind,
         });
     }
@@ -515,17 +537,24 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                     }
                     let exact_point =
                         ex.as_ref().filter(|q| q.is_zero()).map(|_| Q::from_integer(1.into()));
+                    let point_algebraic = ex.as_ref().and_then(|q| {
+                        super::rlocus_alg::circle_point(&AlgNum::Rational(q.clone()))
+                    });
                     out.push(LocusPoint {
                         point: to_point(v.re),
                         exact: exact_point,
                         gain: kn,
                         algebraic: None,
                         gain_algebraic: None,
+                        point_algebraic,
                     });
                 }
                 None => {
-                    if let Some(gain) = exact_crossing_gain(&e, &[&dr, &di, &nr, &ni], v.re) {
-                        // Exact input at an irrational v: the gain exactly.
+                    if let Some((alpha, gain)) =
+                        exact_crossing_gain(&e, &[&dr, &di, &nr, &ni], v.re)
+                    {
+                        // Exact input at an irrational v: the gain and the
+                        // point exactly.
                         if gain.cmp_rational(&Q::zero()).is_gt() {
                             out.push(LocusPoint {
                                 point: to_point(v.re),
@@ -536,6 +565,7 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                                 },
                                 algebraic: None,
                                 gain_algebraic: gain.as_rational().is_none().then_some(gain),
+                                point_algebraic: super::rlocus_alg::circle_point(&alpha),
                             });
                         }
                         continue;
@@ -555,6 +585,7 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                         gain: Num::Float(k.re),
                         algebraic: None,
                         gain_algebraic: None,
+                        point_algebraic: None,
                     });
                 }
             }
@@ -572,6 +603,8 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
                 gain: k,
                 algebraic: None,
                 gain_algebraic: None,
+                point_algebraic: C::EXACT
+                    .then(|| ComplexAlgNum::Real(AlgNum::Rational(-Q::from_integer(1.into())))),
             });
         }
     }
@@ -584,17 +617,19 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
 /// For exact input, the gain at the unit-circle crossing of the irrational
 /// real root `v` of `E` (whose `f64` value is `v`): `K = -D_r(v)/N_r(v)`, or
 /// `-D_i(v)/N_i(v)` where `N_r(v) = 0`, exactly ([`AlgNum::map_rational`]).
-/// `None` for inexact input, or when `v` is not named exactly.
+/// `None` for inexact input, or when `v` is not named exactly. Returns `v`
+/// exactly with the gain.
 fn exact_crossing_gain<C: FieldCoeff + 'static>(
     e: &Poly<C>,
     parts: &[&Poly<C>; 4],
     v: f64,
-) -> Option<AlgNum> {
+) -> Option<(AlgNum, AlgNum)> {
     let e = (e as &dyn Any).downcast_ref::<Poly<Q>>()?;
     let q = |p: &Poly<C>| (p as &dyn Any).downcast_ref::<Poly<Q>>().cloned();
     let (dr, di, nr, ni) = (q(parts[0])?, q(parts[1])?, q(parts[2])?, q(parts[3])?);
     let alpha = real_root_at(e, v)?;
-    alpha.map_rational(&-&dr, &nr).or_else(|| alpha.map_rational(&-&di, &ni))
+    let gain = alpha.map_rational(&-&dr, &nr).or_else(|| alpha.map_rational(&-&di, &ni))?;
+    Some((alpha, gain))
 }
 
 /// Options of [`trace`].
