@@ -23,9 +23,9 @@ use zplane::tf::analysis::{
 use zplane::tf::{S, SamplePeriod, Tf, TfError, W, Z};
 
 use crate::error::CliError;
-use crate::sym_tf::reduce_parts;
-use crate::tf_cmd::ratio_text;
 use crate::{Output, input, json, layout, num};
+use zplane::tf::any::reduce_parts;
+use zplane::tf::any::render::ratio_text;
 
 fn expr_arg(help: &'static str) -> Arg {
     Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
@@ -143,7 +143,7 @@ fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<Tf<Z, Q>, CliError> {
         return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
     }
     let (n, d) = reduce_parts(r.num.with_var(Var::Z), r.den.with_var(Var::Z));
-    Tf::try_new(n, d, z_domain(t)?).map_err(crate::tf_cmd::tf_err)
+    Tf::try_new(n, d, z_domain(t)?).map_err(crate::show::tf_err)
 }
 
 fn period(m: &ArgMatches) -> Result<Option<Q>, CliError> {
@@ -380,7 +380,7 @@ fn run_invz_sym(text: &str, names: &[String], n: usize, out: &mut Output) -> Res
         return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
     }
     let y = Tf::try_new(r.num.with_var(Var::Z), r.den.with_var(Var::Z), z_domain(None)?)
-        .map_err(crate::tf_cmd::tf_err)?;
+        .map_err(crate::show::tf_err)?;
     let inv = zplane::tf::analysis::invz_sym::inverse_z_sym(&y).map_err(tf_err)?;
     let n = n.min(MAX_SYMBOLIC_SAMPLES);
     let series = power_series(&y, n).map_err(tf_err)?;
@@ -813,7 +813,7 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
                     "--T and --w-plane are for functions of z or w; a function of s has its own frequency axis",
                 ));
             }
-            let g = Tf::<S, Q>::try_new(num, den, S).map_err(crate::tf_cmd::tf_err)?;
+            let g = Tf::<S, Q>::try_new(num, den, S).map_err(crate::show::tf_err)?;
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jω)".into())?
         }
@@ -821,14 +821,14 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             let t = t.as_ref().ok_or_else(|| need_t("a function of w"))?;
             let sp =
                 SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
-            let g = Tf::<W, Q>::try_new(num, den, W::tustin(&sp)).map_err(crate::tf_cmd::tf_err)?;
+            let g = Tf::<W, Q>::try_new(num, den, W::tustin(&sp)).map_err(crate::show::tf_err)?;
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jv), v the w-plane frequency (rad/s)".into())?
         }
         _ => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of z"))?;
             let g =
-                Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?).map_err(crate::tf_cmd::tf_err)?;
+                Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?).map_err(crate::show::tf_err)?;
             let ny = PI / q_to_f64(t);
             if w_plane {
                 let gw = g.to_w_tustin();

@@ -4,12 +4,13 @@
 
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{Value, json};
-use zplane::poly::Var;
 use zplane_diagram::{Diagram, DiagramError, PulseTransfer, Reduction};
 
 use crate::error::CliError;
-use crate::num_tf::NumTf;
+use crate::show::{show_as, tf_err, to_json};
 use crate::{Output, input, layout};
+use zplane::tf::Period;
+use zplane::tf::any::{AnyTf, Plane};
 
 /// The `diagram` subcommand's arguments.
 pub(crate) fn command() -> Command {
@@ -82,13 +83,18 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     };
     let t = period(&d);
     // Numeric with concrete blocks and a period; otherwise why not.
-    let numeric: Result<NumTf, String> = match &pulse {
+    let numeric: Result<AnyTf, String> = match &pulse {
         Some(p) => match p.evaluate(&[]) {
             Ok(v) => {
                 let (n, den, _) = v.tf.into_parts();
-                let f = NumTf::new(Var::Z, t.clone(), n, den);
+                let period = t
+                    .clone()
+                    .map(Period::exact)
+                    .transpose()
+                    .map_err(|e| CliError::bad(e.to_string()))?;
+                let f = AnyTf::from_f64(Plane::Z, period, n, den).map_err(tf_err)?;
                 Ok(match v.poles {
-                    Some(poles) => f.with_poles(poles),
+                    Some(poles) => f.with_known_poles(poles),
                     None => f,
                 })
             }
@@ -122,7 +128,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             })
         });
         let numeric_json = match &numeric {
-            Ok(n) => n.to_json()?,
+            Ok(n) => to_json(n)?,
             Err(_) => Value::Null,
         };
         out.json(&json!({
@@ -159,7 +165,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     if let (Ok(n), Some(p)) = (&numeric, &pulse) {
         out.line("");
-        n.show(p.lhs(), out)?;
+        show_as(n, p.lhs(), out)?;
     }
     Ok(())
 }

@@ -12,9 +12,10 @@ use zplane::tf::period::{
 use zplane::tf::{S, Tf};
 
 use crate::error::CliError;
-use crate::sym_tf::reduce_parts;
-use crate::tf_cmd::{ratio_text, roots_line, tf_err};
+use crate::show::{roots_line, tf_err};
 use crate::{Output, input, json, num};
+use zplane::tf::any::reduce_parts;
+use zplane::tf::any::render::ratio_text;
 
 /// The `period` subcommand's arguments.
 pub(crate) fn command() -> Command {

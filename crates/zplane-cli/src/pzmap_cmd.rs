@@ -7,10 +7,12 @@
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{Value, json};
 use zplane::poly::{Complex64, Q, Var};
+use zplane::tf::Period;
+use zplane::tf::any::{AnyTf, Plane};
 
 use crate::error::CliError;
 use crate::roots_cmd::RootRow;
-use crate::tf_cmd::ExactTf;
+use crate::show::{lhs, roots_of, tf_err, to_json};
 use crate::{Output, input, json, layout, num};
 
 /// The `pzmap` subcommand's arguments.
@@ -114,10 +116,18 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let d = g.degree().unwrap_or(0);
     let z_power = (0..=d).find(|&i| g.coeff(i) != Q::from_integer(0.into())).unwrap_or(0);
     let cancelled = if text.contains("^-") { d - z_power } else { d };
-    let tf = ExactTf::reduce(r, domain, t.clone());
-    let (poles, zeros) = (tf.poles(), tf.zeros());
+    let plane = match domain {
+        Var::S => Plane::S,
+        Var::W => Plane::W,
+        _ => Plane::Z,
+    };
+    let period =
+        t.clone().map(Period::exact).transpose().map_err(|e| CliError::bad(e.to_string()))?;
+    let tf = AnyTf::from_exact(plane, period, r.num, r.den).map_err(tf_err)?;
+    let (num, den) = tf.exact_parts().expect("exact input");
+    let (poles, zeros) = (roots_of(den), roots_of(num));
     let tf64 = t.as_ref().map(zplane::poly::coeff::q_to_f64);
-    let count = (domain == Var::Z).then(|| tf.den.count_roots_in_unit_disk());
+    let count = (domain == Var::Z).then(|| den.count_roots_in_unit_disk());
     if let Some(path) = m.get_one::<String>("svg") {
         let plane = match domain {
             Var::S => zplane_plot::Plane::S,
@@ -135,7 +145,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             &z,
             plane,
             &zplane_plot::PlotOptions {
-                title: Some(format!("{} = {}", tf.lhs(), tf.text())),
+                title: Some(format!("{} = {tf}", lhs(&tf))),
                 ..Default::default()
             },
         )
@@ -147,7 +157,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         }
     }
     if out.json {
-        let mut v = tf.to_json();
+        let mut v = to_json(&tf)?;
         v["poles"] = Value::from(rows_json(&poles, tf64));
         v["zeros"] = Value::from(rows_json(&zeros, tf64));
         v["cancelled_degree"] = json!(cancelled);
@@ -156,7 +166,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         out.json(&v);
         return Ok(());
     }
-    out.line(&format!("{} = {}", tf.lhs(), tf.text()));
+    out.line(&format!("{} = {tf}", lhs(&tf)));
     if cancelled > 0 {
         out.line(&format!(
             "(a common factor of degree {cancelled} of numerator and denominator cancelled)"

@@ -84,9 +84,7 @@ fn numeric_line(r: &[Root]) -> String {
 /// Exact root rows as the contract's list of complex numbers, each repeated
 /// by its multiplicity.
 fn rows_json(rows: &[RootRow]) -> Vec<Value> {
-    rows.iter()
-        .flat_map(|r| std::iter::repeat_n(json::complex(r.value), r.multiplicity))
-        .collect()
+    rows.iter().flat_map(|r| std::iter::repeat_n(json::complex(r.value), r.multiplicity)).collect()
 }
 
 /// Numeric roots as the contract's list (a real root with imaginary part 0, never -0).
@@ -116,7 +114,7 @@ fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
 
 /// A polynomial with symbolic coefficients: `coeffs` is `null` and `exact`
 /// holds each coefficient as text, highest power first.
-fn poly_sym_json(p: &Poly<RatFn>) -> Value {
+pub(crate) fn poly_sym_json(p: &Poly<RatFn>) -> Value {
     if let Some(q) = constant_poly(p) {
         return json::poly_q(&q);
     }
@@ -182,8 +180,10 @@ pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {
             v["gain"] = gain.as_constant().as_ref().map_or(Value::Null, json::number);
             v["gain_exact"] = json!(gain.to_string());
             v["params"] = json!(g.params());
-            v["T_exact"] =
-                g.period().and_then(Period::as_symbol).map_or(Value::Null, |t| json!(t.to_string()));
+            v["T_exact"] = g
+                .period()
+                .and_then(Period::as_symbol)
+                .map_or(Value::Null, |t| json!(t.to_string()));
         }
         CoeffKind::Numeric => {
             let (n, _) = g.to_f64_parts().map_err(tf_err)?;

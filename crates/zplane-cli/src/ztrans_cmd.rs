@@ -8,7 +8,7 @@ use zplane::tf::TfError;
 use zplane::tf::ztrans::{ZTransform, ztrans};
 
 use crate::error::CliError;
-use crate::sym_tf::poly_sym_json;
+use crate::show::poly_sym_json;
 use crate::{Output, input};
 
 /// The `ztrans` subcommand's arguments.

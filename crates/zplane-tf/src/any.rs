@@ -42,7 +42,7 @@
 //! ```
 
 mod c2d;
-mod render;
+pub mod render;
 
 use std::fmt;
 
@@ -335,7 +335,16 @@ struct Numeric {
 
 /// Cancels the gcd of `num/den` exactly and makes `den` monic; a zero
 /// numerator comes back over `1`.
-pub(crate) fn reduce_parts<C: FieldCoeff>(num: Poly<C>, den: Poly<C>) -> (Poly<C>, Poly<C>) {
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_tf::any::reduce_parts;
+/// let (n, d): (Poly<Q>, Poly<Q>) = ("2z - 2".parse().unwrap(), "2z^2 - 2z".parse().unwrap());
+/// let (n, d) = reduce_parts(n, d);
+/// assert_eq!((n.to_string(), d.to_string()), ("1".to_string(), "z".to_string()));
+/// ```
+pub fn reduce_parts<C: FieldCoeff>(num: Poly<C>, den: Poly<C>) -> (Poly<C>, Poly<C>) {
     if num.is_zero() {
         return (num, Poly::one());
     }
@@ -1040,7 +1049,8 @@ impl AnyTf {
                 let q: Option<Vec<Q>> = [&a, &b, &c, &d].iter().map(|x| x.as_constant()).collect();
                 if let Some([qa, qb, qc, qd]) = q.as_deref() {
                     // A constant map: over Q, without rational-function arithmetic.
-                    let mo = zplane_poly::Mobius::new(qa.clone(), qb.clone(), qc.clone(), qd.clone());
+                    let mo =
+                        zplane_poly::Mobius::new(qa.clone(), qb.clone(), qc.clone(), qd.clone());
                     let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
                     let (nn, dd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));
                     return AnyTf::from_exact(plane, period, nn, dd)

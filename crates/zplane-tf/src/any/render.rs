@@ -49,8 +49,17 @@ fn is_compound<C: Coeff>(p: &Poly<C>) -> bool {
 }
 
 /// `num/den` in one line: `0.368/(z - 0.368)`, `(z + 1)/(z^2 - 1.4z + 0.4)`;
-/// the numerator alone over 1.
-pub(crate) fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
+/// the numerator alone over 1; a sum or a printed fraction is
+/// parenthesised, so the text reads back as the same ratio.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_tf::any::render::ratio_text;
+/// let (n, d): (Poly<Q>, Poly<Q>) = ("1/3".parse().unwrap(), "z - 0.5".parse().unwrap());
+/// assert_eq!(ratio_text(&n, &d), "(1/3)/(z - 0.5)");
+/// ```
+pub fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
     if is_unit(den) {
         return num.to_string();
     }
