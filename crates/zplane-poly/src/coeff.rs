@@ -24,6 +24,14 @@ use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// Exact rational numbers, the workspace's exact scalar.
+///
+/// # Examples
+/// Decimal text is exact ([`q`](crate::q)): `0.368 = 46/125`.
+/// ```
+/// use zplane_poly::{q, Q};
+/// assert_eq!(q("0.368")?, Q::new(46.into(), 125.into()));
+/// # Ok::<(), zplane_poly::ParseError>(())
+/// ```
 pub type Q = BigRational;
 
 /// A commutative ring element usable as a polynomial coefficient.

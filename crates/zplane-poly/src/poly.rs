@@ -27,6 +27,15 @@ pub struct Poly<C> {
 
 /// The name a polynomial prints its variable with. Arithmetic ignores it and
 /// keeps the left operand's name.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q, Var};
+/// let p: Poly<Q> = "s^2 + 1".parse()?;
+/// assert_eq!(p.var(), Var::S);
+/// assert_eq!(p.with_var(Var::W).to_string(), "w^2 + 1");
+/// # Ok::<(), zplane_poly::ParseError>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Var {
     /// `z`, the default.

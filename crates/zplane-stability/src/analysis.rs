@@ -33,6 +33,16 @@ pub enum Tests {
 }
 
 /// Options of [`analyze`].
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{analyze, StabilityOptions, Tests, Verdict};
+/// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+/// let a = analyze(&p, &StabilityOptions { tests: Tests::Jury }).unwrap();
+/// assert!(a.jury().is_some() && a.raible().is_none() && a.routh().is_none());
+/// assert_eq!(a.verdict(), &Verdict::Stable); // roots -0.3 ± 0.5568j, |z| = 0.632
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct StabilityOptions {
     /// The tests to run.

@@ -83,6 +83,20 @@ pub struct JuryTable<C: StabCoeff> {
 ///
 /// # References
 /// Textbook section 4.5, Jury's stability criterion, Example 4.5.5.
+///
+/// # Examples
+/// Example 4.5.5 at `K = 3`: `z^2 + 1.6z + 0.4` has `P(-1) = 1 - 1.6 + 0.4 =
+/// -0.2 < 0`, so a root lies outside the circle (by hand: the roots are
+/// `-0.8 ± sqrt(0.24)`, `-1.2899` and `-0.3101`).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{jury, Verdict};
+/// let p: Poly<Q> = "z^2 + 1.6z + 0.4".parse().unwrap();
+/// let j = jury(&p).unwrap();
+/// assert_eq!(j.criteria()[1].detail(), "P(-1) = -0.2 > 0");
+/// assert_eq!(j.criteria()[1].holds(), Some(false));
+/// assert!(matches!(j.verdict(), Verdict::Unstable { .. }));
+/// ```
 pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
     let p = &in_z(p);
     let n = check_input(p)?;

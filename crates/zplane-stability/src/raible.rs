@@ -77,6 +77,19 @@ pub struct RaibleTable<C: StabCoeff> {
 ///
 /// # References
 /// Textbook section 4.5, Raible's criterion, Remark 4.5.1, Example 4.5.7.
+///
+/// # Examples
+/// Example 4.5.7: the first elements of `z^3 + 0.7z^2 + 0.5z - 0.3` are 1,
+/// 91/100, 162/455, 209/810, all positive (golden `002.4.5.7.raible_rows`).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{raible, Verdict};
+/// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+/// let r = raible(&p).unwrap();
+/// assert_eq!(r.verdict(), &Verdict::Stable);
+/// let firsts: Vec<String> = r.table().rows_text().iter().step_by(2).map(|row| row[0].clone()).collect();
+/// assert_eq!(firsts, ["1", "0.91", "162/455", "209/810"]);
+/// ```
 pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityError> {
     let p = &in_z(p);
     let n = check_input(p)?;

@@ -454,6 +454,17 @@ pub fn routh<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError>
 ///
 /// # References
 /// Textbook section 4.5, Examples 4.5.3 and 4.5.4.
+///
+/// # Examples
+/// Example 4.5.3: `z^3 - 2.4z^2 + z - 0.4 = (z - 2)(z^2 - 0.4z + 0.2)` has one
+/// root outside the circle, `z = 2` (`|0.2 ± 0.4j| = sqrt(0.2) < 1`; golden
+/// `002.4.3.11.poles`).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{routh_z, Verdict};
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// assert_eq!(routh_z(&p).unwrap().verdict(), &Verdict::Unstable { outside: 1, on_boundary: 0 });
+/// ```
 pub fn routh_z<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError> {
     let p = &crate::verdict::in_z(p);
     let n = check_input(p)?;

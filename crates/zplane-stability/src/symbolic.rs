@@ -104,6 +104,19 @@ macro_rules! parametric {
     ($t:ident) => {
         impl $t<RatFn> {
             /// The stability conditions, each `expr > 0`.
+            ///
+            /// # Examples
+            /// Example 4.5.5 through the w-plane, `z = (1 + w)/(1 - w)`:
+            /// `z^2 + (K - 1.4)z + 0.4` becomes
+            /// `(2.8 - K) w^2 + 1.2 w + K` (by hand), so the conditions
+            /// read `K > 0` and `2.8 - K > 0`.
+            /// ```
+            /// use zplane_stability::routh_z;
+            /// use zplane_sym::parse_poly_sym;
+            /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+            /// let c = routh_z(&p).unwrap().conditions();
+            /// assert!(c.iter().any(|c| c.expr.to_string() == "K"));
+            /// ```
             #[must_use]
             pub fn conditions(&self) -> Vec<Condition> {
                 conditions_of(self.criteria())
@@ -114,6 +127,17 @@ macro_rules! parametric {
             /// # Errors
             /// [`StabilityError::Region`] when the conditions involve several
             /// parameters or an atom.
+            ///
+            /// # Examples
+            /// Example 4.5.5 by Raible's and by Routh's test: the same
+            /// region as Jury's, `0 < K < 2.8` (golden `002.4.5.5.jury`).
+            /// ```
+            /// use zplane_stability::{raible, routh_z};
+            /// use zplane_sym::parse_poly_sym;
+            /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+            /// assert_eq!(raible(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
+            /// assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
+            /// ```
             pub fn region(&self) -> Result<Region, StabilityError> {
                 region_of(self.criteria())
             }
@@ -148,6 +172,19 @@ impl JuryTable<RatFn> {
     /// # Errors
     /// [`StabilityError::Region`] when the conditions involve several
     /// parameters or an atom.
+    ///
+    /// # Examples
+    /// Example 4.5.5 (golden `002.4.5.5.jury`: `0 < K < 2.8`); a second
+    /// parameter is an error value.
+    /// ```
+    /// use zplane_stability::jury;
+    /// use zplane_sym::parse_poly_sym;
+    /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+    /// let r = jury(&p).unwrap().region().unwrap();
+    /// assert_eq!(r.to_string(), "0 < K < 14/5");
+    /// let p2 = parse_poly_sym("z^2 + (K - a)z + 0.4", &["K", "a"]).unwrap();
+    /// assert!(jury(&p2).unwrap().region().is_err());
+    /// ```
     pub fn region(&self) -> Result<Region, StabilityError> {
         region_of(&self.scaled_criteria())
     }

@@ -49,6 +49,15 @@ pub trait Domain: Clone + fmt::Debug + PartialEq + Send + Sync + 'static + seale
 }
 
 /// The continuous-time domain, variable `s`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, S};
+/// use zplane_poly::Q;
+/// let g: Tf<S, Q> = "2/(s + 1)".parse()?;
+/// assert_eq!(g.dc_gain().unwrap().to_string(), "2"); // G(0)
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct S;
 

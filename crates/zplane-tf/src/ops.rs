@@ -16,6 +16,17 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// The sign of a feedback connection.
+///
+/// # Examples
+/// `1/(z - 0.5)` around a unit feedback path: `1/(z - 0.5 ± 1)` (by hand).
+/// ```
+/// use zplane_tf::{unity_feedback, Sign, Tf, Z};
+/// use zplane_poly::Q;
+/// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1))?;
+/// assert_eq!(unity_feedback(&g, Sign::Negative)?.to_string(), "1/(z + 0.5)");
+/// assert_eq!(unity_feedback(&g, Sign::Positive)?.to_string(), "1/(z - 1.5)");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Sign {
     /// Negative feedback: `G/(1 + G H)`.
@@ -144,6 +155,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Errors
     /// As [`feedback`].
+    ///
+    /// # Examples
+    /// `G = 1/z`, `H = 1`: `G/(1 + G) = 1/(z + 1)` (by hand).
+    /// ```
+    /// use zplane_tf::{Sign, Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/z", Z::new(1.0))?;
+    /// let one = Tf::<Z, Q>::parse("1", Z::new(1.0))?;
+    /// assert_eq!(g.feedback(&one, Sign::Negative)?.to_string(), "1/(z + 1)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn feedback(&self, h: &Self, sign: Sign) -> Result<Self, TfError> {
         feedback(self, h, sign)
     }
@@ -171,6 +193,18 @@ pub fn series<D: Domain, C: FieldCoeff>(g: &Tf<D, C>, h: &Tf<D, C>) -> Result<Tf
 ///
 /// # Errors
 /// [`TfError::SamplePeriodMismatch`] / [`TfError::WScaleMismatch`].
+///
+/// # Examples
+/// `1/(z - 1) + 1/(z + 1) = 2z/(z^2 - 1)` (by hand).
+/// ```
+/// use zplane_tf::{parallel, Tf, Z};
+/// use zplane_poly::Q;
+/// let g = Tf::<Z, Q>::parse("1/(z - 1)", Z::new(0.1))?;
+/// let h = Tf::<Z, Q>::parse("1/(z + 1)", Z::new(0.1))?;
+/// assert_eq!(parallel(&g, &h)?.to_string(), "2z/(z^2 - 1)");
+/// assert!(parallel(&g, &h.with_domain(Z::new(0.2))).is_err()); // periods differ
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn parallel<D: Domain, C: FieldCoeff>(g: &Tf<D, C>, h: &Tf<D, C>) -> Result<Tf<D, C>, TfError> {
     g.try_add(h)
 }
@@ -220,6 +254,20 @@ pub fn feedback<D: Domain, C: FieldCoeff>(
 ///
 /// # Errors
 /// [`TfError::ZeroDenominator`] when `1 ± G` is identically zero.
+///
+/// # Examples
+/// Example 4.3.5 of the textbook: the hold and `K/s` give `KT/(z - 1)`; with
+/// `K = 1`, `T = 0.1` the loop closes to `KT/(z - (1 - KT)) = 0.1/(z - 0.9)`
+/// (golden `002.4.3.5`). `G = 1` closes to `1/2`; `G = -1` has no closed loop.
+/// ```
+/// use zplane_tf::{unity_feedback, Sign, Tf, Z};
+/// use zplane_poly::Q;
+/// let g = Tf::<Z, Q>::parse("0.1/(z - 1)", Z::new(0.1))?;
+/// assert_eq!(unity_feedback(&g, Sign::Negative)?.to_string(), "0.1/(z - 0.9)");
+/// let minus_one = Tf::<Z, Q>::parse("-1", Z::new(0.1))?;
+/// assert!(unity_feedback(&minus_one, Sign::Negative).is_err());
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn unity_feedback<D: Domain, C: FieldCoeff>(
     g: &Tf<D, C>,
     sign: Sign,

@@ -241,6 +241,18 @@ pub fn warped(omega: &[f64], t: f64) -> Vec<f64> {
 }
 
 /// Bode data: frequencies (rad/s), magnitude (dB) and unwrapped phase (degrees).
+///
+/// # Examples
+/// `1/(s + 1)` at its corner `ω = 1`: `|G| = 1/√2` (-3.0103 dB), `∠G = -45°`
+/// (by hand).
+/// ```
+/// use zplane_tf::{analysis::bode, Tf, S};
+/// let b = bode(&Tf::<S, f64>::parse("1/(s + 1)", S)?, &[1.0])?;
+/// assert_eq!(b.freq, [1.0]);
+/// assert!((b.mag_db[0] + 10.0 * 2f64.log10()).abs() < 1e-12);
+/// assert!((b.phase_deg[0] + 45.0).abs() < 1e-12);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Bode {
     /// Frequencies, rad/s.
@@ -299,6 +311,19 @@ pub fn bode<D: Domain, C: FieldCoeff + ToComplex>(
 /// Options of [`margins`] and [`bandwidth`]: an optional window of the
 /// frequency axis. The whole axis is searched by default, exactly (see the
 /// module docs); a window only drops the crossings outside it.
+///
+/// # Examples
+/// `2/(s - 1)` crosses -180° at `ω = 0` and 0 dB at `ω = √3` (by hand, see
+/// [`margins`]); a window from 2 rad/s holds neither.
+/// ```
+/// use zplane_tf::{analysis::{margins, MarginOptions}, Tf, S};
+/// let g = Tf::<S, f64>::parse("2/(s - 1)", S)?;
+/// let m = margins(&g, MarginOptions { lo: Some(2.0), hi: None })?;
+/// assert_eq!((m.phase_crossover, m.gain_crossover), (None, None));
+/// let m = margins(&g, MarginOptions { lo: Some(1.0), hi: Some(2.0) })?;
+/// assert!((m.gain_crossover.unwrap() - 3f64.sqrt()).abs() < 1e-15);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MarginOptions {
     /// Lowest frequency reported, rad/s; `None`: from `ω = 0`.
@@ -315,6 +340,28 @@ impl MarginOptions {
 }
 
 /// Gain and phase margins with their crossover frequencies.
+///
+/// # Examples
+/// Example 4.7.1, `G(z) = 2(1 - e)/(z - e)`, `e = e^{-0.1}`, `T = 0.1`. By
+/// hand: the phase reaches -180° at the Nyquist frequency `π/T`, where
+/// `|G(-1)| = 2(1 - e)/(1 + e)`; `|G| = 1` where
+/// `|e^{jωT} - e| = 2(1 - e)`, i.e. `cos ωT = (1 + e^2 - 4(1 - e)^2)/(2e)`,
+/// and there `∠G = -atan2(sin ωT, cos ωT - e)`.
+/// ```
+/// use zplane_tf::{analysis::{margins, MarginOptions}, Tf, Z};
+/// use zplane_poly::Poly;
+/// let e = (-0.1f64).exp();
+/// let g = Tf::new(Poly::constant(2.0 * (1.0 - e)), Poly::from_descending([1.0, -e]), Z::new(0.1));
+/// let m = margins(&g, MarginOptions::default())?;
+/// let gm = -20.0 * (2.0 * (1.0 - e) / (1.0 + e)).log10();
+/// assert!((m.gain_margin_db.unwrap() - gm).abs() < 1e-9); // 20.0069 dB
+/// let c = (1.0 + e * e - 4.0 * (1.0 - e).powi(2)) / (2.0 * e);
+/// let wt = c.acos();
+/// assert!((m.gain_crossover.unwrap() - wt / 0.1).abs() < 1e-9); // 1.7355 rad/s
+/// let pm = 180.0 - wt.sin().atan2(c - e).to_degrees();
+/// assert!((m.phase_margin_deg.unwrap() - pm).abs() < 1e-9); // 114.88°
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Margins {
     /// `-20 log10 |G|` at the phase crossover, dB.

@@ -537,6 +537,16 @@ pub fn power_series<C: FieldCoeff>(y: &Tf<Z, C>, n: usize) -> Result<Vec<C>, TfE
 ///
 /// # Errors
 /// Never for a valid `G`; the `Result` carries the algebra's errors.
+///
+/// # Examples
+/// `0.1/(z - 0.9) · z/(z - 1) = 0.1z/(z^2 - 1.9z + 0.9)` (by hand).
+/// ```
+/// use zplane_tf::{analysis::invz::step_transform, Tf, Z};
+/// use zplane_poly::Q;
+/// let g = Tf::<Z, Q>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+/// assert_eq!(step_transform(&g)?.to_string(), "0.1z/(z^2 - 1.9z + 0.9)");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn step_transform<C: FieldCoeff>(g: &Tf<Z, C>) -> Result<Tf<Z, C>, TfError> {
     let r = Tf::try_new(
         Poly::x(),

@@ -240,6 +240,18 @@ pub fn step<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64
 ///
 /// # Errors
 /// [`TfError::NonCausal`] for an improper function.
+///
+/// # Examples
+/// `0.1/(z - 0.9) = 0.1 z^-1/(1 - 0.9 z^-1)`: `h(0) = 0`,
+/// `h(k) = 0.1 × 0.9^(k-1)` (by hand).
+/// ```
+/// use zplane_tf::{analysis::impulse, Tf, Z};
+/// let h = impulse(&Tf::<Z, f64>::parse("0.1/(z - 0.9)", Z::new(0.1))?, 4)?;
+/// for (got, want) in h.iter().zip([0.0, 0.1, 0.09, 0.081]) {
+///     assert!((got - want).abs() < 1e-15);
+/// }
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn impulse<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64>, TfError> {
     let mut u = vec![0.0; n];
     if let Some(u0) = u.first_mut() {
@@ -259,6 +271,17 @@ pub fn ramp<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64
 }
 
 /// Options of [`step_info`].
+///
+/// # Examples
+/// `1 - 0.9^k` (Example 4.3.5) leaves a 5 % band for good once
+/// `0.9^k < 0.05`, from `k = 29` (`0.9^28 = 0.0523`, `0.9^29 = 0.0471`, by hand).
+/// ```
+/// use zplane_tf::{analysis::{step_info, StepInfoOptions}, Tf, Z};
+/// let g = Tf::<Z, f64>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+/// let opts = StepInfoOptions { settling_band: 0.05, ..Default::default() };
+/// assert_eq!(step_info(&g, opts)?.settling_sample, Some(29));
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepInfoOptions {
     /// The settling band, as a fraction of the steady-state value (0.02 = 2 %).
@@ -277,6 +300,19 @@ impl Default for StepInfoOptions {
 
 /// Step-response figures of merit, read at the sampling instants. Times are
 /// in samples; multiply by `T` (or use the `*_time` methods) for seconds.
+///
+/// # Examples
+/// Example 4.3.5 (golden `002.4.3.5`): `1 - 0.9^k`, `T = 0.1`, rises from 10 %
+/// at `k = 1` to 90 % at `k = 22` (by hand: `0.9^21 = 0.109`, `0.9^22 = 0.098`).
+/// ```
+/// use zplane_tf::{analysis::{step_info, StepInfoOptions}, Tf, Z};
+/// let g = Tf::<Z, f64>::parse("0.1/(z - 0.9)", Z::new(0.1))?;
+/// let s = step_info(&g, StepInfoOptions::default())?;
+/// assert_eq!(s.rise_samples, Some(21));
+/// assert!((s.rise_time().unwrap() - 2.1).abs() < 1e-12);
+/// assert!((s.steady_state - 1.0).abs() < 1e-12);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepInfo {
     /// The steady-state value (the final value theorem).

@@ -86,6 +86,22 @@ pub struct LocusAngles {
 }
 
 /// The rule-based description of a root locus.
+///
+/// # Examples
+/// Example 4.5.5, `1 + K z/((z - 1)(z - 0.4)) = 0`: two branches from the
+/// poles 1 and 0.4, stable for `0 < K < 2.8` (golden `002.4.5.5.jury`), the
+/// locus leaving the circle at `z = -1` (`P(-1) = 2.8 - K`).
+/// ```
+/// use zplane_tf::{analysis::root_locus, Tf, Z};
+/// use zplane_poly::Q;
+/// let rl = root_locus(&Tf::<Z, Q>::parse("z/((z - 1)(z - 0.4))", Z::new(1.0))?)?;
+/// assert_eq!(rl.branches, 2);
+/// assert_eq!(rl.stable_gains.len(), 1);
+/// let (lo, hi) = &rl.stable_gains[0];
+/// assert_eq!((lo.to_string(), hi.as_ref().unwrap().to_string()), ("0".into(), "2.8".into()));
+/// assert_eq!(rl.critical_gain().unwrap().to_string(), "2.8");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct RootLocus<C: FieldCoeff> {
     /// Number of branches, `max(deg D, deg N)`.
