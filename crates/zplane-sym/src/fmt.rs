@@ -1,4 +1,6 @@
-//! `Display` and LaTeX for [`MPoly`] and [`RatFn`].
+//! `Display` and LaTeX for [`MPoly`] and [`RatFn`], rendered from the
+//! presentation tree of [`zplane_poly::expr`] (this module chooses the
+//! tree: term order and scaling; the tree's renderers write it).
 //!
 //! Plain text follows the conventional mathematical order: terms in the
 //! canonical term order (highest total degree first), a number directly
@@ -19,110 +21,51 @@
 //! LaTeX uses `\frac{..}{..}`, `^{..}` and the symbol forms of
 //! [`Symbol::latex`](crate::Symbol::latex) (`K_{T}`).
 
-use std::fmt::{self, Write as _};
+use std::fmt;
 
-use num_traits::{One, Signed};
-use zplane_poly::Q;
-use zplane_poly::coeff::{q_to_decimal, q_to_f64, q_to_string};
+use num_traits::One;
+use zplane_poly::coeff::q_to_decimal;
+use zplane_poly::expr::{Digits, Expr, NumFormat};
 
 use crate::mpoly::{MPoly, Monomial};
 use crate::ratfn::RatFn;
+use crate::symbol::Symbol;
 
-fn num_plain(q: &Q, prec: Option<usize>) -> String {
-    match prec {
-        Some(p) => format!("{:.*}", p, q_to_f64(q)),
-        None => q_to_string(q),
+/// A symbol as a tree: a name, or an atom as the call it stands for.
+pub(crate) fn symbol_expr(s: Symbol) -> Expr {
+    match s.atom_def() {
+        Some(a) => Expr::call(a.func.name(), ratfn_expr(&a.arg)),
+        None => Expr::symbol(s.name()),
     }
 }
 
-fn num_latex(q: &Q, prec: Option<usize>) -> String {
-    if let Some(p) = prec {
-        return format!("{:.*}", p, q_to_f64(q));
-    }
-    if let Some(d) = q_to_decimal(q) {
-        return d;
-    }
-    let (n, d) = (q.numer(), q.denom());
-    if n.is_negative() {
-        format!("-\\frac{{{}}}{{{}}}", -n, d)
-    } else {
-        format!("\\frac{{{n}}}{{{d}}}")
-    }
+fn mono_expr(m: &Monomial) -> Vec<Expr> {
+    m.factors().iter().map(|(s, e)| Expr::pow(symbol_expr(*s), i64::from(*e))).collect()
 }
 
-fn mono_plain(m: &Monomial) -> String {
-    let mut s = String::new();
-    for (i, (sym, e)) in m.factors().iter().enumerate() {
-        if i > 0 {
-            s.push(' ');
-        }
-        s.push_str(sym.name());
-        if *e > 1 {
-            let _ = write!(s, "^{e}");
-        }
-    }
-    s
+/// A polynomial as a sum of terms `c K^i T^j` in the canonical term order.
+pub(crate) fn mpoly_expr(p: &MPoly) -> Expr {
+    let terms = p
+        .terms()
+        .iter()
+        .map(|(m, c)| {
+            let mut f = vec![Expr::exact(c.clone())];
+            f.extend(mono_expr(m));
+            Expr::product(f)
+        })
+        .collect();
+    Expr::sum(terms)
 }
 
-fn mono_latex(m: &Monomial) -> String {
-    let mut s = String::new();
-    for (i, (sym, e)) in m.factors().iter().enumerate() {
-        if i > 0 {
-            s.push(' ');
-        }
-        let l = sym.latex();
-        if *e > 1 {
-            if sym.is_atom() {
-                let _ = write!(s, "\\left({l}\\right)^{{{e}}}");
-            } else {
-                let _ = write!(s, "{l}^{{{e}}}");
-            }
-        } else {
-            s.push_str(&l);
-        }
-    }
-    s
+/// The number format of a formatter's precision (decimal places).
+fn format_of(prec: Option<usize>) -> NumFormat {
+    NumFormat::with_digits(prec.map(Digits::Decimals))
 }
 
-/// Whether a number may be written directly before the monomial (`6.32K`).
-fn glue(m: &Monomial) -> bool {
-    m.factors().first().is_some_and(|(s, _)| !s.is_atom() && s.name().chars().count() == 1)
-}
-
-/// Writes a polynomial; `scale` divides every coefficient.
+/// Writes a polynomial.
 fn poly_string(p: &MPoly, latex: bool, prec: Option<usize>) -> String {
-    if p.is_zero() {
-        return "0".to_string();
-    }
-    let mut s = String::new();
-    for (i, (m, c)) in p.terms().iter().enumerate() {
-        let neg = c.is_negative();
-        if i == 0 {
-            if neg {
-                s.push('-');
-            }
-        } else {
-            s.push_str(if neg { " - " } else { " + " });
-        }
-        let a = c.abs();
-        if m.is_one() {
-            s.push_str(&if latex { num_latex(&a, prec) } else { num_plain(&a, prec) });
-            continue;
-        }
-        if !a.is_one() {
-            if latex {
-                s.push_str(&num_latex(&a, prec));
-                s.push(' ');
-            } else {
-                s.push_str(&num_plain(&a, prec));
-                if !glue(m) {
-                    s.push(' ');
-                }
-            }
-        }
-        s.push_str(&if latex { mono_latex(m) } else { mono_plain(m) });
-    }
-    s
+    let e = mpoly_expr(p);
+    if latex { e.latex(&format_of(prec)) } else { e.text(&format_of(prec)) }
 }
 
 fn all_decimal(p: &MPoly) -> bool {
@@ -170,55 +113,31 @@ pub(crate) fn is_plain_product(r: &RatFn) -> bool {
     }
 }
 
-/// Whether the plain form of `p` needs parentheses as a divisor.
-fn divisor_needs_parens(p: &MPoly) -> bool {
-    match p.terms() {
-        [(m, c)] => !c.is_one() || m.factors().len() > 1,
-        _ => true,
-    }
+/// A rational function as a tree, in the scaling of the module docs: a
+/// polynomial with decimal coefficients, `(K + 1)/3`, or `num / den`.
+pub(crate) fn ratfn_expr(r: &RatFn) -> Expr {
+    ratfn_expr_prec(r, None)
 }
 
-pub(crate) fn ratfn_string(r: &RatFn, latex: bool, prec: Option<usize>) -> String {
+fn ratfn_expr_prec(r: &RatFn, prec: Option<usize>) -> Expr {
     if let Some(d) = r.den().as_constant() {
         let p = r.num().scale(&d.recip());
         if prec.is_some() || all_decimal(&p) {
-            return poly_string(&p, latex, prec);
+            return mpoly_expr(&p);
+        }
+        if let Some(c) = r.num().as_constant() {
+            return Expr::exact(c / d);
         }
         // A fraction with a constant denominator: `(K + 1)/3`, `\frac{K + 1}{3}`.
-        let n = r.num();
-        let dn = q_to_string(&d);
-        if latex {
-            if n.len() == 1 && n.leading_coeff().is_negative() {
-                return format!("-\\frac{{{}}}{{{dn}}}", poly_string(&-n, true, None));
-            }
-            return format!("\\frac{{{}}}{{{dn}}}", poly_string(n, true, None));
-        }
-        return if n.len() > 1 {
-            format!("({})/{dn}", poly_string(n, false, None))
-        } else {
-            format!("{}/{dn}", poly_string(n, false, None))
-        };
+        return Expr::frac(mpoly_expr(r.num()), Expr::exact(d));
     }
     let (n, d) = display_parts(r);
-    if latex {
-        if n.len() == 1 && n.leading_coeff().is_negative() {
-            return format!(
-                "-\\frac{{{}}}{{{}}}",
-                poly_string(&-&n, true, prec),
-                poly_string(&d, true, prec)
-            );
-        }
-        return format!(
-            "\\frac{{{}}}{{{}}}",
-            poly_string(&n, true, prec),
-            poly_string(&d, true, prec)
-        );
-    }
-    let ns = poly_string(&n, false, prec);
-    let ds = poly_string(&d, false, prec);
-    let ns = if n.len() > 1 { format!("({ns})") } else { ns };
-    let ds = if divisor_needs_parens(&d) { format!("({ds})") } else { ds };
-    format!("{ns} / {ds}")
+    Expr::frac(mpoly_expr(&n), mpoly_expr(&d))
+}
+
+pub(crate) fn ratfn_string(r: &RatFn, latex: bool, prec: Option<usize>) -> String {
+    let e = ratfn_expr_prec(r, prec);
+    if latex { e.latex(&format_of(prec)) } else { e.text_spaced(&format_of(prec)) }
 }
 
 pub(crate) fn fmt_ratfn(r: &RatFn, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {

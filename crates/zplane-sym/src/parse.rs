@@ -63,7 +63,7 @@ pub fn parse_ratio_sym_with(
 /// ```
 /// use zplane_sym::parse_ratio_sym;
 /// let r = parse_ratio_sym("K z/((z - 1)(z - 0.4))", &["K"]).unwrap();
-/// assert_eq!(r.num.to_string(), "Kz");
+/// assert_eq!(r.num.to_string(), "K z");
 /// assert_eq!(r.den.to_string(), "z^2 - 1.4z + 0.4");
 /// ```
 pub fn parse_ratio_sym(input: &str, params: &[&str]) -> Result<Ratio<RatFn>, SymError> {

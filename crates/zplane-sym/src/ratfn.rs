@@ -674,13 +674,18 @@ impl zplane_poly::Coeff for RatFn {
     fn is_negative_display(&self) -> bool {
         self.leading_negative()
     }
-    /// Sums and fractions are parenthesised when they multiply a power of the
-    /// variable (`(K - 1.4)z`, `(K / (K + 1))z`); a single product is not
-    /// (`Kz`, `2.5K T^2z`, `z - exp(-0.1)`: a negative one is subtracted),
-    /// except one ending in a longer name to the first power, which is kept
-    /// apart from the variable as `(K_T)z`.
+    /// Whether the value is more than one product of a number and symbols
+    /// (a sum or a fraction, `K - 1.4`, `K / (K + 1)`, or a product ending
+    /// in a longer name, which would run into a following variable). The
+    /// printers render from [`to_expr`](Coeff::to_expr), which parenthesises
+    /// by precedence; this answers callers that place the value themselves.
     fn needs_parens(&self) -> bool {
         !self.is_constant_value() && !crate::fmt::is_plain_product(self)
+    }
+    /// The tree of the printed form: a polynomial in the parameters, or a
+    /// fraction (`K_T T^2 / (2 J_m)`), atoms as calls (`exp(-a T)`).
+    fn to_expr(&self) -> zplane_poly::expr::Expr {
+        crate::fmt::ratfn_expr(self)
     }
     /// The atom `name(x)` ([`RatFn::apply`]): `exp(-1)` and `exp(-a T)`
     /// stay exact.

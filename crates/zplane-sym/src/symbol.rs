@@ -184,40 +184,7 @@ impl Symbol {
     /// as functions (`e^{-T a}`).
     #[must_use]
     pub fn latex(self) -> String {
-        if let Some(a) = self.atom_def() {
-            let arg = a.arg.to_latex();
-            return match a.func {
-                AtomFn::Exp => format!("e^{{{arg}}}"),
-                AtomFn::Sin => format!("\\sin\\left({arg}\\right)"),
-                AtomFn::Cos => format!("\\cos\\left({arg}\\right)"),
-                AtomFn::Ln => format!("\\ln\\left({arg}\\right)"),
-                AtomFn::Sqrt => format!("\\sqrt{{{arg}}}"),
-            };
-        }
-        let name = self.name();
-        match name.split_once('_') {
-            Some((base, sub)) if !base.is_empty() && !sub.is_empty() => {
-                format!("{}_{{{}}}", latex_base(base), sub.replace('_', ","))
-            }
-            _ => latex_base(name),
-        }
-    }
-}
-
-const GREEK: [&str; 24] = [
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
-    "omega", "Omega",
-];
-
-fn latex_base(base: &str) -> String {
-    if GREEK.contains(&base) || ["Gamma", "Delta", "Theta", "Lambda", "Phi", "Psi"].contains(&base)
-    {
-        format!("\\{base}")
-    } else if base.chars().count() > 1 {
-        format!("\\mathrm{{{base}}}")
-    } else {
-        base.to_string()
+        crate::fmt::symbol_expr(self).latex(&zplane_poly::expr::NumFormat::default())
     }
 }
 

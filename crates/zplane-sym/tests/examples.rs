@@ -155,9 +155,9 @@ fn motor_a1_symbolic_gain_prints() {
     let (zero, one) = (RatFn::zero_value(), RatFn::one_value());
     let num = zinv(vec![zero, gain.clone(), gain.clone()]);
     let den = zinv(vec![one.clone(), RatFn::from(-2), one]);
-    assert_snapshot!(num.to_string(), @"(K_T T^2 / (2 J_m))z^-1 + (K_T T^2 / (2 J_m))z^-2");
+    assert_snapshot!(num.to_string(), @"K_T T^2/(2 J_m) z^-1 + K_T T^2/(2 J_m) z^-2");
     assert_snapshot!(den.to_string(), @"1 - 2z^-1 + z^-2");
-    assert_snapshot!(num.to_latex(), @r"(\frac{K_{T} T^{2}}{2 J_{m}}) z^{-1} + (\frac{K_{T} T^{2}}{2 J_{m}}) z^{-2}");
+    assert_snapshot!(num.to_latex(), @r"\frac{K_{T} T^{2}}{2 J_{m}} z^{-1} + \frac{K_{T} T^{2}}{2 J_{m}} z^{-2}");
     // The motor's values (golden `000.params`): K_T = 0.14, T = 0.2 ms, J_m = 0.015e-3.
     let vals = HashMap::from([
         (Symbol::new("K_T"), q(14, 100)),
@@ -245,21 +245,23 @@ use zplane_poly::MaybeSigned;
 
 #[test]
 fn single_products_multiply_the_variable_without_parentheses() {
-    // A parameter coefficient prints as the textbook writes it, a negative
-    // single product is subtracted, and sums and fractions keep parentheses.
+    // A parameter coefficient prints as the textbook writes it (a space
+    // between names, as the command prints `K z^2`), a negative single
+    // product is subtracted, sums keep parentheses, and a fraction is not
+    // wrapped (`/` and products associate to the left).
     let names = ["K", "T", "a", "K_T"];
     let p = |text: &str| parse_poly_sym(text, &names).unwrap();
-    assert_snapshot!(p("K z + 1").to_string(), @"Kz + 1");
-    assert_snapshot!(p("z^2 - 2.5K T^2 z - K").to_string(), @"z^2 - 2.5K T^2z - K");
-    assert_snapshot!(p("K_T z").to_string(), @"(K_T)z");
-    assert_snapshot!(p("z/(K + 1) + K/3").to_string(), @"(1 / (K + 1))z + (K/3)");
+    assert_snapshot!(p("K z + 1").to_string(), @"K z + 1");
+    assert_snapshot!(p("z^2 - 2.5K T^2 z - K").to_string(), @"z^2 - 2.5K T^2 z - K");
+    assert_snapshot!(p("K_T z").to_string(), @"K_T z");
+    assert_snapshot!(p("z/(K + 1) + K/3").to_string(), @"1/(K + 1) z + K/3");
     assert_snapshot!(p("K z + 1").to_latex(), @"K z + 1");
     let e = RatFn::exp(RatFn::from(q(-1, 10)));
     let zp = Poly::from_descending([RatFn::one_value(), -e.clone()]);
     assert_snapshot!(zp.to_string(), @"z - exp(-0.1)");
     assert_snapshot!(zp.to_latex(), @"z - e^{-0.1}");
     let zp = Poly::from_descending([e.clone(), e.clone() * e]);
-    assert_snapshot!(zp.to_string(), @"exp(-0.1)z + exp(-0.1)^2");
+    assert_snapshot!(zp.to_string(), @"exp(-0.1) z + exp(-0.1)^2");
 }
 
 // ------------------------------------------------------------ errors

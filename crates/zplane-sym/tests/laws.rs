@@ -163,6 +163,32 @@ proptest! {
         let back = parse_ratfn(&text, &NAMES).unwrap();
         prop_assert_eq!(back, a, "text: {}", text);
     }
+
+    /// A polynomial in z (or z^-1) with rational-function coefficients,
+    /// printed through the presentation tree, parses back to the same
+    /// polynomial; so does a ratio of two of them written as one fraction.
+    #[test]
+    fn poly_over_ratfn_display_parses_back(
+        c in prop::collection::vec(ratfn(), 1..4),
+        d in prop::collection::vec(ratfn(), 1..3),
+        inv in any::<bool>(),
+    ) {
+        use zplane_poly::expr::{Expr, NumFormat};
+        use zplane_poly::{Poly, Var};
+        let p = Poly::from_ascending(c);
+        let p = if inv { p.with_var(Var::ZInv) } else { p };
+        prop_assume!(p.degree().is_some_and(|k| k > 0));
+        let text = p.to_string();
+        let back = zplane_sym::parse_poly_sym(&text, &NAMES).unwrap();
+        prop_assert_eq!(&back, &p, "text: {}", text);
+        let q = Poly::from_ascending(d);
+        prop_assume!(!q.is_zero());
+        let pz = p.clone().with_var(Var::Z);
+        let e = Expr::frac(pz.to_expr(), q.to_expr());
+        let text = e.text(&NumFormat::default());
+        let r = zplane_sym::parse_ratio_sym(&text, &NAMES).unwrap();
+        prop_assert_eq!(&r.num * &q, &r.den * &pz, "text: {}", text);
+    }
 }
 
 /// The same laws for `Poly<RatFn>`: a polynomial in z over Q(K).
