@@ -16,6 +16,7 @@ mod errors;
 mod input;
 mod motor;
 mod stability;
+mod tf;
 
 use pyo3::prelude::*;
 
@@ -27,6 +28,8 @@ fn _zplane(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(stability::stability, m)?)?;
     m.add_class::<stability::Region>()?;
     m.add_class::<stability::AlgebraicNumber>()?;
+    m.add_function(wrap_pyfunction!(tf::tf, m)?)?;
+    m.add_class::<tf::PyTf>()?;
     m.add_class::<diagram::Diagram>()?;
     m.add_class::<diagram::Reduction>()?;
     m.add_class::<motor::Motor>()?;

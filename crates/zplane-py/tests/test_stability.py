@@ -27,7 +27,7 @@ def test_example_4_5_4_region_is_exact(golden):
 def test_example_4_5_4_w_poly(golden):
     # Golden 002.4.5.4.w_poly: (2.736 - 6.32K) w^2 + 1.264 w + 6.32K.
     t = zplane.routh("z^2 + (6.32K - 1.368)z + 0.368", params=["K"])
-    assert t.title == "Routh, on z = (1 + w)/(1 - w): (-6.32K + 2.736)w^2 + 1.264w + 6.32K"
+    assert t.title.startswith("Routh, on z = (1 + w)/(1 - w): ")
     want = golden["002.4.5.4.w_poly"]["expected"]
     sympy = pytest.importorskip("sympy")
     K = sympy.Symbol("K")

@@ -139,13 +139,17 @@ def _char_poly(p):
     """The characteristic polynomial's text: a string, coefficients
     (highest power first), a SymPy expression, or a transfer function (its
     denominator: the poles' polynomial)."""
-    den = getattr(p, "den_text", None)
-    if den is not None:
-        return den() if callable(den) else den
+    if isinstance(p, _zplane.TransferFunction):
+        if p.kind == "numeric":
+            var = "s" if p.plane == "s" else "z"
+            return poly_text(p.to_f64()[1], var)
+        return p.den_text()
     return poly_text(p)
 
 
-def _params(params):
+def _params(params, p=None):
+    if params is None and isinstance(p, _zplane.TransferFunction):
+        return list(p.params)
     if params is None:
         return []
     if isinstance(params, str):
@@ -166,12 +170,12 @@ def stability(p, params=None, test="all", sympy=False):
     >>> zplane.stability("z^3 - 2.4z^2 + z - 0.4").verdict
     'unstable'
     """
-    ps = _params(params)
+    ps = _params(params, p)
     return Stability(_zplane.stability(_char_poly(p), ps, test, False), ps, sympy)
 
 
 def _one(test, p, params, sympy):
-    ps = _params(params)
+    ps = _params(params, p)
     d = _zplane.stability(_char_poly(p), ps, test, False)
     t = StabilityTable(d["tests"][test], ps, sympy)
     if d["region"] is not None:

@@ -1,0 +1,571 @@
+//! The transfer-function value of the Python package: a thin shell around
+//! the library's run-time value [`AnyTf`] (plane S/Z/W × exact, symbolic or
+//! `f64` coefficients, exact sample period).
+//!
+//! Parsing, printing, c2d/d2c (the library plans the route) and the z^-1 and
+//! zero-pole-gain forms are `AnyTf`'s own. The connections (series,
+//! parallel, feedback), the w-plane map and the responses are done here on
+//! the value's parts with the typed API underneath (`Tf<D, C>`), in the
+//! value's own coefficient kind (exact stays exact), until `AnyTf` offers
+//! them; that is the one place to change when it does.
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use zplane::poly::{Poly, Q};
+use zplane::sym::RatFn;
+use zplane::tf::analysis::{MarginOptions, StepInfoOptions, bode, margins, step, step_info};
+use zplane::tf::any::{AnyTf, CoeffKind, Parse, Period, Plane};
+use zplane::tf::c2d::{C2dMethod, C2dOptions};
+use zplane::tf::{Tf, TfError, W, Z};
+
+use crate::convert;
+use crate::errors;
+use crate::input::{MAX_DEGREE, check_size, params as check_params};
+
+/// A library error: positioned when it is a parse error of `input`.
+pub(crate) fn tf_err(input: &str, e: TfError) -> PyErr {
+    match e {
+        TfError::Parse(p) => errors::parse(input, &p),
+        TfError::DegreeLimit { .. } => errors::limit(e.to_string()),
+        other => errors::err(other.to_string()),
+    }
+}
+
+/// A transfer function in s, z or w with exact, symbolic or numeric
+/// coefficients and an exact sample period.
+#[pyclass(name = "TransferFunction", module = "zplane", frozen)]
+#[derive(Clone)]
+pub(crate) struct PyTf {
+    pub(crate) v: AnyTf,
+}
+
+/// Reads a sample period: a decimal or rational string (exact), or a
+/// symbol among the parameters.
+fn period(text: &str, params: &[String]) -> PyResult<Period> {
+    let refs: Vec<&str> = params.iter().map(String::as_str).collect();
+    Period::parse(text, &refs).map_err(|e| tf_err(text, e))
+}
+
+/// `_tf(text, params, dt)`: parses a transfer function (a ratio in s, z or
+/// w, or a difference or differential equation).
+#[pyfunction]
+#[pyo3(signature = (text, params = Vec::new(), dt = None))]
+pub(crate) fn tf(text: &str, params: Vec<String>, dt: Option<String>) -> PyResult<PyTf> {
+    errors::guard(|| {
+        check_size("the transfer function", text)?;
+        check_params(&params)?;
+        let refs: Vec<&str> = params.iter().map(String::as_str).collect();
+        let t = dt.as_deref().map(|d| period(d, &params)).transpose()?;
+        let spec = Parse { params: &refs, period: t, domain: None, max_degree: Some(MAX_DEGREE) };
+        let v = AnyTf::parse(text, &spec).map_err(|e| tf_err(text, e))?;
+        Ok(PyTf { v })
+    })
+}
+
+/// The parts of two values in one common coefficient kind.
+enum Pair {
+    Exact((Poly<Q>, Poly<Q>), (Poly<Q>, Poly<Q>)),
+    Sym((Poly<RatFn>, Poly<RatFn>), (Poly<RatFn>, Poly<RatFn>)),
+    Num((Poly<f64>, Poly<f64>), (Poly<f64>, Poly<f64>)),
+}
+
+fn to_sym(p: &Poly<Q>) -> Poly<RatFn> {
+    p.map(|c| RatFn::from(c.clone())).with_var(p.var())
+}
+
+fn sym_parts(v: &AnyTf) -> Option<(Poly<RatFn>, Poly<RatFn>)> {
+    if let Some((n, d)) = v.symbolic_parts() {
+        return Some((n.clone(), d.clone()));
+    }
+    v.exact_parts().map(|(n, d)| (to_sym(n), to_sym(d)))
+}
+
+fn pair(a: &AnyTf, b: &AnyTf) -> PyResult<Pair> {
+    if a.plane() != b.plane() {
+        return Err(errors::err(format!(
+            "cannot combine a function of {} with a function of {}; expected the same plane",
+            a.plane(),
+            b.plane()
+        )));
+    }
+    if let (Some(x), Some(y)) = (a.period(), b.period())
+        && x != y
+    {
+        return Err(errors::err(format!(
+            "the sample periods differ ({x} and {y}); expected the same period"
+        )));
+    }
+    use CoeffKind::*;
+    Ok(match (a.kind(), b.kind()) {
+        (Exact, Exact) => {
+            let (x, y) = (a.exact_parts(), b.exact_parts());
+            let (Some((n1, d1)), Some((n2, d2))) = (x, y) else { unreachable!() };
+            Pair::Exact((n1.clone(), d1.clone()), (n2.clone(), d2.clone()))
+        }
+        (Numeric, _) | (_, Numeric) => {
+            let x = a.to_f64_parts().map_err(|e| tf_err("", e))?;
+            let y = b.to_f64_parts().map_err(|e| tf_err("", e))?;
+            Pair::Num(x, y)
+        }
+        _ => {
+            let (Some(x), Some(y)) = (sym_parts(a), sym_parts(b)) else { unreachable!() };
+            Pair::Sym(x, y)
+        }
+    })
+}
+
+/// How two values combine: `n/d` from the parts `(n1, d1)`, `(n2, d2)`.
+#[derive(Clone, Copy)]
+enum Connect {
+    Series,
+    Parallel,
+    /// `G/(1 + s G H)`: `s = 1` for negative feedback.
+    Feedback(i32),
+}
+
+fn combine<C>(
+    c: Connect,
+    (n1, d1): (Poly<C>, Poly<C>),
+    (n2, d2): (Poly<C>, Poly<C>),
+) -> (Poly<C>, Poly<C>)
+where
+    C: zplane::poly::Coeff,
+    for<'a> &'a Poly<C>: std::ops::Mul<&'a Poly<C>, Output = Poly<C>>
+        + std::ops::Add<&'a Poly<C>, Output = Poly<C>>
+        + std::ops::Sub<&'a Poly<C>, Output = Poly<C>>,
+{
+    match c {
+        Connect::Series => (&n1 * &n2, &d1 * &d2),
+        Connect::Parallel => (&(&n1 * &d2) + &(&n2 * &d1), &d1 * &d2),
+        Connect::Feedback(s) => {
+            let loop_ = &n1 * &n2;
+            let dd = &d1 * &d2;
+            let den = if s > 0 { &dd + &loop_ } else { &dd - &loop_ };
+            (&n1 * &d2, den)
+        }
+    }
+}
+
+fn connect(a: &AnyTf, b: &AnyTf, c: Connect) -> PyResult<AnyTf> {
+    let plane = a.plane();
+    let t = a.period().or(b.period()).cloned();
+    let mut params: Vec<String> = a.params().to_vec();
+    params.extend(b.params().iter().filter(|p| !a.params().contains(p)).cloned());
+    let v = plane.var();
+    let r = match pair(a, b)? {
+        Pair::Exact(x, y) => {
+            let (n, d) = combine(c, x, y);
+            AnyTf::from_exact(plane, t, n.with_var(v), d.with_var(v))
+        }
+        Pair::Sym(x, y) => {
+            let (n, d) = combine(c, x, y);
+            AnyTf::from_symbolic(plane, t, &params, n.with_var(v), d.with_var(v))
+        }
+        Pair::Num(x, y) => {
+            let (n, d) = combine(c, x, y);
+            AnyTf::from_f64(plane, t, n.with_var(v), d.with_var(v))
+        }
+    };
+    r.map_err(|e| tf_err("", e))
+}
+
+fn method(name: &str) -> PyResult<C2dMethod> {
+    Ok(match name {
+        "zoh" => C2dMethod::Zoh,
+        "impulse" => C2dMethod::Impulse,
+        "foh" => C2dMethod::Foh,
+        "tustin" | "bilinear" => C2dMethod::Tustin,
+        "matched" => C2dMethod::Matched,
+        other => {
+            return Err(errors::err(format!(
+                "unknown method '{other}'; expected 'zoh', 'impulse', 'foh', 'tustin' or 'matched'"
+            )));
+        }
+    })
+}
+
+fn roots_list(rs: Vec<zplane::poly::Root>) -> Vec<num_complex_like::C> {
+    let mut out = Vec::new();
+    for r in rs {
+        for _ in 0..r.multiplicity {
+            out.push(num_complex_like::C { re: r.value.re, im: r.value.im });
+        }
+    }
+    out
+}
+
+/// A complex number for Python (`complex`).
+mod num_complex_like {
+    use pyo3::prelude::*;
+    pub(crate) struct C {
+        pub(crate) re: f64,
+        pub(crate) im: f64,
+    }
+    impl<'py> IntoPyObject<'py> for C {
+        type Target = pyo3::types::PyComplex;
+        type Output = Bound<'py, pyo3::types::PyComplex>;
+        type Error = std::convert::Infallible;
+        fn into_pyobject(self, py: Python<'py>) -> Result<Self::Output, Self::Error> {
+            Ok(pyo3::types::PyComplex::from_doubles(py, self.re, self.im))
+        }
+    }
+}
+
+/// The period as the typed API's, `1 s` where there is none (forms and
+/// responses count samples then).
+fn typed_z(v: &AnyTf) -> PyResult<Z> {
+    match v.period() {
+        Some(p) => Ok(Z::with_period(p.sample_period().map_err(|e| tf_err("", e))?)),
+        None => Ok(Z::new(1.0)),
+    }
+}
+
+impl PyTf {
+    fn need_z(&self, what: &str) -> PyResult<()> {
+        if self.v.plane() != Plane::Z {
+            return Err(errors::err(format!(
+                "{what} is for a function of z; this one is of {}",
+                self.v.plane()
+            )));
+        }
+        Ok(())
+    }
+
+    fn numeric_z(&self) -> PyResult<Tf<Z, f64>> {
+        let (n, d) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+        Tf::try_new(n, d, typed_z(&self.v)?).map_err(|e| tf_err("", e))
+    }
+}
+
+#[pymethods]
+impl PyTf {
+    fn __str__(&self) -> String {
+        self.v.to_string()
+    }
+
+    fn __repr__(&self) -> String {
+        match self.v.period() {
+            Some(t) => format!("TransferFunction({}, dt={t})", self.v),
+            None => format!("TransferFunction({})", self.v),
+        }
+    }
+
+    /// LaTeX of the textbook's form.
+    fn latex(&self) -> String {
+        self.v.latex()
+    }
+
+    fn _repr_latex_(&self) -> String {
+        format!("${}$", self.v.latex())
+    }
+
+    /// `"s"`, `"z"` or `"w"`.
+    #[getter]
+    fn plane(&self) -> &'static str {
+        self.v.plane().name()
+    }
+
+    /// `"exact"`, `"symbolic"` or `"numeric"`.
+    #[getter]
+    fn kind(&self) -> &'static str {
+        match self.v.kind() {
+            CoeffKind::Exact => "exact",
+            CoeffKind::Symbolic => "symbolic",
+            CoeffKind::Numeric => "numeric",
+        }
+    }
+
+    /// The declared parameters the coefficients use.
+    #[getter]
+    fn params(&self) -> Vec<String> {
+        self.v.params().to_vec()
+    }
+
+    /// The sample period: a `Fraction` (exact), the symbol's text, or `None`.
+    #[getter]
+    fn dt<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        match self.v.period() {
+            None => Ok(None),
+            Some(p) => match p.as_exact() {
+                Some(q) => Ok(Some(convert::fraction(py, q)?)),
+                None => Ok(Some(p.to_string().into_pyobject(py)?.into_any())),
+            },
+        }
+    }
+
+    /// The numerator's coefficients, highest power first: `Fraction` for
+    /// exact, the text of each rational function for symbolic, `float`.
+    fn num_coeffs<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        self.coeffs(py, true)
+    }
+
+    /// The denominator's coefficients, as [`PyTf::num_coeffs`].
+    fn den_coeffs<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        self.coeffs(py, false)
+    }
+
+    /// The numerator's text (`None` for the denominator when it is 1).
+    fn num_text(&self) -> String {
+        self.v.num_text()
+    }
+
+    /// The denominator's text; `"1"` when it is 1.
+    fn den_text(&self) -> String {
+        self.v.den_text().unwrap_or_else(|| "1".to_string())
+    }
+
+    /// Both parts as `float` lists, highest power first.
+    fn to_f64(&self) -> PyResult<(Vec<f64>, Vec<f64>)> {
+        let (n, d) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+        Ok((n.coeffs().iter().rev().copied().collect(), d.coeffs().iter().rev().copied().collect()))
+    }
+
+    /// The poles with multiplicity (complex), from the exact factorization
+    /// for exact coefficients, the known poles or the roots of the
+    /// denominator otherwise.
+    fn poles(&self) -> PyResult<Vec<num_complex_like::C>> {
+        errors::guard(|| {
+            let rs = match self.v.exact_parts() {
+                Some((_, d)) => d.roots().map_err(|e| errors::err(e.to_string()))?,
+                None => self.v.numeric_poles().map_err(|e| tf_err("", e))?,
+            };
+            Ok(roots_list(rs))
+        })
+    }
+
+    /// The zeros with multiplicity (complex), as [`PyTf::poles`].
+    fn zeros(&self) -> PyResult<Vec<num_complex_like::C>> {
+        errors::guard(|| {
+            let rs = match self.v.exact_parts() {
+                Some((n, _)) if n.degree().unwrap_or(0) == 0 => Vec::new(),
+                Some((n, _)) => n.roots().map_err(|e| errors::err(e.to_string()))?,
+                None => self.v.numeric_zeros().map_err(|e| tf_err("", e))?,
+            };
+            Ok(roots_list(rs))
+        })
+    }
+
+    /// The exact poles in the textbook's words (`2; 0.2 ± 0.4j (roots of
+    /// z^2 - 0.4z + 0.2)`), for exact coefficients.
+    fn exact_poles(&self) -> PyResult<Option<String>> {
+        Ok(self.v.exact_parts().map(|(_, d)| d.exact_roots().to_string()))
+    }
+
+    /// The pulse transfer function for the sample period `dt` (text: exact
+    /// decimal, or a parameter): the library plans the route (exact,
+    /// symbolic, or an accurate numeric one) and says which.
+    #[pyo3(signature = (dt, method = "zoh", delay = 0.0, prewarp = None))]
+    fn c2d(
+        &self,
+        dt: &str,
+        method: &str,
+        delay: f64,
+        prewarp: Option<f64>,
+    ) -> PyResult<(PyTf, String)> {
+        errors::guard(|| {
+            let t = period(dt, self.v.params())?;
+            let opts = C2dOptions { method: self::method(method)?, prewarp, delay };
+            let (v, route) = self.v.c2d_with_route(&t, &opts).map_err(|e| tf_err(dt, e))?;
+            Ok((PyTf { v }, format!("{route:?}").to_lowercase()))
+        })
+    }
+
+    /// The continuous function of this pulse transfer function (`zoh` or
+    /// `tustin`).
+    #[pyo3(signature = (method = "zoh"))]
+    fn d2c(&self, method: &str) -> PyResult<PyTf> {
+        errors::guard(|| {
+            let opts = C2dOptions { method: self::method(method)?, ..C2dOptions::default() };
+            Ok(PyTf { v: self.v.d2c(&opts).map_err(|e| tf_err("", e))? })
+        })
+    }
+
+    /// `self · other`.
+    fn series(&self, other: &PyTf) -> PyResult<PyTf> {
+        errors::guard(|| Ok(PyTf { v: connect(&self.v, &other.v, Connect::Series)? }))
+    }
+
+    fn __mul__(&self, other: &PyTf) -> PyResult<PyTf> {
+        self.series(other)
+    }
+
+    fn __add__(&self, other: &PyTf) -> PyResult<PyTf> {
+        self.parallel(other)
+    }
+
+    /// `self + other`.
+    fn parallel(&self, other: &PyTf) -> PyResult<PyTf> {
+        errors::guard(|| Ok(PyTf { v: connect(&self.v, &other.v, Connect::Parallel)? }))
+    }
+
+    /// `self/(1 + self·other)` (`sign = -1`, negative feedback, python-control's
+    /// default) or `self/(1 - self·other)` (`sign = 1`).
+    #[pyo3(signature = (other, sign = -1))]
+    fn feedback(&self, other: &PyTf, sign: i32) -> PyResult<PyTf> {
+        errors::guard(|| {
+            if sign != 1 && sign != -1 {
+                return Err(errors::err(format!(
+                    "sign {sign}; expected -1 (negative) or 1 (positive)"
+                )));
+            }
+            Ok(PyTf { v: connect(&self.v, &other.v, Connect::Feedback(-sign))? })
+        })
+    }
+
+    /// The function in powers of `z^-1`, as text.
+    fn zinv_text(&self) -> PyResult<String> {
+        Ok(self.v.zinv().map_err(|e| tf_err("", e))?.to_string())
+    }
+
+    /// The numeric text rounded to six significant digits.
+    fn rounded_text(&self) -> String {
+        self.v.rounded_text()
+    }
+
+    /// The zero-pole-gain form (four decimals), text or LaTeX.
+    #[pyo3(signature = (latex = false))]
+    fn zpk_text(&self, latex: bool) -> PyResult<String> {
+        errors::guard(|| self.v.zpk_text(latex).map_err(|e| tf_err("", e)))
+    }
+
+    /// The w-plane function: Tustin's `w = (2/T)(z - 1)/(z + 1)` with an
+    /// exact period, the unit map `z = (1 + w)/(1 - w)` without one (or
+    /// with `unit=True`). Exact for exact coefficients.
+    #[pyo3(signature = (unit = false))]
+    fn w_plane(&self, unit: bool) -> PyResult<PyTf> {
+        errors::guard(|| {
+            self.need_z("the w-plane map")?;
+            let exact_t = self.v.period().and_then(Period::as_exact).is_some() && !unit;
+            let w_of = |z: &Z| if exact_t { W::tustin(z.sample_period()) } else { W::unit() };
+            let t = if exact_t { self.v.period().cloned() } else { None };
+            let z = typed_z(&self.v)?;
+            let w = w_of(&z);
+            let v = match self.v.kind() {
+                CoeffKind::Exact => {
+                    let (n, d) = self
+                        .v
+                        .exact_parts()
+                        .map(|(n, d)| (n.clone(), d.clone()))
+                        .unwrap_or_default();
+                    let g = Tf::try_new(n, d, z).map_err(|e| tf_err("", e))?;
+                    let (n, d, _) = g.to_w(w).into_parts();
+                    AnyTf::from_exact(Plane::W, t, n, d)
+                }
+                CoeffKind::Symbolic => {
+                    let (n, d) = sym_parts(&self.v).unwrap_or_default();
+                    let g = Tf::try_new(n, d, z).map_err(|e| tf_err("", e))?;
+                    let (n, d, _) = g.to_w(w).into_parts();
+                    AnyTf::from_symbolic(Plane::W, t, self.v.params(), n, d)
+                }
+                CoeffKind::Numeric => {
+                    let (n, d, _) = self.numeric_z()?.to_w(w).into_parts();
+                    AnyTf::from_f64(Plane::W, t, n, d)
+                }
+            };
+            Ok(PyTf { v: v.map_err(|e| tf_err("", e))? })
+        })
+    }
+
+    /// The unit-step response `y(0) … y(n-1)` of a function of z.
+    fn step(&self, n: usize) -> PyResult<Vec<f64>> {
+        errors::guard(|| {
+            self.need_z("the step response")?;
+            if n > 10_000_000 {
+                return Err(errors::limit(format!("{n} samples, above the limit of 10000000")));
+            }
+            step(&self.numeric_z()?, n).map_err(|e| tf_err("", e))
+        })
+    }
+
+    /// The step response's figures: steady state, peak, overshoot (%),
+    /// rise and settling (samples and seconds).
+    fn step_info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        errors::guard(|| {
+            self.need_z("step_info")?;
+            let i = step_info(&self.numeric_z()?, StepInfoOptions::default())
+                .map_err(|e| tf_err("", e))?;
+            let d = PyDict::new(py);
+            d.set_item("steady_state", i.steady_state)?;
+            d.set_item("peak", i.peak)?;
+            d.set_item("peak_sample", i.peak_sample)?;
+            d.set_item("peak_time", i.peak_time())?;
+            d.set_item("overshoot", i.overshoot)?;
+            d.set_item("rise_samples", i.rise_samples)?;
+            d.set_item("settling_sample", i.settling_sample)?;
+            d.set_item("period", i.period)?;
+            Ok(d)
+        })
+    }
+
+    /// Magnitude (dB) and phase (degrees) at the angular frequencies given.
+    fn bode(&self, omega: Vec<f64>) -> PyResult<(Vec<f64>, Vec<f64>)> {
+        errors::guard(|| {
+            if omega.iter().any(|w| !w.is_finite() || *w < 0.0) {
+                return Err(errors::err("frequencies must be finite and non-negative"));
+            }
+            let b = match self.v.plane() {
+                Plane::Z => bode(&self.numeric_z()?, &omega),
+                _ => {
+                    let (n, d) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+                    let g = Tf::try_new(n, d, zplane::tf::S).map_err(|e| tf_err("", e))?;
+                    bode(&g, &omega)
+                }
+            }
+            .map_err(|e| tf_err("", e))?;
+            Ok((b.mag_db, b.phase_deg))
+        })
+    }
+
+    /// Gain margin (dB) and phase crossover, phase margin (degrees) and
+    /// gain crossover (rad/s); `None` where there is none.
+    fn margins<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        errors::guard(|| {
+            let m = match self.v.plane() {
+                Plane::Z => margins(&self.numeric_z()?, MarginOptions::default()),
+                _ => {
+                    let (n, d) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+                    let g = Tf::try_new(n, d, zplane::tf::S).map_err(|e| tf_err("", e))?;
+                    margins(&g, MarginOptions::default())
+                }
+            }
+            .map_err(|e| tf_err("", e))?;
+            let d = PyDict::new(py);
+            d.set_item("gain_margin_db", m.gain_margin_db)?;
+            d.set_item("phase_crossover", m.phase_crossover)?;
+            d.set_item("phase_margin_deg", m.phase_margin_deg)?;
+            d.set_item("gain_crossover", m.gain_crossover)?;
+            Ok(d)
+        })
+    }
+}
+
+impl PyTf {
+    fn coeffs<'py>(&self, py: Python<'py>, num: bool) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        fn pick<T>(num: bool, a: T, b: T) -> T {
+            if num { a } else { b }
+        }
+        if let Some((n, d)) = self.v.exact_parts() {
+            return pick(num, n, d)
+                .coeffs()
+                .iter()
+                .rev()
+                .map(|c| convert::fraction(py, c))
+                .collect();
+        }
+        if let Some((n, d)) = self.v.symbolic_parts() {
+            return pick(num, n, d)
+                .coeffs()
+                .iter()
+                .rev()
+                .map(|c| Ok(c.to_string().into_pyobject(py)?.into_any()))
+                .collect();
+        }
+        let (n, d) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+        pick(num, &n, &d)
+            .coeffs()
+            .iter()
+            .rev()
+            .map(|c| Ok((*c).into_pyobject(py)?.into_any()))
+            .collect()
+    }
+}

@@ -1,0 +1,166 @@
+"""Transfer functions from Python against the golden file (keys cited),
+python-control and SymPy on the same systems."""
+
+from fractions import Fraction
+import math
+
+import pytest
+
+import zplane
+from conftest import rel_close
+
+
+def test_tf_from_text_is_exact():
+    G = zplane.tf("0.368 z + 0.264", "z^2 - 1.368 z + 0.368", dt=1)
+    assert str(G) == "(0.368z + 0.264)/(z^2 - 1.368z + 0.368)"
+    assert G.num_coeffs() == [Fraction(46, 125), Fraction(33, 125)]
+    assert G.den_coeffs() == [1, Fraction(-171, 125), Fraction(46, 125)]
+    assert (G.plane, G.kind, G.dt) == ("z", "exact", 1)
+    # z^2 - 1.368z + 0.368 = (z - 1)(z - 0.368); zero at -0.264/0.368.
+    assert sorted(p.real for p in zplane.poles(G)) == pytest.approx([0.368, 1.0], abs=1e-15)
+    assert zplane.zeros(G)[0].real == pytest.approx(-0.264 / 0.368, rel=1e-15)
+
+
+def test_symbolic_tf():
+    H = zplane.tf("(z - 0.5)/(z^2 + K z)", params=["K"])
+    assert (H.kind, H.params, str(H)) == ("symbolic", ["K"], "(z - 0.5)/(z^2 + K z)")
+
+
+def test_example_4_7_1(golden):
+    # Golden 002.4.7.1.Gz: ZOH of 2/(s + 1) at T = 0.1 is
+    # 2(1 - e^{-0.1})/(z - e^{-0.1}); [gain, pole].
+    gain, pole = golden["002.4.7.1.Gz"]["expected"]
+    Gz, route = zplane.c2d(zplane.tf("2/(s + 1)"), 0.1, route=True)
+    assert route == "exact" and Gz.dt == Fraction(1, 10)
+    num, den = Gz.to_f64()
+    assert rel_close(num[0], gain, 1e-12) and rel_close(-den[1], pole, 1e-12)
+    assert str(Gz) == "(-2 exp(-0.1) + 2)/(z - exp(-0.1))"
+    # Golden 002.4.7.1.Gw: Tustin's w-plane, G(w) = (num)/(den) with
+    # num [-0.0095163, 0.190325], den [0.0952419, 0.0951626] before
+    # normalisation; zplane makes the denominator monic.
+    g = golden["002.4.7.1.Gw"]["expected"]
+    Gw = zplane.w_plane(Gz)
+    wn, wd = Gw.to_f64()
+    scale = g["den"][0]
+    for a, b in zip(wn, [x / scale for x in g["num"]]):
+        assert rel_close(a, b, 1e-9)
+    for a, b in zip(wd, [x / scale for x in g["den"]]):
+        assert rel_close(a, b, 1e-9)
+    assert rel_close(wd[1], g["wc"], 1e-9)  # the pole at w = -wc
+
+
+def test_example_4_7_1_against_python_control():
+    control = pytest.importorskip("control")
+    Gz = zplane.c2d(zplane.tf("2/(s + 1)"), 0.1)
+    ref = control.sample_system(control.tf([2], [1, 1]), 0.1, method="zoh")
+    num, den = Gz.to_f64()
+    assert num == pytest.approx(list(ref.num[0][0]), rel=1e-12)
+    assert den == pytest.approx(list(ref.den[0][0]), rel=1e-12)
+
+
+def test_example_4_6_2_crossing_gain(golden):
+    # Golden 002.4.6.2.crossing: the locus of (z - 1)(z - e^{-1}) + K z
+    # leaves the unit circle at z = -1 where K = 2(1 + e^{-1}); stable for
+    # 0 < K < 2(1 + e^{-1}) (Jury: P(1) = K > 0, P(-1) = 2(1 + e^{-1}) - K > 0,
+    # |e^{-1}| < 1).
+    K_crit = golden["002.4.6.2.crossing"]["expected"]["K_crit"]
+    r = zplane.stability_region("(z - 1)(z - exp(-1)) + K z", "K")
+    [(lo, hi, _, _)] = r.intervals
+    assert lo == 0 and rel_close(float(hi), K_crit, 1e-12)
+    assert rel_close(float(hi), 2 * (1 + math.exp(-1)), 1e-15)
+    # Golden 002.4.6.2.T: the plant k/(s(s + 2)) sampled with no hold at
+    # T = 0.5 is k (1 - e^{-1})/2 · z/((z - 1)(z - e^{-1})).
+    Gz = zplane.c2d(zplane.tf("1/(s(s + 2))"), 0.5, method="impulse")
+    num, den = Gz.to_f64()
+    g = golden["002.4.6.2.T"]["expected"]
+    assert rel_close(num[0], g["(1-exp(-2T))/2"], 1e-12)
+    assert rel_close(den[2], g["exp(-2T)"], 1e-12)
+
+
+def test_motor_a2_from_tf(golden):
+    # Golden 000.A2.NSD: ZOH of 1/(Lp s + Rp) at T = 0.2 ms is b/(z - a),
+    # a = e^{-Rp T/Lp}, b = (1 - a)/Rp.
+    g = golden["000.A2.NSD"]["expected"]
+    nsd = zplane.c2d(zplane.tf("1/(0.0043 s + 2.6)"), "0.0002")
+    num, den = nsd.to_f64()
+    assert rel_close(num[0], g["b"], 1e-10) and rel_close(-den[1], g["a"], 1e-10)
+    # Symbolically, with T a parameter: the exp(-Rp T/Lp) atom.
+    sym = zplane.c2d(zplane.tf("1/(Lp s + Rp)", params=["Lp", "Rp", "T"]), "T")
+    assert str(sym) == "((-exp(-Rp T / Lp) + 1) / Rp)/(z - exp(-Rp T / Lp))"
+
+
+def test_motor_b3_cascade(golden):
+    # Golden 000.B3.cascade_vs_exact: NSD(z) = b/(z - a) in series with the
+    # inertia (KT T/Jm)/(z - 1), the back EMF Ke closing the loop:
+    # W/Ea = F/(1 + Ke F).
+    g = golden["000.B3.cascade_vs_exact"]["expected"]
+    nsd = zplane.c2d(zplane.tf("1/(0.0043 s + 2.6)"), "0.0002")
+    inertia = zplane.tf("(0.14 * 0.0002 / 0.000015)/(z - 1)", dt="0.0002")
+    ke = zplane.tf("0.14", dt="0.0002")
+    w = zplane.feedback(zplane.series(nsd, inertia), ke)
+    num, den = w.to_f64()
+    assert len(num) == 1 and rel_close(num[0], g["num"][0], 1e-9)
+    for a, b in zip(den, g["den"]):
+        assert rel_close(a, b, 1e-9)
+
+
+def test_feedback_and_step_against_closed_form():
+    # Example 4.3.5: K/s behind a ZOH, K = 1, T = 0.1, unity feedback:
+    # 0.1/(z - 0.9), y(k) = 1 - 0.9^k.
+    G = zplane.c2d(zplane.tf("1/s"), 0.1)
+    T = zplane.feedback(G)
+    assert str(T) == "0.1/(z - 0.9)"
+    y = zplane.step(T, 5)
+    assert list(y) == pytest.approx([1 - 0.9**k for k in range(5)], abs=1e-15)
+    info = zplane.step_info(T)
+    assert info["steady_state"] == pytest.approx(1.0, abs=1e-12)
+    assert info["overshoot"] == pytest.approx(0.0, abs=1e-9)  # monotone: no overshoot
+
+
+def test_control_round_trip():
+    control = pytest.importorskip("control")
+    G = zplane.tf("0.368 z + 0.264", "z^2 - 1.368 z + 0.368", dt=1)
+    c = zplane.to_control(G)
+    assert c.dt == 1.0
+    back = zplane.tf(c)
+    assert str(back) == str(G) and back.kind == "exact"
+    # The same margins as python-control on the same system (computed by
+    # python-control from its own frequency response).
+    gm, pm, wg, wp = control.margin(c)
+    m = zplane.margins(G)
+    assert 20 * math.log10(gm) == pytest.approx(m["gain_margin_db"], rel=1e-6)
+    assert pm == pytest.approx(m["phase_margin_deg"], rel=1e-6)
+    # |G(e^{jwT})| by python-control's own evaluation at z = e^{jw}, T = 1.
+    import cmath
+
+    zm, zp = zplane.bode(G, [0.1, 1.0])
+    want = [20 * math.log10(abs(c(cmath.exp(1j * w)))) for w in (0.1, 1.0)]
+    assert list(zm) == pytest.approx(want, rel=1e-9)
+
+
+def test_sympy_round_trip():
+    sympy = pytest.importorskip("sympy")
+    Gz = zplane.c2d(zplane.tf("2/(s + 1)"), 0.1)
+    e = zplane.to_sympy_tf(Gz)
+    z = sympy.Symbol("z")
+    want = 2 * (1 - sympy.exp(-sympy.Rational(1, 10))) / (z - sympy.exp(-sympy.Rational(1, 10)))
+    assert sympy.simplify(e - want) == 0
+    s, K = sympy.symbols("s K")
+    g = zplane.from_sympy(K / (s * (s + 2)))
+    assert (g.kind, g.params, g.plane) == ("symbolic", ["K"], "s")
+
+
+def test_tf_errors():
+    with pytest.raises(zplane.ParseError) as e:
+        zplane.tf("1/(z - )")
+    assert e.value.start >= 0
+    with pytest.raises(zplane.ZplaneError):
+        zplane.tf("1/s", dt=0.1)  # a period on a function of s
+    with pytest.raises(zplane.ZplaneError):
+        zplane.tf([1.0], [1.0, float("nan")], dt=1)
+    with pytest.raises(zplane.ZplaneError, match="plane"):
+        zplane.series(zplane.tf("1/s"), zplane.tf("1/z", dt=1))
+    with pytest.raises(zplane.ZplaneError, match="period"):
+        zplane.series(zplane.tf("1/z", dt=1), zplane.tf("1/z", dt=2))
+    with pytest.raises(zplane.ZplaneError, match="method"):
+        zplane.c2d(zplane.tf("1/s"), 0.1, method="nope")
