@@ -13,7 +13,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use zplane::poly::{Poly, Q};
 use zplane::sym::RatFn;
-use zplane::tf::analysis::{MarginOptions, StepInfoOptions, bode, margins, step, step_info};
+use zplane::tf::analysis::{
+    MarginOptions, Num, StepInfoOptions, bode, inverse_z, margins, root_locus, step, step_info,
+};
 use zplane::tf::any::{AnyTf, CoeffKind, Parse, Period, Plane};
 use zplane::tf::c2d::{C2dMethod, C2dOptions};
 use zplane::tf::{Tf, TfError, W, Z};
@@ -516,6 +518,114 @@ impl PyTf {
         })
     }
 
+    /// The root locus of `1 + K L(z)` for this open loop `L(z)`, by the
+    /// rules: branches, centroid, asymptotes, break points, unit-circle
+    /// crossings and the stable gain intervals (exact for exact input).
+    fn root_locus<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        errors::guard(|| {
+            self.need_z("the root locus")?;
+            match self.exact_z()? {
+                Some(g) => locus_dict(py, &root_locus(&g).map_err(|e| tf_err("", e))?),
+                None => locus_dict(py, &root_locus(&self.numeric_z()?).map_err(|e| tf_err("", e))?),
+            }
+        })
+    }
+
+    /// The inverse Z-transform `y(k)` by partial fractions: its closed form
+    /// as text, and the first `n` samples (exact as `Fraction` when the
+    /// terms are rational, else floats).
+    #[pyo3(signature = (n = 10))]
+    fn inverse_z<'py>(&self, py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyDict>> {
+        errors::guard(|| {
+            self.need_z("the inverse Z-transform")?;
+            if n > 1_000_000 {
+                return Err(errors::limit(format!("{n} samples, above the limit of 1000000")));
+            }
+            let r = match self.exact_z()? {
+                Some(g) => inverse_z(&g),
+                None => inverse_z(&self.numeric_z()?),
+            }
+            .map_err(|e| tf_err("", e))?;
+            let d = PyDict::new(py);
+            d.set_item("text", r.to_string())?;
+            d.set_item("latex", r.latex().to_string())?;
+            d.set_item("exact", r.is_exact())?;
+            let samples: PyResult<Vec<Bound<'py, PyAny>>> = (0..n)
+                .map(|k| match r.eval_exact(k) {
+                    Some(q) => convert::fraction(py, &q),
+                    None => Ok(r.eval(k).into_pyobject(py)?.into_any()),
+                })
+                .collect();
+            d.set_item("samples", samples?)?;
+            Ok(d)
+        })
+    }
+
+    /// An SVG figure: `"pzmap"` (poles and zeros with the stability
+    /// boundary), `"step"` (`n` samples, with the step-response figures),
+    /// or `"bode"` (over `omega`, rad/s), from zplane-plot.
+    #[pyo3(signature = (kind, n = 50, omega = None))]
+    fn svg(&self, kind: &str, n: usize, omega: Option<Vec<f64>>) -> PyResult<String> {
+        errors::guard(|| {
+            let opts = zplane_plot::PlotOptions::default();
+            let plot = |e: zplane_plot::PlotError| errors::err(e.to_string());
+            let c = |v: Vec<num_complex_like::C>| -> Vec<zplane::poly::Complex64> {
+                v.into_iter().map(|c| zplane::poly::Complex64::new(c.re, c.im)).collect()
+            };
+            match kind {
+                "pzmap" => {
+                    let plane = match self.v.plane() {
+                        Plane::S => zplane_plot::Plane::S,
+                        Plane::Z => zplane_plot::Plane::Z,
+                        Plane::W => zplane_plot::Plane::W,
+                    };
+                    zplane_plot::pole_zero_map_svg(
+                        &c(self.poles()?),
+                        &c(self.zeros()?),
+                        plane,
+                        &opts,
+                    )
+                    .map_err(plot)
+                }
+                "step" => {
+                    let y = self.step(n)?;
+                    let t = self.v.period().and_then(Period::to_f64);
+                    let info = step_info(&self.numeric_z()?, StepInfoOptions::default()).ok();
+                    let band = StepInfoOptions::default().settling_band;
+                    zplane_plot::step_response_svg(
+                        &zplane_plot::Series::new("y(k)", y),
+                        t,
+                        info.as_ref(),
+                        band,
+                        &opts,
+                    )
+                    .map_err(plot)
+                }
+                "bode" => {
+                    let omega = omega.ok_or_else(|| errors::err("a Bode figure needs omega"))?;
+                    let (n_, d_) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+                    let (b, nyq) = match self.v.plane() {
+                        Plane::Z => {
+                            let t = self.v.period().and_then(Period::to_f64).unwrap_or(1.0);
+                            (bode(&self.numeric_z()?, &omega), Some(std::f64::consts::PI / t))
+                        }
+                        _ => (
+                            bode(
+                                &Tf::try_new(n_, d_, zplane::tf::S).map_err(|e| tf_err("", e))?,
+                                &omega,
+                            ),
+                            None,
+                        ),
+                    };
+                    zplane_plot::bode_svg(&b.map_err(|e| tf_err("", e))?, nyq, &opts).map_err(plot)
+                }
+                other => Err(errors::err(format!(
+                    "unknown figure '{other}'; expected 'pzmap', 'step' or 'bode'"
+                ))),
+            }
+        })
+    }
+
     /// Gain margin (dB) and phase crossover, phase margin (degrees) and
     /// gain crossover (rad/s); `None` where there is none.
     fn margins<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -539,7 +649,66 @@ impl PyTf {
     }
 }
 
+fn num_py<'py>(py: Python<'py>, n: &Num) -> PyResult<Bound<'py, PyAny>> {
+    match n {
+        Num::Exact(q) => convert::fraction(py, q),
+        other => Ok(other.to_f64().into_pyobject(py)?.into_any()),
+    }
+}
+
+fn point_dict<'py>(
+    py: Python<'py>,
+    p: &zplane::tf::analysis::rlocus::LocusPoint,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("point", num_complex_like::C { re: p.point.re, im: p.point.im })?;
+    d.set_item("exact", p.exact.as_ref().map(|q| convert::fraction(py, q)).transpose()?)?;
+    d.set_item("gain", num_py(py, &p.gain)?)?;
+    d.set_item("text", p.algebraic.as_ref().map(ToString::to_string))?;
+    d.set_item("gain_text", p.gain_algebraic.as_ref().map(ToString::to_string))?;
+    Ok(d)
+}
+
+fn locus_dict<'py, C: zplane::poly::FieldCoeff>(
+    py: Python<'py>,
+    r: &zplane::tf::analysis::rlocus::RootLocus<C>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("branches", r.branches)?;
+    d.set_item("centroid", r.centroid.as_ref().map(|c| num_py(py, c)).transpose()?)?;
+    d.set_item("asymptote_angles", r.asymptote_angles.clone())?;
+    d.set_item("breakaway_poly", r.breakaway_poly.to_string())?;
+    let bp: PyResult<Vec<_>> = r
+        .breakpoints
+        .iter()
+        .map(|b| {
+            let x = point_dict(py, &b.at)?;
+            x.set_item("kind", format!("{:?}", b.kind).to_lowercase())?;
+            Ok(x)
+        })
+        .collect();
+    d.set_item("breakpoints", bp?)?;
+    let cr: PyResult<Vec<_>> = r.crossings.iter().map(|c| point_dict(py, c)).collect();
+    d.set_item("crossings", cr?)?;
+    let sg: PyResult<Vec<_>> = r
+        .stable_gains
+        .iter()
+        .map(|(lo, hi)| Ok((num_py(py, lo)?, hi.as_ref().map(|h| num_py(py, h)).transpose()?)))
+        .collect();
+    d.set_item("stable_gains", sg?)?;
+    Ok(d)
+}
+
 impl PyTf {
+    fn exact_z(&self) -> PyResult<Option<Tf<Z, Q>>> {
+        match self.v.exact_parts() {
+            Some((n, d)) => Ok(Some(
+                Tf::try_new(n.clone(), d.clone(), typed_z(&self.v)?).map_err(|e| tf_err("", e))?,
+            )),
+            None => Ok(None),
+        }
+    }
+
     fn coeffs<'py>(&self, py: Python<'py>, num: bool) -> PyResult<Vec<Bound<'py, PyAny>>> {
         fn pick<T>(num: bool, a: T, b: T) -> T {
             if num { a } else { b }

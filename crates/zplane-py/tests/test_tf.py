@@ -164,3 +164,32 @@ def test_tf_errors():
         zplane.series(zplane.tf("1/z", dt=1), zplane.tf("1/z", dt=2))
     with pytest.raises(zplane.ZplaneError, match="method"):
         zplane.c2d(zplane.tf("1/s"), 0.1, method="nope")
+
+
+def test_example_4_6_2_root_locus(golden):
+    # Golden 002.4.6.2.crossing / .breakpoints with the printed 0.368:
+    # L(z) = z/((z - 1)(z - 0.368)) crosses z = -1 at K = 2 · 1.368 = 2.736
+    # (exact: 342/125), and dK/dz = 0 at z^2 = 0.368, z = ±sqrt(230)/25.
+    g = golden["002.4.6.2.crossing"]["expected"]
+    b = golden["002.4.6.2.breakpoints"]["expected"]
+    r = zplane.root_locus(zplane.tf("z/((z - 1)(z - 0.368))", dt=0.5))
+    [c] = r["crossings"]
+    assert c["exact"] == -1 and c["gain"] == Fraction(342, 125)
+    assert float(c["gain"]) == pytest.approx(g["K_crit_with_0.368"], rel=1e-12)
+    assert r["stable_gains"] == [(0, Fraction(342, 125))]
+    pts = sorted(p["point"].real for p in r["breakpoints"])
+    assert pts == pytest.approx(sorted(b["z_with_0.368"]), rel=1e-12)
+    assert {p["text"] for p in r["breakpoints"]} == {"-sqrt(230)/25", "sqrt(230)/25"}
+
+
+def test_inverse_z_exact():
+    # z/((z - 1)(z - 0.5)) = 2z/(z - 1) - 2z/(z - 0.5): y(k) = 2 - 2(0.5)^k.
+    r = zplane.inverse_z(zplane.tf("z/((z - 1)(z - 0.5))", dt=1), 5)
+    assert r["text"] == "y(k) = 2 - 2(0.5)^k"
+    assert r["samples"] == [2 - 2 * Fraction(1, 2) ** k for k in range(5)]
+
+
+def test_figures_are_svg():
+    L = zplane.tf("z/((z - 1)(z - 0.368))", dt=0.5)
+    for f in (zplane.pzmap(L), zplane.step_plot(zplane.feedback(L)), zplane.bode_plot(L, [0.1, 1, 5])):
+        assert f._repr_svg_().startswith("<svg") and f.svg.rstrip().endswith("</svg>")

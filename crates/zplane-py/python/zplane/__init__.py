@@ -38,6 +38,12 @@ from ._stability import (  # noqa: F401
 )
 from ._diagram import Diagram, Motor, Reduction, motor  # noqa: F401
 from ._tf import (  # noqa: F401
+    Figure,
+    bode_plot,
+    inverse_z,
+    pzmap,
+    root_locus,
+    step_plot,
     TransferFunction,
     bode,
     c2d,
@@ -62,6 +68,7 @@ __all__ = [
     "AlgebraicNumber",
     "Condition",
     "Diagram",
+    "Figure",
     "InternalError",
     "LimitError",
     "Motor",
@@ -73,6 +80,11 @@ __all__ = [
     "StabilityTable",
     "ZplaneError",
     "bode",
+    "bode_plot",
+    "inverse_z",
+    "pzmap",
+    "root_locus",
+    "step_plot",
     "c2d",
     "d2c",
     "feedback",

@@ -135,6 +135,50 @@ def w_plane(G, unit=False):
     return tf(G).w_plane(unit)
 
 
+def root_locus(L):
+    """The root locus of ``1 + K L(z)`` by the textbook's rules: a dict
+    with ``branches``, ``centroid``, ``asymptote_angles``, ``breakpoints``
+    and ``crossings`` (each ``point``, ``gain``, exact where it is),
+    ``stable_gains`` (intervals of K, decided exactly for exact input)."""
+    return tf(L).root_locus()
+
+
+def inverse_z(Y, n=10):
+    """The inverse Z-transform of ``Y(z)``: ``text`` (closed form),
+    ``latex``, and ``samples`` y(0) … y(n-1) (``Fraction`` when exact)."""
+    return tf(Y).inverse_z(int(n))
+
+
+class Figure:
+    """An SVG figure from zplane-plot; Jupyter shows it inline."""
+
+    def __init__(self, svg):
+        self.svg = svg
+
+    def _repr_svg_(self):
+        return self.svg
+
+    def save(self, path):
+        """Writes the SVG to ``path``."""
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(self.svg)
+
+
+def pzmap(G):
+    """The pole-zero map, with the unit circle (z) or imaginary axis (s)."""
+    return Figure(tf(G).svg("pzmap"))
+
+
+def step_plot(G, n=50):
+    """The step response figure with its rise, peak and settling marks."""
+    return Figure(tf(G).svg("step", int(n)))
+
+
+def bode_plot(G, omega):
+    """The Bode figure over ``omega`` (rad/s)."""
+    return Figure(tf(G).svg("bode", 0, [float(w) for w in omega]))
+
+
 # Interop ------------------------------------------------------------------
 
 
@@ -186,7 +230,13 @@ def from_sympy(expr, dt=None, params=None):
 
 
 __all__ = [
+    "Figure",
     "TransferFunction",
+    "bode_plot",
+    "inverse_z",
+    "pzmap",
+    "root_locus",
+    "step_plot",
     "bode",
     "c2d",
     "d2c",
