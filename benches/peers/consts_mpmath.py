@@ -43,3 +43,19 @@ print("step", [float(v) for v in y])
 zz = exp(mpc(0, 0.5))
 g = (a * zz + 1 - 2 * a) / ((zz - 1) * (zz - a))
 print("bode 0.5", float(fabs(g)), float(arg(g) * 180 / pi))
+
+# Regions over two exponentials without a small common generator and over
+# sqrt constants (crates/zplane-sym/src/constregion.rs, sqrtregion.rs and the
+# stability tests), 60 digits.
+mp.dps = 70
+e1, e2 = exp(mpf("-0.1234")), exp(mpf("-0.5678"))
+print("E1_PLUS_E2", mp.nstr(e1 + e2, 60))
+print("TWO_OVER_E1", mp.nstr(2 / e1, 60))
+print("SQRT_E1_E2", mp.nstr(sqrt(e1 * e2), 60))
+# z^2 + (K - exp(-0.1234) - exp(-0.5678))z + 0.1: Jury P(1) > 0, P(-1) > 0, |0.1| < 1:
+# e1 + e2 - 1.1 < K < e1 + e2 + 1.1.
+print("JURY_TWO_EXP", mp.nstr(e1 + e2 - mpf("1.1"), 60), mp.nstr(e1 + e2 + mpf("1.1"), 60))
+# z^2 + (K - 1.4)z + sqrt(2)/4: P(1) = K - 0.4 + sqrt(2)/4 > 0, P(-1) = 2.4 - K + sqrt(2)/4 > 0,
+# |sqrt(2)/4| < 1: 0.4 - sqrt(2)/4 < K < 2.4 + sqrt(2)/4.
+s2 = sqrt(2)
+print("JURY_SQRT2", mp.nstr(mpf("0.4") - s2 / 4, 60), mp.nstr(mpf("2.4") + s2 / 4, 60))

@@ -553,14 +553,61 @@ fn alg_is_root(a: &AlgNum, p: &Poly<Q>) -> bool {
     }
 }
 
+/// Whether the constants are two exponentials of rationals `exp(x1)`,
+/// `exp(x2)` that [`canonical_all`] left apart (their ratio `x1/x2 = a/b` in
+/// lowest terms has `max(|a|, |b|) > 1000`: `exp(-0.1234)` and
+/// `exp(-0.5678)`, `a/b = 617/2839`) and the conditions are small enough for
+/// the exact zero tests to be sound over them as if independent.
+///
+/// With `u = exp(g)`, `g = gcd(x1, x2)`, the atoms are `t1 = u^a`, `t2 = u^b`,
+/// and `u` is transcendental: a polynomial `R(t1, t2)` vanishes at the
+/// values only if two of its monomials collide, `a Δi = -b Δj`, which needs
+/// `|Δi| ≥ |b|` and `|Δj| ≥ |a|`. Every zero test of the method (a gcd, a
+/// divisibility, the distinctness of two roots) is witnessed by a resultant
+/// whose degree in each atom is at most `2 n m`, `n` the total degree in the
+/// symbol and `m` the largest degree in an atom of the conditions; below
+/// `max(|a|, |b|)` no collision is possible and the tests are sound.
+/// Signs of values are certified by [`real::sign`] in any case (an
+/// undecided one is an error, never a guess).
+fn two_exponentials(atoms: &[Symbol], exprs: &[RatFn], k: Symbol) -> bool {
+    let [s1, s2] = atoms else { return false };
+    let arg = |s: &Symbol| {
+        let a = s.atom_def()?;
+        (a.func == crate::symbol::AtomFn::Exp).then_some(())?;
+        a.arg.as_constant()
+    };
+    let (Some(x1), Some(x2)) = (arg(s1), arg(s2)) else { return false };
+    if x1.is_zero() || x2.is_zero() {
+        return false;
+    }
+    let r = &x1 / &x2;
+    let big = r.numer().abs().max(r.denom().abs());
+    let (mut n, mut m) = (0u64, 0u64);
+    for e in exprs.iter().filter(|e| e.depends_on(k)) {
+        for p in [e.num(), e.den()] {
+            n += u64::from(p.degree_in(k).unwrap_or(0));
+            m = m.max(u64::from(p.degree_in(*s1).unwrap_or(0)));
+            m = m.max(u64::from(p.degree_in(*s2).unwrap_or(0)));
+        }
+    }
+    BigInt::from(2 * n * m) < big
+}
+
 /// Solves sign conditions in `symbol` whose coefficients contain known
 /// constants (see the module documentation).
 ///
+/// One square root (`sqrt(2)`, after [`canonical_all`]) is solved exactly
+/// over `Q(sqrt(d))` (the `sqrtregion` module), and two exponentials of
+/// rationals that have no common generator of small powers as if independent
+/// when that is sound ([`two_exponentials`]).
+///
 /// # Errors
 /// [`SymError::UnsupportedConstants`] when the constants beside the symbol
-/// are not an exponential generator and at most one sine or cosine (square roots, logarithms and
-/// several trigonometric constants are refused: their relations would make
-/// the exact zero tests unsound), and the errors of [`real::sign`].
+/// are not an exponential generator and at most one sine or cosine, one
+/// square root, or two exponentials as above (several square roots, square
+/// roots beside other constants, logarithms and several trigonometric
+/// constants are refused: their relations would make the exact zero tests
+/// unsound), and the errors of [`real::sign`].
 pub(crate) fn solve(conds: &[Condition], symbol: Option<Symbol>) -> Result<Region, SymError> {
     let k = symbol.unwrap_or_else(|| Symbol::new("x"));
     let exprs: Vec<RatFn> = conds.iter().map(|c| c.expr.clone()).collect();
@@ -579,7 +626,10 @@ pub(crate) fn solve(conds: &[Condition], symbol: Option<Symbol>) -> Result<Regio
     }
     atoms.sort();
     atoms.dedup();
-    if !transcendental_basis(&atoms) {
+    if let Some(root) = crate::sqrtregion::single_sqrt(&atoms) {
+        return crate::sqrtregion::solve(conds, &exprs, symbol, k, root);
+    }
+    if !transcendental_basis(&atoms) && !two_exponentials(&atoms, &exprs, k) {
         return Err(SymError::UnsupportedConstants {
             atoms: atoms.iter().map(ToString::to_string).collect(),
         });
@@ -739,10 +789,50 @@ mod tests {
         );
         let d = Condition::new(k("sqrt(2) - 1.5"), Rel::Gt);
         assert!(solve_region_in(&[c, d], Some(Symbol::new("K"))).unwrap().is_empty());
-        // In K over sqrt(2): refused with a clear error, not guessed.
-        let e = solve_region(&[Condition::new(k("K - sqrt(2)"), Rel::Gt)]).unwrap_err();
+        // In K over sqrt(2): exact (the sqrtregion module).
+        let r = solve_region(&[Condition::new(k("K - sqrt(2)"), Rel::Gt)]).unwrap();
+        assert_eq!(r.to_string(), "K > sqrt(2)");
+        // Over two square roots, or a square root and an exponential:
+        // refused with a clear error, not guessed.
+        let e = solve_region(&[Condition::new(k("K - sqrt(2) - sqrt(3)"), Rel::Gt)]).unwrap_err();
+        assert!(matches!(e, SymError::UnsupportedConstants { .. }), "{e}");
+        let e = solve_region(&[Condition::new(k("K - sqrt(2) exp(-1)"), Rel::Gt)]).unwrap_err();
         assert!(matches!(e, SymError::UnsupportedConstants { .. }), "{e}");
     }
+
+    #[test]
+    fn two_exponentials_without_a_small_generator() {
+        // exp(-0.1234) and exp(-0.5678): exponents in the ratio 617/2839, left
+        // apart by canonical_all. K - e1 - e2 > 0 and 2 - K e1 > 0:
+        // e1 + e2 < K < 2/e1; e1 + e2 = 1.450680992..., 2/e1 = 2.262673730...
+        // (benches/peers/consts_mpmath.py, 60 digits).
+        let c1 = Condition::new(k("K - exp(-0.1234) - exp(-0.5678)"), Rel::Gt);
+        let c2 = Condition::new(k("2 - K exp(-0.1234)"), Rel::Gt);
+        let r = solve_region(&[c1, c2]).unwrap();
+        assert_eq!(r.intervals.len(), 1, "{r}");
+        let lo = r.intervals[0].lo.value().unwrap().to_f64();
+        let hi = r.intervals[0].hi.value().unwrap().to_f64();
+        let f = |s: &str| s.parse::<f64>().unwrap();
+        assert_eq!(lo.to_bits(), f(E1_PLUS_E2).to_bits(), "{r}");
+        assert_eq!(hi.to_bits(), f(TWO_OVER_E1).to_bits(), "{r}");
+        assert!(r.to_string().starts_with("exp(-0.1234) + exp(-0.5678) ≈ 1.450681 < K < "), "{r}");
+        // A product of the two inside: K^2 < e1 e2 (|K| < sqrt(e1 e2) =
+        // exp(-0.3456) = 0.707795...).
+        let r =
+            solve_region(&[Condition::new(k("K^2 - exp(-0.1234) exp(-0.5678)"), Rel::Lt)]).unwrap();
+        let hi = r.intervals[0].hi.value().unwrap().to_f64();
+        assert_eq!(hi.to_bits(), f(SQRT_E1_E2).to_bits(), "{r}");
+        // Degrees past the soundness bound are refused: the ratio's larger
+        // term 2839 against 2 n m.
+        let big = Condition::new(k("K^40 exp(-0.1234)^40 - exp(-0.5678)"), Rel::Gt);
+        let e = solve_region(&[big]).unwrap_err();
+        assert!(matches!(e, SymError::UnsupportedConstants { .. }), "{e}");
+    }
+
+    /// 60-digit values from benches/peers/consts_mpmath.py.
+    const E1_PLUS_E2: &str = "1.45068099206786745074096170631337555762677346591670535478205";
+    const TWO_OVER_E1: &str = "2.26267373039737193809487850308055662682092798089960487779943";
+    const SQRT_E1_E2: &str = "0.707795548709890808902885362181700287082961847077374021408094";
 
     #[test]
     fn quadratic_in_k_over_exp() {

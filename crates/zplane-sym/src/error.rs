@@ -76,7 +76,8 @@ pub enum SymError {
         limit: String,
     },
     /// A region in one symbol over constants whose relations the exact zero
-    /// tests cannot see (square roots, logarithms, several sines and cosines).
+    /// tests cannot see (several square roots, logarithms, several sines and
+    /// cosines).
     UnsupportedConstants {
         /// The constants.
         atoms: Vec<String>,
@@ -128,7 +129,7 @@ impl fmt::Display for SymError {
             }
             SymError::UnsupportedConstants { atoms } => write!(
                 f,
-                "a region over coefficients with {} is not supported: exact regions take exponentials of rationals and at most one sine or cosine of a rational beside the parameter; expected those, or rational coefficients",
+                "a region over coefficients with {} is not supported: exact regions take beside the parameter exponentials of rationals with at most one sine or cosine of a rational, or one square root of a rational; expected those, or rational coefficients",
                 atoms.join(", ")
             ),
             SymError::Poly(e) => e.fmt(f),

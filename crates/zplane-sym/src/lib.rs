@@ -79,6 +79,7 @@ mod parse;
 mod ratfn;
 pub mod real;
 mod solve;
+mod sqrtregion;
 mod symbol;
 #[cfg(test)]
 mod testutil;

@@ -117,3 +117,39 @@ fn long_numbers_are_elided_in_text_only() {
     let v = json(&["stability", "--json", "z^2 - 1/3^130", "--test", "jury"]);
     assert!(!v.to_string().contains('≈'));
 }
+
+#[test]
+fn regions_over_a_square_root_and_two_exponentials() {
+    // Jury for z^2 + (K - 1.4)z + sqrt(2)/4: P(1) = K - 0.4 + sqrt(2)/4 > 0,
+    // P(-1) = 2.4 - K + sqrt(2)/4 > 0, |sqrt(2)/4| < 1, so
+    // 0.4 - sqrt(2)/4 < K < 2.4 + sqrt(2)/4 (worked by hand; values at 60 digits from
+    // benches/peers/consts_mpmath.py, JURY_SQRT2). The three tests agree. The values are
+    // compared as printed (shortest round-trip text of the correctly rounded double):
+    // serde_json's own float parsing is not correctly rounded.
+    let args = ["stability", "z^2 + (K - 1.4)z + sqrt(2)/4", "--param", "K", "--json"];
+    let v = json(&args);
+    let i = &v["region"]["intervals"][0];
+    assert_eq!(i["lo"], "(8 - 5 sqrt(2))/20");
+    assert_eq!(i["hi"], "(48 + 5 sqrt(2))/20");
+    let printed = |out: &str, key: &str, digits: &str| {
+        let want = format!("\"{key}\": {}", digits.parse::<f64>().unwrap());
+        assert!(out.contains(&want), "{want} in {out}");
+    };
+    let out = zplane(&args).stdout;
+    printed(&out, "lo_value", "0.0464466094067262377995778189475754803575820311557629817058301");
+    printed(&out, "hi_value", "2.75355339059327376220042218105242451964241796884423701829417");
+    // z^2 + (K - e1 - e2)z + 0.1, e1 = exp(-0.1234), e2 = exp(-0.5678): the same
+    // conditions give e1 + e2 - 1.1 < K < e1 + e2 + 1.1 (JURY_TWO_EXP).
+    let args =
+        ["stability", "z^2 + (K - exp(-0.1234) - exp(-0.5678))z + 0.1", "--param", "K", "--json"];
+    let v = json(&args);
+    let i = &v["region"]["intervals"][0];
+    assert_eq!(i["lo"], "exp(-0.1234) + exp(-0.5678) - 1.1 ≈ 0.350681");
+    let out = zplane(&args).stdout;
+    printed(&out, "lo_value", "0.350680992067867450740961706313375557626773465916705354782045");
+    printed(&out, "hi_value", "2.55068099206786745074096170631337555762677346591670535478205");
+    // Two square roots: refused with the reason.
+    let r = zplane(&["stability", "z^2 + (K - sqrt(2) - sqrt(3))z + 0.1", "--param", "K"]);
+    assert_ne!(r.code, 0);
+    assert!(r.stderr.contains("sqrt(2), sqrt(3) is not supported"), "{}", r.stderr);
+}
