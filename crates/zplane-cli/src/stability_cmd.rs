@@ -315,14 +315,23 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 )));
             }
         }
-        let work = zplane::stability::sym_table_work(&p);
+        // The tests run_tests will build (Routh only in s).
+        let tests: &[&str] = match (which, p.var() == Var::S) {
+            ("all", false) => &["jury", "raible", "routh"],
+            ("jury", false) => &["jury"],
+            ("raible", false) => &["raible"],
+            _ => &["routh"],
+        };
+        let work = zplane::stability::sym_tests_work(&p, tests);
         if work > zplane::stability::MAX_SYM_TABLE_WORK {
             return Err(CliError::bad(format!(
-                "the symbolic tables of this polynomial (degree {}) would take about {work} \
-                 units of work, above the symbolic table work limit of 8000000 (docs/cli.md, \
-                 Limits); expected a lower degree, fewer parameters, or coefficients of lower degree \
-                 in them",
-                p.degree().unwrap_or(0)
+                "the symbolic tables of this polynomial (degree {}, {}) would take about {work} \
+                 units of work, above the symbolic table work limit of {} (docs/cli.md, \
+                 Limits); expected a lower degree, fewer parameters, coefficients of lower degree \
+                 in them, or one --test",
+                p.degree().unwrap_or(0),
+                tests.join(", "),
+                zplane::stability::MAX_SYM_TABLE_WORK
             )));
         }
         let reports = if constants {

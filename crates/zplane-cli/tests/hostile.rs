@@ -271,14 +271,54 @@ fn a_repeated_block_pole_after_a_hold_is_one_pole() {
 #[test]
 fn symbolic_tables_have_a_work_limit() {
     // n = 100, coefficients linear in K: floor(101^3 / 2) · (101 + 1)
-    // = 515150 · 102 = 52545300 > 8 · 10^6 (the estimate of docs/cli.md).
+    // = 515150 · 102 = 52545300 per table, weighted 1 + 1 + 2 for Jury,
+    // Raible and Routh: 210181200 > 4 · 10^6 (the estimate of docs/cli.md).
     let r = refused(
         &["stability", "z^100 + K z^3 + 0.5 z + 0.1", "--param", "K"],
         "symbolic table work limit",
     );
-    assert!(r.stderr.contains("52545300"), "{}", r.stderr);
+    assert!(r.stderr.contains("210181200"), "{}", r.stderr);
+    // n = 60: 113490 · 62 = 7036380 per table, over the limit for Routh
+    // alone (weight 2) and for all three; the message names the tests.
+    let r = refused(
+        &["stability", "z^60 + K z^3 + 0.5 z + 0.1", "--param", "K"],
+        "symbolic table work limit",
+    );
+    assert!(
+        r.stderr.contains("28145520") && r.stderr.contains("jury, raible, routh"),
+        "{}",
+        r.stderr
+    );
+    let r = refused(
+        &["stability", "z^60 + K z^3 + 0.5 z + 0.1", "--param", "K", "--test", "routh"],
+        "symbolic table work limit",
+    );
+    assert!(r.stderr.contains("14072760"), "{}", r.stderr);
     // Degree 10: 665 · 12 = 7980, well inside; answered.
     accepted(&["stability", "z^10 + K z^3 + 0.5 z + 0.1", "--param", "K", "--test", "jury"]);
+}
+
+/// The symbolic Routh table ran past 20 s at n = 12 (27 s): its rows
+/// switched to the division-free form, whose degrees in K grow like the
+/// Fibonacci numbers (225 at n = 12). The textbook entries, reduced
+/// rational functions, have degree about the row's index. The regions'
+/// ends are those of a root scan (benches/peers/stability_param_region_mpmath.py:
+/// mpmath polyroots at 50 digits, bisection on K): n = 12: -0.476708761312
+/// < K < 0.460856668296; n = 30: -0.476620442446 < K < 0.407524959898.
+/// All three tests answer, and agree (the command fails if they do not).
+#[test]
+fn symbolic_routh_answers_where_the_rows_used_to_explode() {
+    for (n, lo, hi) in [(12, "-0.476709", "0.460857"), (30, "-0.476620", "0.407525")] {
+        let p = format!("z^{n} + K z^3 + 0.5 z + 0.1");
+        let r = accepted(&["stability", &p, "--param", "K", "--verdict"]);
+        let v = r.stdout.lines().find(|l| l.starts_with("verdict:")).unwrap_or_default();
+        assert!(
+            v.contains(&format!("≈ {lo} < K <"))
+                && v.contains(&format!("≈ {hi} (the tests agree)")),
+            "{v}"
+        );
+        assert!(r.took < Duration::from_secs(8), "n = {n}: {:?}", r.took);
+    }
 }
 
 #[test]

@@ -61,7 +61,7 @@ fn image_primes() -> impl Iterator<Item = u64> {
 /// primitive integer polynomials, ascending.
 pub(crate) fn gcd_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     let (la, lb) = (&a[a.len() - 1], &b[b.len() - 1]);
-    let gamma = la.gcd(lb);
+    let gamma = crate::bigint::gcd(la, lb);
     let mut acc: Option<(Vec<BigInt>, BigInt, usize)> = None;
     let mut last_candidate: Option<Vec<BigInt>> = None;
     // Enough primes for the images to exceed twice Mignotte's bound on

@@ -23,6 +23,7 @@
 //! * Exact kinds decide zero exactly; float decisions (trimming, gcd,
 //!   multiplicities) take a [`Tol`] that says relative to what.
 
+pub mod bigint;
 pub mod coeff;
 mod descartes;
 mod div;

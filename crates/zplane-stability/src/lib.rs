@@ -49,7 +49,7 @@ mod coeff;
 mod eps;
 mod error;
 mod exact;
-mod gcd;
+use zplane_poly::bigint as gcd;
 mod int;
 pub mod json;
 mod jury;
@@ -66,7 +66,8 @@ pub use coeff::{Decision, F64e, Kind, LARGE_ENTRY_BITS, LARGE_ENTRY_DEGREE, Stab
 pub use error::StabilityError;
 pub use jury::{JuryTable, jury};
 pub use quick::{
-    MAX_SYM_TABLE_WORK, MAX_TABLE_WORK_BITS, sym_table_work, table_work_bits, verdict_only,
+    MAX_SYM_TABLE_WORK, MAX_TABLE_WORK_BITS, sym_table_work, sym_tests_work, table_work_bits,
+    verdict_only,
 };
 pub use raible::{RaibleTable, TEXTBOOK_MAX_DEGREE, raible};
 pub use routh::{RouthTable, routh, routh_z};

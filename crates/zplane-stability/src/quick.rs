@@ -96,10 +96,11 @@ pub fn table_work_bits(p: &Poly<Q>) -> u128 {
     entries * ((n + 1) * b / 2).max(64)
 }
 
-/// The limit of [`sym_table_work`] for building symbolic tables:
-/// `8 · 10^6` (a degree-60 polynomial whose coefficients are linear in one
-/// parameter, whose Jury and Raible tables and regions take some 10 s).
-pub const MAX_SYM_TABLE_WORK: u128 = 8_000_000;
+/// The limit of [`sym_tests_work`] for building symbolic tables:
+/// `4 · 10^6`, about 5 s of tables and regions on the reference machine
+/// (2 cores; `z^n + K z^3 + 0.5 z + 0.1` with all three tests: 8 s at
+/// `n = 40`, weighted estimate 5.8 · 10^6; 2.2 s at `n = 30`, 1.8 · 10^6).
+pub const MAX_SYM_TABLE_WORK: u128 = 4_000_000;
 
 /// An estimate of the work of the symbolic tables (and their regions) of a
 /// polynomial whose coefficients are rational functions of `s` parameters:
@@ -109,10 +110,9 @@ pub const MAX_SYM_TABLE_WORK: u128 = 8_000_000;
 /// have parameter degree growing by about `d` per row, so an entry holds up
 /// to `(d (n + 1) + 1)^s` terms, and there are some `(n + 1)^2 / 2` of them,
 /// each formed from two rows above; the extra `n + 1` covers the regions'
-/// criteria. Measured on `z^n + K z^3 + 0.5 z + 0.1`: Jury's table and
-/// region take 0.8 s at `n = 30` (estimate 4.8 · 10^5) and 9 s at `n = 60`
-/// (7.0 · 10^6). An estimate for refusing work before it starts, not a
-/// bound on time.
+/// criteria. The unit is about 1.5 µs of Jury's table and region
+/// ([`sym_tests_work`] weighs the tests). An estimate for refusing work
+/// before it starts, not a bound on time.
 ///
 /// # Examples
 /// ```
@@ -140,6 +140,32 @@ pub fn sym_table_work(p: &Poly<zplane_sym::RatFn>) -> u128 {
     }
     let per_entry = (d * (n + 1) + 1).saturating_pow(symbols.len() as u32);
     ((n + 1).pow(3) / 2).saturating_mul(per_entry)
+}
+
+/// The work of the named symbolic tests (`"jury"`, `"raible"`, `"routh"`)
+/// and their regions: [`sym_table_work`] weighted by the measured cost of
+/// each table per unit, Jury and Raible 1, Routh 2 (any other name counts
+/// as Routh, the dearest). Measured on `z^n + K z^3 + 0.5 z + 0.1`
+/// (release build, reference machine): at `n = 40` (1.45 · 10^6 units)
+/// Jury 2.5 s, Raible 2.6 s, Routh 3.1 s; at `n = 60` (7.0 · 10^6) 9.8 s,
+/// 10.9 s and 19 s. An estimate for refusing work before it starts, not a
+/// bound on time.
+///
+/// # Examples
+/// ```
+/// use zplane_stability::{sym_table_work, sym_tests_work, MAX_SYM_TABLE_WORK};
+/// let p = zplane_sym::parse_poly_sym("z^2 + K z + 0.5", &["K"]).unwrap();
+/// assert_eq!(sym_tests_work(&p, &["jury", "raible", "routh"]), 4 * 52);
+/// let p = zplane_sym::parse_poly_sym("z^60 + K z^3 + 0.5 z + 0.1", &["K"]).unwrap();
+/// assert!(sym_tests_work(&p, &["routh"]) > MAX_SYM_TABLE_WORK);
+/// let p = zplane_sym::parse_poly_sym("z^30 + K z^3 + 0.5 z + 0.1", &["K"]).unwrap();
+/// assert!(sym_tests_work(&p, &["jury", "raible", "routh"]) < MAX_SYM_TABLE_WORK);
+/// ```
+#[must_use]
+pub fn sym_tests_work(p: &Poly<zplane_sym::RatFn>, tests: &[&str]) -> u128 {
+    let weight: u128 =
+        tests.iter().map(|t| if matches!(*t, "jury" | "raible") { 1 } else { 2 }).sum();
+    sym_table_work(p).saturating_mul(weight)
 }
 
 /// Jury's count in floats with certified error bounds, for exact input;

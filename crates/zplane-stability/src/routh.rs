@@ -520,8 +520,12 @@ fn routh_impl<C: StabCoeff>(
         Some(s) => s,
         None => build_remedied(&desc, scaled, var, 0)?,
     };
-    if !scaled && has_large(&segment) {
-        // Unscaled entries grew too long: show the scaled rows.
+    // Unscaled entries grew too long: show the scaled rows. Not for
+    // symbolic entries: without a division by an earlier first element the
+    // division-free rows' degrees in the parameters grow like the Fibonacci
+    // numbers (225 in K at degree 12 for z^12 + K z^3 + 0.5z + 0.1, where the
+    // reduced textbook entries have degree about the row's index).
+    if !scaled && C::KIND != Kind::Symbolic && has_large(&segment) {
         scaled = true;
         segment = match build_scaled_exact(&desc, var) {
             Some(s) => s,

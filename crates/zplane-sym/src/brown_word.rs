@@ -14,6 +14,7 @@
 //! the `BigInt` path, which gives the same result.
 
 use std::collections::BTreeMap;
+use zplane_poly::bigint::gcd_u128;
 
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
@@ -29,13 +30,6 @@ use crate::word::big;
 
 /// A packed integer polynomial in words, monomials strictly decreasing.
 type Wp<T> = Vec<(u64, T)>;
-
-fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
 
 /// The variables of a gcd problem and their packing.
 pub(crate) struct Frame {

@@ -6,63 +6,19 @@
 //! and switch to `BigInt` for the rest.
 
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, ToPrimitive, Zero};
 use zplane_poly::Q;
-
-/// The gcd of two words (binary algorithm; `gcd(0, b) = b`).
-#[must_use]
-pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
-}
+pub(crate) use zplane_poly::bigint::gcd_u64;
+use zplane_poly::bigint::{gcd, gcd_u128, lcm};
 
 fn magnitude(x: &BigInt) -> Option<u64> {
     x.magnitude().to_u64()
 }
 
 /// The gcd of the integers (non-negative; 0 for none or all zero); stops
-/// early at 1.
+/// early at 1 (the workspace's Lehmer gcd, [`zplane_poly::bigint::content`]).
 pub(crate) fn content<'a>(xs: impl IntoIterator<Item = &'a BigInt>) -> BigInt {
-    let mut g = 0u64;
-    let mut it = xs.into_iter();
-    while let Some(x) = it.next() {
-        match magnitude(x) {
-            Some(v) => {
-                g = gcd_u64(g, v);
-                if g == 1 {
-                    return BigInt::one();
-                }
-            }
-            None => {
-                let mut gb = BigInt::from(g).gcd(x);
-                for y in it {
-                    if gb.is_one() {
-                        break;
-                    }
-                    gb = gb.gcd(y);
-                }
-                return gb;
-            }
-        }
-    }
-    BigInt::from(g)
+    zplane_poly::bigint::content(xs)
 }
 
 /// The gcd of the numerators and the lcm of the denominators of `qs`.
@@ -78,13 +34,13 @@ pub(crate) fn content_parts<'a>(qs: impl Iterator<Item = &'a Q>) -> (BigInt, Big
             Some(w) => match magnitude(q.numer()) {
                 Some(v) => g = Some(gcd_u64(w, v)),
                 None => {
-                    gb = BigInt::from(w).gcd(q.numer());
+                    gb = gcd(&BigInt::from(w), q.numer());
                     g = None;
                 }
             },
             None => {
                 if !gb.is_one() {
-                    gb = gb.gcd(q.numer());
+                    gb = gcd(&gb, q.numer());
                 }
             }
         }
@@ -98,12 +54,12 @@ pub(crate) fn content_parts<'a>(qs: impl Iterator<Item = &'a Q>) -> (BigInt, Big
                 match next {
                     Some(x) => l = Some(x),
                     None => {
-                        lb = BigInt::from(w).lcm(d);
+                        lb = lcm(&BigInt::from(w), d);
                         l = None;
                     }
                 }
             }
-            None => lb = lb.lcm(d),
+            None => lb = lcm(&lb, d),
         }
     }
     (g.map_or(gb, BigInt::from), l.map_or(lb, BigInt::from))
@@ -117,27 +73,6 @@ pub(crate) fn mul_div_exact(x: &BigInt, f: &BigInt, g: &BigInt) -> BigInt {
     }
     let p = if f.is_one() { x.clone() } else { x * f };
     if g.is_one() { p } else { p / g }
-}
-
-fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
 }
 
 /// A rational from a numerator and a positive denominator that are

@@ -13,6 +13,7 @@
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
 use zplane_poly::Q;
+use zplane_poly::bigint::gcd_u128;
 
 use crate::dense::inv_mod;
 use crate::gcd::Cofactors;
@@ -66,13 +67,6 @@ fn divide(a: &mut [i64], k: u64) {
             *x /= k;
         }
     }
-}
-
-fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 /// Word-size primes below 2^31 (those of `fp`), as constants so that the

@@ -151,14 +151,7 @@ pub(crate) fn symmetric(x: &BigInt, m: &BigInt, half: &BigInt) -> BigInt {
 
 /// The content (gcd of the coefficients, positive; zero for the zero polynomial).
 pub(crate) fn content(a: &[BigInt]) -> BigInt {
-    let mut g = BigInt::zero();
-    for c in a {
-        g = g.gcd(c);
-        if g.is_one() {
-            break;
-        }
-    }
-    g
+    crate::bigint::content(a)
 }
 
 /// The primitive part with a positive leading coefficient.

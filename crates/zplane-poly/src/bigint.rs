@@ -1,4 +1,5 @@
-//! Lehmer's gcd for big integers, and rationals reduced through it.
+//! The big-integer gcd of the workspace: Lehmer's algorithm, word-size
+//! fast paths, contents of rows and rationals reduced through it.
 //!
 //! `num-bigint`'s gcd is Stein's binary algorithm: one pass over the whole
 //! number per bit removed. Lehmer's algorithm (Knuth, *TAOCP* vol. 2, 4.5.2,
@@ -8,14 +9,20 @@
 //! product of `[[0, 1], [1, -q]]`, so it is unimodular and the gcd is kept
 //! whatever the quotients are; Knuth's test `(x + A)/(y + C) = (x + B)/(y + D)`
 //! only makes them Euclid's own, so that every pass shrinks the numbers.
+//! Operands that fit a machine word take Stein's binary gcd on the word.
 //!
-//! The exact tables reduce each displayed rational once through [`reduced`],
-//! instead of after every operation.
+//! Every result is exact (no probabilistic step); the tests check it against
+//! `num-integer`'s binary gcd on random operands of up to 40 limbs and on
+//! Fibonacci neighbours, Euclid's worst case.
+//!
+//! Exact tables reduce each displayed rational once through [`reduced`]
+//! instead of after every operation; [`content`] and [`divide_out_content`]
+//! make integer rows primitive.
 
+use crate::coeff::Q;
 use num_bigint::{BigInt, BigUint, Sign};
 use num_integer::Integer;
-use num_traits::{One, Signed, Zero};
-use zplane_poly::Q;
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 fn from_limbs(v: &[u64]) -> BigUint {
     match v {
@@ -164,8 +171,39 @@ fn rem_word(v: &[u64], w: u64) -> u64 {
     r
 }
 
-/// Stein's binary gcd of two words.
-fn gcd_word(mut a: u64, mut b: u64) -> u64 {
+/// Stein's binary gcd of two words (`gcd(0, b) = b`).
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_poly::bigint::gcd_u64(12, 18), 6);
+/// assert_eq!(zplane_poly::bigint::gcd_u64(0, 7), 7);
+/// ```
+#[must_use]
+pub fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 || b == 0 {
+        return a | b;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    b >>= b.trailing_zeros();
+    while a != b {
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        b >>= b.trailing_zeros();
+    }
+    a << shift
+}
+
+/// Stein's binary gcd of two double words (`gcd(0, b) = b`).
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_poly::bigint::gcd_u128(1 << 100, 3 << 90), 1 << 90);
+/// ```
+#[must_use]
+pub fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     if a == 0 || b == 0 {
         return a | b;
     }
@@ -198,7 +236,7 @@ fn gcd_biguint(a: &BigUint, b: &BigUint) -> BigUint {
         // a >= b, both without leading zero limbs.
         match b.len() {
             0 => return from_limbs(&a),
-            1 => return BigUint::from(gcd_word(b[0], rem_word(&a, b[0]))),
+            1 => return BigUint::from(gcd_u64(b[0], rem_word(&a, b[0]))),
             _ => {}
         }
         let la = bit_len(&a);
@@ -222,34 +260,96 @@ fn gcd_biguint(a: &BigUint, b: &BigUint) -> BigUint {
     }
 }
 
-/// `gcd(a, b) >= 0`, with `gcd(0, 0) = 0`.
-pub(crate) fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
-    BigInt::from_biguint(Sign::Plus, gcd_biguint(a.magnitude(), b.magnitude()))
+/// `gcd(a, b) >= 0`, with `gcd(0, 0) = 0`, by Lehmer's algorithm (word
+/// operands by Stein's).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{bigint::gcd, BigInt};
+/// let f = BigInt::from(3u32).pow(200);
+/// assert_eq!(gcd(&(&f * 10), &(&f * -4)), &f * 2);
+/// assert_eq!(gcd(&BigInt::from(0), &BigInt::from(0)), BigInt::from(0));
+/// ```
+#[must_use]
+pub fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
+    let (ma, mb) = (a.magnitude(), b.magnitude());
+    if let (Some(x), Some(y)) = (ma.to_u64(), mb.to_u64()) {
+        return BigInt::from(gcd_u64(x, y));
+    }
+    BigInt::from_biguint(Sign::Plus, gcd_biguint(ma, mb))
 }
 
-/// The content `gcd` of a row (zero for a zero row), stopping at 1.
-pub(crate) fn content<'a>(row: impl IntoIterator<Item = &'a BigInt>) -> BigInt {
-    let mut g = BigInt::zero();
-    for x in row {
-        if !x.is_zero() {
-            g = gcd(&g, x);
-            if g.is_one() {
-                break;
+/// `lcm(a, b) >= 0`, zero when either is zero.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{bigint::lcm, BigInt};
+/// assert_eq!(lcm(&BigInt::from(-4), &BigInt::from(6)), BigInt::from(12));
+/// ```
+#[must_use]
+pub fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
+    if a.is_zero() || b.is_zero() {
+        return BigInt::zero();
+    }
+    let g = gcd(a, b);
+    (a / &g * b).abs()
+}
+
+/// The content `gcd` of a row (non-negative, zero for a zero row), stopping
+/// at 1; in a word while the entries fit one.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{bigint::content, BigInt};
+/// let row = [BigInt::from(12), BigInt::from(0), BigInt::from(-30)];
+/// assert_eq!(content(&row), BigInt::from(6));
+/// ```
+#[must_use]
+pub fn content<'a>(row: impl IntoIterator<Item = &'a BigInt>) -> BigInt {
+    let mut w = 0u64;
+    let mut it = row.into_iter();
+    for x in it.by_ref() {
+        match x.magnitude().to_u64() {
+            Some(v) => {
+                w = gcd_u64(w, v);
+                if w == 1 {
+                    return BigInt::one();
+                }
+            }
+            None => {
+                let mut g = gcd(&BigInt::from(w), x);
+                for y in it {
+                    if g.is_one() {
+                        break;
+                    }
+                    if !y.is_zero() {
+                        g = gcd(&g, y);
+                    }
+                }
+                return g;
             }
         }
     }
-    g
+    BigInt::from(w)
 }
 
 /// Divides a row by its content and returns the content (zero for a zero
 /// row, one when nothing was divided).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{bigint::divide_out_content, BigInt};
+/// let mut row = [BigInt::from(12), BigInt::from(-18), BigInt::from(0)];
+/// assert_eq!(divide_out_content(&mut row), BigInt::from(6));
+/// assert_eq!(row, [BigInt::from(2), BigInt::from(-3), BigInt::from(0)]);
+/// ```
 ///
 /// The candidate is the gcd of the two shortest entries (the content divides
 /// it, and short numbers are the cheap ones); each entry is divided by it,
 /// and a non-zero remainder lowers the candidate to `gcd(candidate,
 /// remainder)` and rescales the quotients already taken. One division per
 /// entry, where dividing by a content computed first needs two.
-pub(crate) fn divide_out_content(row: &mut [BigInt]) -> BigInt {
+pub fn divide_out_content(row: &mut [BigInt]) -> BigInt {
     let mut idx: Vec<usize> = (0..row.len()).filter(|&i| !row[i].is_zero()).collect();
     if idx.is_empty() {
         return BigInt::zero();
@@ -289,7 +389,17 @@ pub(crate) fn divide_out_content(row: &mut [BigInt]) -> BigInt {
 }
 
 /// `n / d` in lowest terms (`d != 0`), reduced by Lehmer's gcd.
-pub(crate) fn reduced(n: BigInt, d: BigInt) -> Q {
+///
+/// # Panics
+/// In debug builds, for `d = 0` (a caller's bug: the value is undefined).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{bigint::reduced, BigInt};
+/// assert_eq!(reduced(BigInt::from(6), BigInt::from(-4)).to_string(), "-3/2");
+/// ```
+#[must_use]
+pub fn reduced(n: BigInt, d: BigInt) -> Q {
     debug_assert!(!d.is_zero());
     if n.is_zero() {
         return Q::new_raw(n, BigInt::one());
@@ -300,7 +410,17 @@ pub(crate) fn reduced(n: BigInt, d: BigInt) -> Q {
 }
 
 /// The primitive integer multiple `c x`, `c > 0`, of a rational row, and `c`.
-pub(crate) fn primitive_row(row: &[Q]) -> (Vec<BigInt>, Q) {
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{bigint::primitive_row, BigInt, Q};
+/// let row = [Q::new(1.into(), 2.into()), Q::new((-3).into(), 4.into())];
+/// let (ints, c) = primitive_row(&row);
+/// assert_eq!(ints, [BigInt::from(2), BigInt::from(-3)]);
+/// assert_eq!(c, Q::from_integer(4.into()));
+/// ```
+#[must_use]
+pub fn primitive_row(row: &[Q]) -> (Vec<BigInt>, Q) {
     // lcm of the denominators, through the fast gcd.
     let mut l = BigInt::one();
     for x in row {
@@ -344,6 +464,14 @@ mod tests {
         let f = BigInt::from(3u32).pow(500);
         assert_eq!(gcd(&(&a * &f), &(&b * &f)), f);
         assert_eq!(reduced(i(6), i(-4)).to_string(), "-3/2");
+        // Word paths against the binary gcd of num-integer.
+        for (a, b) in [(0u64, 0u64), (0, 5), (48, 180), (u64::MAX, u64::MAX - 1), (1 << 63, 6)] {
+            assert_eq!(BigInt::from(gcd_u64(a, b)), BigInt::from(a).gcd(&BigInt::from(b)));
+            let (x, y) = (u128::from(a) << 40, (u128::from(b) * 3) << 20);
+            assert_eq!(BigInt::from(gcd_u128(x, y)), BigInt::from(x).gcd(&BigInt::from(y)));
+        }
+        assert_eq!(lcm(&i(0), &i(3)), i(0));
+        assert_eq!(lcm(&i(-6), &i(-4)), i(12));
     }
 
     /// Fibonacci neighbours `F_{k+1}, F_k` (all quotients 1) for every size
@@ -410,6 +538,8 @@ mod tests {
             let g = divide_out_content(&mut row);
             let want = x.gcd(&y);
             prop_assert_eq!(&g, &want);
+            prop_assert_eq!(content(&[x.clone(), BigInt::zero(), y.clone(), z.clone()]), want.clone());
+            prop_assert_eq!(lcm(&x, &y), x.lcm(&y));
             if !want.is_zero() {
                 prop_assert_eq!(&row[0] * &g, x);
                 prop_assert_eq!(&row[3] * &g, z);
