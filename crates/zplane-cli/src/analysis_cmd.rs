@@ -20,12 +20,13 @@ use zplane::tf::analysis::{
     bandwidth, bandwidth_half_power, bode, final_value, log_grid, margins, root_locus,
     step_info_of, trace,
 };
-use zplane::tf::{S, SamplePeriod, Tf, TfError, W, Z};
+use zplane::tf::{SamplePeriod, Tf, TfError, Z};
 
 use crate::error::CliError;
 use crate::{Output, input, json, layout, num};
-use zplane::tf::any::reduce_parts;
+use zplane::tf::Period;
 use zplane::tf::any::render::ratio_text;
+use zplane::tf::any::{AnyTf, Plane, Typed};
 
 fn expr_arg(help: &'static str) -> Arg {
     Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
@@ -135,15 +136,25 @@ fn z_domain(t: Option<&Q>) -> Result<Z, CliError> {
     })
 }
 
-/// Reads an exact function of `z` (or a constant).
+/// Reads an exact function of `z` (or a constant), with the sample period
+/// where given, as the library's typed value.
 fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<Tf<Z, Q>, CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
-    let (r, var) = input::ratio("<expr>", text)?;
-    if let Some(v) = var.filter(|v| *v != Var::Z) {
-        return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
+    let g = with_period(input::any_tf("<expr>", text, &[], Some(Plane::Z))?, t)?;
+    match g.to_typed().map_err(crate::show::tf_err)? {
+        Typed::Z(tf) => Ok(tf),
+        _ => Err(CliError::Failed { message: "internal: a function of z was expected".into() }),
     }
-    let (n, d) = reduce_parts(r.num.with_var(Var::Z), r.den.with_var(Var::Z));
-    Tf::try_new(n, d, z_domain(t)?).map_err(crate::show::tf_err)
+}
+
+/// The value with the sample period, where given.
+fn with_period(g: AnyTf, t: Option<&Q>) -> Result<AnyTf, CliError> {
+    match t {
+        Some(t) => g
+            .with_period(Period::exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?)
+            .map_err(crate::show::tf_err),
+        None => Ok(g),
+    }
 }
 
 fn period(m: &ArgMatches) -> Result<Option<Q>, CliError> {
@@ -797,38 +808,38 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     let n = m.get_one::<u32>("points").copied().unwrap_or(60) as usize;
     let w_plane = m.get_flag("w-plane");
-    let (r, var) = input::ratio("<expr>", text)?;
-    let var = var.unwrap_or(Var::Z);
-    let (num, den) = reduce_parts(r.num.with_var(var), r.den.with_var(var));
-    let title = format!("Bode diagram of G({}) = {}", var.name(), ratio_text(&num, &den));
+    let g = input::any_tf("<expr>", text, &[], None)?;
+    let title = format!("Bode diagram of G({}) = {g}", g.plane().name());
     let need_t = |what: &str| {
         CliError::bad(format!(
             "{what} needs --T: frequencies are in rad/s, and the sample period sets them"
         ))
     };
-    let d = match var {
-        Var::S => {
+    let typed = |g: AnyTf| g.to_typed().map_err(crate::show::tf_err);
+    let d = match g.plane() {
+        Plane::S => {
             if t.is_some() || w_plane {
                 return Err(CliError::bad(
                     "--T and --w-plane are for functions of z or w; a function of s has its own frequency axis",
                 ));
             }
-            let g = Tf::<S, Q>::try_new(num, den, S).map_err(crate::show::tf_err)?;
+            let Typed::S(g) = typed(g)? else { unreachable!("a function of s") };
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jω)".into())?
         }
-        Var::W => {
+        Plane::W => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of w"))?;
-            let sp =
-                SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
-            let g = Tf::<W, Q>::try_new(num, den, W::tustin(&sp)).map_err(crate::show::tf_err)?;
+            let Typed::W(g) = typed(with_period(g, Some(t))?)? else {
+                unreachable!("a function of w")
+            };
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jv), v the w-plane frequency (rad/s)".into())?
         }
-        _ => {
+        Plane::Z => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of z"))?;
-            let g =
-                Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?).map_err(crate::show::tf_err)?;
+            let Typed::Z(g) = typed(with_period(g, Some(t))?)? else {
+                unreachable!("a function of z")
+            };
             let ny = PI / q_to_f64(t);
             if w_plane {
                 let gw = g.to_w_tustin();

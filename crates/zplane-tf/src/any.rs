@@ -42,6 +42,7 @@
 //! ```
 
 mod c2d;
+mod ops;
 pub mod render;
 
 use std::fmt;
@@ -55,6 +56,7 @@ use zplane_sym::{RatFn, SymError, parse_ratfn, parse_ratio_sym_with};
 use crate::{DiffEq, Ode, S, SamplePeriod, Tf, TfError, W, Z};
 
 pub use c2d::Route;
+pub use ops::Typed;
 
 /// The plane a transfer function lives in: `s` (continuous), `z` (discrete)
 /// or `w` (the bilinear plane `w = c (z - 1)/(z + 1)`).

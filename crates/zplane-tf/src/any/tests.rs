@@ -205,3 +205,46 @@ fn forms_print_like_the_textbook() {
     assert_eq!(exact("1/(3z - 1)").approx_text().as_deref(), Some("0.333333/(z - 0.333333)"));
     assert_eq!(exact("1/(z - 0.5)").approx_text(), None);
 }
+
+#[test]
+fn algebra_lifts_to_the_common_kind() {
+    let spec = Parse { params: &["K"], ..Parse::default() };
+    let k = AnyTf::parse("K", &spec).unwrap();
+    let g = exact("1/(z - 1)");
+    // K/(z - 1) in series: symbolic, the declaration carried.
+    let l = k.series(&g).unwrap();
+    assert_eq!((l.kind(), l.to_string().as_str()), (CoeffKind::Symbolic, "K/(z - 1)"));
+    // Unity negative feedback: K/(z - 1 + K), by hand.
+    let one = exact("1");
+    let y = l.feedback(&one, crate::Sign::Negative).unwrap();
+    assert_eq!(y.to_string(), "K/(z + K - 1)");
+    // Exact with numeric: numeric; 1/(z - 1) + 1/(z - 1) = 2/(z - 1).
+    let f = g.to_f64().unwrap();
+    let s = g.parallel(&f).unwrap();
+    assert_eq!(s.kind(), CoeffKind::Numeric);
+    let (n, d) = s.numeric_parts().unwrap();
+    // Not reduced numerically: 2(z - 1)/(z - 1)^2.
+    assert_eq!((n.to_descending(), d.to_descending()), (vec![2.0, -2.0], vec![1.0, -2.0, 1.0]));
+    // Planes and periods must agree.
+    assert!(matches!(g.series(&exact("1/s")), Err(TfError::WrongDomain { .. })));
+    let a = g.clone().with_period(tenth()).unwrap();
+    let b = g.clone().with_period(Period::parse("0.2", &[]).unwrap()).unwrap();
+    assert!(matches!(a.series(&b), Err(TfError::SamplePeriodMismatch { .. })));
+    // Positive feedback of 1/(z - 1) with 1: 1/(z - 2), by hand.
+    assert_eq!(g.feedback(&one, crate::Sign::Positive).unwrap().to_string(), "1/(z - 2)");
+    // Symbolic time responses need numbers.
+    assert!(matches!(l.step(3), Err(TfError::Invalid { .. })));
+}
+
+#[test]
+fn typed_bridge_keeps_plane_and_period() {
+    let g = exact("1/(z - 0.5)").with_period(tenth()).unwrap();
+    let Typed::Z(tf) = g.to_typed().unwrap() else { panic!("a function of z") };
+    assert_eq!(tf.sample_period().exact(), Some(&q(1, 10)));
+    // Tustin's w-plane of T = 1/10: c = 2/T = 20.
+    let w = g.to_w().unwrap();
+    assert_eq!(w.w_scale(), Some(Q::from_integer(20.into())));
+    let Typed::W(tw) = w.to_typed().unwrap() else { panic!("a function of w") };
+    assert_eq!(tw.to_string(), w.to_string());
+    assert!(matches!(exact("1/s").to_typed().unwrap(), Typed::S(_)));
+}
