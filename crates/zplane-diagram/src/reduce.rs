@@ -319,7 +319,15 @@ impl Reduction {
     /// The atoms that occur in `Y(z)`.
     ///
     /// # Examples
-    /// See [`Atom`].
+    /// The sampled input `R*` drives `G`: `C(z) = G(z)R(z)`, with the atoms
+    /// `G` and the input's `R` (see [`Atom`]).
+    /// ```
+    /// # let d: zplane_diagram::Diagram = "input R\nsampler R* R\nblock G R*\noutput C G".parse()?;
+    /// let red = d.reduce()?;
+    /// let names: Vec<&str> = red.atoms().iter().map(|a| a.name()).collect();
+    /// assert_eq!(names, ["G", "R"]);
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
     #[must_use]
     pub fn atoms(&self) -> Vec<&Atom> {
         self.y.atoms()
@@ -328,7 +336,11 @@ impl Reduction {
     /// `Y(z) = …` in LaTeX.
     ///
     /// # Examples
-    /// See [`Reduction`].
+    /// ```
+    /// # let d: zplane_diagram::Diagram = "input R\nsampler R* R\nblock G R*\noutput C G".parse()?;
+    /// assert_eq!(d.reduce()?.latex(), "C(z) = G(z)R(z)");
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
     #[must_use]
     pub fn latex(&self) -> String {
         self.y.latex()
@@ -353,7 +365,18 @@ impl Reduction {
     /// [`DiagramError::NoSuchPort`] if the diagram has no input of that name.
     ///
     /// # Examples
-    /// See [`PulseTransfer`].
+    /// `C(z) = G(z)R(z)`, so `C(z)/R(z) = G(z)` (see also [`PulseTransfer`]).
+    /// ```
+    /// use zplane_diagram::PulseTransfer;
+    /// # let d: zplane_diagram::Diagram = "input R\nsampler R* R\nblock G R*\noutput C G".parse()?;
+    /// let red = d.reduce()?;
+    /// let PulseTransfer::Exists(e) = red.pulse_transfer("R")? else {
+    ///     panic!("R is sampled before G")
+    /// };
+    /// assert_eq!(e.to_string(), "C(z)/R(z) = G(z)");
+    /// assert!(red.pulse_transfer("U").is_err()); // no such input
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
     pub fn pulse_transfer(&self, input: &str) -> Result<PulseTransfer, DiagramError> {
         let ctx = &self.y.ctx;
         let d = &ctx.diagram;
@@ -412,7 +435,15 @@ impl Reduction {
     /// [`DiagramError::NoSuchPort`] when the diagram has no input or several.
     ///
     /// # Examples
-    /// See [`Reduction`].
+    /// Without the sampler, `R` meets `G` first: `C(z) = RG(z)` and no pulse
+    /// transfer function exists (textbook section 4.3).
+    /// ```
+    /// # let d: zplane_diagram::Diagram = "input R\nsampler R* R\nblock G R*\noutput C G".parse()?;
+    /// assert_eq!(d.reduce()?.pulse_tf()?.to_string(), "C(z)/R(z) = G(z)");
+    /// let open: zplane_diagram::Diagram = "input R\nblock G R\nsampler C* G\noutput C C*".parse()?;
+    /// assert!(open.reduce()?.pulse_tf().is_err());
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
     pub fn pulse_tf(&self) -> Result<Expression, DiagramError> {
         let input = self.only_input()?;
         match self.pulse_transfer(&input)? {
@@ -529,7 +560,14 @@ impl Diagram {
     /// when a loop's determinant is identically zero.
     ///
     /// # Examples
-    /// See [`Reduction`].
+    /// The unity loop with a sampled error (textbook Fig. 4.11):
+    /// `C(z)/R(z) = G(z)/(1 + G(z))`. See also [`Reduction`].
+    /// ```
+    /// let d: zplane_diagram::Diagram =
+    ///     "input R\nsum E +R -G\nsampler E* E\nblock G E*\noutput C G".parse()?;
+    /// assert_eq!(d.reduce()?.pulse_tf()?.to_string(), "C(z)/R(z) = G(z)/(1 + G(z))");
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
     pub fn reduce(&self) -> Result<Reduction, DiagramError> {
         match self.outputs().as_slice() {
             [y] => reduce(self, *y),
