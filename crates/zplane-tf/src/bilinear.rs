@@ -80,6 +80,16 @@ impl<C: FieldCoeff> Tf<W, C> {
     /// # Errors
     /// [`TfError::NoSamplePeriod`] when it remembers none; use
     /// [`to_z_with`](Self::to_z_with).
+    ///
+    /// # Examples
+    /// The w-plane image of Tustin's map goes back to the same `G(z)`, exactly.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("0.1903/(z - 0.9048)", Z::new(0.1))?;
+    /// assert_eq!(g.to_w_tustin().to_z()?, g);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn to_z(&self) -> Result<Tf<Z, C>, TfError> {
         let t = self.domain.sample_period().ok_or(TfError::NoSamplePeriod)?.clone();
         Ok(self.to_z_with(t))
@@ -87,6 +97,17 @@ impl<C: FieldCoeff> Tf<W, C> {
 
     /// Maps back to the z-plane, `G(z) = G(w)` at `w = c (z-1)/(z+1)`, giving
     /// the result the sample period `t`.
+    ///
+    /// # Examples
+    /// With `c = 1`, `w = (z - 1)/(z + 1)`: `1/(w + 1)` is `(z + 1)/(2z)` (by hand).
+    /// ```
+    /// use zplane_tf::{SamplePeriod, Tf, W};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<W, Q>::parse("1/(w + 1)", W::unit())?;
+    /// let z = g.to_z_with(SamplePeriod::new(1.0));
+    /// assert_eq!(z.to_string(), "(0.5z + 0.5)/z");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn to_z_with(&self, t: SamplePeriod) -> Tf<Z, C> {
         let c: C = scale_in(self.domain.scale());
@@ -115,6 +136,13 @@ pub fn warp(omega: f64, t: f64) -> f64 {
 }
 
 /// The inverse warping `ω = (2/T) atan(vT/2)`.
+///
+/// # Examples
+/// `v = 2/T` is `ωT/2 = atan(1) = π/4`, so `ω = π/(2T)` (by hand).
+/// ```
+/// let w = zplane_tf::unwarp(20.0, 0.1);
+/// assert!((w - std::f64::consts::PI / 0.2).abs() < 1e-12);
+/// ```
 #[must_use]
 pub fn unwarp(v: f64, t: f64) -> f64 {
     (2.0 / t) * (v * t / 2.0).atan()

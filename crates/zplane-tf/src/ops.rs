@@ -40,6 +40,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Errors
     /// [`TfError::SamplePeriodMismatch`] / [`TfError::WScaleMismatch`].
+    ///
+    /// # Examples
+    /// `1/(z - 1) + 1/(z + 1) = 2z/(z^2 - 1)` (by hand).
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 1)", Z::new(0.1))?;
+    /// let h = Tf::<Z, Q>::parse("1/(z + 1)", Z::new(0.1))?;
+    /// assert_eq!(g.try_add(&h)?.to_string(), "2z/(z^2 - 1)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn try_add(&self, rhs: &Self) -> Result<Self, TfError> {
         let domain = self.domain.unify(&rhs.domain)?;
         // a/b + c/d = (a d + c b)/(b d), or (a + c)/b over a shared denominator.
@@ -53,6 +64,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Errors
     /// [`TfError::SamplePeriodMismatch`] / [`TfError::WScaleMismatch`].
+    ///
+    /// # Examples
+    /// `1/(z - 1) - 1/(z + 1) = 2/(z^2 - 1)` (by hand).
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 1)", Z::new(0.1))?;
+    /// let h = Tf::<Z, Q>::parse("1/(z + 1)", Z::new(0.1))?;
+    /// assert_eq!(g.try_sub(&h)?.to_string(), "2/(z^2 - 1)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn try_sub(&self, rhs: &Self) -> Result<Self, TfError> {
         let domain = self.domain.unify(&rhs.domain)?;
         // a/b - c/d = (a d - c b)/(b d)
@@ -66,6 +88,18 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Errors
     /// [`TfError::SamplePeriodMismatch`] / [`TfError::WScaleMismatch`].
+    ///
+    /// # Examples
+    /// Exact kinds cancel common factors: `(z - 0.5)/z · 1/(z - 0.5) = 1/z`.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("(z - 0.5)/z", Z::new(0.1))?;
+    /// let h = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1))?;
+    /// assert_eq!(g.try_mul(&h)?.to_string(), "1/z");
+    /// assert!(g.try_mul(&h.with_domain(Z::new(0.2))).is_err()); // periods differ
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn try_mul(&self, rhs: &Self) -> Result<Self, TfError> {
         let domain = self.domain.unify(&rhs.domain)?;
         // (a/b)(c/d) = (a c)/(b d)
@@ -76,6 +110,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Errors
     /// [`TfError::ZeroInverse`] when `rhs` is zero, and the domain mismatches.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1))?;
+    /// let h = Tf::<Z, Q>::parse("z/(z - 0.5)", Z::new(0.1))?;
+    /// assert_eq!(g.try_div(&h)?.to_string(), "1/z");
+    /// assert!(g.try_div(&Tf::zero(Z::new(0.1))).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn try_div(&self, rhs: &Self) -> Result<Self, TfError> {
         let domain = self.domain.unify(&rhs.domain)?;
         if rhs.is_zero() {
@@ -108,6 +153,15 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Panics
     /// For the zero function; use [`try_inv`](Self::try_inv) for input.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "1/(s + 2)".parse()?;
+    /// assert_eq!(g.inv().to_string(), "s + 2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn inv(&self) -> Self {
         self.try_inv().unwrap_or_else(|e| panic!("{e}"))
@@ -135,12 +189,30 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Panics
     /// For a negative power of the zero function; use [`try_pow`](Self::try_pow).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 1)", Z::new(1.0))?;
+    /// assert_eq!(g.pow(2).to_string(), "1/(z^2 - 2z + 1)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn pow(&self, n: i32) -> Self {
         self.try_pow(n).unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// Multiplies by a scalar.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::{q, Q};
+    /// let g = Tf::<Z, Q>::parse("z/(z - 0.368)", Z::new(0.5))?;
+    /// assert_eq!(g.scale(&q("0.316")?).to_string(), "0.316z/(z - 0.368)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn scale(&self, k: &C) -> Self {
         if k.is_zero() {

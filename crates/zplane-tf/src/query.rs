@@ -30,12 +30,30 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     }
 
     /// Whether `deg num <= deg den`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// assert!("(s + 2)/(s + 1)".parse::<Tf<S, Q>>()?.is_proper());
+    /// assert!(!"s^2/(s + 1)".parse::<Tf<S, Q>>()?.is_proper());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn is_proper(&self) -> bool {
         self.relative_degree() >= 0
     }
 
     /// Whether `deg num < deg den`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// assert!("1/(s + 1)".parse::<Tf<S, Q>>()?.is_strictly_proper());
+    /// assert!(!"(s + 2)/(s + 1)".parse::<Tf<S, Q>>()?.is_strictly_proper());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn is_strictly_proper(&self) -> bool {
         self.relative_degree() > 0
@@ -43,6 +61,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
 
     /// The high-frequency gain `k` of `k ∏(x - z_i)/∏(x - p_i)`: the ratio of
     /// the leading coefficients (exact for exact kinds).
+    ///
+    /// # Examples
+    /// The stored denominator is monic, so `(3z + 1)/(2z - 1) =
+    /// 1.5 (z + 1/3)/(z - 1/2)` has gain 1.5 (by hand).
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("(3z + 1)/(2z - 1)", Z::new(1.0))?;
+    /// assert_eq!(g.gain().to_string(), "3/2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn gain(&self) -> C {
         // The denominator is monic.
@@ -73,6 +102,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     /// For floats a root at the point is accepted when the remainder of the
     /// division by `(x - x0)` is within `tol` relative to the largest
     /// coefficient magnitude; see [`system_type_within`](Self::system_type_within).
+    ///
+    /// # Examples
+    /// The double integrator behind a hold, `(z + 1)/(z - 1)^2` (Example
+    /// 4.6.1), is of type 2; `0.1/(z - 0.9)` of type 0.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// assert_eq!(Tf::<Z, Q>::parse("(z + 1)/(z - 1)^2", Z::new(1.0))?.system_type(), 2);
+    /// assert_eq!(Tf::<Z, Q>::parse("0.1/(z - 0.9)", Z::new(1.0))?.system_type(), 0);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn system_type(&self) -> usize
     where
@@ -82,6 +122,17 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     }
 
     /// The system type, with the tolerance for float coefficients stated.
+    ///
+    /// # Examples
+    /// A pole at `z = 1 + 1e-12` is at `z = 1` to a tolerance of `1e-9`
+    /// relative, not to `1e-14`.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::{Poly, Tol};
+    /// let g = Tf::new(Poly::constant(1.0), Poly::from_descending([1.0, -(1.0 + 1e-12)]), Z::new(1.0));
+    /// assert_eq!(g.system_type_within(Tol { abs: 0.0, rel: 1e-9 }), 1);
+    /// assert_eq!(g.system_type_within(Tol { abs: 0.0, rel: 1e-14 }), 0);
+    /// ```
     #[must_use]
     pub fn system_type_within(&self, tol: Tol) -> usize
     where
@@ -136,6 +187,19 @@ impl<D: Domain, C: FieldCoeff + ToComplex> Tf<D, C> {
     ///
     /// # Errors
     /// As [`poles`](Self::poles).
+    ///
+    /// # Examples
+    /// Example 4.3.11 (golden `002.4.3.11.zeros`): `z^2 - z + 0.02` has the real
+    /// zeros `1/2 ± sqrt(23)/10`, 0.9795831523 and 0.02041684767.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)", Z::new(1.0))?;
+    /// let z = g.zeros()?;
+    /// assert!((z[0].value.re - 0.9795831523).abs() < 1e-9 && z[0].value.im == 0.0);
+    /// assert!((z[1].value.re - 0.02041684767).abs() < 1e-9);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn zeros(&self) -> Result<Vec<Root>, TfError> {
         roots_or_none(&self.num)
     }
@@ -152,6 +216,15 @@ impl<C: FieldCoeff> Tf<Z, C> {
     /// Whether the function is causal: in the z-plane, proper (no more zeros
     /// than poles). The exam's `CFF(z) = NSD(z)^-1 = (z - A1)/B1` and
     /// `G_dr(z) = 1` read as controllers are not.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// assert!(Tf::<Z, Q>::parse("0.0438/(z - 0.8861)", Z::new(0.0002))?.is_causal());
+    /// assert!(!Tf::<Z, Q>::parse("(z - 0.8861)/0.0438", Z::new(0.0002))?.is_causal());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn is_causal(&self) -> bool {
         self.is_proper()
@@ -161,6 +234,16 @@ impl<C: FieldCoeff> Tf<Z, C> {
     ///
     /// # Errors
     /// [`TfError::NonCausal`] for an improper function.
+    ///
+    /// # Examples
+    /// `0.1/(z - 0.9) = 0.1 z^-1/(1 - 0.9 z^-1)` answers one sample late.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// assert_eq!(Tf::<Z, Q>::parse("0.1/(z - 0.9)", Z::new(0.1))?.delay()?, 1);
+    /// assert!(Tf::<Z, Q>::parse("z^2/(z - 0.9)", Z::new(0.1))?.delay().is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn delay(&self) -> Result<usize, TfError> {
         let r = self.relative_degree();
         if r < 0 {
