@@ -16,6 +16,22 @@
 //! # Ok::<(), zplane::Error>(())
 //! ```
 //!
+//! The [`prelude`] holds the verbs by task — `c2d`, `feedback`, `step`,
+//! `margins`, `root_locus`, `jury`, … — and every result prints
+//! (`Display`). Example 4.6.2 of the textbook: `k/(s(s + 2))` sampled
+//! without a hold at `T = 0.5 s`, and the gain where the loop goes unstable:
+//!
+//! ```
+//! use zplane::prelude::*;
+//!
+//! let imp = C2dOptions { method: C2dMethod::Impulse, ..Default::default() };
+//! let rl = root_locus(&c2d(&"1/(s (s + 2))".parse()?, 0.5, &imp)?)?;
+//! // Golden 002.4.6.2.crossing: k = 4 coth(1/2) = 8.655813655.
+//! assert!((rl.critical_gain().unwrap().to_f64() - 8.655813655).abs() < 1e-6);
+//! assert_eq!(rl.to_string().lines().last(), Some("stable for 0 < K < 8.65581"));
+//! # Ok::<(), zplane::Error>(())
+//! ```
+//!
 //! # Parts
 //! * [`poly`]: univariate polynomials over any coefficient field, exact
 //!   rationals ([`Q`](poly::Q)), roots, the expression parser and printer.
@@ -65,6 +81,7 @@ pub mod prelude {
     //! | task | names |
     //! |------|-------|
     //! | build from text | [`Poly`]`: FromStr`, [`Tf::parse`], [`q`], [`parse_poly_sym`], [`parse_ratio_sym`], [`Diagram::parse`] |
+    //! | print | `Display` on every result; [`display_roots`] for a list of roots |
     //! | convert | [`c2d`](fn@c2d), [`d2c`] ([`C2dOptions`], [`C2dMethod`]), `Tf::to_w`, `Tf::to_w_tustin` |
     //! | connect | [`series`], [`parallel`], [`feedback`], [`unity_feedback`] ([`Sign`]) |
     //! | respond | [`step`], [`impulse`], [`lsim`], [`step_info`], [`inverse_z`], [`step_transform`] |
@@ -95,6 +112,7 @@ pub mod prelude {
     //! ```
 
     // Numbers, polynomials and text.
+    pub use zplane_poly::roots::display_roots;
     pub use zplane_poly::{Complex64, Poly, Q, Root, Tol, Var, q};
     pub use zplane_sym::{RatFn, Symbol, parse_poly_sym, parse_ratio_sym};
 
