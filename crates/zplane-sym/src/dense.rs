@@ -23,6 +23,12 @@ use num_integer::Integer;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use zplane_poly::Q;
 
+// Products and exact quotients of dense integer polynomials are
+// `zplane-poly`'s (word-size fast paths, Kronecker substitution).
+pub(crate) use zplane_poly::factor::zpoly::{
+    div_exact as div_exact_z, div_exact_i64, div_exact_i128, mul as mul_z,
+};
+
 use crate::error::SymError;
 use crate::gcd::Cofactors;
 use crate::mpoly::{MPoly, Monomial, content_parts};
@@ -88,153 +94,6 @@ fn trim(c: &mut Vec<BigInt>) {
         c.pop();
     }
 }
-
-fn max_bits(c: &[BigInt]) -> u64 {
-    c.iter().map(BigInt::bits).max().unwrap_or(0)
-}
-
-fn to_i64(c: &[BigInt]) -> Option<Vec<i64>> {
-    c.iter().map(ToPrimitive::to_i64).collect()
-}
-
-fn to_i128(c: &[BigInt]) -> Option<Vec<i128>> {
-    c.iter().map(ToPrimitive::to_i128).collect()
-}
-
-/// The product of two dense integer polynomials.
-pub(crate) fn mul_z(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
-    if a.is_empty() || b.is_empty() {
-        return Vec::new();
-    }
-    let n = a.len() + b.len() - 1;
-    let len_bits = 64 - (a.len().min(b.len()) as u64).leading_zeros() as u64;
-    // Every partial sum is bounded by min(len) · max|a| · max|b|.
-    if max_bits(a) + max_bits(b) + len_bits < 126 {
-        if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
-            let mut c = vec![0i128; n];
-            for (i, &xi) in x.iter().enumerate() {
-                if xi == 0 {
-                    continue;
-                }
-                for (j, &yj) in y.iter().enumerate() {
-                    c[i + j] += xi * yj;
-                }
-            }
-            let mut out: Vec<BigInt> = c.into_iter().map(BigInt::from).collect();
-            trim(&mut out);
-            return out;
-        }
-    }
-    let mut c = vec![BigInt::zero(); n];
-    for (i, x) in a.iter().enumerate() {
-        if x.is_zero() {
-            continue;
-        }
-        for (j, y) in b.iter().enumerate() {
-            c[i + j] += x * y;
-        }
-    }
-    trim(&mut c);
-    c
-}
-
-/// The exact quotient `a / b` over Z, or `None` when `b` does not divide `a`
-/// in Z[x] (`b` non-zero).
-pub(crate) fn div_exact_z(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
-    if a.is_empty() {
-        return Some(Vec::new());
-    }
-    if a.len() < b.len() {
-        return None;
-    }
-    if let (Some(x), Some(y)) = (to_i64(a), to_i64(b)) {
-        // A possible overflow (`Err`) falls through to the wider words.
-        if let Ok(q) = div_exact_i64(&x, &y) {
-            return q.map(|q| q.into_iter().map(BigInt::from).collect());
-        }
-    }
-    if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
-        if let Ok(q) = div_exact_i128(&x, &y) {
-            return q.map(|q| q.into_iter().map(BigInt::from).collect());
-        }
-    }
-    let (db, lc) = (b.len() - 1, &b[b.len() - 1]);
-    let mut r = a.to_vec();
-    let qn = a.len() - db;
-    let mut q = vec![BigInt::zero(); qn];
-    for k in (0..qn).rev() {
-        let top = &r[k + db];
-        if top.is_zero() {
-            continue;
-        }
-        let (t, rem) = top.div_rem(lc);
-        if !rem.is_zero() {
-            return None;
-        }
-        for (j, bj) in b.iter().enumerate().take(db) {
-            r[k + j] -= &t * bj;
-        }
-        r[k + db] = BigInt::zero();
-        q[k] = t;
-    }
-    if r.iter().any(|x| !x.is_zero()) {
-        return None;
-    }
-    trim(&mut q);
-    Some(q)
-}
-
-macro_rules! div_exact_word {
-    ($name:ident, $t:ty, $limit:expr) => {
-        /// Exact division in machine words: `Err` when the running bound on
-        /// the remainder's coefficients (the largest of `a` plus, for each
-        /// quotient coefficient found, its size times the largest of `b`)
-        /// could pass the word size, `Ok(None)` when not divisible. Within
-        /// the bound no product or difference overflows, so the inner loop
-        /// needs no checks.
-        #[allow(clippy::result_unit_err)]
-        pub(crate) fn $name(a: &[$t], b: &[$t]) -> Result<Option<Vec<$t>>, ()> {
-            let (db, lc) = (b.len() - 1, b[b.len() - 1]);
-            let maxb = b.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
-            let mut bound = a.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
-            if bound >= $limit || maxb >= $limit {
-                return Err(());
-            }
-            let mut r = a.to_vec();
-            let qn = a.len() - db;
-            let mut q = vec![0 as $t; qn];
-            for k in (0..qn).rev() {
-                let top = r[k + db];
-                if top == 0 {
-                    continue;
-                }
-                if top % lc != 0 {
-                    return Ok(None);
-                }
-                let t = top / lc;
-                bound = bound.saturating_add((t.unsigned_abs() as u128).saturating_mul(maxb));
-                if bound >= $limit {
-                    return Err(());
-                }
-                for j in 0..db {
-                    r[k + j] = r[k + j].wrapping_sub(t.wrapping_mul(b[j]));
-                }
-                r[k + db] = 0;
-                q[k] = t;
-            }
-            if r.iter().any(|&x| x != 0) {
-                return Ok(None);
-            }
-            while q.last() == Some(&0) {
-                q.pop();
-            }
-            Ok(Some(q))
-        }
-    };
-}
-
-div_exact_word!(div_exact_i64, i64, 1u128 << 62);
-div_exact_word!(div_exact_i128, i128, 1u128 << 126);
 
 /// The content (gcd of the coefficients, positive) of a non-zero polynomial.
 pub(crate) fn content_z(a: &[BigInt]) -> BigInt {

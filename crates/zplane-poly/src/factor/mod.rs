@@ -26,7 +26,8 @@
 mod cz;
 mod hensel;
 mod recombine;
-pub(crate) mod zpoly;
+#[doc(hidden)]
+pub mod zpoly;
 
 use std::fmt;
 

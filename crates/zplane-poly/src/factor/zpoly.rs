@@ -1,10 +1,11 @@
 //! Dense polynomials over `Z` and over `Z/M` for a big modulus `M`, as
 //! ascending `Vec<BigInt>` with no trailing zeros: the arithmetic of Hensel
-//! lifting and recombination.
+//! lifting and recombination, and the workspace's one dense `Z[x]` product
+//! and exact quotient (also behind `zplane-sym`'s univariate fast path).
 
 use num_bigint::{BigInt, BigUint};
 use num_integer::Integer;
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// Drops trailing zeros.
 pub(crate) fn trim(a: &mut Vec<BigInt>) {
@@ -13,17 +14,57 @@ pub(crate) fn trim(a: &mut Vec<BigInt>) {
     }
 }
 
+fn max_bits(c: &[BigInt]) -> u64 {
+    c.iter().map(BigInt::bits).max().unwrap_or(0)
+}
+
+fn to_i64(c: &[BigInt]) -> Option<Vec<i64>> {
+    c.iter().map(ToPrimitive::to_i64).collect()
+}
+
+fn to_i128(c: &[BigInt]) -> Option<Vec<i128>> {
+    c.iter().map(ToPrimitive::to_i128).collect()
+}
+
 /// The product: by Kronecker substitution (both polynomials packed into one
 /// integer each, one big-integer product, unpacked) when the coefficients are
-/// non-negative and the product is large, else schoolbook.
-pub(crate) fn mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+/// non-negative and the product is large, in `i128` when every partial sum
+/// fits (checked from the sizes), else schoolbook over `BigInt`. Exact.
+///
+/// ```
+/// use zplane_poly::BigInt;
+/// use zplane_poly::factor::zpoly::mul;
+/// let v = |c: &[i64]| c.iter().map(|&x| BigInt::from(x)).collect::<Vec<_>>();
+/// // (1 + x)(-1 + x) = -1 + x^2
+/// assert_eq!(mul(&v(&[1, 1]), &v(&[-1, 1])), v(&[-1, 0, 1]));
+/// ```
+pub fn mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     if a.is_empty() || b.is_empty() {
         return Vec::new();
     }
     if a.len().min(b.len()) >= KRONECKER_MIN_LEN && a.iter().chain(b).all(|c| !c.is_negative()) {
         return mul_kronecker(a, b);
     }
-    let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];
+    let n = a.len() + b.len() - 1;
+    let len_bits = 64 - u64::from((a.len().min(b.len()) as u64).leading_zeros());
+    // Every partial sum is bounded by min(len) · max|a| · max|b|.
+    if max_bits(a) + max_bits(b) + len_bits < 126 {
+        if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
+            let mut c = vec![0i128; n];
+            for (i, &xi) in x.iter().enumerate() {
+                if xi == 0 {
+                    continue;
+                }
+                for (j, &yj) in y.iter().enumerate() {
+                    c[i + j] += xi * yj;
+                }
+            }
+            let mut out: Vec<BigInt> = c.into_iter().map(BigInt::from).collect();
+            trim(&mut out);
+            return out;
+        }
+    }
+    let mut c = vec![BigInt::zero(); n];
     for (i, x) in a.iter().enumerate() {
         if x.is_zero() {
             continue;
@@ -172,30 +213,110 @@ pub(crate) fn primitive(a: &[BigInt]) -> Vec<BigInt> {
     a.iter().map(|c| c / &g).collect()
 }
 
-/// The exact quotient `a / b` over `Z` when `b` divides `a`, else `None`
-/// (stops at the first leading term that does not divide).
-pub(crate) fn div_exact(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
-    if a.len() < b.len() {
-        return if a.is_empty() { Some(Vec::new()) } else { None };
+/// The exact quotient `a / b` over `Z` (`b` non-zero), or `None` when `b`
+/// does not divide `a` in `Z[x]`: in `i64` or `i128` words when a running
+/// bound shows no overflow can occur, else over `BigInt`. Exact.
+///
+/// ```
+/// use zplane_poly::BigInt;
+/// use zplane_poly::factor::zpoly::div_exact;
+/// let v = |c: &[i64]| c.iter().map(|&x| BigInt::from(x)).collect::<Vec<_>>();
+/// assert_eq!(div_exact(&v(&[-1, 0, 1]), &v(&[1, 1])), Some(v(&[-1, 1])));
+/// assert_eq!(div_exact(&v(&[1, 0, 1]), &v(&[1, 1])), None);
+/// ```
+#[must_use]
+pub fn div_exact(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
+    if a.is_empty() {
+        return Some(Vec::new());
     }
-    let db = b.len() - 1;
-    let lb = &b[db];
+    if a.len() < b.len() {
+        return None;
+    }
+    if let (Some(x), Some(y)) = (to_i64(a), to_i64(b)) {
+        // A possible overflow (`Err`) falls through to the wider words.
+        if let Ok(q) = div_exact_i64(&x, &y) {
+            return q.map(|q| q.into_iter().map(BigInt::from).collect());
+        }
+    }
+    if let (Some(x), Some(y)) = (to_i128(a), to_i128(b)) {
+        if let Ok(q) = div_exact_i128(&x, &y) {
+            return q.map(|q| q.into_iter().map(BigInt::from).collect());
+        }
+    }
+    let (db, lc) = (b.len() - 1, &b[b.len() - 1]);
     let mut r = a.to_vec();
-    let mut q = vec![BigInt::zero(); a.len() - db];
-    for k in (0..q.len()).rev() {
-        let (t, rem) = r[k + db].div_rem(lb);
+    let qn = a.len() - db;
+    let mut q = vec![BigInt::zero(); qn];
+    for k in (0..qn).rev() {
+        let top = &r[k + db];
+        if top.is_zero() {
+            continue;
+        }
+        let (t, rem) = top.div_rem(lc);
         if !rem.is_zero() {
             return None;
         }
-        if !t.is_zero() {
-            for j in 0..db {
-                r[k + j] -= &t * &b[j];
-            }
+        for (j, bj) in b.iter().enumerate().take(db) {
+            r[k + j] -= &t * bj;
         }
+        r[k + db] = BigInt::zero();
         q[k] = t;
     }
-    if r[..db].iter().any(|x| !x.is_zero()) {
+    if r.iter().any(|x| !x.is_zero()) {
         return None;
     }
+    trim(&mut q);
     Some(q)
 }
+
+macro_rules! div_exact_word {
+    ($name:ident, $t:ty, $limit:expr) => {
+        /// Exact division in machine words: `Err` when the running bound on
+        /// the remainder's coefficients (the largest of `a` plus, for each
+        /// quotient coefficient found, its size times the largest of `b`)
+        /// could pass the word size, `Ok(None)` when not divisible. Within
+        /// the bound no product or difference overflows, so the inner loop
+        /// needs no checks.
+        #[allow(clippy::result_unit_err)]
+        pub fn $name(a: &[$t], b: &[$t]) -> Result<Option<Vec<$t>>, ()> {
+            let (db, lc) = (b.len() - 1, b[b.len() - 1]);
+            let maxb = b.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
+            let mut bound = a.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0) as u128;
+            if bound >= $limit || maxb >= $limit {
+                return Err(());
+            }
+            let mut r = a.to_vec();
+            let qn = a.len() - db;
+            let mut q = vec![0 as $t; qn];
+            for k in (0..qn).rev() {
+                let top = r[k + db];
+                if top == 0 {
+                    continue;
+                }
+                if top % lc != 0 {
+                    return Ok(None);
+                }
+                let t = top / lc;
+                bound = bound.saturating_add((t.unsigned_abs() as u128).saturating_mul(maxb));
+                if bound >= $limit {
+                    return Err(());
+                }
+                for j in 0..db {
+                    r[k + j] = r[k + j].wrapping_sub(t.wrapping_mul(b[j]));
+                }
+                r[k + db] = 0;
+                q[k] = t;
+            }
+            if r.iter().any(|&x| x != 0) {
+                return Ok(None);
+            }
+            while q.last() == Some(&0) {
+                q.pop();
+            }
+            Ok(Some(q))
+        }
+    };
+}
+
+div_exact_word!(div_exact_i64, i64, 1u128 << 62);
+div_exact_word!(div_exact_i128, i128, 1u128 << 126);
