@@ -199,19 +199,49 @@ pub(crate) fn primitive_int(p: &Poly<Q>) -> Vec<BigInt> {
     v
 }
 
-/// The sign of `p(x)` for an integer polynomial and a rational `x`, from the
-/// integer `d^n p(n/d)` (`d > 0`).
-pub(crate) fn sign_at(c: &[BigInt], x: &Q) -> Ordering {
-    if c.is_empty() {
-        return Ordering::Equal;
-    }
-    let (num, den) = (x.numer(), x.denom());
-    let n = c.len() - 1;
-    let mut acc = c[n].clone();
-    let mut dp = BigInt::one();
-    for k in (0..n).rev() {
-        dp *= den;
-        acc = acc * num + &c[k] * &dp;
+/// The sign of `p(x)`, exactly, for an integer polynomial `c` (ascending)
+/// and a rational `x`: the sign of the integer `d^n p(n/d)` (`d > 0`). The
+/// zero polynomial has sign `Equal` everywhere.
+///
+/// ```
+/// use std::cmp::Ordering;
+/// use zplane_poly::{BigInt, Q};
+/// use zplane_poly::realroots::sign_at;
+/// // x^2 - 2 at 3/2: 9/4 - 2 > 0; at 7/5: 49/25 - 2 < 0.
+/// let p = [BigInt::from(-2), BigInt::from(0), BigInt::from(1)];
+/// assert_eq!(sign_at(&p, &Q::new(3.into(), 2.into())), Ordering::Greater);
+/// assert_eq!(sign_at(&p, &Q::new(7.into(), 5.into())), Ordering::Less);
+/// ```
+#[must_use]
+pub fn sign_at(c: &[BigInt], x: &Q) -> Ordering {
+    sign_at_nd(c, x.numer(), x.denom())
+}
+
+/// The sign of `p(n/d)` for `d > 0`, from `d^deg p(n/d)` in integers (no
+/// fraction formed), as [`sign_at`]: for bisections that keep a common
+/// denominator.
+///
+/// ```
+/// use std::cmp::Ordering;
+/// use zplane_poly::BigInt;
+/// use zplane_poly::realroots::sign_at_nd;
+/// // x - 1/2 at 2/4 is zero.
+/// let p = [BigInt::from(-1), BigInt::from(2)];
+/// assert_eq!(sign_at_nd(&p, &BigInt::from(2), &BigInt::from(4)), Ordering::Equal);
+/// ```
+#[must_use]
+pub fn sign_at_nd(c: &[BigInt], n: &BigInt, d: &BigInt) -> Ordering {
+    let Some(last) = c.last() else { return Ordering::Equal };
+    let mut acc = last.clone();
+    let mut dpow = BigInt::one();
+    for a in c.iter().rev().skip(1) {
+        acc *= n;
+        if d.is_one() {
+            acc += a;
+        } else {
+            dpow *= d;
+            acc += a * &dpow;
+        }
     }
     acc.sign_ord()
 }

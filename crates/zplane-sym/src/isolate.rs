@@ -19,7 +19,7 @@ use std::cmp::Ordering;
 
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{Signed, ToPrimitive, Zero};
 use zplane_poly::{Poly, Q};
 
 use crate::dense::{div_exact_z, gcd_z, primitive_z};
@@ -36,17 +36,7 @@ pub(crate) enum IsoRoot {
 /// `sign(p(x))` for ascending integer coefficients `p` and a rational `x`,
 /// from `d^n p(n/d)` evaluated in integers (`d > 0`).
 pub(crate) fn sign_at(p: &[BigInt], x: &Q) -> i32 {
-    sign_at_nd(p, x.numer(), x.denom())
-}
-
-fn sign(x: &BigInt) -> i32 {
-    if x.is_positive() {
-        1
-    } else if x.is_negative() {
-        -1
-    } else {
-        0
-    }
+    zplane_poly::realroots::sign_at(p, x) as i32
 }
 
 /// The distinct real roots of a square-free integer polynomial (ascending
@@ -160,21 +150,9 @@ pub(crate) fn rational_root_in(p: &[BigInt], lo: &mut Q, hi: &mut Q) -> Option<Q
     (cand > *lo && cand < *hi && sign_at(p, &cand) == 0).then_some(cand)
 }
 
-/// `sign(p(n/d))` for `d > 0`, from `d^deg p(n/d)` in integers.
+/// `sign(p(n/d))` for `d > 0` (`zplane-poly`'s exact sign evaluation).
 fn sign_at_nd(p: &[BigInt], n: &BigInt, d: &BigInt) -> i32 {
-    let Some(last) = p.last() else { return 0 };
-    let mut acc = last.clone();
-    let mut dpow = BigInt::one();
-    for c in p.iter().rev().skip(1) {
-        acc *= n;
-        if d.is_one() {
-            acc += c;
-        } else {
-            dpow *= d;
-            acc += c * &dpow;
-        }
-    }
-    sign(&acc)
+    zplane_poly::realroots::sign_at_nd(p, n, d) as i32
 }
 
 /// Divides out the square factors: the square-free part of a non-zero
