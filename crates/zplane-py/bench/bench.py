@@ -87,13 +87,19 @@ def main():
     rows = []
     # c2d, order 10.
     num, den = c2d_system()
-    G = zplane.tf(num, den)
+    # Floats as floats (exact=False): what python-control is given. Read as
+    # exact decimals instead (the default for lists), the 17-digit reprs
+    # make the route factor a degree-10 polynomial over Q first.
+    G = zplane.tf(num, den, exact=False)
+    Ge = zplane.tf(num, den)
     Gc = control.tf(num, den)
     t_z = best(lambda: zplane.c2d(G, 0.01))
-    t_zt = best(lambda: zplane.c2d(zplane.tf(num, den), 0.01))
+    t_ze = best(lambda: zplane.c2d(Ge, 0.01))
     t_c = best(lambda: control.sample_system(Gc, 0.01, method="zoh"))
     _, route = zplane.c2d(G, 0.01, route=True)
-    rows.append(("c2d order 10 (zoh)", t_z, t_c, None, f"route {route}; with tf() each call: {fmt(t_zt).strip()}"))
+    _, route_e = zplane.c2d(Ge, 0.01, route=True)
+    rows.append(("c2d order 10 (zoh)", t_z, t_c, None,
+                 f"route {route}; the floats read as exact decimals: {fmt(t_ze).strip()} (route {route_e})"))
 
     # Jury, degree 10.
     desc = jury_poly(10)

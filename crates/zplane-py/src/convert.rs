@@ -84,3 +84,12 @@ pub(crate) fn json<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Boun
         }
     })
 }
+
+/// HTML for notebooks: `latex` in MathJax display delimiters (Jupyter
+/// typesets it), `text` as the element's title; both escaped.
+pub(crate) fn html_math(latex: &str, text: &str) -> String {
+    let esc = |s: &str| {
+        s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    };
+    format!("<div class=\"zplane\" title=\"{}\">\\[{}\\]</div>", esc(text), esc(latex))
+}

@@ -7,6 +7,8 @@ use zplane::diagram::{
     Diagram as LibDiagram, DiagramError, PulseTransfer, Reduction as LibReduction,
 };
 
+use zplane::tf::any::{AnyTf, Period, Plane};
+
 use crate::errors;
 use crate::input::check_size;
 
@@ -126,6 +128,10 @@ impl Reduction {
         format!("$${}$$", self.r.latex())
     }
 
+    fn _repr_html_(&self) -> String {
+        crate::convert::html_math(&self.r.latex(), &self.r.to_string())
+    }
+
     /// The starred atoms, sorted by name: `(name, definition, latex)`.
     #[getter]
     fn atoms(&self) -> Vec<(String, String, String)> {
@@ -185,6 +191,18 @@ impl Reduction {
                         p.coeffs().iter().rev().copied().collect()
                     };
                     d.set_item("numeric", (desc(&n), desc(&den)))?;
+                    // The value as a transfer function, its period exact as
+                    // the diagram writes it (the shortest decimal of the f64).
+                    let t = match self.d.period() {
+                        Some(t) => Some(
+                            Period::parse(&format!("{t}"), &[])
+                                .map_err(|e| crate::tf::tf_err("period", e))?,
+                        ),
+                        None => None,
+                    };
+                    let v = AnyTf::from_f64(Plane::Z, t, n, den)
+                        .map_err(|e| crate::tf::tf_err("", e))?;
+                    d.set_item("tf", crate::tf::PyTf { v })?;
                     d.set_item("numeric_note", py.None())?;
                 }
                 Err(
@@ -193,6 +211,7 @@ impl Reduction {
                     | DiagramError::C2d(_)),
                 ) => {
                     d.set_item("numeric", py.None())?;
+                    d.set_item("tf", py.None())?;
                     d.set_item("numeric_note", err.to_string())?;
                 }
                 Err(err) => return Err(diagram_err(&self.text, err)),

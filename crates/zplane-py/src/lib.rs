@@ -29,6 +29,8 @@ fn _zplane(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<stability::Region>()?;
     m.add_class::<stability::AlgebraicNumber>()?;
     m.add_function(wrap_pyfunction!(tf::tf, m)?)?;
+    m.add_function(wrap_pyfunction!(tf::tf_f64, m)?)?;
+    m.add_class::<stability::TableView>()?;
     m.add_class::<tf::PyTf>()?;
     m.add_class::<diagram::Diagram>()?;
     m.add_class::<diagram::Reduction>()?;

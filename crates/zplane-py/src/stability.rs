@@ -33,7 +33,6 @@ struct Report {
     table: Table,
     criteria: Vec<(String, String, String, Option<bool>)>,
     verdict: Verdict,
-    json: serde_json::Value,
     region: Option<SymRegion>,
 }
 
@@ -111,7 +110,6 @@ fn run_tests<C: StabCoeff>(
                     table: t.table(),
                     criteria: criteria(t.criteria()),
                     verdict: t.verdict().clone(),
-                    json: t.to_json(),
                     region: region(Tables::Jury(&t)).transpose().map_err(stab_err)?,
                 }
             }
@@ -123,7 +121,6 @@ fn run_tests<C: StabCoeff>(
                     table: t.table(),
                     criteria: criteria(t.criteria()),
                     verdict: t.verdict().clone(),
-                    json: t.to_json(),
                     region: region(Tables::Raible(&t)).transpose().map_err(stab_err)?,
                 }
             }
@@ -140,7 +137,6 @@ fn run_tests<C: StabCoeff>(
                     table: t.table(),
                     criteria: criteria(t.criteria()),
                     verdict: t.verdict().clone(),
-                    json: t.to_json(),
                     region: region(Tables::Routh(&t)).transpose().map_err(stab_err)?,
                 }
             }
@@ -242,9 +238,7 @@ fn report_dict<'py>(py: Python<'py>, r: &Report) -> PyResult<Bound<'py, PyDict>>
     d.set_item("rows", rows)?;
     d.set_item("notes", r.table.notes.clone())?;
     d.set_item("criteria", r.criteria.clone())?;
-    d.set_item("text", r.table.to_text())?;
-    d.set_item("latex", r.table.to_latex())?;
-    d.set_item("json", convert::json(py, &r.json)?)?;
+    d.set_item("view", TableView { table: r.table.clone() })?;
     d.set_item("region", r.region.clone().map(|region| Region { region }))?;
     Ok(d)
 }
@@ -374,6 +368,30 @@ pub(crate) fn stability<'py>(
     })
 }
 
+/// A finished table's presentation, rendered on request (text, LaTeX,
+/// JSON), so that a call that only reads the verdict or the rows pays
+/// nothing for it.
+#[pyclass(module = "zplane", frozen)]
+pub(crate) struct TableView {
+    table: Table,
+}
+
+#[pymethods]
+impl TableView {
+    /// Aligned text in the textbook's layout.
+    fn text(&self) -> String {
+        self.table.to_text()
+    }
+    /// A LaTeX array.
+    fn latex(&self) -> String {
+        self.table.to_latex()
+    }
+    /// The rows as the command's JSON.
+    fn json<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        convert::json(py, &self.table.to_json())
+    }
+}
+
 /// The set of values of one parameter where a polynomial is stable: a union
 /// of disjoint intervals with exact ends (rational, or algebraic numbers
 /// with their minimal polynomial), from the library's one-dimensional
@@ -497,6 +515,11 @@ impl Region {
     fn to_json<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         convert::json(py, &stab::region_json(&self.region))
     }
+    fn _repr_html_(&self) -> String {
+        let l = self._repr_latex_();
+        crate::convert::html_math(l.trim_matches('$'), &self.region.to_string())
+    }
+
     fn _repr_latex_(&self) -> String {
         let mut s = String::new();
         for (k, word) in self.region.to_string().split(" or ").enumerate() {

@@ -64,6 +64,37 @@ pub(crate) fn tf(text: &str, params: Vec<String>, dt: Option<String>) -> PyResul
     })
 }
 
+/// `_tf_f64(num, den, plane, dt)`: a transfer function with `f64`
+/// coefficients (highest power first), kept numeric.
+#[pyfunction]
+#[pyo3(signature = (num, den, plane = "z", dt = None))]
+pub(crate) fn tf_f64(
+    num: Vec<f64>,
+    den: Vec<f64>,
+    plane: &str,
+    dt: Option<String>,
+) -> PyResult<PyTf> {
+    errors::guard(|| {
+        if num.iter().chain(&den).any(|x| !x.is_finite()) {
+            return Err(errors::err("a coefficient is not finite; expected finite numbers"));
+        }
+        let plane = match plane {
+            "s" => Plane::S,
+            "z" => Plane::Z,
+            "w" => Plane::W,
+            other => return Err(errors::err(format!("plane '{other}'; expected 's', 'z' or 'w'"))),
+        };
+        for (what, p) in [("numerator", &num), ("denominator", &den)] {
+            crate::input::check_degree(&format!("the {what}"), p.len().checked_sub(1))?;
+        }
+        let t = dt.as_deref().map(|d| period(d, &[])).transpose()?;
+        let v = plane.var();
+        let n = Poly::from_descending(num).with_var(v);
+        let d = Poly::from_descending(den).with_var(v);
+        Ok(PyTf { v: AnyTf::from_f64(plane, t, n, d).map_err(|e| tf_err("", e))? })
+    })
+}
+
 /// The parts of two values in one common coefficient kind.
 enum Pair {
     Exact((Poly<Q>, Poly<Q>), (Poly<Q>, Poly<Q>)),
@@ -259,6 +290,12 @@ impl PyTf {
 
     fn _repr_latex_(&self) -> String {
         format!("${}$", self.v.latex())
+    }
+
+    /// HTML for notebooks: the LaTeX in MathJax delimiters (typeset by
+    /// Jupyter), the text as the fallback title.
+    fn _repr_html_(&self) -> String {
+        crate::convert::html_math(&self.v.latex(), &self.v.to_string())
     }
 
     /// `"s"`, `"z"` or `"w"`.

@@ -193,3 +193,24 @@ def test_figures_are_svg():
     L = zplane.tf("z/((z - 1)(z - 0.368))", dt=0.5)
     for f in (zplane.pzmap(L), zplane.step_plot(zplane.feedback(L)), zplane.bode_plot(L, [0.1, 1, 5])):
         assert f._repr_svg_().startswith("<svg") and f.svg.rstrip().endswith("</svg>")
+
+
+def test_numeric_construction_and_html():
+    # exact=False keeps floats: the same function, numeric kind.
+    G = zplane.tf([0.368, 0.264], [1, -1.368, 0.368], dt=1, exact=False)
+    assert G.kind == "numeric" and G.to_f64() == ([0.368, 0.264], [1.0, -1.368, 0.368])
+    E = zplane.tf([0.368, 0.264], [1, -1.368, 0.368], dt=1)
+    assert E.kind == "exact" and str(E) == str(G)
+    assert G._repr_html_().startswith('<div class="zplane"') and r"\frac" in G._repr_html_()
+    with pytest.raises(zplane.ZplaneError, match="finite"):
+        zplane.tf([1.0], [1.0, float("inf")], exact=False)
+
+
+def test_diagram_value_is_a_transfer_function():
+    from conftest import DIAGRAMS
+
+    d = zplane.Diagram.parse((DIAGRAMS / "4.3.4-numeric.zpd").read_text())
+    r = d.reduce()
+    g = r.pulse_tf()["tf"]
+    assert (g.plane, g.kind, g.dt) == ("z", "numeric", Fraction(1, 10))
+    assert "\\[" in r._repr_html_()

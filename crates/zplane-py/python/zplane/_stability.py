@@ -39,9 +39,7 @@ class StabilityTable:
         self.notes = list(d["notes"])
         self.conditions = [Condition(*c) for c in d["criteria"]]
         self.region = d["region"]
-        self._text = d["text"]
-        self._latex = d["latex"]
-        self._json = d["json"]
+        self._view = d["view"]
         self._params = tuple(params)
         self._sympy = sympy
 
@@ -55,9 +53,18 @@ class StabilityTable:
             out.append([q if (q := exact(t)) is not None else t for t in row])
         return out
 
+    @property
+    def _text(self):
+        return self._view.text()
+
+    @property
+    def _latex(self):
+        return self._view.latex()
+
     def to_json(self):
-        """The command's JSON object of this test."""
-        return self._json
+        """The table's rows as the command's JSON, with the verdict."""
+        return {"verdict": self.verdict, "outside": self.outside,
+                "on_boundary": self.on_boundary, "rows": self._view.json()}
 
     def __str__(self):
         lines = [self.title, self._text.rstrip("\n")]

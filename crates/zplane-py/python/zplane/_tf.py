@@ -23,13 +23,16 @@ def _period_text(dt):
     return str(dt)
 
 
-def tf(num, den=None, dt=None, params=None):
+def tf(num, den=None, dt=None, params=None, exact=True):
     """A transfer function from text, ``tf("0.368 z + 0.264", "z^2 - 1.368 z
     + 0.368", dt=1)`` or ``tf("(z - 0.5)/(z^2 + K z)", params=["K"])``; also
     from coefficient lists (highest power first, in z when ``dt`` is given,
     else in s), a ``control.TransferFunction`` or a SymPy expression.
 
-    Decimals are exact (``0.368`` is 46/125), and so is ``dt``.
+    Decimals are exact (``0.368`` is 46/125), and so is ``dt``; floats in
+    coefficient lists are read by their shortest repr, the decimal typed.
+    ``exact=False`` keeps float coefficients as floats (a numeric value:
+    faster for computed coefficients, where the decimal is not meant).
 
     >>> import zplane
     >>> str(zplane.tf("0.368 z + 0.264", "z^2 - 1.368 z + 0.368", dt=1))
@@ -41,6 +44,8 @@ def tf(num, den=None, dt=None, params=None):
         return from_control(num)
     ps = [] if params is None else ([params] if isinstance(params, str) else list(params))
     var = "z" if dt is not None else "s"
+    if not exact and den is not None and not isinstance(num, str) and not isinstance(den, str):
+        return _zplane.tf_f64([float(x) for x in num], [float(x) for x in den], var, _period_text(dt))
     if den is None:
         text = num if isinstance(num, str) else poly_text(num, var)
     else:
