@@ -7,7 +7,7 @@
 //! library's value. The Python side names things as python-control does,
 //! turns lists into numpy arrays when numpy is importable, and does the
 //! interop with python-control and SymPy. Every entry point runs under
-//! [`errors::guard`], so a defect of the library raises `zplane.InternalError`
+//! `errors::guard`, so a defect of the library raises `zplane.InternalError`
 //! instead of ending the interpreter.
 
 mod convert;

@@ -338,7 +338,7 @@ impl PyTf {
         self.coeffs(py, true)
     }
 
-    /// The denominator's coefficients, as [`PyTf::num_coeffs`].
+    /// The denominator's coefficients, as num_coeffs.
     fn den_coeffs<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
         self.coeffs(py, false)
     }
@@ -372,7 +372,7 @@ impl PyTf {
         })
     }
 
-    /// The zeros with multiplicity (complex), as [`PyTf::poles`].
+    /// The zeros with multiplicity (complex), as poles.
     fn zeros(&self) -> PyResult<Vec<num_complex_like::C>> {
         errors::guard(|| {
             let rs = match self.v.exact_parts() {

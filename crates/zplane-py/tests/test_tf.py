@@ -214,3 +214,14 @@ def test_diagram_value_is_a_transfer_function():
     g = r.pulse_tf()["tf"]
     assert (g.plane, g.kind, g.dt) == ("z", "numeric", Fraction(1, 10))
     assert "\\[" in r._repr_html_()
+
+
+def test_d2c_inverts_c2d():
+    # 0.1/(z - 0.9) at T = 0.1 is the ZOH image of a/(s + a) with
+    # e^{-aT} = 0.9: a = -ln(0.9)/0.1 = 1.053605 (closed form), DC gain 1.
+    g = zplane.d2c(zplane.tf("0.1/(z - 0.9)", dt=0.1))
+    num, den = g.to_f64()
+    a = -math.log(0.9) / 0.1
+    assert num == pytest.approx([a], rel=1e-12) and den == pytest.approx([1.0, a], rel=1e-12)
+    back = zplane.d2c(zplane.c2d(zplane.tf("1/(s^2 + 2s + 5)"), 0.05, method="tustin"), method="tustin")
+    assert str(back) == "1/(s^2 + 2s + 5)"
