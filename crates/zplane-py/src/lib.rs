@@ -7,7 +7,7 @@
 //! library's value. The Python side names things as python-control does,
 //! turns lists into numpy arrays when numpy is importable, and does the
 //! interop with python-control and SymPy. Every entry point runs under
-//! [`errors::guard`], so a defect of the library raises `zplane.InternalError`
+//! `errors::guard`, so a defect of the library raises `zplane.InternalError`
 //! instead of ending the interpreter.
 
 mod convert;
@@ -29,6 +29,8 @@ fn _zplane(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<stability::Region>()?;
     m.add_class::<stability::AlgebraicNumber>()?;
     m.add_function(wrap_pyfunction!(tf::tf, m)?)?;
+    m.add_function(wrap_pyfunction!(tf::tf_f64, m)?)?;
+    m.add_class::<stability::TableView>()?;
     m.add_class::<tf::PyTf>()?;
     m.add_class::<diagram::Diagram>()?;
     m.add_class::<diagram::Reduction>()?;
