@@ -8,12 +8,29 @@ use zplane_plot::{
     GainMark, PlotOptions, Series, bode_margins_svg, pole_zero_svg, root_locus_marked_svg,
     step_response_svg,
 };
-use zplane_poly::{Poly, Q};
+use zplane_poly::{Approx, FieldCoeff, Poly, Q, ToComplex};
 use zplane_tf::analysis::rlocus::{TraceOptions, trace};
 use zplane_tf::analysis::{
     MarginOptions, StepInfoOptions, bode, log_grid, margins, root_locus, step, step_info,
 };
-use zplane_tf::{Tf, Z};
+use zplane_tf::c2d::{C2dMethod, C2dOptions, c2d_exact};
+use zplane_tf::{S, Sign, Tf, Z, feedback};
+
+/// The root-locus figure of `1 + K L(z)`, the traced branches with the
+/// gains marked.
+fn locus<C: FieldCoeff + ToComplex + Approx + 'static>(l: &Tf<Z, C>, title: &str) -> String {
+    let t = trace(l, TraceOptions::default()).unwrap();
+    let marks = GainMark::from_locus(&root_locus(l).unwrap());
+    let lf = l.to_f64();
+    root_locus_marked_svg(
+        &t,
+        &roots(lf.poles().unwrap()),
+        &roots(lf.zeros().unwrap()),
+        &marks,
+        &titled(title),
+    )
+    .unwrap()
+}
 
 fn titled(t: &str) -> PlotOptions {
     PlotOptions { title: Some(t.into()), ..Default::default() }
@@ -73,11 +90,59 @@ pub(crate) fn figures() -> Vec<(&'static str, String)> {
         &titled("Example 4.3.11: poles and zeros"),
     )
     .unwrap();
+    // Problem 4.9.4: the unity-feedback loop of G(s) = 10/((s + 1)(s + 10))
+    // with the hold, T = 0.1 s (exact, with the atoms e^{-0.1}, e^{-1}).
+    let tenth = Q::new(1.into(), 10.into());
+    let zoh = |g: &str, t: &Q, method| {
+        let g = Tf::<S, Q>::parse(g, S).unwrap();
+        c2d_exact(&g, t, &C2dOptions { method, ..Default::default() }).unwrap()
+    };
+    let g494 = zoh("10/((s + 1)(s + 10))", &tenth, C2dMethod::Zoh);
+    let one = Tf::try_new(Poly::one(), Poly::one(), g494.domain().clone()).unwrap();
+    let cl494 = feedback(&g494, &one, Sign::Negative).unwrap();
+    let info = step_info(&cl494, StepInfoOptions::default()).unwrap();
+    let p4_fig = step_response_svg(
+        &Series::new(
+            "y(kT), closed loop of 10/((s + 1)(s + 10)) with ZOH",
+            step(&cl494, 50).unwrap(),
+        ),
+        Some(0.1),
+        Some(&info),
+        StepInfoOptions::default().settling_band,
+        &titled("Problem 4.9.4: closed-loop step response, T = 0.1 s"),
+    )
+    .unwrap();
+
+    // Problems 4.9.6 and 4.9.7: root loci of 1 + K G(z).
+    // G(z) = z(1 - e^{-aT})/((z - 1)(z - e^{-aT})) is Z{a/(s(s + a))}: a = 0.1, T = 0.01.
+    let g496 = zoh("0.1/(s(s + 0.1))", &Q::new(1.into(), 100.into()), C2dMethod::Impulse);
+    let p6_fig =
+        locus(&g496, "Problem 4.9.6: root locus of 1 + K z(1 - e^{-aT})/((z - 1)(z - e^{-aT}))");
+    let g497 = zoh("1/(s(s + 1))", &tenth, C2dMethod::Zoh);
+    let p7_fig =
+        locus(&g497, "Problem 4.9.7: root locus of 1 + K G(z), G(s) = 1/(s(s + 1)), T = 0.1 s");
+
+    // Problem 4.9.8: G(s) = 10/(s(0.1s + 1)) with the hold, T = 0.01 s.
+    let g498 = zoh("10/(s(0.1s + 1))", &Q::new(1.into(), 100.into()), C2dMethod::Zoh);
+    let wn8 = std::f64::consts::PI / 0.01;
+    let b8 = bode(&g498, &log_grid(0.1, wn8, 400)).unwrap();
+    let m8 = margins(&g498, MarginOptions::default()).unwrap();
+    let p8_fig = bode_margins_svg(
+        &b8,
+        &m8,
+        Some(wn8),
+        &titled("Problem 4.9.8: Bode diagram of G(z), G(s) = 10/(s(0.1s + 1)), T = 0.01 s"),
+    )
+    .unwrap();
     vec![
         ("step-4-4-1.svg", step_fig),
         ("rlocus-4-6-2.svg", rl_fig),
         ("bode-4-7-1.svg", bode_fig),
         ("pzmap-4-3-11.svg", pz_fig),
+        ("step-4-9-4.svg", p4_fig),
+        ("rlocus-4-9-6.svg", p6_fig),
+        ("rlocus-4-9-7.svg", p7_fig),
+        ("bode-4-9-8.svg", p8_fig),
     ]
 }
 

@@ -80,7 +80,7 @@ fn problem_4_closed_loop_step_against_scipy() {
     let d = &data()["p4"];
     let (tau, t, gz) = period_and_zoh("10/((s + 1)(s + 10))");
     assert_eq!((tau, t.clone()), (q("1"), q("1/10")));
-    assert_eq!(zplane_poly::coeff::q_to_f64(&t), d["T"].as_f64().unwrap());
+    assert_eq!(zplane_poly::coeff::q_to_f64(&t).to_bits(), d["T"].as_f64().unwrap().to_bits());
     coeffs_close(gz.num(), d, "G_num");
     coeffs_close(gz.den(), d, "G_den");
     let one = Tf::try_new(Poly::one(), Poly::one(), gz.domain().clone()).unwrap();
@@ -104,8 +104,8 @@ fn problem_4_closed_loop_step_against_scipy() {
         d["closed_poles"].as_array().unwrap().iter().map(|p| p[0].as_f64().unwrap()).collect();
     let text = inv.to_string();
     assert!(text.starts_with("y(k) = 0.5 - "), "{text}");
-    for k in 0..want.len() {
-        assert!((inv.eval(k) - want[k]).abs() < 1e-13, "closed form at k = {k}");
+    for (k, w) in want.iter().enumerate() {
+        assert!((inv.eval(k) - w).abs() < 1e-13, "closed form at k = {k}");
     }
     assert!((d["final"].as_f64().unwrap() - 0.5).abs() < 1e-15);
     let found = cl.poles().unwrap();
