@@ -1,11 +1,10 @@
 //! Continuous poles (and zeros) with multiplicities, for the residue method.
 //!
 //! Roots at `s = 0` are counted exactly (low zero coefficients). The other
-//! roots are the eigenvalues of the balanced companion matrix, from the one
-//! companion solver of `zplane-poly` ([`RootMethod::Companion`]: the
-//! variable scaled by a power of two from the Newton polygon, Newton
-//! corrections with compensated evaluation kept only where they reduce the
-//! residual).
+//! roots are the eigenvalues of the companion matrix of the monic polynomial
+//! in a scaled variable `s = σ u` (σ the geometric mean of the root moduli,
+//! `|a_0/a_n|^(1/n)`), polished by Newton steps on the original polynomial
+//! that are kept only when they reduce the residual.
 //!
 //! Multiplicities are exact where the input decides them: when two computed
 //! roots are cluster candidates (the clustering rule of `zplane-poly`), the square-free decomposition (Yun) is run in
@@ -13,10 +12,11 @@
 //! square-free factor is solved on its own. Roots that are merely close are
 //! then kept as simple roots.
 
+use faer::Mat;
 use num_complex::Complex64;
 use zplane_poly::coeff::{f64_to_q, q_to_f64};
 use zplane_poly::roots::{CLUSTER_TOL, has_cluster_candidates};
-use zplane_poly::{Poly, Q, RootMethod, RootOptions, Tol};
+use zplane_poly::{Poly, Q, RootOptions, Tol};
 
 use super::C2dError;
 
@@ -77,32 +77,55 @@ fn has_cluster(r: &[Complex64]) -> bool {
     has_cluster_candidates(r, CLUSTER_TOL)
 }
 
-/// All roots of a polynomial with non-zero constant term, as simple roots:
-/// the eigenvalues of the balanced companion matrix, by `zplane-poly`'s one
-/// companion solver ([`RootMethod::Companion`]: power-of-two scaling from
-/// the Newton polygon, Parlett–Reinsch balancing, faer's dense eigenvalues,
-/// then a Newton correction with compensated evaluation that is kept only
-/// where it lowers the residual), with cluster grouping off.
+/// All roots of a polynomial with non-zero constant term, as simple roots.
 pub(crate) fn simple_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, C2dError> {
-    solve_simple(p, RootMethod::Companion)
-}
-
-/// All roots of `p` (non-zero constant term) as simple roots by `method`,
-/// cluster grouping off, conjugates paired exactly.
-fn solve_simple(p: &Poly<f64>, method: RootMethod) -> Result<Vec<Complex64>, C2dError> {
     let n = p.degree().unwrap_or(0);
     if n == 0 {
         return Ok(Vec::new());
     }
     let c = p.coeffs();
+    let lead = c[n];
     if n == 1 {
-        return Ok(vec![Complex64::new(-c[0] / c[1], 0.0)]);
+        return Ok(vec![Complex64::new(-c[0] / lead, 0.0)]);
     }
-    let opts = RootOptions { method, cluster: Tol::exact(), ..RootOptions::default() };
-    let mut roots: Vec<Complex64> = Vec::with_capacity(n);
-    for r in p.roots_with(&opts)? {
-        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
+    let sigma = if c[0] != 0.0 { (c[0] / lead).abs().powf(1.0 / n as f64) } else { 1.0 };
+    let sigma = if sigma.is_finite() && sigma > 0.0 { sigma } else { 1.0 };
+    // Monic coefficients in u = s/σ: b_k = a_k σ^k / (a_n σ^n).
+    let b: Vec<f64> = (0..n).map(|k| c[k] / lead * sigma.powi(k as i32 - n as i32)).collect();
+    // Companion matrix with the coefficients in the last row.
+    let comp = Mat::from_fn(n, n, |i, j| {
+        if i + 1 == j {
+            1.0
+        } else if i == n - 1 {
+            -b[j]
+        } else {
+            0.0
+        }
+    });
+    let eig = comp.eigenvalues().map_err(|_| {
+        C2dError::Poly(zplane_poly::PolyError::NoConvergence {
+            what: "companion eigenvalue iteration",
+        })
+    })?;
+    let pc = p.to_complex_poly();
+    let dpc = pc.derivative();
+    let mut roots: Vec<Complex64> = eig.into_iter().map(|u| u * sigma).collect();
+    for r in &mut roots {
+        for _ in 0..3 {
+            let f = pc.eval(r);
+            let d = dpc.eval(r);
+            if d.norm() == 0.0 {
+                break;
+            }
+            let cand = *r - f / d;
+            if pc.eval(&cand).norm() < f.norm() {
+                *r = cand;
+            } else {
+                break;
+            }
+        }
     }
+    // Real polynomials: snap tiny imaginary parts and pair conjugates exactly.
     pair_conjugates(&mut roots);
     Ok(roots)
 }
@@ -156,7 +179,21 @@ pub(crate) fn zeros_with_mult(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, 
 /// All roots of a polynomial with non-zero constant term as simple roots, by
 /// Aberth–Ehrlich with cluster grouping off.
 fn aberth_simple_roots(p: &Poly<f64>) -> Result<Vec<Complex64>, C2dError> {
-    solve_simple(p, RootMethod::Auto)
+    let n = p.degree().unwrap_or(0);
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let c = p.coeffs();
+    if n == 1 {
+        return Ok(vec![Complex64::new(-c[0] / c[1], 0.0)]);
+    }
+    let opts = RootOptions { cluster: Tol::exact(), ..RootOptions::default() };
+    let mut roots: Vec<Complex64> = Vec::with_capacity(n);
+    for r in p.roots_with(&opts)? {
+        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
+    }
+    pair_conjugates(&mut roots);
+    Ok(roots)
 }
 
 /// The roots of `p` with multiplicities as numerically verified clusters
