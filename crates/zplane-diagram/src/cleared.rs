@@ -47,7 +47,8 @@ pub(crate) struct Term {
 impl Term {
     /// The term's value at `x` and a bound on the error of that value.
     fn value_at(&self, x: Complex64) -> (Complex64, f64) {
-        let (mut v, mut e) = horner_with_bound(&self.poly, x);
+        // Horner with a running error bound (Higham, Algorithm 5.1).
+        let (mut v, mut e) = self.poly.eval_with_bound(x);
         e += gamma(self.k) * self.abs.eval(&x.norm());
         for (&key, &m) in &self.rest {
             let (f, fe) = key.factor_at(x);
@@ -78,26 +79,6 @@ impl Term {
         }
         (p, a, k)
     }
-}
-
-/// `p(x)` by Horner's rule with a running error bound (Higham, Algorithm
-/// 5.1, for a complex point): `|computed - p(x)| ≤ 3 u μ`.
-pub(crate) fn horner_with_bound(p: &Poly<f64>, x: Complex64) -> (Complex64, f64) {
-    let c = p.coeffs();
-    let Some((&top, lower)) = c.split_last() else {
-        return (Complex64::new(0.0, 0.0), 0.0);
-    };
-    let ax = x.norm();
-    let mut y = Complex64::new(top, 0.0);
-    let mut mu = 0.0;
-    for &a in lower.iter().rev() {
-        let prev = y.norm();
-        y = y * x + a;
-        // Each step: a complex product (error ≤ 2√2 u |y x|) and a sum
-        // (≤ u |y|), carried forward by |x|.
-        mu = mu * ax + prev * ax + y.norm();
-    }
-    (y, 3.0 * U * mu * (1.0 + 8.0 * U))
 }
 
 /// A polynomial as a sum of terms with pole factors.
@@ -230,27 +211,6 @@ pub(crate) mod tests {
     pub(crate) fn term(p: Poly<f64>, rest: Poles) -> Term {
         let abs = abs_poly(&p);
         Term { poly: p, abs, k: 1, rest }
-    }
-
-    #[test]
-    fn horner_bound_covers_the_error() {
-        // (z - 0.9)^5 near its root, where the computed value is mostly
-        // rounding: the bound covers the distance to the exact value of the
-        // polynomial (binary coefficients, at the binary 0.9), computed in
-        // rational arithmetic.
-        use num_rational::BigRational;
-        use num_traits::ToPrimitive;
-        let c = [-0.59049, 3.2805, -7.29, 8.1, -4.5, 1.0];
-        let p = Poly::from_ascending(c);
-        for x in [0.9, 0.9 + 1e-9, 0.85] {
-            let (v, e) = horner_with_bound(&p, Complex64::new(x, 0.0));
-            let xq = BigRational::from_float(x).unwrap();
-            let exact = c.iter().rev().fold(BigRational::from_float(0.0).unwrap(), |acc, &a| {
-                acc * &xq + BigRational::from_float(a).unwrap()
-            });
-            let err = (v.re - exact.to_f64().unwrap()).abs();
-            assert!(err <= e && e < 1e-13, "x = {x}: error {err}, bound {e}");
-        }
     }
 
     #[test]

@@ -45,3 +45,69 @@ impl<C: ToComplex> Poly<C> {
             .with_var(self.var)
     }
 }
+
+impl Poly<f64> {
+    /// `p(x)` at a complex point by Horner's rule, with a running bound on
+    /// its rounding error: `|computed - p(x)| <= bound` (Higham, *Accuracy
+    /// and Stability of Numerical Algorithms*, 2nd ed., Algorithm 5.1,
+    /// carried to complex `x`: each step a complex product, error at most
+    /// `2√2 u |y x|`, and a sum, at most `u |y|`; `u = ε/2`). The workspace's
+    /// error-bounded evaluation for callers (the root finder's iteration
+    /// fuses its own, with the derivative, for speed).
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::Poly;
+    /// // (z - 0.5)^2 at its root: the computed value is within the bound of 0.
+    /// let p = Poly::from_descending([1.0, -1.0, 0.25]);
+    /// let (v, e) = p.eval_with_bound(Complex64::new(0.5, 0.0));
+    /// assert!(v.norm() <= e && e < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn eval_with_bound(&self, x: Complex64) -> (Complex64, f64) {
+        const U: f64 = f64::EPSILON / 2.0;
+        let Some((&top, lower)) = self.c.split_last() else {
+            return (Complex64::new(0.0, 0.0), 0.0);
+        };
+        let ax = x.norm();
+        let mut y = Complex64::new(top, 0.0);
+        let mut mu = 0.0;
+        for &a in lower.iter().rev() {
+            let prev = y.norm();
+            y = y * x + a;
+            // Each step: a complex product (error <= 2√2 u |y x|) and a sum
+            // (<= u |y|), carried forward by |x|.
+            mu = mu * ax + prev * ax + y.norm();
+        }
+        (y, 3.0 * U * mu * (1.0 + 8.0 * U))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use num_complex::Complex64;
+    use num_rational::BigRational;
+    use num_traits::ToPrimitive;
+
+    use crate::Poly;
+
+    #[test]
+    fn horner_bound_covers_the_error() {
+        // (z - 0.9)^5 near its root, where the computed value is mostly
+        // rounding: the bound covers the distance to the exact value of the
+        // polynomial (binary coefficients, at the binary 0.9), computed in
+        // rational arithmetic.
+        let c = [-0.59049, 3.2805, -7.29, 8.1, -4.5, 1.0];
+        let p = Poly::from_ascending(c);
+        for x in [0.9, 0.9 + 1e-9, 0.85] {
+            let (v, e) = p.eval_with_bound(Complex64::new(x, 0.0));
+            let xq = BigRational::from_float(x).unwrap();
+            let exact = c.iter().rev().fold(BigRational::from_float(0.0).unwrap(), |acc, &a| {
+                acc * &xq + BigRational::from_float(a).unwrap()
+            });
+            let err = (v.re - exact.to_f64().unwrap()).abs();
+            assert!(err <= e && e < 1e-13, "x = {x}: error {err}, bound {e}");
+        }
+    }
+}
