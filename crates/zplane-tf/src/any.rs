@@ -79,6 +79,13 @@ pub enum Plane {
 
 impl Plane {
     /// The polynomial variable of the plane.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Var;
+    /// use zplane_tf::any::Plane;
+    /// assert_eq!(Plane::S.var(), Var::S);
+    /// ```
     #[must_use]
     pub fn var(self) -> Var {
         match self {
@@ -152,6 +159,15 @@ impl Period {
     ///
     /// # Errors
     /// As [`Period::exact`] for a constant that is not positive.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// use zplane_tf::any::Period;
+    /// assert!(Period::symbolic(RatFn::symbol("T"))?.as_symbol().is_some());
+    /// assert!(Period::symbolic(RatFn::from(2))?.as_exact().is_some());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn symbolic(t: RatFn) -> Result<Self, TfError> {
         match t.as_constant() {
             Some(q) => Period::exact(q),
@@ -217,6 +233,15 @@ impl Period {
     ///
     /// # Errors
     /// [`TfError::Invalid`] for a symbolic period, which has no value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::Period;
+    /// let t = Period::parse("0.2", &[])?.sample_period()?;
+    /// assert_eq!(t.exact().unwrap().to_string(), "1/5");
+    /// assert!(Period::parse("T", &["T"])?.sample_period().is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn sample_period(&self) -> Result<SamplePeriod, TfError> {
         match &self.0 {
             PeriodRepr::Exact(q) => SamplePeriod::try_exact(q.clone()),
@@ -276,6 +301,13 @@ pub struct Parse<'a> {
 }
 
 /// The kind of a value's coefficients.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::any::{AnyTf, CoeffKind, Parse};
+/// assert_eq!(AnyTf::parse("1/(z - 0.5)", &Parse::default())?.kind(), CoeffKind::Exact);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum CoeffKind {
     /// Exact rationals.
@@ -689,6 +721,20 @@ impl AnyTf {
     /// The poles of a numeric value where they are known better than as the
     /// roots of its denominator (the images `e^{pT}` of exact continuous
     /// poles, with exact multiplicities).
+    ///
+    /// # Examples
+    /// `1/(s + 1)^2` with a hold at `T = 1/10`: one pole `e^{-1/10}`, twice.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Period};
+    /// use zplane_tf::c2d::C2dOptions;
+    /// let g = AnyTf::parse("1/(s + 1)^2", &Parse::default())?;
+    /// let gz = g.c2d(&Period::parse("0.1", &[])?, &C2dOptions::default())?;
+    /// let p = gz.known_poles().unwrap();
+    /// assert_eq!((p.len(), p[0].multiplicity), (1, 2));
+    /// assert!((p[0].value.re - (-0.1f64).exp()).abs() < 1e-16);
+    /// assert!(gz.exact_forms().is_some());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn known_poles(&self) -> Option<&[Root]> {
         match &self.repr {
@@ -731,6 +777,16 @@ impl AnyTf {
 
     /// The `w`-plane scale `c` of `w = c (z - 1)/(z + 1)` for a function of
     /// `w`: `2/T` with an exact period (Tustin's), `1` without one.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_tf::any::{AnyTf, Parse, Period};
+    /// let spec = Parse { period: Some(Period::parse("0.1", &[])?), ..Parse::default() };
+    /// let g = AnyTf::parse("1/(w + 1)", &spec)?;
+    /// assert_eq!(g.w_scale(), Some(Q::from_integer(20.into())));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn w_scale(&self) -> Option<Q> {
         match (self.plane, self.period.as_ref().and_then(Period::as_exact)) {
@@ -742,6 +798,14 @@ impl AnyTf {
 
     /// The numerator in the textbook's text (exact forms where known,
     /// numeric values rounded to six significant digits).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("(z + 1)/(z - 0.5)", &Parse::default())?;
+    /// assert_eq!((g.num_text(), g.den_text().unwrap()), ("z + 1".to_string(), "z - 0.5".to_string()));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn num_text(&self) -> String {
         self.part_text(true)
@@ -823,6 +887,13 @@ impl AnyTf {
 
     /// The numeric text rounded to six significant digits, whatever is known
     /// exactly (the text itself for symbolic coefficients).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// assert_eq!(AnyTf::parse("1/(3z - 1)", &Parse::default())?.rounded_text(), "0.333333/(z - 0.333333)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn rounded_text(&self) -> String {
         match &self.repr {
@@ -876,6 +947,17 @@ impl AnyTf {
     /// The poles of a numeric value, each with its multiplicity, sorted by
     /// decreasing real part, then imaginary part: the known ones, else the
     /// numeric roots of the denominator.
+    ///
+    /// # Examples
+    /// Example 4.3.11's denominator: poles 2 and 0.2 ± 0.4j.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("1/(z^3 - 2.4z^2 + z - 0.4)", &Parse::default())?;
+    /// let p = g.numeric_poles()?;
+    /// assert!((p[0].value.re - 2.0).abs() < 1e-14 && (p[1].value.im - 0.4).abs() < 1e-14);
+    /// assert!(g.numeric_zeros()?.is_empty());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     ///
     /// # Errors
     /// [`TfError::Poly`] when the root finder fails; [`TfError::Invalid`] for
@@ -938,6 +1020,15 @@ impl AnyTf {
 
     /// The normalised Bode form (functions of `s` or `w`), five significant
     /// digits, in text or LaTeX.
+    ///
+    /// # Examples
+    /// `2/(s + 4)` is `0.5/(s/4 + 1)`.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("2/(s + 4)", &Parse::default())?;
+    /// assert_eq!(g.bode_text(false)?, "0.5/(s/4 + 1)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     ///
     /// # Errors
     /// [`TfError::WrongDomain`] for a function of `z`; [`TfError::Invalid`]
