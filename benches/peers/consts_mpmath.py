@@ -59,3 +59,10 @@ print("JURY_TWO_EXP", mp.nstr(e1 + e2 - mpf("1.1"), 60), mp.nstr(e1 + e2 + mpf("
 # |sqrt(2)/4| < 1: 0.4 - sqrt(2)/4 < K < 2.4 + sqrt(2)/4.
 s2 = sqrt(2)
 print("JURY_SQRT2", mp.nstr(mpf("0.4") - s2 / 4, 60), mp.nstr(mpf("2.4") + s2 / 4, 60))
+
+# zplane rlocus "z/((z - 1)(z - exp(-1)))" (crates/zplane-cli/tests/cli/conversions.rs):
+# B = N'D - ND' = a - z^2 (a = e^-1), break points ±sqrt(a) = ±exp(-1/2) with
+# K = -D/N = (1 ∓ sqrt(a))^2; the crossing z = -1 at K = 2(1 + a).
+a = exp(-1)
+print("RLOCUS_E1", mp.nstr(sqrt(a), 30), mp.nstr((1 - sqrt(a)) ** 2, 30), mp.nstr((1 + sqrt(a)) ** 2, 30),
+      mp.nstr(2 * (1 + a), 30))

@@ -620,10 +620,80 @@ fn closed_point(p: &zplane::tf::analysis::LocusPoint) -> Option<String> {
 /// Runs `rlocus`.
 pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // The locus does not depend on the sample period.
-    let l = read_z(m, None)?;
+    let l = match read_z(m, None) {
+        Ok(l) => l,
+        // Known constants (exp(-1)) are not rational: the locus of their
+        // certified values.
+        Err(e) => {
+            let text = m.get_one::<String>("expr").map_or("", String::as_str);
+            return match input::sym_ratio("<expr>", text, &[]) {
+                Ok((r, var)) => run_rlocus_const(m, r, var, out),
+                Err(_) => Err(e),
+            };
+        }
+    };
     let rl = root_locus(&l).map_err(tf_err)?;
+    let text = LocusText {
+        l: ratio_text(l.num(), l.den()),
+        breakaway: rl.breakaway_poly.to_string(),
+        breakaway_json: json::poly_q(&rl.breakaway_poly),
+        numeric: false,
+    };
+    show_locus(m, &l, &rl, &text, out)
+}
+
+/// `rlocus` of a function whose coefficients contain known constants
+/// (`exp(-1)`): the library's numeric analysis, from the constants'
+/// certified, correctly rounded values ([`zplane::sym::real::to_f64`]).
+fn run_rlocus_const(
+    m: &ArgMatches,
+    r: zplane::poly::parse::Ratio<zplane::sym::RatFn>,
+    var: Option<Var>,
+    out: &mut Output,
+) -> Result<(), CliError> {
+    if let Some(v) = var.filter(|v| *v != Var::Z) {
+        return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
+    }
+    let l = Tf::try_new(r.num.with_var(Var::Z), r.den.with_var(Var::Z), z_domain(None)?)
+        .map_err(crate::tf_cmd::tf_err)?;
+    let rl = root_locus(&l).map_err(tf_err)?;
+    let text = LocusText {
+        l: crate::sym_tf::sym_ratio_text(l.num(), l.den()),
+        breakaway: crate::sym_tf::sym_poly_text(&rl.breakaway_poly),
+        breakaway_json: crate::sym_tf::poly_sym_json(&rl.breakaway_poly),
+        numeric: true,
+    };
+    show_locus(m, &l, &rl, &text, out)
+}
+
+/// The texts of a locus that depend on the coefficient kind.
+struct LocusText {
+    /// `L(z)`.
+    l: String,
+    /// `N' D - N D'`.
+    breakaway: String,
+    /// The same as a JSON polynomial.
+    breakaway_json: Value,
+    /// Whether the analysis is numeric (known constants).
+    numeric: bool,
+}
+
+/// What `rlocus` says of a locus computed from known constants.
+const NUMERIC_NOTE: &str = "L(z) has known constants: points, gains and stable ranges are computed numerically from their certified values (each coefficient correctly rounded)";
+
+/// Prints a locus (text, JSON, SVG).
+fn show_locus<C>(
+    m: &ArgMatches,
+    l: &Tf<Z, C>,
+    rl: &zplane::tf::analysis::RootLocus<C>,
+    text: &LocusText,
+    out: &mut Output,
+) -> Result<(), CliError>
+where
+    C: zplane::poly::FieldCoeff + zplane::poly::ToComplex + zplane::poly::Approx + 'static,
+{
     if let Some(path) = m.get_one::<String>("svg") {
-        let tr = trace(&l, TraceOptions::default()).map_err(tf_err)?;
+        let tr = trace(l, TraceOptions::default()).map_err(tf_err)?;
         let lf = l.to_f64();
         let roots =
             |r: Result<Vec<zplane::poly::Root>, TfError>| -> Result<Vec<Complex64>, CliError> {
@@ -633,13 +703,13 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
                     .collect())
             };
         let (p, z) = (roots(lf.poles())?, roots(lf.zeros())?);
-        let marks = zplane_plot::GainMark::from_locus(&rl);
+        let marks = zplane_plot::GainMark::from_locus(rl);
         let s = zplane_plot::root_locus_marked_svg(
             &tr,
             &p,
             &z,
             &marks,
-            &titled(format!("root locus of 1 + K L(z), L(z) = {}", ratio_text(l.num(), l.den()))),
+            &titled(format!("root locus of 1 + K L(z), L(z) = {}", text.l)),
         )
         .map_err(|e| CliError::Failed { message: e.to_string() })?;
         write_svg(path, &s, out)?;
@@ -660,13 +730,13 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
                     .map_or(Value::Null, |a| json::algebraic(a, a.to_c64())),
             })
         };
-        out.json(&json!({
+        let mut v = json!({
             "branches": rl.branches,
             "asymptotes": {
                 "centroid": rl.centroid.as_ref().map_or(Value::Null, num_value),
                 "angles": rl.asymptote_angles,
             },
-            "breakaway_poly": json::poly_q(&rl.breakaway_poly),
+            "breakaway_poly": text.breakaway_json.clone(),
             "breakaway": rl.breakpoints.iter().map(|b| {
                 let mut v = pt(&b.at);
                 v["kind"] = json!(break_kind(b.kind));
@@ -681,10 +751,15 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
                 "lo": num_value(lo),
                 "hi": hi.as_ref().map_or(Value::Null, num_value),
             })).collect::<Vec<_>>(),
-        }));
+        });
+        if text.numeric {
+            v["numeric"] = json!(true);
+            v["note"] = json!(NUMERIC_NOTE);
+        }
+        out.json(&v);
         return Ok(());
     }
-    out.line(&format!("1 + K L(z) = 0,  L(z) = {}", ratio_text(l.num(), l.den())));
+    out.line(&format!("1 + K L(z) = 0,  L(z) = {}", text.l));
     out.line("");
     let mut rows = vec![vec!["branches".to_string(), rl.branches.to_string()]];
     match &rl.centroid {
@@ -700,7 +775,7 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
             rows.push(vec!["asymptotes".to_string(), "none (as many zeros as poles)".to_string()])
         }
     }
-    rows.push(vec!["dK/dz = 0".to_string(), format!("{} = 0", rl.breakaway_poly)]);
+    rows.push(vec!["dK/dz = 0".to_string(), format!("{} = 0", text.breakaway)]);
     out.text(&layout::table(&rows));
     out.line("");
     if rl.breakpoints.is_empty() {
@@ -740,6 +815,10 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
             })
             .collect();
         out.line(&format!("stable for: {}", parts.join(", ")));
+    }
+    if text.numeric {
+        out.line("");
+        out.line(&format!("note: {NUMERIC_NOTE}"));
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{Value, json};
-use zplane::poly::{Complex64, Poly, Q, Var, roots::ExactRoots};
+use zplane::poly::{Complex64, FieldCoeff, Poly, Q, Var, roots::ExactRoots};
 use zplane::sym::region::ComplexAlgNum;
 
 use crate::error::CliError;
@@ -67,7 +67,12 @@ fn in_z(p: &Poly<Q>) -> Poly<Q> {
 /// Runs `roots`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
-    let given = input::poly("<poly>", text)?;
+    let given = match input::poly("<poly>", text) {
+        Ok(p) => p,
+        // Known constants (exp(-1)) are not rational: numeric roots from
+        // their certified values.
+        Err(e) => return run_constants(text, out).unwrap_or(Err(e)),
+    };
     if given.is_zero() {
         return Err(CliError::bad(
             "the polynomial is identically zero, so every number is a root; expected a non-zero polynomial",
@@ -156,6 +161,64 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     out.text(&layout::table(&table));
     Ok(())
+}
+
+/// `roots` of a polynomial whose coefficients contain known constants
+/// (`z^2 - exp(-1)`): the numeric roots of their certified, correctly
+/// rounded values, saying so. `None` when the text is not such a
+/// polynomial (the caller reports its own parse error).
+fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
+    let (r, var) = input::sym_ratio("<poly>", text, &[]).ok()?;
+    if r.den.degree() != Some(0) {
+        return None;
+    }
+    let p = r.num.scale(&r.den.coeff(0).inv()).with_var(var.unwrap_or(Var::Z));
+    if p.is_zero() {
+        return None;
+    }
+    let roots = crate::sym_tf::constant_roots(&p)?;
+    let note = crate::sym_tf::CONSTANT_ROOTS_NOTE;
+    if out.json {
+        let rows: Vec<Value> = roots
+            .iter()
+            .map(|r| {
+                json!({
+                    "re": r.value.re,
+                    "im": r.value.im + 0.0,
+                    "abs": r.value.norm(),
+                    "multiplicity": r.multiplicity,
+                    "exact": Value::Null,
+                    "algebraic": Value::Null,
+                })
+            })
+            .collect();
+        out.json(&json!({
+            "poly": crate::sym_tf::poly_sym_json(&p),
+            "roots": rows,
+            "numeric": true,
+            "note": note,
+        }));
+        return Some(Ok(()));
+    }
+    out.line(&format!("{} = 0", crate::sym_tf::sym_poly_text(&p)));
+    out.line("");
+    if roots.is_empty() {
+        out.line("no roots");
+        return Some(Ok(()));
+    }
+    let var = p.var().name();
+    let mut table = vec![vec!["root".to_string(), format!("|{var}|"), "multiplicity".to_string()]];
+    for r in &roots {
+        table.push(vec![
+            num::complex(r.value),
+            num::real(r.value.norm()),
+            r.multiplicity.to_string(),
+        ]);
+    }
+    out.text(&layout::table(&table));
+    out.line("");
+    out.line(&format!("roots {note}"));
+    Some(Ok(()))
 }
 
 /// Above this degree of an irreducible factor its roots are not given as

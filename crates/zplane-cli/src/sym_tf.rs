@@ -138,26 +138,40 @@ impl SymTf {
     /// do not depend on a parameter and `null` where they do, `gain` a number
     /// when constant (else `null`, with the text in `gain_exact`).
     pub(crate) fn to_json(&self) -> Value {
-        let roots = |e: Option<ExactTf>| match e {
-            Some(e) => e.to_json()["zeros"].clone(),
-            None => Value::Null,
+        let roots = |e: Option<ExactTf>, p: &Poly<RatFn>| match (e, constant_roots(p)) {
+            (Some(e), _) => e.to_json()["zeros"].clone(),
+            (None, Some(r)) => r
+                .iter()
+                .flat_map(|r| {
+                    // A real root has `im` exactly 0 (never -0).
+                    let z = zplane::poly::Complex64::new(r.value.re, r.value.im + 0.0);
+                    std::iter::repeat_n(json::complex(z), r.multiplicity)
+                })
+                .collect(),
+            (None, None) => Value::Null,
         };
+        let numeric = self.zeros().is_none() && constant_roots(&self.num).is_some()
+            || self.poles().is_none() && constant_roots(&self.den).is_some();
         let g = self.gain();
-        json!({
+        let mut v = json!({
             "domain": self.domain.name(),
             "T": self.t.as_ref().map_or(Value::Null, json::number),
             "w_scale": self.w_scale().as_ref().map_or(Value::Null, json::number),
             "num": poly_sym_json(&self.num),
             "den": poly_sym_json(&self.den),
-            "zeros": roots(self.zeros()),
-            "poles": roots(self.poles()),
+            "zeros": roots(self.zeros(), &self.num),
+            "poles": roots(self.poles(), &self.den),
             "gain": g.as_constant().as_ref().map_or(Value::Null, json::number),
             "gain_exact": g.to_string(),
             "params": self.params,
             "T_exact": self.t_sym.as_ref().map_or(Value::Null, |t| json!(t.to_string())),
             "text": self.text(),
             "latex": self.latex(),
-        })
+        });
+        if numeric {
+            v["roots_note"] = json!(CONSTANT_ROOTS_NOTE);
+        }
+        v
     }
 }
 
@@ -179,20 +193,44 @@ pub(crate) fn latex_ratio<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
     }
 }
 
+/// The roots of a polynomial whose coefficients are known constants
+/// (`exp(-1)`, no parameter), computed numerically from their certified,
+/// correctly rounded values; `None` where a coefficient depends on a
+/// parameter or the numeric solver fails.
+pub(crate) fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane::poly::Root>> {
+    if !p.coeffs().iter().all(zplane::sym::real::is_constant) {
+        return None;
+    }
+    if p.degree().unwrap_or(0) == 0 {
+        return Some(Vec::new());
+    }
+    p.roots().ok()
+}
+
+/// What is said of roots computed by [`constant_roots`].
+pub(crate) const CONSTANT_ROOTS_NOTE: &str = "numeric, from the certified values of the constants";
+
 /// The rows under a symbolic function: zeros and poles where they are
-/// constant, the gain, the parameters and the sample period.
+/// constant (numeric where the coefficients are known constants), the gain,
+/// the parameters and the sample period.
 fn rows(tf: &SymTf) -> Vec<Vec<String>> {
-    let roots = |e: Option<ExactTf>, which: &str| match e {
-        Some(e) => crate::tf_cmd::roots_line(&e.zeros()),
-        None => format!("depend on {which}"),
+    let roots = |e: Option<ExactTf>, p: &Poly<RatFn>, which: &str| match (e, constant_roots(p)) {
+        (Some(e), _) => crate::tf_cmd::roots_line(&e.zeros()),
+        (None, Some(r)) if r.is_empty() => "none".to_string(),
+        (None, Some(r)) => {
+            format!("{} ({CONSTANT_ROOTS_NOTE})", zplane::poly::roots::display_roots(&r))
+        }
+        (None, None) => format!("depend on {which}"),
     };
     let names = tf.params.join(", ");
     let mut rows = vec![
-        vec!["zeros".to_string(), roots(tf.zeros(), &names)],
-        vec!["poles".to_string(), roots(tf.poles(), &names)],
+        vec!["zeros".to_string(), roots(tf.zeros(), &tf.num, &names)],
+        vec!["poles".to_string(), roots(tf.poles(), &tf.den, &names)],
         vec!["gain".to_string(), tf.gain().to_string()],
-        vec!["params".to_string(), names.clone()],
     ];
+    if !names.is_empty() {
+        rows.push(vec!["params".to_string(), names.clone()]);
+    }
     if let Some(t) = &tf.t {
         rows.push(vec!["T".to_string(), format!("{} s", num::exact(t))]);
     } else if let Some(t) = &tf.t_sym {
@@ -209,6 +247,12 @@ pub(crate) fn show_sym(tf: &SymTf, form: &str, out: &mut Output) -> Result<(), C
         return crate::tf_cmd::show(&e, form, out);
     }
     if matches!(form, "zpk" | "bode") {
+        if tf.params.is_empty() {
+            return Err(CliError::bad(format!(
+                "--form {form} is given for rational coefficients, and these contain known \
+                 constants; use --form poly or zinv"
+            )));
+        }
         return Err(CliError::bad(format!(
             "--form {form} needs numeric roots, but the coefficients depend on {}; \
              use --form poly or zinv, or give numbers for the parameters",

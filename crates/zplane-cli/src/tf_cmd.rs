@@ -339,7 +339,18 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         equation_note(text, domain, out);
         return show_sym(&SymTf::reduce(r, domain, t, &names), form, out);
     }
-    let (r, var) = input::ratio("<expr>", text)?;
+    let (r, var) = match input::ratio("<expr>", text) {
+        Ok(x) => x,
+        // Known constants (exp(-1)) are not rational: kept exact in the
+        // symbolic form, with numeric roots from their certified values.
+        Err(e) => {
+            let Ok((r, var)) = input::sym_ratio("<expr>", text, &[]) else { return Err(e) };
+            let domain = var.unwrap_or(Var::Z);
+            check(domain)?;
+            equation_note(text, domain, out);
+            return show_sym(&SymTf::reduce(r, domain, t, &[]), form, out);
+        }
+    };
     let domain = var.unwrap_or(Var::Z);
     check(domain)?;
     let tf = ExactTf::reduce(r, domain, t);

@@ -232,6 +232,56 @@ fn rlocus_crossings_are_algebraic_numbers() {
 }
 
 #[test]
+fn rlocus_of_known_constants_is_numeric_and_says_so() {
+    // Example 4.6.2 with e^-1 exactly (benches/peers/consts_mpmath.py, RLOCUS_E1):
+    // break points ±exp(-1/2) = ±0.606530659712633423603799534991 with gains
+    // (1 ∓ exp(-1/2))^2 = 0.154818121746175474387924700179 and
+    // 2.58094076059670916880312284014; the crossing z = -1 at
+    // K = 2(1 + e^-1) = 2.73575888234288464319104754032.
+    let v = zplane_json(&["rlocus", "z/((z - 1)(z - exp(-1)))"]);
+    assert_eq!(v["numeric"], true);
+    assert!(v["note"].as_str().unwrap().contains("certified"));
+    let b = v["breakaway"].as_array().unwrap();
+    assert_eq!(b.len(), 2);
+    assert!(close(f(&b[0]["point"]["re"]), -0.6065306597126334, 1e-14));
+    assert!(close(f(&b[1]["point"]["re"]), 0.6065306597126334, 1e-14));
+    assert!(close(f(&b[0]["gain"]), 2.580940760596709, 1e-13));
+    assert!(close(f(&b[1]["gain"]), 0.15481812174617549, 1e-12));
+    assert_eq!(b[0]["gain_exact"], Value::Null);
+    let c = &v["crossings"][0];
+    assert!(close(f(&c["gain"]), 2.7357588823428847, 1e-14));
+    assert_eq!(c["point"], json!({"re": -1.0, "im": 0.0}));
+    assert!(close(f(&v["stable_gains"][0]["hi"]), 2.7357588823428847, 1e-14));
+    // The text says so too.
+    let r = zplane(&["rlocus", "z/((z - 1)(z - exp(-1)))"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("note: L(z) has known constants"), "{}", r.stdout);
+}
+
+#[test]
+fn roots_and_tf_of_known_constants_are_numeric_and_say_so() {
+    // z^2 - exp(-1): ±exp(-1/2) = ±0.606530659712633423603799534991 (mpmath,
+    // benches/peers/consts_mpmath.py RLOCUS_E1); 1/(z - exp(-1)) has its pole at
+    // e^-1 = 0.367879441171442321595523770161 (consts_mpmath.py CASES).
+    let v = zplane_json(&["roots", "z^2 - exp(-1)"]);
+    assert_eq!(v["numeric"], true);
+    let re: Vec<f64> = v["roots"].as_array().unwrap().iter().map(|r| f(&r["re"])).collect();
+    assert_eq!(re.len(), 2);
+    assert!(close(re[0], 0.6065306597126334, 1e-15), "{re:?}");
+    assert!(close(re[1], -0.6065306597126334, 1e-15), "{re:?}");
+    let r = zplane(&["roots", "z^2 - exp(-1)"]);
+    assert!(r.stdout.contains("roots numeric, from the certified values"), "{}", r.stdout);
+    let v = zplane_json(&["tf", "1/(z - exp(-1))"]);
+    assert!(close(f(&v["poles"][0]["re"]), 0.36787944117144233, 1e-15));
+    assert_eq!(v["den"]["exact"], json!(["1", "-exp(-1)"]));
+    assert!(v["roots_note"].as_str().unwrap().starts_with("numeric"));
+    let r = zplane(&["tf", "1/(z - exp(-1))"]);
+    assert!(r.stdout.contains("poles  0.367879 (numeric"), "{}", r.stdout);
+    // A parameter still needs --param.
+    assert_eq!(zplane(&["roots", "z^2 - a"]).code, 2);
+}
+
+#[test]
 fn bode_margins_and_bandwidth() {
     // Example 4.6.2 at K = 1: the gain margin is the critical gain, 20 log10 2.736 dB,
     // at the Nyquist frequency 2π rad/s (golden 002.4.6.2.crossing, T = 0.5).
