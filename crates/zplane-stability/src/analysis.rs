@@ -107,30 +107,80 @@ pub fn analyze<C: StabCoeff>(
 
 impl<C: StabCoeff> Analysis<C> {
     /// The overall verdict.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// assert_eq!(a.verdict(), &Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn verdict(&self) -> &Verdict {
         &self.verdict
     }
 
     /// Whether every test that committed to a verdict gave the same one.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// assert!(a.agree());
+    /// ```
     #[must_use]
     pub fn agree(&self) -> bool {
         self.agree
     }
 
     /// Jury's table, if it ran.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// assert_eq!(a.jury().unwrap().verdict(), &Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn jury(&self) -> Option<&JuryTable<C>> {
         self.jury.as_ref()
     }
 
     /// Raible's table, if it ran.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// assert_eq!(a.raible().unwrap().verdict(), &Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn raible(&self) -> Option<&RaibleTable<C>> {
         self.raible.as_ref()
     }
 
     /// The Routh table, if it ran.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// assert_eq!(a.routh().unwrap().verdict(), &Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn routh(&self) -> Option<&RouthTable<C>> {
         self.routh.as_ref()
@@ -139,6 +189,18 @@ impl<C: StabCoeff> Analysis<C> {
     /// The CLI's `stability` object: `{verdict, outside, on_boundary, agree,
     /// tests: {jury, raible, routh}}` (a parameter region is added by
     /// `to_json_with_region` over symbolic coefficients).
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// let j = a.to_json();
+    /// assert_eq!(j["verdict"], "stable");
+    /// assert_eq!(j["agree"], true);
+    /// ```
     #[must_use]
     pub fn to_json(&self) -> Value {
         let mut o = verdict_json(&self.verdict);
@@ -158,6 +220,18 @@ impl<C: StabCoeff> Analysis<C> {
     }
 
     /// Every table as aligned text, each under its test's name, then the verdict.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2` (roots `-0.3 ± 0.5568j`, golden `002.4.5.5.roots`): the three tests agree.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{analyze, StabilityOptions, Verdict};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+    /// let t = a.to_text();
+    /// assert!(t.starts_with("Jury\n") && t.contains("Raible\n") && t.contains("Routh-Hurwitz\n"));
+    /// assert!(t.ends_with("verdict: stable\n"));
+    /// ```
     #[must_use]
     pub fn to_text(&self) -> String {
         let mut out = String::new();

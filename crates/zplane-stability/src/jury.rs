@@ -390,6 +390,17 @@ impl<C: StabCoeff> JuryTable<C> {
     }
 
     /// Whether `P` was negated first (`a_n < 0`).
+    ///
+    /// # Examples
+    /// `-z^2 - 0.6z - 0.4` has `a_n < 0` and is tested as `z^2 + 0.6z + 0.4`.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "-z^2 - 0.6z - 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// assert!(j.negated() && !j.scaled());
+    /// assert_eq!(j.poly(), &p);
+    /// assert_eq!(j.verdict(), &zplane_stability::Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn negated(&self) -> bool {
         self.negated
@@ -403,12 +414,32 @@ impl<C: StabCoeff> JuryTable<C> {
 
     /// The levels `a`, `b`, `c`, … of the array, each from index 0 up
     /// (the reversed rows are not repeated).
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `z^2 + 0.6z + 0.4`, one level `a_0, a_1, a_2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let l: Vec<Vec<String>> = j.levels().iter().map(|r| r.iter().map(ToString::to_string).collect()).collect();
+    /// assert_eq!(l, [["2/5", "3/5", "1"]]);
+    /// ```
     #[must_use]
     pub fn levels(&self) -> Vec<Vec<C>> {
         self.levels.iter().map(|r| r.iter().map(C::from_work).collect()).collect()
     }
 
     /// `P(1) > 0`, `(-1)^n P(-1) > 0`, then `|a_0| < |a_n|`, `|b_0| > |b_{n-1}|`, ….
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `z^2 + 0.6z + 0.4`, one level `a_0, a_1, a_2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let t: Vec<&str> = j.criteria().iter().map(|c| c.text()).collect();
+    /// assert_eq!(t, ["P(1) > 0", "P(-1) > 0", "|a_0| < |a_2|"]);
+    /// ```
     #[must_use]
     pub fn criteria(&self) -> &[Criterion<C::Work>] {
         &self.criteria

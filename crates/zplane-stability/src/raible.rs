@@ -262,6 +262,17 @@ impl<C: StabCoeff> RaibleTable<C> {
     }
 
     /// Whether the polynomial was negated first (Remark 4.5.1: `a_0 < 0`).
+    ///
+    /// # Examples
+    /// Remark 4.5.1: `-z^3 - 0.7z^2 - 0.5z + 0.3` has `a_0 < 0`, so its array is that of the negated polynomial.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "-z^3 - 0.7z^2 - 0.5z + 0.3".parse().unwrap();
+    /// let r = zplane_stability::raible(&p).unwrap();
+    /// assert!(r.negated());
+    /// assert_eq!(r.poly(), &p);
+    /// assert!(!r.scaled());
+    /// ```
     #[must_use]
     pub fn negated(&self) -> bool {
         self.negated
@@ -274,12 +285,31 @@ impl<C: StabCoeff> RaibleTable<C> {
     }
 
     /// The rows `a^{(n)}, a^{(n-1)}, …, a^{(0)}` (without the reversed rows).
+    ///
+    /// # Examples
+    /// Example 4.5.7 (golden `002.4.5.7.raible_rows` and `.raible_alphas`):
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+    /// let r = zplane_stability::raible(&p).unwrap();
+    /// assert_eq!(r.rows()[1].iter().map(ToString::to_string).collect::<Vec<_>>(), ["91/100", "17/20", "71/100"]);
+    /// ```
     #[must_use]
     pub fn rows(&self) -> Vec<Vec<C>> {
         self.rows.iter().map(|r| r.iter().map(C::from_work).collect()).collect()
     }
 
     /// The first elements `a_0^{(n)}, …, a_0^{(0)}`.
+    ///
+    /// # Examples
+    /// Example 4.5.7 (golden `002.4.5.7.raible_rows` and `.raible_alphas`):
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+    /// let r = zplane_stability::raible(&p).unwrap();
+    /// let f: Vec<String> = r.first_elements().iter().map(ToString::to_string).collect();
+    /// assert_eq!(f, ["1", "91/100", "162/455", "209/810"]);
+    /// ```
     #[must_use]
     pub fn first_elements(&self) -> Vec<C> {
         self.rows.iter().map(|r| C::from_work(&r[0])).collect()
@@ -288,6 +318,16 @@ impl<C: StabCoeff> RaibleTable<C> {
     /// The multipliers `α_n, α_{n-1}, …, α_1` (for exact tables computed on
     /// the first request: the ratio of the last to the first entry of each
     /// row, the same for the textbook's rows and the scaled ones).
+    ///
+    /// # Examples
+    /// Example 4.5.7 (golden `002.4.5.7.raible_rows` and `.raible_alphas`):
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+    /// let r = zplane_stability::raible(&p).unwrap();
+    /// let a: Vec<String> = r.alphas().iter().map(ToString::to_string).collect();
+    /// assert_eq!(a, ["-3/10", "71/91", "85/162"]);
+    /// ```
     #[must_use]
     pub fn alphas(&self) -> Vec<C> {
         self.work_alphas().iter().map(C::from_work).collect()

@@ -56,6 +56,17 @@ pub enum Verdict {
 impl Verdict {
     /// The name used in JSON output: `stable`, `unstable`, `marginal`,
     /// `too_close_to_call`, `conditional`.
+    ///
+    /// # Examples
+    /// Example 4.5.3: `(z - 2)(z^2 - 0.4z + 0.2)` has one root outside, none on the circle; `z^2 - 1` has both on it (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{jury, Verdict};
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let v = jury(&p).unwrap().verdict().clone();
+    /// assert_eq!(v.name(), "unstable");
+    /// assert_eq!(Verdict::Stable.name(), "stable");
+    /// ```
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
@@ -68,6 +79,17 @@ impl Verdict {
     }
 
     /// Roots outside, where known.
+    ///
+    /// # Examples
+    /// Example 4.5.3: `(z - 2)(z^2 - 0.4z + 0.2)` has one root outside, none on the circle; `z^2 - 1` has both on it (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{jury, Verdict};
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let v = jury(&p).unwrap().verdict().clone();
+    /// assert_eq!(v.outside(), Some(1));
+    /// assert_eq!(Verdict::Conditional.outside(), None);
+    /// ```
     #[must_use]
     pub fn outside(&self) -> Option<usize> {
         match self {
@@ -78,6 +100,17 @@ impl Verdict {
     }
 
     /// Roots on the boundary, where known.
+    ///
+    /// # Examples
+    /// Example 4.5.3: `(z - 2)(z^2 - 0.4z + 0.2)` has one root outside, none on the circle; `z^2 - 1` has both on it (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::{jury, Verdict};
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let v = jury(&p).unwrap().verdict().clone();
+    /// assert_eq!(v.on_boundary(), Some(0));
+    /// assert_eq!(Verdict::Marginal { on_boundary: 2 }.on_boundary(), Some(2));
+    /// ```
     #[must_use]
     pub fn on_boundary(&self) -> Option<usize> {
         match self {
@@ -157,6 +190,16 @@ impl<W: WorkCoeff> Criterion<W> {
     }
 
     /// The criterion as the textbook writes it (`P(1) > 0`, `|b_0| > |b_2|`).
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let c = &j.criteria()[0];
+    /// assert_eq!(c.text(), "P(1) > 0");
+    /// ```
     #[must_use]
     pub fn text(&self) -> &str {
         &self.text
@@ -169,12 +212,32 @@ impl<W: WorkCoeff> Criterion<W> {
     }
 
     /// The criterion with the table's values filled in.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let c = &j.criteria()[0];
+    /// assert_eq!(c.detail(), "P(1) = 2 > 0");
+    /// ```
     #[must_use]
     pub fn detail(&self) -> &str {
         &self.detail
     }
 
     /// The quantity that must be positive for the criterion to hold.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let c = &j.criteria()[0];
+    /// assert_eq!(c.expr().to_string(), "2");
+    /// ```
     #[must_use]
     pub fn expr(&self) -> &W {
         &self.expr
@@ -182,6 +245,19 @@ impl<W: WorkCoeff> Criterion<W> {
 
     /// `Some(true)` or `Some(false)` when decided; `None` when it depends on a
     /// parameter or is within floating-point rounding of its boundary.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let c = &j.criteria()[0];
+    /// assert_eq!(c.holds(), Some(true));
+    /// // Symbolic: P(1) = K > 0 depends on K.
+    /// let s = zplane_sym::parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+    /// assert_eq!(zplane_stability::jury(&s).unwrap().criteria()[0].holds(), None);
+    /// ```
     #[must_use]
     pub fn holds(&self) -> Option<bool> {
         match self.decision {
