@@ -20,12 +20,13 @@ use zplane::tf::analysis::{
     bandwidth, bandwidth_half_power, bode, final_value, log_grid, margins, root_locus,
     step_info_of, trace,
 };
-use zplane::tf::{S, SamplePeriod, Tf, TfError, W, Z};
+use zplane::tf::{SamplePeriod, Tf, TfError, Z};
 
 use crate::error::CliError;
-use crate::sym_tf::reduce_parts;
-use crate::tf_cmd::ratio_text;
 use crate::{Output, input, json, layout, num};
+use zplane::tf::Period;
+use zplane::tf::any::render::ratio_text;
+use zplane::tf::any::{AnyTf, Plane, Typed};
 
 fn expr_arg(help: &'static str) -> Arg {
     Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
@@ -135,15 +136,25 @@ fn z_domain(t: Option<&Q>) -> Result<Z, CliError> {
     })
 }
 
-/// Reads an exact function of `z` (or a constant).
+/// Reads an exact function of `z` (or a constant), with the sample period
+/// where given, as the library's typed value.
 fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<Tf<Z, Q>, CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
-    let (r, var) = input::ratio("<expr>", text)?;
-    if let Some(v) = var.filter(|v| *v != Var::Z) {
-        return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
+    let g = with_period(input::any_tf("<expr>", text, &[], Some(Plane::Z))?, t)?;
+    match g.to_typed().map_err(crate::show::tf_err)? {
+        Typed::Z(tf) => Ok(tf),
+        _ => Err(CliError::Failed { message: "internal: a function of z was expected".into() }),
     }
-    let (n, d) = reduce_parts(r.num.with_var(Var::Z), r.den.with_var(Var::Z));
-    Tf::try_new(n, d, z_domain(t)?).map_err(crate::tf_cmd::tf_err)
+}
+
+/// The value with the sample period, where given.
+fn with_period(g: AnyTf, t: Option<&Q>) -> Result<AnyTf, CliError> {
+    match t {
+        Some(t) => g
+            .with_period(Period::exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?)
+            .map_err(crate::show::tf_err),
+        None => Ok(g),
+    }
 }
 
 fn period(m: &ArgMatches) -> Result<Option<Q>, CliError> {
@@ -380,7 +391,7 @@ fn run_invz_sym(text: &str, names: &[String], n: usize, out: &mut Output) -> Res
         return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
     }
     let y = Tf::try_new(r.num.with_var(Var::Z), r.den.with_var(Var::Z), z_domain(None)?)
-        .map_err(crate::tf_cmd::tf_err)?;
+        .map_err(crate::show::tf_err)?;
     let inv = zplane::tf::analysis::invz_sym::inverse_z_sym(&y).map_err(tf_err)?;
     let n = n.min(MAX_SYMBOLIC_SAMPLES);
     let series = power_series(&y, n).map_err(tf_err)?;
@@ -610,6 +621,13 @@ fn point_text(z: Complex64, exact: Option<&Q>) -> String {
     }
 }
 
+/// The closed form of a complex point of the locus whose minimal polynomial
+/// is quadratic (`0.75 + (sqrt(7)/4)j`); `None` otherwise.
+fn closed_point(p: &zplane::tf::analysis::LocusPoint) -> Option<String> {
+    let a = p.point_algebraic.as_ref().filter(|a| !a.is_real())?;
+    (a.minimal_poly()?.degree()? == 2).then(|| a.to_string())
+}
+
 /// Runs `rlocus`.
 pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // The locus does not depend on the sample period.
@@ -643,10 +661,14 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
             json!({
                 "point": point(p.point),
                 "point_exact": p.exact.as_ref().map(num::exact)
-                    .or_else(|| p.algebraic.as_ref().map(ToString::to_string)),
+                    .or_else(|| p.algebraic.as_ref().map(ToString::to_string))
+                    .or_else(|| closed_point(p)),
                 "gain": num_value(&p.gain),
                 "gain_exact": p.gain.as_exact().map(num::exact)
                     .or_else(|| p.gain_algebraic.as_ref().map(ToString::to_string)),
+                "algebraic": p.point_algebraic.as_ref()
+                    .filter(|a| a.as_real().and_then(|r| r.as_rational()).is_none())
+                    .map_or(Value::Null, |a| json::algebraic(a, a.to_c64())),
             })
         };
         out.json(&json!({
@@ -711,7 +733,8 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
     } else {
         let mut t = vec![vec!["unit-circle crossing".to_string(), "K".to_string()]];
         for c in &rl.crossings {
-            t.push(vec![point_text(c.point, c.exact.as_ref()), gain_text(&c.gain)]);
+            let at = closed_point(c).unwrap_or_else(|| point_text(c.point, c.exact.as_ref()));
+            t.push(vec![at, gain_text(&c.gain)]);
         }
         out.text(&layout::table(&t));
     }
@@ -797,38 +820,38 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     let n = m.get_one::<u32>("points").copied().unwrap_or(60) as usize;
     let w_plane = m.get_flag("w-plane");
-    let (r, var) = input::ratio("<expr>", text)?;
-    let var = var.unwrap_or(Var::Z);
-    let (num, den) = reduce_parts(r.num.with_var(var), r.den.with_var(var));
-    let title = format!("Bode diagram of G({}) = {}", var.name(), ratio_text(&num, &den));
+    let g = input::any_tf("<expr>", text, &[], None)?;
+    let title = format!("Bode diagram of G({}) = {g}", g.plane().name());
     let need_t = |what: &str| {
         CliError::bad(format!(
             "{what} needs --T: frequencies are in rad/s, and the sample period sets them"
         ))
     };
-    let d = match var {
-        Var::S => {
+    let typed = |g: AnyTf| g.to_typed().map_err(crate::show::tf_err);
+    let d = match g.plane() {
+        Plane::S => {
             if t.is_some() || w_plane {
                 return Err(CliError::bad(
                     "--T and --w-plane are for functions of z or w; a function of s has its own frequency axis",
                 ));
             }
-            let g = Tf::<S, Q>::try_new(num, den, S).map_err(crate::tf_cmd::tf_err)?;
+            let Typed::S(g) = typed(g)? else { unreachable!("a function of s") };
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jω)".into())?
         }
-        Var::W => {
+        Plane::W => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of w"))?;
-            let sp =
-                SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?;
-            let g = Tf::<W, Q>::try_new(num, den, W::tustin(&sp)).map_err(crate::tf_cmd::tf_err)?;
+            let Typed::W(g) = typed(with_period(g, Some(t))?)? else {
+                unreachable!("a function of w")
+            };
             let grid = corner_grid(&g, n)?;
             bode_of(&g, &grid, None, "G(jv), v the w-plane frequency (rad/s)".into())?
         }
-        _ => {
+        Plane::Z => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of z"))?;
-            let g =
-                Tf::<Z, Q>::try_new(num, den, z_domain(Some(t))?).map_err(crate::tf_cmd::tf_err)?;
+            let Typed::Z(g) = typed(with_period(g, Some(t))?)? else {
+                unreachable!("a function of z")
+            };
             let ny = PI / q_to_f64(t);
             if w_plane {
                 let gw = g.to_w_tustin();

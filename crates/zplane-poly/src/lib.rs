@@ -23,11 +23,13 @@
 //! * Exact kinds decide zero exactly; float decisions (trimming, gcd,
 //!   multiplicities) take a [`Tol`] that says relative to what.
 
+pub mod bigint;
 pub mod coeff;
 mod descartes;
 mod div;
 mod error;
 mod eval;
+pub mod expr;
 pub mod factor;
 mod fmt;
 mod intgcd;
