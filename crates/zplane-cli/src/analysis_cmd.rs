@@ -666,12 +666,12 @@ fn run_rlocus_const(
         return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
     }
     let l = Tf::try_new(r.num.with_var(Var::Z), r.den.with_var(Var::Z), z_domain(None)?)
-        .map_err(crate::tf_cmd::tf_err)?;
+        .map_err(crate::show::tf_err)?;
     let rl = root_locus(&l).map_err(tf_err)?;
     let text = LocusText {
-        l: crate::sym_tf::sym_ratio_text(l.num(), l.den()),
-        breakaway: crate::sym_tf::sym_poly_text(&rl.breakaway_poly),
-        breakaway_json: crate::sym_tf::poly_sym_json(&rl.breakaway_poly),
+        l: zplane::tf::any::render::sym_ratio_text(l.num(), l.den()),
+        breakaway: zplane::tf::any::render::sym_poly_text(&rl.breakaway_poly),
+        breakaway_json: crate::show::poly_sym_json(&rl.breakaway_poly),
         numeric: true,
     };
     show_locus(m, &l, &rl, &text, out)

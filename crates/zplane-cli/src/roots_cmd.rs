@@ -176,8 +176,8 @@ fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
     if p.is_zero() {
         return None;
     }
-    let roots = crate::sym_tf::constant_roots(&p)?;
-    let note = crate::sym_tf::CONSTANT_ROOTS_NOTE;
+    let roots = crate::show::constant_roots(&p)?;
+    let note = crate::show::CONSTANT_ROOTS_NOTE;
     if out.json {
         let rows: Vec<Value> = roots
             .iter()
@@ -193,14 +193,14 @@ fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
             })
             .collect();
         out.json(&json!({
-            "poly": crate::sym_tf::poly_sym_json(&p),
+            "poly": crate::show::poly_sym_json(&p),
             "roots": rows,
             "numeric": true,
             "note": note,
         }));
         return Some(Ok(()));
     }
-    out.line(&format!("{} = 0", crate::sym_tf::sym_poly_text(&p)));
+    out.line(&format!("{} = 0", zplane::tf::any::render::sym_poly_text(&p)));
     out.line("");
     if roots.is_empty() {
         out.line("no roots");

@@ -151,6 +151,23 @@ fn sym_roots(p: &Poly<RatFn>) -> Option<Vec<RootRow>> {
     Some(roots_of(&constant_poly(&monic)?))
 }
 
+/// The roots of a polynomial whose coefficients are known constants
+/// (`exp(-1)`, no parameter), computed numerically from their certified,
+/// correctly rounded values; `None` where a coefficient depends on a
+/// parameter or the numeric solver fails.
+pub(crate) fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane::poly::Root>> {
+    if !p.coeffs().iter().all(zplane::sym::real::is_constant) {
+        return None;
+    }
+    if p.degree().unwrap_or(0) == 0 {
+        return Some(Vec::new());
+    }
+    p.roots().ok()
+}
+
+/// What is said of roots computed by [`constant_roots`].
+pub(crate) const CONSTANT_ROOTS_NOTE: &str = "numeric, from the certified values of the constants";
+
 /// The transfer-function object of the contract.
 pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {
     let (num, den) = parts_json(g)?;
@@ -173,10 +190,25 @@ pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {
         }
         CoeffKind::Symbolic => {
             let (n, d) = g.symbolic_parts().expect("symbolic");
-            let list = |r: Option<Vec<RootRow>>| r.map_or(Value::Null, |r| json!(rows_json(&r)));
+            let list = |p: &Poly<RatFn>| match (sym_roots(p), constant_roots(p)) {
+                (Some(r), _) => json!(rows_json(&r)),
+                (None, Some(r)) => r
+                    .iter()
+                    .flat_map(|r| {
+                        // A real root has `im` exactly 0 (never -0).
+                        let z = zplane::poly::Complex64::new(r.value.re, r.value.im + 0.0);
+                        std::iter::repeat_n(json::complex(z), r.multiplicity)
+                    })
+                    .collect(),
+                (None, None) => Value::Null,
+            };
+            let numeric = |p: &Poly<RatFn>| sym_roots(p).is_none() && constant_roots(p).is_some();
             let gain = n.leading_coeff();
-            v["zeros"] = list(sym_roots(n));
-            v["poles"] = list(sym_roots(d));
+            v["zeros"] = list(n);
+            v["poles"] = list(d);
+            if numeric(n) || numeric(d) {
+                v["roots_note"] = json!(CONSTANT_ROOTS_NOTE);
+            }
             v["gain"] = gain.as_constant().as_ref().map_or(Value::Null, json::number);
             v["gain_exact"] = json!(gain.to_string());
             v["params"] = json!(g.params());
@@ -214,6 +246,12 @@ fn bode_text(g: &AnyTf, latex: bool) -> Result<String, CliError> {
 /// equations), `zpk` (zero-pole-gain) or `bode` (normalised Bode form).
 pub(crate) fn show(g: &AnyTf, form: &str, out: &mut Output) -> Result<(), CliError> {
     if g.kind() == CoeffKind::Symbolic && matches!(form, "zpk" | "bode") {
+        if g.params().is_empty() {
+            return Err(CliError::bad(format!(
+                "--form {form} is given for rational coefficients, and these contain known \
+                 constants; use --form poly or zinv"
+            )));
+        }
         return Err(CliError::bad(format!(
             "--form {form} needs numeric roots, but the coefficients depend on {}; \
              use --form poly or zinv, or give numbers for the parameters",
@@ -301,16 +339,23 @@ fn rows(g: &AnyTf) -> Result<Vec<Vec<String>>, CliError> {
         CoeffKind::Symbolic => {
             let (n, d) = g.symbolic_parts().expect("symbolic");
             let names = g.params().join(", ");
-            let line = |r: Option<Vec<RootRow>>| match r {
-                Some(r) => roots_line(&r),
-                None => format!("depend on {names}"),
+            let line = |p: &Poly<RatFn>| match (sym_roots(p), constant_roots(p)) {
+                (Some(r), _) => roots_line(&r),
+                (None, Some(r)) if r.is_empty() => "none".to_string(),
+                (None, Some(r)) => {
+                    format!("{} ({CONSTANT_ROOTS_NOTE})", zplane::poly::roots::display_roots(&r))
+                }
+                (None, None) => format!("depend on {names}"),
             };
-            vec![
-                row("zeros", line(sym_roots(n))),
-                row("poles", line(sym_roots(d))),
+            let mut rows = vec![
+                row("zeros", line(n)),
+                row("poles", line(d)),
                 row("gain", n.leading_coeff().to_string()),
-                row("params", names.clone()),
-            ]
+            ];
+            if !names.is_empty() {
+                rows.push(row("params", names.clone()));
+            }
+            rows
         }
         CoeffKind::Numeric => {
             let (n, _) = g.to_f64_parts().map_err(tf_err)?;

@@ -465,10 +465,22 @@ impl AnyTf {
         };
         let params: Vec<String> = spec.params.iter().map(|s| (*s).to_string()).collect();
         let g = if spec.params.is_empty() {
-            let (r, var) = Self::parse_exact(text)?;
-            check_degree(&r, spec.max_degree)?;
-            let plane = resolve(var)?;
-            AnyTf::from_exact(plane, None, r.num, r.den)?
+            match Self::parse_exact(text) {
+                Ok((r, var)) => {
+                    check_degree(&r, spec.max_degree)?;
+                    let plane = resolve(var)?;
+                    AnyTf::from_exact(plane, None, r.num, r.den)?
+                }
+                // Known constants (exp(-1), sqrt(2)) are not rational: the
+                // value keeps them exact as symbolic coefficients without
+                // parameters, and numeric work reads their certified values.
+                Err(e) => {
+                    let Ok((r, var)) = Self::parse_symbolic(text, &[]) else { return Err(e) };
+                    check_degree(&r, spec.max_degree)?;
+                    let plane = resolve(var)?;
+                    AnyTf::from_symbolic(plane, None, &params, r.num, r.den)?
+                }
+            }
         } else {
             let (r, var) = Self::parse_symbolic(text, spec.params)?;
             check_degree(&r, spec.max_degree)?;

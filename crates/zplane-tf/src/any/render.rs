@@ -106,7 +106,7 @@ fn is_product(s: &str) -> bool {
 /// A polynomial with symbolic coefficients in the textbook's plain form:
 /// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
 /// term is subtracted, a sum is parenthesised where it multiplies a power.
-pub(crate) fn sym_poly_text(p: &Poly<RatFn>) -> String {
+pub fn sym_poly_text(p: &Poly<RatFn>) -> String {
     sym_poly(p, false)
 }
 
@@ -170,7 +170,7 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
 }
 
 /// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
-pub(crate) fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
+pub fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
     let n = sym_poly_text(num);
     if is_unit(den) {
         return n;
