@@ -14,6 +14,7 @@ mod error;
 mod exact;
 mod factor_cmd;
 mod input;
+mod iztrans_cmd;
 mod json;
 mod layout;
 mod motor_cmd;
@@ -100,6 +101,7 @@ fn command() -> Command {
         .subcommand(period_cmd::command())
         .subcommand(motor_cmd::command())
         .subcommand(ztrans_cmd::command())
+        .subcommand(iztrans_cmd::command())
 }
 
 /// Parses the arguments and runs the command, writing into `out`.
@@ -144,6 +146,7 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
         "period" => period_cmd::run(sub, out),
         "motor" => motor_cmd::run(sub, out),
         "ztrans" => ztrans_cmd::run(sub, out),
+        "iztrans" => iztrans_cmd::run(sub, out),
         other => Err(CliError::bad(format!("unknown command '{other}'"))),
     }
 }

@@ -9,6 +9,9 @@ mod docs;
 // Exit status and the `error:` message for bad input.
 mod errors;
 
+// iztrans: the inverse of ztrans, round trips.
+mod iztrans;
+
 // The JSON shapes of the command-line contract.
 mod json_shapes;
 

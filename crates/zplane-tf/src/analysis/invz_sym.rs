@@ -121,10 +121,46 @@ impl SymInverseZ {
         format!("y(k) = {}", self.text(true))
     }
 
+    /// The signal in time, `f(t)` with `t = kT` for a numeric sample period
+    /// `period`: `k` becomes `t/T`, so each `k^i` is `t^i/T^i` (folded into
+    /// its coefficient), `p^k` is `p^(t/T)` (printed `p^(10t)` for
+    /// `T = 1/10`), and `δ(k - d)` is the sample at `t = dT`, `δ(t - dT)`.
+    /// Exact: nothing is evaluated. It agrees with [`eval_q`](Self::eval_q)
+    /// at `t = kT`; between the samples it is the natural continuation of
+    /// the closed form, not necessarily the signal that was sampled.
+    ///
+    /// # Errors
+    /// [`TfError::Invalid`] when `period` is not positive.
+    ///
+    /// # Examples
+    /// `Z{t} = Tz/(z - 1)^2` with `T = 0.1`: `y(k) = 0.1k`, so `f(t) = t`.
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::{analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// let r = parse_ratio_sym("0.1z/(z - 1)^2", &[]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// assert_eq!(y.expr(), "0.1k");
+    /// assert_eq!(y.time_expr(&Q::new(1.into(), 10.into()))?, "t");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn time_expr(&self, period: &Q) -> Result<String, TfError> {
+        if *period <= Q::from_integer(0.into()) {
+            return Err(TfError::Invalid {
+                message: format!("the sample period {period} is not positive"),
+            });
+        }
+        let mut parts = Vec::new();
+        for t in &self.terms {
+            parts.extend(term_parts(t, false, Some(period)));
+        }
+        Ok(if parts.is_empty() { "0".into() } else { join_signed(&parts) })
+    }
+
     fn text(&self, latex: bool) -> String {
         let mut parts = Vec::new();
         for t in &self.terms {
-            parts.extend(term_parts(t, latex));
+            parts.extend(term_parts(t, latex, None));
         }
         if parts.is_empty() {
             return "0".into();
@@ -183,11 +219,19 @@ fn signed(r: &RatFn, latex: bool) -> (bool, String) {
     (false, if is_sum(&s) || s.contains(" / ") { format!("({s})") } else { s })
 }
 
-fn term_parts(t: &SymInvzTerm, latex: bool) -> Vec<(bool, String)> {
+/// The printed terms; with `time = Some(T)` in `t = kT` instead of `k`.
+fn term_parts(t: &SymInvzTerm, latex: bool, time: Option<&Q>) -> Vec<(bool, String)> {
+    let var = if time.is_some() { "t" } else { "k" };
     match t {
         SymInvzTerm::Impulse { delay, coeff } => {
             let d = if latex { "\\delta" } else { "δ" };
-            let arg = if *delay == 0 { "k".to_string() } else { format!("k - {delay}") };
+            let arg = match (delay, time) {
+                (0, _) => var.to_string(),
+                (d, None) => format!("k - {d}"),
+                (d, Some(p)) => {
+                    format!("t - {}", RatFn::constant(p * Q::from_integer((*d).into())))
+                }
+            };
             let (neg, c) = signed(coeff, latex);
             let c = if c == "1" { String::new() } else { c };
             vec![(neg, format!("{c}{d}({arg})"))]
@@ -199,12 +243,17 @@ fn term_parts(t: &SymInvzTerm, latex: bool) -> Vec<(bool, String)> {
                 .rev()
                 .filter(|(_, a)| !a.is_zero())
                 .map(|(i, a)| {
-                    let (neg, c) = signed(a, latex);
+                    // k^i = t^i / T^i.
+                    let a = match time {
+                        Some(p) => a.clone() * RatFn::constant(p.recip().pow(i as i32)),
+                        None => a.clone(),
+                    };
+                    let (neg, c) = signed(&a, latex);
                     let kp = match (i, latex) {
                         (0, _) => String::new(),
-                        (1, _) => "k".into(),
-                        (_, true) => format!("k^{{{i}}}"),
-                        (_, false) => format!("k^{i}"),
+                        (1, _) => var.into(),
+                        (_, true) => format!("{var}^{{{i}}}"),
+                        (_, false) => format!("{var}^{i}"),
                     };
                     let c = if i > 0 && c == "1" { String::new() } else { c };
                     // `T / exp(-T a)^2 k` would read as a power 2k.
@@ -223,16 +272,37 @@ fn term_parts(t: &SymInvzTerm, latex: bool) -> Vec<(bool, String)> {
                 return monomials;
             }
             let p = show(pole, latex);
+            // `exp(-0.1)^3^k` would be ambiguous: a power is parenthesised.
             let atomic = !is_sum(&p)
                 && !p.starts_with('-')
                 && !p.contains('/')
-                && !(latex && (p.contains('^') || p.contains("\\frac")));
+                && !p.contains('^')
+                && (!latex || !p.contains("\\frac"));
             let base = if atomic { p } else { format!("({p})") };
-            let pk = if latex { format!("{base}^{{k}}") } else { format!("{base}^k") };
+            let exponent = match time {
+                None => "k".to_string(),
+                Some(p) => {
+                    let r = p.recip();
+                    if r.is_one() {
+                        "t".to_string()
+                    } else if r.is_integer() {
+                        format!("({r}t)")
+                    } else {
+                        format!("(t/{})", RatFn::constant(p.clone()))
+                    }
+                }
+            };
+            let pk =
+                if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
             if monomials.len() == 1 {
                 let (neg, m) = &monomials[0];
                 if m == "1" {
                     return vec![(*neg, pk)];
+                }
+                // `6 0.5^k` would read as one number: `6(0.5)^k`, as the
+                // numeric closed form prints it.
+                if pk.starts_with(|c: char| c.is_ascii_digit()) {
+                    return vec![(*neg, format!("{m}({base}){}", &pk[base.len()..]))];
                 }
                 return vec![(*neg, format!("{m} {pk}"))];
             }
