@@ -3,22 +3,22 @@
 //! `f64` coefficients, exact sample period).
 //!
 //! Parsing, printing, c2d/d2c (the library plans the route) and the z^-1 and
-//! zero-pole-gain forms are `AnyTf`'s own. The connections (series,
-//! parallel, feedback), the w-plane map and the responses are done here on
-//! the value's parts with the typed API underneath (`Tf<D, C>`), in the
-//! value's own coefficient kind (exact stays exact), until `AnyTf` offers
-//! them; that is the one place to change when it does.
+//! zero-pole-gain forms, the connections (series, parallel, feedback) and
+//! the w-plane map are `AnyTf`'s own. The analyses that `AnyTf` does not
+//! offer yet (step information, Bode, margins, root locus, inverse Z) go
+//! through the typed API underneath (`Tf<D, C>`), in the value's own
+//! coefficient kind where it is exact; this is the one place to change
+//! when it does.
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use zplane::poly::{Poly, Q};
-use zplane::sym::RatFn;
 use zplane::tf::analysis::{
     MarginOptions, Num, StepInfoOptions, bode, inverse_z, margins, root_locus, step, step_info,
 };
 use zplane::tf::any::{AnyTf, CoeffKind, Parse, Period, Plane};
 use zplane::tf::c2d::{C2dMethod, C2dOptions};
-use zplane::tf::{Tf, TfError, W, Z};
+use zplane::tf::{Sign, Tf, TfError, Z};
 
 use crate::convert;
 use crate::errors;
@@ -93,113 +93,6 @@ pub(crate) fn tf_f64(
         let d = Poly::from_descending(den).with_var(v);
         Ok(PyTf { v: AnyTf::from_f64(plane, t, n, d).map_err(|e| tf_err("", e))? })
     })
-}
-
-/// The parts of two values in one common coefficient kind.
-enum Pair {
-    Exact((Poly<Q>, Poly<Q>), (Poly<Q>, Poly<Q>)),
-    Sym((Poly<RatFn>, Poly<RatFn>), (Poly<RatFn>, Poly<RatFn>)),
-    Num((Poly<f64>, Poly<f64>), (Poly<f64>, Poly<f64>)),
-}
-
-fn to_sym(p: &Poly<Q>) -> Poly<RatFn> {
-    p.map(|c| RatFn::from(c.clone())).with_var(p.var())
-}
-
-fn sym_parts(v: &AnyTf) -> Option<(Poly<RatFn>, Poly<RatFn>)> {
-    if let Some((n, d)) = v.symbolic_parts() {
-        return Some((n.clone(), d.clone()));
-    }
-    v.exact_parts().map(|(n, d)| (to_sym(n), to_sym(d)))
-}
-
-fn pair(a: &AnyTf, b: &AnyTf) -> PyResult<Pair> {
-    if a.plane() != b.plane() {
-        return Err(errors::err(format!(
-            "cannot combine a function of {} with a function of {}; expected the same plane",
-            a.plane(),
-            b.plane()
-        )));
-    }
-    if let (Some(x), Some(y)) = (a.period(), b.period())
-        && x != y
-    {
-        return Err(errors::err(format!(
-            "the sample periods differ ({x} and {y}); expected the same period"
-        )));
-    }
-    use CoeffKind::*;
-    Ok(match (a.kind(), b.kind()) {
-        (Exact, Exact) => {
-            let (x, y) = (a.exact_parts(), b.exact_parts());
-            let (Some((n1, d1)), Some((n2, d2))) = (x, y) else { unreachable!() };
-            Pair::Exact((n1.clone(), d1.clone()), (n2.clone(), d2.clone()))
-        }
-        (Numeric, _) | (_, Numeric) => {
-            let x = a.to_f64_parts().map_err(|e| tf_err("", e))?;
-            let y = b.to_f64_parts().map_err(|e| tf_err("", e))?;
-            Pair::Num(x, y)
-        }
-        _ => {
-            let (Some(x), Some(y)) = (sym_parts(a), sym_parts(b)) else { unreachable!() };
-            Pair::Sym(x, y)
-        }
-    })
-}
-
-/// How two values combine: `n/d` from the parts `(n1, d1)`, `(n2, d2)`.
-#[derive(Clone, Copy)]
-enum Connect {
-    Series,
-    Parallel,
-    /// `G/(1 + s G H)`: `s = 1` for negative feedback.
-    Feedback(i32),
-}
-
-fn combine<C>(
-    c: Connect,
-    (n1, d1): (Poly<C>, Poly<C>),
-    (n2, d2): (Poly<C>, Poly<C>),
-) -> (Poly<C>, Poly<C>)
-where
-    C: zplane::poly::Coeff,
-    for<'a> &'a Poly<C>: std::ops::Mul<&'a Poly<C>, Output = Poly<C>>
-        + std::ops::Add<&'a Poly<C>, Output = Poly<C>>
-        + std::ops::Sub<&'a Poly<C>, Output = Poly<C>>,
-{
-    match c {
-        Connect::Series => (&n1 * &n2, &d1 * &d2),
-        Connect::Parallel => (&(&n1 * &d2) + &(&n2 * &d1), &d1 * &d2),
-        Connect::Feedback(s) => {
-            let loop_ = &n1 * &n2;
-            let dd = &d1 * &d2;
-            let den = if s > 0 { &dd + &loop_ } else { &dd - &loop_ };
-            (&n1 * &d2, den)
-        }
-    }
-}
-
-fn connect(a: &AnyTf, b: &AnyTf, c: Connect) -> PyResult<AnyTf> {
-    let plane = a.plane();
-    let t = a.period().or(b.period()).cloned();
-    let mut params: Vec<String> = a.params().to_vec();
-    params.extend(b.params().iter().filter(|p| !a.params().contains(p)).cloned());
-    let v = plane.var();
-    let r = match pair(a, b)? {
-        Pair::Exact(x, y) => {
-            let (n, d) = combine(c, x, y);
-            AnyTf::from_exact(plane, t, n.with_var(v), d.with_var(v))
-        }
-        Pair::Sym(x, y) => {
-            let (n, d) = combine(c, x, y);
-            AnyTf::from_symbolic(plane, t, &params, n.with_var(v), d.with_var(v))
-        }
-        Pair::Num(x, y) => {
-            let (n, d) = combine(c, x, y);
-            AnyTf::from_f64(plane, t, n.with_var(v), d.with_var(v))
-        }
-    };
-    r.map_err(|e| tf_err("", e))
 }
 
 fn method(name: &str) -> PyResult<C2dMethod> {
@@ -421,7 +314,7 @@ impl PyTf {
 
     /// `self · other`.
     fn series(&self, other: &PyTf) -> PyResult<PyTf> {
-        errors::guard(|| Ok(PyTf { v: connect(&self.v, &other.v, Connect::Series)? }))
+        errors::guard(|| Ok(PyTf { v: self.v.series(&other.v).map_err(|e| tf_err("", e))? }))
     }
 
     fn __mul__(&self, other: &PyTf) -> PyResult<PyTf> {
@@ -434,7 +327,7 @@ impl PyTf {
 
     /// `self + other`.
     fn parallel(&self, other: &PyTf) -> PyResult<PyTf> {
-        errors::guard(|| Ok(PyTf { v: connect(&self.v, &other.v, Connect::Parallel)? }))
+        errors::guard(|| Ok(PyTf { v: self.v.parallel(&other.v).map_err(|e| tf_err("", e))? }))
     }
 
     /// `self/(1 + self·other)` (`sign = -1`, negative feedback, python-control's
@@ -447,7 +340,8 @@ impl PyTf {
                     "sign {sign}; expected -1 (negative) or 1 (positive)"
                 )));
             }
-            Ok(PyTf { v: connect(&self.v, &other.v, Connect::Feedback(-sign))? })
+            let sign = if sign < 0 { Sign::Negative } else { Sign::Positive };
+            Ok(PyTf { v: self.v.feedback(&other.v, sign).map_err(|e| tf_err("", e))? })
         })
     }
 
@@ -474,34 +368,23 @@ impl PyTf {
     fn w_plane(&self, unit: bool) -> PyResult<PyTf> {
         errors::guard(|| {
             self.need_z("the w-plane map")?;
-            let exact_t = self.v.period().and_then(Period::as_exact).is_some() && !unit;
-            let w_of = |z: &Z| if exact_t { W::tustin(z.sample_period()) } else { W::unit() };
-            let t = if exact_t { self.v.period().cloned() } else { None };
-            let z = typed_z(&self.v)?;
-            let w = w_of(&z);
-            let v = match self.v.kind() {
-                CoeffKind::Exact => {
-                    let (n, d) = self
-                        .v
-                        .exact_parts()
-                        .map(|(n, d)| (n.clone(), d.clone()))
-                        .unwrap_or_default();
-                    let g = Tf::try_new(n, d, z).map_err(|e| tf_err("", e))?;
-                    let (n, d, _) = g.to_w(w).into_parts();
-                    AnyTf::from_exact(Plane::W, t, n, d)
+            let e = |e| tf_err("", e);
+            let g = if unit && self.v.period().is_some() {
+                // The same function without its period: the unit map.
+                let z = Plane::Z;
+                if let Some((n, d)) = self.v.exact_parts() {
+                    AnyTf::from_exact(z, None, n.clone(), d.clone()).map_err(e)?
+                } else if let Some((n, d)) = self.v.symbolic_parts() {
+                    AnyTf::from_symbolic(z, None, self.v.params(), n.clone(), d.clone())
+                        .map_err(e)?
+                } else {
+                    let (n, d) = self.v.to_f64_parts().map_err(e)?;
+                    AnyTf::from_f64(z, None, n, d).map_err(e)?
                 }
-                CoeffKind::Symbolic => {
-                    let (n, d) = sym_parts(&self.v).unwrap_or_default();
-                    let g = Tf::try_new(n, d, z).map_err(|e| tf_err("", e))?;
-                    let (n, d, _) = g.to_w(w).into_parts();
-                    AnyTf::from_symbolic(Plane::W, t, self.v.params(), n, d)
-                }
-                CoeffKind::Numeric => {
-                    let (n, d, _) = self.numeric_z()?.to_w(w).into_parts();
-                    AnyTf::from_f64(Plane::W, t, n, d)
-                }
+            } else {
+                self.v.clone()
             };
-            Ok(PyTf { v: v.map_err(|e| tf_err("", e))? })
+            Ok(PyTf { v: g.to_w().map_err(e)? })
         })
     }
 

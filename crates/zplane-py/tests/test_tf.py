@@ -158,7 +158,7 @@ def test_tf_errors():
         zplane.tf("1/s", dt=0.1)  # a period on a function of s
     with pytest.raises(zplane.ZplaneError):
         zplane.tf([1.0], [1.0, float("nan")], dt=1)
-    with pytest.raises(zplane.ZplaneError, match="plane"):
+    with pytest.raises(zplane.ZplaneError, match="function of s"):
         zplane.series(zplane.tf("1/s"), zplane.tf("1/z", dt=1))
     with pytest.raises(zplane.ZplaneError, match="period"):
         zplane.series(zplane.tf("1/z", dt=1), zplane.tf("1/z", dt=2))
