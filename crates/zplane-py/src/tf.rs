@@ -14,7 +14,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use zplane::poly::{Poly, Q};
 use zplane::tf::analysis::{
-    MarginOptions, Num, StepInfoOptions, bode, inverse_z, margins, root_locus, step, step_info,
+    MarginOptions, Num, StepInfoOptions, bode, inverse_z, margins, root_locus, step_info,
 };
 use zplane::tf::any::{AnyTf, CoeffKind, Parse, Period, Plane};
 use zplane::tf::c2d::{C2dMethod, C2dOptions};
@@ -395,7 +395,7 @@ impl PyTf {
             if n > 10_000_000 {
                 return Err(errors::limit(format!("{n} samples, above the limit of 10000000")));
             }
-            step(&self.numeric_z()?, n).map_err(|e| tf_err("", e))
+            self.v.step(n).map_err(|e| tf_err("", e))
         })
     }
 
