@@ -42,7 +42,7 @@ impl<C: FieldCoeff> Tf<Z, C> {
     /// use zplane_tf::{Tf, W, Z};
     /// use zplane_poly::Q;
     /// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(1.0)).unwrap();
-    /// assert_eq!(g.to_w(W::unit()).to_string(), "(-2/3w + 2/3)/(w + 1/3)");
+    /// assert_eq!(g.to_w(W::unit()).to_string(), "(-2/3 w + 2/3)/(w + 1/3)");
     /// ```
     #[must_use]
     pub fn to_w(&self, w: W) -> Tf<W, C> {

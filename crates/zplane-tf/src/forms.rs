@@ -4,47 +4,49 @@
 //! (`2.7010 (z - 0.8805)/(z - 1)`) and [`bode`](crate::bode)
 //! (`7.3168e-05 · w (w/10000 - 1)/(...)`).
 //!
-//! Plain text parenthesises a numerator or denominator of more than one term
-//! and omits a denominator equal to 1; the formatter's precision (`{:.4}`) is
-//! passed to every coefficient, as for polynomials (decimal places).
+//! Both render from the presentation tree ([`Tf::to_expr`]): plain text
+//! parenthesises a numerator or denominator of more than one term and omits
+//! a denominator equal to 1; the formatter's precision (`{:.4}`) is a number
+//! of decimal places for every coefficient, as for polynomials.
 
 use std::fmt;
 
+use zplane_poly::expr::{Digits, Expr, NumFormat};
 use zplane_poly::{FieldCoeff, Poly};
 
 use crate::domain::Domain;
 use crate::tf::Tf;
 
-/// Whether a polynomial prints as more than one term.
-pub(crate) fn is_compound<C: FieldCoeff>(p: &Poly<C>) -> bool {
-    let terms = p.coeffs().iter().filter(|a| !a.is_zero()).count();
-    // A single term prints its own parentheses around a compound coefficient.
-    terms > 1
+impl<D: Domain, C: FieldCoeff> Tf<D, C> {
+    /// The polynomial form as a presentation tree: `num/den`, or the
+    /// numerator alone over 1.
+    ///
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::{Q, expr::NumFormat};
+    /// let g = Tf::<Z, Q>::parse("0.1903/(z - 0.9048)", Z::new(0.1)).unwrap();
+    /// let e = g.to_expr();
+    /// assert_eq!(e.text(&NumFormat::default()), "0.1903/(z - 0.9048)");
+    /// assert!(e.mathml(&NumFormat::default()).starts_with("<mfrac><mn>0.1903</mn>"));
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        if self.den.is_one_poly() {
+            return self.num.to_expr();
+        }
+        Expr::frac(self.num.to_expr(), self.den.to_expr())
+    }
+}
+
+/// The number format of a formatter's precision (decimal places).
+pub(crate) fn format_of(f: &fmt::Formatter<'_>) -> NumFormat {
+    NumFormat::with_digits(f.precision().map(Digits::Decimals))
 }
 
 impl<D: Domain, C: FieldCoeff> fmt::Display for Tf<D, C> {
     /// The polynomial form: `(0.5z^2 - 0.5z)/(z^2 - 0.9524z + 0.4524)`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (n, d) = (&self.num, &self.den);
-        let paren_num = is_compound(n) && !d.is_one_poly();
-        if paren_num {
-            f.write_str("(")?;
-        }
-        fmt::Display::fmt(n, f)?;
-        if paren_num {
-            f.write_str(")")?;
-        }
-        if d.is_one_poly() {
-            return Ok(());
-        }
-        f.write_str("/")?;
-        if is_compound(d) {
-            f.write_str("(")?;
-            fmt::Display::fmt(d, f)?;
-            f.write_str(")")
-        } else {
-            fmt::Display::fmt(d, f)
-        }
+        f.write_str(&self.to_expr().text(&format_of(f)))
     }
 }
 
@@ -64,15 +66,7 @@ pub struct TfLatex<'a, D, C>(&'a Tf<D, C>);
 
 impl<D: Domain, C: FieldCoeff> fmt::Display for TfLatex<'_, D, C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let g = self.0;
-        if g.den.is_one_poly() {
-            return fmt::Display::fmt(&g.num.latex(), f);
-        }
-        f.write_str("\\frac{")?;
-        fmt::Display::fmt(&g.num.latex(), f)?;
-        f.write_str("}{")?;
-        fmt::Display::fmt(&g.den.latex(), f)?;
-        f.write_str("}")
+        f.write_str(&self.0.to_expr().latex(&format_of(f)))
     }
 }
 
@@ -109,7 +103,7 @@ mod tests {
         let g = Tf::<Z, Q>::parse("z(z-1)/((z-0.9)(z-1) + z^2)", Z::new(0.1)).unwrap();
         assert_eq!(g.to_string(), "(0.5z^2 - 0.5z)/(z^2 - 0.95z + 0.45)");
         let g: Tf<S, Q> = "(s+2)/3".parse().unwrap();
-        assert_eq!(g.to_string(), "1/3s + 2/3");
+        assert_eq!(g.to_string(), "1/3 s + 2/3");
         let g = Tf::new(Poly::from_descending([1.0, 0.0]), Poly::from_descending([1.0, 2.0]), S);
         assert_eq!(g.to_string(), "s/(s + 2)");
         assert_eq!(g.to_latex(), "\\frac{s}{s + 2}");

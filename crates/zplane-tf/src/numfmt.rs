@@ -1,39 +1,13 @@
-//! Number printing for the forms: significant digits or decimal places, the
-//! seeds' scientific notations (`7.3168e-05`, `1.867×10^-4`, LaTeX
-//! `1.867 \times 10^{-4}`), and exact values printed exactly.
-//!
-//! The forms are generic over the coefficient kind, but digit control only
-//! makes sense for numbers; the shipped numeric kinds (`f64`, `Q`) are
-//! recognised through `Any` so that a symbolic kind still prints through its
-//! own [`Coeff::fmt_plain`].
-
-use std::any::Any;
-use std::fmt;
+//! Number printing for the forms: the styles the forms ask for, spelled by
+//! the one number formatter of [`zplane_poly::expr`] (significant digits or
+//! decimal places, the seeds' scientific notations `7.3168e-05`,
+//! `1.867×10^-4`, LaTeX `1.867 \times 10^{-4}`, exact values exactly), and
+//! coefficients and polynomials rendered from the presentation tree.
 
 use num_complex::Complex64;
-use zplane_poly::{Coeff, Poly, Q, Var, coeff::q_to_f64};
-
-/// How many digits a form prints.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Digits {
-    /// A number of decimal places (`2.7010`, `0.8805`); a value that rounds to
-    /// an integer prints as that integer (`z - 1`).
-    Decimals(usize),
-    /// A number of significant digits (`635.51`, `7.3168e-05`); trailing zeros
-    /// of a fixed-point value are dropped (`0.05`, `2`), a scientific mantissa
-    /// keeps all its digits.
-    Significant(usize),
-}
-
-/// The plain-text spelling of scientific notation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum SciStyle {
-    /// `7.3168e-05`, the exam's Bode forms.
-    #[default]
-    E,
-    /// `1.867×10^-4`, the motor project's difference equations.
-    Times,
-}
+use zplane_poly::Coeff;
+use zplane_poly::expr::NumFormat;
+pub use zplane_poly::expr::{Digits, SciStyle};
 
 /// A complete number style.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,97 +21,25 @@ impl NumStyle {
     pub(crate) fn new(digits: Option<Digits>, sci: SciStyle, latex: bool) -> Self {
         NumStyle { digits, sci, latex }
     }
-}
 
-/// Whether `|x|` is outside the fixed-point range `[1e-3, 1e6)`.
-fn wants_sci(x: f64) -> bool {
-    let a = x.abs();
-    a != 0.0 && !(1e-3..1e6).contains(&a)
-}
-
-fn exponent_text(e: i32, st: &NumStyle) -> String {
-    if st.latex {
-        return format!(" \\times 10^{{{e}}}");
-    }
-    match st.sci {
-        SciStyle::E => {
-            let sign = if e < 0 { '-' } else { '+' };
-            format!("e{sign}{:02}", e.unsigned_abs())
+    /// The number format of the style: shortest digits are scientific
+    /// outside `[1e-3, 1e6)`, as significant digits are.
+    pub(crate) fn format(&self) -> NumFormat {
+        match self.digits {
+            None => NumFormat { fixed: (-3, 6), sci: self.sci, ..NumFormat::default() },
+            d => NumFormat::with_digits(d).sci(self.sci),
         }
-        SciStyle::Times => format!("×10^{e}"),
-    }
-}
-
-fn sci(x: f64, mantissa_decimals: Option<usize>, st: &NumStyle) -> String {
-    let s = match mantissa_decimals {
-        Some(d) => format!("{x:.d$e}"),
-        None => format!("{x:e}"),
-    };
-    let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-    let e: i32 = e.parse().unwrap_or(0);
-    // A mantissa that rounded to an integer drops its zeros (`1e-04`, not `1.0000e-04`).
-    let m = if m.contains('.') && m.trim_end_matches('0').ends_with('.') {
-        m.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        m
-    };
-    if e == 0 {
-        return m.to_string();
-    }
-    format!("{m}{}", exponent_text(e, st))
-}
-
-fn strip_zeros(s: String) -> String {
-    if !s.contains('.') {
-        return s;
-    }
-    let t = s.trim_end_matches('0').trim_end_matches('.');
-    t.to_string()
-}
-
-fn clean_negative_zero(s: String) -> String {
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
     }
 }
 
 /// An `f64` in the given style.
 pub(crate) fn real(x: f64, st: &NumStyle) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
+    let t = zplane_poly::expr::format_real(x, &st.format());
+    if st.latex {
+        format!("{}{}", if t.negative { "-" } else { "" }, t.magnitude_latex())
+    } else {
+        t.text(st.sci)
     }
-    let s = match st.digits {
-        None => {
-            if wants_sci(x) {
-                sci(x, None, st)
-            } else {
-                format!("{x}")
-            }
-        }
-        Some(Digits::Decimals(d)) => {
-            let s = format!("{x:.d$}");
-            if s.contains('.') && s.trim_end_matches('0').ends_with('.') {
-                strip_zeros(s)
-            } else {
-                s
-            }
-        }
-        Some(Digits::Significant(n)) => {
-            let n = n.max(1);
-            if wants_sci(x) {
-                sci(x, Some(n - 1), st)
-            } else if x == 0.0 {
-                "0".to_string()
-            } else {
-                let mag = x.abs().log10().floor() as i64;
-                let d = (n as i64 - 1 - mag).max(0) as usize;
-                strip_zeros(format!("{x:.d$}"))
-            }
-        }
-    };
-    clean_negative_zero(s)
 }
 
 /// A complex number as `a+bi` (the exam's notation inside Bode factors).
@@ -151,27 +53,11 @@ pub(crate) fn complex(z: Complex64, st: &NumStyle) -> String {
     format!("{re}{sign}{im}i")
 }
 
-struct Plain<'a, C>(&'a C, bool);
-
-impl<C: Coeff> fmt::Display for Plain<'_, C> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.1 { self.0.fmt_latex(f) } else { self.0.fmt_plain(f) }
-    }
-}
-
-/// A coefficient in the given style: numbers honour the digits, other kinds
-/// print through their own plain or LaTeX form.
+/// A coefficient in the given style, rendered from its tree: numbers honour
+/// the digits, other kinds print their own form.
 pub(crate) fn coeff<C: Coeff>(c: &C, st: &NumStyle) -> String {
-    let any = c as &dyn Any;
-    if let Some(x) = any.downcast_ref::<f64>() {
-        return real(*x, st);
-    }
-    if let Some(q) = any.downcast_ref::<Q>() {
-        if st.digits.is_some() {
-            return real(q_to_f64(q), st);
-        }
-    }
-    format!("{}", Plain(c, st.latex))
+    let e = c.to_expr();
+    if st.latex { e.latex(&st.format()) } else { e.text(&st.format()) }
 }
 
 /// A coefficient followed by a power of the variable: `2.4z^2`, `1.867e-04 z^-1`,
@@ -185,51 +71,6 @@ pub(crate) fn term(c: &str, pw: &str, latex: bool) -> String {
     }
     let spaced = latex || c.contains('e') || c.contains('×') || c.contains('/') || c.ends_with(')');
     if spaced { format!("{c} {pw}") } else { format!("{c}{pw}") }
-}
-
-/// A polynomial in the given style, in the order its variable prints
-/// (ascending for `z^-1`, descending otherwise), like `Poly`'s own printer.
-pub(crate) fn poly<C: Coeff>(p: &Poly<C>, st: &NumStyle) -> String {
-    let c = p.coeffs();
-    if c.is_empty() {
-        return "0".to_string();
-    }
-    let order: Vec<usize> =
-        if p.var() == Var::ZInv { (0..c.len()).collect() } else { (0..c.len()).rev().collect() };
-    let mut out = String::new();
-    for k in order {
-        let a = &c[k];
-        if a.is_zero() {
-            continue;
-        }
-        let paren = a.needs_parens();
-        let neg = !paren && a.is_negative_display();
-        let mag = if neg { -a.clone() } else { a.clone() };
-        if out.is_empty() {
-            if neg {
-                out.push('-');
-            }
-        } else {
-            out.push_str(if neg { " - " } else { " + " });
-        }
-        let pw = p.var().power(k, st.latex);
-        let text = if k > 0 && mag.is_one() {
-            String::new()
-        } else if paren {
-            format!("({})", coeff(&mag, st))
-        } else {
-            coeff(&mag, st)
-        };
-        out.push_str(&term(&text, &pw, st.latex));
-    }
-    out
-}
-
-/// Whether a polynomial prints as more than one term.
-pub(crate) fn compound<C: Coeff>(p: &Poly<C>) -> bool {
-    let terms = p.coeffs().iter().filter(|a| !a.is_zero()).count();
-    // A single term prints its own parentheses around a compound coefficient.
-    terms > 1
 }
 
 #[cfg(test)]

@@ -13,8 +13,9 @@ use std::fmt;
 use zplane_poly::{FieldCoeff, Poly, Var};
 
 use crate::domain::Z;
-use crate::numfmt::{self, Digits, NumStyle, SciStyle};
+use crate::numfmt::{Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
+use zplane_poly::expr::Expr;
 
 /// Options of the z^-1 form.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -71,89 +72,45 @@ fn split<C: FieldCoeff>(tf: &Tf<Z, C>, factor: bool) -> Parts<C> {
     Parts { gain, num_delay, num_rest, den_delay, den_rest }
 }
 
-fn delay(k: usize, latex: bool) -> String {
-    match (k, latex) {
-        (0, _) => String::new(),
-        (1, false) => "z^-1".into(),
-        (1, true) => "z^{-1}".into(),
-        (k, false) => format!("z^-{k}"),
-        (k, true) => format!("z^{{-{k}}}"),
+/// `z^-d rest` as one product node, the pieces that are 1 left out (`1`
+/// if all are); never merged into a surrounding product.
+fn body<C: FieldCoeff>(d: usize, rest: &Poly<C>) -> Expr {
+    let mut pieces = Vec::new();
+    if d > 0 {
+        pieces.push(Var::ZInv.power_expr(d));
+    }
+    if !(rest.degree() == Some(0) && rest.leading_coeff().is_one()) {
+        pieces.push(rest.to_expr());
+    }
+    match pieces.len() {
+        0 => Expr::int(1),
+        1 => pieces.remove(0),
+        _ => Expr::Product(pieces),
     }
 }
 
-/// `z^-d (rest)`, with the pieces that are 1 left out ("1" if all are).
-fn product<C: FieldCoeff>(
-    d: usize,
-    rest: &Poly<C>,
-    st: &NumStyle,
-    has_gain: bool,
-) -> (String, bool) {
-    let mut pieces = Vec::new();
-    if d > 0 {
-        pieces.push(delay(d, st.latex));
-    }
-    let rest_is_one = rest.degree() == Some(0) && rest.leading_coeff().is_one();
-    if !rest_is_one {
-        let text = numfmt::poly(rest, st);
-        if numfmt::compound(rest) && (d > 0 || has_gain) {
-            pieces.push(format!("({text})"));
-        } else {
-            pieces.push(text);
+impl<C: FieldCoeff> ZinvForm<'_, C> {
+    /// The form as a presentation tree: the gain before the fraction
+    /// (`1.867 z^-1/(1 - z^-1)`, `\frac{K_{T} T}{J_{m}} \frac{z^{-1}}{1 - z^{-1}}`).
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        let p = split(self.tf, self.opts.factor);
+        let num = body(p.num_delay, &p.num_rest);
+        let den = body(p.den_delay, &p.den_rest);
+        let fraction = Expr::frac(num, den);
+        match p.gain {
+            Some(g) => Expr::product(vec![g.to_expr(), fraction]),
+            None => fraction,
         }
     }
-    if pieces.is_empty() {
-        return ("1".into(), false);
-    }
-    let several = pieces.len() > 1 || numfmt::compound(rest) && !rest_is_one;
-    (pieces.join(" "), several)
 }
 
 impl<C: FieldCoeff> fmt::Display for ZinvForm<'_, C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let digits = self.opts.digits.or(f.precision().map(Digits::Significant));
         let st = NumStyle::new(digits, self.opts.sci, self.latex);
-        let p = split(self.tf, self.opts.factor);
-        let has_gain = p.gain.as_ref().is_some_and(|g| !g.is_one());
-        let (num, num_compound) = product(p.num_delay, &p.num_rest, &st, has_gain);
-        let (den, den_compound) = product(p.den_delay, &p.den_rest, &st, false);
-        let den_is_one = den == "1";
-        let gain = p.gain.as_ref().map(|g| {
-            let neg = !g.needs_parens() && g.is_negative_display();
-            let mag = if neg { -g.clone() } else { g.clone() };
-            let text = if mag.is_one() {
-                String::new()
-            } else if mag.needs_parens() {
-                format!("({})", numfmt::coeff(&mag, &st))
-            } else {
-                numfmt::coeff(&mag, &st)
-            };
-            format!("{}{text}", if neg { "-" } else { "" })
-        });
-        let joined = |g: &str, body: &str| -> String {
-            match (g, body) {
-                ("", b) => b.to_string(),
-                ("-", "1") => "-1".to_string(),
-                ("-", b) => format!("-{b}"),
-                (g, "1") => g.to_string(),
-                (g, b) => format!("{g} {b}"),
-            }
-        };
-        if self.latex {
-            let g = gain.unwrap_or_default();
-            if den_is_one {
-                return f.write_str(&joined(&g, &num));
-            }
-            let frac = format!("\\frac{{{num}}}{{{den}}}");
-            return f.write_str(&joined(&g, &frac));
-        }
-        let numerator = joined(gain.as_deref().unwrap_or(""), &num);
-        if den_is_one {
-            return f.write_str(&numerator);
-        }
-        let num_paren = gain.is_none() && num_compound && p.num_delay == 0;
-        let numerator = if num_paren { format!("({numerator})") } else { numerator };
-        let den = if den_compound { format!("({den})") } else { den };
-        write!(f, "{numerator}/{den}")
+        let e = self.to_expr();
+        f.write_str(&if self.latex { e.latex(&st.format()) } else { e.text(&st.format()) })
     }
 }
 

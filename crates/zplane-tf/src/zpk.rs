@@ -17,6 +17,7 @@ use crate::error::TfError;
 use crate::factors::{self, Group};
 use crate::numfmt::{self, Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
+use zplane_poly::expr::Expr;
 
 /// How conjugate pairs of roots print.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -47,99 +48,101 @@ pub struct ZpkForm<'a, D, C> {
     latex: bool,
 }
 
-fn linear(var: &str, r: f64, st: &NumStyle) -> String {
-    let mag = numfmt::real(r.abs(), st);
-    if r < 0.0 { format!("({var} + {mag})") } else { format!("({var} - {mag})") }
+/// `(x - r)`, as a sum node: `z - 0.8805`, `z + 0.5`.
+fn linear(var: Var, r: f64) -> Expr {
+    Expr::sum(vec![var.power_expr(1), Expr::real(-r)])
 }
 
-fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Vec<String> {
-    let x = var.name().to_string();
+/// `(x - (a+bi))`: a complex root in the exam's compact notation.
+fn complex_linear(var: Var, v: num_complex::Complex64, st: &NumStyle) -> Expr {
+    let c = format!("({})", numfmt::complex(v, st));
+    let v = Expr::Verbatim { text: c.clone(), latex: c, atomic: true };
+    Expr::Sum(vec![var.power_expr(1), Expr::Neg(Box::new(v))])
+}
+
+/// The factors of the roots, each a sum or a power of one; roots at the
+/// origin first, as a power of the variable.
+fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Vec<Expr> {
     let (at_zero, groups) = factors::group(roots);
+    let pow = |e: Expr, m: usize| Expr::pow(e, i64::try_from(m).unwrap_or(i64::MAX));
     let mut out = Vec::new();
+    if at_zero > 0 {
+        out.push(var.power_expr(at_zero));
+    }
     for g in groups {
         match g {
-            Group::Real(r, m) => out.push(factors::with_power(linear(&x, r, st), m, st.latex)),
+            Group::Real(r, m) => out.push(pow(linear(var, r), m)),
             Group::Pair(r, m) => match opts.complex {
                 ComplexFactors::Quadratic => {
                     let q = Poly::from_descending([1.0, -2.0 * r.re, r.norm_sqr()]).with_var(var);
-                    out.push(factors::with_power(
-                        format!("({})", numfmt::poly(&q, st)),
-                        m,
-                        st.latex,
-                    ));
+                    out.push(pow(q.to_expr(), m));
                 }
                 ComplexFactors::Pairs => {
                     for v in [r, r.conj()] {
-                        let f = format!("({x} - ({}))", numfmt::complex(v, st));
-                        out.push(factors::with_power(f, m, st.latex));
+                        out.push(pow(complex_linear(var, v, st), m));
                     }
                 }
             },
-            Group::Lone(v, m) => {
-                let f = format!("({x} - ({}))", numfmt::complex(v, st));
-                out.push(factors::with_power(f, m, st.latex));
-            }
+            Group::Lone(v, m) => out.push(pow(complex_linear(var, v, st), m)),
         }
     }
-    if at_zero > 0 {
-        let p = match (at_zero, st.latex) {
-            (1, _) => x.clone(),
-            (k, false) => format!("{x}^{k}"),
-            (k, true) => format!("{x}^{{{k}}}"),
-        };
-        out.insert(0, p);
-    }
     out
+}
+
+/// A product of factors that is never simplified away (`Expr::product`
+/// would flatten or drop): one factor alone, or `1` for none.
+fn factors_product(f: Vec<Expr>) -> Expr {
+    match f.len() {
+        0 => Expr::int(1),
+        1 => f.into_iter().next().unwrap_or_else(|| Expr::int(1)),
+        _ => Expr::Product(f),
+    }
+}
+
+impl<D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'_, D, C> {
+    /// The form as a presentation tree under the given digits: the gain
+    /// before the fraction of the factors (`2.7010 (z - 0.8805)/(z - 1)`).
+    fn expr(&self, digits: Option<Digits>) -> Expr {
+        let st = NumStyle::new(digits, SciStyle::E, self.latex);
+        if self.tf.is_zero() {
+            return Expr::int(0);
+        }
+        let nf = factor_list(&self.zeros, D::VAR, &self.opts, &st);
+        let df = factor_list(&self.poles, D::VAR, &self.opts, &st);
+        let k = self.tf.gain().to_expr();
+        let (neg, mag) = match k.split_neg() {
+            Some(m) => (true, m),
+            None => (false, k),
+        };
+        // A gain that prints as 1 at the requested digits is left out.
+        let unit = mag.text(&st.format()) == "1";
+        let gain = if unit && !nf.is_empty() { None } else { Some(mag) };
+        let has_num = !nf.is_empty();
+        let num = factors_product(nf);
+        let e = match (gain, df.is_empty()) {
+            (None, true) => num,
+            (Some(g), true) => Expr::product(vec![g, num]),
+            (None, false) => Expr::frac(num, factors_product(df)),
+            // Text writes a gain over the poles as one fraction (`3/(z - 1)`);
+            // LaTeX keeps the gain in front, as the seeds print it.
+            (Some(g), false) if !has_num && !self.latex => Expr::frac(g, factors_product(df)),
+            (Some(g), false) => Expr::Product(vec![g, Expr::frac(num, factors_product(df))]),
+        };
+        if neg { e.negate() } else { e }
+    }
 }
 
 impl<D: Domain, C: FieldCoeff + ToComplex> fmt::Display for ZpkForm<'_, D, C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let digits = self.opts.digits.or(f.precision().map(Digits::Decimals));
         let st = NumStyle::new(digits, SciStyle::E, self.latex);
-        if self.tf.is_zero() {
-            return f.write_str("0");
-        }
-        let k = self.tf.gain();
-        let nf = factor_list(&self.zeros, D::VAR, &self.opts, &st);
-        let df = factor_list(&self.poles, D::VAR, &self.opts, &st);
-        let neg = !k.needs_parens() && k.is_negative_display();
-        let mag = if neg { -k.clone() } else { k.clone() };
-        let gain = if mag.is_one() && !nf.is_empty() {
-            String::new()
-        } else if mag.needs_parens() {
-            format!("({})", numfmt::coeff(&mag, &st))
-        } else {
-            numfmt::coeff(&mag, &st)
-        };
-        let sign = if neg { "-" } else { "" };
-        // A gain that prints as 1 at the requested digits is left out.
-        let gain = if gain == "1" && !nf.is_empty() { String::new() } else { gain };
-        let num = factors::join(&nf);
-        let numerator = match (gain.is_empty(), num.is_empty()) {
-            (true, _) => format!("{sign}{num}"),
-            (false, true) => format!("{sign}{gain}"),
-            (false, false) => format!("{sign}{gain} {num}"),
-        };
-        if df.is_empty() {
-            return f.write_str(&numerator);
-        }
-        let den = factors::join(&df);
-        if self.latex {
-            // The gain stays in front of the fraction, as the seeds print it.
-            let body = if num.is_empty() { "1".to_string() } else { num };
-            let lead = if gain.is_empty() { sign.to_string() } else { format!("{sign}{gain} ") };
-            return write!(f, "{lead}\\frac{{{body}}}{{{den}}}");
-        }
-        if factors::is_product(&df) || df[0].contains(' ') && !df[0].starts_with('(') {
-            write!(f, "{numerator}/({den})")
-        } else {
-            write!(f, "{numerator}/{den}")
-        }
+        let e = self.expr(digits);
+        f.write_str(&if self.latex { e.latex(&st.format()) } else { e.text(&st.format()) })
     }
 }
 
 impl<'a, D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'a, D, C> {
-    /// The LaTeX form of the same view (`2.7010 \frac{(z - 0.8805)}{(z - 1)}`).
+    /// The LaTeX form of the same view (`2.7010 \frac{z - 0.8805}{z - 1}`).
     #[must_use]
     pub fn latex(&self) -> ZpkForm<'a, D, C> {
         ZpkForm {

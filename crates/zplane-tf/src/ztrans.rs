@@ -382,7 +382,7 @@ impl Bases {
 /// use zplane_tf::ztrans::ztrans;
 /// let f = parse_ratfn("t", &["t"]).unwrap();
 /// let zt = ztrans(&f, Symbol::new("t"), &RatFn::symbol("T")).unwrap();
-/// assert_eq!(zt.to_string(), "Tz/(z - 1)^2");
+/// assert_eq!(zt.to_string(), "T z/(z - 1)^2");
 /// assert_eq!(zt.den().to_string(), "z^2 - 2z + 1");
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -516,7 +516,7 @@ impl ZTransform {
 
     /// The sum of the table's terms before they are put over the common
     /// denominator, as the textbook adds them (problem 4.9.1 (d)):
-    /// `Tz/(z - 1)^2 + sin(T w)z/(z^2 - 2cos(T w)z + 1)`; `latex` for LaTeX.
+    /// `T z/(z - 1)^2 + sin(T w) z/(z^2 - 2 cos(T w) z + 1)`; `latex` for LaTeX.
     /// The delay prints as a factor `z^-d` in front.
     ///
     /// # Examples
@@ -525,7 +525,7 @@ impl ZTransform {
     /// use zplane_tf::ztrans::ztrans;
     /// let f = parse_ratfn("t + sin(w t)", &["t", "w"]).unwrap();
     /// let zt = ztrans(&f, Symbol::new("t"), &RatFn::symbol("T")).unwrap();
-    /// assert_eq!(zt.sum_text(false), "Tz/(z - 1)^2 + sin(T w)z/(z^2 - 2 cos(T w)z + 1)");
+    /// assert_eq!(zt.sum_text(false), "T z/(z - 1)^2 + sin(T w) z/(z^2 - 2 cos(T w) z + 1)");
     /// ```
     #[must_use]
     pub fn sum_text(&self, latex: bool) -> String {
@@ -650,10 +650,10 @@ fn times_t(f: Frac, t: &RatFn) -> Frac {
 /// use zplane_tf::ztrans::ztrans;
 /// let f = parse_ratfn("t + sin(w t)", &["t", "w"]).unwrap();
 /// let zt = ztrans(&f, Symbol::new("t"), &RatFn::symbol("T")).unwrap();
-/// assert_eq!(zt.sum_text(false), "Tz/(z - 1)^2 + sin(T w)z/(z^2 - 2 cos(T w)z + 1)");
+/// assert_eq!(zt.sum_text(false), "T z/(z - 1)^2 + sin(T w) z/(z^2 - 2 cos(T w) z + 1)");
 /// assert_eq!(
 ///     zt.to_string(),
-///     "((T + sin(T w))z^3 + (-2T cos(T w) - 2 sin(T w))z^2 + (T + sin(T w))z)/((z - 1)^2(z^2 - 2 cos(T w)z + 1))"
+///     "((T + sin(T w))z^3 - (2T cos(T w) + 2 sin(T w))z^2 + (T + sin(T w))z)/((z - 1)^2(z^2 - 2 cos(T w) z + 1))"
 /// );
 /// ```
 pub fn ztrans(f: &RatFn, t: Symbol, period: &RatFn) -> Result<ZTransform, TfError> {
@@ -801,16 +801,16 @@ mod tests {
     #[test]
     fn table_entries_print_as_the_textbook() {
         assert_eq!(zt("1").unwrap().to_string(), "z/(z - 1)");
-        assert_eq!(zt("t").unwrap().to_string(), "Tz/(z - 1)^2");
-        assert_eq!(zt("t^2").unwrap().to_string(), "(T^2z^2 + T^2z)/(z - 1)^3");
+        assert_eq!(zt("t").unwrap().to_string(), "T z/(z - 1)^2");
+        assert_eq!(zt("t^2").unwrap().to_string(), "(T^2 z^2 + T^2 z)/(z - 1)^3");
         assert_eq!(zt("exp(-a t)").unwrap().to_string(), "z/(z - exp(-T a))");
-        assert_eq!(zt("t exp(-a t)").unwrap().to_string(), "T exp(-T a)z/(z - exp(-T a))^2");
+        assert_eq!(zt("t exp(-a t)").unwrap().to_string(), "T exp(-T a) z/(z - exp(-T a))^2");
         // Z{sin wt} = z sin wT/(z^2 - 2z cos wT + 1).
-        assert_eq!(zt("sin(w t)").unwrap().to_string(), "sin(T w)z/(z^2 - 2 cos(T w)z + 1)");
+        assert_eq!(zt("sin(w t)").unwrap().to_string(), "sin(T w) z/(z^2 - 2 cos(T w) z + 1)");
         // Z{cos wt} = z(z - cos wT)/(z^2 - 2z cos wT + 1).
         assert_eq!(
             zt("cos(w t)").unwrap().to_string(),
-            "(z^2 - cos(T w)z)/(z^2 - 2 cos(T w)z + 1)"
+            "(z^2 - cos(T w) z)/(z^2 - 2 cos(T w) z + 1)"
         );
     }
 

@@ -328,7 +328,7 @@ fn motor_a1_forms() {
     let theta_w = Tf::<Z, Q>::parse("0.0001 (1 + z^-1)/(1 - z^-1)", zt.clone()).unwrap();
     let theta = &theta_w * &omega;
     // Golden 000.A1.theta_Ia_tf: num [1.8667e-4, 1.8667e-4], den [1, -2, 1].
-    assert_eq!(theta.to_string(), "(7/37500z + 7/37500)/(z^2 - 2z + 1)");
+    assert_eq!(theta.to_string(), "(7/37500 z + 7/37500)/(z^2 - 2z + 1)");
     assert_eq!(format!("{:.4}", theta.zinv()), "1.867e-04 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)");
     let times = zplane_tf::ZinvOptions { sci: zplane_tf::SciStyle::Times, ..Default::default() };
     assert_eq!(

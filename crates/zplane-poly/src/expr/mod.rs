@@ -238,8 +238,9 @@ impl Expr {
         render::render(self, f, render::Notation::Text { spaced: false })
     }
 
-    /// Plain text with fractions written `a / b`, spaced: the form of
-    /// rational functions of parameters (`K_T T^2 / (2 J_m)`).
+    /// Plain text with fractions written `a / b`, spaced, unless the
+    /// denominator is a number: the form of rational functions of parameters
+    /// (`K_T T^2 / (2 J_m)`, `(K + 1)/3`).
     #[must_use]
     pub fn text_spaced(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: true })

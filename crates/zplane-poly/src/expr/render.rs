@@ -67,6 +67,25 @@ fn one_letter(e: &Expr) -> bool {
     }
 }
 
+/// The negation of `t` when `t` is a sum that starts with a minus (`-2a +
+/// 1` → `2a - 1`), or a product whose first factor is one; `None` otherwise.
+fn flip_leading_sum(t: &Expr) -> Option<Expr> {
+    let flip = |inner: &[Expr]| -> Option<Expr> {
+        inner.first()?.split_neg()?;
+        Some(Expr::Sum(inner.iter().map(|a| a.clone().negate()).collect()))
+    };
+    match t {
+        Expr::Sum(inner) => flip(inner),
+        Expr::Product(f) => {
+            let Expr::Sum(inner) = f.first()? else { return None };
+            let mut g = f.clone();
+            g[0] = flip(inner)?;
+            Some(Expr::Product(g))
+        }
+        _ => None,
+    }
+}
+
 impl R<'_> {
     fn mathml(&self) -> bool {
         self.n == Notation::MathMl
@@ -215,13 +234,11 @@ impl R<'_> {
             if let Some(m) = t.split_neg() {
                 out.push_str(minus);
                 out.push_str(&self.at_least(&m, Prec::Product).0);
-            } else if let Expr::Sum(inner) = t
-                && inner.first().is_some_and(|a| a.split_neg().is_some())
-            {
-                // A nested sum that starts with a minus is subtracted whole.
-                let flipped = Expr::Sum(inner.iter().map(|a| a.clone().negate()).collect());
+            } else if let Some(flipped) = flip_leading_sum(t) {
+                // A nested sum that starts with a minus, alone or as the first
+                // factor of a product, is subtracted whole: `- (2a - 1)z`.
                 out.push_str(minus);
-                out.push_str(&self.paren(&self.node(&flipped).0));
+                out.push_str(&self.at_least(&flipped, Prec::Product).0);
             } else {
                 out.push_str(plus);
                 out.push_str(&self.at_least(t, Prec::Product).0);
@@ -286,7 +303,8 @@ impl R<'_> {
             Notation::Text { spaced } => {
                 let (n, _) = self.at_least(num, Prec::Product);
                 let (d, _) = self.at_least(den, Prec::Power);
-                let slash = if spaced { " / " } else { "/" };
+                // Spaced only before a denominator that is not a number: `(K + 1)/3`.
+                let slash = if spaced && !matches!(den, Expr::Number(_)) { " / " } else { "/" };
                 (format!("{n}{slash}{d}"), Prec::Product)
             }
             Notation::Latex => {

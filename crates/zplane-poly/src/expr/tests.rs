@@ -39,6 +39,14 @@ fn a_nested_sum_that_starts_negative_is_subtracted_whole() {
     let p = Expr::sum(vec![Expr::product(vec![e1(), z()]), coeff]);
     assert_eq!(p.text(&d()), "exp(-1) z - (2 exp(-1) - 1)");
     assert_eq!(p.latex(&d()), "e^{-1} z - (2 e^{-1} - 1)");
+    // The same for a sum that multiplies a power: z^2 - (2a + 1)z.
+    let a = || Expr::symbol("a");
+    let c = Expr::Sum(vec![Expr::product(vec![q("-2"), a()]), q("-1")]);
+    let p = Expr::sum(vec![Expr::pow(z(), 2), Expr::product(vec![c.clone(), z()])]);
+    assert_eq!(p.text(&d()), "z^2 - (2a + 1)z");
+    // In first place the sum keeps its signs: (-2a - 1)z + 1.
+    let p = Expr::sum(vec![Expr::product(vec![c, z()]), q("1")]);
+    assert_eq!(p.text(&d()), "(-2a - 1)z + 1");
 }
 
 #[test]
