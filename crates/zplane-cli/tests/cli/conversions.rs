@@ -347,7 +347,7 @@ fn without_a_period_nothing_assumes_one() {
     // and the result is the same as the one CLI.md describes for c = 1.
     let v = zplane_json(&["w", "1/(z - 0.5)"]);
     assert_eq!((v["T"].clone(), v["w_scale"].clone()), (Value::Null, json!(1.0)));
-    assert_eq!(v["text"], "(-2/3w + 2/3)/(w + 1/3)");
+    assert_eq!(v["text"], "(-2/3 w + 2/3)/(w + 1/3)");
     let v = zplane_json(&["unw", "K/(w + 1)", "--param", "K"]);
     assert_eq!(v["T"], Value::Null);
     assert_eq!(v["text"], "(0.5K z + 0.5K)/z");

@@ -200,7 +200,7 @@ fn w_and_unw_round_trip_exactly() {
     // The unit map without --T: z = (1 + w)/(1 - w), w_scale 1.
     let w = zplane_json(&["w", "1/(z - 0.5)"]);
     assert_eq!((w["T"].clone(), w["w_scale"].clone()), (Value::Null, json!(1.0)));
-    assert_eq!(w["text"], "(-2/3w + 2/3)/(w + 1/3)");
+    assert_eq!(w["text"], "(-2/3 w + 2/3)/(w + 1/3)");
 }
 
 #[test]
