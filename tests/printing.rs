@@ -20,7 +20,7 @@ fn exact_decimals_stay_decimals() {
 #[test]
 fn fractions_that_are_not_decimals() {
     // 2.736/6.32 = 171/395 (golden 002.4.5.4.K_range).
-    assert_snapshot!(q("2.736/6.32 z - 1/3"), @"171/395z - 1/3");
+    assert_snapshot!(q("2.736/6.32 z - 1/3"), @"171/395 z - 1/3");
     assert_snapshot!(q("2.736/6.32 z - 1/3").latex(), @r"\frac{171}{395} z - \frac{1}{3}");
 }
 
