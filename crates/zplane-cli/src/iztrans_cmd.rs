@@ -11,8 +11,8 @@ use zplane::tf::analysis::invz_sym::inverse_z_sym;
 use zplane::tf::{SamplePeriod, Tf, TfError, Z};
 
 use crate::error::CliError;
-use crate::sym_tf::poly_sym_json;
-use crate::tf_cmd::ratio_text;
+use crate::show::poly_sym_json;
+use zplane::tf::any::render::ratio_text;
 use crate::{Output, input, layout, num};
 
 /// The most samples `iztrans` divides out exactly (symbolic samples grow).
