@@ -300,6 +300,21 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",
             ));
         }
+        // The region is a set of real values of one parameter: a polynomial
+        // in several is bad input, refused before any table is built.
+        let mut used: Vec<String> =
+            p.coeffs().iter().flat_map(RatFn::free_symbols).map(|s| s.name().to_string()).collect();
+        used.sort();
+        used.dedup();
+        if used.len() > 1 {
+            return Err(CliError::bad(format!(
+                "--param {}: the polynomial depends on {} parameters ({}); a stability region is \
+                 computed in exactly one: expected one parameter, with numbers for the others",
+                names.join(","),
+                used.len(),
+                used.join(", ")
+            )));
+        }
         // Coefficients free of the parameters: the exact tables' work limit
         // applies as it does without --param (z^1000 - 0.5 --param K).
         let constant: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();

@@ -354,3 +354,34 @@ fn tf_of_a_large_exact_polynomial_does_not_factor_it() {
     assert_eq!(v["poles"].as_array().map(Vec::len), Some(600), "{}", &r.stdout[..200]);
     assert!(r.took < Duration::from_secs(5), "{:?}", r.took);
 }
+
+#[test]
+fn a_region_in_two_parameters_is_bad_input() {
+    // The region is a set of values of one parameter; K and T both occur.
+    let r = refused(
+        &["stability", "z^3 + K z^2 + T z + 0.1", "--param", "K,T"],
+        "depends on 2 parameters (K, T)",
+    );
+    assert!(r.stderr.contains("exactly one"), "{}", r.stderr);
+    // A declared parameter that does not occur does not count: z^2 + K z + 0.5
+    // is stable for -1.5 < K < 1.5 (Jury: |0.5| < 1, 1 ± K + 0.5 > 0).
+    let r = accepted(&["stability", "z^2 + K z + 0.5", "--param", "K,T", "--test", "jury"]);
+    assert!(r.stdout.contains("-3/2 < K < 3/2"), "{}", r.stdout);
+}
+
+#[test]
+fn a_random_degree_100_integer_polynomial_is_answered() {
+    // sum_k ((7919 k mod 97) - 48) z^k, k = 0..100: a singular Jury table.
+    // mpmath's roots at 200 digits (benches/peers/singular_jury_counts.py):
+    // 46 outside, 54 inside, none on the circle.
+    let p: Vec<String> = (0..=100).map(|k| format!("{}z^{k}", (k * 7919) % 97 - 48)).collect();
+    let p = p.join(" + ");
+    let r = accepted(&["stability", &p, "--verdict"]);
+    assert!(r.stdout.contains("verdict: unstable: 46 roots outside"), "{}", r.stdout);
+    let r = accepted(&["stability", &p]);
+    assert!(
+        r.stdout.contains("verdict: unstable: 46 roots outside (the tests agree)"),
+        "{}",
+        r.stdout
+    );
+}

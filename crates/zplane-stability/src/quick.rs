@@ -168,6 +168,55 @@ pub fn sym_tests_work(p: &Poly<zplane_sym::RatFn>, tests: &[&str]) -> u128 {
     sym_table_work(p).saturating_mul(weight)
 }
 
+/// The roots of `p` outside the unit circle, from the certified Jury
+/// recursions (floats, then fixed point); `None` when a sign stays uncertain.
+fn certified_outside(p: &Poly<Q>) -> Option<usize> {
+    match certified_jury(p).or_else(|| certified_jury_mp(p))? {
+        Verdict::Stable => Some(0),
+        Verdict::Unstable { outside, .. } => Some(outside),
+        _ => None,
+    }
+}
+
+/// The roots of `p` outside the unit circle when its Jury table is singular
+/// (or too close to call in floats), counted on two circles around it: with
+/// `c(r)` the number of roots of modulus greater than `r`, the roots of
+/// `p(r z)` outside the unit circle are `c(r)`, and `c` does not increase, so
+/// `c(1 - δ) = c(1 + δ)` proves that no root has `1 - δ < |z| ≤ 1 + δ` and
+/// that `c(1)` is that common value, with no root on the circle. Each `c(r)`
+/// is a certified count ([`certified_outside`]) of `p(r z)` with the exact
+/// rational coefficients `a_k r^k`, whose table is regular for all but
+/// finitely many `r`. Tries `δ = 2^-8, 2^-16, 2^-32, 2^-64` (a root within
+/// `δ` of the circle, or a near-singular scaled table, moves on to the next);
+/// `None` when no `δ` decides, for the exact limit method to settle.
+///
+/// Exact when it answers: both counts are exact (see the module notes) and
+/// the step from them to `c(1)` is the monotonicity above.
+pub(crate) fn annulus_count(p: &Poly<Q>) -> Option<usize> {
+    use num_bigint::BigInt;
+    let one = Q::from_integer(BigInt::from(1));
+    for k in [8u32, 16, 32, 64] {
+        let delta = Q::new(BigInt::from(1), BigInt::from(1) << k);
+        let mut counts = [0usize; 2];
+        for (slot, r) in [&one - &delta, &one + &delta].into_iter().enumerate() {
+            let mut pow = one.clone();
+            let mut c = Vec::with_capacity(p.coeffs().len());
+            for a in p.coeffs() {
+                c.push(a * &pow);
+                pow *= &r;
+            }
+            match certified_outside(&Poly::from_ascending(c).with_var(Var::Z)) {
+                Some(n) => counts[slot] = n,
+                None => break,
+            }
+            if slot == 1 && counts[0] == counts[1] {
+                return Some(counts[0]);
+            }
+        }
+    }
+    None
+}
+
 /// Jury's count in floats with certified error bounds, for exact input;
 /// `None` when some sign is not certain (or a coefficient overflows `f64`).
 fn certified_jury(p: &Poly<Q>) -> Option<Verdict> {
@@ -351,6 +400,37 @@ mod tests {
         let mp = certified_jury_mp(&p);
         assert!(mp.is_none() || mp == Some(Verdict::Unstable { outside: 1, on_boundary: 0 }));
         assert_eq!(verdict_only(&p).unwrap(), Verdict::Unstable { outside: 1, on_boundary: 0 });
+    }
+
+    #[test]
+    fn a_singular_table_of_degree_100_is_counted_on_two_circles() {
+        // Issue 18: sum_k ((7919 k mod 97) - 48) z^k, k = 0..100. Its Jury
+        // table is singular (the certified recursions abstain); mpmath's
+        // roots at 200 digits (benches/peers/singular_jury_counts.py) put 46
+        // outside, 54 inside, none within 0.0014 of the circle.
+        let asc: Vec<Q> =
+            (0..=100i64).map(|k| Q::from_integer(((7919 * k) % 97 - 48).into())).collect();
+        let p = Poly::from_ascending(asc);
+        assert_eq!(certified_jury(&p), None);
+        assert_eq!(annulus_count(&p), Some(46));
+        let start = std::time::Instant::now();
+        assert_eq!(verdict_only(&p).unwrap(), Verdict::Unstable { outside: 46, on_boundary: 0 });
+        assert_eq!(
+            crate::jury(&p).unwrap().verdict(),
+            &Verdict::Unstable { outside: 46, on_boundary: 0 }
+        );
+        assert_eq!(
+            crate::raible(&p).unwrap().verdict(),
+            &Verdict::Unstable { outside: 46, on_boundary: 0 }
+        );
+        // Minutes in exact series arithmetic before; well under a second now
+        // even unoptimised.
+        assert!(start.elapsed() < std::time::Duration::from_secs(20), "{:?}", start.elapsed());
+        // Roots on the circle never give equal counts: (z - 1/2)(z^2 + 1).
+        assert_eq!(annulus_count(&q("(z - 0.5)(z^2 + 1)")), None);
+        // A root at 1 + 2^-12 lies between the circles 1 ± 2^-8 (counts 1
+        // and 0 differ); at δ = 2^-16 both circles give 1 outside.
+        assert_eq!(annulus_count(&q("(z - 0.5)(z - 1.000244140625)")), Some(1));
     }
 
     #[test]

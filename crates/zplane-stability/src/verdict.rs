@@ -292,6 +292,11 @@ pub(crate) fn singular_count(
     let g = pp.gcd(&pp.reverse());
     let dg = g.degree().unwrap_or(0);
     if dg == 0 {
+        // No root on the circle: two certified counts on circles around it
+        // usually decide (fast); the exact limit method otherwise.
+        if let Some(outside) = crate::quick::annulus_count(&pp) {
+            return Ok(Count { outside, on_boundary: 0 });
+        }
         return limit_count(p, test, count_eps);
     }
     let h =
