@@ -455,7 +455,11 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             } else if full {
                 format!(": {detail}")
             } else {
-                format!(": {}", zplane::stability::elide_long_numbers(detail, SHOWN_DIGITS))
+                let d = zplane::stability::elide_long_numbers(detail, SHOWN_DIGITS);
+                format!(
+                    ": {}",
+                    zplane::stability::elide_long_text(&d, zplane::stability::MAX_SHOWN_CHARS)
+                )
             };
             out.line(&format!("  {mark:<7} {text}{detail}"));
         }

@@ -385,3 +385,15 @@ fn a_random_degree_100_integer_polynomial_is_answered() {
         r.stdout
     );
 }
+
+#[test]
+fn long_symbolic_entries_are_shown_with_their_size() {
+    // The Jury table of z^30 + K z^3 + 0.5 z + 0.1 printed 6.5 MB: its
+    // symbolic entries reach 37,000 characters. Shown, each entry longer than
+    // 200 characters is its head and its size.
+    let r =
+        accepted(&["stability", "z^30 + K z^3 + 0.5 z + 0.1", "--param", "K", "--test", "jury"]);
+    assert!(r.stdout.len() < 400_000, "{} bytes", r.stdout.len());
+    assert!(r.stdout.contains(" characters)"), "{}", &r.stdout[..2000]);
+    assert!(r.stdout.contains("verdict: stable for"), "{}", &r.stdout[r.stdout.len() - 500..]);
+}

@@ -141,18 +141,29 @@ impl Table {
     /// let t = Table { rows: vec![row], notes: vec![] }.elided(60);
     /// assert_eq!(t.rows[0].cells[0].text, "≈ 1.0000e70 (71 digits)");
     /// ```
+    ///
+    /// Then every entry still longer than [`MAX_SHOWN_CHARS`] characters (a
+    /// symbolic entry of a high-degree table: 37,000 characters in row 1 of
+    /// `z^30 + K z^3 + 0.5 z + 0.1`) is cut to its head and its size,
+    /// `-0.1K^30 + … (37094 characters)` ([`elide_long_text`]).
     #[must_use]
     pub fn elided(mut self, max_digits: usize) -> Table {
+        let latex = |s: &str| {
+            elide_long_text(&elide_long_numbers(s, max_digits), MAX_SHOWN_CHARS)
+                .replace('≈', "\\approx ")
+                .replace('…', "\\ldots")
+        };
+        let text = |s: &str| elide_long_text(&elide_long_numbers(s, max_digits), MAX_SHOWN_CHARS);
         for r in &mut self.rows {
             for c in &mut r.cells {
-                c.text = elide_long_numbers(&c.text, max_digits);
-                c.latex = elide_long_numbers(&c.latex, max_digits).replace('≈', "\\approx ");
+                c.text = text(&c.text);
+                c.latex = latex(&c.latex);
             }
-            r.note = elide_long_numbers(&r.note, max_digits);
-            r.note_latex = elide_long_numbers(&r.note_latex, max_digits).replace('≈', "\\approx ");
+            r.note = text(&r.note);
+            r.note_latex = latex(&r.note_latex);
         }
         for n in &mut self.notes {
-            *n = elide_long_numbers(n, max_digits);
+            *n = text(n);
         }
         self
     }
@@ -200,6 +211,42 @@ impl Table {
             .collect();
         json!({ "rows": rows, "notes": self.notes })
     }
+}
+
+/// The longest entry [`Table::elided`] shows whole, in characters.
+pub const MAX_SHOWN_CHARS: usize = 200;
+
+/// Characters of an entry kept by [`elide_long_text`] before the marker.
+const HEAD_CHARS: usize = 60;
+
+/// `s` itself when it has at most `max_chars` characters; otherwise its
+/// first 60 characters (fewer when `max_chars` is smaller), cut at a space
+/// when one is near, followed by ` … (N characters)` with `N` the length of
+/// `s`. For text whose full form is too long to read (`--full` prints it).
+///
+/// ```
+/// use zplane_stability::elide_long_text;
+/// let long = vec!["K"; 100].join(" + "); // 397 characters
+/// let cut = elide_long_text(&long, 200);
+/// assert!(cut.starts_with("K + K + "));
+/// assert!(cut.ends_with(" … (397 characters)"));
+/// assert_eq!(elide_long_text("K + 1", 200), "K + 1");
+/// ```
+#[must_use]
+pub fn elide_long_text(s: &str, max_chars: usize) -> String {
+    let n = s.chars().count();
+    if n <= max_chars {
+        return s.to_string();
+    }
+    let keep = HEAD_CHARS.min(max_chars);
+    let end = s.char_indices().nth(keep).map_or(s.len(), |(i, _)| i);
+    let mut head = &s[..end];
+    if let Some(sp) = head.rfind(' ') {
+        if sp >= end / 2 {
+            head = &s[..sp];
+        }
+    }
+    format!("{} … ({n} characters)", head.trim_end())
 }
 
 /// Replaces each number of more than `max_digits` digits in `s` — an
