@@ -244,6 +244,11 @@ fn sym_region(t: Regions<'_, RatFn>) -> Option<Result<Region, StabilityError>> {
     })
 }
 
+/// The limit of [`zplane::stability::table_work_bits`] for exact tables in
+/// JSON: `2^24` bits (about 20 MB of JSON; the degree-100 integer polynomial
+/// of the hostile run estimates 1.5 · 10^6 bits and prints 2 MB).
+const MAX_JSON_TABLE_WORK_BITS: u128 = 1 << 24;
+
 /// Runs `stability`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
@@ -287,6 +292,16 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
                  table work limit of 2^28 bits; expected a smaller polynomial, or --verdict for the \
                  verdict and root counts without the tables",
+                p.degree().unwrap_or(0)
+            )));
+        }
+        // JSON keeps every entry whole: a smaller limit, checked before the
+        // tables are built (degree 100 with rational roots: 156 MB before).
+        if out.json && work > MAX_JSON_TABLE_WORK_BITS {
+            return Err(CliError::bad(format!(
+                "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
+                 JSON table limit of 2^24 bits (JSON keeps every entry whole); expected --verdict for \
+                 the verdict and root counts without the tables, or text output, which elides long entries",
                 p.degree().unwrap_or(0)
             )));
         }

@@ -397,3 +397,17 @@ fn long_symbolic_entries_are_shown_with_their_size() {
     assert!(r.stdout.contains(" characters)"), "{}", &r.stdout[..2000]);
     assert!(r.stdout.contains("verdict: stable for"), "{}", &r.stdout[r.stdout.len() - 500..]);
 }
+
+#[test]
+fn json_tables_have_a_limit() {
+    // prod_k (z ∓ (k mod 7 + 1)/(k mod 5 + 9)), k = 0..99: 156 MB of JSON
+    // before; refused with the limit named. Every root has modulus at most
+    // 7/9, so --verdict says stable.
+    let p: String = (0..100)
+        .map(|k| format!("(z {} {}/{})", if k % 2 == 0 { '-' } else { '+' }, k % 7 + 1, k % 5 + 9))
+        .collect();
+    let r = refused(&["--json", "stability", &p], "JSON table limit of 2^24 bits");
+    assert!(r.took < Duration::from_secs(2), "{:?}", r.took);
+    let r = accepted(&["--json", "stability", &p, "--verdict"]);
+    assert!(r.stdout.contains("\"stable\""), "{}", r.stdout);
+}
