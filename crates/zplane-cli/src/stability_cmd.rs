@@ -244,6 +244,11 @@ fn sym_region(t: Regions<'_, RatFn>) -> Option<Result<Region, StabilityError>> {
     })
 }
 
+/// The limit of [`zplane::stability::table_work_bits`] for exact tables in
+/// JSON: `2^24` bits (about 20 MB of JSON; the degree-100 integer polynomial
+/// of the hostile run estimates 1.5 · 10^6 bits and prints 2 MB).
+const MAX_JSON_TABLE_WORK_BITS: u128 = 1 << 24;
+
 /// Runs `stability`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
@@ -290,6 +295,16 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 p.degree().unwrap_or(0)
             )));
         }
+        // JSON keeps every entry whole: a smaller limit, checked before the
+        // tables are built (degree 100 with rational roots: 156 MB before).
+        if out.json && work > MAX_JSON_TABLE_WORK_BITS {
+            return Err(CliError::bad(format!(
+                "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
+                 JSON table limit of 2^24 bits (JSON keeps every entry whole); expected --verdict for \
+                 the verdict and root counts without the tables, or text output, which elides long entries",
+                p.degree().unwrap_or(0)
+            )));
+        }
         (p.to_string(), run_tests::<Q>(&p, which, &|_| None)?)
     } else {
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
@@ -299,6 +314,21 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             return Err(CliError::bad(
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",
             ));
+        }
+        // The region is a set of real values of one parameter: a polynomial
+        // in several is bad input, refused before any table is built.
+        let mut used: Vec<String> =
+            p.coeffs().iter().flat_map(RatFn::free_symbols).map(|s| s.name().to_string()).collect();
+        used.sort();
+        used.dedup();
+        if used.len() > 1 {
+            return Err(CliError::bad(format!(
+                "--param {}: the polynomial depends on {} parameters ({}); a stability region is \
+                 computed in exactly one: expected one parameter, with numbers for the others",
+                names.join(","),
+                used.len(),
+                used.join(", ")
+            )));
         }
         // Coefficients free of the parameters: the exact tables' work limit
         // applies as it does without --param (z^1000 - 0.5 --param K).
@@ -440,7 +470,11 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             } else if full {
                 format!(": {detail}")
             } else {
-                format!(": {}", zplane::stability::elide_long_numbers(detail, SHOWN_DIGITS))
+                let d = zplane::stability::elide_long_numbers(detail, SHOWN_DIGITS);
+                format!(
+                    ": {}",
+                    zplane::stability::elide_long_text(&d, zplane::stability::MAX_SHOWN_CHARS)
+                )
             };
             out.line(&format!("  {mark:<7} {text}{detail}"));
         }
