@@ -1112,7 +1112,7 @@ impl AnyTf {
     /// use zplane_tf::any::{AnyTf, Parse};
     /// let g = AnyTf::parse("1/(z - 0.5)", &Parse::default())?;
     /// let w = g.to_w()?;
-    /// assert_eq!(w.to_string(), "(-2/3w + 2/3)/(w + 1/3)");
+    /// assert_eq!(w.to_string(), "(-2/3 w + 2/3)/(w + 1/3)");
     /// assert_eq!(w.from_w()?, g);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```

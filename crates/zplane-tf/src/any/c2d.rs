@@ -156,7 +156,7 @@ impl AnyTf {
     /// let g = AnyTf::parse("0.1/(z - 0.9)", &spec)?;
     /// let o = C2dOptions { method: C2dMethod::Tustin, ..Default::default() };
     /// // z = (20 + s)/(20 - s): 0.1 (20 - s)/(1.9 s + 2), made monic.
-    /// assert_eq!(g.d2c(&o)?.to_string(), "(-1/19s + 20/19)/(s + 20/19)");
+    /// assert_eq!(g.d2c(&o)?.to_string(), "(-1/19 s + 20/19)/(s + 20/19)");
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn d2c(&self, opts: &C2dOptions) -> Result<AnyTf, TfError> {
