@@ -8,17 +8,13 @@
 //! given instead); `bode` of a z- or w-domain function needs `--T`; `invz`
 //! and `rlocus` do not depend on it.
 
-use std::f64::consts::PI;
-
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
 use zplane::poly::coeff::q_to_f64;
 use zplane::poly::{Complex64, Q, Var};
-use zplane::tf::analysis::invz::{inverse_z, power_series, step_transform};
+use zplane::tf::analysis::invz::power_series;
 use zplane::tf::analysis::{
     BreakKind, FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
-    bandwidth, bandwidth_half_power, bode, final_value, log_grid, margins, root_locus,
-    step_info_of, trace,
 };
 use zplane::tf::{SamplePeriod, Tf, TfError, Z};
 
@@ -26,7 +22,7 @@ use crate::error::CliError;
 use crate::{Output, input, json, layout, num};
 use zplane::tf::Period;
 use zplane::tf::any::render::ratio_text;
-use zplane::tf::any::{AnyTf, Plane, Typed};
+use zplane::tf::any::{AnyTf, Plane};
 
 fn expr_arg(help: &'static str) -> Arg {
     Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
@@ -137,14 +133,10 @@ fn z_domain(t: Option<&Q>) -> Result<Z, CliError> {
 }
 
 /// Reads an exact function of `z` (or a constant), with the sample period
-/// where given, as the library's typed value.
-fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<Tf<Z, Q>, CliError> {
+/// where given.
+fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<AnyTf, CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
-    let g = with_period(input::any_tf("<expr>", text, &[], Some(Plane::Z))?, t)?;
-    match g.to_typed().map_err(crate::show::tf_err)? {
-        Typed::Z(tf) => Ok(tf),
-        _ => Err(CliError::Failed { message: "internal: a function of z was expected".into() }),
-    }
+    with_period(input::any_tf("<expr>", text, &[], Some(Plane::Z))?, t)
 }
 
 /// The value with the sample period, where given.
@@ -272,8 +264,8 @@ fn term_json(t: &InvzTerm) -> Value {
 }
 
 /// The first samples by long division: exact strings and values.
-fn first_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<String>, Vec<f64>), CliError> {
-    let s = power_series(y, n).map_err(tf_err)?;
+fn first_samples(y: &AnyTf, n: usize) -> Result<(Vec<String>, Vec<f64>), CliError> {
+    let s = y.power_series(n).map_err(tf_err)?;
     Ok((s.iter().map(num::exact).collect(), s.iter().map(q_to_f64).collect()))
 }
 
@@ -290,8 +282,10 @@ fn first_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<String>, Vec<f64>), CliE
 /// filtered by `1/D`: `|e(k)| ≤ Σ_j |h(j)| max |r|`, `h` the impulse response
 /// of `1/D`, computed alongside. The bound returned holds for every sample
 /// to first order in `u` (its own rounding is of relative size `n u`).
-fn float_samples(y: &Tf<Z, Q>, n: usize) -> Result<(Vec<f64>, f64), CliError> {
-    let (num, den) = (y.num(), y.den());
+fn float_samples(y: &AnyTf, n: usize) -> Result<(Vec<f64>, f64), CliError> {
+    let Some((num, den)) = y.exact_parts() else {
+        return Err(CliError::Failed { message: "internal: exact samples of exact input".into() });
+    };
     let dd = den.degree().unwrap_or(0);
     let nd = num.degree().unwrap_or(0);
     if !num.is_zero() && nd > dd {
@@ -350,7 +344,7 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             "--n {n}: invz gives its samples exactly, and the exact-samples limit is {MAX_EXACT_SAMPLES}; expected N at most {MAX_EXACT_SAMPLES} (step gives more in floating point)"
         )));
     }
-    let inv = inverse_z(&y).map_err(tf_err)?;
+    let inv = y.inverse_z().map_err(tf_err)?;
     let approx = approx_closed_form(&y, &inv)?;
     let (exact, values) = first_samples(&y, n)?;
     if out.json {
@@ -369,7 +363,7 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         out.line(&inv.latex().to_string());
         return Ok(());
     }
-    out.line(&format!("Y(z) = {}", ratio_text(y.num(), y.den())));
+    out.line(&format!("Y(z) = {y}"));
     out.line(&inv.to_string());
     if let Some(a) = &approx {
         out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
@@ -462,7 +456,7 @@ fn sample_table(exact: &[String], values: &[f64], t: Option<&Q>) -> String {
 
 /// The closed form with floats (six significant digits), when the exact one
 /// has long fractions: `y(k) = 0.4k - 4 + 4(0.904837)^k`.
-fn approx_closed_form(y: &Tf<Z, Q>, inv: &InverseZ) -> Result<Option<String>, CliError> {
+fn approx_closed_form(y: &AnyTf, inv: &InverseZ) -> Result<Option<String>, CliError> {
     let text = inv.to_string();
     let long = text
         .split(|c: char| !(c.is_ascii_digit() || c == '/'))
@@ -470,7 +464,7 @@ fn approx_closed_form(y: &Tf<Z, Q>, inv: &InverseZ) -> Result<Option<String>, Cl
     if !long {
         return Ok(None);
     }
-    Ok(Some(inverse_z(&y.to_f64()).map_err(tf_err)?.to_string()))
+    Ok(Some(y.to_f64().and_then(|y| y.inverse_z()).map_err(tf_err)?.to_string()))
 }
 
 /// Runs `step`.
@@ -478,8 +472,8 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let t = period(m)?;
     let g = read_z(m, t.as_ref())?;
     let n = samples(m);
-    let y = step_transform(&g).map_err(tf_err)?;
-    let inv = inverse_z(&y).map_err(tf_err)?;
+    let y = g.step_transform().map_err(tf_err)?;
+    let inv = y.inverse_z().map_err(tf_err)?;
     let approx = approx_closed_form(&y, &inv)?;
     let exact_asked = m.get_flag("exact");
     if exact_asked && n > MAX_EXACT_SAMPLES {
@@ -495,7 +489,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         let (v, b) = float_samples(&y, n)?;
         (None, v, Some(b))
     };
-    let fv = final_value(&y).map_err(tf_err)?;
+    let fv = y.final_value().map_err(tf_err)?;
     let steady = match &fv {
         FinalValue::Value(v) => Some(v.clone()),
         _ => None,
@@ -504,8 +498,8 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let info = match &steady {
         Some(v) if v.to_f64() != 0.0 => {
             let opts = StepInfoOptions::default();
-            let long = zplane::tf::analysis::step(&g, opts.samples.max(n)).map_err(tf_err)?;
-            Some(step_info_of(&long, v.to_f64(), 1.0, opts))
+            let opts = StepInfoOptions { samples: opts.samples.max(n), ..opts };
+            Some(g.step_info(opts).map_err(tf_err)?)
         }
         _ => None,
     };
@@ -525,7 +519,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             tf64,
             info.as_ref(),
             StepInfoOptions::default().settling_band,
-            &titled(format!("step response of G(z) = {}", ratio_text(g.num(), g.den()))),
+            &titled(format!("step response of G(z) = {g}")),
         )
         .map_err(|e| CliError::Failed { message: e.to_string() })?;
         write_svg(path, &s, out)?;
@@ -560,8 +554,8 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         out.line(&inv.latex().to_string());
         return Ok(());
     }
-    out.line(&format!("G(z) = {}", ratio_text(g.num(), g.den())));
-    out.line(&format!("Y(z) = G(z) z/(z - 1) = {}", ratio_text(y.num(), y.den())));
+    out.line(&format!("G(z) = {g}"));
+    out.line(&format!("Y(z) = G(z) z/(z - 1) = {y}"));
     out.line(&inv.to_string());
     if let Some(a) = &approx {
         out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
@@ -632,10 +626,9 @@ fn closed_point(p: &zplane::tf::analysis::LocusPoint) -> Option<String> {
 pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // The locus does not depend on the sample period.
     let l = read_z(m, None)?;
-    let rl = root_locus(&l).map_err(tf_err)?;
+    let rl = l.root_locus().map_err(tf_err)?;
     if let Some(path) = m.get_one::<String>("svg") {
-        let tr = trace(&l, TraceOptions::default()).map_err(tf_err)?;
-        let lf = l.to_f64();
+        let tr = l.locus_trace(TraceOptions::default()).map_err(tf_err)?;
         let roots =
             |r: Result<Vec<zplane::poly::Root>, TfError>| -> Result<Vec<Complex64>, CliError> {
                 Ok(r.map_err(tf_err)?
@@ -643,14 +636,14 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
                     .flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity))
                     .collect())
             };
-        let (p, z) = (roots(lf.poles())?, roots(lf.zeros())?);
+        let (p, z) = (roots(l.numeric_poles())?, roots(l.numeric_zeros())?);
         let marks = zplane_plot::GainMark::from_locus(&rl);
         let s = zplane_plot::root_locus_marked_svg(
             &tr,
             &p,
             &z,
             &marks,
-            &titled(format!("root locus of 1 + K L(z), L(z) = {}", ratio_text(l.num(), l.den()))),
+            &titled(format!("root locus of 1 + K L(z), L(z) = {l}")),
         )
         .map_err(|e| CliError::Failed { message: e.to_string() })?;
         write_svg(path, &s, out)?;
@@ -695,7 +688,7 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
         }));
         return Ok(());
     }
-    out.line(&format!("1 + K L(z) = 0,  L(z) = {}", ratio_text(l.num(), l.den())));
+    out.line(&format!("1 + K L(z) = 0,  L(z) = {l}"));
     out.line("");
     let mut rows = vec![vec!["branches".to_string(), rl.branches.to_string()]];
     match &rl.centroid {
@@ -773,14 +766,11 @@ struct BodeData {
     what: String,
 }
 
-fn bode_of<D: zplane::tf::Domain>(
-    g: &Tf<D, Q>,
-    grid: &[f64],
-    nyquist: Option<f64>,
-    what: String,
-) -> Result<BodeData, CliError> {
-    let b = bode(g, grid).map_err(tf_err)?;
-    let order = g.num().degree().unwrap_or(0).max(g.den().degree().unwrap_or(0));
+fn bode_of(g: &AnyTf, n: usize, what: String) -> Result<BodeData, CliError> {
+    let grid = g.bode_grid(n).map_err(tf_err)?;
+    let b = g.bode(&grid).map_err(tf_err)?;
+    let (num, den) = g.to_f64_parts().map_err(tf_err)?;
+    let order = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
     if order > MARGINS_MAX_ORDER {
         return Err(CliError::bad(format!(
             "the margins and bandwidth of a function of order {order} are above the margin order \
@@ -789,29 +779,12 @@ fn bode_of<D: zplane::tf::Domain>(
              {MARGINS_MAX_ORDER}"
         )));
     }
-    let m = margins(g, MarginOptions::default()).map_err(tf_err)?;
-    let bw = bandwidth(g, MarginOptions::default()).map_err(tf_err)?;
-    let bw_half = bandwidth_half_power(g, MarginOptions::default()).map_err(tf_err)?;
+    let m = g.margins(MarginOptions::default()).map_err(tf_err)?;
+    let bw = g.bandwidth(MarginOptions::default()).map_err(tf_err)?;
+    let bw_half = g.bandwidth_half_power(MarginOptions::default()).map_err(tf_err)?;
+    let nyquist = g.nyquist().map_err(tf_err)?;
     let axis = if what.contains("w-plane") { "v" } else { "ω" };
     Ok(BodeData { axis, b, m, bw, bw_half, nyquist, what })
-}
-
-/// A log grid around the corner frequencies of a continuous (s or w) function.
-fn corner_grid<D: zplane::tf::Domain>(g: &Tf<D, Q>, n: usize) -> Result<Vec<f64>, CliError> {
-    let mut mods: Vec<f64> = g
-        .poles()
-        .map_err(tf_err)?
-        .iter()
-        .chain(g.zeros().map_err(tf_err)?.iter())
-        .map(|r| r.value.norm())
-        .filter(|m| *m > 0.0)
-        .collect();
-    if mods.is_empty() {
-        mods.push(1.0);
-    }
-    let lo = mods.iter().copied().fold(f64::INFINITY, f64::min) / 100.0;
-    let hi = mods.iter().copied().fold(0.0, f64::max) * 100.0;
-    Ok(log_grid(lo, hi, n))
 }
 
 /// Runs `bode`.
@@ -827,7 +800,6 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             "{what} needs --T: frequencies are in rad/s, and the sample period sets them"
         ))
     };
-    let typed = |g: AnyTf| g.to_typed().map_err(crate::show::tf_err);
     let d = match g.plane() {
         Plane::S => {
             if t.is_some() || w_plane {
@@ -835,36 +807,20 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
                     "--T and --w-plane are for functions of z or w; a function of s has its own frequency axis",
                 ));
             }
-            let Typed::S(g) = typed(g)? else { unreachable!("a function of s") };
-            let grid = corner_grid(&g, n)?;
-            bode_of(&g, &grid, None, "G(jω)".into())?
+            bode_of(&g, n, "G(jω)".into())?
         }
         Plane::W => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of w"))?;
-            let Typed::W(g) = typed(with_period(g, Some(t))?)? else {
-                unreachable!("a function of w")
-            };
-            let grid = corner_grid(&g, n)?;
-            bode_of(&g, &grid, None, "G(jv), v the w-plane frequency (rad/s)".into())?
+            bode_of(&with_period(g, Some(t))?, n, "G(jv), v the w-plane frequency (rad/s)".into())?
         }
         Plane::Z => {
             let t = t.as_ref().ok_or_else(|| need_t("a function of z"))?;
-            let Typed::Z(g) = typed(with_period(g, Some(t))?)? else {
-                unreachable!("a function of z")
-            };
-            let ny = PI / q_to_f64(t);
+            let g = with_period(g, Some(t))?;
             if w_plane {
-                let gw = g.to_w_tustin();
-                let grid = corner_grid(&gw, n)?;
-                bode_of(
-                    &gw,
-                    &grid,
-                    None,
-                    "G(jv) in the w-plane, v = (2/T) tan(ωT/2) (rad/s)".into(),
-                )?
+                let gw = g.to_w().map_err(crate::show::tf_err)?;
+                bode_of(&gw, n, "G(jv) in the w-plane, v = (2/T) tan(ωT/2) (rad/s)".into())?
             } else {
-                let grid = log_grid(ny * 1e-3, ny, n);
-                bode_of(&g, &grid, Some(ny), "G(e^{jωT}) up to the Nyquist frequency π/T".into())?
+                bode_of(&g, n, "G(e^{jωT}) up to the Nyquist frequency π/T".into())?
             }
         }
     };

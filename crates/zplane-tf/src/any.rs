@@ -41,6 +41,7 @@
 //! # Ok::<(), zplane_tf::TfError>(())
 //! ```
 
+mod analysis;
 mod c2d;
 mod ops;
 pub mod render;

@@ -29,7 +29,7 @@ enum Pair {
     Numeric((Poly<f64>, Poly<f64>), (Poly<f64>, Poly<f64>)),
 }
 
-fn lift(p: &Poly<Q>) -> Poly<RatFn> {
+pub(super) fn lift(p: &Poly<Q>) -> Poly<RatFn> {
     p.map(|c| RatFn::from(c.clone()))
 }
 

@@ -248,3 +248,37 @@ fn typed_bridge_keeps_plane_and_period() {
     assert_eq!(tw.to_string(), w.to_string());
     assert!(matches!(exact("1/s").to_typed().unwrap(), Typed::S(_)));
 }
+
+#[test]
+fn frequency_analyses_of_z_need_a_period_and_numbers() {
+    // No period: frequencies in rad/s cannot be given, and nothing assumes 1 s.
+    let g = exact("0.5/(z - 0.5)");
+    assert!(matches!(g.bode(&[1.0]), Err(TfError::NoSamplePeriod)));
+    assert!(matches!(g.margins(Default::default()), Err(TfError::NoSamplePeriod)));
+    assert!(matches!(g.bode_grid(10), Err(TfError::NoSamplePeriod)));
+    // Symbolic coefficients have no numeric response.
+    let k = AnyTf::parse("K/(z - 0.5)", &Parse { params: &["K"], ..Parse::default() }).unwrap();
+    assert!(matches!(
+        k.clone().with_period(tenth()).unwrap().bode(&[1.0]),
+        Err(TfError::Invalid { .. })
+    ));
+    assert!(matches!(k.root_locus(), Err(TfError::Invalid { .. })));
+    // The root locus is of a function of z only.
+    assert!(matches!(exact("1/(s + 1)").root_locus(), Err(TfError::WrongDomain { .. })));
+}
+
+#[test]
+fn frequency_analyses_at_dc_match_the_closed_form() {
+    // G(z) = 0.5/(z - 0.5) at ω = 0 (z = 1): G = 1, 0 dB, phase 0 (by hand).
+    let g = exact("0.5/(z - 0.5)").with_period(tenth()).unwrap();
+    let b = g.bode(&[0.0]).unwrap();
+    assert!(b.mag_db[0].abs() < 1e-12 && b.phase_deg[0].abs() < 1e-12);
+    // The grid ends at the Nyquist frequency π/T = 10π.
+    let w = g.bode_grid(5).unwrap();
+    assert!((w[4] - 10.0 * std::f64::consts::PI).abs() < 1e-12);
+    assert!((w[0] - 1e-2 * std::f64::consts::PI).abs() < 1e-15);
+    // The same function with f64 coefficients gives the same response.
+    let b64 = g.to_f64().unwrap().bode(&[0.0, 1.0]).unwrap();
+    let bq = g.bode(&[0.0, 1.0]).unwrap();
+    assert!((b64.mag_db[1] - bq.mag_db[1]).abs() < 1e-12);
+}
