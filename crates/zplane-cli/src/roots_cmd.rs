@@ -4,7 +4,7 @@
 
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{Value, json};
-use zplane::poly::{Complex64, Poly, Q, Var, roots::ExactRoots};
+use zplane::poly::{Complex64, Poly, Var, roots::ExactRoots};
 use zplane::sym::region::ComplexAlgNum;
 
 use crate::error::CliError;
@@ -58,12 +58,6 @@ pub(crate) fn root_rows(e: &ExactRoots) -> Vec<RootRow> {
     rows
 }
 
-/// The polynomial whose roots are meant: a polynomial in `z^-1` is read as
-/// the equation `P(z^-1) = 0`, solved for `z` through `z^n P(z^-1)`.
-fn in_z(p: &Poly<Q>) -> Poly<Q> {
-    if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p.clone() }
-}
-
 /// Runs `roots`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
@@ -73,7 +67,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             "the polynomial is identically zero, so every number is a root; expected a non-zero polynomial",
         ));
     }
-    let p = in_z(&given);
+    let p = given.in_z();
     // One solve: the exact factorization, then the numeric roots of its
     // irreducible factors; fails only if the numeric solver does not
     // converge on a factor (exit 1).

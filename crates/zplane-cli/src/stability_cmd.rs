@@ -258,7 +258,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         && input::poly("<poly>", text).is_err()
         && parse_poly_sym(text, &[]).is_ok();
     let (shown, mut reports) = if names.is_empty() && !constants {
-        let p = in_z(input::poly("<poly>", text)?);
+        let p = input::poly("<poly>", text)?.in_z();
         if p.is_zero() {
             return Err(CliError::bad(
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",
@@ -462,10 +462,6 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         None => out.line(&format!("verdict: {verdict}{agree}")),
     }
     Ok(())
-}
-
-fn in_z(p: Poly<Q>) -> Poly<Q> {
-    if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p }
 }
 
 fn indent(s: &str) -> String {

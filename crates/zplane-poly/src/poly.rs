@@ -328,6 +328,25 @@ impl<C: Coeff> Poly<C> {
         Poly::from_ascending(c).with_var(self.var)
     }
 
+    /// The polynomial whose roots are the values of `z` where `self` is
+    /// zero: a polynomial in `z^-1` is read as the equation `P(z^-1) = 0`
+    /// and becomes the reversal `z^n P(z^-1)`, a polynomial in `z` (exact:
+    /// only the coefficients' order changes); any other polynomial comes
+    /// back unchanged.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "1 - 0.75z^-1 + 0.125z^-2".parse().unwrap();
+    /// assert_eq!(p.in_z().to_string(), "z^2 - 0.75z + 0.125");
+    /// let q: Poly<Q> = "s + 1".parse().unwrap();
+    /// assert_eq!(q.in_z(), q);
+    /// ```
+    #[must_use]
+    pub fn in_z(&self) -> Self {
+        if self.var == Var::ZInv { self.reverse().with_var(Var::Z) } else { self.clone() }
+    }
+
     /// `x^k P(x)`.
     #[must_use]
     pub fn shift_up(&self, k: usize) -> Self {

@@ -45,8 +45,7 @@ use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    Count, Criterion, Verdict, abs_gt, check_input, exact_verdict, in_z, show, singular_count,
-    to_exact,
+    Count, Criterion, Verdict, abs_gt, check_input, exact_verdict, show, singular_count, to_exact,
 };
 
 /// Jury's array of a polynomial, its conditions and verdict.
@@ -98,7 +97,7 @@ pub struct JuryTable<C: StabCoeff> {
 /// assert!(matches!(j.verdict(), Verdict::Unstable { .. }));
 /// ```
 pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
-    let p = &in_z(p);
+    let p = &p.in_z();
     let n = check_input(p)?;
     let mut asc: Vec<C::Work> = p.coeffs().iter().map(StabCoeff::to_work).collect();
     let negated = match asc[n].decide() {

@@ -25,7 +25,7 @@ use zplane_poly::{Poly, Q, Var};
 
 use crate::coeff::{F64e, Kind, StabCoeff};
 use crate::error::StabilityError;
-use crate::verdict::{Verdict, exact_verdict, in_z, to_exact};
+use crate::verdict::{Verdict, exact_verdict, to_exact};
 
 /// The stability verdict of a characteristic polynomial (in z, `z^-1`, or s),
 /// without building any table for display.
@@ -47,7 +47,7 @@ use crate::verdict::{Verdict, exact_verdict, in_z, to_exact};
 /// assert_eq!(verdict_only(&p).unwrap(), Verdict::Unstable { outside: 1, on_boundary: 0 });
 /// ```
 pub fn verdict_only<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError> {
-    let p = in_z(p);
+    let p = p.in_z();
     crate::verdict::check_input(&p)?;
     let in_s = p.var() == Var::S;
     match C::KIND {

@@ -34,7 +34,7 @@ use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::table::{Cell, Row, Table};
 use crate::verdict::{
-    Count, Criterion, Verdict, check_input, exact_verdict, in_z, show, singular_count, to_exact,
+    Count, Criterion, Verdict, check_input, exact_verdict, show, singular_count, to_exact,
 };
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
@@ -91,7 +91,7 @@ pub struct RaibleTable<C: StabCoeff> {
 /// assert_eq!(firsts, ["1", "0.91", "162/455", "209/810"]);
 /// ```
 pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityError> {
-    let p = &in_z(p);
+    let p = &p.in_z();
     let n = check_input(p)?;
     let mut desc: Vec<C::Work> = p.to_descending().iter().map(StabCoeff::to_work).collect();
     let negated = match desc[0].decide() {

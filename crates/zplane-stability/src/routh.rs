@@ -450,7 +450,7 @@ pub fn routh<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError>
 /// assert_eq!(routh_z(&p).unwrap().verdict(), &Verdict::Unstable { outside: 1, on_boundary: 0 });
 /// ```
 pub fn routh_z<C: StabCoeff>(p: &Poly<C>) -> Result<RouthTable<C>, StabilityError> {
-    let p = &crate::verdict::in_z(p);
+    let p = &p.in_z();
     let n = check_input(p)?;
     // For floats the map runs over the working kind, so that every w
     // coefficient carries the bound on the rounding of the map itself.

@@ -240,16 +240,6 @@ pub(crate) fn check_input<C: crate::StabCoeff>(p: &Poly<C>) -> Result<usize, Sta
     Ok(n)
 }
 
-/// A polynomial in `z^-1` as the polynomial in z it equals times `z^m`
-/// (`1 - 3/4 z^-1 + 1/8 z^-2` → `z^2 - 3/4 z + 1/8`); other polynomials unchanged.
-pub(crate) fn in_z<C: Coeff>(p: &Poly<C>) -> Poly<C> {
-    if p.var() == zplane_poly::Var::ZInv {
-        Poly::from_descending(p.coeffs().to_vec()).with_var(zplane_poly::Var::Z)
-    } else {
-        p.clone()
-    }
-}
-
 /// The exact coefficients of a numeric polynomial.
 pub(crate) fn to_exact<C: crate::StabCoeff>(p: &Poly<C>) -> Result<Poly<Q>, StabilityError> {
     let c: Option<Vec<Q>> = p.coeffs().iter().map(crate::StabCoeff::to_exact).collect();

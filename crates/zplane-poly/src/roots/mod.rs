@@ -41,7 +41,7 @@
 //!   [`Root`] with a multiplicity; this is a floating-point judgement and is
 //!   documented as such. Real coefficients give exactly real roots and exact
 //!   conjugate pairs.
-//! * A polynomial in `z^-1` ([`Var::ZInv`]) is solved for `z`: its roots are
+//! * A polynomial in `z^-1` ([`Var::ZInv`](crate::Var::ZInv)) is solved for `z`: its roots are
 //!   those of `z^n P(z^-1)`, the textbook's reading of
 //!   `1 - 3/4 z^-1 + 1/8 z^-2 = 0`.
 //!
@@ -60,7 +60,7 @@ use num_complex::Complex64;
 
 use crate::coeff::{FieldCoeff, ToComplex, Tol};
 use crate::error::PolyError;
-use crate::poly::{Poly, Var};
+use crate::poly::Poly;
 
 mod aberth;
 mod cluster;
@@ -219,12 +219,6 @@ impl<C: ToComplex + FieldCoeff> Poly<C> {
         }
         sort_roots(&mut out);
         Ok(out)
-    }
-
-    /// The polynomial whose roots are the values of `z`: `self` itself, or for
-    /// a polynomial in `z^-1` the reversal `z^n P(z^-1)` (in `z`).
-    pub(crate) fn in_z(&self) -> Poly<C> {
-        if self.var() == Var::ZInv { self.reverse().with_var(Var::Z) } else { self.clone() }
     }
 }
 
