@@ -11,7 +11,6 @@ mod analysis_cmd;
 mod c2d_cmd;
 mod diagram_cmd;
 mod error;
-mod exact;
 mod factor_cmd;
 mod input;
 mod json;

@@ -8,7 +8,7 @@ use zplane::poly::{Complex64, Poly, Var, roots::ExactRoots};
 use zplane::sym::region::ComplexAlgNum;
 
 use crate::error::CliError;
-use crate::{Output, exact, input, json, layout, num};
+use crate::{Output, input, json, layout, num};
 
 /// The `roots` subcommand's arguments.
 pub(crate) fn command() -> Command {
@@ -21,42 +21,8 @@ pub(crate) fn command() -> Command {
     )
 }
 
-/// One root for output.
-pub(crate) struct RootRow {
-    /// The value (exactly real for a real root).
-    pub(crate) value: Complex64,
-    /// Exact multiplicity.
-    pub(crate) multiplicity: usize,
-    /// The exact value, where known.
-    pub(crate) exact: Option<String>,
-}
-
-/// The roots of an exact polynomial in `z` (or `s`, `w`), with exact forms:
-/// rational roots exactly, the roots of quadratic factors in closed form.
-/// Sorted by decreasing real part, then decreasing imaginary part.
-pub(crate) fn root_rows(e: &ExactRoots) -> Vec<RootRow> {
-    let mut rows: Vec<RootRow> = e
-        .rational
-        .iter()
-        .map(|(q, m)| RootRow {
-            value: Complex64::new(zplane::poly::coeff::q_to_f64(q), 0.0),
-            multiplicity: *m,
-            exact: Some(num::exact(q)),
-        })
-        .collect();
-    for f in &e.factors {
-        let closed = exact::quadratic_roots(&f.poly);
-        for &value in &f.roots {
-            // Match each numeric root with the nearer closed form.
-            let exact = closed.as_ref().map(|[(a, av), (b, bv)]| {
-                if (value - av).norm() <= (value - bv).norm() { a.clone() } else { b.clone() }
-            });
-            rows.push(RootRow { value, multiplicity: f.multiplicity, exact });
-        }
-    }
-    rows.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
-    rows
-}
+/// One root for output: the library's root with its exact form.
+pub(crate) use zplane::poly::roots::RootForm as RootRow;
 
 /// Runs `roots`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
@@ -72,13 +38,13 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // irreducible factors; fails only if the numeric solver does not
     // converge on a factor (exit 1).
     let e = p.try_exact_roots()?;
-    let rows = root_rows(&e);
+    let rows = e.forms();
     if rows.iter().map(|r| r.multiplicity).sum::<usize>() != p.degree().unwrap_or(0) {
         return Err(CliError::Failed {
             message: "internal: the roots found do not number the degree".into(),
         });
     }
-    let factored = exact::factorization(&p, &e);
+    let factored = zplane::poly::roots::factorization_text(&p, &e);
     if out.json {
         let algs = algebraic_roots(&e);
         let roots: Vec<Value> = rows

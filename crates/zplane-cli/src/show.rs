@@ -11,7 +11,7 @@ use zplane::tf::any::{AnyTf, CoeffKind, Plane};
 use zplane::tf::{Period, TfError};
 
 use crate::error::CliError;
-use crate::roots_cmd::{RootRow, root_rows};
+use crate::roots_cmd::RootRow;
 use crate::{Output, json, layout, num};
 
 /// A library error of a value's operation: bad input where the user's value
@@ -28,42 +28,10 @@ pub(crate) fn lhs(g: &AnyTf) -> String {
     format!("G({})", g.plane().name())
 }
 
-/// The degree above which the zeros and poles of exact functions are not
-/// found by factoring over Q: the factorization's modular and Hensel work
-/// grows steeply (0.5 s at degree 300, 8 s at degree 600 for random
-/// rational coefficients), and the zeros and poles are only shown.
-pub(crate) const FACTOR_ROOTS_DEGREE: usize = 300;
-
-/// The roots of an exact numerator or denominator (none for a constant or
-/// zero): from the exact factorization ([`Poly::exact_roots`]: rational
-/// roots exactly, multiplicities exact) up to [`FACTOR_ROOTS_DEGREE`]; above
-/// it from the exact square-free decomposition (multiplicities exact), each
-/// part solved numerically (its roots simple), without exact values; the
-/// exact route after all if a part leaves the `f64` range or its solve fails.
+/// The roots of an exact numerator or denominator with their exact forms
+/// ([`Poly::root_forms`]); none for a constant.
 pub(crate) fn roots_of(p: &Poly<Q>) -> Vec<RootRow> {
-    let n = p.degree().unwrap_or(0);
-    if n == 0 {
-        return Vec::new();
-    }
-    if n <= FACTOR_ROOTS_DEGREE {
-        return root_rows(&p.exact_roots());
-    }
-    let mut rows = Vec::new();
-    for (f, m) in p.square_free() {
-        let opts =
-            zplane::poly::RootOptions { cluster: zplane::poly::Tol::exact(), ..Default::default() };
-        for r in f.map(q_to_f64).roots_with(&opts).unwrap_or_default() {
-            for _ in 0..r.multiplicity {
-                rows.push(RootRow { value: r.value, multiplicity: m, exact: None });
-            }
-        }
-    }
-    if rows.len() != n || rows.iter().any(|r| !(r.value.re.is_finite() && r.value.im.is_finite())) {
-        // A part out of the f64 range or a failed solve: the exact route.
-        return root_rows(&p.exact_roots());
-    }
-    rows.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
-    rows
+    p.root_forms()
 }
 
 /// The roots as one line: `2, 0.2 ± 0.4j`, or `none`.

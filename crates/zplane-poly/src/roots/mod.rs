@@ -63,6 +63,7 @@ use crate::error::PolyError;
 use crate::poly::Poly;
 
 mod aberth;
+mod closed;
 mod cluster;
 mod companion;
 mod compensated;
@@ -75,6 +76,7 @@ mod scale;
 mod start;
 
 use aberth::aberth;
+pub use closed::{FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_roots};
 use cluster::cluster;
 pub use cluster::{CLUSTER_TOL, has_cluster_candidates};
 use companion::companion_roots;

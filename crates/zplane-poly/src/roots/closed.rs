@@ -1,0 +1,323 @@
+//! Exact descriptions of roots for display: each root with its exact form
+//! where known (rational roots exactly, the roots of quadratic factors in
+//! closed form, `0.5 + sqrt(23)/10`), and the factorization over the
+//! rationals as text.
+
+use num_bigint::BigInt;
+use num_complex::Complex64;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+use super::{ExactRoots, RootOptions};
+use crate::coeff::{Q, Tol, q_to_f64, q_to_string};
+use crate::poly::Poly;
+
+/// A root with its multiplicity and, where known, its exact form.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// let p: Poly<Q> = "(z - 2)(z^2 - 0.4z + 0.2)".parse().unwrap();
+/// let r = p.root_forms();
+/// assert_eq!(r[0].exact.as_deref(), Some("2"));
+/// assert_eq!(r[1].exact.as_deref(), Some("0.2 + 0.4j"));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct RootForm {
+    /// The value (exactly real for a real root).
+    pub value: Complex64,
+    /// Exact multiplicity.
+    pub multiplicity: usize,
+    /// The exact value as text, where known.
+    pub exact: Option<String>,
+}
+
+/// The degree above which [`Poly::root_forms`] does not factor over Q: the
+/// factorization's modular and Hensel work grows steeply (0.5 s at degree
+/// 300, 8 s at degree 600 for random rational coefficients).
+pub const FACTOR_ROOTS_DEGREE: usize = 300;
+
+/// Sorts by decreasing real part, then decreasing imaginary part.
+fn sort_forms(rows: &mut [RootForm]) {
+    rows.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
+}
+
+impl ExactRoots {
+    /// The roots with their exact forms: rational roots exactly, the roots
+    /// of quadratic factors in closed form (each numeric root matched with
+    /// the nearer closed form), the others numeric only. Sorted by
+    /// decreasing real part, then decreasing imaginary part.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - z + 0.02".parse().unwrap();
+    /// let r = p.exact_roots().forms();
+    /// assert_eq!(r[0].exact.as_deref(), Some("0.5 + sqrt(23)/10"));
+    /// ```
+    #[must_use]
+    pub fn forms(&self) -> Vec<RootForm> {
+        let mut rows: Vec<RootForm> = self
+            .rational
+            .iter()
+            .map(|(q, m)| RootForm {
+                value: Complex64::new(q_to_f64(q), 0.0),
+                multiplicity: *m,
+                exact: Some(q_to_string(q)),
+            })
+            .collect();
+        for f in &self.factors {
+            let closed = quadratic_roots(&f.poly);
+            for &value in &f.roots {
+                let exact = closed.as_ref().map(|[(a, av), (b, bv)]| {
+                    if (value - av).norm() <= (value - bv).norm() { a.clone() } else { b.clone() }
+                });
+                rows.push(RootForm { value, multiplicity: f.multiplicity, exact });
+            }
+        }
+        sort_forms(&mut rows);
+        rows
+    }
+}
+
+impl Poly<Q> {
+    /// The roots with their exact forms (none for a constant or zero): from
+    /// the exact factorization ([`ExactRoots::forms`]) up to
+    /// [`FACTOR_ROOTS_DEGREE`]; above it from the exact square-free
+    /// decomposition (multiplicities exact), each part solved numerically,
+    /// without exact forms; the exact route after all if a part leaves the
+    /// `f64` range or its solve fails.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "(z - 0.5)^2".parse().unwrap();
+    /// let r = p.root_forms();
+    /// assert_eq!((r.len(), r[0].multiplicity, r[0].exact.as_deref()), (1, 2, Some("0.5")));
+    /// assert!(Poly::<Q>::constant(Q::from_integer(3.into())).root_forms().is_empty());
+    /// ```
+    #[must_use]
+    pub fn root_forms(&self) -> Vec<RootForm> {
+        let n = self.degree().unwrap_or(0);
+        if n == 0 {
+            return Vec::new();
+        }
+        if n <= FACTOR_ROOTS_DEGREE {
+            return self.exact_roots().forms();
+        }
+        let mut rows = Vec::new();
+        for (f, m) in self.square_free() {
+            let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
+            for r in f.map(q_to_f64).roots_with(&opts).unwrap_or_default() {
+                for _ in 0..r.multiplicity {
+                    rows.push(RootForm { value: r.value, multiplicity: m, exact: None });
+                }
+            }
+        }
+        if rows.len() != n
+            || rows.iter().any(|r| !(r.value.re.is_finite() && r.value.im.is_finite()))
+        {
+            return self.exact_roots().forms();
+        }
+        sort_forms(&mut rows);
+        rows
+    }
+}
+
+/// The factorization of `p` over the rationals as text, from its exact
+/// roots: the leading coefficient, linear factors for the rational roots and
+/// the remaining square-free factors, each with its power:
+/// `(z - 2)(z^2 - 0.4z + 0.2)`, `2(z - 0.5)^2(z + 1)`.
+///
+/// # Examples
+/// Example 4.3.11: `D(z) = (z - 2)(z^2 - 0.4z + 0.2)` (golden `002.4.3.11.poles`).
+/// ```
+/// use zplane_poly::{Poly, Q, roots::factorization_text};
+/// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// assert_eq!(factorization_text(&d, &d.exact_roots()), "(z - 2)(z^2 - 0.4z + 0.2)");
+/// ```
+#[must_use]
+pub fn factorization_text(p: &Poly<Q>, e: &ExactRoots) -> String {
+    let var = p.var();
+    let mut parts: Vec<(Poly<Q>, usize)> = Vec::new();
+    // A root at zero first (`z(z - 1)`), then the rational roots in
+    // descending order, matching the root table.
+    let mut rational: Vec<&(Q, usize)> = e.rational.iter().rev().collect();
+    rational.sort_by_key(|(q, _)| !q.is_zero());
+    for (q, m) in rational {
+        parts.push((Poly::linear_root(q.clone()).with_var(var), *m));
+    }
+    for f in &e.factors {
+        parts.push((f.poly.clone().with_var(var), f.multiplicity));
+    }
+    let lc = p.leading_coeff();
+    let mut s = String::new();
+    if lc == -Q::one() {
+        s.push('-');
+    } else if !lc.is_one() {
+        s.push_str(&q_to_string(&lc));
+    }
+    let single = parts.len() == 1 && parts[0].1 == 1 && s.is_empty();
+    for (f, m) in &parts {
+        let text = f.to_string();
+        // A bare variable (`z`) needs no parentheses.
+        if text.len() == 1 || single {
+            s.push_str(&text);
+        } else {
+            s.push('(');
+            s.push_str(&text);
+            s.push(')');
+        }
+        if *m > 1 {
+            s.push_str(&format!("^{m}"));
+        }
+    }
+    if parts.is_empty() {
+        s = q_to_string(&lc);
+    }
+    s
+}
+
+/// Splits a non-negative rational `d` as `(a, r)` with `sqrt(d) = a sqrt(r)`,
+/// `a` rational and `r` a square-free integer (`r = 1` when `d` is a
+/// square). `None` when the numbers are too large to factor by trial
+/// division quickly.
+fn sqrt_parts(d: &Q) -> Option<(Q, BigInt)> {
+    // sqrt(p/q) = sqrt(p q)/q.
+    let (p, q) = (d.numer().clone(), d.denom().clone());
+    let mut n = &p * &q;
+    if n.bits() > 64 {
+        return None;
+    }
+    let mut outside = BigInt::one();
+    let mut inside = BigInt::one();
+    let mut k = BigInt::from(2);
+    while &k * &k <= n {
+        let k2 = &k * &k;
+        while (&n % &k2).is_zero() {
+            n /= &k2;
+            outside *= &k;
+        }
+        if (&n % &k).is_zero() {
+            n /= &k;
+            inside *= &k;
+        }
+        k += 1;
+        if k > BigInt::from(1_000_000) {
+            return None;
+        }
+    }
+    inside *= n;
+    // A perfect square left over (cannot happen after the loop, but keep it exact).
+    let s = inside.sqrt();
+    if &s * &s == inside {
+        outside *= s;
+        inside = BigInt::one();
+    }
+    Some((Q::new(outside, q), inside))
+}
+
+/// `a sqrt(r)` as text: `sqrt(23)/10`, `3 sqrt(2)/4`, or the rational `a`
+/// alone when `r = 1`.
+fn surd_text(a: &Q, r: &BigInt) -> String {
+    if r.is_one() {
+        return q_to_string(a);
+    }
+    let (n, d) = (a.numer(), a.denom());
+    let head = if n.is_one() { format!("sqrt({r})") } else { format!("{n} sqrt({r})") };
+    if d.is_one() { head } else { format!("{head}/{d}") }
+}
+
+/// The two roots of a monic quadratic `z^2 + b z + c` in closed form, each
+/// with its value: `-b/2 ± sqrt(b^2/4 - c)`. The first has the larger real
+/// part, or the positive imaginary part. `None` for another polynomial, or
+/// when the discriminant's numbers are too large to split off their square
+/// part by trial division (more than 64 bits, or a factor above 10^6).
+///
+/// # Examples
+/// The zeros of Example 4.3.11, `1/2 ± sqrt(23)/10` (golden `002.4.3.11.zeros`).
+/// ```
+/// use zplane_poly::{Poly, Q, roots::quadratic_roots};
+/// let f: Poly<Q> = "z^2 - z + 0.02".parse().unwrap();
+/// let [(p, pv), (m, _)] = quadratic_roots(&f).unwrap();
+/// assert_eq!((p.as_str(), m.as_str()), ("0.5 + sqrt(23)/10", "0.5 - sqrt(23)/10"));
+/// assert!((pv.re - 0.9795831523).abs() < 1e-9);
+/// ```
+#[must_use]
+pub fn quadratic_roots(f: &Poly<Q>) -> Option<[(String, Complex64); 2]> {
+    if f.degree() != Some(2) || !f.leading_coeff().is_one() {
+        return None;
+    }
+    let (b, c) = (f.coeff(1), f.coeff(0));
+    let two = Q::from_integer(2.into());
+    let re = -&b / &two;
+    let disc = &b * &b / Q::from_integer(4.into()) - &c;
+    let (a, r) = sqrt_parts(&disc.abs())?;
+    let s = surd_text(&a, &r);
+    let re_f = q_to_f64(&re);
+    let mag = q_to_f64(&a) * r.to_f64()?.sqrt();
+    let re_text = if re.is_zero() { None } else { Some(q_to_string(&re)) };
+    let join = |sign: &str| -> String {
+        if disc.is_negative() {
+            let im = if r.is_one() { format!("{s}j") } else { format!("({s})j") };
+            match &re_text {
+                Some(t) => format!("{t} {sign} {im}"),
+                None if sign == "-" => format!("-{im}"),
+                None => im,
+            }
+        } else {
+            match &re_text {
+                Some(t) => format!("{t} {sign} {s}"),
+                None if sign == "-" => format!("-{s}"),
+                None => s.clone(),
+            }
+        }
+    };
+    let (plus, minus) = if disc.is_negative() {
+        (Complex64::new(re_f, mag), Complex64::new(re_f, -mag))
+    } else {
+        (Complex64::new(re_f + mag, 0.0), Complex64::new(re_f - mag, 0.0))
+    };
+    Some([(join("+"), plus), (join("-"), minus)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Poly<Q> {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn factorization_of_example_4_3_11() {
+        // D(z) = (z - 2)(z^2 - 0.4z + 0.2) (golden 002.4.3.11.poles).
+        let d = q("z^3 - 2.4z^2 + z - 0.4");
+        assert_eq!(factorization_text(&d, &d.exact_roots()), "(z - 2)(z^2 - 0.4z + 0.2)");
+        let p = q("2(z - 0.5)^2 (z + 1) z");
+        assert_eq!(factorization_text(&p, &p.exact_roots()), "2z(z - 0.5)^2(z + 1)");
+        let p = q("-(z^2 + 1)");
+        assert_eq!(factorization_text(&p, &p.exact_roots()), "-(z^2 + 1)");
+        let p = q("z^2 + 1");
+        assert_eq!(factorization_text(&p, &p.exact_roots()), "z^2 + 1");
+    }
+
+    #[test]
+    fn closed_forms_of_quadratic_roots() {
+        // Zeros of Example 4.3.11: 1/2 ± sqrt(23)/10 (golden 002.4.3.11.zeros).
+        let [(p, pv), (m, mv)] = quadratic_roots(&q("z^2 - z + 0.02")).unwrap();
+        assert_eq!((p.as_str(), m.as_str()), ("0.5 + sqrt(23)/10", "0.5 - sqrt(23)/10"));
+        assert!((pv.re - 0.9795831523).abs() < 1e-9 && (mv.re - 0.02041684767).abs() < 1e-9);
+        // Poles 0.2 ± 0.4j, exactly (golden 002.4.3.11.poles).
+        let [(p, _), (m, _)] = quadratic_roots(&q("z^2 - 0.4z + 0.2")).unwrap();
+        assert_eq!((p.as_str(), m.as_str()), ("0.2 + 0.4j", "0.2 - 0.4j"));
+        // Example 4.5.2: 1 ± j/2 (golden 002.4.5.2).
+        let [(p, _), _] = quadratic_roots(&q("z^2 - 2z + 5/4")).unwrap();
+        assert_eq!(p, "1 + 0.5j");
+        // An irrational imaginary part, and a purely imaginary pair.
+        let [(p, pv), _] = quadratic_roots(&q("z^2 - z + 1")).unwrap();
+        assert_eq!(p, "0.5 + (sqrt(3)/2)j");
+        assert!((pv.im - 3f64.sqrt() / 2.0).abs() < 1e-15);
+        let [(p, _), (m, _)] = quadratic_roots(&q("z^2 + 8")).unwrap();
+        assert_eq!((p.as_str(), m.as_str()), ("(2 sqrt(2))j", "-(2 sqrt(2))j"));
+    }
+}
