@@ -154,7 +154,13 @@ pub(crate) fn any_tf(
     check_size(what, text)?;
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let spec = Parse { params: &refs, domain, max_degree: Some(MAX_COMMAND_DEGREE), period: None };
-    AnyTf::parse(text, &spec).map_err(|e| match e {
+    AnyTf::parse(text, &spec).map_err(|e| parse_err(what, text, e))
+}
+
+/// A parse error of [`AnyTf::parse`] as the command's: naming the argument
+/// (`what`) and, for a syntax error, showing where the input is wrong.
+fn parse_err(what: &str, text: &str, e: TfError) -> CliError {
+    match e {
         TfError::Parse(p) => CliError::parse(what, text, p),
         TfError::DegreeLimit { part, degree, limit } => CliError::bad(format!(
             "in {what}: the {part} has degree {degree}, above the command degree limit of {limit}; expected degree at most {limit}"
@@ -164,6 +170,22 @@ pub(crate) fn any_tf(
         // parser's speak for themselves.
         other if text.contains('=') => CliError::bad(format!("in {what}: {other}")),
         other => CliError::bad(other.to_string()),
+    }
+}
+
+/// An exact transfer function read from `text` as [`any_tf`] reads it (in
+/// the variable used), with the degree of the common factor its reduction
+/// cancelled ([`AnyTf::parse_with_cancelled`]). A zero denominator is an
+/// input error.
+pub(crate) fn any_tf_cancelled(what: &str, text: &str) -> Result<(AnyTf, usize), CliError> {
+    reject_flag(text)?;
+    check_size(what, text)?;
+    let spec = Parse { max_degree: Some(MAX_COMMAND_DEGREE), ..Parse::default() };
+    AnyTf::parse_with_cancelled(text, &spec).map_err(|e| match e {
+        TfError::ZeroDenominator { .. } => {
+            CliError::bad("the denominator is zero; expected a non-zero denominator")
+        }
+        other => parse_err(what, text, other),
     })
 }
 

@@ -6,9 +6,8 @@
 
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{Value, json};
-use zplane::poly::{Complex64, Q, Var};
+use zplane::poly::{Complex64, Var};
 use zplane::tf::Period;
-use zplane::tf::any::{AnyTf, Plane};
 
 use crate::error::CliError;
 use crate::roots_cmd::RootRow;
@@ -93,37 +92,25 @@ fn points(rows: &[RootRow]) -> Vec<Complex64> {
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     let t = m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()?;
-    let (r, var) = input::ratio("<expr>", text)?;
-    let domain = var.unwrap_or(Var::Z);
+    let (tf, cancelled) = input::any_tf_cancelled("<expr>", text)?;
+    let domain = tf.plane().var();
     if t.is_some() && domain != Var::Z {
         return Err(CliError::bad(format!(
             "--T maps the poles of a function of z to s = ln(z)/T; expected a function of z, found one of {}",
             domain.name()
         )));
     }
-    if r.den.is_zero() {
-        return Err(CliError::bad("the denominator is zero; expected a non-zero denominator"));
-    }
-    if r.num.is_zero() {
+    if tf.exact_parts().is_some_and(|(num, _)| num.is_zero()) {
         return Err(CliError::bad(
             "the function is identically zero, so every point is a zero; expected a non-zero function",
         ));
     }
-    // The degree of the common factor that cancels. Writing in powers of
-    // z^-1 multiplies both sides by a power of z; that part of the factor is
-    // not the user's and is not counted.
-    let g = r.num.gcd(&r.den);
-    let d = g.degree().unwrap_or(0);
-    let z_power = (0..=d).find(|&i| g.coeff(i) != Q::from_integer(0.into())).unwrap_or(0);
-    let cancelled = if text.contains("^-") { d - z_power } else { d };
-    let plane = match domain {
-        Var::S => Plane::S,
-        Var::W => Plane::W,
-        _ => Plane::Z,
+    let tf = match t.clone() {
+        Some(t) => tf
+            .with_period(Period::exact(t).map_err(|e| CliError::bad(e.to_string()))?)
+            .map_err(tf_err)?,
+        None => tf,
     };
-    let period =
-        t.clone().map(Period::exact).transpose().map_err(|e| CliError::bad(e.to_string()))?;
-    let tf = AnyTf::from_exact(plane, period, r.num, r.den).map_err(tf_err)?;
     let (num, den) = tf.exact_parts().expect("exact input");
     let (poles, zeros) = (roots_of(den), roots_of(num));
     let tf64 = t.as_ref().map(zplane::poly::coeff::q_to_f64);

@@ -482,6 +482,47 @@ impl AnyTf {
         }
     }
 
+    /// Reads as [`AnyTf::parse`], and also gives the degree of the common
+    /// factor of the numerator and denominator as written that the
+    /// reduction cancelled (`z(z - 1)/(z (z - 0.5))`: 1). Writing in powers
+    /// of `z^-1` multiplies both sides by a power of `z`; that part of the
+    /// factor is not the writer's and is not counted.
+    ///
+    /// # Errors
+    /// As [`AnyTf::parse`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let (g, k) = AnyTf::parse_with_cancelled("(z - 1)z/((z - 1)(z - 0.5))", &Parse::default())?;
+    /// assert_eq!((g.to_string().as_str(), k), ("z/(z - 0.5)", 1));
+    /// // 1/(1 - 0.5z^-1) is z/(z - 0.5): the z that writing in z^-1 adds is not counted.
+    /// let (_, k) = AnyTf::parse_with_cancelled("1/(1 - 0.5z^-1)", &Parse::default())?;
+    /// assert_eq!(k, 0);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn parse_with_cancelled(text: &str, spec: &Parse<'_>) -> Result<(Self, usize), TfError> {
+        fn cancelled<C: FieldCoeff>(num: &Poly<C>, den: &Poly<C>, text: &str) -> usize {
+            if num.is_zero() || den.is_zero() {
+                return 0;
+            }
+            let g = num.gcd(den);
+            let d = g.degree().unwrap_or(0);
+            let z_power = (0..=d).find(|&i| !g.coeff(i).is_zero()).unwrap_or(0);
+            if text.contains("^-") { d - z_power } else { d }
+        }
+        let k = if text.contains('=') {
+            0
+        } else if spec.params.is_empty() {
+            let (r, _) = Self::parse_exact(text)?;
+            cancelled(&r.num, &r.den, text)
+        } else {
+            let (r, _) = Self::parse_symbolic(text, spec.params)?;
+            cancelled(&r.num, &r.den, text)
+        };
+        Ok((Self::parse(text, spec)?, k))
+    }
+
     /// An exact ratio (expression or equation) and the variable it used.
     fn parse_exact(text: &str) -> Result<(Ratio<Q>, Option<Var>), TfError> {
         if text.contains('=') {
