@@ -12,8 +12,8 @@ use zplane::tf::{SamplePeriod, Tf, TfError, Z};
 
 use crate::error::CliError;
 use crate::show::poly_sym_json;
-use zplane::tf::any::render::ratio_text;
 use crate::{Output, input, layout, num};
+use zplane::tf::any::render::ratio_text;
 
 /// The most samples `iztrans` divides out exactly (symbolic samples grow).
 const MAX_SAMPLES: usize = 20;

@@ -41,6 +41,7 @@
 //! # Ok::<(), zplane_tf::TfError>(())
 //! ```
 
+mod analysis;
 mod c2d;
 mod ops;
 pub mod render;
@@ -493,6 +494,47 @@ impl AnyTf {
         }
     }
 
+    /// Reads as [`AnyTf::parse`], and also gives the degree of the common
+    /// factor of the numerator and denominator as written that the
+    /// reduction cancelled (`z(z - 1)/(z (z - 0.5))`: 1). Writing in powers
+    /// of `z^-1` multiplies both sides by a power of `z`; that part of the
+    /// factor is not the writer's and is not counted.
+    ///
+    /// # Errors
+    /// As [`AnyTf::parse`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let (g, k) = AnyTf::parse_with_cancelled("(z - 1)z/((z - 1)(z - 0.5))", &Parse::default())?;
+    /// assert_eq!((g.to_string().as_str(), k), ("z/(z - 0.5)", 1));
+    /// // 1/(1 - 0.5z^-1) is z/(z - 0.5): the z that writing in z^-1 adds is not counted.
+    /// let (_, k) = AnyTf::parse_with_cancelled("1/(1 - 0.5z^-1)", &Parse::default())?;
+    /// assert_eq!(k, 0);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn parse_with_cancelled(text: &str, spec: &Parse<'_>) -> Result<(Self, usize), TfError> {
+        fn cancelled<C: FieldCoeff>(num: &Poly<C>, den: &Poly<C>, text: &str) -> usize {
+            if num.is_zero() || den.is_zero() {
+                return 0;
+            }
+            let g = num.gcd(den);
+            let d = g.degree().unwrap_or(0);
+            let z_power = (0..=d).find(|&i| !g.coeff(i).is_zero()).unwrap_or(0);
+            if text.contains("^-") { d - z_power } else { d }
+        }
+        let k = if text.contains('=') {
+            0
+        } else if spec.params.is_empty() {
+            let (r, _) = Self::parse_exact(text)?;
+            cancelled(&r.num, &r.den, text)
+        } else {
+            let (r, _) = Self::parse_symbolic(text, spec.params)?;
+            cancelled(&r.num, &r.den, text)
+        };
+        Ok((Self::parse(text, spec)?, k))
+    }
+
     /// An exact ratio (expression or equation) and the variable it used.
     fn parse_exact(text: &str) -> Result<(Ratio<Q>, Option<Var>), TfError> {
         if text.contains('=') {
@@ -773,12 +815,34 @@ impl AnyTf {
         match &self.repr {
             Repr::Exact { num, den } => Ok((num.map(q_to_f64), den.map(q_to_f64))),
             Repr::Numeric(n) => Ok((n.num.clone(), n.den.clone())),
+            // Known constants without parameters (exp(-1), sqrt(2)): each
+            // coefficient is its certified, correctly rounded value.
+            Repr::Symbolic { num, den } if self.params.is_empty() => {
+                let value = |p: &Poly<RatFn>| -> Result<Poly<f64>, TfError> {
+                    let c = p
+                        .coeffs()
+                        .iter()
+                        .map(zplane_sym::real::to_f64)
+                        .collect::<Result<Vec<f64>, SymError>>()
+                        .map_err(|e| TfError::Invalid { message: e.to_string() })?;
+                    Ok(Poly::from_ascending(c).with_var(p.var()))
+                };
+                Ok((value(num)?, value(den)?))
+            }
             Repr::Symbolic { .. } => Err(self.needs_values("numeric coefficients")),
         }
     }
 
     /// The error for an operation that needs numbers for the parameters.
     fn needs_values(&self, what: &str) -> TfError {
+        if self.params.is_empty() {
+            return TfError::Invalid {
+                message: format!(
+                    "{what} need rational coefficients, but these contain known constants \
+                     (such as exp(-1)); write the constants as decimals to analyse numerically"
+                ),
+            };
+        }
         TfError::Invalid {
             message: format!(
                 "{what} need numbers, but the coefficients depend on {}; give numbers for the parameters",
