@@ -22,7 +22,7 @@
 //! * powers are `z^2`, `z^-1` (`z^{2}`, `z^{-1}` in LaTeX);
 //! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
 //!   Greek names (`omega_n`) as Greek letters in LaTeX and MathML;
-//! * numbers through the one formatter of [`number`](self::number): exact
+//! * numbers through the one formatter of [`number`]: exact
 //!   decimals as decimals, other rationals as fractions, floats by a
 //!   [`NumFormat`].
 //!
