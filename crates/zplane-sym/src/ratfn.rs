@@ -677,7 +677,7 @@ impl zplane_poly::Coeff for RatFn {
     /// Whether the value is more than one product of a number and symbols
     /// (a sum or a fraction, `K - 1.4`, `K / (K + 1)`, or a product ending
     /// in a longer name, which would run into a following variable). The
-    /// printers render from [`to_expr`](Coeff::to_expr), which parenthesises
+    /// printers render from [`to_expr`](zplane_poly::Coeff::to_expr), which parenthesises
     /// by precedence; this answers callers that place the value themselves.
     fn needs_parens(&self) -> bool {
         !self.is_constant_value() && !crate::fmt::is_plain_product(self)
