@@ -59,11 +59,11 @@ pub use sym::{c2d_exact, c2d_sym, c2d_sym_poles};
 ///
 /// | route | input | period | result |
 /// |-------|-------|--------|--------|
-/// | [`c2d`](crate::c2d::c2d) / [`c2d_parts`](crate::c2d::c2d_parts) | `f64` G(s) | `f64` | `f64` G(z), poles `e^{pT}` of the numeric poles |
-/// | [`c2d_zpk`](crate::c2d::c2d_zpk) / [`c2d_zpk_parts`](crate::c2d::c2d_zpk_parts) | factored G(s) | `f64` | factored G(z): chain, residue or matrix-exponential numerators |
-/// | [`c2d_exact`](crate::c2d::c2d_exact) | `Q` G(s) with linear factors | `&Q` | exact in the constants `e^{pT}` |
-/// | [`c2d_sym`](crate::c2d::c2d_sym) / [`c2d_sym_poles`](crate::c2d::c2d_sym_poles) | symbolic G(s) | symbolic | symbolic |
-/// | [`c2d_ss`](crate::c2d::c2d_ss) / [`c2d_via_expm`](crate::c2d::c2d_via_expm) | state space / `f64` G(s) | `f64` | by the matrix exponential (the independent twin) |
+/// | [`c2d`] / [`c2d_parts`] | `f64` G(s) | `f64` | `f64` G(z), poles `e^{pT}` of the numeric poles |
+/// | [`c2d_zpk`] / [`c2d_zpk_parts`] | factored G(s) | `f64` | factored G(z): chain, residue or matrix-exponential numerators |
+/// | [`c2d_exact`] | `Q` G(s) with linear factors | `&Q` | exact in the constants `e^{pT}` |
+/// | [`c2d_sym`] / [`c2d_sym_poles`] | symbolic G(s) | symbolic | symbolic |
+/// | [`c2d_ss`] / [`c2d_via_expm`] | state space / `f64` G(s) | `f64` | by the matrix exponential (the independent twin) |
 ///
 /// # Examples
 /// ```

@@ -32,10 +32,10 @@ pub enum Route {
     /// Numeric from the exact factorization of G(s): poles mapped as
     /// `e^{pT}` of the exact poles with exact multiplicities, numerators by
     /// the chain, residue or matrix-exponential routes of
-    /// [`c2d_zpk`](crate::c2d::c2d_zpk). Taken where the exact route cannot
+    /// [`c2d_zpk`]. Taken where the exact route cannot
     /// go: complex or irrational poles, `matched`, prewarping, dead time.
     Factored,
-    /// Numeric input: [`c2d_parts`](crate::c2d::c2d_parts).
+    /// Numeric input: [`c2d_parts`].
     Numeric,
 }
 
@@ -72,11 +72,11 @@ impl AnyTf {
     /// taken. The route is planned from the input:
     ///
     /// * **symbolic** coefficients, or a symbolic period: the residue rule
-    ///   over rational functions ([`c2d_sym`](crate::c2d::c2d_sym)), exact
+    ///   over rational functions ([`c2d_sym`]), exact
     ///   in the parameters; `T` may be a symbol. Complex poles, `matched`,
     ///   prewarping and dead time have no symbolic route and are errors.
     /// * **exact** coefficients and period, no dead time, no prewarping, not
-    ///   `matched`: the exact rule ([`c2d_exact`](crate::c2d::c2d_exact)),
+    ///   `matched`: the exact rule ([`c2d_exact`]),
     ///   coefficients exact expressions in `e^{pT}` (rationals when every
     ///   pole is at `s = 0`), the poles the images `e^{pT}` of the exact
     ///   poles. The `f64` values of the exact expressions are checked against
@@ -87,7 +87,7 @@ impl AnyTf {
     ///   does not split into linear factors over Q, `matched`, prewarping,
     ///   dead time): numeric from the exact factorization ([`Route::Factored`]),
     ///   so the discrete poles are `e^{pT}` of the exact poles.
-    /// * **numeric** coefficients: [`c2d_parts`](crate::c2d::c2d_parts).
+    /// * **numeric** coefficients: [`c2d_parts`].
     ///
     /// # Errors
     /// [`TfError::WrongDomain`] for a function of `z` or `w`;
