@@ -120,9 +120,10 @@ pub mod prelude {
     pub use zplane_tf::{
         S, SamplePeriod, Sign, Tf, W, Z, feedback, parallel, series, unity_feedback,
     };
-    // The runtime transfer-function value (domain × coefficients, parsed with
-    // declared parameters) joins here when zplane-tf has it:
-    // pub use zplane_tf::AnyTf;
+    // The runtime transfer-function value: plane × coefficient kind, an
+    // exact period, parsed with declared parameters.
+    pub use zplane_tf::any::Parse;
+    pub use zplane_tf::{AnyTf, Period};
 
     // Continuous-to-discrete conversion.
     pub use zplane_tf::{C2dMethod, C2dOptions, c2d, d2c};
