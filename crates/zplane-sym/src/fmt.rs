@@ -18,6 +18,15 @@
 //! and fewer digits (`0.368 / (K - 0.5)` rather than `92 / (250K - 125)`),
 //! else in the integer normal form (`-K / (2K + 1)`).
 //!
+//! An exponential that divides every term of the denominator moves to the
+//! numerator with its argument negated: `T / exp(-T a)` prints as
+//! `T exp(T a)`, `(exp(-T a) - 1) / exp(-T a)` as `1 - exp(T a)` (each
+//! numerator term `exp(x)^e` over `exp(x)^n` becomes `exp(x)^(e-n)` or
+//! `exp(-x)^(n-e)`). The value is the same (`exp(x) exp(-x) = 1`); only the
+//! printed form changes, and it parses back to the same value (the parser
+//! writes `exp(T a)` beside `exp(-T a)` as `1 / exp(-T a)` again). Atom
+//! names, which identify atoms, keep the unlifted form.
+//!
 //! LaTeX uses `\frac{..}{..}`, `^{..}` and the symbol forms of
 //! [`Symbol::latex`](crate::Symbol::latex) (`K_{T}`).
 
@@ -29,28 +38,38 @@ use zplane_poly::expr::{Digits, Expr, NumFormat};
 
 use crate::mpoly::{MPoly, Monomial};
 use crate::ratfn::RatFn;
-use crate::symbol::Symbol;
+use crate::symbol::{AtomFn, Symbol};
 
 /// A symbol as a tree: a name, or an atom as the call it stands for.
 pub(crate) fn symbol_expr(s: Symbol) -> Expr {
+    symbol_expr_with(s, true)
+}
+
+/// [`symbol_expr`]; `lift` as in [`ratfn_parts_expr`], for the arguments
+/// of atoms.
+fn symbol_expr_with(s: Symbol, lift: bool) -> Expr {
     match s.atom_def() {
-        Some(a) => Expr::call(a.func.name(), ratfn_expr(&a.arg)),
+        Some(a) => Expr::call(a.func.name(), ratfn_parts_expr(&a.arg, None, lift)),
         None => Expr::symbol(s.name()),
     }
 }
 
-fn mono_expr(m: &Monomial) -> Vec<Expr> {
-    m.factors().iter().map(|(s, e)| Expr::pow(symbol_expr(*s), i64::from(*e))).collect()
+fn mono_expr(m: &Monomial, lift: bool) -> Vec<Expr> {
+    m.factors().iter().map(|(s, e)| Expr::pow(symbol_expr_with(*s, lift), i64::from(*e))).collect()
 }
 
 /// A polynomial as a sum of terms `c K^i T^j` in the canonical term order.
 pub(crate) fn mpoly_expr(p: &MPoly) -> Expr {
+    mpoly_expr_with(p, true)
+}
+
+fn mpoly_expr_with(p: &MPoly, lift: bool) -> Expr {
     let terms = p
         .terms()
         .iter()
         .map(|(m, c)| {
             let mut f = vec![Expr::exact(c.clone())];
-            f.extend(mono_expr(m));
+            f.extend(mono_expr(m, lift));
             Expr::product(f)
         })
         .collect();
@@ -72,9 +91,37 @@ fn all_decimal(p: &MPoly) -> bool {
     p.terms().iter().all(|t| q_to_decimal(&t.1).is_some())
 }
 
+/// The numerator and denominator to print: the exponentials that divide
+/// every term of the denominator moved to the numerator (see the module
+/// docs). `None` when there is nothing to move.
+fn lift_exponentials(num: &MPoly, den: &MPoly) -> Option<(MPoly, MPoly)> {
+    let mut lifted: Option<(MPoly, MPoly)> = None;
+    for s in den.symbols() {
+        let Some(a) = s.atom_def().filter(|a| a.func == AtomFn::Exp) else {
+            continue;
+        };
+        let (n, d) = lifted.as_ref().map_or((num, den), |(n, d)| (n, d));
+        let k = d.terms().iter().map(|(m, _)| m.exponent(s)).min().unwrap_or(0);
+        if k == 0 {
+            continue;
+        }
+        let inv = Symbol::atom(AtomFn::Exp, -a.arg.clone());
+        let d2 = MPoly::from_terms(d.terms().iter().map(|(m, c)| {
+            let (rest, e) = m.remove(s);
+            (rest.mul(&Monomial::power(s, e - k)), c.clone())
+        }));
+        let n2 = MPoly::from_terms(n.terms().iter().map(|(m, c)| {
+            let (rest, e) = m.remove(s);
+            let f = if e >= k { Monomial::power(s, e - k) } else { Monomial::power(inv, k - e) };
+            (rest.mul(&f), c.clone())
+        }));
+        lifted = Some((n2, d2));
+    }
+    lifted
+}
+
 /// The scaling of `num / den` to print (see the module docs).
-fn display_parts(r: &RatFn) -> (MPoly, MPoly) {
-    let (num, den) = (r.num(), r.den());
+fn display_parts(num: &MPoly, den: &MPoly) -> (MPoly, MPoly) {
     if den.len() > 1 {
         let l = den.leading_coeff();
         if !l.is_one() {
@@ -98,10 +145,12 @@ fn display_parts(r: &RatFn) -> (MPoly, MPoly) {
 /// denominator, printed with decimal coefficients, not ending in a name of
 /// several characters to the first power (`K_Tz` would read as one name).
 pub(crate) fn is_plain_product(r: &RatFn) -> bool {
-    let Some(d) = r.den().as_constant() else {
+    let lifted = lift_exponentials(r.num(), r.den());
+    let (num, den) = lifted.as_ref().map_or((r.num(), r.den()), |(n, d)| (n, d));
+    let Some(d) = den.as_constant() else {
         return false;
     };
-    let [(m, c)] = r.num().terms() else {
+    let [(m, c)] = num.terms() else {
         return false;
     };
     if q_to_decimal(&(c / d)).is_none() {
@@ -120,24 +169,40 @@ pub(crate) fn ratfn_expr(r: &RatFn) -> Expr {
 }
 
 fn ratfn_expr_prec(r: &RatFn, prec: Option<usize>) -> Expr {
-    if let Some(d) = r.den().as_constant() {
-        let p = r.num().scale(&d.recip());
+    ratfn_parts_expr(r, prec, true)
+}
+
+/// The tree of `r`; `lift` moves the exponentials of the denominator up
+/// (the printed form), without it the normal form is printed as it is
+/// (the names of atoms, which must tell different normal forms apart).
+fn ratfn_parts_expr(r: &RatFn, prec: Option<usize>, lift: bool) -> Expr {
+    let lifted = if lift { lift_exponentials(r.num(), r.den()) } else { None };
+    let (num, den) = lifted.as_ref().map_or((r.num(), r.den()), |(n, d)| (n, d));
+    if let Some(d) = den.as_constant() {
+        let p = num.scale(&d.recip());
         if prec.is_some() || all_decimal(&p) {
-            return mpoly_expr(&p);
+            return mpoly_expr_with(&p, lift);
         }
-        if let Some(c) = r.num().as_constant() {
+        if let Some(c) = num.as_constant() {
             return Expr::exact(c / d);
         }
         // A fraction with a constant denominator: `(K + 1)/3`, `\frac{K + 1}{3}`.
-        return Expr::frac(mpoly_expr(r.num()), Expr::exact(d));
+        return Expr::frac(mpoly_expr_with(num, lift), Expr::exact(d));
     }
-    let (n, d) = display_parts(r);
-    Expr::frac(mpoly_expr(&n), mpoly_expr(&d))
+    let (n, d) = display_parts(num, den);
+    Expr::frac(mpoly_expr_with(&n, lift), mpoly_expr_with(&d, lift))
 }
 
 pub(crate) fn ratfn_string(r: &RatFn, latex: bool, prec: Option<usize>) -> String {
     let e = ratfn_expr_prec(r, prec);
     if latex { e.latex(&format_of(prec)) } else { e.text_spaced(&format_of(prec)) }
+}
+
+/// The plain text of the normal form as it is, exponentials of the
+/// denominator left there: the name of an atom of argument `r`, one name per
+/// normal form.
+pub(crate) fn ratfn_key(r: &RatFn) -> String {
+    ratfn_parts_expr(r, None, false).text_spaced(&format_of(None))
 }
 
 pub(crate) fn fmt_ratfn(r: &RatFn, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {
@@ -161,5 +226,55 @@ impl MPoly {
     #[must_use]
     pub fn to_latex(&self) -> String {
         poly_string(self, true, None)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{RatFn, parse_ratfn};
+
+    fn show(s: &str) -> (String, String) {
+        let r = parse_ratfn(s, &["a", "b", "T"]).unwrap();
+        (r.to_string(), r.to_latex())
+    }
+
+    // exp(x) exp(-x) = 1: an exponential dividing the whole denominator
+    // prints in the numerator with its argument negated.
+    #[test]
+    fn exponentials_of_the_denominator_print_in_the_numerator() {
+        assert_eq!(show("T/exp(-a T)"), ("T exp(T a)".into(), "T e^{T a}".into()));
+        assert_eq!(show("T/exp(-a T)^2").0, "T exp(T a)^2");
+        // (e - 1)/e = 1 - 1/e, term by term.
+        assert_eq!(show("(exp(-a T) - 1)/exp(-a T)").0, "-exp(T a) + 1");
+        // e^2 - 1 over e: e - 1/e.
+        assert_eq!(show("(exp(-a T)^2 - 1)/exp(-a T)").0, "exp(-T a) - exp(T a)");
+        // Only the common power moves; the rest of the denominator stays.
+        assert_eq!(show("1/(exp(-a T)(a - b))").0, "exp(T a) / (a - b)");
+        assert_eq!(show("1/(exp(-a T) - b)").0, "-1 / (b - exp(-T a))");
+        // Known constants alike: 1/exp(-1) is exp(1).
+        assert_eq!(RatFn::exp(RatFn::from(-1)).checked_inv().unwrap().to_string(), "exp(1)");
+    }
+
+    // The printed form parses back to the same value: exp(T a) beside
+    // exp(-T a) is 1/exp(-T a) again.
+    #[test]
+    fn lifted_form_parses_back_to_the_value() {
+        let r = parse_ratfn("(exp(-a T) - 1)/exp(-a T) + b exp(-a T)", &["a", "b", "T"]).unwrap();
+        let printed = r.to_string();
+        assert_eq!(printed, "b exp(-T a) - exp(T a) + 1");
+        assert_eq!(parse_ratfn(&printed, &["a", "b", "T"]).unwrap(), r);
+    }
+
+    // Atom names keep the normal form, one name per normal form: the atom
+    // of T/exp(-T a) is not that of T exp(T a) (a different normal form).
+    #[test]
+    fn atom_names_keep_the_normal_form() {
+        let lifted = parse_ratfn("T/exp(-a T)", &["a", "T"]).unwrap();
+        let plain = parse_ratfn("T exp(a T)", &["a", "T"]).unwrap();
+        assert_ne!(lifted, plain);
+        let (x, y) = (RatFn::exp(lifted), RatFn::exp(plain));
+        assert_ne!(x, y);
+        assert_eq!(x.symbols()[0].name(), "exp(T / exp(-T a))");
+        assert_eq!(x.to_string(), "exp(T exp(T a))");
     }
 }

@@ -157,7 +157,7 @@ impl Symbol {
     /// ```
     #[must_use]
     pub fn atom(func: AtomFn, arg: RatFn) -> Symbol {
-        let name = format!("{}({})", func.name(), arg);
+        let name = format!("{}({})", func.name(), crate::fmt::ratfn_key(&arg));
         intern(name, Some(Atom { func, arg }))
     }
 
