@@ -46,8 +46,12 @@ impl CliError {
         CliError::BadInput { message: message.into() }
     }
 
-    /// A parse error in the text given for `what`.
-    pub(crate) fn parse(what: &str, input: &str, error: ParseError) -> Self {
+    /// A parse error in the text given for `what`. The library's hint for
+    /// an undeclared name ("declare it as a parameter") names the flag that
+    /// declares one here.
+    pub(crate) fn parse(what: &str, input: &str, mut error: ParseError) -> Self {
+        error.message =
+            error.message.replace("(declare it as a parameter)", "(declare it with --param)");
         CliError::Parse { what: what.to_string(), input: input.to_string(), error }
     }
 }

@@ -734,7 +734,7 @@ impl Parser<'_> {
                     }
                 }
                 let hint = if self.opts.params.is_empty() {
-                    "declare it with --param".to_string()
+                    "declare it as a parameter".to_string()
                 } else {
                     format!("declared parameters are {}", self.opts.params.join(", "))
                 };
@@ -1411,6 +1411,22 @@ mod tests {
 
     fn err(input: &str) -> ParseError {
         parse_ratio_q(input).unwrap_err()
+    }
+
+    #[test]
+    fn undeclared_name_says_to_declare_a_parameter() {
+        // The library's words name no command-line flag (the command adds
+        // its own); with parameters declared, the hint lists them.
+        let e = err("K/(z - 1)");
+        assert_eq!((e.start, e.end), (0, 1));
+        assert_eq!(
+            e.message,
+            "unknown name 'K'; expected the variable s, z or w or a declared parameter \
+             (declare it as a parameter)"
+        );
+        let opts = ParseOptions { var: None, params: vec!["a".into(), "b".into()] };
+        let e = parse_expr("K z", &opts).unwrap_err();
+        assert!(e.message.ends_with("(declared parameters are a, b)"), "{}", e.message);
     }
 
     #[test]

@@ -3,17 +3,15 @@
 //!
 //! The tables are the library's (`zplane::stability`): exact verdicts on
 //! rational input (no root is computed), conditions and a region with exact
-//! ends over parameters. What this file adds is the one-parameter region's
-//! points where the leading coefficient vanishes (the degree drops there, so
-//! the tables over rational functions exclude them; each such rational point
-//! is tested exactly on its own), as the command does.
+//! ends over parameters, completed at the points where the leading
+//! coefficient vanishes ([`stab::study_region`], as the command does). This
+//! file hands them to Python.
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use zplane::poly::{Poly, Q, Var};
 use zplane::stability::{
-    self as stab, JuryTable, RaibleTable, RouthTable, StabCoeff, StabilityError, Table, Verdict,
-    WorkCoeff, json::verdict_json,
+    self as stab, StabCoeff, StabilityError, Table, Verdict, json::verdict_json,
 };
 use zplane::sym::RatFn;
 use zplane::sym::region::{AlgNum, Bound as End, Region as SymRegion};
@@ -23,7 +21,10 @@ use crate::errors;
 use crate::input::{CharPoly, char_poly};
 
 fn stab_err(e: StabilityError) -> PyErr {
-    errors::err(e.to_string())
+    match e {
+        e @ StabilityError::Disagree { .. } => errors::InternalError::new_err(e.to_string()),
+        e => errors::err(e.to_string()),
+    }
 }
 
 /// One finished test, in the shape the Python `StabilityTable` reads.
@@ -36,161 +37,45 @@ struct Report {
     region: Option<SymRegion>,
 }
 
-fn criteria<W: WorkCoeff>(c: &[stab::Criterion<W>]) -> Vec<(String, String, String, Option<bool>)> {
-    c.iter()
-        .map(|c| (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds()))
-        .collect()
+/// The library's study ([`stab::study`]) as the reports Python reads, with
+/// the verdict, region and notes.
+fn reports<C: StabCoeff>(
+    s: stab::Study<C>,
+) -> (Vec<Report>, Verdict, Option<SymRegion>, Vec<String>) {
+    let reports = s
+        .reports
+        .iter()
+        .map(|r| Report {
+            name: r.name,
+            title: r.title.clone(),
+            table: r.table(),
+            criteria: r
+                .criteria()
+                .iter()
+                .map(|c| {
+                    (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds())
+                })
+                .collect(),
+            verdict: r.verdict().clone(),
+            region: r.region.clone(),
+        })
+        .collect();
+    (reports, s.verdict, s.region, s.notes)
 }
 
-/// A finished table, for the region callback.
-enum Tables<'a, C: StabCoeff> {
-    Jury(&'a JuryTable<C>),
-    Raible(&'a RaibleTable<C>),
-    Routh(&'a RouthTable<C>),
-}
-
-type RegionFn<C> = dyn Fn(Tables<'_, C>) -> Option<Result<SymRegion, StabilityError>>;
-
-fn sym_region(t: Tables<'_, RatFn>) -> Option<Result<SymRegion, StabilityError>> {
-    Some(match t {
-        Tables::Jury(t) => t.region(),
-        Tables::Raible(t) => t.region(),
-        Tables::Routh(t) => t.region(),
-    })
-}
-
-/// Runs a test that needs the sign of `a_n`; when that sign depends on the
-/// parameters, runs it on `P / a_n` (the same roots wherever `a_n != 0`).
-fn with_monic<C: StabCoeff, T>(
-    p: &Poly<C>,
-    test: fn(&Poly<C>) -> Result<T, StabilityError>,
-) -> PyResult<(T, String)> {
-    match test(p) {
-        Err(StabilityError::LeadingSignUnknown) => {
-            let lead = p.coeffs().last().cloned().unwrap_or_else(C::one);
-            let monic = p.map(|c| c.clone() / lead.clone()).with_var(p.var());
-            let t = test(&monic).map_err(stab_err)?;
-            let lead = lead.to_work().text();
-            Ok((t, format!(", on P / ({lead}) (the leading coefficient depends on the parameter)")))
-        }
-        r => Ok((r.map_err(stab_err)?, String::new())),
-    }
-}
-
-fn run_tests<C: StabCoeff>(
-    p: &Poly<C>,
-    which: &str,
-    region: &RegionFn<C>,
-) -> PyResult<Vec<Report>> {
-    let in_s = p.var() == Var::S;
-    let names: Vec<&'static str> = match (which, in_s) {
-        ("all", false) => vec!["jury", "raible", "routh"],
-        ("all", true) | ("routh", _) => vec!["routh"],
-        ("jury", false) => vec!["jury"],
-        ("raible", false) => vec!["raible"],
-        (t @ ("jury" | "raible"), true) => {
-            return Err(errors::err(format!(
-                "the {t} test is for polynomials in z; a polynomial in s takes the Routh test"
-            )));
-        }
-        (t, _) => {
+/// The tests named by `test`.
+fn tests_of(test: &str) -> PyResult<stab::Tests> {
+    Ok(match test {
+        "all" => stab::Tests::All,
+        "jury" => stab::Tests::Jury,
+        "raible" => stab::Tests::Raible,
+        "routh" => stab::Tests::Routh,
+        t => {
             return Err(errors::err(format!(
                 "unknown test '{t}'; expected 'jury', 'raible', 'routh' or 'all'"
             )));
         }
-    };
-    let mut out = Vec::new();
-    for name in names {
-        let r = match name {
-            "jury" => {
-                let (t, on) = with_monic(p, stab::jury)?;
-                Report {
-                    name,
-                    title: format!("Jury{on}"),
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
-                    verdict: t.verdict().clone(),
-                    region: region(Tables::Jury(&t)).transpose().map_err(stab_err)?,
-                }
-            }
-            "raible" => {
-                let (t, on) = with_monic(p, stab::raible)?;
-                Report {
-                    name,
-                    title: format!("Raible{on}"),
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
-                    verdict: t.verdict().clone(),
-                    region: region(Tables::Raible(&t)).transpose().map_err(stab_err)?,
-                }
-            }
-            _ => {
-                let t = if in_s { stab::routh(p) } else { stab::routh_z(p) }.map_err(stab_err)?;
-                let title = if in_s {
-                    "Routh".to_string()
-                } else {
-                    format!("Routh, on z = (1 + w)/(1 - w): {}", t.poly())
-                };
-                Report {
-                    name,
-                    title,
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
-                    verdict: t.verdict().clone(),
-                    region: region(Tables::Routh(&t)).transpose().map_err(stab_err)?,
-                }
-            }
-        };
-        out.push(r);
-    }
-    Ok(out)
-}
-
-/// At each rational zero of the leading coefficient (one parameter) the
-/// degree drops; `P` there is tested exactly and the point added to the
-/// region where it is stable. An irrational zero is an error, not a guess.
-fn degree_drop_points(p: &Poly<RatFn>, region: SymRegion) -> PyResult<(SymRegion, Vec<String>)> {
-    let Some(lead) = p.coeffs().last() else { return Ok((region, Vec::new())) };
-    let Some((sym, num, _)) = lead.as_univariate() else { return Ok((region, Vec::new())) };
-    if num.degree().unwrap_or(0) == 0 {
-        return Ok((region, Vec::new()));
-    }
-    let mut region = region;
-    let mut notes = Vec::new();
-    for root in AlgNum::real_roots(&num) {
-        let Some(x) = root.as_rational().cloned() else {
-            return Err(errors::err(format!(
-                "the leading coefficient {lead} vanishes at {sym} = {root}, an irrational point, where the degree drops; \
-                 expected a leading coefficient whose real zeros are rational"
-            )));
-        };
-        let mut coeffs = Vec::new();
-        for c in p.coeffs() {
-            let v = c.subst_q(sym, &x).map_err(|e| errors::err(e.to_string()))?;
-            coeffs.push(v.as_constant().unwrap_or_default());
-        }
-        let px = Poly::from_ascending(coeffs).with_var(p.var());
-        let xs = zplane::poly::coeff::q_to_string(&x);
-        if px.is_zero() {
-            notes.push(format!("at {sym} = {xs} the polynomial is identically zero (excluded)"));
-            continue;
-        }
-        let v = if p.var() == Var::S {
-            stab::routh(&px).map(|t| t.verdict().clone())
-        } else {
-            stab::jury(&px).map(|t| t.verdict().clone())
-        }
-        .map_err(stab_err)?;
-        let stable = v == Verdict::Stable;
-        notes.push(format!(
-            "at {sym} = {xs} the degree drops: P = {px}, {v}{}",
-            if stable { " (included)" } else { " (excluded)" }
-        ));
-        if stable {
-            region = region.with_point(&x);
-        }
-    }
-    Ok((region, notes))
+    })
 }
 
 /// The table-work bounds of the command, so a huge table is an error, not a
@@ -257,7 +142,7 @@ pub(crate) fn stability<'py>(
     errors::guard(|| {
         let cp = char_poly(poly, &params)?;
         let out = PyDict::new(py);
-        let (shown, reports, sym_poly) = match cp {
+        let (shown, (reports, verdict, region, notes)) = match cp {
             CharPoly::Exact(p) => {
                 if p.var() == Var::S && matches!(test, "jury" | "raible") {
                     return Err(errors::err(format!(
@@ -278,7 +163,7 @@ pub(crate) fn stability<'py>(
                     return Ok(out);
                 }
                 check_work_q(&p, false)?;
-                (p.to_string(), run_tests::<Q>(&p, test, &|_| None)?, None)
+                (p.to_string(), reports(stab::study(&p, tests_of(test)?).map_err(stab_err)?))
             }
             CharPoly::Sym { poly: p, constants } => {
                 let constant: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
@@ -295,62 +180,16 @@ pub(crate) fn stability<'py>(
                         stab::MAX_SYM_TABLE_WORK
                     )));
                 }
-                let reports = if constants {
-                    run_tests::<RatFn>(&p, test, &|_| None)?
+                let refs: Vec<&str> = params.iter().map(String::as_str).collect();
+                let s = if constants {
+                    stab::study(&p, tests_of(test)?)
                 } else {
-                    run_tests::<RatFn>(&p, test, &sym_region)?
-                };
-                (p.to_string(), reports, Some(p))
+                    stab::study_region(&p, tests_of(test)?, &refs)
+                }
+                .map_err(stab_err)?;
+                (p.to_string(), reports(s))
             }
         };
-        let verdict = reports[0].verdict.clone();
-        if let Some(r) = reports.iter().find(|r| r.verdict != verdict) {
-            return Err(errors::InternalError::new_err(format!(
-                "internal: the tests disagree ({}: {}, {}: {})",
-                reports[0].name, verdict, r.name, r.verdict
-            )));
-        }
-        let mut reports = reports;
-        if let [one] = params.as_slice() {
-            for r in reports.iter_mut().filter_map(|r| r.region.as_mut()) {
-                if r.symbol.is_none() {
-                    r.symbol = Some(zplane::sym::Symbol::new(one));
-                }
-            }
-        }
-        let mut region = reports.iter().find_map(|r| r.region.clone());
-        if let Some(r0) = &region
-            && let Some(r) = reports.iter().find(|r| r.region.as_ref().is_some_and(|x| x != r0))
-        {
-            return Err(errors::InternalError::new_err(format!(
-                "internal: the tests' regions disagree ({r0}; {}: {})",
-                r.name,
-                r.region.as_ref().map(ToString::to_string).unwrap_or_default()
-            )));
-        }
-        let mut notes = Vec::new();
-        if let Some(p) = &sym_poly {
-            let unused: Vec<&String> = params
-                .iter()
-                .filter(|n| {
-                    let s = zplane::sym::Symbol::new(n);
-                    !p.coeffs().iter().any(|c| c.depends_on(s))
-                })
-                .collect();
-            if !unused.is_empty() {
-                let names: Vec<&str> = unused.iter().map(|s| s.as_str()).collect();
-                notes.push(format!(
-                    "{} {} not occur in the polynomial: the verdict is the same for every value",
-                    names.join(", "),
-                    if names.len() == 1 { "does" } else { "do" }
-                ));
-            }
-            if let Some(r) = region.take() {
-                let (r, drop_notes) = degree_drop_points(p, r)?;
-                notes.extend(drop_notes);
-                region = Some(r);
-            }
-        }
         let tests = PyDict::new(py);
         for r in &reports {
             tests.set_item(r.name, report_dict(py, r)?)?;

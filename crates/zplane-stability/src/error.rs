@@ -34,6 +34,29 @@ pub enum StabilityError {
         /// The solver's message.
         message: String,
     },
+    /// Jury's or Raible's test was asked for a polynomial in s (only
+    /// Routh's applies there).
+    WrongTest {
+        /// `jury` or `raible`.
+        test: &'static str,
+    },
+    /// The tests, which are exact, gave different verdicts or regions: a
+    /// bug, reported rather than resolved by picking one.
+    Disagree {
+        /// Which tests said what.
+        message: String,
+    },
+    /// The leading coefficient vanishes at an irrational value of the
+    /// parameter, where the degree drops; deciding stability there needs
+    /// algebraic arithmetic in the tables.
+    IrrationalDegreeDrop {
+        /// The leading coefficient, as text.
+        lead: String,
+        /// The parameter.
+        symbol: String,
+        /// The irrational zero, as text.
+        point: String,
+    },
 }
 
 impl fmt::Display for StabilityError {
@@ -55,6 +78,16 @@ impl fmt::Display for StabilityError {
                 write!(f, "{what} needs numeric coefficients, found symbolic ones")
             }
             StabilityError::Region { message } => write!(f, "parameter region: {message}"),
+            StabilityError::WrongTest { test } => write!(
+                f,
+                "the {test} test is for polynomials in z; a polynomial in s takes the Routh test"
+            ),
+            StabilityError::Disagree { message } => write!(f, "internal: {message}"),
+            StabilityError::IrrationalDegreeDrop { lead, symbol, point } => write!(
+                f,
+                "the leading coefficient {lead} vanishes at {symbol} = {point}, an irrational point, \
+                 where the degree drops; expected a leading coefficient whose real zeros are rational"
+            ),
         }
     }
 }

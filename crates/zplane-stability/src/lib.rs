@@ -57,6 +57,7 @@ mod jury;
 mod quick;
 mod raible;
 mod routh;
+mod study;
 mod symbolic;
 mod symjury;
 mod table;
@@ -72,6 +73,7 @@ pub use quick::{
 };
 pub use raible::{RaibleTable, TEXTBOOK_MAX_DEGREE, raible};
 pub use routh::{RouthTable, routh, routh_z};
+pub use study::{Study, TestReport, TestTable, degree_drop_points, study, study_region};
 pub use symbolic::region_json;
 pub use table::{Cell, MAX_SHOWN_CHARS, Row, Table, elide_long_numbers, elide_long_text};
 pub use verdict::{Count, Criterion, Verdict};
