@@ -16,14 +16,34 @@ use zplane::sym::parse_poly_sym;
 
 /// `∏ (z - r_k)`, `r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)`, `k = 0 … n-1`:
 /// rational roots inside the unit circle (stable), the peers' rule too.
+/// Built as the integer product `∏ ((k mod 5 + 9) z - (-1)^k (k mod 7 + 1))`
+/// by halves, then made monic (the rational product one root at a time
+/// takes minutes at degree 1000).
 fn poly(n: usize) -> Poly<Q> {
-    let roots: Vec<Q> = (0..n as i64)
+    use num_bigint::BigInt;
+    fn mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+        let mut c = vec![BigInt::from(0); a.len() + b.len() - 1];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                c[i + j] += x * y;
+            }
+        }
+        c
+    }
+    let mut level: Vec<Vec<BigInt>> = (0..n as i64)
         .map(|k| {
             let s = if k % 2 == 0 { 1 } else { -1 };
-            Q::new((s * (k % 7 + 1)).into(), (k % 5 + 9).into())
+            vec![BigInt::from(-s * (k % 7 + 1)), BigInt::from(k % 5 + 9)]
         })
         .collect();
-    Poly::from_roots(&roots)
+    while level.len() > 1 {
+        level = level
+            .chunks(2)
+            .map(|c| if c.len() == 2 { mul(&c[0], &c[1]) } else { c[0].clone() })
+            .collect();
+    }
+    let asc = level.pop().unwrap_or_else(|| vec![BigInt::from(1)]);
+    Poly::from_ascending(asc.into_iter().map(Q::from_integer).collect::<Vec<_>>()).monic()
 }
 
 fn exact(c: &mut Criterion) {
@@ -93,11 +113,13 @@ fn verdict(c: &mut Criterion) {
             b.iter(|| verdict_only(p).unwrap())
         });
     }
-    // Undecided in floats: the exact integer recursion decides.
-    let p = near(100);
-    g.bench_with_input(BenchmarkId::new("one_outside_by_1e-30", 100), &p, |b, p| {
-        b.iter(|| verdict_only(p).unwrap())
-    });
+    // Undecided in floats: the square-free factors are counted one by one.
+    for n in [100usize, 1000] {
+        let p = near(n);
+        g.bench_with_input(BenchmarkId::new("one_outside_by_1e-30", n), &p, |b, p| {
+            b.iter(|| verdict_only(p).unwrap())
+        });
+    }
     g.finish();
 }
 

@@ -112,6 +112,12 @@ impl<C: FieldCoeff> Poly<C> {
     /// square-free and pairwise coprime; factors equal to 1 are omitted.
     /// Requires characteristic zero (true of every coefficient kind here).
     ///
+    /// Exact rational coefficients take Yun's recurrence over `Z` on the
+    /// primitive integer multiple, whose gcds are the modular ones (a
+    /// square-free input is recognised by one gcd modulo one prime); over `Q`
+    /// every division would reduce fractions of thousands of digits (degree
+    /// 1000 with 14-fold roots: 25 s over `Q`, under a second over `Z`).
+    ///
     /// # Examples
     /// ```
     /// use zplane_poly::{Poly, Q};
@@ -126,6 +132,21 @@ impl<C: FieldCoeff> Poly<C> {
         let mut out = Vec::new();
         if self.degree().unwrap_or(0) == 0 {
             return out;
+        }
+        if let Some(q) = self.as_rational() {
+            let ints = crate::factor::square_free_z(&crate::realroots::primitive_int(&q));
+            let back: Option<Vec<(Self, usize)>> = ints
+                .into_iter()
+                .map(|(f, i)| {
+                    let f = Poly::from_ascending(
+                        f.into_iter().map(crate::coeff::Q::from_integer).collect::<Vec<_>>(),
+                    );
+                    Poly::from_rational(f.monic().with_var(self.var)).map(|f| (f, i))
+                })
+                .collect();
+            if let Some(v) = back {
+                return v;
+            }
         }
         // Yun: a_i = gcd(b_i, d_i), b_{i+1} = b_i / a_i, d_{i+1} = d_i / a_i - b_{i+1}'.
         let f = self.monic();

@@ -24,6 +24,14 @@ pub enum StabilityError {
         /// What was tried.
         what: String,
     },
+    /// A computation would exceed one of its work limits; the message names
+    /// the limit (the command line reports it as bad input, exit status 2).
+    WorkLimit {
+        /// Which test.
+        test: &'static str,
+        /// What would be computed and the limit it exceeds.
+        what: String,
+    },
     /// The operation needs numeric (not symbolic) coefficients.
     NeedsNumeric {
         /// What was asked.
@@ -51,6 +59,7 @@ impl fmt::Display for StabilityError {
             StabilityError::Unresolved { test, what } => {
                 write!(f, "{test}: singular table not resolved: {what}")
             }
+            StabilityError::WorkLimit { test, what } => write!(f, "{test}: {what}"),
             StabilityError::NeedsNumeric { what } => {
                 write!(f, "{what} needs numeric coefficients, found symbolic ones")
             }

@@ -73,5 +73,7 @@ pub use quick::{
 pub use raible::{RaibleTable, TEXTBOOK_MAX_DEGREE, raible};
 pub use routh::{RouthTable, routh, routh_z};
 pub use symbolic::region_json;
-pub use table::{Cell, MAX_SHOWN_CHARS, Row, Table, elide_long_numbers, elide_long_text};
+pub use table::{
+    Cell, MAX_ALIGNED_WIDTH, MAX_SHOWN_CHARS, Row, Table, elide_long_numbers, elide_long_text,
+};
 pub use verdict::{Count, Criterion, Verdict};

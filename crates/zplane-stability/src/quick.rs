@@ -55,16 +55,51 @@ pub fn verdict_only<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError
             let q = to_exact(&p)?;
             if in_s {
                 exact_verdict(&q, crate::routh::count_s_exact)
-            } else if let Some(v) = certified_jury(&q).or_else(|| certified_jury_mp(&q)) {
-                Ok(v)
             } else {
-                exact_verdict(&q, crate::jury::count_exact)
+                certified_or_square_free(&q)
             }
         }
         Kind::Float if in_s => Ok(crate::routh(&p)?.verdict().clone()),
         Kind::Float => Ok(crate::jury(&p)?.verdict().clone()),
         Kind::Symbolic => Ok(Verdict::Conditional),
     }
+}
+
+/// The exact verdict in z: the certified float recursion; when a sign is
+/// uncertain, the square-free decomposition `p = c ∏ f_i^i` (Yun over the
+/// integers with modular gcds, [`Poly::square_free`]; a square-free `p` is
+/// recognised by one gcd modulo one prime) and each `f_i` counted on its
+/// own, `outside = Σ i · outside(f_i)`, a boundary root repeated exactly when
+/// it belongs to an `f_i` with `i ≥ 2`; a square-free `p` goes to the
+/// fixed-point recursion, then the exact one.
+///
+/// Multiple roots make the recursion ill-conditioned (the bench's degree-1000
+/// polynomial has 70 distinct roots of multiplicity up to 29: some 4000 bits
+/// of fixed point, 9 s), while its square-free factors have degree at most
+/// 45 and are certified in floats in about a millisecond.
+fn certified_or_square_free(q: &Poly<Q>) -> Result<Verdict, StabilityError> {
+    if let Some(v) = certified_jury(q) {
+        return Ok(v);
+    }
+    let sf = q.square_free();
+    if let [(_, 1)] = sf.as_slice() {
+        return match certified_jury_mp(q) {
+            Some(v) => Ok(v),
+            None => exact_verdict(q, crate::jury::count_exact),
+        };
+    }
+    let (mut outside, mut on, mut repeated) = (0usize, 0usize, false);
+    for (f, i) in &sf {
+        let c = match certified_jury(f).or_else(|| certified_jury_mp(f)) {
+            Some(v) => crate::verdict::Count { outside: v.outside().unwrap_or(0), on_boundary: 0 },
+            // Square-free: its boundary roots are simple, counted exactly.
+            None => crate::jury::count_exact(f)?,
+        };
+        outside += i * c.outside;
+        on += i * c.on_boundary;
+        repeated |= *i >= 2 && c.on_boundary > 0;
+    }
+    Ok(Verdict::from_count(crate::verdict::Count { outside, on_boundary: on }, repeated))
 }
 
 /// The limit of [`table_work_bits`] for building exact tables on request:
@@ -221,8 +256,33 @@ pub(crate) fn annulus_count(p: &Poly<Q>) -> Option<usize> {
 /// `None` when some sign is not certain (or a coefficient overflows `f64`).
 fn certified_jury(p: &Poly<Q>) -> Option<Verdict> {
     use zplane_poly::coeff::q_to_f64;
-    let mut asc = Vec::with_capacity(p.coeffs().len());
-    for c in p.coeffs() {
+    // A positive power of two brings the largest coefficient near 1 (the
+    // same roots and signs), so that coefficients of thousands of bits
+    // (a primitive integer polynomial of degree 1000) do not overflow.
+    let shift = p
+        .coeffs()
+        .iter()
+        .filter(|c| !num_traits::Zero::is_zero(*c))
+        .map(|c| c.numer().bits() as i64 - c.denom().bits() as i64)
+        .max()
+        .unwrap_or(0);
+    let scaled: Vec<Q> = if shift.abs() <= 64 {
+        p.coeffs().to_vec()
+    } else {
+        let k = shift.unsigned_abs() as usize;
+        p.coeffs()
+            .iter()
+            .map(|c| {
+                if shift > 0 {
+                    Q::new(c.numer().clone(), c.denom() << k)
+                } else {
+                    Q::new(c.numer() << k, c.denom().clone())
+                }
+            })
+            .collect()
+    };
+    let mut asc = Vec::with_capacity(scaled.len());
+    for c in &scaled {
         let v = q_to_f64(c);
         if !v.is_finite() {
             return None;

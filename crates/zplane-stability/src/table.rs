@@ -88,6 +88,29 @@ impl Table {
     }
 
     /// Aligned plain text: label column, right-aligned entries, then notes.
+    ///
+    /// A table whose aligned lines would be wider than
+    /// [`MAX_ALIGNED_WIDTH`] characters (the exact tables of degree 50 and
+    /// more, whose columns are as wide as their widest elided entry) is
+    /// printed one row per line without column padding, entries separated
+    /// by two spaces, under a line saying so: the degree-100 Jury table of
+    /// the benches' polynomial is then about 0.3 MB instead of 1.15 MB.
+    ///
+    /// ```
+    /// use zplane_stability::{Cell, Row, Table, MAX_ALIGNED_WIDTH};
+    /// let cell = |t: &str| Cell { text: t.into(), latex: t.into(), value: None };
+    /// let row = |cells: Vec<Cell>| Row { label: "row 1".into(), label_latex: "row 1".into(),
+    ///                                    cells, note: String::new(), note_latex: String::new() };
+    /// // Narrow: aligned in columns.
+    /// let t = Table { rows: vec![row(vec![cell("1"), cell("-22")]), row(vec![cell("333")])],
+    ///                 notes: vec![] };
+    /// assert_eq!(t.to_text(), "row 1    1  -22\nrow 1  333\n");
+    /// // Wide: one row per line, unpadded.
+    /// let wide = "9".repeat(MAX_ALIGNED_WIDTH);
+    /// let t = Table { rows: vec![row(vec![cell(&wide), cell("1")]), row(vec![cell("2")])],
+    ///                 notes: vec![] };
+    /// assert!(t.to_text().ends_with("\nrow 1  2\n"));
+    /// ```
     #[must_use]
     pub fn to_text(&self) -> String {
         let ncol = self.rows.iter().map(|r| r.cells.len()).max().unwrap_or(0);
@@ -97,6 +120,9 @@ impl Table {
             for (j, c) in r.cells.iter().enumerate() {
                 w[j] = w[j].max(c.text.chars().count());
             }
+        }
+        if lw + w.iter().map(|x| x + 2).sum::<usize>() > MAX_ALIGNED_WIDTH {
+            return self.to_text_unaligned(lw);
         }
         let mut out = String::new();
         // Padding pushed as one slice of spaces (a `{:>width$}` format writes
@@ -112,6 +138,34 @@ impl Table {
                 line.push_str("  ");
                 pad(&mut line, width.saturating_sub(t.chars().count()));
                 line.push_str(t);
+            }
+            if !r.note.is_empty() {
+                line.push_str("    ");
+                line.push_str(&r.note);
+            }
+            out.push_str(line.trim_end());
+            out.push('\n');
+        }
+        for n in &self.notes {
+            out.push_str(n);
+            out.push('\n');
+        }
+        out
+    }
+
+    /// One row per line, entries separated by two spaces (labels padded to
+    /// `lw`), under a line saying that the columns are not aligned.
+    fn to_text_unaligned(&self, lw: usize) -> String {
+        let mut out = format!(
+            "(rows wider than {MAX_ALIGNED_WIDTH} characters: one row per line, entries separated by two spaces, not aligned in columns)\n"
+        );
+        for r in &self.rows {
+            let mut line = String::new();
+            line.push_str(&r.label);
+            line.push_str(&" ".repeat(lw.saturating_sub(r.label.chars().count())));
+            for c in &r.cells {
+                line.push_str("  ");
+                line.push_str(&c.text);
             }
             if !r.note.is_empty() {
                 line.push_str("    ");
@@ -212,6 +266,16 @@ impl Table {
         json!({ "rows": rows, "notes": self.notes })
     }
 }
+
+/// The widest aligned line [`Table::to_text`] prints, in characters: a
+/// table whose aligned lines would be wider is printed one row per line,
+/// unpadded (some 40 columns of elided 26-character entries; every
+/// textbook table is under 160).
+///
+/// ```
+/// assert_eq!(zplane_stability::MAX_ALIGNED_WIDTH, 1000);
+/// ```
+pub const MAX_ALIGNED_WIDTH: usize = 1000;
 
 /// The longest entry [`Table::elided`] shows whole, in characters.
 pub const MAX_SHOWN_CHARS: usize = 200;

@@ -217,7 +217,7 @@ impl Poly<Q> {
 /// `f = ± ∏ f_i^i` (factors equal to 1 omitted). Over `Z` every division in
 /// Yun's recurrence is exact (Gauss's lemma), and the gcds are the modular
 /// ones of [`crate::intgcd::gcd_z`].
-fn square_free_z(f: &[BigInt]) -> Vec<(Vec<BigInt>, usize)> {
+pub(crate) fn square_free_z(f: &[BigInt]) -> Vec<(Vec<BigInt>, usize)> {
     let mut out = Vec::new();
     if f.len() < 2 {
         return out;
