@@ -18,6 +18,46 @@ use zplane_poly::{Coeff, FieldCoeff, Q};
 
 use crate::coeff::{Decision, WorkCoeff};
 
+thread_local! {
+    /// Work units left to this thread's series arithmetic ([`with_budget`]).
+    static BUDGET: std::cell::Cell<Option<u64>> = const { std::cell::Cell::new(None) };
+}
+
+/// The size of a rational in 64-bit words (numerator and denominator).
+fn words(q: &Q) -> u64 {
+    (q.numer().bits() + q.denom().bits()) / 64 + 1
+}
+
+/// Charges `w` work units against the thread's budget: `false` when the
+/// budget is spent (the operation is then not carried out).
+fn charge(w: u64) -> bool {
+    BUDGET.with(|b| match b.get() {
+        None => true,
+        Some(left) if left >= w => {
+            b.set(Some(left - w));
+            true
+        }
+        Some(_) => {
+            b.set(Some(0));
+            false
+        }
+    })
+}
+
+/// Runs `f` with a budget of `units` work units for the series arithmetic
+/// (one unit is one product of two 64-bit words of the rational
+/// coefficients, summed over the coefficient products of each series
+/// product and quotient): `(f's value, whether the budget ran out)`. Once it has run
+/// out, every product and quotient is `O(ε^k)`, unknown, without being
+/// computed, so the recursion ends quickly with an undecided sign; its
+/// count must then be discarded.
+pub(crate) fn with_budget<T>(units: u64, f: impl FnOnce() -> T) -> (T, bool) {
+    let before = BUDGET.with(|b| b.replace(Some(units)));
+    let out = f();
+    let left = BUDGET.with(|b| b.replace(before));
+    (out, left == Some(0))
+}
+
 /// A truncated Laurent series in `ε`.
 ///
 /// Constants from [`Coeff::one`] and [`Coeff::from_i64`] carry one known
@@ -101,6 +141,11 @@ impl Eps {
             }
             (Eps::Series { v: va, c: ca }, Eps::Series { v: vb, c: cb }) => {
                 let r = ca.len().min(cb.len());
+                let wa = ca.iter().take(r).map(words).max().unwrap_or(1);
+                let wb = cb.iter().take(r).map(words).max().unwrap_or(1);
+                if !charge((r * (r + 1) / 2) as u64 * wa * wb) {
+                    return Eps::Small(va + vb);
+                }
                 let mut t = vec![Q::zero(); r];
                 for (i, a) in ca.iter().take(r).enumerate() {
                     if a.is_zero() {
@@ -124,6 +169,11 @@ impl Eps {
             (Eps::Series { v: va, c: ca }, Eps::Series { v: vb, c: cb }) => {
                 // Series division q = a / b: q_k = (a_k - Σ_{j<k} q_j b_{k-j}) / b_0.
                 let r = ca.len().min(cb.len());
+                let wa = ca.iter().take(r).map(words).max().unwrap_or(1);
+                let wb = cb.iter().take(r).map(words).max().unwrap_or(1);
+                if !charge((r * (r + 1) / 2) as u64 * wa.max(wb) * wb) {
+                    return Eps::Small(va - vb);
+                }
                 let b0 = cb[0].clone();
                 let mut q: Vec<Q> = Vec::with_capacity(r);
                 for k in 0..r {
@@ -300,6 +350,21 @@ mod tests {
         let a = Eps::from_poly(&[q(1), q(1)], 2);
         let b = Eps::from_poly(&[q(1), q(1), q(5)], 2);
         assert_eq!((a - b).decide(), Decision::WithinRounding);
+    }
+
+    #[test]
+    fn a_spent_budget_leaves_products_unknown() {
+        // (1 + ε)(1 + ε) with 8 terms costs 36 word products (one word each).
+        let a = Eps::from_poly(&[q(1), q(1)], 8);
+        let (p, spent) = with_budget(36, || a.clone() * a.clone());
+        assert!(spent);
+        assert_eq!(p.decide(), Decision::Positive);
+        let (p, spent) = with_budget(35, || a.clone() * a.clone());
+        assert!(spent);
+        assert_eq!(p.decide(), Decision::WithinRounding);
+        let (p, spent) = with_budget(1000, || a.clone() * a.clone());
+        assert!(!spent);
+        assert_eq!(p, Eps::from_poly(&[q(1), q(2), q(1)], 8));
     }
 
     #[test]

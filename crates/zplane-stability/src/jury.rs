@@ -554,3 +554,34 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod limit_work_tests {
+    use super::*;
+
+    #[test]
+    fn the_limit_method_stops_at_its_work_limit() {
+        // The limit method's series recursion at degree 40 (the bench's
+        // rule, moduli at most 7/9): its coefficients grow with every level
+        // (degree 20 with 4 terms took 6 s unbounded), so the work limit
+        // stops it with exit-2 error naming the limit.
+        let roots: Vec<Q> = (0..40i64)
+            .map(|k| {
+                let s = if k % 2 == 0 { 1 } else { -1 };
+                Q::new((s * (k % 7 + 1)).into(), (k % 5 + 9).into())
+            })
+            .collect();
+        let p = Poly::from_roots(&roots);
+        let start = std::time::Instant::now();
+        let e = crate::verdict::limit_count(&p, "jury", count_eps).unwrap_err();
+        let took = start.elapsed();
+        eprintln!("limit method stopped after {took:?}");
+        assert!(matches!(e, StabilityError::WorkLimit { test: "jury", .. }), "{e}");
+        assert!(e.to_string().contains("work limit of 10^9 word products"), "{e}");
+        assert!(took < std::time::Duration::from_secs(60), "{took:?}");
+        // A small case still completes: (z - 1/2)(z + 1/3), both inside.
+        let p: Poly<Q> = "(z - 0.5)(z + 1/3)".parse().unwrap();
+        let c = crate::verdict::limit_count(&p, "jury", count_eps).unwrap();
+        assert_eq!(c, Count { outside: 0, on_boundary: 0 });
+    }
+}

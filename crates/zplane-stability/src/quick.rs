@@ -448,6 +448,53 @@ mod tests {
         Poly::from_roots(&roots)
     }
 
+    /// The bench's polynomial of degree `n` up to a positive factor:
+    /// `∏ ((k mod 5 + 9) z - (-1)^k (k mod 7 + 1))`, multiplied by halves
+    /// in integers (one root at a time over `Q` takes minutes at 1000).
+    fn bench_poly_int(n: usize) -> Poly<Q> {
+        use crate::int::Int;
+        use zplane_poly::Coeff;
+        let mut level: Vec<Poly<Int>> = (0..n as i64)
+            .map(|k| {
+                let s = if k % 2 == 0 { 1 } else { -1 };
+                Poly::from_ascending(vec![
+                    Int::from_i64(-s * (k % 7 + 1)),
+                    Int::from_i64(k % 5 + 9),
+                ])
+            })
+            .collect();
+        while level.len() > 1 {
+            level = level
+                .chunks(2)
+                .map(|c| if c.len() == 2 { &c[0] * &c[1] } else { c[0].clone() })
+                .collect();
+        }
+        Poly::from_ascending(level[0].coeffs().iter().map(Int::to_q).collect::<Vec<_>>())
+    }
+
+    #[test]
+    fn degree_1000_with_multiple_roots_is_counted_by_its_square_free_factors() {
+        // Every root has modulus at most 7/9 (by construction): stable. The
+        // 1000 roots take 70 values (k mod 70), up to 15-fold.
+        let p = bench_poly_int(1000);
+        let start = std::time::Instant::now();
+        assert_eq!(verdict_only(&p).unwrap(), Verdict::Stable);
+        // With one root 1 + 10^-30 instead of the last: one outside.
+        let r = Q::from_integer(1.into()) + Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+        let p = &bench_poly_int(999) * &Poly::from_roots(&[r]);
+        assert_eq!(verdict_only(&p).unwrap(), Verdict::Unstable { outside: 1, on_boundary: 0 });
+        // Nine seconds of fixed point before; about a second for both here.
+        assert!(start.elapsed() < std::time::Duration::from_secs(10), "{:?}", start.elapsed());
+        // Repeated roots on the circle (by hand): a double root at -1 is
+        // unstable; simple ones at -1 and ±j beside a triple 1/2 marginal.
+        let v = verdict_only(&q("(z + 1)^2 (z - 0.5)^3")).unwrap();
+        assert_eq!(v, Verdict::Unstable { outside: 0, on_boundary: 2 });
+        let v = verdict_only(&q("(z + 1)(z^2 + 1)(z - 0.5)^3")).unwrap();
+        assert_eq!(v, Verdict::Marginal { on_boundary: 3 });
+        let v = verdict_only(&q("(z - 2)^4 (z + 0.25)^2 (z - 1)")).unwrap();
+        assert_eq!(v, Verdict::Unstable { outside: 4, on_boundary: 1 });
+    }
+
     #[test]
     fn large_degrees_are_certified_and_a_root_outside_by_1e_30_is_found() {
         // Every root has modulus <= 7/9: stable, decided in floats.

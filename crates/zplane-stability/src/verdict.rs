@@ -372,18 +372,12 @@ pub(crate) fn singular_count(
     Ok(Count { outside: (dg - on) / 2 + rest.outside, on_boundary: on + rest.on_boundary })
 }
 
-/// The limit of [`eps_work`] for one run of the limit method's recursion.
-/// Measured (test profile, development machine): see `limit_count`'s tests.
-pub(crate) const MAX_EPS_WORK: u128 = 4_000_000;
-
-/// The work of one limit-method recursion of degree `n` over series of
-/// `prec` terms: `(n + 1)^2 / 2` entries, each two series products of
-/// `prec^2 / 2` rational products, `(n + 1)^2 prec^2 / 4` in all. An
-/// estimate for refusing work before it starts, not a bound on time.
-pub(crate) fn eps_work(n: usize, prec: usize) -> u128 {
-    let (n, r) = (n as u128 + 1, prec as u128);
-    n * n * r * r / 4
-}
+/// The work budget of each run of the limit method's recursion, in the
+/// units of [`crate::eps::with_budget`] (products of 64-bit words): `10^9`,
+/// a few seconds (the series' rational coefficients grow with every level:
+/// degree 10 with 16 terms took 1.9 s and degree 20 with 4 terms 6 s in the
+/// test profile before the budget).
+pub(crate) const MAX_EPS_WORK: u64 = 1_000_000_000;
 
 /// Jury's limit method for a singular Schur–Cohn table: roots strictly outside
 /// stay outside under `z → (1 + ε) z` and the boundary roots move inside; under
@@ -402,19 +396,19 @@ pub(crate) fn limit_count(
         // never guessed).
         let mut prec = 4;
         loop {
-            let work = eps_work(n, prec);
-            if work > MAX_EPS_WORK {
+            let (c, spent) =
+                crate::eps::with_budget(MAX_EPS_WORK, || count_eps(eps_scaled(p, sigma, prec)));
+            if spent {
                 return Err(StabilityError::WorkLimit {
                     test,
                     what: format!(
                         "the singular table's z -> (1 ± ε)z limit at degree {n} with {prec} series \
-                         terms would take about {work} series operations, above the limit-method \
-                         work limit of {MAX_EPS_WORK}; no circle 1 ± 2^-k (k = 8, 16, 32, 64) \
-                         decided the count either"
+                         terms ran past the limit-method work limit of 10^9 word products; no \
+                         pair of circles 1 ± 2^-k (k = 8, 16, 32, 64) decided the count either"
                     ),
                 });
             }
-            if let Some(c) = count_eps(eps_scaled(p, sigma, prec))? {
+            if let Some(c) = c? {
                 out[slot] = c;
                 break;
             }
