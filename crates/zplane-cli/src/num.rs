@@ -1,40 +1,24 @@
 //! Numbers for people: rounded to six significant digits, exact values as
 //! the library prints them.
 
+use zplane::poly::expr::{NumFormat, SciStyle, format_real};
 use zplane::poly::{Complex64, Q, coeff::q_to_string};
 
 /// Significant digits of the plain (human) output.
-const DIGITS: i32 = 6;
+const DIGITS: usize = 6;
 
 /// A real number to six significant digits, without trailing zeros; very
-/// small or large magnitudes in scientific notation (`1.867e-4`).
+/// small or large magnitudes in scientific notation (`1.867e-4`): fixed
+/// point for `1e-3 ≤ |x| < 1e9` of the value as rounded. One style of the
+/// one number formatter, [`format_real`].
 pub(crate) fn real(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let mag = x.abs().log10().floor() as i32;
-    let s = if (-3..9).contains(&mag) {
-        let decimals = (DIGITS - 1 - mag).max(0) as usize;
-        trim(&format!("{x:.decimals$}"))
-    } else {
-        let s = format!("{:.*e}", (DIGITS - 1) as usize, x);
-        match s.split_once('e') {
-            Some((m, e)) => format!("{}e{e}", trim(m)),
-            None => s,
-        }
+    let f = NumFormat {
+        sci: SciStyle::Short,
+        fixed: (-3, 9),
+        trim_mantissa: true,
+        ..NumFormat::significant(DIGITS)
     };
-    if s == "-0" { "0".to_string() } else { s }
-}
-
-fn trim(s: &str) -> String {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s.to_string()
-    }
+    format_real(x, &f).text(SciStyle::Short)
 }
 
 /// A complex number as `0.2 + 0.4j`, `0.5j` or `2`.
@@ -69,6 +53,11 @@ mod tests {
         assert_eq!(real(2406.49934), "2406.5");
         assert_eq!(real(1.867e-4), "1.867e-4");
         assert_eq!(real(-3.0e12), "-3e12");
+        // The range is that of the rounded value: 999999999.7 rounds to
+        // 1.00000e9 and prints 1e9, 0.00099999996 rounds to 0.001.
+        assert_eq!(real(999_999_999.7), "1e9");
+        assert_eq!(real(0.000_999_999_96), "0.001");
+        assert_eq!(real(f64::NEG_INFINITY), "-inf");
     }
 
     #[test]

@@ -11,6 +11,7 @@ use std::collections::HashMap;
 use std::fmt;
 use std::str::FromStr;
 
+use zplane_poly::expr::{NumFormat, SciStyle, format_real};
 use zplane_poly::{Poly, Q};
 use zplane_tf::{S, SamplePeriod, Tf, TfError, Z};
 
@@ -199,11 +200,14 @@ fn statement(d: &Diagram, node: &Node) -> String {
 }
 
 /// A polynomial in descending powers with full-precision coefficients:
-/// `2*s^2 - 0.5*s + 1`.
+/// `2*s^2 - 0.5*s + 1` (shortest round-trip decimals, never scientific:
+/// [`NumFormat::plain`]).
 fn poly_text(p: &Poly<f64>, var: char) -> String {
     #[allow(clippy::float_cmp)] // reason: only an exact unit coefficient is omitted
-    let terms =
-        p.coeffs().iter().map(|&c| (c == 0.0, c < 0.0, c.abs() == 1.0, format!("{}", c.abs())));
+    let terms = p.coeffs().iter().map(|&c| {
+        let text = format_real(c.abs(), &NumFormat::plain()).text(SciStyle::E);
+        (c == 0.0, c < 0.0, c.abs() == 1.0, text)
+    });
     terms_text(terms.collect(), var)
 }
 
@@ -211,14 +215,13 @@ fn poly_text(p: &Poly<f64>, var: char) -> String {
 /// reads it back exactly: an integer, a terminating decimal, or `(n/d)`.
 fn poly_text_q(p: &Poly<Q>, var: char) -> String {
     use num_traits::{One, Signed, Zero};
+    use zplane_poly::coeff::q_to_string;
     let terms = p.coeffs().iter().map(|c| {
         let a = c.abs();
-        let text = if a.denom().is_one() {
-            a.numer().to_string()
-        } else {
-            zplane_poly::coeff::q_to_decimal(&a)
-                .unwrap_or_else(|| format!("({}/{})", a.numer(), a.denom()))
-        };
+        // The library's spelling of an exact number; a fraction is
+        // parenthesised before `*var`.
+        let text = q_to_string(&a);
+        let text = if text.contains('/') { format!("({text})") } else { text };
         (c.is_zero(), c.is_negative(), a.is_one(), text)
     });
     terms_text(terms.collect(), var)
@@ -742,6 +745,13 @@ mod tests {
             tf_text(&Poly::constant(3.0), &Poly::from_descending([2.0, 0.0]), 's'),
             "3/(2*s)"
         );
+        // Coefficients in full, never scientific: 1e-7 and 1/3 as f64.
+        let p = Poly::from_descending([1e-7, -1.0 / 3.0]);
+        assert_eq!(poly_text(&p, 's'), "0.0000001*s - 0.3333333333333333");
+        // Exact ones as the library spells them: 46/125 = 0.368, 1/3.
+        let q = |n: i64, d: i64| Q::new(n.into(), d.into());
+        let p = Poly::from_descending([q(1, 3), q(-46, 125), q(2, 1)]);
+        assert_eq!(poly_text_q(&p, 'z'), "(1/3)*z^2 - 0.368*z + 2");
     }
 
     #[test]

@@ -222,3 +222,43 @@ fn inline_and_block_math_differ_only_in_display() {
     let i = report::latex_to_mathml("x", MathStyle::Inline).unwrap_or_default();
     assert_eq!(b.replace(" display=\"block\"", ""), i);
 }
+
+#[test]
+fn transfer_functions_are_typeset_from_the_tree() {
+    let doc = report::document(&DcMotor::default()).expect("the report builds");
+    let formulas: Vec<&report::Formula> = doc
+        .blocks()
+        .filter_map(|b| match b {
+            Block::Formula(f) => Some(f),
+            _ => None,
+        })
+        .collect();
+    // A-1: Θ/I_a = K_T T^2/(2 J_m) z^-1 (1 + z^-1)/(1 - z^-1)^2 with
+    // K_T T^2/(2 J_m) = 0.14 · (2e-4)^2/(2 · 1.5e-5) = 7/37500 = 1.86667e-4
+    // (golden 000.A1.KT_T2_over_2Jm), to six significant digits.
+    let latex: Vec<String> = formulas.iter().map(|f| f.latex()).collect();
+    let theta = "\\frac{\\Theta(z)}{I_{a}(z)} = 1.86667 \\times 10^{-4} \
+                 \\frac{z^{-1} (1 + z^{-1})}{1 - 2 z^{-1} + z^{-2}}";
+    assert!(latex.iter().any(|l| l == theta), "{latex:#?}");
+    // P1: C_LP(z) = 2.7010 (z - 0.8805)/(z - 1) (golden 001.P1.CLP, four decimals).
+    assert!(
+        latex.iter().any(|l| l == "C_{LP}(z) = 2.7010 \\frac{z - 0.8805}{z - 1}"),
+        "{latex:#?}"
+    );
+    // Its MathML is the same tree: the gain, then one stacked fraction.
+    let clp = formulas
+        .iter()
+        .find(|f| f.latex().starts_with("C_{LP}(z) = 2.7010"))
+        .map(|f| f.mathml_element(true))
+        .unwrap_or_default();
+    assert!(
+        clp.starts_with("<math display=\"block\"><mrow><mrow><msub><mi>C</mi><mi>LP</mi></msub>")
+    );
+    assert!(clp.contains("<mn>2.7010</mn><mo>\u{2062}</mo><mfrac>"), "{clp}");
+    assert_eq!(clp.matches("<mfrac>").count(), 1);
+    // Every formula block is one <math> element of the page.
+    let r = render_document(&doc, true);
+    let tree_math = formulas.len();
+    assert!(tree_math >= 14, "{tree_math}");
+    assert!(r.html.matches("<math display=\"block\"><mrow>").count() >= tree_math);
+}

@@ -15,7 +15,7 @@ use zplane_poly::{FieldCoeff, Poly, Var};
 use crate::domain::Z;
 use crate::numfmt::{Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
-use zplane_poly::expr::Expr;
+use zplane_poly::expr::{Expr, NumFormat};
 
 /// Options of the z^-1 form.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -102,6 +102,26 @@ impl<C: FieldCoeff> ZinvForm<'_, C> {
             Some(g) => Expr::product(vec![g.to_expr(), fraction]),
             None => fraction,
         }
+    }
+}
+
+impl<C: FieldCoeff> ZinvForm<'_, C> {
+    /// The number format the form prints its tree ([`ZinvForm::to_expr`])
+    /// with, at `digits` significant digits when given (as `{:.N}` does),
+    /// else at the digits of its options.
+    ///
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// // Seed A-1: Θ/I_a = 7/37500 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2).
+    /// let g = Tf::<Z, Q>::parse("7/37500 (z + 1)/(z - 1)^2", Z::new(0.0002)).unwrap();
+    /// let f = g.zinv().number_format(Some(4));
+    /// assert_eq!(g.zinv().to_expr().latex(&f), format!("{:.4}", g.zinv().latex()));
+    /// ```
+    #[must_use]
+    pub fn number_format(&self, digits: Option<usize>) -> NumFormat {
+        let digits = self.opts.digits.or(digits.map(Digits::Significant));
+        NumStyle::new(digits, self.opts.sci, self.latex).format()
     }
 }
 

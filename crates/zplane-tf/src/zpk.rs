@@ -17,7 +17,7 @@ use crate::error::TfError;
 use crate::factors::{self, Group};
 use crate::numfmt::{self, Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
-use zplane_poly::expr::Expr;
+use zplane_poly::expr::{Expr, NumFormat};
 
 /// How conjugate pairs of roots print.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -129,6 +129,45 @@ impl<D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'_, D, C> {
             (Some(g), false) => Expr::Product(vec![g, Expr::frac(num, factors_product(df))]),
         };
         if neg { e.negate() } else { e }
+    }
+}
+
+impl<D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'_, D, C> {
+    /// The form as a presentation tree, at the digits of its options, for
+    /// the notation it was made for (LaTeX after [`ZpkForm::latex`]); render
+    /// it with [`ZpkForm::number_format`]: its MathML is then the same
+    /// formula as its LaTeX.
+    ///
+    /// ```
+    /// use zplane_poly::expr::Digits;
+    /// use zplane_tf::ZpkOptions;
+    /// use zplane_tf::{Tf, Z};
+    /// // Seed 001 (1.3): C_LP = 2.7010 (z - 0.8805)/(z - 1), to four decimals.
+    /// let g = Tf::<Z, f64>::parse("2.700981024 (z - 0.880492433)/(z - 1)", Z::new(2e-4)).unwrap();
+    /// let opts = ZpkOptions { digits: Some(Digits::Decimals(4)), ..Default::default() };
+    /// let form = g.zpk_with(opts).unwrap().latex();
+    /// let e = form.to_expr();
+    /// assert_eq!(e.latex(&form.number_format()), "2.7010 \\frac{z - 0.8805}{z - 1}");
+    /// assert!(e.mathml(&form.number_format()).contains("<mn>2.7010</mn>"));
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        self.expr(self.opts.digits)
+    }
+
+    /// The number format the form prints its tree with: the digits of its
+    /// options, exponents spelled `e-05` in text.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Digits, NumFormat, SciStyle};
+    /// use zplane_tf::{Tf, ZpkOptions, Z};
+    /// let g = Tf::<Z, f64>::parse("2/(z - 0.5)", Z::new(0.1)).unwrap();
+    /// let opts = ZpkOptions { digits: Some(Digits::Decimals(4)), ..Default::default() };
+    /// assert_eq!(g.zpk_with(opts).unwrap().number_format(), NumFormat::decimals(4).sci(SciStyle::E));
+    /// ```
+    #[must_use]
+    pub fn number_format(&self) -> NumFormat {
+        NumStyle::new(self.opts.digits, SciStyle::E, self.latex).format()
     }
 }
 

@@ -13,8 +13,9 @@ use zplane_plot::{
     PlotError, PlotOptions, Series, Trace, bode_overlay_svg, bode_svg, overlay_svg, sampled_svg,
 };
 use zplane_poly::FieldCoeff;
+use zplane_poly::expr::{Digits, Expr, NumFormat};
 use zplane_tf::analysis::{bode, log_grid};
-use zplane_tf::{Domain, Tf};
+use zplane_tf::{Domain, Tf, TfError, Z, ZpkOptions};
 
 use super::doc::{Block, Document, Figure, Section};
 use super::error::ReportError;
@@ -150,6 +151,40 @@ fn tracking_figures(
         t,
     )?);
     Ok(())
+}
+
+/// `name(z)`: a signal or a transfer function of `z`.
+fn of_z(name: &str) -> Expr {
+    Expr::apply(name, vec![Expr::symbol("z")])
+}
+
+/// `num(z)/den(z)`, the left side of a pulse transfer function.
+fn ratio(num: &str, den: &str) -> Expr {
+    Expr::frac(of_z(num), of_z(den))
+}
+
+/// The `z^-1` form of `g` and its number format: `digits` significant
+/// digits, or every digit of exact and symbolic coefficients for `None`.
+fn zinv_form<C: FieldCoeff>(g: &Tf<Z, C>, digits: Option<usize>) -> (Expr, NumFormat) {
+    let form = g.zinv().latex();
+    (form.to_expr(), form.number_format(digits))
+}
+
+/// The zero-pole-gain form of `g` to four decimals, as the exam prints it.
+fn zpk4(g: &Tf<Z, f64>) -> Result<(Expr, NumFormat), TfError> {
+    let opts = ZpkOptions { digits: Some(Digits::Decimals(4)), ..Default::default() };
+    let form = g.zpk_with(opts)?.latex();
+    Ok((form.to_expr(), form.number_format()))
+}
+
+/// `lhs = rhs` as a displayed formula.
+fn equation(s: &mut Section, lhs: Expr, (rhs, format): (Expr, NumFormat)) {
+    s.formula(Expr::equation(lhs, rhs), format);
+}
+
+/// `label  lhs = rhs` as a displayed formula.
+fn labelled(s: &mut Section, label: &str, lhs: Expr, (rhs, format): (Expr, NumFormat)) {
+    s.formula(Expr::labelled(label, Expr::equation(lhs, rhs)), format);
 }
 
 /// A small number as inline LaTeX with two significant digits
@@ -326,14 +361,11 @@ fn a1(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
     s.math(format!("{}", a.omega_eq_sym.latex()));
     s.math(format!("{}", a.omega_eq.latex()));
     s.heading("Pulse transfer functions");
-    s.math(format!("\\frac{{\\Theta(z)}}{{I_a(z)}} = {}", a.theta_over_ia_sym.zinv().latex()));
-    s.math(format!("\\frac{{\\Theta(z)}}{{I_a(z)}} = {:.6}", a.theta_over_ia.zinv().latex()));
-    s.math(format!("\\frac{{\\Omega_m(z)}}{{I_a(z)}} = {}", a.omega_over_ia_sym.zinv().latex()));
-    s.math(format!("\\frac{{\\Omega_m(z)}}{{I_a(z)}} = {:.6}", a.omega_over_ia.zinv().latex()));
-    s.math(format!(
-        "\\frac{{\\Theta(z)}}{{\\Omega_m(z)}} = {}",
-        a.theta_over_omega_sym.zinv().latex()
-    ));
+    equation(s, ratio("Theta", "I_a"), zinv_form(&a.theta_over_ia_sym, None));
+    equation(s, ratio("Theta", "I_a"), zinv_form(&a.theta_over_ia, Some(6)));
+    equation(s, ratio("Omega_m", "I_a"), zinv_form(&a.omega_over_ia_sym, None));
+    equation(s, ratio("Omega_m", "I_a"), zinv_form(&a.omega_over_ia, Some(6)));
+    equation(s, ratio("Theta", "Omega_m"), zinv_form(&a.theta_over_omega_sym, None));
     Ok(())
 }
 
@@ -344,8 +376,12 @@ fn a2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
          $\\frac{1 - e^{-sT}}{s} \\cdot \\frac{1}{L_p s + R_p}$, with the back EMF $e_b$ \
          treated as a second input: the block of Fig. 3.",
     );
-    s.math(format!("NSD(z) = \\frac{{I_a(z)}}{{E_a(z) - E_b(z)}} = {}", a.nsd_sym.latex()));
-    s.math(format!("NSD(z) = {:.6}", a.nsd.zinv().latex()));
+    let lhs = Expr::equation(
+        of_z("NSD"),
+        Expr::frac(of_z("I_a"), Expr::sum(vec![of_z("E_a"), of_z("E_b").negate()])),
+    );
+    s.formula(Expr::equation(lhs, a.nsd_sym.to_expr()), NumFormat::default());
+    equation(s, of_z("NSD"), zinv_form(&a.nsd, Some(6)));
     s.heading("Difference equation");
     s.math(format!("{}", a.eq_sym.latex()));
     s.math(format!("{:.6}", a.eq.latex()));
@@ -388,22 +424,16 @@ fn b2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
          mechanical block $\\frac{\\Omega_m}{I_a}$; closing the back-EMF loop reproduces the \
          exact pulse transfer functions of the motor.",
     );
-    s.math(format!("\\frac{{I_a(z)}}{{E_a(z)}} = {:.6}", b.ia_over_ea.zinv().latex()));
-    s.math(format!("\\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}", b.w_over_ea.zinv().latex()));
+    equation(s, ratio("I_a", "E_a"), zinv_form(&b.ia_over_ea, Some(6)));
+    equation(s, ratio("Omega_m", "E_a"), zinv_form(&b.w_over_ea, Some(6)));
     Ok(())
 }
 
 fn b3(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
     let b = project::b3(m)?;
     s.text(b.explanation);
-    s.math(format!(
-        "\\text{{cascade:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}",
-        b.cascade_w_over_ea.zinv().latex()
-    ));
-    s.math(format!(
-        "\\text{{exact:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}",
-        b.exact_w_over_ea.zinv().latex()
-    ));
+    labelled(s, "cascade:", ratio("Omega_m", "E_a"), zinv_form(&b.cascade_w_over_ea, Some(6)));
+    labelled(s, "exact:", ratio("Omega_m", "E_a"), zinv_form(&b.exact_w_over_ea, Some(6)));
     s.figure(time_figure(
         "B3-step",
         format!(
@@ -476,7 +506,7 @@ fn nsd(s: &mut Section, e: &Exam) {
          RL-only model of A-2 (its numbers, 0.8861 and 0.0438, are ruled out by the exam's \
          0.8805 and 22.8725).",
     );
-    s.math(format!("NSD(z) = {:.6}", e.nsd.tf.zinv().latex()));
+    equation(s, of_z("NSD"), zinv_form(&e.nsd.tf, Some(6)));
 }
 
 fn p1(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
@@ -487,8 +517,8 @@ fn p1(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
          $C_{LP} = NSD^{-1} \\frac{G_{dr}}{1 - G_{dr}}$ is a PI controller.",
     );
     s.math(format!("C_{{LP}}(z) = {}", e.pi.latex));
-    s.math(format!("C_{{LP}}(z) = {:.4}", e.pi.controller.zpk()?.latex()));
-    s.math(format!("G_{{dr}}(z) = {:.4}", e.pi.closed_loop.zpk()?.latex()));
+    equation(s, of_z("C_LP"), zpk4(&e.pi.controller)?);
+    equation(s, of_z("G_dr"), zpk4(&e.pi.closed_loop)?);
     let bw = e.pi.bandwidth.map_or_else(|| "none".to_string(), |b| fmt_sig(b, 6));
     s.figure(bode_figure(
         "P1-bode",
@@ -510,13 +540,12 @@ fn p2(s: &mut Section, e: &Exam) {
          larger gain.",
     );
     s.math(format!("C_{{db}}(z) = {}", e.deadbeat.latex));
-    if let Ok(z) = e.deadbeat.controller.zpk() {
-        s.math(format!("C_{{db}}(z) = {:.4}", z.latex()));
+    if let Ok(z) = zpk4(&e.deadbeat.controller) {
+        equation(s, of_z("C_db"), z);
     }
-    s.math(format!(
-        "\\frac{{C_{{db}} NSD}}{{1 + C_{{db}} NSD}} = {}",
-        e.deadbeat.closed_loop.latex()
-    ));
+    let open = || Expr::product(vec![Expr::symbol("C_db"), Expr::symbol("NSD")]);
+    let lhs = Expr::frac(open(), Expr::sum(vec![Expr::int(1), open()]));
+    equation(s, lhs, (e.deadbeat.closed_loop.to_expr(), NumFormat::default()));
 }
 
 fn p3(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
@@ -543,8 +572,8 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
          to the PI loop.",
     );
     s.math(format!("CFF(z) = {}", f.latex));
-    if let Ok(z) = f.controller.zpk() {
-        s.math(format!("CFF(z) = {:.4}", z.latex()));
+    if let Ok(z) = zpk4(&f.controller) {
+        equation(s, of_z("CFF"), z);
     }
     let tr = &e.nominal.tracking;
     s.math(format!("\\text{{PI + CFF:}}\\quad \\frac{{I_a}}{{I_a^*}} = {}", tr.pi_cff.latex));

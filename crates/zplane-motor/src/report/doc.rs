@@ -1,6 +1,8 @@
 //! The report as a document: sections of paragraphs, equations, coefficient
 //! tables and figures, independent of how it is written out.
 
+use zplane_poly::expr::{Expr, NumFormat};
+
 use crate::Quantity;
 
 /// A whole report: a title, an opening (parameters, notices) and the
@@ -37,8 +39,12 @@ pub enum Block {
     Text(String),
     /// A notice set apart from the text (a warning, the seeds' motor).
     Notice(String),
-    /// A displayed equation in LaTeX.
+    /// A displayed equation in LaTeX (a derivation's form that has no tree
+    /// yet).
     Math(String),
+    /// A displayed equation from the presentation tree: its LaTeX and its
+    /// MathML are written from the same [`Expr`].
+    Formula(Formula),
     /// The coefficient table: each quantity's analytic form, value, unit, the
     /// seed's printed value and whether they agree.
     Quantities(Vec<Quantity>),
@@ -52,6 +58,64 @@ pub enum Block {
     },
     /// A figure.
     Figure(Figure),
+}
+
+/// A formula of the presentation tree with the format of its numbers.
+///
+/// ```
+/// use zplane_motor::report::Formula;
+/// use zplane_poly::expr::{Expr, NumFormat};
+/// let f = Formula::new(Expr::equation(Expr::symbol("T"), Expr::real(2e-4)), NumFormat::default());
+/// assert_eq!(f.latex(), "T = 0.0002");
+/// assert!(f.mathml_element(true).starts_with("<math display=\"block\">"));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Formula {
+    /// The tree.
+    pub expr: Expr,
+    /// How its floats print.
+    pub format: NumFormat,
+}
+
+impl Formula {
+    /// A formula.
+    ///
+    /// ```
+    /// use zplane_motor::report::Formula;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = Formula::new(Expr::real(1.0 / 3.0), NumFormat::significant(3));
+    /// assert_eq!(f.latex(), "0.333");
+    /// ```
+    #[must_use]
+    pub fn new(expr: Expr, format: NumFormat) -> Self {
+        Self { expr, format }
+    }
+
+    /// The LaTeX form.
+    ///
+    /// ```
+    /// use zplane_motor::report::Formula;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = Formula::new(Expr::symbol("K_T"), NumFormat::default());
+    /// assert_eq!(f.latex(), "K_{T}");
+    /// ```
+    #[must_use]
+    pub fn latex(&self) -> String {
+        self.expr.latex(&self.format)
+    }
+
+    /// A whole `<math>` element, `display="block"` when `block`.
+    ///
+    /// ```
+    /// use zplane_motor::report::Formula;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = Formula::new(Expr::symbol("K_T"), NumFormat::default());
+    /// assert_eq!(f.mathml_element(false), "<math><msub><mi>K</mi><mi>T</mi></msub></math>");
+    /// ```
+    #[must_use]
+    pub fn mathml_element(&self, block: bool) -> String {
+        self.expr.to_mathml_element(block, &self.format)
+    }
 }
 
 /// A figure: an SVG drawing and its caption.
@@ -81,6 +145,20 @@ impl Section {
     /// Append a displayed equation.
     pub fn math(&mut self, latex: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::Math(latex.into()));
+        self
+    }
+
+    /// Append a displayed equation from the presentation tree.
+    ///
+    /// ```
+    /// use zplane_motor::report::{Block, Section};
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let mut s = Section::new("A-2", "Problem A-2");
+    /// s.formula(Expr::equation(Expr::symbol("T"), Expr::real(2e-4)), NumFormat::default());
+    /// assert!(matches!(&s.blocks[0], Block::Formula(f) if f.latex() == "T = 0.0002"));
+    /// ```
+    pub fn formula(&mut self, expr: Expr, format: NumFormat) -> &mut Self {
+        self.blocks.push(Block::Formula(Formula::new(expr, format)));
         self
     }
 

@@ -1,6 +1,8 @@
 //! Numbers and values as text: significant digits, scientific notation, and
 //! the plain and HTML forms of a [`Value`].
 
+use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+
 use crate::Value;
 
 /// Significant digits of every value the report, the text table and the
@@ -8,8 +10,30 @@ use crate::Value;
 /// ten digits show every digit that can matter).
 pub const DIGITS: usize = 10;
 
+/// The report's number style with `sig` significant digits: fixed point
+/// for `1e-3 ≤ |x| < 1e7` (of the value as rounded), trailing zeros dropped,
+/// the exponent spelled `e-4`; one style of the one formatter,
+/// [`zplane_poly::expr::format_real`].
+///
+/// ```
+/// use zplane_motor::report::number_format;
+/// use zplane_poly::expr::{SciStyle, format_real};
+/// assert_eq!(format_real(1.0 / 3.0, &number_format(4)).text(SciStyle::Short), "0.3333");
+/// ```
+#[must_use]
+pub fn number_format(sig: usize) -> NumFormat {
+    NumFormat {
+        sci: SciStyle::Short,
+        fixed: (-3, 7),
+        trim_mantissa: true,
+        ..NumFormat::significant(sig)
+    }
+}
+
 /// `x` with `sig` significant digits, trailing zeros dropped; scientific
-/// notation (`1.866666667e-4`) outside `1e-3 ≤ |x| < 1e7`.
+/// notation (`1.866666667e-4`) outside `1e-3 ≤ |x| < 1e7`
+/// ([`number_format`]). The digits are Rust's correctly rounded ones (see
+/// [`zplane_poly::expr::number`]).
 ///
 /// ```
 /// use zplane_motor::report::fmt_sig;
@@ -21,31 +45,7 @@ pub const DIGITS: usize = 10;
 /// ```
 #[must_use]
 pub fn fmt_sig(x: f64, sig: usize) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let sig = sig.clamp(1, 17);
-    let s = format!("{:.*e}", sig - 1, x);
-    // `s` is "d.ddde±x"; read the exponent after rounding.
-    let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
-    let exp: i32 = exp.parse().unwrap_or(0);
-    if (-3..7).contains(&exp) {
-        let decimals = (sig as i32 - 1 - exp).max(0) as usize;
-        trim(&format!("{x:.decimals$}"))
-    } else {
-        format!("{}e{exp}", trim(mantissa))
-    }
-}
-
-fn trim(s: &str) -> String {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s.to_string()
-    }
+    format_real(x, &number_format(sig)).text(SciStyle::Short)
 }
 
 /// How many samples of a series the plain and HTML forms show.
@@ -84,15 +84,12 @@ pub fn format_value(v: &Value) -> String {
     }
 }
 
-/// A number as HTML: `1.866666667×10<sup>−4</sup>`, with a true minus sign.
+/// A number as HTML: `1.866666667×10<sup>−4</sup>`, with a true minus sign
+/// ([`RealText::html`](zplane_poly::expr::RealText::html) of the report's
+/// style).
 #[must_use]
 pub(crate) fn number_html(x: f64) -> String {
-    let s = fmt_sig(x, DIGITS);
-    let minus = |t: &str| t.replace('-', "−");
-    match s.split_once('e') {
-        Some((m, e)) => format!("{}×10<sup>{}</sup>", minus(m), minus(e)),
-        None => minus(&s),
-    }
+    format_real(x, &number_format(DIGITS)).html()
 }
 
 /// A value as HTML for a table cell.

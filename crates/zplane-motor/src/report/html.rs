@@ -232,6 +232,12 @@ impl Writer {
                 self.math(m, MathStyle::Block);
                 self.out.push_str("</div>\n");
             }
+            Block::Formula(f) => {
+                self.out.push_str("<div class=\"eq\">");
+                self.out.push_str(&f.mathml_element(true));
+                self.math += 1;
+                self.out.push_str("</div>\n");
+            }
             Block::Quantities(qs) => self.quantities(qs, seed_motor),
             Block::Table { header, rows } => {
                 self.out.push_str("<table class=\"plain\"><thead><tr>");

@@ -35,9 +35,9 @@ mod mathml;
 mod table;
 
 pub use content::{REPORT_FILE, document, quantities};
-pub use doc::{Block, Document, Figure, Section};
+pub use doc::{Block, Document, Figure, Formula, Section};
 pub use error::ReportError;
-pub use format::{DIGITS, fmt_sig, format_value};
+pub use format::{DIGITS, fmt_sig, format_value, number_format};
 pub use html::{MathFailure, Rendered, render_document};
 pub use json::{motor_json, quantities_json, quantity_json, value_json};
 pub use mathml::{MathError, MathStyle, escape_html, latex_to_mathml};

@@ -22,6 +22,12 @@
 //! * powers are `z^2`, `z^-1` (`z^{2}`, `z^{-1}` in LaTeX);
 //! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
 //!   Greek names (`omega_n`) as Greek letters in LaTeX and MathML;
+//! * beyond algebra, the nodes of displayed formulas: relation chains
+//!   (`a = b ≈ c`), functions named like symbols (`I_a(z)`), explicit
+//!   products (`a · b`), delimiters (`[…]`, `|…|`), lists, accents (`R̂_p`),
+//!   values with units (`100 rad/s`), words, and labelled formulas; a name
+//!   ending in `*` carries it as a superscript (`I_a*` → `I_{a}^{*}`, the
+//!   command of a loop, as diagram names write sampled signals);
 //! * numbers through the one formatter of [`number`]: exact
 //!   decimals as decimals, other rationals as fractions, floats by a
 //!   [`NumFormat`].
@@ -60,6 +66,21 @@ pub use symbol::{symbol_latex, symbol_mathml};
 use crate::coeff::Q;
 
 /// A node of the presentation tree.
+///
+/// ```
+/// use zplane_poly::expr::{Expr, NumFormat};
+/// // Ω_m(z)/I_a(z) = 1.86667 z^-1/(1 - z^-1), golden 000.A1 (K_T T/J_m = 28/15).
+/// let lhs = Expr::frac(Expr::apply("Omega_m", vec![Expr::symbol("z")]), Expr::apply("I_a", vec![Expr::symbol("z")]));
+/// let zi = || Expr::pow(Expr::symbol("z"), -1);
+/// let rhs = Expr::product(vec![
+///     Expr::real(28.0 / 15.0),
+///     Expr::frac(zi(), Expr::sum(vec![Expr::int(1), zi().negate()])),
+/// ]);
+/// let e = Expr::equation(lhs, rhs);
+/// let f = NumFormat::significant(6);
+/// assert_eq!(e.text(&f), "Omega_m(z)/I_a(z) = 1.86667 z^-1/(1 - z^-1)");
+/// assert_eq!(e.latex(&f), "\\frac{\\Omega_{m}(z)}{I_{a}(z)} = 1.86667 \\frac{z^{-1}}{1 - z^{-1}}");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Expr {
@@ -79,6 +100,30 @@ pub enum Expr {
     Frac(Box<Expr>, Box<Expr>),
     /// An integer power `base^k`.
     Pow(Box<Expr>, i64),
+    /// A relation chain `a = b ≈ c`: the first side, then each relation
+    /// with its right-hand side. It binds loosest of all.
+    Relation(Box<Expr>, Vec<(Rel, Expr)>),
+    /// A function named like a symbol applied to arguments, a signal or a
+    /// transform: `I_a(z)`, `e_a(k - 1)`, `G_dr(z)` (`G_{dr}(z)` in LaTeX).
+    Apply(String, Vec<Expr>),
+    /// An explicit product `a · b`: the seeds' `\frac{K}{B_1} \cdot
+    /// \frac{z - A_1}{z - 1}`, or a number after another factor (`2π · 100`).
+    Dot(Vec<Expr>),
+    /// Delimiters around a body: `[i_a(k - 1) + i_a(k - 2)]`, `|I_a/I_a*|`.
+    Fenced(Fence, Box<Expr>),
+    /// A comma-separated list: `i_a, ω_m`.
+    List(Vec<Expr>),
+    /// An accent over a name: `R̂_p` (`\hat{R}_{p}`), `θ̈`; on a subscripted
+    /// name the accent goes on the base letter.
+    Accent(Accent, Box<Expr>),
+    /// A value with a physical unit, set upright after a thin space:
+    /// `100 rad/s`, `4.3 mH`.
+    Unit(Box<Expr>, String),
+    /// Words inside a formula, set upright: `none`.
+    Text(String),
+    /// A formula introduced by a label in words, a quad apart:
+    /// `cascade:  Ω_m(z)/E_a(z) = …`.
+    Labelled(String, Box<Expr>),
     /// Text of a kind that has no tree of its own, kept as it prints.
     /// `atomic` says whether it may multiply without parentheses.
     Verbatim {
@@ -89,6 +134,113 @@ pub enum Expr {
         /// Whether it binds like a single name (no parentheses needed as a factor).
         atomic: bool,
     },
+}
+
+/// A relation of [`Expr::Relation`].
+///
+/// ```
+/// use zplane_poly::expr::{Expr, NumFormat, Rel};
+/// // Seed 001, problem 5: ω ≪ π/T.
+/// let e = Expr::relation(Expr::symbol("omega"), Rel::MuchLess, Expr::frac(Expr::symbol("pi"), Expr::symbol("T")));
+/// assert_eq!(e.latex(&NumFormat::default()), "\\omega \\ll \\frac{\\pi}{T}");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Rel {
+    /// `=`
+    Eq,
+    /// `≈` (`\approx`)
+    Approx,
+    /// `<`
+    Lt,
+    /// `>`
+    Gt,
+    /// `≤` (`\le`)
+    Le,
+    /// `≥` (`\ge`)
+    Ge,
+    /// `≪` (`\ll`)
+    MuchLess,
+    /// `⇒` (`\implies`)
+    Implies,
+}
+
+impl Rel {
+    /// The plain-text sign: `=`, `≈`, `<`, `>`, `≤`, `≥`, `≪`, `⇒`.
+    ///
+    /// ```
+    /// assert_eq!(zplane_poly::expr::Rel::Approx.text(), "≈");
+    /// ```
+    #[must_use]
+    pub fn text(self) -> &'static str {
+        match self {
+            Rel::Eq => "=",
+            Rel::Approx => "≈",
+            Rel::Lt => "<",
+            Rel::Gt => ">",
+            Rel::Le => "≤",
+            Rel::Ge => "≥",
+            Rel::MuchLess => "≪",
+            Rel::Implies => "⇒",
+        }
+    }
+
+    /// The LaTeX command: `=`, `\approx`, `<`, `>`, `\le`, `\ge`, `\ll`,
+    /// `\implies`.
+    ///
+    /// ```
+    /// assert_eq!(zplane_poly::expr::Rel::MuchLess.latex(), "\\ll");
+    /// ```
+    #[must_use]
+    pub fn latex(self) -> &'static str {
+        match self {
+            Rel::Eq => "=",
+            Rel::Approx => "\\approx",
+            Rel::Lt => "<",
+            Rel::Gt => ">",
+            Rel::Le => "\\le",
+            Rel::Ge => "\\ge",
+            Rel::MuchLess => "\\ll",
+            Rel::Implies => "\\implies",
+        }
+    }
+}
+
+/// The delimiters of [`Expr::Fenced`].
+///
+/// ```
+/// use zplane_poly::expr::{Expr, Fence, NumFormat};
+/// let e = Expr::fenced(Fence::Bracket, Expr::sum(vec![Expr::symbol("a"), Expr::int(1)]));
+/// assert_eq!(e.mathml(&NumFormat::default()), "<mrow><mo>[</mo><mrow><mi>a</mi><mo>+</mo><mn>1</mn></mrow><mo>]</mo></mrow>");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Fence {
+    /// `( … )`
+    Paren,
+    /// `[ … ]`
+    Bracket,
+    /// `| … |`, the absolute value.
+    Bars,
+}
+
+/// The accents of [`Expr::Accent`].
+///
+/// ```
+/// use zplane_poly::expr::{Accent, Expr, NumFormat};
+/// // J_m θ̈ = K_T i_a.
+/// let e = Expr::accent(Accent::Ddot, Expr::symbol("theta"));
+/// assert_eq!(e.latex(&NumFormat::default()), "\\ddot{\\theta}");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Accent {
+    /// `x̂` (`\hat`), an estimate or a model's value.
+    Hat,
+    /// `ẋ` (`\dot`), a time derivative.
+    Dot,
+    /// `ẍ` (`\ddot`), a second time derivative.
+    Ddot,
 }
 
 impl Expr {
@@ -174,6 +326,100 @@ impl Expr {
             1 => base,
             _ => Expr::Pow(Box::new(base), k),
         }
+    }
+
+    /// The relation `lhs rel rhs`; a relation chain is extended:
+    /// `Expr::relation(Expr::relation(a, Rel::Eq, b), Rel::Approx, c)` is
+    /// `a = b ≈ c`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat, Rel};
+    /// let v = Expr::symbol("v");
+    /// let e = Expr::relation(v, Rel::Approx, Expr::symbol("omega"));
+    /// assert_eq!(e.latex(&NumFormat::default()), "v \\approx \\omega");
+    /// ```
+    #[must_use]
+    pub fn relation(lhs: Expr, rel: Rel, rhs: Expr) -> Expr {
+        match lhs {
+            Expr::Relation(first, mut rest) => {
+                rest.push((rel, rhs));
+                Expr::Relation(first, rest)
+            }
+            lhs => Expr::Relation(Box::new(lhs), vec![(rel, rhs)]),
+        }
+    }
+
+    /// `lhs = rhs`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::equation(Expr::symbol("T"), Expr::real(2e-4));
+    /// assert_eq!(e.text(&NumFormat::default()), "T = 0.0002");
+    /// ```
+    #[must_use]
+    pub fn equation(lhs: Expr, rhs: Expr) -> Expr {
+        Expr::relation(lhs, Rel::Eq, rhs)
+    }
+
+    /// `name(args…)`, a function named like a symbol (`I_a(z)`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::apply("e_a", vec![Expr::sum(vec![Expr::symbol("k"), Expr::int(-1)])]);
+    /// assert_eq!(e.text(&NumFormat::default()), "e_a(k - 1)");
+    /// assert_eq!(e.latex(&NumFormat::default()), "e_{a}(k - 1)");
+    /// ```
+    #[must_use]
+    pub fn apply(name: &str, args: Vec<Expr>) -> Expr {
+        Expr::Apply(name.to_string(), args)
+    }
+
+    /// `value unit`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::unit(Expr::int(100), "Hz");
+    /// assert_eq!(e.latex(&NumFormat::default()), "100\\,\\mathrm{Hz}");
+    /// ```
+    #[must_use]
+    pub fn unit(value: Expr, unit: &str) -> Expr {
+        Expr::Unit(Box::new(value), unit.to_string())
+    }
+
+    /// `body` between delimiters.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, Fence, NumFormat};
+    /// let e = Expr::fenced(Fence::Bars, Expr::symbol("x"));
+    /// assert_eq!(e.text(&NumFormat::default()), "|x|");
+    /// ```
+    #[must_use]
+    pub fn fenced(fence: Fence, body: Expr) -> Expr {
+        Expr::Fenced(fence, Box::new(body))
+    }
+
+    /// The accent over `body`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Accent, Expr, NumFormat};
+    /// let e = Expr::accent(Accent::Hat, Expr::symbol("R_p"));
+    /// assert_eq!(e.latex(&NumFormat::default()), "\\hat{R}_{p}");
+    /// ```
+    #[must_use]
+    pub fn accent(accent: Accent, body: Expr) -> Expr {
+        Expr::Accent(accent, Box::new(body))
+    }
+
+    /// `label` (words) before `body`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::labelled("exact:", Expr::symbol("x"));
+    /// assert_eq!(e.latex(&NumFormat::default()), "\\text{exact:}\\quad x");
+    /// ```
+    #[must_use]
+    pub fn labelled(label: &str, body: Expr) -> Expr {
+        Expr::Labelled(label.to_string(), Box::new(body))
     }
 
     /// Whether this is the number zero.
@@ -287,6 +533,7 @@ impl fmt::Display for Expr {
 /// Precedence levels of the renderers, loosest first.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub(crate) enum Prec {
+    Rel,
     Sum,
     Product,
     Unary,

@@ -110,6 +110,21 @@ impl NumFormat {
         }
     }
 
+    /// Shortest round-trip digits, never scientific (`0.0000001`,
+    /// `100000000000000000000`): Rust's `{}` for `f64`, text that any reader
+    /// of plain decimals parses back to the same value (the diagram text
+    /// format's coefficients).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+    /// assert_eq!(format_real(1e-7, &NumFormat::plain()).text(SciStyle::E), "0.0000001");
+    /// assert_eq!(format_real(-0.1, &NumFormat::plain()).text(SciStyle::E), "-0.1");
+    /// ```
+    #[must_use]
+    pub fn plain() -> Self {
+        NumFormat { fixed: (i32::MIN, i32::MAX), ..NumFormat::default() }
+    }
+
     /// The same format with another spelling of the exponent.
     #[must_use]
     pub fn sci(self, sci: SciStyle) -> Self {

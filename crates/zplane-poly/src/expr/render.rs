@@ -3,8 +3,8 @@
 //! [`expr`](super)).
 
 use super::number::{SciStyle, Spelled};
-use super::symbol::{symbol_latex, symbol_mathml};
-use super::{Expr, NumFormat, Prec};
+use super::symbol::{symbol_latex, symbol_latex_with, symbol_mathml, symbol_mathml_with};
+use super::{Accent, Expr, Fence, NumFormat, Prec};
 
 /// The target notation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,6 +26,25 @@ pub(crate) fn escape(s: &str) -> String {
             '<' => out.push_str("&lt;"),
             '>' => out.push_str("&gt;"),
             '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Escapes the characters that LaTeX's text mode gives a meaning:
+/// `\ { } $ & # % _ ^ ~`.
+fn latex_text_escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '\\' => out.push_str("\\textbackslash{}"),
+            '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '^' => out.push_str("\\^{}"),
+            '~' => out.push_str("\\~{}"),
             c => out.push(c),
         }
     }
@@ -142,6 +161,28 @@ impl R<'_> {
                 };
                 (s, Prec::Power)
             }
+            Expr::Relation(first, rest) => self.relation(first, rest),
+            Expr::Apply(name, args) => self.apply(name, args),
+            Expr::Dot(factors) => self.dot(factors),
+            Expr::Fenced(fence, body) => (self.fenced(*fence, &self.node(body).0), Prec::Atom),
+            Expr::List(items) => self.list(items),
+            Expr::Accent(accent, body) => self.accent(*accent, body),
+            Expr::Unit(value, unit) => self.unit(value, unit),
+            Expr::Text(t) => (self.words(t), Prec::Atom),
+            Expr::Labelled(label, body) => {
+                let b = self.node(body).0;
+                let s = match self.n {
+                    Notation::Text { .. } => format!("{label}  {b}"),
+                    Notation::Latex => format!("{}\\quad {b}", self.words(label)),
+                    Notation::MathMl => {
+                        format!(
+                            "<mrow>{}<mspace width=\"1em\"></mspace>{b}</mrow>",
+                            self.words(label)
+                        )
+                    }
+                };
+                (s, Prec::Rel)
+            }
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -220,6 +261,136 @@ impl R<'_> {
         }
     }
 
+    /// Words set upright: `\text{…}`, `<mtext>…</mtext>`.
+    fn words(&self, t: &str) -> String {
+        match self.n {
+            Notation::Text { .. } => t.to_string(),
+            Notation::Latex => format!("\\text{{{}}}", latex_text_escape(t)),
+            Notation::MathMl => format!("<mtext>{}</mtext>", escape(t)),
+        }
+    }
+
+    fn relation(&self, first: &Expr, rest: &[(super::Rel, Expr)]) -> (String, Prec) {
+        let mut out = self.at_least(first, Prec::Sum).0;
+        for (rel, rhs) in rest {
+            let side = self.at_least(rhs, Prec::Sum).0;
+            match self.n {
+                Notation::Text { .. } => {
+                    out.push_str(&format!(" {} {side}", rel.text()));
+                }
+                Notation::Latex => out.push_str(&format!(" {} {side}", rel.latex())),
+                Notation::MathMl => {
+                    out.push_str(&format!("<mo>{}</mo>{side}", escape(rel.text())));
+                }
+            }
+        }
+        if self.mathml() { (format!("<mrow>{out}</mrow>"), Prec::Rel) } else { (out, Prec::Rel) }
+    }
+
+    fn apply(&self, name: &str, args: &[Expr]) -> (String, Prec) {
+        let inner: Vec<String> = args.iter().map(|a| self.at_least(a, Prec::Sum).0).collect();
+        let (f, sep) = match self.n {
+            Notation::Text { .. } => (name.to_string(), ", "),
+            Notation::Latex => (symbol_latex(name), ", "),
+            Notation::MathMl => (symbol_mathml(name), "<mo>,</mo>"),
+        };
+        let body = inner.join(sep);
+        let s = match self.n {
+            Notation::MathMl => {
+                format!("<mrow>{f}<mo>\u{2061}</mo>{}</mrow>", self.fenced(Fence::Paren, &body))
+            }
+            _ => format!("{f}{}", self.fenced(Fence::Paren, &body)),
+        };
+        (s, Prec::Atom)
+    }
+
+    fn dot(&self, factors: &[Expr]) -> (String, Prec) {
+        let sep = match self.n {
+            Notation::Text { .. } => " · ",
+            Notation::Latex => " \\cdot ",
+            Notation::MathMl => "<mo>\u{22c5}</mo>",
+        };
+        let parts: Vec<String> = factors
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                let (s, p) = self.node(x);
+                if p <= Prec::Sum || (p == Prec::Unary && i > 0) { self.paren(&s) } else { s }
+            })
+            .collect();
+        let out = parts.join(sep);
+        if self.mathml() {
+            (format!("<mrow>{out}</mrow>"), Prec::Product)
+        } else {
+            (out, Prec::Product)
+        }
+    }
+
+    /// `body` (already rendered) between the delimiters of `fence`.
+    fn fenced(&self, fence: Fence, body: &str) -> String {
+        let (open, close) = match fence {
+            Fence::Paren => ("(", ")"),
+            Fence::Bracket => ("[", "]"),
+            Fence::Bars => ("|", "|"),
+        };
+        match self.n {
+            Notation::Text { .. } => format!("{open}{body}{close}"),
+            Notation::Latex if body.contains("\\frac") => {
+                format!("\\left{open}{body}\\right{close}")
+            }
+            Notation::Latex => format!("{open}{body}{close}"),
+            Notation::MathMl => format!("<mrow><mo>{open}</mo>{body}<mo>{close}</mo></mrow>"),
+        }
+    }
+
+    fn list(&self, items: &[Expr]) -> (String, Prec) {
+        let parts: Vec<String> = items.iter().map(|x| self.at_least(x, Prec::Sum).0).collect();
+        match self.n {
+            Notation::MathMl => (format!("<mrow>{}</mrow>", parts.join("<mo>,</mo>")), Prec::Rel),
+            _ => (parts.join(", "), Prec::Rel),
+        }
+    }
+
+    fn accent(&self, accent: Accent, body: &Expr) -> (String, Prec) {
+        let (combining, latex, mark) = match accent {
+            Accent::Hat => ('\u{302}', "\\hat", '^'),
+            Accent::Dot => ('\u{307}', "\\dot", '\u{2d9}'),
+            Accent::Ddot => ('\u{308}', "\\ddot", '\u{a8}'),
+        };
+        if let Expr::Symbol(name) = body {
+            let s = match self.n {
+                Notation::Text { .. } => {
+                    // The combining mark after the base letter: `R̂_p`.
+                    let (base, rest) = name.split_at(name.find('_').unwrap_or(name.len()));
+                    format!("{base}{combining}{rest}")
+                }
+                Notation::Latex => symbol_latex_with(name, Some(latex)),
+                Notation::MathMl => symbol_mathml_with(name, Some(mark)),
+            };
+            return (s, Prec::Atom);
+        }
+        let (b, _) = self.at_least(body, Prec::Atom);
+        let s = match self.n {
+            Notation::Text { .. } => format!("{b}{combining}"),
+            Notation::Latex => format!("{latex}{{{b}}}"),
+            Notation::MathMl => format!("<mover accent=\"true\">{b}<mo>{mark}</mo></mover>"),
+        };
+        (s, Prec::Atom)
+    }
+
+    fn unit(&self, value: &Expr, unit: &str) -> (String, Prec) {
+        let (v, _) = self.at_least(value, Prec::Product);
+        let s = match self.n {
+            Notation::Text { .. } => format!("{v} {unit}"),
+            Notation::Latex => format!("{v}\\,\\mathrm{{{}}}", latex_text_escape(unit)),
+            Notation::MathMl => format!(
+                "<mrow>{v}<mspace width=\"0.1667em\"></mspace><mi mathvariant=\"normal\">{}</mi></mrow>",
+                escape(unit)
+            ),
+        };
+        (s, Prec::Product)
+    }
+
     fn sum(&self, terms: &[Expr]) -> (String, Prec) {
         if let [t] = terms {
             return self.node(t);
@@ -256,7 +427,7 @@ impl R<'_> {
         let mut prev = Edge::Other;
         for (i, x) in factors.iter().enumerate() {
             let (s, p) = self.node(x);
-            let parens = p == Prec::Sum || (p == Prec::Unary && i > 0);
+            let parens = p <= Prec::Sum || (p == Prec::Unary && i > 0);
             let s = if parens { self.paren(&s) } else { s };
             if i > 0 {
                 let sep = match self.n {

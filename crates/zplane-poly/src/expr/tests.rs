@@ -149,3 +149,144 @@ fn mathml_escapes_verbatim_text() {
     let v = Expr::Verbatim { text: "a<b".into(), latex: "a<b".into(), atomic: true };
     assert_eq!(v.mathml(&d()), "<mtext>a&lt;b</mtext>");
 }
+
+// The nodes of displayed formulas: each one in the three notations, the
+// expected strings written out by hand from the seeds' formulas.
+
+fn s(name: &str) -> Expr {
+    Expr::symbol(name)
+}
+
+#[test]
+fn relations_chain_and_bind_loosest() {
+    // Seed 001 (5.x): v = (2/T) tan(ωT/2) ≈ ω, written as v = 2/T ≈ ω here.
+    let e =
+        Expr::relation(Expr::equation(s("v"), Expr::frac(q("2"), s("T"))), Rel::Approx, s("omega"));
+    assert_eq!(e.text(&d()), "v = 2/T ≈ omega");
+    assert_eq!(e.latex(&d()), "v = \\frac{2}{T} \\approx \\omega");
+    assert_eq!(
+        e.mathml(&d()),
+        "<mrow><mi>v</mi><mo>=</mo><mfrac><mn>2</mn><mi>T</mi></mfrac><mo>≈</mo><mi>ω</mi></mrow>"
+    );
+    // A relation inside a product is parenthesised; a sum beside `=` is not.
+    let r = Expr::equation(s("a"), Expr::sum(vec![s("b"), q("1")]));
+    assert_eq!(r.text(&d()), "a = b + 1");
+    assert_eq!(Expr::product(vec![q("2"), r]).text(&d()), "2 (a = b + 1)");
+    // Every relation's three spellings.
+    for (rel, t, l) in [
+        (Rel::Lt, "<", "<"),
+        (Rel::Gt, ">", ">"),
+        (Rel::Le, "≤", "\\le"),
+        (Rel::Ge, "≥", "\\ge"),
+        (Rel::MuchLess, "≪", "\\ll"),
+        (Rel::Implies, "⇒", "\\implies"),
+    ] {
+        let e = Expr::relation(s("x"), rel, q("1"));
+        assert_eq!(e.text(&d()), format!("x {t} 1"));
+        assert_eq!(e.latex(&d()), format!("x {l} 1"));
+    }
+    assert_eq!(
+        Expr::relation(s("x"), Rel::Lt, q("1")).mathml(&d()),
+        "<mrow><mi>x</mi><mo>&lt;</mo><mn>1</mn></mrow>"
+    );
+}
+
+#[test]
+fn applied_names_and_starred_names() {
+    // i_a(k) = 0.8805 i_a(k - 1), seed 001 (1.x) with A1 rounded.
+    let km1 = Expr::sum(vec![s("k"), q("-1")]);
+    let e = Expr::equation(
+        Expr::apply("i_a", vec![s("k")]),
+        Expr::product(vec![q("0.8805"), Expr::apply("i_a", vec![km1])]),
+    );
+    assert_eq!(e.text(&d()), "i_a(k) = 0.8805 i_a(k - 1)");
+    assert_eq!(e.latex(&d()), "i_{a}(k) = 0.8805 i_{a}(k - 1)");
+    assert_eq!(
+        Expr::apply("G_dr", vec![z()]).mathml(&d()),
+        "<mrow><msub><mi>G</mi><mi>dr</mi></msub><mo>\u{2061}</mo><mrow><mo>(</mo><mi>z</mi><mo>)</mo></mrow></mrow>"
+    );
+    // Θ(z)/I_a(z): Greek capitals; a fraction argument takes \left( \right).
+    let g = Expr::frac(Expr::apply("Theta", vec![z()]), Expr::apply("I_a", vec![z()]));
+    assert_eq!(g.latex(&d()), "\\frac{\\Theta(z)}{I_{a}(z)}");
+    assert_eq!(
+        Expr::apply("f", vec![Expr::frac(q("1"), z())]).latex(&d()),
+        "f\\left(\\frac{1}{z}\\right)"
+    );
+    // Two arguments are separated by commas.
+    assert_eq!(Expr::apply("f", vec![s("a"), s("b")]).text(&d()), "f(a, b)");
+    // The command of a loop: I_a* (a trailing star is a superscript).
+    assert_eq!(s("I_a*").latex(&d()), "I_{a}^{*}");
+    assert_eq!(s("E*").mathml(&d()), "<msup><mi>E</mi><mo>*</mo></msup>");
+    assert_eq!(s("I_a*").text(&d()), "I_a*");
+}
+
+#[test]
+fn explicit_products_fences_and_lists() {
+    // Seed 001 (1.x): BW = 2π · 100 rad/s.
+    let bw = Expr::equation(
+        s("BW"),
+        Expr::unit(Expr::Dot(vec![Expr::product(vec![q("2"), s("pi")]), q("100")]), "rad/s"),
+    );
+    assert_eq!(bw.text(&d()), "BW = 2 pi · 100 rad/s");
+    assert_eq!(bw.latex(&d()), "\\mathrm{BW} = 2 \\pi \\cdot 100\\,\\mathrm{rad/s}");
+    assert_eq!(
+        bw.mathml(&d()),
+        "<mrow><mi>BW</mi><mo>=</mo><mrow><mrow><mrow><mn>2</mn><mo>\u{2062}</mo><mi>π</mi></mrow>\
+         <mo>\u{22c5}</mo><mn>100</mn></mrow><mspace width=\"0.1667em\"></mspace>\
+         <mi mathvariant=\"normal\">rad/s</mi></mrow></mrow>"
+    );
+    // A sum as a factor of an explicit product is parenthesised.
+    let e = Expr::Dot(vec![Expr::frac(s("K"), s("B_1")), Expr::sum(vec![z(), q("-1")])]);
+    assert_eq!(e.latex(&d()), "\\frac{K}{B_{1}} \\cdot (z - 1)");
+    // |1 - I_a/I_a*| and [i_a, ω_m].
+    let bars = Expr::fenced(
+        Fence::Bars,
+        Expr::sum(vec![q("1"), Expr::frac(s("I_a"), s("I_a*")).negate()]),
+    );
+    assert_eq!(bars.text(&d()), "|1 - I_a/I_a*|");
+    assert_eq!(bars.latex(&d()), "\\left|1 - \\frac{I_{a}}{I_{a}^{*}}\\right|");
+    let x = Expr::fenced(Fence::Bracket, Expr::List(vec![s("i_a"), s("omega_m")]));
+    assert_eq!(x.text(&d()), "[i_a, omega_m]");
+    assert_eq!(x.latex(&d()), "[i_{a}, \\omega_{m}]");
+    assert_eq!(
+        x.mathml(&d()),
+        "<mrow><mo>[</mo><mrow><msub><mi>i</mi><mi>a</mi></msub><mo>,</mo>\
+         <msub><mi>ω</mi><mi>m</mi></msub></mrow><mo>]</mo></mrow>"
+    );
+    assert_eq!(Expr::fenced(Fence::Paren, s("x")).latex(&d()), "(x)");
+}
+
+#[test]
+fn accents_units_words_and_labels() {
+    // Seed 001 problem 6: R̂_p = 4 R_p.
+    let e =
+        Expr::equation(Expr::accent(Accent::Hat, s("R_p")), Expr::product(vec![q("4"), s("R_p")]));
+    assert_eq!(e.text(&d()), "R\u{302}_p = 4 R_p");
+    assert_eq!(e.latex(&d()), "\\hat{R}_{p} = 4 R_{p}");
+    assert_eq!(
+        Expr::accent(Accent::Hat, s("R_p")).mathml(&d()),
+        "<msub><mover accent=\"true\"><mi>R</mi><mo>^</mo></mover><mi>p</mi></msub>"
+    );
+    assert_eq!(Expr::accent(Accent::Ddot, s("theta")).latex(&d()), "\\ddot{\\theta}");
+    assert_eq!(Expr::accent(Accent::Dot, s("x")).text(&d()), "x\u{307}");
+    // An accent over a group.
+    let g = Expr::accent(Accent::Hat, Expr::sum(vec![s("a"), q("1")]));
+    assert_eq!(g.latex(&d()), "\\hat{(a + 1)}");
+    // A negative value with a unit keeps its sign; a unit escapes LaTeX.
+    assert_eq!(Expr::unit(q("-2.6"), "Ω").text(&d()), "-2.6 Ω");
+    assert_eq!(Expr::unit(q("5"), "%").latex(&d()), "5\\,\\mathrm{\\%}");
+    assert!(Expr::unit(q("4.3"), "mH").mathml(&d()).contains("<mi mathvariant=\"normal\">mH</mi>"));
+    // Words and labels.
+    assert_eq!(
+        Expr::Text("no bandwidth & no pole".into()).latex(&d()),
+        "\\text{no bandwidth \\& no pole}"
+    );
+    assert_eq!(Expr::Text("a<b".into()).mathml(&d()), "<mtext>a&lt;b</mtext>");
+    let l = Expr::labelled("cascade:", Expr::equation(s("x"), q("1")));
+    assert_eq!(l.text(&d()), "cascade:  x = 1");
+    assert_eq!(l.latex(&d()), "\\text{cascade:}\\quad x = 1");
+    assert_eq!(
+        l.mathml(&d()),
+        "<mrow><mtext>cascade:</mtext><mspace width=\"1em\"></mspace><mrow><mi>x</mi><mo>=</mo><mn>1</mn></mrow></mrow>"
+    );
+}
