@@ -1,28 +1,74 @@
 #!/usr/bin/env bash
-# Builds the Python package into a fresh virtual environment and runs its
-# pytest suite (called by .ci/run; runs from anywhere). Needs python3 (3.9 or
-# later) with venv, and PyPI for maturin, pytest, hypothesis and numpy.
+# Builds the Python package into a fresh virtual environment, checks that the
+# wheel uses only the limited API of its abi3 tag (abi3audit), and runs its
+# pytest suite (called by .ci/run after `cargo test --workspace`; runs from
+# anywhere). Needs python3 (3.9 or later) with venv, and PyPI.
+#
+# Time: the packages come through uv (one parallel resolve and install, a few
+# seconds, instead of pip's tens), into a cache made and removed here, so
+# nothing is carried between runs. The extension is built with the settings
+# of the test profile (opt-level 1 for the workspace, 2 for the dependencies,
+# no debug info for them), so the dependencies compiled by
+# `cargo test --workspace` just before are reused instead of built a second
+# time; only pyo3 (its extension-module feature) and the workspace crates
+# that differ are compiled again.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 venv="$root/target/py-ci-venv"
 wheels="$root/target/py-ci-wheels"
+tools="$root/target/py-ci-tools"
+export UV_CACHE_DIR="$root/target/py-ci-uv-cache"
 start=$(date +%s)
+phase=$start
+lap() {
+    local now
+    now=$(date +%s)
+    echo "python package: $1 $((now - phase)) s"
+    phase=$now
+}
 
-rm -rf "$venv" "$wheels"
-python3 -m venv "$venv"
-"$venv/bin/python" -m pip install --quiet --upgrade pip
-"$venv/bin/python" -m pip install --quiet "maturin>=1.5,<2" pytest hypothesis numpy
-# python-control and SymPy are the peers the suite compares against where
-# they are installed; their tests are skipped otherwise.
-"$venv/bin/python" -m pip install --quiet sympy control scipy || echo "note: sympy/control not installed; their comparisons are skipped"
+rm -rf "$venv" "$wheels" "$tools" "$UV_CACHE_DIR"
+# What the suite needs: maturin (the build), pytest and hypothesis (the
+# suite), numpy (arrays), abi3audit (the limited-API check), and the peers it
+# compares against, SymPy and python-control (which brings scipy and
+# matplotlib).
+pkgs=("maturin>=1.5,<2" pytest hypothesis numpy abi3audit sympy control)
+if python3 -m pip install --quiet --disable-pip-version-check --no-cache-dir --target "$tools" uv \
+    && "$tools/bin/uv" --version >/dev/null; then
+    "$tools/bin/uv" venv --quiet --python python3 "$venv"
+    "$tools/bin/uv" pip install --quiet --python "$venv/bin/python" "${pkgs[@]}"
+else
+    echo "note: uv is not installable here; installing with pip"
+    python3 -m venv "$venv"
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "${pkgs[@]}"
+fi
+lap "venv and packages"
 
-CARGO_PROFILE_DEV_DEBUG=0 "$venv/bin/maturin" build --profile dev \
+# The test profile's settings on the dev profile: cargo keys its artifacts by
+# the settings, not the profile's name, and both profiles build into
+# target/debug.
+CARGO_PROFILE_DEV_OPT_LEVEL=1 CARGO_PROFILE_DEV_DEBUG=line-tables-only \
+    "$venv/bin/maturin" build --profile dev \
+    --config 'profile.dev.package."*".opt-level=2' --config 'profile.dev.package."*".debug=false' \
     -m "$here/Cargo.toml" --interpreter "$venv/bin/python" --out "$wheels" --quiet
-"$venv/bin/python" -m pip install --quiet "$wheels"/zplane-*.whl
+lap "maturin build"
+
+# The wheel's tag claims abi3 from CPython 3.9 (pyo3's abi3-py39): abi3audit
+# reads every symbol the extension imports from libpython and fails when one
+# is outside the limited API, or newer than 3.9.
+"$venv/bin/abi3audit" --strict --summary "$wheels"/zplane-*.whl
+if [ -x "$tools/bin/uv" ]; then
+    "$tools/bin/uv" pip install --quiet --python "$venv/bin/python" --no-deps "$wheels"/zplane-*.whl
+else
+    "$venv/bin/python" -m pip install --quiet --no-deps "$wheels"/zplane-*.whl
+fi
+lap "abi3audit and install"
 
 cd "$here"
 # The suite runs against the installed wheel, not the source tree.
 "$venv/bin/python" -m pytest -p no:cacheprovider -q tests
-echo "python package: $(( $(date +%s) - start )) s"
+lap "pytest"
+rm -rf "$UV_CACHE_DIR"
+echo "python package: $(($(date +%s) - start)) s"

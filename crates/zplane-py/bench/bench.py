@@ -5,9 +5,11 @@ and SymPy on the same systems.
 
 * c2d of order 10: the system of benches/c2d.rs and benches/peers/c2d_peers.py
   (five pole pairs k(-0.3 ± j sqrt(0.91)), k = 1..5, G(0) = 1, T = 0.01, ZOH),
-  given to each library as its expanded coefficients. python-control's
+  given to each library as its expanded coefficients (floats: zplane's
+  numeric route, as the default c2d takes for float input). python-control's
   sample_system (scipy's expm route); SymPy has no c2d.
-* Jury of degree 10: prod (z - r_k), r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)
+* Jury of degree 10 (the table object; its rows are formatted when read):
+  prod (z - r_k), r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)
   (the rule of benches/stability.rs), exact. SymPy: the same table in
   rationals (benches/peers/stability_sympy.py); python-control has no Jury
   table, so its way is the root moduli of control.poles (float, no table).
@@ -87,30 +89,34 @@ def main():
     rows = []
     # c2d, order 10.
     num, den = c2d_system()
-    # Floats as floats (exact=False): what python-control is given. Read as
-    # exact decimals instead (the default for lists), the 17-digit reprs
-    # make the route factor a degree-10 polynomial over Q first.
-    G = zplane.tf(num, den, exact=False)
-    Ge = zplane.tf(num, den)
+    # The floats as a python-control user gives them: float input, so the
+    # default c2d takes the numeric route. Timed from a zplane value and
+    # from the control.TransferFunction itself (its conversion included);
+    # the exact plan of the same floats (exact=True) is in the note.
+    G = zplane.tf(num, den)
     Gc = control.tf(num, den)
     t_z = best(lambda: zplane.c2d(G, 0.01))
-    t_ze = best(lambda: zplane.c2d(Ge, 0.01))
+    t_zc = best(lambda: zplane.c2d(Gc, 0.01))
+    t_ze = best(lambda: zplane.c2d(G, 0.01, exact=True))
     t_c = best(lambda: control.sample_system(Gc, 0.01, method="zoh"))
-    _, route = zplane.c2d(G, 0.01, route=True)
-    _, route_e = zplane.c2d(Ge, 0.01, route=True)
+    route = zplane.c2d(G, 0.01).route
+    route_e = zplane.c2d(G, 0.01, exact=True).route
     rows.append(("c2d order 10 (zoh)", t_z, t_c, None,
-                 f"route {route}; the floats read as exact decimals: {fmt(t_ze).strip()} (route {route_e})"))
+                 f"route {route}; from the control.TransferFunction: {fmt(t_zc).strip()}; "
+                 f"exact=True: {fmt(t_ze).strip()} (route {route_e})"))
 
     # Jury, degree 10.
     desc = jury_poly(10)
     text = zplane._convert.poly_text(desc, "z")
-    t_z = best(lambda: zplane.jury(text))
+    t_z = best(lambda: zplane.jury(text).verdict)
     t_zv = best(lambda: zplane.verdict(text))
+    t_zr = best(lambda: zplane.jury(text).rows)
     dsp = ss.poly(10)
     t_s = best(lambda: ss.jury(list(reversed(dsp))))
     fl = [float(x) for x in desc]
     t_c = best(lambda: bool(np.all(np.abs(control.tf([1], fl, True).poles()) < 1)))
-    rows.append(("Jury degree 10 (exact)", t_z, t_c, t_s, f"verdict only: {fmt(t_zv).strip()}"))
+    rows.append(("Jury degree 10 (exact)", t_z, t_c, t_s,
+                 f"verdict(): {fmt(t_zv).strip()}; the table's rows read too: {fmt(t_zr).strip()}"))
 
     # Region, degree 6.
     z, K = sp.symbols("z K")

@@ -202,7 +202,7 @@ impl Reduction {
                     };
                     let v = AnyTf::from_f64(Plane::Z, t, n, den)
                         .map_err(|e| crate::tf::tf_err("", e))?;
-                    d.set_item("tf", crate::tf::PyTf { v })?;
+                    d.set_item("tf", crate::tf::PyTf::new(v))?;
                     d.set_item("numeric_note", py.None())?;
                 }
                 Err(

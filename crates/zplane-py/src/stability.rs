@@ -8,6 +8,8 @@
 //! the tables over rational functions exclude them; each such rational point
 //! is tested exactly on its own), as the command does.
 
+use std::sync::OnceLock;
+
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use zplane::poly::{Poly, Q, Var};
@@ -26,21 +28,50 @@ fn stab_err(e: StabilityError) -> PyErr {
     errors::err(e.to_string())
 }
 
-/// One finished test, in the shape the Python `StabilityTable` reads.
+/// One finished test, in the shape the Python `StabilityTable` reads: the
+/// verdict and the region now, the table and its conditions when read.
 struct Report {
     name: &'static str,
     title: String,
-    table: Table,
-    criteria: Vec<(String, String, String, Option<bool>)>,
+    test: Box<dyn Finished>,
     verdict: Verdict,
     region: Option<SymRegion>,
 }
 
-fn criteria<W: WorkCoeff>(c: &[stab::Criterion<W>]) -> Vec<(String, String, String, Option<bool>)> {
+/// A criterion for Python: text, detail, LaTeX, whether it holds.
+type CriterionTuple = (String, String, String, Option<bool>);
+
+fn criteria<W: WorkCoeff>(c: &[stab::Criterion<W>]) -> Vec<CriterionTuple> {
     c.iter()
         .map(|c| (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds()))
         .collect()
 }
+
+/// A finished Jury, Raible or Routh test, kept whole so that its table and
+/// conditions are formatted only when Python reads them (the verdict is
+/// known without them; formatting the exact entries is most of the cost of
+/// a table).
+trait Finished: Send + Sync {
+    fn table(&self) -> Table;
+    fn criteria(&self) -> Vec<CriterionTuple>;
+}
+
+macro_rules! finished {
+    ($($t:ident),*) => {$(
+        impl<C: StabCoeff> Finished for $t<C>
+        where
+            $t<C>: Send + Sync,
+        {
+            fn table(&self) -> Table {
+                $t::table(self)
+            }
+            fn criteria(&self) -> Vec<CriterionTuple> {
+                criteria($t::criteria(self))
+            }
+        }
+    )*};
+}
+finished!(JuryTable, RaibleTable, RouthTable);
 
 /// A finished table, for the region callback.
 enum Tables<'a, C: StabCoeff> {
@@ -107,10 +138,9 @@ fn run_tests<C: StabCoeff>(
                 Report {
                     name,
                     title: format!("Jury{on}"),
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
                     verdict: t.verdict().clone(),
                     region: region(Tables::Jury(&t)).transpose().map_err(stab_err)?,
+                    test: Box::new(t),
                 }
             }
             "raible" => {
@@ -118,10 +148,9 @@ fn run_tests<C: StabCoeff>(
                 Report {
                     name,
                     title: format!("Raible{on}"),
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
                     verdict: t.verdict().clone(),
                     region: region(Tables::Raible(&t)).transpose().map_err(stab_err)?,
+                    test: Box::new(t),
                 }
             }
             _ => {
@@ -134,10 +163,9 @@ fn run_tests<C: StabCoeff>(
                 Report {
                     name,
                     title,
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
                     verdict: t.verdict().clone(),
                     region: region(Tables::Routh(&t)).transpose().map_err(stab_err)?,
+                    test: Box::new(t),
                 }
             }
         };
@@ -214,7 +242,7 @@ type RowTuple = (String, Vec<String>, Vec<Option<f64>>, String);
 /// An interval for Python: `(lo, hi, lo_closed, hi_closed)`.
 type IntervalTuple<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, bool, bool);
 
-fn report_dict<'py>(py: Python<'py>, r: &Report) -> PyResult<Bound<'py, PyDict>> {
+fn report_dict<'py>(py: Python<'py>, r: Report) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("name", r.name)?;
     d.set_item("title", &r.title)?;
@@ -222,24 +250,8 @@ fn report_dict<'py>(py: Python<'py>, r: &Report) -> PyResult<Bound<'py, PyDict>>
     d.set_item("verdict_text", r.verdict.to_string())?;
     d.set_item("outside", r.verdict.outside())?;
     d.set_item("on_boundary", r.verdict.on_boundary())?;
-    let rows: Vec<RowTuple> = r
-        .table
-        .rows
-        .iter()
-        .map(|row| {
-            (
-                row.label.clone(),
-                row.cells.iter().map(|c| c.text.clone()).collect(),
-                row.cells.iter().map(|c| c.value).collect(),
-                row.note.clone(),
-            )
-        })
-        .collect();
-    d.set_item("rows", rows)?;
-    d.set_item("notes", r.table.notes.clone())?;
-    d.set_item("criteria", r.criteria.clone())?;
-    d.set_item("view", TableView { table: r.table.clone() })?;
-    d.set_item("region", r.region.clone().map(|region| Region { region }))?;
+    d.set_item("region", r.region.map(|region| Region { region }))?;
+    d.set_item("view", TableView { test: r.test, table: OnceLock::new() })?;
     Ok(d)
 }
 
@@ -352,7 +364,7 @@ pub(crate) fn stability<'py>(
             }
         }
         let tests = PyDict::new(py);
-        for r in &reports {
+        for r in reports {
             tests.set_item(r.name, report_dict(py, r)?)?;
         }
         out.set_item("poly", shown)?;
@@ -368,27 +380,57 @@ pub(crate) fn stability<'py>(
     })
 }
 
-/// A finished table's presentation, rendered on request (text, LaTeX,
-/// JSON), so that a call that only reads the verdict or the rows pays
-/// nothing for it.
+/// A finished test's table and conditions, formatted on first request and
+/// kept (text, LaTeX, JSON, rows, conditions), so that a call that only
+/// reads the verdict pays nothing for them.
 #[pyclass(module = "zplane", frozen)]
 pub(crate) struct TableView {
-    table: Table,
+    test: Box<dyn Finished>,
+    table: OnceLock<Table>,
+}
+
+impl TableView {
+    fn table(&self) -> &Table {
+        self.table.get_or_init(|| self.test.table())
+    }
 }
 
 #[pymethods]
 impl TableView {
     /// Aligned text in the textbook's layout.
     fn text(&self) -> String {
-        self.table.to_text()
+        self.table().to_text()
     }
     /// A LaTeX array.
     fn latex(&self) -> String {
-        self.table.to_latex()
+        self.table().to_latex()
     }
     /// The rows as the command's JSON.
     fn json<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        convert::json(py, &self.table.to_json())
+        convert::json(py, &self.table().to_json())
+    }
+    /// The rows: label, the entries' exact text, their values, the note.
+    fn rows(&self) -> Vec<RowTuple> {
+        self.table()
+            .rows
+            .iter()
+            .map(|row| {
+                (
+                    row.label.clone(),
+                    row.cells.iter().map(|c| c.text.clone()).collect(),
+                    row.cells.iter().map(|c| c.value).collect(),
+                    row.note.clone(),
+                )
+            })
+            .collect()
+    }
+    /// The notes printed under the table.
+    fn notes(&self) -> Vec<String> {
+        self.table().notes.clone()
+    }
+    /// The criteria: text, detail, LaTeX, whether each holds.
+    fn criteria(&self) -> Vec<CriterionTuple> {
+        self.test.criteria()
     }
 }
 

@@ -16,13 +16,22 @@ use zplane::poly::{Poly, Q};
 use zplane::tf::analysis::{
     MarginOptions, Num, StepInfoOptions, bode, inverse_z, margins, root_locus, step_info,
 };
-use zplane::tf::any::{AnyTf, CoeffKind, Parse, Period, Plane};
+use zplane::tf::any::{AnyTf, CoeffKind, Parse, Period, Plane, Route};
 use zplane::tf::c2d::{C2dMethod, C2dOptions};
 use zplane::tf::{Sign, Tf, TfError, Z};
 
 use crate::convert;
 use crate::errors;
 use crate::input::{MAX_DEGREE, check_size, params as check_params};
+
+/// Longest dead time `c2d` accepts, in sample periods: the command's bound.
+/// Each sample of delay is a power of z in the result, so the bound keeps
+/// its degree (and memory) in proportion to the input.
+const MAX_DELAY_SAMPLES: u32 = 1000;
+
+/// Most bits the exact samples of one `inverse_z` call may hold (2^28, the
+/// tables' work limit).
+const MAX_SAMPLE_BITS: u128 = 1 << 28;
 
 /// A library error: positioned when it is a parse error of `input`.
 pub(crate) fn tf_err(input: &str, e: TfError) -> PyErr {
@@ -39,6 +48,22 @@ pub(crate) fn tf_err(input: &str, e: TfError) -> PyErr {
 #[derive(Clone)]
 pub(crate) struct PyTf {
     pub(crate) v: AnyTf,
+    /// Whether a coefficient was given as a Python float (then `c2d` takes
+    /// the numeric route by default); kept through the connections.
+    floats: bool,
+    /// The route of the `c2d` that made this value, if one did.
+    route: Option<&'static str>,
+}
+
+impl PyTf {
+    /// A value of no c2d, from exact input (or carrying `floats`).
+    pub(crate) fn new(v: AnyTf) -> PyTf {
+        PyTf { v, floats: false, route: None }
+    }
+
+    fn derived(&self, v: AnyTf, other: Option<&PyTf>) -> PyTf {
+        PyTf { v, floats: self.floats || other.is_some_and(|o| o.floats), route: None }
+    }
 }
 
 /// Reads a sample period: a decimal or rational string (exact), or a
@@ -50,9 +75,17 @@ fn period(text: &str, params: &[String]) -> PyResult<Period> {
 
 /// `_tf(text, params, dt)`: parses a transfer function (a ratio in s, z or
 /// w, or a difference or differential equation).
+/// `floats` says that the text was written from Python floats (by their
+/// shortest repr): the value is exact, but `c2d` takes the numeric route by
+/// default, as for a numeric value.
 #[pyfunction]
-#[pyo3(signature = (text, params = Vec::new(), dt = None))]
-pub(crate) fn tf(text: &str, params: Vec<String>, dt: Option<String>) -> PyResult<PyTf> {
+#[pyo3(signature = (text, params = Vec::new(), dt = None, floats = false))]
+pub(crate) fn tf(
+    text: &str,
+    params: Vec<String>,
+    dt: Option<String>,
+    floats: bool,
+) -> PyResult<PyTf> {
     errors::guard(|| {
         check_size("the transfer function", text)?;
         check_params(&params)?;
@@ -60,7 +93,7 @@ pub(crate) fn tf(text: &str, params: Vec<String>, dt: Option<String>) -> PyResul
         let t = dt.as_deref().map(|d| period(d, &params)).transpose()?;
         let spec = Parse { params: &refs, period: t, domain: None, max_degree: Some(MAX_DEGREE) };
         let v = AnyTf::parse(text, &spec).map_err(|e| tf_err(text, e))?;
-        Ok(PyTf { v })
+        Ok(PyTf { v, floats, route: None })
     })
 }
 
@@ -91,7 +124,7 @@ pub(crate) fn tf_f64(
         let v = plane.var();
         let n = Poly::from_descending(num).with_var(v);
         let d = Poly::from_descending(den).with_var(v);
-        Ok(PyTf { v: AnyTf::from_f64(plane, t, n, d).map_err(|e| tf_err("", e))? })
+        Ok(PyTf::new(AnyTf::from_f64(plane, t, n, d).map_err(|e| tf_err("", e))?))
     })
 }
 
@@ -108,6 +141,18 @@ fn method(name: &str) -> PyResult<C2dMethod> {
             )));
         }
     })
+}
+
+/// The route's name for Python, as the docs list them.
+fn route_name(r: Route) -> &'static str {
+    match r {
+        Route::Exact => "exact",
+        Route::ExactFormsFactoredValues => "exact_forms_factored_values",
+        Route::Symbolic => "symbolic",
+        Route::Factored => "factored",
+        Route::Numeric => "numeric",
+        _ => "other",
+    }
 }
 
 fn roots_list(rs: Vec<zplane::poly::Root>) -> Vec<num_complex_like::C> {
@@ -284,22 +329,66 @@ impl PyTf {
     }
 
     /// The pulse transfer function for the sample period `dt` (text: exact
-    /// decimal, or a parameter): the library plans the route (exact,
-    /// symbolic, or an accurate numeric one) and says which.
-    #[pyo3(signature = (dt, method = "zoh", delay = 0.0, prewarp = None))]
+    /// decimal, or a parameter) and the route taken. `numeric`: `None`
+    /// plans by the input — the numeric route for float input (a numeric
+    /// value, or exact coefficients written from Python floats), else the
+    /// library's plan (exact, symbolic, or an accurate numeric one);
+    /// `True` takes the numeric route on the coefficients' `f64` values;
+    /// `False` the library's plan whatever the input.
+    #[pyo3(signature = (dt, method = "zoh", delay = 0.0, prewarp = None, numeric = None))]
     fn c2d(
         &self,
         dt: &str,
         method: &str,
         delay: f64,
         prewarp: Option<f64>,
-    ) -> PyResult<(PyTf, String)> {
+        numeric: Option<bool>,
+    ) -> PyResult<(PyTf, &'static str)> {
         errors::guard(|| {
+            if !delay.is_finite() || prewarp.is_some_and(|w| !w.is_finite()) {
+                return Err(errors::err(
+                    "the delay or the prewarp frequency is not finite; expected finite numbers",
+                ));
+            }
             let t = period(dt, self.v.params())?;
+            if let (Some(tq), Some(theta)) = (t.as_exact(), Q::from_float(delay))
+                && tq > &Q::from_integer(0.into())
+                && theta.clone() / tq > Q::from_integer(MAX_DELAY_SAMPLES.into())
+            {
+                return Err(errors::limit(format!(
+                    "a delay of {delay} s is {} sample periods of T = {dt}, above the delay limit of \
+                     {MAX_DELAY_SAMPLES} sample periods; expected a shorter dead time or a longer T",
+                    (theta / tq).ceil().to_integer()
+                )));
+            }
             let opts = C2dOptions { method: self::method(method)?, prewarp, delay };
-            let (v, route) = self.v.c2d_with_route(&t, &opts).map_err(|e| tf_err(dt, e))?;
-            Ok((PyTf { v }, format!("{route:?}").to_lowercase()))
+            let by_type = self.floats && self.v.kind() == CoeffKind::Exact;
+            let g = if numeric.unwrap_or(by_type) && self.v.kind() != CoeffKind::Numeric {
+                let (n, d) = self.v.to_f64_parts().map_err(|e| tf_err("", e))?;
+                AnyTf::from_f64(self.v.plane(), self.v.period().cloned(), n, d)
+                    .map_err(|e| tf_err("", e))?
+            } else {
+                self.v.clone()
+            };
+            let (v, route) = g.c2d_with_route(&t, &opts).map_err(|e| tf_err(dt, e))?;
+            let route = route_name(route);
+            Ok((PyTf { v, floats: self.floats, route: Some(route) }, route))
         })
+    }
+
+    /// The route of the `c2d` that made this function: `"exact"`,
+    /// `"exact_forms_factored_values"`, `"symbolic"`, `"factored"` or
+    /// `"numeric"`; `None` for a function no `c2d` made.
+    #[getter]
+    fn route(&self) -> Option<&'static str> {
+        self.route
+    }
+
+    /// Whether a coefficient was given as a Python float (`c2d` then takes
+    /// the numeric route unless told otherwise).
+    #[getter]
+    fn from_floats(&self) -> bool {
+        self.floats
     }
 
     /// The continuous function of this pulse transfer function (`zoh` or
@@ -308,13 +397,15 @@ impl PyTf {
     fn d2c(&self, method: &str) -> PyResult<PyTf> {
         errors::guard(|| {
             let opts = C2dOptions { method: self::method(method)?, ..C2dOptions::default() };
-            Ok(PyTf { v: self.v.d2c(&opts).map_err(|e| tf_err("", e))? })
+            Ok(self.derived(self.v.d2c(&opts).map_err(|e| tf_err("", e))?, None))
         })
     }
 
     /// `self · other`.
     fn series(&self, other: &PyTf) -> PyResult<PyTf> {
-        errors::guard(|| Ok(PyTf { v: self.v.series(&other.v).map_err(|e| tf_err("", e))? }))
+        errors::guard(|| {
+            Ok(self.derived(self.v.series(&other.v).map_err(|e| tf_err("", e))?, Some(other)))
+        })
     }
 
     fn __mul__(&self, other: &PyTf) -> PyResult<PyTf> {
@@ -327,7 +418,9 @@ impl PyTf {
 
     /// `self + other`.
     fn parallel(&self, other: &PyTf) -> PyResult<PyTf> {
-        errors::guard(|| Ok(PyTf { v: self.v.parallel(&other.v).map_err(|e| tf_err("", e))? }))
+        errors::guard(|| {
+            Ok(self.derived(self.v.parallel(&other.v).map_err(|e| tf_err("", e))?, Some(other)))
+        })
     }
 
     /// `self/(1 + self·other)` (`sign = -1`, negative feedback, python-control's
@@ -341,7 +434,8 @@ impl PyTf {
                 )));
             }
             let sign = if sign < 0 { Sign::Negative } else { Sign::Positive };
-            Ok(PyTf { v: self.v.feedback(&other.v, sign).map_err(|e| tf_err("", e))? })
+            Ok(self
+                .derived(self.v.feedback(&other.v, sign).map_err(|e| tf_err("", e))?, Some(other)))
         })
     }
 
@@ -384,7 +478,7 @@ impl PyTf {
             } else {
                 self.v.clone()
             };
-            Ok(PyTf { v: g.to_w().map_err(e)? })
+            Ok(self.derived(g.to_w().map_err(e)?, None))
         })
     }
 
@@ -466,6 +560,20 @@ impl PyTf {
                 None => inverse_z(&self.numeric_z()?),
             }
             .map_err(|e| tf_err("", e))?;
+            // Exact samples grow (0.5^k has k bits): refuse a request whose
+            // samples would hold more than MAX_SAMPLE_BITS, estimated from
+            // the last one, instead of working for minutes.
+            if let Some(last) = n.checked_sub(1).and_then(|k| r.eval_exact(k)) {
+                let bits = (last.numer().bits() + last.denom().bits()) as u128;
+                if bits * n as u128 / 2 > MAX_SAMPLE_BITS {
+                    return Err(errors::limit(format!(
+                        "{n} exact samples would hold about {} bits (the last one {bits}), above the \
+                         limit of 2^28 bits; expected fewer samples, or a numeric function \
+                         (exact=False)",
+                        bits * n as u128 / 2
+                    )));
+                }
+            }
             let d = PyDict::new(py);
             d.set_item("text", r.to_string())?;
             d.set_item("latex", r.latex().to_string())?;

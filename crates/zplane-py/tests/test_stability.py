@@ -128,3 +128,25 @@ def test_s_polynomial_takes_routh_only():
     assert [row[0] for row in t.rows] == [1, 2, Fraction(5, 2), 1]
     with pytest.raises(zplane.ZplaneError, match="Routh"):
         zplane.jury("s^2 + s + 1")
+
+
+def test_table_is_formatted_on_first_read_and_kept():
+    # z^2 + 4.952z + 0.368 (golden 002.4.5.4.roots: roots -4.8765, -0.0755).
+    # Jury's conditions, worked by hand: P(1) = 1 + 4.952 + 0.368 = 6.32 > 0
+    # holds, (-1)^2 P(-1) = 1 - 4.952 + 0.368 = -3.584 > 0 fails, |a_0| =
+    # 0.368 < a_2 = 1 holds.
+    t = zplane.jury("z^2 + 4.952z + 0.368")
+    assert (t.verdict, t.outside) == ("unstable", 1)
+    assert "_rows" not in t.__dict__  # nothing formatted for the verdict
+    assert t.rows[0] == [Fraction(46, 125), Fraction(619, 125), 1]
+    assert t.labels[0] == "row 1" and len(t.values[0]) == 3
+    assert t._rows is t._rows  # formatted once
+    holds = [c.holds for c in t.conditions]
+    assert holds.count(False) == 1 and holds.count(True) >= 2
+    assert t.values[0] == pytest.approx([0.368, 4.952, 1.0], rel=1e-15)
+    assert "verdict" in str(t) and t._repr_latex_().startswith("$$")
+    # The degree-drop notes of the whole call follow the table's own.
+    j = zplane.jury("K z^2 + z + 0.5", params=["K"])
+    assert any("degree drops" in n for n in j.notes)
+    j.notes = ["replaced"]
+    assert j.notes == ["replaced"]

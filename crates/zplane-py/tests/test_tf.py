@@ -225,3 +225,55 @@ def test_d2c_inverts_c2d():
     assert num == pytest.approx([a], rel=1e-12) and den == pytest.approx([1.0, a], rel=1e-12)
     back = zplane.d2c(zplane.c2d(zplane.tf("1/(s^2 + 2s + 5)"), 0.05, method="tustin"), method="tustin")
     assert str(back) == "1/(s^2 + 2s + 5)"
+
+
+def test_c2d_route_follows_the_input_type():
+    # ZOH of 2/(s + 1) at T = 0.1: 2(1 - e^{-0.1})/(z - e^{-0.1}) (closed
+    # form; math.exp gives the values). Text and ints are exact input and
+    # take the exact route; floats take the numeric one; both say so.
+    gain, pole = 2 * (1 - math.exp(-0.1)), math.exp(-0.1)
+    exact_in = [zplane.tf("2/(s + 1)"), zplane.tf([2], [1, 1]), zplane.tf([Fraction(2)], [1, 1])]
+    float_in = [zplane.tf([2.0], [1.0, 1.0]), zplane.tf([2], [1.0, 1]),
+                zplane.tf([2.0], [1.0, 1.0], exact=False)]
+    for G in exact_in + float_in:
+        Gz = zplane.c2d(G, 0.1)
+        want = "exact" if G in exact_in else "numeric"
+        assert Gz.route == want, (G, Gz.route)
+        assert G.from_floats == (want == "numeric") or G.kind == "numeric"
+        (b,), (_, a) = Gz.to_f64()
+        assert rel_close(b, gain, 1e-14) and rel_close(-a, pole, 1e-15)
+    # The override: exact=True plans float input as exact (the floats read by
+    # their shortest repr), exact=False takes the numeric route for text.
+    Gz, route = zplane.c2d(zplane.tf([2.0], [1.0, 1.0]), 0.1, route=True, exact=True)
+    assert route == Gz.route == "exact" and str(Gz) == "(-2 exp(-0.1) + 2)/(z - exp(-0.1))"
+    assert zplane.c2d(zplane.tf("2/(s + 1)"), 0.1, exact=False).route == "numeric"
+    # A value no c2d made has no route; from_floats survives the connections.
+    G = zplane.tf([2.0], [1.0, 1.0])
+    assert G.route is None and zplane.series(G, zplane.tf("1/s")).from_floats
+    assert zplane.c2d(zplane.series(zplane.tf("1/(s + 2)"), G), 0.1).route == "numeric"
+
+
+def test_c2d_of_a_python_control_system_is_numeric_and_agrees():
+    control = pytest.importorskip("control")
+    # A third-order plant with complex poles, ZOH at T = 0.05, against
+    # python-control's sample_system (scipy's matrix-exponential route).
+    Gc = control.tf([1.0, 3.0], [1.0, 2.0, 5.0, 4.0])
+    Gz, route = zplane.c2d(Gc, 0.05, route=True)
+    ref = control.sample_system(Gc, 0.05, method="zoh")
+    assert route == "numeric"
+    num, den = Gz.to_f64()
+    rn, rd = list(ref.num[0][0]), list(ref.den[0][0])
+    assert den == pytest.approx(rd, rel=1e-12)
+    assert num == pytest.approx(rn[len(rn) - len(num):], rel=1e-9)
+    # tf(Gc) keeps the exact decimals but remembers the floats.
+    assert zplane.tf(Gc).kind == "exact" and zplane.tf(Gc).from_floats
+    assert zplane.c2d(Gc, 0.05, exact=True).route in ("factored", "exact")
+
+
+def test_c2d_refuses_non_finite_options():
+    G = zplane.tf([1.0], [1.0, 1.0])
+    for kw in ({"delay": float("nan")}, {"delay": float("inf")}, {"prewarp": float("nan")}):
+        with pytest.raises(zplane.ZplaneError, match="not finite"):
+            zplane.c2d(G, 0.1, **kw)
+    with pytest.raises(zplane.ZplaneError, match="not finite"):
+        zplane.c2d(G, float("nan"))

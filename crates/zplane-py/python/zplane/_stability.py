@@ -1,6 +1,7 @@
 """Jury, Raible and Routh tables, verdicts and exact parameter regions."""
 
 from collections import namedtuple
+from functools import cached_property
 import html as _html
 
 from . import _zplane
@@ -26,22 +27,61 @@ class StabilityTable:
     """
 
     def __init__(self, d, params=(), sympy=False):
+        # The verdict is known at once; the rows, notes and conditions are
+        # formatted by the library on first access (``_view``) and kept.
         self.name = d["name"]
         self.title = d["title"]
         self.verdict = d["verdict"]
         self.verdict_text = d["verdict_text"]
         self.outside = d["outside"]
         self.on_boundary = d["on_boundary"]
-        self.labels = [r[0] for r in d["rows"]]
-        self.entries_text = [list(r[1]) for r in d["rows"]]
-        self.values = [list(r[2]) for r in d["rows"]]
-        self.row_notes = [r[3] for r in d["rows"]]
-        self.notes = list(d["notes"])
-        self.conditions = [Condition(*c) for c in d["criteria"]]
         self.region = d["region"]
         self._view = d["view"]
         self._params = tuple(params)
         self._sympy = sympy
+        self._extra_notes = []
+        self._notes = None
+
+    @cached_property
+    def _rows(self):
+        return self._view.rows()
+
+    @property
+    def labels(self):
+        """The row labels (``row 1``, ``w^2``)."""
+        return [r[0] for r in self._rows]
+
+    @property
+    def entries_text(self):
+        """The entries row by row as exact text."""
+        return [list(r[1]) for r in self._rows]
+
+    @property
+    def values(self):
+        """The entries' values as floats (``None`` for a symbolic entry)."""
+        return [list(r[2]) for r in self._rows]
+
+    @property
+    def row_notes(self):
+        """The note printed beside each row (empty where none)."""
+        return [r[3] for r in self._rows]
+
+    @property
+    def notes(self):
+        """The notes under the table (special cases, scaling), then those of
+        the whole call (degree drops)."""
+        if self._notes is None:
+            self._notes = self._view.notes() + self._extra_notes
+        return self._notes
+
+    @notes.setter
+    def notes(self, notes):
+        self._notes = list(notes)
+
+    @cached_property
+    def conditions(self):
+        """The test's criteria as ``Condition`` tuples."""
+        return [Condition(*c) for c in self._view.criteria()]
 
     @property
     def rows(self):
@@ -187,7 +227,7 @@ def _one(test, p, params, sympy):
     t = StabilityTable(d["tests"][test], ps, sympy)
     if d["region"] is not None:
         t.region = d["region"]  # with the degree-drop points
-    t.notes = t.notes + list(d["notes"])
+    t._extra_notes = list(d["notes"])
     return t
 
 
