@@ -48,12 +48,16 @@ impl<C: ToComplex> Poly<C> {
 
 impl Poly<f64> {
     /// `p(x)` at a complex point by Horner's rule, with a running bound on
-    /// its rounding error: `|computed - p(x)| <= bound` (Higham, *Accuracy
-    /// and Stability of Numerical Algorithms*, 2nd ed., Algorithm 5.1,
-    /// carried to complex `x`: each step a complex product, error at most
-    /// `2√2 u |y x|`, and a sum, at most `u |y|`; `u = ε/2`). The workspace's
-    /// error-bounded evaluation for callers (the root finder's iteration
-    /// fuses its own, with the derivative, for speed).
+    /// its rounding error: `|computed - p(x)| <= bound` to first order in
+    /// `u = ε/2` (Higham, *Accuracy and Stability of Numerical Algorithms*,
+    /// 2nd ed., Algorithm 5.1, carried to complex `x`: each step a complex
+    /// product, error at most `√2 γ₂ |y x|`, and a sum, at most `u |y|`;
+    /// the bound is `4 u Σ_k (|x| |y_{k+1}| + |y_k|) |x|^k` over the
+    /// computed `y_k`, with `|·|` taken as `|re| + |im|`: less than twice
+    /// `3 u Σ_k (|x| |y_{k+1}| + |y_k|) |x|^k` with moduli, which already
+    /// covers both roundings of a step). The crate's one error-bounded
+    /// Horner: the root finder's iteration and its stopping test run the
+    /// same recurrence.
     ///
     /// # Examples
     /// ```
@@ -66,21 +70,11 @@ impl Poly<f64> {
     /// ```
     #[must_use]
     pub fn eval_with_bound(&self, x: Complex64) -> (Complex64, f64) {
-        const U: f64 = f64::EPSILON / 2.0;
-        let Some((&top, lower)) = self.c.split_last() else {
+        if self.c.is_empty() {
             return (Complex64::new(0.0, 0.0), 0.0);
-        };
-        let ax = x.norm();
-        let mut y = Complex64::new(top, 0.0);
-        let mut mu = 0.0;
-        for &a in lower.iter().rev() {
-            let prev = y.norm();
-            y = y * x + a;
-            // Each step: a complex product (error <= 2√2 u |y x|) and a sum
-            // (<= u |y|), carried forward by |x|.
-            mu = mu * ax + prev * ax + y.norm();
         }
-        (y, 3.0 * U * mu * (1.0 + 8.0 * U))
+        let [(v, _, bound)] = crate::roots::horner_n([self.c.as_slice()], [x]);
+        (v, bound)
     }
 }
 

@@ -84,6 +84,7 @@ use std::fmt;
 use std::str::FromStr;
 
 use num_complex::Complex64;
+use zplane_poly::roots::multiplicities;
 use zplane_poly::{Mobius, Poly};
 
 use crate::{S, SamplePeriod, Tf, Z};
@@ -277,16 +278,10 @@ impl Zpk {
         Zpk { zeros: expand(zeros), poles: expand(poles), gain }
     }
 
-    /// Groups exactly equal roots: `[(root, multiplicity)]`.
+    /// Equal roots as one with its multiplicity, `[(root, multiplicity)]`
+    /// (the clustering rule's counting, [`multiplicities`]).
     fn grouped(v: &[Complex64]) -> Vec<(Complex64, usize)> {
-        let mut out: Vec<(Complex64, usize)> = Vec::new();
-        for &r in v {
-            match out.iter_mut().find(|(x, _)| *x == r) {
-                Some(e) => e.1 += 1,
-                None => out.push((r, 1)),
-            }
-        }
-        out
+        multiplicities(v).into_iter().map(|r| (r.value, r.multiplicity)).collect()
     }
 
     /// The value at a complex point, from the factors.

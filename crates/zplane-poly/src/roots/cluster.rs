@@ -1,5 +1,23 @@
-//! The crate's one root-clustering rule: which computed roots are one
-//! multiple root (see [`RootOptions::cluster`](super::RootOptions::cluster)).
+//! The crate's one root-clustering rule, in three parts:
+//!
+//! * **multiplicity**: which computed roots are one multiple root — the
+//!   candidates within [`RootOptions::cluster`](super::RootOptions::cluster)
+//!   of each other, accepted only where the refined centroid is a root to
+//!   rounding level ([`has_cluster_candidates`] is the candidate test alone);
+//! * **conjugate pairing**: a root in the upper half plane and the nearest
+//!   root of the lower half plane with the same multiplicity are one
+//!   conjugate pair when the conjugate of one lies within `√ε |r|` of the
+//!   other (the root finder then makes them exact conjugates, see
+//!   `symmetrize`; [`group_conjugates`] reads the pairs of finished roots);
+//! * **counting**: a list with repeated values stands for a multiset
+//!   ([`multiplicities`]), as factored forms store roots.
+//!
+//! # Accuracy
+//! A multiplicity is a floating-point judgement: an accepted cluster of `m`
+//! roots is a root of multiplicity `m` of a polynomial within `64 n ε`
+//! (componentwise) of the one solved, and a rounded `m`-fold root of a
+//! float polynomial is not determined better than `ε^(1/m)`. Exact input
+//! decides multiplicities exactly instead (square-free decomposition).
 
 use num_complex::Complex64;
 
@@ -126,4 +144,164 @@ pub(super) fn refine_multiple(a: &[C64], c: C64, m: usize) -> C64 {
         c = next;
     }
     c
+}
+
+/// The pairing distance of the rule: the conjugate of a partner lies
+/// within `√ε |r|` of `r` (a simple root of a real polynomial computed to
+/// rounding level and its partner differ by far less; distinct roots that
+/// close are not resolved by `f64` coefficients).
+pub(super) fn pairing_radius(r: C64) -> f64 {
+    f64::EPSILON.sqrt() * abs_fast(r).max(f64::MIN_POSITIVE)
+}
+
+/// The conjugate pairs of `r` under the rule: each root of the upper half
+/// plane, in order, with the nearest unpaired root of the lower half plane
+/// of the same multiplicity, if that one's conjugate lies within
+/// [`pairing_radius`]; `(upper, lower)` indices.
+pub(super) fn conjugate_pairs(r: &[Root]) -> Vec<(usize, usize)> {
+    let upper: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im > 0.0).collect();
+    let mut lower: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im < 0.0).collect();
+    let mut out = Vec::new();
+    for &i in &upper {
+        let best = lower
+            .iter()
+            .enumerate()
+            .filter(|&(_, &j)| r[j].multiplicity == r[i].multiplicity)
+            .map(|(t, &j)| (t, abs_fast(r[i].value - r[j].value.conj())))
+            .min_by(|x, y| x.1.total_cmp(&y.1));
+        let Some((t, dist)) = best else { continue };
+        if dist > pairing_radius(r[i].value) {
+            continue;
+        }
+        out.push((i, lower.swap_remove(t)));
+    }
+    out
+}
+
+/// A group of roots of a real polynomial as one real factor prints:
+/// [`group_conjugates`] forms them.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::roots::RootGroup;
+/// let g = RootGroup::Pair(Complex64::new(-1.0, 2.0), 1);
+/// assert_eq!(g.multiplicity(), 1);
+/// assert_eq!(g.value(), Complex64::new(-1.0, 2.0));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RootGroup {
+    /// A real root `r` (not zero) with its multiplicity: `(x - r)^m`.
+    Real(f64, usize),
+    /// A conjugate pair `r`, `conj r` (`r` the one with positive imaginary
+    /// part) with its multiplicity: `(x^2 - 2 Re(r) x + |r|^2)^m`.
+    Pair(Complex64, usize),
+    /// A complex root without a conjugate partner (complex coefficients).
+    Lone(Complex64, usize),
+}
+
+impl RootGroup {
+    /// The multiplicity of the group's root (of each member of a pair).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::roots::RootGroup;
+    /// assert_eq!(RootGroup::Real(0.5, 3).multiplicity(), 3);
+    /// ```
+    #[must_use]
+    pub fn multiplicity(&self) -> usize {
+        match *self {
+            RootGroup::Real(_, m) | RootGroup::Pair(_, m) | RootGroup::Lone(_, m) => m,
+        }
+    }
+
+    /// The group's root (of a pair, the member in the upper half plane).
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::roots::RootGroup;
+    /// assert_eq!(RootGroup::Real(0.5, 1).value(), Complex64::new(0.5, 0.0));
+    /// ```
+    #[must_use]
+    pub fn value(&self) -> Complex64 {
+        match *self {
+            RootGroup::Real(r, _) => Complex64::new(r, 0.0),
+            RootGroup::Pair(v, _) | RootGroup::Lone(v, _) => v,
+        }
+    }
+}
+
+/// Splits finished roots into the count at the origin and the groups the
+/// real factors print, in the order of each group's first member: exactly
+/// real roots, conjugate pairs under the rule's pairing (the module's
+/// second part: same multiplicity, conjugate within `√ε |r|`; the root
+/// finder returns exact conjugates for real coefficients), and lone complex
+/// roots.
+///
+/// # Examples
+/// The roots of `z^2 (z - 0.5)^2 (z^2 + 2z + 5)`:
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::roots::{group_conjugates, RootGroup};
+/// use zplane_poly::{Poly, Q};
+/// let p: Poly<Q> = "z^2 (z - 0.5)^2 (z^2 + 2z + 5)".parse().unwrap();
+/// let (at_zero, groups) = group_conjugates(&p.roots().unwrap());
+/// assert_eq!(at_zero, 2);
+/// assert_eq!(groups.len(), 2);
+/// assert!(groups.contains(&RootGroup::Real(0.5, 2)));
+/// let pair = groups.iter().find(|g| matches!(g, RootGroup::Pair(..))).unwrap();
+/// assert!((pair.value() - Complex64::new(-1.0, 2.0)).norm() < 1e-15);
+/// ```
+#[must_use]
+pub fn group_conjugates(roots: &[Root]) -> (usize, Vec<RootGroup>) {
+    let mut partner: Vec<Option<usize>> = vec![None; roots.len()];
+    for (i, j) in conjugate_pairs(roots) {
+        partner[i] = Some(j);
+        partner[j] = Some(i);
+    }
+    let mut at_zero = 0;
+    let mut out = Vec::new();
+    for (i, r) in roots.iter().enumerate() {
+        let (v, m) = (r.value, r.multiplicity);
+        if v.re == 0.0 && v.im == 0.0 {
+            at_zero += m;
+        } else if v.im == 0.0 {
+            out.push(RootGroup::Real(v.re, m));
+        } else {
+            match partner[i] {
+                Some(j) if j < i => {}
+                Some(_) => out.push(RootGroup::Pair(if v.im > 0.0 { v } else { v.conj() }, m)),
+                None => out.push(RootGroup::Lone(v, m)),
+            }
+        }
+    }
+    (at_zero, out)
+}
+
+/// Equal values as one root with its multiplicity, in the order of first
+/// occurrence: the multiset that a list with repeats stands for (a factored
+/// form stores a double pole `p` as `[p, p]`). Values are equal when they
+/// compare equal (`-0.0 == 0.0`); nothing close is merged — that is
+/// [`Poly::roots`](crate::Poly::roots)' judgement, with the polynomial.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::roots::multiplicities;
+/// let c = |x: f64| Complex64::new(x, 0.0);
+/// let r = multiplicities(&[c(0.5), c(-2.0), c(0.5), c(0.5 + 1e-16)]);
+/// assert_eq!(r.len(), 3);
+/// assert_eq!((r[0].value, r[0].multiplicity), (c(0.5), 2));
+/// ```
+#[must_use]
+pub fn multiplicities(values: &[Complex64]) -> Vec<Root> {
+    let mut out: Vec<Root> = Vec::new();
+    for &value in values {
+        match out.iter_mut().find(|r| r.value == value) {
+            Some(r) => r.multiplicity += 1,
+            None => out.push(Root { value, multiplicity: 1 }),
+        }
+    }
+    out
 }

@@ -40,7 +40,10 @@
 //!   and whose centroid is a root to rounding level are grouped into one
 //!   [`Root`] with a multiplicity; this is a floating-point judgement and is
 //!   documented as such. Real coefficients give exactly real roots and exact
-//!   conjugate pairs.
+//!   conjugate pairs. This is the crate's one clustering rule (the private
+//!   module `cluster`: multiplicity, conjugate pairing, counting); callers
+//!   read it through [`has_cluster_candidates`], [`group_conjugates`] and
+//!   [`multiplicities`].
 //! * A polynomial in `z^-1` ([`Var::ZInv`](crate::Var::ZInv)) is solved for `z`: its roots are
 //!   those of `z^n P(z^-1)`, the textbook's reading of
 //!   `1 - 3/4 z^-1 + 1/8 z^-2 = 0`.
@@ -78,12 +81,15 @@ mod start;
 use aberth::aberth;
 pub use closed::{FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_roots};
 use cluster::cluster;
-pub use cluster::{CLUSTER_TOL, has_cluster_candidates};
+pub use cluster::{
+    CLUSTER_TOL, RootGroup, group_conjugates, has_cluster_candidates, multiplicities,
+};
 use companion::companion_roots;
 pub use compensated::{backward_error, eval_compensated};
 pub(crate) use display::fmt_num;
 pub use display::{RootsDisplay, display_roots};
 pub use exact::{ExactFactor, ExactRoots};
+pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real, symmetrize};
 use scale::solve_scaled;
 
@@ -276,8 +282,21 @@ impl Poly<Complex64> {
     }
 }
 
-/// Sorts by decreasing real part, then decreasing imaginary part.
-pub(crate) fn sort_roots(r: &mut [Root]) {
+/// Sorts roots as [`Poly::roots`] returns them: by decreasing real part,
+/// then decreasing imaginary part (a conjugate pair upper member first).
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::Root;
+/// use zplane_poly::roots::sort_roots;
+/// let r = |re: f64, im: f64| Root { value: Complex64::new(re, im), multiplicity: 1 };
+/// let mut v = [r(-1.0, 0.0), r(0.2, -0.4), r(0.2, 0.4), r(2.0, 0.0)];
+/// sort_roots(&mut v);
+/// assert_eq!(v.map(|x| x.value.re), [2.0, 0.2, 0.2, -1.0]);
+/// assert_eq!(v[1].value.im, 0.4);
+/// ```
+pub fn sort_roots(r: &mut [Root]) {
     r.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
 }
 

@@ -2,6 +2,7 @@
 //! evaluation, real-axis polishing, and conjugate symmetrisation for real
 //! coefficients.
 
+use super::cluster::conjugate_pairs;
 use super::compensated::{backward_error, eval_compensated, eval_compensated_real};
 use super::horner::{abs_fast, derivative_at, horner_d};
 use super::{C64, Root};
@@ -54,6 +55,7 @@ pub(super) fn polish_real(a: &[C64], z: &mut [C64]) {
                 .filter(|&j| !claimed[j] && z[j].im < 0.0)
                 .map(|j| (j, (zi - z[j].conj()).norm_sqr()))
                 .min_by(|x, y| x.1.total_cmp(&y.1))
+                // The clustering rule's pairing radius `√ε |z|`, squared.
                 .filter(|&(_, d2)| d2 <= f64::EPSILON * zi.norm_sqr())
         } else {
             None
@@ -160,12 +162,7 @@ pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
         let near = if let Some((_, _, near)) = same {
             near
         } else if root.multiplicity == 1 {
-            let (_, d, e) = horner_d(a, zi);
-            // Radius of the rounding-level pseudozero neighbourhood of a simple root.
-            let ad = abs_fast(d);
-            let radius =
-                if ad > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / ad } else { f64::INFINITY };
-            zi.im.abs() <= radius.max(4.0 * f64::EPSILON * abs_fast(zi))
+            near_real_axis(a, zi)
         } else {
             // A cluster centroid of a real multiple root has a rounding-level imaginary part.
             zi.im.abs() <= floor * abs_fast(zi).max(f64::MIN_POSITIVE)
@@ -182,22 +179,8 @@ pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
             root.value = x;
         }
     }
-    // Greedy nearest pairing of the upper and lower half-plane roots.
-    let upper: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im > 0.0).collect();
-    let mut lower: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im < 0.0).collect();
-    for &i in &upper {
-        let best = lower
-            .iter()
-            .enumerate()
-            .filter(|&(_, &j)| r[j].multiplicity == r[i].multiplicity)
-            .map(|(t, &j)| (t, abs_fast(r[i].value - r[j].value.conj())))
-            .min_by(|x, y| x.1.total_cmp(&y.1));
-        // Only true partners: within a rounding-level distance of the conjugate.
-        let Some((t, dist)) = best else { continue };
-        if dist > f64::EPSILON.sqrt() * abs_fast(r[i].value).max(f64::MIN_POSITIVE) {
-            continue;
-        }
-        let j = lower.swap_remove(t);
+    // The clustering rule's conjugate pairing, made exact.
+    for (i, j) in conjugate_pairs(r) {
         let m = (r[i].value + r[j].value.conj()) * 0.5;
         r[i].value = m;
         r[j].value = m.conj();

@@ -35,7 +35,7 @@
 
 use num_complex::Complex64;
 
-use super::horner::ratio_from;
+use super::horner::{horner_n, ratio_from};
 
 type C64 = Complex64;
 
@@ -54,28 +54,6 @@ struct Approx {
     sweeps: u32,
 }
 
-/// Horner at two points for real coefficients (`a` at `x`, `b` at `y`, equal
-/// lengths): value, derivative and running error bound, as `super::horner_d2`.
-#[inline]
-fn horner_real2(a: &[f64], x: C64, b: &[f64], y: C64) -> [(C64, C64, f64); 2] {
-    let n = a.len() - 1;
-    let l1 = |c: C64| c.re.abs() + c.im.abs();
-    let (ax, ay) = (x.norm_sqr().sqrt(), y.norm_sqr().sqrt());
-    let (mut p, mut q) = (C64::new(a[n], 0.0), C64::new(b[n], 0.0));
-    let (mut dp, mut dq) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
-    let (mut ep, mut eq) = (a[n].abs() * 0.5, b[n].abs() * 0.5);
-    for k in (0..n).rev() {
-        dp = dp * x + p;
-        dq = dq * y + q;
-        p = C64::new(p.re * x.re - p.im * x.im + a[k], p.re * x.im + p.im * x.re);
-        q = C64::new(q.re * y.re - q.im * y.im + b[k], q.re * y.im + q.im * y.re);
-        ep = ep * ax + l1(p);
-        eq = eq * ay + l1(q);
-    }
-    let u = f64::EPSILON * 0.5;
-    [(p, dp, u * (2.0 * ep - l1(p)).max(0.0) * 4.0), (q, dq, u * (2.0 * eq - l1(q)).max(0.0) * 4.0)]
-}
-
 /// The Newton ratios and rounding-level tests at two points (`super::newton_ratio2`
 /// for real coefficients).
 #[inline]
@@ -84,33 +62,8 @@ fn ratios2(a: &[f64], rev: &[f64], x: C64, y: C64) -> [(C64, bool); 2] {
     let pick = |z: C64| if z.norm_sqr() <= 1.0 { (a, z, false) } else { (rev, z.inv(), true) };
     let (c1, w1, inv1) = pick(x);
     let (c2, w2, inv2) = pick(y);
-    let [h1, h2] = horner_real2(c1, w1, c2, w2);
+    let [h1, h2] = horner_n([c1, c2], [w1, w2]);
     [ratio_from(n, w1, inv1, h1), ratio_from(n, w2, inv2, h2)]
-}
-
-/// Horner at `N` real points (`cs[l]` at `xs[l]`, equal lengths): value,
-/// derivative and running error bound (Higham, *Accuracy and Stability*,
-/// §5.1) of each. The `N` recurrences are independent chains of dependent
-/// multiply-adds; run side by side they hide each other's latency.
-#[inline]
-fn horner_real_n<const N: usize>(cs: [&[f64]; N], xs: [f64; N]) -> [(f64, f64, f64); N] {
-    let n = cs[0].len() - 1;
-    let mut p = [0.0; N];
-    let mut d = [0.0; N];
-    let mut e = [0.0; N];
-    for l in 0..N {
-        p[l] = cs[l][n];
-        e[l] = p[l].abs() * 0.5;
-    }
-    for k in (0..n).rev() {
-        for l in 0..N {
-            d[l] = d[l] * xs[l] + p[l];
-            p[l] = p[l] * xs[l] + cs[l][k];
-            e[l] = e[l] * xs[l].abs() + p[l].abs();
-        }
-    }
-    let u = f64::EPSILON * 0.5;
-    std::array::from_fn(|l| (p[l], d[l], u * (2.0 * e[l] - p[l].abs()).max(0.0) * 2.0))
 }
 
 /// The Newton ratio and the rounding-level test at a real point from
@@ -133,7 +86,7 @@ fn real_ratios<const N: usize>(a: &[f64], rev: &[f64], xs: [f64; N]) -> [(f64, b
     let inv: [bool; N] = std::array::from_fn(|l| xs[l].abs() > 1.0);
     let cs: [&[f64]; N] = std::array::from_fn(|l| if inv[l] { rev } else { a });
     let ws: [f64; N] = std::array::from_fn(|l| if inv[l] { 1.0 / xs[l] } else { xs[l] });
-    let h = horner_real_n(cs, ws);
+    let h = horner_n(cs, ws);
     std::array::from_fn(|l| real_ratio(n, ws[l], inv[l], h[l]))
 }
 
@@ -221,7 +174,7 @@ fn initial(a: &[f64]) -> Vec<Approx> {
     // The sign of p at x by Horner, `None` within twice its running error
     // bound (between close real roots p cancels to rounding level).
     let sign_at = |x: f64| {
-        let [(p, _, bound)] = horner_real_n([a], [x]);
+        let [(p, _, bound)] = horner_n([a], [x]);
         (p.abs() > 2.0 * bound).then_some(p < 0.0)
     };
     // Sign of p near 0 and towards ±∞ on the side `neg`.

@@ -3,7 +3,7 @@
 
 use num_complex::Complex64;
 use zplane_poly::coeff::q_to_f64;
-use zplane_poly::roots::Root;
+use zplane_poly::roots::{Root, multiplicities, sort_roots};
 use zplane_poly::{FieldCoeff, Mobius, Poly, Q};
 use zplane_sym::RatFn;
 
@@ -368,16 +368,10 @@ fn agree(a: &Poly<f64>, b: &Poly<f64>) -> bool {
         .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()) + 1e-15 * m)
 }
 
-/// Bitwise equal values as one root with a multiplicity, sorted by
-/// decreasing real part, then imaginary part.
+/// Equal values as one root with a multiplicity (the clustering rule's
+/// counting), sorted as the root finder sorts.
 fn group_equal(v: &[Complex64]) -> Vec<Root> {
-    let mut out: Vec<Root> = Vec::new();
-    for &value in v {
-        match out.iter_mut().find(|r| r.value == value) {
-            Some(r) => r.multiplicity += 1,
-            None => out.push(Root { value, multiplicity: 1 }),
-        }
-    }
-    out.sort_by(|a, b| b.value.re.total_cmp(&a.value.re).then(b.value.im.total_cmp(&a.value.im)));
+    let mut out = multiplicities(v);
+    sort_roots(&mut out);
     out
 }
