@@ -59,7 +59,8 @@ fn tf_err(e: TfError) -> CliError {
 fn names_and_period(
     m: &ArgMatches,
 ) -> Result<(Vec<String>, Option<zplane::poly::Q>, String), CliError> {
-    let mut names = input::params(m)?;
+    // As for ztrans: `w` may be a frequency, the variable being z.
+    let mut names = crate::ztrans_cmd::params(m)?;
     for n in &names {
         if matches!(n.as_str(), "t" | "k") {
             return Err(CliError::bad(format!(

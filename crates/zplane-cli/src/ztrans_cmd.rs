@@ -69,7 +69,7 @@ fn period(m: &ArgMatches, names: &mut Vec<String>) -> Result<(RatFn, Option<Stri
 
 /// The declared parameters: identifiers other than `t` (the time) and `z`
 /// (the transform's variable); `w` is a frequency here, not the w-plane.
-fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
+pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
     let Some(list) = m.get_one::<String>("param") else {
         return Ok(Vec::new());
     };

@@ -8,7 +8,9 @@ use zplane_tf::analysis::Bode;
 use crate::PlotOptions;
 use crate::error::PlotError;
 use crate::figures::with_svg;
-use crate::layout::{Entry, FONT, Swatch, end_group, group, legend, tick, with_legend_column};
+use crate::layout::{
+    Entry, FONT, Swatch, end_group, group, legend, phase_axis, round_ticks, tick, Ticked, with_legend_column,
+};
 
 /// The range of the finite values, padded by 5 % (a flat curve gets ±0.5).
 fn padded(v: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -75,11 +77,12 @@ pub fn bode_overlay_svg(
         for (panel, phase) in [(&top, false), (&bottom, true)] {
             let data = |b: &Bode| if phase { b.phase_deg.clone() } else { b.mag_db.clone() };
             let (lo, hi) = padded(curves.iter().flat_map(|(_, b)| data(b)));
+            let (lo, hi, ticks) = if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
             let mut c = ChartBuilder::on(panel)
                 .margin(10)
                 .x_label_area_size(40)
                 .y_label_area_size(60)
-                .build_cartesian_2d((f0..f1).log_scale(), lo..hi)
+                .build_cartesian_2d((f0..f1).log_scale(), Ticked::new(lo, hi, ticks))
                 .map_err(PlotError::draw)?;
             c.configure_mesh()
                 .y_label_formatter(&tick)

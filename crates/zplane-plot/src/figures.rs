@@ -8,7 +8,8 @@ use zplane_tf::analysis::{Bode, Margins, StepInfo};
 
 use crate::error::PlotError;
 use crate::layout::{
-    Entry, FONT, Swatch, end_group, finish, group, legend, tick, with_legend_column,
+    Entry, FONT, Swatch, end_group, finish, group, legend, phase_axis, round_ticks, tick, Ticked,
+    with_legend_column,
 };
 
 /// Size and title of a figure.
@@ -187,11 +188,12 @@ pub fn bode_margins_svg(
             let reference = if phase { phase_ref } else { 0.0 };
             let extra = if show_refs { vec![reference] } else { Vec::new() };
             let (lo, hi) = range(data.iter().copied().chain(extra));
+            let (lo, hi, ticks) = if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
             let mut c = ChartBuilder::on(panel)
                 .margin(10)
                 .x_label_area_size(40)
                 .y_label_area_size(60)
-                .build_cartesian_2d((f0..f1).log_scale(), lo..hi)
+                .build_cartesian_2d((f0..f1).log_scale(), Ticked::new(lo, hi, ticks))
                 .map_err(PlotError::draw)?;
             c.configure_mesh()
                 .y_label_formatter(&tick)

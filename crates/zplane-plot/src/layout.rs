@@ -40,6 +40,80 @@ pub(crate) fn tick(v: &f64) -> String {
     }
 }
 
+/// The phase axis of a Bode diagram: `lo..hi` widened to multiples of the
+/// step, and the ticks at every multiple in between. The step is 45°, or
+/// 90°, 180°, 360°, … when 45° would give more than eight intervals, so the
+/// labels are the angles the eye reads a phase by (−90°, −180°): a phase
+/// from −10° to −200° gets the ticks −225°, −180°, …, 0°.
+pub(crate) fn phase_axis(lo: f64, hi: f64) -> (f64, f64, Vec<f64>) {
+    let mut step = 45.0;
+    while (hi - lo) / step > 8.0 && step < 1e12 {
+        step *= 2.0;
+    }
+    let a = (lo / step).floor();
+    let mut b = (hi / step).ceil();
+    if b <= a {
+        b = a + 1.0;
+    }
+    let ticks = (0..=((b - a) as i64)).map(|i| (a + i as f64) * step).collect();
+    (a * step, b * step, ticks)
+}
+
+/// Ticks at multiples of a round step (1, 2 or 5 times a power of ten)
+/// inside `lo..hi`, at most ten: the magnitude axis of a Bode diagram,
+/// beside the phase axis of [`phase_axis`].
+pub(crate) fn round_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let span = hi - lo;
+    if !(span > 0.0) || !span.is_finite() {
+        return vec![lo];
+    }
+    // step = m 10^e; a tick i·m 10^e is computed as i·m / 10^-e for e < 0,
+    // correctly rounded (0.3, not 3 × 0.1 = 0.30000000000000004).
+    let e = (span / 10.0).log10().floor() as i32;
+    let m = [1.0, 2.0, 5.0, 10.0].into_iter().find(|m| span / (m * 10f64.powi(e)) <= 10.0 + 1e-9);
+    let m = m.unwrap_or(10.0);
+    let value = |i: i64| {
+        let n = i as f64 * m;
+        if e >= 0 { n * 10f64.powi(e) } else { n / 10f64.powi(-e) }
+    };
+    let step = m * 10f64.powi(e);
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    (first..=last).map(value).collect()
+}
+
+/// A linear axis with the ticks given ([`phase_axis`], [`round_ticks`])
+/// instead of plotters' own choice; the labels come from the chart's
+/// formatter ([`tick`]).
+pub(crate) struct Ticked {
+    inner: plotters::coord::types::RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl Ticked {
+    /// The axis `lo..hi` with the bold ticks `ticks` (no light grid lines).
+    pub(crate) fn new(lo: f64, hi: f64, ticks: Vec<f64>) -> Ticked {
+        Ticked { inner: (lo..hi).into(), ticks }
+    }
+}
+
+impl Ranged for Ticked {
+    type ValueType = f64;
+    type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.inner.range()
+    }
+
+    fn map(&self, v: &f64, limit: (i32, i32)) -> i32 {
+        self.inner.map(v, limit)
+    }
+
+    fn key_points<H: plotters::coord::ranged1d::KeyPointHint>(&self, hint: H) -> Vec<f64> {
+        if hint.weight().allow_light_points() { Vec::new() } else { self.ticks.clone() }
+    }
+}
+
 /// Opens a group with the given class (several classes separated by
 /// spaces); everything drawn until [`end_group`] goes inside it.
 pub(crate) fn group<DB: DrawingBackend>(
@@ -215,6 +289,29 @@ mod tests {
             finish(svg),
             "<svg>\n<g class=\"pole data\">\n<line/>\n</g>\n<text x=\"1\">\nRe z\n</text>\n</svg>"
         );
+    }
+
+    // Multiples of 45° around the data; 90° (then 180°) once 45° would
+    // give more than eight intervals.
+    #[test]
+    fn phase_ticks_are_multiples_of_45_or_90_degrees() {
+        let (lo, hi, t) = phase_axis(-200.0, -10.0);
+        assert_eq!((lo, hi), (-225.0, 0.0));
+        assert_eq!(t, vec![-225.0, -180.0, -135.0, -90.0, -45.0, 0.0]);
+        let (lo, hi, t) = phase_axis(-500.0, 5.0);
+        assert_eq!((lo, hi, t.len()), (-540.0, 90.0, 8));
+        assert!(t.iter().all(|v| v % 90.0 == 0.0));
+        let (_, _, t) = phase_axis(-1000.0, 0.0);
+        assert!(t.iter().all(|v| v % 180.0 == 0.0) && t.len() <= 9, "{t:?}");
+        // A flat phase still gets one interval.
+        assert_eq!(phase_axis(-90.0, -90.0).2, vec![-90.0, -45.0]);
+    }
+
+    #[test]
+    fn magnitude_ticks_are_round() {
+        assert_eq!(round_ticks(-43.0, 12.0), vec![-40.0, -30.0, -20.0, -10.0, 0.0, 10.0]);
+        assert_eq!(round_ticks(-0.3, 0.3), vec![-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3]);
+        assert_eq!(round_ticks(1.0, 1.0), vec![1.0]);
     }
 
     #[test]

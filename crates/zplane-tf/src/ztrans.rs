@@ -47,7 +47,7 @@ use std::fmt;
 use zplane_poly::{Coeff, Poly, Q, Var};
 use zplane_sym::{AtomFn, Monomial, RatFn, Symbol};
 
-use crate::analysis::invz_sym::{SymInverseZ, inverse_z_sym_with};
+use crate::analysis::invz_sym::{SymInverseZ, inverse_z_sym_factors};
 use crate::domain::{SamplePeriod, Z};
 use crate::error::TfError;
 use crate::tf::Tf;
@@ -463,14 +463,16 @@ impl ZTransform {
         Tf::try_new(self.num.clone(), self.den.clone(), domain)
     }
 
-    /// The inverse transform in closed form by [`inverse_z_sym_with`], the
-    /// roots of the first-order table factors given as known poles: the
-    /// signal back as `y(k)`.
+    /// The inverse transform in closed form by
+    /// [`inverse_z_sym_with`](crate::analysis::invz_sym::inverse_z_sym_with), the
+    /// roots of the first-order table factors given as known poles and the
+    /// second-order ones (`z^2 - 2 cos(T w) z + 1`) as known pairs of
+    /// complex poles: the signal back as `y(k)`, oscillations as
+    /// `ρ^k (A cos kθ + B sin kθ)` with the table's `ρ` and `θ`.
     ///
     /// # Errors
-    /// [`TfError::Invalid`] for a result with oscillating factors
-    /// (`z^2 - 2 cos(T w) z + 1`), whose poles are not rational functions
-    /// of the parameters and atoms.
+    /// [`TfError::Invalid`] when a factor is neither (not expected for a
+    /// transform of the table).
     ///
     /// # Examples
     /// ```
@@ -493,7 +495,13 @@ impl ZTransform {
             Some(q) => Z::with_period(SamplePeriod::try_exact(q)?),
             None => Z::new(1.0),
         };
-        inverse_z_sym_with(&self.to_tf(domain)?, &known)
+        let pairs: Vec<Poly<RatFn>> = self
+            .factors
+            .iter()
+            .filter(|(f, _)| f.degree() == Some(2))
+            .map(|(f, _)| f.clone())
+            .collect();
+        inverse_z_sym_factors(&self.to_tf(domain)?, &known, &pairs)
     }
 
     /// The first `n` samples `f(0), …, f((n-1)T)` by long division of the
@@ -869,9 +877,16 @@ mod tests {
         assert!(matches!(bad, Err(TfError::Invalid { .. })));
     }
 
-    // Oscillating factors have no rational poles: the inverse says so.
+    // Oscillating factors: the table's pairs back, Z{sin kθ} ↔ sin kθ,
+    // Z{ρ^k cos kθ} ↔ ρ^k cos kθ, with ρ = e^{-aT}, θ = wT.
     #[test]
-    fn inverse_of_an_oscillation_is_an_error() {
-        assert!(matches!(zt("sin(w t)").unwrap().inverse(), Err(TfError::Invalid { .. })));
+    fn inverse_of_an_oscillation_is_the_table_pair() {
+        assert_eq!(zt("sin(w t)").unwrap().inverse().unwrap().expr(), "sin(k T w)");
+        assert_eq!(zt("cos(w t)").unwrap().inverse().unwrap().expr(), "cos(k T w)");
+        assert_eq!(
+            zt("exp(-a t) cos(w t)").unwrap().inverse().unwrap().expr(),
+            "exp(-T a)^k cos(k T w)"
+        );
+        assert_eq!(zt("t + sin(w t)").unwrap().inverse().unwrap().expr(), "Tk + sin(k T w)");
     }
 }

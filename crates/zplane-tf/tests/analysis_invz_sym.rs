@@ -75,8 +75,11 @@ fn repeated_symbolic_and_zero_poles_match_the_series() {
 }
 
 #[test]
-fn irreducible_quadratic_is_an_error() {
-    // z^2 + a has no roots rational in a.
-    let err = inverse_z_sym(&tf("z/(z^2 + a)", &["a"])).unwrap_err();
+fn quartic_without_known_factors_is_an_error() {
+    // (z^2 + a)(z^2 + 2a + 1) expanded: a quartic with no roots rational in
+    // a, and no quadratic factor given; z^2 + a alone is a complex pair
+    // (tests/invz_complex_sympy.rs).
+    let err = inverse_z_sym(&tf("z/(z^4 + (3a + 1)z^2 + 2a^2 + a)", &["a"])).unwrap_err();
     assert!(err.to_string().contains("rational functions of the parameters"), "{err}");
+    assert!(err.to_string().contains("(degree 4)"), "{err}");
 }

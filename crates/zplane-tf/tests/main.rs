@@ -25,4 +25,5 @@ mod problems_4_9;
 mod properties;
 mod snapshots;
 mod symbolic;
+mod invz_complex_sympy;
 mod ztrans_sympy;

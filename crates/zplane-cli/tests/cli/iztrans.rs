@@ -58,14 +58,31 @@ fn symbolic_period_and_parameters_stay_symbols() {
 }
 
 #[test]
-fn an_oscillation_with_numbers_has_the_closed_form_of_invz() {
-    // z/(z^2 + 1) = Z{sin(k π/2)}: 0, 1, 0, -1.
+fn an_oscillation_with_numbers_has_an_exact_closed_form() {
+    // z/(z^2 + 1) = z^-1 - z^-3 + z^-5 - … = Z{sin(k π/2)}: 0, 1, 0, -1.
     let back = zplane_json(&["iztrans", "z/(z^2 + 1)", "--n", "4"]);
     let first: Vec<f64> =
         back["first"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
     assert_eq!(first, [0.0, 1.0, 0.0, -1.0]);
-    assert!(back["closed_form"].as_str().unwrap().contains("cos("), "{back}");
+    assert_eq!(back["closed_form"], "y(k) = sin(kπ/2)", "{back}");
     assert!(back["closed_form_t"].is_null());
+}
+
+#[test]
+fn complex_poles_with_parameters_have_a_closed_form() {
+    // z/(z^2 + a^2) = z^-1 - a^2 z^-3 + a^4 z^-5 - …: poles ±ja, so
+    // y(k) = a^(k-1) sin(kπ/2).
+    let back = zplane_json(&["iztrans", "z/(z^2 + a^2)", "--param", "a", "--n", "4"]);
+    assert_eq!(back["closed_form"], "y(k) = (1 / a) a^k sin(kπ/2)", "{back}");
+    assert_eq!(back["first_exact"][3], "-a^2");
+    // The table's damped sine, Z{e^{-akT} sin(kwT)}, back as the pair.
+    let back = zplane_json(&[
+        "iztrans",
+        "z exp(-a T) sin(w T)/(z^2 - 2 exp(-a T) cos(w T) z + exp(-2 a T))",
+        "--param",
+        "a,w",
+    ]);
+    assert_eq!(back["closed_form"], "y(k) = exp(-T a)^k sin(k T w)", "{back}");
 }
 
 #[test]
@@ -84,8 +101,9 @@ fn bad_input_is_an_error_with_a_message() {
             "{args:?}: {r:?}"
         );
     }
-    // Poles that are not rational in the parameters: not supported, said so.
-    let r = zplane(&["iztrans", "z/(z^2 + a)", "--param", "a"]);
+    // A quartic whose poles are neither rational in the parameters nor split
+    // into known quadratic factors: not supported, said so.
+    let r = zplane(&["iztrans", "z/(z^4 + (3a + 1)z^2 + 2a^2 + a)", "--param", "a"]);
     assert_eq!(r.code, 1, "{r:?}");
-    assert!(r.stderr.contains("are not found as rational functions of the parameters"), "{r:?}");
+    assert!(r.stderr.contains("are not rational functions of the parameters"), "{r:?}");
 }

@@ -18,7 +18,7 @@ use std::collections::HashMap;
 use std::fmt;
 
 use zplane_poly::{Coeff, Poly, Q};
-use zplane_sym::{RatFn, Symbol};
+use zplane_sym::{AtomFn, MPoly, RatFn, Symbol};
 
 use super::num::join_signed;
 use crate::domain::Z;
@@ -43,6 +43,214 @@ pub enum SymInvzTerm {
         /// Coefficients of the polynomial in `k`, ascending.
         coeffs: Vec<RatFn>,
     },
+    /// `ρ^k (A(k) cos kθ + B(k) sin kθ)`: a pair of complex poles `ρ e^{±jθ}`,
+    /// the roots of a quadratic factor that does not split over the
+    /// parameters.
+    Oscillation(SymOscillation),
+}
+
+/// The angle `θ` of a pair of complex poles `ρ e^{±jθ}`.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_tf::analysis::invz_sym::SymAngle;
+/// assert_eq!(SymAngle::PiTimes(Q::new(1.into(), 2.into())).to_string(), "π/2");
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SymAngle {
+    /// `θ = x` for the table's factor `z^2 - 2ρ cos(x) z + ρ^2`, the atom
+    /// `cos(x)` in the coefficients (`x = ωT`).
+    Of(RatFn),
+    /// `θ = q π`, a rational multiple of `π` (`cos θ` = 0, ±1/2, ±1/√2, ±√3/2).
+    PiTimes(Q),
+    /// `θ = acos(c)`, `c = -b/(2ρ)` for the factor `z^2 + b z + c`.
+    Acos(RatFn),
+}
+
+impl SymAngle {
+    fn text(&self, latex: bool) -> String {
+        match self {
+            SymAngle::Of(x) => show(x, latex),
+            SymAngle::PiTimes(q) => pi_text(q, "", latex),
+            SymAngle::Acos(c) => {
+                if latex {
+                    format!("\\arccos\\left({}\\right)", show(c, true))
+                } else {
+                    format!("acos({})", show(c, false))
+                }
+            }
+        }
+    }
+
+    /// `k θ` (or `θ t/T` with `time = Some(T)`) as the argument of a cosine.
+    fn times(&self, latex: bool, time: Option<&Q>) -> String {
+        let var = if time.is_some() { "t" } else { "k" };
+        match self {
+            SymAngle::Of(x) => {
+                let x = match time {
+                    Some(p) => x.clone() * RatFn::constant(p.recip()),
+                    None => x.clone(),
+                };
+                let text = show(&x, latex);
+                if text == "1" {
+                    var.to_string()
+                } else if x.as_constant().is_some() && !text.contains('/') && !latex {
+                    format!("{text}{var}")
+                } else if is_sum(&text) || text.contains('/') || text.starts_with('-') {
+                    format!("{var}({text})")
+                } else {
+                    format!("{var} {text}")
+                }
+            }
+            SymAngle::PiTimes(q) => {
+                let q = match time {
+                    Some(p) => q / p,
+                    None => q.clone(),
+                };
+                pi_text(&q, var, latex)
+            }
+            SymAngle::Acos(_) => {
+                let a = self.text(latex);
+                match time {
+                    None => format!("{var} {a}"),
+                    Some(p) if p.recip().is_integer() => format!("{}t {a}", p.recip()),
+                    Some(p) => format!("(t/{}) {a}", RatFn::constant(p.clone())),
+                }
+            }
+        }
+    }
+}
+
+/// `q π` times `var`: `π/2`, `2kπ/3`, `\frac{k\pi}{2}`.
+fn pi_text(q: &Q, var: &str, latex: bool) -> String {
+    let (n, d) = (q.numer().clone(), q.denom().clone());
+    let one = num_bigint::BigInt::from(1);
+    let pi = if latex { "\\pi" } else { "π" };
+    let top = if n == one {
+        format!("{var}{pi}")
+    } else if n == -one.clone() {
+        format!("-{var}{pi}")
+    } else {
+        format!("{n}{var}{pi}")
+    };
+    match (d == one, latex) {
+        (true, _) => top,
+        (false, true) => format!("\\frac{{{top}}}{{{d}}}"),
+        (false, false) => format!("{top}/{d}"),
+    }
+}
+
+impl fmt::Display for SymAngle {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.text(false))
+    }
+}
+
+/// A pair of complex poles `p, p̄ = ρ e^{±jθ}`, the roots of the monic
+/// quadratic factor `z^2 + b z + c` of the denominator, and its part of
+/// `y(k)`: `ρ^k (A(k) cos kθ + B(k) sin kθ)`, `A`, `B` polynomials in `k`
+/// (of degree `m - 1` for a pair of multiplicity `m`).
+///
+/// The printed form takes `ρ` and `θ` from the table when the factor is one
+/// of its entries (`z^2 - 2 e^{-aT} cos(ωT) z + e^{-2aT}`: `ρ = e^{-aT}`,
+/// `θ = ωT`), from `ρ^2 = c` and the known cosines (`θ = π/2` for `b = 0`)
+/// where they apply, and otherwise as `ρ = sqrt(c)`, `θ = acos(-b/(2
+/// sqrt(c)))`. It is real where the poles are complex, `4c - b^2 > 0`
+/// ([`discriminant`](Self::discriminant)); elsewhere it still holds with
+/// complex `θ`. The samples ([`SymInverseZ::eval_q`]) are computed exactly
+/// from the residues in `Q(params)[p]/(p^2 + b p + c)`, without `ρ` or `θ`.
+///
+/// # Examples
+/// `z/(z^2 + a^2)`: `y(k) = a^(k-1) sin(kπ/2)` (`z^{-1} - a^2 z^{-3} + …`).
+/// ```
+/// use zplane_sym::parse_ratio_sym;
+/// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+/// use zplane_tf::{Tf, Z};
+/// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+/// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+/// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+/// assert_eq!(o.radius().to_string(), "a");
+/// assert_eq!(o.angle().to_string(), "π/2");
+/// assert_eq!(o.discriminant().to_string(), "4a^2");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct SymOscillation {
+    factor: Poly<RatFn>,
+    radius: RatFn,
+    angle: SymAngle,
+    cos_coeffs: Vec<RatFn>,
+    sin_coeffs: Vec<RatFn>,
+    /// `c_i = u_i + v_i p` with `y(k) ∋ Σ_i k^i (c_i p^k + conj)`.
+    residues: Vec<(RatFn, RatFn)>,
+}
+
+impl SymOscillation {
+    /// The quadratic factor `z^2 + b z + c` whose roots are the poles.
+    #[must_use]
+    pub fn factor(&self) -> &Poly<RatFn> {
+        &self.factor
+    }
+
+    /// `ρ`, with `ρ^2 = c`.
+    #[must_use]
+    pub fn radius(&self) -> &RatFn {
+        &self.radius
+    }
+
+    /// `θ`, with `ρ cos θ = -b/2`.
+    #[must_use]
+    pub fn angle(&self) -> &SymAngle {
+        &self.angle
+    }
+
+    /// `A(k)`, the coefficients of `ρ^k cos kθ` (a polynomial in `k`,
+    /// ascending).
+    #[must_use]
+    pub fn cos_coeffs(&self) -> &[RatFn] {
+        &self.cos_coeffs
+    }
+
+    /// `B(k)`, the coefficients of `ρ^k sin kθ` (ascending).
+    #[must_use]
+    pub fn sin_coeffs(&self) -> &[RatFn] {
+        &self.sin_coeffs
+    }
+
+    /// `4c - b^2`: the printed form is real where it is positive.
+    #[must_use]
+    pub fn discriminant(&self) -> RatFn {
+        let (b, c) = (self.factor.coeff(1), self.factor.coeff(0));
+        RatFn::from(4) * c - b.clone() * b
+    }
+
+    /// `Σ_i k^i (c_i p^k + c̄_i p̄^k)` exactly at rational parameter values:
+    /// `p^k = P + Q p` in `Q[p]/(p^2 + b p + c)`, and `w + w̄ = 2U - bV` for
+    /// `w = U + V p`.
+    fn eval_q(&self, k: usize, ev: &dyn Fn(&RatFn) -> Result<Q, TfError>) -> Result<Q, TfError> {
+        let b = ev(&self.factor.coeff(1))?;
+        let c = ev(&self.factor.coeff(0))?;
+        let zero = Q::from_integer(0.into());
+        let one = Q::from_integer(1.into());
+        let mul = |x: &(Q, Q), y: &(Q, Q)| {
+            let w = &x.1 * &y.1;
+            (&x.0 * &y.0 - &c * &w, &x.0 * &y.1 + &x.1 * &y.0 - &b * &w)
+        };
+        let mut pk = (one.clone(), zero.clone());
+        for _ in 0..k {
+            pk = mul(&pk, &(zero.clone(), one.clone()));
+        }
+        let kq = Q::from_integer(k.into());
+        let mut sum = zero.clone();
+        for (u, v) in self.residues.iter().rev() {
+            let w = mul(&(ev(u)?, ev(v)?), &pk);
+            let tr = Q::from_integer(2.into()) * &w.0 - &b * &w.1;
+            sum = sum * &kq + tr;
+        }
+        Ok(sum)
+    }
 }
 
 /// A sequence `y(k)`, `k ≥ 0`, in closed form with symbolic coefficients.
@@ -103,6 +311,67 @@ impl SymInverseZ {
                         pk *= &p;
                     }
                     sum += c * pk;
+                }
+                SymInvzTerm::Oscillation(o) => sum += o.eval_q(k, &ev)?,
+            }
+        }
+        Ok(sum)
+    }
+
+    /// `y(k)` in floating point from the printed closed form itself: each
+    /// atom from its argument ([`RatFn::eval_f64`]), an oscillation as
+    /// `ρ^k (A(k) cos kθ + B(k) sin kθ)` with `θ` evaluated (`acos` of its
+    /// cosine). Where a pair's poles are real at the given values
+    /// (`4c - b^2 < 0`) the printed form is not real and the value is NaN;
+    /// [`eval_q`](Self::eval_q) is exact everywhere.
+    ///
+    /// # Errors
+    /// [`TfError::Invalid`] when a parameter has no value.
+    ///
+    /// # Examples
+    /// `z/(z^2 + a^2)` at `a = 2`: `y(3) = a^2 sin(3π/2) = -4`.
+    /// ```
+    /// use std::collections::HashMap;
+    /// use zplane_sym::{parse_ratio_sym, Symbol};
+    /// use zplane_tf::{analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let v = HashMap::from([(Symbol::new("a"), 2.0)]);
+    /// assert!((y.eval_f64(3, &v)? + 4.0).abs() < 1e-12);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn eval_f64(&self, k: usize, values: &HashMap<Symbol, f64>) -> Result<f64, TfError> {
+        let ev = |r: &RatFn| {
+            r.eval_f64(values).map_err(|e| TfError::Invalid {
+                message: format!("cannot evaluate {r} at the given parameter values: {e}"),
+            })
+        };
+        let kf = k as f64;
+        let poly = |cs: &[RatFn]| -> Result<f64, TfError> {
+            let mut c = 0.0;
+            for a in cs.iter().rev() {
+                c = c * kf + ev(a)?;
+            }
+            Ok(c)
+        };
+        let kpow = |x: f64| if k == 0 { 1.0 } else { x.powi(k as i32) };
+        let mut sum = 0.0;
+        for t in &self.terms {
+            match t {
+                SymInvzTerm::Impulse { delay, coeff } => {
+                    if *delay == k {
+                        sum += ev(coeff)?;
+                    }
+                }
+                SymInvzTerm::Geometric { pole, coeffs } => sum += poly(coeffs)? * kpow(ev(pole)?),
+                SymInvzTerm::Oscillation(o) => {
+                    let theta = match &o.angle {
+                        SymAngle::Of(x) => ev(x)?,
+                        SymAngle::PiTimes(q) => zplane_poly::coeff::q_to_f64(q) * std::f64::consts::PI,
+                        SymAngle::Acos(c) => ev(c)?.acos(),
+                    };
+                    let (c, s) = ((kf * theta).cos(), (kf * theta).sin());
+                    sum += kpow(ev(&o.radius)?) * (poly(&o.cos_coeffs)? * c + poly(&o.sin_coeffs)? * s);
                 }
             }
         }
@@ -233,82 +502,110 @@ fn term_parts(t: &SymInvzTerm, latex: bool, time: Option<&Q>) -> Vec<(bool, Stri
                 }
             };
             let (neg, c) = signed(coeff, latex);
-            let c = if c == "1" { String::new() } else { c };
+            let c = if c == "1" { String::new() } else { over(c, latex) };
             vec![(neg, format!("{c}{d}({arg})"))]
         }
-        SymInvzTerm::Geometric { pole, coeffs } => {
-            let monomials: Vec<(bool, String)> = coeffs
-                .iter()
-                .enumerate()
-                .rev()
-                .filter(|(_, a)| !a.is_zero())
-                .map(|(i, a)| {
-                    // k^i = t^i / T^i.
-                    let a = match time {
-                        Some(p) => a.clone() * RatFn::constant(p.recip().pow(i as i32)),
-                        None => a.clone(),
-                    };
-                    let (neg, c) = signed(&a, latex);
-                    let kp = match (i, latex) {
-                        (0, _) => String::new(),
-                        (1, _) => var.into(),
-                        (_, true) => format!("{var}^{{{i}}}"),
-                        (_, false) => format!("{var}^{i}"),
-                    };
-                    let c = if i > 0 && c == "1" { String::new() } else { c };
-                    // `T / exp(-T a)^2 k` would read as a power 2k.
-                    let c = if i > 0 && !latex && (c.contains('/') || c.contains('^')) {
-                        if wrapped(&c) { format!("{c} ") } else { format!("({c}) ") }
-                    } else {
-                        c
-                    };
-                    (neg, format!("{c}{kp}"))
-                })
-                .collect();
-            if monomials.is_empty() {
-                return Vec::new();
-            }
-            if pole.is_one() {
-                return monomials;
-            }
-            let p = show(pole, latex);
-            // `exp(-0.1)^3^k` would be ambiguous: a power is parenthesised.
-            let atomic = !is_sum(&p)
-                && !p.starts_with('-')
-                && !p.contains('/')
-                && !p.contains('^')
-                && (!latex || !p.contains("\\frac"));
-            let base = if atomic { p } else { format!("({p})") };
-            let exponent = match time {
-                None => "k".to_string(),
-                Some(p) => {
-                    let r = p.recip();
-                    if r.is_one() {
-                        "t".to_string()
-                    } else if r.is_integer() {
-                        format!("({r}t)")
-                    } else {
-                        format!("(t/{})", RatFn::constant(p.clone()))
-                    }
+        SymInvzTerm::Geometric { pole, coeffs } => geometric_parts(pole, coeffs, latex, time),
+        SymInvzTerm::Oscillation(o) => {
+            let arg = o.angle.times(latex, time);
+            let mut out = Vec::new();
+            for (coeffs, f) in [(&o.cos_coeffs, "cos"), (&o.sin_coeffs, "sin")] {
+                let parts = geometric_parts(&o.radius, coeffs, latex, time);
+                let trig = if latex { format!("\\{f}\\left({arg}\\right)") } else { format!("{f}({arg})") };
+                match parts.as_slice() {
+                    [] => {}
+                    [(neg, m)] if m == "1" => out.push((*neg, trig)),
+                    [(neg, m)] => out.push((*neg, format!("{m} {trig}"))),
+                    several => out.push((false, format!("({}) {trig}", join_signed(several)))),
                 }
-            };
-            let pk =
-                if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
-            if monomials.len() == 1 {
-                let (neg, m) = &monomials[0];
-                if m == "1" {
-                    return vec![(*neg, pk)];
-                }
-                // `6 0.5^k` would read as one number: `6(0.5)^k`, as the
-                // numeric closed form prints it.
-                if pk.starts_with(|c: char| c.is_ascii_digit()) {
-                    return vec![(*neg, format!("{m}({base}){}", &pk[base.len()..]))];
-                }
-                return vec![(*neg, format!("{m} {pk}"))];
             }
-            vec![(false, format!("({}) {pk}", join_signed(&monomials)))]
+            out
         }
     }
+}
+
+/// The printed parts of `(Σ_i coeffs[i] k^i) · pole^k`; with `time =
+/// Some(T)` in `t = kT`.
+fn geometric_parts(
+    pole: &RatFn,
+    coeffs: &[RatFn],
+    latex: bool,
+    time: Option<&Q>,
+) -> Vec<(bool, String)> {
+    let var = if time.is_some() { "t" } else { "k" };
+    let monomials: Vec<(bool, String)> = coeffs
+        .iter()
+        .enumerate()
+        .rev()
+        .filter(|(_, a)| !a.is_zero())
+        .map(|(i, a)| {
+            // k^i = t^i / T^i.
+            let a = match time {
+                Some(p) => a.clone() * RatFn::constant(p.recip().pow(i as i32)),
+                None => a.clone(),
+            };
+            let (neg, c) = signed(&a, latex);
+            let kp = match (i, latex) {
+                (0, _) => String::new(),
+                (1, _) => var.into(),
+                (_, true) => format!("{var}^{{{i}}}"),
+                (_, false) => format!("{var}^{i}"),
+            };
+            let c = if i > 0 && c == "1" { String::new() } else { c };
+            // `T / exp(-T a)^2 k` would read as a power 2k.
+            let c = if i > 0 && !latex && (c.contains('/') || c.contains('^')) {
+                if wrapped(&c) { format!("{c} ") } else { format!("({c}) ") }
+            } else {
+                c
+            };
+            (neg, format!("{c}{kp}"))
+        })
+        .collect();
+    if monomials.is_empty() {
+        return Vec::new();
+    }
+    if pole.is_one() {
+        return monomials;
+    }
+    let p = show(pole, latex);
+    // `exp(-0.1)^3^k` would be ambiguous: a power is parenthesised.
+    let atomic = !is_sum(&p)
+        && !p.starts_with('-')
+        && !p.contains('/')
+        && !p.contains('^')
+        && (!latex || !p.contains("\\frac"));
+    let base = if atomic { p } else { format!("({p})") };
+    let exponent = match time {
+        None => "k".to_string(),
+        Some(p) => {
+            let r = p.recip();
+            if r.is_one() {
+                "t".to_string()
+            } else if r.is_integer() {
+                format!("({r}t)")
+            } else {
+                format!("(t/{})", RatFn::constant(p.clone()))
+            }
+        }
+    };
+    let pk =
+        if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
+    if monomials.len() == 1 {
+        let (neg, m) = &monomials[0];
+        if m == "1" {
+            return vec![(*neg, pk)];
+        }
+        // A constant coefficient (no power of k) that is a quotient.
+        let constant = !m.ends_with(var) && !m.contains(&format!("{var}^"));
+        let m = &if constant { over(m.clone(), latex) } else { m.clone() };
+        // `6 0.5^k` would read as one number: `6(0.5)^k`, as the
+        // numeric closed form prints it.
+        if pk.starts_with(|c: char| c.is_ascii_digit()) {
+            return vec![(*neg, format!("{m}({base}){}", &pk[base.len()..]))];
+        }
+        return vec![(*neg, format!("{m} {pk}"))];
+    }
+    vec![(false, format!("({}) {pk}", join_signed(&monomials)))]
 }
 
 /// `C(k, n)` as a polynomial in `k`, ascending.
@@ -326,11 +623,20 @@ fn linear(p: &RatFn) -> Poly<RatFn> {
     Poly::from_ascending(vec![-p.clone(), RatFn::one()])
 }
 
-/// The roots of `zden` with multiplicities, each a rational function; the
-/// candidates `0`, `1`, `-1` and `known` are tried on factors of degree 2
-/// and more.
-fn symbolic_poles(zden: &Poly<RatFn>, known: &[RatFn]) -> Result<Vec<(RatFn, usize)>, TfError> {
+/// The roots of `zden` with multiplicities, each a rational function, and
+/// the quadratic factors (monic, with multiplicities) whose roots are not:
+/// the candidates `0`, `1`, `-1`, `known` and the atoms of the coefficients
+/// are tried on factors of degree 2 and more, then the factors
+/// `known_quadratics`; a quadratic left over splits when its discriminant is
+/// a square, else it is a pair of complex poles.
+#[allow(clippy::type_complexity)]
+fn symbolic_poles(
+    zden: &Poly<RatFn>,
+    known: &[RatFn],
+    known_quadratics: &[Poly<RatFn>],
+) -> Result<(Vec<(RatFn, usize)>, Vec<(Poly<RatFn>, usize)>), TfError> {
     let mut poles = Vec::new();
+    let mut pairs = Vec::new();
     for (factor, m) in zden.square_free() {
         let mut f = factor.monic();
         loop {
@@ -355,21 +661,393 @@ fn symbolic_poles(zden: &Poly<RatFn>, known: &[RatFn]) -> Result<Vec<(RatFn, usi
                         .chain(known.iter().cloned())
                         .chain(atoms)
                         .find(|c| f.eval(c).is_zero());
-                    let Some(c) = cand else {
+                    if let Some(c) = cand {
+                        f = f.div_exact(&linear(&c)).map_err(TfError::from)?;
+                        poles.push((c, m));
+                        continue;
+                    }
+                    if d == 2 {
+                        let (b, c) = (f.coeff(1), f.coeff(0));
+                        let disc = b.clone() * b.clone() - RatFn::from(4) * c;
+                        if let Some(r) = rat_sqrt(&disc) {
+                            let half = RatFn::constant(Q::new(1.into(), 2.into()));
+                            poles.push(((r.clone() - b.clone()) * half.clone(), m));
+                            poles.push((-(r + b) * half, m));
+                        } else {
+                            pairs.push((f, m));
+                        }
+                        break;
+                    }
+                    let q = known_quadratics.iter().find_map(|q| {
+                        let (quot, rem) = f.div_rem(&q.monic()).ok()?;
+                        rem.is_zero().then(|| (q.monic(), quot))
+                    });
+                    let Some((q, quot)) = q else {
                         return Err(TfError::Invalid {
                             message: format!(
-                                "the poles of the factor {f} (degree {d}) are not found as \
-                                 rational functions of the parameters"
+                                "the poles of the factor {f} (degree {d}) are not found: its roots \
+                                 are not rational functions of the parameters and it is not a \
+                                 product of quadratic factors found"
                             ),
                         });
                     };
-                    f = f.div_exact(&linear(&c)).map_err(TfError::from)?;
-                    poles.push((c, m));
+                    pairs.push((q, m));
+                    f = quot;
                 }
             }
         }
     }
-    Ok(poles)
+    Ok((poles, pairs))
+}
+
+/// The exact square root of a polynomial over Q in the graded term order:
+/// the leading term's root, then each next term `LT(p - s^2)/(2 LT(s))`,
+/// until the remainder vanishes (a square) or no term can follow (not one).
+fn mpoly_sqrt(p: &MPoly) -> Option<MPoly> {
+    use zplane_sym::Monomial;
+    if p.is_zero() {
+        return Some(MPoly::zero());
+    }
+    let q_sqrt = |q: &Q| {
+        if q.numer().sign() == num_bigint::Sign::Minus {
+            return None;
+        }
+        let (n, d) = (q.numer().sqrt(), q.denom().sqrt());
+        (&n * &n == *q.numer() && &d * &d == *q.denom()).then(|| Q::new(n, d))
+    };
+    let (m0, c0) = &p.terms()[0];
+    let mut half = Vec::new();
+    for &(s, e) in m0.factors() {
+        if e % 2 == 1 {
+            return None;
+        }
+        half.push(Monomial::power(s, e / 2));
+    }
+    let lead_m = half.iter().fold(Monomial::one(), |a, b| a.mul(b));
+    let lead_c = q_sqrt(c0)?;
+    let min_deg = p.terms().iter().map(|(m, _)| m.total_degree()).min().unwrap_or(0);
+    let two_lead = lead_c.clone() * Q::from_integer(2.into());
+    let mut root = MPoly::term(lead_c, lead_m.clone());
+    // Each step adds a smaller term of degree at least min_deg/2: finitely
+    // many; the bound only guards the work.
+    for _ in 0..4096 {
+        let r = p - &(&root * &root);
+        if r.is_zero() {
+            return Some(root);
+        }
+        let (mr, cr) = &r.terms()[0];
+        let mt = mr.div(&lead_m)?;
+        if 2 * mt.total_degree() < min_deg {
+            return None;
+        }
+        root = &root + &MPoly::term(cr / &two_lead, mt);
+    }
+    None
+}
+
+/// The exact square root of a rational function, `sqrt(n d)/d`, when there
+/// is one; an exponential `e^x` counts as `(e^{x/2})^2` when the first try
+/// fails (`e^{-2aT}` has the root `e^{-aT}`).
+fn rat_sqrt(r: &RatFn) -> Option<RatFn> {
+    let direct = |r: &RatFn| {
+        let s = mpoly_sqrt(&(r.num() * r.den()))?;
+        Some(RatFn::from(s) / RatFn::from(r.den().clone()))
+    };
+    if let Some(s) = direct(r) {
+        return Some(s);
+    }
+    let exps: Vec<Symbol> = r
+        .symbols()
+        .into_iter()
+        .filter(|s| s.atom_def().is_some_and(|a| a.func == AtomFn::Exp))
+        .collect();
+    if exps.is_empty() {
+        return None;
+    }
+    let half = RatFn::constant(Q::new(1.into(), 2.into()));
+    let halved = r
+        .subst_with(&|s| {
+            let a = s.atom_def().filter(|a| a.func == AtomFn::Exp)?;
+            Some(RatFn::exp(a.arg.clone() * half.clone()).pow(2))
+        })
+        .ok()?;
+    direct(&halved)
+}
+
+/// An element `u + v p` of `Q(params)[p]/(p^2 + b p + c)`.
+#[derive(Clone)]
+struct Ext {
+    u: RatFn,
+    v: RatFn,
+}
+
+/// Arithmetic modulo `p^2 + b p + c`.
+struct ExtField {
+    b: RatFn,
+    c: RatFn,
+}
+
+impl ExtField {
+    fn of(x: RatFn) -> Ext {
+        Ext { u: x, v: RatFn::zero() }
+    }
+    fn add(x: &Ext, y: &Ext) -> Ext {
+        Ext { u: x.u.clone() + y.u.clone(), v: x.v.clone() + y.v.clone() }
+    }
+    fn sub(x: &Ext, y: &Ext) -> Ext {
+        Ext { u: x.u.clone() - y.u.clone(), v: x.v.clone() - y.v.clone() }
+    }
+    fn mul(&self, x: &Ext, y: &Ext) -> Ext {
+        let w = x.v.clone() * y.v.clone();
+        Ext {
+            u: x.u.clone() * y.u.clone() - self.c.clone() * w.clone(),
+            v: x.u.clone() * y.v.clone() + x.v.clone() * y.u.clone() - self.b.clone() * w,
+        }
+    }
+    /// `1/(u + v p) = ((u - b v) - v p)/(u^2 - b u v + c v^2)`, the
+    /// conjugate over the norm (zero only for an element that is zero, the
+    /// quadratic being irreducible).
+    fn inv(&self, x: &Ext) -> Result<Ext, TfError> {
+        let norm = x.u.clone() * x.u.clone() - self.b.clone() * x.u.clone() * x.v.clone()
+            + self.c.clone() * x.v.clone() * x.v.clone();
+        let ni = norm.checked_inv().map_err(|e| TfError::Invalid {
+            message: format!("internal: a zero divisor modulo an irreducible quadratic: {e}"),
+        })?;
+        Ok(Ext {
+            u: (x.u.clone() - self.b.clone() * x.v.clone()) * ni.clone(),
+            v: -(x.v.clone() * ni),
+        })
+    }
+    /// The first `m` Taylor coefficients of `P(p + w)` in `w` (Horner).
+    fn taylor(&self, poly: &Poly<RatFn>, m: usize) -> Vec<Ext> {
+        let p = Ext { u: RatFn::zero(), v: RatFn::one() };
+        let zero = ExtField::of(RatFn::zero());
+        let mut acc = vec![zero; m];
+        for a in poly.coeffs().iter().rev() {
+            let mut next: Vec<Ext> = acc.iter().map(|x| self.mul(x, &p)).collect();
+            for i in 1..m {
+                next[i] = ExtField::add(&next[i], &acc[i - 1]);
+            }
+            next[0] = ExtField::add(&next[0], &ExtField::of(a.clone()));
+            acc = next;
+        }
+        acc
+    }
+    /// The product of two truncated series.
+    fn series_mul(&self, a: &[Ext], b: &[Ext]) -> Vec<Ext> {
+        let m = a.len();
+        (0..m)
+            .map(|l| {
+                (0..=l).fold(ExtField::of(RatFn::zero()), |s, i| {
+                    ExtField::add(&s, &self.mul(&a[i], &b[l - i]))
+                })
+            })
+            .collect()
+    }
+    /// `a/b` as truncated series, `b[0]` invertible.
+    fn series_div(&self, a: &[Ext], b: &[Ext]) -> Result<Vec<Ext>, TfError> {
+        let b0 = self.inv(&b[0])?;
+        let mut s: Vec<Ext> = Vec::with_capacity(a.len());
+        for l in 0..a.len() {
+            let mut v = a[l].clone();
+            for i in 1..=l {
+                v = ExtField::sub(&v, &self.mul(&b[i], &s[l - i]));
+            }
+            s.push(self.mul(&v, &b0));
+        }
+        Ok(s)
+    }
+}
+
+/// `sin(x)^2 = 1 - cos(x)^2` applied to `r` both ways (powers of `sin(x)`
+/// reduced, or powers of `cos(x)`), the denominator rationalised, and the
+/// shorter printed result kept. Exact: both are equal to `r` on the circle.
+fn pythagoras(r: &RatFn, x: &RatFn) -> RatFn {
+    let (sin, cos) = (RatFn::apply(AtomFn::Sin, x.clone()), RatFn::apply(AtomFn::Cos, x.clone()));
+    let (ss, cc) = (sin.symbols(), cos.symbols());
+    let (&[s], &[c]) = (ss.as_slice(), cc.as_slice()) else {
+        return r.clone();
+    };
+    let mut best = r.clone();
+    for (s, c) in [(s, c), (c, s)] {
+        let one_minus = RatFn::one() - RatFn::var(c) * RatFn::var(c);
+        if let Some(v) = reduce_square(r, s, &one_minus) {
+            if v.to_string().len() < best.to_string().len() {
+                best = v;
+            }
+        }
+    }
+    best
+}
+
+/// `sqrt(u)^2 = u` for every square-root atom of `r` (the products of the
+/// residues leave such squares: `sqrt(2)^2` is `2`).
+fn reduce_roots(r: &RatFn) -> RatFn {
+    let mut out = r.clone();
+    for s in r.symbols() {
+        let Some(a) = s.atom_def().filter(|a| a.func == AtomFn::Sqrt) else { continue };
+        if let Some(v) = reduce_square(&out, s, &a.arg) {
+            out = v;
+        }
+    }
+    out
+}
+
+/// `r` with `s^2 → square` (`square` free of `s`): numerator and
+/// denominator linear in `s`, the denominator then made free of `s` by its
+/// conjugate. `None` when the result has no value (a zero denominator).
+fn reduce_square(r: &RatFn, s: Symbol, square: &RatFn) -> Option<RatFn> {
+    let lin = |p: &MPoly| {
+        let (mut p0, mut p1) = (RatFn::zero(), RatFn::zero());
+        let mut pw = RatFn::one();
+        for (i, ci) in p.coeffs_in(s).iter().enumerate() {
+            let t = RatFn::from(ci.clone()) * pw.clone();
+            if i % 2 == 0 {
+                p0 = p0 + t;
+            } else {
+                p1 = p1 + t;
+                pw = pw * square.clone();
+            }
+        }
+        (p0, p1)
+    };
+    if r.num().degree_in(s).unwrap_or(0) < 2 && r.den().degree_in(s).unwrap_or(0) < 2 {
+        return Some(r.clone());
+    }
+    let (n0, n1) = lin(r.num());
+    let (d0, d1) = lin(r.den());
+    let sv = RatFn::var(s);
+    if d1.is_zero() {
+        return (n0 + n1 * sv).checked_div(&d0).ok();
+    }
+    // (n0 + n1 s)(d0 - d1 s) = n0 d0 - n1 d1 square + (n1 d0 - n0 d1) s.
+    let num = n0.clone() * d0.clone() - n1.clone() * d1.clone() * square.clone()
+        + (n1 * d0.clone() - n0 * d1.clone()) * sv;
+    let den = d0.clone() * d0 - d1.clone() * d1 * square.clone();
+    num.checked_div(&den).ok()
+}
+
+/// `ρ`, `θ` and `σ = ρ sin θ` for the poles of `z^2 + b z + c`: from the
+/// table (`c = ρ^2`, `-b/(2ρ) = ±cos(x)`), from a known cosine, or `ρ =
+/// sqrt(c)`, `θ = acos(-b/(2ρ))`.
+fn polar(b: &RatFn, c: &RatFn) -> (RatFn, SymAngle, RatFn) {
+    let half = RatFn::constant(Q::new(1.into(), 2.into()));
+    let exact = rat_sqrt(c);
+    let rho = exact.clone().unwrap_or_else(|| RatFn::apply(AtomFn::Sqrt, c.clone()));
+    let cosine = -(b.clone() * half.clone()) / rho.clone();
+    if exact.is_some() {
+        for (sign, cs) in [(1, cosine.clone()), (-1, -cosine.clone())] {
+            let [x] = cs.symbols()[..] else { continue };
+            let Some(a) = x.atom_def().filter(|a| a.func == AtomFn::Cos) else { continue };
+            if cs != RatFn::var(x) {
+                continue;
+            }
+            let rho = if sign == 1 { rho.clone() } else { -rho.clone() };
+            let sigma = rho.clone() * RatFn::apply(AtomFn::Sin, a.arg.clone());
+            return (rho, SymAngle::Of(a.arg.clone()), sigma);
+        }
+    }
+    // Known cosines: cos θ = ±sqrt(q) for q = 0, 1/4, 1/2, 3/4; the sign is
+    // that of the cosine when it is a number, else that of -b (a number)
+    // when ρ is positive (the square root atom, or a positive number).
+    let zero = Q::from_integer(0.into());
+    let rho_positive = exact.is_none() || rho.as_constant().is_some_and(|r| r > zero);
+    let known = match (cosine.as_constant(), b.as_constant()) {
+        (Some(c0), _) => Some((c0.clone() * c0.clone(), c0 > zero)),
+        (None, Some(b0)) if rho_positive => {
+            ((b.clone() * b.clone()) / (RatFn::from(4) * c.clone())).as_constant().map(|q| (q, b0 < zero))
+        }
+        _ => None,
+    };
+    if let Some((q2, acute)) = known {
+        let frac = |n: i64, d: i64| Q::new(n.into(), d.into());
+        let found = if q2.is_zero() {
+            Some(frac(1, 2))
+        } else if q2 == frac(1, 4) {
+            Some(if acute { frac(1, 3) } else { frac(2, 3) })
+        } else if q2 == frac(1, 2) {
+            Some(if acute { frac(1, 4) } else { frac(3, 4) })
+        } else if q2 == frac(3, 4) {
+            Some(if acute { frac(1, 6) } else { frac(5, 6) })
+        } else {
+            None
+        };
+        if let Some(t) = found {
+            let sin2 = Q::from_integer(1.into()) - q2;
+            let sigma = rho.clone() * RatFn::apply(AtomFn::Sqrt, RatFn::constant(sin2));
+            return (rho, SymAngle::PiTimes(t), sigma);
+        }
+    }
+    let sigma = if exact.is_some() {
+        rho.clone() * RatFn::apply(AtomFn::Sqrt, RatFn::one() - cosine.clone() * cosine.clone())
+    } else {
+        RatFn::apply(AtomFn::Sqrt, c.clone() - b.clone() * b.clone() * half.clone() * half)
+    };
+    (rho, SymAngle::Acos(cosine), sigma)
+}
+
+/// The part of `y(k)` of the complex poles of the monic irreducible
+/// quadratic `q` (multiplicity `m`) of `zden = z den(z)`: the Taylor
+/// coefficients at the root `p` of `(z - p)^m Y(z)/z = num/(cof (z -
+/// p̄)^m)`, `p̄ = -b - p`, computed in `Q(params)[p]/(q)`, give
+/// `Σ_j A_j z/(z - p)^j ↔ Σ_j A_j C(k, j-1) p^{k-j+1}`, and with the
+/// conjugate `2 Re(c_i p^k) = ρ^k (2(u_i + v_i x) cos kθ - 2 v_i σ sin kθ)`
+/// for `c_i = u_i + v_i p`, `p = x + jσ`.
+fn oscillation(
+    q: &Poly<RatFn>,
+    m: usize,
+    num: &Poly<RatFn>,
+    zden: &Poly<RatFn>,
+) -> Result<SymOscillation, TfError> {
+    let (b, c) = (q.coeff(1), q.coeff(0));
+    let k = ExtField { b: b.clone(), c: c.clone() };
+    let cof = zden.div_exact(&q.pow(m as u32)).map_err(TfError::from)?;
+    let p = Ext { u: RatFn::zero(), v: RatFn::one() };
+    // (w + (p - p̄))^m = Σ_i C(m, i) d^{m-i} w^i, d = 2p + b.
+    let d = Ext { u: b.clone(), v: RatFn::from(2) };
+    let mut dpow = vec![ExtField::of(RatFn::one())];
+    for i in 1..=m {
+        let next = k.mul(&dpow[i - 1], &d);
+        dpow.push(next);
+    }
+    let mut binom = Q::from_integer(1.into());
+    let mut wd = Vec::with_capacity(m);
+    for i in 0..m {
+        let coef = ExtField::of(RatFn::constant(binom.clone()));
+        wd.push(k.mul(&coef, &dpow[m - i]));
+        binom = binom * Q::from_integer((m - i).into()) / Q::from_integer((i + 1).into());
+    }
+    let den_series = k.series_mul(&k.taylor(&cof, m), &wd);
+    let s = k.series_div(&k.taylor(num, m), &den_series)?;
+    // A_j = s[m - j]; c(k) = Σ_j A_j p^{1-j} C(k, j-1).
+    let pinv = k.inv(&p)?;
+    let mut coeffs = vec![ExtField::of(RatFn::zero()); m];
+    let mut pw = ExtField::of(RatFn::one());
+    for j1 in 0..m {
+        let aj = &s[m - 1 - j1];
+        for (i, bi) in binomial_poly(j1).iter().enumerate() {
+            let t = k.mul(&k.mul(aj, &pw), &ExtField::of(RatFn::constant(bi.clone())));
+            coeffs[i] = ExtField::add(&coeffs[i], &t);
+        }
+        pw = k.mul(&pw, &pinv);
+    }
+    let (radius, angle, sigma) = polar(&b, &c);
+    let tidy = |r: RatFn| match &angle {
+        SymAngle::Of(x) => reduce_roots(&pythagoras(&r, x)),
+        _ => reduce_roots(&r),
+    };
+    let two = RatFn::from(2);
+    let mut cos_coeffs: Vec<RatFn> =
+        coeffs.iter().map(|e| tidy(two.clone() * e.u.clone() - b.clone() * e.v.clone())).collect();
+    let mut sin_coeffs: Vec<RatFn> =
+        coeffs.iter().map(|e| tidy(-(two.clone() * e.v.clone() * sigma.clone()))).collect();
+    for v in [&mut cos_coeffs, &mut sin_coeffs] {
+        while v.len() > 1 && v.last().is_some_and(Coeff::is_zero) {
+            v.pop();
+        }
+    }
+    let residues = coeffs.into_iter().map(|e| (e.u, e.v)).collect();
+    Ok(SymOscillation { factor: q.clone(), radius, angle, cos_coeffs, sin_coeffs, residues })
 }
 
 /// The first `m` Taylor coefficients at `x = 0` of `a(x)/b(x)`, `b(0) ≠ 0`.
@@ -429,6 +1107,17 @@ pub fn inverse_z_sym(y: &Tf<Z, RatFn>) -> Result<SymInverseZ, TfError> {
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
 pub fn inverse_z_sym_with(y: &Tf<Z, RatFn>, known: &[RatFn]) -> Result<SymInverseZ, TfError> {
+    inverse_z_sym_factors(y, known, &[])
+}
+
+/// [`inverse_z_sym_with`] with quadratic factors known in advance too (the
+/// table's `z^2 - 2ρ cos(ωT) z + ρ^2`), divided out of the factors of degree
+/// 3 and more.
+pub(crate) fn inverse_z_sym_factors(
+    y: &Tf<Z, RatFn>,
+    known: &[RatFn],
+    known_quadratics: &[Poly<RatFn>],
+) -> Result<SymInverseZ, TfError> {
     let (num, den) = (y.num(), y.den());
     if y.relative_degree() < 0 {
         return Err(TfError::NonCausal {
@@ -441,7 +1130,11 @@ pub fn inverse_z_sym_with(y: &Tf<Z, RatFn>, known: &[RatFn]) -> Result<SymInvers
         return Ok(SymInverseZ { terms });
     }
     let zden = den.shift_up(1);
-    for (p, m) in symbolic_poles(&zden, known)? {
+    let (poles, pairs) = symbolic_poles(&zden, known, known_quadratics)?;
+    for (q, m) in &pairs {
+        terms.push(SymInvzTerm::Oscillation(oscillation(q, *m, num, &zden)?));
+    }
+    for (p, m) in poles {
         let cof = zden.div_exact(&linear(&p).pow(m as u32)).map_err(TfError::from)?;
         let shift = Poly::from_ascending(vec![p.clone(), RatFn::one()]);
         let s = series_div(&num.compose(&shift), &cof.compose(&shift), m);
@@ -477,13 +1170,20 @@ pub fn inverse_z_sym_with(y: &Tf<Z, RatFn>, known: &[RatFn]) -> Result<SymInvers
             Some(c) => (0u8, -zplane_poly::coeff::q_to_f64(&c)),
             None => (1, 0.0),
         },
-        SymInvzTerm::Impulse { delay, .. } => (2, *delay as f64),
+        SymInvzTerm::Oscillation(_) => (2, 0.0),
+        SymInvzTerm::Impulse { delay, .. } => (3, *delay as f64),
     };
     terms.sort_by(|a, b| {
         let (ka, kb) = (key(a), key(b));
         ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
     });
     Ok(SymInverseZ { terms })
+}
+
+/// A coefficient written before a factor: a quotient such as `4/3` or
+/// `16 sqrt(3)/3` is parenthesised (`(4/3)δ(k)`, not `4/3δ(k)`).
+fn over(c: String, latex: bool) -> String {
+    if !latex && c.contains('/') && !wrapped(&c) { format!("({c})") } else { c }
 }
 
 /// Whether `s` is one parenthesised group, `(…)`, its first parenthesis
