@@ -386,8 +386,8 @@ impl PyTf {
 
     /// Whether a coefficient was given as a Python float (`c2d` then takes
     /// the numeric route unless told otherwise).
-    #[getter]
-    fn from_floats(&self) -> bool {
+    #[getter(from_floats)]
+    fn float_input(&self) -> bool {
         self.floats
     }
 
