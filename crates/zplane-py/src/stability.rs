@@ -34,9 +34,9 @@ fn stab_err(e: StabilityError) -> PyErr {
 struct Report {
     name: &'static str,
     title: String,
+    test: Box<dyn Finished>,
     verdict: Verdict,
     region: Option<SymRegion>,
-    test: Box<dyn Finished>,
 }
 
 /// A criterion for Python: text, detail, LaTeX, whether it holds.
@@ -72,7 +72,7 @@ fn reports<C: StabCoeff>(
     s: stab::Study<C>,
 ) -> (Vec<Report>, Verdict, Option<SymRegion>, Vec<String>)
 where
-    stab::TestReport<C>: Send + Sync,
+    stab::TestReport<C>: Send + Sync + 'static,
 {
     let reports = s
         .reports
