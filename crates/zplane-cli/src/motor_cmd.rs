@@ -2,7 +2,7 @@
 //! coefficient as a text table, as JSON by name, or the HTML report.
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
-use zplane::motor::{DcMotor, MotorError, Quantity, Value, report};
+use zplane::motor::{DcMotor, MotorError, Quantity, Study, Value, report};
 
 use crate::Output;
 use crate::error::CliError;
@@ -113,11 +113,12 @@ fn motor(m: &ArgMatches) -> Result<DcMotor, CliError> {
     Ok(motor)
 }
 
-/// Runs `motor`.
+/// Runs `motor`: the study is derived once, and the table, the JSON and the
+/// report all read it.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let motor = motor(m)?;
-    let qs = report::quantities(&motor).map_err(|e| motor_err_for(e, m))?;
-    check_finite(&qs, m)?;
+    let study = Study::derive(&motor).map_err(|e| motor_err_for(e, m))?;
+    check_finite(study.quantities(), m)?;
     if let Some(dir) = m.get_one::<String>("out") {
         let target = std::path::Path::new(dir).join(report::REPORT_FILE);
         if target.exists() && !m.get_flag("force") {
@@ -126,11 +127,11 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                 target.display()
             )));
         }
-        let path = report::write_report(&motor, std::path::Path::new(dir))
-            .map_err(|e| motor_err_for(e, m))?;
+        let path =
+            study.write_report(std::path::Path::new(dir)).map_err(|e| motor_err_for(e, m))?;
         let path = path.display().to_string();
         if out.json {
-            let mut v = report::json(&motor).map_err(|e| motor_err_for(e, m))?;
+            let mut v = study.json();
             v["report"] = serde_json::json!(path);
             out.json(&v);
         } else {
@@ -139,10 +140,9 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         return Ok(());
     }
     if out.json {
-        let v = report::json(&motor).map_err(|e| motor_err_for(e, m))?;
-        out.json(&v);
+        out.json(&study.json());
         return Ok(());
     }
-    out.text(&report::text_table(&qs));
+    out.text(&study.text_table());
     Ok(())
 }

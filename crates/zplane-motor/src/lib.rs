@@ -16,7 +16,10 @@ mod params;
 pub mod project;
 mod quantity;
 pub mod report;
+mod runs;
+mod study;
 
 pub use error::MotorError;
 pub use params::{DcMotor, ParamName};
 pub use quantity::{Quantity, SeedValue, Value};
+pub use study::Study;

@@ -79,25 +79,40 @@ pub struct Exam {
 }
 
 impl Exam {
-    /// Runs problems 1–6.
+    /// Derives problems 1–6, each once, in dependency order: the plant
+    /// `NSD(z)` (one matrix exponential), `K`, the nominal controllers and
+    /// loops (problems 1–5), then problem 6 on the same plant and `K` with the
+    /// model's plant (a second matrix exponential). The problem functions
+    /// ([`pi_control`] … [`parameter_sensitivity`]) give the same results one
+    /// at a time, each re-deriving what it builds on.
     ///
     /// # Errors
-    /// The errors of the problem functions.
+    /// The errors of the problem functions; the first in the order of the
+    /// problems.
+    ///
+    /// # Examples
+    /// Golden `001.P1.CLP`; problem 4's tracking loops close around the
+    /// plant of problem 1:
+    /// ```
+    /// use zplane_motor::{exam::{Exam, ExamParams}, DcMotor};
+    /// let e = Exam::derive(&DcMotor::default(), &ExamParams::default())?;
+    /// assert_eq!(format!("{:.4}", e.pi.controller.zpk()?), "2.7010 (z - 0.8805)/(z - 1)");
+    /// assert_eq!(e.nominal.plant, e.nsd);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
+    pub fn derive(m: &DcMotor, p: &ExamParams) -> Result<Self, MotorError> {
+        Self::derive_on(m, p, nsd(m)?)
+    }
+
+    /// The same as [`Exam::derive`] (the name of earlier versions).
+    ///
+    /// # Errors
+    /// As [`Exam::derive`].
     ///
     /// # Examples
     /// See the [module documentation](self).
     pub fn new(m: &DcMotor, p: &ExamParams) -> Result<Self, MotorError> {
-        Ok(Self {
-            motor: m.clone(),
-            params: p.clone(),
-            nsd: nsd(m)?,
-            pi: pi_control(m, p)?,
-            deadbeat: deadbeat_control(m)?,
-            one_step_delay: one_step_delay(m, p)?,
-            feedforward: feedforward(m)?,
-            nominal: current_loops(m, m, p)?,
-            sensitivity: parameter_sensitivity(m, p)?,
-        })
+        Self::derive(m, p)
     }
 
     /// Whether this is the seed's own motor and exam, so that the seed's

@@ -12,6 +12,7 @@ use zplane_poly::coeff::{f64_to_q, q_to_f64};
 use zplane_poly::{Poly, Q};
 use zplane_tf::{SamplePeriod, Tf, Z};
 
+use crate::project::ExactZoh;
 use crate::{DcMotor, MotorError};
 
 /// The exam's plant `NSD(z) = B1 z^-1/(1 - A1 z^-1)` for one motor.
@@ -57,18 +58,24 @@ pub(crate) fn exact(x: f64, what: &'static str) -> Result<Q, MotorError> {
 /// See [`Nsd`].
 pub fn nsd(m: &DcMotor) -> Result<Nsd, MotorError> {
     // The course project's exact ZOH of the two-state model (Problem B-1).
-    let zoh = crate::project::exact_zoh(m)?;
-    let (a1, b1) = (zoh.phi[0][0], zoh.gamma[0]);
-    for (what, v) in [("A1", a1), ("B1", b1)] {
-        if !v.is_finite() {
-            return Err(MotorError::NotFinite { what, value: v });
-        }
-    }
-    let tf = Tf::try_new(Poly::constant(b1), Poly::from_descending([1.0, -a1]), z_domain(m)?)?;
-    Ok(Nsd { a1, b1, tf })
+    Nsd::from_zoh(&crate::project::exact_zoh(m)?, m)
 }
 
 impl Nsd {
+    /// The plant from the motor's exact ZOH matrices (B-1's matrix
+    /// exponential): `A1 = Φ11`, `B1 = Γ1`.
+    pub(crate) fn from_zoh(zoh: &ExactZoh, m: &DcMotor) -> Result<Self, MotorError> {
+        crate::runs::record("NSD");
+        let (a1, b1) = (zoh.phi[0][0], zoh.gamma[0]);
+        for (what, v) in [("A1", a1), ("B1", b1)] {
+            if !v.is_finite() {
+                return Err(MotorError::NotFinite { what, value: v });
+            }
+        }
+        let tf = Tf::try_new(Poly::constant(b1), Poly::from_descending([1.0, -a1]), z_domain(m)?)?;
+        Ok(Nsd { a1, b1, tf })
+    }
+
     /// The same plant over exact rationals (the `f64` values taken exactly),
     /// so that a plant and a model with equal numbers cancel exactly.
     pub(crate) fn exact_tf(&self) -> Result<Tf<Z, Q>, MotorError> {

@@ -15,6 +15,7 @@ use super::plant::{Nsd, exact, nsd, zeta};
 use super::sim::{Response, loop_response, response, sine};
 use super::symbolic::{symbolic_loops, tf_latex};
 use crate::{DcMotor, MotorError, ParamName};
+use zplane_sym::RatFn;
 
 /// A w-plane function `G(w) = G(z)` at `z = (1 + wT/2)/(1 - wT/2)` and its
 /// Bode form `Kb · w^m ∏(1 - w/z_i)/∏(1 - w/p_i)` (golden conventions).
@@ -196,7 +197,14 @@ fn samples(m: &DcMotor, p: &ExamParams) -> usize {
 }
 
 fn numeric(plant: &Nsd, model: &Nsd, k: f64) -> Result<LoopSet<Q>, MotorError> {
+    crate::runs::record("exam loops (exact)");
     Ok(loop_set(&plant.exact_tf()?, &model.exact_tf()?, exact(k, "K")?)?)
+}
+
+/// The controllers and loops designed from the plant itself (problems 1–5),
+/// over exact rationals and over symbols.
+fn nominal_design(plant: &Nsd, k: f64) -> Result<(LoopSet<Q>, LoopSet<RatFn>), MotorError> {
+    Ok((numeric(plant, plant, k)?, symbolic_loops(plant.tf.domain(), true)?))
 }
 
 /// The controllers designed from `model` and the loops they close around
@@ -232,6 +240,27 @@ pub fn current_loops(
     let k = k_of(plant, p)?;
     let num = numeric(&pn, &mn, k)?;
     let sym = symbolic_loops(pn.tf.domain(), plant == model)?;
+    loops_from(plant, p, Designed { plant: pn, model: mn, k }, &num, &sym)
+}
+
+/// The plant, the model and `K` of one set of loops.
+struct Designed {
+    plant: Nsd,
+    model: Nsd,
+    k: f64,
+}
+
+/// The loops of problems 4–6 from their controllers, exact (`num`) and
+/// symbolic (`sym`), with their responses to the exam's test signals.
+fn loops_from(
+    plant: &DcMotor,
+    p: &ExamParams,
+    d: Designed,
+    num: &LoopSet<Q>,
+    sym: &LoopSet<RatFn>,
+) -> Result<CurrentLoops, MotorError> {
+    crate::runs::record("exam current loops");
+    let Designed { plant: pn, model: mn, k } = d;
     let t = q_to_f64(&plant.t);
     let n = samples(plant, p);
     let command = sine(p.command_amplitude, p.command_hz, t, n);
@@ -311,8 +340,13 @@ pub struct PiControl {
 pub fn pi_control(m: &DcMotor, p: &ExamParams) -> Result<PiControl, MotorError> {
     let n = nsd(m)?;
     let k = k_of(m, p)?;
-    let num = numeric(&n, &n, k)?;
-    let sym = symbolic_loops(n.tf.domain(), true)?;
+    let (num, sym) = nominal_design(&n, k)?;
+    pi_from(k, &num, &sym)
+}
+
+/// Problem 1 from the nominal design.
+fn pi_from(k: f64, num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> Result<PiControl, MotorError> {
+    crate::runs::record("P1");
     let closed_loop = num.track_pi.to_f64();
     let bw = bandwidth_half_power(&closed_loop, MarginOptions::default())?;
     Ok(PiControl {
@@ -356,14 +390,19 @@ pub struct DeadbeatControl {
 pub fn deadbeat_control(m: &DcMotor) -> Result<DeadbeatControl, MotorError> {
     let n = nsd(m)?;
     // K plays no part in the deadbeat design; any value builds the loop set.
-    let num = numeric(&n, &n, 0.5)?;
-    let sym = symbolic_loops(n.tf.domain(), true)?;
-    Ok(DeadbeatControl {
+    let (num, sym) = nominal_design(&n, 0.5)?;
+    Ok(deadbeat_from(&num, &sym))
+}
+
+/// Problem 2 from the nominal design (of any `K`: the deadbeat loop has none).
+fn deadbeat_from(num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> DeadbeatControl {
+    crate::runs::record("P2");
+    DeadbeatControl {
         desired: num.g_dr_db.to_f64(),
         controller: num.c_db.to_f64(),
         latex: tf_latex(&sym.c_db),
         closed_loop: num.track_db.to_f64(),
-    })
+    }
 }
 
 /// Problem 3: why the one-step delay cannot be designed away.
@@ -400,6 +439,19 @@ pub struct OneStepDelay {
 pub fn one_step_delay(m: &DcMotor, p: &ExamParams) -> Result<OneStepDelay, MotorError> {
     p.validate(&m.t)?;
     let n = nsd(m)?;
+    let (num, sym) = nominal_design(&n, 0.5)?;
+    one_step_delay_from(m, p, &n, &deadbeat_from(&num, &sym).controller)
+}
+
+/// Problem 3 for the plant `n` and its deadbeat controller `c`.
+fn one_step_delay_from(
+    m: &DcMotor,
+    p: &ExamParams,
+    n: &Nsd,
+    c: &Tf<Z, f64>,
+) -> Result<OneStepDelay, MotorError> {
+    crate::runs::record("P3");
+    p.validate(&m.t)?;
     let dom = n.tf.domain().clone();
     let error = match direct_design(&n.tf, &Tf::one(dom.clone())) {
         Err(e) => e,
@@ -424,8 +476,7 @@ pub fn one_step_delay(m: &DcMotor, p: &ExamParams) -> Result<OneStepDelay, Motor
     };
     let t = q_to_f64(&m.t);
     let r = sine(p.command_amplitude, p.command_hz, t, samples(m, p));
-    let c = deadbeat_control(m)?.controller;
-    let y = loop_response(&n.tf, &c, None, &r, &vec![0.0; r.len()])?;
+    let y = loop_response(&n.tf, c, None, &r, &vec![0.0; r.len()])?;
     Ok(OneStepDelay {
         error,
         faster_than_plant,
@@ -461,13 +512,14 @@ pub struct Feedforward {
 /// ```
 pub fn feedforward(m: &DcMotor) -> Result<Feedforward, MotorError> {
     let n = nsd(m)?;
-    let num = numeric(&n, &n, 0.5)?;
-    let sym = symbolic_loops(n.tf.domain(), true)?;
-    Ok(Feedforward {
-        controller: num.cff.to_f64(),
-        delay: num.cff_delay,
-        latex: tf_latex(&sym.cff),
-    })
+    let (num, sym) = nominal_design(&n, 0.5)?;
+    Ok(feedforward_from(&num, &sym))
+}
+
+/// Problem 4's feedforward from the nominal design (of any `K`).
+fn feedforward_from(num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> Feedforward {
+    crate::runs::record("P4 CFF");
+    Feedforward { controller: num.cff.to_f64(), delay: num.cff_delay, latex: tf_latex(&sym.cff) }
 }
 
 /// Problem 4: tracking of the sine command with PI+CFF and with deadbeat.
@@ -549,6 +601,52 @@ pub fn parameter_sensitivity(
     let model_motor = m.clone().with(ParamName::Rp, &m.rp * &p.rp_hat_factor);
     let loops = current_loops(m, &model_motor, p)?;
     Ok(ParameterSensitivity { zeta_hat: zeta(&model_motor), model_motor, loops })
+}
+
+/// Problem 6 on the plant `NSD(z)` of `m` and the `K` of problems 1–5: only
+/// the model's plant (another matrix exponential) and its loops are new.
+fn sensitivity_on(
+    m: &DcMotor,
+    p: &ExamParams,
+    plant: &Nsd,
+    k: f64,
+) -> Result<ParameterSensitivity, MotorError> {
+    p.validate(&m.t)?;
+    let model_motor = m.clone().with(ParamName::Rp, &m.rp * &p.rp_hat_factor);
+    let nominal = model_motor == *m;
+    let model = if nominal { plant.clone() } else { nsd(&model_motor)? };
+    let num = numeric(plant, &model, k)?;
+    let sym = symbolic_loops(plant.tf.domain(), nominal)?;
+    let loops = loops_from(m, p, Designed { plant: plant.clone(), model, k }, &num, &sym)?;
+    Ok(ParameterSensitivity { zeta_hat: zeta(&model_motor), model_motor, loops })
+}
+
+impl super::Exam {
+    /// Problems 1–6 on the plant `NSD(z)` of `m`, derived once: `K`, the
+    /// nominal controllers and loops (problems 1–5) and those of the model
+    /// of problem 6, each once.
+    pub(crate) fn derive_on(m: &DcMotor, p: &ExamParams, plant: Nsd) -> Result<Self, MotorError> {
+        let k = k_of(m, p)?;
+        let (num, sym) = nominal_design(&plant, k)?;
+        let pi = pi_from(k, &num, &sym)?;
+        let deadbeat = deadbeat_from(&num, &sym);
+        let one_step_delay = one_step_delay_from(m, p, &plant, &deadbeat.controller)?;
+        let feedforward = feedforward_from(&num, &sym);
+        let designed = Designed { plant: plant.clone(), model: plant.clone(), k };
+        let nominal = loops_from(m, p, designed, &num, &sym)?;
+        let sensitivity = sensitivity_on(m, p, &plant, k)?;
+        Ok(Self {
+            motor: m.clone(),
+            params: p.clone(),
+            nsd: plant,
+            pi,
+            deadbeat,
+            one_step_delay,
+            feedforward,
+            nominal,
+            sensitivity,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -21,6 +21,7 @@ fn first_order(a: &str, b: &str, dom: &Z) -> Tf<Z, RatFn> {
 /// The loops in symbols: the plant `B_1/(z - A_1)`, the model the same
 /// (`nominal`) or `B̂_1/(z - Â_1)`.
 pub(crate) fn symbolic_loops(dom: &Z, nominal: bool) -> Result<LoopSet<RatFn>, TfError> {
+    crate::runs::record("exam loops (symbolic)");
     let plant = first_order("A_1", "B_1", dom);
     let model = if nominal { plant.clone() } else { first_order("Ah_1", "Bh_1", dom) };
     loop_set(&plant, &model, RatFn::symbol("K"))

@@ -90,6 +90,7 @@ pub struct ProblemA1 {
 /// ```
 pub fn a1(m: &DcMotor) -> Result<ProblemA1, MotorError> {
     super::symbols::check_params(m)?;
+    crate::runs::record("A-1");
     let sy = MotorSymbols::new();
     let z = z_domain(&m.t)?;
     let opts = C2dOptions::default();

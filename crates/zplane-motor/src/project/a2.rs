@@ -79,6 +79,7 @@ pub struct ProblemA2 {
 /// ```
 pub fn a2(m: &DcMotor) -> Result<ProblemA2, MotorError> {
     super::symbols::check_params(m)?;
+    crate::runs::record("A-2");
     let sy = MotorSymbols::new();
     let z = z_domain(&m.t)?;
     let opts = C2dOptions::default();

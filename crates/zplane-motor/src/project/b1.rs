@@ -219,6 +219,7 @@ pub(crate) fn state_matrices(m: &DcMotor) -> (Mat<f64>, Mat<f64>) {
 pub fn exact_zoh(m: &DcMotor) -> Result<ExactZoh, MotorError> {
     super::symbols::check_params(m)?;
     let (a, b) = state_matrices(m);
+    crate::runs::record("expm(T)");
     let (phi, gamma) = zoh_matrices(&a, &b, m.get_f64(crate::ParamName::T))?;
     Ok(ExactZoh {
         a: [[a[(0, 0)], a[(0, 1)]], [a[(1, 0)], a[(1, 1)]]],
@@ -362,6 +363,7 @@ fn pieces(damping: Damping, sigma: f64, wd: f64, t: f64, sy: &MotorSymbols) -> P
 /// ```
 pub fn b1(m: &DcMotor) -> Result<ProblemB1, MotorError> {
     super::symbols::check_params(m)?;
+    crate::runs::record("B-1");
     let sy = MotorSymbols::new();
     let omega_n_sq = &(&m.ke * &m.kt) / &(&m.jm * &m.lp);
     let zeta_sq =

@@ -129,7 +129,12 @@ pub(crate) fn deviation(a: &Tf<Z, f64>, b: &Tf<Z, f64>) -> f64 {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn b2(m: &DcMotor) -> Result<ProblemB2, MotorError> {
-    let p = b1(m)?;
+    b2_with(m, b1(m)?)
+}
+
+/// Problem B-2 on the motor's B-1, which the result keeps (`b1_problem`).
+pub(crate) fn b2_with(m: &DcMotor, p: ProblemB1) -> Result<ProblemB2, MotorError> {
+    crate::runs::record("B-2");
     let sy = MotorSymbols::new();
     let z = z_domain(&m.t)?;
     let ke = m.get_f64(crate::ParamName::Ke);

@@ -26,8 +26,8 @@ use zplane_sym::RatFn;
 use zplane_tf::analysis::lsim;
 use zplane_tf::{Sign, Tf, Z, feedback};
 
-use super::a1::a1;
-use super::a2::a2;
+use super::a1::{ProblemA1, a1};
+use super::a2::{ProblemA2, a2};
 use super::b1::with_seed_text;
 use super::b2::{ProblemB2, b2, deviation};
 use super::num::{tf_values, z_domain};
@@ -180,11 +180,18 @@ fn diagram_texts(m: &DcMotor) -> (String, String) {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn b3(m: &DcMotor) -> Result<ProblemB3, MotorError> {
-    b3_with(m, &b2(m)?)
+    let exact = b2(m)?;
+    b3_with(m, &a1(m)?, &a2(m)?, &exact)
 }
 
-pub(crate) fn b3_with(m: &DcMotor, exact: &ProblemB2) -> Result<ProblemB3, MotorError> {
-    let (pa1, pa2) = (a1(m)?, a2(m)?);
+/// Problem B-3 from the motor's A-1 (Fig. 2), A-2 (Fig. 3) and B-2 (Fig. 4).
+pub(crate) fn b3_with(
+    m: &DcMotor,
+    pa1: &ProblemA1,
+    pa2: &ProblemA2,
+    exact: &ProblemB2,
+) -> Result<ProblemB3, MotorError> {
+    crate::runs::record("B-3");
     let z = z_domain(&m.t)?;
     let ke = m.get_f64(crate::ParamName::Ke);
     let (a, b) = (pa2.pole, pa2.gain);

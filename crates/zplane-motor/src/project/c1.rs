@@ -157,35 +157,57 @@ pub fn simulate_fig4(fig4: &ProblemB2, ke: f64, u: &[f64]) -> (Vec<f64>, Vec<f64
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn simulate_fig5(m: &DcMotor, u: &[f64], substeps: usize) -> Result<Fig5Trace, MotorError> {
-    super::symbols::check_params(m)?;
-    if substeps == 0 {
-        return Err(MotorError::BadValue {
-            name: "substeps".into(),
-            value: "0".into(),
-            reason: "the fine grid needs at least one point per sample period",
-        });
-    }
-    let (a, b) = state_matrices(m);
-    let h = m.get_f64(ParamName::T) / substeps as f64;
-    let (phi, gamma) = zoh_matrices(&a, &b, h)?;
-    let n = u.len();
-    let mut tr = Fig5Trace { t: Vec::new(), ia: Vec::new(), w: Vec::new(), substeps };
-    let mut x = [0.0f64; 2];
-    for (k, &uk) in u.iter().enumerate() {
-        for s in 0..substeps {
-            tr.t.push((k * substeps + s) as f64 * h);
-            tr.ia.push(x[0]);
-            tr.w.push(x[1]);
-            if k + 1 == n {
-                break;
-            }
-            x = [
-                phi[(0, 0)] * x[0] + phi[(0, 1)] * x[1] + gamma[(0, 0)] * uk,
-                phi[(1, 0)] * x[0] + phi[(1, 1)] * x[1] + gamma[(1, 0)] * uk,
-            ];
+    Ok(Fig5Hold::new(m, substeps)?.run(u))
+}
+
+/// The fine-grid step of Fig. 5, `x ← e^{Ah} x + ∫_0^h e^{Aτ} dτ B e_a`
+/// with `h = T/N`: its matrix exponential computed once, then run on any
+/// number of inputs.
+struct Fig5Hold {
+    phi: faer::Mat<f64>,
+    gamma: faer::Mat<f64>,
+    h: f64,
+    substeps: usize,
+}
+
+impl Fig5Hold {
+    fn new(m: &DcMotor, substeps: usize) -> Result<Self, MotorError> {
+        super::symbols::check_params(m)?;
+        if substeps == 0 {
+            return Err(MotorError::BadValue {
+                name: "substeps".into(),
+                value: "0".into(),
+                reason: "the fine grid needs at least one point per sample period",
+            });
         }
+        let (a, b) = state_matrices(m);
+        let h = m.get_f64(ParamName::T) / substeps as f64;
+        crate::runs::record("expm(T/N)");
+        let (phi, gamma) = zoh_matrices(&a, &b, h)?;
+        Ok(Self { phi, gamma, h, substeps })
     }
-    Ok(tr)
+
+    fn run(&self, u: &[f64]) -> Fig5Trace {
+        let (phi, gamma, h, substeps) = (&self.phi, &self.gamma, self.h, self.substeps);
+        let n = u.len();
+        let mut tr = Fig5Trace { t: Vec::new(), ia: Vec::new(), w: Vec::new(), substeps };
+        let mut x = [0.0f64; 2];
+        for (k, &uk) in u.iter().enumerate() {
+            for s in 0..substeps {
+                tr.t.push((k * substeps + s) as f64 * h);
+                tr.ia.push(x[0]);
+                tr.w.push(x[1]);
+                if k + 1 == n {
+                    break;
+                }
+                x = [
+                    phi[(0, 0)] * x[0] + phi[(0, 1)] * x[1] + gamma[(0, 0)] * uk,
+                    phi[(1, 0)] * x[0] + phi[(1, 1)] * x[1] + gamma[(1, 0)] * uk,
+                ];
+            }
+        }
+        tr
+    }
 }
 
 /// One C-1 run: an input through Fig. 4 and Fig. 5.
@@ -281,14 +303,17 @@ pub fn c1(m: &DcMotor) -> Result<ProblemC1, MotorError> {
     c1_with(m, &b2(m)?)
 }
 
+/// Problem C-1 on the motor's B-2 (Fig. 4).
 pub(crate) fn c1_with(m: &DcMotor, fig4: &ProblemB2) -> Result<ProblemC1, MotorError> {
+    crate::runs::record("C-1");
+    let fig5_hold = Fig5Hold::new(m, C1_SUBSTEPS)?;
     let t = m.get_f64(ParamName::T);
     let ke = m.get_f64(ParamName::Ke);
     let mut runs = Vec::new();
     for input in C1Input::SEED {
         let u: Vec<f64> = (0..C1_SAMPLES).map(|k| input.at(k, t)).collect();
         let (fig4_ia, fig4_w) = simulate_fig4(fig4, ke, &u);
-        let fig5 = simulate_fig5(m, &u, C1_SUBSTEPS)?;
+        let fig5 = fig5_hold.run(&u);
         let diff = |a: &[f64], b: &[f64]| {
             let peak = b.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
             a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / peak

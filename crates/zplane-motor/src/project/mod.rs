@@ -57,14 +57,19 @@ pub use symbols::{MotorSymbols, motor_symbol};
 
 use crate::{DcMotor, MotorError, Quantity};
 
-/// Every problem of the project, each derived once (B-3 and C-1 reuse B-2,
-/// which holds B-1).
+/// Every problem of the project, each derived once in dependency order:
+/// B-1 (with the plant's matrix exponential), B-2 on it (holding it in
+/// `b2.b1_problem`), A-1, A-2, then B-3 on A-1, A-2 and B-2, and C-1 on
+/// B-2. The problem functions ([`a1`] … [`c1`]) derive the same results one
+/// at a time, each re-deriving what it builds on.
 ///
 /// # Examples
 /// ```
 /// use zplane_motor::{project, DcMotor};
-/// let p = project::Project::new(&DcMotor::default())?;
-/// assert!((p.b2.b1_problem.omega_n - 551.2494617).abs() < 1e-6);
+/// let p = project::Project::derive(&DcMotor::default())?;
+/// assert!((p.b1().omega_n - 551.2494617).abs() < 1e-6); // golden 000.B1.wn
+/// // B-3 compares the cascade with the B-2 it was derived on.
+/// assert_eq!(p.b3.exact_w_over_ea, p.b2.w_over_ea);
 /// assert_eq!(p.quantities().len(), project::quantities(&DcMotor::default())?.len());
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
@@ -74,7 +79,7 @@ pub struct Project {
     pub a1: ProblemA1,
     /// Problem A-2.
     pub a2: ProblemA2,
-    /// Problem B-2, with B-1 in its field `b1_problem`.
+    /// Problem B-2, with B-1 in its field `b1_problem` (also [`Project::b1`]).
     pub b2: ProblemB2,
     /// Problem B-3.
     pub b3: ProblemB3,
@@ -83,27 +88,68 @@ pub struct Project {
 }
 
 impl Project {
-    /// Derives every problem for the motor.
+    /// Derives every problem for the motor, each once.
     ///
     /// # Errors
-    /// As the problem functions ([`a1`] … [`c1`]).
+    /// As the problem functions ([`a1`] … [`c1`]); the first failing
+    /// problem in the order B-1, B-2, A-1, A-2, B-3, C-1.
+    ///
+    /// # Examples
+    /// See [`Project`].
+    pub fn derive(m: &DcMotor) -> Result<Self, MotorError> {
+        let b2 = b2::b2_with(m, b1(m)?)?;
+        let a1 = a1(m)?;
+        let a2 = a2(m)?;
+        let b3 = b3::b3_with(m, &a1, &a2, &b2)?;
+        let c1 = c1::c1_with(m, &b2)?;
+        Ok(Project { a1, a2, b2, b3, c1 })
+    }
+
+    /// The same as [`Project::derive`] (the name of earlier versions).
+    ///
+    /// # Errors
+    /// As [`Project::derive`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project::Project, DcMotor};
+    /// let p = Project::new(&DcMotor::default())?;
+    /// assert_eq!(p.c1.runs.len(), 3);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     pub fn new(m: &DcMotor) -> Result<Self, MotorError> {
-        let b2 = b2(m)?;
-        Ok(Project {
-            a1: a1(m)?,
-            a2: a2(m)?,
-            b3: b3::b3_with(m, &b2)?,
-            c1: c1::c1_with(m, &b2)?,
-            b2,
-        })
+        Self::derive(m)
+    }
+
+    /// Problem B-1 (held by B-2, which builds on it).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project::{Damping, Project}, DcMotor};
+    /// let p = Project::derive(&DcMotor::default())?;
+    /// assert_eq!(p.b1().damping, Damping::Under);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
+    #[must_use]
+    pub fn b1(&self) -> &ProblemB1 {
+        &self.b2.b1_problem
     }
 
     /// Every quantity, problem by problem (A-1, A-2, B-1, B-2, B-3, C-1).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project::Project, DcMotor};
+    /// let qs = Project::derive(&DcMotor::default())?.quantities();
+    /// assert_eq!(qs[0].id, "000.A1.T_over_Jm");
+    /// assert!(qs.iter().any(|q| q.id == "000.C1.step_response"));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let mut out = self.a1.quantities();
         out.extend(self.a2.quantities());
-        out.extend(self.b2.b1_problem.quantities());
+        out.extend(self.b1().quantities());
         out.extend(self.b2.quantities());
         out.extend(self.b3.quantities());
         out.extend(self.c1.quantities());
@@ -126,5 +172,5 @@ impl Project {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn quantities(m: &DcMotor) -> Result<Vec<Quantity>, MotorError> {
-    Ok(Project::new(m)?.quantities())
+    Ok(Project::derive(m)?.quantities())
 }

@@ -20,9 +20,9 @@ use super::doc::{Block, Document, Figure, Section};
 use super::error::ReportError;
 use super::format::fmt_sig;
 use super::json::param_unit;
-use crate::exam::{Exam, ExamParams, Loop, Response};
-use crate::project::{self, C1Input};
-use crate::{DcMotor, MotorError, ParamName, Quantity, Value};
+use crate::exam::{Exam, Loop, Response};
+use crate::project::{C1Input, ProblemA1, ProblemA2, ProblemB1, ProblemB2, ProblemB3, ProblemC1};
+use crate::{DcMotor, MotorError, ParamName, Quantity, Study, Value};
 
 /// The file name [`write_report`](super::write_report) writes in its
 /// directory.
@@ -45,9 +45,7 @@ const TABLE_SERIES_MAX: usize = 10;
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn quantities(motor: &DcMotor) -> Result<Vec<Quantity>, MotorError> {
-    let mut qs = project::quantities(motor)?;
-    qs.extend(Exam::new(motor, &ExamParams::default())?.quantities());
-    Ok(qs)
+    Ok(Study::derive(motor)?.quantities().to_vec())
 }
 
 /// The sections in reading order: anchor and heading.
@@ -185,12 +183,27 @@ fn w_grid(t: f64) -> Vec<f64> {
     log_grid(10.0, 20.0 / t, 400)
 }
 
-/// The report as a [`Document`]: the motor, then one section per problem.
+/// The report as a [`Document`]: the motor, then one section per problem
+/// ([`Study::document`] for a study already derived).
 ///
 /// # Errors
 /// The errors of the derivations and of drawing the figures.
+///
+/// # Examples
+/// ```no_run
+/// let doc = zplane_motor::report::document(&zplane_motor::DcMotor::default())?;
+/// assert!(doc.sections.iter().any(|s| s.id == "B-3"));
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 pub fn document(motor: &DcMotor) -> Result<Document, MotorError> {
-    let qs = quantities(motor)?;
+    Study::derive(motor)?.document()
+}
+
+/// The report of a derived study: every table, equation and figure read
+/// from it, nothing derived again.
+pub(crate) fn document_of(study: &Study) -> Result<Document, MotorError> {
+    let (motor, project, exam) = (study.motor(), study.project(), study.exam());
+    let qs = study.quantities();
     let seed_motor = *motor == DcMotor::default();
     let mut doc = Document {
         title: "The DC-motor case study".to_string(),
@@ -198,7 +211,6 @@ pub fn document(motor: &DcMotor) -> Result<Document, MotorError> {
         sections: Vec::new(),
     };
     let t = motor.get_f64(ParamName::T);
-    let exam = Exam::new(motor, &ExamParams::default())?;
     let mut used = vec![false; qs.len()];
     for (id, title) in SECTIONS {
         let mut s = Section::new(id, title);
@@ -214,19 +226,19 @@ pub fn document(motor: &DcMotor) -> Result<Document, MotorError> {
             .filter(tabulated)
             .collect();
         match id {
-            "A-1" => a1(&mut s, motor)?,
-            "A-2" => a2(&mut s, motor)?,
-            "B-1" => b1(&mut s, motor)?,
-            "B-2" => b2(&mut s, motor)?,
-            "B-3" => b3(&mut s, motor, t)?,
+            "A-1" => a1(&mut s, &project.a1)?,
+            "A-2" => a2(&mut s, &project.a2)?,
+            "B-1" => b1(&mut s, project.b1())?,
+            "B-2" => b2(&mut s, &project.b2)?,
+            "B-3" => b3(&mut s, &project.b3, t)?,
             "C-1" => {}
-            "NSD" => nsd(&mut s, &exam),
-            "P1" => p1(&mut s, &exam, t)?,
-            "P2" => p2(&mut s, &exam),
-            "P3" => p3(&mut s, &exam, t)?,
-            "P4" => p4(&mut s, &exam, t)?,
-            "P5" => p5(&mut s, &exam, t)?,
-            "P6" => p6(&mut s, &exam, t)?,
+            "NSD" => nsd(&mut s, exam),
+            "P1" => p1(&mut s, exam, t)?,
+            "P2" => p2(&mut s, exam),
+            "P3" => p3(&mut s, exam, t)?,
+            "P4" => p4(&mut s, exam, t)?,
+            "P5" => p5(&mut s, exam, t)?,
+            "P6" => p6(&mut s, exam, t)?,
             _ => {}
         }
         if !mine.is_empty() {
@@ -234,7 +246,7 @@ pub fn document(motor: &DcMotor) -> Result<Document, MotorError> {
             s.quantities(mine);
         }
         if id == "C-1" {
-            c1(&mut s, motor, t)?;
+            c1(&mut s, &project.c1, t)?;
         }
         if !s.blocks.is_empty() {
             doc.sections.push(s);
@@ -313,8 +325,7 @@ fn intro(m: &DcMotor, seed_motor: bool) -> Vec<Block> {
     blocks
 }
 
-fn a1(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
-    let a = project::a1(m)?;
+fn a1(s: &mut Section, a: &ProblemA1) -> Result<(), MotorError> {
     s.text(
         "Method #1 holds the armature current over each sample period. Integrating \
          $J_m \\ddot\\theta = K_T i_a$ over one period gives the difference equations of the \
@@ -337,8 +348,7 @@ fn a1(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
     Ok(())
 }
 
-fn a2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
-    let a = project::a2(m)?;
+fn a2(s: &mut Section, a: &ProblemA2) -> Result<(), MotorError> {
     s.text(
         "Method #2 puts a zero-order hold in front of the RL circuit alone, \
          $\\frac{1 - e^{-sT}}{s} \\cdot \\frac{1}{L_p s + R_p}$, with the back EMF $e_b$ \
@@ -352,8 +362,7 @@ fn a2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
     Ok(())
 }
 
-fn b1(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
-    let b = project::b1(m)?;
+fn b1(s: &mut Section, b: &ProblemB1) -> Result<(), MotorError> {
     s.text(
         "With the back EMF in the loop the motor is a second-order system, \
          $s^2 + 2\\zeta\\omega_n s + \\omega_n^2$ with \
@@ -380,8 +389,7 @@ fn b1(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
     Ok(())
 }
 
-fn b2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
-    let b = project::b2(m)?;
+fn b2(s: &mut Section, b: &ProblemB2) -> Result<(), MotorError> {
     s.text(
         "Equations (4) and (5), Z-transformed, are the blocks of Fig. 4: the electrical block \
          $\\frac{I_a}{E_a - K_e \\Omega_m} = \\frac{B_1 z^{-1}}{1 - A_1 z^{-1}}$ and the \
@@ -393,8 +401,7 @@ fn b2(s: &mut Section, m: &DcMotor) -> Result<(), MotorError> {
     Ok(())
 }
 
-fn b3(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
-    let b = project::b3(m)?;
+fn b3(s: &mut Section, b: &ProblemB3, t: f64) -> Result<(), MotorError> {
     s.text(b.explanation);
     s.math(format!(
         "\\text{{cascade:}}\\quad \\frac{{\\Omega_m(z)}}{{E_a(z)}} = {:.6}",
@@ -420,8 +427,7 @@ fn b3(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
     Ok(())
 }
 
-fn c1(s: &mut Section, m: &DcMotor, t: f64) -> Result<(), MotorError> {
-    let c = project::c1(m)?;
+fn c1(s: &mut Section, c: &ProblemC1, t: f64) -> Result<(), MotorError> {
     s.heading("Responses");
     s.text(
         "Fig. 4 (the discrete model) and Fig. 5 (the continuous motor driven through a \

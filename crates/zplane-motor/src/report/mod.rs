@@ -34,6 +34,7 @@ mod json;
 mod mathml;
 mod table;
 
+pub(crate) use content::document_of;
 pub use content::{REPORT_FILE, document, quantities};
 pub use doc::{Block, Document, Figure, Section};
 pub use error::ReportError;
@@ -45,7 +46,7 @@ pub use table::{SEED_WIDTH, text_table};
 
 use std::path::{Path, PathBuf};
 
-use crate::{DcMotor, MotorError};
+use crate::{DcMotor, MotorError, Study};
 
 /// The report page for a motor, as HTML.
 ///
@@ -60,8 +61,7 @@ use crate::{DcMotor, MotorError};
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn render_html(motor: &DcMotor) -> Result<String, MotorError> {
-    let doc = document(motor)?;
-    Ok(render_document(&doc, *motor == DcMotor::default()).html)
+    Study::derive(motor)?.render_html()
 }
 
 /// Write the report page to `dir/index.html` (creating `dir` if needed) and
@@ -81,15 +81,7 @@ pub fn render_html(motor: &DcMotor) -> Result<String, MotorError> {
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn write_report(motor: &DcMotor, dir: &Path) -> Result<PathBuf, MotorError> {
-    let html = render_html(motor)?;
-    let io = |p: &Path, e: std::io::Error| ReportError::Io {
-        path: p.display().to_string(),
-        message: e.to_string(),
-    };
-    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
-    let path = dir.join(REPORT_FILE);
-    std::fs::write(&path, html).map_err(|e| io(&path, e))?;
-    Ok(path)
+    Study::derive(motor)?.write_report(dir)
 }
 
 /// Every coefficient by name as JSON: the document of `zplane motor --json`
@@ -106,5 +98,5 @@ pub fn write_report(motor: &DcMotor, dir: &Path) -> Result<PathBuf, MotorError> 
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn json(motor: &DcMotor) -> Result<serde_json::Value, MotorError> {
-    Ok(quantities_json(motor, &quantities(motor)?))
+    Ok(Study::derive(motor)?.json())
 }
