@@ -87,7 +87,13 @@ fn check<D: Domain, C: zplane_poly::FieldCoeff + ToComplex>(
                     grid[i]
                 )));
             };
-            let bound = pm_at(a).abs().max(pm_at(b).abs());
+            // Where the phase of G passes 0 between the samples, the margin
+            // wraps from 180 to -180 inside the step, and the true |pm| is
+            // 180 (-0.75/(z^2 + 0.6z + 0.25) at T = 0.1: G is real positive
+            // at its crossover, 18.7549 rad/s by mpmath findroot).
+            let (pa, pb) = (pm_at(a), pm_at(b));
+            let wraps = (pa > 90.0 && pb < -90.0) || (pa < -90.0 && pb > 90.0);
+            let bound = if wraps { 180.0 } else { pa.abs().max(pb.abs()) };
             prop_assert!(pm.abs() <= bound + 1e-6, "{g:?}: pm {pm}, scan {bound} at {}", grid[i]);
         }
     }
