@@ -10,8 +10,9 @@
 # of the test profile (opt-level 1 for the workspace, 2 for the dependencies,
 # no debug info for them), so the dependencies compiled by
 # `cargo test --workspace` just before are reused instead of built a second
-# time; only pyo3 (its extension-module feature) and the workspace crates
-# that differ are compiled again.
+# time: pyo3 (its extension-module feature, the venv's interpreter) and the
+# extension are compiled again, and any dependency whose features differ
+# between the workspace's test build and this package's own.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"

@@ -61,7 +61,9 @@ where
     fn criteria(&self) -> Vec<CriterionTuple> {
         stab::TestReport::criteria(self)
             .iter()
-            .map(|c| (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds()))
+            .map(|c| {
+                (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds())
+            })
             .collect()
     }
 }

@@ -4,6 +4,7 @@ interpreter — every failure is a ZplaneError."""
 
 from fractions import Fraction
 import json
+import math
 import os
 import pathlib
 import subprocess
@@ -142,16 +143,40 @@ def test_c2d_routes_agree_with_the_command_and_python_control(n, d, T):
     ref = control.sample_system(control.tf(num, den), T, method="zoh")
     found.append((list(ref.num[0][0]), list(ref.den[0][0])))
     # The planned route is exact where it can be: the numeric route and the
-    # command agree with it closely. scipy's expm route loses digits when
-    # G(z) is small against the state matrix's entries (0.01/s^4 at T = 0.01:
-    # |G| ~ 1e-8, relative error 1.6e-7), so python-control gets a looser
-    # bound, still far below what a wrong formula would give.
+    # command agree with it closely. python-control goes through a state
+    # space and back (ss2tf), which loses digits where the discrete poles
+    # e^{pT} cluster (a k-fold cluster perturbs like eps^(1/k): 0.01/s^4 at
+    # T = 0.01 is off by 1e-5 relative, where the exact route matches the
+    # closed form T^4 (z^3 + 11z^2 + 11z + 1)/(24 (z - 1)^4) of
+    # test_c2d_of_a_power_of_s; s^3 + 0.01 at T = 0.01, its images 0.004
+    # apart, by 3e-6; s^4 - 0.01 at T = 0.05, 0.022 apart, by 3e-6): it is
+    # compared where the images are 0.01 or more apart, to 1e-4 relative,
+    # far below the O(1) error of a wrong formula.
+    images = np.exp(np.roots(den) * T)
+    apart = all(abs(a - b) >= 0.01 for i, a in enumerate(images) for b in images[i + 1:])
     for z in np.exp(1j * np.array([0.9, 1.7, 2.6])):
         fast_v, planned_v, cli_v, ref_v = [value_at(a, b, z) for a, b in found]
         scale = abs(planned_v)
         assert abs(fast_v - planned_v) <= 1e-9 * scale, (z, fast_v, planned_v)
         assert abs(cli_v - planned_v) <= 1e-9 * scale, (z, cli_v, planned_v)
-        assert abs(ref_v - planned_v) <= 1e-5 * scale, (z, ref_v, planned_v)
+        if apart:
+            assert abs(ref_v - planned_v) <= 1e-4 * scale, (z, ref_v, planned_v)
+
+
+@pytest.mark.parametrize("k", [1, 2, 3, 4, 5])
+def test_c2d_of_a_power_of_s(k):
+    # ZOH of 1/s^k: (1 - z^-1) Z{t^k/k!} = T^k A_k(z) / (k! (z - 1)^k) with
+    # A_k the Eulerian polynomial (A_1 = 1, A_2 = z + 1, A_3 = z^2 + 4z + 1,
+    # A_4 = z^3 + 11z^2 + 11z + 1, A_5 = z^4 + 26z^3 + 66z^2 + 26z + 1; the
+    # closed form of sum n^k z^-n). Float input (the numeric route) and
+    # text (the exact route), at T = 0.01.
+    eulerian = {1: [1], 2: [1, 1], 3: [1, 4, 1], 4: [1, 11, 11, 1], 5: [1, 26, 66, 26, 1]}
+    T = 0.01
+    for G in (zplane.tf([1.0], [1.0] + [0.0] * k), zplane.tf(f"1/s^{k}")):
+        num, den = zplane.c2d(G, T).to_f64()
+        for z in np.exp(1j * np.array([0.9, 1.7, 2.6])):
+            want = T**k * np.polyval(eulerian[k], z) / (math.factorial(k) * (z - 1) ** k)
+            assert abs(value_at(num, den, z) - want) <= 1e-12 * abs(want)
 
 
 alphabet = st.sampled_from(list("zsw^+-*/().0123456789 K,eExp") + ["exp(", "sqrt(", "z^-1", "\x00", "é"])
