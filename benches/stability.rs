@@ -99,11 +99,18 @@ fn near(n: usize) -> Poly<Q> {
     &poly(n - 1) * &Poly::from_roots(&[r])
 }
 
-/// One run on the development machine (2 shared cores): inside/100 4.8 ms,
-/// inside/1000 9.3 s (the fixed-point recursion needs some 4000 bits there;
-/// the aim of 1 s is not met), one_outside_by_1e-30/100 11.8 ms. The SymPy
-/// peer (`stability_verdict_sympy.py 100`) had not finished degree 100
-/// after 150 s in the same window.
+/// One run on the development machine (2 cores shared with other builds),
+/// release profile: inside/100 4.2 ms, inside/1000 458 ms,
+/// one_outside_by_1e-30/100 5.96 ms, one_outside_by_1e-30/1000 507 ms (before
+/// the square-free count: 4.8 ms, 9.3 s, 11.8 ms, not run). At degree 1000 the
+/// time is the square-free decomposition (Yun over the integers, its first
+/// modular gcd of degree 1000 and 934 the most of it) and the float recursion
+/// that abstains first (some 0.1 s); the factors (degree at most 45) are
+/// certified in about a millisecond. The SymPy peer in the same window
+/// (`stability_verdict_sympy.py 100`, then `1000`): degree 100 `count_roots`
+/// 0.07 s (inside) and 69 s (one outside), `nroots(n=60)` 143 s and 132 s,
+/// both verdicts agreeing; degree 1000 had not finished its first step
+/// (`count_roots` of the stable polynomial) after 2400 s.
 fn verdict(c: &mut Criterion) {
     let mut g = c.benchmark_group("stability_verdict");
     g.sample_size(10);

@@ -47,7 +47,8 @@ fn charge(w: u64) -> bool {
 /// Runs `f` with a budget of `units` work units for the series arithmetic
 /// (one unit is one product of two 64-bit words of the rational
 /// coefficients, summed over the coefficient products of each series
-/// product and quotient): `(f's value, whether the budget ran out)`. Once it has run
+/// product and quotient and the divisions of each row's normalisation):
+/// `(f's value, whether the budget ran out)`. Once it has run
 /// out, every product and quotient is `O(ε^k)`, unknown, without being
 /// computed, so the recursion ends quickly with an undecided sign; its
 /// count must then be discarded.
@@ -303,6 +304,25 @@ impl WorkCoeff for Eps {
             })
             .min_by_key(|(v, _)| *v);
         let Some((v, a)) = lead else { return };
+        // Each division reduces a fraction: charged like a product.
+        let wa = words(&a);
+        let cost: u64 = row
+            .iter()
+            .map(|x| match x {
+                Eps::Series { c, .. } => c.iter().map(|t| words(t) * wa).sum(),
+                _ => 0,
+            })
+            .sum();
+        if !charge(cost) {
+            for x in row.iter_mut() {
+                *x = match x {
+                    Eps::Zero => Eps::Zero,
+                    Eps::Small(k) => Eps::Small(*k - v),
+                    Eps::Series { v: w, .. } => Eps::Small(*w - v),
+                };
+            }
+            return;
+        }
         for x in row.iter_mut() {
             *x = match std::mem::replace(x, Eps::Zero) {
                 Eps::Zero => Eps::Zero,

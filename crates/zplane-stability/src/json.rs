@@ -8,6 +8,14 @@ use crate::table::Table;
 use crate::verdict::{Criterion, Verdict};
 
 /// The verdict as JSON: `{"verdict", "outside", "on_boundary"}` (counts null when unknown).
+///
+/// # Examples
+/// ```
+/// use zplane_stability::{json::verdict_json, Verdict};
+/// let v = verdict_json(&Verdict::Unstable { outside: 1, on_boundary: 0 });
+/// assert_eq!(v, serde_json::json!({ "verdict": "unstable", "outside": 1, "on_boundary": 0 }));
+/// assert!(verdict_json(&Verdict::Conditional)["outside"].is_null());
+/// ```
 #[must_use]
 pub fn verdict_json(v: &Verdict) -> Value {
     let mut o =

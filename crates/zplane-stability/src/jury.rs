@@ -379,6 +379,15 @@ impl<C: StabCoeff> JuryTable<C> {
     }
 
     /// The polynomial as given.
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// assert_eq!(j.poly(), &p);
+    /// ```
     #[must_use]
     pub fn poly(&self) -> &Poly<C> {
         &self.poly
@@ -402,6 +411,15 @@ impl<C: StabCoeff> JuryTable<C> {
     }
 
     /// Whether rows were scaled by positive factors (large degrees).
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// assert!(!j.scaled());
+    /// ```
     #[must_use]
     pub fn scaled(&self) -> bool {
         self.scaled
@@ -441,12 +459,32 @@ impl<C: StabCoeff> JuryTable<C> {
     }
 
     /// The verdict.
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// assert_eq!(j.verdict(), &zplane_stability::Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn verdict(&self) -> &Verdict {
         &self.verdict
     }
 
     /// The array in the textbook's layout: rows 1, 2, …, 2n - 3.
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let t = j.table();
+    /// assert_eq!(t.rows[0].label, "row 1");
+    /// assert_eq!(t.rows[0].cells.len(), 3);
+    /// ```
     #[must_use]
     pub fn table(&self) -> Table {
         let mut rows = Vec::new();
@@ -489,6 +527,17 @@ impl<C: StabCoeff> JuryTable<C> {
     }
 
     /// `{"table": …, "conditions": [{text, detail, holds}], "verdict": …}`.
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let v = j.to_json();
+    /// assert_eq!(v["verdict"], "stable");
+    /// assert_eq!(v["outside"], 0);
+    /// ```
     #[must_use]
     pub fn to_json(&self) -> serde_json::Value {
         crate::json::test_json(
@@ -577,7 +626,7 @@ mod limit_work_tests {
         let took = start.elapsed();
         eprintln!("limit method stopped after {took:?}");
         assert!(matches!(e, StabilityError::WorkLimit { test: "jury", .. }), "{e}");
-        assert!(e.to_string().contains("work limit of 10^9 word products"), "{e}");
+        assert!(e.to_string().contains("work limit of 10^8 word products"), "{e}");
         assert!(took < std::time::Duration::from_secs(60), "{took:?}");
         // A small case still completes: (z - 1/2)(z + 1/3), both inside.
         let p: Poly<Q> = "(z - 0.5)(z + 1/3)".parse().unwrap();

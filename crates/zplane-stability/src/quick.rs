@@ -104,6 +104,10 @@ fn certified_or_square_free(q: &Poly<Q>) -> Result<Verdict, StabilityError> {
 
 /// The limit of [`table_work_bits`] for building exact tables on request:
 /// `2^28` bits (some 80 million decimal digits of entries).
+///
+/// ```
+/// assert_eq!(zplane_stability::MAX_TABLE_WORK_BITS, 1 << 28);
+/// ```
 pub const MAX_TABLE_WORK_BITS: u128 = 1 << 28;
 
 /// An estimate of the total size in bits of the exact stability tables of
@@ -135,6 +139,10 @@ pub fn table_work_bits(p: &Poly<Q>) -> u128 {
 /// `4 · 10^6`, about 5 s of tables and regions on the reference machine
 /// (2 cores; `z^n + K z^3 + 0.5 z + 0.1` with all three tests: 8 s at
 /// `n = 40`, weighted estimate 5.8 · 10^6; 2.2 s at `n = 30`, 1.8 · 10^6).
+///
+/// ```
+/// assert_eq!(zplane_stability::MAX_SYM_TABLE_WORK, 4_000_000);
+/// ```
 pub const MAX_SYM_TABLE_WORK: u128 = 4_000_000;
 
 /// An estimate of the work of the symbolic tables (and their regions) of a

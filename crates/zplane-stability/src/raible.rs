@@ -38,6 +38,10 @@ use crate::verdict::{
 };
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
+///
+/// ```
+/// assert_eq!(zplane_stability::TEXTBOOK_MAX_DEGREE, 12);
+/// ```
 pub const TEXTBOOK_MAX_DEGREE: usize = 12;
 
 /// Raible's array of a polynomial, its criteria and verdict.

@@ -701,42 +701,122 @@ fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterio
 
 impl<C: StabCoeff> RouthTable<C> {
     /// The polynomial tabled: the w-polynomial for [`routh_z`], the input for [`routh`].
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert_eq!(t.poly(), &p);
+    /// ```
     #[must_use]
     pub fn poly(&self) -> &Poly<C> {
         &self.poly
     }
 
     /// The polynomial in z, for [`routh_z`].
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` (roots ±1/2) through `z = (1 + w)/(1 - w)`; `(z + 1)(z - 0.5)`
+    /// has a root at `z = -1` and `(z - 1)(z - 0.5)` one at `z = 1`, `w = 0`.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::routh_z;
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let t = routh_z(&p).unwrap();
+    /// assert_eq!(t.z_poly(), Some(&p));
+    /// let s: Poly<Q> = "s + 1".parse().unwrap();
+    /// assert_eq!(zplane_stability::routh(&s).unwrap().z_poly(), None);
+    /// ```
     #[must_use]
     pub fn z_poly(&self) -> Option<&Poly<C>> {
         self.z_poly.as_ref()
     }
 
     /// Roots at `z = -1` (the degree lost by the w-polynomial).
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` (roots ±1/2) through `z = (1 + w)/(1 - w)`; `(z + 1)(z - 0.5)`
+    /// has a root at `z = -1` and `(z - 1)(z - 0.5)` one at `z = 1`, `w = 0`.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::routh_z;
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let t = routh_z(&p).unwrap();
+    /// assert_eq!(t.minus_one_roots(), 0);
+    /// let q: Poly<Q> = "(z + 1)(z - 0.5)".parse().unwrap();
+    /// assert_eq!(routh_z(&q).unwrap().minus_one_roots(), 1);
+    /// ```
     #[must_use]
     pub fn minus_one_roots(&self) -> usize {
         self.minus_one_roots
     }
 
     /// Roots at the origin of the tabled polynomial (`s = 0`, or `z = 1`).
+    ///
+    /// # Examples
+    /// `z^2 - 0.25` (roots ±1/2) through `z = (1 + w)/(1 - w)`; `(z + 1)(z - 0.5)`
+    /// has a root at `z = -1` and `(z - 1)(z - 0.5)` one at `z = 1`, `w = 0`.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::routh_z;
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let t = routh_z(&p).unwrap();
+    /// assert_eq!(t.zero_roots(), 0);
+    /// let q: Poly<Q> = "(z - 1)(z - 0.5)".parse().unwrap();
+    /// assert_eq!(routh_z(&q).unwrap().zero_roots(), 1);
+    /// ```
     #[must_use]
     pub fn zero_roots(&self) -> usize {
         self.zero_roots
     }
 
     /// Whether rows were scaled by positive factors (large exact degrees).
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert!(!t.scaled());
+    /// ```
     #[must_use]
     pub fn scaled(&self) -> bool {
         self.scaled
     }
 
     /// The first column, top to bottom (through auxiliary rows).
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// let col: Vec<String> = t.first_column().iter().map(|c| c.to_string()).collect();
+    /// assert_eq!(col, ["1", "1", "-6", "8"]);
+    /// ```
     #[must_use]
     pub fn first_column(&self) -> Vec<C> {
         first_column(&self.segment).iter().map(|(_, e)| C::from_work(e)).collect()
     }
 
     /// Sign changes down the first column, when every sign is decided.
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert_eq!(t.sign_changes(), Some(2));
+    /// ```
     #[must_use]
     pub fn sign_changes(&self) -> Option<usize> {
         let col = first_column(&self.segment);
@@ -756,6 +836,19 @@ impl<C: StabCoeff> RouthTable<C> {
     }
 
     /// The auxiliary polynomials of the rows of zeros, in order.
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert!(t.aux_polys().is_empty());
+    /// // (s + 1)(s^2 + 1): the s^1 row vanishes; its auxiliary row is s^2 + 1.
+    /// let q: Poly<Q> = "s^3 + s^2 + s + 1".parse().unwrap();
+    /// assert_eq!(zplane_stability::routh(&q).unwrap().aux_polys().len(), 1);
+    /// ```
     #[must_use]
     pub fn aux_polys(&self) -> Vec<String> {
         let mut out = Vec::new();
@@ -768,18 +861,48 @@ impl<C: StabCoeff> RouthTable<C> {
     }
 
     /// Criteria "no sign change in the first column", entry by entry.
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert!(t.criteria().iter().any(|c| c.holds() == Some(false)));
+    /// ```
     #[must_use]
     pub fn criteria(&self) -> &[Criterion<C::Work>] {
         &self.criteria
     }
 
     /// The verdict.
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert_eq!(t.verdict(), &zplane_stability::Verdict::Unstable { outside: 2, on_boundary: 0 });
+    /// ```
     #[must_use]
     pub fn verdict(&self) -> &Verdict {
         &self.verdict
     }
 
     /// The table in the textbook's layout: one row per power, labelled `w^3`, …
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// assert_eq!(t.table().rows[0].label, "s^3");
+    /// ```
     #[must_use]
     pub fn table(&self) -> Table {
         let v = var_name(self.poly.var());
@@ -805,6 +928,18 @@ impl<C: StabCoeff> RouthTable<C> {
     }
 
     /// `{"w_poly", "table", "conditions", "sign_changes", "verdict", …}`.
+    ///
+    /// # Examples
+    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
+    /// two sign changes, two roots in the right half plane.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
+    /// let t = zplane_stability::routh(&p).unwrap();
+    /// let v = t.to_json();
+    /// assert_eq!(v["sign_changes"], 2);
+    /// assert_eq!(v["verdict"], "unstable");
+    /// ```
     #[must_use]
     pub fn to_json(&self) -> serde_json::Value {
         let mut extra = serde_json::json!({

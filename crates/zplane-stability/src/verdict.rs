@@ -123,6 +123,15 @@ impl Verdict {
     }
 
     /// The verdict for exact counts, given whether a boundary root is repeated.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_stability::{Count, Verdict};
+    /// let c = Count { outside: 0, on_boundary: 2 };
+    /// assert_eq!(Verdict::from_count(c, false), Verdict::Marginal { on_boundary: 2 });
+    /// assert_eq!(Verdict::from_count(c, true), Verdict::Unstable { outside: 0, on_boundary: 2 });
+    /// assert_eq!(Verdict::from_count(Count::default(), false), Verdict::Stable);
+    /// ```
     #[must_use]
     pub fn from_count(c: Count, repeated_boundary_root: bool) -> Self {
         if c.outside > 0 || (c.on_boundary > 0 && repeated_boundary_root) {
@@ -161,6 +170,13 @@ impl fmt::Display for Verdict {
 }
 
 /// Root counts with multiplicity.
+///
+/// # Examples
+/// ```
+/// use zplane_stability::{Count, Verdict};
+/// let c = Count { outside: 1, on_boundary: 0 };
+/// assert_eq!(Verdict::from_count(c, false).outside(), Some(c.outside));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Count {
     /// Outside the unit circle (open right half plane).
@@ -206,6 +222,15 @@ impl<W: WorkCoeff> Criterion<W> {
     }
 
     /// The criterion in LaTeX.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// assert!(j.criteria()[0].latex().contains("P(1)"));
+    /// ```
     #[must_use]
     pub fn latex(&self) -> &str {
         &self.latex
@@ -268,12 +293,33 @@ impl<W: WorkCoeff> Criterion<W> {
     }
 
     /// How the criterion's quantity was decided.
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::Decision;
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// assert_eq!(j.criteria()[0].decision(), Decision::Positive);
+    /// ```
     #[must_use]
     pub fn decision(&self) -> Decision {
         self.decision
     }
 
     /// `{"text", "detail", "holds"}` for JSON output (`holds` null when undecided).
+    ///
+    /// # Examples
+    /// Example 4.5.5 at `K = 2`: `P(1) = 1 + 0.6 + 0.4 = 2` (by hand).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+    /// let j = zplane_stability::jury(&p).unwrap();
+    /// let v = j.criteria()[0].to_json();
+    /// assert_eq!(v["text"], "P(1) > 0");
+    /// assert_eq!(v["holds"], true);
+    /// ```
     #[must_use]
     pub fn to_json(&self) -> serde_json::Value {
         serde_json::json!({ "text": self.text, "detail": self.detail, "holds": self.holds() })
@@ -373,11 +419,11 @@ pub(crate) fn singular_count(
 }
 
 /// The work budget of each run of the limit method's recursion, in the
-/// units of [`crate::eps::with_budget`] (products of 64-bit words): `10^9`,
-/// a few seconds (the series' rational coefficients grow with every level:
-/// degree 10 with 16 terms took 1.9 s and degree 20 with 4 terms 6 s in the
-/// test profile before the budget).
-pub(crate) const MAX_EPS_WORK: u64 = 1_000_000_000;
+/// units of [`crate::eps::with_budget`] (products of 64-bit words): `10^8`,
+/// about two seconds in the test profile (10^9 took 21 s at degree 40; the
+/// series' rational coefficients grow with every level: degree 10 with 16
+/// terms took 1.9 s and degree 20 with 4 terms 6 s before the budget).
+pub(crate) const MAX_EPS_WORK: u64 = 100_000_000;
 
 /// Jury's limit method for a singular Schur–Cohn table: roots strictly outside
 /// stay outside under `z → (1 + ε) z` and the boundary roots move inside; under
@@ -403,7 +449,7 @@ pub(crate) fn limit_count(
                     test,
                     what: format!(
                         "the singular table's z -> (1 ± ε)z limit at degree {n} with {prec} series \
-                         terms ran past the limit-method work limit of 10^9 word products; no \
+                         terms ran past the limit-method work limit of 10^8 word products; no \
                          pair of circles 1 ± 2^-k (k = 8, 16, 32, 64) decided the count either"
                     ),
                 });
