@@ -2,7 +2,7 @@
 //! coefficient as a text table, as JSON by name, or the HTML report.
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
-use zplane::motor::{DcMotor, MotorError, Quantity, Study, Value, report};
+use zplane::motor::{DcMotor, MotorError, Study, report};
 
 use crate::Output;
 use crate::error::CliError;
@@ -65,20 +65,10 @@ fn motor_err_for(e: MotorError, m: &ArgMatches) -> CliError {
     motor_err(e)
 }
 
-/// Refuses derived quantities that are not finite: parameters far from the
-/// seeds' make some derivations overflow (`--set T=1000` makes `e^{-T/τ}`
-/// underflow and divide by zero), and NaN or infinity in a table is not an
-/// answer.
-fn check_finite(qs: &[Quantity], m: &ArgMatches) -> Result<(), CliError> {
-    let finite = |v: &Value| match v {
-        Value::Real(x) => x.is_finite(),
-        Value::Complex { re, im } => re.is_finite() && im.is_finite(),
-        Value::Coeffs { values, .. } | Value::Series(values) => {
-            values.iter().all(|x| x.is_finite())
-        }
-        _ => true,
-    };
-    let bad: Vec<&str> = qs.iter().filter(|q| !finite(&q.value)).map(|q| q.name.as_str()).collect();
+/// Refuses derived quantities that are not finite ([`Study::not_finite`]):
+/// NaN or infinity in a table is not an answer.
+fn check_finite(study: &Study, m: &ArgMatches) -> Result<(), CliError> {
+    let bad = study.not_finite();
     if bad.is_empty() {
         return Ok(());
     }
@@ -118,7 +108,7 @@ fn motor(m: &ArgMatches) -> Result<DcMotor, CliError> {
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let motor = motor(m)?;
     let study = Study::derive(&motor).map_err(|e| motor_err_for(e, m))?;
-    check_finite(study.quantities(), m)?;
+    check_finite(&study, m)?;
     if let Some(dir) = m.get_one::<String>("out") {
         let target = std::path::Path::new(dir).join(report::REPORT_FILE);
         if target.exists() && !m.get_flag("force") {

@@ -26,6 +26,27 @@ pub enum Value {
     Series(Vec<f64>),
 }
 
+impl Value {
+    /// Whether every number of the value is finite (no NaN, no infinity).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::Value;
+    /// assert!(Value::Complex { re: 0.5, im: -0.25 }.is_finite());
+    /// assert!(!Value::Series(vec![1.0, f64::NAN]).is_finite());
+    /// ```
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        match self {
+            Value::Real(x) => x.is_finite(),
+            Value::Complex { re, im } => re.is_finite() && im.is_finite(),
+            Value::Coeffs { values, .. } | Value::Series(values) => {
+                values.iter().all(|x| x.is_finite())
+            }
+        }
+    }
+}
+
 /// What the seed prints for a quantity, and whether it agrees with the
 /// derived value.
 #[derive(Debug, Clone, PartialEq)]

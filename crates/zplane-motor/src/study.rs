@@ -30,7 +30,7 @@ use crate::{DcMotor, MotorError, Quantity};
 /// assert!((s.project().b1().omega_n - 551.2494617).abs() < 1e-6);
 /// assert_eq!(s.exam().nsd.a1, s.project().b1().expm.phi[0][0]);
 /// let wn = s.quantities().iter().find(|q| q.name == "B1.wn").unwrap();
-/// assert_eq!(s.json()["quantities"]["B1.wn"]["id"], wn.id.as_str());
+/// assert_eq!(s.json()["quantities"]["B1.wn"]["id"], wn.id);
 /// assert!(s.text_table().lines().any(|l| l.starts_with("B1.wn ")));
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
@@ -118,13 +118,31 @@ impl Study {
     /// ```
     /// use zplane_motor::{DcMotor, Study};
     /// let s = Study::derive(&DcMotor::default())?;
-    /// assert_eq!(s.quantities().first().map(|q| q.id.as_str()), Some("000.A1.T_over_Jm"));
+    /// assert_eq!(s.quantities().first().map(|q| q.id), Some("000.A1.T_over_Jm"));
     /// assert!(s.quantities().iter().any(|q| q.id.starts_with("001.P6")));
     /// # Ok::<(), zplane_motor::MotorError>(())
     /// ```
     #[must_use]
     pub fn quantities(&self) -> &[Quantity] {
         &self.quantities
+    }
+
+    /// The names of the quantities whose values are not finite (NaN or
+    /// infinite): parameters far from the seeds' can make a derivation
+    /// overflow (`T = 1000` s underflows `e^{-T R_p/L_p}` and divides by
+    /// zero), and such a value is no answer. Empty for the seeds' motor.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{DcMotor, ParamName, Study};
+    /// assert!(Study::derive(&DcMotor::default())?.not_finite().is_empty());
+    /// let far = DcMotor::default().with(ParamName::T, "1000".parse().unwrap());
+    /// assert!(Study::derive(&far)?.not_finite().contains(&"B2.W_over_Ia.b0"));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
+    #[must_use]
+    pub fn not_finite(&self) -> Vec<&str> {
+        self.quantities.iter().filter(|q| !q.value.is_finite()).map(|q| q.name.as_str()).collect()
     }
 
     /// The aligned text table of every quantity (`zplane motor`), as
