@@ -1,17 +1,19 @@
 //! The DC-motor case study of the seeds: every derived quantity by name,
-//! the text table, and the self-contained HTML report.
+//! the text table, and the self-contained HTML report, all read from one
+//! study derived when the motor is made.
 
 use pyo3::prelude::*;
-use zplane::motor::{DcMotor, report};
+use zplane::motor::{DcMotor, Study};
 
 use crate::convert;
 use crate::errors;
 
 /// The motor of the seeds, with parameters changed by name (`Rp`, `Lp`,
-/// `Kt`, `Ke`, `Jm`, `T`; values as exact decimal strings or numbers).
+/// `Kt`, `Ke`, `Jm`, `T`; values as exact decimal strings or numbers), and
+/// its case study derived once: the JSON, the table and the report read it.
 #[pyclass(module = "zplane", frozen)]
 pub(crate) struct Motor {
-    m: DcMotor,
+    study: Study,
 }
 
 #[pymethods]
@@ -31,7 +33,23 @@ impl Motor {
                     m.set(&name, &value).map_err(|e| errors::err(e.to_string()))?;
                 }
             }
-            Ok(Motor { m })
+            let study = Study::derive(&m).map_err(|e| errors::err(e.to_string()))?;
+            let bad = study.not_finite();
+            if !bad.is_empty() {
+                let shown: Vec<&str> = bad.iter().take(3).copied().collect();
+                return Err(errors::err(format!(
+                    "{} derived quantities are not finite ({}{}): the derivation overflows; \
+                     expected parameters closer to the seeds' motor",
+                    bad.len(),
+                    shown.join(", "),
+                    if bad.len() > 3 {
+                        format!(" and {} more", bad.len() - 3)
+                    } else {
+                        String::new()
+                    }
+                )));
+            }
+            Ok(Motor { study })
         })
     }
 
@@ -40,23 +58,17 @@ impl Motor {
     /// `text`, `latex`, `unit`, `seed` with `printed`, `agrees`, `note`),
     /// `digits`, `seed_motor`.
     fn to_json<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        errors::guard(|| {
-            let v = report::json(&self.m).map_err(|e| errors::err(e.to_string()))?;
-            convert::json(py, &v)
-        })
+        errors::guard(|| convert::json(py, &self.study.json()))
     }
 
     /// The text table of the command's `motor`.
     fn table(&self) -> PyResult<String> {
-        errors::guard(|| {
-            let qs = report::quantities(&self.m).map_err(|e| errors::err(e.to_string()))?;
-            Ok(report::text_table(&qs))
-        })
+        errors::guard(|| Ok(self.study.text_table()))
     }
 
     /// The self-contained HTML report (typeset formulas, figures inline).
     fn report_html(&self) -> PyResult<String> {
-        errors::guard(|| report::render_html(&self.m).map_err(|e| errors::err(e.to_string())))
+        errors::guard(|| self.study.render_html().map_err(|e| errors::err(e.to_string())))
     }
 
     fn __repr__(&self) -> String {

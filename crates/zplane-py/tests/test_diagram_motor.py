@@ -59,3 +59,21 @@ def test_motor_set_changes_parameters():
     assert rel_close(by_id["000.A2.Rp_over_Lp"]["value"], 5.2 / 0.0043, 1e-12)
     with pytest.raises(zplane.ZplaneError):
         zplane.motor(Xx="1")
+
+
+def test_motor_views_show_the_same_numbers():
+    # One study backs the JSON, the table and the report: the table's row of
+    # B1.wn prints the JSON's text of it (golden 000.B1.wn = 551.2494617).
+    m = zplane.motor()
+    wn = m.quantities["B1.wn"]
+    assert rel_close(wn["value"], 551.2494617, 1e-9)
+    row = next(line for line in m.table().splitlines() if line.startswith("B1.wn "))
+    assert wn["text"] in row
+    assert m.to_json()["quantities"]["B1.wn"] == wn
+
+
+def test_motor_that_overflows_is_an_error_not_nan():
+    # T = 1000 s: e^{-T Rp/Lp} underflows and B-2 divides by it; the study
+    # refuses the values that are not finite, as `zplane motor --set T=1000`.
+    with pytest.raises(zplane.ZplaneError, match="not finite"):
+        zplane.motor(T="1000")

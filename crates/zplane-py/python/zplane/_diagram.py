@@ -9,9 +9,11 @@ Reduction = _zplane.Reduction
 
 
 class Motor:
-    """The DC-motor case study of the seeds (project A-1..A-4, exam B-1..C-2),
-    with parameters changed by name: ``Motor(Rp="5.2")``. Values given as
-    strings are exact decimals.
+    """The DC-motor case study of the seeds (the project's A-1..C-1, the
+    exam's problems 1-6), with parameters changed by name:
+    ``Motor(Rp="5.2")``. Values given as strings are exact decimals. The
+    study is derived once, when the motor is made; ``quantities``,
+    ``table()`` and ``report_html()`` all read it.
 
     ``quantities`` maps each derived quantity's name (``"A2.b1"``,
     ``"B3.wn"``) to a dict with ``value`` (float or list), ``text``,
