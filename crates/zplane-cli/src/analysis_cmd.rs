@@ -12,7 +12,6 @@ use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
 use zplane::poly::coeff::q_to_f64;
 use zplane::poly::{Complex64, Q, Var};
-use zplane::tf::analysis::invz::power_series;
 use zplane::tf::analysis::{
     BreakKind, FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
 };
@@ -23,14 +22,6 @@ use crate::{Output, input, json, layout, num};
 use zplane::tf::Period;
 use zplane::tf::any::render::ratio_text;
 use zplane::tf::any::{AnyTf, Plane};
-
-fn expr_arg(help: &'static str) -> Arg {
-    Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
-}
-
-fn period_arg(help: &'static str) -> Arg {
-    Arg::new("T").long("T").value_name("T").allow_hyphen_values(true).help(help)
-}
 
 /// Most samples `--n` asks for (the table of 100,000 samples is ~3 MB of text).
 pub(crate) const MAX_SAMPLES: u32 = 100_000;
@@ -60,8 +51,10 @@ fn svg_arg(what: &'static str) -> Arg {
 pub(crate) fn command_step() -> Command {
     Command::new("step")
         .about("Step response of a pulse transfer function: samples, closed form, figures of merit")
-        .arg(expr_arg("rational function of z, e.g. \"0.1/(z - 0.9)\""))
-        .arg(period_arg("sample period in seconds: gives times t, rise and settling time in s"))
+        .arg(input::expr_arg("expr", "EXPR", "rational function of z, e.g. \"0.1/(z - 0.9)\""))
+        .arg(input::period_arg(
+            "sample period in seconds: gives times t, rise and settling time in s",
+        ))
         .arg(n_arg())
         .arg(
             Arg::new("exact")
@@ -76,7 +69,7 @@ pub(crate) fn command_step() -> Command {
 pub(crate) fn command_invz() -> Command {
     Command::new("invz")
         .about("Inverse Z-transform in closed form, with the first samples by long division")
-        .arg(expr_arg("Y(z), e.g. \"0.1z/((z - 1)(z - 0.9))\""))
+        .arg(input::expr_arg("expr", "EXPR", "Y(z), e.g. \"0.1z/((z - 1)(z - 0.9))\""))
         .arg(n_arg())
         .arg(input::param_arg())
 }
@@ -85,7 +78,7 @@ pub(crate) fn command_invz() -> Command {
 pub(crate) fn command_rlocus() -> Command {
     Command::new("rlocus")
         .about("Root locus of 1 + K L(z) = 0: asymptotes, break points, unit-circle crossings")
-        .arg(expr_arg("open loop L(z), e.g. \"z/((z - 1)(z - 0.368))\""))
+        .arg(input::expr_arg("expr", "EXPR", "open loop L(z), e.g. \"z/((z - 1)(z - 0.368))\""))
         .arg(svg_arg("write the traced locus with the unit circle and the gains at break points and crossings as SVG"))
 }
 
@@ -93,8 +86,12 @@ pub(crate) fn command_rlocus() -> Command {
 pub(crate) fn command_bode() -> Command {
     Command::new("bode")
         .about("Frequency response: magnitude, phase, margins and bandwidth")
-        .arg(expr_arg("G(z) (needs --T), G(s), or G(w) (needs --T: Tustin's w)"))
-        .arg(period_arg("sample period in seconds (frequencies in rad/s up to π/T)"))
+        .arg(input::expr_arg(
+            "expr",
+            "EXPR",
+            "G(z) (needs --T), G(s), or G(w) (needs --T: Tustin's w)",
+        ))
+        .arg(input::period_arg("sample period in seconds (frequencies in rad/s up to π/T)"))
         .arg(
             Arg::new("w-plane").long("w-plane").action(ArgAction::SetTrue).help(
                 "map G(z) to Tustin's w-plane and use the warped frequency v = (2/T) tan(ωT/2)",
@@ -327,21 +324,14 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let names = input::params(m)?;
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     if !names.is_empty() {
-        return run_invz_sym(text, &names, samples(m), out);
+        let y = input::any_tf("<expr>", text, &names, Some(Plane::Z))?;
+        return run_invz_sym(&y, &names, samples(m), out);
     }
-    let y = match read_z(m, None) {
-        // Known constants (exp(-1)) are kept exact by the symbolic route.
-        Ok(y) if y.kind() == zplane::tf::any::CoeffKind::Symbolic => {
-            return run_invz_sym(text, &[], samples(m), out);
-        }
-        Ok(y) => y,
-        // Known constants (exp(-1)) are not rational: the symbolic route
-        // keeps them exact.
-        Err(e) => match input::sym_ratio("<expr>", text, &[]) {
-            Ok(_) => return run_invz_sym(text, &[], samples(m), out),
-            Err(_) => return Err(e),
-        },
-    };
+    let y = read_z(m, None)?;
+    // Known constants (exp(-1)) are kept exact by the symbolic route.
+    if y.kind() == zplane::tf::any::CoeffKind::Symbolic {
+        return run_invz_sym(&y, &[], samples(m), out);
+    }
     let n = samples(m);
     if n > MAX_EXACT_SAMPLES {
         return Err(CliError::bad(format!(
@@ -381,23 +371,10 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
 /// such as `exp(-a T)`): the closed form from the symbolic poles, and the
 /// first samples by long division, exact (with values where they are
 /// constants).
-fn run_invz_sym(text: &str, names: &[String], n: usize, out: &mut Output) -> Result<(), CliError> {
-    use zplane::poly::ToComplex;
+fn run_invz_sym(y: &AnyTf, names: &[String], n: usize, out: &mut Output) -> Result<(), CliError> {
     const MAX_SYMBOLIC_SAMPLES: usize = 12;
-    let (r, var) = input::sym_ratio("<expr>", text, names)?;
-    if let Some(v) = var.filter(|v| *v != Var::Z) {
-        return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
-    }
-    let y = Tf::try_new(r.num.with_var(Var::Z), r.den.with_var(Var::Z), z_domain(None)?)
-        .map_err(crate::show::tf_err)?;
-    let inv = zplane::tf::analysis::invz_sym::inverse_z_sym(&y).map_err(tf_err)?;
-    let n = n.min(MAX_SYMBOLIC_SAMPLES);
-    let series = power_series(&y, n).map_err(tf_err)?;
-    let exact: Vec<String> = series.iter().map(ToString::to_string).collect();
-    let values: Vec<Option<f64>> = series
-        .iter()
-        .map(|c| zplane::sym::real::is_constant(c).then(|| c.to_complex().re))
-        .collect();
+    let inv = y.inverse_z_sym().map_err(tf_err)?;
+    let (exact, values) = sym_samples(y, n.min(MAX_SYMBOLIC_SAMPLES))?;
     if out.json {
         out.json(&json!({
             "closed_form": format!("y(k) = {}", inv.expr()),
@@ -413,7 +390,7 @@ fn run_invz_sym(text: &str, names: &[String], n: usize, out: &mut Output) -> Res
         out.line(&inv.latex());
         return Ok(());
     }
-    out.line(&format!("Y(z) = {}", ratio_text(y.num(), y.den())));
+    out.line(&format!("Y(z) = {}", crate::show::ratio_line(y)));
     out.line(&format!("y(k) = {}", inv.expr()));
     out.line("");
     let mut rows = vec![vec!["k".to_string(), "y(k)".to_string()]];
@@ -430,6 +407,23 @@ fn run_invz_sym(text: &str, names: &[String], n: usize, out: &mut Output) -> Res
     }
     out.text(&layout::table(&rows));
     Ok(())
+}
+
+/// The first `n` samples of an exact or symbolic `Y(z)` by long division:
+/// their exact text, and their values where they are free of parameters
+/// (known constants evaluated from their certified values).
+pub(crate) fn sym_samples(
+    y: &AnyTf,
+    n: usize,
+) -> Result<(Vec<String>, Vec<Option<f64>>), CliError> {
+    use zplane::poly::ToComplex;
+    let series = y.power_series_sym(n).map_err(tf_err)?;
+    let exact = series.iter().map(ToString::to_string).collect();
+    let values = series
+        .iter()
+        .map(|c| zplane::sym::real::is_constant(c).then(|| c.to_complex().re))
+        .collect();
+    Ok((exact, values))
 }
 
 /// The sample table: k, (t), y(k) and its exact value (the exact column is

@@ -19,23 +19,17 @@ use crate::show::show;
 use crate::{Output, input};
 
 fn period_arg() -> Arg {
-    Arg::new("T")
-        .long("T")
-        .value_name("T")
-        .required(true)
-        .allow_hyphen_values(true)
-        .help("sample period in seconds (exact decimal or fraction; with --param it may be a declared name)")
-}
-
-fn expr_arg(help: &'static str) -> Arg {
-    Arg::new("expr").value_name("EXPR").help(help).required(true).allow_hyphen_values(true)
+    input::period_arg(
+        "sample period in seconds (exact decimal or fraction; with --param it may be a declared name)",
+    )
+    .required(true)
 }
 
 /// The `c2d` subcommand's arguments.
 pub(crate) fn command_c2d() -> Command {
     Command::new("c2d")
         .about("Continuous to discrete: the pulse transfer function G(z) of G(s)")
-        .arg(expr_arg("rational function of s, e.g. \"2/(2s + 1)\""))
+        .arg(input::expr_arg("expr", "EXPR", "rational function of s, e.g. \"2/(2s + 1)\""))
         .arg(period_arg())
         .arg(
             Arg::new("method")
@@ -83,7 +77,7 @@ fn form(m: &ArgMatches) -> &str {
 pub(crate) fn command_d2c() -> Command {
     Command::new("d2c")
         .about("Discrete to continuous: the G(s) whose zoh or tustin equivalent is G(z)")
-        .arg(expr_arg("rational function of z, e.g. \"0.1903/(z - 0.9048)\""))
+        .arg(input::expr_arg("expr", "EXPR", "rational function of z, e.g. \"0.1903/(z - 0.9048)\""))
         .arg(period_arg())
         .arg(
             Arg::new("method")

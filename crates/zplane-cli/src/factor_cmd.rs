@@ -1,7 +1,7 @@
 //! `zplane factor <poly>`: the factorization over the rationals into
 //! irreducible factors with multiplicities (the library's `Poly::factor`).
 
-use clap::{Arg, ArgMatches, Command};
+use clap::{ArgMatches, Command};
 use serde_json::{Value, json};
 use zplane::poly::{Poly, Q, Var};
 
@@ -12,13 +12,11 @@ use crate::{Output, input, json};
 pub(crate) fn command() -> Command {
     Command::new("factor")
         .about("Factorization over the rationals into irreducible factors, with multiplicities")
-        .arg(
-            Arg::new("poly")
-                .value_name("POLY")
-                .help("polynomial in s, z, w or z^-1 with exact coefficients, e.g. \"z^4 - 2z^2 - 15\"")
-                .required(true)
-                .allow_hyphen_values(true),
-        )
+        .arg(input::expr_arg(
+            "poly",
+            "POLY",
+            "polynomial in s, z, w or z^-1 with exact coefficients, e.g. \"z^4 - 2z^2 - 15\"",
+        ))
 }
 
 /// Runs `factor`.

@@ -4,7 +4,7 @@ use clap::ArgMatches;
 use zplane::poly::parse::{ParseOptions, Ratio, parse_expr, ratio_to_poly};
 use zplane::poly::{ParseError, Poly, Q, Var};
 use zplane::sym::{RatFn, SymError, parse_ratio_sym_with};
-use zplane::tf::any::{AnyTf, Parse, Plane};
+use zplane::tf::any::{AnyTf, Parse, Period, Plane};
 use zplane::tf::{DiffEq, Ode, S, Tf, TfError, Z};
 
 use crate::error::CliError;
@@ -47,6 +47,22 @@ pub(crate) fn read_file(path: &str, expected: &str) -> Result<String, CliError> 
     })
 }
 
+/// The positional argument `id` (`expr`, `poly`) that every command reads
+/// its expression from; it may begin with `-` (`-z^2 + 1`).
+pub(crate) fn expr_arg(
+    id: &'static str,
+    value_name: &'static str,
+    help: &'static str,
+) -> clap::Arg {
+    clap::Arg::new(id).value_name(value_name).help(help).required(true).allow_hyphen_values(true)
+}
+
+/// The `--T` flag: the sample period (a number, or a name where the
+/// command takes one).
+pub(crate) fn period_arg(help: &'static str) -> clap::Arg {
+    clap::Arg::new("T").long("T").value_name("T").allow_hyphen_values(true).help(help)
+}
+
 /// The `--param` flag: parameters the coefficients may use.
 pub(crate) fn param_arg() -> clap::Arg {
     clap::Arg::new("param")
@@ -55,8 +71,20 @@ pub(crate) fn param_arg() -> clap::Arg {
         .help("parameters the coefficients may use, comma-separated (K or Rp,Lp)")
 }
 
-/// The declared parameter names of `--param` (none without the flag).
+/// The declared parameter names of `--param` (none without the flag):
+/// identifiers other than the variables s, z and w.
 pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
+    params_except(m, &["s", "z", "w"], "identifiers such as K or Kp, other than s, z and w")
+}
+
+/// The declared parameter names of `--param`, each an identifier once, none
+/// of them in `reserved` (the names the command gives a meaning of its own;
+/// `expected` says which, for the error).
+pub(crate) fn params_except(
+    m: &ArgMatches,
+    reserved: &[&str],
+    expected: &str,
+) -> Result<Vec<String>, CliError> {
     let Some(list) = m.get_one::<String>("param") else {
         return Ok(Vec::new());
     };
@@ -69,13 +97,37 @@ pub(crate) fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
         }
         let ok = n.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_')
             && n.chars().all(|c| c.is_alphanumeric() || c == '_');
-        if !ok || matches!(n.as_str(), "s" | "z" | "w") {
+        if !ok || reserved.contains(&n.as_str()) {
             return Err(CliError::bad(format!(
-                "--param {list}: '{n}' is not a parameter name; expected identifiers such as K or Kp, other than s, z and w"
+                "--param {list}: '{n}' is not a parameter name here; expected {expected}"
             )));
         }
     }
     Ok(names)
+}
+
+/// Names a sampled signal's commands (`ztrans`, `iztrans`) keep: the time
+/// `t`, the sample `k`, the variables s, z and w, and Euler's `e`.
+const SIGNAL_NAMES: [&str; 6] = ["t", "k", "s", "z", "w", "e"];
+
+/// The `--T` of a sampled signal's command: a positive number of seconds,
+/// or a name (`T` without the flag) that joins the declared `names`.
+pub(crate) fn signal_period(m: &ArgMatches, names: &mut Vec<String>) -> Result<Period, CliError> {
+    let text = m.get_one::<String>("T").map_or("T", String::as_str);
+    if text.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_') {
+        let name_ok = text.chars().all(|c| c.is_alphanumeric() || c == '_');
+        if !name_ok || SIGNAL_NAMES.contains(&text) {
+            return Err(CliError::bad(format!(
+                "--T {text}: expected a positive number of seconds or a name such as T, \
+                 other than t, k, s, z, w and e"
+            )));
+        }
+        if !names.iter().any(|n| n == text) {
+            names.push(text.to_string());
+        }
+        return Period::symbolic(RatFn::symbol(text)).map_err(|e| CliError::bad(e.to_string()));
+    }
+    Period::exact(positive("--T", text)?).map_err(|e| CliError::bad(e.to_string()))
 }
 
 /// Highest degree of a numerator or denominator the commands accept:

@@ -4,16 +4,11 @@
 
 use clap::{Arg, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
-use zplane::poly::{ToComplex, Var};
-use zplane::sym::RatFn;
-use zplane::tf::analysis::invz::{inverse_z, power_series};
-use zplane::tf::analysis::invz_sym::inverse_z_sym;
-use zplane::tf::{SamplePeriod, Tf, TfError, Z};
+use zplane::tf::TfError;
+use zplane::tf::any::{CoeffKind, Period, Plane};
 
 use crate::error::CliError;
-use crate::show::poly_sym_json;
 use crate::{Output, input, layout, num};
-use zplane::tf::any::render::ratio_text;
 
 /// The most samples `iztrans` divides out exactly (symbolic samples grow).
 const MAX_SAMPLES: usize = 20;
@@ -23,19 +18,11 @@ pub(crate) fn command() -> Command {
     Command::new("iztrans")
         .about("Inverse Z-transform of F(z): the sampled signal f(kT) in closed form, and f(t)")
         .arg(
-            Arg::new("expr")
-                .value_name("F(z)")
-                .help("a rational function of z, e.g. \"T z/(z - 1)^2\" or \"z/(z - exp(-a T))\" (with --param a)")
-                .required(true)
-                .allow_hyphen_values(true),
+            input::expr_arg("expr", "F(z)", "a rational function of z, e.g. \"T z/(z - 1)^2\" or \"z/(z - exp(-a T))\" (with --param a)"),
         )
         .arg(input::param_arg())
         .arg(
-            Arg::new("T")
-                .long("T")
-                .value_name("T")
-                .allow_hyphen_values(true)
-                .help("sample period: a number of seconds (gives f(t)) or a name (default: the symbol T)"),
+            input::period_arg("sample period: a number of seconds (gives f(t)) or a name (default: the symbol T)"),
         )
         .arg(
             Arg::new("n")
@@ -55,34 +42,17 @@ fn tf_err(e: TfError) -> CliError {
 }
 
 /// The declared parameters and the sample period: a positive number, or a
-/// name (`T` by default) that joins the parameters.
+/// name (`T` by default) that joins the parameters; the period's text.
 fn names_and_period(
     m: &ArgMatches,
 ) -> Result<(Vec<String>, Option<zplane::poly::Q>, String), CliError> {
-    let mut names = input::params(m)?;
-    for n in &names {
-        if matches!(n.as_str(), "t" | "k") {
-            return Err(CliError::bad(format!(
-                "--param: '{n}' is not a parameter name here; expected names other than t (the time) and k (the sample)"
-            )));
-        }
-    }
-    let text = m.get_one::<String>("T").map_or("T", String::as_str);
-    if text.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_') {
-        if zplane::sym::Symbol::try_new(text).is_err()
-            || matches!(text, "t" | "k" | "z" | "s" | "w" | "e")
-        {
-            return Err(CliError::bad(format!(
-                "--T {text}: expected a positive number of seconds or a name such as T"
-            )));
-        }
-        if !names.iter().any(|n| n == text) {
-            names.push(text.to_string());
-        }
-        return Ok((names, None, text.to_string()));
-    }
-    let q = input::positive("--T", text)?;
-    Ok((names, Some(q), text.to_string()))
+    let mut names = input::params_except(
+        m,
+        &["s", "z", "w", "t", "k"],
+        "identifiers such as a or K, other than s, z, w, t (the time) and k (the sample)",
+    )?;
+    let period = input::signal_period(m, &mut names)?;
+    Ok((names, period.as_exact().cloned(), period.to_string()))
 }
 
 /// Runs `iztrans`.
@@ -95,21 +65,16 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             "--n {n}: iztrans gives its samples exactly; expected N at most {MAX_SAMPLES}"
         )));
     }
-    let (r, var) = input::sym_ratio("<expr>", text, &names)?;
-    if let Some(v) = var.filter(|v| *v != Var::Z) {
-        return Err(CliError::bad(format!("expected a function of z, found one of {}", v.name())));
-    }
-    let domain = match &period {
-        Some(q) => Z::with_period(SamplePeriod::try_exact(q.clone()).map_err(tf_err)?),
+    let y = input::any_tf("<expr>", text, &names, Some(Plane::Z))?;
+    let y = match &period {
         // Only labels the domain: the inverse reads the coefficients alone.
-        None => Z::new(1.0),
+        Some(q) => y.with_period(Period::exact(q.clone()).map_err(tf_err)?).map_err(tf_err)?,
+        None => y,
     };
-    let y: Tf<Z, RatFn> =
-        Tf::try_new(r.num.with_var(Var::Z), r.den.with_var(Var::Z), domain).map_err(tf_err)?;
     // Poles rational in the parameters: the symbolic closed form, and f(t).
     // Rational coefficients with other poles (an oscillation): the closed
     // form of invz, in k only.
-    let (closed, latex, in_t) = match inverse_z_sym(&y) {
+    let (closed, latex, in_t) = match y.inverse_z_sym() {
         Ok(inv) => {
             let in_t = match &period {
                 Some(q) => Some(inv.time_expr(q).map_err(tf_err)?),
@@ -117,42 +82,27 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
             };
             (inv.to_string(), inv.latex(), in_t)
         }
-        Err(e) => {
-            let q = |p: &zplane::poly::Poly<RatFn>| {
-                p.coeffs().iter().map(RatFn::as_constant).collect::<Option<Vec<_>>>()
-            };
-            let (Some(nq), Some(dq)) = (q(y.num()), q(y.den())) else {
-                return Err(tf_err(e));
-            };
-            let yq: Tf<Z, zplane::poly::Q> = Tf::try_new(
-                zplane::poly::Poly::from_ascending(nq),
-                zplane::poly::Poly::from_ascending(dq),
-                y.domain().clone(),
-            )
-            .map_err(tf_err)?;
-            let inv = inverse_z(&yq).map_err(tf_err)?;
+        Err(e) if y.kind() != CoeffKind::Exact => return Err(tf_err(e)),
+        Err(_) => {
+            let inv = y.inverse_z().map_err(tf_err)?;
             (inv.to_string(), inv.latex().to_string(), None)
         }
     };
-    let series = power_series(&y, n).map_err(tf_err)?;
-    let exact: Vec<String> = series.iter().map(ToString::to_string).collect();
-    let values: Vec<Option<f64>> = series
-        .iter()
-        .map(|c| zplane::sym::real::is_constant(c).then(|| c.to_complex().re))
-        .collect();
+    let (exact, values) = crate::analysis_cmd::sym_samples(&y, n)?;
     let times: Option<Vec<f64>> = period.as_ref().map(|q| {
         let t = zplane::poly::coeff::q_to_f64(q);
         (0..n).map(|k| k as f64 * t).collect()
     });
     if out.json {
+        let (num_json, den_json) = crate::show::parts_json(&y)?;
         out.json(&json!({
             "domain": "z",
             "T": period.as_ref().map(zplane::poly::coeff::q_to_f64),
             "T_symbol": if period.is_none() { Value::from(t_text) } else { Value::Null },
             "params": names,
-            "num": poly_sym_json(y.num()),
-            "den": poly_sym_json(y.den()),
-            "text": ratio_text(y.num(), y.den()),
+            "num": num_json,
+            "den": den_json,
+            "text": crate::show::ratio_line(&y),
             "closed_form": closed,
             "closed_form_t": in_t.as_ref().map(|s| format!("f(t) = {s}")),
             "latex": latex,
@@ -167,7 +117,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         out.line(&latex);
         return Ok(());
     }
-    out.line(&format!("F(z) = {}", ratio_text(y.num(), y.den())));
+    out.line(&format!("F(z) = {}", crate::show::ratio_line(&y)));
     out.line(&format!("f(kT) = {closed}"));
     if let Some(s) = &in_t {
         out.line(&format!("f(t) = {s}, T = {t_text}"));

@@ -5,28 +5,20 @@
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use serde_json::{Value, json};
-use zplane::poly::{Q, Var};
-use zplane::tf::period::{
-    PeriodChoice, PeriodOptions, PeriodRule, choose_period, choose_period_exact,
-};
-use zplane::tf::{S, Tf};
+use zplane::tf::TfError;
+use zplane::tf::any::Plane;
+use zplane::tf::period::{PeriodChoice, PeriodOptions, PeriodRule};
 
 use crate::error::CliError;
 use crate::show::{roots_line, tf_err};
 use crate::{Output, input, json, num};
-use zplane::tf::any::reduce_parts;
-use zplane::tf::any::render::ratio_text;
 
 /// The `period` subcommand's arguments.
 pub(crate) fn command() -> Command {
     Command::new("period")
         .about("Choose a sampling period T for G(s): a tenth of the dominant time constant, or from the closed-loop bandwidth")
         .arg(
-            Arg::new("expr")
-                .value_name("EXPR")
-                .help("rational function of s, or a differential equation, e.g. \"2/(s(2s + 1))\"")
-                .required(true)
-                .allow_hyphen_values(true),
+            input::expr_arg("expr", "EXPR", "rational function of s, or a differential equation, e.g. \"2/(s(2s + 1))\""),
         )
         .arg(
             Arg::new("rule")
@@ -45,6 +37,7 @@ pub(crate) fn command() -> Command {
                 .action(ArgAction::SetTrue)
                 .help("read the time constant from the unity-feedback closed loop G/(1 + G)"),
         )
+        .arg(input::param_arg())
 }
 
 /// Runs `period`.
@@ -55,18 +48,22 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         _ => PeriodRule::TimeConstant,
     };
     let closed_loop = m.get_flag("feedback");
-    let (r, var) = input::ratio("<expr>", text)?;
-    if let Some(v) = var.filter(|v| *v != Var::S) {
-        return Err(CliError::bad(format!(
-            "expected a function of s, found one of {}; a sampling period is chosen for a continuous G(s)",
-            v.name()
-        )));
-    }
-    let (n, d) = reduce_parts(r.num.with_var(Var::S), r.den.with_var(Var::S));
-    let g = Tf::<S, Q>::try_new(n.clone(), d.clone(), S).map_err(tf_err)?;
+    let names = input::params(m)?;
+    let g = input::any_tf("<expr>", text, &names, Some(Plane::S)).map_err(|e| {
+        // A function of another variable: say why s is asked for.
+        match input::any_tf("<expr>", text, &names, None) {
+            Ok(g) if g.plane() != Plane::S => CliError::bad(format!(
+                "expected a function of s, found one of {}; a sampling period is chosen for a continuous G(s)",
+                g.plane().name()
+            )),
+            _ => e,
+        }
+    })?;
     let popts = PeriodOptions { closed_loop };
-    let c = choose_period(&g, &popts).map_err(tf_err)?;
-    let exact = choose_period_exact(&g, &popts).map_err(tf_err)?;
+    let (c, exact) = g.choose_period(&popts).map_err(|e| match e {
+        TfError::Invalid { message } => CliError::bad(message),
+        other => tf_err(other),
+    })?;
     // The rule asked for, or the other where it gives nothing (said so).
     let chosen = c.period(rule).map(|t| (rule, t)).or_else(|| c.recommended());
     if out.json {
@@ -81,7 +78,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         out.json(&v);
         return Ok(());
     }
-    out.line(&format!("G(s) = {}", ratio_text(&n, &d)));
+    out.line(&format!("G(s) = {g}"));
     out.line("");
     let mut rows = vec![vec![
         if closed_loop { "closed-loop poles" } else { "poles" }.to_string(),

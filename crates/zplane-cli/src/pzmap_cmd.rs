@@ -18,20 +18,12 @@ use crate::{Output, input, json, layout, num};
 pub(crate) fn command() -> Command {
     Command::new("pzmap")
         .about("Poles and zeros with multiplicities, where they lie, and the pole-zero map")
-        .arg(
-            Arg::new("expr")
-                .value_name("EXPR")
-                .help("G(z), G(s) or G(w), e.g. \"(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)\"")
-                .required(true)
-                .allow_hyphen_values(true),
-        )
-        .arg(
-            Arg::new("T")
-                .long("T")
-                .value_name("T")
-                .allow_hyphen_values(true)
-                .help("sample period in seconds: gives each pole of G(z) as s = ln(z)/T"),
-        )
+        .arg(input::expr_arg(
+            "expr",
+            "EXPR",
+            "G(z), G(s) or G(w), e.g. \"(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)\"",
+        ))
+        .arg(input::period_arg("sample period in seconds: gives each pole of G(z) as s = ln(z)/T"))
         .arg(Arg::new("svg").long("svg").value_name("FILE").help("write the pole-zero map as SVG"))
 }
 

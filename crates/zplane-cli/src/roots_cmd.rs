@@ -2,7 +2,7 @@
 //! rational (or roots of a quadratic factor), with the factorization over
 //! the rationals.
 
-use clap::{Arg, ArgMatches, Command};
+use clap::{ArgMatches, Command};
 use serde_json::{Value, json};
 use zplane::poly::{Complex64, FieldCoeff, Poly, Var, roots::ExactRoots};
 use zplane::sym::region::ComplexAlgNum;
@@ -13,11 +13,11 @@ use crate::{Output, input, json, layout, num};
 /// The `roots` subcommand's arguments.
 pub(crate) fn command() -> Command {
     Command::new("roots").about("Roots of a polynomial, with multiplicities and exact forms").arg(
-        Arg::new("poly")
-            .value_name("POLY")
-            .help("polynomial in s, z, w or z^-1, e.g. \"z^3 - 2.4z^2 + z - 0.4\"")
-            .required(true)
-            .allow_hyphen_values(true),
+        input::expr_arg(
+            "poly",
+            "POLY",
+            "polynomial in s, z, w or z^-1, e.g. \"z^3 - 2.4z^2 + z - 0.4\"",
+        ),
     )
 }
 

@@ -23,6 +23,17 @@ pub(crate) fn tf_err(e: TfError) -> CliError {
     }
 }
 
+/// The value in one line as the library's generic printer gives it
+/// ([`zplane::tf::any::render::ratio_text`]): for symbolic coefficients,
+/// each coefficient as a whole (`(T/exp(-T a) z)`), as `invz` and `iztrans`
+/// print their `Y(z)`; other kinds as they print themselves.
+pub(crate) fn ratio_line(g: &AnyTf) -> String {
+    match g.symbolic_parts() {
+        Some((n, d)) => zplane::tf::any::render::ratio_text(n, d),
+        None => g.to_string(),
+    }
+}
+
 /// The left-hand side the textbook writes: `G(z)`, `G(s)`, `G(w)`.
 pub(crate) fn lhs(g: &AnyTf) -> String {
     format!("G({})", g.plane().name())
@@ -94,7 +105,7 @@ pub(crate) fn poly_sym_json(p: &Poly<RatFn>) -> Value {
 }
 
 /// The numerator and denominator of any kind as the contract's polynomials.
-fn parts_json(g: &AnyTf) -> Result<(Value, Value), CliError> {
+pub(crate) fn parts_json(g: &AnyTf) -> Result<(Value, Value), CliError> {
     if let Some((n, d)) = g.exact_parts() {
         return Ok((json::poly_q(n), json::poly_q(d)));
     }

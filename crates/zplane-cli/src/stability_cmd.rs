@@ -20,11 +20,7 @@ pub(crate) fn command() -> Command {
     Command::new("stability")
         .about("Stability of a characteristic polynomial: Jury, Raible and Routh tables")
         .arg(
-            Arg::new("poly")
-                .value_name("POLY")
-                .help("characteristic polynomial in z (or z^-1, or s for Routh), e.g. \"z^3 - 2.4z^2 + z - 0.4\"")
-                .required(true)
-                .allow_hyphen_values(true),
+            input::expr_arg("poly", "POLY", "characteristic polynomial in z (or z^-1, or s for Routh), e.g. \"z^3 - 2.4z^2 + z - 0.4\""),
         )
         .arg(
             Arg::new("test")
@@ -186,7 +182,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     } else {
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
         let p = parse_poly_sym(text, &refs).map_err(|e| input::sym_err("<poly>", text, e))?;
-        let p = if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p };
+        let p = p.in_z();
         if p.is_zero() {
             return Err(CliError::bad(
                 "the characteristic polynomial is identically zero; expected a non-zero polynomial",

@@ -14,20 +14,12 @@ use crate::{Output, input};
 pub(crate) fn command() -> Command {
     Command::new("tf")
         .about("Parse a transfer function, cancel common factors exactly, and print it")
-        .arg(
-            Arg::new("expr")
-                .value_name("EXPR")
-                .help("rational expression in one variable s, z or w, e.g. \"0.368/(z - 0.368)\"")
-                .required(true)
-                .allow_hyphen_values(true),
-        )
-        .arg(
-            Arg::new("T")
-                .long("T")
-                .value_name("T")
-                .allow_hyphen_values(true)
-                .help("sample period in seconds (exact decimal or fraction)"),
-        )
+        .arg(input::expr_arg(
+            "expr",
+            "EXPR",
+            "rational expression in one variable s, z or w, e.g. \"0.368/(z - 0.368)\"",
+        ))
+        .arg(input::period_arg("sample period in seconds (exact decimal or fraction)"))
         .arg(input::param_arg())
         .arg(
             Arg::new("form")

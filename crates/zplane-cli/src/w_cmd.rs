@@ -1,7 +1,7 @@
 //! `zplane w <G(z)>` and `zplane unw <G(w)>`: to and from the w-plane,
 //! `w = c (z - 1)/(z + 1)` with `c = 2/T` (Tustin) given `--T`, else `c = 1`.
 
-use clap::{Arg, ArgMatches, Command};
+use clap::{ArgMatches, Command};
 use zplane::tf::Period;
 use zplane::tf::any::{AnyTf, CoeffKind, Plane};
 
@@ -9,20 +9,10 @@ use crate::error::CliError;
 use crate::show::{show, tf_err};
 use crate::{Output, input};
 
-fn with_args(c: Command, what: &str) -> Command {
-    c.arg(
-        Arg::new("expr")
-            .value_name("EXPR")
-            .help(what.to_string())
-            .required(true)
-            .allow_hyphen_values(true),
-    )
+fn with_args(c: Command, what: &'static str) -> Command {
+    c.arg(input::expr_arg("expr", "EXPR", what))
     .arg(
-        Arg::new("T")
-            .long("T")
-            .value_name("T")
-            .allow_hyphen_values(true)
-            .help("sample period in seconds: Tustin's w = (2/T)(z - 1)/(z + 1); without it w = (z - 1)/(z + 1)"),
+        input::period_arg("sample period in seconds: Tustin's w = (2/T)(z - 1)/(z + 1); without it w = (z - 1)/(z + 1)"),
     )
     .arg(input::param_arg())
 }

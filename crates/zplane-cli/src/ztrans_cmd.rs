@@ -3,7 +3,7 @@
 
 use clap::{Arg, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
-use zplane::sym::{RatFn, Symbol, parse_ratfn};
+use zplane::sym::{Symbol, parse_ratfn};
 use zplane::tf::TfError;
 use zplane::tf::ztrans::{ZTransform, ztrans};
 
@@ -15,21 +15,15 @@ use crate::{Output, input};
 pub(crate) fn command() -> Command {
     Command::new("ztrans")
         .about("Z-transform of a signal f(t) sampled at t = kT, exact and symbolic")
-        .arg(
-            Arg::new("expr")
-                .value_name("F(t)")
-                .help("the signal in t, e.g. \"t + sin(w t)\" (with --param w)")
-                .required(true)
-                .allow_hyphen_values(true),
-        )
+        .arg(input::expr_arg(
+            "expr",
+            "F(t)",
+            "the signal in t, e.g. \"t + sin(w t)\" (with --param w)",
+        ))
         .arg(input::param_arg())
-        .arg(
-            Arg::new("T")
-                .long("T")
-                .value_name("T")
-                .allow_hyphen_values(true)
-                .help("sample period: a number of seconds or a name (default: the symbol T)"),
-        )
+        .arg(input::period_arg(
+            "sample period: a number of seconds or a name (default: the symbol T)",
+        ))
         .arg(
             Arg::new("delay")
                 .long("delay")
@@ -43,58 +37,19 @@ fn tf_bad(e: TfError) -> CliError {
     CliError::bad(e.to_string())
 }
 
-/// The sample period: a positive number, or a name (`T` by default).
-fn period(m: &ArgMatches, names: &mut Vec<String>) -> Result<(RatFn, Option<String>), CliError> {
-    let text = m.get_one::<String>("T").map_or("T", String::as_str);
-    let is_name = text.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_');
-    if is_name {
-        let s = Symbol::try_new(text).map_err(|_| {
-            CliError::bad(format!(
-                "--T {text}: expected a positive number of seconds or a name such as T"
-            ))
-        })?;
-        if matches!(text, "t" | "s" | "z" | "w") {
-            return Err(CliError::bad(format!(
-                "--T {text}: '{text}' is not available as the sample period's name; expected another name such as T"
-            )));
-        }
-        if !names.iter().any(|n| n == text) {
-            names.push(text.to_string());
-        }
-        return Ok((RatFn::var(s), Some(text.to_string())));
-    }
-    let q = input::positive("--T", text)?;
-    Ok((RatFn::constant(q), None))
-}
-
-/// The declared parameters: identifiers other than `t` (the time) and `z`
-/// (the transform's variable); `w` is a frequency here, not the w-plane.
-fn params(m: &ArgMatches) -> Result<Vec<String>, CliError> {
-    let Some(list) = m.get_one::<String>("param") else {
-        return Ok(Vec::new());
-    };
-    let names: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
-    for (i, n) in names.iter().enumerate() {
-        if names[..i].contains(n) {
-            return Err(CliError::bad(format!(
-                "--param {list}: '{n}' is declared twice; expected each parameter once"
-            )));
-        }
-        if Symbol::try_new(n).is_err() || matches!(n.as_str(), "t" | "z" | "e") {
-            return Err(CliError::bad(format!(
-                "--param {list}: '{n}' is not a parameter name here; expected identifiers such as a or w, other than t (the time), z and e"
-            )));
-        }
-    }
-    Ok(names)
-}
-
 /// Runs `ztrans`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("expr").map_or("", String::as_str);
     input::check_size("the signal", text)?;
-    let mut names = params(m)?;
-    let (t_period, t_name) = period(m, &mut names)?;
+    // `w` is a frequency here (sin(w t)), not the w-plane.
+    let mut names = input::params_except(
+        m,
+        &["t", "z", "e"],
+        "identifiers such as a or w, other than t (the time), z and e",
+    )?;
+    let period = input::signal_period(m, &mut names)?;
+    let t_period = period.to_ratfn();
+    let t_name = period.as_symbol().map(ToString::to_string);
     names.insert(0, "t".to_string());
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let f = parse_ratfn(text, &refs).map_err(|e| input::sym_err("the signal", text, e))?;

@@ -2,7 +2,7 @@
 //! the declared parameters.
 
 use pyo3::prelude::*;
-use zplane::poly::{Poly, Q, Var};
+use zplane::poly::{Poly, Q};
 use zplane::sym::{RatFn, parse_poly_sym};
 
 use crate::errors;
@@ -72,15 +72,15 @@ pub(crate) fn char_poly(text: &str, names: &[String]) -> PyResult<CharPoly> {
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let out = if names.is_empty() {
         match text.parse::<Poly<Q>>() {
-            Ok(p) => CharPoly::Exact(in_z(p)),
+            Ok(p) => CharPoly::Exact(p.in_z()),
             Err(e) => match parse_poly_sym(text, &[]) {
-                Ok(p) => CharPoly::Sym { poly: in_z_sym(p), constants: true },
+                Ok(p) => CharPoly::Sym { poly: p.in_z(), constants: true },
                 Err(_) => return Err(errors::parse(text, &e)),
             },
         }
     } else {
         let p = parse_poly_sym(text, &refs).map_err(|e| errors::sym(text, e))?;
-        CharPoly::Sym { poly: in_z_sym(p), constants: false }
+        CharPoly::Sym { poly: p.in_z(), constants: false }
     };
     let (zero, degree) = match &out {
         CharPoly::Exact(p) => (p.is_zero(), p.degree()),
@@ -95,10 +95,4 @@ pub(crate) fn char_poly(text: &str, names: &[String]) -> PyResult<CharPoly> {
     Ok(out)
 }
 
-fn in_z(p: Poly<Q>) -> Poly<Q> {
-    if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p }
-}
 
-fn in_z_sym(p: Poly<RatFn>) -> Poly<RatFn> {
-    if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p }
-}

@@ -198,7 +198,7 @@ pub struct Study<C: StabCoeff> {
 /// assert!(matches!(study(&p, Tests::Jury), Err(StabilityError::WrongTest { test: "jury" })));
 /// ```
 pub fn study<C: StabCoeff>(p: &Poly<C>, tests: Tests) -> Result<Study<C>, StabilityError> {
-    let p = if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p.clone() };
+    let p = p.in_z();
     if p.is_zero() {
         return Err(StabilityError::ZeroPolynomial);
     }
@@ -297,7 +297,7 @@ pub fn study_region(
             });
         }
     }
-    let p = if p.var() == Var::ZInv { p.reverse().with_var(Var::Z) } else { p.clone() };
+    let p = p.in_z();
     let occurs = |n: &str| {
         let sym = Symbol::new(n);
         p.coeffs().iter().any(|c| c.depends_on(sym))

@@ -5,6 +5,7 @@
 //! unchanged, so its accuracy is the typed analysis' (documented there).
 
 use zplane_poly::Q;
+use zplane_sym::RatFn;
 
 use super::{AnyTf, Numeric, Plane, Repr};
 use crate::analysis::{
@@ -337,6 +338,35 @@ impl AnyTf {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn inverse_z_sym(&self) -> Result<SymInverseZ, TfError> {
+        let y = self.typed_z_sym("the symbolic inverse Z-transform")?;
+        crate::analysis::inverse_z_sym(&y)
+    }
+
+    /// The first `n` coefficients `y(0), …, y(n-1)` of the power series in
+    /// `z^-1` (long division) over exact or symbolic coefficients, each
+    /// exact: a rational function of the parameters, or of known constants
+    /// such as `exp(-1)`.
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::Invalid`]
+    /// for numeric coefficients; [`TfError::NonCausal`].
+    ///
+    /// # Examples
+    /// `z/(z - a) = 1 + a z^-1 + a^2 z^-2 + …` (geometric series).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let y = AnyTf::parse("z/(z - a)", &Parse { params: &["a"], ..Parse::default() })?;
+    /// let s: Vec<String> = y.power_series_sym(3)?.iter().map(ToString::to_string).collect();
+    /// assert_eq!(s, ["1", "a", "a^2"]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn power_series_sym(&self, n: usize) -> Result<Vec<RatFn>, TfError> {
+        crate::analysis::invz::power_series(&self.typed_z_sym("the power series")?, n)
+    }
+
+    /// The value as a typed z-domain function over [`RatFn`] (exact
+    /// coefficients lifted), for `what`.
+    fn typed_z_sym(&self, what: &str) -> Result<Tf<Z, RatFn>, TfError> {
         if self.plane != Plane::Z {
             return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
         }
@@ -345,14 +375,54 @@ impl AnyTf {
             Repr::Symbolic { num, den } => (num.clone(), den.clone()),
             Repr::Numeric(_) => {
                 return Err(TfError::Invalid {
-                    message:
-                        "the symbolic inverse Z-transform needs exact or symbolic coefficients"
-                            .into(),
+                    message: format!("{what} needs exact or symbolic coefficients"),
                 });
             }
         };
-        let y = Tf::try_new(num, den, Z::with_period(self.typed_period()?))?;
-        crate::analysis::inverse_z_sym(&y)
+        Tf::try_new(num, den, Z::with_period(self.typed_period()?))
+    }
+
+    /// A sampling period for this `G(s)` by the time-constant and the
+    /// bandwidth rules ([`crate::period::choose_period`]), with the exact
+    /// dominant time constant and `T = τ/10` where the dominant pole is
+    /// rational ([`crate::period::choose_period_exact`]; `None` otherwise,
+    /// and for numeric coefficients).
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the s-plane; [`TfError::Invalid`]
+    /// for symbolic coefficients (the rules read the poles, which depend on
+    /// the parameters); the rules' errors.
+    ///
+    /// # Examples
+    /// `1/(s + 2)`: the pole -2 gives `τ = 1/2` s and `T = τ/10 = 1/20` s.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Plane};
+    /// use zplane_tf::period::{PeriodOptions, PeriodRule};
+    /// let g = AnyTf::parse("1/(s + 2)", &Parse { domain: Some(Plane::S), ..Parse::default() })?;
+    /// let (c, exact) = g.choose_period(&PeriodOptions::default())?;
+    /// assert!((c.period(PeriodRule::TimeConstant).unwrap() - 0.05).abs() < 1e-15);
+    /// let (tau, t) = exact.unwrap();
+    /// assert_eq!((tau.to_string(), t.to_string()), ("1/2".into(), "1/20".into()));
+    /// let k = AnyTf::parse("1/(s + K)", &Parse { params: &["K"], ..Parse::default() })?;
+    /// assert!(k.choose_period(&PeriodOptions::default()).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn choose_period(
+        &self,
+        opts: &crate::period::PeriodOptions,
+    ) -> Result<(crate::period::PeriodChoice, Option<(Q, Q)>), TfError> {
+        use crate::period::{choose_period, choose_period_exact};
+        if self.plane != Plane::S {
+            return Err(TfError::WrongDomain { expected: "s", found: self.plane.name() });
+        }
+        if let Repr::Symbolic { .. } = self.repr {
+            return Err(self.needs_values("the sampling-period rules"));
+        }
+        match self.typed2()? {
+            Typed2::SQ(g) => Ok((choose_period(&g, opts)?, choose_period_exact(&g, opts)?)),
+            Typed2::SF(g) => Ok((choose_period(&g, opts)?, None)),
+            _ => Err(TfError::WrongDomain { expected: "s", found: self.plane.name() }),
+        }
     }
 
     /// The final value `lim y(k)` of the sequence whose transform this is
