@@ -46,10 +46,11 @@ fn tf_err(e: TfError) -> CliError {
 fn names_and_period(
     m: &ArgMatches,
 ) -> Result<(Vec<String>, Option<zplane::poly::Q>, String), CliError> {
+    // As for ztrans: `w` may be a frequency, the variable being z.
     let mut names = input::params_except(
         m,
-        &["s", "z", "w", "t", "k"],
-        "identifiers such as a or K, other than s, z, w, t (the time) and k (the sample)",
+        &["t", "k", "z", "e"],
+        "identifiers such as a or w, other than t (the time), k (the sample), z and e",
     )?;
     let period = input::signal_period(m, &mut names)?;
     Ok((names, period.as_exact().cloned(), period.to_string()))

@@ -53,7 +53,8 @@ fn stab_err(e: StabilityError) -> CliError {
         StabilityError::ZeroPolynomial
         | StabilityError::NotFinite { .. }
         | StabilityError::LeadingSignUnknown
-        | StabilityError::NeedsNumeric { .. } => CliError::bad(e.to_string()),
+        | StabilityError::NeedsNumeric { .. }
+        | StabilityError::WorkLimit { .. } => CliError::bad(e.to_string()),
         StabilityError::WrongTest { test } => CliError::bad(format!(
             "the {test} test is for polynomials in z; a polynomial in s takes --test routh"
         )),
