@@ -56,6 +56,7 @@ use zplane_sym::{RatFn, SymError, parse_ratfn, parse_ratio_sym_with};
 
 use crate::{DiffEq, Ode, S, SamplePeriod, Tf, TfError, W, Z};
 
+pub use analysis::KNOWN_CONSTANTS_NOTE;
 pub use c2d::Route;
 pub use ops::Typed;
 

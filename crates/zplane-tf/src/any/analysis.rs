@@ -3,8 +3,17 @@
 //! merit. Each picks the typed analysis of [`crate::analysis`] that fits the
 //! value's plane and coefficients and returns that analysis' result value
 //! unchanged, so its accuracy is the typed analysis' (documented there).
+//!
+//! Coefficients that are known constants without parameters (`exp(-1)`,
+//! `sqrt(2)`, the output of an exact `c2d`) flow into the same analyses:
+//! the typed value keeps them exact ([`RatFn`]), and every numeric step of
+//! the analysis reads each coefficient's certified, correctly rounded `f64`
+//! ([`zplane_sym::real::to_f64`], through the `ToComplex` implementation of
+//! [`RatFn`]). [`AnyTf::numeric_note`] says when that is the case.
 
-use zplane_poly::Q;
+use num_traits::One;
+use zplane_poly::{Poly, Q};
+use zplane_sym::RatFn;
 
 use super::{AnyTf, Numeric, Plane, Repr};
 use crate::analysis::{
@@ -13,8 +22,9 @@ use crate::analysis::{
 };
 use crate::{Domain, S, Tf, TfError, W, Z};
 
-/// The typed value of every plane and of the two kinds the numeric analyses
-/// take (exact rationals and `f64`).
+/// The typed value of every plane and of the three kinds the numeric
+/// analyses take: exact rationals, `f64`, and known constants (rational
+/// functions of constant atoms, read through their certified values).
 enum Typed2 {
     SQ(Tf<S, Q>),
     ZQ(Tf<Z, Q>),
@@ -22,6 +32,9 @@ enum Typed2 {
     SF(Tf<S, f64>),
     ZF(Tf<Z, f64>),
     WF(Tf<W, f64>),
+    SK(Tf<S, RatFn>),
+    ZK(Tf<Z, RatFn>),
+    WK(Tf<W, RatFn>),
 }
 
 /// Runs `$body` on the typed value, whatever its plane and kind.
@@ -34,9 +47,16 @@ macro_rules! each {
             Typed2::SF($g) => $body,
             Typed2::ZF($g) => $body,
             Typed2::WF($g) => $body,
+            Typed2::SK($g) => $body,
+            Typed2::ZK($g) => $body,
+            Typed2::WK($g) => $body,
         }
     };
 }
+
+/// What the analyses of a function whose coefficients are known constants
+/// say of their numbers ([`AnyTf::numeric_note`]).
+pub const KNOWN_CONSTANTS_NOTE: &str = "the coefficients contain known constants: the results are computed numerically from their certified values (each coefficient correctly rounded to f64)";
 
 /// A log grid of `n` points from a hundredth of the smallest to a hundred
 /// times the largest nonzero pole or zero modulus (1 when there is none).
@@ -92,17 +112,77 @@ impl AnyTf {
                     Plane::W => Typed2::WF(Tf::new_unreduced(n, d, self.w_domain()?)?),
                 }
             }
+            (Repr::Symbolic { num, den }, plane) if self.has_known_constants() => {
+                let (n, d) = (num.clone(), den.clone());
+                match plane {
+                    Plane::S => Typed2::SK(Tf::try_new(n, d, S)?),
+                    Plane::Z => {
+                        Typed2::ZK(Tf::try_new(n, d, Z::with_period(self.typed_period()?))?)
+                    }
+                    Plane::W => Typed2::WK(Tf::try_new(n, d, self.w_domain()?)?),
+                }
+            }
             (Repr::Symbolic { .. }, _) => return Err(self.needs_values("numeric analyses")),
         })
     }
 
-    /// The typed function of `z` with exact coefficients.
-    fn typed_z_exact(&self, what: &str) -> Result<Tf<Z, Q>, TfError> {
+    /// Whether the coefficients are known constants without parameters
+    /// (`exp(-1)`, `sqrt(2)`): symbolic, but every atom has a certified
+    /// value, so the numeric analyses run on them.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("exp(-1)/(z - exp(-1))", &Parse::default())?;
+    /// assert!(g.has_known_constants());
+    /// assert!(!AnyTf::parse("0.5/(z - 0.5)", &Parse::default())?.has_known_constants());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn has_known_constants(&self) -> bool {
+        match &self.repr {
+            Repr::Symbolic { num, den } => {
+                num.coeffs().iter().chain(den.coeffs()).all(zplane_sym::real::is_constant)
+            }
+            _ => false,
+        }
+    }
+
+    /// The note the numeric analyses of this value carry:
+    /// [`KNOWN_CONSTANTS_NOTE`] when its coefficients are known constants
+    /// (the analyses read their certified values), `None` otherwise.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, KNOWN_CONSTANTS_NOTE};
+    /// let g = AnyTf::parse("sqrt(2)/(z - 0.5)", &Parse::default())?;
+    /// assert_eq!(g.numeric_note(), Some(KNOWN_CONSTANTS_NOTE));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn numeric_note(&self) -> Option<&'static str> {
+        self.has_known_constants().then_some(KNOWN_CONSTANTS_NOTE)
+    }
+
+    /// The typed function of `z` (any of the three kinds).
+    fn typed_z(&self) -> Result<Typed2, TfError> {
         if self.plane != Plane::Z {
             return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
         }
-        match self.typed2()? {
+        self.typed2()
+    }
+
+    /// The typed function of `z` with exact coefficients.
+    fn typed_z_exact(&self, what: &str) -> Result<Tf<Z, Q>, TfError> {
+        match self.typed_z()? {
             Typed2::ZQ(g) => Ok(g),
+            Typed2::ZK(_) => Err(TfError::Invalid {
+                message: format!(
+                    "{what} needs exact rational coefficients, and these contain known constants \
+                     (such as exp(-1)); the analysis of their certified values is the one for \
+                     known constants"
+                ),
+            }),
             _ => Err(TfError::Invalid {
                 message: format!("{what} needs exact rational coefficients"),
             }),
@@ -259,7 +339,155 @@ impl AnyTf {
         crate::analysis::root_locus(&self.typed_z_exact("the root locus")?)
     }
 
-    /// The traced branches of the root locus ([`crate::analysis::trace`]).
+    /// The root locus of `1 + K L(z) = 0` for an open loop whose
+    /// coefficients are known constants ([`AnyTf::has_known_constants`]):
+    /// the polynomial of the break points `N' D - N D'` stays exact over the
+    /// constants, and the points, gains and stable ranges are computed
+    /// numerically from the coefficients' certified, correctly rounded
+    /// values ([`KNOWN_CONSTANTS_NOTE`]); exact rational input is taken too.
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::Invalid`]
+    /// for coefficients that depend on parameters or are numeric; the
+    /// analysis' errors.
+    ///
+    /// # Examples
+    /// `L = 1/((z - e^{-1})(z - 1))`: the break point `(1 + e^{-1})/2` at
+    /// `K = ((1 - e^{-1})/2)^2`, and the crossing of the unit circle at
+    /// `K = 1 - e^{-1}` (by hand: `z^2 - (1 + e^{-1}) z + e^{-1} + K` has
+    /// complex roots of modulus `sqrt(e^{-1} + K)`).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let l = AnyTf::parse("1/((z - exp(-1))(z - 1))", &Parse::default())?;
+    /// let rl = l.root_locus_constants()?;
+    /// let e = (-1f64).exp();
+    /// let b = &rl.breakpoints[0].at;
+    /// assert!((b.point.re - (1.0 + e) / 2.0).abs() < 1e-15);
+    /// assert!((b.gain.to_f64() - ((1.0 - e) / 2.0).powi(2)).abs() < 1e-15);
+    /// assert!((rl.crossings[0].gain.to_f64() - (1.0 - e)).abs() < 1e-14);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn root_locus_constants(&self) -> Result<RootLocus<RatFn>, TfError> {
+        crate::analysis::root_locus(&self.typed_z_constants("the root locus")?)
+    }
+
+    /// The open loop `L(z) = P1(z)/P0(z)` of a characteristic polynomial
+    /// written with the gain inside, `P(z, K) = P0(z) + K P1(z)` (the
+    /// textbook's `z^2 + (K - 1.6)z + 0.6`), so that `P = 0` is
+    /// `1 + K L(z) = 0` and [`AnyTf::root_locus`] (or
+    /// [`AnyTf::root_locus_constants`] when `P` has known constants) gives
+    /// its locus with exact break points, crossings and gains. The split is
+    /// exact: each coefficient of `P` must be `c0 + K c1` with `c0`, `c1`
+    /// free of `K`.
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::Invalid`]
+    /// when `P` is not a polynomial in `z`, is not affine in `param` (a
+    /// power `K^2`, `K` in a denominator), does not depend on it, has no
+    /// part free of it (`P = K P1`), or depends on another parameter that
+    /// has no value.
+    ///
+    /// # Examples
+    /// `z^2 + (K - 1.6)z + 0.6`: `L = z/(z^2 - 1.6z + 0.6)`, the crossing of
+    /// `z = -1` at `K = 16/5` (by hand: `P(-1) = 3.2 - K`).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let p = AnyTf::parse("z^2 + (K - 1.6)z + 0.6", &Parse { params: &["K"], ..Parse::default() })?;
+    /// let l = p.locus_open_loop("K")?;
+    /// assert_eq!(l.to_string(), "z/(z^2 - 1.6z + 0.6)");
+    /// let rl = l.root_locus()?;
+    /// assert_eq!(rl.crossings[0].gain.as_exact().unwrap().to_string(), "16/5");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn locus_open_loop(&self, param: &str) -> Result<AnyTf, TfError> {
+        if self.plane != Plane::Z {
+            return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
+        }
+        let bad = |why: String| TfError::Invalid { message: why };
+        let Repr::Symbolic { num, den } = &self.repr else {
+            return Err(bad(format!("the characteristic polynomial does not depend on {param}")));
+        };
+        if den.degree().unwrap_or(0) > 0 {
+            return Err(bad(format!(
+                "expected a characteristic polynomial in z (affine in {param}), found a ratio with \
+                 denominator {}",
+                super::render::sym_poly_text(den)
+            )));
+        }
+        let k = zplane_sym::Symbol::new(param);
+        let scale = den.coeff(0);
+        let (mut p0, mut p1) = (Vec::new(), Vec::new());
+        for c in num.coeffs() {
+            let c = c.checked_div(&scale).map_err(|e| bad(e.to_string()))?;
+            let affine = !c.den().symbols().contains(&k) && c.num().degree_in(k).unwrap_or(0) <= 1;
+            if !affine {
+                return Err(bad(format!(
+                    "the characteristic polynomial is not affine in {param}: its coefficient {c} \
+                     is not of the form a + {param} b; expected P0(z) + {param} P1(z)"
+                )));
+            }
+            let mut parts = c.num().coeffs_in(k).into_iter();
+            let d = RatFn::from_poly(c.den().clone());
+            let part = |m: Option<zplane_sym::MPoly>| -> Result<RatFn, TfError> {
+                RatFn::from_poly(m.unwrap_or_else(zplane_sym::MPoly::zero))
+                    .checked_div(&d)
+                    .map_err(|e| bad(e.to_string()))
+            };
+            p0.push(part(parts.next())?);
+            p1.push(part(parts.next())?);
+        }
+        let v = zplane_poly::Var::Z;
+        let (p0, p1) = (Poly::from_ascending(p0).with_var(v), Poly::from_ascending(p1).with_var(v));
+        if p1.is_zero() {
+            return Err(bad(format!("the characteristic polynomial does not depend on {param}")));
+        }
+        if p0.is_zero() {
+            return Err(bad(format!(
+                "the characteristic polynomial {param} P1(z) has no part free of {param}: its \
+                 roots do not move with {param}; expected P0(z) + {param} P1(z) with P0 non-zero"
+            )));
+        }
+        let others: Vec<String> = p0
+            .coeffs()
+            .iter()
+            .chain(p1.coeffs())
+            .flat_map(RatFn::symbols)
+            .filter(|s| !zplane_sym::real::is_constant(&RatFn::var(*s)))
+            .map(|s| s.to_string())
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect();
+        if !others.is_empty() {
+            return Err(bad(format!(
+                "the characteristic polynomial depends on {} besides {param}, which has no value; \
+                 expected numbers for every parameter but {param}",
+                others.join(", ")
+            )));
+        }
+        AnyTf::from_symbolic(Plane::Z, self.period.clone(), &[], p1, p0)
+    }
+
+    /// The typed function of `z` over the known constants (exact rationals
+    /// lifted).
+    fn typed_z_constants(&self, what: &str) -> Result<Tf<Z, RatFn>, TfError> {
+        match self.typed_z()? {
+            Typed2::ZK(g) => Ok(g),
+            Typed2::ZQ(g) => Tf::try_new(
+                super::ops::lift(g.num()),
+                super::ops::lift(g.den()),
+                g.domain().clone(),
+            ),
+            _ => Err(TfError::Invalid {
+                message: format!(
+                    "{what} of known constants needs coefficients that are rationals or known \
+                     constants"
+                ),
+            }),
+        }
+    }
+
+    /// The traced branches of the root locus ([`crate::analysis::trace`]),
+    /// of exact rationals or of known constants (their certified values).
     ///
     /// # Errors
     /// As [`AnyTf::root_locus`].
@@ -274,26 +502,51 @@ impl AnyTf {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn locus_trace(&self, opts: TraceOptions) -> Result<Trace, TfError> {
-        crate::analysis::trace(&self.typed_z_exact("the root locus")?, opts)
+        match self.typed_z()? {
+            Typed2::ZK(g) => crate::analysis::trace(&g, opts),
+            _ => crate::analysis::trace(&self.typed_z_exact("the root locus")?, opts),
+        }
     }
 
-    /// `Y(z) = G(z) z/(z - 1)`, the transform of the step response, exact
-    /// ([`crate::analysis::invz::step_transform`]).
+    /// `Y(z) = G(z) z/(z - 1)`, the transform of the step response
+    /// ([`crate::analysis::invz::step_transform`]), in the coefficients'
+    /// own kind: exact for exact rationals, symbolic (exact) for parameters
+    /// and known constants, `f64` for numeric ones.
     ///
     /// # Errors
-    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::Invalid`]
-    /// for coefficients that are not exact rationals.
+    /// [`TfError::WrongDomain`] outside the z-plane.
     ///
     /// # Examples
     /// ```
     /// use zplane_tf::any::{AnyTf, Parse};
     /// let g = AnyTf::parse("0.1/(z - 0.9)", &Parse::default())?;
     /// assert_eq!(g.step_transform()?.to_string(), "0.1z/(z^2 - 1.9z + 0.9)");
+    /// let g = AnyTf::parse("exp(-1)/(z - exp(-1))", &Parse::default())?;
+    /// assert_eq!(g.step_transform()?.to_string(), "exp(-1) z/(z^2 - (exp(-1) + 1)z + exp(-1))");
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn step_transform(&self) -> Result<AnyTf, TfError> {
-        let y = crate::analysis::invz::step_transform(&self.typed_z_exact("the step transform")?)?;
-        let g = AnyTf::from_exact(Plane::Z, self.period.clone(), y.num().clone(), y.den().clone())?;
+        if self.plane != Plane::Z {
+            return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
+        }
+        let t = self.period.clone();
+        let v = zplane_poly::Var::Z;
+        let g = match &self.repr {
+            Repr::Exact { num, den } => {
+                let r = (Poly::<Q>::x(), Poly::from_ascending(vec![-Q::one(), Q::one()]));
+                AnyTf::from_exact(Plane::Z, t, num * &r.0.with_var(v), den * &r.1.with_var(v))?
+            }
+            Repr::Symbolic { num, den } => {
+                let (one, x) = (RatFn::one_value(), Poly::<RatFn>::x().with_var(v));
+                let zm1 = Poly::from_ascending(vec![-one.clone(), one]).with_var(v);
+                AnyTf::from_symbolic(Plane::Z, t, &self.params, num * &x, den * &zm1)?
+            }
+            Repr::Numeric(n) => {
+                let (x, zm1) =
+                    (Poly::from_descending([1.0, 0.0]), Poly::from_descending([1.0, -1.0]));
+                AnyTf::from_f64(Plane::Z, t, &n.num * &x.with_var(v), &n.den * &zm1.with_var(v))?
+            }
+        };
         Ok(AnyTf { params: self.params.clone(), ..g })
     }
 
@@ -318,6 +571,7 @@ impl AnyTf {
         match self.typed2()? {
             Typed2::ZQ(g) => crate::analysis::inverse_z(&g),
             Typed2::ZF(g) => crate::analysis::inverse_z(&g),
+            Typed2::ZK(g) => crate::analysis::inverse_z(&g),
             _ => Err(TfError::WrongDomain { expected: "z", found: self.plane.name() }),
         }
     }
@@ -375,6 +629,7 @@ impl AnyTf {
         match self.typed2()? {
             Typed2::ZQ(g) => crate::analysis::final_value(&g),
             Typed2::ZF(g) => crate::analysis::final_value(&g),
+            Typed2::ZK(g) => crate::analysis::final_value(&g),
             _ => Err(TfError::WrongDomain { expected: "z", found: self.plane.name() }),
         }
     }
@@ -406,6 +661,7 @@ impl AnyTf {
         match self.typed2()? {
             Typed2::ZQ(g) => crate::analysis::step_info(&g, opts),
             Typed2::ZF(g) => crate::analysis::step_info(&g, opts),
+            Typed2::ZK(g) => crate::analysis::step_info(&g, opts),
             _ => Err(TfError::WrongDomain { expected: "z", found: self.plane.name() }),
         }
     }
@@ -430,5 +686,41 @@ impl AnyTf {
     /// ```
     pub fn power_series(&self, n: usize) -> Result<Vec<Q>, TfError> {
         crate::analysis::invz::power_series(&self.typed_z_exact("the power series")?, n)
+    }
+
+    /// The first `n` coefficients of the power series in `z^-1`, exact over
+    /// the parameters or known constants (exact rationals lifted): for
+    /// known constants, each sample is an exact expression in the atoms and
+    /// [`zplane_sym::real::to_f64`] gives its correctly rounded value.
+    ///
+    /// # Errors
+    /// As [`AnyTf::step_transform`]; [`TfError::NonCausal`]; [`TfError::Invalid`]
+    /// for numeric coefficients.
+    ///
+    /// # Examples
+    /// `exp(-1) z/(z - exp(-1)) = exp(-1) + exp(-1)^2 z^-1 + …`.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let y = AnyTf::parse("exp(-1) z/(z - exp(-1))", &Parse::default())?;
+    /// let s: Vec<String> = y.power_series_sym(2)?.iter().map(ToString::to_string).collect();
+    /// assert_eq!(s, ["exp(-1)", "exp(-1)^2"]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn power_series_sym(&self, n: usize) -> Result<Vec<RatFn>, TfError> {
+        if self.plane != Plane::Z {
+            return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
+        }
+        let (num, den) = match &self.repr {
+            Repr::Exact { num, den } => (super::ops::lift(num), super::ops::lift(den)),
+            Repr::Symbolic { num, den } => (num.clone(), den.clone()),
+            Repr::Numeric(_) => {
+                return Err(TfError::Invalid {
+                    message: "the symbolic power series needs exact or symbolic coefficients"
+                        .into(),
+                });
+            }
+        };
+        let y = Tf::try_new(num, den, Z::new(1.0))?;
+        crate::analysis::invz::power_series(&y, n)
     }
 }

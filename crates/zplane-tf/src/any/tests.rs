@@ -282,3 +282,91 @@ fn frequency_analyses_at_dc_match_the_closed_form() {
     let bq = g.bode(&[0.0, 1.0]).unwrap();
     assert!((b64.mag_db[1] - bq.mag_db[1]).abs() < 1e-12);
 }
+
+/// 40-digit references from `benches/peers/known_constants_mpmath.py`.
+mod known_constants {
+    use super::*;
+    use crate::analysis::{FinalValue, MarginOptions, StepInfoOptions};
+
+    fn f(s: &str) -> f64 {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn step_of_known_constants_runs_on_certified_values() {
+        // G(z) = e/(z - e), e = exp(-1): y(k) = e + ... + e^k, y(inf) = e/(1 - e).
+        let g = exact("exp(-1)/(z - exp(-1))");
+        assert!(g.has_known_constants());
+        assert_eq!(g.numeric_note(), Some(KNOWN_CONSTANTS_NOTE));
+        let y = g.step_transform().unwrap();
+        assert_eq!(y.kind(), CoeffKind::Symbolic);
+        let want =
+            ["0", "0.3678794411714423216", "0.50321472440805501349", "0.55300179277591895647"];
+        let s = y.power_series_sym(4).unwrap();
+        for (c, w) in s.iter().zip(want) {
+            // Each sample exact in the atoms, its value correctly rounded.
+            assert_eq!(zplane_sym::real::to_f64(c).unwrap().to_bits(), f(w).to_bits(), "{c}");
+        }
+        assert_eq!(s[2].to_string(), "exp(-1)^2 + exp(-1)");
+        match y.final_value().unwrap() {
+            FinalValue::Value(v) => {
+                assert!(close(v.to_f64(), f("0.581976706869326424385002"), 1e-14), "{v}")
+            }
+            other => panic!("{other:?}"),
+        }
+        // The closed form: 0.581977 (1 - 0.367879^k), numerically.
+        let inv = y.inverse_z().unwrap();
+        for k in 0..4 {
+            assert!((inv.eval(k) - f(want[k as usize])).abs() < 1e-14, "{inv}");
+        }
+        let info = g.step_info(StepInfoOptions::default()).unwrap();
+        // Monotone: no overshoot; 10 % to 90 %: y(k)/y(inf) = 1 - e^k passes
+        // 0.1 at k = 1 and 0.9 at k = 3 (e^2 = 0.135 > 0.1 > e^3 = 0.0498).
+        assert_eq!(info.rise_samples, Some(2));
+        assert!(info.overshoot.abs() < 1e-12);
+    }
+
+    #[test]
+    fn bode_of_known_constants_runs_on_certified_values() {
+        let g =
+            exact("exp(-1)/(z - exp(-1))").with_period(Period::parse("1", &[]).unwrap()).unwrap();
+        let b = g.bode(&[1.0]).unwrap();
+        assert!(close(b.mag_db[0], f("-7.3652941741226084851"), 1e-13), "{}", b.mag_db[0]);
+        assert!(close(b.phase_deg[0], f("-78.420015601043823432"), 1e-13), "{}", b.phase_deg[0]);
+        // |G| < 1 everywhere (at most e/(1 - e) = 0.58): no gain crossover.
+        let m = g.margins(MarginOptions::default()).unwrap();
+        assert_eq!(m.gain_crossover, None);
+        assert_eq!(g.bode_grid(4).unwrap().len(), 4);
+        // A square root: sqrt(2)/(z - 1/2) at T = 1/10, ω = 3.
+        let g = exact("sqrt(2)/(z - 0.5)").with_period(tenth()).unwrap();
+        let b = g.bode(&[3.0]).unwrap();
+        assert!(close(b.mag_db[0], f("8.3170363656008129426"), 1e-13), "{}", b.mag_db[0]);
+        assert!(close(b.phase_deg[0], f("-32.984175215081556284"), 1e-13), "{}", b.phase_deg[0]);
+    }
+
+    #[test]
+    fn root_locus_of_known_constants() {
+        let l = exact("1/((z - exp(-1))(z - 1))");
+        // The exact analysis refuses, naming the one for constants.
+        match l.root_locus() {
+            Err(TfError::Invalid { message }) => assert!(message.contains("known constants")),
+            other => panic!("{other:?}"),
+        }
+        let rl = l.root_locus_constants().unwrap();
+        let b = &rl.breakpoints[0].at;
+        assert!(close(b.point.re, f("0.6839397205857211607977619"), 1e-15));
+        assert!(close(b.gain.to_f64(), f("0.09989410022343201217573799"), 1e-14));
+        let c = &rl.crossings[0];
+        assert!(close(c.gain.to_f64(), f("0.6321205588285576784044762"), 1e-14));
+        assert!(close(c.point.re, f("0.6839397205857211607977619"), 1e-14));
+        assert!(close(c.point.im.abs(), f("0.7295385244146642501752188"), 1e-14));
+        assert_eq!(l.locus_trace(Default::default()).unwrap().branches.len(), 2);
+        // Exact input is taken too (lifted): L = 1/((z - 1)(z + 3)), K = 4 at -1.
+        let rl = exact("1/((z - 1)(z + 3))").root_locus_constants().unwrap();
+        assert_eq!(rl.breakpoints[0].at.gain.to_f64(), 4.0);
+        // Parameters have no values: refused.
+        let k = AnyTf::parse("1/(z - a)", &Parse { params: &["a"], ..Parse::default() }).unwrap();
+        assert!(matches!(k.root_locus_constants(), Err(TfError::Invalid { .. })));
+        assert!(!k.has_known_constants() && k.numeric_note().is_none());
+    }
+}
