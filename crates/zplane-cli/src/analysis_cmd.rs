@@ -85,7 +85,13 @@ pub(crate) fn command_invz() -> Command {
 pub(crate) fn command_rlocus() -> Command {
     Command::new("rlocus")
         .about("Root locus of 1 + K L(z) = 0: asymptotes, break points, unit-circle crossings")
-        .arg(expr_arg("open loop L(z), e.g. \"z/((z - 1)(z - 0.368))\""))
+        .arg(expr_arg("open loop L(z), e.g. \"z/((z - 1)(z - 0.368))\", or with --param K the characteristic polynomial P0(z) + K P1(z), e.g. \"z^2 + (K - 1.6)z + 0.6\""))
+        .arg(
+            Arg::new("param")
+                .long("param")
+                .value_name("K")
+                .help("read <expr> as the characteristic polynomial P0(z) + K P1(z), affine in this gain: the locus of 1 + K P1/P0 = 0"),
+        )
         .arg(svg_arg("write the traced locus with the unit circle and the gains at break points and crossings as SVG"))
 }
 
@@ -263,8 +269,21 @@ fn term_json(t: &InvzTerm) -> Value {
     v
 }
 
-/// The first samples by long division: exact strings and values.
+/// The first samples by long division: exact strings and values (for
+/// known constants, exact expressions in the atoms and their certified,
+/// correctly rounded values).
 fn first_samples(y: &AnyTf, n: usize) -> Result<(Vec<String>, Vec<f64>), CliError> {
+    if y.has_known_constants() {
+        let s = y.power_series_sym(n).map_err(tf_err)?;
+        let values = s
+            .iter()
+            .map(|c| {
+                zplane::sym::real::to_f64(c)
+                    .map_err(|e| CliError::Failed { message: e.to_string() })
+            })
+            .collect::<Result<Vec<f64>, CliError>>()?;
+        return Ok((s.iter().map(ToString::to_string).collect(), values));
+    }
     let s = y.power_series(n).map_err(tf_err)?;
     Ok((s.iter().map(num::exact).collect(), s.iter().map(q_to_f64).collect()))
 }
@@ -282,17 +301,17 @@ fn first_samples(y: &AnyTf, n: usize) -> Result<(Vec<String>, Vec<f64>), CliErro
 /// filtered by `1/D`: `|e(k)| ≤ Σ_j |h(j)| max |r|`, `h` the impulse response
 /// of `1/D`, computed alongside. The bound returned holds for every sample
 /// to first order in `u` (its own rounding is of relative size `n u`).
+/// The coefficients are exact rationals or known constants, each correctly
+/// rounded ([`AnyTf::to_f64_parts`]).
 fn float_samples(y: &AnyTf, n: usize) -> Result<(Vec<f64>, f64), CliError> {
-    let Some((num, den)) = y.exact_parts() else {
-        return Err(CliError::Failed { message: "internal: exact samples of exact input".into() });
-    };
+    let (num, den) = y.to_f64_parts().map_err(tf_err)?;
     let dd = den.degree().unwrap_or(0);
     let nd = num.degree().unwrap_or(0);
     if !num.is_zero() && nd > dd {
         return Err(tf_err(TfError::NonCausal { num_degree: nd, den_degree: dd }));
     }
-    let a: Vec<f64> = (0..=dd).map(|i| q_to_f64(&num.coeff(dd - i))).collect();
-    let d: Vec<f64> = (0..=dd).map(|i| q_to_f64(&den.coeff(dd - i))).collect();
+    let a: Vec<f64> = (0..=dd).map(|i| num.coeff(dd - i)).collect();
+    let d: Vec<f64> = (0..=dd).map(|i| den.coeff(dd - i)).collect();
     let gamma = (dd as f64 + 3.0) * f64::EPSILON / 2.0;
     let (mut out, mut h): (Vec<f64>, Vec<f64>) = (Vec::with_capacity(n), Vec::with_capacity(n));
     let (mut h_sum, mut r_max) = (0.0f64, 0.0f64);
@@ -551,6 +570,10 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         if let Some(t) = tf64 {
             v["t"] = json!((0..n).map(|k| k as f64 * t).collect::<Vec<_>>());
         }
+        if let Some(note) = g.numeric_note() {
+            v["numeric"] = json!(true);
+            v["note"] = json!(note);
+        }
         out.json(&v);
         return Ok(());
     }
@@ -600,6 +623,10 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         rows.push(vec!["settling (2 %)".to_string(), when(i.settling_sample, "settled")]);
     }
     out.text(&layout::table(&rows));
+    if let Some(note) = g.numeric_note() {
+        out.line("");
+        out.line(&format!("note: {note}"));
+    }
     Ok(())
 }
 
@@ -629,7 +656,21 @@ fn closed_point(p: &zplane::tf::analysis::LocusPoint) -> Option<String> {
 /// Runs `rlocus`.
 pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // The locus does not depend on the sample period.
-    let g = read_z(m, None)?;
+    let g = match m.get_one::<String>("param") {
+        // P(z, K) = P0 + K P1: the locus of L = P1/P0.
+        Some(k) => {
+            let names = input::params(m)?;
+            if names.len() != 1 {
+                return Err(CliError::bad(format!(
+                    "--param {k}: rlocus takes one gain; expected one name, e.g. --param K"
+                )));
+            }
+            let text = m.get_one::<String>("expr").map_or("", String::as_str);
+            let p = input::any_tf("<expr>", text, &names, Some(Plane::Z))?;
+            p.locus_open_loop(k).map_err(|e| CliError::bad(format!("in <expr>: {e}")))?
+        }
+        None => read_z(m, None)?,
+    };
     // Known constants (exp(-1)) are not rational: the locus of their
     // certified values.
     if let Some((n, d)) = g.symbolic_parts() {
@@ -845,6 +886,8 @@ struct BodeData {
     bw_half: Option<f64>,
     nyquist: Option<f64>,
     what: String,
+    /// The note of an analysis of known constants ([`AnyTf::numeric_note`]).
+    note: Option<&'static str>,
 }
 
 fn bode_of(g: &AnyTf, n: usize, what: String) -> Result<BodeData, CliError> {
@@ -865,7 +908,7 @@ fn bode_of(g: &AnyTf, n: usize, what: String) -> Result<BodeData, CliError> {
     let bw_half = g.bandwidth_half_power(MarginOptions::default()).map_err(tf_err)?;
     let nyquist = g.nyquist().map_err(tf_err)?;
     let axis = if what.contains("w-plane") { "v" } else { "ω" };
-    Ok(BodeData { axis, b, m, bw, bw_half, nyquist, what })
+    Ok(BodeData { axis, b, m, bw, bw_half, nyquist, what, note: g.numeric_note() })
 }
 
 /// Runs `bode`.
@@ -912,7 +955,7 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     }
     let opt = |x: Option<f64>| x.map_or(Value::Null, |v| json!(v));
     if out.json {
-        out.json(&json!({
+        let mut v = json!({
             "freq": d.b.freq,
             "mag_db": d.b.mag_db,
             "phase_deg": d.b.phase_deg,
@@ -925,7 +968,12 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             "real_on_axis": d.m.real_on_axis,
             "unit_gain": d.m.unit_gain,
             "nyquist": opt(d.nyquist),
-        }));
+        });
+        if let Some(note) = d.note {
+            v["numeric"] = json!(true);
+            v["note"] = json!(note);
+        }
+        out.json(&v);
         return Ok(());
     }
     let show = |x: Option<f64>, unit: &str, why: &str| match x {
@@ -978,5 +1026,9 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         rows.push(vec!["Nyquist frequency".to_string(), format!("{} rad/s", num::real(ny))]);
     }
     out.text(&layout::table(&rows));
+    if let Some(note) = d.note {
+        out.line("");
+        out.line(&format!("note: {note}"));
+    }
     Ok(())
 }

@@ -3,7 +3,7 @@
 
 use clap::{Arg, ArgMatches, Command};
 use serde_json::{Value, json};
-use zplane::poly::{Poly, Q, Var};
+use zplane::poly::{ParseError, Poly, Q, Var};
 
 use crate::error::CliError;
 use crate::{Output, input, json};
@@ -21,10 +21,32 @@ pub(crate) fn command() -> Command {
         )
 }
 
+/// The error for a polynomial whose coefficients are known constants
+/// (`exp(-2)`, `sqrt(2)`): factorization is over the rationals only, and
+/// the parse error at the first constant says so; any other error stands.
+fn known_constants(text: &str, e: CliError) -> CliError {
+    let constants = input::any_tf("<poly>", text, &[], None).is_ok_and(|g| g.has_known_constants());
+    match e {
+        CliError::Parse { what, input, error } if constants => CliError::parse(
+            &what,
+            &input,
+            ParseError::new(
+                error.start,
+                error.end,
+                "a known constant, not a rational number: factor works over the rationals, and \
+                 factorization over the constants (Q(exp(-1)), Q(sqrt(2))) is not supported; \
+                 expected rational coefficients (`zplane roots` gives the roots of known \
+                 constants numerically)",
+            ),
+        ),
+        other => other,
+    }
+}
+
 /// Runs `factor`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = m.get_one::<String>("poly").map_or("", String::as_str);
-    let p: Poly<Q> = input::poly("<poly>", text)?;
+    let p: Poly<Q> = input::poly("<poly>", text).map_err(|e| known_constants(text, e))?;
     if p.is_zero() {
         return Err(CliError::bad(
             "the polynomial is identically zero; expected a non-zero polynomial",

@@ -15,6 +15,9 @@ mod iztrans;
 // The JSON shapes of the command-line contract.
 mod json_shapes;
 
+// Known constants in the analyses; rlocus --param.
+mod known_constants;
+
 // stability at the edges: singular tables, degree drops, unused parameters.
 mod stability_edges;
 
