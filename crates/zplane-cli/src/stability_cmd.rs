@@ -72,7 +72,8 @@ fn stab_err(e: StabilityError) -> CliError {
         StabilityError::ZeroPolynomial
         | StabilityError::NotFinite { .. }
         | StabilityError::LeadingSignUnknown
-        | StabilityError::NeedsNumeric { .. } => CliError::bad(e.to_string()),
+        | StabilityError::NeedsNumeric { .. }
+        | StabilityError::RegionLimit { .. } => CliError::bad(e.to_string()),
         other => CliError::Failed { message: other.to_string() },
     }
 }

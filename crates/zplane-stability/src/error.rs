@@ -34,6 +34,13 @@ pub enum StabilityError {
         /// The solver's message.
         message: String,
     },
+    /// The parameter region is over constants beyond what the exact solver
+    /// takes (square roots beside exponentials, logarithms): a documented
+    /// limit of the input, not a failure.
+    RegionLimit {
+        /// The solver's message, naming the constants and the limit.
+        message: String,
+    },
 }
 
 impl fmt::Display for StabilityError {
@@ -54,7 +61,9 @@ impl fmt::Display for StabilityError {
             StabilityError::NeedsNumeric { what } => {
                 write!(f, "{what} needs numeric coefficients, found symbolic ones")
             }
-            StabilityError::Region { message } => write!(f, "parameter region: {message}"),
+            StabilityError::Region { message } | StabilityError::RegionLimit { message } => {
+                write!(f, "parameter region: {message}")
+            }
         }
     }
 }

@@ -104,8 +104,12 @@ fn conditions_of(criteria: &[Criterion<RatFn>]) -> Vec<Condition> {
 }
 
 fn region_of(criteria: &[Criterion<RatFn>]) -> Result<Region, StabilityError> {
-    solve_region(&conditions_of(criteria))
-        .map_err(|e| StabilityError::Region { message: e.to_string() })
+    solve_region(&conditions_of(criteria)).map_err(|e| match e {
+        zplane_sym::SymError::UnsupportedConstants { .. } => {
+            StabilityError::RegionLimit { message: e.to_string() }
+        }
+        e => StabilityError::Region { message: e.to_string() },
+    })
 }
 
 macro_rules! parametric {

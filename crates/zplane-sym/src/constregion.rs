@@ -596,18 +596,20 @@ fn two_exponentials(atoms: &[Symbol], exprs: &[RatFn], k: Symbol) -> bool {
 /// Solves sign conditions in `symbol` whose coefficients contain known
 /// constants (see the module documentation).
 ///
-/// One square root (`sqrt(2)`, after [`canonical_all`]) is solved exactly
-/// over `Q(sqrt(d))` (the `sqrtregion` module), and two exponentials of
-/// rationals that have no common generator of small powers as if independent
-/// when that is sound ([`two_exponentials`]).
+/// Square roots (`sqrt(2)`, `sqrt(2)` with `sqrt(3)`, after
+/// [`canonical_all`]) are solved exactly over `Q(sqrt(d_1), …)` (the
+/// `sqrtregion` module), and two exponentials of rationals that have no
+/// common generator of small powers as if independent when that is sound
+/// ([`two_exponentials`]).
 ///
 /// # Errors
 /// [`SymError::UnsupportedConstants`] when the constants beside the symbol
-/// are not an exponential generator and at most one sine or cosine, one
-/// square root, or two exponentials as above (several square roots, square
-/// roots beside other constants, logarithms and several trigonometric
-/// constants are refused: their relations would make the exact zero tests
-/// unsound), and the errors of [`real::sign`].
+/// are not an exponential generator and at most one sine or cosine, square
+/// roots with pairwise coprime radicands, or two exponentials as above
+/// (square roots with a common factor, square roots beside other constants,
+/// logarithms and several trigonometric constants are refused: their
+/// relations would make the exact zero tests unsound), and the errors of
+/// [`real::sign`].
 pub(crate) fn solve(conds: &[Condition], symbol: Option<Symbol>) -> Result<Region, SymError> {
     let k = symbol.unwrap_or_else(|| Symbol::new("x"));
     let exprs: Vec<RatFn> = conds.iter().map(|c| c.expr.clone()).collect();
@@ -626,8 +628,8 @@ pub(crate) fn solve(conds: &[Condition], symbol: Option<Symbol>) -> Result<Regio
     }
     atoms.sort();
     atoms.dedup();
-    if let Some(root) = crate::sqrtregion::single_sqrt(&atoms) {
-        return crate::sqrtregion::solve(conds, &exprs, symbol, k, root);
+    if let Some(roots) = crate::sqrtregion::square_roots(&atoms) {
+        return crate::sqrtregion::solve(conds, &exprs, symbol, k, &roots);
     }
     if !transcendental_basis(&atoms) && !two_exponentials(&atoms, &exprs, k) {
         return Err(SymError::UnsupportedConstants {
@@ -792,10 +794,11 @@ mod tests {
         // In K over sqrt(2): exact (the sqrtregion module).
         let r = solve_region(&[Condition::new(k("K - sqrt(2)"), Rel::Gt)]).unwrap();
         assert_eq!(r.to_string(), "K > sqrt(2)");
-        // Over two square roots, or a square root and an exponential:
-        // refused with a clear error, not guessed.
-        let e = solve_region(&[Condition::new(k("K - sqrt(2) - sqrt(3)"), Rel::Gt)]).unwrap_err();
-        assert!(matches!(e, SymError::UnsupportedConstants { .. }), "{e}");
+        // Over two square roots: exact (the sqrtregion module); over a
+        // square root and an exponential: refused with a clear error, not
+        // guessed.
+        let r = solve_region(&[Condition::new(k("K - sqrt(2) - sqrt(3)"), Rel::Gt)]).unwrap();
+        assert_eq!(r.intervals.len(), 1, "{r}");
         let e = solve_region(&[Condition::new(k("K - sqrt(2) exp(-1)"), Rel::Gt)]).unwrap_err();
         assert!(matches!(e, SymError::UnsupportedConstants { .. }), "{e}");
     }

@@ -76,8 +76,8 @@ pub enum SymError {
         limit: String,
     },
     /// A region in one symbol over constants whose relations the exact zero
-    /// tests cannot see (several square roots, logarithms, several sines and
-    /// cosines).
+    /// tests cannot see (square roots with a common factor, square roots
+    /// beside other constants, logarithms, several sines and cosines).
     UnsupportedConstants {
         /// The constants.
         atoms: Vec<String>,
@@ -129,7 +129,7 @@ impl fmt::Display for SymError {
             }
             SymError::UnsupportedConstants { atoms } => write!(
                 f,
-                "a region over coefficients with {} is not supported: exact regions take beside the parameter exponentials of rationals with at most one sine or cosine of a rational, or one square root of a rational; expected those, or rational coefficients",
+                "a region over coefficients with {} is not supported: exact regions take beside the parameter exponentials of rationals with at most one sine or cosine of a rational, or square roots of rationals whose square-free parts are pairwise coprime (sqrt(2) with sqrt(3), not with sqrt(6)), but not square roots beside other constants; expected those, or rational coefficients",
                 atoms.join(", ")
             ),
             SymError::Poly(e) => e.fmt(f),

@@ -148,8 +148,15 @@ fn regions_over_a_square_root_and_two_exponentials() {
     let out = zplane(&args).stdout;
     printed(&out, "lo_value", "0.350680992067867450740961706313375557626773465916705354782045");
     printed(&out, "hi_value", "2.55068099206786745074096170631337555762677346591670535478205");
-    // Two square roots: refused with the reason.
-    let r = zplane(&["stability", "z^2 + (K - sqrt(2) - sqrt(3))z + 0.1", "--param", "K"]);
-    assert_ne!(r.code, 0);
-    assert!(r.stderr.contains("sqrt(2), sqrt(3) is not supported"), "{}", r.stderr);
+    // Two square roots: exact over Q(sqrt(2), sqrt(3)). Jury: P(1) = K - s + 1.1 > 0
+    // and P(-1) = 2.1 - K + s > 0, s = sqrt(2) + sqrt(3) = 3.146264369941972342
+    // (benches/peers/sqrt_regions_mpmath.py): s - 1.1 < K < s + 1.1.
+    let v = json(&["stability", "z^2 + (K - sqrt(2) - sqrt(3))z + 0.1", "--param", "K", "--json"]);
+    let i = &v["region"]["intervals"][0];
+    assert!((i["lo_value"].as_f64().unwrap() - 2.046264369941972342).abs() < 1e-15, "{i}");
+    assert!((i["hi_value"].as_f64().unwrap() - 4.246264369941972342).abs() < 1e-15, "{i}");
+    // A square root beside an exponential: refused with the reason (exit 2).
+    let r = zplane(&["stability", "z^2 + (K - sqrt(2) - exp(-1))z + 0.1", "--param", "K"]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("exp(-1), sqrt(2) is not supported"), "{}", r.stderr);
 }
