@@ -3,12 +3,17 @@ SymPy (`factor_list`; `roots` of the rational-root case) on the same
 polynomials, read from crates/zplane-poly/tests/data/factor_sympy.json.
 Prints the best of several runs per case, in milliseconds.
 
-Usage: python3 benches/peers/factor_peers.py
+Usage: python3 benches/peers/factor_peers.py [--degree-1000]
+
+--degree-1000 times one FLINT factorization of the degree-1000 product of
+benches/factor.rs (125 random factors of degree 8 from the same LCG; SymPy
+is not run on it: it does not finish in minutes).
 (SymPy uses python-flint for its ground types when it is installed; set
 SYMPY_GROUND_TYPES=python for SymPy's own arithmetic.)
 """
 import json
 import os
+import sys
 import time
 
 import flint
@@ -37,6 +42,33 @@ def cases():
     for label, i in [("swinnerton_dyer_S3", 2), ("swinnerton_dyer_S4", 3)]:
         yield label, flint.fmpz_poly(data["swinnerton_dyer"][i]["poly"])
 
+
+def lcg_factors(n=125, deg=8, seed=20261225):
+    """The factors of benches/factor.rs's lcg_factors, ascending coefficients."""
+    s = seed
+    out = []
+
+    def nxt():
+        nonlocal s
+        s = (s * 6364136223846793005 + 1442695040888963407) % (1 << 64)
+        return s >> 33
+
+    for _ in range(n):
+        c = [nxt() % 11 - 5 for _ in range(deg)]
+        c.append(1 + nxt() % 5)
+        out.append(c)
+    return out
+
+
+if "--degree-1000" in sys.argv:
+    p = flint.fmpz_poly([1])
+    for c in lcg_factors():
+        p *= flint.fmpz_poly(c)
+    s = time.perf_counter()
+    f = p.factor()
+    t = (time.perf_counter() - s) * 1e3
+    print(f"{'product1000':22s} degree {p.degree():4d}  flint {t:9.1f} ms  ({len(f[1])} factors)")
+    sys.exit(0)
 
 print("ground types:", os.environ.get("SYMPY_GROUND_TYPES", "default"))
 for label, p in cases():
