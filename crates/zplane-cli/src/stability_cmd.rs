@@ -54,7 +54,8 @@ fn stab_err(e: StabilityError) -> CliError {
         | StabilityError::NotFinite { .. }
         | StabilityError::LeadingSignUnknown
         | StabilityError::NeedsNumeric { .. }
-        | StabilityError::WorkLimit { .. } => CliError::bad(e.to_string()),
+        | StabilityError::WorkLimit { .. }
+        | StabilityError::RegionLimit { .. } => CliError::bad(e.to_string()),
         StabilityError::WrongTest { test } => CliError::bad(format!(
             "the {test} test is for polynomials in z; a polynomial in s takes --test routh"
         )),

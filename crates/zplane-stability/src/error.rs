@@ -42,6 +42,13 @@ pub enum StabilityError {
         /// The solver's message.
         message: String,
     },
+    /// The parameter region is over constants beyond what the exact solver
+    /// takes (square roots beside exponentials, logarithms): a documented
+    /// limit of the input, not a failure.
+    RegionLimit {
+        /// The solver's message, naming the constants and the limit.
+        message: String,
+    },
     /// Jury's or Raible's test was asked for a polynomial in s (only
     /// Routh's applies there).
     WrongTest {
@@ -86,7 +93,9 @@ impl fmt::Display for StabilityError {
             StabilityError::NeedsNumeric { what } => {
                 write!(f, "{what} needs numeric coefficients, found symbolic ones")
             }
-            StabilityError::Region { message } => write!(f, "parameter region: {message}"),
+            StabilityError::Region { message } | StabilityError::RegionLimit { message } => {
+                write!(f, "parameter region: {message}")
+            }
             StabilityError::WrongTest { test } => write!(
                 f,
                 "the {test} test is for polynomials in z; a polynomial in s takes the Routh test"
