@@ -9,7 +9,8 @@ use crate::PlotOptions;
 use crate::error::PlotError;
 use crate::figures::with_svg;
 use crate::layout::{
-    Entry, FONT, Swatch, end_group, group, legend, phase_axis, round_ticks, tick, Ticked, with_legend_column,
+    Entry, FONT, Swatch, Ticked, end_group, group, legend, phase_axis, round_ticks, tick,
+    with_legend_column,
 };
 
 /// The range of the finite values, padded by 5 % (a flat curve gets ±0.5).
@@ -77,7 +78,8 @@ pub fn bode_overlay_svg(
         for (panel, phase) in [(&top, false), (&bottom, true)] {
             let data = |b: &Bode| if phase { b.phase_deg.clone() } else { b.mag_db.clone() };
             let (lo, hi) = padded(curves.iter().flat_map(|(_, b)| data(b)));
-            let (lo, hi, ticks) = if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
+            let (lo, hi, ticks) =
+                if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
             let mut c = ChartBuilder::on(panel)
                 .margin(10)
                 .x_label_area_size(40)

@@ -8,7 +8,7 @@ use zplane_tf::analysis::{Bode, Margins, StepInfo};
 
 use crate::error::PlotError;
 use crate::layout::{
-    Entry, FONT, Swatch, end_group, finish, group, legend, phase_axis, round_ticks, tick, Ticked,
+    Entry, FONT, Swatch, Ticked, end_group, finish, group, legend, phase_axis, round_ticks, tick,
     with_legend_column,
 };
 
@@ -188,7 +188,8 @@ pub fn bode_margins_svg(
             let reference = if phase { phase_ref } else { 0.0 };
             let extra = if show_refs { vec![reference] } else { Vec::new() };
             let (lo, hi) = range(data.iter().copied().chain(extra));
-            let (lo, hi, ticks) = if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
+            let (lo, hi, ticks) =
+                if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
             let mut c = ChartBuilder::on(panel)
                 .margin(10)
                 .x_label_area_size(40)

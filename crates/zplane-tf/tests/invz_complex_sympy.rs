@@ -46,19 +46,22 @@ fn complex_pairs_give_the_long_division_samples() {
             let vals = p["values"].as_object().unwrap();
             let vq: HashMap<Symbol, Q> =
                 vals.iter().map(|(k, v)| (Symbol::new(k), q(v.as_str().unwrap()))).collect();
-            let vf: HashMap<Symbol, f64> = vq
-                .iter()
-                .map(|(k, v)| (*k, zplane_poly::coeff::q_to_f64(v)))
-                .collect();
+            let vf: HashMap<Symbol, f64> =
+                vq.iter().map(|(k, v)| (*k, zplane_poly::coeff::q_to_f64(v))).collect();
             let samples: Vec<&str> =
                 p["samples"].as_array().unwrap().iter().map(|s| s.as_str().unwrap()).collect();
-            let want: Vec<f64> = samples.iter().map(|s| s.parse::<f64>().unwrap_or_else(|_| {
-                zplane_poly::coeff::q_to_f64(&q(s))
-            })).collect();
+            let want: Vec<f64> = samples
+                .iter()
+                .map(|s| s.parse::<f64>().unwrap_or_else(|_| zplane_poly::coeff::q_to_f64(&q(s))))
+                .collect();
             let scale = want.iter().fold(1.0f64, |m, v| m.max(v.abs()));
             for (k, w) in want.iter().enumerate() {
                 if p["exact"].as_bool().unwrap() {
-                    assert_eq!(inv.eval_q(k, &vq).unwrap(), q(samples[k]), "{text}: {inv}, k = {k}");
+                    assert_eq!(
+                        inv.eval_q(k, &vq).unwrap(),
+                        q(samples[k]),
+                        "{text}: {inv}, k = {k}"
+                    );
                 }
                 let got = inv.eval_f64(k, &vf).unwrap();
                 assert!(

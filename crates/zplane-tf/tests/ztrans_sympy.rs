@@ -7,8 +7,9 @@
 //! evaluated at two random rational points of the parameters and of the
 //! atoms (exp atoms free, each cos/sin pair on the unit circle; see the
 //! script), where SymPy evaluates f(kT) by de Moivre, independently of the
-//! table. The inverse transform (`inverse_z_sym`) of each result without
-//! oscillation gives the same 50 samples back.
+//! table. The inverse transform (`ZTransform::inverse`) of each result gives
+//! the same 50 samples back, the oscillating ones through their complex pole
+//! pairs.
 
 use std::collections::HashMap;
 
@@ -64,13 +65,9 @@ fn ztrans_series_equals_sympy_samples() {
         // the parameters grows quickly; the 50 terms below divide at the
         // point, which commutes with it: the denominator is monic).
         let series = zt.samples(6);
-        let oscillates = zt.factors().iter().any(|(f, _)| f.degree() == Some(2));
-        let inv = if oscillates {
-            None
-        } else {
-            inverted += 1;
-            Some(zt.inverse().unwrap_or_else(|e| panic!("{signal}: {e}")))
-        };
+        // Every result inverts, the oscillating factors as the table's pairs.
+        inverted += 1;
+        let inv = Some(zt.inverse().unwrap_or_else(|e| panic!("{signal}: {e}")));
         for p in case["points"].as_array().unwrap() {
             let values = point_values(p);
             let at = |c: &RatFn| c.eval_q(&values).unwrap_or_else(|e| panic!("{signal}: {c}: {e}"));
@@ -88,8 +85,8 @@ fn ztrans_series_equals_sympy_samples() {
             }
         }
     }
-    // Every signal without oscillation was inverted too.
-    assert!(inverted >= 15, "{inverted}");
+    // Every signal was inverted too.
+    assert_eq!(inverted, cases.len());
 }
 
 /// Problem 4.9.2 of the textbook, y(k) of three Y(z) with a, b, T symbolic,

@@ -367,11 +367,14 @@ impl SymInverseZ {
                 SymInvzTerm::Oscillation(o) => {
                     let theta = match &o.angle {
                         SymAngle::Of(x) => ev(x)?,
-                        SymAngle::PiTimes(q) => zplane_poly::coeff::q_to_f64(q) * std::f64::consts::PI,
+                        SymAngle::PiTimes(q) => {
+                            zplane_poly::coeff::q_to_f64(q) * std::f64::consts::PI
+                        }
                         SymAngle::Acos(c) => ev(c)?.acos(),
                     };
                     let (c, s) = ((kf * theta).cos(), (kf * theta).sin());
-                    sum += kpow(ev(&o.radius)?) * (poly(&o.cos_coeffs)? * c + poly(&o.sin_coeffs)? * s);
+                    sum += kpow(ev(&o.radius)?)
+                        * (poly(&o.cos_coeffs)? * c + poly(&o.sin_coeffs)? * s);
                 }
             }
         }
@@ -511,7 +514,11 @@ fn term_parts(t: &SymInvzTerm, latex: bool, time: Option<&Q>) -> Vec<(bool, Stri
             let mut out = Vec::new();
             for (coeffs, f) in [(&o.cos_coeffs, "cos"), (&o.sin_coeffs, "sin")] {
                 let parts = geometric_parts(&o.radius, coeffs, latex, time);
-                let trig = if latex { format!("\\{f}\\left({arg}\\right)") } else { format!("{f}({arg})") };
+                let trig = if latex {
+                    format!("\\{f}\\left({arg}\\right)")
+                } else {
+                    format!("{f}({arg})")
+                };
                 match parts.as_slice() {
                     [] => {}
                     [(neg, m)] if m == "1" => out.push((*neg, trig)),
@@ -588,8 +595,7 @@ fn geometric_parts(
             }
         }
     };
-    let pk =
-        if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
+    let pk = if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
     if monomials.len() == 1 {
         let (neg, m) = &monomials[0];
         if m == "1" {
@@ -954,9 +960,10 @@ fn polar(b: &RatFn, c: &RatFn) -> (RatFn, SymAngle, RatFn) {
     let rho_positive = exact.is_none() || rho.as_constant().is_some_and(|r| r > zero);
     let known = match (cosine.as_constant(), b.as_constant()) {
         (Some(c0), _) => Some((c0.clone() * c0.clone(), c0 > zero)),
-        (None, Some(b0)) if rho_positive => {
-            ((b.clone() * b.clone()) / (RatFn::from(4) * c.clone())).as_constant().map(|q| (q, b0 < zero))
-        }
+        (None, Some(b0)) if rho_positive => ((b.clone() * b.clone())
+            / (RatFn::from(4) * c.clone()))
+        .as_constant()
+        .map(|q| (q, b0 < zero)),
         _ => None,
     };
     if let Some((q2, acute)) = known {
