@@ -189,18 +189,54 @@ pub struct SymOscillation {
 
 impl SymOscillation {
     /// The quadratic factor `z^2 + b z + c` whose roots are the poles.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.factor().to_string(), "z^2 + a^2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn factor(&self) -> &Poly<RatFn> {
         &self.factor
     }
 
     /// `ρ`, with `ρ^2 = c`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.radius().to_string(), "a");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn radius(&self) -> &RatFn {
         &self.radius
     }
 
     /// `θ`, with `ρ cos θ = -b/2`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.angle().to_string(), "π/2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn angle(&self) -> &SymAngle {
         &self.angle
@@ -208,18 +244,54 @@ impl SymOscillation {
 
     /// `A(k)`, the coefficients of `ρ^k cos kθ` (a polynomial in `k`,
     /// ascending).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert!(o.cos_coeffs().iter().all(|c| c.to_string() == "0"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn cos_coeffs(&self) -> &[RatFn] {
         &self.cos_coeffs
     }
 
     /// `B(k)`, the coefficients of `ρ^k sin kθ` (ascending).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.sin_coeffs()[0].to_string(), "1 / a");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn sin_coeffs(&self) -> &[RatFn] {
         &self.sin_coeffs
     }
 
     /// `4c - b^2`: the printed form is real where it is positive.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.discriminant().to_string(), "4a^2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn discriminant(&self) -> RatFn {
         let (b, c) = (self.factor.coeff(1), self.factor.coeff(0));
