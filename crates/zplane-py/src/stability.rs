@@ -3,17 +3,17 @@
 //!
 //! The tables are the library's (`zplane::stability`): exact verdicts on
 //! rational input (no root is computed), conditions and a region with exact
-//! ends over parameters. What this file adds is the one-parameter region's
-//! points where the leading coefficient vanishes (the degree drops there, so
-//! the tables over rational functions exclude them; each such rational point
-//! is tested exactly on its own), as the command does.
+//! ends over parameters, completed at the points where the leading
+//! coefficient vanishes ([`stab::study_region`], as the command does). This
+//! file hands them to Python.
+
+use std::sync::OnceLock;
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use zplane::poly::{Poly, Q, Var};
 use zplane::stability::{
-    self as stab, JuryTable, RaibleTable, RouthTable, StabCoeff, StabilityError, Table, Verdict,
-    WorkCoeff, json::verdict_json,
+    self as stab, StabCoeff, StabilityError, Table, Verdict, json::verdict_json,
 };
 use zplane::sym::RatFn;
 use zplane::sym::region::{AlgNum, Bound as End, Region as SymRegion};
@@ -23,174 +23,84 @@ use crate::errors;
 use crate::input::{CharPoly, char_poly};
 
 fn stab_err(e: StabilityError) -> PyErr {
-    errors::err(e.to_string())
+    match e {
+        e @ StabilityError::Disagree { .. } => errors::InternalError::new_err(e.to_string()),
+        e => errors::err(e.to_string()),
+    }
 }
 
-/// One finished test, in the shape the Python `StabilityTable` reads.
+/// One finished test, in the shape the Python `StabilityTable` reads: the
+/// verdict and the region now, the table and its conditions when read.
 struct Report {
     name: &'static str,
     title: String,
-    table: Table,
-    criteria: Vec<(String, String, String, Option<bool>)>,
+    test: Box<dyn Finished>,
     verdict: Verdict,
     region: Option<SymRegion>,
 }
 
-fn criteria<W: WorkCoeff>(c: &[stab::Criterion<W>]) -> Vec<(String, String, String, Option<bool>)> {
-    c.iter()
-        .map(|c| (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds()))
-        .collect()
+/// A criterion for Python: text, detail, LaTeX, whether it holds.
+type CriterionTuple = (String, String, String, Option<bool>);
+
+/// A finished Jury, Raible or Routh test, kept whole so that its table and
+/// conditions are formatted only when Python reads them (the verdict is
+/// known without them; formatting the exact entries is most of the cost of
+/// a table).
+trait Finished: Send + Sync {
+    fn table(&self) -> Table;
+    fn criteria(&self) -> Vec<CriterionTuple>;
 }
 
-/// A finished table, for the region callback.
-enum Tables<'a, C: StabCoeff> {
-    Jury(&'a JuryTable<C>),
-    Raible(&'a RaibleTable<C>),
-    Routh(&'a RouthTable<C>),
-}
-
-type RegionFn<C> = dyn Fn(Tables<'_, C>) -> Option<Result<SymRegion, StabilityError>>;
-
-fn sym_region(t: Tables<'_, RatFn>) -> Option<Result<SymRegion, StabilityError>> {
-    Some(match t {
-        Tables::Jury(t) => t.region(),
-        Tables::Raible(t) => t.region(),
-        Tables::Routh(t) => t.region(),
-    })
-}
-
-/// Runs a test that needs the sign of `a_n`; when that sign depends on the
-/// parameters, runs it on `P / a_n` (the same roots wherever `a_n != 0`).
-fn with_monic<C: StabCoeff, T>(
-    p: &Poly<C>,
-    test: fn(&Poly<C>) -> Result<T, StabilityError>,
-) -> PyResult<(T, String)> {
-    match test(p) {
-        Err(StabilityError::LeadingSignUnknown) => {
-            let lead = p.coeffs().last().cloned().unwrap_or_else(C::one);
-            let monic = p.map(|c| c.clone() / lead.clone()).with_var(p.var());
-            let t = test(&monic).map_err(stab_err)?;
-            let lead = lead.to_work().text();
-            Ok((t, format!(", on P / ({lead}) (the leading coefficient depends on the parameter)")))
-        }
-        r => Ok((r.map_err(stab_err)?, String::new())),
+impl<C: StabCoeff> Finished for stab::TestReport<C>
+where
+    stab::TestReport<C>: Send + Sync,
+{
+    fn table(&self) -> Table {
+        stab::TestReport::table(self)
+    }
+    fn criteria(&self) -> Vec<CriterionTuple> {
+        stab::TestReport::criteria(self)
+            .iter()
+            .map(|c| (c.text().to_string(), c.detail().to_string(), c.latex().to_string(), c.holds()))
+            .collect()
     }
 }
 
-fn run_tests<C: StabCoeff>(
-    p: &Poly<C>,
-    which: &str,
-    region: &RegionFn<C>,
-) -> PyResult<Vec<Report>> {
-    let in_s = p.var() == Var::S;
-    let names: Vec<&'static str> = match (which, in_s) {
-        ("all", false) => vec!["jury", "raible", "routh"],
-        ("all", true) | ("routh", _) => vec!["routh"],
-        ("jury", false) => vec!["jury"],
-        ("raible", false) => vec!["raible"],
-        (t @ ("jury" | "raible"), true) => {
-            return Err(errors::err(format!(
-                "the {t} test is for polynomials in z; a polynomial in s takes the Routh test"
-            )));
-        }
-        (t, _) => {
+/// The library's study ([`stab::study`]) as the reports Python reads, with
+/// the verdict, region and notes.
+fn reports<C: StabCoeff>(
+    s: stab::Study<C>,
+) -> (Vec<Report>, Verdict, Option<SymRegion>, Vec<String>)
+where
+    stab::TestReport<C>: Send + Sync + 'static,
+{
+    let reports = s
+        .reports
+        .into_iter()
+        .map(|r| Report {
+            name: r.name,
+            title: r.title.clone(),
+            verdict: r.verdict().clone(),
+            region: r.region.clone(),
+            test: Box::new(r),
+        })
+        .collect();
+    (reports, s.verdict, s.region, s.notes)
+}
+
+/// The tests named by `test`.
+fn tests_of(test: &str) -> PyResult<stab::Tests> {
+    Ok(match test {
+        "all" => stab::Tests::All,
+        "jury" => stab::Tests::Jury,
+        "raible" => stab::Tests::Raible,
+        "routh" => stab::Tests::Routh,
+        t => {
             return Err(errors::err(format!(
                 "unknown test '{t}'; expected 'jury', 'raible', 'routh' or 'all'"
             )));
         }
-    };
-    let mut out = Vec::new();
-    for name in names {
-        let r = match name {
-            "jury" => {
-                let (t, on) = with_monic(p, stab::jury)?;
-                Report {
-                    name,
-                    title: format!("Jury{on}"),
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
-                    verdict: t.verdict().clone(),
-                    region: region(Tables::Jury(&t)).transpose().map_err(stab_err)?,
-                }
-            }
-            "raible" => {
-                let (t, on) = with_monic(p, stab::raible)?;
-                Report {
-                    name,
-                    title: format!("Raible{on}"),
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
-                    verdict: t.verdict().clone(),
-                    region: region(Tables::Raible(&t)).transpose().map_err(stab_err)?,
-                }
-            }
-            _ => {
-                let t = if in_s { stab::routh(p) } else { stab::routh_z(p) }.map_err(stab_err)?;
-                let title = if in_s {
-                    "Routh".to_string()
-                } else {
-                    format!("Routh, on z = (1 + w)/(1 - w): {}", t.poly())
-                };
-                Report {
-                    name,
-                    title,
-                    table: t.table(),
-                    criteria: criteria(t.criteria()),
-                    verdict: t.verdict().clone(),
-                    region: region(Tables::Routh(&t)).transpose().map_err(stab_err)?,
-                }
-            }
-        };
-        out.push(r);
-    }
-    Ok(out)
-}
-
-/// At each rational zero of the leading coefficient (one parameter) the
-/// degree drops; `P` there is tested exactly and the point added to the
-/// region where it is stable. An irrational zero is an error, not a guess.
-fn degree_drop_points(p: &Poly<RatFn>, region: SymRegion) -> PyResult<(SymRegion, Vec<String>)> {
-    let Some(lead) = p.coeffs().last() else { return Ok((region, Vec::new())) };
-    let Some((sym, num, _)) = lead.as_univariate() else { return Ok((region, Vec::new())) };
-    if num.degree().unwrap_or(0) == 0 {
-        return Ok((region, Vec::new()));
-    }
-    let mut region = region;
-    let mut notes = Vec::new();
-    for root in AlgNum::real_roots(&num) {
-        let Some(x) = root.as_rational().cloned() else {
-            return Err(errors::err(format!(
-                "the leading coefficient {lead} vanishes at {sym} = {root}, an irrational point, where the degree drops; \
-                 expected a leading coefficient whose real zeros are rational"
-            )));
-        };
-        let mut coeffs = Vec::new();
-        for c in p.coeffs() {
-            let v = c.subst_q(sym, &x).map_err(|e| errors::err(e.to_string()))?;
-            coeffs.push(v.as_constant().unwrap_or_default());
-        }
-        let px = Poly::from_ascending(coeffs).with_var(p.var());
-        let xs = zplane::poly::coeff::q_to_string(&x);
-        if px.is_zero() {
-            notes.push(format!("at {sym} = {xs} the polynomial is identically zero (excluded)"));
-            continue;
-        }
-        let v = if p.var() == Var::S {
-            stab::routh(&px).map(|t| t.verdict().clone())
-        } else {
-            stab::jury(&px).map(|t| t.verdict().clone())
-        }
-        .map_err(stab_err)?;
-        let stable = v == Verdict::Stable;
-        notes.push(format!(
-            "at {sym} = {xs} the degree drops: P = {px}, {v}{}",
-            if stable { " (included)" } else { " (excluded)" }
-        ));
-        if stable {
-            region = region.with_point(&x);
-        }
-    }
-    Ok((region, notes))
+    })
 }
 
 /// The table-work bounds of the command, so a huge table is an error, not a
@@ -214,7 +124,7 @@ type RowTuple = (String, Vec<String>, Vec<Option<f64>>, String);
 /// An interval for Python: `(lo, hi, lo_closed, hi_closed)`.
 type IntervalTuple<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, bool, bool);
 
-fn report_dict<'py>(py: Python<'py>, r: &Report) -> PyResult<Bound<'py, PyDict>> {
+fn report_dict<'py>(py: Python<'py>, r: Report) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("name", r.name)?;
     d.set_item("title", &r.title)?;
@@ -222,24 +132,8 @@ fn report_dict<'py>(py: Python<'py>, r: &Report) -> PyResult<Bound<'py, PyDict>>
     d.set_item("verdict_text", r.verdict.to_string())?;
     d.set_item("outside", r.verdict.outside())?;
     d.set_item("on_boundary", r.verdict.on_boundary())?;
-    let rows: Vec<RowTuple> = r
-        .table
-        .rows
-        .iter()
-        .map(|row| {
-            (
-                row.label.clone(),
-                row.cells.iter().map(|c| c.text.clone()).collect(),
-                row.cells.iter().map(|c| c.value).collect(),
-                row.note.clone(),
-            )
-        })
-        .collect();
-    d.set_item("rows", rows)?;
-    d.set_item("notes", r.table.notes.clone())?;
-    d.set_item("criteria", r.criteria.clone())?;
-    d.set_item("view", TableView { table: r.table.clone() })?;
-    d.set_item("region", r.region.clone().map(|region| Region { region }))?;
+    d.set_item("region", r.region.map(|region| Region { region }))?;
+    d.set_item("view", TableView { test: r.test, table: OnceLock::new() })?;
     Ok(d)
 }
 
@@ -257,7 +151,7 @@ pub(crate) fn stability<'py>(
     errors::guard(|| {
         let cp = char_poly(poly, &params)?;
         let out = PyDict::new(py);
-        let (shown, reports, sym_poly) = match cp {
+        let (shown, (reports, verdict, region, notes)) = match cp {
             CharPoly::Exact(p) => {
                 if p.var() == Var::S && matches!(test, "jury" | "raible") {
                     return Err(errors::err(format!(
@@ -278,7 +172,7 @@ pub(crate) fn stability<'py>(
                     return Ok(out);
                 }
                 check_work_q(&p, false)?;
-                (p.to_string(), run_tests::<Q>(&p, test, &|_| None)?, None)
+                (p.to_string(), reports(stab::study(&p, tests_of(test)?).map_err(stab_err)?))
             }
             CharPoly::Sym { poly: p, constants } => {
                 let constant: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
@@ -295,64 +189,18 @@ pub(crate) fn stability<'py>(
                         stab::MAX_SYM_TABLE_WORK
                     )));
                 }
-                let reports = if constants {
-                    run_tests::<RatFn>(&p, test, &|_| None)?
+                let refs: Vec<&str> = params.iter().map(String::as_str).collect();
+                let s = if constants {
+                    stab::study(&p, tests_of(test)?)
                 } else {
-                    run_tests::<RatFn>(&p, test, &sym_region)?
-                };
-                (p.to_string(), reports, Some(p))
+                    stab::study_region(&p, tests_of(test)?, &refs)
+                }
+                .map_err(stab_err)?;
+                (p.to_string(), reports(s))
             }
         };
-        let verdict = reports[0].verdict.clone();
-        if let Some(r) = reports.iter().find(|r| r.verdict != verdict) {
-            return Err(errors::InternalError::new_err(format!(
-                "internal: the tests disagree ({}: {}, {}: {})",
-                reports[0].name, verdict, r.name, r.verdict
-            )));
-        }
-        let mut reports = reports;
-        if let [one] = params.as_slice() {
-            for r in reports.iter_mut().filter_map(|r| r.region.as_mut()) {
-                if r.symbol.is_none() {
-                    r.symbol = Some(zplane::sym::Symbol::new(one));
-                }
-            }
-        }
-        let mut region = reports.iter().find_map(|r| r.region.clone());
-        if let Some(r0) = &region
-            && let Some(r) = reports.iter().find(|r| r.region.as_ref().is_some_and(|x| x != r0))
-        {
-            return Err(errors::InternalError::new_err(format!(
-                "internal: the tests' regions disagree ({r0}; {}: {})",
-                r.name,
-                r.region.as_ref().map(ToString::to_string).unwrap_or_default()
-            )));
-        }
-        let mut notes = Vec::new();
-        if let Some(p) = &sym_poly {
-            let unused: Vec<&String> = params
-                .iter()
-                .filter(|n| {
-                    let s = zplane::sym::Symbol::new(n);
-                    !p.coeffs().iter().any(|c| c.depends_on(s))
-                })
-                .collect();
-            if !unused.is_empty() {
-                let names: Vec<&str> = unused.iter().map(|s| s.as_str()).collect();
-                notes.push(format!(
-                    "{} {} not occur in the polynomial: the verdict is the same for every value",
-                    names.join(", "),
-                    if names.len() == 1 { "does" } else { "do" }
-                ));
-            }
-            if let Some(r) = region.take() {
-                let (r, drop_notes) = degree_drop_points(p, r)?;
-                notes.extend(drop_notes);
-                region = Some(r);
-            }
-        }
         let tests = PyDict::new(py);
-        for r in &reports {
+        for r in reports {
             tests.set_item(r.name, report_dict(py, r)?)?;
         }
         out.set_item("poly", shown)?;
@@ -368,27 +216,57 @@ pub(crate) fn stability<'py>(
     })
 }
 
-/// A finished table's presentation, rendered on request (text, LaTeX,
-/// JSON), so that a call that only reads the verdict or the rows pays
-/// nothing for it.
+/// A finished test's table and conditions, formatted on first request and
+/// kept (text, LaTeX, JSON, rows, conditions), so that a call that only
+/// reads the verdict pays nothing for them.
 #[pyclass(module = "zplane", frozen)]
 pub(crate) struct TableView {
-    table: Table,
+    test: Box<dyn Finished>,
+    table: OnceLock<Table>,
+}
+
+impl TableView {
+    fn table(&self) -> &Table {
+        self.table.get_or_init(|| self.test.table())
+    }
 }
 
 #[pymethods]
 impl TableView {
     /// Aligned text in the textbook's layout.
     fn text(&self) -> String {
-        self.table.to_text()
+        self.table().to_text()
     }
     /// A LaTeX array.
     fn latex(&self) -> String {
-        self.table.to_latex()
+        self.table().to_latex()
     }
     /// The rows as the command's JSON.
     fn json<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        convert::json(py, &self.table.to_json())
+        convert::json(py, &self.table().to_json())
+    }
+    /// The rows: label, the entries' exact text, their values, the note.
+    fn rows(&self) -> Vec<RowTuple> {
+        self.table()
+            .rows
+            .iter()
+            .map(|row| {
+                (
+                    row.label.clone(),
+                    row.cells.iter().map(|c| c.text.clone()).collect(),
+                    row.cells.iter().map(|c| c.value).collect(),
+                    row.note.clone(),
+                )
+            })
+            .collect()
+    }
+    /// The notes printed under the table.
+    fn notes(&self) -> Vec<String> {
+        self.table().notes.clone()
+    }
+    /// The criteria: text, detail, LaTeX, whether each holds.
+    fn criteria(&self) -> Vec<CriterionTuple> {
+        self.test.criteria()
     }
 }
 

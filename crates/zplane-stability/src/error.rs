@@ -24,6 +24,14 @@ pub enum StabilityError {
         /// What was tried.
         what: String,
     },
+    /// A computation would exceed one of its work limits; the message names
+    /// the limit (the command line reports it as bad input, exit status 2).
+    WorkLimit {
+        /// Which test.
+        test: &'static str,
+        /// What would be computed and the limit it exceeds.
+        what: String,
+    },
     /// The operation needs numeric (not symbolic) coefficients.
     NeedsNumeric {
         /// What was asked.
@@ -33,6 +41,29 @@ pub enum StabilityError {
     Region {
         /// The solver's message.
         message: String,
+    },
+    /// Jury's or Raible's test was asked for a polynomial in s (only
+    /// Routh's applies there).
+    WrongTest {
+        /// `jury` or `raible`.
+        test: &'static str,
+    },
+    /// The tests, which are exact, gave different verdicts or regions: a
+    /// bug, reported rather than resolved by picking one.
+    Disagree {
+        /// Which tests said what.
+        message: String,
+    },
+    /// The leading coefficient vanishes at an irrational value of the
+    /// parameter, where the degree drops; deciding stability there needs
+    /// algebraic arithmetic in the tables.
+    IrrationalDegreeDrop {
+        /// The leading coefficient, as text.
+        lead: String,
+        /// The parameter.
+        symbol: String,
+        /// The irrational zero, as text.
+        point: String,
     },
 }
 
@@ -51,10 +82,21 @@ impl fmt::Display for StabilityError {
             StabilityError::Unresolved { test, what } => {
                 write!(f, "{test}: singular table not resolved: {what}")
             }
+            StabilityError::WorkLimit { test, what } => write!(f, "{test}: {what}"),
             StabilityError::NeedsNumeric { what } => {
                 write!(f, "{what} needs numeric coefficients, found symbolic ones")
             }
             StabilityError::Region { message } => write!(f, "parameter region: {message}"),
+            StabilityError::WrongTest { test } => write!(
+                f,
+                "the {test} test is for polynomials in z; a polynomial in s takes the Routh test"
+            ),
+            StabilityError::Disagree { message } => write!(f, "internal: {message}"),
+            StabilityError::IrrationalDegreeDrop { lead, symbol, point } => write!(
+                f,
+                "the leading coefficient {lead} vanishes at {symbol} = {point}, an irrational point, \
+                 where the degree drops; expected a leading coefficient whose real zeros are rational"
+            ),
         }
     }
 }
