@@ -981,10 +981,10 @@ fn reduce_square(r: &RatFn, s: Symbol, square: &RatFn) -> Option<RatFn> {
         for (i, ci) in p.coeffs_in(s).iter().enumerate() {
             let t = RatFn::from(ci.clone()) * pw.clone();
             if i % 2 == 0 {
-                p0 = p0 + t;
+                p0 += t;
             } else {
-                p1 = p1 + t;
-                pw = pw * square.clone();
+                p1 += t;
+                pw *= square.clone();
             }
         }
         (p0, p1)
