@@ -46,19 +46,22 @@ fn complex_pairs_give_the_long_division_samples() {
             let vals = p["values"].as_object().unwrap();
             let vq: HashMap<Symbol, Q> =
                 vals.iter().map(|(k, v)| (Symbol::new(k), q(v.as_str().unwrap()))).collect();
-            let vf: HashMap<Symbol, f64> = vq
-                .iter()
-                .map(|(k, v)| (*k, zplane_poly::coeff::q_to_f64(v)))
-                .collect();
+            let vf: HashMap<Symbol, f64> =
+                vq.iter().map(|(k, v)| (*k, zplane_poly::coeff::q_to_f64(v))).collect();
             let samples: Vec<&str> =
                 p["samples"].as_array().unwrap().iter().map(|s| s.as_str().unwrap()).collect();
-            let want: Vec<f64> = samples.iter().map(|s| s.parse::<f64>().unwrap_or_else(|_| {
-                zplane_poly::coeff::q_to_f64(&q(s))
-            })).collect();
+            let want: Vec<f64> = samples
+                .iter()
+                .map(|s| s.parse::<f64>().unwrap_or_else(|_| zplane_poly::coeff::q_to_f64(&q(s))))
+                .collect();
             let scale = want.iter().fold(1.0f64, |m, v| m.max(v.abs()));
             for (k, w) in want.iter().enumerate() {
                 if p["exact"].as_bool().unwrap() {
-                    assert_eq!(inv.eval_q(k, &vq).unwrap(), q(samples[k]), "{text}: {inv}, k = {k}");
+                    assert_eq!(
+                        inv.eval_q(k, &vq).unwrap(),
+                        q(samples[k]),
+                        "{text}: {inv}, k = {k}"
+                    );
                 }
                 let got = inv.eval_f64(k, &vf).unwrap();
                 assert!(
@@ -96,5 +99,8 @@ fn complex_pairs_print_in_the_table_form() {
     );
     assert_eq!(closed("z/(z^2 + a^2)", &["a"]), "y(k) = (1 / a) a^k sin(kπ/2)");
     assert_eq!(closed("z/(z^2 - z + 0.5)", &[]), "y(k) = 2(0.5 sqrt(2))^k sin(kπ/4)");
-    assert_eq!(closed("z/(z^2 + z + a)", &["a"]), "?");
+    assert_eq!(
+        closed("z/(z^2 + z + a)", &["a"]),
+        "y(k) = (4 sqrt(a - 0.25) / (4a - 1)) sqrt(a)^k sin(k acos(-1 / (2 sqrt(a))))"
+    );
 }

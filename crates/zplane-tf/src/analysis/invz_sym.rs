@@ -189,18 +189,54 @@ pub struct SymOscillation {
 
 impl SymOscillation {
     /// The quadratic factor `z^2 + b z + c` whose roots are the poles.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.factor().to_string(), "z^2 + a^2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn factor(&self) -> &Poly<RatFn> {
         &self.factor
     }
 
     /// `ρ`, with `ρ^2 = c`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.radius().to_string(), "a");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn radius(&self) -> &RatFn {
         &self.radius
     }
 
     /// `θ`, with `ρ cos θ = -b/2`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.angle().to_string(), "π/2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn angle(&self) -> &SymAngle {
         &self.angle
@@ -208,18 +244,54 @@ impl SymOscillation {
 
     /// `A(k)`, the coefficients of `ρ^k cos kθ` (a polynomial in `k`,
     /// ascending).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert!(o.cos_coeffs().iter().all(|c| c.to_string() == "0"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn cos_coeffs(&self) -> &[RatFn] {
         &self.cos_coeffs
     }
 
     /// `B(k)`, the coefficients of `ρ^k sin kθ` (ascending).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.sin_coeffs()[0].to_string(), "1 / a");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn sin_coeffs(&self) -> &[RatFn] {
         &self.sin_coeffs
     }
 
     /// `4c - b^2`: the printed form is real where it is positive.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::analysis::invz_sym::{inverse_z_sym, SymInvzTerm};
+    /// use zplane_tf::{Tf, Z};
+    /// let r = parse_ratio_sym("z/(z^2 + a^2)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let SymInvzTerm::Oscillation(o) = &y.terms()[0] else { unreachable!() };
+    /// assert_eq!(o.discriminant().to_string(), "4a^2");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn discriminant(&self) -> RatFn {
         let (b, c) = (self.factor.coeff(1), self.factor.coeff(0));
@@ -367,11 +439,14 @@ impl SymInverseZ {
                 SymInvzTerm::Oscillation(o) => {
                     let theta = match &o.angle {
                         SymAngle::Of(x) => ev(x)?,
-                        SymAngle::PiTimes(q) => zplane_poly::coeff::q_to_f64(q) * std::f64::consts::PI,
+                        SymAngle::PiTimes(q) => {
+                            zplane_poly::coeff::q_to_f64(q) * std::f64::consts::PI
+                        }
                         SymAngle::Acos(c) => ev(c)?.acos(),
                     };
                     let (c, s) = ((kf * theta).cos(), (kf * theta).sin());
-                    sum += kpow(ev(&o.radius)?) * (poly(&o.cos_coeffs)? * c + poly(&o.sin_coeffs)? * s);
+                    sum += kpow(ev(&o.radius)?)
+                        * (poly(&o.cos_coeffs)? * c + poly(&o.sin_coeffs)? * s);
                 }
             }
         }
@@ -511,7 +586,11 @@ fn term_parts(t: &SymInvzTerm, latex: bool, time: Option<&Q>) -> Vec<(bool, Stri
             let mut out = Vec::new();
             for (coeffs, f) in [(&o.cos_coeffs, "cos"), (&o.sin_coeffs, "sin")] {
                 let parts = geometric_parts(&o.radius, coeffs, latex, time);
-                let trig = if latex { format!("\\{f}\\left({arg}\\right)") } else { format!("{f}({arg})") };
+                let trig = if latex {
+                    format!("\\{f}\\left({arg}\\right)")
+                } else {
+                    format!("{f}({arg})")
+                };
                 match parts.as_slice() {
                     [] => {}
                     [(neg, m)] if m == "1" => out.push((*neg, trig)),
@@ -588,8 +667,7 @@ fn geometric_parts(
             }
         }
     };
-    let pk =
-        if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
+    let pk = if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
     if monomials.len() == 1 {
         let (neg, m) = &monomials[0];
         if m == "1" {
@@ -903,10 +981,10 @@ fn reduce_square(r: &RatFn, s: Symbol, square: &RatFn) -> Option<RatFn> {
         for (i, ci) in p.coeffs_in(s).iter().enumerate() {
             let t = RatFn::from(ci.clone()) * pw.clone();
             if i % 2 == 0 {
-                p0 = p0 + t;
+                p0 += t;
             } else {
-                p1 = p1 + t;
-                pw = pw * square.clone();
+                p1 += t;
+                pw *= square.clone();
             }
         }
         (p0, p1)
@@ -954,9 +1032,10 @@ fn polar(b: &RatFn, c: &RatFn) -> (RatFn, SymAngle, RatFn) {
     let rho_positive = exact.is_none() || rho.as_constant().is_some_and(|r| r > zero);
     let known = match (cosine.as_constant(), b.as_constant()) {
         (Some(c0), _) => Some((c0.clone() * c0.clone(), c0 > zero)),
-        (None, Some(b0)) if rho_positive => {
-            ((b.clone() * b.clone()) / (RatFn::from(4) * c.clone())).as_constant().map(|q| (q, b0 < zero))
-        }
+        (None, Some(b0)) if rho_positive => ((b.clone() * b.clone())
+            / (RatFn::from(4) * c.clone()))
+        .as_constant()
+        .map(|q| (q, b0 < zero)),
         _ => None,
     };
     if let Some((q2, acute)) = known {
