@@ -611,6 +611,10 @@ impl AnyTf {
     /// let y = AnyTf::parse("z/(z - a)", &Parse { params: &["a"], ..Parse::default() })?;
     /// let s: Vec<String> = y.power_series_sym(3)?.iter().map(ToString::to_string).collect();
     /// assert_eq!(s, ["1", "a", "a^2"]);
+    /// // Known constants: exp(-1) z/(z - exp(-1)) = exp(-1) + exp(-1)^2 z^-1 + …
+    /// let y = AnyTf::parse("exp(-1) z/(z - exp(-1))", &Parse::default())?;
+    /// let s: Vec<String> = y.power_series_sym(2)?.iter().map(ToString::to_string).collect();
+    /// assert_eq!(s, ["exp(-1)", "exp(-1)^2"]);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn power_series_sym(&self, n: usize) -> Result<Vec<RatFn>, TfError> {
@@ -755,41 +759,5 @@ impl AnyTf {
     /// ```
     pub fn power_series(&self, n: usize) -> Result<Vec<Q>, TfError> {
         crate::analysis::invz::power_series(&self.typed_z_exact("the power series")?, n)
-    }
-
-    /// The first `n` coefficients of the power series in `z^-1`, exact over
-    /// the parameters or known constants (exact rationals lifted): for
-    /// known constants, each sample is an exact expression in the atoms and
-    /// [`zplane_sym::real::to_f64`] gives its correctly rounded value.
-    ///
-    /// # Errors
-    /// As [`AnyTf::step_transform`]; [`TfError::NonCausal`]; [`TfError::Invalid`]
-    /// for numeric coefficients.
-    ///
-    /// # Examples
-    /// `exp(-1) z/(z - exp(-1)) = exp(-1) + exp(-1)^2 z^-1 + …`.
-    /// ```
-    /// use zplane_tf::any::{AnyTf, Parse};
-    /// let y = AnyTf::parse("exp(-1) z/(z - exp(-1))", &Parse::default())?;
-    /// let s: Vec<String> = y.power_series_sym(2)?.iter().map(ToString::to_string).collect();
-    /// assert_eq!(s, ["exp(-1)", "exp(-1)^2"]);
-    /// # Ok::<(), zplane_tf::TfError>(())
-    /// ```
-    pub fn power_series_sym(&self, n: usize) -> Result<Vec<RatFn>, TfError> {
-        if self.plane != Plane::Z {
-            return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
-        }
-        let (num, den) = match &self.repr {
-            Repr::Exact { num, den } => (super::ops::lift(num), super::ops::lift(den)),
-            Repr::Symbolic { num, den } => (num.clone(), den.clone()),
-            Repr::Numeric(_) => {
-                return Err(TfError::Invalid {
-                    message: "the symbolic power series needs exact or symbolic coefficients"
-                        .into(),
-                });
-            }
-        };
-        let y = Tf::try_new(num, den, Z::new(1.0))?;
-        crate::analysis::invz::power_series(&y, n)
     }
 }
