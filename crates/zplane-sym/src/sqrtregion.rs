@@ -319,7 +319,7 @@ mod tests {
         ])
         .unwrap();
         assert_eq!(r.intervals.len(), 1, "{r}");
-        assert_eq!(r.intervals[0].lo.value().unwrap().to_f64(), 0.0);
+        assert_eq!(r.intervals[0].lo.value().unwrap().to_string(), "0");
         end_is(&r.intervals[0].hi, "5.38233234744176203873830873445");
         // A product of two roots: K^2 < sqrt(2) sqrt(3), |K| < 6^(1/4).
         let r = solve_region(&[Condition::new(k("K^2 - sqrt(2) sqrt(3)"), Rel::Lt)]).unwrap();
