@@ -64,7 +64,7 @@ pub(crate) fn phase_axis(lo: f64, hi: f64) -> (f64, f64, Vec<f64>) {
 /// beside the phase axis of [`phase_axis`].
 pub(crate) fn round_ticks(lo: f64, hi: f64) -> Vec<f64> {
     let span = hi - lo;
-    if !(span > 0.0) || !span.is_finite() {
+    if !span.is_finite() || span <= 0.0 {
         return vec![lo];
     }
     // step = m 10^e; a tick i·m 10^e is computed as i·m / 10^-e for e < 0,
