@@ -52,7 +52,9 @@ fn undeclared_parameter() {
     let e = err("z + K");
     assert_eq!((e.start, e.end), (4, 5));
     assert!(e.message.contains("unknown name 'K'"), "{}", e.message);
-    assert!(e.message.contains("--param"), "{}", e.message);
+    // The library names no command-line flag: the CLI adds "--param".
+    assert!(e.message.contains("declare it as a parameter"), "{}", e.message);
+    assert!(!e.message.contains("--param"), "{}", e.message);
     // Declared, it parses.
     let opts = ParseOptions { params: vec!["K".into()], ..Default::default() };
     assert!(parse_expr("z + K", &opts).is_ok());
