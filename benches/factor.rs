@@ -43,7 +43,8 @@ fn lcg_factors(n: usize, deg: usize, seed: u64) -> Vec<Poly<Q>> {
     };
     (0..n)
         .map(|_| {
-            let mut c: Vec<Q> = (0..deg).map(|_| Q::from_integer((next() % 11 - 5).into())).collect();
+            let mut c: Vec<Q> =
+                (0..deg).map(|_| Q::from_integer((next() % 11 - 5).into())).collect();
             c.push(Q::from_integer((1 + next() % 5).into()));
             Poly::from_ascending(c)
         })

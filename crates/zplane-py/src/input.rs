@@ -94,5 +94,3 @@ pub(crate) fn char_poly(text: &str, names: &[String]) -> PyResult<CharPoly> {
     check_degree("the polynomial", degree)?;
     Ok(out)
 }
-
-

@@ -153,8 +153,8 @@ fn regions_over_a_square_root_and_two_exponentials() {
     // (benches/peers/sqrt_regions_mpmath.py): s - 1.1 < K < s + 1.1.
     let v = json(&["stability", "z^2 + (K - sqrt(2) - sqrt(3))z + 0.1", "--param", "K", "--json"]);
     let i = &v["region"]["intervals"][0];
-    assert!((i["lo_value"].as_f64().unwrap() - 2.046264369941972342).abs() < 1e-15, "{i}");
-    assert!((i["hi_value"].as_f64().unwrap() - 4.246264369941972342).abs() < 1e-15, "{i}");
+    assert!((i["lo_value"].as_f64().unwrap() - 2.046_264_369_941_972_5).abs() < 1e-15, "{i}");
+    assert!((i["hi_value"].as_f64().unwrap() - 4.246_264_369_941_972).abs() < 1e-15, "{i}");
     // A square root beside an exponential: refused with the reason (exit 2).
     let r = zplane(&["stability", "z^2 + (K - sqrt(2) - exp(-1))z + 0.1", "--param", "K"]);
     assert_eq!(r.code, 2);

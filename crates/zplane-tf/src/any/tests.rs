@@ -316,8 +316,8 @@ mod known_constants {
         }
         // The closed form: 0.581977 (1 - 0.367879^k), numerically.
         let inv = y.inverse_z().unwrap();
-        for k in 0..4 {
-            assert!((inv.eval(k) - f(want[k as usize])).abs() < 1e-14, "{inv}");
+        for (k, w) in want.iter().enumerate().take(4) {
+            assert!((inv.eval(k) - f(w)).abs() < 1e-14, "{inv}");
         }
         let info = g.step_info(StepInfoOptions::default()).unwrap();
         // Monotone: no overshoot; 10 % to 90 %: y(k)/y(inf) = 1 - e^k passes
@@ -363,7 +363,7 @@ mod known_constants {
         assert_eq!(l.locus_trace(Default::default()).unwrap().branches.len(), 2);
         // Exact input is taken too (lifted): L = 1/((z - 1)(z + 3)), K = 4 at -1.
         let rl = exact("1/((z - 1)(z + 3))").root_locus_constants().unwrap();
-        assert_eq!(rl.breakpoints[0].at.gain.to_f64(), 4.0);
+        assert!(close(rl.breakpoints[0].at.gain.to_f64(), 4.0, 1e-15));
         // Parameters have no values: refused.
         let k = AnyTf::parse("1/(z - a)", &Parse { params: &["a"], ..Parse::default() }).unwrap();
         assert!(matches!(k.root_locus_constants(), Err(TfError::Invalid { .. })));
