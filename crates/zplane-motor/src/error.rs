@@ -4,6 +4,13 @@ use std::fmt;
 
 /// What went wrong in the case study: a bad parameter, or a failure in one of
 /// the lower layers while deriving a result.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::DcMotor;
+/// let e = DcMotor::default().set("Rq", "1").unwrap_err();
+/// assert!(e.to_string().starts_with("unknown motor parameter `Rq`"));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum MotorError {

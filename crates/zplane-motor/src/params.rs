@@ -7,6 +7,12 @@ use zplane_poly::parse::{ParseOptions, parse_expr};
 use crate::MotorError;
 
 /// The name of one motor parameter, as the seeds write it.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::ParamName;
+/// assert_eq!(ParamName::parse("T"), Some(ParamName::T));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ParamName {
     /// Armature resistance `R_p` in ohm.
@@ -25,8 +31,22 @@ pub enum ParamName {
 
 impl ParamName {
     /// Every parameter, in the order the seeds list them.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::ParamName;
+    /// assert_eq!(ParamName::ALL.len(), 6);
+    /// assert_eq!(ParamName::ALL[0], ParamName::Rp);
+    /// ```
     pub const ALL: [ParamName; 6] = [Self::Rp, Self::Lp, Self::Kt, Self::Ke, Self::Jm, Self::T];
     /// The names accepted by [`DcMotor::set`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::ParamName;
+    /// assert_eq!(ParamName::NAMES[2], "KT");
+    /// assert_eq!(ParamName::NAMES.len(), ParamName::ALL.len());
+    /// ```
     pub const NAMES: &'static [&'static str] = &["Rp", "Lp", "KT", "Ke", "Jm", "T"];
 
     /// The name as the seeds write it (`"Rp"`, `"KT"`, …).
@@ -109,6 +129,13 @@ impl Default for DcMotor {
 
 impl DcMotor {
     /// The value of one parameter.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{DcMotor, ParamName};
+    /// let m = DcMotor::default();
+    /// assert_eq!(m.param(ParamName::Rp), &m.rp);
+    /// ```
     #[must_use]
     pub fn param(&self, p: ParamName) -> &Q {
         match p {
@@ -122,18 +149,39 @@ impl DcMotor {
     }
 
     /// The value of one parameter as `f64`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{DcMotor, ParamName};
+    /// assert_eq!(DcMotor::default().get_f64(ParamName::Rp), 2.6);
+    /// ```
     #[must_use]
     pub fn get_f64(&self, p: ParamName) -> f64 {
         zplane_poly::coeff::q_to_f64(self.param(p))
     }
 
     /// The value of a parameter named as the seeds write it, if it exists.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::DcMotor;
+    /// let m = DcMotor::default();
+    /// assert_eq!(m.get("kt"), Some(&m.kt));
+    /// assert_eq!(m.get("R"), None);
+    /// ```
     #[must_use]
     pub fn get(&self, name: &str) -> Option<&Q> {
         ParamName::parse(name).map(|p| self.param(p))
     }
 
     /// The same motor with one parameter replaced.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{DcMotor, ParamName};
+    /// let m = DcMotor::default().with(ParamName::Ke, DcMotor::default().kt);
+    /// assert_eq!(m.ke, m.kt);
+    /// ```
     #[must_use]
     pub fn with(mut self, p: ParamName, value: Q) -> Self {
         *self.param_mut(p) = value;
@@ -158,6 +206,15 @@ impl DcMotor {
     /// # Errors
     /// [`MotorError::UnknownParam`] for a name the motor lacks,
     /// [`MotorError::BadValue`] for a value that is not a positive number.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::DcMotor;
+    /// let mut m = DcMotor::default();
+    /// m.set("T", "1/1000")?;
+    /// assert_eq!(m.get("T").map(|q| q.to_string()), Some("1/1000".to_string()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     pub fn set(&mut self, name: &str, value: &str) -> Result<(), MotorError> {
         let p = ParamName::parse(name).ok_or_else(|| MotorError::UnknownParam {
             name: name.to_string(),

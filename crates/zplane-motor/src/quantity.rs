@@ -2,6 +2,14 @@
 //! report are all made of.
 
 /// The value of a derived quantity.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::Value;
+/// let v = Value::Coeffs { var: "z", values: vec![1.0, -0.5] };
+/// assert!(v.is_finite());
+/// assert_ne!(v, Value::Real(1.0));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Value {
@@ -49,6 +57,15 @@ impl Value {
 
 /// What the seed prints for a quantity, and whether it agrees with the
 /// derived value.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{Quantity, Value};
+/// let q = Quantity::new("x", "a", "a", Value::Real(0.8861)).seed("0.8861", true, None);
+/// let s = q.seed.unwrap();
+/// assert!(s.agrees && s.note.is_none());
+/// assert_eq!(s.printed, "0.8861");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeedValue {
     /// The seed's text, as printed (`"0.8861"`, `"22.8833"`).
@@ -92,12 +109,26 @@ pub struct Quantity {
 
 impl Quantity {
     /// A quantity with no unit and no seed value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{Quantity, Value};
+    /// let q = Quantity::new("000.B1.wn", "wn", r"\omega_n", Value::Real(1.0));
+    /// assert_eq!((q.id, q.unit), ("000.B1.wn", None));
+    /// ```
     #[must_use]
     pub fn new(id: &'static str, name: &str, latex: &str, value: Value) -> Self {
         Self { id, name: name.to_string(), latex: latex.to_string(), value, unit: None, seed: None }
     }
 
     /// The same quantity with a unit.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{Quantity, Value};
+    /// let q = Quantity::new("000.B1.wn", "wn", r"\omega_n", Value::Real(1.0)).unit("rad/s");
+    /// assert_eq!(q.unit, Some("rad/s"));
+    /// ```
     #[must_use]
     pub fn unit(mut self, unit: &'static str) -> Self {
         self.unit = Some(unit);
@@ -105,6 +136,13 @@ impl Quantity {
     }
 
     /// The same quantity with the seed's printed value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{Quantity, Value};
+    /// let q = Quantity::new("x", "a", "a", Value::Real(0.5)).seed("0.6", false, Some("rounded"));
+    /// assert_eq!(q.seed.unwrap().note.as_deref(), Some("rounded"));
+    /// ```
     #[must_use]
     pub fn seed(mut self, printed: &str, agrees: bool, note: Option<&str>) -> Self {
         self.seed = Some(SeedValue {

@@ -56,6 +56,14 @@ pub use sim::{Response, loop_response, sine};
 use crate::{DcMotor, MotorError};
 
 /// Every problem of the exam for one motor.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam::{Exam, ExamParams}, DcMotor};
+/// let e = Exam::derive(&DcMotor::default(), &ExamParams::default())?;
+/// assert_eq!(e.deadbeat.closed_loop.to_string(), "1/z");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Exam {
     /// The motor.
@@ -110,13 +118,28 @@ impl Exam {
     /// As [`Exam::derive`].
     ///
     /// # Examples
-    /// See the [module documentation](self).
+    /// ```
+    /// use zplane_motor::{exam::{Exam, ExamParams}, DcMotor};
+    /// let (m, p) = (DcMotor::default(), ExamParams::default());
+    /// assert_eq!(Exam::new(&m, &p)?, Exam::derive(&m, &p)?);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     pub fn new(m: &DcMotor, p: &ExamParams) -> Result<Self, MotorError> {
         Self::derive(m, p)
     }
 
     /// Whether this is the seed's own motor and exam, so that the seed's
     /// printed values apply.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{exam::{Exam, ExamParams}, DcMotor, ParamName};
+    /// let p = ExamParams::default();
+    /// assert!(Exam::derive(&DcMotor::default(), &p)?.is_seed_case());
+    /// let m = DcMotor::default().with(ParamName::Rp, DcMotor::default().lp);
+    /// assert!(!Exam::derive(&m, &p)?.is_seed_case());
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn is_seed_case(&self) -> bool {
         self.motor == DcMotor::default() && self.params == ExamParams::default()

@@ -52,6 +52,11 @@ impl Default for ExamParams {
 }
 
 /// The longest simulation, in samples, that the problem functions accept.
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::exam::MAX_SAMPLES, 1_000_000);
+/// ```
 pub const MAX_SAMPLES: usize = 1_000_000;
 
 impl ExamParams {
@@ -120,6 +125,13 @@ impl ExamParams {
     }
 
     /// The bandwidth `BW = 2π f` in rad/s.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::exam::ExamParams;
+    /// let bw = ExamParams::default().bandwidth(); // 100 Hz
+    /// assert!((bw - 200.0 * std::f64::consts::PI).abs() < 1e-9);
+    /// ```
     #[must_use]
     pub fn bandwidth(&self) -> f64 {
         2.0 * std::f64::consts::PI * q_to_f64(&self.bandwidth_hz)

@@ -55,7 +55,12 @@ pub(crate) fn exact(x: f64, what: &'static str) -> Result<Q, MotorError> {
 /// parameters so large that it overflows).
 ///
 /// # Examples
-/// See [`Nsd`].
+/// ```
+/// use zplane_motor::{exam::nsd, DcMotor};
+/// let n = nsd(&DcMotor::default())?;
+/// assert!((n.a1 - 0.8805).abs() < 1e-4 && n.b1 > 0.0);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 pub fn nsd(m: &DcMotor) -> Result<Nsd, MotorError> {
     // The course project's exact ZOH of the two-state model (Problem B-1).
     Nsd::from_zoh(&crate::project::exact_zoh(m)?, m)

@@ -104,12 +104,28 @@ impl FreqPoint {
     }
 
     /// `|G|`.
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_motor::exam::FreqPoint;
+    /// let f = FreqPoint { hz: 100.0, value: Complex64::new(3.0, 4.0) };
+    /// assert_eq!(f.magnitude(), 5.0);
+    /// ```
     #[must_use]
     pub fn magnitude(&self) -> f64 {
         self.value.norm()
     }
 
     /// `arg G` in radians.
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_motor::exam::FreqPoint;
+    /// let f = FreqPoint { hz: 100.0, value: Complex64::new(3.0, 4.0) };
+    /// assert_eq!(f.phase(), 4.0_f64.atan2(3.0));
+    /// ```
     #[must_use]
     pub fn phase(&self) -> f64 {
         self.value.arg()
@@ -117,6 +133,14 @@ impl FreqPoint {
 
     /// `|1 - G|`: the amplitude of `i_err` per ampere of command, for a
     /// tracking function.
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_motor::exam::FreqPoint;
+    /// let f = FreqPoint { hz: 100.0, value: Complex64::new(3.0, 4.0) };
+    /// assert_eq!(f.error_magnitude(), 20.0_f64.sqrt()); // |1 - (3 + 4i)|
+    /// ```
     #[must_use]
     pub fn error_magnitude(&self) -> f64 {
         (Complex64::new(1.0, 0.0) - self.value).norm()
@@ -125,6 +149,15 @@ impl FreqPoint {
 
 /// One closed loop of problems 4–6: its z-domain function, analytic form,
 /// w-plane form, value at the test frequency and simulated response.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let t = exam::command_tracking(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert_eq!(t.deadbeat.z.to_string(), "1/z");
+/// assert_eq!(t.deadbeat.response.output.len(), t.deadbeat.response.input.len());
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Loop {
     /// The function in z.
@@ -140,6 +173,15 @@ pub struct Loop {
 }
 
 /// Tracking of the sine command (problems 3, 4 and 6.1–6.2): `I_a/I_a*`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let t = exam::command_tracking(&DcMotor::default(), &exam::ExamParams::default())?;
+/// let (pc, db) = (&t.pi_cff.at_test_frequency, &t.deadbeat.at_test_frequency);
+/// assert!(pc.error_magnitude() < db.error_magnitude());
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct CommandTracking {
     /// PI plus current feedforward, `(CFF + C_LP) NSD/(1 + C_LP NSD)`.
@@ -150,6 +192,14 @@ pub struct CommandTracking {
 
 /// Rejection of the sine voltage disturbance (problems 5 and 6.3–6.4):
 /// `I_a/e_dis = NSD/(1 + C NSD)` (exam (5.1)).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let d = exam::disturbance_rejection(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert!(d.deadbeat.at_test_frequency.magnitude() < d.pi.at_test_frequency.magnitude());
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct DisturbanceRejection {
     /// With `C_LP` (the feedforward does not act on the disturbance).
@@ -161,6 +211,16 @@ pub struct DisturbanceRejection {
 /// The controllers designed from a model and every loop they close around a
 /// plant: problems 4 and 5 with model = plant, problem 6 with the model of
 /// `R̂_p = 4 R_p`. The same code serves both.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let m = DcMotor::default();
+/// let l = exam::current_loops(&m, &m, &exam::ExamParams::default())?;
+/// assert_eq!(l.plant, l.model);
+/// assert!(l.k > 0.0 && l.k < 1.0);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurrentLoops {
     /// The true plant.
@@ -304,6 +364,15 @@ fn loops_from(
 }
 
 /// Problem 1: the PI controller by direct design.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let pi = exam::pi_control(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert!((pi.k + pi.pole - 1.0).abs() < 1e-12);
+/// assert!((pi.pole - (-200.0 * std::f64::consts::PI * 0.0002_f64).exp()).abs() < 1e-12);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PiControl {
     /// `K = 1 - e^{-BW T}`.
@@ -361,6 +430,14 @@ fn pi_from(k: f64, num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> Result<PiControl, 
 }
 
 /// Problem 2: the deadbeat controller.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let db = exam::deadbeat_control(&DcMotor::default())?;
+/// assert_eq!(db.desired.to_string(), "1/z");
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeadbeatControl {
     /// The desired loop `G_dr = z^-1` (exam (2.1)).
@@ -406,6 +483,14 @@ fn deadbeat_from(num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> DeadbeatControl {
 }
 
 /// Problem 3: why the one-step delay cannot be designed away.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let d = exam::one_step_delay(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert_eq!(d.deadbeat_response.output[0], 0.0); // the loop is one sample late
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct OneStepDelay {
     /// What the direct design of `G_dr(z) = 1` returns:
@@ -486,6 +571,14 @@ fn one_step_delay_from(
 }
 
 /// Problem 4: the current feedforward controller.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let f = exam::feedforward(&DcMotor::default())?;
+/// assert_eq!(f.delay, 1);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Feedforward {
     /// `CFF = z^-d NSD^-1 = (z - A1)/(B1 z)` (exam (4.4)).
@@ -568,6 +661,15 @@ pub fn disturbance_rejection(
 
 /// Problem 6: the loops of problems 4 and 5 with controllers designed for
 /// `R̂_p = factor · R_p` while the plant keeps `R_p`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let s = exam::parameter_sensitivity(&DcMotor::default(), &exam::ExamParams::default())?;
+/// assert_eq!(s.model_motor.rp.to_string(), "52/5"); // 4 · 13/5
+/// assert_ne!(s.loops.plant, s.loops.model);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParameterSensitivity {
     /// The motor the controllers were designed for.

@@ -14,6 +14,15 @@ use crate::MotorError;
 /// For a tracking test `input` is the command `i_a*(k)`; for a disturbance
 /// test it is `e_dis(k)` (the command is zero). `error` is always
 /// `i_err(k) = i_a*(k) - i_a(k)`, so for a disturbance test it is `-i_a(k)`.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{exam, DcMotor};
+/// let d = exam::one_step_delay(&DcMotor::default(), &exam::ExamParams::default())?;
+/// let r = &d.deadbeat_response;
+/// assert_eq!(r.error[3], r.input[3] - r.output[3]);
+/// # Ok::<(), zplane_motor::MotorError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Response {
     /// The sampling instants `kT` in seconds.

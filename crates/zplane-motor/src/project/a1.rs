@@ -131,6 +131,14 @@ pub fn a1(m: &DcMotor) -> Result<ProblemA1, MotorError> {
 
 impl ProblemA1 {
     /// Every number of A-1 by name, with its golden id and the seed's value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let qs = project::a1(&DcMotor::default())?.quantities();
+    /// assert!(!qs.is_empty() && qs.iter().all(|q| q.value.is_finite()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let sm = self.is_seed_motor;

@@ -111,6 +111,14 @@ pub fn a2(m: &DcMotor) -> Result<ProblemA2, MotorError> {
 
 impl ProblemA2 {
     /// Every number of A-2 by name, with its golden id and the seed's value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let qs = project::a2(&DcMotor::default())?.quantities();
+    /// assert!(!qs.is_empty() && qs.iter().all(|q| q.value.is_finite()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let sm = self.is_seed_motor;

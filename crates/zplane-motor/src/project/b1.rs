@@ -114,6 +114,15 @@ pub struct SampledEquation {
 
 impl SampledEquation {
     /// The coefficient of a signal (plain name), if the equation has it.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let b = project::b1(&DcMotor::default())?;
+    /// assert!((b.eq5.coeff("ω_m").unwrap() - 0.9942).abs() < 1e-4);
+    /// assert_eq!(b.eq5.coeff("θ"), None);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn coeff(&self, signal: &str) -> Option<f64> {
         self.terms.iter().find(|t| t.signal == signal).map(|t| t.coeff)
@@ -121,12 +130,28 @@ impl SampledEquation {
 
     /// The equation with numeric coefficients in LaTeX, each rounded to
     /// `digits` significant digits.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let b = project::b1(&DcMotor::default())?;
+    /// assert!(b.eq5.latex(4).contains("0.9942"));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn latex(&self, digits: usize) -> String {
         self.render(digits, true)
     }
 
     /// The equation with symbolic coefficients in LaTeX.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let b = project::b1(&DcMotor::default())?;
+    /// assert!(b.eq5.latex_symbolic().starts_with(b.eq5.output_latex));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn latex_symbolic(&self) -> String {
         let mut s = format!("{}(k) = ", self.output_latex);
@@ -532,12 +557,30 @@ impl ProblemB1 {
     ///
     /// # Errors
     /// [`MotorError::Sym`] if `r` has a symbol other than the motor's.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let b = project::b1(&DcMotor::default())?;
+    /// let wn2 = b.eval_symbolic(&project::MotorSymbols::new().omega_n_sq())?;
+    /// assert!((wn2 / (b.omega_n * b.omega_n) - 1.0).abs() < 1e-9);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     pub fn eval_symbolic(&self, r: &RatFn) -> Result<f64, MotorError> {
         eval(r, &self.values, "a B-1 closed form")
     }
 
     /// The seed's LaTeX closed form of `C_1T`, `C_2T`, `C_3T` (`i` = 1, 2, 3)
     /// for the underdamped motor, or the symbolic form otherwise.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let b = project::b1(&DcMotor::default())?;
+    /// assert_eq!(b.damping, project::Damping::Under);
+    /// assert!(b.c_latex(3).starts_with("1 - "));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn c_latex(&self, i: usize) -> String {
         let sym = match i {
@@ -558,6 +601,14 @@ impl ProblemB1 {
     }
 
     /// Every number of B-1 by name, with its golden id and the seed's value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let qs = project::b1(&DcMotor::default())?.quantities();
+    /// assert!(!qs.is_empty() && qs.iter().all(|q| q.value.is_finite()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let sm = self.is_seed_motor;

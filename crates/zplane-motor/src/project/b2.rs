@@ -241,6 +241,14 @@ pub(crate) fn b2_with(m: &DcMotor, p: ProblemB1) -> Result<ProblemB2, MotorError
 
 impl ProblemB2 {
     /// Every number of B-2 by name, with its golden id and the seed's value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let qs = project::b2(&DcMotor::default())?.quantities();
+    /// assert!(!qs.is_empty() && qs.iter().all(|q| q.value.is_finite()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let sm = self.b1_problem.is_seed_motor;

@@ -35,6 +35,11 @@ use super::symbols::MotorSymbols;
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// The number of samples of the step responses compared in B-3.
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::project::B3_STEPS, 60);
+/// ```
 pub const B3_STEPS: usize = 60;
 
 /// Problem B-3: the cascade model against the exact one, with numbers.
@@ -247,6 +252,14 @@ pub(crate) fn b3_with(
 
 impl ProblemB3 {
     /// Every number of B-3 by name, with its golden id.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let qs = project::b3(&DcMotor::default())?.quantities();
+    /// assert!(!qs.is_empty() && qs.iter().all(|q| q.value.is_finite()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let id = "000.B3.cascade_vs_exact";

@@ -26,10 +26,25 @@ use super::b2::{ProblemB2, b2};
 use crate::{DcMotor, MotorError, ParamName, Quantity, Value};
 
 /// The number of samples of each C-1 run (20 ms at the seeds' `T`).
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::project::C1_SAMPLES, 100);
+/// ```
 pub const C1_SAMPLES: usize = 100;
 /// The fine-grid points per sample period of the Fig. 5 traces.
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::project::C1_SUBSTEPS, 20);
+/// ```
 pub const C1_SUBSTEPS: usize = 20;
 /// The frequencies (Hz) of the golden steady-state gains.
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::project::C1_FREQUENCIES, [100.0, 500.0, 1250.0]);
+/// ```
 pub const C1_FREQUENCIES: [f64; 3] = [100.0, 500.0, 1250.0];
 
 /// An input of C-1.
@@ -55,10 +70,23 @@ pub enum C1Input {
 
 impl C1Input {
     /// The three inputs of the seed, in its order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::project::C1Input;
+    /// assert_eq!(C1Input::SEED.map(|i| i.name()), ["step_2T", "cos_500Hz", "cos_1250Hz"]);
+    /// ```
     pub const SEED: [C1Input; 3] =
         [C1Input::StepFrom2T, C1Input::Cosine { hz: 500.0 }, C1Input::Cosine { hz: 1250.0 }];
 
     /// `e_a(kT)`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::project::C1Input;
+    /// assert_eq!(C1Input::Cosine { hz: 500.0 }.at(0, 2e-4), 1.0);
+    /// assert_eq!(C1Input::StepFrom2T.at(5, 2e-4), 1.0);
+    /// ```
     #[must_use]
     pub fn at(self, k: usize, t: f64) -> f64 {
         match self {
@@ -68,6 +96,12 @@ impl C1Input {
     }
 
     /// A short name (`"step_2T"`, `"cos_500Hz"`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::project::C1Input;
+    /// assert_eq!(C1Input::StepFrom2T.name(), "step_2T");
+    /// ```
     #[must_use]
     pub fn name(self) -> String {
         match self {
@@ -77,6 +111,13 @@ impl C1Input {
     }
 
     /// The input in LaTeX (`e_a(kT) = \cos\left(2 \pi \cdot 500 kT\right)`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::project::C1Input;
+    /// let l = C1Input::Cosine { hz: 500.0 }.latex();
+    /// assert_eq!(l, r"e_a(kT) = \cos\left(2 \pi 500 kT\right)");
+    /// ```
     #[must_use]
     pub fn latex(self) -> String {
         match self {
@@ -109,12 +150,28 @@ pub struct Fig5Trace {
 
 impl Fig5Trace {
     /// `i_a(kT)`, read off the fine grid.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let tr = project::simulate_fig5(&DcMotor::default(), &[1.0, 1.0, 1.0], 10)?;
+    /// assert_eq!(tr.ia_samples(), [tr.ia[0], tr.ia[10], tr.ia[20]]);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn ia_samples(&self) -> Vec<f64> {
         self.ia.iter().step_by(self.substeps).copied().collect()
     }
 
     /// `ω_m(kT)`, read off the fine grid.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let tr = project::simulate_fig5(&DcMotor::default(), &[1.0, 1.0, 1.0], 10)?;
+    /// assert_eq!(tr.w_samples(), [tr.w[0], tr.w[10], tr.w[20]]);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn w_samples(&self) -> Vec<f64> {
         self.w.iter().step_by(self.substeps).copied().collect()
@@ -344,6 +401,14 @@ pub(crate) fn c1_with(m: &DcMotor, fig4: &ProblemB2) -> Result<ProblemC1, MotorE
 impl ProblemC1 {
     /// Every number of C-1 by name: the golden step response (first six
     /// samples), the steady-state gains, and each run's series.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let qs = project::c1(&DcMotor::default())?.quantities();
+    /// assert!(!qs.is_empty() && qs.iter().all(|q| q.value.is_finite()));
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let id = "000.C1.step_response";

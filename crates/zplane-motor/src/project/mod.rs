@@ -95,7 +95,12 @@ impl Project {
     /// problem in the order B-1, B-2, A-1, A-2, B-3, C-1.
     ///
     /// # Examples
-    /// See [`Project`].
+    /// ```
+    /// use zplane_motor::{project::Project, DcMotor};
+    /// let p = Project::derive(&DcMotor::default())?;
+    /// assert_eq!(p.b3.exact_w_over_ea, p.b2.w_over_ea);
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     pub fn derive(m: &DcMotor) -> Result<Self, MotorError> {
         let b2 = b2::b2_with(m, b1(m)?)?;
         let a1 = a1(m)?;

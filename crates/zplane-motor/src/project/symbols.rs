@@ -71,6 +71,14 @@ impl Default for MotorSymbols {
 
 impl MotorSymbols {
     /// The symbols.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project::{motor_symbol, MotorSymbols}, ParamName};
+    /// let s = MotorSymbols::new();
+    /// assert_eq!(s.rp, zplane_sym::RatFn::var(motor_symbol(ParamName::Rp)));
+    /// assert_eq!(s.zeta, zplane_sym::RatFn::symbol("zeta"));
+    /// ```
     #[must_use]
     pub fn new() -> Self {
         let p = |n| RatFn::var(motor_symbol(n));
@@ -88,6 +96,15 @@ impl MotorSymbols {
     }
 
     /// `ω_n^2 = K_e K_T / (J_m L_p)`, rational in the parameters.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{project, DcMotor};
+    /// let b = project::b1(&DcMotor::default())?;
+    /// let wn2 = b.eval_symbolic(&project::MotorSymbols::new().omega_n_sq())?;
+    /// assert!((wn2.sqrt() - 551.2494617).abs() < 1e-6); // golden 000.B1.wn
+    /// # Ok::<(), zplane_motor::MotorError>(())
+    /// ```
     #[must_use]
     pub fn omega_n_sq(&self) -> RatFn {
         &(&self.ke * &self.kt) / &(&self.jm * &self.lp)

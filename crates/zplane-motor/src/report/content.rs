@@ -27,6 +27,11 @@ use crate::{DcMotor, MotorError, ParamName, Quantity, Study, Value};
 
 /// The file name [`write_report`](super::write_report) writes in its
 /// directory.
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::report::REPORT_FILE, "index.html");
+/// ```
 pub const REPORT_FILE: &str = "index.html";
 
 /// Series longer than this are drawn, not tabulated.

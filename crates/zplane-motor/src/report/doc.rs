@@ -7,6 +7,15 @@ use crate::Quantity;
 
 /// A whole report: a title, an opening (parameters, notices) and the
 /// sections, one per problem.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::{Document, Section};
+/// let s = Section::new("A-1", "A-1");
+/// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
+/// assert_eq!(d.figure_count(), 0);
+/// assert_eq!(d.sections[0].id, "A-1");
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Document {
     /// The page title.
@@ -18,6 +27,13 @@ pub struct Document {
 }
 
 /// One problem of the seeds (or a group of related results).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::Section;
+/// let s = Section::default();
+/// assert!(s.id.is_empty() && s.blocks.is_empty());
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Section {
     /// The anchor (`"A-1"`, `"P4"`), unique in the document.
@@ -29,6 +45,14 @@ pub struct Section {
 }
 
 /// A piece of a section.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::{Block, Section};
+/// let mut s = Section::new("x", "X");
+/// s.heading("Poles");
+/// assert_eq!(s.blocks, vec![Block::Heading("Poles".into())]);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Block {
@@ -119,6 +143,13 @@ impl Formula {
 }
 
 /// A figure: an SVG drawing and its caption.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::Figure;
+/// let f = Figure { id: "f".into(), caption: "step".into(), svg: "<svg></svg>".into() };
+/// assert!(f.svg.starts_with("<svg"));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Figure {
     /// The anchor, unique in the document (`"C1-step-ia"`).
@@ -131,18 +162,41 @@ pub struct Figure {
 
 impl Section {
     /// An empty section.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::report::Section;
+    /// let s = Section::new("A-1", "Problem A-1");
+    /// assert_eq!((s.id.as_str(), s.title.as_str(), s.blocks.len()), ("A-1", "Problem A-1", 0));
+    /// ```
     #[must_use]
     pub fn new(id: &str, title: &str) -> Self {
         Self { id: id.to_string(), title: title.to_string(), blocks: Vec::new() }
     }
 
     /// Append a paragraph.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::report::{Block, Section};
+    /// let mut s = Section::new("x", "X");
+    /// s.text("a").text("b");
+    /// assert_eq!(s.blocks[1], Block::Text("b".into()));
+    /// ```
     pub fn text(&mut self, s: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::Text(s.into()));
         self
     }
 
     /// Append a displayed equation.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::report::{Block, Section};
+    /// let mut s = Section::new("x", "X");
+    /// s.math("T = 2/T");
+    /// assert_eq!(s.blocks, vec![Block::Math("T = 2/T".into())]);
+    /// ```
     pub fn math(&mut self, latex: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::Math(latex.into()));
         self
@@ -163,12 +217,30 @@ impl Section {
     }
 
     /// Append a subheading.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::report::{Block, Section};
+    /// let mut s = Section::new("x", "X");
+    /// s.heading("Poles");
+    /// assert_eq!(s.blocks, vec![Block::Heading("Poles".into())]);
+    /// ```
     pub fn heading(&mut self, s: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::Heading(s.into()));
         self
     }
 
     /// Append a coefficient table (nothing when `qs` is empty).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{report::Section, Quantity, Value};
+    /// let mut s = Section::new("x", "X");
+    /// s.quantities(vec![]);
+    /// assert!(s.blocks.is_empty());
+    /// s.quantities(vec![Quantity::new("x", "a", "a", Value::Real(1.0))]);
+    /// assert_eq!(s.blocks.len(), 1);
+    /// ```
     pub fn quantities(&mut self, qs: Vec<Quantity>) -> &mut Self {
         if !qs.is_empty() {
             self.blocks.push(Block::Quantities(qs));
@@ -177,6 +249,14 @@ impl Section {
     }
 
     /// Append a figure.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::report::{Block, Figure, Section};
+    /// let mut s = Section::new("x", "X");
+    /// s.figure(Figure { id: "f".into(), caption: "c".into(), svg: "<svg></svg>".into() });
+    /// assert!(matches!(&s.blocks[0], Block::Figure(f) if f.id == "f"));
+    /// ```
     pub fn figure(&mut self, f: Figure) -> &mut Self {
         self.blocks.push(Block::Figure(f));
         self
@@ -199,11 +279,29 @@ impl Document {
     }
 
     /// Every block, intro first, then section by section.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::report::{Document, Section};
+    /// let mut s = Section::new("x", "X");
+    /// s.text("a").math("b");
+    /// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
+    /// assert_eq!(d.blocks().count(), 2);
+    /// ```
     pub fn blocks(&self) -> impl Iterator<Item = &Block> {
         self.intro.iter().chain(self.sections.iter().flat_map(|s| s.blocks.iter()))
     }
 
     /// Every quantity in the document's coefficient tables, in order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_motor::{report::{Document, Section}, Quantity, Value};
+    /// let mut s = Section::new("x", "X");
+    /// s.quantities(vec![Quantity::new("x", "a", "a", Value::Real(1.0))]);
+    /// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
+    /// assert_eq!(d.quantities().map(|q| q.name.as_str()).collect::<Vec<_>>(), ["a"]);
+    /// ```
     pub fn quantities(&self) -> impl Iterator<Item = &Quantity> {
         self.blocks().flat_map(|b| match b {
             Block::Quantities(qs) => qs.as_slice(),

@@ -5,6 +5,13 @@ use std::fmt;
 use zplane_plot::PlotError;
 
 /// A failure while building or writing the report.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::ReportError;
+/// let e = ReportError::Io { path: "out/index.html".into(), message: "denied".into() };
+/// assert_eq!(e.to_string(), "cannot write `out/index.html`: denied");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum ReportError {

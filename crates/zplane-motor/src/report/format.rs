@@ -8,6 +8,11 @@ use crate::Value;
 /// Significant digits of every value the report, the text table and the
 /// JSON `text` fields print (the golden file's tolerance is 1e-6 relative;
 /// ten digits show every digit that can matter).
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::report::DIGITS, 10);
+/// ```
 pub const DIGITS: usize = 10;
 
 /// The report's number style with `sig` significant digits: fixed point

@@ -14,6 +14,16 @@ use crate::{Quantity, Value};
 
 /// A formula that could not be converted; the page shows its LaTeX source
 /// instead.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::{render_document, Document, Section};
+/// let mut s = Section::new("x", "X");
+/// s.math(r"\nosuchcommand{x}");
+/// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
+/// let r = render_document(&d, true);
+/// assert_eq!(r.math_failures[0].latex, r"\nosuchcommand{x}");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct MathFailure {
     /// The LaTeX source.
@@ -23,6 +33,14 @@ pub struct MathFailure {
 }
 
 /// The rendered page and what it holds.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::report::{render_document, Document};
+/// let r = render_document(&Document::default(), true);
+/// assert_eq!((r.figures, r.math), (0, 0));
+/// assert!(r.math_failures.is_empty());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rendered {
     /// The HTML document.

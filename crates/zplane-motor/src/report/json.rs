@@ -37,6 +37,15 @@ pub fn value_json(v: &Value) -> Json {
 /// One quantity as a JSON object: `id` (the golden record), `value`,
 /// `text` (the value as the text table prints it), `unit` (or null),
 /// `latex`, and `seed` (`{printed, agrees, note}` or null).
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{report::quantity_json, Quantity, Value};
+/// let j = quantity_json(&Quantity::new("000.B1.wn", "wn", "w", Value::Real(2.5)).unit("rad/s"));
+/// assert_eq!(j["id"], "000.B1.wn");
+/// assert_eq!(j["unit"], "rad/s");
+/// assert!(j["seed"].is_null());
+/// ```
 #[must_use]
 pub fn quantity_json(q: &Quantity) -> Json {
     json!({
@@ -55,6 +64,14 @@ pub fn quantity_json(q: &Quantity) -> Json {
 
 /// The motor's parameters as JSON: `{"Rp": {"exact": "13/5", "value": 2.6,
 /// "unit": "ohm"}, …}`, keyed by the names `--set` takes.
+///
+/// # Examples
+/// ```
+/// use zplane_motor::{report::motor_json, DcMotor};
+/// let j = motor_json(&DcMotor::default());
+/// assert_eq!(j["Rp"]["exact"], "13/5");
+/// assert_eq!(j["T"]["unit"], "s");
+/// ```
 #[must_use]
 pub fn motor_json(m: &DcMotor) -> Json {
     let mut map = Map::new();

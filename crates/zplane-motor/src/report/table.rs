@@ -97,6 +97,11 @@ pub fn text_table(quantities: &[Quantity]) -> String {
 
 /// The widest seed text a table row shows; longer ones are cut with `…`
 /// (the HTML report and `--json` carry them whole).
+///
+/// # Examples
+/// ```
+/// assert_eq!(zplane_motor::report::SEED_WIDTH, 28);
+/// ```
 pub const SEED_WIDTH: usize = 28;
 
 /// The first `max` characters of `s`, with `…` in place of the rest.
