@@ -21,47 +21,107 @@ use crate::error::SymError;
 use crate::symbol::Symbol;
 
 /// A monomial: a product of symbols to positive powers, in symbol order.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{Monomial, Symbol};
+/// let (k, t) = (Symbol::new("K"), Symbol::new("T"));
+/// let m = Monomial::power(t, 1).mul(&Monomial::power(k, 2));
+/// assert_eq!(m.factors(), &[(k, 2), (t, 1)]);
+/// ```
 #[derive(Clone, PartialEq, Eq, Hash, Debug, Default)]
 pub struct Monomial(pub(crate) Vec<(Symbol, u32)>);
 
 impl Monomial {
     /// The monomial `1`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::Monomial;
+    /// assert!(Monomial::one().is_one());
+    /// assert_eq!(Monomial::one().total_degree(), 0);
+    /// ```
     #[must_use]
     pub fn one() -> Self {
         Monomial(Vec::new())
     }
 
     /// The monomial `s^e` (`1` when `e = 0`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let k = Symbol::new("K");
+    /// assert_eq!(Monomial::power(k, 2).exponent(k), 2);
+    /// assert!(Monomial::power(k, 0).is_one());
+    /// ```
     #[must_use]
     pub fn power(s: Symbol, e: u32) -> Self {
         if e == 0 { Monomial::one() } else { Monomial(vec![(s, e)]) }
     }
 
     /// The symbols and their exponents, in symbol order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let (k, t) = (Symbol::new("K"), Symbol::new("T"));
+    /// let m = Monomial::power(t, 3).mul(&Monomial::power(k, 1));
+    /// assert_eq!(m.factors(), &[(k, 1), (t, 3)]);
+    /// ```
     #[must_use]
     pub fn factors(&self) -> &[(Symbol, u32)] {
         &self.0
     }
 
     /// The total degree.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let (k, t) = (Symbol::new("K"), Symbol::new("T"));
+    /// assert_eq!(Monomial::power(k, 2).mul(&Monomial::power(t, 1)).total_degree(), 3);
+    /// ```
     #[must_use]
     pub fn total_degree(&self) -> u32 {
         self.0.iter().map(|p| p.1).sum()
     }
 
     /// The exponent of `s` (0 if absent).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let (k, t) = (Symbol::new("K"), Symbol::new("T"));
+    /// assert_eq!(Monomial::power(k, 3).exponent(k), 3);
+    /// assert_eq!(Monomial::power(k, 3).exponent(t), 0);
+    /// ```
     #[must_use]
     pub fn exponent(&self, s: Symbol) -> u32 {
         self.0.iter().find(|p| p.0 == s).map_or(0, |p| p.1)
     }
 
     /// Whether this is the monomial `1`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// assert!(Monomial::one().is_one());
+    /// assert!(!Monomial::power(Symbol::new("K"), 1).is_one());
+    /// ```
     #[must_use]
     pub fn is_one(&self) -> bool {
         self.0.is_empty()
     }
 
     /// The product of two monomials.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let k = Symbol::new("K");
+    /// assert_eq!(Monomial::power(k, 1).mul(&Monomial::power(k, 2)), Monomial::power(k, 3));
+    /// ```
     #[must_use]
     pub fn mul(&self, other: &Monomial) -> Monomial {
         if self.0.is_empty() {
@@ -96,6 +156,14 @@ impl Monomial {
     }
 
     /// The quotient `self / other` when `other` divides `self`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let k = Symbol::new("K");
+    /// assert_eq!(Monomial::power(k, 3).div(&Monomial::power(k, 1)), Some(Monomial::power(k, 2)));
+    /// assert_eq!(Monomial::power(k, 1).div(&Monomial::power(k, 2)), None);
+    /// ```
     #[must_use]
     pub fn div(&self, other: &Monomial) -> Option<Monomial> {
         let mut out = Vec::with_capacity(self.0.len());
@@ -122,6 +190,14 @@ impl Monomial {
     }
 
     /// The monomial without `s`, and the exponent `s` had.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let (k, t) = (Symbol::new("K"), Symbol::new("T"));
+    /// let m = Monomial::power(k, 2).mul(&Monomial::power(t, 1));
+    /// assert_eq!(m.remove(k), (Monomial::power(t, 1), 2));
+    /// ```
     #[must_use]
     pub fn remove(&self, s: Symbol) -> (Monomial, u32) {
         let mut e = 0;
@@ -142,6 +218,16 @@ impl Monomial {
     }
 
     /// The canonical term order (graded lexicographic, symbols in name order).
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_sym::{Monomial, Symbol};
+    /// let (k, t) = (Symbol::new("K"), Symbol::new("T"));
+    /// let kt = Monomial::power(k, 1).mul(&Monomial::power(t, 1));
+    /// assert_eq!(Monomial::power(k, 2).order(&kt), Ordering::Greater);
+    /// assert_eq!(Monomial::power(k, 1).order(&Monomial::power(t, 2)), Ordering::Less);
+    /// ```
     #[must_use]
     pub fn order(&self, other: &Monomial) -> Ordering {
         self.total_degree().cmp(&other.total_degree()).then_with(|| self.lex(other))
@@ -186,30 +272,63 @@ pub(crate) fn q_int(n: i64) -> Q {
 
 impl MPoly {
     /// The zero polynomial.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// assert!(MPoly::zero().is_zero());
+    /// assert_eq!(MPoly::zero().len(), 0);
+    /// ```
     #[must_use]
     pub fn zero() -> Self {
         MPoly { terms: Vec::new() }
     }
 
     /// The constant `1`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// assert!(MPoly::one().is_one());
+    /// assert_eq!(MPoly::one(), MPoly::constant_i64(1));
+    /// ```
     #[must_use]
     pub fn one() -> Self {
         MPoly::constant(Q::one())
     }
 
     /// A constant.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let c = zplane_poly::q("3/2").unwrap();
+    /// assert_eq!(MPoly::constant(c.clone()).as_constant(), Some(c));
+    /// ```
     #[must_use]
     pub fn constant(c: Q) -> Self {
         MPoly::term(c, Monomial::one())
     }
 
     /// An integer constant.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// assert_eq!(MPoly::constant_i64(-2).as_constant(), Some(zplane_poly::q("-2").unwrap()));
+    /// ```
     #[must_use]
     pub fn constant_i64(c: i64) -> Self {
         MPoly::constant(q_int(c))
     }
 
     /// The polynomial `s`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// assert_eq!(MPoly::var(Symbol::new("K")), MPoly::symbol("K"));
+    /// ```
     #[must_use]
     pub fn var(s: Symbol) -> Self {
         MPoly::term(Q::one(), Monomial::power(s, 1))
@@ -219,18 +338,43 @@ impl MPoly {
     ///
     /// # Panics
     /// If `name` is not an identifier (see [`Symbol::new`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let k = MPoly::symbol("K");
+    /// assert_eq!(k.symbols(), vec![Symbol::new("K")]);
+    /// assert_eq!(k.to_string(), "K");
+    /// ```
     #[must_use]
     pub fn symbol(name: &str) -> Self {
         MPoly::var(Symbol::new(name))
     }
 
     /// The single term `c · m`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Monomial, Symbol};
+    /// let two = zplane_poly::q("2").unwrap();
+    /// let p = MPoly::term(two.clone(), Monomial::power(Symbol::new("K"), 3));
+    /// assert_eq!((p.total_degree(), p.leading_coeff()), (Some(3), two));
+    /// ```
     #[must_use]
     pub fn term(c: Q, m: Monomial) -> Self {
         if c.is_zero() { MPoly::zero() } else { MPoly { terms: vec![(m, c)] } }
     }
 
     /// Builds from arbitrary terms (any order, repeats and zeros allowed).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Monomial, Symbol};
+    /// let one = zplane_poly::q("1").unwrap();
+    /// let k = Monomial::power(Symbol::new("K"), 1);
+    /// let p = MPoly::from_terms([(Monomial::one(), one.clone()), (k.clone(), one.clone()), (k, one)]);
+    /// assert_eq!(p.to_string(), "2K + 1");
+    /// ```
     #[must_use]
     pub fn from_terms(terms: impl IntoIterator<Item = (Monomial, Q)>) -> Self {
         let mut v: Vec<(Monomial, Q)> = terms.into_iter().collect();
@@ -256,12 +400,27 @@ impl MPoly {
     }
 
     /// The terms, leading term first.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Monomial, Symbol};
+    /// let p = &MPoly::symbol("K").pow(2) + &MPoly::one();
+    /// assert_eq!(p.terms()[0].0, Monomial::power(Symbol::new("K"), 2));
+    /// assert_eq!(p.terms()[1].0, Monomial::one());
+    /// ```
     #[must_use]
     pub fn terms(&self) -> &[(Monomial, Q)] {
         &self.terms
     }
 
     /// The number of terms (zero for the zero polynomial, see [`is_zero`](Self::is_zero)).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let p = &MPoly::symbol("K").pow(2) - &MPoly::one();
+    /// assert_eq!(p.len(), 2);
+    /// ```
     #[must_use]
     #[allow(clippy::len_without_is_empty)] // `is_zero` is the emptiness test
     pub fn len(&self) -> usize {
@@ -269,24 +428,53 @@ impl MPoly {
     }
 
     /// Whether this is the zero polynomial.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let k = MPoly::symbol("K");
+    /// assert!((&k - &k).is_zero());
+    /// assert!(!k.is_zero());
+    /// ```
     #[must_use]
     pub fn is_zero(&self) -> bool {
         self.terms.is_empty()
     }
 
     /// Whether this is the constant `1`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// assert!(MPoly::constant_i64(1).is_one());
+    /// assert!(!MPoly::constant_i64(2).is_one());
+    /// ```
     #[must_use]
     pub fn is_one(&self) -> bool {
         self.terms.len() == 1 && self.terms[0].0.is_one() && self.terms[0].1.is_one()
     }
 
     /// Whether this is a constant (zero included).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// assert!(MPoly::constant_i64(5).is_constant() && MPoly::zero().is_constant());
+    /// assert!(!MPoly::symbol("K").is_constant());
+    /// ```
     #[must_use]
     pub fn is_constant(&self) -> bool {
         self.terms.is_empty() || (self.terms.len() == 1 && self.terms[0].0.is_one())
     }
 
     /// The value of a constant polynomial.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// assert_eq!(MPoly::zero().as_constant(), Some(zplane_poly::q("0").unwrap()));
+    /// assert_eq!(MPoly::symbol("K").as_constant(), None);
+    /// ```
     #[must_use]
     pub fn as_constant(&self) -> Option<Q> {
         match self.terms.as_slice() {
@@ -297,18 +485,41 @@ impl MPoly {
     }
 
     /// The leading coefficient in the term order (zero for zero).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let k = MPoly::symbol("K");
+    /// let p = &k.pow(2).scale(&zplane_poly::q("3").unwrap()) + &k;
+    /// assert_eq!(p.leading_coeff(), zplane_poly::q("3").unwrap());
+    /// ```
     #[must_use]
     pub fn leading_coeff(&self) -> Q {
         self.terms.first().map_or_else(Q::zero, |t| t.1.clone())
     }
 
     /// The total degree (`None` for zero).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+    /// assert_eq!((&(&k.pow(2) * &t) + &t).total_degree(), Some(3));
+    /// assert_eq!(MPoly::zero().total_degree(), None);
+    /// ```
     #[must_use]
     pub fn total_degree(&self) -> Option<u32> {
         self.terms.iter().map(|t| t.0.total_degree()).max()
     }
 
     /// The symbols that occur, in canonical order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let p = &MPoly::symbol("T") + &MPoly::symbol("K");
+    /// assert_eq!(p.symbols(), vec![Symbol::new("K"), Symbol::new("T")]);
+    /// ```
     #[must_use]
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut v: Vec<Symbol> =
@@ -319,12 +530,27 @@ impl MPoly {
     }
 
     /// Whether `s` occurs.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let p = &MPoly::symbol("K") + &MPoly::one();
+    /// assert!(p.contains(Symbol::new("K")) && !p.contains(Symbol::new("T")));
+    /// ```
     #[must_use]
     pub fn contains(&self, s: Symbol) -> bool {
         self.terms.iter().any(|t| t.0.0.iter().any(|p| p.0 == s))
     }
 
     /// The degree in `s` (`None` for zero).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let p = &MPoly::symbol("K").pow(2) * &MPoly::symbol("T");
+    /// assert_eq!(p.degree_in(Symbol::new("K")), Some(2));
+    /// assert_eq!(p.degree_in(Symbol::new("T")), Some(1));
+    /// ```
     #[must_use]
     pub fn degree_in(&self, s: Symbol) -> Option<u32> {
         self.terms.iter().map(|t| t.0.exponent(s)).max()
@@ -332,6 +558,14 @@ impl MPoly {
 
     /// The coefficients as a polynomial in `s`: entry `k` is the coefficient of
     /// `s^k`, a polynomial in the other symbols.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+    /// let p = &(&(&k * &t) + &k) + &t; // (T + 1) K + T
+    /// assert_eq!(p.coeffs_in(Symbol::new("K")), vec![t.clone(), &t + &MPoly::one()]);
+    /// ```
     #[must_use]
     pub fn coeffs_in(&self, s: Symbol) -> Vec<MPoly> {
         let Some(d) = self.degree_in(s) else {
@@ -348,6 +582,14 @@ impl MPoly {
     }
 
     /// The inverse of [`coeffs_in`](Self::coeffs_in): `Σ c_k s^k`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let t = MPoly::symbol("T");
+    /// let p = MPoly::from_coeffs_in(Symbol::new("K"), &[t.clone(), MPoly::one()]);
+    /// assert_eq!(p, &MPoly::symbol("K") + &t);
+    /// ```
     #[must_use]
     pub fn from_coeffs_in(s: Symbol, coeffs: &[MPoly]) -> MPoly {
         let terms = coeffs.iter().enumerate().flat_map(|(k, c)| {
@@ -359,6 +601,14 @@ impl MPoly {
 
     /// The leading coefficient as a polynomial in `s` (a polynomial in the
     /// other symbols).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+    /// let p = &(&(&k * &t) + &k) + &t; // (T + 1) K + T
+    /// assert_eq!(p.lc_in(Symbol::new("K")), &t + &MPoly::one());
+    /// ```
     #[must_use]
     pub fn lc_in(&self, s: Symbol) -> MPoly {
         let Some(d) = self.degree_in(s) else {
@@ -371,6 +621,13 @@ impl MPoly {
     }
 
     /// Multiplies by a rational.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let k = MPoly::symbol("K");
+    /// assert_eq!(k.scale(&zplane_poly::q("2").unwrap()), &k + &k);
+    /// ```
     #[must_use]
     pub fn scale(&self, c: &Q) -> MPoly {
         if c.is_zero() {
@@ -382,6 +639,14 @@ impl MPoly {
     }
 
     /// Multiplies by a monomial term `c · m`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Monomial, Symbol};
+    /// let (k, three) = (MPoly::symbol("K"), zplane_poly::q("3").unwrap());
+    /// let p = k.mul_term(&Monomial::power(Symbol::new("K"), 1), &three);
+    /// assert_eq!(p, k.pow(2).scale(&three));
+    /// ```
     #[must_use]
     pub fn mul_term(&self, m: &Monomial, c: &Q) -> MPoly {
         if c.is_zero() {
@@ -394,6 +659,14 @@ impl MPoly {
     }
 
     /// `self^n` by repeated squaring.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let p = &MPoly::symbol("K") + &MPoly::one();
+    /// assert_eq!(p.pow(2).to_string(), "K^2 + 2K + 1");
+    /// assert!(p.pow(0).is_one());
+    /// ```
     #[must_use]
     pub fn pow(&self, mut n: u32) -> MPoly {
         let mut base = self.clone();
@@ -415,6 +688,14 @@ impl MPoly {
     /// # Errors
     /// [`SymError::DivisionByZero`] for `d = 0` and [`SymError::NotDivisible`]
     /// when `d` does not divide `self`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let k = MPoly::symbol("K");
+    /// assert!(k.div_exact(&MPoly::zero()).is_err());
+    /// assert!(MPoly::one().div_exact(&k).is_err());
+    /// ```
     pub fn div_exact(&self, d: &MPoly) -> Result<MPoly, SymError> {
         if d.is_zero() {
             return Err(SymError::DivisionByZero);
@@ -443,6 +724,14 @@ impl MPoly {
 
     /// The formal partial derivative `∂/∂s`, treating every other symbol
     /// (atoms included) as independent of `s`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+    /// let p = &k.pow(2) * &t;
+    /// assert_eq!(p.partial(Symbol::new("K")), (&k * &t).scale(&zplane_poly::q("2").unwrap()));
+    /// ```
     #[must_use]
     pub fn partial(&self, s: Symbol) -> MPoly {
         MPoly::from_terms(self.terms.iter().filter_map(|(m, c)| {
@@ -456,6 +745,13 @@ impl MPoly {
     }
 
     /// Substitutes the polynomial `by` for `s` (Horner's rule in `s`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let t1 = &MPoly::symbol("T") + &MPoly::one();
+    /// assert_eq!(MPoly::symbol("K").pow(2).subst(Symbol::new("K"), &t1), t1.pow(2));
+    /// ```
     #[must_use]
     pub fn subst(&self, s: Symbol, by: &MPoly) -> MPoly {
         if !self.contains(s) {
@@ -474,6 +770,15 @@ impl MPoly {
     ///
     /// # Errors
     /// Whatever `value` returns for a symbol it cannot value.
+    ///
+    /// # Examples
+    /// ```
+    /// use num_traits::ToPrimitive;
+    /// use zplane_sym::MPoly;
+    /// let p = &MPoly::symbol("K").pow(2) + &MPoly::one();
+    /// let v = p.eval_with(&mut |_| Ok::<_, ()>(3.0_f64), &|c| c.to_f64().unwrap());
+    /// assert_eq!(v, Ok(10.0));
+    /// ```
     pub fn eval_with<T, E>(
         &self,
         value: &mut dyn FnMut(Symbol) -> Result<T, E>,
@@ -508,6 +813,17 @@ impl MPoly {
     ///
     /// # Errors
     /// [`SymError::MissingValue`] for a symbol without a value.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::collections::HashMap;
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let q = |s| zplane_poly::q(s).unwrap();
+    /// let p = &MPoly::symbol("K").pow(2) + &MPoly::one();
+    /// let at = HashMap::from([(Symbol::new("K"), q("1/2"))]);
+    /// assert_eq!(p.eval_q(&at).unwrap(), q("5/4"));
+    /// assert!(p.eval_q(&HashMap::new()).is_err());
+    /// ```
     pub fn eval_q(&self, values: &HashMap<Symbol, Q>) -> Result<Q, SymError> {
         self.eval_with(
             &mut |s| values.get(&s).cloned().ok_or(SymError::MissingValue { name: s.to_string() }),
@@ -518,6 +834,15 @@ impl MPoly {
     /// The integer normal form: `self = c · p` with `p` having coprime integer
     /// coefficients and a positive leading coefficient. Returns `(c, p)`;
     /// zero gives `(0, 0)`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let q = |s| zplane_poly::q(s).unwrap();
+    /// let p = &MPoly::symbol("K").scale(&q("1/2")) + &MPoly::constant(q("1/3"));
+    /// let (c, prim) = p.integer_primitive();
+    /// assert_eq!((c, prim.to_string()), (q("1/6"), "3K + 2".to_string()));
+    /// ```
     #[must_use]
     pub fn integer_primitive(&self) -> (Q, MPoly) {
         if self.is_zero() {
@@ -540,6 +865,14 @@ impl MPoly {
     }
 
     /// Whether every coefficient is an integer.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let k = MPoly::symbol("K");
+    /// assert!(k.scale(&zplane_poly::q("2").unwrap()).has_integer_coeffs());
+    /// assert!(!k.scale(&zplane_poly::q("1/2").unwrap()).has_integer_coeffs());
+    /// ```
     #[must_use]
     pub fn has_integer_coeffs(&self) -> bool {
         self.terms.iter().all(|t| t.1.is_integer())
@@ -547,6 +880,16 @@ impl MPoly {
 
     /// The polynomial in one symbol `s` as a dense [`Poly<Q>`] (ascending),
     /// or `None` if another symbol occurs.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let q = |s| zplane_poly::q(s).unwrap();
+    /// let (k, t) = (MPoly::symbol("K"), MPoly::symbol("T"));
+    /// let p = (&k.pow(2) - &MPoly::one()).to_univariate(Symbol::new("K")).unwrap();
+    /// assert_eq!(p.coeffs(), &[q("-1"), q("0"), q("1")]);
+    /// assert!((&k * &t).to_univariate(Symbol::new("K")).is_none());
+    /// ```
     #[must_use]
     pub fn to_univariate(&self, s: Symbol) -> Option<Poly<Q>> {
         let d = self.degree_in(s).unwrap_or(0) as usize;
@@ -562,6 +905,15 @@ impl MPoly {
     }
 
     /// The polynomial `Σ p_k s^k` from a dense univariate polynomial.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_sym::{MPoly, Symbol};
+    /// let q = |s| zplane_poly::q(s).unwrap();
+    /// let p = Poly::from_ascending(vec![q("-1"), q("0"), q("1")]);
+    /// assert_eq!(MPoly::from_univariate(Symbol::new("K"), &p), &MPoly::symbol("K").pow(2) - &MPoly::one());
+    /// ```
     #[must_use]
     pub fn from_univariate(s: Symbol, p: &Poly<Q>) -> MPoly {
         let terms = p

@@ -44,6 +44,12 @@ pub enum AtomFn {
 
 impl AtomFn {
     /// The plain-text function name (`exp`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::AtomFn;
+    /// assert_eq!(AtomFn::Exp.name(), "exp");
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -56,6 +62,12 @@ impl AtomFn {
     }
 
     /// Applies the function to an `f64`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::AtomFn;
+    /// assert_eq!(AtomFn::Sqrt.apply_f64(9.0), 3.0);
+    /// ```
     #[must_use]
     pub fn apply_f64(self, x: f64) -> f64 {
         match self {
@@ -69,6 +81,14 @@ impl AtomFn {
 }
 
 /// The definition of an atom: a function applied to an argument.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{AtomFn, RatFn, Symbol};
+/// let e = Symbol::atom(AtomFn::Sin, RatFn::symbol("x"));
+/// let def = e.atom_def().unwrap();
+/// assert_eq!((def.func, &def.arg), (AtomFn::Sin, &RatFn::symbol("x")));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Atom {
     /// The function.
@@ -118,6 +138,12 @@ impl Symbol {
     /// # Panics
     /// If `name` is not an identifier (letters, digits and `_`, not starting
     /// with a digit); use [`Symbol::try_new`] for names from user input.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::Symbol;
+    /// assert_eq!(Symbol::new("K_T").name(), "K_T");
+    /// ```
     #[must_use]
     pub fn new(name: &str) -> Symbol {
         match Symbol::try_new(name) {
@@ -162,18 +188,39 @@ impl Symbol {
     }
 
     /// The name.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::Symbol;
+    /// assert_eq!(Symbol::new("J_m").name(), "J_m");
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         &self.0.name
     }
 
     /// The definition, when this symbol is an atom.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{AtomFn, RatFn, Symbol};
+    /// assert!(Symbol::new("K").atom_def().is_none());
+    /// let e = Symbol::atom(AtomFn::Exp, RatFn::symbol("T"));
+    /// assert_eq!(e.atom_def().unwrap().func, AtomFn::Exp);
+    /// ```
     #[must_use]
     pub fn atom_def(self) -> Option<&'static Atom> {
         self.0.atom.as_ref()
     }
 
     /// Whether this symbol is an atom.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{AtomFn, RatFn, Symbol};
+    /// assert!(Symbol::atom(AtomFn::Exp, RatFn::symbol("T")).is_atom());
+    /// assert!(!Symbol::new("T").is_atom());
+    /// ```
     #[must_use]
     pub fn is_atom(self) -> bool {
         self.0.atom.is_some()
@@ -182,6 +229,12 @@ impl Symbol {
     /// The LaTeX form: `K_T` → `K_{T}`, Greek names (`alpha`, `omega_n`) as
     /// Greek letters, other multi-letter names upright (`\mathrm{Kp}`), atoms
     /// as functions (`e^{-T a}`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::Symbol;
+    /// assert_eq!(Symbol::new("K_T").latex(), "K_{T}");
+    /// ```
     #[must_use]
     pub fn latex(self) -> String {
         crate::fmt::symbol_expr(self).latex(&zplane_poly::expr::NumFormat::default())
