@@ -143,6 +143,15 @@ impl AlgNum {
     /// The distinct real roots of `p`, ascending; rational roots are
     /// [`AlgNum::Rational`], the others carry their minimal polynomial (an
     /// irreducible factor of `p`, from [`Poly::factor`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_sym::region::AlgNum;
+    /// let p: Poly<Q> = "z^2 - 4".parse().unwrap();
+    /// let roots = AlgNum::real_roots(&p);
+    /// assert_eq!(roots, [AlgNum::Rational("-2".parse().unwrap()), AlgNum::Rational("2".parse().unwrap())]);
+    /// ```
     #[must_use]
     pub fn real_roots(p: &Poly<Q>) -> Vec<AlgNum> {
         use crate::isolate::{IsoRoot, isolate};
@@ -203,6 +212,15 @@ impl AlgNum {
     }
 
     /// The rational value, if rational.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::AlgNum;
+    /// let sqrt2 = AlgNum::real_roots(&"z^2 - 2".parse().unwrap())[1].clone();
+    /// assert_eq!(sqrt2.as_rational(), None);
+    /// let half: zplane_poly::Q = "1/2".parse().unwrap();
+    /// assert_eq!(AlgNum::Rational(half.clone()).as_rational(), Some(&half));
+    /// ```
     #[must_use]
     pub fn as_rational(&self) -> Option<&Q> {
         match self {
@@ -215,6 +233,12 @@ impl AlgNum {
     /// bisected until both its ends round to the same double, which the
     /// value between them then rounds to as well (an irrational number is
     /// never halfway between two doubles).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::AlgNum;
+    /// assert_eq!(AlgNum::Rational("1/4".parse().unwrap()).to_f64(), 0.25);
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> f64 {
         match self {
@@ -238,6 +262,14 @@ impl AlgNum {
     }
 
     /// Exact comparison.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_sym::region::AlgNum;
+    /// let sqrt2 = AlgNum::real_roots(&"z^2 - 2".parse().unwrap())[1].clone();
+    /// assert_eq!(sqrt2.cmp_exact(&AlgNum::Rational("3/2".parse().unwrap())), Ordering::Less);
+    /// ```
     #[must_use]
     pub fn cmp_exact(&self, other: &AlgNum) -> Ordering {
         match (self, other) {
@@ -296,6 +328,14 @@ impl AlgNum {
     }
 
     /// Compares with a rational, exactly.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_sym::region::AlgNum;
+    /// let sqrt2 = AlgNum::real_roots(&"z^2 - 2".parse().unwrap())[1].clone();
+    /// assert_eq!(sqrt2.cmp_rational(&"7/5".parse().unwrap()), Ordering::Greater);
+    /// ```
     #[must_use]
     pub fn cmp_rational(&self, q: &Q) -> Ordering {
         self.cmp_q(q)

@@ -20,6 +20,13 @@ use crate::mpoly::MPoly;
 use crate::ratfn::RatFn;
 
 /// A relation of a value to zero.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::region::Rel;
+/// assert_eq!(Rel::Gt.flip(), Rel::Lt);
+/// assert!(Rel::Ge.allows_zero() && !Rel::Gt.allows_zero());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Rel {
     /// `> 0`
@@ -36,6 +43,14 @@ pub enum Rel {
 
 impl Rel {
     /// Whether a value with this sign (against zero) satisfies the relation.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_sym::region::Rel;
+    /// assert!(Rel::Ge.holds(Ordering::Equal) && !Rel::Gt.holds(Ordering::Equal));
+    /// assert!(Rel::Ne.holds(Ordering::Less));
+    /// ```
     #[must_use]
     pub fn holds(self, sign: Ordering) -> bool {
         match self {
@@ -48,6 +63,13 @@ impl Rel {
     }
 
     /// The relation for the negated value (`f > 0` ⟺ `-f < 0`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::Rel;
+    /// assert_eq!(Rel::Ge.flip(), Rel::Le);
+    /// assert_eq!(Rel::Ne.flip(), Rel::Ne);
+    /// ```
     #[must_use]
     pub fn flip(self) -> Rel {
         match self {
@@ -60,12 +82,25 @@ impl Rel {
     }
 
     /// Whether zero itself satisfies the relation.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::Rel;
+    /// assert!(Rel::Le.allows_zero() && !Rel::Ne.allows_zero());
+    /// ```
     #[must_use]
     pub fn allows_zero(self) -> bool {
         matches!(self, Rel::Ge | Rel::Le)
     }
 
     /// The operator as text (`>`, `>=`, `<`, `<=`, `!=`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::Rel;
+    /// assert_eq!(Rel::Ne.symbol(), "!=");
+    /// assert_eq!(Rel::Ge.symbol(), ">=");
+    /// ```
     #[must_use]
     pub fn symbol(self) -> &'static str {
         match self {
@@ -96,6 +131,14 @@ pub struct Condition {
 
 impl Condition {
     /// `expr rel 0`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{region::{Condition, Rel}, RatFn};
+    /// let c = Condition::new(RatFn::symbol("K"), Rel::Ge);
+    /// assert_eq!(c.rel, Rel::Ge);
+    /// assert_eq!(c.to_string(), "K >= 0");
+    /// ```
     #[must_use]
     pub fn new(expr: RatFn, rel: Rel) -> Condition {
         Condition { expr, rel }

@@ -92,24 +92,50 @@ impl RatFn {
     }
 
     /// The zero function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// assert!(RatFn::zero_value().is_zero_value());
+    /// assert_eq!(RatFn::zero_value(), RatFn::from(0));
+    /// ```
     #[must_use]
     pub fn zero_value() -> RatFn {
         RatFn { num: MPoly::zero(), den: MPoly::one() }
     }
 
     /// The constant one.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// assert_eq!(RatFn::one_value(), RatFn::from(1));
+    /// ```
     #[must_use]
     pub fn one_value() -> RatFn {
         RatFn { num: MPoly::one(), den: MPoly::one() }
     }
 
     /// A rational constant.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// let c: zplane_poly::Q = "3/2".parse().unwrap();
+    /// assert_eq!(RatFn::constant(c.clone()).as_constant(), Some(c));
+    /// ```
     #[must_use]
     pub fn constant(c: Q) -> RatFn {
         RatFn::from_poly(MPoly::constant(c))
     }
 
     /// The symbol `s` as a rational function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// assert_eq!(RatFn::var(Symbol::new("K")), RatFn::symbol("K"));
+    /// ```
     #[must_use]
     pub fn var(s: Symbol) -> RatFn {
         RatFn { num: MPoly::var(s), den: MPoly::one() }
@@ -119,12 +145,26 @@ impl RatFn {
     ///
     /// # Panics
     /// If `name` is not an identifier (see [`Symbol::new`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// assert_eq!(RatFn::symbol("K").to_string(), "K");
+    /// ```
     #[must_use]
     pub fn symbol(name: &str) -> RatFn {
         RatFn::var(Symbol::new(name))
     }
 
     /// A polynomial as a rational function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{MPoly, RatFn};
+    /// let f = RatFn::from_poly(MPoly::symbol("K"));
+    /// assert!(f.is_polynomial());
+    /// assert_eq!(f, RatFn::symbol("K"));
+    /// ```
     #[must_use]
     pub fn from_poly(p: MPoly) -> RatFn {
         RatFn::from_coprime(p, MPoly::one())
@@ -163,6 +203,13 @@ impl RatFn {
     }
 
     /// The atom `exp(arg)` as a rational function (`exp(0) = 1`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// assert_eq!(RatFn::exp(RatFn::from(0)), RatFn::from(1));
+    /// assert_eq!(RatFn::exp(RatFn::symbol("T")).to_string(), "exp(T)");
+    /// ```
     #[must_use]
     pub fn exp(arg: RatFn) -> RatFn {
         RatFn::apply(AtomFn::Exp, arg)
@@ -191,30 +238,67 @@ impl RatFn {
     }
 
     /// The numerator (integer coefficients; see the normal form).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, MPoly};
+    /// let f = parse_ratfn("(K + 1)/T", &["K", "T"]).unwrap();
+    /// assert_eq!(f.num(), &(&MPoly::symbol("K") + &MPoly::one()));
+    /// ```
     #[must_use]
     pub fn num(&self) -> &MPoly {
         &self.num
     }
 
     /// The denominator (integer coefficients, positive leading coefficient).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, MPoly};
+    /// let f = parse_ratfn("(K + 1)/T", &["K", "T"]).unwrap();
+    /// assert_eq!(f.den(), &MPoly::symbol("T"));
+    /// ```
     #[must_use]
     pub fn den(&self) -> &MPoly {
         &self.den
     }
 
     /// Whether this is zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// let k = RatFn::symbol("K");
+    /// assert!((&k - &k).is_zero_value());
+    /// assert!(!k.is_zero_value());
+    /// ```
     #[must_use]
     pub fn is_zero_value(&self) -> bool {
         self.num.is_zero()
     }
 
     /// Whether this is a polynomial (constant denominator).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratfn;
+    /// assert!(parse_ratfn("K/2 + 1", &["K"]).unwrap().is_polynomial());
+    /// assert!(!parse_ratfn("1/K", &["K"]).unwrap().is_polynomial());
+    /// ```
     #[must_use]
     pub fn is_polynomial(&self) -> bool {
         self.den.is_constant()
     }
 
     /// The polynomial, when this is one.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, MPoly};
+    /// let half = "1/2".parse().unwrap();
+    /// assert_eq!(parse_ratfn("K/2", &["K"]).unwrap().as_polynomial(), Some(MPoly::symbol("K").scale(&half)));
+    /// assert_eq!(parse_ratfn("1/K", &["K"]).unwrap().as_polynomial(), None);
+    /// ```
     #[must_use]
     pub fn as_polynomial(&self) -> Option<MPoly> {
         let d = self.den.as_constant()?;
@@ -222,6 +306,13 @@ impl RatFn {
     }
 
     /// The value, when this is a constant.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// assert_eq!(RatFn::from(3).as_constant(), Some("3".parse().unwrap()));
+    /// assert_eq!(RatFn::symbol("K").as_constant(), None);
+    /// ```
     #[must_use]
     pub fn as_constant(&self) -> Option<Q> {
         let n = self.num.as_constant()?;
@@ -231,6 +322,13 @@ impl RatFn {
 
     /// The symbols that occur directly (atoms count as symbols), in
     /// canonical order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, Symbol};
+    /// let f = parse_ratfn("K/T", &["K", "T"]).unwrap();
+    /// assert_eq!(f.symbols(), vec![Symbol::new("K"), Symbol::new("T")]);
+    /// ```
     #[must_use]
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut v = self.num.symbols();
@@ -242,6 +340,14 @@ impl RatFn {
 
     /// The plain symbols this depends on, looking inside atoms (`exp(-T a)`
     /// depends on `T` and `a`), in canonical order.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// let f = &RatFn::symbol("K") * &RatFn::exp(-(&RatFn::symbol("a") * &RatFn::symbol("T")));
+    /// let names: Vec<&str> = f.free_symbols().into_iter().map(Symbol::name).collect();
+    /// assert_eq!(names, ["K", "T", "a"]);
+    /// ```
     #[must_use]
     pub fn free_symbols(&self) -> Vec<Symbol> {
         let mut out = Vec::new();
@@ -257,6 +363,13 @@ impl RatFn {
     }
 
     /// Whether `s` occurs, directly or inside an atom.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// let e = RatFn::exp(RatFn::symbol("T"));
+    /// assert!(e.depends_on(Symbol::new("T")) && !e.depends_on(Symbol::new("K")));
+    /// ```
     #[must_use]
     pub fn depends_on(&self, s: Symbol) -> bool {
         self.symbols().iter().any(|&t| t == s || t.atom_def().is_some_and(|a| a.arg.depends_on(s)))
@@ -264,6 +377,14 @@ impl RatFn {
 
     /// Numerator and denominator as dense polynomials in `s` (ascending), when
     /// no other symbol occurs (constants included).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, Symbol};
+    /// let f = parse_ratfn("1/(K + 1)", &["K"]).unwrap();
+    /// let (n, d) = f.to_univariate_in(Symbol::new("K")).unwrap();
+    /// assert_eq!((n.to_string(), d.to_string()), ("1".to_string(), "z + 1".to_string()));
+    /// ```
     #[must_use]
     pub fn to_univariate_in(&self, s: Symbol) -> Option<(Poly<Q>, Poly<Q>)> {
         Some((self.num.to_univariate(s)?, self.den.to_univariate(s)?))
@@ -336,6 +457,14 @@ impl RatFn {
     ///
     /// # Errors
     /// [`SymError::DivisionByZero`] when `b` is zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// let k = RatFn::symbol("K");
+    /// assert_eq!(k.checked_div(&k).unwrap(), RatFn::from(1));
+    /// assert!(k.checked_div(&RatFn::zero_value()).is_err());
+    /// ```
     pub fn checked_div(&self, b: &RatFn) -> Result<RatFn, SymError> {
         Ok(self.mul_ref(&b.checked_inv()?))
     }
@@ -344,6 +473,13 @@ impl RatFn {
     ///
     /// # Errors
     /// [`SymError::DivisionByZero`] for zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, RatFn};
+    /// assert_eq!(RatFn::symbol("K").checked_inv().unwrap(), parse_ratfn("1/K", &["K"]).unwrap());
+    /// assert!(RatFn::zero_value().checked_inv().is_err());
+    /// ```
     pub fn checked_inv(&self) -> Result<RatFn, SymError> {
         if self.num.is_zero() {
             return Err(SymError::DivisionByZero);
@@ -357,6 +493,13 @@ impl RatFn {
     ///
     /// # Errors
     /// [`SymError::DivisionByZero`] for a negative power of zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, RatFn};
+    /// assert_eq!(RatFn::symbol("K").checked_pow(-2).unwrap(), parse_ratfn("1/K^2", &["K"]).unwrap());
+    /// assert!(RatFn::zero_value().checked_pow(-1).is_err());
+    /// ```
     pub fn checked_pow(&self, n: i32) -> Result<RatFn, SymError> {
         let k = n.unsigned_abs();
         // Powers of a coprime pair are coprime.
@@ -365,6 +508,13 @@ impl RatFn {
     }
 
     /// A non-negative integer power.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, RatFn};
+    /// let f = &RatFn::symbol("K") + &RatFn::from(1);
+    /// assert_eq!(f.pow(2), parse_ratfn("K^2 + 2K + 1", &["K"]).unwrap());
+    /// ```
     #[must_use]
     pub fn pow(&self, n: u32) -> RatFn {
         RatFn::from_coprime(self.num.pow(n), self.den.pow(n))
@@ -399,6 +549,14 @@ impl RatFn {
     ///
     /// # Errors
     /// [`SymError::DivisionByZero`] when the denominator becomes zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, RatFn};
+    /// let f = parse_ratfn("K + T", &["K", "T"]).unwrap();
+    /// let g = f.subst_with(&|s| (s.name() == "K").then(|| RatFn::from(2))).unwrap();
+    /// assert_eq!(g, parse_ratfn("T + 2", &["T"]).unwrap());
+    /// ```
     pub fn subst_with(&self, by: &dyn Fn(Symbol) -> Option<RatFn>) -> Result<RatFn, SymError> {
         let mut value = |v: Symbol| -> Result<RatFn, SymError> {
             if let Some(r) = by(v) {
@@ -450,6 +608,15 @@ impl RatFn {
     ///
     /// # Errors
     /// [`SymError::DivisionByZero`] when the denominator vanishes there.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, RatFn, Symbol};
+    /// let f = parse_ratfn("1/(K - 1)", &["K"]).unwrap();
+    /// let k = Symbol::new("K");
+    /// assert_eq!(f.subst_q(k, &"3".parse().unwrap()).unwrap(), RatFn::constant("1/2".parse().unwrap()));
+    /// assert!(f.subst_q(k, &"1".parse().unwrap()).is_err());
+    /// ```
     pub fn subst_q(&self, s: Symbol, q: &Q) -> Result<RatFn, SymError> {
         self.subst(s, &RatFn::constant(q.clone()))
     }
@@ -462,6 +629,16 @@ impl RatFn {
     /// [`SymError::AtomArgumentUnknown`] for an atom whose argument needs one,
     /// [`SymError::NotRational`] for an atom with a transcendental value and
     /// [`SymError::PoleAtPoint`] where the denominator vanishes.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::collections::HashMap;
+    /// use zplane_sym::{parse_ratfn, Symbol};
+    /// let f = parse_ratfn("K/(K + 1)", &["K"]).unwrap();
+    /// let at = HashMap::from([(Symbol::new("K"), "1".parse().unwrap())]);
+    /// assert_eq!(f.eval_q(&at).unwrap(), "1/2".parse().unwrap());
+    /// assert!(f.eval_q(&HashMap::new()).is_err());
+    /// ```
     pub fn eval_q(&self, values: &HashMap<Symbol, Q>) -> Result<Q, SymError> {
         let mut value = |v: Symbol| atom_or_value_q(v, values);
         let n = self.num.eval_with(&mut value, &|q| q.clone())?;
@@ -704,6 +881,13 @@ impl zplane_poly::Coeff for RatFn {
 
 impl RatFn {
     /// Whether this is a constant.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// assert!(RatFn::from(2).is_constant_value());
+    /// assert!(!RatFn::symbol("K").is_constant_value());
+    /// ```
     #[must_use]
     pub fn is_constant_value(&self) -> bool {
         self.num.is_constant() && self.den.is_constant()
@@ -743,6 +927,12 @@ impl fmt::Debug for RatFn {
 
 impl RatFn {
     /// The LaTeX form (`\frac{K_{T} T^{2}}{2 J_{m}}`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratfn;
+    /// assert_eq!(parse_ratfn("1/K_T", &["K_T"]).unwrap().to_latex(), "\\frac{1}{K_{T}}");
+    /// ```
     #[must_use]
     pub fn to_latex(&self) -> String {
         struct L<'a>(&'a RatFn);

@@ -31,6 +31,13 @@ use crate::isolate::{
 use crate::symbol::Symbol;
 
 /// One end of an interval.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::region::{AlgNum, Bound};
+/// assert!(!Bound::Closed(AlgNum::Rational("0".parse().unwrap())).is_open());
+/// assert!(Bound::NegInf.is_open() && Bound::NegInf.value().is_none());
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Bound {
     /// Unbounded below.
@@ -45,6 +52,14 @@ pub enum Bound {
 
 impl Bound {
     /// The end point, if finite.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::{AlgNum, Bound};
+    /// let one = AlgNum::Rational("1".parse().unwrap());
+    /// assert_eq!(Bound::Open(one.clone()).value(), Some(&one));
+    /// assert_eq!(Bound::PosInf.value(), None);
+    /// ```
     #[must_use]
     pub fn value(&self) -> Option<&AlgNum> {
         match self {
@@ -54,6 +69,13 @@ impl Bound {
     }
 
     /// Whether the end point is excluded (true for infinite ends).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::{AlgNum, Bound};
+    /// assert!(Bound::Open(AlgNum::Rational("1".parse().unwrap())).is_open());
+    /// assert!(Bound::PosInf.is_open());
+    /// ```
     #[must_use]
     pub fn is_open(&self) -> bool {
         !matches!(self, Bound::Closed(_))
@@ -61,6 +83,14 @@ impl Bound {
 }
 
 /// An interval of the real line with exact ends.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::region::{AlgNum, Bound, Interval};
+/// let r = |s: &str| AlgNum::Rational(s.parse().unwrap());
+/// let i = Interval { lo: Bound::Closed(r("0")), hi: Bound::Open(r("1")) };
+/// assert!(i.contains(&"0".parse().unwrap()) && !i.contains(&"1".parse().unwrap()));
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Interval {
     /// The lower end.
@@ -71,6 +101,14 @@ pub struct Interval {
 
 impl Interval {
     /// Whether the rational `x` lies in the interval.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::{AlgNum, Bound, Interval};
+    /// let i = Interval { lo: Bound::Open(AlgNum::Rational("0".parse().unwrap())), hi: Bound::PosInf };
+    /// assert!(i.contains(&"1/2".parse().unwrap()));
+    /// assert!(!i.contains(&"0".parse().unwrap()));
+    /// ```
     #[must_use]
     pub fn contains(&self, x: &Q) -> bool {
         let above = match &self.lo {
@@ -129,12 +167,26 @@ pub struct Region {
 
 impl Region {
     /// Whether the rational `x` lies in the region.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
+    /// let r = solve_region(&[Condition::new(parse_ratfn("K", &["K"]).unwrap(), Rel::Gt)]).unwrap();
+    /// assert!(r.contains(&"1".parse().unwrap()) && !r.contains(&"-1".parse().unwrap()));
+    /// ```
     #[must_use]
     pub fn contains(&self, x: &Q) -> bool {
         self.intervals.iter().any(|i| i.contains(x))
     }
 
     /// Whether the region is empty.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
+    /// let c = Condition::new(parse_ratfn("K^2 + 1", &["K"]).unwrap(), Rel::Lt);
+    /// assert!(solve_region(&[c]).unwrap().is_empty());
+    /// ```
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.intervals.is_empty()
@@ -189,6 +241,13 @@ impl Region {
     }
 
     /// Whether the region is the whole real line.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
+    /// let c = Condition::new(parse_ratfn("K^2 + 1", &["K"]).unwrap(), Rel::Gt);
+    /// assert!(solve_region(&[c]).unwrap().is_everything());
+    /// ```
     #[must_use]
     pub fn is_everything(&self) -> bool {
         matches!(self.intervals.as_slice(), [Interval { lo: Bound::NegInf, hi: Bound::PosInf }])
@@ -304,6 +363,14 @@ struct BasisRoot {
 /// atom that is not a known constant, or constants whose relations the exact
 /// zero tests cannot see (square roots, logarithms, two trigonometric
 /// constants).
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, region::{solve_region_in, Condition, Rel}, Symbol};
+/// let c = Condition::new(parse_ratfn("K - 1", &["K"]).unwrap(), Rel::Ge);
+/// let r = solve_region_in(&[c], Some(Symbol::new("K"))).unwrap();
+/// assert_eq!(r.to_string(), "K >= 1");
+/// ```
 pub fn solve_region_in(conds: &[Condition], symbol: Option<Symbol>) -> Result<Region, SymError> {
     if crate::constregion::applies(conds, symbol) {
         return crate::constregion::solve(conds, symbol);
@@ -497,6 +564,16 @@ pub(crate) fn assemble(roots: &[AlgNum], cell_ok: &[bool], point_ok: &[bool]) ->
 ///
 /// # Errors
 /// As [`RatFn::eval_q`](crate::RatFn::eval_q), except that a pole is `false`.
+///
+/// # Examples
+/// ```
+/// use std::collections::HashMap;
+/// use zplane_sym::{parse_ratfn, region::{conditions_hold_at, Condition, Rel}, Symbol};
+/// let c = [Condition::new(parse_ratfn("K (1 - K)", &["K"]).unwrap(), Rel::Gt)];
+/// let at = |s: &str| HashMap::from([(Symbol::new("K"), s.parse().unwrap())]);
+/// assert!(conditions_hold_at(&c, &at("1/2")).unwrap());
+/// assert!(!conditions_hold_at(&c, &at("2")).unwrap());
+/// ```
 pub fn conditions_hold_at(
     conds: &[Condition],
     values: &HashMap<Symbol, Q>,

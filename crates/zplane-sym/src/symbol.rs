@@ -27,6 +27,13 @@ use crate::error::SymError;
 use crate::ratfn::RatFn;
 
 /// An elementary function an atom applies to its argument.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::AtomFn;
+/// assert_eq!(AtomFn::Cos.apply_f64(0.0), 1.0);
+/// assert_eq!(AtomFn::Ln.name(), "ln");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[non_exhaustive]
 pub enum AtomFn {
