@@ -327,6 +327,14 @@ impl ComplexAlgNum {
     /// [`PolyError::NoConvergence`] when the numeric approximations of a
     /// factor's roots cannot be certified (not seen), and the numeric
     /// solver's errors ([`Poly::try_exact_roots`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let r = ComplexAlgNum::roots(&"z^2 + 1".parse().unwrap()).unwrap();
+    /// assert_eq!(r.len(), 2);
+    /// assert!(r.iter().all(|(x, m)| !x.is_real() && *m == 1));
+    /// ```
     pub fn roots(p: &Poly<Q>) -> Result<Vec<(ComplexAlgNum, usize)>, PolyError> {
         Self::from_exact_roots(&p.try_exact_roots()?)
     }
@@ -362,12 +370,26 @@ impl ComplexAlgNum {
     }
 
     /// Whether the number is real.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let r = ComplexAlgNum::roots(&"(z - 2)(z^2 + 1)".parse().unwrap()).unwrap();
+    /// assert_eq!(r.iter().filter(|(x, _)| x.is_real()).count(), 1);
+    /// ```
     #[must_use]
     pub fn is_real(&self) -> bool {
         matches!(self, ComplexAlgNum::Real(_))
     }
 
     /// The real number, if real.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::{AlgNum, ComplexAlgNum};
+    /// let r = ComplexAlgNum::roots(&"z - 2".parse().unwrap()).unwrap();
+    /// assert_eq!(r[0].0.as_real(), Some(&AlgNum::Rational("2".parse().unwrap())));
+    /// ```
     #[must_use]
     pub fn as_real(&self) -> Option<&AlgNum> {
         match self {
@@ -379,6 +401,15 @@ impl ComplexAlgNum {
     /// The minimal polynomial (integer, primitive, positive leading
     /// coefficient; `x - q` scaled for a rational `q`); `None` for a real
     /// number defined over transcendental constants ([`AlgNum::Const`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let p: Poly<Q> = "z^2 + 1".parse().unwrap();
+    /// let r = ComplexAlgNum::roots(&p).unwrap();
+    /// assert_eq!(r[0].0.minimal_poly(), Some(p));
+    /// ```
     #[must_use]
     pub fn minimal_poly(&self) -> Option<Poly<Q>> {
         match self {
@@ -392,6 +423,13 @@ impl ComplexAlgNum {
     }
 
     /// The complex conjugate.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let r = ComplexAlgNum::roots(&"z^2 + 1".parse().unwrap()).unwrap();
+    /// assert_eq!(r[0].0.conj(), r[1].0);
+    /// ```
     #[must_use]
     pub fn conj(&self) -> Self {
         match self {
@@ -405,6 +443,14 @@ impl ComplexAlgNum {
     /// The isolating box `(re, im)`: the value lies strictly inside (a real
     /// number's imaginary interval is `(0, 0)`; a rational's real one too is
     /// a point).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let r = ComplexAlgNum::roots(&"z - 2".parse().unwrap()).unwrap();
+    /// let (two, zero): (zplane_poly::Q, zplane_poly::Q) = ("2".parse().unwrap(), "0".parse().unwrap());
+    /// assert_eq!(r[0].0.bounds(), ((two.clone(), two), (zero.clone(), zero)));
+    /// ```
     #[must_use]
     pub fn bounds(&self) -> ((Q, Q), (Q, Q)) {
         match self {
@@ -464,6 +510,14 @@ impl ComplexAlgNum {
 
     /// Refines until the box is narrower than `2^-bits` times the number's
     /// modulus bound (or 1); returns the refined number.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let r = ComplexAlgNum::roots(&"z^2 + 1".parse().unwrap()).unwrap();
+    /// let z = r[0].0.refined(40).to_c64();
+    /// assert!(z.re.abs() < 1e-9 && (z.im.abs() - 1.0).abs() < 1e-9);
+    /// ```
     #[must_use]
     pub fn refined(&self, bits: u32) -> Self {
         let mut x = self.clone();
@@ -491,6 +545,14 @@ impl ComplexAlgNum {
     /// alike), except a real part that is exactly 0 gives 0, and a part
     /// lying within `2^-200` of a rounding boundary gives the nearer double
     /// to the box's centre.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let r = ComplexAlgNum::roots(&"z^2 + 1".parse().unwrap()).unwrap();
+    /// let z = r[0].0.to_c64();
+    /// assert!(z.re.abs() < 1e-12 && (z.im.abs() - 1.0).abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn to_c64(&self) -> Complex64 {
         if let ComplexAlgNum::Real(a) = self {

@@ -5,6 +5,13 @@ use std::fmt;
 use zplane_poly::{ParseError, PolyError};
 
 /// What went wrong in a symbolic operation, an evaluation or a parse.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{RatFn, SymError, Symbol};
+/// assert_eq!(RatFn::zero_value().checked_inv(), Err(SymError::DivisionByZero));
+/// assert_eq!(Symbol::try_new("2x"), Err(SymError::InvalidName { name: "2x".into() }));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum SymError {

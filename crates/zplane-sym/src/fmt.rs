@@ -223,6 +223,13 @@ impl fmt::Debug for MPoly {
 
 impl MPoly {
     /// The LaTeX form (`K_{T} T^{2} + 1`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::MPoly;
+    /// let p = &(&MPoly::symbol("K_T") * &MPoly::symbol("T").pow(2)) + &MPoly::one();
+    /// assert_eq!(p.to_latex(), "K_{T} T^{2} + 1");
+    /// ```
     #[must_use]
     pub fn to_latex(&self) -> String {
         poly_string(self, true, None)

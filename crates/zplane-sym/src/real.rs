@@ -59,9 +59,21 @@ use crate::symbol::{AtomFn, Symbol};
 
 /// Largest magnitude of an argument of `exp`, `sin` and `cos` that is
 /// evaluated (`exp(10000)` is about `10^4343`).
+///
+/// # Examples
+/// ```
+/// use zplane_sym::real::MAX_ARGUMENT;
+/// assert_eq!(MAX_ARGUMENT, 10_000);
+/// ```
 pub const MAX_ARGUMENT: i64 = 10_000;
 
 /// The most bits of precision [`sign`] and [`to_f64`] refine to.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::real::MAX_BITS;
+/// assert_eq!(MAX_BITS, 16_384);
+/// ```
 pub const MAX_BITS: u32 = 1 << 14;
 
 /// A closed interval `[lo, hi]` with rational ends that encloses a real
@@ -120,12 +132,28 @@ fn round(x: &Q, prec: u32, up: bool) -> Q {
 
 impl RealInterval {
     /// The one-point interval `[x, x]`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let x: zplane_poly::Q = "1/3".parse().unwrap();
+    /// let i = RealInterval::point(x.clone());
+    /// assert_eq!((i.mid(), i.width()), (x, "0".parse().unwrap()));
+    /// ```
     #[must_use]
     pub fn point(x: Q) -> RealInterval {
         RealInterval { lo: x.clone(), hi: x }
     }
 
     /// Rounds the ends outward to `prec` significant bits.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let x: zplane_poly::Q = "1/3".parse().unwrap();
+    /// let i = RealInterval::point(x.clone()).rounded(8);
+    /// assert!(i.lo < x && x < i.hi);
+    /// ```
     #[must_use]
     pub fn rounded(&self, prec: u32) -> RealInterval {
         RealInterval { lo: round(&self.lo, prec, false), hi: round(&self.hi, prec, true) }
@@ -133,6 +161,15 @@ impl RealInterval {
 
     /// The sign of every point, when the interval does not contain zero (or
     /// is the point zero).
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_sym::real::RealInterval;
+    /// let iv = |lo: &str, hi: &str| RealInterval { lo: lo.parse().unwrap(), hi: hi.parse().unwrap() };
+    /// assert_eq!(iv("1", "2").sign(), Some(Ordering::Greater));
+    /// assert_eq!(iv("-1", "1").sign(), None);
+    /// ```
     #[must_use]
     pub fn sign(&self) -> Option<Ordering> {
         if self.lo.is_positive() {
@@ -147,18 +184,39 @@ impl RealInterval {
     }
 
     /// Whether zero lies in the interval.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let iv = |lo: &str, hi: &str| RealInterval { lo: lo.parse().unwrap(), hi: hi.parse().unwrap() };
+    /// assert!(iv("-1", "0").contains_zero() && !iv("1", "2").contains_zero());
+    /// ```
     #[must_use]
     pub fn contains_zero(&self) -> bool {
         !self.lo.is_positive() && !self.hi.is_negative()
     }
 
     /// The midpoint.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let i = RealInterval { lo: "0".parse().unwrap(), hi: "1".parse().unwrap() };
+    /// assert_eq!(i.mid(), "1/2".parse().unwrap());
+    /// ```
     #[must_use]
     pub fn mid(&self) -> Q {
         (&self.lo + &self.hi) / q(2)
     }
 
     /// The width `hi - lo`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let i = RealInterval { lo: "1/4".parse().unwrap(), hi: "1".parse().unwrap() };
+    /// assert_eq!(i.width(), "3/4".parse().unwrap());
+    /// ```
     #[must_use]
     pub fn width(&self) -> Q {
         &self.hi - &self.lo
@@ -177,6 +235,14 @@ impl RealInterval {
     }
 
     /// The reciprocal, when zero is not in the interval.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let iv = |lo: &str, hi: &str| RealInterval { lo: lo.parse().unwrap(), hi: hi.parse().unwrap() };
+    /// assert_eq!(iv("2", "4").recip(), Some(iv("1/4", "1/2")));
+    /// assert_eq!(iv("-1", "1").recip(), None);
+    /// ```
     #[must_use]
     pub fn recip(&self) -> Option<RealInterval> {
         if self.contains_zero() {
@@ -186,6 +252,14 @@ impl RealInterval {
     }
 
     /// The square (tighter than the product with itself).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::real::RealInterval;
+    /// let iv = |lo: &str, hi: &str| RealInterval { lo: lo.parse().unwrap(), hi: hi.parse().unwrap() };
+    /// assert_eq!(iv("-1", "2").square(), iv("0", "4"));
+    /// assert_eq!(iv("-3", "-2").square(), iv("4", "9"));
+    /// ```
     #[must_use]
     pub fn square(&self) -> RealInterval {
         let (a, b) = (&self.lo * &self.lo, &self.hi * &self.hi);
@@ -415,6 +489,13 @@ fn apply(
 
 /// Whether `f` is a constant: every symbol in it is an atom whose argument
 /// is a constant (recursively). Rational numbers are constants.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, real::is_constant};
+/// assert!(is_constant(&parse_ratfn("exp(-1) + 2", &[]).unwrap()));
+/// assert!(!is_constant(&parse_ratfn("exp(-K)", &["K"]).unwrap()));
+/// ```
 #[must_use]
 pub fn is_constant(f: &RatFn) -> bool {
     f.symbols().iter().all(|s| s.atom_def().is_some_and(|a| is_constant(&a.arg)))
@@ -617,6 +698,14 @@ pub fn canonical_constants(f: &RatFn) -> Result<RatFn, SymError> {
 ///
 /// # Errors
 /// As [`canonical_constants`].
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, real::canonical_all};
+/// let fs = [parse_ratfn("exp(-0.2)", &[]).unwrap(), parse_ratfn("exp(-0.4)", &[]).unwrap()];
+/// let c = canonical_all(&fs).unwrap();
+/// assert_eq!(c[1], &c[0] * &c[0]);
+/// ```
 pub fn canonical_all(fs: &[RatFn]) -> Result<Vec<RatFn>, SymError> {
     let mut syms: Vec<Symbol> = fs.iter().flat_map(RatFn::symbols).collect();
     syms.sort();
