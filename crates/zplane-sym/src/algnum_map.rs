@@ -255,6 +255,14 @@ impl AlgNum {
 
     /// A rational strictly above this number (the upper end of its
     /// isolating interval plus one).
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_sym::region::AlgNum;
+    /// let sqrt2 = AlgNum::real_roots(&"z^2 - 2".parse().unwrap())[1].clone();
+    /// assert_eq!(sqrt2.cmp_rational(&sqrt2.rational_above()), Ordering::Less);
+    /// ```
     #[must_use]
     pub fn rational_above(&self) -> Q {
         self.bounds().1 + Q::one()

@@ -344,6 +344,16 @@ impl ComplexAlgNum {
     ///
     /// # Errors
     /// As [`ComplexAlgNum::roots`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let p: Poly<Q> = "(z - 1)^2 (z^2 + 1)".parse().unwrap();
+    /// let r = ComplexAlgNum::from_exact_roots(&p.try_exact_roots().unwrap()).unwrap();
+    /// assert_eq!(r, ComplexAlgNum::roots(&p).unwrap());
+    /// assert_eq!(r.iter().map(|(_, m)| m).sum::<usize>(), 4);
+    /// ```
     pub fn from_exact_roots(e: &ExactRoots) -> Result<Vec<(ComplexAlgNum, usize)>, PolyError> {
         let mut out: Vec<(ComplexAlgNum, usize)> = e
             .rational
@@ -472,6 +482,16 @@ impl ComplexAlgNum {
     /// kept when its certified disc lies inside the box (then it holds the
     /// same root), else a bisection for a real number. Each call at least
     /// halves the width once the box is small; returns whether it shrank.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let mut z = ComplexAlgNum::roots(&"z^2 + 1".parse().unwrap()).unwrap()[0].0.clone();
+    /// let width = |z: &ComplexAlgNum| { let (_, im) = z.bounds(); im.1 - im.0 };
+    /// let before = width(&z);
+    /// z.refine();
+    /// assert!(width(&z) <= before);
+    /// ```
     pub fn refine(&mut self) -> bool {
         match self {
             ComplexAlgNum::Real(a) => {

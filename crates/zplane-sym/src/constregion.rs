@@ -53,6 +53,15 @@ const MAX_BISECTIONS: usize = 4000;
 /// A real root of a square-free polynomial whose coefficients are rational
 /// functions of known constants, isolated by an open interval with rational
 /// ends that are not roots.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, region::{solve_region, AlgNum, Condition, Rel}};
+/// let c = Condition::new(parse_ratfn("K - exp(-1)", &["K"]).unwrap(), Rel::Gt);
+/// let r = solve_region(&[c]).unwrap();
+/// let Some(AlgNum::Const(root)) = r.intervals[0].lo.value() else { panic!() };
+/// assert!((root.to_f64() - (-1f64).exp()).abs() < 1e-15);
+/// ```
 #[derive(Clone)]
 pub struct ConstRoot {
     /// The polynomial (its variable is irrelevant), coefficients constants.
@@ -76,6 +85,15 @@ fn two() -> Q {
 impl ConstRoot {
     /// The value as a rational function of the constants, when the
     /// polynomial has degree one.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, AlgNum, Condition, Rel}};
+    /// let c = Condition::new(parse_ratfn("K - exp(-1)", &["K"]).unwrap(), Rel::Gt);
+    /// let r = solve_region(&[c]).unwrap();
+    /// let Some(AlgNum::Const(root)) = r.intervals[0].lo.value() else { panic!() };
+    /// assert_eq!(root.closed_form(), Some(parse_ratfn("exp(-1)", &[]).unwrap()));
+    /// ```
     #[must_use]
     pub fn closed_form(&self) -> Option<RatFn> {
         if self.poly.degree() != Some(1) {
@@ -85,6 +103,16 @@ impl ConstRoot {
     }
 
     /// The isolating interval.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, AlgNum, Condition, Rel}};
+    /// let c = Condition::new(parse_ratfn("K - exp(-1)", &["K"]).unwrap(), Rel::Gt);
+    /// let r = solve_region(&[c]).unwrap();
+    /// let Some(AlgNum::Const(root)) = r.intervals[0].lo.value() else { panic!() };
+    /// let (lo, hi) = root.interval();
+    /// assert!(zplane_poly::coeff::q_to_f64(lo) < 0.3679 && 0.3678 < zplane_poly::coeff::q_to_f64(hi));
+    /// ```
     #[must_use]
     pub fn interval(&self) -> (&Q, &Q) {
         (&self.lo, &self.hi)
@@ -125,6 +153,15 @@ impl ConstRoot {
 
     /// The nearest `f64` (correctly rounded for closed forms; otherwise the
     /// interval is halved until both ends round alike).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, AlgNum, Condition, Rel}};
+    /// let c = Condition::new(parse_ratfn("K - exp(-1)", &["K"]).unwrap(), Rel::Gt);
+    /// let r = solve_region(&[c]).unwrap();
+    /// let Some(AlgNum::Const(root)) = r.intervals[0].lo.value() else { panic!() };
+    /// assert_eq!(root.to_f64(), 0.36787944117144233); // e^-1, correctly rounded
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> f64 {
         if let Some(c) = self.closed_form() {

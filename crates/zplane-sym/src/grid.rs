@@ -23,6 +23,20 @@ use crate::symbol::Symbol;
 
 /// What to sample: two symbols with ranges and counts, and fixed values for
 /// any other symbols.
+///
+/// # Examples
+/// ```
+/// use std::collections::HashMap;
+/// use zplane_sym::{parse_ratfn, Symbol, region::{sample_grid, Condition, GridSpec, Rel}};
+/// let q = |n: i64| zplane_poly::Q::from_integer(n.into());
+/// let spec = GridSpec {
+///     x: Symbol::new("K"), x_range: (q(-1), q(1)), nx: 3,
+///     y: Symbol::new("T"), y_range: (q(0), q(1)), ny: 2,
+///     fixed: HashMap::new(),
+/// };
+/// let g = sample_grid(&[Condition::new(parse_ratfn("K", &["K"]).unwrap(), Rel::Gt)], &spec).unwrap();
+/// assert_eq!(g.inside, vec![vec![false, false, true]; 2]);
+/// ```
 #[derive(Debug, Clone)]
 pub struct GridSpec {
     /// The horizontal symbol.
@@ -42,6 +56,21 @@ pub struct GridSpec {
 }
 
 /// The sampled region.
+///
+/// # Examples
+/// ```
+/// use std::collections::HashMap;
+/// use zplane_sym::{parse_ratfn, Symbol, region::{sample_grid, Condition, GridSpec, Rel}};
+/// let q = |n: i64| zplane_poly::Q::from_integer(n.into());
+/// let spec = GridSpec {
+///     x: Symbol::new("K"), x_range: (q(-1), q(1)), nx: 3,
+///     y: Symbol::new("T"), y_range: (q(0), q(1)), ny: 2,
+///     fixed: HashMap::new(),
+/// };
+/// let g = sample_grid(&[Condition::new(parse_ratfn("K", &["K"]).unwrap(), Rel::Gt)], &spec).unwrap();
+/// assert_eq!((g.xs, g.ys), (vec![-1.0, 0.0, 1.0], vec![0.0, 1.0]));
+/// assert!(g.exact);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
     /// The `x` coordinates (decimal approximations of the exact points).

@@ -26,6 +26,16 @@ fn options(params: &[&str], var: Option<Var>) -> Result<ParseOptions, SymError> 
 /// [`SymError::Parse`] with the position and what was expected (unknown
 /// names included), [`SymError::InvalidName`] for a declared parameter that is
 /// not an identifier.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{parse::ParseOptions, Var};
+/// use zplane_sym::parse_ratio_sym_with;
+/// let opts = ParseOptions { var: None, params: vec!["K".into()] };
+/// let (r, var) = parse_ratio_sym_with("K/(z - 1)", &opts).unwrap();
+/// assert_eq!(var, Some(Var::Z));
+/// assert_eq!((r.num.degree(), r.den.degree()), (Some(0), Some(1)));
+/// ```
 pub fn parse_ratio_sym_with(
     input: &str,
     opts: &ParseOptions,
