@@ -171,6 +171,29 @@ fn rem_word(v: &[u64], w: u64) -> u64 {
     r
 }
 
+/// Stein's binary gcd on one machine word type: one body for [`gcd_u64`]
+/// and [`gcd_u128`] (a generic over the word would need a trait for
+/// `trailing_zeros` and the shifts; the two sizes are all that is used).
+macro_rules! binary_gcd {
+    ($a:expr, $b:expr) => {{
+        let (mut a, mut b) = ($a, $b);
+        if a == 0 || b == 0 {
+            return a | b;
+        }
+        let shift = (a | b).trailing_zeros();
+        a >>= a.trailing_zeros();
+        b >>= b.trailing_zeros();
+        while a != b {
+            if a > b {
+                std::mem::swap(&mut a, &mut b);
+            }
+            b -= a;
+            b >>= b.trailing_zeros();
+        }
+        a << shift
+    }};
+}
+
 /// Stein's binary gcd of two words (`gcd(0, b) = b`).
 ///
 /// # Examples
@@ -179,21 +202,8 @@ fn rem_word(v: &[u64], w: u64) -> u64 {
 /// assert_eq!(zplane_poly::bigint::gcd_u64(0, 7), 7);
 /// ```
 #[must_use]
-pub fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 || b == 0 {
-        return a | b;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    b >>= b.trailing_zeros();
-    while a != b {
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        b >>= b.trailing_zeros();
-    }
-    a << shift
+pub fn gcd_u64(a: u64, b: u64) -> u64 {
+    binary_gcd!(a, b)
 }
 
 /// Stein's binary gcd of two double words (`gcd(0, b) = b`).
@@ -203,21 +213,8 @@ pub fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
 /// assert_eq!(zplane_poly::bigint::gcd_u128(1 << 100, 3 << 90), 1 << 90);
 /// ```
 #[must_use]
-pub fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 || b == 0 {
-        return a | b;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    b >>= b.trailing_zeros();
-    while a != b {
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        b >>= b.trailing_zeros();
-    }
-    a << shift
+pub fn gcd_u128(a: u128, b: u128) -> u128 {
+    binary_gcd!(a, b)
 }
 
 /// `gcd(a, b)` of magnitudes.

@@ -124,48 +124,48 @@ impl Table {
         if lw + w.iter().map(|x| x + 2).sum::<usize>() > MAX_ALIGNED_WIDTH {
             return self.to_text_unaligned(lw);
         }
-        let mut out = String::new();
-        // Padding pushed as one slice of spaces (a `{:>width$}` format writes
-        // its fill one character at a time, and wide tables have long runs).
-        let spaces = " ".repeat(w.iter().copied().chain([lw]).max().unwrap_or(0));
-        let pad = |line: &mut String, n: usize| line.push_str(&spaces[..n]);
-        for r in &self.rows {
-            let mut line = String::with_capacity(lw + w.iter().map(|x| x + 2).sum::<usize>());
-            line.push_str(&r.label);
-            pad(&mut line, lw.saturating_sub(r.label.chars().count()));
-            for (j, width) in w.iter().enumerate() {
-                let t = r.cells.get(j).map_or("", |c| c.text.as_str());
-                line.push_str("  ");
-                pad(&mut line, width.saturating_sub(t.chars().count()));
-                line.push_str(t);
-            }
-            if !r.note.is_empty() {
-                line.push_str("    ");
-                line.push_str(&r.note);
-            }
-            out.push_str(line.trim_end());
-            out.push('\n');
-        }
-        for n in &self.notes {
-            out.push_str(n);
-            out.push('\n');
-        }
-        out
+        self.write_rows(String::new(), lw, Some(&w))
     }
 
     /// One row per line, entries separated by two spaces (labels padded to
     /// `lw`), under a line saying that the columns are not aligned.
     fn to_text_unaligned(&self, lw: usize) -> String {
-        let mut out = format!(
+        let head = format!(
             "(rows wider than {MAX_ALIGNED_WIDTH} characters: one row per line, entries separated by two spaces, not aligned in columns)\n"
         );
+        self.write_rows(head, lw, None)
+    }
+
+    /// The rows after `out`, labels padded to `lw`; with `widths`, every
+    /// column right-aligned to its width (missing cells blank), without,
+    /// each row's own entries two spaces apart; then the notes.
+    fn write_rows(&self, mut out: String, lw: usize, widths: Option<&[usize]>) -> String {
+        // Padding pushed as one slice of spaces (a `{:>width$}` format writes
+        // its fill one character at a time, and wide tables have long runs).
+        let widest = widths.unwrap_or(&[]).iter().copied().chain([lw]).max().unwrap_or(0);
+        let spaces = " ".repeat(widest);
+        let pad = |line: &mut String, n: usize| line.push_str(&spaces[..n]);
         for r in &self.rows {
-            let mut line = String::new();
+            let mut line = String::with_capacity(
+                lw + widths.unwrap_or(&[]).iter().map(|x| x + 2).sum::<usize>(),
+            );
             line.push_str(&r.label);
-            line.push_str(&" ".repeat(lw.saturating_sub(r.label.chars().count())));
-            for c in &r.cells {
-                line.push_str("  ");
-                line.push_str(&c.text);
+            pad(&mut line, lw.saturating_sub(r.label.chars().count()));
+            match widths {
+                Some(w) => {
+                    for (j, width) in w.iter().enumerate() {
+                        let t = r.cells.get(j).map_or("", |c| c.text.as_str());
+                        line.push_str("  ");
+                        pad(&mut line, width.saturating_sub(t.chars().count()));
+                        line.push_str(t);
+                    }
+                }
+                None => {
+                    for c in &r.cells {
+                        line.push_str("  ");
+                        line.push_str(&c.text);
+                    }
+                }
             }
             if !r.note.is_empty() {
                 line.push_str("    ");
