@@ -50,6 +50,7 @@ mod display;
 mod eps;
 mod error;
 mod exact;
+mod inclusion;
 use zplane_poly::bigint as gcd;
 mod int;
 pub mod json;

@@ -13,6 +13,17 @@
 //! recursion decides. At degree 1000 the float recursion is some 10^6
 //! operations; the exact one multiplies integers of thousands of digits.
 //!
+//! Beyond some 25 degrees the float recursion's bound, which can double
+//! with every level, swamps the entries, and it abstains. A square-free
+//! polynomial is then counted from inclusion discs around its numeric roots
+//! ([`crate::inclusion`]: Gerschgorin's theorem on the Weierstrass form,
+//! every quantity bounded rigorously in floats), which decides whenever no
+//! root is within about `10^-12` of the circle, at any degree: a random
+//! integer polynomial of degree 1000, whose roots crowd the circle, in
+//! tens of milliseconds, where the fixed-point Jury recursion (the next
+//! stage) takes some 13 s. Repeated roots go to the square-free split
+//! first ([`certified_or_square_free`]).
+//!
 //! A verdict needs only the signs the criteria read: for exact input the
 //! count of Jury's integer rows (in z) or of the Routh rows (in s), and the
 //! repeated-boundary-root step ([`crate::verdict::exact_verdict`]), none of
@@ -71,7 +82,7 @@ pub fn verdict_only<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError
 /// recognised by one gcd modulo one prime) and each `f_i` counted on its
 /// own, `outside = Σ i · outside(f_i)`, a boundary root repeated exactly when
 /// it belongs to an `f_i` with `i ≥ 2`; a square-free `p` goes to the
-/// fixed-point recursion, then the exact one.
+/// inclusion discs, the fixed-point recursion, then the exact one.
 ///
 /// Multiple roots make the recursion ill-conditioned (the bench's degree-1000
 /// polynomial has 70 distinct roots of multiplicity up to 29: some 4000 bits
@@ -83,14 +94,14 @@ fn certified_or_square_free(q: &Poly<Q>) -> Result<Verdict, StabilityError> {
     }
     let sf = q.square_free();
     if let [(_, 1)] = sf.as_slice() {
-        return match certified_jury_mp(q) {
+        return match certified_inclusion(q).or_else(|| certified_jury_mp(q)) {
             Some(v) => Ok(v),
             None => exact_verdict(q, crate::jury::count_exact),
         };
     }
     let (mut outside, mut on, mut repeated) = (0usize, 0usize, false);
     for (f, i) in &sf {
-        let c = match certified_jury(f).or_else(|| certified_jury_mp(f)) {
+        let c = match certified_count(f) {
             Some(v) => crate::verdict::Count { outside: v.outside().unwrap_or(0), on_boundary: 0 },
             // Square-free: its boundary roots are simple, counted exactly.
             None => crate::jury::count_exact(f)?,
@@ -214,7 +225,7 @@ pub fn sym_tests_work(p: &Poly<zplane_sym::RatFn>, tests: &[&str]) -> u128 {
 /// The roots of `p` outside the unit circle, from the certified Jury
 /// recursions (floats, then fixed point); `None` when a sign stays uncertain.
 fn certified_outside(p: &Poly<Q>) -> Option<usize> {
-    match certified_jury(p).or_else(|| certified_jury_mp(p))? {
+    match certified_count(p)? {
         Verdict::Stable => Some(0),
         Verdict::Unstable { outside, .. } => Some(outside),
         _ => None,
@@ -260,9 +271,11 @@ pub(crate) fn annulus_count(p: &Poly<Q>) -> Option<usize> {
     None
 }
 
-/// Jury's count in floats with certified error bounds, for exact input;
-/// `None` when some sign is not certain (or a coefficient overflows `f64`).
-fn certified_jury(p: &Poly<Q>) -> Option<Verdict> {
+/// The coefficients of `2^-k p` (ascending) rounded to `f64`, each with a
+/// rigorous bound on its rounding error, the leading one made positive (a
+/// factor `±2^-k`: the same roots, and the same signs in Jury's recursion);
+/// `None` when a coefficient is beyond `f64` after the scaling.
+fn scaled_f64(p: &Poly<Q>) -> Option<Vec<F64e>> {
     use zplane_poly::coeff::q_to_f64;
     // A positive power of two brings the largest coefficient near 1 (the
     // same roots and signs), so that coefficients of thousands of bits
@@ -312,9 +325,36 @@ fn certified_jury(p: &Poly<Q>) -> Option<Verdict> {
             a.v = -a.v;
         }
     }
-    crate::jury::count_signs(asc).map(|outside| {
-        Verdict::from_count(crate::verdict::Count { outside, on_boundary: 0 }, false)
-    })
+    Some(asc)
+}
+
+/// The verdict for a certified count of the roots outside (none on the circle).
+fn outside_verdict(outside: usize) -> Verdict {
+    Verdict::from_count(crate::verdict::Count { outside, on_boundary: 0 }, false)
+}
+
+/// Jury's count in floats with certified error bounds, for exact input;
+/// `None` when some sign is not certain (or a coefficient overflows `f64`).
+fn certified_jury(p: &Poly<Q>) -> Option<Verdict> {
+    crate::jury::count_signs(scaled_f64(p)?).map(outside_verdict)
+}
+
+/// The count from inclusion discs around the numeric roots
+/// ([`crate::inclusion`]), for exact input; `None` when a disc meets the
+/// circle or the roots cannot be separated. Exact when it answers: every
+/// bound is rigorous. Meant for square-free polynomials (multiple roots
+/// make the root iteration slow and the discs large).
+fn certified_inclusion(p: &Poly<Q>) -> Option<Verdict> {
+    crate::inclusion::outside_by_inclusion(&scaled_f64(p)?).map(outside_verdict)
+}
+
+/// The certified counts in turn, cheapest first: Jury's recursion in
+/// floats (decides low degrees), the inclusion discs (square-free
+/// polynomials of any degree whose roots are not within about `10^-12`
+/// of the circle), Jury's recursion in fixed point; `None` when none
+/// decides.
+fn certified_count(p: &Poly<Q>) -> Option<Verdict> {
+    certified_jury(p).or_else(|| certified_inclusion(p)).or_else(|| certified_jury_mp(p))
 }
 
 /// Jury's recursion on fixed-point integers of `prec` bits with a rigorous
@@ -478,6 +518,96 @@ mod tests {
                 .collect();
         }
         Poly::from_ascending(level[0].coeffs().iter().map(Int::to_q).collect::<Vec<_>>())
+    }
+
+    /// `Σ a_k z^k`, `a_k = (x mod 201) - 100` for successive splitmix64
+    /// outputs `x` from `seed` (a zero `a_0` or `a_n` replaced by 1): the
+    /// rule of `benches/peers/stability_random_mpmath.py` and the bench's.
+    fn random_poly(n: usize, seed: u64) -> Poly<Q> {
+        let mut state = seed;
+        let mut next = || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        };
+        let mut a: Vec<i64> = (0..=n).map(|_| (next() % 201) as i64 - 100).collect();
+        for k in [0, n] {
+            if a[k] == 0 {
+                a[k] = 1;
+            }
+        }
+        Poly::from_ascending(a.into_iter().map(|c| Q::from_integer(c.into())).collect::<Vec<_>>())
+    }
+
+    /// `p(2z)`: the roots halved.
+    fn halved(p: &Poly<Q>) -> Poly<Q> {
+        let mut pow = Q::from_integer(1.into());
+        let mut c = Vec::new();
+        for a in p.coeffs() {
+            c.push(a * &pow);
+            pow *= Q::from_integer(2.into());
+        }
+        Poly::from_ascending(c)
+    }
+
+    #[test]
+    fn random_square_free_polynomials_are_counted_by_inclusion_discs() {
+        // benches/peers/stability_random_mpmath.py 300 18 60 7 (numpy's
+        // roots refined and certified by inclusion discs in mpmath at 60
+        // digits, square-free by SymPy's gcd): 156 of the 300 roots outside,
+        // the nearest 3.8e-6 from the circle; 32 of the 60, the nearest
+        // 0.0041, the largest modulus 1.7555.
+        let p = random_poly(300, 18);
+        assert_eq!(certified_jury(&p), None, "floats abstain at this degree");
+        let want = Verdict::Unstable { outside: 156, on_boundary: 0 };
+        assert_eq!(certified_inclusion(&p), Some(want.clone()));
+        assert_eq!(verdict_only(&p).unwrap(), want);
+        let p = random_poly(60, 7);
+        let want = Verdict::Unstable { outside: 32, on_boundary: 0 };
+        assert_eq!(certified_inclusion(&p), Some(want.clone()));
+        assert_eq!(certified_jury_mp(&p), Some(want));
+        // p(2z) has the roots halved, all within 0.88: stable.
+        assert_eq!(certified_inclusion(&halved(&p)), Some(Verdict::Stable));
+    }
+
+    #[test]
+    fn inclusion_discs_abstain_near_the_circle_and_the_fallbacks_decide() {
+        // The degree-60 polynomial above (32 outside, 28 inside, none within
+        // 0.004 of the circle) and its halved form (all inside), times
+        // factors whose roots are on or within 10^-30 of the circle: the
+        // counts add (by hand).
+        let one = Q::from_integer(1.into());
+        let tiny = Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+        let p = random_poly(60, 7);
+        let h = halved(&p);
+        let near = |base: &Poly<Q>, r: Q| base * &Poly::from_roots(&[r]);
+        let v = |p: &Poly<Q>| verdict_only(p).unwrap();
+        let out_p = &one + &tiny;
+        let in_p = &one - &tiny;
+        for (base, outside) in [(&p, 32), (&h, 0)] {
+            let f = near(base, out_p.clone());
+            assert_eq!(certified_inclusion(&f), None);
+            assert_eq!(v(&f), Verdict::Unstable { outside: outside + 1, on_boundary: 0 });
+            let f = near(base, -in_p.clone());
+            assert_eq!(certified_inclusion(&f), None);
+            let want = if outside == 0 {
+                Verdict::Stable
+            } else {
+                Verdict::Unstable { outside, on_boundary: 0 }
+            };
+            assert_eq!(v(&f), want);
+        }
+        // Boundary roots: a double one at -1 is unstable, simple ones at -1
+        // and ±j marginal.
+        let f = &h * &q("(z + 1)^2");
+        assert_eq!(v(&f), Verdict::Unstable { outside: 0, on_boundary: 2 });
+        let f = &h * &q("(z + 1)(z^2 + 1)");
+        assert_eq!(certified_inclusion(&f), None);
+        assert_eq!(v(&f), Verdict::Marginal { on_boundary: 3 });
+        let f = &p * &q("(z^2 + 1)^2");
+        assert_eq!(v(&f), Verdict::Unstable { outside: 32, on_boundary: 4 });
     }
 
     #[test]
