@@ -357,88 +357,219 @@ fn certified_count(p: &Poly<Q>) -> Option<Verdict> {
     certified_jury(p).or_else(|| certified_inclusion(p)).or_else(|| certified_jury_mp(p))
 }
 
-/// Jury's recursion on fixed-point integers of `prec` bits with a rigorous
-/// error bound per entry (in units of the row's last place), for `prec` =
-/// `2n + 64`, twice and four times that in turn; `None` when some sign is
-/// still uncertain.
+/// Jury's recursion in fixed point with rigorous error bounds, at a working
+/// precision chosen from the bound's growth actually seen; `None` when some
+/// sign is still uncertain at the last precision tried (`4 (2n + 64)` bits).
 ///
-/// Each row is `m_k 2^t` with `|m_k| < 2^prec` and the exact (positively
-/// scaled) value within `e_k 2^t`. The next row's exact products
-/// `m_0 m_k - m_m m_{m-k}` carry the bound
-/// `|m_0| e_k + e_0 |m_k| + e_0 e_k + |m_m| e_{m-k} + e_m |m_{m-k}| + e_m e_{m-k}`;
-/// shifting right by `s` bits (a positive factor, which changes no sign)
-/// adds at most one unit, rounded up to two. A sign is read only when
-/// `|m_0| > e_0`. The count is then the exact recursion's.
+/// The relative bound grows by a roughly constant number of bits per level
+/// (about 2 for a random integer polynomial, whose reduced polynomials stay
+/// ill-conditioned), so a first run at 128 bits that stops at level `L`
+/// predicts some `128 n / L` bits for the whole recursion; the next run
+/// takes 15% more. Since the bound of level `j` needs only enough bits to
+/// survive the `n - j` levels still to come, each row is rounded to
+/// `c + r (n - j)` bits (`r` the predicted bits per level, `c = 64` a
+/// margin for a sudden cancellation, as a root within `10^-30` of the
+/// circle causes), the rows shortening and narrowing together. Each
+/// failure after that takes `r` 50% and `c` 100% larger; the last run
+/// keeps `4 (2n + 64)` bits at every level. A random
+/// square-free polynomial of degree 1000 then takes some 2400 bits at the
+/// top (about 5 times less work than the a-priori `4n + 128` bits that its
+/// one failure at `2n + 64` led to). Exact when it answers: the precision
+/// only decides whether a run succeeds ([`jury_fixed_point`]).
 fn certified_jury_mp(p: &Poly<Q>) -> Option<Verdict> {
-    use num_bigint::BigInt;
-    use num_traits::{Signed, Zero};
+    use num_traits::Signed;
     let prim = crate::int::Int::primitive(p);
-    let mut asc: Vec<BigInt> = prim.coeffs().iter().map(|c| c.0.clone()).collect();
+    let mut asc: Vec<num_bigint::BigInt> = prim.coeffs().iter().map(|c| c.0.clone()).collect();
     if asc.last().is_some_and(Signed::is_negative) {
         for a in &mut asc {
-            *a = -a.clone();
+            *a = -std::mem::take(a);
         }
     }
     let n = asc.len() - 1;
-    // Rounds a row of (value, bound) down to `prec` bits.
-    let shrink = |row: Vec<(BigInt, BigInt)>, prec: u64| -> Vec<(BigInt, BigInt)> {
-        let top = row.iter().map(|(m, _)| m.bits()).max().unwrap_or(0);
+    let last = 4 * (2 * n as u64 + 64);
+    let (mut prec, mut margin, mut rate) = (128u64, 64.0, f64::INFINITY);
+    loop {
+        let level = match jury_fixed_point(&asc, prec, margin, rate) {
+            Ok(outside) => return Some(outside_verdict(outside)),
+            Err(level) => level,
+        };
+        if prec >= last {
+            return None;
+        }
+        if rate.is_finite() {
+            (rate, margin) = (1.5 * rate, 2.0 * margin);
+        } else {
+            rate = 1.15 * prec as f64 / level as f64;
+        }
+        prec = ((margin + rate * n as f64).ceil() as u64).max(prec + prec / 2).min(last);
+        if prec == last {
+            // The last run at the full precision throughout.
+            rate = f64::INFINITY;
+        }
+    }
+}
+
+/// An upper bound `m · 2^x` on a non-negative quantity (`m` in `[1, 2)`, or
+/// zero), for the fixed-point recursion's error bounds: the size of a float
+/// with the range of the integers (bounds of thousands of bits), each
+/// operation rounded up by a factor `1 + 2^-52` (twice the unit roundoff).
+#[derive(Clone, Copy, Debug)]
+struct Ub {
+    m: f64,
+    x: i64,
+}
+
+impl Ub {
+    const ZERO: Ub = Ub { m: 0.0, x: 0 };
+    const UP: f64 = 1.0 + f64::EPSILON;
+
+    /// `m 2^x` with `m` brought into `[1, 2)` (exactly: only the exponent
+    /// field changes). `m` must be finite and non-negative.
+    fn norm(m: f64, x: i64) -> Ub {
+        if m == 0.0 {
+            return Ub::ZERO;
+        }
+        let bits = m.to_bits();
+        let k = ((bits >> 52) & 0x7ff) as i64 - 1023;
+        Ub { m: f64::from_bits((bits & !(0x7ff << 52)) | (1023 << 52)), x: x + k }
+    }
+
+    fn from_u64(v: u64) -> Ub {
+        Ub::norm(v as f64 * Ub::UP, 0)
+    }
+
+    /// An upper bound on `|a|`, from its two leading 64-bit digits.
+    fn of(a: &num_bigint::BigInt) -> Ub {
+        let d: Vec<u64> = a.magnitude().iter_u64_digits().rev().take(2).collect();
+        let len = a.magnitude().iter_u64_digits().len() as i64;
+        match d[..] {
+            [] => Ub::ZERO,
+            [lo] => Ub::from_u64(lo),
+            [hi, lo] => {
+                // Below `lo` less than one of its units; three roundings.
+                let m =
+                    (hi as f64 * 2f64.powi(64) + (lo as f64 + 1.0)) * (1.0 + 4.0 * f64::EPSILON);
+                Ub::norm(m, 64 * (len - 2))
+            }
+            _ => unreachable!("at most two digits taken"),
+        }
+    }
+
+    fn mul(self, o: Ub) -> Ub {
+        if self.m == 0.0 || o.m == 0.0 {
+            return Ub::ZERO;
+        }
+        Ub::norm(self.m * o.m * Ub::UP, self.x + o.x)
+    }
+
+    fn add(self, o: Ub) -> Ub {
+        let (big, small) = if self.x >= o.x { (self, o) } else { (o, self) };
+        if small.m == 0.0 {
+            return big;
+        }
+        if big.m == 0.0 {
+            return small;
+        }
+        // small < 2^(small.x + 1): beyond 1000 bits below, 2^-990 covers it.
+        let d = big.x - small.x;
+        let t = if d > 1000 { 2f64.powi(-990) } else { small.m * 2f64.powi(-(d as i32)) };
+        Ub::norm((big.m + t) * Ub::UP, big.x)
+    }
+
+    /// The bound divided by `2^s` (exact).
+    fn shr(self, s: u64) -> Ub {
+        if self.m == 0.0 { self } else { Ub { m: self.m, x: self.x - s as i64 } }
+    }
+
+    /// Whether `|v| > self` is certain: `|v| >= 2^(bits - 1)` and
+    /// `self < 2^(x + 1)`.
+    fn below(self, v: &num_bigint::BigInt) -> bool {
+        let b = v.bits() as i64;
+        b > 0 && (self.m == 0.0 || self.x + 2 <= b)
+    }
+}
+
+/// Jury's recursion on fixed-point integers of at most `prec` bits, the row
+/// of level `j` rounded to `margin + rate (n - j)` bits where that is less
+/// (`rate` infinite: `prec` throughout), with
+/// a rigorous error bound per entry (in units of the row's last place); the
+/// roots outside.
+///
+/// `asc` holds integer coefficients with a positive leading one. Each row
+/// is `m_k 2^t` with `|m_k| < 2^prec` and the exact (positively scaled)
+/// value within `e_k 2^t`. The next row's exact products
+/// `m_0 m_k - m_m m_{m-k}` carry the bound
+/// `|m_0| e_k + e_0 |m_k| + e_0 e_k + |m_m| e_{m-k} + e_m |m_{m-k}| + e_m e_{m-k}`,
+/// formed in [`Ub`] (rounded up); shifting right by `s` bits (a positive
+/// factor, which changes no sign) adds less than one unit. A sign is read
+/// only when `|m_0| > e_0` is certain. The count is then the exact
+/// recursion's (every sign equals the exact table's, so it is regular).
+///
+/// # Errors
+/// The level whose first entry's sign is not certain.
+fn jury_fixed_point(
+    asc: &[num_bigint::BigInt],
+    prec: u64,
+    margin: f64,
+    rate: f64,
+) -> Result<usize, usize> {
+    use num_bigint::BigInt;
+    use num_traits::Signed;
+    let n = asc.len() - 1;
+    // Rounds a row of level `j` down to its precision: floor division by
+    // 2^s is within one unit (bounds within one unit more).
+    let shrink = |vals: Vec<BigInt>, errs: Vec<Ub>, j: usize| -> (Vec<BigInt>, Vec<Ub>) {
+        let prec = if rate.is_finite() {
+            prec.min((margin + rate * (n - j) as f64).ceil() as u64)
+        } else {
+            prec
+        };
+        let top = vals.iter().map(BigInt::bits).max().unwrap_or(0);
         if top <= prec {
-            return row;
+            return (vals, errs);
         }
         let s = top - prec;
-        row.into_iter()
-            .map(|(m, e)| {
-                let m2 = &m >> s; // floor: within one unit
-                let e2 = (&e >> s) + 2;
-                (m2, e2)
-            })
-            .collect()
+        let one = Ub::from_u64(1);
+        let vals = vals.into_iter().map(|m| m >> s).collect();
+        let errs = errs.into_iter().map(|e| e.shr(s).add(one)).collect();
+        (vals, errs)
     };
-    // The bounds' relative size can double per level (the wrapping of the
-    // four products), so the precision starts at about two bits per level.
-    // Where the reduced polynomials grow ill-conditioned the bounds grow
-    // faster: the bench's degree-1000 polynomial (14-fold roots) needs about
-    // 4000 bits (its bound gains some 5 bits a level past level 300), which
-    // the middle step provides at half the cost of the last.
-    let base = 2 * n as u64 + 64;
-    'prec: for prec in [base, 2 * base, 4 * base] {
-        let mut row: Vec<(BigInt, BigInt)> =
-            shrink(asc.iter().map(|a| (a.clone(), BigInt::zero())).collect(), prec);
-        let decide = |(m, e): &(BigInt, BigInt)| -> Option<bool> {
-            if m.abs() > *e { Some(m.is_positive()) } else { None }
-        };
-        // Signs as in the exact recursion: the leading coefficient is positive.
-        let mut signs = vec![true];
-        let mut s = false; // sign of s_1 = -a_n
-        for _ in 1..=n {
-            let m = row.len() - 1;
-            let (a0, e0) = row[0].clone();
-            let (am, em) = row[m].clone();
-            let next: Vec<(BigInt, BigInt)> = (0..m)
-                .map(|k| {
-                    let (ak, ek) = &row[k];
-                    let (ar, er) = &row[m - k];
-                    let v = &a0 * ak - &am * ar;
-                    let e = a0.abs() * ek
-                        + &e0 * ak.abs()
-                        + &e0 * ek
-                        + am.abs() * er
-                        + &em * ar.abs()
-                        + &em * er;
-                    (v, e)
-                })
-                .collect();
-            let next = shrink(next, prec);
-            let Some(d) = decide(&next[0]) else { continue 'prec };
-            signs.push(d == s);
-            s = d == s;
-            row = next;
+    let (mut row, mut err) = shrink(asc.to_vec(), vec![Ub::ZERO; n + 1], 0);
+    // Signs as in the exact recursion: the leading coefficient is positive.
+    let mut outside = 0;
+    let mut s = false; // sign of s_1 = -a_n
+    for level in 1..=n {
+        let m = row.len() - 1;
+        let abs: Vec<Ub> = row.iter().map(Ub::of).collect();
+        let (a0, am) = (&row[0], &row[m]);
+        let mut next = Vec::with_capacity(m);
+        let mut next_err = Vec::with_capacity(m);
+        for k in 0..m {
+            let r = m - k;
+            let mut v = a0 * &row[k];
+            v -= am * &row[r];
+            next.push(v);
+            let e = abs[0]
+                .mul(err[k])
+                .add(err[0].mul(abs[k]))
+                .add(err[0].mul(err[k]))
+                .add(abs[m].mul(err[r]))
+                .add(err[m].mul(abs[r]))
+                .add(err[m].mul(err[r]));
+            next_err.push(e);
         }
-        let outside = signs.iter().skip(1).filter(|x| **x != signs[0]).count();
-        return Some(Verdict::from_count(crate::verdict::Count { outside, on_boundary: 0 }, false));
+        (row, err) = shrink(next, next_err, level);
+        if !err[0].below(&row[0]) {
+            return Err(level);
+        }
+        let d = row[0].is_positive();
+        // The sign of level j's a_0 against the leading one's (positive).
+        if d != s {
+            outside += 1;
+        }
+        s = d == s;
     }
-    None
+    Ok(outside)
 }
 
 #[cfg(test)]
@@ -570,6 +701,61 @@ mod tests {
         assert_eq!(certified_jury_mp(&p), Some(want));
         // p(2z) has the roots halved, all within 0.88: stable.
         assert_eq!(certified_inclusion(&halved(&p)), Some(Verdict::Stable));
+    }
+
+    #[test]
+    fn fixed_point_precision_follows_the_bound_and_stays_certified() {
+        // The counts of the random polynomials above (mpmath peer): 156 of
+        // 300 and 32 of 60 outside, with the precision chosen from a first
+        // run at 128 bits.
+        let want = |outside| Some(Verdict::Unstable { outside, on_boundary: 0 });
+        assert_eq!(certified_jury_mp(&random_poly(300, 18)), want(156));
+        // A root at 1 + 10^-30 (33 outside): the cancellation it causes at
+        // the last level needs more than the first prediction's margin.
+        let r = Q::from_integer(1.into()) + Q::new(1.into(), num_bigint::BigInt::from(10).pow(30));
+        let p = &random_poly(60, 7) * &Poly::from_roots(&[r]);
+        assert_eq!(certified_jury_mp(&p), want(33));
+        // A root on the circle: never certain at any precision.
+        assert_eq!(certified_jury_mp(&(&random_poly(60, 7) * &q("z + 1"))), None);
+        // At 128 bits the degree-300 recursion stops early (its bound gains
+        // about two bits a level), at 1024 bits it completes.
+        let prim = crate::int::Int::primitive(&random_poly(300, 18));
+        let asc: Vec<num_bigint::BigInt> = prim.coeffs().iter().map(|c| c.0.clone()).collect();
+        let stop = jury_fixed_point(&asc, 128, 64.0, f64::INFINITY).unwrap_err();
+        assert!((40..100).contains(&stop), "{stop}");
+        assert_eq!(jury_fixed_point(&asc, 1024, 64.0, f64::INFINITY), Ok(156));
+    }
+
+    #[test]
+    fn upper_bounds_bound_the_exact_values() {
+        use num_bigint::BigInt;
+        // Ub against exact integers: 2^200 + 1, 3^150, and their product
+        // and sum, each bound at least the value and within 2^-40 of it.
+        let exact = |u: Ub| -> Q {
+            let two = Q::from_integer(2.into());
+            let m = Q::from_float(u.m).unwrap();
+            if u.x >= 0 {
+                m * num_traits::pow(two, u.x as usize)
+            } else {
+                m / num_traits::pow(two, (-u.x) as usize)
+            }
+        };
+        let a = (BigInt::from(1) << 200) + 1;
+        let b = num_traits::pow(BigInt::from(3), 150);
+        let close = |u: Ub, v: &BigInt| {
+            let v = Q::from_integer(v.clone());
+            let e = exact(u);
+            assert!(e >= v, "{u:?} below {v}");
+            assert!(e <= &v * Q::new((BigInt::from(1) << 40) + 1, BigInt::from(1) << 40), "{u:?}");
+        };
+        close(Ub::of(&a), &a);
+        close(Ub::of(&-b.clone()), &b);
+        close(Ub::of(&a).mul(Ub::of(&b)), &(&a * &b));
+        close(Ub::of(&a).add(Ub::of(&b)), &(&a + &b));
+        close(Ub::of(&BigInt::from(7)).add(Ub::of(&a)), &(&a + 7));
+        close(Ub::of(&a).shr(100), &(BigInt::from(1) << 100));
+        assert!(Ub::of(&a).below(&(&a * 2)));
+        assert!(!Ub::of(&a).below(&a));
     }
 
     #[test]
