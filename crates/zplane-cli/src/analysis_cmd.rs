@@ -138,7 +138,12 @@ fn z_domain(t: Option<&Q>) -> Result<Z, CliError> {
 /// Reads an exact function of `z` (or a constant), with the sample period
 /// where given.
 fn read_z(m: &ArgMatches, t: Option<&Q>) -> Result<AnyTf, CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    z_from(&input::expr_text(m, "expr")?, t)
+}
+
+/// An exact function of `z` (or a constant) read from `text`, with the
+/// sample period where given.
+fn z_from(text: &str, t: Option<&Q>) -> Result<AnyTf, CliError> {
     with_period(input::any_tf("<expr>", text, &[], Some(Plane::Z))?, t)
 }
 
@@ -341,12 +346,12 @@ fn float_samples(y: &AnyTf, n: usize) -> Result<(Vec<f64>, f64), CliError> {
 /// Runs `invz`.
 pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let names = input::params(m)?;
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     if !names.is_empty() {
         let y = input::any_tf("<expr>", text, &names, Some(Plane::Z))?;
         return run_invz_sym(&y, &names, samples(m), out);
     }
-    let y = read_z(m, None)?;
+    let y = z_from(text, None)?;
     // Known constants (exp(-1)) are kept exact by the symbolic route.
     if y.kind() == zplane::tf::any::CoeffKind::Symbolic {
         return run_invz_sym(&y, &[], samples(m), out);
@@ -659,7 +664,7 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
                     "--param {k}: rlocus takes one gain; expected one name, e.g. --param K"
                 )));
             }
-            let text = m.get_one::<String>("expr").map_or("", String::as_str);
+            let text = &input::expr_text(m, "expr")?;
             let p = input::any_tf("<expr>", text, &names, Some(Plane::Z))?;
             p.locus_open_loop(k).map_err(|e| CliError::bad(format!("in <expr>: {e}")))?
         }
@@ -908,7 +913,7 @@ fn bode_of(g: &AnyTf, n: usize, what: String) -> Result<BodeData, CliError> {
 /// Runs `bode`.
 pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let t = period(m)?;
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let n = m.get_one::<u32>("points").copied().unwrap_or(60) as usize;
     let w_plane = m.get_flag("w-plane");
     let g = input::any_tf("<expr>", text, &[], None)?;

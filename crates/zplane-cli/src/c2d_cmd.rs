@@ -195,7 +195,7 @@ fn conv_err(e: TfError) -> CliError {
 /// symbolic where the input allows, numeric from the exact factorization
 /// where it must be).
 pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let t_text = m.get_one::<String>("T").map_or("", String::as_str);
     let method = method(m);
     let opts = options(m, method)?;
@@ -221,7 +221,7 @@ pub(crate) fn run_c2d(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> 
 
 /// Runs `d2c`.
 pub(crate) fn run_d2c(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let t = input::positive("--T", m.get_one::<String>("T").map_or("", String::as_str))?;
     let method = method(m);
     let g = input::any_tf("<expr>", text, &[], Some(Plane::Z))?

@@ -16,12 +16,9 @@ use zplane::tf::any::{AnyTf, Plane};
 pub(crate) fn command() -> Command {
     Command::new("diagram")
         .about("Reduce a sampled block diagram: Y(z), the pulse transfer function, numeric values")
-        .arg(
-            Arg::new("file")
-                .value_name("FILE")
-                .required(true)
-                .help("diagram in the text format (examples/diagrams/*.zpd)"),
-        )
+        .arg(Arg::new("file").value_name("FILE").required(true).help(
+            "diagram in the text format (examples/diagrams/*.zpd); - reads it from standard input",
+        ))
         .arg(
             Arg::new("output")
                 .long("output")
@@ -55,7 +52,12 @@ fn period(d: &Diagram) -> Option<zplane::poly::Q> {
 /// Runs `diagram`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let file = m.get_one::<String>("file").map_or("", String::as_str);
-    let text = input::read_file(file, "a diagram file")?;
+    let text = if file == "-" {
+        input::read_stdin("a diagram")?
+    } else {
+        input::read_file(file, "a diagram file")?
+    };
+    let file = if file == "-" { "stdin" } else { file };
     let d: Diagram = text.parse().map_err(|e| diagram_err(file, &text, e))?;
     let red: Reduction = match m.get_one::<String>("output") {
         Some(name) => d.reduce_output(name),

@@ -43,7 +43,7 @@ fn known_constants(text: &str, e: CliError) -> CliError {
 
 /// Runs `factor`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("poly").map_or("", String::as_str);
+    let text = &input::expr_text(m, "poly")?;
     let p: Poly<Q> = input::poly("<poly>", text).map_err(|e| known_constants(text, e))?;
     if p.is_zero() {
         return Err(CliError::bad(

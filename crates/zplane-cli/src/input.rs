@@ -28,33 +28,101 @@ pub(crate) fn check_size(what: &str, text: &str) -> Result<(), CliError> {
 /// no further than one byte past the limit (so `/dev/zero` is refused, not
 /// read until memory runs out).
 pub(crate) fn read_file(path: &str, expected: &str) -> Result<String, CliError> {
-    use std::io::Read;
     let cannot =
         |e: std::io::Error| CliError::bad(format!("cannot read {path}: {e}; expected {expected}"));
     let f = std::fs::File::open(path).map_err(cannot)?;
+    read_bounded(f, path, expected)
+}
+
+/// Reads standard input as [`read_file`] reads a file.
+pub(crate) fn read_stdin(expected: &str) -> Result<String, CliError> {
+    read_bounded(std::io::stdin().lock(), "stdin", expected)
+}
+
+/// Reads at most [`MAX_INPUT_BYTES`] bytes of UTF-8 text from `source`
+/// (named `name` in errors), counting the bytes while reading: one byte past
+/// the limit is refused without reading further.
+fn read_bounded(
+    source: impl std::io::Read,
+    name: &str,
+    expected: &str,
+) -> Result<String, CliError> {
+    use std::io::Read;
     let mut bytes = Vec::new();
-    f.take(MAX_INPUT_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    source
+        .take(MAX_INPUT_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| CliError::bad(format!("cannot read {name}: {e}; expected {expected}")))?;
     if bytes.len() > MAX_INPUT_BYTES {
         return Err(CliError::bad(format!(
-            "{path} is longer than the input limit of {MAX_INPUT_BYTES} bytes (1 MiB); expected {expected}"
+            "{name} is longer than the input limit of {MAX_INPUT_BYTES} bytes (1 MiB); expected {expected}"
         )));
     }
     String::from_utf8(bytes).map_err(|e| {
         CliError::bad(format!(
-            "{path} is not UTF-8 text (invalid byte at offset {}); expected {expected}",
+            "{name} is not UTF-8 text (invalid byte at offset {}); expected {expected}",
             e.utf8_error().valid_up_to()
         ))
     })
 }
 
+/// Where an expression argument says its text is: `-` is standard input,
+/// `@path` a file (an expression never begins with `@`), anything else the
+/// expression itself (`None`). The name is the one errors use (`stdin`, the
+/// path).
+pub(crate) fn expr_source(arg: &str) -> Option<&str> {
+    if arg == "-" { Some("stdin") } else { arg.strip_prefix('@') }
+}
+
+/// Where the expression argument of a command's matches `m` was read from
+/// (`stdin` or a file's path), when it was read by [`expr_text`] rather than
+/// given as the argument itself.
+pub(crate) fn positional_source(m: &ArgMatches) -> Option<String> {
+    ["expr", "poly"].iter().find_map(|id| {
+        let arg = m.try_get_one::<String>(id).ok().flatten()?;
+        expr_source(arg).map(str::to_string)
+    })
+}
+
+/// The text of the expression argument `id` (`expr`, `poly`): the argument
+/// itself, or read from standard input (`-`) or a file (`@path`), at most
+/// [`MAX_INPUT_BYTES`] bytes, counted while reading. Trailing white space
+/// (a file's last newline) is dropped; an empty file or input is bad input.
+pub(crate) fn expr_text(m: &ArgMatches, id: &str) -> Result<String, CliError> {
+    let arg = m.get_one::<String>(id).map_or("", String::as_str);
+    let label = format!("<{id}>");
+    let expected = format!("an expression for {label}");
+    let text = match expr_source(arg) {
+        None => return Ok(arg.to_string()),
+        Some("") => {
+            return Err(CliError::bad(format!(
+                "{label} is '@' without a file name; expected @FILE (a file holding the expression), - for standard input, or the expression"
+            )));
+        }
+        Some(_) if arg == "-" => read_stdin(&expected)?,
+        Some(path) => read_file(path, &expected)?,
+    };
+    let text = text.trim_end();
+    if text.trim_start().is_empty() {
+        let name = expr_source(arg).unwrap_or(arg);
+        return Err(CliError::bad(format!("{name} is empty; expected {expected}")));
+    }
+    Ok(text.to_string())
+}
+
 /// The positional argument `id` (`expr`, `poly`) that every command reads
-/// its expression from; it may begin with `-` (`-z^2 + 1`).
+/// its expression from; it may begin with `-` (`-z^2 + 1`), and `-` or
+/// `@FILE` read it from standard input or a file ([`expr_text`]).
 pub(crate) fn expr_arg(
     id: &'static str,
     value_name: &'static str,
     help: &'static str,
 ) -> clap::Arg {
-    clap::Arg::new(id).value_name(value_name).help(help).required(true).allow_hyphen_values(true)
+    clap::Arg::new(id)
+        .value_name(value_name)
+        .help(format!("{help}; @FILE reads it from a file, - from standard input"))
+        .required(true)
+        .allow_hyphen_values(true)
 }
 
 /// The `--T` flag: the sample period (a number, or a name where the

@@ -58,7 +58,7 @@ fn names_and_period(
 
 /// Runs `iztrans`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let (names, period, t_text) = names_and_period(m)?;
     let n = m.get_one::<usize>("n").copied().unwrap_or(6);
     if n > MAX_SAMPLES {

@@ -126,6 +126,11 @@ fn run(args: Vec<OsString>, out: &mut Output) -> Result<(), CliError> {
     };
     out.json = sub.get_flag("json");
     out.latex = sub.get_flag("latex");
+    dispatch(name, sub, out).map_err(|e| e.read_from(input::positional_source(sub)))
+}
+
+/// Runs the command `name` with its arguments.
+fn dispatch(name: &str, sub: &clap::ArgMatches, out: &mut Output) -> Result<(), CliError> {
     match name {
         "roots" => roots_cmd::run(sub, out),
         "factor" => factor_cmd::run(sub, out),

@@ -42,7 +42,7 @@ pub(crate) fn command() -> Command {
 
 /// Runs `period`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let rule = match m.get_one::<String>("rule").map(String::as_str) {
         Some("bandwidth") => PeriodRule::Bandwidth,
         _ => PeriodRule::TimeConstant,

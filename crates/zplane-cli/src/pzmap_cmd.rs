@@ -82,7 +82,7 @@ fn points(rows: &[RootRow]) -> Vec<Complex64> {
 
 /// Runs `pzmap`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let t = m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()?;
     let (tf, cancelled) = input::any_tf_cancelled("<expr>", text)?;
     let domain = tf.plane().var();

@@ -26,7 +26,7 @@ pub(crate) use zplane::poly::roots::RootForm as RootRow;
 
 /// Runs `roots`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("poly").map_or("", String::as_str);
+    let text = &input::expr_text(m, "poly")?;
     let given = match input::poly("<poly>", text) {
         Ok(p) => p,
         // Known constants (exp(-1)) are not rational: numeric roots from

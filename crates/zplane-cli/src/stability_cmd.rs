@@ -127,7 +127,7 @@ const MAX_JSON_TABLE_WORK_BITS: u128 = 1 << 24;
 
 /// Runs `stability`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("poly").map_or("", String::as_str);
+    let text = &input::expr_text(m, "poly")?;
     let which = m.get_one::<String>("test").map_or("all", String::as_str);
     let names = input::params(m)?;
     let verdict_only = m.get_flag("verdict");

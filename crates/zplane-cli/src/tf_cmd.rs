@@ -36,7 +36,7 @@ pub(crate) fn command() -> Command {
 
 /// Runs `tf`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let t = m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()?;
     let form = m.get_one::<String>("form").map_or("poly", String::as_str);
     let names = input::params(m)?;

@@ -35,7 +35,7 @@ pub(crate) fn command_unw() -> Command {
 
 /// Parses the expression in the expected plane, with the optional `--T`.
 fn read(m: &ArgMatches, plane: Plane) -> Result<AnyTf, CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     let t = m.get_one::<String>("T").map(|s| input::positive("--T", s)).transpose()?;
     let names = input::params(m)?;
     let g = input::any_tf("<expr>", text, &names, Some(plane))?;

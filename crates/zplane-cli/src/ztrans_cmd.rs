@@ -39,7 +39,7 @@ fn tf_bad(e: TfError) -> CliError {
 
 /// Runs `ztrans`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
-    let text = m.get_one::<String>("expr").map_or("", String::as_str);
+    let text = &input::expr_text(m, "expr")?;
     input::check_size("the signal", text)?;
     // `w` is a frequency here (sin(w t)), not the w-plane.
     let mut names = input::params_except(

@@ -9,6 +9,9 @@ mod docs;
 // Exit status and the `error:` message for bad input.
 mod errors;
 
+// Expressions from a file (`@FILE`) or standard input (`-`).
+mod file_input;
+
 // iztrans: the inverse of ztrans, round trips.
 mod iztrans;
 
