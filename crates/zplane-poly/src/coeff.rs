@@ -264,6 +264,14 @@ pub trait Coeff:
 
 /// The functions of the expression language: `exp`, `sin`, `cos`, `ln`,
 /// `sqrt` (and `e^x` for `exp(x)`).
+///
+/// ```
+/// use zplane_poly::coeff::FUNCTIONS;
+/// use zplane_poly::{Coeff, Q};
+/// assert!(FUNCTIONS.contains(&"exp"));
+/// // Every name the parser accepts is one f64 evaluates.
+/// assert!(FUNCTIONS.iter().all(|n| f64::apply_function(n, &1.0).is_some()));
+/// ```
 pub const FUNCTIONS: [&str; 5] = ["exp", "sin", "cos", "ln", "sqrt"];
 
 /// A coefficient field: a [`Coeff`] with division by non-zero elements.
@@ -280,6 +288,13 @@ pub trait FieldCoeff: Coeff + Div<Output = Self> {
 }
 
 /// A coefficient that evaluates to a complex number.
+///
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::{Q, ToComplex};
+/// assert_eq!(Q::new(1.into(), 4.into()).to_complex(), Complex64::new(0.25, 0.0));
+/// assert_eq!(Complex64::new(1.0, -2.0).to_complex(), Complex64::new(1.0, -2.0));
+/// ```
 pub trait ToComplex: Coeff {
     /// The value as a complex number (lossy for exact kinds).
     fn to_complex(&self) -> Complex64;
@@ -306,6 +321,14 @@ pub trait ToComplex: Coeff {
 }
 
 /// A coefficient whose sign may be decidable.
+///
+/// ```
+/// use std::cmp::Ordering;
+/// use zplane_poly::{MaybeSigned, Q};
+/// assert_eq!(Q::new((-1).into(), 3.into()).sign(), Some(Ordering::Less));
+/// assert_eq!(0.0f64.sign(), Some(Ordering::Equal));
+/// assert_eq!(f64::NAN.sign(), None);
+/// ```
 pub trait MaybeSigned: Coeff {
     /// `Some(ordering against zero)` where the sign is known; `None` where it
     /// cannot be decided (a symbolic non-constant value, or NaN).
@@ -313,6 +336,17 @@ pub trait MaybeSigned: Coeff {
 }
 
 /// A coefficient with a real magnitude, for tolerance-explicit decisions.
+///
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::{Approx, Q, Tol};
+/// // |3 + 4j| = 5.
+/// assert_eq!(Complex64::new(3.0, 4.0).magnitude(), 5.0);
+/// // 1e-20 is zero within 1000 ε of a unit scale; an exact 1e-20 is not.
+/// assert!(1e-20f64.is_zero_within(Tol::default(), 1.0));
+/// let tiny = Q::new(1.into(), zplane_poly::BigInt::from(10).pow(20));
+/// assert!(!tiny.is_zero_within(Tol::default(), 1.0));
+/// ```
 pub trait Approx: Coeff {
     /// The magnitude `|a|` as `f64`.
     fn magnitude(&self) -> f64;
@@ -347,16 +381,37 @@ pub struct Tol {
 
 impl Tol {
     /// `n` times machine epsilon, for both the absolute and the relative part.
+    ///
+    /// ```
+    /// use zplane_poly::Tol;
+    /// let t = Tol::eps_times(2.0);
+    /// assert_eq!((t.abs, t.rel), (2.0 * f64::EPSILON, 2.0 * f64::EPSILON));
+    /// ```
     #[must_use]
     pub fn eps_times(n: f64) -> Self {
         Tol { abs: n * f64::EPSILON, rel: n * f64::EPSILON }
     }
     /// A purely relative tolerance.
+    ///
+    /// ```
+    /// use zplane_poly::{Approx, Tol};
+    /// let t = Tol::rel(1e-6);
+    /// assert_eq!(t.abs, 0.0);
+    /// // 1e-7 against a scale of 1 is zero; against a scale of 0.01 it is not.
+    /// assert!(1e-7f64.is_zero_within(t, 1.0));
+    /// assert!(!1e-7f64.is_zero_within(t, 0.01));
+    /// ```
     #[must_use]
     pub fn rel(rel: f64) -> Self {
         Tol { abs: 0.0, rel }
     }
     /// Exact zero only.
+    ///
+    /// ```
+    /// use zplane_poly::{Approx, Tol};
+    /// assert!(0.0f64.is_zero_within(Tol::exact(), 1.0));
+    /// assert!(!f64::MIN_POSITIVE.is_zero_within(Tol::exact(), 1.0));
+    /// ```
     #[must_use]
     pub fn exact() -> Self {
         Tol { abs: 0.0, rel: 0.0 }

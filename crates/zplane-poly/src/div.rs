@@ -60,6 +60,14 @@ impl<C: FieldCoeff> Poly<C> {
     /// [`PolyError::NotDivisible`] when the remainder is not zero (for floats:
     /// not exactly zero; use [`div_rem`](Self::div_rem) and judge the remainder
     /// yourself).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, PolyError, Q};
+    /// let p: Poly<Q> = "z^2 - 1".parse().unwrap();
+    /// assert_eq!(p.div_exact(&"z + 1".parse().unwrap()).unwrap().to_string(), "z - 1");
+    /// // z^2 - 1 = (z - 2)(z + 2) + 3: not divisible.
+    /// assert_eq!(p.div_exact(&"z - 2".parse().unwrap()), Err(PolyError::NotDivisible));
+    /// ```
     pub fn div_exact(&self, d: &Self) -> Result<Self, PolyError> {
         let (q, r) = self.div_rem(d)?;
         if r.is_zero() { Ok(q) } else { Err(PolyError::NotDivisible) }
@@ -97,6 +105,15 @@ impl<C: FieldCoeff> Poly<C> {
     }
 
     /// The monic least common multiple; zero if either is zero.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let a: Poly<Q> = "2(z-1)(z-2)".parse().unwrap();
+    /// let b: Poly<Q> = "(z-1)(z+3)".parse().unwrap();
+    /// let expected: Poly<Q> = "(z-1)(z-2)(z+3)".parse().unwrap();
+    /// assert_eq!(a.lcm(&b), expected);
+    /// assert!(a.lcm(&Poly::zero()).is_zero());
+    /// ```
     #[must_use]
     pub fn lcm(&self, other: &Self) -> Self {
         if self.is_zero() || other.is_zero() {
@@ -171,6 +188,13 @@ impl<C: FieldCoeff> Poly<C> {
 
     /// The square-free part: the product of the distinct monic irreducible
     /// factors (`p / gcd(p, p')`, made monic).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "3(z-1)^3 (z+2)^2 z".parse().unwrap();
+    /// let expected: Poly<Q> = "(z-1)(z+2)z".parse().unwrap();
+    /// assert_eq!(p.square_free_part(), expected);
+    /// ```
     #[must_use]
     pub fn square_free_part(&self) -> Self {
         if self.degree().unwrap_or(0) == 0 {
@@ -190,6 +214,16 @@ impl<C: FieldCoeff + Approx> Poly<C> {
     /// Euclid's algorithm is not backward stable; this is meant for detecting
     /// common factors of modest degree (pole-zero cancellation), with a
     /// tolerance the caller states. Exact kinds ignore `tol`.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Tol};
+    /// // (z - 1)(z - 2) and (z - 1)(z + 3) share the root 1.
+    /// let a = Poly::from_descending([1.0, -3.0, 2.0]);
+    /// let b = Poly::from_descending([1.0, 2.0, -3.0]);
+    /// let g = a.gcd_within(&b, Tol::eps_times(1e4));
+    /// assert_eq!(g.degree(), Some(1));
+    /// assert!((g.coeff(0) + 1.0).abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn gcd_within(&self, other: &Self, tol: Tol) -> Self {
         let scale = self.max_magnitude().max(other.max_magnitude()).max(f64::MIN_POSITIVE);

@@ -3,6 +3,13 @@
 use std::fmt;
 
 /// What went wrong in a polynomial operation or parse.
+///
+/// ```
+/// use zplane_poly::{Poly, PolyError, Q};
+/// let p: Poly<Q> = "z^2 + 1".parse().unwrap();
+/// assert_eq!(p.div_rem(&Poly::zero()), Err(PolyError::DivisionByZero));
+/// assert_eq!(PolyError::DivisionByZero.to_string(), "division by the zero polynomial");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum PolyError {
@@ -70,6 +77,14 @@ impl From<ParseError> for PolyError {
 }
 
 /// A parse error: where (byte offsets into the input) and what was expected.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// // The '(' at byte 0 is never closed: the error points at the end, byte 6.
+/// let e = "(z - 1".parse::<Poly<Q>>().unwrap_err();
+/// assert_eq!((e.start, e.end), (6, 6));
+/// assert!(e.message.starts_with("expected ')'"), "{}", e.message);
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParseError {
     /// Byte offset where the problem starts.
@@ -82,6 +97,12 @@ pub struct ParseError {
 
 impl ParseError {
     /// A new error over `start..end`.
+    ///
+    /// ```
+    /// use zplane_poly::ParseError;
+    /// let e = ParseError::new(2, 3, "unexpected '*'");
+    /// assert_eq!(e.to_string(), "at byte 2: unexpected '*'");
+    /// ```
     #[must_use]
     pub fn new(start: usize, end: usize, message: impl Into<String>) -> Self {
         ParseError { start, end, message: message.into() }

@@ -27,18 +27,40 @@ impl<C: ToComplex> Poly<C> {
     }
 
     /// The coefficients as `Complex64`, lowest power first.
+    ///
+    /// ```
+    /// use zplane_poly::{Complex64, Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
+    /// let c = p.to_complex_coeffs();
+    /// assert_eq!(c, [Complex64::new(-0.25, 0.0), Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0)]);
+    /// ```
     #[must_use]
     pub fn to_complex_coeffs(&self) -> Vec<Complex64> {
         self.c.iter().map(ToComplex::to_complex).collect()
     }
 
     /// The polynomial with coefficients converted to `Complex64`.
+    ///
+    /// ```
+    /// use zplane_poly::{Complex64, Poly, Q, Var};
+    /// let p: Poly<Q> = "s + 2".parse().unwrap();
+    /// let c = p.to_complex_poly();
+    /// assert_eq!(c.var(), Var::S);
+    /// assert_eq!(c.coeff(0), Complex64::new(2.0, 0.0));
+    /// ```
     #[must_use]
     pub fn to_complex_poly(&self) -> Poly<Complex64> {
         Poly::from_ascending(self.to_complex_coeffs()).with_var(self.var)
     }
 
     /// The polynomial with coefficients converted to `f64` (real parts).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // 1/3 rounds to the nearest double.
+    /// let p: Poly<Q> = "z - 1/3".parse().unwrap();
+    /// assert_eq!(p.to_f64().coeffs(), [-1.0 / 3.0, 1.0]);
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> Poly<f64> {
         Poly::from_ascending(self.c.iter().map(|a| a.to_complex().re).collect::<Vec<_>>())

@@ -53,6 +53,12 @@ pub enum Var {
 
 impl Var {
     /// The printed name.
+    ///
+    /// ```
+    /// use zplane_poly::Var;
+    /// assert_eq!(Var::S.name(), "s");
+    /// assert_eq!(Var::ZInv.name(), "z^-1");
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -90,30 +96,64 @@ impl Var {
 
 impl<C: Coeff> Poly<C> {
     /// The zero polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p = Poly::<Q>::zero();
+    /// assert!(p.is_zero());
+    /// assert_eq!(p.degree(), None);
+    /// assert_eq!(p.to_string(), "0");
+    /// ```
     #[must_use]
     pub fn zero() -> Self {
         Poly { c: Vec::new(), var: Var::Z }
     }
 
     /// The constant polynomial `1`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::<f64>::one();
+    /// assert_eq!((p.degree(), p.coeff(0)), (Some(0), 1.0));
+    /// ```
     #[must_use]
     pub fn one() -> Self {
         Poly::constant(C::one())
     }
 
     /// The constant polynomial `a`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert_eq!(Poly::constant(-2.5).to_string(), "-2.5");
+    /// // A zero constant is the zero polynomial.
+    /// assert!(Poly::constant(0.0).is_zero());
+    /// ```
     #[must_use]
     pub fn constant(a: C) -> Self {
         Poly::from_ascending(vec![a])
     }
 
     /// The monomial `x`.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q, Var};
+    /// assert_eq!(Poly::<Q>::x().to_string(), "z");
+    /// assert_eq!(Poly::<Q>::x().with_var(Var::S).coeffs().len(), 2);
+    /// ```
     #[must_use]
     pub fn x() -> Self {
         Poly::from_ascending(vec![C::zero(), C::one()])
     }
 
     /// The monomial `a x^k`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::monomial(3.0, 2);
+    /// assert_eq!(p.to_string(), "3z^2");
+    /// assert_eq!(p.coeffs(), [0.0, 0.0, 3.0]);
+    /// ```
     #[must_use]
     pub fn monomial(a: C, k: usize) -> Self {
         let mut c = vec![C::zero(); k];
@@ -122,6 +162,13 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The linear factor `x - r`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::linear_root(0.5);
+    /// assert_eq!(p.to_string(), "z - 0.5");
+    /// assert_eq!(p.eval(&0.5), 0.0);
+    /// ```
     #[must_use]
     pub fn linear_root(r: C) -> Self {
         Poly::from_ascending(vec![-r, C::one()])
@@ -166,6 +213,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// Sets the printed variable name.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Var};
+    /// let p = Poly::from_descending([1.0, 2.0]).with_var(Var::S);
+    /// assert_eq!(p.to_string(), "s + 2");
+    /// ```
     #[must_use]
     pub fn with_var(mut self, var: Var) -> Self {
         self.var = var;
@@ -173,6 +226,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The printed variable name.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q, Var};
+    /// let p: Poly<Q> = "w^2 - 1".parse().unwrap();
+    /// assert_eq!(p.var(), Var::W);
+    /// ```
     #[must_use]
     pub fn var(&self) -> Var {
         self.var
@@ -185,60 +244,123 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The degree; `None` for the zero polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert_eq!(Poly::from_descending([1.0, 0.0, -1.0]).degree(), Some(2));
+    /// assert_eq!(Poly::constant(4.0).degree(), Some(0));
+    /// assert_eq!(Poly::<f64>::zero().degree(), None);
+    /// ```
     #[must_use]
     pub fn degree(&self) -> Option<usize> {
         self.c.len().checked_sub(1)
     }
 
     /// The degree, with `-1` standing for the zero polynomial's.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert_eq!(Poly::from_descending([1.0, 0.0, -1.0]).degree_i(), 2);
+    /// assert_eq!(Poly::<f64>::zero().degree_i(), -1);
+    /// ```
     #[must_use]
     pub fn degree_i(&self) -> isize {
         self.c.len() as isize - 1
     }
 
     /// Whether this is the zero polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert!(Poly::from_ascending([0.0, 0.0]).is_zero());
+    /// assert!(!Poly::constant(1e-300).is_zero());
+    /// ```
     #[must_use]
     pub fn is_zero(&self) -> bool {
         self.c.is_empty()
     }
 
     /// Whether this is a constant (including zero).
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert!(Poly::constant(3.0).is_constant());
+    /// assert!(Poly::<f64>::zero().is_constant());
+    /// assert!(!Poly::<f64>::x().is_constant());
+    /// ```
     #[must_use]
     pub fn is_constant(&self) -> bool {
         self.c.len() <= 1
     }
 
     /// The coefficient of `x^k` (zero beyond the degree).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.4z".parse().unwrap();
+    /// assert_eq!(p.coeff(1), Q::new((-2).into(), 5.into()));
+    /// assert_eq!(p.coeff(0), Q::from_integer(0.into()));
+    /// assert_eq!(p.coeff(7), Q::from_integer(0.into()));
+    /// ```
     #[must_use]
     pub fn coeff(&self, k: usize) -> C {
         self.c.get(k).cloned().unwrap_or_else(C::zero)
     }
 
     /// The coefficients, lowest power first.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_descending([1.0, -2.4, 1.0, -0.4]);
+    /// assert_eq!(p.coeffs(), [-0.4, 1.0, -2.4, 1.0]);
+    /// ```
     #[must_use]
     pub fn coeffs(&self) -> &[C] {
         &self.c
     }
 
     /// The coefficients, highest power first (the textbook's order).
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_ascending([-0.4, 1.0, -2.4, 1.0]);
+    /// assert_eq!(p.to_descending(), [1.0, -2.4, 1.0, -0.4]);
+    /// ```
     #[must_use]
     pub fn to_descending(&self) -> Vec<C> {
         self.c.iter().rev().cloned().collect()
     }
 
     /// Consumes into the ascending coefficient vector.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert_eq!(Poly::from_descending([2.0, 0.0, 1.0]).into_ascending(), vec![1.0, 0.0, 2.0]);
+    /// ```
     #[must_use]
     pub fn into_ascending(self) -> Vec<C> {
         self.c
     }
 
     /// The leading coefficient; zero for the zero polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert_eq!(Poly::from_descending([2.0, 0.0, 1.0]).leading_coeff(), 2.0);
+    /// assert_eq!(Poly::<f64>::zero().leading_coeff(), 0.0);
+    /// ```
     #[must_use]
     pub fn leading_coeff(&self) -> C {
         self.c.last().cloned().unwrap_or_else(C::zero)
     }
 
     /// The lowest non-zero coefficient; zero for the zero polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// // z^3 + 2z: the lowest non-zero coefficient is 2.
+    /// assert_eq!(Poly::from_descending([1.0, 0.0, 2.0, 0.0]).trailing_coeff(), 2.0);
+    /// ```
     #[must_use]
     pub fn trailing_coeff(&self) -> C {
         self.c.iter().find(|a| !a.is_zero()).cloned().unwrap_or_else(C::zero)
@@ -246,12 +368,25 @@ impl<C: Coeff> Poly<C> {
 
     /// The multiplicity of the root at zero: the number of low zero coefficients
     /// (`0` for the zero polynomial).
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// // z^3 + 2z^2 = z^2 (z + 2): a double root at zero.
+    /// assert_eq!(Poly::from_descending([1.0, 2.0, 0.0, 0.0]).valuation(), 2);
+    /// assert_eq!(Poly::<f64>::zero().valuation(), 0);
+    /// ```
     #[must_use]
     pub fn valuation(&self) -> usize {
         self.c.iter().take_while(|a| a.is_zero()).count().min(self.c.len())
     }
 
     /// Removes a factor `x^k`, `k` the [`valuation`](Self::valuation).
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let (k, q) = Poly::from_descending([1.0, 2.0, 0.0, 0.0]).strip_zero_roots();
+    /// assert_eq!((k, q.to_string()), (2, "z + 2".to_string()));
+    /// ```
     #[must_use]
     pub fn strip_zero_roots(&self) -> (usize, Self) {
         let k = self.valuation();
@@ -259,6 +394,15 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// Maps every coefficient (the result is re-trimmed).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 1/4".parse().unwrap();
+    /// let f: Poly<f64> = p.map(|c| zplane_poly::coeff::q_to_f64(c));
+    /// assert_eq!(f.coeffs(), [0.25, 0.0, 1.0]);
+    /// // Coefficients that map to zero are trimmed.
+    /// assert_eq!(p.map(|_| 0.0).degree(), None);
+    /// ```
     #[must_use]
     pub fn map<D: Coeff>(&self, f: impl FnMut(&C) -> D) -> Poly<D> {
         let mut p = Poly { c: self.c.iter().map(f).collect(), var: self.var };
@@ -304,6 +448,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// Multiplies by the scalar `a`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_descending([1.0, -0.5]).scale(&4.0);
+    /// assert_eq!(p.to_string(), "4z - 2");
+    /// ```
     #[must_use]
     pub fn scale(&self, a: &C) -> Self {
         self.map(|x| x.clone() * a.clone())
@@ -311,6 +461,15 @@ impl<C: Coeff> Poly<C> {
 
     /// The reversal `x^n P(1/x)`, `n` the degree: coefficients in reverse order.
     /// Low zeros of `P` become dropped high zeros, so the degree may fall.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// // z^2 - 3z + 2 = (z - 1)(z - 2) reverses to 2z^2 - 3z + 1, roots 1 and 1/2.
+    /// let r = Poly::from_descending([1.0, -3.0, 2.0]).reverse();
+    /// assert_eq!(r.to_string(), "2z^2 - 3z + 1");
+    /// // z^2 + z: the low zero becomes a dropped high zero.
+    /// assert_eq!(Poly::from_descending([1.0, 1.0, 0.0]).reverse().degree(), Some(1));
+    /// ```
     #[must_use]
     pub fn reverse(&self) -> Self {
         let mut c = self.c.clone();
@@ -320,6 +479,13 @@ impl<C: Coeff> Poly<C> {
 
     /// The reversal with respect to a stated degree `n >= degree`:
     /// `x^n P(1/x)`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// // z^3 (1/z - 1) = z^2 - z^3.
+    /// let r = Poly::from_descending([1.0, -1.0]).reverse_to(3);
+    /// assert_eq!(r.to_string(), "-z^3 + z^2");
+    /// ```
     #[must_use]
     pub fn reverse_to(&self, n: usize) -> Self {
         let mut c = self.c.clone();
@@ -348,6 +514,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// `x^k P(x)`.
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// let p = Poly::from_descending([1.0, 1.0]).shift_up(2);
+    /// assert_eq!(p.to_string(), "z^3 + z^2");
+    /// ```
     #[must_use]
     pub fn shift_up(&self, k: usize) -> Self {
         if self.is_zero() {
@@ -359,6 +531,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The derivative `P'`.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// assert_eq!(p.derivative().to_string(), "3z^2 - 4.8z + 1");
+    /// ```
     #[must_use]
     pub fn derivative(&self) -> Self {
         let c: Vec<C> = self
@@ -372,6 +550,14 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// `P^n` by repeated squaring.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z - 1".parse().unwrap();
+    /// // Binomial coefficients 1, 3, 3, 1 with alternating signs.
+    /// assert_eq!(p.pow(3).to_string(), "z^3 - 3z^2 + 3z - 1");
+    /// assert_eq!(p.pow(0).to_string(), "1");
+    /// ```
     #[must_use]
     pub fn pow(&self, mut n: u32) -> Self {
         let mut base = self.clone();
@@ -389,6 +575,14 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The composition `P(Q(x))`, by Horner's rule over polynomials.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 + 1".parse().unwrap();
+    /// let q: Poly<Q> = "z - 1".parse().unwrap();
+    /// // (z - 1)^2 + 1 = z^2 - 2z + 2.
+    /// assert_eq!(p.compose(&q).to_string(), "z^2 - 2z + 2");
+    /// ```
     #[must_use]
     pub fn compose(&self, q: &Self) -> Self {
         let mut acc = Poly::zero();
@@ -417,6 +611,14 @@ impl<C: Coeff> Poly<C> {
 
     /// Evaluates at a point of another ring `D` that `C` maps into, by Horner's
     /// rule (for example a real polynomial at a complex point).
+    ///
+    /// ```
+    /// use zplane_poly::{Complex64, Poly};
+    /// // z^2 + 1 vanishes at j.
+    /// let p = Poly::from_descending([1.0, 0.0, 1.0]);
+    /// let v = p.eval_in(&Complex64::new(0.0, 1.0), |a| Complex64::new(*a, 0.0));
+    /// assert_eq!(v, Complex64::new(0.0, 0.0));
+    /// ```
     #[must_use]
     pub fn eval_in<D: Coeff>(&self, x: &D, embed: impl Fn(&C) -> D) -> D {
         let mut acc = D::zero();
@@ -428,6 +630,14 @@ impl<C: Coeff> Poly<C> {
 
     /// Drops high coefficients that are zero within `tol`, relative to the
     /// largest coefficient magnitude. Exact kinds are unchanged.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Tol};
+    /// // A leading 1e-17 is rounding noise next to 2: within 1000 ε of it.
+    /// let p = Poly::from_ascending([1.0, 2.0, 1e-17]);
+    /// assert_eq!(p.degree(), Some(2));
+    /// assert_eq!(p.trim_within(Tol::default()).to_string(), "2z + 1");
+    /// ```
     #[must_use]
     pub fn trim_within(&self, tol: Tol) -> Self
     where
@@ -442,6 +652,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The largest coefficient magnitude (`0` for the zero polynomial).
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// assert_eq!(Poly::from_descending([1.0, -3.0, 2.0]).max_magnitude(), 3.0);
+    /// assert_eq!(Poly::<f64>::zero().max_magnitude(), 0.0);
+    /// ```
     #[must_use]
     pub fn max_magnitude(&self) -> f64
     where
@@ -453,6 +669,12 @@ impl<C: Coeff> Poly<C> {
 
 impl<C: FieldCoeff> Poly<C> {
     /// The monic associate (leading coefficient 1); zero stays zero.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "2z^2 - 1".parse().unwrap();
+    /// assert_eq!(p.monic().to_string(), "z^2 - 0.5");
+    /// ```
     #[must_use]
     pub fn monic(&self) -> Self {
         if self.is_zero() {
@@ -468,6 +690,13 @@ impl<C: FieldCoeff> Poly<C> {
     }
 
     /// The antiderivative with zero constant term.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "3z^2 + 2z + 1".parse().unwrap();
+    /// assert_eq!(p.integral().to_string(), "z^3 + z^2 + z");
+    /// assert_eq!(p.integral().derivative(), p);
+    /// ```
     #[must_use]
     pub fn integral(&self) -> Self {
         let mut c = vec![C::zero()];
