@@ -30,6 +30,15 @@ use crate::roots::fmt_num;
 type C64 = Complex64;
 
 /// The terms `Σ_j coeffs[j-1] / (x - pole)^j` of one pole.
+///
+/// ```
+/// use zplane_poly::{pfrac::partial_fractions, Poly};
+/// // 1/(z - 3)^2 is one pole of multiplicity 2 with A_1 = 0, A_2 = 1.
+/// let pf = partial_fractions(&Poly::constant(1.0), &Poly::from_roots(&[3.0, 3.0])).unwrap();
+/// let t = &pf.terms[0];
+/// assert_eq!((t.pole.re, t.multiplicity), (3.0, 2));
+/// assert!(t.coeffs[0].norm() < 1e-9 && (t.coeffs[1].re - 1.0).abs() < 1e-9);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoleTerms {
     /// The pole.
@@ -41,6 +50,20 @@ pub struct PoleTerms {
 }
 
 /// The partial fraction expansion of `N/D` (numeric).
+///
+/// ```
+/// use zplane_poly::{pfrac::partial_fractions, Poly};
+/// // (z^2 + 1)/((z - 1)(z - 2)) = 1 + 5/(z - 2) - 2/(z - 1): residues
+/// // (1 + 1)/(1 - 2) = -2 at 1 and (4 + 1)/(2 - 1) = 5 at 2.
+/// let num = Poly::from_descending([1.0, 0.0, 1.0]);
+/// let pf = partial_fractions(&num, &Poly::from_roots(&[1.0, 2.0])).unwrap();
+/// assert_eq!(pf.polynomial.degree(), Some(0));
+/// assert!((pf.polynomial.coeff(0).re - 1.0).abs() < 1e-12);
+/// let at = |p: f64| pf.terms.iter().find(|t| (t.pole.re - p).abs() < 1e-9).unwrap().coeffs[0];
+/// assert!((at(1.0).re + 2.0).abs() < 1e-9 && (at(2.0).re - 5.0).abs() < 1e-9);
+/// // Float input has no exact expansion.
+/// assert!(pf.exact.is_none());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PartialFractions {
     /// The polynomial part `P` (zero when `deg N < deg D`).
@@ -53,6 +76,16 @@ pub struct PartialFractions {
 }
 
 /// The terms `Σ_j coeffs[j-1] / (x - pole)^j` of one rational pole, exact.
+///
+/// ```
+/// use zplane_poly::{pfrac::partial_fractions_exact, Poly, Q};
+/// // (z + 1)/(z - 1/2)^2 = 1/(z - 1/2) + (3/2)/(z - 1/2)^2.
+/// let n: Poly<Q> = "z + 1".parse().unwrap();
+/// let d: Poly<Q> = "(z - 1/2)^2".parse().unwrap();
+/// let t = &partial_fractions_exact(&n, &d).unwrap().terms[0];
+/// assert_eq!(t.pole, Q::new(1.into(), 2.into()));
+/// assert_eq!(t.coeffs, [Q::from_integer(1.into()), Q::new(3.into(), 2.into())]);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExactPoleTerms {
     /// The pole.
@@ -63,6 +96,18 @@ pub struct ExactPoleTerms {
 
 /// The exact partial fraction expansion over [`Q`]:
 /// `N/D = polynomial + Σ rational pole terms + rest.0 / rest.1`.
+///
+/// ```
+/// use zplane_poly::{pfrac::partial_fractions_exact, Poly, Q};
+/// // 1/((z - 1)(z^2 + 1)) = (1/2)/(z - 1) - (z + 1)/2 / (z^2 + 1): the residue
+/// // at 1 is 1/(1 + 1); the rest is what remains over z^2 + 1.
+/// let n: Poly<Q> = "1".parse().unwrap();
+/// let d: Poly<Q> = "(z - 1)(z^2 + 1)".parse().unwrap();
+/// let pf = partial_fractions_exact(&n, &d).unwrap();
+/// assert_eq!(pf.terms[0].coeffs, [Q::new(1.into(), 2.into())]);
+/// let (s, r) = pf.rest.clone().unwrap();
+/// assert_eq!((s.to_string(), r.to_string()), ("-0.5z - 0.5".into(), "z^2 + 1".into()));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PartialFractionsExact {
     /// The polynomial part, exact.
@@ -77,6 +122,13 @@ pub struct PartialFractionsExact {
 
 impl PartialFractions {
     /// Evaluates the expansion at a complex point (for checks).
+    ///
+    /// ```
+    /// use zplane_poly::{pfrac::partial_fractions, Complex64, Poly};
+    /// // 1/((z - 1)(z - 2)) at z = 3 is 1/2.
+    /// let pf = partial_fractions(&Poly::constant(1.0), &Poly::from_roots(&[1.0, 2.0])).unwrap();
+    /// assert!((pf.eval(Complex64::new(3.0, 0.0)) - 0.5).norm() < 1e-12);
+    /// ```
     #[must_use]
     pub fn eval(&self, x: Complex64) -> Complex64 {
         let mut s = self.polynomial.eval_complex(x);
@@ -313,6 +365,16 @@ pub fn partial_fractions_exact(
 
 impl PartialFractionsExact {
     /// Evaluates the expansion at a rational point that is not a pole.
+    ///
+    /// ```
+    /// use zplane_poly::{pfrac::partial_fractions_exact, Poly, Q};
+    /// // 1/((z - 1)(z^2 + 1)) at z = 0 is -1, and at z = 2 it is 1/5.
+    /// let n: Poly<Q> = "1".parse().unwrap();
+    /// let d: Poly<Q> = "(z - 1)(z^2 + 1)".parse().unwrap();
+    /// let pf = partial_fractions_exact(&n, &d).unwrap();
+    /// assert_eq!(pf.eval(&Q::from_integer(0.into())), Q::from_integer((-1).into()));
+    /// assert_eq!(pf.eval(&Q::from_integer(2.into())), Q::new(1.into(), 5.into()));
+    /// ```
     #[must_use]
     pub fn eval(&self, x: &Q) -> Q {
         let mut s = self.polynomial.eval(x);

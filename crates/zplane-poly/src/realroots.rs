@@ -54,31 +54,88 @@ pub struct RealRootInterval {
 
 impl RealRootInterval {
     /// The lower end.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // z^2 - 2: the ends of the positive root's interval bracket sqrt(2).
+    /// let p: Poly<Q> = "z^2 - 2".parse().unwrap();
+    /// let mut r = p.isolate_real_roots().remove(1);
+    /// r.refine(&Q::new(1.into(), 10.into()));
+    /// let two = Q::from_integer(2.into());
+    /// assert!(r.lo().clone() > Q::from_integer(0.into()));
+    /// assert!(r.lo() * r.lo() < two && r.hi() * r.hi() > two);
+    /// ```
     #[must_use]
     pub fn lo(&self) -> &Q {
         &self.lo
     }
     /// The upper end.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // z - 3 has the one root 3: the interval holds it, whether exact or not.
+    /// let p: Poly<Q> = "z - 3".parse().unwrap();
+    /// let r = &p.isolate_real_roots()[0];
+    /// let three = Q::from_integer(3.into());
+    /// assert!(r.lo() <= &three && &three <= r.hi());
+    /// ```
     #[must_use]
     pub fn hi(&self) -> &Q {
         &self.hi
     }
     /// The multiplicity of the root.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "(z - 3)^2 (z + 1)".parse().unwrap();
+    /// let r = p.isolate_real_roots();
+    /// assert_eq!(r.iter().map(|i| i.multiplicity()).collect::<Vec<_>>(), [1, 2]);
+    /// ```
     #[must_use]
     pub fn multiplicity(&self) -> usize {
         self.multiplicity
     }
     /// Whether the root is known exactly (`lo = hi`, a rational root).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // The root 0 of z (z^2 - 2) is found exactly; sqrt(2) is not rational.
+    /// let p: Poly<Q> = "z (z^2 - 2)".parse().unwrap();
+    /// let r = p.isolate_real_roots();
+    /// assert_eq!(r.len(), 3);
+    /// assert!(r[1].is_exact() && r[1].lo() == &Q::from_integer(0.into()));
+    /// assert!(!r[2].is_exact());
+    /// ```
     #[must_use]
     pub fn is_exact(&self) -> bool {
         self.lo == self.hi
     }
     /// `hi - lo`.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 2".parse().unwrap();
+    /// let mut r = p.isolate_real_roots().remove(1);
+    /// let w = Q::new(1.into(), 1000.into());
+    /// r.refine(&w);
+    /// assert!(r.width() <= w && r.width() > Q::from_integer(0.into()));
+    /// ```
     #[must_use]
     pub fn width(&self) -> Q {
         &self.hi - &self.lo
     }
     /// The square-free factor (integer, primitive) whose root this is, as a polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // The root sqrt(2) of (z^2 - 2)(z - 1/3)^2 belongs to the factor z^2 - 2;
+    /// // 1/3 to 3z - 1 (integer and primitive).
+    /// let p: Poly<Q> = "(z^2 - 2)(z - 1/3)^2".parse().unwrap();
+    /// let r = p.isolate_real_roots();
+    /// let third = r.iter().find(|i| i.multiplicity() == 2).unwrap();
+    /// assert_eq!(third.factor().to_string(), "3z - 1");
+    /// assert_eq!(r.last().unwrap().factor().to_string(), "z^2 - 2");
+    /// ```
     #[must_use]
     pub fn factor(&self) -> Poly<Q> {
         Poly::from_ascending(
@@ -87,6 +144,16 @@ impl RealRootInterval {
     }
 
     /// Bisects until `hi - lo <= width` (or the root is hit exactly).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // z^2 - 3 to within 2^-20: the midpoint is sqrt(3) to 1e-6.
+    /// let p: Poly<Q> = "z^2 - 3".parse().unwrap();
+    /// let mut r = p.isolate_real_roots().remove(1);
+    /// r.refine(&Q::new(1.into(), (1 << 20).into()));
+    /// let mid = zplane_poly::coeff::q_to_f64(&((r.lo() + r.hi()) / Q::from_integer(2.into())));
+    /// assert!((mid - 3f64.sqrt()).abs() < 1e-6);
+    /// ```
     pub fn refine(&mut self, width: &Q) {
         if self.is_exact() {
             return;
@@ -119,6 +186,14 @@ impl RealRootInterval {
     }
 
     /// The root to about `f64` precision (the interval is refined on a copy).
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // The golden ratio, the positive root of z^2 - z - 1, to full precision.
+    /// let p: Poly<Q> = "z^2 - z - 1".parse().unwrap();
+    /// let phi = p.isolate_real_roots()[1].to_f64();
+    /// assert!((phi - (1.0 + 5f64.sqrt()) / 2.0).abs() <= 2.0 * f64::EPSILON);
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> f64 {
         let mut r = self.clone();
@@ -130,6 +205,14 @@ impl RealRootInterval {
     }
 
     /// Whether the closed interval `[lo, hi]` contains `x`.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "(z - 1/2)(z + 5)".parse().unwrap();
+    /// let r = p.isolate_real_roots();
+    /// assert!(r[1].contains(&Q::new(1.into(), 2.into())));
+    /// assert!(!r[1].contains(&Q::from_integer((-5).into())));
+    /// ```
     #[must_use]
     pub fn contains(&self, x: &Q) -> bool {
         self.lo <= *x && *x <= self.hi
@@ -157,6 +240,15 @@ impl fmt::Display for RealRootInterval {
 }
 
 /// Exact counts of roots (with multiplicity) inside, on and outside the unit circle.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// // (z - 1/2)(z + 1)(z - 2)^2: one root inside, one on, two (one double) outside.
+/// let p: Poly<Q> = "(z - 1/2)(z + 1)(z - 2)^2".parse().unwrap();
+/// let c = p.count_roots_in_unit_disk();
+/// assert_eq!((c.inside, c.on, c.outside), (1, 1, 2));
+/// assert_eq!(c.to_string(), "1 inside, 1 on, 2 outside the unit circle");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct UnitCircleCount {
     /// Roots with `|z| < 1`.

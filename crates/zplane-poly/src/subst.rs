@@ -11,6 +11,14 @@ use crate::coeff::Coeff;
 use crate::poly::Poly;
 
 /// A Möbius map `x ↦ (a x + b)/(c x + d)`.
+///
+/// ```
+/// use zplane_poly::{Mobius, Poly};
+/// // z = (1 + w)/(1 - w) maps the unit circle to the imaginary axis: the root
+/// // z = 1/2 of z - 1/2 goes to w = -1/3, (1 + w) - (1 - w)/2 = 1.5w + 0.5.
+/// let m = Mobius::new(1.0, 1.0, -1.0, 1.0);
+/// assert_eq!(Poly::from_descending([1.0, -0.5]).mobius(&m).to_string(), "1.5z + 0.5");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mobius<C> {
     /// Coefficient of `x` in the numerator.
@@ -25,24 +33,51 @@ pub struct Mobius<C> {
 
 impl<C: Coeff> Mobius<C> {
     /// The map `(a x + b)/(c x + d)`.
+    ///
+    /// ```
+    /// use zplane_poly::Mobius;
+    /// let m = Mobius::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!((m.a, m.b, m.c, m.d), (1.0, 2.0, 3.0, 4.0));
+    /// ```
     #[must_use]
     pub fn new(a: C, b: C, c: C, d: C) -> Self {
         Mobius { a, b, c, d }
     }
 
     /// The determinant `ad - bc`; the map is invertible when it is not zero.
+    ///
+    /// ```
+    /// use zplane_poly::Mobius;
+    /// // (x + 1)/(-x + 1): 1·1 - 1·(-1) = 2.
+    /// assert_eq!(Mobius::new(1.0, 1.0, -1.0, 1.0).det(), 2.0);
+    /// ```
     #[must_use]
     pub fn det(&self) -> C {
         self.a.clone() * self.d.clone() - self.b.clone() * self.c.clone()
     }
 
     /// The inverse map up to a scalar, `(d x - b)/(-c x + a)`.
+    ///
+    /// ```
+    /// use zplane_poly::Mobius;
+    /// let m = Mobius::new(1.0, 1.0, -1.0, 1.0);
+    /// // (x - 1)/(x + 1); composed with m it is the identity scaled by det = 2.
+    /// assert_eq!(m.inverse(), Mobius::new(1.0, -1.0, 1.0, 1.0));
+    /// assert_eq!(m.compose(&m.inverse()), Mobius::new(2.0, 0.0, 0.0, 2.0));
+    /// ```
     #[must_use]
     pub fn inverse(&self) -> Self {
         Mobius { a: self.d.clone(), b: -self.b.clone(), c: -self.c.clone(), d: self.a.clone() }
     }
 
     /// The composition `self ∘ other`: `x ↦ self(other(x))`.
+    ///
+    /// ```
+    /// use zplane_poly::Mobius;
+    /// // w -> (1 + w)/(1 - w) twice: (1 - w + 1 + w)/(1 - w - 1 - w) = -1/w.
+    /// let m = Mobius::new(1.0, 1.0, -1.0, 1.0);
+    /// assert_eq!(m.compose(&m), Mobius::new(0.0, 2.0, -2.0, 0.0));
+    /// ```
     #[must_use]
     pub fn compose(&self, o: &Self) -> Self {
         let m = |p: &C, q: &C| p.clone() * q.clone();
@@ -78,6 +113,15 @@ impl<C: Coeff> Poly<C> {
     ///
     /// # Panics
     /// If `n` is less than the degree of `P`; the result would not be a polynomial.
+    ///
+    /// ```
+    /// use zplane_poly::{Mobius, Poly, Q};
+    /// // (z - 1) at z = (1 + w)/(1 - w), times (1 - w)^2: 2w (1 - w).
+    /// let p: Poly<Q> = "z - 1".parse().unwrap();
+    /// let one = Q::from_integer(1.into());
+    /// let m = Mobius::new(one.clone(), one.clone(), -one.clone(), one);
+    /// assert_eq!(p.mobius_deg(&m, 2).to_string(), "-2z^2 + 2z");
+    /// ```
     #[must_use]
     pub fn mobius_deg(&self, m: &Mobius<C>, n: usize) -> Self {
         if self.is_zero() {

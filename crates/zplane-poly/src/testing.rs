@@ -47,6 +47,15 @@ pub fn ratio(n: i64, d: i64) -> Q {
 }
 
 /// An equality judgement used by the law checks.
+///
+/// ```
+/// use zplane_poly::testing::{Eq, close_f64};
+/// let exact: Eq<'_, i32> = &|a, b| a == b;
+/// assert!(exact(&3, &3) && !exact(&3, &4));
+/// let near = close_f64(1e-9);
+/// let loose: Eq<'_, f64> = &near;
+/// assert!(loose(&1.0, &(1.0 + 1e-12)));
+/// ```
 pub type Eq<'a, T> = &'a dyn Fn(&T, &T) -> bool;
 
 fn law<T: std::fmt::Debug>(ok: bool, name: &str, l: &T, r: &T) -> Result<(), String> {
@@ -54,11 +63,30 @@ fn law<T: std::fmt::Debug>(ok: bool, name: &str, l: &T, r: &T) -> Result<(), Str
 }
 
 /// `|a - b| <= tol · max(1, |a|, |b|)` for `f64`.
+///
+/// ```
+/// use zplane_poly::testing::close_f64;
+/// let eq = close_f64(1e-12);
+/// // Relative for large values, absolute (scale 1) for small ones.
+/// assert!(eq(&1e6, &(1e6 + 1e-7)));
+/// assert!(!eq(&1.0, &(1.0 + 1e-9)));
+/// assert!(eq(&0.0, &1e-13));
+/// ```
 pub fn close_f64(tol: f64) -> impl Fn(&f64, &f64) -> bool {
     move |a, b| (a - b).abs() <= tol * 1f64.max(a.abs()).max(b.abs())
 }
 
 /// Coefficientwise [`close_f64`], relative to the larger coefficient size of the two.
+///
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_poly::testing::close_poly_f64;
+/// let eq = close_poly_f64(1e-12);
+/// let a = Poly::from_descending([1.0, -0.1 - 0.2]);
+/// let b = Poly::from_descending([1.0, -0.3]);
+/// assert!(eq(&a, &b));
+/// assert!(!eq(&a, &Poly::from_descending([1.0, -0.3001])));
+/// ```
 pub fn close_poly_f64(tol: f64) -> impl Fn(&Poly<f64>, &Poly<f64>) -> bool {
     move |a, b| {
         let n = a.coeffs().len().max(b.coeffs().len());
@@ -73,6 +101,15 @@ pub fn close_poly_f64(tol: f64) -> impl Fn(&Poly<f64>, &Poly<f64>) -> bool {
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::testing::{check_ring_laws, ratio};
+/// let (a, b, c) = (ratio(1, 2), ratio(-3, 4), ratio(5, 7));
+/// assert!(check_ring_laws(&a, &b, &c, &|x, y| x == y).is_ok());
+/// // A judgement that never agrees fails the first law, and says which.
+/// let e = check_ring_laws(&a, &b, &c, &|_, _| false).unwrap_err();
+/// assert!(e.starts_with("a + 0 = a"), "{e}");
+/// ```
 pub fn check_ring_laws<C: Coeff>(a: &C, b: &C, c: &C, eq: Eq<'_, C>) -> Result<(), String> {
     ring_laws(a, b, c, &C::zero(), &C::one(), eq)
 }
@@ -105,6 +142,14 @@ where
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::testing::{check_field_laws, close_f64, ratio};
+/// assert!(check_field_laws(&ratio(2, 3), &ratio(-7, 5), &|x, y| x == y).is_ok());
+/// // Zero is skipped rather than inverted.
+/// assert!(check_field_laws(&0.0, &0.0, &|x: &f64, y: &f64| x == y).is_ok());
+/// assert!(check_field_laws(&3.0, &7.0, &close_f64(1e-15)).is_ok());
+/// ```
 pub fn check_field_laws<C: FieldCoeff>(a: &C, b: &C, eq: Eq<'_, C>) -> Result<(), String> {
     if !a.is_zero() {
         let l = a.clone() * a.inv();
@@ -123,6 +168,16 @@ pub fn check_field_laws<C: FieldCoeff>(a: &C, b: &C, eq: Eq<'_, C>) -> Result<()
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_poly::testing::check_poly_ring_laws;
+/// let p: Poly<Q> = "z^2 - 1/3".parse().unwrap();
+/// let q: Poly<Q> = "2z + 5".parse().unwrap();
+/// let r: Poly<Q> = "z^3".parse().unwrap();
+/// assert!(check_poly_ring_laws(&p, &q, &r, &|a, b| a == b).is_ok());
+/// assert!(check_poly_ring_laws(&p, &q, &r, &|a, b| a.degree() == b.degree() && a != b).is_err());
+/// ```
 pub fn check_poly_ring_laws<C: Coeff>(
     p: &Poly<C>,
     q: &Poly<C>,
@@ -142,6 +197,16 @@ pub fn check_poly_ring_laws<C: Coeff>(
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_poly::testing::check_div_rem;
+/// let a: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let b: Poly<Q> = "z - 1/3".parse().unwrap();
+/// assert!(check_div_rem(&a, &b, &|x, y| x == y).is_ok());
+/// // Division by zero must be an error, and is.
+/// assert!(check_div_rem(&a, &Poly::zero(), &|x, y| x == y).is_ok());
+/// ```
 pub fn check_div_rem<C: FieldCoeff>(
     a: &Poly<C>,
     b: &Poly<C>,
@@ -161,6 +226,15 @@ pub fn check_div_rem<C: FieldCoeff>(
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_poly::testing::check_gcd;
+/// let a: Poly<Q> = "(z - 1)^2 (z + 2)".parse().unwrap();
+/// let b: Poly<Q> = "(z - 1)(z - 3)".parse().unwrap();
+/// assert!(check_gcd(&a, &b).is_ok());
+/// assert!(check_gcd(&Poly::<Q>::zero(), &Poly::zero()).is_ok());
+/// ```
 pub fn check_gcd<C: FieldCoeff>(a: &Poly<C>, b: &Poly<C>) -> Result<(), String> {
     let g = a.gcd(b);
     if a.is_zero() && b.is_zero() {
@@ -185,6 +259,13 @@ pub fn check_gcd<C: FieldCoeff>(a: &Poly<C>, b: &Poly<C>) -> Result<(), String> 
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_poly::testing::check_square_free;
+/// let p: Poly<Q> = "3(z - 1)^3 (z + 1/2)^2 (z^2 + 1)".parse().unwrap();
+/// assert!(check_square_free(&p).is_ok());
+/// ```
 pub fn check_square_free<C: FieldCoeff>(p: &Poly<C>) -> Result<(), String> {
     if p.degree().unwrap_or(0) == 0 {
         return Ok(());
@@ -213,6 +294,18 @@ pub fn check_square_free<C: FieldCoeff>(p: &Poly<C>) -> Result<(), String> {
 ///
 /// # Errors
 /// A description of the first law that fails.
+///
+/// ```
+/// use zplane_poly::{Mobius, Poly, Q};
+/// use zplane_poly::testing::{check_mobius, ratio};
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let w = Mobius::new(ratio(1, 1), ratio(1, 1), ratio(-1, 1), ratio(1, 1));
+/// let t = Mobius::new(ratio(2, 1), ratio(0, 1), ratio(1, 3), ratio(1, 1));
+/// assert!(check_mobius(&p, &w, &t, &|a, b| a == b).is_ok());
+/// // Equality that ignores the constant det^n would still pass; one that
+/// // demands a different degree fails.
+/// assert!(check_mobius(&p, &w, &t, &|a, b| a.degree() != b.degree()).is_err());
+/// ```
 pub fn check_mobius<C: FieldCoeff>(
     p: &Poly<C>,
     m1: &Mobius<C>,
@@ -237,6 +330,14 @@ pub fn check_mobius<C: FieldCoeff>(
 ///
 /// # Errors
 /// The printed text and the parse error, or the two different values.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_poly::testing::check_parse_round_trip;
+/// let p: Poly<Q> = "z^2 - 171/395z + 0.368".parse().unwrap();
+/// assert!(check_parse_round_trip(&p).is_ok());
+/// assert!(check_parse_round_trip(&Poly::zero()).is_ok());
+/// ```
 pub fn check_parse_round_trip(p: &Poly<Q>) -> Result<(), String> {
     let s = p.to_string();
     let back: Poly<Q> = s.parse().map_err(|e| format!("{s:?}: {e}"))?;
@@ -246,12 +347,36 @@ pub fn check_parse_round_trip(p: &Poly<Q>) -> Result<(), String> {
 // ---------------------------------------------------------------- strategies
 
 /// Small exact rationals `n/d` with `|n| <= 50`, `1 <= d <= 12`.
+///
+/// ```
+/// use proptest::strategy::{Strategy, ValueTree};
+/// use proptest::test_runner::TestRunner;
+/// use zplane_poly::testing::arb_q;
+/// let mut runner = TestRunner::deterministic();
+/// for _ in 0..100 {
+///     let x = arb_q().new_tree(&mut runner).unwrap().current();
+///     // Reduced, the denominator still divides one of 1..=12 and |n| <= 50.
+///     assert!(x.denom() <= &12.into() && x.numer().magnitude() <= &50u32.into());
+/// }
+/// ```
 pub fn arb_q() -> impl Strategy<Value = Q> {
     (-50i64..=50, 1i64..=12).prop_map(|(n, d)| Q::new(n.into(), d.into()))
 }
 
 /// Exact rationals of very different sizes (numerators and denominators up to
 /// about `10^12`, including finite decimals), for printer and parser tests.
+///
+/// ```
+/// use proptest::strategy::{Strategy, ValueTree};
+/// use proptest::test_runner::TestRunner;
+/// use zplane_poly::testing::arb_q_wide;
+/// let mut runner = TestRunner::deterministic();
+/// let big = zplane_poly::BigInt::from(1_000_000_000_000i64);
+/// for _ in 0..100 {
+///     let x = arb_q_wide().new_tree(&mut runner).unwrap().current();
+///     assert!(x.denom() <= &big && x.numer().magnitude() <= big.magnitude());
+/// }
+/// ```
 pub fn arb_q_wide() -> impl Strategy<Value = Q> {
     prop_oneof![
         arb_q(),
@@ -262,6 +387,17 @@ pub fn arb_q_wide() -> impl Strategy<Value = Q> {
 }
 
 /// Exact polynomials of degree below `max_len` (sometimes zero, often sparse).
+///
+/// ```
+/// use proptest::strategy::{Strategy, ValueTree};
+/// use proptest::test_runner::TestRunner;
+/// use zplane_poly::testing::arb_poly_q;
+/// let mut runner = TestRunner::deterministic();
+/// for _ in 0..100 {
+///     let p = arb_poly_q(5).new_tree(&mut runner).unwrap().current();
+///     assert!(p.degree().is_none_or(|d| d < 5));
+/// }
+/// ```
 pub fn arb_poly_q(max_len: usize) -> impl Strategy<Value = Poly<Q>> {
     prop::collection::vec(
         prop_oneof![3 => arb_q(), 1 => Just(Q::from_integer(0.into()))],
@@ -271,11 +407,33 @@ pub fn arb_poly_q(max_len: usize) -> impl Strategy<Value = Poly<Q>> {
 }
 
 /// Float polynomials with coefficients in `[-10, 10]` and degree below `max_len`.
+///
+/// ```
+/// use proptest::strategy::{Strategy, ValueTree};
+/// use proptest::test_runner::TestRunner;
+/// use zplane_poly::testing::arb_poly_f64;
+/// let mut runner = TestRunner::deterministic();
+/// for _ in 0..100 {
+///     let p = arb_poly_f64(4).new_tree(&mut runner).unwrap().current();
+///     assert!(p.degree().is_none_or(|d| d < 4) && p.max_magnitude() <= 10.0);
+/// }
+/// ```
 pub fn arb_poly_f64(max_len: usize) -> impl Strategy<Value = Poly<f64>> {
     prop::collection::vec(-10.0f64..10.0, 0..max_len).prop_map(Poly::from_ascending)
 }
 
 /// Möbius maps with small rational entries and non-zero determinant.
+///
+/// ```
+/// use proptest::strategy::{Strategy, ValueTree};
+/// use proptest::test_runner::TestRunner;
+/// use zplane_poly::testing::arb_mobius_q;
+/// let mut runner = TestRunner::deterministic();
+/// for _ in 0..100 {
+///     let m = arb_mobius_q().new_tree(&mut runner).unwrap().current();
+///     assert!(m.det() != zplane_poly::Q::from_integer(0.into()));
+/// }
+/// ```
 pub fn arb_mobius_q() -> impl Strategy<Value = Mobius<Q>> {
     (arb_q(), arb_q(), arb_q(), arb_q())
         .prop_filter("invertible", |(a, b, c, d)| a * d != b * c)
