@@ -444,11 +444,27 @@ impl Coeff for f64 {
     fn from_q(q: &Q) -> Self {
         q_to_f64(q)
     }
+    /// Through the one number formatter, as in a polynomial:
+    /// [`format_real`](crate::expr::format_real) with the formatter's
+    /// precision as decimal places, scientific below `1e-4` and from `1e16`.
+    ///
+    /// ```
+    /// use zplane_poly::Coeff;
+    /// struct Plain(f64);
+    /// impl std::fmt::Display for Plain {
+    ///     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+    ///         self.0.fmt_plain(f)
+    ///     }
+    /// }
+    /// assert_eq!(Plain(-2.4).to_string(), "-2.4");
+    /// assert_eq!(Plain(1e-7).to_string(), "1e-7");
+    /// assert_eq!(format!("{:.3}", Plain(2.0f64.sqrt())), "1.414");
+    /// ```
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt_f64(*self, f)
+        crate::fmt::write_tree(&self.to_expr(), f, false)
     }
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt_f64_latex(*self, f)
+        crate::fmt::write_tree(&self.to_expr(), f, true)
     }
     fn to_expr(&self) -> Expr {
         Expr::real(*self)
@@ -506,29 +522,13 @@ impl Coeff for Complex64 {
     fn from_q(q: &Q) -> Self {
         Complex64::new(q_to_f64(q), 0.0)
     }
+    /// Through the one number formatter, as in a polynomial (`0.2 + 0.4j`,
+    /// `-0.5j`; see the `f64` implementation).
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.im == 0.0 {
-            return fmt_f64(self.re, f);
-        }
-        if self.re == 0.0 {
-            fmt_f64(self.im, f)?;
-            return f.write_str("j");
-        }
-        f.write_str("(")?;
-        fmt_f64(self.re, f)?;
-        f.write_str(if self.im < 0.0 { " - " } else { " + " })?;
-        fmt_f64(self.im.abs(), f)?;
-        f.write_str("j)")
+        crate::fmt::write_tree(&self.to_expr(), f, false)
     }
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.im == 0.0 {
-            return fmt_f64_latex(self.re, f);
-        }
-        f.write_str("(")?;
-        fmt_f64_latex(self.re, f)?;
-        f.write_str(if self.im < 0.0 { " - " } else { " + " })?;
-        fmt_f64_latex(self.im.abs(), f)?;
-        f.write_str("j)")
+        crate::fmt::write_tree(&self.to_expr(), f, true)
     }
     fn is_negative_display(&self) -> bool {
         (self.im == 0.0 && self.re < 0.0) || (self.re == 0.0 && self.im < 0.0)
@@ -594,26 +594,13 @@ impl Coeff for Q {
     fn from_q(q: &Q) -> Self {
         q.clone()
     }
+    /// Exactly (`0.368`, `171/395`, `\frac{171}{395}`), or rounded to
+    /// the formatter's precision, through the one number formatter.
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match f.precision() {
-            // A requested precision turns the exact value into a rounded decimal.
-            Some(p) => write!(f, "{:.*}", p, q_to_f64(self)),
-            None => f.write_str(&q_to_string(self)),
-        }
+        crate::fmt::write_tree(&self.to_expr(), f, false)
     }
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if let Some(p) = f.precision() {
-            return fmt_f64_latex_prec(q_to_f64(self), p, f);
-        }
-        if let Some(d) = q_to_decimal(self) {
-            return f.write_str(&d);
-        }
-        let (n, d) = (self.numer(), self.denom());
-        if n.is_negative() {
-            write!(f, "-\\frac{{{}}}{{{}}}", -n, d)
-        } else {
-            write!(f, "\\frac{{{n}}}{{{d}}}")
-        }
+        crate::fmt::write_tree(&self.to_expr(), f, true)
     }
     fn is_negative_display(&self) -> bool {
         self.is_negative()
@@ -820,32 +807,4 @@ pub fn q_to_decimal(q: &Q) -> Option<String> {
 #[must_use]
 pub fn q_to_string(q: &Q) -> String {
     q_to_decimal(q).unwrap_or_else(|| format!("{}/{}", q.numer(), q.denom()))
-}
-
-/// Shortest round-trip form, or fixed precision when the formatter asks.
-fn fmt_f64(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    match f.precision() {
-        Some(p) => write!(f, "{x:.p$}"),
-        None => write!(f, "{x}"),
-    }
-}
-
-fn fmt_f64_latex(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    match f.precision() {
-        Some(p) => fmt_f64_latex_prec(x, p, f),
-        None => {
-            let s = format!("{x:e}");
-            let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-            let e: i32 = e.parse().unwrap_or(0);
-            if (-4..=15).contains(&e) {
-                write!(f, "{x}")
-            } else {
-                write!(f, "{m} \\times 10^{{{e}}}")
-            }
-        }
-    }
-}
-
-fn fmt_f64_latex_prec(x: f64, p: usize, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    write!(f, "{x:.p$}")
 }

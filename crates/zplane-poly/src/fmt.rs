@@ -23,6 +23,15 @@ fn format_of(f: &fmt::Formatter<'_>) -> NumFormat {
     NumFormat::with_digits(f.precision().map(Digits::Decimals))
 }
 
+/// Writes a tree as plain text or LaTeX under the formatter's precision
+/// ([`format_of`]): how the number kinds (`f64`, `Complex64`, `Q`) implement
+/// [`Coeff::fmt_plain`] and [`Coeff::fmt_latex`], so that a value prints
+/// alone exactly as it prints inside a polynomial.
+pub(crate) fn write_tree(e: &Expr, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {
+    let nf = format_of(f);
+    f.write_str(&if latex { e.latex(&nf) } else { e.text(&nf) })
+}
+
 impl Var {
     /// The power `x^k` of the variable as a tree (`z^-k` for [`Var::ZInv`]).
     ///

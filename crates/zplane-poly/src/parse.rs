@@ -40,6 +40,7 @@
 
 use crate::coeff::{FUNCTIONS, FieldCoeff, Q};
 use crate::error::ParseError;
+use crate::expr::{Digits, NumFormat, SciStyle, format_real};
 use crate::poly::{Poly, Var};
 use num_bigint::BigInt;
 use num_traits::Zero;
@@ -511,7 +512,14 @@ impl Parser<'_> {
                     if self.work == u64::MAX {
                         "more than 2^64".to_string()
                     } else {
-                        format!("{:.1e}", self.work as f64)
+                        // Two significant digits, always scientific: `2.1e7`.
+                        let f = NumFormat {
+                            digits: Some(Digits::Significant(2)),
+                            sci: SciStyle::Short,
+                            fixed: (0, 0),
+                            trim_mantissa: false,
+                        };
+                        format_real(self.work as f64, &f).text(SciStyle::Short)
                     }
                 ),
             ));

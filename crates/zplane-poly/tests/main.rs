@@ -2,6 +2,7 @@
 //! as one test binary (one link instead of one per file).
 
 mod convert;
+mod display;
 mod expr;
 mod factor;
 mod laws;

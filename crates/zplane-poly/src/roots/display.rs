@@ -3,25 +3,27 @@
 use std::fmt;
 
 use super::{C64, Root};
+use crate::expr::{Digits, NumFormat, SciStyle, format_real};
 
-/// Writes one real number with six significant digits (or the formatter's
-/// precision), without trailing zeros.
+/// The number format of a root: six significant digits without trailing
+/// zeros, fixed point for `1e-5 <= |x| < 1e16` and `1.23457e-7` outside;
+/// with the formatter's precision, that many decimal places.
+fn root_format(f: &fmt::Formatter<'_>) -> NumFormat {
+    match f.precision() {
+        Some(p) => NumFormat::decimals(p),
+        None => NumFormat {
+            digits: Some(Digits::Significant(6)),
+            sci: SciStyle::Short,
+            fixed: (-5, 16),
+            trim_mantissa: false,
+        },
+    }
+}
+
+/// Writes one real number of a root or a partial fraction through the one
+/// number formatter ([`format_real`] under [`root_format`]).
 pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    if let Some(p) = f.precision() {
-        return write!(f, "{x:.p$}");
-    }
-    if x == 0.0 {
-        return f.write_str("0");
-    }
-    let mag = x.abs().log10().floor() as i32;
-    if !(-5..=15).contains(&mag) {
-        return write!(f, "{x:.5e}");
-    }
-    let decimals = (5 - mag).max(0) as usize;
-    let s = format!("{x:.decimals$}");
-    let s =
-        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
-    f.write_str(if s == "-0" { "0" } else { &s })
+    f.write_str(&format_real(x, &root_format(f)).text(SciStyle::Short))
 }
 
 pub(super) fn fmt_complex(z: C64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
