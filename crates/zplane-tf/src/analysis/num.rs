@@ -5,7 +5,8 @@ use std::fmt;
 
 use num_traits::{One, Signed, Zero};
 use zplane_poly::Q;
-use zplane_poly::coeff::{q_to_decimal, q_to_f64};
+use zplane_poly::coeff::q_to_f64;
+use zplane_poly::expr::{Expr, NumFormat, SciStyle, format_real};
 
 /// A coefficient of an analysis result: exact when the input was exact and
 /// the quantity is rational, a float otherwise.
@@ -84,20 +85,11 @@ impl Num {
 
     /// Plain (`latex = false`) or LaTeX text with `digits` significant digits for floats.
     pub(crate) fn text(&self, digits: usize, latex: bool) -> String {
-        match self {
-            Num::Exact(q) => match q_to_decimal(q) {
-                Some(s) => s,
-                None if latex => {
-                    let sign = if q.is_negative() { "-" } else { "" };
-                    format!("{sign}\\frac{{{}}}{{{}}}", q.numer().abs(), q.denom())
-                }
-                None => format!("{}/{}", q.numer(), q.denom()),
-            },
-            Num::Float(x) => {
-                let s = fmt_sig(*x, digits);
-                if latex { latex_sci(&s) } else { s }
-            }
-        }
+        let (e, f) = match self {
+            Num::Exact(q) => (Expr::exact(q.clone()), NumFormat::default()),
+            Num::Float(x) => (Expr::real(*x), sig_format(digits)),
+        };
+        if latex { e.latex(&f) } else { e.text(&f) }
     }
 }
 
@@ -109,29 +101,23 @@ impl fmt::Display for Num {
     }
 }
 
-/// `x` with `digits` significant digits, trailing zeros dropped; scientific
-/// notation outside `1e-5 ..= 1e15`.
-pub(crate) fn fmt_sig(x: f64, digits: usize) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return if x == 0.0 { "0".into() } else { format!("{x}") };
+/// The analysis' number style: `digits` significant digits, trailing zeros
+/// of a fixed-point value dropped, fixed point for `1e-5 ≤ |x| < 1e16` (of
+/// the value as rounded), otherwise Rust's `1.50e-7` (the mantissa keeps its
+/// digits unless it rounds to an integer: `1e-7`). One style of the one
+/// formatter, [`zplane_poly::expr::format_real`].
+pub(crate) fn sig_format(digits: usize) -> NumFormat {
+    NumFormat {
+        sci: SciStyle::Short,
+        fixed: (-5, 16),
+        trim_mantissa: false,
+        ..NumFormat::significant(digits.max(1))
     }
-    let digits = digits.max(1);
-    let mag = x.abs().log10().floor() as i32;
-    if !(-5..=15).contains(&mag) {
-        return format!("{:.*e}", digits - 1, x);
-    }
-    let decimals = (digits as i32 - 1 - mag).max(0) as usize;
-    let s = format!("{x:.decimals$}");
-    let s =
-        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
-    if s == "-0" { "0".into() } else { s }
 }
 
-fn latex_sci(s: &str) -> String {
-    match s.split_once('e') {
-        Some((m, e)) => format!("{m} \\times 10^{{{}}}", e.trim_start_matches('+')),
-        None => s.to_string(),
-    }
+/// `x` with `digits` significant digits in the analysis' style ([`sig_format`]).
+pub(crate) fn fmt_sig(x: f64, digits: usize) -> String {
+    format_real(x, &sig_format(digits)).text(SciStyle::Short)
 }
 
 /// Joins signed parts as `a - b + c` (the first part keeps a bare `-`).
@@ -170,6 +156,28 @@ mod tests {
         assert_eq!(fmt_sig(-4.000000001, 6), "-4");
         assert_eq!(fmt_sig(628.3185307, 4), "628.3");
         assert_eq!(fmt_sig(1.5e-7, 3), "1.50e-7");
+        // The edges of fixed point: 1e-5 fixed, 9.9e-6 and 1e16 scientific;
+        // 9.9999999e-6 rounds to 1.00000e-5 at six digits, so prints fixed.
+        assert_eq!(fmt_sig(1e-5, 6), "0.00001");
+        assert_eq!(fmt_sig(9.9e-6, 2), "9.9e-6");
+        assert_eq!(fmt_sig(9.9999999e-6, 6), "0.00001");
+        assert_eq!(fmt_sig(1e16, 3), "1e16");
+        assert_eq!(fmt_sig(-2.5e20, 3), "-2.50e20");
+        assert_eq!(fmt_sig(f64::NEG_INFINITY, 3), "-inf");
+        assert_eq!(fmt_sig(-0.0, 3), "0");
         assert_eq!(join_signed(&[(false, "1".into()), (true, "0.9^k".into())]), "1 - 0.9^k");
+    }
+
+    #[test]
+    fn text_and_latex() {
+        // -171/395 is not a finite decimal; 46/125 = 0.368 is.
+        let q = |n: i64, d: i64| Num::Exact(Q::new(n.into(), d.into()));
+        assert_eq!(q(-171, 395).text(3, false), "-171/395");
+        assert_eq!(q(-171, 395).text(3, true), "-\\frac{171}{395}");
+        assert_eq!(q(46, 125).text(2, true), "0.368");
+        assert_eq!(Num::Float(-1.5e-7).text(3, true), "-1.50 \\times 10^{-7}");
+        assert_eq!(Num::Float(-1.5e-7).text(3, false), "-1.50e-7");
+        assert!(Num::Float(0.9999999).prints_as_one(6));
+        assert!(!Num::Float(0.999).prints_as_one(6));
     }
 }
