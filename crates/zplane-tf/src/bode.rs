@@ -31,11 +31,34 @@ use crate::tf::Tf;
 use crate::zpk::ComplexFactors;
 
 /// The domains with a Bode form: [`S`] and [`W`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{BodeDomain, Tf, S};
+/// use zplane_poly::Q;
+/// // Generic over the s- and w-planes: the low-frequency gain of 10/(s + 5) is 2.
+/// fn k<D: BodeDomain>(g: &Tf<D, Q>) -> String {
+///     g.bode_form().unwrap().low_frequency_gain().to_string()
+/// }
+/// assert_eq!(k(&"10/(s + 5)".parse::<Tf<S, Q>>().unwrap()), "2");
+/// ```
 pub trait BodeDomain: Domain {}
 impl BodeDomain for S {}
 impl BodeDomain for W {}
 
 /// The notation of the Bode form's factors.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{BodeOptions, BodeStyle, Tf, S};
+/// use zplane_poly::Q;
+/// // 2/(s + 4) = 0.5/(1 + s/4) = 0.5/(1 + 0.25s).
+/// let g: Tf<S, Q> = "2/(s + 4)".parse().unwrap();
+/// let with = |style| g.bode_form_with(BodeOptions { style, ..Default::default() }).unwrap().to_string();
+/// assert_eq!(with(BodeStyle::Corner), "0.5/(s/4 + 1)");
+/// assert_eq!(with(BodeStyle::UnitFirst), "0.5/(1 + s/4)");
+/// assert_eq!(with(BodeStyle::TimeConstant), "0.5/(1 + 0.25s)");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BodeStyle {
     /// `(w/|r| + 1)` and `(w/r - 1)`, the exam's.
@@ -48,6 +71,16 @@ pub enum BodeStyle {
 }
 
 /// Options of the Bode form.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{BodeOptions, Digits, Tf, S};
+/// use zplane_poly::Q;
+/// // 1/(s + 3) = (1/3)/(s/3 + 1); three significant digits.
+/// let g: Tf<S, Q> = "1/(s + 3)".parse().unwrap();
+/// let opts = BodeOptions { digits: Some(Digits::Significant(3)), ..BodeOptions::default() };
+/// assert_eq!(g.bode_form_with(opts).unwrap().to_string(), "0.333/(s/3 + 1)");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct BodeOptions {
     /// The factor notation.
@@ -60,6 +93,17 @@ pub struct BodeOptions {
 }
 
 /// The Bode form as a display adapter, from [`Tf::bode_form`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, S};
+/// use zplane_poly::Q;
+/// // 10 s/(s + 10) = s/(s/10 + 1): K = 1, one zero at the origin.
+/// let g: Tf<S, Q> = "10 s/(s + 10)".parse().unwrap();
+/// let b = g.bode_form().unwrap();
+/// assert_eq!(b.to_string(), "s/(s/10 + 1)");
+/// assert_eq!(b.w_power(), 1);
+/// ```
 pub struct BodeForm<'a, D, C> {
     tf: &'a Tf<D, C>,
     zeros: Vec<Root>,
@@ -248,6 +292,17 @@ impl<D: BodeDomain, C: FieldCoeff + ToComplex> fmt::Display for BodeForm<'_, D, 
 
 impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
     /// The LaTeX form of the same view.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "2/(s + 4)".parse().unwrap();
+    /// assert_eq!(
+    ///     g.bode_form().unwrap().latex().to_string(),
+    ///     "0.5 \\cdot \\frac{1}{\\left(\\frac{s}{4} + 1\\right)}"
+    /// );
+    /// ```
     #[must_use]
     pub fn latex(&self) -> BodeForm<'a, D, C> {
         BodeForm {
@@ -263,6 +318,17 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
 
     /// The low-frequency gain `K` of `K w^m ∏(1 - w/z_i)/∏(1 - w/p_i)` (the
     /// golden file's `Kb`; exact for exact kinds).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// // K = G(s)/s^m at s = 0: 6 (s - 2)/(s (s + 3)) has K = 6 · (-2)/3 = -4, m = -1.
+    /// let g: Tf<S, Q> = "6 (s - 2)/(s (s + 3))".parse().unwrap();
+    /// let b = g.bode_form().unwrap();
+    /// assert_eq!(b.low_frequency_gain().to_string(), "-4");
+    /// assert_eq!(b.w_power(), -1);
+    /// ```
     #[must_use]
     pub fn low_frequency_gain(&self) -> &C {
         &self.low_gain
@@ -270,6 +336,17 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
 
     /// The constant the exam's notation prints: `K (-1)^(RHP zeros - RHP poles)`
     /// (the golden file's `gain_in_seed_notation`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// // One right-half-plane zero: K (-1)^1 = 4, printed as 4 · (s/2 - 1)/….
+    /// let g: Tf<S, Q> = "6 (s - 2)/(s (s + 3))".parse().unwrap();
+    /// let b = g.bode_form().unwrap();
+    /// assert_eq!(b.corner_gain().to_string(), "4");
+    /// assert_eq!(b.to_string(), "4 · (s/2 - 1)/(s (s/3 + 1))");
+    /// ```
     #[must_use]
     pub fn corner_gain(&self) -> C {
         let (_, z) = factor_list(
@@ -288,18 +365,48 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
     }
 
     /// The power `m` of `w^m` (negative for poles at the origin).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "s^2/(s + 1)".parse().unwrap();
+    /// assert_eq!(g.bode_form().unwrap().w_power(), 2);
+    /// ```
     #[must_use]
     pub fn w_power(&self) -> isize {
         self.w_power
     }
 
     /// The zeros other than at the origin.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// // The zero at the origin is w_power, not a zero of the form.
+    /// let g: Tf<S, Q> = "s (s + 2)/(s + 1)".parse().unwrap();
+    /// let b = g.bode_form().unwrap();
+    /// assert_eq!(b.zeros().len(), 1);
+    /// assert!((b.zeros()[0].value.re + 2.0).abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn zeros(&self) -> &[Root] {
         &self.zeros
     }
 
     /// The poles other than at the origin.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "1/(s (s + 5))".parse().unwrap();
+    /// let b = g.bode_form().unwrap();
+    /// assert_eq!(b.poles().len(), 1);
+    /// assert!((b.poles()[0].value.re + 5.0).abs() < 1e-12);
+    /// assert_eq!(b.w_power(), -1);
+    /// ```
     #[must_use]
     pub fn poles(&self) -> &[Root] {
         &self.poles
@@ -331,6 +438,16 @@ impl<D: BodeDomain, C: FieldCoeff + ToComplex> Tf<D, C> {
     ///
     /// # Errors
     /// As [`Tf::poles`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{BodeOptions, BodeStyle, Tf, S};
+    /// use zplane_poly::Q;
+    /// // 5/(s + 10) = 0.5/(1 + 0.1s).
+    /// let g: Tf<S, Q> = "5/(s + 10)".parse().unwrap();
+    /// let tc = BodeOptions { style: BodeStyle::TimeConstant, ..Default::default() };
+    /// assert_eq!(g.bode_form_with(tc).unwrap().to_string(), "0.5/(1 + 0.1s)");
+    /// ```
     pub fn bode_form_with(&self, opts: BodeOptions) -> Result<BodeForm<'_, D, C>, TfError> {
         let (kn, n) = self.num.strip_zero_roots();
         let (kd, d) = self.den.strip_zero_roots();

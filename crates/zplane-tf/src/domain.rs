@@ -18,6 +18,7 @@ use zplane_poly::{Poly, Q, Var, coeff::q_to_f64};
 use crate::error::TfError;
 
 mod sealed {
+    #[doc(hidden)]
     pub trait Sealed {}
     impl Sealed for super::S {}
     impl Sealed for super::Z {}
@@ -27,6 +28,19 @@ mod sealed {
 /// A domain marker: [`S`], [`Z`] or [`W`].
 ///
 /// The trait is sealed; the three domains are the only ones.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Domain, S, W, Z};
+/// use zplane_poly::Var;
+/// // The z-plane's DC point is z = 1, the s- and w-planes' is 0.
+/// assert!(Z::DC_AT_ONE && !S::DC_AT_ONE && !W::DC_AT_ONE);
+/// assert_eq!(Z::VAR, Var::Z);
+/// assert_eq!(Z::new(0.1).period().unwrap().value(), 0.1);
+/// // Two sample periods must agree to be combined.
+/// assert!(Z::new(0.1).unify(&Z::new(0.05)).is_err());
+/// assert_eq!(W::unit().w_scale().unwrap().value(), 1.0);
+/// ```
 pub trait Domain: Clone + fmt::Debug + PartialEq + Send + Sync + 'static + sealed::Sealed {
     /// The variable the domain's polynomials are printed in.
     const VAR: Var;
@@ -143,6 +157,19 @@ impl SamplePeriod {
     ///
     /// # Errors
     /// [`TfError::InvalidSamplePeriod`] when `t` is not positive and finite.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{SamplePeriod, TfError};
+    /// // 0.05 s is read as the decimal it was written as, 1/20.
+    /// assert_eq!(SamplePeriod::try_new(0.05)?.exact().unwrap().to_string(), "1/20");
+    /// assert_eq!(
+    ///     SamplePeriod::try_new(0.0).unwrap_err(),
+    ///     TfError::InvalidSamplePeriod { value: 0.0 }
+    /// );
+    /// assert!(SamplePeriod::try_new(f64::INFINITY).is_err());
+    /// # Ok::<(), TfError>(())
+    /// ```
     pub fn try_new(t: f64) -> Result<Self, TfError> {
         if t.is_finite() && t > 0.0 {
             Ok(SamplePeriod(Known::from_f64(t)))
@@ -155,6 +182,14 @@ impl SamplePeriod {
     ///
     /// # Panics
     /// When `t` is not positive and finite; use [`try_new`](Self::try_new) for input.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::SamplePeriod;
+    /// let t = SamplePeriod::new(0.2);
+    /// assert_eq!(t.value(), 0.2);
+    /// assert_eq!(t.to_string(), "0.2 s");
+    /// ```
     #[must_use]
     pub fn new(t: f64) -> Self {
         match Self::try_new(t) {
@@ -167,6 +202,17 @@ impl SamplePeriod {
     ///
     /// # Errors
     /// [`TfError::InvalidSamplePeriod`] when `t` is not positive.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::SamplePeriod;
+    /// use zplane_poly::Q;
+    /// // T = 1/3 s has no finite decimal; it stays exact.
+    /// let t = SamplePeriod::try_exact(Q::new(1.into(), 3.into())).unwrap();
+    /// assert_eq!(t.exact().unwrap().to_string(), "1/3");
+    /// assert!((t.value() - 1.0 / 3.0).abs() < 1e-16);
+    /// assert!(SamplePeriod::try_exact(Q::from_integer((-1).into())).is_err());
+    /// ```
     pub fn try_exact(t: Q) -> Result<Self, TfError> {
         let k = Known::from_q(t);
         if k.value > 0.0 && k.exact.as_ref().is_some_and(|q| q > &Q::from_integer(0.into())) {
@@ -177,12 +223,25 @@ impl SamplePeriod {
     }
 
     /// The period as an `f64`, in seconds.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::SamplePeriod;
+    /// assert_eq!(SamplePeriod::new(0.0002).value(), 0.0002);
+    /// ```
     #[must_use]
     pub fn value(&self) -> f64 {
         self.0.value
     }
 
     /// The exact period, where known.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::SamplePeriod;
+    /// // 0.0002 = 2/10000 = 1/5000 (the motor project's period).
+    /// assert_eq!(SamplePeriod::new(0.0002).exact().unwrap().to_string(), "1/5000");
+    /// ```
     #[must_use]
     pub fn exact(&self) -> Option<&Q> {
         self.0.exact.as_ref()
@@ -219,6 +278,15 @@ impl WScale {
     ///
     /// # Errors
     /// [`TfError::InvalidWScale`] for zero or a non-finite value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{TfError, WScale};
+    /// assert_eq!(WScale::try_new(2.5)?.exact().unwrap().to_string(), "5/2");
+    /// assert_eq!(WScale::try_new(f64::NAN).is_err(), true);
+    /// assert_eq!(WScale::try_new(0.0).unwrap_err(), TfError::InvalidWScale { value: 0.0 });
+    /// # Ok::<(), TfError>(())
+    /// ```
     pub fn try_new(c: f64) -> Result<Self, TfError> {
         if c.is_finite() && c != 0.0 {
             Ok(WScale(Known::from_f64(c)))
@@ -231,6 +299,15 @@ impl WScale {
     ///
     /// # Errors
     /// [`TfError::InvalidWScale`] for zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::WScale;
+    /// use zplane_poly::Q;
+    /// let c = WScale::try_exact(Q::new(20.into(), 3.into())).unwrap();
+    /// assert_eq!(c.exact().unwrap().to_string(), "20/3");
+    /// assert!(WScale::try_exact(Q::from_integer(0.into())).is_err());
+    /// ```
     pub fn try_exact(c: Q) -> Result<Self, TfError> {
         let k = Known::from_q(c);
         if k.exact.as_ref().is_some_and(|q| *q != Q::from_integer(0.into())) && k.value.is_finite()
@@ -242,12 +319,27 @@ impl WScale {
     }
 
     /// `c = 1`, the map `z = (1 + w)/(1 - w)` the textbook uses before Routh.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::WScale;
+    /// assert_eq!(WScale::unit().exact().unwrap().to_string(), "1");
+    /// ```
     #[must_use]
     pub fn unit() -> Self {
         WScale(Known::from_q(Q::from_integer(1.into())))
     }
 
     /// Tustin's scale `c = 2/T`, exact when `T` is.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{SamplePeriod, WScale};
+    /// // 2/T for T = 0.0002 s is exactly 10000.
+    /// let c = WScale::tustin(&SamplePeriod::new(0.0002));
+    /// assert_eq!(c.exact().unwrap().to_string(), "10000");
+    /// assert_eq!(c.value(), 10000.0);
+    /// ```
     #[must_use]
     pub fn tustin(t: &SamplePeriod) -> Self {
         match t.exact() {
@@ -257,12 +349,25 @@ impl WScale {
     }
 
     /// The scale as an `f64`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::WScale;
+    /// assert_eq!(WScale::try_new(-4.0).unwrap().value(), -4.0);
+    /// ```
     #[must_use]
     pub fn value(&self) -> f64 {
         self.0.value
     }
 
     /// The exact scale, where known.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::WScale;
+    /// // 0.125 = 1/8.
+    /// assert_eq!(WScale::try_new(0.125).unwrap().exact().unwrap().to_string(), "1/8");
+    /// ```
     #[must_use]
     pub fn exact(&self) -> Option<&Q> {
         self.0.exact.as_ref()
@@ -281,6 +386,12 @@ impl Z {
     ///
     /// # Panics
     /// When `t` is not positive and finite; use [`try_new`](Self::try_new) for input.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::Z;
+    /// assert_eq!(Z::new(0.5).sample_period().exact().unwrap().to_string(), "1/2");
+    /// ```
     #[must_use]
     pub fn new(t: f64) -> Self {
         Z { t: SamplePeriod::new(t) }
@@ -290,17 +401,39 @@ impl Z {
     ///
     /// # Errors
     /// [`TfError::InvalidSamplePeriod`] when `t` is not positive and finite.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{TfError, Z};
+    /// assert_eq!(Z::try_new(0.1)?, Z::new(0.1));
+    /// assert_eq!(Z::try_new(-0.1).unwrap_err(), TfError::InvalidSamplePeriod { value: -0.1 });
+    /// # Ok::<(), TfError>(())
+    /// ```
     pub fn try_new(t: f64) -> Result<Self, TfError> {
         Ok(Z { t: SamplePeriod::try_new(t)? })
     }
 
     /// The z-domain with a given sample period.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{SamplePeriod, Z};
+    /// use zplane_poly::Q;
+    /// let z = Z::with_period(SamplePeriod::try_exact(Q::new(1.into(), 3.into())).unwrap());
+    /// assert_eq!(z.sample_period().exact().unwrap().to_string(), "1/3");
+    /// ```
     #[must_use]
     pub fn with_period(t: SamplePeriod) -> Self {
         Z { t }
     }
 
     /// The sample period.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::Z;
+    /// assert_eq!(Z::new(0.25).sample_period().value(), 0.25);
+    /// ```
     #[must_use]
     pub fn sample_period(&self) -> &SamplePeriod {
         &self.t
@@ -309,18 +442,42 @@ impl Z {
 
 impl W {
     /// The w-plane of the unit map `w = (z-1)/(z+1)`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::W;
+    /// assert_eq!(W::unit().scale().value(), 1.0);
+    /// assert!(W::unit().sample_period().is_none());
+    /// ```
     #[must_use]
     pub fn unit() -> Self {
         W { scale: WScale::unit(), t: None }
     }
 
     /// Tustin's w-plane `w = (2/T)(z-1)/(z+1)`, remembering `T`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{W, Z};
+    /// // T = 0.1 s: c = 2/T = 20, and the period is remembered.
+    /// let w = W::tustin(Z::new(0.1).sample_period());
+    /// assert_eq!(w.scale().exact().unwrap().to_string(), "20");
+    /// assert_eq!(w.sample_period().unwrap().value(), 0.1);
+    /// ```
     #[must_use]
     pub fn tustin(t: &SamplePeriod) -> Self {
         W { scale: WScale::tustin(t), t: Some(t.clone()) }
     }
 
     /// The w-plane of scale `c`, with no sample period attached.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{W, WScale};
+    /// let w = W::with_scale(WScale::try_new(4.0).unwrap());
+    /// assert_eq!(w.scale().value(), 4.0);
+    /// assert!(w.sample_period().is_none());
+    /// ```
     #[must_use]
     pub fn with_scale(scale: WScale) -> Self {
         W { scale, t: None }
@@ -328,18 +485,40 @@ impl W {
 
     /// The w-plane of scale `c`, remembering the sample period of the z-domain
     /// it maps (mapping back gives a `Tf<Z>` with that period).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{SamplePeriod, W, WScale};
+    /// let w = W::with_scale_and_period(WScale::unit(), SamplePeriod::new(0.1));
+    /// assert_eq!(w.scale().value(), 1.0);
+    /// assert_eq!(w.sample_period().unwrap().exact().unwrap().to_string(), "1/10");
+    /// ```
     #[must_use]
     pub fn with_scale_and_period(scale: WScale, t: SamplePeriod) -> Self {
         W { scale, t: Some(t) }
     }
 
     /// The scale `c`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{W, SamplePeriod};
+    /// // T = 0.5 s: c = 2/T = 4.
+    /// assert_eq!(W::tustin(&SamplePeriod::new(0.5)).scale().value(), 4.0);
+    /// ```
     #[must_use]
     pub fn scale(&self) -> &WScale {
         &self.scale
     }
 
     /// The sample period of the z-domain this plane maps, when known.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{W, Z};
+    /// assert_eq!(W::tustin(Z::new(0.2).sample_period()).sample_period().unwrap().value(), 0.2);
+    /// assert!(W::unit().sample_period().is_none());
+    /// ```
     #[must_use]
     pub fn sample_period(&self) -> Option<&SamplePeriod> {
         self.t.as_ref()

@@ -5,6 +5,20 @@ use std::fmt;
 use zplane_poly::{ParseError, PolyError};
 
 /// What went wrong in a transfer-function operation.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{series, Tf, TfError, Z};
+/// use zplane_poly::Q;
+/// // Functions of different sample periods do not combine.
+/// let a = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1))?;
+/// let b = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.05))?;
+/// let e = series(&a, &b).unwrap_err();
+/// assert_eq!(e, TfError::SamplePeriodMismatch { left: 0.1, right: 0.05 });
+/// assert_eq!(e.to_string(), "sample periods differ: 0.1 s and 0.05 s");
+/// assert_eq!(Tf::<Z, Q>::zero(Z::new(0.1)).try_inv().unwrap_err(), TfError::ZeroInverse);
+/// # Ok::<(), TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum TfError {

@@ -62,6 +62,17 @@ impl<C: FieldCoeff> IsOnePoly for Poly<C> {
 }
 
 /// The LaTeX form of a transfer function, from [`Tf::latex`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, S};
+/// use zplane_poly::Q;
+/// let g: Tf<S, Q> = "(s + 2)/(s^2 + 0.5)".parse().unwrap();
+/// assert_eq!(g.latex().to_string(), "\\frac{s + 2}{s^{2} + 0.5}");
+/// // The precision is a number of decimal places, as in plain text; a value
+/// // that rounds to an integer prints as one.
+/// assert_eq!(format!("{:.2}", g.latex()), "\\frac{s + 2}{s^{2} + 0.50}");
+/// ```
 pub struct TfLatex<'a, D, C>(&'a Tf<D, C>);
 
 impl<D: Domain, C: FieldCoeff> fmt::Display for TfLatex<'_, D, C> {
@@ -86,6 +97,15 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     }
 
     /// The LaTeX polynomial form as a string.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "1/(3s + 1)".parse().unwrap();
+    /// // 1/(3s + 1) = (1/3)/(s + 1/3); 1/3 is no finite decimal.
+    /// assert_eq!(g.to_latex(), "\\frac{\\frac{1}{3}}{s + \\frac{1}{3}}");
+    /// ```
     #[must_use]
     pub fn to_latex(&self) -> String {
         self.latex().to_string()

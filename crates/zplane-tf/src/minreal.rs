@@ -20,6 +20,20 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// One cancelled zero-pole pair.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, Z};
+/// use zplane_poly::{Poly, Tol};
+/// // (z - 0.5000001)/((z - 0.5)(z - 0.9)): zero 0.5000001 meets pole 0.5.
+/// let g = Tf::new(
+///     Poly::from_descending([1.0, -0.5000001]),
+///     Poly::from_descending([1.0, -1.4, 0.45]),
+///     Z::new(0.1),
+/// );
+/// let c = g.minreal(Tol { abs: 1e-6, rel: 0.0 }).unwrap().cancelled[0];
+/// assert!((c.zero.re - 0.5000001).abs() < 1e-12 && (c.pole.re - 0.5).abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cancellation {
     /// The zero that was removed.
@@ -29,6 +43,24 @@ pub struct Cancellation {
 }
 
 /// The result of [`Tf::minreal`]: the reduced function and what it lost.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, S};
+/// use zplane_poly::{Poly, Tol};
+/// // (s + 1)/((s + 1)(s + 2)) with a rounding-level mismatch reduces to 1/(s + 2).
+/// let g = Tf::new(
+///     Poly::from_descending([1.0, 1.0 + 1e-12]),
+///     Poly::from_descending([1.0, 3.0, 2.0]),
+///     S,
+/// );
+/// let m = g.minreal(Tol { abs: 1e-9, rel: 0.0 }).unwrap();
+/// assert_eq!(m.cancelled.len(), 1);
+/// // 1.000000… and 2.000000… to six places print as the integers.
+/// assert_eq!(format!("{:.6}", m.tf), "1/(s + 2)");
+/// // Nothing is this close when the tolerance is tighter than the gap.
+/// assert!(g.minreal(Tol { abs: 1e-14, rel: 0.0 }).unwrap().cancelled.is_empty());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Minreal<D: Domain> {
     /// The reduced function.

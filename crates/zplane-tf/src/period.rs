@@ -53,6 +53,17 @@ use crate::ops::{Sign, feedback};
 use crate::tf::Tf;
 
 /// Which rule a sampling period comes from.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::period::{choose_period, PeriodOptions, PeriodRule};
+/// use zplane_tf::{Tf, S};
+/// // 1/(2s + 1): τ = 2 s, so the time-constant rule gives T = 0.2 s.
+/// let g: Tf<S> = Tf::parse("1/(2s + 1)", S).unwrap();
+/// let c = choose_period(&g, &PeriodOptions::default()).unwrap();
+/// assert_eq!(c.period(PeriodRule::TimeConstant), Some(0.2));
+/// assert_eq!(c.candidates[0].rule, PeriodRule::TimeConstant);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PeriodRule {
     /// `T = τ/10`, a tenth of the dominant time constant.
@@ -63,6 +74,13 @@ pub enum PeriodRule {
 
 impl PeriodRule {
     /// The name used in JSON and messages: `time_constant`, `bandwidth`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::period::PeriodRule;
+    /// assert_eq!(PeriodRule::TimeConstant.name(), "time_constant");
+    /// assert_eq!(PeriodRule::Bandwidth.name(), "bandwidth");
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -73,6 +91,18 @@ impl PeriodRule {
 }
 
 /// Options of [`choose_period`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::period::{choose_period, PeriodOptions};
+/// use zplane_tf::{Tf, S};
+/// // 3/(s + 1) has τ = 1 s; its unity-feedback loop 3/(s + 4) has τ = 0.25 s.
+/// let g: Tf<S> = Tf::parse("3/(s + 1)", S).unwrap();
+/// let open = choose_period(&g, &PeriodOptions::default()).unwrap();
+/// let closed = choose_period(&g, &PeriodOptions { closed_loop: true }).unwrap();
+/// assert_eq!(open.time_constant, Some(1.0));
+/// assert_eq!(closed.time_constant, Some(0.25));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PeriodOptions {
     /// Read the time constant from the unity-feedback closed loop
@@ -81,6 +111,21 @@ pub struct PeriodOptions {
 }
 
 /// A sampling period chosen by one rule.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::period::{choose_period, PeriodOptions, PeriodRule};
+/// use zplane_tf::{Tf, S};
+/// use std::f64::consts::PI;
+/// // 1/s: the loop 1/(s + 1) has |1/(jω + 1)|^2 = 1/2 at ω_b = 1 rad/s, and no
+/// // time constant; so T = 2π/(k · 1) for k = 10, 20, 30.
+/// let g: Tf<S> = Tf::parse("1/s", S).unwrap();
+/// let c = choose_period(&g, &PeriodOptions::default()).unwrap();
+/// let k: Vec<u32> = c.candidates.iter().map(|c| c.factor).collect();
+/// assert_eq!(k, [10, 20, 30]);
+/// assert!(c.candidates.iter().all(|c| c.rule == PeriodRule::Bandwidth));
+/// assert!((c.candidates[2].t - 2.0 * PI / 30.0).abs() < 1e-9);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PeriodCandidate {
     /// The rule.
@@ -93,6 +138,19 @@ pub struct PeriodCandidate {
 }
 
 /// The sampling periods of [`choose_period`] with what they come from.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::period::{choose_period, PeriodOptions};
+/// use zplane_tf::{Tf, S};
+/// // 5/(s^2 + 2s + 5): poles -1 ± 2j, τ = 1/|Re p| = 1 s.
+/// let g: Tf<S> = Tf::parse("5/(s^2 + 2s + 5)", S).unwrap();
+/// let c = choose_period(&g, &PeriodOptions::default()).unwrap();
+/// let p = c.dominant_pole.unwrap();
+/// assert!((p.re + 1.0).abs() < 1e-12 && (p.im - 2.0).abs() < 1e-12);
+/// assert_eq!(c.time_constant, Some(1.0));
+/// assert_eq!(c.poles.len(), 2);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PeriodChoice {
     /// The poles the time-constant rule reads (of G(s), or of the closed
@@ -116,6 +174,18 @@ pub struct PeriodChoice {
 impl PeriodChoice {
     /// The period of a rule: `T = τ/10`, or for the bandwidth rule the
     /// middle of its range, `k = 20`. `None` where the rule has nothing.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::period::{choose_period, PeriodOptions, PeriodRule};
+    /// use zplane_tf::{Tf, S};
+    /// use std::f64::consts::PI;
+    /// // 1/s: ω_b = 1 rad/s (see PeriodCandidate), so k = 20 gives T = π/10.
+    /// let g: Tf<S> = Tf::parse("1/s", S).unwrap();
+    /// let c = choose_period(&g, &PeriodOptions::default()).unwrap();
+    /// assert!((c.period(PeriodRule::Bandwidth).unwrap() - PI / 10.0).abs() < 1e-9);
+    /// assert_eq!(c.period(PeriodRule::TimeConstant), None);
+    /// ```
     #[must_use]
     pub fn period(&self, rule: PeriodRule) -> Option<f64> {
         let want = if rule == PeriodRule::Bandwidth { 20 } else { 10 };
@@ -124,6 +194,16 @@ impl PeriodChoice {
 
     /// The recommended period: the time-constant rule's, or the bandwidth
     /// rule's where there is no time constant; with the rule it comes from.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::period::{choose_period, PeriodOptions, PeriodRule};
+    /// use zplane_tf::{Tf, S};
+    /// let g: Tf<S> = Tf::parse("1/s", S).unwrap();
+    /// let (rule, t) = choose_period(&g, &PeriodOptions::default()).unwrap().recommended().unwrap();
+    /// assert_eq!(rule, PeriodRule::Bandwidth);
+    /// assert!((t - std::f64::consts::PI / 10.0).abs() < 1e-9);
+    /// ```
     #[must_use]
     pub fn recommended(&self) -> Option<(PeriodRule, f64)> {
         self.period(PeriodRule::TimeConstant)

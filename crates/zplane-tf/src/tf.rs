@@ -73,6 +73,15 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Panics
     /// When `den` is the zero polynomial; use [`try_new`](Self::try_new) for input.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Poly;
+    /// // 4/(2s + 2) normalises to a monic denominator: 2/(s + 1).
+    /// let g = Tf::new(Poly::constant(4.0), Poly::from_descending([2.0, 2.0]), S);
+    /// assert_eq!(g.to_string(), "2/(s + 1)");
+    /// ```
     #[must_use]
     pub fn new(num: Poly<C>, den: Poly<C>, domain: D) -> Self {
         match Self::try_new(num, den, domain) {
@@ -135,48 +144,119 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     }
 
     /// The constant transfer function `k`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// let k = Tf::constant(2.5, Z::new(0.1));
+    /// assert_eq!(k.to_string(), "2.5");
+    /// assert_eq!(k.den().degree(), Some(0));
+    /// ```
     #[must_use]
     pub fn constant(k: C, domain: D) -> Self {
         Tf { num: Poly::constant(k).with_var(D::VAR), den: Poly::one().with_var(D::VAR), domain }
     }
 
     /// The zero transfer function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<S, Q>::zero(S);
+    /// assert!(g.is_zero());
+    /// assert_eq!(g.to_string(), "0");
+    /// ```
     #[must_use]
     pub fn zero(domain: D) -> Self {
         Self::constant(C::zero(), domain)
     }
 
     /// The unit transfer function `1`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "2/(s + 1)".parse().unwrap();
+    /// // 1 is the identity of multiplication.
+    /// assert_eq!(&g * &Tf::<S, Q>::one(S), g);
+    /// ```
     #[must_use]
     pub fn one(domain: D) -> Self {
         Self::constant(C::one(), domain)
     }
 
     /// The domain variable itself (`s`, `z` or `w`) as a transfer function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let z = Tf::<Z, Q>::var(Z::new(0.1));
+    /// assert_eq!(z.to_string(), "z");
+    /// // z/(z - 0.5) from the variable and a constant.
+    /// let g = &z / &(&z - &Tf::constant(Q::new(1.into(), 2.into()), Z::new(0.1)));
+    /// assert_eq!(g.to_string(), "z/(z - 0.5)");
+    /// ```
     #[must_use]
     pub fn var(domain: D) -> Self {
         Tf { num: Poly::x().with_var(D::VAR), den: Poly::one().with_var(D::VAR), domain }
     }
 
     /// The numerator (no leading zeros).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// // (2s + 4)/(2s^2 + 2): the denominator is made monic, so the numerator is s + 2.
+    /// let g: Tf<S, Q> = "(2s + 4)/(2s^2 + 2)".parse().unwrap();
+    /// assert_eq!(g.num().to_string(), "s + 2");
+    /// ```
     #[must_use]
     pub fn num(&self) -> &Poly<C> {
         &self.num
     }
 
     /// The denominator (monic, never zero).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "(2s + 4)/(2s^2 + 2)".parse().unwrap();
+    /// assert_eq!(g.den().to_string(), "s^2 + 1");
+    /// ```
     #[must_use]
     pub fn den(&self) -> &Poly<C> {
         &self.den
     }
 
     /// The domain value (sample period, w-scale).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1)).unwrap();
+    /// assert_eq!(g.domain(), &Z::new(0.1));
+    /// ```
     #[must_use]
     pub fn domain(&self) -> &D {
         &self.domain
     }
 
     /// Consumes into `(num, den, domain)`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let (num, den, z) = Tf::<Z, Q>::parse("3/(z + 0.5)", Z::new(0.1)).unwrap().into_parts();
+    /// assert_eq!((num.to_string(), den.to_string()), ("3".to_string(), "z + 0.5".to_string()));
+    /// assert_eq!(z.sample_period().value(), 0.1);
+    /// ```
     #[must_use]
     pub fn into_parts(self) -> (Poly<C>, Poly<C>, D) {
         (self.num, self.den, self.domain)
@@ -184,6 +264,18 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
 
     /// The same function with common factors cancelled (see the module's
     /// invariants); the identity on values built by [`try_new`](Self::try_new).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::{Poly, Q};
+    /// // (s^2 - 1)/(s - 1) = s + 1 once the common factor s - 1 is cancelled.
+    /// let num: Poly<Q> = "s^2 - 1".parse().unwrap();
+    /// let den: Poly<Q> = "s - 1".parse().unwrap();
+    /// let g = Tf::new_unreduced(num, den, S).unwrap();
+    /// assert_eq!(g.to_string(), "(s^2 - 1)/(s - 1)");
+    /// assert_eq!(g.reduced().to_string(), "s + 1");
+    /// ```
     #[must_use]
     pub fn reduced(&self) -> Self {
         Self::build(self.num.clone(), self.den.clone(), self.domain.clone(), true)
@@ -192,30 +284,76 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
 
     /// The monic-denominator view, the form the command line's JSON uses. The
     /// invariants already give it; this is the identity, named for readers.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "4/(2s + 2)".parse().unwrap();
+    /// assert_eq!(g.normalized().to_string(), "2/(s + 1)");
+    /// ```
     #[must_use]
     pub fn normalized(&self) -> &Self {
         self
     }
 
     /// Whether this is the zero function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "1/(s + 1)".parse().unwrap();
+    /// assert!(!g.is_zero());
+    /// assert!((&g - &g).is_zero());
+    /// ```
     #[must_use]
     pub fn is_zero(&self) -> bool {
         self.num.is_zero()
     }
 
     /// The sample period, for `Z` (and a `W` that remembers one).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1)).unwrap();
+    /// assert_eq!(g.period().unwrap().value(), 0.1);
+    /// let h: Tf<S, Q> = "1/(s + 1)".parse().unwrap();
+    /// assert!(h.period().is_none());
+    /// ```
     #[must_use]
     pub fn period(&self) -> Option<&SamplePeriod> {
         self.domain.period()
     }
 
     /// The w-plane scale `c`, for `W`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, W, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<W, Q>::parse("1/(w + 1)", W::tustin(Z::new(0.1).sample_period())).unwrap();
+    /// // c = 2/T = 20.
+    /// assert_eq!(g.w_scale().unwrap().value(), 20.0);
+    /// ```
     #[must_use]
     pub fn w_scale(&self) -> Option<&WScale> {
         self.domain.w_scale()
     }
 
     /// Evaluates at `x`; `None` at a pole (a zero of the stored denominator).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "2/(s + 1)".parse().unwrap();
+    /// // G(1) = 2/2 = 1; s = -1 is a pole.
+    /// assert_eq!(g.eval(&Q::from_integer(1.into())), Some(Q::from_integer(1.into())));
+    /// assert_eq!(g.eval(&Q::from_integer((-1).into())), None);
+    /// ```
     #[must_use]
     pub fn eval(&self, x: &C) -> Option<C> {
         let d = self.den.eval(x);
@@ -230,12 +368,34 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
     ///
     /// # Errors
     /// [`TfError::ZeroDenominator`] when the map sends the denominator to zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "1/(s + 0.5)".parse().unwrap();
+    /// // Doubling every coefficient leaves the function unchanged.
+    /// let h = g.try_map(|c| c * Q::from_integer(2.into())).unwrap();
+    /// assert_eq!(h, g);
+    /// let f = g.try_map(zplane_poly::coeff::q_to_f64).unwrap();
+    /// assert_eq!(f.to_string(), "1/(s + 0.5)");
+    /// ```
     pub fn try_map<C2: FieldCoeff>(&self, f: impl Fn(&C) -> C2) -> Result<Tf<D, C2>, TfError> {
         Tf::try_new(self.num.map(&f), self.den.map(&f), self.domain.clone())
     }
 
     /// Moves the function to another domain value of the same kind (for example
     /// another sample period), keeping the coefficients.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1)).unwrap();
+    /// let h = g.with_domain(Z::new(0.2));
+    /// assert_eq!(h.sample_period().value(), 0.2);
+    /// assert_eq!(h.to_string(), g.to_string());
+    /// ```
     #[must_use]
     pub fn with_domain(&self, domain: D) -> Self {
         Tf { num: self.num.clone(), den: self.den.clone(), domain }
@@ -244,6 +404,16 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
 
 impl<D: Domain, C: FieldCoeff + ToComplex> Tf<D, C> {
     /// The function with `f64` coefficients (lossy for exact kinds).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, S};
+    /// use zplane_poly::Q;
+    /// let g: Tf<S, Q> = "1/(3s + 1)".parse().unwrap();
+    /// let f = g.to_f64();
+    /// // 1/(3s + 1) = (1/3)/(s + 1/3).
+    /// assert_eq!(f.den().coeffs()[0], 1.0 / 3.0);
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> Tf<D, f64> {
         // A monic denominator stays non-zero under the conversion.
@@ -269,6 +439,14 @@ impl<D: Domain, C: FieldCoeff + ToComplex> Tf<D, C> {
 
 impl<C: FieldCoeff> Tf<Z, C> {
     /// The sample period.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.05)).unwrap();
+    /// assert_eq!(g.sample_period().exact().unwrap().to_string(), "1/20");
+    /// ```
     #[must_use]
     pub fn sample_period(&self) -> &SamplePeriod {
         self.domain.sample_period()
@@ -280,6 +458,15 @@ impl<C: FieldCoeff> Tf<S, C> {
     ///
     /// # Errors
     /// [`TfError::ZeroDenominator`] when `den` is the zero polynomial.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::Tf;
+    /// use zplane_poly::Poly;
+    /// let g = Tf::try_s(Poly::constant(1.0), Poly::from_descending([1.0, 2.0])).unwrap();
+    /// assert_eq!(g.to_string(), "1/(s + 2)");
+    /// assert!(Tf::try_s(Poly::constant(1.0), Poly::<f64>::zero()).is_err());
+    /// ```
     pub fn try_s(num: Poly<C>, den: Poly<C>) -> Result<Self, TfError> {
         Tf::try_new(num, den, S)
     }

@@ -18,6 +18,20 @@ use crate::tf::Tf;
 use zplane_poly::expr::{Expr, NumFormat};
 
 /// Options of the z^-1 form.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Digits, SciStyle, Tf, ZinvOptions, Z};
+/// use zplane_poly::Q;
+/// // Seed A-1: 7/37500 = 1.8667e-4, printed 1.867×10^-4 with four significant digits.
+/// let g = Tf::<Z, Q>::parse("7/37500 (z + 1)/(z - 1)^2", Z::new(0.0002)).unwrap();
+/// let opts = ZinvOptions {
+///     digits: Some(Digits::Significant(4)),
+///     sci: SciStyle::Times,
+///     ..ZinvOptions::default()
+/// };
+/// assert_eq!(g.zinv_with(opts).to_string(), "1.867×10^-4 z^-1 (1 + z^-1)/(1 - 2z^-1 + z^-2)");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ZinvOptions {
     /// Factor out the delay `z^-d` and the numerator's first coefficient
@@ -37,6 +51,15 @@ impl Default for ZinvOptions {
 }
 
 /// The z^-1 form as a display adapter, from [`Tf::zinv`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, Z};
+/// use zplane_poly::Q;
+/// // (z - 0.5)/(z (z - 0.25)) = z^-1 (1 - 0.5 z^-1)/(1 - 0.25 z^-1) (multiply by z^-2).
+/// let g = Tf::<Z, Q>::parse("(z - 0.5)/(z (z - 0.25))", Z::new(0.1)).unwrap();
+/// assert_eq!(g.zinv().to_string(), "z^-1 (1 - 0.5z^-1)/(1 - 0.25z^-1)");
+/// ```
 pub struct ZinvForm<'a, C> {
     tf: &'a Tf<Z, C>,
     opts: ZinvOptions,
@@ -92,6 +115,17 @@ fn body<C: FieldCoeff>(d: usize, rest: &Poly<C>) -> Expr {
 impl<C: FieldCoeff> ZinvForm<'_, C> {
     /// The form as a presentation tree: the gain before the fraction
     /// (`1.867 z^-1/(1 - z^-1)`, `\frac{K_{T} T}{J_{m}} \frac{z^{-1}}{1 - z^{-1}}`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::{expr::NumFormat, Q};
+    /// // -2/(z - 1) = -2 z^-1/(1 - z^-1).
+    /// let g = Tf::<Z, Q>::parse("-2/(z - 1)", Z::new(0.1)).unwrap();
+    /// let e = g.zinv().to_expr();
+    /// assert_eq!(e.text(&NumFormat::default()), "-2 z^-1/(1 - z^-1)");
+    /// assert_eq!(e.latex(&NumFormat::default()), "-2 \\frac{z^{-1}}{1 - z^{-1}}");
+    /// ```
     #[must_use]
     pub fn to_expr(&self) -> Expr {
         let p = split(self.tf, self.opts.factor);
@@ -136,6 +170,14 @@ impl<C: FieldCoeff> fmt::Display for ZinvForm<'_, C> {
 
 impl<'a, C: FieldCoeff> ZinvForm<'a, C> {
     /// The LaTeX form of the same view (`1.867 \frac{z^{-1}}{1 - z^{-1}}`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("1/(z - 1)", Z::new(0.1)).unwrap();
+    /// assert_eq!(g.zinv().latex().to_string(), "\\frac{z^{-1}}{1 - z^{-1}}");
+    /// ```
     #[must_use]
     pub fn latex(&self) -> ZinvForm<'a, C> {
         ZinvForm { tf: self.tf, opts: self.opts, latex: true }
@@ -164,6 +206,16 @@ impl<C: FieldCoeff> Tf<Z, C> {
     }
 
     /// The z^-1 form with the given options.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, ZinvOptions, Z};
+    /// use zplane_poly::Q;
+    /// // (2z + 1)/(z^2 - 1) times z^-2/z^-2, left whole.
+    /// let g = Tf::<Z, Q>::parse("(2z + 1)/(z^2 - 1)", Z::new(0.1)).unwrap();
+    /// let whole = ZinvOptions { factor: false, ..ZinvOptions::default() };
+    /// assert_eq!(g.zinv_with(whole).to_string(), "(2z^-1 + z^-2)/(1 - z^-2)");
+    /// ```
     #[must_use]
     pub fn zinv_with(&self, opts: ZinvOptions) -> ZinvForm<'_, C> {
         ZinvForm { tf: self, opts, latex: false }
@@ -171,6 +223,18 @@ impl<C: FieldCoeff> Tf<Z, C> {
 
     /// The numerator and denominator as polynomials in `z^-1` (variable
     /// [`Var::ZInv`]), both multiplied by `z^-N`, `N` the larger degree.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::{Q, Var};
+    /// let g = Tf::<Z, Q>::parse("(2z + 1)/(z^2 - 1)", Z::new(0.1)).unwrap();
+    /// let (num, den) = g.zinv_polys();
+    /// // Ascending in z^-1: 0 + 2 z^-1 + z^-2 over 1 + 0 z^-1 - z^-2.
+    /// assert_eq!(num.var(), Var::ZInv);
+    /// assert_eq!(num.coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>(), ["0", "2", "1"]);
+    /// assert_eq!(den.coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>(), ["1", "0", "-1"]);
+    /// ```
     #[must_use]
     pub fn zinv_polys(&self) -> (Poly<C>, Poly<C>) {
         let p = split(self, false);

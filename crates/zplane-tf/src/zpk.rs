@@ -20,6 +20,17 @@ use crate::tf::Tf;
 use zplane_poly::expr::{Expr, NumFormat};
 
 /// How conjugate pairs of roots print.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{ComplexFactors, Tf, ZpkOptions, S};
+/// use zplane_poly::Q;
+/// // s^2 + 2s + 5 = (s + 1)^2 + 4 has the roots -1 ± 2i.
+/// let h: Tf<S, Q> = "(s^2 + 2s + 5)/s^2".parse().unwrap();
+/// let pairs = ZpkOptions { complex: ComplexFactors::Pairs, ..ZpkOptions::default() };
+/// assert_eq!(h.zpk_with(pairs).unwrap().to_string(), "(s - (-1+2i))(s - (-1-2i))/s^2");
+/// assert_eq!(h.zpk().unwrap().to_string(), "(s^2 + 2s + 5)/s^2");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum ComplexFactors {
     /// As one real quadratic: `(z^2 - 0.4z + 0.2)`.
@@ -30,6 +41,16 @@ pub enum ComplexFactors {
 }
 
 /// Options of the zero-pole-gain form.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Digits, Tf, ZpkOptions, Z};
+/// use zplane_poly::Q;
+/// // 1/3 and 2/3 to two decimal places.
+/// let g = Tf::<Z, Q>::parse("(1/3)(z - 2/3)/(z - 1)", Z::new(0.1)).unwrap();
+/// let opts = ZpkOptions { digits: Some(Digits::Decimals(2)), ..ZpkOptions::default() };
+/// assert_eq!(g.zpk_with(opts).unwrap().to_string(), "0.33 (z - 0.67)/(z - 1)");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ZpkOptions {
     /// How conjugate pairs print.
@@ -40,6 +61,14 @@ pub struct ZpkOptions {
 }
 
 /// The zero-pole-gain form as a display adapter, from [`Tf::zpk`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{Tf, Z};
+/// use zplane_poly::Q;
+/// let g = Tf::<Z, Q>::parse("-3 (z + 0.5)^2/((z - 1)(z - 0.25))", Z::new(1.0)).unwrap();
+/// assert_eq!(g.zpk().unwrap().to_string(), "-3 (z + 0.5)^2/((z - 1)(z - 0.25))");
+/// ```
 pub struct ZpkForm<'a, D, C> {
     tf: &'a Tf<D, C>,
     zeros: Vec<Root>,
@@ -182,6 +211,17 @@ impl<D: Domain, C: FieldCoeff + ToComplex> fmt::Display for ZpkForm<'_, D, C> {
 
 impl<'a, D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'a, D, C> {
     /// The LaTeX form of the same view (`2.7010 \frac{z - 0.8805}{z - 1}`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("-3 (z + 0.5)^2/((z - 1)(z - 0.25))", Z::new(1.0)).unwrap();
+    /// assert_eq!(
+    ///     g.zpk().unwrap().latex().to_string(),
+    ///     "-3 \\frac{(z + 0.5)^{2}}{(z - 1)(z - 0.25)}"
+    /// );
+    /// ```
     #[must_use]
     pub fn latex(&self) -> ZpkForm<'a, D, C> {
         ZpkForm {
@@ -194,12 +234,36 @@ impl<'a, D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'a, D, C> {
     }
 
     /// The zeros the form shows.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// // A double zero at -0.5.
+    /// let g = Tf::<Z, Q>::parse("(z + 0.5)^2/((z - 1)(z - 0.25))", Z::new(1.0)).unwrap();
+    /// let form = g.zpk().unwrap();
+    /// let z = form.zeros();
+    /// assert_eq!(z.len(), 1);
+    /// assert_eq!(z[0].multiplicity, 2);
+    /// assert!((z[0].value.re + 0.5).abs() < 1e-12 && z[0].value.im == 0.0);
+    /// ```
     #[must_use]
     pub fn zeros(&self) -> &[Root] {
         &self.zeros
     }
 
     /// The poles the form shows.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// use zplane_poly::Q;
+    /// let g = Tf::<Z, Q>::parse("(z + 0.5)^2/((z - 1)(z - 0.25))", Z::new(1.0)).unwrap();
+    /// let form = g.zpk().unwrap();
+    /// let mut p: Vec<f64> = form.poles().iter().map(|r| r.value.re).collect();
+    /// p.sort_by(f64::total_cmp);
+    /// assert!((p[0] - 0.25).abs() < 1e-12 && (p[1] - 1.0).abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn poles(&self) -> &[Root] {
         &self.poles
@@ -231,6 +295,17 @@ impl<D: Domain, C: FieldCoeff + ToComplex> Tf<D, C> {
     ///
     /// # Errors
     /// As [`Tf::poles`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{ComplexFactors, Tf, ZpkOptions, Z};
+    /// use zplane_poly::Q;
+    /// // z^2 - 0.4z + 0.2 has the roots 0.2 ± 0.4i.
+    /// let g = Tf::<Z, Q>::parse("1/(z^2 - 0.4z + 0.2)", Z::new(1.0)).unwrap();
+    /// let pairs = ZpkOptions { complex: ComplexFactors::Pairs, ..ZpkOptions::default() };
+    /// assert_eq!(format!("{:.1}", g.zpk_with(pairs)?), "1/((z - (0.2+0.4i))(z - (0.2-0.4i)))");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn zpk_with(&self, opts: ZpkOptions) -> Result<ZpkForm<'_, D, C>, TfError> {
         Ok(ZpkForm { tf: self, zeros: self.zeros()?, poles: self.poles()?, opts, latex: false })
     }

@@ -54,14 +54,48 @@ use crate::tf::Tf;
 
 /// Largest power of `t` in one product (`t^20`): each power is one
 /// differentiation, and the numerators grow with it.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, RatFn, Symbol};
+/// use zplane_tf::ztrans::{ztrans, MAX_T_POWER};
+/// let t = || Symbol::new("t");
+/// let ok = parse_ratfn(&format!("t^{MAX_T_POWER}"), &["t"]).unwrap();
+/// assert!(ztrans(&ok, t(), &RatFn::symbol("T")).is_ok());
+/// let over = parse_ratfn(&format!("t^{}", MAX_T_POWER + 1), &["t"]).unwrap();
+/// assert!(ztrans(&over, t(), &RatFn::symbol("T")).unwrap_err().to_string().contains("t^21"));
+/// ```
 pub const MAX_T_POWER: u32 = 20;
 
 /// Most sine and cosine factors in one product (`sin(w t)^20`): the
 /// product-to-sum expansion doubles the terms with each.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, RatFn, Symbol};
+/// use zplane_tf::ztrans::{ztrans, MAX_TRIG_FACTORS};
+/// let f = parse_ratfn(&format!("sin(w t)^{}", MAX_TRIG_FACTORS + 1), &["t", "w"]).unwrap();
+/// let e = ztrans(&f, Symbol::new("t"), &RatFn::symbol("T")).unwrap_err();
+/// assert!(e.to_string().contains("sines and cosines"));
+/// ```
 pub const MAX_TRIG_FACTORS: u32 = 20;
 
 /// Largest multiple of a common base (`e^{βT} = r^n`, `cos nθ₀`): the
 /// atoms' powers grow with it.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratfn, RatFn, Symbol};
+/// use zplane_tf::ztrans::{ztrans, MAX_MULTIPLE};
+/// assert_eq!(MAX_MULTIPLE, 1000);
+/// // The rates 1 and 1001 share the base 1, but 1001 is above the limit;
+/// // 1 and 1000 are within it.
+/// let t = || Symbol::new("t");
+/// let over = parse_ratfn("exp(t) + exp(1001 t)", &["t"]).unwrap();
+/// assert!(ztrans(&over, t(), &RatFn::symbol("T")).is_err());
+/// let ok = parse_ratfn("exp(t) + exp(1000 t)", &["t"]).unwrap();
+/// assert!(ztrans(&ok, t(), &RatFn::symbol("T")).is_ok());
+/// ```
 pub const MAX_MULTIPLE: u32 = 1000;
 
 fn invalid(message: String) -> TfError {
@@ -402,6 +436,15 @@ pub struct ZTransform {
 impl ZTransform {
     /// The numerator in `z` (the delay included as a power of `z` in the
     /// denominator).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// // Z{t} = T z/(z - 1)^2.
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &RatFn::symbol("T")).unwrap();
+    /// assert_eq!(zt.num().to_string(), "T z");
+    /// ```
     #[must_use]
     pub fn num(&self) -> &Poly<RatFn> {
         &self.num
@@ -409,6 +452,15 @@ impl ZTransform {
 
     /// The denominator in `z`, monic: the product of [`factors`](Self::factors)
     /// times `z^delay`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &RatFn::symbol("T")).unwrap();
+    /// // (z - 1)^2 expanded.
+    /// assert_eq!(zt.den().to_string(), "z^2 - 2z + 1");
+    /// ```
     #[must_use]
     pub fn den(&self) -> &Poly<RatFn> {
         &self.den
@@ -417,12 +469,30 @@ impl ZTransform {
     /// The denominator's factors from the table (`z - 1`, `z - e^{-aT}`,
     /// `z^2 - 2 cos(T w) z + 1`) with their powers; the delay's `z^d` is not
     /// among them.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &RatFn::symbol("T")).unwrap();
+    /// let f = zt.factors();
+    /// assert_eq!(f.len(), 1);
+    /// assert_eq!((f[0].0.to_string(), f[0].1), ("z - 1".to_string(), 2));
+    /// ```
     #[must_use]
     pub fn factors(&self) -> &[(Poly<RatFn>, u32)] {
         &self.factors
     }
 
     /// The sample period (a symbol or a number).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &RatFn::symbol("T")).unwrap();
+    /// assert_eq!(zt.period(), &RatFn::symbol("T"));
+    /// ```
     #[must_use]
     pub fn period(&self) -> &RatFn {
         &self.period
@@ -447,6 +517,15 @@ impl ZTransform {
     }
 
     /// The delay in samples.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// let zt = ztrans(&RatFn::one_value(), Symbol::new("t"), &RatFn::symbol("T")).unwrap();
+    /// assert_eq!(zt.delay(), 0);
+    /// assert_eq!(zt.delayed(3).delay(), 3);
+    /// ```
     #[must_use]
     pub fn delay(&self) -> usize {
         self.delay
@@ -459,6 +538,20 @@ impl ZTransform {
     /// # Errors
     /// [`TfError::NonCausal`] cannot occur (a Z-transform is proper); the
     /// constructor's errors are passed on.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::{ztrans::ztrans, Z};
+    /// // Z{t} with T = 0.1 s: 0.1 z/(z - 1)^2.
+    /// let t = RatFn::constant(Q::new(1.into(), 10.into()));
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &t).unwrap();
+    /// let g = zt.to_tf(Z::new(0.1)).unwrap();
+    /// assert_eq!(g.num().coeff(1).as_constant(), Some(Q::new(1.into(), 10.into())));
+    /// assert_eq!(g.den().degree(), Some(2));
+    /// assert_eq!(g.sample_period().value(), 0.1);
+    /// ```
     pub fn to_tf(&self, domain: Z) -> Result<Tf<Z, RatFn>, TfError> {
         Tf::try_new(self.num.clone(), self.den.clone(), domain)
     }
@@ -506,6 +599,19 @@ impl ZTransform {
 
     /// The first `n` samples `f(0), …, f((n-1)T)` by long division of the
     /// result (exact).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// // f(t) = t sampled at T = 1/10: f(kT) = k/10.
+    /// let t = RatFn::constant(Q::new(1.into(), 10.into()));
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &t).unwrap();
+    /// let s: Vec<Q> = zt.samples(4).iter().map(|c| c.as_constant().unwrap()).collect();
+    /// let want: Vec<Q> = (0..4).map(|k| Q::new(k.into(), 10.into())).collect();
+    /// assert_eq!(s, want);
+    /// ```
     #[must_use]
     pub fn samples(&self, n: usize) -> Vec<RatFn> {
         let (a, d) = (&self.num, &self.den);
@@ -571,6 +677,14 @@ impl ZTransform {
     }
 
     /// LaTeX: `\frac{T z}{\left(z - 1\right)^{2}}`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{RatFn, Symbol};
+    /// use zplane_tf::ztrans::ztrans;
+    /// let zt = ztrans(&RatFn::symbol("t"), Symbol::new("t"), &RatFn::symbol("T")).unwrap();
+    /// assert_eq!(zt.latex(), "\\frac{T z}{\\left(z - 1\\right)^{2}}");
+    /// ```
     #[must_use]
     pub fn latex(&self) -> String {
         let num = self.num.to_latex();

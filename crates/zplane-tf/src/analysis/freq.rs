@@ -55,6 +55,16 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// A transfer function's coefficients as `f64`, ready for fast evaluation.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::FreqEval, Tf, S};
+/// // 1/(s + 1) at ω = 1: 1/(1 + j) = 0.5 - 0.5j.
+/// let f = FreqEval::new(&Tf::<S, f64>::parse("1/(s + 1)", S)?)?;
+/// let h = f.at(1.0);
+/// assert!((h.re - 0.5).abs() < 1e-15 && (h.im + 0.5).abs() < 1e-15);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct FreqEval {
     num: Vec<f64>,
@@ -79,6 +89,17 @@ impl FreqEval {
     /// # Errors
     /// [`TfError::Invalid`] for a z-domain function without a sample period
     /// (cannot happen for `Tf<Z>`) or non-real coefficients.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::FreqEval, Tf, Z};
+    /// let g = Tf::<Z, f64>::parse("0.5/(z - 0.5)", Z::new(0.1))?;
+    /// let f = FreqEval::new(&g)?;
+    /// assert_eq!(f.period(), Some(0.1));
+    /// // DC gain G(1) = 0.5/0.5 = 1.
+    /// assert!((f.at(0.0).re - 1.0).abs() < 1e-15);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn new<D: Domain, C: FieldCoeff + ToComplex>(g: &Tf<D, C>) -> Result<Self, TfError> {
         let period = if D::DC_AT_ONE {
             Some(g.period().ok_or(TfError::NoSamplePeriod)?.value())
@@ -104,6 +125,19 @@ impl FreqEval {
     }
 
     /// The point of the complex plane for the frequency `ω` (rad/s).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::FreqEval, Tf, S, Z};
+    /// use std::f64::consts::PI;
+    /// // z-plane: e^{jωT}; at ω = π/T (Nyquist) that is -1. s-plane: jω.
+    /// let z = FreqEval::new(&Tf::<Z, f64>::parse("1/z", Z::new(0.5))?)?;
+    /// let p = z.point(PI / 0.5);
+    /// assert!((p.re + 1.0).abs() < 1e-15 && p.im.abs() < 1e-15);
+    /// let s = FreqEval::new(&Tf::<S, f64>::parse("1/s", S)?)?;
+    /// assert_eq!(s.point(3.0), num_complex::Complex64::new(0.0, 3.0));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn point(&self, omega: f64) -> Complex64 {
         match self.period {
@@ -113,6 +147,15 @@ impl FreqEval {
     }
 
     /// `G` at the frequency `ω` (rad/s).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::FreqEval, Tf, S};
+    /// // 2/(s^2 + 1) at ω = 2: 2/(1 - 4) = -2/3.
+    /// let f = FreqEval::new(&Tf::<S, f64>::parse("2/(s^2 + 1)", S)?)?;
+    /// assert!((f.at(2.0).re + 2.0 / 3.0).abs() < 1e-15 && f.at(2.0).im == 0.0);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn at(&self, omega: f64) -> Complex64 {
         let x = self.point(omega);
@@ -122,6 +165,21 @@ impl FreqEval {
     /// `G` over a grid of frequencies, written into `out` (the shorter length
     /// wins). Blocks of points share one pass of Horner's rule, and grids of
     /// 16384 points or more are split over two threads.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::FreqEval, Tf, S};
+    /// use num_complex::Complex64;
+    /// // |1/(jω + 1)| = 1/sqrt(1 + ω^2).
+    /// let f = FreqEval::new(&Tf::<S, f64>::parse("1/(s + 1)", S)?)?;
+    /// let w = [0.0, 1.0, 3.0];
+    /// let mut h = [Complex64::new(0.0, 0.0); 3];
+    /// f.eval_into(&w, &mut h);
+    /// for (x, v) in w.iter().zip(&h) {
+    ///     assert!((v.norm() - 1.0 / (1.0 + x * x).sqrt()).abs() < 1e-15);
+    /// }
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn eval_into(&self, omega: &[f64], out: &mut [Complex64]) {
         super::freq_fast::eval(self, omega, out);
     }
@@ -152,6 +210,14 @@ impl FreqEval {
     }
 
     /// The sample period of a z-domain function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::FreqEval, Tf, S, Z};
+    /// assert_eq!(FreqEval::new(&Tf::<Z, f64>::parse("1/z", Z::new(0.2))?)?.period(), Some(0.2));
+    /// assert_eq!(FreqEval::new(&Tf::<S, f64>::parse("1/s", S)?)?.period(), None);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn period(&self) -> Option<f64> {
         self.period
@@ -216,6 +282,16 @@ pub fn freq_response_uniform<D: Domain, C: FieldCoeff + ToComplex>(
 }
 
 /// `n` frequencies spaced logarithmically from `lo` to `hi` (both included).
+///
+/// # Examples
+/// ```
+/// use zplane_tf::analysis::log_grid;
+/// // Three points from 1 to 100: one decade apart.
+/// let w = log_grid(1.0, 100.0, 3);
+/// assert_eq!(w.len(), 3);
+/// assert!((w[0] - 1.0).abs() < 1e-14 && (w[1] - 10.0).abs() < 1e-13 && (w[2] - 100.0).abs() < 1e-12);
+/// assert!(log_grid(1.0, 10.0, 0).is_empty());
+/// ```
 #[must_use]
 pub fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     match n {
@@ -229,12 +305,28 @@ pub fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 }
 
 /// The Nyquist frequency `π/T` in rad/s.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::analysis::freq::nyquist_frequency;
+/// // T = 0.1 s: π/T = 31.4159… rad/s.
+/// assert_eq!(nyquist_frequency(0.1), std::f64::consts::PI / 0.1);
+/// ```
 #[must_use]
 pub fn nyquist_frequency(t: f64) -> f64 {
     PI / t
 }
 
 /// The w-plane frequencies `v = (2/T) tan(ωT/2)` of a grid of `ω` below `π/T`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::analysis::freq::warped;
+/// // (2/T) tan(ωT/2) with T = 0.1: ω = 10 gives 20 tan(0.5) = 10.9260…
+/// let v = warped(&[0.0, 10.0], 0.1);
+/// assert_eq!(v[0], 0.0);
+/// assert!((v[1] - 20.0 * 0.5f64.tan()).abs() < 1e-12);
+/// ```
 #[must_use]
 pub fn warped(omega: &[f64], t: f64) -> Vec<f64> {
     omega.iter().map(|&w| crate::warp(w, t)).collect()

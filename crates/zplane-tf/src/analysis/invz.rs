@@ -29,6 +29,18 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// One term of a closed-form sequence `y(k)`, valid for `k ≥ 0`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::{inverse_z, InvzTerm, Num}, Tf, Z};
+/// use zplane_poly::Q;
+/// // z/(z - 0.5) ↔ 0.5^k (table pair): one geometric term, pole 1/2, coefficient 1.
+/// let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.5)", Z::new(1.0))?)?;
+/// let half = Num::Exact(Q::new(1.into(), 2.into()));
+/// let one = Num::Exact(Q::from_integer(1.into()));
+/// assert_eq!(y.terms(), [InvzTerm::Geometric { pole: half, coeffs: vec![one] }]);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum InvzTerm {
@@ -63,6 +75,16 @@ pub enum InvzTerm {
 
 impl InvzTerm {
     /// The term's value at sample `k`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// // z/(z^2 + 1) ↔ sin(kπ/2): 0, 1, 0, -1, … (table pair).
+    /// let y = inverse_z(&Tf::<Z, f64>::parse("z/(z^2 + 1)", Z::new(1.0))?)?;
+    /// let t = &y.terms()[0];
+    /// assert!((t.eval(1) - 1.0).abs() < 1e-12 && (t.eval(3) + 1.0).abs() < 1e-12);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn eval(&self, k: usize) -> f64 {
         let kf = k as f64;
@@ -90,6 +112,16 @@ impl InvzTerm {
     }
 
     /// The term's exact value at sample `k`, when the term is exact.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // z/(z - 0.5) ↔ 0.5^k: 1/8 at k = 3.
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.5)", Z::new(1.0))?)?;
+    /// assert_eq!(y.terms()[0].eval_exact(3), Some(Q::new(1.into(), 8.into())));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn eval_exact(&self, k: usize) -> Option<Q> {
         match self {
@@ -111,6 +143,18 @@ impl InvzTerm {
     }
 
     /// Whether the term is exact.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// let exact = inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.5)", Z::new(1.0))?)?;
+    /// assert!(exact.terms()[0].is_exact());
+    /// // A conjugate pair is an oscillation, numeric.
+    /// let osc = inverse_z(&Tf::<Z, Q>::parse("z/(z^2 + 1)", Z::new(1.0))?)?;
+    /// assert!(!osc.terms()[0].is_exact());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn is_exact(&self) -> bool {
         match self {
@@ -176,12 +220,40 @@ pub struct InverseZ {
 
 impl InverseZ {
     /// The terms, real poles first (descending), then conjugate pairs, then impulses.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::{inverse_z, InvzTerm, Num}, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // 0.1z/((z - 1)(z - 0.9)) ↔ 1 - 0.9^k: the pole 1 first, then 0.9.
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?)?;
+    /// let poles: Vec<f64> = y
+    ///     .terms()
+    ///     .iter()
+    ///     .map(|t| match t {
+    ///         InvzTerm::Geometric { pole, .. } => pole.to_f64(),
+    ///         _ => f64::NAN,
+    ///     })
+    ///     .collect();
+    /// assert_eq!(poles, [1.0, 0.9]);
+    /// # let _ = Num::Float(0.0);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn terms(&self) -> &[InvzTerm] {
         &self.terms
     }
 
     /// Whether every term is exact.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// assert!(inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.5)", Z::new(1.0))?)?.is_exact());
+    /// assert!(!inverse_z(&Tf::<Z, f64>::parse("z/(z^2 + 1)", Z::new(1.0))?)?.is_exact());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn is_exact(&self) -> bool {
         self.terms.iter().all(InvzTerm::is_exact)
@@ -190,6 +262,15 @@ impl InverseZ {
     /// `y(k)` as `f64`: the sum of the terms, except within the impulses'
     /// delays of a numeric closed form, where the long division's value is
     /// returned (the terms cancel there; they are equal in exact arithmetic).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// // 1 - 0.9^k at k = 2: 1 - 0.81 = 0.19.
+    /// let y = inverse_z(&Tf::<Z, f64>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?)?;
+    /// assert!((y.eval(2) - 0.19).abs() < 1e-15);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn eval(&self, k: usize) -> f64 {
         match self.head.get(k) {
@@ -199,12 +280,31 @@ impl InverseZ {
     }
 
     /// `y(k)` exactly, when every term is exact.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // 1 - 0.9^3 = 1 - 729/1000 = 271/1000.
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?)?;
+    /// assert_eq!(y.eval_exact(3), Some(Q::new(271.into(), 1000.into())));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn eval_exact(&self, k: usize) -> Option<Q> {
         self.terms.iter().try_fold(Q::zero(), |acc, t| Some(acc + t.eval_exact(k)?))
     }
 
     /// `y(0), …, y(n-1)` as `f64`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// // z/(z - 0.5) ↔ 0.5^k: 1, 0.5, 0.25.
+    /// let y = inverse_z(&Tf::<Z, f64>::parse("z/(z - 0.5)", Z::new(1.0))?)?;
+    /// assert_eq!(y.samples(3), [1.0, 0.5, 0.25]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn samples(&self, n: usize) -> Vec<f64> {
         (0..n).map(|k| self.eval(k)).collect()
@@ -212,12 +312,30 @@ impl InverseZ {
 
     /// The right-hand side alone (`1 - 0.9^k`), with `digits` significant
     /// digits for floats.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// // z/(z - 1/3) ↔ (1/3)^k, here with a float pole at three significant digits.
+    /// let y = inverse_z(&Tf::<Z, f64>::parse("z/(z - 0.3333333333)", Z::new(1.0))?)?;
+    /// assert_eq!(y.expr(3), "0.333^k");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn expr(&self, digits: usize) -> String {
         self.text(digits, false)
     }
 
     /// LaTeX: `y(k) = 1 - 0.9^{k}`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?)?;
+    /// assert_eq!(y.latex().to_string(), "y(k) = 1 - 0.9^{k}");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn latex(&self) -> InvzLatex<'_> {
         InvzLatex(self)
@@ -239,6 +357,15 @@ impl fmt::Display for InverseZ {
 }
 
 /// LaTeX display adapter of an [`InverseZ`] (see [`InverseZ::latex`]).
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::inverse_z, Tf, Z};
+/// // Precision: significant digits of floats (1/3 = 0.3333…).
+/// let y = inverse_z(&Tf::<Z, f64>::parse("z/(z - 0.3333333333)", Z::new(1.0))?)?;
+/// assert_eq!(format!("{:.2}", y.latex()), "y(k) = 0.33^{k}");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct InvzLatex<'a>(&'a InverseZ);
 
@@ -558,6 +685,18 @@ pub fn step_transform<C: FieldCoeff>(g: &Tf<Z, C>) -> Result<Tf<Z, C>, TfError> 
 ///
 /// # Errors
 /// As [`step_transform`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::invz::{inverse_z, ramp_transform}, Tf, Z};
+/// use zplane_poly::Q;
+/// // G = 1, T = 0.1: R(z) = 0.1z/(z - 1)^2 ↔ r(kT) = 0.1k.
+/// let t = Q::new(1.into(), 10.into());
+/// let r = ramp_transform(&Tf::<Z, Q>::one(Z::new(0.1)), t)?;
+/// assert_eq!(r.to_string(), "0.1z/(z^2 - 2z + 1)");
+/// assert_eq!(inverse_z(&r)?.expr(6), "0.1k");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn ramp_transform<C: FieldCoeff>(g: &Tf<Z, C>, t: C) -> Result<Tf<Z, C>, TfError> {
     let zm1 = Poly::from_ascending(vec![-C::one(), C::one()]);
     let r = Tf::try_new(Poly::monomial(t, 1), &zm1 * &zm1, g.domain().clone())?;

@@ -26,6 +26,18 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// One term of a symbolic closed-form sequence, valid for `k ≥ 0`.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::{parse_ratio_sym, RatFn};
+/// use zplane_tf::{analysis::invz_sym::{inverse_z_sym, SymInvzTerm}, Tf, Z};
+/// // z/(z - a) ↔ a^k (table pair): one geometric term, pole a, coefficient 1.
+/// let r = parse_ratio_sym("z/(z - a)", &["a"]).unwrap();
+/// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+/// let want = SymInvzTerm::Geometric { pole: RatFn::symbol("a"), coeffs: vec![RatFn::one_value()] };
+/// assert_eq!(y.terms(), [want]);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum SymInvzTerm {
@@ -347,6 +359,25 @@ pub struct SymInverseZ {
 impl SymInverseZ {
     /// The terms: constant poles first (descending), then symbolic poles,
     /// then impulses.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::{parse_ratio_sym, RatFn};
+    /// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::{inverse_z_sym, SymInvzTerm}, Tf, Z};
+    /// // 1 - (1 - T)^k: the constant pole 1 first, then the pole 1 - T.
+    /// let r = parse_ratio_sym("T/(z - (1 - T))", &["T"]).unwrap();
+    /// let y = inverse_z_sym(&step_transform(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?)?;
+    /// let poles: Vec<String> = y
+    ///     .terms()
+    ///     .iter()
+    ///     .map(|t| match t {
+    ///         SymInvzTerm::Geometric { pole, .. } => pole.to_string(),
+    ///         _ => String::new(),
+    ///     })
+    ///     .collect();
+    /// assert_eq!(poles, ["1", &(RatFn::one_value() - RatFn::symbol("T")).to_string()]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn terms(&self) -> &[SymInvzTerm] {
         &self.terms
@@ -357,6 +388,21 @@ impl SymInverseZ {
     /// # Errors
     /// [`TfError::Invalid`] when a parameter has no value or a coefficient
     /// has a pole at the given values.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::collections::HashMap;
+    /// use zplane_poly::Q;
+    /// use zplane_sym::{parse_ratio_sym, Symbol};
+    /// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// // y(k) = 1 - (1 - T)^k at T = 1/10, k = 2: 1 - 81/100 = 19/100.
+    /// let r = parse_ratio_sym("T/(z - (1 - T))", &["T"]).unwrap();
+    /// let y = inverse_z_sym(&step_transform(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?)?;
+    /// let v = HashMap::from([(Symbol::new("T"), Q::new(1.into(), 10.into()))]);
+    /// assert_eq!(y.eval_q(2, &v)?, Q::new(19.into(), 100.into()));
+    /// assert!(y.eval_q(2, &HashMap::new()).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn eval_q(&self, k: usize, values: &HashMap<Symbol, Q>) -> Result<Q, TfError> {
         let ev = |r: &RatFn| {
             r.eval_q(values).map_err(|e| TfError::Invalid {
@@ -454,12 +500,32 @@ impl SymInverseZ {
     }
 
     /// The right-hand side alone: `1 - (1 - T)^k`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// let r = parse_ratio_sym("T/(z - (1 - T))", &["T"]).unwrap();
+    /// let y = inverse_z_sym(&step_transform(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?)?;
+    /// assert_eq!(y.expr(), "1 - (1 - T)^k");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn expr(&self) -> String {
         self.text(false)
     }
 
     /// LaTeX: `y(k) = 1 - (1 - T)^{k}`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// let r = parse_ratio_sym("T/(z - (1 - T))", &["T"]).unwrap();
+    /// let y = inverse_z_sym(&step_transform(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?)?;
+    /// assert_eq!(y.latex(), "y(k) = 1 - (1 - T)^{k}");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn latex(&self) -> String {
         format!("y(k) = {}", self.text(true))

@@ -30,6 +30,14 @@ pub enum Num {
 
 impl Num {
     /// The value as `f64` (lossy for exact values).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::Num;
+    /// use zplane_poly::Q;
+    /// assert_eq!(Num::Exact(Q::new(1.into(), 4.into())).to_f64(), 0.25);
+    /// assert_eq!(Num::Float(0.9).to_f64(), 0.9);
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> f64 {
         match self {
@@ -39,6 +47,15 @@ impl Num {
     }
 
     /// The exact value, if exact.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::Num;
+    /// use zplane_poly::Q;
+    /// let q = Q::new(2.into(), 3.into());
+    /// assert_eq!(Num::Exact(q.clone()).as_exact(), Some(&q));
+    /// assert_eq!(Num::Float(0.5).as_exact(), None);
+    /// ```
     #[must_use]
     pub fn as_exact(&self) -> Option<&Q> {
         match self {
@@ -48,6 +65,14 @@ impl Num {
     }
 
     /// Whether this is an exact value.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::Num;
+    /// use zplane_poly::Q;
+    /// assert!(Num::Exact(Q::from_integer(3.into())).is_exact());
+    /// assert!(!Num::Float(3.0).is_exact());
+    /// ```
     #[must_use]
     pub fn is_exact(&self) -> bool {
         matches!(self, Num::Exact(_))

@@ -21,6 +21,20 @@ use crate::tf::Tf;
 ///
 /// # Errors
 /// [`TfError::NonCausal`] when `deg num > deg den`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::response::difference_coeffs, Tf, Z};
+/// // (0.5z + 0.2)/(2z^2 - z): divided by the leading 2 and by z^2,
+/// // (0.25z^-1 + 0.1z^-2)/(1 - 0.5z^-1).
+/// let g = Tf::<Z, f64>::parse("(0.5z + 0.2)/(2z^2 - z)", Z::new(0.1))?;
+/// let (b, a) = difference_coeffs(&g)?;
+/// assert_eq!(b, [0.0, 0.25, 0.1]);
+/// assert_eq!(a, [1.0, -0.5, 0.0]);
+/// // z^2/(z - 1) is not causal.
+/// assert!(difference_coeffs(&Tf::<Z, f64>::parse("z^2/(z - 1)", Z::new(0.1))?).is_err());
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn difference_coeffs<C: FieldCoeff + ToComplex>(
     g: &Tf<Z, C>,
 ) -> Result<(Vec<f64>, Vec<f64>), TfError> {
@@ -60,6 +74,17 @@ impl Filter {
     ///
     /// # Errors
     /// [`TfError::NonCausal`] for an improper function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::response::Filter, Tf, Z};
+    /// // y(k) = u(k - 1): a one-sample delay.
+    /// let mut f = Filter::new(&Tf::<Z, f64>::parse("1/z", Z::new(1.0))?)?;
+    /// let mut y = [0.0; 3];
+    /// f.run(&[1.0, 2.0, 3.0], &mut y);
+    /// assert_eq!(y, [0.0, 1.0, 2.0]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn new<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>) -> Result<Self, TfError> {
         let (b, a) = difference_coeffs(g)?;
         let n = a.len() - 1;
@@ -71,6 +96,18 @@ impl Filter {
     ///
     /// # Errors
     /// [`TfError::NonCausal`] for an improper function.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::response::Filter, Tf, Z};
+    /// // y(k) = 0.5 y(k-1) + 0.5 u(k-1) with y(-1) = 2, u = 0: y(0) = 1, y(1) = 0.5.
+    /// let g = Tf::<Z, f64>::parse("0.5/(z - 0.5)", Z::new(1.0))?;
+    /// let mut f = Filter::with_initial(&g, &[2.0], &[])?;
+    /// let mut y = [0.0; 3];
+    /// f.run(&[0.0; 3], &mut y);
+    /// assert_eq!(y, [1.0, 0.5, 0.25]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn with_initial<C: FieldCoeff + ToComplex>(
         g: &Tf<Z, C>,
         y_past: &[f64],
@@ -92,12 +129,32 @@ impl Filter {
     }
 
     /// The order `n` (length of the state).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::response::Filter, Tf, Z};
+    /// let g = Tf::<Z, f64>::parse("1/(z^2 - 0.5z + 0.06)", Z::new(1.0))?;
+    /// assert_eq!(Filter::new(&g)?.order(), 2);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn order(&self) -> usize {
         self.state.len()
     }
 
     /// Runs over `u`, writing `y` (the shorter length wins), keeping the state.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::response::Filter, Tf, Z};
+    /// // The state carries over between calls: y(k) = 0.5 y(k-1) + u(k), fed 1, 0, 0, 0.
+    /// let mut f = Filter::new(&Tf::<Z, f64>::parse("z/(z - 0.5)", Z::new(1.0))?)?;
+    /// let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+    /// f.run(&[1.0, 0.0], &mut a);
+    /// f.run(&[0.0, 0.0], &mut b);
+    /// assert_eq!((a, b), ([1.0, 0.5], [0.25, 0.125]));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn run(&mut self, u: &[f64], y: &mut [f64]) {
         let n = self.state.len();
         let (b, a, s) = (&self.b, &self.a, &mut self.state);
@@ -264,6 +321,15 @@ pub fn impulse<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<
 ///
 /// # Errors
 /// [`TfError::NonCausal`] for an improper function.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::ramp, Tf, Z};
+/// // G = 1/z delays the ramp kT by one sample: (k - 1)T, T = 0.5.
+/// let y = ramp(&Tf::<Z, f64>::parse("1/z", Z::new(0.5))?, 4)?;
+/// assert_eq!(y, [0.0, 0.0, 0.5, 1.0]);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub fn ramp<C: FieldCoeff + ToComplex>(g: &Tf<Z, C>, n: usize) -> Result<Vec<f64>, TfError> {
     let t = g.sample_period().value();
     let u: Vec<f64> = (0..n).map(|k| k as f64 * t).collect();
@@ -335,16 +401,43 @@ pub struct StepInfo {
 
 impl StepInfo {
     /// Peak time in seconds.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::{step_info_of, StepInfoOptions};
+    /// // The peak 1.2 at k = 2, T = 0.5 s: 1 s.
+    /// let s = step_info_of(&[0.0, 0.5, 1.2, 1.0], 1.0, 0.5, StepInfoOptions::default());
+    /// assert_eq!(s.peak_time(), 1.0);
+    /// ```
     #[must_use]
     pub fn peak_time(&self) -> f64 {
         self.peak_sample as f64 * self.period
     }
     /// Rise time in seconds.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::{step_info_of, StepInfoOptions};
+    /// // 10 % first reached at k = 1, 90 % at k = 2: one sample, 0.5 s.
+    /// let s = step_info_of(&[0.0, 0.5, 1.2, 1.0], 1.0, 0.5, StepInfoOptions::default());
+    /// assert_eq!(s.rise_time(), Some(0.5));
+    /// ```
     #[must_use]
     pub fn rise_time(&self) -> Option<f64> {
         self.rise_samples.map(|k| k as f64 * self.period)
     }
     /// Settling time in seconds.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::{step_info_of, StepInfoOptions};
+    /// // |y - 1| ≥ 0.02 last at k = 2, so settled from k = 3: 1.5 s.
+    /// let s = step_info_of(&[0.0, 0.5, 1.2, 1.0, 1.0], 1.0, 0.5, StepInfoOptions::default());
+    /// assert_eq!(s.settling_time(), Some(1.5));
+    /// // Still outside the band at the end: no settling time.
+    /// let s = step_info_of(&[0.0, 0.5, 1.2], 1.0, 0.5, StepInfoOptions::default());
+    /// assert_eq!(s.settling_time(), None);
+    /// ```
     #[must_use]
     pub fn settling_time(&self) -> Option<f64> {
         self.settling_sample.map(|k| k as f64 * self.period)
@@ -395,6 +488,16 @@ pub fn step_info<C: FieldCoeff + ToComplex + Approx + 'static>(
 }
 
 /// The figures of merit of a given step response `y` with steady state `yinf`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::analysis::{step_info_of, StepInfoOptions};
+/// // Peak 1.2 at k = 2 over the steady state 1: 20 % overshoot.
+/// let s = step_info_of(&[0.0, 0.5, 1.2, 1.0, 1.0], 1.0, 0.5, StepInfoOptions::default());
+/// assert_eq!((s.peak, s.peak_sample), (1.2, 2));
+/// assert!((s.overshoot - 20.0).abs() < 1e-12);
+/// assert_eq!((s.rise_samples, s.settling_sample), (Some(1), Some(3)));
+/// ```
 #[must_use]
 pub fn step_info_of(y: &[f64], yinf: f64, period: f64, opts: StepInfoOptions) -> StepInfo {
     let sgn = yinf.signum();

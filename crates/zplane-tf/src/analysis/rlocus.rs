@@ -34,6 +34,19 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// Whether a point where `dK/dz = 0` is a break-away or a break-in point.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::{root_locus, BreakKind}, Tf, Z};
+/// use zplane_poly::Q;
+/// // z/((z - 1)(z - 0.25)): B(z) = N'D - N D' = 0.25 - z^2, break points ±0.5
+/// // (by hand): away from the real axis between the poles, back in at -0.5.
+/// let rl = root_locus(&Tf::<Z, Q>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?)?;
+/// let kind = |x: f64| rl.breakpoints.iter().find(|b| b.at.point.re == x).unwrap().kind;
+/// assert_eq!(kind(0.5), BreakKind::BreakAway);
+/// assert_eq!(kind(-0.5), BreakKind::BreakIn);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum BreakKind {
@@ -46,6 +59,18 @@ pub enum BreakKind {
 }
 
 /// A point of the locus with its gain.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::{root_locus, Num}, Tf, Z};
+/// use zplane_poly::Q;
+/// // At z = 0.5: K = -D/N = -(0.5 - 1)(0.5 - 0.25)/0.5 = 1/4, exactly.
+/// let rl = root_locus(&Tf::<Z, Q>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?)?;
+/// let p = &rl.breakpoints.iter().find(|b| b.at.point.re > 0.0).unwrap().at;
+/// assert_eq!(p.exact, Some(Q::new(1.into(), 2.into())));
+/// assert_eq!(p.gain, Num::Exact(Q::new(1.into(), 4.into())));
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct LocusPoint {
     /// The point of the z-plane.
@@ -72,6 +97,18 @@ pub struct LocusPoint {
 }
 
 /// A break-away or break-in point.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::{root_locus, BreakKind}, Tf, Z};
+/// use zplane_poly::Q;
+/// // At z = -0.5: K = -(-1.5)(-0.75)/(-0.5) = 9/4, a break-in point.
+/// let rl = root_locus(&Tf::<Z, Q>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?)?;
+/// let b = rl.breakpoints.iter().find(|b| b.at.point.re < 0.0).unwrap();
+/// assert_eq!(b.kind, BreakKind::BreakIn);
+/// assert_eq!(b.at.gain.to_string(), "2.25");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct BreakPoint {
     /// Where and at which gain.
@@ -81,6 +118,20 @@ pub struct BreakPoint {
 }
 
 /// Departure angles at a pole or arrival angles at a zero.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::root_locus, Tf, Z};
+/// use zplane_poly::Q;
+/// // Departure angle = 180° + Σ∠(p - zeros) - Σ∠(p - other poles): at the pole 1,
+/// // 180° + 0° - 0° = 180°; at 0.25, 180° + 0° - 180° = 0° (by hand).
+/// let rl = root_locus(&Tf::<Z, Q>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?)?;
+/// let at = |x: f64| rl.departures.iter().find(|d| (d.point.re - x).abs() < 1e-12).unwrap();
+/// assert_eq!(at(1.0).multiplicity, 1);
+/// assert!((at(1.0).angles_deg[0] - 180.0).abs() < 1e-9);
+/// assert!(at(0.25).angles_deg[0].abs() < 1e-9);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct LocusAngles {
     /// The pole or zero.
@@ -645,6 +696,17 @@ fn exact_crossing_gain<C: FieldCoeff + 'static>(
 }
 
 /// Options of [`trace`].
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::rlocus::{trace, TraceOptions}, Tf, Z};
+/// // Traced up to K = 1: the last gain is 1.
+/// let l = Tf::<Z, f64>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?;
+/// let t = trace(&l, TraceOptions { k_max: Some(1.0), ..TraceOptions::default() })?;
+/// assert_eq!(t.gains.last(), Some(&1.0));
+/// assert!(t.gains.windows(2).all(|w| w[0] < w[1]));
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TraceOptions {
     /// Largest gain traced; `None`: ten times the largest crossing or break
@@ -664,6 +726,21 @@ impl Default for TraceOptions {
 }
 
 /// Traced branches: `branches[b][i]` is a root of `D + gains[i] N`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::rlocus::{trace, TraceOptions}, Tf, Z};
+/// // At K = 1 the closed loop is z^2 - 0.25z + 0.25, whose complex roots have
+/// // |z|^2 = 0.25 (their product), so both branches end on |z| = 0.5.
+/// let l = Tf::<Z, f64>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?;
+/// let t = trace(&l, TraceOptions { k_max: Some(1.0), ..TraceOptions::default() })?;
+/// assert_eq!(t.branches.len(), 2);
+/// for b in &t.branches {
+///     assert_eq!(b.len(), t.gains.len());
+///     assert!((b.last().unwrap().norm() - 0.5).abs() < 1e-12);
+/// }
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trace {
     /// The gains, increasing from 0.
@@ -775,6 +852,17 @@ pub fn trace<C: FieldCoeff + ToComplex + Approx + 'static>(
 
 impl<C: FieldCoeff> RootLocus<C> {
     /// The smallest positive gain at which the locus meets the unit circle.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::root_locus, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // z^2 + (K - 1.25)z + 0.25 has P(-1) = 2.5 - K: the locus leaves the circle
+    /// // at z = -1 for K = 2.5 (Jury, by hand).
+    /// let rl = root_locus(&Tf::<Z, Q>::parse("z/((z - 1)(z - 0.25))", Z::new(1.0))?)?;
+    /// assert_eq!(rl.critical_gain().unwrap().to_string(), "2.5");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn critical_gain(&self) -> Option<&Num> {
         self.crossings.first().map(|c| &c.gain)

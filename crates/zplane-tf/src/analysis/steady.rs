@@ -25,6 +25,18 @@ use crate::error::TfError;
 use crate::tf::Tf;
 
 /// The limit of `y(k)` as `k → ∞`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::{final_value, FinalValue, Num}, Tf, Z};
+/// use zplane_poly::Q;
+/// let y = |s: &str| final_value(&Tf::<Z, Q>::parse(s, Z::new(1.0)).unwrap()).unwrap();
+/// // The step response of 0.5/(z - 0.5): lim (z - 1)Y(z) = G(1) = 1 (final value theorem).
+/// assert_eq!(y("0.5z/((z - 1)(z - 0.5))"), FinalValue::Value(Num::Exact(Q::from_integer(1.into()))));
+/// // 2^k grows; (-1)^k keeps alternating.
+/// assert_eq!(y("z/(z - 2)"), FinalValue::Unbounded);
+/// assert_eq!(y("z/(z + 1)"), FinalValue::Oscillates);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum FinalValue {
@@ -153,6 +165,18 @@ pub fn final_value<C: FieldCoeff + ToComplex + Approx + 'static>(
 }
 
 /// An error constant or steady-state error: finite or infinite.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::{steady_state_error, Limit, Num}, Tf, Z};
+/// use zplane_poly::Q;
+/// // Type 0: K_p = G(1) = 0.5/0.5 = 1, step error 1/(1 + 1) = 1/2, ramp error ∞.
+/// let e = steady_state_error(&Tf::<Z, Q>::parse("0.5/(z - 0.5)", Z::new(0.1))?)?;
+/// assert_eq!(e.step, Limit::Finite(Num::Exact(Q::new(1.into(), 2.into()))));
+/// assert_eq!(e.ramp, Limit::Infinite);
+/// assert_eq!(e.ramp.to_string(), "∞");
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum Limit {
     /// A finite value (exact for exact input and an exact sample period).
@@ -172,6 +196,16 @@ impl fmt::Display for Limit {
 
 impl Limit {
     /// The value as `f64` (`f64::INFINITY` for [`Limit::Infinite`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::steady_state_error, Tf, Z};
+    /// use zplane_poly::Q;
+    /// let e = steady_state_error(&Tf::<Z, Q>::parse("0.5/(z - 0.5)", Z::new(0.1))?)?;
+    /// assert_eq!(e.step.to_f64(), 0.5);
+    /// assert_eq!(e.ramp.to_f64(), f64::INFINITY);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> f64 {
         match self {
@@ -201,6 +235,21 @@ impl Limit {
 
 /// The error constants and steady-state errors of the unity-feedback loop
 /// around the open loop `G(z)`.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{analysis::steady_state_error, Tf, Z};
+/// use zplane_poly::Q;
+/// // Type 2: (z - 0.5)/(z - 1)^2 with T = 0.5 has K_a = lim (z - 1)^2 G/T^2
+/// // = 0.5/0.25 = 2, so the parabola error is 1/2; K_p = K_v = ∞. The closed
+/// // loop z^2 - z + 0.5 is stable (|z|^2 = 0.5).
+/// let g = Tf::<Z, Q>::parse("(z - 0.5)/(z - 1)^2", Z::new(0.5))?;
+/// let e = steady_state_error(&g)?;
+/// assert_eq!(e.system_type, 2);
+/// assert_eq!((e.kp.to_string(), e.kv.to_string()), ("∞".to_string(), "∞".to_string()));
+/// assert_eq!((e.ka.to_string(), e.parabola.to_string()), ("2".to_string(), "0.5".to_string()));
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteadyState {
     /// The system type: poles of `G` at `z = 1`.
