@@ -54,7 +54,9 @@ impl BodeDomain for W {}
 /// use zplane_poly::Q;
 /// // 2/(s + 4) = 0.5/(1 + s/4) = 0.5/(1 + 0.25s).
 /// let g: Tf<S, Q> = "2/(s + 4)".parse().unwrap();
-/// let with = |style| g.bode_form_with(BodeOptions { style, ..Default::default() }).unwrap().to_string();
+/// let with = |style| {
+///     g.bode_form_with(BodeOptions { style, ..Default::default() }).unwrap().to_string()
+/// };
 /// assert_eq!(with(BodeStyle::Corner), "0.5/(s/4 + 1)");
 /// assert_eq!(with(BodeStyle::UnitFirst), "0.5/(1 + s/4)");
 /// assert_eq!(with(BodeStyle::TimeConstant), "0.5/(1 + 0.25s)");

@@ -200,7 +200,8 @@ impl PeriodChoice {
     /// use zplane_tf::period::{choose_period, PeriodOptions, PeriodRule};
     /// use zplane_tf::{Tf, S};
     /// let g: Tf<S> = Tf::parse("1/s", S).unwrap();
-    /// let (rule, t) = choose_period(&g, &PeriodOptions::default()).unwrap().recommended().unwrap();
+    /// let c = choose_period(&g, &PeriodOptions::default()).unwrap();
+    /// let (rule, t) = c.recommended().unwrap();
     /// assert_eq!(rule, PeriodRule::Bandwidth);
     /// assert!((t - std::f64::consts::PI / 10.0).abs() < 1e-9);
     /// ```

@@ -232,8 +232,11 @@ impl<C: FieldCoeff> Tf<Z, C> {
     /// let (num, den) = g.zinv_polys();
     /// // Ascending in z^-1: 0 + 2 z^-1 + z^-2 over 1 + 0 z^-1 - z^-2.
     /// assert_eq!(num.var(), Var::ZInv);
-    /// assert_eq!(num.coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>(), ["0", "2", "1"]);
-    /// assert_eq!(den.coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>(), ["1", "0", "-1"]);
+    /// let text = |p: &zplane_poly::Poly<Q>| -> Vec<String> {
+    ///     p.coeffs().iter().map(|c| c.to_string()).collect()
+    /// };
+    /// assert_eq!(text(&num), ["0", "2", "1"]);
+    /// assert_eq!(text(&den), ["1", "0", "-1"]);
     /// ```
     #[must_use]
     pub fn zinv_polys(&self) -> (Poly<C>, Poly<C>) {

@@ -1,7 +1,8 @@
 //! `Display` for the analysis results: margins, step figures of merit and the
 //! root locus, in short textbook-like lines.
 //!
-//! Numbers print with the analysis' number formatter (the one [`Num`] uses):
+//! Numbers print in the analysis' style of the one number formatter,
+//! [`zplane_poly::expr::format_real`] (the style [`Num`] uses):
 //! exact values exactly (decimals where finite, `p/q` otherwise), floats with
 //! six significant digits, or as many as the formatter's precision asks
 //! (`format!("{m:.4}")`). Frequencies are in rad/s, angles in degrees, times

@@ -289,7 +289,9 @@ pub fn freq_response_uniform<D: Domain, C: FieldCoeff + ToComplex>(
 /// // Three points from 1 to 100: one decade apart.
 /// let w = log_grid(1.0, 100.0, 3);
 /// assert_eq!(w.len(), 3);
-/// assert!((w[0] - 1.0).abs() < 1e-14 && (w[1] - 10.0).abs() < 1e-13 && (w[2] - 100.0).abs() < 1e-12);
+/// for (got, want) in w.iter().zip([1.0, 10.0, 100.0]) {
+///     assert!((got - want).abs() < 1e-14 * want);
+/// }
 /// assert!(log_grid(1.0, 10.0, 0).is_empty());
 /// ```
 #[must_use]

@@ -34,7 +34,8 @@ use crate::tf::Tf;
 /// // z/(z - a) ↔ a^k (table pair): one geometric term, pole a, coefficient 1.
 /// let r = parse_ratio_sym("z/(z - a)", &["a"]).unwrap();
 /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
-/// let want = SymInvzTerm::Geometric { pole: RatFn::symbol("a"), coeffs: vec![RatFn::one_value()] };
+/// let one = vec![RatFn::one_value()];
+/// let want = SymInvzTerm::Geometric { pole: RatFn::symbol("a"), coeffs: one };
 /// assert_eq!(y.terms(), [want]);
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
@@ -363,7 +364,8 @@ impl SymInverseZ {
     /// # Examples
     /// ```
     /// use zplane_sym::{parse_ratio_sym, RatFn};
-    /// use zplane_tf::{analysis::invz::step_transform, analysis::invz_sym::{inverse_z_sym, SymInvzTerm}, Tf, Z};
+    /// use zplane_tf::analysis::{invz::step_transform, invz_sym::{inverse_z_sym, SymInvzTerm}};
+    /// use zplane_tf::{Tf, Z};
     /// // 1 - (1 - T)^k: the constant pole 1 first, then the pole 1 - T.
     /// let r = parse_ratio_sym("T/(z - (1 - T))", &["T"]).unwrap();
     /// let y = inverse_z_sym(&step_transform(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?)?;

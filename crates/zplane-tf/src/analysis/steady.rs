@@ -32,7 +32,8 @@ use crate::tf::Tf;
 /// use zplane_poly::Q;
 /// let y = |s: &str| final_value(&Tf::<Z, Q>::parse(s, Z::new(1.0)).unwrap()).unwrap();
 /// // The step response of 0.5/(z - 0.5): lim (z - 1)Y(z) = G(1) = 1 (final value theorem).
-/// assert_eq!(y("0.5z/((z - 1)(z - 0.5))"), FinalValue::Value(Num::Exact(Q::from_integer(1.into()))));
+/// let one = Num::Exact(Q::from_integer(1.into()));
+/// assert_eq!(y("0.5z/((z - 1)(z - 0.5))"), FinalValue::Value(one));
 /// // 2^k grows; (-1)^k keeps alternating.
 /// assert_eq!(y("z/(z - 2)"), FinalValue::Unbounded);
 /// assert_eq!(y("z/(z + 1)"), FinalValue::Oscillates);
