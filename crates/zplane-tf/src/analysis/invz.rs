@@ -223,7 +223,7 @@ impl InverseZ {
     ///
     /// # Examples
     /// ```
-    /// use zplane_tf::{analysis::{inverse_z, InvzTerm, Num}, Tf, Z};
+    /// use zplane_tf::{analysis::{inverse_z, InvzTerm}, Tf, Z};
     /// use zplane_poly::Q;
     /// // 0.1z/((z - 1)(z - 0.9)) ↔ 1 - 0.9^k: the pole 1 first, then 0.9.
     /// let y = inverse_z(&Tf::<Z, Q>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?)?;
@@ -236,7 +236,6 @@ impl InverseZ {
     ///     })
     ///     .collect();
     /// assert_eq!(poles, [1.0, 0.9]);
-    /// # let _ = Num::Float(0.0);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     #[must_use]
