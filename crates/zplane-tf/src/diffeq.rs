@@ -22,6 +22,8 @@ use crate::error::TfError;
 use crate::numfmt::{self, Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
 
+mod to_expr;
+
 /// A linear constant-coefficient difference equation
 /// `y(k) + a1 y(k-1) + … + an y(k-n) = b0 u(k) + … + bn u(k-n)`.
 #[derive(Debug, Clone, PartialEq)]

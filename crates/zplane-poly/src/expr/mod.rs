@@ -63,6 +63,18 @@ use std::fmt;
 pub use number::{Digits, NumFormat, Number, RealText, SciStyle, format_real};
 pub use symbol::{symbol_latex, symbol_mathml};
 
+/// `s` escaped for XML text and attribute values (`&`, `<`, `>`, `"`), as
+/// the MathML renderer writes names and words; for pages that embed the
+/// MathML.
+///
+/// ```
+/// assert_eq!(zplane_poly::expr::escape_xml("a < b & \"c\""), "a &lt; b &amp; &quot;c&quot;");
+/// ```
+#[must_use]
+pub fn escape_xml(s: &str) -> String {
+    render::escape(s)
+}
+
 use crate::coeff::Q;
 
 /// A node of the presentation tree.
@@ -103,9 +115,21 @@ pub enum Expr {
     /// A relation chain `a = b ≈ c`: the first side, then each relation
     /// with its right-hand side. It binds loosest of all.
     Relation(Box<Expr>, Vec<(Rel, Expr)>),
-    /// A function named like a symbol applied to arguments, a signal or a
-    /// transform: `I_a(z)`, `e_a(k - 1)`, `G_dr(z)` (`G_{dr}(z)` in LaTeX).
-    Apply(String, Vec<Expr>),
+    /// A function applied to arguments, a signal or a transform: `I_a(z)`,
+    /// `e_a(k - 1)`, `G_dr(z)` (`G_{dr}(z)` in LaTeX). The name is itself
+    /// an expression: a symbol, a signal named in free text, or a ratio
+    /// (`(I_a/E_a)(e^{jωT})`).
+    Apply(Box<Expr>, Vec<Expr>),
+    /// A base with a subscript, a superscript or both, each an expression:
+    /// `[e^{AT}]_11`, `|x|_max`, `∫_0^T`.
+    Script {
+        /// What carries the scripts.
+        base: Box<Expr>,
+        /// The subscript.
+        sub: Option<Box<Expr>>,
+        /// The superscript.
+        sup: Option<Box<Expr>>,
+    },
     /// An explicit product `a · b`: the seeds' `\frac{K}{B_1} \cdot
     /// \frac{z - A_1}{z - 1}`, or a number after another factor (`2π · 100`).
     Dot(Vec<Expr>),
@@ -222,6 +246,9 @@ pub enum Fence {
     Bracket,
     /// `| … |`, the absolute value.
     Bars,
+    /// `… |`, a value taken at a point (`G(z)|_{z = …}` with
+    /// [`Expr::script`]): LaTeX `\left. … \right|`.
+    Evaluated,
 }
 
 /// The accents of [`Expr::Accent`].
@@ -371,7 +398,101 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn apply(name: &str, args: Vec<Expr>) -> Expr {
-        Expr::Apply(name.to_string(), args)
+        Expr::Apply(Box::new(Expr::symbol(name)), args)
+    }
+
+    /// `name(args…)` with any expression as the name: a signal named in
+    /// free text, or a ratio evaluated at a point.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // (I_a/E_a)(e^{jωT}), the frequency response of I_a/E_a.
+    /// let g = Expr::frac(Expr::symbol("I_a"), Expr::symbol("E_a"));
+    /// let jwt = Expr::product(vec![Expr::symbol("j"), Expr::symbol("omega"), Expr::symbol("T")]);
+    /// let e = Expr::apply_expr(g, vec![Expr::call("exp", jwt)]);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "(I_a/E_a)(exp(j omega T))");
+    /// assert_eq!(e.latex(&f), "\\frac{I_{a}}{E_{a}}(e^{j \\omega T})");
+    /// ```
+    #[must_use]
+    pub fn apply_expr(name: Expr, args: Vec<Expr>) -> Expr {
+        Expr::Apply(Box::new(name), args)
+    }
+
+    /// `base` with a subscript and a superscript (either may be absent;
+    /// with neither it is `base`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, Fence, NumFormat};
+    /// // [e^{A T}]_11, the entry of a matrix exponential.
+    /// let at = Expr::product(vec![Expr::symbol("A"), Expr::symbol("T")]);
+    /// let e = Expr::script(Expr::fenced(Fence::Bracket, Expr::call("exp", at)), Some(Expr::int(11)), None);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "[exp(A T)]_11");
+    /// assert_eq!(e.latex(&f), "[e^{A T}]_{11}");
+    /// assert_eq!(
+    ///     Expr::script(Expr::symbol("x"), None, Some(Expr::symbol("c"))).mathml(&f),
+    ///     "<msup><mi>x</mi><mi>c</mi></msup>"
+    /// );
+    /// ```
+    #[must_use]
+    pub fn script(base: Expr, sub: Option<Expr>, sup: Option<Expr>) -> Expr {
+        if sub.is_none() && sup.is_none() {
+            return base;
+        }
+        Expr::Script { base: Box::new(base), sub: sub.map(Box::new), sup: sup.map(Box::new) }
+    }
+
+    /// The tree with every [`Expr::Symbol`] for which `f` gives a
+    /// replacement replaced (names inside applied functions and accents
+    /// included): a presentation rename such as `Ah_1` → `Â_1`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Accent, Expr, NumFormat};
+    /// let e = Expr::sum(vec![Expr::symbol("z"), Expr::symbol("Ah_1").negate()]);
+    /// let e = e.map_symbols(&mut |s| (s == "Ah_1").then(|| Expr::accent(Accent::Hat, Expr::symbol("A_1"))));
+    /// assert_eq!(e.latex(&NumFormat::default()), "z - \\hat{A}_{1}");
+    /// ```
+    #[must_use]
+    pub fn map_symbols(self, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Expr {
+        fn all(v: Vec<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Vec<Expr> {
+            v.into_iter().map(|e| e.map_symbols(f)).collect()
+        }
+        fn one(e: Box<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Box<Expr> {
+            Box::new(e.map_symbols(f))
+        }
+        match self {
+            Expr::Symbol(s) => f(&s).unwrap_or(Expr::Symbol(s)),
+            Expr::Call(n, a) => Expr::Call(n, one(a, f)),
+            Expr::Neg(a) => Expr::Neg(one(a, f)),
+            Expr::Sum(v) => Expr::Sum(all(v, f)),
+            Expr::Product(v) => Expr::Product(all(v, f)),
+            Expr::Frac(a, b) => {
+                let a = one(a, f);
+                Expr::Frac(a, one(b, f))
+            }
+            Expr::Pow(a, k) => Expr::Pow(one(a, f), k),
+            Expr::Relation(a, rest) => {
+                let a = one(a, f);
+                Expr::Relation(a, rest.into_iter().map(|(r, e)| (r, e.map_symbols(f))).collect())
+            }
+            Expr::Apply(n, v) => {
+                let n = one(n, f);
+                Expr::Apply(n, all(v, f))
+            }
+            Expr::Script { base, sub, sup } => {
+                let base = one(base, f);
+                let sub = sub.map(|e| one(e, f));
+                Expr::Script { base, sub, sup: sup.map(|e| one(e, f)) }
+            }
+            Expr::Dot(v) => Expr::Dot(all(v, f)),
+            Expr::Fenced(k, a) => Expr::Fenced(k, one(a, f)),
+            Expr::List(v) => Expr::List(all(v, f)),
+            Expr::Accent(k, a) => Expr::Accent(k, one(a, f)),
+            Expr::Unit(a, u) => Expr::Unit(one(a, f), u),
+            Expr::Labelled(l, a) => Expr::Labelled(l, one(a, f)),
+            e @ (Expr::Number(_) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
+        }
     }
 
     /// `value unit`.

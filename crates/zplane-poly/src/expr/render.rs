@@ -163,6 +163,7 @@ impl R<'_> {
             }
             Expr::Relation(first, rest) => self.relation(first, rest),
             Expr::Apply(name, args) => self.apply(name, args),
+            Expr::Script { base, sub, sup } => self.script(base, sub.as_deref(), sup.as_deref()),
             Expr::Dot(factors) => self.dot(factors),
             Expr::Fenced(fence, body) => (self.fenced(*fence, &self.node(body).0), Prec::Atom),
             Expr::List(items) => self.list(items),
@@ -287,13 +288,11 @@ impl R<'_> {
         if self.mathml() { (format!("<mrow>{out}</mrow>"), Prec::Rel) } else { (out, Prec::Rel) }
     }
 
-    fn apply(&self, name: &str, args: &[Expr]) -> (String, Prec) {
+    fn apply(&self, name: &Expr, args: &[Expr]) -> (String, Prec) {
         let inner: Vec<String> = args.iter().map(|a| self.at_least(a, Prec::Sum).0).collect();
-        let (f, sep) = match self.n {
-            Notation::Text { .. } => (name.to_string(), ", "),
-            Notation::Latex => (symbol_latex(name), ", "),
-            Notation::MathMl => (symbol_mathml(name), "<mo>,</mo>"),
-        };
+        // A name that binds looser than a name is grouped: `(I_a/E_a)(…)` in text.
+        let f = self.at_least(name, Prec::Power).0;
+        let sep = if self.mathml() { "<mo>,</mo>" } else { ", " };
         let body = inner.join(sep);
         let s = match self.n {
             Notation::MathMl => {
@@ -302,6 +301,40 @@ impl R<'_> {
             _ => format!("{f}{}", self.fenced(Fence::Paren, &body)),
         };
         (s, Prec::Atom)
+    }
+
+    /// `base_sub^sup`; a script that is not a single token is grouped in
+    /// text (`[…]_(k + 1)`).
+    fn script(&self, base: &Expr, sub: Option<&Expr>, sup: Option<&Expr>) -> (String, Prec) {
+        let (b, _) = self.at_least(base, Prec::Atom);
+        let part = |e: &Expr| {
+            let (s, p) = self.node(e);
+            match self.n {
+                Notation::Text { .. } if p < Prec::Atom => self.paren(&s),
+                _ => s,
+            }
+        };
+        let (lo, hi) = (sub.map(part), sup.map(part));
+        let s = match self.n {
+            Notation::Text { .. } | Notation::Latex => {
+                let latex = self.n == Notation::Latex;
+                let mut s = b;
+                for (mark, x) in [('_', lo), ('^', hi)] {
+                    if let Some(x) = x {
+                        s.push(mark);
+                        if latex { s.push_str(&format!("{{{x}}}")) } else { s.push_str(&x) }
+                    }
+                }
+                s
+            }
+            Notation::MathMl => match (lo, hi) {
+                (Some(l), Some(h)) => format!("<msubsup>{b}{l}{h}</msubsup>"),
+                (Some(l), None) => format!("<msub>{b}{l}</msub>"),
+                (None, Some(h)) => format!("<msup>{b}{h}</msup>"),
+                (None, None) => b,
+            },
+        };
+        (s, Prec::Power)
     }
 
     fn dot(&self, factors: &[Expr]) -> (String, Prec) {
@@ -332,8 +365,13 @@ impl R<'_> {
             Fence::Paren => ("(", ")"),
             Fence::Bracket => ("[", "]"),
             Fence::Bars => ("|", "|"),
+            Fence::Evaluated => ("", "|"),
         };
         match self.n {
+            Notation::Latex if fence == Fence::Evaluated => format!("\\left.{body}\\right|"),
+            Notation::MathMl if fence == Fence::Evaluated => {
+                format!("<mrow>{body}<mo>|</mo></mrow>")
+            }
             Notation::Text { .. } => format!("{open}{body}{close}"),
             Notation::Latex if body.contains("\\frac") => {
                 format!("\\left{open}{body}\\right{close}")

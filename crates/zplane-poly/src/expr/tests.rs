@@ -290,3 +290,60 @@ fn accents_units_words_and_labels() {
         "<mrow><mtext>cascade:</mtext><mspace width=\"1em\"></mspace><mrow><mi>x</mi><mo>=</mo><mn>1</mn></mrow></mrow>"
     );
 }
+
+#[test]
+fn scripts_names_and_evaluation_bars() {
+    // |ω_m^c(k) - ω_m(k)|_max, B-3's relative difference, written out by hand.
+    let k = || vec![Expr::symbol("k")];
+    let wc = Expr::script(Expr::symbol("omega_m"), None, Some(Expr::symbol("c")));
+    let diff = Expr::sum(vec![
+        Expr::apply_expr(wc, k()),
+        Expr::apply("omega_m", k()).negate(),
+    ]);
+    let e = Expr::script(Expr::fenced(Fence::Bars, diff), Some(Expr::symbol("max")), None);
+    assert_eq!(e.text(&d()), "|omega_m^c(k) - omega_m(k)|_max");
+    assert_eq!(e.latex(&d()), "|\\omega_{m}^{c}(k) - \\omega_{m}(k)|_{\\mathrm{max}}");
+    assert_eq!(
+        e.mathml(&d()),
+        "<msub><mrow><mo>|</mo><mrow><mrow><msup><msub><mi>ω</mi><mi>m</mi></msub><mi>c</mi></msup>\
+         <mo>\u{2061}</mo><mrow><mo>(</mo><mi>k</mi><mo>)</mo></mrow></mrow><mo>\u{2212}</mo>\
+         <mrow><msub><mi>ω</mi><mi>m</mi></msub><mo>\u{2061}</mo><mrow><mo>(</mo><mi>k</mi>\
+         <mo>)</mo></mrow></mrow></mrow><mo>|</mo></mrow><mi>max</mi></msub>"
+    );
+    // A script that is a sum is grouped in text only: x_(k + 1), x_{k + 1}.
+    let s = Expr::script(Expr::symbol("x"), Some(Expr::sum(vec![Expr::symbol("k"), q("1")])), None);
+    assert_eq!(s.text(&d()), "x_(k + 1)");
+    assert_eq!(s.latex(&d()), "x_{k + 1}");
+    // G(z)|_{z = 1}: a value taken at a point.
+    let at = Expr::script(
+        Expr::fenced(Fence::Evaluated, Expr::apply("G", vec![z()])),
+        Some(Expr::equation(z(), q("1"))),
+        None,
+    );
+    assert_eq!(at.text(&d()), "G(z)|_(z = 1)");
+    assert_eq!(at.latex(&d()), "\\left.G(z)\\right|_{z = 1}");
+    assert_eq!(
+        at.mathml(&d()),
+        "<msub><mrow><mrow><mi>G</mi><mo>\u{2061}</mo><mrow><mo>(</mo><mi>z</mi><mo>)</mo></mrow>\
+         </mrow><mo>|</mo></mrow><mrow><mi>z</mi><mo>=</mo><mn>1</mn></mrow></msub>"
+    );
+    // No script at all is the base itself.
+    assert_eq!(Expr::script(z(), None, None), z());
+    // An applied name that is a ratio is grouped in text, not in LaTeX.
+    let r = Expr::apply_expr(Expr::frac(Expr::symbol("a"), Expr::symbol("b")), vec![z()]);
+    assert_eq!(r.text(&d()), "(a/b)(z)");
+    assert_eq!(r.latex(&d()), "\\frac{a}{b}(z)");
+}
+
+#[test]
+fn symbols_are_renamed_everywhere() {
+    let e = Expr::apply("f", vec![Expr::frac(Expr::symbol("a"), Expr::pow(Expr::symbol("a"), 2))]);
+    let mut seen = 0;
+    let e = e.map_symbols(&mut |s| {
+        seen += 1;
+        (s == "a").then(|| Expr::symbol("b"))
+    });
+    // f itself, then a twice.
+    assert_eq!(seen, 3);
+    assert_eq!(e.text(&d()), "f(b/b^2)");
+}
