@@ -682,13 +682,7 @@ pub(crate) fn solve(conds: &[Condition], symbol: Option<Symbol>) -> Result<Regio
         live.push((i, pieces(e.num(), k, &atoms)?, pieces(e.den(), k, &atoms)?));
     }
     if live.is_empty() {
-        return Ok(Region {
-            symbol,
-            intervals: vec![Interval {
-                lo: crate::solve::Bound::NegInf,
-                hi: crate::solve::Bound::PosInf,
-            }],
-        });
+        return Ok(whole_line(symbol));
     }
     // Algebraic roots: of the rational contents, exactly.
     let mut points: Vec<Point> = Vec::new();
@@ -736,60 +730,135 @@ pub(crate) fn solve(conds: &[Condition], symbol: Option<Symbol>) -> Result<Regio
         let (a, b) = sorted.split_at_mut(i);
         a[i - 1].order(&mut b[0])?;
     }
-    // Sample points of the cells and the condition signs there.
-    let n = sorted.len();
-    let one = Q::one();
-    let samples: Vec<Q> = (0..=n)
-        .map(|c| {
-            if n == 0 {
-                Q::zero()
-            } else if c == 0 {
-                sorted[0].ends().0 - &one
-            } else if c == n {
-                sorted[n - 1].ends().1 + &one
-            } else {
-                (sorted[c - 1].ends().1 + sorted[c].ends().0) / two()
+    let cuts = ConstCuts { k, points: sorted, live: &live, basis: &basis };
+    let cols: Vec<usize> = live.iter().map(|(i, _, _)| *i).collect();
+    decide_cells(conds, &exprs, &cols, k, symbol, &cuts)
+}
+
+/// The sorted cut points of [`solve`]: algebraic, or roots of the coprime
+/// basis over the constants, pairwise disjoint.
+struct ConstCuts<'a> {
+    k: Symbol,
+    points: Vec<Point>,
+    live: &'a [(usize, Pieces, Pieces)],
+    basis: &'a [MPoly],
+}
+
+impl CutPoints for ConstCuts<'_> {
+    fn numbers(&self) -> Vec<AlgNum> {
+        self.points.iter().map(Point::number).collect()
+    }
+
+    fn sample(&self, c: usize) -> Result<Q, SymError> {
+        let (p, n) = (&self.points, self.points.len());
+        Ok(if n == 0 {
+            Q::zero()
+        } else if c == 0 {
+            p[0].ends().0 - Q::one()
+        } else if c == n {
+            p[n - 1].ends().1 + Q::one()
+        } else {
+            (p[c - 1].ends().1 + p[c].ends().0) / two()
+        })
+    }
+
+    fn vanishes(&self, col: usize, den: bool, r: usize) -> Result<bool, SymError> {
+        let (_, num, d) = &self.live[col];
+        let pc = if den { d } else { num };
+        Ok(match &self.points[r] {
+            Point::Alg(a) => alg_is_root(a, &pc.rational),
+            Point::Tr(j, _) => {
+                pc.rest.degree_in(self.k).unwrap_or(0) > 0
+                    && gcd(&self.basis[*j], &pc.rest).degree_in(self.k).unwrap_or(0) > 0
             }
         })
-        .collect();
+    }
+}
+
+/// The cut points of a cell decomposition of the line in one symbol `k`,
+/// over a field of constants (the constants of [`solve`], or the square
+/// roots of the `sqrtregion` module): the real roots, in increasing
+/// order, of every numerator and denominator of the conditions that depend
+/// on `k`, so that no condition changes sign inside a cell.
+pub(crate) trait CutPoints {
+    /// The points, in increasing order, as region ends.
+    fn numbers(&self) -> Vec<AlgNum>;
+
+    /// A rational point of cell `c` of `0..=n` (`n` points): below the
+    /// first point for `c = 0`, above the last for `c = n`, strictly
+    /// between points `c - 1` and `c` otherwise (any rational when `n = 0`).
+    ///
+    /// # Errors
+    /// When no such rational is found within the refinement limits.
+    fn sample(&self, c: usize) -> Result<Q, SymError>;
+
+    /// Whether the denominator (`den`) or the numerator of the live
+    /// condition `col` vanishes at point `r`, decided exactly.
+    ///
+    /// # Errors
+    /// When a sign needed for the decision is not certified.
+    fn vanishes(&self, col: usize, den: bool, r: usize) -> Result<bool, SymError>;
+}
+
+/// The whole line in `symbol`: every condition holds everywhere.
+pub(crate) fn whole_line(symbol: Option<Symbol>) -> Region {
+    Region {
+        symbol,
+        intervals: vec![Interval {
+            lo: crate::solve::Bound::NegInf,
+            hi: crate::solve::Bound::PosInf,
+        }],
+    }
+}
+
+/// The region where the conditions `live` (indices into `conds` and their
+/// canonical expressions `exprs`, each depending on `k`) all hold, from the
+/// cut points `cuts`: a condition's sign on a cell is its certified sign
+/// ([`real::sign`]) at the cell's rational sample; at a cut point it fails
+/// where its denominator vanishes, allows equality where its numerator
+/// vanishes, and otherwise has the sign of the cell before the point (it is
+/// continuous and non-zero there).
+///
+/// # Errors
+/// The errors of [`CutPoints`] and of [`real::sign`].
+pub(crate) fn decide_cells(
+    conds: &[Condition],
+    exprs: &[RatFn],
+    live: &[usize],
+    k: Symbol,
+    symbol: Option<Symbol>,
+    cuts: &dyn CutPoints,
+) -> Result<Region, SymError> {
+    let numbers = cuts.numbers();
+    let n = numbers.len();
+    let samples = (0..=n).map(|c| cuts.sample(c)).collect::<Result<Vec<Q>, SymError>>()?;
     let mut cell_sign: Vec<Vec<Ordering>> = Vec::with_capacity(n + 1);
     for x in &samples {
         let mut row = Vec::with_capacity(live.len());
-        for (i, _, _) in &live {
-            let v = exprs[*i].subst_q(k, x)?;
-            row.push(real::sign(&v)?);
+        for i in live {
+            row.push(real::sign(&exprs[*i].subst_q(k, x)?)?);
         }
         cell_sign.push(row);
     }
     let cell_ok: Vec<bool> = cell_sign
         .iter()
-        .map(|row| live.iter().zip(row).all(|((i, _, _), s)| conds[*i].rel.holds(*s)))
+        .map(|row| live.iter().zip(row).all(|(i, s)| conds[*i].rel.holds(*s)))
         .collect();
     let mut point_ok = Vec::with_capacity(n);
-    for (r, p) in sorted.iter().enumerate() {
+    for (r, signs) in cell_sign.iter().take(n).enumerate() {
         let mut ok = true;
-        for (col, (i, num, den)) in live.iter().enumerate() {
-            let divides = |pc: &Pieces| -> Result<bool, SymError> {
-                Ok(match p {
-                    Point::Alg(a) => alg_is_root(a, &pc.rational),
-                    Point::Tr(j, _) => {
-                        pc.rest.degree_in(k).unwrap_or(0) > 0
-                            && gcd(&basis[*j], &pc.rest).degree_in(k).unwrap_or(0) > 0
-                    }
-                })
-            };
-            let holds = if divides(den)? {
+        for (col, i) in live.iter().enumerate() {
+            let holds = if cuts.vanishes(col, true, r)? {
                 false
-            } else if divides(num)? {
+            } else if cuts.vanishes(col, false, r)? {
                 conds[*i].rel.allows_zero()
             } else {
-                conds[*i].rel.holds(cell_sign[r][col])
+                conds[*i].rel.holds(signs[col])
             };
             ok &= holds;
         }
         point_ok.push(ok);
     }
-    let numbers: Vec<AlgNum> = sorted.iter().map(Point::number).collect();
     Ok(Region { symbol, intervals: crate::solve::assemble(&numbers, &cell_ok, &point_ok) })
 }
 

@@ -36,11 +36,12 @@ use zplane_poly::{Poly, Q};
 
 use crate::algnum::AlgNum;
 use crate::condition::Condition;
+use crate::constregion::{CutPoints, decide_cells, whole_line};
 use crate::error::SymError;
 use crate::mpoly::MPoly;
 use crate::ratfn::RatFn;
 use crate::real;
-use crate::solve::{Bound, Interval, Region};
+use crate::solve::Region;
 use crate::symbol::{AtomFn, Symbol};
 
 /// The most precision (bits) and bisections of an end spent certifying the
@@ -219,10 +220,7 @@ pub(crate) fn solve(
 ) -> Result<Region, SymError> {
     let live: Vec<usize> = (0..exprs.len()).filter(|i| exprs[*i].depends_on(k)).collect();
     if live.is_empty() {
-        return Ok(Region {
-            symbol,
-            intervals: vec![Interval { lo: Bound::NegInf, hi: Bound::PosInf }],
-        });
+        return Ok(whole_line(symbol));
     }
     let mut points: Vec<AlgNum> = Vec::new();
     for i in &live {
@@ -239,57 +237,50 @@ pub(crate) fn solve(
         }
     }
     points.sort_by(AlgNum::cmp_exact);
-    let n = points.len();
-    let one = Q::from_integer(1.into());
-    let below = |a: &AlgNum| match a {
-        AlgNum::Rational(q) => q - &one,
-        AlgNum::Root { lo, .. } => lo - &one,
-        AlgNum::Const(c) => c.interval().0 - &one,
-    };
-    let mut samples = Vec::with_capacity(n + 1);
-    for c in 0..=n {
-        samples.push(if n == 0 {
+    let cuts = SqrtCuts { k, roots, points, live: &live, exprs };
+    decide_cells(conds, exprs, &live, k, symbol, &cuts)
+}
+
+/// The sorted cut points of [`solve`]: the real roots of the norms, exact
+/// real algebraic numbers.
+struct SqrtCuts<'a> {
+    k: Symbol,
+    roots: &'a Roots,
+    points: Vec<AlgNum>,
+    live: &'a [usize],
+    exprs: &'a [RatFn],
+}
+
+impl CutPoints for SqrtCuts<'_> {
+    fn numbers(&self) -> Vec<AlgNum> {
+        self.points.clone()
+    }
+
+    fn sample(&self, c: usize) -> Result<Q, SymError> {
+        let (p, n) = (&self.points, self.points.len());
+        let one = Q::from_integer(1.into());
+        Ok(if n == 0 {
             Q::zero()
         } else if c == 0 {
-            below(&points[0])
+            match &p[0] {
+                AlgNum::Rational(q) => q - &one,
+                AlgNum::Root { lo, .. } => lo - &one,
+                AlgNum::Const(c) => c.interval().0 - &one,
+            }
         } else if c == n {
-            points[n - 1].rational_above()
+            p[n - 1].rational_above()
         } else {
-            points[c - 1].rational_between(&points[c]).ok_or_else(|| SymError::UndecidedSign {
+            p[c - 1].rational_between(&p[c]).ok_or_else(|| SymError::UndecidedSign {
                 expr: "a rational between two region ends".into(),
                 bits: 0,
             })?
-        });
+        })
     }
-    let mut cell_sign: Vec<Vec<Ordering>> = Vec::with_capacity(n + 1);
-    for x in &samples {
-        let mut row = Vec::with_capacity(live.len());
-        for i in &live {
-            row.push(real::sign(&exprs[*i].subst_q(k, x)?)?);
-        }
-        cell_sign.push(row);
+
+    fn vanishes(&self, col: usize, den: bool, r: usize) -> Result<bool, SymError> {
+        let e = &self.exprs[self.live[col]];
+        vanishes(if den { e.den() } else { e.num() }, self.k, &self.points[r], self.roots)
     }
-    let cell_ok: Vec<bool> = cell_sign
-        .iter()
-        .map(|row| live.iter().zip(row).all(|(i, s)| conds[*i].rel.holds(*s)))
-        .collect();
-    let mut point_ok = Vec::with_capacity(n);
-    for (r, alpha) in points.iter().enumerate() {
-        let mut ok = true;
-        for (col, i) in live.iter().enumerate() {
-            let holds = if vanishes(exprs[*i].den(), k, alpha, roots)? {
-                false
-            } else if vanishes(exprs[*i].num(), k, alpha, roots)? {
-                conds[*i].rel.allows_zero()
-            } else {
-                // Continuous and non-zero at α: the sign of the cell before it.
-                conds[*i].rel.holds(cell_sign[r][col])
-            };
-            ok &= holds;
-        }
-        point_ok.push(ok);
-    }
-    Ok(Region { symbol, intervals: crate::solve::assemble(&points, &cell_ok, &point_ok) })
 }
 
 #[cfg(test)]
