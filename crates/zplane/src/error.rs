@@ -2,66 +2,111 @@
 
 use std::fmt;
 
-/// Any error of the zplane crates, so that a program mixing parsing, algebra,
-/// conversion, stability tables, diagrams and the motor study can use `?`
-/// with one error type: `Result<(), zplane::Error>`.
-///
-/// Each variant wraps the error of one crate unchanged. `Display` prints the
-/// wrapped error's message (in the library's terms: what was wrong, where,
-/// and what was expected), and [`source`](std::error::Error::source) returns
-/// the wrapped error, so a caller can match on the variant or downcast the
-/// source to reach the crate-level details (a [`ParseError`]'s byte span,
-/// say).
-///
-/// [`ParseError`]: crate::poly::ParseError
-///
-/// # Examples
-/// ```
-/// use zplane::prelude::*;
-///
-/// fn closed_loop(text: &str) -> Result<Tf<Z, Q>, zplane::Error> {
-///     let g = Tf::<Z, Q>::parse(text, Z::new(0.1))?; // a TfError
-///     let p: Poly<Q> = "z - 1".parse()?; // a ParseError
-///     let _ = p.div_rem(&p)?; // a PolyError
-///     Ok(unity_feedback(&g, Sign::Negative)?)
-/// }
-///
-/// assert_eq!(closed_loop("1/(z - 0.5)")?.to_string(), "1/(z + 0.5)");
-/// let e = closed_loop("1/(z - 0.5").unwrap_err();
-/// assert!(matches!(e, zplane::Error::Tf(_)));
-/// assert!(e.to_string().contains("expected ')'"), "{e}");
-/// assert!(std::error::Error::source(&e).is_some());
-/// # Ok::<(), zplane::Error>(())
-/// ```
-#[derive(Debug, Clone, PartialEq)]
-#[non_exhaustive]
-pub enum Error {
-    /// A polynomial operation failed ([`crate::poly::PolyError`]).
-    Poly(zplane_poly::PolyError),
-    /// Text did not parse ([`crate::poly::ParseError`]: byte span and what was
-    /// expected there).
-    Parse(zplane_poly::ParseError),
-    /// A symbolic operation failed ([`crate::sym::SymError`]).
-    Sym(zplane_sym::SymError),
-    /// A transfer-function operation failed ([`crate::tf::TfError`]).
-    Tf(zplane_tf::TfError),
-    /// A continuous-to-discrete conversion failed ([`crate::tf::C2dError`]).
-    C2d(zplane_tf::C2dError),
-    /// A conversion method name is unknown ([`crate::tf::c2d::UnknownMethod`]).
-    Method(zplane_tf::c2d::UnknownMethod),
-    /// A stability table or test failed ([`crate::stability::StabilityError`]).
-    Stability(zplane_stability::StabilityError),
-    /// A block diagram is malformed or does not reduce
-    /// ([`crate::diagram::DiagramError`]).
-    Diagram(zplane_diagram::DiagramError),
-    /// A hybrid simulation failed ([`crate::diagram::SimError`]).
-    Sim(zplane_diagram::SimError),
-    /// The motor case study failed ([`crate::motor::MotorError`]).
-    Motor(zplane_motor::MotorError),
-    /// The motor report could not be built ([`crate::motor::report::ReportError`]).
-    Report(zplane_motor::report::ReportError),
-    /// A figure could not be drawn ([`crate::plot::PlotError`]).
-    Plot(zplane_plot::PlotError),
+/// Declares the facade's error enum from one list of `Variant(crate error)`
+/// entries, each with its doc comment: the enum itself, [`Error::inner`]'s
+/// match and one `From` impl per crate error, so that a crate's error is
+/// added in one place.
+macro_rules! crate_errors {
+    (
+        $(#[$attr:meta])*
+        pub enum $name:ident {
+            $($(#[doc = $doc:expr])* $variant:ident($ty:ty),)*
+        }
+    ) => {
+        $(#[$attr])*
+        pub enum $name {
+            $($(#[doc = $doc])* $variant($ty),)*
+        }
+
+        impl $name {
+            /// The wrapped crate error, as a trait object (the same as
+            /// [`source`](std::error::Error::source), never `None`).
+            ///
+            /// # Examples
+            /// ```
+            /// let e: zplane::Error = zplane::poly::q("1/0").unwrap_err().into();
+            /// assert!(e.inner().downcast_ref::<zplane::poly::ParseError>().is_some());
+            /// ```
+            #[must_use]
+            pub fn inner(&self) -> &(dyn std::error::Error + 'static) {
+                match self {
+                    $($name::$variant(e) => e,)*
+                }
+            }
+        }
+
+        $(
+            impl From<$ty> for $name {
+                fn from(e: $ty) -> Self {
+                    $name::$variant(e)
+                }
+            }
+        )*
+    };
+}
+
+crate_errors! {
+    /// Any error of the zplane crates, so that a program mixing parsing, algebra,
+    /// conversion, stability tables, diagrams and the motor study can use `?`
+    /// with one error type: `Result<(), zplane::Error>`.
+    ///
+    /// Each variant wraps the error of one crate unchanged. `Display` prints the
+    /// wrapped error's message (in the library's terms: what was wrong, where,
+    /// and what was expected), and [`source`](std::error::Error::source) returns
+    /// the wrapped error, so a caller can match on the variant or downcast the
+    /// source to reach the crate-level details (a [`ParseError`]'s byte span,
+    /// say).
+    ///
+    /// [`ParseError`]: crate::poly::ParseError
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane::prelude::*;
+    ///
+    /// fn closed_loop(text: &str) -> Result<Tf<Z, Q>, zplane::Error> {
+    ///     let g = Tf::<Z, Q>::parse(text, Z::new(0.1))?; // a TfError
+    ///     let p: Poly<Q> = "z - 1".parse()?; // a ParseError
+    ///     let _ = p.div_rem(&p)?; // a PolyError
+    ///     Ok(unity_feedback(&g, Sign::Negative)?)
+    /// }
+    ///
+    /// assert_eq!(closed_loop("1/(z - 0.5)")?.to_string(), "1/(z + 0.5)");
+    /// let e = closed_loop("1/(z - 0.5").unwrap_err();
+    /// assert!(matches!(e, zplane::Error::Tf(_)));
+    /// assert!(e.to_string().contains("expected ')'"), "{e}");
+    /// assert!(std::error::Error::source(&e).is_some());
+    /// # Ok::<(), zplane::Error>(())
+    /// ```
+    #[derive(Debug, Clone, PartialEq)]
+    #[non_exhaustive]
+    pub enum Error {
+        /// A polynomial operation failed ([`crate::poly::PolyError`]).
+        Poly(zplane_poly::PolyError),
+        /// Text did not parse ([`crate::poly::ParseError`]: byte span and what was
+        /// expected there).
+        Parse(zplane_poly::ParseError),
+        /// A symbolic operation failed ([`crate::sym::SymError`]).
+        Sym(zplane_sym::SymError),
+        /// A transfer-function operation failed ([`crate::tf::TfError`]).
+        Tf(zplane_tf::TfError),
+        /// A continuous-to-discrete conversion failed ([`crate::tf::C2dError`]).
+        C2d(zplane_tf::C2dError),
+        /// A conversion method name is unknown ([`crate::tf::c2d::UnknownMethod`]).
+        Method(zplane_tf::c2d::UnknownMethod),
+        /// A stability table or test failed ([`crate::stability::StabilityError`]).
+        Stability(zplane_stability::StabilityError),
+        /// A block diagram is malformed or does not reduce
+        /// ([`crate::diagram::DiagramError`]).
+        Diagram(zplane_diagram::DiagramError),
+        /// A hybrid simulation failed ([`crate::diagram::SimError`]).
+        Sim(zplane_diagram::SimError),
+        /// The motor case study failed ([`crate::motor::MotorError`]).
+        Motor(zplane_motor::MotorError),
+        /// The motor report could not be built ([`crate::motor::report::ReportError`]).
+        Report(zplane_motor::report::ReportError),
+        /// A figure could not be drawn ([`crate::plot::PlotError`]).
+        Plot(zplane_plot::PlotError),
+    }
 }
 
 /// `Result` with the facade's [`Error`].
@@ -76,34 +121,6 @@ pub enum Error {
 /// ```
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
-impl Error {
-    /// The wrapped crate error, as a trait object (the same as
-    /// [`source`](std::error::Error::source), never `None`).
-    ///
-    /// # Examples
-    /// ```
-    /// let e: zplane::Error = zplane::poly::q("1/0").unwrap_err().into();
-    /// assert!(e.inner().downcast_ref::<zplane::poly::ParseError>().is_some());
-    /// ```
-    #[must_use]
-    pub fn inner(&self) -> &(dyn std::error::Error + 'static) {
-        match self {
-            Error::Poly(e) => e,
-            Error::Parse(e) => e,
-            Error::Sym(e) => e,
-            Error::Tf(e) => e,
-            Error::C2d(e) => e,
-            Error::Method(e) => e,
-            Error::Stability(e) => e,
-            Error::Diagram(e) => e,
-            Error::Sim(e) => e,
-            Error::Motor(e) => e,
-            Error::Report(e) => e,
-            Error::Plot(e) => e,
-        }
-    }
-}
-
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         fmt::Display::fmt(self.inner(), f)
@@ -115,33 +132,6 @@ impl std::error::Error for Error {
         Some(self.inner())
     }
 }
-
-macro_rules! from_impls {
-    ($($variant:ident($ty:ty)),* $(,)?) => {
-        $(
-            impl From<$ty> for Error {
-                fn from(e: $ty) -> Self {
-                    Error::$variant(e)
-                }
-            }
-        )*
-    };
-}
-
-from_impls!(
-    Poly(zplane_poly::PolyError),
-    Parse(zplane_poly::ParseError),
-    Sym(zplane_sym::SymError),
-    Tf(zplane_tf::TfError),
-    C2d(zplane_tf::C2dError),
-    Method(zplane_tf::c2d::UnknownMethod),
-    Stability(zplane_stability::StabilityError),
-    Diagram(zplane_diagram::DiagramError),
-    Sim(zplane_diagram::SimError),
-    Motor(zplane_motor::MotorError),
-    Report(zplane_motor::report::ReportError),
-    Plot(zplane_plot::PlotError),
-);
 
 #[cfg(test)]
 mod tests {
