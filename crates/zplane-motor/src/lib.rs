@@ -14,6 +14,7 @@ mod error;
 pub mod exam;
 mod params;
 pub mod project;
+mod prose;
 mod quantity;
 pub mod report;
 mod runs;
@@ -21,5 +22,6 @@ mod study;
 
 pub use error::MotorError;
 pub use params::{DcMotor, ParamName};
+pub use prose::{Formula, Inline, Prose};
 pub use quantity::{Quantity, SeedValue, Value};
 pub use study::Study;

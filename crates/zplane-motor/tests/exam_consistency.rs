@@ -139,7 +139,8 @@ fn changing_a_parameter_rederives_everything() {
     let e = Exam::new(&DcMotor::default(), &p).unwrap();
     check_closed_forms(&e);
     let k = e.quantities().into_iter().find(|q| q.name == "exam.P1.K").unwrap();
-    assert!(k.latex.ends_with(r"1 - e^{-2\pi/25}"), "{}", k.latex);
+    // K = 1 - e^{-BW T} with BW T = 2π · 200 Hz · 0.2 ms = 2π/25.
+    assert!(k.latex().ends_with(r"1 - e^{-\frac{2 \pi}{25}}"), "{}", k.latex());
 }
 
 fn loops(e: &Exam) -> Vec<(&'static str, &Loop)> {

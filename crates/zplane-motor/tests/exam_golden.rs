@@ -77,7 +77,7 @@ fn coeffs(q: &[Quantity], name: &str, want: &[f64], scale: f64) {
 #[track_caller]
 fn seed(q: &[Quantity], name: &str, printed: &str, agrees: bool) {
     let s = find(q, name).seed.as_ref().unwrap_or_else(|| panic!("{name}: no seed value"));
-    assert_eq!((s.printed.as_str(), s.agrees), (printed, agrees), "{name}");
+    assert_eq!((s.printed.text().as_str(), s.agrees), (printed, agrees), "{name}");
     assert!(agrees || s.note.is_some(), "{name}: a disagreement carries its reason");
 }
 
@@ -98,7 +98,7 @@ fn p1_pi_by_direct_design() {
     let q = e.quantities();
     // 001.P1.K: 0.1180886217 = 1 - exp(-pi/25).
     real(&q, "exam.P1.K", "001.P1.K", 0.1180886217);
-    assert!(find(&q, "exam.P1.K").latex.ends_with(r"1 - e^{-\pi/25}"));
+    assert!(find(&q, "exam.P1.K").latex().ends_with(r"1 - e^{-\frac{\pi}{25}}"));
     // 001.P1.CLP: [2.700981024, 0.880492433, 1]; seed 2.7010 (z - 0.8805)/(z - 1) agrees.
     real(&q, "exam.P1.CLP.gain", "001.P1.CLP", 2.700981024);
     real(&q, "exam.P1.CLP.zero", "001.P1.CLP", 0.880492433);

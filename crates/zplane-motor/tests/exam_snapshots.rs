@@ -57,7 +57,7 @@ fn quantities() {
         }
         let unit = q.unit.map(|u| format!(" {u}")).unwrap_or_default();
         writeln!(out, "{} [{}] = {}{unit}", q.name, q.id, value(&q.value)).unwrap();
-        writeln!(out, "    latex: {}", q.latex).unwrap();
+        writeln!(out, "    latex: {}", q.latex()).unwrap();
         if let Some(s) = &q.seed {
             let verdict = if s.agrees { "agrees" } else { "DIFFERS" };
             writeln!(out, "    seed: {} ({verdict})", s.printed).unwrap();
@@ -75,8 +75,9 @@ fn loop_forms(out: &mut String, name: &str, l: &Loop) {
     writeln!(out, "    z^-1:  {:.8}", l.z.zinv()).unwrap();
     writeln!(out, "    w:     {}", l.w.text).unwrap();
     writeln!(out, "    w 10:  {:.10}", l.w.tf.bode_form().unwrap()).unwrap();
-    writeln!(out, "    latex: {}", l.latex).unwrap();
-    writeln!(out, "    w latex: {}", l.w.latex).unwrap();
+    let f = zplane_poly::expr::NumFormat::default();
+    writeln!(out, "    latex: {}", l.analytic.latex(&f)).unwrap();
+    writeln!(out, "    w latex: {}", l.w.form.latex(&f)).unwrap();
 }
 
 #[test]
@@ -84,15 +85,17 @@ fn transfer_functions() {
     let e = exam();
     let mut out = String::new();
     writeln!(out, "NSD:   {:.8}", e.nsd.tf.zpk().unwrap()).unwrap();
-    writeln!(out, "C_LP:  {:.8}   {}", e.pi.controller.zpk().unwrap(), e.pi.latex).unwrap();
+    let f = zplane_poly::expr::NumFormat::default();
+    let tex = |x: &zplane_poly::expr::Expr| x.latex(&f);
+    writeln!(out, "C_LP:  {:.8}   {}", e.pi.controller.zpk().unwrap(), tex(&e.pi.analytic)).unwrap();
     writeln!(out, "G_dr:  {:.8}", e.pi.desired.zpk().unwrap()).unwrap();
-    writeln!(out, "C_db:  {:.8}   {}", e.deadbeat.controller.zpk().unwrap(), e.deadbeat.latex)
+    writeln!(out, "C_db:  {:.8}   {}", e.deadbeat.controller.zpk().unwrap(), tex(&e.deadbeat.analytic))
         .unwrap();
     writeln!(
         out,
         "CFF:   {:.8}   {}",
         e.feedforward.controller.zpk().unwrap(),
-        e.feedforward.latex
+        tex(&e.feedforward.analytic)
     )
     .unwrap();
     writeln!(out, "P3:    {}", e.one_step_delay.error).unwrap();

@@ -7,4 +7,3 @@ mod exam_snapshots;
 mod project;
 mod project_snapshots;
 mod report;
-mod report_mathml;

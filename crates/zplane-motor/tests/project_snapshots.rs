@@ -69,11 +69,12 @@ fn analytic_quantities() {
     let mut last = String::new();
     for q in &qs {
         // Series of one run share their LaTeX; print it once.
-        if q.latex.is_empty() || q.latex == last {
+        let latex = q.latex();
+        if latex.is_empty() || latex == last {
             continue;
         }
-        let _ = writeln!(s, "{}: {}", q.name, q.latex);
-        last.clone_from(&q.latex);
+        let _ = writeln!(s, "{}: {}", q.name, latex);
+        last = latex;
     }
     insta::assert_snapshot!("project_analytic", s);
 }
@@ -119,12 +120,14 @@ fn symbolic_results() {
     for i in 0..2 {
         let _ = writeln!(s, "  Γ_{} = {}", i + 1, b1.gamma_sym[i]);
     }
-    let _ = writeln!(s, "  (4) {}", b1.eq4.latex_symbolic());
-    let _ = writeln!(s, "  (5) {}", b1.eq5.latex_symbolic());
+    let f = zplane_poly::expr::NumFormat::default();
+    let _ = writeln!(s, "  (4) {}", b1.eq4.to_expr_symbolic().latex(&f));
+    let _ = writeln!(s, "  (5) {}", b1.eq5.to_expr_symbolic().latex(&f));
     let _ = writeln!(s, "  (4) {:.10}", b1.eq4);
     let _ = writeln!(s, "  (5) {:.10}", b1.eq5);
-    let _ = writeln!(s, "  (4) latex: {}", b1.eq4.latex(4));
-    let _ = writeln!(s, "  (5) latex: {}", b1.eq5.latex(4));
+    let f4 = zplane_motor::report::number_format(4);
+    let _ = writeln!(s, "  (4) latex: {}", b1.eq4.to_expr().latex(&f4));
+    let _ = writeln!(s, "  (5) latex: {}", b1.eq5.to_expr().latex(&f4));
 
     let _ = writeln!(s, "B-2");
     let _ = writeln!(s, "  I_a/(E_a - K_e Ω_m) = {}", b2.electrical_sym.zinv());
@@ -144,11 +147,11 @@ fn symbolic_results() {
     let _ = writeln!(s, "  {}", b3.explanation);
     let _ = writeln!(s, "  cascade diagram:\n{}", b3.cascade_diagram);
     let _ = writeln!(s, "  reduced: {}", b3.cascade_reduction);
-    let _ = writeln!(s, "  latex: {}", b3.cascade_reduction_latex);
+    let _ = writeln!(s, "  latex: {}", b3.cascade_reduction_form.latex(&f));
     let _ = writeln!(s, "  numeric: {:.10}", b3.cascade_from_diagram);
     let _ = writeln!(s, "  Fig. 5 diagram:\n{}", b3.exact_diagram);
     let _ = writeln!(s, "  reduced: {}", b3.exact_reduction);
-    let _ = writeln!(s, "  latex: {}", b3.exact_reduction_latex);
+    let _ = writeln!(s, "  latex: {}", b3.exact_reduction_form.latex(&f));
     let _ = writeln!(s, "  numeric: {:.10}", b3.exact_from_diagram);
     insta::assert_snapshot!("project_symbolic", s);
 }

@@ -1,36 +1,68 @@
 //! The case-study report: the page, the text table and the JSON, first on
 //! small hand-made documents, then on the seeds' motor and a changed one.
 
-use zplane_motor::report::{
-    self, Block, Document, Figure, MathStyle, Section, render_document, text_table,
-};
-use zplane_motor::{DcMotor, MotorError, Quantity, Value};
+use zplane_motor::report::{self, Block, Document, Figure, Section, render_document, text_table};
+use zplane_motor::{DcMotor, Inline, MotorError, Prose, Quantity, Value};
+use zplane_poly::expr::{Expr, NumFormat};
+
+fn sym(name: &str) -> Expr {
+    Expr::symbol(name)
+}
+
+/// `e^{-R_p T/L_p}`.
+fn pole() -> Expr {
+    Expr::call("exp", Expr::frac(Expr::product(vec![sym("R_p"), sym("T")]), sym("L_p")).negate())
+}
+
+fn prose(parts: Vec<Inline>) -> Prose {
+    Prose(parts)
+}
 
 fn small_doc() -> Document {
-    let mut s = Section::new("A-2", "Problem A-2: $NSD(z)$");
-    s.text("The pole is $e^{-R_p T/L_p}$; a dollar sign is \\$5.")
-        .math(r"NSD(z) = \frac{b z^{-1}}{1 - a z^{-1}}")
-        .quantities(vec![
-            Quantity::new("000.A2.exp", "A2.exp", r"e^{-\frac{R_p}{L_p} T}", Value::Real(0.88609))
-                .seed("0.8861", true, None),
-            Quantity::new("001.P4.CFF", "P4.CFF.gain", r"\frac{1}{B_1}", Value::Real(22.87249))
-                .seed("22.8833", false, Some(r"1/0.0437, with B_1 rounded: \frac{1}{0.0437}")),
-            Quantity::new(
-                "x.num",
-                "x.num",
-                r"\frac{1}{z}",
-                Value::Coeffs { var: "z", values: vec![1.0] },
-            ),
-            Quantity::new(
-                "x.den",
-                "x.den",
-                r"\frac{1}{z}",
-                Value::Coeffs { var: "z", values: vec![1.0, 0.0] },
-            ),
-        ]);
+    let nsd = Expr::apply("NSD", vec![sym("z")]);
+    let mut s = Section::new(
+        "A-2",
+        prose(vec![Inline::from("Problem A-2: "), Inline::from(nsd.clone())]),
+    );
+    let zi = || Expr::pow(sym("z"), -1);
+    let form = Expr::frac(
+        Expr::product(vec![sym("b"), zi()]),
+        Expr::sum(vec![Expr::int(1), Expr::product(vec![sym("a"), zi()]).negate()]),
+    );
+    let note = prose(vec![
+        Inline::from("1/0.0437, with B_1 rounded: "),
+        Inline::from(Expr::frac(Expr::int(1), Expr::real(0.0437))),
+    ]);
+    s.text(prose(vec![
+        Inline::from("The pole is "),
+        Inline::from(pole()),
+        Inline::from("; a dollar sign is $5 and <b> is text."),
+    ]))
+    .formula(Expr::equation(nsd, form), NumFormat::default())
+    .quantities(vec![
+        Quantity::new("000.A2.exp", "A2.exp", pole(), Value::Real(0.88609)).seed(
+            "0.8861",
+            true,
+            None,
+        ),
+        Quantity::new("001.P4.CFF", "P4.CFF.gain", Expr::frac(Expr::int(1), sym("B_1")), Value::Real(22.87249))
+            .seed_prose("22.8833".into(), false, Some(note)),
+        Quantity::new(
+            "x.num",
+            "x.num",
+            Expr::frac(Expr::int(1), sym("z")),
+            Value::Coeffs { var: "z", values: vec![1.0] },
+        ),
+        Quantity::new(
+            "x.den",
+            "x.den",
+            Expr::frac(Expr::int(1), sym("z")),
+            Value::Coeffs { var: "z", values: vec![1.0, 0.0] },
+        ),
+    ]);
     s.figure(Figure {
         id: "f1".into(),
-        caption: "A figure with $x^2$.".into(),
+        caption: prose(vec![Inline::from("A figure with "), Inline::from(Expr::pow(sym("x"), 2))]),
         svg: "<?xml version=\"1.0\"?><svg viewBox=\"0 0 10 10\"></svg>".into(),
     });
     Document { title: "Small".into(), intro: vec![Block::Text("Intro.".into())], sections: vec![s] }
@@ -39,16 +71,19 @@ fn small_doc() -> Document {
 #[test]
 fn a_small_document_renders_every_part() {
     let r = render_document(&small_doc(), true);
-    assert!(r.math_failures.is_empty(), "{:?}", r.math_failures);
-    // Title of the section twice (heading and contents), two inline formulas
+    // Title of the section twice (heading and contents), one inline formula
     // in the text, the displayed equation, three analytic cells (the two
-    // rows with the same form share one), the two formulas the note holds,
-    // and one in the caption.
-    assert_eq!(r.math, 2 + 2 + 1 + 3 + 1 + 1);
+    // rows with the same form share one), the formula the note holds, and
+    // one in the caption.
+    assert_eq!(r.math, 2 + 1 + 1 + 3 + 1 + 1);
     assert_eq!(r.figures, 1);
     assert!(r.html.contains(&format!("data-figures=\"1\" data-math=\"{}\"", r.math)));
     assert_eq!(r.html.matches("<math").count(), r.math);
-    assert!(r.html.contains("a dollar sign is $5."));
+    // Words are words: a dollar sign needs no escape, markup is escaped.
+    assert!(r.html.contains("a dollar sign is $5 and &lt;b&gt; is text."));
+    // Inline formulas are inline, the displayed one is a block.
+    assert_eq!(r.html.matches("<math display=\"block\">").count(), 1);
+    assert!(r.html.contains("The pole is <math><msup><mi>e</mi>"));
     assert!(r.html.contains("✓ agrees") && r.html.contains("✗ seed differs"));
     assert!(r.html.contains("rowspan=\"2\""));
     // The XML declaration of the SVG is dropped inside HTML.
@@ -57,21 +92,6 @@ fn a_small_document_renders_every_part() {
     // Self-contained: no external reference, no script.
     assert!(!r.html.contains("src=") && !r.html.contains("href=\"http"));
     assert!(!r.html.contains("<script"));
-}
-
-#[test]
-fn unknown_latex_is_shown_as_source_and_listed() {
-    let mut s = Section::new("x", "X");
-    s.math(r"\unknowncommand{x}");
-    let doc = Document { title: "t".into(), intro: vec![], sections: vec![s] };
-    let r = render_document(&doc, true);
-    assert_eq!(r.math, 0);
-    assert_eq!(r.math_failures.len(), 1);
-    assert_eq!(
-        r.math_failures[0].error.to_string(),
-        "unknown LaTeX command `\\unknowncommand` at byte 0"
-    );
-    assert!(r.html.contains("<code class=\"tex\""));
 }
 
 #[test]
@@ -97,7 +117,7 @@ fn the_text_table_is_aligned() {
     assert!(lines.iter().all(|l| !l.ends_with(' ')));
     assert!(lines[2].ends_with("differs [1]"));
     // The note is listed in full under the table.
-    assert!(t.ends_with("[1] P4.CFF.gain: 1/0.0437, with B_1 rounded: \\frac{1}{0.0437}\n"));
+    assert!(t.ends_with("[1] P4.CFF.gain: 1/0.0437, with B_1 rounded: 1/0.0437\n"));
 }
 
 fn seed_quantities() -> Vec<Quantity> {
@@ -109,7 +129,8 @@ fn the_seed_report_holds_every_quantity_formula_and_figure() {
     let m = DcMotor::default();
     let doc = report::document(&m).expect("the report builds");
     let r = render_document(&doc, true);
-    assert!(r.math_failures.is_empty(), "formulas outside the subset: {:#?}", r.math_failures);
+    // Every formula of the page is a <math> element written from a tree.
+    assert_eq!(r.html.matches("<math").count(), r.math);
     // Every quantity that is not a long series is in a table, by name.
     for q in seed_quantities() {
         let long = matches!(&q.value, Value::Series(y) if y.len() > 10);
@@ -214,13 +235,6 @@ fn write_report_writes_one_page() -> Result<(), MotorError> {
     assert!(matches!(e, Err(MotorError::Report(report::ReportError::Io { .. }))), "{e:?}");
     let _ = std::fs::remove_dir_all(&dir);
     Ok(())
-}
-
-#[test]
-fn inline_and_block_math_differ_only_in_display() {
-    let b = report::latex_to_mathml("x", MathStyle::Block).unwrap_or_default();
-    let i = report::latex_to_mathml("x", MathStyle::Inline).unwrap_or_default();
-    assert_eq!(b.replace(" display=\"block\"", ""), i);
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The exam's problems 1–6 as functions of the motor and the exam parameters.
 
 use num_complex::Complex64;
+use zplane_poly::expr::{Expr, Rel};
 use zplane_poly::{Q, coeff::q_to_f64};
 use zplane_tf::ComplexFactors;
 use zplane_tf::{
@@ -13,7 +14,7 @@ use super::ExamParams;
 use super::loops::{LoopSet, loop_set};
 use super::plant::{Nsd, exact, nsd, zeta};
 use super::sim::{Response, loop_response, response, sine};
-use super::symbolic::{symbolic_loops, tf_latex};
+use super::symbolic::{symbolic_loops, tf_expr};
 use crate::{DcMotor, MotorError, ParamName};
 use zplane_sym::RatFn;
 
@@ -49,8 +50,9 @@ pub struct WPlane {
     pub poles: Vec<Complex64>,
     /// The Bode form in the exam's notation, 5 significant digits.
     pub text: String,
-    /// The same in LaTeX.
-    pub latex: String,
+    /// The same as a node of the presentation tree: the Bode form's own
+    /// text and LaTeX, kept as they print (its MathML is the text).
+    pub form: Expr,
 }
 
 impl WPlane {
@@ -69,7 +71,11 @@ impl WPlane {
             zeros: roots(bf.zeros()),
             poles: roots(bf.poles()),
             text: format!("{bf:.5}"),
-            latex: format!("{:.5}", bf.latex()),
+            form: Expr::Verbatim {
+                text: format!("{bf:.5}"),
+                latex: format!("{:.5}", bf.latex()),
+                atomic: false,
+            },
         })
     }
 }
@@ -162,8 +168,8 @@ impl FreqPoint {
 pub struct Loop {
     /// The function in z.
     pub z: Tf<Z, f64>,
-    /// Its analytic form in LaTeX, in `A_1, B_1, K` (and `Â_1, B̂_1`).
-    pub latex: String,
+    /// Its analytic form, in `A_1, B_1, K` (and `Â_1, B̂_1`).
+    pub analytic: Expr,
     /// The w-plane form.
     pub w: WPlane,
     /// The value at the test signal's frequency.
@@ -332,7 +338,7 @@ fn loops_from(
         Ok(Loop {
             at_test_frequency: FreqPoint::new(&z, hz),
             z,
-            latex: tf_latex(zs),
+            analytic: tf_expr(zs),
             w: WPlane::new(zq)?,
             response: resp,
         })
@@ -383,8 +389,8 @@ pub struct PiControl {
     pub desired: Tf<Z, f64>,
     /// `C_LP = (K/B1)(z - A1)/(z - 1)` (exam (1.6)).
     pub controller: Tf<Z, f64>,
-    /// Its analytic form in LaTeX.
-    pub latex: String,
+    /// Its analytic form, in `A_1, B_1, K`.
+    pub analytic: Expr,
     /// `C_LP NSD/(1 + C_LP NSD)`, equal to `G_dr`.
     pub closed_loop: Tf<Z, f64>,
     /// The half-power (`1/√2`, -3.0103 dB) bandwidth of the closed loop in
@@ -423,7 +429,7 @@ fn pi_from(k: f64, num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> Result<PiControl, 
         pole: 1.0 - k,
         desired: num.g_dr_pi.to_f64(),
         controller: num.c_pi.to_f64(),
-        latex: tf_latex(&sym.c_pi),
+        analytic: tf_expr(&sym.c_pi),
         closed_loop,
         bandwidth: bw,
     })
@@ -444,8 +450,8 @@ pub struct DeadbeatControl {
     pub desired: Tf<Z, f64>,
     /// `C_db = (1/B1)(z - A1)/(z - 1)` (exam (2.4)).
     pub controller: Tf<Z, f64>,
-    /// Its analytic form in LaTeX.
-    pub latex: String,
+    /// Its analytic form, in `A_1, B_1, K`.
+    pub analytic: Expr,
     /// `C_db NSD/(1 + C_db NSD)`, equal to `z^-1`.
     pub closed_loop: Tf<Z, f64>,
 }
@@ -477,7 +483,7 @@ fn deadbeat_from(num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> DeadbeatControl {
     DeadbeatControl {
         desired: num.g_dr_db.to_f64(),
         controller: num.c_db.to_f64(),
-        latex: tf_latex(&sym.c_db),
+        analytic: tf_expr(&sym.c_db),
         closed_loop: num.track_db.to_f64(),
     }
 }
@@ -500,8 +506,9 @@ pub struct OneStepDelay {
     /// `G_dr = 0.5 z/(z - 0.5)`: [`TfError::NonCausalController`], the
     /// controller would need the next sample.
     pub faster_than_plant: TfError,
-    /// The argument in LaTeX (exam (3.1) and the lines after it).
-    pub latex: &'static str,
+    /// The argument (exam (3.1) and the lines after it): `G_dr(z) = 1 =
+    /// C NSD/(1 + C NSD) ⇒ 1 + C NSD = C NSD ⇒ 1 = 0`.
+    pub argument: Expr,
     /// The deadbeat loop's tracking of the sine command (exam 3.1).
     pub deadbeat_response: Response,
 }
@@ -565,7 +572,7 @@ fn one_step_delay_from(
     Ok(OneStepDelay {
         error,
         faster_than_plant,
-        latex: r"G_{dr}(z) = 1 = \frac{C(z)\,NSD(z)}{1 + C(z)\,NSD(z)} \implies 1 + C(z)\,NSD(z) = C(z)\,NSD(z) \implies 1 = 0",
+        argument: one_step_argument(),
         deadbeat_response: response(t, r, y, true),
     })
 }
@@ -585,8 +592,8 @@ pub struct Feedforward {
     pub controller: Tf<Z, f64>,
     /// The delay `d` that makes the inverse causal (1).
     pub delay: usize,
-    /// Its analytic form in LaTeX.
-    pub latex: String,
+    /// Its analytic form, in `A_1, B_1, K`.
+    pub analytic: Expr,
 }
 
 /// Problem 4: `CFF = z^-1 NSD^-1`, the exact inverse `(z - A1)/B1` being non-causal.
@@ -612,7 +619,7 @@ pub fn feedforward(m: &DcMotor) -> Result<Feedforward, MotorError> {
 /// Problem 4's feedforward from the nominal design (of any `K`).
 fn feedforward_from(num: &LoopSet<Q>, sym: &LoopSet<RatFn>) -> Feedforward {
     crate::runs::record("P4 CFF");
-    Feedforward { controller: num.cff.to_f64(), delay: num.cff_delay, latex: tf_latex(&sym.cff) }
+    Feedforward { controller: num.cff.to_f64(), delay: num.cff_delay, analytic: tf_expr(&sym.cff) }
 }
 
 /// Problem 4: tracking of the sine command with PI+CFF and with deadbeat.
@@ -792,4 +799,20 @@ mod tests {
             }
         }
     }
+}
+
+/// `G_dr(z) = 1 = C(z) NSD(z)/(1 + C(z) NSD(z)) ⇒ 1 + C(z) NSD(z) = C(z) NSD(z) ⇒ 1 = 0`.
+fn one_step_argument() -> Expr {
+    use crate::prose::m::{eq, frac, n, of_z, pr, rel};
+    let open = || pr(vec![of_z("C"), of_z("NSD")]);
+    let chain = eq(eq(of_z("G_dr"), n(1)), frac(open(), plus_one_first(open())));
+    let chain = rel(chain, Rel::Implies, plus_one_first(open()));
+    let chain = rel(chain, Rel::Eq, open());
+    let chain = rel(chain, Rel::Implies, n(1));
+    rel(chain, Rel::Eq, n(0))
+}
+
+/// `1 + x`.
+fn plus_one_first(x: Expr) -> Expr {
+    Expr::sum(vec![Expr::int(1), x])
 }

@@ -9,13 +9,17 @@
 
 use num_complex::Complex64;
 use zplane_poly::Q;
-use zplane_poly::coeff::q_to_string;
 use zplane_tf::{Tf, W, Z};
 
 use super::Exam;
 use super::problems::{Loop, WPlane};
 use super::sim::Response;
+use crate::prose::m::{
+    abs, call, dot, ejwt, eq, exp, frac, hat, hold_integral, lower, n, of_k, of_w, of_z, one_minus,
+    plus_one, pow, pr, s as sym, sub,
+};
 use crate::{Quantity, Value};
+use zplane_poly::expr::{Expr, Fence};
 
 /// The half-unit of the last printed digit of a real number, and its value.
 fn parse_real(s: &str) -> Option<(f64, f64)> {
@@ -61,8 +65,8 @@ impl List {
         self.out.push(q);
     }
 
-    fn real(&mut self, id: &'static str, name: &str, latex: &str, v: f64) -> &mut Quantity {
-        self.out.push(Quantity::new(id, name, latex, Value::Real(v)));
+    fn real(&mut self, id: &'static str, name: &str, analytic: Expr, v: f64) -> &mut Quantity {
+        self.out.push(Quantity::new(id, name, analytic, Value::Real(v)));
         self.out.last_mut().unwrap_or_else(|| unreachable!("just pushed"))
     }
 
@@ -102,46 +106,70 @@ impl List {
         &mut self,
         id: &'static str,
         name: &str,
-        latex: &str,
+        analytic: &Expr,
         var: &'static str,
         v: Vec<f64>,
     ) {
-        self.push(Quantity::new(id, name, latex, Value::Coeffs { var, values: v }));
+        self.push(Quantity::new(id, name, analytic.clone(), Value::Coeffs { var, values: v }));
     }
 
     /// Numerator and denominator of a z-domain function, highest power first.
-    fn z_tf(&mut self, id: &'static str, name: &str, latex: &str, g: &Tf<Z, f64>) {
-        self.coeffs(id, &format!("{name}.num"), latex, "z", descending(g.num().coeffs()));
-        self.coeffs(id, &format!("{name}.den"), latex, "z", descending(g.den().coeffs()));
+    fn z_tf(&mut self, id: &'static str, name: &str, analytic: &Expr, g: &Tf<Z, f64>) {
+        self.coeffs(id, &format!("{name}.num"), analytic, "z", descending(g.num().coeffs()));
+        self.coeffs(id, &format!("{name}.den"), analytic, "z", descending(g.den().coeffs()));
     }
 
-    fn w_tf(&mut self, id: &'static str, name: &str, latex: &str, g: &Tf<W, f64>) {
-        self.coeffs(id, &format!("{name}.num_w"), latex, "w", descending(g.num().coeffs()));
-        self.coeffs(id, &format!("{name}.den_w"), latex, "w", descending(g.den().coeffs()));
+    fn w_tf(&mut self, id: &'static str, name: &str, analytic: &Expr, g: &Tf<W, f64>) {
+        self.coeffs(id, &format!("{name}.num_w"), analytic, "w", descending(g.num().coeffs()));
+        self.coeffs(id, &format!("{name}.den_w"), analytic, "w", descending(g.den().coeffs()));
     }
 
     fn series(&mut self, id: &'static str, name: &str, r: &Response, tracking: bool) {
-        let (inp, inp_tex) =
-            if tracking { ("ia_ref", r"i_a^*(k)") } else { ("e_dis", r"e_{dis}(k)") };
+        let (inp, signal) = if tracking { ("ia_ref", "i_a*") } else { ("e_dis", "e_dis") };
         self.push(Quantity::new(
             id,
             &format!("{name}.{inp}"),
-            inp_tex,
+            of_k(signal),
             Value::Series(r.input.clone()),
         ));
         self.push(Quantity::new(
             id,
             &format!("{name}.ia"),
-            "i_a(k)",
+            of_k("i_a"),
             Value::Series(r.output.clone()),
         ));
         self.push(Quantity::new(
             id,
             &format!("{name}.ierr"),
-            r"i_{err}(k) = i_a^*(k) - i_a(k)",
+            eq(of_k("i_err"), sub(of_k("i_a*"), of_k("i_a"))),
             Value::Series(r.error.clone()),
         ));
     }
+}
+
+/// `|G(e^{jωT})|`.
+fn g_mag() -> Expr {
+    abs(Expr::apply("G", vec![ejwt()]))
+}
+
+/// `arg G(e^{jωT})`.
+fn g_arg() -> Expr {
+    call("arg", Expr::apply("G", vec![ejwt()]))
+}
+
+/// `|1 - G(e^{jωT})|`.
+fn g_err() -> Expr {
+    abs(one_minus(Expr::apply("G", vec![ejwt()])))
+}
+
+/// `|(I_a/e_dis)(e^{jωT})|`.
+fn dist_mag() -> Expr {
+    abs(Expr::apply_expr(frac(sym("I_a"), sym("e_dis")), vec![ejwt()]))
+}
+
+/// `[∫_0^T e^{A τ} dτ b]_1`, the first entry of the hold's input matrix.
+fn gamma_entry() -> Expr {
+    lower(Expr::fenced(Fence::Bracket, hold_integral()), n(1))
 }
 
 fn descending(c: &[f64]) -> Vec<f64> {
@@ -180,27 +208,35 @@ fn w_quantities(
     l: &mut List,
     id: &'static str,
     name: &str,
-    analytic: &str,
+    analytic: &Expr,
     w: &WPlane,
     s: &WSeed<'_>,
 ) {
-    let latex = format!("{analytic} = {}", w.latex);
-    l.real(id, &format!("{name}.Kb"), &latex, w.low_frequency_gain);
+    // A list (`G(z) = …, I_a(w)/e_dis(w) = G(z)|_{z = …}`) extends its last
+    // relation: `… = G(z)|_{z = …} = K w (…)/(…)`.
+    let form = match analytic.clone() {
+        Expr::List(mut items) if !items.is_empty() => {
+            let last = items.pop().unwrap_or_else(|| unreachable!("not empty"));
+            items.push(eq(last, w.form.clone()));
+            Expr::List(items)
+        }
+        a => eq(a, w.form.clone()),
+    };
+    l.real(id, &format!("{name}.Kb"), form, w.low_frequency_gain);
     if let Some(p) = s.kb {
         l.seed(p, s.kb_note);
     }
-    l.real(id, &format!("{name}.corner_gain"), &w.latex, w.corner_gain);
+    l.real(id, &format!("{name}.corner_gain"), w.form.clone(), w.corner_gain);
     if let Some(p) = s.corner {
         l.seed(p, s.corner_note);
     }
-    l.real(id, &format!("{name}.w_power"), "m", w.w_power as f64);
+    l.real(id, &format!("{name}.w_power"), sym("m"), w.w_power as f64);
     for (kind, roots, seeds) in [("zero", &w.zeros, s.zeros), ("pole", &w.poles, s.poles)] {
         for (i, v) in listed_roots(roots).into_iter().enumerate() {
-            let sym = if kind == "zero" { "z" } else { "p" };
             l.push(Quantity::new(
                 id,
                 &format!("{name}.{kind}{}", i + 1),
-                &format!("{sym}_{{{}}}", i + 1),
+                sym(&format!("{}_{}", if kind == "zero" { "z" } else { "p" }, i + 1)),
                 v,
             ));
             if let Some(Some((p, note))) = seeds.get(i) {
@@ -217,21 +253,36 @@ fn loop_quantities(
     id: &'static str,
     name: &str,
     lp: &Loop,
-    analytic: &str,
+    analytic: &Expr,
     s: &WSeed<'_>,
 ) {
-    l.z_tf(id, name, &lp.latex, &lp.z);
+    l.z_tf(id, name, &lp.analytic, &lp.z);
     w_quantities(l, id, name, analytic, &lp.w, s);
 }
 
-/// `x π` in LaTeX (`\\pi/25`, `2\\pi`, `3\\pi/4`).
-fn pi_times(x: &Q) -> String {
-    let n = x.numer().to_string();
-    let n = if n == "1" { String::new() } else { n };
-    if x.is_integer() { format!("{n}\\pi") } else { format!("{n}\\pi/{}", x.denom()) }
+/// `x π` (`π/25`, `2π`, `3π/4`).
+fn pi_times(x: &Q) -> Expr {
+    let numer = Expr::exact(Q::from_integer(x.numer().clone()));
+    frac(pr(vec![numer, sym("pi")]), Expr::exact(Q::from_integer(x.denom().clone())))
 }
 
-const TUSTIN: &str = r"\left.G(z)\right|_{z = \frac{1 + wT/2}{1 - wT/2}}";
+/// `G(z)|_{z = (1 + wT/2)/(1 - wT/2)}`, Tustin's substitution.
+fn tustin() -> Expr {
+    let half = || frac(pr(vec![sym("w"), sym("T")]), n(2));
+    let z = frac(plus_one_first(half()), one_minus(half()));
+    lower(Expr::fenced(Fence::Evaluated, of_z("G")), eq(sym("z"), z))
+}
+
+/// `1 + x`.
+fn plus_one_first(x: Expr) -> Expr {
+    Expr::sum(vec![n(1), x])
+}
+
+/// `w/c + 1` and `w/c - 1`, the exam's corner factors.
+fn corner(c: Expr, plus: bool) -> Expr {
+    let f = frac(sym("w"), c);
+    if plus { plus_one(f) } else { sub(f, n(1)) }
+}
 
 impl Exam {
     /// Every number of the exam by name (`exam.…`), with its golden id, its
@@ -260,45 +311,53 @@ impl Exam {
     }
 
     fn nsd_quantities(&self, l: &mut List) {
-        let n = &self.nsd;
-        l.real("001.NSD", "exam.A1", r"A_1 = \Phi_{11} = \left[e^{\mathbf{A} T}\right]_{11}", n.a1);
+        let p = &self.nsd;
+        let entry = lower(Expr::fenced(Fence::Bracket, exp(pr(vec![sym("A"), sym("T")]))), n(11));
+        l.real("001.NSD", "exam.A1", eq(eq(sym("A_1"), sym("Phi_11")), entry), p.a1);
         l.seed("0.8805", None);
         l.real(
             "001.NSD",
             "exam.B1",
-            r"B_1 = \Gamma_1 = \left[\int_0^T e^{\mathbf{A} \tau}\,d\tau\;\mathbf{b}\right]_1",
-            n.b1,
+            eq(eq(sym("B_1"), sym("Gamma_1")), gamma_entry()),
+            p.b1,
         );
-        l.real("001.NSD", "exam.B1_inv", r"\frac{1}{B_1}", 1.0 / n.b1);
+        l.real("001.NSD", "exam.B1_inv", frac(n(1), sym("B_1")), 1.0 / p.b1);
         l.seed("22.8725", None);
-        l.z_tf("001.NSD", "exam.NSD", r"NSD(z) = \frac{B_1 z^{-1}}{1 - A_1 z^{-1}}", &n.tf);
+        let zi = || pow(sym("z"), -1);
+        let nsd = frac(pr(vec![sym("B_1"), zi()]), one_minus(pr(vec![sym("A_1"), zi()])));
+        l.z_tf("001.NSD", "exam.NSD", &eq(of_z("NSD"), nsd), &p.tf);
     }
 
     fn design_quantities(&self, l: &mut List) {
         let (pi, db, ff) = (&self.pi, &self.deadbeat, &self.feedforward);
         let ft = &self.params.bandwidth_hz * &self.motor.t * Q::from_integer(2.into());
-        let k_tex = format!(r"K = 1 - e^{{-BW\,T}} = 1 - e^{{-{}}}", pi_times(&ft));
-        l.real("001.P1.K", "exam.P1.K", &k_tex, pi.k);
+        let bwt = pr(vec![sym("BW"), sym("T")]);
+        let k = eq(eq(sym("K"), one_minus(exp(bwt.negate()))), one_minus(exp(pi_times(&ft).negate())));
+        l.real("001.P1.K", "exam.P1.K", k, pi.k);
         let gain = |g: &Tf<Z, f64>| g.num().coeffs().last().copied().unwrap_or(0.0);
         let root = |g: &Tf<Z, f64>, num: bool| {
             let p = if num { g.num() } else { g.den() };
             // Both controllers are first order over first order: -c0/c1.
             -p.coeff(0) / p.coeff(1)
         };
-        let clp = format!("C_{{LP}}(z) = {}", pi.latex);
-        l.real("001.P1.CLP", "exam.P1.CLP.gain", r"\frac{K}{B_1}", gain(&pi.controller));
+        let clp = eq(of_z("C_LP"), pi.analytic.clone());
+        l.real("001.P1.CLP", "exam.P1.CLP.gain", frac(sym("K"), sym("B_1")), gain(&pi.controller));
         l.seed("2.7010", None);
-        l.real("001.P1.CLP", "exam.P1.CLP.zero", "A_1", root(&pi.controller, true));
+        l.real("001.P1.CLP", "exam.P1.CLP.zero", sym("A_1"), root(&pi.controller, true));
         l.seed("0.8805", None);
-        l.real("001.P1.CLP", "exam.P1.CLP.pole", "1", root(&pi.controller, false));
+        l.real("001.P1.CLP", "exam.P1.CLP.pole", n(1), root(&pi.controller, false));
         l.seed("1", None);
         l.z_tf("001.P1.CLP", "exam.P1.CLP", &clp, &pi.controller);
-        l.z_tf("001.P1.CLP", "exam.P1.Gdr", r"G_{dr}(z) = \frac{K}{z - (1 - K)}", &pi.closed_loop);
+        let gdr = frac(sym("K"), sub(sym("z"), one_minus(sym("K"))));
+        l.z_tf("001.P1.CLP", "exam.P1.Gdr", &eq(of_z("G_dr"), gdr), &pi.closed_loop);
         if let Some(bw) = pi.bandwidth {
             l.real(
                 "001.P1.bandwidth",
                 "exam.P1.bandwidth",
-                r"\omega_{BW}:\ \left|G_{dr}(e^{j\omega_{BW} T})\right| = \frac{1}{\sqrt{2}}",
+                eq(
+                    abs(Expr::apply("G_dr", vec![exp(pr(vec![sym("j"), sym("omega_BW"), sym("T")]))])),
+                    frac(n(1), call("sqrt", n(2))),
+                ),
                 bw,
             );
             l.unit("rad/s");
@@ -312,24 +371,25 @@ impl Exam {
                 ),
             );
         }
-        let cdb = format!("C_{{db}}(z) = {}", db.latex);
-        l.real("001.P2.Cdb", "exam.P2.Cdb.gain", r"\frac{1}{B_1}", gain(&db.controller));
+        let cdb = eq(of_z("C_db"), db.analytic.clone());
+        l.real("001.P2.Cdb", "exam.P2.Cdb.gain", frac(n(1), sym("B_1")), gain(&db.controller));
         l.seed("22.8725", None);
-        l.real("001.P2.Cdb", "exam.P2.Cdb.zero", "A_1", root(&db.controller, true));
+        l.real("001.P2.Cdb", "exam.P2.Cdb.zero", sym("A_1"), root(&db.controller, true));
         l.seed("0.8805", None);
-        l.real("001.P2.Cdb", "exam.P2.Cdb.pole", "1", root(&db.controller, false));
+        l.real("001.P2.Cdb", "exam.P2.Cdb.pole", n(1), root(&db.controller, false));
         l.seed("1", None);
         l.z_tf("001.P2.Cdb", "exam.P2.Cdb", &cdb, &db.controller);
         l.series("001.P3.response", "exam.P3.db", &self.one_step_delay.deadbeat_response, true);
-        let cff = format!(r"CFF(z) = z^{{-1}} NSD(z)^{{-1}} = {}", ff.latex);
-        l.real("001.P4.CFF", "exam.P4.CFF.gain", r"\frac{1}{B_1}", gain(&ff.controller));
+        let inverse = pr(vec![pow(sym("z"), -1), pow(of_z("NSD"), -1)]);
+        let cff = eq(eq(of_z("CFF"), inverse), ff.analytic.clone());
+        l.real("001.P4.CFF", "exam.P4.CFF.gain", frac(n(1), sym("B_1")), gain(&ff.controller));
         l.seed(
             "22.8833",
             Some("22.8833 = 1/0.0437, B1 rounded to three digits; the deadbeat gain, the same 1/B1, is printed right as 22.8725"),
         );
-        l.real("001.P4.CFF", "exam.P4.CFF.zero", "A_1", root(&ff.controller, true));
+        l.real("001.P4.CFF", "exam.P4.CFF.zero", sym("A_1"), root(&ff.controller, true));
         l.seed("0.8805", None);
-        l.real("001.P4.CFF", "exam.P4.CFF.delay", "d", ff.delay as f64);
+        l.real("001.P4.CFF", "exam.P4.CFF.delay", sym("d"), ff.delay as f64);
         l.z_tf("001.P4.CFF", "exam.P4.CFF", &cff, &ff.controller);
     }
 
@@ -338,13 +398,13 @@ impl Exam {
         let (db, pc) = (tr.deadbeat.at_test_frequency, tr.pi_cff.at_test_frequency);
         let id = "001.P4.track_100Hz";
         for (name, f) in [("exam.P4.track.db", db), ("exam.P4.track.picff", pc)] {
-            l.real(id, &format!("{name}.mag"), r"\left|G(e^{j\omega T})\right|", f.magnitude());
-            l.real(id, &format!("{name}.phase"), r"\arg G(e^{j\omega T})", f.phase());
+            l.real(id, &format!("{name}.mag"), g_mag(), f.magnitude());
+            l.real(id, &format!("{name}.phase"), g_arg(), f.phase());
             l.unit("rad");
             l.real(
                 id,
                 &format!("{name}.err"),
-                r"\left|1 - G(e^{j\omega T})\right|",
+                g_err(),
                 f.error_magnitude(),
             );
         }
@@ -359,13 +419,13 @@ impl Exam {
         l.z_tf(
             id,
             "exam.P4.track.db",
-            &format!(r"\frac{{I_a}}{{I_a^*}} = {}", tr.deadbeat.latex),
+            &eq(frac(sym("I_a"), sym("I_a*")), tr.deadbeat.analytic.clone()),
             &tr.deadbeat.z,
         );
         l.z_tf(
             id,
             "exam.P4.track.picff",
-            &format!(r"\frac{{I_a}}{{I_a^*}} = {}", tr.pi_cff.latex),
+            &eq(frac(sym("I_a"), sym("I_a*")), tr.pi_cff.analytic.clone()),
             &tr.pi_cff.z,
         );
         l.series("001.P4.response", "exam.P4.picff", &tr.pi_cff.response, true);
@@ -378,13 +438,13 @@ impl Exam {
         l.real(
             "001.P5.constants",
             "exam.P5.2_over_T",
-            r"\frac{2}{T}",
+            frac(n(2), sym("T")),
             zplane_poly::coeff::q_to_f64(&two_t),
         );
         l.unit("rad/s");
         l.seed("10000", None);
         let nyq = std::f64::consts::PI / zplane_poly::coeff::q_to_f64(t);
-        l.real("001.P5.constants", "exam.P5.pi_over_T", r"\frac{\pi}{T}", nyq);
+        l.real("001.P5.constants", "exam.P5.pi_over_T", frac(sym("pi"), sym("T")), nyq);
         l.unit("rad/s");
         l.seed("15708", None);
         let d = &self.nominal.disturbance;
@@ -392,26 +452,56 @@ impl Exam {
         let wa = 2.0 * (1.0 - a1) / (tt * (1.0 + a1));
         let bw = self.params.bandwidth();
         let wp = (2.0 / tt) * (bw * tt / 2.0).tanh();
-        l.real("001.P5.db_dist_w", "exam.P5.wA", r"\omega_A = \frac{2 (1 - A_1)}{T (1 + A_1)}", wa);
+        let wa_form = frac(
+            pr(vec![n(2), one_minus(sym("A_1"))]),
+            pr(vec![sym("T"), plus_one_first(sym("A_1"))]),
+        );
+        l.real("001.P5.db_dist_w", "exam.P5.wA", eq(sym("omega_A"), wa_form), wa);
         l.unit("rad/s");
         l.seed("635.51", None);
         l.real(
             "001.P5.pi_dist_w",
             "exam.P5.wp",
-            r"\omega_p = \frac{2}{T} \tanh\frac{BW\,T}{2}",
+            eq(
+                sym("omega_p"),
+                pr(vec![
+                    frac(n(2), sym("T")),
+                    call("tanh", frac(pr(vec![sym("BW"), sym("T")]), n(2))),
+                ]),
+            ),
             wp,
         );
         l.unit("rad/s");
         l.seed("627.49", None);
-        let db_tex = r"\frac{I_a(w)}{e_{dis}(w)} = -\frac{B_1 T}{1 - A_1} \cdot \frac{w \left(\frac{w}{2/T} - 1\right)}{\left(\frac{w}{2/T} + 1\right)\left(\frac{w}{\omega_A} + 1\right)}";
-        let pi_tex = r"\frac{I_a(w)}{e_{dis}(w)} = -\frac{B_1 T}{(1 - A_1)(1 - e^{-BW\,T})} \cdot \frac{w \left(\frac{w}{2/T} - 1\right)}{\left(\frac{w}{\omega_A} + 1\right)\left(\frac{w}{\omega_p} + 1\right)}";
+        let two_over_t = || frac(n(2), sym("T"));
+        let lhs = || frac(of_w("I_a"), of_w("e_dis"));
+        let b1t = || pr(vec![sym("B_1"), sym("T")]);
+        let num = || pr(vec![sym("w"), corner(two_over_t(), false)]);
+        let db_tex = eq(
+            lhs(),
+            dot(vec![
+                frac(b1t(), one_minus(sym("A_1"))).negate(),
+                frac(num(), pr(vec![corner(two_over_t(), true), corner(sym("omega_A"), true)])),
+            ]),
+        );
+        let pi_gain = frac(
+            b1t(),
+            pr(vec![one_minus(sym("A_1")), one_minus(exp(pr(vec![sym("BW"), sym("T")]).negate()))]),
+        );
+        let pi_tex = eq(
+            lhs(),
+            dot(vec![
+                pi_gain.negate(),
+                frac(num(), pr(vec![corner(sym("omega_A"), true), corner(sym("omega_p"), true)])),
+            ]),
+        );
         let p10000 = "the closed-loop pole at z = 0 maps to w = -2/T: the factor is (w/10000 + 1), the seed's (w/10000 - 1) cancels its numerator";
         loop_quantities(
             l,
             "001.P5.db_dist_w",
             "exam.P5.db",
             &d.deadbeat,
-            db_tex,
+            &db_tex,
             &WSeed {
                 kb: Some("7.3168e-05"),
                 kb_note: None,
@@ -429,7 +519,7 @@ impl Exam {
             "001.P5.pi_dist_w",
             "exam.P5.pi",
             &d.pi,
-            pi_tex,
+            &pi_tex,
             &WSeed {
                 kb: Some("6.1961e-04"),
                 kb_note: Some(
@@ -446,9 +536,9 @@ impl Exam {
         let id = "001.P5.dist_100Hz";
         let (mdb, mpi) =
             (d.deadbeat.at_test_frequency.magnitude(), d.pi.at_test_frequency.magnitude());
-        l.real(id, "exam.P5.dist.db.mag", r"\left|\frac{I_a}{e_{dis}}(e^{j\omega T})\right|", mdb);
+        l.real(id, "exam.P5.dist.db.mag", dist_mag(), mdb);
         l.unit("A/V");
-        l.real(id, "exam.P5.dist.pi.mag", r"\left|\frac{I_a}{e_{dis}}(e^{j\omega T})\right|", mpi);
+        l.real(id, "exam.P5.dist.pi.mag", dist_mag(), mpi);
         l.unit("A/V");
         l.claim("deadbeat rejects the 100 Hz disturbance better", mdb < mpi, None);
         l.series("001.P5.response", "exam.P5.db", &d.deadbeat.response, false);
@@ -461,30 +551,34 @@ impl Exam {
         l.real(
             id,
             "exam.P6.Rp_hat",
-            &format!(r"\hat{{R}}_p = {} R_p", q_to_string(&self.params.rp_hat_factor)),
+            eq(hat("R_p"), pr(vec![Expr::exact(self.params.rp_hat_factor.clone()), sym("R_p")])),
             zplane_poly::coeff::q_to_f64(&s.model_motor.rp),
         );
         l.unit("ohm");
-        l.real(id, "exam.P6.A1_hat", r"\hat{A}_1 = \Phi_{11}(\hat{R}_p)", s.loops.model.a1);
-        l.real(id, "exam.P6.B1_hat", r"\hat{B}_1 = \Gamma_1(\hat{R}_p)", s.loops.model.b1);
-        l.real(id, "exam.P6.B1_hat_inv", r"\frac{1}{\hat{B}_1}", 1.0 / s.loops.model.b1);
+        let at_hat = |f: &str| Expr::apply(f, vec![hat("R_p")]);
+        l.real(id, "exam.P6.A1_hat", eq(hat("A_1"), at_hat("Phi_11")), s.loops.model.a1);
+        l.real(id, "exam.P6.B1_hat", eq(hat("B_1"), at_hat("Gamma_1")), s.loops.model.b1);
+        l.real(id, "exam.P6.B1_hat_inv", frac(n(1), hat("B_1")), 1.0 / s.loops.model.b1);
         l.real(
             id,
             "exam.P6.zeta_hat",
-            r"\hat{\zeta} = \frac{\hat{R}_p}{2 L_p \omega_n}",
+            eq(hat("zeta"), frac(hat("R_p"), pr(vec![n(2), sym("L_p"), sym("omega_n")]))),
             s.zeta_hat,
         );
         let (tr, di) = (&s.loops.tracking, &s.loops.disturbance);
         let dc1 = "the loop keeps its integrator, so the DC gain is exactly 1 and this constant exactly -1; the seed's value comes from putting the rounded zeros and poles back into the gain";
         let tex = |lp: &Loop, out: &str| {
-            format!(r"\frac{{I_a(w)}}{{{out}(w)}} = {TUSTIN},\ G(z) = {}", lp.latex)
+            Expr::List(vec![
+                eq(of_z("G"), lp.analytic.clone()),
+                eq(frac(of_w("I_a"), of_w(out)), tustin()),
+            ])
         };
         loop_quantities(
             l,
             "001.P6.db_track_w",
             "exam.P6.track.db",
             &tr.deadbeat,
-            &tex(&tr.deadbeat, "I_a^*"),
+            &tex(&tr.deadbeat, "I_a*"),
             &WSeed {
                 kb: None,
                 kb_note: None,
@@ -499,7 +593,7 @@ impl Exam {
             "001.P6.picff_track_w",
             "exam.P6.track.picff",
             &tr.pi_cff,
-            &tex(&tr.pi_cff, "I_a^*"),
+            &tex(&tr.pi_cff, "I_a*"),
             &WSeed {
                 kb: None,
                 kb_note: None,
@@ -515,7 +609,7 @@ impl Exam {
             "001.P6.db_dist_w",
             "exam.P6.dist.db",
             &di.deadbeat,
-            &tex(&di.deadbeat, "e_{dis}"),
+            &tex(&di.deadbeat, "e_dis"),
             &WSeed {
                 kb: Some("1.8973e-05"),
                 kb_note: None,
@@ -530,7 +624,7 @@ impl Exam {
             "001.P6.pi_dist_w",
             "exam.P6.dist.pi",
             &di.pi,
-            &tex(&di.pi, "e_{dis}"),
+            &tex(&di.pi, "e_dis"),
             &WSeed {
                 kb: Some("1.6067e-04"),
                 kb_note: None,
@@ -543,21 +637,21 @@ impl Exam {
         let id = "001.P6.100Hz";
         let (db, pc) = (tr.deadbeat.at_test_frequency, tr.pi_cff.at_test_frequency);
         for (name, f) in [("exam.P6.track.db", db), ("exam.P6.track.picff", pc)] {
-            l.real(id, &format!("{name}.mag"), r"\left|G(e^{j\omega T})\right|", f.magnitude());
-            l.real(id, &format!("{name}.phase"), r"\arg G(e^{j\omega T})", f.phase());
+            l.real(id, &format!("{name}.mag"), g_mag(), f.magnitude());
+            l.real(id, &format!("{name}.phase"), g_arg(), f.phase());
             l.unit("rad");
             l.real(
                 id,
                 &format!("{name}.err"),
-                r"\left|1 - G(e^{j\omega T})\right|",
+                g_err(),
                 f.error_magnitude(),
             );
         }
         let (mdb, mpi) =
             (di.deadbeat.at_test_frequency.magnitude(), di.pi.at_test_frequency.magnitude());
-        l.real(id, "exam.P6.dist.db.mag", r"\left|\frac{I_a}{e_{dis}}(e^{j\omega T})\right|", mdb);
+        l.real(id, "exam.P6.dist.db.mag", dist_mag(), mdb);
         l.unit("A/V");
-        l.real(id, "exam.P6.dist.pi.mag", r"\left|\frac{I_a}{e_{dis}}(e^{j\omega T})\right|", mpi);
+        l.real(id, "exam.P6.dist.pi.mag", dist_mag(), mpi);
         l.unit("A/V");
         l.claim(
             "deadbeat better for both tracking and disturbance rejection",

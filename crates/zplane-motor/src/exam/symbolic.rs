@@ -1,8 +1,9 @@
 //! The analytic forms: the loops of [`loops`](super::loops) over symbolic
 //! rational functions in `A_1, B_1, K` (and `Â_1, B̂_1` for the model of
-//! problem 6), printed in LaTeX as `gain · (monic numerator)/(monic
+//! problem 6), written as `gain · (monic numerator)/(monic
 //! denominator)`.
 
+use zplane_poly::expr::{Accent, Expr, NumFormat};
 use zplane_poly::{Coeff, Poly};
 use zplane_sym::RatFn;
 use zplane_tf::{Tf, TfError, Z};
@@ -27,91 +28,34 @@ pub(crate) fn symbolic_loops(dom: &Z, nominal: bool) -> Result<LoopSet<RatFn>, T
     loop_set(&plant, &model, RatFn::symbol("K"))
 }
 
-/// Restores the hats that symbol names cannot carry.
-fn hats(s: String) -> String {
-    s.replace("\\mathrm{Ah}_{1}", "\\hat{A}_{1}").replace("\\mathrm{Bh}_{1}", "\\hat{B}_{1}")
+/// Restores the hats that symbol names cannot carry: `Ah_1` is `Â_1`.
+fn hats(e: Expr) -> Expr {
+    e.map_symbols(&mut |s| match s {
+        "Ah_1" => Some(Expr::accent(Accent::Hat, Expr::symbol("A_1"))),
+        "Bh_1" => Some(Expr::accent(Accent::Hat, Expr::symbol("B_1"))),
+        _ => None,
+    })
 }
 
-/// Whether a LaTeX string is a sum at its top level (needs parentheses as a factor).
-fn is_sum(s: &str) -> bool {
-    let mut depth = 0i32;
-    for (i, c) in s.char_indices() {
-        match c {
-            '{' | '(' => depth += 1,
-            '}' | ')' => depth -= 1,
-            '+' | '-' if depth == 0 && i > 0 => return true,
-            _ => {}
-        }
-    }
-    false
-}
-
-fn power(k: usize) -> String {
-    match k {
-        0 => String::new(),
-        1 => "z".to_string(),
-        k => format!("z^{{{k}}}"),
-    }
-}
-
-/// A polynomial in `z` with symbolic coefficients, highest power first.
-fn poly_latex(p: &Poly<RatFn>) -> String {
-    let mut out = String::new();
-    let n = p.degree().unwrap_or(0);
-    for k in (0..=n).rev() {
-        let c = p.coeff(k);
-        if c.is_zero() {
-            continue;
-        }
-        let (neg, mag) = {
-            let s = c.to_latex();
-            match s.strip_prefix('-') {
-                Some(rest) if !is_sum(rest) => (true, rest.to_string()),
-                _ => (false, s),
-            }
-        };
-        let body = if k > 0 && mag == "1" {
-            power(k)
-        } else if is_sum(&mag) {
-            format!("\\left({mag}\\right) {}", power(k))
-        } else if k > 0 {
-            format!("{mag} {}", power(k))
-        } else {
-            mag
-        };
-        let body = body.trim_end().to_string();
-        if out.is_empty() {
-            out = if neg { format!("-{body}") } else { body };
-        } else {
-            out.push_str(if neg { " - " } else { " + " });
-            out.push_str(&body);
-        }
-    }
-    if out.is_empty() { "0".to_string() } else { out }
-}
-
-/// A symbolic z-domain function in LaTeX: `gain · \frac{monic num}{monic den}`
-/// or `\frac{num}{monic den}`, whichever is shorter.
-pub(crate) fn tf_latex(g: &Tf<Z, RatFn>) -> String {
+/// A symbolic z-domain function as a tree: `gain · (monic num)/(monic den)`
+/// or `num/(monic den)`, whichever is shorter in LaTeX.
+pub(crate) fn tf_expr(g: &Tf<Z, RatFn>) -> Expr {
     if g.is_zero() {
-        return "0".to_string();
+        return Expr::int(0);
     }
-    let d = poly_latex(g.den());
-    let frac = |n: String| if d == "1" { n } else { format!("\\frac{{{n}}}{{{d}}}") };
-    let plain = frac(poly_latex(g.num()));
+    let f = NumFormat::default();
+    let den = g.den().to_expr();
+    let plain = Expr::frac(g.num().to_expr(), den.clone());
     let lead = g.num().coeff(g.num().degree().unwrap_or(0));
-    let monic = frac(poly_latex(&g.num().map(|c| c.clone() / lead.clone())));
-    let gain = lead.to_latex();
+    let monic = Expr::frac(g.num().map(|c| c.clone() / lead.clone()).to_expr(), den);
     let pulled = if lead.is_one() {
         monic
-    } else if monic == "1" {
-        gain
-    } else if is_sum(&gain) {
-        format!("\\left({gain}\\right) \\cdot {monic}")
+    } else if monic.is_one() {
+        lead.to_expr()
     } else {
-        format!("{gain} \\cdot {monic}")
+        Expr::Dot(vec![lead.to_expr(), monic])
     };
-    hats(if pulled.len() <= plain.len() { pulled } else { plain })
+    hats(if pulled.latex(&f).len() <= plain.latex(&f).len() { pulled } else { plain })
 }
 
 #[cfg(test)]
@@ -122,11 +66,12 @@ mod tests {
     fn controllers_print_as_the_exam_writes_them() {
         let dom = Z::new(0.0002);
         let s = symbolic_loops(&dom, true).unwrap();
-        assert_eq!(tf_latex(&s.c_pi), "\\frac{K}{B_{1}} \\cdot \\frac{z - A_{1}}{z - 1}");
-        assert_eq!(tf_latex(&s.c_db), "\\frac{1}{B_{1}} \\cdot \\frac{z - A_{1}}{z - 1}");
-        assert_eq!(tf_latex(&s.cff), "\\frac{1}{B_{1}} \\cdot \\frac{z - A_{1}}{z}");
-        assert_eq!(tf_latex(&s.track_db), "\\frac{1}{z}");
+        let tex = |g| tf_expr(g).latex(&NumFormat::default());
+        assert_eq!(tex(&s.c_pi), "\\frac{K}{B_{1}} \\cdot \\frac{z - A_{1}}{z - 1}");
+        assert_eq!(tex(&s.c_db), "\\frac{1}{B_{1}} \\cdot \\frac{z - A_{1}}{z - 1}");
+        assert_eq!(tex(&s.cff), "\\frac{1}{B_{1}} \\cdot \\frac{z - A_{1}}{z}");
+        assert_eq!(tex(&s.track_db), "\\frac{1}{z}");
         let h = symbolic_loops(&dom, false).unwrap();
-        assert!(tf_latex(&h.c_db).contains("\\hat{A}_{1}"));
+        assert!(tex(&h.c_db).contains("\\hat{A}_{1}"));
     }
 }

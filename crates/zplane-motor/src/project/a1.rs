@@ -27,6 +27,7 @@ use zplane_tf::{DiffEq, Tf, Z};
 use super::b1::{with_seed, with_seed_text};
 use super::num::{eval_tf_exact, tf_values, z_domain};
 use super::symbols::{MotorSymbols, exact_values};
+use crate::prose::m::{frac, n, pow, pr, s};
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem A-1: `Θ/I_a`, `Ω_m/I_a` and `Θ/Ω_m`, symbolic and exact, with
@@ -148,7 +149,7 @@ impl ProblemA1 {
                 Quantity::new(
                     "000.A1.T_over_Jm",
                     "A1.T_over_Jm",
-                    r"\frac{T}{J_m}",
+                    frac(s("T"), s("J_m")),
                     r(&self.t_over_jm),
                 ),
                 sm,
@@ -159,7 +160,7 @@ impl ProblemA1 {
                 Quantity::new(
                     "000.A1.KT_T_over_Jm",
                     "A1.KT_T_over_Jm",
-                    r"\frac{K_T T}{J_m}",
+                    frac(pr(vec![s("K_T"), s("T")]), s("J_m")),
                     r(&self.kt_t_over_jm),
                 ),
                 sm,
@@ -170,7 +171,7 @@ impl ProblemA1 {
                 Quantity::new(
                     "000.A1.KT_T2_over_2Jm",
                     "A1.KT_T2_over_2Jm",
-                    r"\frac{K_T T^2}{2 J_m}",
+                    frac(pr(vec![s("K_T"), pow(s("T"), 2)]), pr(vec![n(2), s("J_m")])),
                     r(&self.kt_t2_over_2jm),
                 ),
                 sm,
@@ -180,32 +181,32 @@ impl ProblemA1 {
         ];
         let g = self.theta_over_ia.to_f64();
         let (num, den) = tf_values(&g);
-        let tex = self.theta_over_ia_sym.to_latex();
+        let tex = self.theta_over_ia_sym.to_expr();
         v.push(with_seed_text(
-            Quantity::new("000.A1.theta_Ia_tf", "A1.theta_over_Ia.num", &tex, num),
+            Quantity::new("000.A1.theta_Ia_tf", "A1.theta_over_Ia.num", tex.clone(), num),
             sm,
             "1.867e-4 z^-1(1+z^-1)/(1-2z^-1+z^-2)",
             true,
             None,
         ));
-        v.push(Quantity::new("000.A1.theta_Ia_tf", "A1.theta_over_Ia.den", &tex, den));
+        v.push(Quantity::new("000.A1.theta_Ia_tf", "A1.theta_over_Ia.den", tex, den));
         let g = self.omega_over_ia.to_f64();
         let (num, den) = tf_values(&g);
-        let tex = self.omega_over_ia_sym.to_latex();
+        let tex = self.omega_over_ia_sym.to_expr();
         v.push(with_seed_text(
-            Quantity::new("000.A1.omega_Ia_tf", "A1.omega_over_Ia.num", &tex, num),
+            Quantity::new("000.A1.omega_Ia_tf", "A1.omega_over_Ia.num", tex.clone(), num),
             sm,
             "1.867 z^-1/(1-z^-1)",
             true,
             None,
         ));
-        v.push(Quantity::new("000.A1.omega_Ia_tf", "A1.omega_over_Ia.den", &tex, den));
+        v.push(Quantity::new("000.A1.omega_Ia_tf", "A1.omega_over_Ia.den", tex, den));
         let half_t = self.theta_over_omega.num().leading_coeff();
         v.push(with_seed_text(
             Quantity::new(
                 "000.A1.theta_omega_tf",
                 "A1.theta_over_omega.gain",
-                r"\frac{T}{2}",
+                frac(s("T"), n(2)),
                 r(&half_t),
             ),
             sm,

@@ -19,6 +19,7 @@
 
 use std::collections::HashMap;
 
+use zplane_poly::expr::Expr;
 use zplane_poly::{Poly, Q};
 use zplane_sym::RatFn;
 use zplane_tf::c2d::{C2dOptions, c2d_exact, c2d_sym};
@@ -27,6 +28,7 @@ use zplane_tf::{DiffEq, S, Tf, Z};
 use super::b1::{with_seed, with_seed_text};
 use super::num::{eval_tf, tf_values, z_domain};
 use super::symbols::MotorSymbols;
+use crate::prose::m::{exp, frac, one_minus, pr, s};
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem A-2: the RL circuit's pulse transfer function `NSD(z)` with a hold.
@@ -128,7 +130,7 @@ impl ProblemA2 {
                 Quantity::new(
                     "000.A2.Rp_over_Lp",
                     "A2.Rp_over_Lp",
-                    r"\frac{R_p}{L_p}",
+                    frac(s("R_p"), s("L_p")),
                     r(zplane_poly::coeff::q_to_f64(&self.rp_over_lp)),
                 )
                 .unit("1/s"),
@@ -138,7 +140,7 @@ impl ProblemA2 {
                 Some("the seed calls this rate tau; it is the reciprocal of the time constant"),
             ),
             with_seed(
-                Quantity::new("000.A2.exp", "A2.exp", r"e^{-\frac{R_p}{L_p} T}", r(self.pole)),
+                Quantity::new("000.A2.exp", "A2.exp", pole(), r(self.pole)),
                 sm,
                 "0.8861",
                 None,
@@ -147,7 +149,7 @@ impl ProblemA2 {
                 Quantity::new(
                     "000.A2.gain",
                     "A2.gain",
-                    r"\frac{1 - e^{-\frac{R_p}{L_p} T}}{R_p}",
+                    frac(one_minus(pole()), s("R_p")),
                     r(self.gain),
                 )
                 .unit("1/ohm"),
@@ -157,9 +159,14 @@ impl ProblemA2 {
             ),
         ];
         let (num, den) = tf_values(&self.nsd);
-        let tex = self.nsd_sym.to_latex();
-        v.push(Quantity::new("000.A2.NSD", "A2.NSD.num", &tex, num));
-        v.push(Quantity::new("000.A2.NSD", "A2.NSD.den", &tex, den));
+        let tex = self.nsd_sym.to_expr();
+        v.push(Quantity::new("000.A2.NSD", "A2.NSD.num", tex.clone(), num));
+        v.push(Quantity::new("000.A2.NSD", "A2.NSD.den", tex, den));
         v
     }
+}
+
+/// `e^{-(R_p/L_p) T}`, the pole of the electrical block.
+fn pole() -> Expr {
+    exp(pr(vec![frac(s("R_p"), s("L_p")), s("T")]).negate())
 }

@@ -37,12 +37,17 @@ use std::fmt;
 use faer::Mat;
 use num_traits::One;
 use zplane_poly::Q;
+use zplane_poly::expr::Expr;
 use zplane_poly::coeff::q_to_f64;
 use zplane_sym::{AtomFn, RatFn, Symbol};
 use zplane_tf::c2d::zoh_matrices;
 
 use super::num::round_sig;
 use super::symbols::{MotorSymbols, eval, f64_values};
+use crate::prose::m::{
+    bracket, call, eq, exp, frac, n, of_k, of_k1, one_minus, pow, pr, s, sub, sum,
+};
+use crate::prose::{Prose, prose};
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// How the electrical and mechanical poles of the motor combine: the sign of
@@ -74,7 +79,7 @@ pub enum Damping {
 /// use zplane_motor::{project, DcMotor};
 /// let b = project::b1(&DcMotor::default())?;
 /// let t = &b.eq4.terms[1];
-/// assert_eq!((t.signal, t.signal_latex), ("ω_m", "\\omega_m"));
+/// assert_eq!((t.signal, t.symbol), ("ω_m", "omega_m"));
 /// assert!(t.coeff < 0.0);
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
@@ -82,8 +87,9 @@ pub enum Damping {
 pub struct Term {
     /// The signal in plain text (`"e_a"`, `"ω_m"`, `"i_a"`).
     pub signal: &'static str,
-    /// The signal in LaTeX (`"e_a"`, `"\\omega_m"`, `"i_a"`).
-    pub signal_latex: &'static str,
+    /// The signal as a name of the presentation tree (`"e_a"`,
+    /// `"omega_m"`, `"i_a"`).
+    pub symbol: &'static str,
     /// The numeric coefficient.
     pub coeff: f64,
     /// The coefficient as a closed form in the symbols of
@@ -99,15 +105,16 @@ pub struct Term {
 /// use zplane_motor::{project, DcMotor};
 /// let b = project::b1(&DcMotor::default())?;
 /// assert_eq!(format!("{:.4}", b.eq5), "ω_m(k) = 0.04167 e_a(k-1) + 0.9942 ω_m(k-1) + 1.755 i_a(k-1)");
-/// assert_eq!(b.eq5.latex(3), "\\omega_m(k) = 0.0417 e_a(k-1) + 0.994 \\omega_m(k-1) + 1.75 i_a(k-1)");
+/// let f = zplane_poly::expr::NumFormat::significant(3);
+/// assert_eq!(b.eq5.to_expr().latex(&f), "\\omega_{m}(k) = 0.0417 e_{a}(k - 1) + 0.994 \\omega_{m}(k - 1) + 1.75 i_{a}(k - 1)");
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SampledEquation {
     /// The output in plain text (`"i_a"`).
     pub output: &'static str,
-    /// The output in LaTeX.
-    pub output_latex: &'static str,
+    /// The output as a name of the presentation tree (`"omega_m"`).
+    pub output_symbol: &'static str,
     /// The terms, in the seed's order.
     pub terms: Vec<Term>,
 }
@@ -128,48 +135,45 @@ impl SampledEquation {
         self.terms.iter().find(|t| t.signal == signal).map(|t| t.coeff)
     }
 
-    /// The equation with numeric coefficients in LaTeX, each rounded to
-    /// `digits` significant digits.
+    /// The equation with its numeric coefficients, as a presentation tree
+    /// (the digits are the number format's).
     ///
     /// # Examples
     /// ```
     /// use zplane_motor::{project, DcMotor};
     /// let b = project::b1(&DcMotor::default())?;
-    /// assert!(b.eq5.latex(4).contains("0.9942"));
+    /// let f = zplane_poly::expr::NumFormat::significant(4);
+    /// assert!(b.eq5.to_expr().latex(&f).contains("0.9942"));
     /// # Ok::<(), zplane_motor::MotorError>(())
     /// ```
     #[must_use]
-    pub fn latex(&self, digits: usize) -> String {
-        self.render(digits, true)
+    pub fn to_expr(&self) -> Expr {
+        self.build(|t| Expr::real(t.coeff))
     }
 
-    /// The equation with symbolic coefficients in LaTeX.
+    /// The equation with its symbolic coefficients, as a presentation tree.
     ///
     /// # Examples
     /// ```
     /// use zplane_motor::{project, DcMotor};
     /// let b = project::b1(&DcMotor::default())?;
-    /// assert!(b.eq5.latex_symbolic().starts_with(b.eq5.output_latex));
+    /// let e = b.eq5.to_expr_symbolic().latex(&Default::default());
+    /// assert!(e.starts_with("\\omega_{m}(k) = "), "{e}");
     /// # Ok::<(), zplane_motor::MotorError>(())
     /// ```
     #[must_use]
-    pub fn latex_symbolic(&self) -> String {
-        let mut s = format!("{}(k) = ", self.output_latex);
-        for (i, t) in self.terms.iter().enumerate() {
-            if i > 0 {
-                s.push_str(" + ");
-            }
-            s.push_str(&format!(
-                "\\left({}\\right) {}(k-1)",
-                t.symbolic.to_latex(),
-                t.signal_latex
-            ));
-        }
-        s
+    pub fn to_expr_symbolic(&self) -> Expr {
+        self.build(|t| zplane_poly::Coeff::to_expr(&t.symbolic))
     }
 
-    fn render(&self, digits: usize, latex: bool) -> String {
-        let out = if latex { self.output_latex } else { self.output };
+    fn build(&self, coeff: impl Fn(&Term) -> Expr) -> Expr {
+        let terms =
+            self.terms.iter().map(|t| Expr::product(vec![coeff(t), of_k1(t.symbol)])).collect();
+        Expr::equation(of_k(self.output_symbol), Expr::sum(terms))
+    }
+
+    fn render(&self, digits: usize) -> String {
+        let out = self.output;
         let mut s = format!("{out}(k) = ");
         for (i, t) in self.terms.iter().enumerate() {
             let mag = round_sig(t.coeff.abs(), digits);
@@ -179,8 +183,7 @@ impl SampledEquation {
                 (0, _) => {}
                 _ => s.push_str(&format!(" {sign} ")),
             }
-            let name = if latex { t.signal_latex } else { t.signal };
-            s.push_str(&format!("{mag} {name}(k-1)"));
+            s.push_str(&format!("{mag} {}(k-1)", t.signal));
         }
         s
     }
@@ -190,7 +193,7 @@ impl fmt::Display for SampledEquation {
     /// Plain text; the formatter's precision is the number of significant
     /// digits (10 by default).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.render(f.precision().unwrap_or(10), false))
+        f.write_str(&self.render(f.precision().unwrap_or(10)))
     }
 }
 
@@ -443,27 +446,27 @@ pub fn b1(m: &DcMotor) -> Result<ProblemB1, MotorError> {
     ];
     let gamma_sym = [&c1t_sym / &(&sy.lp * &wn2_sym), &c3t_sym / &sy.ke];
 
-    let term = |signal, signal_latex, coeff, symbolic: &RatFn| Term {
+    let term = |signal, symbol, coeff, symbolic: &RatFn| Term {
         signal,
-        signal_latex,
+        symbol,
         coeff,
         symbolic: symbolic.clone(),
     };
     let eq4 = SampledEquation {
         output: "i_a",
-        output_latex: "i_a",
+        output_symbol: "i_a",
         terms: vec![
             term("e_a", "e_a", gamma[0], &gamma_sym[0]),
-            term("ω_m", "\\omega_m", phi_matrix[0][1], &phi_sym[0][1]),
+            term("ω_m", "omega_m", phi_matrix[0][1], &phi_sym[0][1]),
             term("i_a", "i_a", phi_matrix[0][0], &phi_sym[0][0]),
         ],
     };
     let eq5 = SampledEquation {
         output: "ω_m",
-        output_latex: "\\omega_m",
+        output_symbol: "omega_m",
         terms: vec![
             term("e_a", "e_a", gamma[1], &gamma_sym[1]),
-            term("ω_m", "\\omega_m", phi_matrix[1][1], &phi_sym[1][1]),
+            term("ω_m", "omega_m", phi_matrix[1][1], &phi_sym[1][1]),
             term("i_a", "i_a", phi_matrix[1][0], &phi_sym[1][0]),
         ],
     };
@@ -540,6 +543,17 @@ pub(crate) fn with_seed(
     q.seed(printed, agrees, note)
 }
 
+/// Attaches a seed's printed form and note that hold formulas, with its verdict.
+pub(crate) fn with_seed_prose(
+    q: Quantity,
+    seed_motor: bool,
+    printed: Prose,
+    agrees: bool,
+    note: Option<Prose>,
+) -> Quantity {
+    if seed_motor { q.seed_prose(printed, agrees, note) } else { q }
+}
+
 /// Attaches a seed's text that is not a single number, with its verdict.
 pub(crate) fn with_seed_text(
     q: Quantity,
@@ -570,33 +584,43 @@ impl ProblemB1 {
         eval(r, &self.values, "a B-1 closed form")
     }
 
-    /// The seed's LaTeX closed form of `C_1T`, `C_2T`, `C_3T` (`i` = 1, 2, 3)
-    /// for the underdamped motor, or the symbolic form otherwise.
+    /// The seed's closed form of `C_1T`, `C_2T`, `C_3T` (`i` = 1, 2, 3) for
+    /// the underdamped motor, or the symbolic form otherwise, as a
+    /// presentation tree.
     ///
     /// # Examples
     /// ```
     /// use zplane_motor::{project, DcMotor};
     /// let b = project::b1(&DcMotor::default())?;
     /// assert_eq!(b.damping, project::Damping::Under);
-    /// assert!(b.c_latex(3).starts_with("1 - "));
+    /// assert!(b.c_expr(3).latex(&Default::default()).starts_with("1 - "));
     /// # Ok::<(), zplane_motor::MotorError>(())
     /// ```
     #[must_use]
-    pub fn c_latex(&self, i: usize) -> String {
+    pub fn c_expr(&self, i: usize) -> Expr {
         let sym = match i {
             1 => &self.c1t_sym,
             2 => &self.c2t_sym,
             _ => &self.c3t_sym,
         };
         if self.damping != Damping::Under {
-            return sym.to_latex();
+            return zplane_poly::Coeff::to_expr(sym);
         }
-        let r = r"\sqrt{1 - \zeta^2}";
-        let e = r"e^{-\zeta \omega_n T}";
+        let arg = || pr(vec![root(), s("omega_n"), s("T")]);
+        let decay = || exp(pr(vec![s("zeta"), s("omega_n"), s("T")]).negate());
         match i {
-            1 => format!(r"\frac{{\omega_n}}{{{r}}} {e} \sin\left({r} \omega_n T\right)"),
-            2 => format!(r"-\frac{{\omega_n^2}}{{{r}}} {e} \sin\left({r} \omega_n T - \phi\right)"),
-            _ => format!(r"1 - \frac{{1}}{{{r}}} {e} \sin\left({r} \omega_n T + \phi\right)"),
+            1 => pr(vec![frac(s("omega_n"), root()), decay(), call("sin", arg())]),
+            2 => pr(vec![
+                frac(pow(s("omega_n"), 2), root()),
+                decay(),
+                call("sin", sub(arg(), s("phi"))),
+            ])
+            .negate(),
+            _ => one_minus(pr(vec![
+                frac(n(1), root()),
+                decay(),
+                call("sin", sum(vec![arg(), s("phi")])),
+            ])),
         }
     }
 
@@ -618,7 +642,7 @@ impl ProblemB1 {
                 Quantity::new(
                     "000.B1.wn",
                     "B1.wn",
-                    r"\sqrt{\frac{K_e K_T}{J_m L_p}}",
+                    call("sqrt", frac(pr(vec![s("K_e"), s("K_T")]), pr(vec![s("J_m"), s("L_p")]))),
                     r(self.omega_n),
                 )
                 .unit("rad/s"),
@@ -630,7 +654,7 @@ impl ProblemB1 {
                 Quantity::new(
                     "000.B1.zeta",
                     "B1.zeta",
-                    r"\frac{R_p}{2 \omega_n L_p}",
+                    frac(s("R_p"), pr(vec![n(2), s("omega_n"), s("L_p")])),
                     r(self.zeta),
                 ),
                 sm,
@@ -640,52 +664,61 @@ impl ProblemB1 {
         ];
         if let Some(phi) = self.phi {
             v.push(with_seed(
-                Quantity::new("000.B1.phi", "B1.phi", r"\cos^{-1}\zeta", r(phi)).unit("rad"),
+                Quantity::new("000.B1.phi", "B1.phi", call("arccos", s("zeta")), r(phi)).unit("rad"),
                 sm,
                 "0.9903",
                 None,
             ));
         }
         v.push(with_seed(
-            Quantity::new("000.B1.C1T", "B1.C1T", &self.c_latex(1), r(self.c1t)),
+            Quantity::new("000.B1.C1T", "B1.C1T", self.c_expr(1), r(self.c1t)),
             sm,
             "57.1283",
             None,
         ));
         v.push(with_seed(
-            Quantity::new("000.B1.C2T", "B1.C2T", &self.c_latex(2), r(self.c2t)),
+            Quantity::new("000.B1.C2T", "B1.C2T", self.c_expr(2), r(self.c2t)),
             sm,
             "2.6756e5",
             None,
         ));
-        v.push(with_seed(
-            Quantity::new("000.B1.C3T", "B1.C3T", &self.c_latex(3), r(self.c3t)),
+        let c3t = Quantity::new("000.B1.C3T", "B1.C3T", self.c_expr(3), r(self.c3t));
+        let c3t_agrees = printed_agrees("0.0058", self.c3t);
+        v.push(with_seed_prose(
+            c3t,
             sm,
-            "0.0058",
-            Some(
-                "the value is right, but the seed's Step-9 line writes the leading factor as \
-                 \\omega_n^2/\\sqrt{1-\\zeta^2}; it is 1/\\sqrt{1-\\zeta^2}, as the seed's own \
-                 handout erratum says",
-            ),
+            "0.0058".into(),
+            c3t_agrees,
+            Some(prose![
+                "the value is right, but the seed's Step-9 line writes the leading factor as ",
+                frac(pow(s("omega_n"), 2), root()),
+                "; it is ",
+                frac(n(1), root()),
+                ", as the seed's own handout erratum says",
+            ]),
         ));
-        v.push(with_seed_text(
-            Quantity::new(
-                "000.B1.handout_erratum",
-                "B1.C3t_leading_factor",
-                r"1 - \frac{1}{\sqrt{1 - \zeta^2}} e^{-\zeta \omega_n t} \sin\left(\omega_n \sqrt{1 - \zeta^2} t + \phi\right)",
-                r(1.0),
-            ),
+        let erratum = one_minus(pr(vec![
+            frac(n(1), root()),
+            exp(pr(vec![s("zeta"), s("omega_n"), s("t")]).negate()),
+            call("sin", sum(vec![pr(vec![s("omega_n"), root(), s("t")]), s("phi")])),
+        ]));
+        v.push(with_seed_prose(
+            Quantity::new("000.B1.handout_erratum", "B1.C3t_leading_factor", erratum, r(1.0)),
             sm,
-            "circled factor should be 1, not \\omega_n",
+            prose!["circled factor should be 1, not ", s("omega_n")],
             true,
-            Some("with the factor 1, C_3T = 1 - \\Phi_{22} of the matrix exponential"),
+            Some(prose![
+                "with the factor 1, ",
+                eq(s("C_3T"), one_minus(s("Phi_22"))),
+                " of the matrix exponential"
+            ]),
         ));
         let s4 = [
-            (r"\frac{1}{L_p \omega_n^2}", "7.653e-4"),
-            (r"\frac{K_e}{L_p \omega_n^2}", "1.0714e-4"),
-            (r"\frac{1}{\omega_n^2}", "3.29e-6"),
+            (frac(n(1), pr(vec![s("L_p"), wn2()])), "7.653e-4"),
+            (frac(s("K_e"), pr(vec![s("L_p"), wn2()])), "1.0714e-4"),
+            (frac(n(1), wn2()), "3.29e-6"),
         ];
-        for (i, (tex, printed)) in s4.iter().enumerate() {
+        for (i, (tex, printed)) in s4.into_iter().enumerate() {
             v.push(with_seed(
                 Quantity::new(
                     "000.B1.eq4_scalings",
@@ -699,9 +732,9 @@ impl ProblemB1 {
             ));
         }
         let eq4 = [
-            ("e_a", r"\frac{C_{1T}}{L_p \omega_n^2}", "0.0437"),
-            ("ω_m", r"-\frac{K_e C_{1T}}{L_p \omega_n^2}", "-0.0061"),
-            ("i_a", r"\frac{C_{2T}}{\omega_n^2}", "0.8805"),
+            ("e_a", frac(s("C_1T"), pr(vec![s("L_p"), wn2()])), "0.0437"),
+            ("ω_m", frac(pr(vec![s("K_e"), s("C_1T")]), pr(vec![s("L_p"), wn2()])).negate(), "-0.0061"),
+            ("i_a", frac(s("C_2T"), wn2()), "0.8805"),
         ];
         for (sig, tex, printed) in eq4 {
             let c = self.eq4.coeff(sig).unwrap_or(f64::NAN);
@@ -709,10 +742,13 @@ impl ProblemB1 {
             v.push(with_seed(Quantity::new("000.B1.eq4", &name, tex, r(c)), sm, printed, None));
         }
         let s5 = [
-            (r"\frac{K_T}{\omega_n^2 L_p J_m} = \frac{1}{K_e}", "7.1429"),
-            (r"\frac{K_T}{J_m \omega_n^2} = \frac{L_p}{K_e}", "0.0307"),
+            (
+                eq(frac(s("K_T"), pr(vec![wn2(), s("L_p"), s("J_m")])), frac(n(1), s("K_e"))),
+                "7.1429",
+            ),
+            (eq(frac(s("K_T"), pr(vec![s("J_m"), wn2()])), frac(s("L_p"), s("K_e"))), "0.0307"),
         ];
-        for (i, (tex, printed)) in s5.iter().enumerate() {
+        for (i, (tex, printed)) in s5.into_iter().enumerate() {
             v.push(with_seed(
                 Quantity::new(
                     "000.B1.eq5_scalings",
@@ -726,9 +762,9 @@ impl ProblemB1 {
             ));
         }
         let eq5 = [
-            ("e_a", r"\frac{K_T C_{3T}}{\omega_n^2 L_p J_m}", "0.0417"),
-            ("ω_m", r"1 - C_{3T}", "1 - 5.8e-3"),
-            ("i_a", r"\frac{K_T C_{1T}}{J_m \omega_n^2}", "1.7547"),
+            ("e_a", frac(pr(vec![s("K_T"), s("C_3T")]), pr(vec![wn2(), s("L_p"), s("J_m")])), "0.0417"),
+            ("ω_m", one_minus(s("C_3T")), "1 - 5.8e-3"),
+            ("i_a", frac(pr(vec![s("K_T"), s("C_1T")]), pr(vec![s("J_m"), wn2()])), "1.7547"),
         ];
         for (sig, tex, printed) in eq5 {
             let c = self.eq5.coeff(sig).unwrap_or(f64::NAN);
@@ -736,38 +772,80 @@ impl ProblemB1 {
             let q = Quantity::new("000.B1.eq5", &name, tex, r(c));
             v.push(match printed.strip_prefix("1 - ") {
                 // The seed prints this one as -5.8e-3 ω_m(k-1) + ω_m(k-1).
-                Some(rest) => with_seed_text(
+                Some(rest) => with_seed_prose(
                     q,
                     sm,
-                    printed,
+                    printed.into(),
                     printed_agrees(rest, 1.0 - c),
-                    Some("printed as -5.8e-3 \\omega_m(k-1) + \\omega_m(k-1)"),
+                    Some(prose![
+                        "printed as -5.8e-3 ",
+                        of_k1("omega_m"),
+                        " + ",
+                        of_k1("omega_m")
+                    ]),
                 ),
                 None => with_seed(q, sm, printed, None),
             });
         }
-        v.push(with_seed_text(
+        let w1 = || of_k1("omega_m");
+        let right = eq(
+            of_k("omega_m"),
+            sum(vec![
+                pr(vec![
+                    sub(pr(vec![frac(s("K_T"), pr(vec![s("L_p"), s("J_m"), wn2()])), of_k1("e_a")]), w1()),
+                    s("C_3T"),
+                ]),
+                pr(vec![frac(s("K_T"), pr(vec![s("J_m"), wn2()])), of_k1("i_a"), s("C_1T")]),
+                w1(),
+            ]),
+        );
+        let printed = eq(
+            of_k("omega_m"),
+            sum(vec![
+                pr(vec![
+                    bracket(sub(pr(vec![frac(s("K_T"), pr(vec![s("L_p"), s("J_p")])), of_k1("e_a")]), w1())),
+                    s("C_3T"),
+                ]),
+                pr(vec![frac(s("K_T"), s("J_p")), of_k1("i_a")]),
+                w1().negate(),
+            ]),
+        );
+        v.push(with_seed_prose(
             Quantity::new(
                 "000.B1.target_eq5_statement",
                 "B1.eq5_statement",
-                r"\omega_m(k) = \left(\frac{K_T}{L_p J_m \omega_n^2} e_a(k-1) - \omega_m(k-1)\right) C_{3T} + \frac{K_T}{J_m \omega_n^2} i_a(k-1) C_{1T} + \omega_m(k-1)",
+                right,
                 Value::Coeffs { var: "k", values: vec![self.gamma[1], self.phi_matrix[1][1], self.phi_matrix[1][0]] },
             ),
             sm,
-            r"\omega_m(k) = \left[\frac{K_T}{L_p J_p} e_a(k-1) - \omega_m(k-1)\right] C_{3T} + \frac{K_T}{J_p} i_a(k-1) - \omega_m(k-1)",
+            printed.into(),
             false,
-            Some(
-                "the printed problem statement drops the 1/\\omega_n^2 factors and C_{1T}, and has \
-                 -\\omega_m(k-1) where +\\omega_m(k-1) belongs (J_p is J_m); the seed's own \
-                 derivation (Step 8) gets the right form, whose coefficients are given here",
-            ),
+            Some(prose![
+                "the printed problem statement drops the ",
+                frac(n(1), wn2()),
+                " factors and ",
+                s("C_1T"),
+                ", and has ",
+                w1().negate(),
+                " where +",
+                w1(),
+                " belongs (",
+                s("J_p"),
+                " is ",
+                s("J_m"),
+                "); the seed's own derivation (Step 8) gets the right form, whose coefficients \
+                 are given here",
+            ]),
         ));
         let phi_tex = [
-            [r"\frac{C_{2T}}{\omega_n^2}", r"-\frac{K_e C_{1T}}{L_p \omega_n^2}"],
-            [r"\frac{K_T C_{1T}}{J_m \omega_n^2}", r"1 - C_{3T}"],
+            [
+                frac(s("C_2T"), wn2()),
+                frac(pr(vec![s("K_e"), s("C_1T")]), pr(vec![s("L_p"), wn2()])).negate(),
+            ],
+            [frac(pr(vec![s("K_T"), s("C_1T")]), pr(vec![s("J_m"), wn2()])), one_minus(s("C_3T"))],
         ];
-        for (i, (texs, row)) in phi_tex.iter().zip(&self.expm.phi).enumerate() {
-            for (j, (tex, x)) in texs.iter().zip(row).enumerate() {
+        for (i, (texs, row)) in phi_tex.into_iter().zip(&self.expm.phi).enumerate() {
+            for (j, (tex, x)) in texs.into_iter().zip(row).enumerate() {
                 v.push(Quantity::new(
                     "000.B1.zoh_Phi",
                     &format!("B1.Phi{}{}", i + 1, j + 1),
@@ -776,8 +854,8 @@ impl ProblemB1 {
                 ));
             }
         }
-        let gamma_tex = [r"\frac{C_{1T}}{L_p \omega_n^2}", r"\frac{C_{3T}}{K_e}"];
-        for (i, tex) in gamma_tex.iter().enumerate() {
+        let gamma_tex = [frac(s("C_1T"), pr(vec![s("L_p"), wn2()])), frac(s("C_3T"), s("K_e"))];
+        for (i, tex) in gamma_tex.into_iter().enumerate() {
             v.push(Quantity::new(
                 "000.B1.zoh_Gamma",
                 &format!("B1.Gamma{}", i + 1),
@@ -820,4 +898,14 @@ mod tests {
             assert!((v - x).abs() <= 1e-12 * x.abs(), "{v} vs {x}");
         }
     }
+}
+
+/// `sqrt(1 - ζ^2)`.
+fn root() -> Expr {
+    call("sqrt", one_minus(pow(s("zeta"), 2)))
+}
+
+/// `ω_n^2`.
+fn wn2() -> Expr {
+    pow(s("omega_n"), 2)
 }

@@ -22,6 +22,8 @@ use zplane_tf::{Tf, Z};
 use super::b1::{ProblemB1, b1, with_seed};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
+use crate::prose::m::{call, eq, exp, frac, n, one_minus, pow, pr, s, sub, sum};
+use zplane_poly::expr::Expr;
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// Problem B-2: the coefficients of Fig. 4, its blocks, and the pulse
@@ -255,7 +257,7 @@ impl ProblemB2 {
         let r = Value::Real;
         let mut v = vec![
             with_seed(
-                Quantity::new("000.B2.A1_B1", "B2.A1", r"\frac{C_{2T}}{\omega_n^2}", r(self.a1)),
+                Quantity::new("000.B2.A1_B1", "B2.A1", frac(s("C_2T"), wn2()), r(self.a1)),
                 sm,
                 "0.8805",
                 None,
@@ -264,7 +266,7 @@ impl ProblemB2 {
                 Quantity::new(
                     "000.B2.A1_B1",
                     "B2.B1",
-                    r"\frac{C_{1T}}{L_p \omega_n^2}",
+                    frac(s("C_1T"), pr(vec![s("L_p"), wn2()])),
                     r(self.b1),
                 ),
                 sm,
@@ -273,10 +275,14 @@ impl ProblemB2 {
             ),
         ];
         let mech = [
-            ("B2.Lp_wn_over_Ke", r"\frac{L_p \omega_n}{K_e}", self.lp_wn_over_ke),
-            ("B2.Bie", r"\frac{C_{1T}}{\omega_n}", self.b_ie),
-            ("B2.Bwe1", r"C_{3T}", self.b_we1),
-            ("B2.Bwe2", r"\frac{C_{1T}^2 - C_{2T} C_{3T}}{\omega_n^2}", self.b_we2),
+            ("B2.Lp_wn_over_Ke", frac(pr(vec![s("L_p"), s("omega_n")]), s("K_e")), self.lp_wn_over_ke),
+            ("B2.Bie", frac(s("C_1T"), s("omega_n")), self.b_ie),
+            ("B2.Bwe1", s("C_3T"), self.b_we1),
+            (
+                "B2.Bwe2",
+                frac(sub(pow(s("C_1T"), 2), pr(vec![s("C_2T"), s("C_3T")])), wn2()),
+                self.b_we2,
+            ),
         ];
         for (name, tex, x) in mech {
             v.push(Quantity::new("000.B2.mech_block_params", name, tex, r(x)));
@@ -284,13 +290,16 @@ impl ProblemB2 {
         v.push(Quantity::new(
             "000.B2.W_over_Ia",
             "B2.W_over_Ia.b0",
-            r"\frac{\Gamma_2}{\Gamma_1} = \frac{L_p \omega_n^2 C_{3T}}{K_e C_{1T}}",
+            eq(
+                frac(s("Gamma_2"), s("Gamma_1")),
+                frac(pr(vec![s("L_p"), wn2(), s("C_3T")]), pr(vec![s("K_e"), s("C_1T")])),
+            ),
             r(self.w_b0),
         ));
         v.push(Quantity::new(
             "000.B2.W_over_Ia",
             "B2.W_over_Ia.b1",
-            r"\Phi_{21} - \frac{\Gamma_2 \Phi_{11}}{\Gamma_1}",
+            sub(s("Phi_21"), frac(pr(vec![s("Gamma_2"), s("Phi_11")]), s("Gamma_1"))),
             r(self.w_b1),
         ));
         for (id, name, g, gs) in [
@@ -298,28 +307,34 @@ impl ProblemB2 {
             ("000.B2.Ea_to_W_tf", "B2.W_over_Ea", &self.w_over_ea, &self.w_over_ea_sym),
         ] {
             let (num, den) = tf_values(g);
-            let latex = gs.to_latex();
-            v.push(Quantity::new(id, &format!("{name}.num"), &latex, num));
-            v.push(Quantity::new(id, &format!("{name}.den"), &latex, den));
+            let form = gs.to_expr();
+            v.push(Quantity::new(id, &format!("{name}.num"), form.clone(), num));
+            v.push(Quantity::new(id, &format!("{name}.den"), form, den));
         }
         let under = self.b1_problem.damping == super::Damping::Under;
-        for (i, (p, sign)) in self.poles.iter().zip(["-", "+"]).enumerate() {
-            let tex = if under {
-                format!(
-                    r"e^{{\left(-\zeta \omega_n {sign} j \omega_n \sqrt{{1 - \zeta^2}}\right) T}}"
-                )
+        for (i, (p, minus)) in self.poles.iter().zip([true, false]).enumerate() {
+            // e^{(-ζω_n ∓ jω_n sqrt(1 - ζ^2)) T}, or ∓ ω_n sqrt(ζ^2 - 1) when overdamped.
+            let (root, j) = if under {
+                (call("sqrt", one_minus(pow(s("zeta"), 2))), vec![s("j")])
             } else {
-                format!(
-                    r"e^{{\left(-\zeta \omega_n {sign} \omega_n \sqrt{{\zeta^2 - 1}}\right) T}}"
-                )
+                (call("sqrt", sub(pow(s("zeta"), 2), n(1))), vec![])
             };
+            let spread = pr([j, vec![s("omega_n"), root]].concat());
+            let spread = if minus { spread.negate() } else { spread };
+            let rate = sum(vec![pr(vec![s("zeta"), s("omega_n")]).negate(), spread]);
+            let tex = exp(pr(vec![rate, s("T")]));
             v.push(Quantity::new(
                 "000.B2.Ea_to_W_tf",
                 &format!("B2.pole{}", i + 1),
-                &tex,
+                tex,
                 Value::Complex { re: p.re, im: p.im },
             ));
         }
         v
     }
+}
+
+/// `ω_n^2`.
+fn wn2() -> Expr {
+    pow(s("omega_n"), 2)
 }

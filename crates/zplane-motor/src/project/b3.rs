@@ -32,6 +32,7 @@ use super::b1::with_seed_text;
 use super::b2::{ProblemB2, b2, deviation};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
+use zplane_poly::expr::{Expr, Fence};
 use crate::{DcMotor, MotorError, Quantity, Value};
 
 /// The number of samples of the step responses compared in B-3.
@@ -83,13 +84,15 @@ pub struct ProblemB3 {
     pub exact_diagram: String,
     /// The reduction of the cascade diagram, `W(z)/Ea(z) = H1Ge(z)H2Gm(z)/(1 + …)`.
     pub cascade_reduction: String,
-    /// The same in LaTeX.
-    pub cascade_reduction_latex: String,
+    /// The same as a presentation-tree node: the reduction's own text and
+    /// LaTeX, kept as they print (its MathML is the text).
+    pub cascade_reduction_form: Expr,
     /// The reduction of the Fig. 5 diagram: one starred atom of the whole
     /// continuous loop, `[HGeGm/(1 + GeGmKb)](z)`.
     pub exact_reduction: String,
-    /// The same in LaTeX.
-    pub exact_reduction_latex: String,
+    /// The same as a presentation-tree node, as
+    /// [`cascade_reduction_form`](Self::cascade_reduction_form).
+    pub exact_reduction_form: Expr,
     /// `Ω_m/E_a` of the cascade diagram, evaluated numerically.
     pub cascade_from_diagram: Tf<Z, f64>,
     /// `Ω_m/E_a` of the Fig. 5 diagram, evaluated numerically.
@@ -228,9 +231,9 @@ pub(crate) fn b3_with(
         .max(deviation(&exact_from_diagram, &exact_w_over_ea));
     Ok(ProblemB3 {
         cascade_reduction: cascade_pt.to_string(),
-        cascade_reduction_latex: cascade_pt.latex(),
+        cascade_reduction_form: verbatim(cascade_pt.to_string(), cascade_pt.latex()),
         exact_reduction: exact_pt.to_string(),
-        exact_reduction_latex: exact_pt.latex(),
+        exact_reduction_form: verbatim(exact_pt.to_string(), exact_pt.latex()),
         cascade_diagram,
         exact_diagram,
         cascade_from_diagram,
@@ -263,44 +266,61 @@ impl ProblemB3 {
     #[must_use]
     pub fn quantities(&self) -> Vec<Quantity> {
         let id = "000.B3.cascade_vs_exact";
-        let tex = self.cascade_w_over_ea_sym.to_latex();
+        let tex = self.cascade_w_over_ea_sym.to_expr();
         let (num, den) = tf_values(&self.cascade_w_over_ea);
         let mut v = vec![
             with_seed_text(
-                Quantity::new(id, "B3.cascade_W_over_Ea.num", &tex, num),
+                Quantity::new(id, "B3.cascade_W_over_Ea.num", tex.clone(), num),
                 self.is_seed_motor,
                 "the transfer functions are not the same",
                 true,
                 Some("the seed argues it in words; the numbers here show it"),
             ),
-            Quantity::new(id, "B3.cascade_W_over_Ea.den", &tex, den),
+            Quantity::new(id, "B3.cascade_W_over_Ea.den", tex, den),
         ];
         for (name, poles) in
             [("B3.cascade_pole", &self.cascade_poles), ("B3.exact_pole", &self.exact_poles)]
         {
             for (i, p) in poles.iter().enumerate() {
-                v.push(Quantity::new(
+                v.push(Quantity::plain(
                     id,
                     &format!("{name}{}", i + 1),
-                    "",
                     Value::Complex { re: p.re, im: p.im },
                 ));
             }
         }
         for (name, tex, g) in [
-            ("B3.diagram_cascade", &self.cascade_reduction_latex, &self.cascade_from_diagram),
-            ("B3.diagram_exact", &self.exact_reduction_latex, &self.exact_from_diagram),
+            ("B3.diagram_cascade", &self.cascade_reduction_form, &self.cascade_from_diagram),
+            ("B3.diagram_exact", &self.exact_reduction_form, &self.exact_from_diagram),
         ] {
             let (num, den) = tf_values(g);
-            v.push(Quantity::new(id, &format!("{name}.num"), tex, num));
-            v.push(Quantity::new(id, &format!("{name}.den"), tex, den));
+            v.push(Quantity::new(id, &format!("{name}.num"), tex.clone(), num));
+            v.push(Quantity::new(id, &format!("{name}.den"), tex.clone(), den));
         }
         v.push(Quantity::new(
             id,
             "B3.max_step_difference",
-            r"\frac{\left|\omega_m^{c}(k) - \omega_m(k)\right|_{max}}{\left|\omega_m(k)\right|_{max}}",
+            relative_difference(),
             Value::Real(self.max_step_difference),
         ));
         v
     }
+}
+
+/// A form that has no tree of its own, kept as it prints.
+fn verbatim(text: String, latex: String) -> Expr {
+    Expr::Verbatim { text, latex, atomic: false }
+}
+
+/// `|ω_m^c(k) - ω_m(k)|_max / |ω_m(k)|_max`, the cascade's largest step
+/// difference relative to the peak.
+fn relative_difference() -> Expr {
+    let k = || vec![Expr::symbol("k")];
+    let most = |e: Expr| Expr::script(Expr::fenced(Fence::Bars, e), Some(Expr::symbol("max")), None);
+    let cascade = Expr::script(Expr::symbol("omega_m"), None, Some(Expr::symbol("c")));
+    let diff = Expr::sum(vec![
+        Expr::apply_expr(cascade, k()),
+        Expr::apply("omega_m", k()).negate(),
+    ]);
+    Expr::frac(most(diff), most(Expr::apply("omega_m", k())))
 }

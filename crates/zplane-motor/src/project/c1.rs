@@ -23,6 +23,7 @@ use zplane_tf::c2d::zoh_matrices;
 
 use super::b1::state_matrices;
 use super::b2::{ProblemB2, b2};
+use zplane_poly::expr::{Expr, Fence, Rel};
 use crate::{DcMotor, MotorError, ParamName, Quantity, Value};
 
 /// The number of samples of each C-1 run (20 ms at the seeds' `T`).
@@ -110,19 +111,31 @@ impl C1Input {
         }
     }
 
-    /// The input in LaTeX (`e_a(kT) = \cos\left(2 \pi \cdot 500 kT\right)`).
+    /// The input as a presentation tree: `e_a(kT) = 1, k ≥ 2`, or
+    /// `e_a(kT) = cos(2π · 500 Hz · kT)`.
     ///
     /// # Examples
     /// ```
     /// use zplane_motor::project::C1Input;
-    /// let l = C1Input::Cosine { hz: 500.0 }.latex();
-    /// assert_eq!(l, r"e_a(kT) = \cos\left(2 \pi 500 kT\right)");
+    /// let f = zplane_poly::expr::NumFormat::default();
+    /// let l = C1Input::Cosine { hz: 500.0 }.to_expr().latex(&f);
+    /// assert_eq!(l, r"e_{a}(k T) = \cos\left(2 \pi \cdot 500\,\mathrm{Hz} \cdot k T\right)");
+    /// assert_eq!(C1Input::StepFrom2T.to_expr().text(&f), "e_a(k T) = 1, k ≥ 2");
     /// ```
     #[must_use]
-    pub fn latex(self) -> String {
+    pub fn to_expr(self) -> Expr {
+        let kt = || Expr::product(vec![Expr::symbol("k"), Expr::symbol("T")]);
+        let lhs = Expr::apply("e_a", vec![kt()]);
         match self {
-            C1Input::StepFrom2T => r"e_a(kT) = 1, k \ge 2".into(),
-            C1Input::Cosine { hz } => format!(r"e_a(kT) = \cos\left(2 \pi {hz} kT\right)"),
+            C1Input::StepFrom2T => Expr::List(vec![
+                Expr::equation(lhs, Expr::int(1)),
+                Expr::relation(Expr::symbol("k"), Rel::Ge, Expr::int(2)),
+            ]),
+            C1Input::Cosine { hz } => {
+                let two_pi = Expr::product(vec![Expr::int(2), Expr::symbol("pi")]);
+                let arg = Expr::Dot(vec![two_pi, Expr::unit(Expr::real(hz), "Hz"), kt()]);
+                Expr::equation(lhs, Expr::call("cos", arg))
+            }
         }
     }
 }
@@ -416,21 +429,21 @@ impl ProblemC1 {
             Quantity::new(
                 id,
                 "C1.step.ia",
-                "i_a(kT), e_a(kT) = 1",
+                step_of("i_a"),
                 Value::Series(self.step_ia[..6].to_vec()),
             )
             .unit("A"),
             Quantity::new(
                 id,
                 "C1.step.wm",
-                r"\omega_m(kT), e_a(kT) = 1",
+                step_of("omega_m"),
                 Value::Series(self.step_w[..6].to_vec()),
             )
             .unit("rad/s"),
         ];
         for p in &self.freq {
             let f = p.hz;
-            let g = |name: &str, tex: &str, x: f64, unit: &'static str| {
+            let g = |name: &str, tex: Expr, x: f64, unit: &'static str| {
                 Quantity::new(
                     "000.C1.freq_response",
                     &format!("C1.freq.{f}Hz.{name}"),
@@ -441,32 +454,32 @@ impl ProblemC1 {
             };
             v.push(g(
                 "Ia_mag",
-                r"\left|\frac{I_a}{E_a}\left(e^{j \omega T}\right)\right|",
+                Expr::fenced(Fence::Bars, response("I_a")),
                 p.ia_mag,
                 "A/V",
             ));
             v.push(g(
                 "Ia_phase",
-                r"\phi\left(\frac{I_a}{E_a}\left(e^{j \omega T}\right)\right)",
+                Expr::apply("phi", vec![response("I_a")]),
                 p.ia_phase,
                 "rad",
             ));
             v.push(g(
                 "W_mag",
-                r"\left|\frac{\Omega_m}{E_a}\left(e^{j \omega T}\right)\right|",
+                Expr::fenced(Fence::Bars, response("Omega_m")),
                 p.w_mag,
                 "rad/s/V",
             ));
             v.push(g(
                 "W_phase",
-                r"\phi\left(\frac{\Omega_m}{E_a}\left(e^{j \omega T}\right)\right)",
+                Expr::apply("phi", vec![response("Omega_m")]),
                 p.w_phase,
                 "rad",
             ));
         }
         for r in &self.runs {
             let n = r.input.name();
-            let tex = r.input.latex();
+            let tex = r.input.to_expr();
             for (sig, fig, s, unit) in [
                 ("ia", "fig4", &r.fig4_ia, "A"),
                 ("wm", "fig4", &r.fig4_w, "rad/s"),
@@ -477,19 +490,33 @@ impl ProblemC1 {
                     Quantity::new(
                         "000.C1.runs",
                         &format!("C1.{n}.{fig}.{sig}"),
-                        &tex,
+                        tex.clone(),
                         Value::Series(s.clone()),
                     )
                     .unit(unit),
                 );
             }
-            v.push(Quantity::new(
+            v.push(Quantity::plain(
                 "000.C1.runs",
                 &format!("C1.{n}.max_difference"),
-                "",
                 Value::Real(r.max_difference),
             ));
         }
         v
     }
+}
+
+/// `signal(kT), e_a(kT) = 1`: a sampled step response.
+fn step_of(signal: &str) -> Expr {
+    let kt = || vec![Expr::product(vec![Expr::symbol("k"), Expr::symbol("T")])];
+    Expr::List(vec![
+        Expr::apply(signal, kt()),
+        Expr::equation(Expr::apply("e_a", kt()), Expr::int(1)),
+    ])
+}
+
+/// `(out/E_a)(e^{jωT})`, a frequency response of Fig. 4.
+fn response(out: &str) -> Expr {
+    let jwt = Expr::product(vec![Expr::symbol("j"), Expr::symbol("omega"), Expr::symbol("T")]);
+    Expr::apply_expr(Expr::frac(Expr::symbol(out), Expr::symbol("E_a")), vec![Expr::call("exp", jwt)])
 }

@@ -13,14 +13,19 @@ use zplane_plot::{
     PlotError, PlotOptions, Series, Trace, bode_overlay_svg, bode_svg, overlay_svg, sampled_svg,
 };
 use zplane_poly::FieldCoeff;
-use zplane_poly::expr::{Digits, Expr, NumFormat};
+use zplane_poly::expr::{Accent, Digits, Expr, NumFormat, Rel};
 use zplane_tf::analysis::{bode, log_grid};
 use zplane_tf::{Domain, Tf, TfError, Z, ZpkOptions};
 
 use super::doc::{Block, Document, Figure, Section};
 use super::error::ReportError;
-use super::format::fmt_sig;
+use super::format::{fmt_sig, number_format};
 use super::json::param_unit;
+use crate::prose::m::{
+    abs, bracket, call, dot, eq, exp, frac, hat, hold_integral, n, of_k, of_w, of_z, one_minus,
+    paren, plus_one, pow, pr, rel, s as sym, sub, sum, unit, x,
+};
+use crate::prose::{Formula, Inline, Prose, prose};
 use crate::exam::{Exam, Loop, Response};
 use crate::project::{C1Input, ProblemA1, ProblemA2, ProblemB1, ProblemB2, ProblemB3, ProblemC1};
 use crate::{DcMotor, MotorError, ParamName, Quantity, Study, Value};
@@ -54,22 +59,44 @@ pub fn quantities(motor: &DcMotor) -> Result<Vec<Quantity>, MotorError> {
     Ok(Study::derive(motor)?.quantities().to_vec())
 }
 
-/// The sections in reading order: anchor and heading.
+/// The sections in reading order: anchor and heading (a formula, if any,
+/// follows the words: see [`title`]).
 const SECTIONS: [(&str, &str); 13] = [
     ("A-1", "Problem A-1: position and speed from the armature current (method #1)"),
-    ("A-2", "Problem A-2: the electrical subsystem $NSD(z)$ with a hold (method #2)"),
+    ("A-2", "Problem A-2: the electrical subsystem "),
     ("B-1", "Problem B-1: the whole motor with back EMF, equations (4) and (5)"),
     ("B-2", "Problem B-2: the blocks of Fig. 4"),
     ("B-3", "Problem B-3: why Fig. 2 and Fig. 3 in cascade are not Fig. 4"),
     ("C-1", "Problem C-1: Fig. 4 against Fig. 5 in time"),
-    ("NSD", "Exam: the plant $NSD(z)$"),
+    ("NSD", "Exam: the plant "),
     ("P1", "Exam problem 1: PI control by direct design"),
     ("P2", "Exam problem 2: deadbeat control"),
     ("P3", "Exam problem 3: the one-step delay"),
     ("P4", "Exam problem 4: command tracking with feedforward"),
     ("P5", "Exam problem 5: disturbance rejection"),
-    ("P6", "Exam problem 6: parameter sensitivity, $\\hat{R}_p = 4 R_p$"),
+    ("P6", "Exam problem 6: parameter sensitivity, "),
 ];
+
+/// A section's heading: its words, and the formula of the three that end
+/// in one.
+fn title(id: &str, words: &str) -> Prose {
+    match id {
+        "A-2" => prose![words, of_z("NSD"), " with a hold (method #2)"],
+        "NSD" => prose![words, of_z("NSD")],
+        "P6" => prose![words, rp_hat()],
+        _ => words.into(),
+    }
+}
+
+/// `R̂_p = 4 R_p`, the model of problem 6.
+fn rp_hat() -> Expr {
+    eq(hat("R_p"), pr(vec![n(4), sym("R_p")]))
+}
+
+/// `I_a/I_a*`, the tracking function.
+fn track() -> Expr {
+    frac(sym("I_a"), sym("I_a*"))
+}
 
 /// The golden-id prefix of a section's quantities.
 fn section_prefix(id: &str) -> String {
@@ -97,7 +124,7 @@ fn time_opts() -> PlotOptions {
 /// A time figure: sampled signals drawn as lines through their samples.
 fn time_figure(
     id: &str,
-    caption: String,
+    caption: Prose,
     series: Vec<Series>,
     period: f64,
 ) -> Result<Figure, MotorError> {
@@ -108,7 +135,7 @@ fn time_figure(
 /// A Bode figure of one or several functions of the same domain.
 fn bode_figure<D: Domain, C: FieldCoeff + zplane_poly::ToComplex>(
     id: &str,
-    caption: String,
+    caption: Prose,
     curves: &[(&str, &Tf<D, C>)],
     grid: &[f64],
     nyquist: Option<f64>,
@@ -140,7 +167,7 @@ fn tracking_figures(
 ) -> Result<(), MotorError> {
     s.figure(time_figure(
         &format!("{id}-track"),
-        format!("{what}: command $i_a^*(k)$ and current $i_a(k)$ (A)."),
+        prose![what, ": command ", of_k("i_a*"), " and current ", of_k("i_a"), " (A)."],
         vec![
             Series::new("i_a*(k), command", r.input.clone()),
             Series::new("i_a(k), current", r.output.clone()),
@@ -149,16 +176,16 @@ fn tracking_figures(
     )?);
     s.figure(time_figure(
         &format!("{id}-error"),
-        format!("{what}: tracking error $i_{{err}}(k) = i_a^*(k) - i_a(k)$ (A)."),
+        prose![
+            what,
+            ": tracking error ",
+            eq(of_k("i_err"), sub(of_k("i_a*"), of_k("i_a"))),
+            " (A)."
+        ],
         vec![Series::new("i_err(k)", r.error.clone())],
         t,
     )?);
     Ok(())
-}
-
-/// `name(z)`: a signal or a transfer function of `z`.
-fn of_z(name: &str) -> Expr {
-    Expr::apply(name, vec![Expr::symbol("z")])
 }
 
 /// `num(z)/den(z)`, the left side of a pulse transfer function.
@@ -190,14 +217,23 @@ fn labelled(s: &mut Section, label: &str, lhs: Expr, (rhs, format): (Expr, NumFo
     s.formula(Expr::labelled(label, Expr::equation(lhs, rhs)), format);
 }
 
-/// A small number as inline LaTeX with two significant digits
-/// (`$2.0 \times 10^{-14}$`).
-fn sci_tex(x: f64) -> String {
-    let s = fmt_sig(x, 2);
-    match s.split_once('e') {
-        Some((m, e)) => format!("${m} \\times 10^{{{e}}}$"),
-        None => s,
-    }
+/// A small number with two significant digits: words when it prints in
+/// fixed point, an inline formula in scientific notation (`2.0 × 10^-14`).
+fn sci(v: f64) -> Inline {
+    let f = number_format(2);
+    let s = fmt_sig(v, 2);
+    if s.contains('e') { Inline::Math(Formula::new(x(v), f)) } else { Inline::Text(s) }
+}
+
+/// `B_1 z^-1/(1 - A_1 z^-1)`, the electrical block.
+fn nsd_form() -> Expr {
+    let zi = || pow(sym("z"), -1);
+    frac(pr(vec![sym("B_1"), zi()]), one_minus(pr(vec![sym("A_1"), zi()])))
+}
+
+/// `kT`, the sampling instants.
+fn kt() -> Expr {
+    pr(vec![sym("k"), sym("T")])
 }
 
 fn peak(y: &[f64]) -> f64 {
@@ -252,8 +288,8 @@ pub(crate) fn document_of(study: &Study) -> Result<Document, MotorError> {
     };
     let t = motor.get_f64(ParamName::T);
     let mut used = vec![false; qs.len()];
-    for (id, title) in SECTIONS {
-        let mut s = Section::new(id, title);
+    for (id, words) in SECTIONS {
+        let mut s = Section::new(id, title(id, words));
         let prefix = section_prefix(id);
         let mine: Vec<Quantity> = qs
             .iter()
@@ -307,23 +343,30 @@ pub(crate) fn document_of(study: &Study) -> Result<Document, MotorError> {
 }
 
 fn intro(m: &DcMotor, seed_motor: bool) -> Vec<Block> {
-    let mut blocks = vec![Block::Text(
+    let mut blocks = vec![Block::Text(Prose::from(
         "The discrete-time models of a permanent-magnet DC motor (the course project, seed 000) \
          and the digital control of its armature current (the final exam, seed 001), derived \
          by zplane. Each problem gives its analytic result, the numeric value for the motor \
          below, the value the seed prints and whether the two agree; where the seed is wrong, \
-         the table says why. Values are shown to 10 significant digits."
-            .to_string(),
-    )];
+         the table says why. Values are shown to 10 significant digits.",
+    ))];
     if !seed_motor {
-        blocks.push(Block::Notice(
+        let jm = dot(vec![x(0.015), pow(n(10), -3)]);
+        blocks.push(Block::Notice(prose![
             "This motor is not the seeds' motor: every value is derived for the parameters \
              below, while the columns headed “seed prints” quote the seeds, which refer to \
-             their own motor ($R_p = 2.6\\,\\Omega$, $L_p = 4.3\\,\\mathrm{mH}$, \
-             $K_T = K_e = 0.14$, $J_m = 0.015 \\times 10^{-3}\\,\\mathrm{kg\\,m^2}$, \
-             $T = 0.2\\,\\mathrm{ms}$); no agreement is claimed."
-                .to_string(),
-        ));
+             their own motor (",
+            eq(sym("R_p"), unit(x(2.6), "Ω")),
+            ", ",
+            eq(sym("L_p"), unit(x(4.3), "mH")),
+            ", ",
+            eq(eq(sym("K_T"), sym("K_e")), x(0.14)),
+            ", ",
+            eq(sym("J_m"), unit(jm, "kg m²")),
+            ", ",
+            eq(sym("T"), unit(x(0.2), "ms")),
+            "); no agreement is claimed.",
+        ]));
     }
     let tex = |p: ParamName| match p {
         ParamName::Rp => "R_p",
@@ -343,39 +386,41 @@ fn intro(m: &DcMotor, seed_motor: bool) -> Vec<Block> {
     let rows = ParamName::ALL
         .iter()
         .map(|&p| {
-            let mut row = vec![
-                format!("${}$", tex(p)),
-                m.param(p).to_string(),
-                fmt_sig(m.get_f64(p), 10),
-                param_unit(p).to_string(),
+            let mut row: Vec<Prose> = vec![
+                sym(tex(p)).into(),
+                m.param(p).to_string().into(),
+                fmt_sig(m.get_f64(p), 10).into(),
+                param_unit(p).into(),
             ];
             if !seed_motor {
-                row.push(changed(p));
+                row.push(changed(p).into());
             }
             row
         })
         .collect();
-    let mut header: Vec<String> =
-        ["Parameter", "Exact", "Decimal", "Unit"].iter().map(|s| s.to_string()).collect();
+    let mut header: Vec<Prose> =
+        ["Parameter", "Exact", "Decimal", "Unit"].iter().map(|&s| s.into()).collect();
     if !seed_motor {
         header.push("Note".into());
     }
-    blocks.push(Block::Heading("The motor".to_string()));
+    blocks.push(Block::Heading("The motor".into()));
     blocks.push(Block::Table { header, rows });
     blocks
 }
 
 fn a1(s: &mut Section, a: &ProblemA1) -> Result<(), MotorError> {
-    s.text(
-        "Method #1 holds the armature current over each sample period. Integrating \
-         $J_m \\ddot\\theta = K_T i_a$ over one period gives the difference equations of the \
-         position and the speed, and their Z-transforms the blocks of Fig. 2.",
-    );
+    let newton =
+        eq(pr(vec![sym("J_m"), Expr::accent(Accent::Ddot, sym("theta"))]), pr(vec![sym("K_T"), sym("i_a")]));
+    s.text(prose![
+        "Method #1 holds the armature current over each sample period. Integrating ",
+        newton,
+        " over one period gives the difference equations of the position and the speed, and \
+         their Z-transforms the blocks of Fig. 2.",
+    ]);
     s.heading("Difference equations");
-    s.math(format!("{}", a.theta_eq_sym.latex()));
-    s.math(format!("{}", a.theta_eq.latex()));
-    s.math(format!("{}", a.omega_eq_sym.latex()));
-    s.math(format!("{}", a.omega_eq.latex()));
+    for e in [a.theta_eq_sym.to_expr(), a.theta_eq.to_expr(), a.omega_eq_sym.to_expr(), a.omega_eq.to_expr()] {
+        s.formula(e, NumFormat::default());
+    }
     s.heading("Pulse transfer functions");
     equation(s, ratio("Theta", "I_a"), zinv_form(&a.theta_over_ia_sym, None));
     equation(s, ratio("Theta", "I_a"), zinv_form(&a.theta_over_ia, Some(6)));
@@ -386,11 +431,15 @@ fn a1(s: &mut Section, a: &ProblemA1) -> Result<(), MotorError> {
 }
 
 fn a2(s: &mut Section, a: &ProblemA2) -> Result<(), MotorError> {
-    s.text(
-        "Method #2 puts a zero-order hold in front of the RL circuit alone, \
-         $\\frac{1 - e^{-sT}}{s} \\cdot \\frac{1}{L_p s + R_p}$, with the back EMF $e_b$ \
-         treated as a second input: the block of Fig. 3.",
-    );
+    let hold = frac(one_minus(exp(pr(vec![sym("s"), sym("T")]).negate())), sym("s"));
+    let rl = frac(n(1), sum(vec![pr(vec![sym("L_p"), sym("s")]), sym("R_p")]));
+    s.text(prose![
+        "Method #2 puts a zero-order hold in front of the RL circuit alone, ",
+        dot(vec![hold, rl]),
+        ", with the back EMF ",
+        sym("e_b"),
+        " treated as a second input: the block of Fig. 3.",
+    ]);
     let lhs = Expr::equation(
         of_z("NSD"),
         Expr::frac(of_z("I_a"), Expr::sum(vec![of_z("E_a"), of_z("E_b").negate()])),
@@ -398,45 +447,78 @@ fn a2(s: &mut Section, a: &ProblemA2) -> Result<(), MotorError> {
     s.formula(Expr::equation(lhs, a.nsd_sym.to_expr()), NumFormat::default());
     equation(s, of_z("NSD"), zinv_form(&a.nsd, Some(6)));
     s.heading("Difference equation");
-    s.math(format!("{}", a.eq_sym.latex()));
-    s.math(format!("{:.6}", a.eq.latex()));
+    let (ia, input) = (sym("i_a"), paren(sub(sym("e_a"), sym("e_b"))));
+    s.formula(a.eq_sym.to_expr_with(&ia, &input), NumFormat::default());
+    s.formula(a.eq.to_expr_with(&ia, &input), a.eq.number_format(Some(6)));
     Ok(())
 }
 
 fn b1(s: &mut Section, b: &ProblemB1) -> Result<(), MotorError> {
-    s.text(
-        "With the back EMF in the loop the motor is a second-order system, \
-         $s^2 + 2\\zeta\\omega_n s + \\omega_n^2$ with \
-         $\\omega_n = \\sqrt{K_e K_T/(J_m L_p)}$ and $\\zeta = R_p/(2 \\omega_n L_p)$. \
-         Holding $e_a$ over a period and inverting the Laplace transforms at $t = T$ gives the \
-         coefficients $C_{1T}$, $C_{2T}$, $C_{3T}$ of equations (4) and (5). The seed's \
-         erratum of the handout is right: the leading factor of $C_{3t}$ is 1, not \
-         $\\omega_n$.",
-    );
+    let wn = || sym("omega_n");
+    let char_poly = sum(vec![
+        pow(sym("s"), 2),
+        pr(vec![n(2), sym("zeta"), wn(), sym("s")]),
+        pow(wn(), 2),
+    ]);
+    let wn_form = call("sqrt", frac(pr(vec![sym("K_e"), sym("K_T")]), pr(vec![sym("J_m"), sym("L_p")])));
+    s.text(prose![
+        "With the back EMF in the loop the motor is a second-order system, ",
+        char_poly,
+        " with ",
+        eq(wn(), wn_form),
+        " and ",
+        eq(sym("zeta"), frac(sym("R_p"), pr(vec![n(2), wn(), sym("L_p")]))),
+        ". Holding ",
+        sym("e_a"),
+        " over a period and inverting the Laplace transforms at ",
+        eq(sym("t"), sym("T")),
+        " gives the coefficients ",
+        sym("C_1T"),
+        ", ",
+        sym("C_2T"),
+        ", ",
+        sym("C_3T"),
+        " of equations (4) and (5). The seed's erratum of the handout is right: the leading \
+         factor of ",
+        sym("C_3t"),
+        " is 1, not ",
+        wn(),
+        ".",
+    ]);
     for i in 1..=3 {
-        s.math(b.c_latex(i));
+        s.formula(eq(sym(&format!("C_{i}T")), b.c_expr(i)), NumFormat::default());
     }
     s.heading("Equations (4) and (5)");
-    s.math(b.eq4.latex_symbolic());
-    s.math(b.eq4.latex(4));
-    s.math(b.eq5.latex_symbolic());
-    s.math(b.eq5.latex(4));
-    s.text(
+    for e in [&b.eq4, &b.eq5] {
+        s.formula(e.to_expr_symbolic(), NumFormat::default());
+        s.formula(e.to_expr(), number_format(4));
+    }
+    let state = bracket(Expr::List(vec![sym("i_a"), sym("omega_m")]));
+    s.text(prose![
         "Cross-check: the same coefficients are the entries of the exact zero-order-hold \
-         matrices $\\Phi = e^{\\mathbf{A} T}$ and \
-         $\\Gamma = \\int_0^T e^{\\mathbf{A}\\tau}\\,d\\tau\\;\\mathbf{b}$ of the two-state \
-         model $x = [i_a, \\omega_m]$.",
-    );
+         matrices ",
+        eq(sym("Phi"), exp(pr(vec![sym("A"), sym("T")]))),
+        " and ",
+        eq(sym("Gamma"), hold_integral()),
+        " of the two-state model ",
+        eq(sym("x"), state),
+        ".",
+    ]);
     Ok(())
 }
 
 fn b2(s: &mut Section, b: &ProblemB2) -> Result<(), MotorError> {
-    s.text(
-        "Equations (4) and (5), Z-transformed, are the blocks of Fig. 4: the electrical block \
-         $\\frac{I_a}{E_a - K_e \\Omega_m} = \\frac{B_1 z^{-1}}{1 - A_1 z^{-1}}$ and the \
-         mechanical block $\\frac{\\Omega_m}{I_a}$; closing the back-EMF loop reproduces the \
-         exact pulse transfer functions of the motor.",
+    let block = eq(
+        frac(sym("I_a"), sub(sym("E_a"), pr(vec![sym("K_e"), sym("Omega_m")]))),
+        nsd_form(),
     );
+    s.text(prose![
+        "Equations (4) and (5), Z-transformed, are the blocks of Fig. 4: the electrical block ",
+        block,
+        " and the mechanical block ",
+        frac(sym("Omega_m"), sym("I_a")),
+        "; closing the back-EMF loop reproduces the exact pulse transfer functions of the motor.",
+    ]);
     equation(s, ratio("I_a", "E_a"), zinv_form(&b.ia_over_ea, Some(6)));
     equation(s, ratio("Omega_m", "E_a"), zinv_form(&b.w_over_ea, Some(6)));
     Ok(())
@@ -448,11 +530,16 @@ fn b3(s: &mut Section, b: &ProblemB3, t: f64) -> Result<(), MotorError> {
     labelled(s, "exact:", ratio("Omega_m", "E_a"), zinv_form(&b.exact_w_over_ea, Some(6)));
     s.figure(time_figure(
         "B3-step",
-        format!(
-            "Speed $\\omega_m(kT)$ (rad/s) for a unit step of $e_a$: the cascade of Fig. 3 and \
-             Fig. 2 against the exact model of Fig. 4. Largest difference: {} of the peak.",
-            sci_tex(b.max_step_difference)
-        ),
+        prose![
+            "Speed ",
+            Expr::apply("omega_m", vec![kt()]),
+            " (rad/s) for a unit step of ",
+            sym("e_a"),
+            ": the cascade of Fig. 3 and Fig. 2 against the exact model of Fig. 4. Largest \
+             difference: ",
+            sci(b.max_step_difference),
+            " of the peak.",
+        ],
         vec![
             Series::new("cascade of Fig. 3 and Fig. 2", b.step_cascade.clone()),
             Series::new("exact (Fig. 4)", b.step_exact.clone()),
@@ -472,15 +559,17 @@ fn c1(s: &mut Section, c: &ProblemC1, t: f64) -> Result<(), MotorError> {
     );
     for (i, r) in c.runs.iter().enumerate() {
         let what = match r.input {
-            C1Input::StepFrom2T => "$e_a(kT) = 1$ from $kT = 2T$".to_string(),
-            C1Input::Cosine { hz } => {
-                format!("$e_a(kT) = \\cos(2\\pi \\cdot {hz} \\,\\mathrm{{Hz}} \\cdot kT)$")
-            }
+            C1Input::StepFrom2T => prose![
+                eq(Expr::apply("e_a", vec![kt()]), n(1)),
+                " from ",
+                eq(kt(), pr(vec![n(2), sym("T")]))
+            ],
+            C1Input::Cosine { .. } => r.input.to_expr().into(),
         };
         let tag = ["a", "b", "c"].get(i).copied().unwrap_or("x");
-        let diff = sci_tex(r.max_difference);
+        let diff = sci(r.max_difference);
         for (sig, unit, f4, f5) in
-            [("i_a", "A", &r.fig4_ia, &r.fig5.ia), ("\\omega_m", "rad/s", &r.fig4_w, &r.fig5.w)]
+            [("i_a", "A", &r.fig4_ia, &r.fig5.ia), ("omega_m", "rad/s", &r.fig4_w, &r.fig5.w)]
         {
             let plain = if sig == "i_a" { "i_a" } else { "ω_m" };
             let id = format!("C1-{tag}-{}", if sig == "i_a" { "ia" } else { "wm" });
@@ -497,10 +586,25 @@ fn c1(s: &mut Section, c: &ProblemC1, t: f64) -> Result<(), MotorError> {
             .map_err(plot_error(&id))?;
             s.figure(Figure {
                 id,
-                caption: format!(
-                    "({tag}) {what}: ${sig}$ ({unit}) of Fig. 5 between the samples and of \
-                     Fig. 4 at the sampling instants; largest difference at $t = kT$: {diff} \
-                     of the peak."
+                caption: Prose(
+                    [
+                        vec![Inline::from(format!("({tag}) "))],
+                        what.0.clone(),
+                        prose![
+                            ": ",
+                            sym(sig),
+                            format!(
+                                " ({unit}) of Fig. 5 between the samples and of Fig. 4 at the \
+                                 sampling instants; largest difference at "
+                            ),
+                            eq(sym("t"), kt()),
+                            ": ",
+                            diff.clone(),
+                            " of the peak."
+                        ]
+                        .0,
+                    ]
+                    .concat(),
                 ),
                 svg,
             });
@@ -510,33 +614,48 @@ fn c1(s: &mut Section, c: &ProblemC1, t: f64) -> Result<(), MotorError> {
 }
 
 fn nsd(s: &mut Section, e: &Exam) {
-    s.text(
-        "The exam's plant is the electrical block of Fig. 4, \
-         $NSD(z) = \\frac{B_1 z^{-1}}{1 - A_1 z^{-1}}$ with $A_1 = \\Phi_{11}$ and \
-         $B_1 = \\Gamma_1$ of the exact hold, the back EMF acting as an outer path; not the \
-         RL-only model of A-2 (its numbers, 0.8861 and 0.0438, are ruled out by the exam's \
-         0.8805 and 22.8725).",
-    );
+    s.text(prose![
+        "The exam's plant is the electrical block of Fig. 4, ",
+        eq(of_z("NSD"), nsd_form()),
+        " with ",
+        eq(sym("A_1"), sym("Phi_11")),
+        " and ",
+        eq(sym("B_1"), sym("Gamma_1")),
+        " of the exact hold, the back EMF acting as an outer path; not the RL-only model of A-2 \
+         (its numbers, 0.8861 and 0.0438, are ruled out by the exam's 0.8805 and 22.8725).",
+    ]);
     equation(s, of_z("NSD"), zinv_form(&e.nsd.tf, Some(6)));
 }
 
 fn p1(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
-    s.text(
-        "Direct design: the closed loop $I_a/I_a^*$ is to be the first-order low-pass \
-         $G_{dr}(z) = \\frac{K}{z - (1 - K)}$ with $K = 1 - e^{-BW \\cdot T}$, \
-         $BW = 2\\pi \\cdot 100\\,\\mathrm{rad/s}$; then \
-         $C_{LP} = NSD^{-1} \\frac{G_{dr}}{1 - G_{dr}}$ is a PI controller.",
-    );
-    s.math(format!("C_{{LP}}(z) = {}", e.pi.latex));
+    let k = || sym("K");
+    let bw = dot(vec![pr(vec![n(2), sym("pi")]), unit(n(100), "rad/s")]);
+    let clp = pr(vec![pow(sym("NSD"), -1), frac(sym("G_dr"), one_minus(sym("G_dr")))]);
+    s.text(prose![
+        "Direct design: the closed loop ",
+        track(),
+        " is to be the first-order low-pass ",
+        eq(of_z("G_dr"), frac(k(), sub(sym("z"), one_minus(k())))),
+        " with ",
+        eq(k(), one_minus(exp(dot(vec![sym("BW"), sym("T")]).negate()))),
+        ", ",
+        eq(sym("BW"), bw),
+        "; then ",
+        eq(sym("C_LP"), clp),
+        " is a PI controller.",
+    ]);
+    s.formula(eq(of_z("C_LP"), e.pi.analytic.clone()), NumFormat::default());
     equation(s, of_z("C_LP"), zpk4(&e.pi.controller)?);
     equation(s, of_z("G_dr"), zpk4(&e.pi.closed_loop)?);
     let bw = e.pi.bandwidth.map_or_else(|| "none".to_string(), |b| fmt_sig(b, 6));
+    let open = || pr(vec![sym("C_LP"), sym("NSD")]);
     s.figure(bode_figure(
         "P1-bode",
-        format!(
-            "Bode diagram of the closed loop $C_{{LP}} NSD/(1 + C_{{LP}} NSD)$; its −3 dB \
-             bandwidth is {bw} rad/s."
-        ),
+        prose![
+            "Bode diagram of the closed loop ",
+            frac(open(), sum(vec![n(1), open()])),
+            format!("; its −3 dB bandwidth is {bw} rad/s."),
+        ],
         &[("closed loop", &e.pi.closed_loop)],
         &z_grid(t),
         Some(PI / t),
@@ -545,12 +664,13 @@ fn p1(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
 }
 
 fn p2(s: &mut Section, e: &Exam) {
-    s.text(
-        "Deadbeat: the closed loop is to be $G_{dr}(z) = z^{-1}$, the fastest response a \
-         sampled loop can have. The controller has the PI controller's pole and zero and a \
-         larger gain.",
-    );
-    s.math(format!("C_{{db}}(z) = {}", e.deadbeat.latex));
+    s.text(prose![
+        "Deadbeat: the closed loop is to be ",
+        eq(of_z("G_dr"), pow(sym("z"), -1)),
+        ", the fastest response a sampled loop can have. The controller has the PI \
+         controller's pole and zero and a larger gain.",
+    ]);
+    s.formula(eq(of_z("C_db"), e.deadbeat.analytic.clone()), NumFormat::default());
     if let Ok(z) = zpk4(&e.deadbeat.controller) {
         equation(s, of_z("C_db"), z);
     }
@@ -561,12 +681,13 @@ fn p2(s: &mut Section, e: &Exam) {
 
 fn p3(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     let d = &e.one_step_delay;
-    s.text(
+    s.text(prose![
         "With deadbeat control the current follows a 1 A / 100 Hz sine command one sample \
-         late. Removing that delay would need $G_{dr}(z) = 1$, which no feedback controller \
-         can give:",
-    );
-    s.math(d.latex);
+         late. Removing that delay would need ",
+        eq(of_z("G_dr"), n(1)),
+        ", which no feedback controller can give:",
+    ]);
+    s.formula(d.argument.clone(), NumFormat::default());
     s.text(format!(
         "zplane's direct design says so as an error value: “{}”. A delay-free target other \
          than 1 fails too: “{}”.",
@@ -577,18 +698,23 @@ fn p3(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
 
 fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     let f = &e.feedforward;
-    s.text(
-        "The ideal feedforward $NSD(z)^{-1} = \\frac{z - A_1}{B_1}$ is not causal (it needs \
-         $i_a^*(k+1)$); delayed by one sample it is the current feedforward $CFF(z)$, added \
-         to the PI loop.",
-    );
-    s.math(format!("CFF(z) = {}", f.latex));
+    s.text(prose![
+        "The ideal feedforward ",
+        eq(pow(of_z("NSD"), -1), frac(sub(sym("z"), sym("A_1")), sym("B_1"))),
+        " is not causal (it needs ",
+        Expr::apply("i_a*", vec![plus_one(sym("k"))]),
+        "); delayed by one sample it is the current feedforward ",
+        of_z("CFF"),
+        ", added to the PI loop.",
+    ]);
+    s.formula(eq(of_z("CFF"), f.analytic.clone()), NumFormat::default());
     if let Ok(z) = zpk4(&f.controller) {
         equation(s, of_z("CFF"), z);
     }
     let tr = &e.nominal.tracking;
-    s.math(format!("\\text{{PI + CFF:}}\\quad \\frac{{I_a}}{{I_a^*}} = {}", tr.pi_cff.latex));
-    s.math(format!("\\text{{deadbeat:}}\\quad \\frac{{I_a}}{{I_a^*}} = {}", tr.deadbeat.latex));
+    for (label, l) in [("PI + CFF:", &tr.pi_cff), ("deadbeat:", &tr.deadbeat)] {
+        s.formula(Expr::labelled(label, eq(track(), l.analytic.clone())), NumFormat::default());
+    }
     let at = |l: &Loop| {
         let p = &l.at_test_frequency;
         vec![
@@ -602,15 +728,15 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     for (name, l) in [("PI + CFF", &tr.pi_cff), ("deadbeat", &tr.deadbeat)] {
         let mut r = vec![name.to_string()];
         r.extend(at(l));
-        rows.push(r);
+        rows.push(r.into_iter().map(Prose::from).collect());
     }
     s.text("At the command's frequency:");
     s.blocks.push(Block::Table {
         header: vec![
             "Control".into(),
-            "$|I_a/I_a^*|$".into(),
+            abs(track()).into(),
             "phase".into(),
-            "$|1 - I_a/I_a^*|$".into(),
+            abs(one_minus(track())).into(),
             "simulated error amplitude (A)".into(),
         ],
         rows,
@@ -623,7 +749,7 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     tracking_figures(s, "P4", "PI + CFF, 1 A / 100 Hz command", &tr.pi_cff.response, t)?;
     s.figure(time_figure(
         "P4-error-compare",
-        "Tracking error $i_{err}(k)$ (A) of PI + CFF and of deadbeat control.".to_string(),
+        prose!["Tracking error ", of_k("i_err"), " (A) of PI + CFF and of deadbeat control."],
         vec![
             Series::new("PI + CFF", tr.pi_cff.response.error.clone()),
             Series::new("deadbeat", tr.deadbeat.response.error.clone()),
@@ -632,9 +758,11 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     )?);
     s.figure(bode_figure(
         "P4-bode",
-        "Bode diagrams of the tracking functions $I_a/I_a^*$ of PI + CFF and of deadbeat \
-         control."
-            .to_string(),
+        prose![
+            "Bode diagrams of the tracking functions ",
+            track(),
+            " of PI + CFF and of deadbeat control."
+        ],
         &[("PI + CFF", &tr.pi_cff.z), ("deadbeat", &tr.deadbeat.z)],
         &z_grid(t),
         Some(PI / t),
@@ -643,65 +771,97 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
 }
 
 fn w_forms(s: &mut Section, label: &str, l: &Loop) {
-    s.math(format!("\\text{{{label}:}}\\quad {}", l.w.latex));
+    s.formula(Expr::labelled(&format!("{label}:"), l.w.form.clone()), NumFormat::default());
 }
 
 fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     let d = &e.nominal.disturbance;
-    s.text(
-        "A 1 V / 100 Hz voltage disturbance $e_{dis}$ enters at the plant input: \
-         $\\frac{I_a}{e_{dis}} = \\frac{NSD}{1 + C_c NSD}$ (the feedforward does not act on \
-         it). In the w-plane, $w = \\frac{2}{T} \\frac{z - 1}{z + 1}$, the functions are \
-         rational in $w = jv$ again, with $v = \\frac{2}{T} \\tan\\frac{\\omega T}{2} \\approx \
-         \\omega$ for $\\omega \\ll \\pi/T$:",
+    let two_t = || frac(n(2), sym("T"));
+    let v = rel(
+        eq(sym("v"), pr(vec![two_t(), call("tan", frac(pr(vec![sym("omega"), sym("T")]), n(2)))])),
+        Rel::Approx,
+        sym("omega"),
     );
+    s.text(prose![
+        "A 1 V / 100 Hz voltage disturbance ",
+        sym("e_dis"),
+        " enters at the plant input: ",
+        eq(
+            frac(sym("I_a"), sym("e_dis")),
+            frac(sym("NSD"), sum(vec![n(1), pr(vec![sym("C_c"), sym("NSD")])]))
+        ),
+        " (the feedforward does not act on it). In the w-plane, ",
+        eq(
+            sym("w"),
+            pr(vec![two_t(), frac(sub(sym("z"), n(1)), plus_one(sym("z")))])
+        ),
+        ", the functions are rational in ",
+        eq(sym("w"), pr(vec![sym("j"), sym("v")])),
+        " again, with ",
+        v,
+        " for ",
+        rel(sym("omega"), Rel::MuchLess, frac(sym("pi"), sym("T"))),
+        ":",
+    ]);
     w_forms(s, "deadbeat", &d.deadbeat);
     w_forms(s, "PI", &d.pi);
-    s.text(
-        "The seed's (5.5)–(5.8) print the factor $(w/10000 - 1)$ in the denominator of the \
-         deadbeat form and $(w/635.51 - 1)$ in the PI form: both are sign errors (the \
-         closed-loop poles are stable, at $w = -2/T$ and $w = -635.51$), as the coefficient \
-         table notes.",
-    );
-    let rows = vec![
-        vec![
-            "deadbeat".to_string(),
-            fmt_sig(d.deadbeat.at_test_frequency.magnitude(), 6),
-            fmt_sig(steady_amplitude(&d.deadbeat.response.output, t, 100.0), 4),
-        ],
-        vec![
-            "PI (+ CFF)".to_string(),
-            fmt_sig(d.pi.at_test_frequency.magnitude(), 6),
-            fmt_sig(steady_amplitude(&d.pi.response.output, t, 100.0), 4),
-        ],
-    ];
+    let corner = |c: Expr| paren(sub(frac(sym("w"), c), n(1)));
+    s.text(prose![
+        "The seed's (5.5)–(5.8) print the factor ",
+        corner(x(10000.0)),
+        " in the denominator of the deadbeat form and ",
+        corner(x(635.51)),
+        " in the PI form: both are sign errors (the closed-loop poles are stable, at ",
+        eq(sym("w"), two_t().negate()),
+        " and ",
+        eq(sym("w"), x(-635.51)),
+        "), as the coefficient table notes.",
+    ]);
+    let rows = [("deadbeat", &d.deadbeat), ("PI (+ CFF)", &d.pi)]
+        .into_iter()
+        .map(|(name, l)| {
+            vec![
+                name.into(),
+                fmt_sig(l.at_test_frequency.magnitude(), 6).into(),
+                fmt_sig(steady_amplitude(&l.response.output, t, 100.0), 4).into(),
+            ]
+        })
+        .collect();
     s.blocks.push(Block::Table {
         header: vec![
             "Control".into(),
-            "$|I_a/e_{dis}|$ at 100 Hz (A/V)".into(),
-            "simulated $i_a$ amplitude (A)".into(),
+            prose![abs(frac(sym("I_a"), sym("e_dis"))), " at 100 Hz (A/V)"],
+            prose!["simulated ", sym("i_a"), " amplitude (A)"],
         ],
         rows,
     });
-    s.text(
-        "At low frequencies deadbeat rejects the disturbance better (its gain lacks the \
-         factor $e^{BW T}/(e^{BW T} - 1) > 1$); at high frequencies PI does (its corners are \
-         lower). At 100 Hz deadbeat is better, as the simulation confirms.",
-    );
+    let ebt = || exp(pr(vec![sym("BW"), sym("T")]));
+    s.text(prose![
+        "At low frequencies deadbeat rejects the disturbance better (its gain lacks the factor ",
+        rel(frac(ebt(), sub(ebt(), n(1))), Rel::Gt, n(1)),
+        "); at high frequencies PI does (its corners are lower). At 100 Hz deadbeat is better, \
+         as the simulation confirms.",
+    ]);
     s.figure(bode_figure(
         "P5-bode",
-        "Bode diagrams of $I_a(w)/e_{dis}(w)$ in the w-plane (frequency axis $v$, rad/s) \
-         with deadbeat and with PI control."
-            .to_string(),
+        prose![
+            "Bode diagrams of ",
+            frac(of_w("I_a"), of_w("e_dis")),
+            " in the w-plane (frequency axis ",
+            sym("v"),
+            ", rad/s) with deadbeat and with PI control."
+        ],
         &[("deadbeat", &d.deadbeat.w.tf), ("PI", &d.pi.w.tf)],
         &w_grid(t),
         None,
     )?);
     s.figure(time_figure(
         "P5-response",
-        "Armature current $i_a(k)$ (A) caused by the 1 V / 100 Hz disturbance, with deadbeat \
-         and with PI control."
-            .to_string(),
+        prose![
+            "Armature current ",
+            of_k("i_a"),
+            " (A) caused by the 1 V / 100 Hz disturbance, with deadbeat and with PI control."
+        ],
         vec![
             Series::new("deadbeat", d.deadbeat.response.output.clone()),
             Series::new("PI", d.pi.response.output.clone()),
@@ -710,7 +870,7 @@ fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     )?);
     s.figure(time_figure(
         "P5-disturbance",
-        "The disturbance $e_{dis}(k)$ (V).".to_string(),
+        prose!["The disturbance ", of_k("e_dis"), " (V)."],
         vec![Series::new("e_dis(k)", d.deadbeat.response.input.clone())],
         t,
     )?);
@@ -720,27 +880,36 @@ fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
 fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     let p = &e.sensitivity;
     let l = &p.loops;
-    s.text(format!(
-        "The controllers are designed from a model with $\\hat{{R}}_p = 4 R_p$ \
-         ($\\hat{{A}}_1 = {}$, $\\hat{{B}}_1 = {}$, $\\hat\\zeta = {}$: overdamped), while the \
-         plant keeps $A_1, B_1$. The loops are the same code as problems 4 and 5.",
-        fmt_sig(l.model.a1, 6),
-        fmt_sig(l.model.b1, 6),
-        fmt_sig(p.zeta_hat, 4)
-    ));
+    let value = |name: &str, v: f64, digits: usize| {
+        Formula::new(eq(hat(name), x(v)), number_format(digits))
+    };
+    s.text(prose![
+        "The controllers are designed from a model with ",
+        rp_hat(),
+        " (",
+        value("A_1", l.model.a1, 6),
+        ", ",
+        value("B_1", l.model.b1, 6),
+        ", ",
+        value("zeta", p.zeta_hat, 4),
+        ": overdamped), while the plant keeps ",
+        Expr::List(vec![sym("A_1"), sym("B_1")]),
+        ". The loops are the same code as problems 4 and 5.",
+    ]);
     s.heading("Command tracking, (6.1) and (6.2)");
     w_forms(s, "deadbeat", &l.tracking.deadbeat);
     w_forms(s, "PI + CFF", &l.tracking.pi_cff);
     s.heading("Disturbance rejection, (6.3) and (6.4)");
     w_forms(s, "deadbeat", &l.disturbance.deadbeat);
     w_forms(s, "PI", &l.disturbance.pi);
-    s.text(
+    s.text(prose![
         "Both tracking functions keep a DC gain of exactly 1 (the integrator stays in the \
          loop), so their Bode-form gain is exactly −1 in the exam's notation; the seed's \
          −0.9998 and −1.0006 come from rounded corner frequencies. The feedforward relies on \
-         the model and suffers most: with the wrong $\\hat{R}_p$ deadbeat tracks better, and \
-         it also rejects the disturbance better.",
-    );
+         the model and suffers most: with the wrong ",
+        hat("R_p"),
+        " deadbeat tracks better, and it also rejects the disturbance better.",
+    ]);
     let tr = |l: &Loop| {
         let p = &l.at_test_frequency;
         vec![
@@ -757,24 +926,28 @@ fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
         let mut r = vec![name.to_string()];
         r.extend(tr(a));
         r.push(fmt_sig(b.at_test_frequency.magnitude(), 6));
-        rows.push(r);
+        rows.push(r.into_iter().map(Prose::from).collect());
     }
     s.blocks.push(Block::Table {
         header: vec![
             "Control".into(),
-            "$|I_a/I_a^*|$".into(),
+            abs(track()).into(),
             "phase".into(),
-            "$|1 - I_a/I_a^*|$".into(),
-            "$|I_a/e_{dis}|$ (A/V)".into(),
+            abs(one_minus(track())).into(),
+            prose![abs(frac(sym("I_a"), sym("e_dis"))), " (A/V)"],
         ],
         rows,
     });
     let grid = w_grid(t);
     s.figure(bode_figure(
         "P6-track-bode",
-        "Tracking $I_a(w)/I_a^*(w)$ with $\\hat{R}_p = 4 R_p$, w-plane: (6.1) deadbeat and \
-         (6.2) PI + CFF."
-            .to_string(),
+        prose![
+            "Tracking ",
+            frac(of_w("I_a"), of_w("I_a*")),
+            " with ",
+            rp_hat(),
+            ", w-plane: (6.1) deadbeat and (6.2) PI + CFF."
+        ],
         &[
             ("deadbeat (6.1)", &l.tracking.deadbeat.w.tf),
             ("PI + CFF (6.2)", &l.tracking.pi_cff.w.tf),
@@ -784,18 +957,26 @@ fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     )?);
     s.figure(bode_figure(
         "P6-dist-bode",
-        "Disturbance $I_a(w)/e_{dis}(w)$ with $\\hat{R}_p = 4 R_p$, w-plane: (6.3) deadbeat \
-         and (6.4) PI."
-            .to_string(),
+        prose![
+            "Disturbance ",
+            frac(of_w("I_a"), of_w("e_dis")),
+            " with ",
+            rp_hat(),
+            ", w-plane: (6.3) deadbeat and (6.4) PI."
+        ],
         &[("deadbeat (6.3)", &l.disturbance.deadbeat.w.tf), ("PI (6.4)", &l.disturbance.pi.w.tf)],
         &grid,
         None,
     )?);
     s.figure(time_figure(
         "P6-error",
-        "Tracking error $i_{err}(k)$ (A) with $\\hat{R}_p = 4 R_p$ (the seed asks for no \
-         simulation; this one confirms the frequency-domain argument)."
-            .to_string(),
+        prose![
+            "Tracking error ",
+            of_k("i_err"),
+            " (A) with ",
+            rp_hat(),
+            " (the seed asks for no simulation; this one confirms the frequency-domain argument)."
+        ],
         vec![
             Series::new("deadbeat", l.tracking.deadbeat.response.error.clone()),
             Series::new("PI + CFF", l.tracking.pi_cff.response.error.clone()),

@@ -3,6 +3,7 @@
 
 use zplane_poly::expr::{Expr, NumFormat};
 
+use crate::prose::{Formula, Prose};
 use crate::Quantity;
 
 /// A whole report: a title, an opening (parameters, notices) and the
@@ -39,7 +40,7 @@ pub struct Section {
     /// The anchor (`"A-1"`, `"P4"`), unique in the document.
     pub id: String,
     /// The heading.
-    pub title: String,
+    pub title: Prose,
     /// The content.
     pub blocks: Vec<Block>,
 }
@@ -57,89 +58,26 @@ pub struct Section {
 #[non_exhaustive]
 pub enum Block {
     /// A subheading.
-    Heading(String),
-    /// A paragraph of text; `$…$` encloses inline LaTeX (write `\$` for a
-    /// dollar sign).
-    Text(String),
+    Heading(Prose),
+    /// A paragraph: text with inline formulas.
+    Text(Prose),
     /// A notice set apart from the text (a warning, the seeds' motor).
-    Notice(String),
-    /// A displayed equation in LaTeX (a derivation's form that has no tree
-    /// yet).
-    Math(String),
+    Notice(Prose),
     /// A displayed equation from the presentation tree: its LaTeX and its
     /// MathML are written from the same [`Expr`].
     Formula(Formula),
     /// The coefficient table: each quantity's analytic form, value, unit, the
     /// seed's printed value and whether they agree.
     Quantities(Vec<Quantity>),
-    /// A plain table; cells are text with `$…$` inline LaTeX as in
-    /// [`Block::Text`].
+    /// A plain table; cells are prose as in [`Block::Text`].
     Table {
         /// The column headings.
-        header: Vec<String>,
+        header: Vec<Prose>,
         /// The rows.
-        rows: Vec<Vec<String>>,
+        rows: Vec<Vec<Prose>>,
     },
     /// A figure.
     Figure(Figure),
-}
-
-/// A formula of the presentation tree with the format of its numbers.
-///
-/// ```
-/// use zplane_motor::report::Formula;
-/// use zplane_poly::expr::{Expr, NumFormat};
-/// let f = Formula::new(Expr::equation(Expr::symbol("T"), Expr::real(2e-4)), NumFormat::default());
-/// assert_eq!(f.latex(), "T = 0.0002");
-/// assert!(f.mathml_element(true).starts_with("<math display=\"block\">"));
-/// ```
-#[derive(Debug, Clone, PartialEq)]
-pub struct Formula {
-    /// The tree.
-    pub expr: Expr,
-    /// How its floats print.
-    pub format: NumFormat,
-}
-
-impl Formula {
-    /// A formula.
-    ///
-    /// ```
-    /// use zplane_motor::report::Formula;
-    /// use zplane_poly::expr::{Expr, NumFormat};
-    /// let f = Formula::new(Expr::real(1.0 / 3.0), NumFormat::significant(3));
-    /// assert_eq!(f.latex(), "0.333");
-    /// ```
-    #[must_use]
-    pub fn new(expr: Expr, format: NumFormat) -> Self {
-        Self { expr, format }
-    }
-
-    /// The LaTeX form.
-    ///
-    /// ```
-    /// use zplane_motor::report::Formula;
-    /// use zplane_poly::expr::{Expr, NumFormat};
-    /// let f = Formula::new(Expr::symbol("K_T"), NumFormat::default());
-    /// assert_eq!(f.latex(), "K_{T}");
-    /// ```
-    #[must_use]
-    pub fn latex(&self) -> String {
-        self.expr.latex(&self.format)
-    }
-
-    /// A whole `<math>` element, `display="block"` when `block`.
-    ///
-    /// ```
-    /// use zplane_motor::report::Formula;
-    /// use zplane_poly::expr::{Expr, NumFormat};
-    /// let f = Formula::new(Expr::symbol("K_T"), NumFormat::default());
-    /// assert_eq!(f.mathml_element(false), "<math><msub><mi>K</mi><mi>T</mi></msub></math>");
-    /// ```
-    #[must_use]
-    pub fn mathml_element(&self, block: bool) -> String {
-        self.expr.to_mathml_element(block, &self.format)
-    }
 }
 
 /// A figure: an SVG drawing and its caption.
@@ -148,14 +86,15 @@ impl Formula {
 /// ```
 /// use zplane_motor::report::Figure;
 /// let f = Figure { id: "f".into(), caption: "step".into(), svg: "<svg></svg>".into() };
+/// assert_eq!(f.caption.text(), "step");
 /// assert!(f.svg.starts_with("<svg"));
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Figure {
     /// The anchor, unique in the document (`"C1-step-ia"`).
     pub id: String,
-    /// The caption: text with `$…$` inline LaTeX.
-    pub caption: String,
+    /// The caption: text with inline formulas.
+    pub caption: Prose,
     /// The SVG document (`<svg …>…</svg>`), as `zplane-plot` draws it.
     pub svg: String,
 }
@@ -167,11 +106,11 @@ impl Section {
     /// ```
     /// use zplane_motor::report::Section;
     /// let s = Section::new("A-1", "Problem A-1");
-    /// assert_eq!((s.id.as_str(), s.title.as_str(), s.blocks.len()), ("A-1", "Problem A-1", 0));
+    /// assert_eq!((s.id.as_str(), s.title.text().as_str(), s.blocks.len()), ("A-1", "Problem A-1", 0));
     /// ```
     #[must_use]
-    pub fn new(id: &str, title: &str) -> Self {
-        Self { id: id.to_string(), title: title.to_string(), blocks: Vec::new() }
+    pub fn new(id: &str, title: impl Into<Prose>) -> Self {
+        Self { id: id.to_string(), title: title.into(), blocks: Vec::new() }
     }
 
     /// Append a paragraph.
@@ -183,22 +122,8 @@ impl Section {
     /// s.text("a").text("b");
     /// assert_eq!(s.blocks[1], Block::Text("b".into()));
     /// ```
-    pub fn text(&mut self, s: impl Into<String>) -> &mut Self {
+    pub fn text(&mut self, s: impl Into<Prose>) -> &mut Self {
         self.blocks.push(Block::Text(s.into()));
-        self
-    }
-
-    /// Append a displayed equation.
-    ///
-    /// # Examples
-    /// ```
-    /// use zplane_motor::report::{Block, Section};
-    /// let mut s = Section::new("x", "X");
-    /// s.math("T = 2/T");
-    /// assert_eq!(s.blocks, vec![Block::Math("T = 2/T".into())]);
-    /// ```
-    pub fn math(&mut self, latex: impl Into<String>) -> &mut Self {
-        self.blocks.push(Block::Math(latex.into()));
         self
     }
 
@@ -225,7 +150,7 @@ impl Section {
     /// s.heading("Poles");
     /// assert_eq!(s.blocks, vec![Block::Heading("Poles".into())]);
     /// ```
-    pub fn heading(&mut self, s: impl Into<String>) -> &mut Self {
+    pub fn heading(&mut self, s: impl Into<Prose>) -> &mut Self {
         self.blocks.push(Block::Heading(s.into()));
         self
     }
@@ -238,7 +163,7 @@ impl Section {
     /// let mut s = Section::new("x", "X");
     /// s.quantities(vec![]);
     /// assert!(s.blocks.is_empty());
-    /// s.quantities(vec![Quantity::new("x", "a", "a", Value::Real(1.0))]);
+    /// s.quantities(vec![Quantity::plain("x", "a", Value::Real(1.0))]);
     /// assert_eq!(s.blocks.len(), 1);
     /// ```
     pub fn quantities(&mut self, qs: Vec<Quantity>) -> &mut Self {
@@ -284,7 +209,7 @@ impl Document {
     /// ```
     /// use zplane_motor::report::{Document, Section};
     /// let mut s = Section::new("x", "X");
-    /// s.text("a").math("b");
+    /// s.text("a").heading("b");
     /// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
     /// assert_eq!(d.blocks().count(), 2);
     /// ```
@@ -298,7 +223,7 @@ impl Document {
     /// ```
     /// use zplane_motor::{report::{Document, Section}, Quantity, Value};
     /// let mut s = Section::new("x", "X");
-    /// s.quantities(vec![Quantity::new("x", "a", "a", Value::Real(1.0))]);
+    /// s.quantities(vec![Quantity::plain("x", "a", Value::Real(1.0))]);
     /// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
     /// assert_eq!(d.quantities().map(|q| q.name.as_str()).collect::<Vec<_>>(), ["a"]);
     /// ```

@@ -107,7 +107,7 @@ pub(crate) fn value_html(v: &Value) -> String {
         }
         Value::Coeffs { var, values } => {
             let list: Vec<String> = values.iter().map(|x| number_html(*x)).collect();
-            let var = crate::report::escape_html(var);
+            let var = zplane_poly::expr::escape_xml(var);
             format!(
                 "[{}]<br><span class=\"hint\">coefficients of {var}, highest power first</span>",
                 list.join(", ")

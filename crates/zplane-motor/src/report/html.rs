@@ -7,29 +7,16 @@
 
 use std::fmt::Write as _;
 
+use zplane_poly::expr::escape_xml;
+
 use super::doc::{Block, Document, Figure, Section};
 use super::format::value_html;
-use super::mathml::{MathError, MathStyle, escape_html, latex_to_mathml};
+use crate::prose::{Formula, Inline, Prose};
 use crate::{Quantity, Value};
 
-/// A formula that could not be converted; the page shows its LaTeX source
-/// instead.
-///
-/// # Examples
-/// ```
-/// use zplane_motor::report::{render_document, Document, Section};
-/// let mut s = Section::new("x", "X");
-/// s.math(r"\nosuchcommand{x}");
-/// let d = Document { title: "t".into(), intro: vec![], sections: vec![s] };
-/// let r = render_document(&d, true);
-/// assert_eq!(r.math_failures[0].latex, r"\nosuchcommand{x}");
-/// ```
-#[derive(Debug, Clone, PartialEq)]
-pub struct MathFailure {
-    /// The LaTeX source.
-    pub latex: String,
-    /// Why it failed.
-    pub error: MathError,
+/// `s` escaped for HTML text and attribute values (`&`, `<`, `>`, `"`).
+fn escape_html(s: &str) -> String {
+    escape_xml(s)
 }
 
 /// The rendered page and what it holds.
@@ -39,7 +26,6 @@ pub struct MathFailure {
 /// use zplane_motor::report::{render_document, Document};
 /// let r = render_document(&Document::default(), true);
 /// assert_eq!((r.figures, r.math), (0, 0));
-/// assert!(r.math_failures.is_empty());
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rendered {
@@ -49,8 +35,6 @@ pub struct Rendered {
     pub figures: usize,
     /// The number of `<math>` elements.
     pub math: usize,
-    /// Formulas outside the supported LaTeX subset, shown as source.
-    pub math_failures: Vec<MathFailure>,
 }
 
 const CSS: &str = r#"
@@ -98,132 +82,22 @@ figcaption b { color: #1b1b1f; }
 struct Writer {
     out: String,
     math: usize,
-    failures: Vec<MathFailure>,
     figures: usize,
 }
 
 impl Writer {
-    fn math(&mut self, latex: &str, style: MathStyle) {
-        match latex_to_mathml(latex, style) {
-            Ok(m) => {
-                self.math += 1;
-                self.out.push_str(&m);
-            }
-            Err(error) => {
-                let _ = write!(
-                    self.out,
-                    "<code class=\"tex\" title=\"{}\">{}</code>",
-                    escape_html(&error.to_string()),
-                    escape_html(latex)
-                );
-                self.failures.push(MathFailure { latex: latex.to_string(), error });
-            }
-        }
+    /// A formula as a `<math>` element.
+    fn math(&mut self, f: &Formula, block: bool) {
+        self.math += 1;
+        self.out.push_str(&f.mathml_element(block));
     }
 
-    /// Text with `$…$` inline math; `\$` is a dollar sign.
-    fn rich(&mut self, s: &str) {
-        let mut text = String::new();
-        let mut math = String::new();
-        let mut in_math = false;
-        let mut chars = s.chars().peekable();
-        while let Some(c) = chars.next() {
-            if c == '\\' && chars.peek() == Some(&'$') {
-                chars.next();
-                if in_math {
-                    math.push_str("\\$");
-                } else {
-                    text.push('$');
-                }
-            } else if c == '$' {
-                if in_math {
-                    self.math(&math, MathStyle::Inline);
-                    math.clear();
-                } else {
-                    self.out.push_str(&escape_html(&text));
-                    text.clear();
-                }
-                in_math = !in_math;
-            } else if in_math {
-                math.push(c);
-            } else {
-                text.push(c);
-            }
-        }
-        self.out.push_str(&escape_html(&text));
-        if in_math {
-            // An unclosed `$`: show what followed it as text.
-            self.out.push_str(&escape_html(&format!("${math}")));
-        }
-    }
-
-    /// Text that may hold LaTeX without `$` delimiters (the seed's printed
-    /// forms, notes): with `$` it is [`Self::rich`]; otherwise runs of
-    /// formula-like words (with `\\`, `^`, `_`, `{` or `=`, and the
-    /// operators, numbers and single letters between them) are set as math
-    /// when they convert, and the rest as text.
-    fn loose(&mut self, s: &str) {
-        if s.contains('$') || !s.contains('\\') {
-            self.rich(s);
-            return;
-        }
-        // Split at spaces outside braces.
-        let mut words: Vec<String> = Vec::new();
-        let mut cur = String::new();
-        let mut depth = 0i32;
-        for c in s.chars() {
-            match c {
-                '{' => depth += 1,
-                '}' => depth -= 1,
-                _ => {}
-            }
-            if c.is_whitespace() && depth <= 0 {
-                if !cur.is_empty() {
-                    words.push(std::mem::take(&mut cur));
-                }
-            } else {
-                cur.push(c);
-            }
-        }
-        if !cur.is_empty() {
-            words.push(cur);
-        }
-        let formula = |w: &str| w.contains(['\\', '^', '_', '{', '=']);
-        let filler = |w: &str| {
-            w.chars().count() == 1
-                || w.chars().all(|c| c.is_ascii_digit() || "+-*/().,[]|<>".contains(c))
-        };
-        let mut i = 0;
-        let mut first = true;
-        while i < words.len() {
-            if !first {
-                self.out.push(' ');
-            }
-            first = false;
-            if formula(&words[i]) {
-                let mut j = i + 1;
-                while j < words.len() && (formula(&words[j]) || filler(&words[j])) {
-                    j += 1;
-                }
-                // Trailing filler (a lone "1," before a word) stays text.
-                while j > i + 1 && !formula(&words[j - 1]) {
-                    j -= 1;
-                }
-                let tex = words[i..j].join(" ");
-                let trail = tex.ends_with([',', ';', '.']);
-                let body = if trail { &tex[..tex.len() - 1] } else { &tex[..] };
-                if latex_to_mathml(body, MathStyle::Inline).is_ok() {
-                    self.math(body, MathStyle::Inline);
-                    if trail {
-                        self.out.push_str(&tex[tex.len() - 1..]);
-                    }
-                } else {
-                    self.out.push_str(&escape_html(&tex));
-                }
-                i = j;
-            } else {
-                self.out.push_str(&escape_html(&words[i]));
-                i += 1;
+    /// Text with inline formulas.
+    fn prose(&mut self, p: &Prose) {
+        for piece in &p.0 {
+            match piece {
+                Inline::Text(t) => self.out.push_str(&escape_html(t)),
+                Inline::Math(f) => self.math(f, false),
             }
         }
     }
@@ -232,28 +106,22 @@ impl Writer {
         match b {
             Block::Heading(h) => {
                 self.out.push_str("<h3>");
-                self.rich(h);
+                self.prose(h);
                 self.out.push_str("</h3>\n");
             }
             Block::Text(t) => {
                 self.out.push_str("<p>");
-                self.rich(t);
+                self.prose(t);
                 self.out.push_str("</p>\n");
             }
             Block::Notice(t) => {
                 self.out.push_str("<p class=\"notice\">");
-                self.rich(t);
+                self.prose(t);
                 self.out.push_str("</p>\n");
-            }
-            Block::Math(m) => {
-                self.out.push_str("<div class=\"eq\">");
-                self.math(m, MathStyle::Block);
-                self.out.push_str("</div>\n");
             }
             Block::Formula(f) => {
                 self.out.push_str("<div class=\"eq\">");
-                self.out.push_str(&f.mathml_element(true));
-                self.math += 1;
+                self.math(f, true);
                 self.out.push_str("</div>\n");
             }
             Block::Quantities(qs) => self.quantities(qs, seed_motor),
@@ -261,7 +129,7 @@ impl Writer {
                 self.out.push_str("<table class=\"plain\"><thead><tr>");
                 for h in header {
                     self.out.push_str("<th>");
-                    self.rich(h);
+                    self.prose(h);
                     self.out.push_str("</th>");
                 }
                 self.out.push_str("</tr></thead><tbody>\n");
@@ -269,7 +137,7 @@ impl Writer {
                     self.out.push_str("<tr>");
                     for c in r {
                         self.out.push_str("<td>");
-                        self.rich(c);
+                        self.prose(c);
                         self.out.push_str("</td>");
                     }
                     self.out.push_str("</tr>\n");
@@ -296,23 +164,24 @@ impl Writer {
             );
             // Consecutive rows with the same analytic form (a numerator and
             // its denominator) share one cell.
-            let same_as_previous = i > 0 && !q.latex.is_empty() && qs[i - 1].latex == q.latex;
+            let same_as_previous =
+                i > 0 && q.analytic.is_some() && qs[i - 1].analytic == q.analytic;
             if !same_as_previous {
-                let run = if q.latex.is_empty() {
+                let run = if q.analytic.is_none() {
                     1
                 } else {
-                    qs[i..].iter().take_while(|r| r.latex == q.latex).count()
+                    qs[i..].iter().take_while(|r| r.analytic == q.analytic).count()
                 };
                 if run > 1 {
                     let _ = write!(self.out, "<td class=\"analytic\" rowspan=\"{run}\">");
                 } else {
                     self.out.push_str("<td class=\"analytic\">");
                 }
-                if !q.latex.trim().is_empty() {
+                if let Some(f) = &q.analytic {
                     // A block of bounded width, so that a long formula
                     // scrolls inside its cell instead of widening the table.
                     self.out.push_str("<div class=\"scroll\">");
-                    self.math(&q.latex, MathStyle::Inline);
+                    self.math(f, false);
                     self.out.push_str("</div>");
                 }
                 self.out.push_str("</td>");
@@ -330,7 +199,7 @@ impl Writer {
             match &q.seed {
                 Some(s) => {
                     self.out.push_str("<div class=\"scroll seed\">");
-                    self.loose(&s.printed);
+                    self.prose(&s.printed);
                     self.out.push_str("</div>");
                 }
                 None => self.out.push_str("<span class=\"na\">—</span>"),
@@ -341,7 +210,7 @@ impl Writer {
                     self.out.push_str("<span class=\"na\">not compared: another motor</span>");
                     if let Some(n) = &s.note {
                         self.out.push_str("<span class=\"note\">");
-                        self.loose(n);
+                        self.prose(n);
                         self.out.push_str("</span>");
                     }
                 }
@@ -353,7 +222,7 @@ impl Writer {
                     }
                     if let Some(n) = &s.note {
                         self.out.push_str("<span class=\"note\">");
-                        self.loose(n);
+                        self.prose(n);
                         self.out.push_str("</span>");
                     }
                 }
@@ -385,13 +254,13 @@ impl Writer {
         // diagrams that the captions name, and a "Figure 4" of the report
         // beside the seeds' "Fig. 4" would confuse the reader.
         let _ = write!(self.out, "<figcaption><b>Plot {}.</b> ", self.figures);
-        self.rich(&f.caption);
+        self.prose(&f.caption);
         self.out.push_str("</figcaption></figure>\n");
     }
 
     fn section(&mut self, s: &Section, seed_motor: bool) {
         let _ = write!(self.out, "<section id=\"{}\">\n<h2>", escape_html(&s.id));
-        self.rich(&s.title);
+        self.prose(&s.title);
         self.out.push_str("</h2>\n");
         for b in &s.blocks {
             self.block(b, seed_motor);
@@ -404,30 +273,30 @@ impl Writer {
 /// the seeds' own: when it is not, the seed columns are labelled as
 /// referring to the seeds' motor and no agreement is claimed.
 ///
-/// Formulas outside the supported LaTeX subset do not stop the page: they
-/// are shown as LaTeX source and listed in [`Rendered::math_failures`].
-///
 /// # Examples
 /// ```
 /// use zplane_motor::report::{render_document, Document, Section};
-/// use zplane_motor::{Quantity, Value};
+/// use zplane_motor::{Inline, Prose, Quantity, Value};
+/// use zplane_poly::expr::Expr;
 ///
 /// let mut s = Section::new("A-2", "Problem A-2");
-/// s.text("The pole of $NSD(z)$:").quantities(vec![
-///     Quantity::new("000.A2.exp", "A2.a", r"e^{-R_p T / L_p}", Value::Real(0.8860957781))
+/// let nsd = Expr::apply("NSD", vec![Expr::symbol("z")]);
+/// s.text(Prose(vec![Inline::from("The pole of "), Inline::from(nsd), Inline::from(":")]));
+/// let rt = Expr::frac(Expr::product(vec![Expr::symbol("R_p"), Expr::symbol("T")]), Expr::symbol("L_p"));
+/// s.quantities(vec![
+///     Quantity::new("000.A2.exp", "A2.a", Expr::call("exp", rt.negate()), Value::Real(0.8860957781))
 ///         .seed("0.8861", true, None),
 /// ]);
 /// let doc = Document { title: "Motor".into(), intro: vec![], sections: vec![s] };
 /// let r = render_document(&doc, true);
 /// assert_eq!((r.math, r.figures), (2, 0));
 /// assert!(r.html.contains("data-math=\"2\"") && r.html.contains("✓ agrees"));
-/// assert!(r.math_failures.is_empty());
 /// ```
 #[must_use]
 pub fn render_document(doc: &Document, seed_motor: bool) -> Rendered {
-    let mut w = Writer { out: String::new(), math: 0, failures: Vec::new(), figures: 0 };
+    let mut w = Writer { out: String::new(), math: 0, figures: 0 };
     let _ = write!(w.out, "<header><h1>");
-    w.rich(&doc.title);
+    w.out.push_str(&escape_html(&doc.title));
     w.out.push_str("</h1></header>\n");
     for b in &doc.intro {
         w.block(b, seed_motor);
@@ -436,7 +305,7 @@ pub fn render_document(doc: &Document, seed_motor: bool) -> Rendered {
         w.out.push_str("<nav class=\"toc\"><b>Contents</b><ol>");
         for s in &doc.sections {
             let _ = write!(w.out, "<li><a href=\"#{}\">", escape_html(&s.id));
-            w.rich(&s.title);
+            w.prose(&s.title);
             w.out.push_str("</a></li>");
         }
         w.out.push_str("</ol></nav>\n");
@@ -444,7 +313,7 @@ pub fn render_document(doc: &Document, seed_motor: bool) -> Rendered {
     for s in &doc.sections {
         w.section(s, seed_motor);
     }
-    let title = escape_html(&doc.title.replace('$', ""));
+    let title = escape_html(&doc.title);
     let html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
@@ -452,5 +321,5 @@ pub fn render_document(doc: &Document, seed_motor: bool) -> Rendered {
          <body data-figures=\"{}\" data-math=\"{}\">\n{}</body>\n</html>\n",
         w.figures, w.math, w.out
     );
-    Rendered { html, figures: w.figures, math: w.math, math_failures: w.failures }
+    Rendered { html, figures: w.figures, math: w.math }
 }

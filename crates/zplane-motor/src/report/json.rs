@@ -3,7 +3,7 @@
 use serde_json::{Map, Value as Json, json};
 
 use super::format::{DIGITS, format_value};
-use crate::{DcMotor, ParamName, Quantity, Value};
+use crate::{DcMotor, ParamName, Prose, Quantity, Value};
 
 fn number(x: f64) -> Json {
     // JSON has no NaN or infinity.
@@ -41,10 +41,12 @@ pub fn value_json(v: &Value) -> Json {
 /// # Examples
 /// ```
 /// use zplane_motor::{report::quantity_json, Quantity, Value};
-/// let j = quantity_json(&Quantity::new("000.B1.wn", "wn", "w", Value::Real(2.5)).unit("rad/s"));
+/// use zplane_poly::expr::Expr;
+/// let j = quantity_json(&Quantity::new("000.B1.wn", "wn", Expr::symbol("omega_n"), Value::Real(2.5)).unit("rad/s"));
 /// assert_eq!(j["id"], "000.B1.wn");
 /// assert_eq!(j["unit"], "rad/s");
 /// assert!(j["seed"].is_null());
+/// assert_eq!(j["latex"], "\\omega_{n}");
 /// ```
 #[must_use]
 pub fn quantity_json(q: &Quantity) -> Json {
@@ -53,11 +55,11 @@ pub fn quantity_json(q: &Quantity) -> Json {
         "value": value_json(&q.value),
         "text": format_value(&q.value),
         "unit": q.unit,
-        "latex": q.latex,
+        "latex": q.latex(),
         "seed": q.seed.as_ref().map(|s| json!({
-            "printed": s.printed,
+            "printed": s.printed.text(),
             "agrees": s.agrees,
-            "note": s.note,
+            "note": s.note.as_ref().map(Prose::text),
         })),
     })
 }
@@ -108,7 +110,7 @@ pub(crate) fn param_unit(p: ParamName) -> &'static str {
 ///
 /// ```
 /// use zplane_motor::{report::quantities_json, DcMotor, Quantity, Value};
-/// let qs = [Quantity::new("000.B1.wn", "B1.wn", r"\omega_n", Value::Real(551.2494617))];
+/// let qs = [Quantity::plain("000.B1.wn", "B1.wn", Value::Real(551.2494617))];
 /// let j = quantities_json(&DcMotor::default(), &qs);
 /// assert_eq!(j["quantities"]["B1.wn"]["value"], serde_json::json!(551.2494617));
 /// assert_eq!(j["motor"]["Rp"]["exact"], "13/5");

@@ -21,9 +21,11 @@
 //! ```
 //!
 //! The page needs no network and no script: formulas are MathML Core
-//! (rendered natively by current browsers) produced by [`latex_to_mathml`]
-//! from the LaTeX of each [`Quantity`](crate::Quantity), figures are inline
-//! SVG drawn by `zplane-plot`.
+//! (rendered natively by current browsers) written from the presentation
+//! tree of each formula ([`Formula`], the analytic form of each
+//! [`Quantity`](crate::Quantity), the inline formulas of [`Prose`]), the
+//! same tree that gives the JSON output its LaTeX; figures are inline SVG
+//! drawn by `zplane-plot`.
 
 mod content;
 mod doc;
@@ -31,17 +33,16 @@ mod error;
 mod format;
 mod html;
 mod json;
-mod mathml;
 mod table;
 
 pub(crate) use content::document_of;
 pub use content::{REPORT_FILE, document, quantities};
-pub use doc::{Block, Document, Figure, Formula, Section};
+pub use crate::prose::{Formula, Inline, Prose};
+pub use doc::{Block, Document, Figure, Section};
 pub use error::ReportError;
 pub use format::{DIGITS, fmt_sig, format_value, number_format};
-pub use html::{MathFailure, Rendered, render_document};
+pub use html::{Rendered, render_document};
 pub use json::{motor_json, quantities_json, quantity_json, value_json};
-pub use mathml::{MathError, MathStyle, escape_html, latex_to_mathml};
 pub use table::{SEED_WIDTH, text_table};
 
 use std::path::{Path, PathBuf};

@@ -18,13 +18,13 @@ use crate::{Quantity, Value};
 /// ```
 /// use zplane_motor::{report::text_table, Quantity, Value};
 /// let qs = [
-///     Quantity::new("000.B1.wn", "B1.wn", r"\omega_n", Value::Real(551.2494617))
+///     Quantity::plain("000.B1.wn", "B1.wn", Value::Real(551.2494617))
 ///         .unit("rad/s")
 ///         .seed("551.2495", true, None),
-///     Quantity::new("001.P4.CFF", "P4.CFF.gain", "1/B_1", Value::Real(22.87249174))
+///     Quantity::plain("001.P4.CFF", "P4.CFF.gain", Value::Real(22.87249174))
 ///         .seed("22.8833", false, Some("B1 rounded to 0.0437")),
-///     Quantity::new("000.B2.W_over_Ia", "B2.b0", "b_0", Value::Real(0.9531131267)),
-///     Quantity::new("001.P3", "P3.ia", "i_a(k)", Value::Series(vec![0.0, 0.5, 0.75, 0.875])),
+///     Quantity::plain("000.B2.W_over_Ia", "B2.b0", Value::Real(0.9531131267)),
+///     Quantity::plain("001.P3", "P3.ia", Value::Series(vec![0.0, 0.5, 0.75, 0.875])),
 /// ];
 /// assert_eq!(
 ///     text_table(&qs),
@@ -51,11 +51,11 @@ pub fn text_table(quantities: &[Quantity]) -> String {
                 let v = match &s.note {
                     None => word.to_string(),
                     Some(n) => {
-                        notes.push(format!("{}: {}", q.name, one_line(n)));
+                        notes.push(format!("{}: {}", q.name, one_line(&n.text())));
                         format!("{word} [{}]", notes.len())
                     }
                 };
-                (cut(&one_line(&s.printed), SEED_WIDTH), v)
+                (cut(&one_line(&s.printed.text()), SEED_WIDTH), v)
             }
             None => ("-".to_string(), "not printed".to_string()),
         };

@@ -382,7 +382,8 @@ impl R<'_> {
     }
 
     fn list(&self, items: &[Expr]) -> (String, Prec) {
-        let parts: Vec<String> = items.iter().map(|x| self.at_least(x, Prec::Sum).0).collect();
+        // Items are relations at most: `a = 1, b = 2` needs no parentheses.
+        let parts: Vec<String> = items.iter().map(|x| self.at_least(x, Prec::Rel).0).collect();
         match self.n {
             Notation::MathMl => (format!("<mrow>{}</mrow>", parts.join("<mo>,</mo>")), Prec::Rel),
             _ => (parts.join(", "), Prec::Rel),
