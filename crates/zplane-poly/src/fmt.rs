@@ -91,6 +91,14 @@ impl<C: Coeff> fmt::Debug for Poly<C> {
 }
 
 /// A LaTeX display adapter, from [`Poly::latex`].
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// let p: Poly<Q> = "1/3 z - 2".parse().unwrap();
+/// assert_eq!(p.latex().to_string(), "\\frac{1}{3} z - 2");
+/// // A precision is a number of decimal places for every coefficient.
+/// assert_eq!(format!("{:.2}", p.latex()), "0.33 z - 2");
+/// ```
 pub struct Latex<'a, C>(&'a Poly<C>);
 
 impl<C: Coeff> fmt::Display for Latex<'_, C> {
@@ -114,6 +122,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The LaTeX form as a string.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "1 - 0.5z^-1".parse().unwrap();
+    /// assert_eq!(p.to_latex(), "1 - 0.5 z^{-1}");
+    /// ```
     #[must_use]
     pub fn to_latex(&self) -> String {
         self.latex().to_string()

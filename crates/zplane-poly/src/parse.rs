@@ -48,6 +48,15 @@ use num_traits::Zero;
 /// Largest exponent magnitude accepted in a power (`z^10000`) or a literal's
 /// decimal exponent; larger ones are rejected as bad input rather than left to
 /// exhaust memory.
+///
+/// ```
+/// use zplane_poly::parse::{MAX_EXPONENT, parse_ratio_q};
+/// assert!(parse_ratio_q(&format!("z^{MAX_EXPONENT}")).is_ok());
+/// // The literal 2e10001: its exponent (bytes 2..7) is over the limit.
+/// let e = parse_ratio_q(&format!("2e{}", MAX_EXPONENT + 1)).unwrap_err();
+/// assert_eq!((e.start, e.end), (2, 7));
+/// assert!(e.message.contains(&format!("expected at most {MAX_EXPONENT}")), "{}", e.message);
+/// ```
 pub const MAX_EXPONENT: i64 = 10_000;
 
 /// Deepest nesting accepted: parentheses (and brackets) and prefix signs
@@ -112,6 +121,14 @@ pub const MAX_EXPANSION_WORK: u64 = 20_000_000;
 pub const MAX_LITERAL_DIGITS: usize = 1_000;
 
 /// A node of the expression tree, with its byte span in the input.
+///
+/// ```
+/// use zplane_poly::parse::{ExprKind, ParseOptions, parse_expr};
+/// // `2z - 1`: a difference over the whole input, bytes 0..6.
+/// let p = parse_expr("2z - 1", &ParseOptions::default()).unwrap();
+/// assert!(matches!(p.expr.kind, ExprKind::Sub(..)));
+/// assert_eq!((p.expr.start, p.expr.end), (0, 6));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Expr {
     /// What the node is.
@@ -123,6 +140,16 @@ pub struct Expr {
 }
 
 /// The kinds of expression node.
+///
+/// ```
+/// use zplane_poly::parse::{ExprKind, ParseOptions, parse_expr};
+/// let opts = ParseOptions { params: vec!["K".into()], ..Default::default() };
+/// let p = parse_expr("K z^2", &opts).unwrap();
+/// let ExprKind::Mul(k, pow) = &p.expr.kind else { panic!("{:?}", p.expr.kind) };
+/// assert_eq!(k.kind, ExprKind::Param("K".into()));
+/// let ExprKind::Pow(base, 2) = &pow.kind else { panic!("{:?}", pow.kind) };
+/// assert_eq!(base.kind, ExprKind::Var);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExprKind {
     /// An exact numeric literal.
@@ -149,6 +176,17 @@ pub enum ExprKind {
 }
 
 /// What the parser accepts.
+///
+/// ```
+/// use zplane_poly::parse::{ParseOptions, parse_expr};
+/// use zplane_poly::Var;
+/// let opts = ParseOptions { var: Some(Var::S), params: vec!["K".into()] };
+/// assert!(parse_expr("K/(s + 1)", &opts).is_ok());
+/// // Another variable, or a name that is not declared, is an error.
+/// assert!(parse_expr("z + 1", &opts).is_err());
+/// let e = parse_expr("Kp s", &opts).unwrap_err();
+/// assert!(e.message.contains("declared parameters are K"), "{}", e.message);
+/// ```
 #[derive(Debug, Clone, Default)]
 pub struct ParseOptions {
     /// The domain variable, or `None` to accept whichever of `s`, `z`, `w`
@@ -159,6 +197,14 @@ pub struct ParseOptions {
 }
 
 /// A parsed expression together with the domain variable it used.
+///
+/// ```
+/// use zplane_poly::parse::{ParseOptions, parse_expr};
+/// use zplane_poly::Var;
+/// let opts = ParseOptions::default();
+/// assert_eq!(parse_expr("w^2 + 1", &opts).unwrap().var, Some(Var::W));
+/// assert_eq!(parse_expr("1/2 + 3", &opts).unwrap().var, None);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parsed {
     /// The expression tree.
@@ -908,6 +954,16 @@ pub fn parse_expr(input: &str, opts: &ParseOptions) -> Result<Parsed, ParseError
 
 /// A ratio of two polynomials in the domain variable, as an expression
 /// evaluates to (not reduced: that is the caller's choice).
+///
+/// ```
+/// use zplane_poly::parse::parse_ratio_q;
+/// use zplane_poly::Q;
+/// // (z + 1)/(2z) at z = 2 is 3/4, however the ratio is scaled.
+/// let (r, _) = parse_ratio_q("(z + 1)/(2z)").unwrap();
+/// let two = Q::from_integer(2.into());
+/// assert_eq!(r.num.eval(&two) / r.den.eval(&two), Q::new(3.into(), 4.into()));
+/// assert_eq!((r.num.degree(), r.den.degree()), (Some(1), Some(1)));
+/// ```
 #[derive(Clone, PartialEq)]
 pub struct Ratio<C> {
     /// Numerator.
@@ -1362,6 +1418,21 @@ pub fn q(text: &str) -> Result<Q, ParseError> {
 ///
 /// # Errors
 /// A [`ParseError`] over the whole input when it is not such a polynomial.
+///
+/// ```
+/// use zplane_poly::parse::{parse_ratio_q, ratio_to_poly};
+/// use zplane_poly::Var;
+/// // A constant denominator divides out.
+/// let (r, v) = parse_ratio_q("(z + 1)/2").unwrap();
+/// assert_eq!(ratio_to_poly(r, v, 9).unwrap().to_string(), "0.5z + 0.5");
+/// // (z^2 - 0.5z)/z^2 is the polynomial 1 - 0.5z^-1 in z^-1.
+/// let (r, v) = parse_ratio_q("(z^2 - 0.5z)/z^2").unwrap();
+/// let p = ratio_to_poly(r, v, 16).unwrap();
+/// assert_eq!((p.var(), p.to_string()), (Var::ZInv, "1 - 0.5z^-1".to_string()));
+/// // A true ratio is an error over the whole input.
+/// let (r, v) = parse_ratio_q("(z + 1)/(z - 1)").unwrap();
+/// assert_eq!(ratio_to_poly(r, v, 15).unwrap_err().end, 15);
+/// ```
 pub fn ratio_to_poly<C: FieldCoeff>(
     r: Ratio<C>,
     var: Option<Var>,

@@ -34,6 +34,20 @@ pub struct RootForm {
 /// The degree above which [`Poly::root_forms`] does not factor over Q: the
 /// factorization's modular and Hensel work grows steeply (0.5 s at degree
 /// 300, 8 s at degree 600 for random rational coefficients).
+///
+/// ```
+/// use zplane_poly::roots::FACTOR_ROOTS_DEGREE;
+/// use zplane_poly::{Poly, Q};
+/// // At or below the limit the rational root 1 is found exactly ...
+/// let small: Poly<Q> = "(z - 1)(z^2 + 1/2)".parse().unwrap();
+/// assert!(small.root_forms().iter().any(|r| r.exact.as_deref() == Some("1")));
+/// // ... above it every root is numeric (and still all there).
+/// let big: Poly<Q> = format!("(z - 1)(z^{FACTOR_ROOTS_DEGREE} + 1/2)").parse().unwrap();
+/// let forms = big.root_forms();
+/// assert_eq!(forms.len(), FACTOR_ROOTS_DEGREE + 1);
+/// assert!(forms.iter().all(|r| r.exact.is_none()));
+/// assert!(forms.iter().any(|r| (r.value.re - 1.0).abs() < 1e-12 && r.value.im == 0.0));
+/// ```
 pub const FACTOR_ROOTS_DEGREE: usize = 300;
 
 /// Sorts by decreasing real part, then decreasing imaginary part.

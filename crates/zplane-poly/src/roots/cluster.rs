@@ -29,6 +29,18 @@ use crate::coeff::Tol;
 
 /// The default candidate distance of the clustering rule (see
 /// [`RootOptions::cluster`](super::RootOptions::cluster)).
+///
+/// ```
+/// use zplane_poly::roots::CLUSTER_TOL;
+/// use zplane_poly::{Poly, RootOptions};
+/// assert_eq!(RootOptions::default().cluster, CLUSTER_TOL);
+/// // (z - 0.5)^4 of rounded coefficients: the four computed roots spread by
+/// // about ε^(1/4)·0.5 ≈ 6e-5, well inside 2e-2, and are reported as one.
+/// let p = Poly::from_roots(&[0.5, 0.5, 0.5, 0.5]);
+/// let r = p.roots().unwrap();
+/// assert_eq!((r.len(), r[0].multiplicity), (1, 4));
+/// assert!((r[0].value.re - 0.5).abs() < 1e-12);
+/// ```
 pub const CLUSTER_TOL: Tol = Tol { abs: 0.0, rel: 2e-2 };
 
 /// Whether two of the computed roots `z` are candidates for one multiple

@@ -54,6 +54,16 @@ impl fmt::Display for Root {
 
 /// A display adapter for a list of roots that writes conjugate pairs once as
 /// `a ± bj`; see [`display_roots`].
+///
+/// ```
+/// use zplane_poly::roots::display_roots;
+/// use zplane_poly::{Poly, Q};
+/// // (z - 2)(z^2 - 0.4z + 0.2): 2 and 0.2 ± 0.4j; to two places, 2 prints as 2.
+/// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let r = d.roots().unwrap();
+/// assert_eq!(display_roots(&r).to_string(), "2, 0.2 ± 0.4j");
+/// assert_eq!(format!("{:.2}", display_roots(&r)), "2, 0.20 ± 0.40j");
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct RootsDisplay<'a>(&'a [Root]);
 

@@ -14,6 +14,18 @@ use crate::poly::Poly;
 
 /// An irreducible factor over [`Q`] of degree at least 2 (so without rational
 /// roots), its multiplicity in the polynomial, and its numeric roots.
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// // (z - 1/2)^2 (z^2 - 2)^3: one rational root, one irreducible factor of
+/// // multiplicity 3 with the roots ±sqrt(2).
+/// let p: Poly<Q> = "(z - 1/2)^2 (z^2 - 2)^3".parse().unwrap();
+/// let e = p.exact_roots();
+/// assert_eq!(e.rational, vec![(Q::new(1.into(), 2.into()), 2)]);
+/// let f = &e.factors[0];
+/// assert_eq!((f.poly.to_string(), f.multiplicity), ("z^2 - 2".to_string(), 3));
+/// assert!((f.roots[0].re - 2f64.sqrt()).abs() < 1e-15 && (f.roots[1].re + 2f64.sqrt()).abs() < 1e-15);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExactFactor {
     /// The monic irreducible factor, exact.
@@ -47,6 +59,17 @@ pub struct ExactRoots {
 impl ExactRoots {
     /// All roots as numeric [`Root`]s with their exact multiplicities, sorted
     /// as [`Poly::roots`] sorts.
+    ///
+    /// ```
+    /// use zplane_poly::{Complex64, Poly, Q};
+    /// // Example 4.3.11: 2 exactly, then 0.2 ± 0.4j, decreasing real then imaginary part.
+    /// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let r = d.exact_roots().to_roots();
+    /// assert_eq!(r[0].value, Complex64::new(2.0, 0.0));
+    /// assert!((r[1].value - Complex64::new(0.2, 0.4)).norm() < 1e-15);
+    /// assert!((r[2].value - Complex64::new(0.2, -0.4)).norm() < 1e-15);
+    /// assert!(r.iter().all(|x| x.multiplicity == 1));
+    /// ```
     #[must_use]
     pub fn to_roots(&self) -> Vec<Root> {
         let mut out: Vec<Root> = self
@@ -323,6 +346,17 @@ impl Poly<Q> {
     /// the exact discriminant, even factors `h(z^2)` through `h`, others
     /// numerically from the factor itself; multiplicities are exact. If the numeric solver fails on a factor (it has not been seen
     /// to), that factor's `roots` is empty; [`Poly::roots`] reports the error.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// // (z - 1)^2 (z^2 + z + 1): the root 1 twice, and -1/2 ± (sqrt(3)/2) j.
+    /// let p: Poly<Q> = "(z - 1)^2 (z^2 + z + 1)".parse().unwrap();
+    /// let e = p.exact_roots();
+    /// assert_eq!(e.rational, vec![(Q::from_integer(1.into()), 2)]);
+    /// let f = &e.factors[0];
+    /// assert_eq!(f.poly.to_string(), "z^2 + z + 1");
+    /// assert!((f.roots[0].re + 0.5).abs() < 1e-15 && (f.roots[0].im - 3f64.sqrt() / 2.0).abs() < 1e-15);
+    /// ```
     #[must_use]
     pub fn exact_roots(&self) -> ExactRoots {
         self.exact_roots_inner(true).unwrap_or_default()

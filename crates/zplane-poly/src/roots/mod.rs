@@ -115,6 +115,16 @@ pub struct Root {
 }
 
 /// Which numeric method solves a float polynomial.
+///
+/// ```
+/// use zplane_poly::{Poly, RootMethod, RootOptions};
+/// // (z - 1)(z - 2) by each method: the roots 2 and 1, largest real part first.
+/// let p = Poly::from_descending([1.0, -3.0, 2.0]);
+/// for method in [RootMethod::Auto, RootMethod::Aberth, RootMethod::Companion] {
+///     let r = p.roots_with(&RootOptions { method, ..Default::default() }).unwrap();
+///     assert!((r[0].value.re - 2.0).abs() < 1e-14 && (r[1].value.re - 1.0).abs() < 1e-14);
+/// }
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[non_exhaustive]
 pub enum RootMethod {
