@@ -36,6 +36,8 @@ import scipy.signal as sig
 import sympy as sp
 import control
 
+from mp_poly import polymul
+
 mp.mp.dps = 40
 s = sp.symbols("s")
 
@@ -182,28 +184,33 @@ def mp_expm(M):
     return mp.expm(M)
 
 
+def hold_expm(A, B, T, order):
+    """exp of the augmented matrix of a hold of the given order (0: zoh,
+    1: foh): [[A T, B T, 0], [0, 0, 1], [0, 0, 0]] without its last
+    `1 - order` rows and columns, so that its first n rows hold Phi = e^{AT}
+    and the hold's input integrals."""
+    n = A.rows
+    big = mp.zeros(n + 1 + order, n + 1 + order)
+    for i in range(n):
+        for j in range(n):
+            big[i, j] = A[i, j] * T
+        big[i, n] = B[i, 0] * T
+    for i in range(order):
+        big[n + i, n + i + 1] = 1
+    return mp_expm(big)
+
+
 def mp_c2d(num, den, T, method):
     A, B, C, D = realization(num, den)
     n = A.rows
     T = mp.mpf(str(T))
     if method == "zoh":
-        big = mp.zeros(n + 1, n + 1)
-        for i in range(n):
-            for j in range(n):
-                big[i, j] = A[i, j] * T
-            big[i, n] = B[i, 0] * T
-        E = mp_expm(big)
+        E = hold_expm(A, B, T, 0)
         Phi = E[0:n, 0:n]
         Gam = E[0:n, n:n + 1]
         return ss_to_tf(Phi, Gam, C, D)
     if method == "foh":
-        big = mp.zeros(n + 2, n + 2)
-        for i in range(n):
-            for j in range(n):
-                big[i, j] = A[i, j] * T
-            big[i, n] = B[i, 0] * T
-        big[n, n + 1] = 1
-        E = mp_expm(big)
+        E = hold_expm(A, B, T, 1)
         Phi = E[0:n, 0:n]
         G1 = E[0:n, n:n + 1]
         G2 = E[0:n, n + 1:n + 2]
@@ -227,9 +234,9 @@ def exact_tustin(num_exact, den_exact, c):
         for k, a in enumerate(asc):
             term = [a * c**k]
             for _ in range(k):
-                term = np_polymul_mp(term, [mp.mpf(1), mp.mpf(-1)])
+                term = polymul(term, [mp.mpf(1), mp.mpf(-1)])
             for _ in range(n - k):
-                term = np_polymul_mp(term, [mp.mpf(1), mp.mpf(1)])
+                term = polymul(term, [mp.mpf(1), mp.mpf(1)])
             off = n + 1 - len(term)
             for i, t in enumerate(term):
                 acc[off + i] += t
@@ -275,19 +282,11 @@ def matched(gain, zeros, poles, T):
     k = gs / gz
     num = [mp.mpc(1)]
     for z in zz:
-        num = np_polymul_mp(num, [mp.mpc(1), -z])
+        num = polymul(num, [mp.mpc(1), -z])
     den = [mp.mpc(1)]
     for p in zp:
-        den = np_polymul_mp(den, [mp.mpc(1), -p])
+        den = polymul(den, [mp.mpc(1), -p])
     return [mp.re(k * c) for c in num], [mp.re(c) for c in den]
-
-
-def np_polymul_mp(a, b):
-    out = [mp.mpc(0)] * (len(a) + len(b) - 1)
-    for i, x in enumerate(a):
-        for j, y in enumerate(b):
-            out[i + j] += x * y
-    return out
 
 
 def strip(c):

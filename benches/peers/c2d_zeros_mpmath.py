@@ -18,6 +18,8 @@ import sys
 
 import mpmath as mp
 
+from mp_poly import polymul
+
 mp.mp.dps = 250
 
 
@@ -28,14 +30,6 @@ def system(n):
         p = k * mp.mpc(-zeta, mp.sqrt(1 - zeta * zeta))
         ps += [p, mp.conj(p)]
     return ps
-
-
-def polymul(a, b):
-    out = [mp.mpc(0)] * (len(a) + len(b) - 1)
-    for i, x in enumerate(a):
-        for j, y in enumerate(b):
-            out[i + j] += x * y
-    return out
 
 
 def main(n, coeffs=False):

@@ -33,6 +33,12 @@ def add(family, *args):
     cases.append((family, list(args)))
 
 
+def each(family, command, inputs, *options):
+    """One case `command INPUT OPTIONS...` of the family per input."""
+    for text in inputs:
+        add(family, command, text, *options)
+
+
 # --- issue 18 reproducers: c2d / d2c / diagram
 add("c2d", "c2d", "1/s^6", "--T", "0.1")
 add("c2d", "c2d", "1/(s+1)^5", "--T", "0.1")
@@ -49,59 +55,44 @@ add("diagram", "diagram", diagram("d1000.txt", "period 1000\ninput R\nsampler R*
 add("diagram", "diagram", "/dev/zero")
 add("diagram", "diagram", diagram("nest.txt", "period 0.1\ninput R\nsampler R* R\nhold H R*\nblock G H = " + "(" * 6000 + "1/(s+1)" + ")" * 6000 + "\noutput Y G\n"))
 # --- roots at extreme scales
-add("roots", "roots", "z^2 + 1e-100z + 1e-200")
-add("roots", "roots", "z^2 + 1e100z + 1e200")
-add("roots", "roots", "z^3 + 1e-300")
-add("roots", "roots", "z^3 - 1e300")
-add("roots", "roots", "z^4 + 1e300z^2 + 1e-300")
-add("roots", "roots", "z^2 + 1e200z + 1e400")
+each("roots", "roots", ["z^2 + 1e-100z + 1e-200", "z^2 + 1e100z + 1e200", "z^3 + 1e-300",
+                         "z^3 - 1e300", "z^4 + 1e300z^2 + 1e-300", "z^2 + 1e200z + 1e400"])
 for e in (100, 200, 300):
     for s in ("", "-"):
         add("scale", "roots", f"(z - 1e{s}{e})(z + 2e{s}{e})(z^2 + 1e{s}{e} z + 1e{s}{2*e if e<200 else e})")
         add("scale", "stability", f"z^3 + 1e{s}{e}z^2 + 0.5")
 # --- Routh and parameter regions
-add("param", "stability", "z^2 + K z + 1", "--param", "K", "--test", "routh")
-add("param", "stability", "(z - 1)(z - K)", "--param", "K", "--test", "routh")
-add("param", "stability", "K z^2 + z + 0.5", "--param", "K")
-add("param", "stability", "z^2 + 0.5", "--param", "K")
+each("param", "stability", ["z^2 + K z + 1", "(z - 1)(z - K)"], "--param", "K", "--test", "routh")
+each("param", "stability", ["K z^2 + z + 0.5", "z^2 + 0.5"], "--param", "K")
 add("param", "stability", "z^2 + K z + 0.5", "--param", "K,K")
 for n in (12, 30, 60, 100):
     add("param", "stability", f"z^{n} + K z^3 + 0.5 z + 0.1", "--param", "K")
     add("param", "stability", f"z^{n} + K z^3 + 0.5 z + 0.1", "--param", "K", "--test", "routh")
 add("param", "stability", "z^3 + K z^2 + T z + 0.1", "--param", "K,T")
 add("param", "stability", "s^4 + K s^3 + 2 s^2 + s + K", "--param", "K")
-add("routh", "stability", "s^5 + 1")
-add("routh", "stability", "s^6 + 1")
-add("routh", "stability", "s^5 + s + 1")
-add("routh", "stability", "s^10 + s^2 + s")
-add("routh", "stability", "s^9 + s + 1")
+each("routh", "stability", ["s^5 + 1", "s^6 + 1", "s^5 + s + 1", "s^10 + s^2 + s", "s^9 + s + 1"])
 # --- bounded work and output
 add("huge", "tf", " + ".join(["z"] * 10000))
 add("huge", "roots", " + ".join(["z"] * 10000))
 add("nesting", "tf", "(" * 6000 + "z" + ")" * 6000)
 add("nesting", "roots", "(" * 6000 + "z+1" + ")" * 6000)
 add("huge", "roots", "(z^10000)^10000")
-add("huge", "stability", "z^5000 - 0.5")
-add("huge", "stability", "z^1000 - 0.5")
+each("huge", "stability", ["z^5000 - 0.5", "z^1000 - 0.5"])
 add("huge", "stability", "z^1000 - 0.5", "--json")
-add("huge", "tf", "1" + "0" * 10000 + "/(z - 0.5)")
-add("huge", "tf", "1." + "3" * 10000 + "/(z - 0.5)")
-add("huge", "step", "0.1/(z-0.9)", "--n", "10000")
-add("huge", "step", "0.1/(z-0.9)", "--n", "1000000")
-add("huge", "roots", "(z+1)^1500")
-add("huge", "roots", "z^10000 - 1")
-add("huge", "roots", "z^5000 - 0.5")
+each("huge", "tf", ["1" + "0" * 10000 + "/(z - 0.5)", "1." + "3" * 10000 + "/(z - 0.5)"])
+for n in ("10000", "1000000"):
+    add("huge", "step", "0.1/(z-0.9)", "--n", n)
+each("huge", "roots", ["(z+1)^1500", "z^10000 - 1", "z^5000 - 0.5"])
 add("parse", "tf", "1.2.3")
 # --- degree 100 / 1000 exact polynomials
 roots100 = "".join(f"(z {'-' if k % 2 == 0 else '+'} {k % 7 + 1}/{k % 5 + 9})" for k in range(100))
 add("degree", "stability", roots100)
 add("degree", "stability", roots100, "--verdict")
 add("degree", "stability", roots100, "--json")
-add("degree", "stability", "z^1000 - 0.5", "--verdict")
-add("degree", "stability", "z^1000 + 0.3z^999 - 0.2", "--verdict")
-add("degree", "stability", "z^1000 + 0.999z + 0.0001", "--verdict")
-add("degree", "stability", " + ".join(f"{(k * 7919) % 97 - 48}z^{k}" for k in range(101)), "--verdict")
-add("degree", "stability", " + ".join(f"{(k * 7919) % 97 - 48}z^{k}" for k in range(101)))
+mixed100 = " + ".join(f"{(k * 7919) % 97 - 48}z^{k}" for k in range(101))
+each("degree", "stability", ["z^1000 - 0.5", "z^1000 + 0.3z^999 - 0.2", "z^1000 + 0.999z + 0.0001",
+                             mixed100], "--verdict")
+add("degree", "stability", mixed100)
 # --- repeated / clustered / boundary roots
 for m in (2, 5, 10, 20):
     add("repeated", "roots", f"(z - 0.5)^{m}")
@@ -110,10 +101,7 @@ for m in (2, 5, 10, 20):
     add("repeated", "c2d", f"1/(s + 2)^{m}", "--T", "0.05")
 add("cluster", "roots", "(z - 0.5)(z - 0.5000001)(z - 0.4999999)")
 add("cluster", "stability", "(z - 0.999999999999)(z + 0.999999999999)")
-add("boundary", "stability", "(z - 1)(z + 1)(z^2 + 1)")
-add("boundary", "stability", "z^2 - 2 cos(0.3) z + 1")
-add("boundary", "stability", "z^4 + 1")
-add("boundary", "stability", "s^2 + 1")
+each("boundary", "stability", ["(z - 1)(z + 1)(z^2 + 1)", "z^2 - 2 cos(0.3) z + 1", "z^4 + 1", "s^2 + 1"])
 add("boundary", "bode", "1/(z - 1)", "--T", "0.1")
 add("margins", "bode", "-1.25/(z^2 - 2.4z + 2.65)", "--T", "0.1")
 add("margins", "bode", "0.002(s + 0.02)(s + 0.05)(s + 5)(s + 10)/((s - 0.0005)(s + 0.0001)(s + 0.01)(s + 0.2)(s + 1)(s + 100)^2)")

@@ -3,35 +3,27 @@ rlocus module (crossing points as complex algebraic numbers).
 
 For L = N/D the locus 1 + K L = 0 meets the unit circle at the gains K where
 P_K(z) = D(z) + K N(z) and its reciprocal z^n P_K(1/z) share a root (the roots
-of their resultant in z, as in rlocus_exact_sympy.py). At each positive such K
+of their resultant in z, from rlocus_sympy.py). At each positive such K
 the roots of P_K of modulus 1 (checked at 50 digits) are the crossing points;
 SymPy's minimal_polynomial names each (it works over Q(K) by the algebraic K
 itself), and its value is printed to 30 digits.
 """
 import sympy as sp
-from mpmath import mp
 
-mp.dps = 50
-z, K, x = sp.symbols("z K x")
+from rlocus_sympy import K, candidate_gains, closed_loop, z
+
+x = sp.symbols("x")
 
 
 def crossings(N, D):
-    n = max(sp.degree(N, z), sp.degree(D, z))
-    P = sp.expand(D + K * N)
-    R = sp.expand(z**n * P.subs(z, 1 / z))
-    res = sp.factor_list(sp.resultant(P, R, z), K)
+    P = closed_loop(N, D)
     out = []
-    for f, _ in res[1]:
-        if sp.degree(f, K) == 0:
-            continue
-        for k in sp.Poly(f, K).real_roots():
-            if sp.N(k, 50) <= 0:
-                continue
-            pk = sp.Poly(sp.expand(P.subs(K, k)), z)
-            for fz, _ in sp.factor_list(pk.as_expr(), z, extension=None)[1] if k.is_rational else [(pk.as_expr(), 1)]:
-                for r in sp.Poly(fz, z).nroots(n=50):
-                    if abs(abs(r) - 1) < 1e-40:
-                        out.append((k, r))
+    for _, k in candidate_gains(N, D):
+        pk = sp.Poly(sp.expand(P.subs(K, k)), z)
+        for fz, _ in sp.factor_list(pk.as_expr(), z, extension=None)[1] if k.is_rational else [(pk.as_expr(), 1)]:
+            for r in sp.Poly(fz, z).nroots(n=50):
+                if abs(abs(r) - 1) < 1e-40:
+                    out.append((k, r))
     return out
 
 
@@ -59,7 +51,7 @@ SYSTEMS = [
 
 for text, N, D in SYSTEMS:
     N, D = sp.expand(N), sp.expand(D)
-    P_glob = sp.expand(D + K * N)
+    P_glob = closed_loop(N, D)
     print(text)
     for k, r in crossings(N, D):
         m = name(k, r)

@@ -6,30 +6,21 @@ are roots of the resultant in z. Each positive real root is kept when P_K
 then has a root of modulus 1 (checked at 50 digits). Break points: roots of
 B = N'D - ND', gain K = -D/N there, its minimal polynomial by SymPy.
 Prints, for each system, the minimal polynomial and value of every gain.
+
+The resultant and the 50-digit set-up are in rlocus_sympy.py.
 """
 import sympy as sp
-from mpmath import mp
 
-mp.dps = 50
-z, K = sp.symbols("z K")
+from rlocus_sympy import K, candidate_gains, closed_loop, z
 
 
 def crossing_gains(N, D):
-    n = max(sp.degree(N, z), sp.degree(D, z))
-    P = sp.expand(D + K * N)
-    R = sp.expand(z**n * P.subs(z, 1 / z))
-    res = sp.factor_list(sp.resultant(P, R, z), K)
+    P = closed_loop(N, D)
     out = []
-    for f, _ in res[1]:
-        if sp.degree(f, K) == 0:
-            continue
-        for r in sp.Poly(f, K).real_roots():
-            kv = sp.N(r, 50)
-            if kv <= 0:
-                continue
-            roots = sp.Poly(P.subs(K, r), z).nroots(n=40)
-            if any(abs(abs(x) - 1) < 1e-30 for x in roots):
-                out.append((sp.Poly(f, K).as_expr(), kv))
+    for f, r in candidate_gains(N, D):
+        roots = sp.Poly(P.subs(K, r), z).nroots(n=40)
+        if any(abs(abs(x) - 1) < 1e-30 for x in roots):
+            out.append((sp.Poly(f, K).as_expr(), sp.N(r, 50)))
     return sorted(set(out), key=lambda t: t[1])
 
 

@@ -55,6 +55,40 @@ def jury(asc):
     return rows
 
 
+def region6():
+    """The degree-6 polynomial in z and K of the region bench of
+    benches/stability.rs: (z - 1/2)(z + 2/5)(z - 3/10)(z + 1/5)(z - 1/10)(z - 1)
+    + K z (z + 1/2)(z - 1/4), expanded."""
+    return sp.expand((z - sp.Rational(1, 2)) * (z + sp.Rational(2, 5)) * (z - sp.Rational(3, 10))
+                     * (z + sp.Rational(1, 5)) * (z - sp.Rational(1, 10)) * (z - 1)
+                     + K * z * (z + sp.Rational(1, 2)) * (z - sp.Rational(1, 4)))
+
+
+def jury_conditions(expr, fraction_free=False):
+    """Jury's conditions on a polynomial in z whose coefficients hold K, as
+    SymPy inequalities: P(1) > 0, (-1)^n P(-1) > 0 and the end entries of
+    the levels. With fraction_free, level j >= 3 is divided exactly by the
+    first entry of level j - 2 (what zplane does for symbolic entries)."""
+    asc = [sp.expand(c) for c in reversed(sp.Poly(expr, z).all_coeffs())]
+    n = len(asc) - 1
+    rows = [asc]
+    while len(rows) < n - 1:
+        l = rows[-1]
+        m = len(l) - 1
+        nxt = [sp.expand(l[0] * l[k] - l[m] * l[m - k]) for k in range(m)]
+        j = len(rows)
+        if fraction_free and j >= 3:
+            d = rows[j - 2][0]
+            nxt = [sp.quo(e, d, K) for e in nxt]
+        rows.append(nxt)
+    conds = [sp.expand(sum(asc)) > 0, sp.expand(sum(c * (-1) ** (n - k) for k, c in enumerate(asc))) > 0]
+    for j, l in enumerate(rows):
+        m = len(l) - 1
+        e = l[m] ** 2 - l[0] ** 2 if j == 0 else l[0] ** 2 - l[m] ** 2
+        conds.append(sp.expand(e) > 0)
+    return conds
+
+
 def bench(f, *args, reps=3):
     best = float("inf")
     for _ in range(reps):
@@ -81,34 +115,9 @@ def main():
         print(f"  jury first entries n={n}: level 1 {rows[1][0]}, level {n - 2} bits "
               f"{int(abs(rows[n - 2][0])).bit_length()}, level {n} {rows[n][0]}")
     # The degree-6 region of benches/stability.rs by Jury's conditions.
-    expr = sp.expand((z - sp.Rational(1, 2)) * (z + sp.Rational(2, 5)) * (z - sp.Rational(3, 10))
-                     * (z + sp.Rational(1, 5)) * (z - sp.Rational(1, 10)) * (z - 1)
-                     + K * z * (z + sp.Rational(1, 2)) * (z - sp.Rational(1, 4)))
-    asc = [sp.expand(c) for c in reversed(sp.Poly(expr, z).all_coeffs())]
-    n = len(asc) - 1
-
-    def conditions(fraction_free=False):
-        rows = [asc]
-        while len(rows) < n - 1:
-            l = rows[-1]
-            m = len(l) - 1
-            nxt = [sp.expand(l[0] * l[k] - l[m] * l[m - k]) for k in range(m)]
-            j = len(rows)
-            if fraction_free and j >= 3:
-                # level j divided exactly by the first entry of level j - 2
-                # (what zplane does for symbolic entries).
-                d = rows[j - 2][0]
-                nxt = [sp.quo(e, d, K) for e in nxt]
-            rows.append(nxt)
-        conds = [sp.expand(sum(asc)) > 0, sp.expand(sum(c * (-1) ** (n - k) for k, c in enumerate(asc))) > 0]
-        for j, l in enumerate(rows):
-            m = len(l) - 1
-            e = l[m] ** 2 - l[0] ** 2 if j == 0 else l[0] ** 2 - l[m] ** 2
-            conds.append(sp.expand(e) > 0)
-        return conds
-
+    expr = region6()
     for ff in [False, True]:
-        t_c, conds = bench(lambda: conditions(ff), reps=1)
+        t_c, conds = bench(lambda: jury_conditions(expr, ff), reps=1)
         t_s, region = bench(lambda: sp.reduce_inequalities(conds, K), reps=1)
         kind = "fraction-free" if ff else "textbook"
         print(f"region n=6 ({kind} conditions): conditions {t_c * 1e3:.1f} ms, "

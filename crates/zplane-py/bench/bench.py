@@ -118,32 +118,15 @@ def main():
     rows.append(("Jury degree 10 (exact)", t_z, t_c, t_s,
                  f"verdict(): {fmt(t_zv).strip()}; the table's rows read too: {fmt(t_zr).strip()}"))
 
-    # Region, degree 6.
-    z, K = sp.symbols("z K")
-    expr = sp.expand((z - sp.Rational(1, 2)) * (z + sp.Rational(2, 5)) * (z - sp.Rational(3, 10))
-                     * (z + sp.Rational(1, 5)) * (z - sp.Rational(1, 10)) * (z - 1)
-                     + K * z * (z + sp.Rational(1, 2)) * (z - sp.Rational(1, 4)))
+    # Region, degree 6 (the polynomial and Jury's fraction-free conditions
+    # from stability_sympy.py).
+    expr = ss.region6()
     ptext = "(z - 1/2)(z + 2/5)(z - 3/10)(z + 1/5)(z - 1/10)(z - 1) + K z (z + 1/2)(z - 1/4)"
     t_z = best(lambda: zplane.stability_region(ptext, "K"))
     region = zplane.stability_region(ptext, "K")
 
     def sympy_region():
-        asc = [sp.expand(c) for c in reversed(sp.Poly(expr, z).all_coeffs())]
-        n = len(asc) - 1
-        rws = [asc]
-        while len(rws) < n - 1:
-            l = rws[-1]
-            m = len(l) - 1
-            nxt = [sp.expand(l[0] * l[k] - l[m] * l[m - k]) for k in range(m)]
-            if len(rws) >= 3:
-                nxt = [sp.quo(e, rws[len(rws) - 2][0], K) for e in nxt]
-            rws.append(nxt)
-        conds = [sp.expand(sum(asc)) > 0, sp.expand(sum(c * (-1) ** (n - k) for k, c in enumerate(asc))) > 0]
-        for j, l in enumerate(rws):
-            m = len(l) - 1
-            e = l[m] ** 2 - l[0] ** 2 if j == 0 else l[0] ** 2 - l[m] ** 2
-            conds.append(sp.expand(e) > 0)
-        return sp.reduce_inequalities(conds, K)
+        return sp.reduce_inequalities(ss.jury_conditions(expr, fraction_free=True), ss.K)
 
     t_s = best(sympy_region, reps=1, loops=1)
     rows.append(("region degree 6 in K", t_z, None, t_s, f"zplane: {region}"))

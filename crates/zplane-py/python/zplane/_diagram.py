@@ -57,3 +57,6 @@ class Motor:
 def motor(**set):
     """The DC-motor study: ``zplane.motor()["A2.b1"]``."""
     return Motor(**set)
+
+
+__all__ = ["Diagram", "Motor", "Reduction", "motor"]

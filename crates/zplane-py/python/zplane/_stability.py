@@ -284,3 +284,16 @@ def verdict(p):
     """
     d = _zplane.stability(_char_poly(p), [], "all", True)
     return d["verdict"], d["outside"], d["on_boundary"]
+
+
+__all__ = [
+    "Condition",
+    "Stability",
+    "StabilityTable",
+    "jury",
+    "raible",
+    "routh",
+    "stability",
+    "stability_region",
+    "verdict",
+]

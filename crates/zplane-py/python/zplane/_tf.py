@@ -303,7 +303,6 @@ __all__ = [
     "from_control",
     "from_sympy",
     "margins",
-    "number_text",
     "parallel",
     "poles",
     "series",
