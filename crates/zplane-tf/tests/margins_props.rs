@@ -91,9 +91,21 @@ fn check<D: Domain, C: zplane_poly::FieldCoeff + ToComplex>(
             // wraps from 180 to -180 inside the step, and the true |pm| is
             // 180 (-0.75/(z^2 + 0.6z + 0.25) at T = 0.1: G is real positive
             // at its crossover, 18.7549 rad/s by mpmath findroot).
+            // Where the phase is stationary at the crossover, both samples'
+            // margins fall short of the true one by a second-order amount
+            // (1.5/(s(s - 1.5)(s + 0.5)): pm = -120° at ω = √3/2, where
+            // d∠G/dω = 0; the samples give 119.999997°). So the bound also
+            // takes the margin at the crossing located by bisection between
+            // the samples, |G| = 1 to rounding.
             let (pa, pb) = (pm_at(a), pm_at(b));
             let wraps = (pa > 90.0 && pb < -90.0) || (pa < -90.0 && pb > 90.0);
-            let bound = if wraps { 180.0 } else { pa.abs().max(pb.abs()) };
+            let (mut lo, mut hi) = (grid[i], grid[i + 1]);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if (f.at(mid).norm().ln() > 0.0) == (la > 0.0) { lo = mid } else { hi = mid }
+            }
+            let refined = pm_at(f.at(0.5 * (lo + hi))).abs();
+            let bound = if wraps { 180.0 } else { pa.abs().max(pb.abs()).max(refined) };
             prop_assert!(pm.abs() <= bound + 1e-6, "{g:?}: pm {pm}, scan {bound} at {}", grid[i]);
         }
     }
@@ -202,4 +214,26 @@ fn z_margins_of_the_f64_image_keep_a_crossing_beside_a_unit_end() {
         assert!((m.gain_crossover.unwrap() - 8.594_816_757_543_78).abs() < 1e-12, "{m:?}");
         assert!((m.phase_margin_deg.unwrap() - 41.542_358_339_391_05).abs() < 1e-9, "{m:?}");
     }
+}
+
+/// Found by the property test above: `1.5/(s(s - 1.5)(s + 0.5))` has its gain
+/// crossover at ω = √3/2 with ∠G = 60° (worked by hand: |G|² =
+/// 2.25/(ω²(ω² + 2.25)(ω² + 0.25)) = 1 there, and the phase
+/// -90° - (180° - atan(ω/1.5)) - atan(ω/0.5) = -300° ≡ 60°), so pm = -120°,
+/// at a point where the phase is stationary: the scan's samples alone fall
+/// short of 120° by 3e-6.
+#[test]
+fn s_margins_at_a_stationary_phase_crossover() {
+    let den = &product(&[(15, 0), (-5, 0)], 10) * &Poly::monomial(q(1, 1), 1);
+    let num = Poly::from_ascending(vec![q(3, 2)]);
+    let g = Tf::new(num.clone(), den.clone(), S);
+    let m = margins(&g, MarginOptions::default()).unwrap();
+    let pm = m.phase_margin_deg.expect("a gain crossover");
+    assert!((pm + 120.0).abs() < 1e-9, "pm {pm}");
+    let w = m.gain_crossover.expect("a gain crossover");
+    assert!((w - 3f64.sqrt() / 2.0).abs() < 1e-12, "ω {w}");
+    let grid = log_grid(1.5e-5, 1.5e4, 20000);
+    let ends = [value_at(&num, &den, &q(0, 1))];
+    check(&g, &grid, &ends).expect("the exact route");
+    check(&g.to_f64(), &grid, &ends).expect("the f64 route");
 }
