@@ -8,11 +8,16 @@
 # seconds, instead of pip's tens), into a cache made and removed here, so
 # nothing is carried between runs. The extension is built with the settings
 # of the test profile (opt-level 1 for the workspace, 2 for the dependencies,
-# no debug info for them), so the dependencies compiled by
-# `cargo test --workspace` just before are reused instead of built a second
-# time: pyo3 (its extension-module feature, the venv's interpreter) and the
-# extension are compiled again, and any dependency whose features differ
-# between the workspace's test build and this package's own.
+# no debug info for them) and with the features the workspace's test build
+# gives the shared dependencies (the feature workspace-test-features of
+# Cargo.toml), so every crate compiled by `cargo test --workspace` just
+# before is reused: only pyo3 (its extension-module feature, the venv's
+# interpreter) and the extension itself are compiled, as long as both builds
+# see the same environment (.ci/run exports CARGO_INCREMENTAL=0 for both; an
+# incremental build of the workspace crates is another build). Under CI
+# (.ci/run sets CI) the step fails when anything else is compiled, so a
+# change of features that would double the build time is seen at once; run
+# alone, it says so.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -50,11 +55,24 @@ lap "venv and packages"
 # The test profile's settings on the dev profile: cargo keys its artifacts by
 # the settings, not the profile's name, and both profiles build into
 # target/debug.
-CARGO_PROFILE_DEV_OPT_LEVEL=1 CARGO_PROFILE_DEV_DEBUG=line-tables-only \
+build_log="$root/target/py-ci-build.log"
+CARGO_PROFILE_DEV_OPT_LEVEL=1 CARGO_PROFILE_DEV_DEBUG=line-tables-only CARGO_TERM_COLOR=never \
     "$venv/bin/maturin" build --profile dev \
     --config 'profile.dev.package."*".opt-level=2' --config 'profile.dev.package."*".debug=false' \
-    -m "$here/Cargo.toml" --interpreter "$venv/bin/python" --out "$wheels" --quiet
+    --features workspace-test-features \
+    -m "$here/Cargo.toml" --interpreter "$venv/bin/python" --out "$wheels" >"$build_log" 2>&1 \
+    || { cat "$build_log"; exit 1; }
 lap "maturin build"
+# What cargo compiled besides pyo3 and the extension: nothing, after
+# `cargo test --workspace`.
+again=$(sed -n 's/^ *Compiling \([^ ]*\) .*/\1/p' "$build_log" | grep -v -E '^(pyo3|pyo3-[a-z-]+|zplane-py)$' || true)
+if [ -n "$again" ]; then
+    echo "python package: maturin compiled again what the test build had compiled (the features differ): $(echo $again)"
+    if [ -n "${CI:-}" ]; then
+        echo "python package: align workspace-test-features in crates/zplane-py/Cargo.toml"
+        exit 1
+    fi
+fi
 
 # The wheel's tag claims abi3 from CPython 3.9 (pyo3's abi3-py39): abi3audit
 # reads every symbol the extension imports from libpython and fails when one
