@@ -23,6 +23,15 @@ fn format_of(f: &fmt::Formatter<'_>) -> NumFormat {
     NumFormat::with_digits(f.precision().map(Digits::Decimals))
 }
 
+/// Writes a tree as plain text or LaTeX under the formatter's precision
+/// ([`format_of`]): how the number kinds (`f64`, `Complex64`, `Q`) implement
+/// [`Coeff::fmt_plain`] and [`Coeff::fmt_latex`], so that a value prints
+/// alone exactly as it prints inside a polynomial.
+pub(crate) fn write_tree(e: &Expr, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {
+    let nf = format_of(f);
+    f.write_str(&if latex { e.latex(&nf) } else { e.text(&nf) })
+}
+
 impl Var {
     /// The power `x^k` of the variable as a tree (`z^-k` for [`Var::ZInv`]).
     ///
@@ -82,6 +91,14 @@ impl<C: Coeff> fmt::Debug for Poly<C> {
 }
 
 /// A LaTeX display adapter, from [`Poly::latex`].
+///
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// let p: Poly<Q> = "1/3 z - 2".parse().unwrap();
+/// assert_eq!(p.latex().to_string(), "\\frac{1}{3} z - 2");
+/// // A precision is a number of decimal places for every coefficient.
+/// assert_eq!(format!("{:.2}", p.latex()), "0.33 z - 2");
+/// ```
 pub struct Latex<'a, C>(&'a Poly<C>);
 
 impl<C: Coeff> fmt::Display for Latex<'_, C> {
@@ -105,6 +122,12 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The LaTeX form as a string.
+    ///
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "1 - 0.5z^-1".parse().unwrap();
+    /// assert_eq!(p.to_latex(), "1 - 0.5 z^{-1}");
+    /// ```
     #[must_use]
     pub fn to_latex(&self) -> String {
         self.latex().to_string()
