@@ -134,6 +134,13 @@ fn near(n: usize) -> Poly<Q> {
 /// 0.07 s (inside) and 69 s (one outside), `nroots(n=60)` 143 s and 132 s,
 /// both verdicts agreeing; degree 1000 had not finished its first step
 /// (`count_roots` of the stable polynomial) after 2400 s.
+///
+/// With the inclusion discs and the adaptive fixed point (same machine,
+/// `--warm-up-time 1 --measurement-time 3`, other builds running):
+/// random_square_free/100 0.81 ms, /1000 86 ms (the fixed-point recursion
+/// it took before: some 13 s); inside/100 4.5 ms, /1000 492 ms,
+/// one_outside_by_1e-30/100 9.7 ms, /1000 570 ms, against 3.7, 424, 5.3 and
+/// 451 ms measured just before in the same window.
 fn verdict(c: &mut Criterion) {
     let mut g = c.benchmark_group("stability_verdict");
     g.sample_size(10);

@@ -367,9 +367,9 @@ fn certified_count(p: &Poly<Q>) -> Option<Verdict> {
 /// predicts some `128 n / L` bits for the whole recursion; the next run
 /// takes 15% more. Since the bound of level `j` needs only enough bits to
 /// survive the `n - j` levels still to come, each row is rounded to
-/// `c + r (n - j)` bits (`r` the predicted bits per level, `c = 64` a
-/// margin for a sudden cancellation, as a root within `10^-30` of the
-/// circle causes), the rows shortening and narrowing together. Each
+/// `c + r (n - j)` bits (`r` the predicted bits per level, `c = 128` a
+/// margin for a sudden cancellation: a root within `10^-30` of the circle
+/// costs some 100 bits at the last level), the rows shortening and narrowing together. Each
 /// failure after that takes `r` 50% and `c` 100% larger; the last run
 /// keeps `4 (2n + 64)` bits at every level. A random
 /// square-free polynomial of degree 1000 then takes some 2400 bits at the
@@ -387,7 +387,7 @@ fn certified_jury_mp(p: &Poly<Q>) -> Option<Verdict> {
     }
     let n = asc.len() - 1;
     let last = 4 * (2 * n as u64 + 64);
-    let (mut prec, mut margin, mut rate) = (128u64, 64.0, f64::INFINITY);
+    let (mut prec, mut margin, mut rate) = (128u64, 128.0, f64::INFINITY);
     loop {
         let level = match jury_fixed_point(&asc, prec, margin, rate) {
             Ok(outside) => return Some(outside_verdict(outside)),
