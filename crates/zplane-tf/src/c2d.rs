@@ -44,6 +44,7 @@ mod factored;
 mod methods;
 mod residue;
 mod roots;
+mod samples;
 mod ss;
 mod sym;
 

@@ -9,6 +9,7 @@ mod analysis_reference;
 mod analysis_step_kernel;
 mod c2d_difference;
 mod c2d_edges;
+mod c2d_high_order;
 mod c2d_properties;
 mod c2d_reference;
 mod c2d_symbolic;

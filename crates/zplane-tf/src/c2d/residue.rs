@@ -126,41 +126,74 @@ pub(crate) fn laurent<C: FieldCoeff>(
     (1..=m).map(|k| h[m - k].clone()).collect()
 }
 
-/// Eulerian numbers `E(n, j)`, `j = 0 … n-1` (row `n` of the triangle), by
-/// the recurrence `E(k, j) = (j + 1) E(k-1, j) + (k - j) E(k-1, j-1)` in the
+/// The next row of the Eulerian triangle: `E(k, j)`, `j = 0 … k-1`, from
+/// row `k - 1` by `E(k, j) = (j + 1) E(k-1, j) + (k - j) E(k-1, j-1)` in the
 /// coefficient field: exact over exact fields at every order (fixed-width
-/// integers overflow above `n = 34`), and with sums of positive terms only,
-/// so to a relative `k ε` in floating point.
-fn eulerian_row<C: FieldCoeff>(n: usize) -> Vec<C> {
-    let mut row: Vec<C> = vec![C::one()];
-    for k in 2..=n {
-        let mut next = vec![C::zero(); k];
-        for (j, e) in next.iter_mut().enumerate() {
-            if j < row.len() {
-                *e = e.clone() + C::from_i64(j as i64 + 1) * row[j].clone();
-            }
-            if j >= 1 && j - 1 < row.len() {
-                *e = e.clone() + C::from_i64((k - j) as i64) * row[j - 1].clone();
-            }
+/// integers overflow above `k = 34`), and with sums of positive terms only,
+/// so to a relative `k ε` in floating point. Row 1 is `[1]`.
+fn eulerian_next<C: FieldCoeff>(row: &[C], k: usize) -> Vec<C> {
+    let mut next = vec![C::zero(); k];
+    for (j, e) in next.iter_mut().enumerate() {
+        if j < row.len() {
+            *e = e.clone() + C::from_i64(j as i64 + 1) * row[j].clone();
         }
-        row = next;
+        if j >= 1 && j - 1 < row.len() {
+            *e = e.clone() + C::from_i64((k - j) as i64) * row[j - 1].clone();
+        }
     }
-    row
+    next
 }
 
-/// `S_n(z, q)`: `z` for `n = 0`, else `Σ_j E(n, j) q^{j+1} z^{n-j}`.
+/// Rows `1 … n` of the Eulerian triangle, each from the one before
+/// ([`eulerian_next`]): `O(n^2)` operations for all of them.
+fn eulerian_rows<C: FieldCoeff>(n: usize) -> Vec<Vec<C>> {
+    let mut rows: Vec<Vec<C>> = Vec::with_capacity(n);
+    if n >= 1 {
+        rows.push(vec![C::one()]);
+    }
+    for k in 2..=n {
+        let next = eulerian_next(&rows[k - 2], k);
+        rows.push(next);
+    }
+    rows
+}
+
+/// Row `n` of the Eulerian triangle ([`eulerian_rows`]).
+#[cfg(test)]
+fn eulerian_row<C: FieldCoeff>(n: usize) -> Vec<C> {
+    eulerian_rows::<C>(n).pop().unwrap_or_default()
+}
+
+/// `S_n(z, q)`: `z` for `n = 0`, else `Σ_j E(n, j) q^{j+1} z^{n-j}`, from
+/// the Eulerian row `e = E(n, ·)` and the powers `q_pows[j] = q^{j+1}`.
+fn s_poly_from<C: FieldCoeff>(n: usize, e: &[C], q_pows: &[C]) -> Poly<C> {
+    if n == 0 {
+        return Poly::x();
+    }
+    let mut c = vec![C::zero(); n + 1];
+    for (j, ej) in e.iter().enumerate() {
+        c[n - j] = ej.clone() * q_pows[j].clone();
+    }
+    Poly::from_ascending(c)
+}
+
+/// `S_n(z, q)` ([`s_poly_from`]) on its own.
 fn s_poly<C: FieldCoeff>(n: usize, q: &C) -> Poly<C> {
     if n == 0 {
         return Poly::x();
     }
-    let e = eulerian_row::<C>(n);
-    let mut c = vec![C::zero(); n + 1];
-    let mut qp = q.clone();
-    for (j, ej) in e.iter().enumerate() {
-        c[n - j] = ej.clone() * qp.clone();
-        qp = qp * q.clone();
+    let e = eulerian_rows::<C>(n).pop().unwrap_or_default();
+    s_poly_from(n, &e, &q_powers(q, n))
+}
+
+/// `[q, q^2, …, q^n]`.
+fn q_powers<C: FieldCoeff>(q: &C, n: usize) -> Vec<C> {
+    let mut v: Vec<C> = Vec::with_capacity(n);
+    for j in 0..n {
+        let next = if j == 0 { q.clone() } else { v[j - 1].clone() * q.clone() };
+        v.push(next);
     }
-    Poly::from_ascending(c)
+    v
 }
 
 fn factorial<C: FieldCoeff>(n: usize) -> C {
@@ -174,6 +207,13 @@ fn binomial<C: FieldCoeff>(n: usize, k: usize) -> C {
 /// The numerator `M_i(z)` of the pole's contribution `M_i(z)/(z - q)^m` to
 /// `Z{F}` (plain, `mu = None`) or to `Z_m{F}` (modified, `mu = Some(μ)`), given
 /// the Laurent coefficients `r = [r_1, …, r_m]`.
+///
+/// The plain numerator `Σ_n c_n S_n(z, q) (z - q)^{m-1-n}`, `c_n = r_{n+1}
+/// T^n/n!`, is summed in Horner form over the factor `(z - q)`, the
+/// Eulerian rows, the powers of `q` and the `T^n/n!` each built once from
+/// the one before: `O(m^2)` field operations for a pole of multiplicity
+/// `m` (the sum of products term by term, each row afresh, was `O(m^3)`:
+/// 10 s for the exact `1/(s + 1)^100`).
 pub(crate) fn pole_numerator<C: FieldCoeff>(
     pole: &ZPole<C>,
     r: &[C],
@@ -185,6 +225,9 @@ pub(crate) fn pole_numerator<C: FieldCoeff>(
         // Z{r_1/(s - p)} = r_1 z/(z - q): the general sum below with n = 0.
         return Poly::from_ascending(vec![C::zero(), r[0].clone()]);
     }
+    let Some(mu) = mu else {
+        return plain_numerator(&pole.q, r, t);
+    };
     let zq = Poly::from_ascending(vec![-pole.q.clone(), C::one()]);
     let mut zq_pows = vec![Poly::one()];
     for _ in 0..m {
@@ -198,30 +241,61 @@ pub(crate) fn pole_numerator<C: FieldCoeff>(
         let n = k;
         if !rk.is_zero() {
             let coef = rk.clone() * tn.clone() / factorial::<C>(n);
-            let body = match mu {
-                None => &s_poly::<C>(n, &pole.q) * &zq_pows[m - n - 1],
-                Some(mu) => {
-                    let mut b = Poly::zero();
-                    let mut mu_pow = vec![C::one()];
-                    for _ in 0..n {
-                        let next = mu_pow.last().cloned().unwrap_or_else(C::one) * mu.clone();
-                        mu_pow.push(next);
-                    }
-                    for j in 0..=n {
-                        let sj = s_poly::<C>(j, &pole.q);
-                        // S_j is divisible by z: drop the lowest (zero) coefficient.
-                        let sj_over_z = Poly::from_ascending(sj.coeffs()[1..].to_vec());
-                        let c = binomial::<C>(n, j) * mu_pow[n - j].clone();
-                        b += (&sj_over_z * &zq_pows[n - j]).scale(&c);
-                    }
-                    (&b * &zq_pows[m - n - 1]).scale(&pole.q_mu)
-                }
-            };
+            let mut b = Poly::zero();
+            let mut mu_pow = vec![C::one()];
+            for _ in 0..n {
+                let next = mu_pow.last().cloned().unwrap_or_else(C::one) * mu.clone();
+                mu_pow.push(next);
+            }
+            for j in 0..=n {
+                let sj = s_poly::<C>(j, &pole.q);
+                // S_j is divisible by z: drop the lowest (zero) coefficient.
+                let sj_over_z = Poly::from_ascending(sj.coeffs()[1..].to_vec());
+                let c = binomial::<C>(n, j) * mu_pow[n - j].clone();
+                b += (&sj_over_z * &zq_pows[n - j]).scale(&c);
+            }
+            let body = (&b * &zq_pows[m - n - 1]).scale(&pole.q_mu);
             acc += body.scale(&coef);
         }
         tn = tn * t.clone();
     }
     acc
+}
+
+/// The plain numerator of [`pole_numerator`]: `Σ_{n<m} c_n S_n(z, q) (z -
+/// q)^{m-1-n}` with `c_n = r_{n+1} T^n / n!`, in Horner form
+/// `acc ← acc (z - q) + c_n S_n` on ascending coefficients.
+fn plain_numerator<C: FieldCoeff>(q: &C, r: &[C], t: &C) -> Poly<C> {
+    let m = r.len();
+    let q_pows = q_powers(q, m);
+    let mut acc: Vec<C> = Vec::with_capacity(m + 1);
+    let mut row: Vec<C> = Vec::new();
+    // c = T^n / n!
+    let mut c = C::one();
+    for (n, rn) in r.iter().enumerate() {
+        if n > 0 {
+            mul_linear_pow(&mut acc, q, 1);
+            c = c * t.clone() / C::from_i64(n as i64);
+            row = if n == 1 { vec![C::one()] } else { eulerian_next(&row, n) };
+        }
+        if rn.is_zero() {
+            continue;
+        }
+        let coef = rn.clone() * c.clone();
+        // deg acc ≤ n + 1 (S_0 = z times (z - q)^n).
+        if acc.len() < n + 2 {
+            acc.resize(n + 2, C::zero());
+        }
+        if n == 0 {
+            acc[1] = acc[1].clone() + coef;
+            continue;
+        }
+        // + coef S_n: the coefficient of z^{n-j} is E(n, j) q^{j+1}.
+        for (j, ej) in row.iter().enumerate() {
+            acc[n - j] = acc[n - j].clone() + coef.clone() * ej.clone() * q_pows[j].clone();
+        }
+    }
+    Poly::from_ascending(acc)
 }
 
 /// `c ← c (z - q)^m` on ascending coefficients, in place (`O(m len c)`);

@@ -148,7 +148,25 @@ fn residue_sym(
     method: C2dMethod,
 ) -> Result<(Poly<RatFn>, Poly<RatFn>), C2dError> {
     let factor = num.scale(&lead.inv());
-    let exp = |p: &RatFn| (RatFn::exp(p.clone() * t.clone()), RatFn::one_value());
+    if let Some(r) = rational_poles(&factor, poles, t, method) {
+        return Ok(r);
+    }
+    Ok(residue_rule(factor, poles, t, method))
+}
+
+/// The residue rule over rational functions ([`residue_convert_in`]) for
+/// `G = factor / ∏ (s - p)^m`, in lowest terms with a monic denominator.
+fn residue_rule(
+    factor: Poly<RatFn>,
+    poles: &[(RatFn, usize)],
+    t: &RatFn,
+    method: C2dMethod,
+) -> (Poly<RatFn>, Poly<RatFn>) {
+    let atoms = pole_atoms(poles, t);
+    let exp = |p: &RatFn| {
+        let q = atoms.iter().find(|(x, _)| x == p).map(|(_, q)| q.clone());
+        (q.unwrap_or_else(|| RatFn::exp(p.clone() * t.clone())), RatFn::one_value())
+    };
     let dz = residue_convert_in(&[factor], poles, t, method, None, &exp);
     let mut zden = Poly::one();
     for (q, m) in &dz.poles {
@@ -160,7 +178,44 @@ fn residue_sym(
     // at order 50).
     let mut roots: Vec<RatFn> = dz.poles.iter().map(|(q, _)| q.clone()).collect();
     roots.push(RatFn::zero_value());
-    Ok(normalise_at(dz.num, zden.shift_up(dz.z_poles), &roots))
+    normalise_at(dz.num, zden.shift_up(dz.z_poles), &roots)
+}
+
+/// [`samples::exact_rational_poles`](super::samples) where the numerator,
+/// the poles and the period are all rational: the same exact result as the
+/// residue rule below, from the structure of the samples instead of
+/// rational-function arithmetic (`O(n^2)` sparse products, not `O(n^3)`
+/// operations on rational functions: `1/(s + 1)^100` in milliseconds).
+fn rational_poles(
+    num: &Poly<RatFn>,
+    poles: &[(RatFn, usize)],
+    t: &RatFn,
+    method: C2dMethod,
+) -> Option<(Poly<RatFn>, Poly<RatFn>)> {
+    let t = t.as_constant()?;
+    let num = Poly::from_ascending(
+        num.coeffs().iter().map(RatFn::as_constant).collect::<Option<Vec<Q>>>()?,
+    );
+    let poles: Vec<(Q, usize)> =
+        poles.iter().map(|(p, m)| Some((p.as_constant()?, *m))).collect::<Option<_>>()?;
+    super::samples::exact_rational_poles(&num, &poles, &t, method)
+}
+
+/// The discrete poles `e^{pT}` of the poles `p`, as `(p, e^{pT})`, built by
+/// the expression parser's rule for exponentials
+/// ([`canonical_all`](zplane_sym::real::canonical_all)): exponentials whose
+/// arguments are rational multiples of one another are powers of one
+/// generator, so `1/((s + 1)(s + 2)(s + 3))` at `T = 0.1` has the poles
+/// `exp(-0.1)`, `exp(-0.1)^2`, `exp(-0.1)^3`, and its pulse transfer
+/// function is in powers of the fewest atoms (the same normal form as the
+/// parsed text `exp(-0.2)`), not products such as `exp(-0.1) exp(-0.2)`.
+fn pole_atoms(poles: &[(RatFn, usize)], t: &RatFn) -> Vec<(RatFn, RatFn)> {
+    let args: Vec<RatFn> = poles.iter().map(|(p, _)| RatFn::exp(p.clone() * t.clone())).collect();
+    // The rule fails only where a reduced denominator is zero, which a lone
+    // exponential cannot be; the atoms are then kept as they are (exact,
+    // only not combined).
+    let q = zplane_sym::real::canonical_all(&args).unwrap_or(args);
+    poles.iter().map(|(p, _)| p.clone()).zip(q).collect()
 }
 
 /// [`normalise`] for a denominator whose roots are among `roots`: each
@@ -303,12 +358,15 @@ mod tests {
         // 10/((s + 1)(s + 10)) multiplied out, T = 1/10 (problem 4.9.4). By
         // hand: G(s)/s = 1/s - (10/9)/(s + 1) + (1/9)/(s + 10), so
         // G(z) = 1 - (10/9)(z - 1)/(z - e^{-T}) + (1/9)(z - 1)/(z - e^{-10T}),
-        // whose denominator is (z - e^{-1/10})(z - e^{-1}).
+        // whose denominator is (z - e^{-1/10})(z - e^{-1}), with e^{-1} the
+        // tenth power of the one atom u = e^{-1/10}: (z - u)(z - u^10).
         let g: Tf<S, Q> = Tf::parse("10/(s^2 + 11s + 10)", S).unwrap();
         let gz = c2d_exact(&g, &Q::new(1.into(), 10.into()), &C2dOptions::default()).unwrap();
-        let e = |n: i64, d: i64| RatFn::exp(RatFn::from(Q::new(n.into(), d.into())));
+        let u = RatFn::exp(RatFn::from(Q::new((-1).into(), 10.into())));
+        let e = |n: i64, d: i64| u.pow(u32::try_from(10 * n.abs() / d).unwrap());
         let want = &Poly::linear_root(e(-1, 10)) * &Poly::linear_root(e(-1, 1));
         assert_eq!(gz.den(), &want);
+        assert_eq!(gz.den().to_string(), "z^2 - (exp(-0.1)^10 + exp(-0.1))z + exp(-0.1)^11");
         let z = RatFn::from(Q::new(1.into(), 2.into()));
         let by_hand = RatFn::one_value()
             - RatFn::from(Q::new(10.into(), 9.into())) * (z.clone() - RatFn::one_value())
@@ -319,6 +377,41 @@ mod tests {
         // An irreducible constant quadratic is still reported.
         let den = Poly::from_descending([RatFn::from(1), RatFn::from(1), RatFn::from(1)]);
         assert!(c2d_sym(&Poly::one(), &den, &RatFn::symbol("T"), &C2dOptions::default()).is_err());
+    }
+
+    #[test]
+    fn samples_route_equals_the_residue_rule() {
+        // Two independent computations of the same exact result: the
+        // sampled structure (samples.rs) and the residue rule over rational
+        // functions (Eulerian numerators, residue.rs). Repeated, unstable,
+        // integrating and widely spread poles, numerators with zeros, all
+        // three methods; T = 1/10 and 3/7.
+        let q = |n: i64| RatFn::from(Q::from_integer(n.into()));
+        // (numerator coefficients ascending, poles with multiplicities)
+        type Case = (Vec<i64>, Vec<(i64, usize)>);
+        let cases: Vec<Case> = vec![
+            (vec![1], vec![(-1, 7)]),
+            (vec![1], vec![(-1, 1), (-2, 1), (-3, 1)]),
+            (vec![3, 1], vec![(0, 1), (1, 1), (-2, 2)]),
+            (vec![1], vec![(0, 4)]),
+            (vec![2, 0, 1], vec![(0, 2), (-1, 3), (-10, 1), (5, 2)]),
+            (vec![-1, 1], vec![(1, 1), (-1, 2)]),
+            // A zero that cancels against a discrete pole: none here, but
+            // the numerator (s + 1) against the pole -1 twice.
+            (vec![1, 1], vec![(-1, 2), (-4, 1)]),
+        ];
+        for t in [Q::new(1.into(), 10.into()), Q::new(3.into(), 7.into())] {
+            let tr = RatFn::from(t.clone());
+            for (num, poles) in &cases {
+                let num = Poly::from_ascending(num.iter().map(|&c| q(c)).collect::<Vec<_>>());
+                let poles: Vec<(RatFn, usize)> = poles.iter().map(|&(p, m)| (q(p), m)).collect();
+                for method in [C2dMethod::Zoh, C2dMethod::Foh, C2dMethod::Impulse] {
+                    let fast = rational_poles(&num, &poles, &tr, method).unwrap();
+                    let rule = residue_rule(num.clone(), &poles, &tr, method);
+                    assert_eq!(fast, rule, "{num} / {poles:?}, {method}, T = {t}");
+                }
+            }
+        }
     }
 
     #[test]
