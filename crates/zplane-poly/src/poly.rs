@@ -5,7 +5,45 @@
 //! coefficient is not zero ([`Coeff::is_zero`]: exactly zero, also for floats),
 //! so the zero polynomial is the empty vector and `degree` is well defined.
 
+use num_bigint::BigInt;
+use num_traits::Zero;
+
+use crate::bigint;
 use crate::coeff::{Approx, Coeff, FieldCoeff, Q, Tol};
+use crate::factor::zpoly;
+
+/// `∏ (x - r_i)` for rational roots: the integer factors `b_i x - a_i`
+/// (`r_i = a_i / b_i` in lowest terms) multiplied in a balanced tree, then
+/// every coefficient divided by the leading one, `∏ b_i` (reduced by the
+/// workspace's Lehmer gcd, [`bigint::reduced`]).
+fn rational_from_roots(roots: &[Q]) -> Poly<Q> {
+    let mut level: Vec<Vec<BigInt>> =
+        roots.iter().map(|r| vec![-r.numer().clone(), r.denom().clone()]).collect();
+    if level.is_empty() {
+        return Poly::from_ascending(vec![<Q as Coeff>::one()]);
+    }
+    while level.len() > 1 {
+        let mut next = Vec::with_capacity(level.len().div_ceil(2));
+        let mut it = level.chunks(2);
+        for pair in &mut it {
+            next.push(match pair {
+                [a, b] => zpoly::mul(a, b),
+                [a] => a.clone(),
+                _ => Vec::new(),
+            });
+        }
+        level = next;
+    }
+    let c = level.pop().unwrap_or_default();
+    let lead = c.last().cloned().unwrap_or_else(|| BigInt::from(1));
+    let c: Vec<Q> = c
+        .into_iter()
+        .map(|x| {
+            if Zero::is_zero(&x) { <Q as Coeff>::zero() } else { bigint::reduced(x, lead.clone()) }
+        })
+        .collect();
+    Poly::from_ascending(c)
+}
 
 /// A univariate polynomial with coefficients of kind `C`.
 ///
@@ -160,8 +198,38 @@ impl<C: Coeff> Poly<C> {
     }
 
     /// The monic polynomial with the given roots, `∏ (x - r_i)`.
+    ///
+    /// Exact rational roots (the kinds whose values are rationals,
+    /// [`Coeff::as_rationals`]) are multiplied as integer factors
+    /// `(b_i x - a_i)` for `r_i = a_i/b_i` in a balanced product tree, each
+    /// product one big-integer multiplication (Kronecker substitution,
+    /// [`zpoly::mul`](crate::factor::zpoly::mul)), and the common
+    /// denominator `∏ b_i`, the product's leading coefficient, divided out
+    /// once: `O(M(n) log n)` instead of `n` products with rationals (degree
+    /// 1000 in milliseconds, not minutes). Other kinds multiply the linear
+    /// factors in turn (`O(n^2)` operations, and in floating point the
+    /// rounding of Horner's scheme per factor).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p = Poly::from_roots(&[1.0, 2.0]);
+    /// assert_eq!(p, Poly::from_descending([1.0, -3.0, 2.0]));
+    /// let half = Q::new(1.into(), 2.into());
+    /// let q: Poly<Q> = Poly::from_roots(&[half.clone(), -half]);
+    /// assert_eq!(q.to_string(), "z^2 - 1/4");
+    /// ```
     #[must_use]
     pub fn from_roots(roots: &[C]) -> Self {
+        if roots.len() > 1 {
+            if let Some(q) = C::as_rationals(roots) {
+                let p = rational_from_roots(&q);
+                let c: Option<Vec<C>> = p.c.into_iter().map(C::from_rational).collect();
+                if let Some(c) = c {
+                    return Poly::from_ascending(c);
+                }
+            }
+        }
         roots.iter().fold(Poly::one(), |acc, r| acc * Poly::linear_root(r.clone()))
     }
 

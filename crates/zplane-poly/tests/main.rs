@@ -6,6 +6,7 @@ mod expr;
 mod factor;
 mod laws;
 mod pfrac;
+mod product;
 mod realroots;
 mod roots;
 mod roots_clusters;

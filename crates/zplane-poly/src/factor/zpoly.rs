@@ -27,9 +27,12 @@ fn to_i128(c: &[BigInt]) -> Option<Vec<i128>> {
 }
 
 /// The product: by Kronecker substitution (both polynomials packed into one
-/// integer each, one big-integer product, unpacked) when the coefficients are
-/// non-negative and the product is large, in `i128` when every partial sum
-/// fits (checked from the sizes), else schoolbook over `BigInt`. Exact.
+/// integer each, one big-integer product, unpacked) when the product is
+/// large, in `i128` when every partial sum fits (checked from the sizes),
+/// else schoolbook over `BigInt`. Exact. Kronecker's product costs one
+/// big-integer multiplication (Karatsuba/Toom-3 in `num-bigint`), so a
+/// product of two degree-500 polynomials with 5000-bit coefficients takes
+/// milliseconds where schoolbook takes seconds.
 ///
 /// ```
 /// use zplane_poly::BigInt;
@@ -42,7 +45,7 @@ pub fn mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     if a.is_empty() || b.is_empty() {
         return Vec::new();
     }
-    if a.len().min(b.len()) >= KRONECKER_MIN_LEN && a.iter().chain(b).all(|c| !c.is_negative()) {
+    if a.len().min(b.len()) >= KRONECKER_MIN_LEN {
         return mul_kronecker(a, b);
     }
     let n = a.len() + b.len() - 1;
@@ -80,30 +83,55 @@ pub fn mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
 /// Below this length (of the shorter factor) schoolbook is faster.
 const KRONECKER_MIN_LEN: usize = 8;
 
-/// Kronecker substitution for non-negative coefficients: each coefficient
-/// gets a slot of whole 32-bit digits wide enough for any coefficient of the
-/// product, so unpacking is slicing.
+/// Kronecker substitution: each coefficient gets a slot of whole 32-bit
+/// digits wide enough for any coefficient of the product and its sign, so
+/// packing and unpacking are slicing. A signed polynomial packs as the
+/// difference of its positive and negative parts; the product's digits are
+/// read back in the balanced base `B = 2^(32 slot)` (digits in `[-B/2,
+/// B/2)`, unique, and every product coefficient is below `B/2` in modulus).
 fn mul_kronecker(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
     let bits = |v: &[BigInt]| v.iter().map(BigInt::bits).max().unwrap_or(0);
     let terms = a.len().min(b.len()) as u64;
+    // |c_k| ≤ terms · 2^bits(a) · 2^bits(b) < 2^(slot_bits - 1).
     let slot_bits = bits(a) + bits(b) + 64 - u64::from(terms.leading_zeros()) + 1;
     let slot = slot_bits.div_ceil(32) as usize;
-    let pack = |v: &[BigInt]| {
-        let mut digits = vec![0u32; v.len() * slot];
+    let pack = |v: &[BigInt]| -> BigInt {
+        let mut pos = vec![0u32; v.len() * slot];
+        let mut neg: Vec<u32> = Vec::new();
         for (i, c) in v.iter().enumerate() {
-            let (_, d) = c.to_u32_digits();
-            digits[i * slot..i * slot + d.len()].copy_from_slice(&d);
+            let (sign, d) = c.to_u32_digits();
+            let target = if sign == num_bigint::Sign::Minus {
+                if neg.is_empty() {
+                    neg = vec![0u32; v.len() * slot];
+                }
+                &mut neg
+            } else {
+                &mut pos
+            };
+            target[i * slot..i * slot + d.len()].copy_from_slice(&d);
         }
-        BigUint::new(digits)
+        BigInt::from(BigUint::new(pos)) - BigInt::from(BigUint::new(neg))
     };
     let prod = pack(a) * pack(b);
-    let digits = prod.to_u32_digits();
+    let (sign, digits) = prod.to_u32_digits();
+    let negative = sign == num_bigint::Sign::Minus;
+    let base = BigInt::one() << (32 * slot);
+    let half = BigInt::one() << (32 * slot - 1);
     let n = a.len() + b.len() - 1;
+    let mut carry = false;
     let mut c: Vec<BigInt> = (0..n)
         .map(|i| {
             let lo = (i * slot).min(digits.len());
             let hi = ((i + 1) * slot).min(digits.len());
-            BigInt::from(BigUint::from_slice(&digits[lo..hi]))
+            let mut t = BigInt::from(BigUint::from_slice(&digits[lo..hi]));
+            if carry {
+                t += 1;
+            }
+            carry = t >= half;
+            if carry {
+                t -= &base;
+            }
+            if negative { -t } else { t }
         })
         .collect();
     trim(&mut c);
