@@ -11,11 +11,11 @@
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
 use zplane::poly::coeff::q_to_f64;
-use zplane::poly::{Complex64, Q, Var};
+use zplane::poly::{Complex64, Q};
 use zplane::tf::analysis::{
     BreakKind, FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
 };
-use zplane::tf::{SamplePeriod, Tf, TfError, Z};
+use zplane::tf::TfError;
 
 use crate::error::CliError;
 use crate::{Output, input, json, layout, num};
@@ -121,18 +121,6 @@ fn tf_err(e: TfError) -> CliError {
         }
         other => CliError::Failed { message: other.to_string() },
     }
-}
-
-/// The z-domain of a function given without a sample period. The value is
-/// never printed: every result that reads it (times, frequencies) is only
-/// produced with `--T`.
-fn z_domain(t: Option<&Q>) -> Result<Z, CliError> {
-    Ok(match t {
-        Some(t) => Z::with_period(
-            SamplePeriod::try_exact(t.clone()).map_err(|e| CliError::bad(e.to_string()))?,
-        ),
-        None => Z::new(1.0),
-    })
 }
 
 /// Reads an exact function of `z` (or a constant), with the sample period
@@ -288,59 +276,6 @@ fn first_samples(y: &AnyTf, n: usize) -> Result<(Vec<String>, Vec<f64>), CliErro
     }
     let s = y.power_series(n).map_err(tf_err)?;
     Ok((s.iter().map(num::exact).collect(), s.iter().map(q_to_f64).collect()))
-}
-
-/// `y(0), …, y(n-1)` of the power series of `Y(z)` in `f64`, with a bound
-/// on the error of every sample.
-///
-/// The recurrence `d0 y(k) = a(k) - Σ d(i) y(k-i)` is run in `f64` on the
-/// coefficients rounded from the exact ones. By the standard running error
-/// analysis (Higham, *Accuracy and Stability of Numerical Algorithms*,
-/// 2nd ed., §3.1 and §8.1), each computed sample satisfies the recurrence up
-/// to a residual `|r(k)| ≤ γ (|a(k)| + Σ |d(i) y(k-i)| + |d0 y(k)|)`, with
-/// `γ = (deg + 3) u`, `u = 2^-53`, covering the rounding of the coefficients,
-/// the products and sums, and the division. The error is then the residuals
-/// filtered by `1/D`: `|e(k)| ≤ Σ_j |h(j)| max |r|`, `h` the impulse response
-/// of `1/D`, computed alongside. The bound returned holds for every sample
-/// to first order in `u` (its own rounding is of relative size `n u`).
-/// The coefficients are exact rationals or known constants, each correctly
-/// rounded ([`AnyTf::to_f64_parts`]).
-fn float_samples(y: &AnyTf, n: usize) -> Result<(Vec<f64>, f64), CliError> {
-    let (num, den) = y.to_f64_parts().map_err(tf_err)?;
-    let dd = den.degree().unwrap_or(0);
-    let nd = num.degree().unwrap_or(0);
-    if !num.is_zero() && nd > dd {
-        return Err(tf_err(TfError::NonCausal { num_degree: nd, den_degree: dd }));
-    }
-    let a: Vec<f64> = (0..=dd).map(|i| num.coeff(dd - i)).collect();
-    let d: Vec<f64> = (0..=dd).map(|i| den.coeff(dd - i)).collect();
-    let gamma = (dd as f64 + 3.0) * f64::EPSILON / 2.0;
-    let (mut out, mut h): (Vec<f64>, Vec<f64>) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    let (mut h_sum, mut r_max) = (0.0f64, 0.0f64);
-    for k in 0..n {
-        let (mut s, mut mag) =
-            (a.get(k).copied().unwrap_or(0.0), a.get(k).map_or(0.0, |x| x.abs()));
-        let mut hs = if k == 0 { 1.0 } else { 0.0 };
-        for i in 1..=k.min(dd) {
-            let t = d[i] * out[k - i];
-            s -= t;
-            mag += t.abs();
-            hs -= d[i] * h[k - i];
-        }
-        let yk = s / d[0];
-        if !yk.is_finite() {
-            return Err(CliError::bad(format!(
-                "y({k}) overflows the floating-point range (the response grows without bound); expected --n at most {k}"
-            )));
-        }
-        mag += (d[0] * yk).abs();
-        r_max = r_max.max(gamma * mag);
-        let hk = hs / d[0];
-        h_sum += hk.abs();
-        out.push(yk);
-        h.push(hk);
-    }
-    Ok((out, h_sum * r_max))
 }
 
 /// Runs `invz`.
@@ -508,7 +443,12 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         let (e, v) = first_samples(&y, n)?;
         (Some(e), v, None)
     } else {
-        let (v, b) = float_samples(&y, n)?;
+        let (v, b) = y.power_series_f64(n).map_err(|e| match e {
+            TfError::SeriesOverflow { index } => {
+                CliError::bad(format!("{e}; expected --n at most {index}"))
+            }
+            other => tf_err(other),
+        })?;
         (None, v, Some(b))
     };
     let fv = y.final_value().map_err(tf_err)?;
@@ -670,46 +610,29 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
         }
         None => read_z(m, None)?,
     };
-    // Known constants (exp(-1)) are not rational: the locus of their
-    // certified values.
-    if let Some((n, d)) = g.symbolic_parts() {
-        if g.params().is_empty() {
-            return run_rlocus_const(m, n.clone(), d.clone(), out);
-        }
+    // Known constants (exp(-1)) are not rational: the library's locus of
+    // their certified values.
+    if let Some((n, d)) = g.symbolic_parts().filter(|_| g.params().is_empty()) {
+        let rl = g.root_locus_constants().map_err(tf_err)?;
+        let text = LocusText {
+            l: zplane::tf::any::render::sym_ratio_text(n, d),
+            breakaway: zplane::tf::any::render::sym_poly_text(&rl.breakaway_poly),
+            breakaway_json: crate::show::poly_sym_json(&rl.breakaway_poly),
+            numeric: true,
+        };
+        return show_locus(m, &g, &rl, &text, out);
     }
-    let l = match g.to_typed().map_err(tf_err)? {
-        zplane::tf::any::Typed::Z(l) => l,
-        _ => return Err(CliError::bad("expected a function of z")),
+    let rl = g.root_locus().map_err(tf_err)?;
+    let Some((n, d)) = g.exact_parts() else {
+        return Err(CliError::bad("expected exact coefficients"));
     };
-    let rl = zplane::tf::analysis::root_locus(&l).map_err(tf_err)?;
     let text = LocusText {
-        l: ratio_text(l.num(), l.den()),
+        l: ratio_text(n, d),
         breakaway: rl.breakaway_poly.to_string(),
         breakaway_json: json::poly_q(&rl.breakaway_poly),
         numeric: false,
     };
-    show_locus(m, &l, &rl, &text, out)
-}
-
-/// `rlocus` of a function whose coefficients contain known constants
-/// (`exp(-1)`): the library's numeric analysis, from the constants'
-/// certified, correctly rounded values ([`zplane::sym::real::to_f64`]).
-fn run_rlocus_const(
-    m: &ArgMatches,
-    num: zplane::poly::Poly<zplane::sym::RatFn>,
-    den: zplane::poly::Poly<zplane::sym::RatFn>,
-    out: &mut Output,
-) -> Result<(), CliError> {
-    let l = Tf::try_new(num.with_var(Var::Z), den.with_var(Var::Z), z_domain(None)?)
-        .map_err(crate::show::tf_err)?;
-    let rl = zplane::tf::analysis::root_locus(&l).map_err(tf_err)?;
-    let text = LocusText {
-        l: zplane::tf::any::render::sym_ratio_text(l.num(), l.den()),
-        breakaway: zplane::tf::any::render::sym_poly_text(&rl.breakaway_poly),
-        breakaway_json: crate::show::poly_sym_json(&rl.breakaway_poly),
-        numeric: true,
-    };
-    show_locus(m, &l, &rl, &text, out)
+    show_locus(m, &g, &rl, &text, out)
 }
 
 /// The texts of a locus that depend on the coefficient kind.
@@ -730,7 +653,7 @@ const NUMERIC_NOTE: &str = "L(z) has known constants: points, gains and stable r
 /// Prints a locus (text, JSON, SVG).
 fn show_locus<C>(
     m: &ArgMatches,
-    l: &Tf<Z, C>,
+    g: &AnyTf,
     rl: &zplane::tf::analysis::RootLocus<C>,
     text: &LocusText,
     out: &mut Output,
@@ -739,8 +662,7 @@ where
     C: zplane::poly::FieldCoeff + zplane::poly::ToComplex + zplane::poly::Approx + 'static,
 {
     if let Some(path) = m.get_one::<String>("svg") {
-        let tr = zplane::tf::analysis::trace(l, TraceOptions::default()).map_err(tf_err)?;
-        let lf = l.to_f64();
+        let tr = g.locus_trace(TraceOptions::default()).map_err(tf_err)?;
         let roots =
             |r: Result<Vec<zplane::poly::Root>, TfError>| -> Result<Vec<Complex64>, CliError> {
                 Ok(r.map_err(tf_err)?
@@ -748,7 +670,7 @@ where
                     .flat_map(|r| std::iter::repeat_n(r.value, r.multiplicity))
                     .collect())
             };
-        let (p, z) = (roots(lf.poles())?, roots(lf.zeros())?);
+        let (p, z) = (roots(g.numeric_poles())?, roots(g.numeric_zeros())?);
         let marks = zplane_plot::GainMark::from_locus(rl);
         let s = zplane_plot::root_locus_marked_svg(
             &tr,
@@ -869,10 +791,6 @@ where
     Ok(())
 }
 
-/// The order above which `bode` refuses (its margins and bandwidth are
-/// exact crossings of degree `2n`; the library's limit).
-const MARGINS_MAX_ORDER: usize = 64;
-
 /// The frequency data of `bode`: grid, response, margins, bandwidth.
 struct BodeData {
     /// The name of the frequency axis (`ω` or the w-plane's `v`).
@@ -892,17 +810,14 @@ struct BodeData {
 fn bode_of(g: &AnyTf, n: usize, what: String) -> Result<BodeData, CliError> {
     let grid = g.bode_grid(n).map_err(tf_err)?;
     let b = g.bode(&grid).map_err(tf_err)?;
-    let (num, den) = g.to_f64_parts().map_err(tf_err)?;
-    let order = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-    if order > MARGINS_MAX_ORDER {
-        return Err(CliError::bad(format!(
-            "the margins and bandwidth of a function of order {order} are above the margin order \
-             limit of {MARGINS_MAX_ORDER} (docs/cli.md, Limits: they solve equations of degree 2n \
-             on the frequency axis exactly); expected a function of order at most \
-             {MARGINS_MAX_ORDER}"
-        )));
-    }
-    let m = g.margins(MarginOptions::default()).map_err(tf_err)?;
+    let m = g.margins(MarginOptions::default()).map_err(|e| match e {
+        TfError::DegreeLimit { part: "order", degree, limit } => CliError::bad(format!(
+            "the margins and bandwidth of a function of order {degree} are above the margin order \
+             limit of {limit} (docs/cli.md, Limits: they solve equations of degree 2n \
+             on the frequency axis exactly); expected a function of order at most {limit}"
+        )),
+        other => tf_err(other),
+    })?;
     let bw = g.bandwidth(MarginOptions::default()).map_err(tf_err)?;
     let bw_half = g.bandwidth_half_power(MarginOptions::default()).map_err(tf_err)?;
     let nyquist = g.nyquist().map_err(tf_err)?;

@@ -3,9 +3,9 @@
 use clap::ArgMatches;
 use zplane::poly::parse::{ParseOptions, Ratio, parse_expr, ratio_to_poly};
 use zplane::poly::{ParseError, Poly, Q, Var};
-use zplane::sym::{RatFn, SymError, parse_ratio_sym_with};
+use zplane::sym::{RatFn, SymError};
 use zplane::tf::any::{AnyTf, Parse, Period, Plane};
-use zplane::tf::{DiffEq, Ode, S, Tf, TfError, Z};
+use zplane::tf::{S, Tf, TfError, Z};
 
 use crate::error::CliError;
 
@@ -227,38 +227,6 @@ pub(crate) fn sym_err(what: &str, text: &str, e: SymError) -> CliError {
     }
 }
 
-/// A ratio of polynomials whose coefficients are rational functions of the
-/// declared parameters, with the domain variable it used.
-pub(crate) fn sym_ratio(
-    what: &str,
-    text: &str,
-    names: &[String],
-) -> Result<(Ratio<RatFn>, Option<Var>), CliError> {
-    reject_flag(text)?;
-    check_size(what, text)?;
-    if text.contains('=') {
-        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let (num, den, var) = if is_difference_equation(text) {
-            let g = DiffEq::parse_with_params(text, &refs)
-                .and_then(|d| d.to_tf(Z::new(1.0)))
-                .map_err(|e| equation_err(what, text, e))?;
-            (g.num().clone(), g.den().clone(), Var::Z)
-        } else {
-            let g = Ode::parse_with_params(text, &refs)
-                .and_then(|e| e.transfer_function())
-                .map_err(|e| equation_err(what, text, e))?;
-            (g.num().clone(), g.den().clone(), Var::S)
-        };
-        let r = Ratio { num: num.with_var(var), den: den.with_var(var) };
-        check_degree(what, &r)?;
-        return Ok((r, Some(var)));
-    }
-    let opts = ParseOptions { var: None, params: names.to_vec() };
-    let (r, var) = parse_ratio_sym_with(text, &opts).map_err(|e| sym_err(what, text, e))?;
-    check_degree(what, &r)?;
-    Ok((r, var))
-}
-
 /// A transfer function read from `text` by the library ([`AnyTf::parse`]):
 /// exact, or symbolic in the declared `names`; in the plane `domain` when
 /// given (a constant is taken to be in it), else in the variable used (`z`
@@ -376,17 +344,12 @@ pub(crate) fn poly(what: &str, text: &str) -> Result<Poly<Q>, CliError> {
     ratio_to_poly(r, var, text.len()).map_err(|e| CliError::parse(what, text, e))
 }
 
-/// An exact number (`0.1`, `1/10`, `2e-4`, `-3`).
+/// An exact number (`0.1`, `1/10`, `2e-4`, `-3`), read by the library's
+/// number parser ([`zplane::poly::q`]).
 pub(crate) fn number(what: &str, text: &str) -> Result<Q, CliError> {
-    let (r, var) = ratio(what, text)?;
-    if var.is_some() || r.den.degree() != Some(0) || r.num.degree().unwrap_or(0) > 0 {
-        return Err(CliError::parse(
-            what,
-            text,
-            ParseError::new(0, text.len(), "expected a number, found an expression in a variable"),
-        ));
-    }
-    Ok(r.num.coeff(0) / r.den.coeff(0))
+    reject_flag(text)?;
+    check_size(what, text)?;
+    zplane::poly::q(text).map_err(|e| CliError::parse(what, text, e))
 }
 
 /// A positive exact number such as a sample period (`0.1`, `1/10`, `2e-4`).

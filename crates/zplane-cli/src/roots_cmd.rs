@@ -128,16 +128,14 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
 /// rounded values, saying so. `None` when the text is not such a
 /// polynomial (the caller reports its own parse error).
 fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
-    let (r, var) = input::sym_ratio("<poly>", text, &[]).ok()?;
-    if r.den.degree() != Some(0) {
+    let g = input::any_tf("<poly>", text, &[], None).ok()?;
+    let (num, den) = g.symbolic_parts()?;
+    if den.degree() != Some(0) || num.is_zero() {
         return None;
     }
-    let p = r.num.scale(&r.den.coeff(0).inv()).with_var(var.unwrap_or(Var::Z));
-    if p.is_zero() {
-        return None;
-    }
-    let roots = crate::show::constant_roots(&p)?;
-    let note = crate::show::CONSTANT_ROOTS_NOTE;
+    let p = num.scale(&den.coeff(0).inv());
+    let roots = zplane::tf::any::constant_roots(&p)?;
+    let note = zplane::tf::any::CONSTANT_ROOTS_NOTE;
     if out.json {
         let rows: Vec<Value> = roots
             .iter()

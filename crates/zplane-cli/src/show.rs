@@ -7,7 +7,7 @@ use serde_json::{Value, json};
 use zplane::poly::roots::{Root, display_roots};
 use zplane::poly::{Coeff, Complex64, FieldCoeff, Poly, Q, coeff::q_to_f64};
 use zplane::sym::RatFn;
-use zplane::tf::any::{AnyTf, CoeffKind, Plane};
+use zplane::tf::any::{AnyTf, CONSTANT_ROOTS_NOTE, CoeffKind, Plane, constant_roots};
 use zplane::tf::{Period, TfError};
 
 use crate::error::CliError;
@@ -129,23 +129,6 @@ fn sym_roots(p: &Poly<RatFn>) -> Option<Vec<RootRow>> {
     let monic = if lc.is_zero() { Poly::one() } else { p.scale(&lc.inv()) };
     Some(roots_of(&constant_poly(&monic)?))
 }
-
-/// The roots of a polynomial whose coefficients are known constants
-/// (`exp(-1)`, no parameter), computed numerically from their certified,
-/// correctly rounded values; `None` where a coefficient depends on a
-/// parameter or the numeric solver fails.
-pub(crate) fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane::poly::Root>> {
-    if !p.coeffs().iter().all(zplane::sym::real::is_constant) {
-        return None;
-    }
-    if p.degree().unwrap_or(0) == 0 {
-        return Some(Vec::new());
-    }
-    p.roots().ok()
-}
-
-/// What is said of roots computed by [`constant_roots`].
-pub(crate) const CONSTANT_ROOTS_NOTE: &str = "numeric, from the certified values of the constants";
 
 /// The transfer-function object of the contract.
 pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {

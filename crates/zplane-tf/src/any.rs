@@ -56,7 +56,7 @@ use zplane_sym::{RatFn, SymError, parse_ratfn, parse_ratio_sym_with};
 
 use crate::{DiffEq, Ode, S, SamplePeriod, Tf, TfError, W, Z};
 
-pub use analysis::KNOWN_CONSTANTS_NOTE;
+pub use analysis::{CONSTANT_ROOTS_NOTE, KNOWN_CONSTANTS_NOTE, constant_roots};
 pub use c2d::Route;
 pub use ops::Typed;
 
@@ -185,7 +185,7 @@ impl Period {
     /// (and not an expression of the parameters), or not positive.
     pub fn parse(text: &str, params: &[&str]) -> Result<Self, TfError> {
         let whole = |m: &str| TfError::Parse(ParseError::new(0, text.len(), m));
-        let number = parse_number(text);
+        let number = zplane_poly::q(text).map_err(TfError::Parse);
         match number {
             Ok(q) if q > Q::from_integer(0.into()) => Ok(Period(PeriodRepr::Exact(q))),
             Ok(_) => Err(whole("expected a positive number")),
@@ -263,20 +263,6 @@ impl fmt::Display for Period {
             PeriodRepr::Symbol(s) => s.fmt(f),
         }
     }
-}
-
-/// An exact number read from text (`0.1`, `1/10`, `2e-4`, `-3`).
-fn parse_number(text: &str) -> Result<Q, TfError> {
-    let parsed = parse_expr(text, &ParseOptions::default())?;
-    let r = parsed.expr.eval_ratio(&|q| q.clone(), &|_| None)?;
-    if parsed.var.is_some() || r.den.degree() != Some(0) || r.num.degree().unwrap_or(0) > 0 {
-        return Err(TfError::Parse(ParseError::new(
-            0,
-            text.len(),
-            "expected a number, found an expression in a variable",
-        )));
-    }
-    Ok(r.num.coeff(0) / r.den.coeff(0))
 }
 
 /// How [`AnyTf::parse`] reads its text.

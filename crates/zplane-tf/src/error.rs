@@ -97,7 +97,8 @@ pub enum TfError {
     },
     /// A numerator or denominator above the degree limit the caller set.
     DegreeLimit {
-        /// `"numerator"`, `"denominator"` or `"polynomial"`.
+        /// `"numerator"`, `"denominator"` or `"polynomial"`; `"order"` (the
+        /// larger degree) for [`crate::any::AnyTf::MARGINS_MAX_ORDER`].
         part: &'static str,
         /// The degree found.
         degree: usize,
@@ -106,6 +107,12 @@ pub enum TfError {
     },
     /// A sample period was given for a function of `s`.
     PeriodOnS,
+    /// A floating-point sample of a response overflowed `f64` (the
+    /// response grows without bound), at this index.
+    SeriesOverflow {
+        /// The index `k` of the first sample `y(k)` that overflowed.
+        index: usize,
+    },
     /// A conversion between the planes (`c2d`, `d2c`) refused its input.
     Conversion(Box<crate::c2d::C2dError>),
 }
@@ -157,9 +164,17 @@ impl fmt::Display for TfError {
             TfError::WrongDomain { expected, found } => {
                 write!(f, "expected a function of {expected}, found one of {found}")
             }
+            TfError::DegreeLimit { part: "order", degree, limit } => write!(
+                f,
+                "the order {degree} is above the margin order limit of {limit}; expected order at most {limit}"
+            ),
             TfError::DegreeLimit { part, degree, limit } => write!(
                 f,
                 "the {part} has degree {degree}, above the degree limit of {limit}; expected degree at most {limit}"
+            ),
+            TfError::SeriesOverflow { index } => write!(
+                f,
+                "y({index}) overflows the floating-point range (the response grows without bound)"
             ),
             TfError::PeriodOnS => f.write_str(
                 "a sample period was given for an s-domain function; a sample period belongs to z or w",

@@ -194,3 +194,17 @@ fn motor_bad_input() {
     assert!(bad(&["motor", "--set", "Rp=abc"]).contains("bad value `abc`"));
     assert!(bad(&["motor", "--set", "Rp"]).contains("expected NAME=VALUE"));
 }
+
+#[test]
+fn bode_refuses_margins_above_the_margin_order_limit() {
+    // Order 65 > AnyTf::MARGINS_MAX_ORDER = 64 (docs/cli.md, Limits).
+    let r = zplane(&["bode", "1/(s + 1)^65"]);
+    assert_eq!(r.code, 2, "{r:?}");
+    assert!(
+        r.stderr.starts_with(
+            "error: the margins and bandwidth of a function of order 65 are above the margin order limit of 64"
+        ),
+        "{}",
+        r.stderr
+    );
+}

@@ -58,6 +58,41 @@ macro_rules! each {
 /// say of their numbers ([`AnyTf::numeric_note`]).
 pub const KNOWN_CONSTANTS_NOTE: &str = "the coefficients contain known constants: the results are computed numerically from their certified values (each coefficient correctly rounded to f64)";
 
+/// What is said of roots computed by [`constant_roots`].
+pub const CONSTANT_ROOTS_NOTE: &str = "numeric, from the certified values of the constants";
+
+/// The roots of a polynomial whose coefficients are known constants
+/// (`exp(-1)`, `sqrt(2)`, no parameter), computed numerically from their
+/// certified, correctly rounded `f64` values ([`Poly::roots`] on the
+/// [`RatFn`] coefficients, each read by [`zplane_sym::real::to_f64`]); their
+/// accuracy is the numeric root finder's on those values, which is what
+/// [`CONSTANT_ROOTS_NOTE`] says. `None` where a coefficient depends on a
+/// parameter or the numeric solver fails; no roots for a constant.
+///
+/// # Examples
+/// `z^2 - exp(-1)`: `±exp(-1/2) = ±0.6065306597…` (by hand).
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::constant_roots;
+/// let p = parse_poly_sym("z^2 - exp(-1)", &[])?;
+/// let r = constant_roots(&p).unwrap();
+/// assert_eq!(r.len(), 2);
+/// assert!(r.iter().all(|r| (r.value.re.abs() - (-0.5f64).exp()).abs() < 1e-15));
+/// let k = parse_poly_sym("z^2 - K", &["K"])?;
+/// assert!(constant_roots(&k).is_none());
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
+#[must_use]
+pub fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane_poly::Root>> {
+    if !p.coeffs().iter().all(zplane_sym::real::is_constant) {
+        return None;
+    }
+    if p.degree().unwrap_or(0) == 0 {
+        return Some(Vec::new());
+    }
+    p.roots().ok()
+}
+
 /// A log grid of `n` points from a hundredth of the smallest to a hundred
 /// times the largest nonzero pole or zero modulus (1 when there is none).
 fn corner_grid<D: Domain, C: zplane_poly::FieldCoeff + zplane_poly::ToComplex>(
@@ -256,11 +291,47 @@ impl AnyTf {
         Ok(Some(std::f64::consts::PI / t))
     }
 
+    /// The highest order (the larger of the numerator's and the
+    /// denominator's degree) whose margins and bandwidths
+    /// [`AnyTf::margins`], [`AnyTf::bandwidth`] and
+    /// [`AnyTf::bandwidth_half_power`] compute: their crossings are the real
+    /// roots of exact equations of degree `2n` on the frequency axis,
+    /// isolated exactly, whose cost grows steeply with `n`. Above it they
+    /// return [`TfError::DegreeLimit`] with `part` `"order"`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::analysis::MarginOptions;
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// use zplane_tf::TfError;
+    /// assert_eq!(AnyTf::MARGINS_MAX_ORDER, 64);
+    /// let g = AnyTf::parse("1/(s + 1)^65", &Parse::default())?;
+    /// assert!(matches!(g.margins(MarginOptions::default()),
+    ///     Err(TfError::DegreeLimit { part: "order", degree: 65, limit: 64 })));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub const MARGINS_MAX_ORDER: usize = 64;
+
+    /// [`TfError::DegreeLimit`] above [`AnyTf::MARGINS_MAX_ORDER`].
+    fn check_margin_order(&self) -> Result<(), TfError> {
+        let (n, d) = self.degrees();
+        let order = n.max(d);
+        if order > Self::MARGINS_MAX_ORDER {
+            return Err(TfError::DegreeLimit {
+                part: "order",
+                degree: order,
+                limit: Self::MARGINS_MAX_ORDER,
+            });
+        }
+        Ok(())
+    }
+
     /// Gain and phase margins with their crossover frequencies
     /// ([`crate::analysis::margins`]: exact crossings on the frequency axis).
     ///
     /// # Errors
-    /// As [`AnyTf::bode`]; the typed analysis' errors.
+    /// As [`AnyTf::bode`]; the typed analysis' errors;
+    /// [`TfError::DegreeLimit`] above [`AnyTf::MARGINS_MAX_ORDER`].
     ///
     /// # Examples
     /// `2/(s - 1)`: gain crossover at `√3`, phase margin 60° (by hand:
@@ -274,6 +345,7 @@ impl AnyTf {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn margins(&self, opts: MarginOptions) -> Result<Margins, TfError> {
+        self.check_margin_order()?;
         each!(self.typed_freq()?, g => crate::analysis::margins(&g, opts))
     }
 
@@ -294,6 +366,7 @@ impl AnyTf {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn bandwidth(&self, opts: MarginOptions) -> Result<Option<f64>, TfError> {
+        self.check_margin_order()?;
         each!(self.typed_freq()?, g => crate::analysis::bandwidth(&g, opts))
     }
 
@@ -313,6 +386,7 @@ impl AnyTf {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn bandwidth_half_power(&self, opts: MarginOptions) -> Result<Option<f64>, TfError> {
+        self.check_margin_order()?;
         each!(self.typed_freq()?, g => crate::analysis::bandwidth_half_power(&g, opts))
     }
 
@@ -759,5 +833,78 @@ impl AnyTf {
     /// ```
     pub fn power_series(&self, n: usize) -> Result<Vec<Q>, TfError> {
         crate::analysis::invz::power_series(&self.typed_z_exact("the power series")?, n)
+    }
+
+    /// `y(0), …, y(n-1)` of the power series of `Y(z)` in `z^-1` in `f64`,
+    /// with a bound on the error of every sample: for many samples, where
+    /// [`AnyTf::power_series`] would grow exact fractions.
+    ///
+    /// The recurrence `d0 y(k) = a(k) - Σ d(i) y(k-i)` is run in `f64` on the
+    /// coefficients rounded from the exact ones. By the standard running error
+    /// analysis (Higham, *Accuracy and Stability of Numerical Algorithms*,
+    /// 2nd ed., §3.1 and §8.1), each computed sample satisfies the recurrence up
+    /// to a residual `|r(k)| ≤ γ (|a(k)| + Σ |d(i) y(k-i)| + |d0 y(k)|)`, with
+    /// `γ = (deg + 3) u`, `u = 2^-53`, covering the rounding of the coefficients,
+    /// the products and sums, and the division. The error is then the residuals
+    /// filtered by `1/D`: `|e(k)| ≤ Σ_j |h(j)| max |r|`, `h` the impulse response
+    /// of `1/D`, computed alongside. The bound returned holds for every sample
+    /// to first order in `u` (its own rounding is of relative size `n u`).
+    /// The coefficients are exact rationals or known constants, each correctly
+    /// rounded ([`AnyTf::to_f64_parts`]).
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::NonCausal`];
+    /// [`TfError::SeriesOverflow`] when a sample
+    /// overflows `f64` (a response that grows without bound); the errors of
+    /// [`AnyTf::to_f64_parts`].
+    ///
+    /// # Examples
+    /// `z/(z - 0.5) = 1 + 0.5 z^-1 + 0.25 z^-2 + …` (geometric series: every
+    /// sample is a power of two, computed exactly in `f64`).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let y = AnyTf::parse("z/(z - 0.5)", &Parse::default())?;
+    /// let (s, bound) = y.power_series_f64(4)?;
+    /// assert_eq!(s, [1.0, 0.5, 0.25, 0.125]);
+    /// assert!(bound < 1e-15);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn power_series_f64(&self, n: usize) -> Result<(Vec<f64>, f64), TfError> {
+        if self.plane != Plane::Z {
+            return Err(TfError::WrongDomain { expected: "z", found: self.plane.name() });
+        }
+        let (num, den) = self.to_f64_parts()?;
+        let dd = den.degree().unwrap_or(0);
+        let nd = num.degree().unwrap_or(0);
+        if !num.is_zero() && nd > dd {
+            return Err(TfError::NonCausal { num_degree: nd, den_degree: dd });
+        }
+        let a: Vec<f64> = (0..=dd).map(|i| num.coeff(dd - i)).collect();
+        let d: Vec<f64> = (0..=dd).map(|i| den.coeff(dd - i)).collect();
+        let gamma = (dd as f64 + 3.0) * f64::EPSILON / 2.0;
+        let (mut out, mut h): (Vec<f64>, Vec<f64>) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        let (mut h_sum, mut r_max) = (0.0f64, 0.0f64);
+        for k in 0..n {
+            let (mut s, mut mag) =
+                (a.get(k).copied().unwrap_or(0.0), a.get(k).map_or(0.0, |x| x.abs()));
+            let mut hs = if k == 0 { 1.0 } else { 0.0 };
+            for i in 1..=k.min(dd) {
+                let t = d[i] * out[k - i];
+                s -= t;
+                mag += t.abs();
+                hs -= d[i] * h[k - i];
+            }
+            let yk = s / d[0];
+            if !yk.is_finite() {
+                return Err(TfError::SeriesOverflow { index: k });
+            }
+            mag += (d[0] * yk).abs();
+            r_max = r_max.max(gamma * mag);
+            let hk = hs / d[0];
+            h_sum += hk.abs();
+            out.push(yk);
+            h.push(hk);
+        }
+        Ok((out, h_sum * r_max))
     }
 }

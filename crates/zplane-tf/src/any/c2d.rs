@@ -220,7 +220,7 @@ impl AnyTf {
     }
 
     /// The degrees of the numerator and denominator.
-    fn degrees(&self) -> (usize, usize) {
+    pub(crate) fn degrees(&self) -> (usize, usize) {
         let d = |n: Option<usize>, z: bool| if z { 0 } else { n.unwrap_or(0) };
         match &self.repr {
             Repr::Exact { num, den } => (d(num.degree(), num.is_zero()), d(den.degree(), false)),

@@ -369,4 +369,51 @@ mod known_constants {
         assert!(matches!(k.root_locus_constants(), Err(TfError::Invalid { .. })));
         assert!(!k.has_known_constants() && k.numeric_note().is_none());
     }
+
+    #[test]
+    fn float_power_series_bounds_its_error_and_reports_overflow() {
+        // y = z/(z - 0.9) - z/(z - 0.5): y(k) = 0.9^k - 0.5^k (partial
+        // fractions by hand); the f64 samples are within the stated bound.
+        let y = exact("0.4z/((z - 0.9)(z - 0.5))");
+        let (s, bound) = y.power_series_f64(60).unwrap();
+        assert!(bound > 0.0 && bound < 1e-13, "{bound}");
+        for (k, v) in s.iter().enumerate() {
+            let want = 0.9f64.powi(k as i32) - 0.5f64.powi(k as i32);
+            assert!((v - want).abs() <= bound + 4.0 * f64::EPSILON * want.abs(), "{k}: {v} {want}");
+        }
+        // z/(z - 2): y(k) = 2^k, and 2^1024 is past f64::MAX (2^1024 - 2^971).
+        match exact("z/(z - 2)").power_series_f64(2000) {
+            Err(TfError::SeriesOverflow { index: 1024 }) => {}
+            other => panic!("{other:?}"),
+        }
+        assert!(matches!(exact("z^2/(z - 2)").power_series_f64(3), Err(TfError::NonCausal { .. })));
+        assert!(matches!(exact("1/(s + 1)").power_series_f64(3), Err(TfError::WrongDomain { .. })));
+    }
+
+    #[test]
+    fn margins_are_bounded_in_order() {
+        // Order 65 is refused before any crossing is sought; the limit is
+        // the documented 64.
+        let g = exact("1/(s + 1)^65");
+        for r in
+            [g.bandwidth(Default::default()).map(|_| ()), g.margins(Default::default()).map(|_| ())]
+        {
+            match r {
+                Err(TfError::DegreeLimit { part: "order", degree: 65, limit: 64 }) => {}
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn roots_of_known_constants() {
+        // z^2 - 2 sqrt(2) z + 2 = (z - sqrt(2))^2: a double root at sqrt(2).
+        let p = zplane_sym::parse_poly_sym("z^2 - 2 sqrt(2) z + 2", &[]).unwrap();
+        let r = constant_roots(&p).unwrap();
+        let total: usize = r.iter().map(|r| r.multiplicity).sum();
+        assert_eq!(total, 2);
+        assert!(r.iter().all(|r| (r.value.re - 2f64.sqrt()).abs() < 1e-7), "{r:?}");
+        let c = zplane_sym::parse_poly_sym("exp(-1)", &[]).unwrap();
+        assert!(constant_roots(&c).unwrap().is_empty());
+    }
 }
