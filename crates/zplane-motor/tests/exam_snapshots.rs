@@ -87,10 +87,16 @@ fn transfer_functions() {
     writeln!(out, "NSD:   {:.8}", e.nsd.tf.zpk().unwrap()).unwrap();
     let f = zplane_poly::expr::NumFormat::default();
     let tex = |x: &zplane_poly::expr::Expr| x.latex(&f);
-    writeln!(out, "C_LP:  {:.8}   {}", e.pi.controller.zpk().unwrap(), tex(&e.pi.analytic)).unwrap();
-    writeln!(out, "G_dr:  {:.8}", e.pi.desired.zpk().unwrap()).unwrap();
-    writeln!(out, "C_db:  {:.8}   {}", e.deadbeat.controller.zpk().unwrap(), tex(&e.deadbeat.analytic))
+    writeln!(out, "C_LP:  {:.8}   {}", e.pi.controller.zpk().unwrap(), tex(&e.pi.analytic))
         .unwrap();
+    writeln!(out, "G_dr:  {:.8}", e.pi.desired.zpk().unwrap()).unwrap();
+    writeln!(
+        out,
+        "C_db:  {:.8}   {}",
+        e.deadbeat.controller.zpk().unwrap(),
+        tex(&e.deadbeat.analytic)
+    )
+    .unwrap();
     writeln!(
         out,
         "CFF:   {:.8}   {}",

@@ -20,10 +20,8 @@ fn prose(parts: Vec<Inline>) -> Prose {
 
 fn small_doc() -> Document {
     let nsd = Expr::apply("NSD", vec![sym("z")]);
-    let mut s = Section::new(
-        "A-2",
-        prose(vec![Inline::from("Problem A-2: "), Inline::from(nsd.clone())]),
-    );
+    let mut s =
+        Section::new("A-2", prose(vec![Inline::from("Problem A-2: "), Inline::from(nsd.clone())]));
     let zi = || Expr::pow(sym("z"), -1);
     let form = Expr::frac(
         Expr::product(vec![sym("b"), zi()]),
@@ -40,13 +38,15 @@ fn small_doc() -> Document {
     ]))
     .formula(Expr::equation(nsd, form), NumFormat::default())
     .quantities(vec![
-        Quantity::new("000.A2.exp", "A2.exp", pole(), Value::Real(0.88609)).seed(
-            "0.8861",
-            true,
-            None,
-        ),
-        Quantity::new("001.P4.CFF", "P4.CFF.gain", Expr::frac(Expr::int(1), sym("B_1")), Value::Real(22.87249))
-            .seed_prose("22.8833".into(), false, Some(note)),
+        Quantity::new("000.A2.exp", "A2.exp", pole(), Value::Real(0.88609))
+            .seed("0.8861", true, None),
+        Quantity::new(
+            "001.P4.CFF",
+            "P4.CFF.gain",
+            Expr::frac(Expr::int(1), sym("B_1")),
+            Value::Real(22.87249),
+        )
+        .seed_prose("22.8833".into(), false, Some(note)),
         Quantity::new(
             "x.num",
             "x.num",

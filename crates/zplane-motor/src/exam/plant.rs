@@ -8,11 +8,11 @@
 //! Course project, part B-2, Fig. 4; exam equation (1.1). Golden records
 //! `000.B2.A1_B1` and `001.NSD`.
 
-use zplane_poly::coeff::{f64_to_q, q_to_f64};
+use zplane_poly::coeff::f64_to_q;
 use zplane_poly::{Poly, Q};
-use zplane_tf::{SamplePeriod, Tf, Z};
+use zplane_tf::{Tf, Z};
 
-use crate::project::ExactZoh;
+use crate::project::{ExactZoh, z_domain};
 use crate::{DcMotor, MotorError};
 
 /// The exam's plant `NSD(z) = B1 z^-1/(1 - A1 z^-1)` for one motor.
@@ -35,11 +35,6 @@ pub struct Nsd {
     pub b1: f64,
     /// `B1/(z - A1)` with the motor's sample period.
     pub tf: Tf<Z, f64>,
-}
-
-/// The z-domain of the motor's sample period, exact.
-pub(crate) fn z_domain(m: &DcMotor) -> Result<Z, MotorError> {
-    Ok(Z::with_period(SamplePeriod::try_exact(m.t.clone())?))
 }
 
 /// A finite `f64` as the exact rational it is.
@@ -77,7 +72,8 @@ impl Nsd {
                 return Err(MotorError::NotFinite { what, value: v });
             }
         }
-        let tf = Tf::try_new(Poly::constant(b1), Poly::from_descending([1.0, -a1]), z_domain(m)?)?;
+        let tf =
+            Tf::try_new(Poly::constant(b1), Poly::from_descending([1.0, -a1]), z_domain(&m.t)?)?;
         Ok(Nsd { a1, b1, tf })
     }
 
@@ -91,12 +87,4 @@ impl Nsd {
             self.tf.domain().clone(),
         )?)
     }
-}
-
-/// The damping ratio `ζ = (R_p/(2 L_p))/ω_n`, `ω_n = √(K_T K_e/(L_p J_m))`,
-/// of the motor's electrical-mechanical pair (course project, B-1).
-#[must_use]
-pub(crate) fn zeta(m: &DcMotor) -> f64 {
-    let wn = q_to_f64(&(&m.kt * &m.ke / (&m.lp * &m.jm))).sqrt();
-    q_to_f64(&(&m.rp / (&m.lp * Q::from_integer(2.into())))) / wn
 }

@@ -12,7 +12,7 @@ use zplane_tf::{
 
 use super::ExamParams;
 use super::loops::{LoopSet, loop_set};
-use super::plant::{Nsd, exact, nsd, zeta};
+use super::plant::{Nsd, exact, nsd};
 use super::sim::{Response, loop_response, response, sine};
 use super::symbolic::{symbolic_loops, tf_expr};
 use crate::{DcMotor, MotorError, ParamName};
@@ -709,7 +709,11 @@ pub fn parameter_sensitivity(
     p.validate(&m.t)?;
     let model_motor = m.clone().with(ParamName::Rp, &m.rp * &p.rp_hat_factor);
     let loops = current_loops(m, &model_motor, p)?;
-    Ok(ParameterSensitivity { zeta_hat: zeta(&model_motor), model_motor, loops })
+    Ok(ParameterSensitivity {
+        zeta_hat: q_to_f64(&crate::project::zeta_sq(&model_motor)).sqrt(),
+        model_motor,
+        loops,
+    })
 }
 
 /// Problem 6 on the plant `NSD(z)` of `m` and the `K` of problems 1–5: only
@@ -727,7 +731,11 @@ fn sensitivity_on(
     let num = numeric(plant, &model, k)?;
     let sym = symbolic_loops(plant.tf.domain(), nominal)?;
     let loops = loops_from(m, p, Designed { plant: plant.clone(), model, k }, &num, &sym)?;
-    Ok(ParameterSensitivity { zeta_hat: zeta(&model_motor), model_motor, loops })
+    Ok(ParameterSensitivity {
+        zeta_hat: q_to_f64(&crate::project::zeta_sq(&model_motor)).sqrt(),
+        model_motor,
+        loops,
+    })
 }
 
 impl super::Exam {

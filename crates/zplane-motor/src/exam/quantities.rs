@@ -315,12 +315,7 @@ impl Exam {
         let entry = lower(Expr::fenced(Fence::Bracket, exp(pr(vec![sym("A"), sym("T")]))), n(11));
         l.real("001.NSD", "exam.A1", eq(eq(sym("A_1"), sym("Phi_11")), entry), p.a1);
         l.seed("0.8805", None);
-        l.real(
-            "001.NSD",
-            "exam.B1",
-            eq(eq(sym("B_1"), sym("Gamma_1")), gamma_entry()),
-            p.b1,
-        );
+        l.real("001.NSD", "exam.B1", eq(eq(sym("B_1"), sym("Gamma_1")), gamma_entry()), p.b1);
         l.real("001.NSD", "exam.B1_inv", frac(n(1), sym("B_1")), 1.0 / p.b1);
         l.seed("22.8725", None);
         let zi = || pow(sym("z"), -1);
@@ -332,7 +327,8 @@ impl Exam {
         let (pi, db, ff) = (&self.pi, &self.deadbeat, &self.feedforward);
         let ft = &self.params.bandwidth_hz * &self.motor.t * Q::from_integer(2.into());
         let bwt = pr(vec![sym("BW"), sym("T")]);
-        let k = eq(eq(sym("K"), one_minus(exp(bwt.negate()))), one_minus(exp(pi_times(&ft).negate())));
+        let k =
+            eq(eq(sym("K"), one_minus(exp(bwt.negate()))), one_minus(exp(pi_times(&ft).negate())));
         l.real("001.P1.K", "exam.P1.K", k, pi.k);
         let gain = |g: &Tf<Z, f64>| g.num().coeffs().last().copied().unwrap_or(0.0);
         let root = |g: &Tf<Z, f64>, num: bool| {
@@ -355,7 +351,10 @@ impl Exam {
                 "001.P1.bandwidth",
                 "exam.P1.bandwidth",
                 eq(
-                    abs(Expr::apply("G_dr", vec![exp(pr(vec![sym("j"), sym("omega_BW"), sym("T")]))])),
+                    abs(Expr::apply(
+                        "G_dr",
+                        vec![exp(pr(vec![sym("j"), sym("omega_BW"), sym("T")]))],
+                    )),
                     frac(n(1), call("sqrt", n(2))),
                 ),
                 bw,
@@ -401,12 +400,7 @@ impl Exam {
             l.real(id, &format!("{name}.mag"), g_mag(), f.magnitude());
             l.real(id, &format!("{name}.phase"), g_arg(), f.phase());
             l.unit("rad");
-            l.real(
-                id,
-                &format!("{name}.err"),
-                g_err(),
-                f.error_magnitude(),
-            );
+            l.real(id, &format!("{name}.err"), g_err(), f.error_magnitude());
         }
         let better = pc.magnitude() > db.magnitude()
             && pc.phase().abs() < db.phase().abs()
@@ -640,12 +634,7 @@ impl Exam {
             l.real(id, &format!("{name}.mag"), g_mag(), f.magnitude());
             l.real(id, &format!("{name}.phase"), g_arg(), f.phase());
             l.unit("rad");
-            l.real(
-                id,
-                &format!("{name}.err"),
-                g_err(),
-                f.error_magnitude(),
-            );
+            l.real(id, &format!("{name}.err"), g_err(), f.error_magnitude());
         }
         let (mdb, mpi) =
             (di.deadbeat.at_test_frequency.magnitude(), di.pi.at_test_frequency.magnitude());

@@ -37,8 +37,8 @@ use std::fmt;
 use faer::Mat;
 use num_traits::One;
 use zplane_poly::Q;
-use zplane_poly::expr::Expr;
 use zplane_poly::coeff::q_to_f64;
+use zplane_poly::expr::Expr;
 use zplane_sym::{AtomFn, RatFn, Symbol};
 use zplane_tf::c2d::zoh_matrices;
 
@@ -394,8 +394,7 @@ pub fn b1(m: &DcMotor) -> Result<ProblemB1, MotorError> {
     crate::runs::record("B-1");
     let sy = MotorSymbols::new();
     let omega_n_sq = &(&m.ke * &m.kt) / &(&m.jm * &m.lp);
-    let zeta_sq =
-        &(&(&m.rp * &m.rp) * &m.jm) / &(&(&(Q::from_integer(4.into()) * &m.ke) * &m.kt) * &m.lp);
+    let zeta_sq = zeta_sq(m);
     let damping = match zeta_sq.cmp(&Q::one()) {
         std::cmp::Ordering::Less => Damping::Under,
         std::cmp::Ordering::Equal => Damping::Critical,
@@ -524,6 +523,13 @@ pub(crate) fn printed_agrees(printed: &str, x: f64) -> bool {
     let decimals = mant.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
     let unit = 10f64.powi(exp - decimals);
     (x - p).abs() <= 0.5 * unit * 1.01
+}
+
+/// The square of the damping ratio, exact: `ζ^2 = R_p^2 J_m/(4 K_e K_T L_p)`,
+/// from `ζ = R_p/(2 ω_n L_p)` and `ω_n^2 = K_e K_T/(J_m L_p)` (B-1; the exam's
+/// `ζ̂` of problem 6 is the same of the model motor).
+pub(crate) fn zeta_sq(m: &DcMotor) -> Q {
+    &(&(&m.rp * &m.rp) * &m.jm) / &(&(&(Q::from_integer(4.into()) * &m.ke) * &m.kt) * &m.lp)
 }
 
 /// Attaches the seed's printed number, its agreement decided from the digits.
@@ -664,7 +670,8 @@ impl ProblemB1 {
         ];
         if let Some(phi) = self.phi {
             v.push(with_seed(
-                Quantity::new("000.B1.phi", "B1.phi", call("arccos", s("zeta")), r(phi)).unit("rad"),
+                Quantity::new("000.B1.phi", "B1.phi", call("arccos", s("zeta")), r(phi))
+                    .unit("rad"),
                 sm,
                 "0.9903",
                 None,
@@ -733,7 +740,11 @@ impl ProblemB1 {
         }
         let eq4 = [
             ("e_a", frac(s("C_1T"), pr(vec![s("L_p"), wn2()])), "0.0437"),
-            ("ω_m", frac(pr(vec![s("K_e"), s("C_1T")]), pr(vec![s("L_p"), wn2()])).negate(), "-0.0061"),
+            (
+                "ω_m",
+                frac(pr(vec![s("K_e"), s("C_1T")]), pr(vec![s("L_p"), wn2()])).negate(),
+                "-0.0061",
+            ),
             ("i_a", frac(s("C_2T"), wn2()), "0.8805"),
         ];
         for (sig, tex, printed) in eq4 {
@@ -762,7 +773,11 @@ impl ProblemB1 {
             ));
         }
         let eq5 = [
-            ("e_a", frac(pr(vec![s("K_T"), s("C_3T")]), pr(vec![wn2(), s("L_p"), s("J_m")])), "0.0417"),
+            (
+                "e_a",
+                frac(pr(vec![s("K_T"), s("C_3T")]), pr(vec![wn2(), s("L_p"), s("J_m")])),
+                "0.0417",
+            ),
             ("ω_m", one_minus(s("C_3T")), "1 - 5.8e-3"),
             ("i_a", frac(pr(vec![s("K_T"), s("C_1T")]), pr(vec![s("J_m"), wn2()])), "1.7547"),
         ];
@@ -777,12 +792,7 @@ impl ProblemB1 {
                     sm,
                     printed.into(),
                     printed_agrees(rest, 1.0 - c),
-                    Some(prose![
-                        "printed as -5.8e-3 ",
-                        of_k1("omega_m"),
-                        " + ",
-                        of_k1("omega_m")
-                    ]),
+                    Some(prose!["printed as -5.8e-3 ", of_k1("omega_m"), " + ", of_k1("omega_m")]),
                 ),
                 None => with_seed(q, sm, printed, None),
             });
@@ -792,7 +802,10 @@ impl ProblemB1 {
             of_k("omega_m"),
             sum(vec![
                 pr(vec![
-                    sub(pr(vec![frac(s("K_T"), pr(vec![s("L_p"), s("J_m"), wn2()])), of_k1("e_a")]), w1()),
+                    sub(
+                        pr(vec![frac(s("K_T"), pr(vec![s("L_p"), s("J_m"), wn2()])), of_k1("e_a")]),
+                        w1(),
+                    ),
                     s("C_3T"),
                 ]),
                 pr(vec![frac(s("K_T"), pr(vec![s("J_m"), wn2()])), of_k1("i_a"), s("C_1T")]),
@@ -803,7 +816,10 @@ impl ProblemB1 {
             of_k("omega_m"),
             sum(vec![
                 pr(vec![
-                    bracket(sub(pr(vec![frac(s("K_T"), pr(vec![s("L_p"), s("J_p")])), of_k1("e_a")]), w1())),
+                    bracket(sub(
+                        pr(vec![frac(s("K_T"), pr(vec![s("L_p"), s("J_p")])), of_k1("e_a")]),
+                        w1(),
+                    )),
                     s("C_3T"),
                 ]),
                 pr(vec![frac(s("K_T"), s("J_p")), of_k1("i_a")]),
@@ -815,7 +831,10 @@ impl ProblemB1 {
                 "000.B1.target_eq5_statement",
                 "B1.eq5_statement",
                 right,
-                Value::Coeffs { var: "k", values: vec![self.gamma[1], self.phi_matrix[1][1], self.phi_matrix[1][0]] },
+                Value::Coeffs {
+                    var: "k",
+                    values: vec![self.gamma[1], self.phi_matrix[1][1], self.phi_matrix[1][0]],
+                },
             ),
             sm,
             printed.into(),

@@ -23,8 +23,8 @@ use super::b1::{ProblemB1, b1, with_seed};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
 use crate::prose::m::{call, eq, exp, frac, n, one_minus, pow, pr, s, sub, sum};
-use zplane_poly::expr::Expr;
 use crate::{DcMotor, MotorError, Quantity, Value};
+use zplane_poly::expr::Expr;
 
 /// Problem B-2: the coefficients of Fig. 4, its blocks, and the pulse
 /// transfer functions of the whole motor.
@@ -275,7 +275,11 @@ impl ProblemB2 {
             ),
         ];
         let mech = [
-            ("B2.Lp_wn_over_Ke", frac(pr(vec![s("L_p"), s("omega_n")]), s("K_e")), self.lp_wn_over_ke),
+            (
+                "B2.Lp_wn_over_Ke",
+                frac(pr(vec![s("L_p"), s("omega_n")]), s("K_e")),
+                self.lp_wn_over_ke,
+            ),
             ("B2.Bie", frac(s("C_1T"), s("omega_n")), self.b_ie),
             ("B2.Bwe1", s("C_3T"), self.b_we1),
             (

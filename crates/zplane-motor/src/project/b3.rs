@@ -32,8 +32,8 @@ use super::b1::with_seed_text;
 use super::b2::{ProblemB2, b2, deviation};
 use super::num::{tf_values, z_domain};
 use super::symbols::MotorSymbols;
-use zplane_poly::expr::{Expr, Fence};
 use crate::{DcMotor, MotorError, Quantity, Value};
+use zplane_poly::expr::{Expr, Fence};
 
 /// The number of samples of the step responses compared in B-3.
 ///
@@ -316,11 +316,10 @@ fn verbatim(text: String, latex: String) -> Expr {
 /// difference relative to the peak.
 fn relative_difference() -> Expr {
     let k = || vec![Expr::symbol("k")];
-    let most = |e: Expr| Expr::script(Expr::fenced(Fence::Bars, e), Some(Expr::symbol("max")), None);
+    let most =
+        |e: Expr| Expr::script(Expr::fenced(Fence::Bars, e), Some(Expr::symbol("max")), None);
     let cascade = Expr::script(Expr::symbol("omega_m"), None, Some(Expr::symbol("c")));
-    let diff = Expr::sum(vec![
-        Expr::apply_expr(cascade, k()),
-        Expr::apply("omega_m", k()).negate(),
-    ]);
+    let diff =
+        Expr::sum(vec![Expr::apply_expr(cascade, k()), Expr::apply("omega_m", k()).negate()]);
     Expr::frac(most(diff), most(Expr::apply("omega_m", k())))
 }

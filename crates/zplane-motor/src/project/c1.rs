@@ -23,8 +23,8 @@ use zplane_tf::c2d::zoh_matrices;
 
 use super::b1::state_matrices;
 use super::b2::{ProblemB2, b2};
-use zplane_poly::expr::{Expr, Fence, Rel};
 use crate::{DcMotor, MotorError, ParamName, Quantity, Value};
+use zplane_poly::expr::{Expr, Fence, Rel};
 
 /// The number of samples of each C-1 run (20 ms at the seeds' `T`).
 ///
@@ -452,30 +452,10 @@ impl ProblemC1 {
                 )
                 .unit(unit)
             };
-            v.push(g(
-                "Ia_mag",
-                Expr::fenced(Fence::Bars, response("I_a")),
-                p.ia_mag,
-                "A/V",
-            ));
-            v.push(g(
-                "Ia_phase",
-                Expr::apply("phi", vec![response("I_a")]),
-                p.ia_phase,
-                "rad",
-            ));
-            v.push(g(
-                "W_mag",
-                Expr::fenced(Fence::Bars, response("Omega_m")),
-                p.w_mag,
-                "rad/s/V",
-            ));
-            v.push(g(
-                "W_phase",
-                Expr::apply("phi", vec![response("Omega_m")]),
-                p.w_phase,
-                "rad",
-            ));
+            v.push(g("Ia_mag", Expr::fenced(Fence::Bars, response("I_a")), p.ia_mag, "A/V"));
+            v.push(g("Ia_phase", Expr::apply("phi", vec![response("I_a")]), p.ia_phase, "rad"));
+            v.push(g("W_mag", Expr::fenced(Fence::Bars, response("Omega_m")), p.w_mag, "rad/s/V"));
+            v.push(g("W_phase", Expr::apply("phi", vec![response("Omega_m")]), p.w_phase, "rad"));
         }
         for r in &self.runs {
             let n = r.input.name();
@@ -518,5 +498,8 @@ fn step_of(signal: &str) -> Expr {
 /// `(out/E_a)(e^{jωT})`, a frequency response of Fig. 4.
 fn response(out: &str) -> Expr {
     let jwt = Expr::product(vec![Expr::symbol("j"), Expr::symbol("omega"), Expr::symbol("T")]);
-    Expr::apply_expr(Expr::frac(Expr::symbol(out), Expr::symbol("E_a")), vec![Expr::call("exp", jwt)])
+    Expr::apply_expr(
+        Expr::frac(Expr::symbol(out), Expr::symbol("E_a")),
+        vec![Expr::call("exp", jwt)],
+    )
 }

@@ -3,7 +3,8 @@
 //! Each problem of the project is one function of a [`DcMotor`] that returns
 //! a struct with the analytic result (symbolic transfer functions and
 //! coefficients over [`RatFn`](zplane_sym::RatFn) in the symbols `R_p, L_p,
-//! K_T, K_e, J_m, T`, and LaTeX closed forms) and the numeric one (`f64`, or
+//! K_T, K_e, J_m, T`, and closed forms as presentation trees) and the
+//! numeric one (`f64`, or
 //! exact rationals where no exponential enters), with `quantities()` listing
 //! every number by name beside the golden record it answers and the value the
 //! seed prints:
@@ -31,8 +32,9 @@
 //!   + e_a/L_p`, `dω_m/dt = (K_T/J_m) i_a`.
 //! * Sampled signals are indexed by `k` (time `kT`); every simulation starts
 //!   from rest.
-//! * LaTeX strings use only `\frac`, `\sqrt`, `^`, `_`, Greek letters,
-//!   `e^{…}`, `\sin`, `\cos` and `\left( \right)`.
+//! * Closed forms are [`Expr`](zplane_poly::expr::Expr) trees, so their
+//!   text, LaTeX and MathML agree; names follow the expression language
+//!   (`omega_n`, `C_1T`, `I_a*`).
 
 mod a1;
 mod a2;
@@ -45,6 +47,7 @@ mod symbols;
 
 pub use a1::{ProblemA1, a1};
 pub use a2::{ProblemA2, a2};
+pub(crate) use b1::zeta_sq;
 pub use b1::{Damping, ExactZoh, ProblemB1, SampledEquation, Term, b1, exact_zoh};
 pub use b2::{ProblemB2, b2};
 pub use b3::{B3_STEPS, ProblemB3, b3};
@@ -53,6 +56,7 @@ pub use c1::{
     simulate_fig4, simulate_fig5,
 };
 pub use num::round_sig;
+pub(crate) use num::z_domain;
 pub use symbols::{MotorSymbols, motor_symbol};
 
 use crate::{DcMotor, MotorError, Quantity};

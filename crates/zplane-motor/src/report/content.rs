@@ -21,13 +21,13 @@ use super::doc::{Block, Document, Figure, Section};
 use super::error::ReportError;
 use super::format::{fmt_sig, number_format};
 use super::json::param_unit;
+use crate::exam::{Exam, Loop, Response};
+use crate::project::{C1Input, ProblemA1, ProblemA2, ProblemB1, ProblemB2, ProblemB3, ProblemC1};
 use crate::prose::m::{
     abs, bracket, call, dot, eq, exp, frac, hat, hold_integral, n, of_k, of_w, of_z, one_minus,
     paren, plus_one, pow, pr, rel, s as sym, sub, sum, unit, x,
 };
 use crate::prose::{Formula, Inline, Prose, prose};
-use crate::exam::{Exam, Loop, Response};
-use crate::project::{C1Input, ProblemA1, ProblemA2, ProblemB1, ProblemB2, ProblemB3, ProblemC1};
 use crate::{DcMotor, MotorError, ParamName, Quantity, Study, Value};
 
 /// The file name [`write_report`](super::write_report) writes in its
@@ -409,8 +409,10 @@ fn intro(m: &DcMotor, seed_motor: bool) -> Vec<Block> {
 }
 
 fn a1(s: &mut Section, a: &ProblemA1) -> Result<(), MotorError> {
-    let newton =
-        eq(pr(vec![sym("J_m"), Expr::accent(Accent::Ddot, sym("theta"))]), pr(vec![sym("K_T"), sym("i_a")]));
+    let newton = eq(
+        pr(vec![sym("J_m"), Expr::accent(Accent::Ddot, sym("theta"))]),
+        pr(vec![sym("K_T"), sym("i_a")]),
+    );
     s.text(prose![
         "Method #1 holds the armature current over each sample period. Integrating ",
         newton,
@@ -418,7 +420,12 @@ fn a1(s: &mut Section, a: &ProblemA1) -> Result<(), MotorError> {
          their Z-transforms the blocks of Fig. 2.",
     ]);
     s.heading("Difference equations");
-    for e in [a.theta_eq_sym.to_expr(), a.theta_eq.to_expr(), a.omega_eq_sym.to_expr(), a.omega_eq.to_expr()] {
+    for e in [
+        a.theta_eq_sym.to_expr(),
+        a.theta_eq.to_expr(),
+        a.omega_eq_sym.to_expr(),
+        a.omega_eq.to_expr(),
+    ] {
         s.formula(e, NumFormat::default());
     }
     s.heading("Pulse transfer functions");
@@ -455,12 +462,10 @@ fn a2(s: &mut Section, a: &ProblemA2) -> Result<(), MotorError> {
 
 fn b1(s: &mut Section, b: &ProblemB1) -> Result<(), MotorError> {
     let wn = || sym("omega_n");
-    let char_poly = sum(vec![
-        pow(sym("s"), 2),
-        pr(vec![n(2), sym("zeta"), wn(), sym("s")]),
-        pow(wn(), 2),
-    ]);
-    let wn_form = call("sqrt", frac(pr(vec![sym("K_e"), sym("K_T")]), pr(vec![sym("J_m"), sym("L_p")])));
+    let char_poly =
+        sum(vec![pow(sym("s"), 2), pr(vec![n(2), sym("zeta"), wn(), sym("s")]), pow(wn(), 2)]);
+    let wn_form =
+        call("sqrt", frac(pr(vec![sym("K_e"), sym("K_T")]), pr(vec![sym("J_m"), sym("L_p")])));
     s.text(prose![
         "With the back EMF in the loop the motor is a second-order system, ",
         char_poly,
@@ -508,10 +513,8 @@ fn b1(s: &mut Section, b: &ProblemB1) -> Result<(), MotorError> {
 }
 
 fn b2(s: &mut Section, b: &ProblemB2) -> Result<(), MotorError> {
-    let block = eq(
-        frac(sym("I_a"), sub(sym("E_a"), pr(vec![sym("K_e"), sym("Omega_m")]))),
-        nsd_form(),
-    );
+    let block =
+        eq(frac(sym("I_a"), sub(sym("E_a"), pr(vec![sym("K_e"), sym("Omega_m")]))), nsd_form());
     s.text(prose![
         "Equations (4) and (5), Z-transformed, are the blocks of Fig. 4: the electrical block ",
         block,
@@ -791,10 +794,7 @@ fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
             frac(sym("NSD"), sum(vec![n(1), pr(vec![sym("C_c"), sym("NSD")])]))
         ),
         " (the feedforward does not act on it). In the w-plane, ",
-        eq(
-            sym("w"),
-            pr(vec![two_t(), frac(sub(sym("z"), n(1)), plus_one(sym("z")))])
-        ),
+        eq(sym("w"), pr(vec![two_t(), frac(sub(sym("z"), n(1)), plus_one(sym("z")))])),
         ", the functions are rational in ",
         eq(sym("w"), pr(vec![sym("j"), sym("v")])),
         " again, with ",

@@ -3,8 +3,8 @@
 
 use zplane_poly::expr::{Expr, NumFormat};
 
-use crate::prose::{Formula, Prose};
 use crate::Quantity;
+use crate::prose::{Formula, Prose};
 
 /// A whole report: a title, an opening (parameters, notices) and the
 /// sections, one per problem.

@@ -35,9 +35,9 @@ mod html;
 mod json;
 mod table;
 
+pub use crate::prose::{Formula, Inline, Prose};
 pub(crate) use content::document_of;
 pub use content::{REPORT_FILE, document, quantities};
-pub use crate::prose::{Formula, Inline, Prose};
 pub use doc::{Block, Document, Figure, Section};
 pub use error::ReportError;
 pub use format::{DIGITS, fmt_sig, format_value, number_format};

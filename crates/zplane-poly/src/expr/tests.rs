@@ -296,10 +296,7 @@ fn scripts_names_and_evaluation_bars() {
     // |ω_m^c(k) - ω_m(k)|_max, B-3's relative difference, written out by hand.
     let k = || vec![Expr::symbol("k")];
     let wc = Expr::script(Expr::symbol("omega_m"), None, Some(Expr::symbol("c")));
-    let diff = Expr::sum(vec![
-        Expr::apply_expr(wc, k()),
-        Expr::apply("omega_m", k()).negate(),
-    ]);
+    let diff = Expr::sum(vec![Expr::apply_expr(wc, k()), Expr::apply("omega_m", k()).negate()]);
     let e = Expr::script(Expr::fenced(Fence::Bars, diff), Some(Expr::symbol("max")), None);
     assert_eq!(e.text(&d()), "|omega_m^c(k) - omega_m(k)|_max");
     assert_eq!(e.latex(&d()), "|\\omega_{m}^{c}(k) - \\omega_{m}(k)|_{\\mathrm{max}}");

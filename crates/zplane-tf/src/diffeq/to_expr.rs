@@ -1,8 +1,8 @@
 //! A difference equation as a node of the presentation tree, so that its
 //! text, LaTeX and MathML come from one [`Expr`].
 
-use zplane_poly::expr::{Expr, Fence, NumFormat};
 use zplane_poly::FieldCoeff;
+use zplane_poly::expr::{Expr, Fence, NumFormat};
 
 use super::DiffEq;
 use crate::numfmt::{Digits, NumStyle, SciStyle};
