@@ -245,36 +245,83 @@ pub enum Accent {
 
 impl Expr {
     /// An exact rational.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// // 46/125 is the finite decimal 0.368; 171/395 is not a finite decimal.
+    /// assert_eq!(Expr::exact(Q::new(46.into(), 125.into())).text(&f), "0.368");
+    /// assert_eq!(Expr::exact(Q::new(171.into(), 395.into())).latex(&f), "\\frac{171}{395}");
+    /// ```
     #[must_use]
     pub fn exact(q: Q) -> Expr {
         Expr::Number(Number::Exact(q))
     }
 
     /// A float.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // Shortest round-trip digits by default, or the format's digits.
+    /// assert_eq!(Expr::real(0.1 + 0.2).text(&NumFormat::default()), "0.30000000000000004");
+    /// assert_eq!(Expr::real(7.316798779e-05).text(&NumFormat::significant(5)), "7.3168e-05");
+    /// ```
     #[must_use]
     pub fn real(x: f64) -> Expr {
         Expr::Number(Number::Real(x))
     }
 
     /// An integer.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// assert_eq!(Expr::int(-3), Expr::exact(Q::from_integer((-3).into())));
+    /// assert_eq!(Expr::int(-3).text(&NumFormat::default()), "-3");
+    /// ```
     #[must_use]
     pub fn int(n: i64) -> Expr {
         Expr::exact(Q::from_integer(n.into()))
     }
 
     /// A name (`z`, `K_T`, `omega_n`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::symbol("K_T").text(&f), "K_T");
+    /// assert_eq!(Expr::symbol("K_T").latex(&f), "K_{T}");
+    /// assert_eq!(Expr::symbol("omega_n").latex(&f), "\\omega_{n}");
+    /// ```
     #[must_use]
     pub fn symbol(name: &str) -> Expr {
         Expr::Symbol(name.to_string())
     }
 
     /// `name(arg)`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::call("exp", Expr::product(vec![Expr::int(-1), Expr::symbol("a"), Expr::symbol("T")]));
+    /// assert_eq!(e.text(&NumFormat::default()), "exp(-a T)");
+    /// ```
     #[must_use]
     pub fn call(name: &str, arg: Expr) -> Expr {
         Expr::Call(name.to_string(), Box::new(arg))
     }
 
     /// The sum of `terms`: no term is `0`, one term stands alone, none is `0`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = Expr::symbol("z");
+    /// let f = NumFormat::default();
+    /// // Zero terms go; a negative term is subtracted.
+    /// assert_eq!(Expr::sum(vec![z.clone(), Expr::int(0), Expr::int(-1)]).text(&f), "z - 1");
+    /// assert_eq!(Expr::sum(vec![z.clone()]), z);
+    /// assert!(Expr::sum(vec![]).is_zero());
+    /// ```
     #[must_use]
     pub fn sum(terms: Vec<Expr>) -> Expr {
         let mut t: Vec<Expr> = terms.into_iter().filter(|e| !e.is_zero()).collect();
@@ -288,6 +335,15 @@ impl Expr {
     /// The product of `factors`: factors `1` are dropped (a leading `-1`
     /// becomes a negation), nested products are flattened, a zero factor
     /// gives `0`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// let k = Expr::symbol("K");
+    /// assert_eq!(Expr::product(vec![Expr::int(-1), k.clone()]).text(&f), "-K");
+    /// assert_eq!(Expr::product(vec![Expr::int(2), Expr::int(1), Expr::symbol("z")]).text(&f), "2z");
+    /// assert!(Expr::product(vec![k, Expr::int(0)]).is_zero());
+    /// ```
     #[must_use]
     pub fn product(factors: Vec<Expr>) -> Expr {
         let mut out = Vec::new();
@@ -310,6 +366,15 @@ impl Expr {
     }
 
     /// `num/den`; a denominator `1` gives the numerator.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = Expr::symbol("z");
+    /// assert_eq!(Expr::frac(z.clone(), Expr::int(1)), z);
+    /// let g = Expr::frac(Expr::int(1), Expr::sum(vec![z, Expr::int(-1)]));
+    /// assert_eq!(g.text(&NumFormat::default()), "1/(z - 1)");
+    /// assert_eq!(g.latex(&NumFormat::default()), "\\frac{1}{z - 1}");
+    /// ```
     #[must_use]
     pub fn frac(num: Expr, den: Expr) -> Expr {
         if matches!(&den, Expr::Number(n) if n.is_one()) {
@@ -319,6 +384,15 @@ impl Expr {
     }
 
     /// `base^k`; `k = 1` gives the base, `k = 0` gives `1`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = || Expr::symbol("z");
+    /// assert!(Expr::pow(z(), 0).is_one());
+    /// assert_eq!(Expr::pow(z(), 1), z());
+    /// assert_eq!(Expr::pow(z(), -2).text(&NumFormat::default()), "z^-2");
+    /// assert_eq!(Expr::pow(z(), -2).latex(&NumFormat::default()), "z^{-2}");
+    /// ```
     #[must_use]
     pub fn pow(base: Expr, k: i64) -> Expr {
         match k {
@@ -423,6 +497,12 @@ impl Expr {
     }
 
     /// Whether this is the number zero.
+    ///
+    /// ```
+    /// use zplane_poly::expr::Expr;
+    /// assert!(Expr::real(0.0).is_zero() && Expr::int(0).is_zero());
+    /// assert!(!Expr::symbol("x").is_zero() && !Expr::real(1e-300).is_zero());
+    /// ```
     #[must_use]
     pub fn is_zero(&self) -> bool {
         match self {
@@ -433,6 +513,12 @@ impl Expr {
     }
 
     /// Whether this is the number one.
+    ///
+    /// ```
+    /// use zplane_poly::expr::Expr;
+    /// assert!(Expr::real(1.0).is_one() && Expr::int(1).is_one());
+    /// assert!(!Expr::real(1.0 + f64::EPSILON).is_one() && !Expr::symbol("one").is_one());
+    /// ```
     #[must_use]
     pub fn is_one(&self) -> bool {
         matches!(self, Expr::Number(n) if n.is_one())
@@ -440,6 +526,15 @@ impl Expr {
 
     /// The negation, simplified: a number changes sign, `-(-x)` is `x`, a
     /// product negates its first factor, a fraction its numerator.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let x = Expr::symbol("x");
+    /// assert_eq!(Expr::int(3).negate(), Expr::int(-3));
+    /// assert_eq!(x.clone().negate().negate(), x);
+    /// let e = Expr::product(vec![Expr::int(2), Expr::symbol("z")]).negate();
+    /// assert_eq!(e.text(&NumFormat::default()), "-2z");
+    /// ```
     #[must_use]
     pub fn negate(self) -> Expr {
         match self.split_neg() {
@@ -458,6 +553,14 @@ impl Expr {
 
     /// The magnitude when the node prints with a leading minus: a negative
     /// number, a negation, a product or fraction that starts with one.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// assert_eq!(Expr::int(-2).split_neg(), Some(Expr::int(2)));
+    /// assert_eq!(Expr::symbol("x").split_neg(), None);
+    /// let m = Expr::product(vec![Expr::int(-2), Expr::symbol("z")]).split_neg().unwrap();
+    /// assert_eq!(m.text(&NumFormat::default()), "2z");
+    /// ```
     #[must_use]
     pub fn split_neg(&self) -> Option<Expr> {
         match self {
@@ -479,6 +582,13 @@ impl Expr {
     }
 
     /// Plain text in the expression language (see the module docs).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = Expr::symbol("z");
+    /// let e = Expr::sum(vec![Expr::product(vec![Expr::real(2.4), Expr::pow(z, 2)]), Expr::real(-1.0)]);
+    /// assert_eq!(e.text(&NumFormat::default()), "2.4z^2 - 1");
+    /// ```
     #[must_use]
     pub fn text(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: false })
@@ -487,12 +597,34 @@ impl Expr {
     /// Plain text with fractions written `a / b`, spaced, unless the
     /// denominator is a number: the form of rational functions of parameters
     /// (`K_T T^2 / (2 J_m)`, `(K + 1)/3`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let s = Expr::symbol;
+    /// let e = Expr::frac(
+    ///     Expr::product(vec![s("K_T"), Expr::pow(s("T"), 2)]),
+    ///     Expr::product(vec![Expr::int(2), s("J_m")]),
+    /// );
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text_spaced(&f), "K_T T^2 / (2 J_m)");
+    /// assert_eq!(e.text(&f), "K_T T^2/(2 J_m)");
+    /// ```
     #[must_use]
     pub fn text_spaced(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: true })
     }
 
     /// LaTeX (`\frac{..}{..}`, `z^{-1}`, `K_{T}`, `\left(..\right)`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let s = Expr::symbol;
+    /// let e = Expr::frac(
+    ///     Expr::product(vec![s("K_T"), Expr::pow(s("T"), 2)]),
+    ///     Expr::product(vec![Expr::int(2), s("J_m")]),
+    /// );
+    /// assert_eq!(e.latex(&NumFormat::default()), "\\frac{K_{T} T^{2}}{2 J_{m}}");
+    /// ```
     #[must_use]
     pub fn latex(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Latex)
@@ -500,6 +632,13 @@ impl Expr {
 
     /// Presentation MathML, the content of a `<math>` element (one `<mrow>`
     /// or a single token element).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::symbol("z").mathml(&f), "<mi>z</mi>");
+    /// assert_eq!(Expr::int(2).mathml(&f), "<mn>2</mn>");
+    /// ```
     #[must_use]
     pub fn mathml(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::MathMl)

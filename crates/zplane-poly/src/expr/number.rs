@@ -23,6 +23,16 @@ use num_traits::Signed;
 use crate::coeff::{Q, q_to_decimal, q_to_f64};
 
 /// How many digits a number prints.
+///
+/// ```
+/// use zplane_poly::expr::{Digits, NumFormat, SciStyle, format_real};
+/// let x = 2.700981024;
+/// let two_places = NumFormat::with_digits(Some(Digits::Decimals(2)));
+/// let three_digits = NumFormat::with_digits(Some(Digits::Significant(3)));
+/// assert_eq!(format_real(x, &two_places).text(SciStyle::E), "2.70");
+/// // Significant digits drop the trailing zero of a fixed-point value.
+/// assert_eq!(format_real(x, &three_digits).text(SciStyle::E), "2.7");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Digits {
     /// A number of decimal places (`2.7010`, `0.8805`); a value that rounds to
@@ -34,6 +44,14 @@ pub enum Digits {
 }
 
 /// The plain-text spelling of a power of ten.
+///
+/// ```
+/// use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+/// let t = format_real(1.867e-4, &NumFormat::significant(4));
+/// assert_eq!(t.text(SciStyle::E), "1.867e-04");
+/// assert_eq!(t.text(SciStyle::Short), "1.867e-4");
+/// assert_eq!(t.text(SciStyle::Times), "1.867×10^-4");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum SciStyle {
     /// `7.3168e-05`: a signed exponent of at least two digits (the exam's
@@ -84,6 +102,14 @@ impl Default for NumFormat {
 impl NumFormat {
     /// `n` significant digits, fixed point for `1e-3 ≤ |x| < 1e6`, exponents
     /// spelled `e-05` with the mantissa's digits kept (the exam's forms).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+    /// let f = NumFormat::significant(5);
+    /// assert_eq!(format_real(635.5120864, &f).text(SciStyle::E), "635.51");
+    /// // 1234567 is past the fixed range (below 1e6): 1.2346e+06.
+    /// assert_eq!(format_real(1234567.0, &f).text(SciStyle::E), "1.2346e+06");
+    /// ```
     #[must_use]
     pub fn significant(n: usize) -> Self {
         NumFormat {
@@ -95,12 +121,29 @@ impl NumFormat {
     }
 
     /// `d` decimal places (`{:.4}`), never scientific.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+    /// let f = NumFormat::decimals(3);
+    /// assert_eq!(format_real(0.1234, &f).text(SciStyle::E), "0.123");
+    /// // Zero without a sign, an integer without places, and never scientific.
+    /// assert_eq!(format_real(-1e-9, &f).text(SciStyle::E), "0");
+    /// assert_eq!(format_real(2.0004, &f).text(SciStyle::E), "2");
+    /// assert_eq!(format_real(1e20, &f).text(SciStyle::E), "100000000000000000000");
+    /// ```
     #[must_use]
     pub fn decimals(d: usize) -> Self {
         NumFormat { digits: Some(Digits::Decimals(d)), ..NumFormat::default() }
     }
 
     /// The default format with the given digits (`None` keeps the default).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Digits, NumFormat};
+    /// assert_eq!(NumFormat::with_digits(None), NumFormat::default());
+    /// assert_eq!(NumFormat::with_digits(Some(Digits::Decimals(4))), NumFormat::decimals(4));
+    /// assert_eq!(NumFormat::with_digits(Some(Digits::Significant(6))), NumFormat::significant(6));
+    /// ```
     #[must_use]
     pub fn with_digits(digits: Option<Digits>) -> Self {
         match digits {
@@ -126,6 +169,13 @@ impl NumFormat {
     }
 
     /// The same format with another spelling of the exponent.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{NumFormat, SciStyle};
+    /// let f = NumFormat::significant(4).sci(SciStyle::Times);
+    /// assert_eq!(f.sci, SciStyle::Times);
+    /// assert_eq!(f.digits, NumFormat::significant(4).digits);
+    /// ```
     #[must_use]
     pub fn sci(self, sci: SciStyle) -> Self {
         NumFormat { sci, ..self }
@@ -134,6 +184,12 @@ impl NumFormat {
 
 /// A real number reduced to its printed digits: `-1.867 × 10^-4` is
 /// `negative`, mantissa `"1.867"`, exponent `Some(-4)`.
+///
+/// ```
+/// use zplane_poly::expr::{NumFormat, RealText, format_real};
+/// let t = format_real(-1.867e-4, &NumFormat::significant(4));
+/// assert_eq!(t, RealText { negative: true, mantissa: "1.867".into(), exponent: Some(-4) });
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct RealText {
     /// Whether a minus sign precedes the number (never for a printed zero).
@@ -147,6 +203,13 @@ pub struct RealText {
 impl RealText {
     /// Plain text with the given spelling of the exponent: `-1.867e-4`,
     /// `-1.867e-04`, `-1.867×10^-4`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{RealText, SciStyle};
+    /// let t = RealText { negative: true, mantissa: "2.5".into(), exponent: Some(3) };
+    /// assert_eq!(t.text(SciStyle::E), "-2.5e+03");
+    /// assert_eq!(t.text(SciStyle::Short), "-2.5e3");
+    /// ```
     #[must_use]
     pub fn text(&self, sci: SciStyle) -> String {
         let mut s = String::new();
@@ -158,6 +221,12 @@ impl RealText {
     }
 
     /// The magnitude in plain text (the number without its sign).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{RealText, SciStyle};
+    /// let t = RealText { negative: true, mantissa: "2.5".into(), exponent: Some(3) };
+    /// assert_eq!(t.magnitude_text(SciStyle::Times), "2.5×10^3");
+    /// ```
     #[must_use]
     pub fn magnitude_text(&self, sci: SciStyle) -> String {
         let mut s = self.mantissa.clone();
@@ -179,6 +248,14 @@ impl RealText {
     }
 
     /// The magnitude in LaTeX: `1.867 \times 10^{-4}`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::RealText;
+    /// let t = RealText { negative: false, mantissa: "2.5".into(), exponent: Some(3) };
+    /// assert_eq!(t.magnitude_latex(), "2.5 \\times 10^{3}");
+    /// let u = RealText { negative: true, mantissa: "0.368".into(), exponent: None };
+    /// assert_eq!(u.magnitude_latex(), "0.368");
+    /// ```
     #[must_use]
     pub fn magnitude_latex(&self) -> String {
         match self.exponent {
@@ -188,6 +265,15 @@ impl RealText {
     }
 
     /// The magnitude in MathML: `<mn>1.867</mn><mo>×</mo><msup>…</msup>`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::RealText;
+    /// let t = RealText { negative: false, mantissa: "1.867".into(), exponent: Some(-4) };
+    /// assert_eq!(
+    ///     t.magnitude_mathml(),
+    ///     "<mn>1.867</mn><mo>×</mo><msup><mn>10</mn><mrow><mo>\u{2212}</mo><mn>4</mn></mrow></msup>"
+    /// );
+    /// ```
     #[must_use]
     pub fn magnitude_mathml(&self) -> String {
         match self.exponent {
@@ -205,6 +291,12 @@ impl RealText {
 
     /// HTML for running text or a table cell, with a true minus sign:
     /// `−1.867×10<sup>−4</sup>`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::RealText;
+    /// let t = RealText { negative: true, mantissa: "1.867".into(), exponent: Some(-4) };
+    /// assert_eq!(t.html(), "\u{2212}1.867×10<sup>\u{2212}4</sup>");
+    /// ```
     #[must_use]
     pub fn html(&self) -> String {
         let mut s = String::new();
@@ -284,6 +376,17 @@ pub fn format_real(x: f64, f: &NumFormat) -> RealText {
 }
 
 /// A number of the expression tree: an exact rational or a float.
+///
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_poly::expr::{Expr, NumFormat, Number};
+/// let f = NumFormat::decimals(2);
+/// // An exact 1/3 prints as a fraction, or rounded when digits are asked for.
+/// let third = Expr::Number(Number::Exact(Q::new(1.into(), 3.into())));
+/// assert_eq!(third.text(&NumFormat::default()), "1/3");
+/// assert_eq!(third.text(&f), "0.33");
+/// assert_eq!(Expr::Number(Number::Real(0.125)).text(&f), "0.12");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum Number {
     /// An exact rational, printed as a decimal when it is a finite one.
@@ -304,6 +407,14 @@ pub(crate) enum Spelled {
 
 impl Number {
     /// Whether the number is negative (prints with a leading minus).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::Number;
+    /// assert!(Number::Real(-0.5).is_negative());
+    /// assert!(Number::Exact(Q::new((-1).into(), 3.into())).is_negative());
+    /// assert!(!Number::Real(0.0).is_negative() && !Number::Real(-0.0).is_negative());
+    /// ```
     #[must_use]
     pub fn is_negative(&self) -> bool {
         match self {
@@ -313,6 +424,14 @@ impl Number {
     }
 
     /// The number with the opposite sign.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::Number;
+    /// let third = Q::new(1.into(), 3.into());
+    /// assert_eq!(Number::Exact(third.clone()).neg(), Number::Exact(-third));
+    /// assert_eq!(Number::Real(2.5).neg(), Number::Real(-2.5));
+    /// ```
     #[must_use]
     pub fn neg(&self) -> Number {
         match self {
@@ -322,6 +441,13 @@ impl Number {
     }
 
     /// Whether the number is exactly one (a unit coefficient is not printed).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::Number;
+    /// assert!(Number::Real(1.0).is_one() && Number::Exact(Q::from_integer(1.into())).is_one());
+    /// assert!(!Number::Real(1.0 + f64::EPSILON).is_one());
+    /// ```
     #[must_use]
     #[allow(clippy::float_cmp)]
     pub fn is_one(&self) -> bool {
