@@ -78,7 +78,16 @@ impl Atom {
     /// the hold, then the blocks in natural name order.
     ///
     /// # Examples
-    /// See [`Atom`].
+    /// ```
+    /// # use zplane_diagram::Diagram;
+    /// // A hold, then G: the hold and the block make one atom, GhG(z); the
+    /// // sampled input is the atom R(z).
+    /// let d: Diagram = "period 0.1\ninput R\nsampler R* R\nhold Gh R*\nblock G Gh\noutput Y G".parse()?;
+    /// let red = d.reduce()?;
+    /// assert_eq!(red.atoms().iter().map(|a| a.name()).collect::<Vec<_>>(), ["GhG", "R"]);
+    /// assert_eq!(red.to_string(), "Y(z) = GhG(z)R(z)");
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
     #[must_use]
     pub fn name(&self) -> &str {
         &self.name

@@ -85,6 +85,18 @@ use crate::reduce::Context;
 /// `1e-11` relative at probe points (see [`Evaluation::cancelled`]). The
 /// common factors of the final function are decided by rounding-error
 /// bounds instead (see the module docs).
+///
+/// # Examples
+/// ```
+/// use zplane_diagram::CANCEL_TOL;
+/// // The test applied to a zero and a pole of an atom's product.
+/// let near = |zero: f64, pole: f64| {
+///     (zero - pole).abs() <= CANCEL_TOL.abs + CANCEL_TOL.rel * pole.abs().max(1.0)
+/// };
+/// assert!(near(0.5, 0.5 + 2e-8)); // within sqrt(eps): a candidate
+/// assert!(!near(0.5, 0.5 + 1e-6));
+/// assert!(near(-200.0, -200.0 + 1e-5)); // relative beyond |p| = 1
+/// ```
 pub const CANCEL_TOL: Tol = Tol { abs: 0.0, rel: 1e-7 };
 
 /// One zero-pole pair that the numeric evaluation cancelled in floating

@@ -455,7 +455,30 @@ impl Simulation {
     }
 }
 
-/// One output of a [`Simulation`].
+/// One output of a [`Simulation`]: its node, name and kind, the samples
+/// `y(kT)` and, when traced, the values between them.
+///
+/// # Examples
+/// ```
+/// use zplane_diagram::{simulate, Diagram, InputSignal, OutputKind, SimOptions};
+/// // A unit step through a zero-order hold into an integrator 1/s:
+/// // y(t) = t, so y(kT) = 0, 0.1, 0.2, 0.3 for T = 0.1.
+/// let mut b = Diagram::builder().period(0.1);
+/// let r = b.input("R");
+/// let rs = b.sampler("R*", r);
+/// let h = b.hold("ZOH", rs);
+/// let y = b.block_tf("G", "1/s".parse()?, h);
+/// b.output_continuous("Y", y);
+/// let d = b.build()?;
+/// let run = simulate(&d, &[InputSignal::step()], &SimOptions { steps: 3, substeps: 2, trace: false })?;
+/// let out = &run.outputs()[0];
+/// assert_eq!((out.name(), out.kind()), ("Y", OutputKind::Continuous));
+/// for (k, yk) in out.samples().iter().enumerate() {
+///     assert!((yk - 0.1 * k as f64).abs() < 1e-12);
+/// }
+/// assert!(out.trace().is_none()); // not asked for
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct SimOutput {
     id: NodeId,

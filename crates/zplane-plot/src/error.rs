@@ -3,6 +3,16 @@
 use std::fmt;
 
 /// What went wrong while drawing a figure.
+///
+/// # Examples
+/// ```
+/// use zplane_plot::{stem_svg, PlotError, PlotOptions, Series};
+/// let opts = PlotOptions::default();
+/// assert_eq!(stem_svg(&[], None, &opts), Err(PlotError::Empty { what: "series" }));
+/// let e = stem_svg(&[Series::new("y", vec![0.0, f64::NAN])], None, &opts).unwrap_err();
+/// assert_eq!(e, PlotError::BadValue { what: "series" });
+/// assert_eq!(e.to_string(), "the series holds a value that cannot be plotted");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum PlotError {

@@ -13,6 +13,19 @@ use crate::layout::{
 };
 
 /// Size and title of a figure.
+///
+/// # Examples
+/// ```
+/// use zplane_plot::{stem_svg, PlotOptions, Series};
+/// let opts = PlotOptions { width: 640, height: 400, title: Some("Step".into()) };
+/// let y = [Series::new("y", vec![0.0, 0.5, 0.75])];
+/// let svg = stem_svg(&y, None, &opts)?;
+/// assert!(svg.contains("width=\"640\"") && svg.contains("height=\"400\"") && svg.contains("Step"));
+/// // The default: 900 × 600 px, no title.
+/// let svg = stem_svg(&y, None, &PlotOptions::default())?;
+/// assert!(svg.contains("width=\"900\"") && !svg.contains("Step"));
+/// # Ok::<(), zplane_plot::PlotError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotOptions {
     /// Width in pixels.
@@ -30,6 +43,13 @@ impl Default for PlotOptions {
 }
 
 /// A named sequence for [`stem_svg`] and [`overlay_svg`].
+///
+/// # Examples
+/// ```
+/// use zplane_plot::Series;
+/// let s = Series { label: "u(k)".into(), y: vec![1.0; 5] };
+/// assert_eq!(s, Series::new("u(k)", vec![1.0; 5]));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
     /// The legend label.
@@ -40,6 +60,13 @@ pub struct Series {
 
 impl Series {
     /// A series with its legend label.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_plot::Series;
+    /// let s = Series::new("y(k) = 0.5^k", (0..4).map(|k| 0.5f64.powi(k)).collect());
+    /// assert_eq!((s.label.as_str(), s.y.as_slice()), ("y(k) = 0.5^k", &[1.0, 0.5, 0.25, 0.125][..]));
+    /// ```
     #[must_use]
     pub fn new(label: impl Into<String>, y: Vec<f64>) -> Self {
         Series { label: label.into(), y }
@@ -497,6 +524,18 @@ pub fn step_response_svg(
 /// # Errors
 /// [`PlotError::Empty`] for no samples, [`PlotError::BadValue`] for a
 /// non-finite sample.
+///
+/// # Examples
+/// ```
+/// use zplane_plot::{stem_svg, PlotOptions, Series};
+/// let u = Series::new("u(k)", vec![1.0; 6]);
+/// let y = Series::new("y(k)", (0..6).map(|k| 1.0 - 0.5f64.powi(k)).collect());
+/// let svg = stem_svg(&[u, y], Some(0.5), &PlotOptions::default())?;
+/// // Seconds on the time axis (T = 0.5 s), both series in the legend.
+/// assert!(svg.contains("t (s)") && svg.contains("u(k)") && svg.contains("y(k)"));
+/// assert!(svg.contains("class=\"samples data\""));
+/// # Ok::<(), zplane_plot::PlotError>(())
+/// ```
 pub fn stem_svg(
     series: &[Series],
     period: Option<f64>,

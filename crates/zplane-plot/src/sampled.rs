@@ -11,6 +11,13 @@ use crate::layout::{Entry, FONT, Swatch, end_group, group, legend, tick, with_le
 use crate::{PlotOptions, Series};
 
 /// A signal on its own time grid, for [`sampled_svg`].
+///
+/// # Examples
+/// ```
+/// use zplane_plot::Trace;
+/// let t = Trace { label: "y(t)".into(), t: vec![0.0, 0.5, 1.0], y: vec![0.0, 0.25, 1.0] };
+/// assert_eq!(t, Trace::new("y(t)", vec![0.0, 0.5, 1.0], vec![0.0, 0.25, 1.0]));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trace {
     /// The legend label.
@@ -23,6 +30,15 @@ pub struct Trace {
 
 impl Trace {
     /// A trace with its legend label.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_plot::Trace;
+    /// let t: Vec<f64> = (0..=10).map(|i| 0.1 * i as f64).collect();
+    /// let y: Vec<f64> = t.iter().map(|t| t * t).collect();
+    /// let tr = Trace::new("t^2", t, y);
+    /// assert_eq!((tr.label.as_str(), tr.t.len(), tr.y.len()), ("t^2", 11, 11));
+    /// ```
     #[must_use]
     pub fn new(label: impl Into<String>, t: Vec<f64>, y: Vec<f64>) -> Self {
         Trace { label: label.into(), t, y }

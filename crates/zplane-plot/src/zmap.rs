@@ -27,6 +27,19 @@ use crate::figures::with_svg;
 use crate::layout::{Entry, FONT, Swatch, end_group, group, legend, tick, with_legend_column};
 
 /// The complex plane a figure is drawn in.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_plot::{pole_zero_map_svg, Plane, PlotOptions};
+/// let p = [Complex64::new(-0.5, 1.0), Complex64::new(-0.5, -1.0)];
+/// let opts = PlotOptions::default();
+/// let w = pole_zero_map_svg(&p, &[], Plane::W, &opts)?;
+/// assert!(w.contains("Re w") && w.contains("imaginary axis"));
+/// let z = pole_zero_map_svg(&p, &[], Plane::Z, &opts)?;
+/// assert!(z.contains("Im z") && z.contains("unit circle"));
+/// # Ok::<(), zplane_plot::PlotError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Plane {
@@ -52,6 +65,14 @@ impl Plane {
 /// A marked point of a root locus with its label, for
 /// [`root_locus_marked_svg`]: a break point or a unit-circle crossing with
 /// its gain.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_plot::GainMark;
+/// let m = GainMark { point: Complex64::new(-1.0, 0.0), label: "K = 2.736".into() };
+/// assert_eq!(m, GainMark::new(Complex64::new(-1.0, 0.0), "K = 2.736"));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct GainMark {
     /// The point.
@@ -62,6 +83,21 @@ pub struct GainMark {
 
 impl GainMark {
     /// A mark with its label.
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_plot::{root_locus_marked_svg, GainMark, PlotOptions};
+    /// use zplane_tf::{analysis::rlocus::{trace, TraceOptions}, Tf, Z};
+    /// let l = Tf::<Z, f64>::parse("1/((z - 1)(z - 0.5))", Z::new(1.0)).unwrap();
+    /// let t = trace(&l, TraceOptions::default()).unwrap();
+    /// let p = [Complex64::new(1.0, 0.0), Complex64::new(0.5, 0.0)];
+    /// // Break-away midway between the poles, at K = 0.25 · 0.25 = 0.0625.
+    /// let mark = GainMark::new(Complex64::new(0.75, 0.0), "K = 0.0625");
+    /// let svg = root_locus_marked_svg(&t, &p, &[], &[mark], &PlotOptions::default())?;
+    /// assert!(svg.contains("K = 0.0625") && svg.contains("class=\"gain-mark data\""));
+    /// # Ok::<(), zplane_plot::PlotError>(())
+    /// ```
     #[must_use]
     pub fn new(point: Complex64, label: impl Into<String>) -> Self {
         GainMark { point, label: label.into() }
