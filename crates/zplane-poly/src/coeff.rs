@@ -264,6 +264,14 @@ pub trait Coeff:
 
 /// The functions of the expression language: `exp`, `sin`, `cos`, `ln`,
 /// `sqrt` (and `e^x` for `exp(x)`).
+///
+/// ```
+/// use zplane_poly::coeff::FUNCTIONS;
+/// use zplane_poly::{Coeff, Q};
+/// assert!(FUNCTIONS.contains(&"exp"));
+/// // Every name the parser accepts is one f64 evaluates.
+/// assert!(FUNCTIONS.iter().all(|n| f64::apply_function(n, &1.0).is_some()));
+/// ```
 pub const FUNCTIONS: [&str; 5] = ["exp", "sin", "cos", "ln", "sqrt"];
 
 /// A coefficient field: a [`Coeff`] with division by non-zero elements.
@@ -280,6 +288,13 @@ pub trait FieldCoeff: Coeff + Div<Output = Self> {
 }
 
 /// A coefficient that evaluates to a complex number.
+///
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::{Q, ToComplex};
+/// assert_eq!(Q::new(1.into(), 4.into()).to_complex(), Complex64::new(0.25, 0.0));
+/// assert_eq!(Complex64::new(1.0, -2.0).to_complex(), Complex64::new(1.0, -2.0));
+/// ```
 pub trait ToComplex: Coeff {
     /// The value as a complex number (lossy for exact kinds).
     fn to_complex(&self) -> Complex64;
@@ -306,6 +321,14 @@ pub trait ToComplex: Coeff {
 }
 
 /// A coefficient whose sign may be decidable.
+///
+/// ```
+/// use std::cmp::Ordering;
+/// use zplane_poly::{MaybeSigned, Q};
+/// assert_eq!(Q::new((-1).into(), 3.into()).sign(), Some(Ordering::Less));
+/// assert_eq!(0.0f64.sign(), Some(Ordering::Equal));
+/// assert_eq!(f64::NAN.sign(), None);
+/// ```
 pub trait MaybeSigned: Coeff {
     /// `Some(ordering against zero)` where the sign is known; `None` where it
     /// cannot be decided (a symbolic non-constant value, or NaN).
@@ -313,6 +336,17 @@ pub trait MaybeSigned: Coeff {
 }
 
 /// A coefficient with a real magnitude, for tolerance-explicit decisions.
+///
+/// ```
+/// use num_complex::Complex64;
+/// use zplane_poly::{Approx, Q, Tol};
+/// // |3 + 4j| = 5.
+/// assert_eq!(Complex64::new(3.0, 4.0).magnitude(), 5.0);
+/// // 1e-20 is zero within 1000 ε of a unit scale; an exact 1e-20 is not.
+/// assert!(1e-20f64.is_zero_within(Tol::default(), 1.0));
+/// let tiny = Q::new(1.into(), zplane_poly::BigInt::from(10).pow(20));
+/// assert!(!tiny.is_zero_within(Tol::default(), 1.0));
+/// ```
 pub trait Approx: Coeff {
     /// The magnitude `|a|` as `f64`.
     fn magnitude(&self) -> f64;
@@ -347,16 +381,37 @@ pub struct Tol {
 
 impl Tol {
     /// `n` times machine epsilon, for both the absolute and the relative part.
+    ///
+    /// ```
+    /// use zplane_poly::Tol;
+    /// let t = Tol::eps_times(2.0);
+    /// assert_eq!((t.abs, t.rel), (2.0 * f64::EPSILON, 2.0 * f64::EPSILON));
+    /// ```
     #[must_use]
     pub fn eps_times(n: f64) -> Self {
         Tol { abs: n * f64::EPSILON, rel: n * f64::EPSILON }
     }
     /// A purely relative tolerance.
+    ///
+    /// ```
+    /// use zplane_poly::{Approx, Tol};
+    /// let t = Tol::rel(1e-6);
+    /// assert_eq!(t.abs, 0.0);
+    /// // 1e-7 against a scale of 1 is zero; against a scale of 0.01 it is not.
+    /// assert!(1e-7f64.is_zero_within(t, 1.0));
+    /// assert!(!1e-7f64.is_zero_within(t, 0.01));
+    /// ```
     #[must_use]
     pub fn rel(rel: f64) -> Self {
         Tol { abs: 0.0, rel }
     }
     /// Exact zero only.
+    ///
+    /// ```
+    /// use zplane_poly::{Approx, Tol};
+    /// assert!(0.0f64.is_zero_within(Tol::exact(), 1.0));
+    /// assert!(!f64::MIN_POSITIVE.is_zero_within(Tol::exact(), 1.0));
+    /// ```
     #[must_use]
     pub fn exact() -> Self {
         Tol { abs: 0.0, rel: 0.0 }
@@ -389,11 +444,27 @@ impl Coeff for f64 {
     fn from_q(q: &Q) -> Self {
         q_to_f64(q)
     }
+    /// Through the one number formatter, as in a polynomial:
+    /// [`format_real`](crate::expr::format_real) with the formatter's
+    /// precision as decimal places, scientific below `1e-4` and from `1e16`.
+    ///
+    /// ```
+    /// use zplane_poly::Coeff;
+    /// struct Plain(f64);
+    /// impl std::fmt::Display for Plain {
+    ///     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+    ///         self.0.fmt_plain(f)
+    ///     }
+    /// }
+    /// assert_eq!(Plain(-2.4).to_string(), "-2.4");
+    /// assert_eq!(Plain(1e-7).to_string(), "1e-7");
+    /// assert_eq!(format!("{:.3}", Plain(2.0f64.sqrt())), "1.414");
+    /// ```
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt_f64(*self, f)
+        crate::fmt::write_tree(&self.to_expr(), f, false)
     }
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt_f64_latex(*self, f)
+        crate::fmt::write_tree(&self.to_expr(), f, true)
     }
     fn to_expr(&self) -> Expr {
         Expr::real(*self)
@@ -451,29 +522,13 @@ impl Coeff for Complex64 {
     fn from_q(q: &Q) -> Self {
         Complex64::new(q_to_f64(q), 0.0)
     }
+    /// Through the one number formatter, as in a polynomial (`0.2 + 0.4j`,
+    /// `-0.5j`; see the `f64` implementation).
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.im == 0.0 {
-            return fmt_f64(self.re, f);
-        }
-        if self.re == 0.0 {
-            fmt_f64(self.im, f)?;
-            return f.write_str("j");
-        }
-        f.write_str("(")?;
-        fmt_f64(self.re, f)?;
-        f.write_str(if self.im < 0.0 { " - " } else { " + " })?;
-        fmt_f64(self.im.abs(), f)?;
-        f.write_str("j)")
+        crate::fmt::write_tree(&self.to_expr(), f, false)
     }
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.im == 0.0 {
-            return fmt_f64_latex(self.re, f);
-        }
-        f.write_str("(")?;
-        fmt_f64_latex(self.re, f)?;
-        f.write_str(if self.im < 0.0 { " - " } else { " + " })?;
-        fmt_f64_latex(self.im.abs(), f)?;
-        f.write_str("j)")
+        crate::fmt::write_tree(&self.to_expr(), f, true)
     }
     fn is_negative_display(&self) -> bool {
         (self.im == 0.0 && self.re < 0.0) || (self.re == 0.0 && self.im < 0.0)
@@ -539,26 +594,13 @@ impl Coeff for Q {
     fn from_q(q: &Q) -> Self {
         q.clone()
     }
+    /// Exactly (`0.368`, `171/395`, `\frac{171}{395}`), or rounded to
+    /// the formatter's precision, through the one number formatter.
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match f.precision() {
-            // A requested precision turns the exact value into a rounded decimal.
-            Some(p) => write!(f, "{:.*}", p, q_to_f64(self)),
-            None => f.write_str(&q_to_string(self)),
-        }
+        crate::fmt::write_tree(&self.to_expr(), f, false)
     }
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if let Some(p) = f.precision() {
-            return fmt_f64_latex_prec(q_to_f64(self), p, f);
-        }
-        if let Some(d) = q_to_decimal(self) {
-            return f.write_str(&d);
-        }
-        let (n, d) = (self.numer(), self.denom());
-        if n.is_negative() {
-            write!(f, "-\\frac{{{}}}{{{}}}", -n, d)
-        } else {
-            write!(f, "\\frac{{{n}}}{{{d}}}")
-        }
+        crate::fmt::write_tree(&self.to_expr(), f, true)
     }
     fn is_negative_display(&self) -> bool {
         self.is_negative()
@@ -765,32 +807,4 @@ pub fn q_to_decimal(q: &Q) -> Option<String> {
 #[must_use]
 pub fn q_to_string(q: &Q) -> String {
     q_to_decimal(q).unwrap_or_else(|| format!("{}/{}", q.numer(), q.denom()))
-}
-
-/// Shortest round-trip form, or fixed precision when the formatter asks.
-fn fmt_f64(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    match f.precision() {
-        Some(p) => write!(f, "{x:.p$}"),
-        None => write!(f, "{x}"),
-    }
-}
-
-fn fmt_f64_latex(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    match f.precision() {
-        Some(p) => fmt_f64_latex_prec(x, p, f),
-        None => {
-            let s = format!("{x:e}");
-            let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-            let e: i32 = e.parse().unwrap_or(0);
-            if (-4..=15).contains(&e) {
-                write!(f, "{x}")
-            } else {
-                write!(f, "{m} \\times 10^{{{e}}}")
-            }
-        }
-    }
-}
-
-fn fmt_f64_latex_prec(x: f64, p: usize, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    write!(f, "{x:.p$}")
 }

@@ -63,6 +63,18 @@ use std::fmt;
 pub use number::{Digits, NumFormat, Number, RealText, SciStyle, format_real};
 pub use symbol::{symbol_latex, symbol_mathml};
 
+/// `s` escaped for XML text and attribute values (`&`, `<`, `>`, `"`), as
+/// the MathML renderer writes names and words; for pages that embed the
+/// MathML.
+///
+/// ```
+/// assert_eq!(zplane_poly::expr::escape_xml("a < b & \"c\""), "a &lt; b &amp; &quot;c&quot;");
+/// ```
+#[must_use]
+pub fn escape_xml(s: &str) -> String {
+    render::escape(s)
+}
+
 use crate::coeff::Q;
 
 /// A node of the presentation tree.
@@ -103,9 +115,21 @@ pub enum Expr {
     /// A relation chain `a = b ≈ c`: the first side, then each relation
     /// with its right-hand side. It binds loosest of all.
     Relation(Box<Expr>, Vec<(Rel, Expr)>),
-    /// A function named like a symbol applied to arguments, a signal or a
-    /// transform: `I_a(z)`, `e_a(k - 1)`, `G_dr(z)` (`G_{dr}(z)` in LaTeX).
-    Apply(String, Vec<Expr>),
+    /// A function applied to arguments, a signal or a transform: `I_a(z)`,
+    /// `e_a(k - 1)`, `G_dr(z)` (`G_{dr}(z)` in LaTeX). The name is itself
+    /// an expression: a symbol, a signal named in free text, or a ratio
+    /// (`(I_a/E_a)(e^{jωT})`).
+    Apply(Box<Expr>, Vec<Expr>),
+    /// A base with a subscript, a superscript or both, each an expression:
+    /// `[e^{AT}]_11`, `|x|_max`, `∫_0^T`.
+    Script {
+        /// What carries the scripts.
+        base: Box<Expr>,
+        /// The subscript.
+        sub: Option<Box<Expr>>,
+        /// The superscript.
+        sup: Option<Box<Expr>>,
+    },
     /// An explicit product `a · b`: the seeds' `\frac{K}{B_1} \cdot
     /// \frac{z - A_1}{z - 1}`, or a number after another factor (`2π · 100`).
     Dot(Vec<Expr>),
@@ -222,6 +246,9 @@ pub enum Fence {
     Bracket,
     /// `| … |`, the absolute value.
     Bars,
+    /// `… |`, a value taken at a point (`G(z)|_{z = …}` with
+    /// [`Expr::script`]): LaTeX `\left. … \right|`.
+    Evaluated,
 }
 
 /// The accents of [`Expr::Accent`].
@@ -245,36 +272,83 @@ pub enum Accent {
 
 impl Expr {
     /// An exact rational.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// // 46/125 is the finite decimal 0.368; 171/395 is not a finite decimal.
+    /// assert_eq!(Expr::exact(Q::new(46.into(), 125.into())).text(&f), "0.368");
+    /// assert_eq!(Expr::exact(Q::new(171.into(), 395.into())).latex(&f), "\\frac{171}{395}");
+    /// ```
     #[must_use]
     pub fn exact(q: Q) -> Expr {
         Expr::Number(Number::Exact(q))
     }
 
     /// A float.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // Shortest round-trip digits by default, or the format's digits.
+    /// assert_eq!(Expr::real(0.1 + 0.2).text(&NumFormat::default()), "0.30000000000000004");
+    /// assert_eq!(Expr::real(7.316798779e-05).text(&NumFormat::significant(5)), "7.3168e-05");
+    /// ```
     #[must_use]
     pub fn real(x: f64) -> Expr {
         Expr::Number(Number::Real(x))
     }
 
     /// An integer.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// assert_eq!(Expr::int(-3), Expr::exact(Q::from_integer((-3).into())));
+    /// assert_eq!(Expr::int(-3).text(&NumFormat::default()), "-3");
+    /// ```
     #[must_use]
     pub fn int(n: i64) -> Expr {
         Expr::exact(Q::from_integer(n.into()))
     }
 
     /// A name (`z`, `K_T`, `omega_n`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::symbol("K_T").text(&f), "K_T");
+    /// assert_eq!(Expr::symbol("K_T").latex(&f), "K_{T}");
+    /// assert_eq!(Expr::symbol("omega_n").latex(&f), "\\omega_{n}");
+    /// ```
     #[must_use]
     pub fn symbol(name: &str) -> Expr {
         Expr::Symbol(name.to_string())
     }
 
     /// `name(arg)`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let e = Expr::call("exp", Expr::product(vec![Expr::int(-1), Expr::symbol("a"), Expr::symbol("T")]));
+    /// assert_eq!(e.text(&NumFormat::default()), "exp(-a T)");
+    /// ```
     #[must_use]
     pub fn call(name: &str, arg: Expr) -> Expr {
         Expr::Call(name.to_string(), Box::new(arg))
     }
 
     /// The sum of `terms`: no term is `0`, one term stands alone, none is `0`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = Expr::symbol("z");
+    /// let f = NumFormat::default();
+    /// // Zero terms go; a negative term is subtracted.
+    /// assert_eq!(Expr::sum(vec![z.clone(), Expr::int(0), Expr::int(-1)]).text(&f), "z - 1");
+    /// assert_eq!(Expr::sum(vec![z.clone()]), z);
+    /// assert!(Expr::sum(vec![]).is_zero());
+    /// ```
     #[must_use]
     pub fn sum(terms: Vec<Expr>) -> Expr {
         let mut t: Vec<Expr> = terms.into_iter().filter(|e| !e.is_zero()).collect();
@@ -288,6 +362,15 @@ impl Expr {
     /// The product of `factors`: factors `1` are dropped (a leading `-1`
     /// becomes a negation), nested products are flattened, a zero factor
     /// gives `0`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// let k = Expr::symbol("K");
+    /// assert_eq!(Expr::product(vec![Expr::int(-1), k.clone()]).text(&f), "-K");
+    /// assert_eq!(Expr::product(vec![Expr::int(2), Expr::int(1), Expr::symbol("z")]).text(&f), "2z");
+    /// assert!(Expr::product(vec![k, Expr::int(0)]).is_zero());
+    /// ```
     #[must_use]
     pub fn product(factors: Vec<Expr>) -> Expr {
         let mut out = Vec::new();
@@ -310,6 +393,15 @@ impl Expr {
     }
 
     /// `num/den`; a denominator `1` gives the numerator.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = Expr::symbol("z");
+    /// assert_eq!(Expr::frac(z.clone(), Expr::int(1)), z);
+    /// let g = Expr::frac(Expr::int(1), Expr::sum(vec![z, Expr::int(-1)]));
+    /// assert_eq!(g.text(&NumFormat::default()), "1/(z - 1)");
+    /// assert_eq!(g.latex(&NumFormat::default()), "\\frac{1}{z - 1}");
+    /// ```
     #[must_use]
     pub fn frac(num: Expr, den: Expr) -> Expr {
         if matches!(&den, Expr::Number(n) if n.is_one()) {
@@ -319,6 +411,15 @@ impl Expr {
     }
 
     /// `base^k`; `k = 1` gives the base, `k = 0` gives `1`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = || Expr::symbol("z");
+    /// assert!(Expr::pow(z(), 0).is_one());
+    /// assert_eq!(Expr::pow(z(), 1), z());
+    /// assert_eq!(Expr::pow(z(), -2).text(&NumFormat::default()), "z^-2");
+    /// assert_eq!(Expr::pow(z(), -2).latex(&NumFormat::default()), "z^{-2}");
+    /// ```
     #[must_use]
     pub fn pow(base: Expr, k: i64) -> Expr {
         match k {
@@ -371,7 +472,101 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn apply(name: &str, args: Vec<Expr>) -> Expr {
-        Expr::Apply(name.to_string(), args)
+        Expr::Apply(Box::new(Expr::symbol(name)), args)
+    }
+
+    /// `name(args…)` with any expression as the name: a signal named in
+    /// free text, or a ratio evaluated at a point.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // (I_a/E_a)(e^{jωT}), the frequency response of I_a/E_a.
+    /// let g = Expr::frac(Expr::symbol("I_a"), Expr::symbol("E_a"));
+    /// let jwt = Expr::product(vec![Expr::symbol("j"), Expr::symbol("omega"), Expr::symbol("T")]);
+    /// let e = Expr::apply_expr(g, vec![Expr::call("exp", jwt)]);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "(I_a/E_a)(exp(j omega T))");
+    /// assert_eq!(e.latex(&f), "\\frac{I_{a}}{E_{a}}(e^{j \\omega T})");
+    /// ```
+    #[must_use]
+    pub fn apply_expr(name: Expr, args: Vec<Expr>) -> Expr {
+        Expr::Apply(Box::new(name), args)
+    }
+
+    /// `base` with a subscript and a superscript (either may be absent;
+    /// with neither it is `base`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, Fence, NumFormat};
+    /// // [e^{A T}]_11, the entry of a matrix exponential.
+    /// let at = Expr::product(vec![Expr::symbol("A"), Expr::symbol("T")]);
+    /// let e = Expr::script(Expr::fenced(Fence::Bracket, Expr::call("exp", at)), Some(Expr::int(11)), None);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "[exp(A T)]_11");
+    /// assert_eq!(e.latex(&f), "[e^{A T}]_{11}");
+    /// assert_eq!(
+    ///     Expr::script(Expr::symbol("x"), None, Some(Expr::symbol("c"))).mathml(&f),
+    ///     "<msup><mi>x</mi><mi>c</mi></msup>"
+    /// );
+    /// ```
+    #[must_use]
+    pub fn script(base: Expr, sub: Option<Expr>, sup: Option<Expr>) -> Expr {
+        if sub.is_none() && sup.is_none() {
+            return base;
+        }
+        Expr::Script { base: Box::new(base), sub: sub.map(Box::new), sup: sup.map(Box::new) }
+    }
+
+    /// The tree with every [`Expr::Symbol`] for which `f` gives a
+    /// replacement replaced (names inside applied functions and accents
+    /// included): a presentation rename such as `Ah_1` → `Â_1`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Accent, Expr, NumFormat};
+    /// let e = Expr::sum(vec![Expr::symbol("z"), Expr::symbol("Ah_1").negate()]);
+    /// let e = e.map_symbols(&mut |s| (s == "Ah_1").then(|| Expr::accent(Accent::Hat, Expr::symbol("A_1"))));
+    /// assert_eq!(e.latex(&NumFormat::default()), "z - \\hat{A}_{1}");
+    /// ```
+    #[must_use]
+    pub fn map_symbols(self, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Expr {
+        fn all(v: Vec<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Vec<Expr> {
+            v.into_iter().map(|e| e.map_symbols(f)).collect()
+        }
+        fn one(e: Box<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Box<Expr> {
+            Box::new(e.map_symbols(f))
+        }
+        match self {
+            Expr::Symbol(s) => f(&s).unwrap_or(Expr::Symbol(s)),
+            Expr::Call(n, a) => Expr::Call(n, one(a, f)),
+            Expr::Neg(a) => Expr::Neg(one(a, f)),
+            Expr::Sum(v) => Expr::Sum(all(v, f)),
+            Expr::Product(v) => Expr::Product(all(v, f)),
+            Expr::Frac(a, b) => {
+                let a = one(a, f);
+                Expr::Frac(a, one(b, f))
+            }
+            Expr::Pow(a, k) => Expr::Pow(one(a, f), k),
+            Expr::Relation(a, rest) => {
+                let a = one(a, f);
+                Expr::Relation(a, rest.into_iter().map(|(r, e)| (r, e.map_symbols(f))).collect())
+            }
+            Expr::Apply(n, v) => {
+                let n = one(n, f);
+                Expr::Apply(n, all(v, f))
+            }
+            Expr::Script { base, sub, sup } => {
+                let base = one(base, f);
+                let sub = sub.map(|e| one(e, f));
+                Expr::Script { base, sub, sup: sup.map(|e| one(e, f)) }
+            }
+            Expr::Dot(v) => Expr::Dot(all(v, f)),
+            Expr::Fenced(k, a) => Expr::Fenced(k, one(a, f)),
+            Expr::List(v) => Expr::List(all(v, f)),
+            Expr::Accent(k, a) => Expr::Accent(k, one(a, f)),
+            Expr::Unit(a, u) => Expr::Unit(one(a, f), u),
+            Expr::Labelled(l, a) => Expr::Labelled(l, one(a, f)),
+            e @ (Expr::Number(_) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
+        }
     }
 
     /// `value unit`.
@@ -423,6 +618,12 @@ impl Expr {
     }
 
     /// Whether this is the number zero.
+    ///
+    /// ```
+    /// use zplane_poly::expr::Expr;
+    /// assert!(Expr::real(0.0).is_zero() && Expr::int(0).is_zero());
+    /// assert!(!Expr::symbol("x").is_zero() && !Expr::real(1e-300).is_zero());
+    /// ```
     #[must_use]
     pub fn is_zero(&self) -> bool {
         match self {
@@ -433,6 +634,12 @@ impl Expr {
     }
 
     /// Whether this is the number one.
+    ///
+    /// ```
+    /// use zplane_poly::expr::Expr;
+    /// assert!(Expr::real(1.0).is_one() && Expr::int(1).is_one());
+    /// assert!(!Expr::real(1.0 + f64::EPSILON).is_one() && !Expr::symbol("one").is_one());
+    /// ```
     #[must_use]
     pub fn is_one(&self) -> bool {
         matches!(self, Expr::Number(n) if n.is_one())
@@ -440,6 +647,15 @@ impl Expr {
 
     /// The negation, simplified: a number changes sign, `-(-x)` is `x`, a
     /// product negates its first factor, a fraction its numerator.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let x = Expr::symbol("x");
+    /// assert_eq!(Expr::int(3).negate(), Expr::int(-3));
+    /// assert_eq!(x.clone().negate().negate(), x);
+    /// let e = Expr::product(vec![Expr::int(2), Expr::symbol("z")]).negate();
+    /// assert_eq!(e.text(&NumFormat::default()), "-2z");
+    /// ```
     #[must_use]
     pub fn negate(self) -> Expr {
         match self.split_neg() {
@@ -458,6 +674,14 @@ impl Expr {
 
     /// The magnitude when the node prints with a leading minus: a negative
     /// number, a negation, a product or fraction that starts with one.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// assert_eq!(Expr::int(-2).split_neg(), Some(Expr::int(2)));
+    /// assert_eq!(Expr::symbol("x").split_neg(), None);
+    /// let m = Expr::product(vec![Expr::int(-2), Expr::symbol("z")]).split_neg().unwrap();
+    /// assert_eq!(m.text(&NumFormat::default()), "2z");
+    /// ```
     #[must_use]
     pub fn split_neg(&self) -> Option<Expr> {
         match self {
@@ -479,6 +703,13 @@ impl Expr {
     }
 
     /// Plain text in the expression language (see the module docs).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let z = Expr::symbol("z");
+    /// let e = Expr::sum(vec![Expr::product(vec![Expr::real(2.4), Expr::pow(z, 2)]), Expr::real(-1.0)]);
+    /// assert_eq!(e.text(&NumFormat::default()), "2.4z^2 - 1");
+    /// ```
     #[must_use]
     pub fn text(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: false })
@@ -487,12 +718,34 @@ impl Expr {
     /// Plain text with fractions written `a / b`, spaced, unless the
     /// denominator is a number: the form of rational functions of parameters
     /// (`K_T T^2 / (2 J_m)`, `(K + 1)/3`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let s = Expr::symbol;
+    /// let e = Expr::frac(
+    ///     Expr::product(vec![s("K_T"), Expr::pow(s("T"), 2)]),
+    ///     Expr::product(vec![Expr::int(2), s("J_m")]),
+    /// );
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text_spaced(&f), "K_T T^2 / (2 J_m)");
+    /// assert_eq!(e.text(&f), "K_T T^2/(2 J_m)");
+    /// ```
     #[must_use]
     pub fn text_spaced(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: true })
     }
 
     /// LaTeX (`\frac{..}{..}`, `z^{-1}`, `K_{T}`, `\left(..\right)`).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let s = Expr::symbol;
+    /// let e = Expr::frac(
+    ///     Expr::product(vec![s("K_T"), Expr::pow(s("T"), 2)]),
+    ///     Expr::product(vec![Expr::int(2), s("J_m")]),
+    /// );
+    /// assert_eq!(e.latex(&NumFormat::default()), "\\frac{K_{T} T^{2}}{2 J_{m}}");
+    /// ```
     #[must_use]
     pub fn latex(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Latex)
@@ -500,6 +753,13 @@ impl Expr {
 
     /// Presentation MathML, the content of a `<math>` element (one `<mrow>`
     /// or a single token element).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::symbol("z").mathml(&f), "<mi>z</mi>");
+    /// assert_eq!(Expr::int(2).mathml(&f), "<mn>2</mn>");
+    /// ```
     #[must_use]
     pub fn mathml(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::MathMl)
