@@ -5,6 +5,20 @@ use std::fmt;
 use zplane_poly::{ParseError, PolyError};
 
 /// What went wrong in a transfer-function operation.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::{series, Tf, TfError, Z};
+/// use zplane_poly::Q;
+/// // Functions of different sample periods do not combine.
+/// let a = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.1))?;
+/// let b = Tf::<Z, Q>::parse("1/(z - 0.5)", Z::new(0.05))?;
+/// let e = series(&a, &b).unwrap_err();
+/// assert_eq!(e, TfError::SamplePeriodMismatch { left: 0.1, right: 0.05 });
+/// assert_eq!(e.to_string(), "sample periods differ: 0.1 s and 0.05 s");
+/// assert_eq!(Tf::<Z, Q>::zero(Z::new(0.1)).try_inv().unwrap_err(), TfError::ZeroInverse);
+/// # Ok::<(), TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum TfError {
@@ -83,7 +97,8 @@ pub enum TfError {
     },
     /// A numerator or denominator above the degree limit the caller set.
     DegreeLimit {
-        /// `"numerator"`, `"denominator"` or `"polynomial"`.
+        /// `"numerator"`, `"denominator"` or `"polynomial"`; `"order"` (the
+        /// larger degree) for [`crate::any::AnyTf::MARGINS_MAX_ORDER`].
         part: &'static str,
         /// The degree found.
         degree: usize,
@@ -92,6 +107,12 @@ pub enum TfError {
     },
     /// A sample period was given for a function of `s`.
     PeriodOnS,
+    /// A floating-point sample of a response overflowed `f64` (the
+    /// response grows without bound), at this index.
+    SeriesOverflow {
+        /// The index `k` of the first sample `y(k)` that overflowed.
+        index: usize,
+    },
     /// A conversion between the planes (`c2d`, `d2c`) refused its input.
     Conversion(Box<crate::c2d::C2dError>),
 }
@@ -143,9 +164,17 @@ impl fmt::Display for TfError {
             TfError::WrongDomain { expected, found } => {
                 write!(f, "expected a function of {expected}, found one of {found}")
             }
+            TfError::DegreeLimit { part: "order", degree, limit } => write!(
+                f,
+                "the order {degree} is above the margin order limit of {limit}; expected order at most {limit}"
+            ),
             TfError::DegreeLimit { part, degree, limit } => write!(
                 f,
                 "the {part} has degree {degree}, above the degree limit of {limit}; expected degree at most {limit}"
+            ),
+            TfError::SeriesOverflow { index } => write!(
+                f,
+                "y({index}) overflows the floating-point range (the response grows without bound)"
             ),
             TfError::PeriodOnS => f.write_str(
                 "a sample period was given for an s-domain function; a sample period belongs to z or w",

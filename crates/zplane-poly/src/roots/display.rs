@@ -3,25 +3,27 @@
 use std::fmt;
 
 use super::{C64, Root};
+use crate::expr::{Digits, NumFormat, SciStyle, format_real};
 
-/// Writes one real number with six significant digits (or the formatter's
-/// precision), without trailing zeros.
+/// The number format of a root: six significant digits without trailing
+/// zeros, fixed point for `1e-5 <= |x| < 1e16` and `1.23457e-7` outside;
+/// with the formatter's precision, that many decimal places.
+fn root_format(f: &fmt::Formatter<'_>) -> NumFormat {
+    match f.precision() {
+        Some(p) => NumFormat::decimals(p),
+        None => NumFormat {
+            digits: Some(Digits::Significant(6)),
+            sci: SciStyle::Short,
+            fixed: (-5, 16),
+            trim_mantissa: false,
+        },
+    }
+}
+
+/// Writes one real number of a root or a partial fraction through the one
+/// number formatter ([`format_real`] under [`root_format`]).
 pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    if let Some(p) = f.precision() {
-        return write!(f, "{x:.p$}");
-    }
-    if x == 0.0 {
-        return f.write_str("0");
-    }
-    let mag = x.abs().log10().floor() as i32;
-    if !(-5..=15).contains(&mag) {
-        return write!(f, "{x:.5e}");
-    }
-    let decimals = (5 - mag).max(0) as usize;
-    let s = format!("{x:.decimals$}");
-    let s =
-        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
-    f.write_str(if s == "-0" { "0" } else { &s })
+    f.write_str(&format_real(x, &root_format(f)).text(SciStyle::Short))
 }
 
 pub(super) fn fmt_complex(z: C64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -52,6 +54,16 @@ impl fmt::Display for Root {
 
 /// A display adapter for a list of roots that writes conjugate pairs once as
 /// `a ± bj`; see [`display_roots`].
+///
+/// ```
+/// use zplane_poly::roots::display_roots;
+/// use zplane_poly::{Poly, Q};
+/// // (z - 2)(z^2 - 0.4z + 0.2): 2 and 0.2 ± 0.4j; to two places, 2 prints as 2.
+/// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let r = d.roots().unwrap();
+/// assert_eq!(display_roots(&r).to_string(), "2, 0.2 ± 0.4j");
+/// assert_eq!(format!("{:.2}", display_roots(&r)), "2, 0.20 ± 0.40j");
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct RootsDisplay<'a>(&'a [Root]);
 
