@@ -766,6 +766,22 @@ impl super::Exam {
     }
 }
 
+/// `G_dr(z) = 1 = C(z) NSD(z)/(1 + C(z) NSD(z)) ⇒ 1 + C(z) NSD(z) = C(z) NSD(z) ⇒ 1 = 0`.
+fn one_step_argument() -> Expr {
+    use crate::prose::m::{eq, frac, n, of_z, pr, rel};
+    let open = || pr(vec![of_z("C"), of_z("NSD")]);
+    let chain = eq(eq(of_z("G_dr"), n(1)), frac(open(), plus_one_first(open())));
+    let chain = rel(chain, Rel::Implies, plus_one_first(open()));
+    let chain = rel(chain, Rel::Eq, open());
+    let chain = rel(chain, Rel::Implies, n(1));
+    rel(chain, Rel::Eq, n(0))
+}
+
+/// `1 + x`.
+fn plus_one_first(x: Expr) -> Expr {
+    Expr::sum(vec![Expr::int(1), x])
+}
+
 #[cfg(test)]
 mod tests {
     use std::collections::HashMap;
@@ -807,20 +823,4 @@ mod tests {
             }
         }
     }
-}
-
-/// `G_dr(z) = 1 = C(z) NSD(z)/(1 + C(z) NSD(z)) ⇒ 1 + C(z) NSD(z) = C(z) NSD(z) ⇒ 1 = 0`.
-fn one_step_argument() -> Expr {
-    use crate::prose::m::{eq, frac, n, of_z, pr, rel};
-    let open = || pr(vec![of_z("C"), of_z("NSD")]);
-    let chain = eq(eq(of_z("G_dr"), n(1)), frac(open(), plus_one_first(open())));
-    let chain = rel(chain, Rel::Implies, plus_one_first(open()));
-    let chain = rel(chain, Rel::Eq, open());
-    let chain = rel(chain, Rel::Implies, n(1));
-    rel(chain, Rel::Eq, n(0))
-}
-
-/// `1 + x`.
-fn plus_one_first(x: Expr) -> Expr {
-    Expr::sum(vec![Expr::int(1), x])
 }

@@ -896,6 +896,16 @@ pub(crate) fn ascii(signal: &str) -> &'static str {
     }
 }
 
+/// `sqrt(1 - ζ^2)`.
+fn root() -> Expr {
+    call("sqrt", one_minus(pow(s("zeta"), 2)))
+}
+
+/// `ω_n^2`.
+fn wn2() -> Expr {
+    pow(s("omega_n"), 2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -917,14 +927,4 @@ mod tests {
             assert!((v - x).abs() <= 1e-12 * x.abs(), "{v} vs {x}");
         }
     }
-}
-
-/// `sqrt(1 - ζ^2)`.
-fn root() -> Expr {
-    call("sqrt", one_minus(pow(s("zeta"), 2)))
-}
-
-/// `ω_n^2`.
-fn wn2() -> Expr {
-    pow(s("omega_n"), 2)
 }

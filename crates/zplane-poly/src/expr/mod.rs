@@ -458,39 +458,39 @@ impl Expr {
         fn all(v: Vec<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Vec<Expr> {
             v.into_iter().map(|e| e.map_symbols(f)).collect()
         }
-        fn one(e: Box<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Box<Expr> {
+        fn one(e: Expr, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Box<Expr> {
             Box::new(e.map_symbols(f))
         }
         match self {
             Expr::Symbol(s) => f(&s).unwrap_or(Expr::Symbol(s)),
-            Expr::Call(n, a) => Expr::Call(n, one(a, f)),
-            Expr::Neg(a) => Expr::Neg(one(a, f)),
+            Expr::Call(n, a) => Expr::Call(n, one(*a, f)),
+            Expr::Neg(a) => Expr::Neg(one(*a, f)),
             Expr::Sum(v) => Expr::Sum(all(v, f)),
             Expr::Product(v) => Expr::Product(all(v, f)),
             Expr::Frac(a, b) => {
-                let a = one(a, f);
-                Expr::Frac(a, one(b, f))
+                let a = one(*a, f);
+                Expr::Frac(a, one(*b, f))
             }
-            Expr::Pow(a, k) => Expr::Pow(one(a, f), k),
+            Expr::Pow(a, k) => Expr::Pow(one(*a, f), k),
             Expr::Relation(a, rest) => {
-                let a = one(a, f);
+                let a = one(*a, f);
                 Expr::Relation(a, rest.into_iter().map(|(r, e)| (r, e.map_symbols(f))).collect())
             }
             Expr::Apply(n, v) => {
-                let n = one(n, f);
+                let n = one(*n, f);
                 Expr::Apply(n, all(v, f))
             }
             Expr::Script { base, sub, sup } => {
-                let base = one(base, f);
-                let sub = sub.map(|e| one(e, f));
-                Expr::Script { base, sub, sup: sup.map(|e| one(e, f)) }
+                let base = one(*base, f);
+                let sub = sub.map(|e| one(*e, f));
+                Expr::Script { base, sub, sup: sup.map(|e| one(*e, f)) }
             }
             Expr::Dot(v) => Expr::Dot(all(v, f)),
-            Expr::Fenced(k, a) => Expr::Fenced(k, one(a, f)),
+            Expr::Fenced(k, a) => Expr::Fenced(k, one(*a, f)),
             Expr::List(v) => Expr::List(all(v, f)),
-            Expr::Accent(k, a) => Expr::Accent(k, one(a, f)),
-            Expr::Unit(a, u) => Expr::Unit(one(a, f), u),
-            Expr::Labelled(l, a) => Expr::Labelled(l, one(a, f)),
+            Expr::Accent(k, a) => Expr::Accent(k, one(*a, f)),
+            Expr::Unit(a, u) => Expr::Unit(one(*a, f), u),
+            Expr::Labelled(l, a) => Expr::Labelled(l, one(*a, f)),
             e @ (Expr::Number(_) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
         }
     }
