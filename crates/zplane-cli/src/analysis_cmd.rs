@@ -12,10 +12,10 @@ use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
 use zplane::poly::coeff::q_to_f64;
 use zplane::poly::{Complex64, Q};
+use zplane::tf::TfError;
 use zplane::tf::analysis::{
     BreakKind, FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
 };
-use zplane::tf::TfError;
 
 use crate::error::CliError;
 use crate::{Output, input, json, layout, num};
