@@ -145,6 +145,9 @@ pub enum ExprKind {
     /// A function of the language applied to an argument free of the
     /// domain variable (`exp(-a T)`; `e^x` is `exp(x)`).
     Call(String, Box<Expr>),
+    /// A signal of an equation ([`parse_equation`]) with its index: the
+    /// shift `j` of `y(k + j)`, or the order of a derivative.
+    Signal(String, i64),
 }
 
 /// What the parser accepts.
@@ -177,9 +180,72 @@ enum Tok {
     Caret,
     LParen,
     RParen,
+    Signal(String, i64),
+    Eq,
 }
 
-fn tokenize(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
+/// What a [`SignalSyntax`] read at a position.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Lexed {
+    /// A name of the expression language (a declared parameter, a function
+    /// such as `exp`, the `e` of `e^x`) ending at this byte.
+    Name(usize),
+    /// A signal with its index, ending at byte `end`.
+    Signal {
+        /// The signal's name (`y`, `θ`, `i_a`).
+        name: String,
+        /// The shift of `y(k + j)` or the order of a derivative.
+        index: i64,
+        /// Byte offset past the signal.
+        end: usize,
+    },
+}
+
+/// The signals of a language built on the expression language: the
+/// difference equations' `y(k-1)`, the differential equations' `y''` and
+/// `dy/dt`. [`parse_equation`] asks it first at every token that is not
+/// blank or a number; everything else (numbers, parameters, functions,
+/// operators, brackets, powers, implicit products, the limits and the
+/// error positions) is the expression language's.
+///
+/// # Examples
+/// Signals written `@name`, index 0:
+/// ```
+/// use zplane_poly::parse::{parse_equation, ExprKind, Lexed, SignalSyntax};
+/// use zplane_poly::ParseError;
+/// struct At;
+/// impl SignalSyntax for At {
+///     fn lex(&self, input: &str, at: usize, _: &[String]) -> Option<Result<Lexed, ParseError>> {
+///         let rest = input[at..].strip_prefix('@')?;
+///         let n = rest.find(|c: char| !c.is_alphanumeric()).unwrap_or(rest.len());
+///         Some(Ok(Lexed::Signal { name: rest[..n].to_string(), index: 0, end: at + 1 + n }))
+///     }
+///     fn atoms(&self) -> &str {
+///         "a number, a signal such as @y, or a bracket"
+///     }
+/// }
+/// let e = parse_equation("2 @y = @u", &[], &At).unwrap();
+/// assert!(matches!(e.rhs.kind, ExprKind::Signal(ref n, 0) if n == "u"));
+/// let err = parse_equation("2 @y = *", &[], &At).unwrap_err();
+/// assert_eq!(err.message, "expected a number, a signal such as @y, or a bracket, found '*'");
+/// ```
+pub trait SignalSyntax {
+    /// Reads the token at byte `at` of `input` (not blank, not the start
+    /// of a number): a signal, a name of the expression language, or
+    /// `None` to let the expression language read it; an error with its
+    /// span when the text there is a malformed signal. `params` are the
+    /// declared parameters.
+    fn lex(&self, input: &str, at: usize, params: &[String]) -> Option<Result<Lexed, ParseError>>;
+
+    /// The atoms of the language, for the message where one is expected
+    /// (`"a number, a signal such as y(k-1), or a bracket"`).
+    fn atoms(&self) -> &str;
+}
+
+fn tokenize(
+    input: &str,
+    signals: Option<(&dyn SignalSyntax, &[String])>,
+) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
     let bytes = input.as_bytes();
     let mut out = Vec::new();
     let mut i = 0;
@@ -195,6 +261,26 @@ fn tokenize(input: &str) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
             i += len;
             out.push((Tok::Num(q), start, i));
             continue;
+        }
+        if let Some((syntax, params)) = signals {
+            match syntax.lex(input, i, params).transpose()? {
+                Some(Lexed::Name(end)) if end > i && input.is_char_boundary(end) => {
+                    out.push((Tok::Ident(input[i..end].to_string()), start, end));
+                    i = end;
+                    continue;
+                }
+                Some(Lexed::Signal { name, index, end }) if end > i => {
+                    out.push((Tok::Signal(name, index), start, end));
+                    i = end;
+                    continue;
+                }
+                _ => {}
+            }
+            if ch == '=' {
+                i += 1;
+                out.push((Tok::Eq, start, i));
+                continue;
+            }
         }
         if ch.is_alphabetic() || ch == '_' {
             let mut j = i;
@@ -311,6 +397,11 @@ struct Parser<'a> {
     toks: Vec<(Tok, usize, usize)>,
     pos: usize,
     len: usize,
+    /// What lies past the last token: the end of input, or the `'='` of an
+    /// equation.
+    past_end: &'static str,
+    /// The signals of an equation ([`parse_equation`]), when there are any.
+    signals: Option<&'a dyn SignalSyntax>,
     opts: &'a ParseOptions,
     var: Option<(Var, usize)>,
     /// Current nesting of parentheses and prefix signs.
@@ -456,7 +547,7 @@ impl Parser<'_> {
     fn err_here(&self, msg: &str) -> ParseError {
         let (s, e) = self.here();
         let found = match self.toks.get(self.pos) {
-            None => "end of input".to_string(),
+            None => self.past_end.to_string(),
             Some((t, ..)) => describe(t).to_string(),
         };
         ParseError::new(s, e, format!("{msg}, found {found}"))
@@ -502,7 +593,10 @@ impl Parser<'_> {
             ));
         }
         self.work = self.work.saturating_add(work);
-        if self.work > MAX_EXPANSION_WORK {
+        // An equation's coefficients are bounded exactly by the caller as
+        // they are computed (nothing there is expanded in a variable), so
+        // only expressions are held to the estimate.
+        if self.signals.is_none() && self.work > MAX_EXPANSION_WORK {
             return Err(ParseError::new(
                 start,
                 end,
@@ -559,7 +653,7 @@ impl Parser<'_> {
                     self.pos += 1;
                     true
                 }
-                Some(Tok::Num(_) | Tok::Ident(_) | Tok::LParen) => false,
+                Some(Tok::Num(_) | Tok::Ident(_) | Tok::LParen | Tok::Signal(..)) => false,
                 _ => break,
             };
             let (rhs, rd) = self.factor()?;
@@ -761,7 +855,14 @@ impl Parser<'_> {
                 self.pos += 1;
                 Ok((inner, d))
             }
-            _ => Err(self.err_here("expected a number, a name or '('")),
+            Some(Tok::Signal(name, index)) => {
+                self.pos += 1;
+                Ok((Expr { kind: ExprKind::Signal(name, index), start, end }, Deg::constant(1)))
+            }
+            _ => {
+                let what = self.signals.map_or("a number, a name or '('", |s| s.atoms());
+                Err(self.err_here(&format!("expected {what}")))
+            }
         }
     }
 }
@@ -862,6 +963,8 @@ fn describe(t: &Tok) -> String {
         Tok::Caret => "'^'".into(),
         Tok::LParen => "'('".into(),
         Tok::RParen => "')'".into(),
+        Tok::Signal(n, _) => format!("the signal {n}"),
+        Tok::Eq => "'='".into(),
     }
 }
 
@@ -881,21 +984,105 @@ fn describe(t: &Tok) -> String {
 /// assert_eq!(e.start, 6);
 /// ```
 pub fn parse_expr(input: &str, opts: &ParseOptions) -> Result<Parsed, ParseError> {
-    let toks = tokenize(input)?;
+    let toks = tokenize(input, None)?;
     if toks.is_empty() {
         return Err(ParseError::new(0, input.len(), "empty input; expected an expression"));
     }
-    let mut p = Parser { toks, pos: 0, len: input.len(), opts, var: None, depth: 0, work: 0 };
+    let (expr, var) = parse_tokens(toks, input.len(), "end of input", opts, None)?;
+    Ok(Parsed { expr, var })
+}
+
+/// Parses the tokens of one expression; `len` is the byte where they end
+/// and `past_end` what lies there.
+fn parse_tokens(
+    toks: Vec<(Tok, usize, usize)>,
+    len: usize,
+    past_end: &'static str,
+    opts: &ParseOptions,
+    signals: Option<&dyn SignalSyntax>,
+) -> Result<(Expr, Option<Var>), ParseError> {
+    let mut p = Parser { toks, pos: 0, len, past_end, signals, opts, var: None, depth: 0, work: 0 };
     let (expr, _) = p.expr()?;
     if p.pos < p.toks.len() {
-        let msg = if p.peek() == Some(&Tok::RParen) {
-            "unbalanced ')'; expected an operator or the end of input"
-        } else {
-            "expected an operator or the end of input"
+        let msg = match (p.peek(), past_end) {
+            (Some(Tok::RParen), "end of input") => {
+                "unbalanced ')'; expected an operator or the end of input"
+            }
+            (Some(Tok::RParen), _) => "unbalanced ')'; expected an operator or '='",
+            (_, "end of input") => "expected an operator or the end of input",
+            _ => "expected an operator or '='",
         };
         return Err(p.err_here(msg));
     }
-    Ok(Parsed { expr, var: p.var.map(|v| v.0) })
+    Ok((expr, p.var.map(|v| v.0)))
+}
+
+/// An equation `lhs = rhs` read by [`parse_equation`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Equation {
+    /// The left-hand side.
+    pub lhs: Expr,
+    /// The right-hand side.
+    pub rhs: Expr,
+    /// The byte span of the `=`.
+    pub eq: (usize, usize),
+}
+
+/// Parses an equation `lhs = rhs` of the expression language extended by
+/// the signals of `signals` ([`SignalSyntax`]): each side is an expression
+/// whose atoms may be signals ([`ExprKind::Signal`]), with the declared
+/// `params`, the same numbers, operators, functions, nesting limit
+/// ([`MAX_DEPTH`]) and error positions as [`parse_expr`]. No domain
+/// variable is read (the signals take the names), and the work estimate
+/// of [`MAX_EXPANSION_WORK`] is not applied: the caller evaluates the
+/// sides and bounds their coefficients.
+///
+/// # Errors
+/// A [`ParseError`] with the span and what was expected: the errors of
+/// `signals` and of [`parse_expr`], no `=` or a second one, an empty side.
+///
+/// # Examples
+/// See [`SignalSyntax`]; the difference and differential equations of
+/// `zplane-tf` are read by this function.
+/// ```
+/// use zplane_poly::parse::{parse_equation, Lexed, SignalSyntax};
+/// use zplane_poly::ParseError;
+/// struct NoSignals;
+/// impl SignalSyntax for NoSignals {
+///     fn lex(&self, _: &str, _: usize, _: &[String]) -> Option<Result<Lexed, ParseError>> {
+///         None
+///     }
+///     fn atoms(&self) -> &str {
+///         "a number"
+///     }
+/// }
+/// let e = parse_equation("1 = 2 = 3", &[], &NoSignals).unwrap_err();
+/// assert_eq!((e.start, e.message.as_str()), (6, "a second '='; expected one equation"));
+/// ```
+pub fn parse_equation(
+    input: &str,
+    params: &[String],
+    signals: &dyn SignalSyntax,
+) -> Result<Equation, ParseError> {
+    let mut toks = tokenize(input, Some((signals, params)))?;
+    let Some(at) = toks.iter().position(|t| t.0 == Tok::Eq) else {
+        return Err(ParseError::new(0, input.len(), "expected an equation with '='"));
+    };
+    if let Some(second) = toks[at + 1..].iter().find(|t| t.0 == Tok::Eq) {
+        return Err(ParseError::new(second.1, second.2, "a second '='; expected one equation"));
+    }
+    let rhs_toks = toks.split_off(at + 1);
+    let eq = toks.pop().map_or((0, 0), |t| (t.1, t.2));
+    let opts = ParseOptions { var: None, params: params.to_vec() };
+    let side = |toks: Vec<(Tok, usize, usize)>, end: usize, past: &'static str| {
+        if toks.is_empty() {
+            return Err(ParseError::new(end, end, "expected an expression on this side of '='"));
+        }
+        parse_tokens(toks, end, past, &opts, Some(signals)).map(|(e, _)| e)
+    };
+    let lhs = side(toks, eq.0, "'='")?;
+    let rhs = side(rhs_toks, input.len(), "end of input")?;
+    Ok(Equation { lhs, rhs, eq })
 }
 
 /// A ratio of two polynomials in the domain variable, as an expression
@@ -931,7 +1118,8 @@ impl Drop for Expr {
 // The boxes are the tree's own allocations, moved and freed one by one.
 #[allow(clippy::vec_box)]
 fn take_children(kind: &mut ExprKind, stack: &mut Vec<Box<Expr>>) {
-    if matches!(kind, ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_)) {
+    if matches!(kind, ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_) | ExprKind::Signal(..))
+    {
         return;
     }
     match std::mem::replace(kind, ExprKind::Var) {
@@ -940,7 +1128,7 @@ fn take_children(kind: &mut ExprKind, stack: &mut Vec<Box<Expr>>) {
             stack.push(b);
         }
         ExprKind::Neg(a) | ExprKind::Pow(a, _) | ExprKind::Call(_, a) => stack.push(a),
-        ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_) => {}
+        ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_) | ExprKind::Signal(..) => {}
     }
 }
 
@@ -1096,7 +1284,17 @@ impl Expr {
             ExprKind::Mul(..) | ExprKind::Div(..) => self.monomial(lit, param)?,
             ExprKind::Call(name, arg) => Some((self.call_value(name, arg, lit, param)?, 0)),
             ExprKind::Add(..) | ExprKind::Sub(..) => None,
+            ExprKind::Signal(..) => return Err(self.signal_err()),
         })
+    }
+
+    /// A signal where a value of the expression language is needed.
+    fn signal_err(&self) -> ParseError {
+        ParseError::new(
+            self.start,
+            self.end,
+            "a signal has no value as a polynomial; expected an expression in the domain variable",
+        )
     }
 
     /// The value of `name(arg)` in `C` ([`Coeff::apply_function`](crate::coeff::Coeff::apply_function)).
@@ -1161,6 +1359,7 @@ impl Expr {
         Ok(match &self.kind {
             ExprKind::Num(q) => r(Poly::constant(lit(q)), one()),
             ExprKind::Var => r(Poly::x(), one()),
+            ExprKind::Signal(..) => return Err(self.signal_err()),
             ExprKind::Param(name) => {
                 let v = param(name).ok_or_else(|| {
                     ParseError::new(

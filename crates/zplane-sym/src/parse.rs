@@ -103,7 +103,7 @@ pub fn parse_poly_sym(input: &str, params: &[&str]) -> Result<Poly<RatFn>, SymEr
 fn first_var(e: &Expr) -> Option<usize> {
     match &e.kind {
         ExprKind::Var => Some(e.start),
-        ExprKind::Num(_) | ExprKind::Param(_) => None,
+        ExprKind::Num(_) | ExprKind::Param(_) | ExprKind::Signal(..) => None,
         ExprKind::Add(a, b) | ExprKind::Sub(a, b) | ExprKind::Mul(a, b) | ExprKind::Div(a, b) => {
             first_var(a).or_else(|| first_var(b))
         }

@@ -14,6 +14,8 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
+use zplane_poly::coeff::FUNCTIONS;
+use zplane_poly::parse::{Expr, ExprKind, Lexed, SignalSyntax, parse_equation};
 use zplane_poly::{Coeff, FieldCoeff, ParseError, Poly, Q};
 use zplane_sym::RatFn;
 
@@ -36,24 +38,37 @@ pub struct DiffEq<C> {
     digits: Option<Digits>,
 }
 
+/// The accessors shared by [`DiffEq`] and [`Ode`](crate::Ode), whose
+/// fields `a`, `b`, `output`, `input` are alike: the coefficients of the
+/// output's and the input's terms, and the signal names.
+macro_rules! equation_accessors {
+    ($output:literal, $input:literal) => {
+        #[doc = $output]
+        #[must_use]
+        pub fn output_coeffs(&self) -> &[C] {
+            &self.a
+        }
+
+        #[doc = $input]
+        #[must_use]
+        pub fn input_coeffs(&self) -> &[C] {
+            &self.b
+        }
+
+        /// The signal names `(output, input)`.
+        #[must_use]
+        pub fn names(&self) -> (&str, &str) {
+            (&self.output, &self.input)
+        }
+    };
+}
+pub(crate) use equation_accessors;
+
 impl<C: FieldCoeff> DiffEq<C> {
-    /// The output coefficients `[1, a1, …, an]` of `y(k) + a1 y(k-1) + …`.
-    #[must_use]
-    pub fn output_coeffs(&self) -> &[C] {
-        &self.a
-    }
-
-    /// The input coefficients `[b0, b1, …, bn]` of `b0 u(k) + b1 u(k-1) + …`.
-    #[must_use]
-    pub fn input_coeffs(&self) -> &[C] {
-        &self.b
-    }
-
-    /// The signal names `(output, input)`.
-    #[must_use]
-    pub fn names(&self) -> (&str, &str) {
-        (&self.output, &self.input)
-    }
+    equation_accessors!(
+        "The output coefficients `[1, a1, …, an]` of `y(k) + a1 y(k-1) + …`.",
+        "The input coefficients `[b0, b1, …, bn]` of `b0 u(k) + b1 u(k-1) + …`."
+    );
 
     /// Renames the signals (`"θ"`, `"i_a"`; LaTeX names such as `"\\theta"` print verbatim).
     #[must_use]
@@ -172,7 +187,12 @@ impl<C: FieldCoeff> DiffEq<C> {
                 let text = if mag.is_one() {
                     body
                 } else {
-                    numfmt::term(&numfmt::coeff(&mag, &st), &body, latex)
+                    // A compound coefficient (`-0.2J K - 0.6K`) in brackets,
+                    // as outside the group: unbracketed it would read as
+                    // two terms.
+                    let k = numfmt::coeff(&mag, &st);
+                    let k = if mag.needs_parens() { format!("({k})") } else { k };
+                    numfmt::term(&k, &body, latex)
                 };
                 if i == 0 {
                     inner.push_str(&text);
@@ -279,12 +299,15 @@ impl Tf<Z, Q> {
 
 // ------------------------------------------------------------------ parser
 //
-// One grammar for difference and differential equations: a linear
-// combination of signals with coefficients (numbers, declared parameters,
-// `*`, `/`, `^`, brackets, implicit products) on each side of `=`. A
-// signal carries an index: the shift `k + j` of `y(k + j)` in a difference
-// equation, the order of the derivative of `y''` or `d2y/dt2` in a
-// differential one.
+// Difference and differential equations are the expression language of
+// `zplane_poly::parse` extended by signals (`parse_equation` with a
+// `SignalSyntax`): numbers, declared parameters, functions, `*`, `/`, `^`,
+// brackets, implicit products, the nesting limit and the error positions
+// are that language's. A signal carries an index: the shift `k + j` of
+// `y(k + j)` in a difference equation, the order of the derivative of
+// `y''` or `d2y/dt2` in a differential one. Each side is evaluated here to
+// a linear combination of signals, with every coefficient bounded
+// (`MAX_COEFF_SIZE`).
 
 /// Which kind of equation is being read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -299,21 +322,6 @@ pub(crate) enum Mode {
 /// Highest order of a derivative in a differential equation (the degree of
 /// G(s); the commands' degree limit is the same).
 pub const MAX_ODE_ORDER: usize = 1000;
-
-#[derive(Debug, Clone, PartialEq)]
-enum Tok {
-    Num(Q),
-    Param(String),
-    Signal(String, i64),
-    Plus,
-    Minus,
-    Star,
-    Slash,
-    Caret,
-    Open,
-    Close,
-    Eq,
-}
 
 fn is_name_char(c: char, mode: Mode) -> bool {
     c.is_alphanumeric() || c == '_' || c == '\\' || (c == '\'' && mode == Mode::Discrete)
@@ -459,85 +467,71 @@ fn check_order(order: usize, start: usize, end: usize) -> Result<i64, ParseError
     Ok(order as i64)
 }
 
-fn lex(input: &str, mode: Mode, params: &[&str]) -> Result<Vec<(Tok, usize, usize)>, ParseError> {
-    let mut out = Vec::new();
-    let mut i = 0;
-    let bytes = input.as_bytes();
-    while i < input.len() {
-        let c = input[i..].chars().next().unwrap_or(' ');
+impl SignalSyntax for Mode {
+    /// The signals of the equation: `y(k-1)` (discrete), or `y''`, `y^(3)`,
+    /// `dy/dt`, `d2y/dt2` with an optional `(t)` (continuous). A declared
+    /// parameter, or one written against a signal (`Ky'` is `K y'`), a
+    /// function before its bracket (`exp(-a T)`) and the `e` of `e^x` are
+    /// names of the expression language.
+    fn lex(&self, input: &str, i: usize, params: &[String]) -> Option<Result<Lexed, ParseError>> {
+        let mode = *self;
+        let c = input[i..].chars().next()?;
         let start = i;
-        if c.is_whitespace() {
-            i += c.len_utf8();
-            continue;
+        if primes(c).is_some() {
+            return Some(Err(ParseError::new(
+                start,
+                start + c.len_utf8(),
+                "a prime with no signal before it; expected a signal such as y'",
+            )));
         }
-        if c.is_ascii_digit() || (c == '.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
-            let mut j = i;
-            while j < input.len() && (bytes[j].is_ascii_digit() || bytes[j] == b'.') {
-                j += 1;
-            }
-            // An exponent only when 'e' is followed by digits, optionally signed.
-            if j < input.len() && (bytes[j] == b'e' || bytes[j] == b'E') {
-                let mut k = j + 1;
-                if k < input.len() && (bytes[k] == b'+' || bytes[k] == b'-') {
-                    k += 1;
-                }
-                if k < input.len() && bytes[k].is_ascii_digit() {
-                    while k < input.len() && bytes[k].is_ascii_digit() {
-                        k += 1;
-                    }
-                    j = k;
-                }
-            }
-            let p: Poly<Q> =
-                input[i..j].parse().map_err(|_| ParseError::new(i, j, "expected a number"))?;
-            out.push((Tok::Num(p.coeff(0)), start, j));
-            i = j;
-            continue;
-        }
-        if mode == Mode::Continuous && !params.contains(&"d") {
+        if mode == Mode::Continuous && !params.iter().any(|p| p == "d") {
             if let Some((name, order, end)) = leibniz(input, i) {
-                let order = order.map_err(|(n, m)| {
-                    ParseError::new(
-                        start,
-                        end,
-                        format!("the orders of d{n}{name}/dt{m} differ; expected d{n}{name}/dt{n}"),
-                    )
-                })?;
-                let order = check_order(order, start, end)?;
-                let (_, end) = derivative_suffix(input, &name, start, end)?;
-                out.push((Tok::Signal(name, order), start, end));
-                i = end;
-                continue;
+                return Some(leibniz_signal(input, name, order, start, end));
             }
         }
-        if is_name_char(c, mode) && c != '\'' {
-            let mut j = i;
-            for ch in input[i..].chars() {
-                if is_name_char(ch, mode) {
-                    j += ch.len_utf8();
-                } else {
-                    break;
-                }
+        if !is_name_char(c, mode) {
+            return None;
+        }
+        let mut j = i;
+        for ch in input[i..].chars() {
+            if is_name_char(ch, mode) {
+                j += ch.len_utf8();
+            } else {
+                break;
             }
-            let name = &input[i..j];
-            if params.contains(&name) {
-                out.push((Tok::Param(name.to_string()), start, j));
-                i = j;
-                continue;
-            }
-            // A declared parameter written against a signal: `Ky'` is `K y'`.
-            if let Some(p) = params
-                .iter()
-                .filter(|p| name.len() > p.len() && name.starts_with(**p))
-                .max_by_key(|p| p.len())
-            {
-                out.push((Tok::Param((*p).to_string()), start, start + p.len()));
-                i = start + p.len();
-                continue;
-            }
-            let name = name.to_string();
-            let (index, end) = match mode {
-                Mode::Discrete => signal_index(input, j).ok_or_else(|| {
+        }
+        let name = &input[i..j];
+        if params.iter().any(|p| p == name) {
+            return Some(Ok(Lexed::Name(j)));
+        }
+        // A declared parameter written against a signal: `Ky'` is `K y'`.
+        if let Some(p) = params
+            .iter()
+            .filter(|p| !p.is_empty() && name.len() > p.len() && name.starts_with(p.as_str()))
+            .max_by_key(|p| p.len())
+        {
+            return Some(Ok(Lexed::Name(start + p.len())));
+        }
+        let after = skip_ws(input, j);
+        let signal_bracket = match mode {
+            Mode::Discrete => signal_index(input, j).is_some(),
+            Mode::Continuous => input[after..].strip_prefix('(').is_some_and(|r| {
+                r.split(')').next().is_some_and(|x| x.trim() == "t" || x.trim().starts_with('k'))
+            }),
+        };
+        // A function of the expression language (`exp(-a T)`), and `e^x`.
+        let function = FUNCTIONS.contains(&name) && input[after..].starts_with('(');
+        let e_power = name == "e"
+            && input[j..].starts_with('^')
+            && !(mode == Mode::Continuous && input[j..].starts_with("^("));
+        if (function && !signal_bracket) || e_power {
+            return Some(Ok(Lexed::Name(j)));
+        }
+        let name = name.to_string();
+        Some(match mode {
+            Mode::Discrete => signal_index(input, j)
+                .map(|(index, end)| Lexed::Signal { name: name.clone(), index, end })
+                .ok_or_else(|| {
                     ParseError::new(
                         i,
                         j,
@@ -545,40 +539,37 @@ fn lex(input: &str, mode: Mode, params: &[&str]) -> Result<Vec<(Tok, usize, usiz
                             "expected a signal such as {name}(k) or {name}(k-1) after the name '{name}'"
                         ),
                     )
-                })?,
-                Mode::Continuous => {
-                    let (order, end) = derivative_suffix(input, &name, start, j)?;
-                    (check_order(order, start, end)?, end)
-                }
-            };
-            out.push((Tok::Signal(name, index), start, end));
-            i = end;
-            continue;
-        }
-        let tok = match c {
-            '+' => Tok::Plus,
-            '-' | '\u{2212}' => Tok::Minus,
-            '*' | '\u{00b7}' | '\u{00d7}' => Tok::Star,
-            '/' => Tok::Slash,
-            '^' => Tok::Caret,
-            '(' | '[' | '{' => Tok::Open,
-            ')' | ']' | '}' => Tok::Close,
-            '=' => Tok::Eq,
-            _ => {
-                let what = if primes(c).is_some() {
-                    "a prime with no signal before it; expected a signal such as y'".to_string()
-                } else {
-                    format!(
-                        "unexpected character '{c}'; expected a number, a signal, an operator or '='"
-                    )
-                };
-                return Err(ParseError::new(start, start + c.len_utf8(), what));
-            }
-        };
-        i += c.len_utf8();
-        out.push((tok, start, i));
+                }),
+            Mode::Continuous => derivative_suffix(input, &name, start, j).and_then(|(order, end)| {
+                Ok(Lexed::Signal { index: check_order(order, start, end)?, name, end })
+            }),
+        })
     }
-    Ok(out)
+
+    fn atoms(&self) -> &str {
+        "a number, a signal such as y(k-1) or y', or a bracket"
+    }
+}
+
+/// The signal of a Leibniz derivative read by [`leibniz`], with its
+/// optional `(t)`.
+fn leibniz_signal(
+    input: &str,
+    name: String,
+    order: Result<usize, (usize, usize)>,
+    start: usize,
+    end: usize,
+) -> Result<Lexed, ParseError> {
+    let order = order.map_err(|(n, m)| {
+        ParseError::new(
+            start,
+            end,
+            format!("the orders of d{n}{name}/dt{m} differ; expected d{n}{name}/dt{n}"),
+        )
+    })?;
+    let index = check_order(order, start, end)?;
+    let (_, end) = derivative_suffix(input, &name, start, end)?;
+    Ok(Lexed::Signal { name, index, end })
 }
 
 /// Reads `(k)`, `(k-3)` or `(k+1)` at byte `i`: the shift and the end offset.
@@ -620,7 +611,7 @@ fn too_large(at: (usize, usize)) -> ParseError {
         at.0,
         at.1,
         format!(
-            "a coefficient larger than the size limit ({MAX_COEFF_SIZE} characters); expected smaller numbers or powers"
+            "a coefficient larger than the size limit ({MAX_COEFF_SIZE} bits); expected smaller numbers or powers"
         ),
     )
 }
@@ -695,185 +686,159 @@ impl<C: FieldCoeff> Lin<C> {
     }
 }
 
-struct P<'a, C> {
-    toks: &'a [(Tok, usize, usize)],
-    pos: usize,
-    len: usize,
-    /// Nesting of brackets and prefix signs, at most
-    /// [`MAX_DEPTH`](zplane_poly::parse::MAX_DEPTH) as in every expression.
-    depth: usize,
-    /// The value of a declared parameter.
+/// How the coefficients of an equation are evaluated: the value of a
+/// declared parameter and the size of a coefficient ([`MAX_COEFF_SIZE`]).
+struct Eval<'a, C> {
     param: &'a dyn Fn(&str) -> C,
-    /// The size of a coefficient ([`MAX_COEFF_SIZE`]).
     size: &'a dyn Fn(&C) -> usize,
 }
 
-impl<C: FieldCoeff> P<'_, C> {
-    fn peek(&self) -> Option<&Tok> {
-        self.toks.get(self.pos).map(|t| &t.0)
-    }
-    fn span(&self) -> (usize, usize) {
-        self.toks.get(self.pos).map_or((self.len, self.len), |t| (t.1, t.2))
-    }
-    fn err(&self, msg: &str) -> ParseError {
-        let (s, e) = self.span();
-        ParseError::new(s, e, msg)
-    }
-    /// Enters one level of nesting, or refuses past the nesting limit.
-    fn enter(&mut self) -> Result<(), ParseError> {
-        use zplane_poly::parse::MAX_DEPTH;
-        if self.depth >= MAX_DEPTH {
-            return Err(self.err(&format!(
-                "nested too deeply: more than {MAX_DEPTH} levels of brackets and signs (the nesting limit); expected a flatter expression"
-            )));
-        }
-        self.depth += 1;
-        Ok(())
-    }
-    fn expr(&mut self) -> Result<Lin<C>, ParseError> {
-        let mut acc = self.term()?;
-        while let Some(t) = self.peek() {
-            let sign = match t {
-                Tok::Plus => 1,
-                Tok::Minus => -1,
-                _ => break,
-            };
-            self.pos += 1;
-            let at = self.span();
-            let rhs = self.term()?;
-            acc = acc.add_checked(rhs, sign, at, self.size)?;
-        }
-        Ok(acc)
-    }
-    fn term(&mut self) -> Result<Lin<C>, ParseError> {
-        let mut acc = self.factor()?;
-        loop {
-            let (div, explicit) = match self.peek() {
-                Some(Tok::Star) => (false, true),
-                Some(Tok::Slash) => (true, true),
-                Some(Tok::Num(_) | Tok::Param(_) | Tok::Signal(..) | Tok::Open) => (false, false),
-                _ => break,
-            };
-            if explicit {
-                self.pos += 1;
+impl<C: FieldCoeff> Eval<'_, C> {
+    /// The linear combination of signals an expression of the equation
+    /// stands for. Chains of sums and of products are walked without
+    /// recursion (only nesting, bounded by the parser, costs stack); every
+    /// coefficient is checked against [`MAX_COEFF_SIZE`] as it is computed,
+    /// and a power before it is.
+    fn lin(&self, e: &Expr) -> Result<Lin<C>, ParseError> {
+        let span = (e.start, e.end);
+        Ok(match &e.kind {
+            ExprKind::Num(q) => Lin::constant(C::from_q(q)),
+            ExprKind::Param(name) => Lin::constant((self.param)(name)),
+            ExprKind::Signal(name, index) => {
+                let mut l = Lin::constant(C::zero());
+                l.terms.insert((name.clone(), *index), C::one());
+                l
             }
-            let at = self.span();
-            let rhs = self.factor()?;
-            acc = if div {
-                if !rhs.is_constant() || rhs.constant.is_zero() {
-                    return Err(ParseError::new(
-                        at.0,
-                        at.1,
-                        "expected a non-zero number to divide by",
-                    ));
+            ExprKind::Var => {
+                return Err(ParseError::new(e.start, e.end, "expected a signal or a number"));
+            }
+            ExprKind::Add(..) | ExprKind::Sub(..) => {
+                let mut terms = Vec::new();
+                let mut node = e;
+                while let ExprKind::Add(a, b) | ExprKind::Sub(a, b) = &node.kind {
+                    terms.push((if matches!(node.kind, ExprKind::Add(..)) { 1 } else { -1 }, &**b));
+                    node = a;
                 }
-                acc.scale_checked(&rhs.constant.inv(), at, self.size)?
-            } else if acc.is_constant() {
-                rhs.scale_checked(&acc.constant, at, self.size)?
-            } else if rhs.is_constant() {
-                acc.scale_checked(&rhs.constant, at, self.size)?
-            } else {
-                return Err(ParseError::new(
-                    at.0,
-                    at.1,
-                    "a product of two signals; the equation must be linear",
-                ));
-            };
-        }
-        Ok(acc)
+                let mut acc = self.lin(node)?;
+                for (sign, b) in terms.into_iter().rev() {
+                    acc = acc.add_checked(self.lin(b)?, sign, (b.start, b.end), self.size)?;
+                }
+                acc
+            }
+            ExprKind::Mul(..) | ExprKind::Div(..) => {
+                let mut rights = Vec::new();
+                let mut node = e;
+                while let ExprKind::Mul(a, b) | ExprKind::Div(a, b) = &node.kind {
+                    rights.push((matches!(node.kind, ExprKind::Div(..)), &**b));
+                    node = a;
+                }
+                let mut acc = self.lin(node)?;
+                for (div, b) in rights.into_iter().rev() {
+                    let at = (b.start, b.end);
+                    let rhs = self.lin(b)?;
+                    acc = if div {
+                        if !rhs.is_constant() || rhs.constant.is_zero() {
+                            return Err(ParseError::new(
+                                at.0,
+                                at.1,
+                                "expected a non-zero number to divide by",
+                            ));
+                        }
+                        acc.scale_checked(&rhs.constant.inv(), at, self.size)?
+                    } else if acc.is_constant() {
+                        rhs.scale_checked(&acc.constant, at, self.size)?
+                    } else if rhs.is_constant() {
+                        acc.scale_checked(&rhs.constant, at, self.size)?
+                    } else {
+                        return Err(ParseError::new(
+                            at.0,
+                            at.1,
+                            "a product of two signals; the equation must be linear",
+                        ));
+                    };
+                }
+                acc
+            }
+            ExprKind::Neg(a) => self.lin(a)?.scale(&C::from_i64(-1)),
+            ExprKind::Pow(a, n) => {
+                Lin::constant(self.power(self.constant(a, "a power")?, *n, span)?)
+            }
+            ExprKind::Call(name, arg) => {
+                let x = self.constant(arg, &format!("the argument of {name}()"))?;
+                let v = C::apply_function(name, &x).ok_or_else(|| {
+                    ParseError::new(
+                        e.start,
+                        e.end,
+                        format!(
+                            "{name}() of this argument has no exact value among these coefficients; expected numbers, or declared parameters (whose functions stay exact)"
+                        ),
+                    )
+                })?;
+                Lin::constant(v)
+            }
+        })
     }
-    fn factor(&mut self) -> Result<Lin<C>, ParseError> {
-        match self.peek() {
-            Some(Tok::Minus) => {
-                self.enter()?;
-                self.pos += 1;
-                let f = self.factor()?.scale(&C::from_i64(-1));
-                self.depth -= 1;
-                Ok(f)
-            }
-            Some(Tok::Plus) => {
-                self.enter()?;
-                self.pos += 1;
-                let f = self.factor();
-                self.depth -= 1;
-                f
-            }
-            _ => self.power(),
-        }
-    }
-    fn power(&mut self) -> Result<Lin<C>, ParseError> {
-        let start = self.span().0;
-        let base = self.atom()?;
-        if self.peek() != Some(&Tok::Caret) {
-            return Ok(base);
-        }
-        self.pos += 1;
-        let neg = match self.peek() {
-            Some(Tok::Minus) => {
-                self.pos += 1;
-                true
-            }
-            _ => false,
-        };
-        let (s, e) = self.span();
-        let Some(Tok::Num(n)) = self.peek().cloned() else {
-            return Err(self.err("expected an integer exponent"));
-        };
-        self.pos += 1;
-        if !base.is_constant() || !n.is_integer() || n > Q::from_integer(400.into()) {
+
+    /// The value of `e`, which must not contain a signal (`what` names it).
+    fn constant(&self, e: &Expr, what: &str) -> Result<C, ParseError> {
+        let l = self.lin(e)?;
+        if !l.is_constant() {
             return Err(ParseError::new(
-                start,
-                e.max(s),
-                "expected a number raised to an integer power of at most 400",
+                e.start,
+                e.end,
+                format!("{what} of a signal; the equation must be linear in its signals"),
             ));
         }
-        let k: i32 = n.to_integer().to_string().parse().unwrap_or(0);
-        // The power's size is about k times its base's: refused before it is computed.
-        if (self.size)(&base.constant).saturating_mul(k.max(1) as usize) > MAX_COEFF_SIZE {
-            return Err(too_large((start, e)));
-        }
-        let mut v = C::one();
-        for _ in 0..k {
-            v = v * base.constant.clone();
-        }
-        if neg {
-            if v.is_zero() {
-                return Err(ParseError::new(start, e, "a negative power of zero"));
-            }
-            v = v.inv();
-        }
-        Ok(Lin::constant(v))
+        Ok(l.constant)
     }
-    fn atom(&mut self) -> Result<Lin<C>, ParseError> {
-        match self.peek().cloned() {
-            Some(Tok::Num(q)) => {
-                self.pos += 1;
-                Ok(Lin::constant(C::from_q(&q)))
+
+    /// `base^n`, refused before it is computed when its size would pass
+    /// [`MAX_COEFF_SIZE`] (about `|n|` times the base's).
+    fn power(&self, base: C, n: i64, at: (usize, usize)) -> Result<C, ParseError> {
+        let k = n.unsigned_abs();
+        if (self.size)(&base).saturating_mul(usize::try_from(k).unwrap_or(usize::MAX).max(1))
+            > MAX_COEFF_SIZE
+        {
+            return Err(too_large(at));
+        }
+        if n < 0 && base.is_zero() {
+            return Err(ParseError::new(at.0, at.1, "a negative power of zero"));
+        }
+        let (mut v, mut b, mut k) = (C::one(), base, k);
+        while k > 0 {
+            if k & 1 == 1 {
+                v = v * b.clone();
             }
-            Some(Tok::Param(name)) => {
-                self.pos += 1;
-                Ok(Lin::constant((self.param)(&name)))
+            k >>= 1;
+            if k > 0 {
+                b = b.clone() * b;
             }
-            Some(Tok::Signal(name, shift)) => {
-                self.pos += 1;
-                let mut l = Lin::constant(C::zero());
-                l.terms.insert((name, shift), C::one());
-                Ok(l)
+        }
+        Ok(if n < 0 { v.inv() } else { v })
+    }
+}
+
+/// The signals of `e` with their indices and spans, in the order they
+/// are written.
+fn signals_of(e: &Expr) -> Vec<(String, i64, usize, usize)> {
+    let mut out = Vec::new();
+    let mut stack = vec![e];
+    while let Some(e) = stack.pop() {
+        match &e.kind {
+            ExprKind::Signal(n, j) => out.push((n.clone(), *j, e.start, e.end)),
+            ExprKind::Add(a, b)
+            | ExprKind::Sub(a, b)
+            | ExprKind::Mul(a, b)
+            | ExprKind::Div(a, b) => {
+                stack.push(a);
+                stack.push(b);
             }
-            Some(Tok::Open) => {
-                self.enter()?;
-                self.pos += 1;
-                let inner = self.expr()?;
-                self.depth -= 1;
-                if self.peek() != Some(&Tok::Close) {
-                    return Err(self.err("expected a closing bracket"));
-                }
-                self.pos += 1;
-                Ok(inner)
-            }
-            _ => Err(self.err("expected a number, a signal such as y(k-1) or y', or a bracket")),
+            ExprKind::Neg(a) | ExprKind::Pow(a, _) | ExprKind::Call(_, a) => stack.push(a),
+            ExprKind::Num(_) | ExprKind::Var | ExprKind::Param(_) => {}
         }
     }
+    out.sort_by_key(|s| s.2);
+    out
 }
 
 /// An equation read by the one grammar, before it is ordered: every term
@@ -914,36 +879,17 @@ pub(crate) fn parse_relation<C: FieldCoeff>(
     size: &dyn Fn(&C) -> usize,
     prefer: Option<(&str, &str)>,
 ) -> Result<Relation<C>, ParseError> {
-    let toks = lex(input, mode, params)?;
-    let Some(eq) = toks.iter().position(|t| t.0 == Tok::Eq) else {
-        return Err(ParseError::new(0, input.len(), "expected an equation with '='"));
-    };
-    if let Some(second) = toks[eq + 1..].iter().find(|t| t.0 == Tok::Eq) {
-        return Err(ParseError::new(second.1, second.2, "a second '='; expected one equation"));
-    }
+    let names: Vec<String> = params.iter().map(|p| (*p).to_string()).collect();
+    let eq = parse_equation(input, &names, &mode)?;
     let len = input.len();
-    let side = |range: &[(Tok, usize, usize)], end: usize| -> Result<Lin<C>, ParseError> {
-        if range.is_empty() {
-            return Err(ParseError::new(end, end, "expected an expression on this side of '='"));
-        }
-        let mut p = P { toks: range, pos: 0, len: end, depth: 0, param, size };
-        let l = p.expr()?;
-        if p.pos < range.len() {
-            return Err(p.err("expected an operator, '=' or the end of input"));
-        }
-        Ok(l)
-    };
-    let lhs = side(&toks[..eq], toks[eq].1)?;
-    let rhs = side(&toks[eq + 1..], len)?;
-    let first = toks[..eq]
-        .iter()
-        .find_map(|t| match &t.0 {
-            Tok::Signal(n, _) => Some(n.clone()),
-            _ => None,
-        })
-        .ok_or_else(|| {
-            ParseError::new(0, toks[eq].1, "expected the output signal on the left-hand side")
-        })?;
+    let ev = Eval { param, size };
+    let lhs = ev.lin(&eq.lhs)?;
+    let rhs = ev.lin(&eq.rhs)?;
+    let mut spans = signals_of(&eq.lhs);
+    let first = spans.first().map(|s| s.0.clone()).ok_or_else(|| {
+        ParseError::new(0, eq.eq.0, "expected the output signal on the left-hand side")
+    })?;
+    spans.extend(signals_of(&eq.rhs));
     let all = lhs.add(rhs, -1);
     if !all.constant.is_zero() {
         return Err(ParseError::new(
@@ -994,13 +940,6 @@ pub(crate) fn parse_relation<C: FieldCoeff>(
     if out_terms.is_empty() {
         return Err(ParseError::new(0, len, format!("the output {output} cancels out")));
     }
-    let spans = toks
-        .iter()
-        .filter_map(|(t, s, e)| match t {
-            Tok::Signal(n, j) => Some((n.clone(), *j, *s, *e)),
-            _ => None,
-        })
-        .collect();
     Ok(Relation { output, input: input_name, out_terms, in_terms, spans })
 }
 
@@ -1145,5 +1084,110 @@ mod tests {
         assert!(e.contains("nesting limit"), "{e}");
         let signs = format!("y(k) = {}u(k-1)", "-".repeat(6000));
         assert!(DiffEq::parse(&signs).unwrap_err().to_string().contains("nesting limit"));
+    }
+
+    /// `[x0, x1, …]` without its trailing zeros (a printed equation
+    /// shows no zero terms, so its order is that of its last non-zero
+    /// coefficient).
+    fn trimmed<C: FieldCoeff>(v: &[C]) -> Vec<C> {
+        let n = v.iter().rposition(|c| !c.is_zero()).map_or(0, |i| i + 1);
+        v[..n].to_vec()
+    }
+
+    /// The signal names printed and read back: plain, Greek, subscripted,
+    /// LaTeX, and `e`, which is also the number of `e^x`.
+    const NAMES: [(&str, &str); 4] = [("y", "u"), ("θ", "i_a"), ("\\theta", "v"), ("ω_m", "e")];
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::new(n.into(), d.into())
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(128))]
+
+        /// Random exact equations `y(k) + a1 y(k-1) + … = b0 u(k) + …`,
+        /// printed by `Display` (input factored or not) and parsed back,
+        /// give the generated coefficients (the expected values are the
+        /// generator's own; no arithmetic stands between them).
+        #[test]
+        fn printed_equations_read_back(
+            a in proptest::collection::vec((-20i64..=20, 1i64..=12), 0..=4),
+            b in proptest::collection::vec((-20i64..=20, 1i64..=12), 1..=5),
+            names in 0usize..NAMES.len(),
+            factor in proptest::bool::ANY,
+        ) {
+            proptest::prop_assume!(b.iter().any(|c| c.0 != 0));
+            let n = a.len().max(b.len() - 1);
+            let mut av: Vec<Q> = std::iter::once(q(1, 1)).chain(a.iter().map(|c| q(c.0, c.1))).collect();
+            let mut bv: Vec<Q> = b.iter().map(|c| q(c.0, c.1)).collect();
+            av.resize(n + 1, q(0, 1));
+            bv.resize(n + 1, q(0, 1));
+            let (o, i) = NAMES[names];
+            let d = DiffEq { a: av.clone(), b: bv.clone(), output: o.into(), input: i.into(), factor_input: factor, digits: None };
+            let text = d.to_string();
+            let back = DiffEq::parse(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+            proptest::prop_assert_eq!(back.names(), (o, i), "{}", text);
+            proptest::prop_assert_eq!(trimmed(back.output_coeffs()), trimmed(&av), "{}", text);
+            proptest::prop_assert_eq!(trimmed(back.input_coeffs()), trimmed(&bv), "{}", text);
+        }
+
+        /// The same with coefficients in the parameters `K` and `J`
+        /// (`(p + q K)/(r + s J)`), read by [`DiffEq::parse_with_params`].
+        #[test]
+        fn printed_symbolic_equations_read_back(
+            a in proptest::collection::vec((-5i64..=5, -3i64..=3, 1i64..=4, 0i64..=2), 0..=3),
+            b in proptest::collection::vec((-5i64..=5, -3i64..=3, 1i64..=4, 0i64..=2), 1..=3),
+            factor in proptest::bool::ANY,
+        ) {
+            let c = |(p, k, r, j): &(i64, i64, i64, i64)| {
+                let num = RatFn::constant(q(*p, 1)) + RatFn::constant(q(*k, 1)) * RatFn::symbol("K");
+                let den = RatFn::constant(q(*r, 1)) + RatFn::constant(q(*j, 1)) * RatFn::symbol("J");
+                num.checked_div(&den).unwrap()
+            };
+            let bs: Vec<RatFn> = b.iter().map(c).collect();
+            proptest::prop_assume!(bs.iter().any(|x| !x.is_zero()));
+            let n = a.len().max(b.len() - 1);
+            let mut av: Vec<RatFn> = std::iter::once(RatFn::one_value()).chain(a.iter().map(c)).collect();
+            let mut bv = bs;
+            av.resize(n + 1, RatFn::zero_value());
+            bv.resize(n + 1, RatFn::zero_value());
+            let d = DiffEq { a: av.clone(), b: bv.clone(), output: "y".into(), input: "u".into(), factor_input: factor, digits: None };
+            let text = d.to_string();
+            let back = DiffEq::parse_with_params(&text, &["K", "J"])
+                .unwrap_or_else(|e| panic!("{text}: {e}"));
+            proptest::prop_assert_eq!(trimmed(back.output_coeffs()), trimmed(&av), "{}", text);
+            proptest::prop_assert_eq!(trimmed(back.input_coeffs()), trimmed(&bv), "{}", text);
+        }
+    }
+
+    #[test]
+    fn functions_and_powers_come_from_the_expression_language() {
+        // exp(-a T) with a, T declared stays an exact atom: y(k) = e^{-aT} y(k-1) + u(k-1)
+        // is 1/(z - exp(-a T)) (the pole of a sampled first-order lag, by hand).
+        let d = DiffEq::parse_with_params("y(k) = e^{-a T} y(k-1) + u(k-1)", &["a", "T"]).unwrap();
+        assert_eq!(d.to_string(), "y(k) = exp(-T a) y(k-1) + u(k-1)");
+        assert_eq!(
+            DiffEq::parse_with_params("y(k) = exp(-a T) y(k-1) + u(k-1)", &["a", "T"]).unwrap(),
+            d
+        );
+        // Over Q, exp(-1) has no exact value: an error at the call, not a wrong number.
+        let e = DiffEq::parse("y(k) = exp(-1) y(k-1) + u(k-1)").unwrap_err();
+        let TfError::Parse(p) = &e else { panic!("{e:?}") };
+        assert_eq!((p.start, p.end), (7, 14), "{e}");
+        assert!(p.message.contains("no exact value"), "{e}");
+        // sqrt(9/4) = 3/2 exactly: y(k) = 3/2 u(k-1).
+        let d = DiffEq::parse("y(k) = sqrt(9/4) u(k-1)").unwrap();
+        assert_eq!(d.input_coeffs(), &[q(0, 1), q(3, 2)]);
+        // A power of a signal is not linear; a second '^' is ambiguous.
+        let e = DiffEq::parse("y(k) = y(k-1)^2 + u(k)").unwrap_err().to_string();
+        assert!(e.contains("a power of a signal"), "{e}");
+        let e = DiffEq::parse("y(k) = 2^3^2 u(k)").unwrap_err().to_string();
+        assert!(e.contains("second '^'"), "{e}");
+        // The missing atom is named with what stands there.
+        let e = DiffEq::parse("y(k) + = u(k)").unwrap_err().to_string();
+        assert!(
+            e.contains("expected a number, a signal such as y(k-1) or y', or a bracket, found '='"),
+            "{e}"
+        );
     }
 }

@@ -7,9 +7,11 @@
 //! `(a_n s^n + … + a_0) Y(s) = (b_m s^m + … + b_0) U(s)`, so
 //! `G(s) = (b_m s^m + … + b_0)/(a_n s^n + … + a_0)`.
 //!
-//! The equation is read by the grammar of the difference equations
-//! ([`DiffEq::parse`](crate::DiffEq::parse)): the same numbers, operators,
-//! brackets and implicit products, with the signals written `y`, `y'`,
+//! The equation is read by the expression language of
+//! [`zplane_poly::parse`] extended by signals, as the difference equations
+//! are ([`DiffEq::parse`](crate::DiffEq::parse)): the same numbers,
+//! parameters, functions, operators, brackets and implicit products, with
+//! the signals written `y`, `y'`,
 //! `y''` (or `′ ″ ‴`), `y^(3)`, `dy/dt`, `d2y/dt2` or `d^2y/dt^2`, each
 //! optionally followed by `(t)`. The output is `y` and the input `u` when
 //! those two signals occur; otherwise the output is the first signal on the
@@ -36,9 +38,11 @@ use crate::tf::Tf;
 /// `(a_n s^n + … + a_0) Y(s) = (b_m s^m + … + b_0) U(s)`, so
 /// `G(s) = (b_m s^m + … + b_0)/(a_n s^n + … + a_0)`.
 ///
-/// The equation is read by the grammar of the difference equations
-/// ([`DiffEq::parse`](crate::DiffEq::parse)): the same numbers, operators,
-/// brackets and implicit products, with the signals written `y`, `y'`,
+/// The equation is read by the expression language of
+/// [`zplane_poly::parse`] extended by signals, as the difference equations
+/// are ([`DiffEq::parse`](crate::DiffEq::parse)): the same numbers,
+/// parameters, functions, operators, brackets and implicit products, with
+/// the signals written `y`, `y'`,
 /// `y''` (or `′ ″ ‴`), `y^(3)`, `dy/dt`, `d2y/dt2` or `d^2y/dt^2`, each
 /// optionally followed by `(t)`. The output is `y` and the input `u` when
 /// those two signals occur; otherwise the output is the first signal on the
@@ -67,23 +71,10 @@ pub struct Ode<C> {
 }
 
 impl<C: FieldCoeff> Ode<C> {
-    /// The output coefficients `[a_0, a_1, …, a_n]` (of `y, y', …, y^(n)`).
-    #[must_use]
-    pub fn output_coeffs(&self) -> &[C] {
-        &self.a
-    }
-
-    /// The input coefficients `[b_0, b_1, …, b_m]` (of `u, u', …, u^(m)`).
-    #[must_use]
-    pub fn input_coeffs(&self) -> &[C] {
-        &self.b
-    }
-
-    /// The signal names `(output, input)`.
-    #[must_use]
-    pub fn names(&self) -> (&str, &str) {
-        (&self.output, &self.input)
-    }
+    crate::diffeq::equation_accessors!(
+        "The output coefficients `[a_0, a_1, …, a_n]` (of `y, y', …, y^(n)`).",
+        "The input coefficients `[b_0, b_1, …, b_m]` (of `u, u', …, u^(m)`)."
+    );
 
     /// The order `n`: the highest derivative of the output.
     #[must_use]
