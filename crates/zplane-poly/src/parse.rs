@@ -185,6 +185,31 @@ enum Tok {
 }
 
 /// What a [`SignalSyntax`] read at a position.
+///
+/// # Examples
+/// A syntax whose signals are `$name`, and which hands `K` to the
+/// expression language as a name:
+/// ```
+/// use zplane_poly::parse::{parse_equation, ExprKind, Lexed, SignalSyntax};
+/// use zplane_poly::ParseError;
+/// struct Dollar;
+/// impl SignalSyntax for Dollar {
+///     fn lex(&self, input: &str, at: usize, _: &[String]) -> Option<Result<Lexed, ParseError>> {
+///         if input[at..].starts_with('K') {
+///             return Some(Ok(Lexed::Name(at + 1)));
+///         }
+///         let rest = input[at..].strip_prefix('$')?;
+///         let n = rest.find(|c: char| !c.is_alphanumeric()).unwrap_or(rest.len());
+///         Some(Ok(Lexed::Signal { name: rest[..n].to_string(), index: 1, end: at + 1 + n }))
+///     }
+///     fn atoms(&self) -> &str {
+///         "a number or a signal"
+///     }
+/// }
+/// let e = parse_equation("$y = K $u", &["K".to_string()], &Dollar).unwrap();
+/// let ExprKind::Mul(k, u) = &e.rhs.kind else { panic!() };
+/// assert_eq!((&k.kind, &u.kind), (&ExprKind::Param("K".into()), &ExprKind::Signal("u".into(), 1)));
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Lexed {
     /// A name of the expression language (a declared parameter, a function
@@ -1018,6 +1043,25 @@ fn parse_tokens(
 }
 
 /// An equation `lhs = rhs` read by [`parse_equation`].
+///
+/// # Examples
+/// ```
+/// use zplane_poly::parse::{parse_equation, ExprKind, Lexed, SignalSyntax};
+/// use zplane_poly::ParseError;
+/// struct NoSignals;
+/// impl SignalSyntax for NoSignals {
+///     fn lex(&self, _: &str, _: usize, _: &[String]) -> Option<Result<Lexed, ParseError>> {
+///         None
+///     }
+///     fn atoms(&self) -> &str {
+///         "a number"
+///     }
+/// }
+/// let e = parse_equation("1 + 2 = 3", &[], &NoSignals).unwrap();
+/// assert_eq!(e.eq, (6, 7));
+/// assert_eq!((e.lhs.start, e.lhs.end), (0, 5));
+/// assert!(matches!(e.lhs.kind, ExprKind::Add(..)));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Equation {
     /// The left-hand side.

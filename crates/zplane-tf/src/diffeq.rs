@@ -26,6 +26,12 @@ use crate::tf::Tf;
 
 /// A linear constant-coefficient difference equation
 /// `y(k) + a1 y(k-1) + … + an y(k-n) = b0 u(k) + … + bn u(k-n)`.
+///
+/// # Examples
+/// ```
+/// let d = zplane_tf::DiffEq::parse("y(k) - 0.5y(k-1) = 2u(k-1)").unwrap();
+/// assert_eq!(d.to_string(), "y(k) = 0.5y(k-1) + 2u(k-1)");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct DiffEq<C> {
     /// `[1, a1, …, an]`.
@@ -42,20 +48,20 @@ pub struct DiffEq<C> {
 /// fields `a`, `b`, `output`, `input` are alike: the coefficients of the
 /// output's and the input's terms, and the signal names.
 macro_rules! equation_accessors {
-    ($output:literal, $input:literal) => {
-        #[doc = $output]
+    ($(#[$o:meta])* output; $(#[$i:meta])* input; $(#[$n:meta])* names) => {
+        $(#[$o])*
         #[must_use]
         pub fn output_coeffs(&self) -> &[C] {
             &self.a
         }
 
-        #[doc = $input]
+        $(#[$i])*
         #[must_use]
         pub fn input_coeffs(&self) -> &[C] {
             &self.b
         }
 
-        /// The signal names `(output, input)`.
+        $(#[$n])*
         #[must_use]
         pub fn names(&self) -> (&str, &str) {
             (&self.output, &self.input)
@@ -66,11 +72,42 @@ pub(crate) use equation_accessors;
 
 impl<C: FieldCoeff> DiffEq<C> {
     equation_accessors!(
-        "The output coefficients `[1, a1, …, an]` of `y(k) + a1 y(k-1) + …`.",
-        "The input coefficients `[b0, b1, …, bn]` of `b0 u(k) + b1 u(k-1) + …`."
+        /// The output coefficients `[1, a1, …, an]` of `y(k) + a1 y(k-1) + …`.
+        ///
+        /// # Examples
+        /// `y(k) = 0.5y(k-1) + 2u(k-1)` is `y(k) - 0.5y(k-1) = 2u(k-1)`:
+        /// ```
+        /// use zplane_poly::q;
+        /// let d = zplane_tf::DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1)").unwrap();
+        /// assert_eq!(d.output_coeffs(), &[q("1").unwrap(), q("-0.5").unwrap()]);
+        /// ```
+        output;
+        /// The input coefficients `[b0, b1, …, bn]` of `b0 u(k) + b1 u(k-1) + …`.
+        ///
+        /// # Examples
+        /// ```
+        /// use zplane_poly::q;
+        /// let d = zplane_tf::DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1)").unwrap();
+        /// assert_eq!(d.input_coeffs(), &[q("0").unwrap(), q("2").unwrap()]);
+        /// ```
+        input;
+        /// The signal names `(output, input)`.
+        ///
+        /// # Examples
+        /// ```
+        /// let d = zplane_tf::DiffEq::parse("θ(k) = θ(k-1) + i_a(k-1)").unwrap();
+        /// assert_eq!(d.names(), ("θ", "i_a"));
+        /// ```
+        names
     );
 
     /// Renames the signals (`"θ"`, `"i_a"`; LaTeX names such as `"\\theta"` print verbatim).
+    ///
+    /// # Examples
+    /// ```
+    /// let d = zplane_tf::DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1)").unwrap();
+    /// assert_eq!(d.with_names("θ", "i_a").to_string(), "θ(k) = 0.5θ(k-1) + 2i_a(k-1)");
+    /// ```
     #[must_use]
     pub fn with_names(mut self, output: &str, input: &str) -> Self {
         self.output = output.to_string();
@@ -80,6 +117,14 @@ impl<C: FieldCoeff> DiffEq<C> {
 
     /// Whether several input terms share their first coefficient as a factor
     /// (`1.867×10^-4 [i_a(k-1) + i_a(k-2)]`; the default).
+    ///
+    /// # Examples
+    /// ```
+    /// let d = zplane_tf::DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1) + 2u(k-2)").unwrap();
+    /// assert_eq!(d.to_string(), "y(k) = 0.5y(k-1) + 2 [u(k-1) + u(k-2)]");
+    /// let d = d.with_factored_input(false);
+    /// assert_eq!(d.to_string(), "y(k) = 0.5y(k-1) + 2u(k-1) + 2u(k-2)");
+    /// ```
     #[must_use]
     pub fn with_factored_input(mut self, factor: bool) -> Self {
         self.factor_input = factor;
@@ -87,6 +132,13 @@ impl<C: FieldCoeff> DiffEq<C> {
     }
 
     /// Fixes the digits (instead of the formatter's precision).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{DiffEq, Digits};
+    /// let d = DiffEq::parse("y(k) = 0.123456y(k-1) + u(k-1)").unwrap();
+    /// assert_eq!(d.with_digits(Digits::Significant(3)).to_string(), "y(k) = 0.123y(k-1) + u(k-1)");
+    /// ```
     #[must_use]
     pub fn with_digits(mut self, digits: Digits) -> Self {
         self.digits = Some(digits);
@@ -129,6 +181,14 @@ impl<C: FieldCoeff> DiffEq<C> {
     ///
     /// # Errors
     /// Only a sample-period problem of `domain` (none: it is already valid).
+    ///
+    /// # Examples
+    /// `y(k) = 0.5y(k-1) + 2u(k-1)`: `Y(z)(1 - 0.5z^-1) = 2z^-1 U(z)`.
+    /// ```
+    /// use zplane_tf::{DiffEq, Z};
+    /// let d = DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1)").unwrap();
+    /// assert_eq!(d.to_tf(Z::new(0.1)).unwrap().to_string(), "2/(z - 0.5)");
+    /// ```
     pub fn to_tf(&self, domain: Z) -> Result<Tf<Z, C>, TfError> {
         let n = self.a.len().max(self.b.len()) - 1;
         // Multiply through by z^n: coefficient j of z^-j becomes that of z^(n-j).
@@ -143,6 +203,12 @@ impl<C: FieldCoeff> DiffEq<C> {
     }
 
     /// The LaTeX form of the equation.
+    ///
+    /// # Examples
+    /// ```
+    /// let d = zplane_tf::DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1)").unwrap();
+    /// assert_eq!(d.latex().to_string(), "y(k) = 0.5 y(k-1) + 2 u(k-1)");
+    /// ```
     #[must_use]
     pub fn latex(&self) -> DiffEqLatex<'_, C> {
         DiffEqLatex(self)
@@ -232,6 +298,12 @@ impl<C: FieldCoeff> fmt::Display for DiffEq<C> {
 }
 
 /// The LaTeX form of a difference equation, from [`DiffEq::latex`].
+///
+/// # Examples
+/// ```
+/// let d = zplane_tf::DiffEq::parse("y(k) = -y(k-1) + u(k) + u(k-1)").unwrap();
+/// assert_eq!(format!("{}", d.latex()), "y(k) = -y(k-1) + \\left[u(k) + u(k-1)\\right]");
+/// ```
 pub struct DiffEqLatex<'a, C>(&'a DiffEq<C>);
 
 impl<C: FieldCoeff> fmt::Display for DiffEqLatex<'_, C> {
@@ -274,6 +346,14 @@ impl<C: FieldCoeff> Tf<Z, C> {
     ///
     /// # Errors
     /// [`TfError::NonCausal`] when there are more zeros than poles.
+    ///
+    /// # Examples
+    /// A discrete integrator `z^-1/(1 - z^-1)` sums its past inputs.
+    /// ```
+    /// use zplane_tf::{Tf, Z};
+    /// let g = Tf::<Z, f64>::parse("z^-1/(1 - z^-1)", Z::new(0.1)).unwrap();
+    /// assert_eq!(g.simulate(&[1.0, 2.0, 3.0, 0.0]).unwrap(), vec![0.0, 1.0, 3.0, 6.0]);
+    /// ```
     pub fn simulate(&self, u: &[C]) -> Result<Vec<C>, TfError> {
         Ok(self.difference_equation()?.run(u))
     }
@@ -321,6 +401,14 @@ pub(crate) enum Mode {
 
 /// Highest order of a derivative in a differential equation (the degree of
 /// G(s); the commands' degree limit is the same).
+///
+/// ```
+/// use zplane_tf::{Ode, MAX_ODE_ORDER};
+/// let ok = format!("y{} + y = u", "'".repeat(MAX_ODE_ORDER));
+/// assert_eq!(Ode::parse(&ok).unwrap().order(), MAX_ODE_ORDER);
+/// let bad = format!("y{} + y = u", "'".repeat(MAX_ODE_ORDER + 1));
+/// assert!(Ode::parse(&bad).unwrap_err().to_string().contains("above the limit"));
+/// ```
 pub const MAX_ODE_ORDER: usize = 1000;
 
 fn is_name_char(c: char, mode: Mode) -> bool {
@@ -594,6 +682,14 @@ fn signal_index(input: &str, i: usize) -> Option<(i64, usize)> {
 /// sum over its terms, 32 bits a term besides the coefficient's): products
 /// and powers of long numbers (`(2^400)^400`) are refused before they
 /// grow, so the work of reading stays in proportion to the input.
+///
+/// ```
+/// use zplane_tf::DiffEq;
+/// // 2^400 has 401 bits; (2^400)^400 would have 160001.
+/// assert!(DiffEq::parse("y(k) = 2^400 u(k-1)").is_ok());
+/// let e = DiffEq::parse("y(k) = (2^400)^400 u(k-1)").unwrap_err();
+/// assert!(e.to_string().contains("size limit"));
+/// ```
 pub const MAX_COEFF_SIZE: usize = 20_000;
 
 /// The size of a rational in bits, as [`MAX_COEFF_SIZE`] counts it.

@@ -72,11 +72,40 @@ pub struct Ode<C> {
 
 impl<C: FieldCoeff> Ode<C> {
     crate::diffeq::equation_accessors!(
-        "The output coefficients `[a_0, a_1, …, a_n]` (of `y, y', …, y^(n)`).",
-        "The input coefficients `[b_0, b_1, …, b_m]` (of `u, u', …, u^(m)`)."
+        /// The output coefficients `[a_0, a_1, …, a_n]` (of `y, y', …, y^(n)`).
+        ///
+        /// # Examples
+        /// ```
+        /// use zplane_poly::q;
+        /// let e = zplane_tf::Ode::parse("y'' + 4y' + 4y = 4u").unwrap();
+        /// assert_eq!(e.output_coeffs(), &[q("4").unwrap(), q("4").unwrap(), q("1").unwrap()]);
+        /// ```
+        output;
+        /// The input coefficients `[b_0, b_1, …, b_m]` (of `u, u', …, u^(m)`).
+        ///
+        /// # Examples
+        /// ```
+        /// use zplane_poly::q;
+        /// let e = zplane_tf::Ode::parse("y'' + y' = u' + 2u").unwrap();
+        /// assert_eq!(e.input_coeffs(), &[q("2").unwrap(), q("1").unwrap()]);
+        /// ```
+        input;
+        /// The signal names `(output, input)`.
+        ///
+        /// # Examples
+        /// ```
+        /// let e = zplane_tf::Ode::parse("θ'' + 2θ' = 5v").unwrap();
+        /// assert_eq!(e.names(), ("θ", "v"));
+        /// ```
+        names
     );
 
     /// The order `n`: the highest derivative of the output.
+    ///
+    /// # Examples
+    /// ```
+    /// assert_eq!(zplane_tf::Ode::parse("y^(3) + y = u").unwrap().order(), 3);
+    /// ```
     #[must_use]
     pub fn order(&self) -> usize {
         self.a.len() - 1
@@ -89,6 +118,13 @@ impl<C: FieldCoeff> Ode<C> {
     /// # Errors
     /// None in practice (the denominator is not zero by construction); the
     /// constructor's [`TfError`] is passed on.
+    ///
+    /// # Examples
+    /// Problem 3 of section 4.9: `y'' + y' = u` is `1/(s(s + 1))`.
+    /// ```
+    /// let e = zplane_tf::Ode::parse("y'' + y' = u").unwrap();
+    /// assert_eq!(e.transfer_function().unwrap().to_string(), "1/(s^2 + s)");
+    /// ```
     pub fn transfer_function(&self) -> Result<Tf<S, C>, TfError> {
         let num = Poly::from_ascending(self.b.clone()).with_var(zplane_poly::Var::S);
         let den = Poly::from_ascending(self.a.clone()).with_var(zplane_poly::Var::S);
