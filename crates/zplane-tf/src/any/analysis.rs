@@ -866,7 +866,8 @@ impl AnyTf {
     /// let y = AnyTf::parse("z/(z - 0.5)", &Parse::default())?;
     /// let (s, bound) = y.power_series_f64(4)?;
     /// assert_eq!(s, [1.0, 0.5, 0.25, 0.125]);
-    /// assert!(bound < 1e-15);
+    /// // γ = 4u, residuals ≤ 2.5γ, Σ|h| = Σ 0.5^k < 2: bound < 2.3e-15.
+    /// assert!(bound > 0.0 && bound < 2.3e-15);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn power_series_f64(&self, n: usize) -> Result<(Vec<f64>, f64), TfError> {
