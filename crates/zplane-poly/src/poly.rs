@@ -264,7 +264,9 @@ impl<C: Coeff> Poly<C> {
     /// assert_eq!(p, Poly::from_descending([1.0, -3.0, 2.0]));
     /// let half = Q::new(1.into(), 2.into());
     /// let q: Poly<Q> = Poly::from_roots(&[half.clone(), -half]);
-    /// assert_eq!(q.to_string(), "z^2 - 1/4");
+    /// // A terminating decimal prints as a decimal; the value is exact.
+    /// assert_eq!(q.to_string(), "z^2 - 0.25");
+    /// assert_eq!(q.coeffs()[0], Q::new((-1).into(), 4.into()));
     /// ```
     #[must_use]
     pub fn from_roots(roots: &[C]) -> Self {
