@@ -31,7 +31,7 @@ impl<C: FieldCoeff> DiffEq<C> {
     /// (`K [u(k - 1) + u(k - 2)]`) unless
     /// [`with_factored_input(false)`](DiffEq::with_factored_input).
     /// Coefficients are the coefficients' own trees
-    /// ([`Coeff::to_expr`]), exact where they are exact.
+    /// ([`Coeff::to_expr`](zplane_poly::Coeff::to_expr)), exact where they are exact.
     ///
     /// ```
     /// use zplane_tf::{Tf, Z};
