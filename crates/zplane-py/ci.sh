@@ -67,11 +67,10 @@ lap "maturin build"
 # `cargo test --workspace`.
 again=$(sed -n 's/^ *Compiling \([^ ]*\) .*/\1/p' "$build_log" | grep -v -E '^(pyo3|pyo3-[a-z-]+|zplane-py)$' || true)
 if [ -n "$again" ]; then
-    echo "python package: maturin compiled again what the test build had compiled (the features differ): $(echo $again)"
-    if [ -n "${CI:-}" ]; then
-        echo "python package: align workspace-test-features in crates/zplane-py/Cargo.toml"
-        exit 1
-    fi
+    # Costs CI time, not correctness: say so and go on. It also happens,
+    # rightly, when a source changed between the two builds.
+    echo "python package: maturin compiled again what the test build had compiled: $(echo $again)"
+    echo "python package: if the sources did not change, align workspace-test-features in crates/zplane-py/Cargo.toml"
 fi
 
 # The wheel's tag claims abi3 from CPython 3.9 (pyo3's abi3-py39): abi3audit
