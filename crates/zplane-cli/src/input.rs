@@ -1,11 +1,11 @@
 //! Reading the expressions and numbers given on the command line.
 
 use clap::ArgMatches;
-use zplane::poly::parse::{ParseOptions, Ratio, parse_expr, ratio_to_poly};
+use zplane::poly::parse::{Ratio, ratio_to_poly};
 use zplane::poly::{ParseError, Poly, Q, Var};
 use zplane::sym::{RatFn, SymError};
+use zplane::tf::TfError;
 use zplane::tf::any::{AnyTf, Parse, Period, Plane};
-use zplane::tf::{S, Tf, TfError, Z};
 
 use crate::error::CliError;
 
@@ -205,20 +205,6 @@ pub(crate) fn signal_period(m: &ArgMatches, names: &mut Vec<String>) -> Result<P
 /// are bad input with the limit named.
 pub(crate) const MAX_COMMAND_DEGREE: usize = 1000;
 
-/// Refuses a ratio whose numerator or denominator passes
-/// [`MAX_COMMAND_DEGREE`].
-fn check_degree<C: zplane::poly::Coeff>(what: &str, r: &Ratio<C>) -> Result<(), CliError> {
-    for (part, p) in [("numerator", &r.num), ("denominator", &r.den)] {
-        if let Some(d) = p.degree().filter(|d| *d > MAX_COMMAND_DEGREE) {
-            let part = if r.den.degree() == Some(0) { "polynomial" } else { part };
-            return Err(CliError::bad(format!(
-                "in {what}: the {part} has degree {d}, above the command degree limit of {MAX_COMMAND_DEGREE}; expected degree at most {MAX_COMMAND_DEGREE}"
-            )));
-        }
-    }
-    Ok(())
-}
-
 /// A parse error of the symbolic parser, positioned in `text`.
 pub(crate) fn sym_err(what: &str, text: &str, e: SymError) -> CliError {
     match e {
@@ -277,52 +263,14 @@ pub(crate) fn any_tf_cancelled(what: &str, text: &str) -> Result<(AnyTf, usize),
     })
 }
 
-/// An exact ratio of polynomials parsed from `text`, with the domain
-/// variable it used (`None` for a constant).
+/// An exact ratio of polynomials parsed from `text` as written, with the
+/// domain variable it used (`None` for a constant): the library's exact
+/// reading ([`AnyTf::parse_exact`]) of an expression or an equation, within
+/// the command degree limit. Errors name the argument (`what`).
 pub(crate) fn ratio(what: &str, text: &str) -> Result<(Ratio<Q>, Option<Var>), CliError> {
     reject_flag(text)?;
     check_size(what, text)?;
-    if text.contains('=') {
-        let (num, den, var) = if is_difference_equation(text) {
-            let g = Tf::from_difference_equation(text, Z::new(1.0))
-                .map_err(|e| equation_err(what, text, e))?;
-            (g.num().clone(), g.den().clone(), Var::Z)
-        } else {
-            let g = Tf::<S, Q>::from_ode(text).map_err(|e| equation_err(what, text, e))?;
-            (g.num().clone(), g.den().clone(), Var::S)
-        };
-        let r = Ratio { num: num.with_var(var), den: den.with_var(var) };
-        check_degree(what, &r)?;
-        return Ok((r, Some(var)));
-    }
-    let parsed =
-        parse_expr(text, &ParseOptions::default()).map_err(|e| CliError::parse(what, text, e))?;
-    let r = parsed
-        .expr
-        .eval_ratio(&|q| q.clone(), &|_| None)
-        .map_err(|e| CliError::parse(what, text, e))?;
-    check_degree(what, &r)?;
-    Ok((r, parsed.var))
-}
-
-/// Whether an equation is a difference equation (its signals indexed by
-/// `k`: `y(k) = 0.5 y(k-1) + u(k-1)`) rather than a differential one
-/// (`y'' + 4y' + 4y = 4u`).
-fn is_difference_equation(text: &str) -> bool {
-    let compact: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-    // A derivative makes it differential (and `y'(t) + y(k)` an error there).
-    let derivative = compact.contains(['\'', '\u{2032}', '\u{2033}', '\u{2034}'])
-        || compact.contains("/dt")
-        || compact.contains("^(");
-    !derivative && (compact.contains("(k)") || compact.contains("(k-") || compact.contains("(k+"))
-}
-
-/// An equation's error, positioned in `text` where it has a position.
-fn equation_err(what: &str, text: &str, e: TfError) -> CliError {
-    match e {
-        TfError::Parse(p) => CliError::parse(what, text, p),
-        other => CliError::bad(format!("in {what}: {other}")),
-    }
+    AnyTf::parse_exact(text, Some(MAX_COMMAND_DEGREE)).map_err(|e| parse_err(what, text, e))
 }
 
 /// Expressions may begin with `-` (`-z^2 + 1`), so the argument parser lets

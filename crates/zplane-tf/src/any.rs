@@ -453,12 +453,13 @@ impl AnyTf {
         };
         let params: Vec<String> = spec.params.iter().map(|s| (*s).to_string()).collect();
         let g = if spec.params.is_empty() {
-            match Self::parse_exact(text) {
+            match Self::parse_exact(text, spec.max_degree) {
                 Ok((r, var)) => {
-                    check_degree(&r, spec.max_degree)?;
                     let plane = resolve(var)?;
                     AnyTf::from_exact(plane, None, r.num, r.den)?
                 }
+                // Too large as written: no other reading makes it smaller.
+                Err(e @ TfError::DegreeLimit { .. }) => return Err(e),
                 // Known constants (exp(-1), sqrt(2)) are not rational: the
                 // value keeps them exact as symbolic coefficients without
                 // parameters, and numeric work reads their certified values.
@@ -513,7 +514,7 @@ impl AnyTf {
         let k = if text.contains('=') {
             0
         } else if spec.params.is_empty() {
-            let (r, _) = Self::parse_exact(text)?;
+            let (r, _) = Self::parse_exact(text, spec.max_degree)?;
             cancelled(&r.num, &r.den, text)
         } else {
             let (r, _) = Self::parse_symbolic(text, spec.params)?;
@@ -522,8 +523,51 @@ impl AnyTf {
         Ok((Self::parse(text, spec)?, k))
     }
 
-    /// An exact ratio (expression or equation) and the variable it used.
-    fn parse_exact(text: &str) -> Result<(Ratio<Q>, Option<Var>), TfError> {
+    /// Reads an exact ratio of polynomials as written, not reduced, with
+    /// the domain variable it used (`None` for a constant): a rational
+    /// expression (`(z - 1)z/((z - 1)(z - 0.5))`, decimals exact), a
+    /// differential equation (`y'' + 4y' + 4y = 4u`, zero initial
+    /// conditions, in `s`) or a difference equation (`y(k) = 0.5 y(k-1) +
+    /// u(k-1)`, from rest, in `z`). This is the exact reading of
+    /// [`AnyTf::parse`] before its reduction; no parameters and no known
+    /// constants (`exp(-1)`: a parse error at the constant).
+    ///
+    /// # Errors
+    /// [`TfError::Parse`] with the span and what was expected;
+    /// [`TfError::DegreeLimit`] when the numerator or denominator as written
+    /// has a degree above `max_degree` (`None`: no limit); an equation's
+    /// errors ([`TfError::Invalid`] for one that describes no transfer
+    /// function).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Var;
+    /// use zplane_tf::any::AnyTf;
+    /// // As written: the common factor z - 1 is still there.
+    /// let (r, var) = AnyTf::parse_exact("(z - 1)z/((z - 1)(z - 0.5))", None)?;
+    /// assert_eq!((r.num.to_string(), r.den.to_string()), ("z^2 - z".into(), "z^2 - 1.5z + 0.5".into()));
+    /// assert_eq!(var, Some(Var::Z));
+    /// // y(k) - 0.5 y(k-1) = u(k-1): Y(z)/U(z) = z^-1/(1 - 0.5z^-1) = 1/(z - 0.5).
+    /// let (r, var) = AnyTf::parse_exact("y(k) = 0.5 y(k-1) + u(k-1)", None)?;
+    /// assert_eq!((r.num.to_string(), r.den.to_string(), var), ("1".into(), "z - 0.5".into(), Some(Var::Z)));
+    /// // y'' + 4y' + 4y = 4u: 4/(s^2 + 4s + 4).
+    /// let (r, _) = AnyTf::parse_exact("y'' + 4y' + 4y = 4u", None)?;
+    /// assert_eq!((r.num.to_string(), r.den.to_string()), ("4".into(), "s^2 + 4s + 4".into()));
+    /// assert_eq!(AnyTf::parse_exact("3/4", None)?.1, None);
+    /// assert!(AnyTf::parse_exact("z^3 + 1", Some(2)).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn parse_exact(
+        text: &str,
+        max_degree: Option<usize>,
+    ) -> Result<(Ratio<Q>, Option<Var>), TfError> {
+        let (r, var) = Self::parse_exact_unchecked(text)?;
+        check_degree(&r, max_degree)?;
+        Ok((r, var))
+    }
+
+    /// [`AnyTf::parse_exact`] without the degree limit.
+    fn parse_exact_unchecked(text: &str) -> Result<(Ratio<Q>, Option<Var>), TfError> {
         if text.contains('=') {
             let (num, den, var) = if is_difference_equation(text) {
                 let g = Tf::<Z, Q>::from_difference_equation(text, Z::new(1.0))?;
