@@ -14,7 +14,7 @@ use zplane::poly::coeff::q_to_f64;
 use zplane::poly::{Complex64, Q};
 use zplane::tf::TfError;
 use zplane::tf::analysis::{
-    BreakKind, FinalValue, InverseZ, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
+    BreakKind, FinalValue, InvzTerm, MarginOptions, Num, StepInfoOptions, TraceOptions,
 };
 
 use crate::error::CliError;
@@ -298,12 +298,12 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         )));
     }
     let inv = y.inverse_z().map_err(tf_err)?;
-    let approx = approx_closed_form(&y, &inv)?;
+    let approx = y.inverse_z_rounded(&inv).map_err(tf_err)?;
     let (exact, values) = first_samples(&y, n)?;
     if out.json {
         out.json(&json!({
             "closed_form": inv.to_string(),
-            "closed_form_approx": approx.clone().unwrap_or_else(|| inv.to_string()),
+            "closed_form_approx": approx.as_ref().unwrap_or(&inv).to_string(),
             "latex": inv.latex().to_string(),
             "exact": inv.is_exact(),
             "terms": inv.terms().iter().map(term_json).collect::<Vec<_>>(),
@@ -319,7 +319,7 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     out.line(&format!("Y(z) = {y}"));
     out.line(&inv.to_string());
     if let Some(a) = &approx {
-        out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
+        out.line(&format!("     ≈ {}", a.expr(6)));
     }
     out.line("");
     out.text(&sample_table(&exact, &values, None));
@@ -411,19 +411,6 @@ fn sample_table(exact: &[String], values: &[f64], t: Option<&Q>) -> String {
     layout::table(&rows)
 }
 
-/// The closed form with floats (six significant digits), when the exact one
-/// has long fractions: `y(k) = 0.4k - 4 + 4(0.904837)^k`.
-fn approx_closed_form(y: &AnyTf, inv: &InverseZ) -> Result<Option<String>, CliError> {
-    let text = inv.to_string();
-    let long = text
-        .split(|c: char| !(c.is_ascii_digit() || c == '/'))
-        .any(|w| w.contains('/') && w.len() > 9);
-    if !long {
-        return Ok(None);
-    }
-    Ok(Some(y.to_f64().and_then(|y| y.inverse_z()).map_err(tf_err)?.to_string()))
-}
-
 /// Runs `step`.
 pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let t = period(m)?;
@@ -431,7 +418,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     let n = samples(m);
     let y = g.step_transform().map_err(tf_err)?;
     let inv = y.inverse_z().map_err(tf_err)?;
-    let approx = approx_closed_form(&y, &inv)?;
+    let approx = y.inverse_z_rounded(&inv).map_err(tf_err)?;
     let exact_asked = m.get_flag("exact");
     if exact_asked && n > MAX_EXACT_SAMPLES {
         return Err(CliError::bad(format!(
@@ -474,10 +461,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     };
     if let Some(path) = m.get_one::<String>("svg") {
         let s = zplane_plot::step_response_svg(
-            &zplane_plot::Series::new(
-                approx.clone().unwrap_or_else(|| inv.to_string()),
-                values.clone(),
-            ),
+            &zplane_plot::Series::new(approx.as_ref().unwrap_or(&inv).to_string(), values.clone()),
             tf64,
             info.as_ref(),
             StepInfoOptions::default().settling_band,
@@ -493,7 +477,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
             "y_exact": exact,
             "y_error_bound": bound.filter(|b| b.is_finite()),
             "closed_form": inv.to_string(),
-            "closed_form_approx": approx.clone().unwrap_or_else(|| inv.to_string()),
+            "closed_form_approx": approx.as_ref().unwrap_or(&inv).to_string(),
             "closed_form_latex": inv.latex().to_string(),
             "steady_state": steady.as_ref().map_or(Value::Null, num_value),
             "steady_state_exact": steady.as_ref().and_then(|v| v.as_exact().map(num::exact)),
@@ -524,7 +508,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     out.line(&format!("Y(z) = G(z) z/(z - 1) = {y}"));
     out.line(&inv.to_string());
     if let Some(a) = &approx {
-        out.line(&format!("     ≈ {}", a.trim_start_matches("y(k) = ")));
+        out.line(&format!("     ≈ {}", a.expr(6)));
     }
     out.line("");
     match (&exact, bound) {

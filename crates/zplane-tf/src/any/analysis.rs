@@ -17,8 +17,8 @@ use zplane_sym::RatFn;
 
 use super::{AnyTf, Numeric, Plane, Repr};
 use crate::analysis::{
-    Bode, FinalValue, InverseZ, MarginOptions, Margins, RootLocus, StepInfo, StepInfoOptions,
-    SymInverseZ, Trace, TraceOptions,
+    Bode, FinalValue, InverseZ, InvzTerm, MarginOptions, Margins, Num, RootLocus, StepInfo,
+    StepInfoOptions, SymInverseZ, Trace, TraceOptions,
 };
 use crate::{Domain, S, Tf, TfError, W, Z};
 
@@ -650,6 +650,42 @@ impl AnyTf {
         }
     }
 
+    /// The closed form in floats to print beside the exact one, `exact`
+    /// (this value's [`AnyTf::inverse_z`]), where that one has long
+    /// fractions: a rational pole or coefficient that is not a decimal and
+    /// has more than 8 digits in its numerator and denominator together
+    /// (`1903/19048`; `171/395` reads as it is). `None` where every exact
+    /// number reads as it is, and for a numeric closed form, which is
+    /// already in floats.
+    ///
+    /// The floats are the closed form of the coefficients correctly rounded
+    /// ([`AnyTf::to_f64`]), so their accuracy is that of the numeric
+    /// [`crate::analysis::inverse_z`]; they print with six significant
+    /// digits.
+    ///
+    /// # Errors
+    /// As [`AnyTf::inverse_z`] of the rounded value.
+    ///
+    /// # Examples
+    /// `z/(z - p) ↔ p^k` (table pair): with `p = 1234/56789 = 0.021729560…`
+    /// the exact form has a long fraction, with `p = 1/3` it does not.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let y = AnyTf::parse("z/(z - 1234/56789)", &Parse::default())?;
+    /// let exact = y.inverse_z()?;
+    /// assert_eq!(exact.eval_exact(1).unwrap().to_string(), "1234/56789");
+    /// assert_eq!(y.inverse_z_rounded(&exact)?.unwrap().to_string(), "y(k) = 0.0217296^k");
+    /// let y = AnyTf::parse("z/(z - 1/3)", &Parse::default())?;
+    /// assert!(y.inverse_z_rounded(&y.inverse_z()?)?.is_none());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn inverse_z_rounded(&self, exact: &InverseZ) -> Result<Option<InverseZ>, TfError> {
+        if !exact.terms().iter().any(has_long_fraction) {
+            return Ok(None);
+        }
+        self.to_f64()?.inverse_z().map(Some)
+    }
+
     /// The inverse Z-transform of symbolic (or exact) coefficients in closed
     /// form, from the symbolic poles ([`crate::analysis::inverse_z_sym`]).
     ///
@@ -907,5 +943,21 @@ impl AnyTf {
             h.push(hk);
         }
         Ok((out, h_sum * r_max))
+    }
+}
+
+/// Whether an exact number of a closed-form term prints as a fraction too
+/// long to read at a glance (see [`AnyTf::inverse_z_rounded`]).
+fn has_long_fraction(t: &InvzTerm) -> bool {
+    let long = |n: &Num| {
+        n.as_exact().is_some_and(|q| {
+            let digits = q.numer().magnitude().to_string().len() + q.denom().to_string().len();
+            zplane_poly::coeff::q_to_decimal(q).is_none() && digits > 8
+        })
+    };
+    match t {
+        InvzTerm::Impulse { coeff, .. } => long(coeff),
+        InvzTerm::Geometric { pole, coeffs } => long(pole) || coeffs.iter().any(long),
+        InvzTerm::Oscillation { .. } => false,
     }
 }

@@ -417,3 +417,54 @@ mod known_constants {
         assert!(constant_roots(&c).unwrap().is_empty());
     }
 }
+
+#[test]
+fn the_exact_reading_keeps_the_ratio_as_written_within_the_degree_limit() {
+    // (z^2 - 1)/(z - 1) as written: not reduced to z + 1 (by hand).
+    let (r, var) = AnyTf::parse_exact("(z^2 - 1)/(z - 1)", Some(2)).unwrap();
+    assert_eq!((r.num.to_string(), r.den.to_string()), ("z^2 - 1".into(), "z - 1".into()));
+    assert_eq!(var, Some(Var::Z));
+    // The limit is on the degrees as written: 2 passes, 1 does not.
+    let e = AnyTf::parse_exact("(z^2 - 1)/(z - 1)", Some(1)).unwrap_err();
+    assert!(matches!(e, TfError::DegreeLimit { part: "numerator", degree: 2, limit: 1 }), "{e}");
+    // y(k) = y(k-3) + u(k-3): (1 - z^-3) Y = z^-3 U, so Y/U = 1/(z^3 - 1) (by hand).
+    let (r, var) = AnyTf::parse_exact("y(k) = y(k-3) + u(k-3)", None).unwrap();
+    assert_eq!((r.num.to_string(), r.den.to_string()), ("1".into(), "z^3 - 1".into()));
+    assert_eq!(var, Some(Var::Z));
+    let e = AnyTf::parse_exact("y(k) = y(k-3) + u(k-3)", Some(2)).unwrap_err();
+    assert!(matches!(e, TfError::DegreeLimit { part: "denominator", degree: 3, limit: 2 }), "{e}");
+    // AnyTf::parse reports the same limit, not a symbolic reading's error.
+    let spec = Parse { max_degree: Some(1), ..Parse::default() };
+    let e = AnyTf::parse("(z^2 - 1)/(z - 1)", &spec).unwrap_err();
+    assert!(matches!(e, TfError::DegreeLimit { degree: 2, limit: 1, .. }), "{e}");
+    // Known constants are no exact reading: a parse error.
+    assert!(matches!(AnyTf::parse_exact("z - exp(-1)", None), Err(TfError::Parse(_))));
+}
+
+#[test]
+fn a_closed_form_is_rounded_only_where_its_fractions_are_long() {
+    // z/(z - p) <-> p^k (table pair). 1234/56789 has 9 digits and is no
+    // decimal: rounded, 1234/56789 = 0.021729560302... (Python's Fraction).
+    let y = exact("z/(z - 1234/56789)");
+    let r = y.inverse_z_rounded(&y.inverse_z().unwrap()).unwrap().unwrap();
+    assert!(!r.is_exact());
+    assert!(close(r.eval(1), 0.021_729_560_302_171_196, 1e-15));
+    assert_eq!(r.expr(6), "0.0217296^k");
+    // 4321/9876 has 8 digits; 0.123456789 is a decimal: both read as written.
+    for p in ["4321/9876", "0.123456789"] {
+        let y = exact(&format!("z/(z - {p})"));
+        assert!(y.inverse_z_rounded(&y.inverse_z().unwrap()).unwrap().is_none(), "{p}");
+    }
+    // A long fraction in a coefficient counts too: 0.1z/((z - 1)(z - 0.9))
+    // is 1 - 0.9^k (Example 4.3.5), so c times it is c - c 0.9^k (by hand):
+    // c = 1/12345 (6 digits) reads ...
+    let y = exact("(1/12345)0.1z/((z - 1)(z - 0.9))");
+    assert!(y.inverse_z_rounded(&y.inverse_z().unwrap()).unwrap().is_none());
+    // ... c = 1/123456789 (10 digits) is rounded: y(2) = 0.19 c.
+    let y = exact("(1/123456789)0.1z/((z - 1)(z - 0.9))");
+    let r = y.inverse_z_rounded(&y.inverse_z().unwrap()).unwrap().unwrap();
+    assert!(close(r.eval(2), 0.19 / 123_456_789.0, 1e-12));
+    // A numeric closed form is already in floats.
+    let y = exact("z/(z^2 + 1)");
+    assert!(y.inverse_z_rounded(&y.inverse_z().unwrap()).unwrap().is_none());
+}
