@@ -7,6 +7,7 @@ use serde_json::{Value, json};
 use zplane::poly::roots::{Root, display_roots};
 use zplane::poly::{Coeff, Complex64, FieldCoeff, Poly, Q, coeff::q_to_f64};
 use zplane::sym::RatFn;
+use zplane::tf::any::render::constant_poly;
 use zplane::tf::any::{AnyTf, CONSTANT_ROOTS_NOTE, CoeffKind, Plane, constant_roots};
 use zplane::tf::{Period, TfError};
 
@@ -83,12 +84,6 @@ fn poly_f64_json(p: &Poly<f64>, exact: Option<&Poly<RatFn>>) -> Value {
         v["exact"] = json!(e.to_descending().iter().map(ToString::to_string).collect::<Vec<_>>());
     }
     v
-}
-
-/// The polynomial with constant (parameter-free) coefficients, if it has them.
-fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
-    let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
-    Some(Poly::from_ascending(c?).with_var(p.var()))
 }
 
 /// A polynomial with symbolic coefficients: `coeffs` is `null` and `exact`

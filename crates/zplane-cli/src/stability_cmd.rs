@@ -11,6 +11,7 @@ use zplane::stability::{
 };
 use zplane::sym::region::Region;
 use zplane::sym::{RatFn, parse_poly_sym};
+use zplane::tf::any::render::constant_poly;
 
 use crate::error::CliError;
 use crate::{Output, input};
@@ -125,6 +126,28 @@ fn tests_of(which: &str) -> Tests {
 /// of the hostile run estimates 1.5 · 10^6 bits and prints 2 MB).
 const MAX_JSON_TABLE_WORK_BITS: u128 = 1 << 24;
 
+/// A characteristic polynomial as read: exact, or symbolic (in the
+/// declared parameters, or in known constants such as `exp(-1)`).
+enum Parsed {
+    Exact(Poly<Q>),
+    Symbolic(Poly<RatFn>),
+}
+
+/// Reads the characteristic polynomial once: over the parameters `names`
+/// when there are some; otherwise exact, or, when the exact reading fails
+/// on a known constant, symbolic in the constants (the exact reading's
+/// error stands when that fails too).
+fn parse(text: &str, names: &[&str]) -> Result<Parsed, CliError> {
+    if !names.is_empty() {
+        let p = parse_poly_sym(text, names).map_err(|e| input::sym_err("<poly>", text, e))?;
+        return Ok(Parsed::Symbolic(p));
+    }
+    match input::poly("<poly>", text) {
+        Ok(p) => Ok(Parsed::Exact(p)),
+        Err(e) => parse_poly_sym(text, &[]).map(Parsed::Symbolic).map_err(|_| e),
+    }
+}
+
 /// Runs `stability`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let text = &input::expr_text(m, "poly")?;
@@ -132,120 +155,121 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let names = input::params(m)?;
     let verdict_only = m.get_flag("verdict");
     let full = m.get_flag("full");
-    // Known constants without parameters (z^2 - exp(-1)): exact tables over
-    // the constants, with certified signs.
-    let constants = names.is_empty()
-        && input::poly("<poly>", text).is_err()
-        && parse_poly_sym(text, &[]).is_ok();
-    let (shown, summary) = if names.is_empty() && !constants {
-        let p = input::poly("<poly>", text)?.in_z();
-        if p.is_zero() {
-            return Err(CliError::bad(
-                "the characteristic polynomial is identically zero; expected a non-zero polynomial",
-            ));
-        }
-        if p.var() == Var::S && matches!(which, "jury" | "raible") {
-            return Err(CliError::bad(format!(
-                "the {which} test is for polynomials in z; a polynomial in s takes --test routh"
-            )));
-        }
-        if verdict_only {
-            let v = zplane::stability::verdict_only(&p).map_err(stab_err)?;
-            if out.json {
-                let mut j = verdict_json(&v);
-                j["poly"] = json!(p.to_string());
-                out.json(&j);
-            } else {
-                out.line(&format!("P = {p}"));
-                out.line(&format!("verdict: {v}"));
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    let (shown, summary) = match parse(text, &refs)? {
+        Parsed::Exact(p) => {
+            let p = p.in_z();
+            if p.is_zero() {
+                return Err(CliError::bad(
+                    "the characteristic polynomial is identically zero; expected a non-zero polynomial",
+                ));
             }
-            return Ok(());
-        }
-        let work = zplane::stability::table_work_bits(&p);
-        if work > zplane::stability::MAX_TABLE_WORK_BITS {
-            return Err(CliError::bad(format!(
-                "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
-                 table work limit of 2^28 bits; expected a smaller polynomial, or --verdict for the \
-                 verdict and root counts without the tables",
-                p.degree().unwrap_or(0)
-            )));
-        }
-        // JSON keeps every entry whole: a smaller limit, checked before the
-        // tables are built (degree 100 with rational roots: 156 MB before).
-        if out.json && work > MAX_JSON_TABLE_WORK_BITS {
-            return Err(CliError::bad(format!(
-                "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
-                 JSON table limit of 2^24 bits (JSON keeps every entry whole); expected --verdict for \
-                 the verdict and root counts without the tables, or text output, which elides long entries",
-                p.degree().unwrap_or(0)
-            )));
-        }
-        (p.to_string(), Summary::of(study(&p, tests_of(which)).map_err(stab_err)?))
-    } else {
-        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let p = parse_poly_sym(text, &refs).map_err(|e| input::sym_err("<poly>", text, e))?;
-        let p = p.in_z();
-        if p.is_zero() {
-            return Err(CliError::bad(
-                "the characteristic polynomial is identically zero; expected a non-zero polynomial",
-            ));
-        }
-        // The region is a set of real values of one parameter: a polynomial
-        // in several is bad input, refused before any table is built.
-        let mut used: Vec<String> =
-            p.coeffs().iter().flat_map(RatFn::free_symbols).map(|s| s.name().to_string()).collect();
-        used.sort();
-        used.dedup();
-        if used.len() > 1 {
-            return Err(CliError::bad(format!(
-                "--param {}: the polynomial depends on {} parameters ({}); a stability region is \
-                 computed in exactly one: expected one parameter, with numbers for the others",
-                names.join(","),
-                used.len(),
-                used.join(", ")
-            )));
-        }
-        // Coefficients free of the parameters: the exact tables' work limit
-        // applies as it does without --param (z^1000 - 0.5 --param K).
-        let constant: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
-        if let Some(c) = constant {
-            let pq = Poly::from_ascending(c).with_var(p.var());
-            let work = zplane::stability::table_work_bits(&pq);
-            if work > zplane::stability::MAX_TABLE_WORK_BITS {
+            if p.var() == Var::S && matches!(which, "jury" | "raible") {
                 return Err(CliError::bad(format!(
-                    "the exact tables of this polynomial (degree {}) would hold about {work} bits, above \
-                     the table work limit of 2^28 bits; the parameters do not occur in it: expected a \
-                     smaller polynomial, or --verdict without --param",
-                    pq.degree().unwrap_or(0)
+                    "the {which} test is for polynomials in z; a polynomial in s takes --test routh"
                 )));
             }
+            if verdict_only {
+                let v = zplane::stability::verdict_only(&p).map_err(stab_err)?;
+                if out.json {
+                    let mut j = verdict_json(&v);
+                    j["poly"] = json!(p.to_string());
+                    out.json(&j);
+                } else {
+                    out.line(&format!("P = {p}"));
+                    out.line(&format!("verdict: {v}"));
+                }
+                return Ok(());
+            }
+            let work = zplane::stability::table_work_bits(&p);
+            if work > zplane::stability::MAX_TABLE_WORK_BITS {
+                return Err(CliError::bad(format!(
+                    "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
+                 table work limit of 2^28 bits; expected a smaller polynomial, or --verdict for the \
+                 verdict and root counts without the tables",
+                    p.degree().unwrap_or(0)
+                )));
+            }
+            // JSON keeps every entry whole: a smaller limit, checked before the
+            // tables are built (degree 100 with rational roots: 156 MB before).
+            if out.json && work > MAX_JSON_TABLE_WORK_BITS {
+                return Err(CliError::bad(format!(
+                    "the exact tables of this polynomial (degree {}) would hold about {work} bits, above the \
+                 JSON table limit of 2^24 bits (JSON keeps every entry whole); expected --verdict for \
+                 the verdict and root counts without the tables, or text output, which elides long entries",
+                    p.degree().unwrap_or(0)
+                )));
+            }
+            (p.to_string(), Summary::of(study(&p, tests_of(which)).map_err(stab_err)?))
         }
-        // The tests the study will build (Routh only in s).
-        let tests: &[&str] = match (which, p.var() == Var::S) {
-            ("all", false) => &["jury", "raible", "routh"],
-            ("jury", false) => &["jury"],
-            ("raible", false) => &["raible"],
-            _ => &["routh"],
-        };
-        let work = zplane::stability::sym_tests_work(&p, tests);
-        if work > zplane::stability::MAX_SYM_TABLE_WORK {
-            return Err(CliError::bad(format!(
-                "the symbolic tables of this polynomial (degree {}, {}) would take about {work} \
+        Parsed::Symbolic(p) => {
+            let p = p.in_z();
+            if p.is_zero() {
+                return Err(CliError::bad(
+                    "the characteristic polynomial is identically zero; expected a non-zero polynomial",
+                ));
+            }
+            // The region is a set of real values of one parameter: a polynomial
+            // in several is bad input, refused before any table is built.
+            let mut used: Vec<String> = p
+                .coeffs()
+                .iter()
+                .flat_map(RatFn::free_symbols)
+                .map(|s| s.name().to_string())
+                .collect();
+            used.sort();
+            used.dedup();
+            if used.len() > 1 {
+                return Err(CliError::bad(format!(
+                    "--param {}: the polynomial depends on {} parameters ({}); a stability region is \
+                 computed in exactly one: expected one parameter, with numbers for the others",
+                    names.join(","),
+                    used.len(),
+                    used.join(", ")
+                )));
+            }
+            // Coefficients free of the parameters: the exact tables' work limit
+            // applies as it does without --param (z^1000 - 0.5 --param K).
+            if let Some(pq) = constant_poly(&p) {
+                let work = zplane::stability::table_work_bits(&pq);
+                if work > zplane::stability::MAX_TABLE_WORK_BITS {
+                    return Err(CliError::bad(format!(
+                        "the exact tables of this polynomial (degree {}) would hold about {work} bits, above \
+                     the table work limit of 2^28 bits; the parameters do not occur in it: expected a \
+                     smaller polynomial, or --verdict without --param",
+                        pq.degree().unwrap_or(0)
+                    )));
+                }
+            }
+            // The tests the study will build (Routh only in s).
+            let tests: &[&str] = match (which, p.var() == Var::S) {
+                ("all", false) => &["jury", "raible", "routh"],
+                ("jury", false) => &["jury"],
+                ("raible", false) => &["raible"],
+                _ => &["routh"],
+            };
+            let work = zplane::stability::sym_tests_work(&p, tests);
+            if work > zplane::stability::MAX_SYM_TABLE_WORK {
+                return Err(CliError::bad(format!(
+                    "the symbolic tables of this polynomial (degree {}, {}) would take about {work} \
                  units of work, above the symbolic table work limit of {} (docs/cli.md, \
                  Limits); expected a lower degree, fewer parameters, coefficients of lower degree \
                  in them, or one --test",
-                p.degree().unwrap_or(0),
-                tests.join(", "),
-                zplane::stability::MAX_SYM_TABLE_WORK
-            )));
+                    p.degree().unwrap_or(0),
+                    tests.join(", "),
+                    zplane::stability::MAX_SYM_TABLE_WORK
+                )));
+            }
+            // Known constants without parameters (z^2 - exp(-1)): exact tables
+            // over the constants, with certified signs.
+            let study = if names.is_empty() {
+                study(&p, tests_of(which))
+            } else {
+                study_region(&p, tests_of(which), &refs)
+            }
+            .map_err(stab_err)?;
+            (p.to_string(), Summary::of(study))
         }
-        let study = if constants {
-            study(&p, tests_of(which))
-        } else {
-            study_region(&p, tests_of(which), &refs)
-        }
-        .map_err(stab_err)?;
-        (p.to_string(), Summary::of(study))
     };
     let Summary { reports, verdict, region, unused, notes } = summary;
     if out.json {

@@ -12,9 +12,22 @@
 use zplane_poly::{Coeff, Poly, Q, Var};
 use zplane_sym::RatFn;
 
-/// The polynomial with constant (parameter-free, rational) coefficients, if
-/// it has them.
-pub(crate) fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
+/// The polynomial over [`Q`] with the same coefficients and variable, when
+/// every coefficient is a rational constant (no parameter, no known
+/// constant such as `exp(-1)`); `None` otherwise. Exact: the coefficients
+/// are the same numbers.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::constant_poly;
+/// let p = parse_poly_sym("z^2 - 0.5z + 1/3", &["K"]).unwrap();
+/// assert_eq!(constant_poly(&p).unwrap().to_string(), "z^2 - 0.5z + 1/3");
+/// assert!(constant_poly(&parse_poly_sym("z - K", &["K"]).unwrap()).is_none());
+/// assert!(constant_poly(&parse_poly_sym("z - exp(-1)", &[]).unwrap()).is_none());
+/// ```
+#[must_use]
+pub fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
     let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
     Some(Poly::from_ascending(c?).with_var(p.var()))
 }
