@@ -20,7 +20,6 @@ use zplane::tf::analysis::{
 use crate::error::CliError;
 use crate::{Output, input, json, layout, num};
 use zplane::tf::Period;
-use zplane::tf::any::render::ratio_text;
 use zplane::tf::any::{AnyTf, Plane};
 
 /// Most samples `--n` asks for (the table of 100,000 samples is ~3 MB of text).
@@ -178,62 +177,6 @@ fn write_svg(path: &str, svg: &str, out: &mut Output) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Whether an analysis number is exactly one (exact) or prints as 1.
-trait PrintsOne {
-    fn prints_one(&self) -> bool;
-}
-
-impl PrintsOne for Num {
-    fn prints_one(&self) -> bool {
-        self.to_string() == "1"
-    }
-}
-
-/// The text of one closed-form term.
-fn term_text(t: &InvzTerm) -> String {
-    match t {
-        InvzTerm::Impulse { delay, coeff } => {
-            let d = if *delay == 0 { "δ(k)".to_string() } else { format!("δ(k - {delay})") };
-            if coeff.prints_one() { d } else { format!("{coeff} {d}") }
-        }
-        InvzTerm::Geometric { pole, coeffs } => {
-            let poly: Vec<String> = coeffs
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.to_string() != "0")
-                .map(|(i, c)| match i {
-                    0 => c.to_string(),
-                    1 => format!("{c} k"),
-                    _ => format!("{c} k^{i}"),
-                })
-                .collect();
-            format!("({}) · ({pole})^k", poly.join(" + "))
-        }
-        InvzTerm::Oscillation { radius, angle, amplitudes, phases } => {
-            let parts: Vec<String> = amplitudes
-                .iter()
-                .zip(phases)
-                .enumerate()
-                .map(|(i, (a, p))| {
-                    let kk = match i {
-                        0 => String::new(),
-                        1 => " k".to_string(),
-                        _ => format!(" k^{i}"),
-                    };
-                    format!(
-                        "{}{kk} cos({} k + {})",
-                        num::real(*a),
-                        num::real(*angle),
-                        num::real(*p)
-                    )
-                })
-                .collect();
-            format!("({}) · {}^k", parts.join(" + "), num::real(*radius))
-        }
-        other => format!("{other:?}"),
-    }
-}
-
 /// One closed-form term as JSON.
 fn term_json(t: &InvzTerm) -> Value {
     let mut v = match t {
@@ -255,7 +198,7 @@ fn term_json(t: &InvzTerm) -> Value {
         }),
         other => json!({"kind": "other", "debug": format!("{other:?}")}),
     };
-    v["text"] = json!(term_text(t));
+    v["text"] = json!(t.to_string());
     v
 }
 
@@ -596,10 +539,9 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
     };
     // Known constants (exp(-1)) are not rational: the library's locus of
     // their certified values.
-    if let Some((n, d)) = g.symbolic_parts().filter(|_| g.params().is_empty()) {
+    if g.symbolic_parts().is_some() && g.params().is_empty() {
         let rl = g.root_locus_constants().map_err(tf_err)?;
         let text = LocusText {
-            l: zplane::tf::any::render::sym_ratio_text(n, d),
             breakaway: zplane::tf::any::render::sym_poly_text(&rl.breakaway_poly),
             breakaway_json: crate::show::poly_sym_json(&rl.breakaway_poly),
             numeric: true,
@@ -607,11 +549,10 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
         return show_locus(m, &g, &rl, &text, out);
     }
     let rl = g.root_locus().map_err(tf_err)?;
-    let Some((n, d)) = g.exact_parts() else {
+    if g.exact_parts().is_none() {
         return Err(CliError::bad("expected exact coefficients"));
-    };
+    }
     let text = LocusText {
-        l: ratio_text(n, d),
         breakaway: rl.breakaway_poly.to_string(),
         breakaway_json: json::poly_q(&rl.breakaway_poly),
         numeric: false,
@@ -621,8 +562,6 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
 
 /// The texts of a locus that depend on the coefficient kind.
 struct LocusText {
-    /// `L(z)`.
-    l: String,
     /// `N' D - N D'`.
     breakaway: String,
     /// The same as a JSON polynomial.
@@ -661,7 +600,7 @@ where
             &p,
             &z,
             &marks,
-            &titled(format!("root locus of 1 + K L(z), L(z) = {}", text.l)),
+            &titled(format!("root locus of 1 + K L(z), L(z) = {g}")),
         )
         .map_err(|e| CliError::Failed { message: e.to_string() })?;
         write_svg(path, &s, out)?;
@@ -711,7 +650,7 @@ where
         out.json(&v);
         return Ok(());
     }
-    out.line(&format!("1 + K L(z) = 0,  L(z) = {}", text.l));
+    out.line(&format!("1 + K L(z) = 0,  L(z) = {g}"));
     out.line("");
     let mut rows = vec![vec!["branches".to_string(), rl.branches.to_string()]];
     match &rl.centroid {

@@ -175,6 +175,26 @@ impl InvzTerm {
     }
 }
 
+impl fmt::Display for InvzTerm {
+    /// The term as it appears in the closed form ([`InverseZ`]'s
+    /// `Display`): `6(0.5)^k`, `-2δ(k - 1)`; floats with six significant
+    /// digits, or `{:.N}` significant digits.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // (z + 1)/(z(z - 0.5)) = 6 z/(z - 0.5) - 6 - 2 z^-1 (partial fractions by hand).
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("(z + 1)/(z(z - 0.5))", Z::new(1.0))?)?;
+    /// let terms: Vec<String> = y.terms().iter().map(ToString::to_string).collect();
+    /// assert_eq!(terms, ["6(0.5)^k", "-6δ(k)", "-2δ(k - 1)"]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&join_signed(&term_parts(self, f.precision().unwrap_or(6), false)))
+    }
+}
+
 fn pow_q(p: &Q, k: usize) -> Q {
     let mut out = Q::one();
     let mut base = p.clone();
