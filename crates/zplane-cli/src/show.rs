@@ -5,10 +5,10 @@
 
 use serde_json::{Value, json};
 use zplane::poly::roots::{Root, display_roots};
-use zplane::poly::{Coeff, Complex64, FieldCoeff, Poly, Q, coeff::q_to_f64};
+use zplane::poly::{Complex64, Poly, Q, coeff::q_to_f64};
 use zplane::sym::RatFn;
 use zplane::tf::any::render::constant_poly;
-use zplane::tf::any::{AnyTf, CONSTANT_ROOTS_NOTE, CoeffKind, Plane, constant_roots};
+use zplane::tf::any::{AnyTf, CONSTANT_ROOTS_NOTE, CoeffKind, KnownRoots, Plane};
 use zplane::tf::{Period, TfError};
 
 use crate::error::CliError;
@@ -117,12 +117,25 @@ fn period_json(t: Option<&Period>) -> Value {
     t.and_then(Period::as_exact).map_or(Value::Null, json::number)
 }
 
-/// The zeros (or poles) of a symbolic function when its monic numerator
-/// (denominator) has constant coefficients, else `None`.
-fn sym_roots(p: &Poly<RatFn>) -> Option<Vec<RootRow>> {
-    let lc = p.leading_coeff();
-    let monic = if lc.is_zero() { Poly::one() } else { p.scale(&lc.inv()) };
-    Some(roots_of(&constant_poly(&monic)?))
+/// Known roots as the contract's list of complex numbers (`null` where they
+/// depend on the parameters).
+fn known_json(r: &KnownRoots) -> Value {
+    match r {
+        KnownRoots::Exact(rows) => json!(rows_json(rows)),
+        KnownRoots::Numeric(r) | KnownRoots::Certified(r) => json!(roots_json(r)),
+        _ => Value::Null,
+    }
+}
+
+/// Known roots as one line; `names` are the parameters they depend on.
+fn known_line(r: &KnownRoots, names: &str) -> String {
+    match r {
+        KnownRoots::Exact(rows) => roots_line(rows),
+        KnownRoots::Numeric(r) => numeric_line(r),
+        KnownRoots::Certified(r) if r.is_empty() => "none".to_string(),
+        KnownRoots::Certified(r) => format!("{} ({CONSTANT_ROOTS_NOTE})", display_roots(r)),
+        _ => format!("depend on {names}"),
+    }
 }
 
 /// The transfer-function object of the contract.
@@ -138,34 +151,20 @@ pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {
         "text": g.to_string(),
         "latex": g.latex(),
     });
+    let (zeros, poles) = (g.zeros().map_err(tf_err)?, g.poles().map_err(tf_err)?);
+    v["zeros"] = known_json(&zeros);
+    v["poles"] = known_json(&poles);
     match g.kind() {
         CoeffKind::Exact => {
-            let (n, d) = g.exact_parts().expect("exact");
-            v["zeros"] = json!(rows_json(&roots_of(n)));
-            v["poles"] = json!(rows_json(&roots_of(d)));
+            let (n, _) = g.exact_parts().expect("exact");
             v["gain"] = json!(q_to_f64(&n.leading_coeff()));
         }
         CoeffKind::Symbolic => {
-            let (n, d) = g.symbolic_parts().expect("symbolic");
-            let list = |p: &Poly<RatFn>| match (sym_roots(p), constant_roots(p)) {
-                (Some(r), _) => json!(rows_json(&r)),
-                (None, Some(r)) => r
-                    .iter()
-                    .flat_map(|r| {
-                        // A real root has `im` exactly 0 (never -0).
-                        let z = zplane::poly::Complex64::new(r.value.re, r.value.im + 0.0);
-                        std::iter::repeat_n(json::complex(z), r.multiplicity)
-                    })
-                    .collect(),
-                (None, None) => Value::Null,
-            };
-            let numeric = |p: &Poly<RatFn>| sym_roots(p).is_none() && constant_roots(p).is_some();
-            let gain = n.leading_coeff();
-            v["zeros"] = list(n);
-            v["poles"] = list(d);
-            if numeric(n) || numeric(d) {
+            let (n, _) = g.symbolic_parts().expect("symbolic");
+            if [&zeros, &poles].iter().any(|r| matches!(r, KnownRoots::Certified(_))) {
                 v["roots_note"] = json!(CONSTANT_ROOTS_NOTE);
             }
+            let gain = n.leading_coeff();
             v["gain"] = gain.as_constant().as_ref().map_or(Value::Null, json::number);
             v["gain_exact"] = json!(gain.to_string());
             v["params"] = json!(g.params());
@@ -176,8 +175,6 @@ pub(crate) fn to_json(g: &AnyTf) -> Result<Value, CliError> {
         }
         CoeffKind::Numeric => {
             let (n, _) = g.to_f64_parts().map_err(tf_err)?;
-            v["zeros"] = json!(roots_json(&g.numeric_zeros().map_err(tf_err)?));
-            v["poles"] = json!(roots_json(&g.numeric_poles().map_err(tf_err)?));
             v["gain"] = json!(n.leading_coeff());
         }
     }
@@ -284,45 +281,28 @@ fn show_text(
 /// the sample period.
 fn rows(g: &AnyTf) -> Result<Vec<Vec<String>>, CliError> {
     let row = |k: &str, v: String| vec![k.to_string(), v];
-    let mut rows = match g.kind() {
+    let names = g.params().join(", ");
+    let mut rows = vec![
+        row("zeros", known_line(&g.zeros().map_err(tf_err)?, &names)),
+        row("poles", known_line(&g.poles().map_err(tf_err)?, &names)),
+    ];
+    match g.kind() {
         CoeffKind::Exact => {
-            let (n, d) = g.exact_parts().expect("exact");
-            vec![
-                row("zeros", roots_line(&roots_of(n))),
-                row("poles", roots_line(&roots_of(d))),
-                row("gain", num::exact(&n.leading_coeff())),
-            ]
+            let (n, _) = g.exact_parts().expect("exact");
+            rows.push(row("gain", num::exact(&n.leading_coeff())));
         }
         CoeffKind::Symbolic => {
-            let (n, d) = g.symbolic_parts().expect("symbolic");
-            let names = g.params().join(", ");
-            let line = |p: &Poly<RatFn>| match (sym_roots(p), constant_roots(p)) {
-                (Some(r), _) => roots_line(&r),
-                (None, Some(r)) if r.is_empty() => "none".to_string(),
-                (None, Some(r)) => {
-                    format!("{} ({CONSTANT_ROOTS_NOTE})", zplane::poly::roots::display_roots(&r))
-                }
-                (None, None) => format!("depend on {names}"),
-            };
-            let mut rows = vec![
-                row("zeros", line(n)),
-                row("poles", line(d)),
-                row("gain", n.leading_coeff().to_string()),
-            ];
+            let (n, _) = g.symbolic_parts().expect("symbolic");
+            rows.push(row("gain", n.leading_coeff().to_string()));
             if !names.is_empty() {
                 rows.push(row("params", names.clone()));
             }
-            rows
         }
         CoeffKind::Numeric => {
             let (n, _) = g.to_f64_parts().map_err(tf_err)?;
-            vec![
-                row("zeros", numeric_line(&g.numeric_zeros().map_err(tf_err)?)),
-                row("poles", numeric_line(&g.numeric_poles().map_err(tf_err)?)),
-                row("gain", num::real(n.leading_coeff())),
-            ]
+            rows.push(row("gain", num::real(n.leading_coeff())));
         }
-    };
+    }
     // An exact value prints only an exact period (as before: a symbolic one
     // belongs to a symbolic value).
     let t = match g.kind() {

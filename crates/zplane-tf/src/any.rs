@@ -56,7 +56,7 @@ use zplane_sym::{RatFn, SymError, parse_ratfn, parse_ratio_sym_with};
 
 use crate::{DiffEq, Ode, S, SamplePeriod, Tf, TfError, W, Z};
 
-pub use analysis::{CONSTANT_ROOTS_NOTE, KNOWN_CONSTANTS_NOTE, constant_roots};
+pub use analysis::{CONSTANT_ROOTS_NOTE, KNOWN_CONSTANTS_NOTE, KnownRoots, constant_roots};
 pub use c2d::Route;
 pub use ops::Typed;
 

@@ -12,7 +12,8 @@
 //! [`RatFn`]). [`AnyTf::numeric_note`] says when that is the case.
 
 use num_traits::One;
-use zplane_poly::{Poly, Q};
+use zplane_poly::roots::RootForm;
+use zplane_poly::{FieldCoeff, Poly, Q};
 use zplane_sym::RatFn;
 
 use super::{AnyTf, Numeric, Plane, Repr};
@@ -91,6 +92,38 @@ pub fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane_poly::Root>> {
         return Some(Vec::new());
     }
     p.roots().ok()
+}
+
+/// The zeros or the poles of a value as far as they are known
+/// ([`AnyTf::zeros`], [`AnyTf::poles`]): each list sorted by decreasing real
+/// part, then imaginary part, a repeated root once with its multiplicity.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
+/// let spec = Parse { params: &["K"], ..Parse::default() };
+/// // K(z - 0.5)/(z - K): the zero is exact, the pole depends on K.
+/// let g = AnyTf::parse("K(z - 0.5)/(z - K)", &spec)?;
+/// assert!(matches!(&g.zeros()?, KnownRoots::Exact(r) if r[0].exact.as_deref() == Some("0.5")));
+/// assert_eq!(g.poles()?, KnownRoots::Symbolic);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum KnownRoots {
+    /// From exact rational coefficients (the value's, or a symbolic
+    /// polynomial's once made monic): rational roots exactly, the roots of
+    /// quadratic factors in closed form, the others numeric from the exact
+    /// factors ([`Poly::root_forms`]).
+    Exact(Vec<RootForm>),
+    /// The numeric roots of `f64` coefficients (or the known poles, see
+    /// [`AnyTf::numeric_poles`]).
+    Numeric(Vec<zplane_poly::Root>),
+    /// The numeric roots of the certified values of known constants
+    /// ([`constant_roots`]); [`CONSTANT_ROOTS_NOTE`] says so.
+    Certified(Vec<zplane_poly::Root>),
+    /// The roots depend on the declared parameters.
+    Symbolic,
 }
 
 /// A log grid of `n` points from a hundredth of the smallest to a hundred
@@ -180,6 +213,72 @@ impl AnyTf {
                 num.coeffs().iter().chain(den.coeffs()).all(zplane_sym::real::is_constant)
             }
             _ => false,
+        }
+    }
+
+    /// The zeros (the roots of the numerator) as far as they are known: exact
+    /// for exact coefficients, and for symbolic ones whose monic numerator
+    /// has rational coefficients (`K(z - 0.5)`); numeric for `f64` ones and
+    /// known constants; [`KnownRoots::Symbolic`] where they depend on the
+    /// parameters.
+    ///
+    /// # Errors
+    /// [`TfError::Poly`] when the numeric root finder fails.
+    ///
+    /// # Examples
+    /// Example 4.3.11: the zeros `0.5 ± sqrt(23)/10` (golden `002.4.3.11.zeros`).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
+    /// let g = AnyTf::parse("(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)", &Parse::default())?;
+    /// let KnownRoots::Exact(z) = g.zeros()? else { panic!("exact") };
+    /// assert_eq!(z[0].exact.as_deref(), Some("0.5 + sqrt(23)/10"));
+    /// assert!((z[0].value.re - 0.9795831523).abs() < 1e-9);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn zeros(&self) -> Result<KnownRoots, TfError> {
+        self.known_roots(true)
+    }
+
+    /// The poles (the roots of the denominator) as far as they are known,
+    /// as [`AnyTf::zeros`]; for `f64` coefficients the known poles where
+    /// there are some ([`AnyTf::numeric_poles`]).
+    ///
+    /// # Errors
+    /// As [`AnyTf::zeros`].
+    ///
+    /// # Examples
+    /// `z^2 - exp(-1)`: `±exp(-1/2) = ±0.6065306597…` (by hand), numeric.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
+    /// let g = AnyTf::parse("1/(z^2 - exp(-1))", &Parse::default())?;
+    /// let KnownRoots::Certified(p) = g.poles()? else { panic!("certified") };
+    /// assert!((p[0].value.re - 0.6065306597126334).abs() < 1e-15);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn poles(&self) -> Result<KnownRoots, TfError> {
+        self.known_roots(false)
+    }
+
+    fn known_roots(&self, zeros: bool) -> Result<KnownRoots, TfError> {
+        match &self.repr {
+            Repr::Exact { num, den } => {
+                Ok(KnownRoots::Exact(if zeros { num } else { den }.root_forms()))
+            }
+            Repr::Symbolic { num, den } => {
+                let p = if zeros { num } else { den };
+                let lc = p.leading_coeff();
+                let zero = zplane_poly::Coeff::is_zero(&lc);
+                let monic = if zero { Poly::one() } else { p.scale(&lc.inv()) };
+                if let Some(q) = super::render::constant_poly(&monic) {
+                    return Ok(KnownRoots::Exact(q.root_forms()));
+                }
+                Ok(constant_roots(p).map_or(KnownRoots::Symbolic, KnownRoots::Certified))
+            }
+            Repr::Numeric(_) => Ok(KnownRoots::Numeric(if zeros {
+                self.numeric_zeros()?
+            } else {
+                self.numeric_poles()?
+            })),
         }
     }
 

@@ -468,3 +468,28 @@ fn a_closed_form_is_rounded_only_where_its_fractions_are_long() {
     let y = exact("z/(z^2 + 1)");
     assert!(y.inverse_z_rounded(&y.inverse_z().unwrap()).unwrap().is_none());
 }
+
+#[test]
+fn zeros_and_poles_are_exact_numeric_or_symbolic_as_far_as_known() {
+    let exacts = |r: KnownRoots| match r {
+        KnownRoots::Exact(rows) => rows.into_iter().map(|r| r.exact.unwrap()).collect::<Vec<_>>(),
+        other => panic!("{other:?}"),
+    };
+    // K(z - 0.5)/((z - 1)(z - 0.25)): the monic numerator and the
+    // denominator are rational, so zero 0.5 and poles 1, 0.25 (as written).
+    let spec = Parse { params: &["K"], ..Parse::default() };
+    let g = AnyTf::parse("K(z - 0.5)/((z - 1)(z - 0.25))", &spec).unwrap();
+    assert_eq!(g.kind(), CoeffKind::Symbolic);
+    assert_eq!(exacts(g.zeros().unwrap()), ["0.5"]);
+    assert_eq!(exacts(g.poles().unwrap()), ["1", "0.25"]);
+    // f64 coefficients: 1/(z^2 - 0.25) has poles ±0.5 and no zeros (by hand).
+    let den = Poly::from_descending([1.0, 0.0, -0.25]);
+    let g = AnyTf::from_f64(Plane::Z, None, Poly::one(), den).unwrap();
+    let KnownRoots::Numeric(p) = g.poles().unwrap() else { panic!("numeric") };
+    assert!(close(p[0].value.re, 0.5, 1e-15) && close(p[1].value.re, -0.5, 1e-15));
+    assert_eq!(g.zeros().unwrap(), KnownRoots::Numeric(Vec::new()));
+    // Known constants: exp(-1)/(z - exp(-1)), pole exp(-1) = 0.36787944117144233.
+    let g = exact("exp(-1)/(z - exp(-1))");
+    let KnownRoots::Certified(p) = g.poles().unwrap() else { panic!("certified") };
+    assert!(close(p[0].value.re, 0.367_879_441_171_442_33, 1e-15));
+}
