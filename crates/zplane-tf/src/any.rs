@@ -98,6 +98,12 @@ impl Plane {
     }
 
     /// The variable's name: `s`, `z` or `w`.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::Plane;
+    /// assert_eq!([Plane::S.name(), Plane::Z.name(), Plane::W.name()], ["s", "z", "w"]);
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         self.var().name()
@@ -149,6 +155,18 @@ impl Period {
     ///
     /// # Errors
     /// [`TfError::InvalidSamplePeriod`] when `t` is not positive.
+    ///
+    /// # Examples
+    /// `1/8` is a binary fraction, so its `f64` value is exactly `0.125`.
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_tf::{TfError, any::Period};
+    /// let t = Period::exact(Q::new(1.into(), 8.into()))?;
+    /// assert_eq!((t.to_string().as_str(), t.to_f64()), ("0.125", Some(0.125)));
+    /// let zero = Period::exact(Q::from_integer(0.into()));
+    /// assert!(matches!(zero, Err(TfError::InvalidSamplePeriod { .. })));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn exact(t: Q) -> Result<Self, TfError> {
         if t > Q::from_integer(0.into()) {
             Ok(Period(PeriodRepr::Exact(t)))
@@ -183,6 +201,19 @@ impl Period {
     /// # Errors
     /// [`TfError::Parse`] with the span and what was expected: not a number
     /// (and not an expression of the parameters), or not positive.
+    ///
+    /// # Examples
+    /// `2e-4 = 2/10000 = 1/5000` exactly; `1/10` and `0.1` are one period.
+    /// ```
+    /// use zplane_tf::any::Period;
+    /// assert_eq!(Period::parse("2e-4", &[])?.as_exact().unwrap().to_string(), "1/5000");
+    /// assert_eq!(Period::parse("1/10", &[])?, Period::parse("0.1", &[])?);
+    /// assert!(Period::parse("2T", &["T"])?.as_symbol().is_some());
+    /// // `T` without the parameter declared, and a period that is not positive.
+    /// assert!(Period::parse("T", &[]).is_err());
+    /// assert!(Period::parse("0", &[]).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn parse(text: &str, params: &[&str]) -> Result<Self, TfError> {
         let whole = |m: &str| TfError::Parse(ParseError::new(0, text.len(), m));
         let number = zplane_poly::q(text).map_err(TfError::Parse);
@@ -199,6 +230,16 @@ impl Period {
     }
 
     /// The exact value, unless the period is symbolic.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_tf::any::Period;
+    /// let quarter = Q::new(1.into(), 4.into());
+    /// assert_eq!(Period::parse("0.25", &[])?.as_exact(), Some(&quarter));
+    /// assert_eq!(Period::parse("T", &["T"])?.as_exact(), None);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn as_exact(&self) -> Option<&Q> {
         match &self.0 {
@@ -208,6 +249,16 @@ impl Period {
     }
 
     /// The symbolic expression, when the period is symbolic.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// use zplane_tf::any::Period;
+    /// let t = Period::parse("T/2", &["T"])?;
+    /// assert_eq!(t.as_symbol(), Some(&(RatFn::symbol("T") / &RatFn::from(2))));
+    /// assert_eq!(Period::parse("0.5", &[])?.as_symbol(), None);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn as_symbol(&self) -> Option<&RatFn> {
         match &self.0 {
@@ -217,12 +268,33 @@ impl Period {
     }
 
     /// The value in seconds as the nearest `f64`, unless symbolic.
+    ///
+    /// # Examples
+    /// `1/3` rounds to the `f64` nearest to a third, which is what the
+    /// (correctly rounded) division `1.0 / 3.0` gives.
+    /// ```
+    /// use zplane_tf::any::Period;
+    /// assert_eq!(Period::parse("1/3", &[])?.to_f64(), Some(1.0 / 3.0));
+    /// assert_eq!(Period::parse("T", &["T"])?.to_f64(), None);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn to_f64(&self) -> Option<f64> {
         self.as_exact().map(q_to_f64)
     }
 
     /// The period as a rational function (a constant when exact).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_sym::RatFn;
+    /// use zplane_tf::any::Period;
+    /// let half = Period::parse("0.5", &[])?.to_ratfn();
+    /// assert_eq!(half.as_constant(), Some(Q::new(1.into(), 2.into())));
+    /// assert_eq!(Period::parse("T", &["T"])?.to_ratfn(), RatFn::symbol("T"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn to_ratfn(&self) -> RatFn {
         match &self.0 {
@@ -695,24 +767,72 @@ impl AnyTf {
     }
 
     /// The plane.
+    ///
+    /// # Examples
+    /// A constant is taken to be in the z-plane unless [`Parse::domain`]
+    /// says otherwise.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Plane};
+    /// assert_eq!(AnyTf::parse("1/(s + 1)", &Parse::default())?.plane(), Plane::S);
+    /// assert_eq!(AnyTf::parse("2", &Parse::default())?.plane(), Plane::Z);
+    /// let w = Parse { domain: Some(Plane::W), ..Parse::default() };
+    /// assert_eq!(AnyTf::parse("2", &w)?.plane(), Plane::W);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn plane(&self) -> Plane {
         self.plane
     }
 
     /// The sample period, where known.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Period};
+    /// assert!(AnyTf::parse("1/(z - 0.5)", &Parse::default())?.period().is_none());
+    /// let spec = Parse { period: Some(Period::parse("0.1", &[])?), ..Parse::default() };
+    /// let g = AnyTf::parse("1/(z - 0.5)", &spec)?;
+    /// assert_eq!(g.period().unwrap().to_string(), "0.1");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn period(&self) -> Option<&Period> {
         self.period.as_ref()
     }
 
     /// The declared parameters (kept when no coefficient depends on them).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, CoeffKind, Parse};
+    /// let spec = Parse { params: &["K", "a"], ..Parse::default() };
+    /// assert_eq!(AnyTf::parse("K/(s + 1)", &spec)?.params(), ["K", "a"]);
+    /// // Declared but unused: the value is exact and keeps the declaration.
+    /// let g = AnyTf::parse("0.5/(z - 0.5)", &spec)?;
+    /// assert_eq!((g.kind(), g.params()), (CoeffKind::Exact, &["K".to_string(), "a".to_string()][..]));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn params(&self) -> &[String] {
         &self.params
     }
 
     /// The kind of the coefficients.
+    ///
+    /// # Examples
+    /// A known constant such as `exp(-1)` is not rational: it is kept exact
+    /// as a symbolic coefficient without parameters.
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_tf::any::{AnyTf, CoeffKind, Parse, Plane};
+    /// let k = Parse { params: &["K"], ..Parse::default() };
+    /// assert_eq!(AnyTf::parse("1/(z - 0.5)", &Parse::default())?.kind(), CoeffKind::Exact);
+    /// assert_eq!(AnyTf::parse("K/(z - 0.5)", &k)?.kind(), CoeffKind::Symbolic);
+    /// assert_eq!(AnyTf::parse("exp(-1)/(z - 1)", &Parse::default())?.kind(), CoeffKind::Symbolic);
+    /// let g = AnyTf::from_f64(Plane::Z, None, Poly::one(), Poly::from_descending([1.0, -0.5]))?;
+    /// assert_eq!(g.kind(), CoeffKind::Numeric);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn kind(&self) -> CoeffKind {
         match &self.repr {
@@ -723,6 +843,19 @@ impl AnyTf {
     }
 
     /// The exact numerator and monic denominator, for exact coefficients.
+    ///
+    /// # Examples
+    /// `(2z + 1)/(2z - 1)` with the denominator made monic (both parts
+    /// halved): `(z + 0.5)/(z - 0.5)`.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("(2z + 1)/(2z - 1)", &Parse::default())?;
+    /// let (n, d) = g.exact_parts().unwrap();
+    /// assert_eq!((n.to_string(), d.to_string()), ("z + 0.5".to_string(), "z - 0.5".to_string()));
+    /// let k = Parse { params: &["K"], ..Parse::default() };
+    /// assert!(AnyTf::parse("K/(z - 0.5)", &k)?.exact_parts().is_none());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn exact_parts(&self) -> Option<(&Poly<Q>, &Poly<Q>)> {
         match &self.repr {
@@ -732,6 +865,19 @@ impl AnyTf {
     }
 
     /// The symbolic numerator and monic denominator, for symbolic coefficients.
+    ///
+    /// # Examples
+    /// `K/(2s + 2)` with a monic denominator is `(K/2)/(s + 1)`.
+    /// ```
+    /// use zplane_sym::RatFn;
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("K/(2s + 2)", &Parse { params: &["K"], ..Parse::default() })?;
+    /// let (n, d) = g.symbolic_parts().unwrap();
+    /// assert_eq!(n.coeffs(), [RatFn::symbol("K") / &RatFn::from(2)]);
+    /// assert_eq!(d.coeffs(), [RatFn::from(1), RatFn::from(1)]);
+    /// assert!(AnyTf::parse("1/(s + 1)", &Parse::default())?.symbolic_parts().is_none());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn symbolic_parts(&self) -> Option<(&Poly<RatFn>, &Poly<RatFn>)> {
         match &self.repr {
@@ -741,6 +887,17 @@ impl AnyTf {
     }
 
     /// The numeric numerator and monic denominator, for numeric coefficients.
+    ///
+    /// # Examples
+    /// `1/(2z - 1)` made monic is `0.5/(z - 0.5)` (halving is exact in `f64`).
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_tf::any::{AnyTf, Plane};
+    /// let g = AnyTf::from_f64(Plane::Z, None, Poly::one(), Poly::from_descending([2.0, -1.0]))?;
+    /// let (n, d) = g.numeric_parts().unwrap();
+    /// assert_eq!((n.coeffs(), d.coeffs()), (&[0.5][..], &[-0.5, 1.0][..]));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn numeric_parts(&self) -> Option<(&Poly<f64>, &Poly<f64>)> {
         match &self.repr {
@@ -751,6 +908,28 @@ impl AnyTf {
 
     /// The exact forms of numeric coefficients (expressions such as
     /// `1 - exp(-1/10)`), where the computation was exact.
+    ///
+    /// # Examples
+    /// The hold equivalent of `1/(s + 1)` at `T = 0.1` is
+    /// `(1 - e^{-0.1})/(z - e^{-0.1})`, `e^{-0.1} = 0.90483741803595957316…`
+    /// (mpmath). The exact form's certified value is the nearest `f64`,
+    /// `0.9048374180359596` (mpmath: the true value lies barely above the
+    /// midpoint of it and the `f64` below); the numeric coefficient agrees
+    /// with it to one unit in the last place (it comes from `f64::exp`,
+    /// which is faithful, not correctly rounded).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Period};
+    /// use zplane_tf::c2d::C2dOptions;
+    /// let g = AnyTf::parse("1/(s + 1)", &Parse::default())?;
+    /// let gz = g.c2d(&Period::parse("0.1", &[])?, &C2dOptions::default())?;
+    /// let (_, d) = gz.exact_forms().unwrap();
+    /// assert_eq!(d.to_string(), "z - exp(-0.1)");
+    /// let exact = zplane_sym::real::to_f64(&d.coeff(0)).unwrap();
+    /// assert_eq!(exact, -0.904_837_418_035_959_6);
+    /// assert!((gz.numeric_parts().unwrap().1.coeff(0) - exact).abs() <= f64::EPSILON);
+    /// assert!(AnyTf::parse("1/(z - 0.5)", &Parse::default())?.exact_forms().is_none());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn exact_forms(&self) -> Option<(&Poly<RatFn>, &Poly<RatFn>)> {
         match &self.repr {
@@ -875,6 +1054,18 @@ impl AnyTf {
     }
 
     /// The denominator's text, as [`AnyTf::num_text`]; `None` when it is 1.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Period};
+    /// use zplane_tf::c2d::C2dOptions;
+    /// assert_eq!(AnyTf::parse("z + 1", &Parse::default())?.den_text(), None);
+    /// // An exact form where one is known: the hold equivalent of 1/(s + 1).
+    /// let g = AnyTf::parse("1/(s + 1)", &Parse::default())?;
+    /// let gz = g.c2d(&Period::parse("0.1", &[])?, &C2dOptions::default())?;
+    /// assert_eq!(gz.den_text().as_deref(), Some("z - exp(-0.1)"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn den_text(&self) -> Option<String> {
         let unit = match &self.repr {
@@ -903,6 +1094,16 @@ impl AnyTf {
     }
 
     /// LaTeX: `\frac{num}{den}`, or the numerator alone over 1.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// assert_eq!(AnyTf::parse("1/(z - 0.5)", &Parse::default())?.latex(), "\\frac{1}{z - 0.5}");
+    /// assert_eq!(AnyTf::parse("2z + 1", &Parse::default())?.latex(), "2 z + 1");
+    /// let k = Parse { params: &["K"], ..Parse::default() };
+    /// assert_eq!(AnyTf::parse("K/(z - 1)", &k)?.latex(), "\\frac{K}{z - 1}");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     #[must_use]
     pub fn latex(&self) -> String {
         match &self.repr {
@@ -1037,6 +1238,19 @@ impl AnyTf {
     ///
     /// # Errors
     /// As [`AnyTf::numeric_poles`].
+    ///
+    /// # Examples
+    /// `z^2 - 0.25 = (z - 0.5)(z + 0.5)`: zeros `0.5` and `-0.5`, by
+    /// decreasing real part.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let g = AnyTf::parse("(z^2 - 0.25)/z^3", &Parse::default())?;
+    /// let z = g.numeric_zeros()?;
+    /// assert_eq!(z.len(), 2);
+    /// assert!((z[0].value.re - 0.5).abs() < 1e-15 && (z[1].value.re + 0.5).abs() < 1e-15);
+    /// assert!(z.iter().all(|r| r.value.im == 0.0 && r.multiplicity == 1));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn numeric_zeros(&self) -> Result<Vec<Root>, TfError> {
         sorted_roots(&self.to_f64_parts()?.0)
     }
@@ -1180,6 +1394,20 @@ impl AnyTf {
     ///
     /// # Errors
     /// [`TfError::WrongDomain`] for a function of `s` or `z`.
+    ///
+    /// # Examples
+    /// `1/(w + 1)`, by hand: with `c = 1`, `(z + 1)/(2z)`; with Tustin's
+    /// `c = 2/T = 20` (`T = 0.1`), `(z + 1)/(21z - 19)`.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse, Period, Plane};
+    /// let w = Parse { domain: Some(Plane::W), ..Parse::default() };
+    /// assert_eq!(AnyTf::parse("1/(w + 1)", &w)?.from_w()?.to_string(), "(0.5z + 0.5)/z");
+    /// let tustin = Parse { period: Some(Period::parse("0.1", &[])?), ..w };
+    /// let g = AnyTf::parse("1/(w + 1)", &tustin)?.from_w()?;
+    /// assert_eq!(g.to_string(), "(1/21 z + 1/21)/(z - 19/21)");
+    /// assert!(AnyTf::parse("1/(z + 1)", &Parse::default())?.from_w().is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
     pub fn from_w(&self) -> Result<AnyTf, TfError> {
         if self.plane != Plane::W {
             return Err(TfError::WrongDomain { expected: "w", found: self.plane.name() });

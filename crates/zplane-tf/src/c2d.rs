@@ -141,7 +141,18 @@ pub enum C2dMethod {
 }
 
 impl C2dMethod {
-    /// The name used by the command line and in messages.
+    /// The name used by the command line and in messages; it parses back
+    /// to the method.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::c2d::C2dMethod;
+    /// use C2dMethod::*;
+    /// assert_eq!(Tustin.name(), "tustin");
+    /// for m in [Zoh, Impulse, Foh, Tustin, Matched, Forward, Backward] {
+    ///     assert_eq!(m.name().parse::<C2dMethod>(), Ok(m));
+    /// }
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -163,6 +174,16 @@ impl fmt::Display for C2dMethod {
 }
 
 /// The error of parsing a method name.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::c2d::{C2dMethod, UnknownMethod};
+/// let e = "trapezoid".parse::<C2dMethod>().unwrap_err();
+/// assert_eq!(e, UnknownMethod("trapezoid".to_string()));
+/// assert!(e.to_string().contains("expected zoh, impulse, foh, tustin"));
+/// // The usual other names are accepted.
+/// assert_eq!("bilinear".parse::<C2dMethod>(), Ok(C2dMethod::Tustin));
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct UnknownMethod(pub String);
 
@@ -240,6 +261,18 @@ pub struct Zpk {
 
 impl Zpk {
     /// The factored form with these zeros, poles and gain.
+    ///
+    /// # Examples
+    /// `2(z - 0.5)/((z - 0.25)(z + 1))`; at `z = 0`, by hand,
+    /// `2(-0.5)/((-0.25)(1)) = 4`.
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let re = |x: f64| Complex64::new(x, 0.0);
+    /// let g = Zpk::new(vec![re(0.5)], vec![re(0.25), re(-1.0)], 2.0);
+    /// assert_eq!((g.zeros.len(), g.poles.len(), g.gain), (1, 2, 2.0));
+    /// assert!((g.eval(re(0.0)) - re(4.0)).norm() < 1e-15);
+    /// ```
     #[must_use]
     pub fn new(zeros: Vec<Complex64>, poles: Vec<Complex64>, gain: f64) -> Self {
         Zpk { zeros, poles, gain }
@@ -286,6 +319,21 @@ impl Zpk {
     }
 
     /// The value at a complex point, from the factors.
+    ///
+    /// # Examples
+    /// `2(z - 0.5)/((z - 0.25)(z + 1))` at `z = 1` is `1/1.5 = 2/3`, and
+    /// at `z = j` it is `2(j - 0.5)/((j - 0.25)(j + 1))`
+    /// `= (-1 + 2j)/(-1.25 + 0.75j) = 1.294117647… - 0.8235294117…j`
+    /// (by hand: `(-1 + 2j)(-1.25 - 0.75j)/2.125 = (2.75 - 1.75j)/2.125`).
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let re = |x: f64| Complex64::new(x, 0.0);
+    /// let g = Zpk::new(vec![re(0.5)], vec![re(0.25), re(-1.0)], 2.0);
+    /// assert!((g.eval(re(1.0)).re - 2.0 / 3.0).abs() < 1e-15);
+    /// let at_j = g.eval(Complex64::new(0.0, 1.0));
+    /// assert!((at_j - Complex64::new(2.75 / 2.125, -1.75 / 2.125)).norm() < 1e-15);
+    /// ```
     #[must_use]
     pub fn eval(&self, x: Complex64) -> Complex64 {
         methods::eval_factored(
@@ -297,12 +345,33 @@ impl Zpk {
     }
 
     /// The expanded numerator `gain · ∏ (x - zeros_i)` (real parts).
+    ///
+    /// # Examples
+    /// `2(z - 0.5) = 2z - 1` (every step exact in `f64`).
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let g = Zpk::new(vec![Complex64::new(0.5, 0.0)], vec![], 2.0);
+    /// assert_eq!(g.num().coeffs(), [-1.0, 2.0]);
+    /// ```
     #[must_use]
     pub fn num(&self) -> Poly<f64> {
         methods::poly_from_roots(&Self::grouped(&self.zeros)).scale(&self.gain)
     }
 
     /// The expanded monic denominator `∏ (x - poles_j)` (real parts).
+    ///
+    /// # Examples
+    /// `(z - 0.25)(z + 1) = z^2 + 0.75z - 0.25`, and the conjugate pair
+    /// `0.5 ± 0.5j` gives `z^2 - z + 0.5` (every step exact in `f64`).
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let re = |x: f64| Complex64::new(x, 0.0);
+    /// assert_eq!(Zpk::new(vec![], vec![re(0.25), re(-1.0)], 1.0).den().coeffs(), [-0.25, 0.75, 1.0]);
+    /// let pair = vec![Complex64::new(0.5, 0.5), Complex64::new(0.5, -0.5)];
+    /// assert_eq!(Zpk::new(vec![], pair, 1.0).den().coeffs(), [0.5, -1.0, 1.0]);
+    /// ```
     #[must_use]
     pub fn den(&self) -> Poly<f64> {
         methods::poly_from_roots(&Self::grouped(&self.poles))

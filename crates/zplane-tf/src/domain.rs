@@ -43,20 +43,61 @@ mod sealed {
 /// ```
 pub trait Domain: Clone + fmt::Debug + PartialEq + Send + Sync + 'static + sealed::Sealed {
     /// The variable the domain's polynomials are printed in.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Var;
+    /// use zplane_tf::{Domain, S, W, Z};
+    /// assert_eq!((S::VAR, Z::VAR, W::VAR), (Var::S, Var::Z, Var::W));
+    /// ```
     const VAR: Var;
     /// Whether the DC point (zero frequency) is `1` (the z-plane) rather than `0`.
+    ///
+    /// # Examples
+    /// `z = e^{sT}` is `1` at `s = 0`; `w = c (z - 1)/(z + 1)` is `0` there.
+    /// ```
+    /// use zplane_tf::{Domain, S, W, Z};
+    /// assert!(Z::DC_AT_ONE && !S::DC_AT_ONE && !W::DC_AT_ONE);
+    /// ```
     const DC_AT_ONE: bool;
     /// Checks that two functions of this domain may be combined, returning the
     /// domain of the result.
     ///
     /// # Errors
     /// [`TfError::SamplePeriodMismatch`] or [`TfError::WScaleMismatch`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Domain, S, TfError, Z};
+    /// assert_eq!(Z::new(0.1).unify(&Z::new(0.1))?, Z::new(0.1));
+    /// assert!(matches!(Z::new(0.1).unify(&Z::new(0.05)), Err(TfError::SamplePeriodMismatch { .. })));
+    /// assert_eq!(S.unify(&S)?, S);
+    /// # Ok::<(), TfError>(())
+    /// ```
     fn unify(&self, other: &Self) -> Result<Self, TfError>;
     /// The sample period, for `Z` and for a `W` that remembers one.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{Domain, S, SamplePeriod, W, Z};
+    /// assert_eq!(Z::new(0.1).period().unwrap().value(), 0.1);
+    /// assert!(S.period().is_none() && W::unit().period().is_none());
+    /// let t = SamplePeriod::new(0.1);
+    /// assert_eq!(W::tustin(&t).period(), Some(&t));
+    /// ```
     fn period(&self) -> Option<&SamplePeriod> {
         None
     }
     /// The w-plane scale, for `W`.
+    ///
+    /// # Examples
+    /// Tustin's scale `2/T` is exactly `20` for `T = 0.1`.
+    /// ```
+    /// use zplane_tf::{Domain, SamplePeriod, W, Z};
+    /// let w = W::tustin(&SamplePeriod::new(0.1));
+    /// assert_eq!(w.w_scale().unwrap().exact().unwrap().to_string(), "20");
+    /// assert!(Z::new(0.1).w_scale().is_none());
+    /// ```
     fn w_scale(&self) -> Option<&WScale> {
         None
     }

@@ -56,9 +56,32 @@ macro_rules! each {
 
 /// What the analyses of a function whose coefficients are known constants
 /// say of their numbers ([`AnyTf::numeric_note`]).
+///
+/// # Examples
+/// ```
+/// use zplane_tf::any::{AnyTf, Parse, KNOWN_CONSTANTS_NOTE};
+/// let g = AnyTf::parse("exp(-1)/(z - 0.5)", &Parse::default())?;
+/// assert_eq!(g.numeric_note(), Some(KNOWN_CONSTANTS_NOTE));
+/// // Rational coefficients are exact: no note.
+/// assert_eq!(AnyTf::parse("0.5/(z - 0.5)", &Parse::default())?.numeric_note(), None);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub const KNOWN_CONSTANTS_NOTE: &str = "the coefficients contain known constants: the results are computed numerically from their certified values (each coefficient correctly rounded to f64)";
 
 /// What is said of roots computed by [`constant_roots`].
+///
+/// # Examples
+/// The root of `z - exp(-1)` is `e^{-1} = 0.367879441171442321…`
+/// (mpmath), printed with the note as the command prints it.
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::{CONSTANT_ROOTS_NOTE, constant_roots};
+/// let r = constant_roots(&parse_poly_sym("z - exp(-1)", &[])?).unwrap();
+/// assert!((r[0].value.re - 0.367_879_441_171_442_32).abs() < 1e-16);
+/// let line = format!("{} ({CONSTANT_ROOTS_NOTE})", zplane_poly::roots::display_roots(&r));
+/// assert!(line.ends_with("(numeric, from the certified values of the constants)"));
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
 pub const CONSTANT_ROOTS_NOTE: &str = "numeric, from the certified values of the constants";
 
 /// The roots of a polynomial whose coefficients are known constants

@@ -16,6 +16,24 @@ use crate::{S, SamplePeriod, Tf, TfError};
 
 /// Which route [`AnyTf::c2d_with_route`] took, and so how far its result is
 /// exact.
+///
+/// # Examples
+/// The route follows the input: exact coefficients and period with real
+/// rational poles, parameters, complex poles, numbers.
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::any::{AnyTf, Parse, Period, Plane, Route};
+/// use zplane_tf::c2d::C2dOptions;
+/// let (t, zoh) = (Period::parse("0.1", &[])?, C2dOptions::default());
+/// let route = |g: AnyTf| g.c2d_with_route(&t, &zoh).map(|(_, r)| r);
+/// assert_eq!(route(AnyTf::parse("1/(s + 1)", &Parse::default())?)?, Route::Exact);
+/// let k = Parse { params: &["K"], ..Parse::default() };
+/// assert_eq!(route(AnyTf::parse("K/(s + 1)", &k)?)?, Route::Symbolic);
+/// assert_eq!(route(AnyTf::parse("1/(s^2 + 2s + 2)", &Parse::default())?)?, Route::Factored);
+/// let g = AnyTf::from_f64(Plane::S, None, Poly::one(), Poly::from_descending([1.0, 1.0]))?;
+/// assert_eq!(route(g)?, Route::Numeric);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Route {

@@ -11,6 +11,16 @@ use crate::{S, Sign, Tf, TfError, W, Z};
 /// An exact [`AnyTf`] as the typed library value of its plane, for the
 /// analyses that take a [`Tf<D, Q>`](crate::Tf) (root locus, margins,
 /// inverse Z-transform, …).
+///
+/// # Examples
+/// ```
+/// use zplane_tf::any::{AnyTf, Parse, Period, Typed};
+/// assert!(matches!(AnyTf::parse("1/(s + 1)", &Parse::default())?.to_typed()?, Typed::S(_)));
+/// let spec = Parse { period: Some(Period::parse("0.1", &[])?), ..Parse::default() };
+/// let Typed::Z(g) = AnyTf::parse("1/(z - 0.5)", &spec)?.to_typed()? else { unreachable!() };
+/// assert_eq!(g.sample_period().value(), 0.1);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum Typed {
     /// A function of `s`.

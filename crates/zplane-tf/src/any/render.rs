@@ -106,6 +106,16 @@ fn is_product(s: &str) -> bool {
 /// A polynomial with symbolic coefficients in the textbook's plain form:
 /// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
 /// term is subtracted, a sum is parenthesised where it multiplies a power.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::sym_poly_text;
+/// let p = parse_poly_sym("z^2 - (exp(-0.1) + 1)z + exp(-0.1)", &[])?;
+/// assert_eq!(sym_poly_text(&p), "z^2 - (exp(-0.1) + 1)z + exp(-0.1)");
+/// assert_eq!(sym_poly_text(&parse_poly_sym("K z - 0.5", &["K"])?), "K z - 0.5");
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
 pub fn sym_poly_text(p: &Poly<RatFn>) -> String {
     sym_poly(p, false)
 }
@@ -170,6 +180,17 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
 }
 
 /// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::sym_ratio_text;
+/// let p = |s: &str| parse_poly_sym(s, &["K"]);
+/// assert_eq!(sym_ratio_text(&p("K")?, &p("z - 0.5")?), "K/(z - 0.5)");
+/// assert_eq!(sym_ratio_text(&p("z + K")?, &p("z")?), "(z + K)/z");
+/// assert_eq!(sym_ratio_text(&p("K z")?, &p("1")?), "K z");
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
 pub fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
     let n = sym_poly_text(num);
     if is_unit(den) {

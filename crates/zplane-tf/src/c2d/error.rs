@@ -9,6 +9,22 @@ use super::C2dMethod;
 use crate::TfError;
 
 /// What was wrong with a conversion's input, in the user's terms.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::TfError;
+/// use zplane_tf::c2d::{C2dError, C2dMethod, C2dOptions, StateSpace, c2d_parts};
+/// // s^2/(s + 1) has no hold equivalent: it would need future inputs.
+/// let (s2, s1) = (Poly::from_descending([1.0, 0.0, 0.0]), Poly::from_descending([1.0, 1.0]));
+/// let e = c2d_parts(&s2, &s1, 0.1, &C2dOptions::default()).unwrap_err();
+/// assert_eq!(e, C2dError::Improper { method: C2dMethod::Zoh, num_degree: 2, den_degree: 1 });
+/// assert!(e.to_string().contains("improper"));
+/// let e = c2d_parts(&Poly::one(), &s1, -0.1, &C2dOptions::default()).unwrap_err();
+/// assert!(matches!(e, C2dError::BadSamplePeriod { t } if t == -0.1));
+/// // The crate's error wraps it.
+/// assert!(matches!(TfError::from(e), TfError::Conversion(_)));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum C2dError {

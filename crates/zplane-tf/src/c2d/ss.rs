@@ -32,6 +32,18 @@ use super::{C2dError, C2dMethod};
 
 /// A single-input single-output state-space model `x' = A x + B u`, `y = C x + D u`
 /// (or its discrete twin `x[k+1] = Φ x[k] + Γ u[k]`).
+///
+/// # Examples
+/// `x' = -x + u`, `y = 2x` is `G(s) = 2/(s + 1)`.
+/// ```
+/// use faer::Mat;
+/// use zplane_tf::c2d::{StateSpace, ss_to_tf};
+/// let m = |v: f64| Mat::from_fn(1, 1, |_, _| v);
+/// let ss = StateSpace { a: m(-1.0), b: m(1.0), c: m(2.0), d: 0.0 };
+/// let (n, d) = ss_to_tf(&ss);
+/// assert!((n.coeff(0) - 2.0).abs() < 1e-14 && n.degree() == Some(0));
+/// assert!((d.coeff(0) - 1.0).abs() < 1e-14 && d.coeff(1) == 1.0);
+/// ```
 #[derive(Debug, Clone)]
 pub struct StateSpace {
     /// State matrix `n × n`.
@@ -226,6 +238,24 @@ pub fn zoh_matrices(a: &Mat<f64>, b: &Mat<f64>, t: f64) -> Result<(Mat<f64>, Mat
 ///
 /// # Errors
 /// As [`zoh_matrices`]; [`C2dError::Unsupported`] for tustin and matched.
+///
+/// # Examples
+/// `1/(s + 1)` at `T = 0.1`, by hand: zoh gives `Φ = e^{-T}`,
+/// `Γ = 1 - e^{-T}`; impulse gives `Φ = e^{-T}`, `b = Φ B = e^{-T}` and
+/// `d = C B = 1`, so `G(z) = 1 + e^{-T}/(z - e^{-T}) = z/(z - e^{-T})`, the
+/// table's `Z{1/(s + 1)}`. `e^{-0.1} = 0.904837418035959573…` (mpmath).
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::c2d::{C2dMethod, StateSpace, c2d_ss};
+/// let ss = StateSpace::from_tf(&Poly::one(), &Poly::from_descending([1.0, 1.0]))?;
+/// let e = 0.904_837_418_035_959_6;
+/// let zoh = c2d_ss(&ss, 0.1, C2dMethod::Zoh)?;
+/// assert!((zoh.a[(0, 0)] - e).abs() < 1e-15 && (zoh.b[(0, 0)] * zoh.c[(0, 0)] - (1.0 - e)).abs() < 1e-15);
+/// let imp = c2d_ss(&ss, 0.1, C2dMethod::Impulse)?;
+/// assert!((imp.b[(0, 0)] * imp.c[(0, 0)] - e).abs() < 1e-15 && (imp.d - 1.0).abs() < 1e-15);
+/// assert!(c2d_ss(&ss, 0.1, C2dMethod::Tustin).is_err());
+/// # Ok::<(), zplane_tf::C2dError>(())
+/// ```
 pub fn c2d_ss(ss: &StateSpace, t: f64, method: C2dMethod) -> Result<StateSpace, C2dError> {
     check_period(t)?;
     let n = ss.n();
@@ -478,6 +508,18 @@ fn interpolate_circle(n: usize, rho: f64, mut f: impl FnMut(Complex64) -> Comple
 
 /// The transfer function `num/den` (monic den) of a SISO state-space model,
 /// by determinants interpolated on a circle (see the module docs).
+///
+/// # Examples
+/// The canonical realization of `(2s + 1)/(s^2 + 3s + 2)` and back.
+/// ```
+/// use zplane_poly::Poly;
+/// use zplane_tf::c2d::{StateSpace, ss_to_tf};
+/// let (num, den) = (Poly::from_descending([2.0, 1.0]), Poly::from_descending([1.0, 3.0, 2.0]));
+/// let (n, d) = ss_to_tf(&StateSpace::from_tf(&num, &den)?);
+/// let close = |p: &Poly<f64>, q: &Poly<f64>| (0..3).all(|k| (p.coeff(k) - q.coeff(k)).abs() < 1e-13);
+/// assert!(close(&n, &num) && close(&d, &den));
+/// # Ok::<(), zplane_tf::C2dError>(())
+/// ```
 #[must_use]
 pub fn ss_to_tf(ss: &StateSpace) -> (Poly<f64>, Poly<f64>) {
     let n = ss.n();
