@@ -112,34 +112,211 @@ pub trait Coeff:
 {
     /// Whether zero tests and equality are exact (rationals, symbolic rational
     /// functions) rather than subject to rounding (`f64`, `Complex64`).
+    ///
+    /// Generic code reads it to know whether an `==` or a zero test can be
+    /// trusted as it stands: `1/10 + 2/10 = 3/10` holds in `Q`, while the
+    /// doubles nearest those decimals sum to `0.30000000000000004`, one unit
+    /// in the last place above the double nearest `0.3`.
+    ///
+    /// ```
+    /// use zplane_poly::{q, Coeff, Q};
+    /// assert!(<Q as Coeff>::EXACT && !<f64 as Coeff>::EXACT);
+    /// assert_eq!(q("0.1")? + q("0.2")?, q("0.3")?);
+    /// assert_ne!(0.1f64 + 0.2, 0.3);
+    /// # Ok::<(), zplane_poly::ParseError>(())
+    /// ```
     const EXACT: bool;
 
-    /// The additive identity.
+    /// The additive identity: the start of a sum in generic code, and the
+    /// value of an empty one.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// fn sum<C: Coeff>(v: &[C]) -> C {
+    ///     v.iter().cloned().fold(C::zero(), |a, b| a + b)
+    /// }
+    /// assert_eq!(sum::<Q>(&[]), Q::from_i64(0));
+    /// // 1/2 + 1/3 = 5/6.
+    /// let v = [Q::new(1.into(), 2.into()), Q::new(1.into(), 3.into())];
+    /// assert_eq!(sum(&v), Q::new(5.into(), 6.into()));
+    /// assert_eq!(sum(&[1.5f64, -0.5]), 1.0);
+    /// ```
     fn zero() -> Self;
-    /// The multiplicative identity.
+    /// The multiplicative identity: the start of a product in generic code,
+    /// and the value of an empty one (`x^0 = 1`).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// fn pow<C: Coeff>(x: &C, n: u32) -> C {
+    ///     (0..n).fold(C::one(), |a, _| a * x.clone())
+    /// }
+    /// let half = Q::new(1.into(), 2.into());
+    /// assert_eq!(pow(&half, 0), Q::from_i64(1));
+    /// // (1/2)^3 = 1/8.
+    /// assert_eq!(pow(&half, 3), Q::new(1.into(), 8.into()));
+    /// assert_eq!(pow(&-2.0f64, 3), -8.0);
+    /// ```
     fn one() -> Self;
     /// Whether this is zero; for floats, `== 0.0` only (use [`Approx`] with a [`Tol`]
     /// for anything looser).
+    ///
+    /// The same sum shows the difference: `1/10 + 2/10 - 3/10` is exactly
+    /// zero in `Q`; in doubles it leaves `2^-54 = 5.551115123125783e-17`
+    /// (the rounding error of `0.1 + 0.2`), which is not `0.0`.
+    ///
+    /// ```
+    /// use zplane_poly::{q, Coeff};
+    /// assert!((q("0.1")? + q("0.2")? - q("0.3")?).is_zero());
+    /// let r = 0.1f64 + 0.2 - 0.3;
+    /// assert_eq!(r, 2f64.powi(-54));
+    /// assert!(!r.is_zero());
+    /// assert!((-0.0f64).is_zero());
+    /// # Ok::<(), zplane_poly::ParseError>(())
+    /// ```
     fn is_zero(&self) -> bool;
     /// Whether this is one (exactly, for every kind).
+    ///
+    /// `0.1 · 3 / 0.3 = 1` in `Q`; in doubles `0.1 * 3.0` rounds to
+    /// `0.30000000000000004` and the quotient to `1.0000000000000002`, one
+    /// unit in the last place above one.
+    ///
+    /// ```
+    /// use zplane_poly::{q, Coeff, Q};
+    /// assert!((q("0.1")? * Q::from_i64(3) / q("0.3")?).is_one());
+    /// let r = 0.1f64 * 3.0 / 0.3;
+    /// assert_eq!(r, 1.0 + f64::EPSILON);
+    /// assert!(!r.is_one());
+    /// # Ok::<(), zplane_poly::ParseError>(())
+    /// ```
     fn is_one(&self) -> bool {
         *self == Self::one()
     }
-    /// The image of an integer.
+    /// The image of an integer: exact for `Q`, rounded to the nearest double
+    /// for float kinds (every integer up to `2^53` in magnitude is exact;
+    /// `2^53 + 1` is not a double and rounds to `2^53`, ties to even).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// let n = (1i64 << 53) + 1;
+    /// assert_eq!(Q::from_i64(n), Q::from_integer(n.into()));
+    /// assert_eq!(f64::from_i64(n), 2f64.powi(53));
+    /// assert_eq!(f64::from_i64(-7), -7.0);
+    /// ```
     fn from_i64(n: i64) -> Self;
-    /// The image of an exact rational (rounded for float kinds).
+    /// The image of an exact rational (rounded for float kinds, to the
+    /// nearest double by [`q_to_f64`]).
+    ///
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::{Coeff, Q};
+    /// let third = Q::new(1.into(), 3.into());
+    /// assert_eq!(Q::from_q(&third), third);
+    /// // 1/3 rounds to the double nearest it, which IEEE division of the
+    /// // exact doubles 1 and 3 also gives.
+    /// assert_eq!(f64::from_q(&third), 1.0 / 3.0);
+    /// assert_eq!(Complex64::from_q(&third), Complex64::new(1.0 / 3.0, 0.0));
+    /// ```
     fn from_q(q: &Q) -> Self;
 
     /// Writes the value in plain text, honouring the formatter's precision
     /// where it applies. A leading minus sign, if any, is part of the output.
+    ///
+    /// It is the hook of a `Display` implementation; an exact rational
+    /// prints as a finite decimal when it is one (`46/125 = 0.368`), else as
+    /// a fraction, and rounded with a precision (`171/395 = 0.43291…`).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// struct Plain<C>(C);
+    /// impl<C: Coeff> std::fmt::Display for Plain<C> {
+    ///     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+    ///         self.0.fmt_plain(f)
+    ///     }
+    /// }
+    /// assert_eq!(Plain(Q::new(46.into(), 125.into())).to_string(), "0.368");
+    /// assert_eq!(Plain(Q::new((-171).into(), 395.into())).to_string(), "-171/395");
+    /// assert_eq!(format!("{:.3}", Plain(Q::new(171.into(), 395.into()))), "0.433");
+    /// assert_eq!(Plain(-2.4f64).to_string(), "-2.4");
+    /// ```
     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
-    /// Writes the value as LaTeX.
+    /// Writes the value as LaTeX, as [`fmt_plain`](Self::fmt_plain) writes
+    /// plain text: fractions as `\frac`, exponent forms as powers of ten.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Q};
+    /// struct Latex<C>(C);
+    /// impl<C: Coeff> std::fmt::Display for Latex<C> {
+    ///     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+    ///         self.0.fmt_latex(f)
+    ///     }
+    /// }
+    /// assert_eq!(Latex(Q::new((-171).into(), 395.into())).to_string(), "-\\frac{171}{395}");
+    /// assert_eq!(Latex(0.368f64).to_string(), "0.368");
+    /// assert_eq!(Latex(1e-7f64).to_string(), "1 \\times 10^{-7}");
+    /// ```
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
     /// Whether the plain form begins with a minus sign, so that a polynomial
     /// prints `- 3z` instead of `+ -3z` (the printer negates and writes `-`).
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Poly, Q};
+    /// assert!(Q::new((-1).into(), 3.into()).is_negative_display());
+    /// // -0.0 prints as 0, without a sign.
+    /// assert!(!(-0.0f64).is_negative_display());
+    /// assert!((-3.0f64).is_negative_display());
+    /// let p = Poly::from_descending(vec![2.0, -3.0]);
+    /// assert_eq!(p.to_string(), "2z - 3");
+    /// ```
     fn is_negative_display(&self) -> bool;
     /// Whether the value must be parenthesised when it multiplies a power of
     /// the variable (true for sums such as `K + 1`, false for numbers).
+    ///
+    /// Numbers answer `false`; a kind whose values print as sums answers
+    /// `true` for those, and the default [`to_expr`](Self::to_expr) then
+    /// marks the value as not atomic, so a polynomial prints `(1 + 2√2)z`.
+    /// A sketch of such a kind, `a + b√2` with integer parts:
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, Poly, Q};
+    /// use std::fmt;
+    /// #[derive(Clone, PartialEq, Debug)]
+    /// struct R2(i64, i64); // a + b√2
+    /// # impl std::ops::Add for R2 { type Output = R2; fn add(self, o: R2) -> R2 { R2(self.0 + o.0, self.1 + o.1) } }
+    /// # impl std::ops::Sub for R2 { type Output = R2; fn sub(self, o: R2) -> R2 { R2(self.0 - o.0, self.1 - o.1) } }
+    /// # impl std::ops::Neg for R2 { type Output = R2; fn neg(self) -> R2 { R2(-self.0, -self.1) } }
+    /// # impl std::ops::Mul for R2 {
+    /// #     type Output = R2;
+    /// #     fn mul(self, o: R2) -> R2 { R2(self.0 * o.0 + 2 * self.1 * o.1, self.0 * o.1 + self.1 * o.0) }
+    /// # }
+    /// impl Coeff for R2 {
+    ///     const EXACT: bool = true;
+    ///     fn zero() -> Self { R2(0, 0) }
+    ///     fn one() -> Self { R2(1, 0) }
+    ///     fn is_zero(&self) -> bool { *self == R2(0, 0) }
+    ///     fn from_i64(n: i64) -> Self { R2(n, 0) }
+    ///     fn from_q(q: &Q) -> Self { R2(q.to_integer().try_into().unwrap(), 0) }
+    ///     fn fmt_plain(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    ///         match *self {
+    ///             R2(a, 0) => write!(f, "{a}"),
+    ///             R2(0, b) => write!(f, "{b}√2"),
+    ///             R2(a, b) => write!(f, "{a} + {b}√2"),
+    ///         }
+    ///     }
+    ///     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    ///         self.fmt_plain(f)
+    ///     }
+    ///     fn is_negative_display(&self) -> bool {
+    ///         self.0 < 0 || (self.0 == 0 && self.1 < 0)
+    ///     }
+    ///     fn needs_parens(&self) -> bool {
+    ///         self.0 != 0 && self.1 != 0
+    ///     }
+    /// }
+    /// assert!(R2(1, 2).needs_parens() && !R2(3, 0).needs_parens());
+    /// assert!(!1.5f64.needs_parens() && !Q::from_i64(-2).needs_parens());
+    /// let p = Poly::from_descending(vec![R2(1, 2), R2(3, 0)]);
+    /// assert_eq!(p.to_string(), "(1 + 2√2)z + 3");
+    /// ```
     fn needs_parens(&self) -> bool {
         false
     }
@@ -243,6 +420,15 @@ pub trait Coeff:
     /// are rationals ([`as_rationals`](Self::as_rationals)), with its
     /// variable kept. [`Q`] borrows the polynomial. Reached as
     /// [`Poly::as_rational`](crate::Poly::as_rational).
+    ///
+    /// ```
+    /// use std::borrow::Cow;
+    /// use zplane_poly::{Coeff, Poly, Q};
+    /// let p: Poly<Q> = "z^2 - 0.25".parse()?;
+    /// assert!(matches!(Q::as_rational_poly(&p), Some(Cow::Borrowed(r)) if *r == p));
+    /// assert!(f64::as_rational_poly(&p.to_f64()).is_none());
+    /// # Ok::<(), zplane_poly::ParseError>(())
+    /// ```
     fn as_rational_poly(p: &Poly<Self>) -> Option<Cow<'_, Poly<Q>>> {
         let c = Self::as_rationals(&p.c)?;
         Some(Cow::Owned(Poly { c: c.into_owned(), var: p.var }))
@@ -276,12 +462,38 @@ pub const FUNCTIONS: [&str; 5] = ["exp", "sin", "cos", "ln", "sqrt"];
 
 /// A coefficient field: a [`Coeff`] with division by non-zero elements.
 ///
+/// The bound of the algorithms that divide by a coefficient: Euclid's gcd,
+/// monic forms, division with remainder, partial fractions.
+///
 /// # Laws
 /// ```text
 /// a * a.inv() = 1 for a != 0,   a / b = a * b.inv()
 /// ```
+///
+/// # Examples
+/// The root `-b/a` of `a x + b`, generic over the field; `3x + 1` has the
+/// root `-1/3`, exact in `Q` and the nearest double in `f64`:
+/// ```
+/// use zplane_poly::{Coeff, FieldCoeff, Q};
+/// fn root<C: FieldCoeff>(a: C, b: C) -> C {
+///     -(b / a)
+/// }
+/// assert_eq!(root(Q::from_i64(3), Q::from_i64(1)), Q::new((-1).into(), 3.into()));
+/// assert_eq!(root(3.0, 1.0), -1.0 / 3.0);
+/// ```
 pub trait FieldCoeff: Coeff + Div<Output = Self> {
-    /// The multiplicative inverse; the result for zero is unspecified (floats give inf).
+    /// The multiplicative inverse. Zero has none: the caller tests
+    /// [`is_zero`](Coeff::is_zero) first. Floats then give an infinity;
+    /// `Q` panics (division by zero), so exact generic code must not call it
+    /// on zero.
+    ///
+    /// ```
+    /// use zplane_poly::{Coeff, FieldCoeff, Q};
+    /// // (3/4)^-1 = 4/3.
+    /// assert_eq!(Q::new(3.into(), 4.into()).inv(), Q::new(4.into(), 3.into()));
+    /// assert_eq!(4.0f64.inv(), 0.25);
+    /// assert_eq!(0.0f64.inv(), f64::INFINITY);
+    /// ```
     fn inv(&self) -> Self {
         Self::one() / self.clone()
     }
@@ -296,7 +508,15 @@ pub trait FieldCoeff: Coeff + Div<Output = Self> {
 /// assert_eq!(Complex64::new(1.0, -2.0).to_complex(), Complex64::new(1.0, -2.0));
 /// ```
 pub trait ToComplex: Coeff {
-    /// The value as a complex number (lossy for exact kinds).
+    /// The value as a complex number (lossy for exact kinds: each part is
+    /// the nearest double, [`q_to_f64`]).
+    ///
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::{Q, ToComplex};
+    /// assert_eq!(Q::new(1.into(), 3.into()).to_complex(), Complex64::new(1.0 / 3.0, 0.0));
+    /// assert_eq!((-2.5f64).to_complex(), Complex64::new(-2.5, 0.0));
+    /// ```
     fn to_complex(&self) -> Complex64;
 
     /// The exact rational value of a real coefficient: a rational itself,
@@ -332,6 +552,21 @@ pub trait ToComplex: Coeff {
 pub trait MaybeSigned: Coeff {
     /// `Some(ordering against zero)` where the sign is known; `None` where it
     /// cannot be decided (a symbolic non-constant value, or NaN).
+    ///
+    /// For floats the sign is that of the double as it stands, with no
+    /// tolerance: `-0.0` is `Equal` (IEEE `-0 = 0`), and a rounding residue
+    /// such as `0.1 + 0.2 - 0.3 = 2^-54` is `Greater`; exact kinds give the
+    /// true sign.
+    ///
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_poly::{q, MaybeSigned};
+    /// assert_eq!((q("0.1")? + q("0.2")? - q("0.3")?).sign(), Some(Ordering::Equal));
+    /// assert_eq!((0.1f64 + 0.2 - 0.3).sign(), Some(Ordering::Greater));
+    /// assert_eq!((-0.0f64).sign(), Some(Ordering::Equal));
+    /// assert_eq!(f64::NAN.sign(), None);
+    /// # Ok::<(), zplane_poly::ParseError>(())
+    /// ```
     fn sign(&self) -> Option<Ordering>;
 }
 
@@ -348,10 +583,32 @@ pub trait MaybeSigned: Coeff {
 /// assert!(!tiny.is_zero_within(Tol::default(), 1.0));
 /// ```
 pub trait Approx: Coeff {
-    /// The magnitude `|a|` as `f64`.
+    /// The magnitude `|a|` as `f64` (for `Q` the nearest double, for
+    /// complex values the modulus).
+    ///
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::{Approx, Q};
+    /// // |-3/4| = 0.75, |3 - 4j| = 5.
+    /// assert_eq!(Q::new((-3).into(), 4.into()).magnitude(), 0.75);
+    /// assert_eq!(Complex64::new(3.0, -4.0).magnitude(), 5.0);
+    /// assert_eq!((-2.5f64).magnitude(), 2.5);
+    /// ```
     fn magnitude(&self) -> f64;
     /// Whether `|a| <= tol.abs` or `|a| <= tol.rel * scale`. Exact kinds answer
     /// [`Coeff::is_zero`] and ignore the tolerance.
+    ///
+    /// The residue `0.1 + 0.2 - 0.3 = 2^-54 ≈ 5.6e-17` of doubles is zero
+    /// within the default `1000 ε ≈ 2.2e-13` at the scale `0.3` of the terms;
+    /// an exact `10^-20` is not zero, whatever the tolerance.
+    ///
+    /// ```
+    /// use zplane_poly::{Approx, BigInt, Q, Tol};
+    /// assert!((0.1f64 + 0.2 - 0.3).is_zero_within(Tol::default(), 0.3));
+    /// assert!(!(0.1f64 + 0.2 - 0.3).is_zero_within(Tol::exact(), 0.3));
+    /// let tiny = Q::new(1.into(), BigInt::from(10).pow(20));
+    /// assert!(!tiny.is_zero_within(Tol::rel(1.0), 1.0));
+    /// ```
     fn is_zero_within(&self, tol: Tol, scale: f64) -> bool {
         if Self::EXACT {
             return self.is_zero();

@@ -307,10 +307,58 @@ pub trait SignalSyntax {
     /// `None` to let the expression language read it; an error with its
     /// span when the text there is a malformed signal. `params` are the
     /// declared parameters.
+    ///
+    /// # Examples
+    /// Signals written `@name`; a bare `@` is a malformed signal:
+    /// ```
+    /// use zplane_poly::parse::{Lexed, SignalSyntax};
+    /// use zplane_poly::ParseError;
+    /// struct At;
+    /// impl SignalSyntax for At {
+    ///     fn lex(&self, input: &str, at: usize, _: &[String]) -> Option<Result<Lexed, ParseError>> {
+    ///         let rest = input[at..].strip_prefix('@')?;
+    ///         let n = rest.find(|c: char| !c.is_alphanumeric()).unwrap_or(rest.len());
+    ///         if n == 0 {
+    ///             return Some(Err(ParseError::new(at, at + 1, "expected a signal name after '@'")));
+    ///         }
+    ///         Some(Ok(Lexed::Signal { name: rest[..n].to_string(), index: 0, end: at + 1 + n }))
+    ///     }
+    ///     fn atoms(&self) -> &str {
+    ///         "a number, a signal such as @y, or a bracket"
+    ///     }
+    /// }
+    /// let input = "2 @y + K @";
+    /// // `@y` spans bytes 2..4.
+    /// let y = Lexed::Signal { name: "y".into(), index: 0, end: 4 };
+    /// assert_eq!(At.lex(input, 2, &[]), Some(Ok(y)));
+    /// // `K` is left to the expression language.
+    /// assert_eq!(At.lex(input, 7, &[]), None);
+    /// let err = At.lex(input, 9, &[]).unwrap().unwrap_err();
+    /// assert_eq!((err.start, err.end), (9, 10));
+    /// ```
     fn lex(&self, input: &str, at: usize, params: &[String]) -> Option<Result<Lexed, ParseError>>;
 
     /// The atoms of the language, for the message where one is expected
     /// (`"a number, a signal such as y(k-1), or a bracket"`).
+    ///
+    /// # Examples
+    /// [`parse_equation`] puts it in the error where an operand is missing:
+    /// ```
+    /// use zplane_poly::parse::{parse_equation, Lexed, SignalSyntax};
+    /// use zplane_poly::ParseError;
+    /// struct NoSignals;
+    /// impl SignalSyntax for NoSignals {
+    ///     fn lex(&self, _: &str, _: usize, _: &[String]) -> Option<Result<Lexed, ParseError>> {
+    ///         None
+    ///     }
+    ///     fn atoms(&self) -> &str {
+    ///         "a number or a bracket"
+    ///     }
+    /// }
+    /// let err = parse_equation("1 = 2 +", &[], &NoSignals).unwrap_err();
+    /// assert_eq!(err.message, "expected a number or a bracket, found end of input");
+    /// assert_eq!((err.start, err.end), (7, 7));
+    /// ```
     fn atoms(&self) -> &str;
 }
 
