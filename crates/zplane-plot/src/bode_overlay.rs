@@ -7,25 +7,8 @@ use zplane_tf::analysis::Bode;
 
 use crate::PlotOptions;
 use crate::error::PlotError;
-use crate::figures::with_svg;
-use crate::layout::{
-    Entry, FONT, Swatch, Ticked, end_group, group, legend, phase_axis, round_ticks, tick,
-    with_legend_column,
-};
-
-/// The range of the finite values, padded by 5 % (a flat curve gets ±0.5).
-fn padded(v: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for x in v {
-        lo = lo.min(x);
-        hi = hi.max(x);
-    }
-    if !lo.is_finite() {
-        return (-1.0, 1.0);
-    }
-    let pad = if hi - lo <= 0.0 { 0.5 } else { (hi - lo) * 0.05 };
-    (lo - pad, hi + pad)
-}
+use crate::figures::{bode_panel, range, with_svg};
+use crate::layout::{Entry, Swatch, end_group, group, legend, with_legend_column};
 
 /// Bode diagrams of several transfer functions in one figure: magnitude (dB)
 /// above phase (degrees) on a shared logarithmic frequency axis (rad/s),
@@ -77,30 +60,8 @@ pub fn bode_overlay_svg(
         let mut entries = Vec::new();
         for (panel, phase) in [(&top, false), (&bottom, true)] {
             let data = |b: &Bode| if phase { b.phase_deg.clone() } else { b.mag_db.clone() };
-            let (lo, hi) = padded(curves.iter().flat_map(|(_, b)| data(b)));
-            let (lo, hi, ticks) =
-                if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
-            let mut c = ChartBuilder::on(panel)
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(60)
-                .build_cartesian_2d((f0..f1).log_scale(), Ticked::new(lo, hi, ticks))
-                .map_err(PlotError::draw)?;
-            c.configure_mesh()
-                .y_label_formatter(&tick)
-                .x_desc("frequency (rad/s)")
-                .y_desc(if phase { "phase (deg)" } else { "magnitude (dB)" })
-                .label_style(FONT)
-                .axis_desc_style(FONT)
-                .draw()
-                .map_err(PlotError::draw)?;
-            group(panel, "plot-area")?;
-            c.draw_series(std::iter::once(Rectangle::new(
-                [(f0, lo), (f1, hi)],
-                BLACK.stroke_width(1),
-            )))
-            .map_err(PlotError::draw)?;
-            end_group(panel)?;
+            let values = range(curves.iter().flat_map(|(_, b)| data(b)));
+            let (mut c, lo, hi) = bode_panel(panel, (f0, f1), values, phase)?;
             for (i, (label, b)) in curves.iter().enumerate() {
                 let col = Palette99::pick(i).to_rgba();
                 group(panel, "curve data")?;

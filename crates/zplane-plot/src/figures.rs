@@ -79,7 +79,10 @@ fn finite(v: &[f64], what: &'static str) -> Result<(), PlotError> {
     if v.iter().all(|x| x.is_finite()) { Ok(()) } else { Err(PlotError::BadValue { what }) }
 }
 
-fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The range of the values, padded by 5 % of its width (at least
+/// `1e-9 · max(|hi|, 1)`, and ±0.5 for a flat series); `(-1, 1)` when there
+/// is no value.
+pub(crate) fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for x in v {
         lo = lo.min(x);
@@ -136,6 +139,43 @@ pub(crate) fn with_svg(
 pub fn bode_svg(b: &Bode, nyquist: Option<f64>, opts: &PlotOptions) -> Result<String, PlotError> {
     bode_margins_svg(b, &Margins::default(), nyquist, opts)
 }
+
+/// The chart of one Bode panel on `panel`: a logarithmic frequency axis
+/// `f0..f1` (rad/s) and a value axis over `lo..hi` widened to round ticks
+/// (multiples of 45° or 90° for the phase, [`phase_axis`]; round decibels
+/// for the magnitude, [`round_ticks`]), the labelled mesh and the frame as
+/// the group `plot-area`. Returns the chart and the value axis' ends.
+pub(crate) fn bode_panel<'a, 'b>(
+    panel: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    (f0, f1): (f64, f64),
+    (lo, hi): (f64, f64),
+    phase: bool,
+) -> Result<(BodeChart<'a, 'b>, f64, f64), PlotError> {
+    let (lo, hi, ticks) = if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
+    let mut c = ChartBuilder::on(panel)
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d((f0..f1).log_scale(), Ticked::new(lo, hi, ticks))
+        .map_err(PlotError::draw)?;
+    c.configure_mesh()
+        .y_label_formatter(&tick)
+        .x_desc("frequency (rad/s)")
+        .y_desc(if phase { "phase (deg)" } else { "magnitude (dB)" })
+        .label_style(FONT)
+        .axis_desc_style(FONT)
+        .draw()
+        .map_err(PlotError::draw)?;
+    group(panel, "plot-area")?;
+    c.draw_series(std::iter::once(Rectangle::new([(f0, lo), (f1, hi)], BLACK.stroke_width(1))))
+        .map_err(PlotError::draw)?;
+    end_group(panel)?;
+    Ok((c, lo, hi))
+}
+
+/// The chart [`bode_panel`] makes: log frequency against a ticked value axis.
+pub(crate) type BodeChart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<LogCoord<f64>, Ticked>>;
 
 /// The value of a curve at `w` by linear interpolation in `log w` (`None`
 /// outside the grid).
@@ -214,30 +254,8 @@ pub fn bode_margins_svg(
             let data = if phase { &b.phase_deg } else { &b.mag_db };
             let reference = if phase { phase_ref } else { 0.0 };
             let extra = if show_refs { vec![reference] } else { Vec::new() };
-            let (lo, hi) = range(data.iter().copied().chain(extra));
-            let (lo, hi, ticks) =
-                if phase { phase_axis(lo, hi) } else { (lo, hi, round_ticks(lo, hi)) };
-            let mut c = ChartBuilder::on(panel)
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(60)
-                .build_cartesian_2d((f0..f1).log_scale(), Ticked::new(lo, hi, ticks))
-                .map_err(PlotError::draw)?;
-            c.configure_mesh()
-                .y_label_formatter(&tick)
-                .x_desc("frequency (rad/s)")
-                .y_desc(if phase { "phase (deg)" } else { "magnitude (dB)" })
-                .label_style(FONT)
-                .axis_desc_style(FONT)
-                .draw()
-                .map_err(PlotError::draw)?;
-            group(panel, "plot-area")?;
-            c.draw_series(std::iter::once(Rectangle::new(
-                [(f0, lo), (f1, hi)],
-                BLACK.stroke_width(1),
-            )))
-            .map_err(PlotError::draw)?;
-            end_group(panel)?;
+            let (mut c, lo, hi) =
+                bode_panel(panel, (f0, f1), range(data.iter().copied().chain(extra)), phase)?;
             if show_refs {
                 group(panel, "reference")?;
                 c.draw_series(std::iter::once(DashedPathElement::new(
