@@ -119,15 +119,49 @@ impl Known {
     fn from_q(q: Q) -> Self {
         Known { value: q_to_f64(&q), exact: Some(q) }
     }
+}
+
+impl PartialEq for Known {
     /// Equal when both exact values agree, or else when the `f64` values agree
     /// to within 8 ulps (relative `8 ε`), so that `0.3/3` and `0.1` match.
-    fn same(&self, other: &Known) -> bool {
+    fn eq(&self, other: &Known) -> bool {
         if let (Some(a), Some(b)) = (&self.exact, &other.exact) {
             return a == b;
         }
         let scale = self.value.abs().max(other.value.abs());
         (self.value - other.value).abs() <= 8.0 * f64::EPSILON * scale
     }
+}
+
+/// `value()` and `exact()` of a newtype over [`Known`]: `$what` names the
+/// quantity, `$unit` follows "as an `f64`", and each accessor gets its
+/// example (doctest source, lines separated by `\n`).
+macro_rules! known_accessors {
+    ($ty:ident, $what:literal, $unit:literal, $value_example:literal, $exact_example:literal) => {
+        impl $ty {
+            #[doc = concat!("The ", $what, " as an `f64`", $unit, ".")]
+            ///
+            /// # Examples
+            /// ```
+            #[doc = $value_example]
+            /// ```
+            #[must_use]
+            pub fn value(&self) -> f64 {
+                self.0.value
+            }
+
+            #[doc = concat!("The exact ", $what, ", where known.")]
+            ///
+            /// # Examples
+            /// ```
+            #[doc = $exact_example]
+            /// ```
+            #[must_use]
+            pub fn exact(&self) -> Option<&Q> {
+                self.0.exact.as_ref()
+            }
+        }
+    };
 }
 
 /// The exact value of the shortest decimal that reads back as `x`.
@@ -140,15 +174,21 @@ fn decimal_of(x: f64) -> Option<Q> {
 }
 
 /// A sample period in seconds: positive, finite, kept exactly where known.
+/// Two periods are equal when their exact values are, or else when their
+/// `f64` values agree within `8 ε` (relative).
 ///
 /// # Examples
 /// ```
 /// use zplane_tf::SamplePeriod;
+/// use zplane_poly::Q;
 /// let t = SamplePeriod::new(0.0002);
 /// assert_eq!(t.exact().unwrap().to_string(), "1/5000");
 /// assert!(SamplePeriod::try_new(-1.0).is_err());
+/// // 0.0002 is read as the decimal 1/5000, so it equals the exact 1/5000.
+/// assert_eq!(t, SamplePeriod::try_exact(Q::new(1.into(), 5000.into())).unwrap());
+/// assert_ne!(t, SamplePeriod::new(0.0003));
 /// ```
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SamplePeriod(Known);
 
 impl SamplePeriod {
@@ -221,39 +261,16 @@ impl SamplePeriod {
             Err(TfError::InvalidSamplePeriod { value: k.value })
         }
     }
-
-    /// The period as an `f64`, in seconds.
-    ///
-    /// # Examples
-    /// ```
-    /// use zplane_tf::SamplePeriod;
-    /// assert_eq!(SamplePeriod::new(0.0002).value(), 0.0002);
-    /// ```
-    #[must_use]
-    pub fn value(&self) -> f64 {
-        self.0.value
-    }
-
-    /// The exact period, where known.
-    ///
-    /// # Examples
-    /// ```
-    /// use zplane_tf::SamplePeriod;
-    /// // 0.0002 = 2/10000 = 1/5000 (the motor project's period).
-    /// assert_eq!(SamplePeriod::new(0.0002).exact().unwrap().to_string(), "1/5000");
-    /// ```
-    #[must_use]
-    pub fn exact(&self) -> Option<&Q> {
-        self.0.exact.as_ref()
-    }
 }
 
-impl PartialEq for SamplePeriod {
-    /// Exact values compare exactly; otherwise the `f64` values within `8 ε`.
-    fn eq(&self, other: &Self) -> bool {
-        self.0.same(&other.0)
-    }
-}
+known_accessors!(
+    SamplePeriod,
+    "period",
+    ", in seconds",
+    "use zplane_tf::SamplePeriod;\nassert_eq!(SamplePeriod::new(0.0002).value(), 0.0002);",
+    "use zplane_tf::SamplePeriod;\n// 0.0002 = 2/10000 = 1/5000 (the motor project's period).\n\
+     assert_eq!(SamplePeriod::new(0.0002).exact().unwrap().to_string(), \"1/5000\");"
+);
 
 impl fmt::Display for SamplePeriod {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -262,6 +279,8 @@ impl fmt::Display for SamplePeriod {
 }
 
 /// The scale `c` of the map `w = c (z-1)/(z+1)`: non-zero, finite, exact where known.
+/// Two scales are equal when their exact values are, or else when their
+/// `f64` values agree within `8 ε` (relative).
 ///
 /// # Examples
 /// ```
@@ -269,8 +288,10 @@ impl fmt::Display for SamplePeriod {
 /// let c = WScale::tustin(&SamplePeriod::new(0.1));
 /// assert_eq!(c.exact().unwrap().to_string(), "20");
 /// assert!(WScale::try_new(0.0).is_err());
+/// // 2/0.1 = 20 exactly.
+/// assert_eq!(c, WScale::try_new(20.0).unwrap());
 /// ```
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct WScale(Known);
 
 impl WScale {
@@ -347,39 +368,16 @@ impl WScale {
             None => WScale(Known { value: 2.0 / t.value(), exact: None }),
         }
     }
-
-    /// The scale as an `f64`.
-    ///
-    /// # Examples
-    /// ```
-    /// use zplane_tf::WScale;
-    /// assert_eq!(WScale::try_new(-4.0).unwrap().value(), -4.0);
-    /// ```
-    #[must_use]
-    pub fn value(&self) -> f64 {
-        self.0.value
-    }
-
-    /// The exact scale, where known.
-    ///
-    /// # Examples
-    /// ```
-    /// use zplane_tf::WScale;
-    /// // 0.125 = 1/8.
-    /// assert_eq!(WScale::try_new(0.125).unwrap().exact().unwrap().to_string(), "1/8");
-    /// ```
-    #[must_use]
-    pub fn exact(&self) -> Option<&Q> {
-        self.0.exact.as_ref()
-    }
 }
 
-impl PartialEq for WScale {
-    /// Exact values compare exactly; otherwise the `f64` values within `8 ε`.
-    fn eq(&self, other: &Self) -> bool {
-        self.0.same(&other.0)
-    }
-}
+known_accessors!(
+    WScale,
+    "scale",
+    "",
+    "use zplane_tf::WScale;\nassert_eq!(WScale::try_new(-4.0).unwrap().value(), -4.0);",
+    "use zplane_tf::WScale;\n// 0.125 = 1/8.\n\
+     assert_eq!(WScale::try_new(0.125).unwrap().exact().unwrap().to_string(), \"1/8\");"
+);
 
 impl Z {
     /// The z-domain with sample period `t` seconds.
