@@ -139,14 +139,21 @@ impl<D: Domain, C: FieldCoeff> Tf<D, C> {
         C: Approx,
     {
         let x0 = if D::DC_AT_ONE { C::one() } else { C::zero() };
-        let p = multiplicity_at(&self.den, &x0, tol);
-        let z = multiplicity_at(&self.num, &x0, tol);
+        let (p, _) = divide_out_root(&self.den, &x0, tol);
+        let (z, _) = divide_out_root(&self.num, &x0, tol);
         p.saturating_sub(z)
     }
 }
 
-/// How many times `x0` is a root of `p`, by repeated synthetic division.
-fn multiplicity_at<C: FieldCoeff + Approx>(p: &Poly<C>, x0: &C, tol: Tol) -> usize {
+/// Divides out `(x - x0)` as often as it divides, by repeated synthetic
+/// division: `(multiplicity, quotient)`. A remainder counts as zero within
+/// `tol` relative to the dividend's largest coefficient (exactly zero for
+/// exact coefficients).
+pub(crate) fn divide_out_root<C: FieldCoeff + Approx>(
+    p: &Poly<C>,
+    x0: &C,
+    tol: Tol,
+) -> (usize, Poly<C>) {
     let mut p = p.clone();
     let mut k = 0;
     let lin = Poly::linear_root(x0.clone());
@@ -159,7 +166,7 @@ fn multiplicity_at<C: FieldCoeff + Approx>(p: &Poly<C>, x0: &C, tol: Tol) -> usi
         p = q;
         k += 1;
     }
-    k
+    (k, p)
 }
 
 impl<D: Domain, C: FieldCoeff + ToComplex> Tf<D, C> {

@@ -22,6 +22,7 @@ use zplane_poly::{Approx, FieldCoeff, Poly, Q, ToComplex, Tol};
 use super::num::Num;
 use crate::domain::Z;
 use crate::error::TfError;
+use crate::query::divide_out_root;
 use crate::tf::Tf;
 
 /// The limit of `y(k)` as `k → ∞`.
@@ -106,23 +107,6 @@ pub(crate) fn disk_count<C: FieldCoeff + ToComplex + 'static>(
     Ok(d)
 }
 
-/// Divides out `(z - 1)` as often as it divides: `(multiplicity, quotient)`.
-pub(crate) fn split_at_one<C: FieldCoeff + Approx>(p: &Poly<C>, tol: Tol) -> (usize, Poly<C>) {
-    let lin = Poly::linear_root(C::one());
-    let mut p = p.clone();
-    let mut k = 0;
-    while p.degree().unwrap_or(0) > 0 {
-        let scale = p.max_magnitude();
-        let Ok((q, r)) = p.div_rem(&lin) else { break };
-        if !r.coeff(0).is_zero_within(tol, scale) {
-            break;
-        }
-        p = q;
-        k += 1;
-    }
-    (k, p)
-}
-
 /// The final value `lim_{k→∞} y(k)` of the sequence with Z-transform `Y(z)`.
 ///
 /// # Errors
@@ -147,7 +131,7 @@ pub fn final_value<C: FieldCoeff + ToComplex + Approx + 'static>(
     if y.is_zero() {
         return Ok(FinalValue::Value(to_num(&C::zero())));
     }
-    let (m, d1) = split_at_one(y.den(), Tol::default());
+    let (m, d1) = divide_out_root(y.den(), &C::one(), Tol::default());
     if m >= 2 {
         return Ok(FinalValue::Unbounded);
     }
@@ -302,7 +286,7 @@ pub fn steady_state_error<C: FieldCoeff + ToComplex + Approx + 'static>(
             ),
         });
     }
-    let (n, d1) = split_at_one(g.den(), Tol::default());
+    let (n, d1) = divide_out_root(g.den(), &C::one(), Tol::default());
     let one = C::one();
     // c = lim (z - 1)^n G(z), non-zero for a G without zeros at 1 left.
     let c = to_num(&(g.num().eval(&one) / d1.eval(&one)));
