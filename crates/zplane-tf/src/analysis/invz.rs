@@ -374,12 +374,14 @@ impl fmt::Display for InvzLatex<'_> {
     }
 }
 
-fn k_power(i: usize, latex: bool) -> String {
+/// The power `var^i` as printed in a monomial: nothing for `i = 0`, `var`
+/// for `i = 1`, `var^i` (LaTeX `var^{i}`) above.
+pub(super) fn var_power(var: &str, i: usize, latex: bool) -> String {
     match (i, latex) {
         (0, _) => String::new(),
-        (1, _) => "k".into(),
-        (_, true) => format!("k^{{{i}}}"),
-        (_, false) => format!("k^{i}"),
+        (1, _) => var.into(),
+        (_, true) => format!("{var}^{{{i}}}"),
+        (_, false) => format!("{var}^{i}"),
     }
 }
 
@@ -406,7 +408,7 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
                 .filter(|(_, a)| !a.is_zero())
                 .map(|(i, a)| {
                     let m = a.abs();
-                    let kp = k_power(i, latex);
+                    let kp = var_power("k", i, latex);
                     let c = if i > 0 && m.prints_as_one(digits) {
                         String::new()
                     } else {
@@ -452,7 +454,10 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
                 };
                 let cos = if latex { "\\cos" } else { "cos" };
                 let sep = if at.is_empty() && rk.is_empty() && i == 0 { "" } else { " " };
-                out.push((false, format!("{at}{}{rk}{sep}{cos}({th}k{phase})", k_power(i, latex))));
+                out.push((
+                    false,
+                    format!("{at}{}{rk}{sep}{cos}({th}k{phase})", var_power("k", i, latex)),
+                ));
             }
             out
         }
@@ -460,7 +465,7 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
 }
 
 /// The binomial `C(k, n)` as a polynomial in `k`, ascending coefficients.
-fn binomial_poly(n: usize) -> Vec<Q> {
+pub(super) fn binomial_poly(n: usize) -> Vec<Q> {
     let mut p = Poly::<Q>::one();
     let mut fact = Q::one();
     for i in 0..n {

@@ -20,6 +20,7 @@ use std::fmt;
 use zplane_poly::{Coeff, Poly, Q};
 use zplane_sym::{AtomFn, MPoly, RatFn, Symbol};
 
+use super::invz::{binomial_poly, var_power};
 use super::num::join_signed;
 use crate::domain::Z;
 use crate::error::TfError;
@@ -692,12 +693,7 @@ fn geometric_parts(
                 None => a.clone(),
             };
             let (neg, c) = signed(&a, latex);
-            let kp = match (i, latex) {
-                (0, _) => String::new(),
-                (1, _) => var.into(),
-                (_, true) => format!("{var}^{{{i}}}"),
-                (_, false) => format!("{var}^{i}"),
-            };
+            let kp = var_power(var, i, latex);
             let c = if i > 0 && c == "1" { String::new() } else { c };
             // `T / exp(-T a)^2 k` would read as a power 2k.
             let c = if i > 0 && !latex && (c.contains('/') || c.contains('^')) {
@@ -752,17 +748,6 @@ fn geometric_parts(
         return vec![(*neg, format!("{m} {pk}"))];
     }
     vec![(false, format!("({}) {pk}", join_signed(&monomials)))]
-}
-
-/// `C(k, n)` as a polynomial in `k`, ascending.
-fn binomial_poly(n: usize) -> Vec<Q> {
-    let mut p = Poly::<Q>::one();
-    let mut fact = Q::from_integer(1.into());
-    for i in 0..n {
-        p = &p * &Poly::from_ascending(vec![-Q::from_integer(i.into()), Q::from_integer(1.into())]);
-        fact *= Q::from_integer((i + 1).into());
-    }
-    (0..=n).map(|k| p.coeff(k) / &fact).collect()
 }
 
 fn linear(p: &RatFn) -> Poly<RatFn> {
