@@ -266,20 +266,26 @@ pub fn c2d_ss(ss: &StateSpace, t: f64, method: C2dMethod) -> Result<StateSpace, 
     }
 }
 
-/// `det(M)` of a small complex matrix (row-major) by Gaussian elimination
-/// with partial pivoting.
-fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
+/// Gaussian elimination with partial pivoting of a small complex matrix
+/// `m` (row-major, `n × n`) in place: `m` becomes upper triangular and the
+/// same row operations are applied to `rhs` (empty when there is no right
+/// side). Returns `det(M)`, the signed product of the pivots, or `None`
+/// (and stops) at an exactly zero pivot column: `M` is singular.
+fn eliminate(m: &mut [Complex64], rhs: &mut [Complex64], n: usize) -> Option<Complex64> {
     let mut d = Complex64::new(1.0, 0.0);
     for k in 0..n {
         let p = (k..n)
             .max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm()))
             .unwrap_or(k);
         if m[p * n + k].norm() == 0.0 {
-            return Complex64::new(0.0, 0.0);
+            return None;
         }
         if p != k {
             for j in 0..n {
                 m.swap(k * n + j, p * n + j);
+            }
+            if !rhs.is_empty() {
+                rhs.swap(k, p);
             }
             d = -d;
         }
@@ -292,10 +298,20 @@ fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
                     let v = m[k * n + j];
                     m[i * n + j] -= f * v;
                 }
+                if !rhs.is_empty() {
+                    let bk = rhs[k];
+                    rhs[i] -= f * bk;
+                }
             }
         }
     }
-    d
+    Some(d)
+}
+
+/// `det(M)` of a small complex matrix (row-major) by [`eliminate`]
+/// (exactly `0` for an exactly zero pivot column).
+fn det(mut m: Vec<Complex64>, n: usize) -> Complex64 {
+    eliminate(&mut m, &mut [], n).unwrap_or(Complex64::new(0.0, 0.0))
 }
 
 /// The diagonal blocks (start, size 1 or 2) when the state matrix is block
@@ -369,35 +385,10 @@ fn solve_block_lower(
     Some(b)
 }
 
-/// Solves `M x = b` for a small complex matrix (row-major) by Gaussian
-/// elimination with partial pivoting; `None` when singular.
+/// Solves `M x = b` for a small complex matrix (row-major) by [`eliminate`]
+/// and back substitution; `None` when a pivot column is exactly zero.
 fn solve(mut m: Vec<Complex64>, mut b: Vec<Complex64>, n: usize) -> Option<Vec<Complex64>> {
-    for k in 0..n {
-        let p = (k..n)
-            .max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm()))
-            .unwrap_or(k);
-        if m[p * n + k].norm() == 0.0 {
-            return None;
-        }
-        if p != k {
-            for j in 0..n {
-                m.swap(k * n + j, p * n + j);
-            }
-            b.swap(k, p);
-        }
-        let piv = m[k * n + k];
-        for i in (k + 1)..n {
-            let f = m[i * n + k] / piv;
-            if f.norm() != 0.0 {
-                for j in k..n {
-                    let v = m[k * n + j];
-                    m[i * n + j] -= f * v;
-                }
-                let bk = b[k];
-                b[i] -= f * bk;
-            }
-        }
-    }
+    eliminate(&mut m, &mut b, n)?;
     for k in (0..n).rev() {
         let mut acc = b[k];
         for j in (k + 1)..n {
