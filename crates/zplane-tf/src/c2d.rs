@@ -89,7 +89,7 @@ use zplane_poly::roots::multiplicities;
 use zplane_poly::{Mobius, Poly};
 
 use crate::{S, SamplePeriod, Tf, Z};
-use error::{check_delay, check_period};
+use error::{check_causal, check_delay, check_float_parts, check_period};
 use methods::{FactoredS, factor_s, residue_convert, split_delay};
 
 /// A continuous-to-discrete conversion method.
@@ -373,12 +373,7 @@ pub fn c2d_parts(
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     check_period(t)?;
     check_delay(opts.delay)?;
-    if den.is_zero() {
-        return Err(C2dError::ZeroDenominator);
-    }
-    if num.coeffs().iter().chain(den.coeffs()).any(|a| !a.is_finite()) {
-        return Err(C2dError::NotFinite { what: "coefficient" });
-    }
+    check_float_parts(num, den)?;
     let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
     if opts.method == C2dMethod::Impulse {
         if let Some((d, r)) = split_direct(num, den) {
@@ -639,13 +634,7 @@ pub fn d2c_difference<C: zplane_poly::FieldCoeff>(
     t: C,
     method: C2dMethod,
 ) -> Result<(Poly<C>, Poly<C>), C2dError> {
-    if den.is_zero() {
-        return Err(C2dError::ZeroDenominator);
-    }
-    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
-    if nd > dd && !num.is_zero() {
-        return Err(C2dError::Improper { method, num_degree: nd, den_degree: dd });
-    }
+    check_causal(num, den, method)?;
     let m = match method {
         C2dMethod::Forward => Mobius::new(t, C::one(), C::zero(), C::one()),
         C2dMethod::Backward => Mobius::new(C::zero(), C::one(), -t, C::one()),
@@ -653,6 +642,7 @@ pub fn d2c_difference<C: zplane_poly::FieldCoeff>(
             return Err(C2dError::Unsupported { method, reason: "not a difference method" });
         }
     };
+    let dd = den.degree().unwrap_or(0);
     let (sn, sd) = (num.mobius_deg(&m, dd), den.mobius_deg(&m, dd));
     let lc = sd.leading_coeff();
     Ok((sn.scale(&lc.inv()), sd.monic()))

@@ -25,7 +25,7 @@ use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 use zplane_poly::{Mobius, Poly};
 
-use super::error::check_period;
+use super::error::{check_causal, check_float_parts, check_period};
 use super::exact::exact_discrete_poles;
 use super::methods::{DelaySplit, poly_from_roots, residue_convert};
 use super::roots::clustered_roots;
@@ -59,16 +59,8 @@ pub(crate) fn d2c_parts(
     opts: &C2dOptions,
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     check_period(t)?;
-    if den.is_zero() {
-        return Err(C2dError::ZeroDenominator);
-    }
-    if num.coeffs().iter().chain(den.coeffs()).any(|a| !a.is_finite()) {
-        return Err(C2dError::NotFinite { what: "coefficient" });
-    }
-    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
-    if nd > dd && !num.is_zero() {
-        return Err(C2dError::Improper { method: opts.method, num_degree: nd, den_degree: dd });
-    }
+    check_float_parts(num, den)?;
+    check_causal(num, den, opts.method)?;
     let (sn, sd) = match opts.method {
         C2dMethod::Tustin => inverse_tustin(num, den, tustin_scale(t, opts.prewarp)?)?,
         C2dMethod::Zoh => inverse_zoh(num, den, t)?,
@@ -109,13 +101,7 @@ pub(crate) fn d2c_exact_parts(
         return d2c_parts(&nf, &df, tf, opts);
     }
     check_period(tf)?;
-    if den.is_zero() {
-        return Err(C2dError::ZeroDenominator);
-    }
-    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
-    if nd > dd && !num.is_zero() {
-        return Err(C2dError::Improper { method: opts.method, num_degree: nd, den_degree: dd });
-    }
+    check_causal(num, den, opts.method)?;
     let zpoles = exact_discrete_poles(den)?;
     let (sn, sd) = inverse_zoh_with(&nf, &df, tf, &zpoles)?;
     let lc = sd.leading_coeff();

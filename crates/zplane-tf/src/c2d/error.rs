@@ -3,7 +3,7 @@
 use std::fmt;
 
 use num_complex::Complex64;
-use zplane_poly::PolyError;
+use zplane_poly::{FieldCoeff, Poly, PolyError};
 
 use super::C2dMethod;
 use crate::TfError;
@@ -166,4 +166,34 @@ pub(crate) fn check_period(t: f64) -> Result<(), C2dError> {
 /// Checks a dead time.
 pub(crate) fn check_delay(delay: f64) -> Result<(), C2dError> {
     if delay.is_finite() && delay >= 0.0 { Ok(()) } else { Err(C2dError::NegativeDelay { delay }) }
+}
+
+/// Checks the parts of a float transfer function `num/den`: a non-zero
+/// denominator and finite coefficients.
+pub(crate) fn check_float_parts(num: &Poly<f64>, den: &Poly<f64>) -> Result<(), C2dError> {
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    if num.coeffs().iter().chain(den.coeffs()).any(|a| !a.is_finite()) {
+        return Err(C2dError::NotFinite { what: "coefficient" });
+    }
+    Ok(())
+}
+
+/// Checks that a discrete `num/den` can be converted back: a non-zero
+/// denominator and a causal fraction (the numerator's degree at most the
+/// denominator's, or a zero numerator).
+pub(crate) fn check_causal<C: FieldCoeff>(
+    num: &Poly<C>,
+    den: &Poly<C>,
+    method: C2dMethod,
+) -> Result<(), C2dError> {
+    if den.is_zero() {
+        return Err(C2dError::ZeroDenominator);
+    }
+    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
+    if nd > dd && !num.is_zero() {
+        return Err(C2dError::Improper { method, num_degree: nd, den_degree: dd });
+    }
+    Ok(())
 }
