@@ -1,6 +1,7 @@
 //! The integration tests of `zplane-poly`, one module per file, built
 //! as one test binary (one link instead of one per file).
 
+mod companion;
 mod convert;
 mod display;
 mod expr;

@@ -43,7 +43,6 @@ mod expm;
 mod factored;
 mod methods;
 mod residue;
-mod roots;
 mod samples;
 mod ss;
 mod sym;
@@ -86,7 +85,7 @@ use std::str::FromStr;
 
 use num_complex::Complex64;
 use zplane_poly::roots::multiplicities;
-use zplane_poly::{Mobius, Poly};
+use zplane_poly::{Mobius, Poly, RootMethod};
 
 use crate::{S, SamplePeriod, Tf, Z};
 use error::{check_delay, check_period};
@@ -719,7 +718,7 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
                     let at_zero: usize =
                         f.zeros.iter().filter(|(z, _)| z.norm() == 0.0).map(|(_, m)| m).sum();
                     let rest = chain::deflate_at_one(&num, at_zero);
-                    let mut zeros = roots::zeros_with_mult(&rest)?;
+                    let mut zeros = methods::roots_with_mult(&rest, RootMethod::Auto)?;
                     if at_zero > 0 {
                         zeros.push((Complex64::new(1.0, 0.0), at_zero));
                     }

@@ -1,8 +1,14 @@
 //! Roots as eigenvalues of the balanced companion matrix
-//! (Parlett–Reinsch balancing, then faer's dense eigenvalues).
+//! (Parlett–Reinsch balancing, then faer's dense eigenvalues): the crate's
+//! one companion-matrix root finder, both the fallback of
+//! [`Poly::roots`](crate::Poly::roots) (on coefficients its caller already
+//! scaled) and the public [`Poly::companion_roots`] (scaling, eigenvalues,
+//! residual-checked Newton steps, exact conjugate pairs).
 
 use super::C64;
+use super::polish::newton_polish;
 use crate::error::PolyError;
+use crate::poly::Poly;
 
 /// Parlett–Reinsch balancing (radix 2, no permutation) of a dense matrix
 /// stored row-major, in place: `D^-1 A D` with `D` diagonal powers of two,
@@ -53,8 +59,9 @@ pub(super) fn balance<T: Copy + std::ops::MulAssign<f64>>(
     }
 }
 
-/// Eigenvalues of the balanced companion matrix of `Σ a_k x^k`.
-pub(super) fn companion_roots(a: &[C64], real: bool) -> Result<Vec<C64>, PolyError> {
+/// Eigenvalues of the balanced companion matrix of `Σ a_k x^k` (`a` of
+/// length at least 2, `a_n ≠ 0`); `real` when every `a_k` is real.
+pub(super) fn companion_eigenvalues(a: &[C64], real: bool) -> Result<Vec<C64>, PolyError> {
     let n = a.len() - 1;
     let lead = a[n];
     let fail = |_| PolyError::NoConvergence { what: "companion eigenvalues" };
@@ -85,5 +92,164 @@ pub(super) fn companion_roots(a: &[C64], real: bool) -> Result<Vec<C64>, PolyErr
         });
         let ev = mat.eigenvalues().map_err(fail)?;
         Ok(ev.into_iter().map(|c| C64::new(c.re, c.im)).collect())
+    }
+}
+
+impl Poly<f64> {
+    /// Every root of the polynomial as an eigenvalue of its companion matrix,
+    /// each listed once per multiplicity (no grouping): roots at zero first,
+    /// counted exactly from the zero low coefficients, then the eigenvalues.
+    ///
+    /// # Method
+    /// The variable is scaled by the geometric mean of the root moduli,
+    /// `x = σ u` with `σ = |a_0/a_n|^(1/n)`, so that the monic polynomial
+    /// in `u` has roots of modulus near 1 (its end coefficients have modulus
+    /// 1); its companion matrix is balanced (Parlett–Reinsch, radix 2,
+    /// which leaves the eigenvalues exactly unchanged) and its eigenvalues
+    /// come from faer's dense real Schur decomposition. Each eigenvalue,
+    /// times `σ`, then takes up to eight Newton steps on the original
+    /// polynomial, each kept only if it lowers `|p(x)|` evaluated by
+    /// compensated Horner ([`eval_compensated`](super::eval_compensated),
+    /// as accurate as Horner in twice the working precision, so the test
+    /// still decides where plain Horner's residual is rounding noise); a
+    /// step that changes nothing ends the polishing of that root. Roots with
+    /// an imaginary part below `1e-13 |x|` become real, and each complex
+    /// root is averaged with the conjugate of its nearest partner in the
+    /// other half plane, so the roots are exactly conjugate-symmetric.
+    ///
+    /// This is the method behind [`RootMethod::Companion`](super::RootMethod::Companion)
+    /// (which runs the same eigenvalue step on coefficients scaled by powers
+    /// of two, then the compensated correction and clustering of
+    /// [`Poly::roots_with`]). It costs `O(n³)`; the Aberth iteration of
+    /// [`Poly::roots`] costs `O(n²)` per sweep. The continuous poles of
+    /// `c2d`'s residue method use it: a rounded double pole splits least
+    /// under its residual-checked steps.
+    ///
+    /// # Accuracy
+    /// The eigenvalues of the balanced companion matrix are those of a
+    /// matrix within a small multiple of `ε ‖C‖` (backward stable Schur
+    /// decomposition); the compensated Newton steps then bring a simple root
+    /// to a relative forward error of about `ε (1 + κ ε)`, `κ` its condition
+    /// number `Σ|a_k||x|^k / (|x| |p'(x)|)`: within an ulp or so of the
+    /// exact root of the stored coefficients when `κ ε` is small (checked
+    /// against 50-digit mpmath roots in the tests). A root of multiplicity `m` is only determined to
+    /// about `ε^(1/m)`: see [`Poly::roots_exact_multiplicity`] for
+    /// multiplicities decided exactly.
+    ///
+    /// # Errors
+    /// [`PolyError::ConstantPolynomial`] for the zero polynomial,
+    /// [`PolyError::NotFinite`] for a NaN or infinite coefficient,
+    /// [`PolyError::NoConvergence`] if the eigenvalue iteration fails.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// // s (s^2 + 2s + 5): a root at 0 (exactly), and -1 ± 2j.
+    /// let p = Poly::from_descending([1.0, 2.0, 5.0, 0.0]);
+    /// let r = p.companion_roots().unwrap();
+    /// assert_eq!(r.len(), 3);
+    /// assert_eq!(r[0], zplane_poly::Complex64::new(0.0, 0.0));
+    /// assert_eq!(r[1], r[2].conj());
+    /// assert!((r[1].re + 1.0).abs() < 1e-15 && (r[1].im.abs() - 2.0).abs() < 1e-15);
+    /// ```
+    pub fn companion_roots(&self) -> Result<Vec<C64>, PolyError> {
+        let p = self.in_z();
+        let c = p.coeffs();
+        if c.iter().any(|a| !a.is_finite()) {
+            return Err(PolyError::NotFinite);
+        }
+        if p.is_zero() {
+            return Err(PolyError::ConstantPolynomial);
+        }
+        let k = c.iter().take_while(|&&a| a == 0.0).count();
+        let mut out = vec![C64::new(0.0, 0.0); k];
+        out.extend(nonzero_companion_roots(&c[k..])?);
+        Ok(out)
+    }
+}
+
+/// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) by
+/// the method of [`Poly::companion_roots`].
+fn nonzero_companion_roots(c: &[f64]) -> Result<Vec<C64>, PolyError> {
+    let n = c.len() - 1;
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let lead = c[n];
+    if n == 1 {
+        return Ok(vec![C64::new(-c[0] / lead, 0.0)]);
+    }
+    let sigma = (c[0] / lead).abs().powf(1.0 / n as f64);
+    let sigma = if sigma.is_finite() && sigma > 0.0 { sigma } else { 1.0 };
+    // Monic coefficients in u = x/σ: b_k = a_k σ^k / (a_n σ^n).
+    let mut b: Vec<C64> =
+        (0..n).map(|k| C64::new(c[k] / lead * sigma.powi(k as i32 - n as i32), 0.0)).collect();
+    b.push(C64::new(1.0, 0.0));
+    let mut roots = companion_eigenvalues(&b, true)?;
+    let a: Vec<C64> = c.iter().map(|&x| C64::new(x, 0.0)).collect();
+    for r in &mut roots {
+        *r = polish(&a, *r * sigma);
+    }
+    pair_conjugates(&mut roots);
+    Ok(roots)
+}
+
+/// Up to [`POLISH_STEPS`] Newton corrections of `z` as a root of `Σ a_k x^k`,
+/// each by [`newton_polish`] (compensated evaluation, so the residual
+/// decides below Horner's rounding level; a step is kept only where it
+/// lowers the residual), stopping when one changes nothing.
+fn polish(a: &[C64], mut z: C64) -> C64 {
+    for _ in 0..POLISH_STEPS {
+        let z1 = newton_polish(a, z);
+        if z1 == z {
+            break;
+        }
+        z = z1;
+    }
+    z
+}
+
+/// The most Newton corrections [`Poly::companion_roots`] takes per root. An
+/// eigenvalue of a well-separated root has a relative error of a small
+/// multiple of `ε`, which one or two steps remove (the next changes
+/// nothing and ends the loop); a root within `√ε` of another starts at an
+/// error of its distance to the other and converges linearly (halving)
+/// until Newton's quadratic phase, which `(s + 1)^2 - 2^-52` reached
+/// within eight steps.
+const POLISH_STEPS: usize = 8;
+
+/// Makes a real polynomial's roots exactly conjugate-symmetric: roots whose
+/// imaginary part is below `1e-13` of their modulus become real, and each
+/// complex root is paired with the conjugate of its nearest partner in the
+/// other half plane (both replaced by their average).
+pub(super) fn pair_conjugates(roots: &mut [C64]) {
+    let n = roots.len();
+    let mut used = vec![false; n];
+    for i in 0..n {
+        if used[i] {
+            continue;
+        }
+        let r = roots[i];
+        if r.im.abs() <= 1e-13 * r.norm() {
+            roots[i] = C64::new(r.re, 0.0);
+            used[i] = true;
+            continue;
+        }
+        let mut best: Option<(usize, f64)> = None;
+        for j in (i + 1)..n {
+            if !used[j] && roots[j].im * r.im < 0.0 {
+                let d = (roots[j] - r.conj()).norm_sqr();
+                if best.is_none_or(|(_, bd)| d < bd) {
+                    best = Some((j, d));
+                }
+            }
+        }
+        used[i] = true;
+        if let Some((j, _)) = best {
+            used[j] = true;
+            let avg = (r + roots[j].conj()) * 0.5;
+            roots[i] = avg;
+            roots[j] = avg.conj();
+        }
     }
 }

@@ -72,6 +72,7 @@ mod companion;
 mod compensated;
 mod display;
 mod exact;
+mod exactmult;
 mod horner;
 mod polish;
 mod real_aberth;
@@ -84,7 +85,7 @@ use cluster::cluster;
 pub use cluster::{
     CLUSTER_TOL, RootGroup, group_conjugates, has_cluster_candidates, multiplicities,
 };
-use companion::companion_roots;
+use companion::companion_eigenvalues;
 pub use compensated::{backward_error, eval_compensated};
 pub(crate) use display::fmt_num;
 pub use display::{RootsDisplay, display_roots};
@@ -346,7 +347,7 @@ fn solve_unit(a: &[C64], real: bool, opts: &RootOptions) -> Result<Vec<Root>, Po
                 (None, RootMethod::Aberth) => {
                     return Err(PolyError::NoConvergence { what: "aberth iteration" });
                 }
-                (None, _) => companion_roots(a, real)?,
+                (None, _) => companion_eigenvalues(a, real)?,
             }
         }
     };

@@ -27,8 +27,7 @@ use zplane_poly::{Mobius, Poly};
 
 use super::error::check_period;
 use super::exact::exact_discrete_poles;
-use super::methods::{DelaySplit, poly_from_roots, residue_convert};
-use super::roots::clustered_roots;
+use super::methods::{DelaySplit, clustered_roots, poly_from_roots, residue_convert};
 use super::{C2dError, C2dMethod, C2dOptions, tustin_scale};
 use zplane_poly::Q;
 use zplane_poly::coeff::q_to_f64;

@@ -2,7 +2,7 @@
 //! poles, tustin by the bilinear substitution, matched by pole-zero mapping.
 //!
 //! Every method works on a factored view of G(s): its poles with exact
-//! multiplicities (see `roots`), mapped exactly to `z = e^{pT}`, and the
+//! multiplicities (see [`roots_with_mult`]), mapped exactly to `z = e^{pT}`, and the
 //! numerator as a product of factors. The residue path (`residue`) gives the
 //! discrete numerator; the discrete gain is then fixed by the low-frequency
 //! gain, which the factored forms give to rounding:
@@ -16,11 +16,50 @@
 //! rule of `matched`.
 
 use num_complex::Complex64;
-use zplane_poly::{FieldCoeff, Poly};
+use zplane_poly::{FieldCoeff, Poly, PolyError, RootMethod};
 
 use super::residue::{ZPole, assemble, laurent, pole_numerator};
-use super::roots::{roots_with_mult, zeros_with_mult};
 use super::{C2dError, C2dMethod, Zpk};
+
+/// The roots of `p` with multiplicities decided exactly on its binary
+/// coefficients ([`Poly::roots_exact_multiplicity`]), as `(root,
+/// multiplicity)`: by `method` [`RootMethod::Companion`] for continuous
+/// poles (its residual-checked Newton steps split a rounded double pole
+/// least, and the residue method divides by that split), by the `O(n²)`
+/// Aberth iteration ([`RootMethod::Auto`]) for discrete zeros (a degree-30
+/// zoh numerator costs a fraction of a dense eigenproblem). The zero
+/// polynomial (a zero numerator, whose gain is 0) has none.
+pub(crate) fn roots_with_mult(
+    p: &Poly<f64>,
+    method: RootMethod,
+) -> Result<Vec<(Complex64, usize)>, C2dError> {
+    if p.is_zero() {
+        return Ok(Vec::new());
+    }
+    let r = p.roots_exact_multiplicity(method).map_err(root_error)?;
+    Ok(r.into_iter().map(|r| (r.value, r.multiplicity)).collect())
+}
+
+/// The roots of `p` with multiplicities as numerically verified clusters
+/// (zplane-poly's default grouping: a cluster counts as one multiple root
+/// only if its refined centroid is a root of `p^(m-1)` to rounding level).
+/// For rounded coefficients of a repeated root, where the exact test of
+/// [`roots_with_mult`] sees distinct roots: the discrete poles of `d2c`.
+pub(crate) fn clustered_roots(p: &Poly<f64>) -> Result<Vec<(Complex64, usize)>, C2dError> {
+    if p.degree().unwrap_or(0) == 0 {
+        return Ok(Vec::new());
+    }
+    Ok(p.roots().map_err(root_error)?.into_iter().map(|r| (r.value, r.multiplicity)).collect())
+}
+
+/// A root finder's error in c2d's terms: a coefficient that is not finite
+/// is named as a polynomial coefficient; the others pass through.
+fn root_error(e: PolyError) -> C2dError {
+    match e {
+        PolyError::NotFinite => C2dError::NotFinite { what: "polynomial coefficient" },
+        e => C2dError::Poly(e),
+    }
+}
 
 /// A delay split as `θ = N T + Δ T`, `0 ≤ Δ < 1`.
 #[derive(Debug, Clone, Copy)]
@@ -259,8 +298,8 @@ pub(crate) struct FactoredS {
 pub(crate) fn factor_s(num: &Poly<f64>, den: &Poly<f64>) -> Result<FactoredS, C2dError> {
     Ok(FactoredS {
         k: num.leading_coeff() / den.leading_coeff(),
-        zeros: roots_with_mult(num)?,
-        poles: roots_with_mult(den)?,
+        zeros: roots_with_mult(num, RootMethod::Companion)?,
+        poles: roots_with_mult(den, RootMethod::Companion)?,
     })
 }
 
@@ -274,7 +313,8 @@ pub(crate) fn finish_zpk(
     method: C2dMethod,
 ) -> Result<Zpk, C2dError> {
     let num_re = d.num.map(|c| c.re);
-    let zeros = if num_re.is_zero() { Vec::new() } else { zeros_with_mult(&num_re)? };
+    let zeros =
+        if num_re.is_zero() { Vec::new() } else { roots_with_mult(&num_re, RootMethod::Auto)? };
     let mut poles = d.poles;
     if d.z_poles > 0 {
         poles.push((Complex64::new(0.0, 0.0), d.z_poles));

@@ -1,0 +1,121 @@
+//! Roots of a float polynomial with multiplicities decided exactly on the
+//! binary values of its coefficients (Yun's square-free decomposition in
+//! rational arithmetic), where the clustering rule flags candidates.
+
+use super::cluster::has_cluster_candidates;
+use super::companion::pair_conjugates;
+use super::{C64, CLUSTER_TOL, Root, RootMethod, RootOptions};
+use crate::coeff::{Q, Tol, f64_to_q, q_to_f64};
+use crate::error::PolyError;
+use crate::poly::Poly;
+
+impl Poly<f64> {
+    /// The roots with multiplicities that the coefficients, read as the
+    /// exact binary numbers they are, decide exactly: roots at zero first
+    /// (counted exactly), then the others in the order the solver gives them.
+    ///
+    /// The roots are first computed as simple roots by `method`
+    /// ([`RootMethod::Companion`]: [`Poly::companion_roots`]; otherwise the
+    /// Aberth iteration of [`Poly::roots_with`] with grouping off), then
+    /// made exactly conjugate-symmetric as `companion_roots` does. If no two
+    /// of them are candidates for one multiple root under the crate's
+    /// clustering distance ([`CLUSTER_TOL`], see
+    /// [`has_cluster_candidates`]), they are all simple. Otherwise Yun's
+    /// square-free decomposition runs in exact rational arithmetic on the
+    /// exact values of the coefficients; if it finds a repeated factor, each
+    /// square-free factor (rounded to `f64`) is solved on its own and its
+    /// roots carry the factor's multiplicity. Roots that are merely close
+    /// stay simple roots.
+    ///
+    /// This differs from the default grouping of [`Poly::roots`], which
+    /// accepts a cluster when its centroid is a root to rounding level: here
+    /// `(s + 1)^2` with exact coefficients is a double root and
+    /// `s^2 + 2s + (1 - 2^-52)` is two simple roots, however close.
+    ///
+    /// # Accuracy
+    /// A multiplicity is exact for the polynomial as stored. The roots of a
+    /// square-free factor are as accurate as the method makes them on the
+    /// factor's coefficients, which are the exact factor's rounded to
+    /// `f64` (one rounding each); a simple root has the accuracy stated at
+    /// [`Poly::companion_roots`] or [`Poly::roots`].
+    ///
+    /// # Errors
+    /// As [`Poly::companion_roots`] (zero polynomial, a coefficient not
+    /// finite, no convergence).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::{Poly, RootMethod};
+    /// // (s + 1)^2 (s + 2) s = s^4 + 4s^3 + 5s^2 + 2s, exact in binary.
+    /// let p = Poly::from_descending([1.0, 4.0, 5.0, 2.0, 0.0]);
+    /// let r = p.roots_exact_multiplicity(RootMethod::Companion).unwrap();
+    /// let m: Vec<(f64, usize)> = r.iter().map(|r| (r.value.re, r.multiplicity)).collect();
+    /// assert_eq!(m.len(), 3);
+    /// assert_eq!(m[0], (0.0, 1));
+    /// assert!(m.iter().any(|&(x, k)| k == 2 && (x + 1.0).abs() < 1e-15));
+    /// assert!(m.iter().any(|&(x, k)| k == 1 && (x + 2.0).abs() < 1e-15));
+    /// ```
+    pub fn roots_exact_multiplicity(&self, method: RootMethod) -> Result<Vec<Root>, PolyError> {
+        let p = self.in_z();
+        if p.coeffs().iter().any(|a| !a.is_finite()) {
+            return Err(PolyError::NotFinite);
+        }
+        if p.is_zero() {
+            return Err(PolyError::ConstantPolynomial);
+        }
+        let (v, rest) = p.strip_zero_roots();
+        let mut out = Vec::new();
+        if v > 0 {
+            out.push(Root { value: C64::new(0.0, 0.0), multiplicity: v });
+        }
+        if rest.degree().unwrap_or(0) == 0 {
+            return Ok(out);
+        }
+        let simple = simple_roots(&rest, method)?;
+        let all_simple = |out: &mut Vec<Root>, simple: Vec<C64>| {
+            out.extend(simple.into_iter().map(|value| Root { value, multiplicity: 1 }));
+        };
+        if !has_cluster_candidates(&simple, CLUSTER_TOL) {
+            all_simple(&mut out, simple);
+            return Ok(out);
+        }
+        // Close roots: exact arithmetic decides whether they are repeated.
+        let exact: Vec<Q> = rest
+            .coeffs()
+            .iter()
+            .map(|&a| f64_to_q(a).ok_or(PolyError::NotFinite))
+            .collect::<Result<_, _>>()?;
+        let sf = Poly::from_ascending(exact).square_free();
+        if sf.len() == 1 && sf[0].1 == 1 {
+            all_simple(&mut out, simple);
+            return Ok(out);
+        }
+        for (f, m) in sf {
+            for value in simple_roots(&f.map(q_to_f64), method)? {
+                out.push(Root { value, multiplicity: m });
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// The roots of `p` (constant term non-zero) as simple roots by `method`,
+/// exactly conjugate-symmetric.
+fn simple_roots(p: &Poly<f64>, method: RootMethod) -> Result<Vec<C64>, PolyError> {
+    let c = p.coeffs();
+    match c.len() {
+        0 | 1 => return Ok(Vec::new()),
+        2 => return Ok(vec![C64::new(-c[0] / c[1], 0.0)]),
+        _ => {}
+    }
+    if method == RootMethod::Companion {
+        return p.companion_roots();
+    }
+    let opts = RootOptions { method, cluster: Tol::exact(), ..RootOptions::default() };
+    let mut roots: Vec<C64> = Vec::with_capacity(c.len() - 1);
+    for r in p.roots_with(&opts)? {
+        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
+    }
+    pair_conjugates(&mut roots);
+    Ok(roots)
+}
