@@ -77,7 +77,7 @@ fn loop_forms(out: &mut String, name: &str, l: &Loop) {
     writeln!(out, "    w 10:  {:.10}", l.w.tf.bode_form().unwrap()).unwrap();
     let f = zplane_poly::expr::NumFormat::default();
     writeln!(out, "    latex: {}", l.analytic.latex(&f)).unwrap();
-    writeln!(out, "    w latex: {}", l.w.form.latex(&f)).unwrap();
+    writeln!(out, "    w latex: {}", l.w.form.latex()).unwrap();
 }
 
 #[test]

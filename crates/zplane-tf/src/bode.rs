@@ -12,7 +12,9 @@
 //!   `2 · (1 - 0.05w)/(1 + 1.0008w)`.
 //!
 //! Conjugate pairs print as `(w/(4586.6+1982.6i) + 1)(w/(4586.6-1982.6i) + 1)`
-//! (the exam's (6.1)) or as the real quadratic `((w/ωn)^2 + 2ζ(w/ωn) + 1)`.
+//! (the exam's (6.1)) or as the real quadratic `((w/ωn)^2 + 2ζ w/ωn + 1)`.
+//! Every notation renders from one presentation tree ([`BodeForm::to_expr`]),
+//! so the text, LaTeX and MathML forms are the same formula.
 //! The formatter's precision is a number of *significant* digits (`{:.5}`),
 //! since corner frequencies span decades. Factors are whatever the stored
 //! numerator and denominator hold: a float function that was never passed
@@ -21,12 +23,13 @@
 use std::fmt;
 
 use num_complex::Complex64;
+use zplane_poly::expr::{Expr, NumFormat};
 use zplane_poly::{FieldCoeff, Root, ToComplex};
 
 use crate::domain::{Domain, S, W};
 use crate::error::TfError;
 use crate::factors::{self, Group};
-use crate::numfmt::{self, Digits, NumStyle, SciStyle};
+use crate::numfmt::{Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
 use crate::zpk::ComplexFactors;
 
@@ -116,69 +119,57 @@ pub struct BodeForm<'a, D, C> {
     latex: bool,
 }
 
-fn frac(x: &str, d: &str, latex: bool) -> String {
-    if d == "1" {
-        x.to_string()
-    } else if latex {
-        format!("\\frac{{{x}}}{{{d}}}")
-    } else {
-        format!("{x}/{d}")
+/// `x/a`, or `x` when `a` prints as 1 under `nf`.
+fn over(x: &Expr, a: Expr, nf: &NumFormat) -> Expr {
+    if a.text(nf) == "1" { x.clone() } else { Expr::frac(x.clone(), a) }
+}
+
+/// The factor of a real root `r`: `w/|r| + 1`, `1 - w/r`, `1 + τw`, … as a
+/// sum node.
+fn real_factor(x: &Expr, r: f64, opts: &BodeOptions, nf: &NumFormat) -> Expr {
+    let lhp = r < 0.0;
+    let u = over(x, Expr::real(r.abs()), nf);
+    let one = Expr::int(1);
+    match (opts.style, lhp) {
+        (BodeStyle::Corner, true) => Expr::sum(vec![u, one]),
+        (BodeStyle::Corner, false) => Expr::sum(vec![u, one.negate()]),
+        (BodeStyle::UnitFirst, true) => Expr::sum(vec![one, u]),
+        (BodeStyle::UnitFirst, false) => Expr::sum(vec![one, u.negate()]),
+        (BodeStyle::TimeConstant, l) => {
+            let tau = Expr::real(1.0 / r.abs());
+            let t =
+                if tau.text(nf) == "1" { x.clone() } else { Expr::product(vec![tau, x.clone()]) };
+            Expr::sum(vec![one, if l { t } else { t.negate() }])
+        }
     }
 }
 
-fn paren(s: String, latex: bool) -> String {
-    if latex { format!("\\left({s}\\right)") } else { format!("({s})") }
-}
-
-fn real_factor(x: &str, r: f64, opts: &BodeOptions, st: &NumStyle) -> String {
-    let lhp = r < 0.0;
-    let a = numfmt::real(r.abs(), st);
-    let s = match (opts.style, lhp) {
-        (BodeStyle::Corner, true) => format!("{} + 1", frac(x, &a, st.latex)),
-        (BodeStyle::Corner, false) => format!("{} - 1", frac(x, &a, st.latex)),
-        (BodeStyle::UnitFirst, true) => format!("1 + {}", frac(x, &a, st.latex)),
-        (BodeStyle::UnitFirst, false) => format!("1 - {}", frac(x, &a, st.latex)),
-        (BodeStyle::TimeConstant, l) => {
-            let tau = numfmt::real(1.0 / r.abs(), st);
-            let t = numfmt::term(if tau == "1" { "" } else { &tau }, x, st.latex);
-            format!("1 {} {t}", if l { '+' } else { '-' })
-        }
-    };
-    paren(s, st.latex)
-}
-
-fn complex_factor(x: &str, r: Complex64, opts: &BodeOptions, st: &NumStyle) -> String {
-    // 1 - w/r = w/(-r) + 1: the exam writes -r in the divisor for a LHP root.
+/// The factor of a complex root `r`: `w/(-r) + 1` for a left-half-plane
+/// root (the exam writes `-r` in the divisor), `w/r - 1` otherwise; `1 ± …`
+/// in the unit-first and time-constant styles.
+fn complex_factor(x: &Expr, r: Complex64, opts: &BodeOptions) -> Expr {
     let lhp = r.re < 0.0;
-    let s = match (opts.style, lhp) {
-        (BodeStyle::UnitFirst, true) | (BodeStyle::TimeConstant, true) => {
-            format!("1 + {}", frac(x, &format!("({})", numfmt::complex(-r, st)), st.latex))
-        }
-        (BodeStyle::UnitFirst, false) | (BodeStyle::TimeConstant, false) => {
-            format!("1 - {}", frac(x, &format!("({})", numfmt::complex(r, st)), st.latex))
-        }
-        (BodeStyle::Corner, true) => {
-            format!("{} + 1", frac(x, &format!("({})", numfmt::complex(-r, st)), st.latex))
-        }
-        (BodeStyle::Corner, false) => {
-            format!("{} - 1", frac(x, &format!("({})", numfmt::complex(r, st)), st.latex))
-        }
-    };
-    paren(s, st.latex)
+    let v = if lhp { -r } else { r };
+    let u = Expr::frac(x.clone(), Expr::complex(v.re, v.im));
+    let one = Expr::int(1);
+    match (opts.style, lhp) {
+        (BodeStyle::UnitFirst | BodeStyle::TimeConstant, true) => Expr::sum(vec![one, u]),
+        (BodeStyle::UnitFirst | BodeStyle::TimeConstant, false) => Expr::sum(vec![one, u.negate()]),
+        (BodeStyle::Corner, true) => Expr::sum(vec![u, one]),
+        (BodeStyle::Corner, false) => Expr::sum(vec![u, one.negate()]),
+    }
 }
 
-fn quadratic(x: &str, r: Complex64, st: &NumStyle) -> String {
+/// `(w/ωn)^2 + 2ζ w/ωn + 1`, the real quadratic of the pair `r`, `conj r`.
+fn quadratic(x: &Expr, r: Complex64, nf: &NumFormat) -> Expr {
     // (1 - w/r)(1 - w/conj r) = (w/ωn)^2 - 2 Re(r)/ωn · (w/ωn) + 1.
     let wn = r.norm();
     let two_zeta = -2.0 * r.re / wn;
-    let wn_s = numfmt::real(wn, st);
-    let u = frac(x, &wn_s, st.latex);
-    let sq = if st.latex { format!("\\left({u}\\right)^{{2}}") } else { format!("({u})^2") };
-    let lin = if st.latex { u.clone() } else { format!("({u})") };
-    let c = numfmt::real(two_zeta.abs(), st);
-    let sign = if two_zeta < 0.0 { '-' } else { '+' };
-    let mid = if c == "1" { lin } else { format!("{c}{}{lin}", if st.latex { " " } else { "" }) };
-    paren(format!("{sq} {sign} {mid} + 1"), st.latex)
+    let u = over(x, Expr::real(wn), nf);
+    let c = Expr::real(two_zeta.abs());
+    let mid = if c.text(nf) == "1" { u.clone() } else { Expr::product(vec![c, u.clone()]) };
+    let mid = if two_zeta < 0.0 { mid.negate() } else { mid };
+    Expr::sum(vec![Expr::pow(u, 2), mid, Expr::int(1)])
 }
 
 fn magnitude(g: &Group) -> f64 {
@@ -188,110 +179,157 @@ fn magnitude(g: &Group) -> f64 {
     }
 }
 
-/// Factor strings and the number of right-half-plane real roots.
-fn factor_list(roots: &[Root], x: &str, opts: &BodeOptions, st: &NumStyle) -> (Vec<String>, usize) {
+/// The factors of the roots, by decreasing root magnitude (corner
+/// frequency), as the exam lists them.
+fn factor_list(roots: &[Root], x: &Expr, opts: &BodeOptions, nf: &NumFormat) -> Vec<Expr> {
     let (_, mut groups) = factors::group(roots);
-    // The exam lists factors by decreasing root magnitude (corner frequency).
     groups.sort_by(|a, b| magnitude(b).total_cmp(&magnitude(a)));
+    let pow = |e: Expr, m: usize| Expr::pow(e, i64::try_from(m).unwrap_or(i64::MAX));
     let mut out = Vec::new();
-    let mut rhp = 0;
     for g in groups {
         match g {
-            Group::Real(r, m) => {
-                if r > 0.0 {
-                    rhp += m;
-                }
-                out.push(factors::with_power(real_factor(x, r, opts, st), m, st.latex));
-            }
+            Group::Real(r, m) => out.push(pow(real_factor(x, r, opts, nf), m)),
             Group::Pair(top, m) => match opts.complex {
-                ComplexFactors::Quadratic => {
-                    out.push(factors::with_power(quadratic(x, top, st), m, st.latex));
-                }
+                ComplexFactors::Quadratic => out.push(pow(quadratic(x, top, nf), m)),
                 ComplexFactors::Pairs => {
                     // The exam lists the root whose -r has positive imaginary part first.
                     let (a, b) = if top.re < 0.0 { (top.conj(), top) } else { (top, top.conj()) };
                     for v in [a, b] {
-                        out.push(factors::with_power(complex_factor(x, v, opts, st), m, st.latex));
+                        out.push(pow(complex_factor(x, v, opts), m));
                     }
                 }
             },
-            Group::Lone(v, m) => {
-                out.push(factors::with_power(complex_factor(x, v, opts, st), m, st.latex));
-            }
+            Group::Lone(v, m) => out.push(pow(complex_factor(x, v, opts), m)),
         }
     }
-    (out, rhp)
+    out
 }
 
-fn w_pow(x: &str, k: usize, latex: bool) -> String {
-    match (k, latex) {
-        (1, _) => x.to_string(),
-        (k, false) => format!("{x}^{k}"),
-        (k, true) => format!("{x}^{{{k}}}"),
+/// The number of right-half-plane real roots (each flips the sign of the
+/// corner notation's constant).
+fn rhp_real(roots: &[Root]) -> usize {
+    let (_, groups) = factors::group(roots);
+    groups
+        .iter()
+        .map(|g| if let Group::Real(r, m) = *g { if r > 0.0 { m } else { 0 } } else { 0 })
+        .sum()
+}
+
+/// A product of factors that is never simplified away: one factor alone,
+/// or `1` for none.
+fn factors_product(f: Vec<Expr>) -> Expr {
+    match f.len() {
+        0 => Expr::int(1),
+        1 => f.into_iter().next().unwrap_or_else(|| Expr::int(1)),
+        _ => Expr::Product(f),
+    }
+}
+
+impl<D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'_, D, C> {
+    /// The form as a presentation tree, numbers judged (a gain or a corner
+    /// that prints as 1 is left out) under `nf`.
+    fn tree(&self, nf: &NumFormat) -> Expr {
+        if self.tf.is_zero() {
+            return Expr::int(0);
+        }
+        let x = Expr::symbol(D::VAR.name());
+        let mut num = factor_list(&self.zeros, &x, &self.opts, nf);
+        let mut den = factor_list(&self.poles, &x, &self.opts, nf);
+        let m = i64::try_from(self.w_power.unsigned_abs()).unwrap_or(i64::MAX);
+        match self.w_power.signum() {
+            1 => num.insert(0, Expr::pow(x, m)),
+            -1 => den.insert(0, Expr::pow(x, m)),
+            _ => {}
+        }
+        let k = self.shown_gain().to_expr();
+        let (neg, mag) = match k.split_neg() {
+            Some(m) => (true, m),
+            None => (false, k.clone()),
+        };
+        let has_num = !num.is_empty();
+        // A gain that prints as 1 at the requested digits is left out.
+        let unit = has_num && mag.text(nf) == "1";
+        let gain = if unit { None } else { Some(k) };
+        let has_den = !den.is_empty();
+        let (n, d) = (factors_product(num), factors_product(den));
+        let e = match (gain, has_den) {
+            (None, false) => n,
+            (Some(g), false) if !has_num => g,
+            (Some(g), false) => Expr::Dot(vec![g, n]),
+            (None, true) => Expr::frac(n, d),
+            // Text writes a gain over the poles as one fraction (`0.5/(s/4 + 1)`);
+            // LaTeX keeps the gain in front, as the seeds print it.
+            (Some(g), true) if !has_num && !self.latex => Expr::frac(g, d),
+            (Some(g), true) => Expr::Dot(vec![g, Expr::frac(n, d)]),
+        };
+        // A unit gain left out keeps its sign in front: `-(w/10000 - 1)…`.
+        if unit && neg { e.negate() } else { e }
+    }
+
+    /// The constant the form prints: `K`, or in the corner notation `K`
+    /// times `(-1)^(RHP zeros + RHP poles)`.
+    fn shown_gain(&self) -> C {
+        let flip = self.opts.style == BodeStyle::Corner
+            && (rhp_real(&self.zeros) + rhp_real(&self.poles)) % 2 == 1;
+        if flip { -self.low_gain.clone() } else { self.low_gain.clone() }
+    }
+
+    /// The form as a presentation tree at the digits of its options, for
+    /// the notation it was made for (LaTeX after [`BodeForm::latex`]): the
+    /// gain, the power `w^m` and the factors of the roots, `(w/|r| + 1)`,
+    /// `(1 + τw)`, `((w/ωn)^2 + 2ζ w/ωn + 1)` or `(w/(a+bi) + 1)`. Render it
+    /// with [`BodeForm::number_format`]; its text and LaTeX are the form's
+    /// `Display` and [`BodeForm::latex`], its MathML the same formula.
+    ///
+    /// # Examples
+    /// Example 4.7.1 (golden `002.4.7.1.Gw`), five significant digits:
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_tf::{BodeOptions, Digits, SamplePeriod, Tf, W};
+    /// let g = Tf::<W, Q>::parse("2(1 - 0.05w)/(1 + 1.000833w)", W::tustin(&SamplePeriod::new(0.1)))?;
+    /// let opts = BodeOptions { digits: Some(Digits::Significant(5)), ..Default::default() };
+    /// let form = g.bode_form_with(opts)?;
+    /// let e = form.to_expr();
+    /// assert_eq!(e.text(&form.number_format()), "-2 · (w/20 - 1)/(w/0.99917 + 1)");
+    /// let tex = form.latex().to_expr().latex(&form.number_format());
+    /// assert_eq!(tex, "-2 \\cdot \\frac{\\frac{w}{20} - 1}{\\frac{w}{0.99917} + 1}");
+    /// assert!(e.mathml(&form.number_format()).contains("<mn>0.99917</mn>"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        self.tree(&self.number_format())
+    }
+
+    /// The number format the form prints its tree with: the digits of its
+    /// options as significant digits, exponents spelled `e-05` in text.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::{Digits, NumFormat};
+    /// use zplane_tf::{BodeOptions, Tf, S};
+    /// let g: Tf<S, f64> = "2/(s + 4)".parse()?;
+    /// let opts = BodeOptions { digits: Some(Digits::Significant(5)), ..Default::default() };
+    /// assert_eq!(g.bode_form_with(opts)?.number_format(), NumFormat::significant(5));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn number_format(&self) -> NumFormat {
+        NumStyle::new(self.opts.digits, SciStyle::E, self.latex).format()
     }
 }
 
 impl<D: BodeDomain, C: FieldCoeff + ToComplex> fmt::Display for BodeForm<'_, D, C> {
+    /// The form's tree as text (LaTeX after [`BodeForm::latex`]); a
+    /// precision (`{:.5}`) is a number of significant digits, unless the
+    /// options fix the digits.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let digits = self.opts.digits.or(f.precision().map(Digits::Significant));
-        let st = NumStyle::new(digits, SciStyle::E, self.latex);
-        if self.tf.is_zero() {
-            return f.write_str("0");
-        }
-        let x = D::VAR.name();
-        let (mut nf, rhp_z) = factor_list(&self.zeros, x, &self.opts, &st);
-        let (mut df, rhp_p) = factor_list(&self.poles, x, &self.opts, &st);
-        if self.w_power > 0 {
-            nf.insert(0, w_pow(x, self.w_power as usize, st.latex));
-        } else if self.w_power < 0 {
-            df.insert(0, w_pow(x, self.w_power.unsigned_abs(), st.latex));
-        }
-        let flip = self.opts.style == BodeStyle::Corner && (rhp_z + rhp_p) % 2 == 1;
-        let k = if flip { -self.low_gain.clone() } else { self.low_gain.clone() };
-        let neg = !k.needs_parens() && k.is_negative_display();
-        let mag = if neg { -k.clone() } else { k };
-        let sign = if neg { "-" } else { "" };
-        let gain = if mag.is_one() && !nf.is_empty() {
-            String::new()
-        } else if mag.needs_parens() {
-            format!("({})", numfmt::coeff(&mag, &st))
-        } else {
-            numfmt::coeff(&mag, &st)
-        };
-        // A gain that prints as 1 at the requested digits is left out.
-        let gain = if gain == "1" && !nf.is_empty() { String::new() } else { gain };
-        let dot = if self.latex { " \\cdot " } else { " · " };
-        let num = factors::join(&nf);
-        let den = factors::join(&df);
-        let lead = if gain.is_empty() { sign.to_string() } else { format!("{sign}{gain}") };
-        if self.latex {
-            let body = if df.is_empty() {
-                num
-            } else {
-                format!("\\frac{{{}}}{{{den}}}", if num.is_empty() { "1" } else { &num })
-            };
-            return match (gain.is_empty(), body.is_empty()) {
-                (_, true) => f.write_str(&lead),
-                (true, false) => write!(f, "{lead}{body}"),
-                (false, false) => write!(f, "{lead}{dot}{body}"),
-            };
-        }
-        let numerator = match (gain.is_empty(), num.is_empty()) {
-            (true, _) => format!("{lead}{num}"),
-            (false, true) => lead.clone(),
-            (false, false) => format!("{lead}{dot}{num}"),
-        };
-        if df.is_empty() {
-            return f.write_str(&numerator);
-        }
-        if factors::is_product(&df) {
-            write!(f, "{numerator}/({den})")
-        } else {
-            write!(f, "{numerator}/{den}")
-        }
+        let nf = NumStyle::new(digits, SciStyle::E, self.latex).format();
+        let e = self.tree(&nf);
+        f.write_str(&if self.latex { e.latex(&nf) } else { e.text(&nf) })
     }
 }
-
 impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
     /// The LaTeX form of the same view.
     ///
@@ -302,7 +340,7 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
     /// let g: Tf<S, Q> = "2/(s + 4)".parse().unwrap();
     /// assert_eq!(
     ///     g.bode_form().unwrap().latex().to_string(),
-    ///     "0.5 \\cdot \\frac{1}{\\left(\\frac{s}{4} + 1\\right)}"
+    ///     "0.5 \\cdot \\frac{1}{\\frac{s}{4} + 1}"
     /// );
     /// ```
     #[must_use]
@@ -351,19 +389,8 @@ impl<'a, D: BodeDomain, C: FieldCoeff + ToComplex> BodeForm<'a, D, C> {
     /// ```
     #[must_use]
     pub fn corner_gain(&self) -> C {
-        let (_, z) = factor_list(
-            &self.zeros,
-            "w",
-            &BodeOptions::default(),
-            &NumStyle::new(None, SciStyle::E, false),
-        );
-        let (_, p) = factor_list(
-            &self.poles,
-            "w",
-            &BodeOptions::default(),
-            &NumStyle::new(None, SciStyle::E, false),
-        );
-        if (z + p) % 2 == 1 { -self.low_gain.clone() } else { self.low_gain.clone() }
+        let flip = (rhp_real(&self.zeros) + rhp_real(&self.poles)) % 2 == 1;
+        if flip { -self.low_gain.clone() } else { self.low_gain.clone() }
     }
 
     /// The power `m` of `w^m` (negative for poles at the origin).
@@ -478,9 +505,11 @@ mod tests {
     fn styles_and_pairs() {
         let g: Tf<S, Q> = "10 s (s - 2)/((s + 1)(s^2 + 2s + 5))".parse().unwrap();
         // K = 10 · (-2)/5 = -4; one RHP zero flips the corner constant to +4.
+        // The pair -1 ± 2i: ωn = √5 = 2.23606797749979, 2ζ = 2/√5 = 0.894427190999916
+        // (f64 prints its shortest round trip, 0.8944271909999159).
         assert_eq!(
             g.bode_form().unwrap().to_string(),
-            "4 · s (s/2 - 1)/(((s/2.23606797749979)^2 + 0.8944271909999159(s/2.23606797749979) + 1)(s + 1))"
+            "4 · s (s/2 - 1)/(((s/2.23606797749979)^2 + 0.8944271909999159 s/2.23606797749979 + 1)(s + 1))"
         );
         let pairs = BodeOptions { complex: ComplexFactors::Pairs, ..Default::default() };
         assert_eq!(
@@ -490,7 +519,7 @@ mod tests {
         let unit = BodeOptions { style: BodeStyle::UnitFirst, ..Default::default() };
         assert_eq!(
             format!("{:.3}", g.bode_form_with(unit).unwrap().latex()),
-            "-4 \\cdot \\frac{s \\left(1 - \\frac{s}{2}\\right)}{\\left(\\left(\\frac{s}{2.24}\\right)^{2} + 0.894 \\frac{s}{2.24} + 1\\right)\\left(1 + s\\right)}"
+            "-4 \\cdot \\frac{s \\left(1 - \\frac{s}{2}\\right)}{\\left(\\left(\\frac{s}{2.24}\\right)^{2} + 0.894 \\frac{s}{2.24} + 1\\right)(1 + s)}"
         );
         let bf = g.bode_form().unwrap();
         assert_eq!(bf.low_frequency_gain().to_string(), "-4");

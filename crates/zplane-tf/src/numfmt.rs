@@ -4,7 +4,6 @@
 //! `1.867×10^-4`, LaTeX `1.867 \times 10^{-4}`, exact values exactly), and
 //! coefficients and polynomials rendered from the presentation tree.
 
-use num_complex::Complex64;
 use zplane_poly::Coeff;
 use zplane_poly::expr::NumFormat;
 pub use zplane_poly::expr::{Digits, SciStyle};
@@ -40,17 +39,6 @@ pub(crate) fn real(x: f64, st: &NumStyle) -> String {
     } else {
         t.text(st.sci)
     }
-}
-
-/// A complex number as `a+bi` (the exam's notation inside Bode factors).
-pub(crate) fn complex(z: Complex64, st: &NumStyle) -> String {
-    let re = real(z.re, st);
-    let im = real(z.im.abs(), st);
-    let sign = if z.im < 0.0 { '-' } else { '+' };
-    if z.re == 0.0 {
-        return format!("{}{im}i", if z.im < 0.0 { "-" } else { "" });
-    }
-    format!("{re}{sign}{im}i")
 }
 
 /// A coefficient in the given style, rendered from its tree: numbers honour
@@ -101,6 +89,5 @@ mod tests {
         assert_eq!(real(7.0 / 37500.0, &t4), "1.867×10^-4");
         let l4 = NumStyle::new(Some(Digits::Significant(4)), SciStyle::Times, true);
         assert_eq!(real(7.0 / 37500.0, &l4), "1.867 \\times 10^{-4}");
-        assert_eq!(complex(Complex64::new(4586.620003, 1982.604016), &s5), "4586.6+1982.6i");
     }
 }

@@ -15,7 +15,7 @@ use zplane_poly::{FieldCoeff, Poly, Root, ToComplex, Var};
 use crate::domain::Domain;
 use crate::error::TfError;
 use crate::factors::{self, Group};
-use crate::numfmt::{self, Digits, NumStyle, SciStyle};
+use crate::numfmt::{Digits, NumStyle, SciStyle};
 use crate::tf::Tf;
 use zplane_poly::expr::{Expr, NumFormat};
 
@@ -82,16 +82,15 @@ fn linear(var: Var, r: f64) -> Expr {
     Expr::sum(vec![var.power_expr(1), Expr::real(-r)])
 }
 
-/// `(x - (a+bi))`: a complex root in the exam's compact notation.
-fn complex_linear(var: Var, v: num_complex::Complex64, st: &NumStyle) -> Expr {
-    let c = format!("({})", numfmt::complex(v, st));
-    let v = Expr::Verbatim { text: c.clone(), latex: c, atomic: true };
-    Expr::Sum(vec![var.power_expr(1), Expr::Neg(Box::new(v))])
+/// `(x - (a+bi))`: a complex root in the compact notation of
+/// [`Expr::Complex`].
+fn complex_linear(var: Var, v: num_complex::Complex64) -> Expr {
+    Expr::sum(vec![var.power_expr(1), Expr::complex(v.re, v.im).negate()])
 }
 
 /// The factors of the roots, each a sum or a power of one; roots at the
 /// origin first, as a power of the variable.
-fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Vec<Expr> {
+fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions) -> Vec<Expr> {
     let (at_zero, groups) = factors::group(roots);
     let pow = |e: Expr, m: usize| Expr::pow(e, i64::try_from(m).unwrap_or(i64::MAX));
     let mut out = Vec::new();
@@ -108,11 +107,11 @@ fn factor_list(roots: &[Root], var: Var, opts: &ZpkOptions, st: &NumStyle) -> Ve
                 }
                 ComplexFactors::Pairs => {
                     for v in [r, r.conj()] {
-                        out.push(pow(complex_linear(var, v, st), m));
+                        out.push(pow(complex_linear(var, v), m));
                     }
                 }
             },
-            Group::Lone(v, m) => out.push(pow(complex_linear(var, v, st), m)),
+            Group::Lone(v, m) => out.push(pow(complex_linear(var, v), m)),
         }
     }
     out
@@ -136,8 +135,8 @@ impl<D: Domain, C: FieldCoeff + ToComplex> ZpkForm<'_, D, C> {
         if self.tf.is_zero() {
             return Expr::int(0);
         }
-        let nf = factor_list(&self.zeros, D::VAR, &self.opts, &st);
-        let df = factor_list(&self.poles, D::VAR, &self.opts, &st);
+        let nf = factor_list(&self.zeros, D::VAR, &self.opts);
+        let df = factor_list(&self.poles, D::VAR, &self.opts);
         let k = self.tf.gain().to_expr();
         let (neg, mag) = match k.split_neg() {
             Some(m) => (true, m),

@@ -3,19 +3,19 @@
 use num_complex::Complex64;
 use zplane_poly::expr::{Expr, Rel};
 use zplane_poly::{Q, coeff::q_to_f64};
-use zplane_tf::ComplexFactors;
 use zplane_tf::{
     BodeOptions, Tf, TfError, W, Z,
     analysis::freq::{MarginOptions, bandwidth_half_power},
     direct_design,
 };
+use zplane_tf::{ComplexFactors, Digits};
 
 use super::ExamParams;
 use super::loops::{LoopSet, loop_set};
 use super::plant::{Nsd, exact, nsd};
 use super::sim::{Response, loop_response, response, sine};
 use super::symbolic::{symbolic_loops, tf_expr};
-use crate::{DcMotor, MotorError, ParamName};
+use crate::{DcMotor, Formula, MotorError, ParamName};
 use zplane_sym::RatFn;
 
 /// A w-plane function `G(w) = G(z)` at `z = (1 + wT/2)/(1 - wT/2)` and its
@@ -50,15 +50,21 @@ pub struct WPlane {
     pub poles: Vec<Complex64>,
     /// The Bode form in the exam's notation, 5 significant digits.
     pub text: String,
-    /// The same as a node of the presentation tree: the Bode form's own
-    /// text and LaTeX, kept as they print (its MathML is the text).
-    pub form: Expr,
+    /// The same as a formula: the presentation tree of the form's LaTeX view
+    /// ([`BodeForm::to_expr`](zplane_tf::BodeForm::to_expr), the gain in
+    /// front as the seeds print it) with its number format (5 significant
+    /// digits, exponents `e-05`).
+    pub form: Formula,
 }
 
 impl WPlane {
     fn new(z: &Tf<Z, Q>) -> Result<Self, MotorError> {
         let w = z.to_w_tustin();
-        let opts = BodeOptions { complex: ComplexFactors::Pairs, ..Default::default() };
+        let opts = BodeOptions {
+            complex: ComplexFactors::Pairs,
+            digits: Some(Digits::Significant(5)),
+            ..Default::default()
+        };
         let bf = w.bode_form_with(opts)?;
         let roots = |r: &[zplane_poly::Root]| {
             r.iter().flat_map(|x| std::iter::repeat_n(x.value, x.multiplicity)).collect::<Vec<_>>()
@@ -70,12 +76,8 @@ impl WPlane {
             w_power: bf.w_power(),
             zeros: roots(bf.zeros()),
             poles: roots(bf.poles()),
-            text: format!("{bf:.5}"),
-            form: Expr::Verbatim {
-                text: format!("{bf:.5}"),
-                latex: format!("{:.5}", bf.latex()),
-                atomic: false,
-            },
+            text: bf.to_string(),
+            form: Formula::new(bf.latex().to_expr(), bf.number_format()),
         })
     }
 }

@@ -18,7 +18,7 @@ use crate::prose::m::{
     abs, call, dot, ejwt, eq, exp, frac, hat, hold_integral, lower, n, of_k, of_w, of_z, one_minus,
     plus_one, pow, pr, s as sym, sub,
 };
-use crate::{Quantity, Value};
+use crate::{Formula, Quantity, Value};
 use zplane_poly::expr::{Expr, Fence};
 
 /// The half-unit of the last printed digit of a real number, and its value.
@@ -65,7 +65,13 @@ impl List {
         self.out.push(q);
     }
 
-    fn real(&mut self, id: &'static str, name: &str, analytic: Expr, v: f64) -> &mut Quantity {
+    fn real(
+        &mut self,
+        id: &'static str,
+        name: &str,
+        analytic: impl Into<Formula>,
+        v: f64,
+    ) -> &mut Quantity {
         self.out.push(Quantity::new(id, name, analytic, Value::Real(v)));
         self.out.last_mut().unwrap_or_else(|| unreachable!("just pushed"))
     }
@@ -214,15 +220,17 @@ fn w_quantities(
 ) {
     // A list (`G(z) = …, I_a(w)/e_dis(w) = G(z)|_{z = …}`) extends its last
     // relation: `… = G(z)|_{z = …} = K w (…)/(…)`.
+    // The whole formula prints with the Bode form's number format; the
+    // analytic side holds exact numbers only, which it prints as written.
     let form = match analytic.clone() {
         Expr::List(mut items) if !items.is_empty() => {
             let last = items.pop().unwrap_or_else(|| unreachable!("not empty"));
-            items.push(eq(last, w.form.clone()));
+            items.push(eq(last, w.form.expr.clone()));
             Expr::List(items)
         }
-        a => eq(a, w.form.clone()),
+        a => eq(a, w.form.expr.clone()),
     };
-    l.real(id, &format!("{name}.Kb"), form, w.low_frequency_gain);
+    l.real(id, &format!("{name}.Kb"), Formula::new(form, w.form.format), w.low_frequency_gain);
     if let Some(p) = s.kb {
         l.seed(p, s.kb_note);
     }

@@ -774,7 +774,7 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
 }
 
 fn w_forms(s: &mut Section, label: &str, l: &Loop) {
-    s.formula(Expr::labelled(&format!("{label}:"), l.w.form.clone()), NumFormat::default());
+    s.formula(Expr::labelled(&format!("{label}:"), l.w.form.expr.clone()), l.w.form.format);
 }
 
 fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {

@@ -10,7 +10,8 @@
 //!   is parenthesised as a factor (`(z + 0.5)(z - 1)`), a product or a
 //!   fraction as a divisor (`K_T T^2/(2 J_m)`), nothing else in text; in
 //!   LaTeX and MathML a fraction is never parenthesised (`0.3679
-//!   \frac{z + 0.7183}{z - 1}`);
+//!   \frac{z + 0.7183}{z - 1}`) except as the base of a power
+//!   (`\left(\frac{w}{ω_n}\right)^{2}`);
 //! * a sum of a negative term prints `a - b`, never `a + (-b)`; a nested sum
 //!   (a coefficient that is itself a sum, kept together on purpose) that
 //!   follows another term and starts with a minus is negated as a whole:
@@ -148,6 +149,12 @@ pub enum Expr {
     /// A formula introduced by a label in words, a quad apart:
     /// `cascade:  Ω_m(z)/E_a(z) = …`.
     Labelled(String, Box<Expr>),
+    /// A complex number `re+im·i` in the compact notation of roots inside
+    /// factors (`4586.6+1982.6i`, `-1-2i`, `2i`): no spaces around the sign,
+    /// each part spelled by the one number formatter. As a factor, a
+    /// divisor or a subtracted term it is parenthesised like a sum:
+    /// `w/(4586.6+1982.6i)`, `s - (-1+2i)`.
+    Complex(f64, f64),
     /// Text of a kind that has no tree of its own, kept as it prints.
     /// `atomic` says whether it may multiply without parentheses.
     Verbatim {
@@ -297,6 +304,27 @@ impl Expr {
     #[must_use]
     pub fn real(x: f64) -> Expr {
         Expr::Number(Number::Real(x))
+    }
+
+    /// The complex number `re + im i`, printed compactly (`1+2i`); see
+    /// [`Expr::Complex`]. An imaginary part of zero gives the real number.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::significant(5);
+    /// // A pole of the exam's (6.1): 4586.620003 + 1982.604016 i.
+    /// let r = Expr::complex(4586.620003, 1982.604016);
+    /// let w = Expr::frac(Expr::symbol("w"), r.clone());
+    /// assert_eq!(w.text(&f), "w/(4586.6+1982.6i)");
+    /// assert_eq!(w.latex(&f), "\\frac{w}{4586.6+1982.6i}");
+    /// let s = Expr::sum(vec![Expr::symbol("s"), Expr::complex(-1.0, -2.0).negate()]);
+    /// assert_eq!(s.text(&f), "s - (-1-2i)");
+    /// assert_eq!(Expr::complex(0.0, -2.0).text(&f), "-2i");
+    /// assert_eq!(Expr::complex(0.5, 0.0), Expr::real(0.5));
+    /// ```
+    #[must_use]
+    pub fn complex(re: f64, im: f64) -> Expr {
+        if im == 0.0 { Expr::real(re) } else { Expr::Complex(re, im) }
     }
 
     /// An integer.
@@ -565,7 +593,7 @@ impl Expr {
             Expr::Accent(k, a) => Expr::Accent(k, one(*a, f)),
             Expr::Unit(a, u) => Expr::Unit(one(*a, f), u),
             Expr::Labelled(l, a) => Expr::Labelled(l, one(*a, f)),
-            e @ (Expr::Number(_) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
+            e @ (Expr::Number(_) | Expr::Complex(..) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
         }
     }
 

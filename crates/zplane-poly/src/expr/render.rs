@@ -146,7 +146,11 @@ impl R<'_> {
             Expr::Product(factors) => self.product(e, factors),
             Expr::Frac(num, den) => self.frac(e, num, den),
             Expr::Pow(base, k) => {
-                let (b, _) = self.at_least(base, Prec::Atom);
+                // A fraction as a base is grouped in every notation: `\left(\frac{w}{ω}\right)^{2}`.
+                let (b, _) = match **base {
+                    Expr::Frac(..) => (self.paren(&self.node(base).0), true),
+                    _ => self.at_least(base, Prec::Atom),
+                };
                 let s = match self.n {
                     Notation::Text { .. } => format!("{b}^{k}"),
                     Notation::Latex => format!("{b}^{{{k}}}"),
@@ -184,6 +188,7 @@ impl R<'_> {
                 };
                 (s, Prec::Rel)
             }
+            Expr::Complex(re, im) => self.complex(*re, *im),
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -234,6 +239,32 @@ impl R<'_> {
             }
         };
         if negative { (self.minus(&s), Prec::Unary) } else { (s, p) }
+    }
+
+    /// `re+im i` without spaces; `im i` alone when the real part is zero.
+    fn complex(&self, re: f64, im: f64) -> (String, Prec) {
+        let (m, _) = self.number(&super::Number::Real(im.abs()));
+        let unit = match self.n {
+            Notation::MathMl => format!("{m}<mo>\u{2062}</mo><mi>i</mi>"),
+            _ => format!("{m}i"),
+        };
+        if re == 0.0 {
+            if im < 0.0 {
+                return (self.minus(&unit), Prec::Unary);
+            }
+            return (
+                if self.mathml() { format!("<mrow>{unit}</mrow>") } else { unit },
+                Prec::Product,
+            );
+        }
+        let (r, _) = self.number(&super::Number::Real(re));
+        let s = match (self.n, im < 0.0) {
+            (Notation::MathMl, true) => format!("<mrow>{r}{MINUS}{unit}</mrow>"),
+            (Notation::MathMl, false) => format!("<mrow>{r}<mo>+</mo>{unit}</mrow>"),
+            (_, true) => format!("{r}-{unit}"),
+            (_, false) => format!("{r}+{unit}"),
+        };
+        (s, Prec::Sum)
     }
 
     fn call(&self, name: &str, arg: &Expr) -> (String, Prec) {

@@ -344,3 +344,37 @@ fn symbols_are_renamed_everywhere() {
     assert_eq!(seen, 3);
     assert_eq!(e.text(&d()), "f(b/b^2)");
 }
+
+#[test]
+fn complex_roots_print_compactly() {
+    // The roots -1 ± 2i of s^2 + 2s + 5 = (s + 1)^2 + 4, as the factor
+    // (s - (-1+2i)), and the exam's 4586.6 ± 1982.6i inside w/(…).
+    let f = NumFormat::significant(5);
+    let root = Expr::complex(-1.0, 2.0);
+    let factor = Expr::sum(vec![z(), root.clone().negate()]);
+    assert_eq!(factor.text(&f), "z - (-1+2i)");
+    assert_eq!(factor.latex(&f), "z - (-1+2i)");
+    assert_eq!(
+        root.mathml(&f),
+        "<mrow><mrow><mo>\u{2212}</mo><mn>1</mn></mrow><mo>+</mo><mn>2</mn>\
+         <mo>\u{2062}</mo><mi>i</mi></mrow>"
+    );
+    let w = Expr::frac(s("w"), Expr::complex(4586.620003, -1982.604016));
+    assert_eq!(w.text(&f), "w/(4586.6-1982.6i)");
+    assert_eq!(w.latex(&f), "\\frac{w}{4586.6-1982.6i}");
+    // A pure imaginary binds as a product: 2i, -2i.
+    assert_eq!(Expr::product(vec![Expr::complex(0.0, 2.0), z()]).text(&f), "2i z");
+    assert_eq!(Expr::frac(z(), Expr::complex(0.0, -2.0)).text(&f), "z/(-2i)");
+}
+
+#[test]
+fn a_fraction_is_grouped_as_a_power_base() {
+    // (w/2)^2 in every notation: a bare \frac{w}{2}^{2} would read as w/2^2.
+    let e = Expr::pow(Expr::frac(s("w"), Expr::int(2)), 2);
+    assert_eq!(e.text(&d()), "(w/2)^2");
+    assert_eq!(e.latex(&d()), "\\left(\\frac{w}{2}\\right)^{2}");
+    assert_eq!(
+        e.mathml(&d()),
+        "<msup><mrow><mo>(</mo><mfrac><mi>w</mi><mn>2</mn></mfrac><mo>)</mo></mrow><mn>2</mn></msup>"
+    );
+}
