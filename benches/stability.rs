@@ -11,6 +11,7 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use zplane::poly::{Poly, Q};
+use zplane::stability::testing::random_poly;
 use zplane::stability::{jury, raible, routh_z, verdict_only};
 use zplane::sym::parse_poly_sym;
 
@@ -93,27 +94,13 @@ fn region(c: &mut Criterion) {
     g.finish();
 }
 
-/// `Σ a_k z^k`, `a_k = (x mod 201) - 100` for successive splitmix64 outputs
-/// `x` seeded with 18 (a zero `a_0` or `a_n` replaced by 1): a random
-/// square-free integer polynomial, roots clustered near the circle (at
+/// The random square-free integer polynomial of degree `n`, seed 18
+/// ([`random_poly`]: the rule of `benches/peers/stability_random_mpmath.py`
+/// and of the crate's verdict tests), roots clustered near the circle (at
 /// degree 1000, 514 outside, the nearest 2.4e-6 from it:
 /// `benches/peers/stability_random_mpmath.py 1000 18`).
 fn random(n: usize) -> Poly<Q> {
-    let mut state = 18u64;
-    let mut next = || {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    };
-    let mut a: Vec<i64> = (0..=n).map(|_| (next() % 201) as i64 - 100).collect();
-    for k in [0, n] {
-        if a[k] == 0 {
-            a[k] = 1;
-        }
-    }
-    Poly::from_ascending(a.into_iter().map(|c| Q::from_integer(c.into())).collect::<Vec<_>>())
+    random_poly(n, 18)
 }
 
 /// `poly(n - 1)` times `z - (1 + 10^-30)`: one root just outside the circle.

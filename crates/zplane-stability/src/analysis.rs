@@ -19,6 +19,19 @@ use crate::routh::{RouthTable, routh, routh_z};
 use crate::verdict::Verdict;
 
 /// Which tests to run.
+///
+/// # Examples
+/// Example 4.5.7 of the textbook: `z^3 + 0.7z^2 + 0.5z - 0.3` has roots of
+/// modulus at most 0.9294 (golden `002.4.5.7.roots`), so every test says stable.
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{analyze, StabilityOptions, Tests, Verdict};
+/// assert_eq!(Tests::default(), Tests::All);
+/// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+/// let a = analyze(&p, &StabilityOptions { tests: Tests::Raible }).unwrap();
+/// assert!(a.raible().is_some() && a.jury().is_none() && a.routh().is_none());
+/// assert_eq!(a.verdict(), &Verdict::Stable);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Tests {
     /// Jury, Raible and Routh (the default).
@@ -50,6 +63,22 @@ pub struct StabilityOptions {
 }
 
 /// The results of the tests run on one polynomial.
+///
+/// # Examples
+/// Example 4.5.3 of the textbook: `z^3 - 2.4z^2 + z - 0.4 = (z - 2)(z^2 - 0.4z + 0.2)`
+/// has the poles 2 and `0.2 ± 0.4j` (golden `002.4.3.11.poles`): one outside.
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{analyze, StabilityOptions, Verdict};
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let a = analyze(&p, &StabilityOptions::default()).unwrap();
+/// let one_outside = Verdict::Unstable { outside: 1, on_boundary: 0 };
+/// assert_eq!(a.jury().unwrap().verdict(), &one_outside);
+/// assert_eq!(a.raible().unwrap().verdict(), &one_outside);
+/// assert_eq!(a.routh().unwrap().sign_changes(), Some(1)); // golden `002.4.5.3.routh`
+/// assert!(a.agree());
+/// assert_eq!(a.verdict(), &one_outside);
+/// ```
 #[derive(Debug, Clone)]
 pub struct Analysis<C: StabCoeff> {
     jury: Option<JuryTable<C>>,

@@ -87,10 +87,7 @@ pub(crate) fn circle_roots(g: &Poly<Q>) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn q(s: &str) -> Poly<Q> {
-        s.parse().unwrap()
-    }
+    use crate::testing::q;
 
     #[test]
     fn counts_circle_roots_of_self_reciprocal_factors() {

@@ -21,6 +21,21 @@ use zplane_poly::{Coeff, FieldCoeff, Q, coeff::q_to_f64};
 use zplane_sym::RatFn;
 
 /// What can be said about the sign of a table entry or a criterion.
+///
+/// # Examples
+/// An exact entry is decided exactly; `0.1 + 0.2 - 0.3` in floats is
+/// `5.55e-17` (IEEE 754 rounding), inside its error bound, so it is not
+/// decided; a symbolic entry `K - 1` depends on `K`.
+/// ```
+/// use zplane_poly::{Coeff, Q};
+/// use zplane_stability::{Decision, F64e, WorkCoeff};
+/// use zplane_sym::parse_ratfn;
+/// assert_eq!(Q::from_i64(0).decide(), Decision::Zero);
+/// let f = F64e::exact(0.1) + F64e::exact(0.2) - F64e::exact(0.3);
+/// assert_eq!(f.decide(), Decision::WithinRounding);
+/// let k = parse_ratfn("K - 1", &["K"]).unwrap();
+/// assert_eq!(k.decide(), Decision::DependsOnParameters);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Decision {
     /// Certainly positive.
@@ -37,6 +52,15 @@ pub enum Decision {
 
 impl Decision {
     /// The decision for a known ordering against zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_stability::Decision;
+    /// assert_eq!(Decision::from_ordering(Ordering::Less), Decision::Negative);
+    /// assert_eq!(Decision::from_ordering(Ordering::Equal), Decision::Zero);
+    /// assert_eq!(Decision::from_ordering(Ordering::Greater), Decision::Positive);
+    /// ```
     #[must_use]
     pub fn from_ordering(o: Ordering) -> Self {
         match o {
@@ -46,7 +70,17 @@ impl Decision {
         }
     }
 
-    /// The ordering against zero where it is known.
+    /// The ordering against zero where it is known: the inverse of
+    /// [`from_ordering`](Self::from_ordering), `None` for an undecided sign.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_stability::Decision;
+    /// assert_eq!(Decision::Negative.ordering(), Some(Ordering::Less));
+    /// assert_eq!(Decision::WithinRounding.ordering(), None);
+    /// assert_eq!(Decision::DependsOnParameters.ordering(), None);
+    /// ```
     #[must_use]
     pub fn ordering(self) -> Option<Ordering> {
         match self {
@@ -59,6 +93,16 @@ impl Decision {
 }
 
 /// The kind of arithmetic a coefficient type brings to a table.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_stability::{Kind, StabCoeff};
+/// use zplane_sym::RatFn;
+/// assert_eq!(<Q as StabCoeff>::KIND, Kind::Exact);
+/// assert_eq!(<f64 as StabCoeff>::KIND, Kind::Float);
+/// assert_eq!(<RatFn as StabCoeff>::KIND, Kind::Symbolic);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     /// Exact rationals: every decision is exact.
@@ -205,6 +249,20 @@ pub const LARGE_ENTRY_BITS: u64 = 512;
 ///
 /// Implemented for [`Q`] (exact), `f64` (floats with error bounds, [`F64e`])
 /// and, in the symbolic module, for `zplane_sym::RatFn`.
+///
+/// # Examples
+/// `0.1` as `f64` is the binary rational `3602879701896397 / 2^55` (IEEE 754
+/// round to nearest; `fractions.Fraction(0.1)` in Python gives the same).
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_stability::{F64e, StabCoeff};
+/// let w: F64e = 0.1f64.to_work();
+/// assert_eq!((w.v, w.e), (0.1, 0.0));
+/// assert_eq!(f64::from_work(&w), 0.1);
+/// let exact = Q::new(3602879701896397u64.into(), (1u64 << 55).into());
+/// assert_eq!(0.1f64.to_exact(), Some(exact));
+/// assert_eq!(f64::NAN.to_exact(), None);
+/// ```
 pub trait StabCoeff: FieldCoeff {
     /// The working kind.
     type Work: WorkCoeff;
@@ -295,19 +353,29 @@ impl WorkCoeff for Q {
     }
 }
 
-impl StabCoeff for Q {
-    type Work = Q;
-    const KIND: Kind = Kind::Exact;
-    fn to_work(&self) -> Q {
-        self.clone()
-    }
-    fn from_work(w: &Q) -> Q {
-        w.clone()
-    }
-    fn to_exact(&self) -> Option<Q> {
-        Some(self.clone())
-    }
+/// Implements [`StabCoeff`] for a kind that computes as itself (`Q`, and
+/// `RatFn` in the symbolic module): the working value is the value, and
+/// `$exact` (a function of `&$t`) gives its exact rational where it has one.
+macro_rules! works_as_itself {
+    ($t:ty, $kind:expr, $exact:expr) => {
+        impl $crate::coeff::StabCoeff for $t {
+            type Work = $t;
+            const KIND: $crate::coeff::Kind = $kind;
+            fn to_work(&self) -> $t {
+                self.clone()
+            }
+            fn from_work(w: &$t) -> $t {
+                w.clone()
+            }
+            fn to_exact(&self) -> Option<zplane_poly::Q> {
+                $exact(self)
+            }
+        }
+    };
 }
+pub(crate) use works_as_itself;
+
+works_as_itself!(Q, Kind::Exact, |q: &Q| Some(q.clone()));
 
 // ---------------------------------------------------------------- f64
 
@@ -353,7 +421,14 @@ fn underflow(v: f64, zero_operand: bool) -> f64 {
 }
 
 impl F64e {
-    /// An exactly known value.
+    /// An exactly known value: error bound zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_stability::F64e;
+    /// let x = F64e::exact(0.25);
+    /// assert_eq!((x.v, x.e), (0.25, 0.0));
+    /// ```
     #[must_use]
     pub fn exact(v: f64) -> Self {
         F64e { v, e: 0.0 }

@@ -193,32 +193,23 @@ impl Eps {
     }
 }
 
-impl Add for Eps {
-    type Output = Eps;
-    fn add(self, o: Eps) -> Eps {
-        self.add_ref(&o)
-    }
+// The arithmetic operators by value, each through one of the methods above.
+macro_rules! by_value {
+    ($($Trait:ident $method:ident $body:expr;)*) => {$(
+        impl $Trait for Eps {
+            type Output = Eps;
+            fn $method(self, o: Eps) -> Eps {
+                $body(self, o)
+            }
+        }
+    )*};
 }
 
-impl Sub for Eps {
-    type Output = Eps;
-    fn sub(self, o: Eps) -> Eps {
-        self.add_ref(&-o)
-    }
-}
-
-impl Mul for Eps {
-    type Output = Eps;
-    fn mul(self, o: Eps) -> Eps {
-        self.mul_ref(&o)
-    }
-}
-
-impl Div for Eps {
-    type Output = Eps;
-    fn div(self, o: Eps) -> Eps {
-        self.div_ref(&o)
-    }
+by_value! {
+    Add add |a: Eps, b: Eps| a.add_ref(&b);
+    Sub sub |a: Eps, b: Eps| a.add_ref(&-b);
+    Mul mul |a: Eps, b: Eps| a.mul_ref(&b);
+    Div div |a: Eps, b: Eps| a.div_ref(&b);
 }
 
 impl Neg for Eps {

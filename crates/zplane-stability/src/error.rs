@@ -3,6 +3,23 @@
 use std::fmt;
 
 /// What prevented a stability test from running.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{jury, raible, StabilityError};
+/// use zplane_sym::parse_poly_sym;
+/// let zero: Poly<Q> = Poly::from_ascending(vec![]);
+/// assert_eq!(raible(&zero).unwrap_err(), StabilityError::ZeroPolynomial);
+/// // A NaN coefficient of z^1 in `z^2 + NaN z + 0.5`.
+/// let nan = Poly::from_ascending(vec![0.5, f64::NAN, 1.0]);
+/// assert_eq!(jury(&nan).unwrap_err(), StabilityError::NotFinite { power: 1 });
+/// // Remark 4.5.1 negates a negative leading coefficient; that of `K z^2 + 0.5` has no known sign.
+/// let p = parse_poly_sym("K z^2 + 0.5", &["K"]).unwrap();
+/// let e = jury(&p).unwrap_err();
+/// assert_eq!(e, StabilityError::LeadingSignUnknown);
+/// assert!(e.to_string().contains("expected a known sign"));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum StabilityError {

@@ -378,53 +378,6 @@ impl<C: StabCoeff> JuryTable<C> {
         jury_criteria(&self.levels[0], &levels, n, None, None)
     }
 
-    /// The polynomial as given.
-    ///
-    /// # Examples
-    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
-    /// let j = zplane_stability::jury(&p).unwrap();
-    /// assert_eq!(j.poly(), &p);
-    /// ```
-    #[must_use]
-    pub fn poly(&self) -> &Poly<C> {
-        &self.poly
-    }
-
-    /// Whether `P` was negated first (`a_n < 0`).
-    ///
-    /// # Examples
-    /// `-z^2 - 0.6z - 0.4` has `a_n < 0` and is tested as `z^2 + 0.6z + 0.4`.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "-z^2 - 0.6z - 0.4".parse().unwrap();
-    /// let j = zplane_stability::jury(&p).unwrap();
-    /// assert!(j.negated() && !j.scaled());
-    /// assert_eq!(j.poly(), &p);
-    /// assert_eq!(j.verdict(), &zplane_stability::Verdict::Stable);
-    /// ```
-    #[must_use]
-    pub fn negated(&self) -> bool {
-        self.negated
-    }
-
-    /// Whether rows were scaled by positive factors (large degrees).
-    ///
-    /// # Examples
-    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
-    /// let j = zplane_stability::jury(&p).unwrap();
-    /// assert!(!j.scaled());
-    /// ```
-    #[must_use]
-    pub fn scaled(&self) -> bool {
-        self.scaled
-    }
-
     /// The levels `a`, `b`, `c`, … of the array, each from index 0 up
     /// (the reversed rows are not repeated).
     ///
@@ -440,37 +393,6 @@ impl<C: StabCoeff> JuryTable<C> {
     #[must_use]
     pub fn levels(&self) -> Vec<Vec<C>> {
         self.levels.iter().map(|r| r.iter().map(C::from_work).collect()).collect()
-    }
-
-    /// `P(1) > 0`, `(-1)^n P(-1) > 0`, then `|a_0| < |a_n|`, `|b_0| > |b_{n-1}|`, ….
-    ///
-    /// # Examples
-    /// Example 4.5.5 at `K = 2`: `z^2 + 0.6z + 0.4`, one level `a_0, a_1, a_2` (by hand).
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
-    /// let j = zplane_stability::jury(&p).unwrap();
-    /// let t: Vec<&str> = j.criteria().iter().map(|c| c.text()).collect();
-    /// assert_eq!(t, ["P(1) > 0", "P(-1) > 0", "|a_0| < |a_2|"]);
-    /// ```
-    #[must_use]
-    pub fn criteria(&self) -> &[Criterion<C::Work>] {
-        &self.criteria
-    }
-
-    /// The verdict.
-    ///
-    /// # Examples
-    /// `z^2 - 0.25` has the roots ±1/2 (by hand): stable.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "z^2 - 0.25".parse().unwrap();
-    /// let j = zplane_stability::jury(&p).unwrap();
-    /// assert_eq!(j.verdict(), &zplane_stability::Verdict::Stable);
-    /// ```
-    #[must_use]
-    pub fn verdict(&self) -> &Verdict {
-        &self.verdict
     }
 
     /// The array in the textbook's layout: rows 1, 2, …, 2n - 3.
@@ -540,22 +462,16 @@ impl<C: StabCoeff> JuryTable<C> {
     /// ```
     #[must_use]
     pub fn to_json(&self) -> serde_json::Value {
-        crate::json::test_json(
-            &self.table(),
-            &self.criteria,
-            &self.verdict,
-            serde_json::json!({ "negated": self.negated }),
-        )
+        self.test_json(serde_json::json!({ "negated": self.negated }))
     }
 }
+
+crate::accessors::table_accessors!(JuryTable, negated);
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn q(s: &str) -> Poly<Q> {
-        s.parse().unwrap()
-    }
+    use crate::testing::q;
 
     #[test]
     fn determinants_follow_the_textbook() {

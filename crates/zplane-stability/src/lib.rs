@@ -43,6 +43,7 @@
 //!   the rows (products and divisions of integers of up to some 20 000 bits)
 //!   take about half a second.
 
+mod accessors;
 mod analysis;
 mod circle;
 mod coeff;
@@ -62,6 +63,8 @@ mod study;
 mod symbolic;
 mod symjury;
 mod table;
+#[doc(hidden)]
+pub mod testing;
 mod verdict;
 
 pub use analysis::{Analysis, StabilityOptions, Tests, analyze};

@@ -575,6 +575,7 @@ fn jury_fixed_point(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::testing::{q, random_poly};
     use proptest::prelude::*;
 
     proptest! {
@@ -611,10 +612,6 @@ mod tests {
         }
     }
 
-    fn q(s: &str) -> Poly<Q> {
-        s.parse().unwrap()
-    }
-
     /// The bench's rule: `r_k = (-1)^k (k mod 7 + 1)/(k mod 5 + 9)`, moduli
     /// at most 7/9.
     fn bench_poly(n: usize) -> Poly<Q> {
@@ -649,27 +646,6 @@ mod tests {
                 .collect();
         }
         Poly::from_ascending(level[0].coeffs().iter().map(Int::to_q).collect::<Vec<_>>())
-    }
-
-    /// `Σ a_k z^k`, `a_k = (x mod 201) - 100` for successive splitmix64
-    /// outputs `x` from `seed` (a zero `a_0` or `a_n` replaced by 1): the
-    /// rule of `benches/peers/stability_random_mpmath.py` and the bench's.
-    fn random_poly(n: usize, seed: u64) -> Poly<Q> {
-        let mut state = seed;
-        let mut next = || {
-            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        };
-        let mut a: Vec<i64> = (0..=n).map(|_| (next() % 201) as i64 - 100).collect();
-        for k in [0, n] {
-            if a[k] == 0 {
-                a[k] = 1;
-            }
-        }
-        Poly::from_ascending(a.into_iter().map(|c| Q::from_integer(c.into())).collect::<Vec<_>>())
     }
 
     /// `p(2z)`: the roots halved.

@@ -259,35 +259,6 @@ fn float_verdict<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError> {
 }
 
 impl<C: StabCoeff> RaibleTable<C> {
-    /// The polynomial as given.
-    #[must_use]
-    pub fn poly(&self) -> &Poly<C> {
-        &self.poly
-    }
-
-    /// Whether the polynomial was negated first (Remark 4.5.1: `a_0 < 0`).
-    ///
-    /// # Examples
-    /// Remark 4.5.1: `-z^3 - 0.7z^2 - 0.5z + 0.3` has `a_0 < 0`, so its array is that of the negated polynomial.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "-z^3 - 0.7z^2 - 0.5z + 0.3".parse().unwrap();
-    /// let r = zplane_stability::raible(&p).unwrap();
-    /// assert!(r.negated());
-    /// assert_eq!(r.poly(), &p);
-    /// assert!(!r.scaled());
-    /// ```
-    #[must_use]
-    pub fn negated(&self) -> bool {
-        self.negated
-    }
-
-    /// Whether rows were scaled by positive factors (large exact degrees).
-    #[must_use]
-    pub fn scaled(&self) -> bool {
-        self.scaled
-    }
-
     /// The rows `a^{(n)}, a^{(n-1)}, …, a^{(0)}` (without the reversed rows).
     ///
     /// # Examples
@@ -353,20 +324,25 @@ impl<C: StabCoeff> RaibleTable<C> {
         })
     }
 
-    /// The criteria `a_0^{(i)} > 0`, `i = n-1, …, 0`.
-    #[must_use]
-    pub fn criteria(&self) -> &[Criterion<C::Work>] {
-        &self.criteria
-    }
-
-    /// The verdict.
-    #[must_use]
-    pub fn verdict(&self) -> &Verdict {
-        &self.verdict
-    }
-
     /// The array in the textbook's layout: each row, then it reversed with its
     /// multiplier, and the last single number.
+    ///
+    /// # Examples
+    /// Example 4.5.7 (golden `002.4.5.7.raible_rows` and `.raible_alphas`):
+    /// rows `1 0.7 0.5 -0.3`, reversed with `α_3 = -0.3`, then `0.91 0.85
+    /// 0.71` (`0.7 - (-0.3)(0.5) = 0.85`, by hand), down to `209/810`.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+    /// let t = zplane_stability::raible(&p).unwrap().table();
+    /// let rows = t.rows_text();
+    /// assert_eq!(rows.len(), 7);
+    /// assert_eq!(rows[0], ["1", "0.7", "0.5", "-0.3"]);
+    /// assert_eq!(rows[1], ["-0.3", "0.5", "0.7", "1"]);
+    /// assert_eq!(t.rows[1].note, "α_3 = -0.3");
+    /// assert_eq!(rows[2], ["0.91", "0.85", "0.71"]);
+    /// assert_eq!(rows[6], ["209/810"]);
+    /// ```
     #[must_use]
     pub fn table(&self) -> Table {
         let mut rows = Vec::new();
@@ -408,25 +384,35 @@ impl<C: StabCoeff> RaibleTable<C> {
         Table { rows, notes }
     }
 
-    /// `{"table": …, "conditions": [{text, detail, holds}], "verdict": …}`.
+    /// `{"table": …, "conditions": [{text, detail, holds}], "verdict": …,
+    /// "negated", "alphas"}`.
+    ///
+    /// # Examples
+    /// Remark 4.5.1 with Example 4.5.7: `-z^3 - 0.7z^2 - 0.5z + 0.3` is
+    /// negated; its multipliers are `-0.3, 71/91, 85/162` (golden
+    /// `002.4.5.7.raible_alphas`: `-0.3, 0.78022, 0.52469`).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "-z^3 - 0.7z^2 - 0.5z + 0.3".parse().unwrap();
+    /// let v = zplane_stability::raible(&p).unwrap().to_json();
+    /// assert_eq!(v["negated"], true);
+    /// assert_eq!(v["alphas"], serde_json::json!(["-0.3", "71/91", "85/162"]));
+    /// assert_eq!(v["verdict"], "stable");
+    /// assert_eq!(v["outside"], 0);
+    /// ```
     #[must_use]
     pub fn to_json(&self) -> serde_json::Value {
-        crate::json::test_json(
-            &self.table(),
-            &self.criteria,
-            &self.verdict,
-            serde_json::json!({ "negated": self.negated, "alphas": self.work_alphas().iter().map(WorkCoeff::text).collect::<Vec<_>>() }),
-        )
+        let alphas: Vec<String> = self.work_alphas().iter().map(WorkCoeff::text).collect();
+        self.test_json(serde_json::json!({ "negated": self.negated, "alphas": alphas }))
     }
 }
+
+crate::accessors::table_accessors!(RaibleTable, negated);
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn q(s: &str) -> Poly<Q> {
-        s.parse().unwrap()
-    }
+    use crate::testing::q;
 
     #[test]
     fn counting_theorem_on_known_roots() {

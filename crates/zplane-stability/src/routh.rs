@@ -700,22 +700,6 @@ fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterio
 }
 
 impl<C: StabCoeff> RouthTable<C> {
-    /// The polynomial tabled: the w-polynomial for [`routh_z`], the input for [`routh`].
-    ///
-    /// # Examples
-    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
-    /// two sign changes, two roots in the right half plane.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
-    /// let t = zplane_stability::routh(&p).unwrap();
-    /// assert_eq!(t.poly(), &p);
-    /// ```
-    #[must_use]
-    pub fn poly(&self) -> &Poly<C> {
-        &self.poly
-    }
-
     /// The polynomial in z, for [`routh_z`].
     ///
     /// # Examples
@@ -771,22 +755,6 @@ impl<C: StabCoeff> RouthTable<C> {
     #[must_use]
     pub fn zero_roots(&self) -> usize {
         self.zero_roots
-    }
-
-    /// Whether rows were scaled by positive factors (large exact degrees).
-    ///
-    /// # Examples
-    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
-    /// two sign changes, two roots in the right half plane.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
-    /// let t = zplane_stability::routh(&p).unwrap();
-    /// assert!(!t.scaled());
-    /// ```
-    #[must_use]
-    pub fn scaled(&self) -> bool {
-        self.scaled
     }
 
     /// The first column, top to bottom (through auxiliary rows).
@@ -860,38 +828,6 @@ impl<C: StabCoeff> RouthTable<C> {
         out
     }
 
-    /// Criteria "no sign change in the first column", entry by entry.
-    ///
-    /// # Examples
-    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
-    /// two sign changes, two roots in the right half plane.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
-    /// let t = zplane_stability::routh(&p).unwrap();
-    /// assert!(t.criteria().iter().any(|c| c.holds() == Some(false)));
-    /// ```
-    #[must_use]
-    pub fn criteria(&self) -> &[Criterion<C::Work>] {
-        &self.criteria
-    }
-
-    /// The verdict.
-    ///
-    /// # Examples
-    /// `s^3 + s^2 + 2s + 8`: first column `1, 1, (2 - 8)/1 = -6, 8` (by hand),
-    /// two sign changes, two roots in the right half plane.
-    /// ```
-    /// use zplane_poly::{Poly, Q};
-    /// let p: Poly<Q> = "s^3 + s^2 + 2s + 8".parse().unwrap();
-    /// let t = zplane_stability::routh(&p).unwrap();
-    /// assert_eq!(t.verdict(), &zplane_stability::Verdict::Unstable { outside: 2, on_boundary: 0 });
-    /// ```
-    #[must_use]
-    pub fn verdict(&self) -> &Verdict {
-        &self.verdict
-    }
-
     /// The table in the textbook's layout: one row per power, labelled `w^3`, …
     ///
     /// # Examples
@@ -950,9 +886,11 @@ impl<C: StabCoeff> RouthTable<C> {
         if self.z_poly.is_some() {
             extra["w_poly"] = serde_json::json!(self.poly.to_string());
         }
-        crate::json::test_json(&self.table(), &self.criteria, &self.verdict, extra)
+        self.test_json(extra)
     }
 }
+
+crate::accessors::table_accessors!(RouthTable);
 
 fn push_segment<W: WorkCoeff>(
     s: &Segment<W>,
@@ -1013,10 +951,7 @@ fn push_segment<W: WorkCoeff>(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn q(s: &str) -> Poly<Q> {
-        s.parse().unwrap()
-    }
+    use crate::testing::q;
 
     #[test]
     fn counts_in_s() {

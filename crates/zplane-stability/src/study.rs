@@ -25,6 +25,22 @@ use crate::table::Table;
 use crate::verdict::{Criterion, Verdict};
 
 /// One test's finished table.
+///
+/// # Examples
+/// Example 4.5.3: `z^3 - 2.4z^2 + z - 0.4`; its Routh table on
+/// `z = (1 + w)/(1 - w)` has the first column `4.8, 3.2, 2, -0.8`, one sign
+/// change (golden `002.4.5.3.routh`).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{study, TestTable, Tests};
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let s = study(&p, Tests::All).unwrap();
+/// assert!(matches!(s.reports[0].table, TestTable::Jury(_)));
+/// let TestTable::Routh(r) = &s.reports[2].table else { panic!("routh third") };
+/// assert_eq!(r.sign_changes(), Some(1));
+/// let col: Vec<String> = r.first_column().iter().map(ToString::to_string).collect();
+/// assert_eq!(col, ["24/5", "16/5", "2", "-4/5"]);
+/// ```
 #[derive(Debug, Clone)]
 pub enum TestTable<C: StabCoeff> {
     /// Jury's table.

@@ -7,11 +7,10 @@
 //! into exact intervals: the range of `K` for stability (Examples 4.5.4 and
 //! 4.5.5 of the textbook).
 
-use zplane_poly::Q;
 use zplane_sym::RatFn;
 use zplane_sym::region::{Bound, Condition, Region, Rel, solve_region};
 
-use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
+use crate::coeff::{Decision, Kind, WorkCoeff};
 use crate::error::StabilityError;
 use crate::jury::JuryTable;
 use crate::raible::RaibleTable;
@@ -72,19 +71,7 @@ impl WorkCoeff for RatFn {
     }
 }
 
-impl StabCoeff for RatFn {
-    type Work = RatFn;
-    const KIND: Kind = Kind::Symbolic;
-    fn to_work(&self) -> RatFn {
-        self.clone()
-    }
-    fn from_work(w: &RatFn) -> RatFn {
-        w.clone()
-    }
-    fn to_exact(&self) -> Option<Q> {
-        self.as_constant()
-    }
-}
+crate::coeff::works_as_itself!(RatFn, Kind::Symbolic, RatFn::as_constant);
 
 /// The verdict of a symbolic table: [`Verdict::Stable`] when every
 /// criterion is decided to hold (coefficients that are known constants, such
@@ -205,7 +192,23 @@ impl JuryTable<RatFn> {
 parametric!(RaibleTable);
 parametric!(RouthTable);
 
-/// The region as CLI JSON: `{param, text, intervals: [{lo, hi, lo_value, hi_value, lo_open, hi_open}]}`.
+/// The region as CLI JSON: `{param, text, intervals: [{lo, hi, lo_value, hi_value, lo_open, hi_open}]}`
+/// (`lo`, `hi` exact, `*_value` as `f64`, `null` for an unbounded end).
+///
+/// # Examples
+/// Example 4.5.5: `0 < K < 2.8` (golden `002.4.5.5.jury`), both ends open.
+/// ```
+/// use zplane_stability::{jury, region_json};
+/// use zplane_sym::parse_poly_sym;
+/// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+/// let v = region_json(&jury(&p).unwrap().region().unwrap());
+/// assert_eq!(v["param"], "K");
+/// assert_eq!(v["text"], "0 < K < 14/5");
+/// let i = &v["intervals"][0];
+/// assert_eq!((&i["lo"], &i["hi"]), (&"0".into(), &"14/5".into()));
+/// assert_eq!((i["lo_value"].as_f64(), i["hi_value"].as_f64()), (Some(0.0), Some(2.8)));
+/// assert_eq!((&i["lo_open"], &i["hi_open"]), (&true.into(), &true.into()));
+/// ```
 #[must_use]
 pub fn region_json(r: &Region) -> serde_json::Value {
     let end = |b: &Bound| b.value().map(|a| (a.to_string(), a.to_f64()));

@@ -11,9 +11,26 @@ use num_traits::One;
 use crate::coeff::WorkCoeff;
 
 /// One entry of a table.
+///
+/// # Examples
+/// The first entries of the Routh tables of Examples 4.5.3 and 4.5.4 of the
+/// textbook: `4.8` (golden `002.4.5.3.routh`) and `2.736 - 6.32K` (golden
+/// `002.4.5.4.w_poly`; printed highest power of `K` first), which has no
+/// numeric value.
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::routh_z;
+/// use zplane_sym::parse_poly_sym;
+/// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+/// let c = &routh_z(&p).unwrap().table().rows[0].cells[0];
+/// assert_eq!((c.text.as_str(), c.latex.as_str(), c.value), ("4.8", "4.8", Some(4.8)));
+/// let k = parse_poly_sym("z^2 + (6.32K - 1.368)z + 0.368", &["K"]).unwrap();
+/// let c = &routh_z(&k).unwrap().table().rows[0].cells[0];
+/// assert_eq!((c.text.as_str(), c.value), ("-6.32K + 2.736", None));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cell {
-    /// Plain text, exact where the entry is exact (`-12/5`, `2.736 - 6.32K`).
+    /// Plain text, exact where the entry is exact (`-12/5`, `-6.32K + 2.736`).
     pub text: String,
     /// LaTeX.
     pub latex: String,

@@ -190,6 +190,20 @@ pub struct Count {
 /// The criterion is `expr > 0` for the working value `expr`; `text` is the
 /// textbook's form (`|a_0| < |a_n|`) and `detail` the same with numbers
 /// (`0.4 < 1`).
+///
+/// # Examples
+/// Example 4.5.5 at `K = 2`: Jury's third criterion for `z^2 + 0.6z + 0.4` is
+/// `|a_0| < |a_2|`, `0.4 < 1`, read as `a_2^2 - a_0^2 = 1 - 0.16 = 0.84 > 0` (by hand).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{jury, Decision};
+/// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+/// let j = jury(&p).unwrap();
+/// let c = &j.criteria()[2];
+/// assert_eq!((c.text(), c.detail()), ("|a_0| < |a_2|", "|0.4| < |1|"));
+/// assert_eq!(c.expr(), &Q::new(21.into(), 25.into()));
+/// assert_eq!((c.decision(), c.holds()), (Decision::Positive, Some(true)));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Criterion<W> {
     pub(crate) text: String,
