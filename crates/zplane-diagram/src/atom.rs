@@ -249,13 +249,7 @@ impl Tables {
             Some(SSym::Block(id) | SSym::Hold(id)) => d.node(*id).name().to_string(),
             None => s.name().to_string(),
         };
-        Factor {
-            class: 1,
-            key: natural_key(&name),
-            latex: latex_name(&name),
-            text: name,
-            is_z: false,
-        }
+        Factor::named(name)
     }
 
     fn describe(
@@ -361,16 +355,7 @@ impl Tables {
                     is_z: false,
                 }
             }
-            Some(ZSym::Digital(id)) => {
-                let name = d.node(*id).name().to_string();
-                Factor {
-                    class: 1,
-                    key: natural_key(&name),
-                    latex: latex_name(&name),
-                    text: name,
-                    is_z: false,
-                }
-            }
+            Some(ZSym::Digital(id)) => Factor::named(d.node(*id).name().to_string()),
             Some(ZSym::Z) => Factor {
                 class: 0,
                 key: Vec::new(),

@@ -25,6 +25,20 @@ pub(crate) struct Factor {
     pub(crate) is_z: bool,
 }
 
+impl Factor {
+    /// An ordinary factor (class 1) printed as the block or signal name
+    /// `name`: ordered by [`natural_key`], LaTeX from [`latex_name`].
+    pub(crate) fn named(name: String) -> Factor {
+        Factor {
+            class: 1,
+            key: natural_key(&name),
+            latex: latex_name(&name),
+            text: name,
+            is_z: false,
+        }
+    }
+}
+
 /// A piece of a name for natural ordering (`G2 < G10`).
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
 pub(crate) enum Chunk {
