@@ -43,12 +43,6 @@ fn diagram_err(file: &str, text: &str, e: DiagramError) -> CliError {
     }
 }
 
-/// The sample period of the diagram as an exact value (the file writes it
-/// as a decimal, which its shortest `f64` form gives back).
-fn period(d: &Diagram) -> Option<zplane::poly::Q> {
-    d.period().and_then(|t| input::positive("period", &format!("{t}")).ok())
-}
-
 /// Runs `diagram`.
 pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let file = m.get_one::<String>("file").map_or("", String::as_str);
@@ -83,18 +77,14 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         [] => (None, Some("the diagram has no input".to_string())),
         _ => (None, Some("several inputs: no single pulse transfer function".to_string())),
     };
-    let t = period(&d);
+    // The file writes the period as a decimal: the exact value it means.
+    let t = d.period().and_then(|t| Period::from_decimal_f64(t).ok());
     // Numeric with concrete blocks and a period; otherwise why not.
     let numeric: Result<AnyTf, String> = match &pulse {
         Some(p) => match p.evaluate(&[]) {
             Ok(v) => {
                 let (n, den, _) = v.tf.into_parts();
-                let period = t
-                    .clone()
-                    .map(Period::exact)
-                    .transpose()
-                    .map_err(|e| CliError::bad(e.to_string()))?;
-                let f = AnyTf::from_f64(Plane::Z, period, n, den).map_err(tf_err)?;
+                let f = AnyTf::from_f64(Plane::Z, t.clone(), n, den).map_err(tf_err)?;
                 Ok(match v.poles {
                     Some(poles) => f.with_known_poles(poles),
                     None => f,
@@ -121,7 +111,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         let pulse_json = pulse.as_ref().map_or(Value::Null, |p| {
             json!({
                 "domain": "z",
-                "T": t.as_ref().map_or(Value::Null, crate::json::number),
+                "T": t.as_ref().and_then(Period::as_exact).map_or(Value::Null, crate::json::number),
                 "w_scale": Value::Null,
                 "lhs": p.lhs(),
                 "rhs": p.rhs(),

@@ -10,7 +10,7 @@ use zplane::tf::any::Plane;
 use zplane::tf::period::{PeriodChoice, PeriodOptions, PeriodRule};
 
 use crate::error::CliError;
-use crate::show::{roots_line, tf_err};
+use crate::show::{numeric_line, tf_err};
 use crate::{Output, input, json, num};
 
 /// The `period` subcommand's arguments.
@@ -82,16 +82,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     out.line("");
     let mut rows = vec![vec![
         if closed_loop { "closed-loop poles" } else { "poles" }.to_string(),
-        roots_line(
-            &c.poles
-                .iter()
-                .map(|r| crate::roots_cmd::RootRow {
-                    value: r.value,
-                    multiplicity: r.multiplicity,
-                    exact: None,
-                })
-                .collect::<Vec<_>>(),
-        ),
+        numeric_line(&c.poles),
     ]];
     let dash = || "none".to_string();
     rows.push(vec!["dominant pole".to_string(), c.dominant_pole.map_or_else(dash, pole_text)]);

@@ -57,7 +57,7 @@ pub(crate) fn roots_line(rows: &[RootRow]) -> String {
 }
 
 /// Numeric roots as one line, or `none`.
-fn numeric_line(r: &[Root]) -> String {
+pub(crate) fn numeric_line(r: &[Root]) -> String {
     if r.is_empty() { "none".to_string() } else { display_roots(r).to_string() }
 }
 

@@ -195,6 +195,36 @@ impl Period {
         }
     }
 
+    /// The exact period a decimal written as an `f64` means: the rational
+    /// whose decimal is the shortest form that reads back as `t` (`0.1` is
+    /// `1/10`, not the binary double `3602879701896397/36028797018963968`),
+    /// as a file that writes `period 0.1` means it. Exact for every decimal
+    /// of at most 15 significant digits (those survive the round trip through
+    /// `f64`).
+    ///
+    /// # Errors
+    /// [`TfError::InvalidSamplePeriod`] when `t` is not a positive finite
+    /// number.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::Period;
+    /// assert_eq!(Period::from_decimal_f64(0.1)?.as_exact().unwrap().to_string(), "1/10");
+    /// assert_eq!(Period::from_decimal_f64(2e-4)?.to_string(), "0.0002");
+    /// assert!(Period::from_decimal_f64(0.0).is_err() && Period::from_decimal_f64(f64::NAN).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn from_decimal_f64(t: f64) -> Result<Self, TfError> {
+        let invalid = TfError::InvalidSamplePeriod { value: t };
+        if !(t.is_finite() && t > 0.0) {
+            return Err(invalid);
+        }
+        // Rust prints an f64 as its shortest round-trip decimal, without an
+        // exponent; the library's number parser reads it exactly.
+        let q = zplane_poly::q(&format!("{t}")).map_err(|_| invalid)?;
+        Period::exact(q)
+    }
+
     /// Reads a period: an exact number (`0.1`, `1/10`, `2e-4`), or an
     /// expression of the declared `params` (`T`).
     ///

@@ -493,3 +493,15 @@ fn zeros_and_poles_are_exact_numeric_or_symbolic_as_far_as_known() {
     let KnownRoots::Certified(p) = g.poles().unwrap() else { panic!("certified") };
     assert!(close(p[0].value.re, 0.367_879_441_171_442_33, 1e-15));
 }
+
+#[test]
+fn a_period_written_as_a_decimal_is_that_decimal_exactly() {
+    // The decimals as fractions, by hand: 0.3 = 3/10, 1e-7 = 1/10^7,
+    // 123.456 = 123456/1000 = 15432/125.
+    for (t, exact) in [(0.3, q(3, 10)), (1e-7, q(1, 10_000_000)), (123.456, q(15432, 125))] {
+        assert_eq!(Period::from_decimal_f64(t).unwrap().as_exact(), Some(&exact), "{t}");
+    }
+    for bad in [-0.1, 0.0, f64::INFINITY, f64::NAN] {
+        assert!(matches!(Period::from_decimal_f64(bad), Err(TfError::InvalidSamplePeriod { .. })));
+    }
+}
