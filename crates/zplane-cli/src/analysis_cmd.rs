@@ -202,25 +202,6 @@ fn term_json(t: &InvzTerm) -> Value {
     v
 }
 
-/// The first samples by long division: exact strings and values (for
-/// known constants, exact expressions in the atoms and their certified,
-/// correctly rounded values).
-fn first_samples(y: &AnyTf, n: usize) -> Result<(Vec<String>, Vec<f64>), CliError> {
-    if y.has_known_constants() {
-        let s = y.power_series_sym(n).map_err(tf_err)?;
-        let values = s
-            .iter()
-            .map(|c| {
-                zplane::sym::real::to_f64(c)
-                    .map_err(|e| CliError::Failed { message: e.to_string() })
-            })
-            .collect::<Result<Vec<f64>, CliError>>()?;
-        return Ok((s.iter().map(ToString::to_string).collect(), values));
-    }
-    let s = y.power_series(n).map_err(tf_err)?;
-    Ok((s.iter().map(num::exact).collect(), s.iter().map(q_to_f64).collect()))
-}
-
 /// Runs `invz`.
 pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let names = input::params(m)?;
@@ -242,7 +223,7 @@ pub(crate) fn run_invz(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     }
     let inv = y.inverse_z().map_err(tf_err)?;
     let approx = y.inverse_z_rounded(&inv).map_err(tf_err)?;
-    let (exact, values) = first_samples(&y, n)?;
+    let (exact, values) = y.exact_samples(n).map_err(tf_err)?;
     if out.json {
         out.json(&json!({
             "closed_form": inv.to_string(),
@@ -370,7 +351,7 @@ pub(crate) fn run_step(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
     }
     // Exact samples when asked for or few; otherwise f64 with a bound.
     let (exact, values, bound) = if exact_asked || n <= AUTO_EXACT_SAMPLES {
-        let (e, v) = first_samples(&y, n)?;
+        let (e, v) = y.exact_samples(n).map_err(tf_err)?;
         (Some(e), v, None)
     } else {
         let (v, b) = y.power_series_f64(n).map_err(|e| match e {

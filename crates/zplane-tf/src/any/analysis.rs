@@ -993,6 +993,46 @@ impl AnyTf {
         crate::analysis::invz::power_series(&self.typed_z_exact("the power series")?, n)
     }
 
+    /// `y(0), …, y(n-1)` of the power series in `z^-1` (long division),
+    /// each exact, as text, with its value: exact rationals for exact
+    /// coefficients ([`AnyTf::power_series`]; `0.5`, `1/3`), each value
+    /// correctly rounded; exact expressions in the constants for known
+    /// constants such as `exp(-1)` ([`AnyTf::power_series_sym`]), each value
+    /// from their certified, correctly rounded values
+    /// ([`zplane_sym::real::to_f64`]).
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::Invalid`] for
+    /// parameters or numeric coefficients; [`TfError::NonCausal`].
+    ///
+    /// # Examples
+    /// `z/(z - 1/3) = 1 + (1/3) z^-1 + (1/9) z^-2 + …`; `exp(-1) z/(z - exp(-1))`
+    /// starts `exp(-1) = 0.36787944117144233…` (geometric series).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let (text, values) = AnyTf::parse("z/(z - 1/3)", &Parse::default())?.exact_samples(3)?;
+    /// assert_eq!((text, values), (vec!["1".to_string(), "1/3".into(), "1/9".into()], vec![1.0, 1.0 / 3.0, 1.0 / 9.0]));
+    /// let (text, values) = AnyTf::parse("exp(-1) z/(z - exp(-1))", &Parse::default())?.exact_samples(1)?;
+    /// assert_eq!((text[0].as_str(), values[0]), ("exp(-1)", 0.36787944117144233));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn exact_samples(&self, n: usize) -> Result<(Vec<String>, Vec<f64>), TfError> {
+        if self.has_known_constants() {
+            let s = self.power_series_sym(n)?;
+            let values = s
+                .iter()
+                .map(|c| {
+                    zplane_sym::real::to_f64(c)
+                        .map_err(|e| TfError::Invalid { message: e.to_string() })
+                })
+                .collect::<Result<Vec<f64>, TfError>>()?;
+            return Ok((s.iter().map(ToString::to_string).collect(), values));
+        }
+        let s = self.power_series(n)?;
+        let text = s.iter().map(zplane_poly::coeff::q_to_string).collect();
+        Ok((text, s.iter().map(zplane_poly::coeff::q_to_f64).collect()))
+    }
+
     /// `y(0), …, y(n-1)` of the power series of `Y(z)` in `z^-1` in `f64`,
     /// with a bound on the error of every sample: for many samples, where
     /// [`AnyTf::power_series`] would grow exact fractions.
