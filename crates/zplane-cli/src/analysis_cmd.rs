@@ -493,13 +493,6 @@ fn point_text(z: Complex64, exact: Option<&Q>) -> String {
     }
 }
 
-/// The closed form of a complex point of the locus whose minimal polynomial
-/// is quadratic (`0.75 + (sqrt(7)/4)j`); `None` otherwise.
-fn closed_point(p: &zplane::tf::analysis::LocusPoint) -> Option<String> {
-    let a = p.point_algebraic.as_ref().filter(|a| !a.is_real())?;
-    (a.minimal_poly()?.degree()? == 2).then(|| a.to_string())
-}
-
 /// Runs `rlocus`.
 pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // The locus does not depend on the sample period.
@@ -591,9 +584,7 @@ where
         let pt = |p: &zplane::tf::analysis::LocusPoint| {
             json!({
                 "point": point(p.point),
-                "point_exact": p.exact.as_ref().map(num::exact)
-                    .or_else(|| p.algebraic.as_ref().map(ToString::to_string))
-                    .or_else(|| closed_point(p)),
+                "point_exact": p.exact_text(),
                 "gain": num_value(&p.gain),
                 "gain_exact": p.gain.as_exact().map(num::exact)
                     .or_else(|| p.gain_algebraic.as_ref().map(ToString::to_string)),
@@ -669,7 +660,8 @@ where
     } else {
         let mut t = vec![vec!["unit-circle crossing".to_string(), "K".to_string()]];
         for c in &rl.crossings {
-            let at = closed_point(c).unwrap_or_else(|| point_text(c.point, c.exact.as_ref()));
+            let at =
+                c.complex_closed_form().unwrap_or_else(|| point_text(c.point, c.exact.as_ref()));
             t.push(vec![at, gain_text(&c.gain)]);
         }
         out.text(&layout::table(&t));

@@ -96,6 +96,54 @@ pub struct LocusPoint {
     pub point_algebraic: Option<ComplexAlgNum>,
 }
 
+impl LocusPoint {
+    /// The point's exact form where one is known: the rational (`0.5`), the
+    /// real algebraic number ([`LocusPoint::algebraic`]: `sqrt(15)/5`, or
+    /// `root of f in (lo, hi) ≈ v`), or the closed form of a complex point
+    /// ([`LocusPoint::complex_closed_form`]).
+    ///
+    /// # Examples
+    /// `1 + K/((z - 1)(z - 1/2)) = 0` crosses the unit circle where
+    /// `|z|^2 = 0.5 + K = 1`: `K = 1/2`, `z^2 - 1.5z + 1 = 0`, so
+    /// `z = 0.75 ± (sqrt(7)/4)j`; it breaks away at `z = 0.75` (by hand).
+    /// ```
+    /// use zplane_tf::{analysis::root_locus, Tf, Z};
+    /// use zplane_poly::Q;
+    /// let rl = root_locus(&Tf::<Z, Q>::parse("1/((z - 1)(z - 1/2))", Z::new(1.0))?)?;
+    /// assert_eq!(rl.crossings[0].exact_text().as_deref(), Some("0.75 + (sqrt(7)/4)j"));
+    /// assert_eq!(rl.breakpoints[0].at.exact_text().as_deref(), Some("0.75"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn exact_text(&self) -> Option<String> {
+        self.exact
+            .as_ref()
+            .map(zplane_poly::coeff::q_to_string)
+            .or_else(|| self.algebraic.as_ref().map(ToString::to_string))
+            .or_else(|| self.complex_closed_form())
+    }
+
+    /// The closed form of a complex (not real) point whose minimal
+    /// polynomial is quadratic (`0.75 + (sqrt(7)/4)j`); `None` otherwise.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::root_locus, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // The crossings 0.75 ± (sqrt(7)/4)j of `exact_text`'s example; the
+    /// // break point 0.75 is real.
+    /// let rl = root_locus(&Tf::<Z, Q>::parse("1/((z - 1)(z - 1/2))", Z::new(1.0))?)?;
+    /// assert_eq!(rl.crossings[1].complex_closed_form().as_deref(), Some("0.75 - (sqrt(7)/4)j"));
+    /// assert_eq!(rl.breakpoints[0].at.complex_closed_form(), None);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn complex_closed_form(&self) -> Option<String> {
+        let a = self.point_algebraic.as_ref().filter(|a| !a.is_real())?;
+        (a.minimal_poly()?.degree()? == 2).then(|| a.to_string())
+    }
+}
+
 /// A break-away or break-in point.
 ///
 /// # Examples
