@@ -25,7 +25,8 @@ macro_rules! crate_errors {
             /// # Examples
             /// ```
             /// let e: zplane::Error = zplane::poly::q("1/0").unwrap_err().into();
-            /// assert!(e.inner().downcast_ref::<zplane::poly::ParseError>().is_some());
+            /// assert!(matches!(e, zplane::Error::Parse(_)));
+            /// assert_eq!(e.inner().to_string(), e.to_string());
             /// ```
             #[must_use]
             pub fn inner(&self) -> &(dyn std::error::Error + 'static) {
