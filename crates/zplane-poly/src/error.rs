@@ -37,6 +37,15 @@ pub enum PolyError {
     Parse(ParseError),
     /// A root's modulus is beyond the range of `f64` (above `1.8e308`).
     RootOutOfRange,
+    /// [`Poly::mobius_deg`](crate::Poly::mobius_deg): the power `n` of
+    /// `(c x + d)` is below the polynomial's degree, so the result would not
+    /// be a polynomial.
+    PowerBelowDegree {
+        /// The power asked for.
+        n: usize,
+        /// The polynomial's degree.
+        degree: usize,
+    },
 }
 
 impl fmt::Display for PolyError {
@@ -57,6 +66,11 @@ impl fmt::Display for PolyError {
             PolyError::RootOutOfRange => {
                 f.write_str("a root's modulus is beyond the floating-point range (1.8e308)")
             }
+            PolyError::PowerBelowDegree { n, degree } => write!(
+                f,
+                "Möbius substitution: the power n = {n} of (c x + d) is below the polynomial's \
+                 degree {degree}; expected n >= {degree} (the result would not be a polynomial)"
+            ),
         }
     }
 }

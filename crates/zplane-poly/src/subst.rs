@@ -8,6 +8,7 @@
 //! the constant `(ad - bc)^n`.
 
 use crate::coeff::Coeff;
+use crate::error::PolyError;
 use crate::poly::Poly;
 
 /// A Möbius map `x ↦ (a x + b)/(c x + d)`.
@@ -104,31 +105,66 @@ impl<C: Coeff> Poly<C> {
     /// ```
     #[must_use]
     pub fn mobius(&self, m: &Mobius<C>) -> Self {
-        self.mobius_deg(m, self.degree().unwrap_or(0))
+        self.mobius_unchecked(m, self.degree().unwrap_or(0))
     }
 
     /// `P((a x + b)/(c x + d)) · (c x + d)^n` for a stated `n >= deg P`
     /// (numerator and denominator of a rational function are mapped with the
-    /// same `n`).
+    /// same `n`; [`Poly::mobius_ratio`] does that for both at once).
     ///
-    /// # Panics
-    /// If `n` is less than the degree of `P`; the result would not be a polynomial.
+    /// # Errors
+    /// [`PolyError::PowerBelowDegree`] if `n` is less than the degree of `P`:
+    /// the result would not be a polynomial.
     ///
+    /// # Examples
     /// ```
-    /// use zplane_poly::{Mobius, Poly, Q};
+    /// use zplane_poly::{Mobius, Poly, PolyError, Q};
     /// // (z - 1) at z = (1 + w)/(1 - w), times (1 - w)^2: 2w (1 - w).
     /// let p: Poly<Q> = "z - 1".parse().unwrap();
     /// let one = Q::from_integer(1.into());
     /// let m = Mobius::new(one.clone(), one.clone(), -one.clone(), one);
-    /// assert_eq!(p.mobius_deg(&m, 2).to_string(), "-2z^2 + 2z");
+    /// assert_eq!(p.mobius_deg(&m, 2).unwrap().to_string(), "-2z^2 + 2z");
+    /// assert_eq!(p.mobius_deg(&m, 0), Err(PolyError::PowerBelowDegree { n: 0, degree: 1 }));
+    /// ```
+    pub fn mobius_deg(&self, m: &Mobius<C>, n: usize) -> Result<Self, PolyError> {
+        let degree = self.degree().unwrap_or(0);
+        if n < degree && !self.is_zero() {
+            return Err(PolyError::PowerBelowDegree { n, degree });
+        }
+        Ok(self.mobius_unchecked(m, n))
+    }
+
+    /// The rational function `num/den` at `x = (a y + b)/(c y + d)`:
+    /// numerator and denominator both multiplied by `(c y + d)^n`, `n` the
+    /// larger of their degrees, so the ratio is the substituted function
+    /// itself and both are polynomials.
+    ///
+    /// # Examples
+    /// The map `z = (1 + w)/(1 - w)` of Example 4.5.3 on `1/(z - 0.5)`:
+    /// `(1 - w)/(0.5 + 1.5 w)` (worked by hand: `z - 0.5 = (0.5 + 1.5 w)/(1 - w)`).
+    /// ```
+    /// use zplane_poly::{Mobius, Poly, Q};
+    /// let num: Poly<Q> = "1".parse().unwrap();
+    /// let den: Poly<Q> = "z - 0.5".parse().unwrap();
+    /// let one = Q::from_integer(1.into());
+    /// let m = Mobius::new(one.clone(), one.clone(), -one.clone(), one);
+    /// let (n, d) = Poly::mobius_ratio(&num, &den, &m);
+    /// assert_eq!(n.to_string(), "-z + 1");
+    /// assert_eq!(d.to_string(), "1.5z + 0.5");
     /// ```
     #[must_use]
-    pub fn mobius_deg(&self, m: &Mobius<C>, n: usize) -> Self {
+    pub fn mobius_ratio(num: &Self, den: &Self, m: &Mobius<C>) -> (Self, Self) {
+        let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
+        (num.mobius_unchecked(m, n), den.mobius_unchecked(m, n))
+    }
+
+    /// [`Poly::mobius_deg`] for `n` known to be at least the degree.
+    fn mobius_unchecked(&self, m: &Mobius<C>, n: usize) -> Self {
         if self.is_zero() {
             return self.clone();
         }
         let deg = self.degree().unwrap_or(0);
-        assert!(n >= deg, "mobius_deg: n = {n} is below the degree {deg}");
+        debug_assert!(n >= deg, "mobius_unchecked: n = {n} below the degree {deg}");
         let num = Poly::from_ascending(vec![m.b.clone(), m.a.clone()]);
         let den = Poly::from_ascending(vec![m.d.clone(), m.c.clone()]);
         // Powers of the denominator, highest first used: (c x + d)^(n-k).

@@ -313,10 +313,11 @@ pub fn check_mobius<C: FieldCoeff>(
     eq: Eq<'_, Poly<C>>,
 ) -> Result<(), String> {
     let n = p.degree().unwrap_or(0);
-    let l = p.mobius_deg(m1, n).mobius_deg(m2, n);
-    let r = p.mobius_deg(&m1.compose(m2), n);
+    let map = |q: &Poly<C>, m: &Mobius<C>| q.mobius_deg(m, n).map_err(|e| e.to_string());
+    let l = map(&map(p, m1)?, m2)?;
+    let r = map(p, &m1.compose(m2))?;
     law(eq(&l, &r), "p.m1.m2 = p.(m1 o m2)", &l, &r)?;
-    let back = p.mobius_deg(m1, n).mobius_deg(&m1.inverse(), n);
+    let back = map(&map(p, m1)?, &m1.inverse())?;
     let mut det_n = C::one();
     for _ in 0..n {
         det_n = det_n * m1.det();

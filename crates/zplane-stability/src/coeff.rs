@@ -448,6 +448,12 @@ impl Coeff for F64e {
     fn is_negative_display(&self) -> bool {
         self.v.is_negative_display()
     }
+    /// The computed value as `f64` prints it (the one number formatter,
+    /// [`Expr::real`](zplane_poly::expr::Expr::real)), so a polynomial's
+    /// precision (`{:.3}`) applies; the error bound is not printed.
+    fn to_expr(&self) -> zplane_poly::expr::Expr {
+        self.v.to_expr()
+    }
 }
 
 impl FieldCoeff for F64e {}
@@ -520,6 +526,21 @@ impl StabCoeff for f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn f64e_polynomial_prints_with_the_formatter_precision() {
+        // z^2 - (1/3) z + 2.5 with error bounds: printed as its values, to
+        // three decimals under {:.3} (1/3 = 0.333..., 2.5 = 2.500), and in
+        // full without a precision, exactly as the f64 polynomial prints.
+        use zplane_poly::Poly;
+        let v = [1.0, -1.0 / 3.0, 2.5];
+        let p = Poly::from_descending(v.map(|x| F64e { v: x, e: 1e-17 }));
+        assert_eq!(format!("{p:.3}"), "z^2 - 0.333z + 2.500");
+        let f = Poly::from_descending(v);
+        assert_eq!(format!("{p:.3}"), format!("{f:.3}"));
+        assert_eq!(p.to_string(), f.to_string());
+        assert_eq!(p.to_string(), "z^2 - 0.3333333333333333z + 2.5");
+    }
 
     #[test]
     fn q_rows_become_primitive_integers() {

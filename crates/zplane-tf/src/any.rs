@@ -1196,8 +1196,7 @@ impl AnyTf {
         let period = self.period.clone();
         let map = |num: &Poly<RatFn>, den: &Poly<RatFn>| {
             let mo = zplane_poly::Mobius::new(a.clone(), b.clone(), c.clone(), d.clone());
-            let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-            (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n))
+            Poly::mobius_ratio(num, den, &mo)
         };
         let lift = |p: &Poly<Q>| p.map(|c| RatFn::from(c.clone()));
         match &self.repr {
@@ -1207,8 +1206,7 @@ impl AnyTf {
                     // A constant map: over Q, without rational-function arithmetic.
                     let mo =
                         zplane_poly::Mobius::new(qa.clone(), qb.clone(), qc.clone(), qd.clone());
-                    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-                    let (nn, dd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));
+                    let (nn, dd) = Poly::mobius_ratio(num, den, &mo);
                     return AnyTf::from_exact(plane, period, nn, dd)
                         .map(|g| AnyTf { params: self.params.clone(), ..g });
                 }
@@ -1226,8 +1224,7 @@ impl AnyTf {
                 };
                 let [a, b, c, d] = [value(&a)?, value(&b)?, value(&c)?, value(&d)?];
                 let mo = zplane_poly::Mobius::new(a, b, c, d);
-                let n = v.num.degree().unwrap_or(0).max(v.den.degree().unwrap_or(0));
-                let (nn, dd) = (v.num.mobius_deg(&mo, n), v.den.mobius_deg(&mo, n));
+                let (nn, dd) = Poly::mobius_ratio(&v.num, &v.den, &mo);
                 AnyTf::from_f64(plane, period, nn, dd)
             }
         }

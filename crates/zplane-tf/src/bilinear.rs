@@ -26,8 +26,7 @@ fn scale_in<C: FieldCoeff>(c: &WScale) -> C {
 }
 
 fn map<C: FieldCoeff>(num: &Poly<C>, den: &Poly<C>, m: &Mobius<C>) -> (Poly<C>, Poly<C>) {
-    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-    (num.mobius_deg(m, n), den.mobius_deg(m, n))
+    Poly::mobius_ratio(num, den, m)
 }
 
 impl<C: FieldCoeff> Tf<Z, C> {

@@ -558,8 +558,7 @@ fn tustin_scale(t: f64, prewarp: Option<f64>) -> Result<f64, C2dError> {
 /// `N(s)/D(s)` at `s = c (z-1)/(z+1)`: both multiplied by `(z+1)^n`, `n = deg D`.
 fn tustin<C: zplane_poly::FieldCoeff>(num: &Poly<C>, den: &Poly<C>, c: C) -> (Poly<C>, Poly<C>) {
     let m = Mobius::new(c.clone(), -c, C::one(), C::one());
-    let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
-    (num.mobius_deg(&m, n), den.mobius_deg(&m, n))
+    Poly::mobius_ratio(num, den, &m)
 }
 
 /// The substitution of a difference method: `s = (z-1)/T` (forward) as the
@@ -595,7 +594,7 @@ fn difference<C: zplane_poly::FieldCoeff>(
         return Err(C2dError::Unsupported { method, reason: "not a difference method" });
     };
     let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
-    let (zn, zd) = (num.mobius_deg(&m, n), den.mobius_deg(&m, n));
+    let (zn, zd) = Poly::mobius_ratio(num, den, &m);
     if zd.degree().unwrap_or(0) < n && !num.is_zero() {
         // Only the backward map can lower the degree: its coefficient of
         // z^n is T^n D(1/T).
@@ -652,7 +651,8 @@ pub fn d2c_difference<C: zplane_poly::FieldCoeff>(
             return Err(C2dError::Unsupported { method, reason: "not a difference method" });
         }
     };
-    let (sn, sd) = (num.mobius_deg(&m, dd), den.mobius_deg(&m, dd));
+    // nd <= dd (checked above): both to the power dd.
+    let (sn, sd) = Poly::mobius_ratio(num, den, &m);
     let lc = sd.leading_coeff();
     Ok((sn.scale(&lc.inv()), sd.monic()))
 }

@@ -147,9 +147,8 @@ fn in_axis_variable<C: FieldCoeff>(num: &Poly<C>, den: &Poly<C>, z: bool) -> (Po
     if !z {
         return (num.clone(), den.clone());
     }
-    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
     let m = Mobius::new(C::one(), C::one(), -C::one(), C::one());
-    (num.mobius_deg(&m, n), den.mobius_deg(&m, n))
+    Poly::mobius_ratio(num, den, &m)
 }
 
 impl Axis {

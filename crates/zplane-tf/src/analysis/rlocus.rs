@@ -573,7 +573,7 @@ fn unit_circle_crossings<C: FieldCoeff + ToComplex + Approx + 'static>(
 ) -> Result<Vec<LocusPoint>, TfError> {
     let one = C::one();
     let m = Mobius::new(one.clone(), one.clone(), -one.clone(), one.clone());
-    let (dw, nw) = (d.mobius_deg(&m, deg), n.mobius_deg(&m, deg));
+    let (dw, nw) = (d.mobius_deg(&m, deg)?, n.mobius_deg(&m, deg)?);
     let (dr, di) = split_jv(&dw);
     let (nr, ni) = split_jv(&nw);
     let e = &(&dr * &ni) - &(&di * &nr);

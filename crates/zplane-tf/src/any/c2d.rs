@@ -246,7 +246,7 @@ fn substitute_back<C: FieldCoeff>(
     let c = (one.clone() + one.clone()) / t.clone();
     let mo = Mobius::new(one.clone(), c.clone(), -one, c);
     let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-    let (sn, sd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));
+    let (sn, sd) = Poly::mobius_ratio(num, den, &mo);
     if sd.degree().unwrap_or(0) < n {
         return Err(conv(C2dError::NoContinuousEquivalent { pole: Complex64::new(-1.0, 0.0) }));
     }

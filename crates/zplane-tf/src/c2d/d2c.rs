@@ -40,7 +40,7 @@ fn inverse_tustin(
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     let m = Mobius::new(1.0, c, -1.0, c);
     let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
-    let (sn, sd) = (num.mobius_deg(&m, n), den.mobius_deg(&m, n));
+    let (sn, sd) = Poly::mobius_ratio(num, den, &m);
     // A pole at z = -1 maps to s = ∞: the s-denominator loses degree.
     let lost = n - sd.degree().unwrap_or(0);
     if lost > 0 {
