@@ -83,14 +83,15 @@ fn b1_matches_golden() {
     close_all(&eq4, &[0.043720641, -0.00612088974, 0.880492433], 1e-9, 0.0);
     let eq5: Vec<f64> = b.eq5.terms.iter().map(|t| t.coeff).collect();
     close_all(&eq5, &[0.04167071684, 0.9941660996, 1.754655059], 1e-9, 0.0);
-    // The seed's printed numerical equations (B-1 results), to its digits.
+    // The seed's printed numerical equations (B-1 results), to its digits
+    // (the seed writes k-1 without spaces; the tree spaces every difference).
     assert_eq!(
         format!("{:.4}", b.eq4),
-        "i_a(k) = 0.04372 e_a(k-1) - 0.006121 ω_m(k-1) + 0.8805 i_a(k-1)"
+        "i_a(k) = 0.04372 e_a(k - 1) - 0.006121 ω_m(k - 1) + 0.8805 i_a(k - 1)"
     );
     assert_eq!(
         format!("{:.4}", b.eq5),
-        "ω_m(k) = 0.04167 e_a(k-1) + 0.9942 ω_m(k-1) + 1.755 i_a(k-1)"
+        "ω_m(k) = 0.04167 e_a(k - 1) + 0.9942 ω_m(k - 1) + 1.755 i_a(k - 1)"
     );
 }
 

@@ -38,11 +38,10 @@ use faer::Mat;
 use num_traits::One;
 use zplane_poly::Q;
 use zplane_poly::coeff::q_to_f64;
-use zplane_poly::expr::Expr;
+use zplane_poly::expr::{Expr, NumFormat};
 use zplane_sym::{AtomFn, RatFn, Symbol};
 use zplane_tf::c2d::zoh_matrices;
 
-use super::num::round_sig;
 use super::symbols::{MotorSymbols, eval, f64_values};
 use crate::prose::m::{
     bracket, call, eq, exp, frac, n, of_k, of_k1, one_minus, pow, pr, s, sub, sum,
@@ -104,7 +103,7 @@ pub struct Term {
 /// ```
 /// use zplane_motor::{project, DcMotor};
 /// let b = project::b1(&DcMotor::default())?;
-/// assert_eq!(format!("{:.4}", b.eq5), "ω_m(k) = 0.04167 e_a(k-1) + 0.9942 ω_m(k-1) + 1.755 i_a(k-1)");
+/// assert_eq!(format!("{:.4}", b.eq5), "ω_m(k) = 0.04167 e_a(k - 1) + 0.9942 ω_m(k - 1) + 1.755 i_a(k - 1)");
 /// let f = zplane_poly::expr::NumFormat::significant(3);
 /// assert_eq!(b.eq5.to_expr().latex(&f), "\\omega_{m}(k) = 0.0417 e_{a}(k - 1) + 0.994 \\omega_{m}(k - 1) + 1.75 i_{a}(k - 1)");
 /// # Ok::<(), zplane_motor::MotorError>(())
@@ -171,29 +170,22 @@ impl SampledEquation {
             self.terms.iter().map(|t| Expr::product(vec![coeff(t), of_k1(t.symbol)])).collect();
         Expr::equation(of_k(self.output_symbol), Expr::sum(terms))
     }
-
-    fn render(&self, digits: usize) -> String {
-        let out = self.output;
-        let mut s = format!("{out}(k) = ");
-        for (i, t) in self.terms.iter().enumerate() {
-            let mag = round_sig(t.coeff.abs(), digits);
-            let sign = if t.coeff < 0.0 { "-" } else { "+" };
-            match (i, sign) {
-                (0, "-") => s.push('-'),
-                (0, _) => {}
-                _ => s.push_str(&format!(" {sign} ")),
-            }
-            s.push_str(&format!("{mag} {}(k-1)", t.signal));
-        }
-        s
-    }
 }
 
 impl fmt::Display for SampledEquation {
-    /// Plain text; the formatter's precision is the number of significant
-    /// digits (10 by default).
+    /// Plain text rendered from [`SampledEquation::to_expr`], the signals
+    /// under their plain names (`ω_m`); the formatter's precision is the
+    /// number of significant digits (10 by default), never scientific.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.render(f.precision().unwrap_or(10)))
+        let digits = f.precision().unwrap_or(10);
+        let nf = NumFormat { fixed: (i32::MIN, i32::MAX), ..NumFormat::significant(digits) };
+        let plain = |name: &str| {
+            let t = self.terms.iter().find(|t| t.symbol == name);
+            let signal =
+                t.map(|t| t.signal).or((name == self.output_symbol).then_some(self.output));
+            signal.map(Expr::symbol)
+        };
+        f.write_str(&self.to_expr().map_symbols(&mut |name| plain(name)).text(&nf))
     }
 }
 
