@@ -43,10 +43,11 @@ use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
-use crate::table::{Cell, Row, Table};
-use crate::verdict::{
-    Count, Criterion, Verdict, abs_gt, check_input, exact_verdict, show, singular_count, to_exact,
+use crate::schur_cohn::{
+    Signs, eps_count, exact_count, make_leading_positive, outside_from_signs, table_verdict,
 };
+use crate::table::{Cell, Row, Table};
+use crate::verdict::{Count, Criterion, Verdict, abs_gt, check_input, show};
 
 /// Jury's array of a polynomial, its conditions and verdict.
 ///
@@ -100,14 +101,7 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
     let p = &p.in_z();
     let n = check_input(p)?;
     let mut asc: Vec<C::Work> = p.coeffs().iter().map(StabCoeff::to_work).collect();
-    let negated = match asc[n].decide() {
-        Decision::Negative => {
-            asc = asc.into_iter().map(|a| -a).collect();
-            true
-        }
-        Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
-        _ => false,
-    };
+    let negated = make_leading_positive(&mut asc, n)?;
     let shown = n.saturating_sub(2) + 1; // levels 0 ..= n-2 (the q row), at least one
     // Exact input: the array computed once in integers, with its count.
     let mut ends = None;
@@ -129,15 +123,22 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
         }
     };
     let criteria = jury_criteria(&asc, &levels, n, squares.as_deref(), ends);
-    let verdict = match (C::KIND, fast_outside) {
-        // A regular array: the count from its first entries, none on the circle.
-        (Kind::Exact, Some(outside)) => {
-            Verdict::from_count(Count { outside, on_boundary: 0 }, false)
+    let too_close = |j: usize| {
+        if j == 1 {
+            "|a_0| < |a_n|".to_string()
+        } else {
+            format!("|{x}_0| > |{x}_last|", x = letter(j - 1))
         }
-        (Kind::Exact, None) => exact_verdict(&to_exact(p)?, count_exact)?,
-        (Kind::Float, _) => float_verdict(asc)?,
-        (Kind::Symbolic, _) => crate::symbolic::symbolic_verdict(&criteria),
     };
+    let verdict = table_verdict(
+        p,
+        fast_outside,
+        &criteria,
+        "jury",
+        count_exact,
+        || jury_signs(asc),
+        too_close,
+    )?;
     Ok(JuryTable { poly: p.clone(), negated, scaled, levels, criteria, verdict })
 }
 
@@ -273,7 +274,7 @@ fn jury_criteria<W: WorkCoeff>(
 
 /// Signs of Raible's `a_0^{(n)}, …, a_0^{(0)}` read from Jury's first entries,
 /// or the level whose first entry is zero or undecidable.
-fn jury_signs<W: WorkCoeff>(asc: Vec<W>) -> Result<Vec<Decision>, (usize, Decision)> {
+fn jury_signs<W: WorkCoeff>(asc: Vec<W>) -> Signs {
     let n = asc.len() - 1;
     let lead = asc[n].decide();
     let mut row = asc;
@@ -310,51 +311,16 @@ pub(crate) fn count_signs<W: WorkCoeff>(asc: Vec<W>) -> Option<usize> {
     jury_signs(asc).ok().map(|s| outside_from_signs(&s))
 }
 
-fn outside_from_signs(signs: &[Decision]) -> usize {
-    signs.iter().skip(1).filter(|s| **s != signs[0]).count()
-}
-
 /// The exact root count by Jury's array.
 pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
-    match jury_signs(crate::int::Int::primitive(p).into_ascending()) {
-        Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
-        Err(_) => singular_count(p, "jury", count_exact, count_eps),
-    }
+    let signs = jury_signs(crate::int::Int::primitive(p).into_ascending());
+    exact_count(p, signs, "jury", count_exact, count_eps)
 }
 
 fn count_eps(asc: Vec<Eps>) -> Result<Option<usize>, StabilityError> {
-    match jury_signs(asc) {
-        Ok(s) => Ok(Some(outside_from_signs(&s))),
-        Err((_, Decision::WithinRounding)) => Ok(None),
-        Err((j, _)) => Err(StabilityError::Unresolved {
-            test: "jury",
-            what: format!("the first entry of level {j} vanishes identically under z -> (1 ± ε)z"),
-        }),
-    }
-}
-
-fn float_verdict<W: WorkCoeff>(asc: Vec<W>) -> Result<Verdict, StabilityError> {
-    match jury_signs(asc.clone()) {
-        Ok(s) => Ok(Verdict::from_count(
-            Count { outside: outside_from_signs(&s), on_boundary: 0 },
-            false,
-        )),
-        Err((j, Decision::WithinRounding)) => Ok(Verdict::TooCloseToCall {
-            test: "jury",
-            criterion: if j == 1 {
-                "|a_0| < |a_n|".to_string()
-            } else {
-                format!("|{x}_0| > |{x}_last|", x = letter(j - 1))
-            },
-        }),
-        Err(_) => {
-            // An exactly zero first entry: the floats are exact binary
-            // rationals, so decide them exactly.
-            let c: Option<Vec<Q>> = asc.iter().map(|w| w.value().and_then(Q::from_float)).collect();
-            let p = Poly::from_ascending(c.ok_or(StabilityError::NotFinite { power: 0 })?);
-            exact_verdict(&p, count_exact)
-        }
-    }
+    eps_count(jury_signs(asc), "jury", |j| {
+        format!("the first entry of level {j} vanishes identically under z -> (1 ± ε)z")
+    })
 }
 
 impl<C: StabCoeff> JuryTable<C> {

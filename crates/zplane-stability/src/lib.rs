@@ -59,6 +59,7 @@ mod jury;
 mod quick;
 mod raible;
 mod routh;
+mod schur_cohn;
 mod study;
 mod symbolic;
 mod symjury;

@@ -29,13 +29,12 @@ use std::sync::OnceLock;
 
 use zplane_poly::{Coeff, Poly, Q};
 
-use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
+use crate::coeff::{Decision, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
 use crate::error::StabilityError;
+use crate::schur_cohn::{Signs, eps_count, exact_count, make_leading_positive, table_verdict};
 use crate::table::{Cell, Row, Table};
-use crate::verdict::{
-    Count, Criterion, Verdict, check_input, exact_verdict, show, singular_count, to_exact,
-};
+use crate::verdict::{Count, Criterion, Verdict, check_input, show};
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
 ///
@@ -98,14 +97,7 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
     let p = &p.in_z();
     let n = check_input(p)?;
     let mut desc: Vec<C::Work> = p.to_descending().iter().map(StabCoeff::to_work).collect();
-    let negated = match desc[0].decide() {
-        Decision::Negative => {
-            desc = desc.into_iter().map(|a| -a).collect();
-            true
-        }
-        Decision::DependsOnParameters => return Err(StabilityError::LeadingSignUnknown),
-        _ => false,
-    };
+    let negated = make_leading_positive(&mut desc, 0)?;
     // Exact input: the table computed once in integers, with its count.
     let fast = C::Work::as_rationals(&desc)
         .map(|d| crate::exact::raible_exact(&d, n <= TEXTBOOK_MAX_DEGREE))
@@ -116,7 +108,7 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
     let (rows, alphas, scaled, fast_outside) = match fast {
         Some(f) => f,
         None => {
-            let (rows, alphas, scaled) = generic_rows(desc);
+            let (rows, alphas, scaled) = generic_rows(&desc);
             (rows, OnceLock::from(alphas), scaled, None)
         }
     };
@@ -130,15 +122,15 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
             row[0].clone(),
         ));
     }
-    let verdict = match (C::KIND, fast_outside) {
-        // A regular table: the counting theorem, no root on the circle.
-        (Kind::Exact, Some(outside)) => {
-            Verdict::from_count(Count { outside, on_boundary: 0 }, false)
-        }
-        (Kind::Exact, None) => exact_verdict(&to_exact(p)?, count_exact)?,
-        (Kind::Float, _) => float_verdict(p)?,
-        (Kind::Symbolic, _) => crate::symbolic::symbolic_verdict(&criteria),
-    };
+    let verdict = table_verdict(
+        p,
+        fast_outside,
+        &criteria,
+        "raible",
+        count_exact,
+        || raible_signs(desc),
+        |k| format!("a_0^({k}) > 0"),
+    )?;
     Ok(RaibleTable { poly: p.clone(), negated, scaled, rows, alphas, criteria, verdict })
 }
 
@@ -146,11 +138,11 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
 /// the integer path (floats and symbolic entries, which are never too long
 /// to show: the scaled branch is a safeguard).
 #[allow(clippy::type_complexity)] // (rows, multipliers, scaled)
-fn generic_rows<W: WorkCoeff>(desc: Vec<W>) -> (Vec<Vec<W>>, Vec<W>, bool) {
-    match raible_rows(desc.clone(), false) {
+fn generic_rows<W: WorkCoeff>(desc: &[W]) -> (Vec<Vec<W>>, Vec<W>, bool) {
+    match raible_rows(desc.to_vec(), false) {
         Some((rows, alphas)) => (rows, alphas, false),
         None => {
-            let (rows, alphas) = raible_rows(desc, true).unwrap_or_default();
+            let (rows, alphas) = raible_rows(desc.to_vec(), true).unwrap_or_default();
             (rows, alphas, true)
         }
     }
@@ -184,7 +176,7 @@ fn raible_rows<W: WorkCoeff>(desc: Vec<W>, scaled: bool) -> Option<(Vec<Vec<W>>,
 
 /// Signs of `a_0^{(n)}, …, a_0^{(0)}` by the division-free scaled recursion,
 /// or the level at which a leading element is zero or undecidable.
-fn raible_signs<W: WorkCoeff>(desc: Vec<W>) -> Result<Vec<Decision>, (usize, Decision)> {
+fn raible_signs<W: WorkCoeff>(desc: Vec<W>) -> Signs {
     let mut row = desc;
     let mut signs = Vec::with_capacity(row.len());
     W::normalise_row(&mut row);
@@ -210,52 +202,20 @@ fn raible_signs<W: WorkCoeff>(desc: Vec<W>) -> Result<Vec<Decision>, (usize, Dec
     }
 }
 
-/// Roots outside from the signs: those `a_0^{(i)}` whose sign differs from `a_0^{(n)}`'s.
-fn outside_from_signs(signs: &[Decision]) -> usize {
-    signs.iter().skip(1).filter(|s| **s != signs[0]).count()
-}
-
 /// The exact root count by Raible's array.
 ///
 /// # Errors
 /// [`StabilityError::Unresolved`] if a singular array resists the limit method.
 pub(crate) fn count_exact(p: &Poly<Q>) -> Result<Count, StabilityError> {
-    let desc = crate::int::Int::primitive(p).to_descending();
-    match raible_signs(desc) {
-        Ok(s) => Ok(Count { outside: outside_from_signs(&s), on_boundary: 0 }),
-        Err(_) => singular_count(p, "raible", count_exact, count_eps),
-    }
+    let signs = raible_signs(crate::int::Int::primitive(p).to_descending());
+    exact_count(p, signs, "raible", count_exact, count_eps)
 }
 
 fn count_eps(asc: Vec<Eps>) -> Result<Option<usize>, StabilityError> {
     let desc: Vec<Eps> = asc.into_iter().rev().collect();
-    match raible_signs(desc) {
-        Ok(s) => Ok(Some(outside_from_signs(&s))),
-        Err((_, Decision::WithinRounding)) => Ok(None),
-        Err((k, _)) => Err(StabilityError::Unresolved {
-            test: "raible",
-            what: format!("a_0^({k}) vanishes identically under z -> (1 ± ε)z"),
-        }),
-    }
-}
-
-fn float_verdict<C: StabCoeff>(p: &Poly<C>) -> Result<Verdict, StabilityError> {
-    let mut desc: Vec<C::Work> = p.to_descending().iter().map(StabCoeff::to_work).collect();
-    if desc[0].decide() == Decision::Negative {
-        desc = desc.into_iter().map(|a| -a).collect();
-    }
-    match raible_signs(desc) {
-        Ok(s) => Ok(Verdict::from_count(
-            Count { outside: outside_from_signs(&s), on_boundary: 0 },
-            false,
-        )),
-        Err((k, Decision::WithinRounding)) => {
-            Ok(Verdict::TooCloseToCall { test: "raible", criterion: format!("a_0^({k}) > 0") })
-        }
-        // An exactly zero leading element: the floats are exact binary
-        // rationals, so decide them exactly.
-        Err(_) => exact_verdict(&to_exact(p)?, count_exact),
-    }
+    eps_count(raible_signs(desc), "raible", |k| {
+        format!("a_0^({k}) vanishes identically under z -> (1 ± ε)z")
+    })
 }
 
 impl<C: StabCoeff> RaibleTable<C> {
