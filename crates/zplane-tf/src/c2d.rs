@@ -43,7 +43,6 @@ mod expm;
 mod factored;
 mod methods;
 mod residue;
-mod roots;
 mod samples;
 mod ss;
 mod sym;
@@ -86,10 +85,10 @@ use std::str::FromStr;
 
 use num_complex::Complex64;
 use zplane_poly::roots::multiplicities;
-use zplane_poly::{Mobius, Poly};
+use zplane_poly::{Mobius, Poly, RootMethod};
 
 use crate::{S, SamplePeriod, Tf, Z};
-use error::{check_delay, check_period};
+use error::{check_causal, check_delay, check_float_parts, check_period};
 use methods::{FactoredS, factor_s, residue_convert, split_delay};
 
 /// A continuous-to-discrete conversion method.
@@ -141,7 +140,18 @@ pub enum C2dMethod {
 }
 
 impl C2dMethod {
-    /// The name used by the command line and in messages.
+    /// The name used by the command line and in messages; it parses back
+    /// to the method.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::c2d::C2dMethod;
+    /// use C2dMethod::*;
+    /// assert_eq!(Tustin.name(), "tustin");
+    /// for m in [Zoh, Impulse, Foh, Tustin, Matched, Forward, Backward] {
+    ///     assert_eq!(m.name().parse::<C2dMethod>(), Ok(m));
+    /// }
+    /// ```
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
@@ -163,6 +173,16 @@ impl fmt::Display for C2dMethod {
 }
 
 /// The error of parsing a method name.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::c2d::{C2dMethod, UnknownMethod};
+/// let e = "trapezoid".parse::<C2dMethod>().unwrap_err();
+/// assert_eq!(e, UnknownMethod("trapezoid".to_string()));
+/// assert!(e.to_string().contains("expected zoh, impulse, foh, tustin"));
+/// // The usual other names are accepted.
+/// assert_eq!("bilinear".parse::<C2dMethod>(), Ok(C2dMethod::Tustin));
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct UnknownMethod(pub String);
 
@@ -240,6 +260,18 @@ pub struct Zpk {
 
 impl Zpk {
     /// The factored form with these zeros, poles and gain.
+    ///
+    /// # Examples
+    /// `2(z - 0.5)/((z - 0.25)(z + 1))`; at `z = 0`, by hand,
+    /// `2(-0.5)/((-0.25)(1)) = 4`.
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let re = |x: f64| Complex64::new(x, 0.0);
+    /// let g = Zpk::new(vec![re(0.5)], vec![re(0.25), re(-1.0)], 2.0);
+    /// assert_eq!((g.zeros.len(), g.poles.len(), g.gain), (1, 2, 2.0));
+    /// assert!((g.eval(re(0.0)) - re(4.0)).norm() < 1e-15);
+    /// ```
     #[must_use]
     pub fn new(zeros: Vec<Complex64>, poles: Vec<Complex64>, gain: f64) -> Self {
         Zpk { zeros, poles, gain }
@@ -286,6 +318,21 @@ impl Zpk {
     }
 
     /// The value at a complex point, from the factors.
+    ///
+    /// # Examples
+    /// `2(z - 0.5)/((z - 0.25)(z + 1))` at `z = 1` is `1/1.5 = 2/3`, and
+    /// at `z = j` it is `2(j - 0.5)/((j - 0.25)(j + 1))`
+    /// `= (-1 + 2j)/(-1.25 + 0.75j) = 1.294117647… - 0.8235294117…j`
+    /// (by hand: `(-1 + 2j)(-1.25 - 0.75j)/2.125 = (2.75 - 1.75j)/2.125`).
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let re = |x: f64| Complex64::new(x, 0.0);
+    /// let g = Zpk::new(vec![re(0.5)], vec![re(0.25), re(-1.0)], 2.0);
+    /// assert!((g.eval(re(1.0)).re - 2.0 / 3.0).abs() < 1e-15);
+    /// let at_j = g.eval(Complex64::new(0.0, 1.0));
+    /// assert!((at_j - Complex64::new(2.75 / 2.125, -1.75 / 2.125)).norm() < 1e-15);
+    /// ```
     #[must_use]
     pub fn eval(&self, x: Complex64) -> Complex64 {
         methods::eval_factored(
@@ -297,12 +344,33 @@ impl Zpk {
     }
 
     /// The expanded numerator `gain · ∏ (x - zeros_i)` (real parts).
+    ///
+    /// # Examples
+    /// `2(z - 0.5) = 2z - 1` (every step exact in `f64`).
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let g = Zpk::new(vec![Complex64::new(0.5, 0.0)], vec![], 2.0);
+    /// assert_eq!(g.num().coeffs(), [-1.0, 2.0]);
+    /// ```
     #[must_use]
     pub fn num(&self) -> Poly<f64> {
         methods::poly_from_roots(&Self::grouped(&self.zeros)).scale(&self.gain)
     }
 
     /// The expanded monic denominator `∏ (x - poles_j)` (real parts).
+    ///
+    /// # Examples
+    /// `(z - 0.25)(z + 1) = z^2 + 0.75z - 0.25`, and the conjugate pair
+    /// `0.5 ± 0.5j` gives `z^2 - z + 0.5` (every step exact in `f64`).
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_tf::c2d::Zpk;
+    /// let re = |x: f64| Complex64::new(x, 0.0);
+    /// assert_eq!(Zpk::new(vec![], vec![re(0.25), re(-1.0)], 1.0).den().coeffs(), [-0.25, 0.75, 1.0]);
+    /// let pair = vec![Complex64::new(0.5, 0.5), Complex64::new(0.5, -0.5)];
+    /// assert_eq!(Zpk::new(vec![], pair, 1.0).den().coeffs(), [0.5, -1.0, 1.0]);
+    /// ```
     #[must_use]
     pub fn den(&self) -> Poly<f64> {
         methods::poly_from_roots(&Self::grouped(&self.poles))
@@ -373,12 +441,7 @@ pub fn c2d_parts(
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     check_period(t)?;
     check_delay(opts.delay)?;
-    if den.is_zero() {
-        return Err(C2dError::ZeroDenominator);
-    }
-    if num.coeffs().iter().chain(den.coeffs()).any(|a| !a.is_finite()) {
-        return Err(C2dError::NotFinite { what: "coefficient" });
-    }
+    check_float_parts(num, den)?;
     let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
     if opts.method == C2dMethod::Impulse {
         if let Some((d, r)) = split_direct(num, den) {
@@ -639,13 +702,7 @@ pub fn d2c_difference<C: zplane_poly::FieldCoeff>(
     t: C,
     method: C2dMethod,
 ) -> Result<(Poly<C>, Poly<C>), C2dError> {
-    if den.is_zero() {
-        return Err(C2dError::ZeroDenominator);
-    }
-    let (nd, dd) = (num.degree().unwrap_or(0), den.degree().unwrap_or(0));
-    if nd > dd && !num.is_zero() {
-        return Err(C2dError::Improper { method, num_degree: nd, den_degree: dd });
-    }
+    check_causal(num, den, method)?;
     let m = match method {
         C2dMethod::Forward => Mobius::new(t, C::one(), C::zero(), C::one()),
         C2dMethod::Backward => Mobius::new(C::zero(), C::one(), -t, C::one()),
@@ -653,6 +710,7 @@ pub fn d2c_difference<C: zplane_poly::FieldCoeff>(
             return Err(C2dError::Unsupported { method, reason: "not a difference method" });
         }
     };
+    let dd = den.degree().unwrap_or(0);
     let (sn, sd) = (num.mobius_deg(&m, dd), den.mobius_deg(&m, dd));
     let lc = sd.leading_coeff();
     Ok((sn.scale(&lc.inv()), sd.monic()))
@@ -719,7 +777,7 @@ pub fn c2d_zpk(g: &Zpk, t: f64, opts: &C2dOptions) -> Result<Zpk, C2dError> {
                     let at_zero: usize =
                         f.zeros.iter().filter(|(z, _)| z.norm() == 0.0).map(|(_, m)| m).sum();
                     let rest = chain::deflate_at_one(&num, at_zero);
-                    let mut zeros = roots::zeros_with_mult(&rest)?;
+                    let mut zeros = methods::roots_with_mult(&rest, RootMethod::Auto)?;
                     if at_zero > 0 {
                         zeros.push((Complex64::new(1.0, 0.0), at_zero));
                     }
