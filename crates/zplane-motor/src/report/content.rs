@@ -22,7 +22,9 @@ use super::error::ReportError;
 use super::format::{fmt_sig, number_format};
 use super::json::param_unit;
 use crate::exam::{Exam, Loop, Response};
-use crate::project::{C1Input, ProblemA1, ProblemA2, ProblemB1, ProblemB2, ProblemB3, ProblemC1};
+use crate::project::{
+    C1Input, ProblemA1, ProblemA2, ProblemB1, ProblemB2, ProblemB3, ProblemC1, motor_symbol,
+};
 use crate::prose::m::{
     abs, bracket, call, dot, eq, exp, frac, hat, hold_integral, n, of_k, of_w, of_z, one_minus,
     paren, plus_one, pow, pr, rel, s as sym, sub, sum, unit, x,
@@ -125,9 +127,10 @@ fn time_opts() -> PlotOptions {
 fn time_figure(
     id: &str,
     caption: Prose,
-    series: Vec<Series>,
+    curves: &[(&str, &Vec<f64>)],
     period: f64,
 ) -> Result<Figure, MotorError> {
+    let series: Vec<Series> = curves.iter().map(|(l, y)| Series::new(*l, y.to_vec())).collect();
     let svg = overlay_svg(&series, Some(period), &time_opts()).map_err(plot_error(id))?;
     Ok(Figure { id: id.to_string(), caption, svg })
 }
@@ -168,10 +171,7 @@ fn tracking_figures(
     s.figure(time_figure(
         &format!("{id}-track"),
         prose![what, ": command ", of_k("i_a*"), " and current ", of_k("i_a"), " (A)."],
-        vec![
-            Series::new("i_a*(k), command", r.input.clone()),
-            Series::new("i_a(k), current", r.output.clone()),
-        ],
+        &[("i_a*(k), command", &r.input), ("i_a(k), current", &r.output)],
         t,
     )?);
     s.figure(time_figure(
@@ -182,7 +182,7 @@ fn tracking_figures(
             eq(of_k("i_err"), sub(of_k("i_a*"), of_k("i_a"))),
             " (A)."
         ],
-        vec![Series::new("i_err(k)", r.error.clone())],
+        &[("i_err(k)", &r.error)],
         t,
     )?);
     Ok(())
@@ -368,14 +368,6 @@ fn intro(m: &DcMotor, seed_motor: bool) -> Vec<Block> {
             "); no agreement is claimed.",
         ]));
     }
-    let tex = |p: ParamName| match p {
-        ParamName::Rp => "R_p",
-        ParamName::Lp => "L_p",
-        ParamName::Kt => "K_T",
-        ParamName::Ke => "K_e",
-        ParamName::Jm => "J_m",
-        ParamName::T => "T",
-    };
     let changed = |p: ParamName| {
         if m.param(p) == DcMotor::default().param(p) {
             String::new()
@@ -387,7 +379,7 @@ fn intro(m: &DcMotor, seed_motor: bool) -> Vec<Block> {
         .iter()
         .map(|&p| {
             let mut row: Vec<Prose> = vec![
-                sym(tex(p)).into(),
+                sym(motor_symbol(p).name()).into(),
                 m.param(p).to_string().into(),
                 fmt_sig(m.get_f64(p), 10).into(),
                 param_unit(p).into(),
@@ -543,10 +535,7 @@ fn b3(s: &mut Section, b: &ProblemB3, t: f64) -> Result<(), MotorError> {
             sci(b.max_step_difference),
             " of the peak.",
         ],
-        vec![
-            Series::new("cascade of Fig. 3 and Fig. 2", b.step_cascade.clone()),
-            Series::new("exact (Fig. 4)", b.step_exact.clone()),
-        ],
+        &[("cascade of Fig. 3 and Fig. 2", &b.step_cascade), ("exact (Fig. 4)", &b.step_exact)],
         t,
     )?);
     Ok(())
@@ -718,30 +707,16 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     for (label, l) in [("PI + CFF:", &tr.pi_cff), ("deadbeat:", &tr.deadbeat)] {
         s.formula(Expr::labelled(label, eq(track(), l.analytic.clone())), NumFormat::default());
     }
-    let at = |l: &Loop| {
-        let p = &l.at_test_frequency;
-        vec![
-            fmt_sig(p.magnitude(), 6),
-            format!("{}°", fmt_sig(p.phase().to_degrees(), 4)),
-            fmt_sig(p.error_magnitude(), 6),
-            fmt_sig(steady_amplitude(&l.response.error, t, p.hz), 4),
-        ]
-    };
-    let mut rows = Vec::new();
-    for (name, l) in [("PI + CFF", &tr.pi_cff), ("deadbeat", &tr.deadbeat)] {
-        let mut r = vec![name.to_string()];
-        r.extend(at(l));
-        rows.push(r.into_iter().map(Prose::from).collect());
-    }
+    let rows = [("PI + CFF", &tr.pi_cff), ("deadbeat", &tr.deadbeat)]
+        .into_iter()
+        .map(|(name, l)| {
+            let amplitude = steady_amplitude(&l.response.error, t, l.at_test_frequency.hz);
+            tracking_row(name, l, fmt_sig(amplitude, 4))
+        })
+        .collect();
     s.text("At the command's frequency:");
     s.blocks.push(Block::Table {
-        header: vec![
-            "Control".into(),
-            abs(track()).into(),
-            "phase".into(),
-            abs(one_minus(track())).into(),
-            "simulated error amplitude (A)".into(),
-        ],
+        header: tracking_header("simulated error amplitude (A)".into()),
         rows,
     });
     s.text(
@@ -753,10 +728,7 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
     s.figure(time_figure(
         "P4-error-compare",
         prose!["Tracking error ", of_k("i_err"), " (A) of PI + CFF and of deadbeat control."],
-        vec![
-            Series::new("PI + CFF", tr.pi_cff.response.error.clone()),
-            Series::new("deadbeat", tr.deadbeat.response.error.clone()),
-        ],
+        &[("PI + CFF", &tr.pi_cff.response.error), ("deadbeat", &tr.deadbeat.response.error)],
         t,
     )?);
     s.figure(bode_figure(
@@ -771,6 +743,35 @@ fn p4(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
         Some(PI / t),
     )?);
     Ok(())
+}
+
+/// The header of a table of tracking loops at the test frequency: the
+/// control, `|T|`, its phase, `|1 - T|`, then `last`.
+fn tracking_header(last: Prose) -> Vec<Prose> {
+    vec![
+        "Control".into(),
+        abs(track()).into(),
+        "phase".into(),
+        abs(one_minus(track())).into(),
+        last,
+    ]
+}
+
+/// A row of [`tracking_header`]'s table: `name`, the tracking function's
+/// magnitude (6 digits), phase (degrees, 4 digits) and error magnitude
+/// (6 digits) at the test frequency, then `last`.
+fn tracking_row(name: &str, l: &Loop, last: String) -> Vec<Prose> {
+    let p = &l.at_test_frequency;
+    [
+        name.to_string(),
+        fmt_sig(p.magnitude(), 6),
+        format!("{}°", fmt_sig(p.phase().to_degrees(), 4)),
+        fmt_sig(p.error_magnitude(), 6),
+        last,
+    ]
+    .into_iter()
+    .map(Prose::from)
+    .collect()
 }
 
 fn w_forms(s: &mut Section, label: &str, l: &Loop) {
@@ -862,16 +863,13 @@ fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
             of_k("i_a"),
             " (A) caused by the 1 V / 100 Hz disturbance, with deadbeat and with PI control."
         ],
-        vec![
-            Series::new("deadbeat", d.deadbeat.response.output.clone()),
-            Series::new("PI", d.pi.response.output.clone()),
-        ],
+        &[("deadbeat", &d.deadbeat.response.output), ("PI", &d.pi.response.output)],
         t,
     )?);
     s.figure(time_figure(
         "P5-disturbance",
         prose!["The disturbance ", of_k("e_dis"), " (V)."],
-        vec![Series::new("e_dis(k)", d.deadbeat.response.input.clone())],
+        &[("e_dis(k)", &d.deadbeat.response.input)],
         t,
     )?);
     Ok(())
@@ -910,32 +908,15 @@ fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
         hat("R_p"),
         " deadbeat tracks better, and it also rejects the disturbance better.",
     ]);
-    let tr = |l: &Loop| {
-        let p = &l.at_test_frequency;
-        vec![
-            fmt_sig(p.magnitude(), 6),
-            format!("{}°", fmt_sig(p.phase().to_degrees(), 4)),
-            fmt_sig(p.error_magnitude(), 6),
-        ]
-    };
-    let mut rows = Vec::new();
-    for (name, a, b) in [
+    let rows = [
         ("deadbeat", &l.tracking.deadbeat, &l.disturbance.deadbeat),
         ("PI + CFF", &l.tracking.pi_cff, &l.disturbance.pi),
-    ] {
-        let mut r = vec![name.to_string()];
-        r.extend(tr(a));
-        r.push(fmt_sig(b.at_test_frequency.magnitude(), 6));
-        rows.push(r.into_iter().map(Prose::from).collect());
-    }
+    ]
+    .into_iter()
+    .map(|(name, a, b)| tracking_row(name, a, fmt_sig(b.at_test_frequency.magnitude(), 6)))
+    .collect();
     s.blocks.push(Block::Table {
-        header: vec![
-            "Control".into(),
-            abs(track()).into(),
-            "phase".into(),
-            abs(one_minus(track())).into(),
-            prose![abs(frac(sym("I_a"), sym("e_dis"))), " (A/V)"],
-        ],
+        header: tracking_header(prose![abs(frac(sym("I_a"), sym("e_dis"))), " (A/V)"]),
         rows,
     });
     let grid = w_grid(t);
@@ -977,9 +958,9 @@ fn p6(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {
             rp_hat(),
             " (the seed asks for no simulation; this one confirms the frequency-domain argument)."
         ],
-        vec![
-            Series::new("deadbeat", l.tracking.deadbeat.response.error.clone()),
-            Series::new("PI + CFF", l.tracking.pi_cff.response.error.clone()),
+        &[
+            ("deadbeat", &l.tracking.deadbeat.response.error),
+            ("PI + CFF", &l.tracking.pi_cff.response.error),
         ],
         t,
     )?);
