@@ -83,3 +83,14 @@ fn quartic_without_known_factors_is_an_error() {
     assert!(err.to_string().contains("rational functions of the parameters"), "{err}");
     assert!(err.to_string().contains("(degree 4)"), "{err}");
 }
+
+#[test]
+fn repeated_symbolic_poles_print_powers_of_k() {
+    // Table pairs (Ogata, Table 2-1): Z{k a^k} = a z/(z - a)^2 and
+    // Z{k^2 a^k} = a z (z + a)/(z - a)^3.
+    let y = inverse_z_sym(&tf("a z/(z - a)^2", &["a"])).unwrap();
+    assert_eq!(y.to_string(), "y(k) = k a^k");
+    let y = inverse_z_sym(&tf("a z (z + a)/(z - a)^3", &["a"])).unwrap();
+    assert_eq!(y.to_string(), "y(k) = k^2 a^k");
+    assert_eq!(y.latex(), "y(k) = k^{2} a^{k}");
+}

@@ -390,6 +390,27 @@ fn pow_k(base: &str, paren: bool, latex: bool) -> String {
     if latex { format!("{b}^{{k}}") } else { format!("{b}^k") }
 }
 
+/// The signed monomials `c_i var^i` of `Σ_i coeffs[i] var^i` for
+/// [`join_signed`], highest power first, zero coefficients left out;
+/// `coeff(i, a)` gives the sign and the printed magnitude of `coeffs[i] = a`
+/// (empty where a unit coefficient is left out before the power).
+pub(super) fn monomials<T>(
+    coeffs: &[T],
+    is_zero: impl Fn(&T) -> bool,
+    var: &str,
+    latex: bool,
+    mut coeff: impl FnMut(usize, &T) -> (bool, String),
+) -> Vec<(bool, String)> {
+    let mut out = Vec::new();
+    for (i, a) in coeffs.iter().enumerate().rev() {
+        if !is_zero(a) {
+            let (neg, c) = coeff(i, a);
+            out.push((neg, format!("{c}{}", var_power(var, i, latex))));
+        }
+    }
+    out
+}
+
 /// Signed parts of one term for [`join_signed`].
 fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
     match t {
@@ -401,22 +422,15 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
             vec![(coeff.is_negative(), format!("{c}{d}({arg})"))]
         }
         InvzTerm::Geometric { pole, coeffs } => {
-            let monomials: Vec<(bool, String)> = coeffs
-                .iter()
-                .enumerate()
-                .rev()
-                .filter(|(_, a)| !a.is_zero())
-                .map(|(i, a)| {
-                    let m = a.abs();
-                    let kp = var_power("k", i, latex);
-                    let c = if i > 0 && m.prints_as_one(digits) {
-                        String::new()
-                    } else {
-                        m.text(digits, latex)
-                    };
-                    (a.is_negative(), format!("{c}{kp}"))
-                })
-                .collect();
+            let monomials = monomials(coeffs, Num::is_zero, "k", latex, |i, a| {
+                let m = a.abs();
+                let c = if i > 0 && m.prints_as_one(digits) {
+                    String::new()
+                } else {
+                    m.text(digits, latex)
+                };
+                (a.is_negative(), c)
+            });
             if monomials.is_empty() {
                 return Vec::new();
             }

@@ -20,7 +20,7 @@ use std::fmt;
 use zplane_poly::{Coeff, Poly, Q};
 use zplane_sym::{AtomFn, MPoly, RatFn, Symbol};
 
-use super::invz::{binomial_poly, var_power};
+use super::invz::{binomial_poly, monomials};
 use super::num::join_signed;
 use crate::domain::Z;
 use crate::error::TfError;
@@ -681,29 +681,22 @@ fn geometric_parts(
     time: Option<&Q>,
 ) -> Vec<(bool, String)> {
     let var = if time.is_some() { "t" } else { "k" };
-    let monomials: Vec<(bool, String)> = coeffs
-        .iter()
-        .enumerate()
-        .rev()
-        .filter(|(_, a)| !a.is_zero())
-        .map(|(i, a)| {
-            // k^i = t^i / T^i.
-            let a = match time {
-                Some(p) => a.clone() * RatFn::constant(p.recip().pow(i as i32)),
-                None => a.clone(),
-            };
-            let (neg, c) = signed(&a, latex);
-            let kp = var_power(var, i, latex);
-            let c = if i > 0 && c == "1" { String::new() } else { c };
-            // `T / exp(-T a)^2 k` would read as a power 2k.
-            let c = if i > 0 && !latex && (c.contains('/') || c.contains('^')) {
-                if wrapped(&c) { format!("{c} ") } else { format!("({c}) ") }
-            } else {
-                c
-            };
-            (neg, format!("{c}{kp}"))
-        })
-        .collect();
+    let monomials = monomials(coeffs, RatFn::is_zero, var, latex, |i, a| {
+        // k^i = t^i / T^i.
+        let a = match time {
+            Some(p) => a.clone() * RatFn::constant(p.recip().pow(i as i32)),
+            None => a.clone(),
+        };
+        let (neg, c) = signed(&a, latex);
+        let c = if i > 0 && c == "1" { String::new() } else { c };
+        // `T / exp(-T a)^2 k` would read as a power 2k.
+        let c = if i > 0 && !latex && (c.contains('/') || c.contains('^')) {
+            if wrapped(&c) { format!("{c} ") } else { format!("({c}) ") }
+        } else {
+            c
+        };
+        (neg, c)
+    });
     if monomials.is_empty() {
         return Vec::new();
     }
