@@ -775,7 +775,7 @@ fn tracking_row(name: &str, l: &Loop, last: String) -> Vec<Prose> {
 }
 
 fn w_forms(s: &mut Section, label: &str, l: &Loop) {
-    s.formula(Expr::labelled(&format!("{label}:"), l.w.form.clone()), NumFormat::default());
+    s.formula(Expr::labelled(&format!("{label}:"), l.w.form.expr.clone()), l.w.form.format);
 }
 
 fn p5(s: &mut Section, e: &Exam, t: f64) -> Result<(), MotorError> {

@@ -27,8 +27,7 @@ use zplane_poly::{Mobius, Poly};
 
 use super::error::{check_causal, check_float_parts, check_period};
 use super::exact::exact_discrete_poles;
-use super::methods::{DelaySplit, poly_from_roots, residue_convert};
-use super::roots::clustered_roots;
+use super::methods::{DelaySplit, clustered_roots, poly_from_roots, residue_convert};
 use super::{C2dError, C2dMethod, C2dOptions, tustin_scale};
 use zplane_poly::Q;
 use zplane_poly::coeff::q_to_f64;
@@ -41,7 +40,7 @@ fn inverse_tustin(
 ) -> Result<(Poly<f64>, Poly<f64>), C2dError> {
     let m = Mobius::new(1.0, c, -1.0, c);
     let n = den.degree().unwrap_or(0).max(num.degree().unwrap_or(0));
-    let (sn, sd) = (num.mobius_deg(&m, n), den.mobius_deg(&m, n));
+    let (sn, sd) = Poly::mobius_ratio(num, den, &m);
     // A pole at z = -1 maps to s = ∞: the s-denominator loses degree.
     let lost = n - sd.degree().unwrap_or(0);
     if lost > 0 {
