@@ -462,7 +462,11 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
             if monomials.len() == 1 {
                 let (neg, m) = &monomials[0];
                 if m == "1" {
-                    return vec![(*neg, pow_k(&ptxt, neg_pole, latex))];
+                    // A fraction is parenthesised: (2/3)^k, not 2/3^k (2/(3^k)).
+                    let fraction = pole.as_exact().is_some_and(|q| {
+                        !q.is_integer() && zplane_poly::coeff::q_to_decimal(q).is_none()
+                    });
+                    return vec![(*neg, pow_k(&ptxt, neg_pole || fraction, latex))];
                 }
                 return vec![(*neg, format!("{m}{}", pow_k(&ptxt, true, latex)))];
             }
@@ -744,6 +748,17 @@ pub fn ramp_transform<C: FieldCoeff>(g: &Tf<Z, C>, t: C) -> Result<Tf<Z, C>, TfE
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_fractional_pole_is_parenthesised() {
+        // z/(z - p) <-> p^k (table pair): (2/3)^k, never 2/3^k = 2/(3^k).
+        let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 2/3)", Z::new(1.0)).unwrap()).unwrap();
+        assert_eq!(y.to_string(), "y(k) = (2/3)^k");
+        assert_eq!(y.latex().to_string(), "y(k) = (\\frac{2}{3})^{k}");
+        // A decimal pole reads as it is.
+        let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.9)", Z::new(1.0)).unwrap()).unwrap();
+        assert_eq!(y.to_string(), "y(k) = 0.9^k");
+    }
 
     fn q(s: &str) -> Tf<Z, Q> {
         Tf::parse(s, Z::new(1.0)).unwrap()
