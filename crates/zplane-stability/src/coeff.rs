@@ -498,8 +498,16 @@ impl WorkCoeff for F64e {
         format!("{}", self.v)
     }
 
+    /// The value as a polynomial constant prints in LaTeX
+    /// (`Poly::constant(v).latex()`: the one number formatter, shortest
+    /// round-trip digits, `0` for either zero), rendered from the number's
+    /// tree alone: the criteria of every float table carry it, and the
+    /// polynomial's tree around one number tripled the cost.
     fn latex(&self) -> String {
-        format!("{}", zplane_poly::Poly::constant(self.v).latex())
+        if self.v == 0.0 {
+            return "0".to_string();
+        }
+        zplane_poly::expr::Expr::real(self.v).latex(&zplane_poly::expr::NumFormat::default())
     }
 }
 
@@ -527,6 +535,43 @@ mod tests {
             vec![Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), <Q as Zero>::zero()];
         Q::normalise_row(&mut row);
         assert_eq!(row.iter().map(|x| x.to_string()).collect::<Vec<_>>(), ["1", "-2", "0"]);
+    }
+
+    #[test]
+    fn float_latex_is_the_polynomial_constants() {
+        // By hand: 0.5 and -2.4 print as written, both zeros as 0.
+        assert_eq!(F64e::exact(0.5).latex(), "0.5");
+        assert_eq!(F64e::exact(-2.4).latex(), "-2.4");
+        assert_eq!(F64e::exact(-0.0).latex(), "0");
+        // The number's own tree prints what the constant polynomial's tree
+        // printed before (integers, signs, the scientific ranges of the
+        // formatter, subnormals, the extremes).
+        let values = [
+            0.0,
+            1.0,
+            -1.0,
+            3.0,
+            -7.25,
+            0.1,
+            1.0 / 3.0,
+            -2.0f64.sqrt(),
+            1e-4,
+            9.99e-5,
+            -7.3e-5,
+            1e15,
+            1e16,
+            -1.5e16,
+            1e20,
+            6.02e23,
+            5e-324,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            -f64::MAX,
+        ];
+        for v in values {
+            let via_poly = zplane_poly::Poly::constant(v).latex().to_string();
+            assert_eq!(F64e::exact(v).latex(), via_poly, "{v:e}");
+        }
     }
 
     #[test]

@@ -354,7 +354,14 @@ pub(crate) fn check_input<C: crate::StabCoeff>(p: &Poly<C>) -> Result<usize, Sta
     };
     if C::KIND == crate::Kind::Float {
         for (k, a) in p.coeffs().iter().enumerate() {
-            if a.to_exact().is_none() {
+            // A float is exact (a binary rational) unless it is infinite or
+            // NaN; the rational itself is not needed here (building it
+            // reduces by a big-integer gcd, half of a degree-10 float table).
+            let finite = match a.as_f64() {
+                Some(v) => v.is_finite(),
+                None => a.to_exact().is_some(),
+            };
+            if !finite {
                 return Err(StabilityError::NotFinite { power: k });
             }
         }
@@ -488,4 +495,26 @@ pub(crate) fn abs_gt<W: Coeff>(x: &W, y: &W) -> W {
         }
     }
     x.clone() * x.clone() - y.clone() * y.clone()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A NaN or infinite float coefficient is an error naming its power, in
+    /// every test; a finite one (however large or small) is not.
+    #[test]
+    fn non_finite_float_coefficients_are_errors() {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            // z^2 + bad z + 0.25: the coefficient of z^1.
+            let p = Poly::from_descending([1.0, bad, 0.25]);
+            let want: Result<(), _> = Err(StabilityError::NotFinite { power: 1 });
+            assert_eq!(check_input(&p).map(|_| ()), want);
+            assert_eq!(crate::jury(&p).map(|_| ()), want);
+            assert_eq!(crate::raible(&p).map(|_| ()), want);
+            assert_eq!(crate::routh_z(&p).map(|_| ()), want);
+        }
+        let p = Poly::from_descending([1.0, f64::MAX, 5e-324]);
+        assert_eq!(check_input(&p), Ok(2));
+    }
 }
