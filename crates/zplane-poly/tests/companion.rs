@@ -144,3 +144,20 @@ fn complex_pair_is_conjugate_exactly() {
     assert_eq!(r[0], r[1].conj());
     assert!((r[0].re + 1.0).abs() < 1e-15 && (r[0].im.abs() - 2.0).abs() < 1e-15);
 }
+
+#[test]
+fn quadratics_with_real_roots_far_apart_and_near() {
+    // s^2 - 3s + 2 = (s - 1)(s - 2): roots 1 and 2 exactly.
+    let mut r = Poly::from_descending([1.0, -3.0, 2.0]).companion_roots().unwrap();
+    r.sort_by(|a, b| a.re.total_cmp(&b.re));
+    assert_eq!(r, [Complex64::new(1.0, 0.0), Complex64::new(2.0, 0.0)]);
+    // s^2 + 1e10 s + 1: roots r1 r2 = 1, r1 + r2 = -1e10, so
+    // r2 = -1e10 + 1e-10 + O(1e-30) and r1 = 1/r2 = -1e-10 (1 + 1e-20 + ...):
+    // to double precision -1e10 and -1e-10. The textbook formula
+    // (-b + √(b² - 4c))/2 would lose every digit of the small root.
+    let mut r = Poly::from_descending([1.0, 1e10, 1.0]).companion_roots().unwrap();
+    r.sort_by(|a, b| a.re.total_cmp(&b.re));
+    assert!(r.iter().all(|x| x.im == 0.0), "{r:?}");
+    assert!((r[0].re + 1e10).abs() <= 1e10 * f64::EPSILON, "{r:?}");
+    assert!((r[1].re + 1e-10).abs() <= 1e-10 * f64::EPSILON, "{r:?}");
+}

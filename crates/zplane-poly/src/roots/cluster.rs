@@ -58,6 +58,9 @@ pub const CLUSTER_TOL: Tol = Tol { abs: 0.0, rel: 2e-2 };
 /// ```
 #[must_use]
 pub fn has_cluster_candidates(z: &[Complex64], tol: Tol) -> bool {
+    if z.len() < 2 {
+        return false;
+    }
     let size: Vec<f64> = z.iter().map(|&x| abs_fast(x)).collect();
     for i in 0..z.len() {
         for j in i + 1..z.len() {

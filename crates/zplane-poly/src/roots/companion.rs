@@ -5,10 +5,12 @@
 //! scaled) and the public [`Poly::companion_roots`] (scaling, eigenvalues,
 //! residual-checked Newton steps, exact conjugate pairs).
 
+use std::borrow::Cow;
+
 use super::C64;
 use super::polish::newton_polish;
 use crate::error::PolyError;
-use crate::poly::Poly;
+use crate::poly::{Poly, Var};
 
 /// Parlett–Reinsch balancing (radix 2, no permutation) of a dense matrix
 /// stored row-major, in place: `D^-1 A D` with `D` diagonal powers of two,
@@ -106,7 +108,8 @@ impl Poly<f64> {
     /// in `u` has roots of modulus near 1 (its end coefficients have modulus
     /// 1); its companion matrix is balanced (Parlett–Reinsch, radix 2,
     /// which leaves the eigenvalues exactly unchanged) and its eigenvalues
-    /// come from faer's dense real Schur decomposition. Each eigenvalue,
+    /// come from faer's dense real Schur decomposition (for degree 2 from the
+    /// closed form of the quadratic, the same eigenvalues). Each eigenvalue,
     /// times `σ`, then takes up to eight Newton steps on the original
     /// polynomial, each kept only if it lowers `|p(x)|` evaluated by
     /// compensated Horner ([`eval_compensated`](super::eval_compensated),
@@ -153,7 +156,8 @@ impl Poly<f64> {
     /// assert!((r[1].re + 1.0).abs() < 1e-15 && (r[1].im.abs() - 2.0).abs() < 1e-15);
     /// ```
     pub fn companion_roots(&self) -> Result<Vec<C64>, PolyError> {
-        let p = self.in_z();
+        // In z^-1: the roots in z of the reversed polynomial (a copy only then).
+        let p = if self.var() == Var::ZInv { Cow::Owned(self.in_z()) } else { Cow::Borrowed(self) };
         let c = p.coeffs();
         if c.iter().any(|a| !a.is_finite()) {
             return Err(PolyError::NotFinite);
@@ -170,7 +174,7 @@ impl Poly<f64> {
 
 /// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) by
 /// the method of [`Poly::companion_roots`].
-fn nonzero_companion_roots(c: &[f64]) -> Result<Vec<C64>, PolyError> {
+pub(super) fn nonzero_companion_roots(c: &[f64]) -> Result<Vec<C64>, PolyError> {
     let n = c.len() - 1;
     if n == 0 {
         return Ok(Vec::new());
@@ -185,13 +189,45 @@ fn nonzero_companion_roots(c: &[f64]) -> Result<Vec<C64>, PolyError> {
     let mut b: Vec<C64> =
         (0..n).map(|k| C64::new(c[k] / lead * sigma.powi(k as i32 - n as i32), 0.0)).collect();
     b.push(C64::new(1.0, 0.0));
-    let mut roots = companion_eigenvalues(&b, true)?;
+    let mut roots = match quadratic_eigenvalues(&b) {
+        Some(r) => r.to_vec(),
+        None => companion_eigenvalues(&b, true)?,
+    };
     let a: Vec<C64> = c.iter().map(|&x| C64::new(x, 0.0)).collect();
     for r in &mut roots {
         *r = polish(&a, *r * sigma);
     }
     pair_conjugates(&mut roots);
     Ok(roots)
+}
+
+/// The eigenvalues of the 2 × 2 companion matrix of the monic real
+/// `u^2 + b_1 u + b_0` (`b` ascending, length 3) in closed form, where the
+/// discriminant is finite; `None` otherwise (and for other degrees). Real
+/// roots as `q = -(b_1 + sign(b_1) √d)/2`, `q` and `b_0/q` (no cancellation
+/// between `b_1` and `√d`), complex ones as `-b_1/2 ± j √(-d)/2`, exact
+/// conjugates. These are the roots of the same polynomial as the dense
+/// eigenvalue solve, at a fraction of its cost, and the same Newton steps
+/// follow.
+fn quadratic_eigenvalues(b: &[C64]) -> Option<[C64; 2]> {
+    if b.len() != 3 {
+        return None;
+    }
+    let (b0, b1) = (b[0].re, b[1].re);
+    let d = b1 * b1 - 4.0 * b0;
+    if !d.is_finite() {
+        return None;
+    }
+    if d >= 0.0 {
+        let q = -0.5 * (b1 + d.sqrt().copysign(b1));
+        if q == 0.0 {
+            return None;
+        }
+        Some([C64::new(q, 0.0), C64::new(b0 / q, 0.0)])
+    } else {
+        let (re, im) = (-0.5 * b1, 0.5 * (-d).sqrt());
+        Some([C64::new(re, im), C64::new(re, -im)])
+    }
 }
 
 /// Up to [`POLISH_STEPS`] Newton corrections of `z` as a root of `Σ a_k x^k`,

@@ -3,11 +3,13 @@
 //! rational arithmetic), where the clustering rule flags candidates.
 
 use super::cluster::has_cluster_candidates;
-use super::companion::pair_conjugates;
+use std::borrow::Cow;
+
+use super::companion::{nonzero_companion_roots, pair_conjugates};
 use super::{C64, CLUSTER_TOL, Root, RootMethod, RootOptions};
 use crate::coeff::{Q, Tol, f64_to_q, q_to_f64};
 use crate::error::PolyError;
-use crate::poly::Poly;
+use crate::poly::{Poly, Var};
 
 impl Poly<f64> {
     /// The roots with multiplicities that the coefficients, read as the
@@ -56,22 +58,25 @@ impl Poly<f64> {
     /// assert!(m.iter().any(|&(x, k)| k == 1 && (x + 2.0).abs() < 1e-15));
     /// ```
     pub fn roots_exact_multiplicity(&self, method: RootMethod) -> Result<Vec<Root>, PolyError> {
-        let p = self.in_z();
-        if p.coeffs().iter().any(|a| !a.is_finite()) {
+        // In z^-1: the roots in z of the reversed polynomial (a copy only then).
+        let p = if self.var() == Var::ZInv { Cow::Owned(self.in_z()) } else { Cow::Borrowed(self) };
+        let c = p.coeffs();
+        if c.iter().any(|a| !a.is_finite()) {
             return Err(PolyError::NotFinite);
         }
         if p.is_zero() {
             return Err(PolyError::ConstantPolynomial);
         }
-        let (v, rest) = p.strip_zero_roots();
-        let mut out = Vec::new();
+        let v = c.iter().take_while(|&&a| a == 0.0).count();
+        let rest = &c[v..];
+        let mut out = Vec::with_capacity(rest.len());
         if v > 0 {
             out.push(Root { value: C64::new(0.0, 0.0), multiplicity: v });
         }
-        if rest.degree().unwrap_or(0) == 0 {
+        if rest.len() <= 1 {
             return Ok(out);
         }
-        let simple = simple_roots(&rest, method)?;
+        let simple = simple_roots(rest, method)?;
         let all_simple = |out: &mut Vec<Root>, simple: Vec<C64>| {
             out.extend(simple.into_iter().map(|value| Root { value, multiplicity: 1 }));
         };
@@ -81,7 +86,6 @@ impl Poly<f64> {
         }
         // Close roots: exact arithmetic decides whether they are repeated.
         let exact: Vec<Q> = rest
-            .coeffs()
             .iter()
             .map(|&a| f64_to_q(a).ok_or(PolyError::NotFinite))
             .collect::<Result<_, _>>()?;
@@ -91,7 +95,7 @@ impl Poly<f64> {
             return Ok(out);
         }
         for (f, m) in sf {
-            for value in simple_roots(&f.map(q_to_f64), method)? {
+            for value in simple_roots(f.map(q_to_f64).coeffs(), method)? {
                 out.push(Root { value, multiplicity: m });
             }
         }
@@ -99,21 +103,20 @@ impl Poly<f64> {
     }
 }
 
-/// The roots of `p` (constant term non-zero) as simple roots by `method`,
-/// exactly conjugate-symmetric.
-fn simple_roots(p: &Poly<f64>, method: RootMethod) -> Result<Vec<C64>, PolyError> {
-    let c = p.coeffs();
+/// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) as
+/// simple roots by `method`, exactly conjugate-symmetric.
+fn simple_roots(c: &[f64], method: RootMethod) -> Result<Vec<C64>, PolyError> {
     match c.len() {
         0 | 1 => return Ok(Vec::new()),
         2 => return Ok(vec![C64::new(-c[0] / c[1], 0.0)]),
         _ => {}
     }
     if method == RootMethod::Companion {
-        return p.companion_roots();
+        return nonzero_companion_roots(c);
     }
     let opts = RootOptions { method, cluster: Tol::exact(), ..RootOptions::default() };
     let mut roots: Vec<C64> = Vec::with_capacity(c.len() - 1);
-    for r in p.roots_with(&opts)? {
+    for r in Poly::from_ascending(c.to_vec()).roots_with(&opts)? {
         roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
     }
     pair_conjugates(&mut roots);

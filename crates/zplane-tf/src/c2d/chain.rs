@@ -156,7 +156,18 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
         s += 1;
         scale *= 0.5;
     }
-    let (yr, yi): (Vec<f64>, Vec<f64>) = x.iter().map(|c| (c.re * scale, c.im * scale)).unzip();
+    // Scratch in one allocation: the scaled nodes (real, imaginary), the
+    // subdiagonal powers and the even and odd sums (see below).
+    let mut work = vec![0.0f64; 7 * n];
+    let (y, rest) = work.split_at_mut(2 * n);
+    let (yr, yi) = y.split_at_mut(n);
+    for ((r, i), c) in yr.iter_mut().zip(yi.iter_mut()).zip(x) {
+        (*r, *i) = (c.re * scale, c.im * scale);
+    }
+    let (sub, rest) = rest.split_at_mut(n);
+    let (acc_r, rest) = rest.split_at_mut(n);
+    let (acc_i, rest) = rest.split_at_mut(n);
+    let (alt_r, alt_i) = rest.split_at_mut(n);
     let r = rho * scale;
     // The term h_r / (k + r)! is at most ρ^r / r! times the leading 1 / k!
     // (ρ the largest scaled modulus): stop where that is below ε / 4.
@@ -166,23 +177,21 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
         bound *= r / terms as f64;
         terms += 1;
     }
-    // 1 / m! for m up to n + terms.
-    let mut inv_fact = vec![1.0f64; n + terms + 1];
-    for m in 1..inv_fact.len() {
-        inv_fact[m] = inv_fact[m - 1] / m as f64;
+    // 1 / m! for m up to n + terms, in reverse: rev_fact[len - 1 - m] = 1/m!.
+    let mut rev_fact = vec![1.0f64; n + terms + 1];
+    let top = rev_fact.len() - 1;
+    for m in 1..=top {
+        rev_fact[top - m] = rev_fact[top - m + 1] / m as f64;
     }
-    let rev_fact: Vec<f64> = inv_fact.iter().rev().copied().collect();
     // hr[r * n + j], hi[r * n + j]: h_r(y_j, …, y_i) for the current row i
     // (h_r(y_j, …, y_i) = h_r(y_j, …, y_{i-1}) + y_i h_{r-1}(y_j, …, y_i)).
-    let mut hr = vec![0.0f64; terms * n];
-    let mut hi = vec![0.0f64; terms * n];
+    let mut h = vec![0.0f64; 2 * terms * n];
+    let (hr, hi) = h.split_at_mut(terms * n);
     let (mut fwd, mut bwd) = (Lower::zeros(n), Lower::zeros(n));
-    let mut sub = vec![1.0f64; n];
+    sub[0] = 1.0;
     for k in 1..n {
         sub[k] = sub[k - 1] * scale;
     }
-    let (mut acc_r, mut acc_i) = (vec![0.0f64; n], vec![0.0f64; n]);
-    let (mut alt_r, mut alt_i) = (vec![0.0f64; n], vec![0.0f64; n]);
     for i in 0..n {
         let (ur, ui) = (yr[i], yi[i]);
         hr[i] = 1.0;
@@ -205,8 +214,11 @@ fn exp_bidiagonal_pair(x: &[Complex64]) -> Option<(Lower, Lower)> {
         for q in 0..terms {
             // Even and odd q apart: the sums at x and at -x are their sum
             // and difference.
-            let (acc_r, acc_i) =
-                if q % 2 == 0 { (&mut acc_r, &mut acc_i) } else { (&mut alt_r, &mut alt_i) };
+            let (acc_r, acc_i) = if q % 2 == 0 {
+                (&mut acc_r[..], &mut acc_i[..])
+            } else {
+                (&mut alt_r[..], &mut alt_i[..])
+            };
             let (row_r, row_i) = (&hr[q * n..q * n + i + 1], &hi[q * n..q * n + i + 1]);
             // inv_fact[i - j + q] for j = 0..=i, forwards in the reversed table.
             let start = rev_fact.len() - 1 - i - q;
