@@ -12,6 +12,7 @@ use std::cmp::Ordering;
 
 use num_traits::{One, Signed, Zero};
 use zplane_poly::Q;
+use zplane_poly::expr::Expr;
 use zplane_sym::{MPoly, Symbol};
 
 /// How a symbol prints.
@@ -229,11 +230,6 @@ pub(crate) fn sum_text(
     s
 }
 
-/// Whether a printed sum needs parentheses as a numerator or denominator.
-fn is_compound(terms: &[Term]) -> bool {
-    terms.len() > 1
-}
-
 /// Shifts powers of z (symbols flagged `is_z`) by `-shift` in every term.
 fn shift_z(terms: &mut [Term], infos: &[(Symbol, Factor)], shift: i32) {
     for t in terms.iter_mut() {
@@ -303,22 +299,50 @@ impl Ratio {
         self.den.len() == 1 && self.den[0].factors.is_empty() && self.den[0].coeff.is_one()
     }
 
-    /// The ratio as text (`G(z)R(z)/(1 + GH(z))`) or LaTeX (`\frac{..}{..}`).
-    pub(crate) fn render(&self, level: Level, latex: bool) -> String {
-        let n = sum_text(&self.num, &self.infos, level, latex);
+    /// The ratio as a presentation tree at `level` (`G(z)R(z)/(1 + GH(z))`,
+    /// `\frac{..}{..}` in LaTeX): sums of terms, each its exact coefficient
+    /// times its factors, over the denominator unless that is 1.
+    pub(crate) fn to_expr(&self, level: Level) -> Expr {
+        let n = sum_expr(&self.num, &self.infos, level);
         if self.den_is_one() {
             return n;
         }
-        let d = sum_text(&self.den, &self.infos, level, latex);
-        if latex {
-            return format!("\\frac{{{n}}}{{{d}}}");
-        }
-        let wrap_n = if is_compound(&self.num) { format!("({n})") } else { n };
-        let single_factor =
-            self.den.len() == 1 && self.den[0].factors.len() <= 1 && self.den[0].coeff.is_one();
-        let wrap_d = if single_factor { d } else { format!("({d})") };
-        format!("{wrap_n}/{wrap_d}")
+        Expr::frac(n, sum_expr(&self.den, &self.infos, level))
     }
+}
+
+/// A name as a leaf of the tree: the diagram's own spellings in text and
+/// LaTeX (`G1`, `G_{1}`; an atom `GH`, `\left[\frac{G}{1 + H}\right]`), atomic.
+pub(crate) fn name_expr(text: &str, latex: &str) -> Expr {
+    Expr::Verbatim { text: text.to_string(), latex: latex.to_string(), atomic: true }
+}
+
+/// A factor to a power: `z^-1`, `G(z)`, `GH(z)^2`.
+fn factor_expr(f: &Factor, e: i32, level: Level) -> Expr {
+    if f.is_z {
+        return Expr::pow(Expr::symbol("z"), i64::from(e));
+    }
+    let name = name_expr(&f.text, &f.latex);
+    let base = match level {
+        Level::Atom => name,
+        Level::S => Expr::apply_expr(name, vec![Expr::symbol("s")]),
+        Level::Z => Expr::apply_expr(name, vec![Expr::symbol("z")]),
+    };
+    Expr::pow(base, i64::from(e))
+}
+
+/// A sum of terms, `1 + GH(z)`; `0` when empty.
+fn sum_expr(terms: &[Term], infos: &[(Symbol, Factor)], level: Level) -> Expr {
+    Expr::sum(
+        terms
+            .iter()
+            .map(|t| {
+                let mut f = vec![Expr::exact(t.coeff.clone())];
+                f.extend(t.factors.iter().map(|&(i, e)| factor_expr(&infos[i].1, e, level)));
+                Expr::product(f)
+            })
+            .collect(),
+    )
 }
 
 #[cfg(test)]

@@ -26,13 +26,14 @@ use std::sync::Arc;
 
 use num_traits::One;
 use zplane_poly::Q;
+use zplane_poly::expr::{Expr, NumFormat};
 use zplane_sym::{MPoly, Monomial, RatFn, Symbol};
 
 use crate::atom::{Atom, SSym, Tables, ZSym, den_normaliser};
 use crate::error::DiagramError;
 use crate::linsys::{LinEq, solve};
 use crate::model::{Diagram, NodeId, NodeKind, SignalKind};
-use crate::names::{Level, Ratio, Table, latex_name, natural_key};
+use crate::names::{Level, Ratio, Table, latex_name, name_expr, natural_key};
 
 /// What one reduction knows: the diagram, its atoms and symbol tables.
 #[derive(Debug)]
@@ -67,11 +68,58 @@ impl Context {
 pub struct Expression {
     ctx: Arc<Context>,
     value: RatFn,
-    lhs: String,
-    lhs_latex: String,
+    lhs: Expr,
+    lhs_text: String,
+}
+
+/// `name(z)`, a signal's transform, its name spelled the diagram's way.
+fn signal_of_z(name: &str) -> Expr {
+    Expr::apply_expr(name_expr(name, &latex_name(name)), vec![Expr::symbol("z")])
 }
 
 impl Expression {
+    fn new(ctx: Arc<Context>, value: RatFn, lhs: Expr) -> Self {
+        let lhs_text = lhs.text(&NumFormat::default());
+        Expression { ctx, value, lhs, lhs_text }
+    }
+
+    /// The equation `lhs = rhs` as a presentation tree, which its text,
+    /// LaTeX and MathML render from: names are leaves in the diagram's
+    /// spellings, coefficients exact, powers of `z` in the textbook's
+    /// `z^-1` form.
+    ///
+    /// # Examples
+    /// Example 4.3.7 of the textbook:
+    /// ```
+    /// use zplane_poly::expr::NumFormat;
+    /// let text = "input R\nsum E +R -H\nsampler E* E\nblock G1 E*\nsampler Y* G1\nblock H Y*\noutput Y G1";
+    /// let d: zplane_diagram::Diagram = text.parse()?;
+    /// let e = d.reduce()?.pulse_tf()?.to_expr();
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "Y(z)/R(z) = G1(z)/(1 + G1(z)H(z))");
+    /// assert_eq!(e.latex(&f), "\\frac{Y(z)}{R(z)} = \\frac{G_{1}(z)}{1 + G_{1}(z)H(z)}");
+    /// assert!(e.mathml(&f).starts_with("<mrow><mfrac>"));
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        Expr::equation(self.lhs.clone(), self.rhs_expr())
+    }
+
+    /// The right-hand side as a presentation tree (see [`Expression::to_expr`]).
+    ///
+    /// # Examples
+    /// ```
+    /// # let d: zplane_diagram::Diagram = "input R\nsampler R* R\nblock G R*\noutput Y G".parse()?;
+    /// let rhs = d.reduce()?.expression().rhs_expr();
+    /// assert_eq!(rhs.text(&Default::default()), "G(z)R(z)");
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
+    #[must_use]
+    pub fn rhs_expr(&self) -> Expr {
+        self.ctx.ratio(&self.value).to_expr(Level::Z)
+    }
+
     /// The left-hand side, `Y(z)` or `Y(z)/R(z)`.
     ///
     /// # Examples
@@ -82,7 +130,7 @@ impl Expression {
     /// ```
     #[must_use]
     pub fn lhs(&self) -> &str {
-        &self.lhs
+        &self.lhs_text
     }
 
     /// The right-hand side as text: `G(z)R(z)/(1 + GH(z))`.
@@ -95,7 +143,7 @@ impl Expression {
     /// ```
     #[must_use]
     pub fn rhs(&self) -> String {
-        self.ctx.ratio(&self.value).render(Level::Z, false)
+        self.rhs_expr().text(&NumFormat::default())
     }
 
     /// The right-hand side in LaTeX: `\frac{G(z)R(z)}{1 + GH(z)}`.
@@ -108,7 +156,7 @@ impl Expression {
     /// ```
     #[must_use]
     pub fn rhs_latex(&self) -> String {
-        self.ctx.ratio(&self.value).render(Level::Z, true)
+        self.rhs_expr().latex(&NumFormat::default())
     }
 
     /// The whole equation in LaTeX: `Y(z) = \frac{..}{..}`.
@@ -121,7 +169,7 @@ impl Expression {
     /// ```
     #[must_use]
     pub fn latex(&self) -> String {
-        format!("{} = {}", self.lhs_latex, self.rhs_latex())
+        self.to_expr().latex(&NumFormat::default())
     }
 
     /// The exact rational function behind the right-hand side, over the
@@ -218,8 +266,9 @@ impl Expression {
 }
 
 impl fmt::Display for Expression {
+    /// The text of [`Expression::to_expr`].
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {}", self.lhs, self.rhs())
+        f.write_str(&self.to_expr().text(&NumFormat::default()))
     }
 }
 
@@ -411,10 +460,7 @@ impl Reduction {
         if let Some(a) = bound {
             return Ok(PulseTransfer::None { input: input.to_string(), atom: a.name.clone() });
         }
-        let rname = d.node(r).name();
-        let lhs = format!("{}(z)/{rname}(z)", self.output());
-        let lhs_latex =
-            format!("\\frac{{{}(z)}}{{{}(z)}}", latex_name(self.output()), latex_name(rname));
+        let lhs = Expr::frac(signal_of_z(self.output()), signal_of_z(d.node(r).name()));
         let f = match plain {
             None => RatFn::zero_value(),
             Some(s) => {
@@ -424,7 +470,7 @@ impl Reduction {
                     .map_err(|_| DiagramError::Singular { output: self.output().to_string() })?
             }
         };
-        Ok(PulseTransfer::Exists(Expression { ctx: ctx.clone(), value: f, lhs, lhs_latex }))
+        Ok(PulseTransfer::Exists(Expression::new(ctx.clone(), f, lhs)))
     }
 
     /// The pulse transfer function `Y(z)/R(z)` of the diagram's only input.
@@ -795,13 +841,5 @@ fn reduce(d: &Diagram, output: NodeId) -> Result<Reduction, DiagramError> {
     }
     let name = d.node(output).name();
     let ctx = Arc::new(Context { diagram: d.clone(), tables });
-    Ok(Reduction {
-        output,
-        y: Expression {
-            ctx,
-            value: y,
-            lhs: format!("{name}(z)"),
-            lhs_latex: format!("{}(z)", latex_name(name)),
-        },
-    })
+    Ok(Reduction { output, y: Expression::new(ctx, y, signal_of_z(name)) })
 }

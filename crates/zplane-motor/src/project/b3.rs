@@ -84,8 +84,8 @@ pub struct ProblemB3 {
     pub exact_diagram: String,
     /// The reduction of the cascade diagram, `W(z)/Ea(z) = H1Ge(z)H2Gm(z)/(1 + …)`.
     pub cascade_reduction: String,
-    /// The same as a presentation-tree node: the reduction's own text and
-    /// LaTeX, kept as they print (its MathML is the text).
+    /// The same as a presentation tree ([`Expression::to_expr`](zplane_diagram::Expression::to_expr)):
+    /// the text above, its LaTeX and MathML render from it.
     pub cascade_reduction_form: Expr,
     /// The reduction of the Fig. 5 diagram: one starred atom of the whole
     /// continuous loop, `[HGeGm/(1 + GeGmKb)](z)`.
@@ -231,9 +231,9 @@ pub(crate) fn b3_with(
         .max(deviation(&exact_from_diagram, &exact_w_over_ea));
     Ok(ProblemB3 {
         cascade_reduction: cascade_pt.to_string(),
-        cascade_reduction_form: verbatim(cascade_pt.to_string(), cascade_pt.latex()),
+        cascade_reduction_form: cascade_pt.to_expr(),
         exact_reduction: exact_pt.to_string(),
-        exact_reduction_form: verbatim(exact_pt.to_string(), exact_pt.latex()),
+        exact_reduction_form: exact_pt.to_expr(),
         cascade_diagram,
         exact_diagram,
         cascade_from_diagram,
@@ -305,11 +305,6 @@ impl ProblemB3 {
         ));
         v
     }
-}
-
-/// A form that has no tree of its own, kept as it prints.
-fn verbatim(text: String, latex: String) -> Expr {
-    Expr::Verbatim { text, latex, atomic: false }
 }
 
 /// `|ω_m^c(k) - ω_m(k)|_max / |ω_m(k)|_max`, the cascade's largest step

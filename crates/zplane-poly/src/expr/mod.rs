@@ -19,7 +19,8 @@
 //! * products are implicit: a number directly before a one-letter name
 //!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
 //!   a space elsewhere (`0.3679 z` after a longer number, `K_T T`,
-//!   `exp(-1) z`, `0.3679 (z + 0.7183)`);
+//!   `exp(-1) z`, `0.3679 (z + 0.7183)`); applied functions in a row are
+//!   written against each other, `G(z)H(z)`, in text and LaTeX;
 //! * powers are `z^2`, `z^-1` (`z^{2}`, `z^{-1}` in LaTeX);
 //! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
 //!   Greek names (`omega_n`) as Greek letters in LaTeX and MathML;

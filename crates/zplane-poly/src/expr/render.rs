@@ -71,6 +71,8 @@ enum Edge {
     PlainNumber,
     /// A parenthesised group written by the renderer.
     Paren,
+    /// A function applied to arguments, `G(z)`.
+    Applied,
     /// Anything else.
     Other,
 }
@@ -78,10 +80,23 @@ enum Edge {
 /// Whether `e` is a one-letter name (or a power of one) that a number or a
 /// parenthesis may be written directly before (`2.4z^2`, `(a + 1)z`);
 /// `e` and `E` are not, because `2e` would read as an exponent.
+///
+/// An applied function directly after another is written against it too,
+/// the textbook's `G(z)H(z)`.
 fn one_letter(e: &Expr) -> bool {
     match e {
         Expr::Symbol(s) => s.chars().count() == 1 && s != "e" && s != "E",
         Expr::Pow(b, _) => one_letter(b),
+        _ => false,
+    }
+}
+
+/// Whether `e` is a function applied to arguments (or a power of one):
+/// `G(z)`, `H(z)^2`.
+fn applied(e: &Expr) -> bool {
+    match e {
+        Expr::Apply(..) => true,
+        Expr::Pow(b, _) => applied(b),
         _ => false,
     }
 }
@@ -504,11 +519,13 @@ impl R<'_> {
                     Notation::Text { .. } => {
                         let glue = (matches!(prev, Edge::PlainNumber | Edge::Paren)
                             && one_letter(x))
-                            || (prev == Edge::Paren && parens);
+                            || (prev == Edge::Paren && parens)
+                            || (prev == Edge::Applied && applied(x));
                         if glue { "" } else { " " }
                     }
                     Notation::Latex => {
-                        if prev == Edge::Paren && parens {
+                        if (prev == Edge::Paren && parens) || (prev == Edge::Applied && applied(x))
+                        {
                             ""
                         } else {
                             " "
@@ -521,6 +538,8 @@ impl R<'_> {
             out.push_str(&s);
             prev = if parens {
                 Edge::Paren
+            } else if applied(x) {
+                Edge::Applied
             } else if matches!(x, Expr::Number(n) if matches!(n.spell(self.f), Spelled::Decimal(ref t) if t.exponent.is_none()))
             {
                 Edge::PlainNumber

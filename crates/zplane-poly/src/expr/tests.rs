@@ -378,3 +378,16 @@ fn a_fraction_is_grouped_as_a_power_base() {
         "<msup><mrow><mo>(</mo><mfrac><mi>w</mi><mn>2</mn></mfrac><mo>)</mo></mrow><mn>2</mn></msup>"
     );
 }
+
+#[test]
+fn applied_functions_in_a_row_are_juxtaposed() {
+    // Example 4.3.7 of the textbook: G(z)/(1 + G(z)H(z)).
+    let of = |n: &str| Expr::apply(n, vec![z()]);
+    let loop_gain = Expr::product(vec![of("G"), of("H")]);
+    let e = Expr::frac(of("G"), Expr::sum(vec![Expr::int(1), loop_gain]));
+    assert_eq!(e.text(&d()), "G(z)/(1 + G(z)H(z))");
+    assert_eq!(e.latex(&d()), "\\frac{G(z)}{1 + G(z)H(z)}");
+    // A power of z or a name between them keeps its space.
+    let e = Expr::product(vec![Expr::pow(z(), -1), of("D"), s("K"), of("G")]);
+    assert_eq!(e.text(&d()), "z^-1 D(z) K G(z)");
+}
