@@ -44,9 +44,10 @@ use crate::eps::Eps;
 use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::schur_cohn::{
-    Signs, eps_count, exact_count, make_leading_positive, outside_from_signs, table_verdict,
+    Signs, eps_count, exact_count, make_leading_positive, outside_from_signs, push_row_pair,
+    table_verdict,
 };
-use crate::table::{Cell, Row, Table};
+use crate::table::{Cell, Table};
 use crate::verdict::{Count, Criterion, Verdict, abs_gt, check_input, show};
 
 /// Jury's array of a polynomial, its conditions and verdict.
@@ -379,24 +380,10 @@ impl<C: StabCoeff> JuryTable<C> {
         let last = self.levels.len() - 1;
         for (j, l) in self.levels.iter().enumerate() {
             let x = letter(j);
-            let cells: Vec<Cell> = l.iter().map(Cell::of).collect();
-            let reversed = (j < last).then(|| cells.iter().rev().cloned().collect());
-            rows.push(Row {
-                label: format!("row {}", 2 * j + 1),
-                label_latex: format!("\\text{{row }} {}", 2 * j + 1),
-                cells,
-                note: format!("{x}_0 … {x}_{}", l.len() - 1),
-                note_latex: format!("{x}_0 \\dots {x}_{{{}}}", l.len() - 1),
-            });
-            if let Some(cells) = reversed {
-                rows.push(Row {
-                    label: format!("row {}", 2 * j + 2),
-                    label_latex: format!("\\text{{row }} {}", 2 * j + 2),
-                    cells,
-                    note: String::new(),
-                    note_latex: String::new(),
-                });
-            }
+            let m = l.len() - 1;
+            let note = (format!("{x}_0 … {x}_{m}"), format!("{x}_0 \\dots {x}_{{{m}}}"));
+            let reversed_note = (j < last).then(|| (String::new(), String::new()));
+            push_row_pair(&mut rows, j, l.iter().map(Cell::of).collect(), note, reversed_note);
         }
         let mut notes = Vec::new();
         if self.negated {

@@ -32,8 +32,10 @@ use zplane_poly::{Coeff, Poly, Q};
 use crate::coeff::{Decision, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
 use crate::error::StabilityError;
-use crate::schur_cohn::{Signs, eps_count, exact_count, make_leading_positive, table_verdict};
-use crate::table::{Cell, Row, Table};
+use crate::schur_cohn::{
+    Signs, eps_count, exact_count, make_leading_positive, push_row_pair, table_verdict,
+};
+use crate::table::{Cell, Table};
 use crate::verdict::{Count, Criterion, Verdict, check_input, show};
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
@@ -309,24 +311,14 @@ impl<C: StabCoeff> RaibleTable<C> {
         let n = self.rows.len();
         for (j, r) in self.rows.iter().enumerate() {
             let k = r.len() - 1;
-            let cells: Vec<Cell> = r.iter().map(Cell::of).collect();
-            let reversed: Vec<Cell> = cells.iter().rev().cloned().collect();
-            rows.push(Row {
-                label: format!("row {}", 2 * j + 1),
-                label_latex: format!("\\text{{row }} {}", 2 * j + 1),
-                cells,
-                note: String::new(),
-                note_latex: String::new(),
+            let reversed_note = self.work_alphas().get(j).map(|alpha| {
+                (
+                    format!("α_{k} = {}", alpha.text()),
+                    format!("\\alpha_{{{k}}} = {}", alpha.latex()),
+                )
             });
-            if let Some(alpha) = self.work_alphas().get(j) {
-                rows.push(Row {
-                    label: format!("row {}", 2 * j + 2),
-                    label_latex: format!("\\text{{row }} {}", 2 * j + 2),
-                    cells: reversed,
-                    note: format!("α_{k} = {}", alpha.text()),
-                    note_latex: format!("\\alpha_{{{k}}} = {}", alpha.latex()),
-                });
-            }
+            let cells = r.iter().map(Cell::of).collect();
+            push_row_pair(&mut rows, j, cells, (String::new(), String::new()), reversed_note);
         }
         let mut notes = Vec::new();
         if self.negated {

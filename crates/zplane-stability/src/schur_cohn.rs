@@ -11,6 +11,7 @@ use zplane_poly::{Poly, Q};
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
 use crate::error::StabilityError;
+use crate::table::{Cell, Row};
 use crate::verdict::{Count, CountFn, Criterion, Verdict, exact_verdict, singular_count, to_exact};
 
 /// The signs of `a_0^{(n)}, …, a_0^{(0)}` from a Schur–Cohn recursion, or the
@@ -75,6 +76,30 @@ pub(crate) fn eps_count(
         Ok(s) => Ok(Some(outside_from_signs(&s))),
         Err((_, Decision::WithinRounding)) => Ok(None),
         Err((level, _)) => Err(StabilityError::Unresolved { test, what: vanished(level) }),
+    }
+}
+
+/// Row `2j + 1` of the array in the textbook's layout (`row 1`, `row 3`, …)
+/// with `note` (text, LaTeX), then, when `reversed_note` is given, row `2j + 2`:
+/// the same entries reversed, with that note.
+pub(crate) fn push_row_pair(
+    rows: &mut Vec<Row>,
+    j: usize,
+    cells: Vec<Cell>,
+    note: (String, String),
+    reversed_note: Option<(String, String)>,
+) {
+    let numbered = |k: usize, cells: Vec<Cell>, (note, note_latex): (String, String)| Row {
+        label: format!("row {k}"),
+        label_latex: format!("\\text{{row }} {k}"),
+        cells,
+        note,
+        note_latex,
+    };
+    let reversed = reversed_note.map(|n| (cells.iter().rev().cloned().collect(), n));
+    rows.push(numbered(2 * j + 1, cells, note));
+    if let Some((cells, n)) = reversed {
+        rows.push(numbered(2 * j + 2, cells, n));
     }
 }
 
