@@ -56,7 +56,7 @@ use zplane_sym::{RatFn, SymError, parse_ratfn, parse_ratio_sym_with};
 
 use crate::{DiffEq, Ode, S, SamplePeriod, Tf, TfError, W, Z};
 
-pub use analysis::{CONSTANT_ROOTS_NOTE, KNOWN_CONSTANTS_NOTE, constant_roots};
+pub use analysis::{CONSTANT_ROOTS_NOTE, KNOWN_CONSTANTS_NOTE, KnownRoots, constant_roots};
 pub use c2d::Route;
 pub use ops::Typed;
 
@@ -193,6 +193,36 @@ impl Period {
             Some(q) => Period::exact(q),
             None => Ok(Period(PeriodRepr::Symbol(t))),
         }
+    }
+
+    /// The exact period a decimal written as an `f64` means: the rational
+    /// whose decimal is the shortest form that reads back as `t` (`0.1` is
+    /// `1/10`, not the binary double `3602879701896397/36028797018963968`),
+    /// as a file that writes `period 0.1` means it. Exact for every decimal
+    /// of at most 15 significant digits (those survive the round trip through
+    /// `f64`).
+    ///
+    /// # Errors
+    /// [`TfError::InvalidSamplePeriod`] when `t` is not a positive finite
+    /// number.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::any::Period;
+    /// assert_eq!(Period::from_decimal_f64(0.1)?.as_exact().unwrap().to_string(), "1/10");
+    /// assert_eq!(Period::from_decimal_f64(2e-4)?.to_string(), "0.0002");
+    /// assert!(Period::from_decimal_f64(0.0).is_err() && Period::from_decimal_f64(f64::NAN).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn from_decimal_f64(t: f64) -> Result<Self, TfError> {
+        let invalid = TfError::InvalidSamplePeriod { value: t };
+        if !(t.is_finite() && t > 0.0) {
+            return Err(invalid);
+        }
+        // Rust prints an f64 as its shortest round-trip decimal, without an
+        // exponent; the library's number parser reads it exactly.
+        let q = zplane_poly::q(&format!("{t}")).map_err(|_| invalid)?;
+        Period::exact(q)
     }
 
     /// Reads a period: an exact number (`0.1`, `1/10`, `2e-4`), or an
@@ -1468,8 +1498,7 @@ impl AnyTf {
         let period = self.period.clone();
         let map = |num: &Poly<RatFn>, den: &Poly<RatFn>| {
             let mo = zplane_poly::Mobius::new(a.clone(), b.clone(), c.clone(), d.clone());
-            let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-            (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n))
+            Poly::mobius_ratio(num, den, &mo)
         };
         let lift = |p: &Poly<Q>| p.map(|c| RatFn::from(c.clone()));
         match &self.repr {
@@ -1479,8 +1508,7 @@ impl AnyTf {
                     // A constant map: over Q, without rational-function arithmetic.
                     let mo =
                         zplane_poly::Mobius::new(qa.clone(), qb.clone(), qc.clone(), qd.clone());
-                    let n = num.degree().unwrap_or(0).max(den.degree().unwrap_or(0));
-                    let (nn, dd) = (num.mobius_deg(&mo, n), den.mobius_deg(&mo, n));
+                    let (nn, dd) = Poly::mobius_ratio(num, den, &mo);
                     return AnyTf::from_exact(plane, period, nn, dd)
                         .map(|g| AnyTf { params: self.params.clone(), ..g });
                 }
@@ -1498,8 +1526,7 @@ impl AnyTf {
                 };
                 let [a, b, c, d] = [value(&a)?, value(&b)?, value(&c)?, value(&d)?];
                 let mo = zplane_poly::Mobius::new(a, b, c, d);
-                let n = v.num.degree().unwrap_or(0).max(v.den.degree().unwrap_or(0));
-                let (nn, dd) = (v.num.mobius_deg(&mo, n), v.den.mobius_deg(&mo, n));
+                let (nn, dd) = Poly::mobius_ratio(&v.num, &v.den, &mo);
                 AnyTf::from_f64(plane, period, nn, dd)
             }
         }
