@@ -21,6 +21,21 @@ use zplane_poly::{Coeff, FieldCoeff, Q, coeff::q_to_f64};
 use zplane_sym::RatFn;
 
 /// What can be said about the sign of a table entry or a criterion.
+///
+/// # Examples
+/// An exact entry is decided exactly; `0.1 + 0.2 - 0.3` in floats is
+/// `5.55e-17` (IEEE 754 rounding), inside its error bound, so it is not
+/// decided; a symbolic entry `K - 1` depends on `K`.
+/// ```
+/// use zplane_poly::{Coeff, Q};
+/// use zplane_stability::{Decision, F64e, WorkCoeff};
+/// use zplane_sym::parse_ratfn;
+/// assert_eq!(Q::from_i64(0).decide(), Decision::Zero);
+/// let f = F64e::exact(0.1) + F64e::exact(0.2) - F64e::exact(0.3);
+/// assert_eq!(f.decide(), Decision::WithinRounding);
+/// let k = parse_ratfn("K - 1", &["K"]).unwrap();
+/// assert_eq!(k.decide(), Decision::DependsOnParameters);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Decision {
     /// Certainly positive.
@@ -37,6 +52,15 @@ pub enum Decision {
 
 impl Decision {
     /// The decision for a known ordering against zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_stability::Decision;
+    /// assert_eq!(Decision::from_ordering(Ordering::Less), Decision::Negative);
+    /// assert_eq!(Decision::from_ordering(Ordering::Equal), Decision::Zero);
+    /// assert_eq!(Decision::from_ordering(Ordering::Greater), Decision::Positive);
+    /// ```
     #[must_use]
     pub fn from_ordering(o: Ordering) -> Self {
         match o {
@@ -46,7 +70,17 @@ impl Decision {
         }
     }
 
-    /// The ordering against zero where it is known.
+    /// The ordering against zero where it is known: the inverse of
+    /// [`from_ordering`](Self::from_ordering), `None` for an undecided sign.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_stability::Decision;
+    /// assert_eq!(Decision::Negative.ordering(), Some(Ordering::Less));
+    /// assert_eq!(Decision::WithinRounding.ordering(), None);
+    /// assert_eq!(Decision::DependsOnParameters.ordering(), None);
+    /// ```
     #[must_use]
     pub fn ordering(self) -> Option<Ordering> {
         match self {
@@ -59,6 +93,16 @@ impl Decision {
 }
 
 /// The kind of arithmetic a coefficient type brings to a table.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_stability::{Kind, StabCoeff};
+/// use zplane_sym::RatFn;
+/// assert_eq!(<Q as StabCoeff>::KIND, Kind::Exact);
+/// assert_eq!(<f64 as StabCoeff>::KIND, Kind::Float);
+/// assert_eq!(<RatFn as StabCoeff>::KIND, Kind::Symbolic);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     /// Exact rationals: every decision is exact.
@@ -205,6 +249,20 @@ pub const LARGE_ENTRY_BITS: u64 = 512;
 ///
 /// Implemented for [`Q`] (exact), `f64` (floats with error bounds, [`F64e`])
 /// and, in the symbolic module, for `zplane_sym::RatFn`.
+///
+/// # Examples
+/// `0.1` as `f64` is the binary rational `3602879701896397 / 2^55` (IEEE 754
+/// round to nearest; `fractions.Fraction(0.1)` in Python gives the same).
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_stability::{F64e, StabCoeff};
+/// let w: F64e = 0.1f64.to_work();
+/// assert_eq!((w.v, w.e), (0.1, 0.0));
+/// assert_eq!(f64::from_work(&w), 0.1);
+/// let exact = Q::new(3602879701896397u64.into(), (1u64 << 55).into());
+/// assert_eq!(0.1f64.to_exact(), Some(exact));
+/// assert_eq!(f64::NAN.to_exact(), None);
+/// ```
 pub trait StabCoeff: FieldCoeff {
     /// The working kind.
     type Work: WorkCoeff;
@@ -295,19 +353,29 @@ impl WorkCoeff for Q {
     }
 }
 
-impl StabCoeff for Q {
-    type Work = Q;
-    const KIND: Kind = Kind::Exact;
-    fn to_work(&self) -> Q {
-        self.clone()
-    }
-    fn from_work(w: &Q) -> Q {
-        w.clone()
-    }
-    fn to_exact(&self) -> Option<Q> {
-        Some(self.clone())
-    }
+/// Implements [`StabCoeff`] for a kind that computes as itself (`Q`, and
+/// `RatFn` in the symbolic module): the working value is the value, and
+/// `$exact` (a function of `&$t`) gives its exact rational where it has one.
+macro_rules! works_as_itself {
+    ($t:ty, $kind:expr, $exact:expr) => {
+        impl $crate::coeff::StabCoeff for $t {
+            type Work = $t;
+            const KIND: $crate::coeff::Kind = $kind;
+            fn to_work(&self) -> $t {
+                self.clone()
+            }
+            fn from_work(w: &$t) -> $t {
+                w.clone()
+            }
+            fn to_exact(&self) -> Option<zplane_poly::Q> {
+                $exact(self)
+            }
+        }
+    };
 }
+pub(crate) use works_as_itself;
+
+works_as_itself!(Q, Kind::Exact, |q: &Q| Some(q.clone()));
 
 // ---------------------------------------------------------------- f64
 
@@ -353,7 +421,14 @@ fn underflow(v: f64, zero_operand: bool) -> f64 {
 }
 
 impl F64e {
-    /// An exactly known value.
+    /// An exactly known value: error bound zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_stability::F64e;
+    /// let x = F64e::exact(0.25);
+    /// assert_eq!((x.v, x.e), (0.25, 0.0));
+    /// ```
     #[must_use]
     pub fn exact(v: f64) -> Self {
         F64e { v, e: 0.0 }
@@ -504,8 +579,16 @@ impl WorkCoeff for F64e {
         format!("{}", self.v)
     }
 
+    /// The value as a polynomial constant prints in LaTeX
+    /// (`Poly::constant(v).latex()`: the one number formatter, shortest
+    /// round-trip digits, `0` for either zero), rendered from the number's
+    /// tree alone: the criteria of every float table carry it, and the
+    /// polynomial's tree around one number tripled the cost.
     fn latex(&self) -> String {
-        format!("{}", zplane_poly::Poly::constant(self.v).latex())
+        if self.v == 0.0 {
+            return "0".to_string();
+        }
+        zplane_poly::expr::Expr::real(self.v).latex(&zplane_poly::expr::NumFormat::default())
     }
 }
 
@@ -548,6 +631,43 @@ mod tests {
             vec![Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), <Q as Zero>::zero()];
         Q::normalise_row(&mut row);
         assert_eq!(row.iter().map(|x| x.to_string()).collect::<Vec<_>>(), ["1", "-2", "0"]);
+    }
+
+    #[test]
+    fn float_latex_is_the_polynomial_constants() {
+        // By hand: 0.5 and -2.4 print as written, both zeros as 0.
+        assert_eq!(F64e::exact(0.5).latex(), "0.5");
+        assert_eq!(F64e::exact(-2.4).latex(), "-2.4");
+        assert_eq!(F64e::exact(-0.0).latex(), "0");
+        // The number's own tree prints what the constant polynomial's tree
+        // printed before (integers, signs, the scientific ranges of the
+        // formatter, subnormals, the extremes).
+        let values = [
+            0.0,
+            1.0,
+            -1.0,
+            3.0,
+            -7.25,
+            0.1,
+            1.0 / 3.0,
+            -2.0f64.sqrt(),
+            1e-4,
+            9.99e-5,
+            -7.3e-5,
+            1e15,
+            1e16,
+            -1.5e16,
+            1e20,
+            6.02e23,
+            5e-324,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            -f64::MAX,
+        ];
+        for v in values {
+            let via_poly = zplane_poly::Poly::constant(v).latex().to_string();
+            assert_eq!(F64e::exact(v).latex(), via_poly, "{v:e}");
+        }
     }
 
     #[test]

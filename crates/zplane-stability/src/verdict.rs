@@ -190,6 +190,20 @@ pub struct Count {
 /// The criterion is `expr > 0` for the working value `expr`; `text` is the
 /// textbook's form (`|a_0| < |a_n|`) and `detail` the same with numbers
 /// (`0.4 < 1`).
+///
+/// # Examples
+/// Example 4.5.5 at `K = 2`: Jury's third criterion for `z^2 + 0.6z + 0.4` is
+/// `|a_0| < |a_2|`, `0.4 < 1`, read as `a_2^2 - a_0^2 = 1 - 0.16 = 0.84 > 0` (by hand).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_stability::{jury, Decision};
+/// let p: Poly<Q> = "z^2 + 0.6z + 0.4".parse().unwrap();
+/// let j = jury(&p).unwrap();
+/// let c = &j.criteria()[2];
+/// assert_eq!((c.text(), c.detail()), ("|a_0| < |a_2|", "|0.4| < |1|"));
+/// assert_eq!(c.expr(), &Q::new(21.into(), 25.into()));
+/// assert_eq!((c.decision(), c.holds()), (Decision::Positive, Some(true)));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Criterion<W> {
     pub(crate) text: String,
@@ -354,7 +368,14 @@ pub(crate) fn check_input<C: crate::StabCoeff>(p: &Poly<C>) -> Result<usize, Sta
     };
     if C::KIND == crate::Kind::Float {
         for (k, a) in p.coeffs().iter().enumerate() {
-            if a.to_exact().is_none() {
+            // A float is exact (a binary rational) unless it is infinite or
+            // NaN; the rational itself is not needed here (building it
+            // reduces by a big-integer gcd, half of a degree-10 float table).
+            let finite = match a.as_f64() {
+                Some(v) => v.is_finite(),
+                None => a.to_exact().is_some(),
+            };
+            if !finite {
                 return Err(StabilityError::NotFinite { power: k });
             }
         }
@@ -488,4 +509,26 @@ pub(crate) fn abs_gt<W: Coeff>(x: &W, y: &W) -> W {
         }
     }
     x.clone() * x.clone() - y.clone() * y.clone()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A NaN or infinite float coefficient is an error naming its power, in
+    /// every test; a finite one (however large or small) is not.
+    #[test]
+    fn non_finite_float_coefficients_are_errors() {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            // z^2 + bad z + 0.25: the coefficient of z^1.
+            let p = Poly::from_descending([1.0, bad, 0.25]);
+            let want: Result<(), _> = Err(StabilityError::NotFinite { power: 1 });
+            assert_eq!(check_input(&p).map(|_| ()), want);
+            assert_eq!(crate::jury(&p).map(|_| ()), want);
+            assert_eq!(crate::raible(&p).map(|_| ()), want);
+            assert_eq!(crate::routh_z(&p).map(|_| ()), want);
+        }
+        let p = Poly::from_descending([1.0, f64::MAX, 5e-324]);
+        assert_eq!(check_input(&p), Ok(2));
+    }
 }

@@ -175,6 +175,26 @@ impl InvzTerm {
     }
 }
 
+impl fmt::Display for InvzTerm {
+    /// The term as it appears in the closed form ([`InverseZ`]'s
+    /// `Display`): `6(0.5)^k`, `-2δ(k - 1)`; floats with six significant
+    /// digits, or `{:.N}` significant digits.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // (z + 1)/(z(z - 0.5)) = 6 z/(z - 0.5) - 6 - 2 z^-1 (partial fractions by hand).
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("(z + 1)/(z(z - 0.5))", Z::new(1.0))?)?;
+    /// let terms: Vec<String> = y.terms().iter().map(ToString::to_string).collect();
+    /// assert_eq!(terms, ["6(0.5)^k", "-6δ(k)", "-2δ(k - 1)"]);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&join_signed(&term_parts(self, f.precision().unwrap_or(6), false)))
+    }
+}
+
 fn pow_q(p: &Q, k: usize) -> Q {
     let mut out = Q::one();
     let mut base = p.clone();
@@ -374,18 +394,41 @@ impl fmt::Display for InvzLatex<'_> {
     }
 }
 
-fn k_power(i: usize, latex: bool) -> String {
+/// The power `var^i` as printed in a monomial: nothing for `i = 0`, `var`
+/// for `i = 1`, `var^i` (LaTeX `var^{i}`) above.
+pub(super) fn var_power(var: &str, i: usize, latex: bool) -> String {
     match (i, latex) {
         (0, _) => String::new(),
-        (1, _) => "k".into(),
-        (_, true) => format!("k^{{{i}}}"),
-        (_, false) => format!("k^{i}"),
+        (1, _) => var.into(),
+        (_, true) => format!("{var}^{{{i}}}"),
+        (_, false) => format!("{var}^{i}"),
     }
 }
 
 fn pow_k(base: &str, paren: bool, latex: bool) -> String {
     let b = if paren { format!("({base})") } else { base.to_string() };
     if latex { format!("{b}^{{k}}") } else { format!("{b}^k") }
+}
+
+/// The signed monomials `c_i var^i` of `Σ_i coeffs[i] var^i` for
+/// [`join_signed`], highest power first, zero coefficients left out;
+/// `coeff(i, a)` gives the sign and the printed magnitude of `coeffs[i] = a`
+/// (empty where a unit coefficient is left out before the power).
+pub(super) fn monomials<T>(
+    coeffs: &[T],
+    is_zero: impl Fn(&T) -> bool,
+    var: &str,
+    latex: bool,
+    mut coeff: impl FnMut(usize, &T) -> (bool, String),
+) -> Vec<(bool, String)> {
+    let mut out = Vec::new();
+    for (i, a) in coeffs.iter().enumerate().rev() {
+        if !is_zero(a) {
+            let (neg, c) = coeff(i, a);
+            out.push((neg, format!("{c}{}", var_power(var, i, latex))));
+        }
+    }
+    out
 }
 
 /// Signed parts of one term for [`join_signed`].
@@ -399,22 +442,15 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
             vec![(coeff.is_negative(), format!("{c}{d}({arg})"))]
         }
         InvzTerm::Geometric { pole, coeffs } => {
-            let monomials: Vec<(bool, String)> = coeffs
-                .iter()
-                .enumerate()
-                .rev()
-                .filter(|(_, a)| !a.is_zero())
-                .map(|(i, a)| {
-                    let m = a.abs();
-                    let kp = k_power(i, latex);
-                    let c = if i > 0 && m.prints_as_one(digits) {
-                        String::new()
-                    } else {
-                        m.text(digits, latex)
-                    };
-                    (a.is_negative(), format!("{c}{kp}"))
-                })
-                .collect();
+            let monomials = monomials(coeffs, Num::is_zero, "k", latex, |i, a| {
+                let m = a.abs();
+                let c = if i > 0 && m.prints_as_one(digits) {
+                    String::new()
+                } else {
+                    m.text(digits, latex)
+                };
+                (a.is_negative(), c)
+            });
             if monomials.is_empty() {
                 return Vec::new();
             }
@@ -452,7 +488,10 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
                 };
                 let cos = if latex { "\\cos" } else { "cos" };
                 let sep = if at.is_empty() && rk.is_empty() && i == 0 { "" } else { " " };
-                out.push((false, format!("{at}{}{rk}{sep}{cos}({th}k{phase})", k_power(i, latex))));
+                out.push((
+                    false,
+                    format!("{at}{}{rk}{sep}{cos}({th}k{phase})", var_power("k", i, latex)),
+                ));
             }
             out
         }
@@ -460,7 +499,7 @@ fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
 }
 
 /// The binomial `C(k, n)` as a polynomial in `k`, ascending coefficients.
-fn binomial_poly(n: usize) -> Vec<Q> {
+pub(super) fn binomial_poly(n: usize) -> Vec<Q> {
     let mut p = Poly::<Q>::one();
     let mut fact = Q::one();
     for i in 0..n {

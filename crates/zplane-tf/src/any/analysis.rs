@@ -12,13 +12,14 @@
 //! [`RatFn`]). [`AnyTf::numeric_note`] says when that is the case.
 
 use num_traits::One;
-use zplane_poly::{Poly, Q};
+use zplane_poly::roots::RootForm;
+use zplane_poly::{FieldCoeff, Poly, Q};
 use zplane_sym::RatFn;
 
 use super::{AnyTf, Numeric, Plane, Repr};
 use crate::analysis::{
-    Bode, FinalValue, InverseZ, MarginOptions, Margins, RootLocus, StepInfo, StepInfoOptions,
-    SymInverseZ, Trace, TraceOptions,
+    Bode, FinalValue, InverseZ, InvzTerm, MarginOptions, Margins, Num, RootLocus, StepInfo,
+    StepInfoOptions, SymInverseZ, Trace, TraceOptions,
 };
 use crate::{Domain, S, Tf, TfError, W, Z};
 
@@ -56,9 +57,32 @@ macro_rules! each {
 
 /// What the analyses of a function whose coefficients are known constants
 /// say of their numbers ([`AnyTf::numeric_note`]).
+///
+/// # Examples
+/// ```
+/// use zplane_tf::any::{AnyTf, Parse, KNOWN_CONSTANTS_NOTE};
+/// let g = AnyTf::parse("exp(-1)/(z - 0.5)", &Parse::default())?;
+/// assert_eq!(g.numeric_note(), Some(KNOWN_CONSTANTS_NOTE));
+/// // Rational coefficients are exact: no note.
+/// assert_eq!(AnyTf::parse("0.5/(z - 0.5)", &Parse::default())?.numeric_note(), None);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
 pub const KNOWN_CONSTANTS_NOTE: &str = "the coefficients contain known constants: the results are computed numerically from their certified values (each coefficient correctly rounded to f64)";
 
 /// What is said of roots computed by [`constant_roots`].
+///
+/// # Examples
+/// The root of `z - exp(-1)` is `e^{-1} = 0.367879441171442321…`
+/// (mpmath), printed with the note as the command prints it.
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::{CONSTANT_ROOTS_NOTE, constant_roots};
+/// let r = constant_roots(&parse_poly_sym("z - exp(-1)", &[])?).unwrap();
+/// assert!((r[0].value.re - 0.367_879_441_171_442_32).abs() < 1e-16);
+/// let line = format!("{} ({CONSTANT_ROOTS_NOTE})", zplane_poly::roots::display_roots(&r));
+/// assert!(line.ends_with("(numeric, from the certified values of the constants)"));
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
 pub const CONSTANT_ROOTS_NOTE: &str = "numeric, from the certified values of the constants";
 
 /// The roots of a polynomial whose coefficients are known constants
@@ -91,6 +115,38 @@ pub fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane_poly::Root>> {
         return Some(Vec::new());
     }
     p.roots().ok()
+}
+
+/// The zeros or the poles of a value as far as they are known
+/// ([`AnyTf::zeros`], [`AnyTf::poles`]): each list sorted by decreasing real
+/// part, then imaginary part, a repeated root once with its multiplicity.
+///
+/// # Examples
+/// ```
+/// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
+/// let spec = Parse { params: &["K"], ..Parse::default() };
+/// // K(z - 0.5)/(z - K): the zero is exact, the pole depends on K.
+/// let g = AnyTf::parse("K(z - 0.5)/(z - K)", &spec)?;
+/// assert!(matches!(&g.zeros()?, KnownRoots::Exact(r) if r[0].exact.as_deref() == Some("0.5")));
+/// assert_eq!(g.poles()?, KnownRoots::Symbolic);
+/// # Ok::<(), zplane_tf::TfError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum KnownRoots {
+    /// From exact rational coefficients (the value's, or a symbolic
+    /// polynomial's once made monic): rational roots exactly, the roots of
+    /// quadratic factors in closed form, the others numeric from the exact
+    /// factors ([`Poly::root_forms`]).
+    Exact(Vec<RootForm>),
+    /// The numeric roots of `f64` coefficients (or the known poles, see
+    /// [`AnyTf::numeric_poles`]).
+    Numeric(Vec<zplane_poly::Root>),
+    /// The numeric roots of the certified values of known constants
+    /// ([`constant_roots`]); [`CONSTANT_ROOTS_NOTE`] says so.
+    Certified(Vec<zplane_poly::Root>),
+    /// The roots depend on the declared parameters.
+    Symbolic,
 }
 
 /// A log grid of `n` points from a hundredth of the smallest to a hundred
@@ -180,6 +236,72 @@ impl AnyTf {
                 num.coeffs().iter().chain(den.coeffs()).all(zplane_sym::real::is_constant)
             }
             _ => false,
+        }
+    }
+
+    /// The zeros (the roots of the numerator) as far as they are known: exact
+    /// for exact coefficients, and for symbolic ones whose monic numerator
+    /// has rational coefficients (`K(z - 0.5)`); numeric for `f64` ones and
+    /// known constants; [`KnownRoots::Symbolic`] where they depend on the
+    /// parameters.
+    ///
+    /// # Errors
+    /// [`TfError::Poly`] when the numeric root finder fails.
+    ///
+    /// # Examples
+    /// Example 4.3.11: the zeros `0.5 ± sqrt(23)/10` (golden `002.4.3.11.zeros`).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
+    /// let g = AnyTf::parse("(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)", &Parse::default())?;
+    /// let KnownRoots::Exact(z) = g.zeros()? else { panic!("exact") };
+    /// assert_eq!(z[0].exact.as_deref(), Some("0.5 + sqrt(23)/10"));
+    /// assert!((z[0].value.re - 0.9795831523).abs() < 1e-9);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn zeros(&self) -> Result<KnownRoots, TfError> {
+        self.known_roots(true)
+    }
+
+    /// The poles (the roots of the denominator) as far as they are known,
+    /// as [`AnyTf::zeros`]; for `f64` coefficients the known poles where
+    /// there are some ([`AnyTf::numeric_poles`]).
+    ///
+    /// # Errors
+    /// As [`AnyTf::zeros`].
+    ///
+    /// # Examples
+    /// `z^2 - exp(-1)`: `±exp(-1/2) = ±0.6065306597…` (by hand), numeric.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
+    /// let g = AnyTf::parse("1/(z^2 - exp(-1))", &Parse::default())?;
+    /// let KnownRoots::Certified(p) = g.poles()? else { panic!("certified") };
+    /// assert!((p[0].value.re - 0.6065306597126334).abs() < 1e-15);
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn poles(&self) -> Result<KnownRoots, TfError> {
+        self.known_roots(false)
+    }
+
+    fn known_roots(&self, zeros: bool) -> Result<KnownRoots, TfError> {
+        match &self.repr {
+            Repr::Exact { num, den } => {
+                Ok(KnownRoots::Exact(if zeros { num } else { den }.root_forms()))
+            }
+            Repr::Symbolic { num, den } => {
+                let p = if zeros { num } else { den };
+                let lc = p.leading_coeff();
+                let zero = zplane_poly::Coeff::is_zero(&lc);
+                let monic = if zero { Poly::one() } else { p.scale(&lc.inv()) };
+                if let Some(q) = super::render::constant_poly(&monic) {
+                    return Ok(KnownRoots::Exact(q.root_forms()));
+                }
+                Ok(constant_roots(p).map_or(KnownRoots::Symbolic, KnownRoots::Certified))
+            }
+            Repr::Numeric(_) => Ok(KnownRoots::Numeric(if zeros {
+                self.numeric_zeros()?
+            } else {
+                self.numeric_poles()?
+            })),
         }
     }
 
@@ -650,6 +772,42 @@ impl AnyTf {
         }
     }
 
+    /// The closed form in floats to print beside the exact one, `exact`
+    /// (this value's [`AnyTf::inverse_z`]), where that one has long
+    /// fractions: a rational pole or coefficient that is not a decimal and
+    /// has more than 8 digits in its numerator and denominator together
+    /// (`1903/19048`; `171/395` reads as it is). `None` where every exact
+    /// number reads as it is, and for a numeric closed form, which is
+    /// already in floats.
+    ///
+    /// The floats are the closed form of the coefficients correctly rounded
+    /// ([`AnyTf::to_f64`]), so their accuracy is that of the numeric
+    /// [`crate::analysis::inverse_z`]; they print with six significant
+    /// digits.
+    ///
+    /// # Errors
+    /// As [`AnyTf::inverse_z`] of the rounded value.
+    ///
+    /// # Examples
+    /// `z/(z - p) ↔ p^k` (table pair): with `p = 1234/56789 = 0.021729560…`
+    /// the exact form has a long fraction, with `p = 1/3` it does not.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let y = AnyTf::parse("z/(z - 1234/56789)", &Parse::default())?;
+    /// let exact = y.inverse_z()?;
+    /// assert_eq!(exact.eval_exact(1).unwrap().to_string(), "1234/56789");
+    /// assert_eq!(y.inverse_z_rounded(&exact)?.unwrap().to_string(), "y(k) = 0.0217296^k");
+    /// let y = AnyTf::parse("z/(z - 1/3)", &Parse::default())?;
+    /// assert!(y.inverse_z_rounded(&y.inverse_z()?)?.is_none());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn inverse_z_rounded(&self, exact: &InverseZ) -> Result<Option<InverseZ>, TfError> {
+        if !exact.terms().iter().any(has_long_fraction) {
+            return Ok(None);
+        }
+        self.to_f64()?.inverse_z().map(Some)
+    }
+
     /// The inverse Z-transform of symbolic (or exact) coefficients in closed
     /// form, from the symbolic poles ([`crate::analysis::inverse_z_sym`]).
     ///
@@ -835,6 +993,46 @@ impl AnyTf {
         crate::analysis::invz::power_series(&self.typed_z_exact("the power series")?, n)
     }
 
+    /// `y(0), …, y(n-1)` of the power series in `z^-1` (long division),
+    /// each exact, as text, with its value: exact rationals for exact
+    /// coefficients ([`AnyTf::power_series`]; `0.5`, `1/3`), each value
+    /// correctly rounded; exact expressions in the constants for known
+    /// constants such as `exp(-1)` ([`AnyTf::power_series_sym`]), each value
+    /// from their certified, correctly rounded values
+    /// ([`zplane_sym::real::to_f64`]).
+    ///
+    /// # Errors
+    /// [`TfError::WrongDomain`] outside the z-plane; [`TfError::Invalid`] for
+    /// parameters or numeric coefficients; [`TfError::NonCausal`].
+    ///
+    /// # Examples
+    /// `z/(z - 1/3) = 1 + (1/3) z^-1 + (1/9) z^-2 + …`; `exp(-1) z/(z - exp(-1))`
+    /// starts `exp(-1) = 0.36787944117144233…` (geometric series).
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let (text, values) = AnyTf::parse("z/(z - 1/3)", &Parse::default())?.exact_samples(3)?;
+    /// assert_eq!((text, values), (vec!["1".to_string(), "1/3".into(), "1/9".into()], vec![1.0, 1.0 / 3.0, 1.0 / 9.0]));
+    /// let (text, values) = AnyTf::parse("exp(-1) z/(z - exp(-1))", &Parse::default())?.exact_samples(1)?;
+    /// assert_eq!((text[0].as_str(), values[0]), ("exp(-1)", 0.36787944117144233));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn exact_samples(&self, n: usize) -> Result<(Vec<String>, Vec<f64>), TfError> {
+        if self.has_known_constants() {
+            let s = self.power_series_sym(n)?;
+            let values = s
+                .iter()
+                .map(|c| {
+                    zplane_sym::real::to_f64(c)
+                        .map_err(|e| TfError::Invalid { message: e.to_string() })
+                })
+                .collect::<Result<Vec<f64>, TfError>>()?;
+            return Ok((s.iter().map(ToString::to_string).collect(), values));
+        }
+        let s = self.power_series(n)?;
+        let text = s.iter().map(zplane_poly::coeff::q_to_string).collect();
+        Ok((text, s.iter().map(zplane_poly::coeff::q_to_f64).collect()))
+    }
+
     /// `y(0), …, y(n-1)` of the power series of `Y(z)` in `z^-1` in `f64`,
     /// with a bound on the error of every sample: for many samples, where
     /// [`AnyTf::power_series`] would grow exact fractions.
@@ -907,5 +1105,21 @@ impl AnyTf {
             h.push(hk);
         }
         Ok((out, h_sum * r_max))
+    }
+}
+
+/// Whether an exact number of a closed-form term prints as a fraction too
+/// long to read at a glance (see [`AnyTf::inverse_z_rounded`]).
+fn has_long_fraction(t: &InvzTerm) -> bool {
+    let long = |n: &Num| {
+        n.as_exact().is_some_and(|q| {
+            let digits = q.numer().magnitude().to_string().len() + q.denom().to_string().len();
+            zplane_poly::coeff::q_to_decimal(q).is_none() && digits > 8
+        })
+    };
+    match t {
+        InvzTerm::Impulse { coeff, .. } => long(coeff),
+        InvzTerm::Geometric { pole, coeffs } => long(pole) || coeffs.iter().any(long),
+        InvzTerm::Oscillation { .. } => false,
     }
 }
