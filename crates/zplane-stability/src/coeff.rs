@@ -129,20 +129,76 @@ pub enum Kind {
 /// ```
 pub trait WorkCoeff: FieldCoeff {
     /// The sign of the value, as far as it can be known.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{Decision, F64e, WorkCoeff};
+    /// assert_eq!(Q::new((-3).into(), 4.into()).decide(), Decision::Negative);
+    /// assert_eq!(F64e::exact(0.5).decide(), Decision::Positive);
+    /// // 0 ± 1e-20: the true value may have either sign.
+    /// assert_eq!(F64e { v: 0.0, e: 1e-20 }.decide(), Decision::WithinRounding);
+    /// ```
     fn decide(&self) -> Decision;
     /// Scales a row by a positive factor to keep its entries small (no-op by default).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// // 3/4, -3/2, 0 times 4/3 (by hand): the primitive integer row 1, -2, 0.
+    /// let mut row = [Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), Q::from_integer(0.into())];
+    /// Q::normalise_row(&mut row);
+    /// assert_eq!(row.map(|x| x.to_string()), ["1", "-2", "0"]);
+    /// // 48, -3 times 2^-5 (exact): 1.5, -0.09375.
+    /// let mut row = [F64e::exact(48.0), F64e::exact(-3.0)];
+    /// F64e::normalise_row(&mut row);
+    /// assert_eq!((row[0].v, row[1].v), (1.5, -0.09375));
+    /// ```
     fn normalise_row(_row: &mut [Self]) {}
     /// The value as `f64`, where the entry is numeric.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// use zplane_sym::parse_ratfn;
+    /// assert_eq!(Q::new(1.into(), 4.into()).value(), Some(0.25));
+    /// assert_eq!(parse_ratfn("K", &["K"]).unwrap().value(), None);
+    /// ```
     fn value(&self) -> Option<f64>;
-    /// The plain-text form (exact values exactly: `-12/5`, `0.368`).
+    /// The plain-text form (exact values exactly: terminating decimals as
+    /// decimals, `0.368`, the others as fractions, `-7/3`).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// assert_eq!(Q::new(46.into(), 125.into()).text(), "0.368");
+    /// assert_eq!(Q::new((-7).into(), 3.into()).text(), "-7/3");
+    /// assert_eq!(Q::from_integer(12.into()).text(), "12");
+    /// ```
     fn text(&self) -> String;
     /// The LaTeX form.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// assert_eq!(Q::new((-7).into(), 3.into()).latex(), "-\\frac{7}{3}");
+    /// assert_eq!(Q::new(1.into(), 4.into()).latex(), "0.25");
+    /// ```
     fn latex(&self) -> String;
     /// Whether the value is too long to show in a textbook table (more than
     /// [`LARGE_ENTRY_BITS`] bits of numerator and denominator for exact
     /// rationals, total degree above [`LARGE_ENTRY_DEGREE`] for symbolic
     /// entries; never for floats). Tables whose unscaled entries grow that
     /// long are shown with scaled rows instead.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// // 2^600 has 601 bits (and denominator 1, one bit), beyond 512.
+    /// let big = Q::from_integer(num_bigint::BigInt::from(2).pow(600));
+    /// assert!(big.is_large());
+    /// assert!(!Q::from_integer(7.into()).is_large());
+    /// assert!(!F64e::exact(1e300).is_large());
+    /// ```
     fn is_large(&self) -> bool {
         false
     }
@@ -166,6 +222,13 @@ pub trait WorkCoeff: FieldCoeff {
     /// fraction-free recursion, see [`crate::jury`]): for symbolic entries,
     /// whose degrees in the parameters would otherwise double at every level
     /// (no positive scale factor of a rational function is known to exist).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// assert!(zplane_sym::RatFn::DIVIDES_ROWS);
+    /// assert!(!Q::DIVIDES_ROWS && !F64e::DIVIDES_ROWS);
+    /// ```
     const DIVIDES_ROWS: bool = false;
 
     /// The exact rational a numeric entry denotes: rationals and integers
@@ -207,6 +270,15 @@ pub trait WorkCoeff: FieldCoeff {
     /// A rational function as a value of this kind, for the kinds whose
     /// [`as_ratfns`](Self::as_ratfns) answers (`RatFn`: `r` itself); `None`
     /// by default.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// use zplane_sym::{RatFn, parse_ratfn};
+    /// let k = parse_ratfn("K + 1", &["K"]).unwrap();
+    /// assert_eq!(RatFn::from_ratfn(k.clone()), Some(k.clone()));
+    /// assert_eq!(Q::from_ratfn(k), None);
+    /// ```
     fn from_ratfn(r: RatFn) -> Option<Self> {
         let _ = r;
         None
@@ -264,16 +336,49 @@ pub const LARGE_ENTRY_BITS: u64 = 512;
 /// assert_eq!(f64::NAN.to_exact(), None);
 /// ```
 pub trait StabCoeff: FieldCoeff {
-    /// The working kind.
+    /// The working kind: `Q` for `Q`, [`F64e`] for `f64`, `RatFn` for `RatFn`.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, StabCoeff};
+    /// let w: <f64 as StabCoeff>::Work = F64e::exact(1.0);
+    /// let q: <Q as StabCoeff>::Work = Q::from_integer(1.into());
+    /// assert_eq!((w.v, q.to_string().as_str()), (1.0, "1"));
+    /// ```
     type Work: WorkCoeff;
     /// What kind of decisions this kind allows.
+    ///
+    /// ```
+    /// use zplane_stability::{Kind, StabCoeff};
+    /// assert_eq!(<f64 as StabCoeff>::KIND, Kind::Float);
+    /// ```
     const KIND: Kind;
-    /// The working value.
+    /// The working value (a float starts with error bound zero).
+    ///
+    /// ```
+    /// use zplane_stability::{F64e, StabCoeff};
+    /// assert_eq!(0.25f64.to_work(), F64e { v: 0.25, e: 0.0 });
+    /// ```
     fn to_work(&self) -> Self::Work;
     /// Back from the working value (drops error bounds).
+    ///
+    /// ```
+    /// use zplane_stability::{F64e, StabCoeff};
+    /// assert_eq!(f64::from_work(&F64e { v: 0.5, e: 1e-17 }), 0.5);
+    /// ```
     fn from_work(w: &Self::Work) -> Self;
     /// The exact rational value of a numeric coefficient (every finite `f64`
     /// is a binary rational); `None` for symbolic or non-finite values.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::StabCoeff;
+    /// use zplane_sym::parse_ratfn;
+    /// assert_eq!(0.5f64.to_exact(), Some(Q::new(1.into(), 2.into())));
+    /// assert_eq!(parse_ratfn("3/4", &["K"]).unwrap().to_exact(), Some(Q::new(3.into(), 4.into())));
+    /// assert_eq!(parse_ratfn("K", &["K"]).unwrap().to_exact(), None);
+    /// assert_eq!(f64::INFINITY.to_exact(), None);
+    /// ```
     fn to_exact(&self) -> Option<Q>;
 }
 

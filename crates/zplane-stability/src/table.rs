@@ -57,6 +57,19 @@ impl Cell {
 
 /// One row: a label (`row 3`, `w^2`), its entries, and a note (a multiplier,
 /// a special-case annotation), which may be empty.
+///
+/// # Examples
+/// Example 4.5.7's Raible array: row 2 is row 1 reversed with `α_3 = -0.3`
+/// (golden `002.4.5.7.raible_alphas`).
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// let p: Poly<Q> = "z^3 + 0.7z^2 + 0.5z - 0.3".parse().unwrap();
+/// let t = zplane_stability::raible(&p).unwrap().table();
+/// let r = &t.rows[1];
+/// assert_eq!((r.label.as_str(), r.label_latex.as_str()), ("row 2", "\\text{row } 2"));
+/// assert_eq!((r.note.as_str(), r.note_latex.as_str()), ("α_3 = -0.3", "\\alpha_{3} = -0.3"));
+/// assert_eq!(r.cells[0].text, "-0.3");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
     /// The row's label as the textbook writes it.
@@ -93,12 +106,35 @@ pub struct Table {
 
 impl Table {
     /// The entries of every row as exact strings.
+    ///
+    /// # Examples
+    /// Example 4.5.3's Routh table (golden `002.4.5.3.routh`: rows `4.8 0.8`,
+    /// `3.2 -0.8`, `2 0`, `-0.8`).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let t = zplane_stability::routh_z(&p).unwrap().table();
+    /// assert_eq!(t.rows_text(), [vec!["4.8", "0.8"], vec!["3.2", "-0.8"], vec!["2", "0"], vec!["-0.8"]]);
+    /// ```
     #[must_use]
     pub fn rows_text(&self) -> Vec<Vec<String>> {
         self.rows.iter().map(|r| r.cells.iter().map(|c| c.text.clone()).collect()).collect()
     }
 
     /// The entries of every row as numbers (`None` where an entry is symbolic).
+    ///
+    /// # Examples
+    /// Example 4.5.3's Routh table (golden `002.4.5.3.routh`), and Example
+    /// 4.5.4's, whose `w^2` row starts with `2.736 - 6.32K` (golden `002.4.5.4.w_poly`).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_stability::routh_z;
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let t = routh_z(&p).unwrap().table();
+    /// assert_eq!(t.rows_f64()[0], [Some(4.8), Some(0.8)]);
+    /// let k = zplane_sym::parse_poly_sym("z^2 + (6.32K - 1.368)z + 0.368", &["K"]).unwrap();
+    /// assert_eq!(routh_z(&k).unwrap().table().rows_f64()[0][0], None);
+    /// ```
     #[must_use]
     pub fn rows_f64(&self) -> Vec<Vec<Option<f64>>> {
         self.rows.iter().map(|r| r.cells.iter().map(|c| c.value).collect()).collect()
@@ -240,6 +276,16 @@ impl Table {
     }
 
     /// A LaTeX `array`, labels in the first column and notes in the last.
+    ///
+    /// # Examples
+    /// Example 4.5.3's Routh table (golden `002.4.5.3.routh`): two entry columns, no notes.
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let l = zplane_stability::routh_z(&p).unwrap().table().to_latex();
+    /// assert!(l.starts_with("\\begin{array}{l|rr}\nw^{3} & 4.8 & 0.8 \\\\\n"));
+    /// assert!(l.ends_with("w^{0} & -0.8 &  \\\\\n\\end{array}"));
+    /// ```
     #[must_use]
     pub fn to_latex(&self) -> String {
         let ncol = self.rows.iter().map(|r| r.cells.len()).max().unwrap_or(0);
@@ -266,6 +312,18 @@ impl Table {
     }
 
     /// JSON-ready data: `{"rows": [{"label", "entries", "values", "note"}], "notes": [...]}`.
+    ///
+    /// # Examples
+    /// Example 4.5.3's Routh table (golden `002.4.5.3.routh`).
+    /// ```
+    /// use zplane_poly::{Poly, Q};
+    /// use serde_json::json;
+    /// let p: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse().unwrap();
+    /// let v = zplane_stability::routh_z(&p).unwrap().table().to_json();
+    /// let row = json!({"label": "w^3", "entries": ["4.8", "0.8"], "values": [4.8, 0.8], "note": null});
+    /// assert_eq!(v["rows"][0], row);
+    /// assert_eq!(v["rows"].as_array().map(Vec::len), Some(4));
+    /// ```
     #[must_use]
     pub fn to_json(&self) -> Value {
         let rows: Vec<Value> = self
@@ -295,6 +353,17 @@ impl Table {
 pub const MAX_ALIGNED_WIDTH: usize = 1000;
 
 /// The longest entry [`Table::elided`] shows whole, in characters.
+///
+/// ```
+/// use zplane_stability::{Cell, Row, Table, MAX_SHOWN_CHARS};
+/// let cell = |t: String| Cell { text: t.clone(), latex: t, value: None };
+/// let row = |cells| Row { label: "row 1".into(), label_latex: "row 1".into(), cells,
+///                         note: String::new(), note_latex: String::new() };
+/// let (fits, long) = ("K".repeat(MAX_SHOWN_CHARS), "K".repeat(MAX_SHOWN_CHARS + 1));
+/// let t = Table { rows: vec![row(vec![cell(fits.clone()), cell(long)])], notes: vec![] }.elided(60);
+/// assert_eq!(t.rows[0].cells[0].text, fits);
+/// assert!(t.rows[0].cells[1].text.ends_with(" … (201 characters)"));
+/// ```
 pub const MAX_SHOWN_CHARS: usize = 200;
 
 /// Characters of an entry kept by [`elide_long_text`] before the marker.
