@@ -377,7 +377,7 @@ fn pieces(damping: Damping, sigma: f64, wd: f64, t: f64, sy: &MotorSymbols) -> P
 /// assert!((b.omega_n - 551.2494617).abs() < 1e-6);
 /// assert!((b.zeta - 0.5484369644).abs() < 1e-9);
 /// assert!((b.c2t / 267560.4913 - 1.0).abs() < 1e-9);
-/// assert_eq!(b.eq4.to_string(), "i_a(k) = 0.043720641 e_a(k-1) - 0.00612088974 ω_m(k-1) + 0.880492433 i_a(k-1)");
+/// assert_eq!(b.eq4.to_string(), "i_a(k) = 0.043720641 e_a(k - 1) - 0.00612088974 ω_m(k - 1) + 0.880492433 i_a(k - 1)");
 /// assert!(b.expm_deviation < 1e-12);
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
