@@ -21,6 +21,21 @@ use zplane_poly::{Coeff, FieldCoeff, Q, coeff::q_to_f64};
 use zplane_sym::RatFn;
 
 /// What can be said about the sign of a table entry or a criterion.
+///
+/// # Examples
+/// An exact entry is decided exactly; `0.1 + 0.2 - 0.3` in floats is
+/// `5.55e-17` (IEEE 754 rounding), inside its error bound, so it is not
+/// decided; a symbolic entry `K - 1` depends on `K`.
+/// ```
+/// use zplane_poly::{Coeff, Q};
+/// use zplane_stability::{Decision, F64e, WorkCoeff};
+/// use zplane_sym::parse_ratfn;
+/// assert_eq!(Q::from_i64(0).decide(), Decision::Zero);
+/// let f = F64e::exact(0.1) + F64e::exact(0.2) - F64e::exact(0.3);
+/// assert_eq!(f.decide(), Decision::WithinRounding);
+/// let k = parse_ratfn("K - 1", &["K"]).unwrap();
+/// assert_eq!(k.decide(), Decision::DependsOnParameters);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Decision {
     /// Certainly positive.
@@ -37,6 +52,15 @@ pub enum Decision {
 
 impl Decision {
     /// The decision for a known ordering against zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_stability::Decision;
+    /// assert_eq!(Decision::from_ordering(Ordering::Less), Decision::Negative);
+    /// assert_eq!(Decision::from_ordering(Ordering::Equal), Decision::Zero);
+    /// assert_eq!(Decision::from_ordering(Ordering::Greater), Decision::Positive);
+    /// ```
     #[must_use]
     pub fn from_ordering(o: Ordering) -> Self {
         match o {
@@ -46,7 +70,17 @@ impl Decision {
         }
     }
 
-    /// The ordering against zero where it is known.
+    /// The ordering against zero where it is known: the inverse of
+    /// [`from_ordering`](Self::from_ordering), `None` for an undecided sign.
+    ///
+    /// # Examples
+    /// ```
+    /// use std::cmp::Ordering;
+    /// use zplane_stability::Decision;
+    /// assert_eq!(Decision::Negative.ordering(), Some(Ordering::Less));
+    /// assert_eq!(Decision::WithinRounding.ordering(), None);
+    /// assert_eq!(Decision::DependsOnParameters.ordering(), None);
+    /// ```
     #[must_use]
     pub fn ordering(self) -> Option<Ordering> {
         match self {
@@ -59,6 +93,16 @@ impl Decision {
 }
 
 /// The kind of arithmetic a coefficient type brings to a table.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_stability::{Kind, StabCoeff};
+/// use zplane_sym::RatFn;
+/// assert_eq!(<Q as StabCoeff>::KIND, Kind::Exact);
+/// assert_eq!(<f64 as StabCoeff>::KIND, Kind::Float);
+/// assert_eq!(<RatFn as StabCoeff>::KIND, Kind::Symbolic);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     /// Exact rationals: every decision is exact.
@@ -85,20 +129,76 @@ pub enum Kind {
 /// ```
 pub trait WorkCoeff: FieldCoeff {
     /// The sign of the value, as far as it can be known.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{Decision, F64e, WorkCoeff};
+    /// assert_eq!(Q::new((-3).into(), 4.into()).decide(), Decision::Negative);
+    /// assert_eq!(F64e::exact(0.5).decide(), Decision::Positive);
+    /// // 0 ± 1e-20: the true value may have either sign.
+    /// assert_eq!(F64e { v: 0.0, e: 1e-20 }.decide(), Decision::WithinRounding);
+    /// ```
     fn decide(&self) -> Decision;
     /// Scales a row by a positive factor to keep its entries small (no-op by default).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// // 3/4, -3/2, 0 times 4/3 (by hand): the primitive integer row 1, -2, 0.
+    /// let mut row = [Q::new(3.into(), 4.into()), Q::new((-3).into(), 2.into()), Q::from_integer(0.into())];
+    /// Q::normalise_row(&mut row);
+    /// assert_eq!(row.map(|x| x.to_string()), ["1", "-2", "0"]);
+    /// // 48, -3 times 2^-5 (exact): 1.5, -0.09375.
+    /// let mut row = [F64e::exact(48.0), F64e::exact(-3.0)];
+    /// F64e::normalise_row(&mut row);
+    /// assert_eq!((row[0].v, row[1].v), (1.5, -0.09375));
+    /// ```
     fn normalise_row(_row: &mut [Self]) {}
     /// The value as `f64`, where the entry is numeric.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// use zplane_sym::parse_ratfn;
+    /// assert_eq!(Q::new(1.into(), 4.into()).value(), Some(0.25));
+    /// assert_eq!(parse_ratfn("K", &["K"]).unwrap().value(), None);
+    /// ```
     fn value(&self) -> Option<f64>;
-    /// The plain-text form (exact values exactly: `-12/5`, `0.368`).
+    /// The plain-text form (exact values exactly: terminating decimals as
+    /// decimals, `0.368`, the others as fractions, `-7/3`).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// assert_eq!(Q::new(46.into(), 125.into()).text(), "0.368");
+    /// assert_eq!(Q::new((-7).into(), 3.into()).text(), "-7/3");
+    /// assert_eq!(Q::from_integer(12.into()).text(), "12");
+    /// ```
     fn text(&self) -> String;
     /// The LaTeX form.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// assert_eq!(Q::new((-7).into(), 3.into()).latex(), "-\\frac{7}{3}");
+    /// assert_eq!(Q::new(1.into(), 4.into()).latex(), "0.25");
+    /// ```
     fn latex(&self) -> String;
     /// Whether the value is too long to show in a textbook table (more than
     /// [`LARGE_ENTRY_BITS`] bits of numerator and denominator for exact
     /// rationals, total degree above [`LARGE_ENTRY_DEGREE`] for symbolic
     /// entries; never for floats). Tables whose unscaled entries grow that
     /// long are shown with scaled rows instead.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// // 2^600 has 601 bits (and denominator 1, one bit), beyond 512.
+    /// let big = Q::from_integer(num_bigint::BigInt::from(2).pow(600));
+    /// assert!(big.is_large());
+    /// assert!(!Q::from_integer(7.into()).is_large());
+    /// assert!(!F64e::exact(1e300).is_large());
+    /// ```
     fn is_large(&self) -> bool {
         false
     }
@@ -122,6 +222,13 @@ pub trait WorkCoeff: FieldCoeff {
     /// fraction-free recursion, see [`crate::jury`]): for symbolic entries,
     /// whose degrees in the parameters would otherwise double at every level
     /// (no positive scale factor of a rational function is known to exist).
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, WorkCoeff};
+    /// assert!(zplane_sym::RatFn::DIVIDES_ROWS);
+    /// assert!(!Q::DIVIDES_ROWS && !F64e::DIVIDES_ROWS);
+    /// ```
     const DIVIDES_ROWS: bool = false;
 
     /// The exact rational a numeric entry denotes: rationals and integers
@@ -163,6 +270,15 @@ pub trait WorkCoeff: FieldCoeff {
     /// A rational function as a value of this kind, for the kinds whose
     /// [`as_ratfns`](Self::as_ratfns) answers (`RatFn`: `r` itself); `None`
     /// by default.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::WorkCoeff;
+    /// use zplane_sym::{RatFn, parse_ratfn};
+    /// let k = parse_ratfn("K + 1", &["K"]).unwrap();
+    /// assert_eq!(RatFn::from_ratfn(k.clone()), Some(k.clone()));
+    /// assert_eq!(Q::from_ratfn(k), None);
+    /// ```
     fn from_ratfn(r: RatFn) -> Option<Self> {
         let _ = r;
         None
@@ -205,17 +321,64 @@ pub const LARGE_ENTRY_BITS: u64 = 512;
 ///
 /// Implemented for [`Q`] (exact), `f64` (floats with error bounds, [`F64e`])
 /// and, in the symbolic module, for `zplane_sym::RatFn`.
+///
+/// # Examples
+/// `0.1` as `f64` is the binary rational `3602879701896397 / 2^55` (IEEE 754
+/// round to nearest; `fractions.Fraction(0.1)` in Python gives the same).
+/// ```
+/// use zplane_poly::Q;
+/// use zplane_stability::{F64e, StabCoeff};
+/// let w: F64e = 0.1f64.to_work();
+/// assert_eq!((w.v, w.e), (0.1, 0.0));
+/// assert_eq!(f64::from_work(&w), 0.1);
+/// let exact = Q::new(3602879701896397u64.into(), (1u64 << 55).into());
+/// assert_eq!(0.1f64.to_exact(), Some(exact));
+/// assert_eq!(f64::NAN.to_exact(), None);
+/// ```
 pub trait StabCoeff: FieldCoeff {
-    /// The working kind.
+    /// The working kind: `Q` for `Q`, [`F64e`] for `f64`, `RatFn` for `RatFn`.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::{F64e, StabCoeff};
+    /// let w: <f64 as StabCoeff>::Work = F64e::exact(1.0);
+    /// let q: <Q as StabCoeff>::Work = Q::from_integer(1.into());
+    /// assert_eq!((w.v, q.to_string().as_str()), (1.0, "1"));
+    /// ```
     type Work: WorkCoeff;
     /// What kind of decisions this kind allows.
+    ///
+    /// ```
+    /// use zplane_stability::{Kind, StabCoeff};
+    /// assert_eq!(<f64 as StabCoeff>::KIND, Kind::Float);
+    /// ```
     const KIND: Kind;
-    /// The working value.
+    /// The working value (a float starts with error bound zero).
+    ///
+    /// ```
+    /// use zplane_stability::{F64e, StabCoeff};
+    /// assert_eq!(0.25f64.to_work(), F64e { v: 0.25, e: 0.0 });
+    /// ```
     fn to_work(&self) -> Self::Work;
     /// Back from the working value (drops error bounds).
+    ///
+    /// ```
+    /// use zplane_stability::{F64e, StabCoeff};
+    /// assert_eq!(f64::from_work(&F64e { v: 0.5, e: 1e-17 }), 0.5);
+    /// ```
     fn from_work(w: &Self::Work) -> Self;
     /// The exact rational value of a numeric coefficient (every finite `f64`
     /// is a binary rational); `None` for symbolic or non-finite values.
+    ///
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_stability::StabCoeff;
+    /// use zplane_sym::parse_ratfn;
+    /// assert_eq!(0.5f64.to_exact(), Some(Q::new(1.into(), 2.into())));
+    /// assert_eq!(parse_ratfn("3/4", &["K"]).unwrap().to_exact(), Some(Q::new(3.into(), 4.into())));
+    /// assert_eq!(parse_ratfn("K", &["K"]).unwrap().to_exact(), None);
+    /// assert_eq!(f64::INFINITY.to_exact(), None);
+    /// ```
     fn to_exact(&self) -> Option<Q>;
 }
 
@@ -295,19 +458,29 @@ impl WorkCoeff for Q {
     }
 }
 
-impl StabCoeff for Q {
-    type Work = Q;
-    const KIND: Kind = Kind::Exact;
-    fn to_work(&self) -> Q {
-        self.clone()
-    }
-    fn from_work(w: &Q) -> Q {
-        w.clone()
-    }
-    fn to_exact(&self) -> Option<Q> {
-        Some(self.clone())
-    }
+/// Implements [`StabCoeff`] for a kind that computes as itself (`Q`, and
+/// `RatFn` in the symbolic module): the working value is the value, and
+/// `$exact` (a function of `&$t`) gives its exact rational where it has one.
+macro_rules! works_as_itself {
+    ($t:ty, $kind:expr, $exact:expr) => {
+        impl $crate::coeff::StabCoeff for $t {
+            type Work = $t;
+            const KIND: $crate::coeff::Kind = $kind;
+            fn to_work(&self) -> $t {
+                self.clone()
+            }
+            fn from_work(w: &$t) -> $t {
+                w.clone()
+            }
+            fn to_exact(&self) -> Option<zplane_poly::Q> {
+                $exact(self)
+            }
+        }
+    };
 }
+pub(crate) use works_as_itself;
+
+works_as_itself!(Q, Kind::Exact, |q: &Q| Some(q.clone()));
 
 // ---------------------------------------------------------------- f64
 
@@ -353,7 +526,14 @@ fn underflow(v: f64, zero_operand: bool) -> f64 {
 }
 
 impl F64e {
-    /// An exactly known value.
+    /// An exactly known value: error bound zero.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_stability::F64e;
+    /// let x = F64e::exact(0.25);
+    /// assert_eq!((x.v, x.e), (0.25, 0.0));
+    /// ```
     #[must_use]
     pub fn exact(v: f64) -> Self {
         F64e { v, e: 0.0 }
@@ -448,6 +628,12 @@ impl Coeff for F64e {
     fn is_negative_display(&self) -> bool {
         self.v.is_negative_display()
     }
+    /// The computed value as `f64` prints it (the one number formatter,
+    /// [`Expr::real`](zplane_poly::expr::Expr::real)), so a polynomial's
+    /// precision (`{:.3}`) applies; the error bound is not printed.
+    fn to_expr(&self) -> zplane_poly::expr::Expr {
+        self.v.to_expr()
+    }
 }
 
 impl FieldCoeff for F64e {}
@@ -528,6 +714,21 @@ impl StabCoeff for f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn f64e_polynomial_prints_with_the_formatter_precision() {
+        // z^2 - (1/3) z + 2.5 with error bounds: printed as its values, to
+        // three decimals under {:.3} (1/3 = 0.333..., 2.5 = 2.500), and in
+        // full without a precision, exactly as the f64 polynomial prints.
+        use zplane_poly::Poly;
+        let v = [1.0, -1.0 / 3.0, 2.5];
+        let p = Poly::from_descending(v.map(|x| F64e { v: x, e: 1e-17 }));
+        assert_eq!(format!("{p:.3}"), "z^2 - 0.333z + 2.500");
+        let f = Poly::from_descending(v);
+        assert_eq!(format!("{p:.3}"), format!("{f:.3}"));
+        assert_eq!(p.to_string(), f.to_string());
+        assert_eq!(p.to_string(), "z^2 - 0.3333333333333333z + 2.5");
+    }
 
     #[test]
     fn q_rows_become_primitive_integers() {

@@ -71,6 +71,8 @@ enum Edge {
     PlainNumber,
     /// A parenthesised group written by the renderer.
     Paren,
+    /// A function applied to arguments, `G(z)`.
+    Applied,
     /// Anything else.
     Other,
 }
@@ -78,10 +80,23 @@ enum Edge {
 /// Whether `e` is a one-letter name (or a power of one) that a number or a
 /// parenthesis may be written directly before (`2.4z^2`, `(a + 1)z`);
 /// `e` and `E` are not, because `2e` would read as an exponent.
+///
+/// An applied function directly after another is written against it too,
+/// the textbook's `G(z)H(z)`.
 fn one_letter(e: &Expr) -> bool {
     match e {
         Expr::Symbol(s) => s.chars().count() == 1 && s != "e" && s != "E",
         Expr::Pow(b, _) => one_letter(b),
+        _ => false,
+    }
+}
+
+/// Whether `e` is a function applied to arguments (or a power of one):
+/// `G(z)`, `H(z)^2`.
+fn applied(e: &Expr) -> bool {
+    match e {
+        Expr::Apply(..) => true,
+        Expr::Pow(b, _) => applied(b),
         _ => false,
     }
 }
@@ -146,7 +161,11 @@ impl R<'_> {
             Expr::Product(factors) => self.product(e, factors),
             Expr::Frac(num, den) => self.frac(e, num, den),
             Expr::Pow(base, k) => {
-                let (b, _) = self.at_least(base, Prec::Atom);
+                // A fraction as a base is grouped in every notation: `\left(\frac{w}{ω}\right)^{2}`.
+                let (b, _) = match **base {
+                    Expr::Frac(..) => (self.paren(&self.node(base).0), true),
+                    _ => self.at_least(base, Prec::Atom),
+                };
                 let s = match self.n {
                     Notation::Text { .. } => format!("{b}^{k}"),
                     Notation::Latex => format!("{b}^{{{k}}}"),
@@ -184,6 +203,7 @@ impl R<'_> {
                 };
                 (s, Prec::Rel)
             }
+            Expr::Complex(re, im) => self.complex(*re, *im),
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -234,6 +254,32 @@ impl R<'_> {
             }
         };
         if negative { (self.minus(&s), Prec::Unary) } else { (s, p) }
+    }
+
+    /// `re+im i` without spaces; `im i` alone when the real part is zero.
+    fn complex(&self, re: f64, im: f64) -> (String, Prec) {
+        let (m, _) = self.number(&super::Number::Real(im.abs()));
+        let unit = match self.n {
+            Notation::MathMl => format!("{m}<mo>\u{2062}</mo><mi>i</mi>"),
+            _ => format!("{m}i"),
+        };
+        if re == 0.0 {
+            if im < 0.0 {
+                return (self.minus(&unit), Prec::Unary);
+            }
+            return (
+                if self.mathml() { format!("<mrow>{unit}</mrow>") } else { unit },
+                Prec::Product,
+            );
+        }
+        let (r, _) = self.number(&super::Number::Real(re));
+        let s = match (self.n, im < 0.0) {
+            (Notation::MathMl, true) => format!("<mrow>{r}{MINUS}{unit}</mrow>"),
+            (Notation::MathMl, false) => format!("<mrow>{r}<mo>+</mo>{unit}</mrow>"),
+            (_, true) => format!("{r}-{unit}"),
+            (_, false) => format!("{r}+{unit}"),
+        };
+        (s, Prec::Sum)
     }
 
     fn call(&self, name: &str, arg: &Expr) -> (String, Prec) {
@@ -473,11 +519,13 @@ impl R<'_> {
                     Notation::Text { .. } => {
                         let glue = (matches!(prev, Edge::PlainNumber | Edge::Paren)
                             && one_letter(x))
-                            || (prev == Edge::Paren && parens);
+                            || (prev == Edge::Paren && parens)
+                            || (prev == Edge::Applied && applied(x));
                         if glue { "" } else { " " }
                     }
                     Notation::Latex => {
-                        if prev == Edge::Paren && parens {
+                        if (prev == Edge::Paren && parens) || (prev == Edge::Applied && applied(x))
+                        {
                             ""
                         } else {
                             " "
@@ -490,6 +538,8 @@ impl R<'_> {
             out.push_str(&s);
             prev = if parens {
                 Edge::Paren
+            } else if applied(x) {
+                Edge::Applied
             } else if matches!(x, Expr::Number(n) if matches!(n.spell(self.f), Spelled::Decimal(ref t) if t.exponent.is_none()))
             {
                 Edge::PlainNumber

@@ -12,9 +12,22 @@
 use zplane_poly::{Coeff, Poly, Q, Var};
 use zplane_sym::RatFn;
 
-/// The polynomial with constant (parameter-free, rational) coefficients, if
-/// it has them.
-pub(crate) fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
+/// The polynomial over [`Q`] with the same coefficients and variable, when
+/// every coefficient is a rational constant (no parameter, no known
+/// constant such as `exp(-1)`); `None` otherwise. Exact: the coefficients
+/// are the same numbers.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::constant_poly;
+/// let p = parse_poly_sym("z^2 - 0.5z + 1/3", &["K"]).unwrap();
+/// assert_eq!(constant_poly(&p).unwrap().to_string(), "z^2 - 0.5z + 1/3");
+/// assert!(constant_poly(&parse_poly_sym("z - K", &["K"]).unwrap()).is_none());
+/// assert!(constant_poly(&parse_poly_sym("z - exp(-1)", &[]).unwrap()).is_none());
+/// ```
+#[must_use]
+pub fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
     let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
     Some(Poly::from_ascending(c?).with_var(p.var()))
 }
@@ -106,6 +119,16 @@ fn is_product(s: &str) -> bool {
 /// A polynomial with symbolic coefficients in the textbook's plain form:
 /// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
 /// term is subtracted, a sum is parenthesised where it multiplies a power.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::sym_poly_text;
+/// let p = parse_poly_sym("z^2 - (exp(-0.1) + 1)z + exp(-0.1)", &[])?;
+/// assert_eq!(sym_poly_text(&p), "z^2 - (exp(-0.1) + 1)z + exp(-0.1)");
+/// assert_eq!(sym_poly_text(&parse_poly_sym("K z - 0.5", &["K"])?), "K z - 0.5");
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
 pub fn sym_poly_text(p: &Poly<RatFn>) -> String {
     sym_poly(p, false)
 }
@@ -170,6 +193,17 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
 }
 
 /// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
+///
+/// # Examples
+/// ```
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::sym_ratio_text;
+/// let p = |s: &str| parse_poly_sym(s, &["K"]);
+/// assert_eq!(sym_ratio_text(&p("K")?, &p("z - 0.5")?), "K/(z - 0.5)");
+/// assert_eq!(sym_ratio_text(&p("z + K")?, &p("z")?), "(z + K)/z");
+/// assert_eq!(sym_ratio_text(&p("K z")?, &p("1")?), "K z");
+/// # Ok::<(), zplane_sym::SymError>(())
+/// ```
 pub fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
     let n = sym_poly_text(num);
     if is_unit(den) {
