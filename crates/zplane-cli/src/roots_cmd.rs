@@ -4,6 +4,7 @@
 
 use clap::{ArgMatches, Command};
 use serde_json::{Value, json};
+use zplane::poly::expr::NumFormat;
 use zplane::poly::{Complex64, FieldCoeff, Poly, Var, roots::ExactRoots};
 use zplane::sym::region::ComplexAlgNum;
 
@@ -225,43 +226,12 @@ fn algebraic_json(
     json::algebraic(a, *v)
 }
 
-/// A root in LaTeX: the exact form where known (with `\sqrt{}`), else six
-/// significant digits.
+/// A root in LaTeX: the exact form's tree where known (with `\sqrt{}`),
+/// else six significant digits.
 fn latex_root(r: &RootRow) -> String {
-    let body = match &r.exact {
-        Some(e) => latex_of_exact(e),
+    let body = match &r.exact_expr {
+        Some(e) => e.latex(&NumFormat::default()),
         None => num::complex(r.value),
     };
     if r.multiplicity > 1 { format!("{body}\\ (\\times {})", r.multiplicity) } else { body }
-}
-
-/// `0.5 + sqrt(23)/10` → `0.5 + \frac{\sqrt{23}}{10}`; `1/3` → `\frac{1}{3}`.
-fn latex_of_exact(e: &str) -> String {
-    let mut out = String::new();
-    for (i, term) in e.split(' ').enumerate() {
-        if i > 0 {
-            out.push(' ');
-        }
-        out.push_str(&latex_term(term));
-    }
-    out
-}
-
-fn latex_term(t: &str) -> String {
-    let (t, j) = match t.strip_suffix('j') {
-        Some(s) => (s, "j"),
-        None => (t, ""),
-    };
-    let t = t.trim_start_matches('(').trim_end_matches(')');
-    let t = t.replace("sqrt(", "\\sqrt{").replace(')', "}");
-    match t.split_once('/') {
-        Some((n, d)) => {
-            let (sign, n) = match n.strip_prefix('-') {
-                Some(n) => ("-", n),
-                None => ("", n),
-            };
-            format!("{sign}\\frac{{{n}}}{{{d}}}{j}")
-        }
-        None => format!("{t}{j}"),
-    }
 }

@@ -78,3 +78,21 @@ fn roots_of_a_quintic_without_closed_forms() {
     let s = ok(&["roots", "z^5 - z - 1"]);
     assert!(s.lines().nth(3).unwrap().starts_with("1.1673  "), "{s}");
 }
+
+#[test]
+fn roots_latex_from_the_exact_forms() {
+    // (z - 1/3)^2 (z^2 - z + 1): the double rational root 1/3 and the pair
+    // 1/2 ± (sqrt(3)/2) j (the quadratic formula, discriminant -3); the
+    // forms are the library's trees, not re-typed text.
+    assert_eq!(
+        ok(&["roots", "--latex", "(z - 1/3)^2 (z^2 - z + 1)"]).lines().nth(1),
+        Some(
+            "0.5 + \\frac{\\sqrt{3}}{2} j, 0.5 - \\frac{\\sqrt{3}}{2} j, \\frac{1}{3}\\ (\\times 2)"
+        )
+    );
+    // A purely imaginary pair, ±2 sqrt(2) j (z^2 + 8).
+    assert_eq!(
+        ok(&["roots", "--latex", "z^2 + 8"]).lines().nth(1),
+        Some("2 \\sqrt{2} j, -2 \\sqrt{2} j")
+    );
+}

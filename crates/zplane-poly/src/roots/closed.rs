@@ -9,6 +9,7 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use super::{ExactRoots, RootOptions};
 use crate::coeff::{Q, Tol, q_to_f64, q_to_string};
+use crate::expr::Expr;
 use crate::poly::Poly;
 
 /// A root with its multiplicity and, where known, its exact form.
@@ -20,6 +21,9 @@ use crate::poly::Poly;
 /// let r = p.root_forms();
 /// assert_eq!(r[0].exact.as_deref(), Some("2"));
 /// assert_eq!(r[1].exact.as_deref(), Some("0.2 + 0.4j"));
+/// // The same form as a presentation tree, for LaTeX and MathML.
+/// let f = zplane_poly::expr::NumFormat::default();
+/// assert_eq!(r[1].exact_expr.as_ref().unwrap().latex(&f), "0.2 + 0.4 j");
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct RootForm {
@@ -29,6 +33,9 @@ pub struct RootForm {
     pub multiplicity: usize,
     /// The exact value as text, where known.
     pub exact: Option<String>,
+    /// The exact value as a presentation tree (the same value as
+    /// [`exact`](Self::exact)), where known: LaTeX and MathML render from it.
+    pub exact_expr: Option<Expr>,
 }
 
 /// The degree above which [`Poly::root_forms`] does not factor over Q: the
@@ -77,15 +84,21 @@ impl ExactRoots {
                 value: Complex64::new(q_to_f64(q), 0.0),
                 multiplicity: *m,
                 exact: Some(q_to_string(q)),
+                exact_expr: Some(Expr::exact(q.clone())),
             })
             .collect();
         for f in &self.factors {
             let closed = quadratic_roots(&f.poly);
+            let trees = quadratic_root_exprs(&f.poly);
             for &value in &f.roots {
-                let exact = closed.as_ref().map(|[(a, av), (b, bv)]| {
-                    if (value - av).norm() <= (value - bv).norm() { a.clone() } else { b.clone() }
-                });
-                rows.push(RootForm { value, multiplicity: f.multiplicity, exact });
+                // Each numeric root takes the nearer of the two closed forms.
+                let first = closed
+                    .as_ref()
+                    .map(|[(_, av), (_, bv)]| (value - av).norm() <= (value - bv).norm());
+                let pick = |i: bool| usize::from(!i);
+                let exact = closed.as_ref().zip(first).map(|(c, i)| c[pick(i)].0.clone());
+                let exact_expr = trees.as_ref().zip(first).map(|(t, i)| t[pick(i)].clone());
+                rows.push(RootForm { value, multiplicity: f.multiplicity, exact, exact_expr });
             }
         }
         sort_forms(&mut rows);
@@ -123,7 +136,12 @@ impl Poly<Q> {
             let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
             for r in f.map(q_to_f64).roots_with(&opts).unwrap_or_default() {
                 for _ in 0..r.multiplicity {
-                    rows.push(RootForm { value: r.value, multiplicity: m, exact: None });
+                    rows.push(RootForm {
+                        value: r.value,
+                        multiplicity: m,
+                        exact: None,
+                        exact_expr: None,
+                    });
                 }
             }
         }
@@ -239,6 +257,56 @@ fn surd_text(a: &Q, r: &BigInt) -> String {
     let (n, d) = (a.numer(), a.denom());
     let head = if n.is_one() { format!("sqrt({r})") } else { format!("{n} sqrt({r})") };
     if d.is_one() { head } else { format!("{head}/{d}") }
+}
+
+/// `a sqrt(r)` as a presentation tree: `sqrt(23)/10`, `3 sqrt(2)/4`, or the
+/// rational `a` alone when `r = 1` (the tree of [`surd_text`]).
+fn surd_expr(a: &Q, r: &BigInt) -> Expr {
+    if r.is_one() {
+        return Expr::exact(a.clone());
+    }
+    let root = Expr::call("sqrt", Expr::exact(Q::from_integer(r.clone())));
+    let (n, d) = (a.numer(), a.denom());
+    let head = Expr::product(vec![Expr::exact(Q::from_integer(n.clone())), root]);
+    Expr::frac(head, Expr::exact(Q::from_integer(d.clone())))
+}
+
+/// The two closed forms of [`quadratic_roots`] as presentation trees, in the
+/// same order: `-b/2 ± a sqrt(r)` for a real pair, `-b/2 ± a sqrt(r) j`
+/// for a complex one. `None` where [`quadratic_roots`] gives `None`.
+///
+/// # Examples
+/// The zeros of Example 4.3.11, `1/2 ± sqrt(23)/10` (golden `002.4.3.11.zeros`),
+/// and the poles `0.2 ± 0.4j` (golden `002.4.3.11.poles`).
+/// ```
+/// use zplane_poly::expr::NumFormat;
+/// use zplane_poly::{Poly, Q, roots::quadratic_root_exprs};
+/// let f = NumFormat::default();
+/// let [p, m] = quadratic_root_exprs(&"z^2 - z + 0.02".parse::<Poly<Q>>()?).unwrap();
+/// assert_eq!(p.latex(&f), "0.5 + \\frac{\\sqrt{23}}{10}");
+/// assert_eq!(m.latex(&f), "0.5 - \\frac{\\sqrt{23}}{10}");
+/// let [p, _] = quadratic_root_exprs(&"z^2 - 0.4z + 0.2".parse::<Poly<Q>>()?).unwrap();
+/// assert_eq!(p.latex(&f), "0.2 + 0.4 j");
+/// # Ok::<(), zplane_poly::ParseError>(())
+/// ```
+#[must_use]
+pub fn quadratic_root_exprs(f: &Poly<Q>) -> Option<[Expr; 2]> {
+    if f.degree() != Some(2) || !f.leading_coeff().is_one() {
+        return None;
+    }
+    let (b, c) = (f.coeff(1), f.coeff(0));
+    let re = -&b / Q::from_integer(2.into());
+    let disc = &b * &b / Q::from_integer(4.into()) - &c;
+    let (a, r) = sqrt_parts(&disc.abs())?;
+    let mut s = surd_expr(&a, &r);
+    if disc.is_negative() {
+        s = Expr::product(vec![s, Expr::symbol("j")]);
+    }
+    let join = |minus: bool| {
+        let s = if minus { s.clone().negate() } else { s.clone() };
+        if re.is_zero() { s } else { Expr::sum(vec![Expr::exact(re.clone()), s]) }
+    };
+    Some([join(false), join(true)])
 }
 
 /// The two roots of a monic quadratic `z^2 + b z + c` in closed form, each

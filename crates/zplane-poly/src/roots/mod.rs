@@ -80,7 +80,9 @@ mod scale;
 mod start;
 
 use aberth::aberth;
-pub use closed::{FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_roots};
+pub use closed::{
+    FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_root_exprs, quadratic_roots,
+};
 use cluster::cluster;
 pub use cluster::{
     CLUSTER_TOL, RootGroup, group_conjugates, has_cluster_candidates, multiplicities,
