@@ -156,20 +156,28 @@ impl Poly<f64> {
     /// assert!((r[1].re + 1.0).abs() < 1e-15 && (r[1].im.abs() - 2.0).abs() < 1e-15);
     /// ```
     pub fn companion_roots(&self) -> Result<Vec<C64>, PolyError> {
-        // In z^-1: the roots in z of the reversed polynomial (a copy only then).
-        let p = if self.var() == Var::ZInv { Cow::Owned(self.in_z()) } else { Cow::Borrowed(self) };
+        let p = checked_in_z(self)?;
         let c = p.coeffs();
-        if c.iter().any(|a| !a.is_finite()) {
-            return Err(PolyError::NotFinite);
-        }
-        if p.is_zero() {
-            return Err(PolyError::ConstantPolynomial);
-        }
         let k = c.iter().take_while(|&&a| a == 0.0).count();
         let mut out = vec![C64::new(0.0, 0.0); k];
         out.extend(nonzero_companion_roots(&c[k..])?);
         Ok(out)
     }
+}
+
+/// The polynomial in `z` whose roots are asked for (for input in `z^-1`, the
+/// reversed polynomial, copied only then), checked to be finite and not
+/// zero: the common entry of [`Poly::companion_roots`] and
+/// [`Poly::roots_exact_multiplicity`].
+pub(super) fn checked_in_z(p: &Poly<f64>) -> Result<Cow<'_, Poly<f64>>, PolyError> {
+    let p = if p.var() == Var::ZInv { Cow::Owned(p.in_z()) } else { Cow::Borrowed(p) };
+    if p.coeffs().iter().any(|a| !a.is_finite()) {
+        return Err(PolyError::NotFinite);
+    }
+    if p.is_zero() {
+        return Err(PolyError::ConstantPolynomial);
+    }
+    Ok(p)
 }
 
 /// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) by

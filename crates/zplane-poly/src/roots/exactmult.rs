@@ -3,13 +3,12 @@
 //! rational arithmetic), where the clustering rule flags candidates.
 
 use super::cluster::has_cluster_candidates;
-use std::borrow::Cow;
 
-use super::companion::{nonzero_companion_roots, pair_conjugates};
+use super::companion::{checked_in_z, nonzero_companion_roots, pair_conjugates};
 use super::{C64, CLUSTER_TOL, Root, RootMethod, RootOptions};
 use crate::coeff::{Q, Tol, f64_to_q, q_to_f64};
 use crate::error::PolyError;
-use crate::poly::{Poly, Var};
+use crate::poly::Poly;
 
 impl Poly<f64> {
     /// The roots with multiplicities that the coefficients, read as the
@@ -58,15 +57,8 @@ impl Poly<f64> {
     /// assert!(m.iter().any(|&(x, k)| k == 1 && (x + 2.0).abs() < 1e-15));
     /// ```
     pub fn roots_exact_multiplicity(&self, method: RootMethod) -> Result<Vec<Root>, PolyError> {
-        // In z^-1: the roots in z of the reversed polynomial (a copy only then).
-        let p = if self.var() == Var::ZInv { Cow::Owned(self.in_z()) } else { Cow::Borrowed(self) };
+        let p = checked_in_z(self)?;
         let c = p.coeffs();
-        if c.iter().any(|a| !a.is_finite()) {
-            return Err(PolyError::NotFinite);
-        }
-        if p.is_zero() {
-            return Err(PolyError::ConstantPolynomial);
-        }
         let v = c.iter().take_while(|&&a| a == 0.0).count();
         let rest = &c[v..];
         let mut out = Vec::with_capacity(rest.len());
