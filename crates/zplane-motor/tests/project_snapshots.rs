@@ -6,18 +6,32 @@
 
 use std::fmt::Write as _;
 
-use zplane_motor::project::{self, round_sig};
+use zplane_motor::project;
 use zplane_motor::{DcMotor, Quantity, Value};
+use zplane_poly::expr::{NumFormat, SciStyle, format_real};
 
 const DIGITS: usize = 10;
 
+/// `x` to `DIGITS` significant digits without trailing zeros, fixed point
+/// for `1e-3 <= |x| < 1e6` (`1.866666667e-4` outside): one style of the one
+/// number formatter.
+fn round_sig(x: f64) -> String {
+    let f = NumFormat {
+        sci: SciStyle::Short,
+        fixed: (-3, 6),
+        trim_mantissa: true,
+        ..NumFormat::significant(DIGITS)
+    };
+    format_real(x, &f).text(SciStyle::Short)
+}
+
 fn value_text(v: &Value) -> String {
-    let r = |x: &f64| round_sig(*x, DIGITS);
+    let r = |x: &f64| round_sig(*x);
     match v {
         Value::Real(x) => r(x),
         Value::Complex { re, im } => {
             let sign = if *im < 0.0 { "-" } else { "+" };
-            format!("{} {sign} {}j", r(re), round_sig(im.abs(), DIGITS))
+            format!("{} {sign} {}j", r(re), round_sig(im.abs()))
         }
         Value::Coeffs { var, values } => {
             let v: Vec<String> = values.iter().map(r).collect();

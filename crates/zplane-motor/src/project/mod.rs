@@ -55,7 +55,6 @@ pub use c1::{
     C1_FREQUENCIES, C1_SAMPLES, C1_SUBSTEPS, C1Input, C1Run, Fig5Trace, FreqPoint, ProblemC1, c1,
     simulate_fig4, simulate_fig5,
 };
-pub use num::round_sig;
 pub(crate) use num::z_domain;
 pub use symbols::{MotorSymbols, motor_symbol};
 
