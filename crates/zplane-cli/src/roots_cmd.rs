@@ -53,6 +53,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     let factored = zplane::poly::roots::factorization_text(&p, &e);
     if out.json {
         let algs = algebraic_roots(&e);
+        let mut used = vec![false; algs.as_ref().map_or(0, Vec::len)];
         let roots: Vec<Value> = rows
             .iter()
             .map(|r| {
@@ -62,7 +63,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                     "abs": r.value.norm(),
                     "multiplicity": r.multiplicity,
                     "exact": r.exact,
-                    "algebraic": algebraic_json(&e, algs.as_deref(), r.value),
+                    "algebraic": algebraic_json(&e, algs.as_deref(), &mut used, r.value),
                 })
             })
             .collect();
@@ -208,9 +209,14 @@ fn algebraic_roots(e: &ExactRoots) -> Option<Vec<(ComplexAlgNum, Complex64)>> {
 /// isolating interval (`im` is `[0, 0]` for a real root) with exact ends, and
 /// its parts correctly rounded; `null` for a rational root, or where the
 /// algebraic description is not computed.
+///
+/// Each algebraic number describes one root row: the nearest one not yet
+/// `used`, so that distinct roots whose values round alike (`1 ± 1e-20
+/// sqrt(2)`, both `1.0` in `f64`) get distinct descriptions.
 fn algebraic_json(
     e: &ExactRoots,
     algs: Option<&[(ComplexAlgNum, Complex64)]>,
+    used: &mut [bool],
     value: Complex64,
 ) -> Value {
     let rational = value.im == 0.0
@@ -218,12 +224,14 @@ fn algebraic_json(
             .iter()
             .any(|(q, _)| zplane::poly::coeff::q_to_f64(q).to_bits() == value.re.to_bits());
     let Some(algs) = algs.filter(|_| !rational) else { return Value::Null };
-    let Some((a, v)) =
-        algs.iter().min_by(|x, y| (x.1 - value).norm().total_cmp(&(y.1 - value).norm()))
+    let Some(i) = (0..algs.len())
+        .filter(|&i| !used[i])
+        .min_by(|&i, &j| (algs[i].1 - value).norm().total_cmp(&(algs[j].1 - value).norm()))
     else {
         return Value::Null;
     };
-    json::algebraic(a, *v)
+    used[i] = true;
+    json::algebraic(&algs[i].0, algs[i].1)
 }
 
 /// A root in LaTeX: the exact form's tree where known (with `\sqrt{}`),

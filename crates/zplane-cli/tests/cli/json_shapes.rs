@@ -241,3 +241,29 @@ fn stability_region_with_a_parameter() {
         assert!(c["holds"].is_null() || c["holds"] == json!(true), "{c}");
     }
 }
+
+#[test]
+fn roots_that_round_alike_keep_their_own_algebraic_numbers() {
+    // z^2 - 2z + 1 - 2e-40 = (z - 1)^2 - 2e-40: the roots 1 ± sqrt(2) 1e-20
+    // (the quadratic formula) are distinct but both round to 1.0 in f64.
+    // Each row must carry its own root, not the same one twice: the two
+    // isolating intervals are disjoint and lie on either side of 1.
+    let v = zplane_json(&["roots", "z^2 - 2z + 1 - 2e-40"]);
+    let roots = v["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    let q = |s: &Value| s.as_str().unwrap().parse::<zplane::poly::Q>().unwrap();
+    let one = zplane::poly::Q::from_integer(1.into());
+    let mut sides: Vec<bool> = roots
+        .iter()
+        .map(|r| {
+            assert_eq!(r["re"], json!(1.0), "{r}");
+            let (lo, hi) = (q(&r["algebraic"]["re"][0]), q(&r["algebraic"]["re"][1]));
+            assert!(lo < hi, "{r}");
+            // An interval with 1 inside would not tell the two roots apart.
+            assert!(hi <= one || lo >= one, "{r}");
+            lo >= one
+        })
+        .collect();
+    sides.sort_unstable();
+    assert_eq!(sides, [false, true], "{roots:?}");
+}
