@@ -88,8 +88,10 @@ impl ExactRoots {
             })
             .collect();
         for f in &self.factors {
-            let closed = quadratic_roots(&f.poly);
-            let trees = quadratic_root_exprs(&f.poly);
+            // The discriminant's square part is split once for both forms.
+            let parts = quad_parts(&f.poly);
+            let closed = parts.as_ref().and_then(root_texts);
+            let trees = parts.as_ref().map(root_exprs);
             for &value in &f.roots {
                 // Each numeric root takes the nearer of the two closed forms.
                 let first = closed
@@ -259,6 +261,28 @@ fn surd_text(a: &Q, r: &BigInt) -> String {
     if d.is_one() { head } else { format!("{head}/{d}") }
 }
 
+/// The closed-form parts of a monic quadratic `z^2 + b z + c`'s roots
+/// `re ± a sqrt(r)` (times `j` when `disc < 0`): `re = -b/2`,
+/// `disc = b^2/4 - c`, `sqrt(|disc|) = a sqrt(r)`. The common work of
+/// [`quadratic_roots`] and [`quadratic_root_exprs`]; `None` as there.
+struct QuadParts {
+    re: Q,
+    disc: Q,
+    a: Q,
+    r: BigInt,
+}
+
+fn quad_parts(f: &Poly<Q>) -> Option<QuadParts> {
+    if f.degree() != Some(2) || !f.leading_coeff().is_one() {
+        return None;
+    }
+    let (b, c) = (f.coeff(1), f.coeff(0));
+    let re = -&b / Q::from_integer(2.into());
+    let disc = &b * &b / Q::from_integer(4.into()) - &c;
+    let (a, r) = sqrt_parts(&disc.abs())?;
+    Some(QuadParts { re, disc, a, r })
+}
+
 /// `a sqrt(r)` as a presentation tree: `sqrt(23)/10`, `3 sqrt(2)/4`, or the
 /// rational `a` alone when `r = 1` (the tree of [`surd_text`]).
 fn surd_expr(a: &Q, r: &BigInt) -> Expr {
@@ -291,14 +315,13 @@ fn surd_expr(a: &Q, r: &BigInt) -> Expr {
 /// ```
 #[must_use]
 pub fn quadratic_root_exprs(f: &Poly<Q>) -> Option<[Expr; 2]> {
-    if f.degree() != Some(2) || !f.leading_coeff().is_one() {
-        return None;
-    }
-    let (b, c) = (f.coeff(1), f.coeff(0));
-    let re = -&b / Q::from_integer(2.into());
-    let disc = &b * &b / Q::from_integer(4.into()) - &c;
-    let (a, r) = sqrt_parts(&disc.abs())?;
-    let mut s = surd_expr(&a, &r);
+    quad_parts(f).map(|q| root_exprs(&q))
+}
+
+/// The trees of [`quadratic_root_exprs`] from the split parts.
+fn root_exprs(q: &QuadParts) -> [Expr; 2] {
+    let QuadParts { re, disc, a, r } = q;
+    let mut s = surd_expr(a, r);
     if disc.is_negative() {
         s = Expr::product(vec![s, Expr::symbol("j")]);
     }
@@ -306,7 +329,7 @@ pub fn quadratic_root_exprs(f: &Poly<Q>) -> Option<[Expr; 2]> {
         let s = if minus { s.clone().negate() } else { s.clone() };
         if re.is_zero() { s } else { Expr::sum(vec![Expr::exact(re.clone()), s]) }
     };
-    Some([join(false), join(true)])
+    [join(false), join(true)]
 }
 
 /// The two roots of a monic quadratic `z^2 + b z + c` in closed form, each
@@ -326,18 +349,16 @@ pub fn quadratic_root_exprs(f: &Poly<Q>) -> Option<[Expr; 2]> {
 /// ```
 #[must_use]
 pub fn quadratic_roots(f: &Poly<Q>) -> Option<[(String, Complex64); 2]> {
-    if f.degree() != Some(2) || !f.leading_coeff().is_one() {
-        return None;
-    }
-    let (b, c) = (f.coeff(1), f.coeff(0));
-    let two = Q::from_integer(2.into());
-    let re = -&b / &two;
-    let disc = &b * &b / Q::from_integer(4.into()) - &c;
-    let (a, r) = sqrt_parts(&disc.abs())?;
-    let s = surd_text(&a, &r);
-    let re_f = q_to_f64(&re);
-    let mag = q_to_f64(&a) * r.to_f64()?.sqrt();
-    let re_text = if re.is_zero() { None } else { Some(q_to_string(&re)) };
+    root_texts(&quad_parts(f)?)
+}
+
+/// The texts and values of [`quadratic_roots`] from the split parts.
+fn root_texts(q: &QuadParts) -> Option<[(String, Complex64); 2]> {
+    let QuadParts { re, disc, a, r } = q;
+    let s = surd_text(a, r);
+    let re_f = q_to_f64(re);
+    let mag = q_to_f64(a) * r.to_f64()?.sqrt();
+    let re_text = if re.is_zero() { None } else { Some(q_to_string(re)) };
     let join = |sign: &str| -> String {
         if disc.is_negative() {
             let im = if r.is_one() { format!("{s}j") } else { format!("({s})j") };
