@@ -5,8 +5,9 @@
 
 /// Implements `poly`, `scaled`, `criteria`, `verdict` and the crate's
 /// `test_json` helper on a table type `$t<C>` with fields `poly`, `scaled`,
-/// `criteria`, `verdict` and a method `table()`; with `negated` also the
-/// accessor of the field `negated` (Jury, Raible).
+/// `verdict` and methods `table()` and `criteria_slice()` (the criteria,
+/// which Jury's and Raible's tables build on the first request); with
+/// `negated` also the accessor of the field `negated` (Jury, Raible).
 macro_rules! table_accessors {
     ($t:ident $(, $negated:ident)?) => {
         impl<C: $crate::coeff::StabCoeff> $t<C> {
@@ -89,7 +90,7 @@ macro_rules! table_accessors {
             /// ```
             #[must_use]
             pub fn criteria(&self) -> &[$crate::verdict::Criterion<C::Work>] {
-                &self.criteria
+                self.criteria_slice()
             }
 
             /// The verdict: exact for exact input, [`TooCloseToCall`] where
@@ -121,7 +122,7 @@ macro_rules! table_accessors {
             /// `{"table", "conditions", "verdict", …}` with the test's own
             /// fields `extra` ([`crate::json::test_json`]).
             fn test_json(&self, extra: serde_json::Value) -> serde_json::Value {
-                $crate::json::test_json(&self.table(), &self.criteria, &self.verdict, extra)
+                $crate::json::test_json(&self.table(), self.criteria(), &self.verdict, extra)
             }
         }
         $($crate::accessors::table_accessors!(@$negated $t);)?

@@ -37,6 +37,8 @@
 //! ([`JuryTable::conditions`]). With one parameter the rows are computed in
 //! integer polynomials (`symjury`).
 
+use std::sync::OnceLock;
+
 use zplane_poly::{Coeff, Poly, Q};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
@@ -70,7 +72,15 @@ pub struct JuryTable<C: StabCoeff> {
     negated: bool,
     scaled: bool,
     levels: Vec<Vec<C::Work>>,
-    criteria: Vec<Criterion<C::Work>>,
+    // `(P(1), (-1)^n P(-1))` of the tabled (sign-normalised) polynomial.
+    ends: (C::Work, C::Work),
+    // Each level's magnitude comparison, when the integer-polynomial rows
+    // computed it (one parameter).
+    squares: Option<Vec<C::Work>>,
+    // The criteria and their texts, built on the first request (the verdict
+    // of exact and float tables does not read them; symbolic verdicts do,
+    // and build them at once).
+    criteria: OnceLock<Vec<Criterion<C::Work>>>,
     verdict: Verdict,
 }
 
@@ -123,7 +133,9 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
             (levels, scaled, None)
         }
     };
-    let criteria = jury_criteria(&asc, &levels, n, squares.as_deref(), ends);
+    let ends = jury_ends(&asc, n, ends);
+    let criteria = OnceLock::new();
+    let build = || jury_criteria(&ends, &levels, n, squares.as_deref());
     let too_close = |j: usize| {
         if j == 1 {
             "|a_0| < |a_n|".to_string()
@@ -134,13 +146,13 @@ pub fn jury<C: StabCoeff>(p: &Poly<C>) -> Result<JuryTable<C>, StabilityError> {
     let verdict = table_verdict(
         p,
         fast_outside,
-        &criteria,
+        || criteria.get_or_init(build).as_slice(),
         "jury",
         count_exact,
         || jury_signs(asc),
         too_close,
     )?;
-    Ok(JuryTable { poly: p.clone(), negated, scaled, levels, criteria, verdict })
+    Ok(JuryTable { poly: p.clone(), negated, scaled, levels, ends, squares, criteria, verdict })
 }
 
 /// The levels and whether they are scaled, for the kinds without the
@@ -210,17 +222,10 @@ fn jury_levels<W: WorkCoeff>(asc: Vec<W>, count: usize, scaled: bool) -> Option<
     Some(levels)
 }
 
-/// The criteria; `squares[j]`, when given, is the value of level `j`'s
-/// magnitude comparison (`x_0^2 - x_m^2`, for level 0 `a_n^2 - a_0^2`), and
-/// `ends`, when given, is `(P(1), (-1)^n P(-1))`.
-fn jury_criteria<W: WorkCoeff>(
-    asc: &[W],
-    levels: &[Vec<W>],
-    n: usize,
-    squares: Option<&[W]>,
-    ends: Option<(W, W)>,
-) -> Vec<Criterion<W>> {
-    let mut out = Vec::new();
+/// `(P(1), (-1)^n P(-1))` of the polynomial with ascending coefficients
+/// `asc`: `ends` when given (the integer table's), exactly for rational
+/// coefficients, otherwise summed in `W`.
+fn jury_ends<W: WorkCoeff>(asc: &[W], n: usize, ends: Option<(W, W)>) -> (W, W) {
     // (-1)^n P(-1) = Σ (-1)^(n-k) a_k
     let odd = |k: usize| (n - k) % 2 == 1;
     let exact = ends.or_else(|| {
@@ -228,14 +233,28 @@ fn jury_criteria<W: WorkCoeff>(
         let p1 = W::from_rational(crate::exact::signed_sum(&q, |_| false))?;
         Some((p1, W::from_rational(crate::exact::signed_sum(&q, odd))?))
     });
-    let (p1, pm1) = exact.unwrap_or_else(|| {
+    exact.unwrap_or_else(|| {
         let p1 = asc.iter().cloned().fold(W::zero(), |s, a| s + a);
         let pm1 = asc
             .iter()
             .enumerate()
             .fold(W::zero(), |s, (k, a)| if odd(k) { s - a.clone() } else { s + a.clone() });
         (p1, pm1)
-    });
+    })
+}
+
+/// The criteria, with their texts, from `ends` = `(P(1), (-1)^n P(-1))`
+/// ([`jury_ends`]) and the levels; `squares[j]`, when given, is the value of
+/// level `j`'s magnitude comparison (`x_0^2 - x_m^2`, for level 0
+/// `a_n^2 - a_0^2`).
+fn jury_criteria<W: WorkCoeff>(
+    (p1, pm1): &(W, W),
+    levels: &[Vec<W>],
+    n: usize,
+    squares: Option<&[W]>,
+) -> Vec<Criterion<W>> {
+    let (p1, pm1) = (p1.clone(), pm1.clone());
+    let mut out = Vec::new();
     out.push(Criterion::new(
         "P(1) > 0".into(),
         "P(1) > 0".into(),
@@ -332,17 +351,25 @@ impl<C: StabCoeff> JuryTable<C> {
     /// earlier criteria hold, so together they define the same set.
     pub(crate) fn scaled_criteria(&self) -> Vec<Criterion<C::Work>> {
         if self.scaled {
-            return self.criteria.clone();
+            return self.criteria_slice().to_vec();
         }
         let n = self.levels[0].len() - 1;
+        let ends = jury_ends(&self.levels[0], n, None);
         if let Some((levels, _, squares)) =
             symbolic_levels(&self.levels[0], self.levels.len(), true)
         {
-            return jury_criteria(&self.levels[0], &levels, n, Some(&squares), None);
+            return jury_criteria(&ends, &levels, n, Some(&squares));
         }
         let levels =
             jury_levels(self.levels[0].clone(), self.levels.len(), true).unwrap_or_default();
-        jury_criteria(&self.levels[0], &levels, n, None, None)
+        jury_criteria(&ends, &levels, n, None)
+    }
+
+    /// The criteria, built on the first request.
+    fn criteria_slice(&self) -> &[Criterion<C::Work>] {
+        let n = self.poly.degree().unwrap_or(0);
+        self.criteria
+            .get_or_init(|| jury_criteria(&self.ends, &self.levels, n, self.squares.as_deref()))
     }
 
     /// The levels `a`, `b`, `c`, … of the array, each from index 0 up
@@ -437,6 +464,35 @@ mod tests {
     }
 
     #[test]
+    fn verdicts_format_no_criterion_until_asked() {
+        // Example 4.5.5 at K = 2, z^2 + 0.6z + 0.4, exact and in floats: the
+        // verdict is read without the criteria, whose texts are built on the
+        // first request. By hand: P(1) = 2, P(-1) = 0.4 - 0.6 + 1 = 0.8,
+        // |a_0| = 0.4 < 1 = |a_2|; the float sums (0.4 + 0.6 + 1, 0.4 - 0.6
+        // + 1, left to right) print 2 and 0.8 (python3: `repr` of the same
+        // sums, the shortest round-trip digits that f64's Display prints).
+        let exact = q("z^2 + 0.6z + 0.4");
+        let float = exact.map(zplane_poly::coeff::q_to_f64);
+        let want = ["P(1) = 2 > 0", "P(-1) = 0.8 > 0", "|0.4| < |1|"];
+        let e = jury(&exact).unwrap();
+        assert!(e.criteria.get().is_none());
+        assert_eq!(e.verdict(), &Verdict::Stable);
+        assert_eq!(e.criteria().iter().map(Criterion::detail).collect::<Vec<_>>(), want);
+        let f = jury(&float).unwrap();
+        assert!(f.criteria.get().is_none());
+        assert_eq!(f.verdict(), &Verdict::Stable);
+        // A copy made before the first request builds the same criteria.
+        let copy = f.clone();
+        assert_eq!(f.criteria().iter().map(Criterion::detail).collect::<Vec<_>>(), want);
+        assert_eq!(copy.criteria(), f.criteria());
+        // Symbolic verdicts read the criteria, so they are built with the table.
+        let s = zplane_sym::parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+        let t = jury(&s).unwrap();
+        assert!(t.criteria.get().is_some());
+        assert_eq!(t.verdict(), &Verdict::Conditional);
+    }
+
+    #[test]
     fn counts_match_known_roots() {
         assert_eq!(
             count_exact(&q("(z-2)(z-3)(z+0.5)")).unwrap(),
@@ -463,8 +519,9 @@ mod tests {
                 let (levels, scaled, squares) = symbolic_levels(&asc, n - 1, force).unwrap();
                 let generic = jury_levels(asc.clone(), n - 1, scaled).unwrap();
                 assert_eq!(levels, generic, "{src} scaled {scaled}");
-                let direct = jury_criteria(&asc, &generic, n, None, None);
-                let fast = jury_criteria(&asc, &levels, n, Some(&squares), None);
+                let ends = jury_ends(&asc, n, None);
+                let direct = jury_criteria(&ends, &generic, n, None);
+                let fast = jury_criteria(&ends, &levels, n, Some(&squares));
                 let e =
                     |c: &[Criterion<RatFn>]| c.iter().map(|c| c.expr().clone()).collect::<Vec<_>>();
                 assert_eq!(e(&fast), e(&direct), "{src}");

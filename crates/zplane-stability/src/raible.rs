@@ -68,7 +68,9 @@ pub struct RaibleTable<C: StabCoeff> {
     // Exact tables compute the multipliers on request (each is one reduction
     // of two long entries, and the verdict and criteria do not read them).
     alphas: OnceLock<Vec<C::Work>>,
-    criteria: Vec<Criterion<C::Work>>,
+    // The criteria and their texts, likewise on request (only symbolic
+    // verdicts read them, and build them at once).
+    criteria: OnceLock<Vec<Criterion<C::Work>>>,
     verdict: Verdict,
 }
 
@@ -114,26 +116,32 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
             (rows, OnceLock::from(alphas), scaled, None)
         }
     };
-    let mut criteria = Vec::new();
-    for (j, row) in rows.iter().enumerate().skip(1) {
-        let i = n - j;
-        criteria.push(Criterion::new(
-            format!("a_0^({i}) > 0"),
-            format!("a_0^{{({i})}} > 0"),
-            format!("{} > 0", show(&row[0])),
-            row[0].clone(),
-        ));
-    }
+    let criteria = OnceLock::new();
     let verdict = table_verdict(
         p,
         fast_outside,
-        &criteria,
+        || criteria.get_or_init(|| raible_criteria(&rows, n)).as_slice(),
         "raible",
         count_exact,
         || raible_signs(desc),
         |k| format!("a_0^({k}) > 0"),
     )?;
     Ok(RaibleTable { poly: p.clone(), negated, scaled, rows, alphas, criteria, verdict })
+}
+
+/// The criteria `a_0^(i) > 0`, `i = n-1, …, 0`, with their texts, from the
+/// rows `a^{(n)}, a^{(n-1)}, …`.
+fn raible_criteria<W: WorkCoeff>(rows: &[Vec<W>], n: usize) -> Vec<Criterion<W>> {
+    let criterion = |(j, row): (usize, &Vec<W>)| {
+        let i = n - j;
+        Criterion::new(
+            format!("a_0^({i}) > 0"),
+            format!("a_0^{{({i})}} > 0"),
+            format!("{} > 0", show(&row[0])),
+            row[0].clone(),
+        )
+    };
+    rows.iter().enumerate().skip(1).map(criterion).collect()
 }
 
 /// The rows, multipliers and whether they are scaled, for the kinds without
@@ -270,6 +278,12 @@ impl<C: StabCoeff> RaibleTable<C> {
         self.work_alphas().iter().map(C::from_work).collect()
     }
 
+    /// The criteria, built on the first request.
+    fn criteria_slice(&self) -> &[Criterion<C::Work>] {
+        let n = self.poly.degree().unwrap_or(0);
+        self.criteria.get_or_init(|| raible_criteria(&self.rows, n))
+    }
+
     fn work_alphas(&self) -> &[C::Work] {
         self.alphas.get_or_init(|| {
             let rows =
@@ -371,6 +385,37 @@ mod tests {
         // (z - 2)(z - 3): both outside; (z - 2)(z - 1/4): one outside.
         assert_eq!(count_exact(&q("(z-2)(z-3)")).unwrap(), Count { outside: 2, on_boundary: 0 });
         assert_eq!(count_exact(&q("(z-2)(z-0.25)")).unwrap(), Count { outside: 1, on_boundary: 0 });
+    }
+
+    #[test]
+    fn verdicts_format_no_criterion_until_asked() {
+        // z^2 + 0.6z + 0.4 (Example 4.5.5 at K = 2), exact and in floats: the
+        // verdict is read without the criteria, whose texts are built on the
+        // first request. By hand: α_2 = 0.4, a^(1) = (1 - 0.16, 0.6 - 0.24)
+        // = (0.84, 0.36), α_1 = 0.36/0.84 = 3/7, a_0^(0) = 0.84 - (3/7) 0.36
+        // = 24/35; in floats 0.6857142857142857 (python3: `repr` of the same
+        // operations, the shortest round-trip digits f64's Display prints).
+        let exact = q("z^2 + 0.6z + 0.4");
+        let float = exact.map(zplane_poly::coeff::q_to_f64);
+        fn details<C: StabCoeff>(t: &RaibleTable<C>) -> Vec<String> {
+            t.criteria().iter().map(|c| format!("{}: {}", c.text(), c.detail())).collect()
+        }
+        let e = raible(&exact).unwrap();
+        assert!(e.criteria.get().is_none());
+        assert_eq!(e.verdict(), &Verdict::Stable);
+        assert_eq!(details(&e), ["a_0^(1) > 0: 0.84 > 0", "a_0^(0) > 0: 24/35 > 0"]);
+        let f = raible(&float).unwrap();
+        assert!(f.criteria.get().is_none());
+        assert_eq!(f.verdict(), &Verdict::Stable);
+        let copy = f.clone();
+        let want = ["a_0^(1) > 0: 0.84 > 0", "a_0^(0) > 0: 0.6857142857142857 > 0"];
+        assert_eq!(details(&f), want);
+        assert_eq!(copy.criteria(), f.criteria());
+        // Symbolic verdicts read the criteria, so they are built with the table.
+        let s = zplane_sym::parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
+        let t = raible(&s).unwrap();
+        assert!(t.criteria.get().is_some());
+        assert_eq!(t.verdict(), &Verdict::Conditional);
     }
 
     #[test]

@@ -700,6 +700,11 @@ fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterio
 }
 
 impl<C: StabCoeff> RouthTable<C> {
+    /// The criteria (built with the table).
+    fn criteria_slice(&self) -> &[Criterion<C::Work>] {
+        &self.criteria
+    }
+
     /// The polynomial in z, for [`routh_z`].
     ///
     /// # Examples

@@ -109,11 +109,13 @@ pub(crate) fn push_row_pair(
 /// then), [`Verdict::TooCloseToCall`] naming `criterion(level)` where
 /// rounding cannot settle one, and the exact verdict of the floats' binary
 /// rationals where a first element is exactly zero; for symbolic input the
-/// criteria ([`crate::symbolic::symbolic_verdict`]).
-pub(crate) fn table_verdict<C: StabCoeff>(
+/// criteria ([`crate::symbolic::symbolic_verdict`]), built by `criteria`
+/// only then (the other kinds' verdicts read no criterion, so their texts
+/// are not formatted).
+pub(crate) fn table_verdict<'c, C: StabCoeff>(
     p: &Poly<C>,
     fast_outside: Option<usize>,
-    criteria: &[Criterion<C::Work>],
+    criteria: impl FnOnce() -> &'c [Criterion<C::Work>],
     test: &'static str,
     count: CountFn,
     float_signs: impl FnOnce() -> Signs,
@@ -137,7 +139,7 @@ pub(crate) fn table_verdict<C: StabCoeff>(
             // rationals, so decide them exactly.
             Err(_) => exact_verdict(&to_exact(p)?, count)?,
         },
-        (Kind::Symbolic, _) => crate::symbolic::symbolic_verdict(criteria),
+        (Kind::Symbolic, _) => crate::symbolic::symbolic_verdict(criteria()),
     })
 }
 
