@@ -33,8 +33,10 @@
 //!   rational entries are formed only for a table that shows them (degree
 //!   up to [`TEXTBOOK_MAX_DEGREE`], entries within [`LARGE_ENTRY_BITS`]);
 //!   Raible's multipliers are computed on the first request
-//!   ([`RaibleTable::alphas`], the table, JSON). The values are the same
-//!   either way.
+//!   ([`RaibleTable::alphas`], the table, JSON), and so are Jury's and
+//!   Raible's criteria with their texts ([`JuryTable::criteria`]; only a
+//!   symbolic verdict reads them, so only symbolic tables build them at
+//!   once). The values are the same either way.
 //! * The verdict is read from the signs of those integer rows, exactly. A
 //!   certified floating-point recursion could read the signs faster at
 //!   large degrees, but the criteria (exact values per level) and the table
