@@ -508,6 +508,9 @@ impl R<'_> {
             let (s, _) = self.at_least(&m, Prec::Product);
             return (self.minus(&s), Prec::Unary);
         }
+        if let Some(s) = self.imaginary_text(factors) {
+            return (s, Prec::Product);
+        }
         let mut out = String::new();
         let mut prev = Edge::Other;
         for (i, x) in factors.iter().enumerate() {
@@ -552,6 +555,34 @@ impl R<'_> {
         } else {
             (out, Prec::Product)
         }
+    }
+
+    /// The text of `x j`, a product whose last factor is the imaginary unit
+    /// `j` after a factor that is not one decimal number or one name: the
+    /// factors before `j` grouped and written against it, `(sqrt(3)/2)j`,
+    /// `(sqrt(3))j`, `(2 sqrt(2))j`, `(1/3)j`, so that the unit reads as
+    /// multiplying all of them. `None` for other products and the other
+    /// notations (`0.4j`, `K j` and LaTeX's `\frac{\sqrt{3}}{2} j` are
+    /// written as any product).
+    fn imaginary_text(&self, factors: &[Expr]) -> Option<String> {
+        let (Notation::Text { .. }, Some((Expr::Symbol(unit), rest))) =
+            (self.n, factors.split_last())
+        else {
+            return None;
+        };
+        let plain = match rest {
+            [Expr::Number(n)] => matches!(n.spell(self.f), Spelled::Decimal(_)),
+            [Expr::Symbol(_)] | [] => true,
+            _ => false,
+        };
+        if unit != "j" || plain {
+            return None;
+        }
+        let body = match rest {
+            [x] => self.node(x).0,
+            _ => self.product(&Expr::Product(rest.to_vec()), rest).0,
+        };
+        Some(format!("({body})j"))
     }
 
     fn frac(&self, whole: &Expr, num: &Expr, den: &Expr) -> (String, Prec) {

@@ -391,3 +391,36 @@ fn applied_functions_in_a_row_are_juxtaposed() {
     let e = Expr::product(vec![Expr::pow(z(), -1), of("D"), s("K"), of("G")]);
     assert_eq!(e.text(&d()), "z^-1 D(z) K G(z)");
 }
+
+#[test]
+fn the_imaginary_unit_after_a_compound_factor_groups_it() {
+    // The roots of z^2 - z + 1, 0.5 ± (sqrt(3)/2)j, of z^2 + 3, ±(sqrt(3))j,
+    // and of z^2 + 8, ±(2 sqrt(2))j (the quadratic formula); the unit j
+    // multiplies the whole magnitude, which `sqrt(3)/2 j` would not say.
+    let j = || s("j");
+    let sqrt = |n: i64| Expr::call("sqrt", Expr::int(n));
+    let half_sqrt3 = Expr::product(vec![Expr::frac(sqrt(3), Expr::int(2)), j()]);
+    let e = Expr::sum(vec![q("0.5"), half_sqrt3.clone()]);
+    assert_eq!(e.text(&d()), "0.5 + (sqrt(3)/2)j");
+    let e = Expr::sum(vec![q("0.5"), half_sqrt3.negate()]);
+    assert_eq!(e.text(&d()), "0.5 - (sqrt(3)/2)j");
+    let root3 = Expr::product(vec![sqrt(3), j()]);
+    assert_eq!(root3.text(&d()), "(sqrt(3))j");
+    assert_eq!(root3.negate().text(&d()), "-(sqrt(3))j");
+    let two_sqrt2 = Expr::product(vec![Expr::int(2), sqrt(2), j()]);
+    assert_eq!(two_sqrt2.text(&d()), "(2 sqrt(2))j");
+    assert_eq!(two_sqrt2.negate().text(&d()), "-(2 sqrt(2))j");
+    // A fraction number is grouped too (in `1/3 j` the reader must guess
+    // whether j is under the bar), a decimal or a name is not.
+    assert_eq!(Expr::product(vec![q("1/3"), j()]).text(&d()), "(1/3)j");
+    assert_eq!(Expr::product(vec![q("0.4"), j()]).text(&d()), "0.4j");
+    assert_eq!(Expr::product(vec![q("-0.4"), j()]).text(&d()), "-0.4j");
+    assert_eq!(Expr::product(vec![s("K"), j()]).text(&d()), "K j");
+    // The rule is the text's: LaTeX writes the product as any other, and
+    // j first (j omega T) or another last name is untouched.
+    let e = Expr::product(vec![Expr::frac(sqrt(3), Expr::int(2)), j()]);
+    assert_eq!(e.latex(&d()), "\\frac{\\sqrt{3}}{2} j");
+    let jwt = Expr::product(vec![j(), s("omega"), s("T")]);
+    assert_eq!(jwt.text(&d()), "j omega T");
+    assert_eq!(Expr::product(vec![sqrt(3), s("k")]).text(&d()), "sqrt(3) k");
+}

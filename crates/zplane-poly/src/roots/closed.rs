@@ -9,7 +9,7 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use super::{ExactRoots, RootOptions};
 use crate::coeff::{Q, Tol, q_to_f64, q_to_string};
-use crate::expr::Expr;
+use crate::expr::{Expr, NumFormat};
 use crate::poly::Poly;
 
 /// A root with its multiplicity and, where known, its exact form.
@@ -31,10 +31,12 @@ pub struct RootForm {
     pub value: Complex64,
     /// Exact multiplicity.
     pub multiplicity: usize,
-    /// The exact value as text, where known.
+    /// The exact value as text, where known: [`exact_expr`](Self::exact_expr)
+    /// written by [`Expr::text`] with the default format (`0.2 + 0.4j`,
+    /// `0.5 + sqrt(23)/10`, `(sqrt(3)/2)j`).
     pub exact: Option<String>,
-    /// The exact value as a presentation tree (the same value as
-    /// [`exact`](Self::exact)), where known: LaTeX and MathML render from it.
+    /// The exact value as a presentation tree, where known: the text,
+    /// LaTeX and MathML render from it.
     pub exact_expr: Option<Expr>,
 }
 
@@ -64,9 +66,16 @@ fn sort_forms(rows: &mut [RootForm]) {
 
 impl ExactRoots {
     /// The roots with their exact forms: rational roots exactly, the roots
-    /// of quadratic factors in closed form (each numeric root matched with
-    /// the nearer closed form), the others numeric only. Sorted by
-    /// decreasing real part, then decreasing imaginary part.
+    /// of quadratic factors in closed form, the others numeric only. Sorted
+    /// by decreasing real part, then decreasing imaginary part. The text
+    /// [`RootForm::exact`] is the tree [`RootForm::exact_expr`] written by
+    /// [`Expr::text`] with the default format.
+    ///
+    /// A quadratic factor's two numeric roots are sorted as [`Poly::roots`]
+    /// sorts, the larger real part (or the positive imaginary part) first,
+    /// which is the order of [`quadratic_root_exprs`]: the first takes the
+    /// `+` form, the second the `-` form, so two roots whose values round
+    /// alike still get the two distinct forms.
     ///
     /// # Examples
     /// ```
@@ -74,37 +83,33 @@ impl ExactRoots {
     /// let p: Poly<Q> = "z^2 - z + 0.02".parse().unwrap();
     /// let r = p.exact_roots().forms();
     /// assert_eq!(r[0].exact.as_deref(), Some("0.5 + sqrt(23)/10"));
+    /// assert_eq!(r[1].exact.as_deref(), Some("0.5 - sqrt(23)/10"));
     /// ```
     #[must_use]
     pub fn forms(&self) -> Vec<RootForm> {
         let mut rows: Vec<RootForm> = self
             .rational
             .iter()
-            .map(|(q, m)| RootForm {
-                value: Complex64::new(q_to_f64(q), 0.0),
-                multiplicity: *m,
-                exact: Some(q_to_string(q)),
-                exact_expr: Some(Expr::exact(q.clone())),
-            })
+            .map(|(q, m)| RootForm::with_tree(q_to_f64(q).into(), *m, Some(Expr::exact(q.clone()))))
             .collect();
         for f in &self.factors {
-            // The discriminant's square part is split once for both forms.
-            let parts = quad_parts(&f.poly);
-            let closed = parts.as_ref().and_then(root_texts);
-            let trees = parts.as_ref().map(root_exprs);
-            for &value in &f.roots {
-                // Each numeric root takes the nearer of the two closed forms.
-                let first = closed
-                    .as_ref()
-                    .map(|[(_, av), (_, bv)]| (value - av).norm() <= (value - bv).norm());
-                let pick = |i: bool| usize::from(!i);
-                let exact = closed.as_ref().zip(first).map(|(c, i)| c[pick(i)].0.clone());
-                let exact_expr = trees.as_ref().zip(first).map(|(t, i)| t[pick(i)].clone());
-                rows.push(RootForm { value, multiplicity: f.multiplicity, exact, exact_expr });
+            let trees = quadratic_root_exprs(&f.poly);
+            for (i, &value) in f.roots.iter().enumerate() {
+                let tree = trees.as_ref().and_then(|t| t.get(i)).cloned();
+                rows.push(RootForm::with_tree(value, f.multiplicity, tree));
             }
         }
         sort_forms(&mut rows);
         rows
+    }
+}
+
+impl RootForm {
+    /// The row of `value` with its exact tree, if any, and the tree's text
+    /// (the one printer of exact forms).
+    fn with_tree(value: Complex64, multiplicity: usize, exact_expr: Option<Expr>) -> RootForm {
+        let exact = exact_expr.as_ref().map(|e| e.text(&NumFormat::default()));
+        RootForm { value, multiplicity, exact, exact_expr }
     }
 }
 
@@ -250,21 +255,10 @@ fn sqrt_parts(d: &Q) -> Option<(Q, BigInt)> {
     Some((Q::new(outside, q), inside))
 }
 
-/// `a sqrt(r)` as text: `sqrt(23)/10`, `3 sqrt(2)/4`, or the rational `a`
-/// alone when `r = 1`.
-fn surd_text(a: &Q, r: &BigInt) -> String {
-    if r.is_one() {
-        return q_to_string(a);
-    }
-    let (n, d) = (a.numer(), a.denom());
-    let head = if n.is_one() { format!("sqrt({r})") } else { format!("{n} sqrt({r})") };
-    if d.is_one() { head } else { format!("{head}/{d}") }
-}
-
 /// The closed-form parts of a monic quadratic `z^2 + b z + c`'s roots
 /// `re ± a sqrt(r)` (times `j` when `disc < 0`): `re = -b/2`,
 /// `disc = b^2/4 - c`, `sqrt(|disc|) = a sqrt(r)`. The common work of
-/// [`quadratic_roots`] and [`quadratic_root_exprs`]; `None` as there.
+/// the trees and the values of [`quadratic_roots`]; `None` as there.
 struct QuadParts {
     re: Q,
     disc: Q,
@@ -284,7 +278,7 @@ fn quad_parts(f: &Poly<Q>) -> Option<QuadParts> {
 }
 
 /// `a sqrt(r)` as a presentation tree: `sqrt(23)/10`, `3 sqrt(2)/4`, or the
-/// rational `a` alone when `r = 1` (the tree of [`surd_text`]).
+/// rational `a` alone when `r = 1`.
 fn surd_expr(a: &Q, r: &BigInt) -> Expr {
     if r.is_one() {
         return Expr::exact(a.clone());
@@ -321,15 +315,41 @@ pub fn quadratic_root_exprs(f: &Poly<Q>) -> Option<[Expr; 2]> {
 /// The trees of [`quadratic_root_exprs`] from the split parts.
 fn root_exprs(q: &QuadParts) -> [Expr; 2] {
     let QuadParts { re, disc, a, r } = q;
+    let form = |minus| quadratic_surd_expr(re, a, r, disc.is_negative(), minus);
+    [form(false), form(true)]
+}
+
+/// The closed form `re + a sqrt(r)` (`re - a sqrt(r)` when `minus`), the
+/// surd times `j` when `imaginary`, as a presentation tree: `re = 0` is left
+/// out, `r = 1` leaves the rational `a` alone. The one tree of the roots of
+/// quadratics, for [`quadratic_root_exprs`] and for callers that split the
+/// discriminant themselves; `a` is taken as positive (its sign is `minus`),
+/// `r` as a square-free integer.
+///
+/// # Examples
+/// ```
+/// use num_bigint::BigInt;
+/// use zplane_poly::expr::NumFormat;
+/// use zplane_poly::{Q, roots::quadratic_surd_expr};
+/// let f = NumFormat::default();
+/// let (half, three) = (Q::new(1.into(), 2.into()), BigInt::from(3));
+/// let e = quadratic_surd_expr(&half, &half, &three, true, true);
+/// assert_eq!(e.text(&f), "0.5 - (sqrt(3)/2)j");
+/// assert_eq!(e.latex(&f), "0.5 - \\frac{\\sqrt{3}}{2} j");
+/// let zero = Q::from_integer(0.into());
+/// let e = quadratic_surd_expr(&zero, &Q::from_integer(2.into()), &BigInt::from(1), true, false);
+/// assert_eq!(e.text(&f), "2j");
+/// ```
+#[must_use]
+pub fn quadratic_surd_expr(re: &Q, a: &Q, r: &BigInt, imaginary: bool, minus: bool) -> Expr {
     let mut s = surd_expr(a, r);
-    if disc.is_negative() {
+    if imaginary {
         s = Expr::product(vec![s, Expr::symbol("j")]);
     }
-    let join = |minus: bool| {
-        let s = if minus { s.clone().negate() } else { s.clone() };
-        if re.is_zero() { s } else { Expr::sum(vec![Expr::exact(re.clone()), s]) }
-    };
-    [join(false), join(true)]
+    if minus {
+        s = s.negate();
+    }
+    if re.is_zero() { s } else { Expr::sum(vec![Expr::exact(re.clone()), s]) }
 }
 
 /// The two roots of a monic quadratic `z^2 + b z + c` in closed form, each
@@ -349,38 +369,24 @@ fn root_exprs(q: &QuadParts) -> [Expr; 2] {
 /// ```
 #[must_use]
 pub fn quadratic_roots(f: &Poly<Q>) -> Option<[(String, Complex64); 2]> {
-    root_texts(&quad_parts(f)?)
+    let parts = quad_parts(f)?;
+    let [pv, mv] = root_values(&parts)?;
+    let text = |e: &Expr| e.text(&NumFormat::default());
+    let [p, m] = root_exprs(&parts);
+    Some([(text(&p), pv), (text(&m), mv)])
 }
 
-/// The texts and values of [`quadratic_roots`] from the split parts.
-fn root_texts(q: &QuadParts) -> Option<[(String, Complex64); 2]> {
+/// The values of the two roots of [`quadratic_roots`] from the split
+/// parts, in `f64` arithmetic (a few units of rounding).
+fn root_values(q: &QuadParts) -> Option<[Complex64; 2]> {
     let QuadParts { re, disc, a, r } = q;
-    let s = surd_text(a, r);
     let re_f = q_to_f64(re);
     let mag = q_to_f64(a) * r.to_f64()?.sqrt();
-    let re_text = if re.is_zero() { None } else { Some(q_to_string(re)) };
-    let join = |sign: &str| -> String {
-        if disc.is_negative() {
-            let im = if r.is_one() { format!("{s}j") } else { format!("({s})j") };
-            match &re_text {
-                Some(t) => format!("{t} {sign} {im}"),
-                None if sign == "-" => format!("-{im}"),
-                None => im,
-            }
-        } else {
-            match &re_text {
-                Some(t) => format!("{t} {sign} {s}"),
-                None if sign == "-" => format!("-{s}"),
-                None => s.clone(),
-            }
-        }
-    };
-    let (plus, minus) = if disc.is_negative() {
-        (Complex64::new(re_f, mag), Complex64::new(re_f, -mag))
+    Some(if disc.is_negative() {
+        [Complex64::new(re_f, mag), Complex64::new(re_f, -mag)]
     } else {
-        (Complex64::new(re_f + mag, 0.0), Complex64::new(re_f - mag, 0.0))
-    };
-    Some([(join("+"), plus), (join("-"), minus)])
+        [Complex64::new(re_f + mag, 0.0), Complex64::new(re_f - mag, 0.0)]
+    })
 }
 
 #[cfg(test)]

@@ -82,6 +82,7 @@ mod start;
 use aberth::aberth;
 pub use closed::{
     FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_root_exprs, quadratic_roots,
+    quadratic_surd_expr,
 };
 use cluster::cluster;
 pub use cluster::{
