@@ -5,8 +5,8 @@
 use clap::{ArgMatches, Command};
 use serde_json::{Value, json};
 use zplane::poly::expr::NumFormat;
-use zplane::poly::{Complex64, FieldCoeff, Poly, Var, roots::ExactRoots};
-use zplane::sym::region::ComplexAlgNum;
+use zplane::poly::{FieldCoeff, Poly, Var};
+use zplane::sym::roots::{ExactRoot, root_rows};
 
 use crate::error::CliError;
 use crate::{Output, input, json, layout, num};
@@ -44,7 +44,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     // irreducible factors; fails only if the numeric solver does not
     // converge on a factor (exit 1).
     let e = p.try_exact_roots()?;
-    let rows = e.forms();
+    let rows = root_rows(&e);
     if rows.iter().map(|r| r.multiplicity).sum::<usize>() != p.degree().unwrap_or(0) {
         return Err(CliError::Failed {
             message: "internal: the roots found do not number the degree".into(),
@@ -52,8 +52,6 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     let factored = zplane::poly::roots::factorization_text(&p, &e);
     if out.json {
-        let algs = algebraic_roots(&e);
-        let mut used = vec![false; algs.as_ref().map_or(0, Vec::len)];
         let roots: Vec<Value> = rows
             .iter()
             .map(|r| {
@@ -63,7 +61,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                     "abs": r.value.norm(),
                     "multiplicity": r.multiplicity,
                     "exact": r.exact,
-                    "algebraic": algebraic_json(&e, algs.as_deref(), &mut used, r.value),
+                    "algebraic": r.algebraic().map_or(Value::Null, |a| json::algebraic(a, r.value)),
                 })
             })
             .collect();
@@ -181,62 +179,9 @@ fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
     Some(Ok(()))
 }
 
-/// Above this degree of an irreducible factor its roots are not given as
-/// certified algebraic numbers (exact evaluation at every root costs
-/// `O(n^3)` big-integer work).
-const ALGEBRAIC_MAX_DEGREE: usize = 64;
-
-/// The irrational roots as certified algebraic numbers, when every factor is
-/// of degree at most [`ALGEBRAIC_MAX_DEGREE`] and the certification succeeds.
-fn algebraic_roots(e: &ExactRoots) -> Option<Vec<(ComplexAlgNum, Complex64)>> {
-    if e.factors.iter().any(|f| f.poly.degree().unwrap_or(0) > ALGEBRAIC_MAX_DEGREE) {
-        return None;
-    }
-    let all = ComplexAlgNum::from_exact_roots(e).ok()?;
-    Some(
-        all.into_iter()
-            .map(|(a, _)| a)
-            .filter(|a| a.as_real().and_then(|r| r.as_rational()).is_none())
-            .map(|a| {
-                let v = a.to_c64();
-                (a, v)
-            })
-            .collect(),
-    )
-}
-
-/// The JSON of the irrational root at `value`: its minimal polynomial, the
-/// isolating interval (`im` is `[0, 0]` for a real root) with exact ends, and
-/// its parts correctly rounded; `null` for a rational root, or where the
-/// algebraic description is not computed.
-///
-/// Each algebraic number describes one root row: the nearest one not yet
-/// `used`, so that distinct roots whose values round alike (`1 ± 1e-20
-/// sqrt(2)`, both `1.0` in `f64`) get distinct descriptions.
-fn algebraic_json(
-    e: &ExactRoots,
-    algs: Option<&[(ComplexAlgNum, Complex64)]>,
-    used: &mut [bool],
-    value: Complex64,
-) -> Value {
-    let rational = value.im == 0.0
-        && e.rational
-            .iter()
-            .any(|(q, _)| zplane::poly::coeff::q_to_f64(q).to_bits() == value.re.to_bits());
-    let Some(algs) = algs.filter(|_| !rational) else { return Value::Null };
-    let Some(i) = (0..algs.len())
-        .filter(|&i| !used[i])
-        .min_by(|&i, &j| (algs[i].1 - value).norm().total_cmp(&(algs[j].1 - value).norm()))
-    else {
-        return Value::Null;
-    };
-    used[i] = true;
-    json::algebraic(&algs[i].0, algs[i].1)
-}
-
 /// A root in LaTeX: the exact form's tree where known (with `\sqrt{}`),
 /// else six significant digits.
-fn latex_root(r: &RootRow) -> String {
+fn latex_root(r: &ExactRoot) -> String {
     let body = match &r.exact_expr {
         Some(e) => e.latex(&NumFormat::default()),
         None => num::complex(r.value),

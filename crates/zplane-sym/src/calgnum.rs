@@ -32,8 +32,9 @@ use std::fmt;
 use num_bigint::BigInt;
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
-use zplane_poly::coeff::{f64_to_q, q_to_f64, q_to_string};
-use zplane_poly::roots::ExactRoots;
+use zplane_poly::coeff::{f64_to_q, q_to_f64};
+use zplane_poly::expr::NumFormat;
+use zplane_poly::roots::{ExactFactor, ExactRoots, quadratic_surd_expr};
 use zplane_poly::{Poly, PolyError, Q, Var};
 
 use crate::algnum::{AlgNum, primitive_q};
@@ -317,6 +318,23 @@ fn isolate_boxes(pts: &[Gq], discs: &[(Q, Gq)]) -> Option<Vec<Boxed>> {
     Some(boxes)
 }
 
+/// The roots of one irreducible factor (degree 2 or more) as certified
+/// numbers: its real roots ascending, then each root of the upper half
+/// plane followed by its conjugate. Certified from the factor's numeric
+/// roots (see the module docs).
+pub(crate) fn factor_numbers(fac: &ExactFactor) -> Result<Vec<ComplexAlgNum>, PolyError> {
+    let f = primitive_q(&fac.poly);
+    let reals = AlgNum::real_roots(&f);
+    let upper = certify(&f, &reals, &fac.roots)?;
+    let mut out: Vec<ComplexAlgNum> = reals.into_iter().map(ComplexAlgNum::Real).collect();
+    for u in upper {
+        let l = u.conj();
+        out.push(u);
+        out.push(l);
+    }
+    Ok(out)
+}
+
 impl ComplexAlgNum {
     /// Every root of the exact `p` with its multiplicity, sorted by
     /// decreasing real part, then decreasing imaginary part (as
@@ -361,17 +379,7 @@ impl ComplexAlgNum {
             .map(|(q, m)| (ComplexAlgNum::Real(AlgNum::Rational(q.clone())), *m))
             .collect();
         for fac in &e.factors {
-            let f = primitive_q(&fac.poly);
-            let reals = AlgNum::real_roots(&f);
-            let upper = certify(&f, &reals, &fac.roots)?;
-            for r in reals {
-                out.push((ComplexAlgNum::Real(r), fac.multiplicity));
-            }
-            for u in upper {
-                let l = u.conj();
-                out.push((u, fac.multiplicity));
-                out.push((l, fac.multiplicity));
-            }
+            out.extend(factor_numbers(fac)?.into_iter().map(|x| (x, fac.multiplicity)));
         }
         let mut keyed: Vec<(Complex64, (ComplexAlgNum, usize))> =
             out.into_iter().map(|x| (x.0.to_c64(), x)).collect();
@@ -625,7 +633,9 @@ impl ComplexAlgNum {
             .any(|y| y.cmp_rational(&im.0).is_gt() && y.cmp_rational(&im.1).is_lt())
     }
 
-    /// The closed form `a ± (k sqrt(d)/m)j` of a root of a quadratic.
+    /// The closed form `a ± (k sqrt(d)/m)j` of a root of a quadratic, the
+    /// tree of [`quadratic_surd_expr`] written as text (as the roots' exact
+    /// forms are written).
     fn quadratic_form(&self) -> Option<String> {
         let ComplexAlgNum::NonReal { poly, im, .. } = self else { return None };
         if poly.degree() != Some(2) {
@@ -638,20 +648,8 @@ impl ComplexAlgNum {
         let den = (two() * &a).to_integer();
         let (k, d) = crate::algnum::split_square(&n);
         let coef = Q::new(k, den.abs());
-        let mag = if d.is_one() {
-            q_to_string(&coef)
-        } else {
-            let (p, q) = (coef.numer(), coef.denom());
-            let head = if p.is_one() { format!("sqrt({d})") } else { format!("{p} sqrt({d})") };
-            if q.is_one() { head } else { format!("{head}/{q}") }
-        };
-        let imag = if d.is_one() { format!("{mag}j") } else { format!("({mag})j") };
-        let neg = im.1.is_negative();
-        Some(if re.is_zero() {
-            if neg { format!("-{imag}") } else { imag }
-        } else {
-            format!("{} {} {imag}", q_to_string(&re), if neg { "-" } else { "+" })
-        })
+        let e = quadratic_surd_expr(&re, &coef, &d, true, im.1.is_negative());
+        Some(e.text(&NumFormat::default()))
     }
 
     /// The box's ends rounded outward to six significant digits.
@@ -862,6 +860,7 @@ mod tests {
     fn rationals_and_multiplicities() {
         let r = ComplexAlgNum::roots(&p("(z - 0.5)^2 (z^2 + 1)")).unwrap();
         let s: Vec<String> = r.iter().map(|(x, m)| format!("{x} ×{m}")).collect();
-        assert_eq!(s, ["1/2 ×2", "1j ×1", "-1j ×1"]);
+        // The roots ±j of z^2 + 1 as the roots' exact forms write them.
+        assert_eq!(s, ["1/2 ×2", "j ×1", "-j ×1"]);
     }
 }

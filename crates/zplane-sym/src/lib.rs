@@ -78,6 +78,7 @@ mod ops;
 mod parse;
 mod ratfn;
 pub mod real;
+pub mod roots;
 mod solve;
 mod sqrtregion;
 mod symbol;

@@ -6,3 +6,4 @@ mod calgnum;
 mod examples;
 mod laws;
 mod regions;
+mod roots;
