@@ -1,6 +1,8 @@
 //! `zplane roots <poly>`: roots with multiplicities, exact where they are
 //! rational (or roots of a quadratic factor), with the factorization over
-//! the rationals.
+//! the rationals. The rows, each with its own certified algebraic number,
+//! come from the library (`zplane::sym::roots::root_rows`); this module
+//! only writes them as text, LaTeX or JSON.
 
 use clap::{ArgMatches, Command};
 use serde_json::{Value, json};
@@ -22,7 +24,8 @@ pub(crate) fn command() -> Command {
     )
 }
 
-/// One root for output: the library's root with its exact form.
+/// One root for output elsewhere (`show`, `pzmap`): the library's root
+/// with its exact form.
 pub(crate) use zplane::poly::roots::RootForm as RootRow;
 
 /// Runs `roots`.

@@ -267,3 +267,41 @@ fn roots_that_round_alike_keep_their_own_algebraic_numbers() {
     sides.sort_unstable();
     assert_eq!(sides, [false, true], "{roots:?}");
 }
+
+#[test]
+fn roots_exact_and_algebraic_texts_agree() {
+    // z^2 + 1: ±j; z^2 + 1/9: ±j/3, grouped (1/3)j; (z^2 - 2)^2: ±sqrt(2)
+    // twice (closed forms). The row's exact text and its algebraic number's
+    // text are written by one printer, and the values are the nearest
+    // doubles: 1/3 = 0.3333333333333333, sqrt(2) = 1.4142135623730951
+    // (mpmath).
+    let cases: [(&str, &[(&str, f64, f64, u64)]); 3] = [
+        ("z^2 + 1", &[("j", 0.0, 1.0, 1), ("-j", 0.0, -1.0, 1)]),
+        (
+            "z^2 + 1/9",
+            &[
+                ("(1/3)j", 0.0, 0.333_333_333_333_333_3, 1),
+                ("-(1/3)j", 0.0, -0.333_333_333_333_333_3, 1),
+            ],
+        ),
+        (
+            "(z^2 - 2)^2",
+            &[
+                ("sqrt(2)", std::f64::consts::SQRT_2, 0.0, 2),
+                ("-sqrt(2)", -std::f64::consts::SQRT_2, 0.0, 2),
+            ],
+        ),
+    ];
+    for (p, want) in cases {
+        let v = zplane_json(&["roots", p]);
+        let roots = v["roots"].as_array().unwrap();
+        assert_eq!(roots.len(), want.len(), "{p}: {roots:?}");
+        for (r, (text, re, im, m)) in roots.iter().zip(want) {
+            assert_eq!(r["exact"], json!(text), "{p}: {r}");
+            assert_eq!(r["re"], json!(re), "{p}: {r}");
+            assert_eq!(r["im"], json!(im), "{p}: {r}");
+            assert_eq!(r["multiplicity"], json!(m), "{p}: {r}");
+            assert_eq!(r["algebraic"]["text"], json!(text), "{p}: {r}");
+        }
+    }
+}
