@@ -275,7 +275,9 @@ fn roots_exact_and_algebraic_texts_agree() {
     // text are written by one printer, and the values are the nearest
     // doubles: 1/3 = 0.3333333333333333, sqrt(2) = 1.4142135623730951
     // (mpmath).
-    let cases: [(&str, &[(&str, f64, f64, u64)]); 3] = [
+    /// A row: exact text, re, im, multiplicity.
+    type Row = (&'static str, f64, f64, u64);
+    let cases: [(&str, &[Row]); 3] = [
         ("z^2 + 1", &[("j", 0.0, 1.0, 1), ("-j", 0.0, -1.0, 1)]),
         (
             "z^2 + 1/9",
