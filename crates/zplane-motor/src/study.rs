@@ -184,7 +184,7 @@ impl Study {
     /// is not finite); the errors of the zero-pole forms the sections print.
     ///
     /// # Examples
-    /// ```no_run
+    /// ```
     /// use zplane_motor::{DcMotor, Study};
     /// let doc = Study::derive(&DcMotor::default())?.document()?;
     /// assert_eq!(doc.sections.first().map(|s| s.id.as_str()), Some("A-1"));
@@ -200,7 +200,7 @@ impl Study {
     /// As [`Study::document`].
     ///
     /// # Examples
-    /// ```no_run
+    /// ```
     /// use zplane_motor::{DcMotor, Study};
     /// let html = Study::derive(&DcMotor::default())?.render_html()?;
     /// assert!(html.starts_with("<!DOCTYPE html>"));
@@ -219,10 +219,14 @@ impl Study {
     /// or the file cannot be written.
     ///
     /// # Examples
-    /// ```no_run
+    /// ```
     /// use zplane_motor::{DcMotor, Study};
-    /// let path = Study::derive(&DcMotor::default())?.write_report(std::path::Path::new("report"))?;
-    /// assert!(path.ends_with("index.html"));
+    /// // A directory of its own under the system's temporary directory.
+    /// let dir = std::env::temp_dir().join(format!("zplane-study-report-{}", std::process::id()));
+    /// let path = Study::derive(&DcMotor::default())?.write_report(&dir)?;
+    /// assert_eq!(path, dir.join("index.html"));
+    /// assert!(std::fs::read_to_string(&path).is_ok_and(|h| h.ends_with("</html>\n")));
+    /// std::fs::remove_dir_all(&dir).ok();
     /// # Ok::<(), zplane_motor::MotorError>(())
     /// ```
     pub fn write_report(&self, dir: &Path) -> Result<PathBuf, MotorError> {

@@ -266,7 +266,7 @@ fn w_grid(t: f64) -> Vec<f64> {
 /// The errors of the derivations and of drawing the figures.
 ///
 /// # Examples
-/// ```no_run
+/// ```
 /// let doc = zplane_motor::report::document(&zplane_motor::DcMotor::default())?;
 /// assert!(doc.sections.iter().any(|s| s.id == "B-3"));
 /// # Ok::<(), zplane_motor::MotorError>(())

@@ -56,7 +56,7 @@ use crate::{DcMotor, MotorError, Study};
 /// cannot be drawn (a response that is not finite).
 ///
 /// # Examples
-/// ```no_run
+/// ```
 /// let html = zplane_motor::report::render_html(&zplane_motor::DcMotor::default())?;
 /// assert!(html.starts_with("<!DOCTYPE html>"));
 /// # Ok::<(), zplane_motor::MotorError>(())
@@ -73,12 +73,13 @@ pub fn render_html(motor: &DcMotor) -> Result<String, MotorError> {
 /// file cannot be written.
 ///
 /// # Examples
-/// ```no_run
-/// let path = zplane_motor::report::write_report(
-///     &zplane_motor::DcMotor::default(),
-///     std::path::Path::new("report"),
-/// )?;
-/// assert!(path.ends_with("index.html"));
+/// ```
+/// // A directory of its own under the system's temporary directory.
+/// let dir = std::env::temp_dir().join(format!("zplane-write-report-{}", std::process::id()));
+/// let path = zplane_motor::report::write_report(&zplane_motor::DcMotor::default(), &dir)?;
+/// assert_eq!(path, dir.join("index.html"));
+/// assert!(std::fs::read_to_string(&path).is_ok_and(|h| h.starts_with("<!DOCTYPE html>")));
+/// std::fs::remove_dir_all(&dir).ok();
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn write_report(motor: &DcMotor, dir: &Path) -> Result<PathBuf, MotorError> {
