@@ -34,7 +34,7 @@ def test_example_4_7_1(golden):
     assert route == "exact" and Gz.dt == Fraction(1, 10)
     num, den = Gz.to_f64()
     assert rel_close(num[0], gain, 1e-12) and rel_close(-den[1], pole, 1e-12)
-    assert str(Gz) == "(-2 exp(-0.1) + 2)/(z - exp(-0.1))"
+    assert str(Gz) == "(2 - 2 exp(-0.1))/(z - exp(-0.1))"
     # Golden 002.4.7.1.Gw: Tustin's w-plane, G(w) = (num)/(den) with
     # num [-0.0095163, 0.190325], den [0.0952419, 0.0951626] before
     # normalisation; zplane makes the denominator monic.
@@ -86,7 +86,7 @@ def test_motor_a2_from_tf(golden):
     assert rel_close(num[0], g["b"], 1e-10) and rel_close(-den[1], g["a"], 1e-10)
     # Symbolically, with T a parameter: the exp(-Rp T/Lp) atom.
     sym = zplane.c2d(zplane.tf("1/(Lp s + Rp)", params=["Lp", "Rp", "T"]), "T")
-    assert str(sym) == "((-exp(-Rp T / Lp) + 1) / Rp)/(z - exp(-Rp T / Lp))"
+    assert str(sym) == "((1 - exp(-Rp T / Lp)) / Rp)/(z - exp(-Rp T / Lp))"
 
 
 def test_motor_b3_cascade(golden):
@@ -245,7 +245,7 @@ def test_c2d_route_follows_the_input_type():
     # The override: exact=True plans float input as exact (the floats read by
     # their shortest repr), exact=False takes the numeric route for text.
     Gz, route = zplane.c2d(zplane.tf([2.0], [1.0, 1.0]), 0.1, route=True, exact=True)
-    assert route == Gz.route == "exact" and str(Gz) == "(-2 exp(-0.1) + 2)/(z - exp(-0.1))"
+    assert route == Gz.route == "exact" and str(Gz) == "(2 - 2 exp(-0.1))/(z - exp(-0.1))"
     assert zplane.c2d(zplane.tf("2/(s + 1)"), 0.1, exact=False).route == "numeric"
     # A value no c2d made has no route; from_floats survives the connections.
     G = zplane.tf([2.0], [1.0, 1.0])

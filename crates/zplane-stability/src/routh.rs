@@ -34,7 +34,9 @@ use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::error::StabilityError;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
-use crate::verdict::{Count, Criterion, Verdict, check_input, exact_verdict, show, to_exact};
+use crate::verdict::{
+    Count, Criterion, Verdict, check_input, exact_verdict, show, show_factor, to_exact,
+};
 
 /// How many `(s + a) P(s)` rebuilds are tried after the reversed polynomial.
 const MAX_SHIFTS: i64 = 6;
@@ -688,8 +690,8 @@ fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterio
                 let e0 = &col[0].1;
                 Criterion::new(
                     format!("first elements of rows {v}^{} and {v}^{pw} have one sign", col[0].0),
-                    format!("{} \\cdot {} > 0", e0.latex(), e.latex()),
-                    format!("{} · {} > 0", show(e0), show(e)),
+                    format!("{} \\cdot {} > 0", show_factor(e0, true), show_factor(e, true)),
+                    format!("{} · {} > 0", show_factor(e0, false), show_factor(e, false)),
                     e0.clone() * e.clone(),
                 )
             }

@@ -15,8 +15,8 @@ use crate::coeff::WorkCoeff;
 /// # Examples
 /// The first entries of the Routh tables of Examples 4.5.3 and 4.5.4 of the
 /// textbook: `4.8` (golden `002.4.5.3.routh`) and `2.736 - 6.32K` (golden
-/// `002.4.5.4.w_poly`; printed highest power of `K` first), which has no
-/// numeric value.
+/// `002.4.5.4.w_poly`; printed as the textbook prints it, a positive term
+/// first), which has no numeric value.
 /// ```
 /// use zplane_poly::{Poly, Q};
 /// use zplane_stability::routh_z;
@@ -26,11 +26,11 @@ use crate::coeff::WorkCoeff;
 /// assert_eq!((c.text.as_str(), c.latex.as_str(), c.value), ("4.8", "4.8", Some(4.8)));
 /// let k = parse_poly_sym("z^2 + (6.32K - 1.368)z + 0.368", &["K"]).unwrap();
 /// let c = &routh_z(&k).unwrap().table().rows[0].cells[0];
-/// assert_eq!((c.text.as_str(), c.value), ("-6.32K + 2.736", None));
+/// assert_eq!((c.text.as_str(), c.value), ("2.736 - 6.32K", None));
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cell {
-    /// Plain text, exact where the entry is exact (`-12/5`, `-6.32K + 2.736`).
+    /// Plain text, exact where the entry is exact (`-12/5`, `2.736 - 6.32K`).
     pub text: String,
     /// LaTeX.
     pub latex: String,

@@ -64,10 +64,10 @@ fn example_4_5_4_w_polynomial_and_checks() {
     // constant term 6.32K - 1 is wrong: P(1) = 6.32K).
     let p = parse_poly_sym("z^2 + z(6.32K - 1.368) + 0.368", &["K"]).unwrap();
     let r = routh_z(&p).unwrap();
-    assert_eq!(texts(&r.poly().to_descending()), ["-6.32K + 2.736", "1.264", "6.32K"]);
+    assert_eq!(texts(&r.poly().to_descending()), ["2.736 - 6.32K", "1.264", "6.32K"]);
     assert_eq!(r.verdict(), &Verdict::Conditional);
     let crit: Vec<&str> = r.criteria().iter().map(|c| c.detail()).collect();
-    assert_eq!(crit, ["-6.32K + 2.736 > 0", "6.32K > 0"]);
+    assert_eq!(crit, ["2.736 - 6.32K > 0", "6.32K > 0"]);
     // Golden 002.4.5.4.roots: K = 0.2 gives z^2 - 0.104z + 0.368 (|z| = 0.6066,
     // stable); K = 1 gives z^2 + 4.952z + 0.368 (root -4.8765: one outside).
     assert_eq!(
@@ -93,7 +93,7 @@ fn example_4_5_5_jury_conditions() {
         c,
         [
             ("P(1) > 0", "P(1) = K > 0", None),
-            ("P(-1) > 0", "P(-1) = -K + 2.8 > 0", None),
+            ("P(-1) > 0", "P(-1) = 2.8 - K > 0", None),
             ("|a_0| < |a_2|", "|0.4| < |1|", Some(true)),
         ]
     );
@@ -102,6 +102,29 @@ fn example_4_5_5_jury_conditions() {
         all_three(&q("z^2 + 0.6z + 0.4")),
         [Verdict::Stable, Verdict::Stable, Verdict::Stable]
     );
+}
+
+// The criteria read as the textbook writes them (Example 4.5.4: `6.32K - 1 >
+// 0`, `2.736 - 6.32K > 0`): a side of a relation without parentheses, a
+// sum that multiplies another in parentheses.
+#[test]
+fn symbolic_criteria_print_as_the_textbook_writes_them() {
+    // z^2 + (K - 0.5)z + 0.1: P(1) = 1 + (K - 0.5) + 0.1 = K + 0.6 and
+    // P(-1) = 1 - (K - 0.5) + 0.1 = 1.6 - K (by hand).
+    let p = parse_poly_sym("z^2 + (K - 0.5)z + 0.1", &["K"]).unwrap();
+    let j = jury(&p).unwrap();
+    let d: Vec<&str> = j.criteria().iter().map(|c| c.detail()).take(2).collect();
+    assert_eq!(d, ["P(1) = K + 0.6 > 0", "P(-1) = 1.6 - K > 0"]);
+    // z + K: on z = (1 + w)/(1 - w), (1 + w) + K(1 - w) = (1 - K)w + (1 + K)
+    // (by hand); no first-column entry has a known sign, so the two must
+    // agree: (1 - K)(1 + K) > 0, i.e. |K| < 1, the root z = -K inside the
+    // unit circle.
+    let p = parse_poly_sym("z + K", &["K"]).unwrap();
+    let r = routh_z(&p).unwrap();
+    assert_eq!(texts(&r.poly().to_descending()), ["1 - K", "K + 1"]);
+    let c = &r.criteria()[0];
+    assert_eq!(c.detail(), "(1 - K) · (K + 1) > 0");
+    assert_eq!(c.latex(), "\\left(1 - K\\right) \\cdot \\left(K + 1\\right) > 0");
 }
 
 #[test]

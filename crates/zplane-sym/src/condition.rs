@@ -119,7 +119,7 @@ impl Rel {
 /// ```
 /// use zplane_sym::{parse_ratfn, region::{Condition, Rel}};
 /// let c = Condition::new(parse_ratfn("2.736 - 6.32K", &["K"]).unwrap(), Rel::Gt);
-/// assert_eq!(c.to_string(), "-6.32K + 2.736 > 0");
+/// assert_eq!(c.to_string(), "2.736 - 6.32K > 0");
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct Condition {

@@ -3,7 +3,10 @@
 //! tree: term order and scaling; the tree's renderers write it).
 //!
 //! Plain text follows the conventional mathematical order: terms in the
-//! canonical term order (highest total degree first), a number directly
+//! canonical term order (highest total degree first), except that a sum
+//! leads with a positive term when it has one, as the textbook prints the
+//! entries of its tables (`2.736 - 6.32K`, Example 4.5.4; `6.32K - 1` as it
+//! is; see [`Expr::free_sum`]), a number directly
 //! before a one-letter symbol (`6.32K - 1`) and a space before a longer name
 //! or between symbols (`2 J_m`, `K_T T^2`), `- 3K` rather than `+ -3K`, and
 //! fractions as `num / den` with parentheses only where the expression
@@ -58,7 +61,8 @@ fn mono_expr(m: &Monomial, lift: bool) -> Vec<Expr> {
     m.factors().iter().map(|(s, e)| Expr::pow(symbol_expr_with(*s, lift), i64::from(*e))).collect()
 }
 
-/// A polynomial as a sum of terms `c K^i T^j` in the canonical term order.
+/// A polynomial as a sum of terms `c K^i T^j` in the canonical term order,
+/// printed with a positive term first ([`Expr::free_sum`]: `2.736 - 6.32K`).
 pub(crate) fn mpoly_expr(p: &MPoly) -> Expr {
     mpoly_expr_with(p, true)
 }
@@ -73,7 +77,9 @@ fn mpoly_expr_with(p: &MPoly, lift: bool) -> Expr {
             Expr::product(f)
         })
         .collect();
-    Expr::sum(terms)
+    // The printed form leads with a positive term, as the textbook writes a
+    // polynomial in parameters; the names of atoms keep the canonical order.
+    if lift { Expr::free_sum(terms) } else { Expr::sum(terms) }
 }
 
 /// The number format of a formatter's precision (decimal places).
@@ -252,7 +258,7 @@ mod tests {
         assert_eq!(show("T/exp(-a T)"), ("T exp(T a)".into(), "T e^{T a}".into()));
         assert_eq!(show("T/exp(-a T)^2").0, "T exp(T a)^2");
         // (e - 1)/e = 1 - 1/e, term by term.
-        assert_eq!(show("(exp(-a T) - 1)/exp(-a T)").0, "-exp(T a) + 1");
+        assert_eq!(show("(exp(-a T) - 1)/exp(-a T)").0, "1 - exp(T a)");
         // e^2 - 1 over e: e - 1/e.
         assert_eq!(show("(exp(-a T)^2 - 1)/exp(-a T)").0, "exp(-T a) - exp(T a)");
         // Only the common power moves; the rest of the denominator stays.

@@ -63,7 +63,7 @@ fn example_4_5_5_region_from_the_polynomial() {
     let one = RatFn::one_value();
     let (p1, pm1) = (p.eval(&one), p.eval(&-one.clone()));
     assert_eq!(p1.to_string(), "K");
-    assert_eq!(pm1.to_string(), "-K + 2.8");
+    assert_eq!(pm1.to_string(), "2.8 - K");
     let r = solve_region(&[Condition::new(p1, Rel::Gt), Condition::new(pm1, Rel::Gt)]).unwrap();
     assert_eq!(r.to_string(), "0 < K < 14/5");
 }
@@ -80,7 +80,7 @@ fn example_4_5_4_w_transform_over_ratfn() {
     assert_eq!(w.coeff(2), k("2.736 - 6.32K"));
     assert_eq!(w.coeff(1), k("1.264"));
     assert_eq!(w.coeff(0), k("6.32K"));
-    assert_eq!(w.to_string(), "(-6.32K + 2.736)w^2 + 1.264w + 6.32K");
+    assert_eq!(w.to_string(), "(2.736 - 6.32K)w^2 + 1.264w + 6.32K");
     // Routh on a quadratic: all coefficients positive.
     let conds: Vec<Condition> = (0..3).map(|i| Condition::new(w.coeff(i), Rel::Gt)).collect();
     assert_eq!(solve_region(&conds).unwrap().to_string(), "0 < K < 171/395");
@@ -225,7 +225,7 @@ fn conventional_order_and_round_trip() {
     }
     // One representation whatever the creation order of the symbols.
     let x = parse_ratfn("zeta_b - zeta_a", &["zeta_b", "zeta_a"]).unwrap();
-    assert_eq!(x.to_string(), "-zeta_a + zeta_b");
+    assert_eq!(x.to_string(), "zeta_b - zeta_a");
 }
 
 #[test]

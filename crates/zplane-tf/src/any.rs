@@ -32,12 +32,12 @@
 //! let t = Period::parse("T", &params)?;
 //! let gz = g.c2d(&t, &C2dOptions::default())?;
 //! assert_eq!(gz.kind(), CoeffKind::Symbolic);
-//! assert_eq!(gz.to_string(), "((-exp(-Rp T / Lp) + 1) / Rp)/(z - exp(-Rp T / Lp))");
+//! assert_eq!(gz.to_string(), "((1 - exp(-Rp T / Lp)) / Rp)/(z - exp(-Rp T / Lp))");
 //! // The same plant with numbers: exact constants, T = 0.1 kept as 1/10.
 //! let g = AnyTf::parse("1/(s + 1)", &Parse::default())?;
 //! let gz = g.c2d(&Period::parse("0.1", &[])?, &C2dOptions::default())?;
 //! assert_eq!(gz.period().and_then(Period::as_exact).unwrap().to_string(), "1/10");
-//! assert_eq!(gz.to_string(), "(-exp(-0.1) + 1)/(z - exp(-0.1))");
+//! assert_eq!(gz.to_string(), "(1 - exp(-0.1))/(z - exp(-0.1))");
 //! # Ok::<(), zplane_tf::TfError>(())
 //! ```
 

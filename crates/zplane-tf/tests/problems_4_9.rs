@@ -125,7 +125,7 @@ fn problem_6_range_of_k_and_locus_against_mpmath() {
             .unwrap()
     };
     let g: Tf<Z, RatFn> = Tf::try_new(r.num.map(at), r.den.map(at), Z::new(0.01)).unwrap();
-    assert_eq!(g.to_string(), "(-exp(-0.001) + 1)z/(z^2 - (exp(-0.001) + 1)z + exp(-0.001))");
+    assert_eq!(g.to_string(), "(1 - exp(-0.001))z/(z^2 - (exp(-0.001) + 1)z + exp(-0.001))");
     let kc = d["critical_gain"].as_f64().unwrap();
     // (b) The locus: break-away at sqrt(p), break-in at -sqrt(p), the circle
     // |z| = sqrt(p) between them, and the crossing at z = -1 for K = K_c.

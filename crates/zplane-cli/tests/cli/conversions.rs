@@ -58,7 +58,7 @@ fn c2d_example_4_4_1_is_exact() {
     assert_eq!(v["domain"], "z");
     assert_eq!(v["T"], json!(0.2));
     assert_eq!(v["den"]["exact"], json!(["1", "-exp(-0.1)"]));
-    assert_eq!(v["num"]["exact"], json!(["-2 exp(-0.1) + 2"]));
+    assert_eq!(v["num"]["exact"], json!(["2 - 2 exp(-0.1)"]));
     assert!(close(f(&v["num"]["coeffs"][0]), 0.1903251639, 1e-9));
     assert!(close(-f(&v["den"]["coeffs"][1]), 0.904837418, 1e-9));
     assert!(close(f(&v["poles"][0]["re"]), 0.904837418, 1e-9));
@@ -101,7 +101,7 @@ fn c2d_symbolic_example_4_3_5_and_motor_a2() {
     // Seed 000, A-2: (1/Rp)(1 - e^{-Rp T/Lp})/(z - e^{-Rp T/Lp}).
     let v = zplane_json(&["c2d", "1/(Lp s + Rp)", "--T", "T", "--param", "Lp,Rp,T"]);
     assert_eq!(v["den"]["exact"], json!(["1", "-exp(-Rp T / Lp)"]));
-    assert_eq!(v["num"]["exact"], json!(["(-exp(-Rp T / Lp) + 1) / Rp"]));
+    assert_eq!(v["num"]["exact"], json!(["(1 - exp(-Rp T / Lp)) / Rp"]));
 }
 
 #[test]

@@ -108,6 +108,10 @@ pub enum Expr {
     Neg(Box<Expr>),
     /// A sum of terms; a term that prints with a leading minus is subtracted.
     Sum(Vec<Expr>),
+    /// A sum whose terms have no order of their own, such as the terms of a
+    /// polynomial in parameters: it prints as [`Expr::Sum`] does, except
+    /// that a positive term leads (see [`Expr::free_sum`]).
+    FreeSum(Vec<Expr>),
     /// An implicit product of factors.
     Product(Vec<Expr>),
     /// A fraction `num/den`.
@@ -388,6 +392,44 @@ impl Expr {
         }
     }
 
+    /// A sum whose terms may print in any order, as the textbook writes a
+    /// polynomial in parameters: in its canonical order, except that when
+    /// the first term prints with a minus and another does not, the terms
+    /// before the first that does not move to the end (`2.736 - 6.32K`, not
+    /// `-6.32K + 2.736`; `0.4 + 2.4 - K`; `6.32K - 1` as it is). The value
+    /// is the same; only the order of the printed terms changes, so the
+    /// text parses back to it. Subtracted whole, as a later term of a sum
+    /// (`z - (2 exp(-1) - 1)`), it is negated term by term in its canonical
+    /// order, as a [`Expr::sum`] is. A sum whose order means something (a
+    /// polynomial in `z`, in descending powers) is an [`Expr::sum`]. Zero
+    /// terms go; one term stands alone.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// let k = |c: f64| Expr::product(vec![Expr::real(c), Expr::symbol("K")]);
+    /// // Example 4.5.4: the textbook's `2.736 - 6.32K` and `6.32K - 1`.
+    /// let a = Expr::free_sum(vec![k(-6.32), Expr::real(2.736)]);
+    /// assert_eq!(a.text(&f), "2.736 - 6.32K");
+    /// assert_eq!(Expr::free_sum(vec![k(6.32), Expr::int(-1)]).text(&f), "6.32K - 1");
+    /// let p = Expr::free_sum(vec![Expr::symbol("K").negate(), Expr::real(0.4), Expr::real(2.4)]);
+    /// assert_eq!(p.text(&f), "0.4 + 2.4 - K");
+    /// // No positive term: the order stays.
+    /// assert_eq!(Expr::free_sum(vec![k(-1.0), Expr::int(-1)]).text(&f), "-K - 1");
+    /// // Subtracted whole, the canonical order is negated.
+    /// let w = Expr::sum(vec![Expr::pow(Expr::symbol("w"), 2), a]);
+    /// assert_eq!(w.text(&f), "w^2 - (6.32K - 2.736)");
+    /// // A plain sum keeps its order.
+    /// assert_eq!(Expr::sum(vec![k(-6.32), Expr::real(2.736)]).text(&f), "-6.32K + 2.736");
+    /// ```
+    #[must_use]
+    pub fn free_sum(terms: Vec<Expr>) -> Expr {
+        match Expr::sum(terms) {
+            Expr::Sum(t) => Expr::FreeSum(t),
+            e => e,
+        }
+    }
+
     /// The product of `factors`: factors `1` are dropped (a leading `-1`
     /// becomes a negation), nested products are flattened, a zero factor
     /// gives `0`.
@@ -569,6 +611,7 @@ impl Expr {
             Expr::Call(n, a) => Expr::Call(n, one(*a, f)),
             Expr::Neg(a) => Expr::Neg(one(*a, f)),
             Expr::Sum(v) => Expr::Sum(all(v, f)),
+            Expr::FreeSum(v) => Expr::FreeSum(all(v, f)),
             Expr::Product(v) => Expr::Product(all(v, f)),
             Expr::Frac(a, b) => {
                 let a = one(*a, f);

@@ -102,22 +102,39 @@ fn applied(e: &Expr) -> bool {
 }
 
 /// The negation of `t` when `t` is a sum that starts with a minus (`-2a +
-/// 1` → `2a - 1`), or a product whose first factor is one; `None` otherwise.
+/// 1` → `2a - 1`; a [`Expr::FreeSum`] by its canonical order), or a product
+/// whose first factor is one; `None` otherwise.
 fn flip_leading_sum(t: &Expr) -> Option<Expr> {
-    let flip = |inner: &[Expr]| -> Option<Expr> {
+    let flip = |s: &Expr| -> Option<Expr> {
+        let (Expr::Sum(inner) | Expr::FreeSum(inner)) = s else { return None };
         inner.first()?.split_neg()?;
-        Some(Expr::Sum(inner.iter().map(|a| a.clone().negate()).collect()))
+        let negated = inner.iter().map(|a| a.clone().negate()).collect();
+        Some(if matches!(s, Expr::FreeSum(_)) {
+            Expr::FreeSum(negated)
+        } else {
+            Expr::Sum(negated)
+        })
     };
     match t {
-        Expr::Sum(inner) => flip(inner),
         Expr::Product(f) => {
-            let Expr::Sum(inner) = f.first()? else { return None };
             let mut g = f.clone();
-            g[0] = flip(inner)?;
+            g[0] = flip(f.first()?)?;
             Some(Expr::Product(g))
         }
-        _ => None,
+        s => flip(s),
     }
+}
+
+/// The terms of a [`Expr::FreeSum`] in the order they print: the terms
+/// before the first one without a minus move to the end, the order
+/// otherwise kept (`-K + 0.4 + 2.4` → `0.4 + 2.4 - K`); a sum without such a
+/// term keeps its order.
+fn positive_first(terms: &[Expr]) -> Vec<Expr> {
+    let mut t = terms.to_vec();
+    if let Some(i) = t.iter().position(|a| a.split_neg().is_none()) {
+        t.rotate_left(i);
+    }
+    t
 }
 
 impl R<'_> {
@@ -158,6 +175,7 @@ impl R<'_> {
                 (self.minus(&s), Prec::Unary)
             }
             Expr::Sum(terms) => self.sum(terms),
+            Expr::FreeSum(terms) => self.sum(&positive_first(terms)),
             Expr::Product(factors) => self.product(e, factors),
             Expr::Frac(num, den) => self.frac(e, num, den),
             Expr::Pow(base, k) => {

@@ -50,6 +50,34 @@ fn a_nested_sum_that_starts_negative_is_subtracted_whole() {
 }
 
 #[test]
+fn a_free_sum_leads_with_a_positive_term() {
+    // Example 4.5.4 (seed 002, lines 913-921): the w^2 coefficient is printed
+    // `2.736 - 6.32K`, first in the polynomial and alone in the table.
+    let k = || Expr::symbol("K");
+    let c = Expr::free_sum(vec![Expr::product(vec![q("-6.32"), k()]), q("2.736")]);
+    let w2 = Expr::pow(Expr::symbol("w"), 2);
+    let p = Expr::sum(vec![Expr::product(vec![c.clone(), w2.clone()]), q("1.264")]);
+    assert_eq!(p.text(&d()), "(2.736 - 6.32K)w^2 + 1.264");
+    assert_eq!(c.latex(&d()), "2.736 - 6.32 K");
+    assert_eq!(
+        c.mathml(&d()),
+        "<mrow><mn>2.736</mn><mo>\u{2212}</mo><mrow><mn>6.32</mn><mo>\u{2062}</mo><mi>K</mi></mrow></mrow>"
+    );
+    // Subtracted whole it is negated in its canonical order: -(6.32K - 2.736)w^2.
+    let p = Expr::sum(vec![q("1"), Expr::product(vec![c.clone(), w2])]);
+    assert_eq!(p.text(&d()), "1 - (6.32K - 2.736)w^2");
+    // In parentheses after a minus, and as a numerator, it leads positive too.
+    assert_eq!(c.clone().negate().text(&d()), "-(2.736 - 6.32K)");
+    assert_eq!(Expr::frac(c, Expr::sum(vec![k(), q("1")])).text(&d()), "(2.736 - 6.32K)/(K + 1)");
+    // Without a positive term nothing moves; a polynomial in z (a plain sum)
+    // never reorders.
+    let neg = Expr::free_sum(vec![Expr::product(vec![q("-1"), k()]), q("-1")]);
+    assert_eq!(neg.text(&d()), "-K - 1");
+    let p = Expr::sum(vec![Expr::product(vec![q("-1"), z()]), q("2")]);
+    assert_eq!(p.text(&d()), "-z + 2");
+}
+
+#[test]
 fn implicit_products() {
     let t = Expr::symbol("T");
     // A number glues to a one-letter name, not to a longer one or a group.

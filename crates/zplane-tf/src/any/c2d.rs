@@ -77,7 +77,7 @@ impl AnyTf {
     /// use zplane_tf::c2d::C2dOptions;
     /// let g = AnyTf::parse("2/(2s + 1)", &Parse::default())?;
     /// let gz = g.c2d(&Period::parse("0.2", &[])?, &C2dOptions::default())?;
-    /// assert_eq!(gz.to_string(), "(-2 exp(-0.1) + 2)/(z - exp(-0.1))");
+    /// assert_eq!(gz.to_string(), "(2 - 2 exp(-0.1))/(z - exp(-0.1))");
     /// assert_eq!(gz.rounded_text(), "0.190325/(z - 0.904837)");
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```

@@ -116,6 +116,19 @@ fn is_product(s: &str) -> bool {
     true
 }
 
+/// Whether `c` reads as negative: it prints with a leading minus, or it is a
+/// sum whose first term in the canonical order does (`-4.4 exp(-0.1) + 4`,
+/// printed `4 - 4.4 exp(-0.1)`), so that as a later term of a polynomial it
+/// is subtracted whole: `- (4.4 exp(-0.1) - 4)`, as the tree's renderer
+/// does ([`Expr::free_sum`](zplane_poly::expr::Expr::free_sum)).
+fn leads_negative(c: &RatFn) -> bool {
+    use zplane_poly::expr::Expr;
+    match c.to_expr() {
+        Expr::Sum(t) | Expr::FreeSum(t) => t.first().is_some_and(|x| x.split_neg().is_some()),
+        e => e.split_neg().is_some(),
+    }
+}
+
 /// A polynomial with symbolic coefficients in the textbook's plain form:
 /// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
 /// term is subtracted, a sum is parenthesised where it multiplies a power.
@@ -160,8 +173,9 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
         // Sums are told apart on the plain text, whichever form is printed.
         let (s, ns) = (c.to_string(), (-c.clone()).to_string());
         // The first term keeps a sum as it prints; elsewhere a leading minus
-        // becomes the joining sign.
-        let neg = s.starts_with('-') && !ns.starts_with('-') && (!first || is_product(&s));
+        // (of the sum's canonical order, which the printed form may move to
+        // the end) becomes the joining sign.
+        let neg = leads_negative(&c) && !leads_negative(&-c.clone()) && (!first || is_product(&s));
         let (plain, body) = if neg { (ns, show(&-c.clone())) } else { (s, show(&c)) };
         let e = if zinv { format!("-{k}") } else { k.to_string() };
         let pw = match (k, latex) {
@@ -239,7 +253,11 @@ mod tests {
         let p = parse_poly_sym("z - 2K/3", &["K"]).unwrap();
         assert_eq!(sym_poly_text(&p), "z - 2K/3");
         let p = parse_poly_sym("(1 - a)z + a - 1", &["a"]).unwrap();
-        assert_eq!(sym_poly_text(&p), "(-a + 1)z + a - 1");
+        assert_eq!(sym_poly_text(&p), "(1 - a)z + a - 1");
+        // A later sum that leads negative in its canonical order
+        // (-4.4 exp(-0.1) + 4, the input's constant) is subtracted whole.
+        let p = parse_poly_sym("z - 4.4exp(-0.1) + 4", &[]).unwrap();
+        assert_eq!(sym_poly_text(&p), "z - (4.4 exp(-0.1) - 4)");
         // In z^-1, upwards from the constant: Θ/I_a of seed 000, A-1.
         let p = parse_poly_sym("1 - 2a z^-1 + z^-2", &["a"]).unwrap();
         assert_eq!(p.var(), Var::ZInv);

@@ -77,7 +77,7 @@ fn c2d_exact_route_keeps_exact_forms_and_poles() {
     let (g, route) = exact("1/(s + 1)").c2d_with_route(&tenth(), &C2dOptions::default()).unwrap();
     assert_eq!(route, Route::Exact);
     assert_eq!(g.kind(), CoeffKind::Numeric);
-    assert_eq!(g.to_string(), "(-exp(-0.1) + 1)/(z - exp(-0.1))");
+    assert_eq!(g.to_string(), "(1 - exp(-0.1))/(z - exp(-0.1))");
     let (n, d) = g.numeric_parts().unwrap();
     assert!(close(n.coeff(0), 0.09516258196404043, 1e-15));
     assert!(close(d.coeff(0), -0.9048374180359595, 1e-15));
