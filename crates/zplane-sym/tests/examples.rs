@@ -218,6 +218,12 @@ fn conventional_order_and_round_trip() {
         ("-K/(2K + 1)", "-K / (2K + 1)"),
         ("K/3", "K/3"),
         ("2 J_m + K_T", "2 J_m + K_T"),
+        // A positive term leads, as in the textbook's tables (Example 4.5.4,
+        // seed 002: `2.736 - 6.32K`); the terms before it move to the end.
+        ("2.736 - 6.32K", "2.736 - 6.32K"),
+        ("-K^2 - K + a + 2", "a + 2 - K^2 - K"),
+        ("-K - 1", "-K - 1"),
+        ("(1 - K)/(K + 2)", "(1 - K) / (K + 2)"),
     ] {
         let f = parse_ratfn(input, &names).unwrap();
         assert_eq!(f.to_string(), printed, "{input}");
