@@ -848,6 +848,10 @@ impl zplane_poly::Coeff for RatFn {
     fn fmt_latex(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         crate::fmt::fmt_ratfn(self, f, true)
     }
+    /// Whether the numerator's leading term in the canonical order is
+    /// negative: `-K` and `-6.32K + 2.736`, although the latter prints
+    /// `2.736 - 6.32K` (a positive term leads the printed form). A sign
+    /// of the value's normal form, not of its printed text.
     fn is_negative_display(&self) -> bool {
         self.leading_negative()
     }

@@ -16,6 +16,10 @@
 //!   (a coefficient that is itself a sum, kept together on purpose) that
 //!   follows another term and starts with a minus is negated as a whole:
 //!   `exp(-1) z - (2 exp(-1) - 1)`;
+//! * a polynomial in parameters ([`Expr::free_sum`]) leads with a positive
+//!   term, as the textbook writes its table entries (`2.736 - 6.32K`), while
+//!   a polynomial in `z`, `w` or `s` keeps its descending powers (`-z^2 +
+//!   0.368`); subtracted whole, either is negated in its own order;
 //! * products are implicit: a number directly before a one-letter name
 //!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
 //!   a space elsewhere (`0.3679 z` after a longer number, `K_T T`,
