@@ -17,10 +17,11 @@
 use std::collections::HashMap;
 
 use zplane_poly::Q;
+use zplane_poly::expr::{Expr, Fence, NumFormat};
 use zplane_sym::{MPoly, Symbol};
 
 use crate::model::{Diagram, NodeId};
-use crate::names::{Factor, Level, Table, latex_name, natural_key, sum_text};
+use crate::names::{Factor, Level, Table, natural_key, sum_expr};
 
 /// A symbol of the continuous level: a block `G(s)` or a hold.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,6 +68,8 @@ pub struct Atom {
     /// The loop determinant over block symbols, constant term 1 (or 1).
     pub(crate) den: MPoly,
     pub(crate) name: String,
+    /// The name as a presentation tree; `name` and `latex` render from it.
+    pub(crate) expr: Expr,
     pub(crate) latex: String,
     pub(crate) definition: String,
 }
@@ -105,6 +108,38 @@ impl Atom {
     #[must_use]
     pub fn latex(&self) -> &str {
         &self.latex
+    }
+
+    /// The name as a presentation tree, without `(z)`, which
+    /// [`Atom::name`] and [`Atom::latex`] render from: the names of the
+    /// input, the hold and the blocks written against each other
+    /// ([`Expr::Concat`]), each a symbol (`G1` is `G_{1}` in LaTeX and
+    /// `<msub><mi>G</mi><mn>1</mn></msub>` in MathML), over the loop's
+    /// determinant in brackets when a continuous loop closes around the
+    /// path.
+    ///
+    /// # Examples
+    /// ```
+    /// # use zplane_diagram::Diagram;
+    /// use zplane_poly::expr::NumFormat;
+    /// let d: Diagram = "input R\nblock G1 R\nblock G2 G1\noutput Y G2".parse()?;
+    /// let e = d.reduce()?.atoms()[0].to_expr();
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "RG1G2");
+    /// assert_eq!(
+    ///     e.mathml(&f),
+    ///     "<mrow><mi>R</mi><msub><mi>G</mi><mn>1</mn></msub><msub><mi>G</mi><mn>2</mn></msub></mrow>"
+    /// );
+    /// // A continuous loop: [G/(1 + GH)].
+    /// let d: Diagram = "input R\nsum E +R -H\nblock G E\nblock H G\noutput Y G".parse()?;
+    /// let e = d.reduce()?.atoms()[0].to_expr();
+    /// assert_eq!(e.text(&f), "[RG/(1 + GH)]");
+    /// assert_eq!(e.latex(&f), "\\left[\\frac{RG}{1 + GH}\\right]");
+    /// # Ok::<(), zplane_diagram::DiagramError>(())
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        self.expr.clone()
     }
 
     /// What the atom stands for: `Z{G(s)H(s)}`, `Z{R(s)G(s)}`,
@@ -271,62 +306,37 @@ impl Tables {
         // Names are concatenated as the textbook does (`G1G2H`), unless the
         // concatenation is itself the name of a node (blocks `G`, `H` and
         // `GH`): then a `·` separates the factors.
-        let mut factors: Vec<String> = Vec::new();
-        factors.extend(input.map(name_of));
-        factors.extend(hold.map(name_of));
-        factors.extend(blocks.iter().map(|(b, _)| b.clone()));
-        let sep = if factors.len() > 1 && d.find(&factors.concat()).is_some() { "·" } else { "" };
-        let lsep = if sep.is_empty() { "" } else { " \\cdot " };
-        let mut text = String::new();
-        let mut latex = String::new();
-        let mut sdef = String::new();
-        let mut push = |name: &str, e: u32, with_s: bool| {
-            if !text.is_empty() {
-                text.push_str(sep);
-                latex.push_str(lsep);
-            }
-            text.push_str(name);
-            latex.push_str(&latex_name(name));
-            if with_s {
-                sdef.push_str(name);
-                sdef.push_str("(s)");
-            }
-            if e > 1 {
-                text.push_str(&format!("^{e}"));
-                latex.push_str(&format!("^{{{e}}}"));
-                if with_s {
-                    sdef.push_str(&format!("^{e}"));
-                }
-            }
-        };
-        if let Some(r) = input {
-            push(&name_of(r), 1, true);
-        }
-        if let Some(h) = hold {
-            push(&name_of(h), 1, false);
-        }
-        for (b, e) in &blocks {
-            push(b, *e, true);
-        }
-        if sdef.is_empty() {
-            sdef.push('1');
-        }
+        let mut factors: Vec<(String, u32, bool)> = Vec::new();
+        factors.extend(input.map(|r| (name_of(r), 1, true)));
+        factors.extend(hold.map(|h| (name_of(h), 1, false)));
+        factors.extend(blocks.iter().map(|(b, e)| (b.clone(), *e, true)));
+        let spelled: String = factors.iter().map(|f| f.0.as_str()).collect();
+        let dotted = factors.len() > 1 && d.find(&spelled).is_some();
+        let parts: Vec<Expr> =
+            factors.iter().map(|(n, e, _)| Expr::pow(Expr::symbol(n), i64::from(*e))).collect();
+        // The continuous product the atom stars, `R(s)G(s)^2` (the hold is
+        // the `/s` below).
+        let of_s = |n: &str| Expr::apply(n, vec![Expr::symbol("s")]);
+        let sdef: Vec<Expr> = factors
+            .iter()
+            .filter(|f| f.2)
+            .map(|(n, e, _)| Expr::pow(of_s(n), i64::from(*e)))
+            .collect();
+        let f = NumFormat::default();
+        let sdef = if sdef.is_empty() { "1".to_string() } else { Expr::product(sdef).text(&f) };
         let lookup = |s: Symbol| self.s_factor(d, s);
         let table = Table { lookup: &lookup };
         let mut infos = Vec::new();
         let mut dterms = table.terms(&den, &mut infos);
         crate::names::sort_terms(&mut dterms, &infos);
-        let (name, latex) = if den.is_one() {
-            (text, latex)
+        let top = if parts.is_empty() { Expr::int(1) } else { Expr::concat(parts, dotted) };
+        let expr = if den.is_one() {
+            top
         } else {
-            let top = if text.is_empty() { "1".to_string() } else { text };
-            let ltop = if latex.is_empty() { "1".to_string() } else { latex };
-            let dt = sum_text(&dterms, &infos, Level::Atom, false);
-            let dl = sum_text(&dterms, &infos, Level::Atom, true);
-            let dt = if dterms.len() > 1 { format!("({dt})") } else { dt };
-            (format!("[{top}/{dt}]"), format!("\\left[\\frac{{{ltop}}}{{{dl}}}\\right]"))
+            let det = sum_expr(&dterms, &infos, Level::Atom);
+            Expr::fenced(Fence::Bracket, Expr::frac(top, det))
         };
-        let ds = sum_text(&dterms, &infos, Level::S, false);
+        let ds = sum_expr(&dterms, &infos, Level::S).text(&f);
         let inner = match (hold.is_some(), den.is_one()) {
             (false, true) => sdef,
             (true, true) => format!("{sdef}/s"),
@@ -338,7 +348,8 @@ impl Tables {
         } else {
             format!("Z{{{inner}}}")
         };
-        Atom { input, hold, num, den, name, latex, definition }
+        let (name, latex) = (expr.text(&f), expr.latex(&f));
+        Atom { input, hold, num, den, name, expr, latex, definition }
     }
 
     /// The print form of a z-level symbol.
@@ -351,7 +362,7 @@ impl Tables {
                     class,
                     key: natural_key(&a.name),
                     text: a.name.clone(),
-                    latex: a.latex.clone(),
+                    expr: a.expr.clone(),
                     is_z: false,
                 }
             }
@@ -360,19 +371,10 @@ impl Tables {
                 class: 0,
                 key: Vec::new(),
                 text: "z".into(),
-                latex: "z".into(),
+                expr: Expr::symbol("z"),
                 is_z: true,
             },
-            None => {
-                let name = s.name().to_string();
-                Factor {
-                    class: 1,
-                    key: natural_key(&name),
-                    latex: name.clone(),
-                    text: name,
-                    is_z: false,
-                }
-            }
+            None => Factor::named(s.name().to_string()),
         }
     }
 }

@@ -21,19 +21,22 @@ pub(crate) struct Factor {
     /// 0: a power of z; 1: an ordinary factor; 2: a factor holding an input.
     pub(crate) class: u8,
     pub(crate) key: Vec<Chunk>,
+    /// The name as text, for ordering (`G1`, `GH`, `[G/(1 + GH)]`).
     pub(crate) text: String,
-    pub(crate) latex: String,
+    /// The name as a presentation tree, without `(z)`.
+    pub(crate) expr: Expr,
     pub(crate) is_z: bool,
 }
 
 impl Factor {
     /// An ordinary factor (class 1) printed as the block or signal name
-    /// `name`: ordered by [`natural_key`], LaTeX from [`latex_name`].
+    /// `name`: ordered by [`natural_key`], a symbol of the tree (`G1` is
+    /// `G_{1}` in LaTeX).
     pub(crate) fn named(name: String) -> Factor {
         Factor {
             class: 1,
             key: natural_key(&name),
-            latex: latex_name(&name),
+            expr: Expr::symbol(&name),
             text: name,
             is_z: false,
         }
@@ -76,16 +79,6 @@ pub(crate) fn natural_key(name: &str) -> Vec<Chunk> {
 
 pub(crate) fn natural_cmp(a: &str, b: &str) -> Ordering {
     natural_key(a).cmp(&natural_key(b)).then_with(|| a.cmp(b))
-}
-
-/// LaTeX for a name: trailing digits become a subscript (`G1` → `G_{1}`),
-/// other characters are kept.
-pub(crate) fn latex_name(name: &str) -> String {
-    let head = name.trim_end_matches(|c: char| c.is_ascii_digit());
-    if head.len() == name.len() || head.is_empty() {
-        return name.to_string();
-    }
-    format!("{head}_{{{}}}", &name[head.len()..])
 }
 
 /// A term with signed exponents (after shifting powers of z).
@@ -171,79 +164,6 @@ pub(crate) fn sort_terms(terms: &mut [Term], infos: &[(Symbol, Factor)]) {
     terms.sort_by(|a, b| term_order(a, b, infos));
 }
 
-fn factor_text(f: &Factor, e: i32, level: Level, latex: bool) -> String {
-    let base = if latex { &f.latex } else { &f.text };
-    if f.is_z {
-        return match (e, latex) {
-            (1, _) => "z".into(),
-            (_, false) => format!("z^{e}"),
-            (_, true) => format!("z^{{{e}}}"),
-        };
-    }
-    let arg = match level {
-        Level::Atom => "",
-        Level::S => "(s)",
-        Level::Z => "(z)",
-    };
-    match (e, latex) {
-        (1, _) => format!("{base}{arg}"),
-        (_, false) => format!("{base}{arg}^{e}"),
-        (_, true) => format!("{base}{arg}^{{{e}}}"),
-    }
-}
-
-fn q_text(q: &Q, latex: bool) -> String {
-    if q.is_integer() {
-        q.numer().to_string()
-    } else if latex {
-        format!("\\frac{{{}}}{{{}}}", q.numer(), q.denom())
-    } else {
-        format!("({}/{})", q.numer(), q.denom())
-    }
-}
-
-/// A term without its sign.
-fn term_body(t: &Term, infos: &[(Symbol, Factor)], level: Level, latex: bool) -> String {
-    let c = t.coeff.abs();
-    let mut s = String::new();
-    if !c.is_one() || t.factors.is_empty() {
-        s.push_str(&q_text(&c, latex));
-    }
-    for (k, &(i, e)) in t.factors.iter().enumerate() {
-        let f = &infos[i].1;
-        s.push_str(&factor_text(f, e, level, latex));
-        // A space after a power of z keeps `z^-1 D(z)` readable.
-        if f.is_z && k + 1 < t.factors.len() {
-            s.push(' ');
-        }
-    }
-    s
-}
-
-/// A sum of terms, `1 + GH(z)`; `0` when empty.
-pub(crate) fn sum_text(
-    terms: &[Term],
-    infos: &[(Symbol, Factor)],
-    level: Level,
-    latex: bool,
-) -> String {
-    if terms.is_empty() {
-        return "0".into();
-    }
-    let mut s = String::new();
-    for (k, t) in terms.iter().enumerate() {
-        let neg = t.coeff.is_negative();
-        match (k, neg) {
-            (0, true) => s.push('-'),
-            (0, false) => {}
-            (_, true) => s.push_str(" - "),
-            (_, false) => s.push_str(" + "),
-        }
-        s.push_str(&term_body(t, infos, level, latex));
-    }
-    s
-}
-
 /// Shifts powers of z (symbols flagged `is_z`) by `-shift` in every term.
 fn shift_z(terms: &mut [Term], infos: &[(Symbol, Factor)], shift: i32) {
     for t in terms.iter_mut() {
@@ -325,18 +245,12 @@ impl Ratio {
     }
 }
 
-/// A name as a leaf of the tree: the diagram's own spellings in text and
-/// LaTeX (`G1`, `G_{1}`; an atom `GH`, `\left[\frac{G}{1 + H}\right]`), atomic.
-pub(crate) fn name_expr(text: &str, latex: &str) -> Expr {
-    Expr::Verbatim { text: text.to_string(), latex: latex.to_string(), atomic: true }
-}
-
-/// A factor to a power: `z^-1`, `G(z)`, `GH(z)^2`.
+/// A factor to a power: `z^-1`, `G(z)`, `GH(z)^2`, `G^2` inside an atom's name.
 fn factor_expr(f: &Factor, e: i32, level: Level) -> Expr {
     if f.is_z {
         return Expr::pow(Expr::symbol("z"), i64::from(e));
     }
-    let name = name_expr(&f.text, &f.latex);
+    let name = f.expr.clone();
     let base = match level {
         Level::Atom => name,
         Level::S => Expr::apply_expr(name, vec![Expr::symbol("s")]),
@@ -345,18 +259,30 @@ fn factor_expr(f: &Factor, e: i32, level: Level) -> Expr {
     Expr::pow(base, i64::from(e))
 }
 
-/// A sum of terms, `1 + GH(z)`; `0` when empty.
-fn sum_expr(terms: &[Term], infos: &[(Symbol, Factor)], level: Level) -> Expr {
-    Expr::sum(
-        terms
-            .iter()
-            .map(|t| {
-                let mut f = vec![Expr::exact(t.coeff.clone())];
-                f.extend(t.factors.iter().map(|&(i, e)| factor_expr(&infos[i].1, e, level)));
-                Expr::product(f)
-            })
-            .collect(),
-    )
+/// One term: its exact coefficient times its factors; inside an atom's name
+/// the factors and the coefficient's magnitude are concatenated (`2GH`),
+/// the sign put before.
+fn term_expr(t: &Term, infos: &[(Symbol, Factor)], level: Level) -> Expr {
+    let factors = t.factors.iter().map(|&(i, e)| factor_expr(&infos[i].1, e, level));
+    if level != Level::Atom {
+        let mut f = vec![Expr::exact(t.coeff.clone())];
+        f.extend(factors);
+        return Expr::product(f);
+    }
+    let c = t.coeff.abs();
+    let mut parts = Vec::new();
+    if !c.is_one() || t.factors.is_empty() {
+        parts.push(Expr::exact(c));
+    }
+    parts.extend(factors);
+    let m = Expr::concat(parts, false);
+    if t.coeff.is_negative() { m.negate() } else { m }
+}
+
+/// A sum of terms, `1 + GH(z)` (`1 + GH` inside an atom's name); `0` when
+/// empty.
+pub(crate) fn sum_expr(terms: &[Term], infos: &[(Symbol, Factor)], level: Level) -> Expr {
+    Expr::sum(terms.iter().map(|t| term_expr(t, infos, level)).collect())
 }
 
 #[cfg(test)]
@@ -368,12 +294,5 @@ mod tests {
         assert_eq!(natural_cmp("G2", "G10"), Ordering::Less);
         assert_eq!(natural_cmp("G", "H"), Ordering::Less);
         assert_eq!(natural_cmp("G1", "G"), Ordering::Greater);
-    }
-
-    #[test]
-    fn trailing_digits_become_subscripts() {
-        assert_eq!(latex_name("G1"), "G_{1}");
-        assert_eq!(latex_name("H"), "H");
-        assert_eq!(latex_name("12"), "12");
     }
 }

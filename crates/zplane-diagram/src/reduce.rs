@@ -33,7 +33,7 @@ use crate::atom::{Atom, SSym, Tables, ZSym, den_normaliser};
 use crate::error::DiagramError;
 use crate::linsys::{LinEq, solve};
 use crate::model::{Diagram, NodeId, NodeKind, SignalKind};
-use crate::names::{Level, Ratio, Table, latex_name, name_expr, natural_key};
+use crate::names::{Level, Ratio, Table, natural_key};
 
 /// What one reduction knows: the diagram, its atoms and symbol tables.
 #[derive(Debug)]
@@ -72,9 +72,10 @@ pub struct Expression {
     lhs_text: String,
 }
 
-/// `name(z)`, a signal's transform, its name spelled the diagram's way.
+/// `name(z)`, a signal's transform, its name a symbol of the tree (`Y1(z)`
+/// is `Y_{1}(z)` in LaTeX).
 fn signal_of_z(name: &str) -> Expr {
-    Expr::apply_expr(name_expr(name, &latex_name(name)), vec![Expr::symbol("z")])
+    Expr::apply(name, vec![Expr::symbol("z")])
 }
 
 impl Expression {
@@ -84,9 +85,10 @@ impl Expression {
     }
 
     /// The equation `lhs = rhs` as a presentation tree, which its text,
-    /// LaTeX and MathML render from: names are leaves in the diagram's
-    /// spellings, coefficients exact, powers of `z` in the textbook's
-    /// `z^-1` form.
+    /// LaTeX and MathML render from: names are symbols (`G1` is `G_{1}` in
+    /// LaTeX, `<msub><mi>G</mi><mn>1</mn></msub>` in MathML), a starred
+    /// product their concatenation (`GH(z)`, see [`Atom::to_expr`]),
+    /// coefficients exact, powers of `z` in the textbook's `z^-1` form.
     ///
     /// # Examples
     /// Example 4.3.7 of the textbook:

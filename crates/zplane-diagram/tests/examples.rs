@@ -116,9 +116,9 @@ fn example_4_3_5_hold_in_unity_feedback() {
     assert_eq!(r.atoms()[0].definition(), "(1 - z^-1) Z{G(s)/s}");
     assert_snapshot!(printed(&r), @r"
     Y(z) = GhG(z)U(z)/(1 + GhG(z))
-    Y(z) = \frac{GhG(z)U(z)}{1 + GhG(z)}
+    Y(z) = \frac{\mathrm{Gh}G(z)U(z)}{1 + \mathrm{Gh}G(z)}
     Y(z)/U(z) = GhG(z)/(1 + GhG(z))
-    \frac{Y(z)}{U(z)} = \frac{GhG(z)}{1 + GhG(z)}
+    \frac{Y(z)}{U(z)} = \frac{\mathrm{Gh}G(z)}{1 + \mathrm{Gh}G(z)}
     ");
 }
 
@@ -172,6 +172,67 @@ fn example_4_3_9_continuous_feedback_around_the_sampler() {
     Y(z) = \frac{G_{2}(z)RG_{1}(z)}{1 + G_{1}G_{2}H(z)}
     no pulse transfer function Y(z)/R(z) exists: R meets a continuous block before a sampler and enters only as RG1(z)
     ");
+}
+
+/// `name(z)` in MathML, the name already written: the form of an applied
+/// function in the presentation tree (`<mo>` U+2061 between the name and
+/// its argument).
+fn of_z(name: &str) -> String {
+    format!("<mrow>{name}<mo>\u{2061}</mo><mrow><mo>(</mo><mi>z</mi><mo>)</mo></mrow></mrow>")
+}
+
+#[test]
+fn names_are_trees_in_mathml() {
+    let f = zplane_poly::expr::NumFormat::default();
+    let mi = |n: &str| format!("<mi>{n}</mi>");
+    let sub = |b: &str, k: u32| format!("<msub><mi>{b}</mi><mn>{k}</mn></msub>");
+    // Example 4.3.8: Y(z) = RG(z)/(1 + GH(z)), the atoms RG and GH the
+    // concatenations of their blocks' names, written out by hand.
+    let r = reduce("4.3.8");
+    let rg = of_z(&format!("<mrow>{}{}</mrow>", mi("R"), mi("G")));
+    let gh = of_z(&format!("<mrow>{}{}</mrow>", mi("G"), mi("H")));
+    let want = format!("<mfrac>{rg}<mrow><mn>1</mn><mo>+</mo>{gh}</mrow></mfrac>");
+    assert_eq!(r.expression().rhs_expr().mathml(&f), want);
+    assert_eq!(
+        r.expression().to_expr().mathml(&f),
+        format!("<mrow>{}<mo>=</mo>{want}</mrow>", of_z(&mi("Y")))
+    );
+    // Example 4.3.9: G2(z)RG1(z)/(1 + G1G2H(z)), subscripts as in G_{1}.
+    let r = reduce("4.3.9");
+    let m = r.expression().rhs_expr().mathml(&f);
+    let g1g2h = of_z(&format!("<mrow>{}{}{}</mrow>", sub("G", 1), sub("G", 2), mi("H")));
+    let num = format!(
+        "<mrow>{}<mo>\u{2062}</mo>{}</mrow>",
+        of_z(&sub("G", 2)),
+        of_z(&format!("<mrow>{}{}</mrow>", mi("R"), sub("G", 1)))
+    );
+    assert_eq!(m, format!("<mfrac>{num}<mrow><mn>1</mn><mo>+</mo>{g1g2h}</mrow></mfrac>"));
+    // No name is left as words: every formula of the chapter's examples.
+    for n in 1..=10 {
+        let r = reduce(&format!("4.3.{n}"));
+        let m = r.expression().to_expr().mathml(&f);
+        assert!(!m.contains("<mtext>"), "4.3.{n}: {m}");
+        for a in r.atoms() {
+            assert!(!a.to_expr().mathml(&f).contains("<mtext>"), "4.3.{n}: {}", a.name());
+        }
+    }
+}
+
+#[test]
+fn a_continuous_loop_atom_is_a_bracketed_fraction_of_names() {
+    // Y = G E, E = R - H Y, no sampler before the output: the one atom is
+    // [RG/(1 + GH)], the starred closed loop (hand-written forms).
+    let d: Diagram = "input R\nsum E +R -H\nblock G E\nblock H G\noutput Y G".parse().unwrap();
+    let r = d.reduce().unwrap();
+    let f = zplane_poly::expr::NumFormat::default();
+    let a = r.atoms()[0].to_expr();
+    assert_eq!(a.text(&f), "[RG/(1 + GH)]");
+    assert_eq!(r.atoms()[0].latex(), "\\left[\\frac{RG}{1 + GH}\\right]");
+    assert_eq!(
+        a.mathml(&f),
+        "<mrow><mo>[</mo><mfrac><mrow><mi>R</mi><mi>G</mi></mrow><mrow><mn>1</mn><mo>+</mo><mrow><mi>G</mi><mi>H</mi></mrow></mrow></mfrac><mo>]</mo></mrow>"
+    );
+    assert_eq!(r.to_string(), "Y(z) = [RG/(1 + GH)](z)");
 }
 
 #[test]

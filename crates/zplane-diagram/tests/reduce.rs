@@ -145,7 +145,7 @@ fn digital_controller_with_hold_in_unity_feedback() {
     b.output_continuous("Y", y);
     let red = b.build().unwrap().reduce().unwrap();
     assert_snapshot!(red.to_string(), @"Y(z) = D(z)GhG(z)R(z)/(1 + D(z)GhG(z))");
-    assert_snapshot!(red.latex(), @r"Y(z) = \frac{D(z)GhG(z)R(z)}{1 + D(z)GhG(z)}");
+    assert_snapshot!(red.latex(), @r"Y(z) = \frac{D(z)\mathrm{Gh}G(z)R(z)}{1 + D(z)\mathrm{Gh}G(z)}");
 }
 
 #[test]
@@ -156,7 +156,7 @@ fn a_delay_prints_in_z_inverse() {
             .unwrap();
     let red = d.reduce().unwrap();
     assert_snapshot!(red.to_string(), @"Y(z) = z^-1 GhG(z)R(z)/(1 + z^-1 GhG(z))");
-    assert_snapshot!(red.latex(), @r"Y(z) = \frac{z^{-1} GhG(z)R(z)}{1 + z^{-1} GhG(z)}");
+    assert_snapshot!(red.latex(), @r"Y(z) = \frac{z^{-1} \mathrm{Gh}G(z)R(z)}{1 + z^{-1} \mathrm{Gh}G(z)}");
 }
 
 #[test]
@@ -232,5 +232,5 @@ output Y GH continuous"
         .unwrap();
     let red = d.reduce().unwrap();
     assert_snapshot!(red.to_string(), @"Y(z) = G(z)GH(z)R(z)/(1 + G·H(z))");
-    assert_snapshot!(red.latex(), @r"Y(z) = \frac{G(z)GH(z)R(z)}{1 + G \cdot H(z)}");
+    assert_snapshot!(red.latex(), @r"Y(z) = \frac{G(z)\mathrm{GH}(z)R(z)}{1 + G \cdot H(z)}");
 }

@@ -156,6 +156,21 @@ pub enum Expr {
     /// divisor or a subtracted term it is parenthesised like a sum:
     /// `w/(4586.6+1982.6i)`, `s - (-1+2i)`.
     Complex(f64, f64),
+    /// Parts written against each other, with no space or sign between
+    /// them in any notation, binding like one name: the names of sampled
+    /// block diagrams, where a starred product of blocks is one function
+    /// spelled by concatenation (`GH(z)`, `G_{1}G_{2}H`, `GhG(z)`, a
+    /// coefficient too: `2GH`). With `dotted`, a `·` separates the parts
+    /// (`G·H`, `G \cdot H`), for when the plain concatenation would spell
+    /// another name. A part that binds looser than a power is parenthesised
+    /// (`(1/2)GH` in text), and so is the whole as the base of a power
+    /// (`(GH)^2`).
+    Concat {
+        /// The parts, in order.
+        parts: Vec<Expr>,
+        /// Whether a `·` separates them.
+        dotted: bool,
+    },
     /// Text of a kind that has no tree of its own, kept as it prints.
     /// `atomic` says whether it may multiply without parentheses.
     Verbatim {
@@ -546,6 +561,32 @@ impl Expr {
         Expr::Script { base: Box::new(base), sub: sub.map(Box::new), sup: sup.map(Box::new) }
     }
 
+    /// The concatenation of `parts` ([`Expr::Concat`]), `·`-separated when
+    /// `dotted`; a single part stands alone.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // GH(z) = Z{G(s)H(s)}, and G1G2H of blocks G1, G2, H.
+    /// let gh = Expr::concat(vec![Expr::symbol("G"), Expr::symbol("H")], false);
+    /// let e = Expr::apply_expr(gh, vec![Expr::symbol("z")]);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "GH(z)");
+    /// assert_eq!(e.mathml(&f), "<mrow><mrow><mi>G</mi><mi>H</mi></mrow><mo>\u{2061}</mo><mrow><mo>(</mo><mi>z</mi><mo>)</mo></mrow></mrow>");
+    /// let g12h = Expr::concat(vec![Expr::symbol("G1"), Expr::symbol("G2"), Expr::symbol("H")], false);
+    /// assert_eq!(g12h.text(&f), "G1G2H");
+    /// assert_eq!(g12h.latex(&f), "G_{1}G_{2}H");
+    /// let dotted = Expr::concat(vec![Expr::symbol("G"), Expr::symbol("H")], true);
+    /// assert_eq!((dotted.text(&f), dotted.latex(&f)), ("G·H".to_string(), "G \\cdot H".to_string()));
+    /// assert_eq!(Expr::concat(vec![Expr::symbol("G")], true), Expr::symbol("G"));
+    /// ```
+    #[must_use]
+    pub fn concat(mut parts: Vec<Expr>, dotted: bool) -> Expr {
+        if parts.len() == 1 {
+            return parts.remove(0);
+        }
+        Expr::Concat { parts, dotted }
+    }
+
     /// The tree with every [`Expr::Symbol`] for which `f` gives a
     /// replacement replaced (names inside applied functions and accents
     /// included): a presentation rename such as `Ah_1` → `Â_1`.
@@ -594,6 +635,7 @@ impl Expr {
             Expr::Accent(k, a) => Expr::Accent(k, one(*a, f)),
             Expr::Unit(a, u) => Expr::Unit(one(*a, f), u),
             Expr::Labelled(l, a) => Expr::Labelled(l, one(*a, f)),
+            Expr::Concat { parts, dotted } => Expr::Concat { parts: all(parts, f), dotted },
             e @ (Expr::Number(_) | Expr::Complex(..) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
         }
     }

@@ -204,6 +204,7 @@ impl R<'_> {
                 (s, Prec::Rel)
             }
             Expr::Complex(re, im) => self.complex(*re, *im),
+            Expr::Concat { parts, dotted } => self.concat(parts, *dotted),
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -381,6 +382,43 @@ impl R<'_> {
             },
         };
         (s, Prec::Power)
+    }
+
+    /// Parts written against each other, `·` between them when `dotted`
+    /// (see [`Expr::Concat`]); in LaTeX a space keeps a control word apart
+    /// from a following letter (`\omega H`).
+    fn concat(&self, parts: &[Expr], dotted: bool) -> (String, Prec) {
+        let sep = match (self.n, dotted) {
+            (_, false) => "",
+            (Notation::Text { .. }, true) => "·",
+            (Notation::Latex, true) => " \\cdot ",
+            (Notation::MathMl, true) => "<mo>\u{22c5}</mo>",
+        };
+        let mut out = String::new();
+        for (i, x) in parts.iter().enumerate() {
+            let (s, _) = self.at_least(x, Prec::Power);
+            if i > 0 {
+                let control_word = || {
+                    let tail = out.trim_end_matches(|c: char| c.is_ascii_alphabetic());
+                    tail.len() < out.len() && tail.ends_with('\\')
+                };
+                if sep.is_empty()
+                    && self.n == Notation::Latex
+                    && s.starts_with(|c: char| c.is_ascii_alphabetic())
+                    && control_word()
+                {
+                    out.push(' ');
+                }
+                out.push_str(sep);
+            }
+            out.push_str(&s);
+        }
+        // Binds like a name, except as the base of a power: `(GH)^2`.
+        if self.mathml() {
+            (format!("<mrow>{out}</mrow>"), Prec::Power)
+        } else {
+            (out, Prec::Power)
+        }
     }
 
     fn dot(&self, factors: &[Expr]) -> (String, Prec) {
