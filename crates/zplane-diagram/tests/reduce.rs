@@ -217,6 +217,21 @@ fn numeric_evaluation_needs_concrete_blocks_and_a_period() {
 }
 
 #[test]
+fn a_loop_determinant_with_a_coefficient_keeps_it_in_the_name() {
+    // E = R - H Y - H Y, Y = G E, no sampler: Y = G R/(1 + 2 G H), worked by
+    // hand; the one atom spells the coefficient against the names (2GH).
+    let d: Diagram = "input R\nsum E +R -H -H\nblock G E\nblock H G\noutput Y G".parse().unwrap();
+    let red = d.reduce().unwrap();
+    let f = zplane_poly::expr::NumFormat::default();
+    let a = &red.atoms()[0];
+    assert_eq!(a.name(), "[RG/(1 + 2GH)]");
+    assert_eq!(a.latex(), r"\left[\frac{RG}{1 + 2GH}\right]");
+    assert!(a.to_expr().mathml(&f).contains("<mn>2</mn><mi>G</mi><mi>H</mi>"));
+    // The definition spells the continuous product as the z level does (`2 GH(z)`).
+    assert_eq!(a.definition(), "Z{R(s)G(s)/(1 + 2 G(s)H(s))}");
+}
+
+#[test]
 fn a_product_atom_named_like_a_block_gets_a_separator() {
     // Blocks G, H and GH: the starred product of G and H prints G·H, so it
     // cannot be read as the block GH.
@@ -233,4 +248,11 @@ output Y GH continuous"
     let red = d.reduce().unwrap();
     assert_snapshot!(red.to_string(), @"Y(z) = G(z)GH(z)R(z)/(1 + G·H(z))");
     assert_snapshot!(red.latex(), @r"Y(z) = \frac{G(z)\mathrm{GH}(z)R(z)}{1 + G \cdot H(z)}");
+    // In MathML the block GH is one name, the starred product two, dotted.
+    let m = red.expression().to_expr().mathml(&zplane_poly::expr::NumFormat::default());
+    assert!(m.contains("<mi>GH</mi><mo>\u{2061}</mo>"), "{m}");
+    assert!(
+        m.contains("<mrow><mi>G</mi><mo>\u{22c5}</mo><mi>H</mi></mrow><mo>\u{2061}</mo>"),
+        "{m}"
+    );
 }
