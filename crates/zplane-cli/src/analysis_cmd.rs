@@ -11,6 +11,7 @@
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 use serde_json::{Value, json};
 use zplane::poly::coeff::q_to_f64;
+use zplane::poly::expr::{NumFormat, SciStyle, format_real};
 use zplane::poly::{Complex64, Q};
 use zplane::tf::TfError;
 use zplane::tf::analysis::{
@@ -800,10 +801,9 @@ pub(crate) fn run_bode(m: &ArgMatches, out: &mut Output) -> Result<(), CliError>
         vec![vec![format!("{} (rad/s)", d.axis), "|G| (dB)".to_string(), "phase (°)".to_string()]];
     let len = d.b.freq.len();
     let step = (len / 10).max(1);
-    let two = |x: f64| {
-        let s = format!("{x:.2}");
-        if s == "-0.00" { "0.00".to_string() } else { s }
-    };
+    // dB and degrees to two places, zeros kept (`-3.00`), a rounded zero unsigned.
+    let places = NumFormat::decimals(2).keep_zeros(true);
+    let two = |x: f64| format_real(x, &places).text(SciStyle::E);
     for i in (0..len).filter(|i| i % step == 0 || *i + 1 == len) {
         rows.push(vec![num::real(d.b.freq[i]), two(d.b.mag_db[i]), two(d.b.phase_deg[i])]);
     }

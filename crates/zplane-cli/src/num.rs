@@ -1,37 +1,40 @@
 //! Numbers for people: rounded to six significant digits, exact values as
 //! the library prints them.
 
-use zplane::poly::expr::{NumFormat, SciStyle, format_real};
+use zplane::poly::expr::{ComplexStyle, Expr, NumFormat, SciStyle, format_real};
 use zplane::poly::{Complex64, Q, coeff::q_to_string};
 
 /// Significant digits of the plain (human) output.
 const DIGITS: usize = 6;
 
-/// A real number to six significant digits, without trailing zeros; very
-/// small or large magnitudes in scientific notation (`1.867e-4`): fixed
-/// point for `1e-3 ≤ |x| < 1e9` of the value as rounded. One style of the
-/// one number formatter, [`format_real`].
-pub(crate) fn real(x: f64) -> String {
-    let f = NumFormat {
+/// The style of the plain (human) output: six significant digits, without
+/// trailing zeros; very small or large magnitudes in scientific notation
+/// (`1.867e-4`): fixed point for `1e-3 ≤ |x| < 1e9` of the value as rounded.
+/// One style of the one number formatter, [`format_real`].
+pub(crate) fn format() -> NumFormat {
+    NumFormat {
         sci: SciStyle::Short,
         fixed: (-3, 9),
         trim_mantissa: true,
         ..NumFormat::significant(DIGITS)
-    };
-    format_real(x, &f).text(SciStyle::Short)
+    }
 }
 
-/// A complex number as `0.2 + 0.4j`, `0.5j` or `2`.
+/// A real number in the style of [`format`].
+pub(crate) fn real(x: f64) -> String {
+    format_real(x, &format()).text(SciStyle::Short)
+}
+
+/// A complex number as `0.2 + 0.4j`, `-0.5j` or `2`: the library's complex
+/// node in its spaced style, in the style of [`format`].
 pub(crate) fn complex(z: Complex64) -> String {
-    let (re, im) = (real(z.re), real(z.im.abs()));
-    if im == "0" {
-        return re;
-    }
-    let sign = if z.im < 0.0 { "-" } else { "+" };
-    if re == "0" {
-        return if z.im < 0.0 { format!("-{im}j") } else { format!("{im}j") };
-    }
-    format!("{re} {sign} {im}j")
+    Expr::complex_with(z.re, z.im, ComplexStyle::Spaced).text(&format())
+}
+
+/// A complex number and its conjugate, `-0.25 ± 0.968246j` (a real number
+/// alone): the library's complex node in its conjugate-pair style.
+pub(crate) fn conjugates(z: Complex64) -> String {
+    Expr::complex_with(z.re, z.im.abs(), ComplexStyle::Conjugates).text(&format())
 }
 
 /// An exact rational as the library prints it (`0.368`, `171/395`).
@@ -66,5 +69,16 @@ mod tests {
         assert_eq!(complex(Complex64::new(0.2, -0.4)), "0.2 - 0.4j");
         assert_eq!(complex(Complex64::new(0.0, -0.5)), "-0.5j");
         assert_eq!(complex(Complex64::new(-1.0, 1e-30)), "-1 + 1e-30j");
+        assert_eq!(complex(Complex64::new(2.0, 0.0)), "2");
+        assert_eq!(complex(Complex64::new(0.0, 1.0)), "1j");
+    }
+
+    #[test]
+    fn conjugate_pairs() {
+        // The closed-loop poles of 1/(s(s + 0.5)) under unity feedback:
+        // s^2 + 0.5s + 1 = 0, s = -0.25 ± j sqrt(15)/4 = -0.25 ± 0.968246j (by hand).
+        let z = Complex64::new(-0.25, -(15f64.sqrt()) / 4.0);
+        assert_eq!(conjugates(z), "-0.25 ± 0.968246j");
+        assert_eq!(conjugates(Complex64::new(-0.5, 0.0)), "-0.5");
     }
 }

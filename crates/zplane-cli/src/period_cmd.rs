@@ -85,7 +85,10 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         numeric_line(&c.poles),
     ]];
     let dash = || "none".to_string();
-    rows.push(vec!["dominant pole".to_string(), c.dominant_pole.map_or_else(dash, pole_text)]);
+    rows.push(vec![
+        "dominant pole".to_string(),
+        c.dominant_pole.map_or_else(dash, num::conjugates),
+    ]);
     rows.push(vec![
         "time constant".to_string(),
         c.time_constant.map_or_else(dash, |t| format!("τ = 1/|Re p| = {} s", num::real(t))),
@@ -126,14 +129,6 @@ fn rule_words(r: PeriodRule) -> &'static str {
     match r {
         PeriodRule::TimeConstant => "time-constant",
         PeriodRule::Bandwidth => "bandwidth",
-    }
-}
-
-fn pole_text(p: zplane::poly::Complex64) -> String {
-    if p.im == 0.0 {
-        num::real(p.re)
-    } else {
-        format!("{} ± {}j", num::real(p.re), num::real(p.im.abs()))
     }
 }
 

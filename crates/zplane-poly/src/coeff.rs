@@ -790,17 +790,21 @@ impl Coeff for Complex64 {
     fn is_negative_display(&self) -> bool {
         (self.im == 0.0 && self.re < 0.0) || (self.re == 0.0 && self.im < 0.0)
     }
-    /// `re + im j` as a sum (`0.2 + 0.4j`), a lone real or imaginary part
-    /// alone (`0.5j`).
+    /// The complex node in its spaced style
+    /// ([`ComplexStyle::Spaced`](crate::expr::ComplexStyle::Spaced)):
+    /// `0.2 + 0.4j`, a lone real or imaginary part alone (`0.5j`, `1j`).
+    ///
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::Coeff;
+    /// use zplane_poly::expr::NumFormat;
+    /// let f = NumFormat::default();
+    /// assert_eq!(Complex64::new(0.2, -0.4).to_expr().text(&f), "0.2 - 0.4j");
+    /// assert_eq!(Complex64::new(0.0, 1.0).to_expr().text(&f), "1j");
+    /// assert_eq!(Complex64::new(-2.0, 0.0).to_expr().text(&f), "-2");
+    /// ```
     fn to_expr(&self) -> Expr {
-        let im = || Expr::product(vec![Expr::real(self.im), Expr::symbol("j")]);
-        if self.im == 0.0 {
-            Expr::real(self.re)
-        } else if self.re == 0.0 {
-            im()
-        } else {
-            Expr::Sum(vec![Expr::real(self.re), im()])
-        }
+        Expr::complex_with(self.re, self.im, crate::expr::ComplexStyle::Spaced)
     }
 }
 impl FieldCoeff for Complex64 {}

@@ -731,6 +731,7 @@ impl Parser<'_> {
                             sci: SciStyle::Short,
                             fixed: (0, 0),
                             trim_mantissa: false,
+                            keep_zeros: false,
                         };
                         format_real(self.work as f64, &f).text(SciStyle::Short)
                     }

@@ -43,6 +43,7 @@
 //! 4.9, problems 3, 4, 7 and 8 ("determine the sampling period").
 
 use num_complex::Complex64;
+use zplane_poly::expr::{ComplexStyle, Expr};
 use zplane_poly::{FieldCoeff, Poly, Root, ToComplex};
 
 use crate::analysis::freq::{MarginOptions, bandwidth_half_power};
@@ -419,12 +420,11 @@ fn fmt_num(x: f64) -> String {
     numfmt::real(x, &st)
 }
 
+/// A pole and its conjugate, `-0.5 ± 2j` (a real pole alone), through the
+/// complex node of the presentation tree in the style of [`fmt_num`].
 fn fmt_pole(p: Complex64) -> String {
-    if p.im == 0.0 {
-        fmt_num(p.re)
-    } else {
-        format!("{} ± {}j", fmt_num(p.re), fmt_num(p.im.abs()))
-    }
+    let st = NumStyle::new(Some(Digits::Significant(6)), SciStyle::E, false);
+    Expr::complex_with(p.re, p.im.abs(), ComplexStyle::Conjugates).text(&st.format())
 }
 
 #[cfg(test)]

@@ -150,12 +150,14 @@ pub enum Expr {
     /// A formula introduced by a label in words, a quad apart:
     /// `cascade:  Ω_m(z)/E_a(z) = …`.
     Labelled(String, Box<Expr>),
-    /// A complex number `re+im·i` in the compact notation of roots inside
-    /// factors (`4586.6+1982.6i`, `-1-2i`, `2i`): no spaces around the sign,
-    /// each part spelled by the one number formatter. As a factor, a
-    /// divisor or a subtracted term it is parenthesised like a sum:
-    /// `w/(4586.6+1982.6i)`, `s - (-1+2i)`.
-    Complex(f64, f64),
+    /// A complex number `re + im·j`, each part spelled by the one number
+    /// formatter, in one of the [`ComplexStyle`]s: compact in the exam's
+    /// factors (`4586.6+1982.6i`), spaced as roots and complex coefficients
+    /// print (`0.2 + 0.4j`), or with its conjugate (`0.2 ± 0.4j`). With both
+    /// parts it is parenthesised like a sum as a factor, a divisor or a
+    /// subtracted term: `w/(4586.6+1982.6i)`, `s - (-1+2i)`, `(0.2 + 0.4j)z`.
+    /// Build it with [`Expr::complex`] or [`Expr::complex_with`].
+    Complex(f64, f64, ComplexStyle),
     /// Text of a kind that has no tree of its own, kept as it prints.
     /// `atomic` says whether it may multiply without parentheses.
     Verbatim {
@@ -166,6 +168,38 @@ pub enum Expr {
         /// Whether it binds like a single name (no parentheses needed as a factor).
         atomic: bool,
     },
+}
+
+/// How [`Expr::Complex`] spells a complex number. The parts always come
+/// from the one number formatter under the renderer's [`NumFormat`]; a part
+/// that is zero is not written (`2i`, `-0.5j`, `±0.5j`).
+///
+/// ```
+/// use zplane_poly::expr::{ComplexStyle, Expr, NumFormat};
+/// let f = NumFormat::default();
+/// let z = |style| Expr::complex_with(0.2, -0.4, style);
+/// assert_eq!(z(ComplexStyle::Compact).text(&f), "0.2-0.4i");
+/// assert_eq!(z(ComplexStyle::Spaced).text(&f), "0.2 - 0.4j");
+/// assert_eq!(z(ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+/// assert_eq!(z(ComplexStyle::Conjugates).latex(&f), "0.2 \\pm 0.4j");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ComplexStyle {
+    /// `4586.6+1982.6i`, `-1-2i`, `2i`: the compact notation of roots inside
+    /// the exam's zero-pole and Bode factors, the unit `i`, no spaces around
+    /// the sign. It is a literal: a subtracted root stays as written,
+    /// `s - (-1-2i)`.
+    Compact,
+    /// `0.2 + 0.4j`, `0.2 - 0.4j`, `-0.5j`: roots and complex coefficients,
+    /// the unit `j`, the sign spaced. It behaves as the sum `re + im j` it
+    /// stands for: a term with a negative real part is subtracted whole
+    /// (`z - (0.2 - 0.4j)`), a negative imaginary one alone is subtracted
+    /// (`z - 0.5j`).
+    Spaced,
+    /// `0.2 ± 0.4j`, `±0.5j`: the number and its conjugate at once, as a list
+    /// of roots writes a pair (the sign of the imaginary part is not used).
+    Conjugates,
 }
 
 /// A relation of [`Expr::Relation`].
@@ -325,7 +359,28 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn complex(re: f64, im: f64) -> Expr {
-        if im == 0.0 { Expr::real(re) } else { Expr::Complex(re, im) }
+        Expr::complex_with(re, im, ComplexStyle::Compact)
+    }
+
+    /// The complex number `re + im j` in the given spelling (see
+    /// [`ComplexStyle`]); an imaginary part of zero gives the real number.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{ComplexStyle, Expr, NumFormat};
+    /// let f = NumFormat::significant(6);
+    /// // The poles of z^2 - 0.4z + 0.2 (Example 4.3.11): 0.2 ± 0.4j by hand.
+    /// assert_eq!(Expr::complex_with(0.2, 0.4, ComplexStyle::Spaced).text(&f), "0.2 + 0.4j");
+    /// assert_eq!(Expr::complex_with(0.2, 0.4, ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+    /// // A subtracted root: z - (0.2 + 0.4j), and a lone imaginary part.
+    /// let s = Expr::sum(vec![Expr::symbol("z"), Expr::complex_with(-0.2, -0.4, ComplexStyle::Spaced)]);
+    /// assert_eq!(s.text(&f), "z - (0.2 + 0.4j)");
+    /// assert_eq!(Expr::complex_with(0.0, -0.5, ComplexStyle::Spaced).text(&f), "-0.5j");
+    /// assert_eq!(Expr::complex_with(0.0, 0.5, ComplexStyle::Conjugates).text(&f), "±0.5j");
+    /// assert_eq!(Expr::complex_with(2.0, 0.0, ComplexStyle::Conjugates), Expr::real(2.0));
+    /// ```
+    #[must_use]
+    pub fn complex_with(re: f64, im: f64, style: ComplexStyle) -> Expr {
+        if im == 0.0 { Expr::real(re) } else { Expr::Complex(re, im, style) }
     }
 
     /// An integer.
@@ -691,6 +746,9 @@ impl Expr {
             Some(m) => m,
             None => match self {
                 Expr::Number(n) => Expr::Number(n.neg()),
+                Expr::Complex(re, im, ComplexStyle::Spaced) if re == 0.0 => {
+                    Expr::Complex(re, -im, ComplexStyle::Spaced)
+                }
                 Expr::Product(mut f) if matches!(f.first(), Some(Expr::Number(_))) => {
                     f[0] = f[0].clone().negate();
                     Expr::Product(f)
@@ -716,6 +774,10 @@ impl Expr {
         match self {
             Expr::Number(n) if n.is_negative() => Some(Expr::Number(n.neg())),
             Expr::Neg(x) => Some((**x).clone()),
+            // `-0.5j` in the spaced style is the product `-0.5 j`.
+            Expr::Complex(re, im, ComplexStyle::Spaced) if *re == 0.0 && *im < 0.0 => {
+                Some(Expr::Complex(*re, -im, ComplexStyle::Spaced))
+            }
             Expr::Product(f) => {
                 let first = f.first()?.split_neg()?;
                 let mut g = f.clone();

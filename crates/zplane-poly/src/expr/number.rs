@@ -89,13 +89,25 @@ pub struct NumFormat {
     /// Whether a scientific mantissa drops trailing zeros (`1.867e-4` rather
     /// than `1.8670e-4`); a mantissa that rounds to an integer always does.
     pub trim_mantissa: bool,
+    /// Whether a fixed-point value keeps every digit asked for, trailing
+    /// zeros included: `3.00` and `-0.50` with two decimal places (C's and
+    /// Rust's `{:.2}`), `2.70` with three significant digits. Off by default:
+    /// `3`, `-0.5`, `2.7`. A value that rounds to zero prints without a sign
+    /// either way (`0.00`).
+    pub keep_zeros: bool,
 }
 
 impl Default for NumFormat {
     /// Shortest round-trip digits, scientific below `1e-4` and from `1e16`
     /// (`7.3e-5`, `1e20`), exact rationals exact.
     fn default() -> Self {
-        NumFormat { digits: None, sci: SciStyle::Short, fixed: (-4, 16), trim_mantissa: true }
+        NumFormat {
+            digits: None,
+            sci: SciStyle::Short,
+            fixed: (-4, 16),
+            trim_mantissa: true,
+            keep_zeros: false,
+        }
     }
 }
 
@@ -117,6 +129,7 @@ impl NumFormat {
             sci: SciStyle::E,
             fixed: (-3, 6),
             trim_mantissa: false,
+            keep_zeros: false,
         }
     }
 
@@ -179,6 +192,24 @@ impl NumFormat {
     #[must_use]
     pub fn sci(self, sci: SciStyle) -> Self {
         NumFormat { sci, ..self }
+    }
+
+    /// The same format keeping (`true`) or trimming (`false`) the trailing
+    /// zeros of fixed-point values (the `keep_zeros` field).
+    ///
+    /// ```
+    /// use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+    /// // A Bode table's dB and degrees, always two places, as `{:.2}` prints them.
+    /// let f = NumFormat::decimals(2).keep_zeros(true);
+    /// assert_eq!(format_real(-3.0, &f).text(SciStyle::E), "-3.00");
+    /// assert_eq!(format_real(-0.001, &f).text(SciStyle::E), "0.00");
+    /// assert_eq!(format_real(-3.0, &NumFormat::decimals(2)).text(SciStyle::E), "-3");
+    /// let g = NumFormat::significant(3).keep_zeros(true);
+    /// assert_eq!(format_real(2.700981024, &g).text(SciStyle::E), "2.70");
+    /// ```
+    #[must_use]
+    pub fn keep_zeros(self, keep: bool) -> Self {
+        NumFormat { keep_zeros: keep, ..self }
     }
 }
 
@@ -340,8 +371,9 @@ pub fn format_real(x: f64, f: &NumFormat) -> RealText {
         Some(Digits::Decimals(d)) => {
             let s = format!("{a:.d$}");
             let t = trim_zeros(&s);
-            // Keep the requested places unless the value rounds to an integer.
-            (if t.contains('.') { s.clone() } else { t.to_string() }, None)
+            // Keep the requested places unless the value rounds to an integer
+            // (and the format does not keep zeros).
+            (if f.keep_zeros || t.contains('.') { s.clone() } else { t.to_string() }, None)
         }
         Some(Digits::Significant(n)) => {
             let n = n.clamp(1, 17);
@@ -350,7 +382,8 @@ pub fn format_real(x: f64, f: &NumFormat) -> RealText {
             let e: i32 = e.parse().unwrap_or(0);
             if a == 0.0 || (f.fixed.0..f.fixed.1).contains(&e) {
                 let d = (n as i32 - 1 - e).max(0) as usize;
-                (trim_zeros(&format!("{a:.d$}")).to_string(), None)
+                let s = format!("{a:.d$}");
+                (if f.keep_zeros { s } else { trim_zeros(&s).to_string() }, None)
             } else {
                 let m = if f.trim_mantissa || trim_zeros(m).find('.').is_none() {
                     trim_zeros(m).to_string()
@@ -504,6 +537,44 @@ mod tests {
         // A mantissa that rounds to an integer drops its zeros: 1e-04.
         assert_eq!(sig5(1.0e-4), "1e-04");
         assert_eq!(format_real(f64::NEG_INFINITY, &NumFormat::default()).text(SciStyle::E), "-inf");
+    }
+
+    #[test]
+    fn kept_zeros_are_rusts_fixed_places() {
+        // The reference is std's `{:.2}` (correctly rounded, half to even on
+        // the binary value), with a rounded zero unsigned: the Bode table's
+        // spelling before it moved to the one formatter.
+        let f = NumFormat::decimals(2).keep_zeros(true);
+        for x in [
+            0.0,
+            -0.0,
+            3.0,
+            -3.0,
+            0.125,
+            -0.004,
+            -0.005,
+            0.015,
+            12.345,
+            -179.999,
+            1e-300,
+            -1e20,
+            123456.789,
+            0.995,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            let std = format!("{x:.2}");
+            let std = if std == "-0.00" { "0.00".to_string() } else { std };
+            assert_eq!(format_real(x, &f).text(SciStyle::E), std, "{x}");
+        }
+        // Without the option an integral value drops its places.
+        assert_eq!(format_real(3.0, &NumFormat::decimals(2)).text(SciStyle::E), "3");
+        // Significant digits keep theirs in fixed point: 0.05 to three digits.
+        let g = NumFormat::significant(3).keep_zeros(true);
+        assert_eq!(format_real(0.05, &g).text(SciStyle::E), "0.0500");
+        assert_eq!(format_real(2.0, &g).text(SciStyle::E), "2.00");
+        assert_eq!(format_real(0.0, &g).text(SciStyle::E), "0.00");
     }
 
     #[test]

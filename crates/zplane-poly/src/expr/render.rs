@@ -4,7 +4,7 @@
 
 use super::number::{SciStyle, Spelled};
 use super::symbol::{symbol_latex, symbol_latex_with, symbol_mathml, symbol_mathml_with};
-use super::{Accent, Expr, Fence, NumFormat, Prec};
+use super::{Accent, ComplexStyle, Expr, Fence, NumFormat, Prec};
 
 /// The target notation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -110,6 +110,10 @@ fn flip_leading_sum(t: &Expr) -> Option<Expr> {
     };
     match t {
         Expr::Sum(inner) => flip(inner),
+        // The spaced complex number is the sum `re + im j`.
+        Expr::Complex(re, im, ComplexStyle::Spaced) if *re < 0.0 => {
+            Some(Expr::Complex(-re, -im, ComplexStyle::Spaced))
+        }
         Expr::Product(f) => {
             let Expr::Sum(inner) = f.first()? else { return None };
             let mut g = f.clone();
@@ -203,7 +207,7 @@ impl R<'_> {
                 };
                 (s, Prec::Rel)
             }
-            Expr::Complex(re, im) => self.complex(*re, *im),
+            Expr::Complex(re, im, style) => self.complex(*re, *im, *style),
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -256,28 +260,47 @@ impl R<'_> {
         if negative { (self.minus(&s), Prec::Unary) } else { (s, p) }
     }
 
-    /// `re+im i` without spaces; `im i` alone when the real part is zero.
-    fn complex(&self, re: f64, im: f64) -> (String, Prec) {
+    /// `re + im j` in `style` (see [`ComplexStyle`]): the imaginary unit
+    /// written against the magnitude of the imaginary part (`0.4j`, `2i`),
+    /// the real part first unless it is zero.
+    fn complex(&self, re: f64, im: f64, style: ComplexStyle) -> (String, Prec) {
+        let letter = if style == ComplexStyle::Compact { "i" } else { "j" };
         let (m, _) = self.number(&super::Number::Real(im.abs()));
         let unit = match self.n {
-            Notation::MathMl => format!("{m}<mo>\u{2062}</mo><mi>i</mi>"),
-            _ => format!("{m}i"),
+            Notation::MathMl => format!("{m}<mo>\u{2062}</mo><mi>{letter}</mi>"),
+            _ => format!("{m}{letter}"),
+        };
+        let pm = match self.n {
+            Notation::Text { .. } => "±",
+            Notation::Latex => "\\pm ",
+            Notation::MathMl => "<mo>\u{b1}</mo>",
         };
         if re == 0.0 {
-            if im < 0.0 {
-                return (self.minus(&unit), Prec::Unary);
-            }
-            return (
-                if self.mathml() { format!("<mrow>{unit}</mrow>") } else { unit },
-                Prec::Product,
-            );
+            return match style {
+                ComplexStyle::Conjugates if self.mathml() => {
+                    (format!("<mrow>{pm}{unit}</mrow>"), Prec::Unary)
+                }
+                ComplexStyle::Conjugates => (format!("{pm}{unit}"), Prec::Unary),
+                _ if im < 0.0 => (self.minus(&unit), Prec::Unary),
+                _ if self.mathml() => (format!("<mrow>{unit}</mrow>"), Prec::Product),
+                _ => (unit, Prec::Product),
+            };
         }
         let (r, _) = self.number(&super::Number::Real(re));
-        let s = match (self.n, im < 0.0) {
-            (Notation::MathMl, true) => format!("<mrow>{r}{MINUS}{unit}</mrow>"),
-            (Notation::MathMl, false) => format!("<mrow>{r}<mo>+</mo>{unit}</mrow>"),
-            (_, true) => format!("{r}-{unit}"),
-            (_, false) => format!("{r}+{unit}"),
+        let sign = match (style, self.n, im < 0.0) {
+            (ComplexStyle::Conjugates, Notation::MathMl, _) => pm.to_string(),
+            (ComplexStyle::Conjugates, _, _) => format!(" {} ", pm.trim_end()),
+            (_, Notation::MathMl, true) => MINUS.to_string(),
+            (_, Notation::MathMl, false) => "<mo>+</mo>".to_string(),
+            (ComplexStyle::Compact, _, true) => "-".to_string(),
+            (ComplexStyle::Compact, _, false) => "+".to_string(),
+            (_, _, true) => " - ".to_string(),
+            (_, _, false) => " + ".to_string(),
+        };
+        let s = if self.mathml() {
+            format!("<mrow>{r}{sign}{unit}</mrow>")
+        } else {
+            format!("{r}{sign}{unit}")
         };
         (s, Prec::Sum)
     }
@@ -488,8 +511,12 @@ impl R<'_> {
                 continue;
             }
             if let Some(m) = t.split_neg() {
+                // What is subtracted is grouped when it starts with a sign
+                // itself: `s - (-2i)`, never `s - -2i`.
                 out.push_str(minus);
-                out.push_str(&self.at_least(&m, Prec::Product).0);
+                let (s, p) = self.node(&m);
+                let group = p <= Prec::Sum || p == Prec::Unary;
+                out.push_str(&if group { self.paren(&s) } else { s });
             } else if let Some(flipped) = flip_leading_sum(t) {
                 // A nested sum that starts with a minus, alone or as the first
                 // factor of a product, is subtracted whole: `- (2a - 1)z`.

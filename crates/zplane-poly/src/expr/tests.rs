@@ -368,6 +368,58 @@ fn complex_roots_print_compactly() {
 }
 
 #[test]
+fn one_complex_node_spells_all_three_forms() {
+    // The roots 0.2 ± 0.4j of z^2 - 0.4z + 0.2 (Example 4.3.11; by hand,
+    // (0.4 ± sqrt(0.16 - 0.8))/2), in the three spellings of one node.
+    let f = NumFormat::significant(6);
+    let c = |re, im, st| Expr::complex_with(re, im, st);
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Compact).text(&f), "0.2+0.4i");
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Spaced).text(&f), "0.2 + 0.4j");
+    assert_eq!(c(0.2, -0.4, ComplexStyle::Spaced).text(&f), "0.2 - 0.4j");
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+    assert_eq!(c(0.2, -0.4, ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+    assert_eq!(c(0.0, 0.5, ComplexStyle::Conjugates).text(&f), "±0.5j");
+    assert_eq!(c(0.0, -0.5, ComplexStyle::Spaced).text(&f), "-0.5j");
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Conjugates).latex(&f), "0.2 \\pm 0.4j");
+    assert_eq!(
+        c(0.2, -0.4, ComplexStyle::Spaced).mathml(&f),
+        "<mrow><mn>0.2</mn><mo>\u{2212}</mo><mn>0.4</mn><mo>\u{2062}</mo><mi>j</mi></mrow>"
+    );
+    assert_eq!(
+        c(0.2, 0.4, ComplexStyle::Conjugates).mathml(&f),
+        "<mrow><mn>0.2</mn><mo>\u{b1}</mo><mn>0.4</mn><mo>\u{2062}</mo><mi>j</mi></mrow>"
+    );
+    // A scientific imaginary part keeps its unit against it, as roots print.
+    let g = NumFormat { sci: SciStyle::Short, ..NumFormat::significant(6) };
+    assert_eq!(c(-1.0, 1e-30, ComplexStyle::Spaced).text(&g), "-1 + 1e-30j");
+}
+
+#[test]
+fn a_spaced_complex_number_is_the_sum_it_stands_for() {
+    // As a term of a sum it signs like re + im j: z - (0.2 + 0.4j) for the
+    // constant -0.2 - 0.4j, z - 0.5j for -0.5j, z + (0.2 - 0.4j) unchanged.
+    let f = NumFormat::default();
+    let c = |re, im| Expr::complex_with(re, im, ComplexStyle::Spaced);
+    assert_eq!(Expr::sum(vec![z(), c(-0.2, -0.4)]).text(&f), "z - (0.2 + 0.4j)");
+    assert_eq!(Expr::sum(vec![z(), c(0.0, -0.5)]).text(&f), "z - 0.5j");
+    assert_eq!(Expr::sum(vec![z(), c(0.2, -0.4)]).text(&f), "z + (0.2 - 0.4j)");
+    // As a factor: parenthesised with both parts, a product otherwise.
+    assert_eq!(Expr::product(vec![c(-0.2, 0.4), z()]).text(&f), "(-0.2 + 0.4j)z");
+    assert_eq!(Expr::product(vec![c(0.0, -0.5), z()]).text(&f), "-0.5j z");
+    assert_eq!(c(0.0, 0.5).negate(), c(0.0, -0.5));
+    // A polynomial with complex coefficients: (z - 0.2 - 0.4j)(z + 0.5j)
+    // = z^2 + (-0.2 + 0.1j)z + (0.2 - 0.1j), expanded by hand.
+    let w = |re, im| num_complex::Complex64::new(re, im);
+    let p = crate::Poly::from_descending([w(1.0, 0.0), w(-0.2, 0.1), w(0.2, -0.1)]);
+    assert_eq!(p.to_string(), "z^2 + (-0.2 + 0.1j)z + (0.2 - 0.1j)");
+    let p = crate::Poly::from_descending([w(1.0, 0.0), w(0.0, -0.5), w(-0.2, -0.4)]);
+    assert_eq!(p.to_string(), "z^2 - 0.5j z - (0.2 + 0.4j)");
+    // The compact style is a literal: the exam writes s - (-1-2i), s - (-2i).
+    let k = Expr::complex(0.0, -2.0);
+    assert_eq!(Expr::sum(vec![s("s"), k.negate()]).text(&f), "s - (-2i)");
+}
+
+#[test]
 fn a_fraction_is_grouped_as_a_power_base() {
     // (w/2)^2 in every notation: a bare \frac{w}{2}^{2} would read as w/2^2.
     let e = Expr::pow(Expr::frac(s("w"), Expr::int(2)), 2);

@@ -3,7 +3,7 @@
 use std::fmt;
 
 use super::{C64, Root};
-use crate::expr::{Digits, NumFormat, SciStyle, format_real};
+use crate::expr::{ComplexStyle, Digits, Expr, NumFormat, SciStyle, format_real};
 
 /// The number format of a root: six significant digits without trailing
 /// zeros, fixed point for `1e-5 <= |x| < 1e16` and `1.23457e-7` outside;
@@ -16,6 +16,7 @@ fn root_format(f: &fmt::Formatter<'_>) -> NumFormat {
             sci: SciStyle::Short,
             fixed: (-5, 16),
             trim_mantissa: false,
+            keep_zeros: false,
         },
     }
 }
@@ -26,25 +27,17 @@ pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
     f.write_str(&format_real(x, &root_format(f)).text(SciStyle::Short))
 }
 
-pub(super) fn fmt_complex(z: C64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    if z.im == 0.0 {
-        return fmt_num(z.re, f);
-    }
-    if z.re == 0.0 {
-        fmt_num(z.im, f)?;
-        return f.write_str("j");
-    }
-    fmt_num(z.re, f)?;
-    f.write_str(if z.im < 0.0 { " - " } else { " + " })?;
-    fmt_num(z.im.abs(), f)?;
-    f.write_str("j")
+/// Writes `z` through the complex node of the tree in `style` under
+/// [`root_format`]: `0.2 + 0.4j`, `-0.5j`, `0.2 ± 0.4j`.
+fn fmt_complex(z: C64, style: ComplexStyle, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    f.write_str(&Expr::complex_with(z.re, z.im, style).text(&root_format(f)))
 }
 
 impl fmt::Display for Root {
     /// `0.2 + 0.4j`, with ` (×m)` for a multiple root; six significant digits
     /// unless the formatter asks for a precision.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt_complex(self.value, f)?;
+        fmt_complex(self.value, ComplexStyle::Spaced, f)?;
         if self.multiplicity > 1 {
             write!(f, " (×{})", self.multiplicity)?;
         }
@@ -105,14 +98,7 @@ impl fmt::Display for RootsDisplay<'_> {
             match partner {
                 Some(j) => {
                     used[j] = true;
-                    if z.re != 0.0 {
-                        fmt_num(z.re, f)?;
-                        f.write_str(" ± ")?;
-                    } else {
-                        f.write_str("±")?;
-                    }
-                    fmt_num(z.im, f)?;
-                    f.write_str("j")?;
+                    fmt_complex(z, ComplexStyle::Conjugates, f)?;
                     if r[i].multiplicity > 1 {
                         write!(f, " (×{})", r[i].multiplicity)?;
                     }

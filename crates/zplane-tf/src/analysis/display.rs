@@ -12,9 +12,10 @@ use std::fmt;
 
 use num_complex::Complex64;
 use zplane_poly::FieldCoeff;
+use zplane_poly::expr::{ComplexStyle, Expr};
 
 use super::freq::Margins;
-use super::num::{Num, fmt_sig};
+use super::num::{Num, fmt_sig, sig_format};
 use super::response::StepInfo;
 use super::rlocus::{BreakKind, LocusPoint, RootLocus};
 
@@ -114,19 +115,12 @@ impl fmt::Display for StepInfo {
     }
 }
 
-/// `a`, `a + bj` or `a ± bj` (`pair`), with `d` significant digits.
+/// `a`, `a + bj` or `a ± bj` (`pair`), with `d` significant digits: the
+/// complex node of the presentation tree in its spaced or conjugate-pair
+/// style.
 fn complex(z: Complex64, pair: bool, d: usize) -> String {
-    if z.im == 0.0 {
-        return fmt_sig(z.re, d);
-    }
-    let sign = if pair {
-        "±"
-    } else if z.im < 0.0 {
-        "-"
-    } else {
-        "+"
-    };
-    format!("{} {sign} {}j", fmt_sig(z.re, d), fmt_sig(z.im.abs(), d))
+    let style = if pair { ComplexStyle::Conjugates } else { ComplexStyle::Spaced };
+    Expr::complex_with(z.re, z.im, style).text(&sig_format(d))
 }
 
 /// A number with `d` significant digits, exact values exactly.
