@@ -516,48 +516,29 @@ pub(crate) fn run_rlocus(m: &ArgMatches, out: &mut Output) -> Result<(), CliErro
     // their certified values.
     if g.symbolic_parts().is_some() && g.params().is_empty() {
         let rl = g.root_locus_constants().map_err(tf_err)?;
-        let text = LocusText {
-            breakaway: zplane::tf::any::render::sym_poly_text(&rl.breakaway_poly),
-            breakaway_json: crate::show::poly_sym_json(&rl.breakaway_poly),
-            numeric: true,
-        };
-        return show_locus(m, &g, &rl, &text, out);
+        return show_locus(m, &g, &rl, true, out);
     }
     let rl = g.root_locus().map_err(tf_err)?;
     if g.exact_parts().is_none() {
         return Err(CliError::bad("expected exact coefficients"));
     }
-    let text = LocusText {
-        breakaway: rl.breakaway_poly.to_string(),
-        breakaway_json: json::poly_q(&rl.breakaway_poly),
-        numeric: false,
-    };
-    show_locus(m, &g, &rl, &text, out)
-}
-
-/// The texts of a locus that depend on the coefficient kind.
-struct LocusText {
-    /// `N' D - N D'`.
-    breakaway: String,
-    /// The same as a JSON polynomial.
-    breakaway_json: Value,
-    /// Whether the analysis is numeric (known constants).
-    numeric: bool,
+    show_locus(m, &g, &rl, false, out)
 }
 
 /// What `rlocus` says of a locus computed from known constants.
 const NUMERIC_NOTE: &str = "L(z) has known constants: points, gains and stable ranges are computed numerically from their certified values (each coefficient correctly rounded)";
 
-/// Prints a locus (text, JSON, SVG).
+/// Prints a locus (text, JSON, SVG); `numeric` when it was computed from
+/// the certified values of known constants.
 fn show_locus<C>(
     m: &ArgMatches,
     g: &AnyTf,
     rl: &zplane::tf::analysis::RootLocus<C>,
-    text: &LocusText,
+    numeric: bool,
     out: &mut Output,
 ) -> Result<(), CliError>
 where
-    C: zplane::poly::FieldCoeff + zplane::poly::ToComplex + zplane::poly::Approx + 'static,
+    C: zplane::poly::FieldCoeff + zplane::tf::any::render::PolyText,
 {
     if let Some(path) = m.get_one::<String>("svg") {
         let tr = g.locus_trace(TraceOptions::default()).map_err(tf_err)?;
@@ -600,7 +581,7 @@ where
                 "centroid": rl.centroid.as_ref().map_or(Value::Null, num_value),
                 "angles": rl.asymptote_angles,
             },
-            "breakaway_poly": text.breakaway_json.clone(),
+            "breakaway_poly": crate::show::row_json(&rl.breakaway_row()),
             "breakaway": rl.breakpoints.iter().map(|b| {
                 let mut v = pt(&b.at);
                 v["kind"] = json!(break_kind(b.kind));
@@ -616,7 +597,7 @@ where
                 "hi": hi.as_ref().map_or(Value::Null, num_value),
             })).collect::<Vec<_>>(),
         });
-        if text.numeric {
+        if numeric {
             v["numeric"] = json!(true);
             v["note"] = json!(NUMERIC_NOTE);
         }
@@ -639,7 +620,7 @@ where
             rows.push(vec!["asymptotes".to_string(), "none (as many zeros as poles)".to_string()])
         }
     }
-    rows.push(vec!["dK/dz = 0".to_string(), format!("{} = 0", text.breakaway)]);
+    rows.push(vec!["dK/dz = 0".to_string(), format!("{} = 0", rl.breakaway_text())]);
     out.text(&layout::table(&rows));
     out.line("");
     if rl.breakpoints.is_empty() {
@@ -681,7 +662,7 @@ where
             .collect();
         out.line(&format!("stable for: {}", parts.join(", ")));
     }
-    if text.numeric {
+    if numeric {
         out.line("");
         out.line(&format!("note: {NUMERIC_NOTE}"));
     }

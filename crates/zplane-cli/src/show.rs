@@ -7,7 +7,7 @@ use serde_json::{Value, json};
 use zplane::poly::roots::{Root, display_roots};
 use zplane::poly::{Complex64, Poly, Q, coeff::q_to_f64};
 use zplane::sym::RatFn;
-use zplane::tf::any::render::constant_poly;
+use zplane::tf::any::render::CoeffRow;
 use zplane::tf::any::{AnyTf, CONSTANT_ROOTS_NOTE, CoeffKind, KnownRoots, Plane};
 use zplane::tf::{Period, TfError};
 
@@ -86,16 +86,20 @@ fn poly_f64_json(p: &Poly<f64>, exact: Option<&Poly<RatFn>>) -> Value {
     v
 }
 
-/// A polynomial with symbolic coefficients: `coeffs` is `null` and `exact`
-/// holds each coefficient as text, highest power first.
+/// A polynomial with symbolic coefficients: `coeffs` is `null` (unless
+/// every coefficient is a rational constant) and `exact` holds each
+/// coefficient as text, highest power first.
 pub(crate) fn poly_sym_json(p: &Poly<RatFn>) -> Value {
-    if let Some(q) = constant_poly(p) {
-        return json::poly_q(&q);
-    }
+    row_json(&CoeffRow::of(p))
+}
+
+/// The contract's polynomial object of a library coefficient row: `var`,
+/// `coeffs` (`null` when a coefficient is not a number) and `exact`.
+pub(crate) fn row_json(r: &CoeffRow) -> Value {
     json!({
-        "var": json::var_name(p.var()),
-        "coeffs": Value::Null,
-        "exact": p.to_descending().iter().map(ToString::to_string).collect::<Vec<_>>(),
+        "var": json::var_name(r.var),
+        "coeffs": r.values,
+        "exact": r.exact,
     })
 }
 

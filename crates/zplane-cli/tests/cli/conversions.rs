@@ -259,6 +259,31 @@ fn rlocus_of_known_constants_is_numeric_and_says_so() {
 }
 
 #[test]
+fn rlocus_prints_its_break_polynomial_one_way_for_every_coefficient_kind() {
+    // L = 1/((z - e^-1)(z - 1)): N' D - N D' = -(2z - 1 - e^-1) = -2z + e^-1 + 1
+    // (by hand), printed as the symbolic L(z) prints, values left out in JSON.
+    let r = zplane(&["rlocus", "1/((z - exp(-1))(z - 1))"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("dK/dz = 0   -2z + exp(-1) + 1 = 0"), "{}", r.stdout);
+    let v = zplane_json(&["rlocus", "1/((z - exp(-1))(z - 1))"]);
+    assert_eq!(
+        v["breakaway_poly"],
+        json!({"var": "z", "coeffs": null, "exact": ["-2", "exp(-1) + 1"]})
+    );
+    // Exact input: L = 1/((z - 1)(z + 3)) gives -(2z + 2) (by hand), with values.
+    let v = zplane_json(&["rlocus", "1/((z - 1)(z + 3))"]);
+    assert_eq!(
+        v["breakaway_poly"],
+        json!({"var": "z", "coeffs": [-2.0, -2.0], "exact": ["-2", "-2"]})
+    );
+    // A rational break polynomial is exact: L = 1/((z - 1)(z - 1/3)) gives
+    // -2z + 4/3 (by hand).
+    let v = zplane_json(&["rlocus", "1/((z - 1)(z - 1/3))"]);
+    assert_eq!(v["breakaway_poly"]["exact"], json!(["-2", "4/3"]));
+    assert!(close(f(&v["breakaway_poly"]["coeffs"][1]), 4.0 / 3.0, 1e-16));
+}
+
+#[test]
 fn roots_and_tf_of_known_constants_are_numeric_and_say_so() {
     // z^2 - exp(-1): ±exp(-1/2) = ±0.606530659712633423603799534991 (mpmath,
     // benches/peers/consts_mpmath.py RLOCUS_E1); 1/(z - exp(-1)) has its pole at

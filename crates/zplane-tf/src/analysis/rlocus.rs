@@ -915,4 +915,53 @@ impl<C: FieldCoeff> RootLocus<C> {
     pub fn critical_gain(&self) -> Option<&Num> {
         self.crossings.first().map(|c| &c.gain)
     }
+
+    /// The break-point polynomial `N' D - N D'` in one line, as the
+    /// transfer functions of its coefficient kind print
+    /// ([`PolyText`](crate::any::render::PolyText)): `-z^2 + 0.368` for
+    /// exact input, `-z^2 + exp(-1)` over known constants.
+    ///
+    /// # Examples
+    /// Example 4.6.2, `L = z/((z - 1)(z - 0.368))`: `N' D - N D' = (z^2 -
+    /// 1.368z + 0.368) - z(2z - 1.368) = -z^2 + 0.368` (by hand), and with
+    /// `e^{-1}` for `0.368`, `-z^2 + exp(-1)`.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let exact = AnyTf::parse("z/((z - 1)(z - 0.368))", &Parse::default())?.root_locus()?;
+    /// assert_eq!(exact.breakaway_text(), "-z^2 + 0.368");
+    /// let constants = AnyTf::parse("z/((z - 1)(z - exp(-1)))", &Parse::default())?;
+    /// assert_eq!(constants.root_locus_constants()?.breakaway_text(), "-z^2 + exp(-1)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn breakaway_text(&self) -> String
+    where
+        C: crate::any::render::PolyText,
+    {
+        C::poly_text(&self.breakaway_poly)
+    }
+
+    /// The break-point polynomial's coefficients, highest power first, as
+    /// text and (when all are numbers) values: the shape of a JSON
+    /// polynomial, the same for every coefficient kind
+    /// ([`CoeffRow`](crate::any::render::CoeffRow)).
+    ///
+    /// # Examples
+    /// Example 4.6.2 as above: `-z^2 + 0.368`; over `exp(-1)` the values are
+    /// left out.
+    /// ```
+    /// use zplane_tf::any::{AnyTf, Parse};
+    /// let exact = AnyTf::parse("z/((z - 1)(z - 0.368))", &Parse::default())?.root_locus()?;
+    /// let row = exact.breakaway_row();
+    /// assert_eq!(row.exact, ["-1", "0", "0.368"]);
+    /// assert_eq!(row.values, Some(vec![-1.0, 0.0, 0.368]));
+    /// let constants = AnyTf::parse("z/((z - 1)(z - exp(-1)))", &Parse::default())?;
+    /// let row = constants.root_locus_constants()?.breakaway_row();
+    /// assert_eq!((row.exact[2].as_str(), row.values), ("exp(-1)", None));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn breakaway_row(&self) -> crate::any::render::CoeffRow {
+        crate::any::render::CoeffRow::of(&self.breakaway_poly)
+    }
 }

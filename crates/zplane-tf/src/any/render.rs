@@ -9,6 +9,7 @@
 //! power, a polynomial in `z^-1` runs upwards from the constant, and numeric
 //! coefficients are rounded to six significant digits for reading.
 
+use zplane_poly::expr::{Expr, NumFormat, Number};
 use zplane_poly::{Coeff, Poly, Q, Var};
 use zplane_sym::RatFn;
 
@@ -30,6 +31,103 @@ use zplane_sym::RatFn;
 pub fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
     let c: Option<Vec<Q>> = p.coeffs().iter().map(RatFn::as_constant).collect();
     Some(Poly::from_ascending(c?).with_var(p.var()))
+}
+
+/// The one-line text of a polynomial over a coefficient kind that
+/// [`AnyTf`](super::AnyTf) carries, as its transfer functions print their
+/// numerators and denominators: the presentation tree's form
+/// ([`Poly`]'s `Display`) for exact rationals and floats, the textbook's
+/// symbolic form ([`sym_poly_text`]) for rational functions of parameters
+/// and constants. Results that hold a polynomial of any of these kinds (the
+/// root locus' [`breakaway_text`](crate::analysis::RootLocus::breakaway_text))
+/// print it through this, so a caller needs one path whatever the kind.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q};
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::PolyText;
+/// let p: Poly<Q> = "-z^2 + 0.368".parse()?;
+/// assert_eq!(Q::poly_text(&p), "-z^2 + 0.368");
+/// let s = parse_poly_sym("-2z + exp(-1) + 1", &[])?;
+/// assert_eq!(zplane_sym::RatFn::poly_text(&s), "-2z + exp(-1) + 1");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub trait PolyText: Coeff {
+    /// The text of `p`.
+    fn poly_text(p: &Poly<Self>) -> String {
+        p.to_string()
+    }
+}
+
+impl PolyText for Q {}
+impl PolyText for f64 {}
+impl PolyText for RatFn {
+    fn poly_text(p: &Poly<Self>) -> String {
+        sym_poly_text(p)
+    }
+}
+
+/// A polynomial's coefficients, highest power first, in the shape of the
+/// command's JSON polynomials: each coefficient's text, and its value as an
+/// `f64` when every coefficient is a number (`None` when one depends on a
+/// parameter or a known constant such as `exp(-1)`). The same for every
+/// coefficient kind: both come from the coefficient's tree
+/// ([`Coeff::to_expr`]), the text as printed ([`Expr::text_spaced`] under
+/// the default format: exact rationals exactly, `171/395`), the value
+/// correctly rounded from an exact rational.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::{Poly, Q, Var};
+/// use zplane_sym::parse_poly_sym;
+/// use zplane_tf::any::render::CoeffRow;
+/// let p: Poly<Q> = "z^2 - 1/3".parse()?;
+/// let row = CoeffRow::of(&p);
+/// assert_eq!(row.var, Var::Z);
+/// assert_eq!(row.exact, ["1", "0", "-1/3"]);
+/// assert_eq!(row.values, Some(vec![1.0, 0.0, -1.0 / 3.0]));
+/// // A symbolic coefficient leaves the values out; a constant one does not.
+/// let k = CoeffRow::of(&parse_poly_sym("K z - 0.5", &["K"])?);
+/// assert_eq!((k.exact, k.values), (vec!["K".to_string(), "-0.5".to_string()], None));
+/// assert_eq!(CoeffRow::of(&parse_poly_sym("z - 0.5", &["K"])?).values, Some(vec![1.0, -0.5]));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoeffRow {
+    /// The polynomial's variable.
+    pub var: Var,
+    /// The coefficients' values, highest power first, when all are numbers.
+    pub values: Option<Vec<f64>>,
+    /// The coefficients as text, highest power first.
+    pub exact: Vec<String>,
+}
+
+impl CoeffRow {
+    /// The row of `p` (see [`CoeffRow`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_tf::any::render::CoeffRow;
+    /// let row = CoeffRow::of(&Poly::from_descending([2.0, -0.5]));
+    /// assert_eq!((row.exact, row.values), (vec!["2".to_string(), "-0.5".to_string()], Some(vec![2.0, -0.5])));
+    /// ```
+    #[must_use]
+    pub fn of<C: Coeff>(p: &Poly<C>) -> CoeffRow {
+        let trees: Vec<Expr> = p.to_descending().iter().map(Coeff::to_expr).collect();
+        let value = |e: &Expr| match e {
+            Expr::Number(Number::Exact(q)) => Some(zplane_poly::coeff::q_to_f64(q)),
+            Expr::Number(Number::Real(x)) => Some(*x),
+            _ => None,
+        };
+        let f = NumFormat::default();
+        CoeffRow {
+            var: p.var(),
+            values: trees.iter().map(value).collect(),
+            exact: trees.iter().map(|e| e.text_spaced(&f)).collect(),
+        }
+    }
 }
 
 /// The polynomial rounded to six significant digits, for reading.
