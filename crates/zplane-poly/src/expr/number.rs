@@ -358,6 +358,9 @@ fn trim_zeros(s: &str) -> &str {
 /// assert_eq!(t.magnitude_latex(), "1.867 \\times 10^{-4}");
 /// assert_eq!(format_real(-0.0, &f).text(SciStyle::E), "0");
 /// assert_eq!(format_real(0.1 + 0.2, &NumFormat::default()).text(SciStyle::E), "0.30000000000000004");
+/// // A subnormal prints no more digits than it carries: 1e-320 is stored
+/// // as 9.99988671826831e-321, whose shortest round-trip form is 1e-320.
+/// assert_eq!(format_real(1e-320, &NumFormat::significant(6)).text(SciStyle::E), "1e-320");
 /// ```
 #[must_use]
 pub fn format_real(x: f64, f: &NumFormat) -> RealText {
@@ -376,7 +379,17 @@ pub fn format_real(x: f64, f: &NumFormat) -> RealText {
             (if f.keep_zeros || t.contains('.') { s.clone() } else { t.to_string() }, None)
         }
         Some(Digits::Significant(n)) => {
-            let n = n.clamp(1, 17);
+            let mut n = n.clamp(1, 17);
+            // A subnormal carries fewer than 17 significant digits: the
+            // digits past its shortest round-trip form are those of its
+            // binary value, not of the number it stands for (1e-320 is
+            // stored as 9.99988671826831e-321), so print no more than the
+            // shortest form has.
+            if a != 0.0 && a < f64::MIN_POSITIVE {
+                let shortest = format!("{a:e}");
+                let m = shortest.split_once('e').map_or(shortest.as_str(), |(m, _)| m);
+                n = n.min(m.chars().filter(char::is_ascii_digit).count().max(1));
+            }
             let s = format!("{:.*e}", n - 1, a);
             let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
             let e: i32 = e.parse().unwrap_or(0);
@@ -518,6 +531,22 @@ mod tests {
 
     fn sig5(x: f64) -> String {
         format_real(x, &NumFormat::significant(5)).text(SciStyle::E)
+    }
+
+    #[test]
+    fn subnormals_print_only_the_digits_they_carry() {
+        // 1e-320 is stored as 9.99988671826831e-321 (Python:
+        // float.hex(1e-320) = 0x0.00000000007e8p-1022, repr '1e-320'); five
+        // significant digits of the binary value (9.9999e-321) would claim a
+        // precision the subnormal does not have.
+        assert_eq!(sig5(1e-320), "1e-320");
+        assert_eq!(sig5(-1e-320), "-1e-320");
+        // 1.2345e-310 carries more digits (repr '1.2345e-310'): all five print.
+        assert_eq!(sig5(1.2345e-310), "1.2345e-310");
+        // The smallest subnormal, 2^-1074, has repr '5e-324'.
+        assert_eq!(sig5(f64::from_bits(1)), "5e-324");
+        // A normal number is unchanged: the format's digits, keeping zeros.
+        assert_eq!(sig5(2.2250738585072014e-308), "2.2251e-308");
     }
 
     #[test]

@@ -225,7 +225,10 @@ fn sqrt_parts(d: &Q) -> Option<(Q, BigInt)> {
     let (p, q) = (d.numer().clone(), d.denom().clone());
     let mut n = &p * &q;
     if n.bits() > 64 {
-        return None;
+        // Too large to factor by trial division, but a perfect square (as
+        // `1e-40 = (1e-20)^2`) still has an exact root.
+        let s = n.sqrt();
+        return (&s * &s == n).then(|| (Q::new(s, q), BigInt::one()));
     }
     let mut outside = BigInt::one();
     let mut inside = BigInt::one();
@@ -408,6 +411,23 @@ mod tests {
         assert_eq!(factorization_text(&p, &p.exact_roots()), "-(z^2 + 1)");
         let p = q("z^2 + 1");
         assert_eq!(factorization_text(&p, &p.exact_roots()), "z^2 + 1");
+    }
+
+    #[test]
+    fn huge_perfect_square_discriminants_keep_their_closed_form() {
+        // z^2 + 10^-40 is irreducible over Q and its roots are exactly
+        // ±10^-20 j (closed form: sqrt(10^-40) = 10^-20); p*q = 10^40 is past
+        // the trial-division bound, but a perfect square. z^2 + 10^-640:
+        // ±10^-320 j, whose float is subnormal. z^2 + 2*10^-40 has the
+        // non-square p*q = 2*10^40 and no closed form (numeric only).
+        let [(p, pv), (m, _)] = quadratic_roots(&q("z^2 + 1e-40")).unwrap();
+        let tenth20 = format!("1/1{}", "0".repeat(20));
+        assert_eq!((p, m), (format!("({tenth20})j"), format!("-({tenth20})j")));
+        assert_eq!((pv.re, pv.im), (0.0, 1e-20));
+        let [(p, pv), _] = quadratic_roots(&q("z^2 + 1e-640")).unwrap();
+        assert_eq!(p, format!("(1/1{})j", "0".repeat(320)));
+        assert_eq!(pv.im, 1e-320);
+        assert!(quadratic_roots(&q("z^2 + 2e-40")).is_none());
     }
 
     #[test]
