@@ -148,3 +148,30 @@ proptest! {
         prop_assert!(eq(&R(back.num, back.den), &want), "{}", text);
     }
 }
+
+/// Hostile trees: a Concat name (digits, underscore, unicode) inside a power
+/// and a fraction renders to MathML whose tags balance (checked here by a
+/// tag stack, a closed-form property: every `<t>` has its `</t>`), and its
+/// LaTeX braces balance.
+#[test]
+fn concat_inside_power_and_fraction_is_well_formed() {
+    use zplane_poly::expr::{Expr, NumFormat};
+    let f = NumFormat::default();
+    let name =
+        Expr::concat(vec![Expr::symbol("G_1"), Expr::symbol("H2"), Expr::symbol("ω")], false);
+    let dotted = Expr::concat(vec![Expr::int(2), Expr::symbol("K_p")], true);
+    let e = Expr::frac(Expr::pow(name, 3), Expr::pow(dotted, -2));
+    let m = e.mathml(&f);
+    let mut stack: Vec<String> = Vec::new();
+    for tag in m.split('<').skip(1).map(|t| t.split('>').next().unwrap()) {
+        if let Some(close) = tag.strip_prefix('/') {
+            assert_eq!(stack.pop().as_deref(), Some(close), "mathml: {m}");
+        } else if !tag.ends_with('/') {
+            stack.push(tag.split_whitespace().next().unwrap().to_string());
+        }
+    }
+    assert!(stack.is_empty(), "mathml: {m}");
+    let l = e.latex(&f);
+    assert_eq!(l.matches('{').count(), l.matches('}').count(), "latex: {l}");
+    println!("{m}\n{l}\n{}", e.text(&f));
+}
