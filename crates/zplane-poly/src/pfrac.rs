@@ -24,8 +24,9 @@ use num_complex::Complex64;
 
 use crate::coeff::{Coeff, FieldCoeff, Q, ToComplex, q_to_f64, q_to_string};
 use crate::error::PolyError;
+use crate::expr::ComplexStyle;
 use crate::poly::Poly;
-use crate::roots::fmt_num;
+use crate::roots::{fmt_complex, fmt_num};
 
 type C64 = Complex64;
 
@@ -447,15 +448,14 @@ impl fmt::Display for PartialFractions {
             first = false;
         }
         let v = self.polynomial.var().name();
+        // A complex value through the one complex node, grouped: `(0.2 - 0.4j)`.
         let cx = |z: C64, f: &mut fmt::Formatter<'_>| -> fmt::Result {
             if z.im == 0.0 {
                 return fmt_num(z.re, f);
             }
             f.write_str("(")?;
-            fmt_num(z.re, f)?;
-            f.write_str(if z.im < 0.0 { " - " } else { " + " })?;
-            fmt_num(z.im.abs(), f)?;
-            f.write_str("j)")
+            fmt_complex(z, ComplexStyle::Spaced, f)?;
+            f.write_str(")")
         };
         for t in &self.terms {
             for (j, a) in t.coeffs.iter().enumerate() {
@@ -482,6 +482,25 @@ impl fmt::Display for PartialFractions {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn complex_terms_print_through_the_complex_node() {
+        // Hand-built terms: -0.5j/(z - (0.2 + 0.4j)) and (1 - 2j)/(z - 3)^2.
+        let c = Complex64::new;
+        let pf = PartialFractions {
+            polynomial: Poly::zero(),
+            terms: vec![
+                PoleTerms { pole: c(0.2, 0.4), multiplicity: 1, coeffs: vec![c(0.0, -0.5)] },
+                PoleTerms {
+                    pole: c(3.0, 0.0),
+                    multiplicity: 2,
+                    coeffs: vec![c(0.0, 0.0), c(1.0, -2.0)],
+                },
+            ],
+            exact: None,
+        };
+        assert_eq!(pf.to_string(), "(-0.5j)/(z - (0.2 + 0.4j)) + 0/(z - 3) + (1 - 2j)/(z - 3)^2");
+    }
 
     #[test]
     fn inverse_mod_works() {

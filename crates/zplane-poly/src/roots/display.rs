@@ -29,7 +29,7 @@ pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
 
 /// Writes `z` through the complex node of the tree in `style` under
 /// [`root_format`]: `0.2 + 0.4j`, `-0.5j`, `0.2 ± 0.4j`.
-fn fmt_complex(z: C64, style: ComplexStyle, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+pub(crate) fn fmt_complex(z: C64, style: ComplexStyle, f: &mut fmt::Formatter<'_>) -> fmt::Result {
     f.write_str(&Expr::complex_with(z.re, z.im, style).text(&root_format(f)))
 }
 

@@ -89,8 +89,8 @@ pub use cluster::{
 };
 use companion::companion_eigenvalues;
 pub use compensated::{backward_error, eval_compensated};
-pub(crate) use display::fmt_num;
 pub use display::{RootsDisplay, display_roots};
+pub(crate) use display::{fmt_complex, fmt_num};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real, symmetrize};

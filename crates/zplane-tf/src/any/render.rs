@@ -54,7 +54,13 @@ pub fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub trait PolyText: Coeff {
-    /// The text of `p`.
+    /// The text of `p`; by default its `Display` (the presentation tree).
+    ///
+    /// ```
+    /// use zplane_poly::Poly;
+    /// use zplane_tf::any::render::PolyText;
+    /// assert_eq!(f64::poly_text(&Poly::from_descending([1.0, -0.5])), "z - 0.5");
+    /// ```
     fn poly_text(p: &Poly<Self>) -> String {
         p.to_string()
     }
