@@ -16,6 +16,10 @@
 //!   (a coefficient that is itself a sum, kept together on purpose) that
 //!   follows another term and starts with a minus is negated as a whole:
 //!   `exp(-1) z - (2 exp(-1) - 1)`;
+//! * a polynomial in parameters ([`Expr::free_sum`]) leads with a positive
+//!   term, as the textbook writes its table entries (`2.736 - 6.32K`), while
+//!   a polynomial in `z`, `w` or `s` keeps its descending powers (`-z^2 +
+//!   0.368`); subtracted whole, either is negated in its own order;
 //! * products are implicit: a number directly before a one-letter name
 //!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
 //!   a space elsewhere (`0.3679 z` after a longer number, `K_T T`,
@@ -108,6 +112,10 @@ pub enum Expr {
     Neg(Box<Expr>),
     /// A sum of terms; a term that prints with a leading minus is subtracted.
     Sum(Vec<Expr>),
+    /// A sum whose terms have no order of their own, such as the terms of a
+    /// polynomial in parameters: it prints as [`Expr::Sum`] does, except
+    /// that a positive term leads (see [`Expr::free_sum`]).
+    FreeSum(Vec<Expr>),
     /// An implicit product of factors.
     Product(Vec<Expr>),
     /// A fraction `num/den`.
@@ -158,6 +166,21 @@ pub enum Expr {
     /// subtracted term: `w/(4586.6+1982.6i)`, `s - (-1+2i)`, `(0.2 + 0.4j)z`.
     /// Build it with [`Expr::complex`] or [`Expr::complex_with`].
     Complex(f64, f64, ComplexStyle),
+    /// Parts written against each other, with no space or sign between
+    /// them in any notation, binding like one name: the names of sampled
+    /// block diagrams, where a starred product of blocks is one function
+    /// spelled by concatenation (`GH(z)`, `G_{1}G_{2}H`, `GhG(z)`, a
+    /// coefficient too: `2GH`). With `dotted`, a `·` separates the parts
+    /// (`G·H`, `G \cdot H`), for when the plain concatenation would spell
+    /// another name. A part that binds looser than a power is parenthesised
+    /// (`(1/2)GH` in text), and so is the whole as the base of a power
+    /// (`(GH)^2`).
+    Concat {
+        /// The parts, in order.
+        parts: Vec<Expr>,
+        /// Whether a `·` separates them.
+        dotted: bool,
+    },
     /// Text of a kind that has no tree of its own, kept as it prints.
     /// `atomic` says whether it may multiply without parentheses.
     Verbatim {
@@ -443,6 +466,44 @@ impl Expr {
         }
     }
 
+    /// A sum whose terms may print in any order, as the textbook writes a
+    /// polynomial in parameters: in its canonical order, except that when
+    /// the first term prints with a minus and another does not, the terms
+    /// before the first that does not move to the end (`2.736 - 6.32K`, not
+    /// `-6.32K + 2.736`; `0.4 + 2.4 - K`; `6.32K - 1` as it is). The value
+    /// is the same; only the order of the printed terms changes, so the
+    /// text parses back to it. Subtracted whole, as a later term of a sum
+    /// (`z - (2 exp(-1) - 1)`), it is negated term by term in its canonical
+    /// order, as a [`Expr::sum`] is. A sum whose order means something (a
+    /// polynomial in `z`, in descending powers) is an [`Expr::sum`]. Zero
+    /// terms go; one term stands alone.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// let k = |c: f64| Expr::product(vec![Expr::real(c), Expr::symbol("K")]);
+    /// // Example 4.5.4: the textbook's `2.736 - 6.32K` and `6.32K - 1`.
+    /// let a = Expr::free_sum(vec![k(-6.32), Expr::real(2.736)]);
+    /// assert_eq!(a.text(&f), "2.736 - 6.32K");
+    /// assert_eq!(Expr::free_sum(vec![k(6.32), Expr::int(-1)]).text(&f), "6.32K - 1");
+    /// let p = Expr::free_sum(vec![Expr::symbol("K").negate(), Expr::real(0.4), Expr::real(2.4)]);
+    /// assert_eq!(p.text(&f), "0.4 + 2.4 - K");
+    /// // No positive term: the order stays.
+    /// assert_eq!(Expr::free_sum(vec![k(-1.0), Expr::int(-1)]).text(&f), "-K - 1");
+    /// // Subtracted whole, the canonical order is negated.
+    /// let w = Expr::sum(vec![Expr::pow(Expr::symbol("w"), 2), a]);
+    /// assert_eq!(w.text(&f), "w^2 - (6.32K - 2.736)");
+    /// // A plain sum keeps its order.
+    /// assert_eq!(Expr::sum(vec![k(-6.32), Expr::real(2.736)]).text(&f), "-6.32K + 2.736");
+    /// ```
+    #[must_use]
+    pub fn free_sum(terms: Vec<Expr>) -> Expr {
+        match Expr::sum(terms) {
+            Expr::Sum(t) => Expr::FreeSum(t),
+            e => e,
+        }
+    }
+
     /// The product of `factors`: factors `1` are dropped (a leading `-1`
     /// becomes a negation), nested products are flattened, a zero factor
     /// gives `0`.
@@ -601,6 +662,32 @@ impl Expr {
         Expr::Script { base: Box::new(base), sub: sub.map(Box::new), sup: sup.map(Box::new) }
     }
 
+    /// The concatenation of `parts` ([`Expr::Concat`]), `·`-separated when
+    /// `dotted`; a single part stands alone.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // GH(z) = Z{G(s)H(s)}, and G1G2H of blocks G1, G2, H.
+    /// let gh = Expr::concat(vec![Expr::symbol("G"), Expr::symbol("H")], false);
+    /// let e = Expr::apply_expr(gh, vec![Expr::symbol("z")]);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "GH(z)");
+    /// assert_eq!(e.mathml(&f), "<mrow><mrow><mi>G</mi><mi>H</mi></mrow><mo>\u{2061}</mo><mrow><mo>(</mo><mi>z</mi><mo>)</mo></mrow></mrow>");
+    /// let g12h = Expr::concat(vec![Expr::symbol("G1"), Expr::symbol("G2"), Expr::symbol("H")], false);
+    /// assert_eq!(g12h.text(&f), "G1G2H");
+    /// assert_eq!(g12h.latex(&f), "G_{1}G_{2}H");
+    /// let dotted = Expr::concat(vec![Expr::symbol("G"), Expr::symbol("H")], true);
+    /// assert_eq!((dotted.text(&f), dotted.latex(&f)), ("G·H".to_string(), "G \\cdot H".to_string()));
+    /// assert_eq!(Expr::concat(vec![Expr::symbol("G")], true), Expr::symbol("G"));
+    /// ```
+    #[must_use]
+    pub fn concat(mut parts: Vec<Expr>, dotted: bool) -> Expr {
+        if parts.len() == 1 {
+            return parts.remove(0);
+        }
+        Expr::Concat { parts, dotted }
+    }
+
     /// The tree with every [`Expr::Symbol`] for which `f` gives a
     /// replacement replaced (names inside applied functions and accents
     /// included): a presentation rename such as `Ah_1` → `Â_1`.
@@ -624,6 +711,7 @@ impl Expr {
             Expr::Call(n, a) => Expr::Call(n, one(*a, f)),
             Expr::Neg(a) => Expr::Neg(one(*a, f)),
             Expr::Sum(v) => Expr::Sum(all(v, f)),
+            Expr::FreeSum(v) => Expr::FreeSum(all(v, f)),
             Expr::Product(v) => Expr::Product(all(v, f)),
             Expr::Frac(a, b) => {
                 let a = one(*a, f);
@@ -649,6 +737,7 @@ impl Expr {
             Expr::Accent(k, a) => Expr::Accent(k, one(*a, f)),
             Expr::Unit(a, u) => Expr::Unit(one(*a, f), u),
             Expr::Labelled(l, a) => Expr::Labelled(l, one(*a, f)),
+            Expr::Concat { parts, dotted } => Expr::Concat { parts: all(parts, f), dotted },
             e @ (Expr::Number(_) | Expr::Complex(..) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
         }
     }

@@ -102,26 +102,43 @@ fn applied(e: &Expr) -> bool {
 }
 
 /// The negation of `t` when `t` is a sum that starts with a minus (`-2a +
-/// 1` → `2a - 1`), or a product whose first factor is one; `None` otherwise.
+/// 1` → `2a - 1`; a [`Expr::FreeSum`] by its canonical order), or a product
+/// whose first factor is one; `None` otherwise.
 fn flip_leading_sum(t: &Expr) -> Option<Expr> {
-    let flip = |inner: &[Expr]| -> Option<Expr> {
+    let flip = |s: &Expr| -> Option<Expr> {
+        let (Expr::Sum(inner) | Expr::FreeSum(inner)) = s else { return None };
         inner.first()?.split_neg()?;
-        Some(Expr::Sum(inner.iter().map(|a| a.clone().negate()).collect()))
+        let negated = inner.iter().map(|a| a.clone().negate()).collect();
+        Some(if matches!(s, Expr::FreeSum(_)) {
+            Expr::FreeSum(negated)
+        } else {
+            Expr::Sum(negated)
+        })
     };
     match t {
-        Expr::Sum(inner) => flip(inner),
         // The spaced complex number is the sum `re + im j`.
         Expr::Complex(re, im, ComplexStyle::Spaced) if *re < 0.0 => {
             Some(Expr::Complex(-re, -im, ComplexStyle::Spaced))
         }
         Expr::Product(f) => {
-            let Expr::Sum(inner) = f.first()? else { return None };
             let mut g = f.clone();
-            g[0] = flip(inner)?;
+            g[0] = flip(f.first()?)?;
             Some(Expr::Product(g))
         }
-        _ => None,
+        s => flip(s),
     }
+}
+
+/// The terms of a [`Expr::FreeSum`] in the order they print: the terms
+/// before the first one without a minus move to the end, the order
+/// otherwise kept (`-K + 0.4 + 2.4` → `0.4 + 2.4 - K`); a sum without such a
+/// term keeps its order.
+fn positive_first(terms: &[Expr]) -> Vec<Expr> {
+    let mut t = terms.to_vec();
+    if let Some(i) = t.iter().position(|a| a.split_neg().is_none()) {
+        t.rotate_left(i);
+    }
+    t
 }
 
 impl R<'_> {
@@ -162,6 +179,7 @@ impl R<'_> {
                 (self.minus(&s), Prec::Unary)
             }
             Expr::Sum(terms) => self.sum(terms),
+            Expr::FreeSum(terms) => self.sum(&positive_first(terms)),
             Expr::Product(factors) => self.product(e, factors),
             Expr::Frac(num, den) => self.frac(e, num, den),
             Expr::Pow(base, k) => {
@@ -208,6 +226,7 @@ impl R<'_> {
                 (s, Prec::Rel)
             }
             Expr::Complex(re, im, style) => self.complex(*re, *im, *style),
+            Expr::Concat { parts, dotted } => self.concat(parts, *dotted),
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -406,6 +425,43 @@ impl R<'_> {
         (s, Prec::Power)
     }
 
+    /// Parts written against each other, `·` between them when `dotted`
+    /// (see [`Expr::Concat`]); in LaTeX a space keeps a control word apart
+    /// from a following letter (`\omega H`).
+    fn concat(&self, parts: &[Expr], dotted: bool) -> (String, Prec) {
+        let sep = match (self.n, dotted) {
+            (_, false) => "",
+            (Notation::Text { .. }, true) => "·",
+            (Notation::Latex, true) => " \\cdot ",
+            (Notation::MathMl, true) => "<mo>\u{22c5}</mo>",
+        };
+        let mut out = String::new();
+        for (i, x) in parts.iter().enumerate() {
+            let (s, _) = self.at_least(x, Prec::Power);
+            if i > 0 {
+                let control_word = || {
+                    let tail = out.trim_end_matches(|c: char| c.is_ascii_alphabetic());
+                    tail.len() < out.len() && tail.ends_with('\\')
+                };
+                if sep.is_empty()
+                    && self.n == Notation::Latex
+                    && s.starts_with(|c: char| c.is_ascii_alphabetic())
+                    && control_word()
+                {
+                    out.push(' ');
+                }
+                out.push_str(sep);
+            }
+            out.push_str(&s);
+        }
+        // Binds like a name, except as the base of a power: `(GH)^2`.
+        if self.mathml() {
+            (format!("<mrow>{out}</mrow>"), Prec::Power)
+        } else {
+            (out, Prec::Power)
+        }
+    }
+
     fn dot(&self, factors: &[Expr]) -> (String, Prec) {
         let sep = match self.n {
             Notation::Text { .. } => " · ",
@@ -535,6 +591,9 @@ impl R<'_> {
             let (s, _) = self.at_least(&m, Prec::Product);
             return (self.minus(&s), Prec::Unary);
         }
+        if let Some(s) = self.imaginary_text(factors) {
+            return (s, Prec::Product);
+        }
         let mut out = String::new();
         let mut prev = Edge::Other;
         for (i, x) in factors.iter().enumerate() {
@@ -579,6 +638,34 @@ impl R<'_> {
         } else {
             (out, Prec::Product)
         }
+    }
+
+    /// The text of `x j`, a product whose last factor is the imaginary unit
+    /// `j` after a factor that is not one decimal number or one name: the
+    /// factors before `j` grouped and written against it, `(sqrt(3)/2)j`,
+    /// `(sqrt(3))j`, `(2 sqrt(2))j`, `(1/3)j`, so that the unit reads as
+    /// multiplying all of them. `None` for other products and the other
+    /// notations (`0.4j`, `K j` and LaTeX's `\frac{\sqrt{3}}{2} j` are
+    /// written as any product).
+    fn imaginary_text(&self, factors: &[Expr]) -> Option<String> {
+        let (Notation::Text { .. }, Some((Expr::Symbol(unit), rest))) =
+            (self.n, factors.split_last())
+        else {
+            return None;
+        };
+        let plain = match rest {
+            [Expr::Number(n)] => matches!(n.spell(self.f), Spelled::Decimal(_)),
+            [Expr::Symbol(_)] | [] => true,
+            _ => false,
+        };
+        if unit != "j" || plain {
+            return None;
+        }
+        let body = match rest {
+            [x] => self.node(x).0,
+            _ => self.product(&Expr::Product(rest.to_vec()), rest).0,
+        };
+        Some(format!("({body})j"))
     }
 
     fn frac(&self, whole: &Expr, num: &Expr, den: &Expr) -> (String, Prec) {
