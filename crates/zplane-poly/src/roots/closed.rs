@@ -411,6 +411,29 @@ mod tests {
     }
 
     #[test]
+    fn a_quadratic_s_roots_take_its_two_forms_by_rank() {
+        // The factor z^2 - z + 0.02 with both numeric roots given as the same
+        // value (as two roots that round alike would be): the rows still
+        // carry the two forms 0.5 ± sqrt(23)/10, + first, and the text is
+        // the tree's.
+        use crate::roots::ExactFactor;
+        let v = Complex64::new(0.5, 0.0);
+        let e = ExactRoots {
+            rational: Vec::new(),
+            factors: vec![ExactFactor {
+                poly: q("z^2 - z + 0.02"),
+                multiplicity: 1,
+                roots: vec![v, v],
+            }],
+        };
+        let rows = e.forms();
+        let t: Vec<&str> = rows.iter().map(|r| r.exact.as_deref().unwrap()).collect();
+        assert_eq!(t, ["0.5 + sqrt(23)/10", "0.5 - sqrt(23)/10"]);
+        let f = NumFormat::default();
+        assert!(rows.iter().all(|r| r.exact_expr.as_ref().map(|x| x.text(&f)) == r.exact));
+    }
+
+    #[test]
     fn closed_forms_of_quadratic_roots() {
         // Zeros of Example 4.3.11: 1/2 ± sqrt(23)/10 (golden 002.4.3.11.zeros).
         let [(p, pv), (m, mv)] = quadratic_roots(&q("z^2 - z + 0.02")).unwrap();
