@@ -158,12 +158,29 @@ pub enum Expr {
     /// A formula introduced by a label in words, a quad apart:
     /// `cascade:  Ω_m(z)/E_a(z) = …`.
     Labelled(String, Box<Expr>),
-    /// A complex number `re+im·i` in the compact notation of roots inside
-    /// factors (`4586.6+1982.6i`, `-1-2i`, `2i`): no spaces around the sign,
-    /// each part spelled by the one number formatter. As a factor, a
-    /// divisor or a subtracted term it is parenthesised like a sum:
-    /// `w/(4586.6+1982.6i)`, `s - (-1+2i)`.
-    Complex(f64, f64),
+    /// A complex number `re + im·j`, each part spelled by the one number
+    /// formatter, in one of the [`ComplexStyle`]s: compact in the exam's
+    /// factors (`4586.6+1982.6i`), spaced as roots and complex coefficients
+    /// print (`0.2 + 0.4j`), or with its conjugate (`0.2 ± 0.4j`). With both
+    /// parts it is parenthesised like a sum as a factor, a divisor or a
+    /// subtracted term: `w/(4586.6+1982.6i)`, `s - (-1+2i)`, `(0.2 + 0.4j)z`.
+    /// Build it with [`Expr::complex`] or [`Expr::complex_with`].
+    Complex(f64, f64, ComplexStyle),
+    /// Parts written against each other, with no space or sign between
+    /// them in any notation, binding like one name: the names of sampled
+    /// block diagrams, where a starred product of blocks is one function
+    /// spelled by concatenation (`GH(z)`, `G_{1}G_{2}H`, `GhG(z)`, a
+    /// coefficient too: `2GH`). With `dotted`, a `·` separates the parts
+    /// (`G·H`, `G \cdot H`), for when the plain concatenation would spell
+    /// another name. A part that binds looser than a power is parenthesised
+    /// (`(1/2)GH` in text), and so is the whole as the base of a power
+    /// (`(GH)^2`).
+    Concat {
+        /// The parts, in order.
+        parts: Vec<Expr>,
+        /// Whether a `·` separates them.
+        dotted: bool,
+    },
     /// Text of a kind that has no tree of its own, kept as it prints.
     /// `atomic` says whether it may multiply without parentheses.
     Verbatim {
@@ -174,6 +191,38 @@ pub enum Expr {
         /// Whether it binds like a single name (no parentheses needed as a factor).
         atomic: bool,
     },
+}
+
+/// How [`Expr::Complex`] spells a complex number. The parts always come
+/// from the one number formatter under the renderer's [`NumFormat`]; a part
+/// that is zero is not written (`2i`, `-0.5j`, `±0.5j`).
+///
+/// ```
+/// use zplane_poly::expr::{ComplexStyle, Expr, NumFormat};
+/// let f = NumFormat::default();
+/// let z = |style| Expr::complex_with(0.2, -0.4, style);
+/// assert_eq!(z(ComplexStyle::Compact).text(&f), "0.2-0.4i");
+/// assert_eq!(z(ComplexStyle::Spaced).text(&f), "0.2 - 0.4j");
+/// assert_eq!(z(ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+/// assert_eq!(z(ComplexStyle::Conjugates).latex(&f), "0.2 \\pm 0.4j");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ComplexStyle {
+    /// `4586.6+1982.6i`, `-1-2i`, `2i`: the compact notation of roots inside
+    /// the exam's zero-pole and Bode factors, the unit `i`, no spaces around
+    /// the sign. It is a literal: a subtracted root stays as written,
+    /// `s - (-1-2i)`.
+    Compact,
+    /// `0.2 + 0.4j`, `0.2 - 0.4j`, `-0.5j`: roots and complex coefficients,
+    /// the unit `j`, the sign spaced. It behaves as the sum `re + im j` it
+    /// stands for: a term with a negative real part is subtracted whole
+    /// (`z - (0.2 - 0.4j)`), a negative imaginary one alone is subtracted
+    /// (`z - 0.5j`).
+    Spaced,
+    /// `0.2 ± 0.4j`, `±0.5j`: the number and its conjugate at once, as a list
+    /// of roots writes a pair (the sign of the imaginary part is not used).
+    Conjugates,
 }
 
 /// A relation of [`Expr::Relation`].
@@ -333,7 +382,28 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn complex(re: f64, im: f64) -> Expr {
-        if im == 0.0 { Expr::real(re) } else { Expr::Complex(re, im) }
+        Expr::complex_with(re, im, ComplexStyle::Compact)
+    }
+
+    /// The complex number `re + im j` in the given spelling (see
+    /// [`ComplexStyle`]); an imaginary part of zero gives the real number.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{ComplexStyle, Expr, NumFormat};
+    /// let f = NumFormat::significant(6);
+    /// // The poles of z^2 - 0.4z + 0.2 (Example 4.3.11): 0.2 ± 0.4j by hand.
+    /// assert_eq!(Expr::complex_with(0.2, 0.4, ComplexStyle::Spaced).text(&f), "0.2 + 0.4j");
+    /// assert_eq!(Expr::complex_with(0.2, 0.4, ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+    /// // A subtracted root: z - (0.2 + 0.4j), and a lone imaginary part.
+    /// let s = Expr::sum(vec![Expr::symbol("z"), Expr::complex_with(-0.2, -0.4, ComplexStyle::Spaced)]);
+    /// assert_eq!(s.text(&f), "z - (0.2 + 0.4j)");
+    /// assert_eq!(Expr::complex_with(0.0, -0.5, ComplexStyle::Spaced).text(&f), "-0.5j");
+    /// assert_eq!(Expr::complex_with(0.0, 0.5, ComplexStyle::Conjugates).text(&f), "±0.5j");
+    /// assert_eq!(Expr::complex_with(2.0, 0.0, ComplexStyle::Conjugates), Expr::real(2.0));
+    /// ```
+    #[must_use]
+    pub fn complex_with(re: f64, im: f64, style: ComplexStyle) -> Expr {
+        if im == 0.0 { Expr::real(re) } else { Expr::Complex(re, im, style) }
     }
 
     /// An integer.
@@ -592,6 +662,32 @@ impl Expr {
         Expr::Script { base: Box::new(base), sub: sub.map(Box::new), sup: sup.map(Box::new) }
     }
 
+    /// The concatenation of `parts` ([`Expr::Concat`]), `·`-separated when
+    /// `dotted`; a single part stands alone.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// // GH(z) = Z{G(s)H(s)}, and G1G2H of blocks G1, G2, H.
+    /// let gh = Expr::concat(vec![Expr::symbol("G"), Expr::symbol("H")], false);
+    /// let e = Expr::apply_expr(gh, vec![Expr::symbol("z")]);
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), "GH(z)");
+    /// assert_eq!(e.mathml(&f), "<mrow><mrow><mi>G</mi><mi>H</mi></mrow><mo>\u{2061}</mo><mrow><mo>(</mo><mi>z</mi><mo>)</mo></mrow></mrow>");
+    /// let g12h = Expr::concat(vec![Expr::symbol("G1"), Expr::symbol("G2"), Expr::symbol("H")], false);
+    /// assert_eq!(g12h.text(&f), "G1G2H");
+    /// assert_eq!(g12h.latex(&f), "G_{1}G_{2}H");
+    /// let dotted = Expr::concat(vec![Expr::symbol("G"), Expr::symbol("H")], true);
+    /// assert_eq!((dotted.text(&f), dotted.latex(&f)), ("G·H".to_string(), "G \\cdot H".to_string()));
+    /// assert_eq!(Expr::concat(vec![Expr::symbol("G")], true), Expr::symbol("G"));
+    /// ```
+    #[must_use]
+    pub fn concat(mut parts: Vec<Expr>, dotted: bool) -> Expr {
+        if parts.len() == 1 {
+            return parts.remove(0);
+        }
+        Expr::Concat { parts, dotted }
+    }
+
     /// The tree with every [`Expr::Symbol`] for which `f` gives a
     /// replacement replaced (names inside applied functions and accents
     /// included): a presentation rename such as `Ah_1` → `Â_1`.
@@ -641,6 +737,7 @@ impl Expr {
             Expr::Accent(k, a) => Expr::Accent(k, one(*a, f)),
             Expr::Unit(a, u) => Expr::Unit(one(*a, f), u),
             Expr::Labelled(l, a) => Expr::Labelled(l, one(*a, f)),
+            Expr::Concat { parts, dotted } => Expr::Concat { parts: all(parts, f), dotted },
             e @ (Expr::Number(_) | Expr::Complex(..) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
         }
     }
@@ -738,6 +835,9 @@ impl Expr {
             Some(m) => m,
             None => match self {
                 Expr::Number(n) => Expr::Number(n.neg()),
+                Expr::Complex(re, im, ComplexStyle::Spaced) if re == 0.0 => {
+                    Expr::Complex(re, -im, ComplexStyle::Spaced)
+                }
                 Expr::Product(mut f) if matches!(f.first(), Some(Expr::Number(_))) => {
                     f[0] = f[0].clone().negate();
                     Expr::Product(f)
@@ -763,6 +863,10 @@ impl Expr {
         match self {
             Expr::Number(n) if n.is_negative() => Some(Expr::Number(n.neg())),
             Expr::Neg(x) => Some((**x).clone()),
+            // `-0.5j` in the spaced style is the product `-0.5 j`.
+            Expr::Complex(re, im, ComplexStyle::Spaced) if *re == 0.0 && *im < 0.0 => {
+                Some(Expr::Complex(*re, -im, ComplexStyle::Spaced))
+            }
             Expr::Product(f) => {
                 let first = f.first()?.split_neg()?;
                 let mut g = f.clone();
