@@ -23,7 +23,10 @@
 //!   written against each other, `G(z)H(z)`, in text and LaTeX;
 //! * powers are `z^2`, `z^-1` (`z^{2}`, `z^{-1}` in LaTeX);
 //! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
-//!   Greek names (`omega_n`) as Greek letters in LaTeX and MathML;
+//!   trailing digits are a subscript too (`G1`, `G_{1}`,
+//!   `<msub><mi>G</mi><mn>1</mn></msub>`); Greek names (`omega_n`) as Greek
+//!   letters in LaTeX and MathML; names written against each other
+//!   ([`Expr::Concat`]) spell a block diagram's starred products, `GH(z)`;
 //! * beyond algebra, the nodes of displayed formulas: relation chains
 //!   (`a = b ≈ c`), functions named like symbols (`I_a(z)`), explicit
 //!   products (`a · b`), delimiters (`[…]`, `|…|`), lists, accents (`R̂_p`),
