@@ -58,7 +58,7 @@ fn c2d_example_4_4_1_is_exact() {
     assert_eq!(v["domain"], "z");
     assert_eq!(v["T"], json!(0.2));
     assert_eq!(v["den"]["exact"], json!(["1", "-exp(-0.1)"]));
-    assert_eq!(v["num"]["exact"], json!(["-2 exp(-0.1) + 2"]));
+    assert_eq!(v["num"]["exact"], json!(["2 - 2 exp(-0.1)"]));
     assert!(close(f(&v["num"]["coeffs"][0]), 0.1903251639, 1e-9));
     assert!(close(-f(&v["den"]["coeffs"][1]), 0.904837418, 1e-9));
     assert!(close(f(&v["poles"][0]["re"]), 0.904837418, 1e-9));
@@ -101,7 +101,7 @@ fn c2d_symbolic_example_4_3_5_and_motor_a2() {
     // Seed 000, A-2: (1/Rp)(1 - e^{-Rp T/Lp})/(z - e^{-Rp T/Lp}).
     let v = zplane_json(&["c2d", "1/(Lp s + Rp)", "--T", "T", "--param", "Lp,Rp,T"]);
     assert_eq!(v["den"]["exact"], json!(["1", "-exp(-Rp T / Lp)"]));
-    assert_eq!(v["num"]["exact"], json!(["(-exp(-Rp T / Lp) + 1) / Rp"]));
+    assert_eq!(v["num"]["exact"], json!(["(1 - exp(-Rp T / Lp)) / Rp"]));
 }
 
 #[test]
@@ -256,6 +256,31 @@ fn rlocus_of_known_constants_is_numeric_and_says_so() {
     let r = zplane(&["rlocus", "z/((z - 1)(z - exp(-1)))"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(r.stdout.contains("note: L(z) has known constants"), "{}", r.stdout);
+}
+
+#[test]
+fn rlocus_prints_its_break_polynomial_one_way_for_every_coefficient_kind() {
+    // L = 1/((z - e^-1)(z - 1)): N' D - N D' = -(2z - 1 - e^-1) = -2z + e^-1 + 1
+    // (by hand), printed as the symbolic L(z) prints, values left out in JSON.
+    let r = zplane(&["rlocus", "1/((z - exp(-1))(z - 1))"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("dK/dz = 0   -2z + exp(-1) + 1 = 0"), "{}", r.stdout);
+    let v = zplane_json(&["rlocus", "1/((z - exp(-1))(z - 1))"]);
+    assert_eq!(
+        v["breakaway_poly"],
+        json!({"var": "z", "coeffs": null, "exact": ["-2", "exp(-1) + 1"]})
+    );
+    // Exact input: L = 1/((z - 1)(z + 3)) gives -(2z + 2) (by hand), with values.
+    let v = zplane_json(&["rlocus", "1/((z - 1)(z + 3))"]);
+    assert_eq!(
+        v["breakaway_poly"],
+        json!({"var": "z", "coeffs": [-2.0, -2.0], "exact": ["-2", "-2"]})
+    );
+    // A rational break polynomial is exact: L = 1/((z - 1)(z - 1/3)) gives
+    // -2z + 4/3 (by hand).
+    let v = zplane_json(&["rlocus", "1/((z - 1)(z - 1/3))"]);
+    assert_eq!(v["breakaway_poly"]["exact"], json!(["-2", "4/3"]));
+    assert!(close(f(&v["breakaway_poly"]["coeffs"][1]), 4.0 / 3.0, 1e-16));
 }
 
 #[test]
