@@ -1,8 +1,12 @@
-//! Printing polynomials and ratios in named symbols the textbook's way.
+//! Polynomials and ratios in named symbols as presentation trees, the
+//! textbook's way.
 //!
-//! One printer serves two levels: inside an atom's name, where block names
-//! are concatenated (`GH`, `1 + G_1H`), and in z-domain results, where each
-//! factor carries its argument (`G(z)R(z)/(1 + GH(z))`). Term order is
+//! One builder serves three levels: inside an atom's name, where block
+//! names are concatenated ([`Expr::Concat`]: `GH`, `1 + G1H`), and in s- and
+//! z-domain results, where each factor carries its argument
+//! (`G(z)R(z)/(1 + GH(z))`). Every name is a symbol of the tree, so LaTeX
+//! and MathML come from the one renderer (`G_{1}`,
+//! `<msub><mi>G</mi><mn>1</mn></msub>`). Term order is
 //! deterministic: the constant term first, then by degree, then by the
 //! factors' natural order (`G2` before `G10`); within a term, powers of `z`
 //! come first, then atoms and digital blocks by name, then atoms holding an
