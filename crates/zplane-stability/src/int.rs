@@ -104,6 +104,9 @@ impl Coeff for Int {
     fn is_negative_display(&self) -> bool {
         self.0.is_negative()
     }
+    fn to_expr(&self) -> zplane_poly::expr::Expr {
+        zplane_poly::expr::Expr::exact(Q::from_integer(self.0.clone()))
+    }
 }
 
 impl FieldCoeff for Int {}
