@@ -22,7 +22,7 @@
 use num_complex::Complex64;
 
 use super::compensated::backward_error;
-use super::horner::abs_fast;
+use super::horner::{abs_fast, horner_d};
 use super::polish::newton_polish;
 use super::{C64, Root};
 use crate::coeff::Tol;
@@ -191,6 +191,118 @@ pub(super) fn conjugate_pairs(r: &[Root]) -> Vec<(usize, usize)> {
         out.push((i, lower.swap_remove(t)));
     }
     out
+}
+
+/// The componentwise backward error at which a point moved onto the real
+/// axis still counts as a root ([`Symmetry::NearReal`] made real): `8 ε`,
+/// a few roundings of one Horner step.
+pub(super) const REAL_LEVEL: f64 = 8.0 * f64::EPSILON;
+
+/// What the rule makes of one computed root of a real polynomial (see
+/// [`symmetry`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Symmetry {
+    /// On the real axis, or within its rounding-level uncertainty of it and
+    /// without a nearer conjugate partner: real, if moving it there keeps it
+    /// a root (the caller's backward-error check).
+    NearReal,
+    /// One member of a conjugate pair, with the root at this index.
+    Partner(usize),
+    /// A complex root the rule neither pairs nor moves to the axis.
+    Alone,
+}
+
+/// The rule's second part for the computed roots `r` of the real
+/// polynomial `Σ a_k x^k` (ascending, scaled so that the largest
+/// coefficient is near 1): the one place that decides which roots are
+/// conjugate partners and which are real.
+///
+/// * Partners are the pairs of [`conjugate_pairs`] (same multiplicity,
+///   conjugate within [`pairing_radius`]) for which the symmetric reading
+///   is the nearer one: `|r_i - conj r_j| <= |Im r_i| + |Im r_j|`, the
+///   distance by which the pair must move to be exact conjugates at most
+///   the distance by which both must move to lie on the axis. Two close
+///   real roots computed slightly off the axis are therefore not made a
+///   pair, and an exactly conjugate pair from the solver is never folded
+///   onto the axis as two equal real roots.
+/// * A root without a partner is a candidate for the real axis when its
+///   imaginary part lies within its rounding-level uncertainty: for a
+///   simple root `4 (e + n ε) / |p'(r)|`, `e` the running error bound of
+///   Horner's rule at `r` (Higham, *Accuracy and Stability of Numerical
+///   Algorithms*, 2nd ed., §5.1), so the radius comes from the computation
+///   and grows with the root's condition; at least `4 ε |r|`. For a cluster
+///   centroid of multiplicity `m > 1`, `64 n ε |r|` (the clustering level).
+///
+/// This is a floating-point judgement (the [`Root`] type has no field to
+/// record it): exact input decides realness exactly instead
+/// ([`Poly::exact_roots`](crate::Poly::exact_roots)).
+pub(super) fn symmetry(a: &[C64], r: &[Root]) -> Vec<Symmetry> {
+    let mut out = vec![Symmetry::Alone; r.len()];
+    for (i, j) in conjugate_pairs(r) {
+        let (u, v) = (r[i].value, r[j].value);
+        if abs_fast(u - v.conj()) <= u.im.abs() + v.im.abs() {
+            out[i] = Symmetry::Partner(j);
+            out[j] = Symmetry::Partner(i);
+        }
+    }
+    let n = a.len() - 1;
+    let floor = 64.0 * n as f64 * f64::EPSILON;
+    for (s, root) in out.iter_mut().zip(r) {
+        if *s != Symmetry::Alone {
+            continue;
+        }
+        let z = root.value;
+        let near = z.im == 0.0
+            || if root.multiplicity == 1 {
+                near_real_axis(a, z)
+            } else {
+                z.im.abs() <= floor * abs_fast(z).max(f64::MIN_POSITIVE)
+            };
+        if near {
+            *s = Symmetry::NearReal;
+        }
+    }
+    out
+}
+
+/// Whether the simple root `z` of `a` lies within its rounding-level
+/// uncertainty of the real axis (the radius of [`symmetry`]).
+fn near_real_axis(a: &[C64], z: C64) -> bool {
+    let n = a.len() - 1;
+    let (_, d, e) = horner_d(a, z);
+    let ad = abs_fast(d);
+    let radius = if ad > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / ad } else { f64::INFINITY };
+    z.im.abs() <= radius.max(4.0 * f64::EPSILON * abs_fast(z))
+}
+
+/// For the roots `r` of a real polynomial `a` (as [`symmetry`]): makes each
+/// [`Symmetry::NearReal`] root real where its real part is still a root
+/// (componentwise backward error at most [`REAL_LEVEL`] or four times the
+/// root's own; for a multiple root, at most the clustering level `64 n ε`),
+/// and each pair of partners exact conjugates (both replaced by the mean of
+/// one and the other's conjugate).
+pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
+    let n = a.len() - 1;
+    let floor = 64.0 * n as f64 * f64::EPSILON;
+    for (i, s) in symmetry(a, r).into_iter().enumerate() {
+        let z = r[i].value;
+        match s {
+            Symmetry::NearReal if z.im != 0.0 => {
+                let x = C64::new(z.re, 0.0);
+                let be = backward_error(a, x);
+                let cheap = be <= (backward_error(a, z) * 4.0).max(REAL_LEVEL);
+                if cheap || (r[i].multiplicity > 1 && be <= floor) {
+                    r[i].value = x;
+                }
+            }
+            Symmetry::Partner(j) if z.im > 0.0 => {
+                let m = (z + r[j].value.conj()) * 0.5;
+                r[i].value = m;
+                r[j].value = m.conj();
+            }
+            _ => {}
+        }
+    }
 }
 
 /// A group of roots of a real polynomial as one real factor prints:

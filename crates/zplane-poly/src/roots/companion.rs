@@ -2,13 +2,17 @@
 //! (Parlett–Reinsch balancing, then faer's dense eigenvalues): the crate's
 //! one companion-matrix root finder, both the fallback of
 //! [`Poly::roots`](crate::Poly::roots) (on coefficients its caller already
-//! scaled) and the public [`Poly::companion_roots`] (scaling, eigenvalues,
-//! residual-checked Newton steps, exact conjugate pairs).
+//! scaled) and the method of [`RootMethod::Companion`] and the public
+//! [`Poly::companion_roots`] (eigenvalues of the scaled polynomial,
+//! residual-checked Newton steps; realness and conjugate pairs by the
+//! clustering rule).
 
 use std::borrow::Cow;
 
-use super::C64;
 use super::polish::newton_polish;
+use super::scale::solve_windows;
+use super::{C64, RootMethod, RootOptions};
+use crate::coeff::Tol;
 use crate::error::PolyError;
 use crate::poly::{Poly, Var};
 
@@ -100,33 +104,37 @@ pub(super) fn companion_eigenvalues(a: &[C64], real: bool) -> Result<Vec<C64>, P
 impl Poly<f64> {
     /// Every root of the polynomial as an eigenvalue of its companion matrix,
     /// each listed once per multiplicity (no grouping): roots at zero first,
-    /// counted exactly from the zero low coefficients, then the eigenvalues.
+    /// counted exactly from the zero low coefficients, then the others in
+    /// the order the eigenvalue solver gives them.
     ///
     /// # Method
-    /// The variable is scaled by the geometric mean of the root moduli,
-    /// `x = σ u` with `σ = |a_0/a_n|^(1/n)`, so that the monic polynomial
-    /// in `u` has roots of modulus near 1 (its end coefficients have modulus
-    /// 1); its companion matrix is balanced (Parlett–Reinsch, radix 2,
-    /// which leaves the eigenvalues exactly unchanged) and its eigenvalues
-    /// come from faer's dense real Schur decomposition (for degree 2 from the
-    /// closed form of the quadratic, the same eigenvalues). Each eigenvalue,
-    /// times `σ`, then takes up to eight Newton steps on the original
-    /// polynomial, each kept only if it lowers `|p(x)|` evaluated by
-    /// compensated Horner ([`eval_compensated`](super::eval_compensated),
-    /// as accurate as Horner in twice the working precision, so the test
-    /// still decides where plain Horner's residual is rounding noise); a
-    /// step that changes nothing ends the polishing of that root. Roots with
-    /// an imaginary part below `1e-13 |x|` become real, and each complex
-    /// root is averaged with the conjugate of its nearest partner in the
-    /// other half plane, so the roots are exactly conjugate-symmetric.
+    /// The variable and the coefficients are scaled by powers of two
+    /// (exactly) from the Newton polygon of the coefficient moduli, as
+    /// [`Poly::roots`] scales them, so that the roots of the scaled
+    /// polynomial have moduli near 1 and no coefficient overflows (roots of
+    /// moduli too far apart for one scale, `1e-300` beside `1e150`, are
+    /// split off and solved on their own scale). The companion matrix of
+    /// the scaled polynomial is balanced (Parlett–Reinsch, radix 2, which
+    /// leaves the eigenvalues exactly unchanged) and its eigenvalues come
+    /// from faer's dense real Schur decomposition (for degree 2 from the
+    /// closed form of the quadratic, the same eigenvalues). Each eigenvalue
+    /// then takes up to eight Newton steps, each kept only if it lowers
+    /// `|p(x)|` evaluated by compensated Horner
+    /// ([`eval_compensated`](super::eval_compensated), as accurate as Horner
+    /// in twice the working precision, so the test still decides where plain
+    /// Horner's residual is rounding noise); a step that changes nothing ends
+    /// the polishing of that root. Which roots are real and which are
+    /// conjugate pairs is then decided by the crate's one clustering rule
+    /// (its conjugate pairing and its real-axis test, whose radius comes from
+    /// the running error bound of Horner's rule at the root; see the module
+    /// [`roots`](super)), and the roots are made exactly real or exactly
+    /// conjugate accordingly. That decision is a floating-point judgement.
     ///
-    /// This is the method behind [`RootMethod::Companion`](super::RootMethod::Companion)
-    /// (which runs the same eigenvalue step on coefficients scaled by powers
-    /// of two, then the compensated correction and clustering of
-    /// [`Poly::roots_with`]). It costs `O(n³)`; the Aberth iteration of
-    /// [`Poly::roots`] costs `O(n²)` per sweep. The continuous poles of
-    /// `c2d`'s residue method use it: a rounded double pole splits least
-    /// under its residual-checked steps.
+    /// This is the method of [`RootMethod::Companion`](super::RootMethod::Companion)
+    /// in [`Poly::roots_with`], there followed by its clustering. It costs
+    /// `O(n³)`; the Aberth iteration of [`Poly::roots`] costs `O(n²)` per
+    /// sweep. The continuous poles of `c2d`'s residue method use it: a
+    /// rounded double pole splits least under its residual-checked steps.
     ///
     /// # Accuracy
     /// The eigenvalues of the balanced companion matrix are those of a
@@ -135,13 +143,17 @@ impl Poly<f64> {
     /// to a relative forward error of about `ε (1 + κ ε)`, `κ` its condition
     /// number `Σ|a_k||x|^k / (|x| |p'(x)|)`: within an ulp or so of the
     /// exact root of the stored coefficients when `κ ε` is small (checked
-    /// against 50-digit mpmath roots in the tests). A root of multiplicity `m` is only determined to
-    /// about `ε^(1/m)`: see [`Poly::roots_exact_multiplicity`] for
-    /// multiplicities decided exactly.
+    /// against 50-digit mpmath roots in the tests). A root of multiplicity
+    /// `m` is only determined to about `ε^(1/m)`: see
+    /// [`Poly::roots_exact_multiplicity`] for multiplicities decided exactly.
+    /// A root below the normal range (`|x| < 2^-1022`) is rounded to the
+    /// subnormal grid, so its relative error grows to half a unit of `2^-1074`
+    /// over `|x|`.
     ///
     /// # Errors
     /// [`PolyError::ConstantPolynomial`] for the zero polynomial,
     /// [`PolyError::NotFinite`] for a NaN or infinite coefficient,
+    /// [`PolyError::RootOutOfRange`] if a root's modulus is beyond `f64`,
     /// [`PolyError::NoConvergence`] if the eigenvalue iteration fails.
     ///
     /// # Examples
@@ -160,7 +172,7 @@ impl Poly<f64> {
         let c = p.coeffs();
         let k = c.iter().take_while(|&&a| a == 0.0).count();
         let mut out = vec![C64::new(0.0, 0.0); k];
-        out.extend(nonzero_companion_roots(&c[k..])?);
+        out.extend(simple_roots(&c[k..], RootMethod::Companion)?);
         Ok(out)
     }
 }
@@ -180,49 +192,50 @@ pub(super) fn checked_in_z(p: &Poly<f64>) -> Result<Cow<'_, Poly<f64>>, PolyErro
     Ok(p)
 }
 
-/// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) by
-/// the method of [`Poly::companion_roots`].
-pub(super) fn nonzero_companion_roots(c: &[f64]) -> Result<Vec<C64>, PolyError> {
-    let n = c.len() - 1;
-    if n == 0 {
+/// The roots of the real `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0` unless
+/// `c` is empty) as simple roots by `method`, each listed once per
+/// multiplicity, in the solver's order: the scaled solve of
+/// [`Poly::roots_with`] with grouping off and unsorted, so realness and
+/// conjugate pairs are the clustering rule's (the common core of
+/// [`Poly::companion_roots`] and [`Poly::roots_exact_multiplicity`]).
+pub(super) fn simple_roots(c: &[f64], method: RootMethod) -> Result<Vec<C64>, PolyError> {
+    if c.len() <= 1 {
         return Ok(Vec::new());
     }
-    let lead = c[n];
-    if n == 1 {
-        return Ok(vec![C64::new(-c[0] / lead, 0.0)]);
+    let opts = RootOptions { method, cluster: Tol::exact(), ..RootOptions::default() };
+    let a: Vec<(C64, i64)> = c.iter().map(|&x| (C64::new(x, 0.0), 0)).collect();
+    let mut roots = Vec::with_capacity(c.len() - 1);
+    for r in solve_windows(&a, true, &opts)? {
+        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
     }
-    let sigma = (c[0] / lead).abs().powf(1.0 / n as f64);
-    let sigma = if sigma.is_finite() && sigma > 0.0 { sigma } else { 1.0 };
-    // Monic coefficients in u = x/σ: b_k = a_k σ^k / (a_n σ^n).
-    let mut b: Vec<C64> =
-        (0..n).map(|k| C64::new(c[k] / lead * sigma.powi(k as i32 - n as i32), 0.0)).collect();
-    b.push(C64::new(1.0, 0.0));
-    let mut roots = match quadratic_eigenvalues(&b) {
-        Some(r) => r.to_vec(),
-        None => companion_eigenvalues(&b, true)?,
-    };
-    let a: Vec<C64> = c.iter().map(|&x| C64::new(x, 0.0)).collect();
-    for r in &mut roots {
-        *r = polish(&a, *r * sigma);
-    }
-    pair_conjugates(&mut roots);
     Ok(roots)
 }
 
-/// The eigenvalues of the 2 × 2 companion matrix of the monic real
-/// `u^2 + b_1 u + b_0` (`b` ascending, length 3) in closed form, where the
-/// discriminant is finite; `None` otherwise (and for other degrees). Real
-/// roots as `q = -(b_1 + sign(b_1) √d)/2`, `q` and `b_0/q` (no cancellation
-/// between `b_1` and `√d`), complex ones as `-b_1/2 ± j √(-d)/2`, exact
-/// conjugates. These are the roots of the same polynomial as the dense
-/// eigenvalue solve, at a fraction of its cost, and the same Newton steps
-/// follow.
-fn quadratic_eigenvalues(b: &[C64]) -> Option<[C64; 2]> {
-    if b.len() != 3 {
+/// The roots of `Σ a_k u^k` (scaled as [`solve_unit`](super::solve_unit)
+/// takes them, degree at least 2) as the companion method computes them
+/// before polishing: for a real quadratic in closed form, otherwise the
+/// eigenvalues of the balanced companion matrix.
+pub(super) fn companion_start(a: &[C64], real: bool) -> Result<Vec<C64>, PolyError> {
+    match quadratic_eigenvalues(a, real) {
+        Some(r) => Ok(r.to_vec()),
+        None => companion_eigenvalues(a, real),
+    }
+}
+
+/// The eigenvalues of the 2 × 2 companion matrix of the real
+/// `b_2 u^2 + b_1 u + b_0` (`b` ascending, length 3, `real`) in closed
+/// form, where the discriminant is finite; `None` otherwise (and for other
+/// degrees). Real roots as `q = -(b_1 + sign(b_1) √d)/2`, `q / b_2` and
+/// `b_0/q` (no cancellation between `b_1` and `√d`), complex ones as
+/// `(-b_1 ± j √(-d))/(2 b_2)`, exact conjugates. These are the roots of the
+/// same polynomial as the dense eigenvalue solve, at a fraction of its
+/// cost, and the same Newton steps follow.
+fn quadratic_eigenvalues(b: &[C64], real: bool) -> Option<[C64; 2]> {
+    if b.len() != 3 || !real {
         return None;
     }
-    let (b0, b1) = (b[0].re, b[1].re);
-    let d = b1 * b1 - 4.0 * b0;
+    let (b0, b1, b2) = (b[0].re, b[1].re, b[2].re);
+    let d = b1 * b1 - 4.0 * b0 * b2;
     if !d.is_finite() {
         return None;
     }
@@ -231,9 +244,9 @@ fn quadratic_eigenvalues(b: &[C64]) -> Option<[C64; 2]> {
         if q == 0.0 {
             return None;
         }
-        Some([C64::new(q, 0.0), C64::new(b0 / q, 0.0)])
+        Some([C64::new(q / b2, 0.0), C64::new(b0 / q, 0.0)])
     } else {
-        let (re, im) = (-0.5 * b1, 0.5 * (-d).sqrt());
+        let (re, im) = (-0.5 * b1 / b2, 0.5 * (-d).sqrt() / b2.abs());
         Some([C64::new(re, im), C64::new(re, -im)])
     }
 }
@@ -241,8 +254,9 @@ fn quadratic_eigenvalues(b: &[C64]) -> Option<[C64; 2]> {
 /// Up to [`POLISH_STEPS`] Newton corrections of `z` as a root of `Σ a_k x^k`,
 /// each by [`newton_polish`] (compensated evaluation, so the residual
 /// decides below Horner's rounding level; a step is kept only where it
-/// lowers the residual), stopping when one changes nothing.
-fn polish(a: &[C64], mut z: C64) -> C64 {
+/// lowers the residual), stopping when one changes nothing: the polish of
+/// the companion method.
+pub(super) fn polish(a: &[C64], mut z: C64) -> C64 {
     for _ in 0..POLISH_STEPS {
         let z1 = newton_polish(a, z);
         if z1 == z {
@@ -253,7 +267,7 @@ fn polish(a: &[C64], mut z: C64) -> C64 {
     z
 }
 
-/// The most Newton corrections [`Poly::companion_roots`] takes per root. An
+/// The most Newton corrections [`polish`] takes per root. An
 /// eigenvalue of a well-separated root has a relative error of a small
 /// multiple of `ε`, which one or two steps remove (the next changes
 /// nothing and ends the loop); a root within `√ε` of another starts at an
@@ -261,39 +275,3 @@ fn polish(a: &[C64], mut z: C64) -> C64 {
 /// until Newton's quadratic phase, which `(s + 1)^2 - 2^-52` reached
 /// within eight steps.
 const POLISH_STEPS: usize = 8;
-
-/// Makes a real polynomial's roots exactly conjugate-symmetric: roots whose
-/// imaginary part is below `1e-13` of their modulus become real, and each
-/// complex root is paired with the conjugate of its nearest partner in the
-/// other half plane (both replaced by their average).
-pub(super) fn pair_conjugates(roots: &mut [C64]) {
-    let n = roots.len();
-    let mut used = vec![false; n];
-    for i in 0..n {
-        if used[i] {
-            continue;
-        }
-        let r = roots[i];
-        if r.im.abs() <= 1e-13 * r.norm() {
-            roots[i] = C64::new(r.re, 0.0);
-            used[i] = true;
-            continue;
-        }
-        let mut best: Option<(usize, f64)> = None;
-        for j in (i + 1)..n {
-            if !used[j] && roots[j].im * r.im < 0.0 {
-                let d = (roots[j] - r.conj()).norm_sqr();
-                if best.is_none_or(|(_, bd)| d < bd) {
-                    best = Some((j, d));
-                }
-            }
-        }
-        used[i] = true;
-        if let Some((j, _)) = best {
-            used[j] = true;
-            let avg = (r + roots[j].conj()) * 0.5;
-            roots[i] = avg;
-            roots[j] = avg.conj();
-        }
-    }
-}

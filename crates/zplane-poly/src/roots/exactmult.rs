@@ -3,10 +3,9 @@
 //! rational arithmetic), where the clustering rule flags candidates.
 
 use super::cluster::has_cluster_candidates;
-
-use super::companion::{checked_in_z, nonzero_companion_roots, pair_conjugates};
-use super::{C64, CLUSTER_TOL, Root, RootMethod, RootOptions};
-use crate::coeff::{Q, Tol, f64_to_q, q_to_f64};
+use super::companion::{checked_in_z, simple_roots};
+use super::{C64, CLUSTER_TOL, Root, RootMethod};
+use crate::coeff::{Q, f64_to_q, q_to_f64};
 use crate::error::PolyError;
 use crate::poly::Poly;
 
@@ -17,8 +16,9 @@ impl Poly<f64> {
     ///
     /// The roots are first computed as simple roots by `method`
     /// ([`RootMethod::Companion`]: [`Poly::companion_roots`]; otherwise the
-    /// Aberth iteration of [`Poly::roots_with`] with grouping off), then
-    /// made exactly conjugate-symmetric as `companion_roots` does. If no two
+    /// Aberth iteration of [`Poly::roots_with`] with grouping off; in both,
+    /// realness and conjugate pairs are decided by the crate's one
+    /// clustering rule and made exact). If no two
     /// of them are candidates for one multiple root under the crate's
     /// clustering distance ([`CLUSTER_TOL`], see
     /// [`has_cluster_candidates`]), they are all simple. Otherwise Yun's
@@ -93,24 +93,4 @@ impl Poly<f64> {
         }
         Ok(out)
     }
-}
-
-/// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) as
-/// simple roots by `method`, exactly conjugate-symmetric.
-fn simple_roots(c: &[f64], method: RootMethod) -> Result<Vec<C64>, PolyError> {
-    match c.len() {
-        0 | 1 => return Ok(Vec::new()),
-        2 => return Ok(vec![C64::new(-c[0] / c[1], 0.0)]),
-        _ => {}
-    }
-    if method == RootMethod::Companion {
-        return nonzero_companion_roots(c);
-    }
-    let opts = RootOptions { method, cluster: Tol::exact(), ..RootOptions::default() };
-    let mut roots: Vec<C64> = Vec::with_capacity(c.len() - 1);
-    for r in Poly::from_ascending(c.to_vec()).roots_with(&opts)? {
-        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
-    }
-    pair_conjugates(&mut roots);
-    Ok(roots)
 }

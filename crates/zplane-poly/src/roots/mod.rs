@@ -27,21 +27,29 @@
 //!   the fallback if this one does not converge in 60 sweeps or two
 //!   approximations meet; above degree 500 the general iteration runs
 //!   directly, the pair iteration having met that case at degree 1000). A
-//!   root next to the real axis is then polished in real arithmetic and kept
-//!   real when that is a root to rounding level, and a conjugate pair is
-//!   polished once. It costs `O(n²)` per sweep against `O(n³)` for a dense
+//!   root the clustering rule reads as real is then polished in real
+//!   arithmetic and kept real when that is a root to rounding level, and a
+//!   conjugate pair is polished once. It costs `O(n²)` per sweep against `O(n³)` for a dense
 //!   eigen solve and was faster and at
 //!   least as accurate at every degree measured (10 to 1000, see
 //!   `benches/poly.rs`). The balanced companion matrix
-//!   ([`RootMethod::Companion`]: Parlett–Reinsch balancing, then faer's dense
-//!   eigenvalues, then the same Newton correction) is the fallback when
-//!   Aberth does not converge, and can be asked for explicitly.
+//!   (Parlett–Reinsch balancing, then faer's dense eigenvalues) is the
+//!   fallback when Aberth does not converge, followed by the same Newton
+//!   correction; asked for explicitly ([`RootMethod::Companion`], the method
+//!   of [`Poly::companion_roots`]), its eigenvalues take up to eight
+//!   residual-checked compensated Newton steps each instead.
 //! * Roots of a float polynomial that agree within [`RootOptions::cluster`]
 //!   and whose centroid is a root to rounding level are grouped into one
 //!   [`Root`] with a multiplicity; this is a floating-point judgement and is
 //!   documented as such. Real coefficients give exactly real roots and exact
-//!   conjugate pairs. This is the crate's one clustering rule (the private
-//!   module `cluster`: multiplicity, conjugate pairing, counting); callers
+//!   conjugate pairs, which roots are which decided by the same rule: a
+//!   pair of roots whose conjugate-symmetric reading is nearer than the
+//!   real one are partners, and a root without a partner within its
+//!   rounding-level uncertainty of the axis (a radius from Horner's running
+//!   error bound) is real. This is the crate's one clustering rule (the private
+//!   module `cluster`: multiplicity, conjugate pairing and realness, counting); every
+//!   finder of the module (Aberth, companion, exact multiplicities) goes
+//!   through it, and callers
 //!   read it through [`has_cluster_candidates`], [`group_conjugates`] and
 //!   [`multiplicities`].
 //! * A polynomial in `z^-1` ([`Var::ZInv`](crate::Var::ZInv)) is solved for `z`: its roots are
@@ -55,8 +63,8 @@
 //! and `real_aberth` the general and the conjugate-pair iterations;
 //! `companion` the balanced companion matrix; `horner` Horner's rule with a
 //! running error bound; `compensated` the compensated evaluation and the
-//! backward error; `polish` the final Newton correction and conjugate
-//! symmetry; `cluster` the clustering rule; `display` the printing; `exact`
+//! backward error; `polish` the final Newton correction and the real-axis
+//! polish; `cluster` the clustering rule (with realness and pairing); `display` the printing; `exact`
 //! the roots of rational polynomials.
 
 use num_complex::Complex64;
@@ -83,17 +91,17 @@ use aberth::aberth;
 pub use closed::{
     FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_root_exprs, quadratic_roots,
 };
-use cluster::cluster;
 pub use cluster::{
     CLUSTER_TOL, RootGroup, group_conjugates, has_cluster_candidates, multiplicities,
 };
-use companion::companion_eigenvalues;
+use cluster::{cluster, symmetrize};
+use companion::{companion_eigenvalues, companion_start, polish as companion_polish};
 pub use compensated::{backward_error, eval_compensated};
 pub(crate) use display::fmt_num;
 pub use display::{RootsDisplay, display_roots};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
-use polish::{newton_polish, polish_real, symmetrize};
+use polish::{newton_polish, polish_real};
 use scale::solve_scaled;
 
 type C64 = Complex64;
@@ -349,12 +357,17 @@ fn solve_unit(a: &[C64], real: bool, opts: &RootOptions) -> Result<Vec<Root>, Po
                 (None, RootMethod::Aberth) => {
                     return Err(PolyError::NoConvergence { what: "aberth iteration" });
                 }
+                (None, RootMethod::Companion) => companion_start(a, real)?,
                 (None, _) => companion_eigenvalues(a, real)?,
             }
         }
     };
     if opts.polish && n > 1 {
-        if real {
+        if opts.method == RootMethod::Companion {
+            for zi in &mut z {
+                *zi = companion_polish(a, *zi);
+            }
+        } else if real {
             polish_real(a, &mut z);
         } else {
             for zi in &mut z {

@@ -69,6 +69,18 @@ pub(crate) fn solve_scaled(
     real: bool,
     opts: &RootOptions,
 ) -> Result<Vec<Root>, PolyError> {
+    let mut out = solve_windows(a, real, opts)?;
+    sort_roots(&mut out);
+    Ok(out)
+}
+
+/// [`solve_scaled`] before its sort: the roots at zero first, then each
+/// window's roots in the order its solver gives them.
+pub(crate) fn solve_windows(
+    a: &[(C64, i64)],
+    real: bool,
+    opts: &RootOptions,
+) -> Result<Vec<Root>, PolyError> {
     if a.iter().any(|(c, _)| !c.re.is_finite() || !c.im.is_finite()) {
         return Err(PolyError::NotFinite);
     }
@@ -116,7 +128,6 @@ pub(crate) fn solve_scaled(
             out.push(Root { value: v, multiplicity: r.multiplicity });
         }
     }
-    sort_roots(&mut out);
     Ok(out)
 }
 
