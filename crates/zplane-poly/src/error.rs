@@ -35,7 +35,8 @@ pub enum PolyError {
     NotFinite,
     /// An input could not be parsed.
     Parse(ParseError),
-    /// A root's modulus is beyond the range of `f64` (above `1.8e308`).
+    /// A root's modulus is beyond the range of `f64`: above `1.8e308`, or a
+    /// non-zero root below `4.9e-324` (which would round to zero).
     RootOutOfRange,
     /// [`Poly::mobius_deg`](crate::Poly::mobius_deg): the power `n` of
     /// `(c x + d)` is below the polynomial's degree, so the result would not
@@ -64,7 +65,7 @@ impl fmt::Display for PolyError {
             PolyError::NotFinite => f.write_str("a coefficient is not finite"),
             PolyError::Parse(e) => e.fmt(f),
             PolyError::RootOutOfRange => {
-                f.write_str("a root's modulus is beyond the floating-point range (1.8e308)")
+                f.write_str("a root's modulus is beyond the floating-point range (above 1.8e308, or non-zero below 4.9e-324)")
             }
             PolyError::PowerBelowDegree { n, degree } => write!(
                 f,

@@ -12,4 +12,5 @@ mod product;
 mod realroots;
 mod roots;
 mod roots_clusters;
+mod roots_hostile;
 mod roots_scale;

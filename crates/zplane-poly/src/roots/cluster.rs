@@ -21,7 +21,7 @@
 
 use num_complex::Complex64;
 
-use super::compensated::backward_error;
+use super::compensated::{backward_error, eval_compensated_real};
 use super::horner::{abs_fast, horner_d};
 use super::polish::newton_polish;
 use super::{C64, Root};
@@ -275,10 +275,38 @@ fn near_real_axis(a: &[C64], z: C64) -> bool {
     z.im.abs() <= radius.max(4.0 * f64::EPSILON * abs_fast(z))
 }
 
+/// Whether the real polynomial `ar` (ascending) has a real root at the
+/// point `x` as far as compensated evaluation tells: `p(x) = 0`, or `p`
+/// changes sign between `x - h` and `x + h`, `h` twice the Newton step
+/// `|p(x)/p'(x)|` and at least four units in the last place of `x`. A
+/// simple real root passes (the sign change of the intermediate value
+/// theorem, resolved by an evaluation as accurate as twice the working
+/// precision); a complex pair next to the axis, whose modulus of `p` has
+/// a positive minimum there, does not, however small its backward error.
+pub(super) fn real_root_at(ar: &[f64], x: f64) -> bool {
+    let p0 = eval_compensated_real(ar, x);
+    if p0 == 0.0 {
+        return true;
+    }
+    let n = ar.len() - 1;
+    let mut d = ar[n] * n as f64;
+    for k in (1..n).rev() {
+        d = d * x + ar[k] * k as f64;
+    }
+    let h = (2.0 * (p0 / d).abs()).max(4.0 * f64::EPSILON * x.abs()).max(f64::MIN_POSITIVE);
+    if !h.is_finite() {
+        return false;
+    }
+    let (lo, hi) = (eval_compensated_real(ar, x - h), eval_compensated_real(ar, x + h));
+    lo == 0.0 || hi == 0.0 || (lo < 0.0) != (hi < 0.0)
+}
+
 /// For the roots `r` of a real polynomial `a` (as [`symmetry`]): makes each
 /// [`Symmetry::NearReal`] root real where its real part is still a root
 /// (componentwise backward error at most [`REAL_LEVEL`] or four times the
-/// root's own; for a multiple root, at most the clustering level `64 n ε`),
+/// root's own, and for a simple root a sign change of `p` there, see
+/// [`real_root_at`]; for a multiple root, backward error at most the
+/// clustering level `64 n ε`),
 /// and each pair of partners exact conjugates (both replaced by the mean of
 /// one and the other's conjugate).
 pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
@@ -291,7 +319,12 @@ pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
                 let x = C64::new(z.re, 0.0);
                 let be = backward_error(a, x);
                 let cheap = be <= (backward_error(a, z) * 4.0).max(REAL_LEVEL);
-                if cheap || (r[i].multiplicity > 1 && be <= floor) {
+                let real = if r[i].multiplicity == 1 {
+                    cheap && real_root_at(&a.iter().map(|c| c.re).collect::<Vec<_>>(), z.re)
+                } else {
+                    cheap || be <= floor
+                };
+                if real {
                     r[i].value = x;
                 }
             }

@@ -23,9 +23,13 @@ impl Poly<f64> {
     /// clustering distance ([`CLUSTER_TOL`], see
     /// [`has_cluster_candidates`]), they are all simple. Otherwise Yun's
     /// square-free decomposition runs in exact rational arithmetic on the
-    /// exact values of the coefficients; if it finds a repeated factor, each
-    /// square-free factor (rounded to `f64`) is solved on its own and its
-    /// roots carry the factor's multiplicity. Roots that are merely close
+    /// exact values of the coefficients; if it finds no repeated factor, the
+    /// roots are all simple and close, and are solved again by the companion
+    /// method (its residual-checked Newton steps separate close roots that
+    /// one Aberth correction leaves at the edge of its bound); if it finds a
+    /// repeated factor, each square-free factor (rounded to `f64`) is solved
+    /// on its own by the companion method and its roots carry the factor's
+    /// multiplicity. Roots that are merely close
     /// stay simple roots.
     ///
     /// This differs from the default grouping of [`Poly::roots`], which
@@ -82,12 +86,21 @@ impl Poly<f64> {
             .map(|&a| f64_to_q(a).ok_or(PolyError::NotFinite))
             .collect::<Result<_, _>>()?;
         let sf = Poly::from_ascending(exact).square_free();
+        // Close simple roots are where the one Newton correction of the
+        // Aberth path leaves errors near the stated 8 ε κ, enough to read a
+        // pair next to the axis as two real roots or to miss its partner;
+        // the companion method's residual-checked steps resolve them.
         if sf.len() == 1 && sf[0].1 == 1 {
+            let simple = if method == RootMethod::Companion {
+                simple
+            } else {
+                simple_roots(rest, RootMethod::Companion)?
+            };
             all_simple(&mut out, simple);
             return Ok(out);
         }
         for (f, m) in sf {
-            for value in simple_roots(f.map(q_to_f64).coeffs(), method)? {
+            for value in simple_roots(f.map(q_to_f64).coeffs(), RootMethod::Companion)? {
                 out.push(Root { value, multiplicity: m });
             }
         }

@@ -202,6 +202,8 @@ impl<C: ToComplex + FieldCoeff> Poly<C> {
     /// # Errors
     /// [`PolyError::ConstantPolynomial`] for the zero polynomial (every point
     /// is a root), [`PolyError::NotFinite`] for a NaN or infinite coefficient,
+    /// [`PolyError::RootOutOfRange`] for a root beyond the range of `f64`
+    /// (above the largest double, or non-zero below the smallest),
     /// [`PolyError::NoConvergence`] if neither numeric method converges.
     ///
     /// # Examples

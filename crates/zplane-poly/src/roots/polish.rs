@@ -3,7 +3,7 @@
 //! are real or conjugate partners is the clustering rule's decision, see
 //! the private `cluster::symmetry`).
 
-use super::cluster::{REAL_LEVEL, Symmetry, symmetry};
+use super::cluster::{REAL_LEVEL, Symmetry, real_root_at, symmetry};
 use super::compensated::{eval_compensated, eval_compensated_real};
 use super::horner::derivative_at;
 use super::{C64, Root};
@@ -14,8 +14,9 @@ use super::{C64, Root};
 /// [`symmetry`] (the one place that decides realness and pairing):
 /// * a [`Symmetry::NearReal`] root is polished as a real number, in real
 ///   compensated arithmetic, and kept real if it is then a root to
-///   [`REAL_LEVEL`] componentwise backward error; otherwise it is polished
-///   as a complex root;
+///   [`REAL_LEVEL`] componentwise backward error (and, unless it was
+///   exactly real already, `p` changes sign there: [`real_root_at`]);
+///   otherwise it is polished as a complex root;
 /// * of a pair of [`Symmetry::Partner`]s, the member in the upper half
 ///   plane is polished once and the other set to its exact conjugate.
 pub(super) fn polish_real(a: &[C64], z: &mut [C64]) {
@@ -25,10 +26,12 @@ pub(super) fn polish_real(a: &[C64], z: &mut [C64]) {
         let zi = roots[i].value;
         match s {
             Symmetry::NearReal => {
-                if let Some(x) = real_polish(&ar, zi.re) {
-                    z[i] = C64::new(x, 0.0);
-                } else {
-                    z[i] = newton_polish(a, zi);
+                // A point already on the axis stays there (a real Newton
+                // step cannot leave it); one next to it moves there only
+                // where `p` changes sign.
+                match real_polish(&ar, zi.re) {
+                    Some(x) if zi.im == 0.0 || real_root_at(&ar, x) => z[i] = C64::new(x, 0.0),
+                    _ => z[i] = newton_polish(a, zi),
                 }
             }
             Symmetry::Partner(j) if zi.im > 0.0 => {

@@ -62,8 +62,9 @@ pub(super) const RANGE_BITS: f64 = 400.0;
 /// consecutive coefficients) is solved on its own scale.
 ///
 /// # Errors
-/// [`PolyError::RootOutOfRange`] if a root's modulus is beyond `f64`;
-/// those of the iteration.
+/// [`PolyError::RootOutOfRange`] if a root's modulus is beyond `f64`
+/// (above the largest double, or a non-zero root below the smallest
+/// subnormal); those of the iteration.
 pub(crate) fn solve_scaled(
     a: &[(C64, i64)],
     real: bool,
@@ -122,7 +123,10 @@ pub(crate) fn solve_windows(
         let b: Vec<C64> = (k0..=k1).map(|k| ldexp(a[k].0, a[k].1 + s * k as i64 - c)).collect();
         for r in solve_unit(&b, real, opts)? {
             let v = ldexp(r.value, s);
-            if !v.re.is_finite() || !v.im.is_finite() {
+            // Beyond the largest double, or a non-zero root (a_0 ≠ 0 here)
+            // below the smallest: an error, not an infinite or zero root.
+            let underflow = v.re == 0.0 && v.im == 0.0;
+            if !v.re.is_finite() || !v.im.is_finite() || underflow {
                 return Err(PolyError::RootOutOfRange);
             }
             out.push(Root { value: v, multiplicity: r.multiplicity });
