@@ -50,6 +50,34 @@ fn a_nested_sum_that_starts_negative_is_subtracted_whole() {
 }
 
 #[test]
+fn a_free_sum_leads_with_a_positive_term() {
+    // Example 4.5.4 (seed 002, lines 913-921): the w^2 coefficient is printed
+    // `2.736 - 6.32K`, first in the polynomial and alone in the table.
+    let k = || Expr::symbol("K");
+    let c = Expr::free_sum(vec![Expr::product(vec![q("-6.32"), k()]), q("2.736")]);
+    let w2 = Expr::pow(Expr::symbol("w"), 2);
+    let p = Expr::sum(vec![Expr::product(vec![c.clone(), w2.clone()]), q("1.264")]);
+    assert_eq!(p.text(&d()), "(2.736 - 6.32K)w^2 + 1.264");
+    assert_eq!(c.latex(&d()), "2.736 - 6.32 K");
+    assert_eq!(
+        c.mathml(&d()),
+        "<mrow><mn>2.736</mn><mo>\u{2212}</mo><mrow><mn>6.32</mn><mo>\u{2062}</mo><mi>K</mi></mrow></mrow>"
+    );
+    // Subtracted whole it is negated in its canonical order: -(6.32K - 2.736)w^2.
+    let p = Expr::sum(vec![q("1"), Expr::product(vec![c.clone(), w2])]);
+    assert_eq!(p.text(&d()), "1 - (6.32K - 2.736)w^2");
+    // In parentheses after a minus, and as a numerator, it leads positive too.
+    assert_eq!(c.clone().negate().text(&d()), "-(2.736 - 6.32K)");
+    assert_eq!(Expr::frac(c, Expr::sum(vec![k(), q("1")])).text(&d()), "(2.736 - 6.32K)/(K + 1)");
+    // Without a positive term nothing moves; a polynomial in z (a plain sum)
+    // never reorders.
+    let neg = Expr::free_sum(vec![Expr::product(vec![q("-1"), k()]), q("-1")]);
+    assert_eq!(neg.text(&d()), "-K - 1");
+    let p = Expr::sum(vec![Expr::product(vec![q("-1"), z()]), q("2")]);
+    assert_eq!(p.text(&d()), "-z + 2");
+}
+
+#[test]
 fn implicit_products() {
     let t = Expr::symbol("T");
     // A number glues to a one-letter name, not to a longer one or a group.
@@ -368,6 +396,58 @@ fn complex_roots_print_compactly() {
 }
 
 #[test]
+fn one_complex_node_spells_all_three_forms() {
+    // The roots 0.2 ± 0.4j of z^2 - 0.4z + 0.2 (Example 4.3.11; by hand,
+    // (0.4 ± sqrt(0.16 - 0.8))/2), in the three spellings of one node.
+    let f = NumFormat::significant(6);
+    let c = |re, im, st| Expr::complex_with(re, im, st);
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Compact).text(&f), "0.2+0.4i");
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Spaced).text(&f), "0.2 + 0.4j");
+    assert_eq!(c(0.2, -0.4, ComplexStyle::Spaced).text(&f), "0.2 - 0.4j");
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+    assert_eq!(c(0.2, -0.4, ComplexStyle::Conjugates).text(&f), "0.2 ± 0.4j");
+    assert_eq!(c(0.0, 0.5, ComplexStyle::Conjugates).text(&f), "±0.5j");
+    assert_eq!(c(0.0, -0.5, ComplexStyle::Spaced).text(&f), "-0.5j");
+    assert_eq!(c(0.2, 0.4, ComplexStyle::Conjugates).latex(&f), "0.2 \\pm 0.4j");
+    assert_eq!(
+        c(0.2, -0.4, ComplexStyle::Spaced).mathml(&f),
+        "<mrow><mn>0.2</mn><mo>\u{2212}</mo><mn>0.4</mn><mo>\u{2062}</mo><mi>j</mi></mrow>"
+    );
+    assert_eq!(
+        c(0.2, 0.4, ComplexStyle::Conjugates).mathml(&f),
+        "<mrow><mn>0.2</mn><mo>\u{b1}</mo><mn>0.4</mn><mo>\u{2062}</mo><mi>j</mi></mrow>"
+    );
+    // A scientific imaginary part keeps its unit against it, as roots print.
+    let g = NumFormat { sci: SciStyle::Short, ..NumFormat::significant(6) };
+    assert_eq!(c(-1.0, 1e-30, ComplexStyle::Spaced).text(&g), "-1 + 1e-30j");
+}
+
+#[test]
+fn a_spaced_complex_number_is_the_sum_it_stands_for() {
+    // As a term of a sum it signs like re + im j: z - (0.2 + 0.4j) for the
+    // constant -0.2 - 0.4j, z - 0.5j for -0.5j, z + (0.2 - 0.4j) unchanged.
+    let f = NumFormat::default();
+    let c = |re, im| Expr::complex_with(re, im, ComplexStyle::Spaced);
+    assert_eq!(Expr::sum(vec![z(), c(-0.2, -0.4)]).text(&f), "z - (0.2 + 0.4j)");
+    assert_eq!(Expr::sum(vec![z(), c(0.0, -0.5)]).text(&f), "z - 0.5j");
+    assert_eq!(Expr::sum(vec![z(), c(0.2, -0.4)]).text(&f), "z + (0.2 - 0.4j)");
+    // As a factor: parenthesised with both parts, a product otherwise.
+    assert_eq!(Expr::product(vec![c(-0.2, 0.4), z()]).text(&f), "(-0.2 + 0.4j)z");
+    assert_eq!(Expr::product(vec![c(0.0, -0.5), z()]).text(&f), "-0.5j z");
+    assert_eq!(c(0.0, 0.5).negate(), c(0.0, -0.5));
+    // A polynomial with complex coefficients: (z - 0.2 - 0.4j)(z + 0.5j)
+    // = z^2 + (-0.2 + 0.1j)z + (0.2 - 0.1j), expanded by hand.
+    let w = |re, im| num_complex::Complex64::new(re, im);
+    let p = crate::Poly::from_descending([w(1.0, 0.0), w(-0.2, 0.1), w(0.2, -0.1)]);
+    assert_eq!(p.to_string(), "z^2 + (-0.2 + 0.1j)z + (0.2 - 0.1j)");
+    let p = crate::Poly::from_descending([w(1.0, 0.0), w(0.0, -0.5), w(-0.2, -0.4)]);
+    assert_eq!(p.to_string(), "z^2 - 0.5j z - (0.2 + 0.4j)");
+    // The compact style is a literal: the exam writes s - (-1-2i), s - (-2i).
+    let k = Expr::complex(0.0, -2.0);
+    assert_eq!(Expr::sum(vec![s("s"), k.negate()]).text(&f), "s - (-2i)");
+}
+
+#[test]
 fn a_fraction_is_grouped_as_a_power_base() {
     // (w/2)^2 in every notation: a bare \frac{w}{2}^{2} would read as w/2^2.
     let e = Expr::pow(Expr::frac(s("w"), Expr::int(2)), 2);
@@ -390,4 +470,37 @@ fn applied_functions_in_a_row_are_juxtaposed() {
     // A power of z or a name between them keeps its space.
     let e = Expr::product(vec![Expr::pow(z(), -1), of("D"), s("K"), of("G")]);
     assert_eq!(e.text(&d()), "z^-1 D(z) K G(z)");
+}
+
+#[test]
+fn the_imaginary_unit_after_a_compound_factor_groups_it() {
+    // The roots of z^2 - z + 1, 0.5 ± (sqrt(3)/2)j, of z^2 + 3, ±(sqrt(3))j,
+    // and of z^2 + 8, ±(2 sqrt(2))j (the quadratic formula); the unit j
+    // multiplies the whole magnitude, which `sqrt(3)/2 j` would not say.
+    let j = || s("j");
+    let sqrt = |n: i64| Expr::call("sqrt", Expr::int(n));
+    let half_sqrt3 = Expr::product(vec![Expr::frac(sqrt(3), Expr::int(2)), j()]);
+    let e = Expr::sum(vec![q("0.5"), half_sqrt3.clone()]);
+    assert_eq!(e.text(&d()), "0.5 + (sqrt(3)/2)j");
+    let e = Expr::sum(vec![q("0.5"), half_sqrt3.negate()]);
+    assert_eq!(e.text(&d()), "0.5 - (sqrt(3)/2)j");
+    let root3 = Expr::product(vec![sqrt(3), j()]);
+    assert_eq!(root3.text(&d()), "(sqrt(3))j");
+    assert_eq!(root3.negate().text(&d()), "-(sqrt(3))j");
+    let two_sqrt2 = Expr::product(vec![Expr::int(2), sqrt(2), j()]);
+    assert_eq!(two_sqrt2.text(&d()), "(2 sqrt(2))j");
+    assert_eq!(two_sqrt2.negate().text(&d()), "-(2 sqrt(2))j");
+    // A fraction number is grouped too (in `1/3 j` the reader must guess
+    // whether j is under the bar), a decimal or a name is not.
+    assert_eq!(Expr::product(vec![q("1/3"), j()]).text(&d()), "(1/3)j");
+    assert_eq!(Expr::product(vec![q("0.4"), j()]).text(&d()), "0.4j");
+    assert_eq!(Expr::product(vec![q("-0.4"), j()]).text(&d()), "-0.4j");
+    assert_eq!(Expr::product(vec![s("K"), j()]).text(&d()), "K j");
+    // The rule is the text's: LaTeX writes the product as any other, and
+    // j first (j omega T) or another last name is untouched.
+    let e = Expr::product(vec![Expr::frac(sqrt(3), Expr::int(2)), j()]);
+    assert_eq!(e.latex(&d()), "\\frac{\\sqrt{3}}{2} j");
+    let jwt = Expr::product(vec![j(), s("omega"), s("T")]);
+    assert_eq!(jwt.text(&d()), "j omega T");
+    assert_eq!(Expr::product(vec![sqrt(3), s("k")]).text(&d()), "sqrt(3) k");
 }

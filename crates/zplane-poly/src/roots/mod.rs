@@ -90,6 +90,7 @@ mod start;
 use aberth::aberth;
 pub use closed::{
     FACTOR_ROOTS_DEGREE, RootForm, factorization_text, quadratic_root_exprs, quadratic_roots,
+    quadratic_surd_expr,
 };
 pub use cluster::{
     CLUSTER_TOL, RootGroup, group_conjugates, has_cluster_candidates, multiplicities,
@@ -97,8 +98,8 @@ pub use cluster::{
 use cluster::{cluster, symmetrize};
 use companion::{companion_eigenvalues, companion_start, polish as companion_polish};
 pub use compensated::{backward_error, eval_compensated};
-pub(crate) use display::fmt_num;
 pub use display::{RootsDisplay, display_roots};
+pub(crate) use display::{fmt_complex, fmt_num};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real};
