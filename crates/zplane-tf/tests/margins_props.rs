@@ -69,7 +69,11 @@ fn check<D: Domain, C: zplane_poly::FieldCoeff + ToComplex>(
         if !finite(&a) || !finite(&b) {
             continue;
         }
-        if a.re < 0.0 && b.re < 0.0 && (a.im > 0.0) != (b.im > 0.0) {
+        if m.real_on_axis {
+            // Documented: G real at every frequency reports no phase
+            // crossover. The scan checks that claim instead.
+            prop_assert!(a.im.abs() <= 1e-9 * a.norm(), "{g:?}: real_on_axis, G({}) = {a}", grid[i]);
+        } else if a.re < 0.0 && b.re < 0.0 && (a.im > 0.0) != (b.im > 0.0) {
             let Some(gm) = m.gain_margin_db else {
                 return Err(TestCaseError::fail(format!(
                     "{g:?}: scan crossing near {} missed",
@@ -110,6 +114,10 @@ fn check<D: Domain, C: zplane_poly::FieldCoeff + ToComplex>(
         }
     }
     // The ends of the axis: a finite negative value is a phase crossover.
+    if m.real_on_axis {
+        prop_assert!(m.gain_margin_db.is_none() && m.phase_crossover.is_none());
+        return Ok(());
+    }
     for v in ends.iter().flatten() {
         if *v < 0.0 {
             let gm = m.gain_margin_db.unwrap_or(f64::NAN);
@@ -236,4 +244,19 @@ fn s_margins_at_a_stationary_phase_crossover() {
     let ends = [value_at(&num, &den, &q(0, 1))];
     check(&g, &grid, &ends).expect("the exact route");
     check(&g.to_f64(), &grid, &ends).expect("the f64 route");
+}
+
+/// Found by the property test above: `0.25/(s^2 - 1.96)` is real (and
+/// negative) at every frequency, `G(jω) = -0.25/(ω^2 + 1.96)`; by the
+/// documented rule of `Margins::real_on_axis` no phase crossover is
+/// reported, where the scan's end check expected the margin at `ω = 0`.
+#[test]
+fn a_transfer_function_real_on_the_whole_axis_reports_no_phase_crossover() {
+    let den = product(&[(14, 0), (-14, 0)], 10);
+    let g = Tf::new(Poly::constant(q(1, 4)), den.clone(), S);
+    let m = margins(&g, MarginOptions::default()).unwrap();
+    assert!(m.real_on_axis);
+    assert_eq!((m.gain_margin_db, m.phase_crossover), (None, None));
+    let grid = log_grid(1e-4, 1e4, 2000);
+    check(&g, &grid, &[value_at(&Poly::constant(q(1, 4)), &den, &q(0, 1))]).unwrap();
 }
