@@ -57,7 +57,16 @@ proptest! {
     fn div_rem_f64(a in arb_poly_f64(9), b in arb_poly_f64(5)) {
         // Floats: only well-scaled divisors (leading coefficient not tiny).
         prop_assume!(b.is_zero() || b.leading_coeff().abs() > 0.5);
-        prop_assert_eq!(check_div_rem(&a, &b, &close_poly_f64(1e-9)), Ok(()));
+        // q b + r rounds each product: the error of a coefficient is a few
+        // units of rounding of |q|·|b| (the quotient grows like
+        // (|b_i|/|b_n|)^deg q, up to 20^8 here), not of |a|.
+        let qb = a.div_rem(&b).map_or(0.0, |(q, _)| q.max_magnitude() * b.max_magnitude());
+        let scale = (qb * b.coeffs().len() as f64).max(1.0) + a.max_magnitude();
+        let close = move |x: &Poly<f64>, y: &Poly<f64>| {
+            let n = x.coeffs().len().max(y.coeffs().len());
+            (0..n).all(|k| (x.coeff(k) - y.coeff(k)).abs() <= 1e-13 * scale)
+        };
+        prop_assert_eq!(check_div_rem(&a, &b, &close), Ok(()));
     }
 
     #[test]
