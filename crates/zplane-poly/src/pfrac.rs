@@ -22,11 +22,11 @@ use std::fmt;
 
 use num_complex::Complex64;
 
-use crate::coeff::{Coeff, FieldCoeff, Q, ToComplex, q_to_f64, q_to_string};
+use crate::coeff::{Coeff, FieldCoeff, Q, ToComplex, q_to_f64};
 use crate::error::PolyError;
-use crate::expr::ComplexStyle;
+use crate::expr::{ComplexStyle, Expr, NumFormat};
 use crate::poly::Poly;
-use crate::roots::{fmt_complex, fmt_num};
+use crate::roots::root_format;
 
 type C64 = Complex64;
 
@@ -394,88 +394,92 @@ impl PartialFractionsExact {
     }
 }
 
-impl fmt::Display for PartialFractionsExact {
-    /// `P + A/(z - p) + B/(z - p)^2 + … + S/R`, exact coefficients.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let v = self.polynomial.var().name();
-        let mut parts: Vec<(bool, String)> = Vec::new();
-        if !self.polynomial.is_zero() {
-            parts.push((false, self.polynomial.to_string()));
-        }
+impl PartialFractionsExact {
+    /// The expansion as a presentation tree: `P + A/(z - p) + B/(z - p)^2 +
+    /// … + S/R`, exact coefficients, a negative term subtracted (`a - b`,
+    /// never `+ -b`), zero coefficients left out. [`Display`](fmt::Display)
+    /// prints its text; its LaTeX and MathML come from the same tree.
+    ///
+    /// ```
+    /// use zplane_poly::{pfrac::partial_fractions_exact, Poly, Q};
+    /// use zplane_poly::expr::NumFormat;
+    /// // 1/((z - 1)(z - 2)) = 1/(z - 2) - 1/(z - 1) (by hand: the residues
+    /// // at 1 and 2 are 1/(1 - 2) = -1 and 1/(2 - 1) = 1).
+    /// let n: Poly<Q> = "1".parse().unwrap();
+    /// let d: Poly<Q> = "(z - 1)(z - 2)".parse().unwrap();
+    /// let pf = partial_fractions_exact(&n, &d).unwrap();
+    /// let e = pf.to_expr();
+    /// let f = NumFormat::default();
+    /// assert_eq!(e.text(&f), pf.to_string());
+    /// assert!(e.latex(&f).contains("- \\frac{1}{z - "));
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        let x = self.polynomial.var().power_expr(1);
+        let mut terms = vec![self.polynomial.to_expr()];
         for t in &self.terms {
-            let base = if num_traits::Zero::is_zero(&t.pole) {
-                v.to_string()
-            } else if num_traits::Signed::is_negative(&t.pole) {
-                format!("({v} + {})", q_to_string(&-t.pole.clone()))
-            } else {
-                format!("({v} - {})", q_to_string(&t.pole))
-            };
+            let base = Expr::sum(vec![x.clone(), Expr::exact(-t.pole.clone())]);
             for (j, a) in t.coeffs.iter().enumerate() {
                 if num_traits::Zero::is_zero(a) {
                     continue;
                 }
-                let neg = num_traits::Signed::is_negative(a);
-                let mag = q_to_string(&num_traits::Signed::abs(a));
-                let pw = if j == 0 { base.clone() } else { format!("{base}^{}", j + 1) };
-                parts.push((neg, format!("{mag}/{pw}")));
+                let k = i64::try_from(j + 1).unwrap_or(i64::MAX);
+                terms.push(Expr::frac(Expr::exact(a.clone()), Expr::pow(base.clone(), k)));
             }
         }
         if let Some((n, r)) = &self.rest {
-            parts.push((false, format!("({n})/({r})")));
+            terms.push(Expr::frac(n.to_expr(), r.to_expr()));
         }
-        if parts.is_empty() {
-            return f.write_str("0");
-        }
-        for (i, (neg, s)) in parts.iter().enumerate() {
-            match (i, neg) {
-                (0, true) => write!(f, "-{s}")?,
-                (0, false) => f.write_str(s)?,
-                (_, true) => write!(f, " - {s}")?,
-                (_, false) => write!(f, " + {s}")?,
+        Expr::sum(terms)
+    }
+}
+
+impl fmt::Display for PartialFractionsExact {
+    /// The text of [`PartialFractionsExact::to_expr`].
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.to_expr().text(&NumFormat::default()))
+    }
+}
+
+impl PartialFractions {
+    /// The expansion as a presentation tree: `P + A/(z - p) + B/(z - p)^2 +
+    /// …`, complex values through the complex node (`(0.2 - 0.4j)`), a
+    /// negative real term subtracted (`a - b`, never `+ -b`), zero
+    /// coefficients left out. [`Display`](fmt::Display) prints its text in
+    /// six significant digits (or the formatter's precision as decimals).
+    ///
+    /// ```
+    /// use zplane_poly::{pfrac::partial_fractions, Poly};
+    /// use zplane_poly::expr::NumFormat;
+    /// // 1/((z - 1)(z - 2)) = -1/(z - 1) + 1/(z - 2), residues by hand.
+    /// let pf = partial_fractions(&Poly::constant(1.0), &Poly::from_roots(&[1.0, 2.0])).unwrap();
+    /// // The pole at 2 comes first.
+    /// assert_eq!(pf.to_expr().text(&NumFormat::significant(6)), "1/(z - 2) - 1/(z - 1)");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        let x = self.polynomial.var().power_expr(1);
+        let cx = |z: C64| Expr::complex_with(z.re, z.im, ComplexStyle::Spaced);
+        let mut terms = vec![self.polynomial.to_expr()];
+        for t in &self.terms {
+            let base = Expr::sum(vec![x.clone(), cx(-t.pole)]);
+            for (j, a) in t.coeffs.iter().enumerate() {
+                if *a == C64::new(0.0, 0.0) {
+                    continue;
+                }
+                let k = i64::try_from(j + 1).unwrap_or(i64::MAX);
+                terms.push(Expr::frac(cx(*a), Expr::pow(base.clone(), k)));
             }
         }
-        Ok(())
+        Expr::sum(terms)
     }
 }
 
 impl fmt::Display for PartialFractions {
-    /// `A/(z - p) + B/(z - p)^2 + …` with complex coefficients in six
-    /// significant digits (or the formatter's precision), polynomial part first.
+    /// The text of [`PartialFractions::to_expr`] in six significant digits
+    /// (or the formatter's precision as decimals).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let mut first = true;
-        if !self.polynomial.is_zero() {
-            fmt::Display::fmt(&self.polynomial, f)?;
-            first = false;
-        }
-        let v = self.polynomial.var().name();
-        // A complex value through the one complex node, grouped: `(0.2 - 0.4j)`.
-        let cx = |z: C64, f: &mut fmt::Formatter<'_>| -> fmt::Result {
-            if z.im == 0.0 {
-                return fmt_num(z.re, f);
-            }
-            f.write_str("(")?;
-            fmt_complex(z, ComplexStyle::Spaced, f)?;
-            f.write_str(")")
-        };
-        for t in &self.terms {
-            for (j, a) in t.coeffs.iter().enumerate() {
-                if !first {
-                    f.write_str(" + ")?;
-                }
-                first = false;
-                cx(*a, f)?;
-                write!(f, "/({v} - ")?;
-                cx(t.pole, f)?;
-                f.write_str(")")?;
-                if j > 0 {
-                    write!(f, "^{}", j + 1)?;
-                }
-            }
-        }
-        if first {
-            f.write_str("0")?;
-        }
-        Ok(())
+        f.write_str(&self.to_expr().text(&root_format(f)))
     }
 }
 
@@ -499,7 +503,31 @@ mod tests {
             ],
             exact: None,
         };
-        assert_eq!(pf.to_string(), "(-0.5j)/(z - (0.2 + 0.4j)) + 0/(z - 3) + (1 - 2j)/(z - 3)^2");
+        // The zero coefficient at (z - 3) is left out.
+        // A lone imaginary numerator needs no group: -0.5j/(z - (0.2 + 0.4j)).
+        assert_eq!(pf.to_string(), "-0.5j/(z - (0.2 + 0.4j)) + (1 - 2j)/(z - 3)^2");
+    }
+
+    #[test]
+    fn negative_terms_are_subtracted_not_added() {
+        // 1/((z - 1)(z - 2)) = 1/(z - 2) - 1/(z - 1), by hand: the residue
+        // at 2 is 1/(2 - 1) = 1, at 1 it is 1/(1 - 2) = -1; the pole at 2
+        // comes first. The printer before the tree wrote `+ -1/(z - 1)`.
+        let pf = partial_fractions(&Poly::constant(1.0), &Poly::from_roots(&[1.0, 2.0])).unwrap();
+        let text = pf.to_string();
+        assert!(!text.contains("+ -"), "{text}");
+        assert_eq!(text, "1/(z - 2) - 1/(z - 1)");
+        // Exact: 1/3/(z + 1/2) form with a later negative term; by hand
+        // (z + 3)/((z - 1)(z + 1/2)) = (8/3)/(z - 1) - (5/3)/(z + 1/2)
+        // (residue at 1: 4/(3/2) = 8/3; at -1/2: (5/2)/(-3/2) = -5/3).
+        let n: Poly<Q> = "z + 3".parse().unwrap();
+        let d: Poly<Q> = "(z - 1)(z + 0.5)".parse().unwrap();
+        let pe = partial_fractions_exact(&n, &d).unwrap();
+        let text = pe.to_string();
+        assert!(!text.contains("+ -"), "{text}");
+        assert!(text.contains(" - "), "{text}");
+        let latex = pe.to_expr().latex(&NumFormat::default());
+        assert!(latex.contains("\\frac{8}{3}") && latex.contains("\\frac{5}{3}"), "{latex}");
     }
 
     #[test]

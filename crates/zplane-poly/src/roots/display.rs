@@ -8,7 +8,7 @@ use crate::expr::{ComplexStyle, Digits, Expr, NumFormat, SciStyle, format_real};
 /// The number format of a root: six significant digits without trailing
 /// zeros, fixed point for `1e-5 <= |x| < 1e16` and `1.23457e-7` outside;
 /// with the formatter's precision, that many decimal places.
-fn root_format(f: &fmt::Formatter<'_>) -> NumFormat {
+pub(crate) fn root_format(f: &fmt::Formatter<'_>) -> NumFormat {
     match f.precision() {
         Some(p) => NumFormat::decimals(p),
         None => NumFormat {

@@ -91,7 +91,7 @@ pub use cluster::{
 use companion::companion_eigenvalues;
 pub use compensated::{backward_error, eval_compensated};
 pub use display::{RootsDisplay, display_roots};
-pub(crate) use display::{fmt_complex, fmt_num};
+pub(crate) use display::{fmt_complex, fmt_num, root_format};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real, symmetrize};

@@ -135,12 +135,17 @@ impl fmt::Display for C2dError {
             C2dError::DelayNotSupported { method } => {
                 write!(f, "dead time is supported with zoh and impulse, not with {method}")
             }
+            // The pole through the complex node of the tree, shortest
+            // round-trip digits: a real pole prints real (`-0.5`).
             C2dError::NoContinuousEquivalent { pole } => write!(
                 f,
-                "discrete pole {} {} {}j has no continuous equivalent (its logarithm is undefined or not real)",
-                pole.re,
-                if pole.im < 0.0 { "-" } else { "+" },
-                pole.im.abs()
+                "discrete pole {} has no continuous equivalent (its logarithm is undefined or not real)",
+                zplane_poly::expr::Expr::complex_with(
+                    pole.re,
+                    pole.im,
+                    zplane_poly::expr::ComplexStyle::Spaced
+                )
+                .text(&zplane_poly::expr::NumFormat::default())
             ),
             C2dError::Unsupported { method, reason } => write!(f, "{method}: {reason}"),
             C2dError::Poly(e) => e.fmt(f),
@@ -212,4 +217,23 @@ pub(crate) fn check_causal<C: FieldCoeff>(
         return Err(C2dError::Improper { method, num_degree: nd, den_degree: dd });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_real_pole_without_continuous_equivalent_prints_real() {
+        // ln(-0.5) is not real: the pole -0.5 (imaginary part exactly 0)
+        // prints as the real number it is, not `-0.5 + 0j`.
+        let e = C2dError::NoContinuousEquivalent { pole: Complex64::new(-0.5, 0.0) };
+        assert_eq!(
+            e.to_string(),
+            "discrete pole -0.5 has no continuous equivalent (its logarithm is undefined or not real)"
+        );
+        // A complex pole keeps its imaginary part, subtracted: 0.25 - 0.5j.
+        let e = C2dError::NoContinuousEquivalent { pole: Complex64::new(0.25, -0.5) };
+        assert!(e.to_string().starts_with("discrete pole 0.25 - 0.5j has"), "{e}");
+    }
 }
