@@ -403,15 +403,15 @@ impl PartialFractionsExact {
     /// ```
     /// use zplane_poly::{pfrac::partial_fractions_exact, Poly, Q};
     /// use zplane_poly::expr::NumFormat;
-    /// // 1/((z - 1)(z - 2)) = 1/(z - 2) - 1/(z - 1) (by hand: the residues
-    /// // at 1 and 2 are 1/(1 - 2) = -1 and 1/(2 - 1) = 1).
-    /// let n: Poly<Q> = "1".parse().unwrap();
+    /// // -1/((z - 1)(z - 2)) = 1/(z - 1) - 1/(z - 2) (by hand: the residues
+    /// // at 1 and 2 are -1/(1 - 2) = 1 and -1/(2 - 1) = -1).
+    /// let n: Poly<Q> = "-1".parse().unwrap();
     /// let d: Poly<Q> = "(z - 1)(z - 2)".parse().unwrap();
     /// let pf = partial_fractions_exact(&n, &d).unwrap();
     /// let e = pf.to_expr();
     /// let f = NumFormat::default();
-    /// assert_eq!(e.text(&f), pf.to_string());
-    /// assert!(e.latex(&f).contains("- \\frac{1}{z - "));
+    /// assert_eq!(pf.to_string(), "1/(z - 1) - 1/(z - 2)");
+    /// assert_eq!(e.latex(&f), "\\frac{1}{z - 1} - \\frac{1}{z - 2}");
     /// ```
     #[must_use]
     pub fn to_expr(&self) -> Expr {
@@ -517,7 +517,7 @@ mod tests {
         let text = pf.to_string();
         assert!(!text.contains("+ -"), "{text}");
         assert_eq!(text, "1/(z - 2) - 1/(z - 1)");
-        // Exact: 1/3/(z + 1/2) form with a later negative term; by hand
+        // Exact, rational coefficients; by hand
         // (z + 3)/((z - 1)(z + 1/2)) = (8/3)/(z - 1) - (5/3)/(z + 1/2)
         // (residue at 1: 4/(3/2) = 8/3; at -1/2: (5/2)/(-3/2) = -5/3).
         let n: Poly<Q> = "z + 3".parse().unwrap();
@@ -525,7 +525,9 @@ mod tests {
         let pe = partial_fractions_exact(&n, &d).unwrap();
         let text = pe.to_string();
         assert!(!text.contains("+ -"), "{text}");
-        assert!(text.contains(" - "), "{text}");
+        // The pole -1/2 comes first; a rational coefficient over a power
+        // reads left to right, (-5/3)/(z + 0.5).
+        assert_eq!(text, "-5/3/(z + 0.5) + 8/3/(z - 1)");
         let latex = pe.to_expr().latex(&NumFormat::default());
         assert!(latex.contains("\\frac{8}{3}") && latex.contains("\\frac{5}{3}"), "{latex}");
     }

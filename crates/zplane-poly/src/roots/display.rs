@@ -3,7 +3,7 @@
 use std::fmt;
 
 use super::{C64, Root};
-use crate::expr::{ComplexStyle, Digits, Expr, NumFormat, SciStyle, format_real};
+use crate::expr::{ComplexStyle, Digits, Expr, NumFormat, SciStyle};
 
 /// The number format of a root: six significant digits without trailing
 /// zeros, fixed point for `1e-5 <= |x| < 1e16` and `1.23457e-7` outside;
@@ -19,12 +19,6 @@ pub(crate) fn root_format(f: &fmt::Formatter<'_>) -> NumFormat {
             keep_zeros: false,
         },
     }
-}
-
-/// Writes one real number of a root or a partial fraction through the one
-/// number formatter ([`format_real`] under [`root_format`]).
-pub(crate) fn fmt_num(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-    f.write_str(&format_real(x, &root_format(f)).text(SciStyle::Short))
 }
 
 /// Writes `z` through the complex node of the tree in `style` under

@@ -90,8 +90,8 @@ pub use cluster::{
 };
 use companion::companion_eigenvalues;
 pub use compensated::{backward_error, eval_compensated};
+pub(crate) use display::root_format;
 pub use display::{RootsDisplay, display_roots};
-pub(crate) use display::{fmt_complex, fmt_num, root_format};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real, symmetrize};
