@@ -3,10 +3,9 @@
 //! rational arithmetic), where the clustering rule flags candidates.
 
 use super::cluster::has_cluster_candidates;
-
-use super::companion::{checked_in_z, nonzero_companion_roots, pair_conjugates};
-use super::{C64, CLUSTER_TOL, Root, RootMethod, RootOptions};
-use crate::coeff::{Q, Tol, f64_to_q, q_to_f64};
+use super::companion::{checked_in_z, simple_roots};
+use super::{C64, CLUSTER_TOL, Root, RootMethod};
+use crate::coeff::{Q, f64_to_q, q_to_f64};
 use crate::error::PolyError;
 use crate::poly::Poly;
 
@@ -17,15 +16,20 @@ impl Poly<f64> {
     ///
     /// The roots are first computed as simple roots by `method`
     /// ([`RootMethod::Companion`]: [`Poly::companion_roots`]; otherwise the
-    /// Aberth iteration of [`Poly::roots_with`] with grouping off), then
-    /// made exactly conjugate-symmetric as `companion_roots` does. If no two
+    /// Aberth iteration of [`Poly::roots_with`] with grouping off; in both,
+    /// realness and conjugate pairs are decided by the crate's one
+    /// clustering rule and made exact). If no two
     /// of them are candidates for one multiple root under the crate's
     /// clustering distance ([`CLUSTER_TOL`], see
     /// [`has_cluster_candidates`]), they are all simple. Otherwise Yun's
     /// square-free decomposition runs in exact rational arithmetic on the
-    /// exact values of the coefficients; if it finds a repeated factor, each
-    /// square-free factor (rounded to `f64`) is solved on its own and its
-    /// roots carry the factor's multiplicity. Roots that are merely close
+    /// exact values of the coefficients; if it finds no repeated factor, the
+    /// roots are all simple and close, and are solved again by the companion
+    /// method (its residual-checked Newton steps separate close roots that
+    /// one Aberth correction leaves at the edge of its bound); if it finds a
+    /// repeated factor, each square-free factor (rounded to `f64`) is solved
+    /// on its own by the companion method and its roots carry the factor's
+    /// multiplicity. Roots that are merely close
     /// stay simple roots.
     ///
     /// This differs from the default grouping of [`Poly::roots`], which
@@ -82,35 +86,24 @@ impl Poly<f64> {
             .map(|&a| f64_to_q(a).ok_or(PolyError::NotFinite))
             .collect::<Result<_, _>>()?;
         let sf = Poly::from_ascending(exact).square_free();
+        // Close simple roots are where the one Newton correction of the
+        // Aberth path leaves errors near the stated 8 ε κ, enough to read a
+        // pair next to the axis as two real roots or to miss its partner;
+        // the companion method's residual-checked steps resolve them.
         if sf.len() == 1 && sf[0].1 == 1 {
+            let simple = if method == RootMethod::Companion {
+                simple
+            } else {
+                simple_roots(rest, RootMethod::Companion)?
+            };
             all_simple(&mut out, simple);
             return Ok(out);
         }
         for (f, m) in sf {
-            for value in simple_roots(f.map(q_to_f64).coeffs(), method)? {
+            for value in simple_roots(f.map(q_to_f64).coeffs(), RootMethod::Companion)? {
                 out.push(Root { value, multiplicity: m });
             }
         }
         Ok(out)
     }
-}
-
-/// The roots of `Σ c_k x^k` (ascending, finite, `c_0 ≠ 0`, `c_n ≠ 0`) as
-/// simple roots by `method`, exactly conjugate-symmetric.
-fn simple_roots(c: &[f64], method: RootMethod) -> Result<Vec<C64>, PolyError> {
-    match c.len() {
-        0 | 1 => return Ok(Vec::new()),
-        2 => return Ok(vec![C64::new(-c[0] / c[1], 0.0)]),
-        _ => {}
-    }
-    if method == RootMethod::Companion {
-        return nonzero_companion_roots(c);
-    }
-    let opts = RootOptions { method, cluster: Tol::exact(), ..RootOptions::default() };
-    let mut roots: Vec<C64> = Vec::with_capacity(c.len() - 1);
-    for r in Poly::from_ascending(c.to_vec()).roots_with(&opts)? {
-        roots.extend(std::iter::repeat_n(r.value, r.multiplicity));
-    }
-    pair_conjugates(&mut roots);
-    Ok(roots)
 }
