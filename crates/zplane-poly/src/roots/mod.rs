@@ -98,8 +98,8 @@ pub use cluster::{
 use cluster::{cluster, symmetrize};
 use companion::{companion_eigenvalues, companion_start, polish as companion_polish};
 pub use compensated::{backward_error, eval_compensated};
+pub(crate) use display::root_format;
 pub use display::{RootsDisplay, display_roots};
-pub(crate) use display::{fmt_complex, fmt_num};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real};
