@@ -72,7 +72,11 @@ fn check<D: Domain, C: zplane_poly::FieldCoeff + ToComplex>(
         if m.real_on_axis {
             // Documented: G real at every frequency reports no phase
             // crossover. The scan checks that claim instead.
-            prop_assert!(a.im.abs() <= 1e-9 * a.norm(), "{g:?}: real_on_axis, G({}) = {a}", grid[i]);
+            prop_assert!(
+                a.im.abs() <= 1e-9 * a.norm(),
+                "{g:?}: real_on_axis, G({}) = {a}",
+                grid[i]
+            );
         } else if a.re < 0.0 && b.re < 0.0 && (a.im > 0.0) != (b.im > 0.0) {
             let Some(gm) = m.gain_margin_db else {
                 return Err(TestCaseError::fail(format!(
