@@ -9,8 +9,9 @@
 //! write backward-shift forms. The formatter's precision (`{:.4}`) is a number
 //! of decimal places for every coefficient ([`NumFormat::decimals`]).
 //! Coefficients that are sums (symbolic ones) are parenthesised when they
-//! multiply a power (`(K - 1.4)z`), and subtracted whole when they start with
-//! a minus (`exp(-1) z - (2 exp(-1) - 1)`).
+//! multiply a power (`(K - 1.4)z`), and subtracted whole only when their
+//! printed form starts with a minus (`z^2 - (exp(-0.1) + 1)z`); one that
+//! prints with a positive term first is added (`exp(-1) z + 1 - 2 exp(-1)`).
 
 use std::fmt;
 

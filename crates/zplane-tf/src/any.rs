@@ -1182,9 +1182,9 @@ impl AnyTf {
     pub fn latex(&self) -> String {
         match &self.repr {
             Repr::Exact { num, den } => render::latex_ratio(num, den),
-            Repr::Symbolic { num, den } => render::sym_latex_ratio(num, den),
+            Repr::Symbolic { num, den } => render::latex_ratio(num, den),
             Repr::Numeric(v) => match &v.exact {
-                Some((n, d)) => render::sym_latex_ratio(n, d),
+                Some((n, d)) => render::latex_ratio(n, d),
                 None => {
                     render::latex_ratio(&render::rounded_f64(&v.num), &render::rounded_f64(&v.den))
                 }
@@ -1213,12 +1213,16 @@ impl AnyTf {
             Repr::Symbolic { .. } => None,
             Repr::Numeric(v) => {
                 let (n, d) = v.exact.as_ref()?;
-                let rational =
-                    n.coeffs().iter().chain(d.coeffs()).all(|c| c.as_constant().is_some());
+                // Rational coefficients that all print as decimals already
+                // say the value; constants or fractions do not.
+                let decimal = match (render::constant_poly(n), render::constant_poly(d)) {
+                    (Some(n), Some(d)) => render::all_decimal(&n) && render::all_decimal(&d),
+                    _ => false,
+                };
                 let exact = render::sym_ratio_text(n, d);
                 let approx =
                     render::ratio_text(&render::rounded_f64(&v.num), &render::rounded_f64(&v.den));
-                ((!rational || exact.contains('/')) && approx != exact).then_some(approx)
+                (!decimal && approx != exact).then_some(approx)
             }
         }
     }

@@ -151,7 +151,7 @@ fn problem_7_zoh_and_locus_against_scipy() {
     // By hand: ((T - 1 + p)z + (1 - p - Tp))/((z - 1)(z - p)), p = e^{-T}.
     assert_eq!(
         gz.to_string(),
-        "((exp(-0.1) - 0.9)z - (1.1 exp(-0.1) - 1))/(z^2 - (exp(-0.1) + 1)z + exp(-0.1))"
+        "((exp(-0.1) - 0.9)z + 1 - 1.1 exp(-0.1))/(z^2 - (exp(-0.1) + 1)z + exp(-0.1))"
     );
     coeffs_close(gz.num(), d, "G_num");
     coeffs_close(gz.den(), d, "G_den");

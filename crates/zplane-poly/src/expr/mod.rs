@@ -8,17 +8,22 @@
 //!
 //! * parentheses come from precedence alone, and none is redundant: a sum
 //!   is parenthesised as a factor (`(z + 0.5)(z - 1)`), a product or a
-//!   fraction as a divisor (`K_T T^2/(2 J_m)`), nothing else in text; in
+//!   fraction as a divisor (`K_T T^2/(2 J_m)`), in text a fraction before
+//!   another factor (`(b/J)s`) or as a numerator (`(1/3)/(z - 0.5)`),
+//!   nothing else in text; in
 //!   LaTeX and MathML a fraction is never parenthesised (`0.3679
 //!   \frac{z + 0.7183}{z - 1}`) except as the base of a power
 //!   (`\left(\frac{w}{ω_n}\right)^{2}`);
 //! * a sum of a negative term prints `a - b`, never `a + (-b)`; a nested sum
 //!   (a coefficient that is itself a sum, kept together on purpose) that
-//!   follows another term and starts with a minus is negated as a whole:
-//!   `exp(-1) z - (2 exp(-1) - 1)`;
+//!   follows another term is subtracted whole, negated, only when its
+//!   printed form leads with a minus (`z^2 - (exp(-0.1) + 1)z`), and is
+//!   added otherwise, without parentheses unless it multiplies (`(1 -
+//!   a)z + a - 1`, `exp(-1) z + 1 - 2 exp(-1)`);
 //! * a polynomial in parameters ([`Expr::free_sum`]) leads with a positive
-//!   term, as the textbook writes its table entries (`2.736 - 6.32K`), while
-//!   a polynomial in `z`, `w` or `s` keeps its descending powers (`-z^2 +
+//!   term, as the textbook writes its table entries (`2.736 - 6.32K`), so
+//!   it leads with a minus only when it has no positive term; a
+//!   polynomial in `z`, `w` or `s` keeps its descending powers (`-z^2 +
 //!   0.368`); subtracted whole, either is negated in its own order;
 //! * products are implicit: a number directly before a one-letter name
 //!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
@@ -402,9 +407,10 @@ impl Expr {
     /// before the first that does not move to the end (`2.736 - 6.32K`, not
     /// `-6.32K + 2.736`; `0.4 + 2.4 - K`; `6.32K - 1` as it is). The value
     /// is the same; only the order of the printed terms changes, so the
-    /// text parses back to it. Subtracted whole, as a later term of a sum
-    /// (`z - (2 exp(-1) - 1)`), it is negated term by term in its canonical
-    /// order, as a [`Expr::sum`] is. A sum whose order means something (a
+    /// text parses back to it. As a later term of a sum it is added when
+    /// it has a positive term (`w^2 + 2.736 - 6.32K`, `(1 - a)z`), and
+    /// subtracted whole, negated term by term in its canonical order, when
+    /// it has none (`z - (K + 1)`). A sum whose order means something (a
     /// polynomial in `z`, in descending powers) is an [`Expr::sum`]. Zero
     /// terms go; one term stands alone.
     ///
@@ -420,9 +426,12 @@ impl Expr {
     /// assert_eq!(p.text(&f), "0.4 + 2.4 - K");
     /// // No positive term: the order stays.
     /// assert_eq!(Expr::free_sum(vec![k(-1.0), Expr::int(-1)]).text(&f), "-K - 1");
-    /// // Subtracted whole, the canonical order is negated.
+    /// // A later term: added with its positive term first, or, without
+    /// // one, subtracted whole.
     /// let w = Expr::sum(vec![Expr::pow(Expr::symbol("w"), 2), a]);
-    /// assert_eq!(w.text(&f), "w^2 - (6.32K - 2.736)");
+    /// assert_eq!(w.text(&f), "w^2 + 2.736 - 6.32K");
+    /// let n = Expr::free_sum(vec![k(-1.0), Expr::int(-1)]);
+    /// assert_eq!(Expr::sum(vec![Expr::symbol("z"), n]).text(&f), "z - (K + 1)");
     /// // A plain sum keeps its order.
     /// assert_eq!(Expr::sum(vec![k(-6.32), Expr::real(2.736)]).text(&f), "-6.32K + 2.736");
     /// ```
@@ -809,6 +818,27 @@ impl Expr {
     #[must_use]
     pub fn text_spaced(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: true })
+    }
+
+    /// Plain text of a ratio of polynomials whose coefficients may be
+    /// fractions of parameters: the fractions inside spaced as in
+    /// [`Expr::text_spaced`], the outermost slash not (`(1 / Lp)/(s + Rp /
+    /// Lp)`), so the two levels read apart. Other trees print as
+    /// [`Expr::text_spaced`] does.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let s = Expr::symbol;
+    /// let lp = |e: Expr| Expr::frac(e, s("Lp"));
+    /// let g = Expr::frac(lp(Expr::int(1)), Expr::sum(vec![s("s"), lp(s("Rp"))]));
+    /// let f = NumFormat::default();
+    /// assert_eq!(g.text_ratio(&f), "(1 / Lp)/(s + Rp / Lp)");
+    /// assert_eq!(g.clone().negate().text_ratio(&f), "-(1 / Lp)/(s + Rp / Lp)");
+    /// assert_eq!(g.text(&f), "(1/Lp)/(s + Rp/Lp)");
+    /// ```
+    #[must_use]
+    pub fn text_ratio(&self, f: &NumFormat) -> String {
+        render::render_ratio_text(self, f)
     }
 
     /// LaTeX (`\frac{..}{..}`, `z^{-1}`, `K_{T}`, `\left(..\right)`).

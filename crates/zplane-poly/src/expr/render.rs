@@ -55,6 +55,29 @@ pub(crate) fn render(e: &Expr, f: &NumFormat, n: Notation) -> String {
     R { f, n }.node(e).0
 }
 
+/// The text of `e` with its fractions spaced ([`Notation::Text`] with
+/// `spaced`) except the outermost, when `e` is one: `(1 / Lp)/(s + Rp /
+/// Lp)`, a ratio of polynomials whose coefficients are fractions.
+pub(crate) fn render_ratio_text(e: &Expr, f: &NumFormat) -> String {
+    let r = R { f, n: Notation::Text { spaced: true } };
+    match e {
+        Expr::Frac(num, den) => match e.split_neg() {
+            Some(m) => r.minus(&render_ratio_text_grouped(&r, &m)),
+            None => r.frac_text(num, den, false),
+        },
+        e => r.node(e).0,
+    }
+}
+
+/// [`render_ratio_text`] of the magnitude after a minus: a fraction stays
+/// as it is (`-1/(z - 1)`), anything looser than a product is grouped.
+fn render_ratio_text_grouped(r: &R<'_>, m: &Expr) -> String {
+    match m {
+        Expr::Frac(num, den) => r.frac_text(num, den, false),
+        m => r.at_least(m, Prec::Product).0,
+    }
+}
+
 /// The MathML minus sign.
 const MINUS: &str = "<mo>\u{2212}</mo>";
 
@@ -101,13 +124,18 @@ fn applied(e: &Expr) -> bool {
     }
 }
 
-/// The negation of `t` when `t` is a sum that starts with a minus (`-2a +
-/// 1` → `2a - 1`; a [`Expr::FreeSum`] by its canonical order), or a product
-/// whose first factor is one; `None` otherwise.
+/// The negation of `t` when `t` is a sum whose printed form leads with a
+/// minus (`-2a + 1` → `2a - 1`; a [`Expr::FreeSum`] only when no term is
+/// positive, since one that is would lead: `-K - 1` → `K + 1`, while
+/// `2.736 - 6.32K` stays), or a product whose first factor is one; `None`
+/// otherwise.
 fn flip_leading_sum(t: &Expr) -> Option<Expr> {
     let flip = |s: &Expr| -> Option<Expr> {
         let (Expr::Sum(inner) | Expr::FreeSum(inner)) = s else { return None };
         inner.first()?.split_neg()?;
+        if matches!(s, Expr::FreeSum(_)) && inner.iter().any(|a| a.split_neg().is_none()) {
+            return None;
+        }
         let negated = inner.iter().map(|a| a.clone().negate()).collect();
         Some(if matches!(s, Expr::FreeSum(_)) {
             Expr::FreeSum(negated)
@@ -513,6 +541,12 @@ impl R<'_> {
                 // factor of a product, is subtracted whole: `- (2a - 1)z`.
                 out.push_str(minus);
                 out.push_str(&self.at_least(&flipped, Prec::Product).0);
+            } else if let Expr::Sum(_) | Expr::FreeSum(_) = t {
+                // A nested sum that is added needs no parentheses: addition
+                // is associative (`(1 - a)z + a - 1`), and what follows the
+                // plus is a positive term (a leading minus was handled above).
+                out.push_str(plus);
+                out.push_str(&self.node(t).0);
             } else {
                 out.push_str(plus);
                 out.push_str(&self.at_least(t, Prec::Product).0);
@@ -530,7 +564,12 @@ impl R<'_> {
         let mut prev = Edge::Other;
         for (i, x) in factors.iter().enumerate() {
             let (s, p) = self.node(x);
-            let parens = p <= Prec::Sum || (p == Prec::Unary && i > 0);
+            // In text a fraction followed by another factor is grouped, so
+            // that the slash plainly ends before it: `(b/J)s`, not `b/J s`.
+            let text_frac = matches!(self.n, Notation::Text { .. })
+                && matches!(x, Expr::Frac(..))
+                && i + 1 < factors.len();
+            let parens = p <= Prec::Sum || (p == Prec::Unary && i > 0) || text_frac;
             let s = if parens { self.paren(&s) } else { s };
             if i > 0 {
                 let sep = match self.n {
@@ -572,19 +611,27 @@ impl R<'_> {
         }
     }
 
+    /// `num/den` in text, the slash spaced when `spaced` and the
+    /// denominator is not a number (`(K + 1)/3`).
+    fn frac_text(&self, num: &Expr, den: &Expr, spaced: bool) -> String {
+        // A numerator that is itself a fraction is grouped, so that the
+        // slashes read at once: `(1/3)/(z - 0.5)`.
+        let (n, wrapped) = self.at_least(num, Prec::Product);
+        let inner_frac = matches!(num, Expr::Frac(..))
+            || matches!(num, Expr::Number(x) if matches!(x.spell(self.f), Spelled::Fraction { .. }));
+        let n = if inner_frac && !wrapped { self.paren(&n) } else { n };
+        let (d, _) = self.at_least(den, Prec::Power);
+        let slash = if spaced && !matches!(den, Expr::Number(_)) { " / " } else { "/" };
+        format!("{n}{slash}{d}")
+    }
+
     fn frac(&self, whole: &Expr, num: &Expr, den: &Expr) -> (String, Prec) {
         if let Some(m) = whole.split_neg() {
             let (s, _) = self.at_least(&m, Prec::Product);
             return (self.minus(&s), Prec::Unary);
         }
         match self.n {
-            Notation::Text { spaced } => {
-                let (n, _) = self.at_least(num, Prec::Product);
-                let (d, _) = self.at_least(den, Prec::Power);
-                // Spaced only before a denominator that is not a number: `(K + 1)/3`.
-                let slash = if spaced && !matches!(den, Expr::Number(_)) { " / " } else { "/" };
-                (format!("{n}{slash}{d}"), Prec::Product)
-            }
+            Notation::Text { spaced } => (self.frac_text(num, den, spaced), Prec::Product),
             Notation::Latex => {
                 (format!("\\frac{{{}}}{{{}}}", self.node(num).0, self.node(den).0), Prec::Atom)
             }

@@ -63,9 +63,16 @@ fn a_free_sum_leads_with_a_positive_term() {
         c.mathml(&d()),
         "<mrow><mn>2.736</mn><mo>\u{2212}</mo><mrow><mn>6.32</mn><mo>\u{2062}</mo><mi>K</mi></mrow></mrow>"
     );
-    // Subtracted whole it is negated in its canonical order: -(6.32K - 2.736)w^2.
-    let p = Expr::sum(vec![q("1"), Expr::product(vec![c.clone(), w2])]);
-    assert_eq!(p.text(&d()), "1 - (6.32K - 2.736)w^2");
+    // A later term with a positive term is added, as it prints alone; one
+    // without is subtracted whole, negated: -(K + 1)w^2.
+    let p = Expr::sum(vec![q("1"), Expr::product(vec![c.clone(), w2.clone()])]);
+    assert_eq!(p.text(&d()), "1 + (2.736 - 6.32K)w^2");
+    let m = Expr::free_sum(vec![Expr::product(vec![q("-1"), k()]), q("-1")]);
+    let p = Expr::sum(vec![q("1"), Expr::product(vec![m.clone(), w2])]);
+    assert_eq!(p.text(&d()), "1 - (K + 1)w^2");
+    // As the last term, added without parentheses, subtracted with them.
+    assert_eq!(Expr::sum(vec![k(), c.clone()]).text(&d()), "K + 2.736 - 6.32K");
+    assert_eq!(Expr::sum(vec![k(), m]).text(&d()), "K - (K + 1)");
     // In parentheses after a minus, and as a numerator, it leads positive too.
     assert_eq!(c.clone().negate().text(&d()), "-(2.736 - 6.32K)");
     assert_eq!(Expr::frac(c, Expr::sum(vec![k(), q("1")])).text(&d()), "(2.736 - 6.32K)/(K + 1)");
@@ -104,13 +111,17 @@ fn fractions_are_not_wrapped() {
     let g = Expr::product(vec![q("0.3679"), Expr::frac(zp, zm)]);
     assert_eq!(g.text(&d()), "0.3679 (z + 0.7183)/(z - 1)");
     assert_eq!(g.latex(&d()), "0.3679 \\frac{z + 0.7183}{z - 1}");
-    // K_T T / J_m as a coefficient: no parentheses around the fraction.
+    // K_T T / J_m as a coefficient: no parentheses around the fraction in
+    // LaTeX; in text the fraction is grouped before the factor it
+    // multiplies, so that the slash plainly ends there.
     let kt = Expr::frac(
         Expr::product(vec![Expr::symbol("K_T"), Expr::symbol("T")]),
         Expr::symbol("J_m"),
     );
     assert_eq!(Expr::product(vec![kt.clone(), z()]).latex(&d()), "\\frac{K_{T} T}{J_{m}} z");
-    assert_eq!(Expr::product(vec![kt.clone(), z()]).text(&d()), "K_T T/J_m z");
+    assert_eq!(Expr::product(vec![kt.clone(), z()]).text(&d()), "(K_T T/J_m)z");
+    // Last in a product it needs nothing: 2 K_T T/J_m.
+    assert_eq!(Expr::product(vec![q("2"), kt.clone()]).text(&d()), "2 K_T T/J_m");
     // A product or a fraction as divisor is parenthesised in text.
     let den = Expr::product(vec![q("2"), Expr::symbol("J_m")]);
     let e =

@@ -4,11 +4,17 @@
 //!
 //! These are the printers the `zplane` command used to keep for itself; they
 //! live here, in one place, so that every caller of [`AnyTf`](super::AnyTf)
-//! prints alike. Conventions: a negative single term is subtracted
-//! (`z - 0.5`, not `z + -0.5`), a sum is parenthesised where it multiplies a
-//! power, a polynomial in `z^-1` runs upwards from the constant, and numeric
-//! coefficients are rounded to six significant digits for reading.
+//! prints alike. Each renders the presentation tree ([`ratio_expr`],
+//! [`Poly::to_expr`]); signs and parentheses are the tree's rules
+//! ([`zplane_poly::expr`]): a negative single term is subtracted (`z - 0.5`,
+//! not `z + -0.5`), a later coefficient is subtracted whole only when its
+//! printed form leads with a minus and has no positive term (`z^2 -
+//! (exp(-0.1) + 1)z`; `(1 - cos(T w))z^2 + (1 - cos(T w))z`), a sum is
+//! parenthesised where it multiplies a power, a polynomial in `z^-1` runs
+//! upwards from the constant, and numeric coefficients are rounded to six
+//! significant digits for reading.
 
+use zplane_poly::expr::{Expr, NumFormat};
 use zplane_poly::{Coeff, Poly, Q, Var};
 use zplane_sym::RatFn;
 
@@ -47,7 +53,7 @@ pub(crate) fn rounded_q(p: &Poly<Q>) -> Poly<f64> {
 
 /// Whether every coefficient prints as a decimal (no `p/q` fraction).
 pub(crate) fn all_decimal(p: &Poly<Q>) -> bool {
-    p.coeffs().iter().all(|c| !zplane_poly::coeff::q_to_string(c).contains('/'))
+    p.coeffs().iter().all(|c| zplane_poly::coeff::q_to_decimal(c).is_some())
 }
 
 /// Whether a polynomial is the constant 1.
@@ -55,15 +61,32 @@ pub(crate) fn is_unit<C: Coeff>(p: &Poly<C>) -> bool {
     p.degree() == Some(0) && p.leading_coeff().is_one()
 }
 
-/// Whether a polynomial has more than one term (and so needs parentheses
-/// as a factor).
-fn is_compound<C: Coeff>(p: &Poly<C>) -> bool {
-    p.coeffs().iter().filter(|c| !c.is_zero()).count() > 1
+/// The tree of `num/den`: the numerator's over the denominator's
+/// ([`Poly::to_expr`]), or the numerator alone over 1. Every printer of a
+/// ratio here renders from it, so text, LaTeX and MathML agree on signs and
+/// parentheses (the rules of [`zplane_poly::expr`]).
+///
+/// # Examples
+/// ```
+/// use zplane_poly::expr::NumFormat;
+/// use zplane_poly::{Poly, Q};
+/// use zplane_tf::any::render::ratio_expr;
+/// let (n, d): (Poly<Q>, Poly<Q>) = ("z + 1".parse().unwrap(), "z - 0.5".parse().unwrap());
+/// let e = ratio_expr(&n, &d);
+/// assert_eq!(e.text(&NumFormat::default()), "(z + 1)/(z - 0.5)");
+/// assert_eq!(e.latex(&NumFormat::default()), "\\frac{z + 1}{z - 0.5}");
+/// assert_eq!(ratio_expr(&n, &Poly::one()).text(&NumFormat::default()), "z + 1");
+/// ```
+#[must_use]
+pub fn ratio_expr<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> Expr {
+    if is_unit(den) { num.to_expr() } else { Expr::frac(num.to_expr(), den.to_expr()) }
 }
 
 /// `num/den` in one line: `0.368/(z - 0.368)`, `(z + 1)/(z^2 - 1.4z + 0.4)`;
-/// the numerator alone over 1; a sum or a printed fraction is
-/// parenthesised, so the text reads back as the same ratio.
+/// the numerator alone over 1; a sum or a fraction is parenthesised, so the
+/// text reads back as the same ratio. The text of [`ratio_expr`]
+/// ([`Expr::text_ratio`]): fractions of parameters inside the coefficients
+/// are spaced, as coefficients print alone (`(1 / Lp)/(s + Rp / Lp)`).
 ///
 /// # Examples
 /// ```
@@ -73,24 +96,12 @@ fn is_compound<C: Coeff>(p: &Poly<C>) -> bool {
 /// assert_eq!(ratio_text(&n, &d), "(1/3)/(z - 0.5)");
 /// ```
 pub fn ratio_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
-    if is_unit(den) {
-        return num.to_string();
-    }
-    // A sum, or a fraction such as 1/3, is parenthesised so the text reads back the same.
-    let wrap = |p: &Poly<C>| {
-        let s = p.to_string();
-        if is_compound(p) || s.contains('/') { format!("({s})") } else { s }
-    };
-    format!("{}/{}", wrap(num), wrap(den))
+    ratio_expr(num, den).text_ratio(&NumFormat::default())
 }
 
 /// `\frac{num}{den}` for any coefficient kind, or the numerator alone over 1.
 pub(crate) fn latex_ratio<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> String {
-    if is_unit(den) {
-        num.to_latex()
-    } else {
-        format!("\\frac{{{}}}{{{}}}", num.to_latex(), den.to_latex())
-    }
+    ratio_expr(num, den).latex(&NumFormat::default())
 }
 
 /// Numerator and denominator in powers of `z^-1`: both divided by `z^n`,
@@ -100,38 +111,16 @@ pub(crate) fn zinv<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> (Poly<C>, Poly<C>)
     (num.reverse_to(n).with_var(Var::ZInv), den.reverse_to(n).with_var(Var::ZInv))
 }
 
-/// Whether `s` has no `+` or `-` between terms outside parentheses (a
-/// product or quotient, possibly with a leading sign).
-fn is_product(s: &str) -> bool {
-    let mut depth = 0i32;
-    let b = s.as_bytes();
-    for (i, &c) in b.iter().enumerate() {
-        match c {
-            b'(' => depth += 1,
-            b')' => depth -= 1,
-            b'+' | b'-' if depth == 0 && i > 0 && b[i - 1] == b' ' => return false,
-            _ => {}
-        }
-    }
-    true
-}
-
-/// Whether `c` reads as negative: it prints with a leading minus, or it is a
-/// sum whose first term in the canonical order does (`-4.4 exp(-0.1) + 4`,
-/// printed `4 - 4.4 exp(-0.1)`), so that as a later term of a polynomial it
-/// is subtracted whole: `- (4.4 exp(-0.1) - 4)`, as the tree's renderer
-/// does ([`Expr::free_sum`](zplane_poly::expr::Expr::free_sum)).
-fn leads_negative(c: &RatFn) -> bool {
-    use zplane_poly::expr::Expr;
-    match c.to_expr() {
-        Expr::Sum(t) | Expr::FreeSum(t) => t.first().is_some_and(|x| x.split_neg().is_some()),
-        e => e.split_neg().is_some(),
-    }
-}
-
-/// A polynomial with symbolic coefficients in the textbook's plain form:
-/// `z^2 - (exp(-0.1) + 1)z + exp(-0.1)`, `K z - 0.5`; a negative single
-/// term is subtracted, a sum is parenthesised where it multiplies a power.
+/// A polynomial with symbolic coefficients in the textbook's plain form,
+/// the text of its tree ([`Poly::to_expr`]; fractions of parameters spaced,
+/// `(b / J)s`, as [`RatFn`] prints them alone): `z^2 - (exp(-0.1) + 1)z +
+/// exp(-0.1)`, `K z - 0.5`. The sign rule is the tree's: a later
+/// coefficient is subtracted (joined with ` - ` and negated) only when its
+/// printed form leads with a minus and has no positive term; one that
+/// prints with a positive term first is added (`+ (1 - cos(T w))z`), and a
+/// sum is parenthesised where it multiplies a power, not where it is the
+/// constant term (`(1 - a)z + a - 1`). A polynomial in `z^-1` runs upwards
+/// from the constant.
 ///
 /// # Examples
 /// ```
@@ -140,73 +129,16 @@ fn leads_negative(c: &RatFn) -> bool {
 /// let p = parse_poly_sym("z^2 - (exp(-0.1) + 1)z + exp(-0.1)", &[])?;
 /// assert_eq!(sym_poly_text(&p), "z^2 - (exp(-0.1) + 1)z + exp(-0.1)");
 /// assert_eq!(sym_poly_text(&parse_poly_sym("K z - 0.5", &["K"])?), "K z - 0.5");
+/// let w = parse_poly_sym("(1 - cos(w))z^2 - (cos(w) - 1)z", &["w"])?;
+/// assert_eq!(sym_poly_text(&w), "(1 - cos(w))z^2 + (1 - cos(w))z");
 /// # Ok::<(), zplane_sym::SymError>(())
 /// ```
 pub fn sym_poly_text(p: &Poly<RatFn>) -> String {
-    sym_poly(p, false)
+    p.to_expr().text_spaced(&NumFormat::default())
 }
 
-/// [`sym_poly_text`] in LaTeX: `z^{2} - \left(e^{-0.1} + 1\right) z + e^{-0.1}`.
-pub(crate) fn sym_poly_latex(p: &Poly<RatFn>) -> String {
-    sym_poly(p, true)
-}
-
-fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
-    if let Some(q) = constant_poly(p) {
-        return if latex { q.to_latex() } else { q.to_string() };
-    }
-    // A polynomial in z^-1 prints upwards from the constant, as the seeds
-    // write it (1 - 2z^-1 + z^-2); others from the highest power down.
-    let zinv = p.var() == Var::ZInv;
-    let var = if zinv { "z" } else { p.var().name() };
-    let show = |c: &RatFn| if latex { c.to_latex() } else { c.to_string() };
-    let paren = |s: &str| if latex { format!("\\left({s}\\right)") } else { format!("({s})") };
-    let mut out = String::new();
-    let n = p.coeffs().len();
-    let order: Vec<usize> = if zinv { (0..n).collect() } else { (0..n).rev().collect() };
-    for k in order {
-        let c = p.coeff(k);
-        if c.is_zero() {
-            continue;
-        }
-        let first = out.is_empty();
-        // Sums are told apart on the plain text, whichever form is printed.
-        let (s, ns) = (c.to_string(), (-c.clone()).to_string());
-        // The first term keeps a sum as it prints; elsewhere a leading minus
-        // (of the sum's canonical order, which the printed form may move to
-        // the end) becomes the joining sign.
-        let neg = leads_negative(&c) && !leads_negative(&-c.clone()) && (!first || is_product(&s));
-        let (plain, body) = if neg { (ns, show(&-c.clone())) } else { (s, show(&c)) };
-        let e = if zinv { format!("-{k}") } else { k.to_string() };
-        let pw = match (k, latex) {
-            (0, _) => String::new(),
-            (1, _) if !zinv => var.to_string(),
-            (_, false) => format!("{var}^{e}"),
-            (_, true) => format!("{var}^{{{e}}}"),
-        };
-        let constant = RatFn::as_constant(&if neg { -c.clone() } else { c.clone() }).is_some();
-        let term = if k == 0 {
-            if neg && !is_product(&plain) { paren(&body) } else { body }
-        } else if plain == "1" {
-            pw
-        } else if constant && !latex {
-            format!("{body}{pw}")
-        } else if is_product(&plain) && !plain.contains('/') || latex && is_product(&plain) {
-            format!("{body} {pw}")
-        } else {
-            format!("{}{}{pw}", paren(&body), if latex { " " } else { "" })
-        };
-        match (first, neg) {
-            (true, true) => out.push_str(&format!("-{term}")),
-            (true, false) => out.push_str(&term),
-            (false, true) => out.push_str(&format!(" - {term}")),
-            (false, false) => out.push_str(&format!(" + {term}")),
-        }
-    }
-    if out.is_empty() { "0".to_string() } else { out }
-}
-
-/// `num/den` in one line with [`sym_poly_text`], parenthesised where needed.
+/// `num/den` in one line with [`sym_poly_text`], parenthesised where needed
+/// (the text of [`ratio_expr`]).
 ///
 /// # Examples
 /// ```
@@ -216,27 +148,11 @@ fn sym_poly(p: &Poly<RatFn>, latex: bool) -> String {
 /// assert_eq!(sym_ratio_text(&p("K")?, &p("z - 0.5")?), "K/(z - 0.5)");
 /// assert_eq!(sym_ratio_text(&p("z + K")?, &p("z")?), "(z + K)/z");
 /// assert_eq!(sym_ratio_text(&p("K z")?, &p("1")?), "K z");
+/// assert_eq!(sym_ratio_text(&p("K")?, &p("2z")?), "K/(2z)");
 /// # Ok::<(), zplane_sym::SymError>(())
 /// ```
 pub fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
-    let n = sym_poly_text(num);
-    if is_unit(den) {
-        return n;
-    }
-    let wrap = |p: &Poly<RatFn>, s: String| {
-        let terms = p.coeffs().iter().filter(|c| !c.is_zero()).count();
-        if terms > 1 || !is_product(&s) || s.contains('/') { format!("({s})") } else { s }
-    };
-    format!("{}/{}", wrap(num, n), wrap(den, sym_poly_text(den)))
-}
-
-/// `\frac{num}{den}` with symbolic coefficients, or the numerator alone over 1.
-pub(crate) fn sym_latex_ratio(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
-    if is_unit(den) {
-        sym_poly_latex(num)
-    } else {
-        format!("\\frac{{{}}}{{{}}}", sym_poly_latex(num), sym_poly_latex(den))
-    }
+    ratio_text(num, den)
 }
 
 #[cfg(test)]
@@ -246,23 +162,46 @@ mod tests {
 
     #[test]
     fn symbolic_polynomials_print_like_the_textbook() {
-        // Each expected string is the textbook's way of writing the input
-        // polynomial (worked by hand: the coefficients are the input's).
+        // Each expected string is the input polynomial written by hand in
+        // the textbook's way: the coefficients are the input's.
         let p = parse_poly_sym("K z^2 - (a + 1)z - a", &["K", "a"]).unwrap();
         assert_eq!(sym_poly_text(&p), "K z^2 - (a + 1)z - a");
         let p = parse_poly_sym("z - 2K/3", &["K"]).unwrap();
         assert_eq!(sym_poly_text(&p), "z - 2K/3");
         let p = parse_poly_sym("(1 - a)z + a - 1", &["a"]).unwrap();
         assert_eq!(sym_poly_text(&p), "(1 - a)z + a - 1");
-        // A later sum that leads negative in its canonical order
-        // (-4.4 exp(-0.1) + 4, the input's constant) is subtracted whole.
+        // A later coefficient with a positive term is added, positive term
+        // first (4 - 4.4 exp(-0.1), the input's constant) ...
         let p = parse_poly_sym("z - 4.4exp(-0.1) + 4", &[]).unwrap();
-        assert_eq!(sym_poly_text(&p), "z - (4.4 exp(-0.1) - 4)");
+        assert_eq!(sym_poly_text(&p), "z + 4 - 4.4 exp(-0.1)");
+        // ... one without is subtracted whole: -(a + 1) and -(a + 2).
+        let p = parse_poly_sym("z^2 - (a + 1)z - a - 2", &["a"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "z^2 - (a + 1)z - (a + 2)");
+        // The same coefficient 1 - cos(w) is written one way wherever it stands
+        // (the issue's ztrans "1 - cos(w t)" numerator, with T = 1).
+        let p = parse_poly_sym("(1 - cos(w))z^2 + (1 - cos(w))z", &["w"]).unwrap();
+        assert_eq!(sym_poly_text(&p), "(1 - cos(w))z^2 + (1 - cos(w))z");
+        let q = parse_poly_sym("(1 - cos(w))z^2 - (cos(w) - 1)z", &["w"]).unwrap();
+        assert_eq!(q, p);
         // In z^-1, upwards from the constant: Θ/I_a of seed 000, A-1.
         let p = parse_poly_sym("1 - 2a z^-1 + z^-2", &["a"]).unwrap();
         assert_eq!(p.var(), Var::ZInv);
         assert_eq!(sym_poly_text(&p), "1 - 2a z^-1 + z^-2");
-        assert_eq!(sym_poly_latex(&p), "1 - 2 a z^{-1} + z^{-2}");
+        assert_eq!(p.to_expr().latex(&NumFormat::default()), "1 - 2 a z^{-1} + z^{-2}");
+    }
+
+    #[test]
+    fn text_latex_and_mathml_agree_on_signs() {
+        // z^2 - (exp(-0.1) + 1)z + 4 - 4.4 exp(-0.1): one tree, three notations.
+        let p = parse_poly_sym("z^2 - (exp(-0.1) + 1)z + 4 - 4.4exp(-0.1)", &[]).unwrap();
+        let one = Poly::<RatFn>::one();
+        assert_eq!(ratio_text(&p, &one), "z^2 - (exp(-0.1) + 1)z + 4 - 4.4 exp(-0.1)");
+        assert_eq!(latex_ratio(&p, &one), "z^{2} - (e^{-0.1} + 1) z + 4 - 4.4 e^{-0.1}");
+        // MathML: the same two minus signs between terms and two in the
+        // exponents -0.1; the same two plus signs.
+        let m = ratio_expr(&p, &one).mathml(&NumFormat::default());
+        assert_eq!(m.matches("<mo>\u{2212}</mo>").count(), 4, "{m}");
+        assert_eq!(m.matches("<mo>+</mo>").count(), 2, "{m}");
     }
 
     #[test]
@@ -272,5 +211,10 @@ mod tests {
         assert_eq!(ratio_text(&n, &d), "(z + 1)/(z^2 - 1.4z + 0.4)");
         assert_eq!(ratio_text(&Poly::<Q>::one(), &Poly::one()), "1");
         assert_eq!(latex_ratio(&n, &Poly::one()), "z + 1");
+        // A fraction as the numerator is grouped; a product as the divisor too.
+        let third: Poly<Q> = "1/3".parse().unwrap();
+        assert_eq!(ratio_text(&third, &d), "(1/3)/(z^2 - 1.4z + 0.4)");
+        let two_z: Poly<Q> = "2z".parse().unwrap();
+        assert_eq!(ratio_text(&n, &two_z), "(z + 1)/(2z)");
     }
 }
