@@ -4,7 +4,7 @@
 
 use super::number::{SciStyle, Spelled};
 use super::symbol::{symbol_latex, symbol_latex_with, symbol_mathml, symbol_mathml_with};
-use super::{Accent, Expr, Fence, NumFormat, Prec};
+use super::{Accent, ComplexStyle, Expr, Fence, NumFormat, Prec};
 
 /// The target notation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -144,6 +144,10 @@ fn flip_leading_sum(t: &Expr) -> Option<Expr> {
         })
     };
     match t {
+        // The spaced complex number is the sum `re + im j`.
+        Expr::Complex(re, im, ComplexStyle::Spaced) if *re < 0.0 => {
+            Some(Expr::Complex(-re, -im, ComplexStyle::Spaced))
+        }
         Expr::Product(f) => {
             let mut g = f.clone();
             g[0] = flip(f.first()?)?;
@@ -249,7 +253,8 @@ impl R<'_> {
                 };
                 (s, Prec::Rel)
             }
-            Expr::Complex(re, im) => self.complex(*re, *im),
+            Expr::Complex(re, im, style) => self.complex(*re, *im, *style),
+            Expr::Concat { parts, dotted } => self.concat(parts, *dotted),
             Expr::Verbatim { text, latex, atomic } => {
                 let p = if *atomic { Prec::Atom } else { Prec::Sum };
                 let s = match self.n {
@@ -302,28 +307,47 @@ impl R<'_> {
         if negative { (self.minus(&s), Prec::Unary) } else { (s, p) }
     }
 
-    /// `re+im i` without spaces; `im i` alone when the real part is zero.
-    fn complex(&self, re: f64, im: f64) -> (String, Prec) {
+    /// `re + im j` in `style` (see [`ComplexStyle`]): the imaginary unit
+    /// written against the magnitude of the imaginary part (`0.4j`, `2i`),
+    /// the real part first unless it is zero.
+    fn complex(&self, re: f64, im: f64, style: ComplexStyle) -> (String, Prec) {
+        let letter = if style == ComplexStyle::Compact { "i" } else { "j" };
         let (m, _) = self.number(&super::Number::Real(im.abs()));
         let unit = match self.n {
-            Notation::MathMl => format!("{m}<mo>\u{2062}</mo><mi>i</mi>"),
-            _ => format!("{m}i"),
+            Notation::MathMl => format!("{m}<mo>\u{2062}</mo><mi>{letter}</mi>"),
+            _ => format!("{m}{letter}"),
+        };
+        let pm = match self.n {
+            Notation::Text { .. } => "±",
+            Notation::Latex => "\\pm ",
+            Notation::MathMl => "<mo>\u{b1}</mo>",
         };
         if re == 0.0 {
-            if im < 0.0 {
-                return (self.minus(&unit), Prec::Unary);
-            }
-            return (
-                if self.mathml() { format!("<mrow>{unit}</mrow>") } else { unit },
-                Prec::Product,
-            );
+            return match style {
+                ComplexStyle::Conjugates if self.mathml() => {
+                    (format!("<mrow>{pm}{unit}</mrow>"), Prec::Unary)
+                }
+                ComplexStyle::Conjugates => (format!("{pm}{unit}"), Prec::Unary),
+                _ if im < 0.0 => (self.minus(&unit), Prec::Unary),
+                _ if self.mathml() => (format!("<mrow>{unit}</mrow>"), Prec::Product),
+                _ => (unit, Prec::Product),
+            };
         }
         let (r, _) = self.number(&super::Number::Real(re));
-        let s = match (self.n, im < 0.0) {
-            (Notation::MathMl, true) => format!("<mrow>{r}{MINUS}{unit}</mrow>"),
-            (Notation::MathMl, false) => format!("<mrow>{r}<mo>+</mo>{unit}</mrow>"),
-            (_, true) => format!("{r}-{unit}"),
-            (_, false) => format!("{r}+{unit}"),
+        let sign = match (style, self.n, im < 0.0) {
+            (ComplexStyle::Conjugates, Notation::MathMl, _) => pm.to_string(),
+            (ComplexStyle::Conjugates, _, _) => format!(" {} ", pm.trim_end()),
+            (_, Notation::MathMl, true) => MINUS.to_string(),
+            (_, Notation::MathMl, false) => "<mo>+</mo>".to_string(),
+            (ComplexStyle::Compact, _, true) => "-".to_string(),
+            (ComplexStyle::Compact, _, false) => "+".to_string(),
+            (_, _, true) => " - ".to_string(),
+            (_, _, false) => " + ".to_string(),
+        };
+        let s = if self.mathml() {
+            format!("<mrow>{r}{sign}{unit}</mrow>")
+        } else {
+            format!("{r}{sign}{unit}")
         };
         (s, Prec::Sum)
     }
@@ -427,6 +451,43 @@ impl R<'_> {
             },
         };
         (s, Prec::Power)
+    }
+
+    /// Parts written against each other, `·` between them when `dotted`
+    /// (see [`Expr::Concat`]); in LaTeX a space keeps a control word apart
+    /// from a following letter (`\omega H`).
+    fn concat(&self, parts: &[Expr], dotted: bool) -> (String, Prec) {
+        let sep = match (self.n, dotted) {
+            (_, false) => "",
+            (Notation::Text { .. }, true) => "·",
+            (Notation::Latex, true) => " \\cdot ",
+            (Notation::MathMl, true) => "<mo>\u{22c5}</mo>",
+        };
+        let mut out = String::new();
+        for (i, x) in parts.iter().enumerate() {
+            let (s, _) = self.at_least(x, Prec::Power);
+            if i > 0 {
+                let control_word = || {
+                    let tail = out.trim_end_matches(|c: char| c.is_ascii_alphabetic());
+                    tail.len() < out.len() && tail.ends_with('\\')
+                };
+                if sep.is_empty()
+                    && self.n == Notation::Latex
+                    && s.starts_with(|c: char| c.is_ascii_alphabetic())
+                    && control_word()
+                {
+                    out.push(' ');
+                }
+                out.push_str(sep);
+            }
+            out.push_str(&s);
+        }
+        // Binds like a name, except as the base of a power: `(GH)^2`.
+        if self.mathml() {
+            (format!("<mrow>{out}</mrow>"), Prec::Power)
+        } else {
+            (out, Prec::Power)
+        }
     }
 
     fn dot(&self, factors: &[Expr]) -> (String, Prec) {
@@ -534,8 +595,12 @@ impl R<'_> {
                 continue;
             }
             if let Some(m) = t.split_neg() {
+                // What is subtracted is grouped when it starts with a sign
+                // itself: `s - (-2i)`, never `s - -2i`.
                 out.push_str(minus);
-                out.push_str(&self.at_least(&m, Prec::Product).0);
+                let (s, p) = self.node(&m);
+                let group = p <= Prec::Sum || p == Prec::Unary;
+                out.push_str(&if group { self.paren(&s) } else { s });
             } else if let Some(flipped) = flip_leading_sum(t) {
                 // A nested sum that starts with a minus, alone or as the first
                 // factor of a product, is subtracted whole: `- (2a - 1)z`.
@@ -559,6 +624,9 @@ impl R<'_> {
         if let Some(m) = whole.split_neg() {
             let (s, _) = self.at_least(&m, Prec::Product);
             return (self.minus(&s), Prec::Unary);
+        }
+        if let Some(s) = self.imaginary_text(factors) {
+            return (s, Prec::Product);
         }
         let mut out = String::new();
         let mut prev = Edge::Other;
@@ -623,6 +691,34 @@ impl R<'_> {
         let (d, _) = self.at_least(den, Prec::Power);
         let slash = if spaced && !matches!(den, Expr::Number(_)) { " / " } else { "/" };
         format!("{n}{slash}{d}")
+    }
+
+    /// The text of `x j`, a product whose last factor is the imaginary unit
+    /// `j` after a factor that is not one decimal number or one name: the
+    /// factors before `j` grouped and written against it, `(sqrt(3)/2)j`,
+    /// `(sqrt(3))j`, `(2 sqrt(2))j`, `(1/3)j`, so that the unit reads as
+    /// multiplying all of them. `None` for other products and the other
+    /// notations (`0.4j`, `K j` and LaTeX's `\frac{\sqrt{3}}{2} j` are
+    /// written as any product).
+    fn imaginary_text(&self, factors: &[Expr]) -> Option<String> {
+        let (Notation::Text { .. }, Some((Expr::Symbol(unit), rest))) =
+            (self.n, factors.split_last())
+        else {
+            return None;
+        };
+        let plain = match rest {
+            [Expr::Number(n)] => matches!(n.spell(self.f), Spelled::Decimal(_)),
+            [Expr::Symbol(_)] | [] => true,
+            _ => false,
+        };
+        if unit != "j" || plain {
+            return None;
+        }
+        let body = match rest {
+            [x] => self.node(x).0,
+            _ => self.product(&Expr::Product(rest.to_vec()), rest).0,
+        };
+        Some(format!("({body})j"))
     }
 
     fn frac(&self, whole: &Expr, num: &Expr, den: &Expr) -> (String, Prec) {
