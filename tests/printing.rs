@@ -61,5 +61,5 @@ fn rational_functions_in_text_and_latex() {
     // Coefficients that are not finite decimals stay exact fractions:
     // 1/(2.736s + 6.32) = (1/2.736)/(s + 6.32/2.736) = (125/342)/(s + 395/171).
     let g: Tf<S, Q> = "1/(2.736s + 6.32)".parse().unwrap();
-    assert_snapshot!(g, @"125/342/(s + 395/171)");
+    assert_snapshot!(g, @"(125/342)/(s + 395/171)");
 }

@@ -525,9 +525,9 @@ mod tests {
         let pe = partial_fractions_exact(&n, &d).unwrap();
         let text = pe.to_string();
         assert!(!text.contains("+ -"), "{text}");
-        // The pole -1/2 comes first; a rational coefficient over a power
-        // reads left to right, (-5/3)/(z + 0.5).
-        assert_eq!(text, "-5/3/(z + 0.5) + 8/3/(z - 1)");
+        // The pole -1/2 comes first; a rational coefficient as a numerator
+        // is grouped, so it cannot be read as 5/(3(z + 0.5)).
+        assert_eq!(text, "-(5/3)/(z + 0.5) + (8/3)/(z - 1)");
         let latex = pe.to_expr().latex(&NumFormat::default());
         assert!(latex.contains("\\frac{8}{3}") && latex.contains("\\frac{5}{3}"), "{latex}");
     }
