@@ -312,6 +312,8 @@ pub(super) fn real_root_at(ar: &[f64], x: f64) -> bool {
 pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
     let n = a.len() - 1;
     let floor = 64.0 * n as f64 * f64::EPSILON;
+    // The real coefficients, for the sign test of simple roots: built once.
+    let mut real_coeffs: Option<Vec<f64>> = None;
     for (i, s) in symmetry(a, r).into_iter().enumerate() {
         let z = r[i].value;
         match s {
@@ -320,7 +322,11 @@ pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
                 let be = backward_error(a, x);
                 let cheap = be <= (backward_error(a, z) * 4.0).max(REAL_LEVEL);
                 let real = if r[i].multiplicity == 1 {
-                    cheap && real_root_at(&a.iter().map(|c| c.re).collect::<Vec<_>>(), z.re)
+                    cheap
+                        && real_root_at(
+                            real_coeffs.get_or_insert_with(|| a.iter().map(|c| c.re).collect()),
+                            z.re,
+                        )
                 } else {
                     cheap || be <= floor
                 };
