@@ -175,3 +175,62 @@ fn concat_inside_power_and_fraction_is_well_formed() {
     assert_eq!(l.matches('{').count(), l.matches('}').count(), "latex: {l}");
     println!("{m}\n{l}\n{}", e.text(&f));
 }
+
+/// The base of a power or a superscript that is a fraction is grouped in
+/// every notation, a rational spelled as a fraction included; without the
+/// group `\frac{1}{3}^{k}` would raise the denominator alone.
+#[test]
+fn a_fraction_as_a_base_is_grouped_in_every_notation() {
+    let f = NumFormat::default();
+    let third = Expr::exact(Q::new(1.into(), 3.into()));
+    let k = || Expr::symbol("k");
+    let pk = Expr::script(third.clone(), None, Some(k()));
+    assert_eq!(pk.text(&f), "(1/3)^k");
+    assert_eq!(pk.latex(&f), "\\left(\\frac{1}{3}\\right)^{k}");
+    assert_eq!(Expr::pow(third.clone().negate(), 2).latex(&f), "\\left(-\\frac{1}{3}\\right)^{2}");
+    let a3 = Expr::frac(Expr::symbol("a"), Expr::int(3));
+    let e = Expr::script(a3, None, Some(k()));
+    assert_eq!(e.text(&f), "(a/3)^k");
+    assert_eq!(e.latex(&f), "\\left(\\frac{a}{3}\\right)^{k}");
+    assert!(e.mathml(&f).starts_with("<msup><mrow><mo>(</mo><mfrac>"));
+    // A decimal stays bare: 0.5^k.
+    assert_eq!(Expr::script(Expr::real(0.5), None, Some(k())).latex(&f), "0.5^{k}");
+}
+
+/// A number after another factor of a product, alone or as the base of a
+/// power, is grouped and written against it, so that two numbers never
+/// stand side by side (`6 0.5^k` would read as one number).
+#[test]
+fn a_number_after_another_factor_is_grouped() {
+    let f = NumFormat::default();
+    let k = || Expr::symbol("k");
+    let half_k = || Expr::script(Expr::real(0.5), None, Some(k()));
+    let e = Expr::product(vec![Expr::int(6), half_k()]);
+    assert_eq!(e.text(&f), "6(0.5)^k");
+    assert_eq!(e.latex(&f), "6(0.5)^{k}");
+    assert!(e.mathml(&f).contains("<mn>6</mn><mo>\u{2062}</mo><msup><mrow><mo>(</mo><mn>0.5</mn>"));
+    let e = Expr::product(vec![Expr::real(0.5), k(), Expr::pow(Expr::int(2), 3)]);
+    assert_eq!(e.text(&f), "0.5k(2)^3");
+    assert_eq!(Expr::product(vec![Expr::symbol("z"), Expr::int(3)]).text(&f), "z(3)");
+    // The first factor stays as it is, and so do powers of names.
+    assert_eq!(Expr::product(vec![Expr::int(6), Expr::pow(k(), 2)]).text(&f), "6k^2");
+    // A negative number is grouped as any signed factor: 6 (-0.5)^k.
+    let e = Expr::product(vec![Expr::int(6), Expr::script(Expr::real(-0.5), None, Some(k()))]);
+    assert_eq!(e.text(&f), "6 (-0.5)^k");
+}
+
+/// Greek letters written as themselves print as LaTeX's commands, as
+/// their names do (`δ` as `delta`), and the inverse cosine is `\arccos`.
+#[test]
+fn greek_letters_and_arccos_in_latex() {
+    let f = NumFormat::default();
+    let d = Expr::apply("δ", vec![Expr::sum(vec![Expr::symbol("k"), Expr::int(-1)])]);
+    assert_eq!(d.text(&f), "δ(k - 1)");
+    assert_eq!(d.latex(&f), "\\delta(k - 1)");
+    assert_eq!(Expr::symbol("ω_m").latex(&f), "\\omega_{m}");
+    assert_eq!(Expr::symbol("π").latex(&f), Expr::symbol("pi").latex(&f));
+    assert_eq!(Expr::symbol("π").mathml(&f), "<mi>π</mi>");
+    let e = Expr::call("acos", Expr::frac(Expr::int(1), Expr::symbol("a")));
+    assert_eq!(e.text(&f), "acos(1/a)");
+    assert_eq!(e.latex(&f), "\\arccos\\left(\\frac{1}{a}\\right)");
+}

@@ -573,7 +573,7 @@ impl ZTransform {
     /// use zplane_tf::ztrans::ztrans;
     /// let f = parse_ratfn("t exp(-a t)", &["t", "a"]).unwrap();
     /// let zt = ztrans(&f, Symbol::new("t"), &RatFn::symbol("T")).unwrap();
-    /// assert_eq!(zt.inverse().unwrap().to_string(), "y(k) = Tk exp(-T a)^k");
+    /// assert_eq!(zt.inverse().unwrap().to_string(), "y(k) = T k exp(-T a)^k");
     /// ```
     pub fn inverse(&self) -> Result<SymInverseZ, TfError> {
         let known: Vec<RatFn> = self
@@ -1001,6 +1001,6 @@ mod tests {
             zt("exp(-a t) cos(w t)").unwrap().inverse().unwrap().expr(),
             "exp(-T a)^k cos(k T w)"
         );
-        assert_eq!(zt("t + sin(w t)").unwrap().inverse().unwrap().expr(), "Tk + sin(k T w)");
+        assert_eq!(zt("t + sin(w t)").unwrap().inverse().unwrap().expr(), "T k + sin(k T w)");
     }
 }

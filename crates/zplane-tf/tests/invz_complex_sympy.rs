@@ -98,7 +98,7 @@ fn complex_pairs_print_in_the_table_form() {
         "y(k) = exp(-T a)^k cos(k T w)"
     );
     assert_eq!(closed("z/(z^2 + a^2)", &["a"]), "y(k) = (1 / a) a^k sin(kπ/2)");
-    assert_eq!(closed("z/(z^2 - z + 0.5)", &[]), "y(k) = 2(0.5 sqrt(2))^k sin(kπ/4)");
+    assert_eq!(closed("z/(z^2 - z + 0.5)", &[]), "y(k) = 2 (0.5 sqrt(2))^k sin(kπ/4)");
     assert_eq!(
         closed("z/(z^2 + z + a)", &["a"]),
         "y(k) = (4 sqrt(a - 0.25) / (4a - 1)) sqrt(a)^k sin(k acos(-1 / (2 sqrt(a))))"

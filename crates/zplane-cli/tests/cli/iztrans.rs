@@ -50,7 +50,7 @@ fn symbolic_period_and_parameters_stay_symbols() {
     // y(k) = T k e^{-aTk}: no time form without a numeric T.
     let back =
         zplane_json(&["iztrans", "T exp(-a T) z/(z - exp(-a T))^2", "--param", "a", "--n", "3"]);
-    assert_eq!(back["closed_form"], "y(k) = Tk exp(-T a)^k");
+    assert_eq!(back["closed_form"], "y(k) = T k exp(-T a)^k");
     assert!(back["closed_form_t"].is_null());
     assert_eq!(back["T_symbol"], "T");
     assert_eq!(back["first_exact"][2], "2T exp(-T a)^2");

@@ -124,6 +124,22 @@ fn applied(e: &Expr) -> bool {
     }
 }
 
+/// A number without a sign, or a power of one, grouped: `(0.5)`,
+/// `(0.5)^k` (the base fenced); `None` for other factors (a negative number
+/// is grouped as any signed factor is, `z (-2)`). See [`R::product`].
+fn grouped_number(x: &Expr) -> Option<Expr> {
+    let fence = |b: &Expr| Box::new(Expr::Fenced(Fence::Paren, Box::new(b.clone())));
+    let unsigned = |e: &Expr| matches!(e, Expr::Number(n) if !n.is_negative());
+    match x {
+        Expr::Number(_) if unsigned(x) => Some(*fence(x)),
+        Expr::Pow(b, k) if unsigned(b) => Some(Expr::Pow(fence(b), *k)),
+        Expr::Script { base, sub, sup } if unsigned(base) => {
+            Some(Expr::Script { base: fence(base), sub: sub.clone(), sup: sup.clone() })
+        }
+        _ => None,
+    }
+}
+
 /// The negation of `t` when `t` is a sum whose printed form leads with a
 /// minus (`-2a + 1` → `2a - 1`; a [`Expr::FreeSum`] only when no term is
 /// positive, since one that is would lead: `-K - 1` → `K + 1`, while
@@ -187,6 +203,16 @@ impl R<'_> {
         if self.mathml() { format!("<mrow>{MINUS}{s}</mrow>") } else { format!("-{s}") }
     }
 
+    /// The base of a power or of scripts, grouped when it binds looser than
+    /// a name, and a fraction in every notation, a number spelled as one
+    /// included: `(1/3)^k`, `\left(\frac{1}{3}\right)^{k}`,
+    /// `\left(\frac{w}{ω}\right)^{2}`.
+    fn power_base(&self, base: &Expr) -> String {
+        let fraction = matches!(base, Expr::Frac(..))
+            || matches!(base, Expr::Number(n) if matches!(n.spell(self.f), Spelled::Fraction { .. }));
+        if fraction { self.paren(&self.node(base).0) } else { self.at_least(base, Prec::Atom).0 }
+    }
+
     /// `e` rendered, parenthesised when it binds looser than `min`.
     fn at_least(&self, e: &Expr, min: Prec) -> (String, bool) {
         let (s, p) = self.node(e);
@@ -211,11 +237,7 @@ impl R<'_> {
             Expr::Product(factors) => self.product(e, factors),
             Expr::Frac(num, den) => self.frac(e, num, den),
             Expr::Pow(base, k) => {
-                // A fraction as a base is grouped in every notation: `\left(\frac{w}{ω}\right)^{2}`.
-                let (b, _) = match **base {
-                    Expr::Frac(..) => (self.paren(&self.node(base).0), true),
-                    _ => self.at_least(base, Prec::Atom),
-                };
+                let b = self.power_base(base);
                 let s = match self.n {
                     Notation::Text { .. } => format!("{b}^{k}"),
                     Notation::Latex => format!("{b}^{{{k}}}"),
@@ -362,6 +384,9 @@ impl R<'_> {
                 "sin" | "cos" | "tan" | "ln" | "log" => {
                     (format!("\\{name}\\left({a}\\right)"), Prec::Atom)
                 }
+                "acos" | "asin" | "atan" => {
+                    (format!("\\arc{}\\left({a}\\right)", &name[1..]), Prec::Atom)
+                }
                 _ => (format!("\\operatorname{{{name}}}\\left({a}\\right)"), Prec::Atom),
             },
             Notation::MathMl => match name {
@@ -422,7 +447,7 @@ impl R<'_> {
     /// `base_sub^sup`; a script that is not a single token is grouped in
     /// text (`[…]_(k + 1)`).
     fn script(&self, base: &Expr, sub: Option<&Expr>, sup: Option<&Expr>) -> (String, Prec) {
-        let (b, _) = self.at_least(base, Prec::Atom);
+        let b = self.power_base(base);
         let part = |e: &Expr| {
             let (s, p) = self.node(e);
             match self.n {
@@ -631,6 +656,11 @@ impl R<'_> {
         let mut out = String::new();
         let mut prev = Edge::Other;
         for (i, x) in factors.iter().enumerate() {
+            // A number after another factor, alone or as the base of a
+            // power, is grouped and written against it, so that two numbers
+            // never stand side by side: `6(0.5)^k`, `0.5k(2)^k`.
+            let number = if i > 0 { grouped_number(x) } else { None };
+            let x = number.as_ref().unwrap_or(x);
             let (s, p) = self.node(x);
             // In text a fraction followed by another factor is grouped, so
             // that the slash plainly ends before it: `(b/J)s`, not `b/J s`.
@@ -641,6 +671,8 @@ impl R<'_> {
             let s = if parens { self.paren(&s) } else { s };
             if i > 0 {
                 let sep = match self.n {
+                    Notation::MathMl => "<mo>\u{2062}</mo>",
+                    _ if number.is_some() => "",
                     Notation::Text { .. } => {
                         let glue = (matches!(prev, Edge::PlainNumber | Edge::Paren)
                             && one_letter(x))
@@ -656,12 +688,11 @@ impl R<'_> {
                             " "
                         }
                     }
-                    Notation::MathMl => "<mo>\u{2062}</mo>",
                 };
                 out.push_str(sep);
             }
             out.push_str(&s);
-            prev = if parens {
+            prev = if parens || number.is_some() {
                 Edge::Paren
             } else if applied(x) {
                 Edge::Applied

@@ -61,9 +61,22 @@ fn split(name: &str) -> (&str, Option<String>) {
     }
 }
 
+/// The name of a Greek letter written as the letter itself (`δ` → `delta`).
+fn greek_name(s: &str) -> Option<&'static str> {
+    let mut chars = s.chars();
+    let c = chars.next()?;
+    if chars.next().is_some() {
+        return None;
+    }
+    GREEK.iter().find(|(_, g)| *g == c).map(|(n, _)| *n)
+}
+
 fn base_latex(base: &str) -> String {
     if greek(base).is_some() {
         format!("\\{base}")
+    } else if let Some(name) = greek_name(base) {
+        // A Greek letter written as itself is its command too: `δ` → `\delta`.
+        format!("\\{name}")
     } else if base.chars().count() > 1 {
         format!("\\mathrm{{{base}}}")
     } else {
@@ -128,7 +141,8 @@ pub(crate) fn symbol_mathml_with(name: &str, accent: Option<char>) -> String {
 }
 
 /// The LaTeX form of a name: `K_T` → `K_{T}`, Greek names (`alpha`,
-/// `omega_n`) as Greek letters, other multi-letter names upright
+/// `omega_n`) and Greek letters written as themselves (`δ`, `ω_m`) as
+/// LaTeX's Greek letters, other multi-letter names upright
 /// (`\mathrm{Kp}`), trailing digits as a subscript (`G1` → `G_{1}`, as
 /// SymPy prints them), a trailing `*` as a superscript (`I_a*` →
 /// `I_{a}^{*}`), a prime kept (`C'`).
@@ -138,6 +152,8 @@ pub(crate) fn symbol_mathml_with(name: &str, accent: Option<char>) -> String {
 /// assert_eq!(symbol_latex("I_a*"), "I_{a}^{*}");
 /// assert_eq!(symbol_latex("K_T"), "K_{T}");
 /// assert_eq!(symbol_latex("omega_n"), "\\omega_{n}");
+/// assert_eq!(symbol_latex("ω_m"), "\\omega_{m}");
+/// assert_eq!(symbol_latex("δ"), "\\delta");
 /// assert_eq!(symbol_latex("Kp"), "\\mathrm{Kp}");
 /// assert_eq!(symbol_latex("z"), "z");
 /// assert_eq!(symbol_latex("G12"), "G_{12}");

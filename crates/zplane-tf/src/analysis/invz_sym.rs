@@ -17,11 +17,12 @@
 use std::collections::HashMap;
 use std::fmt;
 
+use zplane_poly::coeff::q_to_decimal;
+use zplane_poly::expr::{Expr, NumFormat, Number};
 use zplane_poly::{Coeff, Poly, Q};
 use zplane_sym::{AtomFn, MPoly, RatFn, Symbol};
 
-use super::invz::{binomial_poly, monomials};
-use super::num::join_signed;
+use super::invz::binomial_poly;
 use crate::domain::Z;
 use crate::error::TfError;
 use crate::tf::Tf;
@@ -84,81 +85,88 @@ pub enum SymAngle {
 }
 
 impl SymAngle {
-    fn text(&self, latex: bool) -> String {
+    /// `θ` as a presentation tree: `T w`, `π/2`, `acos(-1 / (2 sqrt(a)))`;
+    /// its [`Display`](fmt::Display) is the tree's plain text.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::Q;
+    /// use zplane_poly::expr::NumFormat;
+    /// use zplane_tf::analysis::invz_sym::SymAngle;
+    /// let e = SymAngle::PiTimes(Q::new(2.into(), 3.into())).to_expr();
+    /// assert_eq!(e.text(&NumFormat::default()), "2π/3");
+    /// assert_eq!(e.latex(&NumFormat::default()), "\\frac{2\\pi}{3}");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
         match self {
-            SymAngle::Of(x) => show(x, latex),
-            SymAngle::PiTimes(q) => pi_text(q, "", latex),
-            SymAngle::Acos(c) => {
-                if latex {
-                    format!("\\arccos\\left({}\\right)", show(c, true))
-                } else {
-                    format!("acos({})", show(c, false))
-                }
-            }
+            SymAngle::Of(x) => x.to_expr(),
+            SymAngle::PiTimes(q) => pi_times(q, None),
+            SymAngle::Acos(c) => Expr::call("acos", c.to_expr()),
         }
     }
 
-    /// `k θ` (or `θ t/T` with `time = Some(T)`) as the argument of a cosine.
-    fn times(&self, latex: bool, time: Option<&Q>) -> String {
-        let var = if time.is_some() { "t" } else { "k" };
+    /// `k θ`, the argument of the cosine; in time (`time = Some(T)`) `θ t/T`.
+    fn times_expr(&self, time: Option<&Q>) -> Expr {
         match self {
             SymAngle::Of(x) => {
                 let x = match time {
                     Some(p) => x.clone() * RatFn::constant(p.recip()),
                     None => x.clone(),
                 };
-                let text = show(&x, latex);
-                if text == "1" {
-                    var.to_string()
-                } else if x.as_constant().is_some() && !text.contains('/') && !latex {
-                    format!("{text}{var}")
-                } else if is_sum(&text) || text.contains('/') || text.starts_with('-') {
-                    format!("{var}({text})")
-                } else {
-                    format!("{var} {text}")
-                }
+                scaled(var(time), factor(&x))
             }
             SymAngle::PiTimes(q) => {
                 let q = match time {
                     Some(p) => q / p,
                     None => q.clone(),
                 };
-                pi_text(&q, var, latex)
+                pi_times(&q, Some(var(time)))
             }
-            SymAngle::Acos(_) => {
-                let a = self.text(latex);
-                match time {
-                    None => format!("{var} {a}"),
-                    Some(p) if p.recip().is_integer() => format!("{}t {a}", p.recip()),
-                    Some(p) => format!("(t/{}) {a}", RatFn::constant(p.clone())),
-                }
-            }
+            SymAngle::Acos(_) => Expr::product(vec![k_expr(time), self.to_expr()]),
         }
     }
 }
 
-/// `q π` times `var`: `π/2`, `2kπ/3`, `\frac{k\pi}{2}`.
-fn pi_text(q: &Q, var: &str, latex: bool) -> String {
-    let (n, d) = (q.numer().clone(), q.denom().clone());
-    let one = num_bigint::BigInt::from(1);
-    let pi = if latex { "\\pi" } else { "π" };
-    let top = if n == one {
-        format!("{var}{pi}")
-    } else if n == -one.clone() {
-        format!("-{var}{pi}")
-    } else {
-        format!("{n}{var}{pi}")
-    };
-    match (d == one, latex) {
-        (true, _) => top,
-        (false, true) => format!("\\frac{{{top}}}{{{d}}}"),
-        (false, false) => format!("{top}/{d}"),
+/// `q π`, times the variable `v` when given, with the integer numerator
+/// written against it and the denominator under it all: `π/2`, `2kπ/3`
+/// (`\frac{2k\pi}{3}`), as the textbook writes the angles of its table.
+fn pi_times(q: &Q, v: Option<Expr>) -> Expr {
+    if num_traits::Zero::is_zero(q) {
+        return Expr::int(0);
+    }
+    let n = num_traits::Signed::abs(q.numer());
+    let mut parts = Vec::new();
+    if !num_traits::One::is_one(&n) {
+        parts.push(Expr::exact(Q::from_integer(n)));
+    }
+    parts.extend(v);
+    parts.push(Expr::symbol("π"));
+    let e = Expr::frac(Expr::concat(parts, false), Expr::exact(Q::from_integer(q.denom().clone())));
+    if num_traits::Signed::is_negative(q) { e.negate() } else { e }
+}
+
+/// `v x` for the variable `v`: the sign and a leading number of `x` first,
+/// a fraction over a number kept whole: `k T w`, `-2k T w`, `0.2k`, `k T
+/// w/3` (`\frac{k T w}{3}`).
+fn scaled(v: Expr, x: Expr) -> Expr {
+    if let Some(m) = x.split_neg() {
+        return scaled(v, m).negate();
+    }
+    match x {
+        Expr::Frac(n, d) if matches!(*d, Expr::Number(_)) => Expr::frac(scaled(v, *n), *d),
+        Expr::Product(mut f) if matches!(f.first(), Some(Expr::Number(_))) => {
+            f.insert(1, v);
+            Expr::product(f)
+        }
+        x @ Expr::Number(_) => Expr::product(vec![x, v]),
+        x => Expr::product(vec![v, x]),
     }
 }
 
 impl fmt::Display for SymAngle {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.text(false))
+        f.write_str(&text_of(&self.to_expr()))
     }
 }
 
@@ -502,7 +510,31 @@ impl SymInverseZ {
         Ok(sum)
     }
 
-    /// The right-hand side alone: `1 - (1 - T)^k`.
+    /// The closed form as a presentation tree, the right-hand side of
+    /// `y(k) = …`: the sum of the terms' trees ([`SymInvzTerm::to_expr`]),
+    /// in the order of [`terms`](Self::terms). [`expr`](Self::expr),
+    /// [`latex`](Self::latex), [`mathml`](Self::mathml) and `Display`
+    /// render it; the coefficients are the trees of [`Coeff::to_expr`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::NumFormat;
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::{analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// // z/(z - 1) - K z/(z + a) ↔ 1 - K (-a)^k (table pair z/(z - p) ↔ p^k).
+    /// let r = parse_ratio_sym("z/(z - 1) - K z/(z + a)", &["K", "a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// let e = y.to_expr();
+    /// assert_eq!(e.text(&NumFormat::default()), "1 - K (-a)^k");
+    /// assert_eq!(e.latex(&NumFormat::default()), "1 - K (-a)^{k}");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        self.closed_expr(None)
+    }
+
+    /// The right-hand side alone, as plain text: `1 - (1 - T)^k`.
     ///
     /// # Examples
     /// ```
@@ -515,7 +547,7 @@ impl SymInverseZ {
     /// ```
     #[must_use]
     pub fn expr(&self) -> String {
-        self.text(false)
+        text_of(&self.to_expr())
     }
 
     /// LaTeX: `y(k) = 1 - (1 - T)^{k}`.
@@ -531,7 +563,24 @@ impl SymInverseZ {
     /// ```
     #[must_use]
     pub fn latex(&self) -> String {
-        format!("y(k) = {}", self.text(true))
+        self.equation().latex(&NumFormat::default())
+    }
+
+    /// Presentation MathML of `y(k) = …`, the content of a `<math>`
+    /// element.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::{analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// let r = parse_ratio_sym("z/(z - a)", &["a"]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.1))?)?;
+    /// assert!(y.mathml().ends_with("<mo>=</mo><msup><mi>a</mi><mi>k</mi></msup></mrow>"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn mathml(&self) -> String {
+        self.equation().mathml(&NumFormat::default())
     }
 
     /// The signal in time, `f(t)` with `t = kT` for a numeric sample period
@@ -540,7 +589,8 @@ impl SymInverseZ {
     /// `T = 1/10`), and `δ(k - d)` is the sample at `t = dT`, `δ(t - dT)`.
     /// Exact: nothing is evaluated. It agrees with [`eval_q`](Self::eval_q)
     /// at `t = kT`; between the samples it is the natural continuation of
-    /// the closed form, not necessarily the signal that was sampled.
+    /// the closed form, not necessarily the signal that was sampled. The
+    /// plain text of [`time_to_expr`](Self::time_to_expr).
     ///
     /// # Errors
     /// [`TfError::Invalid`] when `period` is not positive.
@@ -558,189 +608,174 @@ impl SymInverseZ {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     pub fn time_expr(&self, period: &Q) -> Result<String, TfError> {
+        Ok(text_of(&self.time_to_expr(period)?))
+    }
+
+    /// The signal in time of [`time_expr`](Self::time_expr) as a
+    /// presentation tree.
+    ///
+    /// # Errors
+    /// [`TfError::Invalid`] when `period` is not positive.
+    ///
+    /// # Examples
+    /// `6z/(z - 0.5)` ↔ `6 (0.5)^k`; with `T = 0.5`, `k = 2t`.
+    /// ```
+    /// use zplane_poly::{expr::NumFormat, Q};
+    /// use zplane_sym::parse_ratio_sym;
+    /// use zplane_tf::{analysis::invz_sym::inverse_z_sym, Tf, Z};
+    /// let r = parse_ratio_sym("6z/(z - 0.5)", &[]).unwrap();
+    /// let y = inverse_z_sym(&Tf::try_new(r.num, r.den, Z::new(0.5))?)?;
+    /// let e = y.time_to_expr(&Q::new(1.into(), 2.into()))?;
+    /// assert_eq!(e.text(&NumFormat::default()), "6(0.5)^(2t)");
+    /// assert_eq!(e.latex(&NumFormat::default()), "6(0.5)^{2 t}");
+    /// assert!(y.time_to_expr(&Q::from_integer(0.into())).is_err());
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    pub fn time_to_expr(&self, period: &Q) -> Result<Expr, TfError> {
         if *period <= Q::from_integer(0.into()) {
             return Err(TfError::Invalid {
                 message: format!("the sample period {period} is not positive"),
             });
         }
-        let mut parts = Vec::new();
-        for t in &self.terms {
-            parts.extend(term_parts(t, false, Some(period)));
-        }
-        Ok(if parts.is_empty() { "0".into() } else { join_signed(&parts) })
+        Ok(self.closed_expr(Some(period)))
     }
 
-    fn text(&self, latex: bool) -> String {
-        let mut parts = Vec::new();
-        for t in &self.terms {
-            parts.extend(term_parts(t, latex, None));
-        }
-        if parts.is_empty() {
-            return "0".into();
-        }
-        join_signed(&parts)
+    /// The sum of the terms, in `k`, or in `t` for `time = Some(T)`.
+    fn closed_expr(&self, time: Option<&Q>) -> Expr {
+        Expr::sum(self.terms.iter().flat_map(|t| t.parts(time)).collect())
+    }
+
+    /// `y(k) = …`.
+    fn equation(&self) -> Expr {
+        Expr::equation(Expr::apply("y", vec![Expr::symbol("k")]), self.to_expr())
     }
 }
 
 impl fmt::Display for SymInverseZ {
+    /// `y(k) = …`, the plain text of the tree.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "y(k) = {}", self.text(false))
+        f.write_str(&text_of(&self.equation()))
     }
 }
 
-fn show_plain(r: &RatFn, latex: bool) -> String {
-    if latex { r.to_latex() } else { r.to_string() }
-}
+impl SymInvzTerm {
+    /// The term as a presentation tree, as it appears in the closed form
+    /// ([`SymInverseZ::to_expr`]): `c δ(k - d)`, `(Σ_i c_i k^i) p^k` (a pole
+    /// `1` gives the polynomial alone), `ρ^k (A(k) cos kθ + B(k) sin kθ)`
+    /// as the sum of its cosine and sine parts.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::NumFormat;
+    /// use zplane_sym::RatFn;
+    /// use zplane_tf::analysis::invz_sym::SymInvzTerm;
+    /// // -K k a^k, the repeated pole a.
+    /// let k = RatFn::symbol("K");
+    /// let t = SymInvzTerm::Geometric { pole: RatFn::symbol("a"), coeffs: vec![RatFn::from(0), -k] };
+    /// assert_eq!(t.to_expr().text(&NumFormat::default()), "-K k a^k");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        Expr::sum(self.parts(None))
+    }
 
-/// A polynomial with a constant term prints it first, as the textbook
-/// does: `1 - T`, not `-T + 1`.
-fn show(r: &RatFn, latex: bool) -> String {
-    if r.is_polynomial() && r.as_constant().is_none() {
-        let zeros: HashMap<Symbol, Q> =
-            r.symbols().into_iter().map(|x| (x, Q::from_integer(0.into()))).collect();
-        if let Ok(c0) = r.eval_q(&zeros) {
-            if c0 != Q::from_integer(0.into()) {
-                let rest = r.clone() - RatFn::constant(c0.clone());
-                let c = show_plain(&RatFn::constant(c0), latex);
-                let t = show_plain(&rest, latex);
-                return match t.strip_prefix('-') {
-                    Some(neg) if !is_sum(neg) => format!("{c} - {neg}"),
-                    _ if t.starts_with('-') => format!("{c} - ({})", show_plain(&-rest, latex)),
-                    _ => format!("{c} + {t}"),
+    /// The terms of the closed form this term gives, in `k`, or in `t` for
+    /// `time = Some(T)`.
+    fn parts(&self, time: Option<&Q>) -> Vec<Expr> {
+        match self {
+            SymInvzTerm::Impulse { delay, coeff } => {
+                let d = Q::from_integer((*delay).into());
+                let shift = match time {
+                    Some(p) => p * d,
+                    None => d,
                 };
+                let at = Expr::sum(vec![var(time), Expr::exact(-shift)]);
+                vec![Expr::product(vec![factor(coeff), Expr::apply("δ", vec![at])])]
+            }
+            SymInvzTerm::Geometric { pole, coeffs } => geometric(pole, coeffs, time),
+            SymInvzTerm::Oscillation(o) => {
+                let arg = o.angle.times_expr(time);
+                let mut out = Vec::new();
+                for (coeffs, f) in [(&o.cos_coeffs, "cos"), (&o.sin_coeffs, "sin")] {
+                    let amplitude = geometric(&o.radius, coeffs, time);
+                    if !amplitude.is_empty() {
+                        out.push(Expr::product(vec![
+                            Expr::sum(amplitude),
+                            Expr::call(f, arg.clone()),
+                        ]));
+                    }
+                }
+                out
             }
         }
     }
-    show_plain(r, latex)
 }
 
-/// Whether a printed expression has a top-level sum (needs parentheses).
-fn is_sum(s: &str) -> bool {
-    s.trim_start_matches('-').contains(" + ") || s.trim_start_matches('-').contains(" - ")
+/// The plain text of the trees of this module: fractions of parameters
+/// spaced as the coefficients print alone (`(1 / a)k a^k`,
+/// [`Expr::text_spaced`]).
+fn text_of(e: &Expr) -> String {
+    e.text_spaced(&NumFormat::default())
 }
 
-/// `(negative, magnitude text)` of a coefficient.
-fn signed(r: &RatFn, latex: bool) -> (bool, String) {
-    let s = show(r, latex);
-    if s.starts_with('-') {
-        let n = show(&-r.clone(), latex);
-        if !is_sum(&n) && !n.contains(" / ") {
-            return (true, n);
-        }
-    }
-    // A fraction is parenthesised too: `(T exp(T a) / exp(-T a))k`.
-    (false, if is_sum(&s) || s.contains(" / ") { format!("({s})") } else { s })
+/// The variable of the printed form: `k`, or `t` in time.
+fn var(time: Option<&Q>) -> Expr {
+    Expr::symbol(if time.is_some() { "t" } else { "k" })
 }
 
-/// The printed terms; with `time = Some(T)` in `t = kT` instead of `k`.
-fn term_parts(t: &SymInvzTerm, latex: bool, time: Option<&Q>) -> Vec<(bool, String)> {
-    let var = if time.is_some() { "t" } else { "k" };
-    match t {
-        SymInvzTerm::Impulse { delay, coeff } => {
-            let d = if latex { "\\delta" } else { "δ" };
-            let arg = match (delay, time) {
-                (0, _) => var.to_string(),
-                (d, None) => format!("k - {d}"),
-                (d, Some(p)) => {
-                    format!("t - {}", RatFn::constant(p * Q::from_integer((*d).into())))
-                }
-            };
-            let (neg, c) = signed(coeff, latex);
-            let c = if c == "1" { String::new() } else { over(c, latex) };
-            vec![(neg, format!("{c}{d}({arg})"))]
-        }
-        SymInvzTerm::Geometric { pole, coeffs } => geometric_parts(pole, coeffs, latex, time),
-        SymInvzTerm::Oscillation(o) => {
-            let arg = o.angle.times(latex, time);
-            let mut out = Vec::new();
-            for (coeffs, f) in [(&o.cos_coeffs, "cos"), (&o.sin_coeffs, "sin")] {
-                let parts = geometric_parts(&o.radius, coeffs, latex, time);
-                let trig = if latex {
-                    format!("\\{f}\\left({arg}\\right)")
-                } else {
-                    format!("{f}({arg})")
-                };
-                match parts.as_slice() {
-                    [] => {}
-                    [(neg, m)] if m == "1" => out.push((*neg, trig)),
-                    [(neg, m)] => out.push((*neg, format!("{m} {trig}"))),
-                    several => out.push((false, format!("({}) {trig}", join_signed(several)))),
-                }
-            }
-            out
-        }
+/// `k` in the printed variable: `k`, or `t/T` in time, written `10t` for
+/// `T = 1/10` and `t/0.3` for `T = 3/10`.
+fn k_expr(time: Option<&Q>) -> Expr {
+    match time {
+        None => var(None),
+        Some(p) if p.recip().is_integer() => Expr::product(vec![Expr::exact(p.recip()), var(time)]),
+        Some(p) => Expr::frac(var(time), Expr::exact(p.clone())),
     }
 }
 
-/// The printed parts of `(Σ_i coeffs[i] k^i) · pole^k`; with `time =
-/// Some(T)` in `t = kT`.
-fn geometric_parts(
-    pole: &RatFn,
-    coeffs: &[RatFn],
-    latex: bool,
-    time: Option<&Q>,
-) -> Vec<(bool, String)> {
-    let var = if time.is_some() { "t" } else { "k" };
-    let monomials = monomials(coeffs, RatFn::is_zero, var, latex, |i, a| {
-        // k^i = t^i / T^i.
+/// A coefficient as a factor of a term: its tree ([`Coeff::to_expr`]), an
+/// exact rational that prints as a fraction as the fraction node, so that
+/// it is grouped before the next factor as any fraction is (`(4/3) δ(k)`,
+/// as `(1 / a)k`).
+fn factor(r: &RatFn) -> Expr {
+    match r.to_expr() {
+        Expr::Number(Number::Exact(q)) if !q.is_integer() && q_to_decimal(&q).is_none() => {
+            Expr::frac(
+                Expr::exact(Q::from_integer(q.numer().clone())),
+                Expr::exact(Q::from_integer(q.denom().clone())),
+            )
+        }
+        e => e,
+    }
+}
+
+/// The terms `c_i k^i` of `Σ_i coeffs[i] k^i`, highest power first, zero
+/// coefficients left out; in time `k^i = t^i/T^i`, folded into `c_i`.
+fn monomials(coeffs: &[RatFn], time: Option<&Q>) -> Vec<Expr> {
+    let mut out = Vec::new();
+    for (i, a) in coeffs.iter().enumerate().rev() {
+        if a.is_zero() {
+            continue;
+        }
         let a = match time {
             Some(p) => a.clone() * RatFn::constant(p.recip().pow(i as i32)),
             None => a.clone(),
         };
-        let (neg, c) = signed(&a, latex);
-        let c = if i > 0 && c == "1" { String::new() } else { c };
-        // `T / exp(-T a)^2 k` would read as a power 2k.
-        let c = if i > 0 && !latex && (c.contains('/') || c.contains('^')) {
-            if wrapped(&c) { format!("{c} ") } else { format!("({c}) ") }
-        } else {
-            c
-        };
-        (neg, c)
-    });
-    if monomials.is_empty() {
-        return Vec::new();
+        out.push(Expr::product(vec![factor(&a), Expr::pow(var(time), i as i64)]));
     }
-    if pole.is_one() {
-        return monomials;
+    out
+}
+
+/// `(Σ_i coeffs[i] k^i) · pole^k` as terms of the closed form: one
+/// product, or for the pole `1` the monomials alone; none when every
+/// coefficient is zero.
+fn geometric(pole: &RatFn, coeffs: &[RatFn], time: Option<&Q>) -> Vec<Expr> {
+    let m = monomials(coeffs, time);
+    if m.is_empty() || pole.is_one() {
+        return m;
     }
-    let p = show(pole, latex);
-    // `exp(-0.1)^3^k` would be ambiguous: a power is parenthesised.
-    let atomic = !is_sum(&p)
-        && !p.starts_with('-')
-        && !p.contains('/')
-        && !p.contains('^')
-        && (!latex || !p.contains("\\frac"));
-    let base = if atomic { p } else { format!("({p})") };
-    let exponent = match time {
-        None => "k".to_string(),
-        Some(p) => {
-            let r = p.recip();
-            if r.is_one() {
-                "t".to_string()
-            } else if r.is_integer() {
-                format!("({r}t)")
-            } else {
-                format!("(t/{})", RatFn::constant(p.clone()))
-            }
-        }
-    };
-    let pk = if latex { format!("{base}^{{{exponent}}}") } else { format!("{base}^{exponent}") };
-    if monomials.len() == 1 {
-        let (neg, m) = &monomials[0];
-        if m == "1" {
-            return vec![(*neg, pk)];
-        }
-        // A constant coefficient (no power of k) that is a quotient.
-        let constant = !m.ends_with(var) && !m.contains(&format!("{var}^"));
-        let m = &if constant { over(m.clone(), latex) } else { m.clone() };
-        // `6 0.5^k` would read as one number: `6(0.5)^k`, as the
-        // numeric closed form prints it.
-        if pk.starts_with(|c: char| c.is_ascii_digit()) {
-            return vec![(*neg, format!("{m}({base}){}", &pk[base.len()..]))];
-        }
-        return vec![(*neg, format!("{m} {pk}"))];
-    }
-    vec![(false, format!("({}) {pk}", join_signed(&monomials)))]
+    let pk = Expr::script(pole.to_expr(), None, Some(k_expr(time)));
+    vec![Expr::product(vec![Expr::sum(m), pk])]
 }
 
 fn linear(p: &RatFn) -> Poly<RatFn> {
@@ -1303,32 +1338,4 @@ pub(crate) fn inverse_z_sym_factors(
         ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
     });
     Ok(SymInverseZ { terms })
-}
-
-/// A coefficient written before a factor: a quotient such as `4/3` or
-/// `16 sqrt(3)/3` is parenthesised (`(4/3)δ(k)`, not `4/3δ(k)`).
-fn over(c: String, latex: bool) -> String {
-    if !latex && c.contains('/') && !wrapped(&c) { format!("({c})") } else { c }
-}
-
-/// Whether `s` is one parenthesised group, `(…)`, its first parenthesis
-/// closing at the end.
-fn wrapped(s: &str) -> bool {
-    if !s.starts_with('(') || !s.ends_with(')') {
-        return false;
-    }
-    let mut depth = 0i32;
-    for (i, ch) in s.char_indices() {
-        match ch {
-            '(' => depth += 1,
-            ')' => {
-                depth -= 1;
-                if depth == 0 && i + 1 < s.len() {
-                    return false;
-                }
-            }
-            _ => {}
-        }
-    }
-    true
 }

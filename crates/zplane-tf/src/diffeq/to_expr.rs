@@ -43,7 +43,7 @@ impl<C: FieldCoeff> DiffEq<C> {
     /// assert_eq!(e.text(&f), "θ(k) = 2 θ(k - 1) - θ(k - 2) + 7/37500 [i_a(k - 1) + i_a(k - 2)]");
     /// assert_eq!(
     ///     e.latex(&f),
-    ///     "θ(k) = 2 θ(k - 1) - θ(k - 2) + \\frac{7}{37500} [i_{a}(k - 1) + i_{a}(k - 2)]"
+    ///     "\\theta(k) = 2 \\theta(k - 1) - \\theta(k - 2) + \\frac{7}{37500} [i_{a}(k - 1) + i_{a}(k - 2)]"
     /// );
     /// ```
     #[must_use]
@@ -95,7 +95,7 @@ impl<C: FieldCoeff> DiffEq<C> {
     /// let d = g.difference_equation().unwrap().with_names("θ", "i_a");
     /// assert_eq!(
     ///     d.to_expr().latex(&d.number_format(Some(4))),
-    ///     "θ(k) = 2 θ(k - 1) - θ(k - 2) + 1.867 \\times 10^{-4} [i_{a}(k - 1) + i_{a}(k - 2)]"
+    ///     "\\theta(k) = 2 \\theta(k - 1) - \\theta(k - 2) + 1.867 \\times 10^{-4} [i_{a}(k - 1) + i_{a}(k - 2)]"
     /// );
     /// ```
     #[must_use]
