@@ -17,7 +17,8 @@
 //!
 //! Exact tables reduce each displayed rational once through [`reduced`]
 //! instead of after every operation; [`content`] and [`divide_out_content`]
-//! make integer rows primitive.
+//! make integer rows primitive. [`square_split`] takes the square part out of
+//! an integer exactly, for the closed forms of square roots.
 
 use crate::coeff::Q;
 use num_bigint::{BigInt, BigUint, Sign};
@@ -436,6 +437,159 @@ pub fn primitive_row(row: &[Q]) -> (Vec<BigInt>, Q) {
     (out, reduced(l, g))
 }
 
+/// The bound of trial division in [`square_split`] for the part of a number
+/// that does not fit 64 bits.
+///
+/// ```
+/// use zplane_poly::bigint::{SQUARE_TRIAL_BOUND, square_split};
+/// use zplane_poly::BigInt;
+/// let q = BigInt::from((1u64 << 61) - 1); // a Mersenne prime
+/// let r = BigInt::from((1u64 << 31) - 1); // a Mersenne prime above the bound
+/// assert!(r > BigInt::from(SQUARE_TRIAL_BOUND));
+/// // 3 q^2: the 3 by trial division, q^2 by the exact square test.
+/// let s = square_split(&(BigInt::from(3) * &q * &q));
+/// assert_eq!((s.root, s.free, s.square_free), (q.clone(), BigInt::from(3), true));
+/// // r q^2 is wider than 64 bits, has no factor up to the bound and is not
+/// // a square: it is kept whole, and not certified square-free.
+/// let s = square_split(&(&r * &q * &q));
+/// assert_eq!((s.root, s.free, s.square_free), (BigInt::from(1), &r * &q * &q, false));
+/// ```
+pub const SQUARE_TRIAL_BOUND: u64 = 1 << 16;
+
+/// `n = root^2 · free`: the square part of an integer taken out, exactly.
+///
+/// See [`square_split`].
+///
+/// # Examples
+/// ```
+/// use zplane_poly::bigint::square_split;
+/// use zplane_poly::BigInt;
+/// // 72 = 6^2 · 2.
+/// let s = square_split(&BigInt::from(72));
+/// assert_eq!((s.root, s.free, s.square_free), (BigInt::from(6), BigInt::from(2), true));
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SquareSplit {
+    /// The root of the square part taken out, `>= 0` (`0` for `n = 0`).
+    pub root: BigInt,
+    /// What is left under the root, with the sign of `n` (`1` for `n = 0`).
+    pub free: BigInt,
+    /// Whether `free` is certified square-free (no square of a prime divides
+    /// it). `false` only for a leftover above 2^64 with no prime factor up
+    /// to [`SQUARE_TRIAL_BOUND`] that is not a square itself: it stays
+    /// whole in `free`, where a square of a larger prime may remain.
+    pub square_free: bool,
+}
+
+/// `n = root^2 · free` with the square part of `n` taken out, exactly:
+/// trial division by 2, 3 and `6k ± 1` while the unfactored part is wider
+/// than 64 bits (up to [`SQUARE_TRIAL_BOUND`]), then, once it fits 64 bits,
+/// trial division up to its cube root and an exact square test (whatever
+/// is left after the cube root is 1, a prime, a prime squared or a product
+/// of two distinct primes); a wider leftover is tested for being a square
+/// and else kept whole (see [`SquareSplit::square_free`]). Nothing is
+/// approximated: `root^2 · free = n` always.
+///
+/// Time is bounded: at most [`SQUARE_TRIAL_BOUND`]/3 divisions of the wide
+/// number by a word, then at most about 900 000 word divisions (the cube
+/// root of 2^64 is 2 642 245), and one integer square root.
+///
+/// # Examples
+/// `2 · 10^40 = (2^20 · 5^20)^2 · 2`: the discriminant of
+/// `z^2 - 2z + 1 - 2·10^-40` times its denominator, whose roots are
+/// `1 ± sqrt(2)·10^-20`.
+/// ```
+/// use zplane_poly::bigint::square_split;
+/// use zplane_poly::BigInt;
+/// let n = BigInt::from(2) * BigInt::from(10).pow(40);
+/// let s = square_split(&n);
+/// assert_eq!((s.root, s.free, s.square_free), (BigInt::from(10).pow(20), BigInt::from(2), true));
+/// // The sign stays with the free part: -12 = 2^2 · (-3).
+/// assert_eq!(square_split(&BigInt::from(-12)).free, BigInt::from(-3));
+/// ```
+#[must_use]
+pub fn square_split(n: &BigInt) -> SquareSplit {
+    let sign = if n.is_negative() { -BigInt::one() } else { BigInt::one() };
+    let mut m = n.magnitude().clone();
+    if m.is_zero() {
+        return SquareSplit { root: BigInt::zero(), free: BigInt::one(), square_free: true };
+    }
+    let (mut root, mut free) = (BigUint::one(), BigUint::one());
+    let mut k = 2u64;
+    while m.bits() > 64 && k <= SQUARE_TRIAL_BOUND {
+        let mut e = 0u32;
+        while (&m % k).is_zero() {
+            m /= k;
+            e += 1;
+        }
+        take_power(k, e, &mut root, &mut free);
+        k = next_trial(k);
+    }
+    let square_free = match m.to_u64() {
+        Some(w) => {
+            let (r, f) = split_word(w, k);
+            root *= r;
+            free *= f;
+            true
+        }
+        None => {
+            let s = m.sqrt();
+            if &s * &s == m {
+                root *= s;
+                true
+            } else {
+                free *= m;
+                false
+            }
+        }
+    };
+    SquareSplit { root: BigInt::from(root), free: sign * BigInt::from(free), square_free }
+}
+
+/// `k^e` split as `(k^(e/2))^2 · k^(e mod 2)` into `root` and `free`.
+fn take_power(k: u64, e: u32, root: &mut BigUint, free: &mut BigUint) {
+    if e >= 2 {
+        *root *= BigUint::from(k).pow(e / 2);
+    }
+    if e % 2 == 1 {
+        *free *= k;
+    }
+}
+
+/// The trial divisors 2, 3, 5, 7, 11, 13, …: 2, 3 and then `6j ± 1`.
+fn next_trial(k: u64) -> u64 {
+    match k {
+        2 => 3,
+        3 => 5,
+        _ if k % 6 == 5 => k + 2,
+        _ => k + 4,
+    }
+}
+
+/// [`square_split`] of a word `w` with no prime factor below `k` (a value
+/// of [`next_trial`]): `(root, free)` with `w = root^2 · free`, `free`
+/// square-free.
+fn split_word(mut w: u64, mut k: u64) -> (BigUint, BigUint) {
+    let (mut root, mut free) = (BigUint::one(), BigUint::one());
+    // w has no prime factor below k; once k^3 > w it has at most two.
+    while u128::from(k).pow(3) <= u128::from(w) {
+        let mut e = 0u32;
+        while w % k == 0 {
+            w /= k;
+            e += 1;
+        }
+        take_power(k, e, &mut root, &mut free);
+        k = next_trial(k);
+    }
+    let s = w.isqrt();
+    if s * s == w {
+        root *= s;
+    } else {
+        free *= w;
+    }
+    (root, free)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -510,6 +664,39 @@ mod tests {
         prop_assert_gcd(&BigInt::from(u64::MAX), &BigInt::from(u64::MAX - 1));
     }
 
+    #[test]
+    fn square_splits_of_known_factorizations() {
+        // root and free from SymPy's complete factorization
+        // (benches/peers/square_split_sympy.py).
+        let n = |s: &str| s.parse::<BigInt>().unwrap();
+        let cases = [
+            ("20000000000000000000000000000000000000000", "100000000000000000000", "2", true),
+            // (10^40 - 1) 10^40: 3^2 and 2^40 5^40 are squares; the two
+            // factors above 2^16, 1676321 and 5964848081, multiply to less
+            // than 2^64 and are found by the word path.
+            (
+                "99999999999999999999999999999999999999990000000000000000000000000000000000000000",
+                "300000000000000000000",
+                "1111111111111111111111111111111111111111",
+                true,
+            ),
+            ("18446744073709551615", "1", "18446744073709551615", true),
+            // (2^32 - 5)^2: the largest prime below 2^32, squared; the
+            // word path's square test.
+            ("18446744030759878681", "4294967291", "1", true),
+            // (2^31 - 1)(2^32 - 5): two primes above the cube root.
+            ("9223372021822390277", "1", "9223372021822390277", true),
+            ("652298157320625", "225", "12884901873", true),
+            ("-12", "2", "-3", true),
+            ("0", "0", "1", true),
+            ("1", "1", "1", true),
+        ];
+        for (x, root, free, certified) in cases {
+            let s = square_split(&n(x));
+            assert_eq!((s.root, s.free, s.square_free), (n(root), n(free), certified), "{x}");
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
         // The reference is num-integer's (binary) gcd.
@@ -540,6 +727,38 @@ mod tests {
             if !want.is_zero() {
                 prop_assert_eq!(&row[0] * &g, x);
                 prop_assert_eq!(&row[3] * &g, z);
+            }
+        }
+
+        #[test]
+        fn square_split_matches_the_exponents(e in prop::collection::vec(0u32..5, 11)) {
+            // n = prod p_i^e_i over known primes (2^31 - 1, 2^32 - 5 and
+            // 2^61 - 1 prime by SymPy's isprime, benches/peers/square_split_sympy.py):
+            // the split is read off the exponents (root: p^(e/2), free:
+            // p^(e mod 2)).
+            let primes: [u64; 11] =
+                [2, 3, 5, 7, 13, 65521, 65537, 1_000_003, (1 << 31) - 1, (1 << 32) - 5, (1 << 61) - 1];
+            let (mut n, mut root, mut free, mut wide) =
+                (BigInt::one(), BigInt::one(), BigInt::one(), BigInt::one());
+            for (&p, &k) in primes.iter().zip(&e) {
+                let p = BigInt::from(p);
+                n *= p.pow(k);
+                root *= p.pow(k / 2);
+                free *= p.pow(k % 2);
+                if p > BigInt::from(SQUARE_TRIAL_BOUND) {
+                    wide *= p.pow(k);
+                }
+            }
+            let s = square_split(&n);
+            prop_assert_eq!(&s.root * &s.root * &s.free, n.clone());
+            // Certified whenever what trial division leaves fits a word or
+            // is a square; then the split is the exponents' one.
+            let sq = wide.sqrt();
+            if wide.bits() <= 64 || &sq * &sq == wide {
+                prop_assert!(s.square_free);
+            }
+            if s.square_free {
+                prop_assert_eq!((s.root, s.free), (root, free));
             }
         }
     }

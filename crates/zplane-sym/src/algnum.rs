@@ -342,7 +342,8 @@ impl AlgNum {
     }
 
     /// `(a, b, c, d)` with the value `(a + b sqrt(d)) / c` for a root of a
-    /// quadratic (`c > 0`, `d > 1` free of small square factors).
+    /// quadratic (`c > 0`, `d > 1` with its square part taken out by
+    /// [`split_square`]).
     fn quadratic_surd(&self) -> Option<(BigInt, BigInt, BigInt, BigInt)> {
         let AlgNum::Root { poly, .. } = self else {
             return None;
@@ -368,29 +369,12 @@ impl AlgNum {
     }
 }
 
-/// `n = k^2 d` with the square factors of `n` found by trial division up to
-/// 10^5 removed from `d` (the rest of `d` may keep a square of a large prime).
+/// `n = k^2 d` with the square part of `n` taken out by the workspace's
+/// one square split, [`zplane_poly::bigint::square_split`] (`d` is
+/// square-free unless a part above 2^64 stays unfactored, see there).
 pub(crate) fn split_square(n: &BigInt) -> (BigInt, BigInt) {
-    let mut d = n.clone();
-    let mut k = BigInt::one();
-    let mut p = 2u64;
-    while p < 100_000 {
-        let pp = BigInt::from(p * p);
-        if pp > d {
-            break;
-        }
-        while (&d % &pp).is_zero() {
-            d /= &pp;
-            k *= p;
-        }
-        p += if p == 2 { 1 } else { 2 };
-    }
-    // A perfect square left over (a large prime squared, say).
-    let r = d.sqrt();
-    if &r * &r == d {
-        return (k * r, BigInt::one());
-    }
-    (k, d)
+    let s = zplane_poly::bigint::square_split(n);
+    (s.root, s.free)
 }
 
 fn int_str(n: &BigInt) -> String {

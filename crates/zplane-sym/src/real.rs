@@ -664,8 +664,8 @@ pub fn to_f64(f: &RatFn) -> Result<f64, SymError> {
     last.ok_or(SymError::UndecidedSign { expr: f.to_string(), bits: MAX_BITS })
 }
 
-/// `n = k^2 d` with `d` free of square factors up to `10^5` (see
-/// `AlgNum`'s surd forms).
+/// `n = k^2 d` with the square part taken out (see `AlgNum`'s surd forms
+/// and [`zplane_poly::bigint::square_split`]).
 fn split_square(n: &BigInt) -> (BigInt, BigInt) {
     crate::algnum::split_square(n)
 }
