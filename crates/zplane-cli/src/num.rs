@@ -1,6 +1,8 @@
 //! Numbers for people: rounded to six significant digits, exact values as
 //! the library prints them.
 
+use std::collections::HashMap;
+
 use zplane::poly::expr::{ComplexStyle, Expr, NumFormat, SciStyle, format_real};
 use zplane::poly::{Complex64, Q, coeff::q_to_string};
 
@@ -12,13 +14,21 @@ const DIGITS: usize = 6;
 /// (`1.867e-4`): fixed point for `1e-3 ≤ |x| < 1e9` of the value as rounded.
 /// One style of the one number formatter, [`format_real`].
 pub(crate) fn format() -> NumFormat {
+    format_digits(DIGITS)
+}
+
+/// The style of [`format`] with `digits` significant digits.
+fn format_digits(digits: usize) -> NumFormat {
     NumFormat {
         sci: SciStyle::Short,
         fixed: (-3, 9),
         trim_mantissa: true,
-        ..NumFormat::significant(DIGITS)
+        ..NumFormat::significant(digits)
     }
 }
+
+/// The significant digits that tell any two different doubles apart.
+const ROUND_TRIP_DIGITS: usize = 17;
 
 /// A real number in the style of [`format`].
 pub(crate) fn real(x: f64) -> String {
@@ -29,6 +39,42 @@ pub(crate) fn real(x: f64) -> String {
 /// node in its spaced style, in the style of [`format`].
 pub(crate) fn complex(z: Complex64) -> String {
     Expr::complex_with(z.re, z.im, ComplexStyle::Spaced).text(&format())
+}
+
+/// Complex numbers as [`complex`] writes them, except that values which
+/// differ but would print alike get more digits: each set of values
+/// printing alike is written with the fewest significant digits, from six
+/// up to seventeen, at which its different values print differently
+/// (seventeen digits tell any two different doubles apart). Values that
+/// are the same double (`==` on both parts) still print alike; the caller
+/// says so where that matters.
+pub(crate) fn distinct_complexes(values: &[Complex64]) -> Vec<String> {
+    let mut digits = vec![DIGITS; values.len()];
+    let text = |z: Complex64, d: usize| {
+        Expr::complex_with(z.re, z.im, ComplexStyle::Spaced).text(&format_digits(d))
+    };
+    loop {
+        let texts: Vec<String> = values.iter().zip(&digits).map(|(&z, &d)| text(z, d)).collect();
+        let mut alike: HashMap<&str, Vec<usize>> = HashMap::new();
+        for (i, t) in texts.iter().enumerate() {
+            alike.entry(t.as_str()).or_default().push(i);
+        }
+        let mut more = Vec::new();
+        for group in alike.values() {
+            for &i in group {
+                let differs = group.iter().any(|&j| values[j] != values[i]);
+                if differs && digits[i] < ROUND_TRIP_DIGITS {
+                    more.push(i);
+                }
+            }
+        }
+        if more.is_empty() {
+            return texts;
+        }
+        for i in more {
+            digits[i] += 1;
+        }
+    }
 }
 
 /// A complex number and its conjugate, `-0.25 ± 0.968246j` (a real number
@@ -71,6 +117,25 @@ mod tests {
         assert_eq!(complex(Complex64::new(-1.0, 1e-30)), "-1 + 1e-30j");
         assert_eq!(complex(Complex64::new(2.0, 0.0)), "2");
         assert_eq!(complex(Complex64::new(0.0, 1.0)), "1j");
+    }
+
+    #[test]
+    fn values_that_print_alike_get_the_digits_that_tell_them_apart() {
+        // 1 + 1e-7 and 1 + 2e-7 both print 1 at six digits; at eight they
+        // are 1.0000001 and 1.0000002 (seven digits round both to 1).
+        // 0.5 keeps its six digits, and so do the two equal values.
+        let z = |re: f64, im: f64| Complex64::new(re, im);
+        let v = [z(1.0 + 1e-7, 0.0), z(1.0 + 2e-7, 0.0), z(0.5, 0.0), z(0.25, 0.0), z(0.25, 0.0)];
+        assert_eq!(distinct_complexes(&v), ["1.0000001", "1.0000002", "0.5", "0.25", "0.25"]);
+        // Conjugates whose imaginary parts differ only past six digits, and
+        // 1 and the next double above it, 1 + 2^-52 = 1.0000000000000002
+        // (seventeen digits).
+        let v = [z(0.2, 0.4 + 3e-9), z(0.2, 0.4), z(1.0, 0.0), z(1.0 + f64::EPSILON, 0.0)];
+        let t = distinct_complexes(&v);
+        assert_eq!(t, ["0.2 + 0.400000003j", "0.2 + 0.4j", "1", "1.0000000000000002"]);
+        // Rows not alike are as complex() writes them.
+        let v = [z(0.2, 0.4), z(0.2, -0.4)];
+        assert_eq!(distinct_complexes(&v), [complex(v[0]), complex(v[1])]);
     }
 
     #[test]

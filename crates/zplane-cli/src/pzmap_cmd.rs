@@ -41,7 +41,7 @@ fn rows_json(rows: &[RootRow], t: Option<f64>) -> Vec<Value> {
                 "im": r.value.im,
                 "abs": r.value.norm(),
                 "multiplicity": r.multiplicity,
-                "exact": r.exact,
+                "exact": r.exact(),
             });
             if let Some(t) = t {
                 v["s"] = s_of(r.value, t).map_or(Value::Null, json::complex);
@@ -53,7 +53,7 @@ fn rows_json(rows: &[RootRow], t: Option<f64>) -> Vec<Value> {
 
 fn table(what: &str, rows: &[RootRow], var: &str, t: Option<f64>) -> String {
     let mut head = vec![what.to_string(), format!("|{var}|"), "multiplicity".into()];
-    let show_exact = rows.iter().any(|r| r.exact.is_some());
+    let show_exact = rows.iter().any(|r| r.exact_expr.is_some());
     if show_exact {
         head.push("exact".into());
     }
@@ -65,7 +65,7 @@ fn table(what: &str, rows: &[RootRow], var: &str, t: Option<f64>) -> String {
         let mut row =
             vec![num::complex(r.value), num::real(r.value.norm()), r.multiplicity.to_string()];
         if show_exact {
-            row.push(r.exact.clone().unwrap_or_default());
+            row.push(r.exact().unwrap_or_default());
         }
         if let Some(t) = t {
             row.push(s_of(r.value, t).map_or("-∞ (z = 0)".into(), num::complex));

@@ -7,7 +7,7 @@
 use clap::{ArgMatches, Command};
 use serde_json::{Value, json};
 use zplane::poly::expr::NumFormat;
-use zplane::poly::{FieldCoeff, Poly, Var};
+use zplane::poly::{Complex64, FieldCoeff, Poly, Var};
 use zplane::sym::roots::{ExactRoot, root_rows};
 
 use crate::error::CliError;
@@ -63,7 +63,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
                     "im": r.value.im,
                     "abs": r.value.norm(),
                     "multiplicity": r.multiplicity,
-                    "exact": r.exact,
+                    "exact": r.exact(),
                     "algebraic": r.algebraic().map_or(Value::Null, |a| json::algebraic(a, r.value)),
                 })
             })
@@ -88,8 +88,10 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         out.json(&v);
         return Ok(());
     }
+    let values: Vec<Complex64> = rows.iter().map(|r| r.value).collect();
+    let texts = num::distinct_complexes(&values);
     if out.latex {
-        let items: Vec<String> = rows.iter().map(latex_root).collect();
+        let items: Vec<String> = rows.iter().zip(&texts).map(|(r, t)| latex_root(r, t)).collect();
         out.line(&format!("{} = 0", p.to_latex()));
         out.line(&items.join(", "));
         return Ok(());
@@ -114,17 +116,36 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         "multiplicity".to_string(),
         "exact".to_string(),
     ]];
-    for r in &rows {
+    let mut same_double = false;
+    for (i, (r, text)) in rows.iter().zip(texts).enumerate() {
+        // A distinct root whose value is the same double as another row's:
+        // marked, and told apart by its exact or algebraic form.
+        let shared = values.iter().enumerate().any(|(j, v)| j != i && *v == r.value);
+        same_double |= shared;
+        let exact = match (r.exact(), r.algebraic(), shared) {
+            (Some(e), _, _) => e,
+            (None, Some(a), true) => a.to_string(),
+            (None, None, true) => "numeric only, not told apart".into(),
+            (None, _, false) => String::new(),
+        };
         table.push(vec![
-            num::complex(r.value),
+            if shared { format!("{text} *") } else { text },
             num::real(r.value.norm()),
             r.multiplicity.to_string(),
-            r.exact.clone().unwrap_or_default(),
+            exact,
         ]);
     }
     out.text(&layout::table(&table));
+    if same_double {
+        out.line("");
+        out.line(SAME_DOUBLE_NOTE);
+    }
     Ok(())
 }
+
+/// The note under a `roots` table with rows marked `*`.
+const SAME_DOUBLE_NOTE: &str =
+    "* distinct roots whose values are the same double: the exact column tells them apart";
 
 /// `roots` of a polynomial whose coefficients contain known constants
 /// (`z^2 - exp(-1)`): the numeric roots of their certified, correctly
@@ -183,11 +204,11 @@ fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
 }
 
 /// A root in LaTeX: the exact form's tree where known (with `\sqrt{}`),
-/// else six significant digits.
-fn latex_root(r: &ExactRoot) -> String {
+/// else `value`, its text in the table.
+fn latex_root(r: &ExactRoot, value: &str) -> String {
     let body = match &r.exact_expr {
         Some(e) => e.latex(&NumFormat::default()),
-        None => num::complex(r.value),
+        None => value.to_string(),
     };
     if r.multiplicity > 1 { format!("{body}\\ (\\times {})", r.multiplicity) } else { body }
 }

@@ -12,11 +12,13 @@
 //! distance: two distinct roots whose values round to the same `f64` keep
 //! their own descriptions.
 
+use std::ops::Deref;
+
 use num_complex::Complex64;
 use num_traits::Signed;
 use zplane_poly::coeff::q_to_f64;
-use zplane_poly::expr::{Expr, NumFormat};
-use zplane_poly::roots::{ExactFactor, ExactRoots, quadratic_root_exprs};
+use zplane_poly::expr::Expr;
+use zplane_poly::roots::{ExactFactor, ExactRoots, RootForm, quadratic_root_exprs};
 use zplane_poly::{Poly, PolyError, Q};
 
 use crate::algnum::AlgNum;
@@ -69,6 +71,18 @@ pub enum RootKind {
 
 /// One distinct root of an exact polynomial: see the [module](self) docs.
 ///
+/// The value, multiplicity and exact form are the library's [`RootForm`]
+/// (which this derefs to: `r.value`, `r.multiplicity`, `r.exact()`,
+/// `r.exact_expr`), the exact text derived from its tree; `kind` adds what
+/// is known of the root exactly.
+///
+/// For a rational or algebraic root each part of the value is the `f64`
+/// nearest to the exact part (as [`ComplexAlgNum::to_c64`] rounds; a real
+/// root has imaginary part exactly 0, an imaginary one real part exactly
+/// 0); for a [`RootKind::Numeric`] root it is the numeric solver's. The
+/// exact form is there for rational roots and the roots of quadratic
+/// factors.
+///
 /// # Examples
 /// The poles of Example 4.3.11, `2` and `0.2 ± 0.4j`:
 /// ```
@@ -77,7 +91,7 @@ pub enum RootKind {
 /// use zplane_sym::roots::root_rows;
 /// let d: Poly<Q> = "z^3 - 2.4z^2 + z - 0.4".parse()?;
 /// let rows = root_rows(&d.try_exact_roots()?);
-/// let texts: Vec<&str> = rows.iter().filter_map(|r| r.exact.as_deref()).collect();
+/// let texts: Vec<String> = rows.iter().filter_map(|r| r.exact()).collect();
 /// assert_eq!(texts, ["2", "0.2 + 0.4j", "0.2 - 0.4j"]);
 /// // The values are the nearest doubles to the exact roots.
 /// assert_eq!(rows[1].value, Complex64::new(0.2, 0.4));
@@ -86,22 +100,29 @@ pub enum RootKind {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExactRoot {
-    /// The value: for a rational or algebraic root each part is the `f64`
-    /// nearest to the exact part (as [`ComplexAlgNum::to_c64`] rounds; a
-    /// real root has imaginary part exactly 0, an imaginary one real part
-    /// exactly 0); for a [`RootKind::Numeric`] root the numeric solver's.
-    pub value: Complex64,
-    /// The exact multiplicity.
-    pub multiplicity: usize,
-    /// The exact form as text, where there is one (rational roots and the
-    /// roots of quadratic factors): [`exact_expr`](Self::exact_expr)
-    /// written by [`Expr::text`] with the default format, as
-    /// [`RootForm::exact`](zplane_poly::roots::RootForm::exact).
-    pub exact: Option<String>,
-    /// The exact form as a presentation tree, where there is one.
-    pub exact_expr: Option<Expr>,
+    /// The value, the exact multiplicity and the exact form where there is
+    /// one.
+    pub form: RootForm,
     /// What is known of the root exactly.
     pub kind: RootKind,
+}
+
+impl Deref for ExactRoot {
+    type Target = RootForm;
+
+    /// The row's [`RootForm`].
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_sym::roots::exact_root_rows;
+    /// let rows = exact_root_rows(&"(z - 0.5)^2".parse()?)?;
+    /// assert_eq!((rows[0].value.re, rows[0].multiplicity), (0.5, 2));
+    /// assert_eq!(rows[0].exact().as_deref(), Some("0.5"));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    fn deref(&self) -> &RootForm {
+        &self.form
+    }
 }
 
 impl ExactRoot {
@@ -115,7 +136,7 @@ impl ExactRoot {
     /// let rows = root_rows(&p.try_exact_roots()?);
     /// let a = rows[0].algebraic().unwrap();
     /// assert_eq!(a.to_c64(), rows[0].value);
-    /// assert_eq!(rows[0].exact.as_deref(), Some("(sqrt(3))j"));
+    /// assert_eq!(rows[0].exact().as_deref(), Some("(sqrt(3))j"));
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     #[must_use]
@@ -126,9 +147,13 @@ impl ExactRoot {
         }
     }
 
-    fn new(value: Complex64, multiplicity: usize, tree: Option<Expr>, kind: RootKind) -> Self {
-        let exact = tree.as_ref().map(|e| e.text(&NumFormat::default()));
-        ExactRoot { value, multiplicity, exact, exact_expr: tree, kind }
+    fn new(
+        value: Complex64,
+        multiplicity: usize,
+        exact_expr: Option<Expr>,
+        kind: RootKind,
+    ) -> Self {
+        ExactRoot { form: RootForm { value, multiplicity, exact_expr }, kind }
     }
 
     /// The exact real value, for sorting roots whose values round alike.
@@ -158,9 +183,10 @@ impl ExactRoot {
 /// use zplane_sym::roots::root_rows;
 /// let p: Poly<Q> = "(z^2 - 2)^2".parse()?;
 /// let rows = root_rows(&p.try_exact_roots()?);
-/// let seen: Vec<(f64, usize, &str)> =
-///     rows.iter().map(|r| (r.value.re, r.multiplicity, r.exact.as_deref().unwrap())).collect();
-/// assert_eq!(seen, [(2f64.sqrt(), 2, "sqrt(2)"), (-(2f64.sqrt()), 2, "-sqrt(2)")]);
+/// let seen: Vec<(f64, usize, String)> =
+///     rows.iter().map(|r| (r.value.re, r.multiplicity, r.exact().unwrap())).collect();
+/// let root2 = 2f64.sqrt();
+/// assert_eq!(seen, [(root2, 2, "sqrt(2)".into()), (-root2, 2, "-sqrt(2)".into())]);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[must_use]
@@ -251,8 +277,8 @@ fn sort_rows(rows: &mut [ExactRoot]) {
 /// use zplane_poly::{Poly, Q};
 /// use zplane_sym::roots::exact_root_rows;
 /// let rows = exact_root_rows(&"z^2 - z + 1".parse::<Poly<Q>>()?)?;
-/// assert_eq!(rows[0].exact.as_deref(), Some("0.5 + (sqrt(3)/2)j"));
-/// assert_eq!(rows[1].exact.as_deref(), Some("0.5 - (sqrt(3)/2)j"));
+/// assert_eq!(rows[0].exact().as_deref(), Some("0.5 + (sqrt(3)/2)j"));
+/// assert_eq!(rows[1].exact().as_deref(), Some("0.5 - (sqrt(3)/2)j"));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn exact_root_rows(p: &Poly<Q>) -> Result<Vec<ExactRoot>, PolyError> {

@@ -45,9 +45,12 @@ fn roots_that_round_alike_keep_their_own_numbers() {
     assert!(a != b);
     let (ComplexAlgNum::Real(a), ComplexAlgNum::Real(b)) = (a, b) else { panic!("not real") };
     assert!(a.cmp_rational(&q("1")).is_gt() && b.cmp_rational(&q("1")).is_lt());
-    // The discriminant 2e-40 is too large to split by trial division: no
-    // closed form, rather than the same one twice.
-    assert!(r.iter().all(|x| x.exact.is_none()));
+    // The discriminant 2e-40 = 2 * 10^40 / 10^80 splits exactly as
+    // (10^20)^2 * 2 over 10^80: the closed forms 1 ± sqrt(2)/10^20, the
+    // + form for the root above 1.
+    let surd = format!("sqrt(2)/1{}", "0".repeat(20));
+    let t: Vec<String> = r.iter().map(|x| x.exact().unwrap()).collect();
+    assert_eq!(t, [format!("1 + {surd}"), format!("1 - {surd}")]);
 }
 
 #[test]
@@ -57,17 +60,17 @@ fn a_repeated_irrational_root_is_one_row_with_its_multiplicity() {
     // std's SQRT_2), sqrt(3) = 1.7320508075688772 (mpmath).
     let p = "(z^2 - 2)^2 (z^2 + 3)^3";
     let r = rows(p);
-    let seen: Vec<(Complex64, usize, &str)> =
-        r.iter().map(|x| (x.value, x.multiplicity, x.exact.as_deref().unwrap())).collect();
+    let seen: Vec<(Complex64, usize, String)> =
+        r.iter().map(|x| (x.value, x.multiplicity, x.exact().unwrap())).collect();
     let s2 = std::f64::consts::SQRT_2;
     let s3 = 1.732_050_807_568_877_2;
     assert_eq!(
         seen,
         [
-            (Complex64::new(s2, 0.0), 2, "sqrt(2)"),
-            (Complex64::new(0.0, s3), 3, "(sqrt(3))j"),
-            (Complex64::new(0.0, -s3), 3, "-(sqrt(3))j"),
-            (Complex64::new(-s2, 0.0), 2, "-sqrt(2)"),
+            (Complex64::new(s2, 0.0), 2, "sqrt(2)".to_string()),
+            (Complex64::new(0.0, s3), 3, "(sqrt(3))j".to_string()),
+            (Complex64::new(0.0, -s3), 3, "-(sqrt(3))j".to_string()),
+            (Complex64::new(-s2, 0.0), 2, "-sqrt(2)".to_string()),
         ]
     );
     r.iter().for_each(|x| check_own_number(p, x));
@@ -86,15 +89,15 @@ fn complex_algebraic_roots_are_correctly_rounded() {
         Complex64::new(-0.629_960_524_947_436_6, -1.091_123_635_971_721_4),
     ];
     assert_eq!(r.iter().map(|x| x.value).collect::<Vec<_>>(), want);
-    assert!(r.iter().all(|x| x.exact.is_none() && x.multiplicity == 1));
+    assert!(r.iter().all(|x| x.exact_expr.is_none() && x.multiplicity == 1));
     r.iter().for_each(|x| check_own_number(p, x));
     assert!(r[1].algebraic() == Some(&r[2].algebraic().unwrap().conj()));
     // z^2 - z + 1: 0.5 ± (sqrt(3)/2)j, sqrt(3)/2 = 0.8660254037844386
     // (mpmath); the + form is the root above the axis.
     let r = rows("z^2 - z + 1");
     assert_eq!(r[0].value, Complex64::new(0.5, 0.866_025_403_784_438_6));
-    assert_eq!(r[0].exact.as_deref(), Some("0.5 + (sqrt(3)/2)j"));
-    assert_eq!(r[1].exact.as_deref(), Some("0.5 - (sqrt(3)/2)j"));
+    assert_eq!(r[0].exact().as_deref(), Some("0.5 + (sqrt(3)/2)j"));
+    assert_eq!(r[1].exact().as_deref(), Some("0.5 - (sqrt(3)/2)j"));
     assert_eq!(r[1].value, r[0].value.conj());
 }
 
@@ -104,18 +107,13 @@ fn rational_and_quadratic_rows_of_example_4_3_11() {
     // 002.4.3.11.poles); N(z) = z^2 - z + 0.02: 0.5 ± sqrt(23)/10.
     let r = rows("z^3 - 2.4z^2 + z - 0.4");
     assert_eq!(r[0].kind, RootKind::Rational(q("2")));
-    assert_eq!(r[0].exact.as_deref(), Some("2"));
+    assert_eq!(r[0].exact().as_deref(), Some("2"));
     assert_eq!(r[1].value, Complex64::new(0.2, 0.4));
-    assert_eq!(r[1].exact.as_deref(), Some("0.2 + 0.4j"));
-    assert_eq!(r[2].exact.as_deref(), Some("0.2 - 0.4j"));
+    assert_eq!(r[1].exact().as_deref(), Some("0.2 + 0.4j"));
+    assert_eq!(r[2].exact().as_deref(), Some("0.2 - 0.4j"));
     let r = rows("z^2 - z + 0.02");
-    let t: Vec<&str> = r.iter().map(|x| x.exact.as_deref().unwrap()).collect();
+    let t: Vec<String> = r.iter().map(|x| x.exact().unwrap()).collect();
     assert_eq!(t, ["0.5 + sqrt(23)/10", "0.5 - sqrt(23)/10"]);
-    // The trees render the same forms (one printer).
-    let f = zplane_poly::expr::NumFormat::default();
-    for x in &r {
-        assert_eq!(x.exact_expr.as_ref().map(|e| e.text(&f)), x.exact);
-    }
 }
 
 #[test]

@@ -121,6 +121,21 @@ fn roots_exact_multiplicities_and_factors() {
 }
 
 #[test]
+fn roots_that_are_the_same_double_keep_their_closed_forms() {
+    // z^2 - 2z + 1 - 2e-40: 1 ± sqrt(2)e-20 (the quadratic formula), both
+    // 1.0 as doubles (mpmath, benches/peers/square_split_sympy.py); the
+    // discriminant's square part 10^-40 is taken out exactly.
+    let v = zplane_json(&["roots", "z^2 - 2z + 1 - 2e-40"]);
+    let roots = v["roots"].as_array().unwrap();
+    let e20 = format!("1{}", "0".repeat(20));
+    let exact: Vec<&str> = roots.iter().map(|r| r["exact"].as_str().unwrap()).collect();
+    assert_eq!(exact, [format!("1 + sqrt(2)/{e20}"), format!("1 - sqrt(2)/{e20}")]);
+    for r in roots {
+        assert_eq!((r["re"].clone(), r["im"].clone()), (json!(1.0), json!(0.0)));
+    }
+}
+
+#[test]
 fn roots_of_a_backward_shift_polynomial() {
     // Example 4.5.1 (golden 002.4.5.1): 1 - 3/4 z^-1 + 1/8 z^-2 = 0 at z = 1/2, 1/4.
     let v = zplane_json(&["roots", "1 - 3/4z^-1 + 1/8z^-2"]);

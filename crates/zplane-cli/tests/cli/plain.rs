@@ -72,6 +72,56 @@ fn roots_with_irrational_closed_forms() {
 }
 
 #[test]
+fn roots_that_print_alike_get_more_digits() {
+    // (z^2 - 0.4z + 0.2)(z^2 - 0.4z + 0.2000001): 0.2 ± 0.4j and
+    // 0.2 ± (sqrt(16000010)/10000)j = 0.2 ± 0.40000012499998j (SymPy's
+    // roots, 16000010 = 2·5·13·123077 square-free; mpmath's value): at six
+    // digits the upper two (and the lower two) print alike, at seven they
+    // do not.
+    assert_snapshot!(ok(&["roots", "(z^2 - 0.4z + 0.2)(z^2 - 0.4z + 0.2000001)"]), @r"
+    z^4 - 0.8z^3 + 0.5600001z^2 - 0.16000004z + 0.04000002 = (z^2 - 0.4z + 0.2)(z^2 - 0.4z + 0.2000001)
+
+    root              |z|       multiplicity  exact
+    0.2 + 0.4000001j  0.447214  1             0.2 + (sqrt(16000010)/10000)j
+    0.2 + 0.4j        0.447214  1             0.2 + 0.4j
+    0.2 - 0.4j        0.447214  1             0.2 - 0.4j
+    0.2 - 0.4000001j  0.447214  1             0.2 - (sqrt(16000010)/10000)j
+    ");
+}
+
+#[test]
+fn roots_that_are_the_same_double_are_marked_and_told_apart() {
+    // (z - 1)(z^2 - 2z + 1 - 2e-40): 1 + sqrt(2)e-20, 1, 1 - sqrt(2)e-20
+    // (the quadratic formula), all 1.0 as doubles (mpmath,
+    // benches/peers/square_split_sympy.py), in decreasing exact order.
+    let e20 = format!("1{}", "0".repeat(20));
+    let s = ok(&["roots", "(z - 1)(z^2 - 2z + 1 - 2e-40)"]);
+    let rows: Vec<&str> = s.lines().skip(3).collect();
+    assert_eq!(
+        rows,
+        [
+            format!("1 *   1    1             1 + sqrt(2)/{e20}"),
+            "1 *   1    1             1".to_string(),
+            format!("1 *   1    1             1 - sqrt(2)/{e20}"),
+            String::new(),
+            "* distinct roots whose values are the same double: the exact column tells them apart"
+                .to_string(),
+        ]
+    );
+    // z^3 - 3z + 2 - 3e-40 = (z - 1)^2 (z + 2) - 3e-40, irreducible (no
+    // factorization printed): roots near 1 ± 1e-20 (3(z - 1)^2 = 3e-40 to
+    // first order) and -2, the first two both 1.0 as doubles. Without a
+    // closed form their certified algebraic numbers tell them apart: the
+    // isolating intervals (1, 2) and (0, 1).
+    let s = ok(&["roots", "z^3 - 3z + 2 - 3e-40"]);
+    let rows: Vec<&str> = s.lines().skip(3).collect();
+    assert!(rows[0].starts_with("1 *") && rows[0].contains(" in (1, 2) "), "{s}");
+    assert!(rows[1].starts_with("1 *") && rows[1].contains(" in (0, 1) "), "{s}");
+    assert!(rows[2].starts_with("-2 ") && !rows[2].contains("root of"), "{s}");
+    assert!(rows[4].starts_with("* distinct roots"), "{s}");
+}
+
+#[test]
 fn roots_of_a_quintic_without_closed_forms() {
     // z^5 - z - 1 has no rational roots; its real root is 1.1673039783 (plastic-like
     // number, checked independently with numpy.roots).

@@ -5,22 +5,28 @@
 
 use num_bigint::BigInt;
 use num_complex::Complex64;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, Zero};
 
+use super::exact::q_sqrt_f64;
 use super::{ExactRoots, RootOptions};
+use crate::bigint::square_split;
 use crate::coeff::{Q, Tol, q_to_f64, q_to_string};
 use crate::expr::{Expr, NumFormat};
 use crate::poly::Poly;
 
 /// A root with its multiplicity and, where known, its exact form.
 ///
+/// The exact form is held once, as a presentation tree
+/// ([`exact_expr`](Self::exact_expr)); its text ([`exact`](Self::exact)),
+/// LaTeX and MathML are written from it, so they cannot disagree.
+///
 /// # Examples
 /// ```
 /// use zplane_poly::{Poly, Q};
 /// let p: Poly<Q> = "(z - 2)(z^2 - 0.4z + 0.2)".parse().unwrap();
 /// let r = p.root_forms();
-/// assert_eq!(r[0].exact.as_deref(), Some("2"));
-/// assert_eq!(r[1].exact.as_deref(), Some("0.2 + 0.4j"));
+/// assert_eq!(r[0].exact().as_deref(), Some("2"));
+/// assert_eq!(r[1].exact().as_deref(), Some("0.2 + 0.4j"));
 /// // The same form as a presentation tree, for LaTeX and MathML.
 /// let f = zplane_poly::expr::NumFormat::default();
 /// assert_eq!(r[1].exact_expr.as_ref().unwrap().latex(&f), "0.2 + 0.4 j");
@@ -31,13 +37,31 @@ pub struct RootForm {
     pub value: Complex64,
     /// Exact multiplicity.
     pub multiplicity: usize,
+    /// The exact value as a presentation tree, where known (`0.2 + 0.4j`,
+    /// `0.5 + sqrt(23)/10`, `(sqrt(3)/2)j`): the text, LaTeX and MathML
+    /// render from it.
+    pub exact_expr: Option<Expr>,
+}
+
+impl RootForm {
     /// The exact value as text, where known: [`exact_expr`](Self::exact_expr)
     /// written by [`Expr::text`] with the default format (`0.2 + 0.4j`,
     /// `0.5 + sqrt(23)/10`, `(sqrt(3)/2)j`).
-    pub exact: Option<String>,
-    /// The exact value as a presentation tree, where known: the text,
-    /// LaTeX and MathML render from it.
-    pub exact_expr: Option<Expr>,
+    ///
+    /// # Examples
+    /// ```
+    /// use num_complex::Complex64;
+    /// use zplane_poly::{Q, expr::Expr, roots::RootForm};
+    /// let half = Q::new(1.into(), 2.into());
+    /// let r = RootForm { value: Complex64::new(0.5, 0.0), multiplicity: 2, exact_expr: Some(Expr::exact(half)) };
+    /// assert_eq!(r.exact().as_deref(), Some("0.5"));
+    /// let numeric = RootForm { exact_expr: None, ..r };
+    /// assert_eq!(numeric.exact(), None);
+    /// ```
+    #[must_use]
+    pub fn exact(&self) -> Option<String> {
+        self.exact_expr.as_ref().map(|e| e.text(&NumFormat::default()))
+    }
 }
 
 /// The degree above which [`Poly::root_forms`] does not factor over Q: the
@@ -49,12 +73,12 @@ pub struct RootForm {
 /// use zplane_poly::{Poly, Q};
 /// // At or below the limit the rational root 1 is found exactly ...
 /// let small: Poly<Q> = "(z - 1)(z^2 + 1/2)".parse().unwrap();
-/// assert!(small.root_forms().iter().any(|r| r.exact.as_deref() == Some("1")));
+/// assert!(small.root_forms().iter().any(|r| r.exact().as_deref() == Some("1")));
 /// // ... above it every root is numeric (and still all there).
 /// let big: Poly<Q> = format!("(z - 1)(z^{FACTOR_ROOTS_DEGREE} + 1/2)").parse().unwrap();
 /// let forms = big.root_forms();
 /// assert_eq!(forms.len(), FACTOR_ROOTS_DEGREE + 1);
-/// assert!(forms.iter().all(|r| r.exact.is_none()));
+/// assert!(forms.iter().all(|r| r.exact_expr.is_none()));
 /// assert!(forms.iter().any(|r| (r.value.re - 1.0).abs() < 1e-12 && r.value.im == 0.0));
 /// ```
 pub const FACTOR_ROOTS_DEGREE: usize = 300;
@@ -67,9 +91,7 @@ fn sort_forms(rows: &mut [RootForm]) {
 impl ExactRoots {
     /// The roots with their exact forms: rational roots exactly, the roots
     /// of quadratic factors in closed form, the others numeric only. Sorted
-    /// by decreasing real part, then decreasing imaginary part. The text
-    /// [`RootForm::exact`] is the tree [`RootForm::exact_expr`] written by
-    /// [`Expr::text`] with the default format.
+    /// by decreasing real part, then decreasing imaginary part.
     ///
     /// A quadratic factor's two numeric roots are sorted as [`Poly::roots`]
     /// sorts, the larger real part (or the positive imaginary part) first,
@@ -82,34 +104,29 @@ impl ExactRoots {
     /// use zplane_poly::{Poly, Q};
     /// let p: Poly<Q> = "z^2 - z + 0.02".parse().unwrap();
     /// let r = p.exact_roots().forms();
-    /// assert_eq!(r[0].exact.as_deref(), Some("0.5 + sqrt(23)/10"));
-    /// assert_eq!(r[1].exact.as_deref(), Some("0.5 - sqrt(23)/10"));
+    /// assert_eq!(r[0].exact().as_deref(), Some("0.5 + sqrt(23)/10"));
+    /// assert_eq!(r[1].exact().as_deref(), Some("0.5 - sqrt(23)/10"));
     /// ```
     #[must_use]
     pub fn forms(&self) -> Vec<RootForm> {
         let mut rows: Vec<RootForm> = self
             .rational
             .iter()
-            .map(|(q, m)| RootForm::with_tree(q_to_f64(q).into(), *m, Some(Expr::exact(q.clone()))))
+            .map(|(q, m)| RootForm {
+                value: q_to_f64(q).into(),
+                multiplicity: *m,
+                exact_expr: Some(Expr::exact(q.clone())),
+            })
             .collect();
         for f in &self.factors {
             let trees = quadratic_root_exprs(&f.poly);
             for (i, &value) in f.roots.iter().enumerate() {
                 let tree = trees.as_ref().and_then(|t| t.get(i)).cloned();
-                rows.push(RootForm::with_tree(value, f.multiplicity, tree));
+                rows.push(RootForm { value, multiplicity: f.multiplicity, exact_expr: tree });
             }
         }
         sort_forms(&mut rows);
         rows
-    }
-}
-
-impl RootForm {
-    /// The row of `value` with its exact tree, if any, and the tree's text
-    /// (the one printer of exact forms).
-    fn with_tree(value: Complex64, multiplicity: usize, exact_expr: Option<Expr>) -> RootForm {
-        let exact = exact_expr.as_ref().map(|e| e.text(&NumFormat::default()));
-        RootForm { value, multiplicity, exact, exact_expr }
     }
 }
 
@@ -126,7 +143,7 @@ impl Poly<Q> {
     /// use zplane_poly::{Poly, Q};
     /// let p: Poly<Q> = "(z - 0.5)^2".parse().unwrap();
     /// let r = p.root_forms();
-    /// assert_eq!((r.len(), r[0].multiplicity, r[0].exact.as_deref()), (1, 2, Some("0.5")));
+    /// assert_eq!((r.len(), r[0].multiplicity, r[0].exact().as_deref()), (1, 2, Some("0.5")));
     /// assert!(Poly::<Q>::constant(Q::from_integer(3.into())).root_forms().is_empty());
     /// ```
     #[must_use]
@@ -143,12 +160,7 @@ impl Poly<Q> {
             let opts = RootOptions { cluster: Tol::exact(), ..Default::default() };
             for r in f.map(q_to_f64).roots_with(&opts).unwrap_or_default() {
                 for _ in 0..r.multiplicity {
-                    rows.push(RootForm {
-                        value: r.value,
-                        multiplicity: m,
-                        exact: None,
-                        exact_expr: None,
-                    });
+                    rows.push(RootForm { value: r.value, multiplicity: m, exact_expr: None });
                 }
             }
         }
@@ -216,46 +228,16 @@ pub fn factorization_text(p: &Poly<Q>, e: &ExactRoots) -> String {
     s
 }
 
-/// Splits a non-negative rational `d` as `(a, r)` with `sqrt(d) = a sqrt(r)`,
-/// `a` rational and `r` a square-free integer (`r = 1` when `d` is a
-/// square). `None` when the numbers are too large to factor by trial
-/// division quickly.
-fn sqrt_parts(d: &Q) -> Option<(Q, BigInt)> {
-    // sqrt(p/q) = sqrt(p q)/q.
-    let (p, q) = (d.numer().clone(), d.denom().clone());
-    let mut n = &p * &q;
-    if n.bits() > 64 {
-        // Too large to factor by trial division, but a perfect square (as
-        // `1e-40 = (1e-20)^2`) still has an exact root.
-        let s = n.sqrt();
-        return (&s * &s == n).then(|| (Q::new(s, q), BigInt::one()));
-    }
-    let mut outside = BigInt::one();
-    let mut inside = BigInt::one();
-    let mut k = BigInt::from(2);
-    while &k * &k <= n {
-        let k2 = &k * &k;
-        while (&n % &k2).is_zero() {
-            n /= &k2;
-            outside *= &k;
-        }
-        if (&n % &k).is_zero() {
-            n /= &k;
-            inside *= &k;
-        }
-        k += 1;
-        if k > BigInt::from(1_000_000) {
-            return None;
-        }
-    }
-    inside *= n;
-    // A perfect square left over (cannot happen after the loop, but keep it exact).
-    let s = inside.sqrt();
-    if &s * &s == inside {
-        outside *= s;
-        inside = BigInt::one();
-    }
-    Some((Q::new(outside, q), inside))
+/// Splits a non-negative rational `d` as `(a, r)` with `sqrt(d) = a sqrt(r)`
+/// exactly, `a` rational and `r` a positive integer (`r = 1` when `d` is a
+/// square): `sqrt(p/q) = sqrt(p q)/q` and the square part of `p q` taken out
+/// by [`square_split`], so `r` is square-free except where that leaves part
+/// of it unfactored (a part above 2^64 with no prime factor up to
+/// [`SQUARE_TRIAL_BOUND`](crate::bigint::SQUARE_TRIAL_BOUND): then the form
+/// is exact but `r` may keep a square of a larger prime).
+fn sqrt_parts(d: &Q) -> (Q, BigInt) {
+    let s = square_split(&(d.numer() * d.denom()));
+    (Q::new(s.root, d.denom().clone()), s.free)
 }
 
 /// The closed-form parts of a monic quadratic `z^2 + b z + c`'s roots
@@ -264,6 +246,7 @@ fn sqrt_parts(d: &Q) -> Option<(Q, BigInt)> {
 /// the trees and the values of [`quadratic_roots`]; `None` as there.
 struct QuadParts {
     re: Q,
+    c: Q,
     disc: Q,
     a: Q,
     r: BigInt,
@@ -276,8 +259,8 @@ fn quad_parts(f: &Poly<Q>) -> Option<QuadParts> {
     let (b, c) = (f.coeff(1), f.coeff(0));
     let re = -&b / Q::from_integer(2.into());
     let disc = &b * &b / Q::from_integer(4.into()) - &c;
-    let (a, r) = sqrt_parts(&disc.abs())?;
-    Some(QuadParts { re, disc, a, r })
+    let (a, r) = sqrt_parts(&disc.abs());
+    Some(QuadParts { re, c, disc, a, r })
 }
 
 /// `a sqrt(r)` as a presentation tree: `sqrt(23)/10`, `3 sqrt(2)/4`, or the
@@ -317,7 +300,7 @@ pub fn quadratic_root_exprs(f: &Poly<Q>) -> Option<[Expr; 2]> {
 
 /// The trees of [`quadratic_root_exprs`] from the split parts.
 fn root_exprs(q: &QuadParts) -> [Expr; 2] {
-    let QuadParts { re, disc, a, r } = q;
+    let QuadParts { re, disc, a, r, .. } = q;
     let form = |minus| quadratic_surd_expr(re, a, r, disc.is_negative(), minus);
     [form(false), form(true)]
 }
@@ -356,10 +339,16 @@ pub fn quadratic_surd_expr(re: &Q, a: &Q, r: &BigInt, imaginary: bool, minus: bo
 }
 
 /// The two roots of a monic quadratic `z^2 + b z + c` in closed form, each
-/// with its value: `-b/2 ± sqrt(b^2/4 - c)`. The first has the larger real
-/// part, or the positive imaginary part. `None` for another polynomial, or
-/// when the discriminant's numbers are too large to split off their square
-/// part by trial division (more than 64 bits, or a factor above 10^6).
+/// with its value: `-b/2 ± sqrt(b^2/4 - c)`, the square part of the
+/// discriminant taken out exactly (as [`quadratic_root_exprs`] writes them).
+/// The first has the larger real part, or the positive imaginary part.
+/// `None` for another polynomial.
+///
+/// The values are within a few units of rounding of the exact roots, each
+/// part relative to itself (where it is in the range of `f64`): the square
+/// root of the discriminant is correctly rounded, the root of larger
+/// magnitude of a real pair is `-b/2 ± sqrt(disc)` without cancellation and
+/// the other is `c` divided by it, so a tiny root keeps its digits.
 ///
 /// # Examples
 /// The zeros of Example 4.3.11, `1/2 ± sqrt(23)/10` (golden `002.4.3.11.zeros`).
@@ -373,23 +362,26 @@ pub fn quadratic_surd_expr(re: &Q, a: &Q, r: &BigInt, imaginary: bool, minus: bo
 #[must_use]
 pub fn quadratic_roots(f: &Poly<Q>) -> Option<[(String, Complex64); 2]> {
     let parts = quad_parts(f)?;
-    let [pv, mv] = root_values(&parts)?;
+    let [pv, mv] = root_values(&parts);
     let text = |e: &Expr| e.text(&NumFormat::default());
     let [p, m] = root_exprs(&parts);
     Some([(text(&p), pv), (text(&m), mv)])
 }
 
 /// The values of the two roots of [`quadratic_roots`] from the split
-/// parts, in `f64` arithmetic (a few units of rounding).
-fn root_values(q: &QuadParts) -> Option<[Complex64; 2]> {
-    let QuadParts { re, disc, a, r } = q;
+/// parts, `+` first (accuracy as documented there).
+fn root_values(q: &QuadParts) -> [Complex64; 2] {
+    let QuadParts { re, c, disc, .. } = q;
     let re_f = q_to_f64(re);
-    let mag = q_to_f64(a) * r.to_f64()?.sqrt();
-    Some(if disc.is_negative() {
-        [Complex64::new(re_f, mag), Complex64::new(re_f, -mag)]
-    } else {
-        [Complex64::new(re_f + mag, 0.0), Complex64::new(re_f - mag, 0.0)]
-    })
+    let mag = q_sqrt_f64(&disc.abs());
+    if disc.is_negative() {
+        return [Complex64::new(re_f, mag), Complex64::new(re_f, -mag)];
+    }
+    // Vieta: the product of the roots is c.
+    let big = if re.is_negative() { re_f - mag } else { re_f + mag };
+    let small = if big == 0.0 { 0.0 } else { q_to_f64(c) / big };
+    let (plus, minus) = if re.is_negative() { (small, big) } else { (big, small) };
+    [Complex64::new(plus, 0.0), Complex64::new(minus, 0.0)]
 }
 
 #[cfg(test)]
@@ -418,8 +410,10 @@ mod tests {
         // z^2 + 10^-40 is irreducible over Q and its roots are exactly
         // ±10^-20 j (closed form: sqrt(10^-40) = 10^-20); p*q = 10^40 is past
         // the trial-division bound, but a perfect square. z^2 + 10^-640:
-        // ±10^-320 j, whose float is subnormal. z^2 + 2*10^-40 has the
-        // non-square p*q = 2*10^40 and no closed form (numeric only).
+        // ±10^-320 j, whose float is subnormal. z^2 + 2*10^-40: p*q =
+        // 2*10^40 = (10^20)^2 * 2, so ±sqrt(2)*10^-20 j, the imaginary part
+        // 1.414213562373095e-20 correctly rounded (mpmath,
+        // benches/peers/square_split_sympy.py).
         let [(p, pv), (m, _)] = quadratic_roots(&q("z^2 + 1e-40")).unwrap();
         let tenth20 = format!("1/1{}", "0".repeat(20));
         assert_eq!((p, m), (format!("({tenth20})j"), format!("-({tenth20})j")));
@@ -427,15 +421,43 @@ mod tests {
         let [(p, pv), _] = quadratic_roots(&q("z^2 + 1e-640")).unwrap();
         assert_eq!(p, format!("(1/1{})j", "0".repeat(320)));
         assert_eq!(pv.im.to_bits(), 1e-320f64.to_bits());
-        assert!(quadratic_roots(&q("z^2 + 2e-40")).is_none());
+        let [(p, pv), (m, mv)] = quadratic_roots(&q("z^2 + 2e-40")).unwrap();
+        let surd = format!("sqrt(2)/1{}", "0".repeat(20));
+        assert_eq!((p, m), (format!("({surd})j"), format!("-({surd})j")));
+        assert_eq!((pv, mv), (Complex64::new(0.0, 1.414213562373095e-20), pv.conj()));
+    }
+
+    #[test]
+    fn closed_forms_past_the_old_trial_division_bound() {
+        // z^2 - 2z + 1 - 2*10^-40 = (z - 1)^2 - 2*10^-40: the roots
+        // 1 ± sqrt(2)*10^-20 (by hand), whose values both round to 1.0
+        // (mpmath, benches/peers/square_split_sympy.py); the closed forms
+        // still tell them apart.
+        let [(p, pv), (m, mv)] = quadratic_roots(&q("z^2 - 2z + 1 - 2e-40")).unwrap();
+        let surd = format!("sqrt(2)/1{}", "0".repeat(20));
+        assert_eq!((p, m), (format!("1 + {surd}"), format!("1 - {surd}")));
+        assert_eq!((pv.re, mv.re), (1.0, 1.0));
+        // z^2 - 2z + 10^-40: disc = 1 - 10^-40, whose p*q = (10^40 - 1)10^40
+        // splits as (3 * 10^20)^2 * r, r = 11...1 (forty ones, square-free:
+        // SymPy's factorint), so the roots are 1 ± 3 sqrt(r)/10^20; the
+        // small one is 5e-41 (mpmath) by Vieta, where 1 - sqrt(disc) in f64
+        // would be 0.
+        let [(p, pv), (m, mv)] = quadratic_roots(&q("z^2 - 2z + 1e-40")).unwrap();
+        let ones = "1".repeat(40);
+        let surd = format!("3 sqrt({ones})/1{}", "0".repeat(20));
+        assert_eq!((p, m), (format!("1 + {surd}"), format!("1 - {surd}")));
+        assert_eq!((pv.re, mv.re), (2.0, 5e-41));
+        // z^2 + 10^10 z + 1: roots -1e-10 and -1e10 (mpmath), the small
+        // one by Vieta again, on the negative side.
+        let [(_, pv), (_, mv)] = quadratic_roots(&q("z^2 + 1e10z + 1")).unwrap();
+        assert_eq!((pv.re, mv.re), (-1e-10, -1e10));
     }
 
     #[test]
     fn a_quadratic_s_roots_take_its_two_forms_by_rank() {
         // The factor z^2 - z + 0.02 with both numeric roots given as the same
         // value (as two roots that round alike would be): the rows still
-        // carry the two forms 0.5 ± sqrt(23)/10, + first, and the text is
-        // the tree's.
+        // carry the two forms 0.5 ± sqrt(23)/10, + first.
         use crate::roots::ExactFactor;
         let v = Complex64::new(0.5, 0.0);
         let e = ExactRoots {
@@ -447,10 +469,8 @@ mod tests {
             }],
         };
         let rows = e.forms();
-        let t: Vec<&str> = rows.iter().map(|r| r.exact.as_deref().unwrap()).collect();
+        let t: Vec<String> = rows.iter().map(|r| r.exact().unwrap()).collect();
         assert_eq!(t, ["0.5 + sqrt(23)/10", "0.5 - sqrt(23)/10"]);
-        let f = NumFormat::default();
-        assert!(rows.iter().all(|r| r.exact_expr.as_ref().map(|x| x.text(&f)) == r.exact));
     }
 
     #[test]

@@ -127,7 +127,7 @@ pub fn constant_roots(p: &Poly<RatFn>) -> Option<Vec<zplane_poly::Root>> {
 /// let spec = Parse { params: &["K"], ..Parse::default() };
 /// // K(z - 0.5)/(z - K): the zero is exact, the pole depends on K.
 /// let g = AnyTf::parse("K(z - 0.5)/(z - K)", &spec)?;
-/// assert!(matches!(&g.zeros()?, KnownRoots::Exact(r) if r[0].exact.as_deref() == Some("0.5")));
+/// assert!(matches!(&g.zeros()?, KnownRoots::Exact(r) if r[0].exact().as_deref() == Some("0.5")));
 /// assert_eq!(g.poles()?, KnownRoots::Symbolic);
 /// # Ok::<(), zplane_tf::TfError>(())
 /// ```
@@ -254,7 +254,7 @@ impl AnyTf {
     /// use zplane_tf::any::{AnyTf, KnownRoots, Parse};
     /// let g = AnyTf::parse("(z^2 - z + 0.02)/(z^3 - 2.4z^2 + z - 0.4)", &Parse::default())?;
     /// let KnownRoots::Exact(z) = g.zeros()? else { panic!("exact") };
-    /// assert_eq!(z[0].exact.as_deref(), Some("0.5 + sqrt(23)/10"));
+    /// assert_eq!(z[0].exact().as_deref(), Some("0.5 + sqrt(23)/10"));
     /// assert!((z[0].value.re - 0.9795831523).abs() < 1e-9);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```

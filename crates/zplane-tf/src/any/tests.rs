@@ -472,7 +472,7 @@ fn a_closed_form_is_rounded_only_where_its_fractions_are_long() {
 #[test]
 fn zeros_and_poles_are_exact_numeric_or_symbolic_as_far_as_known() {
     let exacts = |r: KnownRoots| match r {
-        KnownRoots::Exact(rows) => rows.into_iter().map(|r| r.exact.unwrap()).collect::<Vec<_>>(),
+        KnownRoots::Exact(rows) => rows.into_iter().map(|r| r.exact().unwrap()).collect::<Vec<_>>(),
         other => panic!("{other:?}"),
     };
     // K(z - 0.5)/((z - 1)(z - 0.25)): the monic numerator and the
