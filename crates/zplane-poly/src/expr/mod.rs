@@ -12,8 +12,12 @@
 //!   another factor (`(b/J)s`) or as a numerator (`(1/3)/(z - 0.5)`),
 //!   nothing else in text; in
 //!   LaTeX and MathML a fraction is never parenthesised (`0.3679
-//!   \frac{z + 0.7183}{z - 1}`) except as the base of a power
-//!   (`\left(\frac{w}{ω_n}\right)^{2}`);
+//!   \frac{z + 0.7183}{z - 1}`) except as the base of a power or a
+//!   superscript, a rational spelled as a fraction included
+//!   (`\left(\frac{w}{ω_n}\right)^{2}`, `(1/3)^k`,
+//!   `\left(\frac{1}{3}\right)^{k}`); an unsigned number after another
+//!   factor, alone or as the base of a power, is parenthesised and written
+//!   against it, so that two numbers never stand side by side (`6(0.5)^k`);
 //! * a sum of a negative term prints `a - b`, never `a + (-b)`; a nested sum
 //!   (a coefficient that is itself a sum, kept together on purpose) that
 //!   follows another term is subtracted whole, negated, only when its
@@ -34,8 +38,10 @@
 //! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
 //!   trailing digits are a subscript too (`G1`, `G_{1}`,
 //!   `<msub><mi>G</mi><mn>1</mn></msub>`); Greek names (`omega_n`) as Greek
-//!   letters in LaTeX and MathML; names written against each other
-//!   ([`Expr::Concat`]) spell a block diagram's starred products, `GH(z)`;
+//!   letters in LaTeX and MathML, and Greek letters written as themselves
+//!   (`δ`, `ω_m`) as LaTeX's commands (`\delta`, `\omega_{m}`); names
+//!   written against each other ([`Expr::Concat`]) spell a block diagram's
+//!   starred products, `GH(z)`;
 //! * beyond algebra, the nodes of displayed formulas: relation chains
 //!   (`a = b ≈ c`), functions named like symbols (`I_a(z)`), explicit
 //!   products (`a · b`), delimiters (`[…]`, `|…|`), lists, accents (`R̂_p`),

@@ -13,6 +13,14 @@
 //! the Taylor coefficients at `p` of `(z - p)^m Y(z)/z`, and the pairs of
 //! [`inverse_z`](super::invz::inverse_z) apply: `z/(z - p)^j ↔ C(k, j-1)
 //! p^{k-j+1}`, and `δ(k - (j-1))` for `p = 0`. Everything is exact.
+//!
+//! Printing: the closed form is a presentation tree
+//! ([`SymInverseZ::to_expr`]): each term the product of its coefficients'
+//! trees ([`Coeff::to_expr`]), the powers of `k`, `p^k` as `p` with the
+//! superscript `k`, `δ(k - d)` and `cos`/`sin` of `kθ` applied; text,
+//! LaTeX and MathML come from the renderers of
+//! [`zplane_poly::expr`], with their rules for signs and parentheses
+//! (`1 - K a^k`, `(-a)^k`, `(1 / a)k a^k`, `\left(\frac{1}{3}\right)^{k}`).
 
 use std::collections::HashMap;
 use std::fmt;
