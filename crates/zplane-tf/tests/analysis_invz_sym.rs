@@ -269,3 +269,38 @@ fn the_closed_form_is_the_sum_of_the_term_trees() {
     let parts: Vec<zplane_poly::expr::Expr> = y.terms().iter().map(|t| t.to_expr()).collect();
     assert_eq!(zplane_poly::expr::Expr::sum(parts), y.to_expr());
 }
+
+/// Whether the tags of a MathML fragment nest properly.
+fn well_formed(m: &str) -> bool {
+    let mut stack: Vec<&str> = Vec::new();
+    for tag in m.split('<').skip(1).map(|t| t.split('>').next().unwrap_or("")) {
+        match tag.strip_prefix('/') {
+            Some(close) if stack.pop() != Some(close) => return false,
+            Some(_) => {}
+            None => stack.push(tag.split(' ').next().unwrap_or(tag)),
+        }
+    }
+    stack.is_empty()
+}
+
+// MathML from the same tree: every shape above (impulses, fraction and
+// negative poles, repeated poles, the three kinds of angle) is well formed,
+// and the grouped pole of (1/3)^k is fenced.
+#[test]
+fn mathml_of_every_shape_is_well_formed() {
+    let cases: [(&str, &[&str]); 7] = [
+        ("(z + a)/(z^2 (z - 2a))", &["a"]),
+        ("z/(z - 1/3)", &[]),
+        ("-z/(z + a)", &["a"]),
+        ("z/(z - a)^3", &["a"]),
+        ("z/(z^2 + z + 1)", &[]),
+        ("z/(z^2 + z + a)", &["a"]),
+        ("z sin(w T)/(z^2 - 2 z cos(w T) + 1)", &["w", "T"]),
+    ];
+    for (s, params) in cases {
+        let m = inverse_z_sym(&tf(s, params)).unwrap().mathml();
+        assert!(well_formed(&m), "{s}: {m}");
+    }
+    let m = inverse_z_sym(&tf("z/(z - 1/3)", &[])).unwrap().mathml();
+    assert!(m.contains("<msup><mrow><mo>(</mo><mfrac><mn>1</mn><mn>3</mn></mfrac><mo>)</mo></mrow><mi>k</mi></msup>"), "{m}");
+}
