@@ -538,7 +538,7 @@ fn show_locus<C>(
     out: &mut Output,
 ) -> Result<(), CliError>
 where
-    C: zplane::poly::FieldCoeff + zplane::tf::any::render::PolyText,
+    C: zplane::poly::FieldCoeff,
 {
     if let Some(path) = m.get_one::<String>("svg") {
         let tr = g.locus_trace(TraceOptions::default()).map_err(tf_err)?;

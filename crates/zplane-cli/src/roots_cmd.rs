@@ -161,7 +161,7 @@ fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
         }));
         return Some(Ok(()));
     }
-    out.line(&format!("{} = 0", zplane::tf::any::render::sym_poly_text(&p)));
+    out.line(&format!("{p} = 0"));
     out.line("");
     if roots.is_empty() {
         out.line("no roots");

@@ -227,8 +227,9 @@ fn a_loop_determinant_with_a_coefficient_keeps_it_in_the_name() {
     assert_eq!(a.name(), "[RG/(1 + 2GH)]");
     assert_eq!(a.latex(), r"\left[\frac{RG}{1 + 2GH}\right]");
     assert!(a.to_expr().mathml(&f).contains("<mn>2</mn><mi>G</mi><mi>H</mi>"));
-    // The definition spells the continuous product as the z level does (`2 GH(z)`).
-    assert_eq!(a.definition(), "Z{R(s)G(s)/(1 + 2 G(s)H(s))}");
+    // The definition writes the coefficient against the continuous product,
+    // as the z level writes it against the names (`2GH`).
+    assert_eq!(a.definition(), "Z{R(s)G(s)/(1 + 2G(s)H(s))}");
 }
 
 #[test]

@@ -12,6 +12,8 @@
 //! multiply a power (`(K - 1.4)z`), and subtracted whole only when their
 //! printed form starts with a minus (`z^2 - (exp(-0.1) + 1)z`); one that
 //! prints with a positive term first is added (`exp(-1) z + 1 - 2 exp(-1)`).
+//! A coefficient that is a fraction of parameters is spaced as it prints
+//! alone (`(b / J)s`), so a value is spelled one way wherever it stands.
 
 use std::fmt;
 
@@ -79,9 +81,12 @@ impl<C: Coeff> Poly<C> {
     }
 }
 
+/// The plain text of the tree ([`Expr::text_spaced`]): a coefficient that
+/// is a fraction of parameters is spaced as it prints alone (`s^2 + (b /
+/// J)s`, `z - exp(-Rp T / Lp)`), numbers are not (`1/3 z`).
 impl<C: Coeff> fmt::Display for Poly<C> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.to_expr().text(&format_of(f)))
+        f.write_str(&self.to_expr().text_spaced(&format_of(f)))
     }
 }
 

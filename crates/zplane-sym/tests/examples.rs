@@ -155,8 +155,9 @@ fn motor_a1_symbolic_gain_prints() {
     let (zero, one) = (RatFn::zero_value(), RatFn::one_value());
     let num = zinv(vec![zero, gain.clone(), gain.clone()]);
     let den = zinv(vec![one.clone(), RatFn::from(-2), one]);
-    // Grouped before the power, as seed 000 (A-1) writes the gain: (KT T^2/(2Jm)) z^-1.
-    assert_snapshot!(num.to_string(), @"(K_T T^2/(2 J_m))z^-1 + (K_T T^2/(2 J_m))z^-2");
+    // Grouped before the power, as seed 000 (A-1) writes the gain: (KT T^2/(2Jm)) z^-1;
+    // spelled as the gain prints alone (and as the command prints it), slash spaced.
+    assert_snapshot!(num.to_string(), @"(K_T T^2 / (2 J_m))z^-1 + (K_T T^2 / (2 J_m))z^-2");
     assert_snapshot!(den.to_string(), @"1 - 2z^-1 + z^-2");
     assert_snapshot!(num.to_latex(), @r"\frac{K_{T} T^{2}}{2 J_{m}} z^{-1} + \frac{K_{T} T^{2}}{2 J_{m}} z^{-2}");
     // The motor's values (golden `000.params`): K_T = 0.14, T = 0.2 ms, J_m = 0.015e-3.
@@ -262,7 +263,10 @@ fn single_products_multiply_the_variable_without_parentheses() {
     assert_snapshot!(p("K z + 1").to_string(), @"K z + 1");
     assert_snapshot!(p("z^2 - 2.5K T^2 z - K").to_string(), @"z^2 - 2.5K T^2 z - K");
     assert_snapshot!(p("K_T z").to_string(), @"K_T z");
-    assert_snapshot!(p("z/(K + 1) + K/3").to_string(), @"(1/(K + 1))z + K/3");
+    // The fraction of parameters is spaced as 1/(K + 1) prints alone; a
+    // constant denominator is not (K/3).
+    assert_snapshot!(p("z/(K + 1) + K/3").to_string(), @"(1 / (K + 1))z + K/3");
+    assert_snapshot!(p("1/(K + 1)").coeff(0).to_string(), @"1 / (K + 1)");
     assert_snapshot!(p("K z + 1").to_latex(), @"K z + 1");
     let e = RatFn::exp(RatFn::from(q(-1, 10)));
     let zp = Poly::from_descending([RatFn::one_value(), -e.clone()]);

@@ -1159,9 +1159,9 @@ impl AnyTf {
         }
         match &self.repr {
             Repr::Exact { num: n, den: d } => pick(num, n, d).to_string(),
-            Repr::Symbolic { num: n, den: d } => render::sym_poly_text(pick(num, n, d)),
+            Repr::Symbolic { num: n, den: d } => pick(num, n, d).to_string(),
             Repr::Numeric(v) => match &v.exact {
-                Some((n, d)) => render::sym_poly_text(pick(num, n, d)),
+                Some((n, d)) => pick(num, n, d).to_string(),
                 None => render::rounded_f64(pick(num, &v.num, &v.den)).to_string(),
             },
         }
@@ -1219,7 +1219,7 @@ impl AnyTf {
                     (Some(n), Some(d)) => render::all_decimal(&n) && render::all_decimal(&d),
                     _ => false,
                 };
-                let exact = render::sym_ratio_text(n, d);
+                let exact = render::ratio_text(n, d);
                 let approx =
                     render::ratio_text(&render::rounded_f64(&v.num), &render::rounded_f64(&v.den));
                 (!decimal && approx != exact).then_some(approx)
@@ -1570,9 +1570,9 @@ impl fmt::Display for AnyTf {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let s = match &self.repr {
             Repr::Exact { num, den } => render::ratio_text(num, den),
-            Repr::Symbolic { num, den } => render::sym_ratio_text(num, den),
+            Repr::Symbolic { num, den } => render::ratio_text(num, den),
             Repr::Numeric(v) => match &v.exact {
-                Some((n, d)) => render::sym_ratio_text(n, d),
+                Some((n, d)) => render::ratio_text(n, d),
                 None => {
                     render::ratio_text(&render::rounded_f64(&v.num), &render::rounded_f64(&v.den))
                 }

@@ -21,7 +21,7 @@ use zplane_sym::RatFn;
 
 use crate::domain::Z;
 use crate::error::TfError;
-use crate::numfmt::{self, Digits, NumStyle, SciStyle};
+use crate::numfmt::Digits;
 use crate::tf::Tf;
 
 mod to_expr;
@@ -103,12 +103,13 @@ impl<C: FieldCoeff> DiffEq<C> {
         names
     );
 
-    /// Renames the signals (`"θ"`, `"i_a"`; LaTeX names such as `"\\theta"` print verbatim).
+    /// Renames the signals (`"θ"`, `"i_a"`, `"i*"`; LaTeX commands such as
+    /// `"\\theta"` print as they are, other text that is not a name as words).
     ///
     /// # Examples
     /// ```
     /// let d = zplane_tf::DiffEq::parse("y(k) = 0.5y(k-1) + 2u(k-1)").unwrap();
-    /// assert_eq!(d.with_names("θ", "i_a").to_string(), "θ(k) = 0.5θ(k-1) + 2i_a(k-1)");
+    /// assert_eq!(d.with_names("θ", "i_a").to_string(), "θ(k) = 0.5θ(k-1) + 2 i_a(k-1)");
     /// ```
     #[must_use]
     pub fn with_names(mut self, output: &str, input: &str) -> Self {
@@ -216,80 +217,13 @@ impl<C: FieldCoeff> DiffEq<C> {
         DiffEqLatex(self)
     }
 
+    /// The equation in its compact spelling ([`DiffEq::to_expr`]'s tree with
+    /// `k-1` for `k - 1`), rendered as text or LaTeX at the formatter's
+    /// precision in significant digits (the equation's own digits first).
     fn write(&self, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {
-        let digits = self.digits.or(f.precision().map(Digits::Significant));
-        let st = NumStyle::new(digits, SciStyle::Times, latex);
-        let sig = |name: &str, j: usize| {
-            if j == 0 { format!("{name}(k)") } else { format!("{name}(k-{j})") }
-        };
-        let mut rhs: Vec<(bool, String)> = Vec::new();
-        let push = |c: &C, body: String, rhs: &mut Vec<(bool, String)>| {
-            let neg = !c.needs_parens() && c.is_negative_display();
-            let mag = if neg { -c.clone() } else { c.clone() };
-            let text = if mag.is_one() {
-                body
-            } else {
-                let k = numfmt::coeff(&mag, &st);
-                let k = if mag.needs_parens() { format!("({k})") } else { k };
-                let body_space = latex || body.starts_with('[') || body.starts_with("\\left[");
-                if body_space { format!("{k} {body}") } else { numfmt::term(&k, &body, latex) }
-            };
-            rhs.push((neg, text));
-        };
-        for (j, aj) in self.a.iter().enumerate().skip(1) {
-            if !aj.is_zero() {
-                push(&-aj.clone(), sig(&self.output, j), &mut rhs);
-            }
-        }
-        let inputs: Vec<(usize, &C)> =
-            self.b.iter().enumerate().filter(|(_, c)| !c.is_zero()).collect();
-        if self.factor_input && inputs.len() > 1 {
-            let g = inputs[0].1.clone();
-            let inv = g.inv();
-            let mut inner = String::new();
-            for (i, (j, c)) in inputs.iter().enumerate() {
-                let r = (*c).clone() * inv.clone();
-                let neg = !r.needs_parens() && r.is_negative_display();
-                let mag = if neg { -r.clone() } else { r };
-                let body = sig(&self.input, *j);
-                let text = if mag.is_one() {
-                    body
-                } else {
-                    // A compound coefficient (`-0.2J K - 0.6K`) in brackets,
-                    // as outside the group: unbracketed it would read as
-                    // two terms.
-                    let k = numfmt::coeff(&mag, &st);
-                    let k = if mag.needs_parens() { format!("({k})") } else { k };
-                    numfmt::term(&k, &body, latex)
-                };
-                if i == 0 {
-                    inner.push_str(&text);
-                } else {
-                    inner.push_str(if neg { " - " } else { " + " });
-                    inner.push_str(&text);
-                }
-            }
-            let group =
-                if latex { format!("\\left[{inner}\\right]") } else { format!("[{inner}]") };
-            push(&g, group, &mut rhs);
-        } else {
-            for (j, c) in inputs {
-                push(c, sig(&self.input, j), &mut rhs);
-            }
-        }
-        write!(f, "{} = ", sig(&self.output, 0))?;
-        if rhs.is_empty() {
-            return f.write_str("0");
-        }
-        for (i, (neg, text)) in rhs.iter().enumerate() {
-            match (i, neg) {
-                (0, true) => write!(f, "-{text}")?,
-                (0, false) => f.write_str(text)?,
-                (_, true) => write!(f, " - {text}")?,
-                (_, false) => write!(f, " + {text}")?,
-            }
-        }
-        Ok(())
+        let nf = self.number_format(f.precision());
+        let e = self.compact_expr();
+        f.write_str(&if latex { e.latex(&nf) } else { e.text(&nf) })
     }
 }
 
@@ -304,7 +238,7 @@ impl<C: FieldCoeff> fmt::Display for DiffEq<C> {
 /// # Examples
 /// ```
 /// let d = zplane_tf::DiffEq::parse("y(k) = -y(k-1) + u(k) + u(k-1)").unwrap();
-/// assert_eq!(format!("{}", d.latex()), "y(k) = -y(k-1) + \\left[u(k) + u(k-1)\\right]");
+/// assert_eq!(format!("{}", d.latex()), "y(k) = -y(k-1) + [u(k) + u(k-1)]");
 /// ```
 pub struct DiffEqLatex<'a, C>(&'a DiffEq<C>);
 
@@ -1082,7 +1016,7 @@ impl DiffEq<RatFn> {
     /// ```
     /// use zplane_tf::DiffEq;
     /// let d = DiffEq::parse_with_params("y(k) = a y(k-1) + Ku(k-1)", &["a", "K"]).unwrap();
-    /// assert_eq!(d.to_string(), "y(k) = ay(k-1) + Ku(k-1)");
+    /// assert_eq!(d.to_string(), "y(k) = a y(k-1) + K u(k-1)");
     /// // The printed form reads back.
     /// assert_eq!(DiffEq::parse_with_params(&d.to_string(), &["a", "K"]).unwrap(), d);
     /// ```

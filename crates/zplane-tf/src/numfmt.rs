@@ -1,10 +1,11 @@
 //! Number printing for the forms: the styles the forms ask for, spelled by
 //! the one number formatter of [`zplane_poly::expr`] (significant digits or
 //! decimal places, the seeds' scientific notations `7.3168e-05`,
-//! `1.867×10^-4`, LaTeX `1.867 \times 10^{-4}`, exact values exactly), and
-//! coefficients and polynomials rendered from the presentation tree.
+//! `1.867×10^-4`, LaTeX `1.867 \times 10^{-4}`, exact values exactly).
+//! Coefficients and terms are not printed here: they render from the
+//! presentation tree, whose one rule spaces a coefficient and what it
+//! multiplies.
 
-use zplane_poly::Coeff;
 use zplane_poly::expr::NumFormat;
 pub use zplane_poly::expr::{Digits, SciStyle};
 
@@ -39,26 +40,6 @@ pub(crate) fn real(x: f64, st: &NumStyle) -> String {
     } else {
         t.text(st.sci)
     }
-}
-
-/// A coefficient in the given style, rendered from its tree: numbers honour
-/// the digits, other kinds print their own form.
-pub(crate) fn coeff<C: Coeff>(c: &C, st: &NumStyle) -> String {
-    let e = c.to_expr();
-    if st.latex { e.latex(&st.format()) } else { e.text(&st.format()) }
-}
-
-/// A coefficient followed by a power of the variable: `2.4z^2`, `1.867e-04 z^-1`,
-/// `2.4 z^{2}` (LaTeX).
-pub(crate) fn term(c: &str, pw: &str, latex: bool) -> String {
-    if pw.is_empty() {
-        return c.to_string();
-    }
-    if c.is_empty() {
-        return pw.to_string();
-    }
-    let spaced = latex || c.contains('e') || c.contains('×') || c.contains('/') || c.ends_with(')');
-    if spaced { format!("{c} {pw}") } else { format!("{c}{pw}") }
 }
 
 #[cfg(test)]

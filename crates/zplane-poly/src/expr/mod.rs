@@ -26,7 +26,8 @@
 //!   polynomial in `z`, `w` or `s` keeps its descending powers (`-z^2 +
 //!   0.368`); subtracted whole, either is negated in its own order;
 //! * products are implicit: a number directly before a one-letter name
-//!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
+//!   or a function of one letter applied (`2.4z^2`, `6.32K`, `0.5y(k - 1)`),
+//!   or a closing parenthesis before one (`(a + 1)z`),
 //!   a space elsewhere (`0.3679 z` after a longer number, `K_T T`,
 //!   `exp(-1) z`, `0.3679 (z + 0.7183)`); applied functions in a row are
 //!   written against each other, `G(z)H(z)`, in text and LaTeX;

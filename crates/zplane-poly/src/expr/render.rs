@@ -100,9 +100,10 @@ enum Edge {
     Other,
 }
 
-/// Whether `e` is a one-letter name (or a power of one) that a number or a
-/// parenthesis may be written directly before (`2.4z^2`, `(a + 1)z`);
-/// `e` and `E` are not, because `2e` would read as an exponent.
+/// Whether `e` is a one-letter name (or a power of one, or a function of
+/// one letter applied) that a number or a parenthesis may be written
+/// directly before (`2.4z^2`, `(a + 1)z`, the textbook's `0.5y(k-1)` and
+/// `2G(s)`); `e` and `E` are not, because `2e` would read as an exponent.
 ///
 /// An applied function directly after another is written against it too,
 /// the textbook's `G(z)H(z)`.
@@ -110,6 +111,7 @@ fn one_letter(e: &Expr) -> bool {
     match e {
         Expr::Symbol(s) => s.chars().count() == 1 && s != "e" && s != "E",
         Expr::Pow(b, _) => one_letter(b),
+        Expr::Apply(name, _) => one_letter(name),
         _ => false,
     }
 }

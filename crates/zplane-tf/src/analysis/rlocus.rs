@@ -916,10 +916,10 @@ impl<C: FieldCoeff> RootLocus<C> {
         self.crossings.first().map(|c| &c.gain)
     }
 
-    /// The break-point polynomial `N' D - N D'` in one line, as the
-    /// transfer functions of its coefficient kind print
-    /// ([`PolyText`](crate::any::render::PolyText)): `-z^2 + 0.368` for
-    /// exact input, `-z^2 + exp(-1)` over known constants.
+    /// The break-point polynomial `N' D - N D'` in one line, as every
+    /// polynomial prints (its `Display`, the presentation tree's text):
+    /// `-z^2 + 0.368` for exact input, `-z^2 + exp(-1)` over known
+    /// constants.
     ///
     /// # Examples
     /// Example 4.6.2, `L = z/((z - 1)(z - 0.368))`: `N' D - N D' = (z^2 -
@@ -934,11 +934,8 @@ impl<C: FieldCoeff> RootLocus<C> {
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     #[must_use]
-    pub fn breakaway_text(&self) -> String
-    where
-        C: crate::any::render::PolyText,
-    {
-        C::poly_text(&self.breakaway_poly)
+    pub fn breakaway_text(&self) -> String {
+        self.breakaway_poly.to_string()
     }
 
     /// The break-point polynomial's coefficients, highest power first, as

@@ -606,8 +606,7 @@ impl AnyTf {
         if den.degree().unwrap_or(0) > 0 {
             return Err(bad(format!(
                 "expected a characteristic polynomial in z (affine in {param}), found a ratio with \
-                 denominator {}",
-                super::render::sym_poly_text(den)
+                 denominator {den}"
             )));
         }
         let k = zplane_sym::Symbol::new(param);

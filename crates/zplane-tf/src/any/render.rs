@@ -38,47 +38,6 @@ pub fn constant_poly(p: &Poly<RatFn>) -> Option<Poly<Q>> {
     Some(Poly::from_ascending(c?).with_var(p.var()))
 }
 
-/// The one-line text of a polynomial over a coefficient kind that
-/// [`AnyTf`](super::AnyTf) carries, as its transfer functions print their
-/// numerators and denominators: the presentation tree's form
-/// ([`Poly`]'s `Display`) for exact rationals and floats, the textbook's
-/// symbolic form ([`sym_poly_text`]) for rational functions of parameters
-/// and constants. Results that hold a polynomial of any of these kinds (the
-/// root locus' [`breakaway_text`](crate::analysis::RootLocus::breakaway_text))
-/// print it through this, so a caller needs one path whatever the kind.
-///
-/// # Examples
-/// ```
-/// use zplane_poly::{Poly, Q};
-/// use zplane_sym::parse_poly_sym;
-/// use zplane_tf::any::render::PolyText;
-/// let p: Poly<Q> = "-z^2 + 0.368".parse()?;
-/// assert_eq!(Q::poly_text(&p), "-z^2 + 0.368");
-/// let s = parse_poly_sym("-2z + exp(-1) + 1", &[])?;
-/// assert_eq!(zplane_sym::RatFn::poly_text(&s), "-2z + exp(-1) + 1");
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub trait PolyText: Coeff {
-    /// The text of `p`; by default its `Display` (the presentation tree).
-    ///
-    /// ```
-    /// use zplane_poly::Poly;
-    /// use zplane_tf::any::render::PolyText;
-    /// assert_eq!(f64::poly_text(&Poly::from_descending([1.0, -0.5])), "z - 0.5");
-    /// ```
-    fn poly_text(p: &Poly<Self>) -> String {
-        p.to_string()
-    }
-}
-
-impl PolyText for Q {}
-impl PolyText for f64 {}
-impl PolyText for RatFn {
-    fn poly_text(p: &Poly<Self>) -> String {
-        sym_poly_text(p)
-    }
-}
-
 /// A polynomial's coefficients, highest power first, in the shape of the
 /// command's JSON polynomials: each coefficient's text, and its value as an
 /// `f64` when every coefficient is a number (`None` when one depends on a
@@ -214,50 +173,6 @@ pub(crate) fn zinv<C: Coeff>(num: &Poly<C>, den: &Poly<C>) -> (Poly<C>, Poly<C>)
     (num.reverse_to(n).with_var(Var::ZInv), den.reverse_to(n).with_var(Var::ZInv))
 }
 
-/// A polynomial with symbolic coefficients in the textbook's plain form,
-/// the text of its tree ([`Poly::to_expr`]; fractions of parameters spaced,
-/// `(b / J)s`, as [`RatFn`] prints them alone): `z^2 - (exp(-0.1) + 1)z +
-/// exp(-0.1)`, `K z - 0.5`. The sign rule is the tree's: a later
-/// coefficient is subtracted (joined with ` - ` and negated) only when its
-/// printed form leads with a minus and has no positive term; one that
-/// prints with a positive term first is added (`+ (1 - cos(T w))z`), and a
-/// sum is parenthesised where it multiplies a power, not where it is the
-/// constant term (`(1 - a)z + a - 1`). A polynomial in `z^-1` runs upwards
-/// from the constant.
-///
-/// # Examples
-/// ```
-/// use zplane_sym::parse_poly_sym;
-/// use zplane_tf::any::render::sym_poly_text;
-/// let p = parse_poly_sym("z^2 - (exp(-0.1) + 1)z + exp(-0.1)", &[])?;
-/// assert_eq!(sym_poly_text(&p), "z^2 - (exp(-0.1) + 1)z + exp(-0.1)");
-/// assert_eq!(sym_poly_text(&parse_poly_sym("K z - 0.5", &["K"])?), "K z - 0.5");
-/// let w = parse_poly_sym("(1 - cos(w))z^2 - (cos(w) - 1)z", &["w"])?;
-/// assert_eq!(sym_poly_text(&w), "(1 - cos(w))z^2 + (1 - cos(w))z");
-/// # Ok::<(), zplane_sym::SymError>(())
-/// ```
-pub fn sym_poly_text(p: &Poly<RatFn>) -> String {
-    p.to_expr().text_spaced(&NumFormat::default())
-}
-
-/// `num/den` in one line with [`sym_poly_text`], parenthesised where needed
-/// (the text of [`ratio_expr`]).
-///
-/// # Examples
-/// ```
-/// use zplane_sym::parse_poly_sym;
-/// use zplane_tf::any::render::sym_ratio_text;
-/// let p = |s: &str| parse_poly_sym(s, &["K"]);
-/// assert_eq!(sym_ratio_text(&p("K")?, &p("z - 0.5")?), "K/(z - 0.5)");
-/// assert_eq!(sym_ratio_text(&p("z + K")?, &p("z")?), "(z + K)/z");
-/// assert_eq!(sym_ratio_text(&p("K z")?, &p("1")?), "K z");
-/// assert_eq!(sym_ratio_text(&p("K")?, &p("2z")?), "K/(2z)");
-/// # Ok::<(), zplane_sym::SymError>(())
-/// ```
-pub fn sym_ratio_text(num: &Poly<RatFn>, den: &Poly<RatFn>) -> String {
-    ratio_text(num, den)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -268,29 +183,47 @@ mod tests {
         // Each expected string is the input polynomial written by hand in
         // the textbook's way: the coefficients are the input's.
         let p = parse_poly_sym("K z^2 - (a + 1)z - a", &["K", "a"]).unwrap();
-        assert_eq!(sym_poly_text(&p), "K z^2 - (a + 1)z - a");
+        assert_eq!(p.to_string(), "K z^2 - (a + 1)z - a");
         let p = parse_poly_sym("z - 2K/3", &["K"]).unwrap();
-        assert_eq!(sym_poly_text(&p), "z - 2K/3");
+        assert_eq!(p.to_string(), "z - 2K/3");
         let p = parse_poly_sym("(1 - a)z + a - 1", &["a"]).unwrap();
-        assert_eq!(sym_poly_text(&p), "(1 - a)z + a - 1");
+        assert_eq!(p.to_string(), "(1 - a)z + a - 1");
         // A later coefficient with a positive term is added, positive term
         // first (4 - 4.4 exp(-0.1), the input's constant) ...
         let p = parse_poly_sym("z - 4.4exp(-0.1) + 4", &[]).unwrap();
-        assert_eq!(sym_poly_text(&p), "z + 4 - 4.4 exp(-0.1)");
+        assert_eq!(p.to_string(), "z + 4 - 4.4 exp(-0.1)");
         // ... one without is subtracted whole: -(a + 1) and -(a + 2).
         let p = parse_poly_sym("z^2 - (a + 1)z - a - 2", &["a"]).unwrap();
-        assert_eq!(sym_poly_text(&p), "z^2 - (a + 1)z - (a + 2)");
+        assert_eq!(p.to_string(), "z^2 - (a + 1)z - (a + 2)");
         // The same coefficient 1 - cos(w) is written one way wherever it stands
         // (the issue's ztrans "1 - cos(w t)" numerator, with T = 1).
         let p = parse_poly_sym("(1 - cos(w))z^2 + (1 - cos(w))z", &["w"]).unwrap();
-        assert_eq!(sym_poly_text(&p), "(1 - cos(w))z^2 + (1 - cos(w))z");
+        assert_eq!(p.to_string(), "(1 - cos(w))z^2 + (1 - cos(w))z");
         let q = parse_poly_sym("(1 - cos(w))z^2 - (cos(w) - 1)z", &["w"]).unwrap();
         assert_eq!(q, p);
         // In z^-1, upwards from the constant: Θ/I_a of seed 000, A-1.
         let p = parse_poly_sym("1 - 2a z^-1 + z^-2", &["a"]).unwrap();
         assert_eq!(p.var(), Var::ZInv);
-        assert_eq!(sym_poly_text(&p), "1 - 2a z^-1 + z^-2");
+        assert_eq!(p.to_string(), "1 - 2a z^-1 + z^-2");
         assert_eq!(p.to_expr().latex(&NumFormat::default()), "1 - 2 a z^{-1} + z^{-2}");
+    }
+
+    #[test]
+    fn a_fraction_of_parameters_is_spelled_one_way() {
+        // The armature of docs/cli.md, G(s) = (1/Lp)/(s + Rp/Lp): the
+        // coefficient Rp/Lp reads `Rp / Lp` alone, inside its polynomial,
+        // and inside the transfer function; only the ratio's own slash is
+        // unspaced. A number under the slash is not spaced (K/3).
+        let names = ["Rp", "Lp", "K"];
+        let den = parse_poly_sym("s + Rp/Lp", &names).unwrap();
+        assert_eq!(den.coeff(0).to_string(), "Rp / Lp");
+        assert_eq!(den.to_string(), "s + Rp / Lp");
+        let num = parse_poly_sym("1/Lp", &names).unwrap();
+        assert_eq!(ratio_text(&num, &den), "(1 / Lp)/(s + Rp / Lp)");
+        let parse = super::super::Parse { params: &names, ..Default::default() };
+        let g = super::super::AnyTf::parse("(1/Lp)/(s + Rp/Lp)", &parse).unwrap();
+        assert_eq!(g.to_string(), "(1 / Lp)/(s + Rp / Lp)");
+        assert_eq!(parse_poly_sym("z - K/3", &names).unwrap().to_string(), "z - K/3");
     }
 
     #[test]

@@ -7,19 +7,48 @@ use zplane_poly::expr::{Expr, Fence, NumFormat};
 use super::DiffEq;
 use crate::numfmt::{Digits, NumStyle, SciStyle};
 
-/// A signal name as a node: a name such as `i_a` or `ω_m` is a symbol,
-/// anything else (free text) is set as words.
+/// A signal name as a node: a name such as `i_a`, `ω_m` or `i*` (a
+/// sampled signal, `i^{*}` in LaTeX) is a symbol, a LaTeX command such as
+/// `\theta` prints as it is in both notations, anything else (free text) is
+/// set as words.
 fn signal(name: &str) -> Expr {
-    let ident = !name.is_empty()
-        && name.chars().all(|c| c.is_alphanumeric() || c == '_')
-        && !name.starts_with(|c: char| c.is_ascii_digit());
-    if ident { Expr::symbol(name) } else { Expr::Text(name.to_string()) }
+    let base = name.strip_suffix('*').unwrap_or(name);
+    let ident = !base.is_empty()
+        && base.chars().all(|c| c.is_alphanumeric() || c == '_')
+        && !base.starts_with(|c: char| c.is_ascii_digit());
+    let command = name
+        .strip_prefix('\\')
+        .is_some_and(|w| !w.is_empty() && w.chars().all(|c| c.is_ascii_alphabetic()));
+    if ident {
+        Expr::symbol(name)
+    } else if command {
+        Expr::Verbatim { text: name.to_string(), latex: name.to_string(), atomic: true }
+    } else {
+        Expr::Text(name.to_string())
+    }
 }
 
-/// `name(k)` or `name(k - j)`.
-fn at(name: &Expr, j: usize) -> Expr {
+/// How the time index of a signal is spelled.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Index {
+    /// `k - 1`, a sum of the tree (the displayed formula).
+    Spaced,
+    /// `k-1`, as the seeds and the parser's input write a delayed signal
+    /// (the `Display` of [`DiffEq`]).
+    Compact,
+}
+
+/// `name(k)` or `name(k - j)` (`name(k-j)` for [`Index::Compact`]).
+fn at(name: &Expr, j: usize, index: Index) -> Expr {
     let k = Expr::symbol("k");
-    let arg = if j == 0 { k } else { Expr::sum(vec![k, Expr::int(-(j as i64))]) };
+    let arg = match (j, index) {
+        (0, _) => k,
+        (_, Index::Spaced) => Expr::sum(vec![k, Expr::int(-(j as i64))]),
+        (_, Index::Compact) => {
+            let t = format!("k-{j}");
+            Expr::Verbatim { text: t.clone(), latex: t, atomic: true }
+        }
+    };
     Expr::apply_expr(name.clone(), vec![arg])
 }
 
@@ -40,7 +69,7 @@ impl<C: FieldCoeff> DiffEq<C> {
     /// let g = Tf::<Z, Q>::parse("7/37500 (z + 1)/(z - 1)^2", Z::new(0.0002)).unwrap();
     /// let e = g.difference_equation().unwrap().with_names("θ", "i_a").to_expr();
     /// let f = NumFormat::default();
-    /// assert_eq!(e.text(&f), "θ(k) = 2 θ(k - 1) - θ(k - 2) + 7/37500 [i_a(k - 1) + i_a(k - 2)]");
+    /// assert_eq!(e.text(&f), "θ(k) = 2θ(k - 1) - θ(k - 2) + 7/37500 [i_a(k - 1) + i_a(k - 2)]");
     /// assert_eq!(
     ///     e.latex(&f),
     ///     "θ(k) = 2 θ(k - 1) - θ(k - 2) + \\frac{7}{37500} [i_{a}(k - 1) + i_{a}(k - 2)]"
@@ -64,6 +93,19 @@ impl<C: FieldCoeff> DiffEq<C> {
     /// ```
     #[must_use]
     pub fn to_expr_with(&self, output: &Expr, input: &Expr) -> Expr {
+        self.tree(output, input, Index::Spaced)
+    }
+
+    /// The equation's tree in the compact spelling of its `Display`
+    /// (`y(k) = 0.5y(k-1) + 2u(k-1)`): each term the product of its
+    /// coefficient's tree and the signal, so the renderer's one rule spaces
+    /// them.
+    pub(super) fn compact_expr(&self) -> Expr {
+        self.tree(&signal(&self.output), &signal(&self.input), Index::Compact)
+    }
+
+    fn tree(&self, output: &Expr, input: &Expr, index: Index) -> Expr {
+        let at = |name: &Expr, j: usize| at(name, j, index);
         let term = |c: C, s: Expr| Expr::product(vec![c.to_expr(), s]);
         let mut rhs: Vec<Expr> = Vec::new();
         for (j, aj) in self.a.iter().enumerate().skip(1) {
@@ -119,16 +161,35 @@ mod tests {
         let g = Tf::<Z, Q>::parse("(z^2 - 2z)/(z^2 - 1.5z + 0.5)", Z::new(0.1)).unwrap();
         let d = g.difference_equation().unwrap();
         let f = NumFormat::default();
-        assert_eq!(
-            d.to_expr().text(&f),
-            "y(k) = 1.5 y(k - 1) - 0.5 y(k - 2) + [u(k) - 2 u(k - 1)]"
-        );
+        assert_eq!(d.to_expr().text(&f), "y(k) = 1.5y(k - 1) - 0.5y(k - 2) + [u(k) - 2u(k - 1)]");
         assert_eq!(
             d.clone().with_factored_input(false).to_expr().text(&f),
-            "y(k) = 1.5 y(k - 1) - 0.5 y(k - 2) + u(k) - 2 u(k - 1)"
+            "y(k) = 1.5y(k - 1) - 0.5y(k - 2) + u(k) - 2u(k - 1)"
         );
+        // The Display is the same tree with the compact index k-1.
+        assert_eq!(d.to_string(), "y(k) = 1.5y(k-1) - 0.5y(k-2) + [u(k) - 2u(k-1)]");
         // A name that is not an identifier is set as words.
         let e = d.with_names("y 1", "u").to_expr();
         assert!(e.latex(&f).starts_with("\\text{y 1}(k) = "), "{}", e.latex(&f));
+    }
+
+    #[test]
+    fn display_spaces_by_the_tree() {
+        // 0.5/(z - 0.25): Y(z)(z - 0.25) = 0.5 U(z), so y(k) = 0.25 y(k-1) + 0.5 u(k-1).
+        let g = Tf::<Z, Q>::parse("0.5/(z - 0.25)", Z::new(0.1)).unwrap();
+        let d = g.difference_equation().unwrap();
+        // One-letter signals are written against a number; longer names,
+        // a sampled signal i* and a LaTeX command are spaced off.
+        assert_eq!(d.to_string(), "y(k) = 0.25y(k-1) + 0.5u(k-1)");
+        assert_eq!(d.latex().to_string(), "y(k) = 0.25 y(k-1) + 0.5 u(k-1)");
+        let n = d.clone().with_names("omega_m", "i*");
+        assert_eq!(n.to_string(), "omega_m(k) = 0.25 omega_m(k-1) + 0.5 i*(k-1)");
+        assert_eq!(
+            n.latex().to_string(),
+            "\\omega_{m}(k) = 0.25 \\omega_{m}(k-1) + 0.5 i^{*}(k-1)"
+        );
+        let t = d.with_names("\\theta", "u");
+        assert_eq!(t.to_string(), "\\theta(k) = 0.25 \\theta(k-1) + 0.5u(k-1)");
+        assert_eq!(t.latex().to_string(), "\\theta(k) = 0.25 \\theta(k-1) + 0.5 u(k-1)");
     }
 }
