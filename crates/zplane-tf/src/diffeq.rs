@@ -220,10 +220,12 @@ impl<C: FieldCoeff> DiffEq<C> {
     /// The equation in its compact spelling ([`DiffEq::to_expr`]'s tree with
     /// `k-1` for `k - 1`), rendered as text or LaTeX at the formatter's
     /// precision in significant digits (the equation's own digits first).
+    /// Every fraction in it is a coefficient's, spaced in text as the
+    /// coefficient prints alone (`(K_T T / J_m) i_a(k-1)`).
     fn write(&self, f: &mut fmt::Formatter<'_>, latex: bool) -> fmt::Result {
         let nf = self.number_format(f.precision());
         let e = self.compact_expr();
-        f.write_str(&if latex { e.latex(&nf) } else { e.text(&nf) })
+        f.write_str(&if latex { e.latex(&nf) } else { e.text_spaced(&nf) })
     }
 }
 

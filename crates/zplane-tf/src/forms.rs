@@ -44,9 +44,12 @@ pub(crate) fn format_of(f: &fmt::Formatter<'_>) -> NumFormat {
 }
 
 impl<D: Domain, C: FieldCoeff> fmt::Display for Tf<D, C> {
-    /// The polynomial form: `(0.5z^2 - 0.5z)/(z^2 - 0.9524z + 0.4524)`.
+    /// The polynomial form: `(0.5z^2 - 0.5z)/(z^2 - 0.9524z + 0.4524)`; a
+    /// coefficient that is a fraction of parameters is spaced as it prints
+    /// alone, the ratio's own slash not (`(1 / Lp)/(s + Rp / Lp)`, the text
+    /// of [`Expr::text_ratio`], as [`AnyTf`](crate::any::AnyTf) prints).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.to_expr().text(&format_of(f)))
+        f.write_str(&self.to_expr().text_ratio(&format_of(f)))
     }
 }
 

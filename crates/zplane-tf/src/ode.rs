@@ -204,7 +204,7 @@ impl Ode<RatFn> {
     /// let e = Ode::parse_with_params("J_m w' + B_m w = K_T i", &["J_m", "B_m", "K_T"]).unwrap();
     /// assert_eq!(e.names(), ("w", "i"));
     /// let g = e.transfer_function().unwrap();
-    /// assert_eq!(g.to_string(), "(K_T/J_m)/(s + B_m/J_m)");
+    /// assert_eq!(g.to_string(), "(K_T / J_m)/(s + B_m / J_m)");
     /// ```
     pub fn parse_with_params(input: &str, params: &[&str]) -> Result<Self, TfError> {
         let param = symbols(params)?;

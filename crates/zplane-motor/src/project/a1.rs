@@ -38,7 +38,7 @@ use crate::{DcMotor, MotorError, Quantity, Value};
 /// use zplane_motor::{project, DcMotor};
 /// let a = project::a1(&DcMotor::default())?;
 /// assert_eq!(a.omega_over_ia.to_string(), "(28/15)/(z - 1)");
-/// assert_eq!(a.omega_eq_sym.to_string(), "ω_m(k) = ω_m(k-1) + (K_T T/J_m) i_a(k-1)");
+/// assert_eq!(a.omega_eq_sym.to_string(), "ω_m(k) = ω_m(k-1) + (K_T T / J_m) i_a(k-1)");
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 #[derive(Debug, Clone)]
@@ -86,7 +86,7 @@ pub struct ProblemA1 {
 /// let a = project::a1(&DcMotor::default())?;
 /// assert_eq!(a.kt_t2_over_2jm.to_string(), "7/37500");
 /// assert_eq!(format!("{:.4}", a.theta_eq), "θ(k) = 2θ(k-1) - θ(k-2) + 1.867×10^-4 [i_a(k-1) + i_a(k-2)]");
-/// assert_eq!(a.theta_over_ia_sym.to_string(), "((K_T T^2/(2 J_m))z + K_T T^2/(2 J_m))/(z^2 - 2z + 1)");
+/// assert_eq!(a.theta_over_ia_sym.to_string(), "((K_T T^2 / (2 J_m))z + K_T T^2 / (2 J_m))/(z^2 - 2z + 1)");
 /// # Ok::<(), zplane_motor::MotorError>(())
 /// ```
 pub fn a1(m: &DcMotor) -> Result<ProblemA1, MotorError> {
