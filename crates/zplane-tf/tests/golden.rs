@@ -340,7 +340,7 @@ fn motor_a1_forms() {
     assert_eq!(format!("{de:.4}"), "θ(k) = 2θ(k-1) - θ(k-2) + 1.867×10^-4 [i_a(k-1) + i_a(k-2)]");
     assert_eq!(
         format!("{:.4}", de.latex()),
-        "θ(k) = 2 θ(k-1) - θ(k-2) + 1.867 \\times 10^{-4} [i_{a}(k-1) + i_{a}(k-2)]"
+        "\\theta(k) = 2 \\theta(k-1) - \\theta(k-2) + 1.867 \\times 10^{-4} [i_{a}(k-1) + i_{a}(k-2)]"
     );
     let de = omega.difference_equation().unwrap().with_names("ω_m", "i_a");
     // The seed writes 1.867i_a(k-1); the tree writes a number against a
