@@ -5,6 +5,7 @@ mod companion;
 mod convert;
 mod display;
 mod expr;
+mod expr_deep;
 mod factor;
 mod laws;
 mod pfrac;

@@ -52,6 +52,36 @@
 //! symbolic coefficients), except for the `×10^` spelling of
 //! [`SciStyle::Times`], which is for reading only.
 //!
+//! # Deep trees
+//!
+//! The variants are public, so a caller can build a tree of any depth (a
+//! loop of 10,000 [`Expr::frac`]s, say); the library's own results are 5 to
+//! 30 levels deep. What each operation does with a deep tree:
+//!
+//! * the renderers ([`Expr::text`], [`Expr::latex`], [`Expr::mathml`] and
+//!   their siblings, `Display`) recurse once per level, so they first check
+//!   the depth (a recursion that stops [`MAX_DEPTH`] levels down) and write
+//!   trees up to [`MAX_DEPTH`] = 256 levels. [`Expr::try_text`],
+//!   [`Expr::try_latex`] and [`Expr::try_mathml`] return a [`DepthError`]
+//!   (the depth and the limit) for a deeper tree; the infallible renderers
+//!   write [`Expr::too_deep_marker`], `⟨expression nested deeper than 256
+//!   levels⟩`, in place of the whole tree. The limit is measured, not
+//!   proven: unguarded, the renderers overflowed a 2 MiB thread stack at
+//!   460 to 810 levels unoptimised (the fewest for scripts, applications
+//!   and lists) and at 1,700 to 3,600 with the tests' `opt-level = 1`; an 8
+//!   MiB main thread holds four times as many;
+//! * [`Expr::depth`], `Clone`, `PartialEq`, [`Expr::map_symbols`],
+//!   [`Expr::negate`] and [`Expr::split_neg`] recurse a bounded number of
+//!   levels and go on with an explicit work stack, so they take any depth;
+//!   `Debug` writes the first [`MAX_DEPTH`] levels and marks the cut
+//!   (`⟨deeper than 256 levels⟩`);
+//! * dropping a tree is the compiler's drop of its boxes and vectors, one
+//!   call per level, which an explicit [`Drop`] cannot replace without
+//!   forbidding every `match` that moves a field out of an `Expr`. It was
+//!   measured to overflow a 2 MiB stack at about 10,000 levels of nested
+//!   sums unoptimised (21,000 of negations) and at 43,000 to 65,000 levels
+//!   with `opt-level = 1`; [`Expr::drop_deep`] drops a tree of any depth.
+//!
 //! ```
 //! use zplane_poly::expr::{Expr, NumFormat};
 //! use zplane_poly::Q;
@@ -71,11 +101,13 @@
 pub mod number;
 mod render;
 mod symbol;
+mod tree;
 
 use std::fmt;
 
 pub use number::{Digits, NumFormat, Number, RealText, SciStyle, format_real};
 pub use symbol::{symbol_latex, symbol_mathml};
+pub use tree::{DepthError, MAX_DEPTH};
 
 /// `s` escaped for XML text and attribute values (`&`, `<`, `>`, `"`), as
 /// the MathML renderer writes names and words; for pages that embed the
@@ -107,7 +139,10 @@ use crate::coeff::Q;
 /// assert_eq!(e.text(&f), "Omega_m(z)/I_a(z) = 1.86667 z^-1/(1 - z^-1)");
 /// assert_eq!(e.latex(&f), "\\frac{\\Omega_{m}(z)}{I_{a}(z)} = 1.86667 \\frac{z^{-1}}{1 - z^{-1}}");
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+///
+/// `Clone`, `PartialEq` and `Debug` are written by hand, without recursion
+/// (see "Deep trees" in the [module docs](self)); they behave as derived
+/// ones would.
 #[non_exhaustive]
 pub enum Expr {
     /// A number (its sign included).
@@ -712,46 +747,13 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn map_symbols(self, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Expr {
-        fn all(v: Vec<Expr>, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Vec<Expr> {
-            v.into_iter().map(|e| e.map_symbols(f)).collect()
-        }
-        fn one(e: Expr, f: &mut dyn FnMut(&str) -> Option<Expr>) -> Box<Expr> {
-            Box::new(e.map_symbols(f))
-        }
-        match self {
-            Expr::Symbol(s) => f(&s).unwrap_or(Expr::Symbol(s)),
-            Expr::Call(n, a) => Expr::Call(n, one(*a, f)),
-            Expr::Neg(a) => Expr::Neg(one(*a, f)),
-            Expr::Sum(v) => Expr::Sum(all(v, f)),
-            Expr::FreeSum(v) => Expr::FreeSum(all(v, f)),
-            Expr::Product(v) => Expr::Product(all(v, f)),
-            Expr::Frac(a, b) => {
-                let a = one(*a, f);
-                Expr::Frac(a, one(*b, f))
-            }
-            Expr::Pow(a, k) => Expr::Pow(one(*a, f), k),
-            Expr::Relation(a, rest) => {
-                let a = one(*a, f);
-                Expr::Relation(a, rest.into_iter().map(|(r, e)| (r, e.map_symbols(f))).collect())
-            }
-            Expr::Apply(n, v) => {
-                let n = one(*n, f);
-                Expr::Apply(n, all(v, f))
-            }
-            Expr::Script { base, sub, sup } => {
-                let base = one(*base, f);
-                let sub = sub.map(|e| one(*e, f));
-                Expr::Script { base, sub, sup: sup.map(|e| one(*e, f)) }
-            }
-            Expr::Dot(v) => Expr::Dot(all(v, f)),
-            Expr::Fenced(k, a) => Expr::Fenced(k, one(*a, f)),
-            Expr::List(v) => Expr::List(all(v, f)),
-            Expr::Accent(k, a) => Expr::Accent(k, one(*a, f)),
-            Expr::Unit(a, u) => Expr::Unit(one(*a, f), u),
-            Expr::Labelled(l, a) => Expr::Labelled(l, one(*a, f)),
-            Expr::Concat { parts, dotted } => Expr::Concat { parts: all(parts, f), dotted },
-            e @ (Expr::Number(_) | Expr::Complex(..) | Expr::Text(_) | Expr::Verbatim { .. }) => e,
-        }
+        // Rebuilt without recursion, so that a tree of any depth is renamed.
+        let out = self.rebuild(&mut |e| match e {
+            Expr::Symbol(s) => Some(f(s).unwrap_or_else(|| Expr::Symbol(s.clone()))),
+            _ => None,
+        });
+        self.drop_deep();
+        out
     }
 
     /// `value unit`.
@@ -843,21 +845,41 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn negate(self) -> Expr {
-        match self.split_neg() {
-            Some(m) => m,
-            None => match self {
-                Expr::Number(n) => Expr::Number(n.neg()),
-                Expr::Complex(re, im, ComplexStyle::Spaced) if re == 0.0 => {
-                    Expr::Complex(re, -im, ComplexStyle::Spaced)
-                }
-                Expr::Product(mut f) if matches!(f.first(), Some(Expr::Number(_))) => {
-                    f[0] = f[0].clone().negate();
-                    Expr::Product(f)
-                }
-                Expr::Frac(n, d) => Expr::Frac(Box::new(n.negate()), d),
-                e => Expr::Neg(Box::new(e)),
-            },
+        if let Some(m) = self.split_neg() {
+            self.drop_deep();
+            return m;
         }
+        // -(a/b) is (-a)/b: down the numerators without recursion, so that
+        // a fraction of any depth is negated.
+        let mut dens = Vec::new();
+        let mut e = self;
+        loop {
+            match e {
+                Expr::Frac(n, d) => {
+                    dens.push(d);
+                    e = *n;
+                }
+                other => {
+                    e = other;
+                    break;
+                }
+            }
+        }
+        let mut out = match e {
+            Expr::Number(n) => Expr::Number(n.neg()),
+            Expr::Complex(re, im, ComplexStyle::Spaced) if re == 0.0 => {
+                Expr::Complex(re, -im, ComplexStyle::Spaced)
+            }
+            Expr::Product(mut f) if matches!(f.first(), Some(Expr::Number(_))) => {
+                f[0] = f[0].clone().negate();
+                Expr::Product(f)
+            }
+            e => Expr::Neg(Box::new(e)),
+        };
+        for d in dens.into_iter().rev() {
+            out = Expr::Frac(Box::new(out), d);
+        }
+        out
     }
 
     /// The magnitude when the node prints with a leading minus: a negative
@@ -872,29 +894,68 @@ impl Expr {
     /// ```
     #[must_use]
     pub fn split_neg(&self) -> Option<Expr> {
-        match self {
-            Expr::Number(n) if n.is_negative() => Some(Expr::Number(n.neg())),
-            Expr::Neg(x) => Some((**x).clone()),
+        /// A node above the one whose sign decides.
+        enum Up<'a> {
+            /// A product, whose first factor is below.
+            Product(&'a [Expr]),
+            /// A fraction, whose numerator is below.
+            Frac(&'a Expr),
+        }
+        // Down the first factors and numerators without recursion, so that
+        // a tree of any depth is split; the path is kept only for a node
+        // that has a sign to split.
+        fn down<'a>(mut e: &'a Expr, mut path: Option<&mut Vec<Up<'a>>>) -> &'a Expr {
+            loop {
+                let up = match e {
+                    Expr::Product(f) if !f.is_empty() => {
+                        e = &f[0];
+                        Up::Product(f)
+                    }
+                    Expr::Frac(n, d) => {
+                        e = &**n;
+                        Up::Frac(d)
+                    }
+                    _ => return e,
+                };
+                if let Some(p) = path.as_deref_mut() {
+                    p.push(up);
+                }
+            }
+        }
+        let e = down(self, None);
+        let mut m = match e {
+            Expr::Number(n) if n.is_negative() => Expr::Number(n.neg()),
+            Expr::Neg(x) => (**x).clone(),
             // `-0.5j` in the spaced style is the product `-0.5 j`.
             Expr::Complex(re, im, ComplexStyle::Spaced) if *re == 0.0 && *im < 0.0 => {
-                Some(Expr::Complex(*re, -im, ComplexStyle::Spaced))
+                Expr::Complex(*re, -im, ComplexStyle::Spaced)
             }
-            Expr::Product(f) => {
-                let first = f.first()?.split_neg()?;
-                let mut g = f.clone();
-                if first.is_one() {
-                    g.remove(0);
-                    return Some(if g.len() == 1 { g.remove(0) } else { Expr::Product(g) });
+            _ => return None,
+        };
+        let mut path = Vec::new();
+        down(self, Some(&mut path));
+        for up in path.into_iter().rev() {
+            m = match up {
+                // A leading factor that becomes one goes.
+                Up::Product(f) if m.is_one() => {
+                    let mut g = f[1..].to_vec();
+                    if g.len() == 1 { g.remove(0) } else { Expr::Product(g) }
                 }
-                g[0] = first;
-                Some(Expr::Product(g))
-            }
-            Expr::Frac(n, d) => Some(Expr::Frac(Box::new(n.split_neg()?), d.clone())),
-            _ => None,
+                Up::Product(f) => {
+                    let mut g = Vec::with_capacity(f.len());
+                    g.push(m);
+                    g.extend(f[1..].iter().cloned());
+                    Expr::Product(g)
+                }
+                Up::Frac(d) => Expr::Frac(Box::new(m), Box::new(d.clone())),
+            };
         }
+        Some(m)
     }
 
-    /// Plain text in the expression language (see the module docs).
+    /// Plain text in the expression language (see the module docs); for a
+    /// tree deeper than [`MAX_DEPTH`] levels, the
+    /// [marker](Expr::too_deep_marker) (see [`Expr::try_text`]).
     ///
     /// ```
     /// use zplane_poly::expr::{Expr, NumFormat};
@@ -905,6 +966,77 @@ impl Expr {
     #[must_use]
     pub fn text(&self, f: &NumFormat) -> String {
         render::render(self, f, render::Notation::Text { spaced: false })
+    }
+
+    /// Plain text as [`Expr::text`] writes it, or the [`DepthError`] of a
+    /// tree deeper than [`MAX_DEPTH`] levels.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::pow(Expr::symbol("z"), -1).try_text(&f).unwrap(), "z^-1");
+    /// // 1/(1 + 1/(1 + …)), a continued fraction 300 fractions deep.
+    /// let mut e = Expr::int(1);
+    /// for _ in 0..300 {
+    ///     e = Expr::frac(Expr::int(1), Expr::sum(vec![Expr::int(1), e]));
+    /// }
+    /// assert_eq!(e.try_text(&f).unwrap_err().depth, 601);
+    /// assert_eq!(e.text(&f), Expr::too_deep_marker().text(&f));
+    /// ```
+    pub fn try_text(&self, f: &NumFormat) -> Result<String, DepthError> {
+        render::try_render(self, f, render::Notation::Text { spaced: false })
+    }
+
+    /// LaTeX as [`Expr::latex`] writes it, or the [`DepthError`] of a tree
+    /// deeper than [`MAX_DEPTH`] levels.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, MAX_DEPTH, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::pow(Expr::symbol("z"), -1).try_latex(&f).unwrap(), "z^{-1}");
+    /// let mut e = Expr::symbol("x");
+    /// for _ in 0..MAX_DEPTH {
+    ///     e = Expr::fenced(zplane_poly::expr::Fence::Bracket, e);
+    /// }
+    /// assert!(e.try_latex(&f).is_err());
+    /// ```
+    pub fn try_latex(&self, f: &NumFormat) -> Result<String, DepthError> {
+        render::try_render(self, f, render::Notation::Latex)
+    }
+
+    /// MathML as [`Expr::mathml`] writes it, or the [`DepthError`] of a
+    /// tree deeper than [`MAX_DEPTH`] levels.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, MAX_DEPTH, NumFormat};
+    /// let f = NumFormat::default();
+    /// assert_eq!(Expr::symbol("z").try_mathml(&f).unwrap(), "<mi>z</mi>");
+    /// let mut e = Expr::symbol("x");
+    /// for _ in 0..MAX_DEPTH {
+    ///     e = Expr::sum(vec![Expr::symbol("x"), e]);
+    /// }
+    /// assert_eq!(e.try_mathml(&f).unwrap_err().limit, MAX_DEPTH);
+    /// ```
+    pub fn try_mathml(&self, f: &NumFormat) -> Result<String, DepthError> {
+        render::try_render(self, f, render::Notation::MathMl)
+    }
+
+    /// What the infallible renderers (`text`, `text_spaced`, `text_ratio`,
+    /// `latex`, `mathml`, `Display`) write for a tree deeper than
+    /// [`MAX_DEPTH`] levels, in place of the whole tree: the words
+    /// `⟨expression nested deeper than 256 levels⟩`.
+    ///
+    /// ```
+    /// use zplane_poly::expr::{Expr, NumFormat};
+    /// let f = NumFormat::default();
+    /// let m = Expr::too_deep_marker();
+    /// assert_eq!(m.text(&f), "⟨expression nested deeper than 256 levels⟩");
+    /// assert_eq!(m.latex(&f), "\\text{⟨expression nested deeper than 256 levels⟩}");
+    /// assert_eq!(m.mathml(&f), "<mtext>⟨expression nested deeper than 256 levels⟩</mtext>");
+    /// ```
+    #[must_use]
+    pub fn too_deep_marker() -> Expr {
+        Expr::Text(format!("⟨expression nested deeper than {MAX_DEPTH} levels⟩"))
     }
 
     /// Plain text with fractions written `a / b`, spaced, unless the

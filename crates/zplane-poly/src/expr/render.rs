@@ -4,7 +4,7 @@
 
 use super::number::{SciStyle, Spelled};
 use super::symbol::{symbol_latex, symbol_latex_with, symbol_mathml, symbol_mathml_with};
-use super::{Accent, ComplexStyle, Expr, Fence, NumFormat, Prec};
+use super::{Accent, ComplexStyle, DepthError, Expr, Fence, NumFormat, Prec};
 
 /// The target notation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,8 +51,18 @@ fn latex_text_escape(s: &str) -> String {
     out
 }
 
+/// `e` in notation `n`, or, for a tree deeper than
+/// [`MAX_DEPTH`](super::MAX_DEPTH), the marker of
+/// [`Expr::too_deep_marker`]. The walker recurses once per level, so the
+/// depth is checked first (without recursion).
 pub(crate) fn render(e: &Expr, f: &NumFormat, n: Notation) -> String {
-    R { f, n }.node(e).0
+    try_render(e, f, n).unwrap_or_else(|_| R { f, n }.node(&Expr::too_deep_marker()).0)
+}
+
+/// `e` in notation `n`, or the [`DepthError`] of a tree too deep to walk.
+pub(crate) fn try_render(e: &Expr, f: &NumFormat, n: Notation) -> Result<String, DepthError> {
+    e.check_depth()?;
+    Ok(R { f, n }.node(e).0)
 }
 
 /// The text of `e` with its fractions spaced ([`Notation::Text`] with
@@ -60,6 +70,9 @@ pub(crate) fn render(e: &Expr, f: &NumFormat, n: Notation) -> String {
 /// Lp)`, a ratio of polynomials whose coefficients are fractions.
 pub(crate) fn render_ratio_text(e: &Expr, f: &NumFormat) -> String {
     let r = R { f, n: Notation::Text { spaced: true } };
+    if e.check_depth().is_err() {
+        return r.node(&Expr::too_deep_marker()).0;
+    }
     match e {
         Expr::Frac(num, den) => match e.split_neg() {
             Some(m) => r.minus(&render_ratio_text_grouped(&r, &m)),
