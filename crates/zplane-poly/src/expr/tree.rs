@@ -179,14 +179,21 @@ impl Expr {
     /// that stops `levels` down: the renderers' fast check.
     fn within(&self, levels: usize) -> bool {
         let Some(below) = levels.checked_sub(1) else { return false };
-        let mut i = 0;
-        while let Some(c) = self.child(i) {
-            if !c.within(below) {
-                return false;
+        match self {
+            // The common nodes first, without the generic walk.
+            Expr::Number(_) | Expr::Symbol(_) => true,
+            Expr::Sum(v) | Expr::FreeSum(v) | Expr::Product(v) => v.iter().all(|c| c.within(below)),
+            _ => {
+                let mut i = 0;
+                while let Some(c) = self.child(i) {
+                    if !c.within(below) {
+                        return false;
+                    }
+                    i += 1;
+                }
+                true
             }
-            i += 1;
         }
-        true
     }
 
     /// Whether two nodes agree apart from their subtrees: the same variant
