@@ -12,8 +12,12 @@
 //!   another factor (`(b/J)s`) or as a numerator (`(1/3)/(z - 0.5)`),
 //!   nothing else in text; in
 //!   LaTeX and MathML a fraction is never parenthesised (`0.3679
-//!   \frac{z + 0.7183}{z - 1}`) except as the base of a power
-//!   (`\left(\frac{w}{ω_n}\right)^{2}`);
+//!   \frac{z + 0.7183}{z - 1}`) except as the base of a power or a
+//!   superscript, a rational spelled as a fraction included
+//!   (`\left(\frac{w}{ω_n}\right)^{2}`, `(1/3)^k`,
+//!   `\left(\frac{1}{3}\right)^{k}`); an unsigned number after another
+//!   factor, alone or as the base of a power, is parenthesised and written
+//!   against it, so that two numbers never stand side by side (`6(0.5)^k`);
 //! * a sum of a negative term prints `a - b`, never `a + (-b)`; a nested sum
 //!   (a coefficient that is itself a sum, kept together on purpose) that
 //!   follows another term is subtracted whole, negated, only when its
@@ -26,7 +30,8 @@
 //!   polynomial in `z`, `w` or `s` keeps its descending powers (`-z^2 +
 //!   0.368`); subtracted whole, either is negated in its own order;
 //! * products are implicit: a number directly before a one-letter name
-//!   (`2.4z^2`, `6.32K`) or a closing parenthesis before one (`(a + 1)z`),
+//!   or a function of one letter applied (`2.4z^2`, `6.32K`, `0.5y(k - 1)`),
+//!   or a closing parenthesis before one (`(a + 1)z`),
 //!   a space elsewhere (`0.3679 z` after a longer number, `K_T T`,
 //!   `exp(-1) z`, `0.3679 (z + 0.7183)`); applied functions in a row are
 //!   written against each other, `G(z)H(z)`, in text and LaTeX;
@@ -34,8 +39,10 @@
 //! * subscripted names: `K_T` prints `K_T`, `K_{T}`, `<msub><mi>K</mi><mi>T</mi></msub>`;
 //!   trailing digits are a subscript too (`G1`, `G_{1}`,
 //!   `<msub><mi>G</mi><mn>1</mn></msub>`); Greek names (`omega_n`) as Greek
-//!   letters in LaTeX and MathML; names written against each other
-//!   ([`Expr::Concat`]) spell a block diagram's starred products, `GH(z)`;
+//!   letters in LaTeX and MathML, and Greek letters written as themselves
+//!   (`δ`, `ω_m`) as LaTeX's commands (`\delta`, `\omega_{m}`); names
+//!   written against each other ([`Expr::Concat`]) spell a block diagram's
+//!   starred products, `GH(z)`;
 //! * beyond algebra, the nodes of displayed formulas: relation chains
 //!   (`a = b ≈ c`), functions named like symbols (`I_a(z)`), explicit
 //!   products (`a · b`), delimiters (`[…]`, `|…|`), lists, accents (`R̂_p`),
