@@ -86,6 +86,9 @@ crate_errors! {
         /// Text did not parse ([`crate::poly::ParseError`]: byte span and what was
         /// expected there).
         Parse(zplane_poly::ParseError),
+        /// An expression tree is nested too deep to render
+        /// ([`crate::poly::expr::DepthError`]: its depth and the limit).
+        Depth(zplane_poly::expr::DepthError),
         /// A symbolic operation failed ([`crate::sym::SymError`]).
         Sym(zplane_sym::SymError),
         /// A transfer-function operation failed ([`crate::tf::TfError`]).
@@ -151,6 +154,10 @@ mod tests {
             {
                 let p = zplane_poly::ParseError::new(2, 3, "expected ')'");
                 (p.clone().into(), p.to_string())
+            },
+            {
+                let d = zplane_poly::expr::DepthError { depth: 300, limit: 256 };
+                (d.into(), d.to_string())
             },
             (
                 zplane_sym::SymError::DivisionByZero.into(),
