@@ -18,8 +18,9 @@ use plotters::prelude::*;
 use plotters::style::RGBAColor;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use zplane_poly::FieldCoeff;
-use zplane_tf::analysis::Num;
+use zplane_poly::expr::{ComplexStyle, Expr, NumFormat, Rel};
 use zplane_tf::analysis::rlocus::{RootLocus, Trace};
+use zplane_tf::analysis::{Num, sig_format};
 
 use crate::PlotOptions;
 use crate::error::PlotError;
@@ -124,12 +125,13 @@ impl GainMark {
     /// ```
     #[must_use]
     pub fn from_locus<C: FieldCoeff>(rl: &RootLocus<C>) -> Vec<GainMark> {
+        // `K = 2.736` for a short exact gain, `K ≈ 2.581` otherwise: the
+        // relation node with the gain's number node.
         let label = |g: &Num| {
-            let exact = g.to_string();
-            if g.as_exact().is_some() && exact.len() <= 8 {
-                format!("K = {exact}")
-            } else {
-                format!("K ≈ {:.4}", Num::Float(g.to_f64()))
+            let (k, exact) = (Expr::symbol("K"), NumFormat::default());
+            match g.as_exact().map(|q| Expr::exact(q.clone())) {
+                Some(q) if q.text(&exact).len() <= 8 => Expr::relation(k, Rel::Eq, q).text(&exact),
+                _ => Expr::relation(k, Rel::Approx, Expr::real(g.to_f64())).text(&label_format()),
             }
         };
         let mut out: Vec<GainMark> =
@@ -298,17 +300,23 @@ fn distinct(points: &[Complex64]) -> Vec<(Complex64, usize)> {
     out
 }
 
-fn num_text(x: f64) -> String {
-    format!("{:.4}", Num::Float(x))
+/// The labels' number style: four significant digits in the analysis'
+/// style ([`sig_format`]), as `{:.4}` prints a [`Num`].
+fn label_format() -> NumFormat {
+    sig_format(4)
 }
 
+/// A gain or a coordinate of a label, four significant digits.
+fn num_text(x: f64) -> String {
+    Expr::real(x).text(&label_format())
+}
+
+/// A point of a label, `0.5 - 0.25j`, `0.5j` (the spaced complex node, as
+/// roots print), an imaginary part below `1e-12` of the modulus read as
+/// zero (`0.5`).
 fn point_text(z: Complex64) -> String {
     let im = if z.im.abs() < 1e-12 * z.norm().max(1.0) { 0.0 } else { z.im };
-    match im {
-        0.0 => num_text(z.re),
-        _ if im > 0.0 => format!("{} + {}j", num_text(z.re), num_text(im)),
-        _ => format!("{} - {}j", num_text(z.re), num_text(-im)),
-    }
+    Expr::complex_with(z.re, im, ComplexStyle::Spaced).text(&label_format())
 }
 
 const POLE: RGBColor = RGBColor(200, 0, 0);
@@ -767,6 +775,18 @@ mod tests {
     fn equal_scale_widens_the_short_side() {
         let v = equal_scale(View { x0: -1.0, x1: 1.0, y0: -1.0, y1: 1.0 }, (400, 200));
         assert_eq!(v, View { x0: -2.0, x1: 2.0, y0: -1.0, y1: 1.0 });
+    }
+
+    #[test]
+    fn label_numbers_have_four_significant_digits() {
+        // By hand: 1/3 = 0.33333…, 2/3 = 0.66666… round to 0.3333, 0.6667;
+        // 1.5e-7 is past the fixed range (1e-5 up), four digits kept.
+        assert_eq!(point_text(c(-1.0 / 3.0, 2.0 / 3.0)), "-0.3333 + 0.6667j");
+        assert_eq!(point_text(c(0.5, -0.25)), "0.5 - 0.25j");
+        // A rounding residue of 1e-15 in the imaginary part is a real point.
+        assert_eq!(point_text(c(2.0, 1e-15)), "2");
+        assert_eq!(point_text(c(0.0, -0.5)), "-0.5j");
+        assert_eq!(num_text(1.5e-7), "1.500e-7");
     }
 
     #[test]

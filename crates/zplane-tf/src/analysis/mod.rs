@@ -28,7 +28,7 @@ pub use freq::{
 };
 pub use invz::{InverseZ, InvzTerm, inverse_z, power_series};
 pub use invz_sym::{SymInverseZ, SymInvzTerm, inverse_z_sym, inverse_z_sym_with};
-pub use num::Num;
+pub use num::{Num, sig_format};
 pub use response::{
     Filter, StepInfo, StepInfoOptions, impulse, lsim, ramp, step, step_info, step_info_of,
 };

@@ -130,8 +130,20 @@ impl fmt::Display for Num {
 /// of a fixed-point value dropped, fixed point for `1e-5 ≤ |x| < 1e16` (of
 /// the value as rounded), otherwise Rust's `1.50e-7` (the mantissa keeps its
 /// digits unless it rounds to an integer: `1e-7`). One style of the one
-/// formatter, [`zplane_poly::expr::format_real`].
-pub(crate) fn sig_format(digits: usize) -> NumFormat {
+/// formatter, [`zplane_poly::expr::format_real`]: floats of [`Num`] print
+/// in it, and so do the figures' labels.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::expr::{Expr, SciStyle, format_real};
+/// use zplane_tf::analysis::{Num, sig_format};
+/// let f = sig_format(4);
+/// assert_eq!(format_real(0.154735, &f).text(SciStyle::Short), "0.1547");
+/// assert_eq!(format_real(1.5e-7, &f).text(SciStyle::Short), "1.500e-7");
+/// assert_eq!(Expr::real(2.58132).text(&f), format!("{:.4}", Num::Float(2.58132)));
+/// ```
+#[must_use]
+pub fn sig_format(digits: usize) -> NumFormat {
     NumFormat {
         sci: SciStyle::Short,
         fixed: (-5, 16),
