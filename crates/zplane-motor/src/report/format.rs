@@ -1,7 +1,7 @@
 //! Numbers and values as text: significant digits, scientific notation, and
 //! the plain and HTML forms of a [`Value`].
 
-use zplane_poly::expr::{NumFormat, SciStyle, format_real};
+use zplane_poly::expr::{ComplexStyle, Expr, Fence, NumFormat, SciStyle, format_real};
 
 use crate::Value;
 
@@ -59,34 +59,53 @@ const SERIES_SHOWN: usize = 6;
 /// A value as plain text: a number, `a ± bj`, a coefficient list
 /// `[1, -1.874658533, 0.8860957781] (z)`, or the first samples of a series.
 ///
+/// The number, the complex number (spaced, `j`) and the list are nodes of
+/// the presentation tree ([`zplane_poly::expr`]), rendered in the report's
+/// style ([`number_format`] with [`DIGITS`] digits).
+///
 /// ```
 /// use zplane_motor::{report::format_value, Value};
 /// assert_eq!(format_value(&Value::Real(0.8860957781)), "0.8860957781");
 /// assert_eq!(format_value(&Value::Complex { re: 0.5, im: -0.25 }), "0.5 - 0.25j");
+/// // 1/3 + j/3 (0.3333333333 to ten digits by hand), and a pure imaginary value.
+/// let p = Value::Complex { re: 1.0 / 3.0, im: 1.0 / 3.0 };
+/// assert_eq!(format_value(&p), "0.3333333333 + 0.3333333333j");
+/// assert_eq!(format_value(&Value::Complex { re: 0.0, im: 2e-5 }), "2e-5j");
 /// let c = Value::Coeffs { var: "z", values: vec![1.0, -0.5] };
 /// assert_eq!(format_value(&c), "[1, -0.5] (z)");
 /// assert_eq!(format_value(&Value::Series(vec![0.0, 0.5])), "[0, 0.5] (2 samples)");
+/// let long = Value::Series((0..8).map(f64::from).collect());
+/// assert_eq!(format_value(&long), "[0, 1, 2, 3, 4, 5, …] (8 samples)");
 /// ```
 #[must_use]
 pub fn format_value(v: &Value) -> String {
-    let n = |x: f64| fmt_sig(x, DIGITS);
+    let f = number_format(DIGITS);
     match v {
-        Value::Real(x) => n(*x),
-        Value::Complex { re, im } => {
-            let sign = if im.is_sign_negative() { '-' } else { '+' };
-            format!("{} {sign} {}j", n(*re), n(im.abs()))
-        }
+        Value::Real(x) => Expr::real(*x).text(&f),
+        Value::Complex { re, im } => Expr::complex_with(*re, *im, ComplexStyle::Spaced).text(&f),
         Value::Coeffs { var, values } => {
-            let list: Vec<String> = values.iter().map(|x| n(*x)).collect();
-            format!("[{}] ({var})", list.join(", "))
+            format!("{} ({var})", list_expr(values, false).text(&f))
         }
-        Value::Series(y) => {
-            let list: Vec<String> = y.iter().take(SERIES_SHOWN).map(|x| n(*x)).collect();
-            let more = if y.len() > SERIES_SHOWN { ", …" } else { "" };
-            let s = if y.len() == 1 { "" } else { "s" };
-            format!("[{}{more}] ({} sample{s})", list.join(", "), y.len())
-        }
+        Value::Series(y) => series_text(y, SERIES_SHOWN),
     }
+}
+
+/// The first `shown` samples of a series and how many there are:
+/// `[0, 0.5, …] (8 samples)`.
+pub(crate) fn series_text(y: &[f64], shown: usize) -> String {
+    let list = list_expr(&y[..y.len().min(shown)], y.len() > shown);
+    let s = if y.len() == 1 { "" } else { "s" };
+    format!("{} ({} sample{s})", list.text(&number_format(DIGITS)), y.len())
+}
+
+/// `[1, -0.5]`, or `[1, -0.5, …]` when `more` follow: the numbers as a
+/// bracketed list of the tree.
+fn list_expr(values: &[f64], more: bool) -> Expr {
+    let mut items: Vec<Expr> = values.iter().map(|x| Expr::real(*x)).collect();
+    if more {
+        items.push(Expr::Text("…".into()));
+    }
+    Expr::fenced(Fence::Bracket, Expr::List(items))
 }
 
 /// A number as HTML: `1.866666667×10<sup>−4</sup>`, with a true minus sign

@@ -1,7 +1,7 @@
 //! The coefficients as an aligned plain-text table, for `zplane motor`
 //! without `--out`.
 
-use super::format::format_value;
+use super::format::{format_value, series_text};
 use crate::{Quantity, Value};
 
 /// Every quantity as one row of an aligned text table: name, value, unit,
@@ -120,12 +120,7 @@ const SERIES_SHOWN: usize = 3;
 /// their first samples so that the column stays narrow.
 fn cell_value(v: &Value) -> String {
     match v {
-        Value::Series(y) if y.len() > SERIES_SHOWN => {
-            let head = Value::Series(y[..SERIES_SHOWN].to_vec());
-            let s = format_value(&head);
-            let list = s.split(" (").next().unwrap_or(&s).trim_end_matches(']');
-            format!("{list}, …] ({} samples)", y.len())
-        }
+        Value::Series(y) => series_text(y, SERIES_SHOWN),
         _ => format_value(v),
     }
 }
