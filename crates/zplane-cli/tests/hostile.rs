@@ -306,9 +306,11 @@ fn symbolic_tables_have_a_work_limit() {
 /// mpmath polyroots at 50 digits, bisection on K): n = 12: -0.476708761312
 /// < K < 0.460856668296; n = 30: -0.476620442446 < K < 0.407524959898.
 /// All three tests answer, and agree (the command fails if they do not).
+/// The ends print to six significant digits, trailing zeros dropped
+/// (-0.476620 is `-0.47662`).
 #[test]
 fn symbolic_routh_answers_where_the_rows_used_to_explode() {
-    for (n, lo, hi) in [(12, "-0.476709", "0.460857"), (30, "-0.476620", "0.407525")] {
+    for (n, lo, hi) in [(12, "-0.476709", "0.460857"), (30, "-0.47662", "0.407525")] {
         let p = format!("z^{n} + K z^3 + 0.5 z + 0.1");
         let r = accepted(&["stability", &p, "--param", "K", "--verdict"]);
         let v = r.stdout.lines().find(|l| l.starts_with("verdict:")).unwrap_or_default();
@@ -366,7 +368,7 @@ fn a_region_in_two_parameters_is_bad_input() {
     // A declared parameter that does not occur does not count: z^2 + K z + 0.5
     // is stable for -1.5 < K < 1.5 (Jury: |0.5| < 1, 1 ± K + 0.5 > 0).
     let r = accepted(&["stability", "z^2 + K z + 0.5", "--param", "K,T", "--test", "jury"]);
-    assert!(r.stdout.contains("-3/2 < K < 3/2"), "{}", r.stdout);
+    assert!(r.stdout.contains("-1.5 < K < 1.5"), "{}", r.stdout);
 }
 
 #[test]

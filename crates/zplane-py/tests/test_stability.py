@@ -85,7 +85,7 @@ def test_degree_drop_point_is_decided():
     # 1 - 0.5/K > 0: for K > 0, K > 1/2; for K < 0, K < -3/2 (K = -2 gives
     # z^2 - 0.5z - 0.25, roots 0.809 and -0.309). So K < -3/2, K = 0, K > 1/2.
     s = zplane.stability("K z^2 + z + 0.5", params=["K"], test="jury")
-    assert str(s.region) == "K < -3/2 or K = 0 or K > 1/2"
+    assert str(s.region) == "K < -1.5 or K = 0 or K > 0.5"
     assert any("degree drops" in n for n in s.notes)
 
 
@@ -104,7 +104,7 @@ def test_coefficient_lists_and_sympy_input():
     sympy = pytest.importorskip("sympy")
     z, K = sympy.symbols("z K")
     r = zplane.stability_region(z**2 + (K - sympy.Rational(7, 5)) * z + sympy.Rational(2, 5), "K")
-    assert str(r) == "0 < K < 14/5"  # Example 4.5.5: P(1) = K, P(-1) = 2.8 - K
+    assert str(r) == "0 < K < 2.8"  # Example 4.5.5: P(1) = K, P(-1) = 2.8 - K
 
 
 def test_symbolic_rows_as_sympy():

@@ -173,7 +173,7 @@ impl<C: StabCoeff> TestReport<C> {
 /// use zplane_sym::parse_poly_sym;
 /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
 /// let s = study_region(&p, Tests::All, &["K"]).unwrap();
-/// assert_eq!(s.region.unwrap().to_string(), "0 < K < 14/5");
+/// assert_eq!(s.region.unwrap().to_string(), "0 < K < 2.8");
 /// assert!(s.notes.is_empty() && s.unused.is_empty());
 /// ```
 #[derive(Debug, Clone)]

@@ -134,8 +134,8 @@ macro_rules! parametric {
             /// use zplane_stability::{raible, routh_z};
             /// use zplane_sym::parse_poly_sym;
             /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
-            /// assert_eq!(raible(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
-            /// assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
+            /// assert_eq!(raible(&p).unwrap().region().unwrap().to_string(), "0 < K < 2.8");
+            /// assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 2.8");
             /// ```
             pub fn region(&self) -> Result<Region, StabilityError> {
                 region_of(self.criteria())
@@ -180,7 +180,7 @@ impl JuryTable<RatFn> {
     /// use zplane_sym::parse_poly_sym;
     /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
     /// let r = jury(&p).unwrap().region().unwrap();
-    /// assert_eq!(r.to_string(), "0 < K < 14/5");
+    /// assert_eq!(r.to_string(), "0 < K < 2.8");
     /// let p2 = parse_poly_sym("z^2 + (K - a)z + 0.4", &["K", "a"]).unwrap();
     /// assert!(jury(&p2).unwrap().region().is_err());
     /// ```
@@ -203,9 +203,9 @@ parametric!(RouthTable);
 /// let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
 /// let v = region_json(&jury(&p).unwrap().region().unwrap());
 /// assert_eq!(v["param"], "K");
-/// assert_eq!(v["text"], "0 < K < 14/5");
+/// assert_eq!(v["text"], "0 < K < 2.8");
 /// let i = &v["intervals"][0];
-/// assert_eq!((&i["lo"], &i["hi"]), (&"0".into(), &"14/5".into()));
+/// assert_eq!((&i["lo"], &i["hi"]), (&"0".into(), &"2.8".into()));
 /// assert_eq!((i["lo_value"].as_f64(), i["hi_value"].as_f64()), (Some(0.0), Some(2.8)));
 /// assert_eq!((&i["lo_open"], &i["hi_open"]), (&true.into(), &true.into()));
 /// ```

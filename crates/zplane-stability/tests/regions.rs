@@ -109,7 +109,7 @@ fn region_with_an_exp_end_agrees_across_the_three_tests() {
         assert!(matches!(hi, AlgNum::Const(_)), "{name}: {region}");
         assert_eq!(
             region.to_string(),
-            "0 < K < (exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.392211",
+            "0 < K < (exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.39221",
             "{name}"
         );
     }
@@ -156,7 +156,7 @@ fn region_with_an_exp_half_end_is_a_closed_form() {
     let text = "(z - 1)(z - exp(-0.5)) + K((exp(-0.5) - 0.5)z + 1 - 1.5exp(-0.5))";
     let p = parse_poly_sym(text, &["K"]).unwrap();
     let rj = jury(&p).unwrap().region().unwrap();
-    assert_eq!(rj.to_string(), "0 < K < (2 exp(-0.5) - 2) / (3 exp(-0.5) - 2) ≈ 4.361994");
+    assert_eq!(rj.to_string(), "0 < K < (2 exp(-0.5) - 2) / (3 exp(-0.5) - 2) ≈ 4.36199");
     let (_, hi) = single_interval(&rj);
     assert_eq!(hi.to_f64().to_bits(), 4.361993867092269f64.to_bits());
     assert_eq!(rj, raible(&p).unwrap().region().unwrap());

@@ -213,11 +213,11 @@ fn parameter_regions() {
     assert_eq!(raible(&p).unwrap().region().unwrap().to_string(), "0 < K < 171/395");
     // Golden 002.4.5.5.jury: 0 < K < 2.8.
     let p = parse_poly_sym("z^2 + (K - 1.4)z + 0.4", &["K"]).unwrap();
-    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
-    assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 14/5");
+    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 2.8");
+    assert_eq!(routh_z(&p).unwrap().region().unwrap().to_string(), "0 < K < 2.8");
     // Golden 002.4.6.2.crossing: with the rounded 0.368, 0 < K < 2.736 = 342/125 exactly.
     let p = parse_poly_sym("(z - 1)(z - 0.368) + K z", &["K"]).unwrap();
-    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 342/125");
+    assert_eq!(jury(&p).unwrap().region().unwrap().to_string(), "0 < K < 2.736");
     // With e^{-1}: the exact binary rational of the f64 value exp(-1) (a rational
     // approximation, stated): the critical gain is 2(1 + e^{-1}) = 2.735758882 (golden;
     // the seed prints 2.738).

@@ -17,6 +17,8 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::coeff::q_to_f64;
+use zplane_poly::expr::{Expr, Fence, NumFormat, Rel, SciStyle, format_real};
+use zplane_poly::roots::quadratic_surd_expr;
 use zplane_poly::{Poly, Q, Var};
 
 /// An exact real algebraic number.
@@ -393,58 +395,89 @@ pub(crate) fn split_square(n: &BigInt) -> (BigInt, BigInt) {
     (k, d)
 }
 
-fn int_str(n: &BigInt) -> String {
-    n.to_string()
+impl AlgNum {
+    /// The number as a node of the presentation tree, the one spelling of
+    /// its text, LaTeX and MathML: a rational as the tree writes exact
+    /// numbers (`0.5`, `171/395`); a root of a quadratic in closed form
+    /// `a ± b sqrt(d)`, built by [`quadratic_surd_expr`] as the roots'
+    /// exact forms are (`0.5 + sqrt(5)/2`, `3 sqrt(2)/2`); another root as
+    /// `root of x^3 - 2 in (0, 8) ≈ 1.25992`, its minimal polynomial, its
+    /// isolating interval (exact) and its value to six significant digits;
+    /// a root over known constants as [`ConstRoot::to_expr`](crate::region::ConstRoot::to_expr).
+    ///
+    /// Exact parts are exact; the value after `≈` is the double nearest the
+    /// root ([`AlgNum::to_f64`]) rounded to six significant digits, and is
+    /// stored so that the default [`NumFormat`] prints exactly those digits.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::NumFormat;
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_sym::region::AlgNum;
+    /// let f = NumFormat::default();
+    /// // z^2 - z - 1: (1 ± sqrt(5))/2, the golden ratio and its conjugate.
+    /// let r = AlgNum::real_roots(&"z^2 - z - 1".parse::<Poly<Q>>().unwrap());
+    /// assert_eq!(r[1].to_expr().text(&f), "0.5 + sqrt(5)/2");
+    /// assert_eq!(r[0].to_expr().latex(&f), "0.5 - \\frac{\\sqrt{5}}{2}");
+    /// // 1/2 is a finite decimal; 2^(1/3) = 1.259921049... (no closed form here).
+    /// assert_eq!(AlgNum::Rational(Q::new(1.into(), 2.into())).to_expr().text(&f), "0.5");
+    /// let c = AlgNum::real_roots(&"z^3 - 2".parse::<Poly<Q>>().unwrap());
+    /// assert_eq!(c[0].to_expr().text(&f), "root of x^3 - 2 in (0, 8) ≈ 1.25992");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        match self {
+            AlgNum::Rational(q) => Expr::exact(q.clone()),
+            AlgNum::Root { poly, lo, hi } => {
+                if let Some((a, b, c, d)) = self.quadratic_surd() {
+                    // (a + b sqrt(d))/c = a/c ± (|b|/c) sqrt(d).
+                    let (re, coef) = (Q::new(a, c.clone()), Q::new(b.abs(), c));
+                    return quadratic_surd_expr(&re, &coef, &d, false, b.is_negative());
+                }
+                let interval = Expr::fenced(
+                    Fence::Paren,
+                    Expr::List(vec![Expr::exact(lo.clone()), Expr::exact(hi.clone())]),
+                );
+                let f = NumFormat::default();
+                root_of_expr(
+                    &poly.clone().with_var(Var::X).to_expr(),
+                    (interval.text(&f), interval.latex(&f)),
+                    approx_expr(self.to_f64()),
+                )
+            }
+            AlgNum::Const(c) => c.to_expr(),
+        }
+    }
+}
+
+/// `v` to six significant digits, as a number node that the default
+/// [`NumFormat`] prints with exactly those digits (`1.25992`, `2.5e-7`):
+/// the approximate value of a number that has no closed form.
+pub(crate) fn approx_expr(v: f64) -> Expr {
+    let t = format_real(v, &NumFormat::significant(6)).text(SciStyle::E);
+    Expr::real(t.parse().unwrap_or(v))
+}
+
+/// `root of f in R ≈ v`: the words, the polynomial `f`, the isolating
+/// region `R` (its text and its LaTeX) and the approximation `v`, as the
+/// relation node of the tree (the words and the region kept as written).
+pub(crate) fn root_of_expr(f: &Expr, region: (String, String), v: Expr) -> Expr {
+    let n = NumFormat::default();
+    let what = Expr::Verbatim {
+        text: format!("root of {} in {}", f.text_spaced(&n), region.0),
+        latex: format!("\\text{{root of }} {} \\text{{ in }} {}", f.latex(&n), region.1),
+        atomic: false,
+    };
+    Expr::relation(what, Rel::Approx, v)
 }
 
 impl fmt::Display for AlgNum {
-    /// Rationals as `p/q` (`171/395`, `-3`), quadratic surds as `sqrt(2)`,
-    /// `(1 + sqrt(5))/2`, other roots as `root of x^3 - 2 in (1, 2) ≈ 1.259921`.
+    /// The text of [`AlgNum::to_expr`]: `171/395`, `-3`, `0.5`, `sqrt(2)`,
+    /// `0.5 + sqrt(5)/2`, `root of x^3 - 2 in (0, 8) ≈ 1.25992`; a fraction
+    /// of constants spaced as a rational function prints
+    /// ([`Expr::text_spaced`]: `(exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.39221`).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            AlgNum::Rational(q) => {
-                if q.is_integer() {
-                    write!(f, "{}", q.numer())
-                } else {
-                    write!(f, "{}/{}", q.numer(), q.denom())
-                }
-            }
-            AlgNum::Root { poly, lo, hi } => {
-                if let Some((a, b, c, d)) = self.quadratic_surd() {
-                    let babs = b.abs();
-                    let surd = if babs.is_one() {
-                        format!("sqrt({})", int_str(&d))
-                    } else {
-                        format!("{} sqrt({})", int_str(&babs), int_str(&d))
-                    };
-                    let body = if a.is_zero() {
-                        if b.is_negative() { format!("-{surd}") } else { surd }
-                    } else {
-                        format!(
-                            "{} {} {surd}",
-                            int_str(&a),
-                            if b.is_negative() { "-" } else { "+" }
-                        )
-                    };
-                    return if c.is_one() {
-                        f.write_str(&body)
-                    } else if a.is_zero() {
-                        write!(f, "{body}/{c}")
-                    } else {
-                        write!(f, "({body})/{c}")
-                    };
-                }
-                let x = poly.clone().with_var(Var::X);
-                write!(
-                    f,
-                    "root of {x} in ({}, {}) ≈ {:.6}",
-                    AlgNum::Rational(lo.clone()),
-                    AlgNum::Rational(hi.clone()),
-                    self.to_f64()
-                )
-            }
-            AlgNum::Const(c) => c.fmt(f),
-        }
+        f.write_str(&self.to_expr().text_spaced(&NumFormat::default()))
     }
 }
 
@@ -476,18 +509,26 @@ mod tests {
 
     #[test]
     fn rational_and_irrational_roots() {
-        // (2z - 1)(z^2 - 5): roots -sqrt(5), 1/2, sqrt(5).
+        // (2z - 1)(z^2 - 5): roots -sqrt(5), 1/2, sqrt(5); 1/2 is the finite
+        // decimal 0.5, as the tree writes exact numbers.
         let r = AlgNum::real_roots(&p("(2z - 1)(z^2 - 5)"));
         let s: Vec<String> = r.iter().map(ToString::to_string).collect();
-        assert_eq!(s, ["-sqrt(5)", "1/2", "sqrt(5)"]);
+        assert_eq!(s, ["-sqrt(5)", "0.5", "sqrt(5)"]);
     }
 
     #[test]
     fn golden_ratio_and_cubic() {
-        // z^2 - z - 1: (1 ± sqrt(5))/2.
+        // z^2 - z - 1: (1 ± sqrt(5))/2 = 0.5 ± sqrt(5)/2, written as the
+        // roots' exact forms are (a + b sqrt(d)).
         let r = AlgNum::real_roots(&p("z^2 - z - 1"));
-        assert_eq!(r[0].to_string(), "(1 - sqrt(5))/2");
-        assert_eq!(r[1].to_string(), "(1 + sqrt(5))/2");
+        assert_eq!(r[0].to_string(), "0.5 - sqrt(5)/2");
+        assert_eq!(r[1].to_string(), "0.5 + sqrt(5)/2");
+        // 3z^2 - 6z - 1: 1 ± sqrt(36 + 12)/6 = 1 ± 2 sqrt(3)/3.
+        let r = AlgNum::real_roots(&p("3z^2 - 6z - 1"));
+        assert_eq!(r[1].to_string(), "1 + 2 sqrt(3)/3");
+        // 7z^2 - 2z - 1: (2 ± sqrt(4 + 28))/14 = 1/7 ± 2 sqrt(2)/7.
+        let r = AlgNum::real_roots(&p("7z^2 - 2z - 1"));
+        assert_eq!(r[0].to_string(), "1/7 - 2 sqrt(2)/7");
         // 8z^2 - 1: ±sqrt(2)/4 (sqrt(8)/8 reduced).
         let r = AlgNum::real_roots(&p("8z^2 - 1"));
         assert_eq!(r[1].to_string(), "sqrt(2)/4");
@@ -495,15 +536,21 @@ mod tests {
         let r = AlgNum::real_roots(&p("z^3 - 2"));
         assert_eq!(r.len(), 1);
         assert!((r[0].to_f64() - 2f64.cbrt()).abs() < 1e-15);
-        assert!(r[0].to_string().starts_with("root of x^3 - 2 in ("));
+        // 2^(1/3) = 1.25992104989... (mpmath), six significant digits.
+        let t = r[0].to_string();
+        assert!(t.starts_with("root of x^3 - 2 in (") && t.ends_with(") ≈ 1.25992"), "{t}");
+        let latex = r[0].to_expr().latex(&NumFormat::default());
+        assert!(latex.starts_with("\\text{root of } x^{3} - 2 \\text{ in } "), "{latex}");
+        assert!(latex.ends_with(" \\approx 1.25992"), "{latex}");
     }
 
     #[test]
     fn repeated_and_rational_roots_found_exactly() {
-        // Roots at 1/3 (double) and -7/2; midpoints of the bisection may hit them.
+        // Roots at 1/3 (double) and -7/2 = -3.5; midpoints of the bisection
+        // may hit them.
         let r = AlgNum::real_roots(&p("(3z - 1)^2 (2z + 7) (z^2 + 1)"));
         let s: Vec<String> = r.iter().map(ToString::to_string).collect();
-        assert_eq!(s, ["-7/2", "1/3"]);
+        assert_eq!(s, ["-3.5", "1/3"]);
         assert!(AlgNum::real_roots(&p("z^2 + 1")).is_empty());
         // 0 is the midpoint of the first interval (-B, B).
         assert_eq!(AlgNum::real_roots(&p("z^3 - z"))[1], AlgNum::Rational(Q::zero()));

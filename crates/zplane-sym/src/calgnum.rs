@@ -33,11 +33,11 @@ use num_bigint::BigInt;
 use num_complex::Complex64;
 use num_traits::{One, Signed, Zero};
 use zplane_poly::coeff::{f64_to_q, q_to_f64};
-use zplane_poly::expr::NumFormat;
+use zplane_poly::expr::{ComplexStyle, Expr, NumFormat, Number};
 use zplane_poly::roots::{ExactFactor, ExactRoots, quadratic_surd_expr};
 use zplane_poly::{Poly, PolyError, Q, Var};
 
-use crate::algnum::{AlgNum, primitive_q};
+use crate::algnum::{AlgNum, approx_expr, primitive_q, root_of_expr};
 
 /// An exact complex algebraic number.
 ///
@@ -633,10 +633,58 @@ impl ComplexAlgNum {
             .any(|y| y.cmp_rational(&im.0).is_gt() && y.cmp_rational(&im.1).is_lt())
     }
 
+    /// The number as a node of the presentation tree, the one spelling of
+    /// its text, LaTeX and MathML: a real number as [`AlgNum::to_expr`]; a
+    /// root of a quadratic in closed form `a ± (k sqrt(d)/m)j`, the tree of
+    /// [`quadratic_surd_expr`] as the roots' exact forms are built
+    /// (`0.2 + 0.4j`, `0.5 - (sqrt(3)/2)j`, `(sqrt(2))j`); another root as
+    /// `root of x^3 - 2 in [-0.629961, -0.62996] × [1.09112, 1.09113]j ≈
+    /// -0.629961 + 1.09112j`: its minimal polynomial, its isolating box
+    /// (refined to 24 bits, each end rounded outward to six significant
+    /// digits, so the printed box still contains the root) and its value to
+    /// six significant digits (the spaced complex node).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::{ComplexStyle, Expr, NumFormat, Number};
+    /// use zplane_poly::{Poly, Q};
+    /// use zplane_sym::region::ComplexAlgNum;
+    /// let f = NumFormat::default();
+    /// // z^2 - z + 1: 1/2 ± (sqrt(3)/2)j, by the quadratic formula.
+    /// let r = ComplexAlgNum::roots(&"z^2 - z + 1".parse::<Poly<Q>>().unwrap()).unwrap();
+    /// assert_eq!(r[0].0.to_expr().text(&f), "0.5 + (sqrt(3)/2)j");
+    /// assert_eq!(r[0].0.to_expr().latex(&f), "0.5 + \\frac{\\sqrt{3}}{2} j");
+    /// // z^3 - 2: 2^(1/3) e^(2πj/3) = -0.62996052... + 1.09112363...j (mpmath).
+    /// let c = ComplexAlgNum::roots(&"z^3 - 2".parse::<Poly<Q>>().unwrap()).unwrap();
+    /// let t = c[1].0.to_expr().text(&f);
+    /// assert!(t.starts_with("root of x^3 - 2 in [-0.629961, "), "{t}");
+    /// assert!(t.ends_with("]j ≈ -0.629961 + 1.09112j"), "{t}");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        let poly = match self {
+            ComplexAlgNum::Real(a) => return a.to_expr(),
+            ComplexAlgNum::NonReal { poly, .. } => poly,
+        };
+        if let Some(e) = self.quadratic_expr() {
+            return e;
+        }
+        let x = self.refined(24);
+        let v = x.to_c64();
+        let approx = |t: f64| match approx_expr(t) {
+            Expr::Number(Number::Real(r)) => r,
+            _ => t,
+        };
+        root_of_expr(
+            &poly.clone().with_var(Var::X).to_expr(),
+            x.box_text(),
+            Expr::complex_with(approx(v.re), approx(v.im), ComplexStyle::Spaced),
+        )
+    }
+
     /// The closed form `a ± (k sqrt(d)/m)j` of a root of a quadratic, the
-    /// tree of [`quadratic_surd_expr`] written as text (as the roots' exact
-    /// forms are written).
-    fn quadratic_form(&self) -> Option<String> {
+    /// tree of [`quadratic_surd_expr`] (as the roots' exact forms are built).
+    fn quadratic_expr(&self) -> Option<Expr> {
         let ComplexAlgNum::NonReal { poly, im, .. } = self else { return None };
         if poly.degree() != Some(2) {
             return None;
@@ -648,21 +696,25 @@ impl ComplexAlgNum {
         let den = (two() * &a).to_integer();
         let (k, d) = crate::algnum::split_square(&n);
         let coef = Q::new(k, den.abs());
-        let e = quadratic_surd_expr(&re, &coef, &d, true, im.1.is_negative());
-        Some(e.text(&NumFormat::default()))
+        Some(quadratic_surd_expr(&re, &coef, &d, true, im.1.is_negative()))
     }
 
-    /// The box's ends rounded outward to six significant digits.
-    fn box_text(&self) -> String {
+    /// The box's ends rounded outward to six significant digits, as text
+    /// (`[-0.629961, -0.62996] × [1.09112, 1.09113]j`) and LaTeX.
+    fn box_text(&self) -> (String, String) {
         let ((a, b), (c, d)) = self.bounds();
-        let down = |x: &Q| outward(x, false);
-        let up = |x: &Q| outward(x, true);
-        format!("[{}, {}] × [{}, {}]j", down(&a), up(&b), down(&c), up(&d))
+        let (a, b, c, d) =
+            (outward(&a, false), outward(&b, true), outward(&c, false), outward(&d, true));
+        (format!("[{a}, {b}] × [{c}, {d}]j"), format!("[{a}, {b}] \\times [{c}, {d}] j"))
     }
 }
 
 /// `x` rounded to six significant decimal digits, down or up, exactly (so
-/// an interval printed this way still contains the value).
+/// an interval printed this way still contains the value). Not the one
+/// number formatter ([`zplane_poly::expr::format_real`]): that rounds an
+/// `f64` to nearest, which may round an end inward (and the `f64` of `x`
+/// itself may lie on the wrong side of it); the direction is the point of
+/// an isolating box, so the digits are cut from the exact rational here.
 fn outward(x: &Q, up: bool) -> String {
     if x.is_zero() {
         return "0".into();
@@ -752,30 +804,13 @@ impl std::hash::Hash for ComplexAlgNum {
 }
 
 impl fmt::Display for ComplexAlgNum {
-    /// Real numbers as [`AlgNum`] prints them; roots of quadratics in closed
-    /// form (`0.2 + 0.4j`, `0.5 - (sqrt(3)/2)j`, `(2 sqrt(2))j`); others as
-    /// `root of x^3 - 2 in [-0.629961, -0.629960] × [1.09112, 1.09113]j ≈
-    /// -0.629961 + 1.091124j` (the box rounded outward).
+    /// The text of [`ComplexAlgNum::to_expr`]: real numbers as [`AlgNum`]
+    /// prints them; roots of quadratics in closed form (`0.2 + 0.4j`, `0.5 -
+    /// (sqrt(3)/2)j`, `(2 sqrt(2))j`); others as `root of x^3 - 2 in
+    /// [-0.629961, -0.62996] × [1.09112, 1.09113]j ≈ -0.629961 + 1.09112j`
+    /// (the box rounded outward); [`Expr::text_spaced`], as [`AlgNum`]'s.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ComplexAlgNum::Real(a) => fmt::Display::fmt(a, f),
-            ComplexAlgNum::NonReal { poly, .. } => {
-                if let Some(s) = self.quadratic_form() {
-                    return f.write_str(&s);
-                }
-                let x = self.refined(24);
-                let v = x.to_c64();
-                let sign = if v.im < 0.0 { "-" } else { "+" };
-                write!(
-                    f,
-                    "root of {} in {} ≈ {:.6} {sign} {:.6}j",
-                    poly.clone().with_var(Var::X),
-                    x.box_text(),
-                    v.re,
-                    v.im.abs()
-                )
-            }
-        }
+        f.write_str(&self.to_expr().text_spaced(&NumFormat::default()))
     }
 }
 
@@ -801,8 +836,16 @@ mod tests {
         assert_eq!(z.re.to_bits(), (-0.629_960_524_947_436_6f64).to_bits());
         assert_eq!(z.im.to_bits(), 1.091_123_635_971_721_4f64.to_bits());
         assert!(r[1].0.to_string().starts_with("root of x^3 - 2 in [-0.62996"), "{}", r[1].0);
-        assert!(r[1].0.to_string().ends_with("≈ -0.629961 + 1.091124j"), "{}", r[1].0);
-        assert!(r[2].0.to_string().ends_with("≈ -0.629961 - 1.091124j"));
+        // Six significant digits: -0.629961 + 1.09112j; the box rounded
+        // outward still holds -0.62996052... and 1.09112363...
+        let t = r[1].0.to_string();
+        assert!(t.ends_with("] × [1.09112, 1.09113]j ≈ -0.629961 + 1.09112j"), "{t}");
+        assert!(r[2].0.to_string().ends_with("≈ -0.629961 - 1.09112j"));
+        let latex = r[1].0.to_expr().latex(&NumFormat::default());
+        assert!(
+            latex.ends_with("\\times [1.09112, 1.09113] j \\approx -0.629961 + 1.09112j"),
+            "{latex}"
+        );
         // Refinement to 200 bits keeps the root: still equal to itself and
         // unequal to its conjugate.
         let fine = r[1].0.refined(200);
@@ -860,7 +903,8 @@ mod tests {
     fn rationals_and_multiplicities() {
         let r = ComplexAlgNum::roots(&p("(z - 0.5)^2 (z^2 + 1)")).unwrap();
         let s: Vec<String> = r.iter().map(|(x, m)| format!("{x} ×{m}")).collect();
-        // The roots ±j of z^2 + 1 as the roots' exact forms write them.
-        assert_eq!(s, ["1/2 ×2", "j ×1", "-j ×1"]);
+        // The roots ±j of z^2 + 1 as the roots' exact forms write them, and
+        // 1/2 as the finite decimal 0.5.
+        assert_eq!(s, ["0.5 ×2", "j ×1", "-j ×1"]);
     }
 }

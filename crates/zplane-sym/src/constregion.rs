@@ -26,16 +26,17 @@
 //!
 //! A root of a basis element of degree one is `-b_0/b_1`, a rational
 //! function of the atoms, and prints as such (`(exp(-1) - 1) / (2 exp(-1) -
-//! 1) ≈ 2.392211`); others print as `root of … in (lo, hi) ≈ value`.
+//! 1) ≈ 2.39221`); others print as `root of … in (lo, hi) ≈ value`.
 
 use std::cmp::Ordering;
 use std::fmt;
 
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
+use zplane_poly::expr::{Expr, Fence, NumFormat, Rel};
 use zplane_poly::{Poly, Q, Var};
 
-use crate::algnum::AlgNum;
+use crate::algnum::{AlgNum, approx_expr, root_of_expr};
 use crate::condition::Condition;
 use crate::error::SymError;
 use crate::gcd::{content_in, gcd};
@@ -244,21 +245,48 @@ impl ConstRoot {
     }
 }
 
-impl fmt::Display for ConstRoot {
-    /// `(exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.392211`, or `root of x^2 + … in
-    /// (lo, hi) ≈ value`.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let v = self.to_f64();
+impl ConstRoot {
+    /// The root as a node of the presentation tree: its closed form as a
+    /// rational function of the constants with its value,
+    /// `(exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.39221` (as text spaced), or `root of x^2 - exp(1)
+    /// in (lo, hi) ≈ value`; the value is [`ConstRoot::to_f64`] rounded to
+    /// six significant digits, the rest exact. The one spelling of
+    /// [`AlgNum::to_expr`] for roots over known constants.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::NumFormat;
+    /// use zplane_sym::{parse_ratfn, region::{solve_region, AlgNum, Condition, Rel}};
+    /// let c = Condition::new(parse_ratfn("K - exp(-1)", &["K"]).unwrap(), Rel::Gt);
+    /// let r = solve_region(&[c]).unwrap();
+    /// let Some(AlgNum::Const(root)) = r.intervals[0].lo.value() else { panic!() };
+    /// // exp(-1) = 0.36787944... (six digits by hand: 0.367879).
+    /// assert_eq!(root.to_expr().text(&NumFormat::default()), "exp(-1) ≈ 0.367879");
+    /// assert_eq!(root.to_string(), "exp(-1) ≈ 0.367879");
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self) -> Expr {
+        let v = approx_expr(self.to_f64());
         if let Some(c) = self.closed_form() {
-            return write!(f, "{c} ≈ {v:.6}");
+            return Expr::relation(zplane_poly::Coeff::to_expr(&c), Rel::Approx, v);
         }
-        let x = self.poly.clone().with_var(Var::X);
-        write!(
-            f,
-            "root of {x} in ({}, {}) ≈ {v:.6}",
-            AlgNum::Rational(self.lo.clone()),
-            AlgNum::Rational(self.hi.clone())
-        )
+        let f = NumFormat::default();
+        let interval = Expr::fenced(
+            Fence::Paren,
+            Expr::List(vec![Expr::exact(self.lo.clone()), Expr::exact(self.hi.clone())]),
+        );
+        let x = self.poly.clone().with_var(Var::X).to_expr();
+        root_of_expr(&x, (interval.text(&f), interval.latex(&f)), v)
+    }
+}
+
+impl fmt::Display for ConstRoot {
+    /// The text of [`ConstRoot::to_expr`], a fraction of constants spaced
+    /// as a rational function prints ([`Expr::text_spaced`]):
+    /// `(exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.39221`, or
+    /// `root of x^2 - exp(1) in (lo, hi) ≈ value`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.to_expr().text_spaced(&NumFormat::default()))
     }
 }
 
@@ -881,7 +909,8 @@ mod tests {
         assert_eq!(r.intervals.len(), 1);
         let hi = r.intervals[0].hi.value().unwrap();
         assert_eq!(hi.to_f64().to_bits(), 2.3922111911773327f64.to_bits());
-        assert_eq!(r.to_string(), "0 < K < (exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.392211");
+        // The closed form spaced as RatFn prints it, the value to six digits.
+        assert_eq!(r.to_string(), "0 < K < (exp(-1) - 1) / (2 exp(-1) - 1) ≈ 2.39221");
         let q = |s: &str| k(s).as_constant().unwrap();
         assert!(r.contains(&q("2.3922")));
         assert!(!r.contains(&q("2.3923")));
@@ -924,7 +953,7 @@ mod tests {
         let f = |s: &str| s.parse::<f64>().unwrap();
         assert_eq!(lo.to_bits(), f(E1_PLUS_E2).to_bits(), "{r}");
         assert_eq!(hi.to_bits(), f(TWO_OVER_E1).to_bits(), "{r}");
-        assert!(r.to_string().starts_with("exp(-0.1234) + exp(-0.5678) ≈ 1.450681 < K < "), "{r}");
+        assert!(r.to_string().starts_with("exp(-0.1234) + exp(-0.5678) ≈ 1.45068 < K < "), "{r}");
         // A product of the two inside: K^2 < e1 e2 (|K| < sqrt(e1 e2) =
         // exp(-0.3456) = 0.707795...).
         let r =
@@ -955,6 +984,7 @@ mod tests {
         // A rational end beside a transcendental one: (K - 2)(K - e) < 0.
         let c = Condition::new(k("(K - 2)(K - exp(1))"), Rel::Lt);
         let r = solve_region(&[c]).unwrap();
-        assert_eq!(r.to_string(), "2 < K < exp(1) ≈ 2.718282");
+        // e = 2.718281828...: 2.71828 to six significant digits.
+        assert_eq!(r.to_string(), "2 < K < exp(1) ≈ 2.71828");
     }
 }

@@ -20,7 +20,7 @@
 //!     Condition::new(p.eval(&one), Rel::Gt),
 //!     Condition::new(p.eval(&-one), Rel::Gt),
 //! ];
-//! assert_eq!(solve_region(&conds).unwrap().to_string(), "0 < K < 14/5");
+//! assert_eq!(solve_region(&conds).unwrap().to_string(), "0 < K < 2.8");
 //! ```
 //!
 //! # Conventions

@@ -199,13 +199,13 @@ impl Region {
     /// # Examples
     /// ```
     /// use zplane_sym::{parse_ratfn, region::{solve_region, Condition, Rel}};
-    /// // K (1 - K) > 0 and K != 1/2: 0 < K < 1/2 or 1/2 < K < 1.
+    /// // K (1 - K) > 0 and K != 1/2: 0 < K < 0.5 or 0.5 < K < 1.
     /// let k = |s: &str| parse_ratfn(s, &["K"]).unwrap();
     /// let conds = [Condition::new(k("K (1 - K)"), Rel::Gt), Condition::new(k("2K - 1"), Rel::Ne)];
     /// let r = solve_region(&conds).unwrap();
     /// assert_eq!(r.clone().with_point(&"1/2".parse().unwrap()).to_string(), "0 < K < 1");
-    /// assert_eq!(r.clone().with_point(&"0".parse().unwrap()).to_string(), "0 <= K < 1/2 or 1/2 < K < 1");
-    /// assert_eq!(r.with_point(&"2".parse().unwrap()).to_string(), "0 < K < 1/2 or 1/2 < K < 1 or K = 2");
+    /// assert_eq!(r.clone().with_point(&"0".parse().unwrap()).to_string(), "0 <= K < 0.5 or 0.5 < K < 1");
+    /// assert_eq!(r.with_point(&"2".parse().unwrap()).to_string(), "0 < K < 0.5 or 0.5 < K < 1 or K = 2");
     /// ```
     #[must_use]
     pub fn with_point(mut self, x: &Q) -> Region {

@@ -65,7 +65,8 @@ fn example_4_5_5_region_from_the_polynomial() {
     assert_eq!(p1.to_string(), "K");
     assert_eq!(pm1.to_string(), "2.8 - K");
     let r = solve_region(&[Condition::new(p1, Rel::Gt), Condition::new(pm1, Rel::Gt)]).unwrap();
-    assert_eq!(r.to_string(), "0 < K < 14/5");
+    // The end 14/5 is the finite decimal 2.8, spelled as in P(-1) above.
+    assert_eq!(r.to_string(), "0 < K < 2.8");
 }
 
 /// The w-transform of Example 4.5.4 through the generic Möbius substitution
@@ -96,11 +97,12 @@ fn irrational_boundaries() {
     assert!((b.to_f64() - 2f64.sqrt()).abs() < 1e-15);
     assert!(r.contains(&q(142, 100)) && !r.contains(&q(141, 100)));
     // The golden ratio: K^2 - K - 1 < 0.
-    assert_eq!(region_text(&[("K^2 - K - 1", Rel::Lt)]), "(1 - sqrt(5))/2 < K < (1 + sqrt(5))/2");
-    // Degree 3: 2^(1/3) = 1.259921...
+    // (1 ± sqrt(5))/2, written as the roots' exact forms are: 0.5 ± sqrt(5)/2.
+    assert_eq!(region_text(&[("K^2 - K - 1", Rel::Lt)]), "0.5 - sqrt(5)/2 < K < 0.5 + sqrt(5)/2");
+    // Degree 3: 2^(1/3) = 1.259921..., six significant digits 1.25992.
     let t = region_text(&[("K^3 - 2", Rel::Gt)]);
     assert!(t.starts_with("K > root of x^3 - 2 in ("), "{t}");
-    assert!(t.ends_with("≈ 1.259921"), "{t}");
+    assert!(t.ends_with("≈ 1.25992"), "{t}");
     // The defining polynomial of an irrational end is the gcd of the factors
     // vanishing there: here K^2 - 3, a factor of K^3 - 3K.
     assert_eq!(region_text(&[("K^3 - 3K", Rel::Gt), ("K^2 - 3", Rel::Ge)]), "K > sqrt(3)");

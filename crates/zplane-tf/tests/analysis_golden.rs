@@ -224,7 +224,8 @@ fn exam_p1_bandwidth() {
 #[test]
 fn root_locus_break_points_and_their_gains_are_exact_surds() {
     // 1 + K z/(z^2 - 1.6z + 0.6): dK/dz = 0 at z^2 = 0.6, z = ±sqrt(15)/5, and
-    // K = 1.6 - z - 0.6/z there = (8 ∓ 2 sqrt(15))/5 (worked by hand); the
+    // K = 1.6 - z - 0.6/z there = (8 ∓ 2 sqrt(15))/5 = 1.6 ∓ 2 sqrt(15)/5
+    // (worked by hand, printed as the roots' a + b sqrt(d)); the
     // unit-circle crossing at z = -1 has K = (1 + 1.6 + 0.6)/1 = 16/5.
     let l = Tf::<Z, Q>::parse("z/(z^2 - 1.6z + 0.6)", Z::new(1.0)).unwrap();
     let rl = root_locus(&l).unwrap();
@@ -241,8 +242,8 @@ fn root_locus_break_points_and_their_gains_are_exact_surds() {
     assert_eq!(
         pts,
         [
-            ("-sqrt(15)/5".to_string(), "(8 + 2 sqrt(15))/5".to_string()),
-            ("sqrt(15)/5".to_string(), "(8 - 2 sqrt(15))/5".to_string())
+            ("-sqrt(15)/5".to_string(), "1.6 + 2 sqrt(15)/5".to_string()),
+            ("sqrt(15)/5".to_string(), "1.6 - 2 sqrt(15)/5".to_string())
         ]
     );
     let k = rl.breakpoints[1].at.gain_algebraic.as_ref().unwrap().to_f64();
@@ -269,7 +270,8 @@ fn root_locus_gains_are_exact_at_any_degree() {
     assert_eq!(poly.coeffs(), want.coeffs());
     assert!((k.to_f64() - 0.067_614_443_383_356_1).abs() < 1e-17);
     let c = &rl.crossings[0];
-    assert_eq!(c.gain_algebraic.as_ref().unwrap().to_string(), "(-84 + 30 sqrt(10))/25");
+    // (-84 + 30 sqrt(10))/25 = -3.36 + 6 sqrt(10)/5.
+    assert_eq!(c.gain_algebraic.as_ref().unwrap().to_string(), "-3.36 + 6 sqrt(10)/5");
     assert!((c.gain.to_f64() - 0.434_733_192_202_055_2).abs() < 1e-16);
     // Stable for 0 < K < K_crit (the pole at z = 1 moves inside), decided at
     // rational gains strictly inside each interval.
@@ -286,17 +288,19 @@ fn root_locus_gains_are_exact_at_any_degree() {
     let mut gains: Vec<String> =
         rl.crossings.iter().map(|c| c.gain_algebraic.as_ref().unwrap().to_string()).collect();
     gains.dedup();
-    assert_eq!(gains, ["(45 - sqrt(921))/40", "(45 + sqrt(921))/40"]);
+    // (45 ∓ sqrt(921))/40 = 1.125 ∓ sqrt(921)/40.
+    assert_eq!(gains, ["1.125 - sqrt(921)/40", "1.125 + sqrt(921)/40"]);
     assert_eq!(rl.stable_gains.len(), 1);
     let hi = rl.stable_gains[0].1.as_ref().unwrap().to_f64();
     assert!((hi - 0.366_300_454_725_324_1).abs() < 1e-16);
-    // Its break points ±0.4272... about 0.25 have the rational gain 9/625 (SymPy).
+    // Its break points ±0.4272... about 0.25 have the rational gain 9/625 =
+    // 0.0144 (SymPy), a finite decimal.
     let rational: Vec<String> = rl
         .breakpoints
         .iter()
         .filter_map(|b| b.at.gain_algebraic.as_ref().map(ToString::to_string))
         .collect();
-    assert!(rational.iter().filter(|g| g.as_str() == "9/625").count() == 2, "{rational:?}");
+    assert!(rational.iter().filter(|g| g.as_str() == "0.0144").count() == 2, "{rational:?}");
 }
 
 #[test]

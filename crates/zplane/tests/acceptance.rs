@@ -43,7 +43,7 @@ fn example_4_5_5_jury_region() -> Result<(), zplane::Error> {
     let roots = "z^2 + 0.6z + 0.4".parse::<Poly<Q>>()?.roots()?;
 
     // Golden 002.4.5.5.jury: K in ]0, 2.8[ (rel 0: exact).
-    assert_eq!(region.to_string(), "0 < K < 14/5");
+    assert_eq!(region.to_string(), "0 < K < 2.8");
     for (k, inside) in [("0", false), ("0.001", true), ("2.799", true), ("2.8", false)] {
         assert_eq!(region.contains(&q(k)?), inside, "K = {k}");
     }

@@ -236,7 +236,7 @@ fn stability_region_with_a_parameter() {
     }
     // Example 4.5.5 (golden 002.4.5.5.jury): 0 < K < 2.8.
     let v = zplane_json(&["stability", "z^2 + (K - 1.4)z + 0.4", "--param", "K"]);
-    assert_eq!(v["region"]["text"], "0 < K < 14/5");
+    assert_eq!(v["region"]["text"], "0 < K < 2.8");
     for c in v["tests"]["jury"]["conditions"].as_array().unwrap() {
         assert!(c["holds"].is_null() || c["holds"] == json!(true), "{c}");
     }

@@ -21,11 +21,11 @@ fn rlocus_of_a_characteristic_polynomial_with_the_gain_inside() {
     assert_eq!(b.len(), 2);
     assert_eq!(
         (&b[0]["point_exact"], &b[0]["gain_exact"]),
-        (&json!("-sqrt(15)/5"), &json!("(8 + 2 sqrt(15))/5"))
+        (&json!("-sqrt(15)/5"), &json!("1.6 + 2 sqrt(15)/5"))
     );
     assert_eq!(
         (&b[1]["point_exact"], &b[1]["gain_exact"]),
-        (&json!("sqrt(15)/5"), &json!("(8 - 2 sqrt(15))/5"))
+        (&json!("sqrt(15)/5"), &json!("1.6 - 2 sqrt(15)/5"))
     );
     assert_eq!(b[1]["point"]["re"].as_f64().unwrap().to_bits(), (15f64.sqrt() / 5.0).to_bits());
     let c = v["crossings"].as_array().unwrap();

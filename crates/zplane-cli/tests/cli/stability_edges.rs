@@ -60,7 +60,7 @@ fn a_leading_coefficient_in_k_splits_the_range() {
     // At K = 0 the degree drops: z + 1/2 has its root -1/2 inside. Jury,
     // Raible and Routh agree (the default runs all three).
     let v = json(&["stability", "--json", "K z^2 + z + 0.5", "--param", "K"]);
-    assert_eq!(v["region"]["text"], "K < -3/2 or K = 0 or K > 1/2", "{v}");
+    assert_eq!(v["region"]["text"], "K < -1.5 or K = 0 or K > 0.5", "{v}");
     assert!(v["notes"][0].as_str().unwrap().contains("at K = 0 the degree drops"), "{v}");
     // K s^2 + s + 1: for K != 0 stable iff K > 0 (a quadratic is Hurwitz iff
     // its coefficients have one sign); at K = 0, s + 1 is stable.
@@ -69,7 +69,8 @@ fn a_leading_coefficient_in_k_splits_the_range() {
     // (K - 2) z^2 + z + 1/4 at K = 2: z + 1/4, stable; for K != 2 the same
     // conditions with a = K - 2: a < -5/4 or a > 3/4.
     let v = json(&["stability", "--json", "(K - 2) z^2 + z + 0.25", "--param", "K"]);
-    assert_eq!(v["region"]["text"], "K < 3/4 or K = 2 or K > 11/4", "{v}");
+    // (3/4 = 0.75, 11/4 = 2.75, finite decimals.)
+    assert_eq!(v["region"]["text"], "K < 0.75 or K = 2 or K > 2.75", "{v}");
 }
 
 #[test]
@@ -129,8 +130,8 @@ fn regions_over_a_square_root_and_two_exponentials() {
     let args = ["stability", "z^2 + (K - 1.4)z + sqrt(2)/4", "--param", "K", "--json"];
     let v = json(&args);
     let i = &v["region"]["intervals"][0];
-    assert_eq!(i["lo"], "(8 - 5 sqrt(2))/20");
-    assert_eq!(i["hi"], "(48 + 5 sqrt(2))/20");
+    assert_eq!(i["lo"], "0.4 - sqrt(2)/4");
+    assert_eq!(i["hi"], "2.4 + sqrt(2)/4");
     let printed = |out: &str, key: &str, digits: &str| {
         let want = format!("\"{key}\": {}", digits.parse::<f64>().unwrap());
         assert!(out.contains(&want), "{want} in {out}");

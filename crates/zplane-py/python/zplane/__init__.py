@@ -12,7 +12,7 @@ the position.
 
 >>> import zplane
 >>> str(zplane.stability_region("z^2 + (K - 1.4)z + 0.4", "K"))
-'0 < K < 14/5'
+'0 < K < 2.8'
 """
 
 from ._zplane import (  # noqa: F401

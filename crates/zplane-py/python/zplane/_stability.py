@@ -268,7 +268,7 @@ def stability_region(p, param):
 
     >>> import zplane
     >>> str(zplane.stability_region("z^2 + (K - 1.4)z + 0.4", "K"))
-    '0 < K < 14/5'
+    '0 < K < 2.8'
     """
     d = _zplane.stability(_char_poly(p), [param], "jury", False)
     return d["region"]

@@ -84,7 +84,7 @@ pub struct LocusPoint {
     /// `sqrt(15)/5` when it is a quadratic surd).
     pub algebraic: Option<AlgNum>,
     /// For exact input at a point whose minimal polynomial is quadratic, the
-    /// gain exactly, as an element of `Q(sqrt(d))` (`(8 - sqrt(15))/5`).
+    /// gain exactly, as an element of `Q(sqrt(d))` (`1.6 - 2 sqrt(15)/5`).
     pub gain_algebraic: Option<AlgNum>,
     /// For exact input, the point as an exact complex algebraic number (its
     /// minimal polynomial and a certified isolating box; rational points and
