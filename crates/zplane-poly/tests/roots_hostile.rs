@@ -271,13 +271,11 @@ fn a_rounded_cluster_keeps_its_complex_pair() {
         (0.0999890212430283, 6.574159009983765e-18, 0.0, 0.0),
     ];
     for (name, got) in all_finders(&p) {
-        // The Aberth finder alone (one Newton correction per root) meets
-        // only the bound: its roots are within 8 ε κ, but the pair comes
-        // out as two real roots. The exact-multiplicity finder re-solves
-        // such close simple roots by the companion method.
-        if name != ABERTH_ALONE {
-            assert_eq!(shape(&got), (2, true), "{name}: {got:?}");
-        }
+        // The Aberth finder alone (one Newton correction per root) leaves
+        // its values near the bound, 8 ε κ ≈ 5e-3 relative, far wider than
+        // the cluster: the rule's count of real roots by compensated sign
+        // changes, not the values, settles the shape.
+        assert_eq!(shape(&got), (2, true), "{name}: {got:?}");
         let e = worst_relative_error(&got, &want);
         assert!(e <= 8.0 * 3.02e12 * f64::EPSILON, "{name}: {e:e}");
     }
@@ -298,11 +296,10 @@ fn a_complex_pair_within_sqrt_eps_of_the_axis_stays_complex() {
             want.push((-3.0, 0.0, 0.0, 0.0));
         }
         for (name, got) in all_finders(&p) {
-            // As in the cluster above, the Aberth finder alone meets only
-            // the bound (its pair is not within the pairing radius √ε).
-            if name != ABERTH_ALONE {
-                assert_eq!(shape(&got), (real, true), "{name}: {got:?}");
-            }
+            // The Aberth finder alone meets only the bound, so its pair
+            // is paired within each root's own radius (from Horner's
+            // running error bound), not within √ε.
+            assert_eq!(shape(&got), (real, true), "{name}: {got:?}");
             let e = worst_relative_error(&got, &want);
             assert!(e <= 8.0 * kappa * f64::EPSILON, "{name}: {e:e}");
         }

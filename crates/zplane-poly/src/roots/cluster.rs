@@ -4,11 +4,16 @@
 //!   candidates within [`RootOptions::cluster`](super::RootOptions::cluster)
 //!   of each other, accepted only where the refined centroid is a root to
 //!   rounding level ([`has_cluster_candidates`] is the candidate test alone);
-//! * **conjugate pairing**: a root in the upper half plane and the nearest
-//!   root of the lower half plane with the same multiplicity are one
-//!   conjugate pair when the conjugate of one lies within `√ε |r|` of the
-//!   other (the root finder then makes them exact conjugates, see
-//!   `symmetrize`; [`group_conjugates`] reads the pairs of finished roots);
+//! * **conjugate pairing and realness**: a root in the upper half plane
+//!   and the nearest root of the lower half plane with the same
+//!   multiplicity are one conjugate pair when the conjugate of one lies
+//!   within the two roots' uncertainty (`root_radius`, from Horner's
+//!   running error bound) of the other, and a root alone within its own of
+//!   the axis is a real candidate; where such roots overlap at the axis
+//!   their real roots are counted by sign changes of `p` in compensated
+//!   arithmetic (the root finder then makes roots exactly real and pairs
+//!   exact conjugates, see `symmetrize`; [`group_conjugates`] reads the
+//!   pairs of finished roots within `√ε |r|`);
 //! * **counting**: a list with repeated values stands for a multiset
 //!   ([`multiplicities`]), as factored forms store roots.
 //!
@@ -21,6 +26,7 @@
 
 use num_complex::Complex64;
 
+use super::companion::polish as companion_polish;
 use super::compensated::{backward_error, eval_compensated_real};
 use super::horner::{abs_fast, horner_d};
 use super::polish::newton_polish;
@@ -161,19 +167,72 @@ pub(super) fn refine_multiple(a: &[C64], c: C64, m: usize) -> C64 {
     c
 }
 
-/// The pairing distance of the rule: the conjugate of a partner lies
-/// within `√ε |r|` of `r` (a simple root of a real polynomial computed to
-/// rounding level and its partner differ by far less; distinct roots that
-/// close are not resolved by `f64` coefficients).
+/// The pairing distance of finished roots ([`group_conjugates`], which has
+/// no polynomial to bound them by): the conjugate of a partner lies within
+/// `√ε |r|` of `r`. The root finder itself pairs by each root's own
+/// uncertainty ([`root_radius`]) and returns exact conjugates, which this
+/// distance reads back.
 pub(super) fn pairing_radius(r: C64) -> f64 {
     f64::EPSILON.sqrt() * abs_fast(r).max(f64::MIN_POSITIVE)
+}
+
+/// The rounding-level uncertainty of the computed root `root` of `a`
+/// (ascending, scaled so that the largest coefficient is near 1): the radius
+/// of the disk about it in which the clustering rule cannot tell it from the
+/// exact root. For a simple root `4 (|p(r)| + e + n ε) / |p'(r)|`, with
+/// `p(r)`, `p'(r)` and `e` Horner's value, derivative and running error
+/// bound at `r` (Higham, *Accuracy and Stability of Numerical Algorithms*,
+/// 2nd ed., §5.1): a Newton step from the computed value plus the rounding
+/// of the value, to first order the root's forward error, so the radius
+/// grows with the root's condition (it is `4 ε κ |r|`-sized where the
+/// stated `8 ε κ` bound is); at least `4 ε |r|`. For a cluster centroid of
+/// multiplicity `m > 1`, `64 n ε |r|` (the clustering level).
+pub(super) fn root_radius(a: &[C64], root: &Root) -> f64 {
+    let n = a.len() - 1;
+    let z = root.value;
+    let size = abs_fast(z).max(f64::MIN_POSITIVE);
+    if root.multiplicity > 1 {
+        return 64.0 * n as f64 * f64::EPSILON * size;
+    }
+    let (p, d, e) = horner_d(a, z);
+    let ad = abs_fast(d);
+    let level = 4.0 * (abs_fast(p) + e + f64::EPSILON * n as f64);
+    let r = if ad > 0.0 { level / ad } else { taylor_radius(a, z, level) };
+    r.max(4.0 * f64::EPSILON * size)
+}
+
+/// Where `p'(z) = 0`: the radius `(level / |t_k|)^(1/k)` of the first
+/// non-zero Taylor coefficient `t_k = p^(k)(z)/k!`, `k >= 2` (repeated
+/// synthetic division by `x - z`), the distance at which that term reaches
+/// `level`; infinite if there is none.
+fn taylor_radius(a: &[C64], z: C64, level: f64) -> f64 {
+    let mut b: Vec<C64> = a.to_vec();
+    // Each pass replaces b by its quotient by (x - z); the remainder is t_k.
+    for k in 0..a.len() {
+        let mut carry = C64::new(0.0, 0.0);
+        for c in b.iter_mut().rev() {
+            let next = *c + carry * z;
+            *c = carry;
+            carry = next;
+        }
+        b.pop();
+        let t = abs_fast(carry);
+        if k >= 2 && t > 0.0 {
+            return (level / t).powf(1.0 / k as f64);
+        }
+    }
+    f64::INFINITY
 }
 
 /// The conjugate pairs of `r` under the rule: each root of the upper half
 /// plane, in order, with the nearest unpaired root of the lower half plane
 /// of the same multiplicity, if that one's conjugate lies within
-/// [`pairing_radius`]; `(upper, lower)` indices.
-pub(super) fn conjugate_pairs(r: &[Root]) -> Vec<(usize, usize)> {
+/// `radius(upper, lower)` (not asked for an exact conjugate); `(upper,
+/// lower)` indices.
+pub(super) fn conjugate_pairs(
+    r: &[Root],
+    radius: impl Fn(usize, usize) -> f64,
+) -> Vec<(usize, usize)> {
     let upper: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im > 0.0).collect();
     let mut lower: Vec<usize> = (0..r.len()).filter(|&i| r[i].value.im < 0.0).collect();
     let mut out = Vec::new();
@@ -185,7 +244,7 @@ pub(super) fn conjugate_pairs(r: &[Root]) -> Vec<(usize, usize)> {
             .map(|(t, &j)| (t, abs_fast(r[i].value - r[j].value.conj())))
             .min_by(|x, y| x.1.total_cmp(&y.1));
         let Some((t, dist)) = best else { continue };
-        if dist > pairing_radius(r[i].value) {
+        if dist > 0.0 && dist > radius(i, lower[t]) {
             continue;
         }
         out.push((i, lower.swap_remove(t)));
@@ -218,61 +277,57 @@ pub(super) enum Symmetry {
 /// conjugate partners and which are real.
 ///
 /// * Partners are the pairs of [`conjugate_pairs`] (same multiplicity,
-///   conjugate within [`pairing_radius`]) for which the symmetric reading
-///   is the nearer one: `|r_i - conj r_j| <= |Im r_i| + |Im r_j|`, the
-///   distance by which the pair must move to be exact conjugates at most
-///   the distance by which both must move to lie on the axis. Two close
-///   real roots computed slightly off the axis are therefore not made a
-///   pair, and an exactly conjugate pair from the solver is never folded
-///   onto the axis as two equal real roots.
+///   the conjugate of one within the sum of the two roots'
+///   [`root_radius`] of the other) for which the symmetric reading is the
+///   nearer one: `|r_i - conj r_j| <= |Im r_i| + |Im r_j|`, the distance by
+///   which the pair must move to be exact conjugates at most the distance
+///   by which both must move to lie on the axis. Two close real roots
+///   computed slightly off the axis are therefore not made a pair, and an
+///   exactly conjugate pair from the solver is never folded onto the axis
+///   as two equal real roots.
 /// * A root without a partner is a candidate for the real axis when its
-///   imaginary part lies within its rounding-level uncertainty: for a
-///   simple root `4 (e + n ε) / |p'(r)|`, `e` the running error bound of
-///   Horner's rule at `r` (Higham, *Accuracy and Stability of Numerical
-///   Algorithms*, 2nd ed., §5.1), so the radius comes from the computation
-///   and grows with the root's condition; at least `4 ε |r|`. For a cluster
-///   centroid of multiplicity `m > 1`, `64 n ε |r|` (the clustering level).
+///   imaginary part lies within its [`root_radius`] (for a simple root from
+///   Horner's running error bound, so the radius comes from the
+///   computation and grows with the root's condition; for a cluster
+///   centroid of multiplicity `m > 1`, the clustering level `64 n ε |r|`).
+/// * Where the candidates and the pairs within their radius of the axis
+///   overlap, the values cannot tell the shape: [`symmetrize`] counts the
+///   real roots there ([`settle_axis_cluster`]).
 ///
 /// This is a floating-point judgement (the [`Root`] type has no field to
 /// record it): exact input decides realness exactly instead
 /// ([`Poly::exact_roots`](crate::Poly::exact_roots)).
 pub(super) fn symmetry(a: &[C64], r: &[Root]) -> Vec<Symmetry> {
+    classify(r, |i| root_radius(a, &r[i]))
+}
+
+/// [`symmetry`] with every root's [`root_radius`] (which [`symmetry`]
+/// computes only where a decision needs it).
+pub(super) fn symmetry_radii(a: &[C64], r: &[Root]) -> (Vec<Symmetry>, Vec<f64>) {
+    let rho: Vec<f64> = r.iter().map(|root| root_radius(a, root)).collect();
+    (classify(r, |i| rho[i]), rho)
+}
+
+/// The reading of [`symmetry`], with `radius(i)` the [`root_radius`] of
+/// root `i` (asked for only where a decision needs it: an exact conjugate
+/// pair is a pair, a root on the axis is [`Symmetry::NearReal`], whatever
+/// the radius).
+fn classify(r: &[Root], radius: impl Fn(usize) -> f64) -> Vec<Symmetry> {
     let mut out = vec![Symmetry::Alone; r.len()];
-    for (i, j) in conjugate_pairs(r) {
+    for (i, j) in conjugate_pairs(r, |i, j| radius(i) + radius(j)) {
         let (u, v) = (r[i].value, r[j].value);
         if abs_fast(u - v.conj()) <= u.im.abs() + v.im.abs() {
             out[i] = Symmetry::Partner(j);
             out[j] = Symmetry::Partner(i);
         }
     }
-    let n = a.len() - 1;
-    let floor = 64.0 * n as f64 * f64::EPSILON;
-    for (s, root) in out.iter_mut().zip(r) {
-        if *s != Symmetry::Alone {
-            continue;
-        }
-        let z = root.value;
-        let near = z.im == 0.0
-            || if root.multiplicity == 1 {
-                near_real_axis(a, z)
-            } else {
-                z.im.abs() <= floor * abs_fast(z).max(f64::MIN_POSITIVE)
-            };
-        if near {
+    for (i, s) in out.iter_mut().enumerate() {
+        let im = r[i].value.im.abs();
+        if *s == Symmetry::Alone && (im == 0.0 || im <= radius(i)) {
             *s = Symmetry::NearReal;
         }
     }
     out
-}
-
-/// Whether the simple root `z` of `a` lies within its rounding-level
-/// uncertainty of the real axis (the radius of [`symmetry`]).
-fn near_real_axis(a: &[C64], z: C64) -> bool {
-    let n = a.len() - 1;
-    let (_, d, e) = horner_d(a, z);
-    let ad = abs_fast(d);
-    let radius = if ad > 0.0 { 4.0 * (e + f64::EPSILON * n as f64) / ad } else { f64::INFINITY };
-    z.im.abs() <= radius.max(4.0 * f64::EPSILON * abs_fast(z))
 }
 
 /// Whether the real polynomial `ar` (ascending) has a real root at the
@@ -301,20 +356,43 @@ pub(super) fn real_root_at(ar: &[f64], x: f64) -> bool {
     lo == 0.0 || hi == 0.0 || (lo < 0.0) != (hi < 0.0)
 }
 
-/// For the roots `r` of a real polynomial `a` (as [`symmetry`]): makes each
+/// For the roots `r` of a real polynomial `a` (as [`symmetry`]): settles
+/// the shape of each cluster of simple roots at the real axis by counting
+/// its real roots ([`settle_axis_cluster`]); makes each other
 /// [`Symmetry::NearReal`] root real where its real part is still a root
 /// (componentwise backward error at most [`REAL_LEVEL`] or four times the
 /// root's own, and for a simple root a sign change of `p` there, see
 /// [`real_root_at`]; for a multiple root, backward error at most the
-/// clustering level `64 n ε`),
-/// and each pair of partners exact conjugates (both replaced by the mean of
-/// one and the other's conjugate).
+/// clustering level `64 n ε`), and each pair of partners exact conjugates
+/// (both replaced by the mean of one and the other's conjugate).
 pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
     let n = a.len() - 1;
     let floor = 64.0 * n as f64 * f64::EPSILON;
-    // The real coefficients, for the sign test of simple roots: built once.
-    let mut real_coeffs: Option<Vec<f64>> = None;
-    for (i, s) in symmetry(a, r).into_iter().enumerate() {
+    let (sym, rho) = symmetry_radii(a, r);
+    // The real coefficients, for the sign tests of simple roots.
+    let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
+    let mut settled = vec![false; r.len()];
+    // The complex simple roots without a partner: a real polynomial has
+    // their conjugates too, which an axis cluster may have taken.
+    let mut lone: Vec<usize> =
+        (0..r.len()).filter(|&i| sym[i] == Symmetry::Alone && r[i].multiplicity == 1).collect();
+    for members in axis_clusters(r, &sym, &rho) {
+        let before = lone.clone();
+        if settle_axis_cluster(a, &ar, r, &members, &mut lone) {
+            for m in &members {
+                for &i in &m.roots {
+                    settled[i] = true;
+                }
+            }
+            for u in before.into_iter().filter(|u| !lone.contains(u)) {
+                settled[u] = true;
+            }
+        }
+    }
+    for (i, s) in sym.into_iter().enumerate() {
+        if settled[i] {
+            continue;
+        }
         let z = r[i].value;
         match s {
             Symmetry::NearReal if z.im != 0.0 => {
@@ -322,11 +400,7 @@ pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
                 let be = backward_error(a, x);
                 let cheap = be <= (backward_error(a, z) * 4.0).max(REAL_LEVEL);
                 let real = if r[i].multiplicity == 1 {
-                    cheap
-                        && real_root_at(
-                            real_coeffs.get_or_insert_with(|| a.iter().map(|c| c.re).collect()),
-                            z.re,
-                        )
+                    cheap && real_root_at(&ar, z.re)
                 } else {
                     cheap || be <= floor
                 };
@@ -340,6 +414,304 @@ pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
                 r[j].value = m.conj();
             }
             _ => {}
+        }
+    }
+}
+
+/// A simple root, or a conjugate pair of simple roots, whose uncertainty
+/// disk ([`root_radius`]) reaches the real axis: one member of an axis
+/// cluster ([`axis_clusters`]).
+#[derive(Debug, Clone)]
+pub(super) struct AxisMember {
+    /// The real part (of a pair, the mean of the two).
+    re: f64,
+    /// The half-width of the member's interval on the axis: its radius (of
+    /// a pair, the larger of the two).
+    radius: f64,
+    /// The indices of its roots: one, or the two of a pair.
+    roots: Vec<usize>,
+}
+
+/// The clusters of simple roots at the real axis whose shape the computed
+/// values alone do not settle: the [`Symmetry::NearReal`] simple roots
+/// (exactly real ones included) and the partner pairs within their radius
+/// of the axis, as intervals `re ± radius` on it, joined where intervals
+/// overlap; only clusters of at least two roots, and only those whose
+/// reading by the rule is not already the plain one (every single root
+/// exactly real, every pair a partner pair, no two intervals overlapping
+/// is the case of well-separated roots, left alone).
+pub(super) fn axis_clusters(r: &[Root], sym: &[Symmetry], rho: &[f64]) -> Vec<Vec<AxisMember>> {
+    let mut members: Vec<AxisMember> = Vec::new();
+    for (i, s) in sym.iter().enumerate() {
+        if r[i].multiplicity != 1 || !rho[i].is_finite() {
+            continue;
+        }
+        match *s {
+            Symmetry::NearReal => {
+                members.push(AxisMember { re: r[i].value.re, radius: rho[i], roots: vec![i] })
+            }
+            Symmetry::Partner(j) if r[i].value.im > 0.0 && rho[j].is_finite() => {
+                let radius = rho[i].max(rho[j]);
+                if r[i].value.im.abs() <= radius || r[j].value.im.abs() <= radius {
+                    let re = 0.5 * (r[i].value.re + r[j].value.re);
+                    members.push(AxisMember { re, radius, roots: vec![i, j] });
+                }
+            }
+            _ => {}
+        }
+    }
+    members.sort_by(|x, y| (x.re - x.radius).total_cmp(&(y.re - y.radius)));
+    let mut out: Vec<Vec<AxisMember>> = Vec::new();
+    let mut spans: Vec<(f64, f64)> = Vec::new();
+    for m in members {
+        let (lo, hi) = (m.re - m.radius, m.re + m.radius);
+        match (out.last_mut(), spans.last_mut()) {
+            (Some(c), Some(span)) if lo <= span.1 => {
+                c.push(m);
+                span.1 = span.1.max(hi);
+            }
+            _ => {
+                out.push(vec![m]);
+                spans.push((lo, hi));
+            }
+        }
+    }
+    // A partner pair farther from the axis than its radius, but over a
+    // cluster's interval and no farther from the axis than that interval
+    // is wide, is one of the cluster's roots: its count includes it.
+    for (i, s) in sym.iter().enumerate() {
+        let Symmetry::Partner(j) = *s else { continue };
+        let z = r[i].value;
+        if z.im <= 0.0 || r[i].multiplicity != 1 {
+            continue;
+        }
+        let radius = rho[i].max(rho[j]);
+        if !radius.is_finite() || z.im <= radius {
+            continue;
+        }
+        let re = 0.5 * (z.re + r[j].value.re);
+        let hit = spans
+            .iter()
+            .position(|&(lo, hi)| re - radius <= hi && re + radius >= lo && z.im <= hi - lo);
+        if let Some(c) = hit {
+            out[c].push(AxisMember { re, radius, roots: vec![i, j] });
+        }
+    }
+    out.retain(|c| c.iter().map(|m| m.roots.len()).sum::<usize>() >= 2);
+    out
+}
+
+/// The sign of `p(x)` for the real `ar` (ascending) where compensated
+/// Horner decides it: `|p̂(x)|` above `4 γ_{2n}² Σ |a_k| |x|^k`, four times
+/// the a priori error bound of compensated Horner beyond its final rounding
+/// (Langlois and Louvet, *How to ensure a faithful polynomial evaluation
+/// with the compensated Horner algorithm*, ARITH 18, 2007, Theorem 3, with
+/// `γ_k = k u / (1 - k u)`, `u = ε/2`); `None` inside it.
+pub(super) fn certain_sign(ar: &[f64], x: f64) -> Option<bool> {
+    let n = ar.len() - 1;
+    let v = eval_compensated_real(ar, x);
+    let ax = x.abs();
+    let s = ar.iter().rev().fold(0.0, |s, c| s * ax + c.abs());
+    let u = 0.5 * f64::EPSILON;
+    let g = 2.0 * n as f64 * u / (1.0 - 2.0 * n as f64 * u);
+    (v.is_finite() && v.abs() > 4.0 * g * g * s).then_some(v < 0.0)
+}
+
+/// Settles the shape of one axis cluster (`members`, at least two roots)
+/// of the real polynomial `a` (`ar` its real parts), in place, by counting
+/// its real roots: the sign of `p` is taken where compensated Horner
+/// decides it ([`certain_sign`]) at the ends of the cluster's interval, at
+/// each member's real part, at the midpoints between them and on a grid of
+/// `4k + 1` points over the members' span (`k` the cluster's root count).
+/// Each sign change brackets a real root, found by bisection on those
+/// signs (the member's own value kept where it is real and inside the
+/// bracket); the `k - s` other roots, `s` the count of sign changes, are
+/// made conjugate pairs, each from the two remaining computed roots nearest
+/// to conjugate (their mean, moved off the axis by half their distance if
+/// both were real, then polished by the companion method's residual-checked
+/// Newton steps).
+///
+/// A sign change is certain (up to the stated bound), so `s` never exceeds
+/// the true count of real roots in the interval; where the samples miss two
+/// close real roots the count is short by two and they are reported as a
+/// pair close to the axis. Returns `false`, leaving `r` to the per-root
+/// rule, where the ends' signs are not decided, the count's parity
+/// disagrees with `k`, or the count agrees with the computed shape already.
+pub(super) fn settle_axis_cluster(
+    a: &[C64],
+    ar: &[f64],
+    r: &mut [Root],
+    members: &[AxisMember],
+    lone: &mut Vec<usize>,
+) -> bool {
+    let k: usize = members.iter().map(|m| m.roots.len()).sum();
+    let lo = members.iter().map(|m| m.re - m.radius).fold(f64::INFINITY, f64::min);
+    let hi = members.iter().map(|m| m.re + m.radius).fold(f64::NEG_INFINITY, f64::max);
+    if !lo.is_finite() || !hi.is_finite() {
+        return false;
+    }
+    let mut res: Vec<f64> = members.iter().map(|m| m.re).collect();
+    res.sort_by(f64::total_cmp);
+    let mut t: Vec<f64> = vec![lo, hi];
+    t.extend(&res);
+    t.extend(res.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    let (first, last) = (res[0], res[res.len() - 1]);
+    if last > first {
+        let steps = 4 * k;
+        t.extend((1..steps).map(|i| first + (last - first) * (i as f64 / steps as f64)));
+    }
+    // The critical points of p next to the members and midpoints: between
+    // two close real roots |p| is largest there, and a sample there sees
+    // the sign change that the computed values may straddle.
+    let starts: Vec<f64> = t.iter().copied().filter(|&x| x > lo && x < hi).collect();
+    t.extend(
+        starts.into_iter().filter_map(|x| critical_point(ar, x)).filter(|&x| x > lo && x < hi),
+    );
+    t.sort_by(f64::total_cmp);
+    t.dedup();
+    let signs: Vec<(f64, bool)> =
+        t.iter().filter_map(|&x| certain_sign(ar, x).map(|s| (x, s))).collect();
+    if signs.first().map(|s| s.0) != Some(lo) || signs.last().map(|s| s.0) != Some(hi) {
+        return false;
+    }
+    let brackets: Vec<(f64, f64, bool)> =
+        signs.windows(2).filter(|w| w[0].1 != w[1].1).map(|w| (w[0].0, w[1].0, w[0].1)).collect();
+    let s = brackets.len();
+    let mut free: Vec<usize> = members.iter().flat_map(|m| m.roots.iter().copied()).collect();
+    if s > k {
+        return false;
+    }
+    if (k - s) % 2 != 0 {
+        // An odd count of complex roots here: the cluster holds a root that
+        // belongs elsewhere, the missing conjugate of a lone complex root
+        // (the iteration found one root twice and not the other); the
+        // cluster root nearest that conjugate takes its place.
+        let best = lone
+            .iter()
+            .enumerate()
+            .flat_map(|(l, &u)| free.iter().enumerate().map(move |(t, &i)| (l, u, t, i)))
+            .min_by(|x, y| {
+                let d = |&(_, u, _, i): &(usize, usize, usize, usize)| {
+                    abs_fast(r[i].value - r[u].value.conj())
+                };
+                d(x).total_cmp(&d(y))
+            });
+        let Some((l, u, t, i)) = best else { return false };
+        lone.swap_remove(l);
+        free.swap_remove(t);
+        r[i].value = r[u].value.conj();
+    } else {
+        let singles_real =
+            members.iter().all(|m| m.roots.len() == 2 || r[m.roots[0]].value.im == 0.0);
+        let nsingles = members.iter().filter(|m| m.roots.len() == 1).count();
+        if singles_real && nsingles == s {
+            return false;
+        }
+    }
+    for &(x0, x1, neg0) in &brackets {
+        // The remaining computed root nearest to the bracket.
+        let dist = |z: C64| {
+            let dx = if z.re < x0 {
+                x0 - z.re
+            } else if z.re > x1 {
+                z.re - x1
+            } else {
+                0.0
+            };
+            dx.hypot(z.im)
+        };
+        let (t, _) = free
+            .iter()
+            .enumerate()
+            .map(|(t, &i)| (t, dist(r[i].value)))
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .expect("at most k brackets");
+        let i = free.swap_remove(t);
+        let z = r[i].value;
+        let x = if z.im == 0.0 && z.re >= x0 && z.re <= x1 {
+            z.re
+        } else {
+            bisect_sign(ar, x0, x1, neg0)
+        };
+        r[i].value = C64::new(x, 0.0);
+    }
+    while !free.is_empty() {
+        // The remaining root farthest from the axis, and the one nearest
+        // its conjugate.
+        let (t, _) = free
+            .iter()
+            .enumerate()
+            .map(|(t, &i)| (t, r[i].value.im.abs()))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .expect("non-empty");
+        let i = free.swap_remove(t);
+        let v = r[i].value;
+        let (t, _) = free
+            .iter()
+            .enumerate()
+            .map(|(t, &j)| (t, abs_fast(v - r[j].value.conj())))
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .expect("an even count");
+        let j = free.swap_remove(t);
+        let w = r[j].value;
+        let mut u = if v.im >= 0.0 { (v + w.conj()) * 0.5 } else { (v.conj() + w) * 0.5 };
+        if u.im <= 0.0 {
+            let floor = 4.0 * f64::EPSILON * abs_fast(u).max(f64::MIN_POSITIVE);
+            u.im = (0.5 * abs_fast(v - w)).max(floor);
+        }
+        let polished = companion_polish(a, u);
+        if polished.im > 0.0 && abs_fast(polished - u) <= hi - lo {
+            u = polished;
+        }
+        r[i].value = u;
+        r[j].value = u.conj();
+    }
+    true
+}
+
+/// A real critical point of the real `ar` (a root of `p'`) by up to eight
+/// Newton steps on `p'` from `x` (plain Horner: an error `δ` in the point
+/// changes `p` there by `p'' δ²/2` only); `None` if a step is not finite.
+fn critical_point(ar: &[f64], mut x: f64) -> Option<f64> {
+    let n = ar.len() - 1;
+    if n < 2 {
+        return None;
+    }
+    for _ in 0..8 {
+        // p'(x) and p''(x) by Horner on k a_k x^(k-1).
+        let (mut d1, mut d2) = (ar[n] * n as f64, 0.0);
+        for k in (1..n).rev() {
+            d2 = d2 * x + d1;
+            d1 = d1 * x + ar[k] * k as f64;
+        }
+        let step = d1 / d2;
+        if !step.is_finite() {
+            return None;
+        }
+        let next = x - step;
+        if next - x == 0.0 {
+            break;
+        }
+        x = next;
+    }
+    x.is_finite().then_some(x)
+}
+
+/// The real root in `[x0, x1]` of the real `ar` whose sign at `x0` is
+/// negative when `neg0` and differs at `x1`: bisection on the signs that
+/// [`certain_sign`] decides, down to adjacent doubles or to a midpoint
+/// whose sign is not decided (the root is then within the evaluation's
+/// error of it).
+fn bisect_sign(ar: &[f64], mut x0: f64, mut x1: f64, neg0: bool) -> f64 {
+    loop {
+        let m = 0.5 * (x0 + x1);
+        if m <= x0 || m >= x1 {
+            return m;
+        }
+        match certain_sign(ar, m) {
+            None => return m,
+            Some(neg) if neg == neg0 => x0 = m,
+            Some(_) => x1 = m,
         }
     }
 }
@@ -422,7 +794,7 @@ impl RootGroup {
 #[must_use]
 pub fn group_conjugates(roots: &[Root]) -> (usize, Vec<RootGroup>) {
     let mut partner: Vec<Option<usize>> = vec![None; roots.len()];
-    for (i, j) in conjugate_pairs(roots) {
+    for (i, j) in conjugate_pairs(roots, |i, _| pairing_radius(roots[i].value)) {
         partner[i] = Some(j);
         partner[j] = Some(i);
     }
