@@ -5,7 +5,9 @@
 //! bound, or a clear error. Reference roots come from
 //! `benches/peers/companion_hostile_mpmath.py` (60-digit mpmath, printed as
 //! a double pair `hi + lo`, with each root's condition number `κ`) or from
-//! closed forms worked in the comments.
+//! closed forms worked in the comments. The `shape_` tests check which
+//! roots are real on clusters at the real axis against the exact count of
+//! real roots and 60-digit roots of `benches/peers/aberth_shape_mpmath.py`.
 
 use num_complex::Complex64;
 use zplane_poly::roots::backward_error;
@@ -415,3 +417,389 @@ fn non_finite_coefficients_are_errors() {
         }
     }
 }
+
+/// A reference root `(re_hi, re_lo, im_hi, im_lo, κ)` of
+/// `benches/peers/aberth_shape_mpmath.py`.
+type Ref5 = (f64, f64, f64, f64, f64);
+
+/// The schoolbook product of ascending coefficient lists in doubles, in the
+/// order `aberth_shape_mpmath.py` sums it (so the binary coefficients are
+/// the script's).
+fn pmul(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] += x * y;
+        }
+    }
+    out
+}
+
+/// The product of the factors, from 1 ([`pmul`] in order).
+fn prod(fs: &[Vec<f64>]) -> Vec<f64> {
+    fs.iter().fold(vec![1.0], |p, f| pmul(&p, f))
+}
+
+/// `z - x`.
+fn lin(x: f64) -> Vec<f64> {
+    vec![-x, 1.0]
+}
+
+/// `(z - x)^2 + b^2`, rounded as the script rounds it.
+fn quad(x: f64, b: f64) -> Vec<f64> {
+    vec![x * x + b * b, -2.0 * x, 1.0]
+}
+
+/// Every finder of [`all_finders`] on `coeffs` (ascending) gives `real`
+/// exactly real roots and exact conjugates for the others (the script's
+/// exact count: SymPy's Sturm count on the binary values), and each root
+/// within the stated `8 ε κ` of its reference (matched to the nearest
+/// computed root not yet used).
+fn check_shape(name: &str, coeffs: Vec<f64>, real: usize, want: &[Ref5]) {
+    let p = Poly::from_ascending(coeffs);
+    for (finder, got) in all_finders(&p) {
+        assert_eq!(shape(&got), (real, true), "{name}, {finder}: {got:?}");
+        assert_eq!(got.len(), want.len(), "{name}, {finder}");
+        let mut used = vec![false; got.len()];
+        for &(rh, rl, ih, il, kappa) in want {
+            let (i, e) = got
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| !used[i])
+                .map(|(i, r)| (i, Complex64::new((r.re - rh) - rl, (r.im - ih) - il).norm()))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .unwrap();
+            used[i] = true;
+            let e = e / Complex64::new(rh, ih).norm();
+            assert!(e <= 8.0 * kappa * f64::EPSILON, "{name}, {finder}: {e:e} at {rh}");
+        }
+    }
+}
+
+#[test]
+fn shape_of_close_real_roots_and_near_real_pairs() {
+    // Rounded clusters of width 1e-9 to 1e-4 at the axis
+    // (aberth_shape_mpmath.py). Before each root's radius came from its
+    // error bound, the Aberth finder with grouping off (one Newton
+    // correction per root, values only within 8 ε κ, wider than the
+    // cluster) reported: for "triple1" two real roots and an unpaired
+    // complex one (want one real and a pair); for "realpair" two complex
+    // roots without partners (want two real roots and a pair); for
+    // "cube01" three real roots (want one and a pair); and the companion
+    // finder for "square01" two real roots (want a pair 9.1e-10 off the
+    // axis). "double07" (two real roots 3e-9 apart) is right either way;
+    // it caught a rule that sampled the sign of p only at the values.
+    check_shape("double07", prod(&[lin(-0.7), lin(-0.7)]), 2, DOUBLE07);
+    check_shape("square01", prod(&[lin(0.1), lin(0.1)]), 0, SQUARE01);
+    check_shape("triple1", vec![-1.0 + 1e-16, 3.0, -3.0, 1.0], 1, TRIPLE1);
+    check_shape("cube01", prod(&[lin(0.1), lin(0.1), lin(0.1)]), 1, CUBE01);
+    let realpair = prod(&[lin(1.0), lin(1.0 + 1e-6), quad(1.0, 1e-4)]);
+    check_shape("realpair", realpair, 2, REALPAIR);
+    // ((z - 0.1)^2 + 1e-12)((z - 0.1001)^2 + 1e-12): rounding makes all
+    // four roots real; the companion finder gave two pairs.
+    let twopairs = prod(&[quad(0.1, 1e-6), quad(0.1 + 1e-4, 1e-6)]);
+    check_shape("twopairs01", twopairs, 4, TWOPAIRS01);
+    // (z - 1)^7 + 1e-14: one real root and three pairs on a circle of
+    // radius 1e-2 (Aberth gave five real roots).
+    let mut seventh = prod(&vec![lin(1.0); 7]);
+    seventh[0] += 1e-14;
+    check_shape("seventh", seventh, 1, SEVENTH);
+}
+
+#[test]
+fn shape_of_clusters_scaled_by_1e_pm_300() {
+    // The cases above with every coefficient times 1e-300 or 1e300 (each
+    // rounded once, so the roots move; aberth_shape_mpmath.py). Before:
+    // Aberth two real roots and a lone complex one for "triple1e-300",
+    // four real roots for "realpair1e300" (the companion finder none).
+    let triple: Vec<f64> = [-1.0 + 1e-16, 3.0, -3.0, 1.0].iter().map(|x| x * 1e-300).collect();
+    check_shape("triple1e-300", triple, 1, TRIPLE1EM300);
+    let realpair: Vec<f64> =
+        prod(&[lin(1.0), lin(1.0 + 1e-6), quad(1.0, 1e-4)]).iter().map(|x| x * 1e300).collect();
+    check_shape("realpair1e300", realpair, 2, REALPAIR1E300);
+}
+
+#[test]
+fn shape_of_wilkinson_like_polynomials() {
+    // prod (z - j/10), j = 1..20, in doubles: twenty real roots, κ up to
+    // 5e13 (Aberth gave nineteen and a lone complex root). Wilkinson's
+    // prod (z - j) with 2^-23 taken from the z^19 coefficient: ten real
+    // roots and five pairs (Aberth left pairs without partners).
+    let w10 = prod(&(1..=20).map(|j| lin(f64::from(j) / 10.0)).collect::<Vec<_>>());
+    check_shape("wilkinson10", w10, 20, WILKINSON10);
+    let mut w = prod(&(1..=20).map(|j| lin(f64::from(j))).collect::<Vec<_>>());
+    w[19] -= 2f64.powi(-23);
+    check_shape("wilkinson_pert", w, 10, WILKINSON_PERT);
+}
+
+/// `double07` of `aberth_shape_mpmath.py`.
+const DOUBLE07: &[Ref5] = &[
+    (-0.6999999985098838, -2.220445983075864e-17, 0.0, 0.0, 9.395e+08),
+    (-0.7000000014901161, 2.220445983075864e-17, 0.0, 0.0, 9.395e+08),
+];
+
+/// `triple1` of `aberth_shape_mpmath.py`.
+const TRIPLE1: &[Ref5] = &[
+    (
+        1.000002403108692,
+        -7.084800268977664e-17,
+        4.162306350600133e-06,
+        2.0180902033313726e-22,
+        1.154e+11,
+    ),
+    (
+        1.000002403108692,
+        -7.084800268977664e-17,
+        -4.162306350600133e-06,
+        -2.0180902033313726e-22,
+        1.154e+11,
+    ),
+    (0.999995193782616, 3.067370291703763e-17, 0.0, 0.0, 1.154e+11),
+];
+
+/// `triple1e-300` of `aberth_shape_mpmath.py`.
+const TRIPLE1EM300: &[Ref5] = &[
+    (
+        1.0000027467279644,
+        1.0532717482262134e-16,
+        4.75745496576703e-06,
+        3.273808604577179e-22,
+        8.836e+10,
+    ),
+    (
+        1.0000027467279644,
+        1.0532717482262134e-16,
+        -4.75745496576703e-06,
+        -3.273808604577179e-22,
+        8.836e+10,
+    ),
+    (0.9999945065440712, -4.48734284760808e-17, 0.0, 0.0, 8.836e+10),
+];
+
+/// `realpair` of `aberth_shape_mpmath.py`.
+const REALPAIR: &[Ref5] = &[
+    (1.0000009769984632, -7.80765714180126e-17, 0.0, 0.0, 1.638e+15),
+    (
+        1.0000000115007686,
+        -7.198401675350935e-17,
+        9.999988667239248e-05,
+        -2.8801847550987183e-22,
+        8.000e+12,
+    ),
+    (
+        1.0000000115007686,
+        -7.198401675350935e-17,
+        -9.999988667239248e-05,
+        2.8801847550987183e-22,
+        8.000e+12,
+    ),
+    (1.0, 0.0, 0.0, 0.0, 1.638e+15),
+];
+
+/// `realpair1e300` of `aberth_shape_mpmath.py`.
+const REALPAIR1E300: &[Ref5] = &[
+    (1.0001413608688599, 9.452733694959589e-17, 0.0, 0.0, 1.138e+12),
+    (
+        1.000000192694966,
+        -5.803022578410259e-18,
+        0.000172903843209671,
+        -9.727764386211764e-21,
+        9.292e+11,
+    ),
+    (
+        1.000000192694966,
+        -5.803022578410259e-18,
+        -0.000172903843209671,
+        9.727764386211764e-21,
+        9.292e+11,
+    ),
+    (0.9998592537412082, 2.5675445977001973e-19, 0.0, 0.0, 1.140e+12),
+];
+
+/// `twopairs01` of `aberth_shape_mpmath.py`.
+const TWOPAIRS01: &[Ref5] = &[
+    (0.10010059341626959, -4.5966996860499185e-18, 0.0, 0.0, 1.305e+12),
+    (0.1000993791829866, -3.493002011023791e-18, 0.0, 0.0, 1.337e+12),
+    (0.10000062288026362, 1.3267808905581914e-18, 0.0, 0.0, 1.332e+12),
+    (0.09999940452048019, 6.7629208065155174e-18, 0.0, 0.0, 1.299e+12),
+];
+
+/// `cube01` of `aberth_shape_mpmath.py`.
+const CUBE01: &[Ref5] = &[
+    (0.10000046242052682, 6.617119929521335e-18, 0.0, 0.0, 1.247e+11),
+    (
+        0.09999976878973661,
+        -3.3085599647606675e-18,
+        4.0046411149985205e-07,
+        -8.58615779471091e-24,
+        1.247e+11,
+    ),
+    (
+        0.09999976878973661,
+        -3.3085599647606675e-18,
+        -4.0046411149985205e-07,
+        8.58615779471091e-24,
+        1.247e+11,
+    ),
+];
+
+/// `seventh` of `aberth_shape_mpmath.py`.
+const SEVENTH: &[Ref5] = &[
+    (
+        1.0090086595772423,
+        1.9095197726304386e-17,
+        0.004338341801877255,
+        -3.6440930923736773e-19,
+        1.871e+13,
+    ),
+    (
+        1.0090086595772423,
+        1.9095197726304386e-17,
+        -0.004338341801877255,
+        3.6440930923736773e-19,
+        1.871e+13,
+    ),
+    (
+        1.002224955172413,
+        -7.736375503785306e-17,
+        0.009748165542773074,
+        3.617698218769725e-19,
+        1.840e+13,
+    ),
+    (
+        1.002224955172413,
+        -7.736375503785306e-17,
+        -0.009748165542773074,
+        -3.617698218769725e-19,
+        1.840e+13,
+    ),
+    (
+        0.9937658141419422,
+        1.8818959624049988e-17,
+        0.007817421803622182,
+        -7.53426360391748e-19,
+        1.802e+13,
+    ),
+    (
+        0.9937658141419422,
+        1.8818959624049988e-17,
+        -0.007817421803622182,
+        7.53426360391748e-19,
+        1.802e+13,
+    ),
+    (0.9900011422168052, -3.2123107087518284e-17, 0.0, 0.0, 1.785e+13),
+];
+
+/// `wilkinson10` of `aberth_shape_mpmath.py`.
+const WILKINSON10: &[Ref5] = &[
+    (1.9999982551533164, -9.957737924773801e-17, 0.0, 0.0, 1.379e+11),
+    (1.9000169081553748, -1.0063564185684332e-16, 0.0, 0.0, 1.378e+12),
+    (1.7999265016088732, -6.107270714595276e-17, 0.0, 0.0, 6.391e+12),
+    (1.7001894327678548, -9.475536692883452e-17, 0.0, 0.0, 1.808e+13),
+    (1.5996721672463134, 1.0988938260453343e-16, 0.0, 0.0, 3.551e+13),
+    (1.5004045941538673, -4.651024698519303e-17, 0.0, 0.0, 5.030e+13),
+    (1.399620448968969, 6.962169954825809e-17, 0.0, 0.0, 5.391e+13),
+    (1.3002891675464934, -4.5435238283022434e-17, 0.0, 0.0, 4.452e+13),
+    (1.1998101867770237, 1.4008951714447836e-17, 0.0, 0.0, 2.839e+13),
+    (1.1001111033972888, 8.137164173099003e-17, 0.0, 0.0, 1.424e+13),
+    (0.9999443142043082, 2.2293610441155773e-17, 0.0, 0.0, 5.545e+12),
+    (0.900022472366974, -4.483288168013958e-17, 0.0, 0.0, 1.683e+12),
+    (0.7999931512126414, 7.845642184830699e-18, 0.0, 0.0, 3.914e+11),
+    (0.7000015004976355, 3.079140183903081e-17, 0.0, 0.0, 6.884e+10),
+    (0.5999997757724548, 5.3622221297857316e-17, 0.0, 0.0, 8.924e+09),
+    (0.5000000212742126, 1.6718402121086206e-17, 0.0, 0.0, 8.237e+08),
+    (0.39999999887154697, 4.0015719616906035e-18, 0.0, 0.0, 5.148e+07),
+    (0.3000000000248976, 4.12325158890215e-18, 0.0, 0.0, 2.019e+06),
+    (0.19999999999995013, -6.278507907213005e-18, 0.0, 0.0, 4.389e+04),
+    (0.10000000000000053, 1.543466155266969e-18, 0.0, 0.0, 4.200e+02),
+];
+
+/// `wilkinson_pert` of `aberth_shape_mpmath.py`.
+const WILKINSON_PERT: &[Ref5] = &[
+    (20.846908110276342, 1.2935194003885273e-15, 0.0, 0.0, 6.971e+09),
+    (
+        19.502439424895027,
+        -1.3203182655951315e-15,
+        1.940330341242062,
+        3.805513639711234e-17,
+        1.380e+10,
+    ),
+    (
+        19.502439424895027,
+        -1.3203182655951315e-15,
+        -1.940330341242062,
+        -3.805513639711234e-17,
+        1.380e+10,
+    ),
+    (
+        16.730737595188153,
+        -1.2088022852530874e-16,
+        2.812624817633834,
+        -1.4094074880240876e-16,
+        3.768e+10,
+    ),
+    (
+        16.730737595188153,
+        -1.2088022852530874e-16,
+        -2.812624817633834,
+        1.4094074880240876e-16,
+        3.768e+10,
+    ),
+    (
+        13.99235922178327,
+        4.621987380170572e-16,
+        2.5188296801086154,
+        6.261727022751045e-17,
+        1.235e+11,
+    ),
+    (
+        13.99235922178327,
+        4.621987380170572e-16,
+        -2.5188296801086154,
+        -6.261727022751045e-17,
+        1.235e+11,
+    ),
+    (
+        11.79364186142253,
+        6.284370322147411e-17,
+        1.6523325483758218,
+        5.024182802631172e-18,
+        4.412e+11,
+    ),
+    (
+        11.79364186142253,
+        6.284370322147411e-17,
+        -1.6523325483758218,
+        -5.024182802631172e-18,
+        4.412e+11,
+    ),
+    (
+        10.09527707102379,
+        5.072880993405478e-17,
+        0.6435510980612104,
+        -1.1462382061734334e-17,
+        1.559e+12,
+    ),
+    (
+        10.09527707102379,
+        5.072880993405478e-17,
+        -0.6435510980612104,
+        1.1462382061734334e-17,
+        1.559e+12,
+    ),
+    (8.917190765523307, 4.167939388019538e-16, 0.0, 0.0, 1.291e+12),
+    (8.007291020760658, 7.767450697644556e-16, 0.0, 0.0, 4.047e+11),
+    (6.9996923453892235, -1.0206782338426357e-16, 0.0, 0.0, 6.873e+10),
+    (6.000007662842583, -1.5044099727006773e-16, 0.0, 0.0, 8.924e+09),
+    (4.999999862678147, 1.1668826006391168e-16, 0.0, 0.0, 8.237e+08),
+    (4.000000003132278, -1.3420041308492973e-16, 0.0, 0.0, 5.148e+07),
+    (2.9999999999828018, -2.1766556397615994e-16, 0.0, 0.0, 2.019e+06),
+    (1.9999999999984006, -9.74229480520545e-18, 0.0, 0.0, 4.389e+04),
+    (1.0000000000000098, -3.6730485677482146e-17, 0.0, 0.0, 4.200e+02),
+];
+
+/// `square01` of `aberth_shape_mpmath.py`.
+const SQUARE01: &[Ref5] = &[
+    (0.1, 0.0, 9.125060374972142e-10, 2.2543476583110174e-26, 2.192e+08),
+    (0.1, 0.0, -9.125060374972142e-10, -2.2543476583110174e-26, 2.192e+08),
+];
