@@ -28,7 +28,7 @@ use num_complex::Complex64;
 
 use super::companion::polish as companion_polish;
 use super::compensated::{backward_error, eval_compensated_real};
-use super::horner::{abs_fast, horner_d};
+use super::horner::{abs_fast, horner_n};
 use super::polish::newton_polish;
 use super::{C64, Root};
 use crate::coeff::Tol;
@@ -187,17 +187,22 @@ pub(super) fn pairing_radius(r: C64) -> f64 {
 /// grows with the root's condition (it is `4 ε κ |r|`-sized where the
 /// stated `8 ε κ` bound is); at least `4 ε |r|`. For a cluster centroid of
 /// multiplicity `m > 1`, `64 n ε |r|` (the clustering level).
-pub(super) fn root_radius(a: &[C64], root: &Root) -> f64 {
-    let n = a.len() - 1;
+pub(super) fn root_radius(ar: &[f64], root: &Root) -> f64 {
+    let n = ar.len() - 1;
     let z = root.value;
     let size = abs_fast(z).max(f64::MIN_POSITIVE);
     if root.multiplicity > 1 {
         return 64.0 * n as f64 * f64::EPSILON * size;
     }
-    let (p, d, e) = horner_d(a, z);
-    let ad = abs_fast(d);
-    let level = 4.0 * (abs_fast(p) + e + f64::EPSILON * n as f64);
-    let r = if ad > 0.0 { level / ad } else { taylor_radius(a, z, level) };
+    let (p, d, e) = if z.im == 0.0 {
+        let [(p, d, e)] = horner_n([ar], [z.re]);
+        (p.abs(), d.abs(), e)
+    } else {
+        let [(p, d, e)] = horner_n([ar], [z]);
+        (abs_fast(p), abs_fast(d), e)
+    };
+    let level = 4.0 * (p + e + f64::EPSILON * n as f64);
+    let r = if d > 0.0 { level / d } else { taylor_radius(ar, z, level) };
     r.max(4.0 * f64::EPSILON * size)
 }
 
@@ -205,10 +210,10 @@ pub(super) fn root_radius(a: &[C64], root: &Root) -> f64 {
 /// non-zero Taylor coefficient `t_k = p^(k)(z)/k!`, `k >= 2` (repeated
 /// synthetic division by `x - z`), the distance at which that term reaches
 /// `level`; infinite if there is none.
-fn taylor_radius(a: &[C64], z: C64, level: f64) -> f64 {
-    let mut b: Vec<C64> = a.to_vec();
+fn taylor_radius(ar: &[f64], z: C64, level: f64) -> f64 {
+    let mut b: Vec<C64> = ar.iter().map(|&c| C64::new(c, 0.0)).collect();
     // Each pass replaces b by its quotient by (x - z); the remainder is t_k.
-    for k in 0..a.len() {
+    for k in 0..ar.len() {
         let mut carry = C64::new(0.0, 0.0);
         for c in b.iter_mut().rev() {
             let next = *c + carry * z;
@@ -297,15 +302,37 @@ pub(super) enum Symmetry {
 /// This is a floating-point judgement (the [`Root`] type has no field to
 /// record it): exact input decides realness exactly instead
 /// ([`Poly::exact_roots`](crate::Poly::exact_roots)).
-pub(super) fn symmetry(a: &[C64], r: &[Root]) -> Vec<Symmetry> {
-    classify(r, |i| root_radius(a, &r[i]))
+pub(super) fn symmetry(ar: &[f64], r: &[Root]) -> Vec<Symmetry> {
+    classify(r, |i| root_radius(ar, &r[i]))
 }
 
 /// [`symmetry`] with every root's [`root_radius`] (which [`symmetry`]
-/// computes only where a decision needs it).
-pub(super) fn symmetry_radii(a: &[C64], r: &[Root]) -> (Vec<Symmetry>, Vec<f64>) {
-    let rho: Vec<f64> = r.iter().map(|root| root_radius(a, root)).collect();
-    (classify(r, |i| rho[i]), rho)
+/// computes only where a decision needs it; the two members of an exact
+/// conjugate pair share one, as they do for real coefficients).
+pub(super) fn symmetry_radii(ar: &[f64], r: &[Root]) -> (Vec<Symmetry>, Vec<f64>) {
+    let memo = std::cell::RefCell::new(vec![f64::NAN; r.len()]);
+    let radius = |i: usize| {
+        let known = memo.borrow()[i];
+        if known.is_nan() {
+            let v = root_radius(ar, &r[i]);
+            memo.borrow_mut()[i] = v;
+            v
+        } else {
+            known
+        }
+    };
+    let sym = classify(r, radius);
+    for (i, s) in sym.iter().enumerate() {
+        if let Symmetry::Partner(j) = *s
+            && r[i].value == r[j].value.conj()
+            && memo.borrow()[i].is_nan()
+        {
+            let v = radius(j);
+            memo.borrow_mut()[i] = v;
+        }
+    }
+    let rho: Vec<f64> = (0..r.len()).map(radius).collect();
+    (sym, rho)
 }
 
 /// The reading of [`symmetry`], with `radius(i)` the [`root_radius`] of
@@ -368,9 +395,9 @@ pub(super) fn real_root_at(ar: &[f64], x: f64) -> bool {
 pub(super) fn symmetrize(a: &[C64], r: &mut [Root]) {
     let n = a.len() - 1;
     let floor = 64.0 * n as f64 * f64::EPSILON;
-    let (sym, rho) = symmetry_radii(a, r);
-    // The real coefficients, for the sign tests of simple roots.
+    // The real coefficients, for the radii and the sign tests.
     let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
+    let (sym, rho) = symmetry_radii(&ar, r);
     let mut settled = vec![false; r.len()];
     // The complex simple roots without a partner: a real polynomial has
     // their conjugates too, which an axis cluster may have taken.

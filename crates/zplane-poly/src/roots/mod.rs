@@ -42,11 +42,22 @@
 //!   and whose centroid is a root to rounding level are grouped into one
 //!   [`Root`] with a multiplicity; this is a floating-point judgement and is
 //!   documented as such. Real coefficients give exactly real roots and exact
-//!   conjugate pairs, which roots are which decided by the same rule: a
-//!   pair of roots whose conjugate-symmetric reading is nearer than the
-//!   real one are partners, and a root without a partner within its
-//!   rounding-level uncertainty of the axis (a radius from Horner's running
-//!   error bound) is real. This is the crate's one clustering rule (the private
+//!   conjugate pairs, which roots are which decided by the same rule, with
+//!   each root's rounding-level uncertainty (a radius from Horner's running
+//!   error bound at the root, so it grows with the root's condition as the
+//!   stated error does): a pair of roots conjugate within their radii whose
+//!   conjugate-symmetric reading is nearer than the real one are partners,
+//!   and a root without a partner within its radius of the axis is a real
+//!   candidate, made real where `p` changes sign there (compensated
+//!   evaluation). Where such roots overlap at the axis (a tight cluster,
+//!   whose values meet their error bound but not the cluster's shape), the
+//!   real roots there are counted by the sign changes of `p` that
+//!   compensated evaluation certifies (at the values, between them and at
+//!   the critical points of `p`), located by bisection, and the others made
+//!   conjugate pairs; a sample grid that misses two real roots closer than
+//!   the evaluation resolves reports them as a pair next to the axis (the
+//!   [`Root`] type has no field to say so; exact input decides realness
+//!   exactly, [`Poly::exact_roots`]). This is the crate's one clustering rule (the private
 //!   module `cluster`: multiplicity, conjugate pairing and realness, counting); every
 //!   finder of the module (Aberth, companion, exact multiplicities) goes
 //!   through it, and callers

@@ -22,7 +22,7 @@ use super::{C64, Root};
 pub(super) fn polish_real(a: &[C64], z: &mut [C64]) {
     let ar: Vec<f64> = a.iter().map(|c| c.re).collect();
     let roots: Vec<Root> = z.iter().map(|&value| Root { value, multiplicity: 1 }).collect();
-    for (i, s) in symmetry(a, &roots).into_iter().enumerate() {
+    for (i, s) in symmetry(&ar, &roots).into_iter().enumerate() {
         let zi = roots[i].value;
         match s {
             Symmetry::NearReal => {
