@@ -249,10 +249,10 @@ fn taylor_at(a: &[C64], p: C64, m: usize) -> Vec<C64> {
     out
 }
 
-/// Power-series quotient `a / b` to `m` terms (`b[0] ≠ 0`).
-fn series_div<T: FieldCoeff>(a: &[T], b: &[T], m: usize) -> Vec<T> {
+/// Power-series quotient `a / b` to `m` terms (`b[0] ≠ 0`), each term
+/// divided by `b[0]` with `div`.
+fn series_div<T: FieldCoeff>(a: &[T], b: &[T], m: usize, div: fn(T, &T) -> T) -> Vec<T> {
     let mut out: Vec<T> = Vec::with_capacity(m);
-    let inv = b[0].inv();
     for k in 0..m {
         let mut s = a.get(k).cloned().unwrap_or_else(T::zero);
         for j in 1..=k {
@@ -260,9 +260,22 @@ fn series_div<T: FieldCoeff>(a: &[T], b: &[T], m: usize) -> Vec<T> {
                 s = s - bj.clone() * out[k - j].clone();
             }
         }
-        out.push(s * inv.clone());
+        out.push(div(s, &b[0]));
     }
     out
+}
+
+/// `a / b` for complex floats without the overflow and underflow of
+/// `|b|^2`: num-complex's `/` divides by `b.norm_sqr()`, which is `0` for
+/// `|b| < 1.5e-154` (giving NaN) and `inf` for `|b| > 1.3e154` (giving 0).
+/// Here `a/b = (a/|b|) · (conj(b)/|b|)` with `|b|` by `hypot`: the second
+/// factor has modulus 1, so the result overflows or underflows only when
+/// `|a/b|` itself is outside the `f64` range. Accurate to a few ulps
+/// (two real divisions, one complex product). `b = 0` gives NaN.
+fn cdiv(a: C64, b: &C64) -> C64 {
+    let n = b.norm();
+    let u = C64::new(b.re / n, -b.im / n);
+    C64::new(a.re / n, a.im / n) * u
 }
 
 /// Terms of `N/D` with `D = lead · ∏ (x - p_i)^{m_i}` (proper `N`, ascending).
@@ -285,7 +298,7 @@ fn numeric_terms(n: &[C64], lead: C64, poles: &[crate::roots::Root]) -> Vec<Pole
             }
         }
         let nt = taylor_at(n, p, m);
-        let c = series_div(&nt, &d, m);
+        let c = series_div(&nt, &d, m, cdiv);
         // A_{m-k} = c_k, stored as coeffs[j - 1] = A_j.
         let coeffs: Vec<C64> = (1..=m).map(|j| c[m - j]).collect();
         out.push(PoleTerms { pole: p, multiplicity: m, coeffs });
@@ -348,7 +361,7 @@ pub fn partial_fractions_exact(
         let (ns, ds) = (n.compose(&shift), dp.compose(&shift));
         let nt: Vec<Q> = (0..*m).map(|k| ns.coeff(k)).collect();
         let dt: Vec<Q> = (0..*m).map(|k| ds.coeff(k)).collect();
-        let c = series_div(&nt, &dt, *m);
+        let c = series_div(&nt, &dt, *m, |s, b| s / b.clone());
         terms.push(ExactPoleTerms {
             pole: root.clone(),
             coeffs: (1..=*m).map(|j| c[m - j].clone()).collect(),

@@ -548,10 +548,23 @@ fn exact_pole_terms(pole: &Q, coeffs: &[Q], out: &mut Vec<InvzTerm>) {
 }
 
 /// Terms of numeric pole expansions (real input: conjugate pairs are folded).
-fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) {
+///
+/// # Errors
+/// [`TfError::Invalid`] when a pole or a coefficient of its term is not a
+/// finite `f64` (a residue beyond the floating-point range, e.g. a
+/// multiple pole so small that `A / p^j` overflows): the closed form
+/// cannot be written in `f64` and is refused rather than printed as NaN,
+/// infinity or zero.
+fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) -> Result<(), TfError> {
     for t in terms {
         let p = t.pole;
-        let tol = 64.0 * f64::EPSILON * p.norm().max(1.0);
+        let finite = |x: &Complex64| x.re.is_finite() && x.im.is_finite();
+        if !finite(&p) || !t.coeffs.iter().all(finite) {
+            return Err(out_of_range(p));
+        }
+        // Relative to |p|: an absolute tolerance would fold a pair of tiny
+        // complex poles (±1e-150j) onto the real axis.
+        let tol = 64.0 * f64::EPSILON * p.norm();
         if p.norm() == 0.0 {
             for (j, a) in t.coeffs.iter().enumerate() {
                 if a.re != 0.0 {
@@ -564,7 +577,10 @@ fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) {
             continue; // the conjugate of an upper-half-plane pole, folded into it
         }
         let m = t.coeffs.len();
-        let inv = Complex64::new(1.0, 0.0) / p;
+        // 1/p = conj(p)/|p|/|p| (`hypot`), not num-complex's `1/p`, whose
+        // `|p|^2` underflows for |p| < 1.5e-154 and overflows above 1.3e154.
+        let n = p.norm();
+        let inv = Complex64::new(p.re / n / n, -p.im / n / n);
         let mut c = vec![Complex64::new(0.0, 0.0); m];
         let mut pw = Complex64::new(1.0, 0.0);
         for (j1, a) in t.coeffs.iter().enumerate() {
@@ -572,6 +588,9 @@ fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) {
                 c[i] += a * pw * q_to_f64(bi);
             }
             pw *= inv;
+        }
+        if !c.iter().all(finite) {
+            return Err(out_of_range(p));
         }
         if p.im.abs() <= tol {
             out.push(InvzTerm::Geometric {
@@ -586,6 +605,18 @@ fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) {
                 phases: c.iter().map(|x| x.arg()).collect(),
             });
         }
+    }
+    Ok(())
+}
+
+/// The error for a pole whose term does not fit in `f64`.
+fn out_of_range(p: Complex64) -> TfError {
+    TfError::Invalid {
+        message: format!(
+            "inverse Z: the partial-fraction coefficient at the pole {p} is beyond the \
+             floating-point range (|x| up to 1.8e308); give the coefficients exactly \
+             (rational input) for an exact closed form"
+        ),
     }
 }
 
@@ -636,11 +667,11 @@ pub fn inverse_z<C: FieldCoeff + ToComplex + 'static>(y: &Tf<Z, C>) -> Result<In
         }
         if let Some((s, r)) = &ex.rest {
             let pf = partial_fractions(&s.to_f64(), &r.to_f64())?;
-            numeric_pole_terms(&pf.terms, &mut terms);
+            numeric_pole_terms(&pf.terms, &mut terms)?;
         }
     } else {
         let pf = partial_fractions(num, &zden)?;
-        numeric_pole_terms(&pf.terms, &mut terms);
+        numeric_pole_terms(&pf.terms, &mut terms)?;
     }
     terms.sort_by(|a, b| {
         let (ka, kb) = (a.sort_key(), b.sort_key());
