@@ -1,6 +1,9 @@
 //! Inverse Z over `f64` at the edges of the floating-point range: poles
 //! near `1e±300`, subnormal poles and a pole of `0`. Expected values are
 //! closed forms worked in the comments (table pair `z/(z - p) ↔ p^k`).
+// Exact comparisons are meant: the pole is the input float, infinities are exact.
+#![allow(clippy::float_cmp)]
+
 use std::f64::consts::FRAC_PI_2;
 
 use zplane_poly::Poly;
