@@ -121,3 +121,17 @@ fn a_coefficient_beyond_f64_is_an_error() {
         r => panic!("expected an error, got {r:?}"),
     }
 }
+
+#[test]
+fn exact_input_keeps_its_closed_form_when_floats_cannot_hold_it() {
+    use zplane_tf::any::{AnyTf, Parse};
+    // Exact 1/(z - 5e-324) = 2e323 · z/(z - p) - 2e323 (as above): exact in Q,
+    // but 2e323 > f64::MAX, so there is no rounded float form (None), and
+    // no error for the exact result.
+    let y = AnyTf::parse("1/(z - 5e-324)", &Parse::default()).unwrap();
+    let exact = y.inverse_z().unwrap();
+    assert!(exact.is_exact());
+    // y(1) = p^0 = 1 exactly.
+    assert_eq!(exact.eval_exact(1).unwrap().to_string(), "1");
+    assert!(y.inverse_z_rounded(&exact).unwrap().is_none());
+}

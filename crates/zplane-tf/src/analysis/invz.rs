@@ -613,9 +613,10 @@ fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) -> Result<()
 fn out_of_range(p: Complex64) -> TfError {
     TfError::Invalid {
         message: format!(
-            "inverse Z: the partial-fraction coefficient at the pole {p} is beyond the \
+            "inverse Z: the partial-fraction coefficient at the pole {} is beyond the \
              floating-point range (|x| up to 1.8e308); give the coefficients exactly \
-             (rational input) for an exact closed form"
+             (rational input) for an exact closed form",
+            if p.im == 0.0 { format!("{:e}", p.re) } else { format!("{:e}{:+e}j", p.re, p.im) }
         ),
     }
 }

@@ -777,7 +777,8 @@ impl AnyTf {
     /// has more than 8 digits in its numerator and denominator together
     /// (`1903/19048`; `171/395` reads as it is). `None` where every exact
     /// number reads as it is, and for a numeric closed form, which is
-    /// already in floats.
+    /// already in floats, and where a float coefficient would lie beyond
+    /// the `f64` range.
     ///
     /// The floats are the closed form of the coefficients correctly rounded
     /// ([`AnyTf::to_f64`]), so their accuracy is that of the numeric
@@ -804,7 +805,12 @@ impl AnyTf {
         if !exact.terms().iter().any(has_long_fraction) {
             return Ok(None);
         }
-        self.to_f64()?.inverse_z().map(Some)
+        match self.to_f64()?.inverse_z() {
+            // A coefficient of the float form beyond the f64 range (exact
+            // 1/(z - 5e-324) needs 2e323): no rounded form, the exact one stands.
+            Err(TfError::Invalid { .. }) => Ok(None),
+            r => r.map(Some),
+        }
     }
 
     /// The inverse Z-transform of symbolic (or exact) coefficients in closed
