@@ -1,8 +1,6 @@
 //! Numbers for people: rounded to six significant digits, exact values as
 //! the library prints them.
 
-use std::collections::HashMap;
-
 use zplane::poly::expr::{ComplexStyle, Expr, NumFormat, SciStyle, format_real};
 use zplane::poly::{Complex64, Q, coeff::q_to_string};
 
@@ -14,21 +12,13 @@ const DIGITS: usize = 6;
 /// (`1.867e-4`): fixed point for `1e-3 ≤ |x| < 1e9` of the value as rounded.
 /// One style of the one number formatter, [`format_real`].
 pub(crate) fn format() -> NumFormat {
-    format_digits(DIGITS)
-}
-
-/// The style of [`format`] with `digits` significant digits.
-fn format_digits(digits: usize) -> NumFormat {
     NumFormat {
         sci: SciStyle::Short,
         fixed: (-3, 9),
         trim_mantissa: true,
-        ..NumFormat::significant(digits)
+        ..NumFormat::significant(DIGITS)
     }
 }
-
-/// The significant digits that tell any two different doubles apart.
-const ROUND_TRIP_DIGITS: usize = 17;
 
 /// A real number in the style of [`format`].
 pub(crate) fn real(x: f64) -> String {
@@ -42,39 +32,20 @@ pub(crate) fn complex(z: Complex64) -> String {
 }
 
 /// Complex numbers as [`complex`] writes them, except that values which
-/// differ but would print alike get more digits: each set of values
-/// printing alike is written with the fewest significant digits, from six
-/// up to seventeen, at which its different values print differently
-/// (seventeen digits tell any two different doubles apart). Values that
-/// are the same double (`==` on both parts) still print alike; the caller
-/// says so where that matters.
+/// differ but would print alike get the fewest more digits that tell them
+/// apart: the library's one rule,
+/// [`zplane::poly::roots::distinct_complexes`]. Values that are the same
+/// double still print alike; the caller says so where that matters.
 pub(crate) fn distinct_complexes(values: &[Complex64]) -> Vec<String> {
-    let mut digits = vec![DIGITS; values.len()];
-    let text = |z: Complex64, d: usize| {
-        Expr::complex_with(z.re, z.im, ComplexStyle::Spaced).text(&format_digits(d))
-    };
-    loop {
-        let texts: Vec<String> = values.iter().zip(&digits).map(|(&z, &d)| text(z, d)).collect();
-        let mut alike: HashMap<&str, Vec<usize>> = HashMap::new();
-        for (i, t) in texts.iter().enumerate() {
-            alike.entry(t.as_str()).or_default().push(i);
-        }
-        let mut more = Vec::new();
-        for group in alike.values() {
-            for &i in group {
-                let differs = group.iter().any(|&j| values[j] != values[i]);
-                if differs && digits[i] < ROUND_TRIP_DIGITS {
-                    more.push(i);
-                }
-            }
-        }
-        if more.is_empty() {
-            return texts;
-        }
-        for i in more {
-            digits[i] += 1;
-        }
-    }
+    zplane::poly::roots::distinct_complexes(values, ComplexStyle::Spaced, &format())
+}
+
+/// For each value, whether another value of the list is the same double
+/// (`==` on both parts): rows no number of digits tells apart.
+pub(crate) fn same_doubles(values: &[Complex64]) -> Vec<bool> {
+    (0..values.len())
+        .map(|i| values.iter().enumerate().any(|(j, v)| j != i && *v == values[i]))
+        .collect()
 }
 
 /// A complex number and its conjugate, `-0.25 ± 0.968246j` (a real number
@@ -136,6 +107,15 @@ mod tests {
         // Rows not alike are as complex() writes them.
         let v = [z(0.2, 0.4), z(0.2, -0.4)];
         assert_eq!(distinct_complexes(&v), [complex(v[0]), complex(v[1])]);
+    }
+
+    #[test]
+    fn same_doubles_are_the_equal_values() {
+        // 1 and 1 + 1e-20 are both the double 1.0 (1e-20 < 2^-53, half an
+        // ulp of 1); 1 + 2^-52 is the next double.
+        let z = |re: f64| Complex64::new(re, 0.0);
+        let v = [z(1.0), z(1.0 + 1e-20), z(1.0 + f64::EPSILON), z(0.5)];
+        assert_eq!(same_doubles(&v), [true, true, false, false]);
     }
 
     #[test]

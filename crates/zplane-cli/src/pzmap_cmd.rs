@@ -10,7 +10,7 @@ use zplane::poly::{Complex64, Var};
 use zplane::tf::Period;
 
 use crate::error::CliError;
-use crate::roots_cmd::RootRow;
+use crate::roots_cmd::{RootRow, SAME_DOUBLE_NOTE, exact_cell, marked};
 use crate::show::{lhs, roots_of, tf_err, to_json};
 use crate::{Output, input, json, layout, num};
 
@@ -51,28 +51,57 @@ fn rows_json(rows: &[RootRow], t: Option<f64>) -> Vec<Value> {
         .collect()
 }
 
-fn table(what: &str, rows: &[RootRow], var: &str, t: Option<f64>) -> String {
+/// The table of the poles or zeros: the values told apart as `roots` tells
+/// them apart (more digits where they would print alike, `*` and a note
+/// where they are the same double).
+fn table(
+    what: &str,
+    rows: &[RootRow],
+    algebraic: &[Option<String>],
+    var: &str,
+    t: Option<f64>,
+) -> String {
+    let values: Vec<Complex64> = rows.iter().map(|r| r.value).collect();
+    let same = num::same_doubles(&values);
     let mut head = vec![what.to_string(), format!("|{var}|"), "multiplicity".into()];
-    let show_exact = rows.iter().any(|r| r.exact_expr.is_some());
+    let show_exact = rows.iter().any(|r| r.exact_expr.is_some()) || same.contains(&true);
     if show_exact {
         head.push("exact".into());
     }
     if t.is_some() {
         head.push("s = ln(z)/T".into());
     }
+    let s_texts = t.map(|t| {
+        let s: Vec<Option<Complex64>> = values.iter().map(|&z| s_of(z, t)).collect();
+        let known: Vec<Complex64> = s.iter().flatten().copied().collect();
+        let mut texts = num::distinct_complexes(&known).into_iter();
+        s.iter()
+            .map(|s| match s {
+                Some(_) => texts.next().unwrap_or_default(),
+                None => "-∞ (z = 0)".into(),
+            })
+            .collect::<Vec<String>>()
+    });
+    let texts = num::distinct_complexes(&values);
     let mut out = vec![head];
-    for r in rows {
+    for (i, (r, text)) in rows.iter().zip(texts).enumerate() {
         let mut row =
-            vec![num::complex(r.value), num::real(r.value.norm()), r.multiplicity.to_string()];
+            vec![marked(text, same[i]), num::real(r.value.norm()), r.multiplicity.to_string()];
         if show_exact {
-            row.push(r.exact().unwrap_or_default());
+            row.push(exact_cell(r.exact(), algebraic[i].clone(), same[i]));
         }
-        if let Some(t) = t {
-            row.push(s_of(r.value, t).map_or("-∞ (z = 0)".into(), num::complex));
+        if let Some(s) = &s_texts {
+            row.push(s[i].clone());
         }
         out.push(row);
     }
-    layout::table(&out)
+    let mut text = layout::table(&out);
+    if same.contains(&true) {
+        text.push('\n');
+        text.push_str(SAME_DOUBLE_NOTE);
+        text.push('\n');
+    }
+    text
 }
 
 /// Each root once per multiplicity, for the figure.
@@ -104,7 +133,7 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         None => tf,
     };
     let (num, den) = tf.exact_parts().expect("exact input");
-    let (poles, zeros) = (roots_of(den), roots_of(num));
+    let ((poles, pole_alg), (zeros, zero_alg)) = (roots_of(den), roots_of(num));
     let tf64 = t.as_ref().map(zplane::poly::coeff::q_to_f64);
     let count = (domain == Var::Z).then(|| den.count_roots_in_unit_disk());
     if let Some(path) = m.get_one::<String>("svg") {
@@ -152,12 +181,12 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         ));
     }
     let var = domain.name();
-    for (what, rows) in [("pole", &poles), ("zero", &zeros)] {
+    for (what, rows, alg) in [("pole", &poles, &pole_alg), ("zero", &zeros, &zero_alg)] {
         out.line("");
         if rows.is_empty() {
             out.line(&format!("{what}s: none (finite)"));
         } else {
-            out.text(&table(what, rows, var, if what == "pole" { tf64 } else { None }));
+            out.text(&table(what, rows, alg, var, if what == "pole" { tf64 } else { None }));
         }
     }
     if let Some(c) = count {

@@ -90,10 +90,16 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
     }
     let values: Vec<Complex64> = rows.iter().map(|r| r.value).collect();
     let texts = num::distinct_complexes(&values);
+    let same = num::same_doubles(&values);
     if out.latex {
-        let items: Vec<String> = rows.iter().zip(&texts).map(|(r, t)| latex_root(r, t)).collect();
+        let items: Vec<String> =
+            rows.iter().zip(&texts).zip(&same).map(|((r, t), &s)| latex_root(r, t, s)).collect();
         out.line(&format!("{} = 0", p.to_latex()));
         out.line(&items.join(", "));
+        // Rows marked: the same double as another row's, no closed form.
+        if rows.iter().zip(&same).any(|(r, &s)| s && r.exact_expr.is_none()) {
+            out.line(LATEX_SAME_DOUBLE_NOTE);
+        }
         return Ok(());
     }
     if given.var() == Var::ZInv {
@@ -116,35 +122,43 @@ pub(crate) fn run(m: &ArgMatches, out: &mut Output) -> Result<(), CliError> {
         "multiplicity".to_string(),
         "exact".to_string(),
     ]];
-    let mut same_double = false;
-    for (i, (r, text)) in rows.iter().zip(texts).enumerate() {
-        // A distinct root whose value is the same double as another row's:
-        // marked, and told apart by its exact or algebraic form.
-        let shared = values.iter().enumerate().any(|(j, v)| j != i && *v == r.value);
-        same_double |= shared;
-        let exact = match (r.exact(), r.algebraic(), shared) {
-            (Some(e), _, _) => e,
-            (None, Some(a), true) => a.to_string(),
-            (None, None, true) => "numeric only, not told apart".into(),
-            (None, _, false) => String::new(),
-        };
+    for ((r, text), &shared) in rows.iter().zip(texts).zip(&same) {
+        let algebraic = r.algebraic().map(ToString::to_string);
         table.push(vec![
-            if shared { format!("{text} *") } else { text },
+            marked(text, shared),
             num::real(r.value.norm()),
             r.multiplicity.to_string(),
-            exact,
+            exact_cell(r.exact(), algebraic, shared),
         ]);
     }
     out.text(&layout::table(&table));
-    if same_double {
+    if same.contains(&true) {
         out.line("");
         out.line(SAME_DOUBLE_NOTE);
     }
     Ok(())
 }
 
-/// The note under a `roots` table with rows marked `*`.
-const SAME_DOUBLE_NOTE: &str =
+/// A value's text in a table of roots, marked ` *` when another row's
+/// value is the same double.
+pub(crate) fn marked(text: String, shared: bool) -> String {
+    if shared { format!("{text} *") } else { text }
+}
+
+/// The exact column of a table of roots: the closed form where there is
+/// one; for a row whose value is the same double as another row's (so
+/// marked), its certified algebraic number, or that nothing tells it apart.
+pub(crate) fn exact_cell(exact: Option<String>, algebraic: Option<String>, shared: bool) -> String {
+    match (exact, algebraic, shared) {
+        (Some(e), _, _) => e,
+        (None, Some(a), true) => a,
+        (None, None, true) => "numeric only, not told apart".into(),
+        (None, _, false) => String::new(),
+    }
+}
+
+/// The note under a table of roots with rows marked `*`.
+pub(crate) const SAME_DOUBLE_NOTE: &str =
     "* distinct roots whose values are the same double: the exact column tells them apart";
 
 /// `roots` of a polynomial whose coefficients contain known constants
@@ -203,11 +217,18 @@ fn run_constants(text: &str, out: &mut Output) -> Option<Result<(), CliError>> {
     Some(Ok(()))
 }
 
+/// The line under `roots --latex` when some roots without a closed form
+/// are the same double: a LaTeX comment, so the output stays valid LaTeX.
+const LATEX_SAME_DOUBLE_NOTE: &str = "% (\\ast) distinct roots whose values are the same double: \
+     the exact column of the text table tells them apart";
+
 /// A root in LaTeX: the exact form's tree where known (with `\sqrt{}`),
-/// else `value`, its text in the table.
-fn latex_root(r: &ExactRoot, value: &str) -> String {
+/// else `value`, its text in the table, marked `(\ast)` when `shared` (its
+/// value is the same double as another row's).
+fn latex_root(r: &ExactRoot, value: &str, shared: bool) -> String {
     let body = match &r.exact_expr {
         Some(e) => e.latex(&NumFormat::default()),
+        None if shared => format!("{value}\\ (\\ast)"),
         None => value.to_string(),
     };
     if r.multiplicity > 1 { format!("{body}\\ (\\times {})", r.multiplicity) } else { body }

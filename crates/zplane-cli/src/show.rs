@@ -7,6 +7,7 @@ use serde_json::{Value, json};
 use zplane::poly::roots::{Root, display_roots};
 use zplane::poly::{Complex64, Poly, Q, coeff::q_to_f64};
 use zplane::sym::RatFn;
+use zplane::sym::roots::root_rows;
 use zplane::tf::any::render::CoeffRow;
 use zplane::tf::any::{AnyTf, CONSTANT_ROOTS_NOTE, CoeffKind, KnownRoots, Plane};
 use zplane::tf::{Period, TfError};
@@ -41,19 +42,60 @@ pub(crate) fn lhs(g: &AnyTf) -> String {
 }
 
 /// The roots of an exact numerator or denominator with their exact forms
-/// ([`Poly::root_forms`]); none for a constant.
-pub(crate) fn roots_of(p: &Poly<Q>) -> Vec<RootRow> {
-    p.root_forms()
+/// ([`Poly::root_forms`]), none for a constant; each with the text of its
+/// certified algebraic number where one was needed. Where some values
+/// would print alike at six digits (so that more digits, or the exact
+/// forms, must tell them apart), the rows are instead those of `roots`
+/// ([`root_rows`] of the exact factorization: certified values, correctly
+/// rounded, so the extra digits are right), with their algebraic numbers.
+pub(crate) fn roots_of(p: &Poly<Q>) -> (Vec<RootRow>, Vec<Option<String>>) {
+    let rows = p.root_forms();
+    let values: Vec<Complex64> = rows.iter().map(|r| r.value).collect();
+    let alike =
+        num::distinct_complexes(&values).iter().zip(&values).any(|(t, &z)| *t != num::complex(z))
+            || num::same_doubles(&values).contains(&true);
+    if alike && let Ok(e) = p.try_exact_roots() {
+        let exact = root_rows(&e);
+        let algebraic = exact.iter().map(|r| r.algebraic().map(ToString::to_string)).collect();
+        return (exact.into_iter().map(|r| r.form).collect(), algebraic);
+    }
+    let none = vec![None; rows.len()];
+    (rows, none)
 }
 
-/// The roots as one line: `2, 0.2 ± 0.4j`, or `none`.
-pub(crate) fn roots_line(rows: &[RootRow]) -> String {
+/// The roots as one line: `2, 0.2 ± 0.4j`, or `none`. Different values
+/// never print alike (the library's [`display_roots`]); roots whose values
+/// are the same double as another's are written by their exact form, else
+/// their certified algebraic number (`algebraic`), which tell them apart
+/// (`1 + sqrt(2)/10^20, 1`), or said not to be told apart.
+pub(crate) fn roots_line(rows: &[RootRow], algebraic: &[Option<String>]) -> String {
     if rows.is_empty() {
         return "none".to_string();
     }
-    let roots: Vec<Root> =
-        rows.iter().map(|r| Root { value: r.value, multiplicity: r.multiplicity }).collect();
-    display_roots(&roots).to_string()
+    let values: Vec<Complex64> = rows.iter().map(|r| r.value).collect();
+    let same = num::same_doubles(&values);
+    if !same.contains(&true) {
+        let roots: Vec<Root> =
+            rows.iter().map(|r| Root { value: r.value, multiplicity: r.multiplicity }).collect();
+        return display_roots(&roots).to_string();
+    }
+    let texts = num::distinct_complexes(&values);
+    let items: Vec<String> = rows
+        .iter()
+        .zip(texts)
+        .zip(&same)
+        .zip(algebraic)
+        .map(|(((r, text), &shared), a)| {
+            let body = match (shared, r.exact(), a) {
+                (true, Some(e), _) => e,
+                (true, None, Some(a)) => a.clone(),
+                (true, None, None) => format!("{text} (the same double as another root)"),
+                (false, _, _) => text,
+            };
+            if r.multiplicity > 1 { format!("{body} (×{})", r.multiplicity) } else { body }
+        })
+        .collect();
+    items.join(", ")
 }
 
 /// Numeric roots as one line, or `none`.
@@ -131,10 +173,16 @@ fn known_json(r: &KnownRoots) -> Value {
     }
 }
 
-/// Known roots as one line; `names` are the parameters they depend on.
-fn known_line(r: &KnownRoots, names: &str) -> String {
+/// Known roots as one line; `names` are the parameters they depend on,
+/// `exact` the exact polynomial whose roots they are, if known (its rows
+/// from [`roots_of`], told apart).
+fn known_line(r: &KnownRoots, names: &str, exact: Option<&Poly<Q>>) -> String {
     match r {
-        KnownRoots::Exact(rows) => roots_line(rows),
+        KnownRoots::Exact(_) if let Some(p) = exact => {
+            let (rows, algebraic) = roots_of(p);
+            roots_line(&rows, &algebraic)
+        }
+        KnownRoots::Exact(rows) => roots_line(rows, &vec![None; rows.len()]),
         KnownRoots::Numeric(r) => numeric_line(r),
         KnownRoots::Certified(r) if r.is_empty() => "none".to_string(),
         KnownRoots::Certified(r) => format!("{} ({CONSTANT_ROOTS_NOTE})", display_roots(r)),
@@ -286,9 +334,10 @@ fn show_text(
 fn rows(g: &AnyTf) -> Result<Vec<Vec<String>>, CliError> {
     let row = |k: &str, v: String| vec![k.to_string(), v];
     let names = g.params().join(", ");
+    let (num, den) = g.exact_parts().map_or((None, None), |(n, d)| (Some(n), Some(d)));
     let mut rows = vec![
-        row("zeros", known_line(&g.zeros().map_err(tf_err)?, &names)),
-        row("poles", known_line(&g.poles().map_err(tf_err)?, &names)),
+        row("zeros", known_line(&g.zeros().map_err(tf_err)?, &names, num)),
+        row("poles", known_line(&g.poles().map_err(tf_err)?, &names, den)),
     ];
     match g.kind() {
         CoeffKind::Exact => {

@@ -122,6 +122,83 @@ fn roots_that_are_the_same_double_are_marked_and_told_apart() {
 }
 
 #[test]
+fn roots_latex_marks_same_double_rows_without_a_closed_form() {
+    // z^3 - 3z + 2 - 3e-40 = (z - 1)^2 (z + 2) - 3e-40: roots near
+    // 1 ± 1e-20 (3(z - 1)^2 = 3e-40 to first order), both the double 1.0,
+    // and -2; irreducible, so no closed form: the two are marked.
+    let s = ok(&["roots", "--latex", "z^3 - 3z + 2 - 3e-40"]);
+    let lines: Vec<&str> = s.lines().collect();
+    assert_eq!(lines[1], "1\\ (\\ast), 1\\ (\\ast), -2", "{s}");
+    assert!(lines[2].starts_with("% (\\ast) distinct roots whose values are the same double"));
+    // With closed forms (1 ± sqrt(2)·10^-20 and 1) nothing is marked: the
+    // forms differ.
+    let s = ok(&["roots", "--latex", "(z - 1)(z^2 - 2z + 1 - 2e-40)"]);
+    assert_eq!(s.lines().count(), 2, "{s}");
+    assert!(!s.contains("ast"), "{s}");
+}
+
+#[test]
+fn pzmap_tells_apart_poles_that_print_alike() {
+    // Poles 1.0000002 and 1.0000001 exactly (rational roots): at six digits
+    // both print 1, at eight they differ. --T 0.1: s = ln(z)/T =
+    // 10·ln(1.0000002) = 1.99999980e-6 and 10·ln(1.0000001) = 9.9999995e-7
+    // (ln(1 + x) = x - x^2/2 + ...), which differ at six digits already.
+    let s = ok(&["pzmap", "--T", "0.1", "1/((z - 1.0000001)(z - 1.0000002))"]);
+    let rows: Vec<&str> = s.lines().skip(2).take(3).collect();
+    assert_eq!(
+        rows,
+        [
+            "pole       |z|  multiplicity  exact      s = ln(z)/T",
+            "1.0000002  1    1             1.0000002  2e-6",
+            "1.0000001  1    1             1.0000001  1e-6",
+        ],
+        "{s}"
+    );
+}
+
+#[test]
+fn pzmap_marks_poles_that_are_the_same_double() {
+    // (z - 1)(z^2 - 2z + 1 - 2e-40): poles 1 + sqrt(2)e-20, 1,
+    // 1 - sqrt(2)e-20 (the quadratic formula), all the double 1.0: marked,
+    // told apart by the exact column, with the note of `roots`.
+    let e20 = format!("1{}", "0".repeat(20));
+    let s = ok(&["pzmap", "1/((z - 1)(z^2 - 2z + 1 - 2e-40))"]);
+    let rows: Vec<&str> = s.lines().skip(3).take(5).collect();
+    assert_eq!(
+        rows,
+        [
+            format!("1 *   1    1             1 + sqrt(2)/{e20}"),
+            "1 *   1    1             1".to_string(),
+            format!("1 *   1    1             1 - sqrt(2)/{e20}"),
+            String::new(),
+            "* distinct roots whose values are the same double: the exact column tells them apart"
+                .to_string(),
+        ],
+        "{s}"
+    );
+    // Without closed forms (z^3 - 3z + 2 - 3e-40, roots near 1 ± 1e-20 and
+    // -2 as above) the certified algebraic numbers, isolating intervals
+    // (1, 2) and (0, 1), tell them apart.
+    let s = ok(&["pzmap", "1/(z^3 - 3z + 2 - 3e-40)"]);
+    let rows: Vec<&str> = s.lines().skip(3).collect();
+    assert!(rows[0].starts_with("1 *") && rows[0].contains(" in (1, 2) "), "{s}");
+    assert!(rows[1].starts_with("1 *") && rows[1].contains(" in (0, 1) "), "{s}");
+    assert!(rows[2].starts_with("-2 ") && !rows[2].contains("root of"), "{s}");
+}
+
+#[test]
+fn tf_zeros_and_poles_lines_tell_roots_apart() {
+    // Zeros 1.0000001 and 1.0000002 (exact): eight digits tell them apart.
+    // Poles 1 ± sqrt(2)e-20 and 0.5 (the quadratic formula): the first two
+    // are the double 1.0, so the line writes their closed forms.
+    let e20 = format!("1{}", "0".repeat(20));
+    let s = ok(&["tf", "(z - 1.0000001)(z - 1.0000002)/((z - 0.5)(z^2 - 2z + 1 - 2e-40))"]);
+    let line = |k: &str| s.lines().find(|l| l.starts_with(k)).unwrap_or_default().to_string();
+    assert_eq!(line("zeros"), "zeros  1.0000002, 1.0000001", "{s}");
+    assert_eq!(line("poles"), format!("poles  1 + sqrt(2)/{e20}, 1 - sqrt(2)/{e20}, 0.5"), "{s}");
+}
+
+#[test]
 fn roots_of_a_quintic_without_closed_forms() {
     // z^5 - z - 1 has no rational roots; its real root is 1.1673039783 (plastic-like
     // number, checked independently with numpy.roots).

@@ -99,7 +99,9 @@ use cluster::{cluster, symmetrize};
 use companion::{companion_eigenvalues, companion_start, polish as companion_polish};
 pub use compensated::{backward_error, eval_compensated};
 pub(crate) use display::root_format;
-pub use display::{RootsDisplay, display_roots};
+pub use display::{
+    ROUND_TRIP_DIGITS, RootsDisplay, display_roots, distinct_complexes, distinct_texts,
+};
 pub use exact::{ExactFactor, ExactRoots};
 pub(crate) use horner::horner_n;
 use polish::{newton_polish, polish_real};
