@@ -11,8 +11,8 @@ use std::collections::HashMap;
 use std::fmt;
 use std::str::FromStr;
 
-use zplane_poly::expr::{NumFormat, SciStyle, format_real};
-use zplane_poly::{Poly, Q};
+use zplane_poly::expr::{Expr, NumFormat};
+use zplane_poly::{Coeff, Poly, Q, Var};
 use zplane_tf::{S, SamplePeriod, Tf, TfError, Z};
 
 use crate::check::check;
@@ -161,8 +161,8 @@ fn statement(d: &Diagram, node: &Node) -> String {
         NodeKind::Block { tf } => match tf {
             Some(g) => {
                 let text = match &node.exact {
-                    Some(e) => tf_text_q(e.num(), e.den(), 's'),
-                    None => tf_text(g.num(), g.den(), 's'),
+                    Some(e) => tf_text(e.num(), e.den(), Var::S),
+                    None => tf_text(g.num(), g.den(), Var::S),
                 };
                 format!("block {name} {} = {text}", input())
             }
@@ -174,7 +174,9 @@ fn statement(d: &Diagram, node: &Node) -> String {
         },
         NodeKind::Hold => format!("hold {name} {}", input()),
         NodeKind::Digital { tf } => match tf {
-            Some(g) => format!("digital {name} {} = {}", input(), tf_text(g.num(), g.den(), 'z')),
+            Some(g) => {
+                format!("digital {name} {} = {}", input(), tf_text(g.num(), g.den(), Var::Z))
+            }
             None => format!("digital {name} {}", input()),
         },
         NodeKind::Delay { n } => {
@@ -199,101 +201,17 @@ fn statement(d: &Diagram, node: &Node) -> String {
     }
 }
 
-/// A polynomial in descending powers with full-precision coefficients:
-/// `2*s^2 - 0.5*s + 1` (shortest round-trip decimals, never scientific:
-/// [`NumFormat::plain`]).
-fn poly_text(p: &Poly<f64>, var: char) -> String {
-    #[allow(clippy::float_cmp)] // reason: only an exact unit coefficient is omitted
-    let terms = p.coeffs().iter().map(|&c| {
-        let text = format_real(c.abs(), &NumFormat::plain()).text(SciStyle::E);
-        (c == 0.0, c < 0.0, c.abs() == 1.0, text)
-    });
-    terms_text(terms.collect(), var)
-}
-
-/// An exact polynomial in the same layout, each coefficient as the parser
-/// reads it back exactly: an integer, a terminating decimal, or `(n/d)`.
-fn poly_text_q(p: &Poly<Q>, var: char) -> String {
-    use num_traits::{One, Signed, Zero};
-    use zplane_poly::coeff::q_to_string;
-    let terms = p.coeffs().iter().map(|c| {
-        let a = c.abs();
-        // The library's spelling of an exact number; a fraction is
-        // parenthesised before `*var`.
-        let text = q_to_string(&a);
-        let text = if text.contains('/') { format!("({text})") } else { text };
-        (c.is_zero(), c.is_negative(), a.is_one(), text)
-    });
-    terms_text(terms.collect(), var)
-}
-
-/// The descending layout from ascending `(zero, negative, unit, |c| text)`.
-fn terms_text(coeffs: Vec<(bool, bool, bool, String)>, var: char) -> String {
-    let mut s = String::new();
-    for k in (0..coeffs.len()).rev() {
-        let (zero, neg, unit, a) = &coeffs[k];
-        if *zero {
-            continue;
-        }
-        if s.is_empty() {
-            if *neg {
-                s.push('-');
-            }
-        } else {
-            s.push_str(if *neg { " - " } else { " + " });
-        }
-        let pow = match k {
-            0 => String::new(),
-            1 => var.to_string(),
-            _ => format!("{var}^{k}"),
-        };
-        // A unit coefficient is omitted before a power of the variable.
-        match (*unit, pow.is_empty()) {
-            (true, false) => s.push_str(&pow),
-            (_, true) => s.push_str(a),
-            (false, false) => s.push_str(&format!("{a}*{pow}")),
-        }
-    }
-    if s.is_empty() {
-        s.push('0');
-    }
-    s
-}
-
-/// `num/den` in the text format (exact coefficients), as [`tf_text`].
-fn tf_text_q(num: &Poly<Q>, den: &Poly<Q>, var: char) -> String {
-    use num_traits::{One, Zero};
-    let n = poly_text_q(num, var);
-    let d = poly_text_q(den, var);
-    let compound = |p: &Poly<Q>| p.coeffs().iter().filter(|c| !c.is_zero()).count() > 1;
-    let n = if compound(num) { format!("({n})") } else { n };
-    if den.degree() == Some(0) && den.coeff(0).is_one() {
-        return n;
-    }
-    let d = if compound(den) || den.degree().unwrap_or(0) > 0 && !d.starts_with(var) {
-        format!("({d})")
-    } else {
-        d
-    };
-    format!("{n}/{d}")
-}
-
-fn tf_text(num: &Poly<f64>, den: &Poly<f64>, var: char) -> String {
-    let n = poly_text(num, var);
-    let d = poly_text(den, var);
-    let compound = |p: &Poly<f64>| p.coeffs().iter().filter(|c| **c != 0.0).count() > 1;
-    let n = if compound(num) { format!("({n})") } else { n };
-    #[allow(clippy::float_cmp)] // reason: an exact denominator 1 is omitted
-    let den_one = den.degree() == Some(0) && den.coeff(0) == 1.0;
-    if den_one {
-        return n;
-    }
-    let d = if compound(den) || den.degree().unwrap_or(0) > 0 && !d.starts_with(var) {
-        format!("({d})")
-    } else {
-        d
-    };
-    format!("{n}/{d}")
+/// `num/den` in the text format, from the expression tree: the ratio of
+/// the polynomials' trees ([`Poly::to_expr`], [`Expr::frac`]) in plain
+/// text with round-trip numbers ([`NumFormat::plain`]: an `f64` as its
+/// shortest decimal that reads back to it, never scientific; an exact
+/// coefficient exactly, `0.368` or `1/3`). The tree's text renderer groups
+/// what the expression language needs grouped (`1/3 s + 1`,
+/// `(1/3)/(s + 1)`, `1/(2s)`, `z/(1/3)`), so [`Diagram::parse`] reads the
+/// text back to the same value; a denominator `1` is left out.
+fn tf_text<C: Coeff>(num: &Poly<C>, den: &Poly<C>, var: Var) -> String {
+    let tree = |p: &Poly<C>| p.clone().with_var(var).to_expr();
+    Expr::frac(tree(num), tree(den)).text(&NumFormat::plain())
 }
 
 impl fmt::Display for Diagram {
@@ -733,25 +651,25 @@ mod tests {
     use super::*;
 
     #[test]
-    fn polynomials_print_with_full_coefficients() {
-        let p = Poly::from_descending([2.0, -0.5, 1.0]);
-        assert_eq!(poly_text(&p, 's'), "2*s^2 - 0.5*s + 1");
-        assert_eq!(
-            tf_text(&Poly::constant(1.0), &Poly::from_descending([1.0, 2.0]), 's'),
-            "1/(s + 2)"
-        );
-        assert_eq!(tf_text(&Poly::constant(3.0), &Poly::from_descending([1.0, 0.0]), 's'), "3/s");
-        assert_eq!(
-            tf_text(&Poly::constant(3.0), &Poly::from_descending([2.0, 0.0]), 's'),
-            "3/(2*s)"
-        );
-        // Coefficients in full, never scientific: 1e-7 and 1/3 as f64.
-        let p = Poly::from_descending([1e-7, -1.0 / 3.0]);
-        assert_eq!(poly_text(&p, 's'), "0.0000001*s - 0.3333333333333333");
-        // Exact ones as the library spells them: 46/125 = 0.368, 1/3.
+    fn ratios_print_from_the_tree_with_full_coefficients() {
+        let f = |c: &[f64]| Poly::from_descending(c.to_vec());
+        assert_eq!(tf_text(&f(&[2.0, -0.5, 1.0]), &f(&[1.0]), Var::S), "2s^2 - 0.5s + 1");
+        assert_eq!(tf_text(&f(&[1.0]), &f(&[1.0, 2.0]), Var::S), "1/(s + 2)");
+        assert_eq!(tf_text(&f(&[3.0]), &f(&[1.0, 0.0]), Var::S), "3/s");
+        assert_eq!(tf_text(&f(&[3.0]), &f(&[2.0, 0.0]), Var::S), "3/(2s)");
+        // Coefficients in full, never scientific: 1e-7 and 1/3 as f64
+        // (0.3333333333333333, sixteen 3s, is the shortest decimal that
+        // reads back to the double nearest 1/3).
+        let t = tf_text(&f(&[1e-7, -1.0 / 3.0]), &f(&[1.0]), Var::S);
+        assert_eq!(t, "0.0000001s - 0.3333333333333333");
+        // Exact ones exactly: 46/125 = 0.368, and 1/3, which the parser
+        // reads as (1/3)z^2; a fractional constant denominator is grouped.
         let q = |n: i64, d: i64| Q::new(n.into(), d.into());
         let p = Poly::from_descending([q(1, 3), q(-46, 125), q(2, 1)]);
-        assert_eq!(poly_text_q(&p, 'z'), "(1/3)*z^2 - 0.368*z + 2");
+        let one = Poly::constant(q(1, 1));
+        assert_eq!(tf_text(&p, &one, Var::Z), "1/3 z^2 - 0.368z + 2");
+        let z = Poly::from_descending([q(1, 1), q(0, 1)]);
+        assert_eq!(tf_text(&z, &Poly::constant(q(1, 3)), Var::Z), "z/(1/3)");
     }
 
     #[test]

@@ -27,7 +27,7 @@ fn exact_blocks_round_trip_through_the_text_format() {
     let text = "period 0.1\ninput R\nsampler R* R\nblock G R* = (s + 1/3)/(s^2 + 0.25 s + 7/9)\noutput Y G";
     let d: Diagram = text.parse().unwrap();
     let printed = d.to_text();
-    assert!(printed.contains("block G R* = (s + (1/3))/(s^2 + 0.25*s + (7/9))"), "{printed}");
+    assert!(printed.contains("block G R* = (s + 1/3)/(s^2 + 0.25s + 7/9)"), "{printed}");
     assert_eq!(Diagram::parse(&printed).unwrap(), d);
 }
 
