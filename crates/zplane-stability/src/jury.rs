@@ -39,18 +39,20 @@
 
 use std::sync::OnceLock;
 
+use zplane_poly::expr::{Expr, Rel};
 use zplane_poly::{Coeff, Poly, Q};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
 use crate::error::StabilityError;
+use crate::present;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::schur_cohn::{
     Signs, eps_count, exact_count, make_leading_positive, outside_from_signs, push_row_pair,
     table_verdict,
 };
 use crate::table::{Cell, Table};
-use crate::verdict::{Count, Criterion, Verdict, abs_gt, check_input, show};
+use crate::verdict::{Count, Criterion, Verdict, abs_gt, check_input};
 
 /// Jury's array of a polynomial, its conditions and verdict.
 ///
@@ -255,38 +257,38 @@ fn jury_criteria<W: WorkCoeff>(
 ) -> Vec<Criterion<W>> {
     let (p1, pm1) = (p1.clone(), pm1.clone());
     let mut out = Vec::new();
-    out.push(Criterion::new(
-        "P(1) > 0".into(),
-        "P(1) > 0".into(),
-        format!("P(1) = {} > 0", show(&p1)),
-        p1,
-    ));
-    let (t, rel) = if n % 2 == 0 { ("P(-1) > 0", ">") } else { ("P(-1) < 0", "<") };
-    let shown_pm1 = if n % 2 == 0 { pm1.clone() } else { -pm1.clone() };
-    out.push(Criterion::new(
-        t.into(),
-        t.into(),
-        format!("P(-1) = {} {rel} 0", show(&shown_pm1)),
-        pm1,
-    ));
+    // `P(x) rel 0`, and its detail `P(x) = value rel 0`, from one tree each.
+    let mut at = |x: i64, rel: Rel, shown: &W, expr: W| {
+        let (text, latex) = present::render(&present::vs_zero(present::p_at(x), rel));
+        let valued = Expr::equation(present::p_at(x), present::value(shown));
+        let detail = present::text(&Expr::relation(valued, rel, Expr::int(0)));
+        out.push(Criterion::new(text, latex, detail, expr));
+    };
+    at(1, Rel::Gt, &p1, p1.clone());
+    let (rel, shown_pm1) =
+        if n % 2 == 0 { (Rel::Gt, pm1.clone()) } else { (Rel::Lt, -pm1.clone()) };
+    at(-1, rel, &shown_pm1, pm1);
     for (j, l) in levels.iter().enumerate().take(n.saturating_sub(1)) {
         let m = l.len() - 1;
         let x = letter(j);
-        let (text, latex, detail, expr) = if j == 0 {
-            (
-                format!("|a_0| < |a_{n}|"),
-                format!("|a_0| < |a_{{{n}}}|"),
-                format!("|{}| < |{}|", l[0].text(), l[m].text()),
-                squares.map_or_else(|| abs_gt(&l[m], &l[0]), |s| s[0].clone()),
-            )
+        // The first level is written by the polynomial's own degree `n`
+        // (`|a_0| < |a_n|`), each later one by its last index.
+        let (rel, last, expr) = if j == 0 {
+            (Rel::Lt, n, squares.map_or_else(|| abs_gt(&l[m], &l[0]), |s| s[0].clone()))
         } else {
-            (
-                format!("|{x}_0| > |{x}_{m}|"),
-                format!("|{x}_0| > |{x}_{{{m}}}|"),
-                format!("|{}| > |{}|", l[0].text(), l[m].text()),
-                squares.map_or_else(|| abs_gt(&l[0], &l[m]), |s| s[j].clone()),
-            )
+            (Rel::Gt, m, squares.map_or_else(|| abs_gt(&l[0], &l[m]), |s| s[j].clone()))
         };
+        let crit = Expr::relation(
+            present::abs(present::indexed(&x, 0)),
+            rel,
+            present::abs(present::indexed(&x, last)),
+        );
+        let (text, latex) = present::render(&crit);
+        let detail = present::text(&Expr::relation(
+            present::abs(present::value(&l[0])),
+            rel,
+            present::abs(present::value(&l[m])),
+        ));
         out.push(Criterion::new(text, latex, detail, expr));
     }
     out
@@ -408,7 +410,11 @@ impl<C: StabCoeff> JuryTable<C> {
         for (j, l) in self.levels.iter().enumerate() {
             let x = letter(j);
             let m = l.len() - 1;
-            let note = (format!("{x}_0 … {x}_{m}"), format!("{x}_0 \\dots {x}_{{{m}}}"));
+            let ((t0, l0), (tm, lm)) = (
+                present::render(&present::indexed(&x, 0)),
+                present::render(&present::indexed(&x, m)),
+            );
+            let note = (format!("{t0} … {tm}"), format!("{l0} \\dots {lm}"));
             let reversed_note = (j < last).then(|| (String::new(), String::new()));
             push_row_pair(&mut rows, j, l.iter().map(Cell::of).collect(), note, reversed_note);
         }

@@ -58,6 +58,7 @@ use zplane_poly::bigint as gcd;
 mod int;
 pub mod json;
 mod jury;
+mod present;
 mod quick;
 mod raible;
 mod routh;

@@ -27,16 +27,18 @@
 
 use std::sync::OnceLock;
 
+use zplane_poly::expr::{Expr, Rel};
 use zplane_poly::{Coeff, Poly, Q};
 
 use crate::coeff::{Decision, StabCoeff, WorkCoeff};
 use crate::eps::Eps;
 use crate::error::StabilityError;
+use crate::present;
 use crate::schur_cohn::{
     Signs, eps_count, exact_count, make_leading_positive, push_row_pair, table_verdict,
 };
 use crate::table::{Cell, Table};
-use crate::verdict::{Count, Criterion, Verdict, check_input, show};
+use crate::verdict::{Count, Criterion, Verdict, check_input};
 
 /// Degrees up to which tables show the textbook's own (unscaled) entries.
 ///
@@ -124,7 +126,7 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
         "raible",
         count_exact,
         || raible_signs(desc),
-        |k| format!("a_0^({k}) > 0"),
+        |k| present::text(&present::vs_zero(present::raible_first(k), Rel::Gt)),
     )?;
     Ok(RaibleTable { poly: p.clone(), negated, scaled, rows, alphas, criteria, verdict })
 }
@@ -134,12 +136,9 @@ pub fn raible<C: StabCoeff>(p: &Poly<C>) -> Result<RaibleTable<C>, StabilityErro
 fn raible_criteria<W: WorkCoeff>(rows: &[Vec<W>], n: usize) -> Vec<Criterion<W>> {
     let criterion = |(j, row): (usize, &Vec<W>)| {
         let i = n - j;
-        Criterion::new(
-            format!("a_0^({i}) > 0"),
-            format!("a_0^{{({i})}} > 0"),
-            format!("{} > 0", show(&row[0])),
-            row[0].clone(),
-        )
+        let (text, latex) = present::render(&present::vs_zero(present::raible_first(i), Rel::Gt));
+        let detail = present::text(&present::vs_zero(present::value(&row[0]), Rel::Gt));
+        Criterion::new(text, latex, detail, row[0].clone())
     };
     rows.iter().enumerate().skip(1).map(criterion).collect()
 }
@@ -326,10 +325,8 @@ impl<C: StabCoeff> RaibleTable<C> {
         for (j, r) in self.rows.iter().enumerate() {
             let k = r.len() - 1;
             let reversed_note = self.work_alphas().get(j).map(|alpha| {
-                (
-                    format!("α_{k} = {}", alpha.text()),
-                    format!("\\alpha_{{{k}}} = {}", alpha.latex()),
-                )
+                let name = Expr::symbol(&format!("α_{k}"));
+                present::render(&Expr::equation(name, present::value(alpha)))
             });
             let cells = r.iter().map(Cell::of).collect();
             push_row_pair(&mut rows, j, cells, (String::new(), String::new()), reversed_note);

@@ -28,15 +28,15 @@
 //! `sgn(r_0)(r_0 q_{i+1} - q_0 r_{i+1})` made primitive (the textbook row times
 //! a positive factor).
 
+use zplane_poly::expr::{Expr, Rel};
 use zplane_poly::{Coeff, Mobius, Poly, Q, Var};
 
 use crate::coeff::{Decision, Kind, StabCoeff, WorkCoeff};
 use crate::error::StabilityError;
+use crate::present;
 use crate::raible::TEXTBOOK_MAX_DEGREE;
 use crate::table::{Cell, Row, Table};
-use crate::verdict::{
-    Count, Criterion, Verdict, check_input, exact_verdict, show, show_factor, to_exact,
-};
+use crate::verdict::{Count, Criterion, Verdict, check_input, exact_verdict, to_exact};
 
 /// How many `(s + a) P(s)` rebuilds are tried after the reversed polynomial.
 const MAX_SHIFTS: i64 = 6;
@@ -558,7 +558,10 @@ fn routh_impl<C: StabCoeff>(
                 }
                 Some(Err((pw, Decision::WithinRounding))) => Verdict::TooCloseToCall {
                     test: "routh",
-                    criterion: format!("sign of the first element of row {}^{pw}", var_name(var)),
+                    criterion: format!(
+                        "sign of the first element of row {}",
+                        present::text(&present::row_power(var_name(var), pw))
+                    ),
                 },
                 // Exact zeros (special cases): the floats are exact binary
                 // rationals, so decide them exactly.
@@ -678,20 +681,27 @@ fn first_column_criteria<W: WorkCoeff>(s: &Segment<W>, var: Var) -> Vec<Criterio
         let crit = match reference {
             Some(r) => {
                 let negative = col[r].1.decide() == Decision::Negative;
-                let (expr, rel) = if negative { (-e.clone(), "<") } else { (e.clone(), ">") };
+                let (expr, rel) =
+                    if negative { (-e.clone(), Rel::Lt) } else { (e.clone(), Rel::Gt) };
+                let (row_text, row_latex) = present::render(&present::row_power(v, *pw));
+                let (entry_text, entry_latex) =
+                    present::render(&present::vs_zero(present::value(e), rel));
                 Criterion::new(
-                    format!("first element of row {v}^{pw} {rel} 0"),
-                    format!("\\text{{row }} {v}^{{{pw}}}: {} {rel} 0", e.latex()),
-                    format!("{} {rel} 0", show(e)),
+                    format!("first element of row {row_text} {} 0", rel.text()),
+                    format!("\\text{{row }} {row_latex}: {entry_latex}"),
+                    entry_text,
                     expr,
                 )
             }
             None => {
                 let e0 = &col[0].1;
+                let rows = [col[0].0, *pw].map(|k| present::text(&present::row_power(v, k)));
+                let product = Expr::Dot(vec![present::value(e0), present::value(e)]);
+                let (text, latex) = present::render(&present::vs_zero(product, Rel::Gt));
                 Criterion::new(
-                    format!("first elements of rows {v}^{} and {v}^{pw} have one sign", col[0].0),
-                    format!("{} \\cdot {} > 0", show_factor(e0, true), show_factor(e, true)),
-                    format!("{} · {} > 0", show_factor(e0, false), show_factor(e, false)),
+                    format!("first elements of rows {} and {} have one sign", rows[0], rows[1]),
+                    latex,
+                    text,
                     e0.clone() * e.clone(),
                 )
             }
@@ -922,22 +932,18 @@ fn push_segment<W: WorkCoeff>(
                 note = format!("row of zeros next: A({v}) = {text}, replaced by A'({v})");
             }
         }
-        rows.push(Row {
-            label: format!("{v}^{}", r.power),
-            label_latex: format!("{v}^{{{}}}", r.power),
-            cells,
-            note_latex: note.clone(),
-            note,
-        });
+        let (label, label_latex) = present::render(&present::row_power(v, r.power));
+        rows.push(Row { label, label_latex, cells, note_latex: note.clone(), note });
     }
     if let Some(l) = &s.limit {
         for (table, sign) in [(&l.plus, "+"), (&l.minus, "-")] {
             for (i, r) in table.iter().enumerate() {
                 let note =
                     if i == 0 { format!("P({v} {sign} ε), ε → 0+") } else { String::new() };
+                let (label, label_latex) = present::render(&present::row_power(v, r.power));
                 rows.push(Row {
-                    label: format!("{v}^{}", r.power),
-                    label_latex: format!("{v}^{{{}}}", r.power),
+                    label,
+                    label_latex,
                     cells: r.cells.iter().map(Cell::of).collect(),
                     note_latex: note.replace('ε', "\\varepsilon"),
                     note,

@@ -494,25 +494,6 @@ pub(crate) fn limit_count(
     Ok(Count { outside: out[0], on_boundary: out[1].saturating_sub(out[0]) })
 }
 
-/// The rendering of a value for criteria details, as one side of a
-/// relation (`P(-1) = 2.736 - 6.32K > 0`, the textbook's `2.736 - 6.32K >
-/// 0`): its text, without parentheses.
-pub(crate) fn show<W: WorkCoeff>(w: &W) -> String {
-    w.text()
-}
-
-/// The rendering of a value as a factor of a product in criteria details:
-/// parenthesised when it is a sum or a fraction (`(2.8 - K) · K > 0`), in
-/// plain text or (`latex`) LaTeX.
-pub(crate) fn show_factor<W: WorkCoeff>(w: &W, latex: bool) -> String {
-    match (w.needs_parens(), latex) {
-        (false, false) => w.text(),
-        (false, true) => w.latex(),
-        (true, false) => format!("({})", w.text()),
-        (true, true) => format!("\\left({}\\right)", w.latex()),
-    }
-}
-
 /// `x^2 - y^2` (`|x| > |y|` as a ring expression).
 pub(crate) fn abs_gt<W: Coeff>(x: &W, y: &W) -> W {
     // Exact rationals: one reduction instead of one per operation.

@@ -124,7 +124,9 @@ fn symbolic_criteria_print_as_the_textbook_writes_them() {
     assert_eq!(texts(&r.poly().to_descending()), ["1 - K", "K + 1"]);
     let c = &r.criteria()[0];
     assert_eq!(c.detail(), "(1 - K) · (K + 1) > 0");
-    assert_eq!(c.latex(), "\\left(1 - K\\right) \\cdot \\left(K + 1\\right) > 0");
+    // LaTeX fences a sum with plain parentheses, `\left(` only around a
+    // fraction (the presentation tree's convention).
+    assert_eq!(c.latex(), "(1 - K) \\cdot (K + 1) > 0");
 }
 
 #[test]
