@@ -145,7 +145,7 @@ fn a_coefficient_that_is_a_sum_or_a_fraction_is_grouped() {
     let (t, l) = shown("4/(3z)", &[]);
     assert_eq!(
         (t.as_str(), l.as_str()),
-        ("y(k) = (4/3) δ(k - 1)", "y(k) = \\frac{4}{3} \\delta(k - 1)")
+        ("y(k) = (4/3)δ(k - 1)", "y(k) = \\frac{4}{3} \\delta(k - 1)")
     );
     check_series_at("z/(z - 1) - (a + b) z/(z - a)", &["a", "b"], &[("a", "1/3"), ("b", "5")]);
 }
@@ -230,7 +230,7 @@ fn impulses_with_negative_coefficients_are_subtracted() {
     let (t, l) = shown("(z + a)/(z^2 (z - 2a))", &["a"]);
     assert_eq!(
         t,
-        "y(k) = (3 / (8a^2)) (2a)^k - (3 / (8a^2)) δ(k) - (3 / (4a)) δ(k - 1) - 0.5 δ(k - 2)"
+        "y(k) = (3 / (8a^2)) (2a)^k - (3 / (8a^2))δ(k) - (3 / (4a))δ(k - 1) - 0.5δ(k - 2)"
     );
     assert_eq!(
         l,
@@ -248,8 +248,8 @@ fn impulses_with_negative_coefficients_are_subtracted() {
 #[test]
 fn the_time_form_is_the_same_tree_in_t() {
     let y = inverse_z_sym(&tf("(z + 1)/(z(z - 0.5))", &[])).unwrap();
-    assert_eq!(y.expr(), "6(0.5)^k - 6 δ(k) - 2 δ(k - 1)");
-    assert_eq!(y.time_expr(&q("1/2")).unwrap(), "6(0.5)^(2t) - 6 δ(t) - 2 δ(t - 0.5)");
+    assert_eq!(y.expr(), "6(0.5)^k - 6δ(k) - 2δ(k - 1)");
+    assert_eq!(y.time_expr(&q("1/2")).unwrap(), "6(0.5)^(2t) - 6δ(t) - 2δ(t - 0.5)");
     let y = inverse_z_sym(&tf("z/(z^2 + 1)", &[])).unwrap();
     assert_eq!(y.time_expr(&q("3/10")).unwrap(), "sin(5tπ/3)");
     assert_eq!(

@@ -18,6 +18,7 @@ mod consts_numeric;
 mod errors;
 mod golden;
 mod invz_complex_sympy;
+mod invz_render;
 mod margins_peers;
 mod margins_props;
 mod ode_props;

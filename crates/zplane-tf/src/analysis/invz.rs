@@ -23,7 +23,10 @@ use zplane_poly::coeff::q_to_f64;
 use zplane_poly::pfrac::{PoleTerms, partial_fractions, partial_fractions_exact};
 use zplane_poly::{FieldCoeff, Poly, Q, ToComplex};
 
-use super::num::{Num, fmt_sig, join_signed};
+use zplane_poly::coeff::q_to_decimal;
+use zplane_poly::expr::{Expr, NumFormat, SciStyle, format_real};
+
+use super::num::{Num, sig_format};
 use crate::domain::Z;
 use crate::error::TfError;
 use crate::tf::Tf;
@@ -173,12 +176,94 @@ impl InvzTerm {
             InvzTerm::Impulse { delay, .. } => (2, *delay as f64),
         }
     }
+
+    /// The term as a presentation tree, as it appears in the closed form
+    /// ([`InverseZ::to_expr`]), floats rounded to `digits` significant
+    /// digits (1 to 17): `c δ(k - d)` (an application of `δ`),
+    /// `(Σ_i c_i k^i) p^k` (`p^k` a superscript; a pole that prints as `1`
+    /// gives the polynomial alone), and `Σ_i a_i k^i r^k cos(θk + φ_i)`
+    /// (`cos` a call). Exact coefficients stay exact (a fraction that is not
+    /// a finite decimal is a fraction node, grouped before what it
+    /// multiplies: `(4/3) δ(k)`); a float is the value its `digits`
+    /// significant digits spell ([`format_real`]), so a float that rounds
+    /// to `1` or `0` is left out as those are. The shapes are those of the
+    /// symbolic closed form ([`SymInvzTerm::to_expr`]); render it with
+    /// [`InverseZ::number_format`].
+    ///
+    /// [`SymInvzTerm::to_expr`]: super::invz_sym::SymInvzTerm::to_expr
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::{inverse_z, InverseZ}, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // (z + 1)/(z(z - 0.5)) = 6 z/(z - 0.5) - 6 - 2 z^-1 (partial fractions by hand).
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("(z + 1)/(z(z - 0.5))", Z::new(1.0))?)?;
+    /// let f = InverseZ::number_format();
+    /// let text: Vec<String> = y.terms().iter().map(|t| t.to_expr(6).text(&f)).collect();
+    /// assert_eq!(text, ["6(0.5)^k", "-6 δ(k)", "-2 δ(k - 1)"]);
+    /// assert_eq!(y.terms()[1].to_expr(6).latex(&f), "-6 \\delta(k)");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self, digits: usize) -> Expr {
+        Expr::sum(self.parts(digits))
+    }
+
+    /// The terms of the closed form this term gives (an oscillation gives
+    /// one per power of `k`).
+    fn parts(&self, digits: usize) -> Vec<Expr> {
+        let k = || Expr::symbol("k");
+        match self {
+            InvzTerm::Impulse { delay, coeff } => {
+                let at = Expr::sum(vec![k(), Expr::exact(-Q::from_integer((*delay).into()))]);
+                vec![Expr::product(vec![num_factor(coeff, digits), Expr::apply("δ", vec![at])])]
+            }
+            InvzTerm::Geometric { pole, coeffs } => {
+                let mut m = Vec::new();
+                for (i, a) in coeffs.iter().enumerate().rev() {
+                    m.push(Expr::product(vec![num_factor(a, digits), Expr::pow(k(), i as i64)]));
+                }
+                let p = num_expr(pole, digits);
+                if p.is_one() {
+                    return m;
+                }
+                let m = Expr::sum(m);
+                if m.is_zero() {
+                    return Vec::new();
+                }
+                vec![Expr::product(vec![m, Expr::script(p, None, Some(k()))])]
+            }
+            InvzTerm::Oscillation { radius, angle, amplitudes, phases } => {
+                let r = rounded(*radius, digits);
+                let rk = if r.is_one() { Expr::int(1) } else { Expr::script(r, None, Some(k())) };
+                amplitudes
+                    .iter()
+                    .zip(phases)
+                    .enumerate()
+                    .rev()
+                    .map(|(i, (a, ph))| {
+                        let arg = Expr::sum(vec![
+                            Expr::product(vec![rounded(*angle, digits), k()]),
+                            rounded(*ph, digits),
+                        ]);
+                        Expr::product(vec![
+                            rounded(*a, digits),
+                            Expr::pow(k(), i as i64),
+                            rk.clone(),
+                            Expr::call("cos", arg),
+                        ])
+                    })
+                    .collect()
+            }
+        }
+    }
 }
 
 impl fmt::Display for InvzTerm {
     /// The term as it appears in the closed form ([`InverseZ`]'s
-    /// `Display`): `6(0.5)^k`, `-2δ(k - 1)`; floats with six significant
-    /// digits, or `{:.N}` significant digits.
+    /// `Display`), the plain text of [`to_expr`](Self::to_expr):
+    /// `6(0.5)^k`, `-2 δ(k - 1)`; floats with six significant digits, or
+    /// `{:.N}` significant digits.
     ///
     /// # Examples
     /// ```
@@ -187,11 +272,11 @@ impl fmt::Display for InvzTerm {
     /// // (z + 1)/(z(z - 0.5)) = 6 z/(z - 0.5) - 6 - 2 z^-1 (partial fractions by hand).
     /// let y = inverse_z(&Tf::<Z, Q>::parse("(z + 1)/(z(z - 0.5))", Z::new(1.0))?)?;
     /// let terms: Vec<String> = y.terms().iter().map(ToString::to_string).collect();
-    /// assert_eq!(terms, ["6(0.5)^k", "-6δ(k)", "-2δ(k - 1)"]);
+    /// assert_eq!(terms, ["6(0.5)^k", "-6 δ(k)", "-2 δ(k - 1)"]);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&join_signed(&term_parts(self, f.precision().unwrap_or(6), false)))
+        f.write_str(&text_of(&self.to_expr(f.precision().unwrap_or(6))))
     }
 }
 
@@ -329,8 +414,52 @@ impl InverseZ {
         (0..n).map(|k| self.eval(k)).collect()
     }
 
+    /// The closed form as a presentation tree, the right-hand side of
+    /// `y(k) = …`: the sum of the terms' trees ([`InvzTerm::to_expr`]), in
+    /// the order of [`terms`](Self::terms), floats rounded to `digits`
+    /// significant digits (1 to 17). [`expr`](Self::expr),
+    /// [`latex`](Self::latex), [`mathml`](Self::mathml) and `Display` render
+    /// it under [`number_format`](Self::number_format), which prints exact
+    /// values exactly and each rounded float with the digits it kept.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::{inverse_z, InverseZ}, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // 0.1z/((z - 1)(z - 0.9)) ↔ 1 - 0.9^k (Example 4.3.5 of the textbook).
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("0.1z/((z - 1)(z - 0.9))", Z::new(0.1))?)?;
+    /// let e = y.to_expr(6);
+    /// assert_eq!(e.text(&InverseZ::number_format()), "1 - 0.9^k");
+    /// assert_eq!(e.latex(&InverseZ::number_format()), "1 - 0.9^{k}");
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn to_expr(&self, digits: usize) -> Expr {
+        Expr::sum(self.terms.iter().flat_map(|t| t.parts(digits)).collect())
+    }
+
+    /// The number style the trees of [`to_expr`](Self::to_expr) render
+    /// under: exact rationals exactly (a finite decimal as a decimal, else
+    /// `p/q`); floats, already rounded by `to_expr`, in their shortest
+    /// round-trip digits (so without trailing zeros: `1.5e-7`), fixed point
+    /// for `1e-5 ≤ |x| < 1e16`, otherwise scientific (`1e300`).
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_poly::expr::Expr;
+    /// use zplane_tf::analysis::InverseZ;
+    /// let f = InverseZ::number_format();
+    /// assert_eq!(Expr::real(0.00001).text(&f), "0.00001");
+    /// assert_eq!(Expr::real(-1.5e-7).text(&f), "-1.5e-7");
+    /// assert_eq!(Expr::real(1e300).latex(&f), "10^{300}");
+    /// ```
+    #[must_use]
+    pub fn number_format() -> NumFormat {
+        NumFormat { fixed: (-5, 16), ..NumFormat::default() }
+    }
+
     /// The right-hand side alone (`1 - 0.9^k`), with `digits` significant
-    /// digits for floats.
+    /// digits for floats: the plain text of [`to_expr`](Self::to_expr).
     ///
     /// # Examples
     /// ```
@@ -342,10 +471,11 @@ impl InverseZ {
     /// ```
     #[must_use]
     pub fn expr(&self, digits: usize) -> String {
-        self.text(digits, false)
+        text_of(&self.to_expr(digits))
     }
 
-    /// LaTeX: `y(k) = 1 - 0.9^{k}`.
+    /// LaTeX: `y(k) = 1 - 0.9^{k}`; `{:.N}` gives `N` significant digits
+    /// for floats (six by default).
     ///
     /// # Examples
     /// ```
@@ -360,18 +490,34 @@ impl InverseZ {
         InvzLatex(self)
     }
 
-    fn text(&self, digits: usize, latex: bool) -> String {
-        let mut parts = Vec::new();
-        for t in &self.terms {
-            parts.extend(term_parts(t, digits, latex));
-        }
-        join_signed(&parts)
+    /// Presentation MathML of `y(k) = …`, the content of a `<math>`
+    /// element, floats with `digits` significant digits.
+    ///
+    /// # Examples
+    /// ```
+    /// use zplane_tf::{analysis::inverse_z, Tf, Z};
+    /// use zplane_poly::Q;
+    /// // z/(z - 0.5) ↔ 0.5^k.
+    /// let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.5)", Z::new(1.0))?)?;
+    /// assert!(y.mathml(6).ends_with("<mo>=</mo><msup><mn>0.5</mn><mi>k</mi></msup></mrow>"));
+    /// # Ok::<(), zplane_tf::TfError>(())
+    /// ```
+    #[must_use]
+    pub fn mathml(&self, digits: usize) -> String {
+        self.equation(digits).mathml(&Self::number_format())
+    }
+
+    /// `y(k) = …`.
+    fn equation(&self, digits: usize) -> Expr {
+        Expr::equation(Expr::apply("y", vec![Expr::symbol("k")]), self.to_expr(digits))
     }
 }
 
 impl fmt::Display for InverseZ {
+    /// `y(k) = …`, the plain text of the tree; floats with six significant
+    /// digits, or `{:.N}` significant digits.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "y(k) = {}", self.text(f.precision().unwrap_or(6), false))
+        f.write_str(&text_of(&self.equation(f.precision().unwrap_or(6))))
     }
 }
 
@@ -390,115 +536,44 @@ pub struct InvzLatex<'a>(&'a InverseZ);
 
 impl fmt::Display for InvzLatex<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "y(k) = {}", self.0.text(f.precision().unwrap_or(6), true))
+        let e = self.0.equation(f.precision().unwrap_or(6));
+        f.write_str(&e.latex(&InverseZ::number_format()))
     }
 }
 
-/// The power `var^i` as printed in a monomial: nothing for `i = 0`, `var`
-/// for `i = 1`, `var^i` (LaTeX `var^{i}`) above.
-pub(super) fn var_power(var: &str, i: usize, latex: bool) -> String {
-    match (i, latex) {
-        (0, _) => String::new(),
-        (1, _) => var.into(),
-        (_, true) => format!("{var}^{{{i}}}"),
-        (_, false) => format!("{var}^{i}"),
+/// The plain text of the trees of this module, spaced as the symbolic
+/// closed form prints ([`Expr::text_spaced`]), so both spell a closed form
+/// alike.
+fn text_of(e: &Expr) -> String {
+    e.text_spaced(&InverseZ::number_format())
+}
+
+/// A float rounded to `digits` significant digits as a tree number: the
+/// value its printed digits spell ([`format_real`] in the analysis' style),
+/// which [`InverseZ::number_format`] prints back with those digits.
+fn rounded(x: f64, digits: usize) -> Expr {
+    let t = format_real(x, &sig_format(digits.clamp(1, 17))).text(SciStyle::Short);
+    Expr::real(t.parse().unwrap_or(x))
+}
+
+/// A number of a closed form as a tree: exact values exact, floats rounded.
+fn num_expr(n: &Num, digits: usize) -> Expr {
+    match n {
+        Num::Exact(q) => Expr::exact(q.clone()),
+        Num::Float(x) => rounded(*x, digits),
     }
 }
 
-fn pow_k(base: &str, paren: bool, latex: bool) -> String {
-    let b = if paren { format!("({base})") } else { base.to_string() };
-    if latex { format!("{b}^{{k}}") } else { format!("{b}^k") }
-}
-
-/// The signed monomials `c_i var^i` of `Σ_i coeffs[i] var^i` for
-/// [`join_signed`], highest power first, zero coefficients left out;
-/// `coeff(i, a)` gives the sign and the printed magnitude of `coeffs[i] = a`
-/// (empty where a unit coefficient is left out before the power).
-pub(super) fn monomials<T>(
-    coeffs: &[T],
-    is_zero: impl Fn(&T) -> bool,
-    var: &str,
-    latex: bool,
-    mut coeff: impl FnMut(usize, &T) -> (bool, String),
-) -> Vec<(bool, String)> {
-    let mut out = Vec::new();
-    for (i, a) in coeffs.iter().enumerate().rev() {
-        if !is_zero(a) {
-            let (neg, c) = coeff(i, a);
-            out.push((neg, format!("{c}{}", var_power(var, i, latex))));
-        }
-    }
-    out
-}
-
-/// Signed parts of one term for [`join_signed`].
-fn term_parts(t: &InvzTerm, digits: usize, latex: bool) -> Vec<(bool, String)> {
-    match t {
-        InvzTerm::Impulse { delay, coeff } => {
-            let d = if latex { "\\delta" } else { "δ" };
-            let arg = if *delay == 0 { "k".to_string() } else { format!("k - {delay}") };
-            let c = coeff.abs();
-            let c = if c.prints_as_one(digits) { String::new() } else { c.text(digits, latex) };
-            vec![(coeff.is_negative(), format!("{c}{d}({arg})"))]
-        }
-        InvzTerm::Geometric { pole, coeffs } => {
-            let monomials = monomials(coeffs, Num::is_zero, "k", latex, |i, a| {
-                let m = a.abs();
-                let c = if i > 0 && m.prints_as_one(digits) {
-                    String::new()
-                } else {
-                    m.text(digits, latex)
-                };
-                (a.is_negative(), c)
-            });
-            if monomials.is_empty() {
-                return Vec::new();
-            }
-            if pole.prints_as_one(digits) {
-                return monomials;
-            }
-            let neg_pole = pole.is_negative();
-            let ptxt = pole.text(digits, latex);
-            if monomials.len() == 1 {
-                let (neg, m) = &monomials[0];
-                if m == "1" {
-                    // A fraction is parenthesised: (2/3)^k, not 2/3^k (2/(3^k)).
-                    let fraction = pole.as_exact().is_some_and(|q| {
-                        !q.is_integer() && zplane_poly::coeff::q_to_decimal(q).is_none()
-                    });
-                    return vec![(*neg, pow_k(&ptxt, neg_pole || fraction, latex))];
-                }
-                return vec![(*neg, format!("{m}{}", pow_k(&ptxt, true, latex)))];
-            }
-            vec![(false, format!("({}){}", join_signed(&monomials), pow_k(&ptxt, true, latex)))]
-        }
-        InvzTerm::Oscillation { radius, angle, amplitudes, phases } => {
-            let mut out = Vec::new();
-            for (i, (a, ph)) in amplitudes.iter().zip(phases).enumerate().rev() {
-                if *a == 0.0 {
-                    continue;
-                }
-                let at = fmt_sig(*a, digits);
-                let at = if at == "1" { String::new() } else { at };
-                let rt = fmt_sig(*radius, digits);
-                let rk = if rt == "1" { String::new() } else { pow_k(&rt, true, latex) };
-                let th = fmt_sig(*angle, digits);
-                let phase = if fmt_sig(*ph, digits) == "0" {
-                    String::new()
-                } else if *ph < 0.0 {
-                    format!(" - {}", fmt_sig(-ph, digits))
-                } else {
-                    format!(" + {}", fmt_sig(*ph, digits))
-                };
-                let cos = if latex { "\\cos" } else { "cos" };
-                let sep = if at.is_empty() && rk.is_empty() && i == 0 { "" } else { " " };
-                out.push((
-                    false,
-                    format!("{at}{}{rk}{sep}{cos}({th}k{phase})", var_power("k", i, latex)),
-                ));
-            }
-            out
-        }
+/// A number as a factor of a term: an exact rational that is not a finite
+/// decimal is a fraction node, grouped before the next factor as every
+/// fraction is (`(4/3) δ(k)`), as the symbolic closed form's coefficients.
+fn num_factor(n: &Num, digits: usize) -> Expr {
+    match n {
+        Num::Exact(q) if !q.is_integer() && q_to_decimal(q).is_none() => Expr::frac(
+            Expr::exact(Q::from_integer(q.numer().clone())),
+            Expr::exact(Q::from_integer(q.denom().clone())),
+        ),
+        n => num_expr(n, digits),
     }
 }
 
@@ -754,7 +829,7 @@ mod tests {
         // z/(z - p) <-> p^k (table pair): (2/3)^k, never 2/3^k = 2/(3^k).
         let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 2/3)", Z::new(1.0)).unwrap()).unwrap();
         assert_eq!(y.to_string(), "y(k) = (2/3)^k");
-        assert_eq!(y.latex().to_string(), "y(k) = (\\frac{2}{3})^{k}");
+        assert_eq!(y.latex().to_string(), "y(k) = \\left(\\frac{2}{3}\\right)^{k}");
         // A decimal pole reads as it is.
         let y = inverse_z(&Tf::<Z, Q>::parse("z/(z - 0.9)", Z::new(1.0)).unwrap()).unwrap();
         assert_eq!(y.to_string(), "y(k) = 0.9^k");

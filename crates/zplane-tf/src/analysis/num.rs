@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use num_traits::{One, Signed, Zero};
+use num_traits::{Signed, Zero};
 use zplane_poly::Q;
 use zplane_poly::coeff::q_to_f64;
 use zplane_poly::expr::{Expr, NumFormat, SciStyle, format_real};
@@ -92,22 +92,6 @@ impl Num {
         }
     }
 
-    pub(crate) fn abs(&self) -> Num {
-        match self {
-            Num::Exact(q) => Num::Exact(q.abs()),
-            Num::Float(x) => Num::Float(x.abs()),
-        }
-    }
-
-    /// Whether the value prints as `1` (exactly one, or a float that rounds
-    /// to 1 at the printed precision).
-    pub(crate) fn prints_as_one(&self, digits: usize) -> bool {
-        match self {
-            Num::Exact(q) => q.is_one(),
-            Num::Float(x) => fmt_sig(*x, digits) == "1",
-        }
-    }
-
     /// Plain (`latex = false`) or LaTeX text with `digits` significant digits for floats.
     pub(crate) fn text(&self, digits: usize, latex: bool) -> String {
         let (e, f) = match self {
@@ -145,32 +129,6 @@ pub(crate) fn fmt_sig(x: f64, digits: usize) -> String {
     format_real(x, &sig_format(digits)).text(SciStyle::Short)
 }
 
-/// Joins signed parts as `a - b + c` (the first part keeps a bare `-`).
-pub(crate) fn join_signed(parts: &[(bool, String)]) -> String {
-    if parts.is_empty() {
-        return "0".into();
-    }
-    let mut out = String::new();
-    for (i, (neg, s)) in parts.iter().enumerate() {
-        match (i, neg) {
-            (0, true) => {
-                out.push('-');
-                out.push_str(s);
-            }
-            (0, false) => out.push_str(s),
-            (_, true) => {
-                out.push_str(" - ");
-                out.push_str(s);
-            }
-            (_, false) => {
-                out.push_str(" + ");
-                out.push_str(s);
-            }
-        }
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -190,7 +148,6 @@ mod tests {
         assert_eq!(fmt_sig(-2.5e20, 3), "-2.50e20");
         assert_eq!(fmt_sig(f64::NEG_INFINITY, 3), "-inf");
         assert_eq!(fmt_sig(-0.0, 3), "0");
-        assert_eq!(join_signed(&[(false, "1".into()), (true, "0.9^k".into())]), "1 - 0.9^k");
     }
 
     #[test]
@@ -202,7 +159,5 @@ mod tests {
         assert_eq!(q(46, 125).text(2, true), "0.368");
         assert_eq!(Num::Float(-1.5e-7).text(3, true), "-1.50 \\times 10^{-7}");
         assert_eq!(Num::Float(-1.5e-7).text(3, false), "-1.50e-7");
-        assert!(Num::Float(0.9999999).prints_as_one(6));
-        assert!(!Num::Float(0.999).prints_as_one(6));
     }
 }
