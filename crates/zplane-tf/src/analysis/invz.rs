@@ -200,7 +200,7 @@ impl InvzTerm {
     /// let y = inverse_z(&Tf::<Z, Q>::parse("(z + 1)/(z(z - 0.5))", Z::new(1.0))?)?;
     /// let f = InverseZ::number_format();
     /// let text: Vec<String> = y.terms().iter().map(|t| t.to_expr(6).text(&f)).collect();
-    /// assert_eq!(text, ["6(0.5)^k", "-6 δ(k)", "-2 δ(k - 1)"]);
+    /// assert_eq!(text, ["6(0.5)^k", "-6δ(k)", "-2δ(k - 1)"]);
     /// assert_eq!(y.terms()[1].to_expr(6).latex(&f), "-6 \\delta(k)");
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
@@ -272,7 +272,7 @@ impl fmt::Display for InvzTerm {
     /// // (z + 1)/(z(z - 0.5)) = 6 z/(z - 0.5) - 6 - 2 z^-1 (partial fractions by hand).
     /// let y = inverse_z(&Tf::<Z, Q>::parse("(z + 1)/(z(z - 0.5))", Z::new(1.0))?)?;
     /// let terms: Vec<String> = y.terms().iter().map(ToString::to_string).collect();
-    /// assert_eq!(terms, ["6(0.5)^k", "-6 δ(k)", "-2 δ(k - 1)"]);
+    /// assert_eq!(terms, ["6(0.5)^k", "-6δ(k)", "-2δ(k - 1)"]);
     /// # Ok::<(), zplane_tf::TfError>(())
     /// ```
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -451,7 +451,7 @@ impl InverseZ {
     /// let f = InverseZ::number_format();
     /// assert_eq!(Expr::real(0.00001).text(&f), "0.00001");
     /// assert_eq!(Expr::real(-1.5e-7).text(&f), "-1.5e-7");
-    /// assert_eq!(Expr::real(1e300).latex(&f), "10^{300}");
+    /// assert_eq!(Expr::real(1e300).latex(&f), "1 \\times 10^{300}");
     /// ```
     #[must_use]
     pub fn number_format() -> NumFormat {
