@@ -19,6 +19,7 @@ mod errors;
 mod golden;
 mod invz_complex_sympy;
 mod invz_extreme_poles;
+mod invz_render;
 mod margins_peers;
 mod margins_props;
 mod ode_props;
