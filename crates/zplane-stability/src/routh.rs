@@ -49,15 +49,19 @@ struct RRow<W> {
     note: String,
 }
 
+/// A rendering as plain text and as LaTeX, from one tree.
+type TextLatex = (String, String);
+
 /// The table of one polynomial, possibly continued by the table of `A + A'`.
 #[derive(Debug, Clone)]
 struct Segment<W> {
     /// What polynomial the rows are of, when it is not the one asked for.
     note: Option<String>,
     rows: Vec<RRow<W>>,
-    /// A row of zeros: the auxiliary polynomial's degree, its text, and the
+    /// A row of zeros: the auxiliary polynomial's degree, its text and
+    /// LaTeX (rendered from one tree), and the
     /// table of `A + A'` whose first row is this segment's last.
-    aux: Option<(usize, String, Box<Segment<W>>)>,
+    aux: Option<(usize, TextLatex, Box<Segment<W>>)>,
     /// A zero first element that the reversed and the shifted polynomials
     /// did not avoid: the rows are the table up to it, and the counts come
     /// from the tables of `P(s ± ε)` in the limit `ε → 0+`.
@@ -144,7 +148,10 @@ fn build<W: WorkCoeff>(desc: &[W], scaled: bool, var: Var) -> Result<Build<W>, S
             let da = a_poly.derivative();
             let tilde = (&a_poly + &da).to_descending();
             let sub = build_remedied(&tilde, scaled, var, 0)?;
-            let text = a_poly.with_var(var).to_string();
+            // The text as the polynomial displays (its display precision),
+            // the LaTeX from the same tree.
+            let a_var = a_poly.with_var(var);
+            let text = (a_var.to_string(), present::render(&a_var.to_expr()).1);
             return Ok(Build::Done(Segment {
                 aux: Some((above.power, text, Box::new(sub))),
                 ..Segment::new(rows)
@@ -640,24 +647,36 @@ fn boundary_criteria<W: WorkCoeff>(
 ) -> Vec<Criterion<W>> {
     let v = var_name(var);
     let mut out = Vec::new();
-    let mut push = |text: String, detail: String| {
-        let latex = text.replace('≠', "\\neq");
+    // LaTeX is set in math mode: prose goes in `\text{…}`, math as written.
+    let mut push = |text: String, latex: String, detail: String| {
         out.push(Criterion::new(text, latex, detail, W::zero()));
     };
     if zero_roots > 0 {
-        let at = if in_z { format!("{v} = 0 (z = 1)") } else { format!("{v} = 0") };
-        push(format!("no root at {at}"), format!("{zero_roots} root(s) at {at}"));
+        let (at, at_latex) = if in_z {
+            (format!("{v} = 0 (z = 1)"), format!("{v} = 0 \\text{{ (}}z = 1\\text{{)}}"))
+        } else {
+            (format!("{v} = 0"), format!("{v} = 0"))
+        };
+        push(
+            format!("no root at {at}"),
+            format!("\\text{{no root at }} {at_latex}"),
+            format!("{zero_roots} root(s) at {at}"),
+        );
     }
     if minus_one_roots > 0 {
         push(
             "no root at z = -1 (the w-polynomial keeps the degree)".into(),
+            "\\text{no root at } z = -1 \\text{ (the w-polynomial keeps the degree)}".into(),
             format!("{minus_one_roots} root(s) at z = -1"),
         );
     }
     let mut seg = s;
-    while let Some((m, text, sub)) = &seg.aux {
+    while let Some((m, (text, latex), sub)) = &seg.aux {
         push(
             format!("no row of zeros (A({v}) = {text}: {m} roots symmetric about the origin)"),
+            format!(
+                "\\text{{no row of zeros (}}A({v}) = {latex}\\text{{: {m} roots symmetric about the origin)}}"
+            ),
             format!("a row of zeros in row {v}^{}", m.saturating_sub(1)),
         );
         seg = sub;
@@ -838,7 +857,7 @@ impl<C: StabCoeff> RouthTable<C> {
     pub fn aux_polys(&self) -> Vec<String> {
         let mut out = Vec::new();
         let mut s = &self.segment;
-        while let Some((_, text, sub)) = &s.aux {
+        while let Some((_, (text, _), sub)) = &s.aux {
             out.push(text.clone());
             s = sub;
         }
@@ -927,13 +946,18 @@ fn push_segment<W: WorkCoeff>(
             cells.push(Cell::of(&W::zero()));
         }
         let mut note = r.note.clone();
+        let mut note_latex = note.clone();
         if i + 1 == s.rows.len() {
-            if let Some((_, text, _)) = &s.aux {
+            if let Some((_, (text, latex), _)) = &s.aux {
                 note = format!("row of zeros next: A({v}) = {text}, replaced by A'({v})");
+                // The array is set in math mode: the prose goes in \text{…}.
+                note_latex = format!(
+                    "\\text{{row of zeros next: }} A({v}) = {latex}\\text{{, replaced by }} A'({v})"
+                );
             }
         }
         let (label, label_latex) = present::render(&present::row_power(v, r.power));
-        rows.push(Row { label, label_latex, cells, note_latex: note.clone(), note });
+        rows.push(Row { label, label_latex, cells, note_latex, note });
     }
     if let Some(l) = &s.limit {
         for (table, sign) in [(&l.plus, "+"), (&l.minus, "-")] {

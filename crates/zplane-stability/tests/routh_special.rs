@@ -218,3 +218,29 @@ fn routh_through_w_rules_out_roots_on_the_circle_for_every_k() {
     let r = routh_z(&p).unwrap().region().unwrap();
     assert!(r.is_empty(), "{r}");
 }
+
+/// LaTeX of the boundary criteria and of the row-of-zeros note is set in
+/// math mode: prose in `\text{…}`, the auxiliary polynomial from its tree.
+/// `s^11 + s^10 + s + 1 = (s + 1)(s^10 + 1)`: the `s^11` and `s^10` rows are
+/// both `1 0 0 0 0 1`, so the `s^9` row is zero and `A(s) = s^10 + 1` (the
+/// row above, read with powers 10, 8, …, 0). A two-digit power must be
+/// braced (`s^{10}`; `s^10` sets as s¹0).
+#[test]
+fn row_of_zeros_latex_is_math_with_prose_in_text() {
+    let t = routh(&s_poly("s^11 + s^10 + s + 1")).unwrap();
+    assert_eq!(t.aux_polys(), ["s^10 + 1"]);
+    let crit = t
+        .criteria()
+        .iter()
+        .find(|c| c.text().starts_with("no row of zeros"))
+        .expect("a row-of-zeros criterion");
+    assert_eq!(
+        crit.latex(),
+        "\\text{no row of zeros (}A(s) = s^{10} + 1\\text{: 10 roots symmetric about the origin)}"
+    );
+    let l = t.table().to_latex();
+    assert!(
+        l.contains("\\text{row of zeros next: } A(s) = s^{10} + 1\\text{, replaced by } A'(s)"),
+        "{l}"
+    );
+}
