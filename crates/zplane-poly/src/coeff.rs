@@ -914,6 +914,34 @@ impl Approx for Q {
 
 // ---------------------------------------------------------------- helpers
 
+/// `a / b` for complex floats without the overflow and underflow of
+/// `|b|^2`: num-complex's `/` divides by `b.norm_sqr()`, which is `0` for
+/// `|b| < 1.5e-154` (giving NaN) and `inf` for `|b| > 1.3e154` (giving 0).
+/// Here `a/b = (a/|b|) · (conj(b)/|b|)` with `|b|` by `hypot`: the second
+/// factor has modulus 1, so the result overflows or underflows only when
+/// `|a/b|` itself is outside the `f64` range. Accurate to a few ulps
+/// (two real divisions, one complex product). `b = 0` gives NaN.
+///
+/// # Examples
+/// ```
+/// use zplane_poly::Complex64;
+/// use zplane_poly::coeff::complex_div;
+/// let one = Complex64::new(1.0, 0.0);
+/// // 1/1e-300 = 1e300 to a few ulps; num-complex's `/` is not finite here.
+/// let big = complex_div(one, Complex64::new(1e-300, 0.0));
+/// assert!((big.re / 1e300 - 1.0).abs() < 4.0 * f64::EPSILON && big.im == 0.0);
+/// assert!(!(one / Complex64::new(1e-300, 0.0)).re.is_finite());
+/// // (1 + 2i)/(3 + 4i) = (11 + 2i)/25.
+/// let q = complex_div(Complex64::new(1.0, 2.0), Complex64::new(3.0, 4.0));
+/// assert!((q - Complex64::new(0.44, 0.08)).norm() < 1e-16);
+/// ```
+#[must_use]
+pub fn complex_div(a: Complex64, b: Complex64) -> Complex64 {
+    let n = b.norm();
+    let u = Complex64::new(b.re / n, -b.im / n);
+    Complex64::new(a.re / n, a.im / n) * u
+}
+
 /// Converts an exact rational to the nearest `f64`, correctly rounded (ties
 /// to even), also for huge and tiny values where a plain numerator /
 /// denominator division would overflow: the quotient is formed in integers

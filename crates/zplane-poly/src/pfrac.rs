@@ -265,17 +265,9 @@ fn series_div<T: FieldCoeff>(a: &[T], b: &[T], m: usize, div: fn(T, &T) -> T) ->
     out
 }
 
-/// `a / b` for complex floats without the overflow and underflow of
-/// `|b|^2`: num-complex's `/` divides by `b.norm_sqr()`, which is `0` for
-/// `|b| < 1.5e-154` (giving NaN) and `inf` for `|b| > 1.3e154` (giving 0).
-/// Here `a/b = (a/|b|) · (conj(b)/|b|)` with `|b|` by `hypot`: the second
-/// factor has modulus 1, so the result overflows or underflows only when
-/// `|a/b|` itself is outside the `f64` range. Accurate to a few ulps
-/// (two real divisions, one complex product). `b = 0` gives NaN.
+/// `a / b` without the range loss of `|b|^2` ([`crate::coeff::complex_div`]).
 fn cdiv(a: C64, b: &C64) -> C64 {
-    let n = b.norm();
-    let u = C64::new(b.re / n, -b.im / n);
-    C64::new(a.re / n, a.im / n) * u
+    crate::coeff::complex_div(a, *b)
 }
 
 /// Terms of `N/D` with `D = lead · ∏ (x - p_i)^{m_i}` (proper `N`, ascending).

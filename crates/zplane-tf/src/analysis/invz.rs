@@ -652,10 +652,8 @@ fn numeric_pole_terms(terms: &[PoleTerms], out: &mut Vec<InvzTerm>) -> Result<()
             continue; // the conjugate of an upper-half-plane pole, folded into it
         }
         let m = t.coeffs.len();
-        // 1/p = conj(p)/|p|/|p| (`hypot`), not num-complex's `1/p`, whose
-        // `|p|^2` underflows for |p| < 1.5e-154 and overflows above 1.3e154.
-        let n = p.norm();
-        let inv = Complex64::new(p.re / n / n, -p.im / n / n);
+        // Not num-complex's `1/p`, whose `|p|^2` leaves the f64 range.
+        let inv = zplane_poly::coeff::complex_div(Complex64::new(1.0, 0.0), p);
         let mut c = vec![Complex64::new(0.0, 0.0); m];
         let mut pw = Complex64::new(1.0, 0.0);
         for (j1, a) in t.coeffs.iter().enumerate() {
