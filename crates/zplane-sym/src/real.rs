@@ -664,12 +664,6 @@ pub fn to_f64(f: &RatFn) -> Result<f64, SymError> {
     last.ok_or(SymError::UndecidedSign { expr: f.to_string(), bits: MAX_BITS })
 }
 
-/// `n = k^2 d` with the square part taken out (see `AlgNum`'s surd forms
-/// and [`zplane_poly::bigint::square_split`]).
-fn split_square(n: &BigInt) -> (BigInt, BigInt) {
-    crate::algnum::split_square(n)
-}
-
 /// Rewrites the atoms of `f` so that their normal form has no hidden
 /// relations where it can: exponentials whose arguments are rational
 /// multiples of one another become powers of one generator `exp(g b)` (`g`
@@ -813,7 +807,7 @@ pub(crate) fn exp_generator<'a>(xs: impl Iterator<Item = &'a Q>) -> Option<Q> {
 pub(crate) fn sqrt_rational(x: &Q) -> RatFn {
     // sqrt(n/m) = sqrt(n m)/m.
     let nm = x.numer() * x.denom();
-    let (k, d) = split_square(&nm);
+    let (k, d) = crate::algnum::split_square(&nm);
     let r = Q::new(k, x.denom().clone());
     if d.is_one() {
         return RatFn::constant(r);
